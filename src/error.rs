@@ -1,0 +1,164 @@
+//! The one error type every stage returns.
+
+use std::fmt;
+
+/// Why a clip, skeleton, window, schedule or query was rejected.
+///
+/// Each variant names the offending bone, key or value so that the message
+/// handed across the C ABI says what to fix.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Error {
+    /// A clip or skeleton with no bones at all.
+    NoBones,
+    /// A bone whose track has no rotation keys.
+    EmptyTrack {
+        /// The bone index.
+        bone: usize,
+    },
+    /// Key times that do not strictly increase.
+    UnsortedKeys {
+        /// The bone index.
+        bone: usize,
+        /// The index of the first key whose time is not after the one before it.
+        key: usize,
+    },
+    /// A key time before 0: clips start at time 0.
+    NegativeKeyTime {
+        /// The bone index.
+        bone: usize,
+        /// The key index.
+        key: usize,
+        /// The rejected time.
+        time: f32,
+    },
+    /// A NaN or infinite number where a finite one is required.
+    NonFinite {
+        /// What held the value, e.g. `"bone 3 rotation key 2"` or `"sample rate"`.
+        what: String,
+    },
+    /// A rotation key whose quaternion has zero (or denormal) length.
+    ZeroQuaternion {
+        /// The bone index.
+        bone: usize,
+        /// The key index.
+        key: usize,
+    },
+    /// Two inputs that must describe the same skeleton have different bone counts.
+    BoneCountMismatch {
+        /// Bone count of the first input (the walk, or the skeleton).
+        expected: usize,
+        /// Bone count of the second input (the pose, or the clip).
+        found: usize,
+    },
+    /// A sample rate that is not positive, or above [`crate::sample::MAX_SAMPLE_RATE`].
+    InvalidSampleRate {
+        /// The rejected rate in Hz.
+        rate: f32,
+    },
+    /// A sampling window whose end is not after its start, or that starts before time 0.
+    InvalidWindow {
+        /// Window start in seconds.
+        start: f32,
+        /// Window end in seconds.
+        end: f32,
+    },
+    /// Schedule times out of order or outside the sampling window.
+    InvalidSchedule {
+        /// What is wrong with it.
+        reason: String,
+    },
+    /// A bone, channel or sample index past the end.
+    IndexOutOfRange {
+        /// What was indexed: `"bone"`, `"channel"`, `"sample"`.
+        what: &'static str,
+        /// The index asked for.
+        index: usize,
+        /// How many there are.
+        len: usize,
+    },
+    /// A caller buffer shorter than the data it must hold.
+    BufferTooSmall {
+        /// Elements needed.
+        needed: usize,
+        /// Elements provided.
+        provided: usize,
+    },
+    /// A size past the library's documented limits (bones, keys, samples).
+    TooLarge {
+        /// What is too large and the limit.
+        what: String,
+    },
+    /// A skeleton whose parent indices do not describe a tree in order.
+    InvalidHierarchy {
+        /// The bone whose parent is invalid.
+        bone: usize,
+        /// Why.
+        reason: String,
+    },
+    /// A name the library does not know (a built-in clip, a bone).
+    UnknownName {
+        /// The name asked for.
+        name: String,
+    },
+}
+
+impl fmt::Display for Error {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Error::NoBones => write!(f, "no bones: a clip or skeleton needs at least one"),
+            Error::EmptyTrack { bone } => write!(f, "bone {bone} has no rotation keys"),
+            Error::UnsortedKeys { bone, key } => write!(
+                f,
+                "bone {bone}: key {key} is not strictly after key {} (times must increase)",
+                key - 1
+            ),
+            Error::NegativeKeyTime { bone, key, time } => {
+                write!(f, "bone {bone}: key {key} has negative time {time} (clips start at 0)")
+            }
+            Error::NonFinite { what } => write!(f, "{what} is NaN or infinite"),
+            Error::ZeroQuaternion { bone, key } => write!(
+                f,
+                "bone {bone} rotation key {key} is a zero quaternion (no rotation can be made of it)"
+            ),
+            Error::BoneCountMismatch { expected, found } => {
+                write!(f, "bone counts differ: {expected} against {found}")
+            }
+            Error::InvalidSampleRate { rate } => write!(
+                f,
+                "sample rate {rate} Hz is outside (0, {}] Hz",
+                crate::sample::MAX_SAMPLE_RATE
+            ),
+            Error::InvalidWindow { start, end } => write!(
+                f,
+                "window [{start}, {end}] s is invalid: it must start at or after 0 and end after it starts"
+            ),
+            Error::InvalidSchedule { reason } => write!(f, "invalid blend schedule: {reason}"),
+            Error::IndexOutOfRange { what, index, len } => {
+                write!(f, "{what} index {index} is out of range (there are {len})")
+            }
+            Error::BufferTooSmall { needed, provided } => write!(
+                f,
+                "output buffer holds {provided} elements but {needed} are needed"
+            ),
+            Error::TooLarge { what } => write!(f, "too large: {what}"),
+            Error::InvalidHierarchy { bone, reason } => {
+                write!(f, "bone {bone} has an invalid parent: {reason}")
+            }
+            Error::UnknownName { name } => write!(f, "unknown name {name:?}"),
+        }
+    }
+}
+
+impl std::error::Error for Error {}
+
+/// Shorthand for results whose error is [`Error`].
+pub type Result<T> = std::result::Result<T, Error>;
+
+/// Checks that `value` is finite, naming it in the error otherwise.
+pub(crate) fn finite(value: f32, what: impl FnOnce() -> String) -> Result<f32> {
+    if value.is_finite() {
+        Ok(value)
+    } else {
+        Err(Error::NonFinite { what: what() })
+    }
+}

@@ -1,0 +1,259 @@
+//! Quaternions to heading/pitch/bank signals and back (thesis 4.6, 6.3).
+//!
+//! The pair follows Dunn and Parberry (thesis ref. 12): `to_quat` is the
+//! listing's `convertToQuaternion` (line 1929), `q = Ry(heading) Rx(pitch) Rz(bank)`,
+//! and `to_euler` is its inverse, the form whose bank line survives at line 1915.
+//! The thesis's equations 6.1 to 6.3 print the conjugate form.
+
+use std::f64::consts::{FRAC_PI_2, PI, TAU};
+
+use glam::{DQuat, Quat};
+
+use crate::error::{Error, Result};
+use crate::sample::{SampleBank, SampleWindow};
+
+/// An orientation as heading (about y), pitch (about x) and bank (about z), in radians.
+///
+/// Field order is the original's `EULER { x, y, z }`: pitch, heading, bank.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Euler {
+    /// Rotation about x, applied second.
+    pub pitch: f32,
+    /// Rotation about y, applied first (outermost).
+    pub heading: f32,
+    /// Rotation about z, applied last (innermost).
+    pub bank: f32,
+}
+
+/// One of the three Euler channels of a bone's signal, in the original's x, y, z order.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[repr(u32)]
+pub enum Channel {
+    /// x: pitch.
+    Pitch = 0,
+    /// y: heading.
+    Heading = 1,
+    /// z: bank.
+    Bank = 2,
+}
+
+impl Channel {
+    /// The three channels in storage order.
+    pub const ALL: [Channel; 3] = [Channel::Pitch, Channel::Heading, Channel::Bank];
+
+    /// The channel with storage index `i` (0 pitch, 1 heading, 2 bank).
+    pub fn from_index(i: usize) -> Result<Channel> {
+        Channel::ALL
+            .get(i)
+            .copied()
+            .ok_or(Error::IndexOutOfRange { what: "channel", index: i, len: 3 })
+    }
+}
+
+/// sin(pitch) beyond which the rotation is treated as gimbal locked.
+const GIMBAL_LIMIT: f64 = 1.0 - 1e-12;
+
+impl Euler {
+    /// Builds an Euler triple.
+    pub const fn new(heading: f32, pitch: f32, bank: f32) -> Self {
+        Euler { pitch, heading, bank }
+    }
+
+    /// The value of one channel.
+    pub fn get(&self, c: Channel) -> f32 {
+        match c {
+            Channel::Pitch => self.pitch,
+            Channel::Heading => self.heading,
+            Channel::Bank => self.bank,
+        }
+    }
+
+    /// The other triple for the same rotation: `(h + pi, pi - p, b + pi)`.
+    pub fn alternate(&self) -> Euler {
+        let pi = PI as f32;
+        Euler { pitch: pi - self.pitch, heading: self.heading + pi, bank: self.bank + pi }
+    }
+
+    /// The triple for the same rotation nearest `reference` (sum of absolute
+    /// channel differences): each of the two triples is moved by whole turns
+    /// per channel towards the reference, and the closer one is kept.
+    ///
+    /// This is what keeps signals continuous through +-pi and through gimbal
+    /// lock, where the canonical triple jumps.
+    pub fn nearest_to(&self, reference: Euler) -> Euler {
+        let a = unwrap_toward(*self, reference);
+        let b = unwrap_toward(self.alternate(), reference);
+        if distance(a, reference) <= distance(b, reference) { a } else { b }
+    }
+}
+
+fn unwrap_angle(x: f32, reference: f32) -> f32 {
+    let (x, r) = (x as f64, reference as f64);
+    (x + TAU * ((r - x) / TAU).round()) as f32
+}
+
+fn unwrap_toward(e: Euler, r: Euler) -> Euler {
+    Euler {
+        pitch: unwrap_angle(e.pitch, r.pitch),
+        heading: unwrap_angle(e.heading, r.heading),
+        bank: unwrap_angle(e.bank, r.bank),
+    }
+}
+
+fn distance(a: Euler, b: Euler) -> f32 {
+    (a.pitch - b.pitch).abs() + (a.heading - b.heading).abs() + (a.bank - b.bank).abs()
+}
+
+/// Euler to quaternion: the listing's `convertToQuaternion`,
+/// `q = Ry(heading) * Rx(pitch) * Rz(bank)`.
+#[inline]
+pub fn to_quat(e: Euler) -> Quat {
+    let (sh, ch) = (0.5 * e.heading).sin_cos();
+    let (sp, cp) = (0.5 * e.pitch).sin_cos();
+    let (sb, cb) = (0.5 * e.bank).sin_cos();
+    Quat::from_xyzw(
+        ch * sp * cb + sh * cp * sb,
+        sh * cp * cb - ch * sp * sb,
+        ch * cp * sb - sh * sp * cb,
+        ch * cp * cb + sh * sp * sb,
+    )
+}
+
+/// Quaternion to Euler: the inverse of [`to_quat`], canonical range
+/// (heading and bank in [-pi, pi], pitch in [-pi/2, pi/2]).
+///
+/// Computed in f64 so that rotations near gimbal lock keep their accuracy.
+/// In gimbal lock (|sin pitch| within 1e-12 of 1) heading and bank turn about
+/// the same axis; bank is set to 0 and heading takes the whole turn (eq. 6.4's case).
+/// `q` need not be normalised; it must not be zero.
+pub fn to_euler(q: Quat) -> Euler {
+    let q = DQuat::from_xyzw(q.x as f64, q.y as f64, q.z as f64, q.w as f64).normalize();
+    let (x, y, z, w) = (q.x, q.y, q.z, q.w);
+    let sp = -2.0 * (y * z - w * x);
+    if sp.abs() > GIMBAL_LIMIT {
+        let pitch = FRAC_PI_2.copysign(sp);
+        let heading = (-x * z + w * y).atan2(0.5 - y * y - z * z);
+        Euler { pitch: pitch as f32, heading: heading as f32, bank: 0.0 }
+    } else {
+        Euler {
+            pitch: sp.asin() as f32,
+            heading: (x * z + w * y).atan2(0.5 - x * x - y * y) as f32,
+            bank: (x * y + w * z).atan2(0.5 - x * x - z * z) as f32,
+        }
+    }
+}
+
+/// Euler signals of every bone: three channels per bone, one value per sample.
+///
+/// Storage is contiguous, `(bone * 3 + channel) * samples + sample`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Signals {
+    window: SampleWindow,
+    bones: usize,
+    samples: usize,
+    data: Vec<f32>,
+}
+
+impl Signals {
+    /// Converts a bank to continuous Euler signals (`convertAnimToEulers`, 6.3.1).
+    ///
+    /// Each sample takes the Euler triple of its rotation nearest the previous
+    /// sample's ([`Euler::nearest_to`]), so no channel jumps by a turn or flips
+    /// through gimbal lock. The first sample is canonical.
+    pub fn from_bank(bank: &SampleBank) -> Signals {
+        let (bones, samples) = (bank.bone_count(), bank.sample_count());
+        let mut data = vec![0.0; bones * 3 * samples];
+        for bone in 0..bones {
+            let mut prev = Euler::default();
+            for (s, &q) in bank.bone_rotations(bone).iter().enumerate() {
+                let mut e = to_euler(q);
+                if s > 0 {
+                    e = e.nearest_to(prev);
+                }
+                for c in Channel::ALL {
+                    data[(bone * 3 + c as usize) * samples + s] = e.get(c);
+                }
+                prev = e;
+            }
+        }
+        Signals { window: bank.window(), bones, samples, data }
+    }
+
+    /// Signals with the same shape as `self`, every value transformed by `f(bone, channel, value)`.
+    pub fn map(&self, mut f: impl FnMut(usize, Channel, f32) -> f32) -> Signals {
+        let mut out = self.clone();
+        for bone in 0..self.bones {
+            for c in Channel::ALL {
+                let base = (bone * 3 + c as usize) * self.samples;
+                for v in &mut out.data[base..base + self.samples] {
+                    *v = f(bone, c, *v);
+                }
+            }
+        }
+        out
+    }
+
+    /// The window the signals were sampled over.
+    pub fn window(&self) -> SampleWindow {
+        self.window
+    }
+
+    /// Number of bones.
+    pub fn bone_count(&self) -> usize {
+        self.bones
+    }
+
+    /// Samples per channel.
+    pub fn sample_count(&self) -> usize {
+        self.samples
+    }
+
+    /// One channel of one bone. Panics if `bone` is out of range.
+    pub fn channel(&self, bone: usize, c: Channel) -> &[f32] {
+        let base = (bone * 3 + c as usize) * self.samples;
+        &self.data[base..base + self.samples]
+    }
+
+    /// One channel of one bone, with the bone checked.
+    pub fn try_channel(&self, bone: usize, c: Channel) -> Result<&[f32]> {
+        if bone >= self.bones {
+            return Err(Error::IndexOutOfRange { what: "bone", index: bone, len: self.bones });
+        }
+        Ok(self.channel(bone, c))
+    }
+
+    /// The Euler triple of `bone` at sample `s`.
+    pub fn euler(&self, bone: usize, s: usize) -> Euler {
+        let at = |c: Channel| self.data[(bone * 3 + c as usize) * self.samples + s];
+        Euler { pitch: at(Channel::Pitch), heading: at(Channel::Heading), bank: at(Channel::Bank) }
+    }
+
+    /// Mean of each channel of `bone` over the window.
+    pub fn mean(&self, bone: usize) -> Euler {
+        let mean = |c: Channel| {
+            let v = self.channel(bone, c);
+            (v.iter().map(|&x| x as f64).sum::<f64>() / v.len() as f64) as f32
+        };
+        Euler { pitch: mean(Channel::Pitch), heading: mean(Channel::Heading), bank: mean(Channel::Bank) }
+    }
+
+    /// Back to quaternions (`fillNonFilteredTimeWarpQDisplayArray`): each
+    /// sample's rotation is negated where needed so neighbours satisfy `dot >= 0`.
+    /// Positions are taken from `positions_from`, which must be on the same grid.
+    pub fn to_bank(&self, positions_from: &SampleBank) -> SampleBank {
+        let mut rotations = Vec::with_capacity(self.bones * self.samples);
+        for bone in 0..self.bones {
+            let mut prev = Quat::IDENTITY;
+            for s in 0..self.samples {
+                let mut q = to_quat(self.euler(bone, s));
+                if s > 0 && q.dot(prev) < 0.0 {
+                    q = -q;
+                }
+                rotations.push(q);
+                prev = q;
+            }
+        }
+        let has = (0..self.bones).map(|b| positions_from.has_positions(b)).collect();
+        SampleBank::from_parts(self.window, self.bones, rotations, positions_from.positions().to_vec(), has)
+    }
+}

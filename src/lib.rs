@@ -1,0 +1,47 @@
+//! # posewarp
+//!
+//! Realtime pose warping after D. Maloney, *Pose Warping for Realtime
+//! Animation* (2007): a keyframed walk and a single pose go in; the walk is
+//! sampled over a window, turned into per-bone Euler signals, shifted so that
+//! it oscillates about the pose (thesis 7.4), turned back into quaternions and
+//! blended in from the walk and back out over time. Rotations come out at any time.
+//!
+//! Data flows one way, one module per stage:
+//!
+//! ```text
+//! Clip --sample--> SampleBank --euler--> Signals --warp (shift to pose)--> Signals
+//!      --euler--> SampleBank (baked warp) --Schedule--> rotations at t
+//! ```
+//!
+//! ```
+//! use posewarp::{builtin, warp::{Source, Warp, WarpConfig}};
+//!
+//! let walk = builtin::walk();
+//! let pose = builtin::clip("stoop").unwrap();
+//! let warp = Warp::new(&walk, &pose, WarpConfig::default()).unwrap();
+//! let mut out = vec![glam::Quat::IDENTITY; warp.bone_count()];
+//! warp.rotations(Source::Blended, 4.0, &mut out).unwrap();
+//! ```
+//!
+//! The C ABI lives in [`ffi`]; its header is `include/posewarp.h`.
+
+#![deny(unsafe_code)]
+#![warn(missing_docs)]
+
+pub mod builtin;
+pub mod clip;
+pub mod error;
+pub mod euler;
+pub mod ffi;
+pub mod morph;
+pub mod sample;
+pub mod skeleton;
+pub mod warp;
+
+pub use clip::{Clip, PositionKey, RotationKey, Track};
+pub use error::{Error, Result};
+pub use euler::{Channel, Euler, Signals};
+pub use morph::MorphData;
+pub use sample::{SampleBank, SampleWindow};
+pub use skeleton::Skeleton;
+pub use warp::{Schedule, Source, Warp, WarpConfig};

@@ -1,0 +1,157 @@
+//! Bone hierarchy and local-to-model composition (`multiplyBonesUsingParents`, thesis 4.5).
+
+use glam::{Quat, Vec3};
+
+use crate::clip::{Clip, MAX_BONES, check_buffer};
+use crate::error::{Error, Result};
+
+/// Bone names, parents and rest offsets.
+///
+/// Parents come before their children (`parent[i] < i`), so one pass in index
+/// order composes the whole hierarchy; that rule also rules out cycles.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Skeleton {
+    names: Vec<String>,
+    parents: Vec<Option<usize>>,
+    offsets: Vec<Vec3>,
+}
+
+/// A bone's transform in model space.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ModelTransform {
+    /// Rotation from bone space to model space.
+    pub rotation: Quat,
+    /// The joint's position in model space.
+    pub position: Vec3,
+}
+
+impl Skeleton {
+    /// Builds a skeleton. `parents[i]` is `None` for a root and otherwise must be
+    /// less than `i`; names must be non-empty and unique; offsets finite.
+    pub fn new(names: Vec<String>, parents: Vec<Option<usize>>, offsets: Vec<Vec3>) -> Result<Self> {
+        let n = names.len();
+        if n == 0 {
+            return Err(Error::NoBones);
+        }
+        if n > MAX_BONES {
+            return Err(Error::TooLarge {
+                what: format!("{n} bones (at most {MAX_BONES})"),
+            });
+        }
+        if parents.len() != n {
+            return Err(Error::BoneCountMismatch { expected: n, found: parents.len() });
+        }
+        if offsets.len() != n {
+            return Err(Error::BoneCountMismatch { expected: n, found: offsets.len() });
+        }
+        for (bone, parent) in parents.iter().enumerate() {
+            if let Some(p) = *parent {
+                if p >= bone {
+                    return Err(Error::InvalidHierarchy {
+                        bone,
+                        reason: format!("parent {p} does not come before it"),
+                    });
+                }
+            }
+        }
+        for (bone, name) in names.iter().enumerate() {
+            if name.is_empty() || name.contains('\0') {
+                return Err(Error::InvalidHierarchy {
+                    bone,
+                    reason: "its name is empty or holds a NUL byte".into(),
+                });
+            }
+            if names[..bone].contains(name) {
+                return Err(Error::InvalidHierarchy {
+                    bone,
+                    reason: format!("the name {name:?} is used twice"),
+                });
+            }
+        }
+        for (bone, o) in offsets.iter().enumerate() {
+            if !o.is_finite() {
+                return Err(Error::NonFinite { what: format!("bone {bone} rest offset") });
+            }
+        }
+        Ok(Skeleton { names, parents, offsets })
+    }
+
+    /// Number of bones.
+    pub fn bone_count(&self) -> usize {
+        self.names.len()
+    }
+
+    /// Bone names, in bone order.
+    pub fn names(&self) -> &[String] {
+        &self.names
+    }
+
+    /// Parent of each bone; `None` for roots.
+    pub fn parents(&self) -> &[Option<usize>] {
+        &self.parents
+    }
+
+    /// Rest offset of each bone from its parent's joint, in the parent's space.
+    pub fn offsets(&self) -> &[Vec3] {
+        &self.offsets
+    }
+
+    /// Index of the bone called `name`.
+    pub fn find(&self, name: &str) -> Option<usize> {
+        self.names.iter().position(|n| n == name)
+    }
+
+    /// Composes local rotations (and translations) up the hierarchy into model space.
+    ///
+    /// `translations[i]`, where given, replaces bone i's rest offset (a root's
+    /// animated position); `None` keeps the rest offset. `out` must hold
+    /// [`Skeleton::bone_count`] elements.
+    pub fn compose(
+        &self,
+        rotations: &[Quat],
+        translations: &[Option<Vec3>],
+        out: &mut [ModelTransform],
+    ) -> Result<()> {
+        let n = self.bone_count();
+        if rotations.len() != n {
+            return Err(Error::BoneCountMismatch { expected: n, found: rotations.len() });
+        }
+        if !translations.is_empty() && translations.len() != n {
+            return Err(Error::BoneCountMismatch { expected: n, found: translations.len() });
+        }
+        check_buffer(n, out.len())?;
+        for i in 0..n {
+            let local_t = translations.get(i).copied().flatten().unwrap_or(self.offsets[i]);
+            out[i] = match self.parents[i] {
+                None => ModelTransform { rotation: rotations[i], position: local_t },
+                Some(p) => {
+                    let parent = out[p];
+                    ModelTransform {
+                        rotation: (parent.rotation * rotations[i]).normalize(),
+                        position: parent.position + parent.rotation * local_t,
+                    }
+                }
+            };
+        }
+        Ok(())
+    }
+
+    /// Joint positions in model space of `clip` at `time` (looping).
+    pub fn joint_positions(&self, clip: &Clip, time: f32, out: &mut [Vec3]) -> Result<()> {
+        let n = self.bone_count();
+        if clip.bone_count() != n {
+            return Err(Error::BoneCountMismatch { expected: n, found: clip.bone_count() });
+        }
+        check_buffer(n, out.len())?;
+        let mut rotations = vec![Quat::IDENTITY; n];
+        clip.rotations(time, &mut rotations)?;
+        let t = clip.loop_time(time);
+        let translations: Vec<Option<Vec3>> = (0..n).map(|b| clip.position_at(b, t)).collect();
+        let mut model = vec![ModelTransform { rotation: Quat::IDENTITY, position: Vec3::ZERO }; n];
+        self.compose(&rotations, &translations, &mut model)?;
+        for (o, m) in out.iter_mut().zip(&model) {
+            *o = m.position;
+        }
+        Ok(())
+    }
+}

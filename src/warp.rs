@@ -1,0 +1,250 @@
+//! The realtime pose warp (thesis 7.4, `WarpAnimPose`) and the blend schedule
+//! that brings it in and out (`getBlendedWarp`, `getBlendedWarpRotation`).
+
+use glam::{Quat, Vec3};
+
+use crate::clip::{Clip, check_buffer, quat_lerp};
+use crate::error::{Error, Result, finite};
+use crate::euler::{Euler, to_euler};
+use crate::morph::MorphData;
+use crate::sample::SampleWindow;
+
+/// When the warp comes in and goes out, in seconds (`getBlendedWarp`'s four times).
+///
+/// Before `walk1`: the walk. `walk1..blend1`: LERP from walk to warp.
+/// `blend1..warp`: the warp. `warp..blend2`: LERP back. From `blend2`: the walk.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Schedule {
+    /// Start of the ramp in.
+    pub walk1: f32,
+    /// End of the ramp in: the warp is at full weight.
+    pub blend1: f32,
+    /// Start of the ramp out.
+    pub warp: f32,
+    /// End of the ramp out: back to the walk.
+    pub blend2: f32,
+}
+
+impl Default for Schedule {
+    /// The original's `getBlendedWarp(2.0, 3.5, 4.5, 6.0)`.
+    fn default() -> Self {
+        Schedule { walk1: 2.0, blend1: 3.5, warp: 4.5, blend2: 6.0 }
+    }
+}
+
+impl Schedule {
+    /// Checks the times are finite, in order (`walk1 <= blend1 <= warp <= blend2`)
+    /// and inside `window`, where the warp is defined.
+    pub fn validate(&self, window: &SampleWindow) -> Result<()> {
+        let t = [self.walk1, self.blend1, self.warp, self.blend2];
+        let names = ["walk1", "blend1", "warp", "blend2"];
+        for (v, n) in t.iter().zip(names) {
+            finite(*v, || format!("schedule time {n}"))?;
+        }
+        for i in 1..4 {
+            if t[i] < t[i - 1] {
+                return Err(Error::InvalidSchedule {
+                    reason: format!("{} ({}) is before {} ({})", names[i], t[i], names[i - 1], t[i - 1]),
+                });
+            }
+        }
+        if self.walk1 < window.start || self.blend2 > window.end {
+            return Err(Error::InvalidSchedule {
+                reason: format!(
+                    "[{}, {}] s is not inside the sampled window [{}, {}] s",
+                    self.walk1, self.blend2, window.start, window.end
+                ),
+            });
+        }
+        Ok(())
+    }
+
+    /// Weight of the warp at `time`: 0 is the walk, 1 the warp.
+    #[inline]
+    pub fn weight(&self, time: f32) -> f32 {
+        if time < self.walk1 || time >= self.blend2 {
+            0.0
+        } else if time < self.blend1 {
+            (time - self.walk1) / (self.blend1 - self.walk1)
+        } else if time < self.warp {
+            1.0
+        } else {
+            1.0 - (time - self.warp) / (self.blend2 - self.warp)
+        }
+    }
+}
+
+/// Everything that shapes a warp.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct WarpConfig {
+    /// Where the walk is sampled and the warp defined (default 2.0 .. 6.0 s at 15 Hz).
+    pub window: SampleWindow,
+    /// When the warp blends in and out (default 2.0, 3.5, 4.5, 6.0 s).
+    pub schedule: Schedule,
+}
+
+impl WarpConfig {
+    /// Checks the window and the schedule; returns the sample count.
+    pub fn validate(&self) -> Result<usize> {
+        let n = self.window.validate()?;
+        self.schedule.validate(&self.window)?;
+        Ok(n)
+    }
+}
+
+/// Which motion a query reads.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[repr(u32)]
+pub enum Source {
+    /// The walk as sampled over the window (the original's `getRotation`, `getPosition`).
+    Sampled = 0,
+    /// The warped walk, over the window (the original's `get1PassRotation`).
+    Warped = 1,
+    /// Walk, ramp, warp, ramp, walk by the schedule (`getBlendedWarpRotation`).
+    /// Outside the schedule this is the live walk clip, looping.
+    Blended = 2,
+}
+
+/// A finished pose warp: immutable, so it can be read from many threads at once.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Warp {
+    config: WarpConfig,
+    walk: Clip,
+    source: MorphData,
+    pose: Vec<Euler>,
+    result: MorphData,
+}
+
+impl Warp {
+    /// Builds the warp of `walk` about `pose` (`CWarping::init` without the time warp,
+    /// as 7.4 prescribes): sample the walk, convert to Euler signals, shift each
+    /// bone's channels so their mean over the window is the pose's value, and
+    /// convert back to quaternions.
+    ///
+    /// The pose is read at time 0. Its Euler triple is taken nearest the walk's
+    /// mean ([`Euler::nearest_to`]), so a pose rotated past +-pi or through
+    /// gimbal lock shifts the walk by the small difference it really is.
+    pub fn new(walk: &Clip, pose: &Clip, config: WarpConfig) -> Result<Self> {
+        if walk.bone_count() != pose.bone_count() {
+            return Err(Error::BoneCountMismatch { expected: walk.bone_count(), found: pose.bone_count() });
+        }
+        config.validate()?;
+        let source = MorphData::from_clip(walk, config.window)?;
+        let signals = source.signals();
+        let pose: Vec<Euler> = (0..walk.bone_count())
+            .map(|b| to_euler(pose.rotation_at(b, 0.0)).nearest_to(signals.mean(b)))
+            .collect();
+        let means: Vec<Euler> = (0..walk.bone_count()).map(|b| signals.mean(b)).collect();
+        let shifted = signals.map(|b, c, v| v + (pose[b].get(c) - means[b].get(c)));
+        let result = MorphData::from_signals(shifted, source.bank());
+        Ok(Warp { config, walk: walk.clone(), source, pose, result })
+    }
+
+    /// The configuration it was built with.
+    pub fn config(&self) -> &WarpConfig {
+        &self.config
+    }
+
+    /// Number of bones.
+    pub fn bone_count(&self) -> usize {
+        self.walk.bone_count()
+    }
+
+    /// The walk it was built from.
+    pub fn walk(&self) -> &Clip {
+        &self.walk
+    }
+
+    /// The sampled walk and its signals (`m_Source`).
+    pub fn source(&self) -> &MorphData {
+        &self.source
+    }
+
+    /// The warped signals and their rotations (`m_Result`).
+    pub fn result(&self) -> &MorphData {
+        &self.result
+    }
+
+    /// The pose's Euler triple per bone, as used for the shift.
+    pub fn pose_eulers(&self) -> &[Euler] {
+        &self.pose
+    }
+
+    fn check_bone(&self, bone: usize) -> Result<()> {
+        if bone < self.bone_count() {
+            Ok(())
+        } else {
+            Err(Error::IndexOutOfRange { what: "bone", index: bone, len: self.bone_count() })
+        }
+    }
+
+    #[inline]
+    fn rotation_unchecked(&self, source: Source, bone: usize, time: f32, walk_time: f32, w: f32) -> Quat {
+        match source {
+            Source::Sampled => self.source.bank().rotation_at(bone, time),
+            Source::Warped => self.result.bank().rotation_at(bone, time),
+            Source::Blended => {
+                if w <= 0.0 {
+                    self.walk.rotation_at(bone, walk_time)
+                } else if w >= 1.0 {
+                    self.result.bank().rotation_at(bone, time)
+                } else {
+                    quat_lerp(
+                        self.walk.rotation_at(bone, walk_time),
+                        self.result.bank().rotation_at(bone, time),
+                        w,
+                    )
+                }
+            }
+        }
+    }
+
+    #[inline]
+    fn position_unchecked(&self, source: Source, bone: usize, time: f32, walk_time: f32) -> Vec3 {
+        match source {
+            Source::Sampled | Source::Warped => self.source.bank().position_at(bone, time),
+            Source::Blended => self.walk.position_at(bone, walk_time).unwrap_or(Vec3::ZERO),
+        }
+    }
+
+    /// Rotation of `bone` at `time` from `source`. Sampled and warped reads
+    /// clamp to the window; blended reads follow the schedule.
+    pub fn rotation(&self, source: Source, bone: usize, time: f32) -> Result<Quat> {
+        let time = finite(time, || "time".into())?;
+        self.check_bone(bone)?;
+        let w = self.config.schedule.weight(time);
+        Ok(self.rotation_unchecked(source, bone, time, self.walk.loop_time(time), w))
+    }
+
+    /// Position of `bone` at `time` from `source`: the walk's, since the pose
+    /// warp changes rotations only (thesis 7.3). Zero for bones without translation keys.
+    pub fn position(&self, source: Source, bone: usize, time: f32) -> Result<Vec3> {
+        let time = finite(time, || "time".into())?;
+        self.check_bone(bone)?;
+        Ok(self.position_unchecked(source, bone, time, self.walk.loop_time(time)))
+    }
+
+    /// Every bone's rotation at `time` into `out` (at least [`Warp::bone_count`] long).
+    /// O(1) per bone in the number of samples: the warp is indexed, not searched.
+    pub fn rotations(&self, source: Source, time: f32, out: &mut [Quat]) -> Result<()> {
+        let time = finite(time, || "time".into())?;
+        check_buffer(self.bone_count(), out.len())?;
+        let w = self.config.schedule.weight(time);
+        let wt = self.walk.loop_time(time);
+        for (bone, q) in out.iter_mut().take(self.bone_count()).enumerate() {
+            *q = self.rotation_unchecked(source, bone, time, wt, w);
+        }
+        Ok(())
+    }
+
+    /// Every bone's position at `time` into `out` (at least [`Warp::bone_count`] long).
+    pub fn positions(&self, source: Source, time: f32, out: &mut [Vec3]) -> Result<()> {
+        let time = finite(time, || "time".into())?;
+        check_buffer(self.bone_count(), out.len())?;
+        let wt = self.walk.loop_time(time);
+        for (bone, p) in out.iter_mut().take(self.bone_count()).enumerate() {
+            *p = self.position_unchecked(source, bone, time, wt);
+        }
+        Ok(())
+    }
+}

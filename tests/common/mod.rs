@@ -1,0 +1,45 @@
+//! Helpers shared by the integration tests.
+#![allow(dead_code)]
+
+use glam::Quat;
+
+/// Angle between two rotations in radians, sign of the quaternions ignored.
+/// Computed as 2 atan2(|v|, |w|) of `conj(a) b` in f64, which stays accurate
+/// for tiny angles (acos of a dot product does not).
+pub fn angle_between(a: Quat, b: Quat) -> f32 {
+    let d = |q: Quat| glam::DQuat::from_xyzw(q.x as f64, q.y as f64, q.z as f64, q.w as f64).normalize();
+    let r = d(a).conjugate() * d(b);
+    (2.0 * r.xyz().length().atan2(r.w.abs())) as f32
+}
+
+/// A small deterministic generator (xorshift64*), so failures reproduce.
+pub struct Rng(pub u64);
+
+impl Rng {
+    pub fn next_u64(&mut self) -> u64 {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        self.0.wrapping_mul(0x2545_F491_4F6C_DD1D)
+    }
+    /// Uniform in [lo, hi).
+    pub fn range(&mut self, lo: f32, hi: f32) -> f32 {
+        let u = (self.next_u64() >> 40) as f32 / (1u64 << 24) as f32;
+        lo + (hi - lo) * u
+    }
+    /// A uniformly random unit quaternion.
+    pub fn quat(&mut self) -> Quat {
+        loop {
+            let q = Quat::from_xyzw(
+                self.range(-1.0, 1.0),
+                self.range(-1.0, 1.0),
+                self.range(-1.0, 1.0),
+                self.range(-1.0, 1.0),
+            );
+            let l = q.length();
+            if l > 0.1 && l <= 1.0 {
+                return q / l;
+            }
+        }
+    }
+}
