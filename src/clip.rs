@@ -44,7 +44,10 @@ impl Track {
     /// A track holding one rotation and no translation: one bone of a pose.
     pub fn constant(rotation: Quat) -> Self {
         Track {
-            rotations: vec![RotationKey { time: 0.0, rotation }],
+            rotations: vec![RotationKey {
+                time: 0.0,
+                rotation,
+            }],
             positions: Vec::new(),
         }
     }
@@ -183,7 +186,9 @@ impl Clip {
 
     /// Whether `bone` has translation keys.
     pub fn has_positions(&self, bone: usize) -> bool {
-        self.tracks.get(bone).is_some_and(|t| !t.positions.is_empty())
+        self.tracks
+            .get(bone)
+            .is_some_and(|t| !t.positions.is_empty())
     }
 
     fn track(&self, bone: usize) -> Result<&Track> {
@@ -257,7 +262,11 @@ impl Clip {
         if lo == hi {
             track.rotations[lo].rotation
         } else {
-            quat_lerp(track.rotations[lo].rotation, track.rotations[hi].rotation, f)
+            quat_lerp(
+                track.rotations[lo].rotation,
+                track.rotations[hi].rotation,
+                f,
+            )
         }
     }
 
@@ -267,7 +276,11 @@ impl Clip {
             return None;
         }
         let (lo, hi, f) = bracket(&track.positions, |k| k.time, t);
-        Some(track.positions[lo].position.lerp(track.positions[hi].position, f))
+        Some(
+            track.positions[lo]
+                .position
+                .lerp(track.positions[hi].position, f),
+        )
     }
 }
 

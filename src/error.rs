@@ -113,7 +113,10 @@ impl fmt::Display for Error {
                 key - 1
             ),
             Error::NegativeKeyTime { bone, key, time } => {
-                write!(f, "bone {bone}: key {key} has negative time {time} (clips start at 0)")
+                write!(
+                    f,
+                    "bone {bone}: key {key} has negative time {time} (clips start at 0)"
+                )
             }
             Error::NonFinite { what } => write!(f, "{what} is NaN or infinite"),
             Error::ZeroQuaternion { bone, key } => write!(

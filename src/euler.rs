@@ -43,10 +43,11 @@ impl Channel {
 
     /// The channel with storage index `i` (0 pitch, 1 heading, 2 bank).
     pub fn from_index(i: usize) -> Result<Channel> {
-        Channel::ALL
-            .get(i)
-            .copied()
-            .ok_or(Error::IndexOutOfRange { what: "channel", index: i, len: 3 })
+        Channel::ALL.get(i).copied().ok_or(Error::IndexOutOfRange {
+            what: "channel",
+            index: i,
+            len: 3,
+        })
     }
 }
 
@@ -56,7 +57,11 @@ const GIMBAL_LIMIT: f64 = 1.0 - 1e-12;
 impl Euler {
     /// Builds an Euler triple.
     pub const fn new(heading: f32, pitch: f32, bank: f32) -> Self {
-        Euler { pitch, heading, bank }
+        Euler {
+            pitch,
+            heading,
+            bank,
+        }
     }
 
     /// The value of one channel.
@@ -71,7 +76,11 @@ impl Euler {
     /// The other triple for the same rotation: `(h + pi, pi - p, b + pi)`.
     pub fn alternate(&self) -> Euler {
         let pi = PI as f32;
-        Euler { pitch: pi - self.pitch, heading: self.heading + pi, bank: self.bank + pi }
+        Euler {
+            pitch: pi - self.pitch,
+            heading: self.heading + pi,
+            bank: self.bank + pi,
+        }
     }
 
     /// The triple for the same rotation nearest `reference` (sum of absolute
@@ -83,7 +92,11 @@ impl Euler {
     pub fn nearest_to(&self, reference: Euler) -> Euler {
         let a = unwrap_toward(*self, reference);
         let b = unwrap_toward(self.alternate(), reference);
-        if distance(a, reference) <= distance(b, reference) { a } else { b }
+        if distance(a, reference) <= distance(b, reference) {
+            a
+        } else {
+            b
+        }
     }
 }
 
@@ -133,7 +146,11 @@ pub fn to_euler(q: Quat) -> Euler {
     if sp.abs() > GIMBAL_LIMIT {
         let pitch = FRAC_PI_2.copysign(sp);
         let heading = (-x * z + w * y).atan2(0.5 - y * y - z * z);
-        Euler { pitch: pitch as f32, heading: heading as f32, bank: 0.0 }
+        Euler {
+            pitch: pitch as f32,
+            heading: heading as f32,
+            bank: 0.0,
+        }
     } else {
         Euler {
             pitch: sp.asin() as f32,
@@ -176,7 +193,12 @@ impl Signals {
                 prev = e;
             }
         }
-        Signals { window: bank.window(), bones, samples, data }
+        Signals {
+            window: bank.window(),
+            bones,
+            samples,
+            data,
+        }
     }
 
     /// Signals with the same shape as `self`, every value transformed by `f(bone, channel, value)`.
@@ -217,7 +239,11 @@ impl Signals {
     /// One channel of one bone, with the bone checked.
     pub fn try_channel(&self, bone: usize, c: Channel) -> Result<&[f32]> {
         if bone >= self.bones {
-            return Err(Error::IndexOutOfRange { what: "bone", index: bone, len: self.bones });
+            return Err(Error::IndexOutOfRange {
+                what: "bone",
+                index: bone,
+                len: self.bones,
+            });
         }
         Ok(self.channel(bone, c))
     }
@@ -225,7 +251,11 @@ impl Signals {
     /// The Euler triple of `bone` at sample `s`.
     pub fn euler(&self, bone: usize, s: usize) -> Euler {
         let at = |c: Channel| self.data[(bone * 3 + c as usize) * self.samples + s];
-        Euler { pitch: at(Channel::Pitch), heading: at(Channel::Heading), bank: at(Channel::Bank) }
+        Euler {
+            pitch: at(Channel::Pitch),
+            heading: at(Channel::Heading),
+            bank: at(Channel::Bank),
+        }
     }
 
     /// Mean of each channel of `bone` over the window.
@@ -234,7 +264,11 @@ impl Signals {
             let v = self.channel(bone, c);
             (v.iter().map(|&x| x as f64).sum::<f64>() / v.len() as f64) as f32
         };
-        Euler { pitch: mean(Channel::Pitch), heading: mean(Channel::Heading), bank: mean(Channel::Bank) }
+        Euler {
+            pitch: mean(Channel::Pitch),
+            heading: mean(Channel::Heading),
+            bank: mean(Channel::Bank),
+        }
     }
 
     /// Back to quaternions (`fillNonFilteredTimeWarpQDisplayArray`): each
@@ -253,7 +287,15 @@ impl Signals {
                 prev = q;
             }
         }
-        let has = (0..self.bones).map(|b| positions_from.has_positions(b)).collect();
-        SampleBank::from_parts(self.window, self.bones, rotations, positions_from.positions().to_vec(), has)
+        let has = (0..self.bones)
+            .map(|b| positions_from.has_positions(b))
+            .collect();
+        SampleBank::from_parts(
+            self.window,
+            self.bones,
+            rotations,
+            positions_from.positions().to_vec(),
+            has,
+        )
     }
 }

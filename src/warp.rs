@@ -28,7 +28,12 @@ pub struct Schedule {
 impl Default for Schedule {
     /// The original's `getBlendedWarp(2.0, 3.5, 4.5, 6.0)`.
     fn default() -> Self {
-        Schedule { walk1: 2.0, blend1: 3.5, warp: 4.5, blend2: 6.0 }
+        Schedule {
+            walk1: 2.0,
+            blend1: 3.5,
+            warp: 4.5,
+            blend2: 6.0,
+        }
     }
 }
 
@@ -44,7 +49,13 @@ impl Schedule {
         for i in 1..4 {
             if t[i] < t[i - 1] {
                 return Err(Error::InvalidSchedule {
-                    reason: format!("{} ({}) is before {} ({})", names[i], t[i], names[i - 1], t[i - 1]),
+                    reason: format!(
+                        "{} ({}) is before {} ({})",
+                        names[i],
+                        t[i],
+                        names[i - 1],
+                        t[i - 1]
+                    ),
                 });
             }
         }
@@ -126,7 +137,10 @@ impl Warp {
     /// gimbal lock shifts the walk by the small difference it really is.
     pub fn new(walk: &Clip, pose: &Clip, config: WarpConfig) -> Result<Self> {
         if walk.bone_count() != pose.bone_count() {
-            return Err(Error::BoneCountMismatch { expected: walk.bone_count(), found: pose.bone_count() });
+            return Err(Error::BoneCountMismatch {
+                expected: walk.bone_count(),
+                found: pose.bone_count(),
+            });
         }
         config.validate()?;
         let source = MorphData::from_clip(walk, config.window)?;
@@ -137,7 +151,13 @@ impl Warp {
         let means: Vec<Euler> = (0..walk.bone_count()).map(|b| signals.mean(b)).collect();
         let shifted = signals.map(|b, c, v| v + (pose[b].get(c) - means[b].get(c)));
         let result = MorphData::from_signals(shifted, source.bank());
-        Ok(Warp { config, walk: walk.clone(), source, pose, result })
+        Ok(Warp {
+            config,
+            walk: walk.clone(),
+            source,
+            pose,
+            result,
+        })
     }
 
     /// The configuration it was built with.
@@ -174,12 +194,23 @@ impl Warp {
         if bone < self.bone_count() {
             Ok(())
         } else {
-            Err(Error::IndexOutOfRange { what: "bone", index: bone, len: self.bone_count() })
+            Err(Error::IndexOutOfRange {
+                what: "bone",
+                index: bone,
+                len: self.bone_count(),
+            })
         }
     }
 
     #[inline]
-    fn rotation_unchecked(&self, source: Source, bone: usize, time: f32, walk_time: f32, w: f32) -> Quat {
+    fn rotation_unchecked(
+        &self,
+        source: Source,
+        bone: usize,
+        time: f32,
+        walk_time: f32,
+        w: f32,
+    ) -> Quat {
         match source {
             Source::Sampled => self.source.bank().rotation_at(bone, time),
             Source::Warped => self.result.bank().rotation_at(bone, time),
@@ -233,6 +264,33 @@ impl Warp {
         let wt = self.walk.loop_time(time);
         for (bone, q) in out.iter_mut().take(self.bone_count()).enumerate() {
             *q = self.rotation_unchecked(source, bone, time, wt, w);
+        }
+        Ok(())
+    }
+
+    /// Rotations of bones `first .. first + out.len()` at `time`.
+    pub fn rotations_range(
+        &self,
+        source: Source,
+        time: f32,
+        first: usize,
+        out: &mut [Quat],
+    ) -> Result<()> {
+        let time = finite(time, || "time".into())?;
+        let end = first
+            .checked_add(out.len())
+            .filter(|&e| e <= self.bone_count());
+        if end.is_none() {
+            return Err(Error::IndexOutOfRange {
+                what: "bone",
+                index: first + out.len(),
+                len: self.bone_count(),
+            });
+        }
+        let w = self.config.schedule.weight(time);
+        let wt = self.walk.loop_time(time);
+        for (i, q) in out.iter_mut().enumerate() {
+            *q = self.rotation_unchecked(source, first + i, time, wt, w);
         }
         Ok(())
     }

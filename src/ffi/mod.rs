@@ -1,1 +1,601 @@
-//! C ABI.
+//! The C ABI: opaque handles over the pipeline, mirroring the original's roles.
+//!
+//! | original | handle |
+//! |---|---|
+//! | `IAnimation` | [`pw_clip`](clip::pw_clip) |
+//! | `CWarping` | [`pw_warping`](warping::pw_warping) |
+//! | `CMorphData` | [`pw_morph_data`](morph::pw_morph_data) |
+//! | the stick-man's bones | [`pw_skeleton`](skeleton::pw_skeleton) |
+//!
+//! Rules (after rustls-ffi): every fallible function returns a [`pw_status`];
+//! results go to out-parameters, written only on success; a failing call sets
+//! a thread-local message read with [`pw_last_error`]; every pointer is checked
+//! for NULL; values that select something (sources, channels) come in as
+//! integers and are checked; `*_free(NULL)` does nothing; every entry point
+//! runs inside a panic boundary and reports a panic as [`pw_status::PW_PANIC`].
+//!
+//! Thread safety: handles are immutable once made. Any number of threads may
+//! call the `const` functions on one handle at once; freeing a handle must not
+//! race with its use.
+#![allow(unsafe_code)]
+#![allow(non_camel_case_types)]
+
+use std::cell::RefCell;
+use std::ffi::{CStr, CString, c_char};
+use std::panic::{AssertUnwindSafe, catch_unwind};
+
+use glam::{Quat, Vec3};
+
+use crate::error::Error;
+use crate::euler::Euler;
+use crate::sample::SampleWindow;
+use crate::warp::{Schedule, WarpConfig};
+
+pub mod clip;
+pub mod morph;
+pub mod skeleton;
+pub mod warping;
+
+/// Major version of the library; kept equal to `Cargo.toml` by a test.
+pub const PW_VERSION_MAJOR: u32 = 0;
+/// Minor version of the library.
+pub const PW_VERSION_MINOR: u32 = 1;
+/// Patch version of the library.
+pub const PW_VERSION_PATCH: u32 = 0;
+
+/// Most bones a clip or skeleton may have.
+pub const PW_MAX_BONES: usize = 4096;
+/// Most keys one track may have.
+pub const PW_MAX_KEYS_PER_TRACK: usize = 65536;
+/// Highest accepted sample rate, in Hz.
+pub const PW_MAX_SAMPLE_RATE: f32 = 1000.0;
+/// Most samples a window may hold per bone.
+pub const PW_MAX_SAMPLES: usize = 1048576;
+/// Most samples a bank may hold over all bones (bones x samples).
+pub const PW_MAX_BANK_SAMPLES: usize = 16777216;
+
+/// What a call did. Codes are never reused: new failures get new numbers.
+#[repr(u32)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum pw_status {
+    /// Success; out-parameters were written.
+    PW_OK = 0,
+    /// A handle or pointer argument was NULL.
+    PW_NULL_POINTER = 1,
+    /// An argument is invalid in a way no other code names (an unknown enum
+    /// value, a name that is not UTF-8, a negative key time).
+    PW_INVALID_ARGUMENT = 2,
+    /// A clip or skeleton with no bones.
+    PW_NO_BONES = 3,
+    /// A bone with no rotation keys.
+    PW_EMPTY_TRACK = 4,
+    /// Key times not strictly increasing (unsorted or duplicated).
+    PW_UNSORTED_KEYS = 5,
+    /// A NaN or infinite key, time or configuration value.
+    PW_NON_FINITE = 6,
+    /// A rotation key of zero length.
+    PW_ZERO_QUATERNION = 7,
+    /// Two inputs with different bone counts (walk and pose, skeleton and clip).
+    PW_BONE_COUNT_MISMATCH = 8,
+    /// A sample rate that is zero, negative or above 1 kHz.
+    PW_INVALID_SAMPLE_RATE = 9,
+    /// A sampling window whose end is not after its start, or that starts before 0.
+    PW_INVALID_WINDOW = 10,
+    /// Schedule times out of order or outside the window.
+    PW_INVALID_SCHEDULE = 11,
+    /// A bone, channel or sample index out of range.
+    PW_INDEX_OUT_OF_RANGE = 12,
+    /// An output buffer shorter than the data.
+    PW_BUFFER_TOO_SMALL = 13,
+    /// A size past the documented limits (bones, keys, samples).
+    PW_TOO_LARGE = 14,
+    /// A skeleton whose parents do not come before their children, or with
+    /// empty or duplicate names.
+    PW_INVALID_HIERARCHY = 15,
+    /// A name the library does not know.
+    PW_UNKNOWN_NAME = 16,
+    /// The library panicked; this is a bug, please report it with the message.
+    PW_PANIC = 17,
+}
+
+/// Which motion a warping query reads (pass as `uint32_t`).
+#[repr(u32)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum pw_source {
+    /// The walk as sampled over the window (`CWarping::getRotation`).
+    PW_SOURCE_SAMPLED = 0,
+    /// The warped walk over the window (`get1PassRotation`).
+    PW_SOURCE_WARPED = 1,
+    /// Walk -> warp -> walk by the schedule (`getBlendedWarpRotation`).
+    PW_SOURCE_BLENDED = 2,
+}
+
+/// Which Euler channel a signal query reads (pass as `uint32_t`); the
+/// original's `EULER { x, y, z }` order.
+#[repr(u32)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum pw_channel {
+    /// x: pitch.
+    PW_CHANNEL_PITCH = 0,
+    /// y: heading.
+    PW_CHANNEL_HEADING = 1,
+    /// z: bank.
+    PW_CHANNEL_BANK = 2,
+}
+
+/// A rotation quaternion, `w` last (glam's and most engines' order).
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct pw_quat {
+    /// i component.
+    pub x: f32,
+    /// j component.
+    pub y: f32,
+    /// k component.
+    pub z: f32,
+    /// Real component.
+    pub w: f32,
+}
+
+/// A 3-vector.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct pw_vec3 {
+    /// x.
+    pub x: f32,
+    /// y (up, in the built-in stick-man).
+    pub y: f32,
+    /// z (forward, in the built-in stick-man).
+    pub z: f32,
+}
+
+/// Heading, pitch and bank in radians (the original's `EULER`: x pitch, y heading, z bank).
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct pw_euler {
+    /// Rotation about x.
+    pub pitch: f32,
+    /// Rotation about y.
+    pub heading: f32,
+    /// Rotation about z.
+    pub bank: f32,
+}
+
+/// Where and how often a clip is sampled.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct pw_sample_window {
+    /// First sample time in seconds, at or after 0 (default 2.0).
+    pub start: f32,
+    /// Last sample time in seconds, after `start` (default 6.0).
+    pub end: f32,
+    /// Samples per second, in (0, 1000] (default 15).
+    pub rate: f32,
+}
+
+/// When the warp blends in and out, in seconds (`getBlendedWarp`'s times).
+/// Must satisfy `window.start <= walk1 <= blend1 <= warp <= blend2 <= window.end`.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct pw_schedule {
+    /// Ramp in starts (default 2.0).
+    pub walk1: f32,
+    /// Ramp in ends; full warp (default 3.5).
+    pub blend1: f32,
+    /// Ramp out starts (default 4.5).
+    pub warp: f32,
+    /// Ramp out ends; walk again (default 6.0).
+    pub blend2: f32,
+}
+
+/// Everything that shapes a warp. Start from [`pw_warp_config_default`].
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct pw_warp_config {
+    /// The sampling window and rate.
+    pub window: pw_sample_window,
+    /// The blend schedule.
+    pub schedule: pw_schedule,
+}
+
+impl From<Quat> for pw_quat {
+    fn from(q: Quat) -> Self {
+        pw_quat {
+            x: q.x,
+            y: q.y,
+            z: q.z,
+            w: q.w,
+        }
+    }
+}
+impl From<pw_quat> for Quat {
+    fn from(q: pw_quat) -> Self {
+        Quat::from_xyzw(q.x, q.y, q.z, q.w)
+    }
+}
+impl From<Vec3> for pw_vec3 {
+    fn from(v: Vec3) -> Self {
+        pw_vec3 {
+            x: v.x,
+            y: v.y,
+            z: v.z,
+        }
+    }
+}
+impl From<pw_vec3> for Vec3 {
+    fn from(v: pw_vec3) -> Self {
+        Vec3::new(v.x, v.y, v.z)
+    }
+}
+impl From<Euler> for pw_euler {
+    fn from(e: Euler) -> Self {
+        pw_euler {
+            pitch: e.pitch,
+            heading: e.heading,
+            bank: e.bank,
+        }
+    }
+}
+impl From<SampleWindow> for pw_sample_window {
+    fn from(w: SampleWindow) -> Self {
+        pw_sample_window {
+            start: w.start,
+            end: w.end,
+            rate: w.rate,
+        }
+    }
+}
+impl From<pw_sample_window> for SampleWindow {
+    fn from(w: pw_sample_window) -> Self {
+        SampleWindow {
+            start: w.start,
+            end: w.end,
+            rate: w.rate,
+        }
+    }
+}
+impl From<WarpConfig> for pw_warp_config {
+    fn from(c: WarpConfig) -> Self {
+        let s = c.schedule;
+        pw_warp_config {
+            window: c.window.into(),
+            schedule: pw_schedule {
+                walk1: s.walk1,
+                blend1: s.blend1,
+                warp: s.warp,
+                blend2: s.blend2,
+            },
+        }
+    }
+}
+impl From<pw_warp_config> for WarpConfig {
+    fn from(c: pw_warp_config) -> Self {
+        let s = c.schedule;
+        WarpConfig {
+            window: c.window.into(),
+            schedule: Schedule {
+                walk1: s.walk1,
+                blend1: s.blend1,
+                warp: s.warp,
+                blend2: s.blend2,
+            },
+        }
+    }
+}
+
+/// Why an FFI call failed: a core error, or something only the C side can get wrong.
+#[derive(Debug)]
+pub(crate) enum FfiError {
+    Null(&'static str),
+    Invalid(String),
+    Core(Error),
+}
+
+impl From<Error> for FfiError {
+    fn from(e: Error) -> Self {
+        FfiError::Core(e)
+    }
+}
+
+pub(crate) type FfiResult<T> = Result<T, FfiError>;
+
+impl FfiError {
+    fn status(&self) -> pw_status {
+        use pw_status::*;
+        match self {
+            FfiError::Null(_) => PW_NULL_POINTER,
+            FfiError::Invalid(_) => PW_INVALID_ARGUMENT,
+            FfiError::Core(e) => match e {
+                Error::NoBones => PW_NO_BONES,
+                Error::EmptyTrack { .. } => PW_EMPTY_TRACK,
+                Error::UnsortedKeys { .. } => PW_UNSORTED_KEYS,
+                Error::NegativeKeyTime { .. } => PW_INVALID_ARGUMENT,
+                Error::NonFinite { .. } => PW_NON_FINITE,
+                Error::ZeroQuaternion { .. } => PW_ZERO_QUATERNION,
+                Error::BoneCountMismatch { .. } => PW_BONE_COUNT_MISMATCH,
+                Error::InvalidSampleRate { .. } => PW_INVALID_SAMPLE_RATE,
+                Error::InvalidWindow { .. } => PW_INVALID_WINDOW,
+                Error::InvalidSchedule { .. } => PW_INVALID_SCHEDULE,
+                Error::IndexOutOfRange { .. } => PW_INDEX_OUT_OF_RANGE,
+                Error::BufferTooSmall { .. } => PW_BUFFER_TOO_SMALL,
+                Error::TooLarge { .. } => PW_TOO_LARGE,
+                Error::InvalidHierarchy { .. } => PW_INVALID_HIERARCHY,
+                Error::UnknownName { .. } => PW_UNKNOWN_NAME,
+            },
+        }
+    }
+
+    fn message(&self) -> String {
+        match self {
+            FfiError::Null(what) => format!("{what} is NULL"),
+            FfiError::Invalid(m) => m.clone(),
+            FfiError::Core(e) => e.to_string(),
+        }
+    }
+}
+
+thread_local! {
+    static LAST_ERROR: RefCell<CString> = RefCell::new(CString::default());
+}
+
+fn set_last_error(function: &str, message: &str) {
+    let text = format!("{function}: {message}").replace('\0', " ");
+    let c = CString::new(text).unwrap_or_default();
+    LAST_ERROR.with(|e| *e.borrow_mut() = c);
+}
+
+/// Runs `f` inside the panic boundary, turning its result into a status and,
+/// on failure, the thread's last-error message.
+pub(crate) fn guard(function: &str, f: impl FnOnce() -> FfiResult<()>) -> pw_status {
+    match catch_unwind(AssertUnwindSafe(f)) {
+        Ok(Ok(())) => pw_status::PW_OK,
+        Ok(Err(e)) => {
+            set_last_error(function, &e.message());
+            e.status()
+        }
+        Err(panic) => {
+            let what = panic
+                .downcast_ref::<&str>()
+                .map(|s| s.to_string())
+                .or_else(|| panic.downcast_ref::<String>().cloned())
+                .unwrap_or_else(|| "unknown panic".into());
+            set_last_error(function, &format!("internal panic: {what}"));
+            pw_status::PW_PANIC
+        }
+    }
+}
+
+/// Runs a free function inside the panic boundary; it cannot fail.
+pub(crate) fn guard_free(f: impl FnOnce()) {
+    let _ = catch_unwind(AssertUnwindSafe(f));
+}
+
+/// Borrows a handle, or fails on NULL.
+pub(crate) fn handle<'a, T>(p: *const T, what: &'static str) -> FfiResult<&'a T> {
+    // SAFETY: a non-NULL handle pointer is, by the API's contract, one this
+    // library returned and that has not been freed; it is only read.
+    unsafe { p.as_ref() }.ok_or(FfiError::Null(what))
+}
+
+/// Checks an out-pointer is non-NULL; write through it with [`write_out`] on success.
+pub(crate) fn out_ptr<T>(p: *mut T, what: &'static str) -> FfiResult<*mut T> {
+    if p.is_null() {
+        Err(FfiError::Null(what))
+    } else {
+        Ok(p)
+    }
+}
+
+/// Writes a result to an out-pointer already checked by [`out_ptr`].
+pub(crate) fn write_out<T>(p: *mut T, value: T) {
+    // SAFETY: `p` was checked non-NULL by `out_ptr`; the caller provides
+    // memory for one `T` (the API's contract). `write` does not read or drop
+    // the old contents, which may be uninitialised.
+    unsafe { p.write(value) }
+}
+
+/// Borrows `len` elements at `p` as a slice; `len == 0` needs no pointer.
+pub(crate) fn slice<'a, T>(p: *const T, len: usize, what: &'static str) -> FfiResult<&'a [T]> {
+    if len == 0 {
+        return Ok(&[]);
+    }
+    if p.is_null() {
+        return Err(FfiError::Null(what));
+    }
+    if len
+        .checked_mul(std::mem::size_of::<T>())
+        .is_none_or(|b| b > isize::MAX as usize)
+    {
+        return Err(FfiError::Core(Error::TooLarge {
+            what: format!("{what}: {len} elements"),
+        }));
+    }
+    // SAFETY: `p` is non-NULL and, by the API's contract, points to `len`
+    // initialised elements that stay valid and unmodified during the call;
+    // the byte size was checked to fit `isize`.
+    Ok(unsafe { std::slice::from_raw_parts(p, len) })
+}
+
+/// Borrows `len` writable elements at `p`; `len == 0` needs no pointer.
+pub(crate) fn slice_mut<'a, T>(
+    p: *mut T,
+    len: usize,
+    what: &'static str,
+) -> FfiResult<&'a mut [T]> {
+    if len == 0 {
+        return Ok(&mut []);
+    }
+    if p.is_null() {
+        return Err(FfiError::Null(what));
+    }
+    if len
+        .checked_mul(std::mem::size_of::<T>())
+        .is_none_or(|b| b > isize::MAX as usize)
+    {
+        return Err(FfiError::Core(Error::TooLarge {
+            what: format!("{what}: {len} elements"),
+        }));
+    }
+    // SAFETY: `p` is non-NULL and, by the API's contract, points to `len`
+    // elements the caller lets us write, not aliased during the call; every
+    // element type used here is plain old data, so any bit pattern the caller
+    // left there is a valid value.
+    Ok(unsafe { std::slice::from_raw_parts_mut(p, len) })
+}
+
+/// Reads a NUL-terminated UTF-8 string.
+pub(crate) fn c_str<'a>(p: *const c_char, what: &'static str) -> FfiResult<&'a str> {
+    if p.is_null() {
+        return Err(FfiError::Null(what));
+    }
+    // SAFETY: `p` is non-NULL and, by the API's contract, a NUL-terminated
+    // string valid for the call.
+    let s = unsafe { CStr::from_ptr(p) };
+    s.to_str()
+        .map_err(|_| FfiError::Invalid(format!("{what} is not valid UTF-8")))
+}
+
+/// Moves a value into a new handle for the caller to free.
+pub(crate) fn into_handle<T>(value: T) -> *mut T {
+    Box::into_raw(Box::new(value))
+}
+
+/// Frees a handle made by [`into_handle`]; NULL is a no-op.
+pub(crate) fn free_handle<T>(p: *mut T) {
+    if !p.is_null() {
+        // SAFETY: non-NULL handles passed to `*_free` were made by
+        // `into_handle` (Box::into_raw) and are freed once, by the API's contract.
+        drop(unsafe { Box::from_raw(p) });
+    }
+}
+
+pub(crate) fn channel(c: u32) -> FfiResult<crate::euler::Channel> {
+    crate::euler::Channel::from_index(c as usize)
+        .map_err(|_| FfiError::Invalid(format!("channel {c} is not 0, 1 or 2")))
+}
+
+/// The library version, `"MAJOR.MINOR.PATCH"`; a static string, never freed.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_version() -> *const c_char {
+    concat!(env!("CARGO_PKG_VERSION"), "\0").as_ptr().cast()
+}
+
+/// The name of a status code (`"PW_OK"`, ...), or `"PW_UNKNOWN_STATUS"`; a static string.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_status_name(status: u32) -> *const c_char {
+    use pw_status::*;
+    let all = [
+        (PW_OK, "PW_OK\0"),
+        (PW_NULL_POINTER, "PW_NULL_POINTER\0"),
+        (PW_INVALID_ARGUMENT, "PW_INVALID_ARGUMENT\0"),
+        (PW_NO_BONES, "PW_NO_BONES\0"),
+        (PW_EMPTY_TRACK, "PW_EMPTY_TRACK\0"),
+        (PW_UNSORTED_KEYS, "PW_UNSORTED_KEYS\0"),
+        (PW_NON_FINITE, "PW_NON_FINITE\0"),
+        (PW_ZERO_QUATERNION, "PW_ZERO_QUATERNION\0"),
+        (PW_BONE_COUNT_MISMATCH, "PW_BONE_COUNT_MISMATCH\0"),
+        (PW_INVALID_SAMPLE_RATE, "PW_INVALID_SAMPLE_RATE\0"),
+        (PW_INVALID_WINDOW, "PW_INVALID_WINDOW\0"),
+        (PW_INVALID_SCHEDULE, "PW_INVALID_SCHEDULE\0"),
+        (PW_INDEX_OUT_OF_RANGE, "PW_INDEX_OUT_OF_RANGE\0"),
+        (PW_BUFFER_TOO_SMALL, "PW_BUFFER_TOO_SMALL\0"),
+        (PW_TOO_LARGE, "PW_TOO_LARGE\0"),
+        (PW_INVALID_HIERARCHY, "PW_INVALID_HIERARCHY\0"),
+        (PW_UNKNOWN_NAME, "PW_UNKNOWN_NAME\0"),
+        (PW_PANIC, "PW_PANIC\0"),
+    ];
+    let name = all
+        .iter()
+        .find(|(s, _)| *s as u32 == status)
+        .map_or("PW_UNKNOWN_STATUS\0", |(_, n)| n);
+    name.as_ptr().cast()
+}
+
+/// Copies this thread's last error message into `buf` (NUL-terminated,
+/// truncated to `len - 1` bytes) and returns the message's full length in
+/// bytes, not counting the NUL. `buf` may be NULL when `len` is 0, to ask the
+/// length. The message is set by a failing call and kept until the next one
+/// fails; successful calls leave it alone. Empty before any failure.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_last_error(buf: *mut c_char, len: usize) -> usize {
+    catch_unwind(|| {
+        LAST_ERROR.with(|e| {
+            let e = e.borrow();
+            let bytes = e.as_bytes();
+            if !buf.is_null() && len > 0 {
+                let n = bytes.len().min(len - 1);
+                // SAFETY: `buf` is non-NULL and the caller provides `len`
+                // writable bytes; we write `n + 1 <= len` of them.
+                unsafe {
+                    std::ptr::copy_nonoverlapping(bytes.as_ptr().cast::<c_char>(), buf, n);
+                    *buf.add(n) = 0;
+                }
+            }
+            bytes.len()
+        })
+    })
+    .unwrap_or(0)
+}
+
+/// The original's configuration: 15 Hz over 2.0 .. 6.0 s, schedule (2.0, 3.5, 4.5, 6.0).
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_warp_config_default() -> pw_warp_config {
+    WarpConfig::default().into()
+}
+
+/// The original's sampling window: 15 Hz over 2.0 .. 6.0 s (61 samples).
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_sample_window_default() -> pw_sample_window {
+    SampleWindow::default().into()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_panic_becomes_a_status_and_a_message() {
+        let s = guard("pw_test", || panic!("boom"));
+        assert_eq!(s, pw_status::PW_PANIC);
+        let mut buf = [0 as c_char; 64];
+        let n = pw_last_error(buf.as_mut_ptr(), buf.len());
+        // SAFETY: pw_last_error NUL-terminated the buffer.
+        let msg = unsafe { CStr::from_ptr(buf.as_ptr()) }.to_str().unwrap();
+        assert_eq!(msg, "pw_test: internal panic: boom");
+        assert_eq!(n, msg.len());
+        let mut tiny = [0 as c_char; 4];
+        assert_eq!(pw_last_error(tiny.as_mut_ptr(), 4), msg.len());
+        // SAFETY: as above.
+        assert_eq!(
+            unsafe { CStr::from_ptr(tiny.as_ptr()) }.to_str().unwrap(),
+            "pw_"
+        );
+    }
+
+    #[test]
+    fn limits_in_the_header_are_the_core_limits() {
+        assert_eq!(PW_MAX_BONES, crate::clip::MAX_BONES);
+        assert_eq!(PW_MAX_KEYS_PER_TRACK, crate::clip::MAX_KEYS_PER_TRACK);
+        assert_eq!(PW_MAX_SAMPLE_RATE, crate::sample::MAX_SAMPLE_RATE);
+        assert_eq!(PW_MAX_SAMPLES, crate::sample::MAX_SAMPLES);
+        assert_eq!(PW_MAX_BANK_SAMPLES, crate::sample::MAX_BANK_SAMPLES);
+    }
+
+    #[test]
+    fn every_status_has_its_own_name() {
+        let mut seen = std::collections::HashSet::new();
+        for s in 0..=17u32 {
+            // SAFETY: pw_status_name returns a static NUL-terminated string.
+            let n = unsafe { CStr::from_ptr(pw_status_name(s)) }
+                .to_str()
+                .unwrap();
+            assert!(n.starts_with("PW_") && n != "PW_UNKNOWN_STATUS", "{s}");
+            assert!(seen.insert(n));
+        }
+        // SAFETY: as above.
+        let n = unsafe { CStr::from_ptr(pw_status_name(99)) }
+            .to_str()
+            .unwrap();
+        assert_eq!(n, "PW_UNKNOWN_STATUS");
+    }
+}

@@ -1,0 +1,271 @@
+//! `pw_clip`: keyframe clips (the original's `IAnimation`).
+
+use std::ffi::c_char;
+
+use glam::Quat;
+
+use super::*;
+use crate::clip::{Clip, MAX_BONES, MAX_KEYS_PER_TRACK, PositionKey, RotationKey, Track};
+
+/// A validated keyframe clip or pose. Opaque; free with [`pw_clip_free`].
+pub struct pw_clip {
+    pub(crate) clip: Clip,
+}
+
+/// A rotation key: local rotation of a bone at a time.
+#[repr(C)]
+#[derive(Debug, Clone, Copy)]
+pub struct pw_rotation_key {
+    /// Seconds from the clip's start, at or after 0.
+    pub time: f32,
+    /// Any non-zero quaternion; normalised on input.
+    pub rotation: pw_quat,
+}
+
+/// A position key: local translation of a bone at a time.
+#[repr(C)]
+#[derive(Debug, Clone, Copy)]
+pub struct pw_position_key {
+    /// Seconds from the clip's start, at or after 0.
+    pub time: f32,
+    /// The translation.
+    pub position: pw_vec3,
+}
+
+/// One bone's keys, as caller arrays (copied by [`pw_clip_new`]).
+#[repr(C)]
+#[derive(Debug, Clone, Copy)]
+pub struct pw_track {
+    /// At least one key, times strictly increasing.
+    pub rotation_keys: *const pw_rotation_key,
+    /// Number of rotation keys (at most 65536).
+    pub rotation_key_count: usize,
+    /// Times strictly increasing; may be NULL when the count is 0 (no translation).
+    pub position_keys: *const pw_position_key,
+    /// Number of position keys (at most 65536).
+    pub position_key_count: usize,
+}
+
+pub(crate) fn clip_ref<'a>(p: *const pw_clip, what: &'static str) -> FfiResult<&'a Clip> {
+    handle(p, what).map(|c| &c.clip)
+}
+
+fn new_clip(clip: Clip, out: *mut *mut pw_clip) {
+    write_out(out, into_handle(pw_clip { clip }));
+}
+
+/// Makes a clip from `bone_count` tracks. Inputs are copied.
+///
+/// Errors: `PW_NULL_POINTER` (`tracks` or `out`, or a key array with a
+/// non-zero count), `PW_NO_BONES`, `PW_TOO_LARGE` (more than 4096 bones or
+/// 65536 keys in a track), `PW_EMPTY_TRACK`, `PW_UNSORTED_KEYS`,
+/// `PW_INVALID_ARGUMENT` (a negative time), `PW_NON_FINITE`, `PW_ZERO_QUATERNION`.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_clip_new(
+    tracks: *const pw_track,
+    bone_count: usize,
+    out: *mut *mut pw_clip,
+) -> pw_status {
+    guard("pw_clip_new", || {
+        let out = out_ptr(out, "out")?;
+        if bone_count == 0 {
+            return Err(Error::NoBones.into());
+        }
+        if bone_count > MAX_BONES {
+            return Err(Error::TooLarge {
+                what: format!("{bone_count} bones (at most {MAX_BONES})"),
+            }
+            .into());
+        }
+        let tracks = slice(tracks, bone_count, "tracks")?;
+        let mut built = Vec::with_capacity(bone_count);
+        for (bone, t) in tracks.iter().enumerate() {
+            for n in [t.rotation_key_count, t.position_key_count] {
+                if n > MAX_KEYS_PER_TRACK {
+                    return Err(Error::TooLarge {
+                        what: format!("bone {bone} has {n} keys (at most {MAX_KEYS_PER_TRACK})"),
+                    }
+                    .into());
+                }
+            }
+            let rk = slice(t.rotation_keys, t.rotation_key_count, "rotation_keys")?;
+            let pk = slice(t.position_keys, t.position_key_count, "position_keys")?;
+            built.push(Track {
+                rotations: rk
+                    .iter()
+                    .map(|k| RotationKey {
+                        time: k.time,
+                        rotation: k.rotation.into(),
+                    })
+                    .collect(),
+                positions: pk
+                    .iter()
+                    .map(|k| PositionKey {
+                        time: k.time,
+                        position: k.position.into(),
+                    })
+                    .collect(),
+            });
+        }
+        new_clip(Clip::new(built)?, out);
+        Ok(())
+    })
+}
+
+/// Makes a pose: one rotation per bone, no translation, duration 0.
+///
+/// Errors: `PW_NULL_POINTER`, `PW_NO_BONES`, `PW_TOO_LARGE`, `PW_NON_FINITE`, `PW_ZERO_QUATERNION`.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_clip_new_pose(
+    rotations: *const pw_quat,
+    bone_count: usize,
+    out: *mut *mut pw_clip,
+) -> pw_status {
+    guard("pw_clip_new_pose", || {
+        let out = out_ptr(out, "out")?;
+        if bone_count > MAX_BONES {
+            return Err(Error::TooLarge {
+                what: format!("{bone_count} bones (at most {MAX_BONES})"),
+            }
+            .into());
+        }
+        let r = slice(rotations, bone_count, "rotations")?;
+        let q: Vec<Quat> = r.iter().map(|&q| q.into()).collect();
+        new_clip(Clip::pose(&q)?, out);
+        Ok(())
+    })
+}
+
+/// A built-in clip of the stick-man by name: `"walk"`, `"run"`, or a pose:
+/// `"stoop"`, `"crouch"`, `"arms_raised"`, `"sad"`, `"enthusiastic"`.
+///
+/// Errors: `PW_NULL_POINTER`, `PW_INVALID_ARGUMENT` (not UTF-8), `PW_UNKNOWN_NAME`.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_clip_builtin(name: *const c_char, out: *mut *mut pw_clip) -> pw_status {
+    guard("pw_clip_builtin", || {
+        let out = out_ptr(out, "out")?;
+        let name = c_str(name, "name")?;
+        new_clip(crate::builtin::clip(name)?, out);
+        Ok(())
+    })
+}
+
+/// Frees a clip; NULL is a no-op. Warpings made from it keep their own copy.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_clip_free(clip: *mut pw_clip) {
+    guard_free(|| free_handle(clip));
+}
+
+/// Number of bones. Errors: `PW_NULL_POINTER`.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_clip_bone_count(clip: *const pw_clip, out: *mut usize) -> pw_status {
+    guard("pw_clip_bone_count", || {
+        let c = clip_ref(clip, "clip")?;
+        write_out(out_ptr(out, "out")?, c.bone_count());
+        Ok(())
+    })
+}
+
+/// Time of the last key, in seconds (0 for a pose). Errors: `PW_NULL_POINTER`.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_clip_duration(clip: *const pw_clip, out: *mut f32) -> pw_status {
+    guard("pw_clip_duration", || {
+        let c = clip_ref(clip, "clip")?;
+        write_out(out_ptr(out, "out")?, c.duration());
+        Ok(())
+    })
+}
+
+/// Rotation of `bone` at `time`, looping past the end (`CWarping::setTime`).
+///
+/// Errors: `PW_NULL_POINTER`, `PW_INDEX_OUT_OF_RANGE`, `PW_NON_FINITE` (time).
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_clip_rotation(
+    clip: *const pw_clip,
+    bone: usize,
+    time: f32,
+    out: *mut pw_quat,
+) -> pw_status {
+    guard("pw_clip_rotation", || {
+        let c = clip_ref(clip, "clip")?;
+        let out = out_ptr(out, "out")?;
+        write_out(out, c.rotation(bone, time)?.into());
+        Ok(())
+    })
+}
+
+/// Position of `bone` at `time`, looping; (0, 0, 0) for a bone without
+/// translation keys (see [`pw_clip_has_positions`]).
+///
+/// Errors: `PW_NULL_POINTER`, `PW_INDEX_OUT_OF_RANGE`, `PW_NON_FINITE` (time).
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_clip_position(
+    clip: *const pw_clip,
+    bone: usize,
+    time: f32,
+    out: *mut pw_vec3,
+) -> pw_status {
+    guard("pw_clip_position", || {
+        let c = clip_ref(clip, "clip")?;
+        let out = out_ptr(out, "out")?;
+        write_out(
+            out,
+            c.position(bone, time)?.unwrap_or(glam::Vec3::ZERO).into(),
+        );
+        Ok(())
+    })
+}
+
+/// Whether `bone` has translation keys. Errors: `PW_NULL_POINTER`, `PW_INDEX_OUT_OF_RANGE`.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_clip_has_positions(
+    clip: *const pw_clip,
+    bone: usize,
+    out: *mut bool,
+) -> pw_status {
+    guard("pw_clip_has_positions", || {
+        let c = clip_ref(clip, "clip")?;
+        let out = out_ptr(out, "out")?;
+        if bone >= c.bone_count() {
+            return Err(Error::IndexOutOfRange {
+                what: "bone",
+                index: bone,
+                len: c.bone_count(),
+            }
+            .into());
+        }
+        write_out(out, c.has_positions(bone));
+        Ok(())
+    })
+}
+
+/// Every bone's rotation at `time` (looping) into `out[0 .. bone count]`;
+/// `count` is the buffer's length in elements.
+///
+/// Errors: `PW_NULL_POINTER`, `PW_BUFFER_TOO_SMALL`, `PW_NON_FINITE`.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_clip_rotations(
+    clip: *const pw_clip,
+    time: f32,
+    out: *mut pw_quat,
+    count: usize,
+) -> pw_status {
+    guard("pw_clip_rotations", || {
+        let c = clip_ref(clip, "clip")?;
+        let n = c.bone_count();
+        if count < n {
+            return Err(Error::BufferTooSmall {
+                needed: n,
+                provided: count,
+            }
+            .into());
+        }
+        let out = slice_mut(out, n, "out")?;
+        let mut tmp = vec![Quat::IDENTITY; n];
+        c.rotations(time, &mut tmp)?;
+        for (o, q) in out.iter_mut().zip(tmp) {
+            *o = q.into();
+        }
+        Ok(())
+    })
+}

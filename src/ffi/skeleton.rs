@@ -1,0 +1,265 @@
+//! `pw_skeleton`: bone names, parents and rest offsets, and local-to-model composition.
+
+use std::ffi::{CString, c_char};
+
+use glam::{Quat, Vec3};
+
+use super::*;
+use crate::skeleton::{ModelTransform, Skeleton};
+
+/// A bone hierarchy. Opaque; free with [`pw_skeleton_free`].
+pub struct pw_skeleton {
+    skeleton: Skeleton,
+    c_names: Vec<CString>,
+}
+
+fn wrap(skeleton: Skeleton) -> pw_skeleton {
+    let c_names = skeleton
+        .names()
+        .iter()
+        .map(|n| CString::new(n.as_str()).expect("names were checked for NUL bytes"))
+        .collect();
+    pw_skeleton { skeleton, c_names }
+}
+
+fn skel_ref<'a>(p: *const pw_skeleton) -> FfiResult<&'a pw_skeleton> {
+    handle(p, "skeleton")
+}
+
+fn check_bone(s: &Skeleton, bone: usize) -> FfiResult<()> {
+    if bone < s.bone_count() {
+        Ok(())
+    } else {
+        Err(Error::IndexOutOfRange {
+            what: "bone",
+            index: bone,
+            len: s.bone_count(),
+        }
+        .into())
+    }
+}
+
+/// The built-in stick-man's skeleton (21 bones, y up, facing +z).
+/// Errors: `PW_NULL_POINTER`.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_skeleton_builtin(out: *mut *mut pw_skeleton) -> pw_status {
+    guard("pw_skeleton_builtin", || {
+        let out = out_ptr(out, "out")?;
+        write_out(out, into_handle(wrap(crate::builtin::skeleton())));
+        Ok(())
+    })
+}
+
+/// Makes a skeleton of `count` bones: UTF-8 names (non-empty, unique),
+/// parents (-1 for a root, otherwise an index below the bone's own) and rest
+/// offsets from the parent's joint. Inputs are copied.
+///
+/// Errors: `PW_NULL_POINTER`, `PW_NO_BONES`, `PW_TOO_LARGE`, `PW_INVALID_ARGUMENT`
+/// (a name not UTF-8), `PW_INVALID_HIERARCHY`, `PW_NON_FINITE`.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_skeleton_new(
+    names: *const *const c_char,
+    parents: *const i32,
+    offsets: *const pw_vec3,
+    count: usize,
+    out: *mut *mut pw_skeleton,
+) -> pw_status {
+    guard("pw_skeleton_new", || {
+        let out = out_ptr(out, "out")?;
+        if count > crate::clip::MAX_BONES {
+            return Err(Error::TooLarge {
+                what: format!("{count} bones"),
+            }
+            .into());
+        }
+        let n = slice(names, count, "names")?;
+        let p = slice(parents, count, "parents")?;
+        let o = slice(offsets, count, "offsets")?;
+        let names = n
+            .iter()
+            .map(|&s| c_str(s, "a bone name").map(str::to_string))
+            .collect::<FfiResult<Vec<_>>>()?;
+        let parents = p
+            .iter()
+            .enumerate()
+            .map(|(bone, &v)| match v {
+                -1 => Ok(None),
+                v if v >= 0 => Ok(Some(v as usize)),
+                v => Err(Error::InvalidHierarchy {
+                    bone,
+                    reason: format!("parent {v} is neither -1 nor an index"),
+                }),
+            })
+            .collect::<Result<Vec<_>, _>>()?;
+        let offsets = o.iter().map(|&v| v.into()).collect();
+        write_out(
+            out,
+            into_handle(wrap(Skeleton::new(names, parents, offsets)?)),
+        );
+        Ok(())
+    })
+}
+
+/// Frees a skeleton; NULL is a no-op. Names it returned become invalid.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_skeleton_free(skeleton: *mut pw_skeleton) {
+    guard_free(|| free_handle(skeleton));
+}
+
+/// Number of bones. Errors: `PW_NULL_POINTER`.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_skeleton_bone_count(
+    skeleton: *const pw_skeleton,
+    out: *mut usize,
+) -> pw_status {
+    guard("pw_skeleton_bone_count", || {
+        let s = skel_ref(skeleton)?;
+        write_out(out_ptr(out, "out")?, s.skeleton.bone_count());
+        Ok(())
+    })
+}
+
+/// The name of `bone`, NUL-terminated, owned by the skeleton (valid until it is freed).
+/// Errors: `PW_NULL_POINTER`, `PW_INDEX_OUT_OF_RANGE`.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_skeleton_bone_name(
+    skeleton: *const pw_skeleton,
+    bone: usize,
+    out: *mut *const c_char,
+) -> pw_status {
+    guard("pw_skeleton_bone_name", || {
+        let s = skel_ref(skeleton)?;
+        let out = out_ptr(out, "out")?;
+        check_bone(&s.skeleton, bone)?;
+        write_out(out, s.c_names[bone].as_ptr());
+        Ok(())
+    })
+}
+
+/// The index of the bone called `name`. Errors: `PW_NULL_POINTER`,
+/// `PW_INVALID_ARGUMENT` (not UTF-8), `PW_UNKNOWN_NAME`.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_skeleton_find_bone(
+    skeleton: *const pw_skeleton,
+    name: *const c_char,
+    out: *mut usize,
+) -> pw_status {
+    guard("pw_skeleton_find_bone", || {
+        let s = skel_ref(skeleton)?;
+        let out = out_ptr(out, "out")?;
+        let name = c_str(name, "name")?;
+        let i = s.skeleton.find(name).ok_or_else(|| Error::UnknownName {
+            name: name.to_string(),
+        })?;
+        write_out(out, i);
+        Ok(())
+    })
+}
+
+/// The parent of `bone`, or -1 for a root. Errors: `PW_NULL_POINTER`, `PW_INDEX_OUT_OF_RANGE`.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_skeleton_parent(
+    skeleton: *const pw_skeleton,
+    bone: usize,
+    out: *mut i32,
+) -> pw_status {
+    guard("pw_skeleton_parent", || {
+        let s = skel_ref(skeleton)?;
+        let out = out_ptr(out, "out")?;
+        check_bone(&s.skeleton, bone)?;
+        write_out(out, s.skeleton.parents()[bone].map_or(-1, |p| p as i32));
+        Ok(())
+    })
+}
+
+/// The rest offset of `bone` from its parent's joint. Errors: `PW_NULL_POINTER`,
+/// `PW_INDEX_OUT_OF_RANGE`.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_skeleton_rest_offset(
+    skeleton: *const pw_skeleton,
+    bone: usize,
+    out: *mut pw_vec3,
+) -> pw_status {
+    guard("pw_skeleton_rest_offset", || {
+        let s = skel_ref(skeleton)?;
+        let out = out_ptr(out, "out")?;
+        check_bone(&s.skeleton, bone)?;
+        write_out(out, s.skeleton.offsets()[bone].into());
+        Ok(())
+    })
+}
+
+/// Joint positions in model space (`multiplyBonesUsingParents`) from
+/// `count` local rotations; `root_position`, when not NULL, replaces the rest
+/// offset of every root bone (pass the animated pelvis position). Writes
+/// `out[0 .. bone count]`; `out_count` is its length.
+///
+/// Errors: `PW_NULL_POINTER`, `PW_BONE_COUNT_MISMATCH` (`count`), `PW_BUFFER_TOO_SMALL`,
+/// `PW_NON_FINITE`.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_skeleton_joint_positions(
+    skeleton: *const pw_skeleton,
+    rotations: *const pw_quat,
+    count: usize,
+    root_position: *const pw_vec3,
+    out: *mut pw_vec3,
+    out_count: usize,
+) -> pw_status {
+    guard("pw_skeleton_joint_positions", || {
+        let s = &skel_ref(skeleton)?.skeleton;
+        let n = s.bone_count();
+        if count != n {
+            return Err(Error::BoneCountMismatch {
+                expected: n,
+                found: count,
+            }
+            .into());
+        }
+        if out_count < n {
+            return Err(Error::BufferTooSmall {
+                needed: n,
+                provided: out_count,
+            }
+            .into());
+        }
+        let r = slice(rotations, n, "rotations")?;
+        let root: Option<Vec3> = if root_position.is_null() {
+            None
+        } else {
+            Some((*handle(root_position, "root_position")?).into())
+        };
+        let out = slice_mut(out, n, "out")?;
+        let mut rots = Vec::with_capacity(n);
+        for (bone, q) in r.iter().enumerate() {
+            let q: Quat = (*q).into();
+            if !q.is_finite() || root.is_some_and(|p| !p.is_finite()) {
+                return Err(Error::NonFinite {
+                    what: format!("bone {bone} rotation or the root position"),
+                }
+                .into());
+            }
+            let len = q.length();
+            if len < 1e-6 {
+                return Err(Error::ZeroQuaternion { bone, key: 0 }.into());
+            }
+            rots.push(q / len);
+        }
+        let translations: Vec<Option<Vec3>> = s
+            .parents()
+            .iter()
+            .map(|p| if p.is_none() { root } else { None })
+            .collect();
+        let mut model = vec![
+            ModelTransform {
+                rotation: Quat::IDENTITY,
+                position: Vec3::ZERO
+            };
+            n
+        ];
+        s.compose(&rots, &translations, &mut model)?;
+        for (o, m) in out.iter_mut().zip(&model) {
+            *o = m.position.into();
+        }
+        Ok(())
+    })
+}

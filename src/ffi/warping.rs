@@ -1,0 +1,275 @@
+//! `pw_warping`: the pose warp and its blend (the original's `CWarping`).
+
+use glam::{Quat, Vec3};
+
+use super::*;
+use crate::warp::{Source, Warp};
+
+/// A finished pose warp. Opaque; free with [`pw_warping_free`]. Immutable:
+/// any number of threads may read one at once.
+pub struct pw_warping {
+    pub(crate) warp: Warp,
+}
+
+fn warp_ref<'a>(p: *const pw_warping) -> FfiResult<&'a Warp> {
+    handle(p, "warping").map(|w| &w.warp)
+}
+
+fn source(s: u32) -> FfiResult<Source> {
+    match s {
+        0 => Ok(Source::Sampled),
+        1 => Ok(Source::Warped),
+        2 => Ok(Source::Blended),
+        _ => Err(FfiError::Invalid(format!(
+            "source {s} is not a pw_source (0, 1 or 2)"
+        ))),
+    }
+}
+
+/// Builds the warp of `walk` about `pose` (`CWarping::init`, the realtime
+/// method of thesis 7.4): the walk is sampled over the window, shifted per bone
+/// and Euler channel so its mean is the pose's value, and baked. `config` NULL
+/// means [`pw_warp_config_default`]. The clips are copied; free them when you like.
+///
+/// Errors: `PW_NULL_POINTER`, `PW_BONE_COUNT_MISMATCH`, `PW_NON_FINITE`,
+/// `PW_INVALID_SAMPLE_RATE`, `PW_INVALID_WINDOW`, `PW_INVALID_SCHEDULE`, `PW_TOO_LARGE`.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_warping_new(
+    walk: *const super::clip::pw_clip,
+    pose: *const super::clip::pw_clip,
+    config: *const pw_warp_config,
+    out: *mut *mut pw_warping,
+) -> pw_status {
+    guard("pw_warping_new", || {
+        let out = out_ptr(out, "out")?;
+        let walk = super::clip::clip_ref(walk, "walk")?;
+        let pose = super::clip::clip_ref(pose, "pose")?;
+        let cfg = if config.is_null() {
+            WarpConfig::default()
+        } else {
+            (*handle(config, "config")?).into()
+        };
+        let warp = Warp::new(walk, pose, cfg)?;
+        write_out(out, into_handle(pw_warping { warp }));
+        Ok(())
+    })
+}
+
+/// Frees a warping; NULL is a no-op.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_warping_free(warping: *mut pw_warping) {
+    guard_free(|| free_handle(warping));
+}
+
+/// Number of bones. Errors: `PW_NULL_POINTER`.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_warping_bone_count(warping: *const pw_warping, out: *mut usize) -> pw_status {
+    guard("pw_warping_bone_count", || {
+        let w = warp_ref(warping)?;
+        write_out(out_ptr(out, "out")?, w.bone_count());
+        Ok(())
+    })
+}
+
+/// The configuration the warp was built with. Errors: `PW_NULL_POINTER`.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_warping_config(
+    warping: *const pw_warping,
+    out: *mut pw_warp_config,
+) -> pw_status {
+    guard("pw_warping_config", || {
+        let w = warp_ref(warping)?;
+        write_out(out_ptr(out, "out")?, (*w.config()).into());
+        Ok(())
+    })
+}
+
+/// Weight of the warp at `time` by the schedule: 0 is the walk, 1 the warp.
+/// Errors: `PW_NULL_POINTER`, `PW_NON_FINITE`.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_warping_weight(
+    warping: *const pw_warping,
+    time: f32,
+    out: *mut f32,
+) -> pw_status {
+    guard("pw_warping_weight", || {
+        let w = warp_ref(warping)?;
+        let out = out_ptr(out, "out")?;
+        let t = crate::error::finite(time, || "time".into())?;
+        write_out(out, w.config().schedule.weight(t));
+        Ok(())
+    })
+}
+
+/// Rotation of `bone` at `time` from `source` (a `pw_source`):
+/// `PW_SOURCE_SAMPLED` is the original's `getRotation`, `PW_SOURCE_WARPED` the
+/// warp result, `PW_SOURCE_BLENDED` `getBlendedWarpRotation`. Sampled and warped
+/// clamp to the window; blended is the looping walk outside the schedule.
+///
+/// Errors: `PW_NULL_POINTER`, `PW_INVALID_ARGUMENT` (source),
+/// `PW_INDEX_OUT_OF_RANGE`, `PW_NON_FINITE` (time).
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_warping_rotation(
+    warping: *const pw_warping,
+    source: u32,
+    bone: usize,
+    time: f32,
+    out: *mut pw_quat,
+) -> pw_status {
+    guard("pw_warping_rotation", || {
+        let w = warp_ref(warping)?;
+        let s = self::source(source)?;
+        let out = out_ptr(out, "out")?;
+        write_out(out, w.rotation(s, bone, time)?.into());
+        Ok(())
+    })
+}
+
+/// Position of `bone` at `time` from `source` (`getPosition`): the walk's,
+/// since the pose warp changes rotations only; (0, 0, 0) for bones without
+/// translation keys.
+///
+/// Errors: as [`pw_warping_rotation`].
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_warping_position(
+    warping: *const pw_warping,
+    source: u32,
+    bone: usize,
+    time: f32,
+    out: *mut pw_vec3,
+) -> pw_status {
+    guard("pw_warping_position", || {
+        let w = warp_ref(warping)?;
+        let s = self::source(source)?;
+        let out = out_ptr(out, "out")?;
+        write_out(out, w.position(s, bone, time)?.into());
+        Ok(())
+    })
+}
+
+/// Every bone's rotation at `time` from `source` into `out[0 .. bone count]`;
+/// `count` is the buffer length. O(1) per bone in the number of samples.
+///
+/// Errors: `PW_NULL_POINTER`, `PW_INVALID_ARGUMENT`, `PW_BUFFER_TOO_SMALL`, `PW_NON_FINITE`.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_warping_rotations(
+    warping: *const pw_warping,
+    source: u32,
+    time: f32,
+    out: *mut pw_quat,
+    count: usize,
+) -> pw_status {
+    guard("pw_warping_rotations", || {
+        let w = warp_ref(warping)?;
+        let s = self::source(source)?;
+        let n = w.bone_count();
+        if count < n {
+            return Err(Error::BufferTooSmall {
+                needed: n,
+                provided: count,
+            }
+            .into());
+        }
+        let out = slice_mut(out, n, "out")?;
+        let mut tmp = [Quat::IDENTITY; 64];
+        // Evaluate in stack chunks: no allocation on the per-frame path.
+        let mut done = 0;
+        while done < n {
+            let m = (n - done).min(tmp.len());
+            w.rotations_range(s, time, done, &mut tmp[..m])?;
+            for (o, q) in out[done..done + m].iter_mut().zip(&tmp[..m]) {
+                *o = (*q).into();
+            }
+            done += m;
+        }
+        Ok(())
+    })
+}
+
+/// Every bone's position at `time` from `source` into `out[0 .. bone count]`.
+///
+/// Errors: as [`pw_warping_rotations`].
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_warping_positions(
+    warping: *const pw_warping,
+    source: u32,
+    time: f32,
+    out: *mut pw_vec3,
+    count: usize,
+) -> pw_status {
+    guard("pw_warping_positions", || {
+        let w = warp_ref(warping)?;
+        let s = self::source(source)?;
+        let n = w.bone_count();
+        if count < n {
+            return Err(Error::BufferTooSmall {
+                needed: n,
+                provided: count,
+            }
+            .into());
+        }
+        let out = slice_mut(out, n, "out")?;
+        for (bone, o) in out.iter_mut().enumerate() {
+            *o = w.position(s, bone, time).map(Vec3::into)?;
+        }
+        Ok(())
+    })
+}
+
+/// The pose's Euler triple for `bone`, as used for the shift (radians).
+/// Errors: `PW_NULL_POINTER`, `PW_INDEX_OUT_OF_RANGE`.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_warping_pose_euler(
+    warping: *const pw_warping,
+    bone: usize,
+    out: *mut pw_euler,
+) -> pw_status {
+    guard("pw_warping_pose_euler", || {
+        let w = warp_ref(warping)?;
+        let out = out_ptr(out, "out")?;
+        let e = w.pose_eulers().get(bone).ok_or(Error::IndexOutOfRange {
+            what: "bone",
+            index: bone,
+            len: w.bone_count(),
+        })?;
+        write_out(out, (*e).into());
+        Ok(())
+    })
+}
+
+/// Which bank of a warping to copy out with [`pw_warping_morph_data`].
+#[repr(u32)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum pw_morph_role {
+    /// The sampled walk (`m_Source`).
+    PW_MORPH_SOURCE = 0,
+    /// The warped result (`m_Result`).
+    PW_MORPH_RESULT = 1,
+}
+
+/// Copies the warp's sampled walk (`role` 0) or result (`role` 1) into a new
+/// morph-data handle, for plots and tools. Free it with `pw_morph_data_free`.
+///
+/// Errors: `PW_NULL_POINTER`, `PW_INVALID_ARGUMENT` (role).
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_warping_morph_data(
+    warping: *const pw_warping,
+    role: u32,
+    out: *mut *mut super::morph::pw_morph_data,
+) -> pw_status {
+    guard("pw_warping_morph_data", || {
+        let w = warp_ref(warping)?;
+        let out = out_ptr(out, "out")?;
+        let data = match role {
+            0 => w.source().clone(),
+            1 => w.result().clone(),
+            _ => {
+                return Err(FfiError::Invalid(format!(
+                    "role {role} is not a pw_morph_role (0 or 1)"
+                )));
+            }
+        };
+        super::morph::new_morph(data, out);
+        Ok(())
+    })
+}
