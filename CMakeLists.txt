@@ -1,0 +1,68 @@
+# posewarp: builds the Rust staticlib with cargo and exposes posewarp::posewarp.
+# No Corrosion and nothing fetched at configure time: the cargo step is a
+# custom command, the library an IMPORTED target.
+cmake_minimum_required(VERSION 3.16)
+project(posewarp VERSION 0.1.0 LANGUAGES C CXX)
+
+include(CTest)
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+find_program(CARGO cargo HINTS "$ENV{HOME}/.cargo/bin" REQUIRED)
+find_package(Threads REQUIRED)
+
+if(CMAKE_BUILD_TYPE STREQUAL "Debug")
+  set(POSEWARP_CARGO_PROFILE dev)
+  set(POSEWARP_CARGO_DIR debug)
+else()
+  set(POSEWARP_CARGO_PROFILE release)
+  set(POSEWARP_CARGO_DIR release)
+endif()
+
+set(POSEWARP_CARGO_TARGET_DIR "${CMAKE_BINARY_DIR}/cargo" CACHE PATH "cargo's target directory")
+set(POSEWARP_LIB "${POSEWARP_CARGO_TARGET_DIR}/${POSEWARP_CARGO_DIR}/${CMAKE_STATIC_LIBRARY_PREFIX}posewarp${CMAKE_STATIC_LIBRARY_SUFFIX}")
+file(GLOB_RECURSE POSEWARP_RUST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.rs")
+
+add_custom_command(
+  OUTPUT "${POSEWARP_LIB}"
+  COMMAND ${CMAKE_COMMAND} -E env CARGO_TARGET_DIR=${POSEWARP_CARGO_TARGET_DIR}
+          ${CARGO} build --lib --profile ${POSEWARP_CARGO_PROFILE} --manifest-path ${CMAKE_CURRENT_SOURCE_DIR}/Cargo.toml
+  DEPENDS ${POSEWARP_RUST_SOURCES} "${CMAKE_CURRENT_SOURCE_DIR}/Cargo.toml" "${CMAKE_CURRENT_SOURCE_DIR}/Cargo.lock"
+  WORKING_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}"
+  COMMENT "cargo build posewarp (${POSEWARP_CARGO_PROFILE})"
+  USES_TERMINAL)
+add_custom_target(posewarp_cargo ALL DEPENDS "${POSEWARP_LIB}")
+
+# What `rustc --print native-static-libs` says the staticlib needs
+# (-lgcc_s -lutil -lrt -lpthread -lm -ldl -lc); the ctest native_libs checks it.
+set(POSEWARP_NATIVE_LIBS gcc_s util rt Threads::Threads m dl)
+
+add_library(posewarp STATIC IMPORTED GLOBAL)
+add_library(posewarp::posewarp ALIAS posewarp)
+set_target_properties(posewarp PROPERTIES
+  IMPORTED_LOCATION "${POSEWARP_LIB}"
+  INTERFACE_INCLUDE_DIRECTORIES "${CMAKE_CURRENT_SOURCE_DIR}/include"
+  INTERFACE_LINK_LIBRARIES "${POSEWARP_NATIVE_LIBS}")
+if(CMAKE_SYSTEM_NAME STREQUAL "Linux")
+  set_property(TARGET posewarp APPEND PROPERTY INTERFACE_LINK_OPTIONS "LINKER:--gc-sections")
+endif()
+add_dependencies(posewarp posewarp_cargo)
+
+# ---- install: library, header, CMake package, pkg-config ----
+install(FILES "${POSEWARP_LIB}" DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(FILES include/posewarp.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+configure_package_config_file(cmake/posewarpConfig.cmake.in
+  "${CMAKE_BINARY_DIR}/posewarpConfig.cmake"
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/posewarp
+  PATH_VARS CMAKE_INSTALL_LIBDIR CMAKE_INSTALL_INCLUDEDIR)
+write_basic_package_version_file("${CMAKE_BINARY_DIR}/posewarpConfigVersion.cmake"
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+install(FILES "${CMAKE_BINARY_DIR}/posewarpConfig.cmake" "${CMAKE_BINARY_DIR}/posewarpConfigVersion.cmake"
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/posewarp)
+configure_file(cmake/posewarp.pc.in "${CMAKE_BINARY_DIR}/posewarp.pc" @ONLY)
+install(FILES "${CMAKE_BINARY_DIR}/posewarp.pc" DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+
+# ---- tests ----
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,49 @@
+# ctest: C and C++ tests against the header, the installed-package consumer,
+# the native link line, and the cargo suite.
+set(POSEWARP_WARNINGS -Wall -Wextra -Wpedantic -Werror)
+
+# Each header compiles on its own, as C11 and as C++17.
+add_executable(header_alone_c c/header_alone.c)
+set_target_properties(header_alone_c PROPERTIES C_STANDARD 11 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+target_compile_options(header_alone_c PRIVATE ${POSEWARP_WARNINGS})
+target_link_libraries(header_alone_c PRIVATE posewarp::posewarp)
+add_test(NAME header_alone_c COMMAND header_alone_c)
+
+add_executable(c_api c/test_c_api.c)
+set_target_properties(c_api PROPERTIES C_STANDARD 11 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+target_compile_options(c_api PRIVATE ${POSEWARP_WARNINGS})
+target_link_libraries(c_api PRIVATE posewarp::posewarp)
+add_test(NAME c_api COMMAND c_api)
+
+add_executable(cpp_api cpp/test_cpp_api.cpp)
+set_target_properties(cpp_api PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
+target_compile_options(cpp_api PRIVATE ${POSEWARP_WARNINGS})
+target_link_libraries(cpp_api PRIVATE posewarp::posewarp)
+add_test(NAME cpp_api COMMAND cpp_api)
+
+# Install into a scratch prefix, then build an outside project with
+# find_package(posewarp CONFIG REQUIRED) and with pkg-config, and run both.
+add_test(NAME installed_consumer
+  COMMAND ${CMAKE_COMMAND}
+    -DBUILD_DIR=${CMAKE_BINARY_DIR}
+    -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer
+    -DGENERATOR=${CMAKE_GENERATOR}
+    -DC_COMPILER=${CMAKE_C_COMPILER}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
+
+# The imported target's system libraries are what rustc says the staticlib needs.
+add_test(NAME native_libs
+  COMMAND ${CMAKE_COMMAND}
+    -DCARGO=${CARGO}
+    -DMANIFEST=${PROJECT_SOURCE_DIR}/Cargo.toml
+    -DTARGET_DIR=${CMAKE_BINARY_DIR}/native-libs-check
+    "-DEXPECTED=${POSEWARP_NATIVE_LIBS}"
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/native_libs.cmake)
+
+# The whole cargo suite: unit, integration, header and doc tests.
+add_test(NAME cargo_test
+  COMMAND ${CMAKE_COMMAND} -E env CARGO_TARGET_DIR=${POSEWARP_CARGO_TARGET_DIR}
+          ${CARGO} test --workspace --manifest-path ${PROJECT_SOURCE_DIR}/Cargo.toml)
+set_tests_properties(cargo_test PROPERTIES TIMEOUT 1200)
+set_tests_properties(installed_consumer native_libs PROPERTIES TIMEOUT 900)

@@ -1,0 +1,372 @@
+/* C11 tests of the C ABI: the happy path, and every bad input of the issue's
+ * table returning its documented status with a message, with out-params untouched. */
+#include "posewarp.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+static int passed, failed;
+
+#define CHECK(cond)                                                            \
+    do {                                                                       \
+        if (cond) {                                                            \
+            passed++;                                                          \
+        } else {                                                               \
+            failed++;                                                          \
+            fprintf(stderr, "%s:%d: CHECK failed: %s\n", __FILE__, __LINE__, #cond); \
+        }                                                                      \
+    } while (0)
+
+/* A call must fail with `want` and leave a message naming the function. */
+#define EXPECT_STATUS(call, want, fname)                                       \
+    do {                                                                       \
+        pw_status got_ = (call);                                               \
+        char msg_[512];                                                        \
+        pw_last_error(msg_, sizeof msg_);                                      \
+        if (got_ == (want) && strstr(msg_, fname) != NULL) {                   \
+            passed++;                                                          \
+        } else {                                                               \
+            failed++;                                                          \
+            fprintf(stderr, "%s:%d: %s gave %s (%s), wanted %s\n", __FILE__,   \
+                    __LINE__, #call, pw_status_name(got_), msg_,               \
+                    pw_status_name(want));                                     \
+        }                                                                      \
+    } while (0)
+
+static pw_quat qid(void) {
+    pw_quat q = {0.0f, 0.0f, 0.0f, 1.0f};
+    return q;
+}
+
+static float qangle(pw_quat a, pw_quat b) {
+    float d = fabsf(a.x * b.x + a.y * b.y + a.z * b.z + a.w * b.w);
+    return d >= 1.0f ? 0.0f : 2.0f * acosf(d);
+}
+
+static void test_versions_and_defaults(void) {
+    char expect[32];
+    snprintf(expect, sizeof expect, "%d.%d.%d", PW_VERSION_MAJOR, PW_VERSION_MINOR, PW_VERSION_PATCH);
+    CHECK(strcmp(pw_version(), expect) == 0);
+    pw_warp_config c = pw_warp_config_default();
+    CHECK(c.window.start == 2.0f && c.window.end == 6.0f && c.window.rate == 15.0f);
+    CHECK(c.schedule.walk1 == 2.0f && c.schedule.blend1 == 3.5f && c.schedule.warp == 4.5f &&
+          c.schedule.blend2 == 6.0f);
+    CHECK(strcmp(pw_status_name(PW_BUFFER_TOO_SMALL), "PW_BUFFER_TOO_SMALL") == 0);
+    CHECK(strcmp(pw_status_name(12345), "PW_UNKNOWN_STATUS") == 0);
+}
+
+static void test_happy_path(void) {
+    pw_clip *walk = NULL, *pose = NULL;
+    pw_warping *w = NULL;
+    CHECK(pw_clip_builtin("walk", &walk) == PW_OK);
+    CHECK(pw_clip_builtin("stoop", &pose) == PW_OK);
+    size_t n = 0;
+    CHECK(pw_clip_bone_count(walk, &n) == PW_OK && n == 21);
+    float dur = 0;
+    CHECK(pw_clip_duration(walk, &dur) == PW_OK && fabsf(dur - 1.1f) < 1e-6f);
+    CHECK(pw_warping_new(walk, pose, NULL, &w) == PW_OK && w != NULL);
+
+    /* the clips may go: the warping keeps its own copy */
+    pw_quat before;
+    CHECK(pw_warping_rotation(w, PW_SOURCE_BLENDED, 1, 4.0f, &before) == PW_OK);
+    pw_clip_free(pose);
+    pose = NULL;
+
+    pw_quat all[21], one;
+    CHECK(pw_warping_rotations(w, PW_SOURCE_BLENDED, 4.0f, all, 21) == PW_OK);
+    CHECK(pw_warping_rotation(w, PW_SOURCE_BLENDED, 1, 4.0f, &one) == PW_OK);
+    CHECK(qangle(all[1], one) < 1e-6f && qangle(before, one) < 1e-6f);
+
+    /* outside the schedule: the walk */
+    pw_quat wq, bq;
+    CHECK(pw_clip_rotation(walk, 13, 7.3f, &wq) == PW_OK);
+    CHECK(pw_warping_rotation(w, PW_SOURCE_BLENDED, 13, 7.3f, &bq) == PW_OK);
+    CHECK(qangle(wq, bq) < 1e-6f);
+    /* inside it, the warp: the stooped spine differs from the walk's */
+    CHECK(pw_clip_rotation(walk, 1, 4.0f, &wq) == PW_OK);
+    CHECK(qangle(wq, one) > 0.4f);
+
+    float weight = -1;
+    CHECK(pw_warping_weight(w, 2.75f, &weight) == PW_OK && fabsf(weight - 0.5f) < 1e-6f);
+
+    pw_vec3 p, ps[21];
+    CHECK(pw_warping_position(w, PW_SOURCE_BLENDED, 0, 3.0f, &p) == PW_OK && p.y > 0.8f);
+    CHECK(pw_warping_positions(w, PW_SOURCE_SAMPLED, 3.0f, ps, 21) == PW_OK);
+
+    pw_euler e;
+    CHECK(pw_warping_pose_euler(w, 1, &e) == PW_OK && fabsf(e.pitch - 0.5236f) < 1e-3f);
+
+    /* morph data: the sampled walk and the result */
+    pw_morph_data *src = NULL, *res = NULL;
+    CHECK(pw_warping_morph_data(w, PW_MORPH_SOURCE, &src) == PW_OK);
+    CHECK(pw_warping_morph_data(w, PW_MORPH_RESULT, &res) == PW_OK);
+    size_t s = 0;
+    CHECK(pw_morph_data_sample_count(res, &s) == PW_OK && s == 61);
+    float times[61], a[61], b[61];
+    CHECK(pw_morph_data_sample_times(res, times, 61) == PW_OK);
+    CHECK(fabsf(times[0] - 2.0f) < 1e-6f && fabsf(times[60] - 6.0f) < 1e-5f);
+    CHECK(pw_morph_data_signal(src, 1, PW_CHANNEL_PITCH, a, 61) == PW_OK);
+    CHECK(pw_morph_data_signal(res, 1, PW_CHANNEL_PITCH, b, 61) == PW_OK);
+    double mean = 0;
+    for (int i = 0; i < 61; i++) mean += b[i] / 61.0;
+    CHECK(fabs(mean - e.pitch) < 1e-4);
+    for (int i = 1; i < 61; i++) CHECK(fabsf((b[i] - a[i]) - (b[0] - a[0])) < 1e-4f);
+    pw_quat mq;
+    CHECK(pw_morph_data_rotation(res, 1, 30, &mq) == PW_OK);
+    pw_morph_data *own = NULL;
+    pw_sample_window win = {0.0f, 1.1f, 30.0f};
+    CHECK(pw_morph_data_new(walk, &win, &own) == PW_OK);
+    CHECK(pw_morph_data_sample_count(own, &s) == PW_OK && s == 34);
+    pw_sample_window got;
+    CHECK(pw_morph_data_window(own, &got) == PW_OK && got.rate == 30.0f);
+
+    pw_morph_data_free(own);
+    pw_morph_data_free(res);
+    pw_morph_data_free(src);
+    pw_warping_free(w);
+    pw_clip_free(walk);
+}
+
+static void test_clip_from_arrays(void) {
+    pw_rotation_key rk[3] = {{0.0f, {0, 0, 0, 1}}, {0.5f, {0.0f, 0.0f, 0.7071068f, 0.7071068f}}, {1.0f, {0, 0, 0, 2}}};
+    pw_position_key pk[2] = {{0.0f, {0, 1, 0}}, {1.0f, {2, 1, 0}}};
+    pw_track t[2] = {{rk, 3, pk, 2}, {rk, 1, NULL, 0}};
+    pw_clip *c = NULL;
+    CHECK(pw_clip_new(t, 2, &c) == PW_OK);
+    pw_vec3 p;
+    CHECK(pw_clip_position(c, 0, 0.25f, &p) == PW_OK && fabsf(p.x - 0.5f) < 1e-6f);
+    bool has = false;
+    CHECK(pw_clip_has_positions(c, 0, &has) == PW_OK && has);
+    CHECK(pw_clip_has_positions(c, 1, &has) == PW_OK && !has);
+    pw_quat q;
+    CHECK(pw_clip_rotation(c, 0, 1.0f, &q) == PW_OK && fabsf(q.w - 1.0f) < 1e-6f); /* normalised */
+    pw_quat both[2];
+    CHECK(pw_clip_rotations(c, 0.5f, both, 2) == PW_OK && fabsf(both[0].z - 0.7071068f) < 1e-5f);
+    pw_clip_free(c);
+
+    pw_quat pose_q[2] = {{0, 0, 0, 1}, {0, 1, 0, 0}};
+    CHECK(pw_clip_new_pose(pose_q, 2, &c) == PW_OK);
+    CHECK(pw_clip_duration(c, &p.x) == PW_OK && p.x == 0.0f);
+    pw_clip_free(c);
+}
+
+static void test_bad_input(void) {
+    pw_clip *walk = NULL, *pose = NULL, *small = NULL;
+    pw_warping *w = NULL;
+    pw_clip_builtin("walk", &walk);
+    pw_clip_builtin("crouch", &pose);
+    pw_warping_new(walk, pose, NULL, &w);
+    pw_quat q = qid(), sentinel = {9, 9, 9, 9};
+    pw_quat buf[21];
+    size_t n = 777;
+
+    /* NULL handles and NULL out-pointers */
+    EXPECT_STATUS(pw_clip_bone_count(NULL, &n), PW_NULL_POINTER, "pw_clip_bone_count");
+    CHECK(n == 777);
+    EXPECT_STATUS(pw_clip_bone_count(walk, NULL), PW_NULL_POINTER, "pw_clip_bone_count");
+    EXPECT_STATUS(pw_clip_builtin(NULL, &small), PW_NULL_POINTER, "pw_clip_builtin");
+    EXPECT_STATUS(pw_clip_builtin("walk", NULL), PW_NULL_POINTER, "pw_clip_builtin");
+    EXPECT_STATUS(pw_warping_new(NULL, pose, NULL, &w), PW_NULL_POINTER, "pw_warping_new");
+    EXPECT_STATUS(pw_warping_new(walk, NULL, NULL, &w), PW_NULL_POINTER, "pw_warping_new");
+    EXPECT_STATUS(pw_warping_new(walk, pose, NULL, NULL), PW_NULL_POINTER, "pw_warping_new");
+    q = sentinel;
+    EXPECT_STATUS(pw_warping_rotation(NULL, PW_SOURCE_BLENDED, 0, 3.0f, &q), PW_NULL_POINTER, "pw_warping_rotation");
+    CHECK(q.x == 9 && q.w == 9);
+    EXPECT_STATUS(pw_warping_rotation(w, PW_SOURCE_BLENDED, 0, 3.0f, NULL), PW_NULL_POINTER, "pw_warping_rotation");
+    EXPECT_STATUS(pw_warping_rotations(w, PW_SOURCE_BLENDED, 3.0f, NULL, 21), PW_NULL_POINTER, "pw_warping_rotations");
+    EXPECT_STATUS(pw_morph_data_sample_count(NULL, &n), PW_NULL_POINTER, "pw_morph_data_sample_count");
+    EXPECT_STATUS(pw_skeleton_bone_count(NULL, &n), PW_NULL_POINTER, "pw_skeleton_bone_count");
+    EXPECT_STATUS(pw_clip_new(NULL, 3, &small), PW_NULL_POINTER, "pw_clip_new");
+
+    /* *_free(NULL) is a no-op */
+    pw_clip_free(NULL);
+    pw_warping_free(NULL);
+    pw_morph_data_free(NULL);
+    pw_skeleton_free(NULL);
+    passed++;
+
+    /* walk and pose with different bone counts */
+    pw_quat three[3] = {{0, 0, 0, 1}, {0, 0, 0, 1}, {0, 0, 0, 1}};
+    CHECK(pw_clip_new_pose(three, 3, &small) == PW_OK);
+    pw_warping *bad = NULL;
+    EXPECT_STATUS(pw_warping_new(walk, small, NULL, &bad), PW_BONE_COUNT_MISMATCH, "pw_warping_new");
+    CHECK(bad == NULL);
+    pw_clip_free(small);
+    small = NULL;
+
+    /* zero bones; a track with no keys */
+    pw_rotation_key rk[3] = {{0.0f, {0, 0, 0, 1}}, {0.5f, {0, 0, 0, 1}}, {0.25f, {0, 0, 0, 1}}};
+    pw_track t = {rk, 2, NULL, 0};
+    EXPECT_STATUS(pw_clip_new(&t, 0, &small), PW_NO_BONES, "pw_clip_new");
+    EXPECT_STATUS(pw_clip_new_pose(three, 0, &small), PW_NO_BONES, "pw_clip_new_pose");
+    pw_track empty = {rk, 0, NULL, 0};
+    EXPECT_STATUS(pw_clip_new(&empty, 1, &small), PW_EMPTY_TRACK, "pw_clip_new");
+    pw_track nullkeys = {NULL, 2, NULL, 0};
+    EXPECT_STATUS(pw_clip_new(&nullkeys, 1, &small), PW_NULL_POINTER, "pw_clip_new");
+
+    /* unsorted or duplicate key times */
+    pw_track unsorted = {rk, 3, NULL, 0};
+    EXPECT_STATUS(pw_clip_new(&unsorted, 1, &small), PW_UNSORTED_KEYS, "pw_clip_new");
+    pw_rotation_key dup[2] = {{0.5f, {0, 0, 0, 1}}, {0.5f, {0, 0, 0, 1}}};
+    pw_track duplicate = {dup, 2, NULL, 0};
+    EXPECT_STATUS(pw_clip_new(&duplicate, 1, &small), PW_UNSORTED_KEYS, "pw_clip_new");
+    pw_position_key pdup[2] = {{0.0f, {0, 0, 0}}, {0.0f, {1, 0, 0}}};
+    pw_track pos_dup = {rk, 1, pdup, 2};
+    EXPECT_STATUS(pw_clip_new(&pos_dup, 1, &small), PW_UNSORTED_KEYS, "pw_clip_new");
+
+    /* NaN or infinite keys, times or config values; zero quaternions */
+    pw_rotation_key nan_key[1] = {{0.0f, {NAN, 0, 0, 1}}};
+    pw_track tn = {nan_key, 1, NULL, 0};
+    EXPECT_STATUS(pw_clip_new(&tn, 1, &small), PW_NON_FINITE, "pw_clip_new");
+    pw_rotation_key inf_time[1] = {{INFINITY, {0, 0, 0, 1}}};
+    pw_track ti = {inf_time, 1, NULL, 0};
+    EXPECT_STATUS(pw_clip_new(&ti, 1, &small), PW_NON_FINITE, "pw_clip_new");
+    pw_position_key nan_pos[1] = {{0.0f, {0, NAN, 0}}};
+    pw_track tp = {rk, 1, nan_pos, 1};
+    EXPECT_STATUS(pw_clip_new(&tp, 1, &small), PW_NON_FINITE, "pw_clip_new");
+    pw_rotation_key zero[1] = {{0.0f, {0, 0, 0, 0}}};
+    pw_track tz = {zero, 1, NULL, 0};
+    EXPECT_STATUS(pw_clip_new(&tz, 1, &small), PW_ZERO_QUATERNION, "pw_clip_new");
+    pw_rotation_key neg[1] = {{-1.0f, {0, 0, 0, 1}}};
+    pw_track tneg = {neg, 1, NULL, 0};
+    EXPECT_STATUS(pw_clip_new(&tneg, 1, &small), PW_INVALID_ARGUMENT, "pw_clip_new");
+    EXPECT_STATUS(pw_warping_rotation(w, PW_SOURCE_WARPED, 0, NAN, &q), PW_NON_FINITE, "pw_warping_rotation");
+    EXPECT_STATUS(pw_clip_rotation(walk, 0, INFINITY, &q), PW_NON_FINITE, "pw_clip_rotation");
+    CHECK(small == NULL);
+
+    pw_warp_config c = pw_warp_config_default();
+    c.schedule.blend1 = NAN;
+    EXPECT_STATUS(pw_warping_new(walk, pose, &c, &bad), PW_NON_FINITE, "pw_warping_new");
+    c = pw_warp_config_default();
+    c.window.end = INFINITY;
+    EXPECT_STATUS(pw_warping_new(walk, pose, &c, &bad), PW_NON_FINITE, "pw_warping_new");
+
+    /* a sample rate of zero, negative or absurd (above 1 kHz) */
+    float rates[4] = {0.0f, -15.0f, 1000.5f, 1e9f};
+    for (int i = 0; i < 4; i++) {
+        c = pw_warp_config_default();
+        c.window.rate = rates[i];
+        EXPECT_STATUS(pw_warping_new(walk, pose, &c, &bad), PW_INVALID_SAMPLE_RATE, "pw_warping_new");
+    }
+    /* a window whose end is not after its start */
+    c = pw_warp_config_default();
+    c.window.end = c.window.start;
+    EXPECT_STATUS(pw_warping_new(walk, pose, &c, &bad), PW_INVALID_WINDOW, "pw_warping_new");
+    c.window.end = 1.0f;
+    EXPECT_STATUS(pw_warping_new(walk, pose, &c, &bad), PW_INVALID_WINDOW, "pw_warping_new");
+    pw_sample_window win = {3.0f, 2.0f, 15.0f};
+    pw_morph_data *md = NULL;
+    EXPECT_STATUS(pw_morph_data_new(walk, &win, &md), PW_INVALID_WINDOW, "pw_morph_data_new");
+    /* an absurd window: an hour at 1 kHz */
+    c = pw_warp_config_default();
+    c.window.start = 0.0f;
+    c.window.end = 3600.0f;
+    c.window.rate = 1000.0f;
+    EXPECT_STATUS(pw_warping_new(walk, pose, &c, &bad), PW_TOO_LARGE, "pw_warping_new");
+    /* schedule times out of order, or outside the window */
+    c = pw_warp_config_default();
+    c.schedule.warp = 3.0f;
+    EXPECT_STATUS(pw_warping_new(walk, pose, &c, &bad), PW_INVALID_SCHEDULE, "pw_warping_new");
+    c = pw_warp_config_default();
+    c.schedule.blend2 = 9.0f;
+    EXPECT_STATUS(pw_warping_new(walk, pose, &c, &bad), PW_INVALID_SCHEDULE, "pw_warping_new");
+    CHECK(bad == NULL);
+
+    /* a bone index out of range; bad enum values */
+    q = sentinel;
+    EXPECT_STATUS(pw_warping_rotation(w, PW_SOURCE_BLENDED, 21, 3.0f, &q), PW_INDEX_OUT_OF_RANGE, "pw_warping_rotation");
+    CHECK(q.x == 9);
+    EXPECT_STATUS(pw_clip_rotation(walk, (size_t)-1, 0.0f, &q), PW_INDEX_OUT_OF_RANGE, "pw_clip_rotation");
+    EXPECT_STATUS(pw_warping_rotation(w, 3, 0, 3.0f, &q), PW_INVALID_ARGUMENT, "pw_warping_rotation");
+    EXPECT_STATUS(pw_warping_rotation(w, 0xFFFFFFFFu, 0, 3.0f, &q), PW_INVALID_ARGUMENT, "pw_warping_rotation");
+    EXPECT_STATUS(pw_warping_morph_data(w, 2, &md), PW_INVALID_ARGUMENT, "pw_warping_morph_data");
+    CHECK(pw_warping_morph_data(w, PW_MORPH_RESULT, &md) == PW_OK);
+    float sig[61];
+    EXPECT_STATUS(pw_morph_data_signal(md, 0, 3, sig, 61), PW_INVALID_ARGUMENT, "pw_morph_data_signal");
+    EXPECT_STATUS(pw_morph_data_signal(md, 21, 0, sig, 61), PW_INDEX_OUT_OF_RANGE, "pw_morph_data_signal");
+    EXPECT_STATUS(pw_morph_data_rotation(md, 0, 61, &q), PW_INDEX_OUT_OF_RANGE, "pw_morph_data_rotation");
+
+    /* an output buffer shorter than the bone count */
+    buf[20] = sentinel;
+    EXPECT_STATUS(pw_warping_rotations(w, PW_SOURCE_BLENDED, 3.0f, buf, 20), PW_BUFFER_TOO_SMALL, "pw_warping_rotations");
+    CHECK(buf[20].x == 9);
+    EXPECT_STATUS(pw_clip_rotations(walk, 3.0f, buf, 20), PW_BUFFER_TOO_SMALL, "pw_clip_rotations");
+    EXPECT_STATUS(pw_morph_data_signal(md, 0, 0, sig, 60), PW_BUFFER_TOO_SMALL, "pw_morph_data_signal");
+    EXPECT_STATUS(pw_morph_data_sample_times(md, sig, 0), PW_BUFFER_TOO_SMALL, "pw_morph_data_sample_times");
+    pw_vec3 pbuf[21];
+    EXPECT_STATUS(pw_warping_positions(w, PW_SOURCE_BLENDED, 3.0f, pbuf, 2), PW_BUFFER_TOO_SMALL, "pw_warping_positions");
+
+    /* absurd sizes are refused before anything is read */
+    EXPECT_STATUS(pw_clip_new(&t, (size_t)1 << 40, &small), PW_TOO_LARGE, "pw_clip_new");
+    pw_track huge = {rk, (size_t)1 << 40, NULL, 0};
+    EXPECT_STATUS(pw_clip_new(&huge, 1, &small), PW_TOO_LARGE, "pw_clip_new");
+
+    /* unknown names */
+    EXPECT_STATUS(pw_clip_builtin("moonwalk", &small), PW_UNKNOWN_NAME, "pw_clip_builtin");
+    CHECK(small == NULL);
+
+    /* the message can be measured, then read whole */
+    size_t len = pw_last_error(NULL, 0);
+    char big[256];
+    CHECK(len > 0 && pw_last_error(big, sizeof big) == len && strlen(big) == len);
+    CHECK(strstr(big, "moonwalk") != NULL);
+
+    pw_morph_data_free(md);
+    pw_warping_free(w);
+    pw_clip_free(pose);
+    pw_clip_free(walk);
+}
+
+static void test_skeleton(void) {
+    pw_skeleton *s = NULL;
+    CHECK(pw_skeleton_builtin(&s) == PW_OK);
+    size_t n = 0, i = 0;
+    CHECK(pw_skeleton_bone_count(s, &n) == PW_OK && n == 21);
+    const char *name = NULL;
+    CHECK(pw_skeleton_bone_name(s, 0, &name) == PW_OK && strcmp(name, "pelvis") == 0);
+    CHECK(pw_skeleton_find_bone(s, "calf_l", &i) == PW_OK && i == 14);
+    int32_t parent = 0;
+    CHECK(pw_skeleton_parent(s, 0, &parent) == PW_OK && parent == -1);
+    CHECK(pw_skeleton_parent(s, 14, &parent) == PW_OK && parent == 13);
+    pw_vec3 off;
+    CHECK(pw_skeleton_rest_offset(s, 14, &off) == PW_OK && fabsf(off.y + 0.43f) < 1e-6f);
+    EXPECT_STATUS(pw_skeleton_bone_name(s, 21, &name), PW_INDEX_OUT_OF_RANGE, "pw_skeleton_bone_name");
+    EXPECT_STATUS(pw_skeleton_find_bone(s, "tail", &i), PW_UNKNOWN_NAME, "pw_skeleton_find_bone");
+
+    /* joints of the rest pose: the head is above the pelvis, the toes on the floor */
+    pw_quat rot[21];
+    for (int k = 0; k < 21; k++) rot[k] = qid();
+    pw_vec3 joints[21];
+    CHECK(pw_skeleton_joint_positions(s, rot, 21, NULL, joints, 21) == PW_OK);
+    CHECK(fabsf(joints[4].y - (0.95f + 0.10f + 0.20f + 0.22f + 0.10f)) < 1e-5f);
+    CHECK(fabsf(joints[16].y) < 1e-5f);
+    pw_vec3 root = {1.0f, 2.0f, 3.0f};
+    CHECK(pw_skeleton_joint_positions(s, rot, 21, &root, joints, 21) == PW_OK && joints[0].x == 1.0f);
+    EXPECT_STATUS(pw_skeleton_joint_positions(s, rot, 20, NULL, joints, 21), PW_BONE_COUNT_MISMATCH, "pw_skeleton_joint_positions");
+    EXPECT_STATUS(pw_skeleton_joint_positions(s, rot, 21, NULL, joints, 3), PW_BUFFER_TOO_SMALL, "pw_skeleton_joint_positions");
+    pw_skeleton_free(s);
+
+    const char *names[3] = {"root", "a", "b"};
+    int32_t parents[3] = {-1, 0, 1};
+    int32_t cyclic[3] = {-1, 2, 1};
+    pw_vec3 offs[3] = {{0, 0, 0}, {0, 1, 0}, {0, 1, 0}};
+    CHECK(pw_skeleton_new(names, parents, offs, 3, &s) == PW_OK);
+    pw_skeleton_free(s);
+    s = NULL;
+    EXPECT_STATUS(pw_skeleton_new(names, cyclic, offs, 3, &s), PW_INVALID_HIERARCHY, "pw_skeleton_new");
+    const char *dup[3] = {"root", "a", "a"};
+    EXPECT_STATUS(pw_skeleton_new(dup, parents, offs, 3, &s), PW_INVALID_HIERARCHY, "pw_skeleton_new");
+    EXPECT_STATUS(pw_skeleton_new(names, parents, offs, 0, &s), PW_NO_BONES, "pw_skeleton_new");
+    CHECK(s == NULL);
+}
+
+int main(void) {
+    test_versions_and_defaults();
+    test_happy_path();
+    test_clip_from_arrays();
+    test_bad_input();
+    test_skeleton();
+    printf("c_api: %d passed, %d failed\n", passed, failed);
+    return failed == 0 ? 0 : 1;
+}
