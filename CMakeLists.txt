@@ -66,3 +66,9 @@ install(FILES "${CMAKE_BINARY_DIR}/posewarp.pc" DESTINATION ${CMAKE_INSTALL_LIBD
 if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()
+
+# ---- example: the README's run command ----
+add_executable(warp_example examples/warp_example.c)
+set_target_properties(warp_example PROPERTIES C_STANDARD 11)
+target_compile_options(warp_example PRIVATE -Wall -Wextra -Wpedantic)
+target_link_libraries(warp_example PRIVATE posewarp::posewarp)
