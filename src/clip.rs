@@ -58,6 +58,17 @@ impl Track {
 pub struct Clip {
     tracks: Vec<Track>,
     duration: f32,
+    /// The rotation key times, when every track has the same ones (the usual
+    /// case for exported clips): all-bones reads then search once, not per bone.
+    shared_times: Option<Vec<f32>>,
+}
+
+/// Where a time falls among a track's keys: the two keys and the blend factor.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Bracket {
+    lo: usize,
+    hi: usize,
+    f: f32,
 }
 
 /// Quaternion LERP along the shortest arc, normalised (thesis 5.3, Instinct's `QuatLerp`).
@@ -88,19 +99,31 @@ pub fn loop_time(time: f32, length: f32) -> f32 {
 /// `times` is non-empty and strictly increasing; `t` before the first key or
 /// after the last clamps.
 #[inline]
-fn bracket<K>(keys: &[K], time_of: impl Fn(&K) -> f32, t: f32) -> (usize, usize, f32) {
+fn bracket<K>(keys: &[K], time_of: impl Fn(&K) -> f32, t: f32) -> Bracket {
     let last = keys.len() - 1;
     if t <= time_of(&keys[0]) {
-        return (0, 0, 0.0);
+        return Bracket {
+            lo: 0,
+            hi: 0,
+            f: 0.0,
+        };
     }
     if t >= time_of(&keys[last]) {
-        return (last, last, 0.0);
+        return Bracket {
+            lo: last,
+            hi: last,
+            f: 0.0,
+        };
     }
     // First key strictly after t; it exists and is not key 0.
     let hi = keys.partition_point(|k| time_of(k) <= t);
     let lo = hi - 1;
     let (t0, t1) = (time_of(&keys[lo]), time_of(&keys[hi]));
-    (lo, hi, (t - t0) / (t1 - t0))
+    Bracket {
+        lo,
+        hi,
+        f: (t - t0) / (t1 - t0),
+    }
 }
 
 impl Clip {
@@ -161,7 +184,17 @@ impl Clip {
             duration = duration.max(track.rotations.last().map_or(0.0, |k| k.time));
             duration = duration.max(track.positions.last().map_or(0.0, |k| k.time));
         }
-        Ok(Clip { tracks, duration })
+        let first: Vec<f32> = tracks[0].rotations.iter().map(|k| k.time).collect();
+        let shared = tracks.iter().all(|t| {
+            t.rotations.len() == first.len()
+                && t.rotations.iter().zip(&first).all(|(k, &f)| k.time == f)
+        });
+        let shared_times = shared.then_some(first);
+        Ok(Clip {
+            tracks,
+            duration,
+            shared_times,
+        })
     }
 
     /// A pose: one rotation per bone, no translation keys, duration 0.
@@ -234,10 +267,39 @@ impl Clip {
         let time = finite(time, || "time".into())?;
         check_buffer(self.tracks.len(), out.len())?;
         let t = self.loop_time(time);
-        for (q, track) in out.iter_mut().zip(&self.tracks) {
-            *q = self.rotation_unchecked(track, t);
+        match self.shared_bracket(t) {
+            Some(br) => {
+                for (bone, q) in out.iter_mut().take(self.tracks.len()).enumerate() {
+                    *q = self.rotation_bracketed(bone, br);
+                }
+            }
+            None => {
+                for (q, track) in out.iter_mut().zip(&self.tracks) {
+                    *q = self.rotation_unchecked(track, t);
+                }
+            }
         }
         Ok(())
+    }
+
+    /// Where `t` (already looped) falls among the keys, when all tracks share
+    /// their key times; `None` otherwise.
+    #[inline]
+    pub(crate) fn shared_bracket(&self, t: f32) -> Option<Bracket> {
+        self.shared_times
+            .as_deref()
+            .map(|ts| bracket(ts, |&x| x, t))
+    }
+
+    /// Rotation of `bone` at a bracket from [`Clip::shared_bracket`].
+    #[inline]
+    pub(crate) fn rotation_bracketed(&self, bone: usize, br: Bracket) -> Quat {
+        let keys = &self.tracks[bone].rotations;
+        if br.lo == br.hi {
+            keys[br.lo].rotation
+        } else {
+            quat_lerp(keys[br.lo].rotation, keys[br.hi].rotation, br.f)
+        }
     }
 
     /// `time` looped into the clip's range.
@@ -258,7 +320,7 @@ impl Clip {
 
     #[inline]
     fn rotation_unchecked(&self, track: &Track, t: f32) -> Quat {
-        let (lo, hi, f) = bracket(&track.rotations, |k| k.time, t);
+        let Bracket { lo, hi, f } = bracket(&track.rotations, |k| k.time, t);
         if lo == hi {
             track.rotations[lo].rotation
         } else {
@@ -275,7 +337,7 @@ impl Clip {
         if track.positions.is_empty() {
             return None;
         }
-        let (lo, hi, f) = bracket(&track.positions, |k| k.time, t);
+        let Bracket { lo, hi, f } = bracket(&track.positions, |k| k.time, t);
         Some(
             track.positions[lo]
                 .position

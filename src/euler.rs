@@ -91,6 +91,11 @@ impl Euler {
     /// lock, where the canonical triple jumps.
     pub fn nearest_to(&self, reference: Euler) -> Euler {
         let a = unwrap_toward(*self, reference);
+        // The other triple differs by pi in heading and in bank, so it lies at
+        // least 2 pi - d away when this one lies d away: no need to look when d < pi.
+        if distance(a, reference) < PI as f32 {
+            return a;
+        }
         let b = unwrap_toward(self.alternate(), reference);
         if distance(a, reference) <= distance(b, reference) {
             a
@@ -100,7 +105,13 @@ impl Euler {
     }
 }
 
+/// `x` moved by whole turns to within pi of `reference`.
+#[inline]
 fn unwrap_angle(x: f32, reference: f32) -> f32 {
+    let d = reference - x;
+    if d.abs() <= PI as f32 {
+        return x; // the common case: neighbouring samples are close
+    }
     let (x, r) = (x as f64, reference as f64);
     (x + TAU * ((r - x) / TAU).round()) as f32
 }
@@ -135,14 +146,32 @@ pub fn to_quat(e: Euler) -> Quat {
 /// Quaternion to Euler: the inverse of [`to_quat`], canonical range
 /// (heading and bank in [-pi, pi], pitch in [-pi/2, pi/2]).
 ///
-/// Computed in f64 so that rotations near gimbal lock keep their accuracy.
+/// Pitches within 60 degrees of level are computed in f32, where f32 is
+/// accurate to a few 1e-7 rad; steeper ones in f64, so rotations near gimbal
+/// lock keep their accuracy (there heading and bank come from small numbers).
 /// In gimbal lock (|sin pitch| within 1e-12 of 1) heading and bank turn about
 /// the same axis; bank is set to 0 and heading takes the whole turn (eq. 6.4's case).
 /// `q` need not be normalised; it must not be zero.
+#[inline]
 pub fn to_euler(q: Quat) -> Euler {
+    let q32 = q.normalize();
+    let (x, y, z, w) = (q32.x, q32.y, q32.z, q32.w);
+    let sp = -2.0 * (y * z - w * x);
+    if sp.abs() < 0.866 {
+        return Euler {
+            pitch: sp.asin(),
+            heading: (x * z + w * y).atan2(0.5 - x * x - y * y),
+            bank: (x * y + w * z).atan2(0.5 - x * x - z * z),
+        };
+    }
+    to_euler_f64(q)
+}
+
+#[cold]
+fn to_euler_f64(q: Quat) -> Euler {
     let q = DQuat::from_xyzw(q.x as f64, q.y as f64, q.z as f64, q.w as f64).normalize();
     let (x, y, z, w) = (q.x, q.y, q.z, q.w);
-    let sp = -2.0 * (y * z - w * x);
+    let sp = (-2.0 * (y * z - w * x)).clamp(-1.0, 1.0);
     if sp.abs() > GIMBAL_LIMIT {
         let pitch = FRAC_PI_2.copysign(sp);
         let heading = (-x * z + w * y).atan2(0.5 - y * y - z * z);

@@ -204,11 +204,10 @@ impl SampleBank {
         (i, i + 1, x - i as f32)
     }
 
-    /// Rotation of `bone` at `time` by LERP between the bracketing samples
-    /// (`CWarping::getRotation`), clamped to the window. `bone` must be valid.
+    /// Rotation of `bone` at a place found by [`SampleBank::locate`]: LERP
+    /// between the bracketing samples (`CWarping::getRotation`). `bone` must be valid.
     #[inline]
-    pub(crate) fn rotation_at(&self, bone: usize, time: f32) -> Quat {
-        let (lo, hi, f) = self.locate(time);
+    pub(crate) fn rotation_located(&self, bone: usize, (lo, hi, f): (usize, usize, f32)) -> Quat {
         let base = bone * self.samples;
         if lo == hi {
             self.rotations[base + lo]

@@ -116,6 +116,14 @@ pub enum Source {
     Blended = 2,
 }
 
+/// The bone-independent part of a query at one time.
+struct At {
+    grid: (usize, usize, f32),
+    walk_time: f32,
+    walk_keys: Option<crate::clip::Bracket>,
+    weight: f32,
+}
+
 /// A finished pose warp: immutable, so it can be read from many threads at once.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Warp {
@@ -202,28 +210,41 @@ impl Warp {
         }
     }
 
+    /// Everything about `time` that does not depend on the bone: found once per call.
     #[inline]
-    fn rotation_unchecked(
-        &self,
-        source: Source,
-        bone: usize,
-        time: f32,
-        walk_time: f32,
-        w: f32,
-    ) -> Quat {
+    fn at(&self, time: f32) -> At {
+        let walk_time = self.walk.loop_time(time);
+        At {
+            grid: self.result.bank().locate(time),
+            walk_time,
+            walk_keys: self.walk.shared_bracket(walk_time),
+            weight: self.config.schedule.weight(time),
+        }
+    }
+
+    #[inline]
+    fn walk_rotation(&self, bone: usize, at: &At) -> Quat {
+        match at.walk_keys {
+            Some(br) => self.walk.rotation_bracketed(bone, br),
+            None => self.walk.rotation_at(bone, at.walk_time),
+        }
+    }
+
+    #[inline]
+    fn rotation_unchecked(&self, source: Source, bone: usize, at: &At) -> Quat {
         match source {
-            Source::Sampled => self.source.bank().rotation_at(bone, time),
-            Source::Warped => self.result.bank().rotation_at(bone, time),
+            Source::Sampled => self.source.bank().rotation_located(bone, at.grid),
+            Source::Warped => self.result.bank().rotation_located(bone, at.grid),
             Source::Blended => {
-                if w <= 0.0 {
-                    self.walk.rotation_at(bone, walk_time)
-                } else if w >= 1.0 {
-                    self.result.bank().rotation_at(bone, time)
+                if at.weight <= 0.0 {
+                    self.walk_rotation(bone, at)
+                } else if at.weight >= 1.0 {
+                    self.result.bank().rotation_located(bone, at.grid)
                 } else {
                     quat_lerp(
-                        self.walk.rotation_at(bone, walk_time),
-                        self.result.bank().rotation_at(bone, time),
-                        w,
+                        self.walk_rotation(bone, at),
+                        self.result.bank().rotation_located(bone, at.grid),
+                        at.weight,
                     )
                 }
             }
@@ -243,8 +264,7 @@ impl Warp {
     pub fn rotation(&self, source: Source, bone: usize, time: f32) -> Result<Quat> {
         let time = finite(time, || "time".into())?;
         self.check_bone(bone)?;
-        let w = self.config.schedule.weight(time);
-        Ok(self.rotation_unchecked(source, bone, time, self.walk.loop_time(time), w))
+        Ok(self.rotation_unchecked(source, bone, &self.at(time)))
     }
 
     /// Position of `bone` at `time` from `source`: the walk's, since the pose
@@ -260,10 +280,9 @@ impl Warp {
     pub fn rotations(&self, source: Source, time: f32, out: &mut [Quat]) -> Result<()> {
         let time = finite(time, || "time".into())?;
         check_buffer(self.bone_count(), out.len())?;
-        let w = self.config.schedule.weight(time);
-        let wt = self.walk.loop_time(time);
+        let at = self.at(time);
         for (bone, q) in out.iter_mut().take(self.bone_count()).enumerate() {
-            *q = self.rotation_unchecked(source, bone, time, wt, w);
+            *q = self.rotation_unchecked(source, bone, &at);
         }
         Ok(())
     }
@@ -287,10 +306,9 @@ impl Warp {
                 len: self.bone_count(),
             });
         }
-        let w = self.config.schedule.weight(time);
-        let wt = self.walk.loop_time(time);
+        let at = self.at(time);
         for (i, q) in out.iter_mut().enumerate() {
-            *q = self.rotation_unchecked(source, first + i, time, wt, w);
+            *q = self.rotation_unchecked(source, first + i, &at);
         }
         Ok(())
     }

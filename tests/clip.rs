@@ -261,3 +261,53 @@ fn the_built_in_walk_is_a_plausible_gait() {
         Err(Error::UnknownName { .. })
     ));
 }
+
+#[test]
+fn all_bones_reads_match_per_bone_reads_with_and_without_shared_key_times() {
+    let a = |x: f32| Quat::from_rotation_x(x);
+    // shared times
+    let shared = Clip::new(vec![
+        track(vec![rk(0.0, a(0.0)), rk(0.5, a(0.4)), rk(1.0, a(0.1))]),
+        track(vec![rk(0.0, a(1.0)), rk(0.5, a(0.2)), rk(1.0, a(0.7))]),
+    ])
+    .unwrap();
+    // own times per track
+    let own = Clip::new(vec![
+        track(vec![rk(0.0, a(0.0)), rk(0.3, a(0.4)), rk(1.0, a(0.1))]),
+        track(vec![rk(0.1, a(1.0)), rk(0.9, a(0.7))]),
+    ])
+    .unwrap();
+    for clip in [&shared, &own] {
+        let mut out = [Quat::IDENTITY; 2];
+        for k in 0..=40 {
+            let t = k as f32 * 0.06 - 0.3;
+            clip.rotations(t, &mut out).unwrap();
+            for (b, q) in out.iter().enumerate() {
+                assert_eq!(*q, clip.rotation(b, t).unwrap(), "t {t} bone {b}");
+            }
+        }
+    }
+    // and the warp over a clip with its own key times samples the same way
+    let pose = Clip::pose(&[a(0.3), a(-0.2)]).unwrap();
+    let cfg = posewarp::WarpConfig {
+        window: SampleWindow {
+            start: 0.0,
+            end: 2.0,
+            rate: 20.0,
+        },
+        schedule: posewarp::Schedule {
+            walk1: 0.0,
+            blend1: 0.5,
+            warp: 1.5,
+            blend2: 2.0,
+        },
+    };
+    let warp = posewarp::Warp::new(&own, &pose, cfg).unwrap();
+    for s in 0..41 {
+        let t = s as f32 / 20.0;
+        for b in 0..2 {
+            let got = warp.rotation(posewarp::Source::Sampled, b, t).unwrap();
+            assert!(angle_between(got, own.rotation(b, t).unwrap()) < 1e-5);
+        }
+    }
+}

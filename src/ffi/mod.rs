@@ -19,6 +19,9 @@
 //! race with its use.
 #![allow(unsafe_code)]
 #![allow(non_camel_case_types)]
+// Entry points take raw pointers from C and check them; marking them `unsafe fn`
+// would mean nothing to a C caller. The contract is in each function's docs.
+#![allow(clippy::not_unsafe_ptr_arg_deref)]
 
 use std::cell::RefCell;
 use std::ffi::{CStr, CString, c_char};
@@ -566,10 +569,8 @@ mod tests {
         let mut tiny = [0 as c_char; 4];
         assert_eq!(pw_last_error(tiny.as_mut_ptr(), 4), msg.len());
         // SAFETY: as above.
-        assert_eq!(
-            unsafe { CStr::from_ptr(tiny.as_ptr()) }.to_str().unwrap(),
-            "pw_"
-        );
+        let short = unsafe { CStr::from_ptr(tiny.as_ptr()) };
+        assert_eq!(short.to_str().unwrap(), "pw_");
     }
 
     #[test]
