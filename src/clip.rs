@@ -202,6 +202,96 @@ impl Clip {
         Clip::new(rotations.iter().map(|&q| Track::constant(q)).collect())
     }
 
+    /// A pose taken from this clip at `time` (clamped to its keys, not looped):
+    /// each bone's rotation, and its translation where it has translation keys.
+    /// Use it to take a crouch or a jump from one frame of another clip.
+    pub fn pose_at(&self, time: f32) -> Result<Clip> {
+        let time = finite(time, || "time".into())?;
+        let tracks = self
+            .tracks
+            .iter()
+            .map(|t| Track {
+                rotations: vec![RotationKey {
+                    time: 0.0,
+                    rotation: self.rotation_unchecked(t, time),
+                }],
+                positions: self
+                    .position_unchecked(t, time)
+                    .map(|position| {
+                        vec![PositionKey {
+                            time: 0.0,
+                            position,
+                        }]
+                    })
+                    .unwrap_or_default(),
+            })
+            .collect();
+        Clip::new(tracks)
+    }
+
+    /// The part of this clip from `start` to `end` seconds, re-timed to start
+    /// at 0. Keys inside the range are kept; keys at the two ends are
+    /// interpolated. `end` past the duration is clamped to it.
+    pub fn range(&self, start: f32, end: f32) -> Result<Clip> {
+        finite(start, || "range start".into())?;
+        finite(end, || "range end".into())?;
+        let end = end.min(self.duration);
+        if start < 0.0 || end <= start {
+            return Err(Error::InvalidWindow { start, end });
+        }
+        let tracks = self
+            .tracks
+            .iter()
+            .map(|t| {
+                let mut rotations = vec![RotationKey {
+                    time: 0.0,
+                    rotation: self.rotation_unchecked(t, start),
+                }];
+                rotations.extend(
+                    t.rotations
+                        .iter()
+                        .filter(|k| k.time > start && k.time < end)
+                        .map(|k| RotationKey {
+                            time: k.time - start,
+                            ..*k
+                        }),
+                );
+                rotations.push(RotationKey {
+                    time: end - start,
+                    rotation: self.rotation_unchecked(t, end),
+                });
+                let positions = if t.positions.is_empty() {
+                    Vec::new()
+                } else {
+                    let at = |x| self.position_unchecked(t, x).unwrap_or_default();
+                    let mut p = vec![PositionKey {
+                        time: 0.0,
+                        position: at(start),
+                    }];
+                    p.extend(
+                        t.positions
+                            .iter()
+                            .filter(|k| k.time > start && k.time < end)
+                            .map(|k| PositionKey {
+                                time: k.time - start,
+                                ..*k
+                            }),
+                    );
+                    p.push(PositionKey {
+                        time: end - start,
+                        position: at(end),
+                    });
+                    p
+                };
+                Track {
+                    rotations,
+                    positions,
+                }
+            })
+            .collect();
+        Clip::new(tracks)
+    }
+
     /// Number of bones (tracks).
     pub fn bone_count(&self) -> usize {
         self.tracks.len()

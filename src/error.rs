@@ -95,10 +95,31 @@ pub enum Error {
         /// Why.
         reason: String,
     },
-    /// A name the library does not know (a built-in clip, a bone).
+    /// A name the library does not know (a built-in clip, a bone, an animation).
     UnknownName {
         /// The name asked for.
         name: String,
+    },
+    /// A file (or memory buffer) that could not be read as what it claims to be.
+    Parse {
+        /// The file name, or the name given for a memory buffer.
+        file: String,
+        /// Where: `"line 12"`, `"accessor 5"`, `"node 3"`.
+        at: String,
+        /// What was wrong there.
+        message: String,
+    },
+    /// A file that could not be opened, read or written.
+    Io {
+        /// The path.
+        file: String,
+        /// The operating system's message.
+        message: String,
+    },
+    /// Bones of one skeleton that have no bone of the same name in the other.
+    UnmatchedBones {
+        /// The bones with no match, by name.
+        names: Vec<String>,
     },
 }
 
@@ -148,6 +169,14 @@ impl fmt::Display for Error {
                 write!(f, "bone {bone} has an invalid parent: {reason}")
             }
             Error::UnknownName { name } => write!(f, "unknown name {name:?}"),
+            Error::Parse { file, at, message } => write!(f, "{file}: {at}: {message}"),
+            Error::Io { file, message } => write!(f, "{file}: {message}"),
+            Error::UnmatchedBones { names } => write!(
+                f,
+                "{} bone(s) have no bone of the same name in the other skeleton: {}",
+                names.len(),
+                names.join(", ")
+            ),
         }
     }
 }

@@ -34,6 +34,9 @@ pub mod clip;
 pub mod error;
 pub mod euler;
 pub mod ffi;
+#[cfg(feature = "io")]
+pub mod io;
+pub mod mapping;
 pub mod morph;
 pub mod sample;
 pub mod skeleton;

@@ -99,6 +99,14 @@ pub enum pw_status {
     PW_UNKNOWN_NAME = 16,
     /// The library panicked; this is a bug, please report it with the message.
     PW_PANIC = 17,
+    /// A file or buffer that is not valid BVH or glTF; the message names the
+    /// file and the line, node or accessor.
+    PW_PARSE_ERROR = 18,
+    /// A file that could not be opened, read or written.
+    PW_IO_ERROR = 19,
+    /// Bones of one skeleton with no bone of the same name in the other; the
+    /// message lists them.
+    PW_UNMATCHED_BONES = 20,
 }
 
 /// Which motion a warping query reads (pass as `uint32_t`).
@@ -324,6 +332,9 @@ impl FfiError {
                 Error::TooLarge { .. } => PW_TOO_LARGE,
                 Error::InvalidHierarchy { .. } => PW_INVALID_HIERARCHY,
                 Error::UnknownName { .. } => PW_UNKNOWN_NAME,
+                Error::Parse { .. } => PW_PARSE_ERROR,
+                Error::Io { .. } => PW_IO_ERROR,
+                Error::UnmatchedBones { .. } => PW_UNMATCHED_BONES,
             },
         }
     }
@@ -506,6 +517,9 @@ pub extern "C" fn pw_status_name(status: u32) -> *const c_char {
         (PW_INVALID_HIERARCHY, "PW_INVALID_HIERARCHY\0"),
         (PW_UNKNOWN_NAME, "PW_UNKNOWN_NAME\0"),
         (PW_PANIC, "PW_PANIC\0"),
+        (PW_PARSE_ERROR, "PW_PARSE_ERROR\0"),
+        (PW_IO_ERROR, "PW_IO_ERROR\0"),
+        (PW_UNMATCHED_BONES, "PW_UNMATCHED_BONES\0"),
     ];
     let name = all
         .iter()
@@ -585,7 +599,7 @@ mod tests {
     #[test]
     fn every_status_has_its_own_name() {
         let mut seen = std::collections::HashSet::new();
-        for s in 0..=17u32 {
+        for s in 0..=20u32 {
             // SAFETY: pw_status_name returns a static NUL-terminated string.
             let n = unsafe { CStr::from_ptr(pw_status_name(s)) }
                 .to_str()

@@ -1,0 +1,536 @@
+//! glTF 2.0 import: a skin's joints as the skeleton, an animation as a clip.
+//!
+//! `.gltf` with external or embedded (`data:`) buffers and `.glb` are read
+//! with the `gltf` crate, which parses and validates the document; buffers are
+//! resolved here, and every accessor is bounds-checked before it is read.
+//!
+//! - Skeleton: the joints of skin 0, ordered so parents come first; names from
+//!   the nodes (`node<N>` when unnamed); rest offsets from the nodes' translations.
+//!   Transforms of non-joint ancestors of the skeleton's roots are not applied:
+//!   joints are in the space of the skeleton's root parent.
+//! - Clip: per joint, rotation keys from the animation's rotation channel or,
+//!   without one, the node's rest rotation as a single key; translation keys from
+//!   its translation channel, or none (the rest offset applies). Scale and
+//!   morph-weight channels, and channels on nodes outside the skin, are ignored.
+//! - Samplers: LINEAR keys are taken as they are. STEP becomes, per key, the key
+//!   and a copy of its value just before the next key (1e-4 s, or a tenth of
+//!   the gap if shorter), so LERP holds the value. CUBICSPLINE is resampled:
+//!   each segment is evaluated at 8 evenly spaced points of its Hermite curve
+//!   (rotations normalised), giving LINEAR keys.
+
+use std::collections::HashMap;
+use std::path::Path;
+
+use base64::Engine as _;
+use glam::{Quat, Vec3};
+use gltf::animation::{Interpolation, Property};
+use gltf::buffer::Source as BufferSource;
+
+use crate::clip::{Clip, MAX_BONES, MAX_KEYS_PER_TRACK, PositionKey, RotationKey, Track};
+use crate::error::{Error, Result};
+use crate::skeleton::Skeleton;
+
+/// CUBICSPLINE segments are resampled at this many points each.
+pub const CUBIC_STEPS: usize = 8;
+
+/// Which animation of a file to load.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum AnimationRef<'a> {
+    /// By position in the file's `animations` array.
+    Index(usize),
+    /// By its `name`.
+    Name(&'a str),
+}
+
+/// A skeleton and one of its animations, loaded from glTF.
+#[derive(Debug, Clone, PartialEq)]
+pub struct GltfMotion {
+    /// The skin's joints.
+    pub skeleton: Skeleton,
+    /// The animation on those joints.
+    pub clip: Clip,
+    /// The glTF node index of each bone.
+    pub nodes: Vec<usize>,
+}
+
+struct Doc {
+    gltf: gltf::Document,
+    buffers: Vec<Vec<u8>>,
+    file: String,
+}
+
+fn perr(file: &str, at: impl Into<String>, message: impl Into<String>) -> Error {
+    Error::Parse {
+        file: file.to_string(),
+        at: at.into(),
+        message: message.into(),
+    }
+}
+
+fn open(data: &[u8], file: &str, base_dir: Option<&Path>) -> Result<Doc> {
+    let g = gltf::Gltf::from_slice(data).map_err(|e| perr(file, "document", e.to_string()))?;
+    let mut buffers = Vec::new();
+    for b in g.document.buffers() {
+        let at = format!("buffer {}", b.index());
+        let bytes = match b.source() {
+            BufferSource::Bin => g
+                .blob
+                .clone()
+                .ok_or_else(|| perr(file, &at, "refers to a GLB BIN chunk that is not there"))?,
+            BufferSource::Uri(uri) if uri.starts_with("data:") => {
+                let (_, payload) = uri
+                    .split_once(',')
+                    .ok_or_else(|| perr(file, &at, "malformed data: URI"))?;
+                if !uri[..uri.len() - payload.len()].contains(";base64") {
+                    return Err(perr(file, &at, "data: URI is not base64"));
+                }
+                base64::engine::general_purpose::STANDARD
+                    .decode(payload)
+                    .map_err(|e| perr(file, &at, format!("bad base64 in data: URI: {e}")))?
+            }
+            BufferSource::Uri(uri) => {
+                let dir = base_dir.ok_or_else(|| {
+                    perr(
+                        file,
+                        &at,
+                        format!("external buffer {uri:?} cannot be loaded from memory"),
+                    )
+                })?;
+                let decoded = uri.replace("%20", " ");
+                if decoded.contains("..") || decoded.starts_with('/') || decoded.contains(':') {
+                    return Err(perr(
+                        file,
+                        &at,
+                        format!("buffer URI {uri:?} leaves the file's folder"),
+                    ));
+                }
+                let p = dir.join(&decoded);
+                std::fs::read(&p).map_err(|e| perr(file, &at, format!("{}: {e}", p.display())))?
+            }
+        };
+        if bytes.len() < b.length() {
+            return Err(perr(
+                file,
+                &at,
+                format!("holds {} bytes but declares {}", bytes.len(), b.length()),
+            ));
+        }
+        buffers.push(bytes);
+    }
+    Ok(Doc {
+        gltf: g.document,
+        buffers,
+        file: file.to_string(),
+    })
+}
+
+impl Doc {
+    /// Checks that every byte `accessor` reads lies inside its view and buffer.
+    fn check(&self, a: &gltf::Accessor) -> Result<()> {
+        let at = format!("accessor {}", a.index());
+        if a.sparse().is_some() {
+            return Err(perr(
+                &self.file,
+                &at,
+                "sparse accessors are not supported here",
+            ));
+        }
+        let view = a
+            .view()
+            .ok_or_else(|| perr(&self.file, &at, "has no bufferView"))?;
+        let buf = &self.buffers[view.buffer().index()];
+        let view_end = view.offset().checked_add(view.length());
+        if view_end.is_none_or(|e| e > buf.len()) {
+            return Err(perr(
+                &self.file,
+                &at,
+                format!("bufferView {} runs past its buffer", view.index()),
+            ));
+        }
+        let stride = view.stride().unwrap_or(a.size());
+        if a.count() > 0 {
+            let need = (a.count() - 1)
+                .checked_mul(stride)
+                .and_then(|x| x.checked_add(a.offset() + a.size()));
+            if need.is_none_or(|n| n > view.length()) {
+                return Err(perr(
+                    &self.file,
+                    &at,
+                    format!(
+                        "{} elements run past bufferView {}",
+                        a.count(),
+                        view.index()
+                    ),
+                ));
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Names of the file's animations, in order (`""` for unnamed ones).
+pub fn animation_names(data: &[u8], file: &str, base_dir: Option<&Path>) -> Result<Vec<String>> {
+    let g = gltf::Gltf::from_slice(data).map_err(|e| perr(file, "document", e.to_string()))?;
+    let _ = base_dir;
+    Ok(g.document
+        .animations()
+        .map(|a| a.name().unwrap_or("").to_string())
+        .collect())
+}
+
+/// Reads the file at `path` and loads `animation` (see [`parse`]).
+pub fn load(path: impl AsRef<Path>, animation: AnimationRef) -> Result<GltfMotion> {
+    let path = path.as_ref();
+    let name = path.display().to_string();
+    let data = std::fs::read(path).map_err(|e| Error::Io {
+        file: name.clone(),
+        message: e.to_string(),
+    })?;
+    parse(&data, &name, path.parent(), animation)
+}
+
+/// Names of the animations in the file at `path`.
+pub fn load_animation_names(path: impl AsRef<Path>) -> Result<Vec<String>> {
+    let path = path.as_ref();
+    let name = path.display().to_string();
+    let data = std::fs::read(path).map_err(|e| Error::Io {
+        file: name.clone(),
+        message: e.to_string(),
+    })?;
+    animation_names(&data, &name, path.parent())
+}
+
+/// Loads skin 0 and `animation` from glTF or GLB bytes. External buffers are
+/// read from `base_dir`; with `None` (a memory buffer) only embedded ones work.
+pub fn parse(
+    data: &[u8],
+    file: &str,
+    base_dir: Option<&Path>,
+    animation: AnimationRef,
+) -> Result<GltfMotion> {
+    let doc = open(data, file, base_dir)?;
+    let f = doc.file.as_str();
+    let skin = doc
+        .gltf
+        .skins()
+        .next()
+        .ok_or_else(|| perr(f, "skins", "the file has no skin"))?;
+    let joints: Vec<usize> = skin.joints().map(|n| n.index()).collect();
+    if joints.is_empty() {
+        return Err(perr(f, "skin 0", "has no joints"));
+    }
+    if joints.len() > MAX_BONES {
+        return Err(perr(
+            f,
+            "skin 0",
+            format!("{} joints (at most {MAX_BONES})", joints.len()),
+        ));
+    }
+    // Parent of every node, checking it has at most one.
+    let nodes: Vec<gltf::Node> = doc.gltf.nodes().collect();
+    let mut parent: Vec<Option<usize>> = vec![None; nodes.len()];
+    for n in &nodes {
+        for c in n.children() {
+            if c.index() == n.index() {
+                return Err(perr(f, format!("node {}", n.index()), "is its own child"));
+            }
+            if let Some(p) = parent[c.index()] {
+                return Err(perr(
+                    f,
+                    format!("node {}", c.index()),
+                    format!("has two parents ({p} and {})", n.index()),
+                ));
+            }
+            parent[c.index()] = Some(n.index());
+        }
+    }
+    for start in 0..nodes.len() {
+        let (mut at, mut steps) = (start, 0);
+        while let Some(p) = parent[at] {
+            at = p;
+            steps += 1;
+            if steps > nodes.len() {
+                return Err(perr(f, format!("node {start}"), "its parents form a cycle"));
+            }
+        }
+    }
+    let is_joint: HashMap<usize, ()> = joints.iter().map(|&j| (j, ())).collect();
+    if is_joint.len() != joints.len() {
+        return Err(perr(f, "skin 0", "lists a joint twice"));
+    }
+    // Joint parents: the direct parent must be a joint, or the joint is a root.
+    let joint_parent = |j: usize| -> Result<Option<usize>> {
+        match parent[j] {
+            Some(p) if is_joint.contains_key(&p) => Ok(Some(p)),
+            Some(p) => {
+                let mut up = parent[p];
+                while let Some(q) = up {
+                    if is_joint.contains_key(&q) {
+                        return Err(perr(
+                            f,
+                            format!("node {j}"),
+                            format!("joint under node {p}, which is not a joint of the skin"),
+                        ));
+                    }
+                    up = parent[q];
+                }
+                Ok(None)
+            }
+            None => Ok(None),
+        }
+    };
+    // Order: depth first from the roots, in skin order, so parents come first.
+    let mut order: Vec<usize> = Vec::with_capacity(joints.len());
+    let mut bone_of: HashMap<usize, usize> = HashMap::new();
+    let mut jparent: HashMap<usize, Option<usize>> = HashMap::new();
+    for &j in &joints {
+        jparent.insert(j, joint_parent(j)?);
+    }
+    fn visit(
+        j: usize,
+        nodes: &[gltf::Node],
+        jparent: &HashMap<usize, Option<usize>>,
+        order: &mut Vec<usize>,
+        bone_of: &mut HashMap<usize, usize>,
+    ) {
+        bone_of.insert(j, order.len());
+        order.push(j);
+        for c in nodes[j].children() {
+            if jparent.get(&c.index()) == Some(&Some(j)) {
+                visit(c.index(), nodes, jparent, order, bone_of);
+            }
+        }
+    }
+    for &j in &joints {
+        if jparent[&j].is_none() {
+            visit(j, &nodes, &jparent, &mut order, &mut bone_of);
+        }
+    }
+    let mut names = Vec::with_capacity(order.len());
+    for &j in &order {
+        let base = nodes[j]
+            .name()
+            .filter(|n| !n.is_empty() && !n.contains('\0'))
+            .map_or(format!("node{j}"), str::to_string);
+        let name = if names.contains(&base) {
+            format!("{base}#{j}")
+        } else {
+            base
+        };
+        names.push(name);
+    }
+    let rest: Vec<(Vec3, Quat)> = order
+        .iter()
+        .map(|&j| {
+            let (t, r, _) = nodes[j].transform().decomposed();
+            (Vec3::from(t), Quat::from_array(r))
+        })
+        .collect();
+    for (b, (t, r)) in rest.iter().enumerate() {
+        if !t.is_finite() || !r.is_finite() || r.length_squared() < 1e-12 {
+            return Err(perr(
+                f,
+                format!("node {}", order[b]),
+                "rest transform is not finite or has a zero rotation",
+            ));
+        }
+    }
+    let skeleton = Skeleton::new(
+        names,
+        order
+            .iter()
+            .map(|j| jparent[j].map(|p| bone_of[&p]))
+            .collect(),
+        rest.iter().map(|(t, _)| *t).collect(),
+    )?;
+
+    let anim = match animation {
+        AnimationRef::Index(i) => {
+            doc.gltf
+                .animations()
+                .nth(i)
+                .ok_or_else(|| Error::IndexOutOfRange {
+                    what: "animation",
+                    index: i,
+                    len: doc.gltf.animations().count(),
+                })?
+        }
+        AnimationRef::Name(n) => doc
+            .gltf
+            .animations()
+            .find(|a| a.name() == Some(n))
+            .ok_or_else(|| Error::UnknownName {
+                name: n.to_string(),
+            })?,
+    };
+    let mut tracks: Vec<Track> = rest
+        .iter()
+        .map(|(_, r)| Track::constant(r.normalize()))
+        .collect();
+    for ch in anim.channels() {
+        let node = ch.target().node().index();
+        let Some(&bone) = bone_of.get(&node) else {
+            continue;
+        };
+        let prop = ch.target().property();
+        if !matches!(prop, Property::Rotation | Property::Translation) {
+            continue;
+        }
+        let sampler = ch.sampler();
+        let at = format!("animation {} sampler {}", anim.index(), sampler.index());
+        doc.check(&sampler.input())?;
+        doc.check(&sampler.output())?;
+        let reader = ch.reader(|b| doc.buffers.get(b.index()).map(|v| v.as_slice()));
+        let times: Vec<f32> = reader
+            .read_inputs()
+            .ok_or_else(|| perr(f, &at, "input is not float seconds"))?
+            .collect();
+        for (k, w) in times.windows(2).enumerate() {
+            if w[1].partial_cmp(&w[0]) != Some(std::cmp::Ordering::Greater) {
+                return Err(perr(
+                    f,
+                    format!("accessor {}", sampler.input().index()),
+                    format!("key {} time is not after key {k}", k + 1),
+                ));
+            }
+        }
+        if let Some(bad) = times.iter().position(|t| !t.is_finite() || *t < 0.0) {
+            return Err(perr(
+                f,
+                format!("accessor {}", sampler.input().index()),
+                format!("key {bad} time is negative or not finite"),
+            ));
+        }
+        let values: Vec<[f32; 4]> = match reader
+            .read_outputs()
+            .ok_or_else(|| perr(f, &at, "output cannot be read"))?
+        {
+            gltf::animation::util::ReadOutputs::Rotations(r) => r.into_f32().collect(),
+            gltf::animation::util::ReadOutputs::Translations(t) => {
+                t.map(|v| [v[0], v[1], v[2], 0.0]).collect()
+            }
+            _ => continue,
+        };
+        let interp = sampler.interpolation();
+        let per_key = if interp == Interpolation::CubicSpline {
+            3
+        } else {
+            1
+        };
+        if values.len() != times.len() * per_key {
+            return Err(perr(
+                f,
+                format!("accessor {}", sampler.output().index()),
+                format!(
+                    "{} values for {} keys ({interp:?} needs {per_key} per key)",
+                    values.len(),
+                    times.len()
+                ),
+            ));
+        }
+        if times.is_empty() {
+            return Err(perr(f, &at, "has no keys"));
+        }
+        if values.iter().flatten().any(|v| !v.is_finite()) {
+            return Err(perr(
+                f,
+                format!("accessor {}", sampler.output().index()),
+                "holds a value that is not finite",
+            ));
+        }
+        let keys = resample(&times, &values, interp, prop == Property::Rotation);
+        if keys.len() > MAX_KEYS_PER_TRACK {
+            return Err(perr(
+                f,
+                &at,
+                format!(
+                    "{} keys after resampling (at most {MAX_KEYS_PER_TRACK})",
+                    keys.len()
+                ),
+            ));
+        }
+        if prop == Property::Rotation {
+            tracks[bone].rotations = keys
+                .iter()
+                .map(|(t, v)| RotationKey {
+                    time: *t,
+                    rotation: Quat::from_array(*v),
+                })
+                .collect();
+        } else {
+            tracks[bone].positions = keys
+                .iter()
+                .map(|(t, v)| PositionKey {
+                    time: *t,
+                    position: Vec3::new(v[0], v[1], v[2]),
+                })
+                .collect();
+        }
+    }
+    let clip = Clip::new(tracks)
+        .map_err(|e| perr(f, format!("animation {}", anim.index()), e.to_string()))?;
+    Ok(GltfMotion {
+        skeleton,
+        clip,
+        nodes: order,
+    })
+}
+
+/// Turns a sampler's keys into LINEAR keys (see the module docs).
+fn resample(
+    times: &[f32],
+    values: &[[f32; 4]],
+    interp: Interpolation,
+    rotation: bool,
+) -> Vec<(f32, [f32; 4])> {
+    let n = times.len();
+    match interp {
+        Interpolation::Linear => times.iter().copied().zip(values.iter().copied()).collect(),
+        Interpolation::Step => {
+            let mut out = Vec::with_capacity(2 * n);
+            for k in 0..n {
+                out.push((times[k], values[k]));
+                if k + 1 < n {
+                    let gap = times[k + 1] - times[k];
+                    let hold = times[k + 1] - (1e-4f32).min(gap / 10.0);
+                    if hold > times[k] {
+                        out.push((hold, values[k]));
+                    }
+                }
+            }
+            out
+        }
+        Interpolation::CubicSpline => {
+            // values: [in-tangent, value, out-tangent] per key.
+            let v = |k: usize| Quat::from_array(values[3 * k + 1]);
+            let a = |k: usize| Quat::from_array(values[3 * k]);
+            let b = |k: usize| Quat::from_array(values[3 * k + 2]);
+            let mut out = Vec::with_capacity(n * CUBIC_STEPS);
+            for k in 0..n {
+                if k + 1 == n {
+                    out.push((times[k], values[3 * k + 1]));
+                    break;
+                }
+                let dt = times[k + 1] - times[k];
+                for s in 0..CUBIC_STEPS {
+                    let u = s as f32 / CUBIC_STEPS as f32;
+                    let (u2, u3) = (u * u, u * u * u);
+                    let h00 = 2.0 * u3 - 3.0 * u2 + 1.0;
+                    let h10 = u3 - 2.0 * u2 + u;
+                    let h01 = -2.0 * u3 + 3.0 * u2;
+                    let h11 = u3 - u2;
+                    let mut p =
+                        v(k) * h00 + b(k) * (h10 * dt) + v(k + 1) * h01 + a(k + 1) * (h11 * dt);
+                    if rotation && p.length_squared() > 1e-12 {
+                        p = p.normalize();
+                    }
+                    let t = times[k] + u * dt;
+                    if s == 0 || t > out.last().map_or(f32::MIN, |l: &(f32, [f32; 4])| l.0) {
+                        out.push((t, p.to_array()));
+                    }
+                }
+            }
+            out
+        }
+    }
+}
