@@ -168,14 +168,34 @@ impl Doc {
     }
 }
 
+/// Runs a glTF reading step, turning a panic inside the `gltf` crate into an
+/// error. (gltf-json 1.4 unwraps invalid items in its validation on some
+/// malformed documents, found by our mutation tests; the panic message still
+/// reaches the panic hook, but never the caller.)
+fn contained<T>(file: &str, f: impl FnOnce() -> Result<T>) -> Result<T> {
+    std::panic::catch_unwind(std::panic::AssertUnwindSafe(f)).unwrap_or_else(|p| {
+        let what = p
+            .downcast_ref::<&str>()
+            .map(|s| s.to_string())
+            .or_else(|| p.downcast_ref::<String>().cloned())
+            .unwrap_or_default();
+        Err(perr(
+            file,
+            "document",
+            format!("the glTF reader gave up on this file ({what})"),
+        ))
+    })
+}
+
 /// Names of the file's animations, in order (`""` for unnamed ones).
-pub fn animation_names(data: &[u8], file: &str, base_dir: Option<&Path>) -> Result<Vec<String>> {
-    let g = gltf::Gltf::from_slice(data).map_err(|e| perr(file, "document", e.to_string()))?;
-    let _ = base_dir;
-    Ok(g.document
-        .animations()
-        .map(|a| a.name().unwrap_or("").to_string())
-        .collect())
+pub fn animation_names(data: &[u8], file: &str) -> Result<Vec<String>> {
+    contained(file, || {
+        let g = gltf::Gltf::from_slice(data).map_err(|e| perr(file, "document", e.to_string()))?;
+        Ok(g.document
+            .animations()
+            .map(|a| a.name().unwrap_or("").to_string())
+            .collect())
+    })
 }
 
 /// Reads the file at `path` and loads `animation` (see [`parse`]).
@@ -197,12 +217,21 @@ pub fn load_animation_names(path: impl AsRef<Path>) -> Result<Vec<String>> {
         file: name.clone(),
         message: e.to_string(),
     })?;
-    animation_names(&data, &name, path.parent())
+    animation_names(&data, &name)
 }
 
 /// Loads skin 0 and `animation` from glTF or GLB bytes. External buffers are
 /// read from `base_dir`; with `None` (a memory buffer) only embedded ones work.
 pub fn parse(
+    data: &[u8],
+    file: &str,
+    base_dir: Option<&Path>,
+    animation: AnimationRef,
+) -> Result<GltfMotion> {
+    contained(file, || parse_inner(data, file, base_dir, animation))
+}
+
+fn parse_inner(
     data: &[u8],
     file: &str,
     base_dir: Option<&Path>,
