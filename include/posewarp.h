@@ -58,6 +58,16 @@
 #define PW_MAX_BANK_SAMPLES 16777216
 
 /**
+ * Most frames a BVH file may hold (the clip's per-track key limit).
+ */
+#define MAX_FRAMES MAX_KEYS_PER_TRACK
+
+/**
+ * CUBICSPLINE segments are resampled at this many points each.
+ */
+#define CUBIC_STEPS 8
+
+/**
  * What a call did. Codes are never reused: new failures get new numbers.
  */
 enum pw_status
@@ -139,6 +149,20 @@ enum pw_status
    * The library panicked; this is a bug, please report it with the message.
    */
   PW_PANIC = 17,
+  /**
+   * A file or buffer that is not valid BVH or glTF; the message names the
+   * file and the line, node or accessor.
+   */
+  PW_PARSE_ERROR = 18,
+  /**
+   * A file that could not be opened, read or written.
+   */
+  PW_IO_ERROR = 19,
+  /**
+   * Bones of one skeleton with no bone of the same name in the other; the
+   * message lists them.
+   */
+  PW_UNMATCHED_BONES = 20,
 };
 #ifndef __cplusplus
 #if __STDC_VERSION__ >= 202311L
@@ -530,6 +554,134 @@ pw_status pw_clip_rotations(const struct pw_clip *clip,
                             float time,
                             struct pw_quat *out,
                             size_t count);
+
+/**
+ * Number of rotation keys of `bone` (frames, for a clip loaded from BVH).
+ * Errors: `PW_NULL_POINTER`, `PW_INDEX_OUT_OF_RANGE`.
+ */
+pw_status pw_clip_key_count(const struct pw_clip *clip, size_t bone, size_t *out);
+
+/**
+ * Loads a BVH file: its joints as a new skeleton (End Sites kept for saving)
+ * and its motion as a new clip (one key per frame). Free both.
+ *
+ * Errors: `PW_NULL_POINTER`, `PW_INVALID_ARGUMENT` (path not UTF-8),
+ * `PW_IO_ERROR`, `PW_PARSE_ERROR` (the message names the file and line).
+ */
+pw_status pw_bvh_load_file(const char *path, struct pw_skeleton **skeleton, struct pw_clip **clip);
+
+/**
+ * Loads BVH text from `len` bytes at `data`; `name` (may be NULL) names it in messages.
+ *
+ * Errors: `PW_NULL_POINTER`, `PW_INVALID_ARGUMENT`, `PW_PARSE_ERROR`.
+ */
+pw_status pw_bvh_load_memory(const uint8_t *data,
+                             size_t len,
+                             const char *name,
+                             struct pw_skeleton **skeleton,
+                             struct pw_clip **clip);
+
+/**
+ * Saves `clip` on `skeleton` as BVH, baked at `rate` Hz from 0 to the clip's
+ * duration. A skeleton loaded from BVH keeps its End Sites.
+ *
+ * Errors: `PW_NULL_POINTER`, `PW_INVALID_ARGUMENT`, `PW_BONE_COUNT_MISMATCH`,
+ * `PW_INVALID_SAMPLE_RATE`, `PW_NON_FINITE`, `PW_TOO_LARGE`, `PW_IO_ERROR`.
+ */
+pw_status pw_bvh_save_clip(const char *path,
+                           const struct pw_skeleton *skeleton,
+                           const struct pw_clip *clip,
+                           float rate);
+
+/**
+ * Saves a warp read from `source` (a `pw_source`) as BVH, baked at `rate` Hz
+ * from `start` to `end` seconds, so it opens in Blender or any BVH viewer.
+ *
+ * Errors: as [`pw_bvh_save_clip`], and `PW_INVALID_WINDOW` for `end <= start`.
+ */
+pw_status pw_bvh_save_warping(const char *path,
+                              const struct pw_skeleton *skeleton,
+                              const struct pw_warping *warping,
+                              uint32_t source,
+                              float start,
+                              float end,
+                              float rate);
+
+/**
+ * Loads skin 0 of a `.gltf` (external or embedded buffers) or `.glb` file as
+ * a skeleton, and one animation as a clip: by `animation` name, or when
+ * `animation` is NULL by `index`. LINEAR keys are kept; STEP and CUBICSPLINE
+ * are resampled to LINEAR keys (see the Rust docs of `posewarp::io::gltf`).
+ *
+ * Errors: `PW_NULL_POINTER`, `PW_INVALID_ARGUMENT`, `PW_IO_ERROR`, `PW_PARSE_ERROR`,
+ * `PW_UNKNOWN_NAME`, `PW_INDEX_OUT_OF_RANGE` (animation index).
+ */
+pw_status pw_gltf_load_file(const char *path,
+                            const char *animation,
+                            size_t index,
+                            struct pw_skeleton **skeleton,
+                            struct pw_clip **clip);
+
+/**
+ * Loads glTF from `len` bytes at `data` (a `.glb`, or a `.gltf` whose
+ * buffers are embedded); `name` (may be NULL) names it in messages.
+ *
+ * Errors: as [`pw_gltf_load_file`]; an external buffer is `PW_PARSE_ERROR`.
+ */
+pw_status pw_gltf_load_memory(const uint8_t *data,
+                              size_t len,
+                              const char *name,
+                              const char *animation,
+                              size_t index,
+                              struct pw_skeleton **skeleton,
+                              struct pw_clip **clip);
+
+/**
+ * Number of animations in a glTF file. Errors: `PW_NULL_POINTER`,
+ * `PW_INVALID_ARGUMENT`, `PW_IO_ERROR`, `PW_PARSE_ERROR`.
+ */
+pw_status pw_gltf_animation_count(const char *path, size_t *out);
+
+/**
+ * The name of animation `index` of a glTF file (empty when unnamed), copied
+ * NUL-terminated into `buf` (truncated to `len - 1` bytes; `buf` may be NULL
+ * when `len` is 0); `needed` gets the name's full length in bytes.
+ *
+ * Errors: as [`pw_gltf_animation_count`], and `PW_INDEX_OUT_OF_RANGE`.
+ */
+pw_status pw_gltf_animation_name(const char *path,
+                                 size_t index,
+                                 char *buf,
+                                 size_t len,
+                                 size_t *needed);
+
+/**
+ * A pose made from `clip` at `time` (clamped to its keys): every bone's
+ * rotation, and translation where animated. Take a crouch from a frame of another clip.
+ *
+ * Errors: `PW_NULL_POINTER`, `PW_NON_FINITE`.
+ */
+pw_status pw_clip_pose_at(const struct pw_clip *clip, float time, struct pw_clip **out);
+
+/**
+ * The part of `clip` from `start` to `end` seconds as a new clip starting at 0
+ * (`end` past the duration is clamped).
+ *
+ * Errors: `PW_NULL_POINTER`, `PW_NON_FINITE`, `PW_INVALID_WINDOW`.
+ */
+pw_status pw_clip_range(const struct pw_clip *clip, float start, float end, struct pw_clip **out);
+
+/**
+ * `clip`, made on skeleton `from`, with its tracks reordered onto skeleton
+ * `to` by bone name, so a pose from one file can warp a walk from another.
+ *
+ * Errors: `PW_NULL_POINTER`, `PW_BONE_COUNT_MISMATCH` (`clip` is not on `from`),
+ * `PW_UNMATCHED_BONES` (the message lists the bones of `to` with no match).
+ */
+pw_status pw_clip_remap(const struct pw_clip *clip,
+                        const struct pw_skeleton *from,
+                        const struct pw_skeleton *to,
+                        struct pw_clip **out);
 
 /**
  * Samples `clip` over `window` (NULL: 15 Hz over 2.0 .. 6.0 s) and converts

@@ -15,6 +15,15 @@ target_compile_options(c_api PRIVATE ${POSEWARP_WARNINGS})
 target_link_libraries(c_api PRIVATE posewarp::posewarp)
 add_test(NAME c_api COMMAND c_api)
 
+# Loading, saving and bone mapping on Debian's assimp-testmodels.
+set(POSEWARP_MODELS_DIR "/usr/share/assimp/models" CACHE PATH "assimp-testmodels' folder")
+add_executable(c_io c/test_c_io.c)
+set_target_properties(c_io PROPERTIES C_STANDARD 11 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+target_compile_options(c_io PRIVATE ${POSEWARP_WARNINGS})
+target_link_libraries(c_io PRIVATE posewarp::posewarp)
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/c_io_scratch)
+add_test(NAME c_io COMMAND c_io ${POSEWARP_MODELS_DIR} ${CMAKE_CURRENT_BINARY_DIR}/c_io_scratch)
+
 add_executable(cpp_api cpp/test_cpp_api.cpp)
 set_target_properties(cpp_api PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
 target_compile_options(cpp_api PRIVATE ${POSEWARP_WARNINGS})

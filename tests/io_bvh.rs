@@ -179,7 +179,7 @@ fn cmu_files_match_assimps_reading() {
 #[test]
 fn export_round_trips_within_1e_4() {
     let b = bvh::load(bvh("01_01.bvh")).unwrap();
-    let short = b.clip.range(0.0, 3.0).unwrap();
+    let short = b.clip.range(1.0, 4.0).unwrap();
     let text = bvh::write(
         &b.skeleton,
         &short,

@@ -269,3 +269,24 @@ pub extern "C" fn pw_clip_rotations(
         Ok(())
     })
 }
+
+/// Number of rotation keys of `bone` (frames, for a clip loaded from BVH).
+/// Errors: `PW_NULL_POINTER`, `PW_INDEX_OUT_OF_RANGE`.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_clip_key_count(
+    clip: *const pw_clip,
+    bone: usize,
+    out: *mut usize,
+) -> pw_status {
+    guard("pw_clip_key_count", || {
+        let c = clip_ref(clip, "clip")?;
+        let out = out_ptr(out, "out")?;
+        let t = c.tracks().get(bone).ok_or(Error::IndexOutOfRange {
+            what: "bone",
+            index: bone,
+            len: c.bone_count(),
+        })?;
+        write_out(out, t.rotations.len());
+        Ok(())
+    })
+}

@@ -35,6 +35,8 @@ use crate::sample::SampleWindow;
 use crate::warp::{Schedule, WarpConfig};
 
 pub mod clip;
+#[cfg(feature = "io")]
+pub mod io;
 pub mod morph;
 pub mod skeleton;
 pub mod warping;

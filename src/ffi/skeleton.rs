@@ -9,20 +9,28 @@ use crate::skeleton::{ModelTransform, Skeleton};
 
 /// A bone hierarchy. Opaque; free with [`pw_skeleton_free`].
 pub struct pw_skeleton {
-    skeleton: Skeleton,
+    pub(crate) skeleton: Skeleton,
     c_names: Vec<CString>,
+    /// BVH End Sites of a loaded skeleton, written back when it is saved.
+    #[cfg(feature = "io")]
+    pub(crate) end_sites: Vec<crate::io::bvh::EndSite>,
 }
 
-fn wrap(skeleton: Skeleton) -> pw_skeleton {
+pub(crate) fn wrap(skeleton: Skeleton) -> pw_skeleton {
     let c_names = skeleton
         .names()
         .iter()
         .map(|n| CString::new(n.as_str()).expect("names were checked for NUL bytes"))
         .collect();
-    pw_skeleton { skeleton, c_names }
+    pw_skeleton {
+        skeleton,
+        c_names,
+        #[cfg(feature = "io")]
+        end_sites: Vec::new(),
+    }
 }
 
-fn skel_ref<'a>(p: *const pw_skeleton) -> FfiResult<&'a pw_skeleton> {
+pub(crate) fn skel_ref<'a>(p: *const pw_skeleton) -> FfiResult<&'a pw_skeleton> {
     handle(p, "skeleton")
 }
 

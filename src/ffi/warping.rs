@@ -15,7 +15,7 @@ fn warp_ref<'a>(p: *const pw_warping) -> FfiResult<&'a Warp> {
     handle(p, "warping").map(|w| &w.warp)
 }
 
-fn source(s: u32) -> FfiResult<Source> {
+pub(crate) fn source(s: u32) -> FfiResult<Source> {
     match s {
         0 => Ok(Source::Sampled),
         1 => Ok(Source::Warped),

@@ -1,0 +1,308 @@
+//! Loading and saving motion through the C ABI: BVH and glTF files or memory
+//! buffers, poses from frames, clip ranges, bone mapping.
+
+use std::ffi::c_char;
+use std::path::Path;
+
+use super::clip::{clip_ref, pw_clip};
+use super::skeleton::{pw_skeleton, skel_ref, wrap};
+use super::warping::pw_warping;
+use super::*;
+use crate::io::{bvh, gltf};
+use crate::mapping::BoneMap;
+
+fn write_pair(
+    skeleton: *mut *mut pw_skeleton,
+    clip: *mut *mut pw_clip,
+    s: pw_skeleton,
+    c: crate::clip::Clip,
+) {
+    write_out(skeleton, into_handle(s));
+    write_out(clip, into_handle(pw_clip { clip: c }));
+}
+
+fn from_bvh(b: bvh::Bvh, skeleton: *mut *mut pw_skeleton, clip: *mut *mut pw_clip) {
+    let mut s = wrap(b.skeleton);
+    s.end_sites = b.end_sites;
+    write_pair(skeleton, clip, s, b.clip);
+}
+
+fn name_or<'a>(name: *const c_char, default: &'a str) -> FfiResult<&'a str> {
+    if name.is_null() {
+        Ok(default)
+    } else {
+        c_str(name, "name")
+    }
+}
+
+fn animation_ref<'a>(name: *const c_char, index: usize) -> FfiResult<gltf::AnimationRef<'a>> {
+    Ok(if name.is_null() {
+        gltf::AnimationRef::Index(index)
+    } else {
+        gltf::AnimationRef::Name(c_str(name, "animation")?)
+    })
+}
+
+/// Loads a BVH file: its joints as a new skeleton (End Sites kept for saving)
+/// and its motion as a new clip (one key per frame). Free both.
+///
+/// Errors: `PW_NULL_POINTER`, `PW_INVALID_ARGUMENT` (path not UTF-8),
+/// `PW_IO_ERROR`, `PW_PARSE_ERROR` (the message names the file and line).
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_bvh_load_file(
+    path: *const c_char,
+    skeleton: *mut *mut pw_skeleton,
+    clip: *mut *mut pw_clip,
+) -> pw_status {
+    guard("pw_bvh_load_file", || {
+        let (s, c) = (out_ptr(skeleton, "skeleton")?, out_ptr(clip, "clip")?);
+        let path = c_str(path, "path")?;
+        from_bvh(bvh::load(path)?, s, c);
+        Ok(())
+    })
+}
+
+/// Loads BVH text from `len` bytes at `data`; `name` (may be NULL) names it in messages.
+///
+/// Errors: `PW_NULL_POINTER`, `PW_INVALID_ARGUMENT`, `PW_PARSE_ERROR`.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_bvh_load_memory(
+    data: *const u8,
+    len: usize,
+    name: *const c_char,
+    skeleton: *mut *mut pw_skeleton,
+    clip: *mut *mut pw_clip,
+) -> pw_status {
+    guard("pw_bvh_load_memory", || {
+        let (s, c) = (out_ptr(skeleton, "skeleton")?, out_ptr(clip, "clip")?);
+        let bytes = slice(data, len, "data")?;
+        from_bvh(bvh::parse(bytes, name_or(name, "memory")?)?, s, c);
+        Ok(())
+    })
+}
+
+/// Saves `clip` on `skeleton` as BVH, baked at `rate` Hz from 0 to the clip's
+/// duration. A skeleton loaded from BVH keeps its End Sites.
+///
+/// Errors: `PW_NULL_POINTER`, `PW_INVALID_ARGUMENT`, `PW_BONE_COUNT_MISMATCH`,
+/// `PW_INVALID_SAMPLE_RATE`, `PW_NON_FINITE`, `PW_TOO_LARGE`, `PW_IO_ERROR`.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_bvh_save_clip(
+    path: *const c_char,
+    skeleton: *const pw_skeleton,
+    clip: *const pw_clip,
+    rate: f32,
+) -> pw_status {
+    guard("pw_bvh_save_clip", || {
+        let path = c_str(path, "path")?;
+        let s = skel_ref(skeleton)?;
+        let c = clip_ref(clip, "clip")?;
+        bvh::save(
+            Path::new(path),
+            &s.skeleton,
+            c,
+            0.0,
+            c.duration(),
+            rate,
+            &s.end_sites,
+        )?;
+        Ok(())
+    })
+}
+
+/// Saves a warp read from `source` (a `pw_source`) as BVH, baked at `rate` Hz
+/// from `start` to `end` seconds, so it opens in Blender or any BVH viewer.
+///
+/// Errors: as [`pw_bvh_save_clip`], and `PW_INVALID_WINDOW` for `end <= start`.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_bvh_save_warping(
+    path: *const c_char,
+    skeleton: *const pw_skeleton,
+    warping: *const pw_warping,
+    source: u32,
+    start: f32,
+    end: f32,
+    rate: f32,
+) -> pw_status {
+    guard("pw_bvh_save_warping", || {
+        let path = c_str(path, "path")?;
+        let s = skel_ref(skeleton)?;
+        let w = &handle(warping, "warping")?.warp;
+        let source = super::warping::source(source)?;
+        let m = bvh::WarpMotion { warp: w, source };
+        bvh::save(
+            Path::new(path),
+            &s.skeleton,
+            &m,
+            start,
+            end,
+            rate,
+            &s.end_sites,
+        )?;
+        Ok(())
+    })
+}
+
+/// Loads skin 0 of a `.gltf` (external or embedded buffers) or `.glb` file as
+/// a skeleton, and one animation as a clip: by `animation` name, or when
+/// `animation` is NULL by `index`. LINEAR keys are kept; STEP and CUBICSPLINE
+/// are resampled to LINEAR keys (see the Rust docs of `posewarp::io::gltf`).
+///
+/// Errors: `PW_NULL_POINTER`, `PW_INVALID_ARGUMENT`, `PW_IO_ERROR`, `PW_PARSE_ERROR`,
+/// `PW_UNKNOWN_NAME`, `PW_INDEX_OUT_OF_RANGE` (animation index).
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_gltf_load_file(
+    path: *const c_char,
+    animation: *const c_char,
+    index: usize,
+    skeleton: *mut *mut pw_skeleton,
+    clip: *mut *mut pw_clip,
+) -> pw_status {
+    guard("pw_gltf_load_file", || {
+        let (s, c) = (out_ptr(skeleton, "skeleton")?, out_ptr(clip, "clip")?);
+        let path = c_str(path, "path")?;
+        let m = gltf::load(path, animation_ref(animation, index)?)?;
+        write_pair(s, c, wrap(m.skeleton), m.clip);
+        Ok(())
+    })
+}
+
+/// Loads glTF from `len` bytes at `data` (a `.glb`, or a `.gltf` whose
+/// buffers are embedded); `name` (may be NULL) names it in messages.
+///
+/// Errors: as [`pw_gltf_load_file`]; an external buffer is `PW_PARSE_ERROR`.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_gltf_load_memory(
+    data: *const u8,
+    len: usize,
+    name: *const c_char,
+    animation: *const c_char,
+    index: usize,
+    skeleton: *mut *mut pw_skeleton,
+    clip: *mut *mut pw_clip,
+) -> pw_status {
+    guard("pw_gltf_load_memory", || {
+        let (s, c) = (out_ptr(skeleton, "skeleton")?, out_ptr(clip, "clip")?);
+        let bytes = slice(data, len, "data")?;
+        let m = gltf::parse(
+            bytes,
+            name_or(name, "memory")?,
+            None,
+            animation_ref(animation, index)?,
+        )?;
+        write_pair(s, c, wrap(m.skeleton), m.clip);
+        Ok(())
+    })
+}
+
+/// Number of animations in a glTF file. Errors: `PW_NULL_POINTER`,
+/// `PW_INVALID_ARGUMENT`, `PW_IO_ERROR`, `PW_PARSE_ERROR`.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_gltf_animation_count(path: *const c_char, out: *mut usize) -> pw_status {
+    guard("pw_gltf_animation_count", || {
+        let out = out_ptr(out, "out")?;
+        let names = gltf::load_animation_names(c_str(path, "path")?)?;
+        write_out(out, names.len());
+        Ok(())
+    })
+}
+
+/// The name of animation `index` of a glTF file (empty when unnamed), copied
+/// NUL-terminated into `buf` (truncated to `len - 1` bytes; `buf` may be NULL
+/// when `len` is 0); `needed` gets the name's full length in bytes.
+///
+/// Errors: as [`pw_gltf_animation_count`], and `PW_INDEX_OUT_OF_RANGE`.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_gltf_animation_name(
+    path: *const c_char,
+    index: usize,
+    buf: *mut c_char,
+    len: usize,
+    needed: *mut usize,
+) -> pw_status {
+    guard("pw_gltf_animation_name", || {
+        let needed = out_ptr(needed, "needed")?;
+        let names = gltf::load_animation_names(c_str(path, "path")?)?;
+        let name = names.get(index).ok_or(Error::IndexOutOfRange {
+            what: "animation",
+            index,
+            len: names.len(),
+        })?;
+        if len > 0 {
+            let out = slice_mut(buf, len, "buf")?;
+            let n = name.len().min(len - 1);
+            for (o, b) in out.iter_mut().zip(name.as_bytes()[..n].iter()) {
+                *o = *b as c_char;
+            }
+            out[n] = 0;
+        }
+        write_out(needed, name.len());
+        Ok(())
+    })
+}
+
+/// A pose made from `clip` at `time` (clamped to its keys): every bone's
+/// rotation, and translation where animated. Take a crouch from a frame of another clip.
+///
+/// Errors: `PW_NULL_POINTER`, `PW_NON_FINITE`.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_clip_pose_at(
+    clip: *const pw_clip,
+    time: f32,
+    out: *mut *mut pw_clip,
+) -> pw_status {
+    guard("pw_clip_pose_at", || {
+        let out = out_ptr(out, "out")?;
+        let c = clip_ref(clip, "clip")?.pose_at(time)?;
+        write_out(out, into_handle(pw_clip { clip: c }));
+        Ok(())
+    })
+}
+
+/// The part of `clip` from `start` to `end` seconds as a new clip starting at 0
+/// (`end` past the duration is clamped).
+///
+/// Errors: `PW_NULL_POINTER`, `PW_NON_FINITE`, `PW_INVALID_WINDOW`.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_clip_range(
+    clip: *const pw_clip,
+    start: f32,
+    end: f32,
+    out: *mut *mut pw_clip,
+) -> pw_status {
+    guard("pw_clip_range", || {
+        let out = out_ptr(out, "out")?;
+        let c = clip_ref(clip, "clip")?.range(start, end)?;
+        write_out(out, into_handle(pw_clip { clip: c }));
+        Ok(())
+    })
+}
+
+/// `clip`, made on skeleton `from`, with its tracks reordered onto skeleton
+/// `to` by bone name, so a pose from one file can warp a walk from another.
+///
+/// Errors: `PW_NULL_POINTER`, `PW_BONE_COUNT_MISMATCH` (`clip` is not on `from`),
+/// `PW_UNMATCHED_BONES` (the message lists the bones of `to` with no match).
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_clip_remap(
+    clip: *const pw_clip,
+    from: *const pw_skeleton,
+    to: *const pw_skeleton,
+    out: *mut *mut pw_clip,
+) -> pw_status {
+    guard("pw_clip_remap", || {
+        let out = out_ptr(out, "out")?;
+        let c = clip_ref(clip, "clip")?;
+        let (f, t) = (&skel_ref(from)?.skeleton, &skel_ref(to)?.skeleton);
+        if c.bone_count() != f.bone_count() {
+            return Err(Error::BoneCountMismatch {
+                expected: f.bone_count(),
+                found: c.bone_count(),
+            }
+            .into());
+        }
+        let mapped = BoneMap::by_name(f, t)?.apply(c)?;
+        write_out(out, into_handle(pw_clip { clip: mapped }));
+        Ok(())
+    })
+}
