@@ -27,7 +27,7 @@ fn from_bvh(b: bvh::Bvh, skeleton: *mut *mut pw_skeleton, clip: *mut *mut pw_cli
     write_pair(skeleton, clip, s, b.clip);
 }
 
-fn name_or<'a>(name: *const c_char, default: &'a str) -> FfiResult<&'a str> {
+fn name_or(name: *const c_char, default: &str) -> FfiResult<&str> {
     if name.is_null() {
         Ok(default)
     } else {
