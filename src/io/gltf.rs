@@ -25,6 +25,7 @@ use base64::Engine as _;
 use glam::{Quat, Vec3};
 use gltf::animation::{Interpolation, Property};
 use gltf::buffer::Source as BufferSource;
+use gltf::json::validation::Checked;
 
 use crate::clip::{Clip, MAX_BONES, MAX_KEYS_PER_TRACK, PositionKey, RotationKey, Track};
 use crate::error::{Error, Result};
@@ -67,8 +68,49 @@ fn perr(file: &str, at: impl Into<String>, message: impl Into<String>) -> Error 
     }
 }
 
+/// Parses and validates the document. A GLB's header and chunk lengths are
+/// checked here first: the crate subtracts before it compares (gltf 1.4,
+/// `binary.rs`), which overflows on a declared length under 12.
+fn from_slice(data: &[u8], file: &str) -> Result<gltf::Gltf> {
+    if data.starts_with(b"glTF") {
+        let word = |at: usize| {
+            data.get(at..at + 4)
+                .map(|b| u32::from_le_bytes(b.try_into().unwrap()) as usize)
+        };
+        let total = word(8).ok_or_else(|| perr(file, "GLB header", "shorter than 12 bytes"))?;
+        if total < 20 || total > data.len() {
+            return Err(perr(
+                file,
+                "GLB header",
+                format!("declares {total} bytes; the data holds {}", data.len()),
+            ));
+        }
+        let json_len = word(12).ok_or_else(|| perr(file, "GLB JSON chunk", "missing"))?;
+        if json_len > total - 20 {
+            return Err(perr(
+                file,
+                "GLB JSON chunk",
+                format!("declares {json_len} bytes, past the end"),
+            ));
+        }
+        let bin_at = 20 + json_len;
+        if bin_at < total {
+            let bin_len =
+                word(bin_at).ok_or_else(|| perr(file, "GLB BIN chunk", "truncated header"))?;
+            if bin_at + 8 > total || bin_len > total - bin_at - 8 {
+                return Err(perr(
+                    file,
+                    "GLB BIN chunk",
+                    format!("declares {bin_len} bytes, past the end"),
+                ));
+            }
+        }
+    }
+    gltf::Gltf::from_slice(data).map_err(|e| perr(file, "document", e.to_string()))
+}
+
 fn open(data: &[u8], file: &str, base_dir: Option<&Path>) -> Result<Doc> {
-    let g = gltf::Gltf::from_slice(data).map_err(|e| perr(file, "document", e.to_string()))?;
+    let g = from_slice(data, file)?;
     let mut buffers = Vec::new();
     for b in g.document.buffers() {
         let at = format!("buffer {}", b.index());
@@ -128,6 +170,10 @@ impl Doc {
     /// Checks that every byte `accessor` reads lies inside its view and buffer.
     fn check(&self, a: &gltf::Accessor) -> Result<()> {
         let at = format!("accessor {}", a.index());
+        let j = &self.gltf.as_json().accessors[a.index()];
+        if !matches!(j.component_type, Checked::Valid(_)) || !matches!(j.type_, Checked::Valid(_)) {
+            return Err(perr(&self.file, &at, "unknown componentType or type"));
+        }
         if a.sparse().is_some() {
             return Err(perr(
                 &self.file,
@@ -148,6 +194,16 @@ impl Doc {
             ));
         }
         let stride = view.stride().unwrap_or(a.size());
+        if stride < a.size() {
+            return Err(perr(
+                &self.file,
+                &at,
+                format!(
+                    "byteStride {stride} is less than an element ({} bytes)",
+                    a.size()
+                ),
+            ));
+        }
         if a.count() > 0 {
             let need = (a.count() - 1)
                 .checked_mul(stride)
@@ -190,7 +246,7 @@ fn contained<T>(file: &str, f: impl FnOnce() -> Result<T>) -> Result<T> {
 /// Names of the file's animations, in order (`""` for unnamed ones).
 pub fn animation_names(data: &[u8], file: &str) -> Result<Vec<String>> {
     contained(file, || {
-        let g = gltf::Gltf::from_slice(data).map_err(|e| perr(file, "document", e.to_string()))?;
+        let g = from_slice(data, file)?;
         Ok(g.document
             .animations()
             .map(|a| a.name().unwrap_or("").to_string())
@@ -401,7 +457,21 @@ fn parse_inner(
         let Some(&bone) = bone_of.get(&node) else {
             continue;
         };
-        let prop = ch.target().property();
+        // Read the checked JSON value: the crate's `property()` unwraps it, and
+        // its validation lets an unknown path through.
+        let prop = match doc.gltf.as_json().animations[anim.index()].channels[ch.index()]
+            .target
+            .path
+        {
+            Checked::Valid(p) => p,
+            Checked::Invalid => {
+                return Err(perr(
+                    f,
+                    format!("animation {} channel {}", anim.index(), ch.index()),
+                    "unknown target path",
+                ));
+            }
+        };
         if !matches!(prop, Property::Rotation | Property::Translation) {
             continue;
         }
@@ -409,6 +479,36 @@ fn parse_inner(
         let at = format!("animation {} sampler {}", anim.index(), sampler.index());
         doc.check(&sampler.input())?;
         doc.check(&sampler.output())?;
+        // The reader reads whatever type the property implies: check the
+        // accessors really hold it (the crate only debug-asserts this).
+        use gltf::accessor::{DataType as T, Dimensions as D};
+        let (input, output) = (sampler.input(), sampler.output());
+        if (input.data_type(), input.dimensions()) != (T::F32, D::Scalar) {
+            return Err(perr(
+                f,
+                format!("accessor {}", input.index()),
+                "sampler input is not float SCALAR",
+            ));
+        }
+        let out_ok = match prop {
+            Property::Rotation => {
+                output.dimensions() == D::Vec4
+                    && (output.data_type() == T::F32
+                        || (output.normalized() && output.data_type() != T::U32))
+            }
+            _ => output.dimensions() == D::Vec3 && output.data_type() == T::F32,
+        };
+        if !out_ok {
+            return Err(perr(
+                f,
+                format!("accessor {}", output.index()),
+                format!(
+                    "{:?} {:?} is not a valid {prop:?} output",
+                    output.data_type(),
+                    output.dimensions()
+                ),
+            ));
+        }
         let reader = ch.reader(|b| doc.buffers.get(b.index()).map(|v| v.as_slice()));
         let times: Vec<f32> = reader
             .read_inputs()
@@ -440,7 +540,12 @@ fn parse_inner(
             }
             _ => continue,
         };
-        let interp = sampler.interpolation();
+        let interp = match doc.gltf.as_json().animations[anim.index()].samplers[sampler.index()]
+            .interpolation
+        {
+            Checked::Valid(i) => i,
+            Checked::Invalid => return Err(perr(f, &at, "unknown interpolation")),
+        };
         let per_key = if interp == Interpolation::CubicSpline {
             3
         } else {
