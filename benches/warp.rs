@@ -22,12 +22,7 @@ fn clip35() -> (Clip, Clip) {
             t
         })
         .collect();
-    let pose = Clip::pose(
-        &(0..35)
-            .map(|i| Quat::from_rotation_x(0.02 * i as f32))
-            .collect::<Vec<_>>(),
-    )
-    .unwrap();
+    let pose = Clip::pose(&(0..35).map(|i| Quat::from_rotation_x(0.02 * i as f32)).collect::<Vec<_>>()).unwrap();
     (Clip::new(tracks).unwrap(), pose)
 }
 
@@ -36,10 +31,7 @@ fn build(c: &mut Criterion) {
     let walk = builtin::walk();
     let stoop = builtin::clip("stoop").unwrap();
     let (walk35, pose35) = clip35();
-    for (name, w, p) in [
-        ("builtin_21_bones", &walk, &stoop),
-        ("clip_35_bones", &walk35, &pose35),
-    ] {
+    for (name, w, p) in [("builtin_21_bones", &walk, &stoop), ("clip_35_bones", &walk35, &pose35)] {
         g.throughput(Throughput::Elements(w.bone_count() as u64));
         g.bench_function(BenchmarkId::from_parameter(name), |b| {
             b.iter(|| Warp::new(black_box(w), black_box(p), WarpConfig::default()).unwrap())
@@ -51,12 +43,7 @@ fn build(c: &mut Criterion) {
 fn evaluate(c: &mut Criterion) {
     let mut g = c.benchmark_group("evaluate_all_bones");
     let walk = builtin::walk();
-    let warp = Warp::new(
-        &walk,
-        &builtin::clip("crouch").unwrap(),
-        WarpConfig::default(),
-    )
-    .unwrap();
+    let warp = Warp::new(&walk, &builtin::clip("crouch").unwrap(), WarpConfig::default()).unwrap();
     let mut out = vec![Quat::IDENTITY; warp.bone_count()];
     g.throughput(Throughput::Elements(warp.bone_count() as u64));
     for (name, src, t) in [
@@ -64,21 +51,13 @@ fn evaluate(c: &mut Criterion) {
         ("blended_ramp_t2.7", Source::Blended, 2.7),
         ("blended_walk_t7.3", Source::Blended, 7.3),
     ] {
-        g.bench_function(name, |b| {
-            b.iter(|| warp.rotations(src, black_box(t), &mut out).unwrap())
-        });
+        g.bench_function(name, |b| b.iter(|| warp.rotations(src, black_box(t), &mut out).unwrap()));
     }
     g.finish();
 
     let mut g = c.benchmark_group("crowd");
-    let poses: Vec<Clip> = builtin::POSE_NAMES
-        .iter()
-        .map(|n| builtin::clip(n).unwrap())
-        .collect();
-    let warps: Vec<Warp> = poses
-        .iter()
-        .map(|p| Warp::new(&walk, p, WarpConfig::default()).unwrap())
-        .collect();
+    let poses: Vec<Clip> = builtin::POSE_NAMES.iter().map(|n| builtin::clip(n).unwrap()).collect();
+    let warps: Vec<Warp> = poses.iter().map(|p| Warp::new(&walk, p, WarpConfig::default()).unwrap()).collect();
     let mut buf = vec![Quat::IDENTITY; 1000 * 21];
     g.throughput(Throughput::Elements(1000 * 21));
     g.bench_function("1000_characters_blended", |b| {
@@ -86,9 +65,7 @@ fn evaluate(c: &mut Criterion) {
             for (i, out) in buf.chunks_mut(21).enumerate() {
                 // each character at its own time through the schedule
                 let t = 2.0 + (i % 400) as f32 * 0.01;
-                warps[i % warps.len()]
-                    .rotations(Source::Blended, t, out)
-                    .unwrap();
+                warps[i % warps.len()].rotations(Source::Blended, t, out).unwrap();
             }
         })
     });

@@ -2,10 +2,7 @@
 fn main() {
     let walk = posewarp::builtin::walk();
     let pose = posewarp::builtin::clip("stoop").unwrap();
-    let n: usize = std::env::args()
-        .nth(1)
-        .and_then(|a| a.parse().ok())
-        .unwrap_or(200);
+    let n: usize = std::env::args().nth(1).and_then(|a| a.parse().ok()).unwrap_or(200);
     let mut acc = 0.0f32;
     for _ in 0..n {
         let w = posewarp::Warp::new(&walk, &pose, posewarp::WarpConfig::default()).unwrap();

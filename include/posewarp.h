@@ -58,16 +58,6 @@
 #define PW_MAX_BANK_SAMPLES 16777216
 
 /**
- * Most frames a BVH file may hold (the clip's per-track key limit).
- */
-#define MAX_FRAMES MAX_KEYS_PER_TRACK
-
-/**
- * CUBICSPLINE segments are resampled at this many points each.
- */
-#define CUBIC_STEPS 8
-
-/**
  * What a call did. Codes are never reused: new failures get new numbers.
  */
 enum pw_status
@@ -163,6 +153,14 @@ enum pw_status
    * message lists them.
    */
   PW_UNMATCHED_BONES = 20,
+  /**
+   * A window too short for what was asked (filtering needs 5 samples).
+   */
+  PW_WINDOW_TOO_SHORT = 21,
+  /**
+   * A gain set whose length is not the number of bands.
+   */
+  PW_GAIN_COUNT_MISMATCH = 22,
 };
 #ifndef __cplusplus
 #if __STDC_VERSION__ >= 202311L
@@ -192,6 +190,11 @@ enum pw_source
    * Walk -> warp -> walk by the schedule (`getBlendedWarpRotation`).
    */
   PW_SOURCE_BLENDED = 2,
+  /**
+   * The sampled walk's bands, scaled by the band gains and summed
+   * (`getPassBandRotation`; see `pw_warping_set_band_gains`).
+   */
+  PW_SOURCE_PASS_BAND = 3,
 };
 #ifndef __cplusplus
 #if __STDC_VERSION__ >= 202311L
@@ -253,6 +256,31 @@ enum pw_morph_role
 typedef enum pw_morph_role pw_morph_role;
 #else
 typedef uint32_t pw_morph_role;
+#endif // __STDC_VERSION__ >= 202311L
+#endif // __cplusplus
+
+/**
+ * Clean or legacy arithmetic (pass as `uint32_t`).
+ */
+enum pw_mode
+#if defined(__cplusplus) || __STDC_VERSION__ >= 202311L
+  : uint32_t
+#endif // defined(__cplusplus) || __STDC_VERSION__ >= 202311L
+ {
+  /**
+   * The clean behaviour (default).
+   */
+  PW_MODE_CLEAN = 0,
+  /**
+   * The thesis listing's behaviour where it differs.
+   */
+  PW_MODE_LEGACY = 1,
+};
+#ifndef __cplusplus
+#if __STDC_VERSION__ >= 202311L
+typedef enum pw_mode pw_mode;
+#else
+typedef uint32_t pw_mode;
 #endif // __STDC_VERSION__ >= 202311L
 #endif // __cplusplus
 
@@ -331,6 +359,15 @@ typedef struct pw_warp_config {
    * The blend schedule.
    */
   struct pw_schedule schedule;
+  /**
+   * A `pw_mode`: clean (0, default) or the original's arithmetic (1).
+   */
+  uint32_t mode;
+  /**
+   * Low-pass the warped signal before converting it back
+   * (`calculateResultLowPass`): 0 off, k > 0 low pass k, below the band count.
+   */
+  uint32_t smoothing;
 } pw_warp_config;
 
 /**
@@ -562,6 +599,22 @@ pw_status pw_clip_rotations(const struct pw_clip *clip,
 pw_status pw_clip_key_count(const struct pw_clip *clip, size_t bone, size_t *out);
 
 /**
+ * The motion equaliser on any clip: samples `clip` over `window` (NULL:
+ * the default window), filters it into bands, scales band k by `gains[k]`
+ * (`count` must be the band count), and bakes the sum into a new clip timed
+ * from 0. `mode` is a `pw_mode`.
+ *
+ * Errors: `PW_NULL_POINTER`, `PW_INVALID_ARGUMENT`, `PW_WINDOW_TOO_SHORT`,
+ * `PW_GAIN_COUNT_MISMATCH`, `PW_NON_FINITE`, and the window's errors.
+ */
+pw_status pw_clip_equalise(const struct pw_clip *clip,
+                           const struct pw_sample_window *window,
+                           const float *gains,
+                           size_t count,
+                           uint32_t mode,
+                           struct pw_clip **out);
+
+/**
  * Loads a BVH file: its joints as a new skeleton (End Sites kept for saving)
  * and its motion as a new clip (one key per frame). Free both.
  *
@@ -685,13 +738,15 @@ pw_status pw_clip_remap(const struct pw_clip *clip,
 
 /**
  * Samples `clip` over `window` (NULL: 15 Hz over 2.0 .. 6.0 s) and converts
- * the samples to continuous Euler signals.
+ * the samples to continuous Euler signals; `mode` (a `pw_mode`) picks the
+ * filter's arithmetic. Band gains start at 1.
  *
- * Errors: `PW_NULL_POINTER`, `PW_NON_FINITE`, `PW_INVALID_SAMPLE_RATE`,
- * `PW_INVALID_WINDOW`, `PW_TOO_LARGE`.
+ * Errors: `PW_NULL_POINTER`, `PW_INVALID_ARGUMENT` (mode), `PW_NON_FINITE`,
+ * `PW_INVALID_SAMPLE_RATE`, `PW_INVALID_WINDOW`, `PW_TOO_LARGE`.
  */
 pw_status pw_morph_data_new(const struct pw_clip *clip,
                             const struct pw_sample_window *window,
+                            uint32_t mode,
                             struct pw_morph_data **out);
 
 /**
@@ -743,6 +798,78 @@ pw_status pw_morph_data_rotation(const struct pw_morph_data *data,
                                  size_t bone,
                                  size_t sample,
                                  struct pw_quat *out);
+
+/**
+ * Number of frequency bands: n with 2^n <= samples < 2^(n+1) (5 for 61
+ * samples), 0 when the window is shorter than the filter's 5 taps.
+ * Errors: `PW_NULL_POINTER`.
+ */
+pw_status pw_morph_data_band_count(const struct pw_morph_data *data, size_t *out);
+
+/**
+ * Sets the band gains: `count` must be the band count; band 0 holds the
+ * highest frequencies, the last band the lowest low pass. Not to be called
+ * while other threads read this handle.
+ *
+ * Errors: `PW_NULL_POINTER`, `PW_WINDOW_TOO_SHORT`, `PW_GAIN_COUNT_MISMATCH`, `PW_NON_FINITE`.
+ */
+pw_status pw_morph_data_set_band_gains(struct pw_morph_data *data,
+                                       const float *gains,
+                                       size_t count);
+
+/**
+ * Rotation of `bone` at `time` from low pass `band` (`getLowPassRotation`; 0 is unfiltered).
+ *
+ * Errors: `PW_NULL_POINTER`, `PW_INDEX_OUT_OF_RANGE`, `PW_NON_FINITE`, `PW_WINDOW_TOO_SHORT`.
+ */
+pw_status pw_morph_data_low_pass_rotation(const struct pw_morph_data *data,
+                                          size_t bone,
+                                          size_t band,
+                                          float time,
+                                          struct pw_quat *out);
+
+/**
+ * Rotation of `bone` at `time` from the gained band sum (`getPassBandRotation`).
+ *
+ * Errors: `PW_NULL_POINTER`, `PW_INDEX_OUT_OF_RANGE`, `PW_NON_FINITE`, `PW_WINDOW_TOO_SHORT`.
+ */
+pw_status pw_morph_data_pass_band_rotation(const struct pw_morph_data *data,
+                                           size_t bone,
+                                           float time,
+                                           struct pw_quat *out);
+
+/**
+ * The Euler signal of band `band` of `bone`, `channel` into `out[0 .. sample count]`, for plots.
+ *
+ * Errors: `PW_NULL_POINTER`, `PW_INDEX_OUT_OF_RANGE`, `PW_INVALID_ARGUMENT`,
+ * `PW_BUFFER_TOO_SMALL`, `PW_WINDOW_TOO_SHORT`.
+ */
+pw_status pw_morph_data_band_signal(const struct pw_morph_data *data,
+                                    size_t band,
+                                    size_t bone,
+                                    uint32_t channel,
+                                    float *out,
+                                    size_t count);
+
+/**
+ * The Euler signal of low pass `band` of `bone`, `channel` (0 is the signal itself).
+ *
+ * Errors: as [`pw_morph_data_band_signal`].
+ */
+pw_status pw_morph_data_low_pass_signal(const struct pw_morph_data *data,
+                                        size_t band,
+                                        size_t bone,
+                                        uint32_t channel,
+                                        float *out,
+                                        size_t count);
+
+/**
+ * Bakes the gained band sum into a new clip timed from 0, one key per sample:
+ * an equalised variant to store and play. Free it with `pw_clip_free`.
+ *
+ * Errors: `PW_NULL_POINTER`, `PW_WINDOW_TOO_SHORT`.
+ */
+pw_status pw_morph_data_bake(const struct pw_morph_data *data, struct pw_clip **out);
 
 /**
  * The built-in stick-man's skeleton (21 bones, y up, facing +z).
@@ -918,6 +1045,31 @@ pw_status pw_warping_pose_euler(const struct pw_warping *warping,
 pw_status pw_warping_morph_data(const struct pw_warping *warping,
                                 uint32_t role,
                                 struct pw_morph_data **out);
+
+/**
+ * Number of frequency bands of the warp's sampled walk (5 for the default window).
+ * Errors: `PW_NULL_POINTER`.
+ */
+pw_status pw_warping_band_count(const struct pw_warping *warping, size_t *out);
+
+/**
+ * Sets the band gains that `PW_SOURCE_PASS_BAND` reads (one per band; band 0
+ * the highest frequencies). Not to be called while other threads read this warping.
+ *
+ * Errors: `PW_NULL_POINTER`, `PW_WINDOW_TOO_SHORT`, `PW_GAIN_COUNT_MISMATCH`, `PW_NON_FINITE`.
+ */
+pw_status pw_warping_set_band_gains(struct pw_warping *warping, const float *gains, size_t count);
+
+/**
+ * Rotation of `bone` at `time` from low pass `band` of the sampled walk (`getLowPassRotation`).
+ *
+ * Errors: `PW_NULL_POINTER`, `PW_INDEX_OUT_OF_RANGE`, `PW_NON_FINITE`, `PW_WINDOW_TOO_SHORT`.
+ */
+pw_status pw_warping_low_pass_rotation(const struct pw_warping *warping,
+                                       size_t bone,
+                                       size_t band,
+                                       float time,
+                                       struct pw_quat *out);
 
 #ifdef __cplusplus
 }  // extern "C"

@@ -43,13 +43,7 @@ pub struct Track {
 impl Track {
     /// A track holding one rotation and no translation: one bone of a pose.
     pub fn constant(rotation: Quat) -> Self {
-        Track {
-            rotations: vec![RotationKey {
-                time: 0.0,
-                rotation,
-            }],
-            positions: Vec::new(),
-        }
+        Track { rotations: vec![RotationKey { time: 0.0, rotation }], positions: Vec::new() }
     }
 }
 
@@ -88,11 +82,7 @@ pub fn loop_time(time: f32, length: f32) -> f32 {
     if length <= 0.0 {
         return 0.0;
     }
-    if (0.0..=length).contains(&time) {
-        time
-    } else {
-        time.rem_euclid(length)
-    }
+    if (0.0..=length).contains(&time) { time } else { time.rem_euclid(length) }
 }
 
 /// Index of the last key at or before `t`, and the blend factor to the next one.
@@ -102,28 +92,16 @@ pub fn loop_time(time: f32, length: f32) -> f32 {
 fn bracket<K>(keys: &[K], time_of: impl Fn(&K) -> f32, t: f32) -> Bracket {
     let last = keys.len() - 1;
     if t <= time_of(&keys[0]) {
-        return Bracket {
-            lo: 0,
-            hi: 0,
-            f: 0.0,
-        };
+        return Bracket { lo: 0, hi: 0, f: 0.0 };
     }
     if t >= time_of(&keys[last]) {
-        return Bracket {
-            lo: last,
-            hi: last,
-            f: 0.0,
-        };
+        return Bracket { lo: last, hi: last, f: 0.0 };
     }
     // First key strictly after t; it exists and is not key 0.
     let hi = keys.partition_point(|k| time_of(k) <= t);
     let lo = hi - 1;
     let (t0, t1) = (time_of(&keys[lo]), time_of(&keys[hi]));
-    Bracket {
-        lo,
-        hi,
-        f: (t - t0) / (t1 - t0),
-    }
+    Bracket { lo, hi, f: (t - t0) / (t1 - t0) }
 }
 
 impl Clip {
@@ -138,24 +116,17 @@ impl Clip {
             return Err(Error::NoBones);
         }
         if tracks.len() > MAX_BONES {
-            return Err(Error::TooLarge {
-                what: format!("{} bones (at most {MAX_BONES})", tracks.len()),
-            });
+            return Err(Error::TooLarge { what: format!("{} bones (at most {MAX_BONES})", tracks.len()) });
         }
         let mut duration = 0.0f32;
         for (bone, track) in tracks.iter_mut().enumerate() {
             if track.rotations.is_empty() {
                 return Err(Error::EmptyTrack { bone });
             }
-            for (n, kind) in [
-                (track.rotations.len(), "rotation"),
-                (track.positions.len(), "position"),
-            ] {
+            for (n, kind) in [(track.rotations.len(), "rotation"), (track.positions.len(), "position")] {
                 if n > MAX_KEYS_PER_TRACK {
                     return Err(Error::TooLarge {
-                        what: format!(
-                            "bone {bone} has {n} {kind} keys (at most {MAX_KEYS_PER_TRACK})"
-                        ),
+                        what: format!("bone {bone} has {n} {kind} keys (at most {MAX_KEYS_PER_TRACK})"),
                     });
                 }
             }
@@ -164,9 +135,7 @@ impl Clip {
             for (key, k) in track.rotations.iter_mut().enumerate() {
                 let q = k.rotation;
                 if !q.is_finite() {
-                    return Err(Error::NonFinite {
-                        what: format!("bone {bone} rotation key {key}"),
-                    });
+                    return Err(Error::NonFinite { what: format!("bone {bone} rotation key {key}") });
                 }
                 let len2 = q.length_squared();
                 if len2 < 1e-12 {
@@ -176,25 +145,18 @@ impl Clip {
             }
             for (key, k) in track.positions.iter().enumerate() {
                 if !k.position.is_finite() {
-                    return Err(Error::NonFinite {
-                        what: format!("bone {bone} position key {key}"),
-                    });
+                    return Err(Error::NonFinite { what: format!("bone {bone} position key {key}") });
                 }
             }
             duration = duration.max(track.rotations.last().map_or(0.0, |k| k.time));
             duration = duration.max(track.positions.last().map_or(0.0, |k| k.time));
         }
         let first: Vec<f32> = tracks[0].rotations.iter().map(|k| k.time).collect();
-        let shared = tracks.iter().all(|t| {
-            t.rotations.len() == first.len()
-                && t.rotations.iter().zip(&first).all(|(k, &f)| k.time == f)
-        });
+        let shared = tracks
+            .iter()
+            .all(|t| t.rotations.len() == first.len() && t.rotations.iter().zip(&first).all(|(k, &f)| k.time == f));
         let shared_times = shared.then_some(first);
-        Ok(Clip {
-            tracks,
-            duration,
-            shared_times,
-        })
+        Ok(Clip { tracks, duration, shared_times })
     }
 
     /// A pose: one rotation per bone, no translation keys, duration 0.
@@ -211,18 +173,10 @@ impl Clip {
             .tracks
             .iter()
             .map(|t| Track {
-                rotations: vec![RotationKey {
-                    time: 0.0,
-                    rotation: self.rotation_unchecked(t, time),
-                }],
+                rotations: vec![RotationKey { time: 0.0, rotation: self.rotation_unchecked(t, time) }],
                 positions: self
                     .position_unchecked(t, time)
-                    .map(|position| {
-                        vec![PositionKey {
-                            time: 0.0,
-                            position,
-                        }]
-                    })
+                    .map(|position| vec![PositionKey { time: 0.0, position }])
                     .unwrap_or_default(),
             })
             .collect();
@@ -243,50 +197,29 @@ impl Clip {
             .tracks
             .iter()
             .map(|t| {
-                let mut rotations = vec![RotationKey {
-                    time: 0.0,
-                    rotation: self.rotation_unchecked(t, start),
-                }];
+                let mut rotations = vec![RotationKey { time: 0.0, rotation: self.rotation_unchecked(t, start) }];
                 rotations.extend(
                     t.rotations
                         .iter()
                         .filter(|k| k.time > start && k.time < end)
-                        .map(|k| RotationKey {
-                            time: k.time - start,
-                            ..*k
-                        }),
+                        .map(|k| RotationKey { time: k.time - start, ..*k }),
                 );
-                rotations.push(RotationKey {
-                    time: end - start,
-                    rotation: self.rotation_unchecked(t, end),
-                });
+                rotations.push(RotationKey { time: end - start, rotation: self.rotation_unchecked(t, end) });
                 let positions = if t.positions.is_empty() {
                     Vec::new()
                 } else {
                     let at = |x| self.position_unchecked(t, x).unwrap_or_default();
-                    let mut p = vec![PositionKey {
-                        time: 0.0,
-                        position: at(start),
-                    }];
+                    let mut p = vec![PositionKey { time: 0.0, position: at(start) }];
                     p.extend(
                         t.positions
                             .iter()
                             .filter(|k| k.time > start && k.time < end)
-                            .map(|k| PositionKey {
-                                time: k.time - start,
-                                ..*k
-                            }),
+                            .map(|k| PositionKey { time: k.time - start, ..*k }),
                     );
-                    p.push(PositionKey {
-                        time: end - start,
-                        position: at(end),
-                    });
+                    p.push(PositionKey { time: end - start, position: at(end) });
                     p
                 };
-                Track {
-                    rotations,
-                    positions,
-                }
+                Track { rotations, positions }
             })
             .collect();
         Clip::new(tracks)
@@ -309,17 +242,11 @@ impl Clip {
 
     /// Whether `bone` has translation keys.
     pub fn has_positions(&self, bone: usize) -> bool {
-        self.tracks
-            .get(bone)
-            .is_some_and(|t| !t.positions.is_empty())
+        self.tracks.get(bone).is_some_and(|t| !t.positions.is_empty())
     }
 
     fn track(&self, bone: usize) -> Result<&Track> {
-        self.tracks.get(bone).ok_or(Error::IndexOutOfRange {
-            what: "bone",
-            index: bone,
-            len: self.tracks.len(),
-        })
+        self.tracks.get(bone).ok_or(Error::IndexOutOfRange { what: "bone", index: bone, len: self.tracks.len() })
     }
 
     /// Rotation of `bone` at `time`, clamped to the keys (no looping).
@@ -376,20 +303,14 @@ impl Clip {
     /// their key times; `None` otherwise.
     #[inline]
     pub(crate) fn shared_bracket(&self, t: f32) -> Option<Bracket> {
-        self.shared_times
-            .as_deref()
-            .map(|ts| bracket(ts, |&x| x, t))
+        self.shared_times.as_deref().map(|ts| bracket(ts, |&x| x, t))
     }
 
     /// Rotation of `bone` at a bracket from [`Clip::shared_bracket`].
     #[inline]
     pub(crate) fn rotation_bracketed(&self, bone: usize, br: Bracket) -> Quat {
         let keys = &self.tracks[bone].rotations;
-        if br.lo == br.hi {
-            keys[br.lo].rotation
-        } else {
-            quat_lerp(keys[br.lo].rotation, keys[br.hi].rotation, br.f)
-        }
+        if br.lo == br.hi { keys[br.lo].rotation } else { quat_lerp(keys[br.lo].rotation, keys[br.hi].rotation, br.f) }
     }
 
     /// `time` looped into the clip's range.
@@ -414,11 +335,7 @@ impl Clip {
         if lo == hi {
             track.rotations[lo].rotation
         } else {
-            quat_lerp(
-                track.rotations[lo].rotation,
-                track.rotations[hi].rotation,
-                f,
-            )
+            quat_lerp(track.rotations[lo].rotation, track.rotations[hi].rotation, f)
         }
     }
 
@@ -428,29 +345,19 @@ impl Clip {
             return None;
         }
         let Bracket { lo, hi, f } = bracket(&track.positions, |k| k.time, t);
-        Some(
-            track.positions[lo]
-                .position
-                .lerp(track.positions[hi].position, f),
-        )
+        Some(track.positions[lo].position.lerp(track.positions[hi].position, f))
     }
 }
 
 pub(crate) fn check_buffer(needed: usize, provided: usize) -> Result<()> {
-    if provided < needed {
-        Err(Error::BufferTooSmall { needed, provided })
-    } else {
-        Ok(())
-    }
+    if provided < needed { Err(Error::BufferTooSmall { needed, provided }) } else { Ok(()) }
 }
 
 fn check_times(bone: usize, kind: &str, times: impl Iterator<Item = f32>) -> Result<()> {
     let mut prev = f32::NEG_INFINITY;
     for (key, t) in times.enumerate() {
         if !t.is_finite() {
-            return Err(Error::NonFinite {
-                what: format!("bone {bone} {kind} key {key} time"),
-            });
+            return Err(Error::NonFinite { what: format!("bone {bone} {kind} key {key} time") });
         }
         if t < 0.0 {
             return Err(Error::NegativeKeyTime { bone, key, time: t });

@@ -116,6 +116,20 @@ pub enum Error {
         /// The operating system's message.
         message: String,
     },
+    /// A window with too few samples for what was asked (filtering needs 5).
+    TooShort {
+        /// Samples in the window.
+        samples: usize,
+        /// Samples needed.
+        needed: usize,
+    },
+    /// A gain set whose length is not the number of bands.
+    GainCount {
+        /// The number of bands.
+        expected: usize,
+        /// The number of gains given.
+        found: usize,
+    },
     /// Bones of one skeleton that have no bone of the same name in the other.
     UnmatchedBones {
         /// The bones with no match, by name.
@@ -128,42 +142,32 @@ impl fmt::Display for Error {
         match self {
             Error::NoBones => write!(f, "no bones: a clip or skeleton needs at least one"),
             Error::EmptyTrack { bone } => write!(f, "bone {bone} has no rotation keys"),
-            Error::UnsortedKeys { bone, key } => write!(
-                f,
-                "bone {bone}: key {key} is not strictly after key {} (times must increase)",
-                key - 1
-            ),
+            Error::UnsortedKeys { bone, key } => {
+                write!(f, "bone {bone}: key {key} is not strictly after key {} (times must increase)", key - 1)
+            }
             Error::NegativeKeyTime { bone, key, time } => {
-                write!(
-                    f,
-                    "bone {bone}: key {key} has negative time {time} (clips start at 0)"
-                )
+                write!(f, "bone {bone}: key {key} has negative time {time} (clips start at 0)")
             }
             Error::NonFinite { what } => write!(f, "{what} is NaN or infinite"),
-            Error::ZeroQuaternion { bone, key } => write!(
-                f,
-                "bone {bone} rotation key {key} is a zero quaternion (no rotation can be made of it)"
-            ),
+            Error::ZeroQuaternion { bone, key } => {
+                write!(f, "bone {bone} rotation key {key} is a zero quaternion (no rotation can be made of it)")
+            }
             Error::BoneCountMismatch { expected, found } => {
                 write!(f, "bone counts differ: {expected} against {found}")
             }
-            Error::InvalidSampleRate { rate } => write!(
-                f,
-                "sample rate {rate} Hz is outside (0, {}] Hz",
-                crate::sample::MAX_SAMPLE_RATE
-            ),
-            Error::InvalidWindow { start, end } => write!(
-                f,
-                "window [{start}, {end}] s is invalid: it must start at or after 0 and end after it starts"
-            ),
+            Error::InvalidSampleRate { rate } => {
+                write!(f, "sample rate {rate} Hz is outside (0, {}] Hz", crate::sample::MAX_SAMPLE_RATE)
+            }
+            Error::InvalidWindow { start, end } => {
+                write!(f, "window [{start}, {end}] s is invalid: it must start at or after 0 and end after it starts")
+            }
             Error::InvalidSchedule { reason } => write!(f, "invalid blend schedule: {reason}"),
             Error::IndexOutOfRange { what, index, len } => {
                 write!(f, "{what} index {index} is out of range (there are {len})")
             }
-            Error::BufferTooSmall { needed, provided } => write!(
-                f,
-                "output buffer holds {provided} elements but {needed} are needed"
-            ),
+            Error::BufferTooSmall { needed, provided } => {
+                write!(f, "output buffer holds {provided} elements but {needed} are needed")
+            }
             Error::TooLarge { what } => write!(f, "too large: {what}"),
             Error::InvalidHierarchy { bone, reason } => {
                 write!(f, "bone {bone} has an invalid parent: {reason}")
@@ -171,6 +175,13 @@ impl fmt::Display for Error {
             Error::UnknownName { name } => write!(f, "unknown name {name:?}"),
             Error::Parse { file, at, message } => write!(f, "{file}: {at}: {message}"),
             Error::Io { file, message } => write!(f, "{file}: {message}"),
+            Error::TooShort { samples, needed } => write!(
+                f,
+                "the window has {samples} samples; filtering needs at least {needed} (a longer window or a higher rate)"
+            ),
+            Error::GainCount { expected, found } => {
+                write!(f, "{found} gains given for {expected} bands")
+            }
             Error::UnmatchedBones { names } => write!(
                 f,
                 "{} bone(s) have no bone of the same name in the other skeleton: {}",
@@ -188,9 +199,5 @@ pub type Result<T> = std::result::Result<T, Error>;
 
 /// Checks that `value` is finite, naming it in the error otherwise.
 pub(crate) fn finite(value: f32, what: impl FnOnce() -> String) -> Result<f32> {
-    if value.is_finite() {
-        Ok(value)
-    } else {
-        Err(Error::NonFinite { what: what() })
-    }
+    if value.is_finite() { Ok(value) } else { Err(Error::NonFinite { what: what() }) }
 }

@@ -43,11 +43,7 @@ impl Channel {
 
     /// The channel with storage index `i` (0 pitch, 1 heading, 2 bank).
     pub fn from_index(i: usize) -> Result<Channel> {
-        Channel::ALL.get(i).copied().ok_or(Error::IndexOutOfRange {
-            what: "channel",
-            index: i,
-            len: 3,
-        })
+        Channel::ALL.get(i).copied().ok_or(Error::IndexOutOfRange { what: "channel", index: i, len: 3 })
     }
 }
 
@@ -57,11 +53,7 @@ const GIMBAL_LIMIT: f64 = 1.0 - 1e-12;
 impl Euler {
     /// Builds an Euler triple.
     pub const fn new(heading: f32, pitch: f32, bank: f32) -> Self {
-        Euler {
-            pitch,
-            heading,
-            bank,
-        }
+        Euler { pitch, heading, bank }
     }
 
     /// The value of one channel.
@@ -76,11 +68,7 @@ impl Euler {
     /// The other triple for the same rotation: `(h + pi, pi - p, b + pi)`.
     pub fn alternate(&self) -> Euler {
         let pi = PI as f32;
-        Euler {
-            pitch: pi - self.pitch,
-            heading: self.heading + pi,
-            bank: self.bank + pi,
-        }
+        Euler { pitch: pi - self.pitch, heading: self.heading + pi, bank: self.bank + pi }
     }
 
     /// The triple for the same rotation nearest `reference` (sum of absolute
@@ -97,11 +85,7 @@ impl Euler {
             return a;
         }
         let b = unwrap_toward(self.alternate(), reference);
-        if distance(a, reference) <= distance(b, reference) {
-            a
-        } else {
-            b
-        }
+        if distance(a, reference) <= distance(b, reference) { a } else { b }
     }
 }
 
@@ -175,11 +159,7 @@ fn to_euler_f64(q: Quat) -> Euler {
     if sp.abs() > GIMBAL_LIMIT {
         let pitch = FRAC_PI_2.copysign(sp);
         let heading = (-x * z + w * y).atan2(0.5 - y * y - z * z);
-        Euler {
-            pitch: pitch as f32,
-            heading: heading as f32,
-            bank: 0.0,
-        }
+        Euler { pitch: pitch as f32, heading: heading as f32, bank: 0.0 }
     } else {
         Euler {
             pitch: sp.asin() as f32,
@@ -222,12 +202,7 @@ impl Signals {
                 prev = e;
             }
         }
-        Signals {
-            window: bank.window(),
-            bones,
-            samples,
-            data,
-        }
+        Signals { window: bank.window(), bones, samples, data }
     }
 
     /// Signals with the same shape as `self`, every value transformed by `f(bone, channel, value)`.
@@ -242,6 +217,17 @@ impl Signals {
             }
         }
         out
+    }
+
+    /// All values, `(bone * 3 + channel) * samples + sample`.
+    pub fn raw(&self) -> &[f32] {
+        &self.data
+    }
+
+    /// Signals of the same shape holding `data` (same layout as [`Signals::raw`]).
+    pub(crate) fn with_raw(&self, data: Vec<f32>) -> Signals {
+        debug_assert_eq!(data.len(), self.data.len());
+        Signals { window: self.window, bones: self.bones, samples: self.samples, data }
     }
 
     /// The window the signals were sampled over.
@@ -268,11 +254,7 @@ impl Signals {
     /// One channel of one bone, with the bone checked.
     pub fn try_channel(&self, bone: usize, c: Channel) -> Result<&[f32]> {
         if bone >= self.bones {
-            return Err(Error::IndexOutOfRange {
-                what: "bone",
-                index: bone,
-                len: self.bones,
-            });
+            return Err(Error::IndexOutOfRange { what: "bone", index: bone, len: self.bones });
         }
         Ok(self.channel(bone, c))
     }
@@ -280,11 +262,7 @@ impl Signals {
     /// The Euler triple of `bone` at sample `s`.
     pub fn euler(&self, bone: usize, s: usize) -> Euler {
         let at = |c: Channel| self.data[(bone * 3 + c as usize) * self.samples + s];
-        Euler {
-            pitch: at(Channel::Pitch),
-            heading: at(Channel::Heading),
-            bank: at(Channel::Bank),
-        }
+        Euler { pitch: at(Channel::Pitch), heading: at(Channel::Heading), bank: at(Channel::Bank) }
     }
 
     /// Mean of each channel of `bone` over the window.
@@ -293,38 +271,28 @@ impl Signals {
             let v = self.channel(bone, c);
             (v.iter().map(|&x| x as f64).sum::<f64>() / v.len() as f64) as f32
         };
-        Euler {
-            pitch: mean(Channel::Pitch),
-            heading: mean(Channel::Heading),
-            bank: mean(Channel::Bank),
-        }
+        Euler { pitch: mean(Channel::Pitch), heading: mean(Channel::Heading), bank: mean(Channel::Bank) }
     }
 
     /// Back to quaternions (`fillNonFilteredTimeWarpQDisplayArray`): each
-    /// sample's rotation is negated where needed so neighbours satisfy `dot >= 0`.
+    /// sample's rotation is negated where needed so neighbours satisfy `dot >= 0`
+    /// (with `legacy_flips`, where `dot < 1`, as the listing's `fillQSignalArray`).
     /// Positions are taken from `positions_from`, which must be on the same grid.
-    pub fn to_bank(&self, positions_from: &SampleBank) -> SampleBank {
+    pub fn to_bank(&self, positions_from: &SampleBank, legacy_flips: bool) -> SampleBank {
+        let limit = if legacy_flips { 1.0 } else { 0.0 };
         let mut rotations = Vec::with_capacity(self.bones * self.samples);
         for bone in 0..self.bones {
             let mut prev = Quat::IDENTITY;
             for s in 0..self.samples {
                 let mut q = to_quat(self.euler(bone, s));
-                if s > 0 && q.dot(prev) < 0.0 {
+                if s > 0 && q.dot(prev) < limit {
                     q = -q;
                 }
                 rotations.push(q);
                 prev = q;
             }
         }
-        let has = (0..self.bones)
-            .map(|b| positions_from.has_positions(b))
-            .collect();
-        SampleBank::from_parts(
-            self.window,
-            self.bones,
-            rotations,
-            positions_from.positions().to_vec(),
-            has,
-        )
+        let has = (0..self.bones).map(|b| positions_from.has_positions(b)).collect();
+        SampleBank::from_parts(self.window, self.bones, rotations, positions_from.positions().to_vec(), has)
     }
 }

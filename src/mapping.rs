@@ -30,12 +30,7 @@ impl BoneMap {
         if !missing.is_empty() {
             return Err(Error::UnmatchedBones { names: missing });
         }
-        let unused = from
-            .names()
-            .iter()
-            .filter(|n| to.find(n).is_none())
-            .cloned()
-            .collect();
+        let unused = from.names().iter().filter(|n| to.find(n).is_none()).cloned().collect();
         Ok(BoneMap { source_of, unused })
     }
 
@@ -43,17 +38,8 @@ impl BoneMap {
     pub fn apply(&self, clip: &Clip) -> Result<Clip> {
         let n = clip.bone_count();
         if let Some(&bad) = self.source_of.iter().find(|&&i| i >= n) {
-            return Err(Error::IndexOutOfRange {
-                what: "bone",
-                index: bad,
-                len: n,
-            });
+            return Err(Error::IndexOutOfRange { what: "bone", index: bad, len: n });
         }
-        Clip::new(
-            self.source_of
-                .iter()
-                .map(|&i| clip.tracks()[i].clone())
-                .collect(),
-        )
+        Clip::new(self.source_of.iter().map(|&i| clip.tracks()[i].clone()).collect())
     }
 }

@@ -1,33 +1,67 @@
-//! The `CMorphData` role: a clip sampled over a window, with its Euler signals.
+//! The `CMorphData` role: a clip sampled over a window, with its Euler
+//! signals and, on demand, their filter bank (thesis 6.2, 6.4).
 
-use crate::clip::Clip;
-use crate::error::Result;
-use crate::euler::Signals;
+use std::sync::OnceLock;
+
+use glam::Quat;
+
+use crate::clip::{Clip, PositionKey, RotationKey, Track};
+use crate::error::{Error, Result};
+use crate::euler::{Channel, Signals};
+use crate::filter::{FilterBank, MIN_FILTER_SAMPLES, band_count, check_gains};
+use crate::mode::Mode;
 use crate::sample::{SampleBank, SampleWindow};
 
-/// A sampled bank and the continuous Euler signals of its rotations.
+/// The filtered views of a morph data, made the first time one is asked for.
+#[derive(Debug, Clone, PartialEq)]
+struct Filtered {
+    bank: FilterBank,
+    /// The gained band sum as rotations (`fillQDisplayArray`).
+    sum: SampleBank,
+    sum_signals: Signals,
+    /// Each low pass as rotations (`fillQSignalArray`).
+    low: Vec<SampleBank>,
+}
+
+/// A sampled bank, its continuous Euler signals, and band gains.
 ///
 /// The bank is what rotations are read from; the signals are what the warp
-/// shifts (and, later, filters and time warps) and what tools plot.
+/// shifts, filters and time warps, and what tools plot. The filter bank is
+/// built lazily and safely from many threads; [`MorphData::set_gains`] needs
+/// `&mut` and resets it.
 #[derive(Debug, Clone, PartialEq)]
 pub struct MorphData {
     bank: SampleBank,
     signals: Signals,
+    mode: Mode,
+    gains: Vec<f32>,
+    filtered: OnceLock<Filtered>,
 }
 
 impl MorphData {
     /// Samples `clip` over `window` and converts the samples to signals
     /// (`CMorphData::initA`, `SampleAnimation`, `convertAnimToEulers`).
     pub fn from_clip(clip: &Clip, window: SampleWindow) -> Result<Self> {
-        let bank = SampleBank::sample(clip, window)?;
-        let signals = Signals::from_bank(&bank);
-        Ok(MorphData { bank, signals })
+        Self::from_clip_with(clip, window, Mode::Clean)
     }
 
-    /// Pairs signals with the bank they were converted to.
-    pub(crate) fn from_signals(signals: Signals, positions_from: &SampleBank) -> Self {
-        let bank = signals.to_bank(positions_from);
-        MorphData { bank, signals }
+    /// As [`MorphData::from_clip`], with the arithmetic of `mode` for filtering.
+    pub fn from_clip_with(clip: &Clip, window: SampleWindow, mode: Mode) -> Result<Self> {
+        let bank = SampleBank::sample(clip, window)?;
+        let signals = Signals::from_bank(&bank);
+        Ok(Self::new(bank, signals, mode))
+    }
+
+    fn new(bank: SampleBank, signals: Signals, mode: Mode) -> Self {
+        let n = bank.sample_count();
+        let bands = if n >= MIN_FILTER_SAMPLES { band_count(n) } else { 0 };
+        MorphData { bank, signals, mode, gains: vec![1.0; bands], filtered: OnceLock::new() }
+    }
+
+    /// Pairs signals with the bank they convert to, positions from `positions_from`.
+    pub(crate) fn from_signals(signals: Signals, positions_from: &SampleBank, mode: Mode) -> Self {
+        let bank = signals.to_bank(positions_from, mode.legacy_sign_flips());
+        Self::new(bank, signals, mode)
     }
 
     /// The sampled rotations and positions.
@@ -54,4 +88,136 @@ impl MorphData {
     pub fn window(&self) -> SampleWindow {
         self.bank.window()
     }
+
+    /// Number of frequency bands (0 when the window is too short to filter).
+    pub fn band_count(&self) -> usize {
+        self.gains.len()
+    }
+
+    /// The band gains (all 1 by default).
+    pub fn gains(&self) -> &[f32] {
+        &self.gains
+    }
+
+    /// Sets the band gains: one finite value per band, band 0 the highest frequencies.
+    pub fn set_gains(&mut self, gains: &[f32]) -> Result<()> {
+        self.too_short()?;
+        check_gains(gains, self.band_count())?;
+        self.gains = gains.to_vec();
+        self.filtered = OnceLock::new();
+        Ok(())
+    }
+
+    fn too_short(&self) -> Result<()> {
+        if self.sample_count() < MIN_FILTER_SAMPLES {
+            Err(Error::TooShort { samples: self.sample_count(), needed: MIN_FILTER_SAMPLES })
+        } else {
+            Ok(())
+        }
+    }
+
+    fn filtered(&self) -> Result<&Filtered> {
+        if let Some(f) = self.filtered.get() {
+            return Ok(f);
+        }
+        self.too_short()?;
+        let bank = FilterBank::new(&self.signals, self.mode.edges())?;
+        let flips = self.mode.legacy_sign_flips();
+        let sum_signals = bank.sum(&self.gains)?;
+        let sum = sum_signals.to_bank(&self.bank, flips);
+        let low = (0..bank.band_count())
+            .map(|k| bank.low_pass_signals(k).map(|s| s.to_bank(&self.bank, flips)))
+            .collect::<Result<Vec<_>>>()?;
+        // Another thread may have got there first; both results are equal.
+        let _ = self.filtered.set(Filtered { bank, sum, sum_signals, low });
+        Ok(self.filtered.get().expect("just set"))
+    }
+
+    /// The filter bank of the signals (built on first use).
+    pub fn filter_bank(&self) -> Result<&FilterBank> {
+        self.filtered().map(|f| &f.bank)
+    }
+
+    /// The gained band sum as signals.
+    pub fn pass_band_signals(&self) -> Result<&Signals> {
+        self.filtered().map(|f| &f.sum_signals)
+    }
+
+    fn check_bone(&self, bone: usize) -> Result<()> {
+        if bone < self.bone_count() {
+            Ok(())
+        } else {
+            Err(Error::IndexOutOfRange { what: "bone", index: bone, len: self.bone_count() })
+        }
+    }
+
+    /// Rotation of `bone` at `time` from low pass `k` (`getLowPassRotation`;
+    /// 0 is the unfiltered signal), clamped to the window.
+    pub fn low_pass_rotation(&self, bone: usize, k: usize, time: f32) -> Result<Quat> {
+        let time = crate::error::finite(time, || "time".into())?;
+        self.check_bone(bone)?;
+        let f = self.filtered()?;
+        let b = f.low.get(k).ok_or(Error::IndexOutOfRange { what: "band", index: k, len: f.low.len() })?;
+        Ok(b.rotation_located(bone, b.locate(time)))
+    }
+
+    /// Rotation of `bone` at `time` from the gained band sum (`getPassBandRotation`).
+    pub fn pass_band_rotation(&self, bone: usize, time: f32) -> Result<Quat> {
+        let time = crate::error::finite(time, || "time".into())?;
+        self.check_bone(bone)?;
+        let b = &self.filtered()?.sum;
+        Ok(b.rotation_located(bone, b.locate(time)))
+    }
+
+    /// The gained band sum's bank (rotations on the window's grid).
+    pub(crate) fn pass_band_bank(&self) -> Result<&SampleBank> {
+        self.filtered().map(|f| &f.sum)
+    }
+
+    /// The Euler signal of band `k` of one channel, for plots.
+    pub fn band_signal(&self, k: usize, bone: usize, c: Channel) -> Result<&[f32]> {
+        self.filtered()?.bank.band(k, bone, c)
+    }
+
+    /// The Euler signal of low pass `k` of one channel.
+    pub fn low_pass_signal(&self, k: usize, bone: usize, c: Channel) -> Result<&[f32]> {
+        self.filtered()?.bank.low_pass(k, bone, c)
+    }
+
+    /// The gained band sum baked into a clip of its own, timed from 0 (one key
+    /// per sample; translation keys where the sampled clip had them): an
+    /// equalised variant an engine can store and play.
+    pub fn bake(&self) -> Result<Clip> {
+        let sum = &self.filtered()?.sum;
+        let (n, w) = (self.sample_count(), self.window());
+        let tracks = (0..self.bone_count())
+            .map(|bone| Track {
+                rotations: sum
+                    .bone_rotations(bone)
+                    .iter()
+                    .enumerate()
+                    .map(|(i, &rotation)| RotationKey { time: i as f32 / w.rate, rotation })
+                    .collect(),
+                positions: if self.bank.has_positions(bone) {
+                    self.bank.positions()[bone * n..(bone + 1) * n]
+                        .iter()
+                        .enumerate()
+                        .map(|(i, &position)| PositionKey { time: i as f32 / w.rate, position })
+                        .collect()
+                } else {
+                    Vec::new()
+                },
+            })
+            .collect();
+        Clip::new(tracks)
+    }
+}
+
+/// The motion equaliser on any clip: samples `clip` over `window`, filters it,
+/// scales band k by `gains[k]`, and bakes the sum into a new clip timed from 0
+/// (thesis 7.5's crowd: one cheer, many intensities).
+pub fn equalise(clip: &Clip, window: SampleWindow, gains: &[f32], mode: Mode) -> Result<Clip> {
+    let mut m = MorphData::from_clip_with(clip, window, mode)?;
+    m.set_gains(gains)?;
+    m.bake()
 }

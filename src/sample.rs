@@ -25,11 +25,7 @@ pub struct SampleWindow {
 
 impl Default for SampleWindow {
     fn default() -> Self {
-        SampleWindow {
-            start: 2.0,
-            end: 6.0,
-            rate: 15.0,
-        }
+        SampleWindow { start: 2.0, end: 6.0, rate: 15.0 }
     }
 }
 
@@ -44,17 +40,12 @@ impl SampleWindow {
             return Err(Error::InvalidSampleRate { rate: self.rate });
         }
         if self.start < 0.0 || self.end <= self.start {
-            return Err(Error::InvalidWindow {
-                start: self.start,
-                end: self.end,
-            });
+            return Err(Error::InvalidWindow { start: self.start, end: self.end });
         }
         // f64 with a little slack, so 4 s at 15 Hz is 60 intervals and not 59.999.
         let intervals = ((self.end as f64 - self.start as f64) * self.rate as f64 + 1e-4).floor();
         if intervals >= MAX_SAMPLES as f64 {
-            return Err(Error::TooLarge {
-                what: format!("{intervals} samples per bone (at most {MAX_SAMPLES})"),
-            });
+            return Err(Error::TooLarge { what: format!("{intervals} samples per bone (at most {MAX_SAMPLES})") });
         }
         Ok(intervals as usize + 1)
     }
@@ -100,9 +91,7 @@ impl SampleBank {
         let mut rotations = Vec::with_capacity(bones * samples);
         let mut positions = Vec::with_capacity(bones * samples);
         let mut has_positions = Vec::with_capacity(bones);
-        let times: Vec<f32> = (0..samples)
-            .map(|i| clip.loop_time(window.time_of(i)))
-            .collect();
+        let times: Vec<f32> = (0..samples).map(|i| clip.loop_time(window.time_of(i))).collect();
         for bone in 0..bones {
             let mut prev = Quat::IDENTITY;
             for (i, &t) in times.iter().enumerate() {
@@ -118,14 +107,7 @@ impl SampleBank {
                 positions.push(clip.position_at(bone, t).unwrap_or(Vec3::ZERO));
             }
         }
-        Ok(SampleBank {
-            window,
-            bones,
-            samples,
-            rotations,
-            positions,
-            has_positions,
-        })
+        Ok(SampleBank { window, bones, samples, rotations, positions, has_positions })
     }
 
     /// Builds a bank from rotations already on the window's grid
@@ -138,14 +120,7 @@ impl SampleBank {
         has_positions: Vec<bool>,
     ) -> Self {
         let samples = rotations.len() / bones;
-        SampleBank {
-            window,
-            bones,
-            samples,
-            rotations,
-            positions,
-            has_positions,
-        }
+        SampleBank { window, bones, samples, rotations, positions, has_positions }
     }
 
     /// The window and rate.

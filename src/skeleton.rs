@@ -28,31 +28,19 @@ pub struct ModelTransform {
 impl Skeleton {
     /// Builds a skeleton. `parents[i]` is `None` for a root and otherwise must be
     /// less than `i`; names must be non-empty and unique; offsets finite.
-    pub fn new(
-        names: Vec<String>,
-        parents: Vec<Option<usize>>,
-        offsets: Vec<Vec3>,
-    ) -> Result<Self> {
+    pub fn new(names: Vec<String>, parents: Vec<Option<usize>>, offsets: Vec<Vec3>) -> Result<Self> {
         let n = names.len();
         if n == 0 {
             return Err(Error::NoBones);
         }
         if n > MAX_BONES {
-            return Err(Error::TooLarge {
-                what: format!("{n} bones (at most {MAX_BONES})"),
-            });
+            return Err(Error::TooLarge { what: format!("{n} bones (at most {MAX_BONES})") });
         }
         if parents.len() != n {
-            return Err(Error::BoneCountMismatch {
-                expected: n,
-                found: parents.len(),
-            });
+            return Err(Error::BoneCountMismatch { expected: n, found: parents.len() });
         }
         if offsets.len() != n {
-            return Err(Error::BoneCountMismatch {
-                expected: n,
-                found: offsets.len(),
-            });
+            return Err(Error::BoneCountMismatch { expected: n, found: offsets.len() });
         }
         for (bone, parent) in parents.iter().enumerate() {
             if let Some(p) = *parent {
@@ -66,30 +54,18 @@ impl Skeleton {
         }
         for (bone, name) in names.iter().enumerate() {
             if name.is_empty() || name.contains('\0') {
-                return Err(Error::InvalidHierarchy {
-                    bone,
-                    reason: "its name is empty or holds a NUL byte".into(),
-                });
+                return Err(Error::InvalidHierarchy { bone, reason: "its name is empty or holds a NUL byte".into() });
             }
             if names[..bone].contains(name) {
-                return Err(Error::InvalidHierarchy {
-                    bone,
-                    reason: format!("the name {name:?} is used twice"),
-                });
+                return Err(Error::InvalidHierarchy { bone, reason: format!("the name {name:?} is used twice") });
             }
         }
         for (bone, o) in offsets.iter().enumerate() {
             if !o.is_finite() {
-                return Err(Error::NonFinite {
-                    what: format!("bone {bone} rest offset"),
-                });
+                return Err(Error::NonFinite { what: format!("bone {bone} rest offset") });
             }
         }
-        Ok(Skeleton {
-            names,
-            parents,
-            offsets,
-        })
+        Ok(Skeleton { names, parents, offsets })
     }
 
     /// Number of bones.
@@ -122,37 +98,19 @@ impl Skeleton {
     /// `translations[i]`, where given, replaces bone i's rest offset (a root's
     /// animated position); `None` keeps the rest offset. `out` must hold
     /// [`Skeleton::bone_count`] elements.
-    pub fn compose(
-        &self,
-        rotations: &[Quat],
-        translations: &[Option<Vec3>],
-        out: &mut [ModelTransform],
-    ) -> Result<()> {
+    pub fn compose(&self, rotations: &[Quat], translations: &[Option<Vec3>], out: &mut [ModelTransform]) -> Result<()> {
         let n = self.bone_count();
         if rotations.len() != n {
-            return Err(Error::BoneCountMismatch {
-                expected: n,
-                found: rotations.len(),
-            });
+            return Err(Error::BoneCountMismatch { expected: n, found: rotations.len() });
         }
         if !translations.is_empty() && translations.len() != n {
-            return Err(Error::BoneCountMismatch {
-                expected: n,
-                found: translations.len(),
-            });
+            return Err(Error::BoneCountMismatch { expected: n, found: translations.len() });
         }
         check_buffer(n, out.len())?;
         for i in 0..n {
-            let local_t = translations
-                .get(i)
-                .copied()
-                .flatten()
-                .unwrap_or(self.offsets[i]);
+            let local_t = translations.get(i).copied().flatten().unwrap_or(self.offsets[i]);
             out[i] = match self.parents[i] {
-                None => ModelTransform {
-                    rotation: rotations[i],
-                    position: local_t,
-                },
+                None => ModelTransform { rotation: rotations[i], position: local_t },
                 Some(p) => {
                     let parent = out[p];
                     ModelTransform {
@@ -169,23 +127,14 @@ impl Skeleton {
     pub fn joint_positions(&self, clip: &Clip, time: f32, out: &mut [Vec3]) -> Result<()> {
         let n = self.bone_count();
         if clip.bone_count() != n {
-            return Err(Error::BoneCountMismatch {
-                expected: n,
-                found: clip.bone_count(),
-            });
+            return Err(Error::BoneCountMismatch { expected: n, found: clip.bone_count() });
         }
         check_buffer(n, out.len())?;
         let mut rotations = vec![Quat::IDENTITY; n];
         clip.rotations(time, &mut rotations)?;
         let t = clip.loop_time(time);
         let translations: Vec<Option<Vec3>> = (0..n).map(|b| clip.position_at(b, t)).collect();
-        let mut model = vec![
-            ModelTransform {
-                rotation: Quat::IDENTITY,
-                position: Vec3::ZERO
-            };
-            n
-        ];
+        let mut model = vec![ModelTransform { rotation: Quat::IDENTITY, position: Vec3::ZERO }; n];
         self.compose(&rotations, &translations, &mut model)?;
         for (o, m) in out.iter_mut().zip(&model) {
             *o = m.position;

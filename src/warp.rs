@@ -6,6 +6,8 @@ use glam::{Quat, Vec3};
 use crate::clip::{Clip, check_buffer, quat_lerp};
 use crate::error::{Error, Result, finite};
 use crate::euler::{Euler, to_euler};
+use crate::filter::FilterBank;
+use crate::mode::Mode;
 use crate::morph::MorphData;
 use crate::sample::SampleWindow;
 
@@ -28,12 +30,7 @@ pub struct Schedule {
 impl Default for Schedule {
     /// The original's `getBlendedWarp(2.0, 3.5, 4.5, 6.0)`.
     fn default() -> Self {
-        Schedule {
-            walk1: 2.0,
-            blend1: 3.5,
-            warp: 4.5,
-            blend2: 6.0,
-        }
+        Schedule { walk1: 2.0, blend1: 3.5, warp: 4.5, blend2: 6.0 }
     }
 }
 
@@ -49,13 +46,7 @@ impl Schedule {
         for i in 1..4 {
             if t[i] < t[i - 1] {
                 return Err(Error::InvalidSchedule {
-                    reason: format!(
-                        "{} ({}) is before {} ({})",
-                        names[i],
-                        t[i],
-                        names[i - 1],
-                        t[i - 1]
-                    ),
+                    reason: format!("{} ({}) is before {} ({})", names[i], t[i], names[i - 1], t[i - 1]),
                 });
             }
         }
@@ -92,6 +83,13 @@ pub struct WarpConfig {
     pub window: SampleWindow,
     /// When the warp blends in and out (default 2.0, 3.5, 4.5, 6.0 s).
     pub schedule: Schedule,
+    /// Clean or legacy arithmetic where the original differs (default clean).
+    pub mode: Mode,
+    /// Smooth the warped signal before it is converted back
+    /// (`calculateResultLowPass`, "use this function if the output is noisy"):
+    /// 0 is off, k > 0 takes low pass k (each level halves the cut-off).
+    /// Must be below the window's band count (5 for 61 samples).
+    pub smoothing: u32,
 }
 
 impl WarpConfig {
@@ -99,6 +97,19 @@ impl WarpConfig {
     pub fn validate(&self) -> Result<usize> {
         let n = self.window.validate()?;
         self.schedule.validate(&self.window)?;
+        if self.smoothing > 0 {
+            if n < crate::filter::MIN_FILTER_SAMPLES {
+                return Err(Error::TooShort { samples: n, needed: crate::filter::MIN_FILTER_SAMPLES });
+            }
+            let bands = crate::filter::band_count(n);
+            if self.smoothing as usize >= bands {
+                return Err(Error::IndexOutOfRange {
+                    what: "smoothing level",
+                    index: self.smoothing as usize,
+                    len: bands,
+                });
+            }
+        }
         Ok(n)
     }
 }
@@ -114,6 +125,9 @@ pub enum Source {
     /// Walk, ramp, warp, ramp, walk by the schedule (`getBlendedWarpRotation`).
     /// Outside the schedule this is the live walk clip, looping.
     Blended = 2,
+    /// The sampled walk filtered into bands, scaled by the band gains and summed
+    /// (`getPassBandRotation`); the walk itself while every gain is 1.
+    PassBand = 3,
 }
 
 /// The bone-independent part of a query at one time.
@@ -145,27 +159,20 @@ impl Warp {
     /// gimbal lock shifts the walk by the small difference it really is.
     pub fn new(walk: &Clip, pose: &Clip, config: WarpConfig) -> Result<Self> {
         if walk.bone_count() != pose.bone_count() {
-            return Err(Error::BoneCountMismatch {
-                expected: walk.bone_count(),
-                found: pose.bone_count(),
-            });
+            return Err(Error::BoneCountMismatch { expected: walk.bone_count(), found: pose.bone_count() });
         }
         config.validate()?;
-        let source = MorphData::from_clip(walk, config.window)?;
+        let source = MorphData::from_clip_with(walk, config.window, config.mode)?;
         let signals = source.signals();
-        let pose: Vec<Euler> = (0..walk.bone_count())
-            .map(|b| to_euler(pose.rotation_at(b, 0.0)).nearest_to(signals.mean(b)))
-            .collect();
+        let pose: Vec<Euler> =
+            (0..walk.bone_count()).map(|b| to_euler(pose.rotation_at(b, 0.0)).nearest_to(signals.mean(b))).collect();
         let means: Vec<Euler> = (0..walk.bone_count()).map(|b| signals.mean(b)).collect();
-        let shifted = signals.map(|b, c, v| v + (pose[b].get(c) - means[b].get(c)));
-        let result = MorphData::from_signals(shifted, source.bank());
-        Ok(Warp {
-            config,
-            walk: walk.clone(),
-            source,
-            pose,
-            result,
-        })
+        let mut shifted = signals.map(|b, c, v| v + (pose[b].get(c) - means[b].get(c)));
+        if config.smoothing > 0 {
+            shifted = FilterBank::new(&shifted, config.mode.edges())?.low_pass_signals(config.smoothing as usize)?;
+        }
+        let result = MorphData::from_signals(shifted, source.bank(), config.mode);
+        Ok(Warp { config, walk: walk.clone(), source, pose, result })
     }
 
     /// The configuration it was built with.
@@ -193,20 +200,30 @@ impl Warp {
         &self.result
     }
 
+    /// Sets the band gains of the sampled walk, read by [`Source::PassBand`]
+    /// (one finite value per band; see [`MorphData::set_gains`]).
+    pub fn set_band_gains(&mut self, gains: &[f32]) -> Result<()> {
+        self.source.set_gains(gains)
+    }
+
     /// The pose's Euler triple per bone, as used for the shift.
     pub fn pose_eulers(&self) -> &[Euler] {
         &self.pose
+    }
+
+    /// The pass band needs a window that can be filtered (and builds its bank once).
+    fn check_source(&self, source: Source) -> Result<()> {
+        if source == Source::PassBand {
+            self.source.pass_band_bank()?;
+        }
+        Ok(())
     }
 
     fn check_bone(&self, bone: usize) -> Result<()> {
         if bone < self.bone_count() {
             Ok(())
         } else {
-            Err(Error::IndexOutOfRange {
-                what: "bone",
-                index: bone,
-                len: self.bone_count(),
-            })
+            Err(Error::IndexOutOfRange { what: "bone", index: bone, len: self.bone_count() })
         }
     }
 
@@ -234,6 +251,11 @@ impl Warp {
     fn rotation_unchecked(&self, source: Source, bone: usize, at: &At) -> Quat {
         match source {
             Source::Sampled => self.source.bank().rotation_located(bone, at.grid),
+            Source::PassBand => match self.source.pass_band_bank() {
+                Ok(b) => b.rotation_located(bone, at.grid),
+                // Checked by the public entry points before they get here.
+                Err(_) => self.source.bank().rotation_located(bone, at.grid),
+            },
             Source::Warped => self.result.bank().rotation_located(bone, at.grid),
             Source::Blended => {
                 if at.weight <= 0.0 {
@@ -254,7 +276,7 @@ impl Warp {
     #[inline]
     fn position_unchecked(&self, source: Source, bone: usize, time: f32, walk_time: f32) -> Vec3 {
         match source {
-            Source::Sampled | Source::Warped => self.source.bank().position_at(bone, time),
+            Source::Sampled | Source::Warped | Source::PassBand => self.source.bank().position_at(bone, time),
             Source::Blended => self.walk.position_at(bone, walk_time).unwrap_or(Vec3::ZERO),
         }
     }
@@ -264,6 +286,7 @@ impl Warp {
     pub fn rotation(&self, source: Source, bone: usize, time: f32) -> Result<Quat> {
         let time = finite(time, || "time".into())?;
         self.check_bone(bone)?;
+        self.check_source(source)?;
         Ok(self.rotation_unchecked(source, bone, &self.at(time)))
     }
 
@@ -280,6 +303,7 @@ impl Warp {
     pub fn rotations(&self, source: Source, time: f32, out: &mut [Quat]) -> Result<()> {
         let time = finite(time, || "time".into())?;
         check_buffer(self.bone_count(), out.len())?;
+        self.check_source(source)?;
         let at = self.at(time);
         for (bone, q) in out.iter_mut().take(self.bone_count()).enumerate() {
             *q = self.rotation_unchecked(source, bone, &at);
@@ -288,23 +312,11 @@ impl Warp {
     }
 
     /// Rotations of bones `first .. first + out.len()` at `time`.
-    pub fn rotations_range(
-        &self,
-        source: Source,
-        time: f32,
-        first: usize,
-        out: &mut [Quat],
-    ) -> Result<()> {
+    pub fn rotations_range(&self, source: Source, time: f32, first: usize, out: &mut [Quat]) -> Result<()> {
         let time = finite(time, || "time".into())?;
-        let end = first
-            .checked_add(out.len())
-            .filter(|&e| e <= self.bone_count());
+        let end = first.checked_add(out.len()).filter(|&e| e <= self.bone_count());
         if end.is_none() {
-            return Err(Error::IndexOutOfRange {
-                what: "bone",
-                index: first + out.len(),
-                len: self.bone_count(),
-            });
+            return Err(Error::IndexOutOfRange { what: "bone", index: first + out.len(), len: self.bone_count() });
         }
         let at = self.at(time);
         for (i, q) in out.iter_mut().enumerate() {

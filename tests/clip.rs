@@ -11,64 +11,34 @@ fn rk(time: f32, rotation: Quat) -> RotationKey {
 }
 
 fn track(keys: Vec<RotationKey>) -> Track {
-    Track {
-        rotations: keys,
-        positions: vec![],
-    }
+    Track { rotations: keys, positions: vec![] }
 }
 
 #[test]
 fn construction_rejects_bad_input() {
     assert_eq!(Clip::new(vec![]), Err(Error::NoBones));
-    assert_eq!(
-        Clip::new(vec![track(vec![])]),
-        Err(Error::EmptyTrack { bone: 0 })
-    );
+    assert_eq!(Clip::new(vec![track(vec![])]), Err(Error::EmptyTrack { bone: 0 }));
     let q = Quat::IDENTITY;
     assert_eq!(
-        Clip::new(vec![
-            track(vec![rk(0.0, q)]),
-            track(vec![rk(0.0, q), rk(0.0, q)])
-        ]),
+        Clip::new(vec![track(vec![rk(0.0, q)]), track(vec![rk(0.0, q), rk(0.0, q)])]),
         Err(Error::UnsortedKeys { bone: 1, key: 1 })
     );
-    assert_eq!(
-        Clip::new(vec![track(vec![rk(1.0, q), rk(0.5, q)])]),
-        Err(Error::UnsortedKeys { bone: 0, key: 1 })
-    );
+    assert_eq!(Clip::new(vec![track(vec![rk(1.0, q), rk(0.5, q)])]), Err(Error::UnsortedKeys { bone: 0, key: 1 }));
+    assert!(matches!(Clip::new(vec![track(vec![rk(f32::NAN, q)])]), Err(Error::NonFinite { .. })));
     assert!(matches!(
-        Clip::new(vec![track(vec![rk(f32::NAN, q)])]),
-        Err(Error::NonFinite { .. })
-    ));
-    assert!(matches!(
-        Clip::new(vec![track(vec![rk(
-            0.0,
-            Quat::from_xyzw(f32::INFINITY, 0.0, 0.0, 1.0)
-        )])]),
+        Clip::new(vec![track(vec![rk(0.0, Quat::from_xyzw(f32::INFINITY, 0.0, 0.0, 1.0))])]),
         Err(Error::NonFinite { .. })
     ));
     assert_eq!(
-        Clip::new(vec![track(vec![rk(
-            0.0,
-            Quat::from_xyzw(0.0, 0.0, 0.0, 0.0)
-        )])]),
+        Clip::new(vec![track(vec![rk(0.0, Quat::from_xyzw(0.0, 0.0, 0.0, 0.0))])]),
         Err(Error::ZeroQuaternion { bone: 0, key: 0 })
     );
-    assert!(matches!(
-        Clip::new(vec![track(vec![rk(-1.0, q)])]),
-        Err(Error::NegativeKeyTime { .. })
-    ));
+    assert!(matches!(Clip::new(vec![track(vec![rk(-1.0, q)])]), Err(Error::NegativeKeyTime { .. })));
     let bad_pos = Track {
         rotations: vec![rk(0.0, q)],
-        positions: vec![PositionKey {
-            time: 0.0,
-            position: Vec3::new(0.0, f32::NAN, 0.0),
-        }],
+        positions: vec![PositionKey { time: 0.0, position: Vec3::new(0.0, f32::NAN, 0.0) }],
     };
-    assert!(matches!(
-        Clip::new(vec![bad_pos]),
-        Err(Error::NonFinite { .. })
-    ));
+    assert!(matches!(Clip::new(vec![bad_pos]), Err(Error::NonFinite { .. })));
     let too_many = vec![track(vec![rk(0.0, q)]); posewarp::clip::MAX_BONES + 1];
     assert!(matches!(Clip::new(too_many), Err(Error::TooLarge { .. })));
 }
@@ -81,10 +51,7 @@ fn keys_are_normalised_and_interpolated_by_shortest_arc_lerp() {
     assert!((clip.tracks()[0].rotations[0].rotation.length() - 1.0).abs() < 1e-6);
     let mid = clip.rotation_clamped(0, 0.5).unwrap();
     // LERP of 0.2 and 0.6 about x at 1/2 is the rotation by 0.4 (symmetric case).
-    assert!(
-        angle_between(mid, Quat::from_rotation_x(0.4)) < 1e-5,
-        "took the long way round"
-    );
+    assert!(angle_between(mid, Quat::from_rotation_x(0.4)) < 1e-5, "took the long way round");
     // clamped at the ends
     assert!(angle_between(clip.rotation_clamped(0, -3.0).unwrap(), a) < 1e-6);
     assert!(angle_between(clip.rotation_clamped(0, 9.0).unwrap(), b) < 1e-6);
@@ -92,21 +59,12 @@ fn keys_are_normalised_and_interpolated_by_shortest_arc_lerp() {
     let p = Clip::new(vec![Track {
         rotations: vec![rk(0.0, a)],
         positions: vec![
-            PositionKey {
-                time: 0.0,
-                position: Vec3::ZERO,
-            },
-            PositionKey {
-                time: 2.0,
-                position: Vec3::new(2.0, 4.0, -2.0),
-            },
+            PositionKey { time: 0.0, position: Vec3::ZERO },
+            PositionKey { time: 2.0, position: Vec3::new(2.0, 4.0, -2.0) },
         ],
     }])
     .unwrap();
-    assert_eq!(
-        p.position_clamped(0, 0.5).unwrap(),
-        Some(Vec3::new(0.5, 1.0, -0.5))
-    );
+    assert_eq!(p.position_clamped(0, 0.5).unwrap(), Some(Vec3::new(0.5, 1.0, -0.5)));
     assert_eq!(clip.position(0, 0.5).unwrap(), None);
 }
 
@@ -119,23 +77,14 @@ fn time_loops_like_set_time() {
             for bone in 0..clip.bone_count() {
                 let a = clip.rotation(bone, t).unwrap();
                 let b = clip.rotation(bone, t + k * 1.1).unwrap();
-                assert!(
-                    angle_between(a, b) < 1e-4,
-                    "t {t} + {k} cycles, bone {bone}"
-                );
+                assert!(angle_between(a, b) < 1e-4, "t {t} + {k} cycles, bone {bone}");
             }
         }
     }
     assert_eq!(posewarp::clip::loop_time(-0.25, 1.0), 0.75);
     assert_eq!(posewarp::clip::loop_time(5.0, 0.0), 0.0);
-    assert!(matches!(
-        clip.rotation(0, f32::NAN),
-        Err(Error::NonFinite { .. })
-    ));
-    assert!(matches!(
-        clip.rotation(99, 0.0),
-        Err(Error::IndexOutOfRange { .. })
-    ));
+    assert!(matches!(clip.rotation(0, f32::NAN), Err(Error::NonFinite { .. })));
+    assert!(matches!(clip.rotation(99, 0.0), Err(Error::IndexOutOfRange { .. })));
 }
 
 #[test]
@@ -152,10 +101,7 @@ fn sampling_fills_the_window_with_the_looping_clip() {
             let q = bank.bone_rotations(bone)[s];
             assert!(angle_between(q, clip.rotation(bone, t).unwrap()) < 1e-5);
             if s > 0 {
-                assert!(
-                    q.dot(bank.bone_rotations(bone)[s - 1]) >= 0.0,
-                    "sign continuity"
-                );
+                assert!(q.dot(bank.bone_rotations(bone)[s - 1]) >= 0.0, "sign continuity");
             }
         }
     }
@@ -172,23 +118,12 @@ fn skeleton_composes_local_to_model() {
     let skel = Skeleton::new(
         names,
         vec![None, Some(0), Some(1)],
-        vec![
-            Vec3::new(0.0, 1.0, 0.0),
-            Vec3::new(0.0, 1.0, 0.0),
-            Vec3::new(0.0, 1.0, 0.0),
-        ],
+        vec![Vec3::new(0.0, 1.0, 0.0), Vec3::new(0.0, 1.0, 0.0), Vec3::new(0.0, 1.0, 0.0)],
     )
     .unwrap();
     // root turns +90 degrees about z: its children's +y offsets point to -x.
-    let rots = [
-        Quat::from_rotation_z(std::f32::consts::FRAC_PI_2),
-        Quat::IDENTITY,
-        Quat::IDENTITY,
-    ];
-    let mut out = [posewarp::skeleton::ModelTransform {
-        rotation: Quat::IDENTITY,
-        position: Vec3::ZERO,
-    }; 3];
+    let rots = [Quat::from_rotation_z(std::f32::consts::FRAC_PI_2), Quat::IDENTITY, Quat::IDENTITY];
+    let mut out = [posewarp::skeleton::ModelTransform { rotation: Quat::IDENTITY, position: Vec3::ZERO }; 3];
     skel.compose(&rots, &[], &mut out).unwrap();
     assert!((out[0].position - Vec3::new(0.0, 1.0, 0.0)).length() < 1e-6);
     assert!((out[1].position - Vec3::new(-1.0, 1.0, 0.0)).length() < 1e-6);
@@ -204,11 +139,7 @@ fn skeleton_composes_local_to_model() {
         Err(Error::InvalidHierarchy { bone: 1, .. })
     ));
     assert!(matches!(
-        Skeleton::new(
-            ["a", "a"].map(String::from).to_vec(),
-            vec![None, Some(0)],
-            vec![Vec3::ZERO; 2]
-        ),
+        Skeleton::new(["a", "a"].map(String::from).to_vec(), vec![None, Some(0)], vec![Vec3::ZERO; 2]),
         Err(Error::InvalidHierarchy { bone: 1, .. })
     ));
     assert_eq!(Skeleton::new(vec![], vec![], vec![]), Err(Error::NoBones));
@@ -218,22 +149,14 @@ fn skeleton_composes_local_to_model() {
 fn the_built_in_walk_is_a_plausible_gait() {
     let skel = posewarp::builtin::skeleton();
     let walk = posewarp::builtin::walk();
-    let (toe_l, toe_r, head) = (
-        skel.find("toe_l").unwrap(),
-        skel.find("toe_r").unwrap(),
-        skel.find("head").unwrap(),
-    );
+    let (toe_l, toe_r, head) = (skel.find("toe_l").unwrap(), skel.find("toe_r").unwrap(), skel.find("head").unwrap());
     let mut joints = vec![Vec3::ZERO; skel.bone_count()];
     let (mut min_lz, mut max_lz, mut lead_changes, mut last_lead) = (f32::MAX, f32::MIN, 0, 0.0f32);
     for k in 0..=220 {
         let t = k as f32 * 0.005;
         skel.joint_positions(&walk, t, &mut joints).unwrap();
         // feet near the ground, head well above it
-        assert!(
-            joints[toe_l].y > -0.1 && joints[toe_l].y < 0.35,
-            "t {t}: toe at {}",
-            joints[toe_l].y
-        );
+        assert!(joints[toe_l].y > -0.1 && joints[toe_l].y < 0.35, "t {t}: toe at {}", joints[toe_l].y);
         assert!(joints[head].y > 1.4, "t {t}: head at {}", joints[head].y);
         min_lz = min_lz.min(joints[toe_l].z);
         max_lz = max_lz.max(joints[toe_l].z);
@@ -247,19 +170,10 @@ fn the_built_in_walk_is_a_plausible_gait() {
     }
     assert!(max_lz - min_lz > 0.4, "a stride of {} m", max_lz - min_lz);
     assert_eq!(lead_changes, 2, "each foot leads once per cycle");
-    for name in posewarp::builtin::POSE_NAMES
-        .iter()
-        .chain(&posewarp::builtin::CLIP_NAMES)
-    {
-        assert_eq!(
-            posewarp::builtin::clip(name).unwrap().bone_count(),
-            skel.bone_count()
-        );
+    for name in posewarp::builtin::POSE_NAMES.iter().chain(&posewarp::builtin::CLIP_NAMES) {
+        assert_eq!(posewarp::builtin::clip(name).unwrap().bone_count(), skel.bone_count());
     }
-    assert!(matches!(
-        posewarp::builtin::clip("moonwalk"),
-        Err(Error::UnknownName { .. })
-    ));
+    assert!(matches!(posewarp::builtin::clip("moonwalk"), Err(Error::UnknownName { .. })));
 }
 
 #[test]
@@ -290,17 +204,10 @@ fn all_bones_reads_match_per_bone_reads_with_and_without_shared_key_times() {
     // and the warp over a clip with its own key times samples the same way
     let pose = Clip::pose(&[a(0.3), a(-0.2)]).unwrap();
     let cfg = posewarp::WarpConfig {
-        window: SampleWindow {
-            start: 0.0,
-            end: 2.0,
-            rate: 20.0,
-        },
-        schedule: posewarp::Schedule {
-            walk1: 0.0,
-            blend1: 0.5,
-            warp: 1.5,
-            blend2: 2.0,
-        },
+        window: SampleWindow { start: 0.0, end: 2.0, rate: 20.0 },
+        schedule: posewarp::Schedule { walk1: 0.0, blend1: 0.5, warp: 1.5, blend2: 2.0 },
+
+        ..Default::default()
     };
     let warp = posewarp::Warp::new(&own, &pose, cfg).unwrap();
     for s in 0..41 {

@@ -45,11 +45,7 @@ fn round_trip_in_and_near_gimbal_lock() {
             let (h, b) = (rng.range(-PI, PI), rng.range(-PI, PI));
             let q = Quat::from_euler(EulerRot::YXZ, h, p, b);
             let e = to_euler(q);
-            assert!(
-                (e.pitch.abs() - FRAC_PI_2).abs() < 1e-3,
-                "pitch {}",
-                e.pitch
-            );
+            assert!((e.pitch.abs() - FRAC_PI_2).abs() < 1e-3, "pitch {}", e.pitch);
             // In lock heading and bank share an axis: the rotation must still come back.
             let err = angle_between(q, to_quat(e));
             assert!(err < 1e-3, "h={h} p={p} b={b}: error {err}");
@@ -59,10 +55,7 @@ fn round_trip_in_and_near_gimbal_lock() {
     for k in 1..6 {
         let p = FRAC_PI_2 - 10f32.powi(-k);
         let q = Quat::from_euler(EulerRot::YXZ, 0.7, p, -0.4);
-        assert!(
-            angle_between(q, to_quat(to_euler(q))) < 1e-5,
-            "p = pi/2 - 1e-{k}"
-        );
+        assert!(angle_between(q, to_quat(to_euler(q))) < 1e-5, "p = pi/2 - 1e-{k}");
     }
 }
 
@@ -70,17 +63,9 @@ fn round_trip_in_and_near_gimbal_lock() {
 fn alternate_triple_is_the_same_rotation() {
     let mut rng = Rng(5);
     for _ in 0..1000 {
-        let e = Euler::new(
-            rng.range(-PI, PI),
-            rng.range(-FRAC_PI_2, FRAC_PI_2),
-            rng.range(-PI, PI),
-        );
+        let e = Euler::new(rng.range(-PI, PI), rng.range(-FRAC_PI_2, FRAC_PI_2), rng.range(-PI, PI));
         assert!(angle_between(to_quat(e), to_quat(e.alternate())) < 1e-5);
-        let r = Euler::new(
-            rng.range(-9.0, 9.0),
-            rng.range(-9.0, 9.0),
-            rng.range(-9.0, 9.0),
-        );
+        let r = Euler::new(rng.range(-9.0, 9.0), rng.range(-9.0, 9.0), rng.range(-9.0, 9.0));
         let n = e.nearest_to(r);
         assert!(angle_between(to_quat(e), to_quat(n)) < 1e-4);
     }
@@ -92,10 +77,7 @@ fn signals_are_continuous_through_pi_and_gimbal_lock() {
     // A bone spinning twice about y (heading passes +-pi), and one pitching
     // through +90 degrees, where the canonical triple jumps.
     let spin: Vec<RotationKey> = (0..=16)
-        .map(|k| RotationKey {
-            time: k as f32 * 0.25,
-            rotation: Quat::from_rotation_y(k as f32 * PI / 4.0),
-        })
+        .map(|k| RotationKey { time: k as f32 * 0.25, rotation: Quat::from_rotation_y(k as f32 * PI / 4.0) })
         .collect();
     let over: Vec<RotationKey> = (0..=16)
         .map(|k| RotationKey {
@@ -103,37 +85,16 @@ fn signals_are_continuous_through_pi_and_gimbal_lock() {
             rotation: Quat::from_euler(EulerRot::YXZ, 0.3, k as f32 * 0.2, 0.2),
         })
         .collect();
-    let clip = Clip::new(vec![
-        Track {
-            rotations: spin,
-            positions: vec![],
-        },
-        Track {
-            rotations: over,
-            positions: vec![],
-        },
-    ])
-    .unwrap();
-    let bank = SampleBank::sample(
-        &clip,
-        SampleWindow {
-            start: 0.0,
-            end: 4.0,
-            rate: 30.0,
-        },
-    )
-    .unwrap();
+    let clip =
+        Clip::new(vec![Track { rotations: spin, positions: vec![] }, Track { rotations: over, positions: vec![] }])
+            .unwrap();
+    let bank = SampleBank::sample(&clip, SampleWindow { start: 0.0, end: 4.0, rate: 30.0 }).unwrap();
     let signals = Signals::from_bank(&bank);
     for bone in 0..2 {
         for c in posewarp::Channel::ALL {
             let v = signals.channel(bone, c);
             for w in v.windows(2) {
-                assert!(
-                    (w[1] - w[0]).abs() < 0.2,
-                    "bone {bone} {c:?} jumps {} -> {}",
-                    w[0],
-                    w[1]
-                );
+                assert!((w[1] - w[0]).abs() < 0.2, "bone {bone} {c:?} jumps {} -> {}", w[0], w[1]);
             }
         }
         // and every sample still is the sampled rotation
@@ -144,10 +105,5 @@ fn signals_are_continuous_through_pi_and_gimbal_lock() {
     }
     // the spinning bone's heading covers two whole turns
     let h = signals.channel(0, posewarp::Channel::Heading);
-    assert!(
-        (h[h.len() - 1] - h[0] - 4.0 * PI).abs() < 1e-3,
-        "{} .. {}",
-        h[0],
-        h[h.len() - 1]
-    );
+    assert!((h[h.len() - 1] - h[0] - 4.0 * PI).abs() < 1e-3, "{} .. {}", h[0], h[h.len() - 1]);
 }

@@ -5,8 +5,7 @@ use std::path::Path;
 
 fn generate() -> String {
     let root = env!("CARGO_MANIFEST_DIR");
-    let config =
-        cbindgen::Config::from_file(Path::new(root).join("cbindgen.toml")).expect("cbindgen.toml");
+    let config = cbindgen::Config::from_file(Path::new(root).join("cbindgen.toml")).expect("cbindgen.toml");
     let mut out = Vec::new();
     cbindgen::Builder::new()
         .with_crate(root)
@@ -29,11 +28,7 @@ fn header_is_not_stale() {
     if committed != fresh {
         let (a, b): (Vec<_>, Vec<_>) = (committed.lines().collect(), fresh.lines().collect());
         let mut diff = String::new();
-        let first = a
-            .iter()
-            .zip(&b)
-            .position(|(x, y)| x != y)
-            .unwrap_or(a.len().min(b.len()));
+        let first = a.iter().zip(&b).position(|(x, y)| x != y).unwrap_or(a.len().min(b.len()));
         for l in a.iter().skip(first).take(15) {
             diff += &format!("- {l}\n");
         }
@@ -50,9 +45,7 @@ fn header_is_not_stale() {
 
 #[test]
 fn version_macros_match_cargo_toml() {
-    let header =
-        std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("include/posewarp.h"))
-            .unwrap();
+    let header = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("include/posewarp.h")).unwrap();
     for (name, want) in [
         ("PW_VERSION_MAJOR", env!("CARGO_PKG_VERSION_MAJOR")),
         ("PW_VERSION_MINOR", env!("CARGO_PKG_VERSION_MINOR")),
@@ -63,10 +56,7 @@ fn version_macros_match_cargo_toml() {
             .find(|l| l.starts_with(&format!("#define {name} ")))
             .unwrap_or_else(|| panic!("{name} missing from the header"));
         let value = line.split_whitespace().nth(2).unwrap();
-        assert_eq!(
-            value, want,
-            "{name} in the header is {value}, Cargo.toml says {want}"
-        );
+        assert_eq!(value, want, "{name} in the header is {value}, Cargo.toml says {want}");
     }
     // SAFETY: pw_version returns a static NUL-terminated string.
     let v = unsafe { std::ffi::CStr::from_ptr(posewarp::ffi::pw_version()) };

@@ -26,25 +26,13 @@ struct AssimpNode {
 }
 
 fn assimp_nodes(v: &Value, out: &mut HashMap<String, AssimpNode>) {
-    let t: Vec<f32> = v["transformation"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(f)
-        .collect();
+    let t: Vec<f32> = v["transformation"].as_array().unwrap().iter().map(f).collect();
     let rest = Mat4::from_cols_array(&t.try_into().unwrap()).transpose(); // assimp is row-major
     let children: Vec<String> = v["children"]
         .as_array()
-        .map(|c| {
-            c.iter()
-                .map(|c| c["name"].as_str().unwrap().to_string())
-                .collect()
-        })
+        .map(|c| c.iter().map(|c| c["name"].as_str().unwrap().to_string()).collect())
         .unwrap_or_default();
-    out.insert(
-        v["name"].as_str().unwrap().to_string(),
-        AssimpNode { rest, children },
-    );
+    out.insert(v["name"].as_str().unwrap().to_string(), AssimpNode { rest, children });
     if let Some(c) = v["children"].as_array() {
         for c in c {
             assimp_nodes(c, out);
@@ -71,26 +59,12 @@ fn cmu_files_match_assimps_reading() {
         // counts straight from the file's text
         let joints = text.matches("ROOT ").count() + text.matches("JOINT ").count();
         assert_eq!(b.skeleton.bone_count(), joints, "{name}");
-        let frames: usize = text.lines().find(|l| l.starts_with("Frames:")).unwrap()[7..]
-            .trim()
-            .parse()
-            .unwrap();
+        let frames: usize = text.lines().find(|l| l.starts_with("Frames:")).unwrap()[7..].trim().parse().unwrap();
         assert_eq!(b.frames, frames, "{name}");
-        let rows = text
-            .lines()
-            .skip_while(|l| !l.starts_with("Frame Time:"))
-            .skip(1)
-            .filter(|l| !l.trim().is_empty())
-            .count();
-        assert_eq!(
-            b.ignored_frames,
-            rows - frames,
-            "{name}: rows past the header's count"
-        );
-        let ft: f32 = text.lines().find(|l| l.starts_with("Frame Time:")).unwrap()[11..]
-            .trim()
-            .parse()
-            .unwrap();
+        let rows =
+            text.lines().skip_while(|l| !l.starts_with("Frame Time:")).skip(1).filter(|l| !l.trim().is_empty()).count();
+        assert_eq!(b.ignored_frames, rows - frames, "{name}: rows past the header's count");
+        let ft: f32 = text.lines().find(|l| l.starts_with("Frame Time:")).unwrap()[11..].trim().parse().unwrap();
         assert_eq!(b.frame_time, ft, "{name}");
         assert_eq!(b.end_sites.len(), text.matches("End Site").count());
 
@@ -98,37 +72,23 @@ fn cmu_files_match_assimps_reading() {
         let a = assimp_json(&path, &dir);
         let anim = &a["animations"][0];
         let tps = f(&anim["tickspersecond"]);
-        assert!(
-            (1.0 / tps - b.frame_time).abs() < 1e-6,
-            "{name}: assimp's frame time"
-        );
-        let channels: HashMap<&str, &Value> = anim["channels"]
-            .as_array()
-            .unwrap()
-            .iter()
-            .map(|c| (c["name"].as_str().unwrap(), c))
-            .collect();
+        assert!((1.0 / tps - b.frame_time).abs() < 1e-6, "{name}: assimp's frame time");
+        let channels: HashMap<&str, &Value> =
+            anim["channels"].as_array().unwrap().iter().map(|c| (c["name"].as_str().unwrap(), c)).collect();
         // every joint's rotation at every frame
         let mut worst = 0.0f32;
         for (bone, jname) in b.skeleton.names().iter().enumerate() {
-            let ch = channels
-                .get(jname.as_str())
-                .unwrap_or_else(|| panic!("{name}: assimp has no channel {jname}"));
+            let ch = channels.get(jname.as_str()).unwrap_or_else(|| panic!("{name}: assimp has no channel {jname}"));
             let keys = ch["rotationkeys"].as_array().unwrap();
             assert_eq!(keys.len(), frames, "{name} {jname}");
             for (k, key) in keys.iter().enumerate() {
                 let ours = b.clip.tracks()[bone].rotations[k].rotation;
                 let err = angle_between(ours, key_rot(key));
                 worst = worst.max(err);
-                assert!(
-                    err < 1e-4,
-                    "{name} {jname} frame {k}: {err} rad from assimp"
-                );
+                assert!(err < 1e-4, "{name} {jname} frame {k}: {err} rad from assimp");
             }
         }
-        eprintln!(
-            "{name}: {joints} joints x {frames} frames, worst rotation difference to assimp {worst:.2e} rad"
-        );
+        eprintln!("{name}: {joints} joints x {frames} frames, worst rotation difference to assimp {worst:.2e} rad");
 
         // joint positions: ours against assimp's nodes composed up its hierarchy
         let mut nodes = HashMap::new();
@@ -137,9 +97,7 @@ fn cmu_files_match_assimps_reading() {
         let mut ours = vec![Vec3::ZERO; joints];
         for frame in (0..frames).step_by(97) {
             let t = frame as f32 * b.frame_time;
-            b.skeleton
-                .joint_positions(&b.clip, t.min(b.clip.duration()), &mut ours)
-                .unwrap();
+            b.skeleton.joint_positions(&b.clip, t.min(b.clip.duration()), &mut ours).unwrap();
             let mut world: HashMap<String, Mat4> = HashMap::new();
             let mut stack = vec![(root.clone(), Mat4::IDENTITY)];
             while let Some((n, parent)) = stack.pop() {
@@ -148,11 +106,7 @@ fn cmu_files_match_assimps_reading() {
                     Some(ch) => {
                         let r = &ch["rotationkeys"][frame];
                         let pk = ch["positionkeys"].as_array().unwrap();
-                        let p = if pk.len() > frame {
-                            key_pos(&pk[frame])
-                        } else {
-                            key_pos(&pk[0])
-                        };
+                        let p = if pk.len() > frame { key_pos(&pk[frame]) } else { key_pos(&pk[0]) };
                         Mat4::from_rotation_translation(key_rot(r), p)
                     }
                     None => node.rest,
@@ -166,10 +120,7 @@ fn cmu_files_match_assimps_reading() {
             for (bone, jname) in b.skeleton.names().iter().enumerate() {
                 let theirs = world[jname].w_axis.truncate();
                 let d = (theirs - ours[bone]).length();
-                assert!(
-                    d < 1e-3 * (1.0 + theirs.length()),
-                    "{name} {jname} frame {frame}: {d} from assimp"
-                );
+                assert!(d < 1e-3 * (1.0 + theirs.length()), "{name} {jname} frame {frame}: {d} from assimp");
             }
         }
         let _ = std::fs::remove_dir_all(dir);
@@ -180,15 +131,7 @@ fn cmu_files_match_assimps_reading() {
 fn export_round_trips_within_1e_4() {
     let b = bvh::load(bvh("01_01.bvh")).unwrap();
     let short = b.clip.range(1.0, 4.0).unwrap();
-    let text = bvh::write(
-        &b.skeleton,
-        &short,
-        0.0,
-        3.0,
-        1.0 / b.frame_time,
-        &b.end_sites,
-    )
-    .unwrap();
+    let text = bvh::write(&b.skeleton, &short, 0.0, 3.0, 1.0 / b.frame_time, &b.end_sites).unwrap();
     let back = bvh::parse(text.as_bytes(), "exported").unwrap();
     assert_eq!(back.skeleton.names(), b.skeleton.names());
     assert_eq!(back.skeleton.parents(), b.skeleton.parents());
@@ -198,10 +141,8 @@ fn export_round_trips_within_1e_4() {
     for bone in 0..b.skeleton.bone_count() {
         for k in 0..back.frames {
             let t = k as f32 * back.frame_time;
-            let err = angle_between(
-                back.clip.rotation_clamped(bone, t).unwrap(),
-                short.rotation_clamped(bone, t).unwrap(),
-            );
+            let err =
+                angle_between(back.clip.rotation_clamped(bone, t).unwrap(), short.rotation_clamped(bone, t).unwrap());
             worst = worst.max(err);
         }
         if let Some(p) = short.position_clamped(bone, 1.5).unwrap() {
@@ -212,16 +153,9 @@ fn export_round_trips_within_1e_4() {
 
     // the built-in stick-man's warp, baked and saved, opens again as the same motion
     let skel = posewarp::builtin::skeleton();
-    let warp = Warp::new(
-        &posewarp::builtin::walk(),
-        &posewarp::builtin::clip("stoop").unwrap(),
-        WarpConfig::default(),
-    )
-    .unwrap();
-    let m = WarpMotion {
-        warp: &warp,
-        source: Source::Blended,
-    };
+    let warp = Warp::new(&posewarp::builtin::walk(), &posewarp::builtin::clip("stoop").unwrap(), WarpConfig::default())
+        .unwrap();
+    let m = WarpMotion { warp: &warp, source: Source::Blended };
     let dir = scratch("export-warp");
     let out = dir.join("stoop_walk.bvh");
     bvh::save(&out, &skel, &m, 0.0, 8.0, 30.0, &[]).unwrap();
@@ -252,27 +186,16 @@ fn pose_warp_on_real_capture_with_a_pose_from_another_capture() {
     let (src, res) = (warp.source().signals(), warp.result().signals());
     for bone in 0..walk.skeleton.bone_count() {
         let pe = warp.pose_eulers()[bone];
-        assert!(
-            angle_between(
-                posewarp::euler::to_quat(pe),
-                pose.rotation(bone, 0.0).unwrap()
-            ) < 1e-4
-        );
+        assert!(angle_between(posewarp::euler::to_quat(pe), pose.rotation(bone, 0.0).unwrap()) < 1e-4);
         let mean = res.mean(bone);
         for c in Channel::ALL {
             assert!((mean.get(c) - pe.get(c)).abs() < 1e-4, "bone {bone} {c:?}");
             let (a, r) = (src.channel(bone, c), res.channel(bone, c));
             for s in 0..a.len() {
-                assert!(
-                    (r[s] - a[s] - (r[0] - a[0])).abs() < 1e-3,
-                    "bone {bone} {c:?} sample {s}"
-                );
+                assert!((r[s] - a[s] - (r[0] - a[0])).abs() < 1e-3, "bone {bone} {c:?} sample {s}");
             }
             for w in a.windows(2) {
-                assert!(
-                    (w[1] - w[0]).abs() < 1.0,
-                    "bone {bone} {c:?}: the real capture's signal jumps"
-                );
+                assert!((w[1] - w[0]).abs() < 1.0, "bone {bone} {c:?}: the real capture's signal jumps");
             }
         }
     }
@@ -297,12 +220,7 @@ fn pose_from_frame_and_range() {
     let pose = b.clip.pose_at(5.0).unwrap();
     assert_eq!(pose.duration(), 0.0);
     for bone in 0..b.skeleton.bone_count() {
-        assert!(
-            angle_between(
-                pose.rotation(bone, 0.0).unwrap(),
-                b.clip.rotation_clamped(bone, 5.0).unwrap()
-            ) < 1e-6
-        );
+        assert!(angle_between(pose.rotation(bone, 0.0).unwrap(), b.clip.rotation_clamped(bone, 5.0).unwrap()) < 1e-6);
     }
     assert!(pose.has_positions(0) && !pose.has_positions(1));
     let r = b.clip.range(2.0, 3.5).unwrap();
@@ -311,21 +229,13 @@ fn pose_from_frame_and_range() {
         let t = k as f32 * 0.05;
         for bone in [0, 5, 17] {
             assert!(
-                angle_between(
-                    r.rotation_clamped(bone, t).unwrap(),
-                    b.clip.rotation_clamped(bone, 2.0 + t).unwrap()
-                ) < 1e-5
+                angle_between(r.rotation_clamped(bone, t).unwrap(), b.clip.rotation_clamped(bone, 2.0 + t).unwrap())
+                    < 1e-5
             );
         }
     }
-    assert!(matches!(
-        b.clip.range(3.0, 3.0),
-        Err(Error::InvalidWindow { .. })
-    ));
-    assert!(matches!(
-        b.clip.pose_at(f32::NAN),
-        Err(Error::NonFinite { .. })
-    ));
+    assert!(matches!(b.clip.range(3.0, 3.0), Err(Error::InvalidWindow { .. })));
+    assert!(matches!(b.clip.pose_at(f32::NAN), Err(Error::NonFinite { .. })));
 }
 
 fn parse_err(text: &str) -> String {
@@ -340,30 +250,20 @@ fn malformed_files_get_errors_naming_the_line() {
     let good = "HIERARCHY\nROOT A\n{\n OFFSET 0 0 0\n CHANNELS 3 Zrotation Xrotation Yrotation\n End Site\n {\n  OFFSET 0 1 0\n }\n}\nMOTION\nFrames: 2\nFrame Time: 0.5\n1 2 3\n4 5 6\n";
     assert!(bvh::parse(good.as_bytes(), "good.bvh").is_ok());
     let m = parse_err(&good.replace("Frames: 2", "Frames: 200000000"));
-    assert!(
-        m.contains("bad.bvh: line 12") && m.contains("frames"),
-        "{m}"
-    );
+    assert!(m.contains("bad.bvh: line 12") && m.contains("frames"), "{m}");
     let m = parse_err(&good.replace("Frames: 2", "Frames: 3"));
     assert!(m.contains("ends in frame 3 of 3"), "{m}");
     let m = parse_err(&good.replace("4 5 6", "4 x 6"));
     assert!(m.contains("line 15") && m.contains("\"x\""), "{m}");
     let m = parse_err(&good.replace("Xrotation", "Wrotation"));
-    assert!(
-        m.contains("line 5") && m.contains("unknown channel name \"Wrotation\""),
-        "{m}"
-    );
+    assert!(m.contains("line 5") && m.contains("unknown channel name \"Wrotation\""), "{m}");
     let m = parse_err(&good.replace("CHANNELS 3", "CHANNELS 7"));
     assert!(m.contains("line 5"), "{m}");
     let m = parse_err(&good.replace("4 5 6", "4 5 6 7"));
     assert!(m.contains("not a whole number of frames"), "{m}");
     let m = parse_err(&good.replace("4 5 6", "4 5 6 end"));
     assert!(m.contains("after the last frame"), "{m}");
-    let extra = bvh::parse(
-        good.replace("4 5 6", "4 5 6\n7 8 9").as_bytes(),
-        "extra.bvh",
-    )
-    .unwrap();
+    let extra = bvh::parse(good.replace("4 5 6", "4 5 6\n7 8 9").as_bytes(), "extra.bvh").unwrap();
     assert_eq!((extra.frames, extra.ignored_frames), (2, 1));
     let m = parse_err(&good.replace("Frame Time: 0.5", "Frame Time: 0"));
     assert!(m.contains("not positive"), "{m}");
@@ -407,8 +307,5 @@ fn mutated_real_files_never_panic() {
             }
         }
     }
-    assert!(
-        err > 300,
-        "mutations are rejected ({ok} accepted, {err} rejected)"
-    );
+    assert!(err > 300, "mutations are rejected ({ok} accepted, {err} rejected)");
 }

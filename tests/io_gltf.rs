@@ -22,35 +22,25 @@ fn raw_keys() -> (Vec<f32>, Vec<Quat>) {
     let j: Value = serde_json::from_slice(&std::fs::read(simple_skin()).unwrap()).unwrap();
     let buf = |i: usize| {
         let uri = j["buffers"][i]["uri"].as_str().unwrap();
-        base64::engine::general_purpose::STANDARD
-            .decode(uri.split_once(',').unwrap().1)
-            .unwrap()
+        base64::engine::general_purpose::STANDARD.decode(uri.split_once(',').unwrap().1).unwrap()
     };
     let floats = |acc: usize| -> Vec<f32> {
         let a = &j["accessors"][acc];
         let v = &j["bufferViews"][a["bufferView"].as_u64().unwrap() as usize];
         let b = buf(v["buffer"].as_u64().unwrap() as usize);
-        let start = v["byteOffset"].as_u64().unwrap_or(0) as usize
-            + a["byteOffset"].as_u64().unwrap_or(0) as usize;
+        let start = v["byteOffset"].as_u64().unwrap_or(0) as usize + a["byteOffset"].as_u64().unwrap_or(0) as usize;
         let comps = match a["type"].as_str().unwrap() {
             "SCALAR" => 1,
             "VEC4" => 4,
             t => panic!("{t}"),
         };
         let n = a["count"].as_u64().unwrap() as usize * comps;
-        (0..n)
-            .map(|k| f32::from_le_bytes(b[start + 4 * k..start + 4 * k + 4].try_into().unwrap()))
-            .collect()
+        (0..n).map(|k| f32::from_le_bytes(b[start + 4 * k..start + 4 * k + 4].try_into().unwrap())).collect()
     };
     let s = &j["animations"][0]["samplers"][0];
     let times = floats(s["input"].as_u64().unwrap() as usize);
     let q = floats(s["output"].as_u64().unwrap() as usize);
-    (
-        times,
-        q.chunks(4)
-            .map(|c| Quat::from_xyzw(c[0], c[1], c[2], c[3]))
-            .collect(),
-    )
+    (times, q.chunks(4).map(|c| Quat::from_xyzw(c[0], c[1], c[2], c[3])).collect())
 }
 
 #[test]
@@ -60,29 +50,20 @@ fn simple_skin_loads_with_its_joints_and_keys() {
     assert_eq!(m.skeleton.parents(), &[None, Some(0)]);
     assert_eq!(m.nodes, vec![1, 2]);
     assert_eq!(m.skeleton.offsets()[0], Vec3::new(0.0, 1.0, 0.0));
-    assert_eq!(
-        m.skeleton.names(),
-        &["node1".to_string(), "node2".to_string()]
-    );
+    assert_eq!(m.skeleton.names(), &["node1".to_string(), "node2".to_string()]);
     let (times, rots) = raw_keys();
     let track = &m.clip.tracks()[1];
     assert_eq!(track.rotations.len(), times.len());
     for (k, (t, q)) in times.iter().zip(&rots).enumerate() {
         assert_eq!(track.rotations[k].time, *t);
-        assert!(
-            angle_between(track.rotations[k].rotation, *q) < 1e-6,
-            "key {k}"
-        );
+        assert!(angle_between(track.rotations[k].rotation, *q) < 1e-6, "key {k}");
     }
     // the unanimated joint keeps its rest rotation; LINEAR between keys
     assert_eq!(m.clip.tracks()[0].rotations.len(), 1);
     let mid = 0.5 * (times[1] + times[2]);
     let want = posewarp::clip::quat_lerp(rots[1].normalize(), rots[2].normalize(), 0.5);
     assert!(angle_between(m.clip.rotation_clamped(1, mid).unwrap(), want) < 1e-6);
-    assert_eq!(
-        gltf::load_animation_names(simple_skin()).unwrap(),
-        vec![String::new()]
-    );
+    assert_eq!(gltf::load_animation_names(simple_skin()).unwrap(), vec![String::new()]);
 }
 
 #[test]
@@ -91,17 +72,11 @@ fn external_buffers_glb_and_memory_give_the_same_clip() {
     let reference = gltf::load(simple_skin(), AnimationRef::Index(0)).unwrap();
     let glb = assimp_export(&simple_skin(), &dir.join("skin.glb"), "glb2");
     let ext = assimp_export(&simple_skin(), &dir.join("skin.gltf"), "gltf2");
-    assert!(
-        std::fs::read_to_string(&ext).unwrap().contains(".bin"),
-        "assimp wrote an external buffer"
-    );
+    assert!(std::fs::read_to_string(&ext).unwrap().contains(".bin"), "assimp wrote an external buffer");
     for path in [&glb, &ext] {
-        let m = gltf::load(path, AnimationRef::Index(0))
-            .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+        let m = gltf::load(path, AnimationRef::Index(0)).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
         // assimp adds nodes of its own: find the animated joint by its keys
-        let animated = (0..m.clip.bone_count())
-            .find(|&b| m.clip.tracks()[b].rotations.len() > 1)
-            .unwrap();
+        let animated = (0..m.clip.bone_count()).find(|&b| m.clip.tracks()[b].rotations.len() > 1).unwrap();
         for k in 0..=55 {
             let t = k as f32 * 0.1;
             let a = m.clip.rotation_clamped(animated, t).unwrap();
@@ -110,34 +85,11 @@ fn external_buffers_glb_and_memory_give_the_same_clip() {
         }
     }
     // from memory: embedded and GLB work, an external buffer is refused with a reason
-    let mem = gltf::parse(
-        &std::fs::read(simple_skin()).unwrap(),
-        "mem.gltf",
-        None,
-        AnimationRef::Index(0),
-    )
-    .unwrap();
+    let mem = gltf::parse(&std::fs::read(simple_skin()).unwrap(), "mem.gltf", None, AnimationRef::Index(0)).unwrap();
     assert_eq!(mem, reference);
-    assert!(
-        gltf::parse(
-            &std::fs::read(&glb).unwrap(),
-            "mem.glb",
-            None,
-            AnimationRef::Index(0)
-        )
-        .is_ok()
-    );
-    let e = gltf::parse(
-        &std::fs::read(&ext).unwrap(),
-        "mem.gltf",
-        None,
-        AnimationRef::Index(0),
-    )
-    .unwrap_err();
-    assert!(
-        e.to_string().contains("cannot be loaded from memory"),
-        "{e}"
-    );
+    assert!(gltf::parse(&std::fs::read(&glb).unwrap(), "mem.glb", None, AnimationRef::Index(0)).is_ok());
+    let e = gltf::parse(&std::fs::read(&ext).unwrap(), "mem.gltf", None, AnimationRef::Index(0)).unwrap_err();
+    assert!(e.to_string().contains("cannot be loaded from memory"), "{e}");
     let _ = std::fs::remove_dir_all(dir);
 }
 
@@ -158,11 +110,7 @@ fn crafted(rot_interp: &str, pos_interp: &str) -> Vec<u8> {
         Quat::from_xyzw(0.0, 0.0, 0.0, 0.0),
     ];
     let linear: Vec<Quat> = vec![q(0.0), q(0.8), q(1.2)];
-    let rots = if rot_interp == "CUBICSPLINE" {
-        cubic
-    } else {
-        linear
-    };
+    let rots = if rot_interp == "CUBICSPLINE" { cubic } else { linear };
     let pos = [[0.0f32, 1.0, 0.0], [0.0, 2.0, 0.0], [5.0, 2.0, 0.0]];
     let mut bytes = Vec::new();
     for t in times {
@@ -178,10 +126,8 @@ fn crafted(rot_interp: &str, pos_interp: &str) -> Vec<u8> {
     for p in pos.iter().flatten() {
         bytes.extend(p.to_le_bytes());
     }
-    let uri = format!(
-        "data:application/octet-stream;base64,{}",
-        base64::engine::general_purpose::STANDARD.encode(&bytes)
-    );
+    let uri =
+        format!("data:application/octet-stream;base64,{}", base64::engine::general_purpose::STANDARD.encode(&bytes));
     let doc = json!({
         "asset": {"version": "2.0"},
         "scenes": [{"nodes": [0]}],
@@ -211,13 +157,7 @@ fn crafted(rot_interp: &str, pos_interp: &str) -> Vec<u8> {
 
 #[test]
 fn step_and_cubicspline_samplers_are_resampled_as_documented() {
-    let m = gltf::parse(
-        &crafted("CUBICSPLINE", "STEP"),
-        "crafted.gltf",
-        None,
-        AnimationRef::Name("crafted"),
-    )
-    .unwrap();
+    let m = gltf::parse(&crafted("CUBICSPLINE", "STEP"), "crafted.gltf", None, AnimationRef::Name("crafted")).unwrap();
     assert_eq!(m.skeleton.names(), &["joint".to_string()]);
     // STEP: the value holds until just before the next key
     let p = |t| m.clip.position_clamped(0, t).unwrap().unwrap();
@@ -236,11 +176,7 @@ fn step_and_cubicspline_samplers_are_resampled_as_documented() {
             .normalize()
     };
     let z = |v: f32| Quat::from_xyzw(0.0, 0.0, v, 0.0);
-    let (k0, k1, k2) = (
-        Quat::IDENTITY,
-        Quat::from_rotation_z(0.8),
-        Quat::from_rotation_z(1.2),
-    );
+    let (k0, k1, k2) = (Quat::IDENTITY, Quat::from_rotation_z(0.8), Quat::from_rotation_z(1.2));
     for (t, want) in [
         (0.0, k0),
         (1.0, k1),
@@ -250,27 +186,15 @@ fn step_and_cubicspline_samplers_are_resampled_as_documented() {
         (2.0, hermite(0.5, 2.0, k1, z(0.2), k2, z(0.0))),
     ] {
         let got = m.clip.rotation_clamped(0, t).unwrap();
-        assert!(
-            angle_between(got, want) < 1e-5,
-            "t {t}: {got:?} vs {want:?}"
-        );
+        assert!(angle_between(got, want) < 1e-5, "t {t}: {got:?} vs {want:?}");
     }
     // between resampled points the clip LERPs: close to the curve, not far off it
     let between = m.clip.rotation_clamped(0, 0.3).unwrap();
     assert!(angle_between(between, hermite(0.3, 1.0, k0, z(0.4), k1, z(0.2))) < 2e-3);
     // LINEAR rotation with LINEAR translation: keys as they are
-    let l = gltf::parse(
-        &crafted("LINEAR", "LINEAR"),
-        "l.gltf",
-        None,
-        AnimationRef::Index(0),
-    )
-    .unwrap();
+    let l = gltf::parse(&crafted("LINEAR", "LINEAR"), "l.gltf", None, AnimationRef::Index(0)).unwrap();
     assert_eq!(l.clip.tracks()[0].rotations.len(), 3);
-    assert_eq!(
-        l.clip.position_clamped(0, 2.0).unwrap().unwrap(),
-        Vec3::new(2.5, 2.0, 0.0)
-    );
+    assert_eq!(l.clip.position_clamped(0, 2.0).unwrap().unwrap(), Vec3::new(2.5, 2.0, 0.0));
 }
 
 fn edit(doc: &[u8], f: impl FnOnce(&mut Value)) -> Vec<u8> {
@@ -290,19 +214,14 @@ fn malformed_files_get_errors_naming_what_is_wrong() {
     let e = load_err(&edit(&good, |v| v["accessors"][1]["count"] = json!(300)));
     assert!(e.to_string().contains("accessor 1"), "{e}");
     // a view past its buffer
-    let e = load_err(&edit(&good, |v| {
-        v["bufferViews"][2]["byteLength"] = json!(4000)
-    }));
+    let e = load_err(&edit(&good, |v| v["bufferViews"][2]["byteLength"] = json!(4000)));
     assert!(e.to_string().contains("bad.gltf"), "{e}");
     // a cycle in the node hierarchy
     let e = load_err(&edit(&good, |v| v["nodes"][1]["children"] = json!([0])));
     assert!(matches!(e, Error::Parse { .. }), "{e}");
     // a node with two parents
     let e = load_err(&edit(&good, |v| {
-        v["nodes"]
-            .as_array_mut()
-            .unwrap()
-            .push(json!({"children": [1]}));
+        v["nodes"].as_array_mut().unwrap().push(json!({"children": [1]}));
     }));
     assert!(e.to_string().contains("two parents"), "{e}");
     // a joint whose parent is not a joint, under another joint
@@ -315,20 +234,12 @@ fn malformed_files_get_errors_naming_what_is_wrong() {
     let mut bytes = good.clone();
     let e = load_err(&edit(&bytes, |v| v["skins"] = json!([])));
     assert!(e.to_string().contains("no skin"), "{e}");
-    bytes = edit(&bytes, |v| {
-        v["nodes"][1]["rotation"] = json!([0.0, 0.0, 0.0, 0.0])
-    });
+    bytes = edit(&bytes, |v| v["nodes"][1]["rotation"] = json!([0.0, 0.0, 0.0, 0.0]));
     let e = load_err(&bytes);
     assert!(e.to_string().contains("zero rotation"), "{e}");
     // unknown animations
-    assert!(matches!(
-        gltf::parse(&good, "x.gltf", None, AnimationRef::Name("dance")),
-        Err(Error::UnknownName { .. })
-    ));
-    assert!(matches!(
-        gltf::parse(&good, "x.gltf", None, AnimationRef::Index(4)),
-        Err(Error::IndexOutOfRange { .. })
-    ));
+    assert!(matches!(gltf::parse(&good, "x.gltf", None, AnimationRef::Name("dance")), Err(Error::UnknownName { .. })));
+    assert!(matches!(gltf::parse(&good, "x.gltf", None, AnimationRef::Index(4)), Err(Error::IndexOutOfRange { .. })));
     // not glTF at all
     assert!(matches!(load_err(b"HIERARCHY\nROOT"), Error::Parse { .. }));
     // assimp's own broken samples: errors, never panics

@@ -74,10 +74,7 @@ fn warped_walk_is_the_walk_shifted_onto_every_pose() {
                 }
                 let got = warp.rotation(Source::Warped, bone, t).unwrap();
                 let err = angle_between(got, from_hpb(shifted));
-                assert!(
-                    err < 1e-4,
-                    "{name} bone {bone} sample {s}: {err} rad from walk + (pose - mean)"
-                );
+                assert!(err < 1e-4, "{name} bone {bone} sample {s}: {err} rad from walk + (pose - mean)");
             }
         }
         // The library's own signals say the same: warped - walk is constant per
@@ -86,23 +83,14 @@ fn warped_walk_is_the_walk_shifted_onto_every_pose() {
         for bone in 0..walk.bone_count() {
             let pe = warp.pose_eulers()[bone];
             let pose_q = pose.rotation(bone, 0.0).unwrap();
-            assert!(
-                angle_between(posewarp::euler::to_quat(pe), pose_q) < 1e-5,
-                "{name} bone {bone}"
-            );
+            assert!(angle_between(posewarp::euler::to_quat(pe), pose_q) < 1e-5, "{name} bone {bone}");
             let mean = res.mean(bone);
             for c in Channel::ALL {
-                assert!(
-                    (mean.get(c) - pe.get(c)).abs() < 1e-4,
-                    "{name} bone {bone} {c:?} mean"
-                );
+                assert!((mean.get(c) - pe.get(c)).abs() < 1e-4, "{name} bone {bone} {c:?} mean");
                 let (a, b) = (src.channel(bone, c), res.channel(bone, c));
                 let d0 = b[0] - a[0];
                 for s in 0..n {
-                    assert!(
-                        (b[s] - a[s] - d0).abs() < 1e-4,
-                        "{name} bone {bone} {c:?} sample {s}"
-                    );
+                    assert!((b[s] - a[s] - d0).abs() < 1e-4, "{name} bone {bone} {c:?} sample {s}");
                 }
             }
         }
@@ -116,9 +104,7 @@ fn the_warp_keeps_the_walk_moving() {
     let pose = builtin::clip("crouch").unwrap();
     let warp = Warp::new(&walk, &pose, WarpConfig::default()).unwrap();
     let thigh = 13;
-    let range = |v: &[f32]| {
-        v.iter().cloned().fold(f32::MIN, f32::max) - v.iter().cloned().fold(f32::MAX, f32::min)
-    };
+    let range = |v: &[f32]| v.iter().cloned().fold(f32::MIN, f32::max) - v.iter().cloned().fold(f32::MAX, f32::min);
     let a = range(warp.source().signals().channel(thigh, Channel::Pitch));
     let b = range(warp.result().signals().channel(thigh, Channel::Pitch));
     assert!(a > 0.5, "the walk's thigh swings ({a} rad)");
@@ -147,12 +133,7 @@ fn outside_the_schedule_the_output_is_the_walk() {
 #[test]
 fn between_the_ramps_the_output_is_the_warp() {
     let walk = builtin::walk();
-    let warp = Warp::new(
-        &walk,
-        &builtin::clip("stoop").unwrap(),
-        WarpConfig::default(),
-    )
-    .unwrap();
+    let warp = Warp::new(&walk, &builtin::clip("stoop").unwrap(), WarpConfig::default()).unwrap();
     let mut t = 3.5f32;
     while t < 4.5 {
         for bone in 0..walk.bone_count() {
@@ -163,10 +144,7 @@ fn between_the_ramps_the_output_is_the_warp() {
         t += 0.01;
     }
     // and the warp really is different from the walk there
-    let spine_diff = angle_between(
-        warp.rotation(Source::Blended, 1, 4.0).unwrap(),
-        walk.rotation(1, 4.0).unwrap(),
-    );
+    let spine_diff = angle_between(warp.rotation(Source::Blended, 1, 4.0).unwrap(), walk.rotation(1, 4.0).unwrap());
     assert!(spine_diff > 0.4, "stoop bends the spine ({spine_diff} rad)");
 }
 
@@ -237,87 +215,35 @@ fn bad_configurations_are_rejected() {
         f(&mut c);
         Warp::new(&walk, &pose, c)
     };
-    assert!(matches!(
-        with(&|c| c.window.rate = 0.0),
-        Err(Error::InvalidSampleRate { .. })
-    ));
-    assert!(matches!(
-        with(&|c| c.window.rate = -15.0),
-        Err(Error::InvalidSampleRate { .. })
-    ));
-    assert!(matches!(
-        with(&|c| c.window.rate = 1000.5),
-        Err(Error::InvalidSampleRate { .. })
-    ));
-    assert!(matches!(
-        with(&|c| c.window.rate = f32::NAN),
-        Err(Error::NonFinite { .. })
-    ));
-    assert!(matches!(
-        with(&|c| c.window.end = 2.0),
-        Err(Error::InvalidWindow { .. })
-    ));
-    assert!(matches!(
-        with(&|c| c.window.start = f32::INFINITY),
-        Err(Error::NonFinite { .. })
-    ));
-    assert!(matches!(
-        with(&|c| c.schedule.blend1 = 1.9),
-        Err(Error::InvalidSchedule { .. })
-    ));
-    assert!(matches!(
-        with(&|c| c.schedule.warp = 3.0),
-        Err(Error::InvalidSchedule { .. })
-    ));
-    assert!(matches!(
-        with(&|c| c.schedule.blend2 = 7.0),
-        Err(Error::InvalidSchedule { .. })
-    ));
-    assert!(matches!(
-        with(&|c| c.schedule.walk1 = f32::NAN),
-        Err(Error::NonFinite { .. })
-    ));
+    assert!(matches!(with(&|c| c.window.rate = 0.0), Err(Error::InvalidSampleRate { .. })));
+    assert!(matches!(with(&|c| c.window.rate = -15.0), Err(Error::InvalidSampleRate { .. })));
+    assert!(matches!(with(&|c| c.window.rate = 1000.5), Err(Error::InvalidSampleRate { .. })));
+    assert!(matches!(with(&|c| c.window.rate = f32::NAN), Err(Error::NonFinite { .. })));
+    assert!(matches!(with(&|c| c.window.end = 2.0), Err(Error::InvalidWindow { .. })));
+    assert!(matches!(with(&|c| c.window.start = f32::INFINITY), Err(Error::NonFinite { .. })));
+    assert!(matches!(with(&|c| c.schedule.blend1 = 1.9), Err(Error::InvalidSchedule { .. })));
+    assert!(matches!(with(&|c| c.schedule.warp = 3.0), Err(Error::InvalidSchedule { .. })));
+    assert!(matches!(with(&|c| c.schedule.blend2 = 7.0), Err(Error::InvalidSchedule { .. })));
+    assert!(matches!(with(&|c| c.schedule.walk1 = f32::NAN), Err(Error::NonFinite { .. })));
     // absurd: 1 kHz over an hour is 3.6 M samples per bone
     let huge = WarpConfig {
-        window: SampleWindow {
-            start: 0.0,
-            end: 3600.0,
-            rate: 1000.0,
-        },
-        schedule: Schedule {
-            walk1: 0.0,
-            blend1: 1.0,
-            warp: 2.0,
-            blend2: 3.0,
-        },
+        window: SampleWindow { start: 0.0, end: 3600.0, rate: 1000.0 },
+        schedule: Schedule { walk1: 0.0, blend1: 1.0, warp: 2.0, blend2: 3.0 },
+
+        ..Default::default()
     };
-    assert!(matches!(
-        Warp::new(&walk, &pose, huge),
-        Err(Error::TooLarge { .. })
-    ));
+    assert!(matches!(Warp::new(&walk, &pose, huge), Err(Error::TooLarge { .. })));
     let short = posewarp::Clip::pose(&[Quat::IDENTITY; 3]).unwrap();
     assert!(matches!(
         Warp::new(&walk, &short, WarpConfig::default()),
-        Err(Error::BoneCountMismatch {
-            expected: 21,
-            found: 3
-        })
+        Err(Error::BoneCountMismatch { expected: 21, found: 3 })
     ));
     let warp = Warp::new(&walk, &pose, WarpConfig::default()).unwrap();
-    assert!(matches!(
-        warp.rotation(Source::Warped, 21, 3.0),
-        Err(Error::IndexOutOfRange { .. })
-    ));
-    assert!(matches!(
-        warp.rotation(Source::Warped, 0, f32::NAN),
-        Err(Error::NonFinite { .. })
-    ));
+    assert!(matches!(warp.rotation(Source::Warped, 21, 3.0), Err(Error::IndexOutOfRange { .. })));
+    assert!(matches!(warp.rotation(Source::Warped, 0, f32::NAN), Err(Error::NonFinite { .. })));
     let mut short_buf = vec![Quat::IDENTITY; 20];
     assert!(matches!(
         warp.rotations(Source::Blended, 3.0, &mut short_buf),
-        Err(Error::BufferTooSmall {
-            needed: 21,
-            provided: 20
-        })
+        Err(Error::BufferTooSmall { needed: 21, provided: 20 })
     ));
 }

@@ -39,11 +39,7 @@ pub const CLIP_NAMES: [&str; 2] = ["walk", "run"];
 pub const POSE_NAMES: [&str; 5] = ["stoop", "crouch", "arms_raised", "sad", "enthusiastic"];
 
 fn degrees(hpb: [f32; 3]) -> Quat {
-    to_quat(Euler::new(
-        hpb[0].to_radians(),
-        hpb[1].to_radians(),
-        hpb[2].to_radians(),
-    ))
+    to_quat(Euler::new(hpb[0].to_radians(), hpb[1].to_radians(), hpb[2].to_radians()))
 }
 
 /// The built-in skeleton.
@@ -66,20 +62,14 @@ fn clip_from(table: &ClipTable) -> Clip {
                 .times
                 .iter()
                 .zip(keys.iter())
-                .map(|(&time, &hpb)| RotationKey {
-                    time,
-                    rotation: degrees(hpb),
-                })
+                .map(|(&time, &hpb)| RotationKey { time, rotation: degrees(hpb) })
                 .collect(),
             positions: if bone == 0 {
                 table
                     .times
                     .iter()
                     .zip(table.root)
-                    .map(|(&time, &p)| PositionKey {
-                        time,
-                        position: Vec3::from(p),
-                    })
+                    .map(|(&time, &p)| PositionKey { time, position: Vec3::from(p) })
                     .collect()
             } else {
                 Vec::new()
@@ -98,10 +88,7 @@ fn pose_from(table: &PoseTable) -> Clip {
             let mut track = Track::constant(degrees(hpb));
             if bone == 0 {
                 let position = Vec3::from(table.root.unwrap_or(data::BONES[0].offset));
-                track.positions.push(PositionKey {
-                    time: 0.0,
-                    position,
-                });
+                track.positions.push(PositionKey { time: 0.0, position });
             }
             track
         })
@@ -112,18 +99,13 @@ fn pose_from(table: &PoseTable) -> Clip {
 /// A built-in clip or pose by name: `"walk"`, `"run"` (looping cycles) or one of
 /// [`POSE_NAMES`]. A pose is a clip with one key per track.
 pub fn clip(name: &str) -> Result<Clip> {
-    if let Some(t) = [&data::WALK, &data::RUN]
-        .into_iter()
-        .find(|t| t.name == name)
-    {
+    if let Some(t) = [&data::WALK, &data::RUN].into_iter().find(|t| t.name == name) {
         return Ok(clip_from(t));
     }
     if let Some(t) = data::POSES.iter().find(|t| t.name == name) {
         return Ok(pose_from(t));
     }
-    Err(Error::UnknownName {
-        name: name.to_string(),
-    })
+    Err(Error::UnknownName { name: name.to_string() })
 }
 
 /// The built-in walk cycle (1.1 s, looping).

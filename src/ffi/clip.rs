@@ -61,21 +61,14 @@ fn new_clip(clip: Clip, out: *mut *mut pw_clip) {
 /// 65536 keys in a track), `PW_EMPTY_TRACK`, `PW_UNSORTED_KEYS`,
 /// `PW_INVALID_ARGUMENT` (a negative time), `PW_NON_FINITE`, `PW_ZERO_QUATERNION`.
 #[unsafe(no_mangle)]
-pub extern "C" fn pw_clip_new(
-    tracks: *const pw_track,
-    bone_count: usize,
-    out: *mut *mut pw_clip,
-) -> pw_status {
+pub extern "C" fn pw_clip_new(tracks: *const pw_track, bone_count: usize, out: *mut *mut pw_clip) -> pw_status {
     guard("pw_clip_new", || {
         let out = out_ptr(out, "out")?;
         if bone_count == 0 {
             return Err(Error::NoBones.into());
         }
         if bone_count > MAX_BONES {
-            return Err(Error::TooLarge {
-                what: format!("{bone_count} bones (at most {MAX_BONES})"),
-            }
-            .into());
+            return Err(Error::TooLarge { what: format!("{bone_count} bones (at most {MAX_BONES})") }.into());
         }
         let tracks = slice(tracks, bone_count, "tracks")?;
         let mut built = Vec::with_capacity(bone_count);
@@ -91,20 +84,8 @@ pub extern "C" fn pw_clip_new(
             let rk = slice(t.rotation_keys, t.rotation_key_count, "rotation_keys")?;
             let pk = slice(t.position_keys, t.position_key_count, "position_keys")?;
             built.push(Track {
-                rotations: rk
-                    .iter()
-                    .map(|k| RotationKey {
-                        time: k.time,
-                        rotation: k.rotation.into(),
-                    })
-                    .collect(),
-                positions: pk
-                    .iter()
-                    .map(|k| PositionKey {
-                        time: k.time,
-                        position: k.position.into(),
-                    })
-                    .collect(),
+                rotations: rk.iter().map(|k| RotationKey { time: k.time, rotation: k.rotation.into() }).collect(),
+                positions: pk.iter().map(|k| PositionKey { time: k.time, position: k.position.into() }).collect(),
             });
         }
         new_clip(Clip::new(built)?, out);
@@ -116,18 +97,11 @@ pub extern "C" fn pw_clip_new(
 ///
 /// Errors: `PW_NULL_POINTER`, `PW_NO_BONES`, `PW_TOO_LARGE`, `PW_NON_FINITE`, `PW_ZERO_QUATERNION`.
 #[unsafe(no_mangle)]
-pub extern "C" fn pw_clip_new_pose(
-    rotations: *const pw_quat,
-    bone_count: usize,
-    out: *mut *mut pw_clip,
-) -> pw_status {
+pub extern "C" fn pw_clip_new_pose(rotations: *const pw_quat, bone_count: usize, out: *mut *mut pw_clip) -> pw_status {
     guard("pw_clip_new_pose", || {
         let out = out_ptr(out, "out")?;
         if bone_count > MAX_BONES {
-            return Err(Error::TooLarge {
-                what: format!("{bone_count} bones (at most {MAX_BONES})"),
-            }
-            .into());
+            return Err(Error::TooLarge { what: format!("{bone_count} bones (at most {MAX_BONES})") }.into());
         }
         let r = slice(rotations, bone_count, "rotations")?;
         let q: Vec<Quat> = r.iter().map(|&q| q.into()).collect();
@@ -180,12 +154,7 @@ pub extern "C" fn pw_clip_duration(clip: *const pw_clip, out: *mut f32) -> pw_st
 ///
 /// Errors: `PW_NULL_POINTER`, `PW_INDEX_OUT_OF_RANGE`, `PW_NON_FINITE` (time).
 #[unsafe(no_mangle)]
-pub extern "C" fn pw_clip_rotation(
-    clip: *const pw_clip,
-    bone: usize,
-    time: f32,
-    out: *mut pw_quat,
-) -> pw_status {
+pub extern "C" fn pw_clip_rotation(clip: *const pw_clip, bone: usize, time: f32, out: *mut pw_quat) -> pw_status {
     guard("pw_clip_rotation", || {
         let c = clip_ref(clip, "clip")?;
         let out = out_ptr(out, "out")?;
@@ -199,40 +168,23 @@ pub extern "C" fn pw_clip_rotation(
 ///
 /// Errors: `PW_NULL_POINTER`, `PW_INDEX_OUT_OF_RANGE`, `PW_NON_FINITE` (time).
 #[unsafe(no_mangle)]
-pub extern "C" fn pw_clip_position(
-    clip: *const pw_clip,
-    bone: usize,
-    time: f32,
-    out: *mut pw_vec3,
-) -> pw_status {
+pub extern "C" fn pw_clip_position(clip: *const pw_clip, bone: usize, time: f32, out: *mut pw_vec3) -> pw_status {
     guard("pw_clip_position", || {
         let c = clip_ref(clip, "clip")?;
         let out = out_ptr(out, "out")?;
-        write_out(
-            out,
-            c.position(bone, time)?.unwrap_or(glam::Vec3::ZERO).into(),
-        );
+        write_out(out, c.position(bone, time)?.unwrap_or(glam::Vec3::ZERO).into());
         Ok(())
     })
 }
 
 /// Whether `bone` has translation keys. Errors: `PW_NULL_POINTER`, `PW_INDEX_OUT_OF_RANGE`.
 #[unsafe(no_mangle)]
-pub extern "C" fn pw_clip_has_positions(
-    clip: *const pw_clip,
-    bone: usize,
-    out: *mut bool,
-) -> pw_status {
+pub extern "C" fn pw_clip_has_positions(clip: *const pw_clip, bone: usize, out: *mut bool) -> pw_status {
     guard("pw_clip_has_positions", || {
         let c = clip_ref(clip, "clip")?;
         let out = out_ptr(out, "out")?;
         if bone >= c.bone_count() {
-            return Err(Error::IndexOutOfRange {
-                what: "bone",
-                index: bone,
-                len: c.bone_count(),
-            }
-            .into());
+            return Err(Error::IndexOutOfRange { what: "bone", index: bone, len: c.bone_count() }.into());
         }
         write_out(out, c.has_positions(bone));
         Ok(())
@@ -244,21 +196,12 @@ pub extern "C" fn pw_clip_has_positions(
 ///
 /// Errors: `PW_NULL_POINTER`, `PW_BUFFER_TOO_SMALL`, `PW_NON_FINITE`.
 #[unsafe(no_mangle)]
-pub extern "C" fn pw_clip_rotations(
-    clip: *const pw_clip,
-    time: f32,
-    out: *mut pw_quat,
-    count: usize,
-) -> pw_status {
+pub extern "C" fn pw_clip_rotations(clip: *const pw_clip, time: f32, out: *mut pw_quat, count: usize) -> pw_status {
     guard("pw_clip_rotations", || {
         let c = clip_ref(clip, "clip")?;
         let n = c.bone_count();
         if count < n {
-            return Err(Error::BufferTooSmall {
-                needed: n,
-                provided: count,
-            }
-            .into());
+            return Err(Error::BufferTooSmall { needed: n, provided: count }.into());
         }
         let out = slice_mut(out, n, "out")?;
         let mut tmp = vec![Quat::IDENTITY; n];
@@ -273,20 +216,41 @@ pub extern "C" fn pw_clip_rotations(
 /// Number of rotation keys of `bone` (frames, for a clip loaded from BVH).
 /// Errors: `PW_NULL_POINTER`, `PW_INDEX_OUT_OF_RANGE`.
 #[unsafe(no_mangle)]
-pub extern "C" fn pw_clip_key_count(
-    clip: *const pw_clip,
-    bone: usize,
-    out: *mut usize,
-) -> pw_status {
+pub extern "C" fn pw_clip_key_count(clip: *const pw_clip, bone: usize, out: *mut usize) -> pw_status {
     guard("pw_clip_key_count", || {
         let c = clip_ref(clip, "clip")?;
         let out = out_ptr(out, "out")?;
-        let t = c.tracks().get(bone).ok_or(Error::IndexOutOfRange {
-            what: "bone",
-            index: bone,
-            len: c.bone_count(),
-        })?;
+        let t =
+            c.tracks().get(bone).ok_or(Error::IndexOutOfRange { what: "bone", index: bone, len: c.bone_count() })?;
         write_out(out, t.rotations.len());
+        Ok(())
+    })
+}
+
+/// The motion equaliser on any clip: samples `clip` over `window` (NULL:
+/// the default window), filters it into bands, scales band k by `gains[k]`
+/// (`count` must be the band count), and bakes the sum into a new clip timed
+/// from 0. `mode` is a `pw_mode`.
+///
+/// Errors: `PW_NULL_POINTER`, `PW_INVALID_ARGUMENT`, `PW_WINDOW_TOO_SHORT`,
+/// `PW_GAIN_COUNT_MISMATCH`, `PW_NON_FINITE`, and the window's errors.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_clip_equalise(
+    clip: *const pw_clip,
+    window: *const pw_sample_window,
+    gains: *const f32,
+    count: usize,
+    mode: u32,
+    out: *mut *mut pw_clip,
+) -> pw_status {
+    guard("pw_clip_equalise", || {
+        let out = out_ptr(out, "out")?;
+        let c = clip_ref(clip, "clip")?;
+        let w =
+            if window.is_null() { crate::sample::SampleWindow::default() } else { (*handle(window, "window")?).into() };
+        let g = slice(gains, count, "gains")?;
+        let eq = crate::morph::equalise(c, w, g, super::mode(mode)?)?;
+        new_clip(eq, out);
         Ok(())
     })
 }

@@ -11,12 +11,7 @@ use super::*;
 use crate::io::{bvh, gltf};
 use crate::mapping::BoneMap;
 
-fn write_pair(
-    skeleton: *mut *mut pw_skeleton,
-    clip: *mut *mut pw_clip,
-    s: pw_skeleton,
-    c: crate::clip::Clip,
-) {
+fn write_pair(skeleton: *mut *mut pw_skeleton, clip: *mut *mut pw_clip, s: pw_skeleton, c: crate::clip::Clip) {
     write_out(skeleton, into_handle(s));
     write_out(clip, into_handle(pw_clip { clip: c }));
 }
@@ -28,11 +23,7 @@ fn from_bvh(b: bvh::Bvh, skeleton: *mut *mut pw_skeleton, clip: *mut *mut pw_cli
 }
 
 fn name_or(name: *const c_char, default: &str) -> FfiResult<&str> {
-    if name.is_null() {
-        Ok(default)
-    } else {
-        c_str(name, "name")
-    }
+    if name.is_null() { Ok(default) } else { c_str(name, "name") }
 }
 
 fn animation_ref<'a>(name: *const c_char, index: usize) -> FfiResult<gltf::AnimationRef<'a>> {
@@ -97,15 +88,7 @@ pub extern "C" fn pw_bvh_save_clip(
         let path = c_str(path, "path")?;
         let s = skel_ref(skeleton)?;
         let c = clip_ref(clip, "clip")?;
-        bvh::save(
-            Path::new(path),
-            &s.skeleton,
-            c,
-            0.0,
-            c.duration(),
-            rate,
-            &s.end_sites,
-        )?;
+        bvh::save(Path::new(path), &s.skeleton, c, 0.0, c.duration(), rate, &s.end_sites)?;
         Ok(())
     })
 }
@@ -130,15 +113,7 @@ pub extern "C" fn pw_bvh_save_warping(
         let w = &handle(warping, "warping")?.warp;
         let source = super::warping::source(source)?;
         let m = bvh::WarpMotion { warp: w, source };
-        bvh::save(
-            Path::new(path),
-            &s.skeleton,
-            &m,
-            start,
-            end,
-            rate,
-            &s.end_sites,
-        )?;
+        bvh::save(Path::new(path), &s.skeleton, &m, start, end, rate, &s.end_sites)?;
         Ok(())
     })
 }
@@ -184,12 +159,7 @@ pub extern "C" fn pw_gltf_load_memory(
     guard("pw_gltf_load_memory", || {
         let (s, c) = (out_ptr(skeleton, "skeleton")?, out_ptr(clip, "clip")?);
         let bytes = slice(data, len, "data")?;
-        let m = gltf::parse(
-            bytes,
-            name_or(name, "memory")?,
-            None,
-            animation_ref(animation, index)?,
-        )?;
+        let m = gltf::parse(bytes, name_or(name, "memory")?, None, animation_ref(animation, index)?)?;
         write_pair(s, c, wrap(m.skeleton), m.clip);
         Ok(())
     })
@@ -223,11 +193,7 @@ pub extern "C" fn pw_gltf_animation_name(
     guard("pw_gltf_animation_name", || {
         let needed = out_ptr(needed, "needed")?;
         let names = gltf::load_animation_names(c_str(path, "path")?)?;
-        let name = names.get(index).ok_or(Error::IndexOutOfRange {
-            what: "animation",
-            index,
-            len: names.len(),
-        })?;
+        let name = names.get(index).ok_or(Error::IndexOutOfRange { what: "animation", index, len: names.len() })?;
         if len > 0 {
             let out = slice_mut(buf, len, "buf")?;
             let n = name.len().min(len - 1);
@@ -246,11 +212,7 @@ pub extern "C" fn pw_gltf_animation_name(
 ///
 /// Errors: `PW_NULL_POINTER`, `PW_NON_FINITE`.
 #[unsafe(no_mangle)]
-pub extern "C" fn pw_clip_pose_at(
-    clip: *const pw_clip,
-    time: f32,
-    out: *mut *mut pw_clip,
-) -> pw_status {
+pub extern "C" fn pw_clip_pose_at(clip: *const pw_clip, time: f32, out: *mut *mut pw_clip) -> pw_status {
     guard("pw_clip_pose_at", || {
         let out = out_ptr(out, "out")?;
         let c = clip_ref(clip, "clip")?.pose_at(time)?;
@@ -264,12 +226,7 @@ pub extern "C" fn pw_clip_pose_at(
 ///
 /// Errors: `PW_NULL_POINTER`, `PW_NON_FINITE`, `PW_INVALID_WINDOW`.
 #[unsafe(no_mangle)]
-pub extern "C" fn pw_clip_range(
-    clip: *const pw_clip,
-    start: f32,
-    end: f32,
-    out: *mut *mut pw_clip,
-) -> pw_status {
+pub extern "C" fn pw_clip_range(clip: *const pw_clip, start: f32, end: f32, out: *mut *mut pw_clip) -> pw_status {
     guard("pw_clip_range", || {
         let out = out_ptr(out, "out")?;
         let c = clip_ref(clip, "clip")?.range(start, end)?;
@@ -295,11 +252,7 @@ pub extern "C" fn pw_clip_remap(
         let c = clip_ref(clip, "clip")?;
         let (f, t) = (&skel_ref(from)?.skeleton, &skel_ref(to)?.skeleton);
         if c.bone_count() != f.bone_count() {
-            return Err(Error::BoneCountMismatch {
-                expected: f.bone_count(),
-                found: c.bone_count(),
-            }
-            .into());
+            return Err(Error::BoneCountMismatch { expected: f.bone_count(), found: c.bone_count() }.into());
         }
         let mapped = BoneMap::by_name(f, t)?.apply(c)?;
         write_out(out, into_handle(pw_clip { clip: mapped }));

@@ -31,6 +31,7 @@ use glam::{Quat, Vec3};
 
 use crate::error::Error;
 use crate::euler::Euler;
+use crate::mode::Mode;
 use crate::sample::SampleWindow;
 use crate::warp::{Schedule, WarpConfig};
 
@@ -109,6 +110,10 @@ pub enum pw_status {
     /// Bones of one skeleton with no bone of the same name in the other; the
     /// message lists them.
     PW_UNMATCHED_BONES = 20,
+    /// A window too short for what was asked (filtering needs 5 samples).
+    PW_WINDOW_TOO_SHORT = 21,
+    /// A gain set whose length is not the number of bands.
+    PW_GAIN_COUNT_MISMATCH = 22,
 }
 
 /// Which motion a warping query reads (pass as `uint32_t`).
@@ -121,6 +126,9 @@ pub enum pw_source {
     PW_SOURCE_WARPED = 1,
     /// Walk -> warp -> walk by the schedule (`getBlendedWarpRotation`).
     PW_SOURCE_BLENDED = 2,
+    /// The sampled walk's bands, scaled by the band gains and summed
+    /// (`getPassBandRotation`; see `pw_warping_set_band_gains`).
+    PW_SOURCE_PASS_BAND = 3,
 }
 
 /// Which Euler channel a signal query reads (pass as `uint32_t`); the
@@ -209,16 +217,26 @@ pub struct pw_warp_config {
     pub window: pw_sample_window,
     /// The blend schedule.
     pub schedule: pw_schedule,
+    /// A `pw_mode`: clean (0, default) or the original's arithmetic (1).
+    pub mode: u32,
+    /// Low-pass the warped signal before converting it back
+    /// (`calculateResultLowPass`): 0 off, k > 0 low pass k, below the band count.
+    pub smoothing: u32,
+}
+
+/// Clean or legacy arithmetic (pass as `uint32_t`).
+#[repr(u32)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum pw_mode {
+    /// The clean behaviour (default).
+    PW_MODE_CLEAN = 0,
+    /// The thesis listing's behaviour where it differs.
+    PW_MODE_LEGACY = 1,
 }
 
 impl From<Quat> for pw_quat {
     fn from(q: Quat) -> Self {
-        pw_quat {
-            x: q.x,
-            y: q.y,
-            z: q.z,
-            w: q.w,
-        }
+        pw_quat { x: q.x, y: q.y, z: q.z, w: q.w }
     }
 }
 impl From<pw_quat> for Quat {
@@ -228,11 +246,7 @@ impl From<pw_quat> for Quat {
 }
 impl From<Vec3> for pw_vec3 {
     fn from(v: Vec3) -> Self {
-        pw_vec3 {
-            x: v.x,
-            y: v.y,
-            z: v.z,
-        }
+        pw_vec3 { x: v.x, y: v.y, z: v.z }
     }
 }
 impl From<pw_vec3> for Vec3 {
@@ -242,29 +256,17 @@ impl From<pw_vec3> for Vec3 {
 }
 impl From<Euler> for pw_euler {
     fn from(e: Euler) -> Self {
-        pw_euler {
-            pitch: e.pitch,
-            heading: e.heading,
-            bank: e.bank,
-        }
+        pw_euler { pitch: e.pitch, heading: e.heading, bank: e.bank }
     }
 }
 impl From<SampleWindow> for pw_sample_window {
     fn from(w: SampleWindow) -> Self {
-        pw_sample_window {
-            start: w.start,
-            end: w.end,
-            rate: w.rate,
-        }
+        pw_sample_window { start: w.start, end: w.end, rate: w.rate }
     }
 }
 impl From<pw_sample_window> for SampleWindow {
     fn from(w: pw_sample_window) -> Self {
-        SampleWindow {
-            start: w.start,
-            end: w.end,
-            rate: w.rate,
-        }
+        SampleWindow { start: w.start, end: w.end, rate: w.rate }
     }
 }
 impl From<WarpConfig> for pw_warp_config {
@@ -272,28 +274,26 @@ impl From<WarpConfig> for pw_warp_config {
         let s = c.schedule;
         pw_warp_config {
             window: c.window.into(),
-            schedule: pw_schedule {
-                walk1: s.walk1,
-                blend1: s.blend1,
-                warp: s.warp,
-                blend2: s.blend2,
-            },
+            schedule: pw_schedule { walk1: s.walk1, blend1: s.blend1, warp: s.warp, blend2: s.blend2 },
+            mode: c.mode as u32,
+            smoothing: c.smoothing,
         }
     }
 }
-impl From<pw_warp_config> for WarpConfig {
-    fn from(c: pw_warp_config) -> Self {
-        let s = c.schedule;
-        WarpConfig {
-            window: c.window.into(),
-            schedule: Schedule {
-                walk1: s.walk1,
-                blend1: s.blend1,
-                warp: s.warp,
-                blend2: s.blend2,
-            },
-        }
-    }
+
+pub(crate) fn mode(v: u32) -> FfiResult<Mode> {
+    Mode::from_u32(v).ok_or_else(|| FfiError::Invalid(format!("mode {v} is not a pw_mode (0 or 1)")))
+}
+
+/// A C configuration as a Rust one, checking its enum fields.
+pub(crate) fn config_from(c: pw_warp_config) -> FfiResult<WarpConfig> {
+    let s = c.schedule;
+    Ok(WarpConfig {
+        window: c.window.into(),
+        schedule: Schedule { walk1: s.walk1, blend1: s.blend1, warp: s.warp, blend2: s.blend2 },
+        mode: mode(c.mode)?,
+        smoothing: c.smoothing,
+    })
 }
 
 /// Why an FFI call failed: a core error, or something only the C side can get wrong.
@@ -337,6 +337,8 @@ impl FfiError {
                 Error::Parse { .. } => PW_PARSE_ERROR,
                 Error::Io { .. } => PW_IO_ERROR,
                 Error::UnmatchedBones { .. } => PW_UNMATCHED_BONES,
+                Error::TooShort { .. } => PW_WINDOW_TOO_SHORT,
+                Error::GainCount { .. } => PW_GAIN_COUNT_MISMATCH,
             },
         }
     }
@@ -395,11 +397,7 @@ pub(crate) fn handle<'a, T>(p: *const T, what: &'static str) -> FfiResult<&'a T>
 
 /// Checks an out-pointer is non-NULL; write through it with [`write_out`] on success.
 pub(crate) fn out_ptr<T>(p: *mut T, what: &'static str) -> FfiResult<*mut T> {
-    if p.is_null() {
-        Err(FfiError::Null(what))
-    } else {
-        Ok(p)
-    }
+    if p.is_null() { Err(FfiError::Null(what)) } else { Ok(p) }
 }
 
 /// Writes a result to an out-pointer already checked by [`out_ptr`].
@@ -418,13 +416,8 @@ pub(crate) fn slice<'a, T>(p: *const T, len: usize, what: &'static str) -> FfiRe
     if p.is_null() {
         return Err(FfiError::Null(what));
     }
-    if len
-        .checked_mul(std::mem::size_of::<T>())
-        .is_none_or(|b| b > isize::MAX as usize)
-    {
-        return Err(FfiError::Core(Error::TooLarge {
-            what: format!("{what}: {len} elements"),
-        }));
+    if len.checked_mul(std::mem::size_of::<T>()).is_none_or(|b| b > isize::MAX as usize) {
+        return Err(FfiError::Core(Error::TooLarge { what: format!("{what}: {len} elements") }));
     }
     // SAFETY: `p` is non-NULL and, by the API's contract, points to `len`
     // initialised elements that stay valid and unmodified during the call;
@@ -433,24 +426,15 @@ pub(crate) fn slice<'a, T>(p: *const T, len: usize, what: &'static str) -> FfiRe
 }
 
 /// Borrows `len` writable elements at `p`; `len == 0` needs no pointer.
-pub(crate) fn slice_mut<'a, T>(
-    p: *mut T,
-    len: usize,
-    what: &'static str,
-) -> FfiResult<&'a mut [T]> {
+pub(crate) fn slice_mut<'a, T>(p: *mut T, len: usize, what: &'static str) -> FfiResult<&'a mut [T]> {
     if len == 0 {
         return Ok(&mut []);
     }
     if p.is_null() {
         return Err(FfiError::Null(what));
     }
-    if len
-        .checked_mul(std::mem::size_of::<T>())
-        .is_none_or(|b| b > isize::MAX as usize)
-    {
-        return Err(FfiError::Core(Error::TooLarge {
-            what: format!("{what}: {len} elements"),
-        }));
+    if len.checked_mul(std::mem::size_of::<T>()).is_none_or(|b| b > isize::MAX as usize) {
+        return Err(FfiError::Core(Error::TooLarge { what: format!("{what}: {len} elements") }));
     }
     // SAFETY: `p` is non-NULL and, by the API's contract, points to `len`
     // elements the caller lets us write, not aliased during the call; every
@@ -467,8 +451,7 @@ pub(crate) fn c_str<'a>(p: *const c_char, what: &'static str) -> FfiResult<&'a s
     // SAFETY: `p` is non-NULL and, by the API's contract, a NUL-terminated
     // string valid for the call.
     let s = unsafe { CStr::from_ptr(p) };
-    s.to_str()
-        .map_err(|_| FfiError::Invalid(format!("{what} is not valid UTF-8")))
+    s.to_str().map_err(|_| FfiError::Invalid(format!("{what} is not valid UTF-8")))
 }
 
 /// Moves a value into a new handle for the caller to free.
@@ -522,11 +505,10 @@ pub extern "C" fn pw_status_name(status: u32) -> *const c_char {
         (PW_PARSE_ERROR, "PW_PARSE_ERROR\0"),
         (PW_IO_ERROR, "PW_IO_ERROR\0"),
         (PW_UNMATCHED_BONES, "PW_UNMATCHED_BONES\0"),
+        (PW_WINDOW_TOO_SHORT, "PW_WINDOW_TOO_SHORT\0"),
+        (PW_GAIN_COUNT_MISMATCH, "PW_GAIN_COUNT_MISMATCH\0"),
     ];
-    let name = all
-        .iter()
-        .find(|(s, _)| *s as u32 == status)
-        .map_or("PW_UNKNOWN_STATUS\0", |(_, n)| n);
+    let name = all.iter().find(|(s, _)| *s as u32 == status).map_or("PW_UNKNOWN_STATUS\0", |(_, n)| n);
     name.as_ptr().cast()
 }
 
@@ -601,18 +583,14 @@ mod tests {
     #[test]
     fn every_status_has_its_own_name() {
         let mut seen = std::collections::HashSet::new();
-        for s in 0..=20u32 {
+        for s in 0..=22u32 {
             // SAFETY: pw_status_name returns a static NUL-terminated string.
-            let n = unsafe { CStr::from_ptr(pw_status_name(s)) }
-                .to_str()
-                .unwrap();
+            let n = unsafe { CStr::from_ptr(pw_status_name(s)) }.to_str().unwrap();
             assert!(n.starts_with("PW_") && n != "PW_UNKNOWN_STATUS", "{s}");
             assert!(seen.insert(n));
         }
         // SAFETY: as above.
-        let n = unsafe { CStr::from_ptr(pw_status_name(99)) }
-            .to_str()
-            .unwrap();
+        let n = unsafe { CStr::from_ptr(pw_status_name(99)) }.to_str().unwrap();
         assert_eq!(n, "PW_UNKNOWN_STATUS");
     }
 }

@@ -18,25 +18,23 @@ fn morph_ref<'a>(p: *const pw_morph_data) -> FfiResult<&'a MorphData> {
 }
 
 /// Samples `clip` over `window` (NULL: 15 Hz over 2.0 .. 6.0 s) and converts
-/// the samples to continuous Euler signals.
+/// the samples to continuous Euler signals; `mode` (a `pw_mode`) picks the
+/// filter's arithmetic. Band gains start at 1.
 ///
-/// Errors: `PW_NULL_POINTER`, `PW_NON_FINITE`, `PW_INVALID_SAMPLE_RATE`,
-/// `PW_INVALID_WINDOW`, `PW_TOO_LARGE`.
+/// Errors: `PW_NULL_POINTER`, `PW_INVALID_ARGUMENT` (mode), `PW_NON_FINITE`,
+/// `PW_INVALID_SAMPLE_RATE`, `PW_INVALID_WINDOW`, `PW_TOO_LARGE`.
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_morph_data_new(
     clip: *const super::clip::pw_clip,
     window: *const pw_sample_window,
+    mode: u32,
     out: *mut *mut pw_morph_data,
 ) -> pw_status {
     guard("pw_morph_data_new", || {
         let out = out_ptr(out, "out")?;
         let c = super::clip::clip_ref(clip, "clip")?;
-        let w = if window.is_null() {
-            SampleWindow::default()
-        } else {
-            (*handle(window, "window")?).into()
-        };
-        new_morph(MorphData::from_clip(c, w)?, out);
+        let w = if window.is_null() { SampleWindow::default() } else { (*handle(window, "window")?).into() };
+        new_morph(MorphData::from_clip_with(c, w, super::mode(mode)?)?, out);
         Ok(())
     })
 }
@@ -49,10 +47,7 @@ pub extern "C" fn pw_morph_data_free(data: *mut pw_morph_data) {
 
 /// Number of bones. Errors: `PW_NULL_POINTER`.
 #[unsafe(no_mangle)]
-pub extern "C" fn pw_morph_data_bone_count(
-    data: *const pw_morph_data,
-    out: *mut usize,
-) -> pw_status {
+pub extern "C" fn pw_morph_data_bone_count(data: *const pw_morph_data, out: *mut usize) -> pw_status {
     guard("pw_morph_data_bone_count", || {
         let m = morph_ref(data)?;
         write_out(out_ptr(out, "out")?, m.bone_count());
@@ -62,10 +57,7 @@ pub extern "C" fn pw_morph_data_bone_count(
 
 /// Samples per bone (61 for the default window). Errors: `PW_NULL_POINTER`.
 #[unsafe(no_mangle)]
-pub extern "C" fn pw_morph_data_sample_count(
-    data: *const pw_morph_data,
-    out: *mut usize,
-) -> pw_status {
+pub extern "C" fn pw_morph_data_sample_count(data: *const pw_morph_data, out: *mut usize) -> pw_status {
     guard("pw_morph_data_sample_count", || {
         let m = morph_ref(data)?;
         write_out(out_ptr(out, "out")?, m.sample_count());
@@ -75,10 +67,7 @@ pub extern "C" fn pw_morph_data_sample_count(
 
 /// The window and sample rate. Errors: `PW_NULL_POINTER`.
 #[unsafe(no_mangle)]
-pub extern "C" fn pw_morph_data_window(
-    data: *const pw_morph_data,
-    out: *mut pw_sample_window,
-) -> pw_status {
+pub extern "C" fn pw_morph_data_window(data: *const pw_morph_data, out: *mut pw_sample_window) -> pw_status {
     guard("pw_morph_data_window", || {
         let m = morph_ref(data)?;
         write_out(out_ptr(out, "out")?, m.window().into());
@@ -90,20 +79,12 @@ pub extern "C" fn pw_morph_data_window(
 ///
 /// Errors: `PW_NULL_POINTER`, `PW_BUFFER_TOO_SMALL`.
 #[unsafe(no_mangle)]
-pub extern "C" fn pw_morph_data_sample_times(
-    data: *const pw_morph_data,
-    out: *mut f32,
-    count: usize,
-) -> pw_status {
+pub extern "C" fn pw_morph_data_sample_times(data: *const pw_morph_data, out: *mut f32, count: usize) -> pw_status {
     guard("pw_morph_data_sample_times", || {
         let m = morph_ref(data)?;
         let n = m.sample_count();
         if count < n {
-            return Err(Error::BufferTooSmall {
-                needed: n,
-                provided: count,
-            }
-            .into());
+            return Err(Error::BufferTooSmall { needed: n, provided: count }.into());
         }
         for (i, o) in slice_mut(out, n, "out")?.iter_mut().enumerate() {
             *o = m.bank().time_of(i);
@@ -130,11 +111,7 @@ pub extern "C" fn pw_morph_data_signal(
         let c = super::channel(channel)?;
         let sig = m.signals().try_channel(bone, c)?;
         if count < sig.len() {
-            return Err(Error::BufferTooSmall {
-                needed: sig.len(),
-                provided: count,
-            }
-            .into());
+            return Err(Error::BufferTooSmall { needed: sig.len(), provided: count }.into());
         }
         slice_mut(out, sig.len(), "out")?.copy_from_slice(sig);
         Ok(())
@@ -155,22 +132,147 @@ pub extern "C" fn pw_morph_data_rotation(
         let m = morph_ref(data)?;
         let out = out_ptr(out, "out")?;
         if bone >= m.bone_count() {
-            return Err(Error::IndexOutOfRange {
-                what: "bone",
-                index: bone,
-                len: m.bone_count(),
-            }
-            .into());
+            return Err(Error::IndexOutOfRange { what: "bone", index: bone, len: m.bone_count() }.into());
         }
         if sample >= m.sample_count() {
-            return Err(Error::IndexOutOfRange {
-                what: "sample",
-                index: sample,
-                len: m.sample_count(),
-            }
-            .into());
+            return Err(Error::IndexOutOfRange { what: "sample", index: sample, len: m.sample_count() }.into());
         }
         write_out(out, m.bank().bone_rotations(bone)[sample].into());
+        Ok(())
+    })
+}
+
+/// Number of frequency bands: n with 2^n <= samples < 2^(n+1) (5 for 61
+/// samples), 0 when the window is shorter than the filter's 5 taps.
+/// Errors: `PW_NULL_POINTER`.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_morph_data_band_count(data: *const pw_morph_data, out: *mut usize) -> pw_status {
+    guard("pw_morph_data_band_count", || {
+        let m = morph_ref(data)?;
+        write_out(out_ptr(out, "out")?, m.band_count());
+        Ok(())
+    })
+}
+
+/// Sets the band gains: `count` must be the band count; band 0 holds the
+/// highest frequencies, the last band the lowest low pass. Not to be called
+/// while other threads read this handle.
+///
+/// Errors: `PW_NULL_POINTER`, `PW_WINDOW_TOO_SHORT`, `PW_GAIN_COUNT_MISMATCH`, `PW_NON_FINITE`.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_morph_data_set_band_gains(data: *mut pw_morph_data, gains: *const f32, count: usize) -> pw_status {
+    guard("pw_morph_data_set_band_gains", || {
+        // SAFETY: a non-NULL handle is one this library made and the caller
+        // does not use from another thread during this call (documented).
+        let m = unsafe { data.as_mut() }.ok_or(FfiError::Null("morph_data"))?;
+        let g = slice(gains, count, "gains")?;
+        m.data.set_gains(g)?;
+        Ok(())
+    })
+}
+
+/// Rotation of `bone` at `time` from low pass `band` (`getLowPassRotation`; 0 is unfiltered).
+///
+/// Errors: `PW_NULL_POINTER`, `PW_INDEX_OUT_OF_RANGE`, `PW_NON_FINITE`, `PW_WINDOW_TOO_SHORT`.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_morph_data_low_pass_rotation(
+    data: *const pw_morph_data,
+    bone: usize,
+    band: usize,
+    time: f32,
+    out: *mut pw_quat,
+) -> pw_status {
+    guard("pw_morph_data_low_pass_rotation", || {
+        let m = morph_ref(data)?;
+        let out = out_ptr(out, "out")?;
+        write_out(out, m.low_pass_rotation(bone, band, time)?.into());
+        Ok(())
+    })
+}
+
+/// Rotation of `bone` at `time` from the gained band sum (`getPassBandRotation`).
+///
+/// Errors: `PW_NULL_POINTER`, `PW_INDEX_OUT_OF_RANGE`, `PW_NON_FINITE`, `PW_WINDOW_TOO_SHORT`.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_morph_data_pass_band_rotation(
+    data: *const pw_morph_data,
+    bone: usize,
+    time: f32,
+    out: *mut pw_quat,
+) -> pw_status {
+    guard("pw_morph_data_pass_band_rotation", || {
+        let m = morph_ref(data)?;
+        let out = out_ptr(out, "out")?;
+        write_out(out, m.pass_band_rotation(bone, time)?.into());
+        Ok(())
+    })
+}
+
+#[allow(clippy::too_many_arguments)]
+fn level_signal(
+    name: &'static str,
+    data: *const pw_morph_data,
+    band: usize,
+    bone: usize,
+    channel: u32,
+    out: *mut f32,
+    count: usize,
+    low: bool,
+) -> pw_status {
+    guard(name, || {
+        let m = morph_ref(data)?;
+        let c = super::channel(channel)?;
+        let sig = if low { m.low_pass_signal(band, bone, c)? } else { m.band_signal(band, bone, c)? };
+        if count < sig.len() {
+            return Err(Error::BufferTooSmall { needed: sig.len(), provided: count }.into());
+        }
+        slice_mut(out, sig.len(), "out")?.copy_from_slice(sig);
+        Ok(())
+    })
+}
+
+/// The Euler signal of band `band` of `bone`, `channel` into `out[0 .. sample count]`, for plots.
+///
+/// Errors: `PW_NULL_POINTER`, `PW_INDEX_OUT_OF_RANGE`, `PW_INVALID_ARGUMENT`,
+/// `PW_BUFFER_TOO_SMALL`, `PW_WINDOW_TOO_SHORT`.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_morph_data_band_signal(
+    data: *const pw_morph_data,
+    band: usize,
+    bone: usize,
+    channel: u32,
+    out: *mut f32,
+    count: usize,
+) -> pw_status {
+    level_signal("pw_morph_data_band_signal", data, band, bone, channel, out, count, false)
+}
+
+/// The Euler signal of low pass `band` of `bone`, `channel` (0 is the signal itself).
+///
+/// Errors: as [`pw_morph_data_band_signal`].
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_morph_data_low_pass_signal(
+    data: *const pw_morph_data,
+    band: usize,
+    bone: usize,
+    channel: u32,
+    out: *mut f32,
+    count: usize,
+) -> pw_status {
+    level_signal("pw_morph_data_low_pass_signal", data, band, bone, channel, out, count, true)
+}
+
+/// Bakes the gained band sum into a new clip timed from 0, one key per sample:
+/// an equalised variant to store and play. Free it with `pw_clip_free`.
+///
+/// Errors: `PW_NULL_POINTER`, `PW_WINDOW_TOO_SHORT`.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_morph_data_bake(data: *const pw_morph_data, out: *mut *mut super::clip::pw_clip) -> pw_status {
+    guard("pw_morph_data_bake", || {
+        let m = morph_ref(data)?;
+        let out = out_ptr(out, "out")?;
+        let clip = m.bake()?;
+        write_out(out, into_handle(super::clip::pw_clip { clip }));
         Ok(())
     })
 }

@@ -17,11 +17,8 @@ pub struct pw_skeleton {
 }
 
 pub(crate) fn wrap(skeleton: Skeleton) -> pw_skeleton {
-    let c_names = skeleton
-        .names()
-        .iter()
-        .map(|n| CString::new(n.as_str()).expect("names were checked for NUL bytes"))
-        .collect();
+    let c_names =
+        skeleton.names().iter().map(|n| CString::new(n.as_str()).expect("names were checked for NUL bytes")).collect();
     pw_skeleton {
         skeleton,
         c_names,
@@ -38,12 +35,7 @@ fn check_bone(s: &Skeleton, bone: usize) -> FfiResult<()> {
     if bone < s.bone_count() {
         Ok(())
     } else {
-        Err(Error::IndexOutOfRange {
-            what: "bone",
-            index: bone,
-            len: s.bone_count(),
-        }
-        .into())
+        Err(Error::IndexOutOfRange { what: "bone", index: bone, len: s.bone_count() }.into())
     }
 }
 
@@ -75,35 +67,23 @@ pub extern "C" fn pw_skeleton_new(
     guard("pw_skeleton_new", || {
         let out = out_ptr(out, "out")?;
         if count > crate::clip::MAX_BONES {
-            return Err(Error::TooLarge {
-                what: format!("{count} bones"),
-            }
-            .into());
+            return Err(Error::TooLarge { what: format!("{count} bones") }.into());
         }
         let n = slice(names, count, "names")?;
         let p = slice(parents, count, "parents")?;
         let o = slice(offsets, count, "offsets")?;
-        let names = n
-            .iter()
-            .map(|&s| c_str(s, "a bone name").map(str::to_string))
-            .collect::<FfiResult<Vec<_>>>()?;
+        let names = n.iter().map(|&s| c_str(s, "a bone name").map(str::to_string)).collect::<FfiResult<Vec<_>>>()?;
         let parents = p
             .iter()
             .enumerate()
             .map(|(bone, &v)| match v {
                 -1 => Ok(None),
                 v if v >= 0 => Ok(Some(v as usize)),
-                v => Err(Error::InvalidHierarchy {
-                    bone,
-                    reason: format!("parent {v} is neither -1 nor an index"),
-                }),
+                v => Err(Error::InvalidHierarchy { bone, reason: format!("parent {v} is neither -1 nor an index") }),
             })
             .collect::<Result<Vec<_>, _>>()?;
         let offsets = o.iter().map(|&v| v.into()).collect();
-        write_out(
-            out,
-            into_handle(wrap(Skeleton::new(names, parents, offsets)?)),
-        );
+        write_out(out, into_handle(wrap(Skeleton::new(names, parents, offsets)?)));
         Ok(())
     })
 }
@@ -116,10 +96,7 @@ pub extern "C" fn pw_skeleton_free(skeleton: *mut pw_skeleton) {
 
 /// Number of bones. Errors: `PW_NULL_POINTER`.
 #[unsafe(no_mangle)]
-pub extern "C" fn pw_skeleton_bone_count(
-    skeleton: *const pw_skeleton,
-    out: *mut usize,
-) -> pw_status {
+pub extern "C" fn pw_skeleton_bone_count(skeleton: *const pw_skeleton, out: *mut usize) -> pw_status {
     guard("pw_skeleton_bone_count", || {
         let s = skel_ref(skeleton)?;
         write_out(out_ptr(out, "out")?, s.skeleton.bone_count());
@@ -156,9 +133,7 @@ pub extern "C" fn pw_skeleton_find_bone(
         let s = skel_ref(skeleton)?;
         let out = out_ptr(out, "out")?;
         let name = c_str(name, "name")?;
-        let i = s.skeleton.find(name).ok_or_else(|| Error::UnknownName {
-            name: name.to_string(),
-        })?;
+        let i = s.skeleton.find(name).ok_or_else(|| Error::UnknownName { name: name.to_string() })?;
         write_out(out, i);
         Ok(())
     })
@@ -166,11 +141,7 @@ pub extern "C" fn pw_skeleton_find_bone(
 
 /// The parent of `bone`, or -1 for a root. Errors: `PW_NULL_POINTER`, `PW_INDEX_OUT_OF_RANGE`.
 #[unsafe(no_mangle)]
-pub extern "C" fn pw_skeleton_parent(
-    skeleton: *const pw_skeleton,
-    bone: usize,
-    out: *mut i32,
-) -> pw_status {
+pub extern "C" fn pw_skeleton_parent(skeleton: *const pw_skeleton, bone: usize, out: *mut i32) -> pw_status {
     guard("pw_skeleton_parent", || {
         let s = skel_ref(skeleton)?;
         let out = out_ptr(out, "out")?;
@@ -183,11 +154,7 @@ pub extern "C" fn pw_skeleton_parent(
 /// The rest offset of `bone` from its parent's joint. Errors: `PW_NULL_POINTER`,
 /// `PW_INDEX_OUT_OF_RANGE`.
 #[unsafe(no_mangle)]
-pub extern "C" fn pw_skeleton_rest_offset(
-    skeleton: *const pw_skeleton,
-    bone: usize,
-    out: *mut pw_vec3,
-) -> pw_status {
+pub extern "C" fn pw_skeleton_rest_offset(skeleton: *const pw_skeleton, bone: usize, out: *mut pw_vec3) -> pw_status {
     guard("pw_skeleton_rest_offset", || {
         let s = skel_ref(skeleton)?;
         let out = out_ptr(out, "out")?;
@@ -217,34 +184,20 @@ pub extern "C" fn pw_skeleton_joint_positions(
         let s = &skel_ref(skeleton)?.skeleton;
         let n = s.bone_count();
         if count != n {
-            return Err(Error::BoneCountMismatch {
-                expected: n,
-                found: count,
-            }
-            .into());
+            return Err(Error::BoneCountMismatch { expected: n, found: count }.into());
         }
         if out_count < n {
-            return Err(Error::BufferTooSmall {
-                needed: n,
-                provided: out_count,
-            }
-            .into());
+            return Err(Error::BufferTooSmall { needed: n, provided: out_count }.into());
         }
         let r = slice(rotations, n, "rotations")?;
-        let root: Option<Vec3> = if root_position.is_null() {
-            None
-        } else {
-            Some((*handle(root_position, "root_position")?).into())
-        };
+        let root: Option<Vec3> =
+            if root_position.is_null() { None } else { Some((*handle(root_position, "root_position")?).into()) };
         let out = slice_mut(out, n, "out")?;
         let mut rots = Vec::with_capacity(n);
         for (bone, q) in r.iter().enumerate() {
             let q: Quat = (*q).into();
             if !q.is_finite() || root.is_some_and(|p| !p.is_finite()) {
-                return Err(Error::NonFinite {
-                    what: format!("bone {bone} rotation or the root position"),
-                }
-                .into());
+                return Err(Error::NonFinite { what: format!("bone {bone} rotation or the root position") }.into());
             }
             let len = q.length();
             if len < 1e-6 {
@@ -252,18 +205,9 @@ pub extern "C" fn pw_skeleton_joint_positions(
             }
             rots.push(q / len);
         }
-        let translations: Vec<Option<Vec3>> = s
-            .parents()
-            .iter()
-            .map(|p| if p.is_none() { root } else { None })
-            .collect();
-        let mut model = vec![
-            ModelTransform {
-                rotation: Quat::IDENTITY,
-                position: Vec3::ZERO
-            };
-            n
-        ];
+        let translations: Vec<Option<Vec3>> =
+            s.parents().iter().map(|p| if p.is_none() { root } else { None }).collect();
+        let mut model = vec![ModelTransform { rotation: Quat::IDENTITY, position: Vec3::ZERO }; n];
         s.compose(&rots, &translations, &mut model)?;
         for (o, m) in out.iter_mut().zip(&model) {
             *o = m.position.into();

@@ -20,9 +20,8 @@ pub(crate) fn source(s: u32) -> FfiResult<Source> {
         0 => Ok(Source::Sampled),
         1 => Ok(Source::Warped),
         2 => Ok(Source::Blended),
-        _ => Err(FfiError::Invalid(format!(
-            "source {s} is not a pw_source (0, 1 or 2)"
-        ))),
+        3 => Ok(Source::PassBand),
+        _ => Err(FfiError::Invalid(format!("source {s} is not a pw_source (0 to 3)"))),
     }
 }
 
@@ -44,11 +43,7 @@ pub extern "C" fn pw_warping_new(
         let out = out_ptr(out, "out")?;
         let walk = super::clip::clip_ref(walk, "walk")?;
         let pose = super::clip::clip_ref(pose, "pose")?;
-        let cfg = if config.is_null() {
-            WarpConfig::default()
-        } else {
-            (*handle(config, "config")?).into()
-        };
+        let cfg = if config.is_null() { WarpConfig::default() } else { config_from(*handle(config, "config")?)? };
         let warp = Warp::new(walk, pose, cfg)?;
         write_out(out, into_handle(pw_warping { warp }));
         Ok(())
@@ -73,10 +68,7 @@ pub extern "C" fn pw_warping_bone_count(warping: *const pw_warping, out: *mut us
 
 /// The configuration the warp was built with. Errors: `PW_NULL_POINTER`.
 #[unsafe(no_mangle)]
-pub extern "C" fn pw_warping_config(
-    warping: *const pw_warping,
-    out: *mut pw_warp_config,
-) -> pw_status {
+pub extern "C" fn pw_warping_config(warping: *const pw_warping, out: *mut pw_warp_config) -> pw_status {
     guard("pw_warping_config", || {
         let w = warp_ref(warping)?;
         write_out(out_ptr(out, "out")?, (*w.config()).into());
@@ -87,11 +79,7 @@ pub extern "C" fn pw_warping_config(
 /// Weight of the warp at `time` by the schedule: 0 is the walk, 1 the warp.
 /// Errors: `PW_NULL_POINTER`, `PW_NON_FINITE`.
 #[unsafe(no_mangle)]
-pub extern "C" fn pw_warping_weight(
-    warping: *const pw_warping,
-    time: f32,
-    out: *mut f32,
-) -> pw_status {
+pub extern "C" fn pw_warping_weight(warping: *const pw_warping, time: f32, out: *mut f32) -> pw_status {
     guard("pw_warping_weight", || {
         let w = warp_ref(warping)?;
         let out = out_ptr(out, "out")?;
@@ -164,11 +152,7 @@ pub extern "C" fn pw_warping_rotations(
         let s = self::source(source)?;
         let n = w.bone_count();
         if count < n {
-            return Err(Error::BufferTooSmall {
-                needed: n,
-                provided: count,
-            }
-            .into());
+            return Err(Error::BufferTooSmall { needed: n, provided: count }.into());
         }
         let out = slice_mut(out, n, "out")?;
         let mut tmp = [Quat::IDENTITY; 64];
@@ -202,11 +186,7 @@ pub extern "C" fn pw_warping_positions(
         let s = self::source(source)?;
         let n = w.bone_count();
         if count < n {
-            return Err(Error::BufferTooSmall {
-                needed: n,
-                provided: count,
-            }
-            .into());
+            return Err(Error::BufferTooSmall { needed: n, provided: count }.into());
         }
         let out = slice_mut(out, n, "out")?;
         for (bone, o) in out.iter_mut().enumerate() {
@@ -219,11 +199,7 @@ pub extern "C" fn pw_warping_positions(
 /// The pose's Euler triple for `bone`, as used for the shift (radians).
 /// Errors: `PW_NULL_POINTER`, `PW_INDEX_OUT_OF_RANGE`.
 #[unsafe(no_mangle)]
-pub extern "C" fn pw_warping_pose_euler(
-    warping: *const pw_warping,
-    bone: usize,
-    out: *mut pw_euler,
-) -> pw_status {
+pub extern "C" fn pw_warping_pose_euler(warping: *const pw_warping, bone: usize, out: *mut pw_euler) -> pw_status {
     guard("pw_warping_pose_euler", || {
         let w = warp_ref(warping)?;
         let out = out_ptr(out, "out")?;
@@ -264,12 +240,56 @@ pub extern "C" fn pw_warping_morph_data(
             0 => w.source().clone(),
             1 => w.result().clone(),
             _ => {
-                return Err(FfiError::Invalid(format!(
-                    "role {role} is not a pw_morph_role (0 or 1)"
-                )));
+                return Err(FfiError::Invalid(format!("role {role} is not a pw_morph_role (0 or 1)")));
             }
         };
         super::morph::new_morph(data, out);
+        Ok(())
+    })
+}
+
+/// Number of frequency bands of the warp's sampled walk (5 for the default window).
+/// Errors: `PW_NULL_POINTER`.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_warping_band_count(warping: *const pw_warping, out: *mut usize) -> pw_status {
+    guard("pw_warping_band_count", || {
+        let w = warp_ref(warping)?;
+        write_out(out_ptr(out, "out")?, w.source().band_count());
+        Ok(())
+    })
+}
+
+/// Sets the band gains that `PW_SOURCE_PASS_BAND` reads (one per band; band 0
+/// the highest frequencies). Not to be called while other threads read this warping.
+///
+/// Errors: `PW_NULL_POINTER`, `PW_WINDOW_TOO_SHORT`, `PW_GAIN_COUNT_MISMATCH`, `PW_NON_FINITE`.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_warping_set_band_gains(warping: *mut pw_warping, gains: *const f32, count: usize) -> pw_status {
+    guard("pw_warping_set_band_gains", || {
+        // SAFETY: a non-NULL handle is one this library made and the caller
+        // does not use from another thread during this call (documented).
+        let w = unsafe { warping.as_mut() }.ok_or(FfiError::Null("warping"))?;
+        let g = slice(gains, count, "gains")?;
+        w.warp.set_band_gains(g)?;
+        Ok(())
+    })
+}
+
+/// Rotation of `bone` at `time` from low pass `band` of the sampled walk (`getLowPassRotation`).
+///
+/// Errors: `PW_NULL_POINTER`, `PW_INDEX_OUT_OF_RANGE`, `PW_NON_FINITE`, `PW_WINDOW_TOO_SHORT`.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_warping_low_pass_rotation(
+    warping: *const pw_warping,
+    bone: usize,
+    band: usize,
+    time: f32,
+    out: *mut pw_quat,
+) -> pw_status {
+    guard("pw_warping_low_pass_rotation", || {
+        let w = warp_ref(warping)?;
+        let out = out_ptr(out, "out")?;
+        write_out(out, w.source().low_pass_rotation(bone, band, time)?.into());
         Ok(())
     })
 }

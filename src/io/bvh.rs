@@ -87,30 +87,16 @@ pub trait Motion {
     /// Number of bones.
     fn bone_count(&self) -> usize;
     /// Rotations (and, where animated, translations) of every bone at `time`.
-    fn sample(
-        &self,
-        time: f32,
-        rotations: &mut [Quat],
-        translations: &mut [Option<Vec3>],
-    ) -> Result<()>;
+    fn sample(&self, time: f32, rotations: &mut [Quat], translations: &mut [Option<Vec3>]) -> Result<()>;
 }
 
 impl Motion for Clip {
     fn bone_count(&self) -> usize {
         Clip::bone_count(self)
     }
-    fn sample(
-        &self,
-        time: f32,
-        rotations: &mut [Quat],
-        translations: &mut [Option<Vec3>],
-    ) -> Result<()> {
+    fn sample(&self, time: f32, rotations: &mut [Quat], translations: &mut [Option<Vec3>]) -> Result<()> {
         // Clamped, not looped: an export covers the clip itself.
-        for (b, (r, t)) in rotations
-            .iter_mut()
-            .zip(translations.iter_mut())
-            .enumerate()
-        {
+        for (b, (r, t)) in rotations.iter_mut().zip(translations.iter_mut()).enumerate() {
             *r = self.rotation_clamped(b, time)?;
             *t = self.position_clamped(b, time)?;
         }
@@ -130,20 +116,11 @@ impl Motion for WarpMotion<'_> {
     fn bone_count(&self) -> usize {
         self.warp.bone_count()
     }
-    fn sample(
-        &self,
-        time: f32,
-        rotations: &mut [Quat],
-        translations: &mut [Option<Vec3>],
-    ) -> Result<()> {
+    fn sample(&self, time: f32, rotations: &mut [Quat], translations: &mut [Option<Vec3>]) -> Result<()> {
         self.warp.rotations(self.source, time, rotations)?;
         let walk = self.warp.walk();
         for (b, t) in translations.iter_mut().enumerate() {
-            *t = if walk.has_positions(b) {
-                Some(self.warp.position(self.source, b, time)?)
-            } else {
-                None
-            };
+            *t = if walk.has_positions(b) { Some(self.warp.position(self.source, b, time)?) } else { None };
         }
         Ok(())
     }
@@ -158,11 +135,7 @@ struct Lexer<'a> {
 
 impl<'a> Lexer<'a> {
     fn err(&self, line: usize, message: impl Into<String>) -> Error {
-        Error::Parse {
-            file: self.file.to_string(),
-            at: format!("line {line}"),
-            message: message.into(),
-        }
+        Error::Parse { file: self.file.to_string(), at: format!("line {line}"), message: message.into() }
     }
 
     /// The next whitespace-separated token and its line, or `None` at the end.
@@ -185,11 +158,9 @@ impl<'a> Lexer<'a> {
 
     fn word(&mut self, what: &str) -> Result<(&'a str, usize)> {
         let line = self.line;
-        let (tok, line) = self
-            .next()
-            .ok_or_else(|| self.err(line, format!("the file ends where {what} was expected")))?;
-        let s =
-            std::str::from_utf8(tok).map_err(|_| self.err(line, format!("{what} is not text")))?;
+        let (tok, line) =
+            self.next().ok_or_else(|| self.err(line, format!("the file ends where {what} was expected")))?;
+        let s = std::str::from_utf8(tok).map_err(|_| self.err(line, format!("{what} is not text")))?;
         Ok((s, line))
     }
 
@@ -203,15 +174,12 @@ impl<'a> Lexer<'a> {
 
     fn number<T: std::str::FromStr>(&mut self, what: &str) -> Result<T> {
         let (s, line) = self.word(what)?;
-        s.parse()
-            .map_err(|_| self.err(line, format!("{what}: {s:?} is not a number")))
+        s.parse().map_err(|_| self.err(line, format!("{what}: {s:?} is not a number")))
     }
 
     fn float(&mut self, what: &str) -> Result<f32> {
         let (s, line) = self.word(what)?;
-        let v: f32 = s
-            .parse()
-            .map_err(|_| self.err(line, format!("{what}: {s:?} is not a number")))?;
+        let v: f32 = s.parse().map_err(|_| self.err(line, format!("{what}: {s:?} is not a number")))?;
         if !v.is_finite() {
             return Err(self.err(line, format!("{what}: {s:?} is not finite")));
         }
@@ -228,12 +196,7 @@ struct Joint {
 
 /// Parses BVH text. `file` names the source in error messages.
 pub fn parse(data: &[u8], file: &str) -> Result<Bvh> {
-    let mut lx = Lexer {
-        data,
-        pos: 0,
-        line: 1,
-        file,
-    };
+    let mut lx = Lexer { data, pos: 0, line: 1, file };
     lx.expect("HIERARCHY")?;
     let mut joints: Vec<Joint> = Vec::new();
     let mut end_sites = Vec::new();
@@ -259,11 +222,7 @@ pub fn parse(data: &[u8], file: &str) -> Result<Bvh> {
                 let parent = stack.last().copied().flatten();
                 lx.expect("{")?;
                 lx.expect("OFFSET")?;
-                let offset = Vec3::new(
-                    lx.float("OFFSET x")?,
-                    lx.float("OFFSET y")?,
-                    lx.float("OFFSET z")?,
-                );
+                let offset = Vec3::new(lx.float("OFFSET x")?, lx.float("OFFSET y")?, lx.float("OFFSET z")?);
                 let cl = lx.expect("CHANNELS")?;
                 let n: usize = lx.number("the channel count")?;
                 if n > 6 {
@@ -272,8 +231,7 @@ pub fn parse(data: &[u8], file: &str) -> Result<Bvh> {
                 let mut channels = Vec::with_capacity(n);
                 for _ in 0..n {
                     let (c, l) = lx.word("a channel name")?;
-                    let ch = BvhChannel::parse(c)
-                        .ok_or_else(|| lx.err(l, format!("unknown channel name {c:?}")))?;
+                    let ch = BvhChannel::parse(c).ok_or_else(|| lx.err(l, format!("unknown channel name {c:?}")))?;
                     if channels.contains(&ch) {
                         return Err(lx.err(l, format!("channel {c} given twice")));
                     }
@@ -282,12 +240,7 @@ pub fn parse(data: &[u8], file: &str) -> Result<Bvh> {
                 if joints.iter().any(|j| j.name == name) {
                     return Err(lx.err(line, format!("joint name {name:?} used twice")));
                 }
-                joints.push(Joint {
-                    name: name.to_string(),
-                    parent,
-                    offset,
-                    channels,
-                });
+                joints.push(Joint { name: name.to_string(), parent, offset, channels });
                 stack.push(Some(joints.len() - 1));
             }
             "End" => {
@@ -298,11 +251,7 @@ pub fn parse(data: &[u8], file: &str) -> Result<Bvh> {
                 };
                 lx.expect("{")?;
                 lx.expect("OFFSET")?;
-                let offset = Vec3::new(
-                    lx.float("OFFSET x")?,
-                    lx.float("OFFSET y")?,
-                    lx.float("OFFSET z")?,
-                );
+                let offset = Vec3::new(lx.float("OFFSET x")?, lx.float("OFFSET y")?, lx.float("OFFSET z")?);
                 lx.expect("}")?;
                 end_sites.push(EndSite { parent, offset });
             }
@@ -326,10 +275,7 @@ pub fn parse(data: &[u8], file: &str) -> Result<Bvh> {
     let fl = lx.expect("Frames:")?;
     let frames: usize = lx.number("the frame count")?;
     if frames == 0 || frames > MAX_FRAMES {
-        return Err(lx.err(
-            fl,
-            format!("{frames} frames: between 1 and {MAX_FRAMES} are supported"),
-        ));
+        return Err(lx.err(fl, format!("{frames} frames: between 1 and {MAX_FRAMES} are supported")));
     }
     lx.expect("Frame")?;
     let tl = lx.expect("Time:")?;
@@ -358,12 +304,7 @@ pub fn parse(data: &[u8], file: &str) -> Result<Bvh> {
                     .ok()
                     .and_then(|s| s.parse::<f32>().ok())
                     .filter(|v| v.is_finite())
-                    .ok_or_else(|| {
-                        lx.err(
-                            l,
-                            format!("{:?} is not a finite number", String::from_utf8_lossy(tok)),
-                        )
-                    })?;
+                    .ok_or_else(|| lx.err(l, format!("{:?} is not a finite number", String::from_utf8_lossy(tok))))?;
                 values.push(v);
             }
         }
@@ -373,24 +314,16 @@ pub fn parse(data: &[u8], file: &str) -> Result<Bvh> {
     // only past whole rows of numbers, and we say how many were left.
     let mut extra = 0usize;
     while let Some((tok, l)) = lx.next() {
-        let is_number = std::str::from_utf8(tok)
-            .ok()
-            .and_then(|s| s.parse::<f32>().ok())
-            .is_some_and(f32::is_finite);
+        let is_number = std::str::from_utf8(tok).ok().and_then(|s| s.parse::<f32>().ok()).is_some_and(f32::is_finite);
         if !is_number {
-            return Err(lx.err(
-                l,
-                format!("{:?} after the last frame", String::from_utf8_lossy(tok)),
-            ));
+            return Err(lx.err(l, format!("{:?} after the last frame", String::from_utf8_lossy(tok))));
         }
         extra += 1;
     }
     if per_frame > 0 && extra % per_frame != 0 {
         return Err(lx.err(
             lx.line,
-            format!(
-                "{extra} values after {frames} frames of {per_frame}: not a whole number of frames"
-            ),
+            format!("{extra} values after {frames} frames of {per_frame}: not a whole number of frames"),
         ));
     }
     let mut bvh = build(joints, end_sites, frames, frame_time, &values)?;
@@ -398,23 +331,15 @@ pub fn parse(data: &[u8], file: &str) -> Result<Bvh> {
     Ok(bvh)
 }
 
-fn build(
-    joints: Vec<Joint>,
-    end_sites: Vec<EndSite>,
-    frames: usize,
-    frame_time: f32,
-    values: &[f32],
-) -> Result<Bvh> {
+fn build(joints: Vec<Joint>, end_sites: Vec<EndSite>, frames: usize, frame_time: f32, values: &[f32]) -> Result<Bvh> {
     let per_frame: usize = joints.iter().map(|j| j.channels.len()).sum();
     let mut tracks = Vec::with_capacity(joints.len());
     let mut first = 0;
     for j in &joints {
-        let has_pos = j.channels.iter().any(|c| {
-            matches!(
-                c,
-                BvhChannel::Xposition | BvhChannel::Yposition | BvhChannel::Zposition
-            )
-        });
+        let has_pos = j
+            .channels
+            .iter()
+            .any(|c| matches!(c, BvhChannel::Xposition | BvhChannel::Yposition | BvhChannel::Zposition));
         let mut rotations = Vec::with_capacity(frames);
         let mut positions = Vec::with_capacity(if has_pos { frames } else { 0 });
         for f in 0..frames {
@@ -438,10 +363,7 @@ fn build(
             }
         }
         first += j.channels.len();
-        tracks.push(Track {
-            rotations,
-            positions,
-        });
+        tracks.push(Track { rotations, positions });
     }
     let clip = Clip::new(tracks)?;
     let channels = joints.iter().map(|j| j.channels.clone()).collect();
@@ -450,25 +372,14 @@ fn build(
         joints.iter().map(|j| j.parent).collect(),
         joints.iter().map(|j| j.offset).collect(),
     )?;
-    Ok(Bvh {
-        skeleton,
-        clip,
-        frame_time,
-        frames,
-        channels,
-        end_sites,
-        ignored_frames: 0,
-    })
+    Ok(Bvh { skeleton, clip, frame_time, frames, channels, end_sites, ignored_frames: 0 })
 }
 
 /// Reads and parses a BVH file.
 pub fn load(path: impl AsRef<Path>) -> Result<Bvh> {
     let path = path.as_ref();
     let name = path.display().to_string();
-    let data = std::fs::read(path).map_err(|e| Error::Io {
-        file: name.clone(),
-        message: e.to_string(),
-    })?;
+    let data = std::fs::read(path).map_err(|e| Error::Io { file: name.clone(), message: e.to_string() })?;
     parse(&data, &name)
 }
 
@@ -485,21 +396,13 @@ pub fn write(
 ) -> Result<String> {
     let n = skeleton.bone_count();
     if motion.bone_count() != n {
-        return Err(Error::BoneCountMismatch {
-            expected: n,
-            found: motion.bone_count(),
-        });
+        return Err(Error::BoneCountMismatch { expected: n, found: motion.bone_count() });
     }
     let window = crate::sample::SampleWindow { start, end, rate };
-    let frames = if end == start && start.is_finite() && rate.is_finite() && rate > 0.0 {
-        1
-    } else {
-        window.validate()?
-    };
+    let frames =
+        if end == start && start.is_finite() && rate.is_finite() && rate > 0.0 { 1 } else { window.validate()? };
     if frames > MAX_FRAMES {
-        return Err(Error::TooLarge {
-            what: format!("{frames} frames (at most {MAX_FRAMES})"),
-        });
+        return Err(Error::TooLarge { what: format!("{frames} frames (at most {MAX_FRAMES})") });
     }
     // Which bones carry translation: those the motion animates at the start.
     let mut rot = vec![Quat::IDENTITY; n];
@@ -509,13 +412,8 @@ pub fn write(
 
     let mut out = String::with_capacity(64 * n + frames * n * 30);
     out.push_str("HIERARCHY\n");
-    let children: Vec<Vec<usize>> = (0..n)
-        .map(|b| {
-            (0..n)
-                .filter(|&c| skeleton.parents()[c] == Some(b))
-                .collect()
-        })
-        .collect();
+    let children: Vec<Vec<usize>> =
+        (0..n).map(|b| (0..n).filter(|&c| skeleton.parents()[c] == Some(b)).collect()).collect();
     fn joint(
         out: &mut String,
         b: usize,
@@ -526,36 +424,19 @@ pub fn write(
         end_sites: &[EndSite],
     ) {
         let pad = "\t".repeat(depth);
-        let kind = if skel.parents()[b].is_none() {
-            "ROOT"
-        } else {
-            "JOINT"
-        };
+        let kind = if skel.parents()[b].is_none() { "ROOT" } else { "JOINT" };
         let o = skel.offsets()[b];
-        let _ = writeln!(
-            out,
-            "{pad}{kind} {}\n{pad}{{\n{pad}\tOFFSET {:.6} {:.6} {:.6}",
-            skel.names()[b],
-            o.x,
-            o.y,
-            o.z
-        );
+        let _ =
+            writeln!(out, "{pad}{kind} {}\n{pad}{{\n{pad}\tOFFSET {:.6} {:.6} {:.6}", skel.names()[b], o.x, o.y, o.z);
         if has_pos[b] {
-            let _ = writeln!(
-                out,
-                "{pad}\tCHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation"
-            );
+            let _ = writeln!(out, "{pad}\tCHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation");
         } else {
             let _ = writeln!(out, "{pad}\tCHANNELS 3 Zrotation Xrotation Yrotation");
         }
         for &c in &children[b] {
             joint(out, c, depth + 1, skel, children, has_pos, end_sites);
         }
-        let mut ends: Vec<Vec3> = end_sites
-            .iter()
-            .filter(|e| e.parent == b)
-            .map(|e| e.offset)
-            .collect();
+        let mut ends: Vec<Vec3> = end_sites.iter().filter(|e| e.parent == b).map(|e| e.offset).collect();
         if ends.is_empty() && children[b].is_empty() {
             ends.push(if o.length() > 0.0 { o } else { Vec3::Y });
         }
@@ -580,11 +461,7 @@ pub fn write(
         joint(&mut out, root, 0, skeleton, &children, &has_pos, end_sites);
         visit(root, &children, &mut order);
     }
-    let _ = writeln!(
-        out,
-        "MOTION\nFrames: {frames}\nFrame Time: {:.8}",
-        1.0 / rate
-    );
+    let _ = writeln!(out, "MOTION\nFrames: {frames}\nFrame Time: {:.8}", 1.0 / rate);
     let mut prev = vec![[0.0f32; 3]; n];
     for f in 0..frames {
         let t = start + f as f32 / rate;
@@ -629,8 +506,5 @@ pub fn save(
 ) -> Result<()> {
     let text = write(skeleton, motion, start, end, rate, end_sites)?;
     let path = path.as_ref();
-    std::fs::write(path, text).map_err(|e| Error::Io {
-        file: path.display().to_string(),
-        message: e.to_string(),
-    })
+    std::fs::write(path, text).map_err(|e| Error::Io { file: path.display().to_string(), message: e.to_string() })
 }

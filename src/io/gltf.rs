@@ -61,11 +61,7 @@ struct Doc {
 }
 
 fn perr(file: &str, at: impl Into<String>, message: impl Into<String>) -> Error {
-    Error::Parse {
-        file: file.to_string(),
-        at: at.into(),
-        message: message.into(),
-    }
+    Error::Parse { file: file.to_string(), at: at.into(), message: message.into() }
 }
 
 /// Parses and validates the document. A GLB's header and chunk lengths are
@@ -73,36 +69,20 @@ fn perr(file: &str, at: impl Into<String>, message: impl Into<String>) -> Error 
 /// `binary.rs`), which overflows on a declared length under 12.
 fn from_slice(data: &[u8], file: &str) -> Result<gltf::Gltf> {
     if data.starts_with(b"glTF") {
-        let word = |at: usize| {
-            data.get(at..at + 4)
-                .map(|b| u32::from_le_bytes(b.try_into().unwrap()) as usize)
-        };
+        let word = |at: usize| data.get(at..at + 4).map(|b| u32::from_le_bytes(b.try_into().unwrap()) as usize);
         let total = word(8).ok_or_else(|| perr(file, "GLB header", "shorter than 12 bytes"))?;
         if total < 20 || total > data.len() {
-            return Err(perr(
-                file,
-                "GLB header",
-                format!("declares {total} bytes; the data holds {}", data.len()),
-            ));
+            return Err(perr(file, "GLB header", format!("declares {total} bytes; the data holds {}", data.len())));
         }
         let json_len = word(12).ok_or_else(|| perr(file, "GLB JSON chunk", "missing"))?;
         if json_len > total - 20 {
-            return Err(perr(
-                file,
-                "GLB JSON chunk",
-                format!("declares {json_len} bytes, past the end"),
-            ));
+            return Err(perr(file, "GLB JSON chunk", format!("declares {json_len} bytes, past the end")));
         }
         let bin_at = 20 + json_len;
         if bin_at < total {
-            let bin_len =
-                word(bin_at).ok_or_else(|| perr(file, "GLB BIN chunk", "truncated header"))?;
+            let bin_len = word(bin_at).ok_or_else(|| perr(file, "GLB BIN chunk", "truncated header"))?;
             if bin_at + 8 > total || bin_len > total - bin_at - 8 {
-                return Err(perr(
-                    file,
-                    "GLB BIN chunk",
-                    format!("declares {bin_len} bytes, past the end"),
-                ));
+                return Err(perr(file, "GLB BIN chunk", format!("declares {bin_len} bytes, past the end")));
             }
         }
     }
@@ -115,14 +95,11 @@ fn open(data: &[u8], file: &str, base_dir: Option<&Path>) -> Result<Doc> {
     for b in g.document.buffers() {
         let at = format!("buffer {}", b.index());
         let bytes = match b.source() {
-            BufferSource::Bin => g
-                .blob
-                .clone()
-                .ok_or_else(|| perr(file, &at, "refers to a GLB BIN chunk that is not there"))?,
+            BufferSource::Bin => {
+                g.blob.clone().ok_or_else(|| perr(file, &at, "refers to a GLB BIN chunk that is not there"))?
+            }
             BufferSource::Uri(uri) if uri.starts_with("data:") => {
-                let (_, payload) = uri
-                    .split_once(',')
-                    .ok_or_else(|| perr(file, &at, "malformed data: URI"))?;
+                let (_, payload) = uri.split_once(',').ok_or_else(|| perr(file, &at, "malformed data: URI"))?;
                 if !uri[..uri.len() - payload.len()].contains(";base64") {
                     return Err(perr(file, &at, "data: URI is not base64"));
                 }
@@ -131,39 +108,22 @@ fn open(data: &[u8], file: &str, base_dir: Option<&Path>) -> Result<Doc> {
                     .map_err(|e| perr(file, &at, format!("bad base64 in data: URI: {e}")))?
             }
             BufferSource::Uri(uri) => {
-                let dir = base_dir.ok_or_else(|| {
-                    perr(
-                        file,
-                        &at,
-                        format!("external buffer {uri:?} cannot be loaded from memory"),
-                    )
-                })?;
+                let dir = base_dir
+                    .ok_or_else(|| perr(file, &at, format!("external buffer {uri:?} cannot be loaded from memory")))?;
                 let decoded = uri.replace("%20", " ");
                 if decoded.contains("..") || decoded.starts_with('/') || decoded.contains(':') {
-                    return Err(perr(
-                        file,
-                        &at,
-                        format!("buffer URI {uri:?} leaves the file's folder"),
-                    ));
+                    return Err(perr(file, &at, format!("buffer URI {uri:?} leaves the file's folder")));
                 }
                 let p = dir.join(&decoded);
                 std::fs::read(&p).map_err(|e| perr(file, &at, format!("{}: {e}", p.display())))?
             }
         };
         if bytes.len() < b.length() {
-            return Err(perr(
-                file,
-                &at,
-                format!("holds {} bytes but declares {}", bytes.len(), b.length()),
-            ));
+            return Err(perr(file, &at, format!("holds {} bytes but declares {}", bytes.len(), b.length())));
         }
         buffers.push(bytes);
     }
-    Ok(Doc {
-        gltf: g.document,
-        buffers,
-        file: file.to_string(),
-    })
+    Ok(Doc { gltf: g.document, buffers, file: file.to_string() })
 }
 
 impl Doc {
@@ -175,48 +135,29 @@ impl Doc {
             return Err(perr(&self.file, &at, "unknown componentType or type"));
         }
         if a.sparse().is_some() {
-            return Err(perr(
-                &self.file,
-                &at,
-                "sparse accessors are not supported here",
-            ));
+            return Err(perr(&self.file, &at, "sparse accessors are not supported here"));
         }
-        let view = a
-            .view()
-            .ok_or_else(|| perr(&self.file, &at, "has no bufferView"))?;
+        let view = a.view().ok_or_else(|| perr(&self.file, &at, "has no bufferView"))?;
         let buf = &self.buffers[view.buffer().index()];
         let view_end = view.offset().checked_add(view.length());
         if view_end.is_none_or(|e| e > buf.len()) {
-            return Err(perr(
-                &self.file,
-                &at,
-                format!("bufferView {} runs past its buffer", view.index()),
-            ));
+            return Err(perr(&self.file, &at, format!("bufferView {} runs past its buffer", view.index())));
         }
         let stride = view.stride().unwrap_or(a.size());
         if stride < a.size() {
             return Err(perr(
                 &self.file,
                 &at,
-                format!(
-                    "byteStride {stride} is less than an element ({} bytes)",
-                    a.size()
-                ),
+                format!("byteStride {stride} is less than an element ({} bytes)", a.size()),
             ));
         }
         if a.count() > 0 {
-            let need = (a.count() - 1)
-                .checked_mul(stride)
-                .and_then(|x| x.checked_add(a.offset() + a.size()));
+            let need = (a.count() - 1).checked_mul(stride).and_then(|x| x.checked_add(a.offset() + a.size()));
             if need.is_none_or(|n| n > view.length()) {
                 return Err(perr(
                     &self.file,
                     &at,
-                    format!(
-                        "{} elements run past bufferView {}",
-                        a.count(),
-                        view.index()
-                    ),
+                    format!("{} elements run past bufferView {}", a.count(), view.index()),
                 ));
             }
         }
@@ -235,11 +176,7 @@ fn contained<T>(file: &str, f: impl FnOnce() -> Result<T>) -> Result<T> {
             .map(|s| s.to_string())
             .or_else(|| p.downcast_ref::<String>().cloned())
             .unwrap_or_default();
-        Err(perr(
-            file,
-            "document",
-            format!("the glTF reader gave up on this file ({what})"),
-        ))
+        Err(perr(file, "document", format!("the glTF reader gave up on this file ({what})")))
     })
 }
 
@@ -247,10 +184,7 @@ fn contained<T>(file: &str, f: impl FnOnce() -> Result<T>) -> Result<T> {
 pub fn animation_names(data: &[u8], file: &str) -> Result<Vec<String>> {
     contained(file, || {
         let g = from_slice(data, file)?;
-        Ok(g.document
-            .animations()
-            .map(|a| a.name().unwrap_or("").to_string())
-            .collect())
+        Ok(g.document.animations().map(|a| a.name().unwrap_or("").to_string()).collect())
     })
 }
 
@@ -258,10 +192,7 @@ pub fn animation_names(data: &[u8], file: &str) -> Result<Vec<String>> {
 pub fn load(path: impl AsRef<Path>, animation: AnimationRef) -> Result<GltfMotion> {
     let path = path.as_ref();
     let name = path.display().to_string();
-    let data = std::fs::read(path).map_err(|e| Error::Io {
-        file: name.clone(),
-        message: e.to_string(),
-    })?;
+    let data = std::fs::read(path).map_err(|e| Error::Io { file: name.clone(), message: e.to_string() })?;
     parse(&data, &name, path.parent(), animation)
 }
 
@@ -269,47 +200,26 @@ pub fn load(path: impl AsRef<Path>, animation: AnimationRef) -> Result<GltfMotio
 pub fn load_animation_names(path: impl AsRef<Path>) -> Result<Vec<String>> {
     let path = path.as_ref();
     let name = path.display().to_string();
-    let data = std::fs::read(path).map_err(|e| Error::Io {
-        file: name.clone(),
-        message: e.to_string(),
-    })?;
+    let data = std::fs::read(path).map_err(|e| Error::Io { file: name.clone(), message: e.to_string() })?;
     animation_names(&data, &name)
 }
 
 /// Loads skin 0 and `animation` from glTF or GLB bytes. External buffers are
 /// read from `base_dir`; with `None` (a memory buffer) only embedded ones work.
-pub fn parse(
-    data: &[u8],
-    file: &str,
-    base_dir: Option<&Path>,
-    animation: AnimationRef,
-) -> Result<GltfMotion> {
+pub fn parse(data: &[u8], file: &str, base_dir: Option<&Path>, animation: AnimationRef) -> Result<GltfMotion> {
     contained(file, || parse_inner(data, file, base_dir, animation))
 }
 
-fn parse_inner(
-    data: &[u8],
-    file: &str,
-    base_dir: Option<&Path>,
-    animation: AnimationRef,
-) -> Result<GltfMotion> {
+fn parse_inner(data: &[u8], file: &str, base_dir: Option<&Path>, animation: AnimationRef) -> Result<GltfMotion> {
     let doc = open(data, file, base_dir)?;
     let f = doc.file.as_str();
-    let skin = doc
-        .gltf
-        .skins()
-        .next()
-        .ok_or_else(|| perr(f, "skins", "the file has no skin"))?;
+    let skin = doc.gltf.skins().next().ok_or_else(|| perr(f, "skins", "the file has no skin"))?;
     let joints: Vec<usize> = skin.joints().map(|n| n.index()).collect();
     if joints.is_empty() {
         return Err(perr(f, "skin 0", "has no joints"));
     }
     if joints.len() > MAX_BONES {
-        return Err(perr(
-            f,
-            "skin 0",
-            format!("{} joints (at most {MAX_BONES})", joints.len()),
-        ));
+        return Err(perr(f, "skin 0", format!("{} joints (at most {MAX_BONES})", joints.len())));
     }
     // Parent of every node, checking it has at most one.
     let nodes: Vec<gltf::Node> = doc.gltf.nodes().collect();
@@ -320,11 +230,7 @@ fn parse_inner(
                 return Err(perr(f, format!("node {}", n.index()), "is its own child"));
             }
             if let Some(p) = parent[c.index()] {
-                return Err(perr(
-                    f,
-                    format!("node {}", c.index()),
-                    format!("has two parents ({p} and {})", n.index()),
-                ));
+                return Err(perr(f, format!("node {}", c.index()), format!("has two parents ({p} and {})", n.index())));
             }
             parent[c.index()] = Some(n.index());
         }
@@ -393,15 +299,9 @@ fn parse_inner(
     }
     let mut names = Vec::with_capacity(order.len());
     for &j in &order {
-        let base = nodes[j]
-            .name()
-            .filter(|n| !n.is_empty() && !n.contains('\0'))
-            .map_or(format!("node{j}"), str::to_string);
-        let name = if names.contains(&base) {
-            format!("{base}#{j}")
-        } else {
-            base
-        };
+        let base =
+            nodes[j].name().filter(|n| !n.is_empty() && !n.contains('\0')).map_or(format!("node{j}"), str::to_string);
+        let name = if names.contains(&base) { format!("{base}#{j}") } else { base };
         names.push(name);
     }
     let rest: Vec<(Vec3, Quat)> = order
@@ -413,45 +313,28 @@ fn parse_inner(
         .collect();
     for (b, (t, r)) in rest.iter().enumerate() {
         if !t.is_finite() || !r.is_finite() || r.length_squared() < 1e-12 {
-            return Err(perr(
-                f,
-                format!("node {}", order[b]),
-                "rest transform is not finite or has a zero rotation",
-            ));
+            return Err(perr(f, format!("node {}", order[b]), "rest transform is not finite or has a zero rotation"));
         }
     }
     let skeleton = Skeleton::new(
         names,
-        order
-            .iter()
-            .map(|j| jparent[j].map(|p| bone_of[&p]))
-            .collect(),
+        order.iter().map(|j| jparent[j].map(|p| bone_of[&p])).collect(),
         rest.iter().map(|(t, _)| *t).collect(),
     )?;
 
     let anim = match animation {
-        AnimationRef::Index(i) => {
-            doc.gltf
-                .animations()
-                .nth(i)
-                .ok_or_else(|| Error::IndexOutOfRange {
-                    what: "animation",
-                    index: i,
-                    len: doc.gltf.animations().count(),
-                })?
-        }
+        AnimationRef::Index(i) => doc.gltf.animations().nth(i).ok_or_else(|| Error::IndexOutOfRange {
+            what: "animation",
+            index: i,
+            len: doc.gltf.animations().count(),
+        })?,
         AnimationRef::Name(n) => doc
             .gltf
             .animations()
             .find(|a| a.name() == Some(n))
-            .ok_or_else(|| Error::UnknownName {
-                name: n.to_string(),
-            })?,
+            .ok_or_else(|| Error::UnknownName { name: n.to_string() })?,
     };
-    let mut tracks: Vec<Track> = rest
-        .iter()
-        .map(|(_, r)| Track::constant(r.normalize()))
-        .collect();
+    let mut tracks: Vec<Track> = rest.iter().map(|(_, r)| Track::constant(r.normalize())).collect();
     for ch in anim.channels() {
         let node = ch.target().node().index();
         let Some(&bone) = bone_of.get(&node) else {
@@ -459,10 +342,7 @@ fn parse_inner(
         };
         // Read the checked JSON value: the crate's `property()` unwraps it, and
         // its validation lets an unknown path through.
-        let prop = match doc.gltf.as_json().animations[anim.index()].channels[ch.index()]
-            .target
-            .path
-        {
+        let prop = match doc.gltf.as_json().animations[anim.index()].channels[ch.index()].target.path {
             Checked::Valid(p) => p,
             Checked::Invalid => {
                 return Err(perr(
@@ -484,17 +364,12 @@ fn parse_inner(
         use gltf::accessor::{DataType as T, Dimensions as D};
         let (input, output) = (sampler.input(), sampler.output());
         if (input.data_type(), input.dimensions()) != (T::F32, D::Scalar) {
-            return Err(perr(
-                f,
-                format!("accessor {}", input.index()),
-                "sampler input is not float SCALAR",
-            ));
+            return Err(perr(f, format!("accessor {}", input.index()), "sampler input is not float SCALAR"));
         }
         let out_ok = match prop {
             Property::Rotation => {
                 output.dimensions() == D::Vec4
-                    && (output.data_type() == T::F32
-                        || (output.normalized() && output.data_type() != T::U32))
+                    && (output.data_type() == T::F32 || (output.normalized() && output.data_type() != T::U32))
             }
             _ => output.dimensions() == D::Vec3 && output.data_type() == T::F32,
         };
@@ -502,18 +377,11 @@ fn parse_inner(
             return Err(perr(
                 f,
                 format!("accessor {}", output.index()),
-                format!(
-                    "{:?} {:?} is not a valid {prop:?} output",
-                    output.data_type(),
-                    output.dimensions()
-                ),
+                format!("{:?} {:?} is not a valid {prop:?} output", output.data_type(), output.dimensions()),
             ));
         }
         let reader = ch.reader(|b| doc.buffers.get(b.index()).map(|v| v.as_slice()));
-        let times: Vec<f32> = reader
-            .read_inputs()
-            .ok_or_else(|| perr(f, &at, "input is not float seconds"))?
-            .collect();
+        let times: Vec<f32> = reader.read_inputs().ok_or_else(|| perr(f, &at, "input is not float seconds"))?.collect();
         for (k, w) in times.windows(2).enumerate() {
             if w[1].partial_cmp(&w[0]) != Some(std::cmp::Ordering::Greater) {
                 return Err(perr(
@@ -530,93 +398,47 @@ fn parse_inner(
                 format!("key {bad} time is negative or not finite"),
             ));
         }
-        let values: Vec<[f32; 4]> = match reader
-            .read_outputs()
-            .ok_or_else(|| perr(f, &at, "output cannot be read"))?
-        {
+        let values: Vec<[f32; 4]> = match reader.read_outputs().ok_or_else(|| perr(f, &at, "output cannot be read"))? {
             gltf::animation::util::ReadOutputs::Rotations(r) => r.into_f32().collect(),
-            gltf::animation::util::ReadOutputs::Translations(t) => {
-                t.map(|v| [v[0], v[1], v[2], 0.0]).collect()
-            }
+            gltf::animation::util::ReadOutputs::Translations(t) => t.map(|v| [v[0], v[1], v[2], 0.0]).collect(),
             _ => continue,
         };
-        let interp = match doc.gltf.as_json().animations[anim.index()].samplers[sampler.index()]
-            .interpolation
-        {
+        let interp = match doc.gltf.as_json().animations[anim.index()].samplers[sampler.index()].interpolation {
             Checked::Valid(i) => i,
             Checked::Invalid => return Err(perr(f, &at, "unknown interpolation")),
         };
-        let per_key = if interp == Interpolation::CubicSpline {
-            3
-        } else {
-            1
-        };
+        let per_key = if interp == Interpolation::CubicSpline { 3 } else { 1 };
         if values.len() != times.len() * per_key {
             return Err(perr(
                 f,
                 format!("accessor {}", sampler.output().index()),
-                format!(
-                    "{} values for {} keys ({interp:?} needs {per_key} per key)",
-                    values.len(),
-                    times.len()
-                ),
+                format!("{} values for {} keys ({interp:?} needs {per_key} per key)", values.len(), times.len()),
             ));
         }
         if times.is_empty() {
             return Err(perr(f, &at, "has no keys"));
         }
         if values.iter().flatten().any(|v| !v.is_finite()) {
-            return Err(perr(
-                f,
-                format!("accessor {}", sampler.output().index()),
-                "holds a value that is not finite",
-            ));
+            return Err(perr(f, format!("accessor {}", sampler.output().index()), "holds a value that is not finite"));
         }
         let keys = resample(&times, &values, interp, prop == Property::Rotation);
         if keys.len() > MAX_KEYS_PER_TRACK {
-            return Err(perr(
-                f,
-                &at,
-                format!(
-                    "{} keys after resampling (at most {MAX_KEYS_PER_TRACK})",
-                    keys.len()
-                ),
-            ));
+            return Err(perr(f, &at, format!("{} keys after resampling (at most {MAX_KEYS_PER_TRACK})", keys.len())));
         }
         if prop == Property::Rotation {
-            tracks[bone].rotations = keys
-                .iter()
-                .map(|(t, v)| RotationKey {
-                    time: *t,
-                    rotation: Quat::from_array(*v),
-                })
-                .collect();
+            tracks[bone].rotations =
+                keys.iter().map(|(t, v)| RotationKey { time: *t, rotation: Quat::from_array(*v) }).collect();
         } else {
-            tracks[bone].positions = keys
-                .iter()
-                .map(|(t, v)| PositionKey {
-                    time: *t,
-                    position: Vec3::new(v[0], v[1], v[2]),
-                })
-                .collect();
+            tracks[bone].positions =
+                keys.iter().map(|(t, v)| PositionKey { time: *t, position: Vec3::new(v[0], v[1], v[2]) }).collect();
         }
     }
-    let clip = Clip::new(tracks)
-        .map_err(|e| perr(f, format!("animation {}", anim.index()), e.to_string()))?;
-    Ok(GltfMotion {
-        skeleton,
-        clip,
-        nodes: order,
-    })
+    let clip = Clip::new(tracks).map_err(|e| perr(f, format!("animation {}", anim.index()), e.to_string()))?;
+    Ok(GltfMotion { skeleton, clip, nodes: order })
 }
 
 /// Turns a sampler's keys into LINEAR keys (see the module docs).
-fn resample(
-    times: &[f32],
-    values: &[[f32; 4]],
-    interp: Interpolation,
-    rotation: bool,
-) -> Vec<(f32, [f32; 4])> {
+fn resample(times: &[f32], values: &[[f32; 4]], interp: Interpolation, rotation: bool) -> Vec<(f32, [f32; 4])> {
     let n = times.len();
     match interp {
         Interpolation::Linear => times.iter().copied().zip(values.iter().copied()).collect(),
@@ -653,8 +475,7 @@ fn resample(
                     let h10 = u3 - 2.0 * u2 + u;
                     let h01 = -2.0 * u3 + 3.0 * u2;
                     let h11 = u3 - u2;
-                    let mut p =
-                        v(k) * h00 + b(k) * (h10 * dt) + v(k + 1) * h01 + a(k + 1) * (h11 * dt);
+                    let mut p = v(k) * h00 + b(k) * (h10 * dt) + v(k + 1) * h01 + a(k + 1) * (h11 * dt);
                     if rotation && p.length_squared() > 1e-12 {
                         p = p.normalize();
                     }

@@ -116,7 +116,7 @@ static void test_happy_path(void) {
     CHECK(pw_morph_data_rotation(res, 1, 30, &mq) == PW_OK);
     pw_morph_data *own = NULL;
     pw_sample_window win = {0.0f, 1.1f, 30.0f};
-    CHECK(pw_morph_data_new(walk, &win, &own) == PW_OK);
+    CHECK(pw_morph_data_new(walk, &win, PW_MODE_CLEAN, &own) == PW_OK);
     CHECK(pw_morph_data_sample_count(own, &s) == PW_OK && s == 34);
     pw_sample_window got;
     CHECK(pw_morph_data_window(own, &got) == PW_OK && got.rate == 30.0f);
@@ -257,7 +257,7 @@ static void test_bad_input(void) {
     EXPECT_STATUS(pw_warping_new(walk, pose, &c, &bad), PW_INVALID_WINDOW, "pw_warping_new");
     pw_sample_window win = {3.0f, 2.0f, 15.0f};
     pw_morph_data *md = NULL;
-    EXPECT_STATUS(pw_morph_data_new(walk, &win, &md), PW_INVALID_WINDOW, "pw_morph_data_new");
+    EXPECT_STATUS(pw_morph_data_new(walk, &win, PW_MODE_CLEAN, &md), PW_INVALID_WINDOW, "pw_morph_data_new");
     /* an absurd window: an hour at 1 kHz */
     c = pw_warp_config_default();
     c.window.start = 0.0f;

@@ -36,12 +36,7 @@ pub fn scratch(test: &str) -> PathBuf {
 
 /// Runs `assimp export FILE OUT FORMAT` and returns OUT.
 pub fn assimp_export(file: &Path, out: &Path, format: &str) -> PathBuf {
-    let r = Command::new("assimp")
-        .arg("export")
-        .arg(file)
-        .arg(out)
-        .arg(format!("-f{format}"))
-        .output();
+    let r = Command::new("assimp").arg("export").arg(file).arg(out).arg(format!("-f{format}")).output();
     let r = r.unwrap_or_else(|e| {
         panic!("cannot run `assimp` ({e}): install Debian's assimp-utils (apt-get install assimp-utils); scripts/test.sh does this")
     });

@@ -7,9 +7,7 @@ use glam::Quat;
 /// Computed as 2 atan2(|v|, |w|) of `conj(a) b` in f64, which stays accurate
 /// for tiny angles (acos of a dot product does not).
 pub fn angle_between(a: Quat, b: Quat) -> f32 {
-    let d = |q: Quat| {
-        glam::DQuat::from_xyzw(q.x as f64, q.y as f64, q.z as f64, q.w as f64).normalize()
-    };
+    let d = |q: Quat| glam::DQuat::from_xyzw(q.x as f64, q.y as f64, q.z as f64, q.w as f64).normalize();
     let r = d(a).conjugate() * d(b);
     (2.0 * r.xyz().length().atan2(r.w.abs())) as f32
 }

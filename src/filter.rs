@@ -1,0 +1,183 @@
+//! Multiresolution filtering of Euler signals (thesis 6.4, after Bruderlin and
+//! Williams): a cascade of low passes, band passes between them, per-band gains
+//! and their sum (`calculateLowPass`, `eulerBandPass`, `eulerSumPassBands`).
+//!
+//! Low pass 0 is the signal itself; low pass k+1 is low pass k through the
+//! kernel (c, b, a, b, c) = (1/16, 1/4, 3/8, 1/4, 1/16) dilated by 2^k (taps at
+//! i - 2d, i - d, i, i + d, i + 2d with d = 2^k). Band k is low pass k minus
+//! low pass k+1; the last band is the lowest low pass, so the bands sum back to
+//! the signal exactly, whatever the edge rule.
+
+use crate::error::{Error, Result, finite};
+use crate::euler::{Channel, Signals};
+
+const A: f32 = 0.375;
+const B: f32 = 0.25;
+const C: f32 = 0.0625;
+
+/// Fewest samples a window must have to be filtered: the kernel's width.
+pub const MIN_FILTER_SAMPLES: usize = 5;
+
+/// Number of frequency bands for `samples` samples, as `CMorphData::initA`
+/// computes it: the n with 2^n <= samples < 2^(n+1) (0 below 2 samples).
+pub fn band_count(samples: usize) -> usize {
+    if samples < 2 { 0 } else { samples.ilog2() as usize }
+}
+
+/// How the kernel reads past the ends of a signal.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[repr(u32)]
+pub enum EdgeRule {
+    /// Samples past either end take the end value.
+    #[default]
+    Clamp = 0,
+    /// The listing's branches in `calculateLowPass`. Near the start, every tap
+    /// before the first sample reads sample 0, which is what clamping does.
+    /// Near the end, once i + 2d runs past the last sample, both right taps
+    /// read the last sample, even when i + d is inside: that is where the two
+    /// rules differ. Where the original would read past the end (windows
+    /// shorter than 4d + 1), the last sample is read instead.
+    Legacy = 1,
+}
+
+/// The low passes and bands of every bone and channel of a set of signals.
+///
+/// Storage: `((level * bones + bone) * 3 + channel) * samples + sample`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FilterBank {
+    template: Signals,
+    bands: usize,
+    low: Vec<f32>,
+    band: Vec<f32>,
+}
+
+/// One low-pass step of `src` into `dst` with dilation `d`.
+fn low_pass_step(src: &[f32], dst: &mut [f32], d: usize, edges: EdgeRule) {
+    let n = src.len();
+    let last = n - 1;
+    let at = |i: isize| src[i.clamp(0, last as isize) as usize];
+    match edges {
+        EdgeRule::Clamp => {
+            let d = d as isize;
+            for (i, o) in dst.iter_mut().enumerate() {
+                let i = i as isize;
+                *o = C * at(i - 2 * d) + B * at(i - d) + A * at(i) + B * at(i + d) + C * at(i + 2 * d);
+            }
+        }
+        EdgeRule::Legacy => {
+            let s = |i: usize| src[i.min(last)];
+            for (i, o) in dst.iter_mut().enumerate() {
+                *o = if i < d {
+                    C * s(0) + B * s(0) + A * s(i) + B * s(i + d) + C * s(i + 2 * d)
+                } else if i < 2 * d {
+                    let right = if i + 2 * d > n - 1 { s(last) } else { s(i + 2 * d) };
+                    C * s(0) + B * s(i - d) + A * s(i) + B * s(i + d) + C * right
+                } else if i + 2 * d >= n {
+                    // Both branches of the listing for this case read the last sample twice.
+                    C * s(i - 2 * d) + B * s(i - d) + A * s(i) + B * s(last) + C * s(last)
+                } else {
+                    C * s(i - 2 * d) + B * s(i - d) + A * s(i) + B * s(i + d) + C * s(i + 2 * d)
+                };
+            }
+        }
+    }
+}
+
+impl FilterBank {
+    /// Filters every channel of `signals` into [`band_count`] bands.
+    /// Fails for fewer than [`MIN_FILTER_SAMPLES`] samples: too short to filter.
+    pub fn new(signals: &Signals, edges: EdgeRule) -> Result<Self> {
+        let n = signals.sample_count();
+        if n < MIN_FILTER_SAMPLES {
+            return Err(Error::TooShort { samples: n, needed: MIN_FILTER_SAMPLES });
+        }
+        let bands = band_count(n);
+        let per_level = signals.bone_count() * 3 * n;
+        let mut low = vec![0.0f32; bands * per_level];
+        low[..per_level].copy_from_slice(signals.raw());
+        for k in 0..bands - 1 {
+            let (done, rest) = low.split_at_mut((k + 1) * per_level);
+            let src = &done[k * per_level..];
+            let dst = &mut rest[..per_level];
+            for (s, d) in src.chunks_exact(n).zip(dst.chunks_exact_mut(n)) {
+                low_pass_step(s, d, 1 << k, edges);
+            }
+        }
+        let mut band = vec![0.0f32; bands * per_level];
+        for k in 0..bands {
+            let out = &mut band[k * per_level..(k + 1) * per_level];
+            if k + 1 < bands {
+                for (i, o) in out.iter_mut().enumerate() {
+                    *o = low[k * per_level + i] - low[(k + 1) * per_level + i];
+                }
+            } else {
+                out.copy_from_slice(&low[k * per_level..(k + 1) * per_level]);
+            }
+        }
+        Ok(FilterBank { template: signals.clone(), bands, low, band })
+    }
+
+    /// Number of bands (and of low passes).
+    pub fn band_count(&self) -> usize {
+        self.bands
+    }
+
+    fn slice<'a>(&self, data: &'a [f32], level: usize, bone: usize, c: Channel) -> Result<&'a [f32]> {
+        let (bones, n) = (self.template.bone_count(), self.template.sample_count());
+        if level >= self.bands {
+            return Err(Error::IndexOutOfRange { what: "band", index: level, len: self.bands });
+        }
+        if bone >= bones {
+            return Err(Error::IndexOutOfRange { what: "bone", index: bone, len: bones });
+        }
+        let base = ((level * bones + bone) * 3 + c as usize) * n;
+        Ok(&data[base..base + n])
+    }
+
+    /// Low pass `k` of one channel (0 is the signal itself).
+    pub fn low_pass(&self, k: usize, bone: usize, c: Channel) -> Result<&[f32]> {
+        self.slice(&self.low, k, bone, c)
+    }
+
+    /// Band `k` of one channel (0 is the highest frequencies, the last the lowest low pass).
+    pub fn band(&self, k: usize, bone: usize, c: Channel) -> Result<&[f32]> {
+        self.slice(&self.band, k, bone, c)
+    }
+
+    /// Low pass `k` of every channel, as signals.
+    pub fn low_pass_signals(&self, k: usize) -> Result<Signals> {
+        if k >= self.bands {
+            return Err(Error::IndexOutOfRange { what: "band", index: k, len: self.bands });
+        }
+        let per = self.template.raw().len();
+        Ok(self.template.with_raw(self.low[k * per..(k + 1) * per].to_vec()))
+    }
+
+    /// The sum of the bands, band k scaled by `gains[k]` (the equaliser).
+    /// `gains` must have [`FilterBank::band_count`] finite values; all ones
+    /// give back the signal (to float rounding).
+    pub fn sum(&self, gains: &[f32]) -> Result<Signals> {
+        check_gains(gains, self.bands)?;
+        let per = self.template.raw().len();
+        let mut out = vec![0.0f32; per];
+        // Lowest band first, as eulerSumPassBands adds them.
+        for k in (0..self.bands).rev() {
+            let g = gains[k];
+            for (o, b) in out.iter_mut().zip(&self.band[k * per..(k + 1) * per]) {
+                *o += g * b;
+            }
+        }
+        Ok(self.template.with_raw(out))
+    }
+}
+
+/// Checks a gain set: one finite value per band.
+pub fn check_gains(gains: &[f32], bands: usize) -> Result<()> {
+    if gains.len() != bands {
+        return Err(Error::GainCount { expected: bands, found: gains.len() });
+    }
+    for (k, &g) in gains.iter().enumerate() {
+        finite(g, || format!("gain of band {k}"))?;
+    }
+    Ok(())
+}
