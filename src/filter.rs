@@ -58,10 +58,22 @@ fn low_pass_step(src: &[f32], dst: &mut [f32], d: usize, edges: EdgeRule) {
     let at = |i: isize| src[i.clamp(0, last as isize) as usize];
     match edges {
         EdgeRule::Clamp => {
+            // The interior reads real neighbours only: no clamping in the hot loop.
+            let lo = (2 * d).min(n);
+            let hi = n.saturating_sub(2 * d).max(lo);
+            if hi > lo {
+                // Five shifted views of the source, zipped: bounds checks vanish and the loop vectorises.
+                let m = hi - lo;
+                let (l2, l1, c0) = (&src[lo - 2 * d..][..m], &src[lo - d..][..m], &src[lo..][..m]);
+                let (r1, r2) = (&src[lo + d..][..m], &src[lo + 2 * d..][..m]);
+                for (i, o) in dst[lo..hi].iter_mut().enumerate() {
+                    *o = C * (l2[i] + r2[i]) + B * (l1[i] + r1[i]) + A * c0[i];
+                }
+            }
             let d = d as isize;
-            for (i, o) in dst.iter_mut().enumerate() {
+            for i in (0..lo).chain(hi..n) {
                 let i = i as isize;
-                *o = C * at(i - 2 * d) + B * at(i - d) + A * at(i) + B * at(i + d) + C * at(i + 2 * d);
+                dst[i as usize] = C * at(i - 2 * d) + B * at(i - d) + A * at(i) + B * at(i + d) + C * at(i + 2 * d);
             }
         }
         EdgeRule::Legacy => {
@@ -107,8 +119,10 @@ impl FilterBank {
         for k in 0..bands {
             let out = &mut band[k * per_level..(k + 1) * per_level];
             if k + 1 < bands {
-                for (i, o) in out.iter_mut().enumerate() {
-                    *o = low[k * per_level + i] - low[(k + 1) * per_level + i];
+                let (this, next) =
+                    (&low[k * per_level..(k + 1) * per_level], &low[(k + 1) * per_level..(k + 2) * per_level]);
+                for ((o, a), b) in out.iter_mut().zip(this).zip(next) {
+                    *o = a - b;
                 }
             } else {
                 out.copy_from_slice(&low[k * per_level..(k + 1) * per_level]);

@@ -278,7 +278,7 @@ static void test_bad_input(void) {
     EXPECT_STATUS(pw_warping_rotation(w, PW_SOURCE_BLENDED, 21, 3.0f, &q), PW_INDEX_OUT_OF_RANGE, "pw_warping_rotation");
     CHECK(q.x == 9);
     EXPECT_STATUS(pw_clip_rotation(walk, (size_t)-1, 0.0f, &q), PW_INDEX_OUT_OF_RANGE, "pw_clip_rotation");
-    EXPECT_STATUS(pw_warping_rotation(w, 3, 0, 3.0f, &q), PW_INVALID_ARGUMENT, "pw_warping_rotation");
+    EXPECT_STATUS(pw_warping_rotation(w, 4, 0, 3.0f, &q), PW_INVALID_ARGUMENT, "pw_warping_rotation");
     EXPECT_STATUS(pw_warping_rotation(w, 0xFFFFFFFFu, 0, 3.0f, &q), PW_INVALID_ARGUMENT, "pw_warping_rotation");
     EXPECT_STATUS(pw_warping_morph_data(w, 2, &md), PW_INVALID_ARGUMENT, "pw_warping_morph_data");
     CHECK(pw_warping_morph_data(w, PW_MORPH_RESULT, &md) == PW_OK);
@@ -313,6 +313,102 @@ static void test_bad_input(void) {
     CHECK(strstr(big, "moonwalk") != NULL);
 
     pw_morph_data_free(md);
+    pw_warping_free(w);
+    pw_clip_free(pose);
+    pw_clip_free(walk);
+}
+
+static void test_filter(void) {
+    pw_clip *walk = NULL, *pose = NULL;
+    pw_warping *w = NULL;
+    pw_clip_builtin("walk", &walk);
+    pw_clip_builtin("sad", &pose);
+    CHECK(pw_warping_new(walk, pose, NULL, &w) == PW_OK);
+    size_t bands = 0;
+    CHECK(pw_warping_band_count(w, &bands) == PW_OK && bands == 5);
+    pw_quat a, b;
+    /* unit gains: the pass band is the sampled walk */
+    CHECK(pw_warping_rotation(w, PW_SOURCE_PASS_BAND, 13, 3.3f, &a) == PW_OK);
+    CHECK(pw_warping_rotation(w, PW_SOURCE_SAMPLED, 13, 3.3f, &b) == PW_OK);
+    CHECK(qangle(a, b) < 1e-3f);
+    float gains[5] = {1, 1, 1, 1, 0};
+    CHECK(pw_warping_set_band_gains(w, gains, 5) == PW_OK);
+    CHECK(pw_warping_rotation(w, PW_SOURCE_PASS_BAND, 13, 3.3f, &a) == PW_OK && qangle(a, b) > 0.05f);
+    CHECK(pw_warping_low_pass_rotation(w, 13, 0, 3.3f, &a) == PW_OK && qangle(a, b) < 1e-3f);
+    /* bad gains, counts, bands */
+    float bad[5] = {1, NAN, 1, 1, 1};
+    EXPECT_STATUS(pw_warping_set_band_gains(w, bad, 5), PW_NON_FINITE, "pw_warping_set_band_gains");
+    bad[1] = INFINITY;
+    EXPECT_STATUS(pw_warping_set_band_gains(w, bad, 5), PW_NON_FINITE, "pw_warping_set_band_gains");
+    EXPECT_STATUS(pw_warping_set_band_gains(w, gains, 4), PW_GAIN_COUNT_MISMATCH, "pw_warping_set_band_gains");
+    EXPECT_STATUS(pw_warping_set_band_gains(NULL, gains, 5), PW_NULL_POINTER, "pw_warping_set_band_gains");
+    EXPECT_STATUS(pw_warping_set_band_gains(w, NULL, 5), PW_NULL_POINTER, "pw_warping_set_band_gains");
+    EXPECT_STATUS(pw_warping_low_pass_rotation(w, 13, 5, 3.3f, &a), PW_INDEX_OUT_OF_RANGE, "pw_warping_low_pass_rotation");
+
+    /* morph data: bands, signals, bake */
+    pw_morph_data *md = NULL;
+    CHECK(pw_morph_data_new(walk, NULL, PW_MODE_CLEAN, &md) == PW_OK);
+    CHECK(pw_morph_data_band_count(md, &bands) == PW_OK && bands == 5);
+    float sig[61], sum[61], orig[61];
+    for (int i = 0; i < 61; i++) sum[i] = 0;
+    for (size_t k = 0; k < bands; k++) {
+        CHECK(pw_morph_data_band_signal(md, k, 13, PW_CHANNEL_PITCH, sig, 61) == PW_OK);
+        for (int i = 0; i < 61; i++) sum[i] += sig[i];
+    }
+    CHECK(pw_morph_data_signal(md, 13, PW_CHANNEL_PITCH, orig, 61) == PW_OK);
+    float worst = 0;
+    for (int i = 0; i < 61; i++) worst = fmaxf(worst, fabsf(sum[i] - orig[i]));
+    CHECK(worst < 1e-6f); /* the bands sum back to the signal */
+    CHECK(pw_morph_data_low_pass_signal(md, 0, 13, PW_CHANNEL_PITCH, sig, 61) == PW_OK && sig[7] == orig[7]);
+    EXPECT_STATUS(pw_morph_data_band_signal(md, 5, 13, 0, sig, 61), PW_INDEX_OUT_OF_RANGE, "pw_morph_data_band_signal");
+    EXPECT_STATUS(pw_morph_data_band_signal(md, 0, 13, 0, sig, 60), PW_BUFFER_TOO_SMALL, "pw_morph_data_band_signal");
+    float g2[5] = {0.5f, 2, 1, 1, 1};
+    CHECK(pw_morph_data_set_band_gains(md, g2, 5) == PW_OK);
+    CHECK(pw_morph_data_pass_band_rotation(md, 13, 4.0f, &a) == PW_OK);
+    CHECK(pw_morph_data_low_pass_rotation(md, 13, 2, 4.0f, &b) == PW_OK);
+    pw_clip *baked = NULL;
+    CHECK(pw_morph_data_bake(md, &baked) == PW_OK);
+    float dur = 0;
+    CHECK(pw_clip_duration(baked, &dur) == PW_OK && fabsf(dur - 4.0f) < 1e-5f);
+    pw_quat c;
+    CHECK(pw_clip_rotation(baked, 13, 2.0f, &c) == PW_OK && qangle(a, c) < 1e-3f); /* t 4.0 in the window is 2.0 baked */
+    pw_clip_free(baked);
+    pw_morph_data_free(md);
+
+    /* the equaliser on a clip, and windows too short to filter */
+    pw_clip *eq = NULL;
+    CHECK(pw_clip_equalise(walk, NULL, g2, 5, PW_MODE_LEGACY, &eq) == PW_OK);
+    pw_clip_free(eq);
+    eq = NULL;
+    EXPECT_STATUS(pw_clip_equalise(walk, NULL, g2, 3, PW_MODE_CLEAN, &eq), PW_GAIN_COUNT_MISMATCH, "pw_clip_equalise");
+    EXPECT_STATUS(pw_clip_equalise(walk, NULL, g2, 5, 7, &eq), PW_INVALID_ARGUMENT, "pw_clip_equalise");
+    pw_sample_window tiny = {0.0f, 0.2f, 15.0f};
+    EXPECT_STATUS(pw_clip_equalise(walk, &tiny, g2, 2, PW_MODE_CLEAN, &eq), PW_WINDOW_TOO_SHORT, "pw_clip_equalise");
+    CHECK(eq == NULL);
+    CHECK(pw_morph_data_new(walk, &tiny, PW_MODE_CLEAN, &md) == PW_OK);
+    CHECK(pw_morph_data_band_count(md, &bands) == PW_OK && bands == 0);
+    EXPECT_STATUS(pw_morph_data_pass_band_rotation(md, 0, 0.1f, &a), PW_WINDOW_TOO_SHORT, "pw_morph_data_pass_band_rotation");
+    EXPECT_STATUS(pw_morph_data_set_band_gains(md, g2, 0), PW_WINDOW_TOO_SHORT, "pw_morph_data_set_band_gains");
+    pw_morph_data_free(md);
+
+    /* smoothing and mode in the config */
+    pw_warp_config cfg = pw_warp_config_default();
+    CHECK(cfg.mode == PW_MODE_CLEAN && cfg.smoothing == 0);
+    cfg.smoothing = 2;
+    pw_warping *sm = NULL;
+    CHECK(pw_warping_new(walk, pose, &cfg, &sm) == PW_OK);
+    pw_warping_free(sm);
+    cfg.smoothing = 5;
+    EXPECT_STATUS(pw_warping_new(walk, pose, &cfg, &sm), PW_INDEX_OUT_OF_RANGE, "pw_warping_new");
+    cfg.smoothing = 0;
+    cfg.mode = 2;
+    EXPECT_STATUS(pw_warping_new(walk, pose, &cfg, &sm), PW_INVALID_ARGUMENT, "pw_warping_new");
+    cfg.mode = PW_MODE_LEGACY;
+    CHECK(pw_warping_new(walk, pose, &cfg, &sm) == PW_OK);
+    pw_warp_config back;
+    CHECK(pw_warping_config(sm, &back) == PW_OK && back.mode == PW_MODE_LEGACY);
+    pw_warping_free(sm);
+
     pw_warping_free(w);
     pw_clip_free(pose);
     pw_clip_free(walk);
@@ -367,6 +463,7 @@ int main(void) {
     test_clip_from_arrays();
     test_bad_input();
     test_skeleton();
+    test_filter();
     printf("c_api: %d passed, %d failed\n", passed, failed);
     return failed == 0 ? 0 : 1;
 }
