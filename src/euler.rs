@@ -219,6 +219,12 @@ impl Signals {
         out
     }
 
+    /// Signals from raw values laid out as [`Signals::raw`].
+    pub(crate) fn from_raw(window: SampleWindow, bones: usize, samples: usize, data: Vec<f32>) -> Signals {
+        debug_assert_eq!(data.len(), bones * 3 * samples);
+        Signals { window, bones, samples, data }
+    }
+
     /// All values, `(bone * 3 + channel) * samples + sample`.
     pub fn raw(&self) -> &[f32] {
         &self.data

@@ -37,6 +37,7 @@ pub mod ffi;
 pub mod filter;
 #[cfg(feature = "io")]
 pub mod io;
+pub mod legacy;
 pub mod mapping;
 pub mod mode;
 pub mod morph;

@@ -46,9 +46,14 @@ impl MorphData {
     }
 
     /// As [`MorphData::from_clip`], with the arithmetic of `mode` for filtering.
+    /// In legacy mode the signals are `convertAnimToEulers`'s, and the filter
+    /// reads `calculateLowPass`'s own conversion, as the original does.
     pub fn from_clip_with(clip: &Clip, window: SampleWindow, mode: Mode) -> Result<Self> {
-        let bank = SampleBank::sample(clip, window)?;
-        let signals = Signals::from_bank(&bank);
+        let bank = SampleBank::sample_with(clip, window, mode)?;
+        let signals = match mode {
+            Mode::Clean => Signals::from_bank(&bank),
+            Mode::Legacy => crate::legacy::signals(&bank, crate::legacy::Conversion::AnimToEulers),
+        };
         Ok(Self::new(bank, signals, mode))
     }
 
@@ -121,7 +126,11 @@ impl MorphData {
             return Ok(f);
         }
         self.too_short()?;
-        let bank = FilterBank::new(&self.signals, self.mode.edges())?;
+        let input = match self.mode {
+            Mode::Clean => None,
+            Mode::Legacy => Some(crate::legacy::signals(&self.bank, crate::legacy::Conversion::LowPass)),
+        };
+        let bank = FilterBank::new(input.as_ref().unwrap_or(&self.signals), self.mode.edges())?;
         let flips = self.mode.legacy_sign_flips();
         let sum_signals = bank.sum(&self.gains)?;
         let sum = sum_signals.to_bank(&self.bank, flips);

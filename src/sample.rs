@@ -85,13 +85,32 @@ impl SampleBank {
     /// Samples `clip` over `window`, reading it with looping time so a short
     /// cycle fills a long window (`SampleAnimation`, thesis 6.2).
     pub fn sample(clip: &Clip, window: SampleWindow) -> Result<Self> {
+        Self::sample_with(clip, window, crate::mode::Mode::Clean)
+    }
+
+    /// As [`SampleBank::sample`]; in legacy mode the times are the original's
+    /// (`start + j * (1 / rate)` in f32, looped by `CWarping::setTime`'s
+    /// truncating arithmetic, which can land a whole-cycle time at the clip's end).
+    pub fn sample_with(clip: &Clip, window: SampleWindow, mode: crate::mode::Mode) -> Result<Self> {
         let samples = window.validate()?;
         let bones = clip.bone_count();
         check_bank_size(bones, samples)?;
         let mut rotations = Vec::with_capacity(bones * samples);
         let mut positions = Vec::with_capacity(bones * samples);
         let mut has_positions = Vec::with_capacity(bones);
-        let times: Vec<f32> = (0..samples).map(|i| clip.loop_time(window.time_of(i))).collect();
+        let times: Vec<f32> = match mode {
+            crate::mode::Mode::Clean => (0..samples).map(|i| clip.loop_time(window.time_of(i))).collect(),
+            crate::mode::Mode::Legacy => {
+                let step = 1.0 / window.rate;
+                let len = clip.duration();
+                (0..samples)
+                    .map(|j| {
+                        let t = window.start + j as f32 * step;
+                        if t > len { t - (((t / len) as i16) as f32) * len } else { t }
+                    })
+                    .collect()
+            }
+        };
         for bone in 0..bones {
             let mut prev = Quat::IDENTITY;
             for (i, &t) in times.iter().enumerate() {

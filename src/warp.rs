@@ -132,6 +132,7 @@ pub enum Source {
 
 /// The bone-independent part of a query at one time.
 struct At {
+    time: f32,
     grid: (usize, usize, f32),
     walk_time: f32,
     walk_keys: Option<crate::clip::Bracket>,
@@ -146,6 +147,7 @@ pub struct Warp {
     source: MorphData,
     pose: Vec<Euler>,
     result: MorphData,
+    legacy_blend: Option<crate::legacy::BlendTable>,
 }
 
 impl Warp {
@@ -164,15 +166,25 @@ impl Warp {
         config.validate()?;
         let source = MorphData::from_clip_with(walk, config.window, config.mode)?;
         let signals = source.signals();
-        let pose: Vec<Euler> =
-            (0..walk.bone_count()).map(|b| to_euler(pose.rotation_at(b, 0.0)).nearest_to(signals.mean(b))).collect();
-        let means: Vec<Euler> = (0..walk.bone_count()).map(|b| signals.mean(b)).collect();
+        let (pose, means): (Vec<Euler>, Vec<Euler>) = match config.mode {
+            Mode::Clean => (0..walk.bone_count())
+                .map(|b| (to_euler(pose.rotation_at(b, 0.0)).nearest_to(signals.mean(b)), signals.mean(b)))
+                .unzip(),
+            Mode::Legacy => {
+                // WarpAnimPose: the pose is sampled and converted like the walk; its
+                // first sample is the target; means are summed in f32.
+                let p = MorphData::from_clip_with(pose, config.window, Mode::Legacy)?;
+                (0..walk.bone_count()).map(|b| (p.signals().euler(b, 0), crate::legacy::mean(signals, b))).unzip()
+            }
+        };
         let mut shifted = signals.map(|b, c, v| v + (pose[b].get(c) - means[b].get(c)));
         if config.smoothing > 0 {
             shifted = FilterBank::new(&shifted, config.mode.edges())?.low_pass_signals(config.smoothing as usize)?;
         }
         let result = MorphData::from_signals(shifted, source.bank(), config.mode);
-        Ok(Warp { config, walk: walk.clone(), source, pose, result })
+        let legacy_blend = (config.mode == Mode::Legacy)
+            .then(|| crate::legacy::BlendTable::new(walk, source.bank(), result.bank(), &config.schedule));
+        Ok(Warp { config, walk: walk.clone(), source, pose, result, legacy_blend })
     }
 
     /// The configuration it was built with.
@@ -206,6 +218,11 @@ impl Warp {
         self.source.set_gains(gains)
     }
 
+    /// The legacy blend table (`getBlendedWarp`), in legacy mode.
+    pub fn legacy_blend_table(&self) -> Option<&crate::legacy::BlendTable> {
+        self.legacy_blend.as_ref()
+    }
+
     /// The pose's Euler triple per bone, as used for the shift.
     pub fn pose_eulers(&self) -> &[Euler] {
         &self.pose
@@ -232,6 +249,7 @@ impl Warp {
     fn at(&self, time: f32) -> At {
         let walk_time = self.walk.loop_time(time);
         At {
+            time,
             grid: self.result.bank().locate(time),
             walk_time,
             walk_keys: self.walk.shared_bracket(walk_time),
@@ -257,6 +275,9 @@ impl Warp {
                 Err(_) => self.source.bank().rotation_located(bone, at.grid),
             },
             Source::Warped => self.result.bank().rotation_located(bone, at.grid),
+            Source::Blended if self.legacy_blend.is_some() => {
+                self.legacy_blend.as_ref().map_or(Quat::IDENTITY, |t| t.rotation(bone, at.time))
+            }
             Source::Blended => {
                 if at.weight <= 0.0 {
                     self.walk_rotation(bone, at)

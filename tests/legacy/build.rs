@@ -1,0 +1,16 @@
+//! Builds the transcription of the thesis's C++ and its cxx bridge.
+fn main() {
+    let files = ["cpp/ie/ie.cpp", "cpp/CMorphData.cpp", "cpp/CWarping.cpp", "cpp/bridge.cpp"];
+    cxx_build::bridge("src/lib.rs")
+        .files(files)
+        .include("cpp")
+        .include("cpp/ie")
+        .std("c++17")
+        .flag_if_supported("-w") // the transcription keeps the original's code, warnings and all
+        .compile("posewarp_legacy");
+    for f in files.iter().chain(&["cpp/ie/ie.h", "cpp/common.h", "cpp/CMorphData.h", "cpp/CWarping.h", "cpp/bridge.h"])
+    {
+        println!("cargo:rerun-if-changed={f}");
+    }
+    println!("cargo:rerun-if-changed=src/lib.rs");
+}

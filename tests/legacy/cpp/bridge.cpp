@@ -1,0 +1,140 @@
+#include "bridge.h"
+
+#include <memory>
+#include <mutex>
+
+#include "CWarping.h"
+#include "posewarp-legacy/src/lib.rs.h"
+
+namespace legacy {
+using namespace IE;
+
+namespace {
+std::mutex g_lock;  // the transcription's arena is global
+
+// Frees the arena when a run ends, by return or by exception.
+struct RunScope {
+    std::lock_guard<std::mutex> lock{g_lock};
+    ~RunScope() { arena_free_all(); }
+};
+
+std::unique_ptr<Models::IAnimation> animation(const ClipData& c) {
+    auto a = std::make_unique<Models::IAnimation>();
+    for (const Track& t : c.tracks) {
+        std::vector<Models::IAnimation::RotKey> r;
+        for (const RotKey& k : t.rotations) r.push_back({k.time, QUATERNION{k.x, k.y, k.z, k.w}});
+        std::vector<Models::IAnimation::PosKey> p;
+        for (const PosKey& k : t.positions) p.push_back({k.time, VECTOR{k.x, k.y, k.z}});
+        if (r.empty()) throw std::runtime_error("a track with no rotation keys");
+        a->rot.push_back(std::move(r));
+        a->pos.push_back(std::move(p));
+    }
+    if (a->rot.empty()) throw std::runtime_error("a clip with no bones");
+    return a;
+}
+
+RotKey key(const ROT_KEY& k) { return RotKey{k.time, k.rot.x, k.rot.y, k.rot.z, k.rot.w}; }
+RotKey key(float t, const QUATERNION& q) { return RotKey{t, q.x, q.y, q.z, q.w}; }
+
+void push_signal(rust::Vec<float>& out, const SIGNAL& s, int bones, int samples) {
+    for (int b = 0; b < bones; ++b)
+        for (int i = 0; i < samples; ++i) {
+            out.push_back(s.SignalBone[b].pSigEuler[i].x);
+            out.push_back(s.SignalBone[b].pSigEuler[i].y);
+            out.push_back(s.SignalBone[b].pSigEuler[i].z);
+        }
+}
+}  // namespace
+
+InitOutput run_init(const ClipData& walk, const ClipData& pose, rust::Slice<const float> times,
+                    rust::Slice<const float> blended_times) {
+    RunScope scope;
+    auto wa = animation(walk);
+    auto pa = animation(pose);
+    if (wa->getNumBones() != pa->getNumBones()) throw std::runtime_error("walk and pose bone counts differ");
+    auto w = std::make_unique<CWarping>();
+    CEntityComponentRef<Models::IAnimation> walkRef(wa.get()), poseRef(pa.get());
+    w->init(walkRef, poseRef);
+
+    InitOutput o;
+    int bones = w->m_Source.m_noBoneTracks, n = w->m_Source.m_noSamples;
+    o.bones = bones;
+    o.samples = n;
+    for (int b = 0; b < bones; ++b)
+        for (int i = 0; i < n; ++i) o.source_samples.push_back(key(w->m_Source.m_pBoneSampleArray[b].pRotKeys[i]));
+    push_signal(o.source_euler, w->m_Source.m_pBandPassArray[0], bones, n);
+    push_signal(o.pose_euler, w->m_BlendedAnim.m_pBandPassArray[0], bones, n);
+    push_signal(o.result_euler, w->m_Result.m_pBandPassArray[0], bones, n);
+    push_signal(o.one_pass_euler, w->m_Result.m_pSignalArray[1], bones, n);
+    for (int b = 0; b < bones; ++b)
+        for (int i = 0; i < n; ++i) o.one_pass.push_back(key(w->m_pQ1PassDisplayArray[b].pRotKeys[i]));
+    o.table_len = w->m_BlendedWarpSize;
+    for (int b = 0; b < bones; ++b)
+        for (int i = 0; i < w->m_BlendedWarpSize; ++i)
+            o.blended_table.push_back(key(w->m_pQBlendedWarpDisplayArray[b].pRotKeys[i]));
+    for (int b = 0; b < bones; ++b) {
+        for (float t : times) {
+            QUATERNION q;
+            w->getRotation(b, &q, t);
+            o.get_rotation.push_back(key(t, q));
+        }
+        for (float t : blended_times) {
+            QUATERNION r;
+            w->getBlendedWarpRotation(b, r, t);
+            o.blended_rotation.push_back(key(t, r));
+        }
+    }
+    return o;
+}
+
+FilterOutput run_filter(const ClipData& clip) {
+    RunScope scope;
+    auto a = animation(clip);
+    auto w = std::make_unique<CWarping>();
+    CEntityComponentRef<Models::IAnimation> ref(a.get());
+    w->m_WarpStartTime = 2.0f;
+    w->m_WarpEndTime = 6.0f;
+    w->m_WarpPeriodLength = 4.0f;
+    w->m_Source.initA(ref, w->m_WarpPeriodLength);
+    w->SampleAnimation(w->m_Source, ref);
+    CMorphData& d = w->m_Source;
+    if (d.m_noFrequencyBands < 1) throw std::runtime_error("window too short for the filter");
+    w->calculateLowPass(d);
+    w->fillQSignalArray(d);
+
+    FilterOutput o;
+    int bones = d.m_noBoneTracks, n = d.m_noSamples, bands = d.m_noFrequencyBands;
+    o.bones = bones;
+    o.samples = n;
+    o.bands = bands;
+    for (int k = 0; k < bands; ++k) push_signal(o.low_pass, d.m_pSignalArray[k], bones, n);
+    for (int k = 0; k < bands; ++k) push_signal(o.band_pass, d.m_pBandPassArray[k], bones, n);
+    for (int b = 0; b < bones; ++b)
+        for (int i = 0; i < n; ++i) {
+            o.sum.push_back(w->m_pEDisplayArray[b].pSigEuler[i].x);
+            o.sum.push_back(w->m_pEDisplayArray[b].pSigEuler[i].y);
+            o.sum.push_back(w->m_pEDisplayArray[b].pSigEuler[i].z);
+            o.display.push_back(key(w->m_pQDisplayArray[b].pRotKeys[i]));
+        }
+    for (int k = 0; k < bands; ++k)
+        for (int b = 0; b < bones; ++b)
+            for (int i = 0; i < n; ++i)
+                o.low_pass_quats.push_back(key(w->m_pQLowPassArray[k].SignalBone[b].time[i],
+                                               w->m_pQLowPassArray[k].SignalBone[b].pSigQuaternion[i]));
+    return o;
+}
+
+Euler3 convert_to_euler(RotKey q) {
+    CWarping w;
+    EULER e;
+    w.convertToEuler(QUATERNION{q.x, q.y, q.z, q.w}, e);
+    return Euler3{e.x, e.y, e.z};
+}
+
+RotKey convert_to_quaternion(Euler3 e) {
+    CWarping w;
+    QUATERNION q;
+    w.convertToQuaternion(EULER{e.x, e.y, e.z}, q);
+    return RotKey{0.0f, q.x, q.y, q.z, q.w};
+}
+}  // namespace legacy

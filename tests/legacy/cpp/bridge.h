@@ -1,0 +1,17 @@
+// The cxx bridge's C++ side: runs the transcription and copies its arrays out.
+#pragma once
+#include "rust/cxx.h"
+
+namespace legacy {
+struct RotKey;
+struct Euler3;
+struct ClipData;
+struct InitOutput;
+struct FilterOutput;
+
+InitOutput run_init(const ClipData& walk, const ClipData& pose, rust::Slice<const float> times,
+                    rust::Slice<const float> blended_times);
+FilterOutput run_filter(const ClipData& clip);
+Euler3 convert_to_euler(RotKey q);
+RotKey convert_to_quaternion(Euler3 e);
+}  // namespace legacy
