@@ -161,6 +161,10 @@ enum pw_status
    * A gain set whose length is not the number of bands.
    */
   PW_GAIN_COUNT_MISMATCH = 22,
+  /**
+   * A weight or constant that is negative or out of its range.
+   */
+  PW_INVALID_WEIGHT = 23,
 };
 #ifndef __cplusplus
 #if __STDC_VERSION__ >= 202311L

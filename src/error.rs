@@ -130,6 +130,13 @@ pub enum Error {
         /// The number of gains given.
         found: usize,
     },
+    /// A weight or constant that is negative or out of its range.
+    InvalidWeight {
+        /// Which.
+        what: String,
+        /// The rejected value.
+        value: f32,
+    },
     /// Bones of one skeleton that have no bone of the same name in the other.
     UnmatchedBones {
         /// The bones with no match, by name.
@@ -179,6 +186,7 @@ impl fmt::Display for Error {
                 f,
                 "the window has {samples} samples; filtering needs at least {needed} (a longer window or a higher rate)"
             ),
+            Error::InvalidWeight { what, value } => write!(f, "{what} = {value} is out of range"),
             Error::GainCount { expected, found } => {
                 write!(f, "{found} gains given for {expected} bands")
             }

@@ -43,6 +43,7 @@ pub mod mode;
 pub mod morph;
 pub mod sample;
 pub mod skeleton;
+pub mod timewarp;
 pub mod warp;
 
 pub use clip::{Clip, PositionKey, RotationKey, Track};

@@ -114,6 +114,8 @@ pub enum pw_status {
     PW_WINDOW_TOO_SHORT = 21,
     /// A gain set whose length is not the number of bands.
     PW_GAIN_COUNT_MISMATCH = 22,
+    /// A weight or constant that is negative or out of its range.
+    PW_INVALID_WEIGHT = 23,
 }
 
 /// Which motion a warping query reads (pass as `uint32_t`).
@@ -339,6 +341,7 @@ impl FfiError {
                 Error::UnmatchedBones { .. } => PW_UNMATCHED_BONES,
                 Error::TooShort { .. } => PW_WINDOW_TOO_SHORT,
                 Error::GainCount { .. } => PW_GAIN_COUNT_MISMATCH,
+                Error::InvalidWeight { .. } => PW_INVALID_WEIGHT,
             },
         }
     }
@@ -507,6 +510,7 @@ pub extern "C" fn pw_status_name(status: u32) -> *const c_char {
         (PW_UNMATCHED_BONES, "PW_UNMATCHED_BONES\0"),
         (PW_WINDOW_TOO_SHORT, "PW_WINDOW_TOO_SHORT\0"),
         (PW_GAIN_COUNT_MISMATCH, "PW_GAIN_COUNT_MISMATCH\0"),
+        (PW_INVALID_WEIGHT, "PW_INVALID_WEIGHT\0"),
     ];
     let name = all.iter().find(|(s, _)| *s as u32 == status).map_or("PW_UNKNOWN_STATUS\0", |(_, n)| n);
     name.as_ptr().cast()
@@ -583,7 +587,7 @@ mod tests {
     #[test]
     fn every_status_has_its_own_name() {
         let mut seen = std::collections::HashSet::new();
-        for s in 0..=22u32 {
+        for s in 0..=23u32 {
             // SAFETY: pw_status_name returns a static NUL-terminated string.
             let n = unsafe { CStr::from_ptr(pw_status_name(s)) }.to_str().unwrap();
             assert!(n.starts_with("PW_") && n != "PW_UNKNOWN_STATUS", "{s}");
