@@ -289,6 +289,31 @@ typedef uint32_t pw_mode;
 #endif // __cplusplus
 
 /**
+ * How a warp brings the walk to the pose (pass as `uint32_t`).
+ */
+enum pw_method
+#if defined(__cplusplus) || __STDC_VERSION__ >= 202311L
+  : uint32_t
+#endif // defined(__cplusplus) || __STDC_VERSION__ >= 202311L
+ {
+  /**
+   * Thesis 7.4: shift the walk to oscillate about the pose (default).
+   */
+  PW_METHOD_SHIFT = 0,
+  /**
+   * Thesis 7.3: time warp the walk against the pose, then shift (`getMorphedRotation`).
+   */
+  PW_METHOD_TIMEWARP_SHIFT = 1,
+};
+#ifndef __cplusplus
+#if __STDC_VERSION__ >= 202311L
+typedef enum pw_method pw_method;
+#else
+typedef uint32_t pw_method;
+#endif // __STDC_VERSION__ >= 202311L
+#endif // __cplusplus
+
+/**
  * A validated keyframe clip or pose. Opaque; free with [`pw_clip_free`].
  */
 typedef struct pw_clip pw_clip;
@@ -305,10 +330,51 @@ typedef struct pw_morph_data pw_morph_data;
 typedef struct pw_skeleton pw_skeleton;
 
 /**
+ * Every bone and channel of one morph data time warped onto another's
+ * timeline, with the paths. Opaque; free with [`pw_timewarp_free`].
+ */
+typedef struct pw_timewarp pw_timewarp;
+
+/**
  * A finished pose warp. Opaque; free with [`pw_warping_free`]. Immutable:
  * any number of threads may read one at once.
  */
 typedef struct pw_warping pw_warping;
+
+/**
+ * The time warp's work terms (Sederberg and Greenwood; thesis 6.5.3, eq. 6.6).
+ * Start from [`pw_timewarp_params_default`]: bend 5, stretch 1, k_b 0.5, e_b 1, k_s 1, e_s 1, c_s 0.5.
+ */
+typedef struct pw_timewarp_params {
+  /**
+   * Weight of the bending term.
+   */
+  float bend_weight;
+  /**
+   * Weight of the stretching term.
+   */
+  float stretch_weight;
+  /**
+   * Bending stiffness.
+   */
+  float kb;
+  /**
+   * Bending elasticity.
+   */
+  float eb;
+  /**
+   * Stretching stiffness.
+   */
+  float ks;
+  /**
+   * Stretching elasticity.
+   */
+  float es;
+  /**
+   * Zero-length segment penalty, in [0, 1].
+   */
+  float cs;
+} pw_timewarp_params;
 
 /**
  * Where and how often a clip is sampled.
@@ -372,6 +438,14 @@ typedef struct pw_warp_config {
    * (`calculateResultLowPass`): 0 off, k > 0 low pass k, below the band count.
    */
   uint32_t smoothing;
+  /**
+   * A `pw_method`: 7.4's shift (0, default) or 7.3's time warp then shift (1).
+   */
+  uint32_t method;
+  /**
+   * The time warp's work terms, for `PW_METHOD_TIMEWARP_SHIFT`.
+   */
+  struct pw_timewarp_params timewarp;
 } pw_warp_config;
 
 /**
@@ -465,6 +539,20 @@ typedef struct pw_track {
 } pw_track;
 
 /**
+ * A node on a time-warp path: a target sample and the source sample paired with it.
+ */
+typedef struct pw_index_pair {
+  /**
+   * Index into the target's samples.
+   */
+  size_t target;
+  /**
+   * Index into the source's samples.
+   */
+  size_t source;
+} pw_index_pair;
+
+/**
  * Heading, pitch and bank in radians (the original's `EULER`: x pitch, y heading, z bank).
  */
 typedef struct pw_euler {
@@ -487,6 +575,11 @@ typedef struct pw_euler {
 #ifdef __cplusplus
 extern "C" {
 #endif // __cplusplus
+
+/**
+ * The original's time-warp weights.
+ */
+struct pw_timewarp_params pw_timewarp_params_default(void);
 
 /**
  * The library version, `"MAJOR.MINOR.PATCH"`; a static string, never freed.
@@ -945,6 +1038,71 @@ pw_status pw_skeleton_joint_positions(const struct pw_skeleton *skeleton,
                                       const struct pw_vec3 *root_position,
                                       struct pw_vec3 *out,
                                       size_t out_count);
+
+/**
+ * Time warps every bone and channel of `source` onto `target` (thesis 6.5,
+ * 6.6), an exact dynamic program per signal; `params` NULL means the
+ * original's weights. Grids are limited to 4,194,304 nodes.
+ *
+ * Errors: `PW_NULL_POINTER`, `PW_BONE_COUNT_MISMATCH`, `PW_WINDOW_TOO_SHORT`
+ * (fewer than 3 samples), `PW_NON_FINITE`, `PW_INVALID_WEIGHT`, `PW_TOO_LARGE`.
+ */
+pw_status pw_timewarp_new(const struct pw_morph_data *target,
+                          const struct pw_morph_data *source,
+                          const struct pw_timewarp_params *params_in,
+                          struct pw_timewarp **out);
+
+/**
+ * Frees a time warp; NULL is a no-op.
+ */
+void pw_timewarp_free(struct pw_timewarp *timewarp);
+
+/**
+ * Number of nodes on the path of `bone`, `channel`.
+ * Errors: `PW_NULL_POINTER`, `PW_INDEX_OUT_OF_RANGE`, `PW_INVALID_ARGUMENT` (channel).
+ */
+pw_status pw_timewarp_path_length(const struct pw_timewarp *timewarp,
+                                  size_t bone,
+                                  uint32_t channel,
+                                  size_t *out);
+
+/**
+ * The path of `bone`, `channel` from (0, 0) to the last node into `out[0 .. length]`.
+ * Errors: as [`pw_timewarp_path_length`], and `PW_BUFFER_TOO_SMALL`.
+ */
+pw_status pw_timewarp_path(const struct pw_timewarp *timewarp,
+                           size_t bone,
+                           uint32_t channel,
+                           struct pw_index_pair *out,
+                           size_t count);
+
+/**
+ * The warped Euler signal of `bone`, `channel`: one value per target sample.
+ * Errors: as [`pw_timewarp_path`].
+ */
+pw_status pw_timewarp_signal(const struct pw_timewarp *timewarp,
+                             size_t bone,
+                             uint32_t channel,
+                             float *out,
+                             size_t count);
+
+/**
+ * Blends clip `a` into clip `b` with weight `w` (0 is `b`, 1 is `a`) after
+ * time warping `a` onto `b` (walk + run -> jog). Each clip is sampled over its
+ * own window (give both the same number of whole cycles); values, the root
+ * translation and time are blended along the alignment, so the result's
+ * duration lies between the windows'. The new clip is timed from 0.
+ *
+ * Errors: `PW_NULL_POINTER`, `PW_BONE_COUNT_MISMATCH`, `PW_INVALID_WEIGHT`
+ * (`w` outside [0, 1] or bad params), `PW_NON_FINITE`, and the windows' errors.
+ */
+pw_status pw_clip_blend_timewarped(const struct pw_clip *a,
+                                   const struct pw_sample_window *a_window,
+                                   const struct pw_clip *b,
+                                   const struct pw_sample_window *b_window,
+                                   float w,
+                                   const struct pw_timewarp_params *params_in,
+                                   struct pw_clip **out);
 
 /**
  * Builds the warp of `walk` about `pose` (`CWarping::init`, the realtime

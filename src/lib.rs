@@ -53,4 +53,4 @@ pub use mode::Mode;
 pub use morph::MorphData;
 pub use sample::{SampleBank, SampleWindow};
 pub use skeleton::Skeleton;
-pub use warp::{Schedule, Source, Warp, WarpConfig};
+pub use warp::{Method, Schedule, Source, Warp, WarpConfig};

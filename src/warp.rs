@@ -90,6 +90,25 @@ pub struct WarpConfig {
     /// 0 is off, k > 0 takes low pass k (each level halves the cut-off).
     /// Must be below the window's band count (5 for 61 samples).
     pub smoothing: u32,
+    /// How the walk is brought to the pose: 7.4's shift (default) or 7.3's
+    /// time warp against the pose, then the shift.
+    pub method: Method,
+    /// The time warp's work terms, for [`Method::TimeWarpThenShift`].
+    pub timewarp: crate::timewarp::WorkParams,
+}
+
+/// How a warp brings the walk to the pose.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Hash)]
+#[repr(u32)]
+pub enum Method {
+    /// Thesis 7.4: shift the walk's signals to oscillate about the pose. The
+    /// realtime method, and the default.
+    #[default]
+    Shift = 0,
+    /// Thesis 7.3: time warp the walk against the (sampled) pose, then shift
+    /// (`getMorphedRotation`). A pose is flat, so the warp mostly holds or
+    /// skips walk samples; the thesis found slight foot skate.
+    TimeWarpThenShift = 1,
 }
 
 impl WarpConfig {
@@ -97,6 +116,12 @@ impl WarpConfig {
     pub fn validate(&self) -> Result<usize> {
         let n = self.window.validate()?;
         self.schedule.validate(&self.window)?;
+        if self.method == Method::TimeWarpThenShift {
+            self.timewarp.validate()?;
+            if n < 3 {
+                return Err(Error::TooShort { samples: n, needed: 3 });
+            }
+        }
         if self.smoothing > 0 {
             if n < crate::filter::MIN_FILTER_SAMPLES {
                 return Err(Error::TooShort { samples: n, needed: crate::filter::MIN_FILTER_SAMPLES });
@@ -165,7 +190,15 @@ impl Warp {
         }
         config.validate()?;
         let source = MorphData::from_clip_with(walk, config.window, config.mode)?;
-        let signals = source.signals();
+        let time_warped;
+        let signals = match config.method {
+            Method::Shift => source.signals(),
+            Method::TimeWarpThenShift => {
+                let p = MorphData::from_clip_with(pose, config.window, config.mode)?;
+                time_warped = crate::timewarp::warp_signals(p.signals(), source.signals(), &config.timewarp)?.warped;
+                &time_warped
+            }
+        };
         let (pose, means): (Vec<Euler>, Vec<Euler>) = match config.mode {
             Mode::Clean => (0..walk.bone_count())
                 .map(|b| (to_euler(pose.rotation_at(b, 0.0)).nearest_to(signals.mean(b)), signals.mean(b)))

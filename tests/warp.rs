@@ -247,3 +247,32 @@ fn bad_configurations_are_rejected() {
         Err(Error::BufferTooSmall { needed: 21, provided: 20 })
     ));
 }
+
+#[test]
+fn the_7_3_method_time_warps_then_shifts() {
+    let walk = builtin::walk();
+    let pose = builtin::clip("crouch").unwrap();
+    let cfg = WarpConfig { method: posewarp::Method::TimeWarpThenShift, ..Default::default() };
+    let warp = Warp::new(&walk, &pose, cfg).unwrap();
+    let shift = Warp::new(&walk, &pose, WarpConfig::default()).unwrap();
+    // still centred on the pose
+    for bone in 0..walk.bone_count() {
+        let (m, pe) = (warp.result().signals().mean(bone), warp.pose_eulers()[bone]);
+        for c in Channel::ALL {
+            assert!((m.get(c) - pe.get(c)).abs() < 1e-4, "bone {bone} {c:?}");
+        }
+    }
+    // but its timing differs from the plain shift somewhere
+    let differs = (0..walk.bone_count()).any(|b| {
+        let (x, y) =
+            (warp.result().signals().channel(b, Channel::Pitch), shift.result().signals().channel(b, Channel::Pitch));
+        x.iter().zip(y).any(|(p, q)| (p - q).abs() > 1e-3)
+    });
+    assert!(differs, "the time warp changed the walk's timing");
+    let bad = WarpConfig {
+        method: posewarp::Method::TimeWarpThenShift,
+        timewarp: posewarp::timewarp::WorkParams { cs: 2.0, ..Default::default() },
+        ..Default::default()
+    };
+    assert!(matches!(Warp::new(&walk, &pose, bad), Err(posewarp::Error::InvalidWeight { .. })));
+}

@@ -40,6 +40,7 @@ pub mod clip;
 pub mod io;
 pub mod morph;
 pub mod skeleton;
+pub mod timewarp;
 pub mod warping;
 
 /// Major version of the library; kept equal to `Cargo.toml` by a test.
@@ -224,6 +225,74 @@ pub struct pw_warp_config {
     /// Low-pass the warped signal before converting it back
     /// (`calculateResultLowPass`): 0 off, k > 0 low pass k, below the band count.
     pub smoothing: u32,
+    /// A `pw_method`: 7.4's shift (0, default) or 7.3's time warp then shift (1).
+    pub method: u32,
+    /// The time warp's work terms, for `PW_METHOD_TIMEWARP_SHIFT`.
+    pub timewarp: pw_timewarp_params,
+}
+
+/// How a warp brings the walk to the pose (pass as `uint32_t`).
+#[repr(u32)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum pw_method {
+    /// Thesis 7.4: shift the walk to oscillate about the pose (default).
+    PW_METHOD_SHIFT = 0,
+    /// Thesis 7.3: time warp the walk against the pose, then shift (`getMorphedRotation`).
+    PW_METHOD_TIMEWARP_SHIFT = 1,
+}
+
+/// The time warp's work terms (Sederberg and Greenwood; thesis 6.5.3, eq. 6.6).
+/// Start from [`pw_timewarp_params_default`]: bend 5, stretch 1, k_b 0.5, e_b 1, k_s 1, e_s 1, c_s 0.5.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct pw_timewarp_params {
+    /// Weight of the bending term.
+    pub bend_weight: f32,
+    /// Weight of the stretching term.
+    pub stretch_weight: f32,
+    /// Bending stiffness.
+    pub kb: f32,
+    /// Bending elasticity.
+    pub eb: f32,
+    /// Stretching stiffness.
+    pub ks: f32,
+    /// Stretching elasticity.
+    pub es: f32,
+    /// Zero-length segment penalty, in [0, 1].
+    pub cs: f32,
+}
+
+impl From<crate::timewarp::WorkParams> for pw_timewarp_params {
+    fn from(p: crate::timewarp::WorkParams) -> Self {
+        pw_timewarp_params {
+            bend_weight: p.bend_weight,
+            stretch_weight: p.stretch_weight,
+            kb: p.kb,
+            eb: p.eb,
+            ks: p.ks,
+            es: p.es,
+            cs: p.cs,
+        }
+    }
+}
+impl From<pw_timewarp_params> for crate::timewarp::WorkParams {
+    fn from(p: pw_timewarp_params) -> Self {
+        crate::timewarp::WorkParams {
+            bend_weight: p.bend_weight,
+            stretch_weight: p.stretch_weight,
+            kb: p.kb,
+            eb: p.eb,
+            ks: p.ks,
+            es: p.es,
+            cs: p.cs,
+        }
+    }
+}
+
+/// The original's time-warp weights.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_timewarp_params_default() -> pw_timewarp_params {
+    crate::timewarp::WorkParams::default().into()
 }
 
 /// Clean or legacy arithmetic (pass as `uint32_t`).
@@ -279,6 +348,8 @@ impl From<WarpConfig> for pw_warp_config {
             schedule: pw_schedule { walk1: s.walk1, blend1: s.blend1, warp: s.warp, blend2: s.blend2 },
             mode: c.mode as u32,
             smoothing: c.smoothing,
+            method: c.method as u32,
+            timewarp: c.timewarp.into(),
         }
     }
 }
@@ -295,6 +366,12 @@ pub(crate) fn config_from(c: pw_warp_config) -> FfiResult<WarpConfig> {
         schedule: Schedule { walk1: s.walk1, blend1: s.blend1, warp: s.warp, blend2: s.blend2 },
         mode: mode(c.mode)?,
         smoothing: c.smoothing,
+        method: match c.method {
+            0 => crate::warp::Method::Shift,
+            1 => crate::warp::Method::TimeWarpThenShift,
+            m => return Err(FfiError::Invalid(format!("method {m} is not a pw_method (0 or 1)"))),
+        },
+        timewarp: c.timewarp.into(),
     })
 }
 

@@ -414,6 +414,91 @@ static void test_filter(void) {
     pw_clip_free(walk);
 }
 
+static void test_timewarp(void) {
+    pw_clip *walk = NULL, *run = NULL, *pose = NULL;
+    pw_clip_builtin("walk", &walk);
+    pw_clip_builtin("run", &run);
+    pw_clip_builtin("crouch", &pose);
+    pw_morph_data *a = NULL, *b = NULL, *tiny = NULL;
+    CHECK(pw_morph_data_new(walk, NULL, PW_MODE_CLEAN, &a) == PW_OK);
+    CHECK(pw_morph_data_new(run, NULL, PW_MODE_CLEAN, &b) == PW_OK);
+    pw_timewarp *tw = NULL;
+    CHECK(pw_timewarp_new(b, a, NULL, &tw) == PW_OK);
+    size_t len = 0;
+    CHECK(pw_timewarp_path_length(tw, 13, PW_CHANNEL_PITCH, &len) == PW_OK && len >= 61 && len <= 121);
+    pw_index_pair path[121];
+    CHECK(pw_timewarp_path(tw, 13, PW_CHANNEL_PITCH, path, 121) == PW_OK);
+    CHECK(path[0].target == 0 && path[0].source == 0 && path[len - 1].target == 60 && path[len - 1].source == 60);
+    float sig[61];
+    CHECK(pw_timewarp_signal(tw, 13, PW_CHANNEL_PITCH, sig, 61) == PW_OK);
+    EXPECT_STATUS(pw_timewarp_path(tw, 13, 0, path, 3), PW_BUFFER_TOO_SMALL, "pw_timewarp_path");
+    EXPECT_STATUS(pw_timewarp_signal(tw, 21, 0, sig, 61), PW_INDEX_OUT_OF_RANGE, "pw_timewarp_signal");
+    EXPECT_STATUS(pw_timewarp_path_length(tw, 0, 5, &len), PW_INVALID_ARGUMENT, "pw_timewarp_path_length");
+    pw_timewarp_free(tw);
+    pw_timewarp_free(NULL);
+
+    /* bad input: bone counts, short windows, weights */
+    pw_quat three[3] = {{0, 0, 0, 1}, {0, 0, 0, 1}, {0, 0, 0, 1}};
+    pw_clip *small = NULL;
+    pw_clip_new_pose(three, 3, &small);
+    pw_morph_data *c = NULL;
+    CHECK(pw_morph_data_new(small, NULL, PW_MODE_CLEAN, &c) == PW_OK);
+    tw = NULL;
+    EXPECT_STATUS(pw_timewarp_new(b, c, NULL, &tw), PW_BONE_COUNT_MISMATCH, "pw_timewarp_new");
+    pw_sample_window two = {0.0f, 0.1f, 15.0f};
+    CHECK(pw_morph_data_new(walk, &two, PW_MODE_CLEAN, &tiny) == PW_OK);
+    EXPECT_STATUS(pw_timewarp_new(tiny, tiny, NULL, &tw), PW_WINDOW_TOO_SHORT, "pw_timewarp_new");
+    pw_timewarp_params p = pw_timewarp_params_default();
+    CHECK(p.bend_weight == 5.0f && p.stretch_weight == 1.0f && p.kb == 0.5f && p.eb == 1.0f);
+    p.stretch_weight = -1.0f;
+    EXPECT_STATUS(pw_timewarp_new(b, a, &p, &tw), PW_INVALID_WEIGHT, "pw_timewarp_new");
+    p = pw_timewarp_params_default();
+    p.kb = NAN;
+    EXPECT_STATUS(pw_timewarp_new(b, a, &p, &tw), PW_NON_FINITE, "pw_timewarp_new");
+    pw_sample_window huge = {0.0f, 300.0f, 15.0f};
+    pw_morph_data *h = NULL;
+    CHECK(pw_morph_data_new(walk, &huge, PW_MODE_CLEAN, &h) == PW_OK);
+    EXPECT_STATUS(pw_timewarp_new(h, h, NULL, &tw), PW_TOO_LARGE, "pw_timewarp_new");
+    CHECK(tw == NULL);
+
+    /* the jog, and weights outside [0, 1] */
+    pw_sample_window wa = {2.0f, 6.4f, 15.0f}, wb = {2.0f, 4.8f, 15.0f};
+    pw_clip *jog = NULL;
+    CHECK(pw_clip_blend_timewarped(walk, &wa, run, &wb, 0.5f, NULL, &jog) == PW_OK);
+    float dur = 0;
+    CHECK(pw_clip_duration(jog, &dur) == PW_OK && dur > 2.8f && dur < 4.4f);
+    pw_clip_free(jog);
+    jog = NULL;
+    EXPECT_STATUS(pw_clip_blend_timewarped(walk, &wa, run, &wb, 1.5f, NULL, &jog), PW_INVALID_WEIGHT, "pw_clip_blend_timewarped");
+    EXPECT_STATUS(pw_clip_blend_timewarped(walk, &wa, run, &wb, -0.1f, NULL, &jog), PW_INVALID_WEIGHT, "pw_clip_blend_timewarped");
+    EXPECT_STATUS(pw_clip_blend_timewarped(walk, &wa, run, &wb, NAN, NULL, &jog), PW_NON_FINITE, "pw_clip_blend_timewarped");
+    EXPECT_STATUS(pw_clip_blend_timewarped(walk, &wa, small, &wb, 0.5f, NULL, &jog), PW_BONE_COUNT_MISMATCH, "pw_clip_blend_timewarped");
+    EXPECT_STATUS(pw_clip_blend_timewarped(walk, NULL, run, &wb, 0.5f, NULL, &jog), PW_NULL_POINTER, "pw_clip_blend_timewarped");
+    CHECK(jog == NULL);
+
+    /* the 7.3 method on a warping handle */
+    pw_warp_config cfg = pw_warp_config_default();
+    CHECK(cfg.method == PW_METHOD_SHIFT);
+    cfg.method = PW_METHOD_TIMEWARP_SHIFT;
+    pw_warping *w = NULL;
+    CHECK(pw_warping_new(walk, pose, &cfg, &w) == PW_OK);
+    pw_quat q;
+    CHECK(pw_warping_rotation(w, PW_SOURCE_WARPED, 14, 4.0f, &q) == PW_OK);
+    pw_warping_free(w);
+    cfg.method = 2;
+    EXPECT_STATUS(pw_warping_new(walk, pose, &cfg, &w), PW_INVALID_ARGUMENT, "pw_warping_new");
+
+    pw_morph_data_free(h);
+    pw_morph_data_free(tiny);
+    pw_morph_data_free(c);
+    pw_clip_free(small);
+    pw_morph_data_free(b);
+    pw_morph_data_free(a);
+    pw_clip_free(pose);
+    pw_clip_free(run);
+    pw_clip_free(walk);
+}
+
 static void test_skeleton(void) {
     pw_skeleton *s = NULL;
     CHECK(pw_skeleton_builtin(&s) == PW_OK);
@@ -464,6 +549,7 @@ int main(void) {
     test_bad_input();
     test_skeleton();
     test_filter();
+    test_timewarp();
     printf("c_api: %d passed, %d failed\n", passed, failed);
     return failed == 0 ? 0 : 1;
 }

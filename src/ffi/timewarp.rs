@@ -1,0 +1,158 @@
+//! `pw_timewarp`: the `CSederberg` role: one signal set time warped onto another.
+
+use super::morph::pw_morph_data;
+use super::*;
+use crate::timewarp::{WarpedSignals, WorkParams, warp_signals};
+
+/// Every bone and channel of one morph data time warped onto another's
+/// timeline, with the paths. Opaque; free with [`pw_timewarp_free`].
+pub struct pw_timewarp {
+    w: WarpedSignals,
+}
+
+/// A node on a time-warp path: a target sample and the source sample paired with it.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct pw_index_pair {
+    /// Index into the target's samples.
+    pub target: usize,
+    /// Index into the source's samples.
+    pub source: usize,
+}
+
+fn params(p: *const pw_timewarp_params) -> FfiResult<WorkParams> {
+    Ok(if p.is_null() { WorkParams::default() } else { (*handle(p, "params")?).into() })
+}
+
+fn tw_ref<'a>(p: *const pw_timewarp) -> FfiResult<&'a WarpedSignals> {
+    handle(p, "timewarp").map(|t| &t.w)
+}
+
+fn slot(w: &WarpedSignals, bone: usize, channel: u32) -> FfiResult<usize> {
+    let c = super::channel(channel)?;
+    let bones = w.warped.bone_count();
+    if bone >= bones {
+        return Err(Error::IndexOutOfRange { what: "bone", index: bone, len: bones }.into());
+    }
+    Ok(bone * 3 + c as usize)
+}
+
+/// Time warps every bone and channel of `source` onto `target` (thesis 6.5,
+/// 6.6), an exact dynamic program per signal; `params` NULL means the
+/// original's weights. Grids are limited to 4,194,304 nodes.
+///
+/// Errors: `PW_NULL_POINTER`, `PW_BONE_COUNT_MISMATCH`, `PW_WINDOW_TOO_SHORT`
+/// (fewer than 3 samples), `PW_NON_FINITE`, `PW_INVALID_WEIGHT`, `PW_TOO_LARGE`.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_timewarp_new(
+    target: *const pw_morph_data,
+    source: *const pw_morph_data,
+    params_in: *const pw_timewarp_params,
+    out: *mut *mut pw_timewarp,
+) -> pw_status {
+    guard("pw_timewarp_new", || {
+        let out = out_ptr(out, "out")?;
+        let t = &handle(target, "target")?.data;
+        let s = &handle(source, "source")?.data;
+        let w = warp_signals(t.signals(), s.signals(), &params(params_in)?)?;
+        write_out(out, into_handle(pw_timewarp { w }));
+        Ok(())
+    })
+}
+
+/// Frees a time warp; NULL is a no-op.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_timewarp_free(timewarp: *mut pw_timewarp) {
+    guard_free(|| free_handle(timewarp));
+}
+
+/// Number of nodes on the path of `bone`, `channel`.
+/// Errors: `PW_NULL_POINTER`, `PW_INDEX_OUT_OF_RANGE`, `PW_INVALID_ARGUMENT` (channel).
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_timewarp_path_length(
+    timewarp: *const pw_timewarp,
+    bone: usize,
+    channel: u32,
+    out: *mut usize,
+) -> pw_status {
+    guard("pw_timewarp_path_length", || {
+        let w = tw_ref(timewarp)?;
+        let out = out_ptr(out, "out")?;
+        write_out(out, w.paths[slot(w, bone, channel)?].len());
+        Ok(())
+    })
+}
+
+/// The path of `bone`, `channel` from (0, 0) to the last node into `out[0 .. length]`.
+/// Errors: as [`pw_timewarp_path_length`], and `PW_BUFFER_TOO_SMALL`.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_timewarp_path(
+    timewarp: *const pw_timewarp,
+    bone: usize,
+    channel: u32,
+    out: *mut pw_index_pair,
+    count: usize,
+) -> pw_status {
+    guard("pw_timewarp_path", || {
+        let w = tw_ref(timewarp)?;
+        let p = &w.paths[slot(w, bone, channel)?];
+        if count < p.len() {
+            return Err(Error::BufferTooSmall { needed: p.len(), provided: count }.into());
+        }
+        for (o, &(t, s)) in slice_mut(out, p.len(), "out")?.iter_mut().zip(p) {
+            *o = pw_index_pair { target: t, source: s };
+        }
+        Ok(())
+    })
+}
+
+/// The warped Euler signal of `bone`, `channel`: one value per target sample.
+/// Errors: as [`pw_timewarp_path`].
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_timewarp_signal(
+    timewarp: *const pw_timewarp,
+    bone: usize,
+    channel: u32,
+    out: *mut f32,
+    count: usize,
+) -> pw_status {
+    guard("pw_timewarp_signal", || {
+        let w = tw_ref(timewarp)?;
+        let k = slot(w, bone, channel)?;
+        let sig = w.warped.channel(k / 3, crate::euler::Channel::ALL[k % 3]);
+        if count < sig.len() {
+            return Err(Error::BufferTooSmall { needed: sig.len(), provided: count }.into());
+        }
+        slice_mut(out, sig.len(), "out")?.copy_from_slice(sig);
+        Ok(())
+    })
+}
+
+/// Blends clip `a` into clip `b` with weight `w` (0 is `b`, 1 is `a`) after
+/// time warping `a` onto `b` (walk + run -> jog). Each clip is sampled over its
+/// own window (give both the same number of whole cycles); values, the root
+/// translation and time are blended along the alignment, so the result's
+/// duration lies between the windows'. The new clip is timed from 0.
+///
+/// Errors: `PW_NULL_POINTER`, `PW_BONE_COUNT_MISMATCH`, `PW_INVALID_WEIGHT`
+/// (`w` outside [0, 1] or bad params), `PW_NON_FINITE`, and the windows' errors.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_clip_blend_timewarped(
+    a: *const super::clip::pw_clip,
+    a_window: *const pw_sample_window,
+    b: *const super::clip::pw_clip,
+    b_window: *const pw_sample_window,
+    w: f32,
+    params_in: *const pw_timewarp_params,
+    out: *mut *mut super::clip::pw_clip,
+) -> pw_status {
+    guard("pw_clip_blend_timewarped", || {
+        let out = out_ptr(out, "out")?;
+        let (ca, cb) = (super::clip::clip_ref(a, "a")?, super::clip::clip_ref(b, "b")?);
+        let wa: SampleWindow = (*handle(a_window, "a_window")?).into();
+        let wb: SampleWindow = (*handle(b_window, "b_window")?).into();
+        let clip = crate::timewarp::blend(ca, wa, cb, wb, w, &params(params_in)?)?;
+        write_out(out, into_handle(super::clip::pw_clip { clip }));
+        Ok(())
+    })
+}
