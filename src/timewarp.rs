@@ -147,26 +147,17 @@ pub fn warp(target: &[f32], source: &[f32], dt: f32, params: &WorkParams) -> Res
     let tang: Vec<f32> = tseg.iter().map(|&v| ang(v)).collect();
     let sang: Vec<f32> = sseg.iter().map(|&v| ang(v)).collect();
 
-    // The segments a move into (i, j) adds: (target segment, source segment), None for a point.
-    let segments = |mv: Move, i: usize, j: usize| -> (Option<usize>, Option<usize>) {
-        let (di, dj) = mv.step();
-        ((di == 1).then(|| i - 1), (dj == 1).then(|| j - 1))
-    };
-    let stretch = |ts: Option<usize>, ss: Option<usize>| {
-        let l0 = ts.map_or(0.0, |k| tlen[k]);
-        let l1 = ss.map_or(0.0, |k| slen[k]);
+    // Turn of each signal at sample k (between segments k - 1 and k), wrapped to (-pi, pi].
+    let wrap = |d: f32| (d + std::f32::consts::PI).rem_euclid(std::f32::consts::TAU) - std::f32::consts::PI;
+    let tturn: Vec<f32> = (0..n).map(|k| if k == 0 || k + 1 >= n { 0.0 } else { wrap(tang[k] - tang[k - 1]) }).collect();
+    let sturn: Vec<f32> = (0..m).map(|k| if k == 0 || k + 1 >= m { 0.0 } else { wrap(sang[k] - sang[k - 1]) }).collect();
+    // Work terms with the common exponent 1 taken without powf.
+    let pow = |x: f32, e: f32| if e == 1.0 { x } else { x.powf(e) };
+    let stretch = |l0: f32, l1: f32| {
         let den = (1.0 - params.cs) * l0.min(l1) + params.cs * l0.max(l1);
-        if den <= 0.0 { 0.0 } else { params.ks * (l1 - l0).abs().powf(params.es) / den }
+        if den <= 0.0 { 0.0 } else { params.ks * pow((l1 - l0).abs(), params.es) / den }
     };
-    // Turn at the middle point of a signal: the angle between its two segments; 0 where
-    // either is missing (fewer than three points: straight, "180 degrees").
-    let turn = |a: Option<usize>, b: Option<usize>, angles: &[f32]| match (a, b) {
-        (Some(x), Some(y)) => {
-            let d = angles[y] - angles[x];
-            (d + std::f32::consts::PI).rem_euclid(std::f32::consts::TAU) - std::f32::consts::PI
-        }
-        _ => 0.0,
-    };
+    let bend_k = params.kb * params.bend_weight;
 
     const INF: f32 = f32::INFINITY;
     let idx = |i: usize, j: usize, mv: Move| (i * m + j) * 3 + mv as usize;
@@ -183,17 +174,20 @@ pub fn warp(target: &[f32], source: &[f32], dt: f32, params: &WorkParams) -> Res
                     continue;
                 }
                 let (pi, pj) = (i - di, j - dj);
-                let (ts, ss) = segments(mv, i, j);
-                let st = stretch(ts, ss) * params.stretch_weight;
+                // the segments this move adds (zero length where a signal stays put)
+                let l0 = if di == 1 { tlen[i - 1] } else { 0.0 };
+                let l1 = if dj == 1 { slen[j - 1] } else { 0.0 };
+                let st = stretch(l0, l1) * params.stretch_weight;
                 if pi == 0 && pj == 0 {
                     // first move: two points, no bend
-                    let c = st;
-                    if c < cost[idx(i, j, mv)] {
-                        cost[idx(i, j, mv)] = c;
+                    if st < cost[idx(i, j, mv)] {
+                        cost[idx(i, j, mv)] = st;
                         back[idx(i, j, mv)] = 3; // from the start
                     }
                     continue;
                 }
+                let mut best = INF;
+                let mut from = u8::MAX;
                 for prev in Move::ALL {
                     if !mv.may_follow(prev) {
                         continue;
@@ -202,14 +196,19 @@ pub fn warp(target: &[f32], source: &[f32], dt: f32, params: &WorkParams) -> Res
                     if pc == INF {
                         continue;
                     }
-                    let (pts, pss) = segments(prev, pi, pj);
-                    let dtheta = (turn(pts, ts, &tang) - turn(pss, ss, &sang)).abs();
-                    let bend = params.kb * dtheta.powf(params.eb) * params.bend_weight;
-                    let c = pc + st + bend;
-                    if c < cost[idx(i, j, mv)] {
-                        cost[idx(i, j, mv)] = c;
-                        back[idx(i, j, mv)] = prev as u8;
+                    let (pdi, pdj) = prev.step();
+                    // a signal turns at the middle point only if both moves advance it
+                    let tt = if pdi == 1 && di == 1 { tturn[pi] } else { 0.0 };
+                    let ts = if pdj == 1 && dj == 1 { sturn[pj] } else { 0.0 };
+                    let c = pc + st + bend_k * pow((tt - ts).abs(), params.eb);
+                    if c < best {
+                        best = c;
+                        from = prev as u8;
                     }
+                }
+                if best < cost[idx(i, j, mv)] {
+                    cost[idx(i, j, mv)] = best;
+                    back[idx(i, j, mv)] = from;
                 }
             }
         }
