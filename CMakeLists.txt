@@ -50,7 +50,7 @@ add_dependencies(posewarp posewarp_cargo)
 
 # ---- install: library, header, CMake package, pkg-config ----
 install(FILES "${POSEWARP_LIB}" DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(FILES include/posewarp.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES include/posewarp.h include/posewarp.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 configure_package_config_file(cmake/posewarpConfig.cmake.in
   "${CMAKE_BINARY_DIR}/posewarpConfig.cmake"
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/posewarp

@@ -30,6 +30,27 @@ target_compile_options(cpp_api PRIVATE ${POSEWARP_WARNINGS})
 target_link_libraries(cpp_api PRIVATE posewarp::posewarp)
 add_test(NAME cpp_api COMMAND cpp_api)
 
+# The C++ header: compiles alone, links from two translation units, with GLM.
+find_path(GLM_INCLUDE_DIR glm/gtc/quaternion.hpp)
+add_executable(cpp_hpp cpp/test_hpp_a.cpp cpp/test_hpp_b.cpp cpp/hpp_alone.cpp)
+set_target_properties(cpp_hpp PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
+target_compile_options(cpp_hpp PRIVATE ${POSEWARP_WARNINGS})
+target_link_libraries(cpp_hpp PRIVATE posewarp::posewarp)
+if(GLM_INCLUDE_DIR)
+  target_include_directories(cpp_hpp SYSTEM PRIVATE ${GLM_INCLUDE_DIR})
+  target_compile_definitions(cpp_hpp PRIVATE POSEWARP_WITH_GLM=1)
+else()
+  message(FATAL_ERROR "GLM not found: install Debian's libglm-dev (scripts/test.sh does)")
+endif()
+add_test(NAME cpp_hpp COMMAND cpp_hpp)
+
+# The same header in a build without exceptions.
+add_executable(cpp_hpp_noexcept cpp/test_hpp_a.cpp cpp/test_hpp_b.cpp cpp/hpp_alone.cpp)
+set_target_properties(cpp_hpp_noexcept PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
+target_compile_options(cpp_hpp_noexcept PRIVATE ${POSEWARP_WARNINGS} -fno-exceptions)
+target_link_libraries(cpp_hpp_noexcept PRIVATE posewarp::posewarp)
+add_test(NAME cpp_hpp_noexcept COMMAND cpp_hpp_noexcept)
+
 # Install into a scratch prefix, then build an outside project with
 # find_package(posewarp CONFIG REQUIRED) and with pkg-config, and run both.
 add_test(NAME installed_consumer

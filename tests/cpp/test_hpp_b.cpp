@@ -1,0 +1,9 @@
+// Second translation unit including posewarp.hpp: duplicate definitions of
+// non-inline functions would fail the link of cpp_hpp.
+#include "posewarp.hpp"
+
+int second_tu_checks() {
+    auto run = posewarp::Clip::builtin("run");
+    if (!run.ok()) return 1;
+    return run.value().duration() > 0.6f && run.value().duration() < 0.8f ? 0 : 1;
+}
