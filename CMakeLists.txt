@@ -62,6 +62,12 @@ install(FILES "${CMAKE_BINARY_DIR}/posewarpConfig.cmake" "${CMAKE_BINARY_DIR}/po
 configure_file(cmake/posewarp.pc.in "${CMAKE_BINARY_DIR}/posewarp.pc" @ONLY)
 install(FILES "${CMAKE_BINARY_DIR}/posewarp.pc" DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 
+# ---- the stick-man demo (cpp_demo/) ----
+option(POSEWARP_BUILD_DEMO "Build the GLFW + GLM stick-man demo" ON)
+if(POSEWARP_BUILD_DEMO)
+  add_subdirectory(cpp_demo)
+endif()
+
 # ---- tests ----
 if(BUILD_TESTING)
   add_subdirectory(tests)

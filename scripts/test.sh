@@ -1,12 +1,16 @@
 #!/usr/bin/env bash
-# Runs every test: formatting and lints, then the CMake build and the whole
-# ctest suite (C and C++ API tests, header tests, the installed-package
-# consumer, the native link line, and `cargo test --workspace`).
+# Runs every test: formatting and lints, the CMake build and the whole ctest
+# suite (C and C++ API tests, header tests, the C++ bindings, the headless demo,
+# the installed-package consumer, the native link line, and `cargo test
+# --workspace` with the loaders' real-data tests and the differential tests
+# against the transcription of the thesis's C++), then the C and C++ tests
+# again under AddressSanitizer and UndefinedBehaviorSanitizer.
 # Works on a fresh Debian machine with only Rust installed.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-bash scripts/deps.sh cmake make g++ pkg-config assimp-testmodels assimp-utils
+bash scripts/deps.sh cmake make g++ pkg-config assimp-testmodels assimp-utils \
+  libglm-dev libglfw3-dev libstb-dev libgl-dev xvfb xauth libgl1-mesa-dri
 
 for component in rustfmt clippy; do
   if ! cargo "${component/rustfmt/fmt}" --version >/dev/null 2>&1; then
@@ -23,6 +27,16 @@ build=build-test
 echo "== cmake ($build)"
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build "$build" -j"$(nproc)"
+
+echo "== C and C++ tests under ASan + UBSan (build-asan)"
+cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DPOSEWARP_SANITIZE=ON -DPOSEWARP_BUILD_DEMO=OFF \
+  -DPOSEWARP_CARGO_TARGET_DIR="$PWD/$build/cargo" >/dev/null
+sanitized="c_api c_io cpp_api cpp_hpp cpp_hpp_noexcept header_alone_c"
+# shellcheck disable=SC2086
+cmake --build build-asan -j"$(nproc)" --target $sanitized
+ldd build-asan/tests/c_api | grep -q libasan || { echo "posewarp: the sanitizer build is not linked with ASan" >&2; exit 1; }
+(cd build-asan && ctest --output-on-failure -R "^(${sanitized// /|})\$")
+
 echo "== ctest"
 cd "$build"
 ctest --output-on-failure -j1

@@ -1,6 +1,12 @@
 # ctest: C and C++ tests against the header, the installed-package consumer,
 # the native link line, and the cargo suite.
 set(POSEWARP_WARNINGS -Wall -Wextra -Wpedantic -Werror)
+# -DPOSEWARP_SANITIZE=ON builds the C and C++ tests with AddressSanitizer and UBSan.
+option(POSEWARP_SANITIZE "Build the C and C++ tests with -fsanitize=address,undefined" OFF)
+if(POSEWARP_SANITIZE)
+  list(APPEND POSEWARP_WARNINGS -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # Each header compiles on its own, as C11 and as C++17.
 add_executable(header_alone_c c/header_alone.c)
@@ -50,6 +56,14 @@ set_target_properties(cpp_hpp_noexcept PROPERTIES CXX_STANDARD 17 CXX_STANDARD_R
 target_compile_options(cpp_hpp_noexcept PRIVATE ${POSEWARP_WARNINGS} -fno-exceptions)
 target_link_libraries(cpp_hpp_noexcept PRIVATE posewarp::posewarp)
 add_test(NAME cpp_hpp_noexcept COMMAND cpp_hpp_noexcept)
+
+# The demo, headless, every view (see tests/demo.cmake).
+if(POSEWARP_BUILD_DEMO)
+  add_test(NAME demo_headless
+    COMMAND ${CMAKE_COMMAND} -DDEMO=$<TARGET_FILE:posewarp_demo> -DCHECK=$<TARGET_FILE:posewarp_demo_check>
+            -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/demo -P ${CMAKE_CURRENT_SOURCE_DIR}/demo.cmake)
+  set_tests_properties(demo_headless PROPERTIES TIMEOUT 600)
+endif()
 
 # Install into a scratch prefix, then build an outside project with
 # find_package(posewarp CONFIG REQUIRED) and with pkg-config, and run both.

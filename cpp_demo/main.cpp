@@ -1,0 +1,424 @@
+// posewarp stick-man demo: the thesis's seven views of the warp (Example1),
+// the walk + run jog, and a signal panel like figures 7.1 to 7.10.
+//
+//   posewarp_demo [--headless] [--frames N] [--out DIR] [--view V] [--pose NAME]
+//                 [--dump FILE] [--size WxH]
+//
+// Keys: 1-7 the views, 8 the jog, P next pose, B next low-pass band,
+// G toggle the band gains, space pause, left/right scrub, A/D orbit, Esc quit.
+#define GL_GLEXT_PROTOTYPES 1
+#include <GL/glcorearb.h>
+#include <GLFW/glfw3.h>
+
+#include <glm/glm.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#define STB_IMAGE_WRITE_IMPLEMENTATION
+#include <stb/stb_image_write.h>
+
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "font.hpp"
+#include "scene.hpp"
+
+namespace {
+
+struct Options {
+    bool headless = false;
+    int frames = 24;
+    std::string out = "demo_frames";
+    int view = 0;  // 0: every view (headless) / 7 (interactive)
+    std::string pose = "crouch";
+    std::string dump;
+    int width = 640, height = 400;
+};
+
+int usage(const char* msg) {
+    std::fprintf(stderr,
+                 "posewarp_demo: %s\nusage: posewarp_demo [--headless] [--frames N] [--out DIR] [--view 1-8] "
+                 "[--pose NAME] [--dump FILE] [--size WxH]\n",
+                 msg);
+    return 2;
+}
+
+struct Vertex {
+    float x, y, z, r, g, b;
+};
+
+const char* kVert = R"(#version 330 core
+layout(location = 0) in vec3 p;
+layout(location = 1) in vec3 c;
+uniform mat4 mvp;
+out vec3 col;
+void main() { gl_Position = mvp * vec4(p, 1.0); col = c; })";
+const char* kFrag = R"(#version 330 core
+in vec3 col;
+out vec4 o;
+void main() { o = vec4(col, 1.0); })";
+
+GLuint compile(GLenum type, const char* src) {
+    GLuint s = glCreateShader(type);
+    glShaderSource(s, 1, &src, nullptr);
+    glCompileShader(s);
+    GLint ok = 0;
+    glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
+    if (!ok) {
+        char log[1024];
+        glGetShaderInfoLog(s, sizeof log, nullptr, log);
+        std::fprintf(stderr, "posewarp_demo: shader: %s\n", log);
+    }
+    return s;
+}
+
+struct Renderer {
+    GLuint prog = 0, vao = 0, vbo = 0;
+    GLint mvp = -1;
+    bool init() {
+        prog = glCreateProgram();
+        glAttachShader(prog, compile(GL_VERTEX_SHADER, kVert));
+        glAttachShader(prog, compile(GL_FRAGMENT_SHADER, kFrag));
+        glLinkProgram(prog);
+        GLint ok = 0;
+        glGetProgramiv(prog, GL_LINK_STATUS, &ok);
+        if (!ok) return false;
+        mvp = glGetUniformLocation(prog, "mvp");
+        glGenVertexArrays(1, &vao);
+        glGenBuffers(1, &vbo);
+        glBindVertexArray(vao);
+        glBindBuffer(GL_ARRAY_BUFFER, vbo);
+        glEnableVertexAttribArray(0);
+        glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex), nullptr);
+        glEnableVertexAttribArray(1);
+        glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<void*>(3 * sizeof(float)));
+        return true;
+    }
+    void draw(const std::vector<Vertex>& v, GLenum mode, const glm::mat4& m) {
+        if (v.empty()) return;
+        glUseProgram(prog);
+        glUniformMatrix4fv(mvp, 1, GL_FALSE, glm::value_ptr(m));
+        glBindVertexArray(vao);
+        glBindBuffer(GL_ARRAY_BUFFER, vbo);
+        glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(v.size() * sizeof(Vertex)), v.data(), GL_STREAM_DRAW);
+        glDrawArrays(mode, 0, static_cast<GLsizei>(v.size()));
+    }
+};
+
+struct App {
+    Options opt;
+    demo::Scene scene;
+    Renderer gl;
+    int view = 7, pose_index = 1;
+    float t = 1.5f, orbit = 0.6f;
+    bool paused = false, gains_on = true;
+    std::vector<pw_vec3> joints;
+    std::string error;
+
+    glm::mat4 camera(int w, int h) const {
+        glm::vec3 root = joints.empty() ? glm::vec3(0, 1, 0) : glm::vec3(joints[0].x, joints[0].y, joints[0].z);
+        glm::vec3 target(root.x, 0.9f, root.z);
+        glm::vec3 eye = target + glm::vec3(3.2f * std::sin(orbit), 0.9f, 3.2f * std::cos(orbit));
+        return glm::perspective(glm::radians(45.0f), float(w) / float(h), 0.1f, 50.0f) *
+               glm::lookAt(eye, target, glm::vec3(0, 1, 0));
+    }
+
+    /// Draws one frame at the current time; fills `joints`.
+    bool frame(int w, int h) {
+        auto s = scene.joints(view, t, joints);
+        if (!s) {
+            error = s.message;
+            return false;
+        }
+        glViewport(0, 0, w, h);
+        glClearColor(0.93f, 0.94f, 0.96f, 1.0f);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        glm::mat4 vp = camera(w, h);
+        std::vector<Vertex> lines;
+        for (int k = -10; k <= 10; ++k) {  // ground grid
+            float c = k == 0 ? 0.55f : 0.75f;
+            lines.push_back({float(k) * 0.5f, 0, -5, c, c, c});
+            lines.push_back({float(k) * 0.5f, 0, 5, c, c, c});
+            lines.push_back({-5, 0, float(k) * 0.5f, c, c, c});
+            lines.push_back({5, 0, float(k) * 0.5f, c, c, c});
+        }
+        gl.draw(lines, GL_LINES, vp);
+        lines.clear();
+        for (size_t b = 0; b < joints.size(); ++b) {  // bones between joints
+            int p = scene.skeleton.parent(b);
+            if (p < 0) continue;
+            bool left = scene.skeleton.name(b).find("_l") != std::string::npos;
+            float r = left ? 0.85f : 0.15f, g = 0.25f, bl = left ? 0.2f : 0.75f;
+            lines.push_back({joints[p].x, joints[p].y, joints[p].z, r, g, bl});
+            lines.push_back({joints[b].x, joints[b].y, joints[b].z, r, g, bl});
+        }
+        glLineWidth(3.0f);
+        gl.draw(lines, GL_LINES, vp);
+        glLineWidth(1.0f);
+        std::vector<Vertex> pts;
+        for (auto& j : joints) pts.push_back({j.x, j.y, j.z, 0.1f, 0.1f, 0.1f});
+        glPointSize(5.0f);
+        gl.draw(pts, GL_POINTS, vp);
+        panel(w, h);
+        hud(w, h);
+        return true;
+    }
+
+    /// The signal panel: thigh pitch of the walk, the pose, the warp and the blend over time.
+    void panel(int w, int h) {
+        glm::mat4 ortho = glm::ortho(0.0f, float(w), 0.0f, float(h));
+        float x0 = w * 0.62f, y0 = 12.0f, pw = w * 0.36f, ph = h * 0.28f;
+        std::vector<Vertex> v;
+        auto box = [&](float a, float b, float c, float d, float g) {
+            v.push_back({a, b, 0, g, g, g}); v.push_back({c, b, 0, g, g, g});
+            v.push_back({c, b, 0, g, g, g}); v.push_back({c, d, 0, g, g, g});
+            v.push_back({c, d, 0, g, g, g}); v.push_back({a, d, 0, g, g, g});
+            v.push_back({a, d, 0, g, g, g}); v.push_back({a, b, 0, g, g, g});
+        };
+        box(x0, y0, x0 + pw, y0 + ph, 0.5f);
+        auto src = scene.warp.morph_data(PW_MORPH_SOURCE), res = scene.warp.morph_data(PW_MORPH_RESULT);
+        std::vector<float> walk, warped, times;
+        const size_t bone = 13;
+        if (src && res && src.value().signal(bone, PW_CHANNEL_PITCH, walk).ok() &&
+            res.value().signal(bone, PW_CHANNEL_PITCH, warped).ok() && src.value().sample_times(times).ok()) {
+            float lo = 1e9f, hi = -1e9f;
+            for (float a : walk) { lo = std::min(lo, a); hi = std::max(hi, a); }
+            for (float a : warped) { lo = std::min(lo, a); hi = std::max(hi, a); }
+            pw_euler pe{};
+            pw_warping_pose_euler(scene.warp.get(), bone, &pe);
+            lo = std::min(lo, pe.pitch) - 0.05f;
+            hi = std::max(hi, pe.pitch) + 0.05f;
+            auto X = [&](float tt) { return x0 + (tt - 1.5f) / 5.0f * pw; };
+            auto Y = [&](float a) { return y0 + (a - lo) / (hi - lo) * ph; };
+            auto strip = [&](const std::vector<float>& s, float r, float g, float b) {
+                for (size_t k = 1; k < s.size(); ++k) {
+                    v.push_back({X(times[k - 1]), Y(s[k - 1]), 0, r, g, b});
+                    v.push_back({X(times[k]), Y(s[k]), 0, r, g, b});
+                }
+            };
+            strip(walk, 0.2f, 0.3f, 0.9f);
+            strip(warped, 0.9f, 0.4f, 0.1f);
+            std::vector<float> blend(walk.size());
+            for (size_t k = 0; k < walk.size(); ++k) {
+                float wt = scene.warp.weight(times[k]);
+                blend[k] = walk[k] + wt * (warped[k] - walk[k]);  // weight-blended, for the plot
+            }
+            strip(blend, 0.1f, 0.6f, 0.2f);
+            v.push_back({X(1.5f), Y(pe.pitch), 0, 0.6f, 0.1f, 0.6f});
+            v.push_back({X(6.5f), Y(pe.pitch), 0, 0.6f, 0.1f, 0.6f});
+            v.push_back({X(t), y0, 0, 0, 0, 0});
+            v.push_back({X(t), y0 + ph, 0, 0, 0, 0});
+        }
+        gl.draw(v, GL_LINES, ortho);
+        std::vector<Vertex> txt;
+        font::text(txt, "thigh_l pitch: walk  warp  blend  pose", x0, y0 + ph + 4, 1.0f, 0.2f, 0.2f, 0.2f);
+        gl.draw(txt, GL_TRIANGLES, ortho);
+    }
+
+    void hud(int w, int h) {
+        char line[256];
+        std::snprintf(line, sizeof line, "%d %s | pose %s | t %.2f s | warp weight %.2f%s", view, demo::view_name(view),
+                      scene.pose_name.c_str(), t, scene.warp.weight(t),
+                      view == demo::LOW_PASS ? (" | band " + std::to_string(scene.band)).c_str() : "");
+        std::vector<Vertex> txt;
+        font::text(txt, line, 8, float(h) - 18, 1.5f, 0.1f, 0.1f, 0.1f);
+        gl.draw(txt, GL_TRIANGLES, glm::ortho(0.0f, float(w), 0.0f, float(h)));
+    }
+};
+
+bool make_dir(const std::string& d) {
+    if (mkdir(d.c_str(), 0755) == 0 || errno == EEXIST) {
+        struct stat st;
+        return stat(d.c_str(), &st) == 0 && S_ISDIR(st.st_mode) && access(d.c_str(), W_OK) == 0;
+    }
+    return false;
+}
+
+App* g_app = nullptr;
+
+void on_key(GLFWwindow* win, int key, int, int action, int) {
+    if (action != GLFW_PRESS && action != GLFW_REPEAT) return;
+    App& a = *g_app;
+    if (key >= GLFW_KEY_1 && key <= GLFW_KEY_8) a.view = key - GLFW_KEY_0;
+    if (key == GLFW_KEY_P) {
+        a.pose_index = (a.pose_index + 1) % 5;
+        a.error = a.scene.build(demo::pose_names[a.pose_index]);
+    }
+    if (key == GLFW_KEY_B) a.scene.band = (a.scene.band + 1) % 5;
+    if (key == GLFW_KEY_G) {
+        a.gains_on = !a.gains_on;
+        std::vector<float> g = a.gains_on ? a.scene.gains : std::vector<float>(5, 1.0f);
+        a.scene.warp.set_band_gains(g);
+    }
+    if (key == GLFW_KEY_SPACE) a.paused = !a.paused;
+    if (key == GLFW_KEY_RIGHT) a.t += 0.05f;
+    if (key == GLFW_KEY_LEFT) a.t = std::max(0.0f, a.t - 0.05f);
+    if (key == GLFW_KEY_A) a.orbit -= 0.1f;
+    if (key == GLFW_KEY_D) a.orbit += 0.1f;
+    if (key == GLFW_KEY_ESCAPE) glfwSetWindowShouldClose(win, 1);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    Options o;
+    for (int i = 1; i < argc; ++i) {
+        std::string a = argv[i];
+        auto next = [&](const char* what) -> const char* {
+            if (i + 1 >= argc) {
+                usage((std::string(what) + " needs a value").c_str());
+                std::exit(2);
+            }
+            return argv[++i];
+        };
+        if (a == "--headless") o.headless = true;
+        else if (a == "--frames") o.frames = std::atoi(next("--frames"));
+        else if (a == "--out") o.out = next("--out");
+        else if (a == "--view") o.view = std::atoi(next("--view"));
+        else if (a == "--pose") o.pose = next("--pose");
+        else if (a == "--dump") o.dump = next("--dump");
+        else if (a == "--size") {
+            if (std::sscanf(next("--size"), "%dx%d", &o.width, &o.height) != 2) return usage("--size takes WxH");
+        } else if (a == "--help" || a == "-h") {
+            usage("help");
+            return 0;
+        } else return usage(("unknown option " + a).c_str());
+    }
+    if (o.frames < 1 || o.frames > 10000) return usage("--frames takes 1 to 10000");
+    if (o.view < 0 || o.view > 8) return usage("--view takes 1 to 8");
+    if (o.width < 64 || o.height < 64 || o.width > 4096 || o.height > 4096) return usage("--size out of range");
+
+    App app;
+    app.opt = o;
+    g_app = &app;
+    if (std::string e = app.scene.build(o.pose); !e.empty()) {
+        std::fprintf(stderr, "posewarp_demo: %s\n", e.c_str());
+        return 1;
+    }
+    for (int k = 0; k < 5; ++k)
+        if (o.pose == demo::pose_names[k]) app.pose_index = k;
+    if (o.headless && !make_dir(o.out)) {
+        std::fprintf(stderr, "posewarp_demo: cannot write to output folder %s\n", o.out.c_str());
+        return 1;
+    }
+    std::ofstream dump;
+    if (!o.dump.empty()) {
+        dump.open(o.dump);
+        if (!dump) {
+            std::fprintf(stderr, "posewarp_demo: cannot write %s\n", o.dump.c_str());
+            return 1;
+        }
+    }
+    if (!glfwInit()) {
+        std::fprintf(stderr, "posewarp_demo: no display or OpenGL (glfwInit failed); run under xvfb-run\n");
+        return 1;
+    }
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+    glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+    if (o.headless) glfwWindowHint(GLFW_VISIBLE, GLFW_FALSE);
+    GLFWwindow* win = glfwCreateWindow(o.width, o.height, "posewarp", nullptr, nullptr);
+    if (!win) {
+        std::fprintf(stderr, "posewarp_demo: no OpenGL 3.3 core context could be made\n");
+        glfwTerminate();
+        return 1;
+    }
+    glfwMakeContextCurrent(win);
+    glfwSetKeyCallback(win, on_key);
+    if (!app.gl.init()) {
+        std::fprintf(stderr, "posewarp_demo: shaders failed to build\n");
+        glfwTerminate();
+        return 1;
+    }
+    glEnable(GL_DEPTH_TEST);
+    int rc = 0;
+    if (o.headless) {
+        std::vector<int> views;
+        if (o.view) views.push_back(o.view);
+        else for (int v = 1; v <= 8; ++v) views.push_back(v);
+        int fw = 0, fh = 0;
+        glfwGetFramebufferSize(win, &fw, &fh);
+        std::vector<unsigned char> px(size_t(fw) * fh * 4), flip(px.size());
+        // contact sheet: every view's frames at a quarter size, one row per view
+        int tw = fw / 4, th = fh / 4, cols = std::min(o.frames, 8);
+        std::vector<unsigned char> sheet(size_t(tw) * cols * th * views.size() * 3, 255);
+        for (size_t vi = 0; vi < views.size() && rc == 0; ++vi) {
+            app.view = views[vi];
+            for (int f = 0; f < o.frames; ++f) {
+                app.t = 1.5f + 5.0f * float(f) / float(std::max(1, o.frames - 1));
+                if (!app.frame(fw, fh)) {
+                    std::fprintf(stderr, "posewarp_demo: %s\n", app.error.c_str());
+                    rc = 1;
+                    break;
+                }
+                glFinish();
+                glReadPixels(0, 0, fw, fh, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
+                for (int y = 0; y < fh; ++y)
+                    std::memcpy(&flip[size_t(y) * fw * 4], &px[size_t(fh - 1 - y) * fw * 4], size_t(fw) * 4);
+                char name[512];
+                std::snprintf(name, sizeof name, "%s/view%d_frame%03d.png", o.out.c_str(), app.view, f);
+                if (!stbi_write_png(name, fw, fh, 4, flip.data(), fw * 4)) {
+                    std::fprintf(stderr, "posewarp_demo: cannot write %s\n", name);
+                    rc = 1;
+                    break;
+                }
+                if (f < cols)
+                    for (int y = 0; y < th; ++y)
+                        for (int x = 0; x < tw; ++x)
+                            for (int c = 0; c < 3; ++c)
+                                sheet[((vi * th + y) * size_t(tw) * cols + size_t(f) * tw + x) * 3 + c] =
+                                    flip[(size_t(y) * 4 * fw + size_t(x) * 4) * 4 + c];
+                if (dump) {
+                    glm::mat4 vp = app.camera(fw, fh);
+                    for (size_t j = 0; j < app.joints.size(); ++j) {
+                        glm::vec4 c = vp * glm::vec4(app.joints[j].x, app.joints[j].y, app.joints[j].z, 1.0f);
+                        float sx = (c.x / c.w * 0.5f + 0.5f) * fw, sy = (c.y / c.w * 0.5f + 0.5f) * fh;
+                        char row[256];
+                        std::snprintf(row, sizeof row, "%d %d %.6f %zu %.7g %.7g %.7g %.2f %.2f\n", app.view, f, app.t, j,
+                                      app.joints[j].x, app.joints[j].y, app.joints[j].z, sx, sy);
+                        dump << row;
+                    }
+                }
+            }
+        }
+        if (rc == 0) {
+            std::string sheet_path = o.out + "/contact_sheet.png";
+            if (!stbi_write_png(sheet_path.c_str(), tw * cols, th * int(views.size()), 3, sheet.data(), tw * cols * 3)) {
+                std::fprintf(stderr, "posewarp_demo: cannot write %s\n", sheet_path.c_str());
+                rc = 1;
+            } else {
+                std::printf("posewarp_demo: wrote %d frames of %zu views to %s, and %s\n", o.frames, views.size(),
+                            o.out.c_str(), sheet_path.c_str());
+            }
+        }
+    } else {
+        app.view = o.view ? o.view : 7;
+        double last = glfwGetTime();
+        while (!glfwWindowShouldClose(win)) {
+            double now = glfwGetTime();
+            if (!app.paused) app.t += float(now - last);
+            if (app.t > 8.0f) app.t = 0.0f;
+            last = now;
+            int fw, fh;
+            glfwGetFramebufferSize(win, &fw, &fh);
+            if (!app.frame(fw, fh)) {
+                std::fprintf(stderr, "posewarp_demo: %s\n", app.error.c_str());
+                rc = 1;
+                break;
+            }
+            glfwSwapBuffers(win);
+            glfwPollEvents();
+        }
+    }
+    glfwDestroyWindow(win);
+    glfwTerminate();
+    return rc;
+}

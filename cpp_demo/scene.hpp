@@ -1,0 +1,104 @@
+// The demo's scene: which motion each view shows, and the joints it draws.
+// Shared by the demo and its checker, so both compute joints the same way.
+#pragma once
+#include "posewarp.hpp"
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace demo {
+
+/// The seven views of the thesis's Example1, and the jog.
+enum View {
+    WALK = 1,          // the keyframed walk
+    SAMPLED = 2,       // the walk as sampled at 15 Hz (getRotation)
+    PASS_BAND = 3,     // the band-summed walk, gains adjustable
+    LOW_PASS = 4,      // one low-pass strand (band selectable)
+    POSE = 5,          // the pose
+    TIME_WARPED = 6,   // the walk time warped against the pose (7.3) between 2 and 6 s
+    BLENDED = 7,       // walk -> warp -> walk (7.4, the realtime method)
+    JOG = 8,           // walk + run, time warped and blended 50/50
+};
+inline const char* view_name(int v) {
+    static const char* names[] = {"", "walk", "sampled walk", "band-summed walk", "low-pass strand", "pose",
+                                  "time-warped walk (7.3)", "blended warp (7.4)", "walk + run jog"};
+    return v >= 1 && v <= 8 ? names[v] : "?";
+}
+
+inline const char* pose_names[] = {"stoop", "crouch", "arms_raised", "sad", "enthusiastic"};
+
+struct Scene {
+    posewarp::Clip walk, run, pose, jog;
+    posewarp::Skeleton skeleton;
+    posewarp::Warping warp, warp73;
+    std::vector<float> gains{1.0f, 1.0f, 1.5f, 1.0f, 1.0f};
+    int band = 3;
+    std::string pose_name;
+
+    /// Builds everything for `pose`; returns an empty string or what failed.
+    std::string build(const std::string& pose_name_in) {
+        pose_name = pose_name_in;
+        auto w = posewarp::Clip::builtin("walk");
+        auto r = posewarp::Clip::builtin("run");
+        auto p = posewarp::Clip::builtin(pose_name.c_str());
+        auto s = posewarp::Skeleton::builtin();
+        if (!w || !r || !p || !s) return "built-in data: " + (p ? posewarp::last_error() : p.status().message);
+        walk = std::move(w.value());
+        run = std::move(r.value());
+        pose = std::move(p.value());
+        skeleton = std::move(s.value());
+        auto wp = posewarp::Warping::create(walk, pose);
+        if (!wp) return wp.status().message;
+        warp = std::move(wp.value());
+        pw_warp_config cfg = pw_warp_config_default();
+        cfg.method = PW_METHOD_TIMEWARP_SHIFT;
+        auto w73 = posewarp::Warping::create(walk, pose, &cfg);
+        if (!w73) return w73.status().message;
+        warp73 = std::move(w73.value());
+        if (auto st = warp.set_band_gains(gains); !st) return st.message;
+        pw_sample_window wa{2.0f, 6.4f, 15.0f}, wb{2.0f, 4.8f, 15.0f};
+        pw_clip* j = nullptr;
+        if (pw_clip_blend_timewarped(walk.get(), &wa, run.get(), &wb, 0.5f, nullptr, &j) != PW_OK)
+            return posewarp::last_error();
+        jog = posewarp::Clip(j);
+        return {};
+    }
+
+    /// Local rotations and the root position of `view` at `t`.
+    posewarp::Status motion(int view, float t, std::vector<pw_quat>& rot, pw_vec3& root) const {
+        using posewarp::Status;
+        size_t n = skeleton.bone_count();
+        rot.assign(n, pw_quat{0, 0, 0, 1});
+        Status s;
+        switch (view) {
+            case WALK: s = walk.rotations(t, rot); break;
+            case SAMPLED: s = warp.rotations(PW_SOURCE_SAMPLED, t, rot); break;
+            case PASS_BAND: s = warp.rotations(PW_SOURCE_PASS_BAND, t, rot); break;
+            case LOW_PASS:
+                for (size_t b = 0; b < n && s.ok(); ++b) s = warp.low_pass_rotation(b, band, t, rot[b]);
+                break;
+            case POSE: s = pose.rotations(0.0f, rot); break;
+            case TIME_WARPED:
+                s = (t >= 2.0f && t <= 6.0f) ? warp73.rotations(PW_SOURCE_WARPED, t, rot) : walk.rotations(t, rot);
+                break;
+            case BLENDED: s = warp.rotations(PW_SOURCE_BLENDED, t, rot); break;
+            case JOG: s = jog.rotations(t, rot); break;
+            default: return Status{PW_INVALID_ARGUMENT, "unknown view"};
+        }
+        if (!s) return s;
+        const posewarp::Clip& rootClip = view == JOG ? jog : view == POSE ? pose : walk;
+        return rootClip.position(0, t, root);
+    }
+
+    /// Joint positions in model space of `view` at `t`.
+    posewarp::Status joints(int view, float t, std::vector<pw_vec3>& out) const {
+        std::vector<pw_quat> rot;
+        pw_vec3 root{0, 0, 0};
+        auto s = motion(view, t, rot, root);
+        if (!s) return s;
+        return skeleton.joint_positions(rot, &root, out);
+    }
+};
+
+}  // namespace demo
