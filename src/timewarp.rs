@@ -149,8 +149,10 @@ pub fn warp(target: &[f32], source: &[f32], dt: f32, params: &WorkParams) -> Res
 
     // Turn of each signal at sample k (between segments k - 1 and k), wrapped to (-pi, pi].
     let wrap = |d: f32| (d + std::f32::consts::PI).rem_euclid(std::f32::consts::TAU) - std::f32::consts::PI;
-    let tturn: Vec<f32> = (0..n).map(|k| if k == 0 || k + 1 >= n { 0.0 } else { wrap(tang[k] - tang[k - 1]) }).collect();
-    let sturn: Vec<f32> = (0..m).map(|k| if k == 0 || k + 1 >= m { 0.0 } else { wrap(sang[k] - sang[k - 1]) }).collect();
+    let tturn: Vec<f32> =
+        (0..n).map(|k| if k == 0 || k + 1 >= n { 0.0 } else { wrap(tang[k] - tang[k - 1]) }).collect();
+    let sturn: Vec<f32> =
+        (0..m).map(|k| if k == 0 || k + 1 >= m { 0.0 } else { wrap(sang[k] - sang[k - 1]) }).collect();
     // Work terms with the common exponent 1 taken without powf.
     let pow = |x: f32, e: f32| if e == 1.0 { x } else { x.powf(e) };
     let stretch = |l0: f32, l1: f32| {
