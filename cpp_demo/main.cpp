@@ -5,7 +5,8 @@
 //                 [--dump FILE] [--size WxH]
 //
 // Keys: 1-7 the views, 8 the jog, P next pose, B next low-pass band,
-// G toggle the band gains, space pause, left/right scrub, A/D orbit, Esc quit.
+// G toggle the band gains, [ ] the jog's weight, N/C the panel's bone and
+// channel, space pause, left/right scrub, A/D orbit, Esc quit.
 #define GL_GLEXT_PROTOTYPES 1
 #include <GL/glcorearb.h>
 #include <GLFW/glfw3.h>
@@ -20,6 +21,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
@@ -120,6 +122,8 @@ struct App {
     int view = 7, pose_index = 1;
     float t = 1.5f, orbit = 0.6f;
     bool paused = false, gains_on = true;
+    size_t panel_bone = 13;
+    int panel_channel = 0;
     std::vector<pw_vec3> joints;
     std::string error;
 
@@ -186,16 +190,18 @@ struct App {
         box(x0, y0, x0 + pw, y0 + ph, 0.5f);
         auto src = scene.warp.morph_data(PW_MORPH_SOURCE), res = scene.warp.morph_data(PW_MORPH_RESULT);
         std::vector<float> walk, warped, times;
-        const size_t bone = 13;
-        if (src && res && src.value().signal(bone, PW_CHANNEL_PITCH, walk).ok() &&
-            res.value().signal(bone, PW_CHANNEL_PITCH, warped).ok() && src.value().sample_times(times).ok()) {
+        const size_t bone = panel_bone;
+        const pw_channel ch = static_cast<pw_channel>(panel_channel);
+        if (src && res && src.value().signal(bone, ch, walk).ok() && res.value().signal(bone, ch, warped).ok() &&
+            src.value().sample_times(times).ok()) {
             float lo = 1e9f, hi = -1e9f;
             for (float a : walk) { lo = std::min(lo, a); hi = std::max(hi, a); }
             for (float a : warped) { lo = std::min(lo, a); hi = std::max(hi, a); }
             pw_euler pe{};
             pw_warping_pose_euler(scene.warp.get(), bone, &pe);
-            lo = std::min(lo, pe.pitch) - 0.05f;
-            hi = std::max(hi, pe.pitch) + 0.05f;
+            const float pv = ch == PW_CHANNEL_PITCH ? pe.pitch : ch == PW_CHANNEL_HEADING ? pe.heading : pe.bank;
+            lo = std::min(lo, pv) - 0.05f;
+            hi = std::max(hi, pv) + 0.05f;
             auto X = [&](float tt) { return x0 + (tt - 1.5f) / 5.0f * pw; };
             auto Y = [&](float a) { return y0 + (a - lo) / (hi - lo) * ph; };
             auto strip = [&](const std::vector<float>& s, float r, float g, float b) {
@@ -212,22 +218,26 @@ struct App {
                 blend[k] = walk[k] + wt * (warped[k] - walk[k]);  // weight-blended, for the plot
             }
             strip(blend, 0.1f, 0.6f, 0.2f);
-            v.push_back({X(1.5f), Y(pe.pitch), 0, 0.6f, 0.1f, 0.6f});
-            v.push_back({X(6.5f), Y(pe.pitch), 0, 0.6f, 0.1f, 0.6f});
+            v.push_back({X(1.5f), Y(pv), 0, 0.6f, 0.1f, 0.6f});
+            v.push_back({X(6.5f), Y(pv), 0, 0.6f, 0.1f, 0.6f});
             v.push_back({X(t), y0, 0, 0, 0, 0});
             v.push_back({X(t), y0 + ph, 0, 0, 0, 0});
         }
         gl.draw(v, GL_LINES, ortho);
         std::vector<Vertex> txt;
-        font::text(txt, "thigh_l pitch: walk  warp  blend  pose", x0, y0 + ph + 4, 1.0f, 0.2f, 0.2f, 0.2f);
+        static const char* chn[] = {"pitch", "heading", "bank"};
+        std::string label = scene.skeleton.name(bone) + " " + chn[panel_channel] + ": walk  warp  blend  pose";
+        font::text(txt, label.c_str(), x0, y0 + ph + 4, 1.0f, 0.2f, 0.2f, 0.2f);
         gl.draw(txt, GL_TRIANGLES, ortho);
     }
 
     void hud(int w, int h) {
         char line[256];
+        std::string extra = view == demo::LOW_PASS ? " | band " + std::to_string(scene.band)
+                            : view == demo::JOG    ? " | jog weight " + std::to_string(scene.jog_weight).substr(0, 4)
+                                                   : "";
         std::snprintf(line, sizeof line, "%d %s | pose %s | t %.2f s | warp weight %.2f%s", view, demo::view_name(view),
-                      scene.pose_name.c_str(), t, scene.warp.weight(t),
-                      view == demo::LOW_PASS ? (" | band " + std::to_string(scene.band)).c_str() : "");
+                      scene.pose_name.c_str(), t, scene.warp.weight(t), extra.c_str());
         std::vector<Vertex> txt;
         font::text(txt, line, 8, float(h) - 18, 1.5f, 0.1f, 0.1f, 0.1f);
         gl.draw(txt, GL_TRIANGLES, glm::ortho(0.0f, float(w), 0.0f, float(h)));
@@ -258,6 +268,12 @@ void on_key(GLFWwindow* win, int key, int, int action, int) {
         std::vector<float> g = a.gains_on ? a.scene.gains : std::vector<float>(5, 1.0f);
         a.scene.warp.set_band_gains(g);
     }
+    if (key == GLFW_KEY_LEFT_BRACKET || key == GLFW_KEY_RIGHT_BRACKET) {
+        a.scene.jog_weight = std::clamp(a.scene.jog_weight + (key == GLFW_KEY_LEFT_BRACKET ? -0.1f : 0.1f), 0.0f, 1.0f);
+        a.error = a.scene.rebuild_jog();
+    }
+    if (key == GLFW_KEY_N) a.panel_bone = (a.panel_bone + 1) % a.scene.skeleton.bone_count();
+    if (key == GLFW_KEY_C) a.panel_channel = (a.panel_channel + 1) % 3;
     if (key == GLFW_KEY_SPACE) a.paused = !a.paused;
     if (key == GLFW_KEY_RIGHT) a.t += 0.05f;
     if (key == GLFW_KEY_LEFT) a.t = std::max(0.0f, a.t - 0.05f);

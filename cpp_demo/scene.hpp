@@ -34,6 +34,7 @@ struct Scene {
     posewarp::Warping warp, warp73;
     std::vector<float> gains{1.0f, 1.0f, 1.5f, 1.0f, 1.0f};
     int band = 3;
+    float jog_weight = 0.5f;
     std::string pose_name;
 
     /// Builds everything for `pose`; returns an empty string or what failed.
@@ -57,9 +58,14 @@ struct Scene {
         if (!w73) return w73.status().message;
         warp73 = std::move(w73.value());
         if (auto st = warp.set_band_gains(gains); !st) return st.message;
+        return rebuild_jog();
+    }
+
+    /// The walk + run jog at `jog_weight` (0 the run, 1 the walk), four cycles of each aligned.
+    std::string rebuild_jog() {
         pw_sample_window wa{2.0f, 6.4f, 15.0f}, wb{2.0f, 4.8f, 15.0f};
         pw_clip* j = nullptr;
-        if (pw_clip_blend_timewarped(walk.get(), &wa, run.get(), &wb, 0.5f, nullptr, &j) != PW_OK)
+        if (pw_clip_blend_timewarped(walk.get(), &wa, run.get(), &wb, jog_weight, nullptr, &j) != PW_OK)
             return posewarp::last_error();
         jog = posewarp::Clip(j);
         return {};
