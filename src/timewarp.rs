@@ -440,3 +440,39 @@ pub fn blend(
     }
     crate::clip::Clip::new(tracks)
 }
+
+/// The filtered case (`CSederberg` over every band, then `eulerSumMorphed`):
+/// each band of each bone and channel of `source` is time warped onto the same
+/// band of `target`, and the warped bands are summed with `gains` (one per band).
+/// Both must be filterable (5 samples or more) with the same band count.
+pub fn warp_bands(
+    target: &crate::morph::MorphData,
+    source: &crate::morph::MorphData,
+    gains: &[f32],
+    params: &WorkParams,
+) -> Result<crate::euler::Signals> {
+    let (tb, sb) = (target.filter_bank()?, source.filter_bank()?);
+    if tb.band_count() != sb.band_count() {
+        return Err(Error::GainCount { expected: tb.band_count(), found: sb.band_count() });
+    }
+    crate::filter::check_gains(gains, tb.band_count())?;
+    if target.bone_count() != source.bone_count() {
+        return Err(Error::BoneCountMismatch { expected: target.bone_count(), found: source.bone_count() });
+    }
+    let dt = 1.0 / target.window().rate;
+    let signals = target.signals();
+    let n = signals.sample_count();
+    let mut data = vec![0.0f32; signals.raw().len()];
+    for bone in 0..signals.bone_count() {
+        for c in crate::euler::Channel::ALL {
+            let out = &mut data[(bone * 3 + c as usize) * n..(bone * 3 + c as usize + 1) * n];
+            for (k, &g) in gains.iter().enumerate() {
+                let w = warp(tb.band(k, bone, c)?, sb.band(k, bone, c)?, dt, params)?;
+                for (o, v) in out.iter_mut().zip(&w.warped) {
+                    *o += g * v;
+                }
+            }
+        }
+    }
+    Ok(signals.with_raw(data))
+}

@@ -222,3 +222,21 @@ fn every_signal_of_a_character_is_warped() {
         Err(posewarp::Error::BoneCountMismatch { .. })
     ));
 }
+
+#[test]
+fn the_filtered_case_warps_every_band() {
+    let window = posewarp::SampleWindow::default();
+    let a = posewarp::MorphData::from_clip(&posewarp::builtin::walk(), window).unwrap();
+    // a copy of itself: every band's warp is the identity, so the sum is the signal
+    let same = posewarp::timewarp::warp_bands(&a, &a, &[1.0; 5], &WorkParams::default()).unwrap();
+    let worst = same.raw().iter().zip(a.signals().raw()).map(|(x, y)| (x - y).abs()).fold(0.0f32, f32::max);
+    assert!(worst < 1e-5, "identity warp of the bands differs by {worst}");
+    let shifted = posewarp::SampleWindow { start: 2.55, end: 6.55, rate: 15.0 };
+    let b = posewarp::MorphData::from_clip(&posewarp::builtin::walk(), shifted).unwrap();
+    let w = posewarp::timewarp::warp_bands(&a, &b, &[1.0; 5], &WorkParams::default()).unwrap();
+    assert_eq!(w.sample_count(), 61);
+    assert!(matches!(
+        posewarp::timewarp::warp_bands(&a, &b, &[1.0; 4], &WorkParams::default()),
+        Err(posewarp::Error::GainCount { .. })
+    ));
+}
