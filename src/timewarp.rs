@@ -161,60 +161,68 @@ pub fn warp(target: &[f32], source: &[f32], dt: f32, params: &WorkParams) -> Res
     };
     let bend_k = params.kb * params.bend_weight;
 
+    // Each move's transitions, written out (6.6's seven pairs):
+    //   diagonal after diagonal, across or down: both signals may turn;
+    //   across after diagonal or across: only the source turns;
+    //   down after diagonal or down: only the target turns.
     const INF: f32 = f32::INFINITY;
-    let idx = |i: usize, j: usize, mv: Move| (i * m + j) * 3 + mv as usize;
+    let (d_, a_, w_) = (Move::Diagonal as usize, Move::Across as usize, Move::Down as usize);
+    let idx = |i: usize, j: usize, mv: usize| (i * m + j) * 3 + mv;
     let mut cost = vec![INF; n * m * 3];
     let mut back = vec![u8::MAX; n * m * 3];
+    let across_st: Vec<f32> =
+        (0..m).map(|j| if j == 0 { 0.0 } else { stretch(0.0, slen[j - 1]) * params.stretch_weight }).collect();
+    let down_st: Vec<f32> =
+        (0..n).map(|i| if i == 0 { 0.0 } else { stretch(tlen[i - 1], 0.0) * params.stretch_weight }).collect();
+    let across_bend: Vec<f32> = sturn.iter().map(|t| bend_k * pow(t.abs(), params.eb)).collect();
+    let down_bend: Vec<f32> = tturn.iter().map(|t| bend_k * pow(t.abs(), params.eb)).collect();
+    let min2 = |x: f32, y: f32, a: u8, b: u8| if y < x { (y, b) } else { (x, a) };
     for i in 0..n {
         for j in 0..m {
             if i == 0 && j == 0 {
                 continue;
             }
-            for mv in Move::ALL {
-                let (di, dj) = mv.step();
-                if i < di || j < dj {
-                    continue;
-                }
-                let (pi, pj) = (i - di, j - dj);
-                // the segments this move adds (zero length where a signal stays put)
-                let l0 = if di == 1 { tlen[i - 1] } else { 0.0 };
-                let l1 = if dj == 1 { slen[j - 1] } else { 0.0 };
-                let st = stretch(l0, l1) * params.stretch_weight;
-                if pi == 0 && pj == 0 {
-                    // first move: two points, no bend
-                    if st < cost[idx(i, j, mv)] {
-                        cost[idx(i, j, mv)] = st;
-                        back[idx(i, j, mv)] = 3; // from the start
-                    }
-                    continue;
-                }
-                let mut best = INF;
-                let mut from = u8::MAX;
-                for prev in Move::ALL {
-                    if !mv.may_follow(prev) {
-                        continue;
-                    }
-                    let pc = cost[idx(pi, pj, prev)];
-                    if pc == INF {
-                        continue;
-                    }
-                    let (pdi, pdj) = prev.step();
-                    // a signal turns at the middle point only if both moves advance it
-                    let tt = if pdi == 1 && di == 1 { tturn[pi] } else { 0.0 };
-                    let ts = if pdj == 1 && dj == 1 { sturn[pj] } else { 0.0 };
-                    let c = pc + st + bend_k * pow((tt - ts).abs(), params.eb);
-                    if c < best {
-                        best = c;
-                        from = prev as u8;
-                    }
-                }
-                if best < cost[idx(i, j, mv)] {
-                    cost[idx(i, j, mv)] = best;
-                    back[idx(i, j, mv)] = from;
-                }
+            if i > 0 && j > 0 {
+                let st = stretch(tlen[i - 1], slen[j - 1]) * params.stretch_weight;
+                let p = idx(i - 1, j - 1, 0);
+                let (c, from) = if i == 1 && j == 1 {
+                    (st, 3)
+                } else {
+                    let dd = cost[p + d_] + bend_k * pow((tturn[i - 1] - sturn[j - 1]).abs(), params.eb);
+                    let ad = cost[p + a_] + across_bend[j - 1];
+                    let wd = cost[p + w_] + down_bend[i - 1];
+                    let (c, f) = min2(dd, ad, d_ as u8, a_ as u8);
+                    let (c, f) = min2(c, wd, f, w_ as u8);
+                    (c + st, f)
+                };
+                cost[idx(i, j, d_)] = c;
+                back[idx(i, j, d_)] = from;
+            }
+            if j > 0 {
+                let p = idx(i, j - 1, 0);
+                let (c, from) = if i == 0 && j == 1 {
+                    (across_st[j], 3)
+                } else {
+                    let (c, f) = min2(cost[p + d_], cost[p + a_], d_ as u8, a_ as u8);
+                    (c + across_st[j] + across_bend[j - 1], f)
+                };
+                cost[idx(i, j, a_)] = c;
+                back[idx(i, j, a_)] = from;
+            }
+            if i > 0 {
+                let p = idx(i - 1, j, 0);
+                let (c, from) = if i == 1 && j == 0 {
+                    (down_st[i], 3)
+                } else {
+                    let (c, f) = min2(cost[p + d_], cost[p + w_], d_ as u8, w_ as u8);
+                    (c + down_st[i] + down_bend[i - 1], f)
+                };
+                cost[idx(i, j, w_)] = c;
+                back[idx(i, j, w_)] = from;
             }
         }
     }
+    let idx = |i: usize, j: usize, mv: Move| (i * m + j) * 3 + mv as usize;
     // Best move into the last node, then walk back.
     let (mut best, mut mv) = (INF, Move::Diagonal);
     for m2 in Move::ALL {
