@@ -9,7 +9,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/deps.sh cmake make g++ libglm-dev libglfw3-dev libstb-dev libgl-dev xvfb xauth libgl1-mesa-dri
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DBUILD_TESTING=OFF >/dev/null
-cmake --build build -j"$(nproc)" --target posewarp_demo
+cmake --build build -j"$(nproc)" --target posewarp_demo warp_example
 demo=./build/cpp_demo/posewarp_demo
 if [ "${1:-}" = "--window" ]; then
   shift
