@@ -246,8 +246,7 @@ pub extern "C" fn pw_clip_equalise(
     guard("pw_clip_equalise", || {
         let out = out_ptr(out, "out")?;
         let c = clip_ref(clip, "clip")?;
-        let w =
-            if window.is_null() { crate::sample::SampleWindow::default() } else { (*handle(window, "window")?).into() };
+        let w = window_or_default(window)?;
         let g = slice(gains, count, "gains")?;
         let eq = crate::morph::equalise(c, w, g, super::mode(mode)?)?;
         new_clip(eq, out);

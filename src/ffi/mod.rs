@@ -523,6 +523,20 @@ pub(crate) fn slice_mut<'a, T>(p: *mut T, len: usize, what: &'static str) -> Ffi
     Ok(unsafe { std::slice::from_raw_parts_mut(p, len) })
 }
 
+/// Copies `data` into the caller's buffer of `count` elements at `out`.
+pub(crate) fn copy_out<T: Copy>(data: &[T], out: *mut T, count: usize) -> FfiResult<()> {
+    if count < data.len() {
+        return Err(Error::BufferTooSmall { needed: data.len(), provided: count }.into());
+    }
+    slice_mut(out, data.len(), "out")?.copy_from_slice(data);
+    Ok(())
+}
+
+/// The window at `p`, or the original's default (15 Hz over 2.0 .. 6.0 s) for NULL.
+pub(crate) fn window_or_default(p: *const pw_sample_window) -> FfiResult<SampleWindow> {
+    if p.is_null() { Ok(SampleWindow::default()) } else { Ok((*handle(p, "window")?).into()) }
+}
+
 /// Reads a NUL-terminated UTF-8 string.
 pub(crate) fn c_str<'a>(p: *const c_char, what: &'static str) -> FfiResult<&'a str> {
     if p.is_null() {

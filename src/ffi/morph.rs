@@ -33,7 +33,7 @@ pub extern "C" fn pw_morph_data_new(
     guard("pw_morph_data_new", || {
         let out = out_ptr(out, "out")?;
         let c = super::clip::clip_ref(clip, "clip")?;
-        let w = if window.is_null() { SampleWindow::default() } else { (*handle(window, "window")?).into() };
+        let w = window_or_default(window)?;
         new_morph(MorphData::from_clip_with(c, w, super::mode(mode)?)?, out);
         Ok(())
     })
@@ -110,10 +110,7 @@ pub extern "C" fn pw_morph_data_signal(
         let m = morph_ref(data)?;
         let c = super::channel(channel)?;
         let sig = m.signals().try_channel(bone, c)?;
-        if count < sig.len() {
-            return Err(Error::BufferTooSmall { needed: sig.len(), provided: count }.into());
-        }
-        slice_mut(out, sig.len(), "out")?.copy_from_slice(sig);
+        copy_out(sig, out, count)?;
         Ok(())
     })
 }
@@ -223,10 +220,7 @@ fn level_signal(
         let m = morph_ref(data)?;
         let c = super::channel(channel)?;
         let sig = if low { m.low_pass_signal(band, bone, c)? } else { m.band_signal(band, bone, c)? };
-        if count < sig.len() {
-            return Err(Error::BufferTooSmall { needed: sig.len(), provided: count }.into());
-        }
-        slice_mut(out, sig.len(), "out")?.copy_from_slice(sig);
+        copy_out(sig, out, count)?;
         Ok(())
     })
 }

@@ -120,10 +120,7 @@ pub extern "C" fn pw_timewarp_signal(
         let w = tw_ref(timewarp)?;
         let k = slot(w, bone, channel)?;
         let sig = w.warped.channel(k / 3, crate::euler::Channel::ALL[k % 3]);
-        if count < sig.len() {
-            return Err(Error::BufferTooSmall { needed: sig.len(), provided: count }.into());
-        }
-        slice_mut(out, sig.len(), "out")?.copy_from_slice(sig);
+        copy_out(sig, out, count)?;
         Ok(())
     })
 }
