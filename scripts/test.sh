@@ -22,6 +22,8 @@ echo "== cargo fmt --check"
 cargo fmt --all -- --check
 echo "== cargo clippy"
 cargo clippy --workspace --all-targets --quiet -- -D warnings
+echo "== cargo doc (broken links fail)"
+RUSTDOCFLAGS="-D warnings" cargo doc --no-deps -p posewarp --quiet
 
 build=build-test
 echo "== cmake ($build)"

@@ -494,7 +494,7 @@ pub fn write(
     Ok(out)
 }
 
-/// Writes `motion` as a BVH file (see [`write`]).
+/// Writes `motion` as a BVH file (see [`write()`]).
 pub fn save(
     path: impl AsRef<Path>,
     skeleton: &Skeleton,
