@@ -6,7 +6,7 @@
 //
 // Keys: 1-7 the views, 8 the jog, P next pose, B next low-pass band,
 // G toggle the band gains, [ ] the jog's weight, N/C the panel's bone and
-// channel, space pause, left/right scrub, A/D orbit, Esc quit.
+// channel, space pause, left/right scrub, A/D or a mouse drag orbit, Esc quit.
 #define GL_GLEXT_PROTOTYPES 1
 #include <GL/glcorearb.h>
 #include <GLFW/glfw3.h>
@@ -282,6 +282,18 @@ void on_key(GLFWwindow* win, int key, int, int action, int) {
     if (key == GLFW_KEY_ESCAPE) glfwSetWindowShouldClose(win, 1);
 }
 
+double g_drag_x = -1.0;
+
+// Dragging with the left button orbits the camera about the stick-man.
+void on_cursor(GLFWwindow* win, double x, double) {
+    if (glfwGetMouseButton(win, GLFW_MOUSE_BUTTON_LEFT) != GLFW_PRESS) {
+        g_drag_x = -1.0;
+        return;
+    }
+    if (g_drag_x >= 0.0) g_app->orbit += float(x - g_drag_x) * 0.01f;
+    g_drag_x = x;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -349,6 +361,7 @@ int main(int argc, char** argv) {
     }
     glfwMakeContextCurrent(win);
     glfwSetKeyCallback(win, on_key);
+    glfwSetCursorPosCallback(win, on_cursor);
     if (!app.gl.init()) {
         std::fprintf(stderr, "posewarp_demo: shaders failed to build\n");
         glfwTerminate();
