@@ -1,29 +1,15 @@
 //! Filter bank figures (printed, never asserted): 35 bones x 61 samples x all
 //! bands, and the thesis's own example in 6.4.2 (2 s at 15 Hz, 4 bands, 3 channels).
 
-use criterion::{Criterion, black_box, criterion_group, criterion_main};
-use glam::Quat;
-use posewarp::filter::{EdgeRule, FilterBank};
-use posewarp::{Clip, MorphData, SampleWindow, Track, builtin};
+mod common;
 
-fn clip35() -> Clip {
-    let walk = builtin::walk();
-    Clip::new(
-        (0..35)
-            .map(|i| {
-                let mut t: Track = walk.tracks()[i % 21].clone();
-                for k in &mut t.rotations {
-                    k.rotation = Quat::from_rotation_y(0.05 * i as f32) * k.rotation;
-                }
-                t
-            })
-            .collect(),
-    )
-    .unwrap()
-}
+use common::clip35;
+use criterion::{Criterion, black_box, criterion_group, criterion_main};
+use posewarp::filter::{EdgeRule, FilterBank};
+use posewarp::{Clip, MorphData, SampleWindow, builtin};
 
 fn filter(c: &mut Criterion) {
-    let s35 = MorphData::from_clip(&clip35(), SampleWindow::default()).unwrap().signals().clone();
+    let s35 = MorphData::from_clip(&clip35(&builtin::walk()), SampleWindow::default()).unwrap().signals().clone();
     let one = Clip::new(vec![builtin::walk().tracks()[13].clone()]).unwrap();
     let thesis =
         MorphData::from_clip(&one, SampleWindow { start: 2.0, end: 4.0, rate: 15.0 }).unwrap().signals().clone();

@@ -1,25 +1,12 @@
 //! Time-warp figures (printed, never asserted): the thesis's configuration,
 //! 35 bones x 3 channels of 61 x 61 grids (4 s at 15 Hz), in the default mode.
 
-use criterion::{Criterion, black_box, criterion_group, criterion_main};
-use glam::Quat;
-use posewarp::timewarp::{WorkParams, warp, warp_signals};
-use posewarp::{Clip, MorphData, SampleWindow, Track, builtin};
+mod common;
 
-fn clip35(base: &Clip) -> Clip {
-    Clip::new(
-        (0..35)
-            .map(|i| {
-                let mut t: Track = base.tracks()[i % 21].clone();
-                for k in &mut t.rotations {
-                    k.rotation = Quat::from_rotation_y(0.05 * i as f32) * k.rotation;
-                }
-                t
-            })
-            .collect(),
-    )
-    .unwrap()
-}
+use common::clip35;
+use criterion::{Criterion, black_box, criterion_group, criterion_main};
+use posewarp::timewarp::{WorkParams, warp, warp_signals};
+use posewarp::{MorphData, SampleWindow, builtin};
 
 fn timewarp(c: &mut Criterion) {
     let a = MorphData::from_clip(&clip35(&builtin::walk()), SampleWindow::default()).unwrap();

@@ -4,33 +4,24 @@
 //! - evaluating all bones of a finished warp at one time
 //! - 1,000 warped characters evaluated at one time
 
+mod common;
+
+use common::clip35;
 use criterion::{BenchmarkId, Criterion, Throughput, black_box, criterion_group, criterion_main};
 use glam::Quat;
-use posewarp::{Clip, Source, Track, Warp, WarpConfig, builtin};
+use posewarp::{Clip, Source, Warp, WarpConfig, builtin};
 
-/// A 35-bone clip (the thesis's character size): the walk's tracks, repeated
-/// with a phase offset so no two bones are identical.
-fn clip35() -> (Clip, Clip) {
-    let walk = builtin::walk();
-    let tracks: Vec<Track> = (0..35)
-        .map(|i| {
-            let mut t = walk.tracks()[i % 21].clone();
-            let twist = Quat::from_rotation_y(0.05 * i as f32);
-            for k in &mut t.rotations {
-                k.rotation = twist * k.rotation;
-            }
-            t
-        })
-        .collect();
+/// A 35-bone walk and a 35-bone pose.
+fn clip35_and_pose() -> (Clip, Clip) {
     let pose = Clip::pose(&(0..35).map(|i| Quat::from_rotation_x(0.02 * i as f32)).collect::<Vec<_>>()).unwrap();
-    (Clip::new(tracks).unwrap(), pose)
+    (clip35(&builtin::walk()), pose)
 }
 
 fn build(c: &mut Criterion) {
     let mut g = c.benchmark_group("build_warp");
     let walk = builtin::walk();
     let stoop = builtin::clip("stoop").unwrap();
-    let (walk35, pose35) = clip35();
+    let (walk35, pose35) = clip35_and_pose();
     for (name, w, p) in [("builtin_21_bones", &walk, &stoop), ("clip_35_bones", &walk35, &pose35)] {
         g.throughput(Throughput::Elements(w.bone_count() as u64));
         g.bench_function(BenchmarkId::from_parameter(name), |b| {

@@ -87,23 +87,29 @@ fn set(e: &mut Euler, c: usize, v: f32) {
     }
 }
 
+/// Both conversions' first pass: zero values within `eps` of 0, then negate a
+/// value more than `limit` from `previous` (which the first sample sets).
+fn negate_jumps(e: &mut Euler, previous: &mut [f32; 3], first: bool, eps: [f32; 3], limit: f32) {
+    for c in 0..3 {
+        let mut v = get(e, c);
+        if almost_zero(v, eps[c]) {
+            v = 0.0;
+        }
+        if first {
+            previous[c] = v;
+        } else if (v - previous[c]).abs() > limit {
+            v = -v;
+        }
+        set(e, c, v);
+    }
+}
+
 fn anim_to_eulers(rot: &[Quat], e: &mut [Euler]) {
     let mut previous = [0.0f32; 3];
     for j in 0..rot.len() {
         e[j] = to_euler(rot[j]);
         // first pass: negate a value that jumps from the previous one
-        for c in 0..3 {
-            let mut v = get(&e[j], c);
-            if almost_zero(v, 0.000001) {
-                v = 0.0;
-            }
-            if j == 0 {
-                previous[c] = v;
-            } else if (v - previous[c]).abs() > 1.65 {
-                v = -v;
-            }
-            set(&mut e[j], c, v);
-        }
+        negate_jumps(&mut e[j], &mut previous, j == 0, [0.000001; 3], 1.65);
         // second pass: hold the previous sample where it still jumps; zero the tiny
         for c in 0..3 {
             let v = get(&e[j], c);
@@ -129,18 +135,7 @@ fn low_pass_conversion(rot: &[Quat], e: &mut [Euler]) {
     let eps = [0.000001f32, 0.000001, 0.00001];
     for j in 0..rot.len() {
         e[j] = to_euler(rot[j]);
-        for c in 0..3 {
-            let mut v = get(&e[j], c);
-            if almost_zero(v, eps[c]) {
-                v = 0.0;
-            }
-            if j == 0 {
-                previous[c] = v;
-            } else if (v - previous[c]).abs() > 5.6 {
-                v = -v;
-            }
-            set(&mut e[j], c, v);
-        }
+        negate_jumps(&mut e[j], &mut previous, j == 0, eps, 5.6);
         for c in 0..3 {
             let v = get(&e[j], c);
             if j == 0 {
