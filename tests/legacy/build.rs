@@ -1,6 +1,13 @@
 //! Builds the transcription of the thesis's C++ and its cxx bridge.
 fn main() {
-    let files = ["cpp/ie/ie.cpp", "cpp/CMorphData.cpp", "cpp/CWarping.cpp", "cpp/bridge.cpp"];
+    let files = [
+        "cpp/ie/ie.cpp",
+        "cpp/CMorphData.cpp",
+        "cpp/CWarping.cpp",
+        "cpp/bSpline.cpp",
+        "cpp/graph.cpp",
+        "cpp/bridge.cpp",
+    ];
     cxx_build::bridge("src/lib.rs")
         .files(files)
         .include("cpp")
@@ -8,8 +15,15 @@ fn main() {
         .std("c++17")
         .flag_if_supported("-w") // the transcription keeps the original's code, warnings and all
         .compile("posewarp_legacy");
-    for f in files.iter().chain(&["cpp/ie/ie.h", "cpp/common.h", "cpp/CMorphData.h", "cpp/CWarping.h", "cpp/bridge.h"])
-    {
+    for f in files.iter().chain(&[
+        "cpp/ie/ie.h",
+        "cpp/common.h",
+        "cpp/CMorphData.h",
+        "cpp/CWarping.h",
+        "cpp/bSpline.h",
+        "cpp/graph.h",
+        "cpp/bridge.h",
+    ]) {
         println!("cargo:rerun-if-changed={f}");
     }
     println!("cargo:rerun-if-changed=src/lib.rs");

@@ -4,6 +4,7 @@
 #include <mutex>
 
 #include "CWarping.h"
+#include "graph.h"
 #include "posewarp-legacy/src/lib.rs.h"
 
 namespace legacy {
@@ -121,6 +122,91 @@ FilterOutput run_filter(const ClipData& clip) {
             for (int i = 0; i < n; ++i)
                 o.low_pass_quats.push_back(key(w->m_pQLowPassArray[k].SignalBone[b].time[i],
                                                w->m_pQLowPassArray[k].SignalBone[b].pSigQuaternion[i]));
+    return o;
+}
+
+GridOutput run_sederberg_grid(rust::Slice<const Point> down, rust::Slice<const Point> across) {
+    RunScope scope;
+    if (down.size() < 3 || across.size() < 3) throw std::runtime_error("CSederberg needs 3 points or more per signal");
+    gridInfo.str("");
+    CSederberg s;
+    s.m_NoAcrossPoints = (int)across.size();
+    s.m_NoDownPoints = (int)down.size();
+    std::vector<MYPOINT> a(across.size()), d(down.size());
+    for (size_t i = 0; i < across.size(); ++i) a[i] = MYPOINT{across[i].x, across[i].y};
+    for (size_t i = 0; i < down.size(); ++i) d[i] = MYPOINT{down[i].x, down[i].y};
+    s.m_pAcross = a.data();
+    s.m_pDown = d.data();
+    // the grid's head and tail, as the constructor makes them
+    std::unique_ptr<PATH> end(new PATH()), head(new PATH());
+    end->pNextNode = 0;
+    head->coordinates.x = -1;
+    head->coordinates.y = -1;
+    head->pNextNode = end.get();
+    s.m_pGridEnd = end.get();
+    s.m_pGridPath = head.get();
+    struct Nodes {  // frees the grid by return or by exception
+        PATH*& p;
+        ~Nodes() { delete[] p; }
+    } nodes{s.m_pNewPathNode};
+    s.findOptimalPath();
+
+    GridOutput o;
+    o.across = across.size();
+    o.down = down.size();
+    for (size_t k = 0; k < across.size() * down.size(); ++k) o.costs.push_back(s.m_pNewPathNode[k].cost);
+    for (const MYPOINT& p : s.m_vLastPath) o.path.push_back(Point{p.x, p.y});
+    for (const MYPOINT& p : s.m_vPathResult) o.result.push_back(Point{p.x, p.y});
+    o.grid_info = gridInfo.str();
+    return o;
+}
+
+namespace {
+// A CMorphData holding just band passes of the given shape.
+void bank_in(CMorphData& m, const BankData& d) {
+    if (d.bones < 1 || d.samples < 3 || d.bands < 1) throw std::runtime_error("empty bank");
+    size_t n = d.bones * d.samples * d.bands;
+    if (d.times.size() != n || d.euler.size() != 3 * n) throw std::runtime_error("bank arrays of the wrong length");
+    m.m_noBoneTracks = (int)d.bones;
+    m.m_noSamples = (int)d.samples;
+    m.m_noFrequencyBands = (int)d.bands;
+    m.m_pBandPassArray = ieNewDataArray(SIGNAL, d.bands);
+    for (size_t k = 0; k < d.bands; ++k) {
+        m.m_pBandPassArray[k].SignalBone = ieNewDataArray(SIGNAL_BONE, d.bones);
+        for (size_t b = 0; b < d.bones; ++b) {
+            SIGNAL_BONE& s = m.m_pBandPassArray[k].SignalBone[b];
+            s.time = ieNewDataArray(float, d.samples);
+            s.pSigEuler = ieNewDataArray(EULER, d.samples);
+            for (size_t i = 0; i < d.samples; ++i) {
+                size_t at = (k * d.bones + b) * d.samples + i;
+                s.time[i] = d.times[at];
+                s.pSigEuler[i] = EULER{d.euler[3 * at], d.euler[3 * at + 1], d.euler[3 * at + 2]};
+            }
+        }
+    }
+}
+}  // namespace
+
+BankData run_sederberg(const BankData& a, const BankData& b) {
+    RunScope scope;
+    if (a.bones != b.bones || a.bands != b.bands) throw std::runtime_error("banks of different shapes");
+    CMorphData ma, mb, result;
+    bank_in(ma, a);
+    bank_in(mb, b);
+    bank_in(result, a);  // the result has a's shape; its values are overwritten
+    gridInfo.str("");
+    CSederberg s(ma, mb, result, 2.0f, 6.0f);
+    gridInfo.str("");
+    BankData o{a.bones, a.samples, a.bands, {}, {}};
+    for (size_t k = 0; k < a.bands; ++k)
+        for (size_t bone = 0; bone < a.bones; ++bone)
+            for (size_t i = 0; i < a.samples; ++i) {
+                const SIGNAL_BONE& sb = result.m_pBandPassArray[k].SignalBone[bone];
+                o.times.push_back(sb.time[i]);
+                o.euler.push_back(sb.pSigEuler[i].x);
+                o.euler.push_back(sb.pSigEuler[i].y);
+                o.euler.push_back(sb.pSigEuler[i].z);
+            }
     return o;
 }
 

@@ -95,6 +95,44 @@ pub mod ffi {
         pub low_pass_quats: Vec<RotKey>,
     }
 
+    /// A point of a signal as `CSederberg` holds it: x time, y value (`MYPOINT`).
+    #[derive(Debug, Clone, Copy, PartialEq)]
+    pub struct Point {
+        pub x: f32,
+        pub y: f32,
+    }
+
+    /// One `CSederberg` grid run on its own (`plotPath`, `findOptimalPath`).
+    #[derive(Debug, Clone)]
+    pub struct GridOutput {
+        /// Across points (the second signal, `b`) and down points (the first, `a`).
+        pub across: usize,
+        pub down: usize,
+        /// Each node's cost from `calculateWork`, row-major: `y * across + x`
+        /// (y indexes the down signal, x the across signal).
+        pub costs: Vec<f32>,
+        /// `m_vOptimalPath` as `plotPath` records it: from the last node back to
+        /// (0, 0), each as (x across, y down).
+        pub path: Vec<Point>,
+        /// `m_vPathResult`: the warped signal, (time, value) pairs; its length
+        /// depends on the path.
+        pub result: Vec<Point>,
+        /// What `plotPath` writes to `gridInfo`.
+        pub grid_info: String,
+    }
+
+    /// Band-pass signals of a `CMorphData` (`m_pBandPassArray`), band-major:
+    /// times at `(band * bones + bone) * samples + sample`, Euler values at
+    /// that index times 3 (x y z).
+    #[derive(Debug, Clone)]
+    pub struct BankData {
+        pub bones: usize,
+        pub samples: usize,
+        pub bands: usize,
+        pub times: Vec<f32>,
+        pub euler: Vec<f32>,
+    }
+
     unsafe extern "C++" {
         include!("posewarp-legacy/cpp/bridge.h");
 
@@ -106,6 +144,16 @@ pub mod ffi {
         /// Samples `clip` as init does (2..6 s at 15 Hz), then runs
         /// calculateLowPass and fillQSignalArray on it.
         fn run_filter(clip: &ClipData) -> Result<FilterOutput>;
+
+        /// Runs one `CSederberg` grid: `down` is the first signal (`a`,
+        /// `m_pDown`), `across` the second (`b`, `m_pAcross`).
+        fn run_sederberg_grid(down: &[Point], across: &[Point]) -> Result<GridOutput>;
+
+        /// Runs the `CSederberg(a, b, result, 2.0, 6.0)` constructor over
+        /// every band, channel and bone, and returns `result`'s band passes
+        /// (after `timeReassignment`). Fails where the original would read
+        /// past its result (a path whose result is shorter than `a`).
+        fn run_sederberg(a: &BankData, b: &BankData) -> Result<BankData>;
 
         /// `CWarping::convertToEuler` (reconstructed).
         fn convert_to_euler(q: RotKey) -> Euler3;

@@ -28,7 +28,9 @@ struct VECTOR {
 // Shortest-arc normalised LERP (thesis 5.3).
 void QuatLerp(QUATERNION* out, const QUATERNION* a, const QUATERNION* b, float t);
 float QuatDotProduct(const QUATERNION* a, const QUATERNION* b);
-inline bool FloatAlmostEquals(float a, float b, float eps) { return std::fabs(a - b) <= eps; }
+// Instinct's default tolerance is not in the listing; bendingWork2 calls the
+// two-argument form. 1e-6, the tolerance the listing passes elsewhere, is a guess.
+inline bool FloatAlmostEquals(float a, float b, float eps = 0.000001f) { return std::fabs(a - b) <= eps; }
 
 // Every array the transcription allocates goes through here and is freed
 // together at the end of a run (the original leaks; CMorphData::shutdown is missing).
