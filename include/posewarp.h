@@ -165,6 +165,10 @@ enum pw_status
    * A weight or constant that is negative or out of its range.
    */
   PW_INVALID_WEIGHT = 23,
+  /**
+   * Legacy mode: input on which the original reads past an array, so it has no defined result.
+   */
+  PW_LEGACY_OUT_OF_BOUNDS = 24,
 };
 #ifndef __cplusplus
 #if __STDC_VERSION__ >= 202311L
@@ -1051,6 +1055,22 @@ pw_status pw_timewarp_new(const struct pw_morph_data *target,
                           const struct pw_morph_data *source,
                           const struct pw_timewarp_params *params_in,
                           struct pw_timewarp **out);
+
+/**
+ * As [`pw_timewarp_new`], with the arithmetic of `mode` (a `pw_mode`).
+ * `PW_MODE_LEGACY` is the original's `CSederberg(target, source)`: one cost
+ * per node, a greedy trace back, and a result that shifts the target about
+ * the source's first sample on diagonal moves and takes the source's values
+ * on runs; its `ks`, `es` and `cs` are unused (docs/LEGACY.md).
+ *
+ * Errors: as [`pw_timewarp_new`], `PW_INVALID_ARGUMENT` (mode), and
+ * `PW_LEGACY_OUT_OF_BOUNDS` where the original reads past an array.
+ */
+pw_status pw_timewarp_new_with_mode(const struct pw_morph_data *target,
+                                    const struct pw_morph_data *source,
+                                    const struct pw_timewarp_params *params_in,
+                                    uint32_t mode,
+                                    struct pw_timewarp **out);
 
 /**
  * Frees a time warp; NULL is a no-op.

@@ -310,6 +310,14 @@ public:
         if (!s) return s;
         return TimeWarp(t);
     }
+    /// As create, with the arithmetic of `mode` (PW_MODE_LEGACY: the original's CSederberg).
+    static Result<TimeWarp> create(const MorphData& target, const MorphData& source, pw_mode mode,
+                                   const pw_timewarp_params* params = nullptr) {
+        pw_timewarp* t = nullptr;
+        Status s = Status::from(pw_timewarp_new_with_mode(target.get(), source.get(), params, mode, &t));
+        if (!s) return s;
+        return TimeWarp(t);
+    }
     Status path(size_t bone, pw_channel channel, std::vector<pw_index_pair>& out) const {
         size_t n = 0;
         Status s = Status::from(pw_timewarp_path_length(get(), bone, channel, &n));

@@ -137,6 +137,12 @@ pub enum Error {
         /// The rejected value.
         value: f32,
     },
+    /// Legacy mode only: input on which the original reads past the end of an
+    /// array (undefined behaviour there), so it has no defined result.
+    LegacyOutOfBounds {
+        /// Where and what the original reads.
+        what: String,
+    },
     /// Bones of one skeleton that have no bone of the same name in the other.
     UnmatchedBones {
         /// The bones with no match, by name.
@@ -189,6 +195,9 @@ impl fmt::Display for Error {
             Error::InvalidWeight { what, value } => write!(f, "{what} = {value} is out of range"),
             Error::GainCount { expected, found } => {
                 write!(f, "{found} gains given for {expected} bands")
+            }
+            Error::LegacyOutOfBounds { what } => {
+                write!(f, "legacy mode: no defined result, {what} (past the end of the array)")
             }
             Error::UnmatchedBones { names } => write!(
                 f,

@@ -167,6 +167,15 @@ impl FilterBank {
         Ok(self.template.with_raw(self.low[k * per..(k + 1) * per].to_vec()))
     }
 
+    /// Band pass `k` of every channel, as signals (`m_pBandPassArray[k]`).
+    pub fn band_signals(&self, k: usize) -> Result<Signals> {
+        if k >= self.bands {
+            return Err(Error::IndexOutOfRange { what: "band", index: k, len: self.bands });
+        }
+        let per = self.template.raw().len();
+        Ok(self.template.with_raw(self.band[k * per..(k + 1) * per].to_vec()))
+    }
+
     /// The sum of the bands, band k scaled by `gains[k]` (the equaliser).
     /// `gains` must have [`FilterBank::band_count`] finite values; all ones
     /// give back the signal (to float rounding).

@@ -5,12 +5,22 @@
 // The original's own constants (1.570796, 3.14159265) and its index loops are kept as written.
 #![allow(clippy::approx_constant, clippy::needless_range_loop)]
 
+pub mod sederberg;
+
 use glam::Quat;
 
 use crate::clip::{Clip, quat_lerp};
 use crate::euler::{Euler, Signals};
 use crate::sample::SampleBank;
 use crate::warp::Schedule;
+
+/// The sample times the original stores (`SampleAnimation`): the window's
+/// start plus `j * (1 / rate)` in f32, not looped.
+pub fn sample_times(window: crate::sample::SampleWindow) -> Result<Vec<f32>, crate::Error> {
+    let n = window.validate()?;
+    let step = 1.0 / window.rate;
+    Ok((0..n).map(|j| window.start + j as f32 * step).collect())
+}
 
 /// `convertToEuler` as reconstructed (Dunn and Parberry, f32, gimbal lock
 /// where |sin pitch| > 0.9999, pitch then set to +-pi/2 times sin pitch).

@@ -331,6 +331,52 @@ pub fn warp_signals(
     Ok(WarpedSignals { warped: target.with_raw(data), paths, costs })
 }
 
+/// As [`warp_signals`], with the arithmetic of `mode`. [`Mode::Legacy`] is
+/// the original's `CSederberg` ([`crate::legacy::sederberg`]): `target` is its
+/// first signal (`a`, down the side, whose samples and times the result
+/// takes) and `source` its second (`b`, across); diagonal moves take the
+/// target's value shifted to oscillate about the source's first sample (the
+/// listing's built-in pose shift), runs take the source's values. Paths are
+/// (target, source) pairs from (0, 0); costs are the last node's. Legacy mode
+/// fails with [`Error::LegacyOutOfBounds`] where the original reads past an
+/// array.
+///
+/// [`Mode::Legacy`]: crate::Mode::Legacy
+pub fn warp_signals_with(
+    target: &crate::euler::Signals,
+    source: &crate::euler::Signals,
+    params: &WorkParams,
+    mode: crate::Mode,
+) -> Result<WarpedSignals> {
+    if mode == crate::Mode::Clean {
+        return warp_signals(target, source, params);
+    }
+    if target.bone_count() != source.bone_count() {
+        return Err(Error::BoneCountMismatch { expected: target.bone_count(), found: source.bone_count() });
+    }
+    let ta = crate::legacy::sample_times(target.window())?;
+    let tb = crate::legacy::sample_times(source.window())?;
+    let n = target.sample_count();
+    let mut data = Vec::with_capacity(target.raw().len());
+    let (mut paths, mut costs) = (Vec::new(), Vec::new());
+    for bone in 0..target.bone_count() {
+        for c in crate::euler::Channel::ALL {
+            let down: Vec<_> = ta.iter().copied().zip(target.channel(bone, c).iter().copied()).collect();
+            let across: Vec<_> = tb.iter().copied().zip(source.channel(bone, c).iter().copied()).collect();
+            let g = crate::legacy::sederberg::grid(&down, &across, params)?;
+            if g.result.len() < n {
+                return Err(Error::LegacyOutOfBounds {
+                    what: format!("CSederberg copies {n} result points of {}", g.result.len()),
+                });
+            }
+            data.extend(g.result[..n].iter().map(|p| p.1));
+            paths.push(g.path.iter().rev().map(|&(x, y)| (y, x)).collect());
+            costs.push(*g.costs.last().unwrap_or(&0.0));
+        }
+    }
+    Ok(WarpedSignals { warped: target.with_raw(data), paths, costs })
+}
+
 /// The channel with the most motion over both signal sets (largest summed
 /// variance): its path sets the timing of a whole-character blend.
 pub fn dominant_channel(a: &crate::euler::Signals, b: &crate::euler::Signals) -> (usize, crate::euler::Channel) {

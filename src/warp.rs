@@ -107,7 +107,9 @@ pub enum Method {
     Shift = 0,
     /// Thesis 7.3: time warp the walk against the (sampled) pose, then shift
     /// (`getMorphedRotation`). A pose is flat, so the warp mostly holds or
-    /// skips walk samples; the thesis found slight foot skate.
+    /// skips walk samples; the thesis found slight foot skate. In legacy mode
+    /// the warp is the original's `CSederberg(walk, pose)`
+    /// ([`crate::timewarp::warp_signals_with`]).
     TimeWarpThenShift = 1,
 }
 
@@ -195,7 +197,17 @@ impl Warp {
             Method::Shift => source.signals(),
             Method::TimeWarpThenShift => {
                 let p = MorphData::from_clip_with(pose, config.window, config.mode)?;
-                time_warped = crate::timewarp::warp_signals(p.signals(), source.signals(), &config.timewarp)?.warped;
+                time_warped = match config.mode {
+                    Mode::Clean => crate::timewarp::warp_signals(p.signals(), source.signals(), &config.timewarp)?,
+                    // CSederberg(walk, pose): the walk down the side, the result on its samples
+                    Mode::Legacy => crate::timewarp::warp_signals_with(
+                        source.signals(),
+                        p.signals(),
+                        &config.timewarp,
+                        Mode::Legacy,
+                    )?,
+                }
+                .warped;
                 &time_warped
             }
         };

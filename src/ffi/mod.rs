@@ -117,6 +117,8 @@ pub enum pw_status {
     PW_GAIN_COUNT_MISMATCH = 22,
     /// A weight or constant that is negative or out of its range.
     PW_INVALID_WEIGHT = 23,
+    /// Legacy mode: input on which the original reads past an array, so it has no defined result.
+    PW_LEGACY_OUT_OF_BOUNDS = 24,
 }
 
 /// Which motion a warping query reads (pass as `uint32_t`).
@@ -419,6 +421,7 @@ impl FfiError {
                 Error::TooShort { .. } => PW_WINDOW_TOO_SHORT,
                 Error::GainCount { .. } => PW_GAIN_COUNT_MISMATCH,
                 Error::InvalidWeight { .. } => PW_INVALID_WEIGHT,
+                Error::LegacyOutOfBounds { .. } => PW_LEGACY_OUT_OF_BOUNDS,
             },
         }
     }
@@ -602,6 +605,7 @@ pub extern "C" fn pw_status_name(status: u32) -> *const c_char {
         (PW_WINDOW_TOO_SHORT, "PW_WINDOW_TOO_SHORT\0"),
         (PW_GAIN_COUNT_MISMATCH, "PW_GAIN_COUNT_MISMATCH\0"),
         (PW_INVALID_WEIGHT, "PW_INVALID_WEIGHT\0"),
+        (PW_LEGACY_OUT_OF_BOUNDS, "PW_LEGACY_OUT_OF_BOUNDS\0"),
     ];
     let name = all.iter().find(|(s, _)| *s as u32 == status).map_or("PW_UNKNOWN_STATUS\0", |(_, n)| n);
     name.as_ptr().cast()

@@ -2,7 +2,7 @@
 
 use super::morph::pw_morph_data;
 use super::*;
-use crate::timewarp::{WarpedSignals, WorkParams, warp_signals};
+use crate::timewarp::{WarpedSignals, WorkParams, warp_signals_with};
 
 /// Every bone and channel of one morph data time warped onto another's
 /// timeline, with the paths. Opaque; free with [`pw_timewarp_free`].
@@ -54,7 +54,34 @@ pub extern "C" fn pw_timewarp_new(
         let out = out_ptr(out, "out")?;
         let t = &handle(target, "target")?.data;
         let s = &handle(source, "source")?.data;
-        let w = warp_signals(t.signals(), s.signals(), &params(params_in)?)?;
+        let w = warp_signals_with(t.signals(), s.signals(), &params(params_in)?, crate::Mode::Clean)?;
+        write_out(out, into_handle(pw_timewarp { w }));
+        Ok(())
+    })
+}
+
+/// As [`pw_timewarp_new`], with the arithmetic of `mode` (a `pw_mode`).
+/// `PW_MODE_LEGACY` is the original's `CSederberg(target, source)`: one cost
+/// per node, a greedy trace back, and a result that shifts the target about
+/// the source's first sample on diagonal moves and takes the source's values
+/// on runs; its `ks`, `es` and `cs` are unused (docs/LEGACY.md).
+///
+/// Errors: as [`pw_timewarp_new`], `PW_INVALID_ARGUMENT` (mode), and
+/// `PW_LEGACY_OUT_OF_BOUNDS` where the original reads past an array.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_timewarp_new_with_mode(
+    target: *const pw_morph_data,
+    source: *const pw_morph_data,
+    params_in: *const pw_timewarp_params,
+    mode: u32,
+    out: *mut *mut pw_timewarp,
+) -> pw_status {
+    guard("pw_timewarp_new_with_mode", || {
+        let out = out_ptr(out, "out")?;
+        let mode = super::mode(mode)?;
+        let t = &handle(target, "target")?.data;
+        let s = &handle(source, "source")?.data;
+        let w = warp_signals_with(t.signals(), s.signals(), &params(params_in)?, mode)?;
         write_out(out, into_handle(pw_timewarp { w }));
         Ok(())
     })

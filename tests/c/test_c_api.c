@@ -437,6 +437,28 @@ static void test_timewarp(void) {
     pw_timewarp_free(tw);
     pw_timewarp_free(NULL);
 
+    /* the original's CSederberg: the path still runs (0, 0) .. (60, 60); the
+       result is on the target's samples and differs from the clean warp */
+    pw_timewarp *lg = NULL;
+    CHECK(pw_timewarp_new(b, a, NULL, &tw) == PW_OK);
+    CHECK(pw_timewarp_new_with_mode(b, a, NULL, PW_MODE_LEGACY, &lg) == PW_OK);
+    CHECK(pw_timewarp_path_length(lg, 13, PW_CHANNEL_PITCH, &len) == PW_OK && len >= 61 && len <= 121);
+    CHECK(pw_timewarp_path(lg, 13, PW_CHANNEL_PITCH, path, 121) == PW_OK);
+    CHECK(path[0].target == 0 && path[0].source == 0 && path[len - 1].target == 60 && path[len - 1].source == 60);
+    float lsig[61], csig[61];
+    CHECK(pw_timewarp_signal(lg, 13, PW_CHANNEL_PITCH, lsig, 61) == PW_OK);
+    CHECK(pw_timewarp_signal(tw, 13, PW_CHANNEL_PITCH, csig, 61) == PW_OK);
+    float most = 0.0f;
+    for (int i = 0; i < 61; ++i) most = fmaxf(most, fabsf(lsig[i] - csig[i]));
+    CHECK(most > 1e-3f);
+    pw_timewarp_free(lg);
+    pw_timewarp_free(tw);
+    lg = NULL;
+    EXPECT_STATUS(pw_timewarp_new_with_mode(b, a, NULL, 7, &lg), PW_INVALID_ARGUMENT, "pw_timewarp_new_with_mode");
+    EXPECT_STATUS(pw_timewarp_new_with_mode(NULL, a, NULL, PW_MODE_LEGACY, &lg), PW_NULL_POINTER, "pw_timewarp_new_with_mode");
+    EXPECT_STATUS(pw_timewarp_new_with_mode(b, a, NULL, PW_MODE_LEGACY, NULL), PW_NULL_POINTER, "pw_timewarp_new_with_mode");
+    CHECK(lg == NULL);
+
     /* bad input: bone counts, short windows, weights */
     pw_quat three[3] = {{0, 0, 0, 1}, {0, 0, 0, 1}, {0, 0, 0, 1}};
     pw_clip *small = NULL;

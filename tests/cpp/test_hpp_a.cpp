@@ -84,6 +84,8 @@ int main() {
     auto tw = TimeWarp::create(md.value(), src.value());
     std::vector<pw_index_pair> path;
     CHECK(tw.ok() && tw.value().path(13, PW_CHANNEL_PITCH, path).ok() && !path.empty());
+    auto legacy_tw = TimeWarp::create(md.value(), src.value(), PW_MODE_LEGACY);
+    CHECK(legacy_tw.ok() && legacy_tw.value().path(13, PW_CHANNEL_PITCH, path).ok() && path.back().target == 60);
 
     CHECK(hpp_alone_probe() == 0);
     CHECK(second_tu_checks() == 0);
