@@ -236,3 +236,74 @@ fn the_whole_character_matches_on_the_builtin_and_cmu_clips() {
     }
     assert!(compared > 0, "no pair gave a result to compare");
 }
+
+/// Mean distance, in samples, between the source index a path pairs with each
+/// target sample and the true map `phi` (in samples).
+fn map_error(path: &[(usize, usize)], n: usize, phi: impl Fn(usize) -> f32) -> f32 {
+    let mut err = 0.0;
+    for i in 0..n {
+        let js: Vec<usize> = path.iter().filter(|p| p.0 == i).map(|p| p.1).collect();
+        let j = js.iter().sum::<usize>() as f32 / js.len() as f32;
+        err += (j - phi(i)).abs();
+    }
+    err / n as f32
+}
+
+#[test]
+fn where_the_clean_and_legacy_time_warps_differ() {
+    let (n, dt) = (61usize, 1.0f32 / 15.0);
+    let t = times(n, 2.0, 15.0);
+    let p = WorkParams::default();
+    let g = |x: f32| 0.4 * (2.0 * std::f32::consts::PI * x / 1.1).sin() + 0.1 * (x * 3.0).cos();
+
+    // 1. They agree where nothing needs warping: the same signal, whose first
+    //    sample is its mean (so the original's built-in pose shift is 0).
+    //    Both paths are the diagonal; the results are the signal, except the
+    //    original's second-last sample, the mean of its neighbours.
+    let a: Vec<f32> = (0..n).map(|i| (2.0 * std::f32::consts::PI * i as f32 / 30.0).sin()).collect();
+    let clean = posewarp::timewarp::warp(&a, &a, dt, &p).unwrap();
+    let old = sederberg::grid(&points(&t, &a), &points(&t, &a), &p).unwrap();
+    assert!(clean.path.iter().all(|&(i, j)| i == j) && old.path.iter().all(|&(x, y)| x == y));
+    assert_eq!(old.result.len(), n);
+    let mut worst = 0.0f32;
+    for i in 0..n - 2 {
+        worst = worst.max((old.result[i].1 - clean.warped[i]).abs());
+    }
+    let second_last = (old.result[n - 2].1 - clean.warped[n - 2]).abs();
+    eprintln!(
+        "same signal: results agree within {worst:.1e} but the original's second-last sample by {second_last:.4}"
+    );
+    assert!(worst < 1e-4, "{worst}");
+    assert!(second_last > 1e-3 && (old.result[n - 2].1 - 0.5 * (a[n - 3] + a[n - 1])).abs() < 1e-5);
+
+    // 2. A known smooth time map: the exact DP recovers it within a sample;
+    //    the original's greedy trace back over one cost per node does not.
+    let total = (n - 1) as f32 * dt;
+    let phi = |x: f32| total * (x / total + 0.12 * (std::f32::consts::PI * x / total).sin());
+    let source: Vec<f32> = (0..n).map(|j| g(j as f32 * dt)).collect();
+    let target: Vec<f32> = (0..n).map(|i| g(phi(i as f32 * dt))).collect();
+    let clean = posewarp::timewarp::warp(&target, &source, dt, &p).unwrap();
+    // the original: the target down the side, the source across
+    let old = sederberg::grid(&points(&t, &target), &points(&t, &source), &p).unwrap();
+    let old_path: Vec<(usize, usize)> = old.path.iter().rev().map(|&(x, y)| (y, x)).collect();
+    let in_samples = |i: usize| phi(i as f32 * dt) / dt;
+    let (e_clean, e_old) = (map_error(&clean.path, n, in_samples), map_error(&old_path, n, in_samples));
+    eprintln!("known time map: mean error {e_clean:.2} samples (clean), {e_old:.2} samples (original)");
+    assert!(e_clean <= 1.0 && e_old > 2.0 * e_clean.max(0.5), "clean {e_clean}, original {e_old}");
+
+    // 3. Against a pose (a flat signal): the original's result is the walk
+    //    already shifted to oscillate about the pose (its `shift` line); the
+    //    clean warp only re-times the walk, and Warp shifts it afterwards.
+    let walk: Vec<f32> = (0..n).map(|i| g(i as f32 * dt)).collect();
+    let pose = vec![0.3f32; n];
+    let old = sederberg::grid(&points(&t, &walk), &points(&t, &pose), &p).unwrap();
+    let clean = posewarp::timewarp::warp(&pose, &walk, dt, &p).unwrap();
+    let mean = |v: &mut dyn Iterator<Item = f32>| {
+        let (s, c) = v.fold((0.0, 0), |(s, c), x| (s + x, c + 1));
+        s / c as f32
+    };
+    let (m_walk, m_clean) = (mean(&mut walk.iter().copied()), mean(&mut clean.warped.iter().copied()));
+    let m_old = mean(&mut old.result[..n].iter().map(|p| p.1));
+    eprintln!("walk against a pose at 0.3: mean of the walk {m_walk:.3}, clean warp {m_clean:.3}, original {m_old:.3}");
+    assert!((m_clean - m_walk).abs() < 0.03 && (m_old - 0.3).abs() < 0.03);
+}
