@@ -108,8 +108,9 @@ pub enum Method {
     /// Thesis 7.3: time warp the walk against the (sampled) pose, then shift
     /// (`getMorphedRotation`). A pose is flat, so the warp mostly holds or
     /// skips walk samples; the thesis found slight foot skate. In legacy mode
-    /// the warp is the original's `CSederberg(walk, pose)`
-    /// ([`crate::timewarp::warp_signals_with`]).
+    /// it is what `init` does with its time-warp lines put back: the
+    /// original's `CSederberg(walk, pose)` ([`crate::timewarp::warp_signals_with`]),
+    /// whose result is already shifted about the pose, replaces the shift.
     TimeWarpThenShift = 1,
 }
 
@@ -222,7 +223,13 @@ impl Warp {
                 (0..walk.bone_count()).map(|b| (p.signals().euler(b, 0), crate::legacy::mean(signals, b))).unzip()
             }
         };
-        let mut shifted = signals.map(|b, c, v| v + (pose[b].get(c) - means[b].get(c)));
+        let mut shifted = if config.mode == Mode::Legacy && config.method == Method::TimeWarpThenShift {
+            // init's CSederberg overwrites WarpAnimPose's result with its own,
+            // which has the shift about the pose built in
+            signals.clone()
+        } else {
+            signals.map(|b, c, v| v + (pose[b].get(c) - means[b].get(c)))
+        };
         if config.smoothing > 0 {
             shifted = FilterBank::new(&shifted, config.mode.edges())?.low_pass_signals(config.smoothing as usize)?;
         }

@@ -225,6 +225,58 @@ fn pose_shift_smoothing_and_blended_warp_match() {
 }
 
 #[test]
+fn the_time_warp_flow_of_init_matches() {
+    // init with its commented-out CSederberg put back (thesis 7.3) against
+    // the legacy mode's Method::TimeWarpThenShift.
+    let times: Vec<f32> = (1..60).map(|i| i as f32 * 0.0663).collect();
+    let mut compared = 0;
+    for (name, walk) in walks() {
+        let poses: Vec<Clip> = if walk.bone_count() == 21 {
+            ["stoop", "sad", "crouch"].iter().map(|p| builtin::clip(p).unwrap()).collect()
+        } else {
+            vec![builtin_pose_for(&walk)]
+        };
+        for pose in &poses {
+            let long_enough = walk.duration() * 15.0 >= 61.0;
+            let blended = if long_enough { &times[..] } else { &[][..] };
+            let o = orig::run_init_timewarp(&clip_data(&walk), &clip_data(pose), &[], blended);
+            let config = |smoothing| WarpConfig {
+                mode: Mode::Legacy,
+                method: posewarp::Method::TimeWarpThenShift,
+                smoothing,
+                ..Default::default()
+            };
+            let ours = Warp::new(&walk, pose, config(0));
+            let (o, ours) = match (o, ours) {
+                (Ok(o), Ok(w)) => (o, w),
+                (Err(e), Err(posewarp::Error::LegacyOutOfBounds { .. })) => {
+                    eprintln!("{name}: both stop where the original reads past its result ({})", e.what());
+                    continue;
+                }
+                (o, w) => panic!("{name}: original {:?}, ours {:?}", o.map(|_| ()), w.map(|_| ())),
+            };
+            same_signals(
+                ours.result().signals(),
+                &o.result_euler,
+                &format!("{name}: CSederberg(m_Source, m_BlendedAnim)"),
+            );
+            let warp = Warp::new(&walk, pose, config(1)).unwrap();
+            same_signals(warp.result().signals(), &o.one_pass_euler, &format!("{name}: calculateResultLowPass"));
+            assert_eq!(warp.legacy_blend_table().unwrap().len(), o.table_len);
+            for bone in 0..o.bones {
+                for (i, &t) in blended.iter().enumerate() {
+                    let theirs = q(&o.blended_rotation[bone * blended.len() + i]);
+                    let ours = warp.rotation(Source::Blended, bone, t).unwrap();
+                    assert!(angle_between(ours, theirs) < 1e-5, "{name} blended bone {bone} t {t}");
+                }
+            }
+            compared += 1;
+        }
+    }
+    assert!(compared >= 4, "only {compared} walk and pose pairs had a result to compare");
+}
+
+#[test]
 fn the_original_cannot_read_its_blended_warp_for_short_walks() {
     // getBlendedWarpRotation searches m_Source.m_noSamples (61) entries of a
     // table of length * 15 + 1: past its end for walks under 4 s.

@@ -307,3 +307,32 @@ fn where_the_clean_and_legacy_time_warps_differ() {
     eprintln!("walk against a pose at 0.3: mean of the walk {m_walk:.3}, clean warp {m_clean:.3}, original {m_old:.3}");
     assert!((m_clean - m_walk).abs() < 0.03 && (m_old - 0.3).abs() < 0.03);
 }
+
+#[test]
+fn the_summed_time_warped_bands_match() {
+    // CSederberg over every band, then eulerSumMorphed (no factor 10 here).
+    let t = posewarp::legacy::sample_times(SampleWindow::default()).unwrap();
+    let w = SampleWindow::default();
+    for (what, a, b) in [
+        ("walk onto run", builtin::walk(), builtin::run()),
+        ("walk onto a pose", builtin::walk(), builtin::clip("crouch").unwrap()),
+    ] {
+        let (ba, bb) = (bands(&a), bands(&b));
+        let o = orig::run_sederberg_summed(&bank_data(&ba, &t), &bank_data(&bb, &t)).unwrap();
+        let (ma, mb) = (
+            MorphData::from_clip_with(&a, w, Mode::Legacy).unwrap(),
+            MorphData::from_clip_with(&b, w, Mode::Legacy).unwrap(),
+        );
+        let ones = vec![1.0; ba.len()];
+        let ours = posewarp::timewarp::warp_bands_with(&ma, &mb, &ones, &WorkParams::default(), Mode::Legacy).unwrap();
+        let n = ours.sample_count();
+        for bone in 0..ours.bone_count() {
+            for (c, ch) in Channel::ALL.iter().enumerate() {
+                for i in 0..n {
+                    let (v, x) = (ours.channel(bone, *ch)[i], o.sum[(bone * n + i) * 3 + c]);
+                    assert!(close(v, x), "{what}: bone {bone} {ch:?} sample {i}: ours {v} original {x}");
+                }
+            }
+        }
+    }
+}

@@ -2,6 +2,7 @@
 // listing is marked CHANGED; every function rebuilt from a missing page is
 // marked RECONSTRUCTED and listed in ../RECONSTRUCTION.md.
 #include "CWarping.h"
+#include "graph.h"
 
 // The original defines the rate in CMorphData.cpp and says "it must also be
 // changed in CWarping.cpp": this is that second copy.
@@ -38,7 +39,21 @@ ieResult CWarping::init(CEntityComponentRef<Models::IAnimation> &SourceAnim,
     // This shifts the animation signals so the oscillate about the pose signals.
     WarpAnimPose();
 
-    // (the time warp, CSederberg, is commented out in the original's init)
+    // Initialize a CSederberg object. This will time warp 2 signals. If the 2 signals have
+    // been low passed and band passed, it will timewarp the band passes - a call to
+    // eulerSumMorphed is required to sum all the timewarped pass bands.
+
+    // ADDED for the bridge: the original comments these lines out; they run
+    // when m_TimeWarp is set (the thesis's 7.3 method, unfiltered).
+    if( m_TimeWarp )
+    {
+        CSederberg(m_Source, m_BlendedAnim, m_Result, m_WarpStartTime, m_WarpEndTime);
+        // eulerSumMorphed();
+
+        // when just doing a time warp with no filtering, there is no need to sum pass bands
+        // so, eulerSumMorphed is dropped in favour of fillNonFilteredTimeWarpQDisplayArray
+        fillNonFilteredTimeWarpQDisplayArray();
+    }
 
     // use this function if the output is noisy
     calculateResultLowPass(m_Result);
@@ -763,6 +778,82 @@ ieResult CWarping::convertAnimToEulers(CMorphData &anim)
 
     // need to set the number of frequency bands to 1
     anim.m_noFrequencyBands = 1;
+
+    return IE_S_OK;
+}
+
+////////////////////////////////////////////////////////////////////////////////
+//
+// CWarping::eulerSumMorphed
+//
+//     Takes the seperately timewarped euler signals and recombines them to form 1 euler
+//     signal.
+//
+////////////////////////////////////////////////////////////////////////////////
+
+ieResult CWarping::eulerSumMorphed()
+{
+    // Create an array to hold the summed band passes in Eulers - later to be
+    // converted to quaternions for display.
+    m_pEDisplayArray = ieNewDataArray(SIGNAL_BONE, m_Result.m_noBoneTracks);
+    for(int j = 0; j < m_Result.m_noBoneTracks; j++)
+    {
+        m_pEDisplayArray[j].pSigEuler = ieNewDataArray(EULER, m_Result.m_noSamples);
+        m_pEDisplayArray[j].time = ieNewDataArray(float, m_Result.m_noSamples);
+    }
+
+    for(int j = 0; j < m_Result.m_noBoneTracks; j++)
+    {
+        for(int k = 0; k < m_Result.m_noSamples; k++)
+        {
+            for(int i = 0; i < m_Result.m_noFrequencyBands; i++)
+            {
+                if(i == 0)
+                {
+                    // if i == 0, we just need to add on the last/lowest pass band.
+                    m_pEDisplayArray[j].pSigEuler[k].x = m_Result.m_pBandPassArray[m_Result.m_noFrequencyBands - 1].SignalBone[j].pSigEuler[k].x;
+                    m_pEDisplayArray[j].pSigEuler[k].y = m_Result.m_pBandPassArray[m_Result.m_noFrequencyBands - 1].SignalBone[j].pSigEuler[k].y;
+                    m_pEDisplayArray[j].pSigEuler[k].z = m_Result.m_pBandPassArray[m_Result.m_noFrequencyBands - 1].SignalBone[j].pSigEuler[k].z;
+                    // time
+                    m_pEDisplayArray[j].time[k] = m_Result.m_pBandPassArray[0].SignalBone[j].time[k];
+                }
+                else
+                {
+                    m_pEDisplayArray[j].pSigEuler[k].x = m_pEDisplayArray[j].pSigEuler[k].x + m_Result.m_pBandPassArray[m_Result.m_noFrequencyBands - 1 - i].SignalBone[j].pSigEuler[k].x;
+                    m_pEDisplayArray[j].pSigEuler[k].y = m_pEDisplayArray[j].pSigEuler[k].y + m_Result.m_pBandPassArray[m_Result.m_noFrequencyBands - 1 - i].SignalBone[j].pSigEuler[k].y;
+                    m_pEDisplayArray[j].pSigEuler[k].z = m_pEDisplayArray[j].pSigEuler[k].z + m_Result.m_pBandPassArray[m_Result.m_noFrequencyBands - 1 - i].SignalBone[j].pSigEuler[k].z;
+                }
+            }
+        }
+    }
+    fillMorphedQDisplayArray();
+    return IE_S_OK;
+}
+
+////////////////////////////////////////////////////////////////////////////////
+//
+// CWarping::fillMorphedQDisplayArray
+//          Takes the added up band pass signal which is in eulers and converts it to
+//          a quaternion signal, suitable for the engine to display on screen.
+//
+////////////////////////////////////////////////////////////////////////////////
+ieResult CWarping::fillMorphedQDisplayArray()
+{
+    // Set up an array to hold the quaternions. A 2D array, Bones * Samples
+    m_pQDisplayArray = ieNewDataArray(BONE_SAMPLES, m_Result.m_noBoneTracks);
+    for(int j = 0; j < m_Result.m_noBoneTracks; j++)
+    {
+        m_pQDisplayArray[j].pRotKeys = ieNewDataArray(ROT_KEY, m_Result.m_noSamples);
+    }
+
+    for(int j = 0; j < m_Result.m_noBoneTracks; j++)
+    {
+        for (int k = 0; k < m_Result.m_noSamples; k++)
+        {
+            convertToQuaternion( m_pEDisplayArray[j].pSigEuler[k] , m_pQDisplayArray[j].pRotKeys[k].rot );
+            m_pQDisplayArray[j].pRotKeys[k].time = m_pEDisplayArray[j].time[k];
+        }
+    }
 
     return IE_S_OK;
 }

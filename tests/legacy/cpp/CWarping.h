@@ -29,7 +29,7 @@ namespace IE
             m_pBoneSampleArray(0),
             m_pSignalArray(0), m_pQLowPassArray(0), m_pQDisplayArray(0),
             m_pQBlendedWarpDisplayArray(0), m_pQ1PassDisplayArray(0), m_pEDisplayArray(0),
-            m_BlendedWarpSize(0)
+            m_BlendedWarpSize(0), m_TimeWarp(false)
         {}
 
         // destructor
@@ -88,6 +88,8 @@ ieResult fillQDisplayArray(CMorphData &data);
 ieResult fillQSignalArray(CMorphData &data);
 ieResult convertAnimToEulers(CMorphData &anim);
 ieResult fillNonFilteredTimeWarpQDisplayArray();
+ieResult eulerSumMorphed();
+ieResult fillMorphedQDisplayArray();
 ieResult calculateResultLowPass(CMorphData &data);
 ieResult getBlendedWarp(float walk1, float blend1, float warp, float blend2,
                        CEntityComponentRef<Models::IAnimation> &Animation );
@@ -116,6 +118,8 @@ VECTOR *       m_pRootPositions;
 SIGNAL_BONE *  m_pEDisplayArray;
 // CHANGED: the size of m_pQBlendedWarpDisplayArray, kept to guard the reads past its end.
 int            m_BlendedWarpSize;
+// ADDED for the bridge: run init's commented-out time warp (CSederberg).
+bool           m_TimeWarp;
 };
 
 } //namespace IE

@@ -47,13 +47,31 @@ void push_signal(rust::Vec<float>& out, const SIGNAL& s, int bones, int samples)
 }
 }  // namespace
 
+namespace {
+InitOutput init_output(const ClipData& walk, const ClipData& pose, rust::Slice<const float> times,
+                       rust::Slice<const float> blended_times, bool time_warp);
+}
+
 InitOutput run_init(const ClipData& walk, const ClipData& pose, rust::Slice<const float> times,
                     rust::Slice<const float> blended_times) {
+    return init_output(walk, pose, times, blended_times, false);
+}
+
+InitOutput run_init_timewarp(const ClipData& walk, const ClipData& pose, rust::Slice<const float> times,
+                             rust::Slice<const float> blended_times) {
+    return init_output(walk, pose, times, blended_times, true);
+}
+
+namespace {
+InitOutput init_output(const ClipData& walk, const ClipData& pose, rust::Slice<const float> times,
+                       rust::Slice<const float> blended_times, bool time_warp) {
     RunScope scope;
+    gridInfo.str("");
     auto wa = animation(walk);
     auto pa = animation(pose);
     if (wa->getNumBones() != pa->getNumBones()) throw std::runtime_error("walk and pose bone counts differ");
     auto w = std::make_unique<CWarping>();
+    w->m_TimeWarp = time_warp;
     CEntityComponentRef<Models::IAnimation> walkRef(wa.get()), poseRef(pa.get());
     w->init(walkRef, poseRef);
 
@@ -87,6 +105,8 @@ InitOutput run_init(const ClipData& walk, const ClipData& pose, rust::Slice<cons
     }
     return o;
 }
+
+}  // namespace
 
 FilterOutput run_filter(const ClipData& clip) {
     RunScope scope;
@@ -207,6 +227,31 @@ BankData run_sederberg(const BankData& a, const BankData& b) {
                 o.euler.push_back(sb.pSigEuler[i].y);
                 o.euler.push_back(sb.pSigEuler[i].z);
             }
+    return o;
+}
+
+SumOutput run_sederberg_summed(const BankData& a, const BankData& b) {
+    RunScope scope;
+    if (a.bones != b.bones || a.bands != b.bands) throw std::runtime_error("banks of different shapes");
+    CMorphData ma, mb;
+    bank_in(ma, a);
+    bank_in(mb, b);
+    auto w = std::make_unique<CWarping>();
+    bank_in(w->m_Result, a);
+    gridInfo.str("");
+    CSederberg s(ma, mb, w->m_Result, 2.0f, 6.0f);
+    gridInfo.str("");
+    w->eulerSumMorphed();
+    SumOutput o;
+    o.bones = a.bones;
+    o.samples = a.samples;
+    for (size_t bone = 0; bone < a.bones; ++bone)
+        for (size_t i = 0; i < a.samples; ++i) {
+            o.sum.push_back(w->m_pEDisplayArray[bone].pSigEuler[i].x);
+            o.sum.push_back(w->m_pEDisplayArray[bone].pSigEuler[i].y);
+            o.sum.push_back(w->m_pEDisplayArray[bone].pSigEuler[i].z);
+            o.display.push_back(key(w->m_pQDisplayArray[bone].pRotKeys[i]));
+        }
     return o;
 }
 

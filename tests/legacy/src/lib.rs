@@ -133,6 +133,16 @@ pub mod ffi {
         pub euler: Vec<f32>,
     }
 
+    /// `eulerSumMorphed` after `CSederberg`: the time-warped bands summed
+    /// (`m_pEDisplayArray`, bone-major x y z) and `fillMorphedQDisplayArray`.
+    #[derive(Debug, Clone)]
+    pub struct SumOutput {
+        pub bones: usize,
+        pub samples: usize,
+        pub sum: Vec<f32>,
+        pub display: Vec<RotKey>,
+    }
+
     unsafe extern "C++" {
         include!("posewarp-legacy/cpp/bridge.h");
 
@@ -140,6 +150,20 @@ pub mod ffi {
         /// `times` are the query times for getRotation, `blended_times` for
         /// getBlendedWarpRotation (which cannot read walks shorter than 4.07 s).
         fn run_init(walk: &ClipData, pose: &ClipData, times: &[f32], blended_times: &[f32]) -> Result<InitOutput>;
+
+        /// As `run_init`, with the time warp `init` comments out switched on
+        /// (`CSederberg(m_Source, m_BlendedAnim, m_Result, ..)` after
+        /// WarpAnimPose, then `fillNonFilteredTimeWarpQDisplayArray`): the
+        /// thesis's 7.3 method. `result_euler` is the time-warped result.
+        fn run_init_timewarp(
+            walk: &ClipData,
+            pose: &ClipData,
+            times: &[f32],
+            blended_times: &[f32],
+        ) -> Result<InitOutput>;
+
+        /// `run_sederberg`, then `eulerSumMorphed` (and `fillMorphedQDisplayArray`).
+        fn run_sederberg_summed(a: &BankData, b: &BankData) -> Result<SumOutput>;
 
         /// Samples `clip` as init does (2..6 s at 15 Hz), then runs
         /// calculateLowPass and fillQSignalArray on it.
