@@ -336,3 +336,35 @@ fn the_summed_time_warped_bands_match() {
         }
     }
 }
+
+#[test]
+fn reads_past_the_original_arrays_are_reported_alike() {
+    // Where the original reads past an array (the diagonal case indexes the
+    // first signal with the second's coordinate; a result shorter than the
+    // first signal), both report it. Search seeded random grids of unequal
+    // sides for such cases; every grid must agree either way.
+    let mut rng = common::Rng(0x5EDE_2BE6);
+    let (mut reported, mut results) = (0, 0);
+    for _ in 0..300 {
+        let (n, m) = (3 + (rng.next_u64() % 12) as usize, 3 + (rng.next_u64() % 12) as usize);
+        let (ta, tb) = (times(n, 2.0, 15.0), times(m, 2.0, 15.0));
+        let a: Vec<f32> = (0..n).map(|_| rng.range(-1.0, 1.0)).collect();
+        let b: Vec<f32> = (0..m).map(|_| rng.range(-1.0, 1.0)).collect();
+        let ours = sederberg::grid(&points(&ta, &a), &points(&tb, &b), &WorkParams::default());
+        let theirs = orig::run_sederberg_grid(&to_orig(&points(&ta, &a)), &to_orig(&points(&tb, &b)));
+        match (&ours, &theirs) {
+            (Err(Error::LegacyOutOfBounds { what }), Err(e)) => {
+                let array = |s: &str| ["m_pDown", "m_pAcross", "m_vPathResult"].into_iter().find(|x| s.contains(x));
+                assert_eq!(array(what), array(e.what()), "{what} / {}", e.what());
+                reported += 1;
+            }
+            (Ok(_), Ok(_)) => {
+                assert!(same_grid(&points(&ta, &a), &points(&tb, &b), "random unequal"));
+                results += 1;
+            }
+            _ => panic!("{n} x {m}: ours {:?}, original {:?}", ours.map(|_| ()), theirs.map(|_| ())),
+        }
+    }
+    eprintln!("{reported} grids read past the original's arrays, {results} gave results");
+    assert!(reported > 0 && results > 0, "{reported} reported, {results} results");
+}

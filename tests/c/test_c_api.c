@@ -53,6 +53,7 @@ static void test_versions_and_defaults(void) {
     CHECK(c.schedule.walk1 == 2.0f && c.schedule.blend1 == 3.5f && c.schedule.warp == 4.5f &&
           c.schedule.blend2 == 6.0f);
     CHECK(strcmp(pw_status_name(PW_BUFFER_TOO_SMALL), "PW_BUFFER_TOO_SMALL") == 0);
+    CHECK(strcmp(pw_status_name(PW_LEGACY_OUT_OF_BOUNDS), "PW_LEGACY_OUT_OF_BOUNDS") == 0);
     CHECK(strcmp(pw_status_name(12345), "PW_UNKNOWN_STATUS") == 0);
 }
 
@@ -455,6 +456,16 @@ static void test_timewarp(void) {
     pw_timewarp_free(tw);
     lg = NULL;
     EXPECT_STATUS(pw_timewarp_new_with_mode(b, a, NULL, 7, &lg), PW_INVALID_ARGUMENT, "pw_timewarp_new_with_mode");
+    /* a source longer than the target: the original reads past the target's array */
+    pw_sample_window w2 = {2.0f, 4.0f, 15.0f};
+    pw_morph_data *a2 = NULL;
+    CHECK(pw_morph_data_new(walk, &w2, PW_MODE_LEGACY, &a2) == PW_OK);
+    EXPECT_STATUS(pw_timewarp_new_with_mode(a2, b, NULL, PW_MODE_LEGACY, &lg), PW_LEGACY_OUT_OF_BOUNDS,
+                  "pw_timewarp_new_with_mode");
+    CHECK(pw_timewarp_new_with_mode(a2, b, NULL, PW_MODE_CLEAN, &lg) == PW_OK);
+    pw_timewarp_free(lg);
+    lg = NULL;
+    pw_morph_data_free(a2);
     EXPECT_STATUS(pw_timewarp_new_with_mode(NULL, a, NULL, PW_MODE_LEGACY, &lg), PW_NULL_POINTER, "pw_timewarp_new_with_mode");
     EXPECT_STATUS(pw_timewarp_new_with_mode(b, a, NULL, PW_MODE_LEGACY, NULL), PW_NULL_POINTER, "pw_timewarp_new_with_mode");
     CHECK(lg == NULL);
