@@ -239,7 +239,8 @@ fn the_time_warp_flow_of_init_matches() {
         for pose in &poses {
             let long_enough = walk.duration() * 15.0 >= 61.0;
             let blended = if long_enough { &times[..] } else { &[][..] };
-            let o = orig::run_init_timewarp(&clip_data(&walk), &clip_data(pose), &[], blended);
+            let at: Vec<f32> = (0..40).map(|i| 2.0 + i as f32 * 0.1).collect();
+            let o = orig::run_init_timewarp(&clip_data(&walk), &clip_data(pose), &at, blended);
             let config = |smoothing| WarpConfig {
                 mode: Mode::Legacy,
                 method: posewarp::Method::TimeWarpThenShift,
@@ -260,6 +261,13 @@ fn the_time_warp_flow_of_init_matches() {
                 &o.result_euler,
                 &format!("{name}: CSederberg(m_Source, m_BlendedAnim)"),
             );
+            for bone in 0..o.bones {
+                for (i, &t) in at.iter().enumerate() {
+                    let theirs = q(&o.morphed_rotation[bone * at.len() + i]);
+                    let mine = ours.rotation(Source::Warped, bone, t).unwrap();
+                    assert!(angle_between(mine, theirs) < 1e-5, "{name} getMorphedRotation bone {bone} t {t}");
+                }
+            }
             let warp = Warp::new(&walk, pose, config(1)).unwrap();
             same_signals(warp.result().signals(), &o.one_pass_euler, &format!("{name}: calculateResultLowPass"));
             assert_eq!(warp.legacy_blend_table().unwrap().len(), o.table_len);

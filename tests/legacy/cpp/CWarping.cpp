@@ -174,6 +174,28 @@ ieResult CWarping::get1PassRotation(ieUInt16 index, QUATERNION* pRot, float time
     return IE_S_OK;
 }
 
+// RECONSTRUCTED: getMorphedRotation's page is missing; Example1's case 6 ("the
+// time warped animation", 2..6 s) calls it. It reads the quaternions
+// fillNonFilteredTimeWarpQDisplayArray (or fillMorphedQDisplayArray) makes, as
+// getRotation reads the samples.
+ieResult CWarping::getMorphedRotation(ieUInt16 index, QUATERNION* pRot, float time)
+{
+    ROT_KEY * keys = m_pQDisplayArray[index].pRotKeys;
+    ieInt16 low = -1;
+    ieInt16 high = m_Result.m_noSamples;
+    ieInt16 element;
+    while(( element = ( high - low ) / 2 ) > 0 )
+    {
+        if(keys[low + element].time < time) low = low + element; else high = low + element;
+    }
+    if(low == -1) { *pRot = keys[0].rot; return IE_S_OK; }
+    if(high == m_Result.m_noSamples) { *pRot = keys[m_Result.m_noSamples - 1].rot; return IE_S_OK; }
+    float sample_length = keys[low + 1].time - keys[low].time;
+    float f = sample_length > 0 ? (time - keys[low].time) / sample_length : 0;
+    QuatLerp(pRot, &keys[low].rot, &keys[low + 1].rot, f);
+    return IE_S_OK;
+}
+
 // RECONSTRUCTED: getLowPassRotation's page is missing; it reads the low-pass
 // quaternions fillQSignalArray makes, as getRotation reads the samples.
 ieResult CWarping::getLowPassRotation(ieUInt16 boneIndex, QUATERNION & Rot, ieUInt16 lowPassIndex, float time)

@@ -79,6 +79,10 @@ ieResult getPosition(ieUInt16 index,
                     VECTOR * pPos,
                     float time);
 
+ieResult getMorphedRotation(ieUInt16 index,
+                            QUATERNION* pRot,
+                            float time);
+
 ieResult SampleAnimation(CMorphData &data, CEntityComponentRef<Models::IAnimation> &Animation);
 
 ieResult calculateLowPass(CMorphData &data);

@@ -102,6 +102,12 @@ InitOutput init_output(const ClipData& walk, const ClipData& pose, rust::Slice<c
             w->getBlendedWarpRotation(b, r, t);
             o.blended_rotation.push_back(key(t, r));
         }
+        if (time_warp)
+            for (float t : times) {
+                QUATERNION r;
+                w->getMorphedRotation(b, &r, t);
+                o.morphed_rotation.push_back(key(t, r));
+            }
     }
     return o;
 }

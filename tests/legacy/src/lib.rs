@@ -74,6 +74,9 @@ pub mod ffi {
         pub get_rotation: Vec<RotKey>,
         /// `getBlendedWarpRotation(bone, time)` for each bone and each of `blended_times`.
         pub blended_rotation: Vec<RotKey>,
+        /// `getMorphedRotation(bone, time)` for each bone and each of `times`
+        /// (`run_init_timewarp` only).
+        pub morphed_rotation: Vec<RotKey>,
     }
 
     /// What `calculateLowPass` (and `fillQSignalArray`) make of a sampled clip.
