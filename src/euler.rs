@@ -230,9 +230,14 @@ impl Signals {
         &self.data
     }
 
+    /// The window and shape without the values: a template for [`Signals::with_raw`].
+    pub(crate) fn shape(&self) -> Signals {
+        Signals { window: self.window, bones: self.bones, samples: self.samples, data: Vec::new() }
+    }
+
     /// Signals of the same shape holding `data` (same layout as [`Signals::raw`]).
     pub(crate) fn with_raw(&self, data: Vec<f32>) -> Signals {
-        debug_assert_eq!(data.len(), self.data.len());
+        debug_assert_eq!(data.len(), self.bones * 3 * self.samples);
         Signals { window: self.window, bones: self.bones, samples: self.samples, data }
     }
 

@@ -43,37 +43,41 @@ pub enum EdgeRule {
 /// The low passes and bands of every bone and channel of a set of signals.
 ///
 /// Storage: `((level * bones + bone) * 3 + channel) * samples + sample`.
-#[derive(Debug, Clone, PartialEq)]
+/// The bands are differences of the low passes, made on first use (the sum
+/// reads the low passes directly).
+#[derive(Debug, Clone)]
 pub struct FilterBank {
+    /// The signals' window and shape (no values: level 0 of `low` holds them).
     template: Signals,
+    per_level: usize,
     bands: usize,
     low: Vec<f32>,
-    band: Vec<f32>,
+    band: std::sync::OnceLock<Vec<f32>>,
 }
 
-/// One low-pass step of `src` into `dst` with dilation `d`.
-fn low_pass_step(src: &[f32], dst: &mut [f32], d: usize, edges: EdgeRule) {
+impl PartialEq for FilterBank {
+    fn eq(&self, other: &Self) -> bool {
+        self.template == other.template && self.bands == other.bands && self.low == other.low
+    }
+}
+
+/// One low-pass step of `src` into `dst` with dilation `d`; `pad` is scratch.
+fn low_pass_step(src: &[f32], dst: &mut [f32], d: usize, edges: EdgeRule, pad: &mut Vec<f32>) {
     let n = src.len();
     let last = n - 1;
-    let at = |i: isize| src[i.clamp(0, last as isize) as usize];
     match edges {
         EdgeRule::Clamp => {
-            // The interior reads real neighbours only: no clamping in the hot loop.
-            let lo = (2 * d).min(n);
-            let hi = n.saturating_sub(2 * d).max(lo);
-            if hi > lo {
-                // Five shifted views of the source, zipped: bounds checks vanish and the loop vectorises.
-                let m = hi - lo;
-                let (l2, l1, c0) = (&src[lo - 2 * d..][..m], &src[lo - d..][..m], &src[lo..][..m]);
-                let (r1, r2) = (&src[lo + d..][..m], &src[lo + 2 * d..][..m]);
-                for (i, o) in dst[lo..hi].iter_mut().enumerate() {
-                    *o = C * (l2[i] + r2[i]) + B * (l1[i] + r1[i]) + A * c0[i];
-                }
-            }
-            let d = d as isize;
-            for i in (0..lo).chain(hi..n) {
-                let i = i as isize;
-                dst[i as usize] = C * at(i - 2 * d) + B * at(i - d) + A * at(i) + B * at(i + d) + C * at(i + 2 * d);
+            // The source with 2d copies of each end sample on either side, so
+            // one loop without clamping covers every sample and vectorises.
+            let pad = &mut *pad;
+            pad.clear();
+            pad.extend(std::iter::repeat_n(src[0], 2 * d));
+            pad.extend_from_slice(src);
+            pad.extend(std::iter::repeat_n(src[last], 2 * d));
+            let (l2, l1, c0) = (&pad[..n], &pad[d..d + n], &pad[2 * d..2 * d + n]);
+            let (r1, r2) = (&pad[3 * d..3 * d + n], &pad[4 * d..4 * d + n]);
+            for (i, o) in dst.iter_mut().enumerate() {
+                *o = C * (l2[i] + r2[i]) + B * (l1[i] + r1[i]) + A * c0[i];
             }
         }
         EdgeRule::Legacy => {
@@ -107,28 +111,16 @@ impl FilterBank {
         let per_level = signals.bone_count() * 3 * n;
         let mut low = vec![0.0f32; bands * per_level];
         low[..per_level].copy_from_slice(signals.raw());
+        let mut pad = Vec::with_capacity(n + (4 << bands));
         for k in 0..bands - 1 {
             let (done, rest) = low.split_at_mut((k + 1) * per_level);
             let src = &done[k * per_level..];
             let dst = &mut rest[..per_level];
             for (s, d) in src.chunks_exact(n).zip(dst.chunks_exact_mut(n)) {
-                low_pass_step(s, d, 1 << k, edges);
+                low_pass_step(s, d, 1 << k, edges, &mut pad);
             }
         }
-        let mut band = vec![0.0f32; bands * per_level];
-        for k in 0..bands {
-            let out = &mut band[k * per_level..(k + 1) * per_level];
-            if k + 1 < bands {
-                let (this, next) =
-                    (&low[k * per_level..(k + 1) * per_level], &low[(k + 1) * per_level..(k + 2) * per_level]);
-                for ((o, a), b) in out.iter_mut().zip(this).zip(next) {
-                    *o = a - b;
-                }
-            } else {
-                out.copy_from_slice(&low[k * per_level..(k + 1) * per_level]);
-            }
-        }
-        Ok(FilterBank { template: signals.clone(), bands, low, band })
+        Ok(FilterBank { template: signals.shape(), per_level, bands, low, band: std::sync::OnceLock::new() })
     }
 
     /// Number of bands (and of low passes).
@@ -155,7 +147,26 @@ impl FilterBank {
 
     /// Band `k` of one channel (0 is the highest frequencies, the last the lowest low pass).
     pub fn band(&self, k: usize, bone: usize, c: Channel) -> Result<&[f32]> {
-        self.slice(&self.band, k, bone, c)
+        self.slice(self.bands(), k, bone, c)
+    }
+
+    /// Every band: low pass k minus low pass k + 1; the last band is the last low pass.
+    fn bands(&self) -> &[f32] {
+        self.band.get_or_init(|| {
+            let per = self.per_level;
+            let mut band = vec![0.0f32; self.bands * per];
+            for (k, out) in band.chunks_exact_mut(per).enumerate() {
+                let this = &self.low[k * per..(k + 1) * per];
+                if k + 1 < self.bands {
+                    for ((o, a), b) in out.iter_mut().zip(this).zip(&self.low[(k + 1) * per..(k + 2) * per]) {
+                        *o = a - b;
+                    }
+                } else {
+                    out.copy_from_slice(this);
+                }
+            }
+            band
+        })
     }
 
     /// Low pass `k` of every channel, as signals.
@@ -163,7 +174,7 @@ impl FilterBank {
         if k >= self.bands {
             return Err(Error::IndexOutOfRange { what: "band", index: k, len: self.bands });
         }
-        let per = self.template.raw().len();
+        let per = self.per_level;
         Ok(self.template.with_raw(self.low[k * per..(k + 1) * per].to_vec()))
     }
 
@@ -172,8 +183,8 @@ impl FilterBank {
         if k >= self.bands {
             return Err(Error::IndexOutOfRange { what: "band", index: k, len: self.bands });
         }
-        let per = self.template.raw().len();
-        Ok(self.template.with_raw(self.band[k * per..(k + 1) * per].to_vec()))
+        let per = self.per_level;
+        Ok(self.template.with_raw(self.bands()[k * per..(k + 1) * per].to_vec()))
     }
 
     /// The sum of the bands, band k scaled by `gains[k]` (the equaliser).
@@ -181,13 +192,19 @@ impl FilterBank {
     /// give back the signal (to float rounding).
     pub fn sum(&self, gains: &[f32]) -> Result<Signals> {
         check_gains(gains, self.bands)?;
-        let per = self.template.raw().len();
+        let per = self.per_level;
         let mut out = vec![0.0f32; per];
-        // Lowest band first, as eulerSumPassBands adds them.
-        for k in (0..self.bands).rev() {
+        // Lowest band first, as eulerSumPassBands adds them; each band is
+        // the difference of two low passes, rounded as `band` rounds it.
+        let level = |k: usize| &self.low[k * per..(k + 1) * per];
+        let last = self.bands - 1;
+        for (o, b) in out.iter_mut().zip(level(last)) {
+            *o += gains[last] * b;
+        }
+        for k in (0..last).rev() {
             let g = gains[k];
-            for (o, b) in out.iter_mut().zip(&self.band[k * per..(k + 1) * per]) {
-                *o += g * b;
+            for ((o, a), b) in out.iter_mut().zip(level(k)).zip(level(k + 1)) {
+                *o += g * (a - b);
             }
         }
         Ok(self.template.with_raw(out))
