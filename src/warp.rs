@@ -214,7 +214,10 @@ impl Warp {
         };
         let (pose, means): (Vec<Euler>, Vec<Euler>) = match config.mode {
             Mode::Clean => (0..walk.bone_count())
-                .map(|b| (to_euler(pose.rotation_at(b, 0.0)).nearest_to(signals.mean(b)), signals.mean(b)))
+                .map(|b| {
+                    let mean = signals.mean(b);
+                    (to_euler(pose.rotation_at(b, 0.0)).nearest_to(mean), mean)
+                })
                 .unzip(),
             Mode::Legacy => {
                 // WarpAnimPose: the pose is sampled and converted like the walk; its
