@@ -692,10 +692,23 @@ pub fn blend(
     crate::clip::Clip::new(tracks)
 }
 
-/// As [`warp_bands`], with the arithmetic of `mode`. [`Mode::Legacy`] is
-/// `CSederberg` over every band ([`warp_signals_with`]), summed as
-/// `eulerSumMorphed` does (the lowest band first), each band scaled by its
-/// gain (all 1: the original).
+/// The filtered case (`CSederberg` over every band, then `eulerSumMorphed`):
+/// each band of each bone and channel of `source` is time warped onto the same
+/// band of `target`, and the warped bands are summed with `gains` (one per band),
+/// the lowest band first. Both must be filterable (5 samples or more) with the
+/// same band count.
+pub fn warp_bands(
+    target: &crate::morph::MorphData,
+    source: &crate::morph::MorphData,
+    gains: &[f32],
+    params: &WorkParams,
+) -> Result<crate::euler::Signals> {
+    warp_bands_with(target, source, gains, params, crate::Mode::Clean)
+}
+
+/// As [`warp_bands`], with the arithmetic of `mode`: [`Mode::Legacy`] warps
+/// each band with [`warp_signals_with`]'s legacy mode, and with all gains 1
+/// the sum is `eulerSumMorphed`'s.
 ///
 /// [`Mode::Legacy`]: crate::Mode::Legacy
 pub fn warp_bands_with(
@@ -705,9 +718,6 @@ pub fn warp_bands_with(
     params: &WorkParams,
     mode: crate::Mode,
 ) -> Result<crate::euler::Signals> {
-    if mode == crate::Mode::Clean {
-        return warp_bands(target, source, gains, params);
-    }
     let (tb, sb) = (target.filter_bank()?, source.filter_bank()?);
     if tb.band_count() != sb.band_count() {
         return Err(Error::GainCount { expected: tb.band_count(), found: sb.band_count() });
@@ -720,38 +730,8 @@ pub fn warp_bands_with(
     let mut data = vec![0.0f32; signals.raw().len()];
     for k in (0..gains.len()).rev() {
         let w = warp_signals_with(&tb.band_signals(k)?, &sb.band_signals(k)?, params, mode)?;
-        let first = k + 1 == gains.len();
         for (o, v) in data.iter_mut().zip(w.warped.raw()) {
-            *o = if first { gains[k] * v } else { *o + gains[k] * v };
-        }
-    }
-    Ok(signals.with_raw(data))
-}
-
-/// The filtered case (`CSederberg` over every band, then `eulerSumMorphed`):
-/// each band of each bone and channel of `source` is time warped onto the same
-/// band of `target`, and the warped bands are summed with `gains` (one per band).
-/// Both must be filterable (5 samples or more) with the same band count.
-pub fn warp_bands(
-    target: &crate::morph::MorphData,
-    source: &crate::morph::MorphData,
-    gains: &[f32],
-    params: &WorkParams,
-) -> Result<crate::euler::Signals> {
-    let (tb, sb) = (target.filter_bank()?, source.filter_bank()?);
-    if tb.band_count() != sb.band_count() {
-        return Err(Error::GainCount { expected: tb.band_count(), found: sb.band_count() });
-    }
-    crate::filter::check_gains(gains, tb.band_count())?;
-    if target.bone_count() != source.bone_count() {
-        return Err(Error::BoneCountMismatch { expected: target.bone_count(), found: source.bone_count() });
-    }
-    let signals = target.signals();
-    let mut data = vec![0.0f32; signals.raw().len()];
-    for (k, &g) in gains.iter().enumerate() {
-        let w = warp_signals(&tb.band_signals(k)?, &sb.band_signals(k)?, params)?;
-        for (o, v) in data.iter_mut().zip(w.warped.raw()) {
-            *o += g * v;
+            *o += gains[k] * v;
         }
     }
     Ok(signals.with_raw(data))

@@ -50,14 +50,22 @@ pub extern "C" fn pw_timewarp_new(
     params_in: *const pw_timewarp_params,
     out: *mut *mut pw_timewarp,
 ) -> pw_status {
-    guard("pw_timewarp_new", || {
-        let out = out_ptr(out, "out")?;
-        let t = &handle(target, "target")?.data;
-        let s = &handle(source, "source")?.data;
-        let w = warp_signals_with(t.signals(), s.signals(), &params(params_in)?, crate::Mode::Clean)?;
-        write_out(out, into_handle(pw_timewarp { w }));
-        Ok(())
-    })
+    guard("pw_timewarp_new", || new_timewarp(target, source, params_in, crate::Mode::Clean, out))
+}
+
+fn new_timewarp(
+    target: *const pw_morph_data,
+    source: *const pw_morph_data,
+    params_in: *const pw_timewarp_params,
+    mode: crate::Mode,
+    out: *mut *mut pw_timewarp,
+) -> FfiResult<()> {
+    let out = out_ptr(out, "out")?;
+    let t = &handle(target, "target")?.data;
+    let s = &handle(source, "source")?.data;
+    let w = warp_signals_with(t.signals(), s.signals(), &params(params_in)?, mode)?;
+    write_out(out, into_handle(pw_timewarp { w }));
+    Ok(())
 }
 
 /// As [`pw_timewarp_new`], with the arithmetic of `mode` (a `pw_mode`).
@@ -76,15 +84,7 @@ pub extern "C" fn pw_timewarp_new_with_mode(
     mode: u32,
     out: *mut *mut pw_timewarp,
 ) -> pw_status {
-    guard("pw_timewarp_new_with_mode", || {
-        let out = out_ptr(out, "out")?;
-        let mode = super::mode(mode)?;
-        let t = &handle(target, "target")?.data;
-        let s = &handle(source, "source")?.data;
-        let w = warp_signals_with(t.signals(), s.signals(), &params(params_in)?, mode)?;
-        write_out(out, into_handle(pw_timewarp { w }));
-        Ok(())
-    })
+    guard("pw_timewarp_new_with_mode", || new_timewarp(target, source, params_in, super::mode(mode)?, out))
 }
 
 /// Frees a time warp; NULL is a no-op.
