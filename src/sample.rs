@@ -111,10 +111,16 @@ impl SampleBank {
                     .collect()
             }
         };
+        // where every track has the same key times, the keys around each
+        // sample time are found once for all bones
+        let shared: Option<Vec<_>> = times.iter().map(|&t| clip.shared_bracket(t)).collect();
         for bone in 0..bones {
             let mut prev = Quat::IDENTITY;
             for (i, &t) in times.iter().enumerate() {
-                let mut q = clip.rotation_at(bone, t);
+                let mut q = match &shared {
+                    Some(br) => clip.rotation_bracketed(bone, br[i]),
+                    None => clip.rotation_at(bone, t),
+                };
                 if i > 0 && q.dot(prev) < 0.0 {
                     q = -q;
                 }
