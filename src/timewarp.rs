@@ -548,30 +548,12 @@ pub fn warp_signals_with(
     if mode == crate::Mode::Clean {
         return warp_signals(target, source, params);
     }
-    if target.bone_count() != source.bone_count() {
-        return Err(Error::BoneCountMismatch { expected: target.bone_count(), found: source.bone_count() });
-    }
     let ta = crate::legacy::sample_times(target.window())?;
     let tb = crate::legacy::sample_times(source.window())?;
-    let n = target.sample_count();
-    let mut data = Vec::with_capacity(target.raw().len());
-    let (mut paths, mut costs) = (Vec::new(), Vec::new());
-    for bone in 0..target.bone_count() {
-        for c in crate::euler::Channel::ALL {
-            let down: Vec<_> = ta.iter().copied().zip(target.channel(bone, c).iter().copied()).collect();
-            let across: Vec<_> = tb.iter().copied().zip(source.channel(bone, c).iter().copied()).collect();
-            let g = crate::legacy::sederberg::grid(&down, &across, params)?;
-            if g.result.len() < n {
-                return Err(Error::LegacyOutOfBounds {
-                    what: format!("CSederberg copies {n} result points of {}", g.result.len()),
-                });
-            }
-            data.extend(g.result[..n].iter().map(|p| p.1));
-            paths.push(g.path.iter().rev().map(|&(x, y)| (y, x)).collect());
-            costs.push(*g.costs.last().unwrap_or(&0.0));
-        }
-    }
-    Ok(WarpedSignals { warped: target.with_raw(data), paths, costs })
+    let (warped, grids) = crate::legacy::sederberg::warp_signals(target, &ta, source, &tb, params)?;
+    let paths = grids.iter().map(|g| g.path.iter().rev().map(|&(x, y)| (y, x)).collect()).collect();
+    let costs = grids.iter().map(|g| *g.costs.last().unwrap_or(&0.0)).collect();
+    Ok(WarpedSignals { warped, paths, costs })
 }
 
 /// The channel with the most motion over both signal sets (largest summed

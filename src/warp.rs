@@ -193,38 +193,34 @@ impl Warp {
         }
         config.validate()?;
         let source = MorphData::from_clip_with(walk, config.window, config.mode)?;
-        let time_warped;
-        let signals = match config.method {
-            Method::Shift => source.signals(),
-            Method::TimeWarpThenShift => {
-                let p = MorphData::from_clip_with(pose, config.window, config.mode)?;
-                time_warped = match config.mode {
-                    Mode::Clean => crate::timewarp::warp_signals(p.signals(), source.signals(), &config.timewarp)?,
-                    // CSederberg(walk, pose): the walk down the side, the result on its samples
-                    Mode::Legacy => crate::timewarp::warp_signals_with(
-                        source.signals(),
-                        p.signals(),
-                        &config.timewarp,
-                        Mode::Legacy,
-                    )?,
-                }
-                .warped;
-                &time_warped
-            }
+        // The pose sampled like the walk: the legacy shift and the time warp read it.
+        let sampled_pose = match (config.mode, config.method) {
+            (Mode::Clean, Method::Shift) => None,
+            _ => Some(MorphData::from_clip_with(pose, config.window, config.mode)?),
         };
-        let (pose, means): (Vec<Euler>, Vec<Euler>) = match config.mode {
-            Mode::Clean => (0..walk.bone_count())
+        let time_warped = match (config.method, &sampled_pose) {
+            (Method::TimeWarpThenShift, Some(p)) => Some(match config.mode {
+                Mode::Clean => crate::timewarp::warp_signals(p.signals(), source.signals(), &config.timewarp)?,
+                // CSederberg(walk, pose): the walk down the side, the result on its samples
+                Mode::Legacy => {
+                    crate::timewarp::warp_signals_with(source.signals(), p.signals(), &config.timewarp, Mode::Legacy)?
+                }
+            }),
+            _ => None,
+        };
+        let signals = time_warped.as_ref().map_or(source.signals(), |w| &w.warped);
+        let (pose, means): (Vec<Euler>, Vec<Euler>) = match (config.mode, &sampled_pose) {
+            // WarpAnimPose: the pose is sampled and converted like the walk; its
+            // first sample is the target; means are summed in f32.
+            (Mode::Legacy, Some(p)) => {
+                (0..walk.bone_count()).map(|b| (p.signals().euler(b, 0), crate::legacy::mean(signals, b))).unzip()
+            }
+            _ => (0..walk.bone_count())
                 .map(|b| {
                     let mean = signals.mean(b);
                     (to_euler(pose.rotation_at(b, 0.0)).nearest_to(mean), mean)
                 })
                 .unzip(),
-            Mode::Legacy => {
-                // WarpAnimPose: the pose is sampled and converted like the walk; its
-                // first sample is the target; means are summed in f32.
-                let p = MorphData::from_clip_with(pose, config.window, Mode::Legacy)?;
-                (0..walk.bone_count()).map(|b| (p.signals().euler(b, 0), crate::legacy::mean(signals, b))).unzip()
-            }
         };
         let mut shifted = if config.mode == Mode::Legacy && config.method == Method::TimeWarpThenShift {
             // init's CSederberg overwrites WarpAnimPose's result with its own,

@@ -191,7 +191,7 @@ fn same_bank(a: &posewarp::Clip, b: &posewarp::Clip, what: &str) -> Option<usize
     let mut ours = Vec::new();
     for (x, y) in ba.iter().zip(&bb) {
         match sederberg::warp_signals(x, &t, y, &t, &WorkParams::default()) {
-            Ok(s) => ours.push(s),
+            Ok((s, _)) => ours.push(s),
             Err(Error::LegacyOutOfBounds { .. }) => {
                 assert!(theirs.is_err(), "{what}: ours reports a read past the result, the original does not");
                 return None;

@@ -447,15 +447,16 @@ pub fn grid(down: &[Point], across: &[Point], params: &WorkParams) -> Result<Gri
 /// `CSederberg`'s loops over bones and channels for one band: each channel
 /// of `a` (down, with its sample times `a_times`) against the same channel of
 /// `b` (across, `b_times`). Returns the result on `a`'s samples with `a`'s
-/// times (`timeReassignment`), or [`Error::LegacyOutOfBounds`] where a
-/// result is shorter than `a` (the original reads past it).
+/// times (`timeReassignment`) and every grid (at `bone * 3 + channel`), or
+/// [`Error::LegacyOutOfBounds`] where a result is shorter than `a` (the
+/// original reads past it).
 pub fn warp_signals(
     a: &crate::euler::Signals,
     a_times: &[f32],
     b: &crate::euler::Signals,
     b_times: &[f32],
     params: &WorkParams,
-) -> Result<crate::euler::Signals> {
+) -> Result<(crate::euler::Signals, Vec<Grid>)> {
     if a.bone_count() != b.bone_count() {
         return Err(Error::BoneCountMismatch { expected: a.bone_count(), found: b.bone_count() });
     }
@@ -464,6 +465,7 @@ pub fn warp_signals(
         return Err(Error::BufferTooSmall { needed: na.max(nb), provided: a_times.len().min(b_times.len()) });
     }
     let mut data = Vec::with_capacity(a.raw().len());
+    let mut grids = Vec::with_capacity(a.bone_count() * 3);
     for bone in 0..a.bone_count() {
         for ch in crate::euler::Channel::ALL {
             let down: Vec<Point> = a_times.iter().copied().zip(a.channel(bone, ch).iter().copied()).collect();
@@ -473,9 +475,10 @@ pub fn warp_signals(
                 return Err(oob("CSederberg m_vPathResult", na as i64 - 1, g.result.len()));
             }
             data.extend(g.result[..na].iter().map(|p| p.1));
+            grids.push(g);
         }
     }
-    Ok(a.with_raw(data))
+    Ok((a.with_raw(data), grids))
 }
 
 #[cfg(test)]

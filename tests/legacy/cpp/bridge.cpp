@@ -211,18 +211,25 @@ void bank_in(CMorphData& m, const BankData& d) {
         }
     }
 }
+
+// CSederberg(a, b, result, 2.0, 6.0) on banks; `result` takes a's shape (its
+// values are overwritten). The arrays live in the run's arena.
+void sederberg(const BankData& a, const BankData& b, CMorphData& result) {
+    if (a.bones != b.bones || a.bands != b.bands) throw std::runtime_error("banks of different shapes");
+    CMorphData ma, mb;
+    bank_in(ma, a);
+    bank_in(mb, b);
+    bank_in(result, a);
+    gridInfo.str("");
+    CSederberg s(ma, mb, result, 2.0f, 6.0f);
+    gridInfo.str("");
+}
 }  // namespace
 
 BankData run_sederberg(const BankData& a, const BankData& b) {
     RunScope scope;
-    if (a.bones != b.bones || a.bands != b.bands) throw std::runtime_error("banks of different shapes");
-    CMorphData ma, mb, result;
-    bank_in(ma, a);
-    bank_in(mb, b);
-    bank_in(result, a);  // the result has a's shape; its values are overwritten
-    gridInfo.str("");
-    CSederberg s(ma, mb, result, 2.0f, 6.0f);
-    gridInfo.str("");
+    CMorphData result;
+    sederberg(a, b, result);
     BankData o{a.bones, a.samples, a.bands, {}, {}};
     for (size_t k = 0; k < a.bands; ++k)
         for (size_t bone = 0; bone < a.bones; ++bone)
@@ -238,15 +245,8 @@ BankData run_sederberg(const BankData& a, const BankData& b) {
 
 SumOutput run_sederberg_summed(const BankData& a, const BankData& b) {
     RunScope scope;
-    if (a.bones != b.bones || a.bands != b.bands) throw std::runtime_error("banks of different shapes");
-    CMorphData ma, mb;
-    bank_in(ma, a);
-    bank_in(mb, b);
     auto w = std::make_unique<CWarping>();
-    bank_in(w->m_Result, a);
-    gridInfo.str("");
-    CSederberg s(ma, mb, w->m_Result, 2.0f, 6.0f);
-    gridInfo.str("");
+    sederberg(a, b, w->m_Result);
     w->eulerSumMorphed();
     SumOutput o;
     o.bones = a.bones;
