@@ -12,7 +12,8 @@ use std::time::{Duration, Instant};
 
 use common::clip35;
 use criterion::{Criterion, black_box, criterion_group, criterion_main};
-use posewarp::timewarp::{WorkParams, warp, warp_signals, warp_signals_with};
+use posewarp::compose::warp_signals_with;
+use posewarp::timewarp::{WorkParams, warp, warp_signals};
 use posewarp::{Mode, MorphData, SampleWindow, Signals, builtin};
 use posewarp_legacy as orig;
 

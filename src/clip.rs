@@ -7,10 +7,7 @@ use glam::{Quat, Vec3};
 
 use crate::error::{Error, Result, finite};
 
-/// Most bones a clip or skeleton may have.
-pub const MAX_BONES: usize = 4096;
-/// Most keys one track may have (about 18 minutes of 60 Hz capture).
-pub const MAX_KEYS_PER_TRACK: usize = 1 << 16;
+pub use crate::limits::{MAX_BONES, MAX_KEYS_PER_TRACK};
 
 /// A rotation at a time.
 #[derive(Debug, Clone, Copy, PartialEq)]

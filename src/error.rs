@@ -2,6 +2,8 @@
 
 use std::fmt;
 
+use crate::limits::MAX_SAMPLE_RATE;
+
 /// Why a clip, skeleton, window, schedule or query was rejected.
 ///
 /// Each variant names the offending bone, key or value so that the message
@@ -50,7 +52,7 @@ pub enum Error {
         /// Bone count of the second input (the pose, or the clip).
         found: usize,
     },
-    /// A sample rate that is not positive, or above [`crate::sample::MAX_SAMPLE_RATE`].
+    /// A sample rate that is not positive, or above [`MAX_SAMPLE_RATE`].
     InvalidSampleRate {
         /// The rejected rate in Hz.
         rate: f32,
@@ -169,7 +171,7 @@ impl fmt::Display for Error {
                 write!(f, "bone counts differ: {expected} against {found}")
             }
             Error::InvalidSampleRate { rate } => {
-                write!(f, "sample rate {rate} Hz is outside (0, {}] Hz", crate::sample::MAX_SAMPLE_RATE)
+                write!(f, "sample rate {rate} Hz is outside (0, {}] Hz", MAX_SAMPLE_RATE)
             }
             Error::InvalidWindow { start, end } => {
                 write!(f, "window [{start}, {end}] s is invalid: it must start at or after 0 and end after it starts")

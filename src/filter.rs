@@ -10,6 +10,7 @@
 
 use crate::error::{Error, Result, finite};
 use crate::euler::{Channel, Signals};
+use crate::mode::Mode;
 
 const A: f32 = 0.375;
 const B: f32 = 0.25;
@@ -38,6 +39,16 @@ pub enum EdgeRule {
     /// rules differ. Where the original would read past the end (windows
     /// shorter than 4d + 1), the last sample is read instead.
     Legacy = 1,
+}
+
+impl EdgeRule {
+    /// The rule `mode` filters with: clamping, or the listing's branches.
+    pub fn of(mode: Mode) -> EdgeRule {
+        match mode {
+            Mode::Clean => EdgeRule::Clamp,
+            Mode::Legacy => EdgeRule::Legacy,
+        }
+    }
 }
 
 /// The low passes and bands of every bone and channel of a set of signals.

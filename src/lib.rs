@@ -9,9 +9,16 @@
 //! Data flows one way, one module per stage:
 //!
 //! ```text
-//! Clip --sample--> SampleBank --euler--> Signals --warp (shift to pose)--> Signals
-//!      --euler--> SampleBank (baked warp) --Schedule--> rotations at t
+//! Clip --sample--> SampleBank --euler--> Signals [--filter--> bands] [--timewarp--> Signals]
+//!      --warp (shift to pose)--> Signals --euler--> SampleBank (baked warp) --Schedule--> rotations at t
 //! ```
+//!
+//! Modules are layered, lowest first, and each imports only layers below it
+//! (checked by `tests/layers.rs`): `limits`, `error`, `mode`; `clip`,
+//! `skeleton`, `mapping`; `sample`, `schedule`, `euler`, `filter`;
+//! `timewarp` (the DP, clean only); `legacy` (the original's arithmetic);
+//! `morph`; `warp` (orchestration); `compose` (jog blends, band warps, the
+//! time warp in either mode); `builtin`, `io`; `ffi`.
 //!
 //! ```
 //! use posewarp::{builtin, warp::{Source, Warp, WarpConfig}};
@@ -31,6 +38,7 @@
 
 pub mod builtin;
 pub mod clip;
+pub mod compose;
 pub mod error;
 pub mod euler;
 pub mod ffi;
@@ -38,10 +46,12 @@ pub mod filter;
 #[cfg(feature = "io")]
 pub mod io;
 pub mod legacy;
+pub mod limits;
 pub mod mapping;
 pub mod mode;
 pub mod morph;
 pub mod sample;
+pub mod schedule;
 pub mod skeleton;
 pub mod timewarp;
 pub mod warp;
@@ -52,5 +62,6 @@ pub use euler::{Channel, Euler, Signals};
 pub use mode::Mode;
 pub use morph::MorphData;
 pub use sample::{SampleBank, SampleWindow};
+pub use schedule::Schedule;
 pub use skeleton::Skeleton;
-pub use warp::{Method, Schedule, Source, Warp, WarpConfig};
+pub use warp::{Method, Source, Warp, WarpConfig};

@@ -1,8 +1,6 @@
 //! Clean or legacy arithmetic: where the original's numbers differ from the
 //! clean implementation, the legacy mode reproduces the original.
 
-use crate::filter::EdgeRule;
-
 /// Which arithmetic a stage uses where the thesis's listing and the clean
 /// implementation differ. Clean is the default.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Hash)]
@@ -22,14 +20,6 @@ impl Mode {
             0 => Some(Mode::Clean),
             1 => Some(Mode::Legacy),
             _ => None,
-        }
-    }
-
-    /// How the filter kernel reads past the ends.
-    pub fn edges(self) -> EdgeRule {
-        match self {
-            Mode::Clean => EdgeRule::Clamp,
-            Mode::Legacy => EdgeRule::Legacy,
         }
     }
 

@@ -6,9 +6,10 @@ use std::sync::OnceLock;
 use glam::Quat;
 
 use crate::clip::{Clip, PositionKey, RotationKey, Track};
-use crate::error::{Error, Result};
+use crate::error::{Error, Result, finite};
 use crate::euler::{Channel, Signals};
-use crate::filter::{FilterBank, MIN_FILTER_SAMPLES, band_count, check_gains};
+use crate::filter::{EdgeRule, FilterBank, MIN_FILTER_SAMPLES, band_count, check_gains};
+use crate::legacy::{self, Conversion};
 use crate::mode::Mode;
 use crate::sample::{SampleBank, SampleWindow};
 
@@ -52,7 +53,7 @@ impl MorphData {
         let bank = SampleBank::sample_with(clip, window, mode)?;
         let signals = match mode {
             Mode::Clean => Signals::from_bank(&bank),
-            Mode::Legacy => crate::legacy::signals(&bank, crate::legacy::Conversion::AnimToEulers),
+            Mode::Legacy => legacy::signals(&bank, Conversion::AnimToEulers),
         };
         Ok(Self::new(bank, signals, mode))
     }
@@ -128,9 +129,9 @@ impl MorphData {
         self.too_short()?;
         let input = match self.mode {
             Mode::Clean => None,
-            Mode::Legacy => Some(crate::legacy::signals(&self.bank, crate::legacy::Conversion::LowPass)),
+            Mode::Legacy => Some(legacy::signals(&self.bank, Conversion::LowPass)),
         };
-        let bank = FilterBank::new(input.as_ref().unwrap_or(&self.signals), self.mode.edges())?;
+        let bank = FilterBank::new(input.as_ref().unwrap_or(&self.signals), EdgeRule::of(self.mode))?;
         let flips = self.mode.legacy_sign_flips();
         let sum_signals = bank.sum(&self.gains)?;
         let sum = sum_signals.to_bank(&self.bank, flips);
@@ -163,7 +164,7 @@ impl MorphData {
     /// Rotation of `bone` at `time` from low pass `k` (`getLowPassRotation`;
     /// 0 is the unfiltered signal), clamped to the window.
     pub fn low_pass_rotation(&self, bone: usize, k: usize, time: f32) -> Result<Quat> {
-        let time = crate::error::finite(time, || "time".into())?;
+        let time = finite(time, || "time".into())?;
         self.check_bone(bone)?;
         let f = self.filtered()?;
         let b = f.low.get(k).ok_or(Error::IndexOutOfRange { what: "band", index: k, len: f.low.len() })?;
@@ -172,7 +173,7 @@ impl MorphData {
 
     /// Rotation of `bone` at `time` from the gained band sum (`getPassBandRotation`).
     pub fn pass_band_rotation(&self, bone: usize, time: f32) -> Result<Quat> {
-        let time = crate::error::finite(time, || "time".into())?;
+        let time = finite(time, || "time".into())?;
         self.check_bone(bone)?;
         let b = &self.filtered()?.sum;
         Ok(b.rotation_located(bone, b.locate(time)))

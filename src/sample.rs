@@ -2,15 +2,11 @@
 
 use glam::{Quat, Vec3};
 
-use crate::clip::Clip;
+use crate::clip::{Clip, quat_lerp};
 use crate::error::{Error, Result, finite};
+use crate::mode::Mode;
 
-/// Highest accepted sample rate, in Hz.
-pub const MAX_SAMPLE_RATE: f32 = 1000.0;
-/// Most samples one window may hold per bone.
-pub const MAX_SAMPLES: usize = 1 << 20;
-/// Most samples a bank may hold over all bones (bones x samples).
-pub const MAX_BANK_SAMPLES: usize = 1 << 24;
+pub use crate::limits::{MAX_BANK_SAMPLES, MAX_SAMPLE_RATE, MAX_SAMPLES};
 
 /// Where and how often to sample. The original's defaults: 15 Hz over 2.0 s .. 6.0 s.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -85,13 +81,13 @@ impl SampleBank {
     /// Samples `clip` over `window`, reading it with looping time so a short
     /// cycle fills a long window (`SampleAnimation`, thesis 6.2).
     pub fn sample(clip: &Clip, window: SampleWindow) -> Result<Self> {
-        Self::sample_with(clip, window, crate::mode::Mode::Clean)
+        Self::sample_with(clip, window, Mode::Clean)
     }
 
     /// As [`SampleBank::sample`]; in legacy mode the times are the original's
     /// (`start + j * (1 / rate)` in f32, looped by `CWarping::setTime`'s
     /// truncating arithmetic, which can land a whole-cycle time at the clip's end).
-    pub fn sample_with(clip: &Clip, window: SampleWindow, mode: crate::mode::Mode) -> Result<Self> {
+    pub fn sample_with(clip: &Clip, window: SampleWindow, mode: Mode) -> Result<Self> {
         let samples = window.validate()?;
         let bones = clip.bone_count();
         check_bank_size(bones, samples)?;
@@ -99,8 +95,8 @@ impl SampleBank {
         let mut positions = Vec::with_capacity(bones * samples);
         let mut has_positions = Vec::with_capacity(bones);
         let times: Vec<f32> = match mode {
-            crate::mode::Mode::Clean => (0..samples).map(|i| clip.loop_time(window.time_of(i))).collect(),
-            crate::mode::Mode::Legacy => {
+            Mode::Clean => (0..samples).map(|i| clip.loop_time(window.time_of(i))).collect(),
+            Mode::Legacy => {
                 let step = 1.0 / window.rate;
                 let len = clip.duration();
                 (0..samples)
@@ -212,7 +208,7 @@ impl SampleBank {
         if lo == hi {
             self.rotations[base + lo]
         } else {
-            crate::clip::quat_lerp(self.rotations[base + lo], self.rotations[base + hi], f)
+            quat_lerp(self.rotations[base + lo], self.rotations[base + hi], f)
         }
     }
 

@@ -3,78 +3,16 @@
 
 use glam::{Quat, Vec3};
 
-use crate::clip::{Clip, check_buffer, quat_lerp};
+use crate::clip::{Bracket, Clip, check_buffer, quat_lerp};
 use crate::error::{Error, Result, finite};
-use crate::euler::{Euler, to_euler};
-use crate::filter::FilterBank;
+use crate::euler::{Euler, Signals, to_euler};
+use crate::filter::{EdgeRule, FilterBank, MIN_FILTER_SAMPLES, band_count};
+use crate::legacy::{self, BlendTable};
 use crate::mode::Mode;
 use crate::morph::MorphData;
 use crate::sample::SampleWindow;
-
-/// When the warp comes in and goes out, in seconds (`getBlendedWarp`'s four times).
-///
-/// Before `walk1`: the walk. `walk1..blend1`: LERP from walk to warp.
-/// `blend1..warp`: the warp. `warp..blend2`: LERP back. From `blend2`: the walk.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Schedule {
-    /// Start of the ramp in.
-    pub walk1: f32,
-    /// End of the ramp in: the warp is at full weight.
-    pub blend1: f32,
-    /// Start of the ramp out.
-    pub warp: f32,
-    /// End of the ramp out: back to the walk.
-    pub blend2: f32,
-}
-
-impl Default for Schedule {
-    /// The original's `getBlendedWarp(2.0, 3.5, 4.5, 6.0)`.
-    fn default() -> Self {
-        Schedule { walk1: 2.0, blend1: 3.5, warp: 4.5, blend2: 6.0 }
-    }
-}
-
-impl Schedule {
-    /// Checks the times are finite, in order (`walk1 <= blend1 <= warp <= blend2`)
-    /// and inside `window`, where the warp is defined.
-    pub fn validate(&self, window: &SampleWindow) -> Result<()> {
-        let t = [self.walk1, self.blend1, self.warp, self.blend2];
-        let names = ["walk1", "blend1", "warp", "blend2"];
-        for (v, n) in t.iter().zip(names) {
-            finite(*v, || format!("schedule time {n}"))?;
-        }
-        for i in 1..4 {
-            if t[i] < t[i - 1] {
-                return Err(Error::InvalidSchedule {
-                    reason: format!("{} ({}) is before {} ({})", names[i], t[i], names[i - 1], t[i - 1]),
-                });
-            }
-        }
-        if self.walk1 < window.start || self.blend2 > window.end {
-            return Err(Error::InvalidSchedule {
-                reason: format!(
-                    "[{}, {}] s is not inside the sampled window [{}, {}] s",
-                    self.walk1, self.blend2, window.start, window.end
-                ),
-            });
-        }
-        Ok(())
-    }
-
-    /// Weight of the warp at `time`: 0 is the walk, 1 the warp.
-    #[inline]
-    pub fn weight(&self, time: f32) -> f32 {
-        if time < self.walk1 || time >= self.blend2 {
-            0.0
-        } else if time < self.blend1 {
-            (time - self.walk1) / (self.blend1 - self.walk1)
-        } else if time < self.warp {
-            1.0
-        } else {
-            1.0 - (time - self.warp) / (self.blend2 - self.warp)
-        }
-    }
-}
+pub use crate::schedule::Schedule;
+use crate::timewarp::{self, WarpedSignals, WorkParams};
 
 /// Everything that shapes a warp.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -94,7 +32,7 @@ pub struct WarpConfig {
     /// time warp against the pose, then the shift.
     pub method: Method,
     /// The time warp's work terms, for [`Method::TimeWarpThenShift`].
-    pub timewarp: crate::timewarp::WorkParams,
+    pub timewarp: WorkParams,
 }
 
 /// How a warp brings the walk to the pose.
@@ -109,7 +47,7 @@ pub enum Method {
     /// (`getMorphedRotation`). A pose is flat, so the warp mostly holds or
     /// skips walk samples; the thesis found slight foot skate. In legacy mode
     /// it is what `init` does with its time-warp lines put back: the
-    /// original's `CSederberg(walk, pose)` ([`crate::timewarp::warp_signals_with`]),
+    /// original's `CSederberg(walk, pose)` ([`legacy::sederberg::warped_signals`]),
     /// whose result is already shifted about the pose, replaces the shift.
     TimeWarpThenShift = 1,
 }
@@ -126,10 +64,10 @@ impl WarpConfig {
             }
         }
         if self.smoothing > 0 {
-            if n < crate::filter::MIN_FILTER_SAMPLES {
-                return Err(Error::TooShort { samples: n, needed: crate::filter::MIN_FILTER_SAMPLES });
+            if n < MIN_FILTER_SAMPLES {
+                return Err(Error::TooShort { samples: n, needed: MIN_FILTER_SAMPLES });
             }
-            let bands = crate::filter::band_count(n);
+            let bands = band_count(n);
             if self.smoothing as usize >= bands {
                 return Err(Error::IndexOutOfRange {
                     what: "smoothing level",
@@ -140,6 +78,55 @@ impl WarpConfig {
         }
         Ok(n)
     }
+}
+
+/// Step 2 of a warp, for [`Method::TimeWarpThenShift`] (thesis 7.3): the walk
+/// time warped against the sampled pose.
+fn time_warp(walk: &MorphData, pose: &MorphData, config: &WarpConfig) -> Result<WarpedSignals> {
+    match config.mode {
+        Mode::Clean => timewarp::warp_signals(pose.signals(), walk.signals(), &config.timewarp),
+        // CSederberg(walk, pose): the walk down the side, the result on its samples
+        Mode::Legacy => legacy::sederberg::warped_signals(walk.signals(), pose.signals(), &config.timewarp),
+    }
+}
+
+/// Step 3 (thesis 7.4, `WarpAnimPose`): each bone's channels moved so their
+/// mean over the window is the pose's value. Returns the pose's Euler triple
+/// per bone and the shifted signals.
+fn shift(
+    signals: &Signals,
+    pose: &Clip,
+    sampled_pose: Option<&MorphData>,
+    config: &WarpConfig,
+) -> (Vec<Euler>, Signals) {
+    let bones = signals.bone_count();
+    let (pose, means): (Vec<Euler>, Vec<Euler>) = match (config.mode, sampled_pose) {
+        // The pose is sampled and converted like the walk; its first sample
+        // is the target; means are summed in f32.
+        (Mode::Legacy, Some(p)) => (0..bones).map(|b| (p.signals().euler(b, 0), legacy::mean(signals, b))).unzip(),
+        _ => (0..bones)
+            .map(|b| {
+                let mean = signals.mean(b);
+                (to_euler(pose.rotation_at(b, 0.0)).nearest_to(mean), mean)
+            })
+            .unzip(),
+    };
+    if config.mode == Mode::Legacy && config.method == Method::TimeWarpThenShift {
+        // init's CSederberg overwrites WarpAnimPose's result with its own,
+        // which has the shift about the pose built in
+        return (pose, signals.clone());
+    }
+    let shifted = signals.map(|b, c, v| v + (pose[b].get(c) - means[b].get(c)));
+    (pose, shifted)
+}
+
+/// Step 4 (`calculateResultLowPass`): the shifted signals low-passed when
+/// `config.smoothing` asks for it.
+fn smooth(shifted: Signals, config: &WarpConfig) -> Result<Signals> {
+    if config.smoothing == 0 {
+        return Ok(shifted);
+    }
+    FilterBank::new(&shifted, EdgeRule::of(config.mode))?.low_pass_signals(config.smoothing as usize)
 }
 
 /// Which motion a query reads.
@@ -163,7 +150,7 @@ struct At {
     time: f32,
     grid: (usize, usize, f32),
     walk_time: f32,
-    walk_keys: Option<crate::clip::Bracket>,
+    walk_keys: Option<Bracket>,
     weight: f32,
 }
 
@@ -175,7 +162,7 @@ pub struct Warp {
     source: MorphData,
     pose: Vec<Euler>,
     result: MorphData,
-    legacy_blend: Option<crate::legacy::BlendTable>,
+    legacy_blend: Option<BlendTable>,
 }
 
 impl Warp {
@@ -198,43 +185,16 @@ impl Warp {
             (Mode::Clean, Method::Shift) => None,
             _ => Some(MorphData::from_clip_with(pose, config.window, config.mode)?),
         };
-        let time_warped = match (config.method, &sampled_pose) {
-            (Method::TimeWarpThenShift, Some(p)) => Some(match config.mode {
-                Mode::Clean => crate::timewarp::warp_signals(p.signals(), source.signals(), &config.timewarp)?,
-                // CSederberg(walk, pose): the walk down the side, the result on its samples
-                Mode::Legacy => {
-                    crate::timewarp::warp_signals_with(source.signals(), p.signals(), &config.timewarp, Mode::Legacy)?
-                }
-            }),
+        let time_warped = match &sampled_pose {
+            Some(p) if config.method == Method::TimeWarpThenShift => Some(time_warp(&source, p, &config)?),
             _ => None,
         };
         let signals = time_warped.as_ref().map_or(source.signals(), |w| &w.warped);
-        let (pose, means): (Vec<Euler>, Vec<Euler>) = match (config.mode, &sampled_pose) {
-            // WarpAnimPose: the pose is sampled and converted like the walk; its
-            // first sample is the target; means are summed in f32.
-            (Mode::Legacy, Some(p)) => {
-                (0..walk.bone_count()).map(|b| (p.signals().euler(b, 0), crate::legacy::mean(signals, b))).unzip()
-            }
-            _ => (0..walk.bone_count())
-                .map(|b| {
-                    let mean = signals.mean(b);
-                    (to_euler(pose.rotation_at(b, 0.0)).nearest_to(mean), mean)
-                })
-                .unzip(),
-        };
-        let mut shifted = if config.mode == Mode::Legacy && config.method == Method::TimeWarpThenShift {
-            // init's CSederberg overwrites WarpAnimPose's result with its own,
-            // which has the shift about the pose built in
-            signals.clone()
-        } else {
-            signals.map(|b, c, v| v + (pose[b].get(c) - means[b].get(c)))
-        };
-        if config.smoothing > 0 {
-            shifted = FilterBank::new(&shifted, config.mode.edges())?.low_pass_signals(config.smoothing as usize)?;
-        }
+        let (pose, shifted) = shift(signals, pose, sampled_pose.as_ref(), &config);
+        let shifted = smooth(shifted, &config)?;
         let result = MorphData::from_signals(shifted, source.bank(), config.mode);
         let legacy_blend = (config.mode == Mode::Legacy)
-            .then(|| crate::legacy::BlendTable::new(walk, source.bank(), result.bank(), &config.schedule));
+            .then(|| BlendTable::new(walk, source.bank(), result.bank(), &config.schedule));
         Ok(Warp { config, walk: walk.clone(), source, pose, result, legacy_blend })
     }
 
@@ -270,7 +230,7 @@ impl Warp {
     }
 
     /// The legacy blend table (`getBlendedWarp`), in legacy mode.
-    pub fn legacy_blend_table(&self) -> Option<&crate::legacy::BlendTable> {
+    pub fn legacy_blend_table(&self) -> Option<&BlendTable> {
         self.legacy_blend.as_ref()
     }
 

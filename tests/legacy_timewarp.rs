@@ -324,7 +324,7 @@ fn the_summed_time_warped_bands_match() {
             MorphData::from_clip_with(&b, w, Mode::Legacy).unwrap(),
         );
         let ones = vec![1.0; ba.len()];
-        let ours = posewarp::timewarp::warp_bands_with(&ma, &mb, &ones, &WorkParams::default(), Mode::Legacy).unwrap();
+        let ours = posewarp::compose::warp_bands_with(&ma, &mb, &ones, &WorkParams::default(), Mode::Legacy).unwrap();
         let n = ours.sample_count();
         for bone in 0..ours.bone_count() {
             for (c, ch) in Channel::ALL.iter().enumerate() {

@@ -183,7 +183,7 @@ fn walk_and_run_make_a_jog_between_them() {
     let (walk, run) = (posewarp::builtin::walk(), posewarp::builtin::run());
     let wa = SampleWindow { start: 2.0, end: 2.0 + 4.0 * 1.1, rate: 15.0 };
     let wb = SampleWindow { start: 2.0, end: 2.0 + 4.0 * 0.7, rate: 15.0 };
-    let jog = posewarp::timewarp::blend(&walk, wa, &run, wb, 0.5, &WorkParams::default()).unwrap();
+    let jog = posewarp::compose::blend(&walk, wa, &run, wb, 0.5, &WorkParams::default()).unwrap();
     let thigh = 13;
     let (pw, sw) = cycle_and_swing(&walk, thigh, 2.0, 4.4);
     let (pr, sr) = cycle_and_swing(&run, thigh, 2.0, 2.8);
@@ -193,10 +193,10 @@ fn walk_and_run_make_a_jog_between_them() {
     assert!(sw.min(sr) < sj && sj < sw.max(sr), "jog swing {sj} between {sw} and {sr}");
     assert!((jog.duration() - 3.6).abs() < 0.1, "duration {}", jog.duration());
     // weights at the ends give the inputs' timing back
-    let only_run = posewarp::timewarp::blend(&walk, wa, &run, wb, 0.0, &WorkParams::default()).unwrap();
+    let only_run = posewarp::compose::blend(&walk, wa, &run, wb, 0.0, &WorkParams::default()).unwrap();
     assert!((only_run.duration() - 2.8).abs() < 0.07);
     assert!(matches!(
-        posewarp::timewarp::blend(&walk, wa, &run, wb, 1.5, &WorkParams::default()),
+        posewarp::compose::blend(&walk, wa, &run, wb, 1.5, &WorkParams::default()),
         Err(posewarp::Error::InvalidWeight { .. })
     ));
 }
@@ -228,15 +228,15 @@ fn the_filtered_case_warps_every_band() {
     let window = posewarp::SampleWindow::default();
     let a = posewarp::MorphData::from_clip(&posewarp::builtin::walk(), window).unwrap();
     // a copy of itself: every band's warp is the identity, so the sum is the signal
-    let same = posewarp::timewarp::warp_bands(&a, &a, &[1.0; 5], &WorkParams::default()).unwrap();
+    let same = posewarp::compose::warp_bands(&a, &a, &[1.0; 5], &WorkParams::default()).unwrap();
     let worst = same.raw().iter().zip(a.signals().raw()).map(|(x, y)| (x - y).abs()).fold(0.0f32, f32::max);
     assert!(worst < 1e-5, "identity warp of the bands differs by {worst}");
     let shifted = posewarp::SampleWindow { start: 2.55, end: 6.55, rate: 15.0 };
     let b = posewarp::MorphData::from_clip(&posewarp::builtin::walk(), shifted).unwrap();
-    let w = posewarp::timewarp::warp_bands(&a, &b, &[1.0; 5], &WorkParams::default()).unwrap();
+    let w = posewarp::compose::warp_bands(&a, &b, &[1.0; 5], &WorkParams::default()).unwrap();
     assert_eq!(w.sample_count(), 61);
     assert!(matches!(
-        posewarp::timewarp::warp_bands(&a, &b, &[1.0; 4], &WorkParams::default()),
+        posewarp::compose::warp_bands(&a, &b, &[1.0; 4], &WorkParams::default()),
         Err(posewarp::Error::GainCount { .. })
     ));
 }

@@ -5,7 +5,9 @@ use std::ffi::c_char;
 use glam::Quat;
 
 use super::*;
+use crate::builtin;
 use crate::clip::{Clip, MAX_BONES, MAX_KEYS_PER_TRACK, PositionKey, RotationKey, Track};
+use crate::morph::equalise;
 
 /// A validated keyframe clip or pose. Opaque; free with [`pw_clip_free`].
 pub struct pw_clip {
@@ -119,7 +121,7 @@ pub extern "C" fn pw_clip_builtin(name: *const c_char, out: *mut *mut pw_clip) -
     guard("pw_clip_builtin", || {
         let out = out_ptr(out, "out")?;
         let name = c_str(name, "name")?;
-        new_clip(crate::builtin::clip(name)?, out);
+        new_clip(builtin::clip(name)?, out);
         Ok(())
     })
 }
@@ -248,7 +250,7 @@ pub extern "C" fn pw_clip_equalise(
         let c = clip_ref(clip, "clip")?;
         let w = window_or_default(window)?;
         let g = slice(gains, count, "gains")?;
-        let eq = crate::morph::equalise(c, w, g, super::mode(mode)?)?;
+        let eq = equalise(c, w, g, super::mode(mode)?)?;
         new_clip(eq, out);
         Ok(())
     })

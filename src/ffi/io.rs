@@ -8,10 +8,11 @@ use super::clip::{clip_ref, pw_clip};
 use super::skeleton::{pw_skeleton, skel_ref, wrap};
 use super::warping::pw_warping;
 use super::*;
+use crate::clip::Clip;
 use crate::io::{bvh, gltf};
 use crate::mapping::BoneMap;
 
-fn write_pair(skeleton: *mut *mut pw_skeleton, clip: *mut *mut pw_clip, s: pw_skeleton, c: crate::clip::Clip) {
+fn write_pair(skeleton: *mut *mut pw_skeleton, clip: *mut *mut pw_clip, s: pw_skeleton, c: Clip) {
     write_out(skeleton, into_handle(s));
     write_out(clip, into_handle(pw_clip { clip: c }));
 }

@@ -30,10 +30,12 @@ use std::panic::{AssertUnwindSafe, catch_unwind};
 use glam::{Quat, Vec3};
 
 use crate::error::Error;
-use crate::euler::Euler;
+use crate::euler::{Channel, Euler};
 use crate::mode::Mode;
 use crate::sample::SampleWindow;
-use crate::warp::{Schedule, WarpConfig};
+use crate::schedule::Schedule;
+use crate::timewarp::WorkParams;
+use crate::warp::{Method, WarpConfig};
 
 pub mod clip;
 #[cfg(feature = "io")]
@@ -264,8 +266,8 @@ pub struct pw_timewarp_params {
     pub cs: f32,
 }
 
-impl From<crate::timewarp::WorkParams> for pw_timewarp_params {
-    fn from(p: crate::timewarp::WorkParams) -> Self {
+impl From<WorkParams> for pw_timewarp_params {
+    fn from(p: WorkParams) -> Self {
         pw_timewarp_params {
             bend_weight: p.bend_weight,
             stretch_weight: p.stretch_weight,
@@ -277,9 +279,9 @@ impl From<crate::timewarp::WorkParams> for pw_timewarp_params {
         }
     }
 }
-impl From<pw_timewarp_params> for crate::timewarp::WorkParams {
+impl From<pw_timewarp_params> for WorkParams {
     fn from(p: pw_timewarp_params) -> Self {
-        crate::timewarp::WorkParams {
+        WorkParams {
             bend_weight: p.bend_weight,
             stretch_weight: p.stretch_weight,
             kb: p.kb,
@@ -294,7 +296,7 @@ impl From<pw_timewarp_params> for crate::timewarp::WorkParams {
 /// The original's time-warp weights.
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_timewarp_params_default() -> pw_timewarp_params {
-    crate::timewarp::WorkParams::default().into()
+    WorkParams::default().into()
 }
 
 /// Clean or legacy arithmetic (pass as `uint32_t`).
@@ -369,8 +371,8 @@ pub(crate) fn config_from(c: pw_warp_config) -> FfiResult<WarpConfig> {
         mode: mode(c.mode)?,
         smoothing: c.smoothing,
         method: match c.method {
-            0 => crate::warp::Method::Shift,
-            1 => crate::warp::Method::TimeWarpThenShift,
+            0 => Method::Shift,
+            1 => Method::TimeWarpThenShift,
             m => return Err(FfiError::Invalid(format!("method {m} is not a pw_method (0 or 1)"))),
         },
         timewarp: c.timewarp.into(),
@@ -565,9 +567,8 @@ pub(crate) fn free_handle<T>(p: *mut T) {
     }
 }
 
-pub(crate) fn channel(c: u32) -> FfiResult<crate::euler::Channel> {
-    crate::euler::Channel::from_index(c as usize)
-        .map_err(|_| FfiError::Invalid(format!("channel {c} is not 0, 1 or 2")))
+pub(crate) fn channel(c: u32) -> FfiResult<Channel> {
+    Channel::from_index(c as usize).map_err(|_| FfiError::Invalid(format!("channel {c} is not 0, 1 or 2")))
 }
 
 /// The library version, `"MAJOR.MINOR.PATCH"`; a static string, never freed.
@@ -672,11 +673,12 @@ mod tests {
 
     #[test]
     fn limits_in_the_header_are_the_core_limits() {
-        assert_eq!(PW_MAX_BONES, crate::clip::MAX_BONES);
-        assert_eq!(PW_MAX_KEYS_PER_TRACK, crate::clip::MAX_KEYS_PER_TRACK);
-        assert_eq!(PW_MAX_SAMPLE_RATE, crate::sample::MAX_SAMPLE_RATE);
-        assert_eq!(PW_MAX_SAMPLES, crate::sample::MAX_SAMPLES);
-        assert_eq!(PW_MAX_BANK_SAMPLES, crate::sample::MAX_BANK_SAMPLES);
+        use crate::limits::*;
+        assert_eq!(PW_MAX_BONES, MAX_BONES);
+        assert_eq!(PW_MAX_KEYS_PER_TRACK, MAX_KEYS_PER_TRACK);
+        assert_eq!(PW_MAX_SAMPLE_RATE, MAX_SAMPLE_RATE);
+        assert_eq!(PW_MAX_SAMPLES, MAX_SAMPLES);
+        assert_eq!(PW_MAX_BANK_SAMPLES, MAX_BANK_SAMPLES);
     }
 
     #[test]

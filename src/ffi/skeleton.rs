@@ -5,6 +5,10 @@ use std::ffi::{CString, c_char};
 use glam::{Quat, Vec3};
 
 use super::*;
+use crate::builtin;
+#[cfg(feature = "io")]
+use crate::io::bvh::EndSite;
+use crate::limits::MAX_BONES;
 use crate::skeleton::{ModelTransform, Skeleton};
 
 /// A bone hierarchy. Opaque; free with [`pw_skeleton_free`].
@@ -13,7 +17,7 @@ pub struct pw_skeleton {
     c_names: Vec<CString>,
     /// BVH End Sites of a loaded skeleton, written back when it is saved.
     #[cfg(feature = "io")]
-    pub(crate) end_sites: Vec<crate::io::bvh::EndSite>,
+    pub(crate) end_sites: Vec<EndSite>,
 }
 
 pub(crate) fn wrap(skeleton: Skeleton) -> pw_skeleton {
@@ -45,7 +49,7 @@ fn check_bone(s: &Skeleton, bone: usize) -> FfiResult<()> {
 pub extern "C" fn pw_skeleton_builtin(out: *mut *mut pw_skeleton) -> pw_status {
     guard("pw_skeleton_builtin", || {
         let out = out_ptr(out, "out")?;
-        write_out(out, into_handle(wrap(crate::builtin::skeleton())));
+        write_out(out, into_handle(wrap(builtin::skeleton())));
         Ok(())
     })
 }
@@ -66,7 +70,7 @@ pub extern "C" fn pw_skeleton_new(
 ) -> pw_status {
     guard("pw_skeleton_new", || {
         let out = out_ptr(out, "out")?;
-        if count > crate::clip::MAX_BONES {
+        if count > MAX_BONES {
             return Err(Error::TooLarge { what: format!("{count} bones") }.into());
         }
         let n = slice(names, count, "names")?;

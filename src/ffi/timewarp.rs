@@ -2,7 +2,8 @@
 
 use super::morph::pw_morph_data;
 use super::*;
-use crate::timewarp::{WarpedSignals, WorkParams, warp_signals_with};
+use crate::compose::{blend, warp_signals_with};
+use crate::timewarp::{WarpedSignals, WorkParams};
 
 /// Every bone and channel of one morph data time warped onto another's
 /// timeline, with the paths. Opaque; free with [`pw_timewarp_free`].
@@ -50,14 +51,14 @@ pub extern "C" fn pw_timewarp_new(
     params_in: *const pw_timewarp_params,
     out: *mut *mut pw_timewarp,
 ) -> pw_status {
-    guard("pw_timewarp_new", || new_timewarp(target, source, params_in, crate::Mode::Clean, out))
+    guard("pw_timewarp_new", || new_timewarp(target, source, params_in, Mode::Clean, out))
 }
 
 fn new_timewarp(
     target: *const pw_morph_data,
     source: *const pw_morph_data,
     params_in: *const pw_timewarp_params,
-    mode: crate::Mode,
+    mode: Mode,
     out: *mut *mut pw_timewarp,
 ) -> FfiResult<()> {
     let out = out_ptr(out, "out")?;
@@ -146,7 +147,7 @@ pub extern "C" fn pw_timewarp_signal(
     guard("pw_timewarp_signal", || {
         let w = tw_ref(timewarp)?;
         let k = slot(w, bone, channel)?;
-        let sig = w.warped.channel(k / 3, crate::euler::Channel::ALL[k % 3]);
+        let sig = w.warped.channel(k / 3, Channel::ALL[k % 3]);
         copy_out(sig, out, count)?;
         Ok(())
     })
@@ -175,7 +176,7 @@ pub extern "C" fn pw_clip_blend_timewarped(
         let (ca, cb) = (super::clip::clip_ref(a, "a")?, super::clip::clip_ref(b, "b")?);
         let wa: SampleWindow = (*handle(a_window, "a_window")?).into();
         let wb: SampleWindow = (*handle(b_window, "b_window")?).into();
-        let clip = crate::timewarp::blend(ca, wa, cb, wb, w, &params(params_in)?)?;
+        let clip = blend(ca, wa, cb, wb, w, &params(params_in)?)?;
         write_out(out, into_handle(super::clip::pw_clip { clip }));
         Ok(())
     })

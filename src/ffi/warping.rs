@@ -3,6 +3,7 @@
 use glam::{Quat, Vec3};
 
 use super::*;
+use crate::error::finite;
 use crate::warp::{Source, Warp};
 
 /// A finished pose warp. Opaque; free with [`pw_warping_free`]. Immutable:
@@ -83,7 +84,7 @@ pub extern "C" fn pw_warping_weight(warping: *const pw_warping, time: f32, out: 
     guard("pw_warping_weight", || {
         let w = warp_ref(warping)?;
         let out = out_ptr(out, "out")?;
-        let t = crate::error::finite(time, || "time".into())?;
+        let t = finite(time, || "time".into())?;
         write_out(out, w.config().schedule.weight(t));
         Ok(())
     })

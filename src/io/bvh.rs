@@ -18,7 +18,9 @@ use glam::{EulerRot, Quat, Vec3};
 
 use crate::clip::{Clip, MAX_BONES, MAX_KEYS_PER_TRACK, PositionKey, RotationKey, Track};
 use crate::error::{Error, Result};
+use crate::sample::SampleWindow;
 use crate::skeleton::Skeleton;
+use crate::warp::{Source, Warp};
 
 /// Most frames a BVH file may hold (the clip's per-track key limit).
 pub const MAX_FRAMES: usize = MAX_KEYS_PER_TRACK;
@@ -107,9 +109,9 @@ impl Motion for Clip {
 /// A warp read from one of its sources, as a [`Motion`].
 pub struct WarpMotion<'a> {
     /// The warp.
-    pub warp: &'a crate::warp::Warp,
+    pub warp: &'a Warp,
     /// Which of its motions.
-    pub source: crate::warp::Source,
+    pub source: Source,
 }
 
 impl Motion for WarpMotion<'_> {
@@ -398,7 +400,7 @@ pub fn write(
     if motion.bone_count() != n {
         return Err(Error::BoneCountMismatch { expected: n, found: motion.bone_count() });
     }
-    let window = crate::sample::SampleWindow { start, end, rate };
+    let window = SampleWindow { start, end, rate };
     let frames =
         if end == start && start.is_finite() && rate.is_finite() && rate > 0.0 { 1 } else { window.validate()? };
     if frames > MAX_FRAMES {

@@ -15,8 +15,11 @@
 // The listing's constants (1.5707963, 4.7123889, 6.2831853) are kept as written.
 #![allow(clippy::excessive_precision)]
 
-use crate::error::{Error, Result};
-use crate::timewarp::WorkParams;
+use super::sample_times;
+use crate::error::{Error, Result, finite};
+use crate::euler::{Channel, Signals};
+use crate::limits::MAX_GRID_NODES;
+use crate::timewarp::{WarpedSignals, WorkParams};
 
 /// A point as the original holds one (`MYPOINT`): x time, y value.
 pub type Point = (f32, f32);
@@ -408,7 +411,7 @@ fn path_result(path: &[(usize, usize)], across: &[Point], down: &[Point]) -> Res
 /// are unused, as in `stretchingWork`.
 ///
 /// Fails for fewer than three points per signal, non-finite input, a grid
-/// over [`crate::timewarp::MAX_GRID_NODES`], and where the original reads
+/// over [`MAX_GRID_NODES`], and where the original reads
 /// past an array ([`Error::LegacyOutOfBounds`]).
 pub fn grid(down: &[Point], across: &[Point], params: &WorkParams) -> Result<Grid> {
     let (n, m) = (across.len(), down.len());
@@ -416,13 +419,13 @@ pub fn grid(down: &[Point], across: &[Point], params: &WorkParams) -> Result<Gri
         return Err(Error::TooShort { samples: n.min(m), needed: 3 });
     }
     match n.checked_mul(m) {
-        Some(x) if x <= crate::timewarp::MAX_GRID_NODES => {}
+        Some(x) if x <= MAX_GRID_NODES => {}
         _ => return Err(Error::TooLarge { what: format!("a {m} x {n} time-warp grid") }),
     }
     params.validate()?;
     for (k, p) in down.iter().chain(across).enumerate() {
-        crate::error::finite(p.0, || format!("point {k} time"))?;
-        crate::error::finite(p.1, || format!("point {k} value"))?;
+        finite(p.0, || format!("point {k} time"))?;
+        finite(p.1, || format!("point {k} value"))?;
     }
     let mut c = Costs {
         across,
@@ -451,12 +454,12 @@ pub fn grid(down: &[Point], across: &[Point], params: &WorkParams) -> Result<Gri
 /// [`Error::LegacyOutOfBounds`] where a result is shorter than `a` (the
 /// original reads past it).
 pub fn warp_signals(
-    a: &crate::euler::Signals,
+    a: &Signals,
     a_times: &[f32],
-    b: &crate::euler::Signals,
+    b: &Signals,
     b_times: &[f32],
     params: &WorkParams,
-) -> Result<(crate::euler::Signals, Vec<Grid>)> {
+) -> Result<(Signals, Vec<Grid>)> {
     if a.bone_count() != b.bone_count() {
         return Err(Error::BoneCountMismatch { expected: a.bone_count(), found: b.bone_count() });
     }
@@ -467,7 +470,7 @@ pub fn warp_signals(
     let mut data = Vec::with_capacity(a.raw().len());
     let mut grids = Vec::with_capacity(a.bone_count() * 3);
     for bone in 0..a.bone_count() {
-        for ch in crate::euler::Channel::ALL {
+        for ch in Channel::ALL {
             let down: Vec<Point> = a_times.iter().copied().zip(a.channel(bone, ch).iter().copied()).collect();
             let across: Vec<Point> = b_times.iter().copied().zip(b.channel(bone, ch).iter().copied()).collect();
             let g = grid(&down, &across, params)?;
@@ -479,6 +482,23 @@ pub fn warp_signals(
         }
     }
     Ok((a.with_raw(data), grids))
+}
+
+/// The original's `CSederberg` over every bone and channel, in the clean
+/// time warp's terms: `target` is its first signal (`a`, down the side, whose
+/// samples and times the result takes) and `source` its second (`b`,
+/// across); diagonal moves take the target's value shifted to oscillate
+/// about the source's first sample (the listing's built-in pose shift), runs
+/// take the source's values. Paths are (target, source) pairs from (0, 0);
+/// costs are the last node's. Fails with [`Error::LegacyOutOfBounds`] where
+/// the original reads past an array.
+pub fn warped_signals(target: &Signals, source: &Signals, params: &WorkParams) -> Result<WarpedSignals> {
+    let ta = sample_times(target.window())?;
+    let tb = sample_times(source.window())?;
+    let (warped, grids) = warp_signals(target, &ta, source, &tb, params)?;
+    let paths = grids.iter().map(|g| g.path.iter().rev().map(|&(x, y)| (y, x)).collect()).collect();
+    let costs = grids.iter().map(|g| *g.costs.last().unwrap_or(&0.0)).collect();
+    Ok(WarpedSignals { warped, paths, costs })
 }
 
 #[cfg(test)]

@@ -1,6 +1,7 @@
 //! The original's arithmetic, where it differs from the clean pipeline
-//! (selected by [`crate::Mode::Legacy`]). Each function names the listing's
-//! function it reproduces; `docs/LEGACY.md` lists what differs and why.
+//! (selected by [`Mode::Legacy`](crate::mode::Mode::Legacy)). Each function
+//! names the listing's function it reproduces; `docs/LEGACY.md` lists what
+//! differs and why.
 
 // The original's own constants (1.570796, 3.14159265) and its index loops are kept as written.
 #![allow(clippy::approx_constant, clippy::needless_range_loop)]
@@ -10,13 +11,14 @@ pub mod sederberg;
 use glam::Quat;
 
 use crate::clip::{Clip, quat_lerp};
-use crate::euler::{Euler, Signals};
-use crate::sample::SampleBank;
-use crate::warp::Schedule;
+use crate::error::Result;
+use crate::euler::{Channel, Euler, Signals};
+use crate::sample::{SampleBank, SampleWindow};
+use crate::schedule::Schedule;
 
 /// The sample times the original stores (`SampleAnimation`): the window's
 /// start plus `j * (1 / rate)` in f32, not looped.
-pub fn sample_times(window: crate::sample::SampleWindow) -> Result<Vec<f32>, crate::Error> {
+pub fn sample_times(window: SampleWindow) -> Result<Vec<f32>> {
     let n = window.validate()?;
     let step = 1.0 / window.rate;
     Ok((0..n).map(|j| window.start + j as f32 * step).collect())
@@ -168,8 +170,7 @@ pub fn mean(s: &Signals, bone: usize) -> Euler {
         }
         sum / v.len() as f32
     };
-    use crate::euler::Channel::*;
-    Euler { pitch: m(Pitch), heading: m(Heading), bank: m(Bank) }
+    Euler { pitch: m(Channel::Pitch), heading: m(Channel::Heading), bank: m(Channel::Bank) }
 }
 
 /// `getBlendedWarp`'s table: the blended rotations baked at the sampling rate

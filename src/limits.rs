@@ -1,0 +1,16 @@
+//! The library's size limits, in one place at the bottom of the stack so that
+//! every stage (and the error messages) can name them without importing the
+//! stage that enforces them. The C header repeats them as `PW_MAX_*`.
+
+/// Most bones a clip or skeleton may have.
+pub const MAX_BONES: usize = 4096;
+/// Most keys one track may have (about 18 minutes of 60 Hz capture).
+pub const MAX_KEYS_PER_TRACK: usize = 1 << 16;
+/// Highest accepted sample rate, in Hz.
+pub const MAX_SAMPLE_RATE: f32 = 1000.0;
+/// Most samples one window may hold per bone.
+pub const MAX_SAMPLES: usize = 1 << 20;
+/// Most samples a bank may hold over all bones (bones x samples).
+pub const MAX_BANK_SAMPLES: usize = 1 << 24;
+/// Largest time-warp grid solved: target samples x source samples.
+pub const MAX_GRID_NODES: usize = 1 << 22;
