@@ -56,8 +56,8 @@ fn crate_paths(text: &str) -> Vec<(usize, String)> {
                 out.push((ln + 1, name));
             }
             // `use crate::{a, b::c}`: each group member is a module too
-            if rest.starts_with('{') {
-                let group: String = rest[1..].chars().take_while(|&c| c != '}').collect();
+            if let Some(group) = rest.strip_prefix('{') {
+                let group: String = group.chars().take_while(|&c| c != '}').collect();
                 for part in group.split(',') {
                     let m: String = part.trim().chars().take_while(|c| c.is_alphanumeric() || *c == '_').collect();
                     if !m.is_empty() {
