@@ -19,6 +19,17 @@ else()
   set(POSEWARP_CARGO_DIR release)
 endif()
 
+# Without the `io` feature (BVH, glTF) the library drops the gltf crate, and
+# the header hides the file-format functions behind POSEWARP_NO_IO.
+option(POSEWARP_IO "Build with BVH and glTF support (cargo feature io)" ON)
+if(POSEWARP_IO)
+  set(POSEWARP_CARGO_FEATURES "")
+  set(POSEWARP_DEFINES "")
+else()
+  set(POSEWARP_CARGO_FEATURES --no-default-features)
+  set(POSEWARP_DEFINES POSEWARP_NO_IO)
+endif()
+
 set(POSEWARP_CARGO_TARGET_DIR "${CMAKE_BINARY_DIR}/cargo" CACHE PATH "cargo's target directory")
 set(POSEWARP_LIB "${POSEWARP_CARGO_TARGET_DIR}/${POSEWARP_CARGO_DIR}/${CMAKE_STATIC_LIBRARY_PREFIX}posewarp${CMAKE_STATIC_LIBRARY_SUFFIX}")
 file(GLOB_RECURSE POSEWARP_RUST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.rs")
@@ -26,7 +37,7 @@ file(GLOB_RECURSE POSEWARP_RUST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURC
 add_custom_command(
   OUTPUT "${POSEWARP_LIB}"
   COMMAND ${CMAKE_COMMAND} -E env CARGO_TARGET_DIR=${POSEWARP_CARGO_TARGET_DIR}
-          ${CARGO} build --lib --profile ${POSEWARP_CARGO_PROFILE} --manifest-path ${CMAKE_CURRENT_SOURCE_DIR}/Cargo.toml
+          ${CARGO} build --lib ${POSEWARP_CARGO_FEATURES} --profile ${POSEWARP_CARGO_PROFILE} --manifest-path ${CMAKE_CURRENT_SOURCE_DIR}/Cargo.toml
   DEPENDS ${POSEWARP_RUST_SOURCES} "${CMAKE_CURRENT_SOURCE_DIR}/Cargo.toml" "${CMAKE_CURRENT_SOURCE_DIR}/Cargo.lock"
   WORKING_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}"
   COMMENT "cargo build posewarp (${POSEWARP_CARGO_PROFILE})"
@@ -42,7 +53,8 @@ add_library(posewarp::posewarp ALIAS posewarp)
 set_target_properties(posewarp PROPERTIES
   IMPORTED_LOCATION "${POSEWARP_LIB}"
   INTERFACE_INCLUDE_DIRECTORIES "${CMAKE_CURRENT_SOURCE_DIR}/include"
-  INTERFACE_LINK_LIBRARIES "${POSEWARP_NATIVE_LIBS}")
+  INTERFACE_LINK_LIBRARIES "${POSEWARP_NATIVE_LIBS}"
+  INTERFACE_COMPILE_DEFINITIONS "${POSEWARP_DEFINES}")
 if(CMAKE_SYSTEM_NAME STREQUAL "Linux")
   set_property(TARGET posewarp APPEND PROPERTY INTERFACE_LINK_OPTIONS "LINKER:--gc-sections")
 endif()
@@ -59,6 +71,11 @@ write_basic_package_version_file("${CMAKE_BINARY_DIR}/posewarpConfigVersion.cmak
   VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
 install(FILES "${CMAKE_BINARY_DIR}/posewarpConfig.cmake" "${CMAKE_BINARY_DIR}/posewarpConfigVersion.cmake"
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/posewarp)
+if(POSEWARP_IO)
+  set(POSEWARP_PC_CFLAGS "")
+else()
+  set(POSEWARP_PC_CFLAGS " -DPOSEWARP_NO_IO")
+endif()
 configure_file(cmake/posewarp.pc.in "${CMAKE_BINARY_DIR}/posewarp.pc" @ONLY)
 install(FILES "${CMAKE_BINARY_DIR}/posewarp.pc" DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 

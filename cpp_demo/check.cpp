@@ -44,7 +44,7 @@ static bool library_joints(const demo::Scene& s, int view, float t, std::vector<
     switch (view) {
         case demo::WALK: st = pw_clip_rotations(s.walk.get(), t, rot.data(), rot.size()); break;
         case demo::SAMPLED: st = pw_warping_rotations(s.warp.get(), PW_SOURCE_SAMPLED, t, rot.data(), rot.size()); break;
-        case demo::PASS_BAND: st = pw_warping_rotations(s.warp.get(), PW_SOURCE_PASS_BAND, t, rot.data(), rot.size()); break;
+        case demo::PASS_BAND: st = pw_warping_rotations(s.warp_gained.get(), PW_SOURCE_PASS_BAND, t, rot.data(), rot.size()); break;
         case demo::POSE: st = pw_clip_rotations(s.pose.get(), 0.0f, rot.data(), rot.size()); break;
         case demo::BLENDED: st = pw_warping_rotations(s.warp.get(), PW_SOURCE_BLENDED, t, rot.data(), rot.size()); break;
         default: return s.joints(view, t, out).ok();

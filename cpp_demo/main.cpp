@@ -121,7 +121,7 @@ struct App {
     Renderer gl;
     int view = 7, pose_index = 1;
     float t = 1.5f, orbit = 0.6f;
-    bool paused = false, gains_on = true;
+    bool paused = false;
     size_t panel_bone = 13;
     int panel_channel = 0;
     std::vector<pw_vec3> joints;
@@ -157,9 +157,9 @@ struct App {
         gl.draw(lines, GL_LINES, vp);
         lines.clear();
         for (size_t b = 0; b < joints.size(); ++b) {  // bones between joints
-            int p = scene.skeleton.parent(b);
+            int p = scene.skeleton.parent(b).value();
             if (p < 0) continue;
-            bool left = scene.skeleton.name(b).find("_l") != std::string::npos;
+            bool left = scene.skeleton.name(b).value().find("_l") != std::string::npos;
             float r = left ? 0.85f : 0.15f, g = 0.25f, bl = left ? 0.2f : 0.75f;
             lines.push_back({joints[p].x, joints[p].y, joints[p].z, r, g, bl});
             lines.push_back({joints[b].x, joints[b].y, joints[b].z, r, g, bl});
@@ -202,7 +202,9 @@ struct App {
             const float pv = ch == PW_CHANNEL_PITCH ? pe.pitch : ch == PW_CHANNEL_HEADING ? pe.heading : pe.bank;
             lo = std::min(lo, pv) - 0.05f;
             hi = std::max(hi, pv) + 0.05f;
-            auto X = [&](float tt) { return x0 + (tt - 1.5f) / 5.0f * pw; };
+            // the time axis: the window the library sampled, half a second either side
+            const float t0 = times.front() - 0.5f, t1 = times.back() + 0.5f;
+            auto X = [&](float tt) { return x0 + (tt - t0) / (t1 - t0) * pw; };
             auto Y = [&](float a) { return y0 + (a - lo) / (hi - lo) * ph; };
             auto strip = [&](const std::vector<float>& s, float r, float g, float b) {
                 for (size_t k = 1; k < s.size(); ++k) {
@@ -214,19 +216,19 @@ struct App {
             strip(warped, 0.9f, 0.4f, 0.1f);
             std::vector<float> blend(walk.size());
             for (size_t k = 0; k < walk.size(); ++k) {
-                float wt = scene.warp.weight(times[k]);
+                float wt = scene.warp.weight(times[k]).value();
                 blend[k] = walk[k] + wt * (warped[k] - walk[k]);  // weight-blended, for the plot
             }
             strip(blend, 0.1f, 0.6f, 0.2f);
-            v.push_back({X(1.5f), Y(pv), 0, 0.6f, 0.1f, 0.6f});
-            v.push_back({X(6.5f), Y(pv), 0, 0.6f, 0.1f, 0.6f});
+            v.push_back({X(t0), Y(pv), 0, 0.6f, 0.1f, 0.6f});
+            v.push_back({X(t1), Y(pv), 0, 0.6f, 0.1f, 0.6f});
             v.push_back({X(t), y0, 0, 0, 0, 0});
             v.push_back({X(t), y0 + ph, 0, 0, 0, 0});
         }
         gl.draw(v, GL_LINES, ortho);
         std::vector<Vertex> txt;
         static const char* chn[] = {"pitch", "heading", "bank"};
-        std::string label = scene.skeleton.name(bone) + " " + chn[panel_channel] + ": walk  warp  blend  pose";
+        std::string label = scene.skeleton.name(bone).value() + " " + chn[panel_channel] + ": walk  warp  blend  pose";
         font::text(txt, label.c_str(), x0, y0 + ph + 4, 1.0f, 0.2f, 0.2f, 0.2f);
         gl.draw(txt, GL_TRIANGLES, ortho);
     }
@@ -237,7 +239,7 @@ struct App {
                             : view == demo::JOG    ? " | jog weight " + std::to_string(scene.jog_weight).substr(0, 4)
                                                    : "";
         std::snprintf(line, sizeof line, "%d %s | pose %s | t %.2f s | warp weight %.2f%s", view, demo::view_name(view),
-                      scene.pose_name.c_str(), t, scene.warp.weight(t), extra.c_str());
+                      scene.pose_name.c_str(), t, scene.warp.weight(t).value(), extra.c_str());
         std::vector<Vertex> txt;
         font::text(txt, line, 8, float(h) - 18, 1.5f, 0.1f, 0.1f, 0.1f);
         gl.draw(txt, GL_TRIANGLES, glm::ortho(0.0f, float(w), 0.0f, float(h)));
@@ -264,15 +266,13 @@ void on_key(GLFWwindow* win, int key, int, int action, int) {
     }
     if (key == GLFW_KEY_B) a.scene.band = (a.scene.band + 1) % 5;
     if (key == GLFW_KEY_G) {
-        a.gains_on = !a.gains_on;
-        std::vector<float> g = a.gains_on ? a.scene.gains : std::vector<float>(5, 1.0f);
-        a.scene.warp.set_band_gains(g);
+        a.scene.gains_on = !a.scene.gains_on;
     }
     if (key == GLFW_KEY_LEFT_BRACKET || key == GLFW_KEY_RIGHT_BRACKET) {
         a.scene.jog_weight = std::clamp(a.scene.jog_weight + (key == GLFW_KEY_LEFT_BRACKET ? -0.1f : 0.1f), 0.0f, 1.0f);
         a.error = a.scene.rebuild_jog();
     }
-    if (key == GLFW_KEY_N) a.panel_bone = (a.panel_bone + 1) % a.scene.skeleton.bone_count();
+    if (key == GLFW_KEY_N) a.panel_bone = (a.panel_bone + 1) % a.scene.skeleton.bone_count().value();
     if (key == GLFW_KEY_C) a.panel_channel = (a.panel_channel + 1) % 3;
     if (key == GLFW_KEY_SPACE) a.paused = !a.paused;
     if (key == GLFW_KEY_RIGHT) a.t += 0.05f;

@@ -16,7 +16,7 @@ enum View {
     PASS_BAND = 3,     // the band-summed walk, gains adjustable
     LOW_PASS = 4,      // one low-pass strand (band selectable)
     POSE = 5,          // the pose
-    TIME_WARPED = 6,   // the walk time warped against the pose (7.3) between 2 and 6 s
+    TIME_WARPED = 6,   // the walk time warped against the pose (7.3) inside the window
     BLENDED = 7,       // walk -> warp -> walk (7.4, the realtime method)
     JOG = 8,           // walk + run, time warped and blended 50/50
 };
@@ -32,7 +32,9 @@ struct Scene {
     posewarp::Clip walk, run, pose, jog;
     posewarp::Skeleton skeleton;
     posewarp::Warping warp, warp73;
-    std::vector<float> gains{1.0f, 1.0f, 1.5f, 1.0f, 1.0f};
+    posewarp::Warping warp_gained;  // warp whose pass band reads `gains`
+    std::vector<float> gains;       // one per band of the warp's window: band 2 lifted
+    bool gains_on = true;
     int band = 3;
     float jog_weight = 0.5f;
     std::string pose_name;
@@ -57,7 +59,13 @@ struct Scene {
         auto w73 = posewarp::Warping::create(walk, pose, &cfg);
         if (!w73) return w73.status().message;
         warp73 = std::move(w73.value());
-        if (auto st = warp.set_band_gains(gains); !st) return st.message;
+        auto bands = warp.band_count();
+        if (!bands) return bands.status().message;
+        gains.assign(bands.value(), 1.0f);
+        if (gains.size() > 2) gains[2] = 1.5f;
+        auto wg = warp.with_band_gains(gains);
+        if (!wg) return wg.status().message;
+        warp_gained = std::move(wg.value());
         return rebuild_jog();
     }
 
@@ -74,27 +82,39 @@ struct Scene {
     /// Local rotations and the root position of `view` at `t`.
     posewarp::Status motion(int view, float t, std::vector<pw_quat>& rot, pw_vec3& root) const {
         using posewarp::Status;
-        size_t n = skeleton.bone_count();
+        auto bones = skeleton.bone_count();
+        if (!bones) return bones.status();
+        size_t n = bones.value();
         rot.assign(n, pw_quat{0, 0, 0, 1});
         Status s;
         switch (view) {
             case WALK: s = walk.rotations(t, rot); break;
             case SAMPLED: s = warp.rotations(PW_SOURCE_SAMPLED, t, rot); break;
-            case PASS_BAND: s = warp.rotations(PW_SOURCE_PASS_BAND, t, rot); break;
+            case PASS_BAND: s = (gains_on ? warp_gained : warp).rotations(PW_SOURCE_PASS_BAND, t, rot); break;
             case LOW_PASS:
-                for (size_t b = 0; b < n && s.ok(); ++b) s = warp.low_pass_rotation(b, band, t, rot[b]);
+                for (size_t b = 0; b < n && s.ok(); ++b) {
+                    auto q = warp.low_pass_rotation(b, band, t);
+                    s = q.status();
+                    if (q) rot[b] = q.value();
+                }
                 break;
             case POSE: s = pose.rotations(0.0f, rot); break;
-            case TIME_WARPED:
-                s = (t >= 2.0f && t <= 6.0f) ? warp73.rotations(PW_SOURCE_WARPED, t, rot) : walk.rotations(t, rot);
+            case TIME_WARPED: {
+                auto c = warp73.config();
+                if (!c) return c.status();
+                bool inside = t >= c.value().window.start && t <= c.value().window.end;
+                s = inside ? warp73.rotations(PW_SOURCE_WARPED, t, rot) : walk.rotations(t, rot);
                 break;
+            }
             case BLENDED: s = warp.rotations(PW_SOURCE_BLENDED, t, rot); break;
             case JOG: s = jog.rotations(t, rot); break;
             default: return Status{PW_INVALID_ARGUMENT, "unknown view"};
         }
         if (!s) return s;
         const posewarp::Clip& rootClip = view == JOG ? jog : view == POSE ? pose : walk;
-        return rootClip.position(0, t, root);
+        auto p = rootClip.position(0, t);
+        if (p) root = p.value();
+        return p.status();
     }
 
     /// Joint positions in model space of `view` at `t`.

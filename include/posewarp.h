@@ -16,6 +16,12 @@
 #include <stdbool.h>
 #include <stddef.h>
 #include <stdint.h>
+/* Builds without the `io` feature (BVH and glTF) define POSEWARP_NO_IO
+ * (the CMake target and posewarp.pc do it for you); then the file-format
+ * functions are not declared. */
+#if !defined(POSEWARP_NO_IO) && !defined(POSEWARP_FEATURE_IO)
+#define POSEWARP_FEATURE_IO 1
+#endif
 
 /**
  * Major version of the library; kept equal to `Cargo.toml` by a test.
@@ -243,7 +249,7 @@ typedef uint32_t pw_channel;
 #endif // __cplusplus
 
 /**
- * Which bank of a warping to copy out with [`pw_warping_morph_data`].
+ * Which bank of a warping to copy out with [`pw_warping_morph_data`](warping::pw_warping_morph_data).
  */
 enum pw_morph_role
 #if defined(__cplusplus) || __STDC_VERSION__ >= 202311L
@@ -381,6 +387,46 @@ typedef struct pw_timewarp_params {
 } pw_timewarp_params;
 
 /**
+ * A rotation quaternion, `w` last (glam's and most engines' order).
+ */
+typedef struct pw_quat {
+  /**
+   * i component.
+   */
+  float x;
+  /**
+   * j component.
+   */
+  float y;
+  /**
+   * k component.
+   */
+  float z;
+  /**
+   * Real component.
+   */
+  float w;
+} pw_quat;
+
+/**
+ * Heading, pitch and bank in radians (the original's `EULER`: x pitch, y heading, z bank).
+ */
+typedef struct pw_euler {
+  /**
+   * Rotation about x.
+   */
+  float pitch;
+  /**
+   * Rotation about y.
+   */
+  float heading;
+  /**
+   * Rotation about z.
+   */
+  float bank;
+} pw_euler;
+
+/**
  * Where and how often a clip is sampled.
  */
 typedef struct pw_sample_window {
@@ -451,28 +497,6 @@ typedef struct pw_warp_config {
    */
   struct pw_timewarp_params timewarp;
 } pw_warp_config;
-
-/**
- * A rotation quaternion, `w` last (glam's and most engines' order).
- */
-typedef struct pw_quat {
-  /**
-   * i component.
-   */
-  float x;
-  /**
-   * j component.
-   */
-  float y;
-  /**
-   * k component.
-   */
-  float z;
-  /**
-   * Real component.
-   */
-  float w;
-} pw_quat;
 
 /**
  * A rotation key: local rotation of a bone at a time.
@@ -556,24 +580,6 @@ typedef struct pw_index_pair {
   size_t source;
 } pw_index_pair;
 
-/**
- * Heading, pitch and bank in radians (the original's `EULER`: x pitch, y heading, z bank).
- */
-typedef struct pw_euler {
-  /**
-   * Rotation about x.
-   */
-  float pitch;
-  /**
-   * Rotation about y.
-   */
-  float heading;
-  /**
-   * Rotation about z.
-   */
-  float bank;
-} pw_euler;
-
 
 
 #ifdef __cplusplus
@@ -600,9 +606,31 @@ const char *pw_status_name(uint32_t status);
  * truncated to `len - 1` bytes) and returns the message's full length in
  * bytes, not counting the NUL. `buf` may be NULL when `len` is 0, to ask the
  * length. The message is set by a failing call and kept until the next one
- * fails; successful calls leave it alone. Empty before any failure.
+ * fails: successful calls leave it alone, so read it right after the status
+ * says a call failed (a `PW_OK` does not clear it). Empty before any failure.
  */
 size_t pw_last_error(char *buf, size_t len);
+
+/**
+ * The library's Euler angles of rotation `q` (need not be unit length):
+ * `q = Ry(heading) * Rx(pitch) * Rz(bank)` (the listing's order: heading
+ * about y, then pitch about x, then bank about z, each in the frame the last
+ * left), heading and bank in [-pi, pi], pitch in [-pi/2, pi/2]. In gimbal lock
+ * (|sin pitch| within 1e-12 of 1) heading and bank turn about one axis: bank is
+ * 0 and heading takes the whole turn. This is the conversion the warp's
+ * signals use (before they are made continuous sample to sample).
+ *
+ * Errors: `PW_NULL_POINTER`, `PW_NON_FINITE`, `PW_ZERO_QUATERNION`.
+ */
+pw_status pw_euler_from_quat(struct pw_quat q, struct pw_euler *out);
+
+/**
+ * The unit quaternion `Ry(heading) * Rx(pitch) * Rz(bank)` of `e` (the
+ * listing's `convertToQuaternion`; see [`pw_euler_from_quat`]).
+ *
+ * Errors: `PW_NULL_POINTER`, `PW_NON_FINITE`.
+ */
+pw_status pw_quat_from_euler(struct pw_euler e, struct pw_quat *out);
 
 /**
  * The original's configuration: 15 Hz over 2.0 .. 6.0 s, schedule (2.0, 3.5, 4.5, 6.0).
@@ -700,6 +728,14 @@ pw_status pw_clip_rotations(const struct pw_clip *clip,
 pw_status pw_clip_key_count(const struct pw_clip *clip, size_t bone, size_t *out);
 
 /**
+ * Time in seconds of rotation key `key` of `bone`. For a clip loaded from
+ * BVH, key k is frame k, so key 1's time is the file's `Frame Time`.
+ *
+ * Errors: `PW_NULL_POINTER`, `PW_INDEX_OUT_OF_RANGE` (bone or key).
+ */
+pw_status pw_clip_key_time(const struct pw_clip *clip, size_t bone, size_t key, float *out);
+
+/**
  * The motion equaliser on any clip: samples `clip` over `window` (NULL:
  * the default window), filters it into bands, scales band k by `gains[k]`
  * (`count` must be the band count), and bakes the sum into a new clip timed
@@ -714,100 +750,6 @@ pw_status pw_clip_equalise(const struct pw_clip *clip,
                            size_t count,
                            uint32_t mode,
                            struct pw_clip **out);
-
-/**
- * Loads a BVH file: its joints as a new skeleton (End Sites kept for saving)
- * and its motion as a new clip (one key per frame). Free both.
- *
- * Errors: `PW_NULL_POINTER`, `PW_INVALID_ARGUMENT` (path not UTF-8),
- * `PW_IO_ERROR`, `PW_PARSE_ERROR` (the message names the file and line).
- */
-pw_status pw_bvh_load_file(const char *path, struct pw_skeleton **skeleton, struct pw_clip **clip);
-
-/**
- * Loads BVH text from `len` bytes at `data`; `name` (may be NULL) names it in messages.
- *
- * Errors: `PW_NULL_POINTER`, `PW_INVALID_ARGUMENT`, `PW_PARSE_ERROR`.
- */
-pw_status pw_bvh_load_memory(const uint8_t *data,
-                             size_t len,
-                             const char *name,
-                             struct pw_skeleton **skeleton,
-                             struct pw_clip **clip);
-
-/**
- * Saves `clip` on `skeleton` as BVH, baked at `rate` Hz from 0 to the clip's
- * duration. A skeleton loaded from BVH keeps its End Sites.
- *
- * Errors: `PW_NULL_POINTER`, `PW_INVALID_ARGUMENT`, `PW_BONE_COUNT_MISMATCH`,
- * `PW_INVALID_SAMPLE_RATE`, `PW_NON_FINITE`, `PW_TOO_LARGE`, `PW_IO_ERROR`.
- */
-pw_status pw_bvh_save_clip(const char *path,
-                           const struct pw_skeleton *skeleton,
-                           const struct pw_clip *clip,
-                           float rate);
-
-/**
- * Saves a warp read from `source` (a `pw_source`) as BVH, baked at `rate` Hz
- * from `start` to `end` seconds, so it opens in Blender or any BVH viewer.
- *
- * Errors: as [`pw_bvh_save_clip`], and `PW_INVALID_WINDOW` for `end <= start`.
- */
-pw_status pw_bvh_save_warping(const char *path,
-                              const struct pw_skeleton *skeleton,
-                              const struct pw_warping *warping,
-                              uint32_t source,
-                              float start,
-                              float end,
-                              float rate);
-
-/**
- * Loads skin 0 of a `.gltf` (external or embedded buffers) or `.glb` file as
- * a skeleton, and one animation as a clip: by `animation` name, or when
- * `animation` is NULL by `index`. LINEAR keys are kept; STEP and CUBICSPLINE
- * are resampled to LINEAR keys (see the Rust docs of `posewarp::io::gltf`).
- *
- * Errors: `PW_NULL_POINTER`, `PW_INVALID_ARGUMENT`, `PW_IO_ERROR`, `PW_PARSE_ERROR`,
- * `PW_UNKNOWN_NAME`, `PW_INDEX_OUT_OF_RANGE` (animation index).
- */
-pw_status pw_gltf_load_file(const char *path,
-                            const char *animation,
-                            size_t index,
-                            struct pw_skeleton **skeleton,
-                            struct pw_clip **clip);
-
-/**
- * Loads glTF from `len` bytes at `data` (a `.glb`, or a `.gltf` whose
- * buffers are embedded); `name` (may be NULL) names it in messages.
- *
- * Errors: as [`pw_gltf_load_file`]; an external buffer is `PW_PARSE_ERROR`.
- */
-pw_status pw_gltf_load_memory(const uint8_t *data,
-                              size_t len,
-                              const char *name,
-                              const char *animation,
-                              size_t index,
-                              struct pw_skeleton **skeleton,
-                              struct pw_clip **clip);
-
-/**
- * Number of animations in a glTF file. Errors: `PW_NULL_POINTER`,
- * `PW_INVALID_ARGUMENT`, `PW_IO_ERROR`, `PW_PARSE_ERROR`.
- */
-pw_status pw_gltf_animation_count(const char *path, size_t *out);
-
-/**
- * The name of animation `index` of a glTF file (empty when unnamed), copied
- * NUL-terminated into `buf` (truncated to `len - 1` bytes; `buf` may be NULL
- * when `len` is 0); `needed` gets the name's full length in bytes.
- *
- * Errors: as [`pw_gltf_animation_count`], and `PW_INDEX_OUT_OF_RANGE`.
- */
-pw_status pw_gltf_animation_name(const char *path,
-                                 size_t index,
-                                 char *buf,
-                                 size_t len,
-                                 size_t *needed);
 
 /**
  * A pose made from `clip` at `time` (clamped to its keys): every bone's
@@ -836,6 +778,116 @@ pw_status pw_clip_remap(const struct pw_clip *clip,
                         const struct pw_skeleton *from,
                         const struct pw_skeleton *to,
                         struct pw_clip **out);
+
+#if defined(POSEWARP_FEATURE_IO)
+/**
+ * Loads a BVH file: its joints as a new skeleton (End Sites kept for saving)
+ * and its motion as a new clip (one key per frame). Free both.
+ *
+ * Errors: `PW_NULL_POINTER`, `PW_INVALID_ARGUMENT` (path not UTF-8),
+ * `PW_IO_ERROR`, `PW_PARSE_ERROR` (the message names the file and line).
+ */
+pw_status pw_bvh_load_file(const char *path, struct pw_skeleton **skeleton, struct pw_clip **clip);
+#endif
+
+#if defined(POSEWARP_FEATURE_IO)
+/**
+ * Loads BVH text from `len` bytes at `data`; `name` (may be NULL) names it in messages.
+ *
+ * Errors: `PW_NULL_POINTER`, `PW_INVALID_ARGUMENT`, `PW_PARSE_ERROR`.
+ */
+pw_status pw_bvh_load_memory(const uint8_t *data,
+                             size_t len,
+                             const char *name,
+                             struct pw_skeleton **skeleton,
+                             struct pw_clip **clip);
+#endif
+
+#if defined(POSEWARP_FEATURE_IO)
+/**
+ * Saves `clip` on `skeleton` as BVH, baked at `rate` Hz from 0 to the clip's
+ * duration. A skeleton loaded from BVH keeps its End Sites.
+ *
+ * Errors: `PW_NULL_POINTER`, `PW_INVALID_ARGUMENT`, `PW_BONE_COUNT_MISMATCH`,
+ * `PW_INVALID_SAMPLE_RATE`, `PW_NON_FINITE`, `PW_TOO_LARGE`, `PW_IO_ERROR`.
+ */
+pw_status pw_bvh_save_clip(const char *path,
+                           const struct pw_skeleton *skeleton,
+                           const struct pw_clip *clip,
+                           float rate);
+#endif
+
+#if defined(POSEWARP_FEATURE_IO)
+/**
+ * Saves a warp read from `source` (a `pw_source`) as BVH, baked at `rate` Hz
+ * from `start` to `end` seconds, so it opens in Blender or any BVH viewer.
+ *
+ * Errors: as [`pw_bvh_save_clip`], and `PW_INVALID_WINDOW` for `end <= start`.
+ */
+pw_status pw_bvh_save_warping(const char *path,
+                              const struct pw_skeleton *skeleton,
+                              const struct pw_warping *warping,
+                              uint32_t source,
+                              float start,
+                              float end,
+                              float rate);
+#endif
+
+#if defined(POSEWARP_FEATURE_IO)
+/**
+ * Loads skin 0 of a `.gltf` (external or embedded buffers) or `.glb` file as
+ * a skeleton, and one animation as a clip: by `animation` name, or when
+ * `animation` is NULL by `index`. LINEAR keys are kept; STEP and CUBICSPLINE
+ * are resampled to LINEAR keys (see the Rust docs of `posewarp::io::gltf`).
+ *
+ * Errors: `PW_NULL_POINTER`, `PW_INVALID_ARGUMENT`, `PW_IO_ERROR`, `PW_PARSE_ERROR`,
+ * `PW_UNKNOWN_NAME`, `PW_INDEX_OUT_OF_RANGE` (animation index).
+ */
+pw_status pw_gltf_load_file(const char *path,
+                            const char *animation,
+                            size_t index,
+                            struct pw_skeleton **skeleton,
+                            struct pw_clip **clip);
+#endif
+
+#if defined(POSEWARP_FEATURE_IO)
+/**
+ * Loads glTF from `len` bytes at `data` (a `.glb`, or a `.gltf` whose
+ * buffers are embedded); `name` (may be NULL) names it in messages.
+ *
+ * Errors: as [`pw_gltf_load_file`]; an external buffer is `PW_PARSE_ERROR`.
+ */
+pw_status pw_gltf_load_memory(const uint8_t *data,
+                              size_t len,
+                              const char *name,
+                              const char *animation,
+                              size_t index,
+                              struct pw_skeleton **skeleton,
+                              struct pw_clip **clip);
+#endif
+
+#if defined(POSEWARP_FEATURE_IO)
+/**
+ * Number of animations in a glTF file. Errors: `PW_NULL_POINTER`,
+ * `PW_INVALID_ARGUMENT`, `PW_IO_ERROR`, `PW_PARSE_ERROR`.
+ */
+pw_status pw_gltf_animation_count(const char *path, size_t *out);
+#endif
+
+#if defined(POSEWARP_FEATURE_IO)
+/**
+ * The name of animation `index` of a glTF file (empty when unnamed), copied
+ * NUL-terminated into `buf` (truncated to `len - 1` bytes; `buf` may be NULL
+ * when `len` is 0); `needed` gets the name's full length in bytes.
+ *
+ * Errors: as [`pw_gltf_animation_count`], and `PW_INDEX_OUT_OF_RANGE`.
+ */
+pw_status pw_gltf_animation_name(const char *path,
+                                 size_t index,
+                                 char *buf,
+                                 size_t len,
+                                 size_t *needed);
+#endif
 
 /**
  * Samples `clip` over `window` (NULL: 15 Hz over 2.0 .. 6.0 s) and converts
@@ -908,15 +960,17 @@ pw_status pw_morph_data_rotation(const struct pw_morph_data *data,
 pw_status pw_morph_data_band_count(const struct pw_morph_data *data, size_t *out);
 
 /**
- * Sets the band gains: `count` must be the band count; band 0 holds the
- * highest frequencies, the last band the lowest low pass. Not to be called
- * while other threads read this handle.
+ * A new morph data equal to `data` with other band gains: `count` must be
+ * the band count; band 0 holds the highest frequencies, the last band the
+ * lowest low pass. `data` is not changed (handles are immutable, so other
+ * threads may go on reading it); free the new one with `pw_morph_data_free`.
  *
  * Errors: `PW_NULL_POINTER`, `PW_WINDOW_TOO_SHORT`, `PW_GAIN_COUNT_MISMATCH`, `PW_NON_FINITE`.
  */
-pw_status pw_morph_data_set_band_gains(struct pw_morph_data *data,
-                                       const float *gains,
-                                       size_t count);
+pw_status pw_morph_data_with_band_gains(const struct pw_morph_data *data,
+                                        const float *gains,
+                                        size_t count,
+                                        struct pw_morph_data **out);
 
 /**
  * Rotation of `bone` at `time` from low pass `band` (`getLowPassRotation`; 0 is unfiltered).
@@ -1034,7 +1088,7 @@ pw_status pw_skeleton_rest_offset(const struct pw_skeleton *skeleton,
  * `out[0 .. bone count]`; `out_count` is its length.
  *
  * Errors: `PW_NULL_POINTER`, `PW_BONE_COUNT_MISMATCH` (`count`), `PW_BUFFER_TOO_SMALL`,
- * `PW_NON_FINITE`.
+ * `PW_NON_FINITE`, `PW_ZERO_QUATERNION`, `PW_TOO_LARGE`.
  */
 pw_status pw_skeleton_joint_positions(const struct pw_skeleton *skeleton,
                                       const struct pw_quat *rotations,
@@ -1130,8 +1184,18 @@ pw_status pw_clip_blend_timewarped(const struct pw_clip *a,
  * and Euler channel so its mean is the pose's value, and baked. `config` NULL
  * means [`pw_warp_config_default`]. The clips are copied; free them when you like.
  *
- * Errors: `PW_NULL_POINTER`, `PW_BONE_COUNT_MISMATCH`, `PW_NON_FINITE`,
- * `PW_INVALID_SAMPLE_RATE`, `PW_INVALID_WINDOW`, `PW_INVALID_SCHEDULE`, `PW_TOO_LARGE`.
+ * A pose with several keys is read at one time: t = 0 in the clean mode, the
+ * window's start in legacy mode (the original samples the pose like the walk
+ * and takes its first sample). Give a one-key pose (`pw_clip_new_pose`,
+ * `pw_clip_pose_at`) to avoid the difference.
+ *
+ * Errors: `PW_NULL_POINTER`, `PW_INVALID_ARGUMENT` (mode or method not a
+ * `pw_mode`/`pw_method`), `PW_BONE_COUNT_MISMATCH`, `PW_NON_FINITE`,
+ * `PW_INVALID_SAMPLE_RATE`, `PW_INVALID_WINDOW`, `PW_INVALID_SCHEDULE`,
+ * `PW_TOO_LARGE`, `PW_INDEX_OUT_OF_RANGE` (smoothing at or above the band
+ * count), `PW_WINDOW_TOO_SHORT` (smoothing or the time warp on too few
+ * samples), `PW_INVALID_WEIGHT` (a negative time-warp term),
+ * `PW_LEGACY_OUT_OF_BOUNDS` (legacy time warp where the original reads past an array).
  */
 pw_status pw_warping_new(const struct pw_clip *walk,
                          const struct pw_clip *pose,
@@ -1155,6 +1219,11 @@ pw_status pw_warping_config(const struct pw_warping *warping, struct pw_warp_con
 
 /**
  * Weight of the warp at `time` by the schedule: 0 is the walk, 1 the warp.
+ * 0 before `walk1` and from `blend2` on; rising linearly over
+ * `[walk1, blend1)`, 1 over `[blend1, warp)`, falling over `[warp, blend2)`.
+ * A zero-length ramp is a step: with `walk1 == blend1` the weight is 1 from
+ * `walk1`; with `warp == blend2` it is 0 from `warp`.
+ *
  * Errors: `PW_NULL_POINTER`, `PW_NON_FINITE`.
  */
 pw_status pw_warping_weight(const struct pw_warping *warping, float time, float *out);
@@ -1211,6 +1280,22 @@ pw_status pw_warping_positions(const struct pw_warping *warping,
                                size_t count);
 
 /**
+ * Number of samples in the warp's window (61 for the default).
+ * Errors: `PW_NULL_POINTER`.
+ */
+pw_status pw_warping_sample_count(const struct pw_warping *warping, size_t *out);
+
+/**
+ * The times of the warp's samples, in seconds (the window's: `start + k / rate`,
+ * one per sample), into `out[0 .. sample count]`; `count` is the buffer length.
+ * `PW_SOURCE_SAMPLED` and `PW_SOURCE_WARPED` read at these times return the
+ * samples themselves.
+ *
+ * Errors: `PW_NULL_POINTER`, `PW_BUFFER_TOO_SMALL`.
+ */
+pw_status pw_warping_sample_times(const struct pw_warping *warping, float *out, size_t count);
+
+/**
  * The pose's Euler triple for `bone`, as used for the shift (radians).
  * Errors: `PW_NULL_POINTER`, `PW_INDEX_OUT_OF_RANGE`.
  */
@@ -1235,12 +1320,17 @@ pw_status pw_warping_morph_data(const struct pw_warping *warping,
 pw_status pw_warping_band_count(const struct pw_warping *warping, size_t *out);
 
 /**
- * Sets the band gains that `PW_SOURCE_PASS_BAND` reads (one per band; band 0
- * the highest frequencies). Not to be called while other threads read this warping.
+ * A new warping equal to `warping` whose `PW_SOURCE_PASS_BAND` reads the
+ * sampled walk's bands with `gains` (one per band; band 0 the highest
+ * frequencies). `warping` is not changed (handles are immutable, so other
+ * threads may go on reading it); free the new one with `pw_warping_free`.
  *
  * Errors: `PW_NULL_POINTER`, `PW_WINDOW_TOO_SHORT`, `PW_GAIN_COUNT_MISMATCH`, `PW_NON_FINITE`.
  */
-pw_status pw_warping_set_band_gains(struct pw_warping *warping, const float *gains, size_t count);
+pw_status pw_warping_with_band_gains(const struct pw_warping *warping,
+                                     const float *gains,
+                                     size_t count,
+                                     struct pw_warping **out);
 
 /**
  * Rotation of `bone` at `time` from low pass `band` of the sampled walk (`getLowPassRotation`).

@@ -1,7 +1,9 @@
 // posewarp.hpp: header-only C++17 bindings over posewarp.h.
 //
 // Move-only owners for each handle (the destructor frees), a status-carrying
-// Result<T> for engines built without exceptions, and, when <glm/...> is
+// Result<T> for engines built without exceptions (every call that can fail
+// returns a Status or a Result; none swallows an error), every function of
+// posewarp.h reachable (tests/header.rs checks), and, when <glm/...> is
 // available (or POSEWARP_WITH_GLM is defined), conversions to and from
 // glm::quat / glm::vec3 through named fields (GLM stores w first or last
 // depending on its configuration; posewarp is always x, y, z, w).
@@ -13,7 +15,9 @@
 
 #include "posewarp.h"
 
+#include <algorithm>
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <utility>
 #include <vector>
@@ -109,13 +113,53 @@ public:
 private:
     H* h_ = nullptr;
 };
+
+/// The value a C getter wrote, or the status it failed with. `v` is taken by
+/// reference: it is read here, after the call in the other argument wrote it
+/// (the order in which arguments are evaluated is unspecified).
+template <class T>
+Result<T> value(pw_status s, const T& v) {
+    if (s != PW_OK) return Status::from(s);
+    return v;
+}
+
+/// A new owner of the handle a C constructor wrote, or the status it failed
+/// with (`h` by reference, as for `value`).
+template <class Owner, class H>
+Result<Owner> owned(pw_status s, H* const& h) {
+    if (s != PW_OK) return Status::from(s);
+    return Owner(h);
+}
 }  // namespace detail
+
+/// The library version, "MAJOR.MINOR.PATCH".
+inline const char* version() { return pw_version(); }
+/// The name of a status code ("PW_OK", ...).
+inline const char* status_name(pw_status s) { return pw_status_name(s); }
+/// The original's warp configuration: 15 Hz over 2.0 .. 6.0 s, schedule (2.0, 3.5, 4.5, 6.0).
+inline pw_warp_config default_config() { return pw_warp_config_default(); }
+/// The original's sampling window: 15 Hz over 2.0 .. 6.0 s.
+inline pw_sample_window default_window() { return pw_sample_window_default(); }
+/// The original's time-warp weights.
+inline pw_timewarp_params default_timewarp_params() { return pw_timewarp_params_default(); }
+/// The library's Euler angles of `q` (q = Ry(heading) Rx(pitch) Rz(bank); see posewarp.h).
+inline Result<pw_euler> euler_from_quat(pw_quat q) {
+    pw_euler e{};
+    return detail::value(pw_euler_from_quat(q, &e), e);
+}
+/// The unit quaternion Ry(heading) Rx(pitch) Rz(bank) of `e`.
+inline Result<pw_quat> quat_from_euler(pw_euler e) {
+    pw_quat q{};
+    return detail::value(pw_quat_from_euler(e, &q), q);
+}
 
 /// A read-only view of a handle owned elsewhere (for APIs that take `const T*`).
 template <class H>
 struct View {
     const H* handle = nullptr;
 };
+
+class Skeleton;
 
 /// A keyframe clip or pose (the original's IAnimation).
 class Clip : public detail::Handle<pw_clip, pw_clip_free> {
@@ -124,50 +168,209 @@ public:
     /// A built-in clip: "walk", "run", "stoop", "crouch", "arms_raised", "sad", "enthusiastic".
     static Result<Clip> builtin(const char* name) {
         pw_clip* c = nullptr;
-        Status s = Status::from(pw_clip_builtin(name, &c));
-        if (!s) return s;
-        return Clip(c);
+        return detail::owned<Clip>(pw_clip_builtin(name, &c), c);
     }
     static Result<Clip> pose(const std::vector<pw_quat>& rotations) {
         pw_clip* c = nullptr;
-        Status s = Status::from(pw_clip_new_pose(rotations.data(), rotations.size(), &c));
-        if (!s) return s;
-        return Clip(c);
+        return detail::owned<Clip>(pw_clip_new_pose(rotations.data(), rotations.size(), &c), c);
     }
     static Result<Clip> from_tracks(const std::vector<pw_track>& tracks) {
         pw_clip* c = nullptr;
-        Status s = Status::from(pw_clip_new(tracks.data(), tracks.size(), &c));
-        if (!s) return s;
-        return Clip(c);
+        return detail::owned<Clip>(pw_clip_new(tracks.data(), tracks.size(), &c), c);
     }
-    size_t bone_count() const {
+    Result<size_t> bone_count() const {
         size_t n = 0;
-        pw_clip_bone_count(get(), &n);
-        return n;
+        return detail::value(pw_clip_bone_count(get(), &n), n);
     }
-    float duration() const {
+    Result<float> duration() const {
         float d = 0;
-        pw_clip_duration(get(), &d);
-        return d;
+        return detail::value(pw_clip_duration(get(), &d), d);
     }
-    Status rotation(size_t bone, float time, pw_quat& out) const {
-        return Status::from(pw_clip_rotation(get(), bone, time, &out));
+    Result<pw_quat> rotation(size_t bone, float time) const {
+        pw_quat q{};
+        return detail::value(pw_clip_rotation(get(), bone, time, &q), q);
     }
-    Status position(size_t bone, float time, pw_vec3& out) const {
-        return Status::from(pw_clip_position(get(), bone, time, &out));
+    Result<pw_vec3> position(size_t bone, float time) const {
+        pw_vec3 v{};
+        return detail::value(pw_clip_position(get(), bone, time, &v), v);
     }
+    Result<bool> has_positions(size_t bone) const {
+        bool b = false;
+        return detail::value(pw_clip_has_positions(get(), bone, &b), b);
+    }
+    /// Every bone at `time` (looping); `out` is resized to the bone count.
     Status rotations(float time, std::vector<pw_quat>& out) const {
-        out.resize(bone_count());
+        Result<size_t> n = bone_count();
+        if (!n) return n.status();
+        out.resize(n.value());
         return Status::from(pw_clip_rotations(get(), time, out.data(), out.size()));
+    }
+    Result<size_t> key_count(size_t bone) const {
+        size_t n = 0;
+        return detail::value(pw_clip_key_count(get(), bone, &n), n);
+    }
+    /// Time of rotation key `key` of `bone` (for BVH, key 1 is the Frame Time).
+    Result<float> key_time(size_t bone, size_t key) const {
+        float t = 0;
+        return detail::value(pw_clip_key_time(get(), bone, key, &t), t);
     }
     Result<Clip> pose_at(float time) const {
         pw_clip* c = nullptr;
-        Status s = Status::from(pw_clip_pose_at(get(), time, &c));
-        if (!s) return s;
-        return Clip(c);
+        return detail::owned<Clip>(pw_clip_pose_at(get(), time, &c), c);
+    }
+    Result<Clip> range(float start, float end) const {
+        pw_clip* c = nullptr;
+        return detail::owned<Clip>(pw_clip_range(get(), start, end, &c), c);
+    }
+    /// This clip, made on `from`, reordered onto `to` by bone name.
+    Result<Clip> remap(const Skeleton& from, const Skeleton& to) const;
+    /// The motion equaliser: band k scaled by gains[k] (`window` nullptr: the default).
+    Result<Clip> equalise(const std::vector<float>& gains, const pw_sample_window* window = nullptr,
+                          pw_mode mode = PW_MODE_CLEAN) const {
+        pw_clip* c = nullptr;
+        return detail::owned<Clip>(pw_clip_equalise(get(), window, gains.data(), gains.size(), mode, &c), c);
+    }
+    /// The time-warped blend of `a` and `b` (walk + run -> jog); w = 0 is b, 1 is a.
+    static Result<Clip> blend_timewarped(const Clip& a, const pw_sample_window& a_window, const Clip& b,
+                                         const pw_sample_window& b_window, float w,
+                                         const pw_timewarp_params* params = nullptr) {
+        pw_clip* c = nullptr;
+        return detail::owned<Clip>(
+            pw_clip_blend_timewarped(a.get(), &a_window, b.get(), &b_window, w, params, &c), c);
     }
     View<pw_clip> view() const { return {get()}; }
 };
+
+/// Bone names, parents and rest offsets.
+class Skeleton : public detail::Handle<pw_skeleton, pw_skeleton_free> {
+public:
+    using Handle::Handle;
+    static Result<Skeleton> builtin() {
+        pw_skeleton* s = nullptr;
+        return detail::owned<Skeleton>(pw_skeleton_builtin(&s), s);
+    }
+    /// Parents (-1 for a root) must come before their children; names unique.
+    static Result<Skeleton> create(const std::vector<std::string>& names, const std::vector<int32_t>& parents,
+                                   const std::vector<pw_vec3>& offsets) {
+        std::vector<const char*> raw;
+        raw.reserve(names.size());
+        for (const std::string& n : names) raw.push_back(n.c_str());
+        if (parents.size() != raw.size() || offsets.size() != raw.size()) {
+            // Let the library say what is wrong: pass the shortest count.
+            size_t n = std::min(raw.size(), std::min(parents.size(), offsets.size()));
+            pw_skeleton* s = nullptr;
+            pw_status st = pw_skeleton_new(raw.data(), parents.data(), offsets.data(), n, &s);
+            if (st == PW_OK) {
+                pw_skeleton_free(s);
+                return Status{PW_INVALID_ARGUMENT, "names, parents and offsets differ in length"};
+            }
+            return Status::from(st);
+        }
+        pw_skeleton* s = nullptr;
+        return detail::owned<Skeleton>(pw_skeleton_new(raw.data(), parents.data(), offsets.data(), raw.size(), &s), s);
+    }
+    Result<size_t> bone_count() const {
+        size_t n = 0;
+        return detail::value(pw_skeleton_bone_count(get(), &n), n);
+    }
+    Result<std::string> name(size_t bone) const {
+        const char* n = nullptr;
+        pw_status s = pw_skeleton_bone_name(get(), bone, &n);
+        if (s != PW_OK) return Status::from(s);
+        return std::string(n);
+    }
+    Result<size_t> find(const char* name) const {
+        size_t i = 0;
+        return detail::value(pw_skeleton_find_bone(get(), name, &i), i);
+    }
+    /// The parent of `bone`, -1 for a root.
+    Result<int32_t> parent(size_t bone) const {
+        int32_t p = -1;
+        return detail::value(pw_skeleton_parent(get(), bone, &p), p);
+    }
+    Result<pw_vec3> rest_offset(size_t bone) const {
+        pw_vec3 v{};
+        return detail::value(pw_skeleton_rest_offset(get(), bone, &v), v);
+    }
+    /// Joint positions in model space; `root` replaces the root's rest offset.
+    Status joint_positions(const std::vector<pw_quat>& local, const pw_vec3* root, std::vector<pw_vec3>& out) const {
+        Result<size_t> n = bone_count();
+        if (!n) return n.status();
+        out.resize(n.value());
+        return Status::from(
+            pw_skeleton_joint_positions(get(), local.data(), local.size(), root, out.data(), out.size()));
+    }
+};
+
+inline Result<Clip> Clip::remap(const Skeleton& from, const Skeleton& to) const {
+    pw_clip* c = nullptr;
+    return detail::owned<Clip>(pw_clip_remap(get(), from.get(), to.get(), &c), c);
+}
+
+/// A skeleton and a clip read from a file.
+struct Loaded {
+    Skeleton skeleton;
+    Clip clip;
+};
+
+#if defined(POSEWARP_FEATURE_IO)
+namespace detail {
+inline Result<Loaded> loaded(pw_status s, pw_skeleton* sk, pw_clip* c) {
+    if (s != PW_OK) return Status::from(s);
+    return Loaded{Skeleton(sk), Clip(c)};
+}
+}  // namespace detail
+
+/// BVH files: load (skeleton + one key per frame) and save.
+namespace bvh {
+inline Result<Loaded> load_file(const char* path) {
+    pw_skeleton* s = nullptr;
+    pw_clip* c = nullptr;
+    pw_status st = pw_bvh_load_file(path, &s, &c);
+    return detail::loaded(st, s, c);
+}
+inline Result<Loaded> load_memory(const std::vector<uint8_t>& data, const char* name = "memory") {
+    pw_skeleton* s = nullptr;
+    pw_clip* c = nullptr;
+    pw_status st = pw_bvh_load_memory(data.data(), data.size(), name, &s, &c);
+    return detail::loaded(st, s, c);
+}
+inline Status save_clip(const char* path, const Skeleton& skeleton, const Clip& clip, float rate) {
+    return Status::from(pw_bvh_save_clip(path, skeleton.get(), clip.get(), rate));
+}
+}  // namespace bvh
+
+/// glTF 2.0 files (.gltf, .glb): one animation of the first skin.
+namespace gltf {
+/// `animation` by name, or nullptr to take `index`.
+inline Result<Loaded> load_file(const char* path, const char* animation = nullptr, size_t index = 0) {
+    pw_skeleton* s = nullptr;
+    pw_clip* c = nullptr;
+    pw_status st = pw_gltf_load_file(path, animation, index, &s, &c);
+    return detail::loaded(st, s, c);
+}
+inline Result<Loaded> load_memory(const std::vector<uint8_t>& data, const char* name = "memory",
+                                  const char* animation = nullptr, size_t index = 0) {
+    pw_skeleton* s = nullptr;
+    pw_clip* c = nullptr;
+    pw_status st = pw_gltf_load_memory(data.data(), data.size(), name, animation, index, &s, &c);
+    return detail::loaded(st, s, c);
+}
+inline Result<size_t> animation_count(const char* path) {
+    size_t n = 0;
+    return detail::value(pw_gltf_animation_count(path, &n), n);
+}
+inline Result<std::string> animation_name(const char* path, size_t index) {
+    size_t needed = 0;
+    pw_status s = pw_gltf_animation_name(path, index, nullptr, 0, &needed);
+    if (s != PW_OK) return Status::from(s);
+    std::string name(needed, '\0');
+    s = pw_gltf_animation_name(path, index, &name[0], needed + 1, &needed);
+    if (s != PW_OK) return Status::from(s);
+    return name;
+}
+}  // namespace gltf
+#endif
 
 /// The sampled bank and its Euler signals (the original's CMorphData).
 class MorphData : public detail::Handle<pw_morph_data, pw_morph_data_free> {
@@ -176,34 +379,67 @@ public:
     static Result<MorphData> from_clip(const Clip& clip, const pw_sample_window* window = nullptr,
                                        pw_mode mode = PW_MODE_CLEAN) {
         pw_morph_data* m = nullptr;
-        Status s = Status::from(pw_morph_data_new(clip.get(), window, mode, &m));
-        if (!s) return s;
-        return MorphData(m);
+        return detail::owned<MorphData>(pw_morph_data_new(clip.get(), window, mode, &m), m);
     }
-    size_t sample_count() const {
+    Result<size_t> bone_count() const {
         size_t n = 0;
-        pw_morph_data_sample_count(get(), &n);
-        return n;
+        return detail::value(pw_morph_data_bone_count(get(), &n), n);
     }
-    size_t band_count() const {
+    Result<size_t> sample_count() const {
         size_t n = 0;
-        pw_morph_data_band_count(get(), &n);
-        return n;
+        return detail::value(pw_morph_data_sample_count(get(), &n), n);
     }
-    Status signal(size_t bone, pw_channel channel, std::vector<float>& out) const {
-        out.resize(sample_count());
-        return Status::from(pw_morph_data_signal(get(), bone, channel, out.data(), out.size()));
+    Result<size_t> band_count() const {
+        size_t n = 0;
+        return detail::value(pw_morph_data_band_count(get(), &n), n);
     }
-    Status band_signal(size_t band, size_t bone, pw_channel channel, std::vector<float>& out) const {
-        out.resize(sample_count());
-        return Status::from(pw_morph_data_band_signal(get(), band, bone, channel, out.data(), out.size()));
+    Result<pw_sample_window> window() const {
+        pw_sample_window w{};
+        return detail::value(pw_morph_data_window(get(), &w), w);
     }
     Status sample_times(std::vector<float>& out) const {
-        out.resize(sample_count());
-        return Status::from(pw_morph_data_sample_times(get(), out.data(), out.size()));
+        return fill(out, [&](float* p, size_t n) { return pw_morph_data_sample_times(get(), p, n); });
     }
-    Status set_band_gains(const std::vector<float>& gains) {
-        return Status::from(pw_morph_data_set_band_gains(get(), gains.data(), gains.size()));
+    Status signal(size_t bone, pw_channel channel, std::vector<float>& out) const {
+        return fill(out, [&](float* p, size_t n) { return pw_morph_data_signal(get(), bone, channel, p, n); });
+    }
+    Status band_signal(size_t band, size_t bone, pw_channel channel, std::vector<float>& out) const {
+        return fill(out, [&](float* p, size_t n) { return pw_morph_data_band_signal(get(), band, bone, channel, p, n); });
+    }
+    Status low_pass_signal(size_t band, size_t bone, pw_channel channel, std::vector<float>& out) const {
+        return fill(out,
+                    [&](float* p, size_t n) { return pw_morph_data_low_pass_signal(get(), band, bone, channel, p, n); });
+    }
+    Result<pw_quat> rotation(size_t bone, size_t sample) const {
+        pw_quat q{};
+        return detail::value(pw_morph_data_rotation(get(), bone, sample, &q), q);
+    }
+    Result<pw_quat> low_pass_rotation(size_t bone, size_t band, float time) const {
+        pw_quat q{};
+        return detail::value(pw_morph_data_low_pass_rotation(get(), bone, band, time, &q), q);
+    }
+    Result<pw_quat> pass_band_rotation(size_t bone, float time) const {
+        pw_quat q{};
+        return detail::value(pw_morph_data_pass_band_rotation(get(), bone, time, &q), q);
+    }
+    /// A new morph data with other band gains; this one is unchanged.
+    Result<MorphData> with_band_gains(const std::vector<float>& gains) const {
+        pw_morph_data* m = nullptr;
+        return detail::owned<MorphData>(pw_morph_data_with_band_gains(get(), gains.data(), gains.size(), &m), m);
+    }
+    /// The gained band sum baked into a clip timed from 0.
+    Result<Clip> bake() const {
+        pw_clip* c = nullptr;
+        return detail::owned<Clip>(pw_morph_data_bake(get(), &c), c);
+    }
+
+private:
+    template <class F>
+    Status fill(std::vector<float>& out, F call) const {
+        Result<size_t> n = sample_count();
+        if (!n) return n.status();
+        out.resize(n.value());
+        return Status::from(call(out.data(), out.size()));
     }
 };
 
@@ -214,47 +450,84 @@ public:
     /// Warps `walk` about `pose`; `config` nullptr means the original's defaults.
     static Result<Warping> create(const Clip& walk, const Clip& pose, const pw_warp_config* config = nullptr) {
         pw_warping* w = nullptr;
-        Status s = Status::from(pw_warping_new(walk.get(), pose.get(), config, &w));
-        if (!s) return s;
-        return Warping(w);
+        return detail::owned<Warping>(pw_warping_new(walk.get(), pose.get(), config, &w), w);
     }
-    size_t bone_count() const {
+    Result<size_t> bone_count() const {
         size_t n = 0;
-        pw_warping_bone_count(get(), &n);
-        return n;
+        return detail::value(pw_warping_bone_count(get(), &n), n);
     }
-    float weight(float time) const {
+    Result<pw_warp_config> config() const {
+        pw_warp_config c{};
+        return detail::value(pw_warping_config(get(), &c), c);
+    }
+    Result<float> weight(float time) const {
         float w = 0;
-        pw_warping_weight(get(), time, &w);
-        return w;
+        return detail::value(pw_warping_weight(get(), time, &w), w);
     }
-    Status rotation(pw_source source, size_t bone, float time, pw_quat& out) const {
-        return Status::from(pw_warping_rotation(get(), source, bone, time, &out));
+    Result<pw_quat> rotation(pw_source source, size_t bone, float time) const {
+        pw_quat q{};
+        return detail::value(pw_warping_rotation(get(), source, bone, time, &q), q);
     }
-    Status position(pw_source source, size_t bone, float time, pw_vec3& out) const {
-        return Status::from(pw_warping_position(get(), source, bone, time, &out));
+    Result<pw_vec3> position(pw_source source, size_t bone, float time) const {
+        pw_vec3 v{};
+        return detail::value(pw_warping_position(get(), source, bone, time, &v), v);
+    }
+    /// Every bone at `time` into the caller's buffer (no allocation): `count` its length.
+    Status rotations(pw_source source, float time, pw_quat* out, size_t count) const {
+        return Status::from(pw_warping_rotations(get(), source, time, out, count));
     }
     /// Every bone at `time`; `out` is resized to the bone count.
     Status rotations(pw_source source, float time, std::vector<pw_quat>& out) const {
-        out.resize(bone_count());
-        return Status::from(pw_warping_rotations(get(), source, time, out.data(), out.size()));
+        Result<size_t> n = bone_count();
+        if (!n) return n.status();
+        out.resize(n.value());
+        return rotations(source, time, out.data(), out.size());
     }
     Status positions(pw_source source, float time, std::vector<pw_vec3>& out) const {
-        out.resize(bone_count());
+        Result<size_t> n = bone_count();
+        if (!n) return n.status();
+        out.resize(n.value());
         return Status::from(pw_warping_positions(get(), source, time, out.data(), out.size()));
     }
-    Status low_pass_rotation(size_t bone, size_t band, float time, pw_quat& out) const {
-        return Status::from(pw_warping_low_pass_rotation(get(), bone, band, time, &out));
+    Result<size_t> sample_count() const {
+        size_t n = 0;
+        return detail::value(pw_warping_sample_count(get(), &n), n);
     }
-    Status set_band_gains(const std::vector<float>& gains) {
-        return Status::from(pw_warping_set_band_gains(get(), gains.data(), gains.size()));
+    /// The times of the warp's samples (the window's).
+    Status sample_times(std::vector<float>& out) const {
+        Result<size_t> n = sample_count();
+        if (!n) return n.status();
+        out.resize(n.value());
+        return Status::from(pw_warping_sample_times(get(), out.data(), out.size()));
+    }
+    Result<pw_euler> pose_euler(size_t bone) const {
+        pw_euler e{};
+        return detail::value(pw_warping_pose_euler(get(), bone, &e), e);
+    }
+    Result<size_t> band_count() const {
+        size_t n = 0;
+        return detail::value(pw_warping_band_count(get(), &n), n);
+    }
+    Result<pw_quat> low_pass_rotation(size_t bone, size_t band, float time) const {
+        pw_quat q{};
+        return detail::value(pw_warping_low_pass_rotation(get(), bone, band, time, &q), q);
+    }
+    /// A new warping whose PW_SOURCE_PASS_BAND reads the walk's bands with `gains`; this one is unchanged.
+    Result<Warping> with_band_gains(const std::vector<float>& gains) const {
+        pw_warping* w = nullptr;
+        return detail::owned<Warping>(pw_warping_with_band_gains(get(), gains.data(), gains.size(), &w), w);
     }
     Result<MorphData> morph_data(pw_morph_role role) const {
         pw_morph_data* m = nullptr;
-        Status s = Status::from(pw_warping_morph_data(get(), role, &m));
-        if (!s) return s;
-        return MorphData(m);
+        return detail::owned<MorphData>(pw_warping_morph_data(get(), role, &m), m);
     }
+#if defined(POSEWARP_FEATURE_IO)
+    /// Bakes `source` from `start` to `end` at `rate` Hz into a BVH file on `skeleton`.
+    Status save_bvh(const char* path, const Skeleton& skeleton, pw_source source, float start, float end,
+                    float rate) const {
+        return Status::from(pw_bvh_save_warping(path, skeleton.get(), get(), source, start, end, rate));
+    }
+#endif
 #if defined(POSEWARP_WITH_GLM)
     Status rotations(pw_source source, float time, std::vector<glm::quat>& out) const {
         std::vector<pw_quat> raw;
@@ -267,38 +540,6 @@ public:
 #endif
 };
 
-/// Bone names, parents and rest offsets.
-class Skeleton : public detail::Handle<pw_skeleton, pw_skeleton_free> {
-public:
-    using Handle::Handle;
-    static Result<Skeleton> builtin() {
-        pw_skeleton* s = nullptr;
-        Status st = Status::from(pw_skeleton_builtin(&s));
-        if (!st) return st;
-        return Skeleton(s);
-    }
-    size_t bone_count() const {
-        size_t n = 0;
-        pw_skeleton_bone_count(get(), &n);
-        return n;
-    }
-    std::string name(size_t bone) const {
-        const char* n = nullptr;
-        return pw_skeleton_bone_name(get(), bone, &n) == PW_OK ? std::string(n) : std::string();
-    }
-    int parent(size_t bone) const {
-        int32_t p = -1;
-        pw_skeleton_parent(get(), bone, &p);
-        return p;
-    }
-    /// Joint positions in model space; `root` replaces the root's rest offset.
-    Status joint_positions(const std::vector<pw_quat>& local, const pw_vec3* root, std::vector<pw_vec3>& out) const {
-        out.resize(bone_count());
-        return Status::from(
-            pw_skeleton_joint_positions(get(), local.data(), local.size(), root, out.data(), out.size()));
-    }
-};
-
 /// One signal set time warped onto another (the original's CSederberg).
 class TimeWarp : public detail::Handle<pw_timewarp, pw_timewarp_free> {
 public:
@@ -306,24 +547,28 @@ public:
     static Result<TimeWarp> create(const MorphData& target, const MorphData& source,
                                    const pw_timewarp_params* params = nullptr) {
         pw_timewarp* t = nullptr;
-        Status s = Status::from(pw_timewarp_new(target.get(), source.get(), params, &t));
-        if (!s) return s;
-        return TimeWarp(t);
+        return detail::owned<TimeWarp>(pw_timewarp_new(target.get(), source.get(), params, &t), t);
     }
     /// As create, with the arithmetic of `mode` (PW_MODE_LEGACY: the original's CSederberg).
     static Result<TimeWarp> create(const MorphData& target, const MorphData& source, pw_mode mode,
                                    const pw_timewarp_params* params = nullptr) {
         pw_timewarp* t = nullptr;
-        Status s = Status::from(pw_timewarp_new_with_mode(target.get(), source.get(), params, mode, &t));
-        if (!s) return s;
-        return TimeWarp(t);
+        return detail::owned<TimeWarp>(pw_timewarp_new_with_mode(target.get(), source.get(), params, mode, &t), t);
+    }
+    Result<size_t> path_length(size_t bone, pw_channel channel) const {
+        size_t n = 0;
+        return detail::value(pw_timewarp_path_length(get(), bone, channel, &n), n);
     }
     Status path(size_t bone, pw_channel channel, std::vector<pw_index_pair>& out) const {
-        size_t n = 0;
-        Status s = Status::from(pw_timewarp_path_length(get(), bone, channel, &n));
-        if (!s) return s;
-        out.resize(n);
+        Result<size_t> n = path_length(bone, channel);
+        if (!n) return n.status();
+        out.resize(n.value());
         return Status::from(pw_timewarp_path(get(), bone, channel, out.data(), out.size()));
+    }
+    /// The source's channel warped onto the target's samples; `samples` is the target's sample count.
+    Status signal(size_t bone, pw_channel channel, size_t samples, std::vector<float>& out) const {
+        out.resize(samples);
+        return Status::from(pw_timewarp_signal(get(), bone, channel, out.data(), out.size()));
     }
 };
 

@@ -105,6 +105,15 @@ impl MorphData {
         &self.gains
     }
 
+    /// A copy with other band gains (see [`MorphData::set_gains`]).
+    pub fn with_gains(&self, gains: &[f32]) -> Result<Self> {
+        self.too_short()?;
+        check_gains(gains, self.band_count())?;
+        let mut m = self.clone();
+        m.set_gains(gains)?;
+        Ok(m)
+    }
+
     /// Sets the band gains: one finite value per band, band 0 the highest frequencies.
     pub fn set_gains(&mut self, gains: &[f32]) -> Result<()> {
         self.too_short()?;

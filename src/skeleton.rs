@@ -123,6 +123,34 @@ impl Skeleton {
         Ok(())
     }
 
+    /// Model-space transforms from the local rotation of each bone, given by
+    /// `local` (normalised here); `root`, when given, replaces every root
+    /// bone's rest offset. `out` (the caller's buffer, at least
+    /// [`Skeleton::bone_count`] long) is all it writes, so nothing is allocated.
+    pub fn compose_with(
+        &self,
+        local: impl Fn(usize) -> Quat,
+        root: Option<Vec3>,
+        out: &mut [ModelTransform],
+    ) -> Result<()> {
+        let n = self.bone_count();
+        check_buffer(n, out.len())?;
+        for i in 0..n {
+            let q = local(i).normalize();
+            out[i] = match self.parents[i] {
+                None => ModelTransform { rotation: q, position: root.unwrap_or(self.offsets[i]) },
+                Some(p) => {
+                    let parent = out[p];
+                    ModelTransform {
+                        rotation: (parent.rotation * q).normalize(),
+                        position: parent.position + parent.rotation * self.offsets[i],
+                    }
+                }
+            };
+        }
+        Ok(())
+    }
+
     /// Joint positions in model space of `clip` at `time` (looping).
     pub fn joint_positions(&self, clip: &Clip, time: f32, out: &mut [Vec3]) -> Result<()> {
         let n = self.bone_count();

@@ -229,6 +229,11 @@ impl Warp {
         self.source.set_gains(gains)
     }
 
+    /// A copy whose [`Source::PassBand`] reads the sampled walk's bands with `gains`.
+    pub fn with_band_gains(&self, gains: &[f32]) -> Result<Self> {
+        Ok(Warp { source: self.source.with_gains(gains)?, ..self.clone() })
+    }
+
     /// The legacy blend table (`getBlendedWarp`), in legacy mode.
     pub fn legacy_blend_table(&self) -> Option<&BlendTable> {
         self.legacy_blend.as_ref()
@@ -346,10 +351,13 @@ impl Warp {
     /// Rotations of bones `first .. first + out.len()` at `time`.
     pub fn rotations_range(&self, source: Source, time: f32, first: usize, out: &mut [Quat]) -> Result<()> {
         let time = finite(time, || "time".into())?;
-        let end = first.checked_add(out.len()).filter(|&e| e <= self.bone_count());
-        if end.is_none() {
-            return Err(Error::IndexOutOfRange { what: "bone", index: first + out.len(), len: self.bone_count() });
+        if first.checked_add(out.len()).is_none_or(|end| end > self.bone_count()) {
+            // the first bone past the end (`first + len` may not fit in a usize)
+            let index =
+                first.max(self.bone_count().saturating_sub(out.len())).saturating_add(out.len().min(1)).max(first);
+            return Err(Error::IndexOutOfRange { what: "bone", index, len: self.bone_count() });
         }
+        self.check_source(source)?;
         let at = self.at(time);
         for (i, q) in out.iter_mut().enumerate() {
             *q = self.rotation_unchecked(source, first + i, &at);

@@ -8,54 +8,63 @@ if(POSEWARP_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# Each header compiles on its own, as C11 and as C++17.
-add_executable(header_alone_c c/header_alone.c)
-set_target_properties(header_alone_c PROPERTIES C_STANDARD 11 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
-target_compile_options(header_alone_c PRIVATE ${POSEWARP_WARNINGS})
-target_link_libraries(header_alone_c PRIVATE posewarp::posewarp)
-add_test(NAME header_alone_c COMMAND header_alone_c)
+# One C or C++ test program: posewarp_test(NAME SOURCES src... [OPTIONS flag...]
+# [ARGS arg...]) builds it with the warnings above (C11 or C++17 by the first
+# source's extension), links posewarp::posewarp and registers it with ctest.
+function(posewarp_test name)
+  cmake_parse_arguments(PARSE_ARGV 1 T "" "" "SOURCES;OPTIONS;ARGS")
+  add_executable(${name} ${T_SOURCES})
+  list(GET T_SOURCES 0 first)
+  if(first MATCHES "\\.c$")
+    set_target_properties(${name} PROPERTIES C_STANDARD 11 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+  else()
+    set_target_properties(${name} PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
+  endif()
+  target_compile_options(${name} PRIVATE ${POSEWARP_WARNINGS} ${T_OPTIONS})
+  target_link_libraries(${name} PRIVATE posewarp::posewarp)
+  add_test(NAME ${name} COMMAND ${name} ${T_ARGS})
+endfunction()
 
-add_executable(c_api c/test_c_api.c)
-set_target_properties(c_api PROPERTIES C_STANDARD 11 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
-target_compile_options(c_api PRIVATE ${POSEWARP_WARNINGS})
-target_link_libraries(c_api PRIVATE posewarp::posewarp)
-add_test(NAME c_api COMMAND c_api)
+# Each header compiles on its own, as C11 and as C++17.
+posewarp_test(header_alone_c SOURCES c/header_alone.c)
+posewarp_test(c_api SOURCES c/test_c_api.c)
 
 # Loading, saving and bone mapping on Debian's assimp-testmodels.
 set(POSEWARP_MODELS_DIR "/usr/share/assimp/models" CACHE PATH "assimp-testmodels' folder")
-add_executable(c_io c/test_c_io.c)
-set_target_properties(c_io PROPERTIES C_STANDARD 11 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
-target_compile_options(c_io PRIVATE ${POSEWARP_WARNINGS})
-target_link_libraries(c_io PRIVATE posewarp::posewarp)
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/c_io_scratch)
-add_test(NAME c_io COMMAND c_io ${POSEWARP_MODELS_DIR} ${CMAKE_CURRENT_BINARY_DIR}/c_io_scratch)
+posewarp_test(c_io SOURCES c/test_c_io.c ARGS ${POSEWARP_MODELS_DIR} ${CMAKE_CURRENT_BINARY_DIR}/c_io_scratch)
 
-add_executable(cpp_api cpp/test_cpp_api.cpp)
-set_target_properties(cpp_api PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
-target_compile_options(cpp_api PRIVATE ${POSEWARP_WARNINGS})
-target_link_libraries(cpp_api PRIVATE posewarp::posewarp)
-add_test(NAME cpp_api COMMAND cpp_api)
+posewarp_test(cpp_api SOURCES cpp/test_cpp_api.cpp)
 
-# The C++ header: compiles alone, links from two translation units, with GLM.
+# The C++ header: compiles alone, links from two translation units, with GLM,
+# and again without exceptions; every wrapper on good and bad input.
 find_path(GLM_INCLUDE_DIR glm/gtc/quaternion.hpp)
-add_executable(cpp_hpp cpp/test_hpp_a.cpp cpp/test_hpp_b.cpp cpp/hpp_alone.cpp)
-set_target_properties(cpp_hpp PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
-target_compile_options(cpp_hpp PRIVATE ${POSEWARP_WARNINGS})
-target_link_libraries(cpp_hpp PRIVATE posewarp::posewarp)
-if(GLM_INCLUDE_DIR)
-  target_include_directories(cpp_hpp SYSTEM PRIVATE ${GLM_INCLUDE_DIR})
-  target_compile_definitions(cpp_hpp PRIVATE POSEWARP_WITH_GLM=1)
-else()
+if(NOT GLM_INCLUDE_DIR)
   message(FATAL_ERROR "GLM not found: install Debian's libglm-dev (scripts/test.sh does)")
 endif()
-add_test(NAME cpp_hpp COMMAND cpp_hpp)
+set(POSEWARP_HPP_TESTS cpp/test_hpp_a.cpp cpp/test_hpp_b.cpp cpp/test_hpp_wrappers.cpp cpp/hpp_alone.cpp)
+posewarp_test(cpp_hpp SOURCES ${POSEWARP_HPP_TESTS})
+posewarp_test(cpp_hpp_noexcept SOURCES ${POSEWARP_HPP_TESTS} OPTIONS -fno-exceptions)
+target_include_directories(cpp_hpp SYSTEM PRIVATE ${GLM_INCLUDE_DIR})
+target_compile_definitions(cpp_hpp PRIVATE POSEWARP_WITH_GLM=1)
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/hpp_scratch)
+set_tests_properties(cpp_hpp cpp_hpp_noexcept PROPERTIES
+  ENVIRONMENT "POSEWARP_TEST_SCRATCH=${CMAKE_CURRENT_BINARY_DIR}/hpp_scratch")
 
-# The same header in a build without exceptions.
-add_executable(cpp_hpp_noexcept cpp/test_hpp_a.cpp cpp/test_hpp_b.cpp cpp/hpp_alone.cpp)
-set_target_properties(cpp_hpp_noexcept PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
-target_compile_options(cpp_hpp_noexcept PRIVATE ${POSEWARP_WARNINGS} -fno-exceptions)
-target_link_libraries(cpp_hpp_noexcept PRIVATE posewarp::posewarp)
-add_test(NAME cpp_hpp_noexcept COMMAND cpp_hpp_noexcept)
+# A build without the io feature: the library links and its header compiles
+# a C program that sees no file-format functions (tests/no_io.cmake).
+add_test(NAME no_io_build
+  COMMAND ${CMAKE_COMMAND}
+    -DCARGO=${CARGO}
+    -DMANIFEST=${PROJECT_SOURCE_DIR}/Cargo.toml
+    -DTARGET_DIR=${CMAKE_BINARY_DIR}/cargo-no-io
+    -DINCLUDE_DIR=${PROJECT_SOURCE_DIR}/include
+    -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/c/no_io.c
+    -DC_COMPILER=${CMAKE_C_COMPILER}
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/no_io
+    "-DLIBS=${POSEWARP_NATIVE_LIBS}"
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/no_io.cmake)
+set_tests_properties(no_io_build PROPERTIES TIMEOUT 900)
 
 # The demo, headless, every view (see tests/demo.cmake).
 if(POSEWARP_BUILD_DEMO)

@@ -7,6 +7,7 @@ use glam::Quat;
 use super::*;
 use crate::builtin;
 use crate::clip::{Clip, MAX_BONES, MAX_KEYS_PER_TRACK, PositionKey, RotationKey, Track};
+use crate::mapping::BoneMap;
 use crate::morph::equalise;
 
 /// A validated keyframe clip or pose. Opaque; free with [`pw_clip_free`].
@@ -229,6 +230,24 @@ pub extern "C" fn pw_clip_key_count(clip: *const pw_clip, bone: usize, out: *mut
     })
 }
 
+/// Time in seconds of rotation key `key` of `bone`. For a clip loaded from
+/// BVH, key k is frame k, so key 1's time is the file's `Frame Time`.
+///
+/// Errors: `PW_NULL_POINTER`, `PW_INDEX_OUT_OF_RANGE` (bone or key).
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_clip_key_time(clip: *const pw_clip, bone: usize, key: usize, out: *mut f32) -> pw_status {
+    guard("pw_clip_key_time", || {
+        let c = clip_ref(clip, "clip")?;
+        let out = out_ptr(out, "out")?;
+        let t =
+            c.tracks().get(bone).ok_or(Error::IndexOutOfRange { what: "bone", index: bone, len: c.bone_count() })?;
+        let k =
+            t.rotations.get(key).ok_or(Error::IndexOutOfRange { what: "key", index: key, len: t.rotations.len() })?;
+        write_out(out, k.time);
+        Ok(())
+    })
+}
+
 /// The motion equaliser on any clip: samples `clip` over `window` (NULL:
 /// the default window), filters it into bands, scales band k by `gains[k]`
 /// (`count` must be the band count), and bakes the sum into a new clip timed
@@ -252,6 +271,59 @@ pub extern "C" fn pw_clip_equalise(
         let g = slice(gains, count, "gains")?;
         let eq = equalise(c, w, g, super::mode(mode)?)?;
         new_clip(eq, out);
+        Ok(())
+    })
+}
+
+/// A pose made from `clip` at `time` (clamped to its keys): every bone's
+/// rotation, and translation where animated. Take a crouch from a frame of another clip.
+///
+/// Errors: `PW_NULL_POINTER`, `PW_NON_FINITE`.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_clip_pose_at(clip: *const pw_clip, time: f32, out: *mut *mut pw_clip) -> pw_status {
+    guard("pw_clip_pose_at", || {
+        let out = out_ptr(out, "out")?;
+        let c = clip_ref(clip, "clip")?.pose_at(time)?;
+        write_out(out, into_handle(pw_clip { clip: c }));
+        Ok(())
+    })
+}
+
+/// The part of `clip` from `start` to `end` seconds as a new clip starting at 0
+/// (`end` past the duration is clamped).
+///
+/// Errors: `PW_NULL_POINTER`, `PW_NON_FINITE`, `PW_INVALID_WINDOW`.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_clip_range(clip: *const pw_clip, start: f32, end: f32, out: *mut *mut pw_clip) -> pw_status {
+    guard("pw_clip_range", || {
+        let out = out_ptr(out, "out")?;
+        let c = clip_ref(clip, "clip")?.range(start, end)?;
+        write_out(out, into_handle(pw_clip { clip: c }));
+        Ok(())
+    })
+}
+
+/// `clip`, made on skeleton `from`, with its tracks reordered onto skeleton
+/// `to` by bone name, so a pose from one file can warp a walk from another.
+///
+/// Errors: `PW_NULL_POINTER`, `PW_BONE_COUNT_MISMATCH` (`clip` is not on `from`),
+/// `PW_UNMATCHED_BONES` (the message lists the bones of `to` with no match).
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_clip_remap(
+    clip: *const pw_clip,
+    from: *const super::skeleton::pw_skeleton,
+    to: *const super::skeleton::pw_skeleton,
+    out: *mut *mut pw_clip,
+) -> pw_status {
+    guard("pw_clip_remap", || {
+        let out = out_ptr(out, "out")?;
+        let c = clip_ref(clip, "clip")?;
+        let (f, t) = (&super::skeleton::skel_ref(from)?.skeleton, &super::skeleton::skel_ref(to)?.skeleton);
+        if c.bone_count() != f.bone_count() {
+            return Err(Error::BoneCountMismatch { expected: f.bone_count(), found: c.bone_count() }.into());
+        }
+        let mapped = BoneMap::by_name(f, t)?.apply(c)?;
+        write_out(out, into_handle(pw_clip { clip: mapped }));
         Ok(())
     })
 }

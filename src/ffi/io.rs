@@ -1,6 +1,11 @@
 //! Loading and saving motion through the C ABI: BVH and glTF files or memory
 //! buffers, poses from frames, clip ranges, bone mapping.
 
+// The module is compiled only with the `io` feature, but cbindgen reads `cfg`
+// per item: each entry point carries it, so the header guards its
+// declaration with POSEWARP_FEATURE_IO.
+#![cfg(feature = "io")]
+
 use std::ffi::c_char;
 use std::path::Path;
 
@@ -10,7 +15,6 @@ use super::warping::pw_warping;
 use super::*;
 use crate::clip::Clip;
 use crate::io::{bvh, gltf};
-use crate::mapping::BoneMap;
 
 fn write_pair(skeleton: *mut *mut pw_skeleton, clip: *mut *mut pw_clip, s: pw_skeleton, c: Clip) {
     write_out(skeleton, into_handle(s));
@@ -40,6 +44,7 @@ fn animation_ref<'a>(name: *const c_char, index: usize) -> FfiResult<gltf::Anima
 ///
 /// Errors: `PW_NULL_POINTER`, `PW_INVALID_ARGUMENT` (path not UTF-8),
 /// `PW_IO_ERROR`, `PW_PARSE_ERROR` (the message names the file and line).
+#[cfg(feature = "io")]
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_bvh_load_file(
     path: *const c_char,
@@ -57,6 +62,7 @@ pub extern "C" fn pw_bvh_load_file(
 /// Loads BVH text from `len` bytes at `data`; `name` (may be NULL) names it in messages.
 ///
 /// Errors: `PW_NULL_POINTER`, `PW_INVALID_ARGUMENT`, `PW_PARSE_ERROR`.
+#[cfg(feature = "io")]
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_bvh_load_memory(
     data: *const u8,
@@ -78,6 +84,7 @@ pub extern "C" fn pw_bvh_load_memory(
 ///
 /// Errors: `PW_NULL_POINTER`, `PW_INVALID_ARGUMENT`, `PW_BONE_COUNT_MISMATCH`,
 /// `PW_INVALID_SAMPLE_RATE`, `PW_NON_FINITE`, `PW_TOO_LARGE`, `PW_IO_ERROR`.
+#[cfg(feature = "io")]
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_bvh_save_clip(
     path: *const c_char,
@@ -98,6 +105,7 @@ pub extern "C" fn pw_bvh_save_clip(
 /// from `start` to `end` seconds, so it opens in Blender or any BVH viewer.
 ///
 /// Errors: as [`pw_bvh_save_clip`], and `PW_INVALID_WINDOW` for `end <= start`.
+#[cfg(feature = "io")]
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_bvh_save_warping(
     path: *const c_char,
@@ -112,7 +120,7 @@ pub extern "C" fn pw_bvh_save_warping(
         let path = c_str(path, "path")?;
         let s = skel_ref(skeleton)?;
         let w = &handle(warping, "warping")?.warp;
-        let source = super::warping::source(source)?;
+        let source = super::source(source)?;
         let m = bvh::WarpMotion { warp: w, source };
         bvh::save(Path::new(path), &s.skeleton, &m, start, end, rate, &s.end_sites)?;
         Ok(())
@@ -126,6 +134,7 @@ pub extern "C" fn pw_bvh_save_warping(
 ///
 /// Errors: `PW_NULL_POINTER`, `PW_INVALID_ARGUMENT`, `PW_IO_ERROR`, `PW_PARSE_ERROR`,
 /// `PW_UNKNOWN_NAME`, `PW_INDEX_OUT_OF_RANGE` (animation index).
+#[cfg(feature = "io")]
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_gltf_load_file(
     path: *const c_char,
@@ -147,6 +156,7 @@ pub extern "C" fn pw_gltf_load_file(
 /// buffers are embedded); `name` (may be NULL) names it in messages.
 ///
 /// Errors: as [`pw_gltf_load_file`]; an external buffer is `PW_PARSE_ERROR`.
+#[cfg(feature = "io")]
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_gltf_load_memory(
     data: *const u8,
@@ -168,6 +178,7 @@ pub extern "C" fn pw_gltf_load_memory(
 
 /// Number of animations in a glTF file. Errors: `PW_NULL_POINTER`,
 /// `PW_INVALID_ARGUMENT`, `PW_IO_ERROR`, `PW_PARSE_ERROR`.
+#[cfg(feature = "io")]
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_gltf_animation_count(path: *const c_char, out: *mut usize) -> pw_status {
     guard("pw_gltf_animation_count", || {
@@ -183,6 +194,7 @@ pub extern "C" fn pw_gltf_animation_count(path: *const c_char, out: *mut usize) 
 /// when `len` is 0); `needed` gets the name's full length in bytes.
 ///
 /// Errors: as [`pw_gltf_animation_count`], and `PW_INDEX_OUT_OF_RANGE`.
+#[cfg(feature = "io")]
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_gltf_animation_name(
     path: *const c_char,
@@ -204,59 +216,6 @@ pub extern "C" fn pw_gltf_animation_name(
             out[n] = 0;
         }
         write_out(needed, name.len());
-        Ok(())
-    })
-}
-
-/// A pose made from `clip` at `time` (clamped to its keys): every bone's
-/// rotation, and translation where animated. Take a crouch from a frame of another clip.
-///
-/// Errors: `PW_NULL_POINTER`, `PW_NON_FINITE`.
-#[unsafe(no_mangle)]
-pub extern "C" fn pw_clip_pose_at(clip: *const pw_clip, time: f32, out: *mut *mut pw_clip) -> pw_status {
-    guard("pw_clip_pose_at", || {
-        let out = out_ptr(out, "out")?;
-        let c = clip_ref(clip, "clip")?.pose_at(time)?;
-        write_out(out, into_handle(pw_clip { clip: c }));
-        Ok(())
-    })
-}
-
-/// The part of `clip` from `start` to `end` seconds as a new clip starting at 0
-/// (`end` past the duration is clamped).
-///
-/// Errors: `PW_NULL_POINTER`, `PW_NON_FINITE`, `PW_INVALID_WINDOW`.
-#[unsafe(no_mangle)]
-pub extern "C" fn pw_clip_range(clip: *const pw_clip, start: f32, end: f32, out: *mut *mut pw_clip) -> pw_status {
-    guard("pw_clip_range", || {
-        let out = out_ptr(out, "out")?;
-        let c = clip_ref(clip, "clip")?.range(start, end)?;
-        write_out(out, into_handle(pw_clip { clip: c }));
-        Ok(())
-    })
-}
-
-/// `clip`, made on skeleton `from`, with its tracks reordered onto skeleton
-/// `to` by bone name, so a pose from one file can warp a walk from another.
-///
-/// Errors: `PW_NULL_POINTER`, `PW_BONE_COUNT_MISMATCH` (`clip` is not on `from`),
-/// `PW_UNMATCHED_BONES` (the message lists the bones of `to` with no match).
-#[unsafe(no_mangle)]
-pub extern "C" fn pw_clip_remap(
-    clip: *const pw_clip,
-    from: *const pw_skeleton,
-    to: *const pw_skeleton,
-    out: *mut *mut pw_clip,
-) -> pw_status {
-    guard("pw_clip_remap", || {
-        let out = out_ptr(out, "out")?;
-        let c = clip_ref(clip, "clip")?;
-        let (f, t) = (&skel_ref(from)?.skeleton, &skel_ref(to)?.skeleton);
-        if c.bone_count() != f.bone_count() {
-            return Err(Error::BoneCountMismatch { expected: f.bone_count(), found: c.bone_count() }.into());
-        }
-        let mapped = BoneMap::by_name(f, t)?.apply(c)?;
-        write_out(out, into_handle(pw_clip { clip: mapped }));
         Ok(())
     })
 }

@@ -25,20 +25,23 @@
 
 use std::cell::RefCell;
 use std::ffi::{CStr, CString, c_char};
+use std::fmt;
 use std::panic::{AssertUnwindSafe, catch_unwind};
 
+use std::sync::OnceLock;
+
 use glam::{Quat, Vec3};
+use strum::{EnumIter, FromRepr, IntoEnumIterator};
 
 use crate::error::Error;
-use crate::euler::{Channel, Euler};
+use crate::euler::{Channel, Euler, to_euler, to_quat};
 use crate::mode::Mode;
 use crate::sample::SampleWindow;
 use crate::schedule::Schedule;
 use crate::timewarp::WorkParams;
-use crate::warp::{Method, WarpConfig};
+use crate::warp::{Method, Source, WarpConfig};
 
 pub mod clip;
-#[cfg(feature = "io")]
 pub mod io;
 pub mod morph;
 pub mod skeleton;
@@ -65,7 +68,7 @@ pub const PW_MAX_BANK_SAMPLES: usize = 16777216;
 
 /// What a call did. Codes are never reused: new failures get new numbers.
 #[repr(u32)]
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, FromRepr, EnumIter)]
 pub enum pw_status {
     /// Success; out-parameters were written.
     PW_OK = 0,
@@ -125,7 +128,7 @@ pub enum pw_status {
 
 /// Which motion a warping query reads (pass as `uint32_t`).
 #[repr(u32)]
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, FromRepr, EnumIter)]
 pub enum pw_source {
     /// The walk as sampled over the window (`CWarping::getRotation`).
     PW_SOURCE_SAMPLED = 0,
@@ -141,7 +144,7 @@ pub enum pw_source {
 /// Which Euler channel a signal query reads (pass as `uint32_t`); the
 /// original's `EULER { x, y, z }` order.
 #[repr(u32)]
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, FromRepr, EnumIter)]
 pub enum pw_channel {
     /// x: pitch.
     PW_CHANNEL_PITCH = 0,
@@ -149,6 +152,16 @@ pub enum pw_channel {
     PW_CHANNEL_HEADING = 1,
     /// z: bank.
     PW_CHANNEL_BANK = 2,
+}
+
+/// Which bank of a warping to copy out with [`pw_warping_morph_data`](warping::pw_warping_morph_data).
+#[repr(u32)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, FromRepr, EnumIter)]
+pub enum pw_morph_role {
+    /// The sampled walk (`m_Source`).
+    PW_MORPH_SOURCE = 0,
+    /// The warped result (`m_Result`).
+    PW_MORPH_RESULT = 1,
 }
 
 /// A rotation quaternion, `w` last (glam's and most engines' order).
@@ -237,7 +250,7 @@ pub struct pw_warp_config {
 
 /// How a warp brings the walk to the pose (pass as `uint32_t`).
 #[repr(u32)]
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, FromRepr, EnumIter)]
 pub enum pw_method {
     /// Thesis 7.4: shift the walk to oscillate about the pose (default).
     PW_METHOD_SHIFT = 0,
@@ -301,7 +314,7 @@ pub extern "C" fn pw_timewarp_params_default() -> pw_timewarp_params {
 
 /// Clean or legacy arithmetic (pass as `uint32_t`).
 #[repr(u32)]
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, FromRepr, EnumIter)]
 pub enum pw_mode {
     /// The clean behaviour (default).
     PW_MODE_CLEAN = 0,
@@ -358,8 +371,86 @@ impl From<WarpConfig> for pw_warp_config {
     }
 }
 
+/// An enum C passes as `uint32_t`: one definition (the `#[repr(u32)]`
+/// enum, which cbindgen writes into the header), from which the checked
+/// decoding and the names in messages come.
+pub trait CEnum: Sized + Copy + fmt::Debug + IntoEnumIterator {
+    /// The C type's name, for messages.
+    const C_NAME: &'static str;
+    /// The value with code `v`, if there is one.
+    fn from_code(v: u32) -> Option<Self>;
+    /// The value's code.
+    fn code(self) -> u32;
+}
+
+macro_rules! c_enum {
+    ($($t:ident),*) => {$(
+        impl CEnum for $t {
+            const C_NAME: &'static str = stringify!($t);
+            fn from_code(v: u32) -> Option<Self> {
+                Self::from_repr(v)
+            }
+            fn code(self) -> u32 {
+                self as u32
+            }
+        }
+    )*};
+}
+c_enum!(pw_status, pw_source, pw_channel, pw_method, pw_mode, pw_morph_role);
+
+/// Decodes a selector C passed as an integer, naming the valid values when it is none of them.
+pub(crate) fn decode<E: CEnum>(what: &str, v: u32) -> FfiResult<E> {
+    E::from_code(v).ok_or_else(|| {
+        let valid: Vec<String> = E::iter().map(|e| format!("{e:?} = {}", e.code())).collect();
+        FfiError::Invalid(format!("{what} {v} is not a {} ({})", E::C_NAME, valid.join(", ")))
+    })
+}
+
+impl From<pw_mode> for Mode {
+    fn from(m: pw_mode) -> Mode {
+        match m {
+            pw_mode::PW_MODE_CLEAN => Mode::Clean,
+            pw_mode::PW_MODE_LEGACY => Mode::Legacy,
+        }
+    }
+}
+
+impl From<pw_method> for Method {
+    fn from(m: pw_method) -> Method {
+        match m {
+            pw_method::PW_METHOD_SHIFT => Method::Shift,
+            pw_method::PW_METHOD_TIMEWARP_SHIFT => Method::TimeWarpThenShift,
+        }
+    }
+}
+
+impl From<pw_channel> for Channel {
+    fn from(c: pw_channel) -> Channel {
+        match c {
+            pw_channel::PW_CHANNEL_PITCH => Channel::Pitch,
+            pw_channel::PW_CHANNEL_HEADING => Channel::Heading,
+            pw_channel::PW_CHANNEL_BANK => Channel::Bank,
+        }
+    }
+}
+
+impl From<pw_source> for Source {
+    fn from(s: pw_source) -> Source {
+        match s {
+            pw_source::PW_SOURCE_SAMPLED => Source::Sampled,
+            pw_source::PW_SOURCE_WARPED => Source::Warped,
+            pw_source::PW_SOURCE_BLENDED => Source::Blended,
+            pw_source::PW_SOURCE_PASS_BAND => Source::PassBand,
+        }
+    }
+}
+
 pub(crate) fn mode(v: u32) -> FfiResult<Mode> {
-    Mode::from_u32(v).ok_or_else(|| FfiError::Invalid(format!("mode {v} is not a pw_mode (0 or 1)")))
+    decode::<pw_mode>("mode", v).map(Mode::from)
+}
+
+pub(crate) fn source(v: u32) -> FfiResult<Source> {
+    decode::<pw_source>("source", v).map(Source::from)
 }
 
 /// A C configuration as a Rust one, checking its enum fields.
@@ -370,11 +461,7 @@ pub(crate) fn config_from(c: pw_warp_config) -> FfiResult<WarpConfig> {
         schedule: Schedule { walk1: s.walk1, blend1: s.blend1, warp: s.warp, blend2: s.blend2 },
         mode: mode(c.mode)?,
         smoothing: c.smoothing,
-        method: match c.method {
-            0 => Method::Shift,
-            1 => Method::TimeWarpThenShift,
-            m => return Err(FfiError::Invalid(format!("method {m} is not a pw_method (0 or 1)"))),
-        },
+        method: decode::<pw_method>("method", c.method)?.into(),
         timewarp: c.timewarp.into(),
     })
 }
@@ -568,7 +655,7 @@ pub(crate) fn free_handle<T>(p: *mut T) {
 }
 
 pub(crate) fn channel(c: u32) -> FfiResult<Channel> {
-    Channel::from_index(c as usize).map_err(|_| FfiError::Invalid(format!("channel {c} is not 0, 1 or 2")))
+    decode::<pw_channel>("channel", c).map(Channel::from)
 }
 
 /// The library version, `"MAJOR.MINOR.PATCH"`; a static string, never freed.
@@ -580,43 +667,23 @@ pub extern "C" fn pw_version() -> *const c_char {
 /// The name of a status code (`"PW_OK"`, ...), or `"PW_UNKNOWN_STATUS"`; a static string.
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_status_name(status: u32) -> *const c_char {
-    use pw_status::*;
-    let all = [
-        (PW_OK, "PW_OK\0"),
-        (PW_NULL_POINTER, "PW_NULL_POINTER\0"),
-        (PW_INVALID_ARGUMENT, "PW_INVALID_ARGUMENT\0"),
-        (PW_NO_BONES, "PW_NO_BONES\0"),
-        (PW_EMPTY_TRACK, "PW_EMPTY_TRACK\0"),
-        (PW_UNSORTED_KEYS, "PW_UNSORTED_KEYS\0"),
-        (PW_NON_FINITE, "PW_NON_FINITE\0"),
-        (PW_ZERO_QUATERNION, "PW_ZERO_QUATERNION\0"),
-        (PW_BONE_COUNT_MISMATCH, "PW_BONE_COUNT_MISMATCH\0"),
-        (PW_INVALID_SAMPLE_RATE, "PW_INVALID_SAMPLE_RATE\0"),
-        (PW_INVALID_WINDOW, "PW_INVALID_WINDOW\0"),
-        (PW_INVALID_SCHEDULE, "PW_INVALID_SCHEDULE\0"),
-        (PW_INDEX_OUT_OF_RANGE, "PW_INDEX_OUT_OF_RANGE\0"),
-        (PW_BUFFER_TOO_SMALL, "PW_BUFFER_TOO_SMALL\0"),
-        (PW_TOO_LARGE, "PW_TOO_LARGE\0"),
-        (PW_INVALID_HIERARCHY, "PW_INVALID_HIERARCHY\0"),
-        (PW_UNKNOWN_NAME, "PW_UNKNOWN_NAME\0"),
-        (PW_PANIC, "PW_PANIC\0"),
-        (PW_PARSE_ERROR, "PW_PARSE_ERROR\0"),
-        (PW_IO_ERROR, "PW_IO_ERROR\0"),
-        (PW_UNMATCHED_BONES, "PW_UNMATCHED_BONES\0"),
-        (PW_WINDOW_TOO_SHORT, "PW_WINDOW_TOO_SHORT\0"),
-        (PW_GAIN_COUNT_MISMATCH, "PW_GAIN_COUNT_MISMATCH\0"),
-        (PW_INVALID_WEIGHT, "PW_INVALID_WEIGHT\0"),
-        (PW_LEGACY_OUT_OF_BOUNDS, "PW_LEGACY_OUT_OF_BOUNDS\0"),
-    ];
-    let name = all.iter().find(|(s, _)| *s as u32 == status).map_or("PW_UNKNOWN_STATUS\0", |(_, n)| n);
-    name.as_ptr().cast()
+    static NAMES: OnceLock<Vec<(u32, CString)>> = OnceLock::new();
+    const UNKNOWN: &CStr = c"PW_UNKNOWN_STATUS";
+    catch_unwind(|| {
+        let names = NAMES.get_or_init(|| {
+            pw_status::iter().filter_map(|s| CString::new(format!("{s:?}")).ok().map(|n| (s.code(), n))).collect()
+        });
+        names.iter().find(|(code, _)| *code == status).map_or(UNKNOWN.as_ptr(), |(_, n)| n.as_ptr())
+    })
+    .unwrap_or(UNKNOWN.as_ptr())
 }
 
 /// Copies this thread's last error message into `buf` (NUL-terminated,
 /// truncated to `len - 1` bytes) and returns the message's full length in
 /// bytes, not counting the NUL. `buf` may be NULL when `len` is 0, to ask the
 /// length. The message is set by a failing call and kept until the next one
-/// fails; successful calls leave it alone. Empty before any failure.
+/// fails: successful calls leave it alone, so read it right after the status
+/// says a call failed (a `PW_OK` does not clear it). Empty before any failure.
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_last_error(buf: *mut c_char, len: usize) -> usize {
     catch_unwind(|| {
@@ -636,6 +703,47 @@ pub extern "C" fn pw_last_error(buf: *mut c_char, len: usize) -> usize {
         })
     })
     .unwrap_or(0)
+}
+
+/// The library's Euler angles of rotation `q` (need not be unit length):
+/// `q = Ry(heading) * Rx(pitch) * Rz(bank)` (the listing's order: heading
+/// about y, then pitch about x, then bank about z, each in the frame the last
+/// left), heading and bank in [-pi, pi], pitch in [-pi/2, pi/2]. In gimbal lock
+/// (|sin pitch| within 1e-12 of 1) heading and bank turn about one axis: bank is
+/// 0 and heading takes the whole turn. This is the conversion the warp's
+/// signals use (before they are made continuous sample to sample).
+///
+/// Errors: `PW_NULL_POINTER`, `PW_NON_FINITE`, `PW_ZERO_QUATERNION`.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_euler_from_quat(q: pw_quat, out: *mut pw_euler) -> pw_status {
+    guard("pw_euler_from_quat", || {
+        let out = out_ptr(out, "out")?;
+        let q = Quat::from(q);
+        if !q.is_finite() {
+            return Err(Error::NonFinite { what: "q".into() }.into());
+        }
+        if q.length_squared() < 1e-12 {
+            return Err(Error::ZeroQuaternion { bone: 0, key: 0 }.into());
+        }
+        write_out(out, to_euler(q).into());
+        Ok(())
+    })
+}
+
+/// The unit quaternion `Ry(heading) * Rx(pitch) * Rz(bank)` of `e` (the
+/// listing's `convertToQuaternion`; see [`pw_euler_from_quat`]).
+///
+/// Errors: `PW_NULL_POINTER`, `PW_NON_FINITE`.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_quat_from_euler(e: pw_euler, out: *mut pw_quat) -> pw_status {
+    guard("pw_quat_from_euler", || {
+        let out = out_ptr(out, "out")?;
+        if !(e.pitch.is_finite() && e.heading.is_finite() && e.bank.is_finite()) {
+            return Err(Error::NonFinite { what: "e".into() }.into());
+        }
+        write_out(out, to_quat(Euler { pitch: e.pitch, heading: e.heading, bank: e.bank }).into());
+        Ok(())
+    })
 }
 
 /// The original's configuration: 15 Hz over 2.0 .. 6.0 s, schedule (2.0, 3.5, 4.5, 6.0).
@@ -684,12 +792,13 @@ mod tests {
     #[test]
     fn every_status_has_its_own_name() {
         let mut seen = std::collections::HashSet::new();
-        for s in 0..=23u32 {
+        for s in pw_status::iter() {
             // SAFETY: pw_status_name returns a static NUL-terminated string.
-            let n = unsafe { CStr::from_ptr(pw_status_name(s)) }.to_str().unwrap();
-            assert!(n.starts_with("PW_") && n != "PW_UNKNOWN_STATUS", "{s}");
+            let n = unsafe { CStr::from_ptr(pw_status_name(s.code())) }.to_str().unwrap();
+            assert_eq!(n, format!("{s:?}"));
             assert!(seen.insert(n));
         }
+        assert_eq!(seen.len(), pw_status::PW_LEGACY_OUT_OF_BOUNDS as usize + 1, "codes are dense from 0");
         // SAFETY: as above.
         let n = unsafe { CStr::from_ptr(pw_status_name(99)) }.to_str().unwrap();
         assert_eq!(n, "PW_UNKNOWN_STATUS");

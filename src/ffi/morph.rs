@@ -151,19 +151,24 @@ pub extern "C" fn pw_morph_data_band_count(data: *const pw_morph_data, out: *mut
     })
 }
 
-/// Sets the band gains: `count` must be the band count; band 0 holds the
-/// highest frequencies, the last band the lowest low pass. Not to be called
-/// while other threads read this handle.
+/// A new morph data equal to `data` with other band gains: `count` must be
+/// the band count; band 0 holds the highest frequencies, the last band the
+/// lowest low pass. `data` is not changed (handles are immutable, so other
+/// threads may go on reading it); free the new one with `pw_morph_data_free`.
 ///
 /// Errors: `PW_NULL_POINTER`, `PW_WINDOW_TOO_SHORT`, `PW_GAIN_COUNT_MISMATCH`, `PW_NON_FINITE`.
 #[unsafe(no_mangle)]
-pub extern "C" fn pw_morph_data_set_band_gains(data: *mut pw_morph_data, gains: *const f32, count: usize) -> pw_status {
-    guard("pw_morph_data_set_band_gains", || {
-        // SAFETY: a non-NULL handle is one this library made and the caller
-        // does not use from another thread during this call (documented).
-        let m = unsafe { data.as_mut() }.ok_or(FfiError::Null("morph_data"))?;
+pub extern "C" fn pw_morph_data_with_band_gains(
+    data: *const pw_morph_data,
+    gains: *const f32,
+    count: usize,
+    out: *mut *mut pw_morph_data,
+) -> pw_status {
+    guard("pw_morph_data_with_band_gains", || {
+        let m = morph_ref(data)?;
+        let out = out_ptr(out, "out")?;
         let g = slice(gains, count, "gains")?;
-        m.data.set_gains(g)?;
+        new_morph(m.with_gains(g)?, out);
         Ok(())
     })
 }

@@ -11,6 +11,10 @@ use crate::io::bvh::EndSite;
 use crate::limits::MAX_BONES;
 use crate::skeleton::{ModelTransform, Skeleton};
 
+thread_local! {
+    static SCRATCH: std::cell::RefCell<Vec<ModelTransform>> = const { std::cell::RefCell::new(Vec::new()) };
+}
+
 /// A bone hierarchy. Opaque; free with [`pw_skeleton_free`].
 pub struct pw_skeleton {
     pub(crate) skeleton: Skeleton,
@@ -174,7 +178,7 @@ pub extern "C" fn pw_skeleton_rest_offset(skeleton: *const pw_skeleton, bone: us
 /// `out[0 .. bone count]`; `out_count` is its length.
 ///
 /// Errors: `PW_NULL_POINTER`, `PW_BONE_COUNT_MISMATCH` (`count`), `PW_BUFFER_TOO_SMALL`,
-/// `PW_NON_FINITE`.
+/// `PW_NON_FINITE`, `PW_ZERO_QUATERNION`, `PW_TOO_LARGE`.
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_skeleton_joint_positions(
     skeleton: *const pw_skeleton,
@@ -197,25 +201,33 @@ pub extern "C" fn pw_skeleton_joint_positions(
         let root: Option<Vec3> =
             if root_position.is_null() { None } else { Some((*handle(root_position, "root_position")?).into()) };
         let out = slice_mut(out, n, "out")?;
-        let mut rots = Vec::with_capacity(n);
+        if root.is_some_and(|p| !p.is_finite()) {
+            return Err(Error::NonFinite { what: "the root position".into() }.into());
+        }
         for (bone, q) in r.iter().enumerate() {
-            let q: Quat = (*q).into();
-            if !q.is_finite() || root.is_some_and(|p| !p.is_finite()) {
-                return Err(Error::NonFinite { what: format!("bone {bone} rotation or the root position") }.into());
+            let q = Quat::from(*q);
+            if !q.is_finite() {
+                return Err(Error::NonFinite { what: format!("bone {bone} rotation") }.into());
             }
-            let len = q.length();
-            if len < 1e-6 {
+            if q.length() < 1e-6 {
                 return Err(Error::ZeroQuaternion { bone, key: 0 }.into());
             }
-            rots.push(q / len);
         }
-        let translations: Vec<Option<Vec3>> =
-            s.parents().iter().map(|p| if p.is_none() { root } else { None }).collect();
-        let mut model = vec![ModelTransform { rotation: Quat::IDENTITY, position: Vec3::ZERO }; n];
-        s.compose(&rots, &translations, &mut model)?;
-        for (o, m) in out.iter_mut().zip(&model) {
-            *o = m.position.into();
-        }
-        Ok(())
+        // Model rotations go to a per-thread buffer that is kept between
+        // calls: no allocation per frame once it has grown to the skeleton.
+        SCRATCH.with(|scratch| {
+            let mut scratch = scratch.borrow_mut();
+            if scratch.len() < n {
+                let more = n - scratch.len();
+                scratch.try_reserve(more).map_err(|_| Error::TooLarge { what: format!("{n} bones of scratch") })?;
+                scratch.resize(n, ModelTransform { rotation: Quat::IDENTITY, position: Vec3::ZERO });
+            }
+            let model = &mut scratch[..n];
+            s.compose_with(|i| r[i].into(), root, model)?;
+            for (o, m) in out.iter_mut().zip(model.iter()) {
+                *o = m.position.into();
+            }
+            Ok::<(), FfiError>(())
+        })
     })
 }

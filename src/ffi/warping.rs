@@ -4,7 +4,7 @@ use glam::{Quat, Vec3};
 
 use super::*;
 use crate::error::finite;
-use crate::warp::{Source, Warp};
+use crate::warp::Warp;
 
 /// A finished pose warp. Opaque; free with [`pw_warping_free`]. Immutable:
 /// any number of threads may read one at once.
@@ -16,23 +16,23 @@ fn warp_ref<'a>(p: *const pw_warping) -> FfiResult<&'a Warp> {
     handle(p, "warping").map(|w| &w.warp)
 }
 
-pub(crate) fn source(s: u32) -> FfiResult<Source> {
-    match s {
-        0 => Ok(Source::Sampled),
-        1 => Ok(Source::Warped),
-        2 => Ok(Source::Blended),
-        3 => Ok(Source::PassBand),
-        _ => Err(FfiError::Invalid(format!("source {s} is not a pw_source (0 to 3)"))),
-    }
-}
-
 /// Builds the warp of `walk` about `pose` (`CWarping::init`, the realtime
 /// method of thesis 7.4): the walk is sampled over the window, shifted per bone
 /// and Euler channel so its mean is the pose's value, and baked. `config` NULL
 /// means [`pw_warp_config_default`]. The clips are copied; free them when you like.
 ///
-/// Errors: `PW_NULL_POINTER`, `PW_BONE_COUNT_MISMATCH`, `PW_NON_FINITE`,
-/// `PW_INVALID_SAMPLE_RATE`, `PW_INVALID_WINDOW`, `PW_INVALID_SCHEDULE`, `PW_TOO_LARGE`.
+/// A pose with several keys is read at one time: t = 0 in the clean mode, the
+/// window's start in legacy mode (the original samples the pose like the walk
+/// and takes its first sample). Give a one-key pose (`pw_clip_new_pose`,
+/// `pw_clip_pose_at`) to avoid the difference.
+///
+/// Errors: `PW_NULL_POINTER`, `PW_INVALID_ARGUMENT` (mode or method not a
+/// `pw_mode`/`pw_method`), `PW_BONE_COUNT_MISMATCH`, `PW_NON_FINITE`,
+/// `PW_INVALID_SAMPLE_RATE`, `PW_INVALID_WINDOW`, `PW_INVALID_SCHEDULE`,
+/// `PW_TOO_LARGE`, `PW_INDEX_OUT_OF_RANGE` (smoothing at or above the band
+/// count), `PW_WINDOW_TOO_SHORT` (smoothing or the time warp on too few
+/// samples), `PW_INVALID_WEIGHT` (a negative time-warp term),
+/// `PW_LEGACY_OUT_OF_BOUNDS` (legacy time warp where the original reads past an array).
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_warping_new(
     walk: *const super::clip::pw_clip,
@@ -78,6 +78,11 @@ pub extern "C" fn pw_warping_config(warping: *const pw_warping, out: *mut pw_war
 }
 
 /// Weight of the warp at `time` by the schedule: 0 is the walk, 1 the warp.
+/// 0 before `walk1` and from `blend2` on; rising linearly over
+/// `[walk1, blend1)`, 1 over `[blend1, warp)`, falling over `[warp, blend2)`.
+/// A zero-length ramp is a step: with `walk1 == blend1` the weight is 1 from
+/// `walk1`; with `warp == blend2` it is 0 from `warp`.
+///
 /// Errors: `PW_NULL_POINTER`, `PW_NON_FINITE`.
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_warping_weight(warping: *const pw_warping, time: f32, out: *mut f32) -> pw_status {
@@ -107,7 +112,7 @@ pub extern "C" fn pw_warping_rotation(
 ) -> pw_status {
     guard("pw_warping_rotation", || {
         let w = warp_ref(warping)?;
-        let s = self::source(source)?;
+        let s = super::source(source)?;
         let out = out_ptr(out, "out")?;
         write_out(out, w.rotation(s, bone, time)?.into());
         Ok(())
@@ -129,7 +134,7 @@ pub extern "C" fn pw_warping_position(
 ) -> pw_status {
     guard("pw_warping_position", || {
         let w = warp_ref(warping)?;
-        let s = self::source(source)?;
+        let s = super::source(source)?;
         let out = out_ptr(out, "out")?;
         write_out(out, w.position(s, bone, time)?.into());
         Ok(())
@@ -150,7 +155,7 @@ pub extern "C" fn pw_warping_rotations(
 ) -> pw_status {
     guard("pw_warping_rotations", || {
         let w = warp_ref(warping)?;
-        let s = self::source(source)?;
+        let s = super::source(source)?;
         let n = w.bone_count();
         if count < n {
             return Err(Error::BufferTooSmall { needed: n, provided: count }.into());
@@ -184,7 +189,7 @@ pub extern "C" fn pw_warping_positions(
 ) -> pw_status {
     guard("pw_warping_positions", || {
         let w = warp_ref(warping)?;
-        let s = self::source(source)?;
+        let s = super::source(source)?;
         let n = w.bone_count();
         if count < n {
             return Err(Error::BufferTooSmall { needed: n, provided: count }.into());
@@ -192,6 +197,39 @@ pub extern "C" fn pw_warping_positions(
         let out = slice_mut(out, n, "out")?;
         for (bone, o) in out.iter_mut().enumerate() {
             *o = w.position(s, bone, time).map(Vec3::into)?;
+        }
+        Ok(())
+    })
+}
+
+/// Number of samples in the warp's window (61 for the default).
+/// Errors: `PW_NULL_POINTER`.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_warping_sample_count(warping: *const pw_warping, out: *mut usize) -> pw_status {
+    guard("pw_warping_sample_count", || {
+        let w = warp_ref(warping)?;
+        write_out(out_ptr(out, "out")?, w.result().sample_count());
+        Ok(())
+    })
+}
+
+/// The times of the warp's samples, in seconds (the window's: `start + k / rate`,
+/// one per sample), into `out[0 .. sample count]`; `count` is the buffer length.
+/// `PW_SOURCE_SAMPLED` and `PW_SOURCE_WARPED` read at these times return the
+/// samples themselves.
+///
+/// Errors: `PW_NULL_POINTER`, `PW_BUFFER_TOO_SMALL`.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_warping_sample_times(warping: *const pw_warping, out: *mut f32, count: usize) -> pw_status {
+    guard("pw_warping_sample_times", || {
+        let w = warp_ref(warping)?;
+        let bank = w.result().bank();
+        let n = bank.sample_count();
+        if count < n {
+            return Err(Error::BufferTooSmall { needed: n, provided: count }.into());
+        }
+        for (k, o) in slice_mut(out, n, "out")?.iter_mut().enumerate() {
+            *o = bank.time_of(k);
         }
         Ok(())
     })
@@ -214,16 +252,6 @@ pub extern "C" fn pw_warping_pose_euler(warping: *const pw_warping, bone: usize,
     })
 }
 
-/// Which bank of a warping to copy out with [`pw_warping_morph_data`].
-#[repr(u32)]
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum pw_morph_role {
-    /// The sampled walk (`m_Source`).
-    PW_MORPH_SOURCE = 0,
-    /// The warped result (`m_Result`).
-    PW_MORPH_RESULT = 1,
-}
-
 /// Copies the warp's sampled walk (`role` 0) or result (`role` 1) into a new
 /// morph-data handle, for plots and tools. Free it with `pw_morph_data_free`.
 ///
@@ -237,12 +265,9 @@ pub extern "C" fn pw_warping_morph_data(
     guard("pw_warping_morph_data", || {
         let w = warp_ref(warping)?;
         let out = out_ptr(out, "out")?;
-        let data = match role {
-            0 => w.source().clone(),
-            1 => w.result().clone(),
-            _ => {
-                return Err(FfiError::Invalid(format!("role {role} is not a pw_morph_role (0 or 1)")));
-            }
+        let data = match decode::<pw_morph_role>("role", role)? {
+            pw_morph_role::PW_MORPH_SOURCE => w.source().clone(),
+            pw_morph_role::PW_MORPH_RESULT => w.result().clone(),
         };
         super::morph::new_morph(data, out);
         Ok(())
@@ -260,18 +285,24 @@ pub extern "C" fn pw_warping_band_count(warping: *const pw_warping, out: *mut us
     })
 }
 
-/// Sets the band gains that `PW_SOURCE_PASS_BAND` reads (one per band; band 0
-/// the highest frequencies). Not to be called while other threads read this warping.
+/// A new warping equal to `warping` whose `PW_SOURCE_PASS_BAND` reads the
+/// sampled walk's bands with `gains` (one per band; band 0 the highest
+/// frequencies). `warping` is not changed (handles are immutable, so other
+/// threads may go on reading it); free the new one with `pw_warping_free`.
 ///
 /// Errors: `PW_NULL_POINTER`, `PW_WINDOW_TOO_SHORT`, `PW_GAIN_COUNT_MISMATCH`, `PW_NON_FINITE`.
 #[unsafe(no_mangle)]
-pub extern "C" fn pw_warping_set_band_gains(warping: *mut pw_warping, gains: *const f32, count: usize) -> pw_status {
-    guard("pw_warping_set_band_gains", || {
-        // SAFETY: a non-NULL handle is one this library made and the caller
-        // does not use from another thread during this call (documented).
-        let w = unsafe { warping.as_mut() }.ok_or(FfiError::Null("warping"))?;
+pub extern "C" fn pw_warping_with_band_gains(
+    warping: *const pw_warping,
+    gains: *const f32,
+    count: usize,
+    out: *mut *mut pw_warping,
+) -> pw_status {
+    guard("pw_warping_with_band_gains", || {
+        let w = warp_ref(warping)?;
+        let out = out_ptr(out, "out")?;
         let g = slice(gains, count, "gains")?;
-        w.warp.set_band_gains(g)?;
+        write_out(out, into_handle(pw_warping { warp: w.with_band_gains(g)? }));
         Ok(())
     })
 }

@@ -1,38 +1,10 @@
 /* C11 tests of the C ABI: the happy path, and every bad input of the issue's
  * table returning its documented status with a message, with out-params untouched. */
-#include "posewarp.h"
+#include "check.h"
 
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
-
-static int passed, failed;
-
-#define CHECK(cond)                                                            \
-    do {                                                                       \
-        if (cond) {                                                            \
-            passed++;                                                          \
-        } else {                                                               \
-            failed++;                                                          \
-            fprintf(stderr, "%s:%d: CHECK failed: %s\n", __FILE__, __LINE__, #cond); \
-        }                                                                      \
-    } while (0)
-
-/* A call must fail with `want` and leave a message naming the function. */
-#define EXPECT_STATUS(call, want, fname)                                       \
-    do {                                                                       \
-        pw_status got_ = (call);                                               \
-        char msg_[512];                                                        \
-        pw_last_error(msg_, sizeof msg_);                                      \
-        if (got_ == (want) && strstr(msg_, fname) != NULL) {                   \
-            passed++;                                                          \
-        } else {                                                               \
-            failed++;                                                          \
-            fprintf(stderr, "%s:%d: %s gave %s (%s), wanted %s\n", __FILE__,   \
-                    __LINE__, #call, pw_status_name(got_), msg_,               \
-                    pw_status_name(want));                                     \
-        }                                                                      \
-    } while (0)
 
 static pw_quat qid(void) {
     pw_quat q = {0.0f, 0.0f, 0.0f, 1.0f};
@@ -333,17 +305,24 @@ static void test_filter(void) {
     CHECK(pw_warping_rotation(w, PW_SOURCE_SAMPLED, 13, 3.3f, &b) == PW_OK);
     CHECK(qangle(a, b) < 1e-3f);
     float gains[5] = {1, 1, 1, 1, 0};
-    CHECK(pw_warping_set_band_gains(w, gains, 5) == PW_OK);
-    CHECK(pw_warping_rotation(w, PW_SOURCE_PASS_BAND, 13, 3.3f, &a) == PW_OK && qangle(a, b) > 0.05f);
-    CHECK(pw_warping_low_pass_rotation(w, 13, 0, 3.3f, &a) == PW_OK && qangle(a, b) < 1e-3f);
-    /* bad gains, counts, bands */
+    pw_warping *wg = NULL;
+    CHECK(pw_warping_with_band_gains(w, gains, 5, &wg) == PW_OK);
+    CHECK(pw_warping_rotation(wg, PW_SOURCE_PASS_BAND, 13, 3.3f, &a) == PW_OK && qangle(a, b) > 0.05f);
+    /* the original handle is unchanged: handles are immutable */
+    pw_quat a0;
+    CHECK(pw_warping_rotation(w, PW_SOURCE_PASS_BAND, 13, 3.3f, &a0) == PW_OK && qangle(a0, b) < 1e-3f);
+    CHECK(pw_warping_low_pass_rotation(wg, 13, 0, 3.3f, &a) == PW_OK && qangle(a, b) < 1e-3f);
+    /* bad gains, counts, bands: nothing is made */
+    pw_warping *none = NULL;
     float bad[5] = {1, NAN, 1, 1, 1};
-    EXPECT_STATUS(pw_warping_set_band_gains(w, bad, 5), PW_NON_FINITE, "pw_warping_set_band_gains");
+    EXPECT_STATUS(pw_warping_with_band_gains(w, bad, 5, &none), PW_NON_FINITE, "pw_warping_with_band_gains");
     bad[1] = INFINITY;
-    EXPECT_STATUS(pw_warping_set_band_gains(w, bad, 5), PW_NON_FINITE, "pw_warping_set_band_gains");
-    EXPECT_STATUS(pw_warping_set_band_gains(w, gains, 4), PW_GAIN_COUNT_MISMATCH, "pw_warping_set_band_gains");
-    EXPECT_STATUS(pw_warping_set_band_gains(NULL, gains, 5), PW_NULL_POINTER, "pw_warping_set_band_gains");
-    EXPECT_STATUS(pw_warping_set_band_gains(w, NULL, 5), PW_NULL_POINTER, "pw_warping_set_band_gains");
+    EXPECT_STATUS(pw_warping_with_band_gains(w, bad, 5, &none), PW_NON_FINITE, "pw_warping_with_band_gains");
+    EXPECT_STATUS(pw_warping_with_band_gains(w, gains, 4, &none), PW_GAIN_COUNT_MISMATCH, "pw_warping_with_band_gains");
+    EXPECT_STATUS(pw_warping_with_band_gains(NULL, gains, 5, &none), PW_NULL_POINTER, "pw_warping_with_band_gains");
+    EXPECT_STATUS(pw_warping_with_band_gains(w, NULL, 5, &none), PW_NULL_POINTER, "pw_warping_with_band_gains");
+    CHECK(none == NULL);
+    pw_warping_free(wg);
     EXPECT_STATUS(pw_warping_low_pass_rotation(w, 13, 5, 3.3f, &a), PW_INDEX_OUT_OF_RANGE, "pw_warping_low_pass_rotation");
 
     /* morph data: bands, signals, bake */
@@ -364,11 +343,13 @@ static void test_filter(void) {
     EXPECT_STATUS(pw_morph_data_band_signal(md, 5, 13, 0, sig, 61), PW_INDEX_OUT_OF_RANGE, "pw_morph_data_band_signal");
     EXPECT_STATUS(pw_morph_data_band_signal(md, 0, 13, 0, sig, 60), PW_BUFFER_TOO_SMALL, "pw_morph_data_band_signal");
     float g2[5] = {0.5f, 2, 1, 1, 1};
-    CHECK(pw_morph_data_set_band_gains(md, g2, 5) == PW_OK);
-    CHECK(pw_morph_data_pass_band_rotation(md, 13, 4.0f, &a) == PW_OK);
-    CHECK(pw_morph_data_low_pass_rotation(md, 13, 2, 4.0f, &b) == PW_OK);
+    pw_morph_data *mg = NULL;
+    CHECK(pw_morph_data_with_band_gains(md, g2, 5, &mg) == PW_OK);
+    CHECK(pw_morph_data_pass_band_rotation(mg, 13, 4.0f, &a) == PW_OK);
+    CHECK(pw_morph_data_low_pass_rotation(mg, 13, 2, 4.0f, &b) == PW_OK);
     pw_clip *baked = NULL;
-    CHECK(pw_morph_data_bake(md, &baked) == PW_OK);
+    CHECK(pw_morph_data_bake(mg, &baked) == PW_OK);
+    pw_morph_data_free(mg);
     float dur = 0;
     CHECK(pw_clip_duration(baked, &dur) == PW_OK && fabsf(dur - 4.0f) < 1e-5f);
     pw_quat c;
@@ -389,7 +370,7 @@ static void test_filter(void) {
     CHECK(pw_morph_data_new(walk, &tiny, PW_MODE_CLEAN, &md) == PW_OK);
     CHECK(pw_morph_data_band_count(md, &bands) == PW_OK && bands == 0);
     EXPECT_STATUS(pw_morph_data_pass_band_rotation(md, 0, 0.1f, &a), PW_WINDOW_TOO_SHORT, "pw_morph_data_pass_band_rotation");
-    EXPECT_STATUS(pw_morph_data_set_band_gains(md, g2, 0), PW_WINDOW_TOO_SHORT, "pw_morph_data_set_band_gains");
+    EXPECT_STATUS(pw_morph_data_with_band_gains(md, g2, 0, &mg), PW_WINDOW_TOO_SHORT, "pw_morph_data_with_band_gains");
     pw_morph_data_free(md);
 
     /* smoothing and mode in the config */
@@ -583,6 +564,5 @@ int main(void) {
     test_skeleton();
     test_filter();
     test_timewarp();
-    printf("c_api: %d passed, %d failed\n", passed, failed);
-    return failed == 0 ? 0 : 1;
+    return check_summary("c_api");
 }

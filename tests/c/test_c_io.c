@@ -1,25 +1,11 @@
 /* C11 tests of loading, saving, poses from frames and bone mapping through the
  * C ABI, on Debian's assimp-testmodels. Usage: test_c_io MODELS_DIR SCRATCH_DIR */
-#include "posewarp.h"
+#include "check.h"
 
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-
-static int passed, failed;
-
-#define CHECK(cond)                                                                       \
-    do {                                                                                  \
-        if (cond) {                                                                       \
-            passed++;                                                                     \
-        } else {                                                                          \
-            char m_[512];                                                                 \
-            pw_last_error(m_, sizeof m_);                                                 \
-            failed++;                                                                     \
-            fprintf(stderr, "%s:%d: CHECK failed: %s (last error: %s)\n", __FILE__, __LINE__, #cond, m_); \
-        }                                                                                 \
-    } while (0)
 
 static const char *models, *scratch;
 
@@ -212,6 +198,5 @@ int main(int argc, char **argv) {
     fclose(f);
     test_bvh();
     test_gltf();
-    printf("c_io: %d passed, %d failed\n", passed, failed);
-    return failed == 0 ? 0 : 1;
+    return check_summary("c_io");
 }

@@ -8,6 +8,7 @@
 
 int hpp_alone_probe();
 int second_tu_checks();
+int every_wrapper_checks();
 
 static int passed = 0, failed = 0;
 #define CHECK(x)                                                                 \
@@ -43,11 +44,11 @@ int main() {
     CHECK(moved && !walk.value());
     Clip other;
     other = std::move(moved);
-    CHECK(other.bone_count() == 21);
+    CHECK(other.bone_count().value() == 21);
+    CHECK(!Clip().bone_count().ok() && Clip().bone_count().status().code == PW_NULL_POINTER);
 
     // statuses carry the library's message; no exceptions needed
-    pw_quat one;
-    Status s = warp.value().rotation(PW_SOURCE_WARPED, 99, 3.0f, one);
+    Status s = warp.value().rotation(PW_SOURCE_WARPED, 99, 3.0f).status();
     CHECK(!s.ok() && s.code == PW_INDEX_OUT_OF_RANGE && s.message.find("99") != std::string::npos);
 
 #if defined(POSEWARP_WITH_GLM)
@@ -74,12 +75,13 @@ int main() {
 #endif
 
     auto skel = Skeleton::builtin();
-    CHECK(skel.ok() && skel.value().name(14) == "calf_l" && skel.value().parent(14) == 13);
+    CHECK(skel.ok() && skel.value().name(14).value() == "calf_l" && skel.value().parent(14).value() == 13);
+    CHECK(skel.value().name(99).status().code == PW_INDEX_OUT_OF_RANGE);
     std::vector<pw_vec3> joints;
     CHECK(skel.value().joint_positions(q, nullptr, joints).ok() && joints.size() == 21);
 
     auto md = warp.value().morph_data(PW_MORPH_RESULT);
-    CHECK(md.ok() && md.value().sample_count() == 61 && md.value().band_count() == 5);
+    CHECK(md.ok() && md.value().sample_count().value() == 61 && md.value().band_count().value() == 5);
     auto src = warp.value().morph_data(PW_MORPH_SOURCE);
     auto tw = TimeWarp::create(md.value(), src.value());
     std::vector<pw_index_pair> path;
@@ -87,6 +89,7 @@ int main() {
     auto legacy_tw = TimeWarp::create(md.value(), src.value(), PW_MODE_LEGACY);
     CHECK(legacy_tw.ok() && legacy_tw.value().path(13, PW_CHANNEL_PITCH, path).ok() && path.back().target == 60);
 
+    CHECK(every_wrapper_checks() == 0);
     CHECK(hpp_alone_probe() == 0);
     CHECK(second_tu_checks() == 0);
     std::printf("cpp_hpp: %d passed, %d failed\n", passed, failed);

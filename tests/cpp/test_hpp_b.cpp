@@ -5,5 +5,6 @@
 int second_tu_checks() {
     auto run = posewarp::Clip::builtin("run");
     if (!run.ok()) return 1;
-    return run.value().duration() > 0.6f && run.value().duration() < 0.8f ? 0 : 1;
+    auto d = run.value().duration();
+    return d.ok() && d.value() > 0.6f && d.value() < 0.8f ? 0 : 1;
 }

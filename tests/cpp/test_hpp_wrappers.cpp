@@ -1,0 +1,129 @@
+// Every wrapper of posewarp.hpp on a good call and on a bad one (the bad
+// one's status and message reach the caller; nothing is swallowed). Built
+// with and without exceptions, like the rest of cpp_hpp.
+#include "posewarp.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+namespace {
+int fails = 0;
+#define EXPECT(x)                                                                \
+    do {                                                                         \
+        if (!(x)) {                                                              \
+            ++fails;                                                             \
+            std::fprintf(stderr, "%s:%d: EXPECT failed: %s\n", __FILE__, __LINE__, #x); \
+        }                                                                        \
+    } while (0)
+
+template <class R>
+bool fails_with(const R& r, pw_status code) {
+    return !r.ok() && r.status().code == code && !r.status().message.empty();
+}
+bool fails_with(const posewarp::Status& s, pw_status code) { return !s.ok() && s.code == code && !s.message.empty(); }
+}  // namespace
+
+using namespace posewarp;
+
+int every_wrapper_checks() {
+    EXPECT(std::string(version()).find('.') != std::string::npos);
+    EXPECT(std::string(status_name(PW_BUFFER_TOO_SMALL)) == "PW_BUFFER_TOO_SMALL");
+    EXPECT(default_config().window.rate == 15.0f && default_window().end == 6.0f);
+    EXPECT(default_timewarp_params().bend_weight == 5.0f);
+    auto e = euler_from_quat(pw_quat{0, 0.3826834f, 0, 0.9238795f});  // 45 degrees heading
+    EXPECT(e.ok() && std::fabs(e.value().heading - 0.7853982f) < 1e-6f);
+    auto q = quat_from_euler(e.value());
+    EXPECT(q.ok() && std::fabs(q.value().y - 0.3826834f) < 1e-6f);
+    EXPECT(fails_with(euler_from_quat(pw_quat{0, 0, 0, 0}), PW_ZERO_QUATERNION));
+    EXPECT(fails_with(quat_from_euler(pw_euler{NAN, 0, 0}), PW_NON_FINITE));
+
+    Clip walk = Clip::builtin("walk").value();
+    Clip pose = Clip::builtin("stoop").value();
+    EXPECT(walk.duration().ok() && walk.duration().value() > 0.5f);
+    EXPECT(walk.rotation(3, 1.0f).ok() && fails_with(walk.rotation(99, 1.0f), PW_INDEX_OUT_OF_RANGE));
+    EXPECT(walk.position(0, 1.0f).ok() && fails_with(walk.position(0, NAN), PW_NON_FINITE));
+    EXPECT(walk.has_positions(0).ok() && fails_with(walk.has_positions(99), PW_INDEX_OUT_OF_RANGE));
+    EXPECT(walk.key_count(0).value() > 1 && walk.key_time(0, 1).value() > 0.0f);
+    EXPECT(fails_with(walk.key_time(0, 100000), PW_INDEX_OUT_OF_RANGE));
+    EXPECT(walk.pose_at(0.5f).ok() && fails_with(walk.pose_at(NAN), PW_NON_FINITE));
+    EXPECT(walk.range(0.0f, 0.5f).ok() && fails_with(walk.range(0.5f, 0.1f), PW_INVALID_WINDOW));
+    EXPECT(walk.equalise({1, 1, 1, 1, 1}).ok() && fails_with(walk.equalise({1, 1}), PW_GAIN_COUNT_MISMATCH));
+    std::vector<pw_quat> rest(21, pw_quat{0, 0, 0, 1});
+    EXPECT(Clip::pose(rest).ok() && fails_with(Clip::pose({}), PW_NO_BONES));
+    EXPECT(fails_with(Clip::from_tracks({}), PW_NO_BONES));
+    Clip run = Clip::builtin("run").value();
+    pw_sample_window wa{2.0f, 6.4f, 15.0f}, wb{2.0f, 4.8f, 15.0f};
+    EXPECT(Clip::blend_timewarped(walk, wa, run, wb, 0.5f).ok());
+    EXPECT(fails_with(Clip::blend_timewarped(walk, wa, run, wb, 2.0f), PW_INVALID_WEIGHT));
+
+    Skeleton skel = Skeleton::builtin().value();
+    EXPECT(skel.bone_count().value() == 21 && skel.find("calf_l").value() == 14);
+    EXPECT(fails_with(skel.find("tail"), PW_UNKNOWN_NAME));
+    EXPECT(skel.rest_offset(14).ok() && fails_with(skel.rest_offset(99), PW_INDEX_OUT_OF_RANGE));
+    EXPECT(fails_with(skel.parent(99), PW_INDEX_OUT_OF_RANGE));
+    std::vector<pw_vec3> joints;
+    EXPECT(fails_with(skel.joint_positions({}, nullptr, joints), PW_BONE_COUNT_MISMATCH));
+    auto two = Skeleton::create({"root", "tip"}, {-1, 0}, {pw_vec3{0, 0, 0}, pw_vec3{0, 1, 0}});
+    EXPECT(two.ok() && two.value().bone_count().value() == 2);
+    EXPECT(fails_with(Skeleton::create({"a", "a"}, {-1, 0}, {pw_vec3{0, 0, 0}, pw_vec3{0, 1, 0}}), PW_INVALID_HIERARCHY));
+    EXPECT(fails_with(walk.remap(skel, two.value()), PW_UNMATCHED_BONES));
+    EXPECT(walk.remap(skel, skel).ok());
+
+    MorphData md = MorphData::from_clip(walk).value();
+    std::vector<float> v;
+    EXPECT(md.bone_count().value() == 21 && md.window().value().rate == 15.0f);
+    EXPECT(md.sample_times(v).ok() && v.size() == 61 && v[0] == 2.0f);
+    EXPECT(md.signal(13, PW_CHANNEL_PITCH, v).ok() && fails_with(md.signal(99, PW_CHANNEL_PITCH, v), PW_INDEX_OUT_OF_RANGE));
+    EXPECT(md.band_signal(1, 13, PW_CHANNEL_PITCH, v).ok() && md.low_pass_signal(1, 13, PW_CHANNEL_PITCH, v).ok());
+    EXPECT(fails_with(md.band_signal(9, 13, PW_CHANNEL_PITCH, v), PW_INDEX_OUT_OF_RANGE));
+    EXPECT(md.rotation(13, 60).ok() && fails_with(md.rotation(13, 61), PW_INDEX_OUT_OF_RANGE));
+    EXPECT(md.low_pass_rotation(13, 2, 3.0f).ok() && md.pass_band_rotation(13, 3.0f).ok());
+    auto mg = md.with_band_gains({0, 1, 1, 1, 1});
+    EXPECT(mg.ok() && fails_with(md.with_band_gains({1}), PW_GAIN_COUNT_MISMATCH));
+    EXPECT(mg.value().bake().ok());
+    EXPECT(fails_with(MorphData::from_clip(walk, nullptr, static_cast<pw_mode>(7)), PW_INVALID_ARGUMENT));
+
+    Warping w = Warping::create(walk, pose).value();
+    EXPECT(w.config().value().schedule.blend2 == 6.0f && w.weight(4.0f).value() == 1.0f);
+    EXPECT(fails_with(w.weight(NAN), PW_NON_FINITE));
+    EXPECT(w.position(PW_SOURCE_BLENDED, 0, 3.0f).ok());
+    EXPECT(fails_with(w.rotation(static_cast<pw_source>(9), 0, 3.0f), PW_INVALID_ARGUMENT));
+    std::vector<pw_vec3> pos;
+    EXPECT(w.positions(PW_SOURCE_WARPED, 3.0f, pos).ok() && pos.size() == 21);
+    pw_quat buf[4];
+    EXPECT(fails_with(w.rotations(PW_SOURCE_WARPED, 3.0f, buf, 4), PW_BUFFER_TOO_SMALL));
+    EXPECT(w.sample_count().value() == 61 && w.sample_times(v).ok() && v.size() == 61 && v[60] == 6.0f);
+    EXPECT(w.pose_euler(13).ok() && fails_with(w.pose_euler(21), PW_INDEX_OUT_OF_RANGE));
+    EXPECT(w.band_count().value() == 5 && w.low_pass_rotation(13, 1, 3.0f).ok());
+    auto wg = w.with_band_gains({1, 1, 1, 1, 0});
+    EXPECT(wg.ok() && fails_with(w.with_band_gains({}), PW_GAIN_COUNT_MISMATCH));
+    EXPECT(fails_with(w.morph_data(static_cast<pw_morph_role>(5)), PW_INVALID_ARGUMENT));
+    EXPECT(fails_with(Warping::create(walk, Clip::pose(std::vector<pw_quat>(3, pw_quat{0, 0, 0, 1})).value()),
+                      PW_BONE_COUNT_MISMATCH));
+
+    MorphData a = w.morph_data(PW_MORPH_SOURCE).value(), b = w.morph_data(PW_MORPH_RESULT).value();
+    TimeWarp tw = TimeWarp::create(a, b).value();
+    EXPECT(tw.path_length(13, PW_CHANNEL_PITCH).value() >= 61);
+    EXPECT(tw.signal(13, PW_CHANNEL_PITCH, 61, v).ok() && fails_with(tw.signal(13, PW_CHANNEL_PITCH, 3, v), PW_BUFFER_TOO_SMALL));
+    EXPECT(fails_with(tw.path_length(99, PW_CHANNEL_PITCH), PW_INDEX_OUT_OF_RANGE));
+
+#if defined(POSEWARP_FEATURE_IO)
+    const char* dir = std::getenv("POSEWARP_TEST_SCRATCH");
+    std::string file = std::string(dir ? dir : ".") + "/cpp_hpp_walk.bvh";
+    EXPECT(bvh::save_clip(file.c_str(), skel, walk, 30.0f).ok());
+    EXPECT(fails_with(bvh::save_clip(file.c_str(), skel, walk, -1.0f), PW_INVALID_SAMPLE_RATE));
+    auto loaded = bvh::load_file(file.c_str());
+    EXPECT(loaded.ok() && loaded.value().clip.bone_count().value() == 21);
+    EXPECT(std::fabs(loaded.value().clip.key_time(0, 1).value() - 1.0f / 30.0f) < 1e-6f);
+    EXPECT(fails_with(bvh::load_file("/nonexistent/x.bvh"), PW_IO_ERROR));
+    EXPECT(fails_with(bvh::load_memory({'H', 'I'}), PW_PARSE_ERROR));
+    EXPECT(w.save_bvh(file.c_str(), skel, PW_SOURCE_WARPED, 2.0f, 6.0f, 15.0f).ok());
+    EXPECT(fails_with(gltf::load_file("/nonexistent/x.glb"), PW_IO_ERROR));
+    EXPECT(fails_with(gltf::load_memory({'{', '}'}), PW_PARSE_ERROR));
+    EXPECT(fails_with(gltf::animation_count("/nonexistent/x.glb"), PW_IO_ERROR));
+    EXPECT(fails_with(gltf::animation_name("/nonexistent/x.glb", 0), PW_IO_ERROR));
+#endif
+    return fails;
+}
