@@ -1088,7 +1088,9 @@ pw_status pw_skeleton_rest_offset(const struct pw_skeleton *skeleton,
  * `out[0 .. bone count]`; `out_count` is its length.
  *
  * Errors: `PW_NULL_POINTER`, `PW_BONE_COUNT_MISMATCH` (`count`), `PW_BUFFER_TOO_SMALL`,
- * `PW_NON_FINITE`, `PW_ZERO_QUATERNION`, `PW_TOO_LARGE`.
+ * `PW_NON_FINITE`, `PW_ZERO_QUATERNION`. The model rotations go to a
+ * per-thread buffer kept between calls; should growing it fail (once per
+ * thread, to the bone count), the call returns PW_TOO_LARGE.
  */
 pw_status pw_skeleton_joint_positions(const struct pw_skeleton *skeleton,
                                       const struct pw_quat *rotations,
@@ -1194,8 +1196,9 @@ pw_status pw_clip_blend_timewarped(const struct pw_clip *a,
  * `PW_INVALID_SAMPLE_RATE`, `PW_INVALID_WINDOW`, `PW_INVALID_SCHEDULE`,
  * `PW_TOO_LARGE`, `PW_INDEX_OUT_OF_RANGE` (smoothing at or above the band
  * count), `PW_WINDOW_TOO_SHORT` (smoothing or the time warp on too few
- * samples), `PW_INVALID_WEIGHT` (a negative time-warp term),
- * `PW_LEGACY_OUT_OF_BOUNDS` (legacy time warp where the original reads past an array).
+ * samples), `PW_INVALID_WEIGHT` (a negative time-warp term). The legacy
+ * time warp (mode 1, method 1) also returns PW_LEGACY_OUT_OF_BOUNDS where
+ * the original reads past an array (tests/legacy_timewarp.rs shows the inputs).
  */
 pw_status pw_warping_new(const struct pw_clip *walk,
                          const struct pw_clip *pose,
@@ -1235,7 +1238,8 @@ pw_status pw_warping_weight(const struct pw_warping *warping, float time, float 
  * clamp to the window; blended is the looping walk outside the schedule.
  *
  * Errors: `PW_NULL_POINTER`, `PW_INVALID_ARGUMENT` (source),
- * `PW_INDEX_OUT_OF_RANGE`, `PW_NON_FINITE` (time).
+ * `PW_INDEX_OUT_OF_RANGE`, `PW_NON_FINITE` (time), `PW_WINDOW_TOO_SHORT`
+ * (`PW_SOURCE_PASS_BAND` on a window under 5 samples).
  */
 pw_status pw_warping_rotation(const struct pw_warping *warping,
                               uint32_t source,
@@ -1248,7 +1252,8 @@ pw_status pw_warping_rotation(const struct pw_warping *warping,
  * since the pose warp changes rotations only; (0, 0, 0) for bones without
  * translation keys.
  *
- * Errors: as [`pw_warping_rotation`].
+ * Errors: `PW_NULL_POINTER`, `PW_INVALID_ARGUMENT` (source),
+ * `PW_INDEX_OUT_OF_RANGE`, `PW_NON_FINITE` (time).
  */
 pw_status pw_warping_position(const struct pw_warping *warping,
                               uint32_t source,
@@ -1260,7 +1265,8 @@ pw_status pw_warping_position(const struct pw_warping *warping,
  * Every bone's rotation at `time` from `source` into `out[0 .. bone count]`;
  * `count` is the buffer length. O(1) per bone in the number of samples.
  *
- * Errors: `PW_NULL_POINTER`, `PW_INVALID_ARGUMENT`, `PW_BUFFER_TOO_SMALL`, `PW_NON_FINITE`.
+ * Errors: `PW_NULL_POINTER`, `PW_INVALID_ARGUMENT`, `PW_BUFFER_TOO_SMALL`, `PW_NON_FINITE`,
+ * `PW_WINDOW_TOO_SHORT` (`PW_SOURCE_PASS_BAND` on a window under 5 samples).
  */
 pw_status pw_warping_rotations(const struct pw_warping *warping,
                                uint32_t source,
@@ -1271,7 +1277,7 @@ pw_status pw_warping_rotations(const struct pw_warping *warping,
 /**
  * Every bone's position at `time` from `source` into `out[0 .. bone count]`.
  *
- * Errors: as [`pw_warping_rotations`].
+ * Errors: `PW_NULL_POINTER`, `PW_INVALID_ARGUMENT`, `PW_BUFFER_TOO_SMALL`, `PW_NON_FINITE`.
  */
 pw_status pw_warping_positions(const struct pw_warping *warping,
                                uint32_t source,

@@ -62,3 +62,20 @@ fn version_macros_match_cargo_toml() {
     let v = unsafe { std::ffi::CStr::from_ptr(posewarp::ffi::pw_version()) };
     assert_eq!(v.to_str().unwrap(), env!("CARGO_PKG_VERSION"));
 }
+
+#[test]
+fn the_cpp_header_reaches_every_c_function() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let c = std::fs::read_to_string(root.join("include/posewarp.h")).unwrap();
+    let cpp = std::fs::read_to_string(root.join("include/posewarp.hpp")).unwrap();
+    let mut missing = Vec::new();
+    for line in c.lines().filter(|l| l.contains('(') && !l.trim_start().starts_with(['*', '/', '#'])) {
+        let head = line.split('(').next().unwrap();
+        let name = head.rsplit(|ch: char| !(ch.is_alphanumeric() || ch == '_')).next().unwrap();
+        // called, or named as a handle's free function (`Handle<pw_clip, pw_clip_free>`)
+        if name.starts_with("pw_") && !cpp.contains(&format!("{name}(")) && !cpp.contains(&format!("{name}>")) {
+            missing.push(name.to_string());
+        }
+    }
+    assert!(missing.is_empty(), "posewarp.hpp does not call: {}", missing.join(", "));
+}

@@ -178,7 +178,9 @@ pub extern "C" fn pw_skeleton_rest_offset(skeleton: *const pw_skeleton, bone: us
 /// `out[0 .. bone count]`; `out_count` is its length.
 ///
 /// Errors: `PW_NULL_POINTER`, `PW_BONE_COUNT_MISMATCH` (`count`), `PW_BUFFER_TOO_SMALL`,
-/// `PW_NON_FINITE`, `PW_ZERO_QUATERNION`, `PW_TOO_LARGE`.
+/// `PW_NON_FINITE`, `PW_ZERO_QUATERNION`. The model rotations go to a
+/// per-thread buffer kept between calls; should growing it fail (once per
+/// thread, to the bone count), the call returns PW_TOO_LARGE.
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_skeleton_joint_positions(
     skeleton: *const pw_skeleton,

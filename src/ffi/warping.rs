@@ -31,8 +31,9 @@ fn warp_ref<'a>(p: *const pw_warping) -> FfiResult<&'a Warp> {
 /// `PW_INVALID_SAMPLE_RATE`, `PW_INVALID_WINDOW`, `PW_INVALID_SCHEDULE`,
 /// `PW_TOO_LARGE`, `PW_INDEX_OUT_OF_RANGE` (smoothing at or above the band
 /// count), `PW_WINDOW_TOO_SHORT` (smoothing or the time warp on too few
-/// samples), `PW_INVALID_WEIGHT` (a negative time-warp term),
-/// `PW_LEGACY_OUT_OF_BOUNDS` (legacy time warp where the original reads past an array).
+/// samples), `PW_INVALID_WEIGHT` (a negative time-warp term). The legacy
+/// time warp (mode 1, method 1) also returns PW_LEGACY_OUT_OF_BOUNDS where
+/// the original reads past an array (tests/legacy_timewarp.rs shows the inputs).
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_warping_new(
     walk: *const super::clip::pw_clip,
@@ -101,7 +102,8 @@ pub extern "C" fn pw_warping_weight(warping: *const pw_warping, time: f32, out: 
 /// clamp to the window; blended is the looping walk outside the schedule.
 ///
 /// Errors: `PW_NULL_POINTER`, `PW_INVALID_ARGUMENT` (source),
-/// `PW_INDEX_OUT_OF_RANGE`, `PW_NON_FINITE` (time).
+/// `PW_INDEX_OUT_OF_RANGE`, `PW_NON_FINITE` (time), `PW_WINDOW_TOO_SHORT`
+/// (`PW_SOURCE_PASS_BAND` on a window under 5 samples).
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_warping_rotation(
     warping: *const pw_warping,
@@ -123,7 +125,8 @@ pub extern "C" fn pw_warping_rotation(
 /// since the pose warp changes rotations only; (0, 0, 0) for bones without
 /// translation keys.
 ///
-/// Errors: as [`pw_warping_rotation`].
+/// Errors: `PW_NULL_POINTER`, `PW_INVALID_ARGUMENT` (source),
+/// `PW_INDEX_OUT_OF_RANGE`, `PW_NON_FINITE` (time).
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_warping_position(
     warping: *const pw_warping,
@@ -144,7 +147,8 @@ pub extern "C" fn pw_warping_position(
 /// Every bone's rotation at `time` from `source` into `out[0 .. bone count]`;
 /// `count` is the buffer length. O(1) per bone in the number of samples.
 ///
-/// Errors: `PW_NULL_POINTER`, `PW_INVALID_ARGUMENT`, `PW_BUFFER_TOO_SMALL`, `PW_NON_FINITE`.
+/// Errors: `PW_NULL_POINTER`, `PW_INVALID_ARGUMENT`, `PW_BUFFER_TOO_SMALL`, `PW_NON_FINITE`,
+/// `PW_WINDOW_TOO_SHORT` (`PW_SOURCE_PASS_BAND` on a window under 5 samples).
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_warping_rotations(
     warping: *const pw_warping,
@@ -178,7 +182,7 @@ pub extern "C" fn pw_warping_rotations(
 
 /// Every bone's position at `time` from `source` into `out[0 .. bone count]`.
 ///
-/// Errors: as [`pw_warping_rotations`].
+/// Errors: `PW_NULL_POINTER`, `PW_INVALID_ARGUMENT`, `PW_BUFFER_TOO_SMALL`, `PW_NON_FINITE`.
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_warping_positions(
     warping: *const pw_warping,
