@@ -742,7 +742,8 @@ pw_status pw_clip_key_time(const struct pw_clip *clip, size_t bone, size_t key, 
  * from 0. `mode` is a `pw_mode`.
  *
  * Errors: `PW_NULL_POINTER`, `PW_INVALID_ARGUMENT`, `PW_WINDOW_TOO_SHORT`,
- * `PW_GAIN_COUNT_MISMATCH`, `PW_NON_FINITE`, and the window's errors.
+ * `PW_GAIN_COUNT_MISMATCH`, `PW_NON_FINITE`, and the window's: `PW_INVALID_SAMPLE_RATE`,
+ * `PW_INVALID_WINDOW`, `PW_TOO_LARGE`.
  */
 pw_status pw_clip_equalise(const struct pw_clip *clip,
                            const struct pw_sample_window *window,
@@ -822,7 +823,9 @@ pw_status pw_bvh_save_clip(const char *path,
  * Saves a warp read from `source` (a `pw_source`) as BVH, baked at `rate` Hz
  * from `start` to `end` seconds, so it opens in Blender or any BVH viewer.
  *
- * Errors: as [`pw_bvh_save_clip`], and `PW_INVALID_WINDOW` for `end <= start`.
+ * Errors: `PW_NULL_POINTER`, `PW_INVALID_ARGUMENT` (path not UTF-8, or `source`),
+ * `PW_INVALID_SAMPLE_RATE`, `PW_NON_FINITE`, `PW_INVALID_WINDOW` for `end <= start`,
+ * `PW_TOO_LARGE`, `PW_IO_ERROR`.
  */
 pw_status pw_bvh_save_warping(const char *path,
                               const struct pw_skeleton *skeleton,
@@ -855,7 +858,8 @@ pw_status pw_gltf_load_file(const char *path,
  * Loads glTF from `len` bytes at `data` (a `.glb`, or a `.gltf` whose
  * buffers are embedded); `name` (may be NULL) names it in messages.
  *
- * Errors: as [`pw_gltf_load_file`]; an external buffer is `PW_PARSE_ERROR`.
+ * Errors: `PW_NULL_POINTER`, `PW_INVALID_ARGUMENT`, `PW_PARSE_ERROR` (an external
+ * buffer too), `PW_UNKNOWN_NAME`, `PW_INDEX_OUT_OF_RANGE` (animation index).
  */
 pw_status pw_gltf_load_memory(const uint8_t *data,
                               size_t len,
@@ -880,7 +884,8 @@ pw_status pw_gltf_animation_count(const char *path, size_t *out);
  * NUL-terminated into `buf` (truncated to `len - 1` bytes; `buf` may be NULL
  * when `len` is 0); `needed` gets the name's full length in bytes.
  *
- * Errors: as [`pw_gltf_animation_count`], and `PW_INDEX_OUT_OF_RANGE`.
+ * Errors: `PW_NULL_POINTER`, `PW_INVALID_ARGUMENT`, `PW_IO_ERROR`, `PW_PARSE_ERROR`,
+ * `PW_INDEX_OUT_OF_RANGE`.
  */
 pw_status pw_gltf_animation_name(const char *path,
                                  size_t index,
@@ -1009,7 +1014,8 @@ pw_status pw_morph_data_band_signal(const struct pw_morph_data *data,
 /**
  * The Euler signal of low pass `band` of `bone`, `channel` (0 is the signal itself).
  *
- * Errors: as [`pw_morph_data_band_signal`].
+ * Errors: `PW_NULL_POINTER`, `PW_INDEX_OUT_OF_RANGE`, `PW_INVALID_ARGUMENT`,
+ * `PW_BUFFER_TOO_SMALL`, `PW_WINDOW_TOO_SHORT`.
  */
 pw_status pw_morph_data_low_pass_signal(const struct pw_morph_data *data,
                                         size_t band,
@@ -1119,7 +1125,8 @@ pw_status pw_timewarp_new(const struct pw_morph_data *target,
  * the source's first sample on diagonal moves and takes the source's values
  * on runs; its `ks`, `es` and `cs` are unused (docs/LEGACY.md).
  *
- * Errors: as [`pw_timewarp_new`], `PW_INVALID_ARGUMENT` (mode), and
+ * Errors: `PW_NULL_POINTER`, `PW_BONE_COUNT_MISMATCH`, `PW_WINDOW_TOO_SHORT`,
+ * `PW_NON_FINITE`, `PW_INVALID_WEIGHT`, `PW_TOO_LARGE`, `PW_INVALID_ARGUMENT` (mode), and
  * `PW_LEGACY_OUT_OF_BOUNDS` where the original reads past an array.
  */
 pw_status pw_timewarp_new_with_mode(const struct pw_morph_data *target,
@@ -1144,7 +1151,8 @@ pw_status pw_timewarp_path_length(const struct pw_timewarp *timewarp,
 
 /**
  * The path of `bone`, `channel` from (0, 0) to the last node into `out[0 .. length]`.
- * Errors: as [`pw_timewarp_path_length`], and `PW_BUFFER_TOO_SMALL`.
+ * Errors: `PW_NULL_POINTER`, `PW_INDEX_OUT_OF_RANGE`, `PW_INVALID_ARGUMENT` (channel),
+ * `PW_BUFFER_TOO_SMALL`.
  */
 pw_status pw_timewarp_path(const struct pw_timewarp *timewarp,
                            size_t bone,
@@ -1154,7 +1162,8 @@ pw_status pw_timewarp_path(const struct pw_timewarp *timewarp,
 
 /**
  * The warped Euler signal of `bone`, `channel`: one value per target sample.
- * Errors: as [`pw_timewarp_path`].
+ * Errors: `PW_NULL_POINTER`, `PW_INDEX_OUT_OF_RANGE`, `PW_INVALID_ARGUMENT` (channel),
+ * `PW_BUFFER_TOO_SMALL`.
  */
 pw_status pw_timewarp_signal(const struct pw_timewarp *timewarp,
                              size_t bone,
@@ -1170,7 +1179,8 @@ pw_status pw_timewarp_signal(const struct pw_timewarp *timewarp,
  * duration lies between the windows'. The new clip is timed from 0.
  *
  * Errors: `PW_NULL_POINTER`, `PW_BONE_COUNT_MISMATCH`, `PW_INVALID_WEIGHT`
- * (`w` outside [0, 1] or bad params), `PW_NON_FINITE`, and the windows' errors.
+ * (`w` outside [0, 1] or bad params), `PW_NON_FINITE`, and the windows':
+ * `PW_INVALID_SAMPLE_RATE`, `PW_INVALID_WINDOW`, `PW_WINDOW_TOO_SHORT` (under 3 samples).
  */
 pw_status pw_clip_blend_timewarped(const struct pw_clip *a,
                                    const struct pw_sample_window *a_window,

@@ -12,9 +12,14 @@ use std::collections::{BTreeMap, BTreeSet};
 use std::ffi::{CStr, c_char};
 use std::ptr::{null, null_mut};
 
+#[path = "common/data.rs"]
+mod data;
+
 use posewarp::ffi::clip::*;
+use posewarp::ffi::io::*;
 use posewarp::ffi::morph::*;
 use posewarp::ffi::skeleton::*;
+use posewarp::ffi::timewarp::*;
 use posewarp::ffi::warping::*;
 use posewarp::ffi::*;
 
@@ -28,6 +33,11 @@ struct Fx {
     morph: *mut pw_morph_data,
     short_morph: *mut pw_morph_data,
     skel: *mut pw_skeleton,
+    tiny_morph: *mut pw_morph_data,   // 2 samples: too short to time warp
+    long_morph: *mut pw_morph_data,   // 2,056 samples: a grid with itself is too large
+    legacy_morph: *mut pw_morph_data, // 2..4 s, legacy mode
+    timewarp: *mut pw_timewarp,
+    dir: std::path::PathBuf,
 }
 
 fn c(s: &str) -> Vec<c_char> {
@@ -57,7 +67,33 @@ impl Fx {
         assert_eq!(pw_morph_data_new(walk, &cfg.window, 0, &mut short_morph), pw_status::PW_OK);
         let mut skel = null_mut();
         assert_eq!(pw_skeleton_builtin(&mut skel), pw_status::PW_OK);
-        Fx { walk, pose, small, warp, short_warp, morph, short_morph, skel }
+        let morph_of = |clip, w: pw_sample_window, mode| {
+            let mut m = null_mut();
+            assert_eq!(pw_morph_data_new(clip, &w, mode, &mut m), pw_status::PW_OK);
+            m
+        };
+        let tiny_morph = morph_of(walk, pw_sample_window { start: 2.0, end: 2.1, rate: 15.0 }, 0);
+        let long_morph = morph_of(walk, pw_sample_window { start: 0.0, end: 137.0, rate: 15.0 }, 0);
+        let legacy_morph = morph_of(walk, pw_sample_window { start: 2.0, end: 4.0, rate: 15.0 }, 1);
+        let mut timewarp = null_mut();
+        assert_eq!(pw_timewarp_new(morph, morph, null(), &mut timewarp), pw_status::PW_OK);
+        let dir = std::env::temp_dir().join(format!("posewarp-ffi-table-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        Fx {
+            walk,
+            pose,
+            small,
+            warp,
+            short_warp,
+            morph,
+            short_morph,
+            skel,
+            tiny_morph,
+            long_morph,
+            legacy_morph,
+            timewarp,
+            dir,
+        }
     }
 }
 
@@ -70,7 +106,12 @@ impl Drop for Fx {
         pw_warping_free(self.short_warp);
         pw_morph_data_free(self.morph);
         pw_morph_data_free(self.short_morph);
+        for m in [self.tiny_morph, self.long_morph, self.legacy_morph] {
+            pw_morph_data_free(m);
+        }
+        pw_timewarp_free(self.timewarp);
         pw_skeleton_free(self.skel);
+        let _ = std::fs::remove_dir_all(&self.dir);
     }
 }
 
@@ -103,6 +144,7 @@ const V: pw_vec3 = pw_vec3 { x: 7.0, y: 7.0, z: 7.0 };
 const E: pw_euler = pw_euler { pitch: 7.0, heading: 7.0, bank: 7.0 };
 const F: f32 = -7.25;
 const U: usize = 777_777;
+const PAIR: pw_index_pair = pw_index_pair { target: 777, source: 777 };
 const ID: pw_quat = pw_quat { x: 0.0, y: 0.0, z: 0.0, w: 1.0 };
 
 struct Row {
@@ -316,8 +358,280 @@ fn table() -> Vec<Row> {
         pw_skeleton_joint_positions: "20 outputs" => PW_BUFFER_TOO_SMALL, |f| probe_buf(V, 20, |o, n| pw_skeleton_joint_positions(f.skel, [ID; 21].as_ptr(), 21, null(), o, n));
         pw_skeleton_joint_positions: "NaN root" => PW_NON_FINITE, |f| probe_buf(V, 21, |o, n| pw_skeleton_joint_positions(f.skel, [ID; 21].as_ptr(), 21, &pw_vec3 { x: f32::NAN, y: 0.0, z: 0.0 }, o, n));
         pw_skeleton_joint_positions: "zero rotation" => PW_ZERO_QUATERNION, |f| probe_buf(V, 21, |o, n| pw_skeleton_joint_positions(f.skel, [pw_quat { w: 0.0, ..ID }; 21].as_ptr(), 21, null(), o, n));
+
+        // ---- clips, continued
+        pw_clip_new: "NULL tracks" => PW_NULL_POINTER, |_f| probe(hs(), |o| pw_clip_new(null(), 1, o));
+        pw_clip_new: "NULL out" => PW_NULL_POINTER, |_f| (pw_clip_new(null(), 1, null_mut()), true);
+        pw_clip_new: "NULL keys, count 1" => PW_NULL_POINTER, |_f| {
+            let t = pw_track { rotation_keys: null(), rotation_key_count: 1, position_keys: null(), position_key_count: 0 };
+            probe(hs(), |o| pw_clip_new(&t, 1, o))
+        };
+        pw_clip_new: "no bones" => PW_NO_BONES, |_f| probe(hs(), |o| pw_clip_new(null(), 0, o));
+        pw_clip_new: "4097 bones" => PW_TOO_LARGE, |_f| probe(hs(), |o| pw_clip_new(null(), 4097, o));
+        pw_clip_new: "no rotation keys" => PW_EMPTY_TRACK, |_f| one_track(&[], &[]);
+        pw_clip_new: "keys out of order" => PW_UNSORTED_KEYS, |_f| one_track(&[rk(0.5, ID), rk(0.2, ID)], &[]);
+        pw_clip_new: "negative time" => PW_INVALID_ARGUMENT, |_f| one_track(&[rk(-1.0, ID)], &[]);
+        pw_clip_new: "NaN position" => PW_NON_FINITE, |_f| one_track(&[rk(0.0, ID)], &[pw_position_key { time: 0.0, position: pw_vec3 { y: f32::NAN, ..Z } }]);
+        pw_clip_new: "zero rotation" => PW_ZERO_QUATERNION, |_f| one_track(&[rk(0.0, pw_quat { w: 0.0, ..ID })], &[]);
+        pw_clip_equalise: "NULL clip" => PW_NULL_POINTER, |_f| probe(hs(), |o| pw_clip_equalise(null(), null(), [1.0; 5].as_ptr(), 5, 0, o));
+        pw_clip_equalise: "NULL gains" => PW_NULL_POINTER, |f| probe(hs(), |o| pw_clip_equalise(f.walk, null(), null(), 5, 0, o));
+        pw_clip_equalise: "NULL out" => PW_NULL_POINTER, |f| (pw_clip_equalise(f.walk, null(), [1.0; 5].as_ptr(), 5, 0, null_mut()), true);
+        pw_clip_equalise: "mode 3" => PW_INVALID_ARGUMENT, |f| probe(hs(), |o| pw_clip_equalise(f.walk, null(), [1.0; 5].as_ptr(), 5, 3, o));
+        pw_clip_equalise: "4 samples" => PW_WINDOW_TOO_SHORT, |f| probe(hs(), |o| pw_clip_equalise(f.walk, &pw_sample_window { start: 2.0, end: 2.2, rate: 15.0 }, [1.0; 5].as_ptr(), 0, 0, o));
+        pw_clip_equalise: "4 gains" => PW_GAIN_COUNT_MISMATCH, |f| probe(hs(), |o| pw_clip_equalise(f.walk, null(), [1.0; 5].as_ptr(), 4, 0, o));
+        pw_clip_equalise: "NaN gain" => PW_NON_FINITE, |f| probe(hs(), |o| pw_clip_equalise(f.walk, null(), [f32::NAN; 5].as_ptr(), 5, 0, o));
+        pw_clip_equalise: "rate 0" => PW_INVALID_SAMPLE_RATE, |f| probe(hs(), |o| pw_clip_equalise(f.walk, &pw_sample_window { rate: 0.0, ..W }, [1.0; 5].as_ptr(), 5, 0, o));
+        pw_clip_equalise: "end before start" => PW_INVALID_WINDOW, |f| probe(hs(), |o| pw_clip_equalise(f.walk, &pw_sample_window { end: 1.0, ..W }, [1.0; 5].as_ptr(), 5, 0, o));
+        pw_clip_equalise: "an hour at 1 kHz" => PW_TOO_LARGE, |f| probe(hs(), |o| pw_clip_equalise(f.walk, &pw_sample_window { start: 0.0, end: 3600.0, rate: 1000.0 }, [1.0; 5].as_ptr(), 5, 0, o));
+        pw_clip_blend_timewarped: "NULL a" => PW_NULL_POINTER, |f| probe(hs(), |o| pw_clip_blend_timewarped(null(), &W, f.walk, &W, 0.5, null(), o));
+        pw_clip_blend_timewarped: "NULL a_window" => PW_NULL_POINTER, |f| probe(hs(), |o| pw_clip_blend_timewarped(f.walk, null(), f.walk, &W, 0.5, null(), o));
+        pw_clip_blend_timewarped: "NULL b" => PW_NULL_POINTER, |f| probe(hs(), |o| pw_clip_blend_timewarped(f.walk, &W, null(), &W, 0.5, null(), o));
+        pw_clip_blend_timewarped: "NULL b_window" => PW_NULL_POINTER, |f| probe(hs(), |o| pw_clip_blend_timewarped(f.walk, &W, f.walk, null(), 0.5, null(), o));
+        pw_clip_blend_timewarped: "NULL out" => PW_NULL_POINTER, |f| (pw_clip_blend_timewarped(f.walk, &W, f.walk, &W, 0.5, null(), null_mut()), true);
+        pw_clip_blend_timewarped: "3 bones against 21" => PW_BONE_COUNT_MISMATCH, |f| probe(hs(), |o| pw_clip_blend_timewarped(f.small, &W, f.walk, &W, 0.5, null(), o));
+        pw_clip_blend_timewarped: "weight 1.5" => PW_INVALID_WEIGHT, |f| probe(hs(), |o| pw_clip_blend_timewarped(f.walk, &W, f.walk, &W, 1.5, null(), o));
+        pw_clip_blend_timewarped: "NaN weight" => PW_NON_FINITE, |f| probe(hs(), |o| pw_clip_blend_timewarped(f.walk, &W, f.walk, &W, f32::NAN, null(), o));
+        pw_clip_blend_timewarped: "rate -1" => PW_INVALID_SAMPLE_RATE, |f| probe(hs(), |o| pw_clip_blend_timewarped(f.walk, &pw_sample_window { rate: -1.0, ..W }, f.walk, &W, 0.5, null(), o));
+        pw_clip_blend_timewarped: "end before start" => PW_INVALID_WINDOW, |f| probe(hs(), |o| pw_clip_blend_timewarped(f.walk, &W, f.walk, &pw_sample_window { end: 0.0, ..W }, 0.5, null(), o));
+        pw_clip_blend_timewarped: "2 samples" => PW_WINDOW_TOO_SHORT, |f| probe(hs(), |o| pw_clip_blend_timewarped(f.walk, &pw_sample_window { end: 2.1, ..W }, f.walk, &W, 0.5, null(), o));
+
+        // ---- files
+        pw_bvh_load_file: "NULL path" => PW_NULL_POINTER, |_f| pair(|sk, cl| pw_bvh_load_file(null(), sk, cl));
+        pw_bvh_load_file: "NULL skeleton" => PW_NULL_POINTER, |_f| probe(hs(), |o| pw_bvh_load_file(c("x.bvh").as_ptr(), null_mut(), o));
+        pw_bvh_load_file: "NULL clip" => PW_NULL_POINTER, |_f| probe(hs(), |o| pw_bvh_load_file(c("x.bvh").as_ptr(), o, null_mut()));
+        pw_bvh_load_file: "path not UTF-8" => PW_INVALID_ARGUMENT, |_f| pair(|sk, cl| pw_bvh_load_file(BAD_UTF8.as_ptr(), sk, cl));
+        pw_bvh_load_file: "no such file" => PW_IO_ERROR, |f| pair(|sk, cl| pw_bvh_load_file(scratch(f, "none.bvh").as_ptr(), sk, cl));
+        pw_bvh_load_file: "not BVH" => PW_PARSE_ERROR, |f| {
+            std::fs::write(f.dir.join("bad.bvh"), "HIERARCHY\nROOT x {\n").unwrap();
+            pair(|sk, cl| pw_bvh_load_file(scratch(f, "bad.bvh").as_ptr(), sk, cl))
+        };
+        pw_bvh_load_memory: "NULL data" => PW_NULL_POINTER, |_f| pair(|sk, cl| pw_bvh_load_memory(null(), 5, c("m").as_ptr(), sk, cl));
+        pw_bvh_load_memory: "NULL clip" => PW_NULL_POINTER, |_f| probe(hs(), |o| pw_bvh_load_memory(b"x".as_ptr(), 1, c("m").as_ptr(), o, null_mut()));
+        pw_bvh_load_memory: "NULL skeleton" => PW_NULL_POINTER, |_f| probe(hs(), |o| pw_bvh_load_memory(b"x".as_ptr(), 1, c("m").as_ptr(), null_mut(), o));
+        pw_bvh_load_memory: "name not UTF-8" => PW_INVALID_ARGUMENT, |_f| pair(|sk, cl| pw_bvh_load_memory(b"x".as_ptr(), 1, BAD_UTF8.as_ptr(), sk, cl));
+        pw_bvh_load_memory: "not BVH" => PW_PARSE_ERROR, |_f| pair(|sk, cl| pw_bvh_load_memory(b"MOTION".as_ptr(), 6, c("m").as_ptr(), sk, cl));
+        pw_bvh_save_clip: "NULL path" => PW_NULL_POINTER, |f| (pw_bvh_save_clip(null(), f.skel, f.walk, 30.0), true);
+        pw_bvh_save_clip: "NULL skeleton" => PW_NULL_POINTER, |f| (pw_bvh_save_clip(scratch(f, "a.bvh").as_ptr(), null(), f.walk, 30.0), true);
+        pw_bvh_save_clip: "NULL clip" => PW_NULL_POINTER, |f| (pw_bvh_save_clip(scratch(f, "a.bvh").as_ptr(), f.skel, null(), 30.0), true);
+        pw_bvh_save_clip: "path not UTF-8" => PW_INVALID_ARGUMENT, |f| (pw_bvh_save_clip(BAD_UTF8.as_ptr(), f.skel, f.walk, 30.0), true);
+        pw_bvh_save_clip: "3-bone clip" => PW_BONE_COUNT_MISMATCH, |f| no_file(f, "b.bvh", |p| pw_bvh_save_clip(p, f.skel, f.small, 30.0));
+        pw_bvh_save_clip: "rate 0" => PW_INVALID_SAMPLE_RATE, |f| no_file(f, "c.bvh", |p| pw_bvh_save_clip(p, f.skel, f.walk, 0.0));
+        pw_bvh_save_clip: "NaN rate" => PW_NON_FINITE, |f| no_file(f, "d.bvh", |p| pw_bvh_save_clip(p, f.skel, f.walk, f32::NAN));
+        pw_bvh_save_clip: "100 s at 1 kHz" => PW_TOO_LARGE, |f| {
+            let keys = [rk(0.0, ID), rk(100.0, ID)];
+            let t = pw_track { rotation_keys: keys.as_ptr(), rotation_key_count: 2, position_keys: null(), position_key_count: 0 };
+            let mut long = null_mut();
+            assert_eq!(pw_clip_new([t; 21].as_ptr(), 21, &mut long), PW_OK);
+            let r = no_file(f, "k.bvh", |p| pw_bvh_save_clip(p, f.skel, long, 1000.0));
+            pw_clip_free(long);
+            r
+        };
+        pw_bvh_save_clip: "no such folder" => PW_IO_ERROR, |f| (pw_bvh_save_clip(scratch(f, "none/x.bvh").as_ptr(), f.skel, f.walk, 30.0), true);
+        pw_bvh_save_warping: "NULL path" => PW_NULL_POINTER, |f| (pw_bvh_save_warping(null(), f.skel, f.warp, 2, 2.0, 6.0, 30.0), true);
+        pw_bvh_save_warping: "NULL skeleton" => PW_NULL_POINTER, |f| (pw_bvh_save_warping(scratch(f, "w.bvh").as_ptr(), null(), f.warp, 2, 2.0, 6.0, 30.0), true);
+        pw_bvh_save_warping: "NULL warping" => PW_NULL_POINTER, |f| (pw_bvh_save_warping(scratch(f, "w.bvh").as_ptr(), f.skel, null(), 2, 2.0, 6.0, 30.0), true);
+        pw_bvh_save_warping: "source 7" => PW_INVALID_ARGUMENT, |f| no_file(f, "e.bvh", |p| pw_bvh_save_warping(p, f.skel, f.warp, 7, 2.0, 6.0, 30.0));
+        pw_bvh_save_warping: "rate 0" => PW_INVALID_SAMPLE_RATE, |f| no_file(f, "g.bvh", |p| pw_bvh_save_warping(p, f.skel, f.warp, 2, 2.0, 6.0, 0.0));
+        pw_bvh_save_warping: "NaN start" => PW_NON_FINITE, |f| no_file(f, "h.bvh", |p| pw_bvh_save_warping(p, f.skel, f.warp, 2, f32::NAN, 6.0, 30.0));
+        pw_bvh_save_warping: "end before start" => PW_INVALID_WINDOW, |f| no_file(f, "i.bvh", |p| pw_bvh_save_warping(p, f.skel, f.warp, 2, 6.0, 2.0, 30.0));
+        pw_bvh_save_warping: "an hour at 1 kHz" => PW_TOO_LARGE, |f| no_file(f, "j.bvh", |p| pw_bvh_save_warping(p, f.skel, f.warp, 2, 0.0, 3600.0, 1000.0));
+        pw_bvh_save_warping: "no such folder" => PW_IO_ERROR, |f| (pw_bvh_save_warping(scratch(f, "none/x.bvh").as_ptr(), f.skel, f.warp, 2, 2.0, 6.0, 30.0), true);
+        pw_gltf_load_file: "NULL path" => PW_NULL_POINTER, |_f| pair(|sk, cl| pw_gltf_load_file(null(), null(), 0, sk, cl));
+        pw_gltf_load_file: "NULL clip" => PW_NULL_POINTER, |_f| probe(hs(), |o| pw_gltf_load_file(glb().as_ptr(), null(), 0, o, null_mut()));
+        pw_gltf_load_file: "path not UTF-8" => PW_INVALID_ARGUMENT, |_f| pair(|sk, cl| pw_gltf_load_file(BAD_UTF8.as_ptr(), null(), 0, sk, cl));
+        pw_gltf_load_file: "no such file" => PW_IO_ERROR, |f| pair(|sk, cl| pw_gltf_load_file(scratch(f, "none.glb").as_ptr(), null(), 0, sk, cl));
+        pw_gltf_load_file: "not glTF" => PW_PARSE_ERROR, |f| {
+            std::fs::write(f.dir.join("bad.gltf"), "{\"asset\": 5}").unwrap();
+            pair(|sk, cl| pw_gltf_load_file(scratch(f, "bad.gltf").as_ptr(), null(), 0, sk, cl))
+        };
+        pw_gltf_load_file: "no such animation" => PW_UNKNOWN_NAME, |_f| pair(|sk, cl| pw_gltf_load_file(glb().as_ptr(), c("nope").as_ptr(), 0, sk, cl));
+        pw_gltf_load_file: "animation 9" => PW_INDEX_OUT_OF_RANGE, |_f| pair(|sk, cl| pw_gltf_load_file(glb().as_ptr(), null(), 9, sk, cl));
+        pw_gltf_load_memory: "NULL data" => PW_NULL_POINTER, |_f| pair(|sk, cl| pw_gltf_load_memory(null(), 5, c("m.gltf").as_ptr(), null(), 0, sk, cl));
+        pw_gltf_load_memory: "name not UTF-8" => PW_INVALID_ARGUMENT, |_f| pair(|sk, cl| pw_gltf_load_memory(b"{}".as_ptr(), 2, BAD_UTF8.as_ptr(), null(), 0, sk, cl));
+        pw_gltf_load_memory: "not glTF" => PW_PARSE_ERROR, |_f| pair(|sk, cl| pw_gltf_load_memory(b"{}".as_ptr(), 2, c("m.gltf").as_ptr(), null(), 0, sk, cl));
+        pw_gltf_load_memory: "no such animation" => PW_UNKNOWN_NAME, |_f| {
+            let d = std::fs::read(data::model("glTF2/simple_skin/simple_skin.gltf")).unwrap();
+            pair(|sk, cl| pw_gltf_load_memory(d.as_ptr(), d.len(), c("m.gltf").as_ptr(), c("nope").as_ptr(), 0, sk, cl))
+        };
+        pw_gltf_load_memory: "animation 9" => PW_INDEX_OUT_OF_RANGE, |_f| {
+            let d = std::fs::read(data::model("glTF2/simple_skin/simple_skin.gltf")).unwrap();
+            pair(|sk, cl| pw_gltf_load_memory(d.as_ptr(), d.len(), c("m.gltf").as_ptr(), null(), 9, sk, cl))
+        };
+        pw_gltf_animation_count: "NULL path" => PW_NULL_POINTER, |_f| probe(U, |o| pw_gltf_animation_count(null(), o));
+        pw_gltf_animation_count: "NULL out" => PW_NULL_POINTER, |_f| (pw_gltf_animation_count(glb().as_ptr(), null_mut()), true);
+        pw_gltf_animation_count: "path not UTF-8" => PW_INVALID_ARGUMENT, |_f| probe(U, |o| pw_gltf_animation_count(BAD_UTF8.as_ptr(), o));
+        pw_gltf_animation_count: "no such file" => PW_IO_ERROR, |f| probe(U, |o| pw_gltf_animation_count(scratch(f, "none.glb").as_ptr(), o));
+        pw_gltf_animation_count: "not glTF" => PW_PARSE_ERROR, |f| {
+            std::fs::write(f.dir.join("bad2.gltf"), "[1, 2]").unwrap();
+            probe(U, |o| pw_gltf_animation_count(scratch(f, "bad2.gltf").as_ptr(), o))
+        };
+        pw_gltf_animation_name: "NULL path" => PW_NULL_POINTER, |_f| probe(U, |o| pw_gltf_animation_name(null(), 0, null_mut(), 0, o));
+        pw_gltf_animation_name: "NULL needed" => PW_NULL_POINTER, |_f| (pw_gltf_animation_name(glb().as_ptr(), 0, null_mut(), 0, null_mut()), true);
+        pw_gltf_animation_name: "path not UTF-8" => PW_INVALID_ARGUMENT, |_f| probe(U, |o| pw_gltf_animation_name(BAD_UTF8.as_ptr(), 0, null_mut(), 0, o));
+        pw_gltf_animation_name: "no such file" => PW_IO_ERROR, |f| probe(U, |o| pw_gltf_animation_name(scratch(f, "none.glb").as_ptr(), 0, null_mut(), 0, o));
+        pw_gltf_animation_name: "not glTF" => PW_PARSE_ERROR, |f| {
+            std::fs::write(f.dir.join("bad3.gltf"), "nope").unwrap();
+            probe(U, |o| pw_gltf_animation_name(scratch(f, "bad3.gltf").as_ptr(), 0, null_mut(), 0, o))
+        };
+        pw_gltf_animation_name: "animation 9" => PW_INDEX_OUT_OF_RANGE, |_f| probe(U, |o| pw_gltf_animation_name(glb().as_ptr(), 9, null_mut(), 0, o));
+
+        // ---- morph data, continued
+        pw_morph_data_new: "NULL clip" => PW_NULL_POINTER, |_f| probe(hs(), |o| pw_morph_data_new(null(), null(), 0, o));
+        pw_morph_data_new: "NULL out" => PW_NULL_POINTER, |f| (pw_morph_data_new(f.walk, null(), 0, null_mut()), true);
+        pw_morph_data_new: "mode 2" => PW_INVALID_ARGUMENT, |f| probe(hs(), |o| pw_morph_data_new(f.walk, null(), 2, o));
+        pw_morph_data_new: "NaN start" => PW_NON_FINITE, |f| probe(hs(), |o| pw_morph_data_new(f.walk, &pw_sample_window { start: f32::NAN, ..W }, 0, o));
+        pw_morph_data_new: "rate 1001" => PW_INVALID_SAMPLE_RATE, |f| probe(hs(), |o| pw_morph_data_new(f.walk, &pw_sample_window { rate: 1001.0, ..W }, 0, o));
+        pw_morph_data_new: "start below 0" => PW_INVALID_WINDOW, |f| probe(hs(), |o| pw_morph_data_new(f.walk, &pw_sample_window { start: -1.0, ..W }, 0, o));
+        pw_morph_data_new: "an hour at 1 kHz" => PW_TOO_LARGE, |f| probe(hs(), |o| pw_morph_data_new(f.walk, &pw_sample_window { start: 0.0, end: 3600.0, rate: 1000.0 }, 0, o));
+        pw_morph_data_window: "NULL data" => PW_NULL_POINTER, |_f| probe(W, |o| pw_morph_data_window(null(), o));
+        pw_morph_data_window: "NULL out" => PW_NULL_POINTER, |f| (pw_morph_data_window(f.morph, null_mut()), true);
+        pw_morph_data_sample_times: "NULL data" => PW_NULL_POINTER, |_f| probe_buf(F, 61, |o, n| pw_morph_data_sample_times(null(), o, n));
+        pw_morph_data_sample_times: "NULL out" => PW_NULL_POINTER, |f| (pw_morph_data_sample_times(f.morph, null_mut(), 61), true);
+        pw_morph_data_sample_times: "60 for 61" => PW_BUFFER_TOO_SMALL, |f| probe_buf(F, 60, |o, n| pw_morph_data_sample_times(f.morph, o, n));
+        pw_morph_data_signal: "NULL data" => PW_NULL_POINTER, |_f| probe_buf(F, 61, |o, n| pw_morph_data_signal(null(), 0, 0, o, n));
+        pw_morph_data_signal: "NULL out" => PW_NULL_POINTER, |f| (pw_morph_data_signal(f.morph, 0, 0, null_mut(), 61), true);
+        pw_morph_data_signal: "bone 21" => PW_INDEX_OUT_OF_RANGE, |f| probe_buf(F, 61, |o, n| pw_morph_data_signal(f.morph, 21, 0, o, n));
+        pw_morph_data_signal: "channel 3" => PW_INVALID_ARGUMENT, |f| probe_buf(F, 61, |o, n| pw_morph_data_signal(f.morph, 0, 3, o, n));
+        pw_morph_data_signal: "60 for 61" => PW_BUFFER_TOO_SMALL, |f| probe_buf(F, 60, |o, n| pw_morph_data_signal(f.morph, 0, 0, o, n));
+        pw_morph_data_low_pass_rotation: "NULL data" => PW_NULL_POINTER, |_f| probe(Q, |o| pw_morph_data_low_pass_rotation(null(), 0, 0, 3.0, o));
+        pw_morph_data_low_pass_rotation: "NULL out" => PW_NULL_POINTER, |f| (pw_morph_data_low_pass_rotation(f.morph, 0, 0, 3.0, null_mut()), true);
+        pw_morph_data_low_pass_rotation: "band 5" => PW_INDEX_OUT_OF_RANGE, |f| probe(Q, |o| pw_morph_data_low_pass_rotation(f.morph, 0, 5, 3.0, o));
+        pw_morph_data_low_pass_rotation: "NaN time" => PW_NON_FINITE, |f| probe(Q, |o| pw_morph_data_low_pass_rotation(f.morph, 0, 0, f32::NAN, o));
+        pw_morph_data_low_pass_rotation: "4 samples" => PW_WINDOW_TOO_SHORT, |f| probe(Q, |o| pw_morph_data_low_pass_rotation(f.short_morph, 0, 0, 2.1, o));
+        pw_morph_data_pass_band_rotation: "NULL data" => PW_NULL_POINTER, |_f| probe(Q, |o| pw_morph_data_pass_band_rotation(null(), 0, 3.0, o));
+        pw_morph_data_pass_band_rotation: "NULL out" => PW_NULL_POINTER, |f| (pw_morph_data_pass_band_rotation(f.morph, 0, 3.0, null_mut()), true);
+        pw_morph_data_pass_band_rotation: "bone 21" => PW_INDEX_OUT_OF_RANGE, |f| probe(Q, |o| pw_morph_data_pass_band_rotation(f.morph, 21, 3.0, o));
+        pw_morph_data_pass_band_rotation: "NaN time" => PW_NON_FINITE, |f| probe(Q, |o| pw_morph_data_pass_band_rotation(f.morph, 0, f32::NAN, o));
+        pw_morph_data_pass_band_rotation: "4 samples" => PW_WINDOW_TOO_SHORT, |f| probe(Q, |o| pw_morph_data_pass_band_rotation(f.short_morph, 0, 2.1, o));
+        pw_morph_data_band_signal: "NULL data" => PW_NULL_POINTER, |_f| probe_buf(F, 61, |o, n| pw_morph_data_band_signal(null(), 0, 0, 0, o, n));
+        pw_morph_data_band_signal: "NULL out" => PW_NULL_POINTER, |f| (pw_morph_data_band_signal(f.morph, 0, 0, 0, null_mut(), 61), true);
+        pw_morph_data_band_signal: "band 5" => PW_INDEX_OUT_OF_RANGE, |f| probe_buf(F, 61, |o, n| pw_morph_data_band_signal(f.morph, 5, 0, 0, o, n));
+        pw_morph_data_band_signal: "channel 3" => PW_INVALID_ARGUMENT, |f| probe_buf(F, 61, |o, n| pw_morph_data_band_signal(f.morph, 0, 0, 3, o, n));
+        pw_morph_data_band_signal: "60 for 61" => PW_BUFFER_TOO_SMALL, |f| probe_buf(F, 60, |o, n| pw_morph_data_band_signal(f.morph, 0, 0, 0, o, n));
+        pw_morph_data_band_signal: "4 samples" => PW_WINDOW_TOO_SHORT, |f| probe_buf(F, 4, |o, n| pw_morph_data_band_signal(f.short_morph, 0, 0, 0, o, n));
+        pw_morph_data_low_pass_signal: "NULL data" => PW_NULL_POINTER, |_f| probe_buf(F, 61, |o, n| pw_morph_data_low_pass_signal(null(), 0, 0, 0, o, n));
+        pw_morph_data_low_pass_signal: "NULL out" => PW_NULL_POINTER, |f| (pw_morph_data_low_pass_signal(f.morph, 0, 0, 0, null_mut(), 61), true);
+        pw_morph_data_low_pass_signal: "band 5" => PW_INDEX_OUT_OF_RANGE, |f| probe_buf(F, 61, |o, n| pw_morph_data_low_pass_signal(f.morph, 5, 0, 0, o, n));
+        pw_morph_data_low_pass_signal: "channel 3" => PW_INVALID_ARGUMENT, |f| probe_buf(F, 61, |o, n| pw_morph_data_low_pass_signal(f.morph, 0, 0, 3, o, n));
+        pw_morph_data_low_pass_signal: "60 for 61" => PW_BUFFER_TOO_SMALL, |f| probe_buf(F, 60, |o, n| pw_morph_data_low_pass_signal(f.morph, 0, 0, 0, o, n));
+        pw_morph_data_low_pass_signal: "4 samples" => PW_WINDOW_TOO_SHORT, |f| probe_buf(F, 4, |o, n| pw_morph_data_low_pass_signal(f.short_morph, 0, 0, 0, o, n));
+
+        // ---- skeletons, continued
+        pw_skeleton_new: "NULL names" => PW_NULL_POINTER, |_f| probe(hs(), |o| pw_skeleton_new(null(), [-1].as_ptr(), [Z].as_ptr(), 1, o));
+        pw_skeleton_new: "NULL parents" => PW_NULL_POINTER, |_f| {
+            let n = c("root");
+            probe(hs(), |o| pw_skeleton_new([n.as_ptr()].as_ptr(), null(), [Z].as_ptr(), 1, o))
+        };
+        pw_skeleton_new: "NULL offsets" => PW_NULL_POINTER, |_f| {
+            let n = c("root");
+            probe(hs(), |o| pw_skeleton_new([n.as_ptr()].as_ptr(), [-1].as_ptr(), null(), 1, o))
+        };
+        pw_skeleton_new: "NULL name" => PW_NULL_POINTER, |_f| probe(hs(), |o| pw_skeleton_new([null()].as_ptr(), [-1].as_ptr(), [Z].as_ptr(), 1, o));
+        pw_skeleton_new: "NULL out" => PW_NULL_POINTER, |_f| (pw_skeleton_new(null(), null(), null(), 0, null_mut()), true);
+        pw_skeleton_new: "no bones" => PW_NO_BONES, |_f| skeleton_probe(&[], &[], &[]);
+        pw_skeleton_new: "4097 bones" => PW_TOO_LARGE, |_f| probe(hs(), |o| pw_skeleton_new(null(), null(), null(), 4097, o));
+        pw_skeleton_new: "name not UTF-8" => PW_INVALID_ARGUMENT, |_f| probe(hs(), |o| pw_skeleton_new([BAD_UTF8.as_ptr()].as_ptr(), [-1].as_ptr(), [Z].as_ptr(), 1, o));
+        pw_skeleton_new: "parent after child" => PW_INVALID_HIERARCHY, |_f| skeleton_probe(&["a", "b"], &[1, -1], &[Z, Z]);
+        pw_skeleton_new: "NaN offset" => PW_NON_FINITE, |_f| skeleton_probe(&["a"], &[-1], &[pw_vec3 { z: f32::NAN, ..Z }]);
+
+        // ---- time warps
+        pw_timewarp_new: "NULL target" => PW_NULL_POINTER, |f| probe(hs(), |o| pw_timewarp_new(null(), f.morph, null(), o));
+        pw_timewarp_new: "NULL source" => PW_NULL_POINTER, |f| probe(hs(), |o| pw_timewarp_new(f.morph, null(), null(), o));
+        pw_timewarp_new: "NULL out" => PW_NULL_POINTER, |f| (pw_timewarp_new(f.morph, f.morph, null(), null_mut()), true);
+        pw_timewarp_new: "3 bones against 21" => PW_BONE_COUNT_MISMATCH, |f| {
+            let mut m = null_mut();
+            assert_eq!(pw_morph_data_new(f.small, null(), 0, &mut m), PW_OK);
+            let r = probe(hs(), |o| pw_timewarp_new(f.morph, m, null(), o));
+            pw_morph_data_free(m);
+            r
+        };
+        pw_timewarp_new: "2 samples" => PW_WINDOW_TOO_SHORT, |f| probe(hs(), |o| pw_timewarp_new(f.tiny_morph, f.tiny_morph, null(), o));
+        pw_timewarp_new: "NaN weight" => PW_NON_FINITE, |f| probe(hs(), |o| pw_timewarp_new(f.morph, f.morph, &pw_timewarp_params { kb: f32::NAN, ..pw_timewarp_params_default() }, o));
+        pw_timewarp_new: "cs above 1" => PW_INVALID_WEIGHT, |f| probe(hs(), |o| pw_timewarp_new(f.morph, f.morph, &pw_timewarp_params { cs: 1.5, ..pw_timewarp_params_default() }, o));
+        pw_timewarp_new: "2,056 x 2,056 grid" => PW_TOO_LARGE, |f| probe(hs(), |o| pw_timewarp_new(f.long_morph, f.long_morph, null(), o));
+        pw_timewarp_new_with_mode: "NULL target" => PW_NULL_POINTER, |f| probe(hs(), |o| pw_timewarp_new_with_mode(null(), f.morph, null(), 1, o));
+        pw_timewarp_new_with_mode: "NULL source" => PW_NULL_POINTER, |f| probe(hs(), |o| pw_timewarp_new_with_mode(f.morph, null(), null(), 1, o));
+        pw_timewarp_new_with_mode: "NULL out" => PW_NULL_POINTER, |f| (pw_timewarp_new_with_mode(f.morph, f.morph, null(), 1, null_mut()), true);
+        pw_timewarp_new_with_mode: "3 bones against 21" => PW_BONE_COUNT_MISMATCH, |f| {
+            let mut m = null_mut();
+            assert_eq!(pw_morph_data_new(f.small, null(), 1, &mut m), PW_OK);
+            let r = probe(hs(), |o| pw_timewarp_new_with_mode(f.morph, m, null(), 1, o));
+            pw_morph_data_free(m);
+            r
+        };
+        pw_timewarp_new_with_mode: "2 samples" => PW_WINDOW_TOO_SHORT, |f| probe(hs(), |o| pw_timewarp_new_with_mode(f.tiny_morph, f.tiny_morph, null(), 0, o));
+        pw_timewarp_new_with_mode: "NaN weight" => PW_NON_FINITE, |f| probe(hs(), |o| pw_timewarp_new_with_mode(f.morph, f.morph, &pw_timewarp_params { eb: f32::NAN, ..pw_timewarp_params_default() }, 1, o));
+        pw_timewarp_new_with_mode: "negative bend weight" => PW_INVALID_WEIGHT, |f| probe(hs(), |o| pw_timewarp_new_with_mode(f.morph, f.morph, &pw_timewarp_params { bend_weight: -1.0, ..pw_timewarp_params_default() }, 1, o));
+        pw_timewarp_new_with_mode: "2,056 x 2,056 grid" => PW_TOO_LARGE, |f| probe(hs(), |o| pw_timewarp_new_with_mode(f.long_morph, f.long_morph, null(), 1, o));
+        pw_timewarp_new_with_mode: "mode 5" => PW_INVALID_ARGUMENT, |f| probe(hs(), |o| pw_timewarp_new_with_mode(f.morph, f.morph, null(), 5, o));
+        pw_timewarp_new_with_mode: "legacy, source longer" => PW_LEGACY_OUT_OF_BOUNDS, |f| probe(hs(), |o| pw_timewarp_new_with_mode(f.legacy_morph, f.morph, null(), 1, o));
+        pw_timewarp_free: "NULL is a no-op" => PW_OK, |_f| { pw_timewarp_free(null_mut()); (PW_OK, true) };
+        pw_timewarp_path_length: "NULL timewarp" => PW_NULL_POINTER, |_f| probe(U, |o| pw_timewarp_path_length(null(), 0, 0, o));
+        pw_timewarp_path_length: "NULL out" => PW_NULL_POINTER, |f| (pw_timewarp_path_length(f.timewarp, 0, 0, null_mut()), true);
+        pw_timewarp_path_length: "bone 21" => PW_INDEX_OUT_OF_RANGE, |f| probe(U, |o| pw_timewarp_path_length(f.timewarp, 21, 0, o));
+        pw_timewarp_path_length: "channel 3" => PW_INVALID_ARGUMENT, |f| probe(U, |o| pw_timewarp_path_length(f.timewarp, 0, 3, o));
+        pw_timewarp_path: "NULL timewarp" => PW_NULL_POINTER, |_f| probe_buf(PAIR, 200, |o, n| pw_timewarp_path(null(), 0, 0, o, n));
+        pw_timewarp_path: "NULL out" => PW_NULL_POINTER, |f| (pw_timewarp_path(f.timewarp, 0, 0, null_mut(), 200), true);
+        pw_timewarp_path: "bone 21" => PW_INDEX_OUT_OF_RANGE, |f| probe_buf(PAIR, 200, |o, n| pw_timewarp_path(f.timewarp, 21, 0, o, n));
+        pw_timewarp_path: "channel 3" => PW_INVALID_ARGUMENT, |f| probe_buf(PAIR, 200, |o, n| pw_timewarp_path(f.timewarp, 0, 3, o, n));
+        pw_timewarp_path: "2 for a longer path" => PW_BUFFER_TOO_SMALL, |f| probe_buf(PAIR, 2, |o, n| pw_timewarp_path(f.timewarp, 0, 0, o, n));
+        pw_timewarp_signal: "NULL timewarp" => PW_NULL_POINTER, |_f| probe_buf(F, 61, |o, n| pw_timewarp_signal(null(), 0, 0, o, n));
+        pw_timewarp_signal: "NULL out" => PW_NULL_POINTER, |f| (pw_timewarp_signal(f.timewarp, 0, 0, null_mut(), 61), true);
+        pw_timewarp_signal: "bone 21" => PW_INDEX_OUT_OF_RANGE, |f| probe_buf(F, 61, |o, n| pw_timewarp_signal(f.timewarp, 21, 0, o, n));
+        pw_timewarp_signal: "channel 3" => PW_INVALID_ARGUMENT, |f| probe_buf(F, 61, |o, n| pw_timewarp_signal(f.timewarp, 0, 3, o, n));
+        pw_timewarp_signal: "60 for 61" => PW_BUFFER_TOO_SMALL, |f| probe_buf(F, 60, |o, n| pw_timewarp_signal(f.timewarp, 0, 0, o, n));
     }
 }
+
+/// A loader's two handle out-parameters, pre-filled with sentinels: the
+/// status, and whether both are untouched.
+fn pair(f: impl FnOnce(*mut *mut pw_skeleton, *mut *mut pw_clip) -> pw_status) -> (pw_status, bool) {
+    let (mut sk, mut cl): (*mut pw_skeleton, *mut pw_clip) = (hs(), hs());
+    let s = f(&mut sk, &mut cl);
+    (s, sk == hs() && cl == hs())
+}
+
+/// A save to `name` in the scratch folder that must fail and leave no file.
+fn no_file(f: &Fx, name: &str, save: impl FnOnce(*const c_char) -> pw_status) -> (pw_status, bool) {
+    let p = scratch(f, name);
+    let s = save(p.as_ptr());
+    (s, !f.dir.join(name).exists())
+}
+
+/// `path` in the fixture's scratch folder, NUL-terminated.
+fn scratch(f: &Fx, name: &str) -> Vec<c_char> {
+    c(f.dir.join(name).to_str().unwrap())
+}
+
+/// A one-bone clip from the given rotation and position keys.
+fn one_track(rk: &[pw_rotation_key], pk: &[pw_position_key]) -> (pw_status, bool) {
+    let t = pw_track {
+        rotation_keys: rk.as_ptr(),
+        rotation_key_count: rk.len(),
+        position_keys: pk.as_ptr(),
+        position_key_count: pk.len(),
+    };
+    probe(hs(), |o| pw_clip_new(&t, 1, o))
+}
+
+fn rk(time: f32, rotation: pw_quat) -> pw_rotation_key {
+    pw_rotation_key { time, rotation }
+}
+
+/// A skeleton from names, parents and offsets (all `count` long).
+fn skeleton_probe(names: &[&str], parents: &[i32], offsets: &[pw_vec3]) -> (pw_status, bool) {
+    let owned: Vec<Vec<c_char>> = names.iter().map(|n| c(n)).collect();
+    let ptrs: Vec<*const c_char> = owned.iter().map(|n| n.as_ptr()).collect();
+    probe(hs(), |o| pw_skeleton_new(ptrs.as_ptr(), parents.as_ptr(), offsets.as_ptr(), names.len(), o))
+}
+
+fn glb() -> Vec<c_char> {
+    c(data::model("glTF2/simple_skin/simple_skin.gltf").to_str().unwrap())
+}
+
+const Z: pw_vec3 = pw_vec3 { x: 0.0, y: 0.0, z: 0.0 };
+const W: pw_sample_window = pw_sample_window { start: 2.0, end: 6.0, rate: 15.0 };
+const BAD_UTF8: [c_char; 2] = [0xff_u8 as c_char, 0];
 
 /// A warp built with the default configuration changed by `edit`.
 fn cfg_probe(f: &Fx, edit: fn(&mut pw_warp_config)) -> (pw_status, bool) {
@@ -326,36 +640,9 @@ fn cfg_probe(f: &Fx, edit: fn(&mut pw_warp_config)) -> (pw_status, bool) {
     probe(hs(), |o| pw_warping_new(f.walk, f.pose, &cfg, o))
 }
 
-/// Functions not yet in the table (issue 11 is open until this is empty).
-/// The test checks each has no row, so the list stays true.
-const PENDING: &[&str] = &[
-    "pw_clip_new",
-    "pw_clip_equalise",
-    "pw_bvh_load_file",
-    "pw_bvh_load_memory",
-    "pw_bvh_save_clip",
-    "pw_bvh_save_warping",
-    "pw_gltf_load_file",
-    "pw_gltf_load_memory",
-    "pw_gltf_animation_count",
-    "pw_gltf_animation_name",
-    "pw_morph_data_new",
-    "pw_morph_data_window",
-    "pw_morph_data_sample_times",
-    "pw_morph_data_signal",
-    "pw_morph_data_low_pass_rotation",
-    "pw_morph_data_pass_band_rotation",
-    "pw_morph_data_band_signal",
-    "pw_morph_data_low_pass_signal",
-    "pw_skeleton_new",
-    "pw_timewarp_new",
-    "pw_timewarp_new_with_mode",
-    "pw_timewarp_free",
-    "pw_timewarp_path_length",
-    "pw_timewarp_path",
-    "pw_timewarp_signal",
-    "pw_clip_blend_timewarped",
-];
+/// Functions not yet in the table (to be empty; the test checks each listed
+/// one has no row, so the list stays true).
+const PENDING: &[&str] = &[];
 
 /// Functions that cannot fail: a row each shows their one behaviour instead.
 const INFALLIBLE: &[&str] = &[

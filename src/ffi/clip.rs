@@ -254,7 +254,8 @@ pub extern "C" fn pw_clip_key_time(clip: *const pw_clip, bone: usize, key: usize
 /// from 0. `mode` is a `pw_mode`.
 ///
 /// Errors: `PW_NULL_POINTER`, `PW_INVALID_ARGUMENT`, `PW_WINDOW_TOO_SHORT`,
-/// `PW_GAIN_COUNT_MISMATCH`, `PW_NON_FINITE`, and the window's errors.
+/// `PW_GAIN_COUNT_MISMATCH`, `PW_NON_FINITE`, and the window's: `PW_INVALID_SAMPLE_RATE`,
+/// `PW_INVALID_WINDOW`, `PW_TOO_LARGE`.
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_clip_equalise(
     clip: *const pw_clip,

@@ -104,7 +104,9 @@ pub extern "C" fn pw_bvh_save_clip(
 /// Saves a warp read from `source` (a `pw_source`) as BVH, baked at `rate` Hz
 /// from `start` to `end` seconds, so it opens in Blender or any BVH viewer.
 ///
-/// Errors: as [`pw_bvh_save_clip`], and `PW_INVALID_WINDOW` for `end <= start`.
+/// Errors: `PW_NULL_POINTER`, `PW_INVALID_ARGUMENT` (path not UTF-8, or `source`),
+/// `PW_INVALID_SAMPLE_RATE`, `PW_NON_FINITE`, `PW_INVALID_WINDOW` for `end <= start`,
+/// `PW_TOO_LARGE`, `PW_IO_ERROR`.
 #[cfg(feature = "io")]
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_bvh_save_warping(
@@ -155,7 +157,8 @@ pub extern "C" fn pw_gltf_load_file(
 /// Loads glTF from `len` bytes at `data` (a `.glb`, or a `.gltf` whose
 /// buffers are embedded); `name` (may be NULL) names it in messages.
 ///
-/// Errors: as [`pw_gltf_load_file`]; an external buffer is `PW_PARSE_ERROR`.
+/// Errors: `PW_NULL_POINTER`, `PW_INVALID_ARGUMENT`, `PW_PARSE_ERROR` (an external
+/// buffer too), `PW_UNKNOWN_NAME`, `PW_INDEX_OUT_OF_RANGE` (animation index).
 #[cfg(feature = "io")]
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_gltf_load_memory(
@@ -193,7 +196,8 @@ pub extern "C" fn pw_gltf_animation_count(path: *const c_char, out: *mut usize) 
 /// NUL-terminated into `buf` (truncated to `len - 1` bytes; `buf` may be NULL
 /// when `len` is 0); `needed` gets the name's full length in bytes.
 ///
-/// Errors: as [`pw_gltf_animation_count`], and `PW_INDEX_OUT_OF_RANGE`.
+/// Errors: `PW_NULL_POINTER`, `PW_INVALID_ARGUMENT`, `PW_IO_ERROR`, `PW_PARSE_ERROR`,
+/// `PW_INDEX_OUT_OF_RANGE`.
 #[cfg(feature = "io")]
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_gltf_animation_name(

@@ -248,7 +248,8 @@ pub extern "C" fn pw_morph_data_band_signal(
 
 /// The Euler signal of low pass `band` of `bone`, `channel` (0 is the signal itself).
 ///
-/// Errors: as [`pw_morph_data_band_signal`].
+/// Errors: `PW_NULL_POINTER`, `PW_INDEX_OUT_OF_RANGE`, `PW_INVALID_ARGUMENT`,
+/// `PW_BUFFER_TOO_SMALL`, `PW_WINDOW_TOO_SHORT`.
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_morph_data_low_pass_signal(
     data: *const pw_morph_data,

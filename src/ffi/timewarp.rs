@@ -75,7 +75,8 @@ fn new_timewarp(
 /// the source's first sample on diagonal moves and takes the source's values
 /// on runs; its `ks`, `es` and `cs` are unused (docs/LEGACY.md).
 ///
-/// Errors: as [`pw_timewarp_new`], `PW_INVALID_ARGUMENT` (mode), and
+/// Errors: `PW_NULL_POINTER`, `PW_BONE_COUNT_MISMATCH`, `PW_WINDOW_TOO_SHORT`,
+/// `PW_NON_FINITE`, `PW_INVALID_WEIGHT`, `PW_TOO_LARGE`, `PW_INVALID_ARGUMENT` (mode), and
 /// `PW_LEGACY_OUT_OF_BOUNDS` where the original reads past an array.
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_timewarp_new_with_mode(
@@ -112,7 +113,8 @@ pub extern "C" fn pw_timewarp_path_length(
 }
 
 /// The path of `bone`, `channel` from (0, 0) to the last node into `out[0 .. length]`.
-/// Errors: as [`pw_timewarp_path_length`], and `PW_BUFFER_TOO_SMALL`.
+/// Errors: `PW_NULL_POINTER`, `PW_INDEX_OUT_OF_RANGE`, `PW_INVALID_ARGUMENT` (channel),
+/// `PW_BUFFER_TOO_SMALL`.
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_timewarp_path(
     timewarp: *const pw_timewarp,
@@ -135,7 +137,8 @@ pub extern "C" fn pw_timewarp_path(
 }
 
 /// The warped Euler signal of `bone`, `channel`: one value per target sample.
-/// Errors: as [`pw_timewarp_path`].
+/// Errors: `PW_NULL_POINTER`, `PW_INDEX_OUT_OF_RANGE`, `PW_INVALID_ARGUMENT` (channel),
+/// `PW_BUFFER_TOO_SMALL`.
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_timewarp_signal(
     timewarp: *const pw_timewarp,
@@ -160,7 +163,8 @@ pub extern "C" fn pw_timewarp_signal(
 /// duration lies between the windows'. The new clip is timed from 0.
 ///
 /// Errors: `PW_NULL_POINTER`, `PW_BONE_COUNT_MISMATCH`, `PW_INVALID_WEIGHT`
-/// (`w` outside [0, 1] or bad params), `PW_NON_FINITE`, and the windows' errors.
+/// (`w` outside [0, 1] or bad params), `PW_NON_FINITE`, and the windows':
+/// `PW_INVALID_SAMPLE_RATE`, `PW_INVALID_WINDOW`, `PW_WINDOW_TOO_SHORT` (under 3 samples).
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_clip_blend_timewarped(
     a: *const super::clip::pw_clip,
