@@ -4,9 +4,10 @@
 mod common;
 
 use common::clip35;
-use criterion::{Criterion, black_box, criterion_group, criterion_main};
+use criterion::{Criterion, criterion_group, criterion_main};
 use posewarp::filter::{EdgeRule, FilterBank};
 use posewarp::{Clip, MorphData, SampleWindow, builtin};
+use std::hint::black_box;
 
 fn filter(c: &mut Criterion) {
     let s35 = MorphData::from_clip(&clip35(&builtin::walk()), SampleWindow::default()).unwrap().signals().clone();

@@ -11,11 +11,12 @@ mod common;
 use std::time::{Duration, Instant};
 
 use common::clip35;
-use criterion::{Criterion, black_box, criterion_group, criterion_main};
+use criterion::{Criterion, criterion_group, criterion_main};
 use posewarp::compose::warp_signals_with;
 use posewarp::timewarp::{WorkParams, warp, warp_signals};
 use posewarp::{Mode, MorphData, SampleWindow, Signals, builtin};
 use posewarp_legacy as orig;
+use std::hint::black_box;
 
 struct Input {
     walk: MorphData,

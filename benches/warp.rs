@@ -7,9 +7,10 @@
 mod common;
 
 use common::clip35;
-use criterion::{BenchmarkId, Criterion, Throughput, black_box, criterion_group, criterion_main};
+use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
 use glam::Quat;
 use posewarp::{Clip, Source, Warp, WarpConfig, builtin};
+use std::hint::black_box;
 
 /// A 35-bone walk and a 35-bone pose.
 fn clip35_and_pose() -> (Clip, Clip) {
