@@ -28,6 +28,7 @@
 #include <cstring>
 #include <fstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "font.hpp"
@@ -296,8 +297,10 @@ void on_cursor(GLFWwindow* win, double x, double) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-    Options o;
+namespace {
+
+/// Reads the command line into `o`; returns -1 to go on, or the exit code.
+int parse_options(int argc, char** argv, Options& o) {
     for (int i = 1; i < argc; ++i) {
         std::string a = argv[i];
         auto next = [&](const char* what) -> const char* {
@@ -323,6 +326,132 @@ int main(int argc, char** argv) {
     if (o.frames < 1 || o.frames > 10000) return usage("--frames takes 1 to 10000");
     if (o.view < 0 || o.view > 8) return usage("--view takes 1 to 8");
     if (o.width < 64 || o.height < 64 || o.width > 4096 || o.height > 4096) return usage("--size out of range");
+    return -1;
+}
+
+/// A window with an OpenGL 3.3 core context (hidden when headless), or nullptr
+/// after saying why; glfwInit has run when it returns non-null.
+GLFWwindow* open_window(const Options& o) {
+    if (!glfwInit()) {
+        std::fprintf(stderr, "posewarp_demo: no display or OpenGL (glfwInit failed); run under xvfb-run\n");
+        return nullptr;
+    }
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+    glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+    if (o.headless) glfwWindowHint(GLFW_VISIBLE, GLFW_FALSE);
+    GLFWwindow* win = glfwCreateWindow(o.width, o.height, "posewarp", nullptr, nullptr);
+    if (!win) {
+        std::fprintf(stderr, "posewarp_demo: no OpenGL 3.3 core context could be made\n");
+        glfwTerminate();
+        return nullptr;
+    }
+    glfwMakeContextCurrent(win);
+    glfwSetKeyCallback(win, on_key);
+    glfwSetCursorPosCallback(win, on_cursor);
+    return win;
+}
+
+/// The times the demo plays: the warp's window, half a second either side.
+std::pair<float, float> time_span(const demo::Scene& scene) {
+    auto c = scene.warp.config();
+    if (!c) return {1.5f, 6.5f};
+    return {c.value().window.start - 0.5f, c.value().window.end + 0.5f};
+}
+
+/// Writes one joint row per joint of the frame just drawn to `dump`.
+void dump_joints(App& app, int fw, int fh, int f, std::ofstream& dump) {
+    glm::mat4 vp = app.camera(fw, fh);
+    for (size_t j = 0; j < app.joints.size(); ++j) {
+        glm::vec4 c = vp * glm::vec4(app.joints[j].x, app.joints[j].y, app.joints[j].z, 1.0f);
+        float sx = (c.x / c.w * 0.5f + 0.5f) * fw, sy = (c.y / c.w * 0.5f + 0.5f) * fh;
+        char row[256];
+        std::snprintf(row, sizeof row, "%d %d %.6f %zu %.7g %.7g %.7g %.2f %.2f\n", app.view, f, app.t, j,
+                      app.joints[j].x, app.joints[j].y, app.joints[j].z, sx, sy);
+        dump << row;
+    }
+}
+
+/// Headless: every view (or `--view`), `--frames` frames each over the time
+/// span, as PNG files and one contact sheet. Returns the exit code.
+int capture(App& app, GLFWwindow* win, std::ofstream& dump) {
+    const Options& o = app.opt;
+    std::vector<int> views;
+    if (o.view) views.push_back(o.view);
+    else for (int v = 1; v <= 8; ++v) views.push_back(v);
+    int fw = 0, fh = 0;
+    glfwGetFramebufferSize(win, &fw, &fh);
+    std::vector<unsigned char> px(size_t(fw) * fh * 4), flip(px.size());
+    // contact sheet: every view's frames at a quarter size, one row per view
+    int tw = fw / 4, th = fh / 4, cols = std::min(o.frames, 8);
+    std::vector<unsigned char> sheet(size_t(tw) * cols * th * views.size() * 3, 255);
+    auto [t0, t1] = time_span(app.scene);
+    for (size_t vi = 0; vi < views.size(); ++vi) {
+        app.view = views[vi];
+        for (int f = 0; f < o.frames; ++f) {
+            app.t = t0 + (t1 - t0) * float(f) / float(std::max(1, o.frames - 1));
+            if (!app.frame(fw, fh)) {
+                std::fprintf(stderr, "posewarp_demo: %s\n", app.error.c_str());
+                return 1;
+            }
+            glFinish();
+            glReadPixels(0, 0, fw, fh, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
+            for (int y = 0; y < fh; ++y)
+                std::memcpy(&flip[size_t(y) * fw * 4], &px[size_t(fh - 1 - y) * fw * 4], size_t(fw) * 4);
+            char name[512];
+            std::snprintf(name, sizeof name, "%s/view%d_frame%03d.png", o.out.c_str(), app.view, f);
+            if (!stbi_write_png(name, fw, fh, 4, flip.data(), fw * 4)) {
+                std::fprintf(stderr, "posewarp_demo: cannot write %s\n", name);
+                return 1;
+            }
+            if (f < cols)
+                for (int y = 0; y < th; ++y)
+                    for (int x = 0; x < tw; ++x)
+                        for (int c = 0; c < 3; ++c)
+                            sheet[((vi * th + y) * size_t(tw) * cols + size_t(f) * tw + x) * 3 + c] =
+                                flip[(size_t(y) * 4 * fw + size_t(x) * 4) * 4 + c];
+            if (dump) dump_joints(app, fw, fh, f, dump);
+        }
+    }
+    std::string sheet_path = o.out + "/contact_sheet.png";
+    if (!stbi_write_png(sheet_path.c_str(), tw * cols, th * int(views.size()), 3, sheet.data(), tw * cols * 3)) {
+        std::fprintf(stderr, "posewarp_demo: cannot write %s\n", sheet_path.c_str());
+        return 1;
+    }
+    std::printf("posewarp_demo: wrote %d frames of %zu views to %s, and %s\n", o.frames, views.size(), o.out.c_str(),
+                sheet_path.c_str());
+    return 0;
+}
+
+/// Interactive: draws until the window closes, time looping over the span
+/// plus a second and a half of walk. Returns the exit code.
+int run_window(App& app, GLFWwindow* win) {
+    app.view = app.opt.view ? app.opt.view : 7;
+    auto span = time_span(app.scene);
+    float loop_end = span.second + 1.5f;
+    double last = glfwGetTime();
+    while (!glfwWindowShouldClose(win)) {
+        double now = glfwGetTime();
+        if (!app.paused) app.t += float(now - last);
+        if (app.t > loop_end) app.t = 0.0f;
+        last = now;
+        int fw, fh;
+        glfwGetFramebufferSize(win, &fw, &fh);
+        if (!app.frame(fw, fh)) {
+            std::fprintf(stderr, "posewarp_demo: %s\n", app.error.c_str());
+            return 1;
+        }
+        glfwSwapBuffers(win);
+        glfwPollEvents();
+    }
+    return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    Options o;
+    if (int rc = parse_options(argc, argv, o); rc >= 0) return rc;
 
     App app;
     app.opt = o;
@@ -345,107 +474,14 @@ int main(int argc, char** argv) {
             return 1;
         }
     }
-    if (!glfwInit()) {
-        std::fprintf(stderr, "posewarp_demo: no display or OpenGL (glfwInit failed); run under xvfb-run\n");
-        return 1;
-    }
-    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
-    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
-    glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
-    if (o.headless) glfwWindowHint(GLFW_VISIBLE, GLFW_FALSE);
-    GLFWwindow* win = glfwCreateWindow(o.width, o.height, "posewarp", nullptr, nullptr);
-    if (!win) {
-        std::fprintf(stderr, "posewarp_demo: no OpenGL 3.3 core context could be made\n");
-        glfwTerminate();
-        return 1;
-    }
-    glfwMakeContextCurrent(win);
-    glfwSetKeyCallback(win, on_key);
-    glfwSetCursorPosCallback(win, on_cursor);
+    GLFWwindow* win = open_window(o);
+    if (!win) return 1;
+    int rc = 1;
     if (!app.gl.init()) {
         std::fprintf(stderr, "posewarp_demo: shaders failed to build\n");
-        glfwTerminate();
-        return 1;
-    }
-    glEnable(GL_DEPTH_TEST);
-    int rc = 0;
-    if (o.headless) {
-        std::vector<int> views;
-        if (o.view) views.push_back(o.view);
-        else for (int v = 1; v <= 8; ++v) views.push_back(v);
-        int fw = 0, fh = 0;
-        glfwGetFramebufferSize(win, &fw, &fh);
-        std::vector<unsigned char> px(size_t(fw) * fh * 4), flip(px.size());
-        // contact sheet: every view's frames at a quarter size, one row per view
-        int tw = fw / 4, th = fh / 4, cols = std::min(o.frames, 8);
-        std::vector<unsigned char> sheet(size_t(tw) * cols * th * views.size() * 3, 255);
-        for (size_t vi = 0; vi < views.size() && rc == 0; ++vi) {
-            app.view = views[vi];
-            for (int f = 0; f < o.frames; ++f) {
-                app.t = 1.5f + 5.0f * float(f) / float(std::max(1, o.frames - 1));
-                if (!app.frame(fw, fh)) {
-                    std::fprintf(stderr, "posewarp_demo: %s\n", app.error.c_str());
-                    rc = 1;
-                    break;
-                }
-                glFinish();
-                glReadPixels(0, 0, fw, fh, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
-                for (int y = 0; y < fh; ++y)
-                    std::memcpy(&flip[size_t(y) * fw * 4], &px[size_t(fh - 1 - y) * fw * 4], size_t(fw) * 4);
-                char name[512];
-                std::snprintf(name, sizeof name, "%s/view%d_frame%03d.png", o.out.c_str(), app.view, f);
-                if (!stbi_write_png(name, fw, fh, 4, flip.data(), fw * 4)) {
-                    std::fprintf(stderr, "posewarp_demo: cannot write %s\n", name);
-                    rc = 1;
-                    break;
-                }
-                if (f < cols)
-                    for (int y = 0; y < th; ++y)
-                        for (int x = 0; x < tw; ++x)
-                            for (int c = 0; c < 3; ++c)
-                                sheet[((vi * th + y) * size_t(tw) * cols + size_t(f) * tw + x) * 3 + c] =
-                                    flip[(size_t(y) * 4 * fw + size_t(x) * 4) * 4 + c];
-                if (dump) {
-                    glm::mat4 vp = app.camera(fw, fh);
-                    for (size_t j = 0; j < app.joints.size(); ++j) {
-                        glm::vec4 c = vp * glm::vec4(app.joints[j].x, app.joints[j].y, app.joints[j].z, 1.0f);
-                        float sx = (c.x / c.w * 0.5f + 0.5f) * fw, sy = (c.y / c.w * 0.5f + 0.5f) * fh;
-                        char row[256];
-                        std::snprintf(row, sizeof row, "%d %d %.6f %zu %.7g %.7g %.7g %.2f %.2f\n", app.view, f, app.t, j,
-                                      app.joints[j].x, app.joints[j].y, app.joints[j].z, sx, sy);
-                        dump << row;
-                    }
-                }
-            }
-        }
-        if (rc == 0) {
-            std::string sheet_path = o.out + "/contact_sheet.png";
-            if (!stbi_write_png(sheet_path.c_str(), tw * cols, th * int(views.size()), 3, sheet.data(), tw * cols * 3)) {
-                std::fprintf(stderr, "posewarp_demo: cannot write %s\n", sheet_path.c_str());
-                rc = 1;
-            } else {
-                std::printf("posewarp_demo: wrote %d frames of %zu views to %s, and %s\n", o.frames, views.size(),
-                            o.out.c_str(), sheet_path.c_str());
-            }
-        }
     } else {
-        app.view = o.view ? o.view : 7;
-        double last = glfwGetTime();
-        while (!glfwWindowShouldClose(win)) {
-            double now = glfwGetTime();
-            if (!app.paused) app.t += float(now - last);
-            if (app.t > 8.0f) app.t = 0.0f;
-            last = now;
-            int fw, fh;
-            glfwGetFramebufferSize(win, &fw, &fh);
-            if (!app.frame(fw, fh)) {
-                std::fprintf(stderr, "posewarp_demo: %s\n", app.error.c_str());
-                rc = 1;
-                break;
-            }
-            glfwSwapBuffers(win);
-            glfwPollEvents();
-        }
+        glEnable(GL_DEPTH_TEST);
+        rc = o.headless ? capture(app, win, dump) : run_window(app, win);
     }
     glfwDestroyWindow(win);
     glfwTerminate();

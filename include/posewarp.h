@@ -6,6 +6,12 @@
  * out-parameters, written only on success; pw_last_error() gives the
  * thread's last failure message; *_free(NULL) is a no-op; handles are
  * immutable once made and may be read from many threads at once.
+ *
+ * Euler angles (pw_euler, the signals): q = Ry(heading) * Rx(pitch) * Rz(bank),
+ * y up; heading and bank in [-pi, pi], pitch in [-pi/2, pi/2] for a single
+ * rotation (signals are made continuous, so they leave these ranges). In
+ * gimbal lock (|sin pitch| within 1e-12 of 1) bank is 0 and heading takes the
+ * whole turn. pw_euler_from_quat and pw_quat_from_euler are the conversions.
  */
 
 #ifndef POSEWARP_H
