@@ -153,12 +153,6 @@ inline Result<pw_quat> quat_from_euler(pw_euler e) {
     return detail::value(pw_quat_from_euler(e, &q), q);
 }
 
-/// A read-only view of a handle owned elsewhere (for APIs that take `const T*`).
-template <class H>
-struct View {
-    const H* handle = nullptr;
-};
-
 class Skeleton;
 
 /// A keyframe clip or pose (the original's IAnimation).
@@ -238,7 +232,6 @@ public:
         return detail::owned<Clip>(
             pw_clip_blend_timewarped(a.get(), &a_window, b.get(), &b_window, w, params, &c), c);
     }
-    View<pw_clip> view() const { return {get()}; }
 };
 
 /// Bone names, parents and rest offsets.

@@ -276,3 +276,34 @@ fn the_7_3_method_time_warps_then_shifts() {
     };
     assert!(matches!(Warp::new(&walk, &pose, bad), Err(posewarp::Error::InvalidWeight { .. })));
 }
+
+#[test]
+fn zero_length_ramps_are_steps_as_documented() {
+    let s = posewarp::Schedule { walk1: 3.0, blend1: 3.0, warp: 5.0, blend2: 5.0 };
+    assert_eq!(s.weight(2.999), 0.0);
+    assert_eq!(s.weight(3.0), 1.0, "walk1 == blend1: full weight from walk1");
+    assert_eq!(s.weight(4.999), 1.0);
+    assert_eq!(s.weight(5.0), 0.0, "warp == blend2: back to the walk from warp");
+    let all = posewarp::Schedule { walk1: 4.0, blend1: 4.0, warp: 4.0, blend2: 4.0 };
+    assert!([3.9, 4.0, 4.1].iter().all(|&t| all.weight(t) == 0.0), "a zero-length schedule never warps");
+}
+
+#[test]
+fn a_bone_range_past_the_end_fails_without_overflow() {
+    let warp = Warp::new(&builtin::walk(), &builtin::clip("sad").unwrap(), WarpConfig::default()).unwrap();
+    let mut out = [Quat::IDENTITY; 4];
+    for first in [18, 21, usize::MAX - 2, usize::MAX] {
+        let e = warp.rotations_range(Source::Warped, 3.0, first, &mut out).unwrap_err();
+        assert!(matches!(e, posewarp::Error::IndexOutOfRange { what: "bone", len: 21, .. }), "{first}: {e}");
+        assert!(out.iter().all(|q| *q == Quat::IDENTITY), "nothing written on failure");
+    }
+    // the pass band on a window too short to filter fails for a range as for one bone
+    let mut cfg = WarpConfig::default();
+    cfg.window = posewarp::SampleWindow { start: 2.0, end: 2.2, rate: 15.0 };
+    cfg.schedule = posewarp::Schedule { walk1: 2.0, blend1: 2.05, warp: 2.1, blend2: 2.2 };
+    let short = Warp::new(&builtin::walk(), &builtin::clip("sad").unwrap(), cfg).unwrap();
+    let one = short.rotation(Source::PassBand, 0, 2.1).unwrap_err();
+    let range = short.rotations_range(Source::PassBand, 2.1, 0, &mut out).unwrap_err();
+    assert_eq!(one, range);
+    assert!(matches!(range, posewarp::Error::TooShort { samples: 4, .. }));
+}
