@@ -352,9 +352,8 @@ impl Warp {
     pub fn rotations_range(&self, source: Source, time: f32, first: usize, out: &mut [Quat]) -> Result<()> {
         let time = finite(time, || "time".into())?;
         if first.checked_add(out.len()).is_none_or(|end| end > self.bone_count()) {
-            // the first bone past the end (`first + len` may not fit in a usize)
-            let index =
-                first.max(self.bone_count().saturating_sub(out.len())).saturating_add(out.len().min(1)).max(first);
+            // the first bone asked for that does not exist (`first + len` may not fit in a usize)
+            let index = first.max(self.bone_count());
             return Err(Error::IndexOutOfRange { what: "bone", index, len: self.bone_count() });
         }
         self.check_source(source)?;
