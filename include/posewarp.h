@@ -69,6 +69,39 @@
  */
 #define PW_MAX_BANK_SAMPLES 16777216
 
+#if defined(POSEWARP_FEATURE_IO)
+/**
+ * Most nodes a glTF document may hold (the scene graph, not only the skin).
+ */
+#define MAX_NODES (1 << 20)
+#endif
+
+/**
+ * Most grid nodes one time warp of a whole character solves (every bone,
+ * channel and, for the filtered case, band): about 2 s on one core of the
+ * CI machine at 13 ns a node, and under 200 MB (eight grids are in flight).
+ */
+#define MAX_TIMEWARP_WORK (1 << 27)
+
+/**
+ * The same for the legacy mode (`CSederberg`, about 340 ns a node): about 6 s.
+ */
+#define MAX_LEGACY_TIMEWARP_WORK (1 << 24)
+
+/**
+ * Most bone-samples times bands one filter bank holds (bones x samples x
+ * bands): the cascade and the banks made from it stay under about 700 MB
+ * and half a second.
+ */
+#define MAX_FILTER_WORK (1 << 24)
+
+/**
+ * A signal whose values span less than this (relative to their magnitude,
+ * at least 1 radian) is flat for the time warp: 1e-6 rad is far below what
+ * an animation shows, and some 10 f32 rounding steps at 1 rad.
+ */
+#define FLAT_RANGE 1e-6
+
 /**
  * What a call did. Codes are never reused: new failures get new numbers.
  */
@@ -181,6 +214,11 @@ enum pw_status
    * Legacy mode: input on which the original reads past an array, so it has no defined result.
    */
   PW_LEGACY_OUT_OF_BOUNDS = 24,
+  /**
+   * Memory for data the input sizes could not be had: the call failed
+   * cleanly and the process goes on (nothing aborts on allocation).
+   */
+  PW_OUT_OF_MEMORY = 25,
 };
 #ifndef __cplusplus
 #if __STDC_VERSION__ >= 202311L
@@ -499,7 +537,8 @@ typedef struct pw_warp_config {
    */
   uint32_t method;
   /**
-   * The time warp's work terms, for `PW_METHOD_TIMEWARP_SHIFT`.
+   * The time warp's work terms, read by `PW_METHOD_TIMEWARP_SHIFT` and checked
+   * whatever the method (a NaN here is `PW_NON_FINITE` even with the shift).
    */
   struct pw_timewarp_params timewarp;
 } pw_warp_config;

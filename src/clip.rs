@@ -62,6 +62,26 @@ pub(crate) struct Bracket {
     f: f32,
 }
 
+/// `q` at unit length, or `None` when it has no direction: a zero, subnormal
+/// or non-finite component set. The largest component is divided out first,
+/// so huge finite values (1e20) do not overflow to infinity in the squared
+/// length, and tiny ones do not vanish.
+#[inline]
+pub fn normalized(q: Quat) -> Option<Quat> {
+    let len2 = q.length_squared();
+    // The common case, as before (bit for bit: the legacy mode is compared
+    // with the original's arithmetic on these values).
+    if len2.is_finite() && len2 >= 1e-12 {
+        return Some(q / len2.sqrt());
+    }
+    let m = glam::Vec4::from(q).abs().max_element();
+    if !m.is_finite() || m < f32::MIN_POSITIVE {
+        return None;
+    }
+    let s = q / m;
+    Some(s / s.length())
+}
+
 /// Quaternion LERP along the shortest arc, normalised (thesis 5.3, Instinct's `QuatLerp`).
 ///
 /// `b` is negated when it lies in the other hemisphere from `a`, so the blend
@@ -134,11 +154,7 @@ impl Clip {
                 if !q.is_finite() {
                     return Err(Error::NonFinite { what: format!("bone {bone} rotation key {key}") });
                 }
-                let len2 = q.length_squared();
-                if len2 < 1e-12 {
-                    return Err(Error::ZeroQuaternion { bone, key });
-                }
-                k.rotation = q / len2.sqrt();
+                k.rotation = normalized(q).ok_or(Error::ZeroQuaternion { bone, key })?;
             }
             for (key, k) in track.positions.iter().enumerate() {
                 if !k.position.is_finite() {

@@ -145,6 +145,18 @@ pub enum Error {
         /// Where and what the original reads.
         what: String,
     },
+    /// Memory for data whose size the input sets could not be had.
+    OutOfMemory {
+        /// What was being allocated, and how many elements.
+        what: String,
+    },
+    /// A name that cannot be used where it is going (a BVH joint name with a line break).
+    InvalidName {
+        /// The name.
+        name: String,
+        /// Why.
+        reason: String,
+    },
     /// Bones of one skeleton that have no bone of the same name in the other.
     UnmatchedBones {
         /// The bones with no match, by name.
@@ -201,6 +213,8 @@ impl fmt::Display for Error {
             Error::LegacyOutOfBounds { what } => {
                 write!(f, "legacy mode: no defined result, {what} (past the end of the array)")
             }
+            Error::OutOfMemory { what } => write!(f, "out of memory: {what}"),
+            Error::InvalidName { name, reason } => write!(f, "name {name:?} {reason}"),
             Error::UnmatchedBones { names } => write!(
                 f,
                 "{} bone(s) have no bone of the same name in the other skeleton: {}",
@@ -215,6 +229,15 @@ impl std::error::Error for Error {}
 
 /// Shorthand for results whose error is [`Error`].
 pub type Result<T> = std::result::Result<T, Error>;
+
+/// A vector with room for `n` elements, or [`Error::OutOfMemory`]: for
+/// allocations whose size comes from input, so a large request is a status
+/// the caller sees, never an abort of the host process.
+pub(crate) fn try_vec<T>(n: usize, what: &str) -> Result<Vec<T>> {
+    let mut v = Vec::new();
+    v.try_reserve_exact(n).map_err(|_| Error::OutOfMemory { what: format!("{n} {what}") })?;
+    Ok(v)
+}
 
 /// Checks that `value` is finite, naming it in the error otherwise.
 pub(crate) fn finite(value: f32, what: impl FnOnce() -> String) -> Result<f32> {

@@ -9,6 +9,7 @@ use std::f64::consts::{FRAC_PI_2, PI, TAU};
 
 use glam::{DQuat, Quat};
 
+use crate::clip::normalized;
 use crate::error::{Error, Result};
 use crate::sample::{SampleBank, SampleWindow};
 
@@ -138,7 +139,8 @@ pub fn to_quat(e: Euler) -> Quat {
 /// `q` need not be normalised; it must not be zero.
 #[inline]
 pub fn to_euler(q: Quat) -> Euler {
-    let q32 = q.normalize();
+    // glam's normalize as before; the overflow-safe one where the squared length overflows
+    let q32 = if q.length_squared().is_finite() { q.normalize() } else { normalized(q).unwrap_or(Quat::IDENTITY) };
     let (x, y, z, w) = (q32.x, q32.y, q32.z, q32.w);
     let sp = -2.0 * (y * z - w * x);
     if sp.abs() < 0.866 {

@@ -8,8 +8,9 @@
 //! low pass k+1; the last band is the lowest low pass, so the bands sum back to
 //! the signal exactly, whatever the edge rule.
 
-use crate::error::{Error, Result, finite};
+use crate::error::{Error, Result, finite, try_vec};
 use crate::euler::{Channel, Signals};
+use crate::limits::MAX_FILTER_WORK;
 use crate::mode::Mode;
 
 const A: f32 = 0.375;
@@ -110,6 +111,21 @@ fn low_pass_step(src: &[f32], dst: &mut [f32], d: usize, edges: EdgeRule, pad: &
     }
 }
 
+/// Refuses, before any work, a filter bank of `bones` x `samples` over
+/// [`MAX_FILTER_WORK`] (bones x samples x bands).
+pub fn check_work(bones: usize, samples: usize) -> Result<()> {
+    let bands = if samples >= MIN_FILTER_SAMPLES { band_count(samples) } else { 0 };
+    let work = bones.saturating_mul(samples).saturating_mul(bands);
+    if work > MAX_FILTER_WORK {
+        return Err(Error::TooLarge {
+            what: format!(
+                "filtering {bones} bones x {samples} samples into {bands} bands ({work}; at most {MAX_FILTER_WORK})"
+            ),
+        });
+    }
+    Ok(())
+}
+
 impl FilterBank {
     /// Filters every channel of `signals` into [`band_count`] bands.
     /// Fails for fewer than [`MIN_FILTER_SAMPLES`] samples: too short to filter.
@@ -119,8 +135,10 @@ impl FilterBank {
             return Err(Error::TooShort { samples: n, needed: MIN_FILTER_SAMPLES });
         }
         let bands = band_count(n);
+        check_work(signals.bone_count(), n)?;
         let per_level = signals.bone_count() * 3 * n;
-        let mut low = vec![0.0f32; bands * per_level];
+        let mut low = try_vec(bands * per_level, "filter samples")?;
+        low.resize(bands * per_level, 0.0f32);
         low[..per_level].copy_from_slice(signals.raw());
         let mut pad = Vec::with_capacity(n + (4 << bands));
         for k in 0..bands - 1 {

@@ -36,7 +36,10 @@ pub struct MorphData {
     signals: Signals,
     mode: Mode,
     gains: Vec<f32>,
-    filtered: OnceLock<Filtered>,
+    /// Built once: the first reader builds it while any others wait, and a
+    /// failure is kept too (so a too-large bank is refused, not rebuilt, by
+    /// every reader).
+    filtered: OnceLock<Result<Filtered>>,
 }
 
 impl MorphData {
@@ -132,9 +135,10 @@ impl MorphData {
     }
 
     fn filtered(&self) -> Result<&Filtered> {
-        if let Some(f) = self.filtered.get() {
-            return Ok(f);
-        }
+        self.filtered.get_or_init(|| self.build_filtered()).as_ref().map_err(Clone::clone)
+    }
+
+    fn build_filtered(&self) -> Result<Filtered> {
         self.too_short()?;
         let input = match self.mode {
             Mode::Clean => None,
@@ -147,9 +151,7 @@ impl MorphData {
         let low = (0..bank.band_count())
             .map(|k| bank.low_pass_signals(k).map(|s| s.to_bank(&self.bank, flips)))
             .collect::<Result<Vec<_>>>()?;
-        // Another thread may have got there first; both results are equal.
-        let _ = self.filtered.set(Filtered { bank, sum, sum_signals, low });
-        Ok(self.filtered.get().expect("just set"))
+        Ok(Filtered { bank, sum, sum_signals, low })
     }
 
     /// The filter bank of the signals (built on first use).

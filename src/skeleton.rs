@@ -2,7 +2,7 @@
 
 use glam::{Quat, Vec3};
 
-use crate::clip::{Clip, MAX_BONES, check_buffer};
+use crate::clip::{Clip, MAX_BONES, check_buffer, normalized};
 use crate::error::{Error, Result};
 
 /// Bone names, parents and rest offsets.
@@ -136,7 +136,9 @@ impl Skeleton {
         let n = self.bone_count();
         check_buffer(n, out.len())?;
         for i in 0..n {
-            let q = local(i).normalize();
+            let q = local(i);
+            let q =
+                if q.length_squared().is_finite() { q.normalize() } else { normalized(q).unwrap_or(Quat::IDENTITY) };
             out[i] = match self.parents[i] {
                 None => ModelTransform { rotation: q, position: root.unwrap_or(self.offsets[i]) },
                 Some(p) => {

@@ -6,7 +6,7 @@ use glam::{Quat, Vec3};
 use crate::clip::{Bracket, Clip, check_buffer, quat_lerp};
 use crate::error::{Error, Result, finite};
 use crate::euler::{Euler, Signals, to_euler};
-use crate::filter::{EdgeRule, FilterBank, MIN_FILTER_SAMPLES, band_count};
+use crate::filter::{self, EdgeRule, FilterBank, MIN_FILTER_SAMPLES, band_count};
 use crate::legacy::{self, BlendTable};
 use crate::mode::Mode;
 use crate::morph::MorphData;
@@ -57,11 +57,11 @@ impl WarpConfig {
     pub fn validate(&self) -> Result<usize> {
         let n = self.window.validate()?;
         self.schedule.validate(&self.window)?;
-        if self.method == Method::TimeWarpThenShift {
-            self.timewarp.validate()?;
-            if n < 3 {
-                return Err(Error::TooShort { samples: n, needed: 3 });
-            }
+        // Every field is checked, whether or not the method reads it: a NaN
+        // left in an unused field is a bug in the caller's config all the same.
+        self.timewarp.validate()?;
+        if self.method == Method::TimeWarpThenShift && n < 3 {
+            return Err(Error::TooShort { samples: n, needed: 3 });
         }
         if self.smoothing > 0 {
             if n < MIN_FILTER_SAMPLES {
@@ -178,7 +178,10 @@ impl Warp {
         if walk.bone_count() != pose.bone_count() {
             return Err(Error::BoneCountMismatch { expected: walk.bone_count(), found: pose.bone_count() });
         }
-        config.validate()?;
+        let samples = config.validate()?;
+        if config.smoothing > 0 {
+            filter::check_work(walk.bone_count(), samples)?;
+        }
         let source = MorphData::from_clip_with(walk, config.window, config.mode)?;
         // The pose sampled like the walk: the legacy shift and the time warp read it.
         let sampled_pose = match (config.mode, config.method) {

@@ -298,9 +298,11 @@ fn a_bone_range_past_the_end_fails_without_overflow() {
         assert!(out.iter().all(|q| *q == Quat::IDENTITY), "nothing written on failure");
     }
     // the pass band on a window too short to filter fails for a range as for one bone
-    let mut cfg = WarpConfig::default();
-    cfg.window = posewarp::SampleWindow { start: 2.0, end: 2.2, rate: 15.0 };
-    cfg.schedule = posewarp::Schedule { walk1: 2.0, blend1: 2.05, warp: 2.1, blend2: 2.2 };
+    let cfg = WarpConfig {
+        window: posewarp::SampleWindow { start: 2.0, end: 2.2, rate: 15.0 },
+        schedule: posewarp::Schedule { walk1: 2.0, blend1: 2.05, warp: 2.1, blend2: 2.2 },
+        ..WarpConfig::default()
+    };
     let short = Warp::new(&builtin::walk(), &builtin::clip("sad").unwrap(), cfg).unwrap();
     let one = short.rotation(Source::PassBand, 0, 2.1).unwrap_err();
     let range = short.rotations_range(Source::PassBand, 2.1, 0, &mut out).unwrap_err();

@@ -12,7 +12,9 @@ use crate::filter::check_gains;
 use crate::legacy;
 use crate::mode::Mode;
 use crate::morph::MorphData;
-use crate::timewarp::{WarpedSignals, WorkParams, warp_signals};
+use crate::timewarp::{
+    MAX_LEGACY_TIMEWARP_WORK, MAX_TIMEWARP_WORK, WarpedSignals, WorkParams, check_work, warp_signals,
+};
 
 /// As [`warp_signals`], with the arithmetic of `mode`: [`Mode::Legacy`] is
 /// the original's `CSederberg` ([`legacy::sederberg::warped_signals`], which
@@ -51,6 +53,12 @@ pub fn warp_bands_with(
     if target.bone_count() != source.bone_count() {
         return Err(Error::BoneCountMismatch { expected: target.bone_count(), found: source.bone_count() });
     }
+    let budget = match mode {
+        Mode::Clean => MAX_TIMEWARP_WORK,
+        Mode::Legacy => MAX_LEGACY_TIMEWARP_WORK,
+    };
+    // every band is a whole character's warp: the budget covers them all
+    check_work(target.sample_count(), source.sample_count() * gains.len(), target.bone_count() * 3, budget)?;
     let signals = target.signals();
     let mut data = vec![0.0f32; signals.raw().len()];
     for k in (0..gains.len()).rev() {

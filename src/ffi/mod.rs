@@ -33,6 +33,7 @@ use std::sync::OnceLock;
 use glam::{Quat, Vec3};
 use strum::{EnumIter, FromRepr, IntoEnumIterator};
 
+use crate::clip::normalized;
 use crate::error::Error;
 use crate::euler::{Channel, Euler, to_euler, to_quat};
 use crate::mode::Mode;
@@ -124,6 +125,9 @@ pub enum pw_status {
     PW_INVALID_WEIGHT = 23,
     /// Legacy mode: input on which the original reads past an array, so it has no defined result.
     PW_LEGACY_OUT_OF_BOUNDS = 24,
+    /// Memory for data the input sizes could not be had: the call failed
+    /// cleanly and the process goes on (nothing aborts on allocation).
+    PW_OUT_OF_MEMORY = 25,
 }
 
 /// Which motion a warping query reads (pass as `uint32_t`).
@@ -244,7 +248,8 @@ pub struct pw_warp_config {
     pub smoothing: u32,
     /// A `pw_method`: 7.4's shift (0, default) or 7.3's time warp then shift (1).
     pub method: u32,
-    /// The time warp's work terms, for `PW_METHOD_TIMEWARP_SHIFT`.
+    /// The time warp's work terms, read by `PW_METHOD_TIMEWARP_SHIFT` and checked
+    /// whatever the method (a NaN here is `PW_NON_FINITE` even with the shift).
     pub timewarp: pw_timewarp_params,
 }
 
@@ -511,6 +516,8 @@ impl FfiError {
                 Error::GainCount { .. } => PW_GAIN_COUNT_MISMATCH,
                 Error::InvalidWeight { .. } => PW_INVALID_WEIGHT,
                 Error::LegacyOutOfBounds { .. } => PW_LEGACY_OUT_OF_BOUNDS,
+                Error::OutOfMemory { .. } => PW_OUT_OF_MEMORY,
+                Error::InvalidName { .. } => PW_INVALID_ARGUMENT,
             },
         }
     }
@@ -722,7 +729,7 @@ pub extern "C" fn pw_euler_from_quat(q: pw_quat, out: *mut pw_euler) -> pw_statu
         if !q.is_finite() {
             return Err(Error::NonFinite { what: "q".into() }.into());
         }
-        if q.length_squared() < 1e-12 {
+        if normalized(q).is_none() {
             return Err(Error::ZeroQuaternion { bone: 0, key: 0 }.into());
         }
         write_out(out, to_euler(q).into());
@@ -798,7 +805,7 @@ mod tests {
             assert_eq!(n, format!("{s:?}"));
             assert!(seen.insert(n));
         }
-        assert_eq!(seen.len(), pw_status::PW_LEGACY_OUT_OF_BOUNDS as usize + 1, "codes are dense from 0");
+        assert_eq!(seen.len(), pw_status::PW_OUT_OF_MEMORY as usize + 1, "codes are dense from 0");
         // SAFETY: as above.
         let n = unsafe { CStr::from_ptr(pw_status_name(99)) }.to_str().unwrap();
         assert_eq!(n, "PW_UNKNOWN_STATUS");

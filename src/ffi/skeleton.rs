@@ -6,6 +6,7 @@ use glam::{Quat, Vec3};
 
 use super::*;
 use crate::builtin;
+use crate::clip::normalized;
 #[cfg(feature = "io")]
 use crate::io::bvh::EndSite;
 use crate::limits::MAX_BONES;
@@ -211,7 +212,7 @@ pub extern "C" fn pw_skeleton_joint_positions(
             if !q.is_finite() {
                 return Err(Error::NonFinite { what: format!("bone {bone} rotation") }.into());
             }
-            if q.length() < 1e-6 {
+            if normalized(q).is_none() {
                 return Err(Error::ZeroQuaternion { bone, key: 0 }.into());
             }
         }

@@ -17,6 +17,7 @@ use std::path::Path;
 use glam::{EulerRot, Quat, Vec3};
 
 use crate::clip::{Clip, MAX_BONES, MAX_KEYS_PER_TRACK, PositionKey, RotationKey, Track};
+use crate::error::try_vec;
 use crate::error::{Error, Result};
 use crate::sample::SampleWindow;
 use crate::skeleton::Skeleton;
@@ -166,6 +167,31 @@ impl<'a> Lexer<'a> {
         Ok((s, line))
     }
 
+    /// The rest of the current line, trimmed, as a joint name (which may
+    /// hold spaces: `JOINT Left Arm`), and whether it ended with the block's
+    /// `{` (some writers put it on the name's line).
+    fn name(&mut self) -> Result<(&'a str, bool, usize)> {
+        let line = self.line;
+        while self.pos < self.data.len() && matches!(self.data[self.pos], b' ' | b'\t') {
+            self.pos += 1;
+        }
+        let start = self.pos;
+        while self.pos < self.data.len() && !matches!(self.data[self.pos], b'\n' | b'\r') {
+            self.pos += 1;
+        }
+        let raw = std::str::from_utf8(&self.data[start..self.pos])
+            .map_err(|_| self.err(line, "a joint name is not UTF-8"))?;
+        let mut name = raw.trim_end();
+        let brace = name.ends_with('{');
+        if brace {
+            name = name[..name.len() - 1].trim_end();
+        }
+        if name.is_empty() {
+            return Err(self.err(line, "a joint has no name"));
+        }
+        Ok((name, brace, line))
+    }
+
     fn expect(&mut self, want: &str) -> Result<usize> {
         let (s, line) = self.word(want)?;
         if s != want {
@@ -220,9 +246,11 @@ pub fn parse(data: &[u8], file: &str) -> Result<Bvh> {
                 if joints.len() >= MAX_BONES {
                     return Err(lx.err(line, format!("more than {MAX_BONES} joints")));
                 }
-                let (name, _) = lx.word("a joint name")?;
+                let (name, brace, _) = lx.name()?;
                 let parent = stack.last().copied().flatten();
-                lx.expect("{")?;
+                if !brace {
+                    lx.expect("{")?;
+                }
                 lx.expect("OFFSET")?;
                 let offset = Vec3::new(lx.float("OFFSET x")?, lx.float("OFFSET y")?, lx.float("OFFSET z")?);
                 let cl = lx.expect("CHANNELS")?;
@@ -335,16 +363,20 @@ pub fn parse(data: &[u8], file: &str) -> Result<Bvh> {
 
 fn build(joints: Vec<Joint>, end_sites: Vec<EndSite>, frames: usize, frame_time: f32, values: &[f32]) -> Result<Bvh> {
     let per_frame: usize = joints.iter().map(|j| j.channels.len()).sum();
-    let mut tracks = Vec::with_capacity(joints.len());
+    let mut tracks = try_vec(joints.len(), "BVH tracks")?;
     let mut first = 0;
     for j in &joints {
         let has_pos = j
             .channels
             .iter()
             .any(|c| matches!(c, BvhChannel::Xposition | BvhChannel::Yposition | BvhChannel::Zposition));
-        let mut rotations = Vec::with_capacity(frames);
-        let mut positions = Vec::with_capacity(if has_pos { frames } else { 0 });
-        for f in 0..frames {
+        // A joint without channels does not move: one key, not one per frame,
+        // so memory follows the values the file really holds (a header with
+        // thousands of channel-less joints and many frames costs nothing).
+        let keys = if j.channels.is_empty() { 1 } else { frames };
+        let mut rotations = try_vec(keys, "BVH rotation keys")?;
+        let mut positions = try_vec(if has_pos { keys } else { 0 }, "BVH position keys")?;
+        for f in 0..keys {
             let row = &values[f * per_frame + first..f * per_frame + first + j.channels.len()];
             let mut q = Quat::IDENTITY;
             let mut p = j.offset;
@@ -385,6 +417,29 @@ pub fn load(path: impl AsRef<Path>) -> Result<Bvh> {
     parse(&data, &name)
 }
 
+/// Checks a bone name can be written as a BVH joint name and read back the
+/// same: the loader takes the rest of the `JOINT` line (so spaces are kept),
+/// which rules out line breaks and other control characters, surrounding
+/// whitespace, and a final `{`.
+fn check_name(name: &str) -> Result<()> {
+    let reason = if name.chars().any(char::is_control) {
+        Some("holds a line break, tab or other control character")
+    } else if name.trim() != name {
+        Some("starts or ends with whitespace")
+    } else if name.ends_with('{') {
+        Some("ends with '{'")
+    } else {
+        None
+    };
+    match reason {
+        Some(reason) => Err(Error::InvalidName {
+            name: name.to_string(),
+            reason: format!("cannot be a BVH joint name: it {reason}"),
+        }),
+        None => Ok(()),
+    }
+}
+
 /// Writes `motion` on `skeleton` as BVH text, sampled at `rate` Hz from
 /// `start` to `end` seconds inclusive. `end_sites` are written where given;
 /// a leaf joint without one gets an End Site continuing its own offset.
@@ -414,54 +469,70 @@ pub fn write(
 
     let mut out = String::with_capacity(64 * n + frames * n * 30);
     out.push_str("HIERARCHY\n");
-    let children: Vec<Vec<usize>> =
-        (0..n).map(|b| (0..n).filter(|&c| skeleton.parents()[c] == Some(b)).collect()).collect();
-    fn joint(
-        out: &mut String,
-        b: usize,
-        depth: usize,
-        skel: &Skeleton,
-        children: &[Vec<usize>],
-        has_pos: &[bool],
-        end_sites: &[EndSite],
-    ) {
-        let pad = "\t".repeat(depth);
-        let kind = if skel.parents()[b].is_none() { "ROOT" } else { "JOINT" };
-        let o = skel.offsets()[b];
-        let _ =
-            writeln!(out, "{pad}{kind} {}\n{pad}{{\n{pad}\tOFFSET {:.6} {:.6} {:.6}", skel.names()[b], o.x, o.y, o.z);
-        if has_pos[b] {
-            let _ = writeln!(out, "{pad}\tCHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation");
-        } else {
-            let _ = writeln!(out, "{pad}\tCHANNELS 3 Zrotation Xrotation Yrotation");
+    let mut children: Vec<Vec<usize>> = vec![Vec::new(); n];
+    let mut ends_of: Vec<Vec<Vec3>> = vec![Vec::new(); n];
+    for (c, p) in skeleton.parents().iter().enumerate() {
+        if let Some(p) = p {
+            children[*p].push(c);
         }
-        for &c in &children[b] {
-            joint(out, c, depth + 1, skel, children, has_pos, end_sites);
-        }
-        let mut ends: Vec<Vec3> = end_sites.iter().filter(|e| e.parent == b).map(|e| e.offset).collect();
-        if ends.is_empty() && children[b].is_empty() {
-            ends.push(if o.length() > 0.0 { o } else { Vec3::Y });
-        }
-        for e in ends {
-            let _ = writeln!(
-                out,
-                "{pad}\tEnd Site\n{pad}\t{{\n{pad}\t\tOFFSET {:.6} {:.6} {:.6}\n{pad}\t}}",
-                e.x, e.y, e.z
-            );
-        }
-        let _ = writeln!(out, "{pad}}}");
     }
-    // Channel order in MOTION is the depth-first order the hierarchy is written in.
+    for e in end_sites.iter().filter(|e| e.parent < n) {
+        ends_of[e.parent].push(e.offset);
+    }
+    for name in skeleton.names() {
+        check_name(name)?;
+    }
+    // Depth first with an explicit stack (no recursion on the skeleton's
+    // depth, so a deep chain cannot overflow a small thread stack); the
+    // channel order in MOTION is the order the hierarchy is written in.
+    enum Step {
+        Open(usize, usize),
+        Close(usize, usize),
+    }
     let mut order = Vec::with_capacity(n);
-    fn visit(b: usize, children: &[Vec<usize>], order: &mut Vec<usize>) {
-        order.push(b);
-        for &c in &children[b] {
-            visit(c, children, order);
+    let mut stack: Vec<Step> =
+        (0..n).rev().filter(|&b| skeleton.parents()[b].is_none()).map(|r| Step::Open(r, 0)).collect();
+    while let Some(step) = stack.pop() {
+        match step {
+            Step::Open(b, depth) => {
+                let pad = "\t".repeat(depth);
+                let kind = if skeleton.parents()[b].is_none() { "ROOT" } else { "JOINT" };
+                let o = skeleton.offsets()[b];
+                let _ = writeln!(
+                    out,
+                    "{pad}{kind} {}\n{pad}{{\n{pad}\tOFFSET {:.6} {:.6} {:.6}",
+                    skeleton.names()[b],
+                    o.x,
+                    o.y,
+                    o.z
+                );
+                if has_pos[b] {
+                    let _ =
+                        writeln!(out, "{pad}\tCHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation");
+                } else {
+                    let _ = writeln!(out, "{pad}\tCHANNELS 3 Zrotation Xrotation Yrotation");
+                }
+                order.push(b);
+                stack.push(Step::Close(b, depth));
+                stack.extend(children[b].iter().rev().map(|&c| Step::Open(c, depth + 1)));
+            }
+            Step::Close(b, depth) => {
+                let pad = "\t".repeat(depth);
+                let o = skeleton.offsets()[b];
+                let mut ends = std::mem::take(&mut ends_of[b]);
+                if ends.is_empty() && children[b].is_empty() {
+                    ends.push(if o.length() > 0.0 { o } else { Vec3::Y });
+                }
+                for e in ends {
+                    let _ = writeln!(
+                        out,
+                        "{pad}\tEnd Site\n{pad}\t{{\n{pad}\t\tOFFSET {:.6} {:.6} {:.6}\n{pad}\t}}",
+                        e.x, e.y, e.z
+                    );
+                }
+                let _ = writeln!(out, "{pad}}}");
+            }
         }
-    }
-    for root in (0..n).filter(|&b| skeleton.parents()[b].is_none()) {
-        joint(&mut out, root, 0, skeleton, &children, &has_pos, end_sites);
-        visit(root, &children, &mut order);
     }
     let _ = writeln!(out, "MOTION\nFrames: {frames}\nFrame Time: {:.8}", 1.0 / rate);
     let mut prev = vec![[0.0f32; 3]; n];

@@ -27,12 +27,15 @@ use gltf::animation::{Interpolation, Property};
 use gltf::buffer::Source as BufferSource;
 use gltf::json::validation::Checked;
 
-use crate::clip::{Clip, MAX_BONES, MAX_KEYS_PER_TRACK, PositionKey, RotationKey, Track};
+use crate::clip::{Clip, MAX_BONES, MAX_KEYS_PER_TRACK, PositionKey, RotationKey, Track, normalized};
 use crate::error::{Error, Result};
 use crate::skeleton::Skeleton;
 
 /// CUBICSPLINE segments are resampled at this many points each.
 pub const CUBIC_STEPS: usize = 8;
+
+/// Most nodes a glTF document may hold (the scene graph, not only the skin).
+pub const MAX_NODES: usize = 1 << 20;
 
 /// Which animation of a file to load.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -86,7 +89,48 @@ fn from_slice(data: &[u8], file: &str) -> Result<gltf::Gltf> {
             }
         }
     }
-    gltf::Gltf::from_slice(data).map_err(|e| perr(file, "document", e.to_string()))
+    let g = gltf::Gltf::from_slice_without_validation(data).map_err(|e| perr(file, "document", e.to_string()))?;
+    // gltf-json 1.4's mesh validation indexes the accessors with a
+    // primitive's POSITION before checking it: check it first.
+    let json = g.document.as_json();
+    for (m, mesh) in json.meshes.iter().enumerate() {
+        for (p, prim) in mesh.primitives.iter().enumerate() {
+            for (semantic, acc) in &prim.attributes {
+                if acc.value() >= json.accessors.len() {
+                    return Err(perr(
+                        file,
+                        format!("mesh {m} primitive {p}"),
+                        format!("attribute {semantic:?} names accessor {}, which does not exist", acc.value()),
+                    ));
+                }
+            }
+        }
+    }
+    let gltf::Gltf { document, blob } = g;
+    let document =
+        gltf::Document::from_json(document.into_json()).map_err(|e| perr(file, "document", e.to_string()))?;
+    Ok(gltf::Gltf { document, blob })
+}
+
+/// A relative URI reference's path, percent-decoded (RFC 3986, 2.1): every
+/// `%XX` becomes its byte, and the bytes must be UTF-8. `None` for a `%` not
+/// followed by two hex digits, or bytes that are not UTF-8.
+fn percent_decode(uri: &str) -> Option<String> {
+    let b = uri.as_bytes();
+    let mut out = Vec::with_capacity(b.len());
+    let mut i = 0;
+    while i < b.len() {
+        if b[i] == b'%' {
+            let hex = |c: u8| (c as char).to_digit(16);
+            let (h, l) = (hex(*b.get(i + 1)?)?, hex(*b.get(i + 2)?)?);
+            out.push((h * 16 + l) as u8);
+            i += 3;
+        } else {
+            out.push(b[i]);
+            i += 1;
+        }
+    }
+    String::from_utf8(out).ok()
 }
 
 fn open(data: &[u8], file: &str, base_dir: Option<&Path>) -> Result<Doc> {
@@ -110,8 +154,12 @@ fn open(data: &[u8], file: &str, base_dir: Option<&Path>) -> Result<Doc> {
             BufferSource::Uri(uri) => {
                 let dir = base_dir
                     .ok_or_else(|| perr(file, &at, format!("external buffer {uri:?} cannot be loaded from memory")))?;
-                let decoded = uri.replace("%20", " ");
-                if decoded.contains("..") || decoded.starts_with('/') || decoded.contains(':') {
+                let decoded = percent_decode(uri)
+                    .ok_or_else(|| perr(file, &at, format!("buffer URI {uri:?} is not valid percent-encoded UTF-8")))?;
+                if decoded.split(['/', '\\']).any(|seg| seg == "..")
+                    || decoded.starts_with(['/', '\\'])
+                    || decoded.contains(':')
+                {
                     return Err(perr(file, &at, format!("buffer URI {uri:?} leaves the file's folder")));
                 }
                 let p = dir.join(&decoded);
@@ -151,8 +199,15 @@ impl Doc {
                 format!("byteStride {stride} is less than an element ({} bytes)", a.size()),
             ));
         }
-        if a.count() > 0 {
-            let need = (a.count() - 1).checked_mul(stride).and_then(|x| x.checked_add(a.offset() + a.size()));
+        // the crate reads `count - 1` elements past the first unchecked
+        if a.count() == 0 {
+            return Err(perr(&self.file, &at, "has no elements (count 0)"));
+        }
+        {
+            let need = (a.count() - 1)
+                .checked_mul(stride)
+                .and_then(|x| x.checked_add(a.offset()))
+                .and_then(|x| x.checked_add(a.size()));
             if need.is_none_or(|n| n > view.length()) {
                 return Err(perr(
                     &self.file,
@@ -210,9 +265,53 @@ pub fn parse(data: &[u8], file: &str, base_dir: Option<&Path>, animation: Animat
     contained(file, || parse_inner(data, file, base_dir, animation))
 }
 
+/// Checks every index this loader follows before the crate's accessors
+/// follow it with an `unwrap` (gltf-json 1.4 does not validate an animation
+/// channel's target node, for one): a bad index is an error here, never a
+/// panic inside the crate, whose message would reach the host's stderr.
+fn check_indices(json: &gltf::json::Root, f: &str) -> Result<()> {
+    let nodes = json.nodes.len();
+    let bad = |at: String, what: &str, i: usize, len: usize| {
+        Err(perr(f, at, format!("{what} {i} is out of range (there are {len})")))
+    };
+    for (n, node) in json.nodes.iter().enumerate() {
+        for c in node.children.iter().flatten() {
+            if c.value() >= nodes {
+                return bad(format!("node {n}"), "child node", c.value(), nodes);
+            }
+        }
+    }
+    for (k, skin) in json.skins.iter().enumerate() {
+        for j in &skin.joints {
+            if j.value() >= nodes {
+                return bad(format!("skin {k}"), "joint node", j.value(), nodes);
+            }
+        }
+    }
+    for (a, anim) in json.animations.iter().enumerate() {
+        for (c, ch) in anim.channels.iter().enumerate() {
+            if ch.target.node.value() >= nodes {
+                return bad(format!("animation {a} channel {c}"), "target node", ch.target.node.value(), nodes);
+            }
+            if ch.sampler.value() >= anim.samplers.len() {
+                return bad(format!("animation {a} channel {c}"), "sampler", ch.sampler.value(), anim.samplers.len());
+            }
+        }
+        for (k, sm) in anim.samplers.iter().enumerate() {
+            for acc in [sm.input.value(), sm.output.value()] {
+                if acc >= json.accessors.len() {
+                    return bad(format!("animation {a} sampler {k}"), "accessor", acc, json.accessors.len());
+                }
+            }
+        }
+    }
+    Ok(())
+}
+
 fn parse_inner(data: &[u8], file: &str, base_dir: Option<&Path>, animation: AnimationRef) -> Result<GltfMotion> {
     let doc = open(data, file, base_dir)?;
     let f = doc.file.as_str();
+    check_indices(doc.gltf.as_json(), f)?;
     let skin = doc.gltf.skins().next().ok_or_else(|| perr(f, "skins", "the file has no skin"))?;
     let joints: Vec<usize> = skin.joints().map(|n| n.index()).collect();
     if joints.is_empty() {
@@ -220,6 +319,9 @@ fn parse_inner(data: &[u8], file: &str, base_dir: Option<&Path>, animation: Anim
     }
     if joints.len() > MAX_BONES {
         return Err(perr(f, "skin 0", format!("{} joints (at most {MAX_BONES})", joints.len())));
+    }
+    if doc.gltf.nodes().len() > MAX_NODES {
+        return Err(perr(f, "nodes", format!("{} nodes (at most {MAX_NODES})", doc.gltf.nodes().len())));
     }
     // Parent of every node, checking it has at most one.
     let nodes: Vec<gltf::Node> = doc.gltf.nodes().collect();
@@ -235,66 +337,88 @@ fn parse_inner(data: &[u8], file: &str, base_dir: Option<&Path>, animation: Anim
             parent[c.index()] = Some(n.index());
         }
     }
+    // No cycles, in one pass: walk up from each node until a node already
+    // known to reach a root; a node met twice on one walk closes a cycle.
+    // Linear in the node count, however deep the chains.
+    let mut state = vec![0u8; nodes.len()]; // 0 unseen, 1 on this walk, 2 reaches a root
+    let mut walk = Vec::new();
     for start in 0..nodes.len() {
-        let (mut at, mut steps) = (start, 0);
-        while let Some(p) = parent[at] {
-            at = p;
-            steps += 1;
-            if steps > nodes.len() {
-                return Err(perr(f, format!("node {start}"), "its parents form a cycle"));
+        let mut at = Some(start);
+        while let Some(n) = at {
+            match state[n] {
+                2 => break,
+                1 => return Err(perr(f, format!("node {start}"), "its parents form a cycle")),
+                _ => {
+                    state[n] = 1;
+                    walk.push(n);
+                    at = parent[n];
+                }
             }
+        }
+        for n in walk.drain(..) {
+            state[n] = 2;
         }
     }
     let is_joint: HashMap<usize, ()> = joints.iter().map(|&j| (j, ())).collect();
     if is_joint.len() != joints.len() {
         return Err(perr(f, "skin 0", "lists a joint twice"));
     }
-    // Joint parents: the direct parent must be a joint, or the joint is a root.
-    let joint_parent = |j: usize| -> Result<Option<usize>> {
-        match parent[j] {
-            Some(p) if is_joint.contains_key(&p) => Ok(Some(p)),
-            Some(p) => {
-                let mut up = parent[p];
-                while let Some(q) = up {
-                    if is_joint.contains_key(&q) {
-                        return Err(perr(
-                            f,
-                            format!("node {j}"),
-                            format!("joint under node {p}, which is not a joint of the skin"),
-                        ));
+    // Joint parents: the direct parent must be a joint, or the joint is a
+    // root with no joint anywhere above it. The nearest joint above each
+    // node is found once per node (memoised up the chains): linear time.
+    let mut joint_above: Vec<Option<Option<usize>>> = vec![None; nodes.len()];
+    let mut nearest_joint_above = |start: usize| -> Option<usize> {
+        let mut chain = Vec::new();
+        let mut at = parent[start];
+        let found = loop {
+            match at {
+                None => break None,
+                Some(p) if is_joint.contains_key(&p) => break Some(p),
+                Some(p) => match joint_above[p] {
+                    Some(known) => break known,
+                    None => {
+                        chain.push(p);
+                        at = parent[p];
                     }
-                    up = parent[q];
-                }
-                Ok(None)
+                },
             }
-            None => Ok(None),
+        };
+        for n in chain {
+            joint_above[n] = Some(found);
         }
+        found
     };
-    // Order: depth first from the roots, in skin order, so parents come first.
-    let mut order: Vec<usize> = Vec::with_capacity(joints.len());
-    let mut bone_of: HashMap<usize, usize> = HashMap::new();
     let mut jparent: HashMap<usize, Option<usize>> = HashMap::new();
     for &j in &joints {
-        jparent.insert(j, joint_parent(j)?);
-    }
-    fn visit(
-        j: usize,
-        nodes: &[gltf::Node],
-        jparent: &HashMap<usize, Option<usize>>,
-        order: &mut Vec<usize>,
-        bone_of: &mut HashMap<usize, usize>,
-    ) {
-        bone_of.insert(j, order.len());
-        order.push(j);
-        for c in nodes[j].children() {
-            if jparent.get(&c.index()) == Some(&Some(j)) {
-                visit(c.index(), nodes, jparent, order, bone_of);
+        let jp = match parent[j] {
+            Some(p) if is_joint.contains_key(&p) => Some(p),
+            Some(p) => {
+                if let Some(q) = nearest_joint_above(j) {
+                    return Err(perr(
+                        f,
+                        format!("node {j}"),
+                        format!("joint under node {p}, which is not a joint of the skin, below joint {q}"),
+                    ));
+                }
+                None
             }
-        }
+            None => None,
+        };
+        jparent.insert(j, jp);
     }
-    for &j in &joints {
-        if jparent[&j].is_none() {
-            visit(j, &nodes, &jparent, &mut order, &mut bone_of);
+    // Order: depth first from the roots, in skin order, so parents come
+    // first; an explicit stack, so a deep chain cannot overflow the stack.
+    let mut order: Vec<usize> = Vec::with_capacity(joints.len());
+    let mut bone_of: HashMap<usize, usize> = HashMap::new();
+    let mut stack: Vec<usize> = Vec::new();
+    for &root in joints.iter().filter(|j| jparent[j].is_none()) {
+        stack.push(root);
+        while let Some(j) = stack.pop() {
+            bone_of.insert(j, order.len());
+            order.push(j);
+            let kids: Vec<usize> =
+                nodes[j].children().map(|c| c.index()).filter(|c| jparent.get(c) == Some(&Some(j))).collect();
+            stack.extend(kids.into_iter().rev());
         }
     }
     let mut names = Vec::with_capacity(order.len());
@@ -312,7 +436,7 @@ fn parse_inner(data: &[u8], file: &str, base_dir: Option<&Path>, animation: Anim
         })
         .collect();
     for (b, (t, r)) in rest.iter().enumerate() {
-        if !t.is_finite() || !r.is_finite() || r.length_squared() < 1e-12 {
+        if !t.is_finite() || normalized(*r).is_none() {
             return Err(perr(f, format!("node {}", order[b]), "rest transform is not finite or has a zero rotation"));
         }
     }
@@ -334,7 +458,8 @@ fn parse_inner(data: &[u8], file: &str, base_dir: Option<&Path>, animation: Anim
             .find(|a| a.name() == Some(n))
             .ok_or_else(|| Error::UnknownName { name: n.to_string() })?,
     };
-    let mut tracks: Vec<Track> = rest.iter().map(|(_, r)| Track::constant(r.normalize())).collect();
+    let mut tracks: Vec<Track> =
+        rest.iter().map(|(_, r)| Track::constant(normalized(*r).unwrap_or(Quat::IDENTITY))).collect();
     for ch in anim.channels() {
         let node = ch.target().node().index();
         let Some(&bone) = bone_of.get(&node) else {
@@ -448,7 +573,11 @@ fn resample(times: &[f32], values: &[[f32; 4]], interp: Interpolation, rotation:
                 out.push((times[k], values[k]));
                 if k + 1 < n {
                     let gap = times[k + 1] - times[k];
-                    let hold = times[k + 1] - (1e-4f32).min(gap / 10.0);
+                    // 1e-4 s (or a tenth of the gap) before the next key, but
+                    // never on it: past 2,048 s, 1e-4 s is under half an f32
+                    // step and the subtraction would round back to the key.
+                    let just_before = f32::from_bits(times[k + 1].to_bits() - 1);
+                    let hold = (times[k + 1] - (1e-4f32).min(gap / 10.0)).min(just_before);
                     if hold > times[k] {
                         out.push((hold, values[k]));
                     }
@@ -476,8 +605,8 @@ fn resample(times: &[f32], values: &[[f32; 4]], interp: Interpolation, rotation:
                     let h01 = -2.0 * u3 + 3.0 * u2;
                     let h11 = u3 - u2;
                     let mut p = v(k) * h00 + b(k) * (h10 * dt) + v(k + 1) * h01 + a(k + 1) * (h11 * dt);
-                    if rotation && p.length_squared() > 1e-12 {
-                        p = p.normalize();
+                    if rotation {
+                        p = normalized(p).unwrap_or(p);
                     }
                     let t = times[k] + u * dt;
                     if s == 0 || t > out.last().map_or(f32::MIN, |l: &(f32, [f32; 4])| l.0) {

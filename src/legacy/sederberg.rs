@@ -19,7 +19,7 @@ use super::sample_times;
 use crate::error::{Error, Result, finite};
 use crate::euler::{Channel, Signals};
 use crate::limits::MAX_GRID_NODES;
-use crate::timewarp::{WarpedSignals, WorkParams};
+use crate::timewarp::{MAX_LEGACY_TIMEWARP_WORK, WarpedSignals, WorkParams, check_work};
 
 /// A point as the original holds one (`MYPOINT`): x time, y value.
 pub type Point = (f32, f32);
@@ -464,6 +464,7 @@ pub fn warp_signals(
         return Err(Error::BoneCountMismatch { expected: a.bone_count(), found: b.bone_count() });
     }
     let (na, nb) = (a.sample_count(), b.sample_count());
+    check_work(na, nb, a.bone_count() * 3, MAX_LEGACY_TIMEWARP_WORK)?;
     if a_times.len() != na || b_times.len() != nb {
         return Err(Error::BufferTooSmall { needed: na.max(nb), provided: a_times.len().min(b_times.len()) });
     }

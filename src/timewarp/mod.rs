@@ -14,7 +14,7 @@ mod dp;
 
 use crate::error::{Error, Result, finite};
 use crate::euler::{Channel, Signals};
-pub use crate::limits::MAX_GRID_NODES;
+pub use crate::limits::{MAX_GRID_NODES, MAX_LEGACY_TIMEWARP_WORK, MAX_TIMEWARP_WORK};
 
 use dp::{Prepared, solve};
 
@@ -107,15 +107,25 @@ pub struct TimeWarp {
 /// (6.5.3: rotation values are tiny next to the time step). Chosen so the
 /// larger signal's value range spans as many units as its duration in samples
 /// spans steps: `(samples - 1) * dt / range`, with dt the time step; 1 for flat signals.
+///
+/// Flat means a range within [`FLAT_RANGE`] of the values' magnitude (at
+/// least 1): float rounding, not motion. A channel that only carries the
+/// rounding of a bone turning on another channel (a few 1e-8 rad) would
+/// otherwise be scaled by 1e8 and its noise aligned.
 pub fn scale_for(target: &[f32], source: &[f32], dt: f32) -> f32 {
-    let range = |v: &[f32]| {
-        let (lo, hi) = v.iter().fold((f32::MAX, f32::MIN), |(a, b), &x| (a.min(x), b.max(x)));
-        hi - lo
-    };
-    let r = range(target).max(range(source));
+    let stats =
+        |v: &[f32]| v.iter().fold((f32::MAX, f32::MIN, 0.0f32), |(a, b, m), &x| (a.min(x), b.max(x), m.max(x.abs())));
+    let ((tlo, thi, tm), (slo, shi, sm)) = (stats(target), stats(source));
+    let r = (thi - tlo).max(shi - slo);
+    let flat = FLAT_RANGE * tm.max(sm).max(1.0);
     let n = target.len().max(source.len()).max(2) as f32;
-    if r > 1e-9 { (n - 1.0) * dt / r } else { 1.0 }
+    if r > flat { (n - 1.0) * dt / r } else { 1.0 }
 }
+
+/// A signal whose values span less than this (relative to their magnitude,
+/// at least 1 radian) is flat for the time warp: 1e-6 rad is far below what
+/// an animation shows, and some 10 f32 rounding steps at 1 rad.
+pub const FLAT_RANGE: f32 = 1e-6;
 
 /// Time warps `source` onto `target`, both sampled every `dt` seconds.
 /// Fails for fewer than three samples, non-finite values, bad parameters, or a
@@ -125,6 +135,17 @@ pub fn warp(target: &[f32], source: &[f32], dt: f32, params: &WorkParams) -> Res
     let (cost, path) = solve::<1>(&[&prep], params).pop().expect("one lane");
     let warped = warped_signal(&path, source, target.len());
     Ok(TimeWarp { path, cost, warped })
+}
+
+/// Refuses, before any work, `grids` grids of `n` x `m` nodes over `budget`.
+pub fn check_work(n: usize, m: usize, grids: usize, budget: usize) -> Result<()> {
+    let work = n.saturating_mul(m).saturating_mul(grids);
+    if work > budget {
+        return Err(Error::TooLarge {
+            what: format!("a time warp of {grids} grids of {n} x {m} nodes ({work} nodes; at most {budget})"),
+        });
+    }
+    Ok(())
 }
 
 /// Builds the source's values on the target's samples from a path (6.6): a
@@ -190,6 +211,7 @@ pub fn warp_signals(target: &Signals, source: &Signals, params: &WorkParams) -> 
     if target.bone_count() != source.bone_count() {
         return Err(Error::BoneCountMismatch { expected: target.bone_count(), found: source.bone_count() });
     }
+    check_work(target.sample_count(), source.sample_count(), target.bone_count() * 3, MAX_TIMEWARP_WORK)?;
     let dt = 1.0 / target.window().rate;
     let mut preps = Vec::with_capacity(target.bone_count() * 3);
     for bone in 0..target.bone_count() {
