@@ -69,38 +69,27 @@
  */
 #define PW_MAX_BANK_SAMPLES 16777216
 
-#if defined(POSEWARP_FEATURE_IO)
 /**
- * Most nodes a glTF document may hold (the scene graph, not only the skin).
+ * Most grid nodes one time warp of a whole character solves (all bones,
+ * channels and bands); larger requests are `PW_TOO_LARGE` before any work.
  */
-#define MAX_NODES (1 << 20)
-#endif
+#define PW_MAX_TIMEWARP_WORK 134217728
 
 /**
- * Most grid nodes one time warp of a whole character solves (every bone,
- * channel and, for the filtered case, band): about 2 s on one core of the
- * CI machine at 13 ns a node, and under 200 MB (eight grids are in flight).
+ * The same for the legacy mode, whose arithmetic is the original's (slower).
  */
-#define MAX_TIMEWARP_WORK (1 << 27)
+#define PW_MAX_LEGACY_TIMEWARP_WORK 16777216
 
 /**
- * The same for the legacy mode (`CSederberg`, about 340 ns a node): about 6 s.
+ * Most bones x samples x bands one filter bank holds (the pass band,
+ * smoothing, band signals, the equaliser); larger is `PW_TOO_LARGE`.
  */
-#define MAX_LEGACY_TIMEWARP_WORK (1 << 24)
+#define PW_MAX_FILTER_WORK 16777216
 
 /**
- * Most bone-samples times bands one filter bank holds (bones x samples x
- * bands): the cascade and the banks made from it stay under about 700 MB
- * and half a second.
+ * Most nodes a glTF document may hold.
  */
-#define MAX_FILTER_WORK (1 << 24)
-
-/**
- * A signal whose values span less than this (relative to their magnitude,
- * at least 1 radian) is flat for the time warp: 1e-6 rad is far below what
- * an animation shows, and some 10 f32 rounding steps at 1 rad.
- */
-#define FLAT_RANGE 1e-6
+#define PW_MAX_GLTF_NODES 1048576
 
 /**
  * What a call did. Codes are never reused: new failures get new numbers.

@@ -2,6 +2,7 @@
 //! signals and, on demand, their filter bank (thesis 6.2, 6.4).
 
 use std::sync::OnceLock;
+use std::sync::atomic::{AtomicUsize, Ordering};
 
 use glam::Quat;
 
@@ -12,6 +13,15 @@ use crate::filter::{EdgeRule, FilterBank, MIN_FILTER_SAMPLES, band_count, check_
 use crate::legacy::{self, Conversion};
 use crate::mode::Mode;
 use crate::sample::{SampleBank, SampleWindow};
+
+static FILTER_BUILDS: AtomicUsize = AtomicUsize::new(0);
+
+/// How many times this process has built a morph data's filtered views (for
+/// the test that many first readers build them once).
+#[doc(hidden)]
+pub fn filter_builds() -> usize {
+    FILTER_BUILDS.load(Ordering::Relaxed)
+}
 
 /// The filtered views of a morph data, made the first time one is asked for.
 #[derive(Debug, Clone, PartialEq)]
@@ -139,6 +149,7 @@ impl MorphData {
     }
 
     fn build_filtered(&self) -> Result<Filtered> {
+        FILTER_BUILDS.fetch_add(1, Ordering::Relaxed);
         self.too_short()?;
         let input = match self.mode {
             Mode::Clean => None,

@@ -3,7 +3,7 @@
 use glam::{Quat, Vec3};
 
 use crate::clip::{Clip, quat_lerp};
-use crate::error::{Error, Result, finite};
+use crate::error::{Error, Result, finite, try_vec};
 use crate::mode::Mode;
 
 pub use crate::limits::{MAX_BANK_SAMPLES, MAX_SAMPLE_RATE, MAX_SAMPLES};
@@ -91,8 +91,8 @@ impl SampleBank {
         let samples = window.validate()?;
         let bones = clip.bone_count();
         check_bank_size(bones, samples)?;
-        let mut rotations = Vec::with_capacity(bones * samples);
-        let mut positions = Vec::with_capacity(bones * samples);
+        let mut rotations = try_vec(bones * samples, "sampled rotations")?;
+        let mut positions = try_vec(bones * samples, "sampled positions")?;
         let mut has_positions = Vec::with_capacity(bones);
         let times: Vec<f32> = match mode {
             Mode::Clean => (0..samples).map(|i| clip.loop_time(window.time_of(i))).collect(),

@@ -7,6 +7,7 @@ use glam::Quat;
 use super::*;
 use crate::builtin;
 use crate::clip::{Clip, MAX_BONES, MAX_KEYS_PER_TRACK, PositionKey, RotationKey, Track};
+use crate::error::try_vec;
 use crate::mapping::BoneMap;
 use crate::morph::equalise;
 
@@ -74,7 +75,7 @@ pub extern "C" fn pw_clip_new(tracks: *const pw_track, bone_count: usize, out: *
             return Err(Error::TooLarge { what: format!("{bone_count} bones (at most {MAX_BONES})") }.into());
         }
         let tracks = slice(tracks, bone_count, "tracks")?;
-        let mut built = Vec::with_capacity(bone_count);
+        let mut built = try_vec(bone_count, "tracks")?;
         for (bone, t) in tracks.iter().enumerate() {
             for n in [t.rotation_key_count, t.position_key_count] {
                 if n > MAX_KEYS_PER_TRACK {
@@ -86,10 +87,12 @@ pub extern "C" fn pw_clip_new(tracks: *const pw_track, bone_count: usize, out: *
             }
             let rk = slice(t.rotation_keys, t.rotation_key_count, "rotation_keys")?;
             let pk = slice(t.position_keys, t.position_key_count, "position_keys")?;
-            built.push(Track {
-                rotations: rk.iter().map(|k| RotationKey { time: k.time, rotation: k.rotation.into() }).collect(),
-                positions: pk.iter().map(|k| PositionKey { time: k.time, position: k.position.into() }).collect(),
-            });
+            // copied fallibly: the counts come from the caller
+            let mut rotations = try_vec(rk.len(), "rotation keys")?;
+            rotations.extend(rk.iter().map(|k| RotationKey { time: k.time, rotation: k.rotation.into() }));
+            let mut positions = try_vec(pk.len(), "position keys")?;
+            positions.extend(pk.iter().map(|k| PositionKey { time: k.time, position: k.position.into() }));
+            built.push(Track { rotations, positions });
         }
         new_clip(Clip::new(built)?, out);
         Ok(())

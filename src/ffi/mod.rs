@@ -66,6 +66,16 @@ pub const PW_MAX_SAMPLE_RATE: f32 = 1000.0;
 pub const PW_MAX_SAMPLES: usize = 1048576;
 /// Most samples a bank may hold over all bones (bones x samples).
 pub const PW_MAX_BANK_SAMPLES: usize = 16777216;
+/// Most grid nodes one time warp of a whole character solves (all bones,
+/// channels and bands); larger requests are `PW_TOO_LARGE` before any work.
+pub const PW_MAX_TIMEWARP_WORK: usize = 134217728;
+/// The same for the legacy mode, whose arithmetic is the original's (slower).
+pub const PW_MAX_LEGACY_TIMEWARP_WORK: usize = 16777216;
+/// Most bones x samples x bands one filter bank holds (the pass band,
+/// smoothing, band signals, the equaliser); larger is `PW_TOO_LARGE`.
+pub const PW_MAX_FILTER_WORK: usize = 16777216;
+/// Most nodes a glTF document may hold.
+pub const PW_MAX_GLTF_NODES: usize = 1048576;
 
 /// What a call did. Codes are never reused: new failures get new numbers.
 #[repr(u32)]
@@ -794,6 +804,14 @@ mod tests {
         assert_eq!(PW_MAX_SAMPLE_RATE, MAX_SAMPLE_RATE);
         assert_eq!(PW_MAX_SAMPLES, MAX_SAMPLES);
         assert_eq!(PW_MAX_BANK_SAMPLES, MAX_BANK_SAMPLES);
+        assert_eq!(PW_MAX_TIMEWARP_WORK, MAX_TIMEWARP_WORK);
+        assert_eq!(PW_MAX_LEGACY_TIMEWARP_WORK, MAX_LEGACY_TIMEWARP_WORK);
+        assert_eq!(PW_MAX_FILTER_WORK, MAX_FILTER_WORK);
+        #[cfg(feature = "io")]
+        {
+            use crate::io::gltf::MAX_NODES;
+            assert_eq!(PW_MAX_GLTF_NODES, MAX_NODES);
+        }
     }
 
     #[test]
