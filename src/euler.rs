@@ -78,7 +78,16 @@ impl Euler {
     ///
     /// This is what keeps signals continuous through +-pi and through gimbal
     /// lock, where the canonical triple jumps.
+    ///
+    /// In gimbal lock (the triple [`to_euler`] gives there: pitch exactly
+    /// +-pi/2 in f32, bank 0) only one combination of heading and bank is
+    /// fixed (with `q = Ry(h) Rx(p) Rz(b)`: `h - b` at +pi/2, `h + b` at
+    /// -pi/2), and the split nearest `reference` is taken, so a sample that
+    /// lands exactly in the lock continues its neighbours instead of jumping.
     pub fn nearest_to(&self, reference: Euler) -> Euler {
+        if self.is_locked() {
+            return self.lock_split_nearest(reference);
+        }
         let a = unwrap_toward(*self, reference);
         // The other triple differs by pi in heading and in bank, so it lies at
         // least 2 pi - d away when this one lies d away: no need to look when d < pi.
@@ -87,6 +96,29 @@ impl Euler {
         }
         let b = unwrap_toward(self.alternate(), reference);
         if distance(a, reference) <= distance(b, reference) { a } else { b }
+    }
+}
+
+impl Euler {
+    /// Whether this is [`to_euler`]'s triple for a rotation in gimbal lock.
+    pub fn is_locked(&self) -> bool {
+        self.bank == 0.0 && self.pitch.abs() == FRAC_PI_2 as f32
+    }
+
+    /// The heading/bank split of a locked triple nearest `r` (least squares
+    /// along the line of equal rotations), pitch moved by whole turns to `r`'s.
+    fn lock_split_nearest(&self, r: Euler) -> Euler {
+        let (h, hr, br) = (self.heading as f64, r.heading as f64, r.bank as f64);
+        let pitch = unwrap_angle(self.pitch, r.pitch);
+        let (heading, bank) = if self.pitch > 0.0 {
+            // h - b = c (any whole turn): c taken nearest the reference's difference
+            let c = h + TAU * (((hr - br) - h) / TAU).round();
+            ((hr + br + c) / 2.0, (hr + br - c) / 2.0)
+        } else {
+            let c = h + TAU * (((hr + br) - h) / TAU).round();
+            ((c + hr - br) / 2.0, (c - hr + br) / 2.0)
+        };
+        Euler { pitch, heading: heading as f32, bank: bank as f32 }
     }
 }
 
@@ -171,6 +203,50 @@ fn to_euler_f64(q: Quat) -> Euler {
     }
 }
 
+/// Samples exactly in gimbal lock fix only one combination of heading and
+/// bank (`h - b` at +pi/2 pitch, `h + b` at -pi/2); the other is free. The
+/// forward pass took it from the sample before; here each run of locked
+/// samples takes it linearly between the unlocked samples on either side
+/// (or from the one side there is), which continues the signal as a tilt of
+/// the same keys a hair off the pole would.
+fn bridge_locks(row: &mut [Euler], locked: &[bool]) {
+    let free = |e: &Euler| if e.pitch > 0.0 { e.heading + e.bank } else { e.heading - e.bank };
+    let mut i = 0;
+    while i < row.len() {
+        if !locked[i] {
+            i += 1;
+            continue;
+        }
+        let start = i;
+        while i < row.len() && locked[i] {
+            i += 1;
+        }
+        let (left, right) = (start.checked_sub(1), (i < row.len()).then_some(i));
+        let (sl, sr) = match (left, right) {
+            (Some(l), Some(r)) => (free(&row[l]), free(&row[r])),
+            (Some(l), None) => (free(&row[l]), free(&row[l])),
+            (None, Some(r)) => (free(&row[r]), free(&row[r])),
+            (None, None) => continue,
+        };
+        // sample positions of the two sides (a missing side has sl == sr, so any will do)
+        let l = start as f32 - 1.0;
+        let span = i as f32 - l;
+        for (k, slot) in (start..i).zip(row[start..i].iter_mut()) {
+            let e = *slot;
+            let f = (k as f32 - l) / span;
+            let s = sl + (sr - sl) * f;
+            let (h, b) = if e.pitch > 0.0 {
+                let c = e.heading - e.bank;
+                ((s + c) / 2.0, (s - c) / 2.0)
+            } else {
+                let c = e.heading + e.bank;
+                ((c + s) / 2.0, (c - s) / 2.0)
+            };
+            *slot = Euler { pitch: e.pitch, heading: h, bank: b };
+        }
+    }
+}
+
 /// Euler signals of every bone: three channels per bone, one value per sample.
 ///
 /// Storage is contiguous, `(bone * 3 + channel) * samples + sample`.
@@ -191,17 +267,26 @@ impl Signals {
     pub fn from_bank(bank: &SampleBank) -> Signals {
         let (bones, samples) = (bank.bone_count(), bank.sample_count());
         let mut data = vec![0.0; bones * 3 * samples];
+        let mut row = Vec::with_capacity(samples);
+        let mut locked = Vec::with_capacity(samples);
         for bone in 0..bones {
+            row.clear();
+            locked.clear();
             let mut prev = Euler::default();
             for (s, &q) in bank.bone_rotations(bone).iter().enumerate() {
                 let mut e = to_euler(q);
+                locked.push(e.is_locked());
                 if s > 0 {
                     e = e.nearest_to(prev);
                 }
+                row.push(e);
+                prev = e;
+            }
+            bridge_locks(&mut row, &locked);
+            for (s, e) in row.iter().enumerate() {
                 for c in Channel::ALL {
                     data[(bone * 3 + c as usize) * samples + s] = e.get(c);
                 }
-                prev = e;
             }
         }
         Signals { window: bank.window(), bones, samples, data }

@@ -107,3 +107,59 @@ fn signals_are_continuous_through_pi_and_gimbal_lock() {
     let h = signals.channel(0, posewarp::Channel::Heading);
     assert!((h[h.len() - 1] - h[0] - 4.0 * PI).abs() < 1e-3, "{} .. {}", h[0], h[h.len() - 1]);
 }
+
+/// A one-bone walk over the default window whose pitch rises to `peak` (in
+/// the middle sample, exactly on a sample time) and falls back, with heading
+/// and bank turning all the while; and a pose.
+fn through_the_pole(peak: f32) -> (posewarp::Clip, posewarp::Clip) {
+    use posewarp::clip::{Clip, RotationKey, Track};
+    use posewarp::euler::to_quat;
+    let keys: Vec<RotationKey> = (0..91)
+        .map(|k| {
+            let u = (k as f32 - 45.0) / 45.0; // -1 .. 1, 0 at key 45 = t 3.0 s
+            let pitch = if k == 45 { peak } else { peak.signum() * (peak.abs() - 0.6 * u * u) };
+            let e = Euler { pitch, heading: 0.3 + 0.5 * u, bank: -0.2 + 0.4 * u * u };
+            RotationKey { time: k as f32 / 15.0, rotation: to_quat(e) }
+        })
+        .collect();
+    let walk = Clip::new(vec![Track { rotations: keys, positions: Vec::new() }]).unwrap();
+    let pose = Clip::pose(&[to_quat(Euler { pitch: 0.9, heading: 0.4, bank: 0.1 })]).unwrap();
+    (walk, pose)
+}
+
+#[test]
+fn a_sample_exactly_in_gimbal_lock_continues_its_neighbours() {
+    use posewarp::{Source, Warp, WarpConfig};
+    let half_pi = std::f32::consts::FRAC_PI_2;
+    for sign in [1.0f32, -1.0] {
+        let (locked, pose) = through_the_pole(sign * half_pi);
+        let (tilted, _) = through_the_pole(sign * (half_pi - 1e-4));
+        // the middle sample is in lock (t = 3.0 s is sample 15 of the default window)
+        let cfg = WarpConfig {
+            window: posewarp::SampleWindow { start: 2.0, end: 4.0, rate: 15.0 },
+            schedule: posewarp::Schedule { walk1: 2.0, blend1: 2.5, warp: 3.5, blend2: 4.0 },
+            ..WarpConfig::default()
+        };
+        let a = Warp::new(&locked, &pose, cfg).unwrap();
+        let b = Warp::new(&tilted, &pose, cfg).unwrap();
+        let sig = a.source().signals();
+        let e = sig.euler(0, 15);
+        assert!((e.pitch.abs() - half_pi).abs() < 1e-6, "sample 15 is in lock: {e:?}");
+        let (before, after) = (sig.euler(0, 14), sig.euler(0, 16));
+        assert!(
+            (e.heading - before.heading).abs() < 0.1 && (e.heading - after.heading).abs() < 0.1,
+            "{before:?} {e:?} {after:?}"
+        );
+        let mut worst = 0.0f32;
+        for k in 0..a.result().sample_count() {
+            let t = a.result().bank().time_of(k);
+            let (qa, qb) = (a.rotation(Source::Warped, 0, t).unwrap(), b.rotation(Source::Warped, 0, t).unwrap());
+            worst = worst.max(common::angle_between(qa, qb));
+        }
+        assert!(
+            worst < 1e-3,
+            "pitch {}90: locked and tilted warps differ by {worst} rad",
+            if sign > 0.0 { "+" } else { "-" }
+        );
+    }
+}
