@@ -36,7 +36,8 @@ cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DPOSEWARP_SANITIZE=ON -DPOSEW
 sanitized="c_api c_io cpp_api cpp_hpp cpp_hpp_noexcept header_alone_c"
 # shellcheck disable=SC2086
 cmake --build build-asan -j"$(nproc)" --target $sanitized
-ldd build-asan/tests/c_api | grep -q libasan || { echo "posewarp: the sanitizer build is not linked with ASan" >&2; exit 1; }
+# grep reads all of ldd's output: with -q it may exit first and, under pipefail, fail the pipeline
+ldd build-asan/tests/c_api | grep libasan >/dev/null || { echo "posewarp: the sanitizer build is not linked with ASan" >&2; exit 1; }
 (cd build-asan && ctest --output-on-failure -R "^(${sanitized// /|})\$")
 
 echo "== ctest"
