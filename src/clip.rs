@@ -319,6 +319,12 @@ impl Clip {
         self.shared_times.as_deref().map(|ts| bracket(ts, |&x| x, t))
     }
 
+    /// The key times every track shares, when they all share them (as BVH
+    /// and most exported clips do).
+    pub fn shared_times(&self) -> Option<&[f32]> {
+        self.shared_times.as_deref()
+    }
+
     /// Rotation of `bone` at a bracket from [`Clip::shared_bracket`].
     #[inline]
     pub(crate) fn rotation_bracketed(&self, bone: usize, br: Bracket) -> Quat {

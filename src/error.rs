@@ -145,6 +145,15 @@ pub enum Error {
         /// Where and what the original reads.
         what: String,
     },
+    /// An array whose length is not the one its companion sets (weights per pose).
+    CountMismatch {
+        /// What was counted.
+        what: &'static str,
+        /// The length needed.
+        expected: usize,
+        /// The length given.
+        found: usize,
+    },
     /// Memory for data whose size the input sets could not be had.
     OutOfMemory {
         /// What was being allocated, and how many elements.
@@ -214,6 +223,7 @@ impl fmt::Display for Error {
                 write!(f, "legacy mode: no defined result, {what} (past the end of the array)")
             }
             Error::OutOfMemory { what } => write!(f, "out of memory: {what}"),
+            Error::CountMismatch { what, expected, found } => write!(f, "{found} {what} given, {expected} needed"),
             Error::InvalidName { name, reason } => write!(f, "name {name:?} {reason}"),
             Error::UnmatchedBones { names } => write!(
                 f,

@@ -17,7 +17,7 @@
 //! (checked by `tests/layers.rs`): `limits`, `error`, `mode`; `clip`,
 //! `skeleton`, `mapping`; `sample`, `schedule`, `euler`, `filter`;
 //! `timewarp` (the DP, clean only); `legacy` (the original's arithmetic);
-//! `morph`; `warp` (orchestration); `compose` (jog blends, band warps, the
+//! `morph`; `warp` (orchestration); `layer` (the live layer); `compose` (jog blends, band warps, the
 //! time warp in either mode); `builtin`, `io`; `ffi`.
 //!
 //! ```
@@ -45,6 +45,7 @@ pub mod ffi;
 pub mod filter;
 #[cfg(feature = "io")]
 pub mod io;
+pub mod layer;
 pub mod legacy;
 pub mod limits;
 pub mod mapping;
@@ -59,6 +60,7 @@ pub mod warp;
 pub use clip::{Clip, PositionKey, RotationKey, Track};
 pub use error::{Error, Result};
 pub use euler::{Channel, Euler, Signals};
+pub use layer::{Form, Layer, LayerConfig, LiveWalk};
 pub use mode::Mode;
 pub use morph::MorphData;
 pub use sample::{SampleBank, SampleWindow};

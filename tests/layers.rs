@@ -17,6 +17,7 @@ const LAYERS: &[&str] = &[
     "legacy",   // the original's arithmetic
     "morph",    // the CMorphData role: bank + signals + bands
     "warp",     // orchestration: build once, evaluate per frame
+    "layer",    // the live layer an engine drives
     "compose",  // jog blends, band warps
     "builtin", "io",  // data in and out
     "ffi", // validates, converts, calls

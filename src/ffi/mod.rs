@@ -138,6 +138,9 @@ pub enum pw_status {
     /// Memory for data the input sizes could not be had: the call failed
     /// cleanly and the process goes on (nothing aborts on allocation).
     PW_OUT_OF_MEMORY = 25,
+    /// An array whose length is not the one its companion sets (one weight
+    /// per pose, one bone weight per pose and bone).
+    PW_COUNT_MISMATCH = 26,
 }
 
 /// Which motion a warping query reads (pass as `uint32_t`).
@@ -527,6 +530,7 @@ impl FfiError {
                 Error::InvalidWeight { .. } => PW_INVALID_WEIGHT,
                 Error::LegacyOutOfBounds { .. } => PW_LEGACY_OUT_OF_BOUNDS,
                 Error::OutOfMemory { .. } => PW_OUT_OF_MEMORY,
+                Error::CountMismatch { .. } => PW_COUNT_MISMATCH,
                 Error::InvalidName { .. } => PW_INVALID_ARGUMENT,
             },
         }
@@ -823,7 +827,7 @@ mod tests {
             assert_eq!(n, format!("{s:?}"));
             assert!(seen.insert(n));
         }
-        assert_eq!(seen.len(), pw_status::PW_OUT_OF_MEMORY as usize + 1, "codes are dense from 0");
+        assert_eq!(seen.len(), pw_status::PW_COUNT_MISMATCH as usize + 1, "codes are dense from 0");
         // SAFETY: as above.
         let n = unsafe { CStr::from_ptr(pw_status_name(99)) }.to_str().unwrap();
         assert_eq!(n, "PW_UNKNOWN_STATUS");

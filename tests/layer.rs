@@ -1,0 +1,244 @@
+//! The live layer (issue 12): any time, engine weights, per-bone weights,
+//! several poses, Euler and quaternion forms.
+
+mod common;
+
+use common::angle_between;
+use glam::Quat;
+use posewarp::layer::{Form, Layer, LayerConfig, LiveWalk, MAX_POSES, mean_rotation};
+use posewarp::{Clip, Error, SampleWindow, Source, Warp, WarpConfig, builtin};
+
+fn layer(poses: &[&str], form: Form) -> (Clip, Layer) {
+    let walk = builtin::walk();
+    let clips: Vec<Clip> = poses.iter().map(|p| builtin::clip(p).unwrap()).collect();
+    let refs: Vec<&Clip> = clips.iter().collect();
+    let l = Layer::new(LiveWalk::new(&walk).unwrap(), &refs, LayerConfig { form, ..Default::default() }).unwrap();
+    (walk, l)
+}
+
+fn eval(l: &Layer, t: f32, w: &[f32], mask: Option<&[f32]>) -> Vec<Quat> {
+    let mut out = vec![Quat::IDENTITY; l.bone_count()];
+    l.evaluate(t, w, mask, &mut out).unwrap();
+    out
+}
+
+fn worst(a: &[Quat], b: &[Quat]) -> f32 {
+    a.iter().zip(b).map(|(x, y)| angle_between(*x, *y)).fold(0.0, f32::max)
+}
+
+#[test]
+fn at_the_window_samples_a_full_layer_is_the_warped_source_and_an_hour_later_too() {
+    let (walk, l) = layer(&["crouch"], Form::Euler);
+    let warp = Warp::new(&walk, &builtin::clip("crouch").unwrap(), WarpConfig::default()).unwrap();
+    let mut warped = vec![Quat::IDENTITY; 21];
+    let d = walk.duration();
+    let mut worst_sample = 0.0f32;
+    let mut worst_hour = 0.0f32;
+    for k in 0..61 {
+        let t = 2.0 + k as f32 / 15.0;
+        warp.rotations(Source::Warped, t, &mut warped).unwrap();
+        let ours = eval(&l, t, &[1.0], None);
+        worst_sample = worst_sample.max(worst(&ours, &warped));
+        // the same walk phase an hour on: a whole number of cycles later
+        let cycles = ((3600.0 - t as f64) / d as f64).round();
+        let later = (t as f64 + cycles * d as f64) as f32;
+        // an f32 time near 3,600 s holds the phase to 1e-4 s: compare with
+        // the time in the window at the phase it holds
+        let mut gap = posewarp::clip::loop_time(later, d) - posewarp::clip::loop_time(t, d);
+        if gap > d / 2.0 {
+            gap -= d;
+        } else if gap < -d / 2.0 {
+            gap += d;
+        }
+        assert!(gap.abs() < 3e-4, "{t}: phase gap {gap}");
+        let hour = eval(&l, later, &[1.0], None);
+        let same_phase = eval(&l, t + gap, &[1.0], None);
+        worst_hour = worst_hour.max(worst(&hour, &same_phase));
+    }
+    assert!(worst_sample < 1e-5, "layer vs warped source at the samples: {worst_sample} rad");
+    assert!(worst_hour < 1e-5, "an hour later vs the same phase in the window: {worst_hour} rad");
+}
+
+#[test]
+fn weight_zero_is_the_walk_and_weight_one_the_warp() {
+    let (walk, l) = layer(&["stoop"], Form::Euler);
+    let mut w = vec![Quat::IDENTITY; 21];
+    for t in [0.0f32, 0.37, 2.9, 77.123, 3600.5] {
+        walk.rotations(t, &mut w).unwrap();
+        assert!(worst(&eval(&l, t, &[0.0], None), &w) < 1e-6, "{t}");
+    }
+    // a mask of zeros on the legs leaves them exactly the walk
+    let mut mask = vec![1.0f32; 21];
+    for b in 13..21 {
+        mask[b] = 0.0;
+    }
+    let t = 4.2;
+    walk.rotations(t, &mut w).unwrap();
+    let masked = eval(&l, t, &[1.0], Some(&mask));
+    let full = eval(&l, t, &[1.0], None);
+    assert!(worst(&masked[13..], &w[13..]) < 1e-6);
+    assert!(worst(&masked[..13], &full[..13]) < 1e-6);
+    assert!(worst(&full, &w) > 0.05, "the stoop changes the walk");
+}
+
+#[test]
+fn weights_past_one_and_below_zero_behave_as_documented() {
+    for form in [Form::Euler, Form::Quaternion] {
+        let (walk, l) = layer(&["sad"], form);
+        let mut a = vec![Quat::IDENTITY; 21];
+        let t = 3.3;
+        walk.rotations(t, &mut a).unwrap();
+        let full = eval(&l, t, &[1.0], None);
+        let twice = eval(&l, t, &[2.0], None);
+        let inverse = eval(&l, t, &[-1.0], None);
+        for b in 0..21 {
+            // the LERP of walk and warp, extrapolated: exactly
+            for (w, got) in [(2.0f32, twice[b]), (-1.0, inverse[b])] {
+                let want = (a[b] * (1.0 - w) + full[b] * w).normalize();
+                assert!(angle_between(got, want) < 1e-5, "{form:?} bone {b}: w = {w}");
+            }
+            // and to first order the shift twice and undone, for small shifts
+            let d = a[b].inverse() * full[b];
+            if d.angle_between(Quat::IDENTITY) < 0.3 {
+                assert!(angle_between(twice[b], a[b] * d * d) < 0.01, "{form:?} bone {b}: w = 2");
+                assert!(angle_between(inverse[b], a[b] * d.inverse()) < 0.01, "{form:?} bone {b}: w = -1");
+            }
+        }
+    }
+}
+
+#[test]
+fn two_poses_at_one_and_zero_are_the_one_pose_warp_and_shifts_add() {
+    let (_, one) = layer(&["stoop"], Form::Euler);
+    let (walk, two) = layer(&["stoop", "arms_raised"], Form::Euler);
+    for t in [0.1f32, 2.5, 4.0, 1000.0] {
+        assert!(worst(&eval(&two, t, &[1.0, 0.0], None), &eval(&one, t, &[1.0], None)) < 1e-6);
+    }
+    // Euler-form shifts add: both poses at 1 against one warp whose pose is
+    // the sum of the two shifts (the thesis's definition), to first order
+    let (s, a) = (builtin::clip("stoop").unwrap(), builtin::clip("arms_raised").unwrap());
+    let ws = Warp::new(&walk, &s, WarpConfig::default()).unwrap();
+    let wa = Warp::new(&walk, &a, WarpConfig::default()).unwrap();
+    let sum: Vec<Quat> = (0..21)
+        .map(|b| {
+            let m = ws.source().signals().mean(b);
+            let (ps, pa) = (ws.pose_eulers()[b], wa.pose_eulers()[b]);
+            posewarp::euler::to_quat(posewarp::Euler {
+                pitch: ps.pitch + pa.pitch - m.pitch,
+                heading: ps.heading + pa.heading - m.heading,
+                bank: ps.bank + pa.bank - m.bank,
+            })
+        })
+        .collect();
+    let both = Warp::new(&walk, &Clip::pose(&sum).unwrap(), WarpConfig::default()).unwrap();
+    let mut exact = vec![Quat::IDENTITY; 21];
+    let mut gap = 0.0f32;
+    for k in 0..61 {
+        let t = 2.0 + k as f32 / 15.0;
+        both.rotations(Source::Warped, t, &mut exact).unwrap();
+        gap = gap.max(worst(&eval(&two, t, &[1.0, 1.0], None), &exact));
+    }
+    // the arms' shift is large (over 1 rad): the product of deltas and the
+    // sum of Euler shifts part by second-order terms; stated in docs/LAYER.md
+    assert!(gap < 0.15, "two poses at (1, 1) vs the summed shift: {gap} rad");
+    eprintln!("Euler form, stoop + arms raised at (1, 1) vs the summed shift: {gap:.4} rad");
+}
+
+#[test]
+fn the_quaternion_forms_mean_is_the_pose_and_it_differs_from_euler_where_tracks_are_yawed() {
+    let walk = builtin::walk();
+    let pose = builtin::clip("crouch").unwrap();
+    let (_, l) = layer(&["crouch"], Form::Quaternion);
+    let w = SampleWindow::default();
+    // the mean of the warped walk over the window (hemisphere-aligned) is the pose
+    let mut sums = vec![Quat::from_xyzw(0.0, 0.0, 0.0, 0.0); 21];
+    let first = eval(&l, w.time_of(0), &[1.0], None);
+    for k in 0..61 {
+        for (b, q) in eval(&l, w.time_of(k), &[1.0], None).into_iter().enumerate() {
+            sums[b] += if q.dot(first[b]) < 0.0 { -q } else { q };
+        }
+    }
+    for b in 0..21 {
+        let e = angle_between(sums[b].normalize(), pose.rotation(b, 0.0).unwrap());
+        assert!(e < 1e-5, "bone {b}: mean {e} rad from the pose");
+    }
+    // on the built-in walk the forms agree closely
+    let (_, le) = layer(&["crouch"], Form::Euler);
+    let mut gap = 0.0f32;
+    for k in 0..61 {
+        gap = gap.max(worst(&eval(&l, w.time_of(k), &[1.0], None), &eval(&le, w.time_of(k), &[1.0], None)));
+    }
+    assert!(gap < 0.03, "built-in walk: Euler vs quaternion form {gap} rad");
+    // a walk whose tracks are yawed far from the pose: they part
+    let yaw = Quat::from_rotation_y(1.7);
+    let yawed = Clip::new(
+        walk.tracks()
+            .iter()
+            .map(|t| posewarp::clip::Track {
+                rotations: t
+                    .rotations
+                    .iter()
+                    .map(|k| posewarp::clip::RotationKey { time: k.time, rotation: yaw * k.rotation })
+                    .collect(),
+                positions: t.positions.clone(),
+            })
+            .collect(),
+    )
+    .unwrap();
+    let lw = LiveWalk::new(&yawed).unwrap();
+    let cfg = |form| LayerConfig { form, ..Default::default() };
+    let lq = Layer::new(lw.clone(), &[&pose], cfg(Form::Quaternion)).unwrap();
+    let leu = Layer::new(lw, &[&pose], cfg(Form::Euler)).unwrap();
+    let mut far = 0.0f32;
+    for k in 0..61 {
+        far = far.max(worst(&eval(&lq, w.time_of(k), &[1.0], None), &eval(&leu, w.time_of(k), &[1.0], None)));
+    }
+    assert!(far > 0.2, "yawed tracks: the forms should part, got {far} rad");
+    eprintln!("Euler vs quaternion form: built-in walk {gap:.4} rad, tracks yawed 1.7 rad {far:.3} rad");
+    let r = mean_rotation(&walk, 13, w).unwrap();
+    assert!(r.is_normalized());
+}
+
+#[test]
+fn a_layer_is_small_and_shares_its_walk() {
+    let walk = LiveWalk::new(&builtin::walk()).unwrap();
+    let pose = builtin::clip("crouch").unwrap();
+    let a = Layer::new(walk.clone(), &[&pose], LayerConfig::default()).unwrap();
+    let b = Layer::new(walk.clone(), &[&pose], LayerConfig { form: Form::Quaternion, ..Default::default() }).unwrap();
+    assert!(std::sync::Arc::ptr_eq(a.walk(), b.walk()));
+    assert!(a.bytes() <= 24 * 1024, "Euler layer: {} bytes", a.bytes());
+    assert!(b.bytes() <= 1024, "quaternion layer: {} bytes", b.bytes());
+    eprintln!(
+        "21-bone layer: Euler {} bytes, quaternion {} bytes; shared walk {} bytes",
+        a.bytes(),
+        b.bytes(),
+        walk.bytes()
+    );
+}
+
+#[test]
+fn bad_input_gets_a_status_and_nothing_is_written() {
+    let walk = LiveWalk::new(&builtin::walk()).unwrap();
+    let pose = builtin::clip("sad").unwrap();
+    let cfg = LayerConfig::default();
+    assert!(matches!(Layer::new(walk.clone(), &[], cfg), Err(Error::TooLarge { .. })));
+    let many = vec![&pose; MAX_POSES + 1];
+    assert!(matches!(Layer::new(walk.clone(), &many, cfg), Err(Error::TooLarge { .. })));
+    let small = Clip::pose(&[Quat::IDENTITY; 3]).unwrap();
+    assert!(matches!(Layer::new(walk.clone(), &[&small], cfg), Err(Error::BoneCountMismatch { .. })));
+    let l = Layer::new(walk, &[&pose], cfg).unwrap();
+    let sentinel = Quat::from_xyzw(7.0, 7.0, 7.0, 7.0);
+    let mut out = vec![sentinel; 21];
+    let cases: Vec<(posewarp::Result<()>, &str)> = vec![
+        (l.evaluate(f32::NAN, &[1.0], None, &mut out), "NaN time"),
+        (l.evaluate(1.0, &[f32::INFINITY], None, &mut out), "infinite weight"),
+        (l.evaluate(1.0, &[1.0, 1.0], None, &mut out), "two weights, one pose"),
+        (l.evaluate(1.0, &[1.0], Some(&[1.0; 20]), &mut out), "20 bone weights"),
+        (l.evaluate(1.0, &[1.0], Some(&[f32::NAN; 21]), &mut out), "NaN bone weight"),
+    ];
+    for (r, what) in cases {
+        assert!(r.is_err(), "{what}");
+    }
+    assert!(out.iter().all(|q| *q == sentinel), "nothing written");
+    assert!(matches!(l.evaluate(1.0, &[1.0], None, &mut out[..20]), Err(Error::BufferTooSmall { .. })));
+}
