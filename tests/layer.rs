@@ -69,9 +69,7 @@ fn weight_zero_is_the_walk_and_weight_one_the_warp() {
     }
     // a mask of zeros on the legs leaves them exactly the walk
     let mut mask = vec![1.0f32; 21];
-    for b in 13..21 {
-        mask[b] = 0.0;
-    }
+    mask[13..].fill(0.0);
     let t = 4.2;
     walk.rotations(t, &mut w).unwrap();
     let masked = eval(&l, t, &[1.0], Some(&mask));
@@ -158,8 +156,8 @@ fn the_quaternion_forms_mean_is_the_pose_and_it_differs_from_euler_where_tracks_
             sums[b] += if q.dot(first[b]) < 0.0 { -q } else { q };
         }
     }
-    for b in 0..21 {
-        let e = angle_between(sums[b].normalize(), pose.rotation(b, 0.0).unwrap());
+    for (b, sum) in sums.iter().enumerate() {
+        let e = angle_between(sum.normalize(), pose.rotation(b, 0.0).unwrap());
         assert!(e < 1e-5, "bone {b}: mean {e} rad from the pose");
     }
     // on the built-in walk the forms agree closely
