@@ -87,6 +87,11 @@
 #define PW_MAX_FILTER_WORK 16777216
 
 /**
+ * Most poses one live layer holds.
+ */
+#define PW_MAX_POSES 16
+
+/**
  * Most nodes a glTF document may hold.
  */
 #define PW_MAX_GLTF_NODES 1048576
@@ -208,6 +213,11 @@ enum pw_status
    * cleanly and the process goes on (nothing aborts on allocation).
    */
   PW_OUT_OF_MEMORY = 25,
+  /**
+   * An array whose length is not the one its companion sets (one weight
+   * per pose, one bone weight per pose and bone).
+   */
+  PW_COUNT_MISMATCH = 26,
 };
 #ifndef __cplusplus
 #if __STDC_VERSION__ >= 202311L
@@ -357,9 +367,72 @@ typedef uint32_t pw_method;
 #endif // __cplusplus
 
 /**
+ * How a layer's poses shift the walk (pass as `uint32_t`).
+ */
+enum pw_layer_form
+#if defined(__cplusplus) || __STDC_VERSION__ >= 202311L
+  : uint32_t
+#endif // defined(__cplusplus) || __STDC_VERSION__ >= 202311L
+ {
+  /**
+   * Thesis 7.4: the Euler signals shifted (the default).
+   */
+  PW_FORM_EULER = 0,
+  /**
+   * Thesis 7.5: one quaternion delta per bone, `ref^-1 * pose`.
+   */
+  PW_FORM_QUATERNION = 1,
+};
+#ifndef __cplusplus
+#if __STDC_VERSION__ >= 202311L
+typedef enum pw_layer_form pw_layer_form;
+#else
+typedef uint32_t pw_layer_form;
+#endif // __STDC_VERSION__ >= 202311L
+#endif // __cplusplus
+
+/**
+ * How a schedule's ramps rise and fall (pass as `uint32_t`).
+ */
+enum pw_ramp
+#if defined(__cplusplus) || __STDC_VERSION__ >= 202311L
+  : uint32_t
+#endif // defined(__cplusplus) || __STDC_VERSION__ >= 202311L
+ {
+  /**
+   * Straight lines (the thesis's; the default).
+   */
+  PW_RAMP_LINEAR = 0,
+  /**
+   * Smoothstep: C1, no kink where a ramp starts or ends.
+   */
+  PW_RAMP_SMOOTH = 1,
+};
+#ifndef __cplusplus
+#if __STDC_VERSION__ >= 202311L
+typedef enum pw_ramp pw_ramp;
+#else
+typedef uint32_t pw_ramp;
+#endif // __STDC_VERSION__ >= 202311L
+#endif // __cplusplus
+
+/**
  * A validated keyframe clip or pose. Opaque; free with [`pw_clip_free`].
  */
 typedef struct pw_clip pw_clip;
+
+/**
+ * A live layer. Opaque; free with [`pw_layer_free`]. Immutable: any number
+ * of threads may evaluate one at once.
+ */
+typedef struct pw_layer pw_layer;
+
+/**
+ * A walk prepared for live layers. Opaque; free with [`pw_live_walk_free`].
+ * Layers built on it share it (it is freed when the last of them and this
+ * handle are gone), so a crowd holds one walk.
+ */
+typedef struct pw_live_walk pw_live_walk;
 
 /**
  * A clip sampled over a window, with its Euler signals. Opaque; free with
@@ -599,6 +672,20 @@ typedef struct pw_track {
    */
   size_t position_key_count;
 } pw_track;
+
+/**
+ * What shapes a layer. Start from [`pw_layer_config_default`].
+ */
+typedef struct pw_layer_config {
+  /**
+   * Where the shift is measured (default 2.0 .. 6.0 s at 15 Hz).
+   */
+  struct pw_sample_window window;
+  /**
+   * A `pw_layer_form`: Euler (0, default) or quaternion (1).
+   */
+  uint32_t form;
+} pw_layer_config;
 
 /**
  * A node on a time-warp path: a target sample and the source sample paired with it.
@@ -927,6 +1014,95 @@ pw_status pw_gltf_animation_name(const char *path,
                                  size_t len,
                                  size_t *needed);
 #endif
+
+/**
+ * The default layer configuration: the original's window, the Euler form.
+ */
+struct pw_layer_config pw_layer_config_default(void);
+
+/**
+ * Prepares `walk` for live layers (its keys copied, key-major). Free with
+ * [`pw_live_walk_free`]; the layers built on it keep what they need.
+ *
+ * Errors: `PW_NULL_POINTER`. (Should memory for the keys run out, the
+ * call returns PW_OUT_OF_MEMORY.)
+ */
+pw_status pw_live_walk_new(const struct pw_clip *walk, struct pw_live_walk **out);
+
+/**
+ * Frees a live walk; NULL is a no-op. Layers built on it stay valid.
+ */
+void pw_live_walk_free(struct pw_live_walk *walk);
+
+/**
+ * Builds a layer of `pose_count` poses (each a clip with the walk's bones,
+ * read at t = 0) on `walk`. `config` NULL means [`pw_layer_config_default`].
+ * Poses are copied into deltas; free them when you like.
+ *
+ * Errors: `PW_NULL_POINTER` (`walk`, `poses`, a pose or `out`),
+ * `PW_INVALID_ARGUMENT` (form), `PW_TOO_LARGE` (no poses or more than 16),
+ * `PW_BONE_COUNT_MISMATCH`, `PW_NON_FINITE`, `PW_INVALID_SAMPLE_RATE`,
+ * `PW_INVALID_WINDOW`.
+ */
+pw_status pw_layer_new(const struct pw_live_walk *walk,
+                       const struct pw_clip *const *poses,
+                       size_t pose_count,
+                       const struct pw_layer_config *config,
+                       struct pw_layer **out);
+
+/**
+ * Frees a layer; NULL is a no-op.
+ */
+void pw_layer_free(struct pw_layer *layer);
+
+/**
+ * Number of bones and of poses of `layer`. Either out-pointer may be NULL.
+ *
+ * Errors: `PW_NULL_POINTER` (`layer`).
+ */
+pw_status pw_layer_counts(const struct pw_layer *layer, size_t *bones, size_t *poses);
+
+/**
+ * Every bone of the layer at walk time `time` (any finite time: the walk
+ * loops) into `out[0 .. bone count]`, `count` its length. `weights` holds
+ * one finite weight per pose (`weight_count` = pose count): 0 the walk, 1
+ * the warp, above 1 exaggerates, below 0 inverts (the LERP of walk and warp,
+ * extrapolated). `bone_weights`, when not NULL, holds pose count x bone
+ * count finite weights (`pose * bones + bone`) multiplying each pose's
+ * weight per bone: a mask (0 leaves a bone to the walk). The per-frame
+ * call: nothing is allocated, any thread may call it.
+ *
+ * Errors: `PW_NULL_POINTER`, `PW_NON_FINITE`, `PW_COUNT_MISMATCH` (weights,
+ * bone weights), `PW_BUFFER_TOO_SMALL`.
+ */
+pw_status pw_layer_evaluate(const struct pw_layer *layer,
+                            float time,
+                            const float *weights,
+                            size_t weight_count,
+                            const float *bone_weights,
+                            size_t bone_weight_count,
+                            struct pw_quat *out,
+                            size_t count);
+
+/**
+ * Bytes the layer holds of its own (its shared walk not counted).
+ *
+ * Errors: `PW_NULL_POINTER`.
+ */
+pw_status pw_layer_bytes(const struct pw_layer *layer, size_t *out);
+
+/**
+ * The weight `schedule` gives at `time` (0 before `walk1` and from
+ * `blend2`, 1 between `blend1` and `warp`), its ramps linear or smooth
+ * (`ramp`, a `pw_ramp`): the thesis's schedule as one way to drive a layer.
+ *
+ * Errors: `PW_NULL_POINTER`, `PW_INVALID_ARGUMENT` (ramp), `PW_NON_FINITE`,
+ * `PW_INVALID_SCHEDULE` (times out of order).
+ */
+pw_status pw_schedule_weight(const struct pw_schedule *schedule,
+                             uint32_t ramp,
+                             float time,
+                             float *out);
 
 /**
  * Samples `clip` over `window` (NULL: 15 Hz over 2.0 .. 6.0 s) and converts

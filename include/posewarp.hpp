@@ -533,6 +533,60 @@ public:
 #endif
 };
 
+/// The default live-layer configuration: the original's window, the Euler form.
+inline pw_layer_config default_layer_config() { return pw_layer_config_default(); }
+
+/// The weight `schedule` gives at `time`, its ramps linear or smooth.
+inline Result<float> schedule_weight(const pw_schedule& schedule, float time, pw_ramp ramp = PW_RAMP_LINEAR) {
+    float w = 0;
+    return detail::value(pw_schedule_weight(&schedule, ramp, time, &w), w);
+}
+
+/// A walk prepared for live layers; layers built on it share it.
+class LiveWalk : public detail::Handle<pw_live_walk, pw_live_walk_free> {
+public:
+    using Handle::Handle;
+    static Result<LiveWalk> create(const Clip& walk) {
+        pw_live_walk* w = nullptr;
+        return detail::owned<LiveWalk>(pw_live_walk_new(walk.get(), &w), w);
+    }
+};
+
+/// The warp as a live layer: any time, a weight per pose, per-bone weights.
+class Layer : public detail::Handle<pw_layer, pw_layer_free> {
+public:
+    using Handle::Handle;
+    /// `config` nullptr means default_layer_config().
+    static Result<Layer> create(const LiveWalk& walk, const std::vector<const Clip*>& poses,
+                                const pw_layer_config* config = nullptr) {
+        std::vector<const pw_clip*> raw;
+        raw.reserve(poses.size());
+        for (const Clip* p : poses) raw.push_back(p ? p->get() : nullptr);
+        pw_layer* l = nullptr;
+        return detail::owned<Layer>(pw_layer_new(walk.get(), raw.data(), raw.size(), config, &l), l);
+    }
+    Result<size_t> bone_count() const {
+        size_t n = 0;
+        return detail::value(pw_layer_counts(get(), &n, nullptr), n);
+    }
+    Result<size_t> pose_count() const {
+        size_t n = 0;
+        return detail::value(pw_layer_counts(get(), nullptr, &n), n);
+    }
+    Result<size_t> bytes() const {
+        size_t n = 0;
+        return detail::value(pw_layer_bytes(get(), &n), n);
+    }
+    /// Every bone at `time` into the caller's buffer (the per-frame call: no
+    /// allocation). `bone_weights` empty means none (else poses x bones).
+    Status evaluate(float time, const std::vector<float>& weights, const std::vector<float>& bone_weights,
+                    pw_quat* out, size_t count) const {
+        return Status::from(pw_layer_evaluate(get(), time, weights.data(), weights.size(),
+                                              bone_weights.empty() ? nullptr : bone_weights.data(),
+                                              bone_weights.size(), out, count));
+    }
+};
+
 /// One signal set time warped onto another (the original's CSederberg).
 class TimeWarp : public detail::Handle<pw_timewarp, pw_timewarp_free> {
 public:

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Fuzzes the BVH parser, glTF loading from memory, pw_clip_new's arrays and
 # pw_warping_new's configurations with cargo fuzz (libFuzzer), each for
-# SECONDS (default 60), seeded from Debian's assimp-testmodels and from the
+# SECONDS (default 60; FUZZ_TARGETS picks some), seeded from Debian's assimp-testmodels and from the
 # awkward inputs of issue 15. Usage: bash scripts/fuzz.sh [SECONDS]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -28,7 +28,7 @@ head -c 64 /dev/zero > "$seeds/clip_arrays/zeros"
 printf '\003\002\001\000\000\000\000\000\000\000\000\000\000\000\000\000\000\200\077' > "$seeds/clip_arrays/one"
 head -c 80 /dev/zero > "$seeds/warp_config/defaults"
 
-for target in bvh gltf clip_arrays warp_config; do
+for target in ${FUZZ_TARGETS:-bvh gltf clip_arrays warp_config}; do
   echo "== fuzzing $target for ${seconds}s"
   cargo fuzz run --fuzz-dir fuzz "$target" "$seeds/$target" -- -max_total_time="$seconds" -max_len=65536 -rss_limit_mb=2048
 done

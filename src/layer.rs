@@ -220,6 +220,23 @@ impl Layer {
     /// 0 leaves a bone to the walk). Nothing is allocated; on failure
     /// nothing is written.
     pub fn evaluate(&self, time: f32, weights: &[f32], bone_weights: Option<&[f32]>, out: &mut [Quat]) -> Result<()> {
+        if out.len() < self.bone_count() {
+            return Err(Error::BufferTooSmall { needed: self.bone_count(), provided: out.len() });
+        }
+        self.evaluate_with(time, weights, bone_weights, |b, q| out[b] = q)
+    }
+
+    /// As [`Layer::evaluate`], handing each bone's rotation to `write(bone,
+    /// rotation)` (bones in order, each once) instead of storing it: for
+    /// callers whose rotation type is not glam's (the C ABI writes its own).
+    /// On failure `write` is not called.
+    pub fn evaluate_with(
+        &self,
+        time: f32,
+        weights: &[f32],
+        bone_weights: Option<&[f32]>,
+        write: impl FnMut(usize, Quat),
+    ) -> Result<()> {
         let time = finite(time, || "time".into())?;
         let bones = self.bone_count();
         if weights.len() != self.poses {
@@ -242,13 +259,9 @@ impl Layer {
                 });
             }
         }
-        if out.len() < bones {
-            return Err(Error::BufferTooSmall { needed: bones, provided: out.len() });
-        }
-        let out = &mut out[..bones];
         match bone_weights {
-            None => self.run(time, out, |i, _| weights[i]),
-            Some(m) => self.run(time, out, |i, b| weights[i] * m[i * bones + b]),
+            None => self.run(time, write, |i, _| weights[i]),
+            Some(m) => self.run(time, write, |i, b| weights[i] * m[i * bones + b]),
         }
         Ok(())
     }
@@ -256,32 +269,34 @@ impl Layer {
     /// The evaluation loop, one per weight source (monomorphised): no
     /// per-bone check or dispatch inside.
     #[inline(always)]
-    fn run(&self, time: f32, out: &mut [Quat], weight: impl Fn(usize, usize) -> f32) {
+    fn run(&self, time: f32, mut write: impl FnMut(usize, Quat), weight: impl Fn(usize, usize) -> f32) {
         let bones = self.walk.bones;
         let (k0, k1, fk) = self.walk.bracket(time);
         let (a0, a1) = (self.walk.row(k0), self.walk.row(k1));
+        // One normalisation per bone, at the end: the norm of a product of
+        // quaternions is the product of their norms, so normalising the
+        // walk's LERP and each delta^w first would give the same rotation.
         match self.form {
             Form::Quaternion => {
                 for b in 0..bones {
-                    let mut q = nlerp(a0[b], a1[b], fk);
+                    let mut q = lerp(a0[b], a1[b], fk);
                     for i in 0..self.poses {
-                        q *= pow(self.deltas[i * bones + b], weight(i, b));
+                        q *= pow_unnormalised(self.deltas[i * bones + b], weight(i, b));
                     }
-                    out[b] = q;
+                    write(b, q.normalize());
                 }
             }
             Form::Euler => {
                 let rows = self.phases.len();
                 let (j0, j1, fj) = self.phase_bracket(time);
                 for b in 0..bones {
-                    let mut q = nlerp(a0[b], a1[b], fk);
+                    let mut q = lerp(a0[b], a1[b], fk);
                     for i in 0..self.poses {
                         let base = i * rows * bones;
-                        let d0 = self.deltas[base + j0 * bones + b];
-                        let d1 = self.deltas[base + j1 * bones + b];
-                        q *= pow(d0 + (d1 - d0) * fj, weight(i, b));
+                        let d = lerp(self.deltas[base + j0 * bones + b], self.deltas[base + j1 * bones + b], fj);
+                        q *= pow_unnormalised(d, weight(i, b));
                     }
-                    out[b] = q;
+                    write(b, q.normalize());
                 }
             }
         }
@@ -306,16 +321,16 @@ impl Layer {
     }
 }
 
-/// Normalised LERP of two keys already in one hemisphere.
+/// LERP of two keys already in one hemisphere (normalised by the caller).
 #[inline(always)]
-fn nlerp(a: Quat, b: Quat, f: f32) -> Quat {
-    (a + (b - a) * f).normalize()
+fn lerp(a: Quat, b: Quat, f: f32) -> Quat {
+    a + (b - a) * f
 }
 
-/// `d^w` as the normalised LERP from the identity (see the module docs).
+/// `d^w` before normalisation: the LERP from the identity (see the module docs).
 #[inline(always)]
-fn pow(d: Quat, w: f32) -> Quat {
-    (Quat::IDENTITY + (d - Quat::IDENTITY) * w).normalize()
+fn pow_unnormalised(d: Quat, w: f32) -> Quat {
+    Quat::IDENTITY + (d - Quat::IDENTITY) * w
 }
 
 /// `d` or `-d`, whichever has w >= 0 (the identity's hemisphere).

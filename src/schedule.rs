@@ -32,6 +32,20 @@ impl Schedule {
     /// Checks the times are finite, in order (`walk1 <= blend1 <= warp <= blend2`)
     /// and inside `window`, where the warp is defined.
     pub fn validate(&self, window: &SampleWindow) -> Result<()> {
+        self.validate_order()?;
+        if self.walk1 < window.start || self.blend2 > window.end {
+            return Err(Error::InvalidSchedule {
+                reason: format!(
+                    "[{}, {}] s is not inside the sampled window [{}, {}] s",
+                    self.walk1, self.blend2, window.start, window.end
+                ),
+            });
+        }
+        Ok(())
+    }
+
+    /// Checks the times are finite and in order, wherever they lie.
+    pub fn validate_order(&self) -> Result<()> {
         let t = [self.walk1, self.blend1, self.warp, self.blend2];
         let names = ["walk1", "blend1", "warp", "blend2"];
         for (v, n) in t.iter().zip(names) {
@@ -43,14 +57,6 @@ impl Schedule {
                     reason: format!("{} ({}) is before {} ({})", names[i], t[i], names[i - 1], t[i - 1]),
                 });
             }
-        }
-        if self.walk1 < window.start || self.blend2 > window.end {
-            return Err(Error::InvalidSchedule {
-                reason: format!(
-                    "[{}, {}] s is not inside the sampled window [{}, {}] s",
-                    self.walk1, self.blend2, window.start, window.end
-                ),
-            });
         }
         Ok(())
     }
@@ -68,4 +74,25 @@ impl Schedule {
             1.0 - (time - self.warp) / (self.blend2 - self.warp)
         }
     }
+
+    /// As [`Schedule::weight`] with the ramps eased by smoothstep
+    /// (`3u^2 - 2u^3`): C1-continuous, so a live layer comes in and goes out
+    /// without a kink in angular velocity. Equal to the linear weight at the
+    /// ends of each ramp and at its middle.
+    #[inline]
+    pub fn weight_smooth(&self, time: f32) -> f32 {
+        let u = self.weight(time);
+        u * u * (3.0 - 2.0 * u)
+    }
+}
+
+/// How a schedule's ramps rise and fall.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Hash)]
+#[repr(u32)]
+pub enum Ramp {
+    /// Straight lines (the thesis's `getBlendedWarp`, the default).
+    #[default]
+    Linear = 0,
+    /// Smoothstep: C1, no kink where a ramp starts or ends.
+    Smooth = 1,
 }

@@ -17,6 +17,7 @@ mod data;
 
 use posewarp::ffi::clip::*;
 use posewarp::ffi::io::*;
+use posewarp::ffi::layer::*;
 use posewarp::ffi::morph::*;
 use posewarp::ffi::skeleton::*;
 use posewarp::ffi::timewarp::*;
@@ -37,6 +38,8 @@ struct Fx {
     long_morph: *mut pw_morph_data,   // 2,056 samples: a grid with itself is too large
     legacy_morph: *mut pw_morph_data, // 2..4 s, legacy mode
     timewarp: *mut pw_timewarp,
+    live: *mut pw_live_walk,
+    layer: *mut pw_layer,
     dir: std::path::PathBuf,
 }
 
@@ -77,6 +80,10 @@ impl Fx {
         let legacy_morph = morph_of(walk, pw_sample_window { start: 2.0, end: 4.0, rate: 15.0 }, 1);
         let mut timewarp = null_mut();
         assert_eq!(pw_timewarp_new(morph, morph, null(), &mut timewarp), pw_status::PW_OK);
+        let mut live = null_mut();
+        assert_eq!(pw_live_walk_new(walk, &mut live), pw_status::PW_OK);
+        let mut layer = null_mut();
+        assert_eq!(pw_layer_new(live, [pose as *const pw_clip].as_ptr(), 1, null(), &mut layer), pw_status::PW_OK);
         let dir = std::env::temp_dir().join(format!("posewarp-ffi-table-{}", std::process::id()));
         std::fs::create_dir_all(&dir).unwrap();
         Fx {
@@ -92,6 +99,8 @@ impl Fx {
             long_morph,
             legacy_morph,
             timewarp,
+            live,
+            layer,
             dir,
         }
     }
@@ -110,6 +119,8 @@ impl Drop for Fx {
             pw_morph_data_free(m);
         }
         pw_timewarp_free(self.timewarp);
+        pw_layer_free(self.layer);
+        pw_live_walk_free(self.live);
         pw_skeleton_free(self.skel);
         let _ = std::fs::remove_dir_all(&self.dir);
     }
@@ -580,6 +591,39 @@ fn table() -> Vec<Row> {
         pw_timewarp_signal: "bone 21" => PW_INDEX_OUT_OF_RANGE, |f| probe_buf(F, 61, |o, n| pw_timewarp_signal(f.timewarp, 21, 0, o, n));
         pw_timewarp_signal: "channel 3" => PW_INVALID_ARGUMENT, |f| probe_buf(F, 61, |o, n| pw_timewarp_signal(f.timewarp, 0, 3, o, n));
         pw_timewarp_signal: "60 for 61" => PW_BUFFER_TOO_SMALL, |f| probe_buf(F, 60, |o, n| pw_timewarp_signal(f.timewarp, 0, 0, o, n));
+
+        // ---- live layers
+        pw_live_walk_new: "NULL walk" => PW_NULL_POINTER, |_f| probe(hs(), |o| pw_live_walk_new(null(), o));
+        pw_live_walk_new: "NULL out" => PW_NULL_POINTER, |f| (pw_live_walk_new(f.walk, null_mut()), true);
+        pw_live_walk_free: "NULL is a no-op" => PW_OK, |_f| { pw_live_walk_free(null_mut()); (PW_OK, true) };
+        pw_layer_new: "NULL walk" => PW_NULL_POINTER, |f| probe(hs(), |o| pw_layer_new(null(), [f.pose as *const pw_clip].as_ptr(), 1, null(), o));
+        pw_layer_new: "NULL poses" => PW_NULL_POINTER, |f| probe(hs(), |o| pw_layer_new(f.live, null(), 1, null(), o));
+        pw_layer_new: "a NULL pose" => PW_NULL_POINTER, |f| probe(hs(), |o| pw_layer_new(f.live, [null::<pw_clip>()].as_ptr(), 1, null(), o));
+        pw_layer_new: "NULL out" => PW_NULL_POINTER, |f| (pw_layer_new(f.live, [f.pose as *const pw_clip].as_ptr(), 1, null(), null_mut()), true);
+        pw_layer_new: "form 2" => PW_INVALID_ARGUMENT, |f| probe(hs(), |o| pw_layer_new(f.live, [f.pose as *const pw_clip].as_ptr(), 1, &pw_layer_config { form: 2, ..pw_layer_config_default() }, o));
+        pw_layer_new: "no poses" => PW_TOO_LARGE, |f| probe(hs(), |o| pw_layer_new(f.live, null(), 0, null(), o));
+        pw_layer_new: "17 poses" => PW_TOO_LARGE, |f| probe(hs(), |o| pw_layer_new(f.live, [f.pose as *const pw_clip; 17].as_ptr(), 17, null(), o));
+        pw_layer_new: "a 3-bone pose" => PW_BONE_COUNT_MISMATCH, |f| probe(hs(), |o| pw_layer_new(f.live, [f.small as *const pw_clip].as_ptr(), 1, null(), o));
+        pw_layer_new: "NaN window" => PW_NON_FINITE, |f| probe(hs(), |o| pw_layer_new(f.live, [f.pose as *const pw_clip].as_ptr(), 1, &pw_layer_config { window: pw_sample_window { end: f32::NAN, ..W }, form: 0 }, o));
+        pw_layer_new: "rate 0" => PW_INVALID_SAMPLE_RATE, |f| probe(hs(), |o| pw_layer_new(f.live, [f.pose as *const pw_clip].as_ptr(), 1, &pw_layer_config { window: pw_sample_window { rate: 0.0, ..W }, form: 1 }, o));
+        pw_layer_new: "end before start" => PW_INVALID_WINDOW, |f| probe(hs(), |o| pw_layer_new(f.live, [f.pose as *const pw_clip].as_ptr(), 1, &pw_layer_config { window: pw_sample_window { end: 1.0, ..W }, form: 0 }, o));
+        pw_layer_free: "NULL is a no-op" => PW_OK, |_f| { pw_layer_free(null_mut()); (PW_OK, true) };
+        pw_layer_counts: "NULL layer" => PW_NULL_POINTER, |_f| probe(U, |o| pw_layer_counts(null(), o, null_mut()));
+        pw_layer_bytes: "NULL layer" => PW_NULL_POINTER, |_f| probe(U, |o| pw_layer_bytes(null(), o));
+        pw_layer_bytes: "NULL out" => PW_NULL_POINTER, |f| (pw_layer_bytes(f.layer, null_mut()), true);
+        pw_layer_evaluate: "NULL layer" => PW_NULL_POINTER, |_f| probe_buf(Q, 21, |o, n| pw_layer_evaluate(null(), 1.0, [1.0].as_ptr(), 1, null(), 0, o, n));
+        pw_layer_evaluate: "NULL weights" => PW_NULL_POINTER, |f| probe_buf(Q, 21, |o, n| pw_layer_evaluate(f.layer, 1.0, null(), 1, null(), 0, o, n));
+        pw_layer_evaluate: "NULL out" => PW_NULL_POINTER, |f| (pw_layer_evaluate(f.layer, 1.0, [1.0].as_ptr(), 1, null(), 0, null_mut(), 21), true);
+        pw_layer_evaluate: "NaN time" => PW_NON_FINITE, |f| probe_buf(Q, 21, |o, n| pw_layer_evaluate(f.layer, f32::NAN, [1.0].as_ptr(), 1, null(), 0, o, n));
+        pw_layer_evaluate: "infinite weight" => PW_NON_FINITE, |f| probe_buf(Q, 21, |o, n| pw_layer_evaluate(f.layer, 1.0, [f32::INFINITY].as_ptr(), 1, null(), 0, o, n));
+        pw_layer_evaluate: "two weights, one pose" => PW_COUNT_MISMATCH, |f| probe_buf(Q, 21, |o, n| pw_layer_evaluate(f.layer, 1.0, [1.0, 1.0].as_ptr(), 2, null(), 0, o, n));
+        pw_layer_evaluate: "20 bone weights" => PW_COUNT_MISMATCH, |f| probe_buf(Q, 21, |o, n| pw_layer_evaluate(f.layer, 1.0, [1.0].as_ptr(), 1, [1.0; 20].as_ptr(), 20, o, n));
+        pw_layer_evaluate: "20 for 21 bones" => PW_BUFFER_TOO_SMALL, |f| probe_buf(Q, 20, |o, n| pw_layer_evaluate(f.layer, 1.0, [1.0].as_ptr(), 1, null(), 0, o, n));
+        pw_schedule_weight: "NULL schedule" => PW_NULL_POINTER, |_f| probe(F, |o| pw_schedule_weight(null(), 0, 1.0, o));
+        pw_schedule_weight: "NULL out" => PW_NULL_POINTER, |_f| (pw_schedule_weight(&pw_warp_config_default().schedule, 0, 1.0, null_mut()), true);
+        pw_schedule_weight: "ramp 2" => PW_INVALID_ARGUMENT, |_f| probe(F, |o| pw_schedule_weight(&pw_warp_config_default().schedule, 2, 1.0, o));
+        pw_schedule_weight: "NaN time" => PW_NON_FINITE, |_f| probe(F, |o| pw_schedule_weight(&pw_warp_config_default().schedule, 1, f32::NAN, o));
+        pw_schedule_weight: "out of order" => PW_INVALID_SCHEDULE, |_f| probe(F, |o| pw_schedule_weight(&pw_schedule { walk1: 3.0, blend1: 2.0, warp: 4.0, blend2: 5.0 }, 0, 1.0, o));
     }
 }
 
@@ -652,6 +696,7 @@ const INFALLIBLE: &[&str] = &[
     "pw_warp_config_default",
     "pw_sample_window_default",
     "pw_timewarp_params_default",
+    "pw_layer_config_default",
 ];
 
 /// Each function of the header with the statuses its doc's "Errors:" names.

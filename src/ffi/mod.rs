@@ -44,6 +44,7 @@ use crate::warp::{Method, Source, WarpConfig};
 
 pub mod clip;
 pub mod io;
+pub mod layer;
 pub mod morph;
 pub mod skeleton;
 pub mod timewarp;
@@ -74,6 +75,8 @@ pub const PW_MAX_LEGACY_TIMEWARP_WORK: usize = 16777216;
 /// Most bones x samples x bands one filter bank holds (the pass band,
 /// smoothing, band signals, the equaliser); larger is `PW_TOO_LARGE`.
 pub const PW_MAX_FILTER_WORK: usize = 16777216;
+/// Most poses one live layer holds.
+pub const PW_MAX_POSES: usize = 16;
 /// Most nodes a glTF document may hold.
 pub const PW_MAX_GLTF_NODES: usize = 1048576;
 
@@ -179,6 +182,26 @@ pub enum pw_morph_role {
     PW_MORPH_SOURCE = 0,
     /// The warped result (`m_Result`).
     PW_MORPH_RESULT = 1,
+}
+
+/// How a layer's poses shift the walk (pass as `uint32_t`).
+#[repr(u32)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, FromRepr, EnumIter)]
+pub enum pw_layer_form {
+    /// Thesis 7.4: the Euler signals shifted (the default).
+    PW_FORM_EULER = 0,
+    /// Thesis 7.5: one quaternion delta per bone, `ref^-1 * pose`.
+    PW_FORM_QUATERNION = 1,
+}
+
+/// How a schedule's ramps rise and fall (pass as `uint32_t`).
+#[repr(u32)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, FromRepr, EnumIter)]
+pub enum pw_ramp {
+    /// Straight lines (the thesis's; the default).
+    PW_RAMP_LINEAR = 0,
+    /// Smoothstep: C1, no kink where a ramp starts or ends.
+    PW_RAMP_SMOOTH = 1,
 }
 
 /// A rotation quaternion, `w` last (glam's and most engines' order).
@@ -414,7 +437,7 @@ macro_rules! c_enum {
         }
     )*};
 }
-c_enum!(pw_status, pw_source, pw_channel, pw_method, pw_mode, pw_morph_role);
+c_enum!(pw_status, pw_source, pw_channel, pw_method, pw_mode, pw_morph_role, pw_layer_form, pw_ramp);
 
 /// Decodes a selector C passed as an integer, naming the valid values when it is none of them.
 pub(crate) fn decode<E: CEnum>(what: &str, v: u32) -> FfiResult<E> {
@@ -802,6 +825,7 @@ mod tests {
 
     #[test]
     fn limits_in_the_header_are_the_core_limits() {
+        use crate::layer::MAX_POSES as MAX_POSES_CORE;
         use crate::limits::*;
         assert_eq!(PW_MAX_BONES, MAX_BONES);
         assert_eq!(PW_MAX_KEYS_PER_TRACK, MAX_KEYS_PER_TRACK);
@@ -811,6 +835,7 @@ mod tests {
         assert_eq!(PW_MAX_TIMEWARP_WORK, MAX_TIMEWARP_WORK);
         assert_eq!(PW_MAX_LEGACY_TIMEWARP_WORK, MAX_LEGACY_TIMEWARP_WORK);
         assert_eq!(PW_MAX_FILTER_WORK, MAX_FILTER_WORK);
+        assert_eq!(PW_MAX_POSES, MAX_POSES_CORE);
         #[cfg(feature = "io")]
         {
             use crate::io::gltf::MAX_NODES;

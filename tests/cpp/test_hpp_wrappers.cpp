@@ -109,6 +109,33 @@ int every_wrapper_checks() {
     EXPECT(tw.signal(13, PW_CHANNEL_PITCH, 61, v).ok() && fails_with(tw.signal(13, PW_CHANNEL_PITCH, 3, v), PW_BUFFER_TOO_SMALL));
     EXPECT(fails_with(tw.path_length(99, PW_CHANNEL_PITCH), PW_INDEX_OUT_OF_RANGE));
 
+    // the live layer
+    LiveWalk live = LiveWalk::create(walk).value();
+    Clip arms = Clip::builtin("arms_raised").value();
+    auto layer = Layer::create(live, {&pose, &arms});
+    EXPECT(layer.ok() && layer.value().bone_count().value() == 21 && layer.value().pose_count().value() == 2);
+    EXPECT(layer.value().bytes().value() > 0);
+    pw_quat lq[21], wq[21];
+    EXPECT(layer.value().evaluate(3600.0f, {0.0f, 0.0f}, {}, lq, 21).ok());
+    EXPECT(walk.rotations(3600.0f, rest).ok());
+    for (int b = 0; b < 21; ++b) EXPECT(std::fabs(lq[b].w - rest[b].w) < 1e-6f || std::fabs(lq[b].w + rest[b].w) < 1e-6f);
+    std::vector<float> mask(2 * 21, 1.0f);
+    EXPECT(layer.value().evaluate(4.0f, {1.0f, 0.4f}, mask, wq, 21).ok());
+    EXPECT(fails_with(layer.value().evaluate(4.0f, {1.0f}, {}, lq, 21), PW_COUNT_MISMATCH));
+    EXPECT(fails_with(layer.value().evaluate(4.0f, {1.0f, 1.0f}, std::vector<float>(5, 1.0f), lq, 21), PW_COUNT_MISMATCH));
+    EXPECT(fails_with(layer.value().evaluate(NAN, {1.0f, 1.0f}, {}, lq, 21), PW_NON_FINITE));
+    EXPECT(fails_with(Layer::create(live, {}), PW_TOO_LARGE));
+    EXPECT(fails_with(Layer::create(live, {nullptr}), PW_NULL_POINTER));
+    pw_layer_config qc = default_layer_config();
+    qc.form = PW_FORM_QUATERNION;
+    EXPECT(Layer::create(live, {&pose}, &qc).ok());
+    qc.form = 9;
+    EXPECT(fails_with(Layer::create(live, {&pose}, &qc), PW_INVALID_ARGUMENT));
+    pw_schedule sch = default_config().schedule;
+    EXPECT(schedule_weight(sch, 2.75f).value() == 0.5f && schedule_weight(sch, 2.75f, PW_RAMP_SMOOTH).value() == 0.5f);
+    EXPECT(schedule_weight(sch, 2.3f, PW_RAMP_SMOOTH).value() < schedule_weight(sch, 2.3f).value());
+    EXPECT(fails_with(schedule_weight(sch, NAN), PW_NON_FINITE));
+
 #if defined(POSEWARP_FEATURE_IO)
     const char* dir = std::getenv("POSEWARP_TEST_SCRATCH");
     std::string file = std::string(dir ? dir : ".") + "/cpp_hpp_walk.bvh";

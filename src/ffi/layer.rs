@@ -1,0 +1,194 @@
+//! `pw_live_walk` and `pw_layer`: the warp as a live layer an engine drives
+//! (any time, a weight per pose, per-bone weights, several poses, Euler or
+//! quaternion form).
+
+use std::sync::Arc;
+
+use super::*;
+use crate::clip::Clip;
+use crate::error::finite;
+use crate::layer::{Form, Layer, LayerConfig, LiveWalk};
+use crate::schedule::{Ramp, Schedule};
+
+/// A walk prepared for live layers. Opaque; free with [`pw_live_walk_free`].
+/// Layers built on it share it (it is freed when the last of them and this
+/// handle are gone), so a crowd holds one walk.
+pub struct pw_live_walk {
+    pub(crate) walk: Arc<LiveWalk>,
+}
+
+/// A live layer. Opaque; free with [`pw_layer_free`]. Immutable: any number
+/// of threads may evaluate one at once.
+pub struct pw_layer {
+    pub(crate) layer: Layer,
+}
+
+impl From<pw_layer_form> for Form {
+    fn from(f: pw_layer_form) -> Form {
+        match f {
+            pw_layer_form::PW_FORM_EULER => Form::Euler,
+            pw_layer_form::PW_FORM_QUATERNION => Form::Quaternion,
+        }
+    }
+}
+
+/// What shapes a layer. Start from [`pw_layer_config_default`].
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct pw_layer_config {
+    /// Where the shift is measured (default 2.0 .. 6.0 s at 15 Hz).
+    pub window: pw_sample_window,
+    /// A `pw_layer_form`: Euler (0, default) or quaternion (1).
+    pub form: u32,
+}
+
+/// The default layer configuration: the original's window, the Euler form.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_layer_config_default() -> pw_layer_config {
+    pw_layer_config { window: SampleWindow::default().into(), form: pw_layer_form::PW_FORM_EULER as u32 }
+}
+
+/// Prepares `walk` for live layers (its keys copied, key-major). Free with
+/// [`pw_live_walk_free`]; the layers built on it keep what they need.
+///
+/// Errors: `PW_NULL_POINTER`. (Should memory for the keys run out, the
+/// call returns PW_OUT_OF_MEMORY.)
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_live_walk_new(walk: *const super::clip::pw_clip, out: *mut *mut pw_live_walk) -> pw_status {
+    guard("pw_live_walk_new", || {
+        let out = out_ptr(out, "out")?;
+        let clip: &Clip = super::clip::clip_ref(walk, "walk")?;
+        write_out(out, into_handle(pw_live_walk { walk: LiveWalk::new(clip)? }));
+        Ok(())
+    })
+}
+
+/// Frees a live walk; NULL is a no-op. Layers built on it stay valid.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_live_walk_free(walk: *mut pw_live_walk) {
+    guard_free(|| free_handle(walk));
+}
+
+/// Builds a layer of `pose_count` poses (each a clip with the walk's bones,
+/// read at t = 0) on `walk`. `config` NULL means [`pw_layer_config_default`].
+/// Poses are copied into deltas; free them when you like.
+///
+/// Errors: `PW_NULL_POINTER` (`walk`, `poses`, a pose or `out`),
+/// `PW_INVALID_ARGUMENT` (form), `PW_TOO_LARGE` (no poses or more than 16),
+/// `PW_BONE_COUNT_MISMATCH`, `PW_NON_FINITE`, `PW_INVALID_SAMPLE_RATE`,
+/// `PW_INVALID_WINDOW`.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_layer_new(
+    walk: *const pw_live_walk,
+    poses: *const *const super::clip::pw_clip,
+    pose_count: usize,
+    config: *const pw_layer_config,
+    out: *mut *mut pw_layer,
+) -> pw_status {
+    guard("pw_layer_new", || {
+        let out = out_ptr(out, "out")?;
+        let w = handle(walk, "walk")?;
+        let cfg = if config.is_null() { pw_layer_config_default() } else { *handle(config, "config")? };
+        let form: Form = decode::<pw_layer_form>("form", cfg.form)?.into();
+        let ptrs = slice(poses, pose_count, "poses")?;
+        let clips = ptrs.iter().map(|&p| super::clip::clip_ref(p, "a pose")).collect::<FfiResult<Vec<&Clip>>>()?;
+        let layer = Layer::new(Arc::clone(&w.walk), &clips, LayerConfig { window: cfg.window.into(), form })?;
+        write_out(out, into_handle(pw_layer { layer }));
+        Ok(())
+    })
+}
+
+/// Frees a layer; NULL is a no-op.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_layer_free(layer: *mut pw_layer) {
+    guard_free(|| free_handle(layer));
+}
+
+/// Number of bones and of poses of `layer`. Either out-pointer may be NULL.
+///
+/// Errors: `PW_NULL_POINTER` (`layer`).
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_layer_counts(layer: *const pw_layer, bones: *mut usize, poses: *mut usize) -> pw_status {
+    guard("pw_layer_counts", || {
+        let l = &handle(layer, "layer")?.layer;
+        if !bones.is_null() {
+            write_out(bones, l.bone_count());
+        }
+        if !poses.is_null() {
+            write_out(poses, l.pose_count());
+        }
+        Ok(())
+    })
+}
+
+/// Every bone of the layer at walk time `time` (any finite time: the walk
+/// loops) into `out[0 .. bone count]`, `count` its length. `weights` holds
+/// one finite weight per pose (`weight_count` = pose count): 0 the walk, 1
+/// the warp, above 1 exaggerates, below 0 inverts (the LERP of walk and warp,
+/// extrapolated). `bone_weights`, when not NULL, holds pose count x bone
+/// count finite weights (`pose * bones + bone`) multiplying each pose's
+/// weight per bone: a mask (0 leaves a bone to the walk). The per-frame
+/// call: nothing is allocated, any thread may call it.
+///
+/// Errors: `PW_NULL_POINTER`, `PW_NON_FINITE`, `PW_COUNT_MISMATCH` (weights,
+/// bone weights), `PW_BUFFER_TOO_SMALL`.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_layer_evaluate(
+    layer: *const pw_layer,
+    time: f32,
+    weights: *const f32,
+    weight_count: usize,
+    bone_weights: *const f32,
+    bone_weight_count: usize,
+    out: *mut pw_quat,
+    count: usize,
+) -> pw_status {
+    guard("pw_layer_evaluate", || {
+        let l = &handle(layer, "layer")?.layer;
+        let w = slice(weights, weight_count, "weights")?;
+        let m =
+            if bone_weights.is_null() { None } else { Some(slice(bone_weights, bone_weight_count, "bone_weights")?) };
+        let n = l.bone_count();
+        if count < n {
+            return Err(Error::BufferTooSmall { needed: n, provided: count }.into());
+        }
+        let out = slice_mut(out, n, "out")?;
+        l.evaluate_with(time, w, m, |b, q| out[b] = q.into())?;
+        Ok(())
+    })
+}
+
+/// Bytes the layer holds of its own (its shared walk not counted).
+///
+/// Errors: `PW_NULL_POINTER`.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_layer_bytes(layer: *const pw_layer, out: *mut usize) -> pw_status {
+    guard("pw_layer_bytes", || {
+        let l = &handle(layer, "layer")?.layer;
+        write_out(out_ptr(out, "out")?, l.bytes());
+        Ok(())
+    })
+}
+
+/// The weight `schedule` gives at `time` (0 before `walk1` and from
+/// `blend2`, 1 between `blend1` and `warp`), its ramps linear or smooth
+/// (`ramp`, a `pw_ramp`): the thesis's schedule as one way to drive a layer.
+///
+/// Errors: `PW_NULL_POINTER`, `PW_INVALID_ARGUMENT` (ramp), `PW_NON_FINITE`,
+/// `PW_INVALID_SCHEDULE` (times out of order).
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_schedule_weight(schedule: *const pw_schedule, ramp: u32, time: f32, out: *mut f32) -> pw_status {
+    guard("pw_schedule_weight", || {
+        let s = *handle(schedule, "schedule")?;
+        let out = out_ptr(out, "out")?;
+        let ramp = match decode::<pw_ramp>("ramp", ramp)? {
+            pw_ramp::PW_RAMP_LINEAR => Ramp::Linear,
+            pw_ramp::PW_RAMP_SMOOTH => Ramp::Smooth,
+        };
+        let t = finite(time, || "time".into())?;
+        let s = Schedule { walk1: s.walk1, blend1: s.blend1, warp: s.warp, blend2: s.blend2 };
+        s.validate_order()?;
+        write_out(out, if ramp == Ramp::Smooth { s.weight_smooth(t) } else { s.weight(t) });
+        Ok(())
+    })
+}
