@@ -76,7 +76,7 @@ int main(int argc, char** argv) {
         if (ss) rows[{r.view, r.frame}].push_back(r);
     }
     CHECK(!rows.empty(), "the dump %s is empty", argv[2]);
-    for (int view = 1; view <= 8; ++view) {
+    for (int view = 1; view <= demo::VIEWS; ++view) {
         std::vector<unsigned char> prev;
         for (int f = 0; f < frames; ++f) {
             char name[512];

@@ -4,9 +4,11 @@
 //   posewarp_demo [--headless] [--frames N] [--out DIR] [--view V] [--pose NAME]
 //                 [--dump FILE] [--size WxH]
 //
-// Keys: 1-7 the views, 8 the jog, P next pose, B next low-pass band,
-// G toggle the band gains, [ ] the jog's weight, N/C the panel's bone and
-// channel, space pause, left/right scrub, A/D or a mouse drag orbit, Esc quit.
+// Keys: 1-7 the views, 8 the jog, 9 the live layer, P next pose, B next
+// low-pass band, G toggle the band gains, [ ] the jog's weight, N/C the
+// panel's bone and channel; in the live layer W/S the pose's weight, E/X the
+// second pose's (arms raised), M its upper-body mask, Q Euler/quaternion form;
+// space pause, left/right scrub, A/D or a mouse drag orbit, Esc quit.
 #define GL_GLEXT_PROTOTYPES 1
 #include <GL/glcorearb.h>
 #include <GLFW/glfw3.h>
@@ -234,10 +236,19 @@ struct App {
         gl.draw(txt, GL_TRIANGLES, ortho);
     }
 
+    std::string live_hud() const {
+        char b[160];
+        std::snprintf(b, sizeof b, " | %s %.1f, arms %.1f%s | %s", scene.pose_name.c_str(), scene.live_weights[0],
+                      scene.live_weights[1], scene.upper_body ? " upper body" : "",
+                      scene.quaternion_form ? "quaternion" : "Euler");
+        return b;
+    }
+
     void hud(int w, int h) {
         char line[256];
         std::string extra = view == demo::LOW_PASS ? " | band " + std::to_string(scene.band)
                             : view == demo::JOG    ? " | jog weight " + std::to_string(scene.jog_weight).substr(0, 4)
+                            : view == demo::LIVE   ? live_hud()
                                                    : "";
         std::snprintf(line, sizeof line, "%d %s | pose %s | t %.2f s | warp weight %.2f%s", view, demo::view_name(view),
                       scene.pose_name.c_str(), t, scene.warp.weight(t).value(), extra.c_str());
@@ -260,7 +271,12 @@ App* g_app = nullptr;
 void on_key(GLFWwindow* win, int key, int, int action, int) {
     if (action != GLFW_PRESS && action != GLFW_REPEAT) return;
     App& a = *g_app;
-    if (key >= GLFW_KEY_1 && key <= GLFW_KEY_8) a.view = key - GLFW_KEY_0;
+    if (key >= GLFW_KEY_1 && key <= GLFW_KEY_9) a.view = key - GLFW_KEY_0;
+    // the live layer: the weights (any value: past 1 exaggerates, below 0 inverts)
+    if (key == GLFW_KEY_W || key == GLFW_KEY_S) a.scene.live_weights[0] += key == GLFW_KEY_W ? 0.1f : -0.1f;
+    if (key == GLFW_KEY_E || key == GLFW_KEY_X) a.scene.live_weights[1] += key == GLFW_KEY_E ? 0.1f : -0.1f;
+    if (key == GLFW_KEY_M) a.scene.upper_body = !a.scene.upper_body;
+    if (key == GLFW_KEY_Q) a.scene.quaternion_form = !a.scene.quaternion_form;
     if (key == GLFW_KEY_P) {
         a.pose_index = (a.pose_index + 1) % 5;
         a.error = a.scene.build(demo::pose_names[a.pose_index]);
@@ -324,7 +340,7 @@ int parse_options(int argc, char** argv, Options& o) {
         } else return usage(("unknown option " + a).c_str());
     }
     if (o.frames < 1 || o.frames > 10000) return usage("--frames takes 1 to 10000");
-    if (o.view < 0 || o.view > 8) return usage("--view takes 1 to 8");
+    if (o.view < 0 || o.view > demo::VIEWS) return usage("--view takes 1 to 9");
     if (o.width < 64 || o.height < 64 || o.width > 4096 || o.height > 4096) return usage("--size out of range");
     return -1;
 }
@@ -378,7 +394,7 @@ int capture(App& app, GLFWwindow* win, std::ofstream& dump) {
     const Options& o = app.opt;
     std::vector<int> views;
     if (o.view) views.push_back(o.view);
-    else for (int v = 1; v <= 8; ++v) views.push_back(v);
+    else for (int v = 1; v <= demo::VIEWS; ++v) views.push_back(v);
     int fw = 0, fh = 0;
     glfwGetFramebufferSize(win, &fw, &fh);
     std::vector<unsigned char> px(size_t(fw) * fh * 4), flip(px.size());

@@ -19,11 +19,13 @@ enum View {
     TIME_WARPED = 6,   // the walk time warped against the pose (7.3) inside the window
     BLENDED = 7,       // walk -> warp -> walk (7.4, the realtime method)
     JOG = 8,           // walk + run, time warped and blended 50/50
+    LIVE = 9,          // the live layer: the pose and arms raised, engine weights, any time
 };
+inline constexpr int VIEWS = 9;
 inline const char* view_name(int v) {
     static const char* names[] = {"", "walk", "sampled walk", "band-summed walk", "low-pass strand", "pose",
-                                  "time-warped walk (7.3)", "blended warp (7.4)", "walk + run jog"};
-    return v >= 1 && v <= 8 ? names[v] : "?";
+                                  "time-warped walk (7.3)", "blended warp (7.4)", "walk + run jog", "live layer"};
+    return v >= 1 && v <= VIEWS ? names[v] : "?";
 }
 
 inline const char* pose_names[] = {"stoop", "crouch", "arms_raised", "sad", "enthusiastic"};
@@ -36,6 +38,14 @@ struct Scene {
     std::vector<float> gains;       // one per band of the warp's window: band 2 lifted
     bool gains_on = true;
     int band = 3;
+    // the live layer: the pose and arms raised (the second pose), each with
+    // its weight; arms raised masked to the upper body when `upper_body`
+    posewarp::Clip arms;
+    posewarp::LiveWalk live;
+    posewarp::Layer layer_euler, layer_quat;
+    float live_weights[2] = {1.0f, 0.6f};
+    bool upper_body = true, quaternion_form = false;
+    std::vector<float> mask;
     float jog_weight = 0.5f;
     std::string pose_name;
 
@@ -66,7 +76,37 @@ struct Scene {
         auto wg = warp.with_band_gains(gains);
         if (!wg) return wg.status().message;
         warp_gained = std::move(wg.value());
+        if (std::string e = build_live(); !e.empty()) return e;
         return rebuild_jog();
+    }
+
+    /// The live layer in both forms, and the upper-body mask from the skeleton.
+    std::string build_live() {
+        auto a = posewarp::Clip::builtin("arms_raised");
+        auto lw = posewarp::LiveWalk::create(walk);
+        if (!a || !lw) return "live layer: " + posewarp::last_error();
+        arms = std::move(a.value());
+        live = std::move(lw.value());
+        auto le = posewarp::Layer::create(live, {&pose, &arms});
+        pw_layer_config qc = posewarp::default_layer_config();
+        qc.form = PW_FORM_QUATERNION;
+        auto lq = posewarp::Layer::create(live, {&pose, &arms}, &qc);
+        if (!le) return le.status().message;
+        if (!lq) return lq.status().message;
+        layer_euler = std::move(le.value());
+        layer_quat = std::move(lq.value());
+        // pose 0 on every bone; pose 1 on the spine and above: the bones whose
+        // chain to the root passes through "chest" (or the spine's first bone)
+        size_t n = skeleton.bone_count().value();
+        mask.assign(2 * n, 1.0f);
+        auto chest = skeleton.find("chest");
+        for (size_t b = 0; b < n; ++b) {
+            bool upper = false;
+            for (int j = int(b); j >= 0 && chest; j = skeleton.parent(size_t(j)).value())
+                if (size_t(j) == chest.value()) upper = true;
+            mask[n + b] = upper ? 1.0f : 0.0f;
+        }
+        return {};
     }
 
     /// The walk + run jog at `jog_weight` (0 the run, 1 the walk), four cycles of each aligned.
@@ -108,6 +148,12 @@ struct Scene {
             }
             case BLENDED: s = warp.rotations(PW_SOURCE_BLENDED, t, rot); break;
             case JOG: s = jog.rotations(t, rot); break;
+            case LIVE: {
+                const posewarp::Layer& l = quaternion_form ? layer_quat : layer_euler;
+                s = l.evaluate(t, {live_weights[0], live_weights[1]}, upper_body ? mask : std::vector<float>{},
+                               rot.data(), rot.size());
+                break;
+            }
             default: return Status{PW_INVALID_ARGUMENT, "unknown view"};
         }
         if (!s) return s;

@@ -41,7 +41,7 @@ use glam::Quat;
 
 use crate::clip::{Clip, loop_time};
 use crate::error::{Error, Result, finite, try_vec};
-use crate::sample::SampleWindow;
+use crate::sample::{SampleBank, SampleWindow};
 use crate::schedule::Schedule;
 use crate::warp::{Method, Warp, WarpConfig};
 
@@ -370,8 +370,9 @@ fn euler_deltas(walk: &LiveWalk, poses: &[&Clip], config: WarpConfig) -> Result<
 /// Quaternion form: `ref^-1 * pose` per pose and bone, `ref` the walk's
 /// hemisphere-aligned mean over the window.
 fn quaternion_deltas(walk: &LiveWalk, poses: &[&Clip], window: SampleWindow) -> Result<Vec<Quat>> {
-    let refs = (0..walk.bones).map(|b| mean_rotation(&walk.clip, b, window)).collect::<Result<Vec<_>>>()?;
+    let bank = SampleBank::sample(&walk.clip, window)?;
     let bones = walk.bones;
+    let refs: Vec<Quat> = (0..bones).map(|b| hemisphere_mean(bank.bone_rotations(b))).collect();
     let mut deltas = try_vec(poses.len() * bones, "layer deltas")?;
     for pose in poses {
         for (b, r) in refs.iter().enumerate() {
@@ -381,18 +382,23 @@ fn quaternion_deltas(walk: &LiveWalk, poses: &[&Clip], window: SampleWindow) -> 
     Ok(deltas)
 }
 
+/// Each rotation put in the first one's hemisphere, summed, normalised.
+fn hemisphere_mean(qs: &[Quat]) -> Quat {
+    let first = qs[0];
+    qs.iter()
+        .fold(Quat::from_xyzw(0.0, 0.0, 0.0, 0.0), |acc, &q| acc + if q.dot(first) < 0.0 { -q } else { q })
+        .normalize()
+}
+
 /// The hemisphere-aligned mean rotation of `bone` of `clip` over `window`
-/// (the quaternion form's `ref`).
+/// (the quaternion form's `ref`): the window's samples, each put in the
+/// first sample's hemisphere, summed and normalised. Robust where a bone's
+/// rotations stay within a right angle of each other, as a walk's do; for
+/// wider spreads the eigenvector (Markley) mean is the better definition.
 pub fn mean_rotation(clip: &Clip, bone: usize, window: SampleWindow) -> Result<Quat> {
-    let n = window.validate()?;
     if bone >= clip.bone_count() {
         return Err(Error::IndexOutOfRange { what: "bone", index: bone, len: clip.bone_count() });
     }
-    let at = |k: usize| clip.rotation_at(bone, loop_time(window.time_of(k), clip.duration()));
-    let first = at(0);
-    let sum = (0..n).fold(Quat::from_xyzw(0.0, 0.0, 0.0, 0.0), |acc, k| {
-        let q = at(k);
-        acc + if q.dot(first) < 0.0 { -q } else { q }
-    });
-    Ok(sum.normalize())
+    let bank = SampleBank::sample(clip, window)?;
+    Ok(hemisphere_mean(bank.bone_rotations(bone)))
 }
