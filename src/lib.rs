@@ -41,6 +41,7 @@ pub mod clip;
 pub mod compose;
 pub mod error;
 pub mod euler;
+pub mod feet;
 pub mod ffi;
 pub mod filter;
 #[cfg(feature = "io")]

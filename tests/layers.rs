@@ -18,6 +18,7 @@ const LAYERS: &[&str] = &[
     "morph",    // the CMorphData role: bank + signals + bands
     "warp",     // orchestration: build once, evaluate per frame
     "layer",    // the live layer an engine drives
+    "feet",     // contacts, pelvis drop, leg IK after the warp
     "compose",  // jog blends, band warps
     "builtin", "io",  // data in and out
     "ffi", // validates, converts, calls

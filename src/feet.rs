@@ -1,0 +1,574 @@
+//! Feet on the ground after the warp (issue 13; thesis 7.3, 7.6): foot
+//! contacts found in the walk, a pelvis drop (the positional strand) and a
+//! two-bone IK per leg, as a post-process over any bone rotations.
+//!
+//! The pose warp turns bones and leaves positions alone, so a crouched walk
+//! floats and a time-warped one skates. From the walk this module finds when
+//! each foot is planted (low and still in the world; for an in-place walk
+//! "the world" moves at the root speed estimated from the planted feet) and
+//! where. At run time, weighted by the warp's weight and by a C1 ramp at the
+//! edges of each contact, it lowers the root so the planted feet reach their
+//! height, then turns each leg's thigh and calf so the ankle lands on its
+//! locked spot: the knee stays in the plane the warped pose gives it, a soft
+//! limit keeps a leg near full stretch from snapping straight, and the
+//! ankle keeps its warped orientation. Only the legs' thigh, calf and foot
+//! rotations and the root's translation change.
+
+use glam::{Quat, Vec3};
+
+use crate::clip::{Clip, loop_time, quat_lerp};
+use crate::error::{Error, Result, finite};
+use crate::skeleton::{ModelTransform, Skeleton};
+
+/// A leg: the bones whose joints are the hip, the knee and the ankle (thigh,
+/// calf, foot), and optionally the toe.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Leg {
+    /// The thigh bone (its joint is the hip).
+    pub hip: usize,
+    /// The calf bone (its joint is the knee).
+    pub knee: usize,
+    /// The foot bone (its joint is the ankle).
+    pub ankle: usize,
+    /// The toe bone, if any.
+    pub toe: Option<usize>,
+}
+
+/// Name sets tried by [`Leg::find`], left then right: the built-in
+/// stick-man, CMU-style BVH, and common game rigs (with or without a
+/// `mixamorig:`-style prefix, in any case).
+const NAMES: &[[&str; 4]] = &[
+    ["thigh_l", "calf_l", "foot_l", "toe_l"],
+    ["thigh_r", "calf_r", "foot_r", "toe_r"],
+    ["leftupleg", "leftleg", "leftfoot", "lefttoebase"],
+    ["rightupleg", "rightleg", "rightfoot", "righttoebase"],
+    ["l_thigh", "l_calf", "l_foot", "l_toe"],
+    ["r_thigh", "r_calf", "r_foot", "r_toe"],
+    ["lhipjoint", "lfemur", "ltibia", "lfoot"],
+    ["rhipjoint", "rfemur", "rtibia", "rfoot"],
+];
+
+impl Leg {
+    /// Checks the chain: hip -> knee -> ankle (-> toe) parent to child, every
+    /// bone of the skeleton, the knee and ankle not at their parent's joint.
+    pub fn validate(&self, skeleton: &Skeleton) -> Result<()> {
+        let n = skeleton.bone_count();
+        for b in [Some(self.hip), Some(self.knee), Some(self.ankle), self.toe].into_iter().flatten() {
+            if b >= n {
+                return Err(Error::IndexOutOfRange { what: "leg bone", index: b, len: n });
+            }
+        }
+        let chain = [(self.hip, Some(self.knee)), (self.knee, Some(self.ankle)), (self.ankle, self.toe)];
+        for (parent, child) in chain {
+            let Some(c) = child else { continue };
+            if skeleton.parents()[c] != Some(parent) {
+                return Err(Error::InvalidHierarchy {
+                    bone: c,
+                    reason: format!(
+                        "a leg needs {} as its parent, but it is {:?}",
+                        skeleton.names()[parent],
+                        skeleton.parents()[c]
+                    ),
+                });
+            }
+        }
+        for b in [self.knee, self.ankle] {
+            if skeleton.offsets()[b].length() < 1e-6 {
+                return Err(Error::InvalidHierarchy { bone: b, reason: "a leg bone of zero length".into() });
+            }
+        }
+        Ok(())
+    }
+
+    /// The legs of `skeleton` found by name (see `NAMES`), left first.
+    /// Empty when none is found.
+    pub fn find(skeleton: &Skeleton) -> Vec<Leg> {
+        let lower: Vec<String> =
+            skeleton.names().iter().map(|n| n.rsplit(':').next().unwrap_or(n).to_lowercase()).collect();
+        let at = |name: &str| lower.iter().position(|n| n == name);
+        let mut legs = Vec::new();
+        for set in NAMES {
+            if let (Some(hip), Some(knee), Some(ankle)) = (at(set[0]), at(set[1]), at(set[2])) {
+                let leg = Leg { hip, knee, ankle, toe: at(set[3]) };
+                let leg = if leg.validate(skeleton).is_ok() { leg } else { Leg { toe: None, ..leg } };
+                if leg.validate(skeleton).is_ok() && !legs.contains(&leg) {
+                    legs.push(leg);
+                }
+            }
+        }
+        legs
+    }
+}
+
+/// One interval in which a foot is planted, in walk time (seconds, in
+/// `[0, cycle)`; `end < start` when it wraps round the cycle's end).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Contact {
+    /// When the foot lands.
+    pub start: f32,
+    /// When it lifts.
+    pub end: f32,
+    /// Where the ankle is locked, in the walk's world frame (for an in-place
+    /// walk, model space moved on at the root speed): the walk's ankle as it
+    /// lands. Its height is the walk's at the time, not this one: a heel
+    /// rising at push-off rises.
+    pub lock: Vec3,
+}
+
+/// Tolerances and the ramp of the feet pass.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FeetConfig {
+    /// A foot is low within this height above its lowest point (skeleton
+    /// units; default 0.03: 3 cm for a skeleton in metres).
+    pub height_tolerance: f32,
+    /// A foot is still below this speed in the world (units per second;
+    /// default 0.75: a foot in stance moves less even in noisy capture, a
+    /// swinging one several times faster).
+    pub speed_tolerance: f32,
+    /// Gaps shorter than this (seconds; default 0.1) in which a foot stays
+    /// low but moves a little are part of the contact around them.
+    pub merge_gap: f32,
+    /// Contacts shorter than this are ignored (seconds; default 0.05).
+    pub min_contact: f32,
+    /// The IK blends in over this long at the start of a contact and out
+    /// over as long at its end (seconds, smoothstep: C1; default 0.2, at
+    /// most a third of the contact).
+    pub ramp: f32,
+    /// Rate at which the walk is sampled to find contacts (Hz; default 120).
+    pub rate: f32,
+}
+
+impl Default for FeetConfig {
+    fn default() -> Self {
+        FeetConfig {
+            height_tolerance: 0.03,
+            speed_tolerance: 0.75,
+            merge_gap: 0.1,
+            min_contact: 0.05,
+            ramp: 0.2,
+            rate: 120.0,
+        }
+    }
+}
+
+impl FeetConfig {
+    /// Every value finite and positive, the rate in (0, 1000] Hz.
+    pub fn validate(&self) -> Result<()> {
+        let v = [
+            ("height_tolerance", self.height_tolerance),
+            ("speed_tolerance", self.speed_tolerance),
+            ("min_contact", self.min_contact),
+            ("merge_gap", self.merge_gap),
+            ("ramp", self.ramp),
+            ("rate", self.rate),
+        ];
+        for (n, x) in v {
+            finite(x, || format!("feet {n}"))?;
+            if x <= 0.0 {
+                return Err(Error::InvalidWeight { what: format!("feet {n}"), value: x });
+            }
+        }
+        if self.rate > 1000.0 {
+            return Err(Error::InvalidSampleRate { rate: self.rate });
+        }
+        Ok(())
+    }
+}
+
+/// What the pass did to one leg at one time.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct LegState {
+    /// The IK ran on this leg (a contact or its ramp, at a non-zero weight).
+    pub active: bool,
+    /// The target was out of reach: the leg was stretched as far as the
+    /// soft limit lets it and the ankle stopped short.
+    pub unreachable: bool,
+}
+
+/// The feet of one walk: legs, contacts and the walk's root speed.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Feet {
+    skeleton: Skeleton,
+    legs: Vec<Leg>,
+    contacts: Vec<Vec<Contact>>,
+    velocity: Vec3,
+    cycle: f32,
+    config: FeetConfig,
+    /// Each leg's ankle height in the walk over one cycle, at `config.rate`:
+    /// the planted height a target takes (so a heel rising at push-off rises).
+    heights: Vec<Vec<f32>>,
+    /// Each leg's knee direction in its thigh's frame (the walk's mean).
+    poles: Vec<Vec3>,
+}
+
+impl Feet {
+    /// Finds the contacts of `legs` in `walk` on `skeleton`. Fails for no
+    /// legs, invalid legs, bad tolerances, and a walk in which no foot is
+    /// ever planted.
+    pub fn new(skeleton: &Skeleton, walk: &Clip, legs: &[Leg], config: FeetConfig) -> Result<Feet> {
+        config.validate()?;
+        if legs.is_empty() {
+            return Err(Error::UnknownName { name: "legs: none given or found by name".into() });
+        }
+        if walk.bone_count() != skeleton.bone_count() {
+            return Err(Error::BoneCountMismatch { expected: skeleton.bone_count(), found: walk.bone_count() });
+        }
+        for leg in legs {
+            leg.validate(skeleton)?;
+        }
+        let cycle = walk.duration().max(1.0 / config.rate);
+        let n = ((cycle * config.rate).round() as usize).clamp(2, 1 << 20);
+        let dt = cycle / n as f32;
+        let bones = skeleton.bone_count();
+        let mut rot = vec![Quat::IDENTITY; bones];
+        let mut model = vec![ModelTransform { rotation: Quat::IDENTITY, position: Vec3::ZERO }; bones];
+        let mut track: Vec<Vec<Vec3>> = vec![Vec::with_capacity(n); legs.len()];
+        let mut poles = vec![Vec3::ZERO; legs.len()];
+        for k in 0..n {
+            let t = k as f32 * dt;
+            walk.rotations(t, &mut rot)?;
+            let root = walk.position(0, t)?;
+            skeleton.compose_with(|b| rot[b], root, &mut model)?;
+            for (l, leg) in legs.iter().enumerate() {
+                let (hip, knee, ankle) = (model[leg.hip].position, model[leg.knee].position, model[leg.ankle].position);
+                track[l].push(ankle);
+                // where the knee sits off the hip-ankle line, in the thigh's frame
+                let line = (ankle - hip).normalize_or_zero();
+                let off = (knee - hip) - line * (knee - hip).dot(line);
+                poles[l] += model[leg.hip].rotation.inverse() * off;
+            }
+        }
+        for (l, p) in poles.iter_mut().enumerate() {
+            if p.length() < 1e-9 {
+                // a walk with straight legs throughout: the knee's rest offset's perpendicular
+                let o = skeleton.offsets()[legs[l].knee].normalize_or_zero();
+                *p = if o.cross(Vec3::X).length() > 0.1 { o.cross(Vec3::X) } else { o.cross(Vec3::Z) };
+            }
+            *p = p.normalize();
+        }
+        // Does the clip travel? Then its own frame is the world.
+        let root = |t: f32| walk.position(0, t).ok().flatten().unwrap_or(Vec3::ZERO);
+        let travel = (root(cycle) - root(0.0)) * Vec3::new(1.0, 0.0, 1.0);
+        let low = |l: usize| -> Vec<bool> {
+            let lowest = track[l].iter().map(|p| p.y).fold(f32::MAX, f32::min);
+            track[l].iter().map(|p| p.y <= lowest + config.height_tolerance).collect()
+        };
+        let lows: Vec<Vec<bool>> = (0..legs.len()).map(low).collect();
+        let vel = |l: usize, k: usize| (track[l][(k + 1) % n] - track[l][(k + n - 1) % n]) / (2.0 * dt);
+        // In place: the world moves under the feet at minus the planted feet's
+        // median horizontal velocity.
+        let velocity = if travel.length() > 0.05 * cycle {
+            Vec3::ZERO
+        } else {
+            let mut vs: Vec<(f32, f32)> = Vec::new();
+            for (l, low) in lows.iter().enumerate() {
+                for (k, _) in low.iter().enumerate().filter(|(_, is_low)| **is_low) {
+                    let v = vel(l, k);
+                    vs.push((v.x, v.z));
+                }
+            }
+            if vs.is_empty() {
+                Vec3::ZERO
+            } else {
+                let med = |mut a: Vec<f32>| {
+                    a.sort_by(f32::total_cmp);
+                    a[a.len() / 2]
+                };
+                Vec3::new(-med(vs.iter().map(|v| v.0).collect()), 0.0, -med(vs.iter().map(|v| v.1).collect()))
+            }
+        };
+        let mut contacts = Vec::with_capacity(legs.len());
+        for l in 0..legs.len() {
+            let mut planted: Vec<bool> = (0..n)
+                .map(|k| {
+                    lows[l][k] && ((vel(l, k) + velocity) * Vec3::new(1.0, 0.0, 1.0)).length() < config.speed_tolerance
+                })
+                .collect();
+            merge_gaps(&mut planted, &lows[l], (config.merge_gap / dt) as usize);
+            contacts.push(runs(&planted, dt, config.min_contact, |k| track[l][k] + velocity * (k as f32 * dt)));
+        }
+        if contacts.iter().all(Vec::is_empty) {
+            return Err(Error::InvalidWeight {
+                what: "no foot contact found in the walk (tolerances too tight?) height_tolerance".into(),
+                value: config.height_tolerance,
+            });
+        }
+        let heights = track.iter().map(|t| t.iter().map(|p| p.y).collect()).collect();
+        Ok(Feet { skeleton: skeleton.clone(), legs: legs.to_vec(), contacts, velocity, cycle, config, heights, poles })
+    }
+
+    /// The legs.
+    pub fn legs(&self) -> &[Leg] {
+        &self.legs
+    }
+
+    /// Each leg's contacts, in order of their start.
+    pub fn contacts(&self, leg: usize) -> &[Contact] {
+        &self.contacts[leg]
+    }
+
+    /// The walk's root motion per second: zero for a clip whose root
+    /// travels (its frame is the world), else estimated from the planted feet.
+    pub fn root_velocity(&self) -> Vec3 {
+        self.velocity
+    }
+
+    /// The walk's cycle (its duration), over which contacts repeat.
+    pub fn cycle(&self) -> f32 {
+        self.cycle
+    }
+
+    /// The skeleton.
+    pub fn skeleton(&self) -> &Skeleton {
+        &self.skeleton
+    }
+
+    /// The contact weight of `leg` at walk time `t` (1 inside a contact,
+    /// easing from and to 0 over its first and last `ramp` seconds) and that
+    /// contact's target for the ankle in model space at `t`.
+    pub fn target(&self, leg: usize, t: f32) -> (f32, Vec3) {
+        let phase = loop_time(t, self.cycle);
+        let mut best = (0.0f32, Vec3::ZERO);
+        for c in &self.contacts[leg] {
+            // time since the contact started, cyclic, and how far outside it
+            let since = (phase - c.start).rem_euclid(self.cycle);
+            let len = (c.end - c.start).rem_euclid(self.cycle);
+            if since > len {
+                continue;
+            }
+            // the ramps lie inside the contact, where the walk's own foot is
+            // still near its lock, so the IK takes over and lets go gently
+            let ramp = self.config.ramp.min(len / 3.0);
+            let edge = since.min(len - since);
+            let w = if ramp > 0.0 && edge < ramp { smooth(edge / ramp) } else { 1.0 };
+            let at = since;
+            if w > best.0 {
+                let mut target = c.lock - self.velocity * (c.start + at);
+                target.y = self.height(leg, phase);
+                best = (w, target);
+            }
+        }
+        best
+    }
+
+    /// The walk's ankle height of `leg` at `phase`, linearly between samples.
+    fn height(&self, leg: usize, phase: f32) -> f32 {
+        let h = &self.heights[leg];
+        let n = h.len();
+        let x = phase / self.cycle * n as f32;
+        let k = (x.floor() as usize).min(n - 1);
+        let f = x - k as f32;
+        h[k] + (h[(k + 1) % n] - h[k]) * f
+    }
+
+    /// The pass: `local` holds every bone's local rotation at walk time
+    /// `time` (the warp's, a layer's, the engine's), `root` the root bone's
+    /// translation; both are corrected in place. `weight` scales the whole
+    /// pass (give the warp's weight: none on the plain walk). `scratch` holds
+    /// at least a bone count of model transforms (the caller's, so nothing
+    /// is allocated); `states`, one per leg, says what happened.
+    pub fn apply(
+        &self,
+        time: f32,
+        weight: f32,
+        local: &mut [Quat],
+        root: &mut Vec3,
+        scratch: &mut [ModelTransform],
+        states: &mut [LegState],
+    ) -> Result<()> {
+        let time = finite(time, || "time".into())?;
+        let weight = finite(weight, || "weight".into())?;
+        let n = self.skeleton.bone_count();
+        if local.len() != n {
+            return Err(Error::BoneCountMismatch { expected: n, found: local.len() });
+        }
+        if !root.is_finite() || local.iter().any(|q| !q.is_finite()) {
+            return Err(Error::NonFinite { what: "rotations or root".into() });
+        }
+        if scratch.len() < n || states.len() < self.legs.len() {
+            return Err(Error::BufferTooSmall {
+                needed: n.max(self.legs.len()),
+                provided: scratch.len().min(states.len()),
+            });
+        }
+        states[..self.legs.len()].fill(LegState::default());
+        let w = weight.clamp(0.0, 1.0);
+        if w == 0.0 {
+            return Ok(());
+        }
+        let compose = |root: Vec3, local: &[Quat], out: &mut [ModelTransform]| {
+            self.skeleton.compose_with(|b| local[b], Some(root), out)
+        };
+        compose(*root, local, scratch)?;
+        // the pelvis drop: planted ankles down to their targets' height
+        let (mut sum, mut cs) = (0.0f32, 0.0f32);
+        let targets: [(f32, Vec3); 4] =
+            std::array::from_fn(|l| if l < self.legs.len() { self.target(l, time) } else { (0.0, Vec3::ZERO) });
+        for (l, leg) in self.legs.iter().enumerate().take(4) {
+            let (c, t) = targets[l];
+            sum += c * (scratch[leg.ankle].position.y - t.y);
+            cs += c;
+        }
+        let drop = sum / cs.max(1.0);
+        if drop != 0.0 {
+            root.y -= w * drop;
+            compose(*root, local, scratch)?;
+        }
+        // and further where a planted leg could not reach its target within
+        // the soft limit: the hip comes down until it can
+        let (mut extra, mut ce) = (0.0f32, 0.0f32);
+        for (l, leg) in self.legs.iter().enumerate().take(4) {
+            let (c, t) = targets[l];
+            if c <= 0.0 {
+                continue;
+            }
+            let hip = scratch[leg.hip].position;
+            let len = (scratch[leg.knee].position - hip).length()
+                + (scratch[leg.ankle].position - scratch[leg.knee].position).length();
+            let reach = SOFT * len;
+            let (dx, dy) = (((t - hip) * Vec3::new(1.0, 0.0, 1.0)).length(), hip.y - t.y);
+            if dx * dx + dy * dy > reach * reach {
+                // down until the hip is within reach; past reach horizontally,
+                // down to the target's height (continuous where the two meet)
+                let down = if dx < reach { dy - (reach * reach - dx * dx).sqrt() } else { dy };
+                extra += c * down;
+            }
+            ce += c;
+        }
+        // weighted like the first drop: in double support the legs share it
+        let extra = extra / ce.max(1.0);
+        if extra > 0.0 {
+            root.y -= w * extra;
+            compose(*root, local, scratch)?;
+        }
+        for (l, leg) in self.legs.iter().enumerate().take(4) {
+            let (c, target) = targets[l];
+            let k = c * w;
+            if k <= 0.0 {
+                continue;
+            }
+            // solve for the target itself, then blend the leg's rotations by
+            // the weight: at a weight near 0 the leg is the warped one, even
+            // where the soft limit would bend a straight leg
+            let before = [local[leg.hip], local[leg.knee], local[leg.ankle]];
+            let unreachable = self.solve(leg, self.poles[l], target, local, scratch);
+            if k < 1.0 {
+                for (b, q0) in [leg.hip, leg.knee, leg.ankle].into_iter().zip(before) {
+                    local[b] = quat_lerp(q0, local[b], k);
+                }
+            }
+            states[l] = LegState { active: true, unreachable };
+            compose(*root, local, scratch)?;
+        }
+        Ok(())
+    }
+
+    /// Two-bone IK of one leg towards `goal` (model space), on the model
+    /// transforms in `m`; writes the thigh, calf and foot local rotations.
+    /// Returns whether the goal was out of reach.
+    fn solve(&self, leg: &Leg, pole_local: Vec3, goal: Vec3, local: &mut [Quat], m: &[ModelTransform]) -> bool {
+        let (hip, k, a) = (m[leg.hip].position, m[leg.knee].position, m[leg.ankle].position);
+        let (l1, l2) = ((k - hip).length(), (a - k).length());
+        let to = goal - hip;
+        let d0 = to.length();
+        if d0 < 1e-6 || l1 < 1e-6 || l2 < 1e-6 {
+            return false;
+        }
+        let dir = to / d0;
+        // soft limit: past 97 % of the leg's length the reach eases towards
+        // full length instead of snapping straight
+        let (reach, soft) = (l1 + l2, SOFT * (l1 + l2));
+        let d = if d0 > soft { soft + (reach - soft) * (1.0 - (-(d0 - soft) / (reach - soft)).exp()) } else { d0 };
+        let d = d.max((l1 - l2).abs() + 1e-5);
+        let unreachable = d0 > d + 1e-4;
+        // the knee points where the warped thigh points it: the walk's knee
+        // direction in the thigh's frame, turned by the warped thigh (stable
+        // where the leg is nearly straight and the knee's own offset from the
+        // hip-goal line says nothing)
+        let p = m[leg.hip].rotation * pole_local;
+        let pole = (p - dir * p.dot(dir)).normalize_or_zero();
+        let cos_h = ((l1 * l1 + d * d - l2 * l2) / (2.0 * l1 * d)).clamp(-1.0, 1.0);
+        let knee = hip + dir * (l1 * cos_h) + pole * (l1 * (1.0 - cos_h * cos_h).max(0.0).sqrt());
+        let reach_to = hip + dir * d;
+        let r1 = Quat::from_rotation_arc((k - hip).normalize(), (knee - hip).normalize());
+        let ankle_now = knee + r1 * (a - k);
+        let r2 = Quat::from_rotation_arc((ankle_now - knee).normalize(), (reach_to - knee).normalize());
+        let thigh = (r1 * m[leg.hip].rotation).normalize();
+        let calf = (r2 * r1 * m[leg.knee].rotation).normalize();
+        let parent = self.skeleton.parents()[leg.hip].map_or(Quat::IDENTITY, |p| m[p].rotation);
+        local[leg.hip] = (parent.inverse() * thigh).normalize();
+        local[leg.knee] = (thigh.inverse() * calf).normalize();
+        // the ankle keeps its warped orientation in model space
+        local[leg.ankle] = (calf.inverse() * m[leg.ankle].rotation).normalize();
+        unreachable
+    }
+}
+
+/// Fills runs of unplanted samples no longer than `gap` that stay low and
+/// have planted samples on both sides (cyclic).
+fn merge_gaps(planted: &mut [bool], low: &[bool], gap: usize) {
+    let n = planted.len();
+    if planted.iter().all(|&p| p) || !planted.iter().any(|&p| p) {
+        return;
+    }
+    let start = planted.iter().position(|&p| p).unwrap_or(0);
+    let mut k = 0;
+    while k < n {
+        let i = (start + k) % n;
+        if planted[i] {
+            k += 1;
+            continue;
+        }
+        let mut len = 0;
+        while len < n && !planted[(i + len) % n] {
+            len += 1;
+        }
+        if len <= gap && (0..len).all(|j| low[(i + j) % n]) {
+            for j in 0..len {
+                planted[(i + j) % n] = true;
+            }
+        }
+        k += len;
+    }
+}
+
+/// The share of a leg's length past which its reach eases towards full
+/// stretch (the soft limit that keeps knees from popping straight).
+const SOFT: f32 = 0.97;
+
+/// Smoothstep of `u` in [0, 1].
+fn smooth(u: f32) -> f32 {
+    let u = u.clamp(0.0, 1.0);
+    u * u * (3.0 - 2.0 * u)
+}
+
+/// The runs of `true` in a cyclic sequence sampled every `dt`, at least
+/// `min` long, as contacts locked where `world(k)` is at their first sample.
+fn runs(planted: &[bool], dt: f32, min: f32, world: impl Fn(usize) -> Vec3) -> Vec<Contact> {
+    let n = planted.len();
+    if planted.iter().all(|&p| p) {
+        return vec![Contact { start: 0.0, end: (n - 1) as f32 * dt, lock: world(0) }];
+    }
+    // start from a sample that is not planted, so no run is split by the wrap
+    let first_free = planted.iter().position(|&p| !p).unwrap_or(0);
+    let mut out = Vec::new();
+    let mut k = 0;
+    while k < n {
+        let i = (first_free + k) % n;
+        if !planted[i] {
+            k += 1;
+            continue;
+        }
+        let mut len = 0;
+        while len < n && planted[(i + len) % n] {
+            len += 1;
+        }
+        if len as f32 * dt >= min {
+            let end = (i + len - 1) % n;
+            out.push(Contact { start: i as f32 * dt, end: end as f32 * dt, lock: world(i) });
+        }
+        k += len;
+    }
+    out.sort_by(|a, b| a.start.total_cmp(&b.start));
+    out
+}
