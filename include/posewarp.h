@@ -422,6 +422,12 @@ typedef uint32_t pw_ramp;
 typedef struct pw_clip pw_clip;
 
 /**
+ * The contacts and legs of one walk on one skeleton. Opaque; free with
+ * [`pw_feet_free`]. Immutable: any number of threads may apply it at once.
+ */
+typedef struct pw_feet pw_feet;
+
+/**
  * A live layer. Opaque; free with [`pw_layer_free`]. Immutable: any number
  * of threads may evaluate one at once.
  */
@@ -674,6 +680,92 @@ typedef struct pw_track {
 } pw_track;
 
 /**
+ * Tolerances and ramps of the feet pass. Start from [`pw_feet_config_default`].
+ */
+typedef struct pw_feet_config {
+  /**
+   * A foot is low within this height above its lowest point (default 0.03).
+   */
+  float height_tolerance;
+  /**
+   * A foot is still below this speed in the world (default 0.75 per second).
+   */
+  float speed_tolerance;
+  /**
+   * Low gaps shorter than this join the contacts around them (default 0.1 s).
+   */
+  float merge_gap;
+  /**
+   * Contacts shorter than this are ignored (default 0.05 s).
+   */
+  float min_contact;
+  /**
+   * The IK's C1 ramp inside each contact's ends (default 0.2 s, at most a third of it).
+   */
+  float ramp;
+  /**
+   * Rate at which the walk is sampled for contacts (default 120 Hz).
+   */
+  float rate;
+} pw_feet_config;
+
+/**
+ * A leg: the bones whose joints are the hip (thigh), knee (calf) and ankle
+ * (foot); `toe` is -1 for none.
+ */
+typedef struct pw_leg {
+  /**
+   * The thigh bone.
+   */
+  uint32_t hip;
+  /**
+   * The calf bone.
+   */
+  uint32_t knee;
+  /**
+   * The foot bone.
+   */
+  uint32_t ankle;
+  /**
+   * The toe bone, or -1.
+   */
+  int32_t toe;
+} pw_leg;
+
+/**
+ * One interval in which a foot is planted, in walk time (`end < start`
+ * when it wraps round the cycle), and where the ankle is locked.
+ */
+typedef struct pw_contact {
+  /**
+   * When the foot lands (seconds into the cycle).
+   */
+  float start;
+  /**
+   * When it lifts.
+   */
+  float end;
+  /**
+   * The locked ankle in the walk's world frame (in place: model space at `start`).
+   */
+  struct pw_vec3 lock;
+} pw_contact;
+
+/**
+ * What the feet pass did to one leg.
+ */
+typedef struct pw_leg_state {
+  /**
+   * The IK ran on this leg.
+   */
+  bool active;
+  /**
+   * Its target was out of reach: the ankle stopped short.
+   */
+  bool unreachable;
+} pw_leg_state;
+
+/**
  * What shapes a layer. Start from [`pw_layer_config_default`].
  */
 typedef struct pw_layer_config {
@@ -900,6 +992,89 @@ pw_status pw_clip_remap(const struct pw_clip *clip,
                         const struct pw_skeleton *from,
                         const struct pw_skeleton *to,
                         struct pw_clip **out);
+
+/**
+ * The default tolerances.
+ */
+struct pw_feet_config pw_feet_config_default(void);
+
+/**
+ * Finds the contacts of `walk` on `skeleton` for `legs` (`leg_count` of
+ * them), or for the legs found by bone name when `legs` is NULL (the
+ * built-in stick-man, CMU-style `LeftUpLeg`/`LeftLeg`/`LeftFoot`, game
+ * rigs' `thigh_l`/`calf_l`/`foot_l`, with or without a `prefix:`).
+ * `config` NULL means [`pw_feet_config_default`].
+ *
+ * Errors: `PW_NULL_POINTER`, `PW_UNKNOWN_NAME` (no legs given or found),
+ * `PW_INDEX_OUT_OF_RANGE` (a leg bone past the skeleton), `PW_INVALID_HIERARCHY`
+ * (not a parent-to-child chain, or a bone of zero length), `PW_BONE_COUNT_MISMATCH`,
+ * `PW_NON_FINITE`, `PW_INVALID_WEIGHT` (a tolerance at or below 0, or no contact found),
+ * `PW_INVALID_SAMPLE_RATE`.
+ */
+pw_status pw_feet_new(const struct pw_skeleton *skeleton,
+                      const struct pw_clip *walk,
+                      const struct pw_leg *legs,
+                      size_t leg_count,
+                      const struct pw_feet_config *config,
+                      struct pw_feet **out);
+
+/**
+ * Frees a feet handle; NULL is a no-op.
+ */
+void pw_feet_free(struct pw_feet *feet);
+
+/**
+ * The legs (`out[0 .. leg count]`, `count` its length) and their number in `needed`.
+ * `out` may be NULL with `count` 0 to ask the number.
+ *
+ * Errors: `PW_NULL_POINTER`, `PW_BUFFER_TOO_SMALL`.
+ */
+pw_status pw_feet_legs(const struct pw_feet *feet,
+                       struct pw_leg *out,
+                       size_t count,
+                       size_t *needed);
+
+/**
+ * The contacts of leg `leg` into `out` (`count` its length; NULL with 0 to
+ * ask the number, given in `needed`), in order of their start: usable as
+ * sync markers.
+ *
+ * Errors: `PW_NULL_POINTER`, `PW_INDEX_OUT_OF_RANGE`, `PW_BUFFER_TOO_SMALL`.
+ */
+pw_status pw_feet_contacts(const struct pw_feet *feet,
+                           size_t leg,
+                           struct pw_contact *out,
+                           size_t count,
+                           size_t *needed);
+
+/**
+ * The walk's root motion per second: zero for a walk whose root travels,
+ * otherwise estimated from the planted feet (an in-place walk's speed).
+ *
+ * Errors: `PW_NULL_POINTER`.
+ */
+pw_status pw_feet_root_velocity(const struct pw_feet *feet, struct pw_vec3 *out);
+
+/**
+ * The feet pass at walk time `time`: `rotations` (`count` = bone count)
+ * are every bone's local rotation (the warp's, a layer's, your engine's),
+ * `root` the root bone's translation; both are corrected in place. `weight`
+ * scales the pass (the warp's weight: none on the plain walk). `states`,
+ * when not NULL, receives one `pw_leg_state` per leg (`state_count` at
+ * least the leg count). Per frame: buffers kept per thread, nothing
+ * allocated once warm; nothing written on failure.
+ *
+ * Errors: `PW_NULL_POINTER`, `PW_NON_FINITE`, `PW_BONE_COUNT_MISMATCH`
+ * (`count`), `PW_BUFFER_TOO_SMALL` (`state_count`).
+ */
+pw_status pw_feet_apply(const struct pw_feet *feet,
+                        float time,
+                        float weight,
+                        struct pw_quat *rotations,
+                        size_t count,
+                        struct pw_vec3 *root,
+                        struct pw_leg_state *states,
+                        size_t state_count);
 
 #if defined(POSEWARP_FEATURE_IO)
 /**

@@ -587,6 +587,48 @@ public:
     }
 };
 
+/// The default feet-pass tolerances.
+inline pw_feet_config default_feet_config() { return pw_feet_config_default(); }
+
+/// Foot contacts of a walk and the feet pass after the warp (pelvis drop, leg IK).
+class Feet : public detail::Handle<pw_feet, pw_feet_free> {
+public:
+    using Handle::Handle;
+    /// `legs` empty: found by bone name. `config` nullptr: the defaults.
+    static Result<Feet> create(const Skeleton& skeleton, const Clip& walk, const std::vector<pw_leg>& legs = {},
+                               const pw_feet_config* config = nullptr) {
+        pw_feet* f = nullptr;
+        return detail::owned<Feet>(
+            pw_feet_new(skeleton.get(), walk.get(), legs.empty() ? nullptr : legs.data(), legs.size(), config, &f), f);
+    }
+    Status legs(std::vector<pw_leg>& out) const {
+        size_t n = 0;
+        Status s = Status::from(pw_feet_legs(get(), nullptr, 0, &n));
+        if (!s) return s;
+        out.resize(n);
+        return Status::from(pw_feet_legs(get(), out.data(), out.size(), &n));
+    }
+    /// Leg `leg`'s contacts, in order of their start (sync markers).
+    Status contacts(size_t leg, std::vector<pw_contact>& out) const {
+        size_t n = 0;
+        Status s = Status::from(pw_feet_contacts(get(), leg, nullptr, 0, &n));
+        if (!s) return s;
+        out.resize(n);
+        return Status::from(pw_feet_contacts(get(), leg, out.data(), out.size(), &n));
+    }
+    Result<pw_vec3> root_velocity() const {
+        pw_vec3 v{};
+        return detail::value(pw_feet_root_velocity(get(), &v), v);
+    }
+    /// The pass in place on `rotations` (every bone) and `root`; `states`
+    /// (nullptr, or one per leg) says what it did.
+    Status apply(float time, float weight, std::vector<pw_quat>& rotations, pw_vec3& root,
+                 std::vector<pw_leg_state>* states = nullptr) const {
+        return Status::from(pw_feet_apply(get(), time, weight, rotations.data(), rotations.size(), &root,
+                                          states ? states->data() : nullptr, states ? states->size() : 0));
+    }
+};
+
 /// One signal set time warped onto another (the original's CSederberg).
 class TimeWarp : public detail::Handle<pw_timewarp, pw_timewarp_free> {
 public:

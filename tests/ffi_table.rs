@@ -16,6 +16,7 @@ use std::ptr::{null, null_mut};
 mod data;
 
 use posewarp::ffi::clip::*;
+use posewarp::ffi::feet::*;
 use posewarp::ffi::io::*;
 use posewarp::ffi::layer::*;
 use posewarp::ffi::morph::*;
@@ -40,6 +41,7 @@ struct Fx {
     timewarp: *mut pw_timewarp,
     live: *mut pw_live_walk,
     layer: *mut pw_layer,
+    feet: *mut pw_feet,
     dir: std::path::PathBuf,
 }
 
@@ -84,6 +86,8 @@ impl Fx {
         assert_eq!(pw_live_walk_new(walk, &mut live), pw_status::PW_OK);
         let mut layer = null_mut();
         assert_eq!(pw_layer_new(live, [pose as *const pw_clip].as_ptr(), 1, null(), &mut layer), pw_status::PW_OK);
+        let mut feet = null_mut();
+        assert_eq!(pw_feet_new(skel, walk, null(), 0, null(), &mut feet), pw_status::PW_OK);
         let dir = std::env::temp_dir().join(format!("posewarp-ffi-table-{}", std::process::id()));
         std::fs::create_dir_all(&dir).unwrap();
         Fx {
@@ -101,6 +105,7 @@ impl Fx {
             timewarp,
             live,
             layer,
+            feet,
             dir,
         }
     }
@@ -120,6 +125,7 @@ impl Drop for Fx {
         }
         pw_timewarp_free(self.timewarp);
         pw_layer_free(self.layer);
+        pw_feet_free(self.feet);
         pw_live_walk_free(self.live);
         pw_skeleton_free(self.skel);
         let _ = std::fs::remove_dir_all(&self.dir);
@@ -155,6 +161,9 @@ const V: pw_vec3 = pw_vec3 { x: 7.0, y: 7.0, z: 7.0 };
 const E: pw_euler = pw_euler { pitch: 7.0, heading: 7.0, bank: 7.0 };
 const F: f32 = -7.25;
 const U: usize = 777_777;
+const LEG: pw_leg = pw_leg { hip: 13, knee: 14, ankle: 15, toe: -1 };
+const CONTACT: pw_contact = pw_contact { start: 7.0, end: 7.0, lock: V };
+const STATE: pw_leg_state = pw_leg_state { active: true, unreachable: true };
 const PAIR: pw_index_pair = pw_index_pair { target: 777, source: 777 };
 const ID: pw_quat = pw_quat { x: 0.0, y: 0.0, z: 0.0, w: 1.0 };
 
@@ -624,6 +633,34 @@ fn table() -> Vec<Row> {
         pw_schedule_weight: "ramp 2" => PW_INVALID_ARGUMENT, |_f| probe(F, |o| pw_schedule_weight(&pw_warp_config_default().schedule, 2, 1.0, o));
         pw_schedule_weight: "NaN time" => PW_NON_FINITE, |_f| probe(F, |o| pw_schedule_weight(&pw_warp_config_default().schedule, 1, f32::NAN, o));
         pw_schedule_weight: "out of order" => PW_INVALID_SCHEDULE, |_f| probe(F, |o| pw_schedule_weight(&pw_schedule { walk1: 3.0, blend1: 2.0, warp: 4.0, blend2: 5.0 }, 0, 1.0, o));
+
+        // ---- feet
+        pw_feet_new: "NULL skeleton" => PW_NULL_POINTER, |f| probe(hs(), |o| pw_feet_new(null(), f.walk, null(), 0, null(), o));
+        pw_feet_new: "NULL walk" => PW_NULL_POINTER, |f| probe(hs(), |o| pw_feet_new(f.skel, null(), null(), 0, null(), o));
+        pw_feet_new: "NULL out" => PW_NULL_POINTER, |f| (pw_feet_new(f.skel, f.walk, null(), 0, null(), null_mut()), true);
+        pw_feet_new: "no legs" => PW_UNKNOWN_NAME, |f| probe(hs(), |o| pw_feet_new(f.skel, f.walk, [LEG].as_ptr(), 0, null(), o));
+        pw_feet_new: "ankle past the skeleton" => PW_INDEX_OUT_OF_RANGE, |f| probe(hs(), |o| pw_feet_new(f.skel, f.walk, [pw_leg { ankle: 99, ..LEG }].as_ptr(), 1, null(), o));
+        pw_feet_new: "not a chain" => PW_INVALID_HIERARCHY, |f| probe(hs(), |o| pw_feet_new(f.skel, f.walk, [pw_leg { knee: 15, ankle: 14, ..LEG }].as_ptr(), 1, null(), o));
+        pw_feet_new: "3-bone walk" => PW_BONE_COUNT_MISMATCH, |f| probe(hs(), |o| pw_feet_new(f.skel, f.small, null(), 0, null(), o));
+        pw_feet_new: "NaN ramp" => PW_NON_FINITE, |f| probe(hs(), |o| pw_feet_new(f.skel, f.walk, null(), 0, &pw_feet_config { ramp: f32::NAN, ..pw_feet_config_default() }, o));
+        pw_feet_new: "tolerance 0" => PW_INVALID_WEIGHT, |f| probe(hs(), |o| pw_feet_new(f.skel, f.walk, null(), 0, &pw_feet_config { height_tolerance: 0.0, ..pw_feet_config_default() }, o));
+        pw_feet_new: "rate 5000" => PW_INVALID_SAMPLE_RATE, |f| probe(hs(), |o| pw_feet_new(f.skel, f.walk, null(), 0, &pw_feet_config { rate: 5000.0, ..pw_feet_config_default() }, o));
+        pw_feet_free: "NULL is a no-op" => PW_OK, |_f| { pw_feet_free(null_mut()); (PW_OK, true) };
+        pw_feet_legs: "NULL feet" => PW_NULL_POINTER, |_f| probe(U, |o| pw_feet_legs(null(), null_mut(), 0, o));
+        pw_feet_legs: "NULL needed" => PW_NULL_POINTER, |f| (pw_feet_legs(f.feet, null_mut(), 0, null_mut()), true);
+        pw_feet_legs: "1 for 2 legs" => PW_BUFFER_TOO_SMALL, |f| probe(U, |o| pw_feet_legs(f.feet, [LEG].as_mut_ptr(), 1, o));
+        pw_feet_contacts: "NULL feet" => PW_NULL_POINTER, |_f| probe(U, |o| pw_feet_contacts(null(), 0, null_mut(), 0, o));
+        pw_feet_contacts: "NULL needed" => PW_NULL_POINTER, |f| (pw_feet_contacts(f.feet, 0, null_mut(), 0, null_mut()), true);
+        pw_feet_contacts: "leg 2" => PW_INDEX_OUT_OF_RANGE, |f| probe(U, |o| pw_feet_contacts(f.feet, 2, null_mut(), 0, o));
+        pw_feet_contacts: "no room" => PW_BUFFER_TOO_SMALL, |f| probe(U, |o| pw_feet_contacts(f.feet, 0, [CONTACT].as_mut_ptr(), 0, o));
+        pw_feet_root_velocity: "NULL feet" => PW_NULL_POINTER, |_f| probe(V, |o| pw_feet_root_velocity(null(), o));
+        pw_feet_root_velocity: "NULL out" => PW_NULL_POINTER, |f| (pw_feet_root_velocity(f.feet, null_mut()), true);
+        pw_feet_apply: "NULL feet" => PW_NULL_POINTER, |_f| probe_buf(Q, 21, |o, n| pw_feet_apply(null(), 0.2, 1.0, o, n, &mut V.clone(), null_mut(), 0));
+        pw_feet_apply: "NULL rotations" => PW_NULL_POINTER, |f| probe(V, |r| pw_feet_apply(f.feet, 0.2, 1.0, null_mut(), 21, r, null_mut(), 0));
+        pw_feet_apply: "NULL root" => PW_NULL_POINTER, |f| probe_buf(ID, 21, |o, n| pw_feet_apply(f.feet, 0.2, 1.0, o, n, null_mut(), null_mut(), 0));
+        pw_feet_apply: "NaN time" => PW_NON_FINITE, |f| probe_buf(ID, 21, |o, n| pw_feet_apply(f.feet, f32::NAN, 1.0, o, n, &mut V.clone(), null_mut(), 0));
+        pw_feet_apply: "20 rotations" => PW_BONE_COUNT_MISMATCH, |f| probe_buf(ID, 20, |o, n| pw_feet_apply(f.feet, 0.2, 1.0, o, n, &mut V.clone(), null_mut(), 0));
+        pw_feet_apply: "1 state for 2 legs" => PW_BUFFER_TOO_SMALL, |f| probe_buf(ID, 21, |o, n| pw_feet_apply(f.feet, 0.2, 1.0, o, n, &mut V.clone(), [STATE].as_mut_ptr(), 1));
     }
 }
 
@@ -697,6 +734,7 @@ const INFALLIBLE: &[&str] = &[
     "pw_sample_window_default",
     "pw_timewarp_params_default",
     "pw_layer_config_default",
+    "pw_feet_config_default",
 ];
 
 /// Each function of the header with the statuses its doc's "Errors:" names.

@@ -43,6 +43,7 @@ use crate::timewarp::WorkParams;
 use crate::warp::{Method, Source, WarpConfig};
 
 pub mod clip;
+pub mod feet;
 pub mod io;
 pub mod layer;
 pub mod morph;

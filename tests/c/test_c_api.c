@@ -556,6 +556,31 @@ static void test_skeleton(void) {
     CHECK(s == NULL);
 }
 
+/* The feet of the built-in walk read from C: contacts per leg (sync
+ * markers) and the in-place walk's root speed. */
+static void test_feet(void) {
+    pw_skeleton *skel = NULL;
+    pw_clip *walk = NULL;
+    pw_feet *feet = NULL;
+    CHECK(pw_skeleton_builtin(&skel) == PW_OK);
+    CHECK(pw_clip_builtin("walk", &walk) == PW_OK);
+    CHECK(pw_feet_new(skel, walk, NULL, 0, NULL, &feet) == PW_OK);
+    size_t legs = 0, n = 0;
+    CHECK(pw_feet_legs(feet, NULL, 0, &legs) == PW_OK && legs == 2);
+    for (size_t l = 0; l < legs; ++l) {
+        pw_contact c[8];
+        CHECK(pw_feet_contacts(feet, l, c, 8, &n) == PW_OK && n >= 1 && n <= 8);
+        float total = 0;
+        for (size_t k = 0; k < n; ++k) total += c[k].end >= c[k].start ? c[k].end - c[k].start : c[k].end + 1.1f - c[k].start;
+        CHECK(total > 0.3f && total < 0.8f); /* planted 30 to 70 % of the 1.1 s cycle */
+    }
+    pw_vec3 v;
+    CHECK(pw_feet_root_velocity(feet, &v) == PW_OK && v.z > 0.5f && v.z < 2.5f);
+    pw_feet_free(feet);
+    pw_clip_free(walk);
+    pw_skeleton_free(skel);
+}
+
 int main(void) {
     test_versions_and_defaults();
     test_happy_path();
@@ -564,5 +589,6 @@ int main(void) {
     test_skeleton();
     test_filter();
     test_timewarp();
+    test_feet();
     return check_summary("c_api");
 }

@@ -136,6 +136,29 @@ int every_wrapper_checks() {
     EXPECT(schedule_weight(sch, 2.3f, PW_RAMP_SMOOTH).value() < schedule_weight(sch, 2.3f).value());
     EXPECT(fails_with(schedule_weight(sch, NAN), PW_NON_FINITE));
 
+    // the feet: contacts and root speed of the built-in walk, and the pass
+    auto feet = Feet::create(skel, walk);
+    EXPECT(feet.ok());
+    std::vector<pw_leg> legs;
+    EXPECT(feet.value().legs(legs).ok() && legs.size() == 2 && legs[0].knee == 14);
+    std::vector<pw_contact> contacts;
+    EXPECT(feet.value().contacts(0, contacts).ok() && !contacts.empty());
+    EXPECT(fails_with(feet.value().contacts(5, contacts), PW_INDEX_OUT_OF_RANGE));
+    auto speed = feet.value().root_velocity();
+    EXPECT(speed.ok() && speed.value().z > 0.5f);
+    std::vector<pw_quat> crouched(21);
+    Clip crouch = Clip::builtin("crouch").value();
+    LiveWalk lw2 = LiveWalk::create(walk).value();
+    Layer cl = Layer::create(lw2, {&crouch}).value();
+    EXPECT(cl.evaluate(0.2f, {1.0f}, {}, crouched.data(), crouched.size()).ok());
+    pw_vec3 root = walk.position(0, 0.2f).value();
+    float y0 = root.y;
+    std::vector<pw_leg_state> states(2);
+    EXPECT(feet.value().apply(0.2f, 1.0f, crouched, root, &states).ok() && states[0].active && root.y < y0 - 0.1f);
+    EXPECT(fails_with(Feet::create(skel, walk, {pw_leg{13, 15, 14, -1}}), PW_INVALID_HIERARCHY));
+    std::vector<pw_quat> short_rot(20);
+    EXPECT(fails_with(feet.value().apply(0.2f, 1.0f, short_rot, root), PW_BONE_COUNT_MISMATCH));
+
 #if defined(POSEWARP_FEATURE_IO)
     const char* dir = std::getenv("POSEWARP_TEST_SCRATCH");
     std::string file = std::string(dir ? dir : ".") + "/cpp_hpp_walk.bvh";

@@ -1,0 +1,283 @@
+//! `pw_feet`: foot contacts of a walk and the feet pass after the warp
+//! (pelvis drop, two-bone leg IK).
+
+use super::*;
+use crate::clip::Clip;
+use crate::feet::{Contact, Feet, FeetConfig, Leg, LegState};
+use crate::skeleton::ModelTransform;
+
+/// The contacts and legs of one walk on one skeleton. Opaque; free with
+/// [`pw_feet_free`]. Immutable: any number of threads may apply it at once.
+pub struct pw_feet {
+    pub(crate) feet: Feet,
+}
+
+/// A leg: the bones whose joints are the hip (thigh), knee (calf) and ankle
+/// (foot); `toe` is -1 for none.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct pw_leg {
+    /// The thigh bone.
+    pub hip: u32,
+    /// The calf bone.
+    pub knee: u32,
+    /// The foot bone.
+    pub ankle: u32,
+    /// The toe bone, or -1.
+    pub toe: i32,
+}
+
+/// Tolerances and ramps of the feet pass. Start from [`pw_feet_config_default`].
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct pw_feet_config {
+    /// A foot is low within this height above its lowest point (default 0.03).
+    pub height_tolerance: f32,
+    /// A foot is still below this speed in the world (default 0.75 per second).
+    pub speed_tolerance: f32,
+    /// Low gaps shorter than this join the contacts around them (default 0.1 s).
+    pub merge_gap: f32,
+    /// Contacts shorter than this are ignored (default 0.05 s).
+    pub min_contact: f32,
+    /// The IK's C1 ramp inside each contact's ends (default 0.2 s, at most a third of it).
+    pub ramp: f32,
+    /// Rate at which the walk is sampled for contacts (default 120 Hz).
+    pub rate: f32,
+}
+
+/// One interval in which a foot is planted, in walk time (`end < start`
+/// when it wraps round the cycle), and where the ankle is locked.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct pw_contact {
+    /// When the foot lands (seconds into the cycle).
+    pub start: f32,
+    /// When it lifts.
+    pub end: f32,
+    /// The locked ankle in the walk's world frame (in place: model space at `start`).
+    pub lock: pw_vec3,
+}
+
+/// What the feet pass did to one leg.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct pw_leg_state {
+    /// The IK ran on this leg.
+    pub active: bool,
+    /// Its target was out of reach: the ankle stopped short.
+    pub unreachable: bool,
+}
+
+impl From<FeetConfig> for pw_feet_config {
+    fn from(c: FeetConfig) -> Self {
+        pw_feet_config {
+            height_tolerance: c.height_tolerance,
+            speed_tolerance: c.speed_tolerance,
+            merge_gap: c.merge_gap,
+            min_contact: c.min_contact,
+            ramp: c.ramp,
+            rate: c.rate,
+        }
+    }
+}
+
+/// The default tolerances.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_feet_config_default() -> pw_feet_config {
+    FeetConfig::default().into()
+}
+
+/// Finds the contacts of `walk` on `skeleton` for `legs` (`leg_count` of
+/// them), or for the legs found by bone name when `legs` is NULL (the
+/// built-in stick-man, CMU-style `LeftUpLeg`/`LeftLeg`/`LeftFoot`, game
+/// rigs' `thigh_l`/`calf_l`/`foot_l`, with or without a `prefix:`).
+/// `config` NULL means [`pw_feet_config_default`].
+///
+/// Errors: `PW_NULL_POINTER`, `PW_UNKNOWN_NAME` (no legs given or found),
+/// `PW_INDEX_OUT_OF_RANGE` (a leg bone past the skeleton), `PW_INVALID_HIERARCHY`
+/// (not a parent-to-child chain, or a bone of zero length), `PW_BONE_COUNT_MISMATCH`,
+/// `PW_NON_FINITE`, `PW_INVALID_WEIGHT` (a tolerance at or below 0, or no contact found),
+/// `PW_INVALID_SAMPLE_RATE`.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_feet_new(
+    skeleton: *const super::skeleton::pw_skeleton,
+    walk: *const super::clip::pw_clip,
+    legs: *const pw_leg,
+    leg_count: usize,
+    config: *const pw_feet_config,
+    out: *mut *mut pw_feet,
+) -> pw_status {
+    guard("pw_feet_new", || {
+        let out = out_ptr(out, "out")?;
+        let s = &super::skeleton::skel_ref(skeleton)?.skeleton;
+        let w: &Clip = super::clip::clip_ref(walk, "walk")?;
+        let legs: Vec<Leg> = if legs.is_null() {
+            Leg::find(s)
+        } else {
+            slice(legs, leg_count, "legs")?
+                .iter()
+                .map(|l| Leg {
+                    hip: l.hip as usize,
+                    knee: l.knee as usize,
+                    ankle: l.ankle as usize,
+                    toe: usize::try_from(l.toe).ok(),
+                })
+                .collect()
+        };
+        let c = if config.is_null() { pw_feet_config_default() } else { *handle(config, "config")? };
+        let cfg = FeetConfig {
+            height_tolerance: c.height_tolerance,
+            speed_tolerance: c.speed_tolerance,
+            merge_gap: c.merge_gap,
+            min_contact: c.min_contact,
+            ramp: c.ramp,
+            rate: c.rate,
+        };
+        write_out(out, into_handle(pw_feet { feet: Feet::new(s, w, &legs, cfg)? }));
+        Ok(())
+    })
+}
+
+/// Frees a feet handle; NULL is a no-op.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_feet_free(feet: *mut pw_feet) {
+    guard_free(|| free_handle(feet));
+}
+
+/// The legs (`out[0 .. leg count]`, `count` its length) and their number in `needed`.
+/// `out` may be NULL with `count` 0 to ask the number.
+///
+/// Errors: `PW_NULL_POINTER`, `PW_BUFFER_TOO_SMALL`.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_feet_legs(feet: *const pw_feet, out: *mut pw_leg, count: usize, needed: *mut usize) -> pw_status {
+    guard("pw_feet_legs", || {
+        let f = &handle(feet, "feet")?.feet;
+        let needed = out_ptr(needed, "needed")?;
+        let legs: Vec<pw_leg> = f
+            .legs()
+            .iter()
+            .map(|l| pw_leg {
+                hip: l.hip as u32,
+                knee: l.knee as u32,
+                ankle: l.ankle as u32,
+                toe: l.toe.map_or(-1, |t| t as i32),
+            })
+            .collect();
+        if count > 0 || !out.is_null() {
+            copy_out(&legs, out, count)?;
+        }
+        write_out(needed, legs.len());
+        Ok(())
+    })
+}
+
+/// The contacts of leg `leg` into `out` (`count` its length; NULL with 0 to
+/// ask the number, given in `needed`), in order of their start: usable as
+/// sync markers.
+///
+/// Errors: `PW_NULL_POINTER`, `PW_INDEX_OUT_OF_RANGE`, `PW_BUFFER_TOO_SMALL`.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_feet_contacts(
+    feet: *const pw_feet,
+    leg: usize,
+    out: *mut pw_contact,
+    count: usize,
+    needed: *mut usize,
+) -> pw_status {
+    guard("pw_feet_contacts", || {
+        let f = &handle(feet, "feet")?.feet;
+        let needed = out_ptr(needed, "needed")?;
+        if leg >= f.legs().len() {
+            return Err(Error::IndexOutOfRange { what: "leg", index: leg, len: f.legs().len() }.into());
+        }
+        let cs: Vec<pw_contact> = f
+            .contacts(leg)
+            .iter()
+            .map(|c: &Contact| pw_contact { start: c.start, end: c.end, lock: c.lock.into() })
+            .collect();
+        if count > 0 || !out.is_null() {
+            copy_out(&cs, out, count)?;
+        }
+        write_out(needed, cs.len());
+        Ok(())
+    })
+}
+
+/// The walk's root motion per second: zero for a walk whose root travels,
+/// otherwise estimated from the planted feet (an in-place walk's speed).
+///
+/// Errors: `PW_NULL_POINTER`.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_feet_root_velocity(feet: *const pw_feet, out: *mut pw_vec3) -> pw_status {
+    guard("pw_feet_root_velocity", || {
+        let f = &handle(feet, "feet")?.feet;
+        write_out(out_ptr(out, "out")?, f.root_velocity().into());
+        Ok(())
+    })
+}
+
+thread_local! {
+    static SCRATCH: std::cell::RefCell<(Vec<Quat>, Vec<ModelTransform>, Vec<LegState>)> =
+        const { std::cell::RefCell::new((Vec::new(), Vec::new(), Vec::new())) };
+}
+
+/// The feet pass at walk time `time`: `rotations` (`count` = bone count)
+/// are every bone's local rotation (the warp's, a layer's, your engine's),
+/// `root` the root bone's translation; both are corrected in place. `weight`
+/// scales the pass (the warp's weight: none on the plain walk). `states`,
+/// when not NULL, receives one `pw_leg_state` per leg (`state_count` at
+/// least the leg count). Per frame: buffers kept per thread, nothing
+/// allocated once warm; nothing written on failure.
+///
+/// Errors: `PW_NULL_POINTER`, `PW_NON_FINITE`, `PW_BONE_COUNT_MISMATCH`
+/// (`count`), `PW_BUFFER_TOO_SMALL` (`state_count`).
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_feet_apply(
+    feet: *const pw_feet,
+    time: f32,
+    weight: f32,
+    rotations: *mut pw_quat,
+    count: usize,
+    root: *mut pw_vec3,
+    states: *mut pw_leg_state,
+    state_count: usize,
+) -> pw_status {
+    guard("pw_feet_apply", || {
+        let f = &handle(feet, "feet")?.feet;
+        let n = f.skeleton().bone_count();
+        if count != n {
+            return Err(Error::BoneCountMismatch { expected: n, found: count }.into());
+        }
+        let rot = slice_mut(rotations, n, "rotations")?;
+        let root_out = out_ptr(root, "root")?;
+        // SAFETY: `root` was checked non-NULL; the caller provides one pw_vec3 to read and write.
+        let root_in: Vec3 = unsafe { root_out.read() }.into();
+        let legs = f.legs().len();
+        if !states.is_null() && state_count < legs {
+            return Err(Error::BufferTooSmall { needed: legs, provided: state_count }.into());
+        }
+        SCRATCH.with(|s| {
+            let mut s = s.borrow_mut();
+            let (q, m, st) = &mut *s;
+            q.clear();
+            q.extend(rot.iter().map(|r| Quat::from(*r)));
+            if m.len() < n {
+                m.resize(n, ModelTransform { rotation: Quat::IDENTITY, position: Vec3::ZERO });
+            }
+            st.resize(legs, LegState::default());
+            let mut r = root_in;
+            f.apply(time, weight, q, &mut r, m, st)?;
+            for (o, v) in rot.iter_mut().zip(q.iter()) {
+                *o = (*v).into();
+            }
+            write_out(root_out, r.into());
+            if !states.is_null() {
+                let out = slice_mut(states, legs, "states")?;
+                for (o, v) in out.iter_mut().zip(st.iter()) {
+                    *o = pw_leg_state { active: v.active, unreachable: v.unreachable };
+                }
+            }
+            Ok::<(), FfiError>(())
+        })
+    })
+}
