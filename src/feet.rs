@@ -152,6 +152,16 @@ impl Default for FeetConfig {
 }
 
 impl FeetConfig {
+    /// The defaults scaled to a skeleton whose legs (hip to ankle) are
+    /// `leg_length` long in its own units: the defaults suit the built-in
+    /// stick-man's 0.85 m legs, so CMU captures (legs about 14.6 units) get
+    /// tolerances about 17 times larger.
+    pub fn for_leg_length(leg_length: f32) -> FeetConfig {
+        let k = leg_length / 0.85;
+        let d = FeetConfig::default();
+        FeetConfig { height_tolerance: d.height_tolerance * k, speed_tolerance: d.speed_tolerance * k, ..d }
+    }
+
     /// Every value finite and positive, the rate in (0, 1000] Hz.
     pub fn validate(&self) -> Result<()> {
         let v = [
@@ -249,8 +259,12 @@ impl Feet {
         // Does the clip travel? Then its own frame is the world.
         let root = |t: f32| walk.position(0, t).ok().flatten().unwrap_or(Vec3::ZERO);
         let travel = (root(cycle) - root(0.0)) * Vec3::new(1.0, 0.0, 1.0);
+        // "lowest" is the 2nd percentile of the foot's height: a capture's
+        // single-frame dips below the floor do not move the ground
         let low = |l: usize| -> Vec<bool> {
-            let lowest = track[l].iter().map(|p| p.y).fold(f32::MAX, f32::min);
+            let mut ys: Vec<f32> = track[l].iter().map(|p| p.y).collect();
+            ys.sort_by(f32::total_cmp);
+            let lowest = ys[ys.len() / 50];
             track[l].iter().map(|p| p.y <= lowest + config.height_tolerance).collect()
         };
         let lows: Vec<Vec<bool>> = (0..legs.len()).map(low).collect();
@@ -366,7 +380,8 @@ impl Feet {
     /// translation; both are corrected in place. `weight` scales the whole
     /// pass (give the warp's weight: none on the plain walk). `scratch` holds
     /// at least a bone count of model transforms (the caller's, so nothing
-    /// is allocated); `states`, one per leg, says what happened.
+    /// is allocated; afterwards it holds the model transforms before the
+    /// IK, lowered by the pelvis drop); `states`, one per leg, says what happened.
     pub fn apply(
         &self,
         time: f32,
@@ -410,9 +425,15 @@ impl Feet {
             cs += c;
         }
         let drop = sum / cs.max(1.0);
+        // a root translated down moves every joint down with it: no new composition
+        let lower = |by: f32, root: &mut Vec3, scratch: &mut [ModelTransform]| {
+            root.y -= by;
+            for m in scratch.iter_mut().take(n) {
+                m.position.y -= by;
+            }
+        };
         if drop != 0.0 {
-            root.y -= w * drop;
-            compose(*root, local, scratch)?;
+            lower(w * drop, root, scratch);
         }
         // and further where a planted leg could not reach its target within
         // the soft limit: the hip comes down until it can
@@ -438,8 +459,7 @@ impl Feet {
         // weighted like the first drop: in double support the legs share it
         let extra = extra / ce.max(1.0);
         if extra > 0.0 {
-            root.y -= w * extra;
-            compose(*root, local, scratch)?;
+            lower(w * extra, root, scratch);
         }
         for (l, leg) in self.legs.iter().enumerate().take(4) {
             let (c, target) = targets[l];
@@ -457,8 +477,9 @@ impl Feet {
                     local[b] = quat_lerp(q0, local[b], k);
                 }
             }
+            // the legs are independent chains: the next leg's joints are as
+            // they were, so no new composition is needed
             states[l] = LegState { active: true, unreachable };
-            compose(*root, local, scratch)?;
         }
         Ok(())
     }

@@ -1,0 +1,84 @@
+//! The feet pass on a real capture (issue 13): CMU's 01_01 (jumps and
+//! steps: contacts come and go, the root travels), warped with a pose from a
+//! frame of 01_03 (the same skeleton), before and after the pass.
+
+#[path = "common/data.rs"]
+mod data;
+
+use glam::{Quat, Vec3};
+use posewarp::feet::{Feet, FeetConfig, Leg, LegState};
+use posewarp::io::bvh;
+use posewarp::layer::{Layer, LayerConfig, LiveWalk};
+use posewarp::skeleton::ModelTransform;
+
+#[test]
+fn the_pass_on_cmu_01_01() {
+    let walk = bvh::load(data::bvh("01_01.bvh")).unwrap();
+    let other = bvh::load(data::bvh("01_03.bvh")).unwrap();
+    let pose = other.clip.pose_at(10.0).unwrap();
+    let (skel, clip) = (&walk.skeleton, &walk.clip);
+    let legs = Leg::find(skel);
+    assert_eq!(legs.len(), 2, "LeftUpLeg/LeftLeg/LeftFoot and the right found by name");
+    let leg_len = skel.offsets()[legs[0].knee].length() + skel.offsets()[legs[0].ankle].length();
+    let cm = 85.0 / leg_len; // the capture's units in cm, by leg length (0.85 m)
+    let feet = Feet::new(skel, clip, &legs, FeetConfig::for_leg_length(leg_len)).unwrap();
+    assert_eq!(feet.root_velocity(), Vec3::ZERO, "the root travels: its frame is the world");
+    assert!(feet.contacts(0).len() > 3 && feet.contacts(1).len() > 3, "contacts come and go");
+    let layer = Layer::new(LiveWalk::new(clip).unwrap(), &[&pose], LayerConfig::default()).unwrap();
+    let n = skel.bone_count();
+    let (mut rows, mut results) = (Vec::new(), Vec::new());
+    for pass in [false, true] {
+        let (mut rot, mut scratch) =
+            (vec![Quat::IDENTITY; n], vec![ModelTransform { rotation: Quat::IDENTITY, position: Vec3::ZERO }; n]);
+        let mut states = vec![LegState::default(); 2];
+        let (mut anchor, mut skate, mut sum, mut count, mut pen, mut float) =
+            ([None::<Vec3>; 2], 0.0f32, 0.0f32, 0usize, 0.0f32, 0.0f32);
+        let frames = (clip.duration() * 60.0) as usize - 1;
+        for f in 0..frames {
+            let t = f as f32 / 60.0;
+            layer.evaluate(t, &[1.0], None, &mut rot).unwrap();
+            let before = rot.clone();
+            let mut root = clip.position(0, t).unwrap().unwrap();
+            if pass {
+                feet.apply(t, 1.0, &mut rot, &mut root, &mut scratch, &mut states).unwrap();
+                for b in (0..n).filter(|b| !legs.iter().any(|l| [l.hip, l.knee, l.ankle].contains(b))) {
+                    assert_eq!(before[b], rot[b], "bone {b} outside the legs changed");
+                }
+            }
+            skel.compose_with(|b| rot[b], Some(root), &mut scratch).unwrap();
+            for (l, leg) in legs.iter().enumerate() {
+                let (c, target) = feet.target(l, t);
+                let ankle = scratch[leg.ankle].position;
+                if c >= 1.0 {
+                    let a = *anchor[l].get_or_insert(ankle);
+                    let d = ((ankle - a) * Vec3::new(1.0, 0.0, 1.0)).length();
+                    skate = skate.max(d);
+                    sum += d;
+                    count += 1;
+                    pen = pen.max(target.y - ankle.y);
+                    float = float.max(ankle.y - target.y);
+                } else {
+                    anchor[l] = None;
+                }
+            }
+        }
+        rows.push(format!(
+            "| 01_01 {} | {:.2} | {:.2} | {:.2} | {:.2} |",
+            if pass { "after" } else { "before" },
+            skate * cm,
+            sum / count.max(1) as f32 * cm,
+            pen.max(0.0) * cm,
+            float.max(0.0) * cm
+        ));
+        results.push((skate * cm, sum / count.max(1) as f32 * cm, pen.max(0.0) * cm, float.max(0.0) * cm));
+    }
+    eprintln!(
+        "| clip | skate max (cm) | skate mean | penetration | float |\n|---|---|---|---|---|\n{}",
+        rows.join("\n")
+    );
+    let (b, a) = (results[0], results[1]);
+    // The issue's aims (skate 0.5 cm, penetration 0.1, float 0.5) are not met
+    // on this capture yet (docs/FEET.md): held to "much better than before".
+    assert!(a.1 < 0.5 * b.1, "mean skate {} cm after, {} before", a.1, b.1);
+    assert!(a.3 <= b.3 + 0.5, "float {} cm after, {} before", a.3, b.3);
+}
