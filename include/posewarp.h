@@ -1190,6 +1190,28 @@ pw_status pw_gltf_animation_name(const char *path,
                                  size_t *needed);
 #endif
 
+#if defined(POSEWARP_FEATURE_IO)
+/**
+ * Bakes a live layer at fixed `weights` (one per pose), with the feet pass
+ * after it when `feet` is not NULL (weighted by the first pose's weight),
+ * from `start` to `end` seconds at `rate` Hz into a BVH file on `skeleton`:
+ * the fixed walk, to open in Blender.
+ *
+ * Errors: `PW_NULL_POINTER`, `PW_INVALID_ARGUMENT` (path not UTF-8),
+ * `PW_COUNT_MISMATCH` (weights), `PW_BONE_COUNT_MISMATCH`, `PW_INVALID_SAMPLE_RATE`,
+ * `PW_NON_FINITE`, `PW_INVALID_WINDOW`, `PW_IO_ERROR`.
+ */
+pw_status pw_bvh_save_layer(const char *path,
+                            const struct pw_skeleton *skeleton,
+                            const struct pw_layer *layer,
+                            const float *weights,
+                            size_t weight_count,
+                            const struct pw_feet *feet,
+                            float start,
+                            float end,
+                            float rate);
+#endif
+
 /**
  * The default layer configuration: the original's window, the Euler form.
  */

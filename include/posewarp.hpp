@@ -331,6 +331,13 @@ inline Result<Loaded> load_memory(const std::vector<uint8_t>& data, const char* 
 inline Status save_clip(const char* path, const Skeleton& skeleton, const Clip& clip, float rate) {
     return Status::from(pw_bvh_save_clip(path, skeleton.get(), clip.get(), rate));
 }
+/// A live layer at fixed weights, with the feet pass when `feet` is not
+/// nullptr, baked from `start` to `end` at `rate` Hz (defined after Layer and Feet).
+inline Status save_layer(const char* path, const Skeleton& skeleton, const pw_layer* layer,
+                         const std::vector<float>& weights, const pw_feet* feet, float start, float end, float rate) {
+    return Status::from(
+        pw_bvh_save_layer(path, skeleton.get(), layer, weights.data(), weights.size(), feet, start, end, rate));
+}
 }  // namespace bvh
 
 /// glTF 2.0 files (.gltf, .glb): one animation of the first skin.

@@ -223,3 +223,39 @@ pub extern "C" fn pw_gltf_animation_name(
         Ok(())
     })
 }
+
+/// Bakes a live layer at fixed `weights` (one per pose), with the feet pass
+/// after it when `feet` is not NULL (weighted by the first pose's weight),
+/// from `start` to `end` seconds at `rate` Hz into a BVH file on `skeleton`:
+/// the fixed walk, to open in Blender.
+///
+/// Errors: `PW_NULL_POINTER`, `PW_INVALID_ARGUMENT` (path not UTF-8),
+/// `PW_COUNT_MISMATCH` (weights), `PW_BONE_COUNT_MISMATCH`, `PW_INVALID_SAMPLE_RATE`,
+/// `PW_NON_FINITE`, `PW_INVALID_WINDOW`, `PW_IO_ERROR`.
+#[cfg(feature = "io")]
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_bvh_save_layer(
+    path: *const c_char,
+    skeleton: *const pw_skeleton,
+    layer: *const super::layer::pw_layer,
+    weights: *const f32,
+    weight_count: usize,
+    feet: *const super::feet::pw_feet,
+    start: f32,
+    end: f32,
+    rate: f32,
+) -> pw_status {
+    guard("pw_bvh_save_layer", || {
+        let path = c_str(path, "path")?;
+        let s = skel_ref(skeleton)?;
+        let l = &handle(layer, "layer")?.layer;
+        let w = slice(weights, weight_count, "weights")?;
+        if w.len() != l.pose_count() {
+            return Err(Error::CountMismatch { what: "pose weights", expected: l.pose_count(), found: w.len() }.into());
+        }
+        let f = if feet.is_null() { None } else { Some(&handle(feet, "feet")?.feet) };
+        let motion = bvh::LayerMotion { layer: l, weights: w, feet: f };
+        bvh::save(Path::new(path), &s.skeleton, &motion, start, end, rate, &s.end_sites)?;
+        Ok(())
+    })
+}

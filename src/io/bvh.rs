@@ -19,7 +19,10 @@ use glam::{EulerRot, Quat, Vec3};
 use crate::clip::{Clip, MAX_BONES, MAX_KEYS_PER_TRACK, PositionKey, RotationKey, Track};
 use crate::error::try_vec;
 use crate::error::{Error, Result};
+use crate::feet::{Feet, LegState};
+use crate::layer::Layer;
 use crate::sample::SampleWindow;
+use crate::skeleton::ModelTransform;
 use crate::skeleton::Skeleton;
 use crate::warp::{Source, Warp};
 
@@ -124,6 +127,40 @@ impl Motion for WarpMotion<'_> {
         let walk = self.warp.walk();
         for (b, t) in translations.iter_mut().enumerate() {
             *t = if walk.has_positions(b) { Some(self.warp.position(self.source, b, time)?) } else { None };
+        }
+        Ok(())
+    }
+}
+
+/// A live layer at fixed weights, with the feet pass after it when given,
+/// as a [`Motion`]: so the fixed walk can be opened in Blender.
+pub struct LayerMotion<'a> {
+    /// The layer.
+    pub layer: &'a Layer,
+    /// One weight per pose.
+    pub weights: &'a [f32],
+    /// The feet pass, weighted by the first pose's weight (clamped to [0, 1]).
+    pub feet: Option<&'a Feet>,
+}
+
+impl Motion for LayerMotion<'_> {
+    fn bone_count(&self) -> usize {
+        self.layer.bone_count()
+    }
+    fn sample(&self, time: f32, rotations: &mut [Quat], translations: &mut [Option<Vec3>]) -> Result<()> {
+        self.layer.evaluate(time, self.weights, None, rotations)?;
+        let walk = self.layer.walk().clip();
+        for (b, t) in translations.iter_mut().enumerate() {
+            *t = walk.position(b, time)?;
+        }
+        if let Some(feet) = self.feet {
+            let n = rotations.len();
+            let mut root = translations[0].unwrap_or(feet.skeleton().offsets()[0]);
+            let mut scratch = vec![ModelTransform { rotation: Quat::IDENTITY, position: Vec3::ZERO }; n];
+            let mut states = vec![LegState::default(); feet.legs().len()];
+            let w = self.weights.first().copied().unwrap_or(0.0);
+            feet.apply(time, w, rotations, &mut root, &mut scratch, &mut states)?;
+            translations[0] = Some(root);
         }
         Ok(())
     }

@@ -54,3 +54,39 @@ pub fn assimp_json(file: &Path, dir: &Path) -> serde_json::Value {
     let out = assimp_export(file, &dir.join("out.assjson"), "assjson");
     serde_json::from_slice(&std::fs::read(out).unwrap()).unwrap()
 }
+
+/// Joint positions in model space at `frame` of animation 0 of assimp's JSON
+/// reading (its nodes' rest transforms, replaced by their channels' keys,
+/// composed down its hierarchy), by node name.
+pub fn assimp_joint_positions(a: &serde_json::Value, frame: usize) -> std::collections::HashMap<String, glam::Vec3> {
+    use glam::{Mat4, Quat, Vec3};
+    let f = |v: &serde_json::Value| v.as_f64().unwrap() as f32;
+    let channels: std::collections::HashMap<&str, &serde_json::Value> =
+        a["animations"][0]["channels"].as_array().unwrap().iter().map(|c| (c["name"].as_str().unwrap(), c)).collect();
+    let mut out = std::collections::HashMap::new();
+    let mut stack = vec![(&a["rootnode"], Mat4::IDENTITY)];
+    while let Some((node, parent)) = stack.pop() {
+        let name = node["name"].as_str().unwrap();
+        let local = match channels.get(name) {
+            Some(ch) => {
+                let r = ch["rotationkeys"][frame][1].as_array().unwrap();
+                let pk = ch["positionkeys"].as_array().unwrap();
+                let p = pk[frame.min(pk.len() - 1)][1].as_array().unwrap();
+                Mat4::from_rotation_translation(
+                    Quat::from_xyzw(f(&r[1]), f(&r[2]), f(&r[3]), f(&r[0])),
+                    Vec3::new(f(&p[0]), f(&p[1]), f(&p[2])),
+                )
+            }
+            None => {
+                let t: Vec<f32> = node["transformation"].as_array().unwrap().iter().map(f).collect();
+                Mat4::from_cols_array(&t.try_into().unwrap()).transpose() // assimp is row-major
+            }
+        };
+        let m = parent * local;
+        out.insert(name.to_string(), m.w_axis.truncate());
+        for c in node["children"].as_array().into_iter().flatten() {
+            stack.push((c, m));
+        }
+    }
+    out
+}

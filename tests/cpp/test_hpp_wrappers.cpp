@@ -170,6 +170,9 @@ int every_wrapper_checks() {
     EXPECT(fails_with(bvh::load_file("/nonexistent/x.bvh"), PW_IO_ERROR));
     EXPECT(fails_with(bvh::load_memory({'H', 'I'}), PW_PARSE_ERROR));
     EXPECT(w.save_bvh(file.c_str(), skel, PW_SOURCE_WARPED, 2.0f, 6.0f, 15.0f).ok());
+    EXPECT(bvh::save_layer(file.c_str(), skel, cl.get(), {1.0f}, feet.value().get(), 0.0f, 2.2f, 30.0f).ok());
+    EXPECT(fails_with(bvh::save_layer(file.c_str(), skel, cl.get(), {1.0f, 2.0f}, nullptr, 0.0f, 2.2f, 30.0f),
+                      PW_COUNT_MISMATCH));
     EXPECT(fails_with(gltf::load_file("/nonexistent/x.glb"), PW_IO_ERROR));
     EXPECT(fails_with(gltf::load_memory({'{', '}'}), PW_PARSE_ERROR));
     EXPECT(fails_with(gltf::animation_count("/nonexistent/x.glb"), PW_IO_ERROR));
