@@ -7,7 +7,8 @@
 // Keys: 1-7 the views, 8 the jog, 9 the live layer, P next pose, B next
 // low-pass band, G toggle the band gains, [ ] the jog's weight, N/C the
 // panel's bone and channel; in the live layer W/S the pose's weight, E/X the
-// second pose's (arms raised), M its upper-body mask, Q Euler/quaternion form;
+// second pose's (arms raised), M its upper-body mask, Q Euler/quaternion form,
+// F the feet pass (planted feet stay put; the ground shows where);
 // space pause, left/right scrub, A/D or a mouse drag orbit, Esc quit.
 #define GL_GLEXT_PROTOTYPES 1
 #include <GL/glcorearb.h>
@@ -157,6 +158,23 @@ struct App {
             lines.push_back({-5, 0, float(k) * 0.5f, c, c, c});
             lines.push_back({5, 0, float(k) * 0.5f, c, c, c});
         }
+        // in the live layer with the feet pass: a cross on the ground under
+        // each planted ankle (green) and a dot for a free one (grey)
+        if (view == demo::LIVE && scene.feet_on && !joints.empty()) {
+            std::vector<pw_leg> legs;
+            if (scene.feet.legs(legs).ok()) {
+                for (const pw_leg& leg : legs) {
+                    const pw_vec3& a = joints[leg.ankle];
+                    bool planted = a.y < 0.09f;
+                    float r = planted ? 0.1f : 0.6f, g = planted ? 0.7f : 0.6f, bl = planted ? 0.2f : 0.6f;
+                    float e = planted ? 0.08f : 0.03f;
+                    lines.push_back({a.x - e, 0.002f, a.z, r, g, bl});
+                    lines.push_back({a.x + e, 0.002f, a.z, r, g, bl});
+                    lines.push_back({a.x, 0.002f, a.z - e, r, g, bl});
+                    lines.push_back({a.x, 0.002f, a.z + e, r, g, bl});
+                }
+            }
+        }
         gl.draw(lines, GL_LINES, vp);
         lines.clear();
         for (size_t b = 0; b < joints.size(); ++b) {  // bones between joints
@@ -241,6 +259,7 @@ struct App {
         std::snprintf(b, sizeof b, " | %s %.1f, arms %.1f%s | %s", scene.pose_name.c_str(), scene.live_weights[0],
                       scene.live_weights[1], scene.upper_body ? " upper body" : "",
                       scene.quaternion_form ? "quaternion" : "Euler");
+        if (scene.feet_on) std::strncat(b, " | feet", sizeof b - std::strlen(b) - 1);
         return b;
     }
 
@@ -277,6 +296,7 @@ void on_key(GLFWwindow* win, int key, int, int action, int) {
     if (key == GLFW_KEY_E || key == GLFW_KEY_X) a.scene.live_weights[1] += key == GLFW_KEY_E ? 0.1f : -0.1f;
     if (key == GLFW_KEY_M) a.scene.upper_body = !a.scene.upper_body;
     if (key == GLFW_KEY_Q) a.scene.quaternion_form = !a.scene.quaternion_form;
+    if (key == GLFW_KEY_F) a.scene.feet_on = !a.scene.feet_on;
     if (key == GLFW_KEY_P) {
         a.pose_index = (a.pose_index + 1) % 5;
         a.error = a.scene.build(demo::pose_names[a.pose_index]);

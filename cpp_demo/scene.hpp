@@ -45,6 +45,9 @@ struct Scene {
     posewarp::Layer layer_euler, layer_quat;
     float live_weights[2] = {1.0f, 0.6f};
     bool upper_body = true, quaternion_form = false;
+    // the feet pass after the live layer (F): planted feet stay put
+    posewarp::Feet feet;
+    bool feet_on = true;
     std::vector<float> mask;
     float jog_weight = 0.5f;
     std::string pose_name;
@@ -94,6 +97,9 @@ struct Scene {
         if (!le) return le.status().message;
         if (!lq) return lq.status().message;
         layer_euler = std::move(le.value());
+        auto ft = posewarp::Feet::create(skeleton, walk);
+        if (!ft) return ft.status().message;
+        feet = std::move(ft.value());
         layer_quat = std::move(lq.value());
         // pose 0 on every bone; pose 1 on the spine and above: the bones whose
         // chain to the root passes through "chest" (or the spine's first bone)
@@ -152,7 +158,12 @@ struct Scene {
                 const posewarp::Layer& l = quaternion_form ? layer_quat : layer_euler;
                 s = l.evaluate(t, {live_weights[0], live_weights[1]}, upper_body ? mask : std::vector<float>{},
                                rot.data(), rot.size());
-                break;
+                if (!s) return s;
+                auto p = walk.position(0, t);
+                if (!p) return p.status();
+                root = p.value();
+                if (!feet_on) return Status{};
+                return feet.apply(t, std::min(1.0f, std::max(0.0f, live_weights[0])), rot, root);
             }
             default: return Status{PW_INVALID_ARGUMENT, "unknown view"};
         }
