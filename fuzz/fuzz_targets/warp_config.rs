@@ -5,19 +5,14 @@
 //! rotation it returns is a unit quaternion.
 #![no_main]
 
+#[path = "bytes.rs"]
+mod bytes;
+
+use bytes::f32_at;
 use libfuzzer_sys::fuzz_target;
 use posewarp::ffi::clip::*;
 use posewarp::ffi::warping::*;
 use posewarp::ffi::*;
-
-fn f32_at(data: &[u8], k: &mut usize) -> f32 {
-    let mut b = [0u8; 4];
-    for x in &mut b {
-        *x = data.get(*k).copied().unwrap_or(0);
-        *k += 1;
-    }
-    f32::from_le_bytes(b)
-}
 
 fuzz_target!(|data: &[u8]| {
     let mut k = 0;

@@ -163,11 +163,7 @@ pub extern "C" fn pw_feet_legs(feet: *const pw_feet, out: *mut pw_leg, count: us
                 toe: l.toe.map_or(-1, |t| t as i32),
             })
             .collect();
-        if count > 0 || !out.is_null() {
-            copy_out(&legs, out, count)?;
-        }
-        write_out(needed, legs.len());
-        Ok(())
+        list_out(&legs, out, count, needed)
     })
 }
 
@@ -195,11 +191,7 @@ pub extern "C" fn pw_feet_contacts(
             .iter()
             .map(|c: &Contact| pw_contact { start: c.start, end: c.end, lock: c.lock.into() })
             .collect();
-        if count > 0 || !out.is_null() {
-            copy_out(&cs, out, count)?;
-        }
-        write_out(needed, cs.len());
-        Ok(())
+        list_out(&cs, out, count, needed)
     })
 }
 
@@ -214,6 +206,16 @@ pub extern "C" fn pw_feet_root_velocity(feet: *const pw_feet, out: *mut pw_vec3)
         write_out(out_ptr(out, "out")?, f.root_velocity().into());
         Ok(())
     })
+}
+
+/// A list into the caller's `out` (`count` long; NULL with 0 asks only the
+/// length), its length into `needed`.
+fn list_out<T: Copy>(items: &[T], out: *mut T, count: usize, needed: *mut usize) -> FfiResult<()> {
+    if count > 0 || !out.is_null() {
+        copy_out(items, out, count)?;
+    }
+    write_out(needed, items.len());
+    Ok(())
 }
 
 thread_local! {
