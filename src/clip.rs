@@ -108,7 +108,8 @@ pub fn loop_time(time: f32, length: f32) -> f32 {
 #[inline]
 fn bracket<K>(keys: &[K], time_of: impl Fn(&K) -> f32, t: f32) -> Bracket {
     let last = keys.len() - 1;
-    if t <= time_of(&keys[0]) {
+    // a NaN time takes the first key too: no comparison below would place it
+    if t.is_nan() || t <= time_of(&keys[0]) {
         return Bracket { lo: 0, hi: 0, f: 0.0 };
     }
     if t >= time_of(&keys[last]) {

@@ -32,7 +32,8 @@ impl SampleWindow {
         finite(self.start, || "window start".into())?;
         finite(self.end, || "window end".into())?;
         finite(self.rate, || "sample rate".into())?;
-        if !(self.rate > 0.0 && self.rate <= MAX_SAMPLE_RATE) {
+        // a subnormal rate has an infinite step (1 / rate): refused with the rest
+        if !(self.rate >= f32::MIN_POSITIVE && self.rate <= MAX_SAMPLE_RATE) {
             return Err(Error::InvalidSampleRate { rate: self.rate });
         }
         if self.start < 0.0 || self.end <= self.start {

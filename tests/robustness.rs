@@ -249,3 +249,26 @@ fn the_time_warp_does_not_align_rounding_noise() {
     assert!(tw.paths[Channel::Pitch as usize].iter().any(|&(i, j)| i != j));
     let _ = Vec3::ZERO;
 }
+
+// found by fuzzing warp configurations: a subnormal rate made the legacy
+// sampling step infinite (0 x inf is NaN) and a key search underflow
+#[test]
+fn a_subnormal_sample_rate_is_refused() {
+    let (mut walk, mut pose) = (null_mut(), null_mut());
+    assert_eq!(pw_clip_builtin(c"walk".as_ptr(), &mut walk), pw_status::PW_OK);
+    assert_eq!(pw_clip_builtin(c"sad".as_ptr(), &mut pose), pw_status::PW_OK);
+    for mode in [0u32, 1] {
+        let mut cfg = pw_warp_config_default();
+        cfg.mode = mode;
+        cfg.window.rate = f32::from_bits(0x0000_fc00); // 9e-41
+        let mut w = null_mut();
+        assert_eq!(pw_warping_new(walk, pose, &cfg, &mut w), pw_status::PW_INVALID_SAMPLE_RATE, "mode {mode}");
+        assert!(w.is_null());
+    }
+    // and the key search places a NaN time at the first key instead of failing
+    let clip = posewarp::builtin::walk();
+    let mut out = vec![Quat::IDENTITY; 21];
+    assert!(clip.rotations(f32::NAN, &mut out).is_err(), "NaN times are refused at the entry point");
+    pw_clip_free(walk);
+    pw_clip_free(pose);
+}
