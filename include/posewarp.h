@@ -142,7 +142,7 @@ enum pw_status
    */
   PW_BONE_COUNT_MISMATCH = 8,
   /**
-   * A sample rate that is zero, negative or above 1 kHz.
+   * A sample rate that is zero, negative, subnormal (under 1.2e-38) or above 1 kHz.
    */
   PW_INVALID_SAMPLE_RATE = 9,
   /**
@@ -551,7 +551,7 @@ typedef struct pw_sample_window {
    */
   float end;
   /**
-   * Samples per second, in (0, 1000] (default 15).
+   * Samples per second, in [1.2e-38, 1000] (default 15).
    */
   float rate;
 } pw_sample_window;

@@ -192,7 +192,7 @@ impl fmt::Display for Error {
                 write!(f, "bone counts differ: {expected} against {found}")
             }
             Error::InvalidSampleRate { rate } => {
-                write!(f, "sample rate {rate} Hz is outside (0, {}] Hz", MAX_SAMPLE_RATE)
+                write!(f, "sample rate {rate} Hz is outside [{:e}, {}] Hz", f32::MIN_POSITIVE, MAX_SAMPLE_RATE)
             }
             Error::InvalidWindow { start, end } => {
                 write!(f, "window [{start}, {end}] s is invalid: it must start at or after 0 and end after it starts")

@@ -104,7 +104,7 @@ pub enum pw_status {
     PW_ZERO_QUATERNION = 7,
     /// Two inputs with different bone counts (walk and pose, skeleton and clip).
     PW_BONE_COUNT_MISMATCH = 8,
-    /// A sample rate that is zero, negative or above 1 kHz.
+    /// A sample rate that is zero, negative, subnormal (under 1.2e-38) or above 1 kHz.
     PW_INVALID_SAMPLE_RATE = 9,
     /// A sampling window whose end is not after its start, or that starts before 0.
     PW_INVALID_WINDOW = 10,
@@ -251,7 +251,7 @@ pub struct pw_sample_window {
     pub start: f32,
     /// Last sample time in seconds, after `start` (default 6.0).
     pub end: f32,
-    /// Samples per second, in (0, 1000] (default 15).
+    /// Samples per second, in [1.2e-38, 1000] (default 15).
     pub rate: f32,
 }
 
