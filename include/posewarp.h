@@ -249,7 +249,7 @@ enum pw_source
   PW_SOURCE_BLENDED = 2,
   /**
    * The sampled walk's bands, scaled by the band gains and summed
-   * (`getPassBandRotation`; see `pw_warping_set_band_gains`).
+   * (`getPassBandRotation`; see `pw_warping_with_band_gains`).
    */
   PW_SOURCE_PASS_BAND = 3,
 };

@@ -158,7 +158,7 @@ pub enum pw_source {
     /// Walk -> warp -> walk by the schedule (`getBlendedWarpRotation`).
     PW_SOURCE_BLENDED = 2,
     /// The sampled walk's bands, scaled by the band gains and summed
-    /// (`getPassBandRotation`; see `pw_warping_set_band_gains`).
+    /// (`getPassBandRotation`; see `pw_warping_with_band_gains`).
     PW_SOURCE_PASS_BAND = 3,
 }
 
