@@ -81,6 +81,19 @@ impl From<FeetConfig> for pw_feet_config {
     }
 }
 
+impl From<pw_feet_config> for FeetConfig {
+    fn from(c: pw_feet_config) -> Self {
+        FeetConfig {
+            height_tolerance: c.height_tolerance,
+            speed_tolerance: c.speed_tolerance,
+            merge_gap: c.merge_gap,
+            min_contact: c.min_contact,
+            ramp: c.ramp,
+            rate: c.rate,
+        }
+    }
+}
+
 /// The default tolerances.
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_feet_config_default() -> pw_feet_config {
@@ -124,15 +137,8 @@ pub extern "C" fn pw_feet_new(
                 })
                 .collect()
         };
-        let c = if config.is_null() { pw_feet_config_default() } else { *handle(config, "config")? };
-        let cfg = FeetConfig {
-            height_tolerance: c.height_tolerance,
-            speed_tolerance: c.speed_tolerance,
-            merge_gap: c.merge_gap,
-            min_contact: c.min_contact,
-            ramp: c.ramp,
-            rate: c.rate,
-        };
+        let cfg: FeetConfig =
+            if config.is_null() { FeetConfig::default() } else { (*handle(config, "config")?).into() };
         write_out(out, into_handle(pw_feet { feet: Feet::new(s, w, &legs, cfg)? }));
         Ok(())
     })
