@@ -1019,6 +1019,24 @@ pw_status pw_feet_new(const struct pw_skeleton *skeleton,
                       struct pw_feet **out);
 
 /**
+ * As [`pw_feet_new`], on `layer`'s walk, with the footing of its poses:
+ * each contact's lock moves, by each pose's weight, to where that pose puts
+ * the foot as it lands, so the pass keeps the warped walk's own footsteps and
+ * removes only their skate. Apply it with [`pw_feet_apply_weights`] and the
+ * layer's weights.
+ *
+ * Errors: `PW_NULL_POINTER`, `PW_UNKNOWN_NAME` (no legs given or found),
+ * `PW_INDEX_OUT_OF_RANGE`, `PW_INVALID_HIERARCHY`, `PW_BONE_COUNT_MISMATCH`,
+ * `PW_NON_FINITE`, `PW_INVALID_WEIGHT`, `PW_INVALID_SAMPLE_RATE`.
+ */
+pw_status pw_feet_new_for_layer(const struct pw_skeleton *skeleton,
+                                const struct pw_layer *layer,
+                                const struct pw_leg *legs,
+                                size_t leg_count,
+                                const struct pw_feet_config *config,
+                                struct pw_feet **out);
+
+/**
  * Frees a feet handle; NULL is a no-op.
  */
 void pw_feet_free(struct pw_feet *feet);
@@ -1075,6 +1093,25 @@ pw_status pw_feet_apply(const struct pw_feet *feet,
                         struct pw_vec3 *root,
                         struct pw_leg_state *states,
                         size_t state_count);
+
+/**
+ * As [`pw_feet_apply`] after a layer of several poses: `weights` are the
+ * layer's (`weight_count` of them); the pass runs at the largest (clamped to
+ * [0, 1]), and with [`pw_feet_new_for_layer`] each pose's footing moves the
+ * locks by its weight.
+ *
+ * Errors: `PW_NULL_POINTER`, `PW_NON_FINITE`, `PW_BONE_COUNT_MISMATCH`
+ * (`count`), `PW_BUFFER_TOO_SMALL` (`state_count`).
+ */
+pw_status pw_feet_apply_weights(const struct pw_feet *feet,
+                                float time,
+                                const float *weights,
+                                size_t weight_count,
+                                struct pw_quat *rotations,
+                                size_t count,
+                                struct pw_vec3 *root,
+                                struct pw_leg_state *states,
+                                size_t state_count);
 
 #if defined(POSEWARP_FEATURE_IO)
 /**

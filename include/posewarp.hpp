@@ -608,6 +608,14 @@ public:
         return detail::owned<Feet>(
             pw_feet_new(skeleton.get(), walk.get(), legs.empty() ? nullptr : legs.data(), legs.size(), config, &f), f);
     }
+    /// On `layer`'s walk, keeping the warped walk's own footsteps (apply with the layer's weights).
+    static Result<Feet> for_layer(const Skeleton& skeleton, const pw_layer* layer, const std::vector<pw_leg>& legs = {},
+                                  const pw_feet_config* config = nullptr) {
+        pw_feet* f = nullptr;
+        return detail::owned<Feet>(pw_feet_new_for_layer(skeleton.get(), layer, legs.empty() ? nullptr : legs.data(),
+                                                         legs.size(), config, &f),
+                                   f);
+    }
     Status legs(std::vector<pw_leg>& out) const {
         size_t n = 0;
         Status s = Status::from(pw_feet_legs(get(), nullptr, 0, &n));
@@ -633,6 +641,13 @@ public:
                  std::vector<pw_leg_state>* states = nullptr) const {
         return Status::from(pw_feet_apply(get(), time, weight, rotations.data(), rotations.size(), &root,
                                           states ? states->data() : nullptr, states ? states->size() : 0));
+    }
+    /// As apply, after a layer of several poses: its weights.
+    Status apply(float time, const std::vector<float>& weights, std::vector<pw_quat>& rotations, pw_vec3& root,
+                 std::vector<pw_leg_state>* states = nullptr) const {
+        return Status::from(pw_feet_apply_weights(get(), time, weights.data(), weights.size(), rotations.data(),
+                                                  rotations.size(), &root, states ? states->data() : nullptr,
+                                                  states ? states->size() : 0));
     }
 };
 

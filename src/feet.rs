@@ -18,6 +18,7 @@ use glam::{Quat, Vec3};
 
 use crate::clip::{Clip, loop_time, quat_lerp};
 use crate::error::{Error, Result, finite};
+use crate::layer::Layer;
 use crate::skeleton::{ModelTransform, Skeleton};
 
 /// A leg: the bones whose joints are the hip, the knee and the ankle (thigh,
@@ -209,6 +210,10 @@ pub struct Feet {
     heights: Vec<Vec<f32>>,
     /// Each leg's knee direction in its thigh's frame (the walk's mean).
     poles: Vec<Vec3>,
+    /// With [`Feet::with_footing`]: per leg, contact and pose, how far (in
+    /// the ground plane) the pose at full weight moves the foot from the
+    /// walk's lock as it lands. Empty without.
+    footing: Vec<Vec<Vec<Vec3>>>,
 }
 
 impl Feet {
@@ -308,7 +313,54 @@ impl Feet {
             });
         }
         let heights = track.iter().map(|t| t.iter().map(|p| p.y).collect()).collect();
-        Ok(Feet { skeleton: skeleton.clone(), legs: legs.to_vec(), contacts, velocity, cycle, config, heights, poles })
+        Ok(Feet {
+            skeleton: skeleton.clone(),
+            legs: legs.to_vec(),
+            contacts,
+            velocity,
+            cycle,
+            config,
+            heights,
+            poles,
+            footing: Vec::new(),
+        })
+    }
+
+    /// These feet with the footing of `layer`'s poses: each contact's lock
+    /// moved, by each pose's weight, to where that pose at full weight puts
+    /// the foot as it lands, so the pass keeps the warped walk's own
+    /// footsteps and removes only their skate (the knee does not have to
+    /// carry the shift's change of footing). The layer must be on this walk;
+    /// then give [`Feet::apply_weights`] the layer's weights.
+    pub fn with_footing(mut self, layer: &Layer) -> Result<Feet> {
+        let n = self.skeleton.bone_count();
+        if layer.bone_count() != n {
+            return Err(Error::BoneCountMismatch { expected: n, found: layer.bone_count() });
+        }
+        let poses = layer.pose_count();
+        let walk = layer.walk().clip();
+        let mut rot = vec![Quat::IDENTITY; n];
+        let mut model = vec![ModelTransform { rotation: Quat::IDENTITY, position: Vec3::ZERO }; n];
+        let mut footing = Vec::with_capacity(self.legs.len());
+        for (l, leg) in self.legs.iter().enumerate() {
+            let mut per_contact = Vec::with_capacity(self.contacts[l].len());
+            for c in &self.contacts[l] {
+                let mut per_pose = Vec::with_capacity(poses);
+                for i in 0..poses {
+                    let weights: Vec<f32> = (0..poses).map(|k| if k == i { 1.0 } else { 0.0 }).collect();
+                    layer.evaluate(c.start, &weights, None, &mut rot)?;
+                    let root = walk.position(0, c.start)?;
+                    self.skeleton.compose_with(|b| rot[b], root, &mut model)?;
+                    let world = model[leg.ankle].position + self.velocity * c.start;
+                    let d = world - c.lock;
+                    per_pose.push(Vec3::new(d.x, 0.0, d.z));
+                }
+                per_contact.push(per_pose);
+            }
+            footing.push(per_contact);
+        }
+        self.footing = footing;
+        Ok(self)
     }
 
     /// The legs.
@@ -341,9 +393,15 @@ impl Feet {
     /// easing from and to 0 over its first and last `ramp` seconds) and that
     /// contact's target for the ankle in model space at `t`.
     pub fn target(&self, leg: usize, t: f32) -> (f32, Vec3) {
+        self.target_weighted(leg, t, &[])
+    }
+
+    /// As [`Feet::target`], the lock moved by the footing of each pose at
+    /// its weight (see [`Feet::with_footing`]; without it, as `target`).
+    pub fn target_weighted(&self, leg: usize, t: f32, weights: &[f32]) -> (f32, Vec3) {
         let phase = loop_time(t, self.cycle);
         let mut best = (0.0f32, Vec3::ZERO);
-        for c in &self.contacts[leg] {
+        for (ci, c) in self.contacts[leg].iter().enumerate() {
             // time since the contact started, cyclic, and how far outside it
             let since = (phase - c.start).rem_euclid(self.cycle);
             let len = (c.end - c.start).rem_euclid(self.cycle);
@@ -358,6 +416,11 @@ impl Feet {
             let at = since;
             if w > best.0 {
                 let mut target = c.lock - self.velocity * (c.start + at);
+                if let Some(f) = self.footing.get(leg).and_then(|f| f.get(ci)) {
+                    for (d, w) in f.iter().zip(weights) {
+                        target += *d * *w;
+                    }
+                }
                 target.y = self.height(leg, phase);
                 best = (w, target);
             }
@@ -391,8 +454,27 @@ impl Feet {
         scratch: &mut [ModelTransform],
         states: &mut [LegState],
     ) -> Result<()> {
+        self.apply_weights(time, &[weight], local, root, scratch, states)
+    }
+
+    /// As [`Feet::apply`] after a layer with several poses: `weights` are
+    /// the layer's (one per pose); the pass runs at the largest of them
+    /// (clamped to [0, 1]), and with [`Feet::with_footing`] each pose's
+    /// footing moves the locks by its weight.
+    pub fn apply_weights(
+        &self,
+        time: f32,
+        weights: &[f32],
+        local: &mut [Quat],
+        root: &mut Vec3,
+        scratch: &mut [ModelTransform],
+        states: &mut [LegState],
+    ) -> Result<()> {
         let time = finite(time, || "time".into())?;
-        let weight = finite(weight, || "weight".into())?;
+        let mut weight = 0.0f32;
+        for (i, w) in weights.iter().enumerate() {
+            weight = weight.max(finite(*w, || format!("weight {i}"))?);
+        }
         let n = self.skeleton.bone_count();
         if local.len() != n {
             return Err(Error::BoneCountMismatch { expected: n, found: local.len() });
@@ -417,8 +499,9 @@ impl Feet {
         compose(*root, local, scratch)?;
         // the pelvis drop: planted ankles down to their targets' height
         let (mut sum, mut cs) = (0.0f32, 0.0f32);
-        let targets: [(f32, Vec3); 4] =
-            std::array::from_fn(|l| if l < self.legs.len() { self.target(l, time) } else { (0.0, Vec3::ZERO) });
+        let targets: [(f32, Vec3); 4] = std::array::from_fn(|l| {
+            if l < self.legs.len() { self.target_weighted(l, time, weights) } else { (0.0, Vec3::ZERO) }
+        });
         for (l, leg) in self.legs.iter().enumerate().take(4) {
             let (c, t) = targets[l];
             sum += c * (scratch[leg.ankle].position.y - t.y);

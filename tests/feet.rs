@@ -25,14 +25,16 @@ fn knee_angle(m: &[ModelTransform], leg: &Leg) -> f32 {
 
 /// Runs a 1-pose full-weight layer over `cycles` walk cycles at 60 fps, with
 /// and without the feet pass, and measures each.
-fn measure(pose: &str, cycles: usize) -> (Measure, Measure, Feet) {
+fn measure(pose: &str, cycles: usize, footing: bool) -> (Measure, Measure, Feet) {
     let walk = builtin::walk();
     let skel = builtin::skeleton();
     let legs = Leg::find(&skel);
     assert_eq!(legs.len(), 2, "the built-in legs are found by name");
-    let feet = Feet::new(&skel, &walk, &legs, FeetConfig::default()).unwrap();
     let layer =
         Layer::new(LiveWalk::new(&walk).unwrap(), &[&builtin::clip(pose).unwrap()], LayerConfig::default()).unwrap();
+    let feet = Feet::new(&skel, &walk, &legs, FeetConfig::default()).unwrap();
+    // after the pass: with the layer's footing (the warped walk's own footsteps)
+    let feet = if footing { feet.with_footing(&layer).unwrap() } else { feet };
     let n = skel.bone_count();
     let v = feet.root_velocity();
     let frames = (walk.duration() * 60.0 * cycles as f32) as usize;
@@ -59,7 +61,7 @@ fn measure(pose: &str, cycles: usize) -> (Measure, Measure, Feet) {
             }
             skel.compose_with(|b| rot[b], Some(root), &mut scratch).unwrap();
             for (l, leg) in legs.iter().enumerate() {
-                let (c, target) = feet.target(l, t);
+                let (c, target) = feet.target_weighted(l, t, &[1.0]);
                 let ankle = scratch[leg.ankle].position;
                 let world = ankle + v * t;
                 if c >= 1.0 {
@@ -91,7 +93,8 @@ fn the_pass_plants_the_feet_of_every_warped_walk() {
         "| pose | skate max (cm) | skate mean | penetration | float | knee pop (deg/frame) | outside the legs |\n|---|---|---|---|---|---|---|\n",
     );
     for pose in builtin::POSE_NAMES {
-        let (b, a, _) = measure(pose, 3);
+        let (b, _, _) = measure(pose, 3, false);
+        let (_, a, _) = measure(pose, 3, true);
         for (when, m) in [("before", b), ("after", a)] {
             table += &format!(
                 "| {pose} {when} | {:.2} | {:.2} | {:.2} | {:.2} | {:.1} | {:.1e} |\n",
@@ -107,7 +110,7 @@ fn the_pass_plants_the_feet_of_every_warped_walk() {
         assert!(a.skate_max <= 0.005, "{pose}: skate {} m after the pass", a.skate_max);
         assert!(a.penetration <= 0.001, "{pose}: penetration {} m", a.penetration);
         assert!(a.float <= 0.005, "{pose}: float {} m", a.float);
-        // The aim is 5 degrees per frame; the pass reaches 7.5 on the
+        // The aim is 5 degrees per frame; the pass reaches 7.0 on the
         // built-in walk, whose full-body shift moves the legs far from the
         // walk's footing (docs/FEET.md): held here so it cannot get worse.
         assert!(a.knee_pop_deg <= 8.0, "{pose}: knee pop {} degrees per frame", a.knee_pop_deg);
@@ -117,7 +120,7 @@ fn the_pass_plants_the_feet_of_every_warped_walk() {
 
 #[test]
 fn contacts_and_root_speed_of_the_built_in_walk() {
-    let (_, _, feet) = measure("stoop", 1);
+    let (_, _, feet) = measure("stoop", 1, false);
     for l in 0..2 {
         let c = feet.contacts(l);
         assert!(!c.is_empty(), "leg {l} has contacts");

@@ -680,6 +680,30 @@ fn table() -> Vec<Row> {
         pw_feet_apply: "NaN time" => PW_NON_FINITE, |f| probe_buf(ID, 21, |o, n| pw_feet_apply(f.feet, f32::NAN, 1.0, o, n, &mut V.clone(), null_mut(), 0));
         pw_feet_apply: "20 rotations" => PW_BONE_COUNT_MISMATCH, |f| probe_buf(ID, 20, |o, n| pw_feet_apply(f.feet, 0.2, 1.0, o, n, &mut V.clone(), null_mut(), 0));
         pw_feet_apply: "1 state for 2 legs" => PW_BUFFER_TOO_SMALL, |f| probe_buf(ID, 21, |o, n| pw_feet_apply(f.feet, 0.2, 1.0, o, n, &mut V.clone(), [STATE].as_mut_ptr(), 1));
+        pw_feet_new_for_layer: "NULL skeleton" => PW_NULL_POINTER, |f| probe(hs(), |o| pw_feet_new_for_layer(null(), f.layer, null(), 0, null(), o));
+        pw_feet_new_for_layer: "NULL layer" => PW_NULL_POINTER, |f| probe(hs(), |o| pw_feet_new_for_layer(f.skel, null(), null(), 0, null(), o));
+        pw_feet_new_for_layer: "NULL out" => PW_NULL_POINTER, |f| (pw_feet_new_for_layer(f.skel, f.layer, null(), 0, null(), null_mut()), true);
+        pw_feet_new_for_layer: "no legs" => PW_UNKNOWN_NAME, |f| probe(hs(), |o| pw_feet_new_for_layer(f.skel, f.layer, [LEG].as_ptr(), 0, null(), o));
+        pw_feet_new_for_layer: "ankle past the skeleton" => PW_INDEX_OUT_OF_RANGE, |f| probe(hs(), |o| pw_feet_new_for_layer(f.skel, f.layer, [pw_leg { ankle: 99, ..LEG }].as_ptr(), 1, null(), o));
+        pw_feet_new_for_layer: "not a chain" => PW_INVALID_HIERARCHY, |f| probe(hs(), |o| pw_feet_new_for_layer(f.skel, f.layer, [pw_leg { knee: 15, ankle: 14, ..LEG }].as_ptr(), 1, null(), o));
+        pw_feet_new_for_layer: "3-bone skeleton" => PW_BONE_COUNT_MISMATCH, |f| {
+            let names = [c("a"), c("b"), c("c")];
+            let ptrs = [names[0].as_ptr(), names[1].as_ptr(), names[2].as_ptr()];
+            let mut three = null_mut();
+            assert_eq!(pw_skeleton_new(ptrs.as_ptr(), [-1, 0, 1].as_ptr(), [Z, Z, Z].as_ptr(), 3, &mut three), PW_OK);
+            let legs = [pw_leg { hip: 0, knee: 1, ankle: 2, toe: -1 }];
+            let r = probe(hs(), |o| pw_feet_new_for_layer(three, f.layer, legs.as_ptr(), 1, null(), o));
+            pw_skeleton_free(three);
+            r
+        };
+        pw_feet_new_for_layer: "NaN ramp" => PW_NON_FINITE, |f| probe(hs(), |o| pw_feet_new_for_layer(f.skel, f.layer, null(), 0, &pw_feet_config { ramp: f32::NAN, ..pw_feet_config_default() }, o));
+        pw_feet_new_for_layer: "tolerance 0" => PW_INVALID_WEIGHT, |f| probe(hs(), |o| pw_feet_new_for_layer(f.skel, f.layer, null(), 0, &pw_feet_config { speed_tolerance: 0.0, ..pw_feet_config_default() }, o));
+        pw_feet_new_for_layer: "rate 5000" => PW_INVALID_SAMPLE_RATE, |f| probe(hs(), |o| pw_feet_new_for_layer(f.skel, f.layer, null(), 0, &pw_feet_config { rate: 5000.0, ..pw_feet_config_default() }, o));
+        pw_feet_apply_weights: "NULL feet" => PW_NULL_POINTER, |_f| probe_buf(Q, 21, |o, n| pw_feet_apply_weights(null(), 0.2, [1.0].as_ptr(), 1, o, n, &mut V.clone(), null_mut(), 0));
+        pw_feet_apply_weights: "NULL weights" => PW_NULL_POINTER, |f| probe_buf(ID, 21, |o, n| pw_feet_apply_weights(f.feet, 0.2, null(), 1, o, n, &mut V.clone(), null_mut(), 0));
+        pw_feet_apply_weights: "NaN weight" => PW_NON_FINITE, |f| probe_buf(ID, 21, |o, n| pw_feet_apply_weights(f.feet, 0.2, [f32::NAN].as_ptr(), 1, o, n, &mut V.clone(), null_mut(), 0));
+        pw_feet_apply_weights: "20 rotations" => PW_BONE_COUNT_MISMATCH, |f| probe_buf(ID, 20, |o, n| pw_feet_apply_weights(f.feet, 0.2, [1.0].as_ptr(), 1, o, n, &mut V.clone(), null_mut(), 0));
+        pw_feet_apply_weights: "1 state for 2 legs" => PW_BUFFER_TOO_SMALL, |f| probe_buf(ID, 21, |o, n| pw_feet_apply_weights(f.feet, 0.2, [1.0].as_ptr(), 1, o, n, &mut V.clone(), [STATE].as_mut_ptr(), 1));
     }
 }
 

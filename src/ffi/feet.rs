@@ -124,24 +124,62 @@ pub extern "C" fn pw_feet_new(
         let out = out_ptr(out, "out")?;
         let s = &super::skeleton::skel_ref(skeleton)?.skeleton;
         let w: &Clip = super::clip::clip_ref(walk, "walk")?;
-        let legs: Vec<Leg> = if legs.is_null() {
-            Leg::find(s)
-        } else {
-            slice(legs, leg_count, "legs")?
-                .iter()
-                .map(|l| Leg {
-                    hip: l.hip as usize,
-                    knee: l.knee as usize,
-                    ankle: l.ankle as usize,
-                    toe: usize::try_from(l.toe).ok(),
-                })
-                .collect()
-        };
-        let cfg: FeetConfig =
-            if config.is_null() { FeetConfig::default() } else { (*handle(config, "config")?).into() };
+        let legs = legs_from(s, legs, leg_count)?;
+        let cfg = config_from(config)?;
         write_out(out, into_handle(pw_feet { feet: Feet::new(s, w, &legs, cfg)? }));
         Ok(())
     })
+}
+
+/// As [`pw_feet_new`], on `layer`'s walk, with the footing of its poses:
+/// each contact's lock moves, by each pose's weight, to where that pose puts
+/// the foot as it lands, so the pass keeps the warped walk's own footsteps and
+/// removes only their skate. Apply it with [`pw_feet_apply_weights`] and the
+/// layer's weights.
+///
+/// Errors: `PW_NULL_POINTER`, `PW_UNKNOWN_NAME` (no legs given or found),
+/// `PW_INDEX_OUT_OF_RANGE`, `PW_INVALID_HIERARCHY`, `PW_BONE_COUNT_MISMATCH`,
+/// `PW_NON_FINITE`, `PW_INVALID_WEIGHT`, `PW_INVALID_SAMPLE_RATE`.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_feet_new_for_layer(
+    skeleton: *const super::skeleton::pw_skeleton,
+    layer: *const super::layer::pw_layer,
+    legs: *const pw_leg,
+    leg_count: usize,
+    config: *const pw_feet_config,
+    out: *mut *mut pw_feet,
+) -> pw_status {
+    guard("pw_feet_new_for_layer", || {
+        let out = out_ptr(out, "out")?;
+        let s = &super::skeleton::skel_ref(skeleton)?.skeleton;
+        let l = &handle(layer, "layer")?.layer;
+        let legs = legs_from(s, legs, leg_count)?;
+        let cfg = config_from(config)?;
+        let feet = Feet::new(s, l.walk().clip(), &legs, cfg)?.with_footing(l)?;
+        write_out(out, into_handle(pw_feet { feet }));
+        Ok(())
+    })
+}
+
+/// The legs at `legs`, or those found by name when it is NULL.
+fn legs_from(s: &crate::skeleton::Skeleton, legs: *const pw_leg, leg_count: usize) -> FfiResult<Vec<Leg>> {
+    if legs.is_null() {
+        return Ok(Leg::find(s));
+    }
+    Ok(slice(legs, leg_count, "legs")?
+        .iter()
+        .map(|l| Leg {
+            hip: l.hip as usize,
+            knee: l.knee as usize,
+            ankle: l.ankle as usize,
+            toe: usize::try_from(l.toe).ok(),
+        })
+        .collect())
+}
+
+/// The configuration at `p`, or the defaults for NULL.
+fn config_from(p: *const pw_feet_config) -> FfiResult<FeetConfig> {
+    Ok(if p.is_null() { FeetConfig::default() } else { (*handle(p, "config")?).into() })
 }
 
 /// Frees a feet handle; NULL is a no-op.
@@ -250,42 +288,80 @@ pub extern "C" fn pw_feet_apply(
     states: *mut pw_leg_state,
     state_count: usize,
 ) -> pw_status {
-    guard("pw_feet_apply", || {
-        let f = &handle(feet, "feet")?.feet;
-        let n = f.skeleton().bone_count();
-        if count != n {
-            return Err(Error::BoneCountMismatch { expected: n, found: count }.into());
+    guard("pw_feet_apply", || apply(feet, time, &[weight], rotations, count, root, states, state_count))
+}
+
+/// As [`pw_feet_apply`] after a layer of several poses: `weights` are the
+/// layer's (`weight_count` of them); the pass runs at the largest (clamped to
+/// [0, 1]), and with [`pw_feet_new_for_layer`] each pose's footing moves the
+/// locks by its weight.
+///
+/// Errors: `PW_NULL_POINTER`, `PW_NON_FINITE`, `PW_BONE_COUNT_MISMATCH`
+/// (`count`), `PW_BUFFER_TOO_SMALL` (`state_count`).
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_feet_apply_weights(
+    feet: *const pw_feet,
+    time: f32,
+    weights: *const f32,
+    weight_count: usize,
+    rotations: *mut pw_quat,
+    count: usize,
+    root: *mut pw_vec3,
+    states: *mut pw_leg_state,
+    state_count: usize,
+) -> pw_status {
+    guard("pw_feet_apply_weights", || {
+        let w = slice(weights, weight_count, "weights")?;
+        apply(feet, time, w, rotations, count, root, states, state_count)
+    })
+}
+
+/// The body of both apply calls.
+#[allow(clippy::too_many_arguments)]
+fn apply(
+    feet: *const pw_feet,
+    time: f32,
+    weights: &[f32],
+    rotations: *mut pw_quat,
+    count: usize,
+    root: *mut pw_vec3,
+    states: *mut pw_leg_state,
+    state_count: usize,
+) -> FfiResult<()> {
+    let f = &handle(feet, "feet")?.feet;
+    let n = f.skeleton().bone_count();
+    if count != n {
+        return Err(Error::BoneCountMismatch { expected: n, found: count }.into());
+    }
+    let rot = slice_mut(rotations, n, "rotations")?;
+    let root_out = out_ptr(root, "root")?;
+    // SAFETY: `root` was checked non-NULL; the caller provides one pw_vec3 to read and write.
+    let root_in: Vec3 = unsafe { root_out.read() }.into();
+    let legs = f.legs().len();
+    if !states.is_null() && state_count < legs {
+        return Err(Error::BufferTooSmall { needed: legs, provided: state_count }.into());
+    }
+    SCRATCH.with(|s| {
+        let mut s = s.borrow_mut();
+        let (q, m, st) = &mut *s;
+        q.clear();
+        q.extend(rot.iter().map(|r| Quat::from(*r)));
+        if m.len() < n {
+            m.resize(n, ModelTransform { rotation: Quat::IDENTITY, position: Vec3::ZERO });
         }
-        let rot = slice_mut(rotations, n, "rotations")?;
-        let root_out = out_ptr(root, "root")?;
-        // SAFETY: `root` was checked non-NULL; the caller provides one pw_vec3 to read and write.
-        let root_in: Vec3 = unsafe { root_out.read() }.into();
-        let legs = f.legs().len();
-        if !states.is_null() && state_count < legs {
-            return Err(Error::BufferTooSmall { needed: legs, provided: state_count }.into());
+        st.resize(legs, LegState::default());
+        let mut r = root_in;
+        f.apply_weights(time, weights, q, &mut r, m, st)?;
+        for (o, v) in rot.iter_mut().zip(q.iter()) {
+            *o = (*v).into();
         }
-        SCRATCH.with(|s| {
-            let mut s = s.borrow_mut();
-            let (q, m, st) = &mut *s;
-            q.clear();
-            q.extend(rot.iter().map(|r| Quat::from(*r)));
-            if m.len() < n {
-                m.resize(n, ModelTransform { rotation: Quat::IDENTITY, position: Vec3::ZERO });
+        write_out(root_out, r.into());
+        if !states.is_null() {
+            let out = slice_mut(states, legs, "states")?;
+            for (o, v) in out.iter_mut().zip(st.iter()) {
+                *o = pw_leg_state { active: v.active, unreachable: v.unreachable };
             }
-            st.resize(legs, LegState::default());
-            let mut r = root_in;
-            f.apply(time, weight, q, &mut r, m, st)?;
-            for (o, v) in rot.iter_mut().zip(q.iter()) {
-                *o = (*v).into();
-            }
-            write_out(root_out, r.into());
-            if !states.is_null() {
-                let out = slice_mut(states, legs, "states")?;
-                for (o, v) in out.iter_mut().zip(st.iter()) {
-                    *o = pw_leg_state { active: v.active, unreachable: v.unreachable };
-                }
-            }
-            Ok::<(), FfiError>(())
-        })
+        }
+        Ok::<(), FfiError>(())
     })
 }

@@ -156,6 +156,9 @@ int every_wrapper_checks() {
     std::vector<pw_leg_state> states(2);
     EXPECT(feet.value().apply(0.2f, 1.0f, crouched, root, &states).ok() && states[0].active && root.y < y0 - 0.1f);
     EXPECT(fails_with(Feet::create(skel, walk, {pw_leg{13, 15, 14, -1}}), PW_INVALID_HIERARCHY));
+    auto lf = Feet::for_layer(skel, cl.get());
+    EXPECT(lf.ok() && lf.value().apply(0.2f, std::vector<float>{1.0f}, crouched, root, &states).ok());
+    EXPECT(fails_with(lf.value().apply(0.2f, std::vector<float>{NAN}, crouched, root), PW_NON_FINITE));
     std::vector<pw_quat> short_rot(20);
     EXPECT(fails_with(feet.value().apply(0.2f, 1.0f, short_rot, root), PW_BONE_COUNT_MISMATCH));
 
