@@ -4,7 +4,7 @@
 use super::*;
 use crate::clip::Clip;
 use crate::feet::{Contact, Feet, FeetConfig, Leg, LegState};
-use crate::skeleton::ModelTransform;
+use crate::skeleton::{ModelTransform, Skeleton};
 
 /// The contacts and legs of one walk on one skeleton. Opaque; free with
 /// [`pw_feet_free`]. Immutable: any number of threads may apply it at once.
@@ -162,7 +162,7 @@ pub extern "C" fn pw_feet_new_for_layer(
 }
 
 /// The legs at `legs`, or those found by name when it is NULL.
-fn legs_from(s: &crate::skeleton::Skeleton, legs: *const pw_leg, leg_count: usize) -> FfiResult<Vec<Leg>> {
+fn legs_from(s: &Skeleton, legs: *const pw_leg, leg_count: usize) -> FfiResult<Vec<Leg>> {
     if legs.is_null() {
         return Ok(Leg::find(s));
     }
