@@ -1,0 +1,1030 @@
+// posewarp/instinct.hpp: the port kit for code written against the thesis's
+// classes (appendix B, the Instinct engine): IE::CWarping, IE::CMorphData and
+// IE::CSederberg with the original's names, signatures and public members,
+// whose bodies call posewarp. Header-only C++17; works with -fno-exceptions.
+//
+// One switch picks the arithmetic: CWarping::setMode(PW_MODE_LEGACY) (the
+// default here: the numbers of the original, quirks included, checked
+// against a transcription of its code) or PW_MODE_CLEAN (the corrected
+// library; docs/LEGACY.md lists every difference). docs/PORTING.md has the
+// steps, the mapping of ieResult codes, and what is not here and why.
+//
+// Animations come in through IE::Models::IAnimation: implement it over your
+// engine's animation class (bone count, length, keys), or use
+// IE::ClipAnimation over a posewarp clip (built-ins, BVH, glTF).
+//
+// Not thread-safe per object (the original's classes are not): one CWarping
+// per thread, or lock around it. Reads of one initialised CWarping from many
+// threads are safe (the getters write only their out-parameters).
+#ifndef POSEWARP_INSTINCT_HPP
+#define POSEWARP_INSTINCT_HPP
+
+#include "../posewarp.hpp"
+
+#include <cmath>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace IE {
+
+// ---- Instinct's scalar types and results ----
+
+typedef int32_t ieResult;
+typedef int16_t ieInt16;
+typedef uint16_t ieUInt16;
+typedef int32_t ieInt32;
+typedef uint32_t ieUInt32;
+
+/// Success.
+constexpr ieResult IE_S_OK = 0;
+/// A failure no other code names (and PW_PANIC: a library bug).
+constexpr ieResult IE_E_FAIL = -1;
+/// A NULL animation, handle or out-pointer (PW_NULL_POINTER).
+constexpr ieResult IE_E_POINTER = -2;
+/// Bad input data or argument: NaN, empty or unsorted keys, a bad window or
+/// schedule, an unknown name (most pw_status codes; see ieResultFromStatus).
+constexpr ieResult IE_E_INVALIDARG = -3;
+/// A bone, band or sample index out of range (PW_INDEX_OUT_OF_RANGE, PW_BUFFER_TOO_SMALL).
+constexpr ieResult IE_E_BOUNDS = -4;
+/// Two inputs that do not fit: bone counts, gain counts (PW_BONE_COUNT_MISMATCH, ...).
+constexpr ieResult IE_E_MISMATCH = -5;
+/// Sizes past the library's limits or memory not to be had (PW_TOO_LARGE, PW_OUT_OF_MEMORY).
+constexpr ieResult IE_E_OUTOFMEMORY = -6;
+/// A file that could not be read or parsed (PW_IO_ERROR, PW_PARSE_ERROR).
+constexpr ieResult IE_E_FILE = -7;
+/// Legacy mode: input on which the original reads past its arrays (PW_LEGACY_OUT_OF_BOUNDS).
+constexpr ieResult IE_E_LEGACY_BOUNDS = -8;
+/// A CWarping read before a successful init.
+constexpr ieResult IE_E_NOTINIT = -9;
+/// A step of the original the library does not expose on its own (docs/PORTING.md).
+constexpr ieResult IE_E_NOTIMPL = -10;
+
+inline bool Failed(ieResult r) { return r < 0; }
+inline bool Succeeded(ieResult r) { return r >= 0; }
+
+/// The ieResult for a pw_status: every status has one (docs/PORTING.md's table).
+inline ieResult ieResultFromStatus(pw_status s) {
+    switch (s) {
+        case PW_OK: return IE_S_OK;
+        case PW_NULL_POINTER: return IE_E_POINTER;
+        case PW_INVALID_ARGUMENT:
+        case PW_NO_BONES:
+        case PW_EMPTY_TRACK:
+        case PW_UNSORTED_KEYS:
+        case PW_NON_FINITE:
+        case PW_ZERO_QUATERNION:
+        case PW_INVALID_SAMPLE_RATE:
+        case PW_INVALID_WINDOW:
+        case PW_INVALID_SCHEDULE:
+        case PW_INVALID_HIERARCHY:
+        case PW_UNKNOWN_NAME:
+        case PW_WINDOW_TOO_SHORT:
+        case PW_INVALID_WEIGHT: return IE_E_INVALIDARG;
+        case PW_INDEX_OUT_OF_RANGE:
+        case PW_BUFFER_TOO_SMALL: return IE_E_BOUNDS;
+        case PW_BONE_COUNT_MISMATCH:
+        case PW_UNMATCHED_BONES:
+        case PW_GAIN_COUNT_MISMATCH:
+        case PW_COUNT_MISMATCH: return IE_E_MISMATCH;
+        case PW_TOO_LARGE:
+        case PW_OUT_OF_MEMORY: return IE_E_OUTOFMEMORY;
+        case PW_PARSE_ERROR:
+        case PW_IO_ERROR: return IE_E_FILE;
+        case PW_LEGACY_OUT_OF_BOUNDS: return IE_E_LEGACY_BOUNDS;
+        case PW_PANIC: return IE_E_FAIL;
+    }
+    return IE_E_FAIL;  // a status newer than this header
+}
+
+namespace detail {
+inline std::string& lastError() {
+    thread_local std::string message;
+    return message;
+}
+/// Records the library's message for `s` and maps it.
+inline ieResult fail(pw_status s) {
+    lastError() = posewarp::last_error();
+    return ieResultFromStatus(s);
+}
+/// Records a kit message.
+inline ieResult fail(ieResult r, const char* message) {
+    lastError() = message;
+    return r;
+}
+}  // namespace detail
+
+/// What the last failing call of this thread said (the library's message, or the kit's).
+inline const char* ieLastError() { return detail::lastError().c_str(); }
+
+// ---- the original's value types (common.h), same fields and layout ----
+
+struct QUATERNION {
+    float x, y, z, w;
+};
+struct VECTOR {
+    float x, y, z;
+};
+/// x pitch, y heading, z bank (the original's order; posewarp.h's pw_euler).
+struct EULER {
+    float x, y, z;
+};
+struct POS_KEY {
+    float time;
+    VECTOR pos;
+};
+struct ROT_KEY {
+    float time;
+    QUATERNION rot;
+};
+struct BONE_SAMPLES {
+    ROT_KEY* pRotKeys;
+    POS_KEY* pPosKeys;
+};
+struct SIGNAL_BONE {
+    float* time;
+    EULER* pSigEuler;
+};
+struct SIGNAL {
+    SIGNAL_BONE* SignalBone;
+};
+struct QSIGNAL_BONE {
+    float* time;
+    QUATERNION* pSigQuaternion;
+};
+struct QSIGNAL {
+    QSIGNAL_BONE* SignalBone;
+};
+
+namespace detail {
+inline pw_quat pw(const QUATERNION& q) { return pw_quat{q.x, q.y, q.z, q.w}; }
+inline QUATERNION ie(const pw_quat& q) { return QUATERNION{q.x, q.y, q.z, q.w}; }
+inline VECTOR ie(const pw_vec3& v) { return VECTOR{v.x, v.y, v.z}; }
+}  // namespace detail
+
+/// Instinct's component reference, reduced to what the original's code does
+/// with one: point at an animation (not owned).
+template <class T>
+class CEntityComponentRef {
+public:
+    CEntityComponentRef() = default;
+    explicit CEntityComponentRef(T* p) : m_p(p) {}
+    T* operator->() const { return m_p; }
+    T& operator*() const { return *m_p; }
+    T* get() const { return m_p; }
+    bool isValid() const { return m_p != nullptr; }
+
+private:
+    T* m_p = nullptr;
+};
+
+namespace Models {
+/// The animation the original's classes take. Implement the six key
+/// functions over your engine's animation class; the kit copies the keys
+/// into a posewarp clip once, at init. Instinct's stateful reads (setTime,
+/// then getRotation / getPosition) are provided on top, interpolated by
+/// posewarp (shortest-arc normalised LERP, as the original's QuatLerp).
+class IAnimation {
+public:
+    virtual ~IAnimation() = default;
+    virtual ieUInt16 getNumBones() const = 0;
+    /// Seconds (the original loops its sample times by it).
+    virtual float getLength() const = 0;
+    virtual ieUInt32 getNumRotationKeys(ieUInt16 bone) const = 0;
+    virtual ieResult getRotationKey(ieUInt16 bone, ieUInt32 key, float& time, QUATERNION& rot) const = 0;
+    /// 0 for a bone without translation.
+    virtual ieUInt32 getNumPositionKeys(ieUInt16 bone) const = 0;
+    virtual ieResult getPositionKey(ieUInt16 bone, ieUInt32 key, float& time, VECTOR& pos) const = 0;
+    /// A posewarp clip that already holds this animation, or NULL (the kit
+    /// then builds one from the keys). ClipAnimation returns its own.
+    virtual const pw_clip* getClip() const { return nullptr; }
+
+    ieResult setTime(float time) {
+        m_time = time;
+        return IE_S_OK;
+    }
+    float getTime() const { return m_time; }
+    float getLocalTime() const { return m_time; }
+    /// Rotation of `bone` at the time set (the clip's keys, looped).
+    ieResult getRotation(ieUInt16 bone, QUATERNION* out) const {
+        const pw_clip* c = clip();
+        if (!c) return IE_E_FAIL;
+        if (!out) return detail::fail(IE_E_POINTER, "IAnimation::getRotation: out is NULL");
+        pw_quat q{};
+        pw_status s = pw_clip_rotation(c, bone, m_time, &q);
+        if (s != PW_OK) return detail::fail(s);
+        *out = detail::ie(q);
+        return IE_S_OK;
+    }
+    /// Position of `bone` at the time set.
+    ieResult getPosition(ieUInt16 bone, VECTOR* out) const {
+        const pw_clip* c = clip();
+        if (!c) return IE_E_FAIL;
+        if (!out) return detail::fail(IE_E_POINTER, "IAnimation::getPosition: out is NULL");
+        pw_vec3 p{};
+        pw_status s = pw_clip_position(c, bone, m_time, &p);
+        if (s != PW_OK) return detail::fail(s);
+        *out = detail::ie(p);
+        return IE_S_OK;
+    }
+
+    /// This animation as a posewarp clip (built from the keys on first use
+    /// and kept), or NULL with ieLastError() set when the keys are refused.
+    const pw_clip* clip() const {
+        if (const pw_clip* c = getClip()) return c;
+        if (!m_cache) {
+            posewarp::Clip built;
+            if (Failed(buildClip(built))) return nullptr;
+            m_cache.reset(new posewarp::Clip(std::move(built)));
+        }
+        return m_cache->get();
+    }
+
+private:
+    ieResult buildClip(posewarp::Clip& out) const {
+        ieUInt16 bones = getNumBones();
+        std::vector<std::vector<pw_rotation_key>> rot(bones);
+        std::vector<std::vector<pw_position_key>> pos(bones);
+        std::vector<pw_track> tracks(bones);
+        for (ieUInt16 b = 0; b < bones; ++b) {
+            ieUInt32 nr = getNumRotationKeys(b), np = getNumPositionKeys(b);
+            if (nr > PW_MAX_KEYS_PER_TRACK || np > PW_MAX_KEYS_PER_TRACK)
+                return detail::fail(IE_E_OUTOFMEMORY, "IAnimation: more keys than PW_MAX_KEYS_PER_TRACK");
+            rot[b].resize(nr);
+            pos[b].resize(np);
+            for (ieUInt32 k = 0; k < nr; ++k) {
+                QUATERNION q{};
+                if (Failed(getRotationKey(b, k, rot[b][k].time, q)))
+                    return detail::fail(IE_E_FAIL, "IAnimation: getRotationKey failed");
+                rot[b][k].rotation = detail::pw(q);
+            }
+            for (ieUInt32 k = 0; k < np; ++k) {
+                VECTOR p{};
+                if (Failed(getPositionKey(b, k, pos[b][k].time, p)))
+                    return detail::fail(IE_E_FAIL, "IAnimation: getPositionKey failed");
+                pos[b][k].position = pw_vec3{p.x, p.y, p.z};
+            }
+            tracks[b] = pw_track{rot[b].data(), nr, np ? pos[b].data() : nullptr, np};
+        }
+        posewarp::Result<posewarp::Clip> c = posewarp::Clip::from_tracks(tracks);
+        if (!c) return detail::fail(c.status().code);
+        out = std::move(c).value();
+        return IE_S_OK;
+    }
+
+    float m_time = 0.0f;
+    mutable std::shared_ptr<posewarp::Clip> m_cache;
+};
+}  // namespace Models
+
+/// A ready IAnimation over a posewarp clip: a built-in, or one loaded from
+/// BVH or glTF with posewarp's loaders.
+class ClipAnimation : public Models::IAnimation {
+public:
+    ClipAnimation() = default;
+    explicit ClipAnimation(posewarp::Clip clip) : m_clip(std::move(clip)) {}
+
+    /// A built-in clip ("walk", "run", "stoop", ...) into `out`.
+    static ieResult builtin(const char* name, ClipAnimation& out) {
+        pw_clip* c = nullptr;
+        pw_status s = pw_clip_builtin(name, &c);
+        if (s != PW_OK) return detail::fail(s);
+        out = ClipAnimation(posewarp::Clip(c));
+        return IE_S_OK;
+    }
+    /// A single-key pose: `clip` read at `time`.
+    static ieResult poseAt(const ClipAnimation& clip, float time, ClipAnimation& out) {
+        pw_clip* c = nullptr;
+        pw_status s = pw_clip_pose_at(clip.m_clip.get(), time, &c);
+        if (s != PW_OK) return detail::fail(s);
+        out = ClipAnimation(posewarp::Clip(c));
+        return IE_S_OK;
+    }
+
+    ieUInt16 getNumBones() const override {
+        size_t n = 0;
+        return pw_clip_bone_count(m_clip.get(), &n) == PW_OK ? static_cast<ieUInt16>(n) : 0;
+    }
+    float getLength() const override {
+        float d = 0.0f;
+        return pw_clip_duration(m_clip.get(), &d) == PW_OK ? d : 0.0f;
+    }
+    ieUInt32 getNumRotationKeys(ieUInt16 bone) const override {
+        size_t n = 0;
+        return pw_clip_key_count(m_clip.get(), bone, &n) == PW_OK ? static_cast<ieUInt32>(n) : 0;
+    }
+    ieResult getRotationKey(ieUInt16 bone, ieUInt32 key, float& time, QUATERNION& rot) const override {
+        float t = 0.0f;
+        pw_quat q{};
+        pw_status s = pw_clip_key_time(m_clip.get(), bone, key, &t);
+        if (s == PW_OK) s = pw_clip_rotation(m_clip.get(), bone, t, &q);
+        if (s != PW_OK) return detail::fail(s);
+        time = t;
+        rot = detail::ie(q);
+        return IE_S_OK;
+    }
+    /// Positions are read at the rotation keys' times (posewarp does not
+    /// expose its position keys one by one).
+    ieUInt32 getNumPositionKeys(ieUInt16 bone) const override {
+        bool has = false;
+        if (pw_clip_has_positions(m_clip.get(), bone, &has) != PW_OK || !has) return 0;
+        return getNumRotationKeys(bone);
+    }
+    ieResult getPositionKey(ieUInt16 bone, ieUInt32 key, float& time, VECTOR& pos) const override {
+        float t = 0.0f;
+        pw_vec3 p{};
+        pw_status s = pw_clip_key_time(m_clip.get(), bone, key, &t);
+        if (s == PW_OK) s = pw_clip_position(m_clip.get(), bone, t, &p);
+        if (s != PW_OK) return detail::fail(s);
+        time = t;
+        pos = detail::ie(p);
+        return IE_S_OK;
+    }
+    const pw_clip* getClip() const override { return m_clip.get(); }
+    const posewarp::Clip& clipHandle() const { return m_clip; }
+
+private:
+    posewarp::Clip m_clip;
+};
+
+namespace detail {
+/// The original's `setTime` loop: `t - (int16)(t / len) * len` when past the end.
+inline float loopTime(float time, float length) {
+    if (time > length && length > 0.0f) time = time - (static_cast<ieInt16>(time / length)) * length;
+    return time;
+}
+}  // namespace detail
+
+/// The original's CMorphData: a sampled animation, its Euler signals, low
+/// passes and band passes, in the original's arrays (owned here; the
+/// pointers stay valid until shutdown, the next fill or destruction).
+class CMorphData {
+public:
+    CMorphData() = default;
+    virtual ~CMorphData() = default;
+    CMorphData(const CMorphData&) = delete;
+    CMorphData& operator=(const CMorphData&) = delete;
+
+    /// Frees every array.
+    void shutdown() {
+        m_handle = posewarp::MorphData();
+        m_rot.clear();
+        m_pos.clear();
+        m_bones.clear();
+        m_floats.clear();
+        m_eulers.clear();
+        m_signalBones.clear();
+        m_signals.clear();
+        m_warpLength = 0.0f;
+        m_samplingRate = m_noSamples = m_noBoneTracks = m_noFrequencyBands = 0;
+        m_pBoneSampleArray = nullptr;
+        m_pSignalArray = m_pBandPassArray = nullptr;
+    }
+    /// Sizes the arrays for `Animation` over `warpLength` seconds at 15 Hz (zeros).
+    void initA(CEntityComponentRef<Models::IAnimation>& Animation, float warpLength) {
+        initB(warpLength, 15, Animation.get() ? Animation->getNumBones() : 0);
+    }
+    /// Sizes the arrays: `(int)(warpLength * 15) + 1` samples (the original
+    /// ignores `samplingRate` too), its band count, `noBoneTracks` bones.
+    void initB(float warpLength, int samplingRate, int noBoneTracks) {
+        (void)samplingRate;
+        int samples = std::isfinite(warpLength) && warpLength >= 0.0f && warpLength * 15.0f < float(PW_MAX_SAMPLES)
+                          ? static_cast<int>(warpLength * 15.0f) + 1
+                          : 0;
+        int bones = noBoneTracks > 0 && noBoneTracks <= PW_MAX_BONES ? noBoneTracks : 0;
+        int bands = 0;
+        while ((1L << (bands + 1)) <= samples) ++bands;  // the original's do-while: 2^bands <= samples
+        allocate(bones, samples, bands);
+        m_warpLength = warpLength;
+        m_samplingRate = 15;
+    }
+
+    float m_warpLength = 0.0f;
+    int m_samplingRate = 0;
+    int m_noSamples = 0;
+    int m_noBoneTracks = 0;
+    int m_noFrequencyBands = 0;
+
+    BONE_SAMPLES* m_pBoneSampleArray = nullptr;
+    /// `m_noFrequencyBands + 1` levels (the original allocates one more than
+    /// it fills): 0 the signal, k the k-th low pass.
+    SIGNAL* m_pSignalArray = nullptr;
+    /// `max(1, m_noFrequencyBands)` bands; after sampling, entry 0 is the signal
+    /// (convertAnimToEulers), the bands after calculateLowPass / eulerBandPass.
+    SIGNAL* m_pBandPassArray = nullptr;
+
+    /// The library's sampled bank behind these arrays (NULL until filled).
+    const pw_morph_data* handle() const { return m_handle.get(); }
+
+    /// Takes `data` and fills the samples (with positions read from `clip`
+    /// at the looped sample times when given) and band pass 0 with the signal.
+    ieResult assign(posewarp::MorphData data, const pw_clip* clip = nullptr) {
+        size_t bones = 0, samples = 0, bands = 0;
+        pw_status s = pw_morph_data_bone_count(data.get(), &bones);
+        if (s == PW_OK) s = pw_morph_data_sample_count(data.get(), &samples);
+        if (s != PW_OK) return detail::fail(s);
+        if (pw_morph_data_band_count(data.get(), &bands) != PW_OK) bands = 0;  // too short to filter
+        pw_sample_window w{};
+        if ((s = pw_morph_data_window(data.get(), &w)) != PW_OK) return detail::fail(s);
+        std::vector<float> times(samples);
+        if ((s = pw_morph_data_sample_times(data.get(), times.data(), times.size())) != PW_OK) return detail::fail(s);
+        allocate(static_cast<int>(bones), static_cast<int>(samples), static_cast<int>(bands));
+        m_warpLength = w.end - w.start;
+        m_samplingRate = static_cast<int>(w.rate);
+        float length = 0.0f;
+        if (clip && pw_clip_duration(clip, &length) != PW_OK) clip = nullptr;
+        for (size_t b = 0; b < bones; ++b)
+            for (size_t k = 0; k < samples; ++k) {
+                pw_quat q{};
+                if ((s = pw_morph_data_rotation(data.get(), b, k, &q)) != PW_OK) return detail::fail(s);
+                m_pBoneSampleArray[b].pRotKeys[k] = ROT_KEY{times[k], detail::ie(q)};
+                pw_vec3 p{};
+                if (clip && (s = pw_clip_position(clip, b, detail::loopTime(times[k], length), &p)) != PW_OK)
+                    return detail::fail(s);
+                m_pBoneSampleArray[b].pPosKeys[k] = POS_KEY{times[k], detail::ie(p)};
+            }
+        m_handle = std::move(data);
+        ieResult r = fillSignal(m_pBandPassArray[0], [&](size_t b, uint32_t c, float* o, size_t n) {
+            return pw_morph_data_signal(m_handle.get(), b, c, o, n);
+        });
+        return r;
+    }
+    /// Fills `m_pSignalArray` (the signal and its low passes) from the library.
+    ieResult fillLowPasses() {
+        if (!m_handle) return detail::fail(IE_E_NOTINIT, "CMorphData: no samples (SampleAnimation first)");
+        for (int k = 0; k < m_noFrequencyBands; ++k) {
+            ieResult r = fillSignal(m_pSignalArray[k], [&](size_t b, uint32_t c, float* o, size_t n) {
+                return pw_morph_data_low_pass_signal(m_handle.get(), size_t(k), b, c, o, n);
+            });
+            if (Failed(r)) return r;
+        }
+        return IE_S_OK;
+    }
+    /// Fills `m_pBandPassArray` with the bands from the library.
+    ieResult fillBands() {
+        if (!m_handle) return detail::fail(IE_E_NOTINIT, "CMorphData: no samples (SampleAnimation first)");
+        if (m_noFrequencyBands < 1) return detail::fail(IE_E_INVALIDARG, "CMorphData: window too short to filter");
+        for (int k = 0; k < m_noFrequencyBands; ++k) {
+            ieResult r = fillSignal(m_pBandPassArray[k], [&](size_t b, uint32_t c, float* o, size_t n) {
+                return pw_morph_data_band_signal(m_handle.get(), size_t(k), b, c, o, n);
+            });
+            if (Failed(r)) return r;
+        }
+        return IE_S_OK;
+    }
+    /// Overwrites band pass 0 of bone `b`, channel `c` (0 x, 1 y, 2 z) with `values`.
+    void setBand0(size_t b, uint32_t c, const float* values, const float* times) {
+        for (int i = 0; i < m_noSamples; ++i) {
+            EULER& e = m_pBandPassArray[0].SignalBone[b].pSigEuler[i];
+            (c == 0 ? e.x : c == 1 ? e.y : e.z) = values[i];
+            m_pBandPassArray[0].SignalBone[b].time[i] = times[i];
+        }
+    }
+
+private:
+    void allocate(int bones, int samples, int bands) {
+        shutdownArrays();
+        m_noBoneTracks = bones;
+        m_noSamples = samples;
+        m_noFrequencyBands = bands;
+        size_t nb = size_t(bones), ns = size_t(samples);
+        size_t levels = size_t(bands) + 1, bandArrays = bands > 0 ? size_t(bands) : 1;
+        m_rot.assign(nb * ns, ROT_KEY{});
+        m_pos.assign(nb * ns, POS_KEY{});
+        m_bones.assign(nb, BONE_SAMPLES{});
+        for (size_t b = 0; b < nb; ++b) m_bones[b] = BONE_SAMPLES{m_rot.data() + b * ns, m_pos.data() + b * ns};
+        size_t tracks = (levels + bandArrays) * nb;
+        m_floats.assign(tracks * ns, 0.0f);
+        m_eulers.assign(tracks * ns, EULER{});
+        m_signalBones.assign(tracks, SIGNAL_BONE{});
+        for (size_t t = 0; t < tracks; ++t)
+            m_signalBones[t] = SIGNAL_BONE{m_floats.data() + t * ns, m_eulers.data() + t * ns};
+        m_signals.assign(levels + bandArrays, SIGNAL{});
+        for (size_t i = 0; i < levels + bandArrays; ++i) m_signals[i] = SIGNAL{m_signalBones.data() + i * nb};
+        m_pBoneSampleArray = m_bones.data();
+        m_pSignalArray = m_signals.data();
+        m_pBandPassArray = m_signals.data() + levels;
+    }
+    void shutdownArrays() {
+        m_pBoneSampleArray = nullptr;
+        m_pSignalArray = m_pBandPassArray = nullptr;
+    }
+    template <class F>
+    ieResult fillSignal(SIGNAL& sig, F read) {
+        std::vector<float> v(static_cast<size_t>(m_noSamples));
+        for (int b = 0; b < m_noBoneTracks; ++b)
+            for (uint32_t c = 0; c < 3; ++c) {
+                pw_status s = read(size_t(b), c, v.data(), v.size());
+                if (s != PW_OK) return detail::fail(s);
+                for (int i = 0; i < m_noSamples; ++i) {
+                    EULER& e = sig.SignalBone[b].pSigEuler[i];
+                    (c == 0 ? e.x : c == 1 ? e.y : e.z) = v[size_t(i)];
+                    sig.SignalBone[b].time[i] = m_pBoneSampleArray[b].pRotKeys[i].time;
+                }
+            }
+        return IE_S_OK;
+    }
+
+    posewarp::MorphData m_handle;
+    std::vector<ROT_KEY> m_rot;
+    std::vector<POS_KEY> m_pos;
+    std::vector<BONE_SAMPLES> m_bones;
+    std::vector<float> m_floats;
+    std::vector<EULER> m_eulers;
+    std::vector<SIGNAL_BONE> m_signalBones;
+    std::vector<SIGNAL> m_signals;
+};
+
+namespace detail {
+/// A table of rotation keys in the original's BONE_SAMPLES shape.
+struct RotTable {
+    std::vector<ROT_KEY> keys;
+    std::vector<BONE_SAMPLES> bones;
+    int size = 0;
+    void resize(int nbones, int n) {
+        size = n;
+        keys.assign(size_t(nbones) * size_t(n), ROT_KEY{});
+        bones.assign(size_t(nbones), BONE_SAMPLES{});
+        for (int b = 0; b < nbones; ++b) bones[size_t(b)] = BONE_SAMPLES{keys.data() + size_t(b) * size_t(n), nullptr};
+    }
+    BONE_SAMPLES* data() { return bones.empty() ? nullptr : bones.data(); }
+};
+}  // namespace detail
+
+/// The original's CWarping: init with a walk and a pose, then read the
+/// sampled walk, its filters, the warp and the blended warp at any time.
+class CWarping {
+public:
+    CWarping() = default;
+    /// `mode`: PW_MODE_LEGACY (the default: the original's numbers) or PW_MODE_CLEAN.
+    explicit CWarping(pw_mode mode) : m_mode(mode) {}
+    ~CWarping() = default;
+    CWarping(const CWarping&) = delete;
+    CWarping& operator=(const CWarping&) = delete;
+
+    float m_WarpStartTime = 2.0f;
+    float m_WarpEndTime = 6.0f;
+
+    CMorphData m_Result;
+    CMorphData m_Source;
+    CMorphData m_BlendedAnim;
+    /// Unused by the original's code; left empty here too.
+    CMorphData m_BlendedWarp;
+
+    /// The arithmetic of the next init (legacy by default).
+    void setMode(pw_mode mode) { m_mode = mode; }
+    pw_mode getMode() const { return m_mode; }
+
+    /// Builds the warp of `source_anim` about `target_anim` (thesis 7.4):
+    /// samples 2.0 .. 6.0 s at 15 Hz, shifts, then the blended warp of
+    /// getBlendedWarp(2.0, 3.5, 4.5, 6.0). Legacy mode smooths the result
+    /// once (the original always runs calculateResultLowPass); the clean mode
+    /// does not. With m_TimeWarp set, the warp is the 7.3 time warp then
+    /// shift (init's commented-out CSederberg put back).
+    ieResult init(CEntityComponentRef<Models::IAnimation>& source_anim,
+                  CEntityComponentRef<Models::IAnimation>& target_anim) {
+        shutdown();
+        if (!source_anim.get() || !target_anim.get())
+            return detail::fail(IE_E_POINTER, "CWarping::init: NULL animation");
+        const pw_clip* walk = source_anim->clip();
+        if (!walk) return IE_E_INVALIDARG;
+        const pw_clip* pose = target_anim->clip();
+        if (!pose) return IE_E_INVALIDARG;
+        m_WarpStartTime = 2.0f;
+        m_WarpEndTime = 6.0f;
+        m_WarpPeriodLength = 4.0f;
+        m_warpWeight = 0.0f;
+        ieResult r = build(walk, pose, pw_schedule{2.0f, 3.5f, 4.5f, 6.0f});
+        if (Failed(r)) shutdown();
+        return r;
+    }
+
+    /// Frees everything; reads fail with IE_E_NOTINIT until the next init.
+    void shutdown() {
+        m_warp = posewarp::Warping();
+        m_morphed = posewarp::Warping();
+        m_passBand = posewarp::Warping();
+        m_Result.shutdown();
+        m_Source.shutdown();
+        m_BlendedAnim.shutdown();
+        m_BlendedWarp.shutdown();
+        m_walk = nullptr;
+        m_pose = nullptr;
+        m_one.resize(0, 0);
+        m_display.resize(0, 0);
+        m_blended.resize(0, 0);
+        m_lowPass.clear();
+        m_lowPassBones.clear();
+        m_lowPassQuats.clear();
+        m_lowPassTimes.clear();
+        m_pQ1PassDisplayArray = m_pQDisplayArray = m_pQBlendedWarpDisplayArray = nullptr;
+        m_pQLowPassArray = nullptr;
+        m_BlendedWarpSize = 0;
+        m_NumSamples = 0;
+    }
+
+    /// The original's setTime: `time`, looped into the animation when past its end.
+    ieResult setTime(float time, CEntityComponentRef<Models::IAnimation>& Animation) {
+        if (!Animation.get()) return detail::fail(IE_E_POINTER, "CWarping::setTime: NULL animation");
+        if (!std::isfinite(time)) return detail::fail(IE_E_INVALIDARG, "CWarping::setTime: time is not finite");
+        m_Time = detail::loopTime(time, Animation->getLength());
+        return IE_S_OK;
+    }
+    float getTime() { return m_Time; }
+
+    /// Quaternion to Euler: the original's formula (legacy) or posewarp's (clean).
+    ieResult convertToEuler(const QUATERNION& q, EULER& result) {
+        if (m_mode == PW_MODE_LEGACY) {
+            float sp = -2.0f * (q.y * q.z - q.w * q.x);
+            if (std::fabs(sp) > 0.9999f) {
+                result.x = 1.570796f * sp;
+                result.y = std::atan2(-q.x * q.z + q.w * q.y, 0.5f - q.y * q.y - q.z * q.z);
+                result.z = 0.0f;
+            } else {
+                result.x = std::asin(sp);
+                result.y = std::atan2(q.x * q.z + q.w * q.y, 0.5f - q.x * q.x - q.y * q.y);
+                result.z = std::atan2(q.x * q.y + q.w * q.z, 0.5f - q.x * q.x - q.z * q.z);
+            }
+            return IE_S_OK;
+        }
+        pw_euler e{};
+        pw_status s = pw_euler_from_quat(detail::pw(q), &e);
+        if (s != PW_OK) return detail::fail(s);
+        result = EULER{e.pitch, e.heading, e.bank};
+        return IE_S_OK;
+    }
+    /// Euler to quaternion: the original's formula (legacy) or posewarp's (clean).
+    ieResult convertToQuaternion(const EULER& e, QUATERNION& result) {
+        if (m_mode == PW_MODE_LEGACY) {
+            float cy = std::cos(e.y / 2), sy = std::sin(e.y / 2), cx = std::cos(e.x / 2), sx = std::sin(e.x / 2);
+            float cz = std::cos(e.z / 2), sz = std::sin(e.z / 2);
+            result.w = (cy * cx * cz) + (sy * sx * sz);
+            result.x = (cy * sx * cz) + (sy * cx * sz);
+            result.y = (sy * cx * cz) - (cy * sx * sz);
+            result.z = (cy * cx * sz) - (sy * sx * cz);
+            return IE_S_OK;
+        }
+        pw_quat q{};
+        pw_status s = pw_quat_from_euler(pw_euler{e.x, e.y, e.z}, &q);
+        if (s != PW_OK) return detail::fail(s);
+        result = detail::ie(q);
+        return IE_S_OK;
+    }
+
+    /// The sampled walk (`m_Source`'s samples) at `time`, clamped to the window.
+    ieResult getRotation(ieUInt16 index, QUATERNION* pRot, float time) {
+        return read(m_warp, PW_SOURCE_SAMPLED, index, pRot, time);
+    }
+    /// Low pass `lowPassIndex` of the sampled walk at `time`.
+    ieResult getLowPassRotation(ieUInt16 boneIndex, QUATERNION& Rot, ieUInt16 lowPassIndex, float time) {
+        if (!m_warp) return notInit();
+        pw_quat q{};
+        pw_status s = pw_warping_low_pass_rotation(m_warp.get(), boneIndex, lowPassIndex, time, &q);
+        if (s != PW_OK) return detail::fail(s);
+        Rot = detail::ie(q);
+        return IE_S_OK;
+    }
+    /// The sampled walk's bands summed (legacy: the lowest counted ten times,
+    /// as eulerSumPassBands does).
+    ieResult getPassBandRotation(ieUInt16 index, QUATERNION* pRot, float time) {
+        return read(m_passBand, PW_SOURCE_PASS_BAND, index, pRot, time);
+    }
+    /// The warped walk (`m_pQ1PassDisplayArray`) at `time`.
+    ieResult get1PassRotation(ieUInt16 index, QUATERNION* pRot, float time) {
+        return read(m_warp, PW_SOURCE_WARPED, index, pRot, time);
+    }
+    /// The sampled walk's position at `time` (the original reads an array
+    /// init never fills; here the walk's position at the sample times).
+    ieResult getPosition(ieUInt16 index, VECTOR* pPos, float time) {
+        if (!m_warp) return notInit();
+        if (!pPos) return detail::fail(IE_E_POINTER, "CWarping::getPosition: pPos is NULL");
+        pw_vec3 p{};
+        pw_status s = pw_warping_position(m_warp.get(), PW_SOURCE_SAMPLED, index, time, &p);
+        if (s != PW_OK) return detail::fail(s);
+        *pPos = detail::ie(p);
+        return IE_S_OK;
+    }
+    /// The unsmoothed warp (`m_pQDisplayArray`): the 7.3 time warp then
+    /// shift with m_TimeWarp set, the 7.4 shift without.
+    ieResult getMorphedRotation(ieUInt16 index, QUATERNION* pRot, float time) {
+        return read(m_morphed, PW_SOURCE_WARPED, index, pRot, time);
+    }
+
+    /// Samples `Animation` over the window into `data` (its rotations, positions and signal).
+    ieResult SampleAnimation(CMorphData& data, CEntityComponentRef<Models::IAnimation>& Animation) {
+        if (!Animation.get()) return detail::fail(IE_E_POINTER, "CWarping::SampleAnimation: NULL animation");
+        const pw_clip* c = Animation->clip();
+        if (!c) return IE_E_INVALIDARG;
+        pw_sample_window w{m_WarpStartTime, m_WarpEndTime, 15.0f};
+        pw_morph_data* m = nullptr;
+        pw_status s = pw_morph_data_new(c, &w, m_mode, &m);
+        if (s != PW_OK) return detail::fail(s);
+        return data.assign(posewarp::MorphData(m), c);
+    }
+    /// Fills `data.m_pSignalArray` (signal and low passes) and its bands.
+    ieResult calculateLowPass(CMorphData& data) {
+        ieResult r = data.fillLowPasses();
+        return Failed(r) ? r : data.fillBands();
+    }
+    /// Fills `data.m_pBandPassArray` with the bands.
+    ieResult eulerBandPass(CMorphData& data) { return data.fillBands(); }
+    /// Fills `data.m_pBandPassArray[0]` with the Euler signal (init does this).
+    ieResult convertAnimToEulers(CMorphData& anim) {
+        if (!anim.handle()) return detail::fail(IE_E_NOTINIT, "CWarping::convertAnimToEulers: no samples");
+        std::vector<float> v(size_t(anim.m_noSamples)), t(size_t(anim.m_noSamples));
+        pw_status s = pw_morph_data_sample_times(anim.handle(), t.data(), t.size());
+        for (int b = 0; s == PW_OK && b < anim.m_noBoneTracks; ++b)
+            for (uint32_t c = 0; s == PW_OK && c < 3; ++c)
+                if ((s = pw_morph_data_signal(anim.handle(), size_t(b), c, v.data(), v.size())) == PW_OK)
+                    anim.setBand0(size_t(b), c, v.data(), t.data());
+        return s == PW_OK ? IE_S_OK : detail::fail(s);
+    }
+    /// Steps of init the library runs inside pw_warping_new: after init,
+    /// their arrays already hold what they compute; they return
+    /// IE_E_NOTINIT before init and IE_S_OK after (docs/PORTING.md).
+    ieResult WarpAnimPose() { return initDone(); }
+    ieResult calculateResultLowPass(CMorphData& data) {
+        (void)data;
+        return initDone();
+    }
+    ieResult fillNonFilteredTimeWarpQDisplayArray() { return initDone(); }
+    ieResult fillQSignalArray(CMorphData& data) {
+        (void)data;
+        return initDone();
+    }
+    /// The filtered time-warp flow (band sums after CSederberg on every band)
+    /// and the display arrays of eulerSumPassBands are not exposed by the
+    /// library on their own: IE_E_NOTIMPL (docs/PORTING.md).
+    ieResult eulerSumPassBands(CMorphData& data) { return notImpl(data, "eulerSumPassBands"); }
+    ieResult fillQDisplayArray(CMorphData& data) { return notImpl(data, "fillQDisplayArray"); }
+    ieResult eulerSumMorphed() { return detail::fail(IE_E_NOTIMPL, "CWarping::eulerSumMorphed: not in the kit"); }
+    ieResult fillMorphedQDisplayArray() {
+        return detail::fail(IE_E_NOTIMPL, "CWarping::fillMorphedQDisplayArray: not in the kit");
+    }
+
+    /// Re-times the blended warp: walk until `walk1`, ramp in to `blend1`,
+    /// warp until `warp`, ramp out to `blend2` (within 2.0 .. 6.0 s, in order).
+    ieResult getBlendedWarp(float walk1, float blend1, float warp, float blend2,
+                            CEntityComponentRef<Models::IAnimation>& Animation) {
+        if (!m_warp) return notInit();
+        if (!Animation.get()) return detail::fail(IE_E_POINTER, "CWarping::getBlendedWarp: NULL animation");
+        const pw_clip* walk = Animation->clip();
+        if (!walk) return IE_E_INVALIDARG;
+        return build(walk, m_pose, pw_schedule{walk1, blend1, warp, blend2});
+    }
+    /// The blended warp at `time`.
+    ieResult getBlendedWarpRotation(ieUInt16 boneIndex, QUATERNION& Rot, float time) {
+        return read(m_warp, PW_SOURCE_BLENDED, boneIndex, &Rot, time);
+    }
+
+    /// The posewarp handle behind this object (NULL before init), for calls
+    /// the original has no name for.
+    const pw_warping* handle() const { return m_warp.get(); }
+
+    float m_Time = 0.0f;
+    float m_WarpPeriodLength = 4.0f;
+    float m_warpWeight = 0.0f;
+    /// The number of samples (the original declares it and never sets it).
+    ieInt16 m_NumSamples = 0;
+    /// Never set by the original's init; NULL here.
+    BONE_SAMPLES* m_pBoneSampleArray = nullptr;
+    SIGNAL* m_pSignalArray = nullptr;
+    VECTOR* m_pRootPositions = nullptr;
+    SIGNAL_BONE* m_pEDisplayArray = nullptr;
+    /// The low passes of the sampled walk as quaternions (fillQSignalArray's flips in legacy mode).
+    QSIGNAL* m_pQLowPassArray = nullptr;
+    /// The unsmoothed warp at the samples (what getMorphedRotation reads).
+    BONE_SAMPLES* m_pQDisplayArray = nullptr;
+    /// The blended warp's table (legacy: baked at 15 Hz from 0; clean: the same times, evaluated).
+    BONE_SAMPLES* m_pQBlendedWarpDisplayArray = nullptr;
+    /// The warp at the samples (what get1PassRotation reads).
+    BONE_SAMPLES* m_pQ1PassDisplayArray = nullptr;
+    /// Entries per bone of m_pQBlendedWarpDisplayArray.
+    int m_BlendedWarpSize = 0;
+    /// Set before init: the 7.3 time warp then shift (init's commented-out
+    /// CSederberg put back, the transcription's switch) instead of the 7.4
+    /// shift, for every read of the warp.
+    bool m_TimeWarp = false;
+
+private:
+    ieResult notInit() const { return detail::fail(IE_E_NOTINIT, "CWarping: not initialised (init first)"); }
+    ieResult initDone() const { return m_warp ? IE_S_OK : notInit(); }
+    ieResult notImpl(CMorphData&, const char* what) const {
+        std::string m = std::string("CWarping::") + what + ": not in the kit (docs/PORTING.md)";
+        return detail::fail(IE_E_NOTIMPL, m.c_str());
+    }
+    ieResult read(const posewarp::Warping& w, pw_source source, ieUInt16 bone, QUATERNION* out, float time) const {
+        if (!w) return notInit();
+        if (!out) return detail::fail(IE_E_POINTER, "CWarping: rotation out-pointer is NULL");
+        pw_quat q{};
+        pw_status s = pw_warping_rotation(w.get(), source, bone, time, &q);
+        if (s != PW_OK) return detail::fail(s);
+        *out = detail::ie(q);
+        return IE_S_OK;
+    }
+    static ieResult make(const pw_clip* walk, const pw_clip* pose, const pw_warp_config& c, posewarp::Warping& out) {
+        pw_warping* w = nullptr;
+        pw_status s = pw_warping_new(walk, pose, &c, &w);
+        if (s != PW_OK) return detail::fail(s);
+        out = posewarp::Warping(w);
+        return IE_S_OK;
+    }
+
+    ieResult build(const pw_clip* walk, const pw_clip* pose, pw_schedule schedule) {
+        pw_warp_config c = pw_warp_config_default();
+        c.mode = m_mode;
+        c.schedule = schedule;
+        c.smoothing = m_mode == PW_MODE_LEGACY ? 1 : 0;
+        c.method = m_TimeWarp ? PW_METHOD_TIMEWARP_SHIFT : PW_METHOD_SHIFT;
+        posewarp::Warping warp, morphed, passBand;
+        ieResult r = make(walk, pose, c, warp);
+        if (Failed(r)) return r;
+        pw_warp_config m = c;
+        m.smoothing = 0;
+        if (Failed(r = make(walk, pose, m, morphed))) return r;
+        size_t bands = 0;
+        pw_status s = pw_warping_band_count(warp.get(), &bands);
+        if (s != PW_OK) return detail::fail(s);
+        std::vector<float> gains(bands, 1.0f);
+        if (m_mode == PW_MODE_LEGACY && bands > 0) gains.back() = 10.0f;  // eulerSumPassBands' factor
+        pw_warping* g = nullptr;
+        if ((s = pw_warping_with_band_gains(warp.get(), gains.data(), gains.size(), &g)) != PW_OK)
+            return detail::fail(s);
+        passBand = posewarp::Warping(g);
+
+        pw_morph_data *src = nullptr, *res = nullptr, *pz = nullptr;
+        if ((s = pw_warping_morph_data(warp.get(), PW_MORPH_SOURCE, &src)) != PW_OK) return detail::fail(s);
+        posewarp::MorphData source(src);
+        if ((s = pw_warping_morph_data(warp.get(), PW_MORPH_RESULT, &res)) != PW_OK) return detail::fail(s);
+        posewarp::MorphData result(res);
+        if ((s = pw_morph_data_new(pose, &c.window, m_mode, &pz)) != PW_OK) return detail::fail(s);
+        posewarp::MorphData poseData(pz);
+        if (Failed(r = m_Source.assign(std::move(source), walk))) return r;
+        if (Failed(r = m_Result.assign(std::move(result), walk))) return r;
+        if (Failed(r = m_BlendedAnim.assign(std::move(poseData), pose))) return r;
+        m_warp = std::move(warp);
+        m_morphed = std::move(morphed);
+        m_passBand = std::move(passBand);
+        m_walk = walk;
+        m_pose = pose;
+        m_NumSamples = static_cast<ieInt16>(m_Source.m_noSamples);
+        return fillTables(walk);
+    }
+
+    ieResult fillTables(const pw_clip* walk) {
+        int bones = m_Source.m_noBoneTracks, n = m_Source.m_noSamples;
+        m_one.resize(bones, n);
+        m_display.resize(bones, n);
+        for (int b = 0; b < bones; ++b)
+            for (int k = 0; k < n; ++k) {
+                float t = m_Source.m_pBoneSampleArray[b].pRotKeys[k].time;
+                QUATERNION q{}, d{};
+                ieResult r = get1PassRotation(ieUInt16(b), &q, t);
+                if (Succeeded(r)) r = getMorphedRotation(ieUInt16(b), &d, t);
+                if (Failed(r)) return r;
+                m_one.bones[size_t(b)].pRotKeys[k] = ROT_KEY{t, q};
+                m_display.bones[size_t(b)].pRotKeys[k] = ROT_KEY{t, d};
+            }
+        // the blended table at the original's times: 0, 1/15, ... while below the length
+        float length = 0.0f;
+        pw_status s = pw_clip_duration(walk, &length);
+        if (s != PW_OK) return detail::fail(s);
+        std::vector<float> times;
+        for (float t = 0.0f; t < length && times.size() < size_t(PW_MAX_SAMPLES); t = t + 1.0f / 15.0f)
+            times.push_back(t);
+        m_blended.resize(bones, int(times.size()));
+        for (int b = 0; b < bones; ++b)
+            for (size_t k = 0; k < times.size(); ++k) {
+                QUATERNION q{};
+                // the original's own table has entries its reads cannot reach; keep what is defined
+                if (Failed(getBlendedWarpRotation(ieUInt16(b), q, times[k]))) q = QUATERNION{0, 0, 0, 1};
+                m_blended.bones[size_t(b)].pRotKeys[k] = ROT_KEY{times[k], q};
+            }
+        detail::lastError().clear();
+        // low passes as quaternions, at the samples
+        size_t bands = size_t(m_Source.m_noFrequencyBands);
+        m_lowPassQuats.assign(bands * size_t(bones) * size_t(n), QUATERNION{});
+        m_lowPassTimes.assign(bands * size_t(bones) * size_t(n), 0.0f);
+        m_lowPassBones.assign(bands * size_t(bones), QSIGNAL_BONE{});
+        m_lowPass.assign(bands + 1, QSIGNAL{nullptr});
+        for (size_t k = 0; k < bands; ++k) {
+            m_lowPass[k].SignalBone = m_lowPassBones.data() + k * size_t(bones);
+            for (int b = 0; b < bones; ++b) {
+                size_t off = (k * size_t(bones) + size_t(b)) * size_t(n);
+                m_lowPassBones[k * size_t(bones) + size_t(b)] =
+                    QSIGNAL_BONE{m_lowPassTimes.data() + off, m_lowPassQuats.data() + off};
+                for (int i = 0; i < n; ++i) {
+                    float t = m_Source.m_pBoneSampleArray[b].pRotKeys[i].time;
+                    QUATERNION q{};
+                    ieResult r = getLowPassRotation(ieUInt16(b), q, ieUInt16(k), t);
+                    if (Failed(r)) return r;
+                    m_lowPassTimes[off + size_t(i)] = t;
+                    m_lowPassQuats[off + size_t(i)] = q;
+                }
+            }
+        }
+        m_pQ1PassDisplayArray = m_one.data();
+        m_pQDisplayArray = m_display.data();
+        m_pQBlendedWarpDisplayArray = m_blended.data();
+        m_BlendedWarpSize = m_blended.size;
+        m_pQLowPassArray = bands ? m_lowPass.data() : nullptr;
+        return IE_S_OK;
+    }
+
+    pw_mode m_mode = PW_MODE_LEGACY;
+    posewarp::Warping m_warp, m_morphed, m_passBand;
+    const pw_clip* m_walk = nullptr;
+    const pw_clip* m_pose = nullptr;
+    detail::RotTable m_one, m_display, m_blended;
+    std::vector<QSIGNAL> m_lowPass;
+    std::vector<QSIGNAL_BONE> m_lowPassBones;
+    std::vector<QUATERNION> m_lowPassQuats;
+    std::vector<float> m_lowPassTimes;
+};
+
+}  // namespace IE
+
+/// The original's 2-D point (x time, y value), outside IE as in common.h.
+struct MYPOINT {
+    float x;
+    float y;
+};
+
+namespace IE {
+
+/// The original's CSederberg: time warps `a` (across the grid's side, the
+/// target) against `b` (the source) per bone and Euler channel (thesis 6.5,
+/// 6.6) and writes the warped signal into `result.m_pBandPassArray[0]`,
+/// timed by `a` (timeReassignment). The constructor cannot return a code:
+/// read getResult(). Legacy arithmetic by default, as the original's.
+class CSederberg {
+public:
+    CSederberg(CMorphData& a, CMorphData& b, CMorphData& result, float morphStartTime, float morphEndTime,
+               pw_mode mode = PW_MODE_LEGACY)
+        : m_WarpStartTime(morphStartTime), m_WarpEndTime(morphEndTime) {
+        m_NoAcrossPoints = b.m_noSamples;
+        m_NoDownPoints = a.m_noSamples;
+        m_status = run(a, b, result, mode);
+    }
+    ~CSederberg() = default;
+
+    /// IE_S_OK when the constructor's warp ran, else why not (ieLastError()).
+    ieResult getResult() const { return m_status; }
+
+    float maximum(float a, float b) { return a > b ? a : b; }
+    float minimum(float a, float b) { return a < b ? a : b; }
+    float crossProduct(MYPOINT a, MYPOINT b) { return (a.x * b.y) - (b.x * a.y); }
+    float dotProduct(MYPOINT a, MYPOINT b) { return (a.x * b.x) + (a.y * b.y); }
+    MYPOINT average(std::vector<MYPOINT>& value) {
+        float sx = 0.0f, sy = 0.0f;
+        for (const MYPOINT& p : value) {
+            sx += p.x;
+            sy += p.y;
+        }
+        float n = static_cast<float>(value.size());
+        return MYPOINT{sx / n, sy / n};
+    }
+
+    int m_NoAcrossPoints = 0;
+    int m_NoDownPoints = 0;
+    float m_WarpStartTime = 0.0f;
+    float m_WarpEndTime = 0.0f;
+    /// Emptied at the end of each grid by the original's findOptimalPath; empty here too.
+    std::vector<MYPOINT> m_vOptimalPath;
+    /// The last grid's result (the last bone's z channel): (time, value) per sample of `a`.
+    std::vector<MYPOINT> m_vPathResult;
+    /// The library's handle (NULL when the constructor failed), for paths and signals.
+    const pw_timewarp* handle() const { return m_warp.get(); }
+
+private:
+    ieResult run(CMorphData& a, CMorphData& b, CMorphData& result, pw_mode mode) {
+        if (!a.handle() || !b.handle())
+            return detail::fail(IE_E_NOTINIT, "CSederberg: a and b need samples (SampleAnimation or a CWarping's)");
+        if (result.m_noBoneTracks != a.m_noBoneTracks || result.m_noSamples != a.m_noSamples)
+            return detail::fail(IE_E_MISMATCH, "CSederberg: result is not sized like a (initB or SampleAnimation)");
+        pw_timewarp* t = nullptr;
+        pw_status s = pw_timewarp_new_with_mode(a.handle(), b.handle(), nullptr, mode, &t);
+        if (s != PW_OK) return detail::fail(s);
+        m_warp = posewarp::TimeWarp(t);
+        size_t n = size_t(a.m_noSamples);
+        std::vector<float> v(n), times(n);
+        if ((s = pw_morph_data_sample_times(a.handle(), times.data(), n)) != PW_OK) return detail::fail(s);
+        for (int bone = 0; bone < a.m_noBoneTracks; ++bone)
+            for (uint32_t c = 0; c < 3; ++c) {
+                if ((s = pw_timewarp_signal(t, size_t(bone), c, v.data(), n)) != PW_OK) return detail::fail(s);
+                result.setBand0(size_t(bone), c, v.data(), times.data());
+            }
+        m_vPathResult.clear();
+        for (size_t i = 0; i < n; ++i) m_vPathResult.push_back(MYPOINT{times[i], v[i]});
+        return IE_S_OK;
+    }
+
+    posewarp::TimeWarp m_warp;
+    ieResult m_status = IE_E_FAIL;
+};
+
+}  // namespace IE
+
+#endif  // POSEWARP_INSTINCT_HPP
