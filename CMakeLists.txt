@@ -63,6 +63,7 @@ add_dependencies(posewarp posewarp_cargo)
 # ---- install: library, header, CMake package, pkg-config ----
 install(FILES "${POSEWARP_LIB}" DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(FILES include/posewarp.h include/posewarp.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES include/posewarp/instinct.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/posewarp)
 configure_package_config_file(cmake/posewarpConfig.cmake.in
   "${CMAKE_BINARY_DIR}/posewarpConfig.cmake"
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/posewarp
@@ -95,3 +96,9 @@ add_executable(warp_example examples/warp_example.c)
 set_target_properties(warp_example PROPERTIES C_STANDARD 11)
 target_compile_options(warp_example PRIVATE -Wall -Wextra -Wpedantic)
 target_link_libraries(warp_example PRIVATE posewarp::posewarp)
+
+# ---- the thesis's Example1 ported with the port kit (include/posewarp/instinct.hpp) ----
+add_executable(instinct_example1 examples/instinct_example1.cpp)
+set_target_properties(instinct_example1 PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
+target_compile_options(instinct_example1 PRIVATE -Wall -Wextra -Wpedantic -Werror)
+target_link_libraries(instinct_example1 PRIVATE posewarp::posewarp)

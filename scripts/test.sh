@@ -33,7 +33,7 @@ cmake --build "$build" -j"$(nproc)"
 echo "== C and C++ tests under ASan + UBSan (build-asan)"
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DPOSEWARP_SANITIZE=ON -DPOSEWARP_BUILD_DEMO=OFF \
   -DPOSEWARP_CARGO_TARGET_DIR="$PWD/$build/cargo" >/dev/null
-sanitized="c_api c_io cpp_api cpp_hpp cpp_hpp_noexcept header_alone_c"
+sanitized="c_api c_io cpp_api cpp_hpp cpp_hpp_noexcept header_alone_c port_kit port_kit_noexcept"
 # shellcheck disable=SC2086
 cmake --build build-asan -j"$(nproc)" --target $sanitized
 # grep reads all of ldd's output: with -q it may exit first and, under pipefail, fail the pipeline

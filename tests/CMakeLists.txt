@@ -51,6 +51,33 @@ file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/hpp_scratch)
 set_tests_properties(cpp_hpp cpp_hpp_noexcept PROPERTIES
   ENVIRONMENT "POSEWARP_TEST_SCRATCH=${CMAKE_CURRENT_BINARY_DIR}/hpp_scratch")
 
+# The port kit (include/posewarp/instinct.hpp): every ieResult path and member,
+# with and without exceptions, the header alone in a unit of its own.
+posewarp_test(port_kit SOURCES port/test_instinct.cpp port/instinct_alone.cpp)
+posewarp_test(port_kit_noexcept SOURCES port/test_instinct.cpp port/instinct_alone.cpp OPTIONS -fno-exceptions)
+
+# The ported Example1 against the transcription's (legacy) and the C ABI (default).
+set(POSEWARP_LEGACY_CPP ${CMAKE_CURRENT_SOURCE_DIR}/legacy/cpp)
+add_executable(example1_original port/example1_original.cpp ${POSEWARP_LEGACY_CPP}/ie/ie.cpp
+  ${POSEWARP_LEGACY_CPP}/CMorphData.cpp ${POSEWARP_LEGACY_CPP}/CWarping.cpp ${POSEWARP_LEGACY_CPP}/bSpline.cpp
+  ${POSEWARP_LEGACY_CPP}/graph.cpp)
+set_target_properties(example1_original PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
+target_include_directories(example1_original PRIVATE ${POSEWARP_LEGACY_CPP} ${POSEWARP_LEGACY_CPP}/ie)
+target_compile_options(example1_original PRIVATE -w)  # the original's code, warnings and all
+target_link_libraries(example1_original PRIVATE posewarp::posewarp)
+add_executable(example1_capi port/example1_capi.c)
+set_target_properties(example1_capi PROPERTIES C_STANDARD 11 C_STANDARD_REQUIRED ON)
+target_compile_options(example1_capi PRIVATE ${POSEWARP_WARNINGS})
+target_link_libraries(example1_capi PRIVATE posewarp::posewarp)
+add_executable(example1_compare port/compare.cpp)
+set_target_properties(example1_compare PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
+target_compile_options(example1_compare PRIVATE ${POSEWARP_WARNINGS})
+add_test(NAME port_example1
+  COMMAND ${CMAKE_COMMAND} -DEX1=$<TARGET_FILE:instinct_example1> -DORIG=$<TARGET_FILE:example1_original>
+          -DCAPI=$<TARGET_FILE:example1_capi> -DCMP=$<TARGET_FILE:example1_compare>
+          -DMODELS=${POSEWARP_MODELS_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/port
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/port/run.cmake)
+
 # A build without the io feature: the library links and its header compiles
 # a C program that sees no file-format functions (tests/no_io.cmake).
 add_test(NAME no_io_build

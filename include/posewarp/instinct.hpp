@@ -378,7 +378,7 @@ public:
         m_signalBones.clear();
         m_signals.clear();
         m_warpLength = 0.0f;
-        m_samplingRate = m_noSamples = m_noBoneTracks = m_noFrequencyBands = 0;
+        m_samplingRate = m_noSamples = m_noBoneTracks = m_noFrequencyBands = m_bands = 0;
         m_pBoneSampleArray = nullptr;
         m_pSignalArray = m_pBandPassArray = nullptr;
     }
@@ -417,6 +417,9 @@ public:
 
     /// The library's sampled bank behind these arrays (NULL until filled).
     const pw_morph_data* handle() const { return m_handle.get(); }
+    /// The bands the arrays have room for (m_noFrequencyBands may say fewer:
+    /// convertAnimToEulers sets it to 1, as the original's does).
+    int bandCount() const { return m_bands; }
 
     /// Takes `data` and fills the samples (with positions read from `clip`
     /// at the looped sample times when given) and band pass 0 with the signal.
@@ -454,6 +457,7 @@ public:
     /// Fills `m_pSignalArray` (the signal and its low passes) from the library.
     ieResult fillLowPasses() {
         if (!m_handle) return detail::fail(IE_E_NOTINIT, "CMorphData: no samples (SampleAnimation first)");
+        m_noFrequencyBands = m_bands;
         for (int k = 0; k < m_noFrequencyBands; ++k) {
             ieResult r = fillSignal(m_pSignalArray[k], [&](size_t b, uint32_t c, float* o, size_t n) {
                 return pw_morph_data_low_pass_signal(m_handle.get(), size_t(k), b, c, o, n);
@@ -465,6 +469,7 @@ public:
     /// Fills `m_pBandPassArray` with the bands from the library.
     ieResult fillBands() {
         if (!m_handle) return detail::fail(IE_E_NOTINIT, "CMorphData: no samples (SampleAnimation first)");
+        m_noFrequencyBands = m_bands;
         if (m_noFrequencyBands < 1) return detail::fail(IE_E_INVALIDARG, "CMorphData: window too short to filter");
         for (int k = 0; k < m_noFrequencyBands; ++k) {
             ieResult r = fillSignal(m_pBandPassArray[k], [&](size_t b, uint32_t c, float* o, size_t n) {
@@ -488,7 +493,7 @@ private:
         shutdownArrays();
         m_noBoneTracks = bones;
         m_noSamples = samples;
-        m_noFrequencyBands = bands;
+        m_noFrequencyBands = m_bands = bands;
         size_t nb = size_t(bones), ns = size_t(samples);
         size_t levels = size_t(bands) + 1, bandArrays = bands > 0 ? size_t(bands) : 1;
         m_rot.assign(nb * ns, ROT_KEY{});
@@ -528,6 +533,7 @@ private:
     }
 
     posewarp::MorphData m_handle;
+    int m_bands = 0;
     std::vector<ROT_KEY> m_rot;
     std::vector<POS_KEY> m_pos;
     std::vector<BONE_SAMPLES> m_bones;
@@ -730,7 +736,8 @@ public:
     }
     /// Fills `data.m_pBandPassArray` with the bands.
     ieResult eulerBandPass(CMorphData& data) { return data.fillBands(); }
-    /// Fills `data.m_pBandPassArray[0]` with the Euler signal (init does this).
+    /// Fills `data.m_pBandPassArray[0]` with the Euler signal and sets the
+    /// band count to 1 (init does this to m_Source and m_BlendedAnim).
     ieResult convertAnimToEulers(CMorphData& anim) {
         if (!anim.handle()) return detail::fail(IE_E_NOTINIT, "CWarping::convertAnimToEulers: no samples");
         std::vector<float> v(size_t(anim.m_noSamples)), t(size_t(anim.m_noSamples));
@@ -739,7 +746,9 @@ public:
             for (uint32_t c = 0; s == PW_OK && c < 3; ++c)
                 if ((s = pw_morph_data_signal(anim.handle(), size_t(b), c, v.data(), v.size())) == PW_OK)
                     anim.setBand0(size_t(b), c, v.data(), t.data());
-        return s == PW_OK ? IE_S_OK : detail::fail(s);
+        if (s != PW_OK) return detail::fail(s);
+        anim.m_noFrequencyBands = 1;  // as the original's
+        return IE_S_OK;
     }
     /// Steps of init the library runs inside pw_warping_new: after init,
     /// their arrays already hold what they compute; they return
@@ -870,7 +879,9 @@ private:
         m_walk = walk;
         m_pose = pose;
         m_NumSamples = static_cast<ieInt16>(m_Source.m_noSamples);
-        return fillTables(walk);
+        r = fillTables(walk);
+        m_Source.m_noFrequencyBands = m_BlendedAnim.m_noFrequencyBands = 1;  // convertAnimToEulers' doing
+        return r;
     }
 
     ieResult fillTables(const pw_clip* walk) {
@@ -904,7 +915,7 @@ private:
             }
         detail::lastError().clear();
         // low passes as quaternions, at the samples
-        size_t bands = size_t(m_Source.m_noFrequencyBands);
+        size_t bands = size_t(m_Source.bandCount());
         m_lowPassQuats.assign(bands * size_t(bones) * size_t(n), QUATERNION{});
         m_lowPassTimes.assign(bands * size_t(bones) * size_t(n), 0.0f);
         m_lowPassBones.assign(bands * size_t(bones), QSIGNAL_BONE{});

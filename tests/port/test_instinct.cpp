@@ -1,0 +1,274 @@
+// The port kit (include/posewarp/instinct.hpp): the ieResult mapping for
+// every pw_status, each bad-input path, the members code reads directly, an
+// engine's own IAnimation against the ready ClipAnimation, and CSederberg.
+// Built with and without exceptions, with -Wall -Wextra -Wpedantic -Werror.
+#include <posewarp/instinct.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <vector>
+
+using namespace IE;
+
+static int passed, failed;
+
+#define CHECK(cond)                                                                                 \
+    do {                                                                                            \
+        if (cond) {                                                                                 \
+            passed++;                                                                               \
+        } else {                                                                                    \
+            failed++;                                                                               \
+            std::printf("%s:%d: CHECK failed: %s (last error: %s)\n", __FILE__, __LINE__, #cond, \
+                        ieLastError());                                                             \
+        }                                                                                           \
+    } while (0)
+
+// An engine's own animation class, keys in plain arrays: what a porting team writes.
+class EngineAnimation : public Models::IAnimation {
+public:
+    struct Track {
+        std::vector<float> times;
+        std::vector<QUATERNION> rotations;
+    };
+    std::vector<Track> tracks;
+    float length = 0.0f;
+
+    ieUInt16 getNumBones() const override { return static_cast<ieUInt16>(tracks.size()); }
+    float getLength() const override { return length; }
+    ieUInt32 getNumRotationKeys(ieUInt16 bone) const override {
+        return bone < tracks.size() ? static_cast<ieUInt32>(tracks[bone].times.size()) : 0;
+    }
+    ieResult getRotationKey(ieUInt16 bone, ieUInt32 key, float& time, QUATERNION& rot) const override {
+        if (bone >= tracks.size() || key >= tracks[bone].times.size()) return IE_E_BOUNDS;
+        time = tracks[bone].times[key];
+        rot = tracks[bone].rotations[key];
+        return IE_S_OK;
+    }
+    ieUInt32 getNumPositionKeys(ieUInt16) const override { return 0; }
+    ieResult getPositionKey(ieUInt16, ieUInt32, float&, VECTOR&) const override { return IE_E_BOUNDS; }
+};
+
+// The same keys as `clip`, in an EngineAnimation.
+static EngineAnimation copyKeys(const ClipAnimation& clip) {
+    EngineAnimation e;
+    e.length = clip.getLength();
+    for (ieUInt16 b = 0; b < clip.getNumBones(); ++b) {
+        EngineAnimation::Track t;
+        for (ieUInt32 k = 0; k < clip.getNumRotationKeys(b); ++k) {
+            float time = 0;
+            QUATERNION q{};
+            clip.getRotationKey(b, k, time, q);
+            t.times.push_back(time);
+            t.rotations.push_back(q);
+        }
+        e.tracks.push_back(t);
+    }
+    return e;
+}
+
+static bool same(const QUATERNION& a, const QUATERNION& b, float tol) {
+    float d = a.x * b.x + a.y * b.y + a.z * b.z + a.w * b.w;
+    return std::fabs(std::fabs(d) - 1.0f) <= tol;
+}
+
+static void mapping() {
+    // every status has a code; PW_OK alone succeeds; the documented groups
+    int statuses = 0;
+    for (uint32_t s = 0; std::strcmp(pw_status_name(s), "PW_UNKNOWN_STATUS") != 0; ++s, ++statuses) {
+        ieResult r = ieResultFromStatus(static_cast<pw_status>(s));
+        CHECK(s == PW_OK ? r == IE_S_OK : Failed(r));
+    }
+    CHECK(statuses == 27);
+    CHECK(ieResultFromStatus(PW_NULL_POINTER) == IE_E_POINTER);
+    CHECK(ieResultFromStatus(PW_NON_FINITE) == IE_E_INVALIDARG);
+    CHECK(ieResultFromStatus(PW_INVALID_SCHEDULE) == IE_E_INVALIDARG);
+    CHECK(ieResultFromStatus(PW_INDEX_OUT_OF_RANGE) == IE_E_BOUNDS);
+    CHECK(ieResultFromStatus(PW_BONE_COUNT_MISMATCH) == IE_E_MISMATCH);
+    CHECK(ieResultFromStatus(PW_OUT_OF_MEMORY) == IE_E_OUTOFMEMORY);
+    CHECK(ieResultFromStatus(PW_PARSE_ERROR) == IE_E_FILE);
+    CHECK(ieResultFromStatus(PW_LEGACY_OUT_OF_BOUNDS) == IE_E_LEGACY_BOUNDS);
+    CHECK(ieResultFromStatus(PW_PANIC) == IE_E_FAIL);
+    CHECK(ieResultFromStatus(static_cast<pw_status>(1000)) == IE_E_FAIL);
+}
+
+static void bad_input() {
+    ClipAnimation walk, pose, cmu;
+    CHECK(Succeeded(ClipAnimation::builtin("walk", walk)));
+    CHECK(Succeeded(ClipAnimation::builtin("stoop", pose)));
+    CHECK(ClipAnimation::builtin("no such clip", cmu) == IE_E_INVALIDARG);
+    CHECK(std::strstr(ieLastError(), "no such clip") != nullptr);
+    CEntityComponentRef<Models::IAnimation> w(&walk), p(&pose), none;
+
+    CWarping warping;
+    QUATERNION q{};
+    VECTOR v{};
+    // reads before init
+    CHECK(warping.getRotation(0, &q, 3.0f) == IE_E_NOTINIT);
+    CHECK(warping.getBlendedWarpRotation(0, q, 3.0f) == IE_E_NOTINIT);
+    CHECK(warping.WarpAnimPose() == IE_E_NOTINIT);
+    CHECK(warping.getBlendedWarp(2, 3, 4, 5, w) == IE_E_NOTINIT);
+    // NULL animations
+    CHECK(warping.init(none, p) == IE_E_POINTER);
+    CHECK(warping.init(w, none) == IE_E_POINTER);
+    CHECK(warping.setTime(1.0f, none) == IE_E_POINTER);
+    CHECK(warping.SampleAnimation(warping.m_Source, none) == IE_E_POINTER);
+    // mismatched bones: a 21-bone walk and a 3-bone pose
+    EngineAnimation tiny;
+    tiny.length = 0;
+    for (int b = 0; b < 3; ++b) tiny.tracks.push_back({{0.0f}, {QUATERNION{0, 0, 0, 1}}});
+    CEntityComponentRef<Models::IAnimation> t(&tiny);
+    CHECK(warping.init(w, t) == IE_E_MISMATCH);
+    CHECK(std::strstr(ieLastError(), "bone") != nullptr);
+    CHECK(warping.getRotation(0, &q, 3.0f) == IE_E_NOTINIT);  // a failed init leaves nothing half-made
+    // an engine animation with unsorted keys
+    EngineAnimation unsorted = copyKeys(walk);
+    std::swap(unsorted.tracks[2].times[0], unsorted.tracks[2].times[1]);
+    CEntityComponentRef<Models::IAnimation> u(&unsorted);
+    CHECK(warping.init(u, p) == IE_E_INVALIDARG);
+    // a good init, then bad reads
+    CHECK(Succeeded(warping.init(w, p)));
+    CHECK(warping.getRotation(21, &q, 3.0f) == IE_E_BOUNDS);
+    CHECK(warping.getRotation(0, nullptr, 3.0f) == IE_E_POINTER);
+    CHECK(warping.getRotation(0, &q, NAN) == IE_E_INVALIDARG);
+    CHECK(warping.getPosition(99, &v, 3.0f) == IE_E_BOUNDS);
+    CHECK(warping.getLowPassRotation(0, q, 40, 3.0f) == IE_E_BOUNDS);
+    CHECK(warping.setTime(INFINITY, w) == IE_E_INVALIDARG);
+    // bad schedule times: out of order, outside the window, NaN
+    CHECK(warping.getBlendedWarp(5.0f, 4.0f, 3.0f, 2.5f, w) == IE_E_INVALIDARG);
+    CHECK(std::strstr(ieLastError(), "schedule") != nullptr);
+    CHECK(warping.getBlendedWarp(1.0f, 3.0f, 4.0f, 5.0f, w) == IE_E_INVALIDARG);
+    CHECK(warping.getBlendedWarp(2.0f, NAN, 4.0f, 5.0f, w) == IE_E_INVALIDARG);
+    CHECK(warping.getBlendedWarp(2.0f, 3.5f, 4.5f, 6.0f, none) == IE_E_POINTER);
+    // a refused schedule keeps the warp it had
+    CHECK(Succeeded(warping.getBlendedWarpRotation(0, q, 3.0f)));
+    CHECK(warping.eulerSumMorphed() == IE_E_NOTIMPL);
+    CHECK(warping.fillQDisplayArray(warping.m_Source) == IE_E_NOTIMPL);
+
+    CMorphData empty, sized;
+    sized.initB(4.0f, 15, 21);
+    CSederberg noSamples(empty, empty, sized, 2.0f, 6.0f);
+    CHECK(noSamples.getResult() == IE_E_NOTINIT);
+    CSederberg wrongSize(warping.m_Source, warping.m_BlendedAnim, empty, 2.0f, 6.0f);
+    CHECK(wrongSize.getResult() == IE_E_MISMATCH);
+    CHECK(empty.m_pBandPassArray == nullptr);
+}
+
+static void members() {
+    ClipAnimation walk, pose;
+    CHECK(Succeeded(ClipAnimation::builtin("walk", walk)));
+    CHECK(Succeeded(ClipAnimation::builtin("crouch", pose)));
+    CEntityComponentRef<Models::IAnimation> w(&walk), p(&pose);
+    for (pw_mode mode : {PW_MODE_LEGACY, PW_MODE_CLEAN}) {
+        CWarping warping(mode);
+        CHECK(Succeeded(warping.init(w, p)));
+        // what the original's init leaves in them
+        CHECK(warping.m_WarpStartTime == 2.0f && warping.m_WarpEndTime == 6.0f && warping.m_WarpPeriodLength == 4.0f);
+        CHECK(warping.m_Source.m_noSamples == 61 && warping.m_Source.m_noBoneTracks == 21);
+        CHECK(warping.m_Source.m_noFrequencyBands == 1);  // convertAnimToEulers sets it to 1
+        CHECK(warping.m_Result.m_noSamples == 61 && warping.m_NumSamples == 61);
+        CHECK(warping.m_BlendedWarpSize == 17);  // 0, 1/15, .. below the walk's 1.1 s
+        bool times = true, rotations = true;
+        for (int k = 0; k < 61; ++k) {
+            const ROT_KEY& key = warping.m_Source.m_pBoneSampleArray[3].pRotKeys[k];
+            times = times && std::fabs(key.time - (2.0f + float(k) / 15.0f)) < 1e-5f;
+            QUATERNION r{};
+            CHECK(Succeeded(warping.getRotation(3, &r, key.time)));
+            rotations = rotations && same(r, key.rot, 1e-6f);
+            // the tables getMorphedRotation and get1PassRotation read
+            CHECK(Succeeded(warping.get1PassRotation(3, &r, key.time)));
+            rotations = rotations && same(r, warping.m_pQ1PassDisplayArray[3].pRotKeys[k].rot, 1e-6f);
+        }
+        CHECK(times && rotations);
+        // the warp's mean is the pose (7.4): band pass 0 of m_Result holds the shifted signal
+        EULER e{};
+        QUATERNION pq{};
+        pose.setTime(0.0f);
+        CHECK(Succeeded(pose.getRotation(5, &pq)));
+        CHECK(Succeeded(warping.convertToEuler(pq, e)));
+        float mean = 0;
+        for (int k = 0; k < 61; ++k) mean += warping.m_Result.m_pBandPassArray[0].SignalBone[5].pSigEuler[k].x;
+        CHECK(std::fabs(mean / 61 - e.x) < 1e-4f);
+        // the original's Euler helpers (legacy) and the library's (clean) agree away from the lock
+        QUATERNION back{};
+        CHECK(Succeeded(warping.convertToQuaternion(e, back)));
+        CHECK(same(back, pq, 1e-5f));
+        // the low passes as quaternions and calculateLowPass's arrays
+        CHECK(warping.m_pQLowPassArray != nullptr);
+        CHECK(Succeeded(warping.calculateLowPass(warping.m_Source)));
+        CHECK(warping.m_Source.m_noFrequencyBands == 5);
+        QUATERNION lp{};
+        CHECK(Succeeded(warping.getLowPassRotation(4, lp, 3, 3.0f)));
+        CHECK(same(lp, warping.m_pQLowPassArray[3].SignalBone[4].pSigQuaternion[15], 1e-5f));
+    }
+}
+
+static void engine_adapter() {
+    // an engine's animation gives the same warp as the ready adapter
+    ClipAnimation walk, pose;
+    CHECK(Succeeded(ClipAnimation::builtin("walk", walk)));
+    CHECK(Succeeded(ClipAnimation::builtin("sad", pose)));
+    EngineAnimation engineWalk = copyKeys(walk), enginePose = copyKeys(pose);
+    CEntityComponentRef<Models::IAnimation> w(&walk), p(&pose), ew(&engineWalk), ep(&enginePose);
+    CWarping a, b;
+    CHECK(Succeeded(a.init(w, p)));
+    CHECK(Succeeded(b.init(ew, ep)));
+    bool equal = true;
+    for (ieUInt16 bone = 0; bone < 21; ++bone)
+        for (float t = 2.0f; t <= 6.0f; t += 0.137f) {
+            QUATERNION qa{}, qb{};
+            CHECK(Succeeded(a.get1PassRotation(bone, &qa, t)) && Succeeded(b.get1PassRotation(bone, &qb, t)));
+            equal = equal && same(qa, qb, 1e-6f);
+        }
+    CHECK(equal);
+    // Instinct's stateful reads on the engine's class go through the kit's clip
+    engineWalk.setTime(0.5f);
+    walk.setTime(0.5f);
+    QUATERNION qa{}, qb{};
+    CHECK(Succeeded(engineWalk.getRotation(7, &qa)) && Succeeded(walk.getRotation(7, &qb)) && same(qa, qb, 1e-6f));
+}
+
+static void sederberg() {
+    // CSederberg on a CWarping's banks (init's commented-out call), legacy and clean
+    ClipAnimation walk, pose;
+    CHECK(Succeeded(ClipAnimation::builtin("walk", walk)));
+    CHECK(Succeeded(ClipAnimation::builtin("stoop", pose)));
+    CEntityComponentRef<Models::IAnimation> w(&walk), p(&pose);
+    CWarping warping;
+    CHECK(Succeeded(warping.init(w, p)));
+    CMorphData result;
+    result.initB(4.0f, 15, 21);
+    for (pw_mode mode : {PW_MODE_LEGACY, PW_MODE_CLEAN}) {
+        CSederberg s(warping.m_Source, warping.m_BlendedAnim, result, warping.m_WarpStartTime, warping.m_WarpEndTime,
+                     mode);
+        CHECK(Succeeded(s.getResult()));
+        CHECK(s.handle() != nullptr && s.m_NoDownPoints == 61 && s.m_NoAcrossPoints == 61);
+        CHECK(s.m_vPathResult.size() == 61);
+        // the result's band 0 is the library's warped signal, timed by a
+        std::vector<float> v(61);
+        CHECK(pw_timewarp_signal(s.handle(), 20, PW_CHANNEL_BANK, v.data(), v.size()) == PW_OK);
+        bool equal = true;
+        for (int k = 0; k < 61; ++k) {
+            equal = equal && result.m_pBandPassArray[0].SignalBone[20].pSigEuler[k].z == v[size_t(k)];
+            equal = equal && result.m_pBandPassArray[0].SignalBone[20].time[k] ==
+                                 warping.m_Source.m_pBoneSampleArray[20].pRotKeys[k].time;
+        }
+        CHECK(equal);
+    }
+    MYPOINT a{1, 2}, b{3, 4};
+    CSederberg s(warping.m_Source, warping.m_BlendedAnim, result, 2.0f, 6.0f);
+    CHECK(s.crossProduct(a, b) == -2.0f && s.dotProduct(a, b) == 11.0f && s.maximum(1, 2) == 2 && s.minimum(1, 2) == 1);
+    std::vector<MYPOINT> pts{a, b};
+    CHECK(s.average(pts).x == 2.0f && s.average(pts).y == 3.0f);
+}
+
+int main() {
+    mapping();
+    bad_input();
+    members();
+    engine_adapter();
+    sederberg();
+    std::printf("port kit: %d passed, %d failed\n", passed, failed);
+    return failed ? 1 : 0;
+}
