@@ -773,6 +773,18 @@ public:
         return detail::fail(IE_E_NOTIMPL, "CWarping::fillMorphedQDisplayArray: not in the kit");
     }
 
+    /// As the listing's: assigns its by-value argument, so the caller gets
+    /// nothing back (read `m_Source.m_pBoneSampleArray`).
+    ieResult getBoneSampleArray(BONE_SAMPLES* Result) {
+        Result = m_pBoneSampleArray;
+        (void)Result;
+        return IE_S_OK;
+    }
+    /// Declared in the listing's header and defined nowhere: IE_E_NOTIMPL.
+    ieResult lowPassTimeWarpedSignal() {
+        return detail::fail(IE_E_NOTIMPL, "CWarping::lowPassTimeWarpedSignal: the listing never defines it");
+    }
+
     /// Re-times the blended warp: walk until `walk1`, ramp in to `blend1`,
     /// warp until `warp`, ramp out to `blend2` (within 2.0 .. 6.0 s, in order).
     ieResult getBlendedWarp(float walk1, float blend1, float warp, float blend2,

@@ -12,16 +12,23 @@ endfunction()
 file(REMOVE_RECURSE "${WORK_DIR}")
 set(prefix "${WORK_DIR}/prefix")
 run(${CMAKE_COMMAND} --install "${BUILD_DIR}" --prefix "${prefix}")
-foreach(f include/posewarp.h lib/libposewarp.a lib/cmake/posewarp/posewarpConfig.cmake
+foreach(f include/posewarp.h include/posewarp.hpp include/posewarp/instinct.hpp lib/libposewarp.a lib/cmake/posewarp/posewarpConfig.cmake
           lib/cmake/posewarp/posewarpConfigVersion.cmake lib/pkgconfig/posewarp.pc)
   if(NOT EXISTS "${prefix}/${f}")
     message(FATAL_ERROR "the install lacks ${f}")
   endif()
 endforeach()
 
-run(${CMAKE_COMMAND} -S "${SOURCE_DIR}" -B "${WORK_DIR}/build" -G "${GENERATOR}" "-DCMAKE_PREFIX_PATH=${prefix}")
+run(${CMAKE_COMMAND} -S "${SOURCE_DIR}" -B "${WORK_DIR}/build" -G "${GENERATOR}" "-DCMAKE_PREFIX_PATH=${prefix}"
+    "-DPOSEWARP_EXAMPLE1=${SOURCE_DIR}/../../examples/instinct_example1.cpp")
 run(${CMAKE_COMMAND} --build "${WORK_DIR}/build")
 run("${WORK_DIR}/build/consumer")
+execute_process(COMMAND "${WORK_DIR}/build/instinct_example1" --frames 3 RESULT_VARIABLE rc OUTPUT_VARIABLE rows)
+string(REGEX MATCHALL "\n" lines "${rows}")
+list(LENGTH lines n)
+if(NOT rc EQUAL 0 OR NOT n EQUAL 441)  # 7 modes x 3 frames x 21 bones
+  message(FATAL_ERROR "the installed kit's Example1 failed (${rc}) or printed ${n} rows, not 441")
+endif()
 
 find_program(PKG_CONFIG pkg-config)
 if(NOT PKG_CONFIG)

@@ -145,6 +145,10 @@ static void bad_input() {
     CHECK(Succeeded(warping.getBlendedWarpRotation(0, q, 3.0f)));
     CHECK(warping.eulerSumMorphed() == IE_E_NOTIMPL);
     CHECK(warping.fillQDisplayArray(warping.m_Source) == IE_E_NOTIMPL);
+    CHECK(warping.lowPassTimeWarpedSignal() == IE_E_NOTIMPL);
+    CHECK(warping.getBoneSampleArray(nullptr) == IE_S_OK);
+    CHECK(Succeeded(warping.WarpAnimPose()) && Succeeded(warping.calculateResultLowPass(warping.m_Result)));
+    CHECK(Succeeded(warping.fillNonFilteredTimeWarpQDisplayArray()) && Succeeded(warping.fillQSignalArray(warping.m_Source)));
 
     CMorphData empty, sized;
     sized.initB(4.0f, 15, 21);
