@@ -707,6 +707,12 @@ typedef struct pw_feet_config {
    * Rate at which the walk is sampled for contacts (default 120 Hz).
    */
   float rate;
+  /**
+   * 1: during a contact the foot takes the walk's own planted orientation
+   * (its sole on the ground as the walk's); 0 (default): the ankle keeps
+   * the warped orientation. Other values are `PW_INVALID_ARGUMENT`.
+   */
+  uint32_t align_sole;
 } pw_feet_config;
 
 /**
@@ -1009,7 +1015,7 @@ struct pw_feet_config pw_feet_config_default(void);
  * `PW_INDEX_OUT_OF_RANGE` (a leg bone past the skeleton), `PW_INVALID_HIERARCHY`
  * (not a parent-to-child chain, or a bone of zero length), `PW_BONE_COUNT_MISMATCH`,
  * `PW_NON_FINITE`, `PW_INVALID_WEIGHT` (a tolerance at or below 0, or no contact found),
- * `PW_INVALID_SAMPLE_RATE`.
+ * `PW_INVALID_SAMPLE_RATE`, `PW_INVALID_ARGUMENT` (`align_sole` not 0 or 1).
  */
 pw_status pw_feet_new(const struct pw_skeleton *skeleton,
                       const struct pw_clip *walk,
@@ -1027,7 +1033,7 @@ pw_status pw_feet_new(const struct pw_skeleton *skeleton,
  *
  * Errors: `PW_NULL_POINTER`, `PW_UNKNOWN_NAME` (no legs given or found),
  * `PW_INDEX_OUT_OF_RANGE`, `PW_INVALID_HIERARCHY`, `PW_BONE_COUNT_MISMATCH`,
- * `PW_NON_FINITE`, `PW_INVALID_WEIGHT`, `PW_INVALID_SAMPLE_RATE`.
+ * `PW_NON_FINITE`, `PW_INVALID_WEIGHT`, `PW_INVALID_SAMPLE_RATE`, `PW_INVALID_ARGUMENT`.
  */
 pw_status pw_feet_new_for_layer(const struct pw_skeleton *skeleton,
                                 const struct pw_layer *layer,

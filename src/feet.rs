@@ -137,6 +137,11 @@ pub struct FeetConfig {
     pub ramp: f32,
     /// Rate at which the walk is sampled to find contacts (Hz; default 120).
     pub rate: f32,
+    /// During a contact, turn the foot to the walk's own planted orientation
+    /// in the character's frame, so its sole lies on the ground as the
+    /// walk's does (blended by the contact's ramp); off (the default), the
+    /// ankle keeps the warped pose's orientation.
+    pub align_sole: bool,
 }
 
 impl Default for FeetConfig {
@@ -148,6 +153,7 @@ impl Default for FeetConfig {
             min_contact: 0.05,
             ramp: 0.2,
             rate: 120.0,
+            align_sole: false,
         }
     }
 }
@@ -210,6 +216,9 @@ pub struct Feet {
     heights: Vec<Vec<f32>>,
     /// Each leg's knee direction in its thigh's frame (the walk's mean).
     poles: Vec<Vec3>,
+    /// With `config.align_sole`: each leg's ankle rotation in model space
+    /// over one cycle, as `heights` (empty without).
+    soles: Vec<Vec<Quat>>,
     /// With [`Feet::with_footing`]: per leg, contact and pose, how far (in
     /// the ground plane) the pose at full weight moves the foot from the
     /// walk's lock as it lands. Empty without.
@@ -238,6 +247,7 @@ impl Feet {
         let mut rot = vec![Quat::IDENTITY; bones];
         let mut model = vec![ModelTransform { rotation: Quat::IDENTITY, position: Vec3::ZERO }; bones];
         let mut track: Vec<Vec<Vec3>> = vec![Vec::with_capacity(n); legs.len()];
+        let mut soles: Vec<Vec<Quat>> = vec![Vec::new(); if config.align_sole { legs.len() } else { 0 }];
         let mut poles = vec![Vec3::ZERO; legs.len()];
         for k in 0..n {
             let t = k as f32 * dt;
@@ -247,6 +257,9 @@ impl Feet {
             for (l, leg) in legs.iter().enumerate() {
                 let (hip, knee, ankle) = (model[leg.hip].position, model[leg.knee].position, model[leg.ankle].position);
                 track[l].push(ankle);
+                if let Some(s) = soles.get_mut(l) {
+                    s.push(model[leg.ankle].rotation);
+                }
                 // where the knee sits off the hip-ankle line, in the thigh's frame
                 let line = (ankle - hip).normalize_or_zero();
                 let off = (knee - hip) - line * (knee - hip).dot(line);
@@ -322,6 +335,7 @@ impl Feet {
             config,
             heights,
             poles,
+            soles,
             footing: Vec::new(),
         })
     }
@@ -426,6 +440,17 @@ impl Feet {
             }
         }
         best
+    }
+
+    /// The foot's model-space rotation for the IK: `warped`, or with
+    /// `align_sole` the walk's planted one blended in by the contact weight `c`.
+    fn sole(&self, leg: usize, time: f32, c: f32, warped: Quat) -> Quat {
+        let Some(s) = self.soles.get(leg) else { return warped };
+        let n = s.len();
+        let x = loop_time(time, self.cycle) / self.cycle * n as f32;
+        let k = (x.floor() as usize).min(n - 1);
+        let walk = quat_lerp(s[k], s[(k + 1) % n], x - k as f32);
+        quat_lerp(warped, walk, c)
     }
 
     /// The walk's ankle height of `leg` at `phase`, linearly between samples.
@@ -554,7 +579,8 @@ impl Feet {
             // the weight: at a weight near 0 the leg is the warped one, even
             // where the soft limit would bend a straight leg
             let before = [local[leg.hip], local[leg.knee], local[leg.ankle]];
-            let unreachable = self.solve(leg, self.poles[l], target, local, scratch);
+            let foot = self.sole(l, time, c, scratch[leg.ankle].rotation);
+            let unreachable = self.solve(leg, self.poles[l], target, foot, local, scratch);
             if k < 1.0 {
                 for (b, q0) in [leg.hip, leg.knee, leg.ankle].into_iter().zip(before) {
                     local[b] = quat_lerp(q0, local[b], k);
@@ -570,7 +596,15 @@ impl Feet {
     /// Two-bone IK of one leg towards `goal` (model space), on the model
     /// transforms in `m`; writes the thigh, calf and foot local rotations.
     /// Returns whether the goal was out of reach.
-    fn solve(&self, leg: &Leg, pole_local: Vec3, goal: Vec3, local: &mut [Quat], m: &[ModelTransform]) -> bool {
+    fn solve(
+        &self,
+        leg: &Leg,
+        pole_local: Vec3,
+        goal: Vec3,
+        foot: Quat,
+        local: &mut [Quat],
+        m: &[ModelTransform],
+    ) -> bool {
         let (hip, k, a) = (m[leg.hip].position, m[leg.knee].position, m[leg.ankle].position);
         let (l1, l2) = ((k - hip).length(), (a - k).length());
         let to = goal - hip;
@@ -602,8 +636,9 @@ impl Feet {
         let parent = self.skeleton.parents()[leg.hip].map_or(Quat::IDENTITY, |p| m[p].rotation);
         local[leg.hip] = (parent.inverse() * thigh).normalize();
         local[leg.knee] = (thigh.inverse() * calf).normalize();
-        // the ankle keeps its warped orientation in model space
-        local[leg.ankle] = (calf.inverse() * m[leg.ankle].rotation).normalize();
+        // the ankle keeps its orientation in model space (the warped one, or
+        // the walk's planted one with align_sole)
+        local[leg.ankle] = (calf.inverse() * foot).normalize();
         unreachable
     }
 }

@@ -172,3 +172,58 @@ fn no_weight_no_change_and_bad_input_is_refused() {
     assert!(feet.apply(0.3, 1.0, &mut nan, &mut root, &mut scratch, &mut states).is_err());
     assert!(feet.apply(0.3, 1.0, &mut rot[..20], &mut root, &mut scratch, &mut states).is_err());
 }
+
+#[test]
+fn align_sole_turns_planted_feet_to_the_walks_footing() {
+    // a crouch bends the ankles; with align_sole the planted foot takes the
+    // walk's own orientation in the character's frame (sole on the ground),
+    // without it the warped one; the ankle's position is the same either way
+    let walk = builtin::walk();
+    let skel = builtin::skeleton();
+    let legs = Leg::find(&skel);
+    let layer = Layer::new(LiveWalk::new(&walk).unwrap(), &[&builtin::clip("crouch").unwrap()], LayerConfig::default())
+        .unwrap();
+    let keep = Feet::new(&skel, &walk, &legs, FeetConfig::default()).unwrap();
+    let sole = Feet::new(&skel, &walk, &legs, FeetConfig { align_sole: true, ..Default::default() }).unwrap();
+    let n = skel.bone_count();
+    let mt = ModelTransform { rotation: Quat::IDENTITY, position: Vec3::ZERO };
+    let (mut checked, mut warped_apart) = (0, 0.0f32);
+    for f in 0..66 {
+        let t = f as f32 / 60.0;
+        for (l, leg) in legs.iter().enumerate() {
+            let (c, _) = sole.target(l, t);
+            if c < 1.0 {
+                continue;
+            }
+            let mut walk_rot = vec![Quat::IDENTITY; n];
+            walk.rotations(t, &mut walk_rot).unwrap();
+            let root = walk.position(0, t).unwrap();
+            let mut walk_m = vec![mt; n];
+            skel.compose_with(|b| walk_rot[b], root, &mut walk_m).unwrap();
+            let mut out = Vec::new();
+            for feet in [&keep, &sole] {
+                let mut rot = vec![Quat::IDENTITY; n];
+                layer.evaluate(t, &[1.0], None, &mut rot).unwrap();
+                let mut r = walk.position(0, t).unwrap().unwrap();
+                let mut scratch = vec![mt; n];
+                let mut states = vec![LegState::default(); legs.len()];
+                feet.apply(t, 1.0, &mut rot, &mut r, &mut scratch, &mut states).unwrap();
+                let mut m = vec![mt; n];
+                skel.compose_with(|b| rot[b], Some(r), &mut m).unwrap();
+                out.push(m);
+            }
+            let apart = |a: Quat, b: Quat| 2.0 * a.dot(b).abs().min(1.0).acos();
+            let walk_foot = walk_m[leg.ankle].rotation;
+            assert!(
+                apart(out[1][leg.ankle].rotation, walk_foot) < 2e-3,
+                "t {t} leg {l}: the aligned foot is {} rad from the walk's",
+                apart(out[1][leg.ankle].rotation, walk_foot)
+            );
+            warped_apart = warped_apart.max(apart(out[0][leg.ankle].rotation, walk_foot));
+            assert!((out[0][leg.ankle].position - out[1][leg.ankle].position).length() < 1e-4);
+            checked += 1;
+        }
+    }
+    assert!(checked >= 10, "only {checked} planted frames");
+    assert!(warped_apart > 0.05, "the crouch does not turn the feet ({warped_apart} rad): the test shows nothing");
+}

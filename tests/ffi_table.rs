@@ -662,6 +662,7 @@ fn table() -> Vec<Row> {
         pw_feet_new: "not a chain" => PW_INVALID_HIERARCHY, |f| probe(hs(), |o| pw_feet_new(f.skel, f.walk, [pw_leg { knee: 15, ankle: 14, ..LEG }].as_ptr(), 1, null(), o));
         pw_feet_new: "3-bone walk" => PW_BONE_COUNT_MISMATCH, |f| probe(hs(), |o| pw_feet_new(f.skel, f.small, null(), 0, null(), o));
         pw_feet_new: "NaN ramp" => PW_NON_FINITE, |f| probe(hs(), |o| pw_feet_new(f.skel, f.walk, null(), 0, &pw_feet_config { ramp: f32::NAN, ..pw_feet_config_default() }, o));
+        pw_feet_new: "align_sole 2" => PW_INVALID_ARGUMENT, |f| probe(hs(), |o| pw_feet_new(f.skel, f.walk, null(), 0, &pw_feet_config { align_sole: 2, ..pw_feet_config_default() }, o));
         pw_feet_new: "tolerance 0" => PW_INVALID_WEIGHT, |f| probe(hs(), |o| pw_feet_new(f.skel, f.walk, null(), 0, &pw_feet_config { height_tolerance: 0.0, ..pw_feet_config_default() }, o));
         pw_feet_new: "rate 5000" => PW_INVALID_SAMPLE_RATE, |f| probe(hs(), |o| pw_feet_new(f.skel, f.walk, null(), 0, &pw_feet_config { rate: 5000.0, ..pw_feet_config_default() }, o));
         pw_feet_free: "NULL is a no-op" => PW_OK, |_f| { pw_feet_free(null_mut()); (PW_OK, true) };
@@ -697,6 +698,7 @@ fn table() -> Vec<Row> {
             r
         };
         pw_feet_new_for_layer: "NaN ramp" => PW_NON_FINITE, |f| probe(hs(), |o| pw_feet_new_for_layer(f.skel, f.layer, null(), 0, &pw_feet_config { ramp: f32::NAN, ..pw_feet_config_default() }, o));
+        pw_feet_new_for_layer: "align_sole 7" => PW_INVALID_ARGUMENT, |f| probe(hs(), |o| pw_feet_new_for_layer(f.skel, f.layer, null(), 0, &pw_feet_config { align_sole: 7, ..pw_feet_config_default() }, o));
         pw_feet_new_for_layer: "tolerance 0" => PW_INVALID_WEIGHT, |f| probe(hs(), |o| pw_feet_new_for_layer(f.skel, f.layer, null(), 0, &pw_feet_config { speed_tolerance: 0.0, ..pw_feet_config_default() }, o));
         pw_feet_new_for_layer: "rate 5000" => PW_INVALID_SAMPLE_RATE, |f| probe(hs(), |o| pw_feet_new_for_layer(f.skel, f.layer, null(), 0, &pw_feet_config { rate: 5000.0, ..pw_feet_config_default() }, o));
         pw_feet_apply_weights: "NULL feet" => PW_NULL_POINTER, |_f| probe_buf(Q, 21, |o, n| pw_feet_apply_weights(null(), 0.2, [1.0].as_ptr(), 1, o, n, &mut V.clone(), null_mut(), 0));

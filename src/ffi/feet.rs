@@ -43,6 +43,10 @@ pub struct pw_feet_config {
     pub ramp: f32,
     /// Rate at which the walk is sampled for contacts (default 120 Hz).
     pub rate: f32,
+    /// 1: during a contact the foot takes the walk's own planted orientation
+    /// (its sole on the ground as the walk's); 0 (default): the ankle keeps
+    /// the warped orientation. Other values are `PW_INVALID_ARGUMENT`.
+    pub align_sole: u32,
 }
 
 /// One interval in which a foot is planted, in walk time (`end < start`
@@ -77,6 +81,7 @@ impl From<FeetConfig> for pw_feet_config {
             min_contact: c.min_contact,
             ramp: c.ramp,
             rate: c.rate,
+            align_sole: u32::from(c.align_sole),
         }
     }
 }
@@ -90,6 +95,7 @@ impl From<pw_feet_config> for FeetConfig {
             min_contact: c.min_contact,
             ramp: c.ramp,
             rate: c.rate,
+            align_sole: c.align_sole != 0,
         }
     }
 }
@@ -110,7 +116,7 @@ pub extern "C" fn pw_feet_config_default() -> pw_feet_config {
 /// `PW_INDEX_OUT_OF_RANGE` (a leg bone past the skeleton), `PW_INVALID_HIERARCHY`
 /// (not a parent-to-child chain, or a bone of zero length), `PW_BONE_COUNT_MISMATCH`,
 /// `PW_NON_FINITE`, `PW_INVALID_WEIGHT` (a tolerance at or below 0, or no contact found),
-/// `PW_INVALID_SAMPLE_RATE`.
+/// `PW_INVALID_SAMPLE_RATE`, `PW_INVALID_ARGUMENT` (`align_sole` not 0 or 1).
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_feet_new(
     skeleton: *const super::skeleton::pw_skeleton,
@@ -139,7 +145,7 @@ pub extern "C" fn pw_feet_new(
 ///
 /// Errors: `PW_NULL_POINTER`, `PW_UNKNOWN_NAME` (no legs given or found),
 /// `PW_INDEX_OUT_OF_RANGE`, `PW_INVALID_HIERARCHY`, `PW_BONE_COUNT_MISMATCH`,
-/// `PW_NON_FINITE`, `PW_INVALID_WEIGHT`, `PW_INVALID_SAMPLE_RATE`.
+/// `PW_NON_FINITE`, `PW_INVALID_WEIGHT`, `PW_INVALID_SAMPLE_RATE`, `PW_INVALID_ARGUMENT`.
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_feet_new_for_layer(
     skeleton: *const super::skeleton::pw_skeleton,
@@ -179,7 +185,14 @@ fn legs_from(s: &Skeleton, legs: *const pw_leg, leg_count: usize) -> FfiResult<V
 
 /// The configuration at `p`, or the defaults for NULL.
 fn config_from(p: *const pw_feet_config) -> FfiResult<FeetConfig> {
-    Ok(if p.is_null() { FeetConfig::default() } else { (*handle(p, "config")?).into() })
+    if p.is_null() {
+        return Ok(FeetConfig::default());
+    }
+    let c = *handle(p, "config")?;
+    if c.align_sole > 1 {
+        return Err(FfiError::Invalid(format!("config.align_sole {} is not 0 or 1", c.align_sole)));
+    }
+    Ok(c.into())
 }
 
 /// Frees a feet handle; NULL is a no-op.
