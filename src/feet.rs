@@ -223,6 +223,9 @@ pub struct Feet {
     /// the ground plane) the pose at full weight moves the foot from the
     /// walk's lock as it lands. Empty without.
     footing: Vec<Vec<Vec<Vec3>>>,
+    /// With [`Feet::with_footing`]: per pose, its smoothed pelvis drop over
+    /// one cycle at `config.rate` (see `drop_curves`). Empty without.
+    drops: Vec<Vec<f32>>,
 }
 
 impl Feet {
@@ -317,7 +320,8 @@ impl Feet {
                 })
                 .collect();
             merge_gaps(&mut planted, &lows[l], (config.merge_gap / dt) as usize);
-            contacts.push(runs(&planted, dt, config.min_contact, |k| track[l][k] + velocity * (k as f32 * dt)));
+            let cyclic = travel.length() <= 0.05 * cycle;
+            contacts.push(runs(&planted, dt, config.min_contact, cyclic, |k| track[l][k] + velocity * (k as f32 * dt)));
         }
         if contacts.iter().all(Vec::is_empty) {
             return Err(Error::InvalidWeight {
@@ -337,6 +341,7 @@ impl Feet {
             poles,
             soles,
             footing: Vec::new(),
+            drops: Vec::new(),
         })
     }
 
@@ -374,7 +379,79 @@ impl Feet {
             footing.push(per_contact);
         }
         self.footing = footing;
+        self.drops = self.drop_curves(layer)?;
         Ok(self)
+    }
+
+    /// Per pose, the pelvis drop of that pose at full weight over one cycle
+    /// (at `config.rate`), smoothed across contact changes: where the
+    /// contacts' weights sum to less than 1 (a ramp, a change of feet) the
+    /// drop is blended towards the line between the fully planted phases
+    /// around it, then low-passed, so the pelvis does not bob as a landing
+    /// leg's weight comes in (the knee pops of the runtime mean).
+    fn drop_curves(&self, layer: &Layer) -> Result<Vec<Vec<f32>>> {
+        let n = self.skeleton.bone_count();
+        let poses = layer.pose_count();
+        let walk = layer.walk().clip();
+        let samples = self.heights[0].len();
+        let dt = self.cycle / samples as f32;
+        let mut rot = vec![Quat::IDENTITY; n];
+        let mut model = vec![ModelTransform { rotation: Quat::IDENTITY, position: Vec3::ZERO }; n];
+        let mut curves = Vec::with_capacity(poses);
+        for i in 0..poses {
+            let weights: Vec<f32> = (0..poses).map(|k| if k == i { 1.0 } else { 0.0 }).collect();
+            let mut drop = vec![0.0f32; samples];
+            let mut cover = vec![0.0f32; samples];
+            for k in 0..samples {
+                let t = k as f32 * dt;
+                layer.evaluate(t, &weights, None, &mut rot)?;
+                let root = walk.position(0, t)?;
+                self.skeleton.compose_with(|b| rot[b], root, &mut model)?;
+                let (mut sum, mut cs) = (0.0f32, 0.0f32);
+                for (l, leg) in self.legs.iter().enumerate().take(4) {
+                    let (c, target) = self.target_weighted(l, t, &weights);
+                    sum += c * (model[leg.ankle].position.y - target.y);
+                    cs += c;
+                }
+                drop[k] = if cs > 0.0 { sum / cs } else { 0.0 };
+                cover[k] = cs.min(1.0);
+            }
+            // the line between fully planted phases, cyclic
+            let full: Vec<usize> = (0..samples).filter(|&k| cover[k] >= 1.0).collect();
+            if !full.is_empty() {
+                let line: Vec<f32> = (0..samples)
+                    .map(|k| {
+                        let next = full.iter().copied().find(|&j| j >= k).unwrap_or(full[0] + samples);
+                        let prev = full
+                            .iter()
+                            .rev()
+                            .copied()
+                            .find(|&j| j <= k)
+                            .map_or(full[full.len() - 1] as isize - samples as isize, |j| j as isize);
+                        let (a, b) = (drop[prev.rem_euclid(samples as isize) as usize], drop[next % samples]);
+                        let span = (next as isize - prev) as f32;
+                        if span <= 0.0 { a } else { a + (b - a) * ((k as isize - prev) as f32 / span) }
+                    })
+                    .collect();
+                for k in 0..samples {
+                    drop[k] = cover[k] * drop[k] + (1.0 - cover[k]) * line[k];
+                }
+            }
+            // a cyclic low pass over about a ramp's length
+            let radius = ((self.config.ramp / dt) as usize / 2).max(1);
+            for _ in 0..3 {
+                let prev = drop.clone();
+                for k in 0..samples {
+                    let mut acc = 0.0;
+                    for j in 0..=2 * radius {
+                        acc += prev[(k + samples + j - radius) % samples];
+                    }
+                    drop[k] = acc / (2 * radius + 1) as f32;
+                }
+            }
+            curves.push(drop);
+        }
+        Ok(curves)
     }
 
     /// The legs.
@@ -532,7 +609,17 @@ impl Feet {
             sum += c * (scratch[leg.ankle].position.y - t.y);
             cs += c;
         }
-        let drop = sum / cs.max(1.0);
+        let drop = if self.drops.is_empty() || self.drops.len() != weights.len() {
+            w * sum / cs.max(1.0)
+        } else {
+            // the footing's smoothed drop of each pose, by its weight
+            let phase = loop_time(time, self.cycle);
+            weights
+                .iter()
+                .zip(&self.drops)
+                .map(|(wi, d)| wi.clamp(0.0, 1.0) * sample_cyclic(d, phase / self.cycle))
+                .sum()
+        };
         // a root translated down moves every joint down with it: no new composition
         let lower = |by: f32, root: &mut Vec3, scratch: &mut [ModelTransform]| {
             root.y -= by;
@@ -541,11 +628,12 @@ impl Feet {
             }
         };
         if drop != 0.0 {
-            lower(w * drop, root, scratch);
+            lower(drop, root, scratch);
         }
-        // and further where a planted leg could not reach its target within
-        // the soft limit: the hip comes down until it can
-        let (mut extra, mut ce) = (0.0f32, 0.0f32);
+        // and further where a planted leg could not reach its target: the
+        // hip comes down until the leg that needs it most can (by its
+        // contact weight; the other legs can bend)
+        let mut extra = 0.0f32;
         for (l, leg) in self.legs.iter().enumerate().take(4) {
             let (c, t) = targets[l];
             if c <= 0.0 {
@@ -554,18 +642,15 @@ impl Feet {
             let hip = scratch[leg.hip].position;
             let len = (scratch[leg.knee].position - hip).length()
                 + (scratch[leg.ankle].position - scratch[leg.knee].position).length();
-            let reach = SOFT * len;
+            let reach = HIP_REACH * len;
             let (dx, dy) = (((t - hip) * Vec3::new(1.0, 0.0, 1.0)).length(), hip.y - t.y);
             if dx * dx + dy * dy > reach * reach {
                 // down until the hip is within reach; past reach horizontally,
                 // down to the target's height (continuous where the two meet)
                 let down = if dx < reach { dy - (reach * reach - dx * dx).sqrt() } else { dy };
-                extra += c * down;
+                extra = f32::max(extra, c * down);
             }
-            ce += c;
         }
-        // weighted like the first drop: in double support the legs share it
-        let extra = extra / ce.max(1.0);
         if extra > 0.0 {
             lower(w * extra, root, scratch);
         }
@@ -619,11 +704,14 @@ impl Feet {
         let d = if d0 > soft { soft + (reach - soft) * (1.0 - (-(d0 - soft) / (reach - soft)).exp()) } else { d0 };
         let d = d.max((l1 - l2).abs() + 1e-5);
         let unreachable = d0 > d + 1e-4;
-        // the knee points where the warped thigh points it: the walk's knee
-        // direction in the thigh's frame, turned by the warped thigh (stable
-        // where the leg is nearly straight and the knee's own offset from the
-        // hip-goal line says nothing)
-        let p = m[leg.hip].rotation * pole_local;
+        // The knee bends where the warped knee bends (its offset from the
+        // hip-ankle line), so a pose's knees keep their side; where the
+        // warped leg is nearly straight that offset says nothing and the
+        // walk's knee direction, turned by the warped thigh, takes over
+        // smoothly (it weighs as a bend of about 3 degrees).
+        let line = (a - hip).normalize_or_zero();
+        let off = (k - hip) - line * (k - hip).dot(line);
+        let p = off + m[leg.hip].rotation * pole_local * (0.05 * l1);
         let pole = (p - dir * p.dot(dir)).normalize_or_zero();
         let cos_h = ((l1 * l1 + d * d - l2 * l2) / (2.0 * l1 * d)).clamp(-1.0, 1.0);
         let knee = hip + dir * (l1 * cos_h) + pole * (l1 * (1.0 - cos_h * cos_h).max(0.0).sqrt());
@@ -641,6 +729,14 @@ impl Feet {
         local[leg.ankle] = (calf.inverse() * foot).normalize();
         unreachable
     }
+}
+
+/// `v` (one cycle of samples) at `x` in [0, 1), linearly between samples, cyclic.
+fn sample_cyclic(v: &[f32], x: f32) -> f32 {
+    let n = v.len();
+    let p = x * n as f32;
+    let k = (p.floor() as usize).min(n - 1);
+    v[k] + (v[(k + 1) % n] - v[k]) * (p - k as f32)
 }
 
 /// Fills runs of unplanted samples no longer than `gap` that stay low and
@@ -675,6 +771,13 @@ fn merge_gaps(planted: &mut [bool], low: &[bool], gap: usize) {
 /// stretch (the soft limit that keeps knees from popping straight).
 const SOFT: f32 = 0.97;
 
+/// Where a planted leg cannot reach, the extra pelvis drop brings the hip to
+/// this fraction of the leg's length from the target: inside full extension,
+/// so the leg stays nearly as straight as the pose has it (a smaller knee
+/// change as the IK comes in), past [`SOFT`], so the soft limit stops the
+/// ankle a little short (under 0.4 % of the leg: 3 mm on the stick-man).
+const HIP_REACH: f32 = 0.985;
+
 /// Smoothstep of `u` in [0, 1].
 fn smooth(u: f32) -> f32 {
     let u = u.clamp(0.0, 1.0);
@@ -683,13 +786,15 @@ fn smooth(u: f32) -> f32 {
 
 /// The runs of `true` in a cyclic sequence sampled every `dt`, at least
 /// `min` long, as contacts locked where `world(k)` is at their first sample.
-fn runs(planted: &[bool], dt: f32, min: f32, world: impl Fn(usize) -> Vec3) -> Vec<Contact> {
+fn runs(planted: &[bool], dt: f32, min: f32, cyclic: bool, world: impl Fn(usize) -> Vec3) -> Vec<Contact> {
     let n = planted.len();
     if planted.iter().all(|&p| p) {
         return vec![Contact { start: 0.0, end: (n - 1) as f32 * dt, lock: world(0) }];
     }
-    // start from a sample that is not planted, so no run is split by the wrap
-    let first_free = planted.iter().position(|&p| !p).unwrap_or(0);
+    // cyclic: start from a sample that is not planted, so no run is split by
+    // the wrap; a clip that travels does not loop in the world, so its runs
+    // stop at its end and start again at 0, each with its own lock
+    let first_free = if cyclic { planted.iter().position(|&p| !p).unwrap_or(0) } else { 0 };
     let mut out = Vec::new();
     let mut k = 0;
     while k < n {
@@ -699,7 +804,7 @@ fn runs(planted: &[bool], dt: f32, min: f32, world: impl Fn(usize) -> Vec3) -> V
             continue;
         }
         let mut len = 0;
-        while len < n && planted[(i + len) % n] {
+        while len < n && planted[(i + len) % n] && (cyclic || i + len < n) {
             len += 1;
         }
         if len as f32 * dt >= min {

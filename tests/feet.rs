@@ -110,10 +110,9 @@ fn the_pass_plants_the_feet_of_every_warped_walk() {
         assert!(a.skate_max <= 0.005, "{pose}: skate {} m after the pass", a.skate_max);
         assert!(a.penetration <= 0.001, "{pose}: penetration {} m", a.penetration);
         assert!(a.float <= 0.005, "{pose}: float {} m", a.float);
-        // The aim is 5 degrees per frame; the pass reaches 7.0 on the
-        // built-in walk, whose full-body shift moves the legs far from the
-        // walk's footing (docs/FEET.md): held here so it cannot get worse.
-        assert!(a.knee_pop_deg <= 8.0, "{pose}: knee pop {} degrees per frame", a.knee_pop_deg);
+        // the aim: no knee change above 5 degrees per frame (the
+        // plain walk's own knees reach 4.6)
+        assert!(a.knee_pop_deg <= 5.0, "{pose}: knee pop {} degrees per frame", a.knee_pop_deg);
     }
     eprintln!("{table}");
 }

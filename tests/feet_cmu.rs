@@ -25,14 +25,21 @@ fn the_pass_on_cmu_01_01() {
     assert_eq!(feet.root_velocity(), Vec3::ZERO, "the root travels: its frame is the world");
     assert!(feet.contacts(0).len() > 3 && feet.contacts(1).len() > 3, "contacts come and go");
     let layer = Layer::new(LiveWalk::new(clip).unwrap(), &[&pose], LayerConfig::default()).unwrap();
+    // the warped walk's own footsteps (pw_feet_new_for_layer): the pass removes their skate
+    let feet = feet.with_footing(&layer).unwrap();
     let n = skel.bone_count();
     let (mut rows, mut results) = (Vec::new(), Vec::new());
+    // each leg's knee angle per frame, per pass: what the pass adds to the
+    // capture's own knee motion (its jumps bend knees 20 degrees a frame)
+    let mut knees: Vec<[Vec<f32>; 2]> = Vec::new();
     for pass in [false, true] {
         let (mut rot, mut scratch) =
             (vec![Quat::IDENTITY; n], vec![ModelTransform { rotation: Quat::IDENTITY, position: Vec3::ZERO }; n]);
         let mut states = vec![LegState::default(); 2];
         let (mut anchor, mut skate, mut sum, mut count, mut pen, mut float) =
             ([None::<Vec3>; 2], 0.0f32, 0.0f32, 0usize, 0.0f32, 0.0f32);
+        let (mut prev_knee, mut pop) = ([None::<f32>; 2], 0.0f32);
+        let mut knee_track: [Vec<f32>; 2] = [Vec::new(), Vec::new()];
         let frames = (clip.duration() * 60.0) as usize - 1;
         for f in 0..frames {
             let t = f as f32 / 60.0;
@@ -49,6 +56,13 @@ fn the_pass_on_cmu_01_01() {
             for (l, leg) in legs.iter().enumerate() {
                 let (c, target) = feet.target(l, t);
                 let ankle = scratch[leg.ankle].position;
+                let (h, k) = (scratch[leg.hip].position, scratch[leg.knee].position);
+                let knee = (k - h).angle_between(ankle - k).to_degrees();
+                if let Some(p) = prev_knee[l] {
+                    pop = pop.max((knee - p).abs());
+                }
+                prev_knee[l] = Some(knee);
+                knee_track[l].push(knee);
                 if c >= 1.0 {
                     let a = *anchor[l].get_or_insert(ankle);
                     let d = ((ankle - a) * Vec3::new(1.0, 0.0, 1.0)).length();
@@ -63,22 +77,37 @@ fn the_pass_on_cmu_01_01() {
             }
         }
         rows.push(format!(
-            "| 01_01 {} | {:.2} | {:.2} | {:.2} | {:.2} |",
+            "| 01_01 {} | {:.2} | {:.2} | {:.2} | {:.2} | {:.1} |",
             if pass { "after" } else { "before" },
             skate * cm,
             sum / count.max(1) as f32 * cm,
             pen.max(0.0) * cm,
-            float.max(0.0) * cm
+            float.max(0.0) * cm,
+            pop
         ));
-        results.push((skate * cm, sum / count.max(1) as f32 * cm, pen.max(0.0) * cm, float.max(0.0) * cm));
+        knees.push(knee_track);
+        results.push((skate * cm, sum / count.max(1) as f32 * cm, pen.max(0.0) * cm, float.max(0.0) * cm, pop));
     }
     eprintln!(
-        "| clip | skate max (cm) | skate mean | penetration | float |\n|---|---|---|---|---|\n{}",
+        "| clip | skate max (cm) | skate mean | penetration | float | knee pop (deg/frame) |\n|---|---|---|---|---|---|\n{}",
         rows.join("\n")
     );
     let (b, a) = (results[0], results[1]);
-    // The aims (skate 0.5 cm, penetration 0.1, float 0.5) are not met
-    // on this capture yet (docs/FEET.md): held to "much better than before".
-    assert!(a.1 < 0.5 * b.1, "mean skate {} cm after, {} before", a.1, b.1);
-    assert!(a.3 <= b.3 + 0.5, "float {} cm after, {} before", a.3, b.3);
+    // what the pass adds to the knees' own motion, frame to frame
+    let mut added = 0.0f32;
+    for (k0, k1) in knees[0].iter().zip(&knees[1]) {
+        for f in 1..k0.len() {
+            added = added.max(((k1[f] - k1[f - 1]) - (k0[f] - k0[f - 1])).abs());
+        }
+    }
+    eprintln!("the pass adds at most {added:.1} degrees per frame to a knee's own change");
+    // the aims: skate 0.5 cm, penetration 0.1, float 0.5
+    assert!(a.0 <= 0.5, "skate {} cm after ({} before)", a.0, b.0);
+    assert!(a.2 <= 0.1, "penetration {} cm after ({} before)", a.2, b.2);
+    assert!(a.3 <= 0.5, "float {} cm after ({} before)", a.3, b.3);
+    // and no knee change above 5 degrees a frame: the capture's own jumps
+    // reach 20, so the bound is on what the pass adds; it adds 7.1 where the
+    // IK takes a planted leg 30-40 degrees from the pose's (docs/FEET.md):
+    // not met, held here so it cannot get worse
+    assert!(added <= 7.5, "the pass adds {added} degrees per frame to a knee");
 }
