@@ -226,6 +226,8 @@ pub struct Feet {
     /// With [`Feet::with_footing`]: per pose, its smoothed pelvis drop over
     /// one cycle at `config.rate` (see `drop_curves`). Empty without.
     drops: Vec<Vec<f32>>,
+    /// The legs' bones and their ancestors, ascending: all the pass composes.
+    chain: Vec<usize>,
 }
 
 impl Feet {
@@ -342,6 +344,7 @@ impl Feet {
             soles,
             footing: Vec::new(),
             drops: Vec::new(),
+            chain: skeleton.with_ancestors(&legs.iter().flat_map(|l| [l.hip, l.knee, l.ankle]).collect::<Vec<_>>()),
         })
     }
 
@@ -494,8 +497,11 @@ impl Feet {
         let mut best = (0.0f32, Vec3::ZERO);
         for (ci, c) in self.contacts[leg].iter().enumerate() {
             // time since the contact started, cyclic, and how far outside it
-            let since = (phase - c.start).rem_euclid(self.cycle);
-            let len = (c.end - c.start).rem_euclid(self.cycle);
+            // (both differences lie within one cycle: one add wraps them,
+            // as rem_euclid would, without its division)
+            let wrap = |x: f32| if x < 0.0 { x + self.cycle } else { x };
+            let since = wrap(phase - c.start);
+            let len = wrap(c.end - c.start);
             if since > len {
                 continue;
             }
@@ -545,8 +551,10 @@ impl Feet {
     /// translation; both are corrected in place. `weight` scales the whole
     /// pass (give the warp's weight: none on the plain walk). `scratch` holds
     /// at least a bone count of model transforms (the caller's, so nothing
-    /// is allocated; afterwards it holds the model transforms before the
-    /// IK, lowered by the pelvis drop); `states`, one per leg, says what happened.
+    /// is allocated; afterwards it holds the model transforms of the legs
+    /// and the bones that carry them before the IK, lowered by the pelvis
+    /// drop, and other entries are not written); `states`, one per leg, says
+    /// what happened.
     pub fn apply(
         &self,
         time: f32,
@@ -595,10 +603,8 @@ impl Feet {
         if w == 0.0 {
             return Ok(());
         }
-        let compose = |root: Vec3, local: &[Quat], out: &mut [ModelTransform]| {
-            self.skeleton.compose_with(|b| local[b], Some(root), out)
-        };
-        compose(*root, local, scratch)?;
+        // only the legs and what carries them: the rest of the body is not read
+        self.skeleton.compose_subset_with(&self.chain, |b| local[b], Some(*root), scratch)?;
         // the pelvis drop: planted ankles down to their targets' height
         let (mut sum, mut cs) = (0.0f32, 0.0f32);
         let targets: [(f32, Vec3); 4] = std::array::from_fn(|l| {
@@ -623,8 +629,8 @@ impl Feet {
         // a root translated down moves every joint down with it: no new composition
         let lower = |by: f32, root: &mut Vec3, scratch: &mut [ModelTransform]| {
             root.y -= by;
-            for m in scratch.iter_mut().take(n) {
-                m.position.y -= by;
+            for &b in &self.chain {
+                scratch[b].position.y -= by;
             }
         };
         if drop != 0.0 {

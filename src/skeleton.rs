@@ -136,21 +136,62 @@ impl Skeleton {
         let n = self.bone_count();
         check_buffer(n, out.len())?;
         for i in 0..n {
-            let q = local(i);
-            let q =
-                if q.length_squared().is_finite() { q.normalize() } else { normalized(q).unwrap_or(Quat::IDENTITY) };
-            out[i] = match self.parents[i] {
-                None => ModelTransform { rotation: q, position: root.unwrap_or(self.offsets[i]) },
-                Some(p) => {
-                    let parent = out[p];
-                    ModelTransform {
-                        rotation: (parent.rotation * q).normalize(),
-                        position: parent.position + parent.rotation * self.offsets[i],
-                    }
-                }
-            };
+            self.compose_one(i, local(i), root, out);
         }
         Ok(())
+    }
+
+    /// Bone `i`'s model transform from its local rotation `q` (normalised
+    /// here) and its parent's, already in `out`.
+    #[inline(always)]
+    fn compose_one(&self, i: usize, q: Quat, root: Option<Vec3>, out: &mut [ModelTransform]) {
+        let q = if q.length_squared().is_finite() { q.normalize() } else { normalized(q).unwrap_or(Quat::IDENTITY) };
+        out[i] = match self.parents[i] {
+            None => ModelTransform { rotation: q, position: root.unwrap_or(self.offsets[i]) },
+            Some(p) => {
+                let parent = out[p];
+                ModelTransform {
+                    rotation: (parent.rotation * q).normalize(),
+                    position: parent.position + parent.rotation * self.offsets[i],
+                }
+            }
+        };
+    }
+
+    /// As [`Skeleton::compose_with`] for `bones` only: ascending, and holding
+    /// each listed bone's parent (a set closed under parents, as
+    /// [`Skeleton::with_ancestors`] makes). Entries of `out` not listed are
+    /// not written.
+    pub fn compose_subset_with(
+        &self,
+        bones: &[usize],
+        local: impl Fn(usize) -> Quat,
+        root: Option<Vec3>,
+        out: &mut [ModelTransform],
+    ) -> Result<()> {
+        check_buffer(self.bone_count(), out.len())?;
+        for &i in bones {
+            self.compose_one(i, local(i), root, out);
+        }
+        Ok(())
+    }
+
+    /// `bones` and every ancestor of each, ascending (bones past the
+    /// skeleton are left out): the set [`Skeleton::compose_subset_with`] takes.
+    pub fn with_ancestors(&self, bones: &[usize]) -> Vec<usize> {
+        let n = self.bone_count();
+        let mut keep = vec![false; n];
+        for &b in bones.iter().filter(|&&b| b < n) {
+            let mut at = Some(b);
+            while let Some(i) = at {
+                if keep[i] {
+                    break;
+                }
+                keep[i] = true;
+                at = self.parents[i];
+            }
+        }
+        (0..keep.len()).filter(|&i| keep[i]).collect()
     }
 
     /// Joint positions in model space of `clip` at `time` (looping).
