@@ -226,3 +226,30 @@ fn align_sole_turns_planted_feet_to_the_walks_footing() {
     assert!(checked >= 10, "only {checked} planted frames");
     assert!(warped_apart > 0.05, "the crouch does not turn the feet ({warped_apart} rad): the test shows nothing");
 }
+
+#[test]
+fn composing_a_subset_equals_the_whole_on_those_bones() {
+    let skel = builtin::skeleton();
+    let walk = builtin::walk();
+    let n = skel.bone_count();
+    let mut rot = vec![Quat::IDENTITY; n];
+    walk.rotations(0.4, &mut rot).unwrap();
+    let root = Some(Vec3::new(0.1, 0.9, -0.2));
+    let mt = ModelTransform { rotation: Quat::IDENTITY, position: Vec3::ZERO };
+    let mut whole = vec![mt; n];
+    skel.compose_with(|b| rot[b], root, &mut whole).unwrap();
+    let legs = Leg::find(&skel);
+    let bones = skel.with_ancestors(&[legs[0].ankle, legs[1].knee]);
+    assert!(bones.windows(2).all(|w| w[0] < w[1]) && bones.contains(&0) && bones.len() < n);
+    let sentinel = ModelTransform { rotation: Quat::from_xyzw(9.0, 9.0, 9.0, 9.0), position: Vec3::splat(9.0) };
+    let mut part = vec![sentinel; n];
+    skel.compose_subset_with(&bones, |b| rot[b], root, &mut part).unwrap();
+    for b in 0..n {
+        if bones.contains(&b) {
+            assert_eq!(part[b], whole[b], "bone {b}");
+        } else {
+            assert_eq!(part[b], sentinel, "bone {b} is not in the subset and was written");
+        }
+    }
+    assert!(skel.compose_subset_with(&bones, |b| rot[b], root, &mut part[..5]).is_err());
+}
