@@ -1,4 +1,4 @@
-//! Loading and saving motion: BVH import and export, glTF 2.0 import.
+//! Loading and saving motion: BVH import and export, glTF 2.0 import and export.
 //!
 //! Behind the default-on cargo feature `io`. Every loader validates as it
 //! reads and reports a malformed file as [`crate::Error::Parse`], naming the
@@ -7,3 +7,4 @@
 
 pub mod bvh;
 pub mod gltf;
+pub mod gltf_export;
