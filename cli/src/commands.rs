@@ -1,0 +1,415 @@
+//! The subcommands but `plot`: info, warp, jog, equalise, crowd.
+
+use std::path::Path;
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::time::Instant;
+
+use glam::{Quat, Vec3};
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use posewarp::compose;
+use posewarp::feet::{Feet, FeetConfig, Leg, LegState};
+use posewarp::morph::equalise as equalise_clip;
+use posewarp::skeleton::{ModelTransform, Skeleton};
+use posewarp::timewarp::WorkParams;
+use posewarp::{Clip, Form, Layer, LayerConfig, LiveWalk, Mode, MorphData, SampleWindow, Schedule};
+use rayon::prelude::*;
+
+use crate::load::{self, list};
+use crate::output::{self, FnMotion};
+use crate::{CliError, Method};
+
+/// Parses `N` comma-separated numbers.
+pub fn numbers<const N: usize>(what: &str, s: &str) -> Result<[f32; N], CliError> {
+    let v: Vec<f32> = s
+        .split(',')
+        .map(|x| x.trim().parse::<f32>())
+        .collect::<Result<_, _>>()
+        .map_err(|_| CliError::usage(format!("{what} takes {N} comma-separated numbers, not {s:?}")))?;
+    v.try_into().map_err(|_| CliError::usage(format!("{what} takes {N} comma-separated numbers, not {s:?}")))
+}
+
+/// The whole clip at 15 Hz: where the shift and the bands are measured by default.
+pub fn whole(clip: &Clip) -> SampleWindow {
+    SampleWindow { start: 0.0, end: clip.duration().max(1.0 / 15.0), rate: 15.0 }
+}
+
+/// `writeln!` into a String (which cannot fail).
+macro_rules! outln {
+    ($out:expr, $($arg:tt)*) => {{
+        use std::fmt::Write as _;
+        let _ = writeln!($out, $($arg)*);
+    }};
+}
+
+/// Writes `text` to stdout; a reader that went away (`| head`) is not an error.
+fn print(text: &str) -> Result<(), CliError> {
+    use std::io::Write as _;
+    match std::io::stdout().write_all(text.as_bytes()) {
+        Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => Err(CliError::input(format!("stdout: {e}"))),
+        _ => Ok(()),
+    }
+}
+
+fn lib(e: posewarp::Error) -> CliError {
+    CliError::input(e.to_string())
+}
+
+/// `info FILE`.
+pub fn info(file: &str) -> Result<(), CliError> {
+    let mut out = String::new();
+    let m = load::motion(file)?;
+    let (s, c) = (&m.skeleton, &m.clip);
+    outln!(out, "{}", m.name);
+    outln!(
+        out,
+        "  {} bones, {:.3} s, {:.1} frames per second ({} frames)",
+        s.bone_count(),
+        c.duration(),
+        m.rate,
+        (c.duration() * m.rate).round() as usize + 1
+    );
+    if !m.animations.is_empty() {
+        outln!(out, "  animations: {}", m.animations.join(", "));
+    }
+    let window = whole(c);
+    if let Ok(md) = MorphData::from_clip(c, window) {
+        outln!(
+            out,
+            "  {} frequency bands over the whole clip at 15 Hz (equalise takes that many gains)",
+            md.band_count()
+        );
+    }
+    outln!(out, "  skeleton (bone <- parent):");
+    for (b, name) in s.names().iter().enumerate() {
+        let parent = s.parents()[b].map_or("-".to_string(), |p| s.names()[p].clone());
+        let moves = if c.has_positions(b) { "  (translated)" } else { "" };
+        outln!(out, "    {b:3} {name} <- {parent}{moves}");
+    }
+    let legs = Leg::find(s);
+    if legs.is_empty() {
+        outln!(out, "  legs: none found by name (thigh/calf/foot, UpLeg/Leg/Foot)");
+        return print(&out);
+    }
+    match feet_for(s, c, &legs) {
+        Ok(feet) => {
+            let v = feet.root_velocity();
+            outln!(
+                out,
+                "  legs: {} found; root motion {}",
+                legs.len(),
+                if v == Vec3::ZERO {
+                    "from the clip's root".to_string()
+                } else {
+                    format!("estimated {:.3} per second (in place)", v.length())
+                }
+            );
+            for (l, leg) in legs.iter().enumerate() {
+                let spans: Vec<String> =
+                    feet.contacts(l).iter().map(|k| format!("{:.2}-{:.2}", k.start, k.end)).collect();
+                outln!(out, "    {} planted (s): {}", s.names()[leg.ankle], spans.join(" "));
+            }
+        }
+        Err(e) => outln!(out, "  legs: {} found, contacts: {}", legs.len(), e.message),
+    }
+    print(&out)
+}
+
+fn feet_for(s: &Skeleton, c: &Clip, legs: &[Leg]) -> Result<Feet, CliError> {
+    let leg_len = s.offsets()[legs[0].knee].length() + s.offsets()[legs[0].ankle].length();
+    Feet::new(s, c, legs, FeetConfig::for_leg_length(leg_len)).map_err(lib)
+}
+
+/// What `warp` takes.
+pub struct WarpArgs<'a> {
+    pub walk: &'a str,
+    pub pose: &'a str,
+    pub window: Option<&'a str>,
+    pub schedule: Option<&'a str>,
+    pub method: Method,
+    pub weight: f32,
+    pub mask: &'a [String],
+    pub feet: bool,
+    pub rate: Option<f32>,
+    pub output: &'a Path,
+    pub force: bool,
+}
+
+/// `warp WALK --pose P ... -o OUT`.
+pub fn warp(a: &WarpArgs) -> Result<(), CliError> {
+    if !a.weight.is_finite() {
+        return Err(CliError::usage("--weight must be a finite number"));
+    }
+    output::check_new(a.output, a.force)?;
+    let walk = load::motion(a.walk)?;
+    let (pose_motion, pose) = load::pose(a.pose)?;
+    let (s, clip) = (&walk.skeleton, &walk.clip);
+    let (pose, mut bone_weights, missing) = load::match_pose(&pose, &pose_motion.skeleton, s)?;
+    if !missing.is_empty() {
+        eprintln!(
+            "posewarp: warning: {} of the walk's {} bones have no bone of that name in the pose and keep the walk's motion: {}",
+            missing.len(),
+            s.bone_count(),
+            missing.join(", ")
+        );
+    }
+    if !a.mask.is_empty() {
+        let mut keep = vec![false; s.bone_count()];
+        for name in a.mask {
+            let b = s.find(name).ok_or_else(|| {
+                CliError::input(format!("--mask {name}: no such bone (the walk's: {})", list(s.names())))
+            })?;
+            keep[b] = true;
+        }
+        for b in 0..s.bone_count() {
+            if let Some(p) = s.parents()[b] {
+                keep[b] |= keep[p]; // parents come first
+            }
+            if !keep[b] {
+                bone_weights[b] = 0.0;
+            }
+        }
+    }
+    let window = match a.window {
+        Some(w) => {
+            let [start, end, rate] = numbers::<3>("--window", w)?;
+            SampleWindow { start, end, rate }
+        }
+        None => whole(clip),
+    };
+    let schedule = match a.schedule {
+        Some(sc) => {
+            let [walk1, blend1, warp, blend2] = numbers::<4>("--schedule", sc)?;
+            let s = Schedule { walk1, blend1, warp, blend2 };
+            s.validate_order().map_err(|e| CliError::usage(format!("--schedule: {e}")))?;
+            Some(s)
+        }
+        None => None,
+    };
+    let form = match a.method {
+        Method::Euler => Form::Euler,
+        Method::Quat => Form::Quaternion,
+    };
+    let live = LiveWalk::new(clip).map_err(lib)?;
+    let layer = Layer::new(live, &[&pose], LayerConfig { window, form }).map_err(lib)?;
+    let feet = if a.feet {
+        let legs = Leg::find(s);
+        if legs.is_empty() {
+            return Err(CliError::input(format!(
+                "--feet: no legs found by name in {} (thigh/calf/foot, UpLeg/Leg/Foot)",
+                walk.name
+            )));
+        }
+        Some(feet_for(s, clip, &legs)?.with_footing(&layer).map_err(lib)?)
+    } else {
+        None
+    };
+    let weight_at = |t: f32| a.weight * schedule.map_or(1.0, |s| s.weight(t));
+    let n = s.bone_count();
+    let motion = FnMotion {
+        bones: n,
+        f: |t: f32, rot: &mut [Quat], tr: &mut [Option<Vec3>]| {
+            let w = weight_at(t);
+            layer.evaluate(t, &[w], Some(&bone_weights), rot)?;
+            for (b, p) in tr.iter_mut().enumerate() {
+                *p = clip.position(b, t)?;
+            }
+            if let Some(feet) = &feet {
+                let mut root = tr[0].unwrap_or(s.offsets()[0]);
+                let mut scratch = vec![ModelTransform { rotation: Quat::IDENTITY, position: Vec3::ZERO }; n];
+                let mut states = vec![LegState::default(); feet.legs().len()];
+                feet.apply_weights(t, &[w], rot, &mut root, &mut scratch, &mut states)?;
+                tr[0] = Some(root);
+            }
+            Ok(())
+        },
+    };
+    let rate = a.rate.unwrap_or(walk.rate);
+    output::save(a.output, s, &motion, clip.duration(), rate, a.force)?;
+    let warped = bone_weights.iter().filter(|w| **w != 0.0).count();
+    println!(
+        "wrote {}: {:.2} s at {rate:.1} Hz, {warped} of {n} bones warped{}",
+        a.output.display(),
+        clip.duration(),
+        if feet.is_some() { ", feet on the ground" } else { "" }
+    );
+    Ok(())
+}
+
+/// `jog A B --weight W -o OUT`.
+pub fn jog(a: &str, b: &str, weight: f32, out: &Path, force: bool) -> Result<(), CliError> {
+    if !(0.0..=1.0).contains(&weight) {
+        return Err(CliError::usage("--weight must lie in 0..1"));
+    }
+    output::check_new(out, force)?;
+    let (ma, mb) = (load::motion(a)?, load::motion(b)?);
+    if ma.skeleton.bone_count() != mb.skeleton.bone_count() {
+        return Err(CliError::input(format!(
+            "{a} has {} bones and {b} {}: jog needs one skeleton",
+            ma.skeleton.bone_count(),
+            mb.skeleton.bone_count()
+        )));
+    }
+    let wa = SampleWindow { rate: 30.0, ..whole(&ma.clip) };
+    let wb = SampleWindow { rate: 30.0, ..whole(&mb.clip) };
+    let blended = compose::blend(&ma.clip, wa, &mb.clip, wb, weight, &WorkParams::default()).map_err(lib)?;
+    output::save(out, &mb.skeleton, &blended, blended.duration(), 30.0, force)?;
+    println!("wrote {}: {:.2} s, {weight} of {a} time warped onto {b}", out.display(), blended.duration());
+    Ok(())
+}
+
+/// `equalise CLIP --gains ... -o OUT`.
+pub fn equalise(clip: &str, gains: &[f32], out: &Path, force: bool) -> Result<(), CliError> {
+    output::check_new(out, force)?;
+    let m = load::motion(clip)?;
+    let eq = equalise_clip(&m.clip, whole(&m.clip), gains, Mode::Clean).map_err(lib)?;
+    output::save(out, &m.skeleton, &eq, eq.duration(), m.rate, force)?;
+    println!("wrote {}: {} bands scaled by {gains:?}", out.display(), gains.len());
+    Ok(())
+}
+
+/// What `crowd` takes.
+pub struct CrowdArgs<'a> {
+    pub clip: &'a str,
+    pub variants: usize,
+    pub seed: u64,
+    pub gain_range: &'a str,
+    pub poses: &'a [String],
+    pub format: &'a str,
+    pub threads: Option<usize>,
+    pub output: &'a Path,
+    pub force: bool,
+}
+
+/// SplitMix64: a small, fixed generator, so a seed gives the same crowd on
+/// every machine and version.
+pub struct Rng(u64);
+
+impl Rng {
+    /// Variant `k` of seed `seed`: each variant draws from its own stream.
+    pub fn new(seed: u64, k: u64) -> Rng {
+        let mut r = Rng(seed ^ 0x9E37_79B9_7F4A_7C15u64.wrapping_mul(k + 1));
+        r.next();
+        r
+    }
+    fn next(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+    /// Uniform in [lo, hi).
+    pub fn uniform(&mut self, lo: f32, hi: f32) -> f32 {
+        lo + (hi - lo) * ((self.next() >> 40) as f32 / (1u64 << 24) as f32)
+    }
+}
+
+/// Most variants one crowd writes.
+pub const MAX_VARIANTS: usize = 100_000;
+
+/// `crowd CLIP --variants N --seed S ... -o DIR`.
+pub fn crowd(a: &CrowdArgs) -> Result<(), CliError> {
+    if a.variants == 0 || a.variants > MAX_VARIANTS {
+        return Err(CliError::usage(format!("--variants takes 1 to {MAX_VARIANTS}")));
+    }
+    if !matches!(a.format, "bvh" | "glb" | "gltf") {
+        return Err(CliError::usage("--format takes bvh, glb or gltf"));
+    }
+    let [lo, hi] = numbers::<2>("--gain-range", a.gain_range)?;
+    if !(lo.is_finite() && hi.is_finite() && lo <= hi) {
+        return Err(CliError::usage("--gain-range takes LO,HI with LO <= HI"));
+    }
+    let m = load::motion(a.clip)?;
+    let (s, clip) = (&m.skeleton, &m.clip);
+    let window = whole(clip);
+    let md = MorphData::from_clip(clip, window).map_err(lib)?;
+    let bands = md.band_count();
+    if bands == 0 {
+        return Err(CliError::input(format!("{}: too short to filter (15 Hz over {:.2} s)", m.name, clip.duration())));
+    }
+    let mut poses = Vec::new();
+    for p in a.poses {
+        let (pm, pc) = load::pose(p)?;
+        let (pc, _, missing) = load::match_pose(&pc, &pm.skeleton, s)?;
+        if !missing.is_empty() {
+            eprintln!("posewarp: warning: pose {p}: no match for {}", list(&missing));
+        }
+        poses.push(pc);
+    }
+    std::fs::create_dir_all(a.output)
+        .map_err(|e| CliError::input(format!("{}: cannot make the folder: {e}", a.output.display())))?;
+    let name = |k: usize| a.output.join(format!("variant_{k:05}.{}", a.format));
+    let clash = if a.force { None } else { (0..a.variants).find(|&k| name(k).exists()) };
+    if let Some(k) = clash {
+        return Err(CliError::input(format!("{} exists: give --force to overwrite", name(k).display())));
+    }
+    let live = LiveWalk::new(clip).map_err(lib)?;
+    let layer = if poses.is_empty() {
+        None
+    } else {
+        let refs: Vec<&Clip> = poses.iter().collect();
+        Some(Layer::new(live, &refs, LayerConfig { window, form: Form::Euler }).map_err(lib)?)
+    };
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(a.threads.unwrap_or(0))
+        .build()
+        .map_err(|e| CliError::input(format!("cannot start the worker threads: {e}")))?;
+    let bar = ProgressBar::with_draw_target(Some(a.variants as u64), ProgressDrawTarget::stderr());
+    bar.set_style(
+        ProgressStyle::with_template("{bar:40} {pos}/{len} variants, {elapsed} ({eta} left)")
+            .unwrap_or_else(|_| ProgressStyle::default_bar()),
+    );
+    let done = AtomicUsize::new(0);
+    let started = Instant::now();
+    let n = s.bone_count();
+    let results: Vec<Result<(), CliError>> = pool.install(|| {
+        (0..a.variants)
+            .into_par_iter()
+            .map(|k| {
+                let mut rng = Rng::new(a.seed, k as u64);
+                let gains: Vec<f32> = (0..bands).map(|_| rng.uniform(lo, hi)).collect();
+                let weights: Vec<f32> = poses.iter().map(|_| rng.uniform(0.0, 1.0)).collect();
+                let eq = equalise_clip(clip, window, &gains, Mode::Clean).map_err(lib)?;
+                let motion = FnMotion {
+                    bones: n,
+                    f: |t: f32, rot: &mut [Quat], tr: &mut [Option<Vec3>]| {
+                        eq.rotations(t, rot)?;
+                        if let Some(layer) = &layer {
+                            // the pose shift, measured on the walk, on top of the equalised walk
+                            let mut walk = vec![Quat::IDENTITY; n];
+                            let mut warped = vec![Quat::IDENTITY; n];
+                            clip.rotations(t, &mut walk)?;
+                            layer.evaluate(t, &weights, None, &mut warped)?;
+                            for b in 0..n {
+                                rot[b] = (rot[b] * (walk[b].inverse() * warped[b])).normalize();
+                            }
+                        }
+                        for (b, p) in tr.iter_mut().enumerate() {
+                            *p = clip.position(b, t)?;
+                        }
+                        Ok(())
+                    },
+                };
+                output::save(&name(k), s, &motion, clip.duration(), m.rate, true)?;
+                done.fetch_add(1, Ordering::Relaxed);
+                bar.inc(1);
+                Ok(())
+            })
+            .collect()
+    });
+    bar.finish_and_clear();
+    if let Some(Err(e)) = results.into_iter().find(Result::is_err) {
+        return Err(e);
+    }
+    let secs = started.elapsed().as_secs_f32();
+    println!(
+        "wrote {} variants of {} to {} in {secs:.2} s on {} threads ({bands} band gains in {lo}..{hi}{}; seed {})",
+        done.load(Ordering::Relaxed),
+        m.name,
+        a.output.display(),
+        pool.current_num_threads(),
+        if poses.is_empty() { String::new() } else { format!(", {} pose weights in 0..1", poses.len()) },
+        a.seed
+    );
+    Ok(())
+}

@@ -1,0 +1,60 @@
+//! Writing motion: BVH or glTF by the output's extension, never over an
+//! existing file without `--force`.
+
+use std::path::Path;
+
+use glam::{Quat, Vec3};
+use posewarp::io::bvh::{self, Motion};
+use posewarp::io::gltf_export;
+use posewarp::skeleton::Skeleton;
+
+use crate::CliError;
+
+/// Fails when `path` exists and `force` is off.
+pub fn check_new(path: &Path, force: bool) -> Result<(), CliError> {
+    if path.exists() && !force {
+        return Err(CliError::input(format!("{} exists: give --force to overwrite it", path.display())));
+    }
+    Ok(())
+}
+
+/// Writes `motion` from 0 to `end` seconds at `rate` Hz to `path`: `.bvh`,
+/// `.glb` or `.gltf`.
+pub fn save(
+    path: &Path,
+    skeleton: &Skeleton,
+    motion: &dyn Motion,
+    end: f32,
+    rate: f32,
+    force: bool,
+) -> Result<(), CliError> {
+    check_new(path, force)?;
+    let ext = path.extension().and_then(|e| e.to_str()).unwrap_or("").to_ascii_lowercase();
+    let r = match ext.as_str() {
+        "bvh" => bvh::save(path, skeleton, motion, 0.0, end, rate, &[]),
+        "glb" | "gltf" => {
+            let name = path.file_stem().and_then(|s| s.to_str()).unwrap_or("posewarp");
+            gltf_export::save(path, skeleton, motion, 0.0, end, rate, name)
+        }
+        _ => return Err(CliError::usage(format!("{}: the output must end in .bvh, .glb or .gltf", path.display()))),
+    };
+    r.map_err(|e| CliError::input(format!("{}: {e}", path.display())))
+}
+
+/// A motion from a function of time: rotations into the first buffer,
+/// translations (where animated) into the second.
+pub struct FnMotion<F: Fn(f32, &mut [Quat], &mut [Option<Vec3>]) -> posewarp::Result<()>> {
+    /// Bones.
+    pub bones: usize,
+    /// The function.
+    pub f: F,
+}
+
+impl<F: Fn(f32, &mut [Quat], &mut [Option<Vec3>]) -> posewarp::Result<()>> Motion for FnMotion<F> {
+    fn bone_count(&self) -> usize {
+        self.bones
+    }
+    fn sample(&self, time: f32, rotations: &mut [Quat], translations: &mut [Option<Vec3>]) -> posewarp::Result<()> {
+        (self.f)(time, rotations, translations)
+    }
+}

@@ -1,0 +1,288 @@
+//! `plot`: the thesis's kinds of figure, drawn with plotters to PNG or SVG.
+//!
+//! - with `--pose`: one Euler channel of a bone over the walk, the warped
+//!   walk, and the pose's level (thesis figures 7.9, 7.10);
+//! - with `--bands`: the signal and its frequency bands (6.4);
+//! - with `--timewarp OTHER`: the time-warp path of OTHER against the file
+//!   on the grid of their samples, with the diagonal (6.5);
+//! - otherwise: the channel of the walk.
+//!
+//! Text needs a TrueType font: the first of a few common system fonts found
+//! (Debian's fonts-dejavu-core has the first).
+
+use std::path::Path;
+
+use plotters::coord::Shift;
+use plotters::prelude::*;
+use plotters::style::FontStyle;
+use posewarp::timewarp::{self, WorkParams};
+use posewarp::{Channel, MorphData, SampleWindow, Schedule, Warp, WarpConfig};
+
+use crate::commands::whole;
+use crate::load;
+use crate::output::check_new;
+use crate::{ChannelArg, CliError};
+
+/// The curves' colours, in order: walk, warped walk, pose level, then bands.
+pub const PALETTE: [RGBColor; 8] = [
+    RGBColor(31, 119, 180),
+    RGBColor(214, 39, 40),
+    RGBColor(44, 160, 44),
+    RGBColor(148, 103, 189),
+    RGBColor(255, 127, 14),
+    RGBColor(140, 86, 75),
+    RGBColor(227, 119, 194),
+    RGBColor(23, 190, 207),
+];
+
+/// Fonts tried for the figures' text, in order.
+const FONTS: [&str; 4] = [
+    "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf",
+    "/usr/share/fonts/truetype/liberation/LiberationSans-Regular.ttf",
+    "/usr/share/fonts/truetype/freefont/FreeSans.ttf",
+    "/usr/share/fonts/TTF/DejaVuSans.ttf",
+];
+
+/// What `plot` takes.
+pub struct PlotArgs<'a> {
+    pub file: &'a str,
+    pub bone: Option<&'a str>,
+    pub channel: ChannelArg,
+    pub pose: Option<&'a str>,
+    pub bands: bool,
+    pub timewarp: Option<&'a str>,
+    pub output: &'a Path,
+    pub force: bool,
+}
+
+/// A named curve.
+struct Curve {
+    label: String,
+    points: Vec<(f32, f32)>,
+    dashed: bool,
+}
+
+/// A figure: title, axes and curves.
+struct Figure {
+    title: String,
+    x: String,
+    y: String,
+    curves: Vec<Curve>,
+}
+
+fn channel(c: ChannelArg) -> (Channel, &'static str) {
+    match c {
+        ChannelArg::Pitch => (Channel::Pitch, "pitch"),
+        ChannelArg::Heading => (Channel::Heading, "heading"),
+        ChannelArg::Bank => (Channel::Bank, "bank"),
+    }
+}
+
+/// `plot FILE ... -o FIG.png|svg`.
+pub fn plot(a: &PlotArgs) -> Result<(), CliError> {
+    let ext = a.output.extension().and_then(|e| e.to_str()).unwrap_or("").to_ascii_lowercase();
+    if ext != "png" && ext != "svg" {
+        return Err(CliError::usage(format!("{}: the figure must end in .png or .svg", a.output.display())));
+    }
+    check_new(a.output, a.force)?;
+    let m = load::motion(a.file)?;
+    let (ch, ch_name) = channel(a.channel);
+    let window = SampleWindow { rate: 30.0, ..whole(&m.clip) };
+    let source = MorphData::from_clip(&m.clip, window).map_err(|e| CliError::input(e.to_string()))?;
+    let bone = match a.bone {
+        Some(name) => m.skeleton.find(name).ok_or_else(|| {
+            CliError::input(format!("--bone {name}: no such bone (the file's: {})", load::list(m.skeleton.names())))
+        })?,
+        None => most_moving(&source, ch),
+    };
+    let bone_name = m.skeleton.names()[bone].clone();
+    let times: Vec<f32> = (0..source.sample_count()).map(|k| window.time_of(k)).collect();
+    let series = |v: &[f32]| times.iter().copied().zip(v.iter().copied()).collect::<Vec<_>>();
+    let walk_curve = Curve {
+        label: format!("walk ({})", m.name),
+        points: series(source.signals().channel(bone, ch)),
+        dashed: false,
+    };
+    let figure = if let Some(other) = a.timewarp {
+        let o = load::motion(other)?;
+        if o.skeleton.bone_count() != m.skeleton.bone_count() {
+            return Err(CliError::input(format!("{other}: another skeleton than {}'s", a.file)));
+        }
+        let ow = SampleWindow { rate: 15.0, ..whole(&o.clip) };
+        let target = MorphData::from_clip(&m.clip, SampleWindow { rate: 15.0, ..window })
+            .map_err(|e| CliError::input(e.to_string()))?;
+        let src = MorphData::from_clip(&o.clip, ow).map_err(|e| CliError::input(e.to_string()))?;
+        let tw = timewarp::warp(
+            target.signals().channel(bone, ch),
+            src.signals().channel(bone, ch),
+            1.0 / 15.0,
+            &WorkParams::default(),
+        )
+        .map_err(|e| CliError::input(e.to_string()))?;
+        let (n, k) = (target.sample_count() as f32 - 1.0, src.sample_count() as f32 - 1.0);
+        Figure {
+            title: format!("time warp of {other} onto {}: {bone_name} {ch_name}", m.name),
+            x: format!("{} sample (15 Hz)", m.name),
+            y: format!("{other} sample (15 Hz)"),
+            curves: vec![
+                Curve {
+                    label: "warp path".into(),
+                    points: tw.path.iter().map(|&(i, j)| (i as f32, j as f32)).collect(),
+                    dashed: false,
+                },
+                Curve { label: "no warp (diagonal)".into(), points: vec![(0.0, 0.0), (n, k)], dashed: true },
+            ],
+        }
+    } else if a.bands {
+        let bands = source.band_count();
+        if bands == 0 {
+            return Err(CliError::input(format!("{}: too short for its bands", m.name)));
+        }
+        let mut curves = vec![Curve { label: "signal".into(), ..walk_curve }];
+        for k in 0..bands.min(PALETTE.len() - 1) {
+            let v = source.band_signal(k, bone, ch).map_err(|e| CliError::input(e.to_string()))?;
+            curves.push(Curve {
+                label: format!("band {k}{}", if k == 0 { " (highest)" } else { "" }),
+                points: series(v),
+                dashed: false,
+            });
+        }
+        Figure {
+            title: format!("frequency bands of {bone_name} {ch_name} ({})", m.name),
+            x: "time (s)".into(),
+            y: format!("{ch_name} (rad)"),
+            curves,
+        }
+    } else if let Some(p) = a.pose {
+        let (pm, pose) = load::pose(p)?;
+        let (pose, _, _) = load::match_pose(&pose, &pm.skeleton, &m.skeleton)?;
+        let schedule = Schedule { walk1: window.start, blend1: window.start, warp: window.end, blend2: window.end };
+        let warp = Warp::new(&m.clip, &pose, WarpConfig { window, schedule, ..WarpConfig::default() })
+            .map_err(|e| CliError::input(e.to_string()))?;
+        let level = warp.pose_eulers()[bone];
+        let level = match ch {
+            Channel::Pitch => level.pitch,
+            Channel::Heading => level.heading,
+            Channel::Bank => level.bank,
+        };
+        Figure {
+            title: format!("{bone_name} {ch_name}: the walk warped to oscillate about the pose (7.4)"),
+            x: "time (s)".into(),
+            y: format!("{ch_name} (rad)"),
+            curves: vec![
+                walk_curve,
+                Curve {
+                    label: format!("warped walk ({p})"),
+                    points: series(warp.result().signals().channel(bone, ch)),
+                    dashed: false,
+                },
+                Curve {
+                    label: "pose".into(),
+                    points: vec![(times[0], level), (*times.last().unwrap_or(&0.0), level)],
+                    dashed: true,
+                },
+            ],
+        }
+    } else {
+        Figure {
+            title: format!("{bone_name} {ch_name} ({})", m.name),
+            x: "time (s)".into(),
+            y: format!("{ch_name} (rad)"),
+            curves: vec![walk_curve],
+        }
+    };
+    register_font()?;
+    let size = (1200, 675);
+    let drawn = if ext == "svg" {
+        draw(SVGBackend::new(a.output, size).into_drawing_area(), &figure)
+    } else {
+        draw(BitMapBackend::new(a.output, size).into_drawing_area(), &figure)
+    };
+    drawn.map_err(|e| CliError::input(format!("{}: {e}", a.output.display())))?;
+    println!("wrote {}: {} ({} curves)", a.output.display(), figure.title, figure.curves.len());
+    Ok(())
+}
+
+/// The bone whose `ch` ranges widest.
+fn most_moving(m: &MorphData, ch: Channel) -> usize {
+    let range = |b: usize| {
+        let v = m.signals().channel(b, ch);
+        v.iter().copied().fold(f32::NEG_INFINITY, f32::max) - v.iter().copied().fold(f32::INFINITY, f32::min)
+    };
+    (0..m.bone_count()).max_by(|&a, &b| range(a).total_cmp(&range(b))).unwrap_or(0)
+}
+
+fn register_font() -> Result<(), CliError> {
+    static FONT: std::sync::OnceLock<Result<(), String>> = std::sync::OnceLock::new();
+    FONT.get_or_init(|| {
+        let bytes = FONTS.iter().find_map(|p| std::fs::read(p).ok()).ok_or_else(|| {
+            format!(
+                "no font for the figure's text: install Debian's fonts-dejavu-core (looked for {})",
+                FONTS.join(", ")
+            )
+        })?;
+        let bytes: &'static [u8] = Box::leak(bytes.into_boxed_slice());
+        plotters::style::register_font("sans-serif", FontStyle::Normal, bytes)
+            .map_err(|_| "the font could not be read".to_string())
+    })
+    .clone()
+    .map_err(CliError::input)
+}
+
+fn draw<DB: DrawingBackend>(root: DrawingArea<DB, Shift>, f: &Figure) -> Result<(), String>
+where
+    DB::ErrorType: 'static,
+{
+    let e = |e: DrawingAreaErrorKind<DB::ErrorType>| e.to_string();
+    root.fill(&WHITE).map_err(e)?;
+    let all = f.curves.iter().flat_map(|c| c.points.iter());
+    let (mut x0, mut x1, mut y0, mut y1) = (f32::INFINITY, f32::NEG_INFINITY, f32::INFINITY, f32::NEG_INFINITY);
+    for &(x, y) in all {
+        x0 = x0.min(x);
+        x1 = x1.max(x);
+        y0 = y0.min(y);
+        y1 = y1.max(y);
+    }
+    if !(x0.is_finite() && y0.is_finite()) {
+        return Err("nothing to draw".into());
+    }
+    let pad = ((y1 - y0) * 0.08).max(1e-3);
+    let (x1, y0, y1) = (x1.max(x0 + 1e-3), y0 - pad, y1 + pad);
+    let mut chart = ChartBuilder::on(&root)
+        .caption(&f.title, ("sans-serif", 26))
+        .margin(18)
+        .x_label_area_size(50)
+        .y_label_area_size(70)
+        .build_cartesian_2d(x0..x1, y0..y1)
+        .map_err(e)?;
+    chart
+        .configure_mesh()
+        .x_desc(&f.x)
+        .y_desc(&f.y)
+        .label_style(("sans-serif", 16))
+        .axis_desc_style(("sans-serif", 18))
+        .light_line_style(RGBColor(235, 235, 235))
+        .draw()
+        .map_err(e)?;
+    for (i, c) in f.curves.iter().enumerate() {
+        let color = PALETTE[i % PALETTE.len()];
+        let style = color.stroke_width(3);
+        let anno = if c.dashed {
+            chart.draw_series(DashedLineSeries::new(c.points.iter().copied(), 12, 8, style)).map_err(e)?
+        } else {
+            chart.draw_series(LineSeries::new(c.points.iter().copied(), style)).map_err(e)?
+        };
+        anno.label(c.label.clone())
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], color.stroke_width(3)));
+    }
+    chart
+        .configure_series_labels()
+        .label_font(("sans-serif", 16))
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .position(SeriesLabelPosition::UpperRight)
+        .draw()
+        .map_err(e)?;
+    root.present().map_err(e)?;
+    Ok(())
+}

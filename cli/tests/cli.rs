@@ -1,0 +1,446 @@
+//! The `posewarp` command (issue 16) on the built-ins and the CMU captures of
+//! Debian's assimp-testmodels: outputs re-read by assimp (an independent
+//! reader) and by the library, plots checked as images, crowd determinism,
+//! bad command lines and bad files with their exit codes.
+
+use std::collections::HashSet;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use assert_cmd::cargo::CommandCargoExt;
+use glam::Quat;
+use posewarp::io::bvh;
+use posewarp::{Form, Layer, LayerConfig, LiveWalk, SampleWindow};
+
+const BVH: &str = "/usr/share/assimp/models/BVH";
+
+fn cmu(name: &str) -> String {
+    let p = Path::new(BVH).join(name);
+    assert!(p.exists(), "{} is missing: install Debian's assimp-testmodels (scripts/test.sh does)", p.display());
+    p.display().to_string()
+}
+
+fn scratch(test: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("posewarp-cli-{}-{test}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+/// Runs the command; returns (exit code, stdout, stderr).
+fn run(args: &[&str]) -> (i32, String, String) {
+    let out = Command::cargo_bin("posewarp").unwrap().args(args).output().unwrap();
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into(),
+        String::from_utf8_lossy(&out.stderr).into(),
+    )
+}
+
+fn ok(args: &[&str]) -> String {
+    let (code, out, err) = run(args);
+    assert_eq!(code, 0, "posewarp {args:?} failed: {err}");
+    out
+}
+
+/// assimp's JSON reading of `file`.
+fn assimp(file: &Path) -> serde_json::Value {
+    let out = file.with_extension("assjson");
+    let r =
+        Command::new("assimp").arg("export").arg(file).arg(&out).arg("-fassjson").output().unwrap_or_else(|e| {
+            panic!("cannot run assimp ({e}): install Debian's assimp-utils (scripts/test.sh does)")
+        });
+    assert!(r.status.success(), "assimp export {}: {}", file.display(), String::from_utf8_lossy(&r.stderr));
+    serde_json::from_slice(&std::fs::read(out).unwrap()).unwrap()
+}
+
+/// The angle between two rotations (q and -q are one): 2 atan2(|a - b|, |a + b|)
+/// with b in a's hemisphere, exact near 0 where acos of the dot is not.
+fn angle(a: Quat, b: Quat) -> f32 {
+    let b = if a.dot(b) < 0.0 { -b } else { b };
+    2.0 * (a - b).length().atan2((a + b).length())
+}
+
+#[test]
+fn help_teaches_and_bad_usage_exits_2() {
+    let out = ok(&["--help"]);
+    for s in ["warp", "jog", "equalise", "crowd", "plot", "info", "First commands", "Exit codes"] {
+        assert!(out.contains(s), "--help lacks {s}:\n{out}");
+    }
+    assert!(ok(&["warp", "--help"]).contains("--pose"));
+    for args in [
+        &[][..],
+        &["frobnicate"],
+        &["warp", "builtin:walk", "-o", "x.bvh"], // no --pose
+        &["warp", "builtin:walk", "--pose", "builtin:sad", "--window", "1,2", "-o", "x.bvh"],
+        &["warp", "builtin:walk", "--pose", "builtin:sad", "--schedule", "4,3,2,1", "-o", "x.bvh"],
+        &["warp", "builtin:walk", "--pose", "builtin:sad", "-o", "x.fbx"],
+        &["plot", "builtin:walk", "-o", "x.jpg"],
+        &["crowd", "builtin:walk", "--variants", "0", "-o", "d"],
+        &["equalise", "builtin:walk", "--gains", "a,b", "-o", "x.bvh"],
+    ] {
+        let (code, _, err) = run(args);
+        assert_eq!(code, 2, "posewarp {args:?} exited {code}, not 2: {err}");
+        assert!(!err.is_empty(), "posewarp {args:?}: no message");
+    }
+}
+
+#[test]
+fn bad_files_name_the_file_and_where_and_exit_1() {
+    let d = scratch("badfiles");
+    let (code, _, err) = run(&["info", "/no/such.bvh"]);
+    assert_eq!(code, 1);
+    assert!(err.contains("/no/such.bvh"), "{err}");
+    let broken = d.join("broken.bvh");
+    std::fs::write(&broken, "HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0 zero\n").unwrap();
+    let (code, _, err) = run(&["info", broken.to_str().unwrap()]);
+    assert_eq!(code, 1);
+    assert!(err.contains("broken.bvh") && err.contains("line 4"), "the message names the file and line: {err}");
+    let (code, _, err) =
+        run(&["warp", "builtin:walk", "--pose", "builtin:nope", "-o", d.join("x.bvh").to_str().unwrap()]);
+    assert_eq!(code, 1);
+    assert!(err.contains("nope"), "{err}");
+    // a pose that matches no bone of the walk
+    let alien = d.join("alien.bvh");
+    std::fs::write(
+        &alien,
+        "HIERARCHY\nROOT Wing\n{\n  OFFSET 0 0 0\n  CHANNELS 3 Zrotation Xrotation Yrotation\n  JOINT Tail\n  {\n    OFFSET 0 1 0\n    CHANNELS 3 Zrotation Xrotation Yrotation\n    End Site\n    {\n      OFFSET 0 1 0\n    }\n  }\n}\nMOTION\nFrames: 1\nFrame Time: 0.1\n10 0 0 0 20 0\n",
+    )
+    .unwrap();
+    let out = d.join("none.bvh");
+    let (code, _, err) = run(&["warp", "builtin:walk", "--pose", alien.to_str().unwrap(), "-o", out.to_str().unwrap()]);
+    assert_eq!(code, 1, "{err}");
+    assert!(err.contains("matches no bone"), "{err}");
+    assert!(!out.exists());
+    // times outside the clip, frames that are not numbers
+    let (code, _, err) =
+        run(&["warp", &cmu("01_01.bvh"), "--pose", &format!("{}@999", cmu("01_03.bvh")), "-o", out.to_str().unwrap()]);
+    assert_eq!(code, 1, "{err}");
+    assert!(err.contains("outside the clip"), "{err}");
+    // never over an existing output without --force
+    let existing = d.join("keep.bvh");
+    std::fs::write(&existing, "mine").unwrap();
+    let (code, _, err) = run(&["warp", "builtin:walk", "--pose", "builtin:sad", "-o", existing.to_str().unwrap()]);
+    assert_eq!(code, 1);
+    assert!(err.contains("--force"), "{err}");
+    assert_eq!(std::fs::read_to_string(&existing).unwrap(), "mine");
+    ok(&["warp", "builtin:walk", "--pose", "builtin:sad", "-o", existing.to_str().unwrap(), "--force"]);
+    assert!(bvh::load(&existing).is_ok());
+    // a gain count that is not the band count
+    let (code, _, err) = run(&["equalise", "builtin:walk", "--gains", "1,1", "-o", d.join("eq.bvh").to_str().unwrap()]);
+    assert_eq!(code, 1);
+    assert!(err.contains("gain"), "{err}");
+}
+
+#[test]
+fn warp_01_01_with_a_pose_of_01_03_is_read_back_by_assimp() {
+    let d = scratch("warp-cmu");
+    let (walk_file, pose_file) = (cmu("01_01.bvh"), cmu("01_03.bvh"));
+    let walk = bvh::load(&walk_file).unwrap();
+    let pose = bvh::load(&pose_file).unwrap().clip.pose_at(10.0).unwrap();
+    // the library's own warp: the live layer over the whole walk at 15 Hz
+    let window = SampleWindow { start: 0.0, end: walk.clip.duration(), rate: 15.0 };
+    let layer =
+        Layer::new(LiveWalk::new(&walk.clip).unwrap(), &[&pose], LayerConfig { window, form: Form::Euler }).unwrap();
+    let names = walk.skeleton.names();
+    for ext in ["bvh", "glb"] {
+        let out = d.join(format!("warped.{ext}"));
+        let said = ok(&[
+            "warp",
+            &walk_file,
+            "--pose",
+            &format!("{pose_file}@10.0"),
+            "--rate",
+            "30",
+            "-o",
+            out.to_str().unwrap(),
+        ]);
+        assert!(said.contains("31 of 31 bones warped"), "{said}");
+        let a = assimp(&out);
+        let ticks = a["animations"][0]["tickspersecond"].as_f64().unwrap_or(1.0).max(1e-9) as f32;
+        let f = |v: &serde_json::Value| v.as_f64().unwrap() as f32;
+        let (mut worst, mut keys) = (0.0f32, 0);
+        let mut rot = vec![Quat::IDENTITY; names.len()];
+        for ch in a["animations"][0]["channels"].as_array().unwrap() {
+            let Some(b) = names.iter().position(|n| n == ch["name"].as_str().unwrap()) else { continue };
+            for key in ch["rotationkeys"].as_array().unwrap().iter().step_by(7) {
+                // the key's frame at 30 Hz (assimp prints times with six digits:
+                // 21933.3 ms, 0.05 ms off, at which a toe turns 5e-4 rad)
+                let t = (f(&key[0]) / ticks * 30.0).round() / 30.0;
+                let q = key[1].as_array().unwrap();
+                let theirs = Quat::from_xyzw(f(&q[1]), f(&q[2]), f(&q[3]), f(&q[0]));
+                layer.evaluate(t, &[1.0], None, &mut rot).unwrap();
+                worst = worst.max(angle(theirs, rot[b]));
+                keys += 1;
+            }
+        }
+        assert!(keys > 31 * 50, "{ext}: assimp read {keys} keys");
+        assert!(worst < 1e-4, "{ext}: assimp's reading is {worst} rad from the library's warp");
+    }
+}
+
+#[test]
+fn a_pose_with_other_bone_names_warps_the_bones_that_match() {
+    let d = scratch("warp-boxing");
+    let out = d.join("boxing.bvh");
+    let walk_file = cmu("01_01.bvh");
+    let (code, said, err) = run(&[
+        "warp",
+        &walk_file,
+        "--pose",
+        &format!("{}#300", cmu("Boxing_Toes.bvh")),
+        "--rate",
+        "30",
+        "-o",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    assert!(said.contains("5 of 31 bones warped"), "{said}");
+    assert!(err.contains("warning") && err.contains("LeftUpLeg") && err.contains("keep the walk's motion"), "{err}");
+    assert!(!err.contains("Hips,"), "Hips matches and is not listed: {err}");
+    // the unmatched bones are the walk's; a matched one is not
+    let walk = bvh::load(&walk_file).unwrap();
+    let back = bvh::load(&out).unwrap();
+    let s = &walk.skeleton;
+    let (mut same, mut moved) = (0.0f32, 0.0f32);
+    for k in 0..60 {
+        let t = k as f32 / 30.0 * 5.0;
+        for name in ["LeftUpLeg", "Spine", "RightHand"] {
+            let b = s.find(name).unwrap();
+            same = same.max(angle(back.clip.rotation(b, t).unwrap(), walk.clip.rotation(b, t).unwrap()));
+        }
+        let h = s.find("Head").unwrap();
+        moved = moved.max(angle(back.clip.rotation(h, t).unwrap(), walk.clip.rotation(h, t).unwrap()));
+    }
+    assert!(same < 1e-3, "unmatched bones moved by {same} rad");
+    assert!(moved > 0.01, "the matched Head did not move ({moved} rad)");
+}
+
+#[test]
+fn warp_options_mask_schedule_method_feet_and_glb() {
+    let d = scratch("warp-options");
+    let out = d.join("masked.bvh");
+    let said = ok(&[
+        "warp",
+        "builtin:walk",
+        "--pose",
+        "builtin:arms_raised",
+        "--mask",
+        "upperarm_l",
+        "upperarm_r",
+        "-o",
+        out.to_str().unwrap(),
+    ]);
+    assert!(said.contains("of 21 bones warped") && !said.contains("21 of 21"), "{said}");
+    let walk = posewarp::builtin::walk();
+    let back = bvh::load(&out).unwrap();
+    let thigh = back.skeleton.find("thigh_l").unwrap();
+    assert!(angle(back.clip.rotation(thigh, 0.5).unwrap(), walk.rotation(thigh, 0.5).unwrap()) < 1e-3);
+    let (code, _, err) = run(&[
+        "warp",
+        "builtin:walk",
+        "--pose",
+        "builtin:sad",
+        "--mask",
+        "tail",
+        "-o",
+        d.join("t.bvh").to_str().unwrap(),
+    ]);
+    assert_eq!(code, 1);
+    assert!(err.contains("tail"), "{err}");
+    for extra in [
+        &["--method", "quat"][..],
+        &["--schedule", "0.2,0.4,0.6,0.9", "--weight", "0.5"],
+        &["--feet"],
+        &["--weight", "-1"],
+    ] {
+        let out = d.join("opt.glb");
+        let mut args = vec!["warp", "builtin:walk", "--pose", "builtin:crouch", "-o", out.to_str().unwrap(), "--force"];
+        args.extend_from_slice(extra);
+        ok(&args);
+        let g = posewarp::io::gltf::load(&out, posewarp::io::gltf::AnimationRef::Index(0)).unwrap();
+        assert_eq!(g.skeleton.bone_count(), 21, "{extra:?}");
+    }
+}
+
+#[test]
+fn info_jog_and_equalise() {
+    let d = scratch("info-jog-eq");
+    let info = ok(&["info", &cmu("01_01.bvh")]);
+    for s in ["31 bones", "22.9", "120.0 frames per second", "LeftUpLeg <- LHipJoint", "planted", "frequency bands"] {
+        assert!(info.contains(s), "info lacks {s}:\n{info}");
+    }
+    let jog = d.join("jog.bvh");
+    ok(&["jog", "builtin:run", "builtin:walk", "--weight", "0.5", "-o", jog.to_str().unwrap()]);
+    let j = bvh::load(&jog).unwrap();
+    assert!(j.clip.duration() > 0.8 && j.clip.duration() < 1.2, "jog of {} s", j.clip.duration());
+    let eq = d.join("eq.glb");
+    ok(&["equalise", "builtin:walk", "--gains", "1,1,1,1", "-o", eq.to_str().unwrap()]);
+    let g = posewarp::io::gltf::load(&eq, posewarp::io::gltf::AnimationRef::Index(0)).unwrap();
+    let walk = posewarp::builtin::walk();
+    // unit gains give the walk back (sampled at 15 Hz and baked)
+    let worst = (0..30)
+        .map(|k| k as f32 / 30.0)
+        .fold(0.0f32, |m, t| m.max(angle(g.clip.rotation(5, t).unwrap(), walk.rotation(5, t).unwrap())));
+    assert!(worst < 0.02, "unit gains moved the walk by {worst} rad");
+}
+
+/// Pixels of each palette colour in a PNG, and its size.
+fn colours(file: &Path) -> (u32, u32, Vec<usize>) {
+    let decoder = png::Decoder::new(std::io::BufReader::new(std::fs::File::open(file).unwrap()));
+    let mut reader = decoder.read_info().unwrap();
+    let mut buf = vec![0; reader.output_buffer_size().unwrap()];
+    let info = reader.next_frame(&mut buf).unwrap();
+    let px = match info.color_type {
+        png::ColorType::Rgb => 3,
+        png::ColorType::Rgba => 4,
+        t => panic!("{t:?}"),
+    };
+    const PALETTE: [[u8; 3]; 4] = [[31, 119, 180], [214, 39, 40], [44, 160, 44], [148, 103, 189]];
+    let mut counts = vec![0; PALETTE.len() + 1];
+    for p in buf[..info.buffer_size()].chunks(px) {
+        if let Some(i) = PALETTE.iter().position(|c| c[..] == p[..3]) {
+            counts[i] += 1;
+        }
+        if p[..3] != [255, 255, 255] {
+            counts[PALETTE.len()] += 1;
+        }
+    }
+    (info.width, info.height, counts)
+}
+
+#[test]
+fn plots_are_figures_with_their_curves() {
+    let d = scratch("plot");
+    let fig = d.join("warp.png");
+    ok(&[
+        "plot",
+        "builtin:walk",
+        "--pose",
+        "builtin:stoop",
+        "--bone",
+        "thigh_l",
+        "--channel",
+        "pitch",
+        "-o",
+        fig.to_str().unwrap(),
+    ]);
+    let (w, h, c) = colours(&fig);
+    assert_eq!((w, h), (1200, 675));
+    assert!(c[4] > 20_000, "the figure is nearly blank ({} pixels drawn)", c[4]);
+    // walk, warped walk and the pose's level; no fourth curve
+    assert!(c[0] > 500 && c[1] > 500 && c[2] > 300, "curves by colour: {c:?}");
+    assert_eq!(c[3], 0, "a fourth curve: {c:?}");
+    // the walk alone: one curve
+    let one = d.join("walk.png");
+    ok(&["plot", "builtin:walk", "--bone", "thigh_l", "-o", one.to_str().unwrap()]);
+    let (_, _, c) = colours(&one);
+    assert!(c[0] > 500 && c[1] == 0 && c[2] == 0, "{c:?}");
+    // the bands: the signal and four bands (the built-in walk has four)
+    let bands = d.join("bands.png");
+    ok(&["plot", "builtin:walk", "--bands", "--bone", "thigh_l", "-o", bands.to_str().unwrap()]);
+    let (_, _, c) = colours(&bands);
+    assert!(c[..4].iter().all(|&n| n > 200), "{c:?}");
+    // the time-warp path, as SVG
+    let svg = d.join("tw.svg");
+    ok(&["plot", "builtin:walk", "--timewarp", "builtin:run", "-o", svg.to_str().unwrap()]);
+    let text = std::fs::read_to_string(&svg).unwrap();
+    assert!(
+        text.starts_with("<svg") && text.contains("warp path") && text.matches("<polyline").count() >= 2,
+        "{}",
+        &text[..200.min(text.len())]
+    );
+    let (code, _, err) = run(&["plot", "builtin:walk", "--bone", "wing", "-o", d.join("x.png").to_str().unwrap()]);
+    assert_eq!(code, 1);
+    assert!(err.contains("wing"), "{err}");
+}
+
+#[test]
+fn crowd_writes_distinct_loadable_variants_the_same_for_a_seed() {
+    let d = scratch("crowd");
+    let (a, b, c) = (d.join("a"), d.join("b"), d.join("c"));
+    let said = ok(&[
+        "crowd",
+        "builtin:walk",
+        "--variants",
+        "200",
+        "--seed",
+        "7",
+        "--poses",
+        "builtin:sad",
+        "-o",
+        a.to_str().unwrap(),
+    ]);
+    assert!(said.contains("wrote 200 variants"), "{said}");
+    ok(&[
+        "crowd",
+        "builtin:walk",
+        "--variants",
+        "200",
+        "--seed",
+        "7",
+        "--poses",
+        "builtin:sad",
+        "--threads",
+        "1",
+        "-o",
+        b.to_str().unwrap(),
+    ]);
+    ok(&[
+        "crowd",
+        "builtin:walk",
+        "--variants",
+        "20",
+        "--seed",
+        "8",
+        "--poses",
+        "builtin:sad",
+        "-o",
+        c.to_str().unwrap(),
+    ]);
+    let files = |dir: &Path| {
+        let mut v: Vec<PathBuf> = std::fs::read_dir(dir).unwrap().map(|e| e.unwrap().path()).collect();
+        v.sort();
+        v
+    };
+    let (fa, fb) = (files(&a), files(&b));
+    assert_eq!(fa.len(), 200);
+    let contents: Vec<Vec<u8>> = fa.iter().map(|f| std::fs::read(f).unwrap()).collect();
+    assert_eq!(contents.iter().collect::<HashSet<_>>().len(), 200, "variants repeat");
+    for (x, y) in fa.iter().zip(&fb) {
+        assert_eq!(
+            std::fs::read(x).unwrap(),
+            std::fs::read(y).unwrap(),
+            "{}: the same seed on 1 thread differs",
+            x.display()
+        );
+    }
+    for f in fa.iter().step_by(20) {
+        assert_eq!(bvh::load(f).unwrap().skeleton.bone_count(), 21, "{}", f.display());
+    }
+    assert_ne!(std::fs::read(&files(&c)[0]).unwrap(), contents[0], "another seed gives the same variant");
+    // again into the same folder: refused without --force
+    let (code, _, err) = run(&["crowd", "builtin:walk", "--variants", "200", "--seed", "7", "-o", a.to_str().unwrap()]);
+    assert_eq!(code, 1);
+    assert!(err.contains("--force"), "{err}");
+}
+
+#[test]
+fn crowd_shows_progress_on_a_terminal() {
+    // indicatif draws only on a terminal: run it under `script`, which gives it one
+    let d = scratch("crowd-tty");
+    let bin = assert_cmd::cargo::cargo_bin("posewarp");
+    let cmd = format!(
+        "{} crowd builtin:walk --variants 400 --seed 1 --format glb -o {}",
+        bin.display(),
+        d.join("o").display()
+    );
+    let out = Command::new("script")
+        .args(["-q", "-e", "-c", &cmd, "/dev/null"])
+        .output()
+        .unwrap_or_else(|e| panic!("cannot run `script` ({e}): it is in Debian's bsdutils"));
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(out.status.success(), "{text}");
+    assert!(text.contains("/400 variants"), "no progress bar on the terminal:\n{text}");
+    assert!(text.contains("wrote 400 variants"), "{text}");
+}
