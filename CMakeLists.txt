@@ -44,6 +44,28 @@ add_custom_command(
   USES_TERMINAL)
 add_custom_target(posewarp_cargo ALL DEPENDS "${POSEWARP_LIB}")
 
+# The command-line tool (cli/: `posewarp info|warp|jog|equalise|crowd|plot`),
+# built by cargo like the library and installed beside it.
+option(POSEWARP_BUILD_CLI "Build and install the posewarp command-line tool" ON)
+if(POSEWARP_BUILD_CLI)
+  set(POSEWARP_CLI "${POSEWARP_CARGO_TARGET_DIR}/${POSEWARP_CARGO_DIR}/posewarp${CMAKE_EXECUTABLE_SUFFIX}")
+  file(GLOB_RECURSE POSEWARP_CLI_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/cli/src/*.rs")
+  # (a stamp as the output: a path ending in .../posewarp would name the library's target)
+  set(POSEWARP_CLI_STAMP "${CMAKE_BINARY_DIR}/posewarp_cli.stamp")
+  add_custom_command(
+    OUTPUT "${POSEWARP_CLI_STAMP}"
+    COMMAND ${CMAKE_COMMAND} -E env CARGO_TARGET_DIR=${POSEWARP_CARGO_TARGET_DIR}
+            ${CARGO} build -p posewarp-cli --bin posewarp --profile ${POSEWARP_CARGO_PROFILE} --manifest-path ${CMAKE_CURRENT_SOURCE_DIR}/Cargo.toml
+    COMMAND ${CMAKE_COMMAND} -E touch "${POSEWARP_CLI_STAMP}"
+    DEPENDS ${POSEWARP_RUST_SOURCES} ${POSEWARP_CLI_SOURCES} "${CMAKE_CURRENT_SOURCE_DIR}/cli/Cargo.toml" "${CMAKE_CURRENT_SOURCE_DIR}/Cargo.lock"
+    WORKING_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}"
+    COMMENT "cargo build posewarp-cli (${POSEWARP_CARGO_PROFILE})"
+    USES_TERMINAL)
+  add_custom_target(posewarp_cli ALL DEPENDS "${POSEWARP_CLI_STAMP}")
+  add_dependencies(posewarp_cli posewarp_cargo)  # one cargo at a time in one target directory
+  install(PROGRAMS "${POSEWARP_CLI}" DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
+
 # What `rustc --print native-static-libs` says the staticlib needs
 # (-lgcc_s -lutil -lrt -lpthread -lm -ldl -lc); the ctest native_libs checks it.
 set(POSEWARP_NATIVE_LIBS gcc_s util rt Threads::Threads m dl)

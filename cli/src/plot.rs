@@ -212,6 +212,13 @@ fn most_moving(m: &MorphData, ch: Channel) -> usize {
     (0..m.bone_count()).max_by(|&a, &b| range(a).total_cmp(&range(b))).unwrap_or(0)
 }
 
+/// A tick's label: two decimals at most, and no "-0".
+fn tick(v: f32) -> String {
+    let s = format!("{:.2}", if v.abs() < 5e-3 { 0.0 } else { v });
+    let s = s.trim_end_matches('0').trim_end_matches('.');
+    s.to_string()
+}
+
 fn register_font() -> Result<(), CliError> {
     static FONT: std::sync::OnceLock<Result<(), String>> = std::sync::OnceLock::new();
     FONT.get_or_init(|| {
@@ -260,6 +267,8 @@ where
         .x_desc(&f.x)
         .y_desc(&f.y)
         .label_style(("sans-serif", 16))
+        .x_label_formatter(&|v| tick(*v))
+        .y_label_formatter(&|v| tick(*v))
         .axis_desc_style(("sans-serif", 18))
         .light_line_style(RGBColor(235, 235, 235))
         .draw()

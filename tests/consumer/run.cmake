@@ -23,6 +23,11 @@ run(${CMAKE_COMMAND} -S "${SOURCE_DIR}" -B "${WORK_DIR}/build" -G "${GENERATOR}"
     "-DPOSEWARP_EXAMPLE1=${SOURCE_DIR}/../../examples/instinct_example1.cpp")
 run(${CMAKE_COMMAND} --build "${WORK_DIR}/build")
 run("${WORK_DIR}/build/consumer")
+# the command-line tool, installed beside the library
+execute_process(COMMAND "${prefix}/bin/posewarp" info builtin:walk RESULT_VARIABLE rc OUTPUT_VARIABLE said)
+if(NOT rc EQUAL 0 OR NOT said MATCHES "21 bones")
+  message(FATAL_ERROR "the installed posewarp tool failed (${rc}): ${said}")
+endif()
 execute_process(COMMAND "${WORK_DIR}/build/instinct_example1" --frames 3 RESULT_VARIABLE rc OUTPUT_VARIABLE rows)
 string(REGEX MATCHALL "\n" lines "${rows}")
 list(LENGTH lines n)
