@@ -1,9 +1,18 @@
-// Checks a headless run of the demo: usage posewarp_demo_check DIR DUMP FRAMES POSE
-//  - every frame is not blank, and consecutive frames differ where the motion moves;
-//  - the stick-man stays inside the frame (every joint projects inside it);
-//  - the dumped joint positions equal the library's for the same view and time
-//    (computed here through the C API for the views that map to one call, and
-//    through the demo's scene code for the others), within 1e-4.
+// Checks a headless run of the demo:
+//   posewarp_demo_check DIR DUMP FRAMES WALK POSE
+// (WALK - for the built-in walk; the demo's --walk and --pose), reading the
+// frames and the demo's --dump:
+//  - every frame is there, not blank, and moves from the frame before;
+//  - the dumped joints equal the library's for the same view and time (through
+//    the C API for the views that map to one call, the demo's scene code for
+//    the others), within 1e-4 of the figure's height;
+//  - framing: both figures lie inside the frame and fill a fair part of it
+//    (their joints span at least 30 % of its height);
+//  - the HUD: every text box lies inside the frame;
+//  - ground contact: with the feet pass on, in the live layer, an ankle the
+//    walk has planted (away from the contact's 0.2 s ramps) stands where the
+//    walk's does, within 2 % of the figure's height.
+// Prints "demo_check: N passed, N failed"; exits 1 on any failure.
 #define STB_IMAGE_IMPLEMENTATION
 #include <stb/stb_image.h>
 
@@ -18,15 +27,17 @@
 #include "scene.hpp"
 
 static int failed = 0, passed = 0;
-#define CHECK(x, ...)                                   \
-    do {                                                \
-        if (x) {                                        \
-            ++passed;                                   \
-        } else {                                        \
-            ++failed;                                   \
-            std::fprintf(stderr, "demo_check: " __VA_ARGS__); \
-            std::fprintf(stderr, "\n");                 \
-        }                                               \
+#define CHECK(x, ...)                                         \
+    do {                                                      \
+        if (x) {                                              \
+            ++passed;                                         \
+        } else {                                              \
+            ++failed;                                         \
+            if (failed <= 40) {                               \
+                std::fprintf(stderr, "demo_check: " __VA_ARGS__); \
+                std::fprintf(stderr, "\n");                   \
+            }                                                 \
+        }                                                     \
     } while (0)
 
 struct Row {
@@ -35,47 +46,97 @@ struct Row {
     size_t joint;
     double x, y, z, sx, sy;
 };
+struct Frame {
+    std::vector<Row> joints;
+    std::vector<std::pair<double, double>> walk;  // screen positions of the walk's joints
+    std::vector<std::vector<double>> text;        // x0 y0 x1 y1
+    std::vector<std::vector<double>> feet;        // leg planted view_y walk_y
+    double height = 0, ground = 0;
+    int feet_on = 0, w = 0, h = 0;
+};
 
-// Joints straight from the C API: rotations of the view's source, root from the walk (or pose).
+// Joints straight from the C API: rotations of the view's source, root from the walk.
 static bool library_joints(const demo::Scene& s, int view, float t, std::vector<pw_vec3>& out) {
-    std::vector<pw_quat> rot(21);
+    size_t n = s.skeleton.bone_count().value();
+    std::vector<pw_quat> rot(n);
     pw_vec3 root{};
     pw_status st;
     switch (view) {
         case demo::WALK: st = pw_clip_rotations(s.walk.get(), t, rot.data(), rot.size()); break;
         case demo::SAMPLED: st = pw_warping_rotations(s.warp.get(), PW_SOURCE_SAMPLED, t, rot.data(), rot.size()); break;
-        case demo::PASS_BAND: st = pw_warping_rotations(s.warp_gained.get(), PW_SOURCE_PASS_BAND, t, rot.data(), rot.size()); break;
+        case demo::PASS_BAND:
+            st = pw_warping_rotations(s.warp_gained.get(), PW_SOURCE_PASS_BAND, t, rot.data(), rot.size());
+            break;
         case demo::POSE: st = pw_clip_rotations(s.pose.get(), 0.0f, rot.data(), rot.size()); break;
         case demo::BLENDED: st = pw_warping_rotations(s.warp.get(), PW_SOURCE_BLENDED, t, rot.data(), rot.size()); break;
         default: return s.joints(view, t, out).ok();
     }
     if (st != PW_OK) return false;
-    if (pw_clip_position(view == demo::POSE ? s.pose.get() : s.walk.get(), 0, t, &root) != PW_OK) return false;
-    out.resize(21);
+    if (pw_clip_position(s.walk.get(), 0, t, &root) != PW_OK) return false;
+    out.resize(n);
     return pw_skeleton_joint_positions(s.skeleton.get(), rot.data(), rot.size(), &root, out.data(), out.size()) == PW_OK;
 }
 
+// Whether `t` lies in a contact of leg `l` away from its ramps (0.2 s, at most a third of it).
+static bool firmly_planted(const demo::Scene& s, size_t l, float t) {
+    float d = s.walk.duration().value();
+    float p = d > 0 ? t - std::floor(t / d) * d : t;
+    for (const pw_contact& c : s.contacts[l]) {
+        float len = c.end >= c.start ? c.end - c.start : c.end + d - c.start;
+        float ramp = std::min(0.2f, len / 3.0f) + 0.02f;
+        float since = p - c.start;
+        if (since < 0) since += d;
+        if (since >= ramp && since <= len - ramp) return true;
+    }
+    return false;
+}
+
 int main(int argc, char** argv) {
-    if (argc != 5) {
-        std::fprintf(stderr, "usage: posewarp_demo_check DIR DUMP FRAMES POSE\n");
+    if (argc != 6) {
+        std::fprintf(stderr, "usage: posewarp_demo_check DIR DUMP FRAMES WALK POSE\n");
         return 2;
     }
     std::string dir = argv[1];
     int frames = std::atoi(argv[3]);
     demo::Scene scene;
-    if (std::string e = scene.build(argv[4]); !e.empty()) {
+    std::string walk_spec = argv[4] == std::string("-") ? "" : argv[4];
+    if (std::string e = scene.build(walk_spec, argv[5]); !e.empty()) {
         std::fprintf(stderr, "demo_check: %s\n", e.c_str());
         return 1;
     }
-    std::map<std::pair<int, int>, std::vector<Row>> rows;
+    const size_t bones = scene.skeleton.bone_count().value();
+    std::map<std::pair<int, int>, Frame> rows;
     std::ifstream in(argv[2]);
     for (std::string line; std::getline(in, line);) {
-        Row r{};
         std::istringstream ss(line);
-        ss >> r.view >> r.frame >> r.t >> r.joint >> r.x >> r.y >> r.z >> r.sx >> r.sy;
-        if (ss) rows[{r.view, r.frame}].push_back(r);
+        std::string tag;
+        ss >> tag;
+        int view = 0, f = 0;
+        if (tag == "walk" || tag == "text" || tag == "foot" || tag == "frame") {
+            ss >> view >> f;
+            Frame& fr = rows[{view, f}];
+            if (tag == "walk") {
+                size_t j;
+                double x, y;
+                if (ss >> j >> x >> y) fr.walk.push_back({x, y});
+            } else if (tag == "text") {
+                std::vector<double> b(4);
+                if (ss >> b[0] >> b[1] >> b[2] >> b[3]) fr.text.push_back(b);
+            } else if (tag == "foot") {
+                std::vector<double> b(4);
+                if (ss >> b[0] >> b[1] >> b[2] >> b[3]) fr.feet.push_back(b);
+            } else {
+                ss >> fr.height >> fr.ground >> fr.feet_on >> fr.w >> fr.h;
+            }
+            continue;
+        }
+        Row r{};
+        std::istringstream rs(line);
+        rs >> r.view >> r.frame >> r.t >> r.joint >> r.x >> r.y >> r.z >> r.sx >> r.sy;
+        if (rs) rows[{r.view, r.frame}].joints.push_back(r);
     }
     CHECK(!rows.empty(), "the dump %s is empty", argv[2]);
+    int feet_checked = 0;
     for (int view = 1; view <= demo::VIEWS; ++view) {
         std::vector<unsigned char> prev;
         for (int f = 0; f < frames; ++f) {
@@ -90,29 +151,62 @@ int main(int argc, char** argv) {
             size_t dark = 0;
             for (size_t k = 0; k + 2 < img.size(); k += 3)
                 if (img[k] + img[k + 1] + img[k + 2] < 450) ++dark;
-            CHECK(dark > 300, "%s is blank (%zu drawn pixels)", name, dark);
+            CHECK(dark > 2000, "%s is blank (%zu drawn pixels)", name, dark);
             if (!prev.empty() && view != demo::POSE) {
                 size_t diff = 0;
                 for (size_t k = 0; k < img.size(); ++k) diff += img[k] != prev[k];
                 CHECK(diff > 100, "%s does not differ from the frame before", name);
             }
             prev = img;
-            const auto& r = rows[{view, f}];
-            CHECK(r.size() == 21, "view %d frame %d: %zu joints dumped", view, f, r.size());
-            if (r.size() != 21) continue;
+            const Frame& fr = rows[{view, f}];
+            const auto& r = fr.joints;
+            CHECK(r.size() == bones, "view %d frame %d: %zu joints dumped, the skeleton has %zu", view, f, r.size(), bones);
+            if (r.size() != bones) continue;
+            const double H = fr.height > 0 ? fr.height : 1.0;
             std::vector<pw_vec3> lib;
             CHECK(library_joints(scene, view, r[0].t, lib), "view %d: the library failed: %s", view,
                   posewarp::last_error().c_str());
-            for (const Row& j : r) {
-                CHECK(j.sx >= 0 && j.sx < w && j.sy >= 0 && j.sy < h, "view %d frame %d joint %zu at (%.0f, %.0f) is outside the %dx%d frame",
-                      view, f, j.joint, j.sx, j.sy, w, h);
-                if (lib.size() == 21) {
-                    double d = std::fabs(j.x - lib[j.joint].x) + std::fabs(j.y - lib[j.joint].y) + std::fabs(j.z - lib[j.joint].z);
-                    CHECK(d < 1e-4, "view %d frame %d joint %zu: dumped position differs from the library's by %g", view, f, j.joint, d);
+            // framing: both figures inside, filling a fair part of the frame
+            double lo = 1e30, hi = -1e30;
+            int outside = 0;
+            auto screen = [&](double sx, double sy) {
+                outside += !(sx >= 0 && sx < w && sy >= 0 && sy < h);
+                lo = std::min(lo, sy);
+                hi = std::max(hi, sy);
+            };
+            for (const Row& j : r) screen(j.sx, j.sy);
+            for (const auto& p : fr.walk) screen(p.first, p.second);
+            CHECK(outside == 0, "framing: view %d frame %d: %d joints are outside the %dx%d frame", view, f, outside, w, h);
+            CHECK(hi - lo >= 0.3 * h, "framing: view %d frame %d: the figures span %.0f of %d pixels (under 30 %%)", view,
+                  f, hi - lo, h);
+            for (const Row& j : r)
+                if (lib.size() == bones) {
+                    double d = std::fabs(j.x - lib[j.joint].x) + std::fabs(j.y - lib[j.joint].y) +
+                               std::fabs(j.z - lib[j.joint].z);
+                    CHECK(d < 1e-4 * std::max(1.0, H), "view %d frame %d joint %zu: the dumped position is %g from the library's",
+                          view, f, j.joint, d);
+                }
+            // the HUD
+            CHECK(!fr.text.empty(), "view %d frame %d: no text dumped", view, f);
+            for (const auto& b : fr.text)
+                CHECK(b[0] >= 0 && b[1] >= 0 && b[2] <= w && b[3] <= h,
+                      "HUD: view %d frame %d: text box (%.0f, %.0f)-(%.0f, %.0f) leaves the %dx%d frame", view, f, b[0],
+                      b[1], b[2], b[3], w, h);
+            // ground contact in the live layer with the feet pass
+            if (view == demo::LIVE && !fr.feet.empty()) {
+                CHECK(fr.feet_on == 1, "ground contact: view 9 frame %d: the feet pass is off", f);
+                for (const auto& ft : fr.feet) {
+                    size_t l = size_t(ft[0]);
+                    if (ft[1] == 0 || l >= scene.contacts.size() || !firmly_planted(scene, l, r[0].t)) continue;
+                    ++feet_checked;
+                    CHECK(std::fabs(ft[2] - ft[3]) <= 0.02 * H,
+                          "ground contact: view 9 frame %d leg %zu: the planted ankle is %.3g from the walk's (figure %.3g tall)",
+                          f, l, ft[2] - ft[3], H);
                 }
             }
         }
     }
+    if (!scene.legs.empty()) CHECK(feet_checked > 0, "ground contact: no frame of view 9 has a foot firmly planted to check");
     std::printf("demo_check: %d passed, %d failed\n", passed, failed);
     return failed == 0 ? 0 : 1;
 }

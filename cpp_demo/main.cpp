@@ -44,15 +44,19 @@ struct Options {
     int frames = 24;
     std::string out = "demo_frames";
     int view = 0;  // 0: every view (headless) / 7 (interactive)
+    std::string walk;  // empty: the built-in walk
     std::string pose = "crouch";
     std::string dump;
-    int width = 640, height = 400;
+    std::string broken;  // tests only: "framing" or "hud" draws that part wrong on purpose
+    bool feet = true, overlay = false;
+    int width = 1280, height = 720;
 };
 
 int usage(const char* msg) {
     std::fprintf(stderr,
-                 "posewarp_demo: %s\nusage: posewarp_demo [--headless] [--frames N] [--out DIR] [--view 1-8] "
-                 "[--pose NAME] [--dump FILE] [--size WxH]\n",
+                 "posewarp_demo: %s\nusage: posewarp_demo [--headless] [--frames N] [--out DIR] [--view 1-9] "
+                 "[--walk FILE[#ANIM]] [--pose NAME|FILE@SECONDS|FILE#FRAME] [--overlay] [--no-feet] "
+                 "[--dump FILE] [--size WxH]\n",
                  msg);
     return 2;
 }
@@ -125,82 +129,211 @@ struct App {
     Renderer gl;
     int view = 7, pose_index = 1;
     float t = 1.5f, orbit = 0.6f;
-    bool paused = false;
-    size_t panel_bone = 13;
+    bool paused = false, overlay = false, help = false;
     int panel_channel = 0;
-    std::vector<pw_vec3> joints;
+    std::vector<pw_vec3> joints, walk_joints;  // the view's figure, and the walk beside it
+    std::vector<float> text_boxes;             // x0 y0 x1 y1 of every text drawn this frame
     std::string error;
+    glm::vec3 eye{0, 0, 0}, right{1, 0, 0};
 
-    glm::mat4 camera(int w, int h) const {
-        glm::vec3 root = joints.empty() ? glm::vec3(0, 1, 0) : glm::vec3(joints[0].x, joints[0].y, joints[0].z);
-        glm::vec3 target(root.x, 0.9f, root.z);
-        glm::vec3 eye = target + glm::vec3(3.2f * std::sin(orbit), 0.9f, 3.2f * std::cos(orbit));
-        return glm::perspective(glm::radians(45.0f), float(w) / float(h), 0.1f, 50.0f) *
+    float H() const { return scene.height; }
+    /// Where each figure stands: the walk to the left, the view to the right
+    /// (both at the walk's place in overlay mode, the walk as a ghost).
+    float spread() const { return overlay ? 0.0f : 0.42f * H(); }
+
+    glm::mat4 camera(int w, int h) {
+        glm::vec3 root = walk_joints.empty() ? glm::vec3(0, scene.ground + H() * 0.5f, 0)
+                                             : glm::vec3(walk_joints[0].x, walk_joints[0].y, walk_joints[0].z);
+        glm::vec3 target(root.x, scene.ground + 0.36f * H(), root.z);
+        float dist = 2.5f * H() * (opt.broken == "framing" ? 0.2f : 1.0f);
+        glm::vec3 dir(std::sin(orbit), 0.16f, std::cos(orbit));
+        eye = target + glm::normalize(dir) * dist;
+        right = glm::normalize(glm::vec3(std::cos(orbit), 0, -std::sin(orbit)));
+        return glm::perspective(glm::radians(40.0f), float(w) / float(h), 0.01f * H(), 60.0f * H()) *
                glm::lookAt(eye, target, glm::vec3(0, 1, 0));
     }
 
-    /// Draws one frame at the current time; fills `joints`.
+    /// A camera-facing quad from a to b, `width` wide.
+    void segment(std::vector<Vertex>& out, glm::vec3 a, glm::vec3 b, float width, glm::vec3 c) const {
+        glm::vec3 d = b - a, v = eye - 0.5f * (a + b);
+        glm::vec3 side = glm::cross(d, v);
+        if (glm::length(side) < 1e-9f) return;
+        side = glm::normalize(side) * (0.5f * width);
+        glm::vec3 p[4] = {a - side, a + side, b + side, b - side};
+        for (int i : {0, 1, 2, 0, 2, 3}) out.push_back({p[i].x, p[i].y, p[i].z, c.r, c.g, c.b});
+    }
+    /// A flat quad on the ground from a to b (the shadow of a bone).
+    void shadow(std::vector<Vertex>& out, glm::vec3 a, glm::vec3 b, float width, glm::vec3 c) const {
+        float y = scene.ground + 0.002f * H();
+        a.y = b.y = y;
+        glm::vec3 d = b - a;
+        glm::vec3 side = glm::length(d) < 1e-9f ? glm::vec3(0.5f * width, 0, 0)
+                                                 : glm::normalize(glm::cross(d, glm::vec3(0, 1, 0))) * (0.5f * width);
+        glm::vec3 p[4] = {a - side, a + side, b + side, b - side};
+        for (int i : {0, 1, 2, 0, 2, 3}) out.push_back({p[i].x, p[i].y, p[i].z, c.r, c.g, c.b});
+    }
+    /// A camera-facing disc (a joint).
+    void disc(std::vector<Vertex>& out, glm::vec3 p, float r, glm::vec3 c) const {
+        glm::vec3 f = glm::normalize(eye - p), u = glm::normalize(glm::cross(f, right)), s = glm::cross(u, f);
+        const int n = 10;
+        for (int k = 0; k < n; ++k) {
+            float a0 = 6.2831853f * float(k) / n, a1 = 6.2831853f * float(k + 1) / n;
+            glm::vec3 q0 = p + r * (std::cos(a0) * s + std::sin(a0) * u), q1 = p + r * (std::cos(a1) * s + std::sin(a1) * u);
+            out.push_back({p.x, p.y, p.z, c.r, c.g, c.b});
+            out.push_back({q0.x, q0.y, q0.z, c.r, c.g, c.b});
+            out.push_back({q1.x, q1.y, q1.z, c.r, c.g, c.b});
+        }
+    }
+    /// A ring on the ground (a planted foot, a footprint).
+    void ring(std::vector<Vertex>& out, glm::vec3 p, float r, glm::vec3 c) const {
+        float y = scene.ground + 0.003f * H();
+        const int n = 16;
+        for (int k = 0; k < n; ++k) {
+            float a0 = 6.2831853f * float(k) / n, a1 = 6.2831853f * float(k + 1) / n;
+            glm::vec3 i0(p.x + 0.7f * r * std::cos(a0), y, p.z + 0.7f * r * std::sin(a0));
+            glm::vec3 o0(p.x + r * std::cos(a0), y, p.z + r * std::sin(a0));
+            glm::vec3 i1(p.x + 0.7f * r * std::cos(a1), y, p.z + 0.7f * r * std::sin(a1));
+            glm::vec3 o1(p.x + r * std::cos(a1), y, p.z + r * std::sin(a1));
+            for (const glm::vec3& q : {i0, o0, o1, i0, o1, i1}) out.push_back({q.x, q.y, q.z, c.r, c.g, c.b});
+        }
+    }
+
+    void figure(std::vector<Vertex>& tris, std::vector<Vertex>& shadows, const std::vector<pw_vec3>& js,
+                glm::vec3 offset, bool ghost) const {
+        float w = (ghost ? 0.018f : 0.03f) * H(), jr = (ghost ? 0.014f : 0.022f) * H();
+        for (size_t b = 0; b < js.size(); ++b) {
+            int p = scene.skeleton.parent(b).value();
+            glm::vec3 pb = glm::vec3(js[b].x, js[b].y, js[b].z) + offset;
+            glm::vec3 c = ghost ? glm::vec3(0.62f, 0.64f, 0.68f)
+                          : demo::left_side(scene.skeleton.name(b).value()) ? glm::vec3(0.85f, 0.3f, 0.22f)
+                                                                            : glm::vec3(0.18f, 0.38f, 0.8f);
+            if (p >= 0) {
+                glm::vec3 pp = glm::vec3(js[size_t(p)].x, js[size_t(p)].y, js[size_t(p)].z) + offset;
+                if (glm::length(pb - pp) > 1e-6f * H()) {
+                    segment(tris, pp, pb, w, c);
+                    if (!ghost) shadow(shadows, pp, pb, 1.3f * w, glm::vec3(0.72f, 0.73f, 0.75f));
+                }
+            }
+            disc(tris, pb, jr, ghost ? c : glm::vec3(0.15f, 0.15f, 0.17f));
+        }
+    }
+
+    /// Draws one frame at the current time; fills `joints` and `walk_joints`.
     bool frame(int w, int h) {
+        text_boxes.clear();
         auto s = scene.joints(view, t, joints);
-        if (!s) {
-            error = s.message;
+        auto sw = scene.joints(demo::WALK, t, walk_joints);
+        if (!s || !sw) {
+            error = s ? sw.message : s.message;
             return false;
         }
         glViewport(0, 0, w, h);
-        glClearColor(0.93f, 0.94f, 0.96f, 1.0f);
+        glClearColor(0.95f, 0.96f, 0.97f, 1.0f);
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
         glm::mat4 vp = camera(w, h);
-        std::vector<Vertex> lines;
-        for (int k = -10; k <= 10; ++k) {  // ground grid
-            float c = k == 0 ? 0.55f : 0.75f;
-            lines.push_back({float(k) * 0.5f, 0, -5, c, c, c});
-            lines.push_back({float(k) * 0.5f, 0, 5, c, c, c});
-            lines.push_back({-5, 0, float(k) * 0.5f, c, c, c});
-            lines.push_back({5, 0, float(k) * 0.5f, c, c, c});
+        glm::vec3 off_walk = -spread() * right, off_view = spread() * right;
+        // the ground: a grid around the figures, fixed in the world
+        std::vector<Vertex> tris, shadows, lines;
+        float step = H() / 4.0f, g = scene.ground;
+        glm::vec3 c0(walk_joints[0].x, 0, walk_joints[0].z);
+        float cx = std::round(c0.x / step) * step, cz = std::round(c0.z / step) * step;
+        for (int k = -14; k <= 14; ++k) {
+            float c = k % 4 == 0 ? 0.7f : 0.82f;
+            lines.push_back({cx + float(k) * step, g, cz - 14 * step, c, c, c});
+            lines.push_back({cx + float(k) * step, g, cz + 14 * step, c, c, c});
+            lines.push_back({cx - 14 * step, g, cz + float(k) * step, c, c, c});
+            lines.push_back({cx + 14 * step, g, cz + float(k) * step, c, c, c});
         }
-        // in the live layer with the feet pass: a cross on the ground under
-        // each planted ankle (green) and a dot for a free one (grey)
-        if (view == demo::LIVE && scene.feet_on && !joints.empty()) {
-            std::vector<pw_leg> legs;
-            if (scene.feet.legs(legs).ok()) {
-                for (const pw_leg& leg : legs) {
-                    const pw_vec3& a = joints[leg.ankle];
-                    bool planted = a.y < 0.09f;
-                    float r = planted ? 0.1f : 0.6f, g = planted ? 0.7f : 0.6f, bl = planted ? 0.2f : 0.6f;
-                    float e = planted ? 0.08f : 0.03f;
-                    lines.push_back({a.x - e, 0.002f, a.z, r, g, bl});
-                    lines.push_back({a.x + e, 0.002f, a.z, r, g, bl});
-                    lines.push_back({a.x, 0.002f, a.z - e, r, g, bl});
-                    lines.push_back({a.x, 0.002f, a.z + e, r, g, bl});
+        gl.draw(lines, GL_LINES, vp);
+        // planted feet (the walk's contacts) and, in the live layer, the
+        // footprints of the contacts around now (moving with the world under an in-place walk)
+        if (scene.has_feet) {
+            for (size_t l = 0; l < scene.legs.size(); ++l) {
+                size_t a = scene.legs[l].ankle;
+                if (a >= joints.size()) continue;
+                bool planted = scene.planted(l, t);
+                glm::vec3 foot = glm::vec3(joints[a].x, joints[a].y, joints[a].z) + off_view;
+                ring(shadows, foot, (planted ? 0.07f : 0.04f) * H(),
+                     planted ? glm::vec3(0.15f, 0.65f, 0.25f) : glm::vec3(0.7f, 0.7f, 0.72f));
+                if (view != demo::LIVE) continue;
+                for (const pw_contact& c : scene.contacts[l]) {
+                    glm::vec3 v(scene.root_velocity.x, 0, scene.root_velocity.z);
+                    float d = scene.walk.duration().value();
+                    for (int cycle = -1; cycle <= 1; ++cycle) {
+                        float start = c.start + float(cycle) * d + std::floor(t / d) * d;
+                        if (start > t + 1.0f || start < t - 1.5f) continue;
+                        glm::vec3 p = glm::vec3(c.lock.x, 0, c.lock.z) + v * (start - c.start) - v * t + off_view;
+                        if (glm::length(v) == 0.0f) p = glm::vec3(c.lock.x, 0, c.lock.z) + off_view;
+                        ring(shadows, p, 0.05f * H(), glm::vec3(0.45f, 0.5f, 0.55f));
+                    }
                 }
             }
         }
-        gl.draw(lines, GL_LINES, vp);
-        lines.clear();
-        for (size_t b = 0; b < joints.size(); ++b) {  // bones between joints
-            int p = scene.skeleton.parent(b).value();
-            if (p < 0) continue;
-            bool left = scene.skeleton.name(b).value().find("_l") != std::string::npos;
-            float r = left ? 0.85f : 0.15f, g = 0.25f, bl = left ? 0.2f : 0.75f;
-            lines.push_back({joints[p].x, joints[p].y, joints[p].z, r, g, bl});
-            lines.push_back({joints[b].x, joints[b].y, joints[b].z, r, g, bl});
-        }
-        glLineWidth(3.0f);
-        gl.draw(lines, GL_LINES, vp);
-        glLineWidth(1.0f);
-        std::vector<Vertex> pts;
-        for (auto& j : joints) pts.push_back({j.x, j.y, j.z, 0.1f, 0.1f, 0.1f});
-        glPointSize(5.0f);
-        gl.draw(pts, GL_POINTS, vp);
+        figure(tris, shadows, walk_joints, off_walk, overlay);
+        figure(tris, shadows, joints, off_view, false);
+        glDepthMask(GL_FALSE);
+        gl.draw(shadows, GL_TRIANGLES, vp);
+        glDepthMask(GL_TRUE);
+        gl.draw(tris, GL_TRIANGLES, vp);
+        glDisable(GL_DEPTH_TEST);
+        timeline(w, h);
         panel(w, h);
         hud(w, h);
+        if (help) help_overlay(w, h);
+        glEnable(GL_DEPTH_TEST);
         return true;
     }
 
-    /// The signal panel: thigh pitch of the walk, the pose, the warp and the blend over time.
+    void text(std::vector<Vertex>& out, const std::string& s, float x, float y, float px, float g) {
+        font::text(out, s.c_str(), x, y, px, g, g, g);
+        text_boxes.insert(text_boxes.end(), {x, y, x + 6 * px * float(s.size()), y + 7 * px});
+    }
+
+    /// The timeline strip: the warp's weight over the span (the schedule, or
+    /// the engine's weight in the live layer), each leg's contacts, and now.
+    void timeline(int w, int h) {
+        (void)h;
+        glm::mat4 ortho = glm::ortho(0.0f, float(w), 0.0f, float(h));
+        auto [t0, t1] = span();
+        float x0 = 16, y0 = 18, tw = w * 0.5f, th = 60;
+        auto X = [&](float tt) { return x0 + (tt - t0) / (t1 - t0) * tw; };
+        std::vector<Vertex> v, q, txt;
+        for (float y : {y0, y0 + th}) {
+            v.push_back({x0, y, 0, 0.6f, 0.6f, 0.6f});
+            v.push_back({x0 + tw, y, 0, 0.6f, 0.6f, 0.6f});
+        }
+        const int N = 120;
+        for (int k = 1; k <= N; ++k) {
+            float a = t0 + (t1 - t0) * float(k - 1) / N, b = t0 + (t1 - t0) * float(k) / N;
+            auto wt = [&](float tt) {
+                if (view == demo::LIVE) return std::clamp(scene.live_weights[0], 0.0f, 1.5f);
+                auto r = scene.warp.weight(tt);
+                return r ? r.value() : 0.0f;
+            };
+            float ya = y0 + 28 + 28 * wt(a), yb = y0 + 28 + 28 * wt(b);
+            v.push_back({X(a), ya, 0, 0.85f, 0.4f, 0.1f});
+            v.push_back({X(b), yb, 0, 0.85f, 0.4f, 0.1f});
+            for (size_t l = 0; l < scene.contacts.size() && l < 2; ++l)
+                if (scene.planted(l, a)) {
+                    float yl = y0 + 4 + 12 * float(l);
+                    for (auto p : {std::make_pair(X(a), yl), std::make_pair(X(b), yl), std::make_pair(X(b), yl + 9),
+                                   std::make_pair(X(a), yl), std::make_pair(X(b), yl + 9), std::make_pair(X(a), yl + 9)})
+                        q.push_back({p.first, p.second, 0, 0.15f, 0.65f, 0.25f});
+                }
+        }
+        v.push_back({X(t), y0, 0, 0, 0, 0});
+        v.push_back({X(t), y0 + th, 0, 0, 0, 0});
+        gl.draw(q, GL_TRIANGLES, ortho);
+        gl.draw(v, GL_LINES, ortho);
+        text(txt, view == demo::LIVE ? "weight (engine)  contacts L R" : "warp weight (schedule)  contacts L R", x0,
+             y0 + th + 5, 1.5f, 0.25f);
+        gl.draw(txt, GL_TRIANGLES, ortho);
+    }
+
+    /// The signal panel: a bone's channel in the walk, the warp, the blend and the pose's level.
     void panel(int w, int h) {
         glm::mat4 ortho = glm::ortho(0.0f, float(w), 0.0f, float(h));
-        float x0 = w * 0.62f, y0 = 12.0f, pw = w * 0.36f, ph = h * 0.28f;
+        float pw = w * 0.34f, ph = h * 0.15f, x0 = w - pw - 16, y0 = 18.0f;
         std::vector<Vertex> v;
         auto box = [&](float a, float b, float c, float d, float g) {
             v.push_back({a, b, 0, g, g, g}); v.push_back({c, b, 0, g, g, g});
@@ -208,13 +341,13 @@ struct App {
             v.push_back({c, d, 0, g, g, g}); v.push_back({a, d, 0, g, g, g});
             v.push_back({a, d, 0, g, g, g}); v.push_back({a, b, 0, g, g, g});
         };
-        box(x0, y0, x0 + pw, y0 + ph, 0.5f);
+        box(x0, y0, x0 + pw, y0 + ph, 0.6f);
         auto src = scene.warp.morph_data(PW_MORPH_SOURCE), res = scene.warp.morph_data(PW_MORPH_RESULT);
         std::vector<float> walk, warped, times;
-        const size_t bone = panel_bone;
+        const size_t bone = scene.panel_bone;
         const pw_channel ch = static_cast<pw_channel>(panel_channel);
         if (src && res && src.value().signal(bone, ch, walk).ok() && res.value().signal(bone, ch, warped).ok() &&
-            src.value().sample_times(times).ok()) {
+            src.value().sample_times(times).ok() && !times.empty()) {
             float lo = 1e9f, hi = -1e9f;
             for (float a : walk) { lo = std::min(lo, a); hi = std::max(hi, a); }
             for (float a : warped) { lo = std::min(lo, a); hi = std::max(hi, a); }
@@ -223,7 +356,6 @@ struct App {
             const float pv = ch == PW_CHANNEL_PITCH ? pe.pitch : ch == PW_CHANNEL_HEADING ? pe.heading : pe.bank;
             lo = std::min(lo, pv) - 0.05f;
             hi = std::max(hi, pv) + 0.05f;
-            // the time axis: the window the library sampled, half a second either side
             const float t0 = times.front() - 0.5f, t1 = times.back() + 0.5f;
             auto X = [&](float tt) { return x0 + (tt - t0) / (t1 - t0) * pw; };
             auto Y = [&](float a) { return y0 + (a - lo) / (hi - lo) * ph; };
@@ -243,37 +375,118 @@ struct App {
             strip(blend, 0.1f, 0.6f, 0.2f);
             v.push_back({X(t0), Y(pv), 0, 0.6f, 0.1f, 0.6f});
             v.push_back({X(t1), Y(pv), 0, 0.6f, 0.1f, 0.6f});
-            v.push_back({X(t), y0, 0, 0, 0, 0});
-            v.push_back({X(t), y0 + ph, 0, 0, 0, 0});
+            float tc = std::clamp(t, t0, t1);
+            v.push_back({X(tc), y0, 0, 0, 0, 0});
+            v.push_back({X(tc), y0 + ph, 0, 0, 0, 0});
         }
         gl.draw(v, GL_LINES, ortho);
         std::vector<Vertex> txt;
         static const char* chn[] = {"pitch", "heading", "bank"};
-        std::string label = scene.skeleton.name(bone).value() + " " + chn[panel_channel] + ": walk  warp  blend  pose";
-        font::text(txt, label.c_str(), x0, y0 + ph + 4, 1.0f, 0.2f, 0.2f, 0.2f);
+        std::string label = scene.skeleton.name(bone).value() + " " + chn[panel_channel] + ": walk warp blend pose";
+        float px = 1.5f;
+        while (px > 1.0f && 6 * px * float(label.size()) > pw) px -= 0.25f;
+        if (6 * px * float(label.size()) > pw) label = label.substr(0, size_t(pw / (6 * px)));
+        text(txt, label, x0, y0 + ph + 5, px, 0.25f);
         gl.draw(txt, GL_TRIANGLES, ortho);
     }
 
     std::string live_hud() const {
-        char b[160];
-        std::snprintf(b, sizeof b, " | %s %.1f, arms %.1f%s | %s", scene.pose_name.c_str(), scene.live_weights[0],
-                      scene.live_weights[1], scene.upper_body ? " upper body" : "",
+        char b[200];
+        std::snprintf(b, sizeof b, "%s %.1f, %s %.1f%s | %s", scene.pose_name.c_str(), scene.live_weights[0],
+                      scene.second_name.c_str(), scene.live_weights[1], scene.upper_body ? " upper body" : "",
                       scene.quaternion_form ? "quaternion" : "Euler");
-        if (scene.feet_on) std::strncat(b, " | feet", sizeof b - std::strlen(b) - 1);
-        return b;
+        std::string s = b;
+        if (scene.has_feet) s += scene.feet_on ? " | feet on" : " | feet off";
+        return s;
+    }
+
+    /// Words of `s` in lines of at most `cols` characters (a word longer than a line is cut).
+    static std::vector<std::string> wrap(const std::string& s, size_t cols) {
+        std::vector<std::string> out;
+        std::string line, word;
+        auto flush_word = [&]() {
+            while (word.size() > cols) {
+                if (!line.empty()) out.push_back(line), line.clear();
+                out.push_back(word.substr(0, cols));
+                word.erase(0, cols);
+            }
+            if (word.empty()) return;
+            if (!line.empty() && line.size() + 1 + word.size() > cols) out.push_back(line), line.clear();
+            line += (line.empty() ? "" : " ") + word;
+            word.clear();
+        };
+        for (char c : s) {
+            if (c == ' ') flush_word();
+            else word += c;
+        }
+        flush_word();
+        if (!line.empty()) out.push_back(line);
+        return out;
     }
 
     void hud(int w, int h) {
-        char line[256];
-        std::string extra = view == demo::LOW_PASS ? " | band " + std::to_string(scene.band)
-                            : view == demo::JOG    ? " | jog weight " + std::to_string(scene.jog_weight).substr(0, 4)
+        char head[256];
+        std::snprintf(head, sizeof head, "%d %s | walk %s | pose %s | t %.2f s | warp weight %.2f", view,
+                      demo::view_name(view), scene.walk_name.c_str(), scene.pose_name.c_str(), t,
+                      scene.warp.weight(t).value());
+        std::string extra = view == demo::LOW_PASS ? "band " + std::to_string(scene.band)
+                            : view == demo::JOG    ? (scene.builtin ? "jog weight " + std::to_string(scene.jog_weight).substr(0, 4)
+                                                                    : std::string("the jog needs a run: built-in walk only"))
                             : view == demo::LIVE   ? live_hud()
                                                    : "";
-        std::snprintf(line, sizeof line, "%d %s | pose %s | t %.2f s | warp weight %.2f%s", view, demo::view_name(view),
-                      scene.pose_name.c_str(), t, scene.warp.weight(t).value(), extra.c_str());
+        std::string side = overlay ? "walk as a ghost, the view over it (O: side by side)"
+                                   : "left: the walk | right: the view (O: overlay) | H: help";
+        float px = w >= 1000 ? 2.0f : 1.5f;
+        float x = opt.broken == "hud" ? float(w) - 40.0f : 10.0f;
+        size_t cols = size_t(std::max(8.0f, (float(w) - 20.0f) / (6 * px)));
+        std::vector<std::string> lines;
+        for (const std::string& s : {std::string(head), extra, side})
+            for (const std::string& l : wrap(s, cols)) lines.push_back(l);
         std::vector<Vertex> txt;
-        font::text(txt, line, 8, float(h) - 18, 1.5f, 0.1f, 0.1f, 0.1f);
+        float y = float(h) - 10.0f - 7 * px;
+        for (const std::string& l : lines) {
+            if (y < 0) break;
+            text(txt, l, x, y, px, l == lines[0] ? 0.08f : 0.3f);
+            y -= 10 * px;
+        }
         gl.draw(txt, GL_TRIANGLES, glm::ortho(0.0f, float(w), 0.0f, float(h)));
+    }
+
+    void help_overlay(int w, int h) {
+        static const char* keys[] = {
+            "1-7  the thesis's views   8  the jog   9  the live layer",
+            "O  side by side / overlay   H  this help   Esc  quit",
+            "space  pause   left/right  scrub   A/D or drag  orbit",
+            "P  next pose (built-in)   B  low-pass band   G  band gains",
+            "[ ]  the jog's weight   N/C  the panel's bone / channel",
+            "live layer: W/S  pose weight   E/X  second pose's weight",
+            "M  upper-body mask   Q  Euler / quaternion   F  feet pass",
+        };
+        glm::mat4 ortho = glm::ortho(0.0f, float(w), 0.0f, float(h));
+        float px = w >= 1000 ? 2.0f : 1.25f, lh = 11 * px;
+        float bw = std::min(float(w) - 20, 6 * px * 60 + 20), bh = lh * 7 + 20;
+        float x0 = (float(w) - bw) / 2, y0 = (float(h) - bh) / 2;
+        std::vector<Vertex> bg;
+        for (auto p : {std::make_pair(x0, y0), std::make_pair(x0 + bw, y0), std::make_pair(x0 + bw, y0 + bh),
+                       std::make_pair(x0, y0), std::make_pair(x0 + bw, y0 + bh), std::make_pair(x0, y0 + bh)})
+            bg.push_back({p.first, p.second, 0, 1.0f, 1.0f, 0.97f});
+        gl.draw(bg, GL_TRIANGLES, ortho);
+        std::vector<Vertex> txt;
+        size_t cols = size_t((bw - 20) / (6 * px));
+        float y = y0 + bh - 10 - 7 * px;
+        for (const char* k : keys) {
+            std::string s = k;
+            text(txt, s.size() > cols ? s.substr(0, cols) : s, x0 + 10, y, px, 0.1f);
+            y -= lh;
+        }
+        gl.draw(txt, GL_TRIANGLES, ortho);
+    }
+
+    /// The times the demo plays: the warp's window, half a second either side.
+    std::pair<float, float> span() const {
+        auto c = scene.warp.config();
+        if (!c) return {1.5f, 6.5f};
+        return {std::max(0.0f, c.value().window.start - 0.5f), c.value().window.end + 0.5f};
     }
 };
 
@@ -297,10 +510,12 @@ void on_key(GLFWwindow* win, int key, int, int action, int) {
     if (key == GLFW_KEY_M) a.scene.upper_body = !a.scene.upper_body;
     if (key == GLFW_KEY_Q) a.scene.quaternion_form = !a.scene.quaternion_form;
     if (key == GLFW_KEY_F) a.scene.feet_on = !a.scene.feet_on;
-    if (key == GLFW_KEY_P) {
+    if (key == GLFW_KEY_P && a.scene.builtin) {
         a.pose_index = (a.pose_index + 1) % 5;
-        a.error = a.scene.build(demo::pose_names[a.pose_index]);
+        a.error = a.scene.build(a.opt.walk, demo::pose_names[a.pose_index]);
     }
+    if (key == GLFW_KEY_O) a.overlay = !a.overlay;
+    if (key == GLFW_KEY_H) a.help = !a.help;
     if (key == GLFW_KEY_B) a.scene.band = (a.scene.band + 1) % 5;
     if (key == GLFW_KEY_G) {
         a.scene.gains_on = !a.scene.gains_on;
@@ -309,7 +524,7 @@ void on_key(GLFWwindow* win, int key, int, int action, int) {
         a.scene.jog_weight = std::clamp(a.scene.jog_weight + (key == GLFW_KEY_LEFT_BRACKET ? -0.1f : 0.1f), 0.0f, 1.0f);
         a.error = a.scene.rebuild_jog();
     }
-    if (key == GLFW_KEY_N) a.panel_bone = (a.panel_bone + 1) % a.scene.skeleton.bone_count().value();
+    if (key == GLFW_KEY_N) a.scene.panel_bone = (a.scene.panel_bone + 1) % a.scene.skeleton.bone_count().value();
     if (key == GLFW_KEY_C) a.panel_channel = (a.panel_channel + 1) % 3;
     if (key == GLFW_KEY_SPACE) a.paused = !a.paused;
     if (key == GLFW_KEY_RIGHT) a.t += 0.05f;
@@ -351,6 +566,10 @@ int parse_options(int argc, char** argv, Options& o) {
         else if (a == "--out") o.out = next("--out");
         else if (a == "--view") o.view = std::atoi(next("--view"));
         else if (a == "--pose") o.pose = next("--pose");
+        else if (a == "--walk") o.walk = next("--walk");
+        else if (a == "--overlay") o.overlay = true;
+        else if (a == "--no-feet") o.feet = false;
+        else if (a == "--break") o.broken = next("--break");
         else if (a == "--dump") o.dump = next("--dump");
         else if (a == "--size") {
             if (std::sscanf(next("--size"), "%dx%d", &o.width, &o.height) != 2) return usage("--size takes WxH");
@@ -362,6 +581,7 @@ int parse_options(int argc, char** argv, Options& o) {
     if (o.frames < 1 || o.frames > 10000) return usage("--frames takes 1 to 10000");
     if (o.view < 0 || o.view > demo::VIEWS) return usage("--view takes 1 to 9");
     if (o.width < 64 || o.height < 64 || o.width > 4096 || o.height > 4096) return usage("--size out of range");
+    if (!o.broken.empty() && o.broken != "framing" && o.broken != "hud") return usage("--break takes framing or hud");
     return -1;
 }
 
@@ -388,24 +608,49 @@ GLFWwindow* open_window(const Options& o) {
     return win;
 }
 
-/// The times the demo plays: the warp's window, half a second either side.
-std::pair<float, float> time_span(const demo::Scene& scene) {
-    auto c = scene.warp.config();
-    if (!c) return {1.5f, 6.5f};
-    return {c.value().window.start - 0.5f, c.value().window.end + 0.5f};
-}
-
-/// Writes one joint row per joint of the frame just drawn to `dump`.
+/// Writes what the frame just drawn shows to `dump`: a row per joint of the
+/// view's figure (model space and where it was drawn on screen), "walk" rows
+/// for the walk beside it, "text" rows for every text box, "foot" rows for
+/// each leg (planted in the walk, the ankle's height in both figures), and a
+/// "frame" row (the figure's height, the ground, whether the feet pass ran).
 void dump_joints(App& app, int fw, int fh, int f, std::ofstream& dump) {
     glm::mat4 vp = app.camera(fw, fh);
+    char row[256];
+    auto screen = [&](const pw_vec3& p, glm::vec3 off, float& sx, float& sy) {
+        glm::vec4 c = vp * glm::vec4(p.x + off.x, p.y + off.y, p.z + off.z, 1.0f);
+        sx = (c.x / c.w * 0.5f + 0.5f) * float(fw);
+        sy = (c.y / c.w * 0.5f + 0.5f) * float(fh);
+    };
+    glm::vec3 off_view = app.spread() * app.right, off_walk = -off_view;
     for (size_t j = 0; j < app.joints.size(); ++j) {
-        glm::vec4 c = vp * glm::vec4(app.joints[j].x, app.joints[j].y, app.joints[j].z, 1.0f);
-        float sx = (c.x / c.w * 0.5f + 0.5f) * fw, sy = (c.y / c.w * 0.5f + 0.5f) * fh;
-        char row[256];
+        float sx, sy;
+        screen(app.joints[j], off_view, sx, sy);
         std::snprintf(row, sizeof row, "%d %d %.6f %zu %.7g %.7g %.7g %.2f %.2f\n", app.view, f, app.t, j,
                       app.joints[j].x, app.joints[j].y, app.joints[j].z, sx, sy);
         dump << row;
     }
+    for (size_t j = 0; j < app.walk_joints.size(); ++j) {
+        float sx, sy;
+        screen(app.walk_joints[j], off_walk, sx, sy);
+        std::snprintf(row, sizeof row, "walk %d %d %zu %.2f %.2f\n", app.view, f, j, sx, sy);
+        dump << row;
+    }
+    for (size_t k = 0; k + 3 < app.text_boxes.size(); k += 4) {
+        std::snprintf(row, sizeof row, "text %d %d %.1f %.1f %.1f %.1f\n", app.view, f, app.text_boxes[k],
+                      app.text_boxes[k + 1], app.text_boxes[k + 2], app.text_boxes[k + 3]);
+        dump << row;
+    }
+    const demo::Scene& s = app.scene;
+    for (size_t l = 0; l < s.legs.size(); ++l) {
+        size_t a = s.legs[l].ankle;
+        if (a >= app.joints.size() || a >= app.walk_joints.size()) continue;
+        std::snprintf(row, sizeof row, "foot %d %d %zu %d %.6g %.6g\n", app.view, f, l, s.planted(l, app.t) ? 1 : 0,
+                      app.joints[a].y, app.walk_joints[a].y);
+        dump << row;
+    }
+    std::snprintf(row, sizeof row, "frame %d %d %.6g %.6g %d %d %d\n", app.view, f, s.height, s.ground,
+                  s.has_feet && s.feet_on ? 1 : 0, fw, fh);
+    dump << row;
 }
 
 /// Headless: every view (or `--view`), `--frames` frames each over the time
@@ -421,7 +666,7 @@ int capture(App& app, GLFWwindow* win, std::ofstream& dump) {
     // contact sheet: every view's frames at a quarter size, one row per view
     int tw = fw / 4, th = fh / 4, cols = std::min(o.frames, 8);
     std::vector<unsigned char> sheet(size_t(tw) * cols * th * views.size() * 3, 255);
-    auto [t0, t1] = time_span(app.scene);
+    auto [t0, t1] = app.span();
     for (size_t vi = 0; vi < views.size(); ++vi) {
         app.view = views[vi];
         for (int f = 0; f < o.frames; ++f) {
@@ -463,7 +708,7 @@ int capture(App& app, GLFWwindow* win, std::ofstream& dump) {
 /// plus a second and a half of walk. Returns the exit code.
 int run_window(App& app, GLFWwindow* win) {
     app.view = app.opt.view ? app.opt.view : 7;
-    auto span = time_span(app.scene);
+    auto span = app.span();
     float loop_end = span.second + 1.5f;
     double last = glfwGetTime();
     while (!glfwWindowShouldClose(win)) {
@@ -492,7 +737,9 @@ int main(int argc, char** argv) {
     App app;
     app.opt = o;
     g_app = &app;
-    if (std::string e = app.scene.build(o.pose); !e.empty()) {
+    app.overlay = o.overlay;
+    app.scene.feet_on = o.feet;
+    if (std::string e = app.scene.build(o.walk, o.pose); !e.empty()) {
         std::fprintf(stderr, "posewarp_demo: %s\n", e.c_str());
         return 1;
     }

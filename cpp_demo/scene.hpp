@@ -1,15 +1,21 @@
-// The demo's scene: which motion each view shows, and the joints it draws.
-// Shared by the demo and its checker, so both compute joints the same way.
+// The demo's scene: the walk and pose it shows (the built-ins, or the user's
+// BVH or glTF files, bones matched by name), which motion each view shows,
+// and the joints it draws. Shared by the demo and its checker, so both
+// compute joints the same way.
 #pragma once
 #include "posewarp.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <cstdlib>
 #include <string>
+#include <sys/stat.h>
 #include <vector>
 
 namespace demo {
 
-/// The seven views of the thesis's Example1, and the jog.
+/// The seven views of the thesis's Example1, the jog and the live layer.
 enum View {
     WALK = 1,          // the keyframed walk
     SAMPLED = 2,       // the walk as sampled at 15 Hz (getRotation)
@@ -18,8 +24,8 @@ enum View {
     POSE = 5,          // the pose
     TIME_WARPED = 6,   // the walk time warped against the pose (7.3) inside the window
     BLENDED = 7,       // walk -> warp -> walk (7.4, the realtime method)
-    JOG = 8,           // walk + run, time warped and blended 50/50
-    LIVE = 9,          // the live layer: the pose and arms raised, engine weights, any time
+    JOG = 8,           // walk + run, time warped and blended 50/50 (built-in walk)
+    LIVE = 9,          // the live layer: the pose and a second pose, engine weights, any time
 };
 inline constexpr int VIEWS = 9;
 inline const char* view_name(int v) {
@@ -30,47 +36,87 @@ inline const char* view_name(int v) {
 
 inline const char* pose_names[] = {"stoop", "crouch", "arms_raised", "sad", "enthusiastic"};
 
+inline bool exists(const std::string& p) {
+    struct stat st;
+    return stat(p.c_str(), &st) == 0;
+}
+
+/// A file the user named: as given, or among Debian's assimp-testmodels
+/// captures (so `--walk 01_01.bvh` finds the CMU file).
+inline std::string resolve(const std::string& p) {
+    if (exists(p) || p.empty() || p[0] == '/') return p;
+    for (const char* dir : {"/usr/share/assimp/models/BVH/", "/usr/share/assimp/models/glTF2/"})
+        if (exists(dir + p)) return dir + p;
+    return p;
+}
+
+inline std::string lower(std::string s) {
+    for (char& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
+    return s;
+}
+
+/// A bone's name without a `prefix:`, in lower case (how names are matched second).
+inline std::string plain(const std::string& s) {
+    size_t k = s.rfind(':');
+    return lower(k == std::string::npos ? s : s.substr(k + 1));
+}
+
+/// Whether a bone is on the figure's left, by its name: "left", a "_l" or
+/// ".l" suffix, or an "L" before a capital ("LHipJoint", "LThumb").
+inline bool left_side(const std::string& name) {
+    size_t k = name.rfind(':');
+    std::string raw = k == std::string::npos ? name : name.substr(k + 1);
+    std::string n = lower(raw);
+    if (n.find("left") != std::string::npos) return true;
+    if (n.size() > 2 && (n.compare(n.size() - 2, 2, "_l") == 0 || n.compare(n.size() - 2, 2, ".l") == 0)) return true;
+    return raw.size() > 1 && raw[0] == 'L' && std::isupper(static_cast<unsigned char>(raw[1]));
+}
+
 struct Scene {
-    posewarp::Clip walk, run, pose, jog;
+    posewarp::Clip walk, run, pose, pose2, jog;
     posewarp::Skeleton skeleton;
     posewarp::Warping warp, warp73;
     posewarp::Warping warp_gained;  // warp whose pass band reads `gains`
     std::vector<float> gains;       // one per band of the warp's window: band 2 lifted
     bool gains_on = true;
     int band = 3;
-    // the live layer: the pose and arms raised (the second pose), each with
-    // its weight; arms raised masked to the upper body when `upper_body`
-    posewarp::Clip arms;
+    bool builtin = true;            // the built-in stick-man (then the jog and arms raised exist)
+    // the live layer: the pose and a second pose (arms raised on the
+    // stick-man; the pose again on other skeletons), each with its weight;
+    // the second masked to the upper body when `upper_body`
     posewarp::LiveWalk live;
     posewarp::Layer layer_euler, layer_quat;
     float live_weights[2] = {1.0f, 0.6f};
     bool upper_body = true, quaternion_form = false;
     // the feet pass after the live layer (F): planted feet stay put
     posewarp::Feet feet;
-    bool feet_on = true;
-    std::vector<float> mask;
+    bool has_feet = false, feet_on = true;
+    std::vector<pw_leg> legs;
+    std::vector<std::vector<pw_contact>> contacts;
+    pw_vec3 root_velocity{0, 0, 0};
+    std::vector<float> mask;  // poses x bones: the pose's matched bones, the second's upper body
     float jog_weight = 0.5f;
-    std::string pose_name;
+    std::string walk_name, pose_name, second_name;
+    std::vector<std::string> unmatched;  // bones of the walk the pose lacks
+    // the figure's size and the ground under it, from the walk
+    float height = 1.8f, ground = 0.0f;
+    size_t panel_bone = 0;
 
-    /// Builds everything for `pose`; returns an empty string or what failed.
-    std::string build(const std::string& pose_name_in) {
-        pose_name = pose_name_in;
-        auto w = posewarp::Clip::builtin("walk");
-        auto r = posewarp::Clip::builtin("run");
-        auto p = posewarp::Clip::builtin(pose_name.c_str());
-        auto s = posewarp::Skeleton::builtin();
-        if (!w || !r || !p || !s) return "built-in data: " + (p ? posewarp::last_error() : p.status().message);
-        walk = std::move(w.value());
-        run = std::move(r.value());
-        pose = std::move(p.value());
-        skeleton = std::move(s.value());
-        auto wp = posewarp::Warping::create(walk, pose);
-        if (!wp) return wp.status().message;
+    /// Builds everything: `walk_spec` empty for the built-in walk, else a
+    /// BVH or glTF file (FILE#ANIM for a glTF animation); `pose_spec` a
+    /// built-in pose name or FILE[@SECONDS|#FRAME]. Returns "" or what failed.
+    std::string build(const std::string& walk_spec, const std::string& pose_spec) {
+        builtin = walk_spec.empty() || walk_spec == "builtin:walk";
+        if (std::string e = load_walk(walk_spec); !e.empty()) return e;
+        if (std::string e = load_pose(pose_spec); !e.empty()) return e;
+        pw_warp_config cfg = window_config();
+        auto wp = posewarp::Warping::create(walk, pose, &cfg);
+        if (!wp) return "warp: " + wp.status().message;
         warp = std::move(wp.value());
-        pw_warp_config cfg = pw_warp_config_default();
-        cfg.method = PW_METHOD_TIMEWARP_SHIFT;
-        auto w73 = posewarp::Warping::create(walk, pose, &cfg);
-        if (!w73) return w73.status().message;
+        pw_warp_config c73 = cfg;
+        c73.method = PW_METHOD_TIMEWARP_SHIFT;
+        auto w73 = posewarp::Warping::create(walk, pose, &c73);
+        if (!w73) return "time warp: " + w73.status().message;
         warp73 = std::move(w73.value());
         auto bands = warp.band_count();
         if (!bands) return bands.status().message;
@@ -80,49 +126,244 @@ struct Scene {
         if (!wg) return wg.status().message;
         warp_gained = std::move(wg.value());
         if (std::string e = build_live(); !e.empty()) return e;
+        measure();
         return rebuild_jog();
     }
 
-    /// The live layer in both forms, and the upper-body mask from the skeleton.
+    /// The same for the old command line: a built-in pose on the built-in walk.
+    std::string build(const std::string& pose_name_in) { return build("", pose_name_in); }
+
+    /// The warp's window: the original's 2.0 .. 6.0 s where the walk is long
+    /// enough or loops (the built-in), else the whole walk.
+    pw_warp_config window_config() const {
+        pw_warp_config c = pw_warp_config_default();
+        float d = walk.duration().value();
+        if (!builtin && d < 6.0f) {
+            c.window = pw_sample_window{0.0f, d, 15.0f};
+            c.schedule = pw_schedule{0.0f, 0.3f * d, 0.7f * d, d};
+        }
+        return c;
+    }
+
+    std::string load_walk(const std::string& spec) {
+        auto s = posewarp::Skeleton::builtin();
+        auto r = posewarp::Clip::builtin("run");
+        if (!s || !r) return "built-in data: " + posewarp::last_error();
+        run = std::move(r.value());
+        if (builtin) {
+            auto w = posewarp::Clip::builtin("walk");
+            if (!w) return w.status().message;
+            walk = std::move(w.value());
+            skeleton = std::move(s.value());
+            walk_name = "built-in walk";
+            return {};
+        }
+        auto l = load_file(spec);
+        if (!l) return "--walk " + spec + ": " + l.status().message;
+        skeleton = std::move(l.value().skeleton);
+        walk = std::move(l.value().clip);
+        walk_name = spec.substr(spec.rfind('/') + 1);
+        return {};
+    }
+
+    static posewarp::Result<posewarp::Loaded> load_file(const std::string& spec) {
+        std::string path = spec, anim;
+        size_t hash = spec.rfind('#');
+        std::string ext = lower(spec.substr(spec.rfind('.') + 1));
+        if (hash != std::string::npos && (lower(spec).find(".gltf#") != std::string::npos ||
+                                          lower(spec).find(".glb#") != std::string::npos)) {
+            path = spec.substr(0, hash);
+            anim = spec.substr(hash + 1);
+            ext = lower(path.substr(path.rfind('.') + 1));
+        }
+        path = resolve(path);
+        if (ext == "gltf" || ext == "glb") return posewarp::gltf::load_file(path.c_str(), anim.empty() ? nullptr : anim.c_str());
+        return posewarp::bvh::load_file(path.c_str());
+    }
+
+    /// The walk's mean rotation of `bone` over the window (hemisphere aligned):
+    /// what a bone the pose lacks is shifted to, so it keeps (nearly) its motion.
+    pw_quat mean_rotation(size_t bone) const {
+        pw_warp_config c = window_config();
+        double x = 0, y = 0, z = 0, w = 0;
+        pw_quat first{0, 0, 0, 1};
+        for (int k = 0;; ++k) {
+            float t = c.window.start + float(k) / c.window.rate;
+            if (t > c.window.end) break;
+            pw_quat q = walk.rotation(bone, t).value();
+            if (k == 0) first = q;
+            double s = q.x * first.x + q.y * first.y + q.z * first.z + q.w * first.w < 0 ? -1.0 : 1.0;
+            x += s * q.x, y += s * q.y, z += s * q.z, w += s * q.w;
+        }
+        double n = std::sqrt(x * x + y * y + z * z + w * w);
+        return n > 0 ? pw_quat{float(x / n), float(y / n), float(z / n), float(w / n)} : first;
+    }
+
+    std::string load_pose(const std::string& spec) {
+        size_t n = skeleton.bone_count().value();
+        unmatched.clear();
+        std::vector<float> matched(n, 1.0f);
+        bool is_builtin = spec.find('.') == std::string::npos && spec.find('/') == std::string::npos;
+        if (is_builtin) {
+            if (!builtin) return "--pose " + spec + ": a built-in pose needs the built-in walk; give FILE@SECONDS";
+            auto p = posewarp::Clip::builtin(spec.c_str());
+            if (!p) return "--pose " + spec + ": " + p.status().message;
+            pose = std::move(p.value());
+            pose_name = spec;
+        } else {
+            std::string file = spec;
+            float time = 0.0f;
+            int frame = -1;
+            if (size_t at = spec.rfind('@'); at != std::string::npos) {
+                file = spec.substr(0, at);
+                time = float(std::atof(spec.c_str() + at + 1));
+            } else if (size_t h = spec.rfind('#'); h != std::string::npos && lower(spec).find(".bvh#") != std::string::npos) {
+                file = spec.substr(0, h);
+                frame = std::atoi(spec.c_str() + h + 1);
+            }
+            auto l = load_file(file);
+            if (!l) return "--pose " + spec + ": " + l.status().message;
+            const posewarp::Clip& c = l.value().clip;
+            if (frame >= 0) {
+                auto t0 = c.key_time(0, 0), t1 = c.key_time(0, 1);
+                if (t0 && t1) time = float(frame) * (t1.value() - t0.value());
+            }
+            auto p = c.pose_at(time);
+            if (!p) return "--pose " + spec + ": " + p.status().message;
+            const posewarp::Skeleton& from = l.value().skeleton;
+            std::vector<pw_quat> rot(n);
+            size_t found = 0;
+            for (size_t b = 0; b < n; ++b) {
+                std::string name = skeleton.name(b).value();
+                auto i = from.find(name.c_str());
+                size_t k = i ? i.value() : size_t(-1);
+                for (size_t j = 0; !i && j < from.bone_count().value(); ++j)
+                    if (plain(from.name(j).value()) == plain(name)) k = j;
+                if (k != size_t(-1)) {
+                    rot[b] = p.value().rotation(k, 0.0f).value();
+                    ++found;
+                } else {
+                    rot[b] = mean_rotation(b);
+                    matched[b] = 0.0f;
+                    unmatched.push_back(name);
+                }
+            }
+            if (found == 0) return "--pose " + spec + ": no bone of the pose has a name of the walk's";
+            auto pc = posewarp::Clip::pose(rot);
+            if (!pc) return pc.status().message;
+            pose = std::move(pc.value());
+            pose_name = spec.substr(spec.rfind('/') + 1);
+        }
+        mask.assign(2 * n, 1.0f);
+        std::copy(matched.begin(), matched.end(), mask.begin());
+        return {};
+    }
+
+    /// The live layer in both forms, the masks, and the feet pass.
     std::string build_live() {
-        auto a = posewarp::Clip::builtin("arms_raised");
+        size_t n = skeleton.bone_count().value();
+        if (builtin) {
+            auto a = posewarp::Clip::builtin("arms_raised");
+            if (!a) return a.status().message;
+            pose2 = std::move(a.value());
+            second_name = "arms raised";
+        } else {
+            auto p = pose.pose_at(0.0f);
+            if (!p) return p.status().message;
+            pose2 = std::move(p.value());
+            second_name = "pose (upper body)";
+        }
         auto lw = posewarp::LiveWalk::create(walk);
-        if (!a || !lw) return "live layer: " + posewarp::last_error();
-        arms = std::move(a.value());
+        if (!lw) return "live layer: " + lw.status().message;
         live = std::move(lw.value());
-        auto le = posewarp::Layer::create(live, {&pose, &arms});
-        pw_layer_config qc = posewarp::default_layer_config();
+        pw_layer_config ec = posewarp::default_layer_config();
+        ec.window = window_config().window;
+        pw_layer_config qc = ec;
         qc.form = PW_FORM_QUATERNION;
-        auto lq = posewarp::Layer::create(live, {&pose, &arms}, &qc);
+        auto le = posewarp::Layer::create(live, {&pose, &pose2}, &ec);
+        auto lq = posewarp::Layer::create(live, {&pose, &pose2}, &qc);
         if (!le) return le.status().message;
         if (!lq) return lq.status().message;
         layer_euler = std::move(le.value());
-        auto ft = posewarp::Feet::create(skeleton, walk);
-        if (!ft) return ft.status().message;
-        feet = std::move(ft.value());
         layer_quat = std::move(lq.value());
-        // pose 0 on every bone; pose 1 on the spine and above: the bones whose
-        // chain to the root passes through "chest" (or the spine's first bone)
-        size_t n = skeleton.bone_count().value();
-        mask.assign(2 * n, 1.0f);
-        auto chest = skeleton.find("chest");
+        // pose 1 on the spine and above: bones whose chain to the root passes
+        // through the chest (or the first spine bone found by name)
+        long chest = -1;
+        for (const char* c : {"chest", "spine1", "spine", "chest1", "ab"})
+            for (size_t b = 0; b < n && chest < 0; ++b)
+                if (plain(skeleton.name(b).value()) == c) chest = long(b);
         for (size_t b = 0; b < n; ++b) {
             bool upper = false;
-            for (int j = int(b); j >= 0 && chest; j = skeleton.parent(size_t(j)).value())
-                if (size_t(j) == chest.value()) upper = true;
-            mask[n + b] = upper ? 1.0f : 0.0f;
+            for (long j = long(b); j >= 0 && chest >= 0; j = skeleton.parent(size_t(j)).value())
+                if (j == chest) upper = true;
+            mask[n + b] = upper ? mask[b] : 0.0f;
+        }
+        // the feet: legs by name, tolerances by leg length, the layer's footing
+        has_feet = false;
+        legs.clear();
+        contacts.clear();
+        pw_feet_config fc = pw_feet_config_default();
+        auto probe = posewarp::Feet::create(skeleton, walk);
+        if (probe && probe.value().legs(legs).ok() && !legs.empty()) {
+            pw_vec3 k = skeleton.rest_offset(legs[0].knee).value(), a = skeleton.rest_offset(legs[0].ankle).value();
+            float len = std::sqrt(k.x * k.x + k.y * k.y + k.z * k.z) + std::sqrt(a.x * a.x + a.y * a.y + a.z * a.z);
+            fc.height_tolerance *= len / 0.85f;
+            fc.speed_tolerance *= len / 0.85f;
+            auto ft = posewarp::Feet::for_layer(skeleton, layer_euler.get(), {}, &fc);
+            if (ft) {
+                feet = std::move(ft.value());
+                has_feet = true;
+                contacts.resize(legs.size());
+                for (size_t l = 0; l < legs.size(); ++l) feet.contacts(l, contacts[l]);
+                root_velocity = feet.root_velocity().value();
+            }
+        }
+        for (size_t b = 0; b < n; ++b) {
+            std::string nm = plain(skeleton.name(b).value());
+            if (nm == "thigh_l" || nm == "leftupleg" || nm == "lefthip" || nm == "leftthigh") panel_bone = b;
         }
         return {};
     }
 
-    /// The walk + run jog at `jog_weight` (0 the run, 1 the walk), four cycles of each aligned.
+    /// The figure's height and the ground under it, over the warp's span.
+    void measure() {
+        std::vector<pw_vec3> j;
+        float lo = 1e30f, hi = -1e30f, ground_lo = 1e30f;
+        float d = walk.duration().value();
+        for (int k = 0; k < 24; ++k) {
+            if (!joints(WALK, d * float(k) / 24.0f, j).ok()) continue;
+            float flo = 1e30f, fhi = -1e30f;
+            for (const pw_vec3& p : j) flo = std::min(flo, p.y), fhi = std::max(fhi, p.y);
+            lo = std::min(lo, flo);
+            hi = std::max(hi, fhi);
+            ground_lo = std::min(ground_lo, flo);
+        }
+        if (hi > lo) height = hi - lo;
+        if (ground_lo < 1e29f) ground = ground_lo;
+    }
+
+    /// The walk + run jog at `jog_weight` (0 the run, 1 the walk), four
+    /// cycles of each aligned; the walk itself on other skeletons.
     std::string rebuild_jog() {
+        if (!builtin) return {};  // no run for another skeleton: the JOG view shows the walk
         pw_sample_window wa{2.0f, 6.4f, 15.0f}, wb{2.0f, 4.8f, 15.0f};
         pw_clip* j = nullptr;
         if (pw_clip_blend_timewarped(walk.get(), &wa, run.get(), &wb, jog_weight, nullptr, &j) != PW_OK)
             return posewarp::last_error();
         jog = posewarp::Clip(j);
         return {};
+    }
+
+    /// Whether leg `l` of the walk is planted at `t` (walk time, looped).
+    bool planted(size_t l, float t) const {
+        if (l >= contacts.size()) return false;
+        float d = walk.duration().value();
+        float p = d > 0 ? t - std::floor(t / d) * d : t;
+        for (const pw_contact& c : contacts[l]) {
+            bool in = c.start <= c.end ? (p >= c.start && p <= c.end) : (p >= c.start || p <= c.end);
+            if (in) return true;
+        }
+        return false;
     }
 
     /// Local rotations and the root position of `view` at `t`.
@@ -153,25 +394,35 @@ struct Scene {
                 break;
             }
             case BLENDED: s = warp.rotations(PW_SOURCE_BLENDED, t, rot); break;
-            case JOG: s = jog.rotations(t, rot); break;
+            case JOG: s = (builtin ? jog : walk).rotations(t, rot); break;
             case LIVE: {
                 const posewarp::Layer& l = quaternion_form ? layer_quat : layer_euler;
-                s = l.evaluate(t, {live_weights[0], live_weights[1]}, upper_body ? mask : std::vector<float>{},
-                               rot.data(), rot.size());
+                s = l.evaluate(t, {live_weights[0], live_weights[1]}, upper_body ? mask : full_mask(), rot.data(),
+                               rot.size());
                 if (!s) return s;
                 auto p = walk.position(0, t);
                 if (!p) return p.status();
                 root = p.value();
-                if (!feet_on) return Status{};
-                return feet.apply(t, std::min(1.0f, std::max(0.0f, live_weights[0])), rot, root);
+                if (!has_feet || !feet_on) return Status{};
+                return feet.apply(t, {live_weights[0], live_weights[1]}, rot, root);
             }
             default: return Status{PW_INVALID_ARGUMENT, "unknown view"};
         }
         if (!s) return s;
-        const posewarp::Clip& rootClip = view == JOG ? jog : view == POSE ? pose : walk;
+        // the pose stands where the walk's root is (a pose read off another
+        // capture would stand where that one was)
+        const posewarp::Clip& rootClip = view == JOG && builtin ? jog : walk;
         auto p = rootClip.position(0, t);
         if (p) root = p.value();
         return p.status();
+    }
+
+    /// Both poses on every bone the pose has (no upper-body mask).
+    std::vector<float> full_mask() const {
+        std::vector<float> m = mask;
+        size_t n = m.size() / 2;
+        for (size_t b = 0; b < n; ++b) m[n + b] = m[b];
+        return m;
     }
 
     /// Joint positions in model space of `view` at `t`.

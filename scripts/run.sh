@@ -3,11 +3,13 @@
 # (the thesis's seven, and the walk + run jog) offscreen, under xvfb-run with
 # Mesa's software renderer when there is no display, and writes PNG frames and
 # a contact sheet to demo_frames/. `bash scripts/run.sh --window` opens a
-# window instead (keys 1-8 views, P poses, space pause, arrows scrub, A/D orbit).
+# window instead (H lists the keys). Your own motion: `--walk FILE[#ANIM]
+# --pose FILE@SECONDS` (BVH or glTF; bare names are looked up among Debian's
+# assimp-testmodels, e.g. `--walk 01_01.bvh --pose 01_03.bvh@10.0`).
 # Works on a fresh Debian machine with only Rust installed.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/deps.sh cmake make g++ libglm-dev libglfw3-dev libstb-dev libgl-dev xvfb xauth libgl1-mesa-dri
+bash scripts/deps.sh cmake make g++ libglm-dev libglfw3-dev libstb-dev libgl-dev xvfb xauth libgl1-mesa-dri assimp-testmodels
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DBUILD_TESTING=OFF >/dev/null
 cmake --build build -j"$(nproc)" --target posewarp_demo warp_example
 demo=./build/cpp_demo/posewarp_demo

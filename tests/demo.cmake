@@ -21,10 +21,40 @@ endif()
 
 file(REMOVE_RECURSE "${WORK_DIR}")
 file(MAKE_DIRECTORY "${WORK_DIR}")
-run_expect(0 out ${prefix} ${DEMO} --headless --frames 6 --pose crouch --out ${WORK_DIR}/frames --dump ${WORK_DIR}/joints.txt)
+run_expect(0 out ${prefix} ${DEMO} --headless --frames 24 --pose crouch --out ${WORK_DIR}/frames --dump ${WORK_DIR}/joints.txt)
 message(STATUS "${out}")
-run_expect(0 out ${CHECK} ${WORK_DIR}/frames ${WORK_DIR}/joints.txt 6 crouch)
+run_expect(0 out ${CHECK} ${WORK_DIR}/frames ${WORK_DIR}/joints.txt 24 - crouch)
 message(STATUS "${out}")
+
+# a small window: the HUD wraps and stays inside
+run_expect(0 out ${prefix} ${DEMO} --headless --frames 24 --size 640x400 --pose sad --out ${WORK_DIR}/small --dump ${WORK_DIR}/small.txt)
+run_expect(0 out ${CHECK} ${WORK_DIR}/small ${WORK_DIR}/small.txt 24 - sad)
+message(STATUS "640x400: ${out}")
+
+# the user's own motion: a CMU capture warped to a frame of another (Debian's assimp-testmodels)
+if(NOT EXISTS /usr/share/assimp/models/BVH/01_01.bvh)
+  message(FATAL_ERROR "/usr/share/assimp/models/BVH/01_01.bvh is missing: install Debian's assimp-testmodels (scripts/test.sh does)")
+endif()
+run_expect(0 out ${prefix} ${DEMO} --headless --frames 8 --walk 01_01.bvh --pose 01_03.bvh@10.0
+           --out ${WORK_DIR}/cmu --dump ${WORK_DIR}/cmu.txt)
+run_expect(0 out ${CHECK} ${WORK_DIR}/cmu ${WORK_DIR}/cmu.txt 8 01_01.bvh 01_03.bvh@10.0)
+message(STATUS "CMU 01_01 with a pose of 01_03: ${out}")
+
+# the checker fails on frames that are deliberately wrong: the camera too
+# close (framing), the HUD pushed off the frame, the feet pass off (a
+# crouched walk floats)
+foreach(broken "framing;--break;framing" "HUD;--break;hud" "ground contact;--no-feet")
+  list(GET broken 0 expect)
+  list(SUBLIST broken 1 -1 flags)
+  string(MAKE_C_IDENTIFIER "${expect}" tag)
+  run_expect(0 out ${prefix} ${DEMO} --headless --frames 24 --pose crouch ${flags} --out ${WORK_DIR}/${tag}
+             --dump ${WORK_DIR}/${tag}.txt)
+  run_expect(1 out ${CHECK} ${WORK_DIR}/${tag} ${WORK_DIR}/${tag}.txt 24 - crouch)
+  if(NOT out MATCHES "${expect}")
+    message(FATAL_ERROR "the checker failed on ${flags} without saying ${expect}: ${out}")
+  endif()
+  message(STATUS "broken on purpose (${flags}): the checker fails on ${expect}")
+endforeach()
 
 # bad input: a clear message and a non-zero exit, never a crash
 run_expect(2 out ${DEMO} --frobnicate)
