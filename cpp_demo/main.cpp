@@ -1,15 +1,18 @@
 // posewarp stick-man demo: the thesis's seven views of the warp (Example1),
-// the walk + run jog, and a signal panel like figures 7.1 to 7.10.
+// the walk + run jog and the live layer, each beside the walk it came from,
+// with a timeline and a signal panel like figures 7.1 to 7.10.
 //
-//   posewarp_demo [--headless] [--frames N] [--out DIR] [--view V] [--pose NAME]
-//                 [--dump FILE] [--size WxH]
+//   posewarp_demo [--headless] [--frames N] [--out DIR] [--view V]
+//                 [--walk FILE[#ANIM]] [--pose NAME|FILE@SECONDS|FILE#FRAME]
+//                 [--overlay] [--no-feet] [--dump FILE] [--size WxH]
 //
-// Keys: 1-7 the views, 8 the jog, 9 the live layer, P next pose, B next
-// low-pass band, G toggle the band gains, [ ] the jog's weight, N/C the
-// panel's bone and channel; in the live layer W/S the pose's weight, E/X the
-// second pose's (arms raised), M its upper-body mask, Q Euler/quaternion form,
-// F the feet pass (planted feet stay put; the ground shows where);
-// space pause, left/right scrub, A/D or a mouse drag orbit, Esc quit.
+// Keys (H shows them): 1-7 the views, 8 the jog, 9 the live layer, O side by
+// side or overlay, P next pose, B next low-pass band, G the band gains, [ ]
+// the jog's weight, N/C the panel's bone and channel; in the live layer W/S
+// the pose's weight, E/X the second pose's, M its upper-body mask, Q
+// Euler/quaternion form, F the feet pass; space pause, left/right scrub, A/D
+// or a mouse drag orbit, Esc quit. `--break framing|hud` draws that part
+// wrong on purpose, for the checker's own test.
 #define GL_GLEXT_PROTOTYPES 1
 #include <GL/glcorearb.h>
 #include <GLFW/glfw3.h>
