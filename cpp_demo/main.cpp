@@ -746,6 +746,12 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "posewarp_demo: %s\n", e.c_str());
         return 1;
     }
+    if (!app.scene.unmatched.empty()) {
+        std::string names;
+        for (const std::string& n : app.scene.unmatched) names += (names.empty() ? "" : ", ") + n;
+        std::printf("posewarp_demo: %zu bones of the walk have no bone of that name in the pose and keep the walk's motion: %s\n",
+                    app.scene.unmatched.size(), names.c_str());
+    }
     for (int k = 0; k < 5; ++k)
         if (o.pose == demo::pose_names[k]) app.pose_index = k;
     if (o.headless && !make_dir(o.out)) {
