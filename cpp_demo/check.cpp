@@ -11,7 +11,10 @@
 //  - the HUD: every text box lies inside the frame;
 //  - ground contact: with the feet pass on, in the live layer, an ankle the
 //    walk has planted (away from the contact's 0.2 s ramps) stands where the
-//    walk's does, within 2 % of the figure's height.
+//    walk's does, within 2 % of the figure's height;
+//  - foot skate: over the live layer sampled at 60 fps (the dump's "ankle"
+//    rows, in the world), a firmly planted ankle drifts at most 0.5 % of the
+//    figure's height (9 mm on the stick-man) within one contact.
 // Prints "demo_check: N passed, N failed"; exits 1 on any failure.
 #define STB_IMAGE_IMPLEMENTATION
 #include <stb/stb_image.h>
@@ -99,6 +102,7 @@ int main(int argc, char** argv) {
     std::string dir = argv[1];
     int frames = std::atoi(argv[3]);
     demo::Scene scene;
+    scene.feet_on = true;
     std::string walk_spec = argv[4] == std::string("-") ? "" : argv[4];
     if (std::string e = scene.build(walk_spec, argv[5]); !e.empty()) {
         std::fprintf(stderr, "demo_check: %s\n", e.c_str());
@@ -106,12 +110,23 @@ int main(int argc, char** argv) {
     }
     const size_t bones = scene.skeleton.bone_count().value();
     std::map<std::pair<int, int>, Frame> rows;
+    struct Ankle {
+        float t;
+        size_t leg;
+        double x, y, z;
+    };
+    std::vector<Ankle> ankles;
     std::ifstream in(argv[2]);
     for (std::string line; std::getline(in, line);) {
         std::istringstream ss(line);
         std::string tag;
         ss >> tag;
         int view = 0, f = 0;
+        if (tag == "ankle") {
+            Ankle a{};
+            if (ss >> a.t >> a.leg >> a.x >> a.y >> a.z) ankles.push_back(a);
+            continue;
+        }
         if (tag == "walk" || tag == "text" || tag == "foot" || tag == "frame") {
             ss >> view >> f;
             Frame& fr = rows[{view, f}];
@@ -207,6 +222,34 @@ int main(int argc, char** argv) {
         }
     }
     if (!scene.legs.empty()) CHECK(feet_checked > 0, "ground contact: no frame of view 9 has a foot firmly planted to check");
+    // foot skate: runs of firmly planted samples of one leg, drift from the run's first
+    if (!scene.legs.empty() && scene.feet_on) {
+        double H = rows.empty() ? 1.0 : rows.begin()->second.height;
+        double worst = 0;
+        int runs = 0;
+        for (size_t l = 0; l < scene.legs.size(); ++l) {
+            const Ankle* start = nullptr;
+            float last = -1e9f;
+            for (const Ankle& a : ankles) {
+                if (a.leg != l) continue;
+                if (!firmly_planted(scene, l, a.t)) {
+                    start = nullptr;
+                    continue;
+                }
+                if (!start || a.t - last > 1.5f / 60.0f) {
+                    start = &a;
+                    ++runs;
+                }
+                last = a.t;
+                worst = std::max(worst, std::hypot(a.x - start->x, a.z - start->z));
+            }
+        }
+        CHECK(!ankles.empty() && runs > 0, "foot skate: no planted ankle in the dump to measure");
+        CHECK(worst <= 0.005 * H, "foot skate: a planted ankle drifts %.3g (%.2f %% of the figure's height) over %d contacts",
+              worst, 100 * worst / H, runs);
+        std::printf("demo_check: foot skate at most %.3g (%.3f %% of the figure's height) over %d contacts\n", worst,
+                    100 * worst / H, runs);
+    }
     std::printf("demo_check: %d passed, %d failed\n", passed, failed);
     return failed == 0 ? 0 : 1;
 }

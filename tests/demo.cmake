@@ -42,18 +42,21 @@ message(STATUS "CMU 01_01 with a pose of 01_03: ${out}")
 
 # the checker fails on frames that are deliberately wrong: the camera too
 # close (framing), the HUD pushed off the frame, the feet pass off (a
-# crouched walk floats)
-foreach(broken "framing;--break;framing" "HUD;--break;hud" "ground contact;--no-feet")
-  list(GET broken 0 expect)
+# crouched walk floats and skates)
+foreach(broken "framing;--break;framing" "HUD;--break;hud" "ground contact+foot skate;--no-feet")
+  list(GET broken 0 expects)
   list(SUBLIST broken 1 -1 flags)
-  string(MAKE_C_IDENTIFIER "${expect}" tag)
+  string(MAKE_C_IDENTIFIER "${expects}" tag)
   run_expect(0 out ${prefix} ${DEMO} --headless --frames 24 --pose crouch ${flags} --out ${WORK_DIR}/${tag}
              --dump ${WORK_DIR}/${tag}.txt)
   run_expect(1 out ${CHECK} ${WORK_DIR}/${tag} ${WORK_DIR}/${tag}.txt 24 - crouch)
-  if(NOT out MATCHES "${expect}")
-    message(FATAL_ERROR "the checker failed on ${flags} without saying ${expect}: ${out}")
-  endif()
-  message(STATUS "broken on purpose (${flags}): the checker fails on ${expect}")
+  string(REPLACE "+" ";" expects "${expects}")
+  foreach(expect ${expects})
+    if(NOT out MATCHES "${expect}")
+      message(FATAL_ERROR "the checker failed on ${flags} without saying ${expect}: ${out}")
+    endif()
+  endforeach()
+  message(STATUS "broken on purpose (${flags}): the checker fails on ${expects}")
 endforeach()
 
 # bad input: a clear message and a non-zero exit, never a crash
