@@ -477,6 +477,30 @@ fn check_name(name: &str) -> Result<()> {
     }
 }
 
+/// The frames an export of `motion` on `skeleton` from `start` to `end` at
+/// `rate` Hz writes (one when `start == end`), at most `max`, and their
+/// window; fails for a motion of another bone count or a bad window.
+pub(super) fn export_frames(
+    skeleton: &Skeleton,
+    motion: &dyn Motion,
+    start: f32,
+    end: f32,
+    rate: f32,
+    max: usize,
+) -> Result<(SampleWindow, usize)> {
+    let n = skeleton.bone_count();
+    if motion.bone_count() != n {
+        return Err(Error::BoneCountMismatch { expected: n, found: motion.bone_count() });
+    }
+    let window = SampleWindow { start, end, rate };
+    let frames =
+        if end == start && start.is_finite() && rate.is_finite() && rate > 0.0 { 1 } else { window.validate()? };
+    if frames > max {
+        return Err(Error::TooLarge { what: format!("{frames} frames (at most {max})") });
+    }
+    Ok((window, frames))
+}
+
 /// Writes `motion` on `skeleton` as BVH text, sampled at `rate` Hz from
 /// `start` to `end` seconds inclusive. `end_sites` are written where given;
 /// a leaf joint without one gets an End Site continuing its own offset.
@@ -488,16 +512,8 @@ pub fn write(
     rate: f32,
     end_sites: &[EndSite],
 ) -> Result<String> {
+    let (_, frames) = export_frames(skeleton, motion, start, end, rate, MAX_FRAMES)?;
     let n = skeleton.bone_count();
-    if motion.bone_count() != n {
-        return Err(Error::BoneCountMismatch { expected: n, found: motion.bone_count() });
-    }
-    let window = SampleWindow { start, end, rate };
-    let frames =
-        if end == start && start.is_finite() && rate.is_finite() && rate > 0.0 { 1 } else { window.validate()? };
-    if frames > MAX_FRAMES {
-        return Err(Error::TooLarge { what: format!("{frames} frames (at most {MAX_FRAMES})") });
-    }
     // Which bones carry translation: those the motion animates at the start.
     let mut rot = vec![Quat::IDENTITY; n];
     let mut pos = vec![None; n];

@@ -18,9 +18,8 @@ use std::path::Path;
 use base64::Engine as _;
 use glam::{Mat4, Quat, Vec3};
 
-use super::bvh::Motion;
+use super::bvh::{Motion, export_frames};
 use crate::error::{Error, Result};
-use crate::sample::SampleWindow;
 use crate::skeleton::Skeleton;
 
 /// Most frames one export writes.
@@ -62,14 +61,9 @@ pub fn write(
     name: &str,
     container: Container,
 ) -> Result<Vec<u8>> {
+    let (window, frames) = export_frames(skeleton, motion, start, end, rate, MAX_FRAMES)?;
     let n = skeleton.bone_count();
-    if motion.bone_count() != n {
-        return Err(Error::BoneCountMismatch { expected: n, found: motion.bone_count() });
-    }
-    let window = SampleWindow { start, end, rate };
-    let frames =
-        if end == start && start.is_finite() && rate.is_finite() && rate > 0.0 { 1 } else { window.validate()? };
-    if frames > MAX_FRAMES || frames.saturating_mul(n.max(1)) > MAX_KEYS {
+    if frames.saturating_mul(n.max(1)) > MAX_KEYS {
         return Err(Error::TooLarge {
             what: format!("{frames} frames of {n} bones (at most {MAX_FRAMES} frames, {MAX_KEYS} keys)"),
         });
