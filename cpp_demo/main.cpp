@@ -4,7 +4,7 @@
 //
 //   posewarp_demo [--headless] [--frames N] [--out DIR] [--view V]
 //                 [--walk FILE[#ANIM]] [--pose NAME|FILE@SECONDS|FILE#FRAME]
-//                 [--overlay] [--no-feet] [--dump FILE] [--size WxH]
+//                 [--overlay] [--no-feet] [--show-help] [--dump FILE] [--size WxH]
 //
 // Keys (H shows them): 1-7 the views, 8 the jog, 9 the live layer, O side by
 // side or overlay, P next pose, B next low-pass band, G the band gains, [ ]
@@ -51,14 +51,14 @@ struct Options {
     std::string pose = "crouch";
     std::string dump;
     std::string broken;  // tests only: "framing" or "hud" draws that part wrong on purpose
-    bool feet = true, overlay = false;
+    bool feet = true, overlay = false, help = false;
     int width = 1280, height = 720;
 };
 
 int usage(const char* msg) {
     std::fprintf(stderr,
                  "posewarp_demo: %s\nusage: posewarp_demo [--headless] [--frames N] [--out DIR] [--view 1-9] "
-                 "[--walk FILE[#ANIM]] [--pose NAME|FILE@SECONDS|FILE#FRAME] [--overlay] [--no-feet] "
+                 "[--walk FILE[#ANIM]] [--pose NAME|FILE@SECONDS|FILE#FRAME] [--overlay] [--no-feet] [--show-help] "
                  "[--dump FILE] [--size WxH]\n",
                  msg);
     return 2;
@@ -571,6 +571,7 @@ int parse_options(int argc, char** argv, Options& o) {
         else if (a == "--pose") o.pose = next("--pose");
         else if (a == "--walk") o.walk = next("--walk");
         else if (a == "--overlay") o.overlay = true;
+        else if (a == "--show-help") o.help = true;
         else if (a == "--no-feet") o.feet = false;
         else if (a == "--break") o.broken = next("--break");
         else if (a == "--dump") o.dump = next("--dump");
@@ -758,6 +759,7 @@ int main(int argc, char** argv) {
     app.opt = o;
     g_app = &app;
     app.overlay = o.overlay;
+    app.help = o.help;
     app.scene.feet_on = o.feet;
     if (std::string e = app.scene.build(o.walk, o.pose); !e.empty()) {
         std::fprintf(stderr, "posewarp_demo: %s\n", e.c_str());

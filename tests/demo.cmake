@@ -26,8 +26,9 @@ message(STATUS "${out}")
 run_expect(0 out ${CHECK} ${WORK_DIR}/frames ${WORK_DIR}/joints.txt 24 - crouch)
 message(STATUS "${out}")
 
-# a small window: the HUD wraps and stays inside
-run_expect(0 out ${prefix} ${DEMO} --headless --frames 24 --size 640x400 --pose sad --out ${WORK_DIR}/small --dump ${WORK_DIR}/small.txt)
+# a small window, overlaid, with the help shown: the HUD wraps and the help fits inside
+run_expect(0 out ${prefix} ${DEMO} --headless --frames 24 --size 640x400 --pose sad --overlay --show-help
+           --out ${WORK_DIR}/small --dump ${WORK_DIR}/small.txt)
 run_expect(0 out ${CHECK} ${WORK_DIR}/small ${WORK_DIR}/small.txt 24 - sad)
 message(STATUS "640x400: ${out}")
 
