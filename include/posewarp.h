@@ -1255,6 +1255,61 @@ pw_status pw_bvh_save_layer(const char *path,
                             float rate);
 #endif
 
+#if defined(POSEWARP_FEATURE_IO)
+/**
+ * Saves `clip` on `skeleton` as glTF 2.0, `.glb` or `.gltf` by the path's
+ * extension (the skeleton as a skin, one LINEAR animation), baked at `rate`
+ * Hz from 0 to the clip's duration: Blender, three.js and engines import it.
+ *
+ * Errors: `PW_NULL_POINTER`, `PW_INVALID_ARGUMENT` (path not UTF-8 or not
+ * `.glb`/`.gltf`), `PW_BONE_COUNT_MISMATCH`, `PW_INVALID_SAMPLE_RATE`, `PW_NON_FINITE`,
+ * `PW_TOO_LARGE`, `PW_IO_ERROR`.
+ */
+pw_status pw_gltf_save_clip(const char *path,
+                            const struct pw_skeleton *skeleton,
+                            const struct pw_clip *clip,
+                            float rate);
+#endif
+
+#if defined(POSEWARP_FEATURE_IO)
+/**
+ * Saves a warp read from `source` (a `pw_source`) as glTF 2.0 (`.glb` or
+ * `.gltf`), baked at `rate` Hz from `start` to `end` seconds.
+ *
+ * Errors: `PW_NULL_POINTER`, `PW_INVALID_ARGUMENT` (path, or `source`),
+ * `PW_INVALID_SAMPLE_RATE`, `PW_NON_FINITE`, `PW_INVALID_WINDOW` for `end <= start`,
+ * `PW_TOO_LARGE`, `PW_IO_ERROR`.
+ */
+pw_status pw_gltf_save_warping(const char *path,
+                               const struct pw_skeleton *skeleton,
+                               const struct pw_warping *warping,
+                               uint32_t source,
+                               float start,
+                               float end,
+                               float rate);
+#endif
+
+#if defined(POSEWARP_FEATURE_IO)
+/**
+ * Bakes a live layer at fixed `weights` (one per pose), with the feet pass
+ * after it when `feet` is not NULL, from `start` to `end` seconds at `rate`
+ * Hz into a glTF 2.0 file (`.glb` or `.gltf`) on `skeleton`.
+ *
+ * Errors: `PW_NULL_POINTER`, `PW_INVALID_ARGUMENT` (path), `PW_COUNT_MISMATCH`
+ * (weights), `PW_BONE_COUNT_MISMATCH`, `PW_INVALID_SAMPLE_RATE`, `PW_NON_FINITE`,
+ * `PW_INVALID_WINDOW`, `PW_IO_ERROR`.
+ */
+pw_status pw_gltf_save_layer(const char *path,
+                             const struct pw_skeleton *skeleton,
+                             const struct pw_layer *layer,
+                             const float *weights,
+                             size_t weight_count,
+                             const struct pw_feet *feet,
+                             float start,
+                             float end,
+                             float rate);
+#endif
+
 /**
  * The default layer configuration: the original's window, the Euler form.
  */

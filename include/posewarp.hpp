@@ -369,6 +369,16 @@ inline Result<std::string> animation_name(const char* path, size_t index) {
     if (s != PW_OK) return Status::from(s);
     return name;
 }
+/// Saves `clip` on `skeleton` as glTF 2.0 (.glb or .gltf by the extension), baked at `rate` Hz.
+inline Status save_clip(const char* path, const Skeleton& skeleton, const Clip& clip, float rate) {
+    return Status::from(pw_gltf_save_clip(path, skeleton.get(), clip.get(), rate));
+}
+/// Bakes a live layer at `weights` (with the feet pass when `feet` is given) into a glTF 2.0 file.
+inline Status save_layer(const char* path, const Skeleton& skeleton, const pw_layer* layer,
+                         const std::vector<float>& weights, const pw_feet* feet, float start, float end, float rate) {
+    return Status::from(
+        pw_gltf_save_layer(path, skeleton.get(), layer, weights.data(), weights.size(), feet, start, end, rate));
+}
 }  // namespace gltf
 #endif
 
@@ -526,6 +536,11 @@ public:
     Status save_bvh(const char* path, const Skeleton& skeleton, pw_source source, float start, float end,
                     float rate) const {
         return Status::from(pw_bvh_save_warping(path, skeleton.get(), get(), source, start, end, rate));
+    }
+    /// Bakes `source` from `start` to `end` at `rate` Hz into a glTF 2.0 file (.glb or .gltf) on `skeleton`.
+    Status save_gltf(const char* path, const Skeleton& skeleton, pw_source source, float start, float end,
+                     float rate) const {
+        return Status::from(pw_gltf_save_warping(path, skeleton.get(), get(), source, start, end, rate));
     }
 #endif
 #if defined(POSEWARP_WITH_GLM)

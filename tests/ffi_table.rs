@@ -475,6 +475,52 @@ fn table() -> Vec<Row> {
         pw_bvh_save_layer: "NaN start" => PW_NON_FINITE, |f| no_file(f, "l7.bvh", |p| pw_bvh_save_layer(p, f.skel, f.layer, [1.0].as_ptr(), 1, null(), f32::NAN, 1.0, 30.0));
         pw_bvh_save_layer: "end before start" => PW_INVALID_WINDOW, |f| no_file(f, "l8.bvh", |p| pw_bvh_save_layer(p, f.skel, f.layer, [1.0].as_ptr(), 1, f.feet, 2.0, 1.0, 30.0));
         pw_bvh_save_layer: "no such folder" => PW_IO_ERROR, |f| (pw_bvh_save_layer(scratch(f, "none/x.bvh").as_ptr(), f.skel, f.layer, [1.0].as_ptr(), 1, f.feet, 0.0, 1.0, 30.0), true);
+        pw_gltf_save_clip: "NULL path" => PW_NULL_POINTER, |f| (pw_gltf_save_clip(null(), f.skel, f.walk, 30.0), true);
+        pw_gltf_save_clip: "NULL skeleton" => PW_NULL_POINTER, |f| no_file(f, "g1.glb", |p| pw_gltf_save_clip(p, null(), f.walk, 30.0));
+        pw_gltf_save_clip: "NULL clip" => PW_NULL_POINTER, |f| no_file(f, "g2.glb", |p| pw_gltf_save_clip(p, f.skel, null(), 30.0));
+        pw_gltf_save_clip: "path not UTF-8" => PW_INVALID_ARGUMENT, |f| (pw_gltf_save_clip(BAD_UTF8.as_ptr(), f.skel, f.walk, 30.0), true);
+        pw_gltf_save_clip: "a .fbx path" => PW_INVALID_ARGUMENT, |f| no_file(f, "g3.fbx", |p| pw_gltf_save_clip(p, f.skel, f.walk, 30.0));
+        pw_gltf_save_clip: "3-bone clip" => PW_BONE_COUNT_MISMATCH, |f| no_file(f, "g4.glb", |p| pw_gltf_save_clip(p, f.skel, f.small, 30.0));
+        pw_gltf_save_clip: "rate 0" => PW_INVALID_SAMPLE_RATE, |f| no_file(f, "g5.gltf", |p| pw_gltf_save_clip(p, f.skel, f.walk, 0.0));
+        pw_gltf_save_clip: "NaN rate" => PW_NON_FINITE, |f| no_file(f, "g6.glb", |p| pw_gltf_save_clip(p, f.skel, f.walk, f32::NAN));
+        pw_gltf_save_clip: "2,000 s at 1 kHz" => PW_TOO_LARGE, |f| {
+            let keys = [rk(0.0, ID), rk(2000.0, ID)];
+            let t = pw_track { rotation_keys: keys.as_ptr(), rotation_key_count: 2, position_keys: null(), position_key_count: 0 };
+            let mut long = null_mut();
+            assert_eq!(pw_clip_new([t; 21].as_ptr(), 21, &mut long), PW_OK);
+            let r = no_file(f, "g7.glb", |p| pw_gltf_save_clip(p, f.skel, long, 1000.0));
+            pw_clip_free(long);
+            r
+        };
+        pw_gltf_save_clip: "no such folder" => PW_IO_ERROR, |f| (pw_gltf_save_clip(scratch(f, "none/x.glb").as_ptr(), f.skel, f.walk, 30.0), true);
+        pw_gltf_save_warping: "NULL path" => PW_NULL_POINTER, |f| (pw_gltf_save_warping(null(), f.skel, f.warp, 2, 2.0, 6.0, 30.0), true);
+        pw_gltf_save_warping: "NULL skeleton" => PW_NULL_POINTER, |f| no_file(f, "gw1.glb", |p| pw_gltf_save_warping(p, null(), f.warp, 2, 2.0, 6.0, 30.0));
+        pw_gltf_save_warping: "NULL warping" => PW_NULL_POINTER, |f| no_file(f, "gw2.glb", |p| pw_gltf_save_warping(p, f.skel, null(), 2, 2.0, 6.0, 30.0));
+        pw_gltf_save_warping: "source 7" => PW_INVALID_ARGUMENT, |f| no_file(f, "gw3.glb", |p| pw_gltf_save_warping(p, f.skel, f.warp, 7, 2.0, 6.0, 30.0));
+        pw_gltf_save_warping: "rate 0" => PW_INVALID_SAMPLE_RATE, |f| no_file(f, "gw4.glb", |p| pw_gltf_save_warping(p, f.skel, f.warp, 2, 2.0, 6.0, 0.0));
+        pw_gltf_save_warping: "NaN start" => PW_NON_FINITE, |f| no_file(f, "gw5.glb", |p| pw_gltf_save_warping(p, f.skel, f.warp, 2, f32::NAN, 6.0, 30.0));
+        pw_gltf_save_warping: "end before start" => PW_INVALID_WINDOW, |f| no_file(f, "gw6.glb", |p| pw_gltf_save_warping(p, f.skel, f.warp, 2, 6.0, 2.0, 30.0));
+        pw_gltf_save_warping: "an hour at 1 kHz" => PW_TOO_LARGE, |f| no_file(f, "gw7.glb", |p| pw_gltf_save_warping(p, f.skel, f.warp, 2, 0.0, 3600.0, 1000.0));
+        pw_gltf_save_warping: "no such folder" => PW_IO_ERROR, |f| (pw_gltf_save_warping(scratch(f, "none/x.glb").as_ptr(), f.skel, f.warp, 2, 2.0, 6.0, 30.0), true);
+        pw_gltf_save_layer: "NULL path" => PW_NULL_POINTER, |f| (pw_gltf_save_layer(null(), f.skel, f.layer, [1.0].as_ptr(), 1, null(), 0.0, 1.0, 30.0), true);
+        pw_gltf_save_layer: "NULL skeleton" => PW_NULL_POINTER, |f| no_file(f, "gl1.glb", |p| pw_gltf_save_layer(p, null(), f.layer, [1.0].as_ptr(), 1, null(), 0.0, 1.0, 30.0));
+        pw_gltf_save_layer: "NULL layer" => PW_NULL_POINTER, |f| no_file(f, "gl2.glb", |p| pw_gltf_save_layer(p, f.skel, null(), [1.0].as_ptr(), 1, null(), 0.0, 1.0, 30.0));
+        pw_gltf_save_layer: "NULL weights" => PW_NULL_POINTER, |f| no_file(f, "gl3.glb", |p| pw_gltf_save_layer(p, f.skel, f.layer, null(), 1, null(), 0.0, 1.0, 30.0));
+        pw_gltf_save_layer: "a .bvh path" => PW_INVALID_ARGUMENT, |f| no_file(f, "gl4.bvh", |p| pw_gltf_save_layer(p, f.skel, f.layer, [1.0].as_ptr(), 1, null(), 0.0, 1.0, 30.0));
+        pw_gltf_save_layer: "two weights" => PW_COUNT_MISMATCH, |f| no_file(f, "gl5.glb", |p| pw_gltf_save_layer(p, f.skel, f.layer, [1.0, 1.0].as_ptr(), 2, null(), 0.0, 1.0, 30.0));
+        pw_gltf_save_layer: "skeleton of 3 bones" => PW_BONE_COUNT_MISMATCH, |f| {
+            let names = [c("a"), c("b"), c("c")];
+            let ptrs = [names[0].as_ptr(), names[1].as_ptr(), names[2].as_ptr()];
+            let mut three = null_mut();
+            assert_eq!(pw_skeleton_new(ptrs.as_ptr(), [-1, 0, 1].as_ptr(), [Z, Z, Z].as_ptr(), 3, &mut three), PW_OK);
+            let r = no_file(f, "gl6.glb", |p| pw_gltf_save_layer(p, three, f.layer, [1.0].as_ptr(), 1, null(), 0.0, 1.0, 30.0));
+            pw_skeleton_free(three);
+            r
+        };
+        pw_gltf_save_layer: "rate 0" => PW_INVALID_SAMPLE_RATE, |f| no_file(f, "gl7.glb", |p| pw_gltf_save_layer(p, f.skel, f.layer, [1.0].as_ptr(), 1, null(), 0.0, 1.0, 0.0));
+        pw_gltf_save_layer: "NaN start" => PW_NON_FINITE, |f| no_file(f, "gl8.glb", |p| pw_gltf_save_layer(p, f.skel, f.layer, [1.0].as_ptr(), 1, null(), f32::NAN, 1.0, 30.0));
+        pw_gltf_save_layer: "end before start" => PW_INVALID_WINDOW, |f| no_file(f, "gl9.glb", |p| pw_gltf_save_layer(p, f.skel, f.layer, [1.0].as_ptr(), 1, f.feet, 2.0, 1.0, 30.0));
+        pw_gltf_save_layer: "no such folder" => PW_IO_ERROR, |f| (pw_gltf_save_layer(scratch(f, "none/x.glb").as_ptr(), f.skel, f.layer, [1.0].as_ptr(), 1, f.feet, 0.0, 1.0, 30.0), true);
         pw_gltf_load_file: "NULL path" => PW_NULL_POINTER, |_f| pair(|sk, cl| pw_gltf_load_file(null(), null(), 0, sk, cl));
         pw_gltf_load_file: "NULL clip" => PW_NULL_POINTER, |_f| probe(hs(), |o| pw_gltf_load_file(glb().as_ptr(), null(), 0, o, null_mut()));
         pw_gltf_load_file: "path not UTF-8" => PW_INVALID_ARGUMENT, |_f| pair(|sk, cl| pw_gltf_load_file(BAD_UTF8.as_ptr(), null(), 0, sk, cl));

@@ -14,7 +14,8 @@ use super::skeleton::{pw_skeleton, skel_ref, wrap};
 use super::warping::pw_warping;
 use super::*;
 use crate::clip::Clip;
-use crate::io::{bvh, gltf};
+use crate::io::{bvh, gltf, gltf_export};
+use crate::skeleton::Skeleton;
 
 fn write_pair(skeleton: *mut *mut pw_skeleton, clip: *mut *mut pw_clip, s: pw_skeleton, c: Clip) {
     write_out(skeleton, into_handle(s));
@@ -257,5 +258,110 @@ pub extern "C" fn pw_bvh_save_layer(
         let motion = bvh::LayerMotion { layer: l, weights: w, feet: f };
         bvh::save(Path::new(path), &s.skeleton, &motion, start, end, rate, &s.end_sites)?;
         Ok(())
+    })
+}
+
+/// The path as UTF-8 and the glTF container its extension names.
+fn gltf_path(path: *const c_char) -> FfiResult<(&'static str, gltf_export::Container)> {
+    let p = c_str(path, "path")?;
+    let container = gltf_export::Container::of(Path::new(p))
+        .ok_or_else(|| FfiError::Invalid(format!("path {p:?} does not end in .glb or .gltf")))?;
+    Ok((p, container))
+}
+
+/// Writes `motion` as glTF to `path` in `container`, the animation named after the file.
+fn save_gltf(
+    path: &str,
+    container: gltf_export::Container,
+    skeleton: &Skeleton,
+    motion: &dyn bvh::Motion,
+    (start, end, rate): (f32, f32, f32),
+) -> FfiResult<()> {
+    let p = Path::new(path);
+    let name = p.file_stem().and_then(|s| s.to_str()).unwrap_or("posewarp");
+    let bytes = gltf_export::write(skeleton, motion, start, end, rate, name, container)?;
+    std::fs::write(p, bytes).map_err(|e| Error::Io { file: path.to_string(), message: e.to_string() })?;
+    Ok(())
+}
+
+/// Saves `clip` on `skeleton` as glTF 2.0, `.glb` or `.gltf` by the path's
+/// extension (the skeleton as a skin, one LINEAR animation), baked at `rate`
+/// Hz from 0 to the clip's duration: Blender, three.js and engines import it.
+///
+/// Errors: `PW_NULL_POINTER`, `PW_INVALID_ARGUMENT` (path not UTF-8 or not
+/// `.glb`/`.gltf`), `PW_BONE_COUNT_MISMATCH`, `PW_INVALID_SAMPLE_RATE`, `PW_NON_FINITE`,
+/// `PW_TOO_LARGE`, `PW_IO_ERROR`.
+#[cfg(feature = "io")]
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_gltf_save_clip(
+    path: *const c_char,
+    skeleton: *const pw_skeleton,
+    clip: *const pw_clip,
+    rate: f32,
+) -> pw_status {
+    guard("pw_gltf_save_clip", || {
+        let (path, container) = gltf_path(path)?;
+        let s = skel_ref(skeleton)?;
+        let c = clip_ref(clip, "clip")?;
+        save_gltf(path, container, &s.skeleton, c, (0.0, c.duration(), rate))
+    })
+}
+
+/// Saves a warp read from `source` (a `pw_source`) as glTF 2.0 (`.glb` or
+/// `.gltf`), baked at `rate` Hz from `start` to `end` seconds.
+///
+/// Errors: `PW_NULL_POINTER`, `PW_INVALID_ARGUMENT` (path, or `source`),
+/// `PW_INVALID_SAMPLE_RATE`, `PW_NON_FINITE`, `PW_INVALID_WINDOW` for `end <= start`,
+/// `PW_TOO_LARGE`, `PW_IO_ERROR`.
+#[cfg(feature = "io")]
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_gltf_save_warping(
+    path: *const c_char,
+    skeleton: *const pw_skeleton,
+    warping: *const pw_warping,
+    source: u32,
+    start: f32,
+    end: f32,
+    rate: f32,
+) -> pw_status {
+    guard("pw_gltf_save_warping", || {
+        let (path, container) = gltf_path(path)?;
+        let s = skel_ref(skeleton)?;
+        let w = &handle(warping, "warping")?.warp;
+        let source = super::source(source)?;
+        save_gltf(path, container, &s.skeleton, &bvh::WarpMotion { warp: w, source }, (start, end, rate))
+    })
+}
+
+/// Bakes a live layer at fixed `weights` (one per pose), with the feet pass
+/// after it when `feet` is not NULL, from `start` to `end` seconds at `rate`
+/// Hz into a glTF 2.0 file (`.glb` or `.gltf`) on `skeleton`.
+///
+/// Errors: `PW_NULL_POINTER`, `PW_INVALID_ARGUMENT` (path), `PW_COUNT_MISMATCH`
+/// (weights), `PW_BONE_COUNT_MISMATCH`, `PW_INVALID_SAMPLE_RATE`, `PW_NON_FINITE`,
+/// `PW_INVALID_WINDOW`, `PW_IO_ERROR`.
+#[cfg(feature = "io")]
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_gltf_save_layer(
+    path: *const c_char,
+    skeleton: *const pw_skeleton,
+    layer: *const super::layer::pw_layer,
+    weights: *const f32,
+    weight_count: usize,
+    feet: *const super::feet::pw_feet,
+    start: f32,
+    end: f32,
+    rate: f32,
+) -> pw_status {
+    guard("pw_gltf_save_layer", || {
+        let (path, container) = gltf_path(path)?;
+        let s = skel_ref(skeleton)?;
+        let l = &handle(layer, "layer")?.layer;
+        let w = slice(weights, weight_count, "weights")?;
+        if w.len() != l.pose_count() {
+            return Err(Error::CountMismatch { what: "pose weights", expected: l.pose_count(), found: w.len() }.into());
+        }
+        let f = if feet.is_null() { None } else { Some(&handle(feet, "feet")?.feet) };
+        save_gltf(path, container, &s.skeleton, &bvh::LayerMotion { layer: l, weights: w, feet: f }, (start, end, rate))
     })
 }

@@ -176,6 +176,35 @@ static void test_gltf(void) {
     free(bytes);
     CHECK(pw_gltf_load_file(path(p, sizeof p, models, "glTF2/RecursiveNodes/RecursiveNodes.gltf"), NULL, 0, &s3, &c3) != PW_OK);
     CHECK(pw_gltf_animation_count("/nonexistent.gltf", &n) == PW_IO_ERROR);
+    /* export: the built-in walk as .glb and .gltf, read back within 1e-4 rad */
+    pw_skeleton *bs = NULL;
+    pw_clip *walk = NULL, *w2 = NULL;
+    pw_skeleton *s4 = NULL;
+    CHECK(pw_skeleton_builtin(&bs) == PW_OK && pw_clip_builtin("walk", &walk) == PW_OK);
+    const char *files[] = {"walk.glb", "walk.gltf"};
+    for (int k = 0; k < 2; ++k) {
+        char q[1024];
+        CHECK(pw_gltf_save_clip(path(q, sizeof q, scratch, files[k]), bs, walk, 30.0f) == PW_OK);
+        CHECK(pw_gltf_load_file(q, NULL, 0, &s4, &w2) == PW_OK);
+        double worst = 0;
+        for (size_t bone = 0; bone < 21; ++bone)
+            for (int f = 0; f < 33; ++f) {
+                pw_quat x, y;
+                CHECK(pw_clip_rotation(walk, bone, (float)f / 30.0f, &x) == PW_OK &&
+                      pw_clip_rotation(w2, bone, (float)f / 30.0f, &y) == PW_OK);
+                double e = qangle(x, y);
+                if (e > worst) worst = e;
+            }
+        CHECK(worst < 1e-4);
+        pw_clip_free(w2);
+        pw_skeleton_free(s4);
+        w2 = NULL;
+        s4 = NULL;
+    }
+    CHECK(pw_gltf_save_clip(path(p, sizeof p, scratch, "walk.dae"), bs, walk, 30.0f) == PW_INVALID_ARGUMENT);
+    CHECK(last_error_has(".glb or .gltf"));
+    pw_clip_free(walk);
+    pw_skeleton_free(bs);
     pw_clip_free(c2);
     pw_skeleton_free(s2);
     pw_clip_free(clip);

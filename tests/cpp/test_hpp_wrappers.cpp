@@ -180,6 +180,19 @@ int every_wrapper_checks() {
     EXPECT(fails_with(gltf::load_memory({'{', '}'}), PW_PARSE_ERROR));
     EXPECT(fails_with(gltf::animation_count("/nonexistent/x.glb"), PW_IO_ERROR));
     EXPECT(fails_with(gltf::animation_name("/nonexistent/x.glb", 0), PW_IO_ERROR));
+    // glTF export: the walk, a warp and a layer; the walk read back
+    std::string glb = std::string(dir ? dir : ".") + "/cpp_hpp_walk.glb";
+    EXPECT(gltf::save_clip(glb.c_str(), skel, walk, 30.0f).ok());
+    auto back = gltf::load_file(glb.c_str());
+    EXPECT(back.ok() && back.value().clip.bone_count().value() == 21);
+    EXPECT(back.ok() && back.value().skeleton.name(13).value() == skel.name(13).value());
+    EXPECT(fails_with(gltf::save_clip((glb + ".fbx").c_str(), skel, walk, 30.0f), PW_INVALID_ARGUMENT));
+    EXPECT(w.save_gltf((std::string(dir ? dir : ".") + "/cpp_hpp_warp.gltf").c_str(), skel, PW_SOURCE_BLENDED, 2.0f,
+                       6.0f, 15.0f)
+               .ok());
+    EXPECT(gltf::save_layer(glb.c_str(), skel, cl.get(), {1.0f}, feet.value().get(), 0.0f, 2.2f, 30.0f).ok());
+    EXPECT(fails_with(gltf::save_layer(glb.c_str(), skel, cl.get(), {1.0f}, nullptr, 2.0f, 1.0f, 30.0f),
+                      PW_INVALID_WINDOW));
 #endif
     return fails;
 }
