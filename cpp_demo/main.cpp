@@ -428,10 +428,11 @@ struct App {
     }
 
     void hud(int w, int h) {
-        char head[256];
-        std::snprintf(head, sizeof head, "%d %s | walk %s | pose %s | t %.2f s | warp weight %.2f", view,
-                      demo::view_name(view), scene.walk_name.c_str(), scene.pose_name.c_str(), t,
-                      scene.warp.weight(t).value());
+        char head[256], weight[48] = "";
+        if (view != demo::LIVE)  // the live layer's weights are the engine's (the next line)
+            std::snprintf(weight, sizeof weight, " | warp weight %.2f", scene.warp.weight(t).value());
+        std::snprintf(head, sizeof head, "%d %s | walk %s | pose %s | t %.2f s%s", view, demo::view_name(view),
+                      scene.walk_name.c_str(), scene.pose_name.c_str(), t, weight);
         std::string extra = view == demo::LOW_PASS ? "band " + std::to_string(scene.band)
                             : view == demo::JOG    ? (scene.builtin ? "jog weight " + std::to_string(scene.jog_weight).substr(0, 4)
                                                                     : std::string("the jog needs a run: built-in walk only"))
