@@ -37,6 +37,14 @@ fn run(args: &[&str]) -> (i32, String, String) {
     )
 }
 
+/// Runs the command and expects exit 1 (bad input) with `needle` in its message; returns the message.
+fn bad_input(args: &[&str], needle: &str) -> String {
+    let (code, _, err) = run(args);
+    assert_eq!(code, 1, "posewarp {args:?} exited {code}, not 1: {err}");
+    assert!(err.contains(needle), "posewarp {args:?}: the message lacks {needle:?}: {err}");
+    err
+}
+
 fn ok(args: &[&str]) -> String {
     let (code, out, err) = run(args);
     assert_eq!(code, 0, "posewarp {args:?} failed: {err}");
@@ -88,18 +96,12 @@ fn help_teaches_and_bad_usage_exits_2() {
 #[test]
 fn bad_files_name_the_file_and_where_and_exit_1() {
     let d = scratch("badfiles");
-    let (code, _, err) = run(&["info", "/no/such.bvh"]);
-    assert_eq!(code, 1);
-    assert!(err.contains("/no/such.bvh"), "{err}");
+    bad_input(&["info", "/no/such.bvh"], "/no/such.bvh");
     let broken = d.join("broken.bvh");
     std::fs::write(&broken, "HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0 zero\n").unwrap();
-    let (code, _, err) = run(&["info", broken.to_str().unwrap()]);
-    assert_eq!(code, 1);
-    assert!(err.contains("broken.bvh") && err.contains("line 4"), "the message names the file and line: {err}");
-    let (code, _, err) =
-        run(&["warp", "builtin:walk", "--pose", "builtin:nope", "-o", d.join("x.bvh").to_str().unwrap()]);
-    assert_eq!(code, 1);
-    assert!(err.contains("nope"), "{err}");
+    let err = bad_input(&["info", broken.to_str().unwrap()], "broken.bvh");
+    assert!(err.contains("line 4"), "the message names the line: {err}");
+    bad_input(&["warp", "builtin:walk", "--pose", "builtin:nope", "-o", d.join("x.bvh").to_str().unwrap()], "nope");
     // a pose that matches no bone of the walk
     let alien = d.join("alien.bvh");
     std::fs::write(
@@ -108,28 +110,25 @@ fn bad_files_name_the_file_and_where_and_exit_1() {
     )
     .unwrap();
     let out = d.join("none.bvh");
-    let (code, _, err) = run(&["warp", "builtin:walk", "--pose", alien.to_str().unwrap(), "-o", out.to_str().unwrap()]);
-    assert_eq!(code, 1, "{err}");
-    assert!(err.contains("matches no bone"), "{err}");
+    bad_input(
+        &["warp", "builtin:walk", "--pose", alien.to_str().unwrap(), "-o", out.to_str().unwrap()],
+        "matches no bone",
+    );
     assert!(!out.exists());
     // times outside the clip, frames that are not numbers
-    let (code, _, err) =
-        run(&["warp", &cmu("01_01.bvh"), "--pose", &format!("{}@999", cmu("01_03.bvh")), "-o", out.to_str().unwrap()]);
-    assert_eq!(code, 1, "{err}");
-    assert!(err.contains("outside the clip"), "{err}");
+    bad_input(
+        &["warp", &cmu("01_01.bvh"), "--pose", &format!("{}@999", cmu("01_03.bvh")), "-o", out.to_str().unwrap()],
+        "outside the clip",
+    );
     // never over an existing output without --force
     let existing = d.join("keep.bvh");
     std::fs::write(&existing, "mine").unwrap();
-    let (code, _, err) = run(&["warp", "builtin:walk", "--pose", "builtin:sad", "-o", existing.to_str().unwrap()]);
-    assert_eq!(code, 1);
-    assert!(err.contains("--force"), "{err}");
+    bad_input(&["warp", "builtin:walk", "--pose", "builtin:sad", "-o", existing.to_str().unwrap()], "--force");
     assert_eq!(std::fs::read_to_string(&existing).unwrap(), "mine");
     ok(&["warp", "builtin:walk", "--pose", "builtin:sad", "-o", existing.to_str().unwrap(), "--force"]);
     assert!(bvh::load(&existing).is_ok());
     // a gain count that is not the band count
-    let (code, _, err) = run(&["equalise", "builtin:walk", "--gains", "1,1", "-o", d.join("eq.bvh").to_str().unwrap()]);
-    assert_eq!(code, 1);
-    assert!(err.contains("gain"), "{err}");
+    bad_input(&["equalise", "builtin:walk", "--gains", "1,1", "-o", d.join("eq.bvh").to_str().unwrap()], "gain");
 }
 
 #[test]
@@ -236,18 +235,10 @@ fn warp_options_mask_schedule_method_feet_and_glb() {
     let back = bvh::load(&out).unwrap();
     let thigh = back.skeleton.find("thigh_l").unwrap();
     assert!(angle(back.clip.rotation(thigh, 0.5).unwrap(), walk.rotation(thigh, 0.5).unwrap()) < 1e-3);
-    let (code, _, err) = run(&[
-        "warp",
-        "builtin:walk",
-        "--pose",
-        "builtin:sad",
-        "--mask",
+    bad_input(
+        &["warp", "builtin:walk", "--pose", "builtin:sad", "--mask", "tail", "-o", d.join("t.bvh").to_str().unwrap()],
         "tail",
-        "-o",
-        d.join("t.bvh").to_str().unwrap(),
-    ]);
-    assert_eq!(code, 1);
-    assert!(err.contains("tail"), "{err}");
+    );
     for extra in [
         &["--method", "quat"][..],
         &["--schedule", "0.2,0.4,0.6,0.9", "--weight", "0.5"],
@@ -350,9 +341,7 @@ fn plots_are_figures_with_their_curves() {
         "{}",
         &text[..200.min(text.len())]
     );
-    let (code, _, err) = run(&["plot", "builtin:walk", "--bone", "wing", "-o", d.join("x.png").to_str().unwrap()]);
-    assert_eq!(code, 1);
-    assert!(err.contains("wing"), "{err}");
+    bad_input(&["plot", "builtin:walk", "--bone", "wing", "-o", d.join("x.png").to_str().unwrap()], "wing");
 }
 
 #[test]
@@ -420,9 +409,7 @@ fn crowd_writes_distinct_loadable_variants_the_same_for_a_seed() {
     }
     assert_ne!(std::fs::read(&files(&c)[0]).unwrap(), contents[0], "another seed gives the same variant");
     // again into the same folder: refused without --force
-    let (code, _, err) = run(&["crowd", "builtin:walk", "--variants", "200", "--seed", "7", "-o", a.to_str().unwrap()]);
-    assert_eq!(code, 1);
-    assert!(err.contains("--force"), "{err}");
+    bad_input(&["crowd", "builtin:walk", "--variants", "200", "--seed", "7", "-o", a.to_str().unwrap()], "--force");
 }
 
 #[test]

@@ -249,39 +249,47 @@ pub extern "C" fn pw_bvh_save_layer(
     guard("pw_bvh_save_layer", || {
         let path = c_str(path, "path")?;
         let s = skel_ref(skeleton)?;
-        let l = &handle(layer, "layer")?.layer;
-        let w = slice(weights, weight_count, "weights")?;
-        if w.len() != l.pose_count() {
-            return Err(Error::CountMismatch { what: "pose weights", expected: l.pose_count(), found: w.len() }.into());
-        }
-        let f = if feet.is_null() { None } else { Some(&handle(feet, "feet")?.feet) };
-        let motion = bvh::LayerMotion { layer: l, weights: w, feet: f };
+        let motion = layer_motion(layer, weights, weight_count, feet)?;
         bvh::save(Path::new(path), &s.skeleton, &motion, start, end, rate, &s.end_sites)?;
         Ok(())
     })
 }
 
-/// The path as UTF-8 and the glTF container its extension names.
-fn gltf_path(path: *const c_char) -> FfiResult<(&'static str, gltf_export::Container)> {
+/// The path as UTF-8, refused unless it ends in `.glb` or `.gltf`.
+fn gltf_path<'a>(path: *const c_char) -> FfiResult<&'a str> {
     let p = c_str(path, "path")?;
-    let container = gltf_export::Container::of(Path::new(p))
-        .ok_or_else(|| FfiError::Invalid(format!("path {p:?} does not end in .glb or .gltf")))?;
-    Ok((p, container))
+    match gltf_export::Container::of(Path::new(p)) {
+        Some(_) => Ok(p),
+        None => Err(FfiError::Invalid(format!("path {p:?} does not end in .glb or .gltf"))),
+    }
 }
 
-/// Writes `motion` as glTF to `path` in `container`, the animation named after the file.
+/// Writes `motion` as glTF to `path` (checked by [`gltf_path`]), the animation named after the file.
 fn save_gltf(
     path: &str,
-    container: gltf_export::Container,
     skeleton: &Skeleton,
     motion: &dyn bvh::Motion,
     (start, end, rate): (f32, f32, f32),
 ) -> FfiResult<()> {
     let p = Path::new(path);
     let name = p.file_stem().and_then(|s| s.to_str()).unwrap_or("posewarp");
-    let bytes = gltf_export::write(skeleton, motion, start, end, rate, name, container)?;
-    std::fs::write(p, bytes).map_err(|e| Error::Io { file: path.to_string(), message: e.to_string() })?;
-    Ok(())
+    Ok(gltf_export::save(p, skeleton, motion, start, end, rate, name)?)
+}
+
+/// A layer at `weights` (one per pose) with the feet pass when `feet` is not NULL, as a motion to bake.
+fn layer_motion<'a>(
+    layer: *const super::layer::pw_layer,
+    weights: *const f32,
+    weight_count: usize,
+    feet: *const super::feet::pw_feet,
+) -> FfiResult<bvh::LayerMotion<'a>> {
+    let l = &handle(layer, "layer")?.layer;
+    let w = slice(weights, weight_count, "weights")?;
+    if w.len() != l.pose_count() {
+        return Err(Error::CountMismatch { what: "pose weights", expected: l.pose_count(), found: w.len() }.into());
+    }
+    let f = if feet.is_null() { None } else { Some(&handle(feet, "feet")?.feet) };
+    Ok(bvh::LayerMotion { layer: l, weights: w, feet: f })
 }
 
 /// Saves `clip` on `skeleton` as glTF 2.0, `.glb` or `.gltf` by the path's
@@ -300,10 +308,10 @@ pub extern "C" fn pw_gltf_save_clip(
     rate: f32,
 ) -> pw_status {
     guard("pw_gltf_save_clip", || {
-        let (path, container) = gltf_path(path)?;
+        let path = gltf_path(path)?;
         let s = skel_ref(skeleton)?;
         let c = clip_ref(clip, "clip")?;
-        save_gltf(path, container, &s.skeleton, c, (0.0, c.duration(), rate))
+        save_gltf(path, &s.skeleton, c, (0.0, c.duration(), rate))
     })
 }
 
@@ -325,11 +333,11 @@ pub extern "C" fn pw_gltf_save_warping(
     rate: f32,
 ) -> pw_status {
     guard("pw_gltf_save_warping", || {
-        let (path, container) = gltf_path(path)?;
+        let path = gltf_path(path)?;
         let s = skel_ref(skeleton)?;
         let w = &handle(warping, "warping")?.warp;
         let source = super::source(source)?;
-        save_gltf(path, container, &s.skeleton, &bvh::WarpMotion { warp: w, source }, (start, end, rate))
+        save_gltf(path, &s.skeleton, &bvh::WarpMotion { warp: w, source }, (start, end, rate))
     })
 }
 
@@ -354,14 +362,9 @@ pub extern "C" fn pw_gltf_save_layer(
     rate: f32,
 ) -> pw_status {
     guard("pw_gltf_save_layer", || {
-        let (path, container) = gltf_path(path)?;
+        let path = gltf_path(path)?;
         let s = skel_ref(skeleton)?;
-        let l = &handle(layer, "layer")?.layer;
-        let w = slice(weights, weight_count, "weights")?;
-        if w.len() != l.pose_count() {
-            return Err(Error::CountMismatch { what: "pose weights", expected: l.pose_count(), found: w.len() }.into());
-        }
-        let f = if feet.is_null() { None } else { Some(&handle(feet, "feet")?.feet) };
-        save_gltf(path, container, &s.skeleton, &bvh::LayerMotion { layer: l, weights: w, feet: f }, (start, end, rate))
+        let motion = layer_motion(layer, weights, weight_count, feet)?;
+        save_gltf(path, &s.skeleton, &motion, (start, end, rate))
     })
 }
