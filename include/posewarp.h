@@ -92,6 +92,11 @@
 #define PW_MAX_POSES 16
 
 /**
+ * Most legs one feet pass takes (`pw_feet_new`).
+ */
+#define PW_MAX_LEGS 4
+
+/**
  * Most nodes a glTF document may hold.
  */
 #define PW_MAX_GLTF_NODES 1048576
@@ -1012,6 +1017,7 @@ struct pw_feet_config pw_feet_config_default(void);
  * `config` NULL means [`pw_feet_config_default`].
  *
  * Errors: `PW_NULL_POINTER`, `PW_UNKNOWN_NAME` (no legs given or found),
+ * `PW_TOO_LARGE` (more than [`PW_MAX_LEGS`] legs),
  * `PW_INDEX_OUT_OF_RANGE` (a leg bone past the skeleton), `PW_INVALID_HIERARCHY`
  * (not a parent-to-child chain, or a bone of zero length), `PW_BONE_COUNT_MISMATCH`,
  * `PW_NON_FINITE`, `PW_INVALID_WEIGHT` (a tolerance at or below 0, or no contact found),
@@ -1032,7 +1038,7 @@ pw_status pw_feet_new(const struct pw_skeleton *skeleton,
  * layer's weights.
  *
  * Errors: `PW_NULL_POINTER`, `PW_UNKNOWN_NAME` (no legs given or found),
- * `PW_INDEX_OUT_OF_RANGE`, `PW_INVALID_HIERARCHY`, `PW_BONE_COUNT_MISMATCH`,
+ * `PW_TOO_LARGE`, `PW_INDEX_OUT_OF_RANGE`, `PW_INVALID_HIERARCHY`, `PW_BONE_COUNT_MISMATCH`,
  * `PW_NON_FINITE`, `PW_INVALID_WEIGHT`, `PW_INVALID_SAMPLE_RATE`, `PW_INVALID_ARGUMENT`.
  */
 pw_status pw_feet_new_for_layer(const struct pw_skeleton *skeleton,

@@ -14,12 +14,15 @@
 //! ankle keeps its warped orientation. Only the legs' thigh, calf and foot
 //! rotations and the root's translation change.
 
-use glam::{Quat, Vec3};
+use glam::{BVec4A, Quat, Vec3, Vec4};
 
 use crate::clip::{Clip, loop_time, quat_lerp};
 use crate::error::{Error, Result, finite};
 use crate::layer::Layer;
 use crate::skeleton::{ModelTransform, Skeleton};
+
+/// Most legs one [`Feet`] takes (a quadruped's four).
+pub const MAX_LEGS: usize = 4;
 
 /// A leg: the bones whose joints are the hip, the knee and the ankle (thigh,
 /// calf, foot), and optionally the toe.
@@ -210,12 +213,17 @@ pub struct Feet {
     contacts: Vec<Vec<Contact>>,
     velocity: Vec3,
     cycle: f32,
+    /// Samples of `heights` (and `soles`, `drops`) per second of the cycle.
+    samples_per_second: f32,
     config: FeetConfig,
     /// Each leg's ankle height in the walk over one cycle, at `config.rate`:
     /// the planted height a target takes (so a heel rising at push-off rises).
     heights: Vec<Vec<f32>>,
     /// Each leg's knee direction in its thigh's frame (the walk's mean).
     poles: Vec<Vec3>,
+    /// Each leg's thigh and calf lengths (hip to knee, knee to ankle) and
+    /// their reciprocals.
+    lengths: Vec<[f32; 4]>,
     /// With `config.align_sole`: each leg's ankle rotation in model space
     /// over one cycle, as `heights` (empty without).
     soles: Vec<Vec<Quat>>,
@@ -226,18 +234,23 @@ pub struct Feet {
     /// With [`Feet::with_footing`]: per pose, its smoothed pelvis drop over
     /// one cycle at `config.rate` (see `drop_curves`). Empty without.
     drops: Vec<Vec<f32>>,
-    /// The legs' bones and their ancestors, ascending: all the pass composes.
-    chain: Vec<usize>,
+    /// For each set of legs (bit `l` for leg `l`), their bones and the
+    /// bones that carry them, ascending: what the pass composes when those
+    /// legs are planted (a swinging leg is neither read nor composed).
+    chains: Vec<Vec<usize>>,
 }
 
 impl Feet {
     /// Finds the contacts of `legs` in `walk` on `skeleton`. Fails for no
-    /// legs, invalid legs, bad tolerances, and a walk in which no foot is
+    /// legs, more than [`MAX_LEGS`], invalid legs, bad tolerances, and a walk in which no foot is
     /// ever planted.
     pub fn new(skeleton: &Skeleton, walk: &Clip, legs: &[Leg], config: FeetConfig) -> Result<Feet> {
         config.validate()?;
         if legs.is_empty() {
             return Err(Error::UnknownName { name: "legs: none given or found by name".into() });
+        }
+        if legs.len() > MAX_LEGS {
+            return Err(Error::TooLarge { what: format!("{} legs (at most {MAX_LEGS})", legs.len()) });
         }
         if walk.bone_count() != skeleton.bone_count() {
             return Err(Error::BoneCountMismatch { expected: skeleton.bone_count(), found: walk.bone_count() });
@@ -338,13 +351,29 @@ impl Feet {
             contacts,
             velocity,
             cycle,
+            samples_per_second: n as f32 / cycle,
             config,
             heights,
             poles,
+            lengths: legs
+                .iter()
+                .map(|l| {
+                    let (a, b) = (skeleton.offsets()[l.knee].length(), skeleton.offsets()[l.ankle].length());
+                    [a, b, 1.0 / a, 1.0 / b]
+                })
+                .collect(),
             soles,
             footing: Vec::new(),
             drops: Vec::new(),
-            chain: skeleton.with_ancestors(&legs.iter().flat_map(|l| [l.hip, l.knee, l.ankle]).collect::<Vec<_>>()),
+            chains: (0..1usize << legs.len())
+                .map(|set| {
+                    let bones: Vec<usize> = (0..legs.len())
+                        .filter(|l| set & (1 << l) != 0)
+                        .flat_map(|l| [legs[l].hip, legs[l].knee, legs[l].ankle])
+                        .collect();
+                    skeleton.with_ancestors(&bones)
+                })
+                .collect(),
         })
     }
 
@@ -411,7 +440,8 @@ impl Feet {
                 let root = walk.position(0, t)?;
                 self.skeleton.compose_with(|b| rot[b], root, &mut model)?;
                 let (mut sum, mut cs) = (0.0f32, 0.0f32);
-                for (l, leg) in self.legs.iter().enumerate().take(4) {
+                for l in 0..self.legs.len() {
+                    let leg = &self.legs[l];
                     let (c, target) = self.target_weighted(l, t, &weights);
                     sum += c * (model[leg.ankle].position.y - target.y);
                     cs += c;
@@ -493,7 +523,28 @@ impl Feet {
     /// As [`Feet::target`], the lock moved by the footing of each pose at
     /// its weight (see [`Feet::with_footing`]; without it, as `target`).
     pub fn target_weighted(&self, leg: usize, t: f32, weights: &[f32]) -> (f32, Vec3) {
-        let phase = loop_time(t, self.cycle);
+        self.target_at(leg, self.phase(t), weights)
+    }
+
+    /// `t` wrapped into the cycle, `[0, cycle)`: as [`loop_time`], with a
+    /// truncation in place of its division (a libm call on x86-64's base
+    /// instruction set) for times within about 2^23 cycles.
+    #[inline]
+    fn phase(&self, t: f32) -> f32 {
+        if (0.0..self.cycle).contains(&t) {
+            return t;
+        }
+        let x = t / self.cycle;
+        if x.abs() >= 8.0e6 {
+            return loop_time(t, self.cycle) % self.cycle;
+        }
+        let k = x as i32 as f32;
+        let k = if k > x { k - 1.0 } else { k };
+        (t - k * self.cycle).clamp(0.0, self.cycle * (1.0 - f32::EPSILON))
+    }
+
+    /// As [`Feet::target_weighted`] at `phase`, already in the cycle.
+    fn target_at(&self, leg: usize, phase: f32, weights: &[f32]) -> (f32, Vec3) {
         let mut best = (0.0f32, Vec3::ZERO);
         for (ci, c) in self.contacts[leg].iter().enumerate() {
             // time since the contact started, cyclic, and how far outside it
@@ -507,7 +558,7 @@ impl Feet {
             }
             // the ramps lie inside the contact, where the walk's own foot is
             // still near its lock, so the IK takes over and lets go gently
-            let ramp = self.config.ramp.min(len / 3.0);
+            let ramp = self.config.ramp.min(len * (1.0 / 3.0));
             let edge = since.min(len - since);
             let w = if ramp > 0.0 && edge < ramp { smooth(edge / ramp) } else { 1.0 };
             let at = since;
@@ -527,23 +578,29 @@ impl Feet {
 
     /// The foot's model-space rotation for the IK: `warped`, or with
     /// `align_sole` the walk's planted one blended in by the contact weight `c`.
-    fn sole(&self, leg: usize, time: f32, c: f32, warped: Quat) -> Quat {
+    fn sole(&self, leg: usize, phase: f32, c: f32, warped: Quat) -> Quat {
         let Some(s) = self.soles.get(leg) else { return warped };
-        let n = s.len();
-        let x = loop_time(time, self.cycle) / self.cycle * n as f32;
-        let k = (x.floor() as usize).min(n - 1);
-        let walk = quat_lerp(s[k], s[(k + 1) % n], x - k as f32);
+        let (k, next, f) = self.sample_at(phase);
+        let walk = quat_lerp(s[k], s[next], f);
         quat_lerp(warped, walk, c)
     }
 
     /// The walk's ankle height of `leg` at `phase`, linearly between samples.
     fn height(&self, leg: usize, phase: f32) -> f32 {
         let h = &self.heights[leg];
-        let n = h.len();
-        let x = phase / self.cycle * n as f32;
-        let k = (x.floor() as usize).min(n - 1);
-        let f = x - k as f32;
-        h[k] + (h[(k + 1) % n] - h[k]) * f
+        let (k, next, f) = self.sample_at(phase);
+        h[k] + (h[next] - h[k]) * f
+    }
+
+    /// Where `phase` falls among the cycle's samples (`heights`, `soles`,
+    /// `drops`): the sample before it, the one after (cyclic) and the
+    /// fraction between them.
+    #[inline]
+    fn sample_at(&self, phase: f32) -> (usize, usize, f32) {
+        let n = self.heights[0].len();
+        let x = phase * self.samples_per_second;
+        let k = (x as usize).min(n - 1);
+        (k, if k + 1 == n { 0 } else { k + 1 }, x - k as f32)
     }
 
     /// The pass: `local` holds every bone's local rotation at walk time
@@ -551,9 +608,9 @@ impl Feet {
     /// translation; both are corrected in place. `weight` scales the whole
     /// pass (give the warp's weight: none on the plain walk). `scratch` holds
     /// at least a bone count of model transforms (the caller's, so nothing
-    /// is allocated; afterwards it holds the model transforms of the legs
-    /// and the bones that carry them before the IK, lowered by the pelvis
-    /// drop, and other entries are not written); `states`, one per leg, says
+    /// is allocated; afterwards it holds the model transforms of the planted
+    /// legs and the bones that carry them before the IK, lowered by the
+    /// pelvis drop, and other entries are not written); `states`, one per leg, says
     /// what happened.
     pub fn apply(
         &self,
@@ -589,7 +646,7 @@ impl Feet {
         if local.len() != n {
             return Err(Error::BoneCountMismatch { expected: n, found: local.len() });
         }
-        if !root.is_finite() || local.iter().any(|q| !q.is_finite()) {
+        if !root.is_finite() || !all_finite(local) {
             return Err(Error::NonFinite { what: "rotations or root".into() });
         }
         if scratch.len() < n || states.len() < self.legs.len() {
@@ -603,52 +660,43 @@ impl Feet {
         if w == 0.0 {
             return Ok(());
         }
-        // only the legs and what carries them: the rest of the body is not read
-        self.skeleton.compose_subset_with(&self.chain, |b| local[b], Some(*root), scratch)?;
-        // the pelvis drop: planted ankles down to their targets' height
-        let (mut sum, mut cs) = (0.0f32, 0.0f32);
-        let targets: [(f32, Vec3); 4] = std::array::from_fn(|l| {
-            if l < self.legs.len() { self.target_weighted(l, time, weights) } else { (0.0, Vec3::ZERO) }
-        });
-        for (l, leg) in self.legs.iter().enumerate().take(4) {
-            let (c, t) = targets[l];
-            sum += c * (scratch[leg.ankle].position.y - t.y);
-            cs += c;
+        let phase = self.phase(time);
+        let legs = self.legs.len();
+        let (mut targets, mut planted) = ([(0.0f32, Vec3::ZERO); MAX_LEGS], 0usize);
+        for (l, t) in targets.iter_mut().enumerate().take(legs) {
+            *t = self.target_at(l, phase, weights);
+            if t.0 > 0.0 {
+                planted |= 1 << l;
+            }
         }
+        let targets = &targets[..legs];
+        // only the planted legs and what carries them: the rest of the body,
+        // and a leg in the air, is neither read nor composed
+        let chain = &self.chains[planted];
+        self.skeleton.compose_subset_with(chain, |b| local[b], Some(*root), scratch)?;
+        // the pelvis drop: planted ankles down to their targets' height
         let drop = if self.drops.is_empty() || self.drops.len() != weights.len() {
+            let (mut sum, mut cs) = (0.0f32, 0.0f32);
+            for (leg, &(c, t)) in self.legs.iter().zip(targets).filter(|(_, t)| t.0 > 0.0) {
+                sum += c * (scratch[leg.ankle].position.y - t.y);
+                cs += c;
+            }
             w * sum / cs.max(1.0)
         } else {
             // the footing's smoothed drop of each pose, by its weight
-            let phase = loop_time(time, self.cycle);
-            weights
-                .iter()
-                .zip(&self.drops)
-                .map(|(wi, d)| wi.clamp(0.0, 1.0) * sample_cyclic(d, phase / self.cycle))
-                .sum()
+            let (k, next, f) = self.sample_at(phase);
+            weights.iter().zip(&self.drops).map(|(wi, d)| wi.clamp(0.0, 1.0) * (d[k] + (d[next] - d[k]) * f)).sum()
         };
-        // a root translated down moves every joint down with it: no new composition
-        let lower = |by: f32, root: &mut Vec3, scratch: &mut [ModelTransform]| {
-            root.y -= by;
-            for &b in &self.chain {
-                scratch[b].position.y -= by;
-            }
-        };
-        if drop != 0.0 {
-            lower(drop, root, scratch);
-        }
         // and further where a planted leg could not reach its target: the
         // hip comes down until the leg that needs it most can (by its
         // contact weight; the other legs can bend)
         let mut extra = 0.0f32;
-        for (l, leg) in self.legs.iter().enumerate().take(4) {
-            let (c, t) = targets[l];
+        for (l, (leg, &(c, t))) in self.legs.iter().zip(targets).enumerate() {
             if c <= 0.0 {
                 continue;
             }
-            let hip = scratch[leg.hip].position;
-            let len = (scratch[leg.knee].position - hip).length()
-                + (scratch[leg.ankle].position - scratch[leg.knee].position).length();
-            let reach = HIP_REACH * len;
+            let hip = scratch[leg.hip].position - Vec3::Y * drop;
+            let reach = HIP_REACH * (self.lengths[l][0] + self.lengths[l][1]);
             let (dx, dy) = (((t - hip) * Vec3::new(1.0, 0.0, 1.0)).length(), hip.y - t.y);
             if dx * dx + dy * dy > reach * reach {
                 // down until the hip is within reach; past reach horizontally,
@@ -657,11 +705,15 @@ impl Feet {
                 extra = f32::max(extra, c * down);
             }
         }
-        if extra > 0.0 {
-            lower(w * extra, root, scratch);
+        // a root translated down moves every joint down with it: no new composition
+        let by = drop + w * extra;
+        if by != 0.0 {
+            root.y -= by;
+            for &b in chain {
+                scratch[b].position.y -= by;
+            }
         }
-        for (l, leg) in self.legs.iter().enumerate().take(4) {
-            let (c, target) = targets[l];
+        for (l, (leg, &(c, target))) in self.legs.iter().zip(targets).enumerate() {
             let k = c * w;
             if k <= 0.0 {
                 continue;
@@ -670,8 +722,8 @@ impl Feet {
             // the weight: at a weight near 0 the leg is the warped one, even
             // where the soft limit would bend a straight leg
             let before = [local[leg.hip], local[leg.knee], local[leg.ankle]];
-            let foot = self.sole(l, time, c, scratch[leg.ankle].rotation);
-            let unreachable = self.solve(leg, self.poles[l], target, foot, local, scratch);
+            let foot = self.sole(l, phase, c, scratch[leg.ankle].rotation);
+            let unreachable = self.solve(l, target, foot, local, scratch);
             if k < 1.0 {
                 for (b, q0) in [leg.hip, leg.knee, leg.ankle].into_iter().zip(before) {
                     local[b] = quat_lerp(q0, local[b], k);
@@ -686,24 +738,19 @@ impl Feet {
 
     /// Two-bone IK of one leg towards `goal` (model space), on the model
     /// transforms in `m`; writes the thigh, calf and foot local rotations.
-    /// Returns whether the goal was out of reach.
-    fn solve(
-        &self,
-        leg: &Leg,
-        pole_local: Vec3,
-        goal: Vec3,
-        foot: Quat,
-        local: &mut [Quat],
-        m: &[ModelTransform],
-    ) -> bool {
+    /// Returns whether the goal was out of reach. The bones' lengths are the
+    /// skeleton's (`lengths`): a rotation does not change them, so neither
+    /// they nor the unit directions along them need a square root here.
+    fn solve(&self, l: usize, goal: Vec3, foot: Quat, local: &mut [Quat], m: &[ModelTransform]) -> bool {
+        let leg = &self.legs[l];
+        let [l1, l2, inv1, inv2] = self.lengths[l];
         let (hip, k, a) = (m[leg.hip].position, m[leg.knee].position, m[leg.ankle].position);
-        let (l1, l2) = ((k - hip).length(), (a - k).length());
         let to = goal - hip;
         let d0 = to.length();
-        if d0 < 1e-6 || l1 < 1e-6 || l2 < 1e-6 {
+        if d0 < 1e-6 {
             return false;
         }
-        let dir = to / d0;
+        let dir = to * (1.0 / d0);
         // soft limit: past 97 % of the leg's length the reach eases towards
         // full length instead of snapping straight
         let (reach, soft) = (l1 + l2, SOFT * (l1 + l2));
@@ -715,18 +762,19 @@ impl Feet {
         // warped leg is nearly straight that offset says nothing and the
         // walk's knee direction, turned by the warped thigh, takes over
         // smoothly (it weighs as a bend of about 3 degrees).
-        let line = (a - hip).normalize_or_zero();
-        let off = (k - hip) - line * (k - hip).dot(line);
-        let p = off + m[leg.hip].rotation * pole_local * (0.05 * l1);
-        let pole = (p - dir * p.dot(dir)).normalize_or_zero();
+        let (kh, ah) = (k - hip, a - hip);
+        let off = kh - ah * (kh.dot(ah) / ah.length_squared().max(1e-12));
+        let p = off + m[leg.hip].rotation * self.poles[l] * (0.05 * l1);
+        let pole = (p - dir * p.dot(dir)).try_normalize().unwrap_or_else(|| dir.any_orthonormal_vector());
         let cos_h = ((l1 * l1 + d * d - l2 * l2) / (2.0 * l1 * d)).clamp(-1.0, 1.0);
-        let knee = hip + dir * (l1 * cos_h) + pole * (l1 * (1.0 - cos_h * cos_h).max(0.0).sqrt());
-        let reach_to = hip + dir * d;
-        let r1 = Quat::from_rotation_arc((k - hip).normalize(), (knee - hip).normalize());
-        let ankle_now = knee + r1 * (a - k);
-        let r2 = Quat::from_rotation_arc((ankle_now - knee).normalize(), (reach_to - knee).normalize());
-        let thigh = (r1 * m[leg.hip].rotation).normalize();
-        let calf = (r2 * r1 * m[leg.knee].rotation).normalize();
+        // unit: the thigh's new direction, and the calf's old and new ones
+        let thigh_dir = dir * cos_h + pole * (1.0 - cos_h * cos_h).max(0.0).sqrt();
+        let r1 = arc(kh * inv1, thigh_dir);
+        let calf_now = r1 * ((a - k) * inv2);
+        let calf_dir = (dir * d - thigh_dir * l1) * inv2;
+        let r2 = arc(calf_now, calf_dir);
+        let thigh = r1 * m[leg.hip].rotation;
+        let calf = r2 * r1 * m[leg.knee].rotation;
         let parent = self.skeleton.parents()[leg.hip].map_or(Quat::IDENTITY, |p| m[p].rotation);
         local[leg.hip] = (parent.inverse() * thigh).normalize();
         local[leg.knee] = (thigh.inverse() * calf).normalize();
@@ -735,14 +783,6 @@ impl Feet {
         local[leg.ankle] = (calf.inverse() * foot).normalize();
         unreachable
     }
-}
-
-/// `v` (one cycle of samples) at `x` in [0, 1), linearly between samples, cyclic.
-fn sample_cyclic(v: &[f32], x: f32) -> f32 {
-    let n = v.len();
-    let p = x * n as f32;
-    let k = (p.floor() as usize).min(n - 1);
-    v[k] + (v[(k + 1) % n] - v[k]) * (p - k as f32)
 }
 
 /// Fills runs of unplanted samples no longer than `gap` that stay low and
@@ -783,6 +823,31 @@ const SOFT: f32 = 0.97;
 /// change as the IK comes in), past [`SOFT`], so the soft limit stops the
 /// ankle a little short (under 0.4 % of the leg: 3 mm on the stick-man).
 const HIP_REACH: f32 = 0.985;
+
+/// The shortest rotation from unit `from` to unit `to` (as glam's
+/// `from_rotation_arc`, inlined: the pass's two per leg are a fifth of its
+/// time as calls). Half a turn, where the axis is undefined, turns about
+/// any axis perpendicular to `from`.
+#[inline(always)]
+fn arc(from: Vec3, to: Vec3) -> Quat {
+    let w = 1.0 + from.dot(to);
+    if w < 1e-6 {
+        return Quat::from_axis_angle(from.any_orthonormal_vector(), std::f32::consts::PI);
+    }
+    let c = from.cross(to);
+    Quat::from_xyzw(c.x, c.y, c.z, w).normalize()
+}
+
+/// Whether every component of every rotation is finite: one AND of
+/// four-lane masks per rotation, with no branch until the end (the check
+/// runs on every bone each frame).
+fn all_finite(q: &[Quat]) -> bool {
+    let mut ok = BVec4A::TRUE;
+    for r in q {
+        ok &= Vec4::from(*r).is_finite_mask();
+    }
+    ok.all()
+}
 
 /// Smoothstep of `u` in [0, 1].
 fn smooth(u: f32) -> f32 {

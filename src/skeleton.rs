@@ -142,7 +142,10 @@ impl Skeleton {
     }
 
     /// Bone `i`'s model transform from its local rotation `q` (normalised
-    /// here) and its parent's, already in `out`.
+    /// here) and its parent's, already in `out`. The product of two unit
+    /// quaternions is unit to a few ulp, so it is not normalised again (as
+    /// ozz-animation's local-to-model job does not): over a chain of bones
+    /// the drift grows by about 1e-7 a level.
     #[inline(always)]
     fn compose_one(&self, i: usize, q: Quat, root: Option<Vec3>, out: &mut [ModelTransform]) {
         let q = if q.length_squared().is_finite() { q.normalize() } else { normalized(q).unwrap_or(Quat::IDENTITY) };
@@ -151,7 +154,7 @@ impl Skeleton {
             Some(p) => {
                 let parent = out[p];
                 ModelTransform {
-                    rotation: (parent.rotation * q).normalize(),
+                    rotation: parent.rotation * q,
                     position: parent.position + parent.rotation * self.offsets[i],
                 }
             }

@@ -155,6 +155,9 @@ fn no_weight_no_change_and_bad_input_is_refused() {
     let out = Leg { hip: 13, knee: 14, ankle: 99, toe: None };
     assert!(matches!(Feet::new(&skel, &walk, &[out], FeetConfig::default()), Err(Error::IndexOutOfRange { .. })));
     assert!(Feet::new(&skel, &walk, &[], FeetConfig::default()).is_err());
+    // more legs than the pass takes: an error, not the first four
+    let five = [legs[0], legs[1], legs[0], legs[1], legs[0]];
+    assert!(matches!(Feet::new(&skel, &walk, &five, FeetConfig::default()), Err(Error::TooLarge { .. })));
     for cfg in [
         FeetConfig { height_tolerance: 0.0, ..Default::default() },
         FeetConfig { ramp: f32::NAN, ..Default::default() },
@@ -252,4 +255,36 @@ fn composing_a_subset_equals_the_whole_on_those_bones() {
         }
     }
     assert!(skel.compose_subset_with(&bones, |b| rot[b], root, &mut part[..5]).is_err());
+}
+
+#[test]
+fn times_outside_the_cycle_read_the_same_contacts() {
+    // the pass wraps time into the cycle without a division: any cycle
+    // count, before or after the clip, reads the contact it falls in
+    let (walk, skel) = (builtin::walk(), builtin::skeleton());
+    let feet = Feet::new(&skel, &walk, &Leg::find(&skel), FeetConfig::default()).unwrap();
+    let cycle = feet.cycle();
+    let mut compared = 0;
+    for f in 0..66 {
+        let t = f as f32 / 60.0;
+        for l in 0..2 {
+            let (c, at) = feet.target(l, t);
+            for k in [-3.0f32, 1.0, 7.0, 100.0] {
+                let (c2, at2) = feet.target(l, t + k * cycle);
+                // away from a contact's first and last sample (where the
+                // rounding of t + k * cycle may fall either side)
+                if (c - c2).abs() > 0.05 {
+                    continue;
+                }
+                assert!(c == 0.0 || (at - at2).length() < 1e-3, "leg {l} at {t} + {k} cycles: {at} vs {at2}");
+                compared += 1;
+            }
+        }
+    }
+    assert!(compared > 400, "{compared} comparisons");
+    // far past 2^23 cycles: still a weight in [0, 1], no panic
+    for t in [1.0e9f32, -1.0e9, f32::MAX] {
+        let (c, at) = feet.target(0, t);
+        assert!((0.0..=1.0).contains(&c) && at.is_finite(), "t {t}: {c} {at}");
+    }
 }

@@ -703,6 +703,7 @@ fn table() -> Vec<Row> {
         pw_feet_new: "NULL skeleton" => PW_NULL_POINTER, |f| probe(hs(), |o| pw_feet_new(null(), f.walk, null(), 0, null(), o));
         pw_feet_new: "NULL walk" => PW_NULL_POINTER, |f| probe(hs(), |o| pw_feet_new(f.skel, null(), null(), 0, null(), o));
         pw_feet_new: "NULL out" => PW_NULL_POINTER, |f| (pw_feet_new(f.skel, f.walk, null(), 0, null(), null_mut()), true);
+        pw_feet_new: "5 legs" => PW_TOO_LARGE, |f| probe(hs(), |o| pw_feet_new(f.skel, f.walk, [LEG; 5].as_ptr(), 5, null(), o));
         pw_feet_new: "no legs" => PW_UNKNOWN_NAME, |f| probe(hs(), |o| pw_feet_new(f.skel, f.walk, [LEG].as_ptr(), 0, null(), o));
         pw_feet_new: "ankle past the skeleton" => PW_INDEX_OUT_OF_RANGE, |f| probe(hs(), |o| pw_feet_new(f.skel, f.walk, [pw_leg { ankle: 99, ..LEG }].as_ptr(), 1, null(), o));
         pw_feet_new: "not a chain" => PW_INVALID_HIERARCHY, |f| probe(hs(), |o| pw_feet_new(f.skel, f.walk, [pw_leg { knee: 15, ankle: 14, ..LEG }].as_ptr(), 1, null(), o));
@@ -729,6 +730,7 @@ fn table() -> Vec<Row> {
         pw_feet_apply: "1 state for 2 legs" => PW_BUFFER_TOO_SMALL, |f| probe_buf(ID, 21, |o, n| pw_feet_apply(f.feet, 0.2, 1.0, o, n, &mut V.clone(), [STATE].as_mut_ptr(), 1));
         pw_feet_new_for_layer: "NULL skeleton" => PW_NULL_POINTER, |f| probe(hs(), |o| pw_feet_new_for_layer(null(), f.layer, null(), 0, null(), o));
         pw_feet_new_for_layer: "NULL layer" => PW_NULL_POINTER, |f| probe(hs(), |o| pw_feet_new_for_layer(f.skel, null(), null(), 0, null(), o));
+        pw_feet_new_for_layer: "5 legs" => PW_TOO_LARGE, |f| probe(hs(), |o| pw_feet_new_for_layer(f.skel, f.layer, [LEG; 5].as_ptr(), 5, null(), o));
         pw_feet_new_for_layer: "NULL out" => PW_NULL_POINTER, |f| (pw_feet_new_for_layer(f.skel, f.layer, null(), 0, null(), null_mut()), true);
         pw_feet_new_for_layer: "no legs" => PW_UNKNOWN_NAME, |f| probe(hs(), |o| pw_feet_new_for_layer(f.skel, f.layer, [LEG].as_ptr(), 0, null(), o));
         pw_feet_new_for_layer: "ankle past the skeleton" => PW_INDEX_OUT_OF_RANGE, |f| probe(hs(), |o| pw_feet_new_for_layer(f.skel, f.layer, [pw_leg { ankle: 99, ..LEG }].as_ptr(), 1, null(), o));

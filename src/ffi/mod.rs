@@ -78,6 +78,8 @@ pub const PW_MAX_LEGACY_TIMEWARP_WORK: usize = 16777216;
 pub const PW_MAX_FILTER_WORK: usize = 16777216;
 /// Most poses one live layer holds.
 pub const PW_MAX_POSES: usize = 16;
+/// Most legs one feet pass takes (`pw_feet_new`).
+pub const PW_MAX_LEGS: usize = 4;
 /// Most nodes a glTF document may hold.
 pub const PW_MAX_GLTF_NODES: usize = 1048576;
 
@@ -837,6 +839,7 @@ mod tests {
         assert_eq!(PW_MAX_LEGACY_TIMEWARP_WORK, MAX_LEGACY_TIMEWARP_WORK);
         assert_eq!(PW_MAX_FILTER_WORK, MAX_FILTER_WORK);
         assert_eq!(PW_MAX_POSES, MAX_POSES_CORE);
+        assert_eq!(PW_MAX_LEGS, crate::feet::MAX_LEGS);
         #[cfg(feature = "io")]
         {
             use crate::io::gltf::MAX_NODES;
