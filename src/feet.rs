@@ -544,6 +544,7 @@ impl Feet {
     }
 
     /// As [`Feet::target_weighted`] at `phase`, already in the cycle.
+    #[inline]
     fn target_at(&self, leg: usize, phase: f32, weights: &[f32]) -> (f32, Vec3) {
         let mut best = (0.0f32, Vec3::ZERO);
         for (ci, c) in self.contacts[leg].iter().enumerate() {
@@ -681,7 +682,8 @@ impl Feet {
                 sum += c * (scratch[leg.ankle].position.y - t.y);
                 cs += c;
             }
-            w * sum / cs.max(1.0)
+            // (most of the time one leg is planted: no division)
+            w * if cs > 1.0 { sum / cs } else { sum }
         } else {
             // the footing's smoothed drop of each pose, by its weight
             let (k, next, f) = self.sample_at(phase);
@@ -697,11 +699,11 @@ impl Feet {
             }
             let hip = scratch[leg.hip].position - Vec3::Y * drop;
             let reach = HIP_REACH * (self.lengths[l][0] + self.lengths[l][1]);
-            let (dx, dy) = (((t - hip) * Vec3::new(1.0, 0.0, 1.0)).length(), hip.y - t.y);
-            if dx * dx + dy * dy > reach * reach {
+            let (dx2, dy) = (((t - hip) * Vec3::new(1.0, 0.0, 1.0)).length_squared(), hip.y - t.y);
+            if dx2 + dy * dy > reach * reach {
                 // down until the hip is within reach; past reach horizontally,
                 // down to the target's height (continuous where the two meet)
-                let down = if dx < reach { dy - (reach * reach - dx * dx).sqrt() } else { dy };
+                let down = if dx2 < reach * reach { dy - (reach * reach - dx2).sqrt() } else { dy };
                 extra = f32::max(extra, c * down);
             }
         }
@@ -721,11 +723,12 @@ impl Feet {
             // solve for the target itself, then blend the leg's rotations by
             // the weight: at a weight near 0 the leg is the warped one, even
             // where the soft limit would bend a straight leg
-            let before = [local[leg.hip], local[leg.knee], local[leg.ankle]];
+            let bones = [leg.hip, leg.knee, leg.ankle];
+            let before = bones.map(|b| local[b]);
             let foot = self.sole(l, phase, c, scratch[leg.ankle].rotation);
             let unreachable = self.solve(l, target, foot, local, scratch);
             if k < 1.0 {
-                for (b, q0) in [leg.hip, leg.knee, leg.ankle].into_iter().zip(before) {
+                for (b, q0) in bones.into_iter().zip(before) {
                     local[b] = quat_lerp(q0, local[b], k);
                 }
             }
@@ -738,13 +741,20 @@ impl Feet {
 
     /// Two-bone IK of one leg towards `goal` (model space), on the model
     /// transforms in `m`; writes the thigh, calf and foot local rotations.
-    /// Returns whether the goal was out of reach. The bones' lengths are the
-    /// skeleton's (`lengths`): a rotation does not change them, so neither
-    /// they nor the unit directions along them need a square root here.
+    /// Returns whether the goal was out of reach.
+    ///
+    /// Written for latency (it is most of the pass): the bones' lengths are
+    /// the skeleton's (a rotation does not change them, so neither they nor
+    /// the unit directions along them need a square root), and the calf's
+    /// direction after the thigh's turn comes from the unnormalised arc
+    /// (one division) while the normalised arc is made beside it. The
+    /// results are products of unit quaternions: unit to a few ulp, so not
+    /// normalised again.
     fn solve(&self, l: usize, goal: Vec3, foot: Quat, local: &mut [Quat], m: &[ModelTransform]) -> bool {
         let leg = &self.legs[l];
         let [l1, l2, inv1, inv2] = self.lengths[l];
         let (hip, k, a) = (m[leg.hip].position, m[leg.knee].position, m[leg.ankle].position);
+        let (thigh_rot, calf_rot) = (m[leg.hip].rotation, m[leg.knee].rotation);
         let to = goal - hip;
         let d0 = to.length();
         if d0 < 1e-6 {
@@ -764,25 +774,70 @@ impl Feet {
         // smoothly (it weighs as a bend of about 3 degrees).
         let (kh, ah) = (k - hip, a - hip);
         let off = kh - ah * (kh.dot(ah) / ah.length_squared().max(1e-12));
-        let p = off + m[leg.hip].rotation * self.poles[l] * (0.05 * l1);
+        let p = off + thigh_rot * self.poles[l] * (0.05 * l1);
         let pole = (p - dir * p.dot(dir)).try_normalize().unwrap_or_else(|| dir.any_orthonormal_vector());
-        let cos_h = ((l1 * l1 + d * d - l2 * l2) / (2.0 * l1 * d)).clamp(-1.0, 1.0);
-        // unit: the thigh's new direction, and the calf's old and new ones
+        let cos_h = ((l1 * l1 + d * d - l2 * l2) * (0.5 * inv1) / d).clamp(-1.0, 1.0);
         let thigh_dir = dir * cos_h + pole * (1.0 - cos_h * cos_h).max(0.0).sqrt();
-        let r1 = arc(kh * inv1, thigh_dir);
-        let calf_now = r1 * ((a - k) * inv2);
+        // the thigh turns by the shortest arc onto its new direction; the
+        // calf, carried by it, then turns onto the reach
+        let (from, calf) = (kh * inv1, (a - k) * inv2);
+        let (r1, calf_now) = match Arc::new(from, thigh_dir) {
+            Some(arc) => (arc.quat(), arc.rotate(calf)),
+            None => {
+                let r = half_turn(from);
+                (r, r * calf)
+            }
+        };
         let calf_dir = (dir * d - thigh_dir * l1) * inv2;
-        let r2 = arc(calf_now, calf_dir);
-        let thigh = r1 * m[leg.hip].rotation;
-        let calf = r2 * r1 * m[leg.knee].rotation;
+        let r2 = Arc::new(calf_now, calf_dir).map_or_else(|| half_turn(calf_now), |arc| arc.quat());
+        let thigh = r1 * thigh_rot;
+        let calf = r2 * (r1 * calf_rot);
         let parent = self.skeleton.parents()[leg.hip].map_or(Quat::IDENTITY, |p| m[p].rotation);
-        local[leg.hip] = (parent.inverse() * thigh).normalize();
-        local[leg.knee] = (thigh.inverse() * calf).normalize();
+        local[leg.hip] = parent.inverse() * thigh;
+        local[leg.knee] = thigh.inverse() * calf;
         // the ankle keeps its orientation in model space (the warped one, or
         // the walk's planted one with align_sole)
-        local[leg.ankle] = (calf.inverse() * foot).normalize();
+        local[leg.ankle] = calf.inverse() * foot;
         unreachable
     }
+}
+
+/// The shortest rotation from unit `from` to unit `to`, unnormalised: the
+/// quaternion `(from x to, 1 + from . to)`, whose squared length is twice
+/// its `w` (the half-angle form without its square root).
+#[derive(Clone, Copy)]
+struct Arc {
+    axis: Vec3,
+    w: f32,
+}
+
+impl Arc {
+    /// `None` within 1e-6 of half a turn, where the axis is undefined.
+    #[inline(always)]
+    fn new(from: Vec3, to: Vec3) -> Option<Arc> {
+        let w = 1.0 + from.dot(to);
+        (w >= 1e-6).then(|| Arc { axis: from.cross(to), w })
+    }
+
+    /// The unit quaternion (as glam's `from_rotation_arc`).
+    #[inline(always)]
+    fn quat(self) -> Quat {
+        let s = 1.0 / (2.0 * self.w).sqrt();
+        Quat::from_xyzw(self.axis.x * s, self.axis.y * s, self.axis.z * s, self.w * s)
+    }
+
+    /// `v` turned by the arc: v + c x v + c x (c x v) / w, the unit
+    /// quaternion's sandwich with its scale folded in (one division, no root).
+    #[inline(always)]
+    fn rotate(self, v: Vec3) -> Vec3 {
+        let cv = self.axis.cross(v);
+        v + cv + self.axis.cross(cv) * (1.0 / self.w)
+    }
+}
+
+/// Half a turn about an axis perpendicular to unit `from`.
+fn half_turn(from: Vec3) -> Quat {
+    Quat::from_axis_angle(from.any_orthonormal_vector(), std::f32::consts::PI)
 }
 
 /// Fills runs of unplanted samples no longer than `gap` that stay low and
@@ -823,20 +878,6 @@ const SOFT: f32 = 0.97;
 /// change as the IK comes in), past [`SOFT`], so the soft limit stops the
 /// ankle a little short (under 0.4 % of the leg: 3 mm on the stick-man).
 const HIP_REACH: f32 = 0.985;
-
-/// The shortest rotation from unit `from` to unit `to` (as glam's
-/// `from_rotation_arc`, inlined: the pass's two per leg are a fifth of its
-/// time as calls). Half a turn, where the axis is undefined, turns about
-/// any axis perpendicular to `from`.
-#[inline(always)]
-fn arc(from: Vec3, to: Vec3) -> Quat {
-    let w = 1.0 + from.dot(to);
-    if w < 1e-6 {
-        return Quat::from_axis_angle(from.any_orthonormal_vector(), std::f32::consts::PI);
-    }
-    let c = from.cross(to);
-    Quat::from_xyzw(c.x, c.y, c.z, w).normalize()
-}
 
 /// Whether every component of every rotation is finite: one AND of
 /// four-lane masks per rotation, with no branch until the end (the check

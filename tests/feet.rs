@@ -53,6 +53,10 @@ fn measure(pose: &str, cycles: usize, footing: bool) -> (Measure, Measure, Feet)
             let mut root = walk.position(0, t).unwrap().unwrap();
             if pass == 1 {
                 feet.apply(t, 1.0, &mut rot, &mut root, &mut scratch, &mut states).unwrap();
+                // the solved legs are products of unit quaternions, not renormalised
+                for q in &rot {
+                    assert!((q.length() - 1.0).abs() < 1e-5, "a rotation of length {} after the pass", q.length());
+                }
             }
             for b in (0..n).filter(|b| !legs.iter().any(|l| [l.hip, l.knee, l.ankle].contains(b))) {
                 if before[b] != rot[b] {
