@@ -10,7 +10,7 @@
 //    (their joints span at least 30 % of its height);
 //  - the HUD: every text box lies inside the frame;
 //  - ground contact: with the feet pass on, in the live layer, an ankle the
-//    walk has planted (away from the contact's 0.2 s ramps) stands where the
+//    walk has planted (away from the contact's ramps) stands where the
 //    walk's does, within 2 % of the figure's height;
 //  - foot skate: over the live layer sampled at 60 fps (the dump's "ankle"
 //    rows, in the world), a firmly planted ankle drifts at most 0.5 % of the
@@ -80,16 +80,15 @@ static bool library_joints(const demo::Scene& s, int view, float t, std::vector<
     return pw_skeleton_joint_positions(s.skeleton.get(), rot.data(), rot.size(), &root, out.data(), out.size()) == PW_OK;
 }
 
-// Whether `t` lies in a contact of leg `l` away from its ramps (0.2 s, at most a third of it).
+// Whether `t` lies in a contact of leg `l` away from its ramps (the library's, from pw_feet_contacts).
 static bool firmly_planted(const demo::Scene& s, size_t l, float t) {
     float d = s.walk.duration().value();
     float p = d > 0 ? t - std::floor(t / d) * d : t;
     for (const pw_contact& c : s.contacts[l]) {
         float len = c.end >= c.start ? c.end - c.start : c.end + d - c.start;
-        float ramp = std::min(0.2f, len / 3.0f) + 0.02f;
         float since = p - c.start;
         if (since < 0) since += d;
-        if (since >= ramp && since <= len - ramp) return true;
+        if (since >= c.ramp_in + 0.02f && since <= len - c.ramp_out - 0.02f) return true;
     }
     return false;
 }

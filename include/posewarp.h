@@ -705,7 +705,9 @@ typedef struct pw_feet_config {
    */
   float min_contact;
   /**
-   * The IK's C1 ramp inside each contact's ends (default 0.2 s, at most a third of it).
+   * The IK's C1 ramp inside each contact's ends (default 0.2 s, at most a
+   * third of it; with [`pw_feet_new_for_layer`] longer where the hand-over
+   * would turn a knee faster than 3.5 degrees per 60th of a second).
    */
   float ramp;
   /**
@@ -760,6 +762,17 @@ typedef struct pw_contact {
    * The locked ankle in the walk's world frame (in place: model space at `start`).
    */
   struct pw_vec3 lock;
+  /**
+   * The IK blends in over this long from `start` (seconds): the
+   * configured ramp, at most a third of the contact; with
+   * [`pw_feet_new_for_layer`] longer where the IK holds a knee far from
+   * the pose's bend, up to 40 % of the contact.
+   */
+  float ramp_in;
+  /**
+   * The IK blends out over this long before `end`.
+   */
+  float ramp_out;
 } pw_contact;
 
 /**

@@ -117,7 +117,26 @@ pub struct Contact {
     /// lands. Its height is the walk's at the time, not this one: a heel
     /// rising at push-off rises.
     pub lock: Vec3,
+    /// The IK blends in over this long from `start` (seconds, C1): the
+    /// configured ramp, at most a third of the contact; with a layer's
+    /// footing ([`Feet::with_footing`]) longer where the IK holds the knee
+    /// far from the pose's bend, so the hand-over turns it at most
+    /// [`KNEE_RATE`] (up to [`LONGEST_RAMP`] of the contact).
+    pub ramp_in: f32,
+    /// The IK blends out over this long before `end`, as `ramp_in`.
+    pub ramp_out: f32,
 }
+
+/// How fast the IK may turn a knee as it takes a leg over from the pose or
+/// hands it back (radians per second; 5 degrees per 60th of a second): it
+/// adds at most this to the pose's own change, and turns the knee no faster
+/// than this or than the pose itself does. [`Feet::with_footing`] lengthens
+/// a contact's ramps to keep it so.
+pub const KNEE_RATE: f32 = 5.0 * 60.0 * std::f32::consts::PI / 180.0;
+
+/// The longest a ramp becomes, as a share of its contact (two of them
+/// leave a fifth of the contact at full weight).
+pub const LONGEST_RAMP: f32 = 0.4;
 
 /// Tolerances and the ramp of the feet pass.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -136,7 +155,9 @@ pub struct FeetConfig {
     pub min_contact: f32,
     /// The IK blends in over this long at the start of a contact and out
     /// over as long at its end (seconds, smoothstep: C1; default 0.2, at
-    /// most a third of the contact).
+    /// most a third of the contact). With a layer's footing a ramp grows
+    /// where the hand-over would turn a knee faster than [`KNEE_RATE`]
+    /// (see [`Contact::ramp_in`]).
     pub ramp: f32,
     /// Rate at which the walk is sampled to find contacts (Hz; default 120).
     pub rate: f32,
@@ -336,7 +357,15 @@ impl Feet {
                 .collect();
             merge_gaps(&mut planted, &lows[l], (config.merge_gap / dt) as usize);
             let cyclic = travel.length() <= 0.05 * cycle;
-            contacts.push(runs(&planted, dt, config.min_contact, cyclic, |k| track[l][k] + velocity * (k as f32 * dt)));
+            let mut found =
+                runs(&planted, dt, config.min_contact, cyclic, |k| track[l][k] + velocity * (k as f32 * dt));
+            for c in &mut found {
+                // the ramps lie inside the contact, where the walk's own foot
+                // is still near its lock, so the IK takes over and lets go gently
+                let ramp = config.ramp.min((c.end - c.start).rem_euclid(cycle) / 3.0);
+                (c.ramp_in, c.ramp_out) = (ramp, ramp);
+            }
+            contacts.push(found);
         }
         if contacts.iter().all(Vec::is_empty) {
             return Err(Error::InvalidWeight {
@@ -412,7 +441,86 @@ impl Feet {
         }
         self.footing = footing;
         self.drops = self.drop_curves(layer)?;
+        self.lengthen_ramps(layer)?;
         Ok(self)
+    }
+
+    /// Lengthens each contact's ramps where the hand-over turns a knee
+    /// faster than [`KNEE_RATE`] allows: the pass at full weight of each
+    /// pose, at 60 fps over each ramp, against the warped leg; a ramp over
+    /// the rate grows in proportion (the hand-over's speed goes as one over
+    /// the ramp), up to
+    /// [`LONGEST_RAMP`] of its contact, for at most four rounds. (A pose
+    /// whose legs differ, one bent and one straight, drops the pelvis for
+    /// the bent one; the straight one, planted, bends to follow and hands
+    /// that bend back as it lifts.)
+    fn lengthen_ramps(&mut self, layer: &Layer) -> Result<()> {
+        // sampled at 240 Hz (a change per 60th of a second is four steps'
+        // worth), so the fastest turn is found whatever the frame's phase
+        const FRAME: f32 = 1.0 / 60.0;
+        const STEP: f32 = FRAME / 4.0;
+        let (n, poses) = (self.skeleton.bone_count(), layer.pose_count());
+        let walk = layer.walk().clip();
+        let (mut rot, mut fixed) = (vec![Quat::IDENTITY; n], vec![Quat::IDENTITY; n]);
+        let mut scratch = vec![ModelTransform { rotation: Quat::IDENTITY, position: Vec3::ZERO }; n];
+        let mut states = vec![LegState::default(); self.legs.len()];
+        let offsets = self.skeleton.offsets();
+        let limit = KNEE_RATE * FRAME;
+        for _ in 0..4 {
+            let mut grown = false;
+            let mut ramps: Vec<Vec<[f32; 2]>> = Vec::with_capacity(self.legs.len());
+            for (l, leg) in self.legs.iter().enumerate() {
+                // the knee's bend from its local rotation alone (the pelvis drop does not change it)
+                let bend = |r: &[Quat]| offsets[leg.knee].angle_between(r[leg.knee] * offsets[leg.ankle]);
+                let mut per_contact = Vec::with_capacity(self.contacts[l].len());
+                for c in &self.contacts[l] {
+                    let len = (c.end - c.start).rem_euclid(self.cycle);
+                    let mut out = [c.ramp_in, c.ramp_out];
+                    for (e, ramp) in out.iter_mut().enumerate() {
+                        let mut fastest = 0.0f32;
+                        for i in 0..poses {
+                            let weights: Vec<f32> = (0..poses).map(|k| if k == i { 1.0 } else { 0.0 }).collect();
+                            let mut prev: Option<(f32, f32)> = None;
+                            for f in 0..=((*ramp / STEP).ceil() as usize + 1) {
+                                let u = f as f32 * STEP;
+                                let t = if e == 0 { c.start + u } else { c.start + len - u };
+                                layer.evaluate(t, &weights, None, &mut rot)?;
+                                fixed.copy_from_slice(&rot);
+                                let mut root = walk.position(0, t)?.unwrap_or(Vec3::ZERO);
+                                self.apply_weights(t, &weights, &mut fixed, &mut root, &mut scratch, &mut states)?;
+                                let now = (bend(&rot), bend(&fixed));
+                                if let Some(p) = prev {
+                                    // what the pass adds to the pose's own change, and the
+                                    // change itself where it is faster than the pose's
+                                    let (own, with) = (4.0 * (now.0 - p.0), 4.0 * (now.1 - p.1));
+                                    let over = ((with - own).abs() / limit).max(with.abs() / limit.max(own.abs()));
+                                    fastest = fastest.max(over);
+                                }
+                                prev = Some(now);
+                            }
+                        }
+                        let longest = LONGEST_RAMP * len;
+                        if fastest > 1.0 && *ramp < longest {
+                            *ramp = (*ramp * fastest).min(longest);
+                            grown = true;
+                        }
+                    }
+                    per_contact.push(out);
+                }
+                ramps.push(per_contact);
+            }
+            for (cs, rs) in self.contacts.iter_mut().zip(ramps) {
+                for (c, [a, b]) in cs.iter_mut().zip(rs) {
+                    (c.ramp_in, c.ramp_out) = (a, b);
+                }
+            }
+            if !grown {
+                break;
+            }
+            // the drops follow the contacts' weights
+            self.drops = self.drop_curves(layer)?;
+        }
+        Ok(())
     }
 
     /// Per pose, the pelvis drop of that pose at full weight over one cycle
@@ -557,11 +665,7 @@ impl Feet {
             if since > len {
                 continue;
             }
-            // the ramps lie inside the contact, where the walk's own foot is
-            // still near its lock, so the IK takes over and lets go gently
-            let ramp = self.config.ramp.min(len * (1.0 / 3.0));
-            let edge = since.min(len - since);
-            let w = if ramp > 0.0 && edge < ramp { smooth(edge / ramp) } else { 1.0 };
+            let w = ramp_weight(since, c.ramp_in).min(ramp_weight(len - since, c.ramp_out));
             let at = since;
             if w > best.0 {
                 let mut target = c.lock - self.velocity * (c.start + at);
@@ -761,9 +865,12 @@ impl Feet {
             return false;
         }
         let dir = to * (1.0 / d0);
-        // soft limit: past 97 % of the leg's length the reach eases towards
-        // full length instead of snapping straight
-        let (reach, soft) = (l1 + l2, SOFT * (l1 + l2));
+        // soft limit: past 97 % of the leg's length (or past the warped
+        // leg's own reach, if further: a leg the pose holds straight is not
+        // bent by it) the reach eases towards full length instead of
+        // snapping straight
+        let reach = l1 + l2;
+        let soft = (SOFT * reach).max((a - hip).length().min(0.995 * reach));
         let d = if d0 > soft { soft + (reach - soft) * (1.0 - (-(d0 - soft) / (reach - soft)).exp()) } else { d0 };
         let d = d.max((l1 - l2).abs() + 1e-5);
         let unreachable = d0 > d + 1e-4;
@@ -875,8 +982,9 @@ const SOFT: f32 = 0.97;
 /// Where a planted leg cannot reach, the extra pelvis drop brings the hip to
 /// this fraction of the leg's length from the target: inside full extension,
 /// so the leg stays nearly as straight as the pose has it (a smaller knee
-/// change as the IK comes in), past [`SOFT`], so the soft limit stops the
-/// ankle a little short (under 0.4 % of the leg: 3 mm on the stick-man).
+/// change as the IK comes in). The soft limit starts at [`SOFT`] or at the
+/// warped leg's own reach, if further, so a leg the pose holds straight
+/// reaches its target.
 const HIP_REACH: f32 = 0.985;
 
 /// Whether every component of every rotation is finite: one AND of
@@ -890,6 +998,12 @@ fn all_finite(q: &[Quat]) -> bool {
     ok.all()
 }
 
+/// The weight `at` seconds inside a contact's edge with a ramp of `ramp`
+/// seconds: smoothstep (C1) up to 1 at the ramp's end.
+fn ramp_weight(at: f32, ramp: f32) -> f32 {
+    if at < ramp { smooth(at / ramp) } else { 1.0 }
+}
+
 /// Smoothstep of `u` in [0, 1].
 fn smooth(u: f32) -> f32 {
     let u = u.clamp(0.0, 1.0);
@@ -901,7 +1015,7 @@ fn smooth(u: f32) -> f32 {
 fn runs(planted: &[bool], dt: f32, min: f32, cyclic: bool, world: impl Fn(usize) -> Vec3) -> Vec<Contact> {
     let n = planted.len();
     if planted.iter().all(|&p| p) {
-        return vec![Contact { start: 0.0, end: (n - 1) as f32 * dt, lock: world(0) }];
+        return vec![Contact { start: 0.0, end: (n - 1) as f32 * dt, lock: world(0), ramp_in: 0.0, ramp_out: 0.0 }];
     }
     // cyclic: start from a sample that is not planted, so no run is split by
     // the wrap; a clip that travels does not loop in the world, so its runs
@@ -921,7 +1035,13 @@ fn runs(planted: &[bool], dt: f32, min: f32, cyclic: bool, world: impl Fn(usize)
         }
         if len as f32 * dt >= min {
             let end = (i + len - 1) % n;
-            out.push(Contact { start: i as f32 * dt, end: end as f32 * dt, lock: world(i) });
+            out.push(Contact {
+                start: i as f32 * dt,
+                end: end as f32 * dt,
+                lock: world(i),
+                ramp_in: 0.0,
+                ramp_out: 0.0,
+            });
         }
         k += len;
     }

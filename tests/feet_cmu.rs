@@ -25,8 +25,32 @@ fn the_pass_on_cmu_01_01() {
     assert_eq!(feet.root_velocity(), Vec3::ZERO, "the root travels: its frame is the world");
     assert!(feet.contacts(0).len() > 3 && feet.contacts(1).len() > 3, "contacts come and go");
     let layer = Layer::new(LiveWalk::new(clip).unwrap(), &[&pose], LayerConfig::default()).unwrap();
+    // without a pose the ramps are the configured 0.2 s, at most a third of a contact
+    for l in 0..2 {
+        for c in feet.contacts(l) {
+            let d = 0.2f32.min((c.end - c.start) / 3.0);
+            assert!((c.ramp_in - d).abs() < 1e-5 && (c.ramp_out - d).abs() < 1e-5, "{c:?}");
+        }
+    }
     // the warped walk's own footsteps (pw_feet_new_for_layer): the pass removes their skate
     let feet = feet.with_footing(&layer).unwrap();
+    // and with the pose's footing, longer where the IK holds a knee far from
+    // the pose's bend: 01_03's pose bends one knee 125 degrees and leaves the
+    // other nearly straight, so the straight leg carries the drop
+    let (mut longer, mut ramped, mut total) = (0, 0.0f32, 0.0f32);
+    for l in 0..2 {
+        for c in feet.contacts(l) {
+            let len = c.end - c.start;
+            let d = 0.2f32.min(len / 3.0);
+            assert!(c.ramp_in >= d - 1e-5 && c.ramp_out >= d - 1e-5, "{c:?}");
+            assert!(c.ramp_in <= 0.4 * len + 1e-5 && c.ramp_out <= 0.4 * len + 1e-5, "{c:?}");
+            longer += (c.ramp_in > d + 1e-3) as usize + (c.ramp_out > d + 1e-3) as usize;
+            ramped += c.ramp_in + c.ramp_out;
+            total += len;
+        }
+    }
+    assert!(longer > 0, "some ramps lengthened");
+    eprintln!("{longer} ramps lengthened; the ramps take {:.0} % of the contacts' time", 100.0 * ramped / total);
     let n = skel.bone_count();
     let (mut rows, mut results) = (Vec::new(), Vec::new());
     // each leg's knee angle per frame, per pass: what the pass adds to the
@@ -38,6 +62,8 @@ fn the_pass_on_cmu_01_01() {
         let mut states = vec![LegState::default(); 2];
         let (mut anchor, mut skate, mut sum, mut count, mut pen, mut float) =
             ([None::<Vec3>; 2], 0.0f32, 0.0f32, 0usize, 0.0f32, 0.0f32);
+        // skate over whole contacts, ramps included (where the IK blends with the warped leg)
+        let (mut whole_anchor, mut whole_skate) = ([None::<Vec3>; 2], 0.0f32);
         let (mut prev_knee, mut pop) = ([None::<f32>; 2], 0.0f32);
         let mut knee_track: [Vec<f32>; 2] = [Vec::new(), Vec::new()];
         let frames = (clip.duration() * 60.0) as usize - 1;
@@ -63,6 +89,12 @@ fn the_pass_on_cmu_01_01() {
                 }
                 prev_knee[l] = Some(knee);
                 knee_track[l].push(knee);
+                if c > 0.0 {
+                    let a = *whole_anchor[l].get_or_insert(ankle);
+                    whole_skate = whole_skate.max(((ankle - a) * Vec3::new(1.0, 0.0, 1.0)).length());
+                } else {
+                    whole_anchor[l] = None;
+                }
                 if c >= 1.0 {
                     let a = *anchor[l].get_or_insert(ankle);
                     let d = ((ankle - a) * Vec3::new(1.0, 0.0, 1.0)).length();
@@ -77,9 +109,10 @@ fn the_pass_on_cmu_01_01() {
             }
         }
         rows.push(format!(
-            "| 01_01 {} | {:.2} | {:.2} | {:.2} | {:.2} | {:.1} |",
+            "| 01_01 {} | {:.2} | {:.2} | {:.2} | {:.2} | {:.2} | {:.1} |",
             if pass { "after" } else { "before" },
             skate * cm,
+            whole_skate * cm,
             sum / count.max(1) as f32 * cm,
             pen.max(0.0) * cm,
             float.max(0.0) * cm,
@@ -89,7 +122,7 @@ fn the_pass_on_cmu_01_01() {
         results.push((skate * cm, sum / count.max(1) as f32 * cm, pen.max(0.0) * cm, float.max(0.0) * cm, pop));
     }
     eprintln!(
-        "| clip | skate max (cm) | skate mean | penetration | float | knee pop (deg/frame) |\n|---|---|---|---|---|---|\n{}",
+        "| clip | skate max (cm) | with ramps | skate mean | penetration | float | knee pop (deg/frame) |\n|---|---|---|---|---|---|---|\n{}",
         rows.join("\n")
     );
     let (b, a) = (results[0], results[1]);
@@ -106,8 +139,6 @@ fn the_pass_on_cmu_01_01() {
     assert!(a.2 <= 0.1, "penetration {} cm after ({} before)", a.2, b.2);
     assert!(a.3 <= 0.5, "float {} cm after ({} before)", a.3, b.3);
     // and no knee change above 5 degrees a frame: the capture's own jumps
-    // reach 20, so the bound is on what the pass adds; it adds 7.1 where the
-    // IK takes a planted leg 30-40 degrees from the pose's (docs/FEET.md):
-    // not met, held here so it cannot get worse
-    assert!(added <= 7.5, "the pass adds {added} degrees per frame to a knee");
+    // reach 20, so the bound is on what the pass adds to them
+    assert!(added <= 5.0, "the pass adds {added} degrees per frame to a knee");
 }

@@ -39,7 +39,9 @@ pub struct pw_feet_config {
     pub merge_gap: f32,
     /// Contacts shorter than this are ignored (default 0.05 s).
     pub min_contact: f32,
-    /// The IK's C1 ramp inside each contact's ends (default 0.2 s, at most a third of it).
+    /// The IK's C1 ramp inside each contact's ends (default 0.2 s, at most a
+    /// third of it; with [`pw_feet_new_for_layer`] longer where the hand-over
+    /// would turn a knee faster than 3.5 degrees per 60th of a second).
     pub ramp: f32,
     /// Rate at which the walk is sampled for contacts (default 120 Hz).
     pub rate: f32,
@@ -60,6 +62,13 @@ pub struct pw_contact {
     pub end: f32,
     /// The locked ankle in the walk's world frame (in place: model space at `start`).
     pub lock: pw_vec3,
+    /// The IK blends in over this long from `start` (seconds): the
+    /// configured ramp, at most a third of the contact; with
+    /// [`pw_feet_new_for_layer`] longer where the IK holds a knee far from
+    /// the pose's bend, up to 40 % of the contact.
+    pub ramp_in: f32,
+    /// The IK blends out over this long before `end`.
+    pub ramp_out: f32,
 }
 
 /// What the feet pass did to one leg.
@@ -247,7 +256,13 @@ pub extern "C" fn pw_feet_contacts(
         let cs: Vec<pw_contact> = f
             .contacts(leg)
             .iter()
-            .map(|c: &Contact| pw_contact { start: c.start, end: c.end, lock: c.lock.into() })
+            .map(|c: &Contact| pw_contact {
+                start: c.start,
+                end: c.end,
+                lock: c.lock.into(),
+                ramp_in: c.ramp_in,
+                ramp_out: c.ramp_out,
+            })
             .collect();
         list_out(&cs, out, count, needed)
     })

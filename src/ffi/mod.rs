@@ -828,6 +828,7 @@ mod tests {
 
     #[test]
     fn limits_in_the_header_are_the_core_limits() {
+        use crate::feet::MAX_LEGS;
         use crate::layer::MAX_POSES as MAX_POSES_CORE;
         use crate::limits::*;
         assert_eq!(PW_MAX_BONES, MAX_BONES);
@@ -839,7 +840,7 @@ mod tests {
         assert_eq!(PW_MAX_LEGACY_TIMEWARP_WORK, MAX_LEGACY_TIMEWARP_WORK);
         assert_eq!(PW_MAX_FILTER_WORK, MAX_FILTER_WORK);
         assert_eq!(PW_MAX_POSES, MAX_POSES_CORE);
-        assert_eq!(PW_MAX_LEGS, crate::feet::MAX_LEGS);
+        assert_eq!(PW_MAX_LEGS, MAX_LEGS);
         #[cfg(feature = "io")]
         {
             use crate::io::gltf::MAX_NODES;

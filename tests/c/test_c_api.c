@@ -571,7 +571,14 @@ static void test_feet(void) {
         pw_contact c[8];
         CHECK(pw_feet_contacts(feet, l, c, 8, &n) == PW_OK && n >= 1 && n <= 8);
         float total = 0;
-        for (size_t k = 0; k < n; ++k) total += c[k].end >= c[k].start ? c[k].end - c[k].start : c[k].end + 1.1f - c[k].start;
+        for (size_t k = 0; k < n; ++k) {
+            float len = c[k].end >= c[k].start ? c[k].end - c[k].start : c[k].end + 1.1f - c[k].start;
+            total += len;
+            /* the default ramps: 0.2 s, at most a third of the contact */
+            float ramp = len / 3.0f < 0.2f ? len / 3.0f : 0.2f;
+            CHECK(c[k].ramp_in > ramp - 1e-4f && c[k].ramp_in < ramp + 1e-4f);
+            CHECK(c[k].ramp_out > ramp - 1e-4f && c[k].ramp_out < ramp + 1e-4f);
+        }
         CHECK(total > 0.3f && total < 0.8f); /* planted 30 to 70 % of the 1.1 s cycle */
     }
     pw_vec3 v;
