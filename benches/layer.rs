@@ -186,25 +186,6 @@ fn main() {
         black_box(Warp::new(&walk, &pose, WarpConfig::default()).unwrap());
     });
 
-    // the feet pass on one character (two legs), after a full-weight layer
-    let skel = builtin::skeleton();
-    let legs = posewarp::feet::Leg::find(&skel);
-    let feet = posewarp::feet::Feet::new(&skel, &walk, &legs, Default::default()).unwrap();
-    let mut scratch =
-        vec![posewarp::skeleton::ModelTransform { rotation: Quat::IDENTITY, position: glam::Vec3::ZERO }; BONES];
-    let mut states = [posewarp::feet::LegState::default(); 2];
-    let mut rot = vec![Quat::IDENTITY; BONES];
-    euler.evaluate(2.2, &[1.0], None, &mut rot).unwrap();
-    let feet_ns = time(rounds, iters / 4, |i| {
-        let mut r = rot.clone();
-        let mut root = glam::Vec3::new(0.0, 0.9, 0.0);
-        feet.apply(at(i), 1.0, &mut r, &mut root, &mut scratch, &mut states).unwrap();
-        black_box((&r, root));
-    });
-    let clone_ns = time(rounds, iters / 4, |_| {
-        black_box(rot.clone());
-    });
-
     let per_bone = |ns: f64| ns / BONES as f64;
     println!("live layer, built-in walk, 21 bones (ns per bone; ratios measured in this run)");
     println!("  floor (a) one LERP from the warped table        {:6.2}", per_bone(floor_a));
@@ -250,5 +231,4 @@ fn main() {
         build_warp / 1e3
     );
     println!("bytes: Euler layer {}, quaternion layer {}, shared walk {}", euler.bytes(), quat.bytes(), live.bytes());
-    println!("feet pass, one character (two legs): {:.0} ns (aim 150)", feet_ns - clone_ns);
 }

@@ -14,7 +14,7 @@
 //! ankle keeps its warped orientation. Only the legs' thigh, calf and foot
 //! rotations and the root's translation change.
 
-use glam::{BVec4A, Quat, Vec3, Vec4};
+use glam::{Quat, Vec3, Vec4};
 
 use crate::clip::{Clip, loop_time, quat_lerp};
 use crate::error::{Error, Result, finite};
@@ -987,15 +987,24 @@ const SOFT: f32 = 0.97;
 /// reaches its target.
 const HIP_REACH: f32 = 0.985;
 
-/// Whether every component of every rotation is finite: one AND of
-/// four-lane masks per rotation, with no branch until the end (the check
-/// runs on every bone each frame).
+/// Whether every component of every rotation is finite. The fast path sums
+/// them (four lanes, four sums in flight: about one add per rotation): a
+/// NaN or an infinity makes the sum non-finite, and finite values only do
+/// past f32's range, so a finite sum settles it and otherwise each
+/// component is looked at (the check runs on every bone each frame).
 fn all_finite(q: &[Quat]) -> bool {
-    let mut ok = BVec4A::TRUE;
-    for r in q {
-        ok &= Vec4::from(*r).is_finite_mask();
+    let mut acc = [Vec4::ZERO; 4];
+    let chunks = q.chunks_exact(4);
+    let rest = chunks.remainder();
+    for c in chunks {
+        for (a, r) in acc.iter_mut().zip(c) {
+            *a += Vec4::from(*r);
+        }
     }
-    ok.all()
+    for (a, r) in acc.iter_mut().zip(rest) {
+        *a += Vec4::from(*r);
+    }
+    (acc[0] + acc[1] + acc[2] + acc[3]).is_finite() || q.iter().all(|r| r.is_finite())
 }
 
 /// The weight `at` seconds inside a contact's edge with a ramp of `ramp`

@@ -148,7 +148,16 @@ impl Skeleton {
     /// the drift grows by about 1e-7 a level.
     #[inline(always)]
     fn compose_one(&self, i: usize, q: Quat, root: Option<Vec3>, out: &mut [ModelTransform]) {
-        let q = if q.length_squared().is_finite() { q.normalize() } else { normalized(q).unwrap_or(Quat::IDENTITY) };
+        // unit to within 1e-5 (as every rotation the library makes is) is
+        // taken as it is: no square root on the chain from the root down
+        let l2 = q.length_squared();
+        let q = if (l2 - 1.0).abs() <= 1e-5 {
+            q
+        } else if l2.is_finite() {
+            q.normalize()
+        } else {
+            normalized(q).unwrap_or(Quat::IDENTITY)
+        };
         out[i] = match self.parents[i] {
             None => ModelTransform { rotation: q, position: root.unwrap_or(self.offsets[i]) },
             Some(p) => {

@@ -218,7 +218,12 @@ fn align_sole_turns_planted_feet_to_the_walks_footing() {
                 skel.compose_with(|b| rot[b], Some(r), &mut m).unwrap();
                 out.push(m);
             }
-            let apart = |a: Quat, b: Quat| 2.0 * a.dot(b).abs().min(1.0).acos();
+            // (the angle between two rotations without acos, which loses
+            // about 1e-3 rad in f32 near equal ones)
+            let apart = |a: Quat, b: Quat| {
+                let b = if a.dot(b) < 0.0 { -b } else { b };
+                2.0 * (a - b).length().atan2((a + b).length())
+            };
             let walk_foot = walk_m[leg.ankle].rotation;
             assert!(
                 apart(out[1][leg.ankle].rotation, walk_foot) < 2e-3,
@@ -290,5 +295,26 @@ fn times_outside_the_cycle_read_the_same_contacts() {
     for t in [1.0e9f32, -1.0e9, f32::MAX] {
         let (c, at) = feet.target(0, t);
         assert!((0.0..=1.0).contains(&c) && at.is_finite(), "t {t}: {c} {at}");
+    }
+}
+
+#[test]
+fn composing_takes_unit_rotations_as_they_are_and_normalises_the_rest() {
+    // the compose skips the square root for rotations within 1e-5 of unit
+    // length (all the library makes) and normalises any other: the model
+    // transforms are the same either way
+    let (skel, walk) = (builtin::skeleton(), builtin::walk());
+    let n = skel.bone_count();
+    let mut rot = vec![Quat::IDENTITY; n];
+    walk.rotations(0.7, &mut rot).unwrap();
+    let mt = ModelTransform { rotation: Quat::IDENTITY, position: Vec3::ZERO };
+    let (mut unit, mut scaled) = (vec![mt; n], vec![mt; n]);
+    skel.compose_with(|b| rot[b], None, &mut unit).unwrap();
+    let scale = |b: usize| [3.0f32, 0.5, 1.0 + 4e-6, 1.0 - 4e-6, 1.2][b % 5];
+    skel.compose_with(|b| rot[b] * scale(b), None, &mut scaled).unwrap();
+    for b in 0..n {
+        assert!((unit[b].position - scaled[b].position).length() < 1e-5, "bone {b} position");
+        assert!(unit[b].rotation.dot(scaled[b].rotation.normalize()).abs() > 1.0 - 1e-6, "bone {b} rotation");
+        assert!((scaled[b].rotation.length() - 1.0).abs() < 1e-5, "bone {b}: length {}", scaled[b].rotation.length());
     }
 }
