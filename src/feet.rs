@@ -455,53 +455,25 @@ impl Feet {
     /// the bent one; the straight one, planted, bends to follow and hands
     /// that bend back as it lifts.)
     fn lengthen_ramps(&mut self, layer: &Layer) -> Result<()> {
-        // sampled at 240 Hz (a change per 60th of a second is four steps'
-        // worth), so the fastest turn is found whatever the frame's phase
-        const FRAME: f32 = 1.0 / 60.0;
-        const STEP: f32 = FRAME / 4.0;
-        let (n, poses) = (self.skeleton.bone_count(), layer.pose_count());
-        let walk = layer.walk().clip();
-        let (mut rot, mut fixed) = (vec![Quat::IDENTITY; n], vec![Quat::IDENTITY; n]);
-        let mut scratch = vec![ModelTransform { rotation: Quat::IDENTITY, position: Vec3::ZERO }; n];
-        let mut states = vec![LegState::default(); self.legs.len()];
-        let offsets = self.skeleton.offsets();
-        let limit = KNEE_RATE * FRAME;
+        let n = self.skeleton.bone_count();
+        let mut bufs = Buffers {
+            warped: vec![Quat::IDENTITY; n],
+            fixed: vec![Quat::IDENTITY; n],
+            model: vec![ModelTransform { rotation: Quat::IDENTITY, position: Vec3::ZERO }; n],
+            states: vec![LegState::default(); self.legs.len()],
+        };
         for _ in 0..4 {
             let mut grown = false;
             let mut ramps: Vec<Vec<[f32; 2]>> = Vec::with_capacity(self.legs.len());
-            for (l, leg) in self.legs.iter().enumerate() {
-                // the knee's bend from its local rotation alone (the pelvis drop does not change it)
-                let bend = |r: &[Quat]| offsets[leg.knee].angle_between(r[leg.knee] * offsets[leg.ankle]);
+            for l in 0..self.legs.len() {
                 let mut per_contact = Vec::with_capacity(self.contacts[l].len());
                 for c in &self.contacts[l] {
-                    let len = (c.end - c.start).rem_euclid(self.cycle);
+                    let longest = LONGEST_RAMP * (c.end - c.start).rem_euclid(self.cycle);
                     let mut out = [c.ramp_in, c.ramp_out];
                     for (e, ramp) in out.iter_mut().enumerate() {
-                        let mut fastest = 0.0f32;
-                        for i in 0..poses {
-                            let weights: Vec<f32> = (0..poses).map(|k| if k == i { 1.0 } else { 0.0 }).collect();
-                            let mut prev: Option<(f32, f32)> = None;
-                            for f in 0..=((*ramp / STEP).ceil() as usize + 1) {
-                                let u = f as f32 * STEP;
-                                let t = if e == 0 { c.start + u } else { c.start + len - u };
-                                layer.evaluate(t, &weights, None, &mut rot)?;
-                                fixed.copy_from_slice(&rot);
-                                let mut root = walk.position(0, t)?.unwrap_or(Vec3::ZERO);
-                                self.apply_weights(t, &weights, &mut fixed, &mut root, &mut scratch, &mut states)?;
-                                let now = (bend(&rot), bend(&fixed));
-                                if let Some(p) = prev {
-                                    // what the pass adds to the pose's own change, and the
-                                    // change itself where it is faster than the pose's
-                                    let (own, with) = (4.0 * (now.0 - p.0), 4.0 * (now.1 - p.1));
-                                    let over = ((with - own).abs() / limit).max(with.abs() / limit.max(own.abs()));
-                                    fastest = fastest.max(over);
-                                }
-                                prev = Some(now);
-                            }
-                        }
-                        let longest = LONGEST_RAMP * len;
-                        if fastest > 1.0 && *ramp < longest {
-                            *ramp = (*ramp * fastest).min(longest);
+                        let over = self.hand_over(layer, l, c, e == 1, *ramp, &mut bufs)?;
+                        if over > 1.0 && *ramp > 0.0 && *ramp < longest {
+                            *ramp = (*ramp * over).min(longest);
                             grown = true;
                         }
                     }
@@ -521,6 +493,46 @@ impl Feet {
             self.drops = self.drop_curves(layer)?;
         }
         Ok(())
+    }
+
+    /// How much faster than [`KNEE_RATE`] allows the pass turns leg `l`'s
+    /// knee over contact `c`'s ramp of `ramp` seconds at its start (or its
+    /// end, `out`), at full weight of each pose of `layer`: the largest ratio
+    /// (over 1: too fast) of what it adds to the pose's own change, and of
+    /// the change itself where that is faster than the pose's. Sampled at
+    /// 240 Hz (a change per 60th of a second is four steps' worth), so the
+    /// fastest turn is found whatever the frame's phase. `bufs` are scratch.
+    fn hand_over(&self, layer: &Layer, l: usize, c: &Contact, out: bool, ramp: f32, bufs: &mut Buffers) -> Result<f32> {
+        const STEP: f32 = 1.0 / 240.0;
+        let Buffers { warped: rot, fixed, model: scratch, states } = bufs;
+        let leg = &self.legs[l];
+        let offsets = self.skeleton.offsets();
+        // the knee's bend from its local rotation alone (the pelvis drop does not change it)
+        let bend = |r: &[Quat]| offsets[leg.knee].angle_between(r[leg.knee] * offsets[leg.ankle]);
+        let limit = KNEE_RATE / 60.0;
+        let len = (c.end - c.start).rem_euclid(self.cycle);
+        let poses = layer.pose_count();
+        let mut fastest = 0.0f32;
+        for i in 0..poses {
+            let weights: Vec<f32> = (0..poses).map(|k| if k == i { 1.0 } else { 0.0 }).collect();
+            let mut prev: Option<(f32, f32)> = None;
+            for f in 0..=((ramp / STEP).ceil() as usize + 1) {
+                let u = f as f32 * STEP;
+                let t = if out { c.start + len - u } else { c.start + u };
+                layer.evaluate(t, &weights, None, rot)?;
+                fixed.copy_from_slice(rot);
+                let mut root = layer.walk().clip().position(0, t)?.unwrap_or(Vec3::ZERO);
+                self.apply_weights(t, &weights, fixed, &mut root, scratch, states)?;
+                let now = (bend(rot), bend(fixed));
+                if let Some(p) = prev {
+                    // per 60th of a second
+                    let (own, with) = (4.0 * (now.0 - p.0), 4.0 * (now.1 - p.1));
+                    fastest = fastest.max(((with - own).abs() / limit).max(with.abs() / limit.max(own.abs())));
+                }
+                prev = Some(now);
+            }
+        }
+        Ok(fastest)
     }
 
     /// Per pose, the pelvis drop of that pose at full weight over one cycle
@@ -986,6 +998,15 @@ const SOFT: f32 = 0.97;
 /// warped leg's own reach, if further, so a leg the pose holds straight
 /// reaches its target.
 const HIP_REACH: f32 = 0.985;
+
+/// Scratch of [`Feet::hand_over`]: the warped and the fixed rotations, model
+/// transforms, leg states.
+struct Buffers {
+    warped: Vec<Quat>,
+    fixed: Vec<Quat>,
+    model: Vec<ModelTransform>,
+    states: Vec<LegState>,
+}
 
 /// Whether every component of every rotation is finite. The fast path sums
 /// them (four lanes, four sums in flight: about one add per rotation): a

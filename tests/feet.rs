@@ -11,6 +11,8 @@ use posewarp::{Error, builtin};
 #[derive(Debug, Default, Clone, Copy)]
 struct Measure {
     skate_max: f32,
+    /// Over whole contacts, ramps included (reported, not held).
+    skate_with_ramps: f32,
     skate_mean: f32,
     penetration: f32,
     float: f32,
@@ -44,6 +46,7 @@ fn measure(pose: &str, cycles: usize, footing: bool) -> (Measure, Measure, Feet)
         let mut scratch = vec![ModelTransform { rotation: Quat::IDENTITY, position: Vec3::ZERO }; n];
         let mut states = vec![LegState::default(); legs.len()];
         let mut anchor: Vec<Option<Vec3>> = vec![None; legs.len()];
+        let mut whole: Vec<Option<Vec3>> = vec![None; legs.len()];
         let (mut drift_sum, mut drift_n) = (0.0f32, 0usize);
         let mut prev_knee: Vec<Option<f32>> = vec![None; legs.len()];
         for f in 0..frames {
@@ -68,6 +71,12 @@ fn measure(pose: &str, cycles: usize, footing: bool) -> (Measure, Measure, Feet)
                 let (c, target) = feet.target_weighted(l, t, &[1.0]);
                 let ankle = scratch[leg.ankle].position;
                 let world = ankle + v * t;
+                if c > 0.0 {
+                    let a = *whole[l].get_or_insert(world);
+                    m.skate_with_ramps = m.skate_with_ramps.max(((world - a) * Vec3::new(1.0, 0.0, 1.0)).length());
+                } else {
+                    whole[l] = None;
+                }
                 if c >= 1.0 {
                     let a = *anchor[l].get_or_insert(world);
                     let drift = ((world - a) * Vec3::new(1.0, 0.0, 1.0)).length();
@@ -94,15 +103,16 @@ fn measure(pose: &str, cycles: usize, footing: bool) -> (Measure, Measure, Feet)
 #[test]
 fn the_pass_plants_the_feet_of_every_warped_walk() {
     let mut table = String::from(
-        "| pose | skate max (cm) | skate mean | penetration | float | knee pop (deg/frame) | outside the legs |\n|---|---|---|---|---|---|---|\n",
+        "| pose | skate max (cm) | with ramps | skate mean | penetration | float | knee pop (deg/frame) | outside the legs |\n|---|---|---|---|---|---|---|---|\n",
     );
     for pose in builtin::POSE_NAMES {
         let (b, _, _) = measure(pose, 3, false);
         let (_, a, _) = measure(pose, 3, true);
         for (when, m) in [("before", b), ("after", a)] {
             table += &format!(
-                "| {pose} {when} | {:.2} | {:.2} | {:.2} | {:.2} | {:.1} | {:.1e} |\n",
+                "| {pose} {when} | {:.2} | {:.2} | {:.2} | {:.2} | {:.2} | {:.1} | {:.1e} |\n",
                 100.0 * m.skate_max,
+                100.0 * m.skate_with_ramps,
                 100.0 * m.skate_mean,
                 100.0 * m.penetration.max(0.0),
                 100.0 * m.float.max(0.0),
