@@ -410,8 +410,12 @@ impl Feet {
     /// moved, by each pose's weight, to where that pose at full weight puts
     /// the foot as it lands, so the pass keeps the warped walk's own
     /// footsteps and removes only their skate (the knee does not have to
-    /// carry the shift's change of footing). The layer must be on this walk;
-    /// then give [`Feet::apply_weights`] the layer's weights.
+    /// carry the shift's change of footing); the pelvis drop of each pose
+    /// precomputed over the cycle; and each contact's ramps lengthened where
+    /// the hand-over would turn a knee faster than [`KNEE_RATE`] (it runs
+    /// the pass over the ramps: about 1 ms per second of walk per pose). The
+    /// layer must be on this walk; then give [`Feet::apply_weights`] the
+    /// layer's weights.
     pub fn with_footing(mut self, layer: &Layer) -> Result<Feet> {
         let n = self.skeleton.bone_count();
         if layer.bone_count() != n {

@@ -150,8 +150,11 @@ pub extern "C" fn pw_feet_new(
 /// As [`pw_feet_new`], on `layer`'s walk, with the footing of its poses:
 /// each contact's lock moves, by each pose's weight, to where that pose puts
 /// the foot as it lands, so the pass keeps the warped walk's own footsteps and
-/// removes only their skate. Apply it with [`pw_feet_apply_weights`] and the
-/// layer's weights.
+/// removes only their skate; and each contact's ramps lengthen where the
+/// IK would turn a knee faster than 5 degrees per 60th of a second as it
+/// takes the leg over or hands it back (it runs the pass over the ramps:
+/// about 1 ms per second of walk per pose). Apply it with
+/// [`pw_feet_apply_weights`] and the layer's weights.
 ///
 /// Errors: `PW_NULL_POINTER`, `PW_UNKNOWN_NAME` (no legs given or found),
 /// `PW_TOO_LARGE`, `PW_INDEX_OUT_OF_RANGE`, `PW_INVALID_HIERARCHY`, `PW_BONE_COUNT_MISMATCH`,
