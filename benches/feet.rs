@@ -19,6 +19,9 @@
 //! the builds: `Feet::new` and `Feet::with_footing` on the built-in walk and
 //! on CMU 01_01 (assimp-testmodels).
 
+#[path = "common/timing.rs"]
+mod timing;
+
 use std::hint::black_box;
 use std::time::Instant;
 
@@ -28,21 +31,7 @@ use posewarp::feet::{Feet, FeetConfig, Leg, LegState};
 use posewarp::io::bvh;
 use posewarp::layer::{Layer, LayerConfig, LiveWalk};
 use posewarp::skeleton::{ModelTransform, Skeleton};
-
-/// Median nanoseconds per call of `f` over `rounds` rounds of `iters` calls.
-fn time(rounds: usize, iters: usize, mut f: impl FnMut(usize)) -> f64 {
-    let mut v: Vec<f64> = (0..rounds)
-        .map(|_| {
-            let t = Instant::now();
-            for i in 0..iters {
-                f(i);
-            }
-            t.elapsed().as_nanos() as f64 / iters as f64
-        })
-        .collect();
-    v.sort_by(|a, b| a.total_cmp(b));
-    v[v.len() / 2]
-}
+use timing::time;
 
 /// What the floor and the peer are given per time: the pass's own drop and
 /// each leg's contact weight and target.

@@ -9,29 +9,17 @@
 //! - (c) an ozz-style runtime: walk keys sampled with a per-character cursor,
 //!   an additive delta multiplied in, one LERP by the weight.
 
+#[path = "common/timing.rs"]
+mod timing;
+
 use std::hint::black_box;
-use std::time::Instant;
 
 use glam::Quat;
 use posewarp::layer::{Form, Layer, LayerConfig, LiveWalk};
 use posewarp::{Source, Warp, WarpConfig, builtin};
+use timing::time;
 
 const BONES: usize = 21;
-
-/// Median nanoseconds per call of `f` over `rounds` rounds of `iters` calls.
-fn time(rounds: usize, iters: usize, mut f: impl FnMut(usize)) -> f64 {
-    let mut v: Vec<f64> = (0..rounds)
-        .map(|_| {
-            let t = Instant::now();
-            for i in 0..iters {
-                f(i);
-            }
-            t.elapsed().as_nanos() as f64 / iters as f64
-        })
-        .collect();
-    v.sort_by(|a, b| a.total_cmp(b));
-    v[v.len() / 2]
-}
 
 #[inline(always)]
 fn nlerp(a: Quat, b: Quat, f: f32) -> Quat {
