@@ -204,7 +204,7 @@ fn measure(title: &str, skel: &Skeleton, walk: &posewarp::Clip, layer: &Layer, f
     let all: Vec<usize> = (0..times.len()).collect();
     // warm up (caches, the clock)
     run(1, &all);
-    println!("{title} (ns per character, two legs)");
+    println!("{title} ({n} bones; ns per character, two legs)");
     println!("  {:<24} {:>7} {:>9} {:>7} {:>10}", "", "floor", "ozz-style", "ours", "ours/floor");
     for (name, set) in [
         ("mean over 1,024 times", &all),
@@ -246,7 +246,7 @@ fn main() {
     let cfg = FeetConfig::for_leg_length(len);
     let cmu_feet = Feet::new(&cmu.skeleton, &cmu.clip, &cmu_legs, cfg).unwrap().with_footing(&cmu_layer).unwrap();
     measure(
-        "feet pass, CMU 01_01 under 01_03 at 10 s, with footing (31 bones)",
+        "feet pass, CMU 01_01 under 01_03 at 10 s, with footing",
         &cmu.skeleton,
         &cmu.clip,
         &cmu_layer,

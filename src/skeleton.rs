@@ -93,7 +93,8 @@ impl Skeleton {
         self.names.iter().position(|n| n == name)
     }
 
-    /// Composes local rotations (and translations) up the hierarchy into model space.
+    /// Composes local rotations (and translations) up the hierarchy into
+    /// model space; rotations are normalised as [`Skeleton::compose_with`]'s.
     ///
     /// `translations[i]`, where given, replaces bone i's rest offset (a root's
     /// animated position); `None` keeps the rest offset. `out` must hold
@@ -107,18 +108,9 @@ impl Skeleton {
             return Err(Error::BoneCountMismatch { expected: n, found: translations.len() });
         }
         check_buffer(n, out.len())?;
-        for i in 0..n {
+        for (i, &q) in rotations.iter().enumerate() {
             let local_t = translations.get(i).copied().flatten().unwrap_or(self.offsets[i]);
-            out[i] = match self.parents[i] {
-                None => ModelTransform { rotation: rotations[i], position: local_t },
-                Some(p) => {
-                    let parent = out[p];
-                    ModelTransform {
-                        rotation: (parent.rotation * rotations[i]).normalize(),
-                        position: parent.position + parent.rotation * local_t,
-                    }
-                }
-            };
+            self.compose_one(i, q, local_t, out);
         }
         Ok(())
     }
@@ -136,18 +128,28 @@ impl Skeleton {
         let n = self.bone_count();
         check_buffer(n, out.len())?;
         for i in 0..n {
-            self.compose_one(i, local(i), root, out);
+            self.compose_one(i, local(i), self.local_offset(i, root), out);
         }
         Ok(())
     }
 
+    /// Bone `i`'s translation from its parent: `root` for a root bone when
+    /// given, else its rest offset.
+    #[inline(always)]
+    fn local_offset(&self, i: usize, root: Option<Vec3>) -> Vec3 {
+        match (self.parents[i], root) {
+            (None, Some(r)) => r,
+            _ => self.offsets[i],
+        }
+    }
+
     /// Bone `i`'s model transform from its local rotation `q` (normalised
-    /// here) and its parent's, already in `out`. The product of two unit
+    /// here) and translation `t`, and its parent's, already in `out`. The product of two unit
     /// quaternions is unit to a few ulp, so it is not normalised again (as
     /// ozz-animation's local-to-model job does not): over a chain of bones
     /// the drift grows by about 1e-7 a level.
     #[inline(always)]
-    fn compose_one(&self, i: usize, q: Quat, root: Option<Vec3>, out: &mut [ModelTransform]) {
+    fn compose_one(&self, i: usize, q: Quat, t: Vec3, out: &mut [ModelTransform]) {
         // unit to within 1e-5 (as every rotation the library makes is) is
         // taken as it is: no square root on the chain from the root down
         let l2 = q.length_squared();
@@ -159,13 +161,10 @@ impl Skeleton {
             normalized(q).unwrap_or(Quat::IDENTITY)
         };
         out[i] = match self.parents[i] {
-            None => ModelTransform { rotation: q, position: root.unwrap_or(self.offsets[i]) },
+            None => ModelTransform { rotation: q, position: t },
             Some(p) => {
                 let parent = out[p];
-                ModelTransform {
-                    rotation: parent.rotation * q,
-                    position: parent.position + parent.rotation * self.offsets[i],
-                }
+                ModelTransform { rotation: parent.rotation * q, position: parent.position + parent.rotation * t }
             }
         };
     }
@@ -183,7 +182,7 @@ impl Skeleton {
     ) -> Result<()> {
         check_buffer(self.bone_count(), out.len())?;
         for &i in bones {
-            self.compose_one(i, local(i), root, out);
+            self.compose_one(i, local(i), self.local_offset(i, root), out);
         }
         Ok(())
     }

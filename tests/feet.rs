@@ -322,9 +322,20 @@ fn composing_takes_unit_rotations_as_they_are_and_normalises_the_rest() {
     skel.compose_with(|b| rot[b], None, &mut unit).unwrap();
     let scale = |b: usize| [3.0f32, 0.5, 1.0 + 4e-6, 1.0 - 4e-6, 1.2][b % 5];
     skel.compose_with(|b| rot[b] * scale(b), None, &mut scaled).unwrap();
-    for b in 0..n {
-        assert!((unit[b].position - scaled[b].position).length() < 1e-5, "bone {b} position");
-        assert!(unit[b].rotation.dot(scaled[b].rotation.normalize()).abs() > 1.0 - 1e-6, "bone {b} rotation");
-        assert!((scaled[b].rotation.length() - 1.0).abs() < 1e-5, "bone {b}: length {}", scaled[b].rotation.length());
+    // and `compose` (per-bone translations) treats its rotations the same
+    // way: a root rotation three times too long no longer scales the body
+    let given: Vec<Quat> = (0..n).map(|b| rot[b] * scale(b)).collect();
+    let mut composed = vec![mt; n];
+    skel.compose(&given, &[], &mut composed).unwrap();
+    for (what, out) in [("compose_with", &scaled), ("compose", &composed)] {
+        for b in 0..n {
+            assert!((unit[b].position - out[b].position).length() < 1e-5, "{what}: bone {b} position");
+            assert!(unit[b].rotation.dot(out[b].rotation.normalize()).abs() > 1.0 - 1e-6, "{what}: bone {b} rotation");
+            assert!(
+                (out[b].rotation.length() - 1.0).abs() < 1e-5,
+                "{what}: bone {b}: length {}",
+                out[b].rotation.length()
+            );
+        }
     }
 }
