@@ -670,31 +670,33 @@ impl Feet {
     /// As [`Feet::target_weighted`] at `phase`, already in the cycle.
     #[inline]
     fn target_at(&self, leg: usize, phase: f32, weights: &[f32]) -> (f32, Vec3) {
-        let mut best = (0.0f32, Vec3::ZERO);
-        for (ci, c) in self.contacts[leg].iter().enumerate() {
-            // time since the contact started, cyclic, and how far outside it
-            // (both differences lie within one cycle: one add wraps them,
-            // as rem_euclid would, without its division)
-            let wrap = |x: f32| if x < 0.0 { x + self.cycle } else { x };
-            let since = wrap(phase - c.start);
-            let len = wrap(c.end - c.start);
-            if since > len {
-                continue;
-            }
-            let w = ramp_weight(since, c.ramp_in).min(ramp_weight(len - since, c.ramp_out));
-            let at = since;
-            if w > best.0 {
-                let mut target = c.lock - self.velocity * (c.start + at);
-                if let Some(f) = self.footing.get(leg).and_then(|f| f.get(ci)) {
-                    for (d, w) in f.iter().zip(weights) {
-                        target += *d * *w;
-                    }
-                }
-                target.y = self.height(leg, phase);
-                best = (w, target);
+        // A leg's contacts are disjoint and sorted by start, so the one that
+        // can hold `phase` is the last to start at or before it, or (before
+        // the first start) the last one, which may wrap round the cycle's end.
+        let cs = &self.contacts[leg];
+        let k = cs.partition_point(|c| c.start <= phase);
+        let Some(ci) = (if k == 0 { cs.len().checked_sub(1) } else { Some(k - 1) }) else {
+            return (0.0, Vec3::ZERO);
+        };
+        let c = &cs[ci];
+        // time since the contact started, cyclic, and its length (both
+        // differences lie within one cycle: one add wraps them, as
+        // rem_euclid would, without its division)
+        let wrap = |x: f32| if x < 0.0 { x + self.cycle } else { x };
+        let since = wrap(phase - c.start);
+        let len = wrap(c.end - c.start);
+        if since > len {
+            return (0.0, Vec3::ZERO);
+        }
+        let w = ramp_weight(since, c.ramp_in).min(ramp_weight(len - since, c.ramp_out));
+        let mut target = c.lock - self.velocity * (c.start + since);
+        if let Some(f) = self.footing.get(leg).and_then(|f| f.get(ci)) {
+            for (d, w) in f.iter().zip(weights) {
+                target += *d * *w;
             }
         }
-        best
+        target.y = self.height(leg, phase);
+        (w, target)
     }
 
     /// The foot's model-space rotation for the IK: `warped`, or with

@@ -32,6 +32,17 @@ fn the_pass_on_cmu_01_01() {
             assert!((c.ramp_in - d).abs() < 1e-5 && (c.ramp_out - d).abs() < 1e-5, "{c:?}");
         }
     }
+    // the weight is non-zero exactly inside a contact (the pass finds the
+    // contact by a binary search over starts: the same as a scan)
+    for l in 0..2 {
+        for k in 0..4000 {
+            let t = clip.duration() * k as f32 / 4000.0;
+            let inside = feet.contacts(l).iter().any(|c| t >= c.start && t <= c.end);
+            let (w, _) = feet.target(l, t);
+            // (a contact's first instant has weight 0: its ramp starts there)
+            assert!(inside == (w > 0.0) || (inside && feet.contacts(l).iter().any(|c| t == c.start)), "leg {l} t {t}");
+        }
+    }
     // the warped walk's own footsteps (pw_feet_new_for_layer): the pass removes their skate
     let feet = feet.with_footing(&layer).unwrap();
     // and with the pose's footing, longer where the IK holds a knee far from
