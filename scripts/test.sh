@@ -9,6 +9,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
+began=$SECONDS
 bash scripts/deps.sh cmake make g++ pkg-config assimp-testmodels assimp-utils \
   libglm-dev libglfw3-dev libstb-dev libgl-dev xvfb xauth libgl1-mesa-dri fonts-dejavu-core
 
@@ -18,21 +19,26 @@ for component in rustfmt clippy; do
   fi
 done
 
+installs=$((SECONDS - began))
+# One target directory for every cargo step (lints, docs, CMake's cargo steps,
+# cargo test): nothing is built twice.
+export CARGO_TARGET_DIR="${CARGO_TARGET_DIR:-$PWD/target}"
+
 echo "== cargo fmt --check"
 cargo fmt --all -- --check
 echo "== cargo clippy"
 cargo clippy --workspace --all-targets --quiet -- -D warnings
 echo "== cargo doc (broken links fail)"
-RUSTDOCFLAGS="-D warnings" cargo doc --no-deps -p posewarp --quiet
+RUSTDOCFLAGS="-D warnings" cargo doc --no-deps -p posewarp -p posewarp-ffi --quiet
 
 build=build-test
 echo "== cmake ($build)"
-cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DPOSEWARP_CARGO_TARGET_DIR="$CARGO_TARGET_DIR" >/dev/null
 cmake --build "$build" -j"$(nproc)"
 
 echo "== C and C++ tests under ASan + UBSan (build-asan)"
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DPOSEWARP_SANITIZE=ON -DPOSEWARP_BUILD_DEMO=OFF \
-  -DPOSEWARP_CARGO_TARGET_DIR="$PWD/$build/cargo" >/dev/null
+  -DPOSEWARP_CARGO_TARGET_DIR="$CARGO_TARGET_DIR" >/dev/null
 sanitized="c_api c_io cpp_api cpp_hpp cpp_hpp_noexcept header_alone_c port_kit port_kit_noexcept"
 # shellcheck disable=SC2086
 cmake --build build-asan -j"$(nproc)" --target $sanitized
@@ -41,5 +47,7 @@ ldd build-asan/tests/c_api | grep libasan >/dev/null || { echo "posewarp: the sa
 (cd build-asan && ctest --output-on-failure -R "^(${sanitized// /|})\$")
 
 echo "== ctest"
-cd "$build"
-ctest --output-on-failure -j1
+(cd "$build" && ctest --output-on-failure -j"$(nproc)")
+
+total=$((SECONDS - began))
+echo "posewarp: package installs ${installs} s; build and test $((total - installs)) s (limit 300 s)"

@@ -243,13 +243,13 @@ pub type Result<T> = std::result::Result<T, Error>;
 /// A vector with room for `n` elements, or [`Error::OutOfMemory`]: for
 /// allocations whose size comes from input, so a large request is a status
 /// the caller sees, never an abort of the host process.
-pub(crate) fn try_vec<T>(n: usize, what: &str) -> Result<Vec<T>> {
+pub fn try_vec<T>(n: usize, what: &str) -> Result<Vec<T>> {
     let mut v = Vec::new();
     v.try_reserve_exact(n).map_err(|_| Error::OutOfMemory { what: format!("{n} {what}") })?;
     Ok(v)
 }
 
 /// Checks that `value` is finite, naming it in the error otherwise.
-pub(crate) fn finite(value: f32, what: impl FnOnce() -> String) -> Result<f32> {
+pub fn finite(value: f32, what: impl FnOnce() -> String) -> Result<f32> {
     if value.is_finite() { Ok(value) } else { Err(Error::NonFinite { what: what() }) }
 }

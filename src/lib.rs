@@ -18,7 +18,7 @@
 //! `skeleton`, `mapping`; `sample`, `schedule`, `euler`, `filter`;
 //! `timewarp` (the DP, clean only); `legacy` (the original's arithmetic);
 //! `morph`; `warp` (orchestration); `layer` (the live layer); `compose` (jog blends, band warps, the
-//! time warp in either mode); `builtin`, `io`; `ffi`.
+//! time warp in either mode); `builtin`, `io`.
 //!
 //! ```
 //! use posewarp::{builtin, warp::{Source, Warp, WarpConfig}};
@@ -30,11 +30,11 @@
 //! warp.rotations(Source::Blended, 4.0, &mut out).unwrap();
 //! ```
 //!
-//! The C ABI lives in [`ffi`]; its header is `include/posewarp.h`.
+//! The C ABI is the crate `posewarp-ffi` (`ffi/`), over this one; its header is
+//! `include/posewarp.h`. This crate has no `unsafe`.
 
-#![deny(unsafe_code)]
+#![forbid(unsafe_code)]
 #![warn(missing_docs)]
-#![warn(clippy::undocumented_unsafe_blocks)]
 
 pub mod builtin;
 pub mod clip;
@@ -42,7 +42,6 @@ pub mod compose;
 pub mod error;
 pub mod euler;
 pub mod feet;
-pub mod ffi;
 pub mod filter;
 #[cfg(feature = "io")]
 pub mod io;

@@ -84,14 +84,16 @@ add_test(NAME no_io_build
   COMMAND ${CMAKE_COMMAND}
     -DCARGO=${CARGO}
     -DMANIFEST=${PROJECT_SOURCE_DIR}/Cargo.toml
-    -DTARGET_DIR=${CMAKE_BINARY_DIR}/cargo-no-io
+    -DTARGET_DIR=${POSEWARP_CARGO_TARGET_DIR}
     -DINCLUDE_DIR=${PROJECT_SOURCE_DIR}/include
     -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/c/no_io.c
     -DC_COMPILER=${CMAKE_C_COMPILER}
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/no_io
     "-DLIBS=${POSEWARP_NATIVE_LIBS}"
     -P ${CMAKE_CURRENT_SOURCE_DIR}/no_io.cmake)
-set_tests_properties(no_io_build PROPERTIES TIMEOUT 900)
+# cargo_test builds the same debug staticlib (with io) into the shared target
+# directory: the two never run at once, so the copy above is the no-io build's.
+set_tests_properties(no_io_build PROPERTIES TIMEOUT 900 RESOURCE_LOCK cargo_debug_staticlib)
 
 # The demo, headless, every view (see tests/demo.cmake).
 if(POSEWARP_BUILD_DEMO)
@@ -115,9 +117,7 @@ add_test(NAME installed_consumer
 # The imported target's system libraries are what rustc says the staticlib needs.
 add_test(NAME native_libs
   COMMAND ${CMAKE_COMMAND}
-    -DCARGO=${CARGO}
-    -DMANIFEST=${PROJECT_SOURCE_DIR}/Cargo.toml
-    -DTARGET_DIR=${CMAKE_BINARY_DIR}/native-libs-check
+    -DNATIVE_LIBS_FILE=${POSEWARP_NATIVE_LIBS_FILE}
     "-DEXPECTED=${POSEWARP_NATIVE_LIBS}"
     -P ${CMAKE_CURRENT_SOURCE_DIR}/native_libs.cmake)
 
@@ -125,5 +125,5 @@ add_test(NAME native_libs
 add_test(NAME cargo_test
   COMMAND ${CMAKE_COMMAND} -E env CARGO_TARGET_DIR=${POSEWARP_CARGO_TARGET_DIR}
           ${CARGO} test --workspace --manifest-path ${PROJECT_SOURCE_DIR}/Cargo.toml)
-set_tests_properties(cargo_test PROPERTIES TIMEOUT 1200)
+set_tests_properties(cargo_test PROPERTIES TIMEOUT 1200 RESOURCE_LOCK cargo_debug_staticlib)
 set_tests_properties(installed_consumer native_libs PROPERTIES TIMEOUT 900)

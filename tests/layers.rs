@@ -20,8 +20,7 @@ const LAYERS: &[&str] = &[
     "layer",    // the live layer an engine drives
     "feet",     // contacts, pelvis drop, leg IK after the warp
     "compose",  // jog blends, band warps
-    "builtin", "io",  // data in and out
-    "ffi", // validates, converts, calls
+    "builtin", "io", // data in and out
 ];
 
 fn rust_files(dir: &Path, out: &mut Vec<PathBuf>) {

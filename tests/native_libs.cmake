@@ -1,21 +1,14 @@
 cmake_policy(VERSION 3.16)
-# Runs `cargo rustc --print native-static-libs` for the staticlib and checks
-# every library it names is on posewarp::posewarp's link line.
-# Clean the crate itself (not its dependencies) so rustc runs and prints.
-execute_process(COMMAND ${CMAKE_COMMAND} -E env CARGO_TARGET_DIR=${TARGET_DIR}
-                ${CARGO} clean -p posewarp --manifest-path ${MANIFEST} RESULT_VARIABLE _ignored)
-execute_process(
-  COMMAND ${CMAKE_COMMAND} -E env CARGO_TARGET_DIR=${TARGET_DIR}
-          ${CARGO} rustc --lib --crate-type staticlib --manifest-path ${MANIFEST} -- --print native-static-libs
-  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "cargo rustc failed:\n${err}")
+# Checks every library rustc's native-static-libs line names (recorded by the
+# build's cargo step, cmake/cargo_staticlib.cmake) is on posewarp::posewarp's link line.
+if(NOT EXISTS "${NATIVE_LIBS_FILE}")
+  message(FATAL_ERROR "${NATIVE_LIBS_FILE} is missing: the cargo step writes it (build the posewarp_cargo target)")
 endif()
-string(REGEX MATCH "native-static-libs: ([^\n]*)" _ "${out}${err}")
-if(NOT CMAKE_MATCH_1)
-  message(FATAL_ERROR "rustc printed no native-static-libs line (is the build cached? remove ${TARGET_DIR}):\n${err}")
+file(READ "${NATIVE_LIBS_FILE}" line)
+string(STRIP "${line}" line)
+if(line STREQUAL "")
+  message(FATAL_ERROR "${NATIVE_LIBS_FILE} is empty")
 endif()
-set(line "${CMAKE_MATCH_1}")
 separate_arguments(libs UNIX_COMMAND "${line}")
 set(expected ${EXPECTED})
 list(TRANSFORM expected REPLACE "Threads::Threads" "pthread")

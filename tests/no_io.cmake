@@ -1,15 +1,17 @@
 cmake_policy(VERSION 3.16)
-# Builds the staticlib with --no-default-features, compiles tests/c/no_io.c
+# Builds the staticlib with --no-default-features (dev profile, in the shared
+# target directory; copied out at once), compiles tests/c/no_io.c
 # against include/posewarp.h with POSEWARP_NO_IO, links and runs it; then
 # checks that calling a file-format function does not compile there.
 execute_process(
   COMMAND ${CMAKE_COMMAND} -E env CARGO_TARGET_DIR=${TARGET_DIR}
-          ${CARGO} build --lib --release --no-default-features --manifest-path ${MANIFEST}
+          ${CARGO} build -p posewarp-ffi --lib --no-default-features --manifest-path ${MANIFEST}
   RESULT_VARIABLE rc ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "cargo build --no-default-features failed:\n${err}")
 endif()
 file(MAKE_DIRECTORY ${WORK_DIR})
+execute_process(COMMAND ${CMAKE_COMMAND} -E copy ${TARGET_DIR}/debug/libposewarp_ffi.a ${WORK_DIR}/libposewarp.a)
 set(libs)
 foreach(l IN LISTS LIBS)
   if(l STREQUAL "Threads::Threads")
@@ -20,7 +22,7 @@ foreach(l IN LISTS LIBS)
 endforeach()
 set(flags -std=c11 -Wall -Wextra -Wpedantic -Werror -DPOSEWARP_NO_IO -I${INCLUDE_DIR} -I${INCLUDE_DIR}/../tests/c)
 execute_process(
-  COMMAND ${C_COMPILER} ${flags} ${SOURCE} -o ${WORK_DIR}/no_io ${TARGET_DIR}/release/libposewarp.a
+  COMMAND ${C_COMPILER} ${flags} ${SOURCE} -o ${WORK_DIR}/no_io ${WORK_DIR}/libposewarp.a
           -Wl,--gc-sections ${libs}
   RESULT_VARIABLE rc ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)

@@ -9,8 +9,8 @@ mod bytes;
 
 use bytes::f32_at;
 use libfuzzer_sys::fuzz_target;
-use posewarp::ffi::clip::*;
-use posewarp::ffi::*;
+use posewarp_ffi::clip::*;
+use posewarp_ffi::*;
 
 fuzz_target!(|data: &[u8]| {
     if data.len() < 2 {

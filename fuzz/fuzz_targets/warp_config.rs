@@ -10,9 +10,9 @@ mod bytes;
 
 use bytes::f32_at;
 use libfuzzer_sys::fuzz_target;
-use posewarp::ffi::clip::*;
-use posewarp::ffi::warping::*;
-use posewarp::ffi::*;
+use posewarp_ffi::clip::*;
+use posewarp_ffi::warping::*;
+use posewarp_ffi::*;
 
 fuzz_target!(|data: &[u8]| {
     let mut k = 0;

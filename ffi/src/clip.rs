@@ -5,16 +5,17 @@ use std::ffi::c_char;
 use glam::Quat;
 
 use super::*;
-use crate::builtin;
-use crate::clip::{Clip, MAX_BONES, MAX_KEYS_PER_TRACK, PositionKey, RotationKey, Track};
-use crate::error::try_vec;
-use crate::mapping::BoneMap;
-use crate::morph::equalise;
+use posewarp::builtin;
+use posewarp::clip::{Clip, MAX_BONES, MAX_KEYS_PER_TRACK, PositionKey, RotationKey, Track};
+use posewarp::error::try_vec;
+use posewarp::mapping::BoneMap;
+use posewarp::morph::equalise;
 
 /// A validated keyframe clip or pose. Opaque; free with [`pw_clip_free`].
 pub struct pw_clip {
-    pub(crate) clip: Clip,
+    inner: Clip,
 }
+castable!(pw_clip => Clip);
 
 /// A rotation key: local rotation of a bone at a time.
 #[repr(C)]
@@ -50,12 +51,8 @@ pub struct pw_track {
     pub position_key_count: usize,
 }
 
-pub(crate) fn clip_ref<'a>(p: *const pw_clip, what: &'static str) -> FfiResult<&'a Clip> {
-    handle(p, what).map(|c| &c.clip)
-}
-
 fn new_clip(clip: Clip, out: *mut *mut pw_clip) {
-    write_out(out, into_handle(pw_clip { clip }));
+    write_out(out, pw_clip::into_raw(clip));
 }
 
 /// Makes a clip from `bone_count` tracks. Inputs are copied.
@@ -66,7 +63,7 @@ fn new_clip(clip: Clip, out: *mut *mut pw_clip) {
 /// `PW_INVALID_ARGUMENT` (a negative time), `PW_NON_FINITE`, `PW_ZERO_QUATERNION`.
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_clip_new(tracks: *const pw_track, bone_count: usize, out: *mut *mut pw_clip) -> pw_status {
-    guard("pw_clip_new", || {
+    entry!(|| {
         let out = out_ptr(out, "out")?;
         if bone_count == 0 {
             return Err(Error::NoBones.into());
@@ -104,7 +101,7 @@ pub extern "C" fn pw_clip_new(tracks: *const pw_track, bone_count: usize, out: *
 /// Errors: `PW_NULL_POINTER`, `PW_NO_BONES`, `PW_TOO_LARGE`, `PW_NON_FINITE`, `PW_ZERO_QUATERNION`.
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_clip_new_pose(rotations: *const pw_quat, bone_count: usize, out: *mut *mut pw_clip) -> pw_status {
-    guard("pw_clip_new_pose", || {
+    entry!(|| {
         let out = out_ptr(out, "out")?;
         if bone_count > MAX_BONES {
             return Err(Error::TooLarge { what: format!("{bone_count} bones (at most {MAX_BONES})") }.into());
@@ -122,7 +119,7 @@ pub extern "C" fn pw_clip_new_pose(rotations: *const pw_quat, bone_count: usize,
 /// Errors: `PW_NULL_POINTER`, `PW_INVALID_ARGUMENT` (not UTF-8), `PW_UNKNOWN_NAME`.
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_clip_builtin(name: *const c_char, out: *mut *mut pw_clip) -> pw_status {
-    guard("pw_clip_builtin", || {
+    entry!(|| {
         let out = out_ptr(out, "out")?;
         let name = c_str(name, "name")?;
         new_clip(builtin::clip(name)?, out);
@@ -133,14 +130,14 @@ pub extern "C" fn pw_clip_builtin(name: *const c_char, out: *mut *mut pw_clip) -
 /// Frees a clip; NULL is a no-op. Warpings made from it keep their own copy.
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_clip_free(clip: *mut pw_clip) {
-    guard_free(|| free_handle(clip));
+    free_handle(clip);
 }
 
 /// Number of bones. Errors: `PW_NULL_POINTER`.
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_clip_bone_count(clip: *const pw_clip, out: *mut usize) -> pw_status {
-    guard("pw_clip_bone_count", || {
-        let c = clip_ref(clip, "clip")?;
+    entry!(|| {
+        let c = borrow(clip, "clip")?;
         write_out(out_ptr(out, "out")?, c.bone_count());
         Ok(())
     })
@@ -149,8 +146,8 @@ pub extern "C" fn pw_clip_bone_count(clip: *const pw_clip, out: *mut usize) -> p
 /// Time of the last key, in seconds (0 for a pose). Errors: `PW_NULL_POINTER`.
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_clip_duration(clip: *const pw_clip, out: *mut f32) -> pw_status {
-    guard("pw_clip_duration", || {
-        let c = clip_ref(clip, "clip")?;
+    entry!(|| {
+        let c = borrow(clip, "clip")?;
         write_out(out_ptr(out, "out")?, c.duration());
         Ok(())
     })
@@ -161,8 +158,8 @@ pub extern "C" fn pw_clip_duration(clip: *const pw_clip, out: *mut f32) -> pw_st
 /// Errors: `PW_NULL_POINTER`, `PW_INDEX_OUT_OF_RANGE`, `PW_NON_FINITE` (time).
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_clip_rotation(clip: *const pw_clip, bone: usize, time: f32, out: *mut pw_quat) -> pw_status {
-    guard("pw_clip_rotation", || {
-        let c = clip_ref(clip, "clip")?;
+    entry!(|| {
+        let c = borrow(clip, "clip")?;
         let out = out_ptr(out, "out")?;
         write_out(out, c.rotation(bone, time)?.into());
         Ok(())
@@ -175,8 +172,8 @@ pub extern "C" fn pw_clip_rotation(clip: *const pw_clip, bone: usize, time: f32,
 /// Errors: `PW_NULL_POINTER`, `PW_INDEX_OUT_OF_RANGE`, `PW_NON_FINITE` (time).
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_clip_position(clip: *const pw_clip, bone: usize, time: f32, out: *mut pw_vec3) -> pw_status {
-    guard("pw_clip_position", || {
-        let c = clip_ref(clip, "clip")?;
+    entry!(|| {
+        let c = borrow(clip, "clip")?;
         let out = out_ptr(out, "out")?;
         write_out(out, c.position(bone, time)?.unwrap_or(glam::Vec3::ZERO).into());
         Ok(())
@@ -186,8 +183,8 @@ pub extern "C" fn pw_clip_position(clip: *const pw_clip, bone: usize, time: f32,
 /// Whether `bone` has translation keys. Errors: `PW_NULL_POINTER`, `PW_INDEX_OUT_OF_RANGE`.
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_clip_has_positions(clip: *const pw_clip, bone: usize, out: *mut bool) -> pw_status {
-    guard("pw_clip_has_positions", || {
-        let c = clip_ref(clip, "clip")?;
+    entry!(|| {
+        let c = borrow(clip, "clip")?;
         let out = out_ptr(out, "out")?;
         if bone >= c.bone_count() {
             return Err(Error::IndexOutOfRange { what: "bone", index: bone, len: c.bone_count() }.into());
@@ -203,8 +200,8 @@ pub extern "C" fn pw_clip_has_positions(clip: *const pw_clip, bone: usize, out: 
 /// Errors: `PW_NULL_POINTER`, `PW_BUFFER_TOO_SMALL`, `PW_NON_FINITE`.
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_clip_rotations(clip: *const pw_clip, time: f32, out: *mut pw_quat, count: usize) -> pw_status {
-    guard("pw_clip_rotations", || {
-        let c = clip_ref(clip, "clip")?;
+    entry!(|| {
+        let c = borrow(clip, "clip")?;
         let n = c.bone_count();
         if count < n {
             return Err(Error::BufferTooSmall { needed: n, provided: count }.into());
@@ -223,8 +220,8 @@ pub extern "C" fn pw_clip_rotations(clip: *const pw_clip, time: f32, out: *mut p
 /// Errors: `PW_NULL_POINTER`, `PW_INDEX_OUT_OF_RANGE`.
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_clip_key_count(clip: *const pw_clip, bone: usize, out: *mut usize) -> pw_status {
-    guard("pw_clip_key_count", || {
-        let c = clip_ref(clip, "clip")?;
+    entry!(|| {
+        let c = borrow(clip, "clip")?;
         let out = out_ptr(out, "out")?;
         let t =
             c.tracks().get(bone).ok_or(Error::IndexOutOfRange { what: "bone", index: bone, len: c.bone_count() })?;
@@ -239,8 +236,8 @@ pub extern "C" fn pw_clip_key_count(clip: *const pw_clip, bone: usize, out: *mut
 /// Errors: `PW_NULL_POINTER`, `PW_INDEX_OUT_OF_RANGE` (bone or key).
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_clip_key_time(clip: *const pw_clip, bone: usize, key: usize, out: *mut f32) -> pw_status {
-    guard("pw_clip_key_time", || {
-        let c = clip_ref(clip, "clip")?;
+    entry!(|| {
+        let c = borrow(clip, "clip")?;
         let out = out_ptr(out, "out")?;
         let t =
             c.tracks().get(bone).ok_or(Error::IndexOutOfRange { what: "bone", index: bone, len: c.bone_count() })?;
@@ -268,9 +265,9 @@ pub extern "C" fn pw_clip_equalise(
     mode: u32,
     out: *mut *mut pw_clip,
 ) -> pw_status {
-    guard("pw_clip_equalise", || {
+    entry!(|| {
         let out = out_ptr(out, "out")?;
-        let c = clip_ref(clip, "clip")?;
+        let c = borrow(clip, "clip")?;
         let w = window_or_default(window)?;
         let g = slice(gains, count, "gains")?;
         let eq = equalise(c, w, g, super::mode(mode)?)?;
@@ -285,10 +282,10 @@ pub extern "C" fn pw_clip_equalise(
 /// Errors: `PW_NULL_POINTER`, `PW_NON_FINITE`.
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_clip_pose_at(clip: *const pw_clip, time: f32, out: *mut *mut pw_clip) -> pw_status {
-    guard("pw_clip_pose_at", || {
+    entry!(|| {
         let out = out_ptr(out, "out")?;
-        let c = clip_ref(clip, "clip")?.pose_at(time)?;
-        write_out(out, into_handle(pw_clip { clip: c }));
+        let c = borrow(clip, "clip")?.pose_at(time)?;
+        write_out(out, pw_clip::into_raw(c));
         Ok(())
     })
 }
@@ -299,10 +296,10 @@ pub extern "C" fn pw_clip_pose_at(clip: *const pw_clip, time: f32, out: *mut *mu
 /// Errors: `PW_NULL_POINTER`, `PW_NON_FINITE`, `PW_INVALID_WINDOW`.
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_clip_range(clip: *const pw_clip, start: f32, end: f32, out: *mut *mut pw_clip) -> pw_status {
-    guard("pw_clip_range", || {
+    entry!(|| {
         let out = out_ptr(out, "out")?;
-        let c = clip_ref(clip, "clip")?.range(start, end)?;
-        write_out(out, into_handle(pw_clip { clip: c }));
+        let c = borrow(clip, "clip")?.range(start, end)?;
+        write_out(out, pw_clip::into_raw(c));
         Ok(())
     })
 }
@@ -319,15 +316,15 @@ pub extern "C" fn pw_clip_remap(
     to: *const super::skeleton::pw_skeleton,
     out: *mut *mut pw_clip,
 ) -> pw_status {
-    guard("pw_clip_remap", || {
+    entry!(|| {
         let out = out_ptr(out, "out")?;
-        let c = clip_ref(clip, "clip")?;
+        let c = borrow(clip, "clip")?;
         let (f, t) = (&super::skeleton::skel_ref(from)?.skeleton, &super::skeleton::skel_ref(to)?.skeleton);
         if c.bone_count() != f.bone_count() {
             return Err(Error::BoneCountMismatch { expected: f.bone_count(), found: c.bone_count() }.into());
         }
         let mapped = BoneMap::by_name(f, t)?.apply(c)?;
-        write_out(out, into_handle(pw_clip { clip: mapped }));
+        write_out(out, pw_clip::into_raw(mapped));
         Ok(())
     })
 }

@@ -1,20 +1,17 @@
 //! `pw_morph_data`: the sampled bank and its Euler signals (the original's `CMorphData`).
 
 use super::*;
-use crate::morph::MorphData;
+use posewarp::morph::MorphData;
 
 /// A clip sampled over a window, with its Euler signals. Opaque; free with
 /// [`pw_morph_data_free`].
 pub struct pw_morph_data {
-    pub(crate) data: MorphData,
+    inner: MorphData,
 }
+castable!(pw_morph_data => MorphData);
 
 pub(crate) fn new_morph(data: MorphData, out: *mut *mut pw_morph_data) {
-    write_out(out, into_handle(pw_morph_data { data }));
-}
-
-fn morph_ref<'a>(p: *const pw_morph_data) -> FfiResult<&'a MorphData> {
-    handle(p, "morph_data").map(|m| &m.data)
+    write_out(out, pw_morph_data::into_raw(data));
 }
 
 /// Samples `clip` over `window` (NULL: 15 Hz over 2.0 .. 6.0 s) and converts
@@ -30,9 +27,9 @@ pub extern "C" fn pw_morph_data_new(
     mode: u32,
     out: *mut *mut pw_morph_data,
 ) -> pw_status {
-    guard("pw_morph_data_new", || {
+    entry!(|| {
         let out = out_ptr(out, "out")?;
-        let c = super::clip::clip_ref(clip, "clip")?;
+        let c = borrow(clip, "clip")?;
         let w = window_or_default(window)?;
         new_morph(MorphData::from_clip_with(c, w, super::mode(mode)?)?, out);
         Ok(())
@@ -42,14 +39,14 @@ pub extern "C" fn pw_morph_data_new(
 /// Frees a morph-data handle; NULL is a no-op.
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_morph_data_free(data: *mut pw_morph_data) {
-    guard_free(|| free_handle(data));
+    free_handle(data);
 }
 
 /// Number of bones. Errors: `PW_NULL_POINTER`.
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_morph_data_bone_count(data: *const pw_morph_data, out: *mut usize) -> pw_status {
-    guard("pw_morph_data_bone_count", || {
-        let m = morph_ref(data)?;
+    entry!(|| {
+        let m = borrow(data, "morph_data")?;
         write_out(out_ptr(out, "out")?, m.bone_count());
         Ok(())
     })
@@ -58,8 +55,8 @@ pub extern "C" fn pw_morph_data_bone_count(data: *const pw_morph_data, out: *mut
 /// Samples per bone (61 for the default window). Errors: `PW_NULL_POINTER`.
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_morph_data_sample_count(data: *const pw_morph_data, out: *mut usize) -> pw_status {
-    guard("pw_morph_data_sample_count", || {
-        let m = morph_ref(data)?;
+    entry!(|| {
+        let m = borrow(data, "morph_data")?;
         write_out(out_ptr(out, "out")?, m.sample_count());
         Ok(())
     })
@@ -68,8 +65,8 @@ pub extern "C" fn pw_morph_data_sample_count(data: *const pw_morph_data, out: *m
 /// The window and sample rate. Errors: `PW_NULL_POINTER`.
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_morph_data_window(data: *const pw_morph_data, out: *mut pw_sample_window) -> pw_status {
-    guard("pw_morph_data_window", || {
-        let m = morph_ref(data)?;
+    entry!(|| {
+        let m = borrow(data, "morph_data")?;
         write_out(out_ptr(out, "out")?, m.window().into());
         Ok(())
     })
@@ -80,8 +77,8 @@ pub extern "C" fn pw_morph_data_window(data: *const pw_morph_data, out: *mut pw_
 /// Errors: `PW_NULL_POINTER`, `PW_BUFFER_TOO_SMALL`.
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_morph_data_sample_times(data: *const pw_morph_data, out: *mut f32, count: usize) -> pw_status {
-    guard("pw_morph_data_sample_times", || {
-        let m = morph_ref(data)?;
+    entry!(|| {
+        let m = borrow(data, "morph_data")?;
         let n = m.sample_count();
         if count < n {
             return Err(Error::BufferTooSmall { needed: n, provided: count }.into());
@@ -106,8 +103,8 @@ pub extern "C" fn pw_morph_data_signal(
     out: *mut f32,
     count: usize,
 ) -> pw_status {
-    guard("pw_morph_data_signal", || {
-        let m = morph_ref(data)?;
+    entry!(|| {
+        let m = borrow(data, "morph_data")?;
         let c = super::channel(channel)?;
         let sig = m.signals().try_channel(bone, c)?;
         copy_out(sig, out, count)?;
@@ -125,8 +122,8 @@ pub extern "C" fn pw_morph_data_rotation(
     sample: usize,
     out: *mut pw_quat,
 ) -> pw_status {
-    guard("pw_morph_data_rotation", || {
-        let m = morph_ref(data)?;
+    entry!(|| {
+        let m = borrow(data, "morph_data")?;
         let out = out_ptr(out, "out")?;
         if bone >= m.bone_count() {
             return Err(Error::IndexOutOfRange { what: "bone", index: bone, len: m.bone_count() }.into());
@@ -144,8 +141,8 @@ pub extern "C" fn pw_morph_data_rotation(
 /// Errors: `PW_NULL_POINTER`.
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_morph_data_band_count(data: *const pw_morph_data, out: *mut usize) -> pw_status {
-    guard("pw_morph_data_band_count", || {
-        let m = morph_ref(data)?;
+    entry!(|| {
+        let m = borrow(data, "morph_data")?;
         write_out(out_ptr(out, "out")?, m.band_count());
         Ok(())
     })
@@ -164,8 +161,8 @@ pub extern "C" fn pw_morph_data_with_band_gains(
     count: usize,
     out: *mut *mut pw_morph_data,
 ) -> pw_status {
-    guard("pw_morph_data_with_band_gains", || {
-        let m = morph_ref(data)?;
+    entry!(|| {
+        let m = borrow(data, "morph_data")?;
         let out = out_ptr(out, "out")?;
         let g = slice(gains, count, "gains")?;
         new_morph(m.with_gains(g)?, out);
@@ -184,8 +181,8 @@ pub extern "C" fn pw_morph_data_low_pass_rotation(
     time: f32,
     out: *mut pw_quat,
 ) -> pw_status {
-    guard("pw_morph_data_low_pass_rotation", || {
-        let m = morph_ref(data)?;
+    entry!(|| {
+        let m = borrow(data, "morph_data")?;
         let out = out_ptr(out, "out")?;
         write_out(out, m.low_pass_rotation(bone, band, time)?.into());
         Ok(())
@@ -202,8 +199,8 @@ pub extern "C" fn pw_morph_data_pass_band_rotation(
     time: f32,
     out: *mut pw_quat,
 ) -> pw_status {
-    guard("pw_morph_data_pass_band_rotation", || {
-        let m = morph_ref(data)?;
+    entry!(|| {
+        let m = borrow(data, "morph_data")?;
         let out = out_ptr(out, "out")?;
         write_out(out, m.pass_band_rotation(bone, time)?.into());
         Ok(())
@@ -212,7 +209,6 @@ pub extern "C" fn pw_morph_data_pass_band_rotation(
 
 #[allow(clippy::too_many_arguments)]
 fn level_signal(
-    name: &'static str,
     data: *const pw_morph_data,
     band: usize,
     bone: usize,
@@ -220,14 +216,11 @@ fn level_signal(
     out: *mut f32,
     count: usize,
     low: bool,
-) -> pw_status {
-    guard(name, || {
-        let m = morph_ref(data)?;
-        let c = super::channel(channel)?;
-        let sig = if low { m.low_pass_signal(band, bone, c)? } else { m.band_signal(band, bone, c)? };
-        copy_out(sig, out, count)?;
-        Ok(())
-    })
+) -> FfiResult<()> {
+    let m = borrow(data, "morph_data")?;
+    let c = super::channel(channel)?;
+    let sig = if low { m.low_pass_signal(band, bone, c)? } else { m.band_signal(band, bone, c)? };
+    copy_out(sig, out, count)
 }
 
 /// The Euler signal of band `band` of `bone`, `channel` into `out[0 .. sample count]`, for plots.
@@ -243,7 +236,7 @@ pub extern "C" fn pw_morph_data_band_signal(
     out: *mut f32,
     count: usize,
 ) -> pw_status {
-    level_signal("pw_morph_data_band_signal", data, band, bone, channel, out, count, false)
+    entry!(|| level_signal(data, band, bone, channel, out, count, false))
 }
 
 /// The Euler signal of low pass `band` of `bone`, `channel` (0 is the signal itself).
@@ -259,7 +252,7 @@ pub extern "C" fn pw_morph_data_low_pass_signal(
     out: *mut f32,
     count: usize,
 ) -> pw_status {
-    level_signal("pw_morph_data_low_pass_signal", data, band, bone, channel, out, count, true)
+    entry!(|| level_signal(data, band, bone, channel, out, count, true))
 }
 
 /// Bakes the gained band sum into a new clip timed from 0, one key per sample:
@@ -268,11 +261,11 @@ pub extern "C" fn pw_morph_data_low_pass_signal(
 /// Errors: `PW_NULL_POINTER`, `PW_WINDOW_TOO_SHORT`.
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_morph_data_bake(data: *const pw_morph_data, out: *mut *mut super::clip::pw_clip) -> pw_status {
-    guard("pw_morph_data_bake", || {
-        let m = morph_ref(data)?;
+    entry!(|| {
+        let m = borrow(data, "morph_data")?;
         let out = out_ptr(out, "out")?;
         let clip = m.bake()?;
-        write_out(out, into_handle(super::clip::pw_clip { clip }));
+        write_out(out, super::clip::pw_clip::into_raw(clip));
         Ok(())
     })
 }

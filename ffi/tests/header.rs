@@ -1,4 +1,4 @@
-//! The committed C header must be what cbindgen makes of `src/ffi` today,
+//! The committed C header must be what cbindgen makes of this crate today,
 //! and its version macros must match Cargo.toml.
 
 use std::path::Path;
@@ -11,14 +11,14 @@ fn generate() -> String {
         .with_crate(root)
         .with_config(config)
         .generate()
-        .expect("cbindgen could not read src/ffi")
+        .expect("cbindgen could not read the ffi crate")
         .write(&mut out);
     String::from_utf8(out).unwrap()
 }
 
 #[test]
 fn header_is_not_stale() {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("include/posewarp.h");
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../include/posewarp.h");
     let fresh = generate();
     if std::env::var_os("POSEWARP_BLESS").is_some() {
         std::fs::write(&path, &fresh).unwrap();
@@ -37,7 +37,7 @@ fn header_is_not_stale() {
         }
         panic!(
             "include/posewarp.h is stale (first difference at line {}):\n{diff}\nRegenerate it with \
-             `POSEWARP_BLESS=1 cargo test --test header` and commit it.",
+             `POSEWARP_BLESS=1 cargo test -p posewarp-ffi --test header` and commit it.",
             first + 1
         );
     }
@@ -45,7 +45,7 @@ fn header_is_not_stale() {
 
 #[test]
 fn version_macros_match_cargo_toml() {
-    let header = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("include/posewarp.h")).unwrap();
+    let header = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("../include/posewarp.h")).unwrap();
     for (name, want) in [
         ("PW_VERSION_MAJOR", env!("CARGO_PKG_VERSION_MAJOR")),
         ("PW_VERSION_MINOR", env!("CARGO_PKG_VERSION_MINOR")),
@@ -59,13 +59,13 @@ fn version_macros_match_cargo_toml() {
         assert_eq!(value, want, "{name} in the header is {value}, Cargo.toml says {want}");
     }
     // SAFETY: pw_version returns a static NUL-terminated string.
-    let v = unsafe { std::ffi::CStr::from_ptr(posewarp::ffi::pw_version()) };
+    let v = unsafe { std::ffi::CStr::from_ptr(posewarp_ffi::pw_version()) };
     assert_eq!(v.to_str().unwrap(), env!("CARGO_PKG_VERSION"));
 }
 
 #[test]
 fn the_cpp_header_reaches_every_c_function() {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
     let c = std::fs::read_to_string(root.join("include/posewarp.h")).unwrap();
     let cpp = std::fs::read_to_string(root.join("include/posewarp.hpp")).unwrap();
     let mut missing = Vec::new();

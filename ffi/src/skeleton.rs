@@ -5,12 +5,12 @@ use std::ffi::{CString, c_char};
 use glam::{Quat, Vec3};
 
 use super::*;
-use crate::builtin;
-use crate::clip::normalized;
+use posewarp::builtin;
+use posewarp::clip::normalized;
 #[cfg(feature = "io")]
-use crate::io::bvh::EndSite;
-use crate::limits::MAX_BONES;
-use crate::skeleton::{ModelTransform, Skeleton};
+use posewarp::io::bvh::EndSite;
+use posewarp::limits::MAX_BONES;
+use posewarp::skeleton::{ModelTransform, Skeleton};
 
 thread_local! {
     static SCRATCH: std::cell::RefCell<Vec<ModelTransform>> = const { std::cell::RefCell::new(Vec::new()) };
@@ -25,19 +25,32 @@ pub struct pw_skeleton {
     pub(crate) end_sites: Vec<EndSite>,
 }
 
-pub(crate) fn wrap(skeleton: Skeleton) -> pw_skeleton {
-    let c_names =
-        skeleton.names().iter().map(|n| CString::new(n.as_str()).expect("names were checked for NUL bytes")).collect();
-    pw_skeleton {
-        skeleton,
-        c_names,
-        #[cfg(feature = "io")]
-        end_sites: Vec::new(),
+impl Castable for pw_skeleton {
+    type Inner = Skeleton;
+    fn from_inner(skeleton: Skeleton) -> Self {
+        let c_names = skeleton
+            .names()
+            .iter()
+            .map(|n| CString::new(n.as_str()).expect("names were checked for NUL bytes"))
+            .collect();
+        pw_skeleton {
+            skeleton,
+            c_names,
+            #[cfg(feature = "io")]
+            end_sites: Vec::new(),
+        }
+    }
+    fn inner(&self) -> &Skeleton {
+        &self.skeleton
     }
 }
 
+pub(crate) fn wrap(skeleton: Skeleton) -> pw_skeleton {
+    pw_skeleton::from_inner(skeleton)
+}
+
 pub(crate) fn skel_ref<'a>(p: *const pw_skeleton) -> FfiResult<&'a pw_skeleton> {
-    handle(p, "skeleton")
+    borrow_handle(p, "skeleton")
 }
 
 fn check_bone(s: &Skeleton, bone: usize) -> FfiResult<()> {
@@ -52,9 +65,9 @@ fn check_bone(s: &Skeleton, bone: usize) -> FfiResult<()> {
 /// Errors: `PW_NULL_POINTER`.
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_skeleton_builtin(out: *mut *mut pw_skeleton) -> pw_status {
-    guard("pw_skeleton_builtin", || {
+    entry!(|| {
         let out = out_ptr(out, "out")?;
-        write_out(out, into_handle(wrap(builtin::skeleton())));
+        write_out(out, pw_skeleton::into_raw(builtin::skeleton()));
         Ok(())
     })
 }
@@ -73,7 +86,7 @@ pub extern "C" fn pw_skeleton_new(
     count: usize,
     out: *mut *mut pw_skeleton,
 ) -> pw_status {
-    guard("pw_skeleton_new", || {
+    entry!(|| {
         let out = out_ptr(out, "out")?;
         if count > MAX_BONES {
             return Err(Error::TooLarge { what: format!("{count} bones") }.into());
@@ -92,7 +105,7 @@ pub extern "C" fn pw_skeleton_new(
             })
             .collect::<Result<Vec<_>, _>>()?;
         let offsets = o.iter().map(|&v| v.into()).collect();
-        write_out(out, into_handle(wrap(Skeleton::new(names, parents, offsets)?)));
+        write_out(out, pw_skeleton::into_raw(Skeleton::new(names, parents, offsets)?));
         Ok(())
     })
 }
@@ -100,13 +113,13 @@ pub extern "C" fn pw_skeleton_new(
 /// Frees a skeleton; NULL is a no-op. Names it returned become invalid.
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_skeleton_free(skeleton: *mut pw_skeleton) {
-    guard_free(|| free_handle(skeleton));
+    free_handle(skeleton);
 }
 
 /// Number of bones. Errors: `PW_NULL_POINTER`.
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_skeleton_bone_count(skeleton: *const pw_skeleton, out: *mut usize) -> pw_status {
-    guard("pw_skeleton_bone_count", || {
+    entry!(|| {
         let s = skel_ref(skeleton)?;
         write_out(out_ptr(out, "out")?, s.skeleton.bone_count());
         Ok(())
@@ -121,7 +134,7 @@ pub extern "C" fn pw_skeleton_bone_name(
     bone: usize,
     out: *mut *const c_char,
 ) -> pw_status {
-    guard("pw_skeleton_bone_name", || {
+    entry!(|| {
         let s = skel_ref(skeleton)?;
         let out = out_ptr(out, "out")?;
         check_bone(&s.skeleton, bone)?;
@@ -138,7 +151,7 @@ pub extern "C" fn pw_skeleton_find_bone(
     name: *const c_char,
     out: *mut usize,
 ) -> pw_status {
-    guard("pw_skeleton_find_bone", || {
+    entry!(|| {
         let s = skel_ref(skeleton)?;
         let out = out_ptr(out, "out")?;
         let name = c_str(name, "name")?;
@@ -151,7 +164,7 @@ pub extern "C" fn pw_skeleton_find_bone(
 /// The parent of `bone`, or -1 for a root. Errors: `PW_NULL_POINTER`, `PW_INDEX_OUT_OF_RANGE`.
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_skeleton_parent(skeleton: *const pw_skeleton, bone: usize, out: *mut i32) -> pw_status {
-    guard("pw_skeleton_parent", || {
+    entry!(|| {
         let s = skel_ref(skeleton)?;
         let out = out_ptr(out, "out")?;
         check_bone(&s.skeleton, bone)?;
@@ -164,7 +177,7 @@ pub extern "C" fn pw_skeleton_parent(skeleton: *const pw_skeleton, bone: usize, 
 /// `PW_INDEX_OUT_OF_RANGE`.
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_skeleton_rest_offset(skeleton: *const pw_skeleton, bone: usize, out: *mut pw_vec3) -> pw_status {
-    guard("pw_skeleton_rest_offset", || {
+    entry!(|| {
         let s = skel_ref(skeleton)?;
         let out = out_ptr(out, "out")?;
         check_bone(&s.skeleton, bone)?;
@@ -191,7 +204,7 @@ pub extern "C" fn pw_skeleton_joint_positions(
     out: *mut pw_vec3,
     out_count: usize,
 ) -> pw_status {
-    guard("pw_skeleton_joint_positions", || {
+    entry!(|| {
         let s = &skel_ref(skeleton)?.skeleton;
         let n = s.bone_count();
         if count != n {
@@ -202,7 +215,7 @@ pub extern "C" fn pw_skeleton_joint_positions(
         }
         let r = slice(rotations, n, "rotations")?;
         let root: Option<Vec3> =
-            if root_position.is_null() { None } else { Some((*handle(root_position, "root_position")?).into()) };
+            if root_position.is_null() { None } else { Some(read(root_position, "root_position")?.into()) };
         let out = slice_mut(out, n, "out")?;
         if root.is_some_and(|p| !p.is_finite()) {
             return Err(Error::NonFinite { what: "the root position".into() }.into());

@@ -5,23 +5,25 @@
 use std::sync::Arc;
 
 use super::*;
-use crate::clip::Clip;
-use crate::error::finite;
-use crate::layer::{Form, Layer, LayerConfig, LiveWalk};
-use crate::schedule::{Ramp, Schedule};
+use posewarp::clip::Clip;
+use posewarp::error::finite;
+use posewarp::layer::{Form, Layer, LayerConfig, LiveWalk};
+use posewarp::schedule::{Ramp, Schedule};
 
 /// A walk prepared for live layers. Opaque; free with [`pw_live_walk_free`].
 /// Layers built on it share it (it is freed when the last of them and this
 /// handle are gone), so a crowd holds one walk.
 pub struct pw_live_walk {
-    pub(crate) walk: Arc<LiveWalk>,
+    inner: Arc<LiveWalk>,
 }
+castable!(pw_live_walk => Arc<LiveWalk>);
 
 /// A live layer. Opaque; free with [`pw_layer_free`]. Immutable: any number
 /// of threads may evaluate one at once.
 pub struct pw_layer {
-    pub(crate) layer: Layer,
+    inner: Layer,
 }
+castable!(pw_layer => Layer);
 
 impl From<pw_layer_form> for Form {
     fn from(f: pw_layer_form) -> Form {
@@ -55,10 +57,10 @@ pub extern "C" fn pw_layer_config_default() -> pw_layer_config {
 /// call returns PW_OUT_OF_MEMORY.)
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_live_walk_new(walk: *const super::clip::pw_clip, out: *mut *mut pw_live_walk) -> pw_status {
-    guard("pw_live_walk_new", || {
+    entry!(|| {
         let out = out_ptr(out, "out")?;
-        let clip: &Clip = super::clip::clip_ref(walk, "walk")?;
-        write_out(out, into_handle(pw_live_walk { walk: LiveWalk::new(clip)? }));
+        let clip: &Clip = borrow(walk, "walk")?;
+        write_out(out, pw_live_walk::into_raw(LiveWalk::new(clip)?));
         Ok(())
     })
 }
@@ -66,7 +68,7 @@ pub extern "C" fn pw_live_walk_new(walk: *const super::clip::pw_clip, out: *mut 
 /// Frees a live walk; NULL is a no-op. Layers built on it stay valid.
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_live_walk_free(walk: *mut pw_live_walk) {
-    guard_free(|| free_handle(walk));
+    free_handle(walk);
 }
 
 /// Builds a layer of `pose_count` poses (each a clip with the walk's bones,
@@ -85,15 +87,15 @@ pub extern "C" fn pw_layer_new(
     config: *const pw_layer_config,
     out: *mut *mut pw_layer,
 ) -> pw_status {
-    guard("pw_layer_new", || {
+    entry!(|| {
         let out = out_ptr(out, "out")?;
-        let w = handle(walk, "walk")?;
-        let cfg = if config.is_null() { pw_layer_config_default() } else { *handle(config, "config")? };
+        let w = borrow(walk, "walk")?;
+        let cfg = if config.is_null() { pw_layer_config_default() } else { read(config, "config")? };
         let form: Form = decode::<pw_layer_form>("form", cfg.form)?.into();
         let ptrs = slice(poses, pose_count, "poses")?;
-        let clips = ptrs.iter().map(|&p| super::clip::clip_ref(p, "a pose")).collect::<FfiResult<Vec<&Clip>>>()?;
-        let layer = Layer::new(Arc::clone(&w.walk), &clips, LayerConfig { window: cfg.window.into(), form })?;
-        write_out(out, into_handle(pw_layer { layer }));
+        let clips = ptrs.iter().map(|&p| borrow(p, "a pose")).collect::<FfiResult<Vec<&Clip>>>()?;
+        let layer = Layer::new(Arc::clone(w), &clips, LayerConfig { window: cfg.window.into(), form })?;
+        write_out(out, pw_layer::into_raw(layer));
         Ok(())
     })
 }
@@ -101,7 +103,7 @@ pub extern "C" fn pw_layer_new(
 /// Frees a layer; NULL is a no-op.
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_layer_free(layer: *mut pw_layer) {
-    guard_free(|| free_handle(layer));
+    free_handle(layer);
 }
 
 /// Number of bones and of poses of `layer`. Either out-pointer may be NULL.
@@ -109,8 +111,8 @@ pub extern "C" fn pw_layer_free(layer: *mut pw_layer) {
 /// Errors: `PW_NULL_POINTER` (`layer`).
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_layer_counts(layer: *const pw_layer, bones: *mut usize, poses: *mut usize) -> pw_status {
-    guard("pw_layer_counts", || {
-        let l = &handle(layer, "layer")?.layer;
+    entry!(|| {
+        let l = borrow(layer, "layer")?;
         if !bones.is_null() {
             write_out(bones, l.bone_count());
         }
@@ -143,8 +145,8 @@ pub extern "C" fn pw_layer_evaluate(
     out: *mut pw_quat,
     count: usize,
 ) -> pw_status {
-    guard("pw_layer_evaluate", || {
-        let l = &handle(layer, "layer")?.layer;
+    entry!(|| {
+        let l = borrow(layer, "layer")?;
         let w = slice(weights, weight_count, "weights")?;
         let m =
             if bone_weights.is_null() { None } else { Some(slice(bone_weights, bone_weight_count, "bone_weights")?) };
@@ -163,8 +165,8 @@ pub extern "C" fn pw_layer_evaluate(
 /// Errors: `PW_NULL_POINTER`.
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_layer_bytes(layer: *const pw_layer, out: *mut usize) -> pw_status {
-    guard("pw_layer_bytes", || {
-        let l = &handle(layer, "layer")?.layer;
+    entry!(|| {
+        let l = borrow(layer, "layer")?;
         write_out(out_ptr(out, "out")?, l.bytes());
         Ok(())
     })
@@ -178,8 +180,8 @@ pub extern "C" fn pw_layer_bytes(layer: *const pw_layer, out: *mut usize) -> pw_
 /// `PW_INVALID_SCHEDULE` (times out of order).
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_schedule_weight(schedule: *const pw_schedule, ramp: u32, time: f32, out: *mut f32) -> pw_status {
-    guard("pw_schedule_weight", || {
-        let s = *handle(schedule, "schedule")?;
+    entry!(|| {
+        let s = read(schedule, "schedule")?;
         let out = out_ptr(out, "out")?;
         let ramp = match decode::<pw_ramp>("ramp", ramp)? {
             pw_ramp::PW_RAMP_LINEAR => Ramp::Linear,

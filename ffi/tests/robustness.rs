@@ -1,7 +1,7 @@
 //! Values sanitised and formats read as they are written (issue 15): each
 //! test here failed before its fix.
 
-#[path = "common/data.rs"]
+#[path = "../../tests/common/data.rs"]
 mod data;
 
 use std::ffi::c_char;
@@ -9,12 +9,12 @@ use std::ptr::{null, null_mut};
 
 use base64::Engine as _;
 use glam::{Quat, Vec3};
-use posewarp::ffi::clip::*;
-use posewarp::ffi::skeleton::*;
-use posewarp::ffi::warping::*;
-use posewarp::ffi::*;
 use posewarp::io::{bvh, gltf};
 use posewarp::{Channel, Error, MorphData, SampleWindow, Skeleton, builtin};
+use posewarp_ffi::clip::*;
+use posewarp_ffi::skeleton::*;
+use posewarp_ffi::warping::*;
+use posewarp_ffi::*;
 use serde_json::{Value, json};
 
 const HUGE: pw_quat = pw_quat { x: 1e20, y: 0.0, z: 0.0, w: 1e20 };

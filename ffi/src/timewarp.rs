@@ -2,14 +2,15 @@
 
 use super::morph::pw_morph_data;
 use super::*;
-use crate::compose::{blend, warp_signals_with};
-use crate::timewarp::{WarpedSignals, WorkParams};
+use posewarp::compose::{blend, warp_signals_with};
+use posewarp::timewarp::{WarpedSignals, WorkParams};
 
 /// Every bone and channel of one morph data time warped onto another's
 /// timeline, with the paths. Opaque; free with [`pw_timewarp_free`].
 pub struct pw_timewarp {
-    w: WarpedSignals,
+    inner: WarpedSignals,
 }
+castable!(pw_timewarp => WarpedSignals);
 
 /// A node on a time-warp path: a target sample and the source sample paired with it.
 #[repr(C)]
@@ -22,11 +23,7 @@ pub struct pw_index_pair {
 }
 
 fn params(p: *const pw_timewarp_params) -> FfiResult<WorkParams> {
-    Ok(if p.is_null() { WorkParams::default() } else { (*handle(p, "params")?).into() })
-}
-
-fn tw_ref<'a>(p: *const pw_timewarp) -> FfiResult<&'a WarpedSignals> {
-    handle(p, "timewarp").map(|t| &t.w)
+    Ok(if p.is_null() { WorkParams::default() } else { read(p, "params")?.into() })
 }
 
 fn slot(w: &WarpedSignals, bone: usize, channel: u32) -> FfiResult<usize> {
@@ -51,7 +48,7 @@ pub extern "C" fn pw_timewarp_new(
     params_in: *const pw_timewarp_params,
     out: *mut *mut pw_timewarp,
 ) -> pw_status {
-    guard("pw_timewarp_new", || new_timewarp(target, source, params_in, Mode::Clean, out))
+    entry!(|| new_timewarp(target, source, params_in, Mode::Clean, out))
 }
 
 fn new_timewarp(
@@ -62,10 +59,10 @@ fn new_timewarp(
     out: *mut *mut pw_timewarp,
 ) -> FfiResult<()> {
     let out = out_ptr(out, "out")?;
-    let t = &handle(target, "target")?.data;
-    let s = &handle(source, "source")?.data;
+    let t = borrow(target, "target")?;
+    let s = borrow(source, "source")?;
     let w = warp_signals_with(t.signals(), s.signals(), &params(params_in)?, mode)?;
-    write_out(out, into_handle(pw_timewarp { w }));
+    write_out(out, pw_timewarp::into_raw(w));
     Ok(())
 }
 
@@ -86,13 +83,13 @@ pub extern "C" fn pw_timewarp_new_with_mode(
     mode: u32,
     out: *mut *mut pw_timewarp,
 ) -> pw_status {
-    guard("pw_timewarp_new_with_mode", || new_timewarp(target, source, params_in, super::mode(mode)?, out))
+    entry!(|| new_timewarp(target, source, params_in, super::mode(mode)?, out))
 }
 
 /// Frees a time warp; NULL is a no-op.
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_timewarp_free(timewarp: *mut pw_timewarp) {
-    guard_free(|| free_handle(timewarp));
+    free_handle(timewarp);
 }
 
 /// Number of nodes on the path of `bone`, `channel`.
@@ -104,8 +101,8 @@ pub extern "C" fn pw_timewarp_path_length(
     channel: u32,
     out: *mut usize,
 ) -> pw_status {
-    guard("pw_timewarp_path_length", || {
-        let w = tw_ref(timewarp)?;
+    entry!(|| {
+        let w = borrow(timewarp, "timewarp")?;
         let out = out_ptr(out, "out")?;
         write_out(out, w.paths[slot(w, bone, channel)?].len());
         Ok(())
@@ -123,8 +120,8 @@ pub extern "C" fn pw_timewarp_path(
     out: *mut pw_index_pair,
     count: usize,
 ) -> pw_status {
-    guard("pw_timewarp_path", || {
-        let w = tw_ref(timewarp)?;
+    entry!(|| {
+        let w = borrow(timewarp, "timewarp")?;
         let p = &w.paths[slot(w, bone, channel)?];
         if count < p.len() {
             return Err(Error::BufferTooSmall { needed: p.len(), provided: count }.into());
@@ -147,8 +144,8 @@ pub extern "C" fn pw_timewarp_signal(
     out: *mut f32,
     count: usize,
 ) -> pw_status {
-    guard("pw_timewarp_signal", || {
-        let w = tw_ref(timewarp)?;
+    entry!(|| {
+        let w = borrow(timewarp, "timewarp")?;
         let k = slot(w, bone, channel)?;
         let sig = w.warped.channel(k / 3, Channel::ALL[k % 3]);
         copy_out(sig, out, count)?;
@@ -175,13 +172,13 @@ pub extern "C" fn pw_clip_blend_timewarped(
     params_in: *const pw_timewarp_params,
     out: *mut *mut super::clip::pw_clip,
 ) -> pw_status {
-    guard("pw_clip_blend_timewarped", || {
+    entry!(|| {
         let out = out_ptr(out, "out")?;
-        let (ca, cb) = (super::clip::clip_ref(a, "a")?, super::clip::clip_ref(b, "b")?);
-        let wa: SampleWindow = (*handle(a_window, "a_window")?).into();
-        let wb: SampleWindow = (*handle(b_window, "b_window")?).into();
+        let (ca, cb) = (borrow(a, "a")?, borrow(b, "b")?);
+        let wa: SampleWindow = read(a_window, "a_window")?.into();
+        let wb: SampleWindow = read(b_window, "b_window")?.into();
         let clip = blend(ca, wa, cb, wb, w, &params(params_in)?)?;
-        write_out(out, into_handle(super::clip::pw_clip { clip }));
+        write_out(out, super::clip::pw_clip::into_raw(clip));
         Ok(())
     })
 }

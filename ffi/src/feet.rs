@@ -2,15 +2,16 @@
 //! (pelvis drop, two-bone leg IK).
 
 use super::*;
-use crate::clip::Clip;
-use crate::feet::{Contact, Feet, FeetConfig, Leg, LegState};
-use crate::skeleton::{ModelTransform, Skeleton};
+use posewarp::clip::Clip;
+use posewarp::feet::{Contact, Feet, FeetConfig, Leg, LegState};
+use posewarp::skeleton::{ModelTransform, Skeleton};
 
 /// The contacts and legs of one walk on one skeleton. Opaque; free with
 /// [`pw_feet_free`]. Immutable: any number of threads may apply it at once.
 pub struct pw_feet {
-    pub(crate) feet: Feet,
+    inner: Feet,
 }
+castable!(pw_feet => Feet);
 
 /// A leg: the bones whose joints are the hip (thigh), knee (calf) and ankle
 /// (foot); `toe` is -1 for none.
@@ -136,13 +137,13 @@ pub extern "C" fn pw_feet_new(
     config: *const pw_feet_config,
     out: *mut *mut pw_feet,
 ) -> pw_status {
-    guard("pw_feet_new", || {
+    entry!(|| {
         let out = out_ptr(out, "out")?;
         let s = &super::skeleton::skel_ref(skeleton)?.skeleton;
-        let w: &Clip = super::clip::clip_ref(walk, "walk")?;
+        let w: &Clip = borrow(walk, "walk")?;
         let legs = legs_from(s, legs, leg_count)?;
         let cfg = config_from(config)?;
-        write_out(out, into_handle(pw_feet { feet: Feet::new(s, w, &legs, cfg)? }));
+        write_out(out, pw_feet::into_raw(Feet::new(s, w, &legs, cfg)?));
         Ok(())
     })
 }
@@ -168,14 +169,14 @@ pub extern "C" fn pw_feet_new_for_layer(
     config: *const pw_feet_config,
     out: *mut *mut pw_feet,
 ) -> pw_status {
-    guard("pw_feet_new_for_layer", || {
+    entry!(|| {
         let out = out_ptr(out, "out")?;
         let s = &super::skeleton::skel_ref(skeleton)?.skeleton;
-        let l = &handle(layer, "layer")?.layer;
+        let l = borrow(layer, "layer")?;
         let legs = legs_from(s, legs, leg_count)?;
         let cfg = config_from(config)?;
         let feet = Feet::new(s, l.walk().clip(), &legs, cfg)?.with_footing(l)?;
-        write_out(out, into_handle(pw_feet { feet }));
+        write_out(out, pw_feet::into_raw(feet));
         Ok(())
     })
 }
@@ -201,7 +202,7 @@ fn config_from(p: *const pw_feet_config) -> FfiResult<FeetConfig> {
     if p.is_null() {
         return Ok(FeetConfig::default());
     }
-    let c = *handle(p, "config")?;
+    let c = read(p, "config")?;
     if c.align_sole > 1 {
         return Err(FfiError::Invalid(format!("config.align_sole {} is not 0 or 1", c.align_sole)));
     }
@@ -211,7 +212,7 @@ fn config_from(p: *const pw_feet_config) -> FfiResult<FeetConfig> {
 /// Frees a feet handle; NULL is a no-op.
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_feet_free(feet: *mut pw_feet) {
-    guard_free(|| free_handle(feet));
+    free_handle(feet);
 }
 
 /// The legs (`out[0 .. leg count]`, `count` its length) and their number in `needed`.
@@ -220,8 +221,8 @@ pub extern "C" fn pw_feet_free(feet: *mut pw_feet) {
 /// Errors: `PW_NULL_POINTER`, `PW_BUFFER_TOO_SMALL`.
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_feet_legs(feet: *const pw_feet, out: *mut pw_leg, count: usize, needed: *mut usize) -> pw_status {
-    guard("pw_feet_legs", || {
-        let f = &handle(feet, "feet")?.feet;
+    entry!(|| {
+        let f = borrow(feet, "feet")?;
         let needed = out_ptr(needed, "needed")?;
         let legs: Vec<pw_leg> = f
             .legs()
@@ -250,8 +251,8 @@ pub extern "C" fn pw_feet_contacts(
     count: usize,
     needed: *mut usize,
 ) -> pw_status {
-    guard("pw_feet_contacts", || {
-        let f = &handle(feet, "feet")?.feet;
+    entry!(|| {
+        let f = borrow(feet, "feet")?;
         let needed = out_ptr(needed, "needed")?;
         if leg >= f.legs().len() {
             return Err(Error::IndexOutOfRange { what: "leg", index: leg, len: f.legs().len() }.into());
@@ -277,8 +278,8 @@ pub extern "C" fn pw_feet_contacts(
 /// Errors: `PW_NULL_POINTER`.
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_feet_root_velocity(feet: *const pw_feet, out: *mut pw_vec3) -> pw_status {
-    guard("pw_feet_root_velocity", || {
-        let f = &handle(feet, "feet")?.feet;
+    entry!(|| {
+        let f = borrow(feet, "feet")?;
         write_out(out_ptr(out, "out")?, f.root_velocity().into());
         Ok(())
     })
@@ -320,7 +321,7 @@ pub extern "C" fn pw_feet_apply(
     states: *mut pw_leg_state,
     state_count: usize,
 ) -> pw_status {
-    guard("pw_feet_apply", || apply(feet, time, &[weight], rotations, count, root, states, state_count))
+    entry!(|| apply(feet, time, &[weight], rotations, count, root, states, state_count))
 }
 
 /// As [`pw_feet_apply`] after a layer of several poses: `weights` are the
@@ -342,7 +343,7 @@ pub extern "C" fn pw_feet_apply_weights(
     states: *mut pw_leg_state,
     state_count: usize,
 ) -> pw_status {
-    guard("pw_feet_apply_weights", || {
+    entry!(|| {
         let w = slice(weights, weight_count, "weights")?;
         apply(feet, time, w, rotations, count, root, states, state_count)
     })
@@ -360,7 +361,7 @@ fn apply(
     states: *mut pw_leg_state,
     state_count: usize,
 ) -> FfiResult<()> {
-    let f = &handle(feet, "feet")?.feet;
+    let f = borrow(feet, "feet")?;
     let n = f.skeleton().bone_count();
     if count != n {
         return Err(Error::BoneCountMismatch { expected: n, found: count }.into());

@@ -1,4 +1,8 @@
-//! The C ABI: opaque handles over the pipeline, mirroring the original's roles.
+//! posewarp's C ABI: opaque handles over the core crate [`posewarp`], mirroring
+//! the original's roles. This crate builds the staticlib (installed as
+//! `libposewarp.a`) and, through cbindgen, `include/posewarp.h`; it validates what C
+//! passes, converts, calls the core and converts errors. It holds no logic of its
+//! own and is the only place in the project with `unsafe`.
 //!
 //! | original | handle |
 //! |---|---|
@@ -17,8 +21,9 @@
 //! Thread safety: handles are immutable once made. Any number of threads may
 //! call the `const` functions on one handle at once; freeing a handle must not
 //! race with its use.
-#![allow(unsafe_code)]
 #![allow(non_camel_case_types)]
+#![warn(missing_docs)]
+#![warn(clippy::undocumented_unsafe_blocks)]
 // Entry points take raw pointers from C and check them; marking them `unsafe fn`
 // would mean nothing to a C caller. The contract is in each function's docs.
 #![allow(clippy::not_unsafe_ptr_arg_deref)]
@@ -33,14 +38,14 @@ use std::sync::OnceLock;
 use glam::{Quat, Vec3};
 use strum::{EnumIter, FromRepr, IntoEnumIterator};
 
-use crate::clip::normalized;
-use crate::error::Error;
-use crate::euler::{Channel, Euler, to_euler, to_quat};
-use crate::mode::Mode;
-use crate::sample::SampleWindow;
-use crate::schedule::Schedule;
-use crate::timewarp::WorkParams;
-use crate::warp::{Method, Source, WarpConfig};
+use posewarp::clip::normalized;
+use posewarp::error::Error;
+use posewarp::euler::{Channel, Euler, to_euler, to_quat};
+use posewarp::mode::Mode;
+use posewarp::sample::SampleWindow;
+use posewarp::schedule::Schedule;
+use posewarp::timewarp::WorkParams;
+use posewarp::warp::{Method, Source, WarpConfig};
 
 pub mod clip;
 pub mod feet;
@@ -581,13 +586,32 @@ fn set_last_error(function: &str, message: &str) {
     LAST_ERROR.with(|e| *e.borrow_mut() = c);
 }
 
-/// Runs `f` inside the panic boundary, turning its result into a status and,
-/// on failure, the thread's last-error message.
-pub(crate) fn guard(function: &str, f: impl FnOnce() -> FfiResult<()>) -> pw_status {
+/// The body of every fallible entry point: runs the closure inside the panic
+/// boundary and turns its result into a status and, on failure, the thread's
+/// last-error message, prefixed with the entry point's own name (taken from
+/// the enclosing function, so no name is typed by hand).
+macro_rules! entry {
+    ($body:expr) => {{
+        fn here() {}
+        $crate::guard(here, $body)
+    }};
+}
+pub(crate) use entry;
+
+/// The name of the function enclosing the fn item `N` that [`entry!`] declares
+/// (`posewarp_ffi::clip::pw_clip_new::here` -> `pw_clip_new`).
+fn entry_name<N>() -> &'static str {
+    let path = std::any::type_name::<N>();
+    let path = path.strip_suffix("::here").unwrap_or(path);
+    path.rsplit("::").next().unwrap_or(path)
+}
+
+/// [`entry!`]'s boundary: `N` names the entry point, read only on failure.
+pub(crate) fn guard<N>(_here: N, f: impl FnOnce() -> FfiResult<()>) -> pw_status {
     match catch_unwind(AssertUnwindSafe(f)) {
         Ok(Ok(())) => pw_status::PW_OK,
         Ok(Err(e)) => {
-            set_last_error(function, &e.message());
+            set_last_error(entry_name::<N>(), &e.message());
             e.status()
         }
         Err(panic) => {
@@ -596,22 +620,72 @@ pub(crate) fn guard(function: &str, f: impl FnOnce() -> FfiResult<()>) -> pw_sta
                 .map(|s| s.to_string())
                 .or_else(|| panic.downcast_ref::<String>().cloned())
                 .unwrap_or_else(|| "unknown panic".into());
-            set_last_error(function, &format!("internal panic: {what}"));
+            set_last_error(entry_name::<N>(), &format!("internal panic: {what}"));
             pw_status::PW_PANIC
         }
     }
 }
 
-/// Runs a free function inside the panic boundary; it cannot fail.
-pub(crate) fn guard_free(f: impl FnOnce()) {
-    let _ = catch_unwind(AssertUnwindSafe(f));
+/// A C handle: an opaque struct owning one core value (after rustls-ffi's
+/// castable handles). Made with [`Castable::into_raw`], read with [`borrow`],
+/// freed with [`free_handle`]; every handle type goes through these three.
+pub(crate) trait Castable: Sized {
+    /// The core value the handle owns.
+    type Inner;
+    /// Wraps a core value.
+    fn from_inner(inner: Self::Inner) -> Self;
+    /// The core value.
+    fn inner(&self) -> &Self::Inner;
+    /// Moves `inner` into a new handle for the caller to free.
+    fn into_raw(inner: Self::Inner) -> *mut Self {
+        Box::into_raw(Box::new(Self::from_inner(inner)))
+    }
 }
 
-/// Borrows a handle, or fails on NULL.
-pub(crate) fn handle<'a, T>(p: *const T, what: &'static str) -> FfiResult<&'a T> {
+/// Implements [`Castable`] for handle structs of one field, `inner`.
+macro_rules! castable {
+    ($($handle:ident => $inner:ty),* $(,)?) => {$(
+        impl $crate::Castable for $handle {
+            type Inner = $inner;
+            fn from_inner(inner: $inner) -> Self {
+                $handle { inner }
+            }
+            fn inner(&self) -> &$inner {
+                &self.inner
+            }
+        }
+    )*};
+}
+pub(crate) use castable;
+
+/// The core value behind a handle, or `PW_NULL_POINTER` naming `what`.
+pub(crate) fn borrow<'a, H: Castable + 'a>(p: *const H, what: &'static str) -> FfiResult<&'a H::Inner> {
+    borrow_handle(p, what).map(Castable::inner)
+}
+
+/// The handle itself (for handles that keep C-side data beside the core value).
+pub(crate) fn borrow_handle<'a, H: Castable + 'a>(p: *const H, what: &'static str) -> FfiResult<&'a H> {
     // SAFETY: a non-NULL handle pointer is, by the API's contract, one this
-    // library returned and that has not been freed; it is only read.
+    // library returned (`Castable::into_raw`) and that has not been freed; it is only read.
     unsafe { p.as_ref() }.ok_or(FfiError::Null(what))
+}
+
+/// Frees a handle made by [`Castable::into_raw`]; NULL is a no-op. Never unwinds into C.
+pub(crate) fn free_handle<H: Castable>(p: *mut H) {
+    if !p.is_null() {
+        let _ = catch_unwind(AssertUnwindSafe(|| {
+            // SAFETY: non-NULL handles passed to `*_free` were made by
+            // `into_raw` (Box::into_raw) and are freed once, by the API's contract.
+            drop(unsafe { Box::from_raw(p) });
+        }));
+    }
+}
+
+/// Copies a plain input struct the caller passed by pointer, or `PW_NULL_POINTER`.
+pub(crate) fn read<T: Copy>(p: *const T, what: &'static str) -> FfiResult<T> {
+    // SAFETY: a non-NULL pointer to an input struct points, by the API's
+    // contract, to an initialised `T` valid for the call; `T` is plain old data.
+    unsafe { p.as_ref() }.copied().ok_or(FfiError::Null(what))
 }
 
 /// Checks an out-pointer is non-NULL; write through it with [`write_out`] on success.
@@ -673,7 +747,7 @@ pub(crate) fn copy_out<T: Copy>(data: &[T], out: *mut T, count: usize) -> FfiRes
 
 /// The window at `p`, or the original's default (15 Hz over 2.0 .. 6.0 s) for NULL.
 pub(crate) fn window_or_default(p: *const pw_sample_window) -> FfiResult<SampleWindow> {
-    if p.is_null() { Ok(SampleWindow::default()) } else { Ok((*handle(p, "window")?).into()) }
+    if p.is_null() { Ok(SampleWindow::default()) } else { Ok(read(p, "window")?.into()) }
 }
 
 /// Reads a NUL-terminated UTF-8 string.
@@ -685,20 +759,6 @@ pub(crate) fn c_str<'a>(p: *const c_char, what: &'static str) -> FfiResult<&'a s
     // string valid for the call.
     let s = unsafe { CStr::from_ptr(p) };
     s.to_str().map_err(|_| FfiError::Invalid(format!("{what} is not valid UTF-8")))
-}
-
-/// Moves a value into a new handle for the caller to free.
-pub(crate) fn into_handle<T>(value: T) -> *mut T {
-    Box::into_raw(Box::new(value))
-}
-
-/// Frees a handle made by [`into_handle`]; NULL is a no-op.
-pub(crate) fn free_handle<T>(p: *mut T) {
-    if !p.is_null() {
-        // SAFETY: non-NULL handles passed to `*_free` were made by
-        // `into_handle` (Box::into_raw) and are freed once, by the API's contract.
-        drop(unsafe { Box::from_raw(p) });
-    }
 }
 
 pub(crate) fn channel(c: u32) -> FfiResult<Channel> {
@@ -763,7 +823,7 @@ pub extern "C" fn pw_last_error(buf: *mut c_char, len: usize) -> usize {
 /// Errors: `PW_NULL_POINTER`, `PW_NON_FINITE`, `PW_ZERO_QUATERNION`.
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_euler_from_quat(q: pw_quat, out: *mut pw_euler) -> pw_status {
-    guard("pw_euler_from_quat", || {
+    entry!(|| {
         let out = out_ptr(out, "out")?;
         let q = Quat::from(q);
         if !q.is_finite() {
@@ -783,7 +843,7 @@ pub extern "C" fn pw_euler_from_quat(q: pw_quat, out: *mut pw_euler) -> pw_statu
 /// Errors: `PW_NULL_POINTER`, `PW_NON_FINITE`.
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_quat_from_euler(e: pw_euler, out: *mut pw_quat) -> pw_status {
-    guard("pw_quat_from_euler", || {
+    entry!(|| {
         let out = out_ptr(out, "out")?;
         if !(e.pitch.is_finite() && e.heading.is_finite() && e.bank.is_finite()) {
             return Err(Error::NonFinite { what: "e".into() }.into());
@@ -809,9 +869,13 @@ pub extern "C" fn pw_sample_window_default() -> pw_sample_window {
 mod tests {
     use super::*;
 
+    fn pw_test() -> pw_status {
+        entry!(|| panic!("boom"))
+    }
+
     #[test]
     fn a_panic_becomes_a_status_and_a_message() {
-        let s = guard("pw_test", || panic!("boom"));
+        let s = pw_test();
         assert_eq!(s, pw_status::PW_PANIC);
         let mut buf = [0 as c_char; 64];
         let n = pw_last_error(buf.as_mut_ptr(), buf.len());
@@ -828,9 +892,9 @@ mod tests {
 
     #[test]
     fn limits_in_the_header_are_the_core_limits() {
-        use crate::feet::MAX_LEGS;
-        use crate::layer::MAX_POSES as MAX_POSES_CORE;
-        use crate::limits::*;
+        use posewarp::feet::MAX_LEGS;
+        use posewarp::layer::MAX_POSES as MAX_POSES_CORE;
+        use posewarp::limits::*;
         assert_eq!(PW_MAX_BONES, MAX_BONES);
         assert_eq!(PW_MAX_KEYS_PER_TRACK, MAX_KEYS_PER_TRACK);
         assert_eq!(PW_MAX_SAMPLE_RATE, MAX_SAMPLE_RATE);
@@ -843,7 +907,7 @@ mod tests {
         assert_eq!(PW_MAX_LEGS, MAX_LEGS);
         #[cfg(feature = "io")]
         {
-            use crate::io::gltf::MAX_NODES;
+            use posewarp::io::gltf::MAX_NODES;
             assert_eq!(PW_MAX_GLTF_NODES, MAX_NODES);
         }
     }

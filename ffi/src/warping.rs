@@ -3,18 +3,15 @@
 use glam::{Quat, Vec3};
 
 use super::*;
-use crate::error::finite;
-use crate::warp::Warp;
+use posewarp::error::finite;
+use posewarp::warp::Warp;
 
 /// A finished pose warp. Opaque; free with [`pw_warping_free`]. Immutable:
 /// any number of threads may read one at once.
 pub struct pw_warping {
-    pub(crate) warp: Warp,
+    inner: Warp,
 }
-
-fn warp_ref<'a>(p: *const pw_warping) -> FfiResult<&'a Warp> {
-    handle(p, "warping").map(|w| &w.warp)
-}
+castable!(pw_warping => Warp);
 
 /// Builds the warp of `walk` about `pose` (`CWarping::init`, the realtime
 /// method of thesis 7.4): the walk is sampled over the window, shifted per bone
@@ -41,13 +38,13 @@ pub extern "C" fn pw_warping_new(
     config: *const pw_warp_config,
     out: *mut *mut pw_warping,
 ) -> pw_status {
-    guard("pw_warping_new", || {
+    entry!(|| {
         let out = out_ptr(out, "out")?;
-        let walk = super::clip::clip_ref(walk, "walk")?;
-        let pose = super::clip::clip_ref(pose, "pose")?;
-        let cfg = if config.is_null() { WarpConfig::default() } else { config_from(*handle(config, "config")?)? };
+        let walk = borrow(walk, "walk")?;
+        let pose = borrow(pose, "pose")?;
+        let cfg = if config.is_null() { WarpConfig::default() } else { config_from(read(config, "config")?)? };
         let warp = Warp::new(walk, pose, cfg)?;
-        write_out(out, into_handle(pw_warping { warp }));
+        write_out(out, pw_warping::into_raw(warp));
         Ok(())
     })
 }
@@ -55,14 +52,14 @@ pub extern "C" fn pw_warping_new(
 /// Frees a warping; NULL is a no-op.
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_warping_free(warping: *mut pw_warping) {
-    guard_free(|| free_handle(warping));
+    free_handle(warping);
 }
 
 /// Number of bones. Errors: `PW_NULL_POINTER`.
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_warping_bone_count(warping: *const pw_warping, out: *mut usize) -> pw_status {
-    guard("pw_warping_bone_count", || {
-        let w = warp_ref(warping)?;
+    entry!(|| {
+        let w = borrow(warping, "warping")?;
         write_out(out_ptr(out, "out")?, w.bone_count());
         Ok(())
     })
@@ -71,8 +68,8 @@ pub extern "C" fn pw_warping_bone_count(warping: *const pw_warping, out: *mut us
 /// The configuration the warp was built with. Errors: `PW_NULL_POINTER`.
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_warping_config(warping: *const pw_warping, out: *mut pw_warp_config) -> pw_status {
-    guard("pw_warping_config", || {
-        let w = warp_ref(warping)?;
+    entry!(|| {
+        let w = borrow(warping, "warping")?;
         write_out(out_ptr(out, "out")?, (*w.config()).into());
         Ok(())
     })
@@ -87,8 +84,8 @@ pub extern "C" fn pw_warping_config(warping: *const pw_warping, out: *mut pw_war
 /// Errors: `PW_NULL_POINTER`, `PW_NON_FINITE`.
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_warping_weight(warping: *const pw_warping, time: f32, out: *mut f32) -> pw_status {
-    guard("pw_warping_weight", || {
-        let w = warp_ref(warping)?;
+    entry!(|| {
+        let w = borrow(warping, "warping")?;
         let out = out_ptr(out, "out")?;
         let t = finite(time, || "time".into())?;
         write_out(out, w.config().schedule.weight(t));
@@ -112,8 +109,8 @@ pub extern "C" fn pw_warping_rotation(
     time: f32,
     out: *mut pw_quat,
 ) -> pw_status {
-    guard("pw_warping_rotation", || {
-        let w = warp_ref(warping)?;
+    entry!(|| {
+        let w = borrow(warping, "warping")?;
         let s = super::source(source)?;
         let out = out_ptr(out, "out")?;
         write_out(out, w.rotation(s, bone, time)?.into());
@@ -135,8 +132,8 @@ pub extern "C" fn pw_warping_position(
     time: f32,
     out: *mut pw_vec3,
 ) -> pw_status {
-    guard("pw_warping_position", || {
-        let w = warp_ref(warping)?;
+    entry!(|| {
+        let w = borrow(warping, "warping")?;
         let s = super::source(source)?;
         let out = out_ptr(out, "out")?;
         write_out(out, w.position(s, bone, time)?.into());
@@ -157,8 +154,8 @@ pub extern "C" fn pw_warping_rotations(
     out: *mut pw_quat,
     count: usize,
 ) -> pw_status {
-    guard("pw_warping_rotations", || {
-        let w = warp_ref(warping)?;
+    entry!(|| {
+        let w = borrow(warping, "warping")?;
         let s = super::source(source)?;
         let n = w.bone_count();
         if count < n {
@@ -191,8 +188,8 @@ pub extern "C" fn pw_warping_positions(
     out: *mut pw_vec3,
     count: usize,
 ) -> pw_status {
-    guard("pw_warping_positions", || {
-        let w = warp_ref(warping)?;
+    entry!(|| {
+        let w = borrow(warping, "warping")?;
         let s = super::source(source)?;
         let n = w.bone_count();
         if count < n {
@@ -210,8 +207,8 @@ pub extern "C" fn pw_warping_positions(
 /// Errors: `PW_NULL_POINTER`.
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_warping_sample_count(warping: *const pw_warping, out: *mut usize) -> pw_status {
-    guard("pw_warping_sample_count", || {
-        let w = warp_ref(warping)?;
+    entry!(|| {
+        let w = borrow(warping, "warping")?;
         write_out(out_ptr(out, "out")?, w.result().sample_count());
         Ok(())
     })
@@ -225,8 +222,8 @@ pub extern "C" fn pw_warping_sample_count(warping: *const pw_warping, out: *mut 
 /// Errors: `PW_NULL_POINTER`, `PW_BUFFER_TOO_SMALL`.
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_warping_sample_times(warping: *const pw_warping, out: *mut f32, count: usize) -> pw_status {
-    guard("pw_warping_sample_times", || {
-        let w = warp_ref(warping)?;
+    entry!(|| {
+        let w = borrow(warping, "warping")?;
         let bank = w.result().bank();
         let n = bank.sample_count();
         if count < n {
@@ -243,8 +240,8 @@ pub extern "C" fn pw_warping_sample_times(warping: *const pw_warping, out: *mut 
 /// Errors: `PW_NULL_POINTER`, `PW_INDEX_OUT_OF_RANGE`.
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_warping_pose_euler(warping: *const pw_warping, bone: usize, out: *mut pw_euler) -> pw_status {
-    guard("pw_warping_pose_euler", || {
-        let w = warp_ref(warping)?;
+    entry!(|| {
+        let w = borrow(warping, "warping")?;
         let out = out_ptr(out, "out")?;
         let e = w.pose_eulers().get(bone).ok_or(Error::IndexOutOfRange {
             what: "bone",
@@ -266,8 +263,8 @@ pub extern "C" fn pw_warping_morph_data(
     role: u32,
     out: *mut *mut super::morph::pw_morph_data,
 ) -> pw_status {
-    guard("pw_warping_morph_data", || {
-        let w = warp_ref(warping)?;
+    entry!(|| {
+        let w = borrow(warping, "warping")?;
         let out = out_ptr(out, "out")?;
         let data = match decode::<pw_morph_role>("role", role)? {
             pw_morph_role::PW_MORPH_SOURCE => w.source().clone(),
@@ -282,8 +279,8 @@ pub extern "C" fn pw_warping_morph_data(
 /// Errors: `PW_NULL_POINTER`.
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_warping_band_count(warping: *const pw_warping, out: *mut usize) -> pw_status {
-    guard("pw_warping_band_count", || {
-        let w = warp_ref(warping)?;
+    entry!(|| {
+        let w = borrow(warping, "warping")?;
         write_out(out_ptr(out, "out")?, w.source().band_count());
         Ok(())
     })
@@ -302,11 +299,11 @@ pub extern "C" fn pw_warping_with_band_gains(
     count: usize,
     out: *mut *mut pw_warping,
 ) -> pw_status {
-    guard("pw_warping_with_band_gains", || {
-        let w = warp_ref(warping)?;
+    entry!(|| {
+        let w = borrow(warping, "warping")?;
         let out = out_ptr(out, "out")?;
         let g = slice(gains, count, "gains")?;
-        write_out(out, into_handle(pw_warping { warp: w.with_band_gains(g)? }));
+        write_out(out, pw_warping::into_raw(w.with_band_gains(g)?));
         Ok(())
     })
 }
@@ -322,8 +319,8 @@ pub extern "C" fn pw_warping_low_pass_rotation(
     time: f32,
     out: *mut pw_quat,
 ) -> pw_status {
-    guard("pw_warping_low_pass_rotation", || {
-        let w = warp_ref(warping)?;
+    entry!(|| {
+        let w = borrow(warping, "warping")?;
         let out = out_ptr(out, "out")?;
         write_out(out, w.source().low_pass_rotation(bone, band, time)?.into());
         Ok(())

@@ -12,18 +12,18 @@ use std::collections::{BTreeMap, BTreeSet};
 use std::ffi::{CStr, c_char};
 use std::ptr::{null, null_mut};
 
-#[path = "common/data.rs"]
+#[path = "../../tests/common/data.rs"]
 mod data;
 
-use posewarp::ffi::clip::*;
-use posewarp::ffi::feet::*;
-use posewarp::ffi::io::*;
-use posewarp::ffi::layer::*;
-use posewarp::ffi::morph::*;
-use posewarp::ffi::skeleton::*;
-use posewarp::ffi::timewarp::*;
-use posewarp::ffi::warping::*;
-use posewarp::ffi::*;
+use posewarp_ffi::clip::*;
+use posewarp_ffi::feet::*;
+use posewarp_ffi::io::*;
+use posewarp_ffi::layer::*;
+use posewarp_ffi::morph::*;
+use posewarp_ffi::skeleton::*;
+use posewarp_ffi::timewarp::*;
+use posewarp_ffi::warping::*;
+use posewarp_ffi::*;
 
 /// Handles every row may use, made once through the C ABI itself.
 struct Fx {
@@ -832,7 +832,7 @@ const INFALLIBLE: &[&str] = &[
 
 /// Each function of the header with the statuses its doc's "Errors:" names.
 fn header_errors() -> BTreeMap<String, BTreeSet<String>> {
-    let h = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/include/posewarp.h")).unwrap();
+    let h = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../include/posewarp.h")).unwrap();
     // the status names, from the library (codes are dense from 0)
     let statuses: BTreeSet<String> = (0..1000u32)
         // SAFETY: pw_status_name returns a static NUL-terminated string.

@@ -9,17 +9,17 @@
 use std::ffi::c_char;
 use std::path::Path;
 
-use super::clip::{clip_ref, pw_clip};
+use super::clip::pw_clip;
 use super::skeleton::{pw_skeleton, skel_ref, wrap};
 use super::warping::pw_warping;
 use super::*;
-use crate::clip::Clip;
-use crate::io::{bvh, gltf, gltf_export};
-use crate::skeleton::Skeleton;
+use posewarp::clip::Clip;
+use posewarp::io::{bvh, gltf, gltf_export};
+use posewarp::skeleton::Skeleton;
 
 fn write_pair(skeleton: *mut *mut pw_skeleton, clip: *mut *mut pw_clip, s: pw_skeleton, c: Clip) {
-    write_out(skeleton, into_handle(s));
-    write_out(clip, into_handle(pw_clip { clip: c }));
+    write_out(skeleton, Box::into_raw(Box::new(s)));
+    write_out(clip, pw_clip::into_raw(c));
 }
 
 fn from_bvh(b: bvh::Bvh, skeleton: *mut *mut pw_skeleton, clip: *mut *mut pw_clip) {
@@ -52,7 +52,7 @@ pub extern "C" fn pw_bvh_load_file(
     skeleton: *mut *mut pw_skeleton,
     clip: *mut *mut pw_clip,
 ) -> pw_status {
-    guard("pw_bvh_load_file", || {
+    entry!(|| {
         let (s, c) = (out_ptr(skeleton, "skeleton")?, out_ptr(clip, "clip")?);
         let path = c_str(path, "path")?;
         from_bvh(bvh::load(path)?, s, c);
@@ -72,7 +72,7 @@ pub extern "C" fn pw_bvh_load_memory(
     skeleton: *mut *mut pw_skeleton,
     clip: *mut *mut pw_clip,
 ) -> pw_status {
-    guard("pw_bvh_load_memory", || {
+    entry!(|| {
         let (s, c) = (out_ptr(skeleton, "skeleton")?, out_ptr(clip, "clip")?);
         let bytes = slice(data, len, "data")?;
         from_bvh(bvh::parse(bytes, name_or(name, "memory")?)?, s, c);
@@ -93,10 +93,10 @@ pub extern "C" fn pw_bvh_save_clip(
     clip: *const pw_clip,
     rate: f32,
 ) -> pw_status {
-    guard("pw_bvh_save_clip", || {
+    entry!(|| {
         let path = c_str(path, "path")?;
         let s = skel_ref(skeleton)?;
-        let c = clip_ref(clip, "clip")?;
+        let c = borrow(clip, "clip")?;
         bvh::save(Path::new(path), &s.skeleton, c, 0.0, c.duration(), rate, &s.end_sites)?;
         Ok(())
     })
@@ -119,10 +119,10 @@ pub extern "C" fn pw_bvh_save_warping(
     end: f32,
     rate: f32,
 ) -> pw_status {
-    guard("pw_bvh_save_warping", || {
+    entry!(|| {
         let path = c_str(path, "path")?;
         let s = skel_ref(skeleton)?;
-        let w = &handle(warping, "warping")?.warp;
+        let w = borrow(warping, "warping")?;
         let source = super::source(source)?;
         let m = bvh::WarpMotion { warp: w, source };
         bvh::save(Path::new(path), &s.skeleton, &m, start, end, rate, &s.end_sites)?;
@@ -146,7 +146,7 @@ pub extern "C" fn pw_gltf_load_file(
     skeleton: *mut *mut pw_skeleton,
     clip: *mut *mut pw_clip,
 ) -> pw_status {
-    guard("pw_gltf_load_file", || {
+    entry!(|| {
         let (s, c) = (out_ptr(skeleton, "skeleton")?, out_ptr(clip, "clip")?);
         let path = c_str(path, "path")?;
         let m = gltf::load(path, animation_ref(animation, index)?)?;
@@ -171,7 +171,7 @@ pub extern "C" fn pw_gltf_load_memory(
     skeleton: *mut *mut pw_skeleton,
     clip: *mut *mut pw_clip,
 ) -> pw_status {
-    guard("pw_gltf_load_memory", || {
+    entry!(|| {
         let (s, c) = (out_ptr(skeleton, "skeleton")?, out_ptr(clip, "clip")?);
         let bytes = slice(data, len, "data")?;
         let m = gltf::parse(bytes, name_or(name, "memory")?, None, animation_ref(animation, index)?)?;
@@ -185,7 +185,7 @@ pub extern "C" fn pw_gltf_load_memory(
 #[cfg(feature = "io")]
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_gltf_animation_count(path: *const c_char, out: *mut usize) -> pw_status {
-    guard("pw_gltf_animation_count", || {
+    entry!(|| {
         let out = out_ptr(out, "out")?;
         let names = gltf::load_animation_names(c_str(path, "path")?)?;
         write_out(out, names.len());
@@ -208,7 +208,7 @@ pub extern "C" fn pw_gltf_animation_name(
     len: usize,
     needed: *mut usize,
 ) -> pw_status {
-    guard("pw_gltf_animation_name", || {
+    entry!(|| {
         let needed = out_ptr(needed, "needed")?;
         let names = gltf::load_animation_names(c_str(path, "path")?)?;
         let name = names.get(index).ok_or(Error::IndexOutOfRange { what: "animation", index, len: names.len() })?;
@@ -246,7 +246,7 @@ pub extern "C" fn pw_bvh_save_layer(
     end: f32,
     rate: f32,
 ) -> pw_status {
-    guard("pw_bvh_save_layer", || {
+    entry!(|| {
         let path = c_str(path, "path")?;
         let s = skel_ref(skeleton)?;
         let motion = layer_motion(layer, weights, weight_count, feet)?;
@@ -283,12 +283,12 @@ fn layer_motion<'a>(
     weight_count: usize,
     feet: *const super::feet::pw_feet,
 ) -> FfiResult<bvh::LayerMotion<'a>> {
-    let l = &handle(layer, "layer")?.layer;
+    let l = borrow(layer, "layer")?;
     let w = slice(weights, weight_count, "weights")?;
     if w.len() != l.pose_count() {
         return Err(Error::CountMismatch { what: "pose weights", expected: l.pose_count(), found: w.len() }.into());
     }
-    let f = if feet.is_null() { None } else { Some(&handle(feet, "feet")?.feet) };
+    let f = if feet.is_null() { None } else { Some(borrow(feet, "feet")?) };
     Ok(bvh::LayerMotion { layer: l, weights: w, feet: f })
 }
 
@@ -307,10 +307,10 @@ pub extern "C" fn pw_gltf_save_clip(
     clip: *const pw_clip,
     rate: f32,
 ) -> pw_status {
-    guard("pw_gltf_save_clip", || {
+    entry!(|| {
         let path = gltf_path(path)?;
         let s = skel_ref(skeleton)?;
-        let c = clip_ref(clip, "clip")?;
+        let c = borrow(clip, "clip")?;
         save_gltf(path, &s.skeleton, c, (0.0, c.duration(), rate))
     })
 }
@@ -332,10 +332,10 @@ pub extern "C" fn pw_gltf_save_warping(
     end: f32,
     rate: f32,
 ) -> pw_status {
-    guard("pw_gltf_save_warping", || {
+    entry!(|| {
         let path = gltf_path(path)?;
         let s = skel_ref(skeleton)?;
-        let w = &handle(warping, "warping")?.warp;
+        let w = borrow(warping, "warping")?;
         let source = super::source(source)?;
         save_gltf(path, &s.skeleton, &bvh::WarpMotion { warp: w, source }, (start, end, rate))
     })
@@ -361,7 +361,7 @@ pub extern "C" fn pw_gltf_save_layer(
     end: f32,
     rate: f32,
 ) -> pw_status {
-    guard("pw_gltf_save_layer", || {
+    entry!(|| {
         let path = gltf_path(path)?;
         let s = skel_ref(skeleton)?;
         let motion = layer_motion(layer, weights, weight_count, feet)?;
