@@ -55,19 +55,28 @@ add_custom_target(posewarp_cargo ALL DEPENDS "${POSEWARP_LIB}" "${POSEWARP_NATIV
 # The command-line tool (cli/: `posewarp info|warp|jog|equalise|crowd|plot`),
 # built by cargo like the library and installed beside it.
 option(POSEWARP_BUILD_CLI "Build and install the posewarp command-line tool" ON)
+# The tool's cargo profile, the library's by default. The test script builds
+# it with `dev`, the profile `cargo test` builds it with for its own tests, so
+# it is compiled once.
+set(POSEWARP_CLI_CARGO_PROFILE "${POSEWARP_CARGO_PROFILE}" CACHE STRING "cargo profile of the posewarp tool")
 if(POSEWARP_BUILD_CLI)
-  set(POSEWARP_CLI "${POSEWARP_CARGO_TARGET_DIR}/${POSEWARP_CARGO_DIR}/posewarp${CMAKE_EXECUTABLE_SUFFIX}")
+  if(POSEWARP_CLI_CARGO_PROFILE STREQUAL "dev")
+    set(POSEWARP_CLI_CARGO_DIR debug)
+  else()
+    set(POSEWARP_CLI_CARGO_DIR ${POSEWARP_CLI_CARGO_PROFILE})
+  endif()
+  set(POSEWARP_CLI "${POSEWARP_CARGO_TARGET_DIR}/${POSEWARP_CLI_CARGO_DIR}/posewarp${CMAKE_EXECUTABLE_SUFFIX}")
   file(GLOB_RECURSE POSEWARP_CLI_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/cli/src/*.rs")
   # (a stamp as the output: a path ending in .../posewarp would name the library's target)
   set(POSEWARP_CLI_STAMP "${CMAKE_BINARY_DIR}/posewarp_cli.stamp")
   add_custom_command(
     OUTPUT "${POSEWARP_CLI_STAMP}"
     COMMAND ${CMAKE_COMMAND} -E env CARGO_TARGET_DIR=${POSEWARP_CARGO_TARGET_DIR}
-            ${CARGO} build -p posewarp-cli --bin posewarp --profile ${POSEWARP_CARGO_PROFILE} --manifest-path ${CMAKE_CURRENT_SOURCE_DIR}/Cargo.toml
+            ${CARGO} build -p posewarp-cli --bin posewarp --profile ${POSEWARP_CLI_CARGO_PROFILE} --manifest-path ${CMAKE_CURRENT_SOURCE_DIR}/Cargo.toml
     COMMAND ${CMAKE_COMMAND} -E touch "${POSEWARP_CLI_STAMP}"
     DEPENDS ${POSEWARP_RUST_SOURCES} ${POSEWARP_CLI_SOURCES} "${CMAKE_CURRENT_SOURCE_DIR}/cli/Cargo.toml" "${CMAKE_CURRENT_SOURCE_DIR}/Cargo.lock"
     WORKING_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}"
-    COMMENT "cargo build posewarp-cli (${POSEWARP_CARGO_PROFILE})"
+    COMMENT "cargo build posewarp-cli (${POSEWARP_CLI_CARGO_PROFILE})"
     USES_TERMINAL)
   add_custom_target(posewarp_cli ALL DEPENDS "${POSEWARP_CLI_STAMP}")
   add_dependencies(posewarp_cli posewarp_cargo)  # one cargo at a time in one target directory

@@ -20,15 +20,7 @@ fn loading(c: &mut Criterion) {
     let parsed = bvh::parse(&big, "01_03.bvh").unwrap();
     g.bench_function("write_01_03", |b| {
         b.iter(|| {
-            bvh::write(
-                &parsed.skeleton,
-                &parsed.clip,
-                0.0,
-                parsed.clip.duration(),
-                1.0 / parsed.frame_time,
-                &parsed.end_sites,
-            )
-            .unwrap()
+            bvh::write(&parsed.skeleton, &parsed.clip, 0.0, parsed.clip.duration(), 1.0 / parsed.frame_time).unwrap()
         })
     });
     g.finish();

@@ -90,6 +90,7 @@ struct Scene {
     bool upper_body = true, quaternion_form = false;
     // the feet pass after the live layer (F): planted feet stay put
     posewarp::Feet feet;
+    mutable posewarp::FeetContext feet_context;  // the pass's buffers (the render thread's; rotations() is const)
     bool has_feet = false, feet_on = true;
     std::vector<pw_leg> legs;
     std::vector<std::vector<pw_contact>> contacts;
@@ -312,6 +313,7 @@ struct Scene {
             auto ft = posewarp::Feet::for_layer(skeleton, layer_euler.get(), {}, &fc);
             if (ft) {
                 feet = std::move(ft.value());
+                feet_context = posewarp::FeetContext::create(feet).value();
                 has_feet = true;
                 contacts.resize(legs.size());
                 for (size_t l = 0; l < legs.size(); ++l) feet.contacts(l, contacts[l]);
@@ -404,7 +406,7 @@ struct Scene {
                 if (!p) return p.status();
                 root = p.value();
                 if (!has_feet || !feet_on) return Status{};
-                return feet.apply(t, {live_weights[0], live_weights[1]}, rot, root);
+                return feet.apply(feet_context, t, {live_weights[0], live_weights[1]}, rot, root);
             }
             default: return Status{PW_INVALID_ARGUMENT, "unknown view"};
         }

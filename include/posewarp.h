@@ -433,6 +433,14 @@ typedef struct pw_clip pw_clip;
 typedef struct pw_feet pw_feet;
 
 /**
+ * The buffers one feet pass works in, sized for one `pw_feet` (the core's
+ * `FeetContext`). Opaque; make one per thread that runs passes with
+ * [`pw_feet_context_new`], free it with [`pw_feet_context_free`]. Not to be
+ * used by two threads at once.
+ */
+typedef struct pw_feet_context pw_feet_context;
+
+/**
  * A live layer. Opaque; free with [`pw_layer_free`]. Immutable: any number
  * of threads may evaluate one at once.
  */
@@ -1100,18 +1108,32 @@ pw_status pw_feet_contacts(const struct pw_feet *feet,
 pw_status pw_feet_root_velocity(const struct pw_feet *feet, struct pw_vec3 *out);
 
 /**
+ * Makes a context for passes of `feet` (or of any feet with the same bone
+ * and leg counts). Errors: `PW_NULL_POINTER`.
+ */
+pw_status pw_feet_context_new(const struct pw_feet *feet, struct pw_feet_context **out);
+
+/**
+ * Frees a feet context; NULL is a no-op.
+ */
+void pw_feet_context_free(struct pw_feet_context *context);
+
+/**
  * The feet pass at walk time `time`: `rotations` (`count` = bone count)
  * are every bone's local rotation (the warp's, a layer's, your engine's),
  * `root` the root bone's translation; both are corrected in place. `weight`
- * scales the pass (the warp's weight: none on the plain walk). `states`,
- * when not NULL, receives one `pw_leg_state` per leg (`state_count` at
- * least the leg count). Per frame: buffers kept per thread, nothing
- * allocated once warm; nothing written on failure.
+ * scales the pass (the warp's weight: none on the plain walk). `context`
+ * (from [`pw_feet_context_new`], the calling thread's) holds the pass's
+ * buffers. `states`, when not NULL, receives one `pw_leg_state` per leg
+ * (`state_count` at least the leg count). Per frame: nothing allocated,
+ * nothing locked; nothing written on failure.
  *
  * Errors: `PW_NULL_POINTER`, `PW_NON_FINITE`, `PW_BONE_COUNT_MISMATCH`
- * (`count`), `PW_BUFFER_TOO_SMALL` (`state_count`).
+ * (`count`), `PW_BUFFER_TOO_SMALL` (`state_count`), `PW_COUNT_MISMATCH` (a
+ * context made for feet of other bone or leg counts).
  */
 pw_status pw_feet_apply(const struct pw_feet *feet,
+                        struct pw_feet_context *context,
                         float time,
                         float weight,
                         struct pw_quat *rotations,
@@ -1127,9 +1149,11 @@ pw_status pw_feet_apply(const struct pw_feet *feet,
  * locks by its weight.
  *
  * Errors: `PW_NULL_POINTER`, `PW_NON_FINITE`, `PW_BONE_COUNT_MISMATCH`
- * (`count`), `PW_BUFFER_TOO_SMALL` (`state_count`).
+ * (`count`), `PW_BUFFER_TOO_SMALL` (`state_count`), `PW_COUNT_MISMATCH` (a
+ * context made for feet of other bone or leg counts).
  */
 pw_status pw_feet_apply_weights(const struct pw_feet *feet,
+                                struct pw_feet_context *context,
                                 float time,
                                 const float *weights,
                                 size_t weight_count,

@@ -613,6 +613,8 @@ public:
 inline pw_feet_config default_feet_config() { return pw_feet_config_default(); }
 
 /// Foot contacts of a walk and the feet pass after the warp (pelvis drop, leg IK).
+class FeetContext;
+
 class Feet : public detail::Handle<pw_feet, pw_feet_free> {
 public:
     using Handle::Handle;
@@ -650,21 +652,40 @@ public:
         pw_vec3 v{};
         return detail::value(pw_feet_root_velocity(get(), &v), v);
     }
-    /// The pass in place on `rotations` (every bone) and `root`; `states`
-    /// (nullptr, or one per leg) says what it did.
-    Status apply(float time, float weight, std::vector<pw_quat>& rotations, pw_vec3& root,
-                 std::vector<pw_leg_state>* states = nullptr) const {
-        return Status::from(pw_feet_apply(get(), time, weight, rotations.data(), rotations.size(), &root,
-                                          states ? states->data() : nullptr, states ? states->size() : 0));
-    }
+    /// The pass in place on `rotations` (every bone) and `root`, in the
+    /// buffers of `context` (the calling thread's, made for these feet);
+    /// `states` (nullptr, or one per leg) says what it did.
+    Status apply(FeetContext& context, float time, float weight, std::vector<pw_quat>& rotations, pw_vec3& root,
+                 std::vector<pw_leg_state>* states = nullptr) const;
     /// As apply, after a layer of several poses: its weights.
-    Status apply(float time, const std::vector<float>& weights, std::vector<pw_quat>& rotations, pw_vec3& root,
-                 std::vector<pw_leg_state>* states = nullptr) const {
-        return Status::from(pw_feet_apply_weights(get(), time, weights.data(), weights.size(), rotations.data(),
-                                                  rotations.size(), &root, states ? states->data() : nullptr,
-                                                  states ? states->size() : 0));
+    Status apply(FeetContext& context, float time, const std::vector<float>& weights, std::vector<pw_quat>& rotations,
+                 pw_vec3& root, std::vector<pw_leg_state>* states = nullptr) const;
+};
+
+/// The buffers one feet pass works in (pw_feet_context): one per thread that
+/// runs passes, never shared by two threads at once.
+class FeetContext : public detail::Handle<pw_feet_context, pw_feet_context_free> {
+public:
+    using Handle::Handle;
+    /// A context for passes of `feet` (or of feet with the same bone and leg counts).
+    static Result<FeetContext> create(const Feet& feet) {
+        pw_feet_context* c = nullptr;
+        return detail::owned<FeetContext>(pw_feet_context_new(feet.get(), &c), c);
     }
 };
+
+inline Status Feet::apply(FeetContext& context, float time, float weight, std::vector<pw_quat>& rotations,
+                          pw_vec3& root, std::vector<pw_leg_state>* states) const {
+    return Status::from(pw_feet_apply(get(), context.get(), time, weight, rotations.data(), rotations.size(), &root,
+                                      states ? states->data() : nullptr, states ? states->size() : 0));
+}
+
+inline Status Feet::apply(FeetContext& context, float time, const std::vector<float>& weights,
+                          std::vector<pw_quat>& rotations, pw_vec3& root, std::vector<pw_leg_state>* states) const {
+    return Status::from(pw_feet_apply_weights(get(), context.get(), time, weights.data(), weights.size(),
+                                              rotations.data(), rotations.size(), &root,
+                                              states ? states->data() : nullptr, states ? states->size() : 0));
+}
 
 /// One signal set time warped onto another (the original's CSederberg).
 class TimeWarp : public detail::Handle<pw_timewarp, pw_timewarp_free> {

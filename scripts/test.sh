@@ -33,7 +33,10 @@ RUSTDOCFLAGS="-D warnings" cargo doc --no-deps -p posewarp -p posewarp-ffi --qui
 
 build=build-test
 echo "== cmake ($build)"
-cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DPOSEWARP_CARGO_TARGET_DIR="$CARGO_TARGET_DIR" >/dev/null
+# The library in release (what ships); the tool in dev, as cargo test builds it
+# for its own tests, so it is compiled once (the installed consumer runs it).
+cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DPOSEWARP_CARGO_TARGET_DIR="$CARGO_TARGET_DIR" \
+  -DPOSEWARP_CLI_CARGO_PROFILE=dev >/dev/null
 cmake --build "$build" -j"$(nproc)"
 
 echo "== C and C++ tests under ASan + UBSan (build-asan)"

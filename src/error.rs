@@ -45,6 +45,11 @@ pub enum Error {
         /// The key index.
         key: usize,
     },
+    /// A rotation passed on its own (not a clip's key) of zero or denormal length.
+    ZeroRotation {
+        /// What held it, e.g. `"q"` or `"bone 3 rotation"`.
+        what: String,
+    },
     /// Two inputs that must describe the same skeleton have different bone counts.
     BoneCountMismatch {
         /// Bone count of the first input (the walk, or the skeleton).
@@ -187,6 +192,9 @@ impl fmt::Display for Error {
             Error::NonFinite { what } => write!(f, "{what} is NaN or infinite"),
             Error::ZeroQuaternion { bone, key } => {
                 write!(f, "bone {bone} rotation key {key} is a zero quaternion (no rotation can be made of it)")
+            }
+            Error::ZeroRotation { what } => {
+                write!(f, "{what} is a zero quaternion (no rotation can be made of it)")
             }
             Error::BoneCountMismatch { expected, found } => {
                 write!(f, "bone counts differ: {expected} against {found}")

@@ -145,6 +145,28 @@ fn distance(a: Euler, b: Euler) -> f32 {
     (a.pitch - b.pitch).abs() + (a.heading - b.heading).abs() + (a.bank - b.bank).abs()
 }
 
+/// [`to_euler`] of a rotation from outside the library: refused with
+/// [`Error::NonFinite`] or [`Error::ZeroRotation`] (naming `what`) where `to_euler`
+/// has no answer.
+pub fn try_to_euler(q: Quat, what: &str) -> Result<Euler> {
+    if !q.is_finite() {
+        return Err(Error::NonFinite { what: what.into() });
+    }
+    if normalized(q).is_none() {
+        return Err(Error::ZeroRotation { what: what.into() });
+    }
+    Ok(to_euler(q))
+}
+
+/// [`to_quat`] of angles from outside the library: refused with
+/// [`Error::NonFinite`] (naming `what`) unless every angle is finite.
+pub fn try_to_quat(e: Euler, what: &str) -> Result<Quat> {
+    if !(e.pitch.is_finite() && e.heading.is_finite() && e.bank.is_finite()) {
+        return Err(Error::NonFinite { what: what.into() });
+    }
+    Ok(to_quat(e))
+}
+
 /// Euler to quaternion: the listing's `convertToQuaternion`,
 /// `q = Ry(heading) * Rx(pitch) * Rz(bank)`.
 #[inline]

@@ -17,7 +17,7 @@
 use glam::{Quat, Vec3, Vec4};
 
 use crate::clip::{Clip, loop_time, quat_lerp};
-use crate::error::{Error, Result, finite};
+use crate::error::{Error, Result, finite, try_vec};
 use crate::layer::Layer;
 use crate::skeleton::{ModelTransform, Skeleton};
 
@@ -224,6 +224,23 @@ pub struct LegState {
     /// The target was out of reach: the leg was stretched as far as the
     /// soft limit lets it and the ankle stopped short.
     pub unreachable: bool,
+}
+
+/// The buffers one feet pass works in ([`Feet::context`], [`Feet::apply_in`]):
+/// the caller's, so the pass allocates nothing and shares nothing between
+/// threads (ozz-animation's job context). Use one per thread at a time.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FeetContext {
+    local: Vec<Quat>,
+    model: Vec<ModelTransform>,
+    states: Vec<LegState>,
+}
+
+impl FeetContext {
+    /// What the last pass run in this context did, one state per leg.
+    pub fn states(&self) -> &[LegState] {
+        &self.states
+    }
 }
 
 /// The feet of one walk: legs, contacts and the walk's root speed.
@@ -745,6 +762,56 @@ impl Feet {
         states: &mut [LegState],
     ) -> Result<()> {
         self.apply_weights(time, &[weight], local, root, scratch, states)
+    }
+
+    /// A context for [`Feet::apply_in`]: the buffers one pass needs, sized
+    /// for these feet, owned by the caller (one per thread that runs passes).
+    pub fn context(&self) -> Result<FeetContext> {
+        let n = self.skeleton.bone_count();
+        let mut local = try_vec(n, "feet context rotations")?;
+        local.resize(n, Quat::IDENTITY);
+        let mut model = try_vec(n, "feet context model transforms")?;
+        model.resize(n, ModelTransform { rotation: Quat::IDENTITY, position: Vec3::ZERO });
+        Ok(FeetContext { local, model, states: vec![LegState::default(); self.legs.len()] })
+    }
+
+    /// As [`Feet::apply_weights`] on rotations of any type that converts to and
+    /// from a quaternion (glam's, or a C struct read and written in place),
+    /// with the buffers of `ctx` (made by [`Feet::context`] for feet of the
+    /// same bone and leg counts); `ctx.states()` then says what the pass did.
+    /// On an error `rotations` and `root` are as they were. Allocates nothing.
+    pub fn apply_in<R: Copy + Into<Quat> + From<Quat>>(
+        &self,
+        ctx: &mut FeetContext,
+        time: f32,
+        weights: &[f32],
+        rotations: &mut [R],
+        root: &mut Vec3,
+    ) -> Result<()> {
+        let n = self.skeleton.bone_count();
+        if rotations.len() != n {
+            return Err(Error::BoneCountMismatch { expected: n, found: rotations.len() });
+        }
+        if ctx.local.len() != n {
+            return Err(Error::CountMismatch { what: "feet context bones", expected: n, found: ctx.local.len() });
+        }
+        if ctx.states.len() != self.legs.len() {
+            return Err(Error::CountMismatch {
+                what: "feet context legs",
+                expected: self.legs.len(),
+                found: ctx.states.len(),
+            });
+        }
+        for (q, r) in ctx.local.iter_mut().zip(rotations.iter()) {
+            *q = (*r).into();
+        }
+        let mut r = *root;
+        self.apply_weights(time, weights, &mut ctx.local, &mut r, &mut ctx.model, &mut ctx.states)?;
+        for (o, q) in rotations.iter_mut().zip(ctx.local.iter()) {
+            *o = R::from(*q);
+        }
+        *root = r;
+        Ok(())
     }
 
     /// As [`Feet::apply`] after a layer with several poses: `weights` are

@@ -64,15 +64,37 @@ impl Schedule {
     /// Weight of the warp at `time`: 0 is the walk, 1 the warp.
     #[inline]
     pub fn weight(&self, time: f32) -> f32 {
+        // The ramps in f64: with times near f32's limits a difference of two
+        // finite f32 overflows (and inf / inf is NaN).
+        let ramp =
+            |from: f32, to: f32| ((f64::from(time) - f64::from(from)) / (f64::from(to) - f64::from(from))) as f32;
         if time < self.walk1 || time >= self.blend2 {
             0.0
         } else if time < self.blend1 {
-            (time - self.walk1) / (self.blend1 - self.walk1)
+            ramp(self.walk1, self.blend1).clamp(0.0, 1.0)
         } else if time < self.warp {
             1.0
         } else {
-            1.0 - (time - self.warp) / (self.blend2 - self.warp)
+            1.0 - ramp(self.warp, self.blend2).clamp(0.0, 1.0)
         }
+    }
+
+    /// The weight at `time` with the ramps `ramp` gives them.
+    #[inline]
+    pub fn weight_with(&self, ramp: Ramp, time: f32) -> f32 {
+        match ramp {
+            Ramp::Linear => self.weight(time),
+            Ramp::Smooth => self.weight_smooth(time),
+        }
+    }
+
+    /// [`Schedule::weight_with`] for a schedule and time from outside the
+    /// library: the times finite and in order ([`Schedule::validate_order`]),
+    /// `time` finite.
+    pub fn checked_weight(&self, ramp: Ramp, time: f32) -> Result<f32> {
+        self.validate_order()?;
+        let time = finite(time, || "time".into())?;
+        Ok(self.weight_with(ramp, time))
     }
 
     /// As [`Schedule::weight`] with the ramps eased by smoothstep

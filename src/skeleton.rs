@@ -14,6 +14,17 @@ pub struct Skeleton {
     names: Vec<String>,
     parents: Vec<Option<usize>>,
     offsets: Vec<Vec3>,
+    end_sites: Vec<EndSite>,
+}
+
+/// The tip of a chain past its last joint (BVH's `End Site`): kept for
+/// drawing and written back on export.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct EndSite {
+    /// The joint it ends.
+    pub parent: usize,
+    /// Its offset from that joint.
+    pub offset: Vec3,
 }
 
 /// A bone's transform in model space.
@@ -65,7 +76,32 @@ impl Skeleton {
                 return Err(Error::NonFinite { what: format!("bone {bone} rest offset") });
             }
         }
-        Ok(Skeleton { names, parents, offsets })
+        Ok(Skeleton { names, parents, offsets, end_sites: Vec::new() })
+    }
+
+    /// The same skeleton with `end_sites` (each `parent` a bone of it, each
+    /// offset finite), replacing any it had.
+    pub fn with_end_sites(mut self, end_sites: Vec<EndSite>) -> Result<Self> {
+        for (i, e) in end_sites.iter().enumerate() {
+            if e.parent >= self.bone_count() {
+                return Err(Error::IndexOutOfRange {
+                    what: "end site parent",
+                    index: e.parent,
+                    len: self.bone_count(),
+                });
+            }
+            if !e.offset.is_finite() {
+                return Err(Error::NonFinite { what: format!("end site {i} offset") });
+            }
+        }
+        self.end_sites = end_sites;
+        Ok(self)
+    }
+
+    /// The chains' tips past their last joints (empty unless loaded from a
+    /// file that has them, or given with [`Skeleton::with_end_sites`]).
+    pub fn end_sites(&self) -> &[EndSite] {
+        &self.end_sites
     }
 
     /// Number of bones.
@@ -203,6 +239,45 @@ impl Skeleton {
             }
         }
         (0..keep.len()).filter(|&i| keep[i]).collect()
+    }
+
+    /// Joint positions in model space from one local rotation per bone
+    /// (`rotations`, any type that converts to a quaternion: glam's or a C
+    /// struct, read in place), the root bones at `root` when given, else at
+    /// their rest offsets. Every rotation must be finite and non-zero (they are
+    /// normalised), `root` finite; `scratch` and `out` hold at least
+    /// [`Skeleton::bone_count`] elements. Checks everything before it writes:
+    /// on an error `out` is as it was. Allocates nothing.
+    pub fn joint_positions_from<R: Copy + Into<Quat>, P: From<Vec3>>(
+        &self,
+        rotations: &[R],
+        root: Option<Vec3>,
+        scratch: &mut [ModelTransform],
+        out: &mut [P],
+    ) -> Result<()> {
+        let n = self.bone_count();
+        if rotations.len() != n {
+            return Err(Error::BoneCountMismatch { expected: n, found: rotations.len() });
+        }
+        check_buffer(n, out.len())?;
+        check_buffer(n, scratch.len())?;
+        if root.is_some_and(|p| !p.is_finite()) {
+            return Err(Error::NonFinite { what: "the root position".into() });
+        }
+        for (bone, &q) in rotations.iter().enumerate() {
+            let q: Quat = q.into();
+            if !q.is_finite() {
+                return Err(Error::NonFinite { what: format!("bone {bone} rotation") });
+            }
+            if normalized(q).is_none() {
+                return Err(Error::ZeroRotation { what: format!("bone {bone} rotation") });
+            }
+        }
+        self.compose_with(|i| rotations[i].into(), root, scratch)?;
+        for (o, m) in out.iter_mut().zip(scratch.iter()) {
+            *o = m.position.into();
+        }
+        Ok(())
     }
 
     /// Joint positions in model space of `clip` at `time` (looping).

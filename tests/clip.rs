@@ -218,3 +218,64 @@ fn all_bones_reads_match_per_bone_reads_with_and_without_shared_key_times() {
         }
     }
 }
+
+#[test]
+fn joint_positions_from_caller_rotations_check_before_writing() {
+    let skel = posewarp::builtin::skeleton();
+    let walk = posewarp::builtin::walk();
+    let n = skel.bone_count();
+    let mut rot = vec![Quat::IDENTITY; n];
+    walk.rotations(0.4, &mut rot).unwrap();
+    let root = walk.position(0, 0.4).unwrap();
+    let mut scratch = vec![posewarp::skeleton::ModelTransform { rotation: Quat::IDENTITY, position: Vec3::ZERO }; n];
+    let mut got = vec![Vec3::ZERO; n];
+    skel.joint_positions_from(&rot, root, &mut scratch, &mut got).unwrap();
+    let mut want = vec![Vec3::ZERO; n];
+    skel.joint_positions(&walk, 0.4, &mut want).unwrap();
+    for (g, w) in got.iter().zip(&want) {
+        assert!((*g - *w).length() < 1e-5, "{g} vs {w}");
+    }
+    let before = got.clone();
+    rot[5] = Quat::from_xyzw(0.0, 0.0, 0.0, 0.0);
+    assert!(matches!(skel.joint_positions_from(&rot, root, &mut scratch, &mut got), Err(Error::ZeroRotation { .. })));
+    rot[5] = Quat::IDENTITY;
+    assert!(matches!(
+        skel.joint_positions_from(&rot[..n - 1], root, &mut scratch, &mut got),
+        Err(Error::BoneCountMismatch { .. })
+    ));
+    assert!(matches!(
+        skel.joint_positions_from(&rot, Some(Vec3::NAN), &mut scratch, &mut got),
+        Err(Error::NonFinite { .. })
+    ));
+    assert_eq!(got, before, "nothing written on failure");
+}
+
+#[test]
+fn end_sites_live_on_the_skeleton_and_are_checked() {
+    use posewarp::skeleton::EndSite;
+    let skel = posewarp::builtin::skeleton();
+    let n = skel.bone_count();
+    let s = skel.clone().with_end_sites(vec![EndSite { parent: n - 1, offset: Vec3::Y }]).unwrap();
+    assert_eq!(s.end_sites(), &[EndSite { parent: n - 1, offset: Vec3::Y }]);
+    assert!(matches!(
+        skel.clone().with_end_sites(vec![EndSite { parent: n, offset: Vec3::Y }]),
+        Err(Error::IndexOutOfRange { .. })
+    ));
+    assert!(matches!(
+        skel.with_end_sites(vec![EndSite { parent: 0, offset: Vec3::NAN }]),
+        Err(Error::NonFinite { .. })
+    ));
+}
+
+#[test]
+fn a_schedule_at_the_limits_of_f32_gives_a_weight_in_0_1() {
+    // (#23, 7) the ramps' differences overflow f32: the weight was NaN
+    let s = posewarp::Schedule { walk1: -3.4e38, blend1: 1.4e37, warp: 3.7e37, blend2: 3.4e38 };
+    for t in [-3.0e38, -1.0e38, 0.0, 7.7e36, 2.0e37, 1.0e38, 3.3e38] {
+        for ramp in [posewarp::schedule::Ramp::Linear, posewarp::schedule::Ramp::Smooth] {
+            let w = s.checked_weight(ramp, t).unwrap();
+            assert!((0.0..=1.0).contains(&w), "weight {w} at {t}");
+        }
+    }
+    assert!(s.checked_weight(posewarp::schedule::Ramp::Linear, f32::NAN).is_err());
+}

@@ -163,3 +163,16 @@ fn a_sample_exactly_in_gimbal_lock_continues_its_neighbours() {
         );
     }
 }
+
+#[test]
+fn checked_conversions_refuse_what_has_no_answer() {
+    use posewarp::Error;
+    use posewarp::euler::{try_to_euler, try_to_quat};
+    let q = Quat::from_rotation_y(0.5);
+    assert_eq!(try_to_euler(q, "q").unwrap(), to_euler(q));
+    assert!(matches!(try_to_euler(Quat::from_xyzw(0.0, 0.0, 0.0, 0.0), "q"), Err(Error::ZeroRotation { .. })));
+    assert!(matches!(try_to_euler(Quat::from_xyzw(f32::NAN, 0.0, 0.0, 1.0), "q"), Err(Error::NonFinite { .. })));
+    let e = Euler { pitch: 0.1, heading: 0.2, bank: 0.3 };
+    assert_eq!(try_to_quat(e, "e").unwrap(), to_quat(e));
+    assert!(matches!(try_to_quat(Euler { bank: f32::INFINITY, ..e }, "e"), Err(Error::NonFinite { .. })));
+}

@@ -339,3 +339,35 @@ fn composing_takes_unit_rotations_as_they_are_and_normalises_the_rest() {
         }
     }
 }
+
+#[test]
+fn a_context_runs_the_pass_in_place_and_refuses_other_feet() {
+    let skel = builtin::skeleton();
+    let walk = builtin::walk();
+    let feet = Feet::new(&skel, &walk, &Leg::find(&skel), FeetConfig::default()).unwrap();
+    let crouch = builtin::clip("crouch").unwrap();
+    let layer = Layer::new(LiveWalk::new(&walk).unwrap(), &[&crouch], LayerConfig::default()).unwrap();
+    let n = skel.bone_count();
+    let mut local = vec![Quat::IDENTITY; n];
+    layer.evaluate(0.2, &[1.0], None, &mut local).unwrap();
+    let root0 = walk.position(0, 0.2).unwrap().unwrap();
+    // the context's pass equals the caller-buffer pass, bit for bit
+    let (mut want, mut want_root) = (local.clone(), root0);
+    let mut model = vec![ModelTransform { rotation: Quat::IDENTITY, position: Vec3::ZERO }; n];
+    let mut states = vec![LegState::default(); feet.legs().len()];
+    feet.apply_weights(0.2, &[1.0], &mut want, &mut want_root, &mut model, &mut states).unwrap();
+    let mut ctx = feet.context().unwrap();
+    let (mut got, mut got_root) = (local.clone(), root0);
+    feet.apply_in(&mut ctx, 0.2, &[1.0], &mut got, &mut got_root).unwrap();
+    assert_eq!(got, want);
+    assert_eq!(got_root, want_root);
+    assert_eq!(ctx.states(), &states[..]);
+    assert!(ctx.states().iter().any(|s| s.active), "the crouch at 0.2 s plants a foot");
+    // a context for one leg does not fit feet of two; nothing is written
+    let one = Feet::new(&skel, &walk, &[feet.legs()[0]], FeetConfig::default()).unwrap();
+    let mut one_ctx = one.context().unwrap();
+    let (mut r, mut root) = (local.clone(), root0);
+    let e = feet.apply_in(&mut one_ctx, 0.2, &[1.0], &mut r, &mut root).unwrap_err();
+    assert!(matches!(e, Error::CountMismatch { .. }), "{e}");
+    assert_eq!((r, root), (local, root0));
+}

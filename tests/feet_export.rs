@@ -22,8 +22,7 @@ fn the_crouched_walk_exported_with_the_pass_stands_on_the_ground() {
     let mut worst = [0.0f32; 2];
     for (k, with) in [None, Some(&feet)].into_iter().enumerate() {
         let path = dir.join(format!("crouch{k}.bvh"));
-        bvh::save(&path, &skel, &LayerMotion { layer: &layer, weights: &[1.0], feet: with }, 0.0, 2.2, rate, &[])
-            .unwrap();
+        bvh::save(&path, &skel, &LayerMotion { layer: &layer, weights: &[1.0], feet: with }, 0.0, 2.2, rate).unwrap();
         let a = data::assimp_json(&path, &dir);
         for frame in 0..(2.2 * rate) as usize {
             let t = frame as f32 / rate;

@@ -66,7 +66,7 @@ fn cmu_files_match_assimps_reading() {
         assert_eq!(b.ignored_frames, rows - frames, "{name}: rows past the header's count");
         let ft: f32 = text.lines().find(|l| l.starts_with("Frame Time:")).unwrap()[11..].trim().parse().unwrap();
         assert_eq!(b.frame_time, ft, "{name}");
-        assert_eq!(b.end_sites.len(), text.matches("End Site").count());
+        assert_eq!(b.skeleton.end_sites().len(), text.matches("End Site").count());
 
         let dir = scratch(&format!("bvh-{name}"));
         let a = assimp_json(&path, &dir);
@@ -131,11 +131,11 @@ fn cmu_files_match_assimps_reading() {
 fn export_round_trips_within_1e_4() {
     let b = bvh::load(bvh("01_01.bvh")).unwrap();
     let short = b.clip.range(1.0, 4.0).unwrap();
-    let text = bvh::write(&b.skeleton, &short, 0.0, 3.0, 1.0 / b.frame_time, &b.end_sites).unwrap();
+    let text = bvh::write(&b.skeleton, &short, 0.0, 3.0, 1.0 / b.frame_time).unwrap();
     let back = bvh::parse(text.as_bytes(), "exported").unwrap();
     assert_eq!(back.skeleton.names(), b.skeleton.names());
     assert_eq!(back.skeleton.parents(), b.skeleton.parents());
-    assert_eq!(back.end_sites.len(), b.end_sites.len());
+    assert_eq!(back.skeleton.end_sites().len(), b.skeleton.end_sites().len());
     assert_eq!(back.frames, 361);
     let mut worst = 0.0f32;
     for bone in 0..b.skeleton.bone_count() {
@@ -158,7 +158,7 @@ fn export_round_trips_within_1e_4() {
     let m = WarpMotion { warp: &warp, source: Source::Blended };
     let dir = scratch("export-warp");
     let out = dir.join("stoop_walk.bvh");
-    bvh::save(&out, &skel, &m, 0.0, 8.0, 30.0, &[]).unwrap();
+    bvh::save(&out, &skel, &m, 0.0, 8.0, 30.0).unwrap();
     let back = bvh::load(&out).unwrap();
     assert_eq!(back.frames, 241);
     for k in (0..241).step_by(7) {

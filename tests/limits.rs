@@ -118,7 +118,7 @@ const CASES: &[Case] = &[
         small_stack(|| {
             let text = bvh_chain(4096, "3 Zrotation Xrotation Yrotation", 2);
             let b = bvh::parse(text.as_bytes(), "deep.bvh").map_err(|e| e.to_string())?;
-            let out = bvh::write(&b.skeleton, &b.clip, 0.0, 0.0333, 30.0, &b.end_sites).map_err(|e| e.to_string())?;
+            let out = bvh::write(&b.skeleton, &b.clip, 0.0, 0.0333, 30.0).map_err(|e| e.to_string())?;
             let again = bvh::parse(out.as_bytes(), "again.bvh").map_err(|e| e.to_string())?;
             if again.skeleton != b.skeleton {
                 return Err("the saved chain reads back different".into());

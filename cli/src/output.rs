@@ -31,7 +31,7 @@ pub fn save(
     check_new(path, force)?;
     let ext = path.extension().and_then(|e| e.to_str()).unwrap_or("").to_ascii_lowercase();
     let r = match ext.as_str() {
-        "bvh" => bvh::save(path, skeleton, motion, 0.0, end, rate, &[]),
+        "bvh" => bvh::save(path, skeleton, motion, 0.0, end, rate),
         "glb" | "gltf" => {
             let name = path.file_stem().and_then(|s| s.to_str()).unwrap_or("posewarp");
             gltf_export::save(path, skeleton, motion, 0.0, end, rate, name)

@@ -319,7 +319,7 @@ pub extern "C" fn pw_clip_remap(
     entry!(|| {
         let out = out_ptr(out, "out")?;
         let c = borrow(clip, "clip")?;
-        let (f, t) = (&super::skeleton::skel_ref(from)?.skeleton, &super::skeleton::skel_ref(to)?.skeleton);
+        let (f, t) = (borrow(from, "skeleton")?, borrow(to, "skeleton")?);
         if c.bone_count() != f.bone_count() {
             return Err(Error::BoneCountMismatch { expected: f.bone_count(), found: c.bone_count() }.into());
         }

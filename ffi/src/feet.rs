@@ -3,8 +3,8 @@
 
 use super::*;
 use posewarp::clip::Clip;
-use posewarp::feet::{Contact, Feet, FeetConfig, Leg, LegState};
-use posewarp::skeleton::{ModelTransform, Skeleton};
+use posewarp::feet::{Contact, Feet, FeetConfig, FeetContext, Leg};
+use posewarp::skeleton::Skeleton;
 
 /// The contacts and legs of one walk on one skeleton. Opaque; free with
 /// [`pw_feet_free`]. Immutable: any number of threads may apply it at once.
@@ -139,7 +139,7 @@ pub extern "C" fn pw_feet_new(
 ) -> pw_status {
     entry!(|| {
         let out = out_ptr(out, "out")?;
-        let s = &super::skeleton::skel_ref(skeleton)?.skeleton;
+        let s = borrow(skeleton, "skeleton")?;
         let w: &Clip = borrow(walk, "walk")?;
         let legs = legs_from(s, legs, leg_count)?;
         let cfg = config_from(config)?;
@@ -171,7 +171,7 @@ pub extern "C" fn pw_feet_new_for_layer(
 ) -> pw_status {
     entry!(|| {
         let out = out_ptr(out, "out")?;
-        let s = &super::skeleton::skel_ref(skeleton)?.skeleton;
+        let s = borrow(skeleton, "skeleton")?;
         let l = borrow(layer, "layer")?;
         let legs = legs_from(s, legs, leg_count)?;
         let cfg = config_from(config)?;
@@ -295,24 +295,49 @@ fn list_out<T: Copy>(items: &[T], out: *mut T, count: usize, needed: *mut usize)
     Ok(())
 }
 
-thread_local! {
-    static SCRATCH: std::cell::RefCell<(Vec<Quat>, Vec<ModelTransform>, Vec<LegState>)> =
-        const { std::cell::RefCell::new((Vec::new(), Vec::new(), Vec::new())) };
+/// The buffers one feet pass works in, sized for one `pw_feet` (the core's
+/// `FeetContext`). Opaque; make one per thread that runs passes with
+/// [`pw_feet_context_new`], free it with [`pw_feet_context_free`]. Not to be
+/// used by two threads at once.
+pub struct pw_feet_context {
+    inner: FeetContext,
+}
+castable!(pw_feet_context => FeetContext);
+
+/// Makes a context for passes of `feet` (or of any feet with the same bone
+/// and leg counts). Errors: `PW_NULL_POINTER`.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_feet_context_new(feet: *const pw_feet, out: *mut *mut pw_feet_context) -> pw_status {
+    entry!(|| {
+        let f = borrow(feet, "feet")?;
+        let out = out_ptr(out, "out")?;
+        write_out(out, pw_feet_context::into_raw(f.context()?));
+        Ok(())
+    })
+}
+
+/// Frees a feet context; NULL is a no-op.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_feet_context_free(context: *mut pw_feet_context) {
+    free_handle(context);
 }
 
 /// The feet pass at walk time `time`: `rotations` (`count` = bone count)
 /// are every bone's local rotation (the warp's, a layer's, your engine's),
 /// `root` the root bone's translation; both are corrected in place. `weight`
-/// scales the pass (the warp's weight: none on the plain walk). `states`,
-/// when not NULL, receives one `pw_leg_state` per leg (`state_count` at
-/// least the leg count). Per frame: buffers kept per thread, nothing
-/// allocated once warm; nothing written on failure.
+/// scales the pass (the warp's weight: none on the plain walk). `context`
+/// (from [`pw_feet_context_new`], the calling thread's) holds the pass's
+/// buffers. `states`, when not NULL, receives one `pw_leg_state` per leg
+/// (`state_count` at least the leg count). Per frame: nothing allocated,
+/// nothing locked; nothing written on failure.
 ///
 /// Errors: `PW_NULL_POINTER`, `PW_NON_FINITE`, `PW_BONE_COUNT_MISMATCH`
-/// (`count`), `PW_BUFFER_TOO_SMALL` (`state_count`).
+/// (`count`), `PW_BUFFER_TOO_SMALL` (`state_count`), `PW_COUNT_MISMATCH` (a
+/// context made for feet of other bone or leg counts).
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_feet_apply(
     feet: *const pw_feet,
+    context: *mut pw_feet_context,
     time: f32,
     weight: f32,
     rotations: *mut pw_quat,
@@ -321,7 +346,7 @@ pub extern "C" fn pw_feet_apply(
     states: *mut pw_leg_state,
     state_count: usize,
 ) -> pw_status {
-    entry!(|| apply(feet, time, &[weight], rotations, count, root, states, state_count))
+    entry!(|| apply(feet, context, time, &[weight], rotations, count, root, states, state_count))
 }
 
 /// As [`pw_feet_apply`] after a layer of several poses: `weights` are the
@@ -330,10 +355,12 @@ pub extern "C" fn pw_feet_apply(
 /// locks by its weight.
 ///
 /// Errors: `PW_NULL_POINTER`, `PW_NON_FINITE`, `PW_BONE_COUNT_MISMATCH`
-/// (`count`), `PW_BUFFER_TOO_SMALL` (`state_count`).
+/// (`count`), `PW_BUFFER_TOO_SMALL` (`state_count`), `PW_COUNT_MISMATCH` (a
+/// context made for feet of other bone or leg counts).
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_feet_apply_weights(
     feet: *const pw_feet,
+    context: *mut pw_feet_context,
     time: f32,
     weights: *const f32,
     weight_count: usize,
@@ -345,7 +372,7 @@ pub extern "C" fn pw_feet_apply_weights(
 ) -> pw_status {
     entry!(|| {
         let w = slice(weights, weight_count, "weights")?;
-        apply(feet, time, w, rotations, count, root, states, state_count)
+        apply(feet, context, time, w, rotations, count, root, states, state_count)
     })
 }
 
@@ -353,6 +380,7 @@ pub extern "C" fn pw_feet_apply_weights(
 #[allow(clippy::too_many_arguments)]
 fn apply(
     feet: *const pw_feet,
+    context: *mut pw_feet_context,
     time: f32,
     weights: &[f32],
     rotations: *mut pw_quat,
@@ -362,39 +390,20 @@ fn apply(
     state_count: usize,
 ) -> FfiResult<()> {
     let f = borrow(feet, "feet")?;
-    let n = f.skeleton().bone_count();
-    if count != n {
-        return Err(Error::BoneCountMismatch { expected: n, found: count }.into());
-    }
-    let rot = slice_mut(rotations, n, "rotations")?;
+    let ctx = borrow_mut(context, "context")?;
+    let rot = slice_mut(rotations, count, "rotations")?;
     let root_out = out_ptr(root, "root")?;
-    // SAFETY: `root` was checked non-NULL; the caller provides one pw_vec3 to read and write.
-    let root_in: Vec3 = unsafe { root_out.read() }.into();
+    let mut r: Vec3 = read(root_out, "root")?.into();
     let legs = f.legs().len();
     if !states.is_null() && state_count < legs {
         return Err(Error::BufferTooSmall { needed: legs, provided: state_count }.into());
     }
-    SCRATCH.with(|s| {
-        let mut s = s.borrow_mut();
-        let (q, m, st) = &mut *s;
-        q.clear();
-        q.extend(rot.iter().map(|r| Quat::from(*r)));
-        if m.len() < n {
-            m.resize(n, ModelTransform { rotation: Quat::IDENTITY, position: Vec3::ZERO });
+    f.apply_in(ctx, time, weights, rot, &mut r)?;
+    write_out(root_out, r.into());
+    if !states.is_null() {
+        for (o, v) in slice_mut(states, legs, "states")?.iter_mut().zip(ctx.states()) {
+            *o = pw_leg_state { active: v.active, unreachable: v.unreachable };
         }
-        st.resize(legs, LegState::default());
-        let mut r = root_in;
-        f.apply_weights(time, weights, q, &mut r, m, st)?;
-        for (o, v) in rot.iter_mut().zip(q.iter()) {
-            *o = (*v).into();
-        }
-        write_out(root_out, r.into());
-        if !states.is_null() {
-            let out = slice_mut(states, legs, "states")?;
-            for (o, v) in out.iter_mut().zip(st.iter()) {
-                *o = pw_leg_state { active: v.active, unreachable: v.unreachable };
-            }
-        }
-        Ok::<(), FfiError>(())
-    })
+    }
+    Ok(())
 }

@@ -10,22 +10,20 @@ use std::ffi::c_char;
 use std::path::Path;
 
 use super::clip::pw_clip;
-use super::skeleton::{pw_skeleton, skel_ref, wrap};
+use super::skeleton::pw_skeleton;
 use super::warping::pw_warping;
 use super::*;
 use posewarp::clip::Clip;
 use posewarp::io::{bvh, gltf, gltf_export};
 use posewarp::skeleton::Skeleton;
 
-fn write_pair(skeleton: *mut *mut pw_skeleton, clip: *mut *mut pw_clip, s: pw_skeleton, c: Clip) {
-    write_out(skeleton, Box::into_raw(Box::new(s)));
+fn write_pair(skeleton: *mut *mut pw_skeleton, clip: *mut *mut pw_clip, s: Skeleton, c: Clip) {
+    write_out(skeleton, pw_skeleton::into_raw(s));
     write_out(clip, pw_clip::into_raw(c));
 }
 
 fn from_bvh(b: bvh::Bvh, skeleton: *mut *mut pw_skeleton, clip: *mut *mut pw_clip) {
-    let mut s = wrap(b.skeleton);
-    s.end_sites = b.end_sites;
-    write_pair(skeleton, clip, s, b.clip);
+    write_pair(skeleton, clip, b.skeleton, b.clip);
 }
 
 fn name_or(name: *const c_char, default: &str) -> FfiResult<&str> {
@@ -95,9 +93,9 @@ pub extern "C" fn pw_bvh_save_clip(
 ) -> pw_status {
     entry!(|| {
         let path = c_str(path, "path")?;
-        let s = skel_ref(skeleton)?;
+        let s = borrow(skeleton, "skeleton")?;
         let c = borrow(clip, "clip")?;
-        bvh::save(Path::new(path), &s.skeleton, c, 0.0, c.duration(), rate, &s.end_sites)?;
+        bvh::save(Path::new(path), s, c, 0.0, c.duration(), rate)?;
         Ok(())
     })
 }
@@ -121,11 +119,11 @@ pub extern "C" fn pw_bvh_save_warping(
 ) -> pw_status {
     entry!(|| {
         let path = c_str(path, "path")?;
-        let s = skel_ref(skeleton)?;
+        let s = borrow(skeleton, "skeleton")?;
         let w = borrow(warping, "warping")?;
         let source = super::source(source)?;
         let m = bvh::WarpMotion { warp: w, source };
-        bvh::save(Path::new(path), &s.skeleton, &m, start, end, rate, &s.end_sites)?;
+        bvh::save(Path::new(path), s, &m, start, end, rate)?;
         Ok(())
     })
 }
@@ -150,7 +148,7 @@ pub extern "C" fn pw_gltf_load_file(
         let (s, c) = (out_ptr(skeleton, "skeleton")?, out_ptr(clip, "clip")?);
         let path = c_str(path, "path")?;
         let m = gltf::load(path, animation_ref(animation, index)?)?;
-        write_pair(s, c, wrap(m.skeleton), m.clip);
+        write_pair(s, c, m.skeleton, m.clip);
         Ok(())
     })
 }
@@ -175,7 +173,7 @@ pub extern "C" fn pw_gltf_load_memory(
         let (s, c) = (out_ptr(skeleton, "skeleton")?, out_ptr(clip, "clip")?);
         let bytes = slice(data, len, "data")?;
         let m = gltf::parse(bytes, name_or(name, "memory")?, None, animation_ref(animation, index)?)?;
-        write_pair(s, c, wrap(m.skeleton), m.clip);
+        write_pair(s, c, m.skeleton, m.clip);
         Ok(())
     })
 }
@@ -248,9 +246,9 @@ pub extern "C" fn pw_bvh_save_layer(
 ) -> pw_status {
     entry!(|| {
         let path = c_str(path, "path")?;
-        let s = skel_ref(skeleton)?;
+        let s = borrow(skeleton, "skeleton")?;
         let motion = layer_motion(layer, weights, weight_count, feet)?;
-        bvh::save(Path::new(path), &s.skeleton, &motion, start, end, rate, &s.end_sites)?;
+        bvh::save(Path::new(path), s, &motion, start, end, rate)?;
         Ok(())
     })
 }
@@ -309,9 +307,9 @@ pub extern "C" fn pw_gltf_save_clip(
 ) -> pw_status {
     entry!(|| {
         let path = gltf_path(path)?;
-        let s = skel_ref(skeleton)?;
+        let s = borrow(skeleton, "skeleton")?;
         let c = borrow(clip, "clip")?;
-        save_gltf(path, &s.skeleton, c, (0.0, c.duration(), rate))
+        save_gltf(path, s, c, (0.0, c.duration(), rate))
     })
 }
 
@@ -334,10 +332,10 @@ pub extern "C" fn pw_gltf_save_warping(
 ) -> pw_status {
     entry!(|| {
         let path = gltf_path(path)?;
-        let s = skel_ref(skeleton)?;
+        let s = borrow(skeleton, "skeleton")?;
         let w = borrow(warping, "warping")?;
         let source = super::source(source)?;
-        save_gltf(path, &s.skeleton, &bvh::WarpMotion { warp: w, source }, (start, end, rate))
+        save_gltf(path, s, &bvh::WarpMotion { warp: w, source }, (start, end, rate))
     })
 }
 
@@ -363,8 +361,8 @@ pub extern "C" fn pw_gltf_save_layer(
 ) -> pw_status {
     entry!(|| {
         let path = gltf_path(path)?;
-        let s = skel_ref(skeleton)?;
+        let s = borrow(skeleton, "skeleton")?;
         let motion = layer_motion(layer, weights, weight_count, feet)?;
-        save_gltf(path, &s.skeleton, &motion, (start, end, rate))
+        save_gltf(path, s, &motion, (start, end, rate))
     })
 }

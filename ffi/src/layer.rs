@@ -6,7 +6,6 @@ use std::sync::Arc;
 
 use super::*;
 use posewarp::clip::Clip;
-use posewarp::error::finite;
 use posewarp::layer::{Form, Layer, LayerConfig, LiveWalk};
 use posewarp::schedule::{Ramp, Schedule};
 
@@ -187,10 +186,7 @@ pub extern "C" fn pw_schedule_weight(schedule: *const pw_schedule, ramp: u32, ti
             pw_ramp::PW_RAMP_LINEAR => Ramp::Linear,
             pw_ramp::PW_RAMP_SMOOTH => Ramp::Smooth,
         };
-        let t = finite(time, || "time".into())?;
-        let s = Schedule { walk1: s.walk1, blend1: s.blend1, warp: s.warp, blend2: s.blend2 };
-        s.validate_order()?;
-        write_out(out, if ramp == Ramp::Smooth { s.weight_smooth(t) } else { s.weight(t) });
+        write_out(out, Schedule::from(s).checked_weight(ramp, time)?);
         Ok(())
     })
 }

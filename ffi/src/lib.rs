@@ -38,9 +38,8 @@ use std::sync::OnceLock;
 use glam::{Quat, Vec3};
 use strum::{EnumIter, FromRepr, IntoEnumIterator};
 
-use posewarp::clip::normalized;
 use posewarp::error::Error;
-use posewarp::euler::{Channel, Euler, to_euler, to_quat};
+use posewarp::euler::{Channel, Euler, try_to_euler, try_to_quat};
 use posewarp::mode::Mode;
 use posewarp::sample::SampleWindow;
 use posewarp::schedule::Schedule;
@@ -406,6 +405,12 @@ impl From<pw_sample_window> for SampleWindow {
         SampleWindow { start: w.start, end: w.end, rate: w.rate }
     }
 }
+impl From<pw_schedule> for Schedule {
+    fn from(s: pw_schedule) -> Self {
+        Schedule { walk1: s.walk1, blend1: s.blend1, warp: s.warp, blend2: s.blend2 }
+    }
+}
+
 impl From<WarpConfig> for pw_warp_config {
     fn from(c: WarpConfig) -> Self {
         let s = c.schedule;
@@ -507,7 +512,7 @@ pub(crate) fn config_from(c: pw_warp_config) -> FfiResult<WarpConfig> {
     let s = c.schedule;
     Ok(WarpConfig {
         window: c.window.into(),
-        schedule: Schedule { walk1: s.walk1, blend1: s.blend1, warp: s.warp, blend2: s.blend2 },
+        schedule: s.into(),
         mode: mode(c.mode)?,
         smoothing: c.smoothing,
         method: decode::<pw_method>("method", c.method)?.into(),
@@ -543,7 +548,7 @@ impl FfiError {
                 Error::UnsortedKeys { .. } => PW_UNSORTED_KEYS,
                 Error::NegativeKeyTime { .. } => PW_INVALID_ARGUMENT,
                 Error::NonFinite { .. } => PW_NON_FINITE,
-                Error::ZeroQuaternion { .. } => PW_ZERO_QUATERNION,
+                Error::ZeroQuaternion { .. } | Error::ZeroRotation { .. } => PW_ZERO_QUATERNION,
                 Error::BoneCountMismatch { .. } => PW_BONE_COUNT_MISMATCH,
                 Error::InvalidSampleRate { .. } => PW_INVALID_SAMPLE_RATE,
                 Error::InvalidWindow { .. } => PW_INVALID_WINDOW,
@@ -636,6 +641,8 @@ pub(crate) trait Castable: Sized {
     fn from_inner(inner: Self::Inner) -> Self;
     /// The core value.
     fn inner(&self) -> &Self::Inner;
+    /// The core value, to change (only handles the API lets a call change).
+    fn inner_mut(&mut self) -> &mut Self::Inner;
     /// Moves `inner` into a new handle for the caller to free.
     fn into_raw(inner: Self::Inner) -> *mut Self {
         Box::into_raw(Box::new(Self::from_inner(inner)))
@@ -653,6 +660,9 @@ macro_rules! castable {
             fn inner(&self) -> &$inner {
                 &self.inner
             }
+            fn inner_mut(&mut self) -> &mut $inner {
+                &mut self.inner
+            }
         }
     )*};
 }
@@ -661,6 +671,14 @@ pub(crate) use castable;
 /// The core value behind a handle, or `PW_NULL_POINTER` naming `what`.
 pub(crate) fn borrow<'a, H: Castable + 'a>(p: *const H, what: &'static str) -> FfiResult<&'a H::Inner> {
     borrow_handle(p, what).map(Castable::inner)
+}
+
+/// The core value behind a handle the call may change (a per-thread
+/// context), or `PW_NULL_POINTER` naming `what`.
+pub(crate) fn borrow_mut<'a, H: Castable + 'a>(p: *mut H, what: &'static str) -> FfiResult<&'a mut H::Inner> {
+    // SAFETY: as in `borrow_handle`; by the API's contract no other call uses
+    // this handle during the call (a context belongs to one thread at a time).
+    unsafe { p.as_mut() }.map(Castable::inner_mut).ok_or(FfiError::Null(what))
 }
 
 /// The handle itself (for handles that keep C-side data beside the core value).
@@ -825,14 +843,7 @@ pub extern "C" fn pw_last_error(buf: *mut c_char, len: usize) -> usize {
 pub extern "C" fn pw_euler_from_quat(q: pw_quat, out: *mut pw_euler) -> pw_status {
     entry!(|| {
         let out = out_ptr(out, "out")?;
-        let q = Quat::from(q);
-        if !q.is_finite() {
-            return Err(Error::NonFinite { what: "q".into() }.into());
-        }
-        if normalized(q).is_none() {
-            return Err(Error::ZeroQuaternion { bone: 0, key: 0 }.into());
-        }
-        write_out(out, to_euler(q).into());
+        write_out(out, try_to_euler(q.into(), "q")?.into());
         Ok(())
     })
 }
@@ -845,10 +856,7 @@ pub extern "C" fn pw_euler_from_quat(q: pw_quat, out: *mut pw_euler) -> pw_statu
 pub extern "C" fn pw_quat_from_euler(e: pw_euler, out: *mut pw_quat) -> pw_status {
     entry!(|| {
         let out = out_ptr(out, "out")?;
-        if !(e.pitch.is_finite() && e.heading.is_finite() && e.bank.is_finite()) {
-            return Err(Error::NonFinite { what: "e".into() }.into());
-        }
-        write_out(out, to_quat(Euler { pitch: e.pitch, heading: e.heading, bank: e.bank }).into());
+        write_out(out, try_to_quat(Euler { pitch: e.pitch, heading: e.heading, bank: e.bank }, "e")?.into());
         Ok(())
     })
 }

@@ -6,9 +6,6 @@ use glam::{Quat, Vec3};
 
 use super::*;
 use posewarp::builtin;
-use posewarp::clip::normalized;
-#[cfg(feature = "io")]
-use posewarp::io::bvh::EndSite;
 use posewarp::limits::MAX_BONES;
 use posewarp::skeleton::{ModelTransform, Skeleton};
 
@@ -18,11 +15,9 @@ thread_local! {
 
 /// A bone hierarchy. Opaque; free with [`pw_skeleton_free`].
 pub struct pw_skeleton {
-    pub(crate) skeleton: Skeleton,
+    skeleton: Skeleton,
+    /// The names as C strings, for `pw_skeleton_bone_name`'s borrowed pointers.
     c_names: Vec<CString>,
-    /// BVH End Sites of a loaded skeleton, written back when it is saved.
-    #[cfg(feature = "io")]
-    pub(crate) end_sites: Vec<EndSite>,
 }
 
 impl Castable for pw_skeleton {
@@ -33,24 +28,14 @@ impl Castable for pw_skeleton {
             .iter()
             .map(|n| CString::new(n.as_str()).expect("names were checked for NUL bytes"))
             .collect();
-        pw_skeleton {
-            skeleton,
-            c_names,
-            #[cfg(feature = "io")]
-            end_sites: Vec::new(),
-        }
+        pw_skeleton { skeleton, c_names }
     }
     fn inner(&self) -> &Skeleton {
         &self.skeleton
     }
-}
-
-pub(crate) fn wrap(skeleton: Skeleton) -> pw_skeleton {
-    pw_skeleton::from_inner(skeleton)
-}
-
-pub(crate) fn skel_ref<'a>(p: *const pw_skeleton) -> FfiResult<&'a pw_skeleton> {
-    borrow_handle(p, "skeleton")
+    fn inner_mut(&mut self) -> &mut Skeleton {
+        &mut self.skeleton
+    }
 }
 
 fn check_bone(s: &Skeleton, bone: usize) -> FfiResult<()> {
@@ -120,8 +105,8 @@ pub extern "C" fn pw_skeleton_free(skeleton: *mut pw_skeleton) {
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_skeleton_bone_count(skeleton: *const pw_skeleton, out: *mut usize) -> pw_status {
     entry!(|| {
-        let s = skel_ref(skeleton)?;
-        write_out(out_ptr(out, "out")?, s.skeleton.bone_count());
+        let s = borrow(skeleton, "skeleton")?;
+        write_out(out_ptr(out, "out")?, s.bone_count());
         Ok(())
     })
 }
@@ -135,9 +120,9 @@ pub extern "C" fn pw_skeleton_bone_name(
     out: *mut *const c_char,
 ) -> pw_status {
     entry!(|| {
-        let s = skel_ref(skeleton)?;
+        let s = borrow_handle(skeleton, "skeleton")?;
         let out = out_ptr(out, "out")?;
-        check_bone(&s.skeleton, bone)?;
+        check_bone(s.inner(), bone)?;
         write_out(out, s.c_names[bone].as_ptr());
         Ok(())
     })
@@ -152,10 +137,10 @@ pub extern "C" fn pw_skeleton_find_bone(
     out: *mut usize,
 ) -> pw_status {
     entry!(|| {
-        let s = skel_ref(skeleton)?;
+        let s = borrow(skeleton, "skeleton")?;
         let out = out_ptr(out, "out")?;
         let name = c_str(name, "name")?;
-        let i = s.skeleton.find(name).ok_or_else(|| Error::UnknownName { name: name.to_string() })?;
+        let i = s.find(name).ok_or_else(|| Error::UnknownName { name: name.to_string() })?;
         write_out(out, i);
         Ok(())
     })
@@ -165,10 +150,10 @@ pub extern "C" fn pw_skeleton_find_bone(
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_skeleton_parent(skeleton: *const pw_skeleton, bone: usize, out: *mut i32) -> pw_status {
     entry!(|| {
-        let s = skel_ref(skeleton)?;
+        let s = borrow(skeleton, "skeleton")?;
         let out = out_ptr(out, "out")?;
-        check_bone(&s.skeleton, bone)?;
-        write_out(out, s.skeleton.parents()[bone].map_or(-1, |p| p as i32));
+        check_bone(s, bone)?;
+        write_out(out, s.parents()[bone].map_or(-1, |p| p as i32));
         Ok(())
     })
 }
@@ -178,10 +163,10 @@ pub extern "C" fn pw_skeleton_parent(skeleton: *const pw_skeleton, bone: usize, 
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_skeleton_rest_offset(skeleton: *const pw_skeleton, bone: usize, out: *mut pw_vec3) -> pw_status {
     entry!(|| {
-        let s = skel_ref(skeleton)?;
+        let s = borrow(skeleton, "skeleton")?;
         let out = out_ptr(out, "out")?;
-        check_bone(&s.skeleton, bone)?;
-        write_out(out, s.skeleton.offsets()[bone].into());
+        check_bone(s, bone)?;
+        write_out(out, s.offsets()[bone].into());
         Ok(())
     })
 }
@@ -205,30 +190,11 @@ pub extern "C" fn pw_skeleton_joint_positions(
     out_count: usize,
 ) -> pw_status {
     entry!(|| {
-        let s = &skel_ref(skeleton)?.skeleton;
+        let s = borrow(skeleton, "skeleton")?;
         let n = s.bone_count();
-        if count != n {
-            return Err(Error::BoneCountMismatch { expected: n, found: count }.into());
-        }
-        if out_count < n {
-            return Err(Error::BufferTooSmall { needed: n, provided: out_count }.into());
-        }
-        let r = slice(rotations, n, "rotations")?;
-        let root: Option<Vec3> =
-            if root_position.is_null() { None } else { Some(read(root_position, "root_position")?.into()) };
-        let out = slice_mut(out, n, "out")?;
-        if root.is_some_and(|p| !p.is_finite()) {
-            return Err(Error::NonFinite { what: "the root position".into() }.into());
-        }
-        for (bone, q) in r.iter().enumerate() {
-            let q = Quat::from(*q);
-            if !q.is_finite() {
-                return Err(Error::NonFinite { what: format!("bone {bone} rotation") }.into());
-            }
-            if normalized(q).is_none() {
-                return Err(Error::ZeroQuaternion { bone, key: 0 }.into());
-            }
-        }
+        let r = slice(rotations, count, "rotations")?;
+        let root = if root_position.is_null() { None } else { Some(read(root_position, "root_position")?.into()) };
+        let out = slice_mut(out, out_count, "out")?;
         // Model rotations go to a per-thread buffer that is kept between
         // calls: no allocation per frame once it has grown to the skeleton.
         SCRATCH.with(|scratch| {
@@ -238,12 +204,7 @@ pub extern "C" fn pw_skeleton_joint_positions(
                 scratch.try_reserve(more).map_err(|_| Error::TooLarge { what: format!("{n} bones of scratch") })?;
                 scratch.resize(n, ModelTransform { rotation: Quat::IDENTITY, position: Vec3::ZERO });
             }
-            let model = &mut scratch[..n];
-            s.compose_with(|i| r[i].into(), root, model)?;
-            for (o, m) in out.iter_mut().zip(model.iter()) {
-                *o = m.position.into();
-            }
-            Ok::<(), FfiError>(())
+            Ok::<(), FfiError>(s.joint_positions_from(r, root, &mut scratch[..n], out)?)
         })
     })
 }

@@ -42,6 +42,9 @@ struct Fx {
     live: *mut pw_live_walk,
     layer: *mut pw_layer,
     feet: *mut pw_feet,
+    /// A context for `feet`, and one for a one-legged pass (the wrong leg count for `feet`).
+    fctx: *mut pw_feet_context,
+    one_leg_ctx: *mut pw_feet_context,
     dir: std::path::PathBuf,
 }
 
@@ -88,6 +91,11 @@ impl Fx {
         assert_eq!(pw_layer_new(live, [pose as *const pw_clip].as_ptr(), 1, null(), &mut layer), pw_status::PW_OK);
         let mut feet = null_mut();
         assert_eq!(pw_feet_new(skel, walk, null(), 0, null(), &mut feet), pw_status::PW_OK);
+        let (mut fctx, mut one_leg, mut one_leg_ctx) = (null_mut(), null_mut(), null_mut());
+        assert_eq!(pw_feet_context_new(feet, &mut fctx), pw_status::PW_OK);
+        assert_eq!(pw_feet_new(skel, walk, [LEG].as_ptr(), 1, null(), &mut one_leg), pw_status::PW_OK);
+        assert_eq!(pw_feet_context_new(one_leg, &mut one_leg_ctx), pw_status::PW_OK);
+        pw_feet_free(one_leg);
         let dir = std::env::temp_dir().join(format!("posewarp-ffi-table-{}", std::process::id()));
         std::fs::create_dir_all(&dir).unwrap();
         Fx {
@@ -106,6 +114,8 @@ impl Fx {
             live,
             layer,
             feet,
+            fctx,
+            one_leg_ctx,
             dir,
         }
     }
@@ -118,6 +128,8 @@ impl Drop for Fx {
         }
         pw_warping_free(self.warp);
         pw_warping_free(self.short_warp);
+        pw_feet_context_free(self.fctx);
+        pw_feet_context_free(self.one_leg_ctx);
         pw_morph_data_free(self.morph);
         pw_morph_data_free(self.short_morph);
         for m in [self.tiny_morph, self.long_morph, self.legacy_morph] {
@@ -722,12 +734,17 @@ fn table() -> Vec<Row> {
         pw_feet_contacts: "no room" => PW_BUFFER_TOO_SMALL, |f| probe(U, |o| pw_feet_contacts(f.feet, 0, [CONTACT].as_mut_ptr(), 0, o));
         pw_feet_root_velocity: "NULL feet" => PW_NULL_POINTER, |_f| probe(V, |o| pw_feet_root_velocity(null(), o));
         pw_feet_root_velocity: "NULL out" => PW_NULL_POINTER, |f| (pw_feet_root_velocity(f.feet, null_mut()), true);
-        pw_feet_apply: "NULL feet" => PW_NULL_POINTER, |_f| probe_buf(Q, 21, |o, n| pw_feet_apply(null(), 0.2, 1.0, o, n, &mut V.clone(), null_mut(), 0));
-        pw_feet_apply: "NULL rotations" => PW_NULL_POINTER, |f| probe(V, |r| pw_feet_apply(f.feet, 0.2, 1.0, null_mut(), 21, r, null_mut(), 0));
-        pw_feet_apply: "NULL root" => PW_NULL_POINTER, |f| probe_buf(ID, 21, |o, n| pw_feet_apply(f.feet, 0.2, 1.0, o, n, null_mut(), null_mut(), 0));
-        pw_feet_apply: "NaN time" => PW_NON_FINITE, |f| probe_buf(ID, 21, |o, n| pw_feet_apply(f.feet, f32::NAN, 1.0, o, n, &mut V.clone(), null_mut(), 0));
-        pw_feet_apply: "20 rotations" => PW_BONE_COUNT_MISMATCH, |f| probe_buf(ID, 20, |o, n| pw_feet_apply(f.feet, 0.2, 1.0, o, n, &mut V.clone(), null_mut(), 0));
-        pw_feet_apply: "1 state for 2 legs" => PW_BUFFER_TOO_SMALL, |f| probe_buf(ID, 21, |o, n| pw_feet_apply(f.feet, 0.2, 1.0, o, n, &mut V.clone(), [STATE].as_mut_ptr(), 1));
+        pw_feet_apply: "NULL context" => PW_NULL_POINTER, |f| probe_buf(ID, 21, |o, n| pw_feet_apply(f.feet, null_mut(), 0.2, 1.0, o, n, &mut V.clone(), null_mut(), 0));
+        pw_feet_apply: "a one-legged feet's context" => PW_COUNT_MISMATCH, |f| probe_buf(ID, 21, |o, n| pw_feet_apply(f.feet, f.one_leg_ctx, 0.2, 1.0, o, n, &mut V.clone(), null_mut(), 0));
+        pw_feet_context_free: "NULL is a no-op" => PW_OK, |_f| { pw_feet_context_free(null_mut()); (PW_OK, true) };
+        pw_feet_context_new: "NULL feet" => PW_NULL_POINTER, |_f| probe(hs(), |o| pw_feet_context_new(null(), o));
+        pw_feet_context_new: "NULL out" => PW_NULL_POINTER, |f| (pw_feet_context_new(f.feet, null_mut()), true);
+        pw_feet_apply: "NULL feet" => PW_NULL_POINTER, |f| probe_buf(Q, 21, |o, n| pw_feet_apply(null(), f.fctx, 0.2, 1.0, o, n, &mut V.clone(), null_mut(), 0));
+        pw_feet_apply: "NULL rotations" => PW_NULL_POINTER, |f| probe(V, |r| pw_feet_apply(f.feet, f.fctx, 0.2, 1.0, null_mut(), 21, r, null_mut(), 0));
+        pw_feet_apply: "NULL root" => PW_NULL_POINTER, |f| probe_buf(ID, 21, |o, n| pw_feet_apply(f.feet, f.fctx, 0.2, 1.0, o, n, null_mut(), null_mut(), 0));
+        pw_feet_apply: "NaN time" => PW_NON_FINITE, |f| probe_buf(ID, 21, |o, n| pw_feet_apply(f.feet, f.fctx, f32::NAN, 1.0, o, n, &mut V.clone(), null_mut(), 0));
+        pw_feet_apply: "20 rotations" => PW_BONE_COUNT_MISMATCH, |f| probe_buf(ID, 20, |o, n| pw_feet_apply(f.feet, f.fctx, 0.2, 1.0, o, n, &mut V.clone(), null_mut(), 0));
+        pw_feet_apply: "1 state for 2 legs" => PW_BUFFER_TOO_SMALL, |f| probe_buf(ID, 21, |o, n| pw_feet_apply(f.feet, f.fctx, 0.2, 1.0, o, n, &mut V.clone(), [STATE].as_mut_ptr(), 1));
         pw_feet_new_for_layer: "NULL skeleton" => PW_NULL_POINTER, |f| probe(hs(), |o| pw_feet_new_for_layer(null(), f.layer, null(), 0, null(), o));
         pw_feet_new_for_layer: "NULL layer" => PW_NULL_POINTER, |f| probe(hs(), |o| pw_feet_new_for_layer(f.skel, null(), null(), 0, null(), o));
         pw_feet_new_for_layer: "5 legs" => PW_TOO_LARGE, |f| probe(hs(), |o| pw_feet_new_for_layer(f.skel, f.layer, [LEG; 5].as_ptr(), 5, null(), o));
@@ -749,11 +766,12 @@ fn table() -> Vec<Row> {
         pw_feet_new_for_layer: "align_sole 7" => PW_INVALID_ARGUMENT, |f| probe(hs(), |o| pw_feet_new_for_layer(f.skel, f.layer, null(), 0, &pw_feet_config { align_sole: 7, ..pw_feet_config_default() }, o));
         pw_feet_new_for_layer: "tolerance 0" => PW_INVALID_WEIGHT, |f| probe(hs(), |o| pw_feet_new_for_layer(f.skel, f.layer, null(), 0, &pw_feet_config { speed_tolerance: 0.0, ..pw_feet_config_default() }, o));
         pw_feet_new_for_layer: "rate 5000" => PW_INVALID_SAMPLE_RATE, |f| probe(hs(), |o| pw_feet_new_for_layer(f.skel, f.layer, null(), 0, &pw_feet_config { rate: 5000.0, ..pw_feet_config_default() }, o));
-        pw_feet_apply_weights: "NULL feet" => PW_NULL_POINTER, |_f| probe_buf(Q, 21, |o, n| pw_feet_apply_weights(null(), 0.2, [1.0].as_ptr(), 1, o, n, &mut V.clone(), null_mut(), 0));
-        pw_feet_apply_weights: "NULL weights" => PW_NULL_POINTER, |f| probe_buf(ID, 21, |o, n| pw_feet_apply_weights(f.feet, 0.2, null(), 1, o, n, &mut V.clone(), null_mut(), 0));
-        pw_feet_apply_weights: "NaN weight" => PW_NON_FINITE, |f| probe_buf(ID, 21, |o, n| pw_feet_apply_weights(f.feet, 0.2, [f32::NAN].as_ptr(), 1, o, n, &mut V.clone(), null_mut(), 0));
-        pw_feet_apply_weights: "20 rotations" => PW_BONE_COUNT_MISMATCH, |f| probe_buf(ID, 20, |o, n| pw_feet_apply_weights(f.feet, 0.2, [1.0].as_ptr(), 1, o, n, &mut V.clone(), null_mut(), 0));
-        pw_feet_apply_weights: "1 state for 2 legs" => PW_BUFFER_TOO_SMALL, |f| probe_buf(ID, 21, |o, n| pw_feet_apply_weights(f.feet, 0.2, [1.0].as_ptr(), 1, o, n, &mut V.clone(), [STATE].as_mut_ptr(), 1));
+        pw_feet_apply_weights: "a one-legged feet's context" => PW_COUNT_MISMATCH, |f| probe_buf(ID, 21, |o, n| pw_feet_apply_weights(f.feet, f.one_leg_ctx, 0.2, [1.0].as_ptr(), 1, o, n, &mut V.clone(), null_mut(), 0));
+        pw_feet_apply_weights: "NULL feet" => PW_NULL_POINTER, |f| probe_buf(Q, 21, |o, n| pw_feet_apply_weights(null(), f.fctx, 0.2, [1.0].as_ptr(), 1, o, n, &mut V.clone(), null_mut(), 0));
+        pw_feet_apply_weights: "NULL weights" => PW_NULL_POINTER, |f| probe_buf(ID, 21, |o, n| pw_feet_apply_weights(f.feet, f.fctx, 0.2, null(), 1, o, n, &mut V.clone(), null_mut(), 0));
+        pw_feet_apply_weights: "NaN weight" => PW_NON_FINITE, |f| probe_buf(ID, 21, |o, n| pw_feet_apply_weights(f.feet, f.fctx, 0.2, [f32::NAN].as_ptr(), 1, o, n, &mut V.clone(), null_mut(), 0));
+        pw_feet_apply_weights: "20 rotations" => PW_BONE_COUNT_MISMATCH, |f| probe_buf(ID, 20, |o, n| pw_feet_apply_weights(f.feet, f.fctx, 0.2, [1.0].as_ptr(), 1, o, n, &mut V.clone(), null_mut(), 0));
+        pw_feet_apply_weights: "1 state for 2 legs" => PW_BUFFER_TOO_SMALL, |f| probe_buf(ID, 21, |o, n| pw_feet_apply_weights(f.feet, f.fctx, 0.2, [1.0].as_ptr(), 1, o, n, &mut V.clone(), [STATE].as_mut_ptr(), 1));
     }
 }
 

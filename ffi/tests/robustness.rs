@@ -185,7 +185,7 @@ fn bvh_export_round_trips_awkward_names() {
         names[i + 1] = n.to_string();
     }
     let renamed = Skeleton::new(names.clone(), skel.parents().to_vec(), skel.offsets().to_vec()).unwrap();
-    let text = bvh::write(&renamed, &walk, 0.0, 1.0, 30.0, &[]).unwrap();
+    let text = bvh::write(&renamed, &walk, 0.0, 1.0, 30.0).unwrap();
     let back = bvh::parse(text.as_bytes(), "names.bvh").unwrap();
     assert_eq!(back.skeleton.names(), &names[..]);
     // a name on the same line as its brace, as some writers do
@@ -196,7 +196,7 @@ fn bvh_export_round_trips_awkward_names() {
         let mut n = skel.names().to_vec();
         n[3] = bad.to_string();
         let s = Skeleton::new(n, skel.parents().to_vec(), skel.offsets().to_vec()).unwrap();
-        let e = bvh::write(&s, &walk, 0.0, 1.0, 30.0, &[]).unwrap_err();
+        let e = bvh::write(&s, &walk, 0.0, 1.0, 30.0).unwrap_err();
         assert!(matches!(e, Error::InvalidName { .. }), "{bad:?}: {e}");
     }
 }

@@ -60,14 +60,8 @@ impl BvhChannel {
     }
 }
 
-/// An `End Site`: the tip of a chain, kept for drawing and for export.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct EndSite {
-    /// The joint it ends.
-    pub parent: usize,
-    /// Its offset from that joint.
-    pub offset: Vec3,
-}
+/// An `End Site`: the tip of a chain (kept on the [`Skeleton`]).
+pub use crate::skeleton::EndSite;
 
 /// A loaded BVH file.
 #[derive(Debug, Clone, PartialEq)]
@@ -82,8 +76,6 @@ pub struct Bvh {
     pub frames: usize,
     /// Each joint's channels, in file order.
     pub channels: Vec<Vec<BvhChannel>>,
-    /// The End Sites.
-    pub end_sites: Vec<EndSite>,
     /// Whole frames found after the `Frames:` count, which were not read.
     pub ignored_frames: usize,
 }
@@ -442,8 +434,9 @@ fn build(joints: Vec<Joint>, end_sites: Vec<EndSite>, frames: usize, frame_time:
         joints.iter().map(|j| j.name.clone()).collect(),
         joints.iter().map(|j| j.parent).collect(),
         joints.iter().map(|j| j.offset).collect(),
-    )?;
-    Ok(Bvh { skeleton, clip, frame_time, frames, channels, end_sites, ignored_frames: 0 })
+    )?
+    .with_end_sites(end_sites)?;
+    Ok(Bvh { skeleton, clip, frame_time, frames, channels, ignored_frames: 0 })
 }
 
 /// Reads and parses a BVH file.
@@ -502,16 +495,10 @@ pub(super) fn export_frames(
 }
 
 /// Writes `motion` on `skeleton` as BVH text, sampled at `rate` Hz from
-/// `start` to `end` seconds inclusive. `end_sites` are written where given;
-/// a leaf joint without one gets an End Site continuing its own offset.
-pub fn write(
-    skeleton: &Skeleton,
-    motion: &dyn Motion,
-    start: f32,
-    end: f32,
-    rate: f32,
-    end_sites: &[EndSite],
-) -> Result<String> {
+/// `start` to `end` seconds inclusive. The skeleton's end sites are written
+/// where it has them; a leaf joint without one gets an End Site continuing
+/// its own offset.
+pub fn write(skeleton: &Skeleton, motion: &dyn Motion, start: f32, end: f32, rate: f32) -> Result<String> {
     let (_, frames) = export_frames(skeleton, motion, start, end, rate, MAX_FRAMES)?;
     let n = skeleton.bone_count();
     // Which bones carry translation: those the motion animates at the start.
@@ -529,7 +516,7 @@ pub fn write(
             children[*p].push(c);
         }
     }
-    for e in end_sites.iter().filter(|e| e.parent < n) {
+    for e in skeleton.end_sites() {
         ends_of[e.parent].push(e.offset);
     }
     for name in skeleton.names() {
@@ -628,9 +615,8 @@ pub fn save(
     start: f32,
     end: f32,
     rate: f32,
-    end_sites: &[EndSite],
 ) -> Result<()> {
-    let text = write(skeleton, motion, start, end, rate, end_sites)?;
+    let text = write(skeleton, motion, start, end, rate)?;
     let path = path.as_ref();
     std::fs::write(path, text).map_err(|e| Error::Io { file: path.display().to_string(), message: e.to_string() })
 }

@@ -154,10 +154,12 @@ int every_wrapper_checks() {
     pw_vec3 root = walk.position(0, 0.2f).value();
     float y0 = root.y;
     std::vector<pw_leg_state> states(2);
-    EXPECT(feet.value().apply(0.2f, 1.0f, crouched, root, &states).ok() && states[0].active && root.y < y0 - 0.1f);
+    auto ctx = FeetContext::create(feet.value());
+    EXPECT(ctx.ok());
+    EXPECT(feet.value().apply(ctx.value(), 0.2f, 1.0f, crouched, root, &states).ok() && states[0].active && root.y < y0 - 0.1f);
     EXPECT(fails_with(Feet::create(skel, walk, {pw_leg{13, 15, 14, -1}}), PW_INVALID_HIERARCHY));
     auto lf = Feet::for_layer(skel, cl.get());
-    EXPECT(lf.ok() && lf.value().apply(0.2f, std::vector<float>{1.0f}, crouched, root, &states).ok());
+    EXPECT(lf.ok() && lf.value().apply(ctx.value(), 0.2f, std::vector<float>{1.0f}, crouched, root, &states).ok());
     // each contact's ramps: in the contact, the two leaving part of it at full weight
     std::vector<pw_contact> layer_contacts;
     EXPECT(lf.value().contacts(0, layer_contacts).ok() && !layer_contacts.empty());
@@ -165,9 +167,14 @@ int every_wrapper_checks() {
         float len = c.end >= c.start ? c.end - c.start : c.end + walk.duration().value() - c.start;
         EXPECT(c.ramp_in > 0.0f && c.ramp_out > 0.0f && c.ramp_in + c.ramp_out < len);
     }
-    EXPECT(fails_with(lf.value().apply(0.2f, std::vector<float>{NAN}, crouched, root), PW_NON_FINITE));
+    EXPECT(fails_with(lf.value().apply(ctx.value(), 0.2f, std::vector<float>{NAN}, crouched, root), PW_NON_FINITE));
     std::vector<pw_quat> short_rot(20);
-    EXPECT(fails_with(feet.value().apply(0.2f, 1.0f, short_rot, root), PW_BONE_COUNT_MISMATCH));
+    EXPECT(fails_with(feet.value().apply(ctx.value(), 0.2f, 1.0f, short_rot, root), PW_BONE_COUNT_MISMATCH));
+    // a context made for feet of one leg does not fit feet of two
+    auto one_leg = Feet::create(skel, walk, {pw_leg{13, 14, 15, -1}});
+    EXPECT(one_leg.ok());
+    auto one_ctx = FeetContext::create(one_leg.value());
+    EXPECT(one_ctx.ok() && fails_with(feet.value().apply(one_ctx.value(), 0.2f, 1.0f, crouched, root), PW_COUNT_MISMATCH));
 
 #if defined(POSEWARP_FEATURE_IO)
     const char* dir = std::getenv("POSEWARP_TEST_SCRATCH");
