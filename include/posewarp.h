@@ -4,8 +4,13 @@
  *
  * Conventions: every fallible function returns a pw_status; results go to
  * out-parameters, written only on success; pw_last_error() gives the
- * thread's last failure message; *_free(NULL) is a no-op; handles are
- * immutable once made and may be read from many threads at once.
+ * thread's last failure message; *_free(NULL) is a no-op.
+ *
+ * Thread safety: every handle but pw_feet_context is immutable once made, and
+ * any number of threads may pass one handle to functions that take it const,
+ * at once. A pw_feet_context is changed by the pass it is given to: one thread
+ * at a time. Freeing a handle must not race with its use. The last-error
+ * message is per thread.
  *
  * Euler angles (pw_euler, the signals): q = Ry(heading) * Rx(pitch) * Rz(bank),
  * y up; heading and bank in [-pi, pi], pitch in [-pi/2, pi/2] for a single
@@ -1554,8 +1559,8 @@ pw_status pw_morph_data_pass_band_rotation(const struct pw_morph_data *data,
  * `PW_BUFFER_TOO_SMALL`, `PW_WINDOW_TOO_SHORT`.
  */
 pw_status pw_morph_data_band_signal(const struct pw_morph_data *data,
-                                    size_t band,
                                     size_t bone,
+                                    size_t band,
                                     uint32_t channel,
                                     float *out,
                                     size_t count);
@@ -1567,8 +1572,8 @@ pw_status pw_morph_data_band_signal(const struct pw_morph_data *data,
  * `PW_BUFFER_TOO_SMALL`, `PW_WINDOW_TOO_SHORT`.
  */
 pw_status pw_morph_data_low_pass_signal(const struct pw_morph_data *data,
-                                        size_t band,
                                         size_t bone,
+                                        size_t band,
                                         uint32_t channel,
                                         float *out,
                                         size_t count);

@@ -8,6 +8,11 @@
 // glm::quat / glm::vec3 through named fields (GLM stores w first or last
 // depending on its configuration; posewarp is always x, y, z, w).
 //
+// Thread safety is posewarp.h's rule: every owner but FeetContext wraps an
+// immutable handle that any number of threads may use through its const
+// members at once; a FeetContext belongs to one thread at a time; moving or
+// destroying an owner must not race with its use.
+//
 // Define POSEWARP_NO_EXCEPTIONS to leave out the thin throwing layer
 // (`value_or_throw`); it is also left out when exceptions are disabled.
 #ifndef POSEWARP_HPP
@@ -413,12 +418,12 @@ public:
     Status signal(size_t bone, pw_channel channel, std::vector<float>& out) const {
         return fill(out, [&](float* p, size_t n) { return pw_morph_data_signal(get(), bone, channel, p, n); });
     }
-    Status band_signal(size_t band, size_t bone, pw_channel channel, std::vector<float>& out) const {
-        return fill(out, [&](float* p, size_t n) { return pw_morph_data_band_signal(get(), band, bone, channel, p, n); });
+    Status band_signal(size_t bone, size_t band, pw_channel channel, std::vector<float>& out) const {
+        return fill(out, [&](float* p, size_t n) { return pw_morph_data_band_signal(get(), bone, band, channel, p, n); });
     }
-    Status low_pass_signal(size_t band, size_t bone, pw_channel channel, std::vector<float>& out) const {
+    Status low_pass_signal(size_t bone, size_t band, pw_channel channel, std::vector<float>& out) const {
         return fill(out,
-                    [&](float* p, size_t n) { return pw_morph_data_low_pass_signal(get(), band, bone, channel, p, n); });
+                    [&](float* p, size_t n) { return pw_morph_data_low_pass_signal(get(), bone, band, channel, p, n); });
     }
     Result<pw_quat> rotation(size_t bone, size_t sample) const {
         pw_quat q{};

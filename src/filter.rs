@@ -170,12 +170,12 @@ impl FilterBank {
     }
 
     /// Low pass `k` of one channel (0 is the signal itself).
-    pub fn low_pass(&self, k: usize, bone: usize, c: Channel) -> Result<&[f32]> {
+    pub fn low_pass(&self, bone: usize, k: usize, c: Channel) -> Result<&[f32]> {
         self.slice(&self.low, k, bone, c)
     }
 
     /// Band `k` of one channel (0 is the highest frequencies, the last the lowest low pass).
-    pub fn band(&self, k: usize, bone: usize, c: Channel) -> Result<&[f32]> {
+    pub fn band(&self, bone: usize, k: usize, c: Channel) -> Result<&[f32]> {
         self.slice(self.bands(), k, bone, c)
     }
 

@@ -207,13 +207,13 @@ impl MorphData {
     }
 
     /// The Euler signal of band `k` of one channel, for plots.
-    pub fn band_signal(&self, k: usize, bone: usize, c: Channel) -> Result<&[f32]> {
-        self.filtered()?.bank.band(k, bone, c)
+    pub fn band_signal(&self, bone: usize, k: usize, c: Channel) -> Result<&[f32]> {
+        self.filtered()?.bank.band(bone, k, c)
     }
 
     /// The Euler signal of low pass `k` of one channel.
-    pub fn low_pass_signal(&self, k: usize, bone: usize, c: Channel) -> Result<&[f32]> {
-        self.filtered()?.bank.low_pass(k, bone, c)
+    pub fn low_pass_signal(&self, bone: usize, k: usize, c: Channel) -> Result<&[f32]> {
+        self.filtered()?.bank.low_pass(bone, k, c)
     }
 
     /// The gained band sum baked into a clip of its own, timed from 0 (one key

@@ -69,8 +69,8 @@ fn low_passes_follow_the_dilated_kernel_with_clamped_edges() {
     let (a, b, c) = (0.375f32, 0.25f32, 0.0625f32);
     for k in 0..bank.band_count() - 1 {
         let d = 1isize << k;
-        let src = bank.low_pass(k, 13, Channel::Pitch).unwrap();
-        let dst = bank.low_pass(k + 1, 13, Channel::Pitch).unwrap();
+        let src = bank.low_pass(13, k, Channel::Pitch).unwrap();
+        let dst = bank.low_pass(13, k + 1, Channel::Pitch).unwrap();
         let n = src.len() as isize;
         let at = |i: isize| src[i.clamp(0, n - 1) as usize];
         for i in 0..n {
@@ -80,7 +80,7 @@ fn low_passes_follow_the_dilated_kernel_with_clamped_edges() {
     }
     // band k = low pass k - low pass k+1; the last band is the lowest low pass
     let last = bank.band_count() - 1;
-    assert_eq!(bank.band(last, 3, Channel::Bank).unwrap(), bank.low_pass(last, 3, Channel::Bank).unwrap());
+    assert_eq!(bank.band(3, last, Channel::Bank).unwrap(), bank.low_pass(3, last, Channel::Bank).unwrap());
 }
 
 #[test]
@@ -88,7 +88,7 @@ fn legacy_edges_differ_only_near_the_ends() {
     let s = signals_of(&builtin::walk(), 15.0);
     let clean = FilterBank::new(&s, EdgeRule::Clamp).unwrap();
     let legacy = FilterBank::new(&s, EdgeRule::Legacy).unwrap();
-    let (x, y) = (clean.low_pass(1, 13, Channel::Pitch).unwrap(), legacy.low_pass(1, 13, Channel::Pitch).unwrap());
+    let (x, y) = (clean.low_pass(13, 1, Channel::Pitch).unwrap(), legacy.low_pass(13, 1, Channel::Pitch).unwrap());
     // level 1 uses d = 1: samples 2 .. n-3 read only real neighbours in both
     for i in 2..x.len() - 2 {
         assert!((x[i] - y[i]).abs() < 1e-7, "sample {i}");
@@ -97,8 +97,8 @@ fn legacy_edges_differ_only_near_the_ends() {
     // start, which is what clamping does; its end branch reads the last sample
     // for the i + d tap as soon as i + 2d runs past the end, even when i + d is
     // inside. At level 2 (d = 2) of 61 samples that is sample 57 (59 is inside).
-    let (x, y) = (clean.low_pass(2, 13, Channel::Pitch).unwrap(), legacy.low_pass(2, 13, Channel::Pitch).unwrap());
-    let src = clean.low_pass(1, 13, Channel::Pitch).unwrap();
+    let (x, y) = (clean.low_pass(13, 2, Channel::Pitch).unwrap(), legacy.low_pass(13, 2, Channel::Pitch).unwrap());
+    let src = clean.low_pass(13, 1, Channel::Pitch).unwrap();
     for i in 0..57 {
         assert!((x[i] - y[i]).abs() < 1e-7, "sample {i}");
     }
@@ -233,7 +233,7 @@ fn pass_band_source_and_bad_gains() {
     let x = warp.rotation(Source::PassBand, 13, 3.3).unwrap();
     assert!(angle_between(x, warp.rotation(Source::Sampled, 13, 3.3).unwrap()) > 0.05, "gains change the pass band");
     let m = warp.source();
-    assert!(matches!(m.band_signal(5, 0, Channel::Pitch), Err(Error::IndexOutOfRange { .. })));
+    assert!(matches!(m.band_signal(0, 5, Channel::Pitch), Err(Error::IndexOutOfRange { .. })));
     assert!(matches!(m.low_pass_rotation(0, 9, 3.0), Err(Error::IndexOutOfRange { .. })));
     // a window too short to filter says so
     let short = MorphData::from_clip(&walk, SampleWindow { start: 0.0, end: 0.2, rate: 15.0 }).unwrap();

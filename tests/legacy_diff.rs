@@ -307,7 +307,7 @@ fn low_pass_band_pass_and_band_sum_match() {
             let theirs = &o.band_pass[k * per..(k + 1) * per];
             for bone in 0..o.bones {
                 for (c, ch) in Channel::ALL.iter().enumerate() {
-                    let v = bank.band(k, bone, *ch).unwrap();
+                    let v = bank.band(bone, k, *ch).unwrap();
                     for s in 0..o.samples {
                         let t = theirs[(bone * o.samples + s) * 3 + c];
                         assert!(close(v[s], t), "{name} band {k} bone {bone} {ch:?} sample {s}");
@@ -446,7 +446,7 @@ fn where_clean_and_legacy_differ() {
     // 2. Filter edges: equal in the interior, different at the end.
     let s = MorphData::from_clip(&walk, window).unwrap().signals().clone();
     let (c, l) = (FilterBank::new(&s, EdgeRule::Clamp).unwrap(), FilterBank::new(&s, EdgeRule::Legacy).unwrap());
-    let (x, y) = (c.low_pass(2, 13, Channel::Pitch).unwrap(), l.low_pass(2, 13, Channel::Pitch).unwrap());
+    let (x, y) = (c.low_pass(13, 2, Channel::Pitch).unwrap(), l.low_pass(13, 2, Channel::Pitch).unwrap());
     let end_diff = (x[57] - y[57]).abs();
     eprintln!("filter edge: level 2 sample 57 differs by {end_diff:.2e} rad");
     assert!((x[30] - y[30]).abs() < 1e-7 && end_diff > 1e-5);

@@ -140,7 +140,7 @@ pub fn plot(a: &PlotArgs) -> Result<(), CliError> {
         }
         let mut curves = vec![Curve { label: "signal".into(), ..walk_curve }];
         for k in 0..bands.min(PALETTE.len() - 1) {
-            let v = source.band_signal(k, bone, ch).map_err(|e| CliError::input(e.to_string()))?;
+            let v = source.band_signal(bone, k, ch).map_err(|e| CliError::input(e.to_string()))?;
             curves.push(Curve {
                 label: format!("band {k}{}", if k == 0 { " (highest)" } else { "" }),
                 points: series(v),

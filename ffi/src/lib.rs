@@ -18,9 +18,13 @@
 //! integers and are checked; `*_free(NULL)` does nothing; every entry point
 //! runs inside a panic boundary and reports a panic as [`pw_status::PW_PANIC`].
 //!
-//! Thread safety: handles are immutable once made. Any number of threads may
-//! call the `const` functions on one handle at once; freeing a handle must not
-//! race with its use.
+//! Thread safety (the one rule; the header, `posewarp.hpp` and the port kit
+//! repeat it): every handle but `pw_feet_context` is immutable once made, and
+//! any number of threads may pass one handle to functions that take it
+//! `const`, at once. A `pw_feet_context` is changed by the pass it is given
+//! to: one thread at a time. Freeing a handle must not race with its use. The
+//! last-error message is per thread. Every handle type is `Send + Sync`
+//! (checked when this crate compiles).
 #![allow(non_camel_case_types)]
 #![warn(missing_docs)]
 #![warn(clippy::undocumented_unsafe_blocks)]
@@ -54,6 +58,21 @@ pub mod morph;
 pub mod skeleton;
 pub mod timewarp;
 pub mod warping;
+
+// The thread-safety rule, held by the compiler: every handle may be sent to
+// and shared between threads.
+const _: () = {
+    const fn shared<T: Send + Sync>() {}
+    shared::<clip::pw_clip>();
+    shared::<warping::pw_warping>();
+    shared::<morph::pw_morph_data>();
+    shared::<skeleton::pw_skeleton>();
+    shared::<timewarp::pw_timewarp>();
+    shared::<layer::pw_live_walk>();
+    shared::<layer::pw_layer>();
+    shared::<feet::pw_feet>();
+    shared::<feet::pw_feet_context>();
+};
 
 /// Major version of the library; kept equal to `Cargo.toml` by a test.
 pub const PW_VERSION_MAJOR: u32 = 0;

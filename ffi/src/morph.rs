@@ -210,8 +210,8 @@ pub extern "C" fn pw_morph_data_pass_band_rotation(
 #[allow(clippy::too_many_arguments)]
 fn level_signal(
     data: *const pw_morph_data,
-    band: usize,
     bone: usize,
+    band: usize,
     channel: u32,
     out: *mut f32,
     count: usize,
@@ -219,7 +219,7 @@ fn level_signal(
 ) -> FfiResult<()> {
     let m = borrow(data, "morph_data")?;
     let c = super::channel(channel)?;
-    let sig = if low { m.low_pass_signal(band, bone, c)? } else { m.band_signal(band, bone, c)? };
+    let sig = if low { m.low_pass_signal(bone, band, c)? } else { m.band_signal(bone, band, c)? };
     copy_out(sig, out, count)
 }
 
@@ -230,13 +230,13 @@ fn level_signal(
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_morph_data_band_signal(
     data: *const pw_morph_data,
-    band: usize,
     bone: usize,
+    band: usize,
     channel: u32,
     out: *mut f32,
     count: usize,
 ) -> pw_status {
-    entry!(|| level_signal(data, band, bone, channel, out, count, false))
+    entry!(|| level_signal(data, bone, band, channel, out, count, false))
 }
 
 /// The Euler signal of low pass `band` of `bone`, `channel` (0 is the signal itself).
@@ -246,13 +246,13 @@ pub extern "C" fn pw_morph_data_band_signal(
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_morph_data_low_pass_signal(
     data: *const pw_morph_data,
-    band: usize,
     bone: usize,
+    band: usize,
     channel: u32,
     out: *mut f32,
     count: usize,
 ) -> pw_status {
-    entry!(|| level_signal(data, band, bone, channel, out, count, true))
+    entry!(|| level_signal(data, bone, band, channel, out, count, true))
 }
 
 /// Bakes the gained band sum into a new clip timed from 0, one key per sample:

@@ -602,13 +602,13 @@ fn table() -> Vec<Row> {
         pw_morph_data_pass_band_rotation: "4 samples" => PW_WINDOW_TOO_SHORT, |f| probe(Q, |o| pw_morph_data_pass_band_rotation(f.short_morph, 0, 2.1, o));
         pw_morph_data_band_signal: "NULL data" => PW_NULL_POINTER, |_f| probe_buf(F, 61, |o, n| pw_morph_data_band_signal(null(), 0, 0, 0, o, n));
         pw_morph_data_band_signal: "NULL out" => PW_NULL_POINTER, |f| (pw_morph_data_band_signal(f.morph, 0, 0, 0, null_mut(), 61), true);
-        pw_morph_data_band_signal: "band 5" => PW_INDEX_OUT_OF_RANGE, |f| probe_buf(F, 61, |o, n| pw_morph_data_band_signal(f.morph, 5, 0, 0, o, n));
+        pw_morph_data_band_signal: "band 5" => PW_INDEX_OUT_OF_RANGE, |f| probe_buf(F, 61, |o, n| pw_morph_data_band_signal(f.morph, 0, 5, 0, o, n));
         pw_morph_data_band_signal: "channel 3" => PW_INVALID_ARGUMENT, |f| probe_buf(F, 61, |o, n| pw_morph_data_band_signal(f.morph, 0, 0, 3, o, n));
         pw_morph_data_band_signal: "60 for 61" => PW_BUFFER_TOO_SMALL, |f| probe_buf(F, 60, |o, n| pw_morph_data_band_signal(f.morph, 0, 0, 0, o, n));
         pw_morph_data_band_signal: "4 samples" => PW_WINDOW_TOO_SHORT, |f| probe_buf(F, 4, |o, n| pw_morph_data_band_signal(f.short_morph, 0, 0, 0, o, n));
         pw_morph_data_low_pass_signal: "NULL data" => PW_NULL_POINTER, |_f| probe_buf(F, 61, |o, n| pw_morph_data_low_pass_signal(null(), 0, 0, 0, o, n));
         pw_morph_data_low_pass_signal: "NULL out" => PW_NULL_POINTER, |f| (pw_morph_data_low_pass_signal(f.morph, 0, 0, 0, null_mut(), 61), true);
-        pw_morph_data_low_pass_signal: "band 5" => PW_INDEX_OUT_OF_RANGE, |f| probe_buf(F, 61, |o, n| pw_morph_data_low_pass_signal(f.morph, 5, 0, 0, o, n));
+        pw_morph_data_low_pass_signal: "band 5" => PW_INDEX_OUT_OF_RANGE, |f| probe_buf(F, 61, |o, n| pw_morph_data_low_pass_signal(f.morph, 0, 5, 0, o, n));
         pw_morph_data_low_pass_signal: "channel 3" => PW_INVALID_ARGUMENT, |f| probe_buf(F, 61, |o, n| pw_morph_data_low_pass_signal(f.morph, 0, 0, 3, o, n));
         pw_morph_data_low_pass_signal: "60 for 61" => PW_BUFFER_TOO_SMALL, |f| probe_buf(F, 60, |o, n| pw_morph_data_low_pass_signal(f.morph, 0, 0, 0, o, n));
         pw_morph_data_low_pass_signal: "4 samples" => PW_WINDOW_TOO_SHORT, |f| probe_buf(F, 4, |o, n| pw_morph_data_low_pass_signal(f.short_morph, 0, 0, 0, o, n));

@@ -13,9 +13,11 @@
 // engine's animation class (bone count, length, keys), or use
 // IE::ClipAnimation over a posewarp clip (built-ins, BVH, glTF).
 //
-// Not thread-safe per object (the original's classes are not): one CWarping
-// per thread, or lock around it. Reads of one initialised CWarping from many
-// threads are safe (the getters write only their out-parameters).
+// Not thread-safe per object (the original's classes are not; init and
+// setMode change them): one CWarping per thread, or lock around it. Reads of
+// one initialised CWarping from many threads are safe (the getters write only
+// their out-parameters): the posewarp handles under it follow posewarp.h's
+// thread-safety rule (immutable once made, read by any number of threads).
 #ifndef POSEWARP_INSTINCT_HPP
 #define POSEWARP_INSTINCT_HPP
 
@@ -460,7 +462,7 @@ public:
         m_noFrequencyBands = m_bands;
         for (int k = 0; k < m_noFrequencyBands; ++k) {
             ieResult r = fillSignal(m_pSignalArray[k], [&](size_t b, uint32_t c, float* o, size_t n) {
-                return pw_morph_data_low_pass_signal(m_handle.get(), size_t(k), b, c, o, n);
+                return pw_morph_data_low_pass_signal(m_handle.get(), b, size_t(k), c, o, n);
             });
             if (Failed(r)) return r;
         }
@@ -473,7 +475,7 @@ public:
         if (m_noFrequencyBands < 1) return detail::fail(IE_E_INVALIDARG, "CMorphData: window too short to filter");
         for (int k = 0; k < m_noFrequencyBands; ++k) {
             ieResult r = fillSignal(m_pBandPassArray[k], [&](size_t b, uint32_t c, float* o, size_t n) {
-                return pw_morph_data_band_signal(m_handle.get(), size_t(k), b, c, o, n);
+                return pw_morph_data_band_signal(m_handle.get(), b, size_t(k), c, o, n);
             });
             if (Failed(r)) return r;
         }

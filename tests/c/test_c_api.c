@@ -332,16 +332,16 @@ static void test_filter(void) {
     float sig[61], sum[61], orig[61];
     for (int i = 0; i < 61; i++) sum[i] = 0;
     for (size_t k = 0; k < bands; k++) {
-        CHECK(pw_morph_data_band_signal(md, k, 13, PW_CHANNEL_PITCH, sig, 61) == PW_OK);
+        CHECK(pw_morph_data_band_signal(md, 13, k, PW_CHANNEL_PITCH, sig, 61) == PW_OK);
         for (int i = 0; i < 61; i++) sum[i] += sig[i];
     }
     CHECK(pw_morph_data_signal(md, 13, PW_CHANNEL_PITCH, orig, 61) == PW_OK);
     float worst = 0;
     for (int i = 0; i < 61; i++) worst = fmaxf(worst, fabsf(sum[i] - orig[i]));
     CHECK(worst < 1e-6f); /* the bands sum back to the signal */
-    CHECK(pw_morph_data_low_pass_signal(md, 0, 13, PW_CHANNEL_PITCH, sig, 61) == PW_OK && sig[7] == orig[7]);
-    EXPECT_STATUS(pw_morph_data_band_signal(md, 5, 13, 0, sig, 61), PW_INDEX_OUT_OF_RANGE, "pw_morph_data_band_signal");
-    EXPECT_STATUS(pw_morph_data_band_signal(md, 0, 13, 0, sig, 60), PW_BUFFER_TOO_SMALL, "pw_morph_data_band_signal");
+    CHECK(pw_morph_data_low_pass_signal(md, 13, 0, PW_CHANNEL_PITCH, sig, 61) == PW_OK && sig[7] == orig[7]);
+    EXPECT_STATUS(pw_morph_data_band_signal(md, 13, 5, 0, sig, 61), PW_INDEX_OUT_OF_RANGE, "pw_morph_data_band_signal");
+    EXPECT_STATUS(pw_morph_data_band_signal(md, 13, 0, 0, sig, 60), PW_BUFFER_TOO_SMALL, "pw_morph_data_band_signal");
     float g2[5] = {0.5f, 2, 1, 1, 1};
     pw_morph_data *mg = NULL;
     CHECK(pw_morph_data_with_band_gains(md, g2, 5, &mg) == PW_OK);

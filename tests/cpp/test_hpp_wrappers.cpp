@@ -76,8 +76,8 @@ int every_wrapper_checks() {
     EXPECT(md.bone_count().value() == 21 && md.window().value().rate == 15.0f);
     EXPECT(md.sample_times(v).ok() && v.size() == 61 && v[0] == 2.0f);
     EXPECT(md.signal(13, PW_CHANNEL_PITCH, v).ok() && fails_with(md.signal(99, PW_CHANNEL_PITCH, v), PW_INDEX_OUT_OF_RANGE));
-    EXPECT(md.band_signal(1, 13, PW_CHANNEL_PITCH, v).ok() && md.low_pass_signal(1, 13, PW_CHANNEL_PITCH, v).ok());
-    EXPECT(fails_with(md.band_signal(9, 13, PW_CHANNEL_PITCH, v), PW_INDEX_OUT_OF_RANGE));
+    EXPECT(md.band_signal(13, 1, PW_CHANNEL_PITCH, v).ok() && md.low_pass_signal(13, 1, PW_CHANNEL_PITCH, v).ok());
+    EXPECT(fails_with(md.band_signal(13, 9, PW_CHANNEL_PITCH, v), PW_INDEX_OUT_OF_RANGE));
     EXPECT(md.rotation(13, 60).ok() && fails_with(md.rotation(13, 61), PW_INDEX_OUT_OF_RANGE));
     EXPECT(md.low_pass_rotation(13, 2, 3.0f).ok() && md.pass_band_rotation(13, 3.0f).ok());
     auto mg = md.with_band_gains({0, 1, 1, 1, 1});
