@@ -310,13 +310,14 @@ struct Scene {
             float len = std::sqrt(k.x * k.x + k.y * k.y + k.z * k.z) + std::sqrt(a.x * a.x + a.y * a.y + a.z * a.z);
             fc.height_tolerance *= len / 0.85f;
             fc.speed_tolerance *= len / 0.85f;
-            auto ft = posewarp::Feet::for_layer(skeleton, layer_euler.get(), {}, &fc);
+            auto ft = posewarp::Feet::for_layer(skeleton, layer_euler, {}, &fc);
             if (ft) {
                 feet = std::move(ft.value());
                 feet_context = posewarp::FeetContext::create(feet).value();
                 has_feet = true;
                 contacts.resize(legs.size());
-                for (size_t l = 0; l < legs.size(); ++l) feet.contacts(l, contacts[l]);
+                for (size_t l = 0; l < legs.size(); ++l)
+                    if (!feet.contacts(l, contacts[l])) contacts[l].clear();  // no markers drawn for that leg
                 root_velocity = feet.root_velocity().value();
             }
         }

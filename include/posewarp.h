@@ -1208,8 +1208,9 @@ pw_status pw_bvh_save_clip(const char *path,
 
 #if defined(POSEWARP_FEATURE_IO)
 /**
- * Saves a warp read from `source` (a `pw_source`) as BVH, baked at `rate` Hz
- * from `start` to `end` seconds, so it opens in Blender or any BVH viewer.
+ * Saves a warp read from `source` (a `pw_source`) as BVH, baked over `window`
+ * (its `rate` Hz from `start` to `end` seconds, both written), so it opens in
+ * Blender or any BVH viewer.
  *
  * Errors: `PW_NULL_POINTER`, `PW_INVALID_ARGUMENT` (path not UTF-8, or `source`),
  * `PW_INVALID_SAMPLE_RATE`, `PW_NON_FINITE`, `PW_INVALID_WINDOW` for `end <= start`,
@@ -1219,9 +1220,7 @@ pw_status pw_bvh_save_warping(const char *path,
                               const struct pw_skeleton *skeleton,
                               const struct pw_warping *warping,
                               uint32_t source,
-                              float start,
-                              float end,
-                              float rate);
+                              const struct pw_sample_window *window);
 #endif
 
 #if defined(POSEWARP_FEATURE_IO)
@@ -1269,11 +1268,11 @@ pw_status pw_gltf_animation_count(const char *path, size_t *out);
 #if defined(POSEWARP_FEATURE_IO)
 /**
  * The name of animation `index` of a glTF file (empty when unnamed), copied
- * NUL-terminated into `buf` (truncated to `len - 1` bytes; `buf` may be NULL
- * when `len` is 0); `needed` gets the name's full length in bytes.
+ * NUL-terminated into `buf` (`len` bytes); `needed` gets its size in bytes
+ * with the NUL. `buf` NULL with `len` 0 asks the size only.
  *
  * Errors: `PW_NULL_POINTER`, `PW_INVALID_ARGUMENT`, `PW_IO_ERROR`, `PW_PARSE_ERROR`,
- * `PW_INDEX_OUT_OF_RANGE`.
+ * `PW_INDEX_OUT_OF_RANGE`, `PW_BUFFER_TOO_SMALL`.
  */
 pw_status pw_gltf_animation_name(const char *path,
                                  size_t index,
@@ -1286,7 +1285,7 @@ pw_status pw_gltf_animation_name(const char *path,
 /**
  * Bakes a live layer at fixed `weights` (one per pose), with the feet pass
  * after it when `feet` is not NULL (weighted by the first pose's weight),
- * from `start` to `end` seconds at `rate` Hz into a BVH file on `skeleton`:
+ * over `window` (`rate` Hz from `start` to `end` s) into a BVH file on `skeleton`:
  * the fixed walk, to open in Blender.
  *
  * Errors: `PW_NULL_POINTER`, `PW_INVALID_ARGUMENT` (path not UTF-8),
@@ -1299,9 +1298,7 @@ pw_status pw_bvh_save_layer(const char *path,
                             const float *weights,
                             size_t weight_count,
                             const struct pw_feet *feet,
-                            float start,
-                            float end,
-                            float rate);
+                            const struct pw_sample_window *window);
 #endif
 
 #if defined(POSEWARP_FEATURE_IO)
@@ -1323,7 +1320,7 @@ pw_status pw_gltf_save_clip(const char *path,
 #if defined(POSEWARP_FEATURE_IO)
 /**
  * Saves a warp read from `source` (a `pw_source`) as glTF 2.0 (`.glb` or
- * `.gltf`), baked at `rate` Hz from `start` to `end` seconds.
+ * `.gltf`), baked over `window` (`rate` Hz from `start` to `end` seconds).
  *
  * Errors: `PW_NULL_POINTER`, `PW_INVALID_ARGUMENT` (path, or `source`),
  * `PW_INVALID_SAMPLE_RATE`, `PW_NON_FINITE`, `PW_INVALID_WINDOW` for `end <= start`,
@@ -1333,16 +1330,14 @@ pw_status pw_gltf_save_warping(const char *path,
                                const struct pw_skeleton *skeleton,
                                const struct pw_warping *warping,
                                uint32_t source,
-                               float start,
-                               float end,
-                               float rate);
+                               const struct pw_sample_window *window);
 #endif
 
 #if defined(POSEWARP_FEATURE_IO)
 /**
  * Bakes a live layer at fixed `weights` (one per pose), with the feet pass
- * after it when `feet` is not NULL, from `start` to `end` seconds at `rate`
- * Hz into a glTF 2.0 file (`.glb` or `.gltf`) on `skeleton`.
+ * after it when `feet` is not NULL, over `window` (`rate` Hz from `start` to
+ * `end` seconds) into a glTF 2.0 file (`.glb` or `.gltf`) on `skeleton`.
  *
  * Errors: `PW_NULL_POINTER`, `PW_INVALID_ARGUMENT` (path), `PW_COUNT_MISMATCH`
  * (weights), `PW_BONE_COUNT_MISMATCH`, `PW_INVALID_SAMPLE_RATE`, `PW_NON_FINITE`,
@@ -1354,9 +1349,7 @@ pw_status pw_gltf_save_layer(const char *path,
                              const float *weights,
                              size_t weight_count,
                              const struct pw_feet *feet,
-                             float start,
-                             float end,
-                             float rate);
+                             const struct pw_sample_window *window);
 #endif
 
 /**
@@ -1486,7 +1479,10 @@ pw_status pw_morph_data_window(const struct pw_morph_data *data, struct pw_sampl
  *
  * Errors: `PW_NULL_POINTER`, `PW_BUFFER_TOO_SMALL`.
  */
-pw_status pw_morph_data_sample_times(const struct pw_morph_data *data, float *out, size_t count);
+pw_status pw_morph_data_sample_times(const struct pw_morph_data *data,
+                                     float *out,
+                                     size_t count,
+                                     size_t *needed);
 
 /**
  * The Euler signal of `bone`, `channel` (a `pw_channel`) into `out[0 .. sample count]`,
@@ -1499,7 +1495,8 @@ pw_status pw_morph_data_signal(const struct pw_morph_data *data,
                                size_t bone,
                                uint32_t channel,
                                float *out,
-                               size_t count);
+                               size_t count,
+                               size_t *needed);
 
 /**
  * The sampled rotation of `bone` at sample index `sample`.
@@ -1563,7 +1560,8 @@ pw_status pw_morph_data_band_signal(const struct pw_morph_data *data,
                                     size_t band,
                                     uint32_t channel,
                                     float *out,
-                                    size_t count);
+                                    size_t count,
+                                    size_t *needed);
 
 /**
  * The Euler signal of low pass `band` of `bone`, `channel` (0 is the signal itself).
@@ -1576,7 +1574,8 @@ pw_status pw_morph_data_low_pass_signal(const struct pw_morph_data *data,
                                         size_t band,
                                         uint32_t channel,
                                         float *out,
-                                        size_t count);
+                                        size_t count,
+                                        size_t *needed);
 
 /**
  * Bakes the gained band sum into a new clip timed from 0, one key per sample:
@@ -1617,10 +1616,16 @@ void pw_skeleton_free(struct pw_skeleton *skeleton);
 pw_status pw_skeleton_bone_count(const struct pw_skeleton *skeleton, size_t *out);
 
 /**
- * The name of `bone`, NUL-terminated, owned by the skeleton (valid until it is freed).
- * Errors: `PW_NULL_POINTER`, `PW_INDEX_OUT_OF_RANGE`.
+ * The name of `bone`, copied NUL-terminated into `buf` (`len` bytes);
+ * `needed` gets its size in bytes with the NUL. `buf` NULL with `len` 0 asks
+ * the size only.
+ * Errors: `PW_NULL_POINTER`, `PW_INDEX_OUT_OF_RANGE`, `PW_BUFFER_TOO_SMALL`.
  */
-pw_status pw_skeleton_bone_name(const struct pw_skeleton *skeleton, size_t bone, const char **out);
+pw_status pw_skeleton_bone_name(const struct pw_skeleton *skeleton,
+                                size_t bone,
+                                char *buf,
+                                size_t len,
+                                size_t *needed);
 
 /**
  * The index of the bone called `name`. Errors: `PW_NULL_POINTER`,
@@ -1661,47 +1666,29 @@ pw_status pw_skeleton_joint_positions(const struct pw_skeleton *skeleton,
 
 /**
  * Time warps every bone and channel of `source` onto `target` (thesis 6.5,
- * 6.6), an exact dynamic program per signal; `params` NULL means the
- * original's weights. Grids are limited to 4,194,304 nodes.
+ * 6.6) with the arithmetic of `mode` (a `pw_mode`); `params` NULL means the
+ * original's weights. `PW_MODE_CLEAN` solves an exact dynamic program per
+ * signal (grids limited to 4,194,304 nodes). `PW_MODE_LEGACY` is the
+ * original's `CSederberg(target, source)`: one cost per node, a greedy trace
+ * back, and a result that shifts the target about the source's first sample
+ * on diagonal moves and takes the source's values on runs; its `ks`, `es` and
+ * `cs` are unused (docs/LEGACY.md).
  *
  * Errors: `PW_NULL_POINTER`, `PW_BONE_COUNT_MISMATCH`, `PW_WINDOW_TOO_SHORT`
- * (fewer than 3 samples), `PW_NON_FINITE`, `PW_INVALID_WEIGHT`, `PW_TOO_LARGE`.
+ * (fewer than 3 samples), `PW_NON_FINITE`, `PW_INVALID_WEIGHT`, `PW_TOO_LARGE`,
+ * `PW_INVALID_ARGUMENT` (mode), and, in legacy mode, `PW_LEGACY_OUT_OF_BOUNDS`
+ * where the original reads past an array.
  */
 pw_status pw_timewarp_new(const struct pw_morph_data *target,
                           const struct pw_morph_data *source,
                           const struct pw_timewarp_params *params_in,
+                          uint32_t mode,
                           struct pw_timewarp **out);
-
-/**
- * As [`pw_timewarp_new`], with the arithmetic of `mode` (a `pw_mode`).
- * `PW_MODE_LEGACY` is the original's `CSederberg(target, source)`: one cost
- * per node, a greedy trace back, and a result that shifts the target about
- * the source's first sample on diagonal moves and takes the source's values
- * on runs; its `ks`, `es` and `cs` are unused (docs/LEGACY.md).
- *
- * Errors: `PW_NULL_POINTER`, `PW_BONE_COUNT_MISMATCH`, `PW_WINDOW_TOO_SHORT`,
- * `PW_NON_FINITE`, `PW_INVALID_WEIGHT`, `PW_TOO_LARGE`, `PW_INVALID_ARGUMENT` (mode), and
- * `PW_LEGACY_OUT_OF_BOUNDS` where the original reads past an array.
- */
-pw_status pw_timewarp_new_with_mode(const struct pw_morph_data *target,
-                                    const struct pw_morph_data *source,
-                                    const struct pw_timewarp_params *params_in,
-                                    uint32_t mode,
-                                    struct pw_timewarp **out);
 
 /**
  * Frees a time warp; NULL is a no-op.
  */
 void pw_timewarp_free(struct pw_timewarp *timewarp);
-
-/**
- * Number of nodes on the path of `bone`, `channel`.
- * Errors: `PW_NULL_POINTER`, `PW_INDEX_OUT_OF_RANGE`, `PW_INVALID_ARGUMENT` (channel).
- */
-pw_status pw_timewarp_path_length(const struct pw_timewarp *timewarp,
-                                  size_t bone,
-                                  uint32_t channel,
-                                  size_t *out);
 
 /**
  * The path of `bone`, `channel` from (0, 0) to the last node into `out[0 .. length]`.
@@ -1712,7 +1699,8 @@ pw_status pw_timewarp_path(const struct pw_timewarp *timewarp,
                            size_t bone,
                            uint32_t channel,
                            struct pw_index_pair *out,
-                           size_t count);
+                           size_t count,
+                           size_t *needed);
 
 /**
  * The warped Euler signal of `bone`, `channel`: one value per target sample.
@@ -1723,7 +1711,8 @@ pw_status pw_timewarp_signal(const struct pw_timewarp *timewarp,
                              size_t bone,
                              uint32_t channel,
                              float *out,
-                             size_t count);
+                             size_t count,
+                             size_t *needed);
 
 /**
  * Blends clip `a` into clip `b` with weight `w` (0 is `b`, 1 is `a`) after
@@ -1863,7 +1852,10 @@ pw_status pw_warping_sample_count(const struct pw_warping *warping, size_t *out)
  *
  * Errors: `PW_NULL_POINTER`, `PW_BUFFER_TOO_SMALL`.
  */
-pw_status pw_warping_sample_times(const struct pw_warping *warping, float *out, size_t count);
+pw_status pw_warping_sample_times(const struct pw_warping *warping,
+                                  float *out,
+                                  size_t count,
+                                  size_t *needed);
 
 /**
  * The pose's Euler triple for `bone`, as used for the shift (radians).

@@ -20,9 +20,12 @@
 
 #include "posewarp.h"
 
-#include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <initializer_list>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -51,8 +54,9 @@ inline std::string last_error() {
     return s;
 }
 
-/// A status and, on failure, the library's message.
-struct Status {
+/// A status and, on failure, the library's message. [[nodiscard]]: a call
+/// that returns one cannot be ignored without the compiler saying so.
+struct [[nodiscard]] Status {
     pw_status code = PW_OK;
     std::string message;
     bool ok() const { return code == PW_OK; }
@@ -61,29 +65,74 @@ struct Status {
     static Status from(pw_status s) { return s == PW_OK ? Status{} : Status{s, last_error()}; }
 };
 
-/// A value or the status that prevented it: no exceptions needed.
+namespace detail {
+/// value() of a failed Result: a programming error, never a default-made
+/// value. Throws std::logic_error where exceptions are on; otherwise prints
+/// the status and aborts (as std::optional::value does without exceptions).
+[[noreturn]] inline void bad_result_access(const Status& s) {
+#if defined(POSEWARP_HAS_EXCEPTIONS)
+    throw std::logic_error(std::string("posewarp::Result::value() of a failed result: ") + s.name() + ": " +
+                           s.message);
+#else
+    std::fprintf(stderr, "posewarp::Result::value() of a failed result: %s: %s\n", s.name(), s.message.c_str());
+    std::abort();
+#endif
+}
+}  // namespace detail
+
+/// A value or the status that prevented it: no exceptions needed. Check ok()
+/// before value(): value() of a failed result throws std::logic_error (or,
+/// without exceptions, aborts); value_or() gives a fallback instead.
 template <class T>
-class Result {
+class [[nodiscard]] Result {
 public:
     Result(T value) : value_(std::move(value)) {}  // NOLINT: implicit on purpose
     Result(Status status) : status_(std::move(status)) {}  // NOLINT
-    bool ok() const { return status_.ok(); }
+    bool ok() const { return value_.has_value(); }
     explicit operator bool() const { return ok(); }
     const Status& status() const { return status_; }
-    T& value() & { return value_; }
-    T&& value() && { return std::move(value_); }
-    const T& value() const& { return value_; }
+    T& value() & { return checked(), *value_; }
+    T&& value() && { return checked(), std::move(*value_); }
+    const T& value() const& { return checked(), *value_; }
+    /// The value, or `fallback` when the call failed.
+    T value_or(T fallback) const& { return ok() ? *value_ : std::move(fallback); }
 #if defined(POSEWARP_HAS_EXCEPTIONS)
     /// The value, or a std::runtime_error with the library's message.
     T value_or_throw() && {
         if (!ok()) throw std::runtime_error(std::string(status_.name()) + ": " + status_.message);
-        return std::move(value_);
+        return std::move(*value_);
     }
 #endif
 
 private:
-    T value_{};
+    void checked() const {
+        if (!value_) detail::bad_result_access(status_);
+    }
+    std::optional<T> value_;
     Status status_{};
+};
+
+/// A read-only view of `size` elements at `data` (C++17 has no std::span):
+/// made from a std::vector, an array, a braced list or a pointer and a count.
+/// Inputs are copied by the call they are passed to.
+template <class T>
+class Span {
+public:
+    constexpr Span() = default;
+    constexpr Span(const T* data, size_t size) : data_(data), size_(size) {}
+    Span(const std::vector<T>& v) : data_(v.data()), size_(v.size()) {}  // NOLINT: implicit on purpose
+    constexpr Span(std::initializer_list<T> l) : data_(l.begin()), size_(l.size()) {}  // NOLINT
+    template <size_t N>
+    constexpr Span(const T (&a)[N]) : data_(a), size_(N) {}  // NOLINT
+    constexpr const T* data() const { return size_ ? data_ : nullptr; }
+    constexpr size_t size() const { return size_; }
+    constexpr bool empty() const { return size_ == 0; }
+    constexpr const T* begin() const { return data_; }
+    constexpr const T* end() const { return data_ + size_; }
+
+private:
+    const T* data_ = nullptr;
+    size_t size_ = 0;
 };
 
 #if defined(POSEWARP_WITH_GLM)
@@ -135,6 +184,26 @@ Result<Owner> owned(pw_status s, H* const& h) {
     if (s != PW_OK) return Status::from(s);
     return Owner(h);
 }
+
+/// The library's list pattern (out, count, &needed) into a vector: the
+/// length first, then the data.
+template <class T, class F>
+Status list(std::vector<T>& out, F call) {
+    size_t n = 0;
+    pw_status s = call(nullptr, 0, &n);
+    if (s != PW_OK) return Status::from(s);
+    out.resize(n);
+    return Status::from(call(out.data(), out.size(), &n));
+}
+
+/// The same for a string (the library counts its NUL).
+template <class F>
+Result<std::string> text(F call) {
+    std::vector<char> buf;
+    Status s = list(buf, call);
+    if (!s) return s;
+    return std::string(buf.data(), buf.empty() ? 0 : buf.size() - 1);
+}
 }  // namespace detail
 
 /// The library version, "MAJOR.MINOR.PATCH".
@@ -159,6 +228,8 @@ inline Result<pw_quat> quat_from_euler(pw_euler e) {
 }
 
 class Skeleton;
+class Layer;
+class Feet;
 
 /// A keyframe clip or pose (the original's IAnimation).
 class Clip : public detail::Handle<pw_clip, pw_clip_free> {
@@ -169,11 +240,11 @@ public:
         pw_clip* c = nullptr;
         return detail::owned<Clip>(pw_clip_builtin(name, &c), c);
     }
-    static Result<Clip> pose(const std::vector<pw_quat>& rotations) {
+    static Result<Clip> pose(Span<pw_quat> rotations) {
         pw_clip* c = nullptr;
         return detail::owned<Clip>(pw_clip_new_pose(rotations.data(), rotations.size(), &c), c);
     }
-    static Result<Clip> from_tracks(const std::vector<pw_track>& tracks) {
+    static Result<Clip> from_tracks(Span<pw_track> tracks) {
         pw_clip* c = nullptr;
         return detail::owned<Clip>(pw_clip_new(tracks.data(), tracks.size(), &c), c);
     }
@@ -224,7 +295,7 @@ public:
     /// This clip, made on `from`, reordered onto `to` by bone name.
     Result<Clip> remap(const Skeleton& from, const Skeleton& to) const;
     /// The motion equaliser: band k scaled by gains[k] (`window` nullptr: the default).
-    Result<Clip> equalise(const std::vector<float>& gains, const pw_sample_window* window = nullptr,
+    Result<Clip> equalise(Span<float> gains, const pw_sample_window* window = nullptr,
                           pw_mode mode = PW_MODE_CLEAN) const {
         pw_clip* c = nullptr;
         return detail::owned<Clip>(pw_clip_equalise(get(), window, gains.data(), gains.size(), mode, &c), c);
@@ -247,35 +318,33 @@ public:
         pw_skeleton* s = nullptr;
         return detail::owned<Skeleton>(pw_skeleton_builtin(&s), s);
     }
-    /// Parents (-1 for a root) must come before their children; names unique.
-    static Result<Skeleton> create(const std::vector<std::string>& names, const std::vector<int32_t>& parents,
-                                   const std::vector<pw_vec3>& offsets) {
-        std::vector<const char*> raw;
-        raw.reserve(names.size());
-        for (const std::string& n : names) raw.push_back(n.c_str());
-        if (parents.size() != raw.size() || offsets.size() != raw.size()) {
-            // Let the library say what is wrong: pass the shortest count.
-            size_t n = std::min(raw.size(), std::min(parents.size(), offsets.size()));
-            pw_skeleton* s = nullptr;
-            pw_status st = pw_skeleton_new(raw.data(), parents.data(), offsets.data(), n, &s);
-            if (st == PW_OK) {
-                pw_skeleton_free(s);
-                return Status{PW_INVALID_ARGUMENT, "names, parents and offsets differ in length"};
-            }
-            return Status::from(st);
+    /// One bone of a new skeleton: its name, its parent (-1 for a root) and
+    /// its rest offset from the parent's joint.
+    struct Bone {
+        std::string name;
+        int32_t parent;
+        pw_vec3 offset;
+    };
+    /// Parents must come before their children; names unique.
+    static Result<Skeleton> create(Span<Bone> bones) {
+        std::vector<const char*> names;
+        std::vector<int32_t> parents;
+        std::vector<pw_vec3> offsets;
+        for (const Bone& b : bones) {
+            names.push_back(b.name.c_str());
+            parents.push_back(b.parent);
+            offsets.push_back(b.offset);
         }
         pw_skeleton* s = nullptr;
-        return detail::owned<Skeleton>(pw_skeleton_new(raw.data(), parents.data(), offsets.data(), raw.size(), &s), s);
+        return detail::owned<Skeleton>(
+            pw_skeleton_new(names.data(), parents.data(), offsets.data(), bones.size(), &s), s);
     }
     Result<size_t> bone_count() const {
         size_t n = 0;
         return detail::value(pw_skeleton_bone_count(get(), &n), n);
     }
     Result<std::string> name(size_t bone) const {
-        const char* n = nullptr;
-        pw_status s = pw_skeleton_bone_name(get(), bone, &n);
-        if (s != PW_OK) return Status::from(s);
-        return std::string(n);
+        return detail::text([&](char* p, size_t n, size_t* m) { return pw_skeleton_bone_name(get(), bone, p, n, m); });
     }
     Result<size_t> find(const char* name) const {
         size_t i = 0;
@@ -291,7 +360,7 @@ public:
         return detail::value(pw_skeleton_rest_offset(get(), bone, &v), v);
     }
     /// Joint positions in model space; `root` replaces the root's rest offset.
-    Status joint_positions(const std::vector<pw_quat>& local, const pw_vec3* root, std::vector<pw_vec3>& out) const {
+    Status joint_positions(Span<pw_quat> local, const pw_vec3* root, std::vector<pw_vec3>& out) const {
         Result<size_t> n = bone_count();
         if (!n) return n.status();
         out.resize(n.value());
@@ -327,7 +396,7 @@ inline Result<Loaded> load_file(const char* path) {
     pw_status st = pw_bvh_load_file(path, &s, &c);
     return detail::loaded(st, s, c);
 }
-inline Result<Loaded> load_memory(const std::vector<uint8_t>& data, const char* name = "memory") {
+inline Result<Loaded> load_memory(Span<uint8_t> data, const char* name = "memory") {
     pw_skeleton* s = nullptr;
     pw_clip* c = nullptr;
     pw_status st = pw_bvh_load_memory(data.data(), data.size(), name, &s, &c);
@@ -337,12 +406,9 @@ inline Status save_clip(const char* path, const Skeleton& skeleton, const Clip& 
     return Status::from(pw_bvh_save_clip(path, skeleton.get(), clip.get(), rate));
 }
 /// A live layer at fixed weights, with the feet pass when `feet` is not
-/// nullptr, baked from `start` to `end` at `rate` Hz (defined after Layer and Feet).
-inline Status save_layer(const char* path, const Skeleton& skeleton, const pw_layer* layer,
-                         const std::vector<float>& weights, const pw_feet* feet, float start, float end, float rate) {
-    return Status::from(
-        pw_bvh_save_layer(path, skeleton.get(), layer, weights.data(), weights.size(), feet, start, end, rate));
-}
+/// nullptr, baked over `window` (defined after Layer and Feet).
+Status save_layer(const char* path, const Skeleton& skeleton, const Layer& layer, Span<float> weights,
+                  const Feet* feet, const pw_sample_window& window);
 }  // namespace bvh
 
 /// glTF 2.0 files (.gltf, .glb): one animation of the first skin.
@@ -354,7 +420,7 @@ inline Result<Loaded> load_file(const char* path, const char* animation = nullpt
     pw_status st = pw_gltf_load_file(path, animation, index, &s, &c);
     return detail::loaded(st, s, c);
 }
-inline Result<Loaded> load_memory(const std::vector<uint8_t>& data, const char* name = "memory",
+inline Result<Loaded> load_memory(Span<uint8_t> data, const char* name = "memory",
                                   const char* animation = nullptr, size_t index = 0) {
     pw_skeleton* s = nullptr;
     pw_clip* c = nullptr;
@@ -366,24 +432,16 @@ inline Result<size_t> animation_count(const char* path) {
     return detail::value(pw_gltf_animation_count(path, &n), n);
 }
 inline Result<std::string> animation_name(const char* path, size_t index) {
-    size_t needed = 0;
-    pw_status s = pw_gltf_animation_name(path, index, nullptr, 0, &needed);
-    if (s != PW_OK) return Status::from(s);
-    std::string name(needed, '\0');
-    s = pw_gltf_animation_name(path, index, &name[0], needed + 1, &needed);
-    if (s != PW_OK) return Status::from(s);
-    return name;
+    return detail::text([&](char* p, size_t n, size_t* m) { return pw_gltf_animation_name(path, index, p, n, m); });
 }
 /// Saves `clip` on `skeleton` as glTF 2.0 (.glb or .gltf by the extension), baked at `rate` Hz.
 inline Status save_clip(const char* path, const Skeleton& skeleton, const Clip& clip, float rate) {
     return Status::from(pw_gltf_save_clip(path, skeleton.get(), clip.get(), rate));
 }
-/// Bakes a live layer at `weights` (with the feet pass when `feet` is given) into a glTF 2.0 file.
-inline Status save_layer(const char* path, const Skeleton& skeleton, const pw_layer* layer,
-                         const std::vector<float>& weights, const pw_feet* feet, float start, float end, float rate) {
-    return Status::from(
-        pw_gltf_save_layer(path, skeleton.get(), layer, weights.data(), weights.size(), feet, start, end, rate));
-}
+/// Bakes a live layer at `weights` (with the feet pass when `feet` is given)
+/// over `window` into a glTF 2.0 file (defined after Layer and Feet).
+Status save_layer(const char* path, const Skeleton& skeleton, const Layer& layer, Span<float> weights,
+                  const Feet* feet, const pw_sample_window& window);
 }  // namespace gltf
 #endif
 
@@ -413,17 +471,21 @@ public:
         return detail::value(pw_morph_data_window(get(), &w), w);
     }
     Status sample_times(std::vector<float>& out) const {
-        return fill(out, [&](float* p, size_t n) { return pw_morph_data_sample_times(get(), p, n); });
+        return detail::list(out, [&](float* p, size_t n, size_t* m) { return pw_morph_data_sample_times(get(), p, n, m); });
     }
     Status signal(size_t bone, pw_channel channel, std::vector<float>& out) const {
-        return fill(out, [&](float* p, size_t n) { return pw_morph_data_signal(get(), bone, channel, p, n); });
+        return detail::list(
+            out, [&](float* p, size_t n, size_t* m) { return pw_morph_data_signal(get(), bone, channel, p, n, m); });
     }
     Status band_signal(size_t bone, size_t band, pw_channel channel, std::vector<float>& out) const {
-        return fill(out, [&](float* p, size_t n) { return pw_morph_data_band_signal(get(), bone, band, channel, p, n); });
+        return detail::list(out, [&](float* p, size_t n, size_t* m) {
+            return pw_morph_data_band_signal(get(), bone, band, channel, p, n, m);
+        });
     }
     Status low_pass_signal(size_t bone, size_t band, pw_channel channel, std::vector<float>& out) const {
-        return fill(out,
-                    [&](float* p, size_t n) { return pw_morph_data_low_pass_signal(get(), bone, band, channel, p, n); });
+        return detail::list(out, [&](float* p, size_t n, size_t* m) {
+            return pw_morph_data_low_pass_signal(get(), bone, band, channel, p, n, m);
+        });
     }
     Result<pw_quat> rotation(size_t bone, size_t sample) const {
         pw_quat q{};
@@ -438,7 +500,7 @@ public:
         return detail::value(pw_morph_data_pass_band_rotation(get(), bone, time, &q), q);
     }
     /// A new morph data with other band gains; this one is unchanged.
-    Result<MorphData> with_band_gains(const std::vector<float>& gains) const {
+    Result<MorphData> with_band_gains(Span<float> gains) const {
         pw_morph_data* m = nullptr;
         return detail::owned<MorphData>(pw_morph_data_with_band_gains(get(), gains.data(), gains.size(), &m), m);
     }
@@ -446,15 +508,6 @@ public:
     Result<Clip> bake() const {
         pw_clip* c = nullptr;
         return detail::owned<Clip>(pw_morph_data_bake(get(), &c), c);
-    }
-
-private:
-    template <class F>
-    Status fill(std::vector<float>& out, F call) const {
-        Result<size_t> n = sample_count();
-        if (!n) return n.status();
-        out.resize(n.value());
-        return Status::from(call(out.data(), out.size()));
     }
 };
 
@@ -510,10 +563,7 @@ public:
     }
     /// The times of the warp's samples (the window's).
     Status sample_times(std::vector<float>& out) const {
-        Result<size_t> n = sample_count();
-        if (!n) return n.status();
-        out.resize(n.value());
-        return Status::from(pw_warping_sample_times(get(), out.data(), out.size()));
+        return detail::list(out, [&](float* p, size_t n, size_t* m) { return pw_warping_sample_times(get(), p, n, m); });
     }
     Result<pw_euler> pose_euler(size_t bone) const {
         pw_euler e{};
@@ -528,7 +578,7 @@ public:
         return detail::value(pw_warping_low_pass_rotation(get(), bone, band, time, &q), q);
     }
     /// A new warping whose PW_SOURCE_PASS_BAND reads the walk's bands with `gains`; this one is unchanged.
-    Result<Warping> with_band_gains(const std::vector<float>& gains) const {
+    Result<Warping> with_band_gains(Span<float> gains) const {
         pw_warping* w = nullptr;
         return detail::owned<Warping>(pw_warping_with_band_gains(get(), gains.data(), gains.size(), &w), w);
     }
@@ -537,15 +587,14 @@ public:
         return detail::owned<MorphData>(pw_warping_morph_data(get(), role, &m), m);
     }
 #if defined(POSEWARP_FEATURE_IO)
-    /// Bakes `source` from `start` to `end` at `rate` Hz into a BVH file on `skeleton`.
-    Status save_bvh(const char* path, const Skeleton& skeleton, pw_source source, float start, float end,
-                    float rate) const {
-        return Status::from(pw_bvh_save_warping(path, skeleton.get(), get(), source, start, end, rate));
+    /// Bakes `source` over `window` into a BVH file on `skeleton`.
+    Status save_bvh(const char* path, const Skeleton& skeleton, pw_source source, const pw_sample_window& window) const {
+        return Status::from(pw_bvh_save_warping(path, skeleton.get(), get(), source, &window));
     }
-    /// Bakes `source` from `start` to `end` at `rate` Hz into a glTF 2.0 file (.glb or .gltf) on `skeleton`.
-    Status save_gltf(const char* path, const Skeleton& skeleton, pw_source source, float start, float end,
-                     float rate) const {
-        return Status::from(pw_gltf_save_warping(path, skeleton.get(), get(), source, start, end, rate));
+    /// Bakes `source` over `window` into a glTF 2.0 file (.glb or .gltf) on `skeleton`.
+    Status save_gltf(const char* path, const Skeleton& skeleton, pw_source source,
+                     const pw_sample_window& window) const {
+        return Status::from(pw_gltf_save_warping(path, skeleton.get(), get(), source, &window));
     }
 #endif
 #if defined(POSEWARP_WITH_GLM)
@@ -584,7 +633,7 @@ class Layer : public detail::Handle<pw_layer, pw_layer_free> {
 public:
     using Handle::Handle;
     /// `config` nullptr means default_layer_config().
-    static Result<Layer> create(const LiveWalk& walk, const std::vector<const Clip*>& poses,
+    static Result<Layer> create(const LiveWalk& walk, Span<const Clip*> poses,
                                 const pw_layer_config* config = nullptr) {
         std::vector<const pw_clip*> raw;
         raw.reserve(poses.size());
@@ -606,10 +655,8 @@ public:
     }
     /// Every bone at `time` into the caller's buffer (the per-frame call: no
     /// allocation). `bone_weights` empty means none (else poses x bones).
-    Status evaluate(float time, const std::vector<float>& weights, const std::vector<float>& bone_weights,
-                    pw_quat* out, size_t count) const {
-        return Status::from(pw_layer_evaluate(get(), time, weights.data(), weights.size(),
-                                              bone_weights.empty() ? nullptr : bone_weights.data(),
+    Status evaluate(float time, Span<float> weights, Span<float> bone_weights, pw_quat* out, size_t count) const {
+        return Status::from(pw_layer_evaluate(get(), time, weights.data(), weights.size(), bone_weights.data(),
                                               bone_weights.size(), out, count));
     }
 };
@@ -624,34 +671,25 @@ class Feet : public detail::Handle<pw_feet, pw_feet_free> {
 public:
     using Handle::Handle;
     /// `legs` empty: found by bone name. `config` nullptr: the defaults.
-    static Result<Feet> create(const Skeleton& skeleton, const Clip& walk, const std::vector<pw_leg>& legs = {},
+    static Result<Feet> create(const Skeleton& skeleton, const Clip& walk, Span<pw_leg> legs = {},
                                const pw_feet_config* config = nullptr) {
         pw_feet* f = nullptr;
         return detail::owned<Feet>(
             pw_feet_new(skeleton.get(), walk.get(), legs.empty() ? nullptr : legs.data(), legs.size(), config, &f), f);
     }
     /// On `layer`'s walk, keeping the warped walk's own footsteps (apply with the layer's weights).
-    static Result<Feet> for_layer(const Skeleton& skeleton, const pw_layer* layer, const std::vector<pw_leg>& legs = {},
+    static Result<Feet> for_layer(const Skeleton& skeleton, const Layer& layer, Span<pw_leg> legs = {},
                                   const pw_feet_config* config = nullptr) {
         pw_feet* f = nullptr;
-        return detail::owned<Feet>(pw_feet_new_for_layer(skeleton.get(), layer, legs.empty() ? nullptr : legs.data(),
-                                                         legs.size(), config, &f),
-                                   f);
+        return detail::owned<Feet>(
+            pw_feet_new_for_layer(skeleton.get(), layer.get(), legs.data(), legs.size(), config, &f), f);
     }
     Status legs(std::vector<pw_leg>& out) const {
-        size_t n = 0;
-        Status s = Status::from(pw_feet_legs(get(), nullptr, 0, &n));
-        if (!s) return s;
-        out.resize(n);
-        return Status::from(pw_feet_legs(get(), out.data(), out.size(), &n));
+        return detail::list(out, [&](pw_leg* p, size_t n, size_t* m) { return pw_feet_legs(get(), p, n, m); });
     }
     /// Leg `leg`'s contacts, in order of their start (sync markers).
     Status contacts(size_t leg, std::vector<pw_contact>& out) const {
-        size_t n = 0;
-        Status s = Status::from(pw_feet_contacts(get(), leg, nullptr, 0, &n));
-        if (!s) return s;
-        out.resize(n);
-        return Status::from(pw_feet_contacts(get(), leg, out.data(), out.size(), &n));
+        return detail::list(out, [&](pw_contact* p, size_t n, size_t* m) { return pw_feet_contacts(get(), leg, p, n, m); });
     }
     Result<pw_vec3> root_velocity() const {
         pw_vec3 v{};
@@ -663,7 +701,7 @@ public:
     Status apply(FeetContext& context, float time, float weight, std::vector<pw_quat>& rotations, pw_vec3& root,
                  std::vector<pw_leg_state>* states = nullptr) const;
     /// As apply, after a layer of several poses: its weights.
-    Status apply(FeetContext& context, float time, const std::vector<float>& weights, std::vector<pw_quat>& rotations,
+    Status apply(FeetContext& context, float time, Span<float> weights, std::vector<pw_quat>& rotations,
                  pw_vec3& root, std::vector<pw_leg_state>* states = nullptr) const;
 };
 
@@ -685,8 +723,8 @@ inline Status Feet::apply(FeetContext& context, float time, float weight, std::v
                                       states ? states->data() : nullptr, states ? states->size() : 0));
 }
 
-inline Status Feet::apply(FeetContext& context, float time, const std::vector<float>& weights,
-                          std::vector<pw_quat>& rotations, pw_vec3& root, std::vector<pw_leg_state>* states) const {
+inline Status Feet::apply(FeetContext& context, float time, Span<float> weights, std::vector<pw_quat>& rotations,
+                          pw_vec3& root, std::vector<pw_leg_state>* states) const {
     return Status::from(pw_feet_apply_weights(get(), context.get(), time, weights.data(), weights.size(),
                                               rotations.data(), rotations.size(), &root,
                                               states ? states->data() : nullptr, states ? states->size() : 0));
@@ -696,33 +734,36 @@ inline Status Feet::apply(FeetContext& context, float time, const std::vector<fl
 class TimeWarp : public detail::Handle<pw_timewarp, pw_timewarp_free> {
 public:
     using Handle::Handle;
-    static Result<TimeWarp> create(const MorphData& target, const MorphData& source,
+    /// `source` warped onto `target` with the arithmetic of `mode`
+    /// (PW_MODE_LEGACY: the original's CSederberg); `params` nullptr: the original's.
+    static Result<TimeWarp> create(const MorphData& target, const MorphData& source, pw_mode mode = PW_MODE_CLEAN,
                                    const pw_timewarp_params* params = nullptr) {
         pw_timewarp* t = nullptr;
-        return detail::owned<TimeWarp>(pw_timewarp_new(target.get(), source.get(), params, &t), t);
-    }
-    /// As create, with the arithmetic of `mode` (PW_MODE_LEGACY: the original's CSederberg).
-    static Result<TimeWarp> create(const MorphData& target, const MorphData& source, pw_mode mode,
-                                   const pw_timewarp_params* params = nullptr) {
-        pw_timewarp* t = nullptr;
-        return detail::owned<TimeWarp>(pw_timewarp_new_with_mode(target.get(), source.get(), params, mode, &t), t);
-    }
-    Result<size_t> path_length(size_t bone, pw_channel channel) const {
-        size_t n = 0;
-        return detail::value(pw_timewarp_path_length(get(), bone, channel, &n), n);
+        return detail::owned<TimeWarp>(pw_timewarp_new(target.get(), source.get(), params, mode, &t), t);
     }
     Status path(size_t bone, pw_channel channel, std::vector<pw_index_pair>& out) const {
-        Result<size_t> n = path_length(bone, channel);
-        if (!n) return n.status();
-        out.resize(n.value());
-        return Status::from(pw_timewarp_path(get(), bone, channel, out.data(), out.size()));
+        return detail::list(
+            out, [&](pw_index_pair* p, size_t n, size_t* m) { return pw_timewarp_path(get(), bone, channel, p, n, m); });
     }
-    /// The source's channel warped onto the target's samples; `samples` is the target's sample count.
-    Status signal(size_t bone, pw_channel channel, size_t samples, std::vector<float>& out) const {
-        out.resize(samples);
-        return Status::from(pw_timewarp_signal(get(), bone, channel, out.data(), out.size()));
+    /// The source's channel warped onto the target's samples.
+    Status signal(size_t bone, pw_channel channel, std::vector<float>& out) const {
+        return detail::list(
+            out, [&](float* p, size_t n, size_t* m) { return pw_timewarp_signal(get(), bone, channel, p, n, m); });
     }
 };
+
+#if defined(POSEWARP_FEATURE_IO)
+inline Status bvh::save_layer(const char* path, const Skeleton& skeleton, const Layer& layer, Span<float> weights,
+                              const Feet* feet, const pw_sample_window& window) {
+    return Status::from(pw_bvh_save_layer(path, skeleton.get(), layer.get(), weights.data(), weights.size(),
+                                          feet ? feet->get() : nullptr, &window));
+}
+inline Status gltf::save_layer(const char* path, const Skeleton& skeleton, const Layer& layer, Span<float> weights,
+                               const Feet* feet, const pw_sample_window& window) {
+    return Status::from(pw_gltf_save_layer(path, skeleton.get(), layer.get(), weights.data(), weights.size(),
+                                           feet ? feet->get() : nullptr, &window));
+}
+#endif
 
 }  // namespace posewarp
 

@@ -234,7 +234,7 @@ pub extern "C" fn pw_feet_legs(feet: *const pw_feet, out: *mut pw_leg, count: us
                 toe: l.toe.map_or(-1, |t| t as i32),
             })
             .collect();
-        list_out(&legs, out, count, needed)
+        list_out(legs.iter().copied(), out, count, needed)
     })
 }
 
@@ -268,7 +268,7 @@ pub extern "C" fn pw_feet_contacts(
                 ramp_out: c.ramp_out,
             })
             .collect();
-        list_out(&cs, out, count, needed)
+        list_out(cs.iter().copied(), out, count, needed)
     })
 }
 
@@ -283,16 +283,6 @@ pub extern "C" fn pw_feet_root_velocity(feet: *const pw_feet, out: *mut pw_vec3)
         write_out(out_ptr(out, "out")?, f.root_velocity().into());
         Ok(())
     })
-}
-
-/// A list into the caller's `out` (`count` long; NULL with 0 asks only the
-/// length), its length into `needed`.
-fn list_out<T: Copy>(items: &[T], out: *mut T, count: usize, needed: *mut usize) -> FfiResult<()> {
-    if count > 0 || !out.is_null() {
-        copy_out(items, out, count)?;
-    }
-    write_out(needed, items.len());
-    Ok(())
 }
 
 /// The buffers one feet pass works in, sized for one `pw_feet` (the core's

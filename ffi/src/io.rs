@@ -100,8 +100,9 @@ pub extern "C" fn pw_bvh_save_clip(
     })
 }
 
-/// Saves a warp read from `source` (a `pw_source`) as BVH, baked at `rate` Hz
-/// from `start` to `end` seconds, so it opens in Blender or any BVH viewer.
+/// Saves a warp read from `source` (a `pw_source`) as BVH, baked over `window`
+/// (its `rate` Hz from `start` to `end` seconds, both written), so it opens in
+/// Blender or any BVH viewer.
 ///
 /// Errors: `PW_NULL_POINTER`, `PW_INVALID_ARGUMENT` (path not UTF-8, or `source`),
 /// `PW_INVALID_SAMPLE_RATE`, `PW_NON_FINITE`, `PW_INVALID_WINDOW` for `end <= start`,
@@ -113,9 +114,7 @@ pub extern "C" fn pw_bvh_save_warping(
     skeleton: *const pw_skeleton,
     warping: *const pw_warping,
     source: u32,
-    start: f32,
-    end: f32,
-    rate: f32,
+    window: *const pw_sample_window,
 ) -> pw_status {
     entry!(|| {
         let path = c_str(path, "path")?;
@@ -123,7 +122,8 @@ pub extern "C" fn pw_bvh_save_warping(
         let w = borrow(warping, "warping")?;
         let source = super::source(source)?;
         let m = bvh::WarpMotion { warp: w, source };
-        bvh::save(Path::new(path), s, &m, start, end, rate)?;
+        let w = read(window, "window")?;
+        bvh::save(Path::new(path), s, &m, w.start, w.end, w.rate)?;
         Ok(())
     })
 }
@@ -192,11 +192,11 @@ pub extern "C" fn pw_gltf_animation_count(path: *const c_char, out: *mut usize) 
 }
 
 /// The name of animation `index` of a glTF file (empty when unnamed), copied
-/// NUL-terminated into `buf` (truncated to `len - 1` bytes; `buf` may be NULL
-/// when `len` is 0); `needed` gets the name's full length in bytes.
+/// NUL-terminated into `buf` (`len` bytes); `needed` gets its size in bytes
+/// with the NUL. `buf` NULL with `len` 0 asks the size only.
 ///
 /// Errors: `PW_NULL_POINTER`, `PW_INVALID_ARGUMENT`, `PW_IO_ERROR`, `PW_PARSE_ERROR`,
-/// `PW_INDEX_OUT_OF_RANGE`.
+/// `PW_INDEX_OUT_OF_RANGE`, `PW_BUFFER_TOO_SMALL`.
 #[cfg(feature = "io")]
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_gltf_animation_name(
@@ -207,25 +207,16 @@ pub extern "C" fn pw_gltf_animation_name(
     needed: *mut usize,
 ) -> pw_status {
     entry!(|| {
-        let needed = out_ptr(needed, "needed")?;
+        out_ptr(needed, "needed")?;
         let names = gltf::load_animation_names(c_str(path, "path")?)?;
         let name = names.get(index).ok_or(Error::IndexOutOfRange { what: "animation", index, len: names.len() })?;
-        if len > 0 {
-            let out = slice_mut(buf, len, "buf")?;
-            let n = name.len().min(len - 1);
-            for (o, b) in out.iter_mut().zip(name.as_bytes()[..n].iter()) {
-                *o = *b as c_char;
-            }
-            out[n] = 0;
-        }
-        write_out(needed, name.len());
-        Ok(())
+        str_out(name, buf, len, needed)
     })
 }
 
 /// Bakes a live layer at fixed `weights` (one per pose), with the feet pass
 /// after it when `feet` is not NULL (weighted by the first pose's weight),
-/// from `start` to `end` seconds at `rate` Hz into a BVH file on `skeleton`:
+/// over `window` (`rate` Hz from `start` to `end` s) into a BVH file on `skeleton`:
 /// the fixed walk, to open in Blender.
 ///
 /// Errors: `PW_NULL_POINTER`, `PW_INVALID_ARGUMENT` (path not UTF-8),
@@ -240,15 +231,14 @@ pub extern "C" fn pw_bvh_save_layer(
     weights: *const f32,
     weight_count: usize,
     feet: *const super::feet::pw_feet,
-    start: f32,
-    end: f32,
-    rate: f32,
+    window: *const pw_sample_window,
 ) -> pw_status {
     entry!(|| {
         let path = c_str(path, "path")?;
         let s = borrow(skeleton, "skeleton")?;
         let motion = layer_motion(layer, weights, weight_count, feet)?;
-        bvh::save(Path::new(path), s, &motion, start, end, rate)?;
+        let w = read(window, "window")?;
+        bvh::save(Path::new(path), s, &motion, w.start, w.end, w.rate)?;
         Ok(())
     })
 }
@@ -314,7 +304,7 @@ pub extern "C" fn pw_gltf_save_clip(
 }
 
 /// Saves a warp read from `source` (a `pw_source`) as glTF 2.0 (`.glb` or
-/// `.gltf`), baked at `rate` Hz from `start` to `end` seconds.
+/// `.gltf`), baked over `window` (`rate` Hz from `start` to `end` seconds).
 ///
 /// Errors: `PW_NULL_POINTER`, `PW_INVALID_ARGUMENT` (path, or `source`),
 /// `PW_INVALID_SAMPLE_RATE`, `PW_NON_FINITE`, `PW_INVALID_WINDOW` for `end <= start`,
@@ -326,22 +316,21 @@ pub extern "C" fn pw_gltf_save_warping(
     skeleton: *const pw_skeleton,
     warping: *const pw_warping,
     source: u32,
-    start: f32,
-    end: f32,
-    rate: f32,
+    window: *const pw_sample_window,
 ) -> pw_status {
     entry!(|| {
         let path = gltf_path(path)?;
         let s = borrow(skeleton, "skeleton")?;
         let w = borrow(warping, "warping")?;
         let source = super::source(source)?;
-        save_gltf(path, s, &bvh::WarpMotion { warp: w, source }, (start, end, rate))
+        let win = read(window, "window")?;
+        save_gltf(path, s, &bvh::WarpMotion { warp: w, source }, (win.start, win.end, win.rate))
     })
 }
 
 /// Bakes a live layer at fixed `weights` (one per pose), with the feet pass
-/// after it when `feet` is not NULL, from `start` to `end` seconds at `rate`
-/// Hz into a glTF 2.0 file (`.glb` or `.gltf`) on `skeleton`.
+/// after it when `feet` is not NULL, over `window` (`rate` Hz from `start` to
+/// `end` seconds) into a glTF 2.0 file (`.glb` or `.gltf`) on `skeleton`.
 ///
 /// Errors: `PW_NULL_POINTER`, `PW_INVALID_ARGUMENT` (path), `PW_COUNT_MISMATCH`
 /// (weights), `PW_BONE_COUNT_MISMATCH`, `PW_INVALID_SAMPLE_RATE`, `PW_NON_FINITE`,
@@ -355,14 +344,13 @@ pub extern "C" fn pw_gltf_save_layer(
     weights: *const f32,
     weight_count: usize,
     feet: *const super::feet::pw_feet,
-    start: f32,
-    end: f32,
-    rate: f32,
+    window: *const pw_sample_window,
 ) -> pw_status {
     entry!(|| {
         let path = gltf_path(path)?;
         let s = borrow(skeleton, "skeleton")?;
         let motion = layer_motion(layer, weights, weight_count, feet)?;
-        save_gltf(path, s, &motion, (start, end, rate))
+        let w = read(window, "window")?;
+        save_gltf(path, s, &motion, (w.start, w.end, w.rate))
     })
 }

@@ -773,13 +773,36 @@ pub(crate) fn slice_mut<'a, T>(p: *mut T, len: usize, what: &'static str) -> Ffi
     Ok(unsafe { std::slice::from_raw_parts_mut(p, len) })
 }
 
-/// Copies `data` into the caller's buffer of `count` elements at `out`.
-pub(crate) fn copy_out<T: Copy>(data: &[T], out: *mut T, count: usize) -> FfiResult<()> {
-    if count < data.len() {
-        return Err(Error::BufferTooSmall { needed: data.len(), provided: count }.into());
+/// The one pattern for output whose length the caller may not know (lists,
+/// signals, names): `out` holds `count` elements and `needed` gets the
+/// length. `out` NULL with `count` 0 asks the length only; a `count` short of
+/// it is `PW_BUFFER_TOO_SMALL`, with nothing written.
+pub(crate) fn list_out<T>(
+    items: impl ExactSizeIterator<Item = T>,
+    out: *mut T,
+    count: usize,
+    needed: *mut usize,
+) -> FfiResult<()> {
+    let needed = out_ptr(needed, "needed")?;
+    let n = items.len();
+    if !(out.is_null() && count == 0) {
+        if count < n {
+            return Err(Error::BufferTooSmall { needed: n, provided: count }.into());
+        }
+        for (o, v) in slice_mut(out, n, "out")?.iter_mut().zip(items) {
+            *o = v;
+        }
     }
-    slice_mut(out, data.len(), "out")?.copy_from_slice(data);
+    write_out(needed, n);
     Ok(())
+}
+
+/// A string by the same pattern as [`list_out`]: its bytes and a NUL, so
+/// `needed` counts the NUL (a buffer of `needed` bytes holds it).
+pub(crate) fn str_out(s: &str, buf: *mut c_char, len: usize, needed: *mut usize) -> FfiResult<()> {
+    let bytes = s.as_bytes();
+    let with_nul = (0..bytes.len() + 1).map(|i| bytes.get(i).map_or(0, |&b| b as c_char));
+    list_out(with_nul, buf, len, needed)
 }
 
 /// The window at `p`, or the original's default (15 Hz over 2.0 .. 6.0 s) for NULL.

@@ -76,17 +76,15 @@ pub extern "C" fn pw_morph_data_window(data: *const pw_morph_data, out: *mut pw_
 ///
 /// Errors: `PW_NULL_POINTER`, `PW_BUFFER_TOO_SMALL`.
 #[unsafe(no_mangle)]
-pub extern "C" fn pw_morph_data_sample_times(data: *const pw_morph_data, out: *mut f32, count: usize) -> pw_status {
+pub extern "C" fn pw_morph_data_sample_times(
+    data: *const pw_morph_data,
+    out: *mut f32,
+    count: usize,
+    needed: *mut usize,
+) -> pw_status {
     entry!(|| {
         let m = borrow(data, "morph_data")?;
-        let n = m.sample_count();
-        if count < n {
-            return Err(Error::BufferTooSmall { needed: n, provided: count }.into());
-        }
-        for (i, o) in slice_mut(out, n, "out")?.iter_mut().enumerate() {
-            *o = m.bank().time_of(i);
-        }
-        Ok(())
+        list_out((0..m.sample_count()).map(|i| m.bank().time_of(i)), out, count, needed)
     })
 }
 
@@ -102,13 +100,13 @@ pub extern "C" fn pw_morph_data_signal(
     channel: u32,
     out: *mut f32,
     count: usize,
+    needed: *mut usize,
 ) -> pw_status {
     entry!(|| {
         let m = borrow(data, "morph_data")?;
         let c = super::channel(channel)?;
         let sig = m.signals().try_channel(bone, c)?;
-        copy_out(sig, out, count)?;
-        Ok(())
+        list_out(sig.iter().copied(), out, count, needed)
     })
 }
 
@@ -215,12 +213,13 @@ fn level_signal(
     channel: u32,
     out: *mut f32,
     count: usize,
+    needed: *mut usize,
     low: bool,
 ) -> FfiResult<()> {
     let m = borrow(data, "morph_data")?;
     let c = super::channel(channel)?;
     let sig = if low { m.low_pass_signal(bone, band, c)? } else { m.band_signal(bone, band, c)? };
-    copy_out(sig, out, count)
+    list_out(sig.iter().copied(), out, count, needed)
 }
 
 /// The Euler signal of band `band` of `bone`, `channel` into `out[0 .. sample count]`, for plots.
@@ -235,8 +234,9 @@ pub extern "C" fn pw_morph_data_band_signal(
     channel: u32,
     out: *mut f32,
     count: usize,
+    needed: *mut usize,
 ) -> pw_status {
-    entry!(|| level_signal(data, bone, band, channel, out, count, false))
+    entry!(|| level_signal(data, bone, band, channel, out, count, needed, false))
 }
 
 /// The Euler signal of low pass `band` of `bone`, `channel` (0 is the signal itself).
@@ -251,8 +251,9 @@ pub extern "C" fn pw_morph_data_low_pass_signal(
     channel: u32,
     out: *mut f32,
     count: usize,
+    needed: *mut usize,
 ) -> pw_status {
-    entry!(|| level_signal(data, bone, band, channel, out, count, true))
+    entry!(|| level_signal(data, bone, band, channel, out, count, needed, true))
 }
 
 /// Bakes the gained band sum into a new clip timed from 0, one key per sample:

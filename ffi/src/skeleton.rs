@@ -1,6 +1,6 @@
 //! `pw_skeleton`: bone names, parents and rest offsets, and local-to-model composition.
 
-use std::ffi::{CString, c_char};
+use std::ffi::c_char;
 
 use glam::{Quat, Vec3};
 
@@ -15,28 +15,9 @@ thread_local! {
 
 /// A bone hierarchy. Opaque; free with [`pw_skeleton_free`].
 pub struct pw_skeleton {
-    skeleton: Skeleton,
-    /// The names as C strings, for `pw_skeleton_bone_name`'s borrowed pointers.
-    c_names: Vec<CString>,
+    inner: Skeleton,
 }
-
-impl Castable for pw_skeleton {
-    type Inner = Skeleton;
-    fn from_inner(skeleton: Skeleton) -> Self {
-        let c_names = skeleton
-            .names()
-            .iter()
-            .map(|n| CString::new(n.as_str()).expect("names were checked for NUL bytes"))
-            .collect();
-        pw_skeleton { skeleton, c_names }
-    }
-    fn inner(&self) -> &Skeleton {
-        &self.skeleton
-    }
-    fn inner_mut(&mut self) -> &mut Skeleton {
-        &mut self.skeleton
-    }
-}
+castable!(pw_skeleton => Skeleton);
 
 fn check_bone(s: &Skeleton, bone: usize) -> FfiResult<()> {
     if bone < s.bone_count() {
@@ -111,20 +92,22 @@ pub extern "C" fn pw_skeleton_bone_count(skeleton: *const pw_skeleton, out: *mut
     })
 }
 
-/// The name of `bone`, NUL-terminated, owned by the skeleton (valid until it is freed).
-/// Errors: `PW_NULL_POINTER`, `PW_INDEX_OUT_OF_RANGE`.
+/// The name of `bone`, copied NUL-terminated into `buf` (`len` bytes);
+/// `needed` gets its size in bytes with the NUL. `buf` NULL with `len` 0 asks
+/// the size only.
+/// Errors: `PW_NULL_POINTER`, `PW_INDEX_OUT_OF_RANGE`, `PW_BUFFER_TOO_SMALL`.
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_skeleton_bone_name(
     skeleton: *const pw_skeleton,
     bone: usize,
-    out: *mut *const c_char,
+    buf: *mut c_char,
+    len: usize,
+    needed: *mut usize,
 ) -> pw_status {
     entry!(|| {
-        let s = borrow_handle(skeleton, "skeleton")?;
-        let out = out_ptr(out, "out")?;
-        check_bone(s.inner(), bone)?;
-        write_out(out, s.c_names[bone].as_ptr());
-        Ok(())
+        let s = borrow(skeleton, "skeleton")?;
+        check_bone(s, bone)?;
+        str_out(&s.names()[bone], buf, len, needed)
     })
 }
 

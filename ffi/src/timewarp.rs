@@ -36,77 +36,40 @@ fn slot(w: &WarpedSignals, bone: usize, channel: u32) -> FfiResult<usize> {
 }
 
 /// Time warps every bone and channel of `source` onto `target` (thesis 6.5,
-/// 6.6), an exact dynamic program per signal; `params` NULL means the
-/// original's weights. Grids are limited to 4,194,304 nodes.
+/// 6.6) with the arithmetic of `mode` (a `pw_mode`); `params` NULL means the
+/// original's weights. `PW_MODE_CLEAN` solves an exact dynamic program per
+/// signal (grids limited to 4,194,304 nodes). `PW_MODE_LEGACY` is the
+/// original's `CSederberg(target, source)`: one cost per node, a greedy trace
+/// back, and a result that shifts the target about the source's first sample
+/// on diagonal moves and takes the source's values on runs; its `ks`, `es` and
+/// `cs` are unused (docs/LEGACY.md).
 ///
 /// Errors: `PW_NULL_POINTER`, `PW_BONE_COUNT_MISMATCH`, `PW_WINDOW_TOO_SHORT`
-/// (fewer than 3 samples), `PW_NON_FINITE`, `PW_INVALID_WEIGHT`, `PW_TOO_LARGE`.
+/// (fewer than 3 samples), `PW_NON_FINITE`, `PW_INVALID_WEIGHT`, `PW_TOO_LARGE`,
+/// `PW_INVALID_ARGUMENT` (mode), and, in legacy mode, `PW_LEGACY_OUT_OF_BOUNDS`
+/// where the original reads past an array.
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_timewarp_new(
-    target: *const pw_morph_data,
-    source: *const pw_morph_data,
-    params_in: *const pw_timewarp_params,
-    out: *mut *mut pw_timewarp,
-) -> pw_status {
-    entry!(|| new_timewarp(target, source, params_in, Mode::Clean, out))
-}
-
-fn new_timewarp(
-    target: *const pw_morph_data,
-    source: *const pw_morph_data,
-    params_in: *const pw_timewarp_params,
-    mode: Mode,
-    out: *mut *mut pw_timewarp,
-) -> FfiResult<()> {
-    let out = out_ptr(out, "out")?;
-    let t = borrow(target, "target")?;
-    let s = borrow(source, "source")?;
-    let w = warp_signals_with(t.signals(), s.signals(), &params(params_in)?, mode)?;
-    write_out(out, pw_timewarp::into_raw(w));
-    Ok(())
-}
-
-/// As [`pw_timewarp_new`], with the arithmetic of `mode` (a `pw_mode`).
-/// `PW_MODE_LEGACY` is the original's `CSederberg(target, source)`: one cost
-/// per node, a greedy trace back, and a result that shifts the target about
-/// the source's first sample on diagonal moves and takes the source's values
-/// on runs; its `ks`, `es` and `cs` are unused (docs/LEGACY.md).
-///
-/// Errors: `PW_NULL_POINTER`, `PW_BONE_COUNT_MISMATCH`, `PW_WINDOW_TOO_SHORT`,
-/// `PW_NON_FINITE`, `PW_INVALID_WEIGHT`, `PW_TOO_LARGE`, `PW_INVALID_ARGUMENT` (mode), and
-/// `PW_LEGACY_OUT_OF_BOUNDS` where the original reads past an array.
-#[unsafe(no_mangle)]
-pub extern "C" fn pw_timewarp_new_with_mode(
     target: *const pw_morph_data,
     source: *const pw_morph_data,
     params_in: *const pw_timewarp_params,
     mode: u32,
     out: *mut *mut pw_timewarp,
 ) -> pw_status {
-    entry!(|| new_timewarp(target, source, params_in, super::mode(mode)?, out))
+    entry!(|| {
+        let out = out_ptr(out, "out")?;
+        let t = borrow(target, "target")?;
+        let s = borrow(source, "source")?;
+        let w = warp_signals_with(t.signals(), s.signals(), &params(params_in)?, super::mode(mode)?)?;
+        write_out(out, pw_timewarp::into_raw(w));
+        Ok(())
+    })
 }
 
 /// Frees a time warp; NULL is a no-op.
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_timewarp_free(timewarp: *mut pw_timewarp) {
     free_handle(timewarp);
-}
-
-/// Number of nodes on the path of `bone`, `channel`.
-/// Errors: `PW_NULL_POINTER`, `PW_INDEX_OUT_OF_RANGE`, `PW_INVALID_ARGUMENT` (channel).
-#[unsafe(no_mangle)]
-pub extern "C" fn pw_timewarp_path_length(
-    timewarp: *const pw_timewarp,
-    bone: usize,
-    channel: u32,
-    out: *mut usize,
-) -> pw_status {
-    entry!(|| {
-        let w = borrow(timewarp, "timewarp")?;
-        let out = out_ptr(out, "out")?;
-        write_out(out, w.paths[slot(w, bone, channel)?].len());
-        Ok(())
-    })
 }
 
 /// The path of `bone`, `channel` from (0, 0) to the last node into `out[0 .. length]`.
@@ -119,17 +82,12 @@ pub extern "C" fn pw_timewarp_path(
     channel: u32,
     out: *mut pw_index_pair,
     count: usize,
+    needed: *mut usize,
 ) -> pw_status {
     entry!(|| {
         let w = borrow(timewarp, "timewarp")?;
         let p = &w.paths[slot(w, bone, channel)?];
-        if count < p.len() {
-            return Err(Error::BufferTooSmall { needed: p.len(), provided: count }.into());
-        }
-        for (o, &(t, s)) in slice_mut(out, p.len(), "out")?.iter_mut().zip(p) {
-            *o = pw_index_pair { target: t, source: s };
-        }
-        Ok(())
+        list_out(p.iter().map(|&(target, source)| pw_index_pair { target, source }), out, count, needed)
     })
 }
 
@@ -143,13 +101,12 @@ pub extern "C" fn pw_timewarp_signal(
     channel: u32,
     out: *mut f32,
     count: usize,
+    needed: *mut usize,
 ) -> pw_status {
     entry!(|| {
         let w = borrow(timewarp, "timewarp")?;
         let k = slot(w, bone, channel)?;
-        let sig = w.warped.channel(k / 3, Channel::ALL[k % 3]);
-        copy_out(sig, out, count)?;
-        Ok(())
+        list_out(w.warped.channel(k / 3, Channel::ALL[k % 3]).iter().copied(), out, count, needed)
     })
 }
 

@@ -221,18 +221,15 @@ pub extern "C" fn pw_warping_sample_count(warping: *const pw_warping, out: *mut 
 ///
 /// Errors: `PW_NULL_POINTER`, `PW_BUFFER_TOO_SMALL`.
 #[unsafe(no_mangle)]
-pub extern "C" fn pw_warping_sample_times(warping: *const pw_warping, out: *mut f32, count: usize) -> pw_status {
+pub extern "C" fn pw_warping_sample_times(
+    warping: *const pw_warping,
+    out: *mut f32,
+    count: usize,
+    needed: *mut usize,
+) -> pw_status {
     entry!(|| {
-        let w = borrow(warping, "warping")?;
-        let bank = w.result().bank();
-        let n = bank.sample_count();
-        if count < n {
-            return Err(Error::BufferTooSmall { needed: n, provided: count }.into());
-        }
-        for (k, o) in slice_mut(out, n, "out")?.iter_mut().enumerate() {
-            *o = bank.time_of(k);
-        }
-        Ok(())
+        let bank = borrow(warping, "warping")?.result().bank();
+        list_out((0..bank.sample_count()).map(|k| bank.time_of(k)), out, count, needed)
     })
 }
 

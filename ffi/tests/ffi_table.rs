@@ -84,7 +84,7 @@ impl Fx {
         let long_morph = morph_of(walk, pw_sample_window { start: 0.0, end: 137.0, rate: 15.0 }, 0);
         let legacy_morph = morph_of(walk, pw_sample_window { start: 2.0, end: 4.0, rate: 15.0 }, 1);
         let mut timewarp = null_mut();
-        assert_eq!(pw_timewarp_new(morph, morph, null(), &mut timewarp), pw_status::PW_OK);
+        assert_eq!(pw_timewarp_new(morph, morph, null(), 0, &mut timewarp), pw_status::PW_OK);
         let mut live = null_mut();
         assert_eq!(pw_live_walk_new(walk, &mut live), pw_status::PW_OK);
         let mut layer = null_mut();
@@ -152,6 +152,18 @@ fn probe<T: Copy + PartialEq>(sentinel: T, f: impl FnOnce(*mut T) -> pw_status) 
     (s, v == sentinel)
 }
 
+/// As [`probe_buf`] for the list pattern: the buffer and the length's
+/// out-parameter are both left as they were.
+fn probe_list<T: Copy + PartialEq>(
+    sentinel: T,
+    n: usize,
+    f: impl FnOnce(*mut T, usize, *mut usize) -> pw_status,
+) -> (pw_status, bool) {
+    let mut needed = U;
+    let (s, untouched) = probe_buf(sentinel, n, |o, n| f(o, n, &mut needed));
+    (s, untouched && needed == U)
+}
+
 /// As [`probe`] for a buffer of `n` elements.
 fn probe_buf<T: Copy + PartialEq>(
     sentinel: T,
@@ -173,6 +185,7 @@ const V: pw_vec3 = pw_vec3 { x: 7.0, y: 7.0, z: 7.0 };
 const E: pw_euler = pw_euler { pitch: 7.0, heading: 7.0, bank: 7.0 };
 const F: f32 = -7.25;
 const U: usize = 777_777;
+const C: c_char = 0x55;
 const LEG: pw_leg = pw_leg { hip: 13, knee: 14, ankle: 15, toe: -1 };
 const CONTACT: pw_contact = pw_contact { start: 7.0, end: 7.0, lock: V, ramp_in: 7.0, ramp_out: 7.0 };
 const STATE: pw_leg_state = pw_leg_state { active: true, unreachable: true };
@@ -320,9 +333,10 @@ fn table() -> Vec<Row> {
         pw_warping_positions: "NaN time" => PW_NON_FINITE, |f| probe_buf(V, 21, |o, n| pw_warping_positions(f.warp, 0, f32::NAN, o, n));
         pw_warping_sample_count: "NULL warping" => PW_NULL_POINTER, |_f| probe(U, |o| pw_warping_sample_count(null(), o));
         pw_warping_sample_count: "NULL out" => PW_NULL_POINTER, |f| (pw_warping_sample_count(f.warp, null_mut()), true);
-        pw_warping_sample_times: "NULL warping" => PW_NULL_POINTER, |_f| probe_buf(F, 61, |o, n| pw_warping_sample_times(null(), o, n));
-        pw_warping_sample_times: "NULL out" => PW_NULL_POINTER, |f| (pw_warping_sample_times(f.warp, null_mut(), 61), true);
-        pw_warping_sample_times: "60 for 61 samples" => PW_BUFFER_TOO_SMALL, |f| probe_buf(F, 60, |o, n| pw_warping_sample_times(f.warp, o, n));
+        pw_warping_sample_times: "NULL needed" => PW_NULL_POINTER, |f| probe_buf(F, 61, |o, n| pw_warping_sample_times(f.warp, o, n, null_mut()));
+        pw_warping_sample_times: "NULL warping" => PW_NULL_POINTER, |_f| probe_list(F, 61, |o, n, m| pw_warping_sample_times(null(), o, n, m));
+        pw_warping_sample_times: "NULL out" => PW_NULL_POINTER, |f| probe(U, |m| pw_warping_sample_times(f.warp, null_mut(), 61, m));
+        pw_warping_sample_times: "60 for 61 samples" => PW_BUFFER_TOO_SMALL, |f| probe_list(F, 60, |o, n, m| pw_warping_sample_times(f.warp, o, n, m));
         pw_warping_pose_euler: "NULL warping" => PW_NULL_POINTER, |_f| probe(E, |o| pw_warping_pose_euler(null(), 0, o));
         pw_warping_pose_euler: "NULL out" => PW_NULL_POINTER, |f| (pw_warping_pose_euler(f.warp, 0, null_mut()), true);
         pw_warping_pose_euler: "bone 21" => PW_INDEX_OUT_OF_RANGE, |f| probe(E, |o| pw_warping_pose_euler(f.warp, 21, o));
@@ -369,9 +383,11 @@ fn table() -> Vec<Row> {
         pw_skeleton_free: "NULL is a no-op" => PW_OK, |_f| { pw_skeleton_free(null_mut()); (PW_OK, true) };
         pw_skeleton_bone_count: "NULL skeleton" => PW_NULL_POINTER, |_f| probe(U, |o| pw_skeleton_bone_count(null(), o));
         pw_skeleton_bone_count: "NULL out" => PW_NULL_POINTER, |f| (pw_skeleton_bone_count(f.skel, null_mut()), true);
-        pw_skeleton_bone_name: "NULL skeleton" => PW_NULL_POINTER, |_f| probe(null(), |o| pw_skeleton_bone_name(null(), 0, o));
-        pw_skeleton_bone_name: "NULL out" => PW_NULL_POINTER, |f| (pw_skeleton_bone_name(f.skel, 0, null_mut()), true);
-        pw_skeleton_bone_name: "bone 21" => PW_INDEX_OUT_OF_RANGE, |f| probe(null(), |o| pw_skeleton_bone_name(f.skel, 21, o));
+        pw_skeleton_bone_name: "NULL skeleton" => PW_NULL_POINTER, |_f| probe_list(C, 16, |o, n, m| pw_skeleton_bone_name(null(), 0, o, n, m));
+        pw_skeleton_bone_name: "NULL buf" => PW_NULL_POINTER, |f| probe(U, |m| pw_skeleton_bone_name(f.skel, 0, null_mut(), 16, m));
+        pw_skeleton_bone_name: "NULL needed" => PW_NULL_POINTER, |f| probe_buf(C, 16, |o, n| pw_skeleton_bone_name(f.skel, 0, o, n, null_mut()));
+        pw_skeleton_bone_name: "bone 21" => PW_INDEX_OUT_OF_RANGE, |f| probe_list(C, 16, |o, n, m| pw_skeleton_bone_name(f.skel, 21, o, n, m));
+        pw_skeleton_bone_name: "2 bytes" => PW_BUFFER_TOO_SMALL, |f| probe_list(C, 2, |o, n, m| pw_skeleton_bone_name(f.skel, 0, o, n, m));
         pw_skeleton_find_bone: "NULL skeleton" => PW_NULL_POINTER, |_f| probe(U, |o| pw_skeleton_find_bone(null(), c("hip").as_ptr(), o));
         pw_skeleton_find_bone: "NULL name" => PW_NULL_POINTER, |f| probe(U, |o| pw_skeleton_find_bone(f.skel, null(), o));
         pw_skeleton_find_bone: "NULL out" => PW_NULL_POINTER, |f| (pw_skeleton_find_bone(f.skel, c("calf_l").as_ptr(), null_mut()), true);
@@ -459,34 +475,36 @@ fn table() -> Vec<Row> {
             r
         };
         pw_bvh_save_clip: "no such folder" => PW_IO_ERROR, |f| (pw_bvh_save_clip(scratch(f, "none/x.bvh").as_ptr(), f.skel, f.walk, 30.0), true);
-        pw_bvh_save_warping: "NULL path" => PW_NULL_POINTER, |f| (pw_bvh_save_warping(null(), f.skel, f.warp, 2, 2.0, 6.0, 30.0), true);
-        pw_bvh_save_warping: "NULL skeleton" => PW_NULL_POINTER, |f| (pw_bvh_save_warping(scratch(f, "w.bvh").as_ptr(), null(), f.warp, 2, 2.0, 6.0, 30.0), true);
-        pw_bvh_save_warping: "NULL warping" => PW_NULL_POINTER, |f| (pw_bvh_save_warping(scratch(f, "w.bvh").as_ptr(), f.skel, null(), 2, 2.0, 6.0, 30.0), true);
-        pw_bvh_save_warping: "source 7" => PW_INVALID_ARGUMENT, |f| no_file(f, "e.bvh", |p| pw_bvh_save_warping(p, f.skel, f.warp, 7, 2.0, 6.0, 30.0));
-        pw_bvh_save_warping: "rate 0" => PW_INVALID_SAMPLE_RATE, |f| no_file(f, "g.bvh", |p| pw_bvh_save_warping(p, f.skel, f.warp, 2, 2.0, 6.0, 0.0));
-        pw_bvh_save_warping: "NaN start" => PW_NON_FINITE, |f| no_file(f, "h.bvh", |p| pw_bvh_save_warping(p, f.skel, f.warp, 2, f32::NAN, 6.0, 30.0));
-        pw_bvh_save_warping: "end before start" => PW_INVALID_WINDOW, |f| no_file(f, "i.bvh", |p| pw_bvh_save_warping(p, f.skel, f.warp, 2, 6.0, 2.0, 30.0));
-        pw_bvh_save_warping: "an hour at 1 kHz" => PW_TOO_LARGE, |f| no_file(f, "j.bvh", |p| pw_bvh_save_warping(p, f.skel, f.warp, 2, 0.0, 3600.0, 1000.0));
-        pw_bvh_save_warping: "no such folder" => PW_IO_ERROR, |f| (pw_bvh_save_warping(scratch(f, "none/x.bvh").as_ptr(), f.skel, f.warp, 2, 2.0, 6.0, 30.0), true);
-        pw_bvh_save_layer: "NULL path" => PW_NULL_POINTER, |f| (pw_bvh_save_layer(null(), f.skel, f.layer, [1.0].as_ptr(), 1, null(), 0.0, 1.0, 30.0), true);
-        pw_bvh_save_layer: "NULL skeleton" => PW_NULL_POINTER, |f| no_file(f, "l1.bvh", |p| pw_bvh_save_layer(p, null(), f.layer, [1.0].as_ptr(), 1, null(), 0.0, 1.0, 30.0));
-        pw_bvh_save_layer: "NULL layer" => PW_NULL_POINTER, |f| no_file(f, "l2.bvh", |p| pw_bvh_save_layer(p, f.skel, null(), [1.0].as_ptr(), 1, null(), 0.0, 1.0, 30.0));
-        pw_bvh_save_layer: "NULL weights" => PW_NULL_POINTER, |f| no_file(f, "l3.bvh", |p| pw_bvh_save_layer(p, f.skel, f.layer, null(), 1, null(), 0.0, 1.0, 30.0));
-        pw_bvh_save_layer: "path not UTF-8" => PW_INVALID_ARGUMENT, |f| (pw_bvh_save_layer(BAD_UTF8.as_ptr(), f.skel, f.layer, [1.0].as_ptr(), 1, null(), 0.0, 1.0, 30.0), true);
-        pw_bvh_save_layer: "two weights" => PW_COUNT_MISMATCH, |f| no_file(f, "l4.bvh", |p| pw_bvh_save_layer(p, f.skel, f.layer, [1.0, 1.0].as_ptr(), 2, null(), 0.0, 1.0, 30.0));
+        pw_bvh_save_warping: "NULL window" => PW_NULL_POINTER, |f| no_file(f, "wn.bvh", |p| pw_bvh_save_warping(p, f.skel, f.warp, 2, null()));
+        pw_bvh_save_warping: "NULL path" => PW_NULL_POINTER, |f| (pw_bvh_save_warping(null(), f.skel, f.warp, 2, &pw_sample_window { start: 2.0, end: 6.0, rate: 30.0 }), true);
+        pw_bvh_save_warping: "NULL skeleton" => PW_NULL_POINTER, |f| (pw_bvh_save_warping(scratch(f, "w.bvh").as_ptr(), null(), f.warp, 2, &pw_sample_window { start: 2.0, end: 6.0, rate: 30.0 }), true);
+        pw_bvh_save_warping: "NULL warping" => PW_NULL_POINTER, |f| (pw_bvh_save_warping(scratch(f, "w.bvh").as_ptr(), f.skel, null(), 2, &pw_sample_window { start: 2.0, end: 6.0, rate: 30.0 }), true);
+        pw_bvh_save_warping: "source 7" => PW_INVALID_ARGUMENT, |f| no_file(f, "e.bvh", |p| pw_bvh_save_warping(p, f.skel, f.warp, 7, &pw_sample_window { start: 2.0, end: 6.0, rate: 30.0 }));
+        pw_bvh_save_warping: "rate 0" => PW_INVALID_SAMPLE_RATE, |f| no_file(f, "g.bvh", |p| pw_bvh_save_warping(p, f.skel, f.warp, 2, &pw_sample_window { start: 2.0, end: 6.0, rate: 0.0 }));
+        pw_bvh_save_warping: "NaN start" => PW_NON_FINITE, |f| no_file(f, "h.bvh", |p| pw_bvh_save_warping(p, f.skel, f.warp, 2, &pw_sample_window { start: f32::NAN, end: 6.0, rate: 30.0 }));
+        pw_bvh_save_warping: "end before start" => PW_INVALID_WINDOW, |f| no_file(f, "i.bvh", |p| pw_bvh_save_warping(p, f.skel, f.warp, 2, &pw_sample_window { start: 6.0, end: 2.0, rate: 30.0 }));
+        pw_bvh_save_warping: "an hour at 1 kHz" => PW_TOO_LARGE, |f| no_file(f, "j.bvh", |p| pw_bvh_save_warping(p, f.skel, f.warp, 2, &pw_sample_window { start: 0.0, end: 3600.0, rate: 1000.0 }));
+        pw_bvh_save_warping: "no such folder" => PW_IO_ERROR, |f| (pw_bvh_save_warping(scratch(f, "none/x.bvh").as_ptr(), f.skel, f.warp, 2, &pw_sample_window { start: 2.0, end: 6.0, rate: 30.0 }), true);
+        pw_bvh_save_layer: "NULL window" => PW_NULL_POINTER, |f| no_file(f, "ln.bvh", |p| pw_bvh_save_layer(p, f.skel, f.layer, [1.0].as_ptr(), 1, null(), null()));
+        pw_bvh_save_layer: "NULL path" => PW_NULL_POINTER, |f| (pw_bvh_save_layer(null(), f.skel, f.layer, [1.0].as_ptr(), 1, null(), &pw_sample_window { start: 0.0, end: 1.0, rate: 30.0 }), true);
+        pw_bvh_save_layer: "NULL skeleton" => PW_NULL_POINTER, |f| no_file(f, "l1.bvh", |p| pw_bvh_save_layer(p, null(), f.layer, [1.0].as_ptr(), 1, null(), &pw_sample_window { start: 0.0, end: 1.0, rate: 30.0 }));
+        pw_bvh_save_layer: "NULL layer" => PW_NULL_POINTER, |f| no_file(f, "l2.bvh", |p| pw_bvh_save_layer(p, f.skel, null(), [1.0].as_ptr(), 1, null(), &pw_sample_window { start: 0.0, end: 1.0, rate: 30.0 }));
+        pw_bvh_save_layer: "NULL weights" => PW_NULL_POINTER, |f| no_file(f, "l3.bvh", |p| pw_bvh_save_layer(p, f.skel, f.layer, null(), 1, null(), &pw_sample_window { start: 0.0, end: 1.0, rate: 30.0 }));
+        pw_bvh_save_layer: "path not UTF-8" => PW_INVALID_ARGUMENT, |f| (pw_bvh_save_layer(BAD_UTF8.as_ptr(), f.skel, f.layer, [1.0].as_ptr(), 1, null(), &pw_sample_window { start: 0.0, end: 1.0, rate: 30.0 }), true);
+        pw_bvh_save_layer: "two weights" => PW_COUNT_MISMATCH, |f| no_file(f, "l4.bvh", |p| pw_bvh_save_layer(p, f.skel, f.layer, [1.0, 1.0].as_ptr(), 2, null(), &pw_sample_window { start: 0.0, end: 1.0, rate: 30.0 }));
         pw_bvh_save_layer: "skeleton of 3 bones" => PW_BONE_COUNT_MISMATCH, |f| {
             let names = [c("a"), c("b"), c("c")];
             let ptrs = [names[0].as_ptr(), names[1].as_ptr(), names[2].as_ptr()];
             let mut three = null_mut();
             assert_eq!(pw_skeleton_new(ptrs.as_ptr(), [-1, 0, 1].as_ptr(), [Z, Z, Z].as_ptr(), 3, &mut three), PW_OK);
-            let r = no_file(f, "l5.bvh", |p| pw_bvh_save_layer(p, three, f.layer, [1.0].as_ptr(), 1, null(), 0.0, 1.0, 30.0));
+            let r = no_file(f, "l5.bvh", |p| pw_bvh_save_layer(p, three, f.layer, [1.0].as_ptr(), 1, null(), &pw_sample_window { start: 0.0, end: 1.0, rate: 30.0 }));
             pw_skeleton_free(three);
             r
         };
-        pw_bvh_save_layer: "rate 0" => PW_INVALID_SAMPLE_RATE, |f| no_file(f, "l6.bvh", |p| pw_bvh_save_layer(p, f.skel, f.layer, [1.0].as_ptr(), 1, null(), 0.0, 1.0, 0.0));
-        pw_bvh_save_layer: "NaN start" => PW_NON_FINITE, |f| no_file(f, "l7.bvh", |p| pw_bvh_save_layer(p, f.skel, f.layer, [1.0].as_ptr(), 1, null(), f32::NAN, 1.0, 30.0));
-        pw_bvh_save_layer: "end before start" => PW_INVALID_WINDOW, |f| no_file(f, "l8.bvh", |p| pw_bvh_save_layer(p, f.skel, f.layer, [1.0].as_ptr(), 1, f.feet, 2.0, 1.0, 30.0));
-        pw_bvh_save_layer: "no such folder" => PW_IO_ERROR, |f| (pw_bvh_save_layer(scratch(f, "none/x.bvh").as_ptr(), f.skel, f.layer, [1.0].as_ptr(), 1, f.feet, 0.0, 1.0, 30.0), true);
+        pw_bvh_save_layer: "rate 0" => PW_INVALID_SAMPLE_RATE, |f| no_file(f, "l6.bvh", |p| pw_bvh_save_layer(p, f.skel, f.layer, [1.0].as_ptr(), 1, null(), &pw_sample_window { start: 0.0, end: 1.0, rate: 0.0 }));
+        pw_bvh_save_layer: "NaN start" => PW_NON_FINITE, |f| no_file(f, "l7.bvh", |p| pw_bvh_save_layer(p, f.skel, f.layer, [1.0].as_ptr(), 1, null(), &pw_sample_window { start: f32::NAN, end: 1.0, rate: 30.0 }));
+        pw_bvh_save_layer: "end before start" => PW_INVALID_WINDOW, |f| no_file(f, "l8.bvh", |p| pw_bvh_save_layer(p, f.skel, f.layer, [1.0].as_ptr(), 1, f.feet, &pw_sample_window { start: 2.0, end: 1.0, rate: 30.0 }));
+        pw_bvh_save_layer: "no such folder" => PW_IO_ERROR, |f| (pw_bvh_save_layer(scratch(f, "none/x.bvh").as_ptr(), f.skel, f.layer, [1.0].as_ptr(), 1, f.feet, &pw_sample_window { start: 0.0, end: 1.0, rate: 30.0 }), true);
         pw_gltf_save_clip: "NULL path" => PW_NULL_POINTER, |f| (pw_gltf_save_clip(null(), f.skel, f.walk, 30.0), true);
         pw_gltf_save_clip: "NULL skeleton" => PW_NULL_POINTER, |f| no_file(f, "g1.glb", |p| pw_gltf_save_clip(p, null(), f.walk, 30.0));
         pw_gltf_save_clip: "NULL clip" => PW_NULL_POINTER, |f| no_file(f, "g2.glb", |p| pw_gltf_save_clip(p, f.skel, null(), 30.0));
@@ -505,34 +523,36 @@ fn table() -> Vec<Row> {
             r
         };
         pw_gltf_save_clip: "no such folder" => PW_IO_ERROR, |f| (pw_gltf_save_clip(scratch(f, "none/x.glb").as_ptr(), f.skel, f.walk, 30.0), true);
-        pw_gltf_save_warping: "NULL path" => PW_NULL_POINTER, |f| (pw_gltf_save_warping(null(), f.skel, f.warp, 2, 2.0, 6.0, 30.0), true);
-        pw_gltf_save_warping: "NULL skeleton" => PW_NULL_POINTER, |f| no_file(f, "gw1.glb", |p| pw_gltf_save_warping(p, null(), f.warp, 2, 2.0, 6.0, 30.0));
-        pw_gltf_save_warping: "NULL warping" => PW_NULL_POINTER, |f| no_file(f, "gw2.glb", |p| pw_gltf_save_warping(p, f.skel, null(), 2, 2.0, 6.0, 30.0));
-        pw_gltf_save_warping: "source 7" => PW_INVALID_ARGUMENT, |f| no_file(f, "gw3.glb", |p| pw_gltf_save_warping(p, f.skel, f.warp, 7, 2.0, 6.0, 30.0));
-        pw_gltf_save_warping: "rate 0" => PW_INVALID_SAMPLE_RATE, |f| no_file(f, "gw4.glb", |p| pw_gltf_save_warping(p, f.skel, f.warp, 2, 2.0, 6.0, 0.0));
-        pw_gltf_save_warping: "NaN start" => PW_NON_FINITE, |f| no_file(f, "gw5.glb", |p| pw_gltf_save_warping(p, f.skel, f.warp, 2, f32::NAN, 6.0, 30.0));
-        pw_gltf_save_warping: "end before start" => PW_INVALID_WINDOW, |f| no_file(f, "gw6.glb", |p| pw_gltf_save_warping(p, f.skel, f.warp, 2, 6.0, 2.0, 30.0));
-        pw_gltf_save_warping: "an hour at 1 kHz" => PW_TOO_LARGE, |f| no_file(f, "gw7.glb", |p| pw_gltf_save_warping(p, f.skel, f.warp, 2, 0.0, 3600.0, 1000.0));
-        pw_gltf_save_warping: "no such folder" => PW_IO_ERROR, |f| (pw_gltf_save_warping(scratch(f, "none/x.glb").as_ptr(), f.skel, f.warp, 2, 2.0, 6.0, 30.0), true);
-        pw_gltf_save_layer: "NULL path" => PW_NULL_POINTER, |f| (pw_gltf_save_layer(null(), f.skel, f.layer, [1.0].as_ptr(), 1, null(), 0.0, 1.0, 30.0), true);
-        pw_gltf_save_layer: "NULL skeleton" => PW_NULL_POINTER, |f| no_file(f, "gl1.glb", |p| pw_gltf_save_layer(p, null(), f.layer, [1.0].as_ptr(), 1, null(), 0.0, 1.0, 30.0));
-        pw_gltf_save_layer: "NULL layer" => PW_NULL_POINTER, |f| no_file(f, "gl2.glb", |p| pw_gltf_save_layer(p, f.skel, null(), [1.0].as_ptr(), 1, null(), 0.0, 1.0, 30.0));
-        pw_gltf_save_layer: "NULL weights" => PW_NULL_POINTER, |f| no_file(f, "gl3.glb", |p| pw_gltf_save_layer(p, f.skel, f.layer, null(), 1, null(), 0.0, 1.0, 30.0));
-        pw_gltf_save_layer: "a .bvh path" => PW_INVALID_ARGUMENT, |f| no_file(f, "gl4.bvh", |p| pw_gltf_save_layer(p, f.skel, f.layer, [1.0].as_ptr(), 1, null(), 0.0, 1.0, 30.0));
-        pw_gltf_save_layer: "two weights" => PW_COUNT_MISMATCH, |f| no_file(f, "gl5.glb", |p| pw_gltf_save_layer(p, f.skel, f.layer, [1.0, 1.0].as_ptr(), 2, null(), 0.0, 1.0, 30.0));
+        pw_gltf_save_warping: "NULL window" => PW_NULL_POINTER, |f| no_file(f, "gwn.glb", |p| pw_gltf_save_warping(p, f.skel, f.warp, 2, null()));
+        pw_gltf_save_warping: "NULL path" => PW_NULL_POINTER, |f| (pw_gltf_save_warping(null(), f.skel, f.warp, 2, &pw_sample_window { start: 2.0, end: 6.0, rate: 30.0 }), true);
+        pw_gltf_save_warping: "NULL skeleton" => PW_NULL_POINTER, |f| no_file(f, "gw1.glb", |p| pw_gltf_save_warping(p, null(), f.warp, 2, &pw_sample_window { start: 2.0, end: 6.0, rate: 30.0 }));
+        pw_gltf_save_warping: "NULL warping" => PW_NULL_POINTER, |f| no_file(f, "gw2.glb", |p| pw_gltf_save_warping(p, f.skel, null(), 2, &pw_sample_window { start: 2.0, end: 6.0, rate: 30.0 }));
+        pw_gltf_save_warping: "source 7" => PW_INVALID_ARGUMENT, |f| no_file(f, "gw3.glb", |p| pw_gltf_save_warping(p, f.skel, f.warp, 7, &pw_sample_window { start: 2.0, end: 6.0, rate: 30.0 }));
+        pw_gltf_save_warping: "rate 0" => PW_INVALID_SAMPLE_RATE, |f| no_file(f, "gw4.glb", |p| pw_gltf_save_warping(p, f.skel, f.warp, 2, &pw_sample_window { start: 2.0, end: 6.0, rate: 0.0 }));
+        pw_gltf_save_warping: "NaN start" => PW_NON_FINITE, |f| no_file(f, "gw5.glb", |p| pw_gltf_save_warping(p, f.skel, f.warp, 2, &pw_sample_window { start: f32::NAN, end: 6.0, rate: 30.0 }));
+        pw_gltf_save_warping: "end before start" => PW_INVALID_WINDOW, |f| no_file(f, "gw6.glb", |p| pw_gltf_save_warping(p, f.skel, f.warp, 2, &pw_sample_window { start: 6.0, end: 2.0, rate: 30.0 }));
+        pw_gltf_save_warping: "an hour at 1 kHz" => PW_TOO_LARGE, |f| no_file(f, "gw7.glb", |p| pw_gltf_save_warping(p, f.skel, f.warp, 2, &pw_sample_window { start: 0.0, end: 3600.0, rate: 1000.0 }));
+        pw_gltf_save_warping: "no such folder" => PW_IO_ERROR, |f| (pw_gltf_save_warping(scratch(f, "none/x.glb").as_ptr(), f.skel, f.warp, 2, &pw_sample_window { start: 2.0, end: 6.0, rate: 30.0 }), true);
+        pw_gltf_save_layer: "NULL window" => PW_NULL_POINTER, |f| no_file(f, "gln.glb", |p| pw_gltf_save_layer(p, f.skel, f.layer, [1.0].as_ptr(), 1, null(), null()));
+        pw_gltf_save_layer: "NULL path" => PW_NULL_POINTER, |f| (pw_gltf_save_layer(null(), f.skel, f.layer, [1.0].as_ptr(), 1, null(), &pw_sample_window { start: 0.0, end: 1.0, rate: 30.0 }), true);
+        pw_gltf_save_layer: "NULL skeleton" => PW_NULL_POINTER, |f| no_file(f, "gl1.glb", |p| pw_gltf_save_layer(p, null(), f.layer, [1.0].as_ptr(), 1, null(), &pw_sample_window { start: 0.0, end: 1.0, rate: 30.0 }));
+        pw_gltf_save_layer: "NULL layer" => PW_NULL_POINTER, |f| no_file(f, "gl2.glb", |p| pw_gltf_save_layer(p, f.skel, null(), [1.0].as_ptr(), 1, null(), &pw_sample_window { start: 0.0, end: 1.0, rate: 30.0 }));
+        pw_gltf_save_layer: "NULL weights" => PW_NULL_POINTER, |f| no_file(f, "gl3.glb", |p| pw_gltf_save_layer(p, f.skel, f.layer, null(), 1, null(), &pw_sample_window { start: 0.0, end: 1.0, rate: 30.0 }));
+        pw_gltf_save_layer: "a .bvh path" => PW_INVALID_ARGUMENT, |f| no_file(f, "gl4.bvh", |p| pw_gltf_save_layer(p, f.skel, f.layer, [1.0].as_ptr(), 1, null(), &pw_sample_window { start: 0.0, end: 1.0, rate: 30.0 }));
+        pw_gltf_save_layer: "two weights" => PW_COUNT_MISMATCH, |f| no_file(f, "gl5.glb", |p| pw_gltf_save_layer(p, f.skel, f.layer, [1.0, 1.0].as_ptr(), 2, null(), &pw_sample_window { start: 0.0, end: 1.0, rate: 30.0 }));
         pw_gltf_save_layer: "skeleton of 3 bones" => PW_BONE_COUNT_MISMATCH, |f| {
             let names = [c("a"), c("b"), c("c")];
             let ptrs = [names[0].as_ptr(), names[1].as_ptr(), names[2].as_ptr()];
             let mut three = null_mut();
             assert_eq!(pw_skeleton_new(ptrs.as_ptr(), [-1, 0, 1].as_ptr(), [Z, Z, Z].as_ptr(), 3, &mut three), PW_OK);
-            let r = no_file(f, "gl6.glb", |p| pw_gltf_save_layer(p, three, f.layer, [1.0].as_ptr(), 1, null(), 0.0, 1.0, 30.0));
+            let r = no_file(f, "gl6.glb", |p| pw_gltf_save_layer(p, three, f.layer, [1.0].as_ptr(), 1, null(), &pw_sample_window { start: 0.0, end: 1.0, rate: 30.0 }));
             pw_skeleton_free(three);
             r
         };
-        pw_gltf_save_layer: "rate 0" => PW_INVALID_SAMPLE_RATE, |f| no_file(f, "gl7.glb", |p| pw_gltf_save_layer(p, f.skel, f.layer, [1.0].as_ptr(), 1, null(), 0.0, 1.0, 0.0));
-        pw_gltf_save_layer: "NaN start" => PW_NON_FINITE, |f| no_file(f, "gl8.glb", |p| pw_gltf_save_layer(p, f.skel, f.layer, [1.0].as_ptr(), 1, null(), f32::NAN, 1.0, 30.0));
-        pw_gltf_save_layer: "end before start" => PW_INVALID_WINDOW, |f| no_file(f, "gl9.glb", |p| pw_gltf_save_layer(p, f.skel, f.layer, [1.0].as_ptr(), 1, f.feet, 2.0, 1.0, 30.0));
-        pw_gltf_save_layer: "no such folder" => PW_IO_ERROR, |f| (pw_gltf_save_layer(scratch(f, "none/x.glb").as_ptr(), f.skel, f.layer, [1.0].as_ptr(), 1, f.feet, 0.0, 1.0, 30.0), true);
+        pw_gltf_save_layer: "rate 0" => PW_INVALID_SAMPLE_RATE, |f| no_file(f, "gl7.glb", |p| pw_gltf_save_layer(p, f.skel, f.layer, [1.0].as_ptr(), 1, null(), &pw_sample_window { start: 0.0, end: 1.0, rate: 0.0 }));
+        pw_gltf_save_layer: "NaN start" => PW_NON_FINITE, |f| no_file(f, "gl8.glb", |p| pw_gltf_save_layer(p, f.skel, f.layer, [1.0].as_ptr(), 1, null(), &pw_sample_window { start: f32::NAN, end: 1.0, rate: 30.0 }));
+        pw_gltf_save_layer: "end before start" => PW_INVALID_WINDOW, |f| no_file(f, "gl9.glb", |p| pw_gltf_save_layer(p, f.skel, f.layer, [1.0].as_ptr(), 1, f.feet, &pw_sample_window { start: 2.0, end: 1.0, rate: 30.0 }));
+        pw_gltf_save_layer: "no such folder" => PW_IO_ERROR, |f| (pw_gltf_save_layer(scratch(f, "none/x.glb").as_ptr(), f.skel, f.layer, [1.0].as_ptr(), 1, f.feet, &pw_sample_window { start: 0.0, end: 1.0, rate: 30.0 }), true);
         pw_gltf_load_file: "NULL path" => PW_NULL_POINTER, |_f| pair(|sk, cl| pw_gltf_load_file(null(), null(), 0, sk, cl));
         pw_gltf_load_file: "NULL clip" => PW_NULL_POINTER, |_f| probe(hs(), |o| pw_gltf_load_file(glb().as_ptr(), null(), 0, o, null_mut()));
         pw_gltf_load_file: "path not UTF-8" => PW_INVALID_ARGUMENT, |_f| pair(|sk, cl| pw_gltf_load_file(BAD_UTF8.as_ptr(), null(), 0, sk, cl));
@@ -570,6 +590,8 @@ fn table() -> Vec<Row> {
             std::fs::write(f.dir.join("bad3.gltf"), "nope").unwrap();
             probe(U, |o| pw_gltf_animation_name(scratch(f, "bad3.gltf").as_ptr(), 0, null_mut(), 0, o))
         };
+        pw_gltf_animation_name: "0 bytes" => PW_BUFFER_TOO_SMALL, |_f| probe_list(C, 0, |o, n, m| pw_gltf_animation_name(glb().as_ptr(), 0, o, n, m));
+        pw_gltf_animation_name: "NULL buf" => PW_NULL_POINTER, |_f| probe(U, |m| pw_gltf_animation_name(glb().as_ptr(), 0, null_mut(), 8, m));
         pw_gltf_animation_name: "animation 9" => PW_INDEX_OUT_OF_RANGE, |_f| probe(U, |o| pw_gltf_animation_name(glb().as_ptr(), 9, null_mut(), 0, o));
 
         // ---- morph data, continued
@@ -582,14 +604,16 @@ fn table() -> Vec<Row> {
         pw_morph_data_new: "an hour at 1 kHz" => PW_TOO_LARGE, |f| probe(hs(), |o| pw_morph_data_new(f.walk, &pw_sample_window { start: 0.0, end: 3600.0, rate: 1000.0 }, 0, o));
         pw_morph_data_window: "NULL data" => PW_NULL_POINTER, |_f| probe(W, |o| pw_morph_data_window(null(), o));
         pw_morph_data_window: "NULL out" => PW_NULL_POINTER, |f| (pw_morph_data_window(f.morph, null_mut()), true);
-        pw_morph_data_sample_times: "NULL data" => PW_NULL_POINTER, |_f| probe_buf(F, 61, |o, n| pw_morph_data_sample_times(null(), o, n));
-        pw_morph_data_sample_times: "NULL out" => PW_NULL_POINTER, |f| (pw_morph_data_sample_times(f.morph, null_mut(), 61), true);
-        pw_morph_data_sample_times: "60 for 61" => PW_BUFFER_TOO_SMALL, |f| probe_buf(F, 60, |o, n| pw_morph_data_sample_times(f.morph, o, n));
-        pw_morph_data_signal: "NULL data" => PW_NULL_POINTER, |_f| probe_buf(F, 61, |o, n| pw_morph_data_signal(null(), 0, 0, o, n));
-        pw_morph_data_signal: "NULL out" => PW_NULL_POINTER, |f| (pw_morph_data_signal(f.morph, 0, 0, null_mut(), 61), true);
-        pw_morph_data_signal: "bone 21" => PW_INDEX_OUT_OF_RANGE, |f| probe_buf(F, 61, |o, n| pw_morph_data_signal(f.morph, 21, 0, o, n));
-        pw_morph_data_signal: "channel 3" => PW_INVALID_ARGUMENT, |f| probe_buf(F, 61, |o, n| pw_morph_data_signal(f.morph, 0, 3, o, n));
-        pw_morph_data_signal: "60 for 61" => PW_BUFFER_TOO_SMALL, |f| probe_buf(F, 60, |o, n| pw_morph_data_signal(f.morph, 0, 0, o, n));
+        pw_morph_data_sample_times: "NULL needed" => PW_NULL_POINTER, |f| probe_buf(F, 61, |o, n| pw_morph_data_sample_times(f.morph, o, n, null_mut()));
+        pw_morph_data_sample_times: "NULL data" => PW_NULL_POINTER, |_f| probe_list(F, 61, |o, n, m| pw_morph_data_sample_times(null(), o, n, m));
+        pw_morph_data_sample_times: "NULL out" => PW_NULL_POINTER, |f| probe(U, |m| pw_morph_data_sample_times(f.morph, null_mut(), 61, m));
+        pw_morph_data_sample_times: "60 for 61" => PW_BUFFER_TOO_SMALL, |f| probe_list(F, 60, |o, n, m| pw_morph_data_sample_times(f.morph, o, n, m));
+        pw_morph_data_signal: "NULL needed" => PW_NULL_POINTER, |f| probe_buf(F, 61, |o, n| pw_morph_data_signal(f.morph, 0, 0, o, n, null_mut()));
+        pw_morph_data_signal: "NULL data" => PW_NULL_POINTER, |_f| probe_list(F, 61, |o, n, m| pw_morph_data_signal(null(), 0, 0, o, n, m));
+        pw_morph_data_signal: "NULL out" => PW_NULL_POINTER, |f| probe(U, |m| pw_morph_data_signal(f.morph, 0, 0, null_mut(), 61, m));
+        pw_morph_data_signal: "bone 21" => PW_INDEX_OUT_OF_RANGE, |f| probe_list(F, 61, |o, n, m| pw_morph_data_signal(f.morph, 21, 0, o, n, m));
+        pw_morph_data_signal: "channel 3" => PW_INVALID_ARGUMENT, |f| probe_list(F, 61, |o, n, m| pw_morph_data_signal(f.morph, 0, 3, o, n, m));
+        pw_morph_data_signal: "60 for 61" => PW_BUFFER_TOO_SMALL, |f| probe_list(F, 60, |o, n, m| pw_morph_data_signal(f.morph, 0, 0, o, n, m));
         pw_morph_data_low_pass_rotation: "NULL data" => PW_NULL_POINTER, |_f| probe(Q, |o| pw_morph_data_low_pass_rotation(null(), 0, 0, 3.0, o));
         pw_morph_data_low_pass_rotation: "NULL out" => PW_NULL_POINTER, |f| (pw_morph_data_low_pass_rotation(f.morph, 0, 0, 3.0, null_mut()), true);
         pw_morph_data_low_pass_rotation: "band 5" => PW_INDEX_OUT_OF_RANGE, |f| probe(Q, |o| pw_morph_data_low_pass_rotation(f.morph, 0, 5, 3.0, o));
@@ -600,18 +624,20 @@ fn table() -> Vec<Row> {
         pw_morph_data_pass_band_rotation: "bone 21" => PW_INDEX_OUT_OF_RANGE, |f| probe(Q, |o| pw_morph_data_pass_band_rotation(f.morph, 21, 3.0, o));
         pw_morph_data_pass_band_rotation: "NaN time" => PW_NON_FINITE, |f| probe(Q, |o| pw_morph_data_pass_band_rotation(f.morph, 0, f32::NAN, o));
         pw_morph_data_pass_band_rotation: "4 samples" => PW_WINDOW_TOO_SHORT, |f| probe(Q, |o| pw_morph_data_pass_band_rotation(f.short_morph, 0, 2.1, o));
-        pw_morph_data_band_signal: "NULL data" => PW_NULL_POINTER, |_f| probe_buf(F, 61, |o, n| pw_morph_data_band_signal(null(), 0, 0, 0, o, n));
-        pw_morph_data_band_signal: "NULL out" => PW_NULL_POINTER, |f| (pw_morph_data_band_signal(f.morph, 0, 0, 0, null_mut(), 61), true);
-        pw_morph_data_band_signal: "band 5" => PW_INDEX_OUT_OF_RANGE, |f| probe_buf(F, 61, |o, n| pw_morph_data_band_signal(f.morph, 0, 5, 0, o, n));
-        pw_morph_data_band_signal: "channel 3" => PW_INVALID_ARGUMENT, |f| probe_buf(F, 61, |o, n| pw_morph_data_band_signal(f.morph, 0, 0, 3, o, n));
-        pw_morph_data_band_signal: "60 for 61" => PW_BUFFER_TOO_SMALL, |f| probe_buf(F, 60, |o, n| pw_morph_data_band_signal(f.morph, 0, 0, 0, o, n));
-        pw_morph_data_band_signal: "4 samples" => PW_WINDOW_TOO_SHORT, |f| probe_buf(F, 4, |o, n| pw_morph_data_band_signal(f.short_morph, 0, 0, 0, o, n));
-        pw_morph_data_low_pass_signal: "NULL data" => PW_NULL_POINTER, |_f| probe_buf(F, 61, |o, n| pw_morph_data_low_pass_signal(null(), 0, 0, 0, o, n));
-        pw_morph_data_low_pass_signal: "NULL out" => PW_NULL_POINTER, |f| (pw_morph_data_low_pass_signal(f.morph, 0, 0, 0, null_mut(), 61), true);
-        pw_morph_data_low_pass_signal: "band 5" => PW_INDEX_OUT_OF_RANGE, |f| probe_buf(F, 61, |o, n| pw_morph_data_low_pass_signal(f.morph, 0, 5, 0, o, n));
-        pw_morph_data_low_pass_signal: "channel 3" => PW_INVALID_ARGUMENT, |f| probe_buf(F, 61, |o, n| pw_morph_data_low_pass_signal(f.morph, 0, 0, 3, o, n));
-        pw_morph_data_low_pass_signal: "60 for 61" => PW_BUFFER_TOO_SMALL, |f| probe_buf(F, 60, |o, n| pw_morph_data_low_pass_signal(f.morph, 0, 0, 0, o, n));
-        pw_morph_data_low_pass_signal: "4 samples" => PW_WINDOW_TOO_SHORT, |f| probe_buf(F, 4, |o, n| pw_morph_data_low_pass_signal(f.short_morph, 0, 0, 0, o, n));
+        pw_morph_data_band_signal: "NULL needed" => PW_NULL_POINTER, |f| probe_buf(F, 61, |o, n| pw_morph_data_band_signal(f.morph, 0, 0, 0, o, n, null_mut()));
+        pw_morph_data_band_signal: "NULL data" => PW_NULL_POINTER, |_f| probe_list(F, 61, |o, n, m| pw_morph_data_band_signal(null(), 0, 0, 0, o, n, m));
+        pw_morph_data_band_signal: "NULL out" => PW_NULL_POINTER, |f| probe(U, |m| pw_morph_data_band_signal(f.morph, 0, 0, 0, null_mut(), 61, m));
+        pw_morph_data_band_signal: "band 5" => PW_INDEX_OUT_OF_RANGE, |f| probe_list(F, 61, |o, n, m| pw_morph_data_band_signal(f.morph, 0, 5, 0, o, n, m));
+        pw_morph_data_band_signal: "channel 3" => PW_INVALID_ARGUMENT, |f| probe_list(F, 61, |o, n, m| pw_morph_data_band_signal(f.morph, 0, 0, 3, o, n, m));
+        pw_morph_data_band_signal: "60 for 61" => PW_BUFFER_TOO_SMALL, |f| probe_list(F, 60, |o, n, m| pw_morph_data_band_signal(f.morph, 0, 0, 0, o, n, m));
+        pw_morph_data_band_signal: "4 samples" => PW_WINDOW_TOO_SHORT, |f| probe_list(F, 4, |o, n, m| pw_morph_data_band_signal(f.short_morph, 0, 0, 0, o, n, m));
+        pw_morph_data_low_pass_signal: "NULL needed" => PW_NULL_POINTER, |f| probe_buf(F, 61, |o, n| pw_morph_data_low_pass_signal(f.morph, 0, 0, 0, o, n, null_mut()));
+        pw_morph_data_low_pass_signal: "NULL data" => PW_NULL_POINTER, |_f| probe_list(F, 61, |o, n, m| pw_morph_data_low_pass_signal(null(), 0, 0, 0, o, n, m));
+        pw_morph_data_low_pass_signal: "NULL out" => PW_NULL_POINTER, |f| probe(U, |m| pw_morph_data_low_pass_signal(f.morph, 0, 0, 0, null_mut(), 61, m));
+        pw_morph_data_low_pass_signal: "band 5" => PW_INDEX_OUT_OF_RANGE, |f| probe_list(F, 61, |o, n, m| pw_morph_data_low_pass_signal(f.morph, 0, 5, 0, o, n, m));
+        pw_morph_data_low_pass_signal: "channel 3" => PW_INVALID_ARGUMENT, |f| probe_list(F, 61, |o, n, m| pw_morph_data_low_pass_signal(f.morph, 0, 0, 3, o, n, m));
+        pw_morph_data_low_pass_signal: "60 for 61" => PW_BUFFER_TOO_SMALL, |f| probe_list(F, 60, |o, n, m| pw_morph_data_low_pass_signal(f.morph, 0, 0, 0, o, n, m));
+        pw_morph_data_low_pass_signal: "4 samples" => PW_WINDOW_TOO_SHORT, |f| probe_list(F, 4, |o, n, m| pw_morph_data_low_pass_signal(f.short_morph, 0, 0, 0, o, n, m));
 
         // ---- skeletons, continued
         pw_skeleton_new: "NULL names" => PW_NULL_POINTER, |_f| probe(hs(), |o| pw_skeleton_new(null(), [-1].as_ptr(), [Z].as_ptr(), 1, o));
@@ -632,51 +658,49 @@ fn table() -> Vec<Row> {
         pw_skeleton_new: "NaN offset" => PW_NON_FINITE, |_f| skeleton_probe(&["a"], &[-1], &[pw_vec3 { z: f32::NAN, ..Z }]);
 
         // ---- time warps
-        pw_timewarp_new: "NULL target" => PW_NULL_POINTER, |f| probe(hs(), |o| pw_timewarp_new(null(), f.morph, null(), o));
-        pw_timewarp_new: "NULL source" => PW_NULL_POINTER, |f| probe(hs(), |o| pw_timewarp_new(f.morph, null(), null(), o));
-        pw_timewarp_new: "NULL out" => PW_NULL_POINTER, |f| (pw_timewarp_new(f.morph, f.morph, null(), null_mut()), true);
+        pw_timewarp_new: "NULL target" => PW_NULL_POINTER, |f| probe(hs(), |o| pw_timewarp_new(null(), f.morph, null(), 0, o));
+        pw_timewarp_new: "NULL source" => PW_NULL_POINTER, |f| probe(hs(), |o| pw_timewarp_new(f.morph, null(), null(), 0, o));
+        pw_timewarp_new: "NULL out" => PW_NULL_POINTER, |f| (pw_timewarp_new(f.morph, f.morph, null(), 0, null_mut()), true);
         pw_timewarp_new: "3 bones against 21" => PW_BONE_COUNT_MISMATCH, |f| {
             let mut m = null_mut();
             assert_eq!(pw_morph_data_new(f.small, null(), 0, &mut m), PW_OK);
-            let r = probe(hs(), |o| pw_timewarp_new(f.morph, m, null(), o));
+            let r = probe(hs(), |o| pw_timewarp_new(f.morph, m, null(), 0, o));
             pw_morph_data_free(m);
             r
         };
-        pw_timewarp_new: "2 samples" => PW_WINDOW_TOO_SHORT, |f| probe(hs(), |o| pw_timewarp_new(f.tiny_morph, f.tiny_morph, null(), o));
-        pw_timewarp_new: "NaN weight" => PW_NON_FINITE, |f| probe(hs(), |o| pw_timewarp_new(f.morph, f.morph, &pw_timewarp_params { kb: f32::NAN, ..pw_timewarp_params_default() }, o));
-        pw_timewarp_new: "cs above 1" => PW_INVALID_WEIGHT, |f| probe(hs(), |o| pw_timewarp_new(f.morph, f.morph, &pw_timewarp_params { cs: 1.5, ..pw_timewarp_params_default() }, o));
-        pw_timewarp_new: "2,056 x 2,056 grid" => PW_TOO_LARGE, |f| probe(hs(), |o| pw_timewarp_new(f.long_morph, f.long_morph, null(), o));
-        pw_timewarp_new_with_mode: "NULL target" => PW_NULL_POINTER, |f| probe(hs(), |o| pw_timewarp_new_with_mode(null(), f.morph, null(), 1, o));
-        pw_timewarp_new_with_mode: "NULL source" => PW_NULL_POINTER, |f| probe(hs(), |o| pw_timewarp_new_with_mode(f.morph, null(), null(), 1, o));
-        pw_timewarp_new_with_mode: "NULL out" => PW_NULL_POINTER, |f| (pw_timewarp_new_with_mode(f.morph, f.morph, null(), 1, null_mut()), true);
-        pw_timewarp_new_with_mode: "3 bones against 21" => PW_BONE_COUNT_MISMATCH, |f| {
+        pw_timewarp_new: "2 samples" => PW_WINDOW_TOO_SHORT, |f| probe(hs(), |o| pw_timewarp_new(f.tiny_morph, f.tiny_morph, null(), 0, o));
+        pw_timewarp_new: "NaN weight" => PW_NON_FINITE, |f| probe(hs(), |o| pw_timewarp_new(f.morph, f.morph, &pw_timewarp_params { kb: f32::NAN, ..pw_timewarp_params_default() }, 0, o));
+        pw_timewarp_new: "cs above 1" => PW_INVALID_WEIGHT, |f| probe(hs(), |o| pw_timewarp_new(f.morph, f.morph, &pw_timewarp_params { cs: 1.5, ..pw_timewarp_params_default() }, 0, o));
+        pw_timewarp_new: "2,056 x 2,056 grid" => PW_TOO_LARGE, |f| probe(hs(), |o| pw_timewarp_new(f.long_morph, f.long_morph, null(), 0, o));
+        pw_timewarp_new: "legacy: NULL target" => PW_NULL_POINTER, |f| probe(hs(), |o| pw_timewarp_new(null(), f.morph, null(), 1, o));
+        pw_timewarp_new: "legacy: NULL source" => PW_NULL_POINTER, |f| probe(hs(), |o| pw_timewarp_new(f.morph, null(), null(), 1, o));
+        pw_timewarp_new: "legacy: NULL out" => PW_NULL_POINTER, |f| (pw_timewarp_new(f.morph, f.morph, null(), 1, null_mut()), true);
+        pw_timewarp_new: "legacy: 3 bones against 21" => PW_BONE_COUNT_MISMATCH, |f| {
             let mut m = null_mut();
             assert_eq!(pw_morph_data_new(f.small, null(), 1, &mut m), PW_OK);
-            let r = probe(hs(), |o| pw_timewarp_new_with_mode(f.morph, m, null(), 1, o));
+            let r = probe(hs(), |o| pw_timewarp_new(f.morph, m, null(), 1, o));
             pw_morph_data_free(m);
             r
         };
-        pw_timewarp_new_with_mode: "2 samples" => PW_WINDOW_TOO_SHORT, |f| probe(hs(), |o| pw_timewarp_new_with_mode(f.tiny_morph, f.tiny_morph, null(), 0, o));
-        pw_timewarp_new_with_mode: "NaN weight" => PW_NON_FINITE, |f| probe(hs(), |o| pw_timewarp_new_with_mode(f.morph, f.morph, &pw_timewarp_params { eb: f32::NAN, ..pw_timewarp_params_default() }, 1, o));
-        pw_timewarp_new_with_mode: "negative bend weight" => PW_INVALID_WEIGHT, |f| probe(hs(), |o| pw_timewarp_new_with_mode(f.morph, f.morph, &pw_timewarp_params { bend_weight: -1.0, ..pw_timewarp_params_default() }, 1, o));
-        pw_timewarp_new_with_mode: "2,056 x 2,056 grid" => PW_TOO_LARGE, |f| probe(hs(), |o| pw_timewarp_new_with_mode(f.long_morph, f.long_morph, null(), 1, o));
-        pw_timewarp_new_with_mode: "mode 5" => PW_INVALID_ARGUMENT, |f| probe(hs(), |o| pw_timewarp_new_with_mode(f.morph, f.morph, null(), 5, o));
-        pw_timewarp_new_with_mode: "legacy, source longer" => PW_LEGACY_OUT_OF_BOUNDS, |f| probe(hs(), |o| pw_timewarp_new_with_mode(f.legacy_morph, f.morph, null(), 1, o));
+        pw_timewarp_new: "legacy: 2 samples" => PW_WINDOW_TOO_SHORT, |f| probe(hs(), |o| pw_timewarp_new(f.tiny_morph, f.tiny_morph, null(), 0, o));
+        pw_timewarp_new: "legacy: NaN weight" => PW_NON_FINITE, |f| probe(hs(), |o| pw_timewarp_new(f.morph, f.morph, &pw_timewarp_params { eb: f32::NAN, ..pw_timewarp_params_default() }, 1, o));
+        pw_timewarp_new: "legacy: negative bend weight" => PW_INVALID_WEIGHT, |f| probe(hs(), |o| pw_timewarp_new(f.morph, f.morph, &pw_timewarp_params { bend_weight: -1.0, ..pw_timewarp_params_default() }, 1, o));
+        pw_timewarp_new: "legacy: 2,056 x 2,056 grid" => PW_TOO_LARGE, |f| probe(hs(), |o| pw_timewarp_new(f.long_morph, f.long_morph, null(), 1, o));
+        pw_timewarp_new: "mode 5" => PW_INVALID_ARGUMENT, |f| probe(hs(), |o| pw_timewarp_new(f.morph, f.morph, null(), 5, o));
+        pw_timewarp_new: "legacy, source longer" => PW_LEGACY_OUT_OF_BOUNDS, |f| probe(hs(), |o| pw_timewarp_new(f.legacy_morph, f.morph, null(), 1, o));
         pw_timewarp_free: "NULL is a no-op" => PW_OK, |_f| { pw_timewarp_free(null_mut()); (PW_OK, true) };
-        pw_timewarp_path_length: "NULL timewarp" => PW_NULL_POINTER, |_f| probe(U, |o| pw_timewarp_path_length(null(), 0, 0, o));
-        pw_timewarp_path_length: "NULL out" => PW_NULL_POINTER, |f| (pw_timewarp_path_length(f.timewarp, 0, 0, null_mut()), true);
-        pw_timewarp_path_length: "bone 21" => PW_INDEX_OUT_OF_RANGE, |f| probe(U, |o| pw_timewarp_path_length(f.timewarp, 21, 0, o));
-        pw_timewarp_path_length: "channel 3" => PW_INVALID_ARGUMENT, |f| probe(U, |o| pw_timewarp_path_length(f.timewarp, 0, 3, o));
-        pw_timewarp_path: "NULL timewarp" => PW_NULL_POINTER, |_f| probe_buf(PAIR, 200, |o, n| pw_timewarp_path(null(), 0, 0, o, n));
-        pw_timewarp_path: "NULL out" => PW_NULL_POINTER, |f| (pw_timewarp_path(f.timewarp, 0, 0, null_mut(), 200), true);
-        pw_timewarp_path: "bone 21" => PW_INDEX_OUT_OF_RANGE, |f| probe_buf(PAIR, 200, |o, n| pw_timewarp_path(f.timewarp, 21, 0, o, n));
-        pw_timewarp_path: "channel 3" => PW_INVALID_ARGUMENT, |f| probe_buf(PAIR, 200, |o, n| pw_timewarp_path(f.timewarp, 0, 3, o, n));
-        pw_timewarp_path: "2 for a longer path" => PW_BUFFER_TOO_SMALL, |f| probe_buf(PAIR, 2, |o, n| pw_timewarp_path(f.timewarp, 0, 0, o, n));
-        pw_timewarp_signal: "NULL timewarp" => PW_NULL_POINTER, |_f| probe_buf(F, 61, |o, n| pw_timewarp_signal(null(), 0, 0, o, n));
-        pw_timewarp_signal: "NULL out" => PW_NULL_POINTER, |f| (pw_timewarp_signal(f.timewarp, 0, 0, null_mut(), 61), true);
-        pw_timewarp_signal: "bone 21" => PW_INDEX_OUT_OF_RANGE, |f| probe_buf(F, 61, |o, n| pw_timewarp_signal(f.timewarp, 21, 0, o, n));
-        pw_timewarp_signal: "channel 3" => PW_INVALID_ARGUMENT, |f| probe_buf(F, 61, |o, n| pw_timewarp_signal(f.timewarp, 0, 3, o, n));
-        pw_timewarp_signal: "60 for 61" => PW_BUFFER_TOO_SMALL, |f| probe_buf(F, 60, |o, n| pw_timewarp_signal(f.timewarp, 0, 0, o, n));
+        pw_timewarp_path: "NULL needed" => PW_NULL_POINTER, |f| probe_buf(PAIR, 200, |o, n| pw_timewarp_path(f.timewarp, 0, 0, o, n, null_mut()));
+        pw_timewarp_path: "NULL timewarp" => PW_NULL_POINTER, |_f| probe_list(PAIR, 200, |o, n, m| pw_timewarp_path(null(), 0, 0, o, n, m));
+        pw_timewarp_path: "NULL out" => PW_NULL_POINTER, |f| probe(U, |m| pw_timewarp_path(f.timewarp, 0, 0, null_mut(), 200, m));
+        pw_timewarp_path: "bone 21" => PW_INDEX_OUT_OF_RANGE, |f| probe_list(PAIR, 200, |o, n, m| pw_timewarp_path(f.timewarp, 21, 0, o, n, m));
+        pw_timewarp_path: "channel 3" => PW_INVALID_ARGUMENT, |f| probe_list(PAIR, 200, |o, n, m| pw_timewarp_path(f.timewarp, 0, 3, o, n, m));
+        pw_timewarp_path: "2 for a longer path" => PW_BUFFER_TOO_SMALL, |f| probe_list(PAIR, 2, |o, n, m| pw_timewarp_path(f.timewarp, 0, 0, o, n, m));
+        pw_timewarp_signal: "NULL needed" => PW_NULL_POINTER, |f| probe_buf(F, 61, |o, n| pw_timewarp_signal(f.timewarp, 0, 0, o, n, null_mut()));
+        pw_timewarp_signal: "NULL timewarp" => PW_NULL_POINTER, |_f| probe_list(F, 61, |o, n, m| pw_timewarp_signal(null(), 0, 0, o, n, m));
+        pw_timewarp_signal: "NULL out" => PW_NULL_POINTER, |f| probe(U, |m| pw_timewarp_signal(f.timewarp, 0, 0, null_mut(), 61, m));
+        pw_timewarp_signal: "bone 21" => PW_INDEX_OUT_OF_RANGE, |f| probe_list(F, 61, |o, n, m| pw_timewarp_signal(f.timewarp, 21, 0, o, n, m));
+        pw_timewarp_signal: "channel 3" => PW_INVALID_ARGUMENT, |f| probe_list(F, 61, |o, n, m| pw_timewarp_signal(f.timewarp, 0, 3, o, n, m));
+        pw_timewarp_signal: "60 for 61" => PW_BUFFER_TOO_SMALL, |f| probe_list(F, 60, |o, n, m| pw_timewarp_signal(f.timewarp, 0, 0, o, n, m));
 
         // ---- live layers
         pw_live_walk_new: "NULL walk" => PW_NULL_POINTER, |_f| probe(hs(), |o| pw_live_walk_new(null(), o));

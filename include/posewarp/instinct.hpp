@@ -102,6 +102,12 @@ inline ieResult ieResultFromStatus(pw_status s) {
 }
 
 namespace detail {
+/// Where the library's list calls put a length the kit does not read: its
+/// buffers are sized from the counts it already holds.
+inline size_t* length() {
+    thread_local size_t n = 0;
+    return &n;
+}
 inline std::string& lastError() {
     thread_local std::string message;
     return message;
@@ -434,7 +440,7 @@ public:
         pw_sample_window w{};
         if ((s = pw_morph_data_window(data.get(), &w)) != PW_OK) return detail::fail(s);
         std::vector<float> times(samples);
-        if ((s = pw_morph_data_sample_times(data.get(), times.data(), times.size())) != PW_OK) return detail::fail(s);
+        if ((s = pw_morph_data_sample_times(data.get(), times.data(), times.size(), detail::length())) != PW_OK) return detail::fail(s);
         allocate(static_cast<int>(bones), static_cast<int>(samples), static_cast<int>(bands));
         m_warpLength = w.end - w.start;
         m_samplingRate = static_cast<int>(w.rate);
@@ -452,7 +458,7 @@ public:
             }
         m_handle = std::move(data);
         ieResult r = fillSignal(m_pBandPassArray[0], [&](size_t b, uint32_t c, float* o, size_t n) {
-            return pw_morph_data_signal(m_handle.get(), b, c, o, n);
+            return pw_morph_data_signal(m_handle.get(), b, c, o, n, detail::length());
         });
         return r;
     }
@@ -462,7 +468,7 @@ public:
         m_noFrequencyBands = m_bands;
         for (int k = 0; k < m_noFrequencyBands; ++k) {
             ieResult r = fillSignal(m_pSignalArray[k], [&](size_t b, uint32_t c, float* o, size_t n) {
-                return pw_morph_data_low_pass_signal(m_handle.get(), b, size_t(k), c, o, n);
+                return pw_morph_data_low_pass_signal(m_handle.get(), b, size_t(k), c, o, n, detail::length());
             });
             if (Failed(r)) return r;
         }
@@ -475,7 +481,7 @@ public:
         if (m_noFrequencyBands < 1) return detail::fail(IE_E_INVALIDARG, "CMorphData: window too short to filter");
         for (int k = 0; k < m_noFrequencyBands; ++k) {
             ieResult r = fillSignal(m_pBandPassArray[k], [&](size_t b, uint32_t c, float* o, size_t n) {
-                return pw_morph_data_band_signal(m_handle.get(), b, size_t(k), c, o, n);
+                return pw_morph_data_band_signal(m_handle.get(), b, size_t(k), c, o, n, detail::length());
             });
             if (Failed(r)) return r;
         }
@@ -743,10 +749,10 @@ public:
     ieResult convertAnimToEulers(CMorphData& anim) {
         if (!anim.handle()) return detail::fail(IE_E_NOTINIT, "CWarping::convertAnimToEulers: no samples");
         std::vector<float> v(size_t(anim.m_noSamples)), t(size_t(anim.m_noSamples));
-        pw_status s = pw_morph_data_sample_times(anim.handle(), t.data(), t.size());
+        pw_status s = pw_morph_data_sample_times(anim.handle(), t.data(), t.size(), detail::length());
         for (int b = 0; s == PW_OK && b < anim.m_noBoneTracks; ++b)
             for (uint32_t c = 0; s == PW_OK && c < 3; ++c)
-                if ((s = pw_morph_data_signal(anim.handle(), size_t(b), c, v.data(), v.size())) == PW_OK)
+                if ((s = pw_morph_data_signal(anim.handle(), size_t(b), c, v.data(), v.size(), detail::length())) == PW_OK)
                     anim.setBand0(size_t(b), c, v.data(), t.data());
         if (s != PW_OK) return detail::fail(s);
         anim.m_noFrequencyBands = 1;  // as the original's
@@ -1030,15 +1036,15 @@ private:
         if (result.m_noBoneTracks != a.m_noBoneTracks || result.m_noSamples != a.m_noSamples)
             return detail::fail(IE_E_MISMATCH, "CSederberg: result is not sized like a (initB or SampleAnimation)");
         pw_timewarp* t = nullptr;
-        pw_status s = pw_timewarp_new_with_mode(a.handle(), b.handle(), nullptr, mode, &t);
+        pw_status s = pw_timewarp_new(a.handle(), b.handle(), nullptr, mode, &t);
         if (s != PW_OK) return detail::fail(s);
         m_warp = posewarp::TimeWarp(t);
         size_t n = size_t(a.m_noSamples);
         std::vector<float> v(n), times(n);
-        if ((s = pw_morph_data_sample_times(a.handle(), times.data(), n)) != PW_OK) return detail::fail(s);
+        if ((s = pw_morph_data_sample_times(a.handle(), times.data(), n, detail::length())) != PW_OK) return detail::fail(s);
         for (int bone = 0; bone < a.m_noBoneTracks; ++bone)
             for (uint32_t c = 0; c < 3; ++c) {
-                if ((s = pw_timewarp_signal(t, size_t(bone), c, v.data(), n)) != PW_OK) return detail::fail(s);
+                if ((s = pw_timewarp_signal(t, size_t(bone), c, v.data(), n, detail::length())) != PW_OK) return detail::fail(s);
                 result.setBand0(size_t(bone), c, v.data(), times.data());
             }
         m_vPathResult.clear();

@@ -16,6 +16,9 @@ static float qangle(pw_quat a, pw_quat b) {
     return d >= 1.0f ? 0.0f : 2.0f * acosf(d);
 }
 
+/* The length out-parameter of the list pattern (out, count, &needed). */
+static size_t needed;
+
 static void test_versions_and_defaults(void) {
     char expect[32];
     snprintf(expect, sizeof expect, "%d.%d.%d", PW_VERSION_MAJOR, PW_VERSION_MINOR, PW_VERSION_PATCH);
@@ -77,10 +80,12 @@ static void test_happy_path(void) {
     size_t s = 0;
     CHECK(pw_morph_data_sample_count(res, &s) == PW_OK && s == 61);
     float times[61], a[61], b[61];
-    CHECK(pw_morph_data_sample_times(res, times, 61) == PW_OK);
+    CHECK(pw_morph_data_sample_times(res, times, 61, &needed) == PW_OK && needed == 61);
+    needed = 0; /* the length alone: NULL and 0 */
+    CHECK(pw_morph_data_sample_times(res, NULL, 0, &needed) == PW_OK && needed == 61);
     CHECK(fabsf(times[0] - 2.0f) < 1e-6f && fabsf(times[60] - 6.0f) < 1e-5f);
-    CHECK(pw_morph_data_signal(src, 1, PW_CHANNEL_PITCH, a, 61) == PW_OK);
-    CHECK(pw_morph_data_signal(res, 1, PW_CHANNEL_PITCH, b, 61) == PW_OK);
+    CHECK(pw_morph_data_signal(src, 1, PW_CHANNEL_PITCH, a, 61, &needed) == PW_OK);
+    CHECK(pw_morph_data_signal(res, 1, PW_CHANNEL_PITCH, b, 61, &needed) == PW_OK);
     double mean = 0;
     for (int i = 0; i < 61; i++) mean += b[i] / 61.0;
     CHECK(fabs(mean - e.pitch) < 1e-4);
@@ -256,8 +261,8 @@ static void test_bad_input(void) {
     EXPECT_STATUS(pw_warping_morph_data(w, 2, &md), PW_INVALID_ARGUMENT, "pw_warping_morph_data");
     CHECK(pw_warping_morph_data(w, PW_MORPH_RESULT, &md) == PW_OK);
     float sig[61];
-    EXPECT_STATUS(pw_morph_data_signal(md, 0, 3, sig, 61), PW_INVALID_ARGUMENT, "pw_morph_data_signal");
-    EXPECT_STATUS(pw_morph_data_signal(md, 21, 0, sig, 61), PW_INDEX_OUT_OF_RANGE, "pw_morph_data_signal");
+    EXPECT_STATUS(pw_morph_data_signal(md, 0, 3, sig, 61, &needed), PW_INVALID_ARGUMENT, "pw_morph_data_signal");
+    EXPECT_STATUS(pw_morph_data_signal(md, 21, 0, sig, 61, &needed), PW_INDEX_OUT_OF_RANGE, "pw_morph_data_signal");
     EXPECT_STATUS(pw_morph_data_rotation(md, 0, 61, &q), PW_INDEX_OUT_OF_RANGE, "pw_morph_data_rotation");
 
     /* an output buffer shorter than the bone count */
@@ -265,8 +270,8 @@ static void test_bad_input(void) {
     EXPECT_STATUS(pw_warping_rotations(w, PW_SOURCE_BLENDED, 3.0f, buf, 20), PW_BUFFER_TOO_SMALL, "pw_warping_rotations");
     CHECK(buf[20].x == 9);
     EXPECT_STATUS(pw_clip_rotations(walk, 3.0f, buf, 20), PW_BUFFER_TOO_SMALL, "pw_clip_rotations");
-    EXPECT_STATUS(pw_morph_data_signal(md, 0, 0, sig, 60), PW_BUFFER_TOO_SMALL, "pw_morph_data_signal");
-    EXPECT_STATUS(pw_morph_data_sample_times(md, sig, 0), PW_BUFFER_TOO_SMALL, "pw_morph_data_sample_times");
+    EXPECT_STATUS(pw_morph_data_signal(md, 0, 0, sig, 60, &needed), PW_BUFFER_TOO_SMALL, "pw_morph_data_signal");
+    EXPECT_STATUS(pw_morph_data_sample_times(md, sig, 0, &needed), PW_BUFFER_TOO_SMALL, "pw_morph_data_sample_times");
     pw_vec3 pbuf[21];
     EXPECT_STATUS(pw_warping_positions(w, PW_SOURCE_BLENDED, 3.0f, pbuf, 2), PW_BUFFER_TOO_SMALL, "pw_warping_positions");
 
@@ -332,16 +337,16 @@ static void test_filter(void) {
     float sig[61], sum[61], orig[61];
     for (int i = 0; i < 61; i++) sum[i] = 0;
     for (size_t k = 0; k < bands; k++) {
-        CHECK(pw_morph_data_band_signal(md, 13, k, PW_CHANNEL_PITCH, sig, 61) == PW_OK);
+        CHECK(pw_morph_data_band_signal(md, 13, k, PW_CHANNEL_PITCH, sig, 61, &needed) == PW_OK);
         for (int i = 0; i < 61; i++) sum[i] += sig[i];
     }
-    CHECK(pw_morph_data_signal(md, 13, PW_CHANNEL_PITCH, orig, 61) == PW_OK);
+    CHECK(pw_morph_data_signal(md, 13, PW_CHANNEL_PITCH, orig, 61, &needed) == PW_OK);
     float worst = 0;
     for (int i = 0; i < 61; i++) worst = fmaxf(worst, fabsf(sum[i] - orig[i]));
     CHECK(worst < 1e-6f); /* the bands sum back to the signal */
-    CHECK(pw_morph_data_low_pass_signal(md, 13, 0, PW_CHANNEL_PITCH, sig, 61) == PW_OK && sig[7] == orig[7]);
-    EXPECT_STATUS(pw_morph_data_band_signal(md, 13, 5, 0, sig, 61), PW_INDEX_OUT_OF_RANGE, "pw_morph_data_band_signal");
-    EXPECT_STATUS(pw_morph_data_band_signal(md, 13, 0, 0, sig, 60), PW_BUFFER_TOO_SMALL, "pw_morph_data_band_signal");
+    CHECK(pw_morph_data_low_pass_signal(md, 13, 0, PW_CHANNEL_PITCH, sig, 61, &needed) == PW_OK && sig[7] == orig[7]);
+    EXPECT_STATUS(pw_morph_data_band_signal(md, 13, 5, 0, sig, 61, &needed), PW_INDEX_OUT_OF_RANGE, "pw_morph_data_band_signal");
+    EXPECT_STATUS(pw_morph_data_band_signal(md, 13, 0, 0, sig, 60, &needed), PW_BUFFER_TOO_SMALL, "pw_morph_data_band_signal");
     float g2[5] = {0.5f, 2, 1, 1, 1};
     pw_morph_data *mg = NULL;
     CHECK(pw_morph_data_with_band_gains(md, g2, 5, &mg) == PW_OK);
@@ -405,50 +410,50 @@ static void test_timewarp(void) {
     CHECK(pw_morph_data_new(walk, NULL, PW_MODE_CLEAN, &a) == PW_OK);
     CHECK(pw_morph_data_new(run, NULL, PW_MODE_CLEAN, &b) == PW_OK);
     pw_timewarp *tw = NULL;
-    CHECK(pw_timewarp_new(b, a, NULL, &tw) == PW_OK);
+    CHECK(pw_timewarp_new(b, a, NULL, PW_MODE_CLEAN, &tw) == PW_OK);
     size_t len = 0;
-    CHECK(pw_timewarp_path_length(tw, 13, PW_CHANNEL_PITCH, &len) == PW_OK && len >= 61 && len <= 121);
+    CHECK(pw_timewarp_path(tw, 13, PW_CHANNEL_PITCH, NULL, 0, &len) == PW_OK && len >= 61 && len <= 121);
     pw_index_pair path[121];
-    CHECK(pw_timewarp_path(tw, 13, PW_CHANNEL_PITCH, path, 121) == PW_OK);
+    CHECK(pw_timewarp_path(tw, 13, PW_CHANNEL_PITCH, path, 121, &needed) == PW_OK);
     CHECK(path[0].target == 0 && path[0].source == 0 && path[len - 1].target == 60 && path[len - 1].source == 60);
     float sig[61];
-    CHECK(pw_timewarp_signal(tw, 13, PW_CHANNEL_PITCH, sig, 61) == PW_OK);
-    EXPECT_STATUS(pw_timewarp_path(tw, 13, 0, path, 3), PW_BUFFER_TOO_SMALL, "pw_timewarp_path");
-    EXPECT_STATUS(pw_timewarp_signal(tw, 21, 0, sig, 61), PW_INDEX_OUT_OF_RANGE, "pw_timewarp_signal");
-    EXPECT_STATUS(pw_timewarp_path_length(tw, 0, 5, &len), PW_INVALID_ARGUMENT, "pw_timewarp_path_length");
+    CHECK(pw_timewarp_signal(tw, 13, PW_CHANNEL_PITCH, sig, 61, &needed) == PW_OK);
+    EXPECT_STATUS(pw_timewarp_path(tw, 13, 0, path, 3, &needed), PW_BUFFER_TOO_SMALL, "pw_timewarp_path");
+    EXPECT_STATUS(pw_timewarp_signal(tw, 21, 0, sig, 61, &needed), PW_INDEX_OUT_OF_RANGE, "pw_timewarp_signal");
+    EXPECT_STATUS(pw_timewarp_path(tw, 0, 5, NULL, 0, &len), PW_INVALID_ARGUMENT, "pw_timewarp_path");
     pw_timewarp_free(tw);
     pw_timewarp_free(NULL);
 
     /* the original's CSederberg: the path still runs (0, 0) .. (60, 60); the
        result is on the target's samples and differs from the clean warp */
     pw_timewarp *lg = NULL;
-    CHECK(pw_timewarp_new(b, a, NULL, &tw) == PW_OK);
-    CHECK(pw_timewarp_new_with_mode(b, a, NULL, PW_MODE_LEGACY, &lg) == PW_OK);
-    CHECK(pw_timewarp_path_length(lg, 13, PW_CHANNEL_PITCH, &len) == PW_OK && len >= 61 && len <= 121);
-    CHECK(pw_timewarp_path(lg, 13, PW_CHANNEL_PITCH, path, 121) == PW_OK);
+    CHECK(pw_timewarp_new(b, a, NULL, PW_MODE_CLEAN, &tw) == PW_OK);
+    CHECK(pw_timewarp_new(b, a, NULL, PW_MODE_LEGACY, &lg) == PW_OK);
+    CHECK(pw_timewarp_path(lg, 13, PW_CHANNEL_PITCH, NULL, 0, &len) == PW_OK && len >= 61 && len <= 121);
+    CHECK(pw_timewarp_path(lg, 13, PW_CHANNEL_PITCH, path, 121, &needed) == PW_OK);
     CHECK(path[0].target == 0 && path[0].source == 0 && path[len - 1].target == 60 && path[len - 1].source == 60);
     float lsig[61], csig[61];
-    CHECK(pw_timewarp_signal(lg, 13, PW_CHANNEL_PITCH, lsig, 61) == PW_OK);
-    CHECK(pw_timewarp_signal(tw, 13, PW_CHANNEL_PITCH, csig, 61) == PW_OK);
+    CHECK(pw_timewarp_signal(lg, 13, PW_CHANNEL_PITCH, lsig, 61, &needed) == PW_OK);
+    CHECK(pw_timewarp_signal(tw, 13, PW_CHANNEL_PITCH, csig, 61, &needed) == PW_OK);
     float most = 0.0f;
     for (int i = 0; i < 61; ++i) most = fmaxf(most, fabsf(lsig[i] - csig[i]));
     CHECK(most > 1e-3f);
     pw_timewarp_free(lg);
     pw_timewarp_free(tw);
     lg = NULL;
-    EXPECT_STATUS(pw_timewarp_new_with_mode(b, a, NULL, 7, &lg), PW_INVALID_ARGUMENT, "pw_timewarp_new_with_mode");
+    EXPECT_STATUS(pw_timewarp_new(b, a, NULL, 7, &lg), PW_INVALID_ARGUMENT, "pw_timewarp_new");
     /* a source longer than the target: the original reads past the target's array */
     pw_sample_window w2 = {2.0f, 4.0f, 15.0f};
     pw_morph_data *a2 = NULL;
     CHECK(pw_morph_data_new(walk, &w2, PW_MODE_LEGACY, &a2) == PW_OK);
-    EXPECT_STATUS(pw_timewarp_new_with_mode(a2, b, NULL, PW_MODE_LEGACY, &lg), PW_LEGACY_OUT_OF_BOUNDS,
-                  "pw_timewarp_new_with_mode");
-    CHECK(pw_timewarp_new_with_mode(a2, b, NULL, PW_MODE_CLEAN, &lg) == PW_OK);
+    EXPECT_STATUS(pw_timewarp_new(a2, b, NULL, PW_MODE_LEGACY, &lg), PW_LEGACY_OUT_OF_BOUNDS,
+                  "pw_timewarp_new");
+    CHECK(pw_timewarp_new(a2, b, NULL, PW_MODE_CLEAN, &lg) == PW_OK);
     pw_timewarp_free(lg);
     lg = NULL;
     pw_morph_data_free(a2);
-    EXPECT_STATUS(pw_timewarp_new_with_mode(NULL, a, NULL, PW_MODE_LEGACY, &lg), PW_NULL_POINTER, "pw_timewarp_new_with_mode");
-    EXPECT_STATUS(pw_timewarp_new_with_mode(b, a, NULL, PW_MODE_LEGACY, NULL), PW_NULL_POINTER, "pw_timewarp_new_with_mode");
+    EXPECT_STATUS(pw_timewarp_new(NULL, a, NULL, PW_MODE_LEGACY, &lg), PW_NULL_POINTER, "pw_timewarp_new");
+    EXPECT_STATUS(pw_timewarp_new(b, a, NULL, PW_MODE_LEGACY, NULL), PW_NULL_POINTER, "pw_timewarp_new");
     CHECK(lg == NULL);
 
     /* bad input: bone counts, short windows, weights */
@@ -458,21 +463,21 @@ static void test_timewarp(void) {
     pw_morph_data *c = NULL;
     CHECK(pw_morph_data_new(small, NULL, PW_MODE_CLEAN, &c) == PW_OK);
     tw = NULL;
-    EXPECT_STATUS(pw_timewarp_new(b, c, NULL, &tw), PW_BONE_COUNT_MISMATCH, "pw_timewarp_new");
+    EXPECT_STATUS(pw_timewarp_new(b, c, NULL, PW_MODE_CLEAN, &tw), PW_BONE_COUNT_MISMATCH, "pw_timewarp_new");
     pw_sample_window two = {0.0f, 0.1f, 15.0f};
     CHECK(pw_morph_data_new(walk, &two, PW_MODE_CLEAN, &tiny) == PW_OK);
-    EXPECT_STATUS(pw_timewarp_new(tiny, tiny, NULL, &tw), PW_WINDOW_TOO_SHORT, "pw_timewarp_new");
+    EXPECT_STATUS(pw_timewarp_new(tiny, tiny, NULL, PW_MODE_CLEAN, &tw), PW_WINDOW_TOO_SHORT, "pw_timewarp_new");
     pw_timewarp_params p = pw_timewarp_params_default();
     CHECK(p.bend_weight == 5.0f && p.stretch_weight == 1.0f && p.kb == 0.5f && p.eb == 1.0f);
     p.stretch_weight = -1.0f;
-    EXPECT_STATUS(pw_timewarp_new(b, a, &p, &tw), PW_INVALID_WEIGHT, "pw_timewarp_new");
+    EXPECT_STATUS(pw_timewarp_new(b, a, &p, PW_MODE_CLEAN, &tw), PW_INVALID_WEIGHT, "pw_timewarp_new");
     p = pw_timewarp_params_default();
     p.kb = NAN;
-    EXPECT_STATUS(pw_timewarp_new(b, a, &p, &tw), PW_NON_FINITE, "pw_timewarp_new");
+    EXPECT_STATUS(pw_timewarp_new(b, a, &p, PW_MODE_CLEAN, &tw), PW_NON_FINITE, "pw_timewarp_new");
     pw_sample_window huge = {0.0f, 300.0f, 15.0f};
     pw_morph_data *h = NULL;
     CHECK(pw_morph_data_new(walk, &huge, PW_MODE_CLEAN, &h) == PW_OK);
-    EXPECT_STATUS(pw_timewarp_new(h, h, NULL, &tw), PW_TOO_LARGE, "pw_timewarp_new");
+    EXPECT_STATUS(pw_timewarp_new(h, h, NULL, PW_MODE_CLEAN, &tw), PW_TOO_LARGE, "pw_timewarp_new");
     CHECK(tw == NULL);
 
     /* the jog, and weights outside [0, 1] */
@@ -518,15 +523,17 @@ static void test_skeleton(void) {
     CHECK(pw_skeleton_builtin(&s) == PW_OK);
     size_t n = 0, i = 0;
     CHECK(pw_skeleton_bone_count(s, &n) == PW_OK && n == 21);
-    const char *name = NULL;
-    CHECK(pw_skeleton_bone_name(s, 0, &name) == PW_OK && strcmp(name, "pelvis") == 0);
+    char name[16];
+    CHECK(pw_skeleton_bone_name(s, 0, NULL, 0, &needed) == PW_OK && needed == 7); /* "pelvis" and its NUL */
+    CHECK(pw_skeleton_bone_name(s, 0, name, sizeof name, &needed) == PW_OK && strcmp(name, "pelvis") == 0);
+    EXPECT_STATUS(pw_skeleton_bone_name(s, 0, name, 6, &needed), PW_BUFFER_TOO_SMALL, "pw_skeleton_bone_name");
     CHECK(pw_skeleton_find_bone(s, "calf_l", &i) == PW_OK && i == 14);
     int32_t parent = 0;
     CHECK(pw_skeleton_parent(s, 0, &parent) == PW_OK && parent == -1);
     CHECK(pw_skeleton_parent(s, 14, &parent) == PW_OK && parent == 13);
     pw_vec3 off;
     CHECK(pw_skeleton_rest_offset(s, 14, &off) == PW_OK && fabsf(off.y + 0.43f) < 1e-6f);
-    EXPECT_STATUS(pw_skeleton_bone_name(s, 21, &name), PW_INDEX_OUT_OF_RANGE, "pw_skeleton_bone_name");
+    EXPECT_STATUS(pw_skeleton_bone_name(s, 21, name, sizeof name, &needed), PW_INDEX_OUT_OF_RANGE, "pw_skeleton_bone_name");
     EXPECT_STATUS(pw_skeleton_find_bone(s, "tail", &i), PW_UNKNOWN_NAME, "pw_skeleton_find_bone");
 
     /* joints of the rest pose: the head is above the pelvis, the toes on the floor */

@@ -50,8 +50,9 @@ static void test_bvh(void) {
     CHECK(pw_clip_bone_count(clip, &n) == PW_OK && n == 31);
     CHECK(pw_skeleton_bone_count(skel, &n) == PW_OK && n == 31);
     CHECK(pw_clip_key_count(clip, 0, &keys) == PW_OK && keys == 2752);
-    const char *name = NULL;
-    CHECK(pw_skeleton_bone_name(skel, 0, &name) == PW_OK && strcmp(name, "Hips") == 0);
+    char name[32];
+    size_t needed = 0;
+    CHECK(pw_skeleton_bone_name(skel, 0, name, sizeof name, &needed) == PW_OK && strcmp(name, "Hips") == 0 && needed == 5);
 
     /* the same bytes from memory */
     size_t len = 0;
@@ -107,12 +108,13 @@ static void test_bvh(void) {
     CHECK(pw_clip_range(clip, 4.0f, 12.0f, &walk) == PW_OK);
     pw_warping *warp = NULL;
     CHECK(pw_warping_new(walk, pose, NULL, &warp) == PW_OK);
-    CHECK(pw_bvh_save_warping(path(q, sizeof q, scratch, "warp.bvh"), skel, warp, PW_SOURCE_BLENDED, 2.0f, 6.0f, 30.0f) == PW_OK);
+    const pw_sample_window at30 = {2.0f, 6.0f, 30.0f};
+    CHECK(pw_bvh_save_warping(path(q, sizeof q, scratch, "warp.bvh"), skel, warp, PW_SOURCE_BLENDED, &at30) == PW_OK);
     pw_skeleton *s5 = NULL;
     pw_clip *c5 = NULL;
     CHECK(pw_bvh_load_file(q, &s5, &c5) == PW_OK);
     CHECK(pw_clip_key_count(c5, 3, &keys) == PW_OK && keys == 121);
-    CHECK(pw_bvh_save_warping(q, skel, warp, 7, 2.0f, 6.0f, 30.0f) == PW_INVALID_ARGUMENT);
+    CHECK(pw_bvh_save_warping(q, skel, warp, 7, &at30) == PW_INVALID_ARGUMENT);
 
     /* a skeleton with other names: the unmatched bones are listed */
     pw_skeleton *sb = NULL;
@@ -157,7 +159,7 @@ static void test_gltf(void) {
     CHECK(pw_skeleton_rest_offset(skel, 0, &off) == PW_OK && off.y == 1.0f);
     CHECK(pw_gltf_animation_count(p, &n) == PW_OK && n == 1);
     char name[16] = "x";
-    CHECK(pw_gltf_animation_name(p, 0, name, sizeof name, &needed) == PW_OK && needed == 0 && name[0] == 0);
+    CHECK(pw_gltf_animation_name(p, 0, name, sizeof name, &needed) == PW_OK && needed == 1 && name[0] == 0);
     CHECK(pw_gltf_animation_name(p, 1, name, sizeof name, &needed) == PW_INDEX_OUT_OF_RANGE);
     pw_skeleton *s2 = NULL;
     pw_clip *c2 = NULL;

@@ -65,9 +65,23 @@ int every_wrapper_checks() {
     EXPECT(fails_with(skel.parent(99), PW_INDEX_OUT_OF_RANGE));
     std::vector<pw_vec3> joints;
     EXPECT(fails_with(skel.joint_positions({}, nullptr, joints), PW_BONE_COUNT_MISMATCH));
-    auto two = Skeleton::create({"root", "tip"}, {-1, 0}, {pw_vec3{0, 0, 0}, pw_vec3{0, 1, 0}});
-    EXPECT(two.ok() && two.value().bone_count().value() == 2);
-    EXPECT(fails_with(Skeleton::create({"a", "a"}, {-1, 0}, {pw_vec3{0, 0, 0}, pw_vec3{0, 1, 0}}), PW_INVALID_HIERARCHY));
+    auto two = Skeleton::create({{"root", -1, {0, 0, 0}}, {"tip", 0, {0, 1, 0}}});
+    EXPECT(two.ok() && two.value().bone_count().value() == 2 && two.value().name(1).value() == "tip");
+    EXPECT(fails_with(Skeleton::create({{"a", -1, {0, 0, 0}}, {"a", 0, {0, 1, 0}}}), PW_INVALID_HIERARCHY));
+    EXPECT(fails_with(Skeleton::create({}), PW_NO_BONES));
+    EXPECT(fails_with(skel.name(21), PW_INDEX_OUT_OF_RANGE) && skel.name(0).value() == "pelvis");
+    // value() of a failed result never hands back a made-up value
+    Result<size_t> failed = skel.find("tail");
+    EXPECT(!failed.ok() && failed.value_or(7) == 7);
+#if defined(POSEWARP_HAS_EXCEPTIONS)
+    bool threw = false;
+    try {
+        (void)failed.value();
+    } catch (const std::logic_error& e) {
+        threw = std::string(e.what()).find("PW_UNKNOWN_NAME") != std::string::npos;
+    }
+    EXPECT(threw);
+#endif
     EXPECT(fails_with(walk.remap(skel, two.value()), PW_UNMATCHED_BONES));
     EXPECT(walk.remap(skel, skel).ok());
 
@@ -105,9 +119,11 @@ int every_wrapper_checks() {
 
     MorphData a = w.morph_data(PW_MORPH_SOURCE).value(), b = w.morph_data(PW_MORPH_RESULT).value();
     TimeWarp tw = TimeWarp::create(a, b).value();
-    EXPECT(tw.path_length(13, PW_CHANNEL_PITCH).value() >= 61);
-    EXPECT(tw.signal(13, PW_CHANNEL_PITCH, 61, v).ok() && fails_with(tw.signal(13, PW_CHANNEL_PITCH, 3, v), PW_BUFFER_TOO_SMALL));
-    EXPECT(fails_with(tw.path_length(99, PW_CHANNEL_PITCH), PW_INDEX_OUT_OF_RANGE));
+    std::vector<pw_index_pair> path;
+    EXPECT(tw.path(13, PW_CHANNEL_PITCH, path).ok() && path.size() >= 61 && path.front().target == 0);
+    EXPECT(tw.signal(13, PW_CHANNEL_PITCH, v).ok() && v.size() == 61);
+    EXPECT(fails_with(tw.path(99, PW_CHANNEL_PITCH, path), PW_INDEX_OUT_OF_RANGE));
+    EXPECT(fails_with(tw.signal(13, static_cast<pw_channel>(3), v), PW_INVALID_ARGUMENT));
 
     // the live layer
     LiveWalk live = LiveWalk::create(walk).value();
@@ -158,7 +174,7 @@ int every_wrapper_checks() {
     EXPECT(ctx.ok());
     EXPECT(feet.value().apply(ctx.value(), 0.2f, 1.0f, crouched, root, &states).ok() && states[0].active && root.y < y0 - 0.1f);
     EXPECT(fails_with(Feet::create(skel, walk, {pw_leg{13, 15, 14, -1}}), PW_INVALID_HIERARCHY));
-    auto lf = Feet::for_layer(skel, cl.get());
+    auto lf = Feet::for_layer(skel, cl);
     EXPECT(lf.ok() && lf.value().apply(ctx.value(), 0.2f, std::vector<float>{1.0f}, crouched, root, &states).ok());
     // each contact's ramps: in the contact, the two leaving part of it at full weight
     std::vector<pw_contact> layer_contacts;
@@ -186,9 +202,9 @@ int every_wrapper_checks() {
     EXPECT(std::fabs(loaded.value().clip.key_time(0, 1).value() - 1.0f / 30.0f) < 1e-6f);
     EXPECT(fails_with(bvh::load_file("/nonexistent/x.bvh"), PW_IO_ERROR));
     EXPECT(fails_with(bvh::load_memory({'H', 'I'}), PW_PARSE_ERROR));
-    EXPECT(w.save_bvh(file.c_str(), skel, PW_SOURCE_WARPED, 2.0f, 6.0f, 15.0f).ok());
-    EXPECT(bvh::save_layer(file.c_str(), skel, cl.get(), {1.0f}, feet.value().get(), 0.0f, 2.2f, 30.0f).ok());
-    EXPECT(fails_with(bvh::save_layer(file.c_str(), skel, cl.get(), {1.0f, 2.0f}, nullptr, 0.0f, 2.2f, 30.0f),
+    EXPECT(w.save_bvh(file.c_str(), skel, PW_SOURCE_WARPED, {2.0f, 6.0f, 15.0f}).ok());
+    EXPECT(bvh::save_layer(file.c_str(), skel, cl, {1.0f}, &feet.value(), {0.0f, 2.2f, 30.0f}).ok());
+    EXPECT(fails_with(bvh::save_layer(file.c_str(), skel, cl, {1.0f, 2.0f}, nullptr, {0.0f, 2.2f, 30.0f}),
                       PW_COUNT_MISMATCH));
     EXPECT(fails_with(gltf::load_file("/nonexistent/x.glb"), PW_IO_ERROR));
     EXPECT(fails_with(gltf::load_memory({'{', '}'}), PW_PARSE_ERROR));
@@ -201,11 +217,11 @@ int every_wrapper_checks() {
     EXPECT(back.ok() && back.value().clip.bone_count().value() == 21);
     EXPECT(back.ok() && back.value().skeleton.name(13).value() == skel.name(13).value());
     EXPECT(fails_with(gltf::save_clip((glb + ".fbx").c_str(), skel, walk, 30.0f), PW_INVALID_ARGUMENT));
-    EXPECT(w.save_gltf((std::string(dir ? dir : ".") + "/cpp_hpp_warp.gltf").c_str(), skel, PW_SOURCE_BLENDED, 2.0f,
-                       6.0f, 15.0f)
+    EXPECT(w.save_gltf((std::string(dir ? dir : ".") + "/cpp_hpp_warp.gltf").c_str(), skel, PW_SOURCE_BLENDED,
+                       {2.0f, 6.0f, 15.0f})
                .ok());
-    EXPECT(gltf::save_layer(glb.c_str(), skel, cl.get(), {1.0f}, feet.value().get(), 0.0f, 2.2f, 30.0f).ok());
-    EXPECT(fails_with(gltf::save_layer(glb.c_str(), skel, cl.get(), {1.0f}, nullptr, 2.0f, 1.0f, 30.0f),
+    EXPECT(gltf::save_layer(glb.c_str(), skel, cl, {1.0f}, &feet.value(), {0.0f, 2.2f, 30.0f}).ok());
+    EXPECT(fails_with(gltf::save_layer(glb.c_str(), skel, cl, {1.0f}, nullptr, {2.0f, 1.0f, 30.0f}),
                       PW_INVALID_WINDOW));
 #endif
     return fails;

@@ -251,7 +251,8 @@ static void sederberg() {
         CHECK(s.m_vPathResult.size() == 61);
         // the result's band 0 is the library's warped signal, timed by a
         std::vector<float> v(61);
-        CHECK(pw_timewarp_signal(s.handle(), 20, PW_CHANNEL_BANK, v.data(), v.size()) == PW_OK);
+        size_t n = 0;
+        CHECK(pw_timewarp_signal(s.handle(), 20, PW_CHANNEL_BANK, v.data(), v.size(), &n) == PW_OK && n == 61);
         bool equal = true;
         for (int k = 0; k < 61; ++k) {
             equal = equal && result.m_pBandPassArray[0].SignalBone[20].pSigEuler[k].z == v[size_t(k)];
