@@ -73,7 +73,7 @@ fn main() {
     let times: Vec<f32> = (0..1024).map(|i| 2.0 + (i as f32) * 0.00391).collect();
     let at = |i: usize| times[i & 1023];
     let locate = |t: f32| {
-        let x = posewarp::clip::loop_time(t, d) / d * (n - 1) as f32;
+        let x = posewarp::math::loop_time(t, d) / d * (n - 1) as f32;
         let k = (x as usize).min(n - 2);
         (k, x - k as f32)
     };
@@ -108,7 +108,7 @@ fn main() {
         .collect();
     let mut cursor = [0usize; BONES];
     let ozz = time(rounds, iters, |i| {
-        let t = posewarp::clip::loop_time(at(i), d);
+        let t = posewarp::math::loop_time(at(i), d);
         for b in 0..BONES {
             let k = &keys[b];
             let mut c = cursor[b];

@@ -6,6 +6,7 @@
 use glam::{Quat, Vec3};
 
 use crate::error::{Error, Result, finite};
+use crate::math::{loop_time, normalized, quat_lerp};
 
 pub use crate::limits::{MAX_BONES, MAX_KEYS_PER_TRACK};
 
@@ -60,46 +61,6 @@ pub(crate) struct Bracket {
     lo: usize,
     hi: usize,
     f: f32,
-}
-
-/// `q` at unit length, or `None` when it has no direction: a zero, subnormal
-/// or non-finite component set. The largest component is divided out first,
-/// so huge finite values (1e20) do not overflow to infinity in the squared
-/// length, and tiny ones do not vanish.
-#[inline]
-pub fn normalized(q: Quat) -> Option<Quat> {
-    let len2 = q.length_squared();
-    // The common case, as before (bit for bit: the legacy mode is compared
-    // with the original's arithmetic on these values).
-    if len2.is_finite() && len2 >= 1e-12 {
-        return Some(q / len2.sqrt());
-    }
-    let m = glam::Vec4::from(q).abs().max_element();
-    if !m.is_finite() || m < f32::MIN_POSITIVE {
-        return None;
-    }
-    let s = q / m;
-    Some(s / s.length())
-}
-
-/// Quaternion LERP along the shortest arc, normalised (thesis 5.3, Instinct's `QuatLerp`).
-///
-/// `b` is negated when it lies in the other hemisphere from `a`, so the blend
-/// never takes the long way round.
-#[inline]
-pub fn quat_lerp(a: Quat, b: Quat, t: f32) -> Quat {
-    let b = if a.dot(b) < 0.0 { -b } else { b };
-    (a + (b - a) * t).normalize()
-}
-
-/// Loops `time` into `[0, length]` as `CWarping::setTime` does, but for negative
-/// times too. A clip of length 0 (a pose) always reads at 0.
-#[inline]
-pub fn loop_time(time: f32, length: f32) -> f32 {
-    if length <= 0.0 {
-        return 0.0;
-    }
-    if (0.0..=length).contains(&time) { time } else { time.rem_euclid(length) }
 }
 
 /// Index of the last key at or before `t`, and the blend factor to the next one.

@@ -9,8 +9,8 @@ use std::f64::consts::{FRAC_PI_2, PI, TAU};
 
 use glam::{DQuat, Quat};
 
-use crate::clip::normalized;
 use crate::error::{Error, Result};
+use crate::math::normalized;
 use crate::sample::{SampleBank, SampleWindow};
 
 /// An orientation as heading (about y), pitch (about x) and bank (about z), in radians.

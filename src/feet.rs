@@ -16,9 +16,10 @@
 
 use glam::{Quat, Vec3, Vec4};
 
-use crate::clip::{Clip, loop_time, quat_lerp};
+use crate::clip::Clip;
 use crate::error::{Error, Result, finite, try_vec};
 use crate::layer::Layer;
+use crate::math::{loop_time, quat_lerp, smoothstep};
 use crate::skeleton::{ModelTransform, Skeleton};
 
 /// Most legs one [`Feet`] takes (a quadruped's four).
@@ -1104,13 +1105,7 @@ fn all_finite(q: &[Quat]) -> bool {
 /// The weight `at` seconds inside a contact's edge with a ramp of `ramp`
 /// seconds: smoothstep (C1) up to 1 at the ramp's end.
 fn ramp_weight(at: f32, ramp: f32) -> f32 {
-    if at < ramp { smooth(at / ramp) } else { 1.0 }
-}
-
-/// Smoothstep of `u` in [0, 1].
-fn smooth(u: f32) -> f32 {
-    let u = u.clamp(0.0, 1.0);
-    u * u * (3.0 - 2.0 * u)
+    if at < ramp { smoothstep(at / ramp) } else { 1.0 }
 }
 
 /// The runs of `true` in a cyclic sequence sampled every `dt`, at least

@@ -39,8 +39,9 @@ use std::sync::Arc;
 
 use glam::Quat;
 
-use crate::clip::{Clip, loop_time};
+use crate::clip::Clip;
 use crate::error::{Error, Result, finite, try_vec};
+use crate::math::loop_time;
 use crate::sample::{SampleBank, SampleWindow};
 use crate::schedule::Schedule;
 use crate::warp::{Method, Warp, WarpConfig};

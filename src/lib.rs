@@ -14,11 +14,13 @@
 //! ```
 //!
 //! Modules are layered, lowest first, and each imports only layers below it
-//! (checked by `tests/layers.rs`): `limits`, `error`, `mode`; `clip`,
-//! `skeleton`, `mapping`; `sample`, `schedule`, `euler`, `filter`;
-//! `timewarp` (the DP, clean only); `legacy` (the original's arithmetic);
-//! `morph`; `warp` (orchestration); `layer` (the live layer); `compose` (jog blends, band warps, the
-//! time warp in either mode); `builtin`, `io`.
+//! (checked by `tests/layers.rs`, whose list is the one to read): `math`,
+//! `limits`, `error`, `mode`; `clip`, `skeleton`, `mapping`; `sample`,
+//! `schedule`, `euler`, `filter`; `timewarp` (the DP, clean only); `legacy`
+//! (the original's arithmetic); `morph`; `warp` (orchestration); `layer` (the
+//! live layer); `feet` (contacts, pelvis drop, leg IK); `compose` (jog blends,
+//! band warps, the time warp in either mode); `motion` (what exporters
+//! sample); `builtin`, `io`.
 //!
 //! ```
 //! use posewarp::{builtin, warp::{Source, Warp, WarpConfig}};
@@ -49,8 +51,10 @@ pub mod layer;
 pub mod legacy;
 pub mod limits;
 pub mod mapping;
+pub mod math;
 pub mod mode;
 pub mod morph;
+pub mod motion;
 pub mod sample;
 pub mod schedule;
 pub mod skeleton;

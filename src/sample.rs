@@ -2,8 +2,9 @@
 
 use glam::{Quat, Vec3};
 
-use crate::clip::{Clip, quat_lerp};
+use crate::clip::Clip;
 use crate::error::{Error, Result, finite, try_vec};
+use crate::math::quat_lerp;
 use crate::mode::Mode;
 
 pub use crate::limits::{MAX_BANK_SAMPLES, MAX_SAMPLE_RATE, MAX_SAMPLES};

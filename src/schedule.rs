@@ -3,6 +3,7 @@
 //! at any time.
 
 use crate::error::{Error, Result, finite};
+use crate::math::smoothstep;
 use crate::sample::SampleWindow;
 
 /// When the warp comes in and goes out, in seconds (`getBlendedWarp`'s four times).
@@ -103,8 +104,7 @@ impl Schedule {
     /// ends of each ramp and at its middle.
     #[inline]
     pub fn weight_smooth(&self, time: f32) -> f32 {
-        let u = self.weight(time);
-        u * u * (3.0 - 2.0 * u)
+        smoothstep(self.weight(time))
     }
 }
 

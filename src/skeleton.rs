@@ -2,8 +2,9 @@
 
 use glam::{Quat, Vec3};
 
-use crate::clip::{Clip, MAX_BONES, check_buffer, normalized};
+use crate::clip::{Clip, MAX_BONES, check_buffer};
 use crate::error::{Error, Result};
+use crate::math::normalized;
 
 /// Bone names, parents and rest offsets.
 ///

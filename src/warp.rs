@@ -3,11 +3,12 @@
 
 use glam::{Quat, Vec3};
 
-use crate::clip::{Bracket, Clip, check_buffer, quat_lerp};
+use crate::clip::{Bracket, Clip, check_buffer};
 use crate::error::{Error, Result, finite};
 use crate::euler::{Euler, Signals, to_euler};
 use crate::filter::{self, EdgeRule, FilterBank, MIN_FILTER_SAMPLES, band_count};
 use crate::legacy::{self, BlendTable};
+use crate::math::quat_lerp;
 use crate::mode::Mode;
 use crate::morph::MorphData;
 use crate::sample::SampleWindow;

@@ -81,8 +81,8 @@ fn time_loops_like_set_time() {
             }
         }
     }
-    assert_eq!(posewarp::clip::loop_time(-0.25, 1.0), 0.75);
-    assert_eq!(posewarp::clip::loop_time(5.0, 0.0), 0.0);
+    assert_eq!(posewarp::math::loop_time(-0.25, 1.0), 0.75);
+    assert_eq!(posewarp::math::loop_time(5.0, 0.0), 0.0);
     assert!(matches!(clip.rotation(0, f32::NAN), Err(Error::NonFinite { .. })));
     assert!(matches!(clip.rotation(99, 0.0), Err(Error::IndexOutOfRange { .. })));
 }

@@ -7,8 +7,9 @@ mod data;
 
 use posewarp::builtin;
 use posewarp::feet::{Feet, FeetConfig, Leg};
-use posewarp::io::bvh::{self, LayerMotion};
+use posewarp::io::bvh;
 use posewarp::layer::{Layer, LayerConfig, LiveWalk};
+use posewarp::motion::LayerMotion;
 
 #[test]
 fn the_crouched_walk_exported_with_the_pass_stands_on_the_ground() {

@@ -10,8 +10,9 @@ use std::collections::HashMap;
 use common::{Rng, angle_between};
 use data::{CMU_FILES, assimp_json, bvh, scratch};
 use glam::{Mat4, Quat, Vec3};
-use posewarp::io::bvh::{self, WarpMotion};
+use posewarp::io::bvh;
 use posewarp::mapping::BoneMap;
+use posewarp::motion::WarpMotion;
 use posewarp::{Channel, Error, Source, Warp, WarpConfig};
 use serde_json::Value;
 

@@ -61,7 +61,7 @@ fn simple_skin_loads_with_its_joints_and_keys() {
     // the unanimated joint keeps its rest rotation; LINEAR between keys
     assert_eq!(m.clip.tracks()[0].rotations.len(), 1);
     let mid = 0.5 * (times[1] + times[2]);
-    let want = posewarp::clip::quat_lerp(rots[1].normalize(), rots[2].normalize(), 0.5);
+    let want = posewarp::math::quat_lerp(rots[1].normalize(), rots[2].normalize(), 0.5);
     assert!(angle_between(m.clip.rotation_clamped(1, mid).unwrap(), want) < 1e-6);
     assert_eq!(gltf::load_animation_names(simple_skin()).unwrap(), vec![String::new()]);
 }

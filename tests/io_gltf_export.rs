@@ -9,10 +9,11 @@ mod data;
 use common::angle_between;
 use data::{assimp_json, scratch};
 use glam::{Quat, Vec3};
-use posewarp::io::bvh::{self, Motion};
+use posewarp::io::bvh;
 use posewarp::io::gltf::{self, AnimationRef};
 use posewarp::io::gltf_export::{self, Container};
 use posewarp::layer::{Layer, LayerConfig, LiveWalk};
+use posewarp::motion::Motion;
 use posewarp::skeleton::Skeleton;
 use posewarp::{Clip, Error, builtin};
 
@@ -97,7 +98,7 @@ fn a_cmu_capture_and_a_warp_round_trip() {
     let (skel, walk) = (builtin::skeleton(), builtin::walk());
     let layer = Layer::new(LiveWalk::new(&walk).unwrap(), &[&builtin::clip("crouch").unwrap()], LayerConfig::default())
         .unwrap();
-    let motion = bvh::LayerMotion { layer: &layer, weights: &[1.0], feet: None };
+    let motion = posewarp::motion::LayerMotion { layer: &layer, weights: &[1.0], feet: None };
     let file = dir.join("crouch.gltf");
     round_trip(&skel, &motion, 2.2, 30.0, &file);
     assimp_agrees(&skel, &motion, 30.0, &file, &dir);

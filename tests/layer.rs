@@ -44,7 +44,7 @@ fn at_the_window_samples_a_full_layer_is_the_warped_source_and_an_hour_later_too
         let later = (t as f64 + cycles * d as f64) as f32;
         // an f32 time near 3,600 s holds the phase to 1e-4 s: compare with
         // the time in the window at the phase it holds
-        let mut gap = posewarp::clip::loop_time(later, d) - posewarp::clip::loop_time(t, d);
+        let mut gap = posewarp::math::loop_time(later, d) - posewarp::math::loop_time(t, d);
         if gap > d / 2.0 {
             gap -= d;
         } else if gap < -d / 2.0 {

@@ -10,7 +10,7 @@ use std::path::{Path, PathBuf};
 /// The top-level modules, lowest first. A module may name only modules
 /// before it. A new module must be placed here.
 const LAYERS: &[&str] = &[
-    "limits", "error", "mode", // the vocabulary every stage uses
+    "math", "limits", "error", "mode", // the vocabulary every stage uses
     "clip", "skeleton", "mapping", // data the caller gives us
     "sample", "schedule", "euler", "filter",   // signal stages
     "timewarp", // the DP and its params; knows no legacy
@@ -20,6 +20,7 @@ const LAYERS: &[&str] = &[
     "layer",    // the live layer an engine drives
     "feet",     // contacts, pelvis drop, leg IK after the warp
     "compose",  // jog blends, band warps
+    "motion",   // what exporters sample: clips, warps, layers
     "builtin", "io", // data in and out
 ];
 

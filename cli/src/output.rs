@@ -4,8 +4,9 @@
 use std::path::Path;
 
 use glam::{Quat, Vec3};
-use posewarp::io::bvh::{self, Motion};
+use posewarp::io::bvh;
 use posewarp::io::gltf_export;
+use posewarp::motion::Motion;
 use posewarp::skeleton::Skeleton;
 
 use crate::CliError;

@@ -15,6 +15,7 @@ use super::warping::pw_warping;
 use super::*;
 use posewarp::clip::Clip;
 use posewarp::io::{bvh, gltf, gltf_export};
+use posewarp::motion;
 use posewarp::skeleton::Skeleton;
 
 fn write_pair(skeleton: *mut *mut pw_skeleton, clip: *mut *mut pw_clip, s: Skeleton, c: Clip) {
@@ -121,7 +122,7 @@ pub extern "C" fn pw_bvh_save_warping(
         let s = borrow(skeleton, "skeleton")?;
         let w = borrow(warping, "warping")?;
         let source = super::source(source)?;
-        let m = bvh::WarpMotion { warp: w, source };
+        let m = motion::WarpMotion { warp: w, source };
         let w = read(window, "window")?;
         bvh::save(Path::new(path), s, &m, w.start, w.end, w.rate)?;
         Ok(())
@@ -256,7 +257,7 @@ fn gltf_path<'a>(path: *const c_char) -> FfiResult<&'a str> {
 fn save_gltf(
     path: &str,
     skeleton: &Skeleton,
-    motion: &dyn bvh::Motion,
+    motion: &dyn motion::Motion,
     (start, end, rate): (f32, f32, f32),
 ) -> FfiResult<()> {
     let p = Path::new(path);
@@ -270,14 +271,14 @@ fn layer_motion<'a>(
     weights: *const f32,
     weight_count: usize,
     feet: *const super::feet::pw_feet,
-) -> FfiResult<bvh::LayerMotion<'a>> {
+) -> FfiResult<motion::LayerMotion<'a>> {
     let l = borrow(layer, "layer")?;
     let w = slice(weights, weight_count, "weights")?;
     if w.len() != l.pose_count() {
         return Err(Error::CountMismatch { what: "pose weights", expected: l.pose_count(), found: w.len() }.into());
     }
     let f = if feet.is_null() { None } else { Some(borrow(feet, "feet")?) };
-    Ok(bvh::LayerMotion { layer: l, weights: w, feet: f })
+    Ok(motion::LayerMotion { layer: l, weights: w, feet: f })
 }
 
 /// Saves `clip` on `skeleton` as glTF 2.0, `.glb` or `.gltf` by the path's
@@ -324,7 +325,7 @@ pub extern "C" fn pw_gltf_save_warping(
         let w = borrow(warping, "warping")?;
         let source = super::source(source)?;
         let win = read(window, "window")?;
-        save_gltf(path, s, &bvh::WarpMotion { warp: w, source }, (win.start, win.end, win.rate))
+        save_gltf(path, s, &motion::WarpMotion { warp: w, source }, (win.start, win.end, win.rate))
     })
 }
 

@@ -7,7 +7,7 @@
 //! gives `Rz * Rx * Ry`), degrees to radians. Position channels on any joint
 //! become position keys; components a joint has no channel for keep its OFFSET.
 //!
-//! Export writes any [`Motion`] (a clip, or a finished warp) baked at a chosen
+//! Export writes any [`Motion`] (a clip, a finished warp, a layer) baked at a chosen
 //! rate, with `Xposition Yposition Zposition` on bones that have translation
 //! keys and `Zrotation Xrotation Yrotation` on every bone.
 
@@ -19,12 +19,8 @@ use glam::{EulerRot, Quat, Vec3};
 use crate::clip::{Clip, MAX_BONES, MAX_KEYS_PER_TRACK, PositionKey, RotationKey, Track};
 use crate::error::try_vec;
 use crate::error::{Error, Result};
-use crate::feet::{Feet, LegState};
-use crate::layer::Layer;
-use crate::sample::SampleWindow;
-use crate::skeleton::ModelTransform;
+use crate::motion::{Motion, export_frames};
 use crate::skeleton::Skeleton;
-use crate::warp::{Source, Warp};
 
 /// Most frames a BVH file may hold (the clip's per-track key limit).
 pub const MAX_FRAMES: usize = MAX_KEYS_PER_TRACK;
@@ -78,84 +74,6 @@ pub struct Bvh {
     pub channels: Vec<Vec<BvhChannel>>,
     /// Whole frames found after the `Frames:` count, which were not read.
     pub ignored_frames: usize,
-}
-
-/// Something that can be sampled at any time: a clip, a finished warp.
-pub trait Motion {
-    /// Number of bones.
-    fn bone_count(&self) -> usize;
-    /// Rotations (and, where animated, translations) of every bone at `time`.
-    fn sample(&self, time: f32, rotations: &mut [Quat], translations: &mut [Option<Vec3>]) -> Result<()>;
-}
-
-impl Motion for Clip {
-    fn bone_count(&self) -> usize {
-        Clip::bone_count(self)
-    }
-    fn sample(&self, time: f32, rotations: &mut [Quat], translations: &mut [Option<Vec3>]) -> Result<()> {
-        // Clamped, not looped: an export covers the clip itself.
-        for (b, (r, t)) in rotations.iter_mut().zip(translations.iter_mut()).enumerate() {
-            *r = self.rotation_clamped(b, time)?;
-            *t = self.position_clamped(b, time)?;
-        }
-        Ok(())
-    }
-}
-
-/// A warp read from one of its sources, as a [`Motion`].
-pub struct WarpMotion<'a> {
-    /// The warp.
-    pub warp: &'a Warp,
-    /// Which of its motions.
-    pub source: Source,
-}
-
-impl Motion for WarpMotion<'_> {
-    fn bone_count(&self) -> usize {
-        self.warp.bone_count()
-    }
-    fn sample(&self, time: f32, rotations: &mut [Quat], translations: &mut [Option<Vec3>]) -> Result<()> {
-        self.warp.rotations(self.source, time, rotations)?;
-        let walk = self.warp.walk();
-        for (b, t) in translations.iter_mut().enumerate() {
-            *t = if walk.has_positions(b) { Some(self.warp.position(self.source, b, time)?) } else { None };
-        }
-        Ok(())
-    }
-}
-
-/// A live layer at fixed weights, with the feet pass after it when given,
-/// as a [`Motion`]: so the fixed walk can be opened in Blender.
-pub struct LayerMotion<'a> {
-    /// The layer.
-    pub layer: &'a Layer,
-    /// One weight per pose.
-    pub weights: &'a [f32],
-    /// The feet pass, weighted by the first pose's weight (clamped to [0, 1]).
-    pub feet: Option<&'a Feet>,
-}
-
-impl Motion for LayerMotion<'_> {
-    fn bone_count(&self) -> usize {
-        self.layer.bone_count()
-    }
-    fn sample(&self, time: f32, rotations: &mut [Quat], translations: &mut [Option<Vec3>]) -> Result<()> {
-        self.layer.evaluate(time, self.weights, None, rotations)?;
-        let walk = self.layer.walk().clip();
-        for (b, t) in translations.iter_mut().enumerate() {
-            *t = walk.position(b, time)?;
-        }
-        if let Some(feet) = self.feet {
-            let n = rotations.len();
-            let mut root = translations[0].unwrap_or(feet.skeleton().offsets()[0]);
-            let mut scratch = vec![ModelTransform { rotation: Quat::IDENTITY, position: Vec3::ZERO }; n];
-            let mut states = vec![LegState::default(); feet.legs().len()];
-            let w = self.weights.first().copied().unwrap_or(0.0);
-            feet.apply(time, w, rotations, &mut root, &mut scratch, &mut states)?;
-            translations[0] = Some(root);
-        }
-        Ok(())
-    }
 }
 
 struct Lexer<'a> {
@@ -468,30 +386,6 @@ fn check_name(name: &str) -> Result<()> {
         }),
         None => Ok(()),
     }
-}
-
-/// The frames an export of `motion` on `skeleton` from `start` to `end` at
-/// `rate` Hz writes (one when `start == end`), at most `max`, and their
-/// window; fails for a motion of another bone count or a bad window.
-pub(super) fn export_frames(
-    skeleton: &Skeleton,
-    motion: &dyn Motion,
-    start: f32,
-    end: f32,
-    rate: f32,
-    max: usize,
-) -> Result<(SampleWindow, usize)> {
-    let n = skeleton.bone_count();
-    if motion.bone_count() != n {
-        return Err(Error::BoneCountMismatch { expected: n, found: motion.bone_count() });
-    }
-    let window = SampleWindow { start, end, rate };
-    let frames =
-        if end == start && start.is_finite() && rate.is_finite() && rate > 0.0 { 1 } else { window.validate()? };
-    if frames > max {
-        return Err(Error::TooLarge { what: format!("{frames} frames (at most {max})") });
-    }
-    Ok((window, frames))
 }
 
 /// Writes `motion` on `skeleton` as BVH text, sampled at `rate` Hz from

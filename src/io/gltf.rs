@@ -27,8 +27,9 @@ use gltf::animation::{Interpolation, Property};
 use gltf::buffer::Source as BufferSource;
 use gltf::json::validation::Checked;
 
-use crate::clip::{Clip, MAX_BONES, MAX_KEYS_PER_TRACK, PositionKey, RotationKey, Track, normalized};
+use crate::clip::{Clip, MAX_BONES, MAX_KEYS_PER_TRACK, PositionKey, RotationKey, Track};
 use crate::error::{Error, Result};
+use crate::math::normalized;
 use crate::skeleton::Skeleton;
 
 /// CUBICSPLINE segments are resampled at this many points each.

@@ -18,8 +18,8 @@ use std::path::Path;
 use base64::Engine as _;
 use glam::{Mat4, Quat, Vec3};
 
-use super::bvh::{Motion, export_frames};
 use crate::error::{Error, Result};
+use crate::motion::{Motion, export_frames};
 use crate::skeleton::Skeleton;
 
 /// Most frames one export writes.

@@ -10,9 +10,10 @@ pub mod sederberg;
 
 use glam::Quat;
 
-use crate::clip::{Clip, quat_lerp};
+use crate::clip::Clip;
 use crate::error::Result;
 use crate::euler::{Channel, Euler, Signals};
+use crate::math::quat_lerp;
 use crate::sample::{SampleBank, SampleWindow};
 use crate::schedule::Schedule;
 
