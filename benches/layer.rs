@@ -16,7 +16,7 @@ use std::hint::black_box;
 
 use glam::Quat;
 use posewarp::layer::{Form, Layer, LayerConfig, LiveWalk};
-use posewarp::{Source, Warp, WarpConfig, builtin};
+use posewarp::{Source, WarpConfig, Warping, builtin};
 use timing::time;
 
 const BONES: usize = 21;
@@ -51,7 +51,7 @@ fn main() {
     let euler = Layer::new(live.clone(), &[&pose], LayerConfig::default()).unwrap();
     let quat =
         Layer::new(live.clone(), &[&pose], LayerConfig { form: Form::Quaternion, ..Default::default() }).unwrap();
-    let warp = Warp::new(&walk, &pose, WarpConfig::default()).unwrap();
+    let warp = Warping::new(&walk, &pose, WarpConfig::default()).unwrap();
 
     // the floors' tables: 61 samples per cycle, sample-major
     let n = 61;
@@ -171,7 +171,7 @@ fn main() {
         );
     });
     let build_warp = time(9, 40, |_| {
-        black_box(Warp::new(&walk, &pose, WarpConfig::default()).unwrap());
+        black_box(Warping::new(&walk, &pose, WarpConfig::default()).unwrap());
     });
 
     let per_bone = |ns: f64| ns / BONES as f64;

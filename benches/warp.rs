@@ -9,7 +9,7 @@ mod common;
 use common::clip35;
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
 use glam::Quat;
-use posewarp::{Clip, Source, Warp, WarpConfig, builtin};
+use posewarp::{Clip, Source, WarpConfig, Warping, builtin};
 use std::hint::black_box;
 
 /// A 35-bone walk and a 35-bone pose.
@@ -26,7 +26,7 @@ fn build(c: &mut Criterion) {
     for (name, w, p) in [("builtin_21_bones", &walk, &stoop), ("clip_35_bones", &walk35, &pose35)] {
         g.throughput(Throughput::Elements(w.bone_count() as u64));
         g.bench_function(BenchmarkId::from_parameter(name), |b| {
-            b.iter(|| Warp::new(black_box(w), black_box(p), WarpConfig::default()).unwrap())
+            b.iter(|| Warping::new(black_box(w), black_box(p), WarpConfig::default()).unwrap())
         });
     }
     g.finish();
@@ -35,7 +35,7 @@ fn build(c: &mut Criterion) {
 fn evaluate(c: &mut Criterion) {
     let mut g = c.benchmark_group("evaluate_all_bones");
     let walk = builtin::walk();
-    let warp = Warp::new(&walk, &builtin::clip("crouch").unwrap(), WarpConfig::default()).unwrap();
+    let warp = Warping::new(&walk, &builtin::clip("crouch").unwrap(), WarpConfig::default()).unwrap();
     let mut out = vec![Quat::IDENTITY; warp.bone_count()];
     g.throughput(Throughput::Elements(warp.bone_count() as u64));
     for (name, src, t) in [
@@ -49,7 +49,7 @@ fn evaluate(c: &mut Criterion) {
 
     let mut g = c.benchmark_group("crowd");
     let poses: Vec<Clip> = builtin::POSE_NAMES.iter().map(|n| builtin::clip(n).unwrap()).collect();
-    let warps: Vec<Warp> = poses.iter().map(|p| Warp::new(&walk, p, WarpConfig::default()).unwrap()).collect();
+    let warps: Vec<Warping> = poses.iter().map(|p| Warping::new(&walk, p, WarpConfig::default()).unwrap()).collect();
     let mut buf = vec![Quat::IDENTITY; 1000 * 21];
     g.throughput(Throughput::Elements(1000 * 21));
     g.bench_function("1000_characters_blended", |b| {

@@ -5,7 +5,7 @@ fn main() {
     let n: usize = std::env::args().nth(1).and_then(|a| a.parse().ok()).unwrap_or(200);
     let mut acc = 0.0f32;
     for _ in 0..n {
-        let w = posewarp::Warp::new(&walk, &pose, posewarp::WarpConfig::default()).unwrap();
+        let w = posewarp::Warping::new(&walk, &pose, posewarp::WarpConfig::default()).unwrap();
         acc += w.result().signals().channel(1, posewarp::Channel::Pitch)[3];
     }
     println!("{acc}");

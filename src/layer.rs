@@ -44,7 +44,7 @@ use crate::error::{Error, Result, finite, try_vec};
 use crate::math::loop_time;
 use crate::sample::{SampleBank, SampleWindow};
 use crate::schedule::Schedule;
-use crate::warp::{Method, Warp, WarpConfig};
+use crate::warp::{Method, WarpConfig, Warping};
 
 /// Most poses one layer holds.
 pub const MAX_POSES: usize = 16;
@@ -355,7 +355,7 @@ fn euler_deltas(walk: &LiveWalk, poses: &[&Clip], config: WarpConfig) -> Result<
     let rows = phases.len();
     let mut deltas = try_vec(poses.len() * rows * bones, "layer deltas")?;
     for pose in poses {
-        let warp = Warp::new(clip, pose, config)?;
+        let warp = Warping::new(clip, pose, config)?;
         let (src, res) = (warp.source().bank(), warp.result().bank());
         for &(_, k) in order.iter().chain(std::iter::once(&order[0])) {
             for b in 0..bones {

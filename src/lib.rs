@@ -23,11 +23,11 @@
 //! sample); `builtin`, `io`.
 //!
 //! ```
-//! use posewarp::{builtin, warp::{Source, Warp, WarpConfig}};
+//! use posewarp::{builtin, warp::{Source, Warping, WarpConfig}};
 //!
 //! let walk = builtin::walk();
 //! let pose = builtin::clip("stoop").unwrap();
-//! let warp = Warp::new(&walk, &pose, WarpConfig::default()).unwrap();
+//! let warp = Warping::new(&walk, &pose, WarpConfig::default()).unwrap();
 //! let mut out = vec![glam::Quat::IDENTITY; warp.bone_count()];
 //! warp.rotations(Source::Blended, 4.0, &mut out).unwrap();
 //! ```
@@ -70,4 +70,4 @@ pub use morph::MorphData;
 pub use sample::{SampleBank, SampleWindow};
 pub use schedule::Schedule;
 pub use skeleton::Skeleton;
-pub use warp::{Method, Source, Warp, WarpConfig};
+pub use warp::{Method, Source, WarpConfig, Warping};

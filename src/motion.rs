@@ -11,7 +11,7 @@ use crate::feet::Feet;
 use crate::layer::Layer;
 use crate::sample::SampleWindow;
 use crate::skeleton::Skeleton;
-use crate::warp::{Source, Warp};
+use crate::warp::{Source, Warping};
 
 /// Something that can be sampled at any time: a clip, a finished warp.
 pub trait Motion {
@@ -36,14 +36,14 @@ impl Motion for Clip {
 }
 
 /// A warp read from one of its sources, as a [`Motion`].
-pub struct WarpMotion<'a> {
+pub struct WarpingMotion<'a> {
     /// The warp.
-    pub warp: &'a Warp,
+    pub warp: &'a Warping,
     /// Which of its motions.
     pub source: Source,
 }
 
-impl Motion for WarpMotion<'_> {
+impl Motion for WarpingMotion<'_> {
     fn bone_count(&self) -> usize {
         self.warp.bone_count()
     }

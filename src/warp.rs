@@ -13,7 +13,7 @@ use crate::mode::Mode;
 use crate::morph::MorphData;
 use crate::sample::SampleWindow;
 pub use crate::schedule::Schedule;
-use crate::timewarp::{self, WarpedSignals, WorkParams};
+use crate::timewarp::{self, TimeWarp, WorkParams};
 
 /// Everything that shapes a warp.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -83,7 +83,7 @@ impl WarpConfig {
 
 /// Step 2 of a warp, for [`Method::TimeWarpThenShift`] (thesis 7.3): the walk
 /// time warped against the sampled pose.
-fn time_warp(walk: &MorphData, pose: &MorphData, config: &WarpConfig) -> Result<WarpedSignals> {
+fn time_warp(walk: &MorphData, pose: &MorphData, config: &WarpConfig) -> Result<TimeWarp> {
     match config.mode {
         Mode::Clean => timewarp::warp_signals(pose.signals(), walk.signals(), &config.timewarp),
         // CSederberg(walk, pose): the walk down the side, the result on its samples
@@ -157,7 +157,7 @@ struct At {
 
 /// A finished pose warp: immutable, so it can be read from many threads at once.
 #[derive(Debug, Clone, PartialEq)]
-pub struct Warp {
+pub struct Warping {
     config: WarpConfig,
     walk: Clip,
     source: MorphData,
@@ -166,7 +166,7 @@ pub struct Warp {
     legacy_blend: Option<BlendTable>,
 }
 
-impl Warp {
+impl Warping {
     /// Builds the warp of `walk` about `pose` (`CWarping::init` without the time warp,
     /// as 7.4 prescribes): sample the walk, convert to Euler signals, shift each
     /// bone's channels so their mean over the window is the pose's value, and
@@ -199,7 +199,7 @@ impl Warp {
         let result = MorphData::from_signals(shifted, source.bank(), config.mode);
         let legacy_blend = (config.mode == Mode::Legacy)
             .then(|| BlendTable::new(walk, source.bank(), result.bank(), &config.schedule));
-        Ok(Warp { config, walk: walk.clone(), source, pose, result, legacy_blend })
+        Ok(Warping { config, walk: walk.clone(), source, pose, result, legacy_blend })
     }
 
     /// The configuration it was built with.
@@ -235,7 +235,7 @@ impl Warp {
 
     /// A copy whose [`Source::PassBand`] reads the sampled walk's bands with `gains`.
     pub fn with_band_gains(&self, gains: &[f32]) -> Result<Self> {
-        Ok(Warp { source: self.source.with_gains(gains)?, ..self.clone() })
+        Ok(Warping { source: self.source.with_gains(gains)?, ..self.clone() })
     }
 
     /// The legacy blend table (`getBlendedWarp`), in legacy mode.
@@ -339,7 +339,7 @@ impl Warp {
         Ok(self.position_unchecked(source, bone, time, self.walk.loop_time(time)))
     }
 
-    /// Every bone's rotation at `time` into `out` (at least [`Warp::bone_count`] long).
+    /// Every bone's rotation at `time` into `out` (at least [`Warping::bone_count`] long).
     /// O(1) per bone in the number of samples: the warp is indexed, not searched.
     pub fn rotations(&self, source: Source, time: f32, out: &mut [Quat]) -> Result<()> {
         let time = finite(time, || "time".into())?;
@@ -368,7 +368,7 @@ impl Warp {
         Ok(())
     }
 
-    /// Every bone's position at `time` into `out` (at least [`Warp::bone_count`] long).
+    /// Every bone's position at `time` into `out` (at least [`Warping::bone_count`] long).
     pub fn positions(&self, source: Source, time: f32, out: &mut [Vec3]) -> Result<()> {
         let time = finite(time, || "time".into())?;
         check_buffer(self.bone_count(), out.len())?;

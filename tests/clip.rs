@@ -209,7 +209,7 @@ fn all_bones_reads_match_per_bone_reads_with_and_without_shared_key_times() {
 
         ..Default::default()
     };
-    let warp = posewarp::Warp::new(&own, &pose, cfg).unwrap();
+    let warp = posewarp::Warping::new(&own, &pose, cfg).unwrap();
     for s in 0..41 {
         let t = s as f32 / 20.0;
         for b in 0..2 {

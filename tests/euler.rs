@@ -129,7 +129,7 @@ fn through_the_pole(peak: f32) -> (posewarp::Clip, posewarp::Clip) {
 
 #[test]
 fn a_sample_exactly_in_gimbal_lock_continues_its_neighbours() {
-    use posewarp::{Source, Warp, WarpConfig};
+    use posewarp::{Source, WarpConfig, Warping};
     let half_pi = std::f32::consts::FRAC_PI_2;
     for sign in [1.0f32, -1.0] {
         let (locked, pose) = through_the_pole(sign * half_pi);
@@ -140,8 +140,8 @@ fn a_sample_exactly_in_gimbal_lock_continues_its_neighbours() {
             schedule: posewarp::Schedule { walk1: 2.0, blend1: 2.5, warp: 3.5, blend2: 4.0 },
             ..WarpConfig::default()
         };
-        let a = Warp::new(&locked, &pose, cfg).unwrap();
-        let b = Warp::new(&tilted, &pose, cfg).unwrap();
+        let a = Warping::new(&locked, &pose, cfg).unwrap();
+        let b = Warping::new(&tilted, &pose, cfg).unwrap();
         let sig = a.source().signals();
         let e = sig.euler(0, 15);
         assert!((e.pitch.abs() - half_pi).abs() < 1e-6, "sample 15 is in lock: {e:?}");

@@ -4,7 +4,7 @@ mod common;
 
 use common::{Rng, angle_between};
 use posewarp::filter::{EdgeRule, FilterBank, band_count};
-use posewarp::{Channel, Clip, Error, Mode, MorphData, SampleWindow, Source, Warp, WarpConfig, builtin};
+use posewarp::{Channel, Clip, Error, Mode, MorphData, SampleWindow, Source, WarpConfig, Warping, builtin};
 
 /// The original's band count: `CMorphData::initA`'s do-while loop, transcribed.
 fn init_a_bands(samples: usize) -> i64 {
@@ -204,15 +204,15 @@ fn the_crowd_cheers_at_many_intensities() {
 fn smoothing_option_low_passes_the_warp_result() {
     let walk = builtin::walk();
     let pose = builtin::clip("stoop").unwrap();
-    let plain = Warp::new(&walk, &pose, WarpConfig::default()).unwrap();
-    let smooth = Warp::new(&walk, &pose, WarpConfig { smoothing: 2, ..Default::default() }).unwrap();
+    let plain = Warping::new(&walk, &pose, WarpConfig::default()).unwrap();
+    let smooth = Warping::new(&walk, &pose, WarpConfig { smoothing: 2, ..Default::default() }).unwrap();
     let (a, b) = (plain.result().signals(), smooth.result().signals());
     let thigh = 13;
     assert!(hf_energy(b.channel(thigh, Channel::Pitch)) < 0.8 * hf_energy(a.channel(thigh, Channel::Pitch)));
     // smoothing keeps the pose: the mean moves little
     assert!((a.mean(thigh).pitch - b.mean(thigh).pitch).abs() < 0.02);
     assert!(matches!(
-        Warp::new(&walk, &pose, WarpConfig { smoothing: 5, ..Default::default() }),
+        Warping::new(&walk, &pose, WarpConfig { smoothing: 5, ..Default::default() }),
         Err(Error::IndexOutOfRange { .. })
     ));
 }
@@ -220,7 +220,7 @@ fn smoothing_option_low_passes_the_warp_result() {
 #[test]
 fn pass_band_source_and_bad_gains() {
     let walk = builtin::walk();
-    let mut warp = Warp::new(&walk, &builtin::clip("sad").unwrap(), WarpConfig::default()).unwrap();
+    let mut warp = Warping::new(&walk, &builtin::clip("sad").unwrap(), WarpConfig::default()).unwrap();
     // unit gains: the pass band is the sampled walk
     for b in 0..walk.bone_count() {
         let (x, y) =

@@ -12,8 +12,8 @@ use data::{CMU_FILES, assimp_json, bvh, scratch};
 use glam::{Mat4, Quat, Vec3};
 use posewarp::io::bvh;
 use posewarp::mapping::BoneMap;
-use posewarp::motion::WarpMotion;
-use posewarp::{Channel, Error, Source, Warp, WarpConfig};
+use posewarp::motion::WarpingMotion;
+use posewarp::{Channel, Error, Source, WarpConfig, Warping};
 use serde_json::Value;
 
 fn f(v: &Value) -> f32 {
@@ -154,9 +154,10 @@ fn export_round_trips_within_1e_4() {
 
     // the built-in stick-man's warp, baked and saved, opens again as the same motion
     let skel = posewarp::builtin::skeleton();
-    let warp = Warp::new(&posewarp::builtin::walk(), &posewarp::builtin::clip("stoop").unwrap(), WarpConfig::default())
-        .unwrap();
-    let m = WarpMotion { warp: &warp, source: Source::Blended };
+    let warp =
+        Warping::new(&posewarp::builtin::walk(), &posewarp::builtin::clip("stoop").unwrap(), WarpConfig::default())
+            .unwrap();
+    let m = WarpingMotion { warp: &warp, source: Source::Blended };
     let dir = scratch("export-warp");
     let out = dir.join("stoop_walk.bvh");
     bvh::save(&out, &skel, &m, 0.0, 8.0, 30.0).unwrap();
@@ -183,7 +184,7 @@ fn pose_warp_on_real_capture_with_a_pose_from_another_capture() {
     assert!(map.unused.is_empty());
     let pose = map.apply(&other.clip.pose_at(20.0).unwrap()).unwrap();
     let segment = walk.clip.range(4.0, 12.0).unwrap();
-    let warp = Warp::new(&segment, &pose, WarpConfig::default()).unwrap();
+    let warp = Warping::new(&segment, &pose, WarpConfig::default()).unwrap();
     let (src, res) = (warp.source().signals(), warp.result().signals());
     for bone in 0..walk.skeleton.bone_count() {
         let pe = warp.pose_eulers()[bone];

@@ -6,7 +6,7 @@ mod common;
 use common::angle_between;
 use glam::Quat;
 use posewarp::layer::{Form, Layer, LayerConfig, LiveWalk, MAX_POSES, mean_rotation};
-use posewarp::{Clip, Error, SampleWindow, Source, Warp, WarpConfig, builtin};
+use posewarp::{Clip, Error, SampleWindow, Source, WarpConfig, Warping, builtin};
 
 fn layer(poses: &[&str], form: Form) -> (Clip, Layer) {
     let walk = builtin::walk();
@@ -29,7 +29,7 @@ fn worst(a: &[Quat], b: &[Quat]) -> f32 {
 #[test]
 fn at_the_window_samples_a_full_layer_is_the_warped_source_and_an_hour_later_too() {
     let (walk, l) = layer(&["crouch"], Form::Euler);
-    let warp = Warp::new(&walk, &builtin::clip("crouch").unwrap(), WarpConfig::default()).unwrap();
+    let warp = Warping::new(&walk, &builtin::clip("crouch").unwrap(), WarpConfig::default()).unwrap();
     let mut warped = vec![Quat::IDENTITY; 21];
     let d = walk.duration();
     let mut worst_sample = 0.0f32;
@@ -115,8 +115,8 @@ fn two_poses_at_one_and_zero_are_the_one_pose_warp_and_shifts_add() {
     // Euler-form shifts add: both poses at 1 against one warp whose pose is
     // the sum of the two shifts (the thesis's definition), to first order
     let (s, a) = (builtin::clip("stoop").unwrap(), builtin::clip("arms_raised").unwrap());
-    let ws = Warp::new(&walk, &s, WarpConfig::default()).unwrap();
-    let wa = Warp::new(&walk, &a, WarpConfig::default()).unwrap();
+    let ws = Warping::new(&walk, &s, WarpConfig::default()).unwrap();
+    let wa = Warping::new(&walk, &a, WarpConfig::default()).unwrap();
     let sum: Vec<Quat> = (0..21)
         .map(|b| {
             let m = ws.source().signals().mean(b);
@@ -128,7 +128,7 @@ fn two_poses_at_one_and_zero_are_the_one_pose_warp_and_shifts_add() {
             })
         })
         .collect();
-    let both = Warp::new(&walk, &Clip::pose(&sum).unwrap(), WarpConfig::default()).unwrap();
+    let both = Warping::new(&walk, &Clip::pose(&sum).unwrap(), WarpConfig::default()).unwrap();
     let mut exact = vec![Quat::IDENTITY; 21];
     let mut gap = 0.0f32;
     for k in 0..61 {

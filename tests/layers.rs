@@ -134,7 +134,7 @@ fn modules_import_only_lower_layers_and_only_at_the_top() {
 #[test]
 fn the_checker_sees_a_cycle_and_an_inline_path() {
     // `crate::warp` named from `sample` (a layer below it) and an inline path.
-    let text = "use crate::warp::Warp;\nfn f() { crate::clip::loop_time(0.0, 1.0); }\n";
+    let text = "use crate::warp::Warping;\nfn f() { crate::clip::loop_time(0.0, 1.0); }\n";
     let paths = crate_paths(text);
     assert_eq!(paths, [(1, "warp".to_string()), (2, "clip".to_string())]);
     let rank = |m: &str| LAYERS.iter().position(|l| *l == m).unwrap();

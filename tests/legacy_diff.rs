@@ -10,7 +10,9 @@ use common::{Rng, angle_between};
 use glam::Quat;
 use posewarp::filter::{EdgeRule, FilterBank};
 use posewarp::legacy::{self, Conversion};
-use posewarp::{Channel, Clip, Mode, MorphData, SampleBank, SampleWindow, Signals, Source, Warp, WarpConfig, builtin};
+use posewarp::{
+    Channel, Clip, Mode, MorphData, SampleBank, SampleWindow, Signals, Source, WarpConfig, Warping, builtin,
+};
 use posewarp_legacy as orig;
 
 fn clip_data(c: &Clip) -> orig::ClipData {
@@ -158,7 +160,7 @@ fn sampling_get_rotation_and_flip_correction_match() {
         eprintln!("{name}: convertAnimToEulers within {worst:.1e}");
         // getRotation on the sampled walk
         let warp =
-            Warp::new(&walk, &pose, WarpConfig { mode: Mode::Legacy, smoothing: 1, ..Default::default() }).unwrap();
+            Warping::new(&walk, &pose, WarpConfig { mode: Mode::Legacy, smoothing: 1, ..Default::default() }).unwrap();
         for bone in 0..o.bones {
             for (i, &t) in times.iter().enumerate() {
                 let theirs = q(&o.get_rotation[bone * times.len() + i]);
@@ -196,10 +198,11 @@ fn pose_shift_smoothing_and_blended_warp_match() {
             let long_enough = walk.duration() * 15.0 >= 61.0;
             let o = orig::run_init(&clip_data(&walk), &clip_data(pose), &[], if long_enough { &times } else { &[] });
             let o = o.unwrap_or_else(|e| panic!("{name}: {e}"));
-            let shift_only = Warp::new(&walk, pose, WarpConfig { mode: Mode::Legacy, ..Default::default() }).unwrap();
+            let shift_only =
+                Warping::new(&walk, pose, WarpConfig { mode: Mode::Legacy, ..Default::default() }).unwrap();
             same_signals(shift_only.result().signals(), &o.result_euler, &format!("{name}: WarpAnimPose"));
-            let warp =
-                Warp::new(&walk, pose, WarpConfig { mode: Mode::Legacy, smoothing: 1, ..Default::default() }).unwrap();
+            let warp = Warping::new(&walk, pose, WarpConfig { mode: Mode::Legacy, smoothing: 1, ..Default::default() })
+                .unwrap();
             same_signals(warp.result().signals(), &o.one_pass_euler, &format!("{name}: calculateResultLowPass"));
             for bone in 0..o.bones {
                 for s in 0..o.samples {
@@ -247,7 +250,7 @@ fn the_time_warp_flow_of_init_matches() {
                 smoothing,
                 ..Default::default()
             };
-            let ours = Warp::new(&walk, pose, config(0));
+            let ours = Warping::new(&walk, pose, config(0));
             let (o, ours) = match (o, ours) {
                 (Ok(o), Ok(w)) => (o, w),
                 (Err(e), Err(posewarp::Error::LegacyOutOfBounds { .. })) => {
@@ -268,7 +271,7 @@ fn the_time_warp_flow_of_init_matches() {
                     assert!(angle_between(mine, theirs) < 1e-5, "{name} getMorphedRotation bone {bone} t {t}");
                 }
             }
-            let warp = Warp::new(&walk, pose, config(1)).unwrap();
+            let warp = Warping::new(&walk, pose, config(1)).unwrap();
             same_signals(warp.result().signals(), &o.one_pass_euler, &format!("{name}: calculateResultLowPass"));
             assert_eq!(warp.legacy_blend_table().unwrap().len(), o.table_len);
             for bone in 0..o.bones {
@@ -392,7 +395,7 @@ mod random {
             let o = orig::run_init(&clip_data(&walk), &clip_data(&pose), &[], &[]).unwrap();
             let bank = SampleBank::sample_with(&walk, SampleWindow::default(), Mode::Legacy).unwrap();
             same_signals(&legacy::signals(&bank, Conversion::AnimToEulers), &o.source_euler, "random: eulers");
-            let w = Warp::new(&walk, &pose, WarpConfig { mode: Mode::Legacy, smoothing: 1, ..Default::default() }).unwrap();
+            let w = Warping::new(&walk, &pose, WarpConfig { mode: Mode::Legacy, smoothing: 1, ..Default::default() }).unwrap();
             same_signals(w.result().signals(), &o.one_pass_euler, "random: result");
             let f = orig::run_filter(&clip_data(&walk)).unwrap();
             let m = MorphData::from_clip_with(&walk, SampleWindow::default(), Mode::Legacy).unwrap();
@@ -455,8 +458,9 @@ fn where_clean_and_legacy_differ() {
     //    to the window, so the character freezes in the window's first frame.
     let long = long_walk();
     let pose = builtin::clip("stoop").unwrap();
-    let clean = Warp::new(&long, &pose, WarpConfig::default()).unwrap();
-    let old = Warp::new(&long, &pose, WarpConfig { mode: Mode::Legacy, smoothing: 1, ..Default::default() }).unwrap();
+    let clean = Warping::new(&long, &pose, WarpConfig::default()).unwrap();
+    let old =
+        Warping::new(&long, &pose, WarpConfig { mode: Mode::Legacy, smoothing: 1, ..Default::default() }).unwrap();
     let thigh = 13;
     let (a0, a1) =
         (old.rotation(Source::Blended, thigh, 0.5).unwrap(), old.rotation(Source::Blended, thigh, 1.0).unwrap());

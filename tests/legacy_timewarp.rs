@@ -293,7 +293,7 @@ fn where_the_clean_and_legacy_time_warps_differ() {
 
     // 3. Against a pose (a flat signal): the original's result is the walk
     //    already shifted to oscillate about the pose (its `shift` line); the
-    //    clean warp only re-times the walk, and Warp shifts it afterwards.
+    //    clean warp only re-times the walk, and Warping shifts it afterwards.
     let walk: Vec<f32> = (0..n).map(|i| g(i as f32 * dt)).collect();
     let pose = vec![0.3f32; n];
     let old = sederberg::grid(&points(&t, &walk), &points(&t, &pose), &p).unwrap();

@@ -20,7 +20,7 @@ use posewarp::clip::{Clip, PositionKey, RotationKey, Track};
 use posewarp::compose::warp_signals_with;
 use posewarp::io::{bvh, gltf};
 use posewarp::timewarp::{WorkParams, warp_signals};
-use posewarp::{Error, Mode, MorphData, SampleWindow, Schedule, Skeleton, Source, Warp, WarpConfig};
+use posewarp::{Error, Mode, MorphData, SampleWindow, Schedule, Skeleton, Source, WarpConfig, Warping};
 
 const MEMORY: &str = "2147483648"; // 2 GiB
 /// Not a time budget: a case still running after this has hung (see the top).
@@ -147,13 +147,17 @@ const CASES: &[Case] = &[
     ("warp: 16 bones x 1,048,001 samples builds; its pass band is refused", || {
         let walk = swinging(16, 10.0);
         let cfg = config(69866.6, 15.0);
-        let w = Warp::new(&walk, &Clip::pose(&[Quat::from_rotation_y(0.3); 16]).unwrap(), cfg)
+        let w = Warping::new(&walk, &Clip::pose(&[Quat::from_rotation_y(0.3); 16]).unwrap(), cfg)
             .map_err(|e| e.to_string())?;
         expect_too_large(w.rotation(Source::PassBand, 3, 100.0)).map(|s| format!("warp built; pass band {s}"))
     }),
     ("warp: the same window with smoothing 1 is refused", || {
         let cfg = WarpConfig { smoothing: 1, ..config(69866.6, 15.0) };
-        expect_too_large(Warp::new(&swinging(16, 10.0), &Clip::pose(&[Quat::from_rotation_y(0.3); 16]).unwrap(), cfg))
+        expect_too_large(Warping::new(
+            &swinging(16, 10.0),
+            &Clip::pose(&[Quat::from_rotation_y(0.3); 16]).unwrap(),
+            cfg,
+        ))
     }),
     ("filter: the largest accepted bank (21 bones x 50,001 samples, 15 bands)", || {
         let m = MorphData::from_clip(&swinging(21, 10.0), SampleWindow { start: 0.0, end: 3333.4, rate: 15.0 })

@@ -6,11 +6,11 @@
 use std::sync::{Arc, Barrier};
 
 use glam::Quat;
-use posewarp::{Source, Warp, WarpConfig, builtin, morph};
+use posewarp::{Source, WarpConfig, Warping, builtin, morph};
 
 #[test]
 fn many_first_readers_build_the_pass_band_once_and_agree() {
-    let warp = Arc::new(Warp::new(&builtin::walk(), &builtin::clip("sad").unwrap(), WarpConfig::default()).unwrap());
+    let warp = Arc::new(Warping::new(&builtin::walk(), &builtin::clip("sad").unwrap(), WarpConfig::default()).unwrap());
     let gained = Arc::new(warp.with_band_gains(&[0.0, 1.0, 2.0, 1.0, 1.0]).unwrap());
     let before = morph::filter_builds();
     let threads = 8;

@@ -7,7 +7,7 @@ use std::f32::consts::{PI, TAU};
 use common::angle_between;
 use glam::{EulerRot, Quat};
 use posewarp::builtin::{self, POSE_NAMES};
-use posewarp::{Channel, Source, Warp, WarpConfig};
+use posewarp::{Channel, Source, WarpConfig, Warping};
 
 /// Heading, pitch, bank of `q` by glam's own YXZ decomposition (independent of the library).
 fn hpb(q: Quat) -> [f32; 3] {
@@ -45,7 +45,7 @@ fn warped_walk_is_the_walk_shifted_onto_every_pose() {
     let cfg = WarpConfig::default();
     for name in POSE_NAMES {
         let pose = builtin::clip(name).unwrap();
-        let warp = Warp::new(&walk, &pose, cfg).unwrap();
+        let warp = Warping::new(&walk, &pose, cfg).unwrap();
         let n = warp.source().sample_count();
         assert_eq!(n, 61, "4 s at 15 Hz");
         let times: Vec<f32> = (0..n).map(|i| 2.0 + i as f32 / 15.0).collect();
@@ -102,7 +102,7 @@ fn the_warp_keeps_the_walk_moving() {
     // A shift keeps the whole swing: the thigh's pitch range is unchanged.
     let walk = builtin::walk();
     let pose = builtin::clip("crouch").unwrap();
-    let warp = Warp::new(&walk, &pose, WarpConfig::default()).unwrap();
+    let warp = Warping::new(&walk, &pose, WarpConfig::default()).unwrap();
     let thigh = 13;
     let range = |v: &[f32]| v.iter().cloned().fold(f32::MIN, f32::max) - v.iter().cloned().fold(f32::MAX, f32::min);
     let a = range(warp.source().signals().channel(thigh, Channel::Pitch));
@@ -115,7 +115,7 @@ fn the_warp_keeps_the_walk_moving() {
 fn outside_the_schedule_the_output_is_the_walk() {
     let walk = builtin::walk();
     for name in POSE_NAMES {
-        let warp = Warp::new(&walk, &builtin::clip(name).unwrap(), WarpConfig::default()).unwrap();
+        let warp = Warping::new(&walk, &builtin::clip(name).unwrap(), WarpConfig::default()).unwrap();
         let mut t = -1.0f32;
         while t < 12.0 {
             if !(2.0..6.0).contains(&t) {
@@ -133,7 +133,7 @@ fn outside_the_schedule_the_output_is_the_walk() {
 #[test]
 fn between_the_ramps_the_output_is_the_warp() {
     let walk = builtin::walk();
-    let warp = Warp::new(&walk, &builtin::clip("stoop").unwrap(), WarpConfig::default()).unwrap();
+    let warp = Warping::new(&walk, &builtin::clip("stoop").unwrap(), WarpConfig::default()).unwrap();
     let mut t = 3.5f32;
     while t < 4.5 {
         for bone in 0..walk.bone_count() {
@@ -152,7 +152,7 @@ fn between_the_ramps_the_output_is_the_warp() {
 fn no_bone_jumps_across_the_schedule() {
     let walk = builtin::walk();
     for name in POSE_NAMES {
-        let warp = Warp::new(&walk, &builtin::clip(name).unwrap(), WarpConfig::default()).unwrap();
+        let warp = Warping::new(&walk, &builtin::clip(name).unwrap(), WarpConfig::default()).unwrap();
         let bones = walk.bone_count();
         let mut prev = vec![Quat::IDENTITY; bones];
         let mut cur = vec![Quat::IDENTITY; bones];
@@ -175,7 +175,7 @@ fn no_bone_jumps_across_the_schedule() {
 #[test]
 fn all_bones_call_matches_per_bone_getters() {
     let walk = builtin::walk();
-    let warp = Warp::new(&walk, &builtin::clip("sad").unwrap(), WarpConfig::default()).unwrap();
+    let warp = Warping::new(&walk, &builtin::clip("sad").unwrap(), WarpConfig::default()).unwrap();
     let mut all = vec![Quat::IDENTITY; walk.bone_count()];
     let mut pos = vec![glam::Vec3::ZERO; walk.bone_count()];
     for src in [Source::Sampled, Source::Warped, Source::Blended] {
@@ -193,7 +193,7 @@ fn all_bones_call_matches_per_bone_getters() {
 #[test]
 fn sampled_source_is_the_walk_on_the_grid() {
     let walk = builtin::walk();
-    let warp = Warp::new(&walk, &builtin::clip("sad").unwrap(), WarpConfig::default()).unwrap();
+    let warp = Warping::new(&walk, &builtin::clip("sad").unwrap(), WarpConfig::default()).unwrap();
     for i in 0..61 {
         let t = 2.0 + i as f32 / 15.0;
         for b in 0..walk.bone_count() {
@@ -213,7 +213,7 @@ fn bad_configurations_are_rejected() {
     let with = |f: &dyn Fn(&mut WarpConfig)| {
         let mut c = WarpConfig::default();
         f(&mut c);
-        Warp::new(&walk, &pose, c)
+        Warping::new(&walk, &pose, c)
     };
     assert!(matches!(with(&|c| c.window.rate = 0.0), Err(Error::InvalidSampleRate { .. })));
     assert!(matches!(with(&|c| c.window.rate = -15.0), Err(Error::InvalidSampleRate { .. })));
@@ -232,13 +232,13 @@ fn bad_configurations_are_rejected() {
 
         ..Default::default()
     };
-    assert!(matches!(Warp::new(&walk, &pose, huge), Err(Error::TooLarge { .. })));
+    assert!(matches!(Warping::new(&walk, &pose, huge), Err(Error::TooLarge { .. })));
     let short = posewarp::Clip::pose(&[Quat::IDENTITY; 3]).unwrap();
     assert!(matches!(
-        Warp::new(&walk, &short, WarpConfig::default()),
+        Warping::new(&walk, &short, WarpConfig::default()),
         Err(Error::BoneCountMismatch { expected: 21, found: 3 })
     ));
-    let warp = Warp::new(&walk, &pose, WarpConfig::default()).unwrap();
+    let warp = Warping::new(&walk, &pose, WarpConfig::default()).unwrap();
     assert!(matches!(warp.rotation(Source::Warped, 21, 3.0), Err(Error::IndexOutOfRange { .. })));
     assert!(matches!(warp.rotation(Source::Warped, 0, f32::NAN), Err(Error::NonFinite { .. })));
     let mut short_buf = vec![Quat::IDENTITY; 20];
@@ -253,8 +253,8 @@ fn the_7_3_method_time_warps_then_shifts() {
     let walk = builtin::walk();
     let pose = builtin::clip("crouch").unwrap();
     let cfg = WarpConfig { method: posewarp::Method::TimeWarpThenShift, ..Default::default() };
-    let warp = Warp::new(&walk, &pose, cfg).unwrap();
-    let shift = Warp::new(&walk, &pose, WarpConfig::default()).unwrap();
+    let warp = Warping::new(&walk, &pose, cfg).unwrap();
+    let shift = Warping::new(&walk, &pose, WarpConfig::default()).unwrap();
     // still centred on the pose
     for bone in 0..walk.bone_count() {
         let (m, pe) = (warp.result().signals().mean(bone), warp.pose_eulers()[bone]);
@@ -274,7 +274,7 @@ fn the_7_3_method_time_warps_then_shifts() {
         timewarp: posewarp::timewarp::WorkParams { cs: 2.0, ..Default::default() },
         ..Default::default()
     };
-    assert!(matches!(Warp::new(&walk, &pose, bad), Err(posewarp::Error::InvalidWeight { .. })));
+    assert!(matches!(Warping::new(&walk, &pose, bad), Err(posewarp::Error::InvalidWeight { .. })));
 }
 
 #[test]
@@ -290,7 +290,7 @@ fn zero_length_ramps_are_steps_as_documented() {
 
 #[test]
 fn a_bone_range_past_the_end_fails_without_overflow() {
-    let warp = Warp::new(&builtin::walk(), &builtin::clip("sad").unwrap(), WarpConfig::default()).unwrap();
+    let warp = Warping::new(&builtin::walk(), &builtin::clip("sad").unwrap(), WarpConfig::default()).unwrap();
     let mut out = [Quat::IDENTITY; 4];
     for first in [18, 21, usize::MAX - 2, usize::MAX] {
         let e = warp.rotations_range(Source::Warped, 3.0, first, &mut out).unwrap_err();
@@ -303,7 +303,7 @@ fn a_bone_range_past_the_end_fails_without_overflow() {
         schedule: posewarp::Schedule { walk1: 2.0, blend1: 2.05, warp: 2.1, blend2: 2.2 },
         ..WarpConfig::default()
     };
-    let short = Warp::new(&builtin::walk(), &builtin::clip("sad").unwrap(), cfg).unwrap();
+    let short = Warping::new(&builtin::walk(), &builtin::clip("sad").unwrap(), cfg).unwrap();
     let one = short.rotation(Source::PassBand, 0, 2.1).unwrap_err();
     let range = short.rotations_range(Source::PassBand, 2.1, 0, &mut out).unwrap_err();
     assert_eq!(one, range);

@@ -16,7 +16,7 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters::style::FontStyle;
 use posewarp::timewarp::{self, WorkParams};
-use posewarp::{Channel, MorphData, SampleWindow, Schedule, Warp, WarpConfig};
+use posewarp::{Channel, MorphData, SampleWindow, Schedule, WarpConfig, Warping};
 
 use crate::commands::whole;
 use crate::load;
@@ -157,7 +157,7 @@ pub fn plot(a: &PlotArgs) -> Result<(), CliError> {
         let (pm, pose) = load::pose(p)?;
         let (pose, _, _) = load::match_pose(&pose, &pm.skeleton, &m.skeleton)?;
         let schedule = Schedule { walk1: window.start, blend1: window.start, warp: window.end, blend2: window.end };
-        let warp = Warp::new(&m.clip, &pose, WarpConfig { window, schedule, ..WarpConfig::default() })
+        let warp = Warping::new(&m.clip, &pose, WarpConfig { window, schedule, ..WarpConfig::default() })
             .map_err(|e| CliError::input(e.to_string()))?;
         let level = warp.pose_eulers()[bone];
         let level = match ch {

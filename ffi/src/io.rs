@@ -122,7 +122,7 @@ pub extern "C" fn pw_bvh_save_warping(
         let s = borrow(skeleton, "skeleton")?;
         let w = borrow(warping, "warping")?;
         let source = super::source(source)?;
-        let m = motion::WarpMotion { warp: w, source };
+        let m = motion::WarpingMotion { warp: w, source };
         let w = read(window, "window")?;
         bvh::save(Path::new(path), s, &m, w.start, w.end, w.rate)?;
         Ok(())
@@ -325,7 +325,7 @@ pub extern "C" fn pw_gltf_save_warping(
         let w = borrow(warping, "warping")?;
         let source = super::source(source)?;
         let win = read(window, "window")?;
-        save_gltf(path, s, &motion::WarpMotion { warp: w, source }, (win.start, win.end, win.rate))
+        save_gltf(path, s, &motion::WarpingMotion { warp: w, source }, (win.start, win.end, win.rate))
     })
 }
 

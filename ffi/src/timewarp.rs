@@ -3,14 +3,14 @@
 use super::morph::pw_morph_data;
 use super::*;
 use posewarp::compose::{blend, warp_signals_with};
-use posewarp::timewarp::{WarpedSignals, WorkParams};
+use posewarp::timewarp::{TimeWarp, WorkParams};
 
 /// Every bone and channel of one morph data time warped onto another's
 /// timeline, with the paths. Opaque; free with [`pw_timewarp_free`].
 pub struct pw_timewarp {
-    inner: WarpedSignals,
+    inner: TimeWarp,
 }
-castable!(pw_timewarp => WarpedSignals);
+castable!(pw_timewarp => TimeWarp);
 
 /// A node on a time-warp path: a target sample and the source sample paired with it.
 #[repr(C)]
@@ -26,7 +26,7 @@ fn params(p: *const pw_timewarp_params) -> FfiResult<WorkParams> {
     Ok(if p.is_null() { WorkParams::default() } else { read(p, "params")?.into() })
 }
 
-fn slot(w: &WarpedSignals, bone: usize, channel: u32) -> FfiResult<usize> {
+fn slot(w: &TimeWarp, bone: usize, channel: u32) -> FfiResult<usize> {
     let c = super::channel(channel)?;
     let bones = w.warped.bone_count();
     if bone >= bones {

@@ -4,14 +4,14 @@ use glam::{Quat, Vec3};
 
 use super::*;
 use posewarp::error::finite;
-use posewarp::warp::Warp;
+use posewarp::warp::Warping;
 
 /// A finished pose warp. Opaque; free with [`pw_warping_free`]. Immutable:
 /// any number of threads may read one at once.
 pub struct pw_warping {
-    inner: Warp,
+    inner: Warping,
 }
-castable!(pw_warping => Warp);
+castable!(pw_warping => Warping);
 
 /// Builds the warp of `walk` about `pose` (`CWarping::init`, the realtime
 /// method of thesis 7.4): the walk is sampled over the window, shifted per bone
@@ -43,7 +43,7 @@ pub extern "C" fn pw_warping_new(
         let walk = borrow(walk, "walk")?;
         let pose = borrow(pose, "pose")?;
         let cfg = if config.is_null() { WarpConfig::default() } else { config_from(read(config, "config")?)? };
-        let warp = Warp::new(walk, pose, cfg)?;
+        let warp = Warping::new(walk, pose, cfg)?;
         write_out(out, pw_warping::into_raw(warp));
         Ok(())
     })

@@ -12,14 +12,12 @@ use crate::filter::check_gains;
 use crate::legacy;
 use crate::mode::Mode;
 use crate::morph::MorphData;
-use crate::timewarp::{
-    MAX_LEGACY_TIMEWARP_WORK, MAX_TIMEWARP_WORK, WarpedSignals, WorkParams, check_work, warp_signals,
-};
+use crate::timewarp::{MAX_LEGACY_TIMEWARP_WORK, MAX_TIMEWARP_WORK, TimeWarp, WorkParams, check_work, warp_signals};
 
 /// As [`warp_signals`], with the arithmetic of `mode`: [`Mode::Legacy`] is
 /// the original's `CSederberg` ([`legacy::sederberg::warped_signals`], which
 /// says how its paths and costs read).
-pub fn warp_signals_with(target: &Signals, source: &Signals, params: &WorkParams, mode: Mode) -> Result<WarpedSignals> {
+pub fn warp_signals_with(target: &Signals, source: &Signals, params: &WorkParams, mode: Mode) -> Result<TimeWarp> {
     match mode {
         Mode::Clean => warp_signals(target, source, params),
         Mode::Legacy => legacy::sederberg::warped_signals(target, source, params),

@@ -19,7 +19,7 @@ use super::sample_times;
 use crate::error::{Error, Result, finite};
 use crate::euler::{Channel, Signals};
 use crate::limits::MAX_GRID_NODES;
-use crate::timewarp::{MAX_LEGACY_TIMEWARP_WORK, WarpedSignals, WorkParams, check_work};
+use crate::timewarp::{MAX_LEGACY_TIMEWARP_WORK, TimeWarp, WorkParams, check_work};
 
 /// A point as the original holds one (`MYPOINT`): x time, y value.
 pub type Point = (f32, f32);
@@ -493,13 +493,13 @@ pub fn warp_signals(
 /// take the source's values. Paths are (target, source) pairs from (0, 0);
 /// costs are the last node's. Fails with [`Error::LegacyOutOfBounds`] where
 /// the original reads past an array.
-pub fn warped_signals(target: &Signals, source: &Signals, params: &WorkParams) -> Result<WarpedSignals> {
+pub fn warped_signals(target: &Signals, source: &Signals, params: &WorkParams) -> Result<TimeWarp> {
     let ta = sample_times(target.window())?;
     let tb = sample_times(source.window())?;
     let (warped, grids) = warp_signals(target, &ta, source, &tb, params)?;
     let paths = grids.iter().map(|g| g.path.iter().rev().map(|&(x, y)| (y, x)).collect()).collect();
     let costs = grids.iter().map(|g| *g.costs.last().unwrap_or(&0.0)).collect();
-    Ok(WarpedSignals { warped, paths, costs })
+    Ok(TimeWarp { warped, paths, costs })
 }
 
 #[cfg(test)]

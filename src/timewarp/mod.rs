@@ -92,9 +92,9 @@ impl WorkParams {
     }
 }
 
-/// The best path and the warped signal.
+/// The best path and the warped signal, of one signal.
 #[derive(Debug, Clone, PartialEq)]
-pub struct TimeWarp {
+pub struct SignalWarp {
     /// Nodes (target index, source index) from (0, 0) to the last node.
     pub path: Vec<(usize, usize)>,
     /// The path's total work.
@@ -130,11 +130,11 @@ pub const FLAT_RANGE: f32 = 1e-6;
 /// Time warps `source` onto `target`, both sampled every `dt` seconds.
 /// Fails for fewer than three samples, non-finite values, bad parameters, or a
 /// grid over [`MAX_GRID_NODES`].
-pub fn warp(target: &[f32], source: &[f32], dt: f32, params: &WorkParams) -> Result<TimeWarp> {
+pub fn warp(target: &[f32], source: &[f32], dt: f32, params: &WorkParams) -> Result<SignalWarp> {
     let prep = Prepared::new(target, source, dt, params)?;
     let (cost, path) = solve::<1>(&[&prep], params).pop().expect("one lane");
     let warped = warped_signal(&path, source, target.len());
-    Ok(TimeWarp { path, cost, warped })
+    Ok(SignalWarp { path, cost, warped })
 }
 
 /// Refuses, before any work, `grids` grids of `n` x `m` nodes over `budget`.
@@ -195,7 +195,7 @@ pub fn warped_signal(path: &[(usize, usize)], source: &[f32], n: usize) -> Vec<f
 /// Every channel of every bone of `source` time warped onto `target`
 /// (`CSederberg`'s nested loops over bones and x, y, z).
 #[derive(Debug, Clone, PartialEq)]
-pub struct WarpedSignals {
+pub struct TimeWarp {
     /// The source on the target's samples.
     pub warped: Signals,
     /// One path per bone and channel, at `bone * 3 + channel`.
@@ -207,7 +207,7 @@ pub struct WarpedSignals {
 /// Time warps each bone and channel of `source` onto `target`. Both must have
 /// the same bone count and at least three samples; the result is on the
 /// target's window and sample times (`timeReassignment`).
-pub fn warp_signals(target: &Signals, source: &Signals, params: &WorkParams) -> Result<WarpedSignals> {
+pub fn warp_signals(target: &Signals, source: &Signals, params: &WorkParams) -> Result<TimeWarp> {
     if target.bone_count() != source.bone_count() {
         return Err(Error::BoneCountMismatch { expected: target.bone_count(), found: source.bone_count() });
     }
@@ -234,5 +234,5 @@ pub fn warp_signals(target: &Signals, source: &Signals, params: &WorkParams) -> 
         paths.push(path);
         costs.push(cost);
     }
-    Ok(WarpedSignals { warped: target.with_raw(data), paths, costs })
+    Ok(TimeWarp { warped: target.with_raw(data), paths, costs })
 }
