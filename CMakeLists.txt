@@ -11,12 +11,19 @@ include(CMakePackageConfigHelpers)
 find_program(CARGO cargo HINTS "$ENV{HOME}/.cargo/bin" REQUIRED)
 find_package(Threads REQUIRED)
 
+# The Rust library's cargo profile: dev for Debug builds, release otherwise,
+# unless set (a sanitizer build of the C and C++ tests links the release
+# library: the Rust side is not instrumented either way).
 if(CMAKE_BUILD_TYPE STREQUAL "Debug")
-  set(POSEWARP_CARGO_PROFILE dev)
+  set(POSEWARP_DEFAULT_CARGO_PROFILE dev)
+else()
+  set(POSEWARP_DEFAULT_CARGO_PROFILE release)
+endif()
+set(POSEWARP_CARGO_PROFILE "${POSEWARP_DEFAULT_CARGO_PROFILE}" CACHE STRING "cargo profile of the library (dev or release)")
+if(POSEWARP_CARGO_PROFILE STREQUAL "dev")
   set(POSEWARP_CARGO_DIR debug)
 else()
-  set(POSEWARP_CARGO_PROFILE release)
-  set(POSEWARP_CARGO_DIR release)
+  set(POSEWARP_CARGO_DIR ${POSEWARP_CARGO_PROFILE})
 endif()
 
 # Without the `io` feature (BVH, glTF) the library drops the gltf crate, and

@@ -102,6 +102,17 @@
 #define PW_MAX_LEGS 4
 
 /**
+ * The fastest a feet pass built for a layer lets a knee turn, in radians per
+ * second (5 degrees per 60th of a second); its ramps lengthen to keep it.
+ */
+#define PW_KNEE_RATE 5.235988
+
+/**
+ * The longest a lengthened ramp becomes, as a share of its contact.
+ */
+#define PW_LONGEST_RAMP 0.4
+
+/**
  * Most nodes a glTF document may hold.
  */
 #define PW_MAX_GLTF_NODES 1048576
@@ -719,8 +730,9 @@ typedef struct pw_feet_config {
   float min_contact;
   /**
    * The IK's C1 ramp inside each contact's ends (default 0.2 s, at most a
-   * third of it; with [`pw_feet_new_for_layer`] longer where the hand-over
-   * would turn a knee faster than 3.5 degrees per 60th of a second).
+   * third of it; with [`pw_feet_new_for_layer`] longer, up to
+   * `PW_LONGEST_RAMP` of the contact, where the hand-over would turn a
+   * knee faster than `PW_KNEE_RATE`).
    */
   float ramp;
   /**

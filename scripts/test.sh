@@ -10,6 +10,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 began=$SECONDS
+step() { echo "== $1 ($((SECONDS - began)) s)"; }
 bash scripts/deps.sh cmake make g++ pkg-config assimp-testmodels assimp-utils \
   libglm-dev libglfw3-dev libstb-dev libgl-dev xvfb xauth libgl1-mesa-dri fonts-dejavu-core
 
@@ -23,25 +24,29 @@ installs=$((SECONDS - began))
 # One target directory for every cargo step (lints, docs, CMake's cargo steps,
 # cargo test): nothing is built twice.
 export CARGO_TARGET_DIR="${CARGO_TARGET_DIR:-$PWD/target}"
+# Test builds keep line tables (backtraces name the line) but no full debug
+# info: much less to generate and link for the thirty test binaries.
+export CARGO_PROFILE_DEV_DEBUG="${CARGO_PROFILE_DEV_DEBUG:-line-tables-only}"
 
-echo "== cargo fmt --check"
+step "cargo fmt --check"
 cargo fmt --all -- --check
-echo "== cargo clippy"
+step "cargo clippy"
 cargo clippy --workspace --all-targets --quiet -- -D warnings
-echo "== cargo doc (broken links fail)"
+step "cargo doc (broken links fail)"
 RUSTDOCFLAGS="-D warnings" cargo doc --no-deps -p posewarp -p posewarp-ffi --quiet
 
 build=build-test
-echo "== cmake ($build)"
+step "cmake ($build)"
 # The library in release (what ships); the tool in dev, as cargo test builds it
 # for its own tests, so it is compiled once (the installed consumer runs it).
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DPOSEWARP_CARGO_TARGET_DIR="$CARGO_TARGET_DIR" \
   -DPOSEWARP_CLI_CARGO_PROFILE=dev >/dev/null
 cmake --build "$build" -j"$(nproc)"
 
-echo "== C and C++ tests under ASan + UBSan (build-asan)"
+step "C and C++ tests under ASan + UBSan (build-asan)"
+# (the release library the build above made: nothing of Rust is built again)
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DPOSEWARP_SANITIZE=ON -DPOSEWARP_BUILD_DEMO=OFF \
-  -DPOSEWARP_CARGO_TARGET_DIR="$CARGO_TARGET_DIR" >/dev/null
+  -DPOSEWARP_BUILD_CLI=OFF -DPOSEWARP_CARGO_PROFILE=release -DPOSEWARP_CARGO_TARGET_DIR="$CARGO_TARGET_DIR" >/dev/null
 sanitized="c_api c_io cpp_api cpp_hpp cpp_hpp_noexcept header_alone_c port_kit port_kit_noexcept"
 # shellcheck disable=SC2086
 cmake --build build-asan -j"$(nproc)" --target $sanitized
@@ -49,7 +54,7 @@ cmake --build build-asan -j"$(nproc)" --target $sanitized
 ldd build-asan/tests/c_api | grep libasan >/dev/null || { echo "posewarp: the sanitizer build is not linked with ASan" >&2; exit 1; }
 (cd build-asan && ctest --output-on-failure -R "^(${sanitized// /|})\$")
 
-echo "== ctest"
+step "ctest"
 (cd "$build" && ctest --output-on-failure -j"$(nproc)")
 
 total=$((SECONDS - began))

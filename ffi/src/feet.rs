@@ -41,8 +41,9 @@ pub struct pw_feet_config {
     /// Contacts shorter than this are ignored (default 0.05 s).
     pub min_contact: f32,
     /// The IK's C1 ramp inside each contact's ends (default 0.2 s, at most a
-    /// third of it; with [`pw_feet_new_for_layer`] longer where the hand-over
-    /// would turn a knee faster than 3.5 degrees per 60th of a second).
+    /// third of it; with [`pw_feet_new_for_layer`] longer, up to
+    /// `PW_LONGEST_RAMP` of the contact, where the hand-over would turn a
+    /// knee faster than `PW_KNEE_RATE`).
     pub ramp: f32,
     /// Rate at which the walk is sampled for contacts (default 120 Hz).
     pub rate: f32,

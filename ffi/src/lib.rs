@@ -103,6 +103,11 @@ pub const PW_MAX_FILTER_WORK: usize = 16777216;
 pub const PW_MAX_POSES: usize = 16;
 /// Most legs one feet pass takes (`pw_feet_new`).
 pub const PW_MAX_LEGS: usize = 4;
+/// The fastest a feet pass built for a layer lets a knee turn, in radians per
+/// second (5 degrees per 60th of a second); its ramps lengthen to keep it.
+pub const PW_KNEE_RATE: f32 = 5.235988;
+/// The longest a lengthened ramp becomes, as a share of its contact.
+pub const PW_LONGEST_RAMP: f32 = 0.4;
 /// Most nodes a glTF document may hold.
 pub const PW_MAX_GLTF_NODES: usize = 1048576;
 
@@ -955,6 +960,8 @@ mod tests {
         assert_eq!(PW_MAX_FILTER_WORK, MAX_FILTER_WORK);
         assert_eq!(PW_MAX_POSES, MAX_POSES_CORE);
         assert_eq!(PW_MAX_LEGS, MAX_LEGS);
+        assert_eq!(PW_KNEE_RATE, posewarp::feet::KNEE_RATE);
+        assert_eq!(PW_LONGEST_RAMP, posewarp::feet::LONGEST_RAMP);
         #[cfg(feature = "io")]
         {
             use posewarp::io::gltf::MAX_NODES;
