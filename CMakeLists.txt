@@ -137,7 +137,7 @@ if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()
 
-# ---- example: the README's run command ----
+# ---- example: the warp in numbers, from C (examples/warp_example.c) ----
 add_executable(warp_example examples/warp_example.c)
 set_target_properties(warp_example PROPERTIES C_STANDARD 11)
 target_compile_options(warp_example PRIVATE -Wall -Wextra -Wpedantic)

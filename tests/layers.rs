@@ -145,3 +145,35 @@ fn the_checker_sees_a_cycle_and_an_inline_path() {
         ["clip", "error"]
     );
 }
+
+#[test]
+fn the_docs_list_the_layers_in_order() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    // docs/ARCHITECTURE.md's module table, in order
+    let arch = std::fs::read_to_string(root.join("docs/ARCHITECTURE.md")).unwrap();
+    let start = arch.find("| module |").expect("docs/ARCHITECTURE.md has the module table");
+    let table: Vec<String> = arch[start..]
+        .lines()
+        .take_while(|l| l.starts_with('|'))
+        .skip(2)
+        .map(|l| l.split('|').nth(1).unwrap().trim().trim_matches('`').to_string())
+        .collect();
+    assert_eq!(table, LAYERS, "docs/ARCHITECTURE.md's module table is not LAYERS");
+    // lib.rs's doc list names every layer, in order
+    let lib = std::fs::read_to_string(root.join("src/lib.rs")).unwrap();
+    let list = &lib[lib.find("//! Modules are layered").expect("lib.rs lists the modules")..];
+    let list = &list[..list.find("\n//!\n").unwrap()];
+    let named: Vec<&str> = list.split('`').skip(1).step_by(2).filter(|w| LAYERS.contains(w)).collect();
+    assert_eq!(named, LAYERS, "src/lib.rs's module list is not LAYERS");
+    // and every top-level module of src/ is a layer
+    let mut mods: Vec<String> = std::fs::read_dir(root.join("src"))
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.file_name().unwrap() != "lib.rs")
+        .map(|p| p.file_stem().unwrap().to_str().unwrap().to_string())
+        .collect();
+    mods.sort();
+    let mut layers: Vec<String> = LAYERS.iter().map(|s| s.to_string()).collect();
+    layers.sort();
+    assert_eq!(mods, layers, "src/ and LAYERS differ");
+}

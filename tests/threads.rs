@@ -1,4 +1,4 @@
-//! The thread-safety promise (README, "Thread safety"): any number of threads
+//! The thread-safety promise (docs/API.md, "Thread safety"): any number of threads
 //! may read one handle at once, and data built on first use is built once,
 //! by one of them, while the others wait (issue 15). Its own test binary, so
 //! no other test builds filter banks while it counts them.

@@ -433,13 +433,13 @@ fn crowd_shows_progress_on_a_terminal() {
 }
 
 #[test]
-fn the_readme_figure_is_what_plot_writes() {
-    // the README's plot command, run again: the figure it shows (docs/plot.png)
+fn the_docs_figure_is_what_plot_writes() {
+    // docs/CLI.md's plot command, run again: the figure it shows (docs/plot.png)
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap();
-    let readme = std::fs::read_to_string(root.join("README.md")).unwrap();
-    let line = readme.lines().find(|l| l.starts_with("posewarp plot")).expect("the README has a plot command");
+    let doc = std::fs::read_to_string(root.join("docs/CLI.md")).unwrap();
+    let line = doc.lines().find(|l| l.starts_with("posewarp plot")).expect("docs/CLI.md has a plot command");
     let mut args: Vec<String> = line.split('#').next().unwrap().split_whitespace().skip(1).map(String::from).collect();
-    let at = args.iter().position(|a| a == "-o").expect("-o in the README's command");
+    let at = args.iter().position(|a| a == "-o").expect("-o in docs/CLI.md's command");
     assert_eq!(args[at + 1], "docs/plot.png");
     let d = scratch("readme-plot");
     args[at + 1] = d.join("plot.png").display().to_string();
@@ -450,7 +450,7 @@ fn the_readme_figure_is_what_plot_writes() {
     for (a, b) in fresh.iter().zip(&shown) {
         assert!(
             (*a as f64 - *b as f64).abs() <= 0.02 * (*b as f64).max(50.0),
-            "the README's figure is stale: {fresh:?} vs {shown:?}"
+            "docs/CLI.md's figure is stale: {fresh:?} vs {shown:?}"
         );
     }
 }

@@ -1,0 +1,113 @@
+//! Lists in the docs that name code are checked against the code, as the
+//! header is: the handles and the C++ owners in docs/API.md, the commands in
+//! docs/CLI.md; the README stays short and its links resolve. (The module
+//! table of docs/ARCHITECTURE.md is checked by tests/layers.rs.)
+
+use std::collections::BTreeSet;
+use std::path::Path;
+
+fn read(rel: &str) -> String {
+    std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join(rel)).unwrap_or_else(|e| panic!("{rel}: {e}"))
+}
+
+/// The first column's code names (`` `name` ``) of the table that follows `heading` in `doc`.
+fn table_names(doc: &str, heading: &str) -> Vec<String> {
+    let start = doc.find(heading).unwrap_or_else(|| panic!("no heading {heading:?}"));
+    let rows = doc[start..].lines().skip_while(|l| !l.starts_with('|')).take_while(|l| l.starts_with('|'));
+    rows.skip(2) // the header row and the rule
+        .map(|l| l.split('|').nth(1).unwrap().trim().trim_matches('`').to_string())
+        .collect()
+}
+
+fn differ(what: &str, docs: &[String], code: &BTreeSet<String>) -> Option<String> {
+    let listed: BTreeSet<String> = docs.iter().cloned().collect();
+    (listed != *code || listed.len() != docs.len()).then(|| {
+        let missing: Vec<_> = code.difference(&listed).collect();
+        let extra: Vec<_> = listed.difference(code).collect();
+        format!("{what}: the docs lack {missing:?} and list {extra:?} the code does not have (or list one twice)")
+    })
+}
+
+#[test]
+fn the_handles_and_the_cpp_owners_are_the_headers() {
+    let header = read("include/posewarp.h");
+    let handles: BTreeSet<String> = header
+        .lines()
+        .filter_map(|l| l.strip_prefix("typedef struct "))
+        .filter_map(|l| l.split_whitespace().next())
+        .filter(|n| header.contains(&format!("typedef struct {n} {n};")))
+        .map(String::from)
+        .collect();
+    assert!(handles.len() >= 9, "found only {handles:?} in the header");
+    let api = read("docs/API.md");
+    let mut problems: Vec<String> = differ("handles", &table_names(&api, "## Handles"), &handles).into_iter().collect();
+
+    // `class Clip : public detail::Handle<pw_clip, pw_clip_free>` -> (posewarp::Clip, pw_clip)
+    let hpp = read("include/posewarp.hpp");
+    let owners: BTreeSet<String> = hpp
+        .lines()
+        .filter_map(|l| l.strip_prefix("class "))
+        .filter(|l| l.contains(": public detail::Handle<"))
+        .map(|l| {
+            let name = l.split_whitespace().next().unwrap();
+            let handle = l.split("Handle<").nth(1).unwrap().split(',').next().unwrap();
+            format!("posewarp::{name} {handle}")
+        })
+        .collect();
+    let start = api.find("## C++").unwrap();
+    let listed: Vec<String> = api[start..]
+        .lines()
+        .skip_while(|l| !l.starts_with('|'))
+        .take_while(|l| l.starts_with('|'))
+        .skip(2)
+        .map(|l| {
+            let cols: Vec<&str> = l.split('|').map(|c| c.trim().trim_matches('`')).collect();
+            format!("{} {}", cols[1], cols[2])
+        })
+        .collect();
+    problems.extend(differ("C++ owners", &listed, &owners));
+    let owned: BTreeSet<String> = owners.iter().map(|o| o.split(' ').nth(1).unwrap().to_string()).collect();
+    if owned != handles {
+        problems.push(format!("handles without a C++ owner: {:?}", handles.difference(&owned).collect::<Vec<_>>()));
+    }
+    assert!(problems.is_empty(), "{}", problems.join("\n"));
+}
+
+#[test]
+fn the_cli_commands_are_the_tools() {
+    // the variants of `enum Command` in cli/src/main.rs, as clap names them
+    let main = read("cli/src/main.rs");
+    let body = &main[main.find("enum Command {").expect("enum Command in cli/src/main.rs")..];
+    let body = &body[..body.find("\n}").unwrap()];
+    let commands: BTreeSet<String> = body
+        .lines()
+        .filter(|l| l.starts_with("    ") && !l.starts_with("     "))
+        .filter_map(|l| l.trim().strip_suffix(" {").or_else(|| l.trim().strip_suffix(',')))
+        .filter(|n| n.chars().next().is_some_and(char::is_uppercase))
+        .map(|n| n.to_lowercase())
+        .collect();
+    assert!(commands.contains("warp") && commands.len() >= 6, "found {commands:?}");
+    if let Some(p) = differ("commands", &table_names(&read("docs/CLI.md"), "The commands"), &commands) {
+        panic!("{p}");
+    }
+}
+
+#[test]
+fn the_readme_is_short_and_its_links_resolve() {
+    let readme = read("README.md");
+    let lines = readme.lines().count();
+    assert!(lines <= 150, "README.md has {lines} lines; reference material belongs in docs/");
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let mut missing = Vec::new();
+    for doc in ["README.md", "docs/API.md", "docs/GUIDE.md", "docs/ARCHITECTURE.md", "docs/LIMITS.md"] {
+        let text = read(doc);
+        let dir = root.join(doc).parent().unwrap().to_path_buf();
+        for link in text.split("](").skip(1).filter_map(|r| r.split(')').next()) {
+            let target = link.split('#').next().unwrap();
+            if !target.is_empty() && !target.contains("://") && !dir.join(target).exists() {
+                missing.push(format!("{doc}: {link}"));
+            }
+        }
+    }
+    assert!(missing.is_empty(), "links to nothing: {missing:?}");
+}
