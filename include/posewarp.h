@@ -1071,9 +1071,9 @@ pw_status pw_feet_new(const struct pw_skeleton *skeleton,
  * each contact's lock moves, by each pose's weight, to where that pose puts
  * the foot as it lands, so the pass keeps the warped walk's own footsteps and
  * removes only their skate; and each contact's ramps lengthen where the
- * IK would turn a knee faster than 5 degrees per 60th of a second as it
- * takes the leg over or hands it back (it runs the pass over the ramps:
- * about 1 ms per second of walk per pose). Apply it with
+ * IK would turn a knee faster than `PW_KNEE_RATE` as it takes the leg over
+ * or hands it back (it runs the pass over the ramps, at a cost docs/FEET.md
+ * measures). Apply it with
  * [`pw_feet_apply_weights`] and the layer's weights.
  *
  * Errors: `PW_NULL_POINTER`, `PW_UNKNOWN_NAME` (no legs given or found),

@@ -431,7 +431,7 @@ impl Feet {
     /// carry the shift's change of footing); the pelvis drop of each pose
     /// precomputed over the cycle; and each contact's ramps lengthened where
     /// the hand-over would turn a knee faster than [`KNEE_RATE`] (it runs
-    /// the pass over the ramps: about 1 ms per second of walk per pose). The
+    /// the pass over the ramps, at a cost docs/FEET.md measures). The
     /// layer must be on this walk; then give [`Feet::apply_weights`] the
     /// layer's weights.
     pub fn with_footing(mut self, layer: &Layer) -> Result<Feet> {

@@ -15,12 +15,11 @@ pub const MAX_BANK_SAMPLES: usize = 1 << 24;
 /// Largest time-warp grid solved: target samples x source samples.
 pub const MAX_GRID_NODES: usize = 1 << 22;
 /// Most grid nodes one time warp of a whole character solves (every bone,
-/// channel and, for the filtered case, band): about 2 s on one core of the
-/// CI machine at 13 ns a node, and under 200 MB (eight grids are in flight).
+/// channel and, for the filtered case, band); what that costs in memory and
+/// time is in docs/LIMITS.md.
 pub const MAX_TIMEWARP_WORK: usize = 1 << 27;
-/// The same for the legacy mode (`CSederberg`, about 340 ns a node): about 6 s.
+/// The same for the legacy mode (`CSederberg`, whose arithmetic costs more a node).
 pub const MAX_LEGACY_TIMEWARP_WORK: usize = 1 << 24;
 /// Most bone-samples times bands one filter bank holds (bones x samples x
-/// bands): the cascade and the banks made from it stay under about 700 MB
-/// and half a second.
+/// bands); the memory that bounds is in docs/LIMITS.md.
 pub const MAX_FILTER_WORK: usize = 1 << 24;
