@@ -63,8 +63,8 @@ add_custom_target(posewarp_cargo ALL DEPENDS "${POSEWARP_LIB}" "${POSEWARP_NATIV
 # built by cargo like the library and installed beside it.
 option(POSEWARP_BUILD_CLI "Build and install the posewarp command-line tool" ON)
 # The tool's cargo profile, the library's by default. The test script builds
-# it with `dev`, the profile `cargo test` builds it with for its own tests, so
-# it is compiled once.
+# it with `dev`, the profile `cargo test` builds it with for its own tests
+# (with the same features), so it is compiled once.
 set(POSEWARP_CLI_CARGO_PROFILE "${POSEWARP_CARGO_PROFILE}" CACHE STRING "cargo profile of the posewarp tool")
 if(POSEWARP_BUILD_CLI)
   if(POSEWARP_CLI_CARGO_PROFILE STREQUAL "dev")

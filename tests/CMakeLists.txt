@@ -100,7 +100,7 @@ if(POSEWARP_BUILD_DEMO)
   add_test(NAME demo_headless
     COMMAND ${CMAKE_COMMAND} -DDEMO=$<TARGET_FILE:posewarp_demo> -DCHECK=$<TARGET_FILE:posewarp_demo_check>
             -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/demo -P ${CMAKE_CURRENT_SOURCE_DIR}/demo.cmake)
-  set_tests_properties(demo_headless PROPERTIES TIMEOUT 600)
+  set_tests_properties(demo_headless PROPERTIES TIMEOUT 600 COST 900)
 endif()
 
 # Install into a scratch prefix, then build an outside project with
@@ -125,5 +125,7 @@ add_test(NAME native_libs
 add_test(NAME cargo_test
   COMMAND ${CMAKE_COMMAND} -E env CARGO_TARGET_DIR=${POSEWARP_CARGO_TARGET_DIR}
           ${CARGO} test --workspace --manifest-path ${PROJECT_SOURCE_DIR}/Cargo.toml)
-set_tests_properties(cargo_test PROPERTIES TIMEOUT 1200 RESOURCE_LOCK cargo_debug_staticlib)
+# The two longest first (ctest starts tests of higher COST first): with -j2
+# they run side by side and the short ones fill in after the demo.
+set_tests_properties(cargo_test PROPERTIES TIMEOUT 1200 RESOURCE_LOCK cargo_debug_staticlib COST 1000)
 set_tests_properties(installed_consumer native_libs PROPERTIES TIMEOUT 900)
