@@ -1,6 +1,6 @@
 //! Clip construction, interpolation and looping; skeleton composition; sampling.
 
-mod common;
+use crate::common;
 
 use common::angle_between;
 use glam::{Quat, Vec3};

@@ -1,6 +1,6 @@
 //! Quaternion <-> Euler conversion and signal continuity (thesis 4.6, 6.3).
 
-mod common;
+use crate::common;
 
 use std::f32::consts::{FRAC_PI_2, PI};
 

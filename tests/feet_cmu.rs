@@ -2,8 +2,7 @@
 //! steps: contacts come and go, the root travels), warped with a pose from a
 //! frame of 01_03 (the same skeleton), before and after the pass.
 
-#[path = "common/data.rs"]
-mod data;
+use crate::data;
 
 use glam::{Quat, Vec3};
 use posewarp::feet::{Feet, FeetConfig, Leg, LegState};

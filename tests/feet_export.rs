@@ -2,8 +2,7 @@
 //! the ground: checked on assimp's reading of the file (an independent
 //! reader), against the same export without the pass (issue 13).
 
-#[path = "common/data.rs"]
-mod data;
+use crate::data;
 
 use posewarp::builtin;
 use posewarp::feet::{Feet, FeetConfig, Leg};

@@ -1,6 +1,6 @@
 //! The filter bank and the equaliser (thesis 6.4).
 
-mod common;
+use crate::common;
 
 use common::{Rng, angle_between};
 use posewarp::filter::{EdgeRule, FilterBank, band_count};

@@ -1,9 +1,8 @@
 //! BVH import on real CMU captures, checked against assimp's independent
 //! reading; export round trips; the pose warp on real motion; bad files.
 
-mod common;
-#[path = "common/data.rs"]
-mod data;
+use crate::common;
+use crate::data;
 
 use std::collections::HashMap;
 

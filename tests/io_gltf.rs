@@ -1,9 +1,8 @@
 //! glTF 2.0 import: Debian's sample skin in its three packagings (embedded,
 //! external buffer, GLB), the three sampler kinds, and bad files.
 
-mod common;
-#[path = "common/data.rs"]
-mod data;
+use crate::common;
+use crate::data;
 
 use base64::Engine as _;
 use common::{Rng, angle_between};

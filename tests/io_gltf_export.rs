@@ -2,9 +2,8 @@
 //! written as .glb and .gltf, read back by our loader and by assimp (an
 //! independent reader), every joint rotation within 1e-4 rad.
 
-mod common;
-#[path = "common/data.rs"]
-mod data;
+use crate::common;
+use crate::data;
 
 use common::angle_between;
 use data::{assimp_json, scratch};

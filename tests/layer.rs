@@ -1,7 +1,7 @@
 //! The live layer (issue 12): any time, engine weights, per-bone weights,
 //! several poses, Euler and quaternion forms.
 
-mod common;
+use crate::common;
 
 use common::angle_between;
 use glam::Quat;

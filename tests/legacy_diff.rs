@@ -2,9 +2,8 @@
 //! the thesis's own C++ (tests/legacy), stage by stage, on the built-in clips,
 //! the CMU captures in Debian's assimp-testmodels, and random clips.
 
-mod common;
-#[path = "common/data.rs"]
-mod data;
+use crate::common;
+use crate::data;
 
 use common::{Rng, angle_between};
 use glam::Quat;

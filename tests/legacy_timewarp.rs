@@ -4,9 +4,8 @@
 //! costs, path and result, on synthetic signals, random signals (property
 //! tests), the built-in clips and the CMU captures.
 
-mod common;
-#[path = "common/data.rs"]
-mod data;
+use crate::common;
+use crate::data;
 
 use posewarp::legacy::sederberg::{self, Point};
 use posewarp::timewarp::WorkParams;

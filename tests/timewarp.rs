@@ -1,7 +1,7 @@
 //! The time warp (thesis 6.5, 6.6): path rules, exact optimum, map recovery,
 //! and the out-of-phase blend it exists for.
 
-mod common;
+use crate::common;
 
 use common::Rng;
 use posewarp::timewarp::{Move, WorkParams, scale_for, warp};

@@ -1,6 +1,6 @@
 //! The pose warp's promises (thesis 7.4), measured on the built-in walk and every pose.
 
-mod common;
+use crate::common;
 
 use std::f32::consts::{PI, TAU};
 

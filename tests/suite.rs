@@ -1,0 +1,44 @@
+//! The core's integration tests, one binary with a module per file (one
+//! link instead of seventeen; CI's time is mostly building). `limits` (its
+//! own main, each case in a child process) and `no_panic` (a process-wide
+//! panic hook) stay binaries of their own.
+
+#[path = "common/mod.rs"]
+mod common;
+#[path = "common/data.rs"]
+mod data;
+
+#[path = "clip.rs"]
+mod clip;
+#[path = "docs.rs"]
+mod docs;
+#[path = "euler.rs"]
+mod euler;
+#[path = "feet.rs"]
+mod feet;
+#[path = "feet_cmu.rs"]
+mod feet_cmu;
+#[path = "feet_export.rs"]
+mod feet_export;
+#[path = "filter.rs"]
+mod filter;
+#[path = "io_bvh.rs"]
+mod io_bvh;
+#[path = "io_gltf.rs"]
+mod io_gltf;
+#[path = "io_gltf_export.rs"]
+mod io_gltf_export;
+#[path = "layer.rs"]
+mod layer;
+#[path = "layers.rs"]
+mod layers;
+#[path = "legacy_diff.rs"]
+mod legacy_diff;
+#[path = "legacy_timewarp.rs"]
+mod legacy_timewarp;
+#[path = "threads.rs"]
+mod threads;
+#[path = "timewarp.rs"]
+mod timewarp;
+#[path = "warp.rs"]
+mod warp;
