@@ -1161,13 +1161,15 @@ pw_status pw_feet_apply(const struct pw_feet *feet,
 
 /**
  * As [`pw_feet_apply`] after a layer of several poses: `weights` are the
- * layer's (`weight_count` of them); the pass runs at the largest (clamped to
- * [0, 1]), and with [`pw_feet_new_for_layer`] each pose's footing moves the
- * locks by its weight.
+ * layer's (`weight_count` of them: for feet made by [`pw_feet_new_for_layer`]
+ * exactly one per pose of that layer); the pass runs at the largest (clamped
+ * to [0, 1]), and with [`pw_feet_new_for_layer`] each pose's footing moves
+ * the locks by its weight.
  *
  * Errors: `PW_NULL_POINTER`, `PW_NON_FINITE`, `PW_BONE_COUNT_MISMATCH`
  * (`count`), `PW_BUFFER_TOO_SMALL` (`state_count`), `PW_COUNT_MISMATCH` (a
- * context made for feet of other bone or leg counts).
+ * context made for feet of other bone or leg counts, or not one weight per
+ * pose of the layer the feet were made for).
  */
 pw_status pw_feet_apply_weights(const struct pw_feet *feet,
                                 struct pw_feet_context *context,

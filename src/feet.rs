@@ -816,7 +816,8 @@ impl Feet {
     }
 
     /// As [`Feet::apply`] after a layer with several poses: `weights` are
-    /// the layer's (one per pose); the pass runs at the largest of them
+    /// the layer's (one per pose: with [`Feet::with_footing`], exactly as
+    /// many as the layer has poses, else [`Error::CountMismatch`]); the pass runs at the largest of them
     /// (clamped to [0, 1]), and with [`Feet::with_footing`] each pose's
     /// footing moves the locks by its weight.
     pub fn apply_weights(
@@ -829,6 +830,14 @@ impl Feet {
         states: &mut [LegState],
     ) -> Result<()> {
         let time = finite(time, || "time".into())?;
+        // feet with a layer's footing read one weight per pose of that layer
+        if !self.drops.is_empty() && weights.len() != self.drops.len() {
+            return Err(Error::CountMismatch {
+                what: "pose weights",
+                expected: self.drops.len(),
+                found: weights.len(),
+            });
+        }
         let mut weight = 0.0f32;
         for (i, w) in weights.iter().enumerate() {
             weight = weight.max(finite(*w, || format!("weight {i}"))?);

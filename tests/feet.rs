@@ -371,3 +371,21 @@ fn a_context_runs_the_pass_in_place_and_refuses_other_feet() {
     assert!(matches!(e, Error::CountMismatch { .. }), "{e}");
     assert_eq!((r, root), (local, root0));
 }
+
+#[test]
+fn feet_for_a_layer_take_one_weight_per_pose() {
+    // (#23, 8) feet with a 2-pose layer's footing refused 1 or 3 weights only in the layer
+    let (walk, skel) = (builtin::walk(), builtin::skeleton());
+    let poses = [builtin::clip("crouch").unwrap(), builtin::clip("sad").unwrap()];
+    let layer = Layer::new(LiveWalk::new(&walk).unwrap(), &[&poses[0], &poses[1]], LayerConfig::default()).unwrap();
+    let feet = Feet::new(&skel, &walk, &Leg::find(&skel), FeetConfig::default()).unwrap().with_footing(&layer).unwrap();
+    let mut ctx = feet.context().unwrap();
+    let mut rot = vec![Quat::IDENTITY; skel.bone_count()];
+    layer.evaluate(0.2, &[1.0, 0.5], None, &mut rot).unwrap();
+    let mut root = walk.position(0, 0.2).unwrap().unwrap();
+    for weights in [&[1.0][..], &[1.0, 0.5, 0.5][..]] {
+        let e = feet.apply_in(&mut ctx, 0.2, weights, &mut rot, &mut root).unwrap_err();
+        assert!(matches!(e, Error::CountMismatch { expected: 2, .. }), "{} weights: {e}", weights.len());
+    }
+    feet.apply_in(&mut ctx, 0.2, &[1.0, 0.5], &mut rot, &mut root).unwrap();
+}

@@ -225,6 +225,43 @@ fn run_child(name: &str) -> i32 {
     }
 }
 
+/// Runs one case in a child under the memory limit: whether it passed, and its line.
+fn run_case(exe: &std::path::Path, name: &str) -> (bool, String) {
+    let start = Instant::now();
+    let mut child = Command::new("prlimit")
+        .arg(format!("--as={MEMORY}"))
+        .arg("--")
+        .arg(exe)
+        .env("PW_CASE", name)
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("prlimit runs");
+    let status = loop {
+        if let Some(s) = child.try_wait().unwrap() {
+            break Some(s);
+        }
+        if start.elapsed() > HANG_GUARD {
+            let _ = child.kill();
+            let _ = child.wait();
+            break None;
+        }
+        std::thread::sleep(Duration::from_millis(20));
+    };
+    let mut out = String::new();
+    let mut err = String::new();
+    child.stdout.take().map(|mut s| s.read_to_string(&mut out));
+    child.stderr.take().map(|mut s| s.read_to_string(&mut err));
+    let took = start.elapsed().as_secs_f32();
+    match status {
+        Some(s) if s.success() && out.contains("CASE OK") && err.is_empty() => {
+            (true, format!("ok   {name} ({took:.2} s): {}", out.trim().trim_start_matches("CASE OK: ")))
+        }
+        Some(s) => (false, format!("FAIL {name} ({took:.2} s, {s}): {} {}", out.trim(), err.trim())),
+        None => (false, format!("FAIL {name}: hung: still running after {} s (killed)", HANG_GUARD.as_secs())),
+    }
+}
+
 fn main() {
     if let Ok(name) = std::env::var("PW_CASE") {
         std::process::exit(run_child(&name));
@@ -235,48 +272,29 @@ fn main() {
         println!("0 passed, 1 failed");
         std::process::exit(1);
     }
-    let (mut passed, mut failed) = (0, 0);
-    for (name, _) in CASES {
-        let start = Instant::now();
-        let mut child = Command::new("prlimit")
-            .arg(format!("--as={MEMORY}"))
-            .arg("--")
-            .arg(&exe)
-            .env("PW_CASE", name)
-            .stdout(Stdio::piped())
-            .stderr(Stdio::piped())
-            .spawn()
-            .expect("prlimit runs");
-        let status = loop {
-            if let Some(s) = child.try_wait().unwrap() {
-                break Some(s);
-            }
-            if start.elapsed() > HANG_GUARD {
-                let _ = child.kill();
-                let _ = child.wait();
-                break None;
-            }
-            std::thread::sleep(Duration::from_millis(20));
-        };
-        let mut out = String::new();
-        let mut err = String::new();
-        child.stdout.take().map(|mut s| s.read_to_string(&mut out));
-        child.stderr.take().map(|mut s| s.read_to_string(&mut err));
-        let took = start.elapsed().as_secs_f32();
-        match status {
-            Some(s) if s.success() && out.contains("CASE OK") && err.is_empty() => {
-                passed += 1;
-                println!("ok   {name} ({took:.2} s): {}", out.trim().trim_start_matches("CASE OK: "));
-            }
-            Some(s) => {
-                failed += 1;
-                println!("FAIL {name} ({took:.2} s, {s}): {} {}", out.trim(), err.trim());
-            }
-            None => {
-                failed += 1;
-                println!("FAIL {name}: hung: still running after {} s (killed)", HANG_GUARD.as_secs());
-            }
+    // two children at a time (the machine has two cores; each case is single-threaded)
+    let next = std::sync::atomic::AtomicUsize::new(0);
+    let lines: Vec<std::sync::Mutex<Option<(bool, String)>>> = CASES.iter().map(|_| Default::default()).collect();
+    std::thread::scope(|s| {
+        for _ in 0..2 {
+            s.spawn(|| {
+                loop {
+                    let i = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+                    let Some((name, _)) = CASES.get(i) else { break };
+                    *lines[i].lock().unwrap() = Some(run_case(&exe, name));
+                }
+            });
         }
+    });
+    let (mut passed, mut failed) = (0, 0);
+    for line in lines {
+        let (ok, text) = line.into_inner().unwrap().expect("every case ran");
+        if ok {
+            passed += 1;
+        } else {
+            failed += 1;
+        }
+        println!("{text}");
     }
     println!("limits: {passed} passed, {failed} failed");
     std::process::exit(if failed == 0 { 0 } else { 1 });

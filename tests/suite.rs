@@ -36,6 +36,8 @@ mod layers;
 mod legacy_diff;
 #[path = "legacy_timewarp.rs"]
 mod legacy_timewarp;
+#[path = "saves.rs"]
+mod saves;
 #[path = "threads.rs"]
 mod threads;
 #[path = "timewarp.rs"]

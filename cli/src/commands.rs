@@ -226,7 +226,7 @@ pub fn warp(a: &WarpArgs) -> Result<(), CliError> {
     let rate = a.rate.unwrap_or(walk.rate);
     output::save(a.output, s, &motion, clip.duration(), rate, a.force)?;
     let warped = bone_weights.iter().filter(|w| **w != 0.0).count();
-    println!(
+    say!(
         "wrote {}: {:.2} s at {rate:.1} Hz, {warped} of {n} bones warped{}",
         a.output.display(),
         clip.duration(),
@@ -253,7 +253,7 @@ pub fn jog(a: &str, b: &str, weight: f32, out: &Path, force: bool) -> Result<(),
     let wb = SampleWindow { rate: 30.0, ..whole(&mb.clip) };
     let blended = compose::blend(&ma.clip, wa, &mb.clip, wb, weight, &WorkParams::default()).map_err(lib)?;
     output::save(out, &mb.skeleton, &blended, blended.duration(), 30.0, force)?;
-    println!("wrote {}: {:.2} s, {weight} of {a} time warped onto {b}", out.display(), blended.duration());
+    say!("wrote {}: {:.2} s, {weight} of {a} time warped onto {b}", out.display(), blended.duration());
     Ok(())
 }
 
@@ -263,7 +263,7 @@ pub fn equalise(clip: &str, gains: &[f32], out: &Path, force: bool) -> Result<()
     let m = load::motion(clip)?;
     let eq = equalise_clip(&m.clip, whole(&m.clip), gains, Mode::Clean).map_err(lib)?;
     output::save(out, &m.skeleton, &eq, eq.duration(), m.rate, force)?;
-    println!("wrote {}: {} bands scaled by {gains:?}", out.display(), gains.len());
+    say!("wrote {}: {} bands scaled by {gains:?}", out.display(), gains.len());
     Ok(())
 }
 
@@ -402,7 +402,7 @@ pub fn crowd(a: &CrowdArgs) -> Result<(), CliError> {
         return Err(e);
     }
     let secs = started.elapsed().as_secs_f32();
-    println!(
+    say!(
         "wrote {} variants of {} to {} in {secs:.2} s on {} threads ({bands} band gains in {lo}..{hi}{}; seed {})",
         done.load(Ordering::Relaxed),
         m.name,

@@ -2,6 +2,15 @@
 //! motion in files. Exit codes: 0 done, 1 bad input (a file that cannot be
 //! read, a pose that matches nothing, an output that exists), 2 bad usage.
 
+/// A line on stdout. A closed stdout (`posewarp ... | head`) is not an
+/// error and never a panic: the files are written; what is said is lost.
+macro_rules! say {
+    ($($t:tt)*) => {{
+        use std::io::Write as _;
+        let _ = writeln!(std::io::stdout().lock(), $($t)*);
+    }};
+}
+
 mod commands;
 mod load;
 mod output;
@@ -140,7 +149,7 @@ enum Command {
         /// Motion to filter.
         clip: String,
         /// One gain per band, highest frequency first (`info` prints the band count).
-        #[arg(long, value_delimiter = ',', allow_negative_numbers = true, required = true)]
+        #[arg(long, value_delimiter = ',', allow_hyphen_values = true, required = true)]
         gains: Vec<f32>,
         /// Output: .bvh, .glb or .gltf.
         #[arg(short, long)]
@@ -169,9 +178,9 @@ enum Command {
         /// Files to write: bvh, glb or gltf.
         #[arg(long, default_value = "bvh")]
         format: String,
-        /// Worker threads (default: every core).
-        #[arg(long)]
-        threads: Option<usize>,
+        /// Worker threads (default: every core; at most 256).
+        #[arg(long, value_parser = clap::value_parser!(u16).range(1..=256))]
+        threads: Option<u16>,
         /// Output folder (made if missing).
         #[arg(short, long)]
         output: PathBuf,
@@ -244,7 +253,7 @@ fn main() -> ExitCode {
                 gain_range: &gain_range,
                 poses: &poses,
                 format: &format,
-                threads,
+                threads: threads.map(usize::from),
                 output: &output,
                 force,
             })

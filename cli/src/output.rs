@@ -39,7 +39,8 @@ pub fn save(
         }
         _ => return Err(CliError::usage(format!("{}: the output must end in .bvh, .glb or .gltf", path.display()))),
     };
-    r.map_err(|e| CliError::input(format!("{}: {e}", path.display())))
+    // the library's errors name the file already
+    r.map_err(|e| CliError::input(e.to_string()))
 }
 
 /// A motion from a function of time: rotations into the first buffer,

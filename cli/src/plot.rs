@@ -193,13 +193,18 @@ pub fn plot(a: &PlotArgs) -> Result<(), CliError> {
     };
     register_font()?;
     let size = (1200, 675);
-    let drawn = if ext == "svg" {
-        draw(SVGBackend::new(a.output, size).into_drawing_area(), &figure)
-    } else {
-        draw(BitMapBackend::new(a.output, size).into_drawing_area(), &figure)
-    };
-    drawn.map_err(|e| CliError::input(format!("{}: {e}", a.output.display())))?;
-    println!("wrote {}: {} ({} curves)", a.output.display(), figure.title, figure.curves.len());
+    // drawn into a temporary beside the output, renamed over it when whole
+    let mut failed = None;
+    posewarp::io::atomic::replace_file(a.output, |_, temp| {
+        let drawn = if ext == "svg" {
+            draw(SVGBackend::new(temp, size).into_drawing_area(), &figure)
+        } else {
+            draw(BitMapBackend::new(temp, size).into_drawing_area(), &figure)
+        };
+        drawn.map_err(|e| std::io::Error::other(failed.insert(e).clone()))
+    })
+    .map_err(|e| CliError::input(e.to_string()))?;
+    say!("wrote {}: {} ({} curves)", a.output.display(), figure.title, figure.curves.len());
     Ok(())
 }
 

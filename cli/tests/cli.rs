@@ -454,3 +454,60 @@ fn the_docs_figure_is_what_plot_writes() {
         );
     }
 }
+
+#[test]
+fn careless_use_is_refused_or_survived() {
+    // (#23, 3) --threads has a bound, as --variants has: bad usage, exit 2
+    let d = scratch("careless");
+    let out = d.join("crowd").display().to_string();
+    let (code, _, err) = run(&["crowd", "builtin:walk", "--variants", "2", "--threads", "100000", "-o", &out]);
+    assert_eq!(code, 2, "--threads 100000 exited {code}: {err}");
+    assert!(err.contains("256"), "the message does not say the bound: {err}");
+    // (#23, 5) negative gains, written the natural way
+    let eq = d.join("eq.bvh").display().to_string();
+    ok(&["equalise", "builtin:walk", "--gains", "-1,-1,-1,-1", "-o", &eq]);
+    // (#23, 4) a closed stdout is no panic: the file is written, the exit is 0
+    let x = d.join("x.bvh");
+    let bin = assert_cmd::cargo::cargo_bin("posewarp");
+    let script = format!(
+        "\"{}\" warp builtin:walk --pose builtin:crouch -o \"{}\" | true; echo \"status ${{PIPESTATUS[0]}}\"",
+        bin.display(),
+        x.display()
+    );
+    let piped = Command::new("bash").arg("-c").arg(&script).output().unwrap();
+    let said = String::from_utf8_lossy(&piped.stdout);
+    let err = String::from_utf8_lossy(&piped.stderr);
+    assert!(said.contains("status 0") && !err.contains("panicked"), "closed stdout: {said} {err}");
+    assert!(x.exists());
+    // (#23, 6) a write error names the file once
+    let nowhere = d.join("none/y.bvh").display().to_string();
+    let e = bad_input(&["warp", "builtin:walk", "--pose", "builtin:crouch", "-o", &nowhere], "y.bvh");
+    assert_eq!(e.matches("y.bvh").count(), 1, "the path is said more than once: {e}");
+}
+
+#[test]
+fn a_forced_save_that_fails_keeps_the_file_it_was_replacing() {
+    // (#23, 2) under a 4 KiB file-size limit (SIGXFSZ ignored): exit 1, the
+    // old file byte for byte, no temporary beside it
+    let d = scratch("forced");
+    let target = d.join("walk.bvh");
+    std::fs::write(&target, b"the old file").unwrap();
+    let bin = assert_cmd::cargo::cargo_bin("posewarp");
+    for args in [
+        format!("warp builtin:walk --pose builtin:crouch --force -o {}", target.display()),
+        format!("equalise builtin:walk --gains 1,1,1,1 --force -o {}", target.display()),
+        format!("jog builtin:walk builtin:run --weight 0.5 --force -o {}", target.display()),
+    ] {
+        let out = Command::new("sh")
+            .arg("-c")
+            .arg(format!("trap '' XFSZ; exec prlimit --fsize=4096 -- \"{}\" {args}", bin.display()))
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(1), "{args}: {err}");
+        assert!(err.contains("too large"), "{args}: {err}");
+        assert_eq!(std::fs::read(&target).unwrap(), b"the old file", "{args}: the old file changed");
+        let names: Vec<_> = std::fs::read_dir(&d).unwrap().map(|e| e.unwrap().file_name()).collect();
+        assert_eq!(names.len(), 1, "{args}: temporaries left: {names:?}");
+    }
+}

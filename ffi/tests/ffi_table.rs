@@ -42,6 +42,8 @@ struct Fx {
     live: *mut pw_live_walk,
     layer: *mut pw_layer,
     feet: *mut pw_feet,
+    /// Feet with the footing of `layer` (one pose).
+    layer_feet: *mut pw_feet,
     /// A context for `feet`, and one for a one-legged pass (the wrong leg count for `feet`).
     fctx: *mut pw_feet_context,
     one_leg_ctx: *mut pw_feet_context,
@@ -91,6 +93,8 @@ impl Fx {
         assert_eq!(pw_layer_new(live, [pose as *const pw_clip].as_ptr(), 1, null(), &mut layer), pw_status::PW_OK);
         let mut feet = null_mut();
         assert_eq!(pw_feet_new(skel, walk, null(), 0, null(), &mut feet), pw_status::PW_OK);
+        let mut layer_feet = null_mut();
+        assert_eq!(pw_feet_new_for_layer(skel, layer, null(), 0, null(), &mut layer_feet), pw_status::PW_OK);
         let (mut fctx, mut one_leg, mut one_leg_ctx) = (null_mut(), null_mut(), null_mut());
         assert_eq!(pw_feet_context_new(feet, &mut fctx), pw_status::PW_OK);
         assert_eq!(pw_feet_new(skel, walk, [LEG].as_ptr(), 1, null(), &mut one_leg), pw_status::PW_OK);
@@ -114,6 +118,7 @@ impl Fx {
             live,
             layer,
             feet,
+            layer_feet,
             fctx,
             one_leg_ctx,
             dir,
@@ -129,6 +134,7 @@ impl Drop for Fx {
         pw_warping_free(self.warp);
         pw_warping_free(self.short_warp);
         pw_feet_context_free(self.fctx);
+        pw_feet_free(self.layer_feet);
         pw_feet_context_free(self.one_leg_ctx);
         pw_morph_data_free(self.morph);
         pw_morph_data_free(self.short_morph);
@@ -791,6 +797,7 @@ fn table() -> Vec<Row> {
         pw_feet_new_for_layer: "tolerance 0" => PW_INVALID_WEIGHT, |f| probe(hs(), |o| pw_feet_new_for_layer(f.skel, f.layer, null(), 0, &pw_feet_config { speed_tolerance: 0.0, ..pw_feet_config_default() }, o));
         pw_feet_new_for_layer: "rate 5000" => PW_INVALID_SAMPLE_RATE, |f| probe(hs(), |o| pw_feet_new_for_layer(f.skel, f.layer, null(), 0, &pw_feet_config { rate: 5000.0, ..pw_feet_config_default() }, o));
         pw_feet_apply_weights: "a one-legged feet's context" => PW_COUNT_MISMATCH, |f| probe_buf(ID, 21, |o, n| pw_feet_apply_weights(f.feet, f.one_leg_ctx, 0.2, [1.0].as_ptr(), 1, o, n, &mut V.clone(), null_mut(), 0));
+        pw_feet_apply_weights: "two weights for a one-pose layer's feet" => PW_COUNT_MISMATCH, |f| probe_buf(ID, 21, |o, n| pw_feet_apply_weights(f.layer_feet, f.fctx, 0.2, [1.0, 1.0].as_ptr(), 2, o, n, &mut V.clone(), null_mut(), 0));
         pw_feet_apply_weights: "NULL feet" => PW_NULL_POINTER, |f| probe_buf(Q, 21, |o, n| pw_feet_apply_weights(null(), f.fctx, 0.2, [1.0].as_ptr(), 1, o, n, &mut V.clone(), null_mut(), 0));
         pw_feet_apply_weights: "NULL weights" => PW_NULL_POINTER, |f| probe_buf(ID, 21, |o, n| pw_feet_apply_weights(f.feet, f.fctx, 0.2, null(), 1, o, n, &mut V.clone(), null_mut(), 0));
         pw_feet_apply_weights: "NaN weight" => PW_NON_FINITE, |f| probe_buf(ID, 21, |o, n| pw_feet_apply_weights(f.feet, f.fctx, 0.2, [f32::NAN].as_ptr(), 1, o, n, &mut V.clone(), null_mut(), 0));

@@ -122,6 +122,13 @@ inline ieResult fail(ieResult r, const char* message) {
     lastError() = message;
     return r;
 }
+/// An animation whose clip() gave NULL: the method's name before what the
+/// animation said (clip() records why its keys were refused).
+inline ieResult noClip(const char* method) {
+    std::string why = lastError().empty() ? "its clip() gave NULL" : lastError();
+    lastError() = std::string(method) + ": " + why;
+    return IE_E_INVALIDARG;
+}
 }  // namespace detail
 
 /// What the last failing call of this thread said (the library's message, or the kit's).
@@ -603,9 +610,9 @@ public:
         if (!source_anim.get() || !target_anim.get())
             return detail::fail(IE_E_POINTER, "CWarping::init: NULL animation");
         const pw_clip* walk = source_anim->clip();
-        if (!walk) return IE_E_INVALIDARG;
+        if (!walk) return detail::noClip("CWarping::init: the source animation");
         const pw_clip* pose = target_anim->clip();
-        if (!pose) return IE_E_INVALIDARG;
+        if (!pose) return detail::noClip("CWarping::init: the target animation");
         m_WarpStartTime = 2.0f;
         m_WarpEndTime = 6.0f;
         m_WarpPeriodLength = 4.0f;
@@ -730,7 +737,7 @@ public:
     ieResult SampleAnimation(CMorphData& data, CEntityComponentRef<Models::IAnimation>& Animation) {
         if (!Animation.get()) return detail::fail(IE_E_POINTER, "CWarping::SampleAnimation: NULL animation");
         const pw_clip* c = Animation->clip();
-        if (!c) return IE_E_INVALIDARG;
+        if (!c) return detail::noClip("CWarping::SampleAnimation: the animation");
         pw_sample_window w{m_WarpStartTime, m_WarpEndTime, 15.0f};
         pw_morph_data* m = nullptr;
         pw_status s = pw_morph_data_new(c, &w, m_mode, &m);
@@ -800,7 +807,7 @@ public:
         if (!m_warp) return notInit();
         if (!Animation.get()) return detail::fail(IE_E_POINTER, "CWarping::getBlendedWarp: NULL animation");
         const pw_clip* walk = Animation->clip();
-        if (!walk) return IE_E_INVALIDARG;
+        if (!walk) return detail::noClip("CWarping::getBlendedWarp: the animation");
         return build(walk, m_pose, pw_schedule{walk1, blend1, warp, blend2});
     }
     /// The blended warp at `time`.

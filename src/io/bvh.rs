@@ -16,6 +16,7 @@ use std::path::Path;
 
 use glam::{EulerRot, Quat, Vec3};
 
+use super::atomic;
 use crate::clip::{Clip, MAX_BONES, MAX_KEYS_PER_TRACK, PositionKey, RotationKey, Track};
 use crate::error::try_vec;
 use crate::error::{Error, Result};
@@ -512,5 +513,5 @@ pub fn save(
 ) -> Result<()> {
     let text = write(skeleton, motion, start, end, rate)?;
     let path = path.as_ref();
-    std::fs::write(path, text).map_err(|e| Error::Io { file: path.display().to_string(), message: e.to_string() })
+    atomic::write_file(path, text.as_bytes())
 }

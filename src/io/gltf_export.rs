@@ -18,6 +18,7 @@ use std::path::Path;
 use base64::Engine as _;
 use glam::{Mat4, Quat, Vec3};
 
+use super::atomic;
 use crate::error::{Error, Result};
 use crate::motion::{Motion, export_frames};
 use crate::skeleton::Skeleton;
@@ -229,7 +230,7 @@ pub fn save(
     let container = Container::of(path)
         .ok_or_else(|| Error::Io { file: file.clone(), message: "not a .glb or .gltf file name".into() })?;
     let bytes = write(skeleton, motion, start, end, rate, name, container)?;
-    std::fs::write(path, bytes).map_err(|e| Error::Io { file, message: e.to_string() })
+    atomic::write_file(path, &bytes)
 }
 
 /// The binary buffer and the accessors into it, built as data is added.

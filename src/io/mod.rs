@@ -5,6 +5,7 @@
 //! file and the line, node or accessor; none trusts a count in a header for an
 //! allocation.
 
+pub mod atomic;
 pub mod bvh;
 pub mod gltf;
 pub mod gltf_export;

@@ -127,6 +127,8 @@ static void bad_input() {
     std::swap(unsorted.tracks[2].times[0], unsorted.tracks[2].times[1]);
     CEntityComponentRef<Models::IAnimation> u(&unsorted);
     CHECK(warping.init(u, p) == IE_E_INVALIDARG);
+    // (#23, 10) the message names the method and says why
+    CHECK(std::strstr(ieLastError(), "CWarping::init") != nullptr && std::strstr(ieLastError(), "not strictly after") != nullptr);
     // a good init, then bad reads
     CHECK(Succeeded(warping.init(w, p)));
     CHECK(warping.getRotation(21, &q, 3.0f) == IE_E_BOUNDS);
