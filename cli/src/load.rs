@@ -54,7 +54,15 @@ pub fn motion(spec: &str) -> Result<Motion, CliError> {
                     Err(_) => gltf::AnimationRef::Name(a),
                 },
             };
-            let g = gltf::load(&path, which).map_err(|e| CliError::input(e.to_string()))?;
+            let g = gltf::load(&path, which).map_err(|e| match e {
+                // these name the file themselves
+                posewarp::Error::Parse { .. } | posewarp::Error::Io { .. } => CliError::input(e.to_string()),
+                _ => CliError::input(format!(
+                    "{}: {e} (its animations: {})",
+                    path.display(),
+                    if names.is_empty() { "none".to_string() } else { names.join(", ") }
+                )),
+            })?;
             Ok(Motion { name: spec.into(), skeleton: g.skeleton, clip: g.clip, rate: 30.0, animations: names })
         }
         _ => Err(CliError::input(format!("{}: not a .bvh, .gltf or .glb file (nor builtin:NAME)", path.display()))),
@@ -74,11 +82,13 @@ pub fn pose(spec: &str) -> Result<(Motion, Clip), CliError> {
         let p = m.clip.pose_at(0.0).map_err(|e| CliError::input(format!("{spec}: {e}")))?;
         return Ok((m, p));
     }
-    let (file, time) = if let Some((f, t)) = spec.rsplit_once('@') {
-        let t: f32 = t.parse().map_err(|_| CliError::usage(format!("{spec}: the time after @ is not a number")))?;
-        (f.to_string(), Some(t))
-    } else {
-        (spec.to_string(), None)
+    // a file whose own name holds an @ is that file (give FILE@TIME to read it at a time)
+    let (file, time) = match spec.rsplit_once('@') {
+        Some((f, t)) if !Path::new(spec).exists() => {
+            let t: f32 = t.parse().map_err(|_| CliError::usage(format!("{spec}: the time after @ is not a number")))?;
+            (f.to_string(), Some(t))
+        }
+        _ => (spec.to_string(), None),
     };
     let (file, frame) = match file.rsplit_once('#') {
         Some((f, k)) if !is_gltf(Path::new(f)) => {

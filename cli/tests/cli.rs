@@ -511,3 +511,18 @@ fn a_forced_save_that_fails_keeps_the_file_it_was_replacing() {
         assert_eq!(names.len(), 1, "{args}: temporaries left: {names:?}");
     }
 }
+
+#[test]
+fn glb_animation_errors_name_the_file_and_at_signs_in_file_names_work() {
+    // (#23, 6)
+    let d = scratch("names");
+    let glb = d.join("w.glb").display().to_string();
+    ok(&["warp", "builtin:walk", "--pose", "builtin:crouch", "-o", &glb]);
+    let e = bad_input(&["info", &format!("{glb}#nope")], "nope");
+    assert!(e.contains("w.glb"), "the file is not named: {e}");
+    let at = d.join("take@2.bvh").display().to_string();
+    ok(&["warp", "builtin:walk", "--pose", "builtin:crouch", "-o", &at]);
+    let out = d.join("o.bvh").display().to_string();
+    ok(&["warp", "builtin:walk", "--pose", &at, "-o", &out]);
+    ok(&["warp", "builtin:walk", "--pose", &format!("{at}@0.5"), "-o", &out, "--force"]);
+}
