@@ -76,8 +76,12 @@ static bool library_joints(const demo::Scene& s, int view, float t, std::vector<
     }
     if (st != PW_OK) return false;
     if (pw_clip_position(s.walk.get(), 0, t, &root) != PW_OK) return false;
-    out.resize(n);
-    return pw_skeleton_joint_positions(s.skeleton.get(), rot.data(), rot.size(), &root, out.data(), out.size()) == PW_OK;
+    std::vector<pw_transform> model(n);
+    if (pw_skeleton_model_transforms(s.skeleton.get(), rot.data(), rot.size(), &root, model.data(), model.size()) != PW_OK)
+        return false;
+    out.clear();
+    for (const pw_transform& m : model) out.push_back(m.position);
+    return true;
 }
 
 // Whether `t` lies in a contact of leg `l` away from its ramps (the library's, from pw_feet_contacts).

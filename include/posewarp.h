@@ -829,6 +829,20 @@ typedef struct pw_layer_config {
 } pw_layer_config;
 
 /**
+ * A bone's transform in model space.
+ */
+typedef struct pw_transform {
+  /**
+   * Rotation from bone space to model space.
+   */
+  struct pw_quat rotation;
+  /**
+   * The joint's position in model space.
+   */
+  struct pw_vec3 position;
+} pw_transform;
+
+/**
  * A node on a time-warp path: a target sample and the source sample paired with it.
  */
 typedef struct pw_index_pair {
@@ -1661,22 +1675,22 @@ pw_status pw_skeleton_rest_offset(const struct pw_skeleton *skeleton,
                                   struct pw_vec3 *out);
 
 /**
- * Joint positions in model space (`multiplyBonesUsingParents`) from
- * `count` local rotations; `root_position`, when not NULL, replaces the rest
- * offset of every root bone (pass the animated pelvis position). Writes
- * `out[0 .. bone count]`; `out_count` is its length.
+ * Model-space transforms (`multiplyBonesUsingParents`; ozz's local-to-model
+ * job) from `count` local rotations: every bone's rotation and joint
+ * position into `out[0 .. bone count]` (`out_count` its length).
+ * `root_position`, when not NULL, replaces the rest offset of every root
+ * bone (pass the animated pelvis position). The per-frame call: it needs no
+ * buffer but `out`, allocates nothing and locks nothing.
  *
  * Errors: `PW_NULL_POINTER`, `PW_BONE_COUNT_MISMATCH` (`count`), `PW_BUFFER_TOO_SMALL`,
- * `PW_NON_FINITE`, `PW_ZERO_QUATERNION`. The model rotations go to a
- * per-thread buffer kept between calls; should growing it fail (once per
- * thread, to the bone count), the call returns PW_TOO_LARGE.
+ * `PW_NON_FINITE`, `PW_ZERO_QUATERNION`.
  */
-pw_status pw_skeleton_joint_positions(const struct pw_skeleton *skeleton,
-                                      const struct pw_quat *rotations,
-                                      size_t count,
-                                      const struct pw_vec3 *root_position,
-                                      struct pw_vec3 *out,
-                                      size_t out_count);
+pw_status pw_skeleton_model_transforms(const struct pw_skeleton *skeleton,
+                                       const struct pw_quat *rotations,
+                                       size_t count,
+                                       const struct pw_vec3 *root_position,
+                                       struct pw_transform *out,
+                                       size_t out_count);
 
 /**
  * Time warps every bone and channel of `source` onto `target` (thesis 6.5,

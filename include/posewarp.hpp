@@ -359,13 +359,22 @@ public:
         pw_vec3 v{};
         return detail::value(pw_skeleton_rest_offset(get(), bone, &v), v);
     }
-    /// Joint positions in model space; `root` replaces the root's rest offset.
+    /// Model-space transforms into the caller's buffer (the per-frame call:
+    /// no allocation): `count` at least the bone count; `root` (nullptr: the
+    /// rest offset) places the root bones.
+    Status model_transforms(Span<pw_quat> local, const pw_vec3* root, pw_transform* out, size_t count) const {
+        return Status::from(pw_skeleton_model_transforms(get(), local.data(), local.size(), root, out, count));
+    }
+    /// Joint positions in model space (for drawing: it allocates the transforms).
     Status joint_positions(Span<pw_quat> local, const pw_vec3* root, std::vector<pw_vec3>& out) const {
         Result<size_t> n = bone_count();
         if (!n) return n.status();
-        out.resize(n.value());
-        return Status::from(
-            pw_skeleton_joint_positions(get(), local.data(), local.size(), root, out.data(), out.size()));
+        std::vector<pw_transform> model(n.value());
+        Status s = model_transforms(local, root, model.data(), model.size());
+        if (!s) return s;
+        out.clear();
+        for (const pw_transform& t : model) out.push_back(t.position);
+        return s;
     }
 };
 

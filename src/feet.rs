@@ -613,7 +613,8 @@ impl Feet {
                 }
             }
             // a cyclic low pass over about a ramp's length
-            let radius = ((self.config.ramp / dt) as usize / 2).max(1);
+            // (no wider than the cycle: a ramp longer than it would index before the ring)
+            let radius = ((self.config.ramp / dt) as usize / 2).clamp(1, (samples / 2).max(1));
             for _ in 0..3 {
                 let prev = drop.clone();
                 for k in 0..samples {

@@ -187,6 +187,13 @@ impl Skeleton {
     /// the drift grows by about 1e-7 a level.
     #[inline(always)]
     fn compose_one(&self, i: usize, q: Quat, t: Vec3, out: &mut [ModelTransform]) {
+        out[i] = self.model_of(i, q, t, |p| out[p]);
+    }
+
+    /// [`Skeleton::compose_one`]'s arithmetic, its parent's transform read
+    /// through `parent` (so the output may be any layout).
+    #[inline(always)]
+    fn model_of(&self, i: usize, q: Quat, t: Vec3, parent: impl Fn(usize) -> ModelTransform) -> ModelTransform {
         // unit to within 1e-5 (as every rotation the library makes is) is
         // taken as it is: no square root on the chain from the root down
         let l2 = q.length_squared();
@@ -197,13 +204,13 @@ impl Skeleton {
         } else {
             normalized(q).unwrap_or(Quat::IDENTITY)
         };
-        out[i] = match self.parents[i] {
+        match self.parents[i] {
             None => ModelTransform { rotation: q, position: t },
             Some(p) => {
-                let parent = out[p];
+                let parent = parent(p);
                 ModelTransform { rotation: parent.rotation * q, position: parent.position + parent.rotation * t }
             }
-        };
+        }
     }
 
     /// As [`Skeleton::compose_with`] for `bones` only: ascending, and holding
@@ -242,6 +249,49 @@ impl Skeleton {
         (0..keep.len()).filter(|&i| keep[i]).collect()
     }
 
+    /// Model-space transforms (ozz's local-to-model job) from one local
+    /// rotation per bone, into `out` of any layout that converts to and from
+    /// [`ModelTransform`] (glam's, or a C struct written in place): the
+    /// per-frame call needs no buffer but its output. Root bones sit at `root`
+    /// when given, else at their rest offsets. Every rotation must be finite
+    /// and non-zero (they are normalised), `root` finite, `out` at least
+    /// [`Skeleton::bone_count`] long. Checks everything before it writes: on
+    /// an error `out` is as it was. Allocates nothing.
+    pub fn model_transforms_from<R, T>(&self, rotations: &[R], root: Option<Vec3>, out: &mut [T]) -> Result<()>
+    where
+        R: Copy + Into<Quat>,
+        T: Copy + From<ModelTransform> + Into<ModelTransform>,
+    {
+        let n = self.bone_count();
+        self.check_rotations(rotations, root)?;
+        check_buffer(n, out.len())?;
+        for i in 0..n {
+            out[i] = T::from(self.model_of(i, rotations[i].into(), self.local_offset(i, root), |p| out[p].into()));
+        }
+        Ok(())
+    }
+
+    /// The checks of [`Skeleton::model_transforms_from`] on its inputs.
+    fn check_rotations<R: Copy + Into<Quat>>(&self, rotations: &[R], root: Option<Vec3>) -> Result<()> {
+        let n = self.bone_count();
+        if rotations.len() != n {
+            return Err(Error::BoneCountMismatch { expected: n, found: rotations.len() });
+        }
+        if root.is_some_and(|p| !p.is_finite()) {
+            return Err(Error::NonFinite { what: "the root position".into() });
+        }
+        for (bone, &q) in rotations.iter().enumerate() {
+            let q: Quat = q.into();
+            if !q.is_finite() {
+                return Err(Error::NonFinite { what: format!("bone {bone} rotation") });
+            }
+            if normalized(q).is_none() {
+                return Err(Error::ZeroRotation { what: format!("bone {bone} rotation") });
+            }
+        }
+        Ok(())
+    }
+
     /// Joint positions in model space from one local rotation per bone
     /// (`rotations`, any type that converts to a quaternion: glam's or a C
     /// struct, read in place), the root bones at `root` when given, else at
@@ -257,23 +307,9 @@ impl Skeleton {
         out: &mut [P],
     ) -> Result<()> {
         let n = self.bone_count();
-        if rotations.len() != n {
-            return Err(Error::BoneCountMismatch { expected: n, found: rotations.len() });
-        }
+        self.check_rotations(rotations, root)?;
         check_buffer(n, out.len())?;
         check_buffer(n, scratch.len())?;
-        if root.is_some_and(|p| !p.is_finite()) {
-            return Err(Error::NonFinite { what: "the root position".into() });
-        }
-        for (bone, &q) in rotations.iter().enumerate() {
-            let q: Quat = q.into();
-            if !q.is_finite() {
-                return Err(Error::NonFinite { what: format!("bone {bone} rotation") });
-            }
-            if normalized(q).is_none() {
-                return Err(Error::ZeroRotation { what: format!("bone {bone} rotation") });
-            }
-        }
         self.compose_with(|i| rotations[i].into(), root, scratch)?;
         for (o, m) in out.iter_mut().zip(scratch.iter()) {
             *o = m.position.into();

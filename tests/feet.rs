@@ -389,3 +389,27 @@ fn feet_for_a_layer_take_one_weight_per_pose() {
     }
     feet.apply_in(&mut ctx, 0.2, &[1.0, 0.5], &mut rot, &mut root).unwrap();
 }
+
+#[test]
+fn a_ramp_longer_than_the_cycle_builds_a_layers_footing() {
+    // found by the layer_feet fuzz target: the pelvis drop's cyclic low pass
+    // indexed before its ring (an overflow) when the ramp outlasted the cycle
+    let (walk, skel) = (builtin::walk(), builtin::skeleton());
+    let crouch = builtin::clip("crouch").unwrap();
+    let layer = Layer::new(LiveWalk::new(&walk).unwrap(), &[&crouch], LayerConfig::default()).unwrap();
+    for ramp in [2.0, 1e6, f32::MAX] {
+        let cfg = FeetConfig { ramp, ..FeetConfig::default() };
+        let feet = Feet::new(&skel, &walk, &Leg::find(&skel), cfg).and_then(|f| f.with_footing(&layer));
+        if let Ok(feet) = feet {
+            let mut ctx = feet.context().unwrap();
+            let mut rot = vec![Quat::IDENTITY; skel.bone_count()];
+            layer.evaluate(0.3, &[1.0], None, &mut rot).unwrap();
+            let mut root = walk.position(0, 0.3).unwrap().unwrap();
+            feet.apply_in(&mut ctx, 0.3, &[1.0], &mut rot, &mut root).unwrap();
+            assert!(
+                root.is_finite() && rot.iter().all(|q| q.is_finite() && (q.length() - 1.0).abs() < 1e-4),
+                "ramp {ramp}"
+            );
+        }
+    }
+}

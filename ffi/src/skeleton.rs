@@ -2,16 +2,10 @@
 
 use std::ffi::c_char;
 
-use glam::{Quat, Vec3};
-
 use super::*;
 use posewarp::builtin;
 use posewarp::limits::MAX_BONES;
 use posewarp::skeleton::{ModelTransform, Skeleton};
-
-thread_local! {
-    static SCRATCH: std::cell::RefCell<Vec<ModelTransform>> = const { std::cell::RefCell::new(Vec::new()) };
-}
 
 /// A bone hierarchy. Opaque; free with [`pw_skeleton_free`].
 pub struct pw_skeleton {
@@ -154,40 +148,50 @@ pub extern "C" fn pw_skeleton_rest_offset(skeleton: *const pw_skeleton, bone: us
     })
 }
 
-/// Joint positions in model space (`multiplyBonesUsingParents`) from
-/// `count` local rotations; `root_position`, when not NULL, replaces the rest
-/// offset of every root bone (pass the animated pelvis position). Writes
-/// `out[0 .. bone count]`; `out_count` is its length.
+/// A bone's transform in model space.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct pw_transform {
+    /// Rotation from bone space to model space.
+    pub rotation: pw_quat,
+    /// The joint's position in model space.
+    pub position: pw_vec3,
+}
+
+impl From<ModelTransform> for pw_transform {
+    fn from(m: ModelTransform) -> Self {
+        pw_transform { rotation: m.rotation.into(), position: m.position.into() }
+    }
+}
+impl From<pw_transform> for ModelTransform {
+    fn from(t: pw_transform) -> Self {
+        ModelTransform { rotation: t.rotation.into(), position: t.position.into() }
+    }
+}
+
+/// Model-space transforms (`multiplyBonesUsingParents`; ozz's local-to-model
+/// job) from `count` local rotations: every bone's rotation and joint
+/// position into `out[0 .. bone count]` (`out_count` its length).
+/// `root_position`, when not NULL, replaces the rest offset of every root
+/// bone (pass the animated pelvis position). The per-frame call: it needs no
+/// buffer but `out`, allocates nothing and locks nothing.
 ///
 /// Errors: `PW_NULL_POINTER`, `PW_BONE_COUNT_MISMATCH` (`count`), `PW_BUFFER_TOO_SMALL`,
-/// `PW_NON_FINITE`, `PW_ZERO_QUATERNION`. The model rotations go to a
-/// per-thread buffer kept between calls; should growing it fail (once per
-/// thread, to the bone count), the call returns PW_TOO_LARGE.
+/// `PW_NON_FINITE`, `PW_ZERO_QUATERNION`.
 #[unsafe(no_mangle)]
-pub extern "C" fn pw_skeleton_joint_positions(
+pub extern "C" fn pw_skeleton_model_transforms(
     skeleton: *const pw_skeleton,
     rotations: *const pw_quat,
     count: usize,
     root_position: *const pw_vec3,
-    out: *mut pw_vec3,
+    out: *mut pw_transform,
     out_count: usize,
 ) -> pw_status {
     entry!(|| {
         let s = borrow(skeleton, "skeleton")?;
-        let n = s.bone_count();
         let r = slice(rotations, count, "rotations")?;
         let root = if root_position.is_null() { None } else { Some(read(root_position, "root_position")?.into()) };
         let out = slice_mut(out, out_count, "out")?;
-        // Model rotations go to a per-thread buffer that is kept between
-        // calls: no allocation per frame once it has grown to the skeleton.
-        SCRATCH.with(|scratch| {
-            let mut scratch = scratch.borrow_mut();
-            if scratch.len() < n {
-                let more = n - scratch.len();
-                scratch.try_reserve(more).map_err(|_| Error::TooLarge { what: format!("{n} bones of scratch") })?;
-                scratch.resize(n, ModelTransform { rotation: Quat::IDENTITY, position: Vec3::ZERO });
-            }
-            Ok::<(), FfiError>(s.joint_positions_from(r, root, &mut scratch[..n], out)?)
-        })
+        Ok(s.model_transforms_from(r, root, out)?)
     })
 }

@@ -192,6 +192,8 @@ const E: pw_euler = pw_euler { pitch: 7.0, heading: 7.0, bank: 7.0 };
 const F: f32 = -7.25;
 const U: usize = 777_777;
 const C: c_char = 0x55;
+const T: pw_transform =
+    pw_transform { rotation: pw_quat { x: 7.0, y: 7.0, z: 7.0, w: 7.0 }, position: pw_vec3 { x: 7.0, y: 7.0, z: 7.0 } };
 const LEG: pw_leg = pw_leg { hip: 13, knee: 14, ankle: 15, toe: -1 };
 const CONTACT: pw_contact = pw_contact { start: 7.0, end: 7.0, lock: V, ramp_in: 7.0, ramp_out: 7.0 };
 const STATE: pw_leg_state = pw_leg_state { active: true, unreachable: true };
@@ -386,6 +388,13 @@ fn table() -> Vec<Row> {
 
         // ---- skeletons
         pw_skeleton_builtin: "NULL out" => PW_NULL_POINTER, |_f| (pw_skeleton_builtin(null_mut()), true);
+        pw_skeleton_model_transforms: "NULL skeleton" => PW_NULL_POINTER, |_f| probe_buf(T, 21, |o, n| pw_skeleton_model_transforms(null(), [ID; 21].as_ptr(), 21, null(), o, n));
+        pw_skeleton_model_transforms: "NULL rotations" => PW_NULL_POINTER, |f| probe_buf(T, 21, |o, n| pw_skeleton_model_transforms(f.skel, null(), 21, null(), o, n));
+        pw_skeleton_model_transforms: "NULL out" => PW_NULL_POINTER, |f| (pw_skeleton_model_transforms(f.skel, [ID; 21].as_ptr(), 21, null(), null_mut(), 21), true);
+        pw_skeleton_model_transforms: "20 rotations" => PW_BONE_COUNT_MISMATCH, |f| probe_buf(T, 21, |o, n| pw_skeleton_model_transforms(f.skel, [ID; 21].as_ptr(), 20, null(), o, n));
+        pw_skeleton_model_transforms: "20 outputs" => PW_BUFFER_TOO_SMALL, |f| probe_buf(T, 20, |o, n| pw_skeleton_model_transforms(f.skel, [ID; 21].as_ptr(), 21, null(), o, n));
+        pw_skeleton_model_transforms: "NaN root" => PW_NON_FINITE, |f| probe_buf(T, 21, |o, n| pw_skeleton_model_transforms(f.skel, [ID; 21].as_ptr(), 21, &pw_vec3 { x: f32::NAN, y: 0.0, z: 0.0 }, o, n));
+        pw_skeleton_model_transforms: "zero rotation" => PW_ZERO_QUATERNION, |f| probe_buf(T, 21, |o, n| pw_skeleton_model_transforms(f.skel, [pw_quat { x: 0.0, y: 0.0, z: 0.0, w: 0.0 }; 21].as_ptr(), 21, null(), o, n));
         pw_skeleton_free: "NULL is a no-op" => PW_OK, |_f| { pw_skeleton_free(null_mut()); (PW_OK, true) };
         pw_skeleton_bone_count: "NULL skeleton" => PW_NULL_POINTER, |_f| probe(U, |o| pw_skeleton_bone_count(null(), o));
         pw_skeleton_bone_count: "NULL out" => PW_NULL_POINTER, |f| (pw_skeleton_bone_count(f.skel, null_mut()), true);
@@ -405,13 +414,6 @@ fn table() -> Vec<Row> {
         pw_skeleton_rest_offset: "NULL skeleton" => PW_NULL_POINTER, |_f| probe(V, |o| pw_skeleton_rest_offset(null(), 0, o));
         pw_skeleton_rest_offset: "NULL out" => PW_NULL_POINTER, |f| (pw_skeleton_rest_offset(f.skel, 0, null_mut()), true);
         pw_skeleton_rest_offset: "bone 21" => PW_INDEX_OUT_OF_RANGE, |f| probe(V, |o| pw_skeleton_rest_offset(f.skel, 21, o));
-        pw_skeleton_joint_positions: "NULL skeleton" => PW_NULL_POINTER, |_f| probe_buf(V, 21, |o, n| pw_skeleton_joint_positions(null(), [ID; 21].as_ptr(), 21, null(), o, n));
-        pw_skeleton_joint_positions: "NULL rotations" => PW_NULL_POINTER, |f| probe_buf(V, 21, |o, n| pw_skeleton_joint_positions(f.skel, null(), 21, null(), o, n));
-        pw_skeleton_joint_positions: "NULL out" => PW_NULL_POINTER, |f| (pw_skeleton_joint_positions(f.skel, [ID; 21].as_ptr(), 21, null(), null_mut(), 21), true);
-        pw_skeleton_joint_positions: "20 rotations" => PW_BONE_COUNT_MISMATCH, |f| probe_buf(V, 21, |o, n| pw_skeleton_joint_positions(f.skel, [ID; 21].as_ptr(), 20, null(), o, n));
-        pw_skeleton_joint_positions: "20 outputs" => PW_BUFFER_TOO_SMALL, |f| probe_buf(V, 20, |o, n| pw_skeleton_joint_positions(f.skel, [ID; 21].as_ptr(), 21, null(), o, n));
-        pw_skeleton_joint_positions: "NaN root" => PW_NON_FINITE, |f| probe_buf(V, 21, |o, n| pw_skeleton_joint_positions(f.skel, [ID; 21].as_ptr(), 21, &pw_vec3 { x: f32::NAN, y: 0.0, z: 0.0 }, o, n));
-        pw_skeleton_joint_positions: "zero rotation" => PW_ZERO_QUATERNION, |f| probe_buf(V, 21, |o, n| pw_skeleton_joint_positions(f.skel, [pw_quat { w: 0.0, ..ID }; 21].as_ptr(), 21, null(), o, n));
 
         // ---- clips, continued
         pw_clip_new: "NULL tracks" => PW_NULL_POINTER, |_f| probe(hs(), |o| pw_clip_new(null(), 1, o));

@@ -50,11 +50,15 @@ fn huge_quaternions_are_normalised_everywhere() {
     // in joint positions: descendants of a huge rotation are finite
     let mut skel = null_mut();
     assert_eq!(pw_skeleton_builtin(&mut skel), pw_status::PW_OK);
-    let mut joints = [pw_vec3 { x: 0.0, y: 0.0, z: 0.0 }; 21];
+    let origin = pw_vec3 { x: 0.0, y: 0.0, z: 0.0 };
+    let mut joints = [pw_transform { rotation: pw_quat { x: 0.0, y: 0.0, z: 0.0, w: 1.0 }, position: origin }; 21];
     let mut huge = rots;
     huge[0] = HUGE;
-    assert_eq!(pw_skeleton_joint_positions(skel, huge.as_ptr(), 21, null(), joints.as_mut_ptr(), 21), pw_status::PW_OK);
-    assert!(joints.iter().all(|p| p.x.is_finite() && p.y.is_finite() && p.z.is_finite()));
+    assert_eq!(
+        pw_skeleton_model_transforms(skel, huge.as_ptr(), 21, null(), joints.as_mut_ptr(), 21),
+        pw_status::PW_OK
+    );
+    assert!(joints.iter().map(|t| t.position).all(|p| p.x.is_finite() && p.y.is_finite() && p.z.is_finite()));
     // and the Euler conversion
     let mut e = pw_euler { pitch: 0.0, heading: 0.0, bank: 0.0 };
     assert_eq!(pw_euler_from_quat(HUGE, &mut e), pw_status::PW_OK);

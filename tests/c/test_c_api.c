@@ -539,14 +539,14 @@ static void test_skeleton(void) {
     /* joints of the rest pose: the head is above the pelvis, the toes on the floor */
     pw_quat rot[21];
     for (int k = 0; k < 21; k++) rot[k] = qid();
-    pw_vec3 joints[21];
-    CHECK(pw_skeleton_joint_positions(s, rot, 21, NULL, joints, 21) == PW_OK);
-    CHECK(fabsf(joints[4].y - (0.95f + 0.10f + 0.20f + 0.22f + 0.10f)) < 1e-5f);
-    CHECK(fabsf(joints[16].y) < 1e-5f);
+    pw_transform joints[21];
+    CHECK(pw_skeleton_model_transforms(s, rot, 21, NULL, joints, 21) == PW_OK);
+    CHECK(fabsf(joints[4].position.y - (0.95f + 0.10f + 0.20f + 0.22f + 0.10f)) < 1e-5f);
+    CHECK(fabsf(joints[16].position.y) < 1e-5f && fabsf(joints[16].rotation.w - 1.0f) < 1e-6f);
     pw_vec3 root = {1.0f, 2.0f, 3.0f};
-    CHECK(pw_skeleton_joint_positions(s, rot, 21, &root, joints, 21) == PW_OK && joints[0].x == 1.0f);
-    EXPECT_STATUS(pw_skeleton_joint_positions(s, rot, 20, NULL, joints, 21), PW_BONE_COUNT_MISMATCH, "pw_skeleton_joint_positions");
-    EXPECT_STATUS(pw_skeleton_joint_positions(s, rot, 21, NULL, joints, 3), PW_BUFFER_TOO_SMALL, "pw_skeleton_joint_positions");
+    CHECK(pw_skeleton_model_transforms(s, rot, 21, &root, joints, 21) == PW_OK && joints[0].position.x == 1.0f);
+    EXPECT_STATUS(pw_skeleton_model_transforms(s, rot, 20, NULL, joints, 21), PW_BONE_COUNT_MISMATCH, "pw_skeleton_model_transforms");
+    EXPECT_STATUS(pw_skeleton_model_transforms(s, rot, 21, NULL, joints, 3), PW_BUFFER_TOO_SMALL, "pw_skeleton_model_transforms");
     pw_skeleton_free(s);
 
     const char *names[3] = {"root", "a", "b"};
