@@ -736,7 +736,7 @@ typedef struct pw_feet_config {
    */
   float ramp;
   /**
-   * Rate at which the walk is sampled for contacts (default 120 Hz).
+   * Rate at which the walk is sampled for contacts, in [1, 1000] Hz (default 120 Hz).
    */
   float rate;
   /**

@@ -194,7 +194,7 @@ impl FeetConfig {
         FeetConfig { height_tolerance: d.height_tolerance * k, speed_tolerance: d.speed_tolerance * k, ..d }
     }
 
-    /// Every value finite and positive, the rate in (0, 1000] Hz.
+    /// Every value finite and positive, the rate in [1, 1000] Hz.
     pub fn validate(&self) -> Result<()> {
         let v = [
             ("height_tolerance", self.height_tolerance),
@@ -210,7 +210,10 @@ impl FeetConfig {
                 return Err(Error::InvalidWeight { what: format!("feet {n}"), value: x });
             }
         }
-        if self.rate > 1000.0 {
+        // below 1 Hz a walk's cycle is stretched to a second of samples or
+        // more (found by the layer_feet fuzz target: at 1e-30 Hz contacts and
+        // ramps of 1e29 s, and the ramps' hand-over would not end)
+        if !(1.0..=1000.0).contains(&self.rate) {
             return Err(Error::InvalidSampleRate { rate: self.rate });
         }
         Ok(())
@@ -538,7 +541,9 @@ impl Feet {
         for i in 0..poses {
             let weights: Vec<f32> = (0..poses).map(|k| if k == i { 1.0 } else { 0.0 }).collect();
             let mut prev: Option<(f32, f32)> = None;
-            for f in 0..=((ramp / STEP).ceil() as usize + 1) {
+            // a ramp never outlasts its contact (and the count stays finite)
+            let steps = (ramp.min(len) / STEP).ceil() as usize;
+            for f in 0..=steps.saturating_add(1) {
                 let u = f as f32 * STEP;
                 let t = if out { c.start + len - u } else { c.start + u };
                 layer.evaluate(t, &weights, None, rot)?;

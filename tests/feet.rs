@@ -413,3 +413,16 @@ fn a_ramp_longer_than_the_cycle_builds_a_layers_footing() {
         }
     }
 }
+
+#[test]
+fn a_feet_rate_below_1_hz_is_refused() {
+    // found by the layer_feet fuzz target: at 1e-30 Hz the cycle became 1e30 s
+    // and a layer's footing never finished lengthening its ramps
+    let (walk, skel) = (builtin::walk(), builtin::skeleton());
+    for rate in [1e-30, 0.5, 1001.0] {
+        let cfg = FeetConfig { rate, ..FeetConfig::default() };
+        let e = Feet::new(&skel, &walk, &Leg::find(&skel), cfg).unwrap_err();
+        assert!(matches!(e, Error::InvalidSampleRate { .. }), "rate {rate}: {e}");
+    }
+    assert!(Feet::new(&skel, &walk, &Leg::find(&skel), FeetConfig { rate: 1.0, ..FeetConfig::default() }).is_ok());
+}

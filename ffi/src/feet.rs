@@ -45,7 +45,7 @@ pub struct pw_feet_config {
     /// `PW_LONGEST_RAMP` of the contact, where the hand-over would turn a
     /// knee faster than `PW_KNEE_RATE`).
     pub ramp: f32,
-    /// Rate at which the walk is sampled for contacts (default 120 Hz).
+    /// Rate at which the walk is sampled for contacts, in [1, 1000] Hz (default 120 Hz).
     pub rate: f32,
     /// 1: during a contact the foot takes the walk's own planted orientation
     /// (its sole on the ground as the walk's); 0 (default): the ankle keeps

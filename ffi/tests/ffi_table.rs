@@ -797,6 +797,7 @@ fn table() -> Vec<Row> {
         pw_feet_new_for_layer: "NaN ramp" => PW_NON_FINITE, |f| probe(hs(), |o| pw_feet_new_for_layer(f.skel, f.layer, null(), 0, &pw_feet_config { ramp: f32::NAN, ..pw_feet_config_default() }, o));
         pw_feet_new_for_layer: "align_sole 7" => PW_INVALID_ARGUMENT, |f| probe(hs(), |o| pw_feet_new_for_layer(f.skel, f.layer, null(), 0, &pw_feet_config { align_sole: 7, ..pw_feet_config_default() }, o));
         pw_feet_new_for_layer: "tolerance 0" => PW_INVALID_WEIGHT, |f| probe(hs(), |o| pw_feet_new_for_layer(f.skel, f.layer, null(), 0, &pw_feet_config { speed_tolerance: 0.0, ..pw_feet_config_default() }, o));
+        pw_feet_new_for_layer: "rate 1e-30 (found by fuzzing)" => PW_INVALID_SAMPLE_RATE, |f| probe(hs(), |o| pw_feet_new_for_layer(f.skel, f.layer, null(), 0, &pw_feet_config { rate: 1e-30, ..pw_feet_config_default() }, o));
         pw_feet_new_for_layer: "rate 5000" => PW_INVALID_SAMPLE_RATE, |f| probe(hs(), |o| pw_feet_new_for_layer(f.skel, f.layer, null(), 0, &pw_feet_config { rate: 5000.0, ..pw_feet_config_default() }, o));
         pw_feet_apply_weights: "a one-legged feet's context" => PW_COUNT_MISMATCH, |f| probe_buf(ID, 21, |o, n| pw_feet_apply_weights(f.feet, f.one_leg_ctx, 0.2, [1.0].as_ptr(), 1, o, n, &mut V.clone(), null_mut(), 0));
         pw_feet_apply_weights: "two weights for a one-pose layer's feet" => PW_COUNT_MISMATCH, |f| probe_buf(ID, 21, |o, n| pw_feet_apply_weights(f.layer_feet, f.fctx, 0.2, [1.0, 1.0].as_ptr(), 2, o, n, &mut V.clone(), null_mut(), 0));
