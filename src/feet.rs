@@ -1001,11 +1001,19 @@ impl Feet {
         let thigh = r1 * thigh_rot;
         let calf = r2 * (r1 * calf_rot);
         let parent = self.skeleton.parents()[leg.hip].map_or(Quat::IDENTITY, |p| m[p].rotation);
-        local[leg.hip] = parent.inverse() * thigh;
-        local[leg.knee] = thigh.inverse() * calf;
+        // The arcs are unit when their vectors are; far from the walk (large
+        // pose weights: a big pelvis drop) they drift from unit by a per cent
+        // (found by the layer_feet fuzz target), so an output off unit by more
+        // than a rounding is normalised (a compare per bone otherwise).
+        let unit = |q: Quat| {
+            let l2 = q.length_squared();
+            if (l2 - 1.0).abs() <= 4e-6 { q } else { q * l2.sqrt().recip() }
+        };
+        local[leg.hip] = unit(parent.inverse() * thigh);
+        local[leg.knee] = unit(thigh.inverse() * calf);
         // the ankle keeps its orientation in model space (the warped one, or
         // the walk's planted one with align_sole)
-        local[leg.ankle] = calf.inverse() * foot;
+        local[leg.ankle] = unit(calf.inverse() * foot);
         unreachable
     }
 }

@@ -426,3 +426,37 @@ fn a_feet_rate_below_1_hz_is_refused() {
     }
     assert!(Feet::new(&skel, &walk, &Leg::find(&skel), FeetConfig { rate: 1.0, ..FeetConfig::default() }).is_ok());
 }
+
+#[test]
+fn the_pass_returns_unit_rotations_far_from_the_walk() {
+    // found by the layer_feet fuzz target: weights (8, 8, -3.2) drop the pelvis
+    // far, and the IK's arcs came out a per cent off unit
+    let (walk, skel) = (builtin::walk(), builtin::skeleton());
+    let names = ["stoop", "crouch", "arms_raised", "sad", "enthusiastic"];
+    let clips: Vec<_> = names.iter().map(|n| builtin::clip(n).unwrap()).collect();
+    let mut worst = 0.0f32;
+    for a in 0..names.len() {
+        for b in 0..names.len() {
+            let poses = [&clips[a], &clips[b], &clips[(a + b) % names.len()]];
+            let layer = Layer::new(LiveWalk::new(&walk).unwrap(), &poses, LayerConfig::default()).unwrap();
+            let feet = Feet::new(&skel, &walk, &Leg::find(&skel), FeetConfig::default())
+                .unwrap()
+                .with_footing(&layer)
+                .unwrap();
+            let mut ctx = feet.context().unwrap();
+            let weights = [8.0, 8.0, -3.2235293];
+            for t in [0.1, 0.37, 0.8, 867908740.0] {
+                let mut rot = vec![Quat::IDENTITY; skel.bone_count()];
+                if layer.evaluate(t, &weights, None, &mut rot).is_err() {
+                    continue;
+                }
+                let mut root = walk.position(0, t).unwrap().unwrap();
+                feet.apply_in(&mut ctx, t, &weights, &mut rot, &mut root).unwrap();
+                for q in &rot {
+                    worst = worst.max((q.length() - 1.0).abs());
+                }
+            }
+        }
+    }
+    assert!(worst < 1e-5, "an output is {worst} off unit length");
+}

@@ -58,12 +58,7 @@ fn check_untouched(dir: &Path, existing: &[&str], results: &[(String, Result<(),
             assert!(!path.exists(), "{name}: a partial file was left ({r:?})");
         }
     }
-    let left: Vec<_> = std::fs::read_dir(dir)
-        .unwrap()
-        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
-        .filter(|n| n.contains("posewarp-") && n.contains(".tmp"))
-        .collect();
-    assert!(left.is_empty(), "temporaries left: {left:?}");
+    check_no_temporaries(dir);
 }
 
 #[test]

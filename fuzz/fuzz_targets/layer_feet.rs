@@ -124,7 +124,7 @@ fuzz_target!(|data: &[u8]| {
                     0,
                 );
                 if s == pw_status::PW_OK {
-                    assert!(unit(&out), "feet at {t}: {out:?}");
+                    assert!(unit(&out), "feet at {t}, weights {weights:?}: {out:?}");
                     assert!(root.x.is_finite() && root.y.is_finite() && root.z.is_finite(), "root {root:?}");
                 }
             }
