@@ -37,16 +37,18 @@ RUSTDOCFLAGS="-D warnings" cargo doc --no-deps -p posewarp -p posewarp-ffi --qui
 
 build=build-test
 step "cmake ($build)"
-# The library in release (what ships); the tool in dev, as cargo test builds it
-# for its own tests, so it is compiled once (the installed consumer runs it).
+# C and C++ in release; the Rust library and the tool in cargo's dev profile
+# (the core at opt-level 1), the profile cargo test builds them with, so
+# nothing of Rust is compiled twice. A release build of the library is what
+# `cmake -DCMAKE_BUILD_TYPE=Release` gives users; the benchmarks measure it.
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DPOSEWARP_CARGO_TARGET_DIR="$CARGO_TARGET_DIR" \
-  -DPOSEWARP_CLI_CARGO_PROFILE=dev >/dev/null
+  -DPOSEWARP_CARGO_PROFILE=dev -DPOSEWARP_CLI_CARGO_PROFILE=dev >/dev/null
 cmake --build "$build" -j"$(nproc)"
 
 step "C and C++ tests under ASan + UBSan (build-asan)"
-# (the release library the build above made: nothing of Rust is built again)
+# (the library the build above made: nothing of Rust is built again)
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DPOSEWARP_SANITIZE=ON -DPOSEWARP_BUILD_DEMO=OFF \
-  -DPOSEWARP_BUILD_CLI=OFF -DPOSEWARP_CARGO_PROFILE=release -DPOSEWARP_CARGO_TARGET_DIR="$CARGO_TARGET_DIR" >/dev/null
+  -DPOSEWARP_BUILD_CLI=OFF -DPOSEWARP_CARGO_PROFILE=dev -DPOSEWARP_CARGO_TARGET_DIR="$CARGO_TARGET_DIR" >/dev/null
 sanitized="c_api c_io cpp_api cpp_hpp cpp_hpp_noexcept header_alone_c port_kit port_kit_noexcept"
 # shellcheck disable=SC2086
 cmake --build build-asan -j"$(nproc)" --target $sanitized
