@@ -12,7 +12,7 @@ use std::time::{Duration, Instant};
 
 use common::clip35;
 use criterion::{Criterion, criterion_group, criterion_main};
-use posewarp::compose::warp_signals_with;
+use posewarp::compose::warp_signals_in;
 use posewarp::timewarp::{WorkParams, warp, warp_signals};
 use posewarp::{Mode, MorphData, SampleWindow, Signals, builtin};
 use posewarp_legacy as orig;
@@ -41,8 +41,8 @@ fn bank(s: &Signals, times: &[f32]) -> orig::BankData {
 
 fn input() -> Input {
     let w = SampleWindow::default();
-    let walk = MorphData::from_clip_with(&clip35(&builtin::walk()), w, Mode::Legacy).unwrap();
-    let run = MorphData::from_clip_with(&clip35(&builtin::run()), w, Mode::Legacy).unwrap();
+    let walk = MorphData::from_clip_in(&clip35(&builtin::walk()), w, Mode::Legacy).unwrap();
+    let run = MorphData::from_clip_in(&clip35(&builtin::run()), w, Mode::Legacy).unwrap();
     let t = posewarp::legacy::sample_times(w).unwrap();
     let (walk_bank, run_bank) = (bank(walk.signals(), &t), bank(run.signals(), &t));
     Input { walk, run, walk_bank, run_bank }
@@ -70,7 +70,7 @@ fn side_by_side(_: &mut Criterion) {
         black_box(orig::run_sederberg(&x.run_bank, &x.walk_bank).expect("the transcription runs on this input"));
     });
     let legacy = median(5, || {
-        black_box(warp_signals_with(x.run.signals(), x.walk.signals(), &p, Mode::Legacy).unwrap());
+        black_box(warp_signals_in(x.run.signals(), x.walk.signals(), &p, Mode::Legacy).unwrap());
     });
     let default = median(21, || {
         black_box(warp_signals(x.walk.signals(), x.run.signals(), &p).unwrap());
@@ -107,7 +107,7 @@ fn timewarp(c: &mut Criterion) {
         bch.iter(|| warp_signals(black_box(x.walk.signals()), x.run.signals(), &p).unwrap())
     });
     g.bench_function("legacy_character_35x3", |bch| {
-        bch.iter(|| warp_signals_with(black_box(x.run.signals()), x.walk.signals(), &p, Mode::Legacy).unwrap())
+        bch.iter(|| warp_signals_in(black_box(x.run.signals()), x.walk.signals(), &p, Mode::Legacy).unwrap())
     });
     g.sample_size(10);
     g.bench_function("transcription_character_35x3", |bch| {

@@ -45,7 +45,7 @@ int main(void) {
         pw_warping *warp = NULL;
         if (pw_clip_builtin(poses[p], &pose) != PW_OK) fail("pw_clip_builtin(pose)");
         double t0 = now_us();
-        if (pw_warping_new(walk, pose, &cfg, &warp) != PW_OK) fail("pw_warping_new");
+        if (pw_warping_new(walk, pose, &cfg, PW_MODE_CLEAN, &warp) != PW_OK) fail("pw_warping_new");
         double built = now_us() - t0;
         printf("%-13s built in %6.1f us; at t = 4.0 s (full warp), rotation away from the walk:\n", poses[p], built);
         for (size_t k = 0; k < sizeof show / sizeof *show; k++) {

@@ -621,10 +621,6 @@ typedef struct pw_warp_config {
    */
   struct pw_schedule schedule;
   /**
-   * A `pw_mode`: clean (0, default) or the original's arithmetic (1).
-   */
-  uint32_t mode;
-  /**
    * Low-pass the warped signal before converting it back
    * (`calculateResultLowPass`): 0 off, k > 0 low pass k, below the band count.
    */
@@ -1765,7 +1761,8 @@ pw_status pw_clip_blend_timewarped(const struct pw_clip *a,
  * Builds the warp of `walk` about `pose` (`CWarping::init`, the realtime
  * method of thesis 7.4): the walk is sampled over the window, shifted per bone
  * and Euler channel so its mean is the pose's value, and baked. `config` NULL
- * means [`pw_warp_config_default`]. The clips are copied; free them when you like.
+ * means [`pw_warp_config_default`]; `mode` is a `pw_mode` (the arithmetic, as
+ * for every call that builds). The clips are copied; free them when you like.
  *
  * A pose with several keys is read at one time: t = 0 in the clean mode, the
  * window's start in legacy mode (the original samples the pose like the walk
@@ -1784,6 +1781,7 @@ pw_status pw_clip_blend_timewarped(const struct pw_clip *a,
 pw_status pw_warping_new(const struct pw_clip *walk,
                          const struct pw_clip *pose,
                          const struct pw_warp_config *config,
+                         uint32_t mode,
                          struct pw_warping **out);
 
 /**
@@ -1800,6 +1798,11 @@ pw_status pw_warping_bone_count(const struct pw_warping *warping, size_t *out);
  * The configuration the warp was built with. Errors: `PW_NULL_POINTER`.
  */
 pw_status pw_warping_config(const struct pw_warping *warping, struct pw_warp_config *out);
+
+/**
+ * The arithmetic (a `pw_mode`) the warp was built with. Errors: `PW_NULL_POINTER`.
+ */
+pw_status pw_warping_mode(const struct pw_warping *warping, uint32_t *out);
 
 /**
  * Weight of the warp at `time` by the schedule: 0 is the walk, 1 the warp.

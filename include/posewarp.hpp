@@ -525,9 +525,15 @@ class Warping : public detail::Handle<pw_warping, pw_warping_free> {
 public:
     using Handle::Handle;
     /// Warps `walk` about `pose`; `config` nullptr means the original's defaults.
-    static Result<Warping> create(const Clip& walk, const Clip& pose, const pw_warp_config* config = nullptr) {
+    static Result<Warping> create(const Clip& walk, const Clip& pose, const pw_warp_config* config = nullptr,
+                                  pw_mode mode = PW_MODE_CLEAN) {
         pw_warping* w = nullptr;
-        return detail::owned<Warping>(pw_warping_new(walk.get(), pose.get(), config, &w), w);
+        return detail::owned<Warping>(pw_warping_new(walk.get(), pose.get(), config, mode, &w), w);
+    }
+    /// The arithmetic it was built with.
+    Result<pw_mode> mode() const {
+        uint32_t m = 0;
+        return detail::value(pw_warping_mode(get(), &m), static_cast<pw_mode>(m));
     }
     Result<size_t> bone_count() const {
         size_t n = 0;

@@ -56,14 +56,14 @@ impl MorphData {
     /// Samples `clip` over `window` and converts the samples to signals
     /// (`CMorphData::initA`, `SampleAnimation`, `convertAnimToEulers`).
     pub fn from_clip(clip: &Clip, window: SampleWindow) -> Result<Self> {
-        Self::from_clip_with(clip, window, Mode::Clean)
+        Self::from_clip_in(clip, window, Mode::Clean)
     }
 
     /// As [`MorphData::from_clip`], with the arithmetic of `mode` for filtering.
     /// In legacy mode the signals are `convertAnimToEulers`'s, and the filter
     /// reads `calculateLowPass`'s own conversion, as the original does.
-    pub fn from_clip_with(clip: &Clip, window: SampleWindow, mode: Mode) -> Result<Self> {
-        let bank = SampleBank::sample_with(clip, window, mode)?;
+    pub fn from_clip_in(clip: &Clip, window: SampleWindow, mode: Mode) -> Result<Self> {
+        let bank = SampleBank::sample_in(clip, window, mode)?;
         let signals = match mode {
             Mode::Clean => Signals::from_bank(&bank),
             Mode::Legacy => legacy::signals(&bank, Conversion::AnimToEulers),
@@ -248,8 +248,13 @@ impl MorphData {
 /// The motion equaliser on any clip: samples `clip` over `window`, filters it,
 /// scales band k by `gains[k]`, and bakes the sum into a new clip timed from 0
 /// (thesis 7.5's crowd: one cheer, many intensities).
-pub fn equalise(clip: &Clip, window: SampleWindow, gains: &[f32], mode: Mode) -> Result<Clip> {
-    let mut m = MorphData::from_clip_with(clip, window, mode)?;
+pub fn equalise(clip: &Clip, window: SampleWindow, gains: &[f32]) -> Result<Clip> {
+    equalise_in(clip, window, gains, Mode::Clean)
+}
+
+/// As [`equalise`], with the arithmetic of `mode` for the filter.
+pub fn equalise_in(clip: &Clip, window: SampleWindow, gains: &[f32], mode: Mode) -> Result<Clip> {
+    let mut m = MorphData::from_clip_in(clip, window, mode)?;
     m.set_gains(gains)?;
     m.bake()
 }

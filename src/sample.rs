@@ -83,13 +83,13 @@ impl SampleBank {
     /// Samples `clip` over `window`, reading it with looping time so a short
     /// cycle fills a long window (`SampleAnimation`, thesis 6.2).
     pub fn sample(clip: &Clip, window: SampleWindow) -> Result<Self> {
-        Self::sample_with(clip, window, Mode::Clean)
+        Self::sample_in(clip, window, Mode::Clean)
     }
 
     /// As [`SampleBank::sample`]; in legacy mode the times are the original's
     /// (`start + j * (1 / rate)` in f32, looped by `CWarping::setTime`'s
     /// truncating arithmetic, which can land a whole-cycle time at the clip's end).
-    pub fn sample_with(clip: &Clip, window: SampleWindow, mode: Mode) -> Result<Self> {
+    pub fn sample_in(clip: &Clip, window: SampleWindow, mode: Mode) -> Result<Self> {
         let samples = window.validate()?;
         let bones = clip.bone_count();
         check_bank_size(bones, samples)?;

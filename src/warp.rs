@@ -22,8 +22,6 @@ pub struct WarpConfig {
     pub window: SampleWindow,
     /// When the warp blends in and out (default 2.0, 3.5, 4.5, 6.0 s).
     pub schedule: Schedule,
-    /// Clean or legacy arithmetic where the original differs (default clean).
-    pub mode: Mode,
     /// Smooth the warped signal before it is converted back
     /// (`calculateResultLowPass`, "use this function if the output is noisy"):
     /// 0 is off, k > 0 takes low pass k (each level halves the cut-off).
@@ -83,8 +81,8 @@ impl WarpConfig {
 
 /// Step 2 of a warp, for [`Method::TimeWarpThenShift`] (thesis 7.3): the walk
 /// time warped against the sampled pose.
-fn time_warp(walk: &MorphData, pose: &MorphData, config: &WarpConfig) -> Result<TimeWarp> {
-    match config.mode {
+fn time_warp(walk: &MorphData, pose: &MorphData, config: &WarpConfig, mode: Mode) -> Result<TimeWarp> {
+    match mode {
         Mode::Clean => timewarp::warp_signals(pose.signals(), walk.signals(), &config.timewarp),
         // CSederberg(walk, pose): the walk down the side, the result on its samples
         Mode::Legacy => legacy::sederberg::warped_signals(walk.signals(), pose.signals(), &config.timewarp),
@@ -99,9 +97,10 @@ fn shift(
     pose: &Clip,
     sampled_pose: Option<&MorphData>,
     config: &WarpConfig,
+    mode: Mode,
 ) -> (Vec<Euler>, Signals) {
     let bones = signals.bone_count();
-    let (pose, means): (Vec<Euler>, Vec<Euler>) = match (config.mode, sampled_pose) {
+    let (pose, means): (Vec<Euler>, Vec<Euler>) = match (mode, sampled_pose) {
         // The pose is sampled and converted like the walk; its first sample
         // is the target; means are summed in f32.
         (Mode::Legacy, Some(p)) => (0..bones).map(|b| (p.signals().euler(b, 0), legacy::mean(signals, b))).unzip(),
@@ -112,7 +111,7 @@ fn shift(
             })
             .unzip(),
     };
-    if config.mode == Mode::Legacy && config.method == Method::TimeWarpThenShift {
+    if mode == Mode::Legacy && config.method == Method::TimeWarpThenShift {
         // init's CSederberg overwrites WarpAnimPose's result with its own,
         // which has the shift about the pose built in
         return (pose, signals.clone());
@@ -123,11 +122,11 @@ fn shift(
 
 /// Step 4 (`calculateResultLowPass`): the shifted signals low-passed when
 /// `config.smoothing` asks for it.
-fn smooth(shifted: Signals, config: &WarpConfig) -> Result<Signals> {
+fn smooth(shifted: Signals, config: &WarpConfig, mode: Mode) -> Result<Signals> {
     if config.smoothing == 0 {
         return Ok(shifted);
     }
-    FilterBank::new(&shifted, EdgeRule::of(config.mode))?.low_pass_signals(config.smoothing as usize)
+    FilterBank::new(&shifted, EdgeRule::of(mode))?.low_pass_signals(config.smoothing as usize)
 }
 
 /// Which motion a query reads.
@@ -159,6 +158,7 @@ struct At {
 #[derive(Debug, Clone, PartialEq)]
 pub struct Warping {
     config: WarpConfig,
+    mode: Mode,
     walk: Clip,
     source: MorphData,
     pose: Vec<Euler>,
@@ -176,6 +176,12 @@ impl Warping {
     /// mean ([`Euler::nearest_to`]), so a pose rotated past +-pi or through
     /// gimbal lock shifts the walk by the small difference it really is.
     pub fn new(walk: &Clip, pose: &Clip, config: WarpConfig) -> Result<Self> {
+        Self::new_in(walk, pose, config, Mode::Clean)
+    }
+
+    /// As [`Warping::new`], with the arithmetic of `mode` where the original
+    /// differs ([`Mode::Legacy`] is the port kit's).
+    pub fn new_in(walk: &Clip, pose: &Clip, config: WarpConfig, mode: Mode) -> Result<Self> {
         if walk.bone_count() != pose.bone_count() {
             return Err(Error::BoneCountMismatch { expected: walk.bone_count(), found: pose.bone_count() });
         }
@@ -183,28 +189,33 @@ impl Warping {
         if config.smoothing > 0 {
             filter::check_work(walk.bone_count(), samples)?;
         }
-        let source = MorphData::from_clip_with(walk, config.window, config.mode)?;
+        let source = MorphData::from_clip_in(walk, config.window, mode)?;
         // The pose sampled like the walk: the legacy shift and the time warp read it.
-        let sampled_pose = match (config.mode, config.method) {
+        let sampled_pose = match (mode, config.method) {
             (Mode::Clean, Method::Shift) => None,
-            _ => Some(MorphData::from_clip_with(pose, config.window, config.mode)?),
+            _ => Some(MorphData::from_clip_in(pose, config.window, mode)?),
         };
         let time_warped = match &sampled_pose {
-            Some(p) if config.method == Method::TimeWarpThenShift => Some(time_warp(&source, p, &config)?),
+            Some(p) if config.method == Method::TimeWarpThenShift => Some(time_warp(&source, p, &config, mode)?),
             _ => None,
         };
         let signals = time_warped.as_ref().map_or(source.signals(), |w| &w.warped);
-        let (pose, shifted) = shift(signals, pose, sampled_pose.as_ref(), &config);
-        let shifted = smooth(shifted, &config)?;
-        let result = MorphData::from_signals(shifted, source.bank(), config.mode);
-        let legacy_blend = (config.mode == Mode::Legacy)
-            .then(|| BlendTable::new(walk, source.bank(), result.bank(), &config.schedule));
-        Ok(Warping { config, walk: walk.clone(), source, pose, result, legacy_blend })
+        let (pose, shifted) = shift(signals, pose, sampled_pose.as_ref(), &config, mode);
+        let shifted = smooth(shifted, &config, mode)?;
+        let result = MorphData::from_signals(shifted, source.bank(), mode);
+        let legacy_blend =
+            (mode == Mode::Legacy).then(|| BlendTable::new(walk, source.bank(), result.bank(), &config.schedule));
+        Ok(Warping { config, mode, walk: walk.clone(), source, pose, result, legacy_blend })
     }
 
     /// The configuration it was built with.
     pub fn config(&self) -> &WarpConfig {
         &self.config
+    }
+
+    /// The arithmetic it was built with.
+    pub fn mode(&self) -> Mode {
+        self.mode
     }
 
     /// Number of bones.

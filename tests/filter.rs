@@ -148,7 +148,7 @@ fn a_zero_highest_band_removes_noise_and_doubling_low_bands_grows_the_swing() {
 fn quaternion_output_is_continuous_in_clean_mode_and_flips_in_legacy() {
     let walk = builtin::walk();
     for (mode, expect_flips) in [(Mode::Clean, false), (Mode::Legacy, true)] {
-        let mut m = MorphData::from_clip_with(&walk, SampleWindow::default(), mode).unwrap();
+        let mut m = MorphData::from_clip_in(&walk, SampleWindow::default(), mode).unwrap();
         m.set_gains(&[0.5, 1.0, 1.5, 1.0, 1.0]).unwrap();
         let mut flips = 0;
         for bone in 0..walk.bone_count() {
@@ -189,14 +189,14 @@ fn the_crowd_cheers_at_many_intensities() {
         // scale every band but the lowest (the mean posture stays)
         let mut g = vec![scale; n];
         g[n - 1] = 1.0;
-        let variant = posewarp::morph::equalise(&cheer, window, &g, Mode::Clean).unwrap();
+        let variant = posewarp::morph::equalise(&cheer, window, &g).unwrap();
         assert_eq!(variant.bone_count(), cheer.bone_count());
         assert!((variant.duration() - 4.0).abs() < 1e-5);
         let s = swing(&variant);
         assert!(s > last, "gain {scale}: swing {s} not above {last}");
         last = s;
     }
-    let unity = posewarp::morph::equalise(&cheer, window, &vec![1.0; n], Mode::Clean).unwrap();
+    let unity = posewarp::morph::equalise(&cheer, window, &vec![1.0; n]).unwrap();
     assert!((swing(&unity) - swing(&cheer)).abs() < 0.02);
 }
 

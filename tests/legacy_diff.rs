@@ -145,7 +145,7 @@ fn sampling_get_rotation_and_flip_correction_match() {
         let pose = builtin_pose_for(&walk);
         let o =
             orig::run_init(&clip_data(&walk), &clip_data(&pose), &times, &[]).unwrap_or_else(|e| panic!("{name}: {e}"));
-        let bank = SampleBank::sample_with(&walk, SampleWindow::default(), Mode::Legacy).unwrap();
+        let bank = SampleBank::sample_in(&walk, SampleWindow::default(), Mode::Legacy).unwrap();
         assert_eq!((o.bones, o.samples), (walk.bone_count(), bank.sample_count()));
         for bone in 0..o.bones {
             for s in 0..o.samples {
@@ -159,7 +159,7 @@ fn sampling_get_rotation_and_flip_correction_match() {
         eprintln!("{name}: convertAnimToEulers within {worst:.1e}");
         // getRotation on the sampled walk
         let warp =
-            Warping::new(&walk, &pose, WarpConfig { mode: Mode::Legacy, smoothing: 1, ..Default::default() }).unwrap();
+            Warping::new_in(&walk, &pose, WarpConfig { smoothing: 1, ..Default::default() }, Mode::Legacy).unwrap();
         for bone in 0..o.bones {
             for (i, &t) in times.iter().enumerate() {
                 let theirs = q(&o.get_rotation[bone * times.len() + i]);
@@ -197,11 +197,10 @@ fn pose_shift_smoothing_and_blended_warp_match() {
             let long_enough = walk.duration() * 15.0 >= 61.0;
             let o = orig::run_init(&clip_data(&walk), &clip_data(pose), &[], if long_enough { &times } else { &[] });
             let o = o.unwrap_or_else(|e| panic!("{name}: {e}"));
-            let shift_only =
-                Warping::new(&walk, pose, WarpConfig { mode: Mode::Legacy, ..Default::default() }).unwrap();
+            let shift_only = Warping::new_in(&walk, pose, WarpConfig { ..Default::default() }, Mode::Legacy).unwrap();
             same_signals(shift_only.result().signals(), &o.result_euler, &format!("{name}: WarpAnimPose"));
-            let warp = Warping::new(&walk, pose, WarpConfig { mode: Mode::Legacy, smoothing: 1, ..Default::default() })
-                .unwrap();
+            let warp =
+                Warping::new_in(&walk, pose, WarpConfig { smoothing: 1, ..Default::default() }, Mode::Legacy).unwrap();
             same_signals(warp.result().signals(), &o.one_pass_euler, &format!("{name}: calculateResultLowPass"));
             for bone in 0..o.bones {
                 for s in 0..o.samples {
@@ -243,13 +242,9 @@ fn the_time_warp_flow_of_init_matches() {
             let blended = if long_enough { &times[..] } else { &[][..] };
             let at: Vec<f32> = (0..40).map(|i| 2.0 + i as f32 * 0.1).collect();
             let o = orig::run_init_timewarp(&clip_data(&walk), &clip_data(pose), &at, blended);
-            let config = |smoothing| WarpConfig {
-                mode: Mode::Legacy,
-                method: posewarp::Method::TimeWarpThenShift,
-                smoothing,
-                ..Default::default()
-            };
-            let ours = Warping::new(&walk, pose, config(0));
+            let config =
+                |smoothing| WarpConfig { method: posewarp::Method::TimeWarpThenShift, smoothing, ..Default::default() };
+            let ours = Warping::new_in(&walk, pose, config(0), Mode::Legacy);
             let (o, ours) = match (o, ours) {
                 (Ok(o), Ok(w)) => (o, w),
                 (Err(e), Err(posewarp::Error::LegacyOutOfBounds { .. })) => {
@@ -270,7 +265,7 @@ fn the_time_warp_flow_of_init_matches() {
                     assert!(angle_between(mine, theirs) < 1e-5, "{name} getMorphedRotation bone {bone} t {t}");
                 }
             }
-            let warp = Warping::new(&walk, pose, config(1)).unwrap();
+            let warp = Warping::new_in(&walk, pose, config(1), Mode::Legacy).unwrap();
             same_signals(warp.result().signals(), &o.one_pass_euler, &format!("{name}: calculateResultLowPass"));
             assert_eq!(warp.legacy_blend_table().unwrap().len(), o.table_len);
             for bone in 0..o.bones {
@@ -299,7 +294,7 @@ fn the_original_cannot_read_its_blended_warp_for_short_walks() {
 fn low_pass_band_pass_and_band_sum_match() {
     for (name, walk) in walks() {
         let o = orig::run_filter(&clip_data(&walk)).unwrap();
-        let m = MorphData::from_clip_with(&walk, SampleWindow::default(), Mode::Legacy).unwrap();
+        let m = MorphData::from_clip_in(&walk, SampleWindow::default(), Mode::Legacy).unwrap();
         let bank = m.filter_bank().unwrap();
         assert_eq!(bank.band_count(), o.bands);
         let per = o.bones * o.samples * 3;
@@ -392,12 +387,12 @@ mod random {
             let mut rng = Rng(seed + 1);
             let pose = Clip::pose(&(0..walk.bone_count()).map(|_| rng.quat()).collect::<Vec<_>>()).unwrap();
             let o = orig::run_init(&clip_data(&walk), &clip_data(&pose), &[], &[]).unwrap();
-            let bank = SampleBank::sample_with(&walk, SampleWindow::default(), Mode::Legacy).unwrap();
+            let bank = SampleBank::sample_in(&walk, SampleWindow::default(), Mode::Legacy).unwrap();
             same_signals(&legacy::signals(&bank, Conversion::AnimToEulers), &o.source_euler, "random: eulers");
-            let w = Warping::new(&walk, &pose, WarpConfig { mode: Mode::Legacy, smoothing: 1, ..Default::default() }).unwrap();
+            let w = Warping::new_in(&walk, &pose, WarpConfig { smoothing: 1, ..Default::default() }, Mode::Legacy).unwrap();
             same_signals(w.result().signals(), &o.one_pass_euler, "random: result");
             let f = orig::run_filter(&clip_data(&walk)).unwrap();
-            let m = MorphData::from_clip_with(&walk, SampleWindow::default(), Mode::Legacy).unwrap();
+            let m = MorphData::from_clip_in(&walk, SampleWindow::default(), Mode::Legacy).unwrap();
             let per = f.bones * f.samples * 3;
             for k in 0..f.bands {
                 same_signals(&m.filter_bank().unwrap().low_pass_signals(k).unwrap(), &f.low_pass[k * per..(k + 1) * per], "random: low pass");
@@ -458,8 +453,7 @@ fn where_clean_and_legacy_differ() {
     let long = long_walk();
     let pose = builtin::clip("stoop").unwrap();
     let clean = Warping::new(&long, &pose, WarpConfig::default()).unwrap();
-    let old =
-        Warping::new(&long, &pose, WarpConfig { mode: Mode::Legacy, smoothing: 1, ..Default::default() }).unwrap();
+    let old = Warping::new_in(&long, &pose, WarpConfig { smoothing: 1, ..Default::default() }, Mode::Legacy).unwrap();
     let thigh = 13;
     let (a0, a1) =
         (old.rotation(Source::Blended, thigh, 0.5).unwrap(), old.rotation(Source::Blended, thigh, 1.0).unwrap());

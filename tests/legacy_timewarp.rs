@@ -175,7 +175,7 @@ fn bank_data(bands: &[Signals], t: &[f32]) -> orig::BankData {
 
 /// The band passes of `clip` over the original's window (2..6 s at 15 Hz), legacy mode.
 fn bands(clip: &posewarp::Clip) -> Vec<Signals> {
-    let m = MorphData::from_clip_with(clip, SampleWindow::default(), Mode::Legacy).unwrap();
+    let m = MorphData::from_clip_in(clip, SampleWindow::default(), Mode::Legacy).unwrap();
     let fb = m.filter_bank().unwrap();
     (0..fb.band_count()).map(|k| fb.band_signals(k).unwrap()).collect()
 }
@@ -319,11 +319,11 @@ fn the_summed_time_warped_bands_match() {
         let (ba, bb) = (bands(&a), bands(&b));
         let o = orig::run_sederberg_summed(&bank_data(&ba, &t), &bank_data(&bb, &t)).unwrap();
         let (ma, mb) = (
-            MorphData::from_clip_with(&a, w, Mode::Legacy).unwrap(),
-            MorphData::from_clip_with(&b, w, Mode::Legacy).unwrap(),
+            MorphData::from_clip_in(&a, w, Mode::Legacy).unwrap(),
+            MorphData::from_clip_in(&b, w, Mode::Legacy).unwrap(),
         );
         let ones = vec![1.0; ba.len()];
-        let ours = posewarp::compose::warp_bands_with(&ma, &mb, &ones, &WorkParams::default(), Mode::Legacy).unwrap();
+        let ours = posewarp::compose::warp_bands_in(&ma, &mb, &ones, &WorkParams::default(), Mode::Legacy).unwrap();
         let n = ours.sample_count();
         for bone in 0..ours.bone_count() {
             for (c, ch) in Channel::ALL.iter().enumerate() {

@@ -17,7 +17,7 @@ use std::time::{Duration, Instant};
 
 use glam::{Quat, Vec3};
 use posewarp::clip::{Clip, PositionKey, RotationKey, Track};
-use posewarp::compose::warp_signals_with;
+use posewarp::compose::warp_signals_in;
 use posewarp::io::{bvh, gltf};
 use posewarp::timewarp::{WorkParams, warp_signals};
 use posewarp::{Error, Mode, MorphData, SampleWindow, Schedule, Skeleton, Source, WarpConfig, Warping};
@@ -177,24 +177,24 @@ const CASES: &[Case] = &[
         Ok(format!("{} paths", w.paths.len()))
     }),
     ("timewarp, legacy: the largest accepted character (21 bones, 516 x 516)", || {
-        let m = MorphData::from_clip_with(
+        let m = MorphData::from_clip_in(
             &swinging(21, 10.0),
             SampleWindow { start: 0.0, end: 34.34, rate: 15.0 },
             Mode::Legacy,
         )
         .map_err(|e| e.to_string())?;
-        let w = warp_signals_with(m.signals(), m.signals(), &WorkParams::default(), Mode::Legacy)
+        let w = warp_signals_in(m.signals(), m.signals(), &WorkParams::default(), Mode::Legacy)
             .map_err(|e| e.to_string())?;
         Ok(format!("{} paths", w.paths.len()))
     }),
     ("timewarp, legacy: one sample more per side is refused", || {
-        let m = MorphData::from_clip_with(
+        let m = MorphData::from_clip_in(
             &swinging(21, 10.0),
             SampleWindow { start: 0.0, end: 34.4, rate: 15.0 },
             Mode::Legacy,
         )
         .map_err(|e| e.to_string())?;
-        expect_too_large(warp_signals_with(m.signals(), m.signals(), &WorkParams::default(), Mode::Legacy))
+        expect_too_large(warp_signals_in(m.signals(), m.signals(), &WorkParams::default(), Mode::Legacy))
     }),
     ("skeleton: a 4,096-deep chain composes", || {
         let n: usize = 4096;

@@ -11,7 +11,7 @@ use posewarp::feet::{Feet, FeetConfig, Leg, LegState};
 use posewarp::morph::equalise as equalise_clip;
 use posewarp::skeleton::{ModelTransform, Skeleton};
 use posewarp::timewarp::WorkParams;
-use posewarp::{Clip, Form, Layer, LayerConfig, LiveWalk, Mode, MorphData, SampleWindow, Schedule};
+use posewarp::{Clip, Form, Layer, LayerConfig, LiveWalk, MorphData, SampleWindow, Schedule};
 use rayon::prelude::*;
 
 use crate::load::{self, list};
@@ -261,7 +261,7 @@ pub fn jog(a: &str, b: &str, weight: f32, out: &Path, force: bool) -> Result<(),
 pub fn equalise(clip: &str, gains: &[f32], out: &Path, force: bool) -> Result<(), CliError> {
     output::check_new(out, force)?;
     let m = load::motion(clip)?;
-    let eq = equalise_clip(&m.clip, whole(&m.clip), gains, Mode::Clean).map_err(lib)?;
+    let eq = equalise_clip(&m.clip, whole(&m.clip), gains).map_err(lib)?;
     output::save(out, &m.skeleton, &eq, eq.duration(), m.rate, force)?;
     say!("wrote {}: {} bands scaled by {gains:?}", out.display(), gains.len());
     Ok(())
@@ -369,7 +369,7 @@ pub fn crowd(a: &CrowdArgs) -> Result<(), CliError> {
                 let mut rng = Rng::new(a.seed, k as u64);
                 let gains: Vec<f32> = (0..bands).map(|_| rng.uniform(lo, hi)).collect();
                 let weights: Vec<f32> = poses.iter().map(|_| rng.uniform(0.0, 1.0)).collect();
-                let eq = equalise_clip(clip, window, &gains, Mode::Clean).map_err(lib)?;
+                let eq = equalise_clip(clip, window, &gains).map_err(lib)?;
                 let motion = FnMotion {
                     bones: n,
                     f: |t: f32, rot: &mut [Quat], tr: &mut [Option<Vec3>]| {

@@ -9,7 +9,7 @@ use posewarp::builtin;
 use posewarp::clip::{Clip, MAX_BONES, MAX_KEYS_PER_TRACK, PositionKey, RotationKey, Track};
 use posewarp::error::try_vec;
 use posewarp::mapping::BoneMap;
-use posewarp::morph::equalise;
+use posewarp::morph::equalise_in;
 
 /// A validated keyframe clip or pose. Opaque; free with [`pw_clip_free`].
 pub struct pw_clip {
@@ -270,7 +270,7 @@ pub extern "C" fn pw_clip_equalise(
         let c = borrow(clip, "clip")?;
         let w = window_or_default(window)?;
         let g = slice(gains, count, "gains")?;
-        let eq = equalise(c, w, g, super::mode(mode)?)?;
+        let eq = equalise_in(c, w, g, super::mode(mode)?)?;
         new_clip(eq, out);
         Ok(())
     })

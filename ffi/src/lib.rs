@@ -308,8 +308,6 @@ pub struct pw_warp_config {
     pub window: pw_sample_window,
     /// The blend schedule.
     pub schedule: pw_schedule,
-    /// A `pw_mode`: clean (0, default) or the original's arithmetic (1).
-    pub mode: u32,
     /// Low-pass the warped signal before converting it back
     /// (`calculateResultLowPass`): 0 off, k > 0 low pass k, below the band count.
     pub smoothing: u32,
@@ -441,7 +439,6 @@ impl From<WarpConfig> for pw_warp_config {
         pw_warp_config {
             window: c.window.into(),
             schedule: pw_schedule { walk1: s.walk1, blend1: s.blend1, warp: s.warp, blend2: s.blend2 },
-            mode: c.mode as u32,
             smoothing: c.smoothing,
             method: c.method as u32,
             timewarp: c.timewarp.into(),
@@ -537,7 +534,6 @@ pub(crate) fn config_from(c: pw_warp_config) -> FfiResult<WarpConfig> {
     Ok(WarpConfig {
         window: c.window.into(),
         schedule: s.into(),
-        mode: mode(c.mode)?,
         smoothing: c.smoothing,
         method: decode::<pw_method>("method", c.method)?.into(),
         timewarp: c.timewarp.into(),

@@ -31,7 +31,7 @@ pub extern "C" fn pw_morph_data_new(
         let out = out_ptr(out, "out")?;
         let c = borrow(clip, "clip")?;
         let w = window_or_default(window)?;
-        new_morph(MorphData::from_clip_with(c, w, super::mode(mode)?)?, out);
+        new_morph(MorphData::from_clip_in(c, w, super::mode(mode)?)?, out);
         Ok(())
     })
 }

@@ -2,7 +2,7 @@
 
 use super::morph::pw_morph_data;
 use super::*;
-use posewarp::compose::{blend, warp_signals_with};
+use posewarp::compose::{blend, warp_signals_in};
 use posewarp::timewarp::{TimeWarp, WorkParams};
 
 /// Every bone and channel of one morph data time warped onto another's
@@ -60,7 +60,7 @@ pub extern "C" fn pw_timewarp_new(
         let out = out_ptr(out, "out")?;
         let t = borrow(target, "target")?;
         let s = borrow(source, "source")?;
-        let w = warp_signals_with(t.signals(), s.signals(), &params(params_in)?, super::mode(mode)?)?;
+        let w = warp_signals_in(t.signals(), s.signals(), &params(params_in)?, super::mode(mode)?)?;
         write_out(out, pw_timewarp::into_raw(w));
         Ok(())
     })

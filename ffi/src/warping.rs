@@ -16,7 +16,8 @@ castable!(pw_warping => Warping);
 /// Builds the warp of `walk` about `pose` (`CWarping::init`, the realtime
 /// method of thesis 7.4): the walk is sampled over the window, shifted per bone
 /// and Euler channel so its mean is the pose's value, and baked. `config` NULL
-/// means [`pw_warp_config_default`]. The clips are copied; free them when you like.
+/// means [`pw_warp_config_default`]; `mode` is a `pw_mode` (the arithmetic, as
+/// for every call that builds). The clips are copied; free them when you like.
 ///
 /// A pose with several keys is read at one time: t = 0 in the clean mode, the
 /// window's start in legacy mode (the original samples the pose like the walk
@@ -36,6 +37,7 @@ pub extern "C" fn pw_warping_new(
     walk: *const super::clip::pw_clip,
     pose: *const super::clip::pw_clip,
     config: *const pw_warp_config,
+    mode: u32,
     out: *mut *mut pw_warping,
 ) -> pw_status {
     entry!(|| {
@@ -43,7 +45,7 @@ pub extern "C" fn pw_warping_new(
         let walk = borrow(walk, "walk")?;
         let pose = borrow(pose, "pose")?;
         let cfg = if config.is_null() { WarpConfig::default() } else { config_from(read(config, "config")?)? };
-        let warp = Warping::new(walk, pose, cfg)?;
+        let warp = Warping::new_in(walk, pose, cfg, super::mode(mode)?)?;
         write_out(out, pw_warping::into_raw(warp));
         Ok(())
     })
@@ -71,6 +73,16 @@ pub extern "C" fn pw_warping_config(warping: *const pw_warping, out: *mut pw_war
     entry!(|| {
         let w = borrow(warping, "warping")?;
         write_out(out_ptr(out, "out")?, (*w.config()).into());
+        Ok(())
+    })
+}
+
+/// The arithmetic (a `pw_mode`) the warp was built with. Errors: `PW_NULL_POINTER`.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_warping_mode(warping: *const pw_warping, out: *mut u32) -> pw_status {
+    entry!(|| {
+        let w = borrow(warping, "warping")?;
+        write_out(out_ptr(out, "out")?, w.mode() as u32);
         Ok(())
     })
 }

@@ -66,12 +66,12 @@ impl Fx {
         let mut small = null_mut();
         assert_eq!(pw_clip_new_pose([q; 3].as_ptr(), 3, &mut small), pw_status::PW_OK);
         let mut warp = null_mut();
-        assert_eq!(pw_warping_new(walk, pose, null(), &mut warp), pw_status::PW_OK);
+        assert_eq!(pw_warping_new(walk, pose, null(), 0, &mut warp), pw_status::PW_OK);
         let mut cfg = pw_warp_config_default();
         cfg.window = pw_sample_window { start: 2.0, end: 2.2, rate: 15.0 };
         cfg.schedule = pw_schedule { walk1: 2.0, blend1: 2.05, warp: 2.1, blend2: 2.2 };
         let mut short_warp = null_mut();
-        assert_eq!(pw_warping_new(walk, pose, &cfg, &mut short_warp), pw_status::PW_OK);
+        assert_eq!(pw_warping_new(walk, pose, &cfg, 0, &mut short_warp), pw_status::PW_OK);
         let (mut morph, mut short_morph) = (null_mut(), null_mut());
         assert_eq!(pw_morph_data_new(walk, null(), 0, &mut morph), pw_status::PW_OK);
         assert_eq!(pw_morph_data_new(walk, &cfg.window, 0, &mut short_morph), pw_status::PW_OK);
@@ -285,12 +285,12 @@ fn table() -> Vec<Row> {
         };
 
         // ---- warping
-        pw_warping_new: "NULL walk" => PW_NULL_POINTER, |f| probe(hs(), |o| pw_warping_new(null(), f.pose, null(), o));
-        pw_warping_new: "NULL pose" => PW_NULL_POINTER, |f| probe(hs(), |o| pw_warping_new(f.walk, null(), null(), o));
-        pw_warping_new: "NULL out" => PW_NULL_POINTER, |f| (pw_warping_new(f.walk, f.pose, null(), null_mut()), true);
-        pw_warping_new: "mode 9" => PW_INVALID_ARGUMENT, |f| cfg_probe(f, |c| c.mode = 9);
+        pw_warping_new: "NULL walk" => PW_NULL_POINTER, |f| probe(hs(), |o| pw_warping_new(null(), f.pose, null(), 0, o));
+        pw_warping_new: "NULL pose" => PW_NULL_POINTER, |f| probe(hs(), |o| pw_warping_new(f.walk, null(), null(), 0, o));
+        pw_warping_new: "NULL out" => PW_NULL_POINTER, |f| (pw_warping_new(f.walk, f.pose, null(), 0, null_mut()), true);
+        pw_warping_new: "mode 9" => PW_INVALID_ARGUMENT, |f| probe(hs(), |o| pw_warping_new(f.walk, f.pose, null(), 9, o));
         pw_warping_new: "method 9" => PW_INVALID_ARGUMENT, |f| cfg_probe(f, |c| c.method = 9);
-        pw_warping_new: "3-bone pose" => PW_BONE_COUNT_MISMATCH, |f| probe(hs(), |o| pw_warping_new(f.walk, f.small, null(), o));
+        pw_warping_new: "3-bone pose" => PW_BONE_COUNT_MISMATCH, |f| probe(hs(), |o| pw_warping_new(f.walk, f.small, null(), 0, o));
         pw_warping_new: "NaN window" => PW_NON_FINITE, |f| cfg_probe(f, |c| c.schedule.warp = f32::NAN);
         pw_warping_new: "rate 0" => PW_INVALID_SAMPLE_RATE, |f| cfg_probe(f, |c| c.window.rate = 0.0);
         pw_warping_new: "end before start" => PW_INVALID_WINDOW, |f| cfg_probe(f, |c| c.window.end = 1.0);
@@ -312,6 +312,8 @@ fn table() -> Vec<Row> {
         pw_warping_free: "NULL is a no-op" => PW_OK, |_f| { pw_warping_free(null_mut()); (PW_OK, true) };
         pw_warping_bone_count: "NULL warping" => PW_NULL_POINTER, |_f| probe(U, |o| pw_warping_bone_count(null(), o));
         pw_warping_bone_count: "NULL out" => PW_NULL_POINTER, |f| (pw_warping_bone_count(f.warp, null_mut()), true);
+        pw_warping_mode: "NULL warping" => PW_NULL_POINTER, |_f| probe(777_777u32, |o| pw_warping_mode(null(), o));
+        pw_warping_mode: "NULL out" => PW_NULL_POINTER, |f| (pw_warping_mode(f.warp, null_mut()), true);
         pw_warping_config: "NULL warping" => PW_NULL_POINTER, |_f| (pw_warping_config(null(), &mut pw_warp_config_default()), true);
         pw_warping_config: "NULL out" => PW_NULL_POINTER, |f| (pw_warping_config(f.warp, null_mut()), true);
         pw_warping_weight: "NULL warping" => PW_NULL_POINTER, |_f| probe(F, |o| pw_warping_weight(null(), 0.0, o));
@@ -863,7 +865,7 @@ const BAD_UTF8: [c_char; 2] = [0xff_u8 as c_char, 0];
 fn cfg_probe(f: &Fx, edit: fn(&mut pw_warp_config)) -> (pw_status, bool) {
     let mut cfg = pw_warp_config_default();
     edit(&mut cfg);
-    probe(hs(), |o| pw_warping_new(f.walk, f.pose, &cfg, o))
+    probe(hs(), |o| pw_warping_new(f.walk, f.pose, &cfg, 0, o))
 }
 
 /// Functions not yet in the table (to be empty; the test checks each listed

@@ -39,7 +39,7 @@ fn huge_quaternions_are_normalised_everywhere() {
     let mut walk = null_mut();
     assert_eq!(pw_clip_builtin(c"walk".as_ptr(), &mut walk), pw_status::PW_OK);
     let mut w = null_mut();
-    assert_eq!(pw_warping_new(walk, pose, null(), &mut w), pw_status::PW_OK);
+    assert_eq!(pw_warping_new(walk, pose, null(), 0, &mut w), pw_status::PW_OK);
     let mut out = [q; 21];
     assert_eq!(
         pw_warping_rotations(w, pw_source::PW_SOURCE_BLENDED as u32, 3.0, out.as_mut_ptr(), 21),
@@ -215,10 +215,10 @@ fn a_nan_in_an_unused_config_field_is_refused() {
     assert_eq!(cfg.method, pw_method::PW_METHOD_SHIFT as u32);
     cfg.timewarp.kb = f32::NAN;
     let mut w = null_mut();
-    assert_eq!(pw_warping_new(walk, pose, &cfg, &mut w), pw_status::PW_NON_FINITE);
+    assert_eq!(pw_warping_new(walk, pose, &cfg, 0, &mut w), pw_status::PW_NON_FINITE);
     assert!(w.is_null());
     cfg.timewarp.kb = -1.0;
-    assert_eq!(pw_warping_new(walk, pose, &cfg, &mut w), pw_status::PW_INVALID_WEIGHT);
+    assert_eq!(pw_warping_new(walk, pose, &cfg, 0, &mut w), pw_status::PW_INVALID_WEIGHT);
     let mut buf = [0 as c_char; 256];
     pw_last_error(buf.as_mut_ptr(), buf.len());
     pw_clip_free(walk);
@@ -263,10 +263,9 @@ fn a_subnormal_sample_rate_is_refused() {
     assert_eq!(pw_clip_builtin(c"sad".as_ptr(), &mut pose), pw_status::PW_OK);
     for mode in [0u32, 1] {
         let mut cfg = pw_warp_config_default();
-        cfg.mode = mode;
         cfg.window.rate = f32::from_bits(0x0000_fc00); // 9e-41
         let mut w = null_mut();
-        assert_eq!(pw_warping_new(walk, pose, &cfg, &mut w), pw_status::PW_INVALID_SAMPLE_RATE, "mode {mode}");
+        assert_eq!(pw_warping_new(walk, pose, &cfg, mode, &mut w), pw_status::PW_INVALID_SAMPLE_RATE, "mode {mode}");
         assert!(w.is_null());
     }
     // and the key search places a NaN time at the first key instead of failing

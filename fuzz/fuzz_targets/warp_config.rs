@@ -43,7 +43,7 @@ fuzz_target!(|data: &[u8]| {
         }
     }
     let small = |b: Option<&u8>| b.copied().unwrap_or(0) as u32;
-    cfg.mode = small(data.get(k)) % 3;
+    let mode = small(data.get(k)) % 3;
     cfg.method = small(data.get(k + 1)) % 3;
     cfg.smoothing = small(data.get(k + 2)) % 7;
     k += 3;
@@ -59,7 +59,7 @@ fuzz_target!(|data: &[u8]| {
     k += 1;
     assert_eq!(pw_clip_builtin(name.as_ptr(), &mut pose), pw_status::PW_OK);
     let mut w = std::ptr::null_mut();
-    if pw_warping_new(walk, pose, &cfg, &mut w) == pw_status::PW_OK {
+    if pw_warping_new(walk, pose, &cfg, mode, &mut w) == pw_status::PW_OK {
         let mut out = [pw_quat { x: 0.0, y: 0.0, z: 0.0, w: 0.0 }; 21];
         for _ in 0..4 {
             let t = f32_at(data, &mut k);

@@ -860,9 +860,10 @@ private:
         *out = detail::ie(q);
         return IE_S_OK;
     }
-    static ieResult make(const pw_clip* walk, const pw_clip* pose, const pw_warp_config& c, posewarp::Warping& out) {
+    static ieResult make(const pw_clip* walk, const pw_clip* pose, const pw_warp_config& c, pw_mode mode,
+                         posewarp::Warping& out) {
         pw_warping* w = nullptr;
-        pw_status s = pw_warping_new(walk, pose, &c, &w);
+        pw_status s = pw_warping_new(walk, pose, &c, mode, &w);
         if (s != PW_OK) return detail::fail(s);
         out = posewarp::Warping(w);
         return IE_S_OK;
@@ -870,16 +871,15 @@ private:
 
     ieResult build(const pw_clip* walk, const pw_clip* pose, pw_schedule schedule) {
         pw_warp_config c = pw_warp_config_default();
-        c.mode = m_mode;
         c.schedule = schedule;
         c.smoothing = m_mode == PW_MODE_LEGACY ? 1 : 0;
         c.method = m_TimeWarp ? PW_METHOD_TIMEWARP_SHIFT : PW_METHOD_SHIFT;
         posewarp::Warping warp, morphed, passBand;
-        ieResult r = make(walk, pose, c, warp);
+        ieResult r = make(walk, pose, c, m_mode, warp);
         if (Failed(r)) return r;
         pw_warp_config m = c;
         m.smoothing = 0;
-        if (Failed(r = make(walk, pose, m, morphed))) return r;
+        if (Failed(r = make(walk, pose, m, m_mode, morphed))) return r;
         size_t bands = 0;
         pw_status s = pw_warping_band_count(warp.get(), &bands);
         if (s != PW_OK) return detail::fail(s);

@@ -17,7 +17,7 @@ use crate::timewarp::{MAX_LEGACY_TIMEWARP_WORK, MAX_TIMEWARP_WORK, TimeWarp, Wor
 /// As [`warp_signals`], with the arithmetic of `mode`: [`Mode::Legacy`] is
 /// the original's `CSederberg` ([`legacy::sederberg::warped_signals`], which
 /// says how its paths and costs read).
-pub fn warp_signals_with(target: &Signals, source: &Signals, params: &WorkParams, mode: Mode) -> Result<TimeWarp> {
+pub fn warp_signals_in(target: &Signals, source: &Signals, params: &WorkParams, mode: Mode) -> Result<TimeWarp> {
     match mode {
         Mode::Clean => warp_signals(target, source, params),
         Mode::Legacy => legacy::sederberg::warped_signals(target, source, params),
@@ -30,13 +30,13 @@ pub fn warp_signals_with(target: &Signals, source: &Signals, params: &WorkParams
 /// the lowest band first. Both must be filterable (5 samples or more) with the
 /// same band count.
 pub fn warp_bands(target: &MorphData, source: &MorphData, gains: &[f32], params: &WorkParams) -> Result<Signals> {
-    warp_bands_with(target, source, gains, params, Mode::Clean)
+    warp_bands_in(target, source, gains, params, Mode::Clean)
 }
 
 /// As [`warp_bands`], with the arithmetic of `mode`: [`Mode::Legacy`] warps
-/// each band with [`warp_signals_with`]'s legacy mode, and with all gains 1
+/// each band with [`warp_signals_in`]'s legacy mode, and with all gains 1
 /// the sum is `eulerSumMorphed`'s.
-pub fn warp_bands_with(
+pub fn warp_bands_in(
     target: &MorphData,
     source: &MorphData,
     gains: &[f32],
@@ -60,7 +60,7 @@ pub fn warp_bands_with(
     let signals = target.signals();
     let mut data = vec![0.0f32; signals.raw().len()];
     for k in (0..gains.len()).rev() {
-        let w = warp_signals_with(&tb.band_signals(k)?, &sb.band_signals(k)?, params, mode)?;
+        let w = warp_signals_in(&tb.band_signals(k)?, &sb.band_signals(k)?, params, mode)?;
         for (o, v) in data.iter_mut().zip(w.warped.raw()) {
             *o += gains[k] * v;
         }

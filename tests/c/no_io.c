@@ -20,7 +20,7 @@ int main(void) {
     CHECK(pw_clip_range(walk, 0.0f, 0.5f, &part) == PW_OK);
     CHECK(pw_skeleton_builtin(&skel) == PW_OK);
     CHECK(pw_clip_remap(walk, skel, skel, &mapped) == PW_OK);
-    CHECK(pw_warping_new(walk, pose, NULL, &w) == PW_OK);
+    CHECK(pw_warping_new(walk, pose, NULL, PW_MODE_CLEAN, &w) == PW_OK);
     pw_quat q;
     CHECK(pw_warping_rotation(w, PW_SOURCE_BLENDED, 13, 4.0f, &q) == PW_OK);
     pw_warping_free(w);

@@ -41,7 +41,7 @@ static void test_happy_path(void) {
     CHECK(pw_clip_bone_count(walk, &n) == PW_OK && n == 21);
     float dur = 0;
     CHECK(pw_clip_duration(walk, &dur) == PW_OK && fabsf(dur - 1.1f) < 1e-6f);
-    CHECK(pw_warping_new(walk, pose, NULL, &w) == PW_OK && w != NULL);
+    CHECK(pw_warping_new(walk, pose, NULL, PW_MODE_CLEAN, &w) == PW_OK && w != NULL);
 
     /* the clips may go: the warping keeps its own copy */
     pw_quat before;
@@ -134,7 +134,7 @@ static void test_bad_input(void) {
     pw_warping *w = NULL;
     pw_clip_builtin("walk", &walk);
     pw_clip_builtin("crouch", &pose);
-    pw_warping_new(walk, pose, NULL, &w);
+    pw_warping_new(walk, pose, NULL, PW_MODE_CLEAN, &w);
     pw_quat q = qid(), sentinel = {9, 9, 9, 9};
     pw_quat buf[21];
     size_t n = 777;
@@ -145,9 +145,9 @@ static void test_bad_input(void) {
     EXPECT_STATUS(pw_clip_bone_count(walk, NULL), PW_NULL_POINTER, "pw_clip_bone_count");
     EXPECT_STATUS(pw_clip_builtin(NULL, &small), PW_NULL_POINTER, "pw_clip_builtin");
     EXPECT_STATUS(pw_clip_builtin("walk", NULL), PW_NULL_POINTER, "pw_clip_builtin");
-    EXPECT_STATUS(pw_warping_new(NULL, pose, NULL, &w), PW_NULL_POINTER, "pw_warping_new");
-    EXPECT_STATUS(pw_warping_new(walk, NULL, NULL, &w), PW_NULL_POINTER, "pw_warping_new");
-    EXPECT_STATUS(pw_warping_new(walk, pose, NULL, NULL), PW_NULL_POINTER, "pw_warping_new");
+    EXPECT_STATUS(pw_warping_new(NULL, pose, NULL, PW_MODE_CLEAN, &w), PW_NULL_POINTER, "pw_warping_new");
+    EXPECT_STATUS(pw_warping_new(walk, NULL, NULL, PW_MODE_CLEAN, &w), PW_NULL_POINTER, "pw_warping_new");
+    EXPECT_STATUS(pw_warping_new(walk, pose, NULL, PW_MODE_CLEAN, NULL), PW_NULL_POINTER, "pw_warping_new");
     q = sentinel;
     EXPECT_STATUS(pw_warping_rotation(NULL, PW_SOURCE_BLENDED, 0, 3.0f, &q), PW_NULL_POINTER, "pw_warping_rotation");
     CHECK(q.x == 9 && q.w == 9);
@@ -168,7 +168,7 @@ static void test_bad_input(void) {
     pw_quat three[3] = {{0, 0, 0, 1}, {0, 0, 0, 1}, {0, 0, 0, 1}};
     CHECK(pw_clip_new_pose(three, 3, &small) == PW_OK);
     pw_warping *bad = NULL;
-    EXPECT_STATUS(pw_warping_new(walk, small, NULL, &bad), PW_BONE_COUNT_MISMATCH, "pw_warping_new");
+    EXPECT_STATUS(pw_warping_new(walk, small, NULL, PW_MODE_CLEAN, &bad), PW_BONE_COUNT_MISMATCH, "pw_warping_new");
     CHECK(bad == NULL);
     pw_clip_free(small);
     small = NULL;
@@ -215,24 +215,24 @@ static void test_bad_input(void) {
 
     pw_warp_config c = pw_warp_config_default();
     c.schedule.blend1 = NAN;
-    EXPECT_STATUS(pw_warping_new(walk, pose, &c, &bad), PW_NON_FINITE, "pw_warping_new");
+    EXPECT_STATUS(pw_warping_new(walk, pose, &c, PW_MODE_CLEAN, &bad), PW_NON_FINITE, "pw_warping_new");
     c = pw_warp_config_default();
     c.window.end = INFINITY;
-    EXPECT_STATUS(pw_warping_new(walk, pose, &c, &bad), PW_NON_FINITE, "pw_warping_new");
+    EXPECT_STATUS(pw_warping_new(walk, pose, &c, PW_MODE_CLEAN, &bad), PW_NON_FINITE, "pw_warping_new");
 
     /* a sample rate of zero, negative or absurd (above 1 kHz) */
     float rates[4] = {0.0f, -15.0f, 1000.5f, 1e9f};
     for (int i = 0; i < 4; i++) {
         c = pw_warp_config_default();
         c.window.rate = rates[i];
-        EXPECT_STATUS(pw_warping_new(walk, pose, &c, &bad), PW_INVALID_SAMPLE_RATE, "pw_warping_new");
+        EXPECT_STATUS(pw_warping_new(walk, pose, &c, PW_MODE_CLEAN, &bad), PW_INVALID_SAMPLE_RATE, "pw_warping_new");
     }
     /* a window whose end is not after its start */
     c = pw_warp_config_default();
     c.window.end = c.window.start;
-    EXPECT_STATUS(pw_warping_new(walk, pose, &c, &bad), PW_INVALID_WINDOW, "pw_warping_new");
+    EXPECT_STATUS(pw_warping_new(walk, pose, &c, PW_MODE_CLEAN, &bad), PW_INVALID_WINDOW, "pw_warping_new");
     c.window.end = 1.0f;
-    EXPECT_STATUS(pw_warping_new(walk, pose, &c, &bad), PW_INVALID_WINDOW, "pw_warping_new");
+    EXPECT_STATUS(pw_warping_new(walk, pose, &c, PW_MODE_CLEAN, &bad), PW_INVALID_WINDOW, "pw_warping_new");
     pw_sample_window win = {3.0f, 2.0f, 15.0f};
     pw_morph_data *md = NULL;
     EXPECT_STATUS(pw_morph_data_new(walk, &win, PW_MODE_CLEAN, &md), PW_INVALID_WINDOW, "pw_morph_data_new");
@@ -241,14 +241,14 @@ static void test_bad_input(void) {
     c.window.start = 0.0f;
     c.window.end = 3600.0f;
     c.window.rate = 1000.0f;
-    EXPECT_STATUS(pw_warping_new(walk, pose, &c, &bad), PW_TOO_LARGE, "pw_warping_new");
+    EXPECT_STATUS(pw_warping_new(walk, pose, &c, PW_MODE_CLEAN, &bad), PW_TOO_LARGE, "pw_warping_new");
     /* schedule times out of order, or outside the window */
     c = pw_warp_config_default();
     c.schedule.warp = 3.0f;
-    EXPECT_STATUS(pw_warping_new(walk, pose, &c, &bad), PW_INVALID_SCHEDULE, "pw_warping_new");
+    EXPECT_STATUS(pw_warping_new(walk, pose, &c, PW_MODE_CLEAN, &bad), PW_INVALID_SCHEDULE, "pw_warping_new");
     c = pw_warp_config_default();
     c.schedule.blend2 = 9.0f;
-    EXPECT_STATUS(pw_warping_new(walk, pose, &c, &bad), PW_INVALID_SCHEDULE, "pw_warping_new");
+    EXPECT_STATUS(pw_warping_new(walk, pose, &c, PW_MODE_CLEAN, &bad), PW_INVALID_SCHEDULE, "pw_warping_new");
     CHECK(bad == NULL);
 
     /* a bone index out of range; bad enum values */
@@ -301,7 +301,7 @@ static void test_filter(void) {
     pw_warping *w = NULL;
     pw_clip_builtin("walk", &walk);
     pw_clip_builtin("sad", &pose);
-    CHECK(pw_warping_new(walk, pose, NULL, &w) == PW_OK);
+    CHECK(pw_warping_new(walk, pose, NULL, PW_MODE_CLEAN, &w) == PW_OK);
     size_t bands = 0;
     CHECK(pw_warping_band_count(w, &bands) == PW_OK && bands == 5);
     pw_quat a, b;
@@ -378,23 +378,30 @@ static void test_filter(void) {
     EXPECT_STATUS(pw_morph_data_with_band_gains(md, g2, 0, &mg), PW_WINDOW_TOO_SHORT, "pw_morph_data_with_band_gains");
     pw_morph_data_free(md);
 
-    /* smoothing and mode in the config */
+    /* smoothing in the config, the mode an argument */
     pw_warp_config cfg = pw_warp_config_default();
-    CHECK(cfg.mode == PW_MODE_CLEAN && cfg.smoothing == 0);
+    CHECK(cfg.smoothing == 0);
     cfg.smoothing = 2;
     pw_warping *sm = NULL;
-    CHECK(pw_warping_new(walk, pose, &cfg, &sm) == PW_OK);
+    CHECK(pw_warping_new(walk, pose, &cfg, PW_MODE_CLEAN, &sm) == PW_OK);
     pw_warping_free(sm);
     cfg.smoothing = 5;
-    EXPECT_STATUS(pw_warping_new(walk, pose, &cfg, &sm), PW_INDEX_OUT_OF_RANGE, "pw_warping_new");
+    EXPECT_STATUS(pw_warping_new(walk, pose, &cfg, PW_MODE_CLEAN, &sm), PW_INDEX_OUT_OF_RANGE, "pw_warping_new");
     cfg.smoothing = 0;
-    cfg.mode = 2;
-    EXPECT_STATUS(pw_warping_new(walk, pose, &cfg, &sm), PW_INVALID_ARGUMENT, "pw_warping_new");
-    cfg.mode = PW_MODE_LEGACY;
-    CHECK(pw_warping_new(walk, pose, &cfg, &sm) == PW_OK);
-    pw_warp_config back;
-    CHECK(pw_warping_config(sm, &back) == PW_OK && back.mode == PW_MODE_LEGACY);
+    EXPECT_STATUS(pw_warping_new(walk, pose, &cfg, 2, &sm), PW_INVALID_ARGUMENT, "pw_warping_new");
+    CHECK(pw_warping_new(walk, pose, &cfg, PW_MODE_CLEAN, &sm) == PW_OK);
+    uint32_t mode = 9;
+    CHECK(pw_warping_mode(sm, &mode) == PW_OK && mode == PW_MODE_CLEAN);
     pw_warping_free(sm);
+    cfg.smoothing = 1;
+    CHECK(pw_warping_new(walk, pose, &cfg, PW_MODE_LEGACY, &sm) == PW_OK);
+    pw_warp_config back;
+    CHECK(pw_warping_config(sm, &back) == PW_OK && back.smoothing == 1);
+    CHECK(pw_warping_mode(sm, &mode) == PW_OK && mode == PW_MODE_LEGACY);
+    EXPECT_STATUS(pw_warping_mode(NULL, &mode), PW_NULL_POINTER, "pw_warping_mode");
+    EXPECT_STATUS(pw_warping_mode(sm, NULL), PW_NULL_POINTER, "pw_warping_mode");
+    pw_warping_free(sm);
+    cfg.smoothing = 0;
 
     pw_warping_free(w);
     pw_clip_free(pose);
@@ -500,12 +507,12 @@ static void test_timewarp(void) {
     CHECK(cfg.method == PW_METHOD_SHIFT);
     cfg.method = PW_METHOD_TIMEWARP_SHIFT;
     pw_warping *w = NULL;
-    CHECK(pw_warping_new(walk, pose, &cfg, &w) == PW_OK);
+    CHECK(pw_warping_new(walk, pose, &cfg, PW_MODE_CLEAN, &w) == PW_OK);
     pw_quat q;
     CHECK(pw_warping_rotation(w, PW_SOURCE_WARPED, 14, 4.0f, &q) == PW_OK);
     pw_warping_free(w);
     cfg.method = 2;
-    EXPECT_STATUS(pw_warping_new(walk, pose, &cfg, &w), PW_INVALID_ARGUMENT, "pw_warping_new");
+    EXPECT_STATUS(pw_warping_new(walk, pose, &cfg, PW_MODE_CLEAN, &w), PW_INVALID_ARGUMENT, "pw_warping_new");
 
     pw_morph_data_free(h);
     pw_morph_data_free(tiny);

@@ -107,7 +107,7 @@ static void test_bvh(void) {
     pw_clip *walk = NULL;
     CHECK(pw_clip_range(clip, 4.0f, 12.0f, &walk) == PW_OK);
     pw_warping *warp = NULL;
-    CHECK(pw_warping_new(walk, pose, NULL, &warp) == PW_OK);
+    CHECK(pw_warping_new(walk, pose, NULL, PW_MODE_CLEAN, &warp) == PW_OK);
     const pw_sample_window at30 = {2.0f, 6.0f, 30.0f};
     CHECK(pw_bvh_save_warping(path(q, sizeof q, scratch, "warp.bvh"), skel, warp, PW_SOURCE_BLENDED, &at30) == PW_OK);
     pw_skeleton *s5 = NULL;

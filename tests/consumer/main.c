@@ -8,7 +8,7 @@ int main(void) {
     pw_warping *warp = NULL;
     pw_quat q;
     int ok = pw_clip_builtin("walk", &walk) == PW_OK && pw_clip_builtin("crouch", &pose) == PW_OK &&
-             pw_warping_new(walk, pose, NULL, &warp) == PW_OK &&
+             pw_warping_new(walk, pose, NULL, PW_MODE_CLEAN, &warp) == PW_OK &&
              pw_warping_rotation(warp, PW_SOURCE_BLENDED, 14, 4.0f, &q) == PW_OK;
     if (!ok) {
         char msg[256];

@@ -55,7 +55,7 @@ int main() {
 
     pw_warping* raw = nullptr;
     pw_warp_config cfg = pw_warp_config_default();
-    CHECK(pw_warping_new(walk.get(), pose.get(), &cfg, &raw) == PW_OK);
+    CHECK(pw_warping_new(walk.get(), pose.get(), &cfg, PW_MODE_CLEAN, &raw) == PW_OK);
     Warping warp{raw};
     size_t bones = 0;
     CHECK(pw_warping_bone_count(warp.get(), &bones) == PW_OK && bones == 21);

@@ -73,7 +73,7 @@ int main(int argc, char** argv) {
     pw_warping* warp = NULL;
     size_t bones = 0;
     float length = 0;
-    if (!walk || !pose || pw_warping_new(walk, pose, &config, &warp) != PW_OK ||
+    if (!walk || !pose || pw_warping_new(walk, pose, &config, PW_MODE_CLEAN, &warp) != PW_OK ||
         pw_clip_bone_count(walk, &bones) != PW_OK || pw_clip_duration(walk, &length) != PW_OK) {
         char msg[512];
         pw_last_error(msg, sizeof msg);
