@@ -147,7 +147,7 @@ fn measure(title: &str, skel: &Skeleton, walk: &posewarp::Clip, layer: &Layer, f
                 .filter(|l| set & (1 << l) != 0)
                 .flat_map(|l| [legs[l].hip, legs[l].knee, legs[l].ankle])
                 .collect();
-            skel.with_ancestors(&b)
+            skel.and_ancestors(&b)
         })
         .collect();
     let lengths: Vec<[f32; 2]> =
@@ -169,12 +169,12 @@ fn measure(title: &str, skel: &Skeleton, walk: &posewarp::Clip, layer: &Layer, f
                     let f = frames[i];
                     let planted = (f.legs[0].0 > 0.0) as usize | ((f.legs[1].0 > 0.0) as usize) << 1;
                     if which == 2 {
-                        skel.compose_subset_with(&chains[planted], |b| buf[b], Some(root), &mut scratch).unwrap();
+                        skel.compose_subset_by(&chains[planted], |b| buf[b], Some(root), &mut scratch).unwrap();
                         for &b in &chains[planted] {
                             scratch[b].position.y -= f.drop;
                         }
                     } else {
-                        skel.compose_with(|b| buf[b], Some(root), &mut scratch).unwrap();
+                        skel.compose_by(|b| buf[b], Some(root), &mut scratch).unwrap();
                         for m in scratch.iter_mut() {
                             m.position.y -= f.drop;
                         }

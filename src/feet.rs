@@ -313,7 +313,7 @@ impl Feet {
             let t = k as f32 * dt;
             walk.rotations(t, &mut rot)?;
             let root = walk.position(0, t)?;
-            skeleton.compose_with(|b| rot[b], root, &mut model)?;
+            skeleton.compose_by(|b| rot[b], root, &mut model)?;
             for (l, leg) in legs.iter().enumerate() {
                 let (hip, knee, ankle) = (model[leg.hip].position, model[leg.knee].position, model[leg.ankle].position);
                 track[l].push(ankle);
@@ -421,7 +421,7 @@ impl Feet {
                         .filter(|l| set & (1 << l) != 0)
                         .flat_map(|l| [legs[l].hip, legs[l].knee, legs[l].ankle])
                         .collect();
-                    skeleton.with_ancestors(&bones)
+                    skeleton.and_ancestors(&bones)
                 })
                 .collect(),
         })
@@ -455,7 +455,7 @@ impl Feet {
                     let weights: Vec<f32> = (0..poses).map(|k| if k == i { 1.0 } else { 0.0 }).collect();
                     layer.evaluate(c.start, &weights, None, &mut rot)?;
                     let root = walk.position(0, c.start)?;
-                    self.skeleton.compose_with(|b| rot[b], root, &mut model)?;
+                    self.skeleton.compose_by(|b| rot[b], root, &mut model)?;
                     let world = model[leg.ankle].position + self.velocity * c.start;
                     let d = world - c.lock;
                     per_pose.push(Vec3::new(d.x, 0.0, d.z));
@@ -585,7 +585,7 @@ impl Feet {
                 let t = k as f32 * dt;
                 layer.evaluate(t, &weights, None, &mut rot)?;
                 let root = walk.position(0, t)?;
-                self.skeleton.compose_with(|b| rot[b], root, &mut model)?;
+                self.skeleton.compose_by(|b| rot[b], root, &mut model)?;
                 let (mut sum, mut cs) = (0.0f32, 0.0f32);
                 for l in 0..self.legs.len() {
                     let leg = &self.legs[l];
@@ -879,7 +879,7 @@ impl Feet {
         // only the planted legs and what carries them: the rest of the body,
         // and a leg in the air, is neither read nor composed
         let chain = &self.chains[planted];
-        self.skeleton.compose_subset_with(chain, |b| local[b], Some(*root), scratch)?;
+        self.skeleton.compose_subset_by(chain, |b| local[b], Some(*root), scratch)?;
         // the pelvis drop: planted ankles down to their targets' height
         let drop = if self.drops.is_empty() || self.drops.len() != weights.len() {
             let (mut sum, mut cs) = (0.0f32, 0.0f32);

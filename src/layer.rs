@@ -224,14 +224,14 @@ impl Layer {
         if out.len() < self.bone_count() {
             return Err(Error::BufferTooSmall { needed: self.bone_count(), provided: out.len() });
         }
-        self.evaluate_with(time, weights, bone_weights, |b, q| out[b] = q)
+        self.evaluate_each(time, weights, bone_weights, |b, q| out[b] = q)
     }
 
     /// As [`Layer::evaluate`], handing each bone's rotation to `write(bone,
     /// rotation)` (bones in order, each once) instead of storing it: for
     /// callers whose rotation type is not glam's (the C ABI writes its own).
     /// On failure `write` is not called.
-    pub fn evaluate_with(
+    pub fn evaluate_each(
         &self,
         time: f32,
         weights: &[f32],

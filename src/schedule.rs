@@ -82,20 +82,20 @@ impl Schedule {
 
     /// The weight at `time` with the ramps `ramp` gives them.
     #[inline]
-    pub fn weight_with(&self, ramp: Ramp, time: f32) -> f32 {
+    pub fn weight_by(&self, ramp: Ramp, time: f32) -> f32 {
         match ramp {
             Ramp::Linear => self.weight(time),
             Ramp::Smooth => self.weight_smooth(time),
         }
     }
 
-    /// [`Schedule::weight_with`] for a schedule and time from outside the
+    /// [`Schedule::weight_by`] for a schedule and time from outside the
     /// library: the times finite and in order ([`Schedule::validate_order`]),
     /// `time` finite.
     pub fn checked_weight(&self, ramp: Ramp, time: f32) -> Result<f32> {
         self.validate_order()?;
         let time = finite(time, || "time".into())?;
-        Ok(self.weight_with(ramp, time))
+        Ok(self.weight_by(ramp, time))
     }
 
     /// As [`Schedule::weight`] with the ramps eased by smoothstep

@@ -131,7 +131,7 @@ impl Skeleton {
     }
 
     /// Composes local rotations (and translations) up the hierarchy into
-    /// model space; rotations are normalised as [`Skeleton::compose_with`]'s.
+    /// model space; rotations are normalised as [`Skeleton::compose_by`]'s.
     ///
     /// `translations[i]`, where given, replaces bone i's rest offset (a root's
     /// animated position); `None` keeps the rest offset. `out` must hold
@@ -156,7 +156,7 @@ impl Skeleton {
     /// `local` (normalised here); `root`, when given, replaces every root
     /// bone's rest offset. `out` (the caller's buffer, at least
     /// [`Skeleton::bone_count`] long) is all it writes, so nothing is allocated.
-    pub fn compose_with(
+    pub fn compose_by(
         &self,
         local: impl Fn(usize) -> Quat,
         root: Option<Vec3>,
@@ -213,11 +213,11 @@ impl Skeleton {
         }
     }
 
-    /// As [`Skeleton::compose_with`] for `bones` only: ascending, and holding
+    /// As [`Skeleton::compose_by`] for `bones` only: ascending, and holding
     /// each listed bone's parent (a set closed under parents, as
-    /// [`Skeleton::with_ancestors`] makes). Entries of `out` not listed are
+    /// [`Skeleton::and_ancestors`] makes). Entries of `out` not listed are
     /// not written.
-    pub fn compose_subset_with(
+    pub fn compose_subset_by(
         &self,
         bones: &[usize],
         local: impl Fn(usize) -> Quat,
@@ -232,8 +232,8 @@ impl Skeleton {
     }
 
     /// `bones` and every ancestor of each, ascending (bones past the
-    /// skeleton are left out): the set [`Skeleton::compose_subset_with`] takes.
-    pub fn with_ancestors(&self, bones: &[usize]) -> Vec<usize> {
+    /// skeleton are left out): the set [`Skeleton::compose_subset_by`] takes.
+    pub fn and_ancestors(&self, bones: &[usize]) -> Vec<usize> {
         let n = self.bone_count();
         let mut keep = vec![false; n];
         for &b in bones.iter().filter(|&&b| b < n) {
@@ -310,7 +310,7 @@ impl Skeleton {
         self.check_rotations(rotations, root)?;
         check_buffer(n, out.len())?;
         check_buffer(n, scratch.len())?;
-        self.compose_with(|i| rotations[i].into(), root, scratch)?;
+        self.compose_by(|i| rotations[i].into(), root, scratch)?;
         for (o, m) in out.iter_mut().zip(scratch.iter()) {
             *o = m.position.into();
         }

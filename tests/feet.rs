@@ -66,7 +66,7 @@ fn measure(pose: &str, cycles: usize, footing: bool) -> (Measure, Measure, Feet)
                     m.outside_legs = m.outside_legs.max((before[b].inverse() * rot[b]).xyz().length() * 2.0);
                 }
             }
-            skel.compose_with(|b| rot[b], Some(root), &mut scratch).unwrap();
+            skel.compose_by(|b| rot[b], Some(root), &mut scratch).unwrap();
             for (l, leg) in legs.iter().enumerate() {
                 let (c, target) = feet.target_weighted(l, t, &[1.0]);
                 let ankle = scratch[leg.ankle].position;
@@ -215,7 +215,7 @@ fn align_sole_turns_planted_feet_to_the_walks_footing() {
             walk.rotations(t, &mut walk_rot).unwrap();
             let root = walk.position(0, t).unwrap();
             let mut walk_m = vec![mt; n];
-            skel.compose_with(|b| walk_rot[b], root, &mut walk_m).unwrap();
+            skel.compose_by(|b| walk_rot[b], root, &mut walk_m).unwrap();
             let mut out = Vec::new();
             for feet in [&keep, &sole] {
                 let mut rot = vec![Quat::IDENTITY; n];
@@ -225,7 +225,7 @@ fn align_sole_turns_planted_feet_to_the_walks_footing() {
                 let mut states = vec![LegState::default(); legs.len()];
                 feet.apply(t, 1.0, &mut rot, &mut r, &mut scratch, &mut states).unwrap();
                 let mut m = vec![mt; n];
-                skel.compose_with(|b| rot[b], Some(r), &mut m).unwrap();
+                skel.compose_by(|b| rot[b], Some(r), &mut m).unwrap();
                 out.push(m);
             }
             // (the angle between two rotations without acos, which loses
@@ -259,13 +259,13 @@ fn composing_a_subset_equals_the_whole_on_those_bones() {
     let root = Some(Vec3::new(0.1, 0.9, -0.2));
     let mt = ModelTransform { rotation: Quat::IDENTITY, position: Vec3::ZERO };
     let mut whole = vec![mt; n];
-    skel.compose_with(|b| rot[b], root, &mut whole).unwrap();
+    skel.compose_by(|b| rot[b], root, &mut whole).unwrap();
     let legs = Leg::find(&skel);
-    let bones = skel.with_ancestors(&[legs[0].ankle, legs[1].knee]);
+    let bones = skel.and_ancestors(&[legs[0].ankle, legs[1].knee]);
     assert!(bones.windows(2).all(|w| w[0] < w[1]) && bones.contains(&0) && bones.len() < n);
     let sentinel = ModelTransform { rotation: Quat::from_xyzw(9.0, 9.0, 9.0, 9.0), position: Vec3::splat(9.0) };
     let mut part = vec![sentinel; n];
-    skel.compose_subset_with(&bones, |b| rot[b], root, &mut part).unwrap();
+    skel.compose_subset_by(&bones, |b| rot[b], root, &mut part).unwrap();
     for b in 0..n {
         if bones.contains(&b) {
             assert_eq!(part[b], whole[b], "bone {b}");
@@ -273,7 +273,7 @@ fn composing_a_subset_equals_the_whole_on_those_bones() {
             assert_eq!(part[b], sentinel, "bone {b} is not in the subset and was written");
         }
     }
-    assert!(skel.compose_subset_with(&bones, |b| rot[b], root, &mut part[..5]).is_err());
+    assert!(skel.compose_subset_by(&bones, |b| rot[b], root, &mut part[..5]).is_err());
 }
 
 #[test]
@@ -319,15 +319,15 @@ fn composing_takes_unit_rotations_as_they_are_and_normalises_the_rest() {
     walk.rotations(0.7, &mut rot).unwrap();
     let mt = ModelTransform { rotation: Quat::IDENTITY, position: Vec3::ZERO };
     let (mut unit, mut scaled) = (vec![mt; n], vec![mt; n]);
-    skel.compose_with(|b| rot[b], None, &mut unit).unwrap();
+    skel.compose_by(|b| rot[b], None, &mut unit).unwrap();
     let scale = |b: usize| [3.0f32, 0.5, 1.0 + 4e-6, 1.0 - 4e-6, 1.2][b % 5];
-    skel.compose_with(|b| rot[b] * scale(b), None, &mut scaled).unwrap();
+    skel.compose_by(|b| rot[b] * scale(b), None, &mut scaled).unwrap();
     // and `compose` (per-bone translations) treats its rotations the same
     // way: a root rotation three times too long no longer scales the body
     let given: Vec<Quat> = (0..n).map(|b| rot[b] * scale(b)).collect();
     let mut composed = vec![mt; n];
     skel.compose(&given, &[], &mut composed).unwrap();
-    for (what, out) in [("compose_with", &scaled), ("compose", &composed)] {
+    for (what, out) in [("compose_by", &scaled), ("compose", &composed)] {
         for b in 0..n {
             assert!((unit[b].position - out[b].position).length() < 1e-5, "{what}: bone {b} position");
             assert!(unit[b].rotation.dot(out[b].rotation.normalize()).abs() > 1.0 - 1e-6, "{what}: bone {b} rotation");

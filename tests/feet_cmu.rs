@@ -88,7 +88,7 @@ fn the_pass_on_cmu_01_01() {
                     assert_eq!(before[b], rot[b], "bone {b} outside the legs changed");
                 }
             }
-            skel.compose_with(|b| rot[b], Some(root), &mut scratch).unwrap();
+            skel.compose_by(|b| rot[b], Some(root), &mut scratch).unwrap();
             for (l, leg) in legs.iter().enumerate() {
                 let (c, target) = feet.target(l, t);
                 let ankle = scratch[leg.ankle].position;

@@ -154,7 +154,7 @@ pub extern "C" fn pw_layer_evaluate(
             return Err(Error::BufferTooSmall { needed: n, provided: count }.into());
         }
         let out = slice_mut(out, n, "out")?;
-        l.evaluate_with(time, w, m, |b, q| out[b] = q.into())?;
+        l.evaluate_each(time, w, m, |b, q| out[b] = q.into())?;
         Ok(())
     })
 }
