@@ -113,6 +113,23 @@
 #define PW_LONGEST_RAMP 0.4
 
 /**
+ * Most keys (frames x bones) one export writes, BVH or glTF.
+ */
+#define PW_MAX_EXPORT_KEYS 16777216
+
+/**
+ * Most deltas an Euler-form layer builds: poses x window samples x bones.
+ */
+#define PW_MAX_LAYER_WORK 4194304
+
+/**
+ * Most work a feet pass's build does: samples of the walk (its length at
+ * the feet rate) x bones x (1 + the layer's poses for
+ * [`pw_feet_new_for_layer`](crate::feet::pw_feet_new_for_layer)).
+ */
+#define PW_MAX_FEET_WORK 33554432
+
+/**
  * Most nodes a glTF document may hold.
  */
 #define PW_MAX_GLTF_NODES 1048576
@@ -1063,7 +1080,8 @@ struct pw_feet_config pw_feet_config_default(void);
  * `config` NULL means [`pw_feet_config_default`].
  *
  * Errors: `PW_NULL_POINTER`, `PW_UNKNOWN_NAME` (no legs given or found),
- * `PW_TOO_LARGE` (more than [`PW_MAX_LEGS`] legs),
+ * `PW_TOO_LARGE` (more than [`PW_MAX_LEGS`] legs, or the walk's samples at
+ * the feet rate x bones above [`PW_MAX_FEET_WORK`]),
  * `PW_INDEX_OUT_OF_RANGE` (a leg bone past the skeleton), `PW_INVALID_HIERARCHY`
  * (not a parent-to-child chain, or a bone of zero length), `PW_BONE_COUNT_MISMATCH`,
  * `PW_NON_FINITE`, `PW_INVALID_WEIGHT` (a tolerance at or below 0, or no contact found),
@@ -1087,7 +1105,8 @@ pw_status pw_feet_new(const struct pw_skeleton *skeleton,
  * [`pw_feet_apply_weights`] and the layer's weights.
  *
  * Errors: `PW_NULL_POINTER`, `PW_UNKNOWN_NAME` (no legs given or found),
- * `PW_TOO_LARGE`, `PW_INDEX_OUT_OF_RANGE`, `PW_INVALID_HIERARCHY`, `PW_BONE_COUNT_MISMATCH`,
+ * `PW_TOO_LARGE` (as [`pw_feet_new`], with the work x (1 + the layer's
+ * poses) against [`PW_MAX_FEET_WORK`]), `PW_INDEX_OUT_OF_RANGE`, `PW_INVALID_HIERARCHY`, `PW_BONE_COUNT_MISMATCH`,
  * `PW_NON_FINITE`, `PW_INVALID_WEIGHT`, `PW_INVALID_SAMPLE_RATE`, `PW_INVALID_ARGUMENT`.
  */
 pw_status pw_feet_new_for_layer(const struct pw_skeleton *skeleton,
@@ -1385,8 +1404,10 @@ struct pw_layer_config pw_layer_config_default(void);
  * Prepares `walk` for live layers (its keys copied, key-major). Free with
  * [`pw_live_walk_free`]; the layers built on it keep what they need.
  *
- * Errors: `PW_NULL_POINTER`. (Should memory for the keys run out, the
- * call returns PW_OUT_OF_MEMORY.)
+ * Errors: `PW_NULL_POINTER`, `PW_TOO_LARGE` (a walk whose tracks do not
+ * share key times is resampled at 120 Hz: more than [`PW_MAX_BANK_SAMPLES`]
+ * keys over all bones). (Should memory for the keys run out, the call
+ * returns PW_OUT_OF_MEMORY.)
  */
 pw_status pw_live_walk_new(const struct pw_clip *walk, struct pw_live_walk **out);
 
@@ -1401,7 +1422,9 @@ void pw_live_walk_free(struct pw_live_walk *walk);
  * Poses are copied into deltas; free them when you like.
  *
  * Errors: `PW_NULL_POINTER` (`walk`, `poses`, a pose or `out`),
- * `PW_INVALID_ARGUMENT` (form), `PW_TOO_LARGE` (no poses or more than 16),
+ * `PW_INVALID_ARGUMENT` (form), `PW_TOO_LARGE` (no poses, more than
+ * [`PW_MAX_POSES`], or, in the Euler form, poses x window samples x bones
+ * above [`PW_MAX_LAYER_WORK`]),
  * `PW_BONE_COUNT_MISMATCH`, `PW_NON_FINITE`, `PW_INVALID_SAMPLE_RATE`,
  * `PW_INVALID_WINDOW`.
  */

@@ -19,6 +19,7 @@ use glam::{Quat, Vec3, Vec4};
 use crate::clip::Clip;
 use crate::error::{Error, Result, finite, try_vec};
 use crate::layer::Layer;
+use crate::limits::MAX_FEET_WORK;
 use crate::math::{loop_time, quat_lerp, smoothstep};
 use crate::skeleton::{ModelTransform, Skeleton};
 
@@ -301,7 +302,8 @@ impl Feet {
             leg.validate(skeleton)?;
         }
         let cycle = walk.duration().max(1.0 / config.rate);
-        let n = ((cycle * config.rate).round() as usize).clamp(2, 1 << 20);
+        let n = ((f64::from(cycle) * f64::from(config.rate)).round() as usize).max(2);
+        check_work(n, skeleton.bone_count(), 0)?;
         let dt = cycle / n as f32;
         let bones = skeleton.bone_count();
         let mut rot = vec![Quat::IDENTITY; bones];
@@ -443,6 +445,7 @@ impl Feet {
             return Err(Error::BoneCountMismatch { expected: n, found: layer.bone_count() });
         }
         let poses = layer.pose_count();
+        check_work(self.heights[0].len(), n, poses)?;
         let walk = layer.walk().clip();
         let mut rot = vec![Quat::IDENTITY; n];
         let mut model = vec![ModelTransform { rotation: Quat::IDENTITY, position: Vec3::ZERO }; n];
@@ -452,8 +455,7 @@ impl Feet {
             for c in &self.contacts[l] {
                 let mut per_pose = Vec::with_capacity(poses);
                 for i in 0..poses {
-                    let weights: Vec<f32> = (0..poses).map(|k| if k == i { 1.0 } else { 0.0 }).collect();
-                    layer.evaluate(c.start, &weights, None, &mut rot)?;
+                    layer.evaluate_pose(c.start, i, &mut rot)?;
                     let root = walk.position(0, c.start)?;
                     self.skeleton.compose_by(|b| rot[b], root, &mut model)?;
                     let world = model[leg.ankle].position + self.velocity * c.start;
@@ -546,7 +548,7 @@ impl Feet {
             for f in 0..=steps.saturating_add(1) {
                 let u = f as f32 * STEP;
                 let t = if out { c.start + len - u } else { c.start + u };
-                layer.evaluate(t, &weights, None, rot)?;
+                layer.evaluate_pose(t, i, rot)?;
                 fixed.copy_from_slice(rot);
                 let mut root = layer.walk().clip().position(0, t)?.unwrap_or(Vec3::ZERO);
                 self.apply_weights(t, &weights, fixed, &mut root, scratch, states)?;
@@ -583,7 +585,7 @@ impl Feet {
             let mut cover = vec![0.0f32; samples];
             for k in 0..samples {
                 let t = k as f32 * dt;
-                layer.evaluate(t, &weights, None, &mut rot)?;
+                layer.evaluate_pose(t, i, &mut rot)?;
                 let root = walk.position(0, t)?;
                 self.skeleton.compose_by(|b| rot[b], root, &mut model)?;
                 let (mut sum, mut cs) = (0.0f32, 0.0f32);
@@ -596,20 +598,25 @@ impl Feet {
                 drop[k] = if cs > 0.0 { sum / cs } else { 0.0 };
                 cover[k] = cs.min(1.0);
             }
-            // the line between fully planted phases, cyclic
+            // the line between fully planted phases, cyclic (one pass: a long
+            // walk has tens of thousands of samples)
             let full: Vec<usize> = (0..samples).filter(|&k| cover[k] >= 1.0).collect();
             if !full.is_empty() {
+                let (first, last) = (full[0] as isize, full[full.len() - 1] as isize);
+                let mut at = 0; // the first full sample at or after k
                 let line: Vec<f32> = (0..samples)
                     .map(|k| {
-                        let next = full.iter().copied().find(|&j| j >= k).unwrap_or(full[0] + samples);
-                        let prev = full
-                            .iter()
-                            .rev()
-                            .copied()
-                            .find(|&j| j <= k)
-                            .map_or(full[full.len() - 1] as isize - samples as isize, |j| j as isize);
-                        let (a, b) = (drop[prev.rem_euclid(samples as isize) as usize], drop[next % samples]);
-                        let span = (next as isize - prev) as f32;
+                        while at < full.len() && full[at] < k {
+                            at += 1;
+                        }
+                        let next = full.get(at).map_or(first + samples as isize, |&j| j as isize);
+                        let prev = match full.get(at) {
+                            Some(&j) if j == k => j as isize,
+                            _ if at > 0 => full[at - 1] as isize,
+                            _ => last - samples as isize,
+                        };
+                        let (a, b) = (drop[prev.rem_euclid(samples as isize) as usize], drop[next as usize % samples]);
+                        let span = (next - prev) as f32;
                         if span <= 0.0 { a } else { a + (b - a) * ((k as isize - prev) as f32 / span) }
                     })
                     .collect();
@@ -617,17 +624,17 @@ impl Feet {
                     drop[k] = cover[k] * drop[k] + (1.0 - cover[k]) * line[k];
                 }
             }
-            // a cyclic low pass over about a ramp's length
+            // a cyclic low pass over about a ramp's length, as running sums
             // (no wider than the cycle: a ramp longer than it would index before the ring)
             let radius = ((self.config.ramp / dt) as usize / 2).clamp(1, (samples / 2).max(1));
+            let width = 2 * radius + 1;
+            let mut sums = vec![0.0f64; samples + width];
             for _ in 0..3 {
-                let prev = drop.clone();
-                for k in 0..samples {
-                    let mut acc = 0.0;
-                    for j in 0..=2 * radius {
-                        acc += prev[(k + samples + j - radius) % samples];
-                    }
-                    drop[k] = acc / (2 * radius + 1) as f32;
+                for j in 0..samples + width - 1 {
+                    sums[j + 1] = sums[j] + f64::from(drop[(j + samples - radius) % samples]);
+                }
+                for (k, d) in drop.iter_mut().enumerate() {
+                    *d = ((sums[k + width] - sums[k]) / width as f64) as f32;
                 }
             }
             curves.push(drop);
@@ -1168,4 +1175,17 @@ fn runs(planted: &[bool], dt: f32, min: f32, cyclic: bool, world: impl Fn(usize)
     }
     out.sort_by(|a, b| a.start.total_cmp(&b.start));
     out
+}
+
+/// A build's work (samples of the walk x bones x (1 + poses)) within
+/// [`MAX_FEET_WORK`], checked before any is done.
+fn check_work(samples: usize, bones: usize, poses: usize) -> Result<()> {
+    if samples.saturating_mul(bones).saturating_mul(poses + 1) > MAX_FEET_WORK {
+        return Err(Error::TooLarge {
+            what: format!(
+                "a feet pass over {samples} samples of the walk x {bones} bones x (1 + {poses} poses) (at most {MAX_FEET_WORK})"
+            ),
+        });
+    }
+    Ok(())
 }

@@ -41,6 +41,7 @@ use glam::Quat;
 
 use crate::clip::Clip;
 use crate::error::{Error, Result, finite, try_vec};
+use crate::limits::{MAX_BANK_SAMPLES, MAX_LAYER_WORK};
 use crate::math::loop_time;
 use crate::sample::{SampleBank, SampleWindow};
 use crate::schedule::Schedule;
@@ -72,7 +73,16 @@ impl LiveWalk {
         let times: Vec<f32> = match walk.shared_times() {
             Some(t) => t.to_vec(),
             None => {
-                let n = (walk.duration() * RESAMPLE_RATE).ceil() as usize + 1;
+                // f64: a huge duration saturates the cast instead of wrapping
+                let n = (f64::from(walk.duration()) * f64::from(RESAMPLE_RATE)).ceil() as usize + 1;
+                if n.saturating_mul(bones) > MAX_BANK_SAMPLES {
+                    return Err(Error::TooLarge {
+                        what: format!(
+                            "a {} s walk resampled at {RESAMPLE_RATE} Hz: {n} keys x {bones} bones (at most {MAX_BANK_SAMPLES})",
+                            walk.duration()
+                        ),
+                    });
+                }
                 (0..n).map(|k| (k as f32 / RESAMPLE_RATE).min(walk.duration())).collect()
             }
         };
@@ -261,16 +271,38 @@ impl Layer {
             }
         }
         match bone_weights {
-            None => self.run(time, write, |i, _| weights[i]),
-            Some(m) => self.run(time, write, |i, b| weights[i] * m[i * bones + b]),
+            None => self.run(time, 0..self.poses, write, |i, _| weights[i]),
+            Some(m) => self.run(time, 0..self.poses, write, |i, b| weights[i] * m[i * bones + b]),
         }
+        Ok(())
+    }
+
+    /// As [`Layer::evaluate`] with pose `pose` at weight 1 and every other
+    /// at 0 (the same rotations: a pose at weight 0 multiplies by exactly the
+    /// identity), at the cost of that one pose: the feet pass's builder reads
+    /// each pose alone this way.
+    pub fn evaluate_pose(&self, time: f32, pose: usize, out: &mut [Quat]) -> Result<()> {
+        let time = finite(time, || "time".into())?;
+        if pose >= self.poses {
+            return Err(Error::IndexOutOfRange { what: "pose", index: pose, len: self.poses });
+        }
+        if out.len() < self.bone_count() {
+            return Err(Error::BufferTooSmall { needed: self.bone_count(), provided: out.len() });
+        }
+        self.run(time, pose..pose + 1, |b, q| out[b] = q, |_, _| 1.0);
         Ok(())
     }
 
     /// The evaluation loop, one per weight source (monomorphised): no
     /// per-bone check or dispatch inside.
     #[inline(always)]
-    fn run(&self, time: f32, mut write: impl FnMut(usize, Quat), weight: impl Fn(usize, usize) -> f32) {
+    fn run(
+        &self,
+        time: f32,
+        poses: std::ops::Range<usize>,
+        mut write: impl FnMut(usize, Quat),
+        weight: impl Fn(usize, usize) -> f32,
+    ) {
         let bones = self.walk.bones;
         let (k0, k1, fk) = self.walk.bracket(time);
         let (a0, a1) = (self.walk.row(k0), self.walk.row(k1));
@@ -281,7 +313,7 @@ impl Layer {
             Form::Quaternion => {
                 for b in 0..bones {
                     let mut q = lerp(a0[b], a1[b], fk);
-                    for i in 0..self.poses {
+                    for i in poses.clone() {
                         q *= pow_unnormalised(self.deltas[i * bones + b], weight(i, b));
                     }
                     write(b, q.normalize());
@@ -292,7 +324,7 @@ impl Layer {
                 let (j0, j1, fj) = self.phase_bracket(time);
                 for b in 0..bones {
                     let mut q = lerp(a0[b], a1[b], fk);
-                    for i in 0..self.poses {
+                    for i in poses.clone() {
                         let base = i * rows * bones;
                         let d = lerp(self.deltas[base + j0 * bones + b], self.deltas[base + j1 * bones + b], fj);
                         q *= pow_unnormalised(d, weight(i, b));
@@ -346,6 +378,15 @@ fn euler_deltas(walk: &LiveWalk, poses: &[&Clip], config: WarpConfig) -> Result<
     let clip = &walk.clip;
     let bones = walk.bones;
     let n = config.validate()?;
+    let work = poses.len().saturating_mul(n).saturating_mul(bones);
+    if work > MAX_LAYER_WORK {
+        return Err(Error::TooLarge {
+            what: format!(
+                "a layer of {} poses x {n} window samples x {bones} bones (at most {MAX_LAYER_WORK} in all)",
+                poses.len()
+            ),
+        });
+    }
     let d = clip.duration();
     let mut order: Vec<(f32, usize)> = (0..n).map(|k| (loop_time(config.window.time_of(k), d), k)).collect();
     order.sort_by(|a, b| a.0.total_cmp(&b.0));

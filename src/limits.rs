@@ -20,6 +20,16 @@ pub const MAX_GRID_NODES: usize = 1 << 22;
 pub const MAX_TIMEWARP_WORK: usize = 1 << 27;
 /// The same for the legacy mode (`CSederberg`, whose arithmetic costs more a node).
 pub const MAX_LEGACY_TIMEWARP_WORK: usize = 1 << 24;
+/// Most keys (frames x bones) one export writes, BVH or glTF: about 620 MB
+/// of BVH text, a 512 MiB glTF buffer.
+pub const MAX_EXPORT_KEYS: usize = 1 << 24;
+/// Most deltas a live layer in the Euler form builds: poses x window
+/// samples x bones (each pose is a warp over the window).
+pub const MAX_LAYER_WORK: usize = 1 << 22;
+/// Most work a feet pass's build does: its samples of the walk (the walk's
+/// length at the feet rate) x bones x (1 + the layer's poses, for
+/// `Feet::with_footing`).
+pub const MAX_FEET_WORK: usize = 1 << 25;
 /// Most bone-samples times bands one filter bank holds (bones x samples x
 /// bands); the memory that bounds is in docs/LIMITS.md.
 pub const MAX_FILTER_WORK: usize = 1 << 24;

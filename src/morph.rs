@@ -220,7 +220,21 @@ impl MorphData {
     /// per sample; translation keys where the sampled clip had them): an
     /// equalised variant an engine can store and play.
     pub fn bake(&self) -> Result<Clip> {
-        let sum = &self.filtered()?.sum;
+        self.bake_bank(&self.filtered()?.sum)
+    }
+
+    /// As [`MorphData::bake`] with other band gains, the same clip as
+    /// `with_gains(gains)?.bake()` without filtering again: the filter bank
+    /// is built once (on first use) and each call only sums the bands, so a
+    /// crowd of equalised variants costs one filter.
+    pub fn bake_equalised(&self, gains: &[f32]) -> Result<Clip> {
+        self.too_short()?;
+        check_gains(gains, self.band_count())?;
+        let sum = self.filtered()?.bank.sum(gains)?.to_bank(&self.bank, self.mode.legacy_sign_flips());
+        self.bake_bank(&sum)
+    }
+
+    fn bake_bank(&self, sum: &SampleBank) -> Result<Clip> {
         let (n, w) = (self.sample_count(), self.window());
         let tracks = (0..self.bone_count())
             .map(|bone| Track {

@@ -9,6 +9,7 @@ use crate::clip::Clip;
 use crate::error::{Error, Result};
 use crate::feet::Feet;
 use crate::layer::Layer;
+use crate::limits::MAX_EXPORT_KEYS;
 use crate::sample::SampleWindow;
 use crate::skeleton::Skeleton;
 use crate::warp::{Source, Warping};
@@ -109,6 +110,11 @@ pub fn export_frames(
         if end == start && start.is_finite() && rate.is_finite() && rate > 0.0 { 1 } else { window.validate()? };
     if frames > max {
         return Err(Error::TooLarge { what: format!("{frames} frames (at most {max})") });
+    }
+    if frames.saturating_mul(n.max(1)) > MAX_EXPORT_KEYS {
+        return Err(Error::TooLarge {
+            what: format!("{frames} frames of {n} bones (at most {MAX_EXPORT_KEYS} keys in all)"),
+        });
     }
     Ok((window, frames))
 }

@@ -241,3 +241,26 @@ fn pass_band_source_and_bad_gains() {
     assert!(matches!(short.pass_band_rotation(0, 0.1), Err(Error::TooShort { samples: 4, needed: 5 })));
     assert!(matches!(FilterBank::new(short.signals(), EdgeRule::Clamp), Err(Error::TooShort { .. })));
 }
+
+#[test]
+fn baking_other_gains_from_one_filter_bank_is_equalise_bit_for_bit() {
+    // the crowd's path (one bank, many gains) against a fresh equalise per variant,
+    // on seeded gains (negative and above 1 included) over three cases and both modes
+    let mut rng = Rng(0x2300_5eed);
+    let clips =
+        [("walk", builtin::walk(), 15.0), ("run", builtin::run(), 15.0), ("walk at 47 Hz", builtin::walk(), 47.0)];
+    for (name, clip, rate) in clips {
+        let window = SampleWindow { start: 0.0, end: clip.duration(), rate };
+        for mode in [Mode::Clean, Mode::Legacy] {
+            let md = MorphData::from_clip_in(&clip, window, mode).unwrap();
+            let n = md.band_count();
+            for _ in 0..4 {
+                let g: Vec<f32> = (0..n).map(|_| rng.range(-1.0, 2.5)).collect();
+                let fresh = posewarp::morph::equalise_in(&clip, window, &g, mode).unwrap();
+                assert_eq!(md.bake_equalised(&g).unwrap(), fresh, "{name} {mode:?} gains {g:?}");
+            }
+            assert!(matches!(md.bake_equalised(&vec![1.0; n + 1]), Err(Error::GainCount { .. })));
+            assert!(matches!(md.bake_equalised(&vec![f32::NAN; n]), Err(Error::NonFinite { .. })));
+        }
+    }
+}

@@ -18,9 +18,13 @@ use std::time::{Duration, Instant};
 use glam::{Quat, Vec3};
 use posewarp::clip::{Clip, PositionKey, RotationKey, Track};
 use posewarp::compose::warp_signals_in;
+use posewarp::feet::{Feet, FeetConfig, Leg};
 use posewarp::io::{bvh, gltf};
 use posewarp::timewarp::{WorkParams, warp_signals};
-use posewarp::{Error, Mode, MorphData, SampleWindow, Schedule, Skeleton, Source, WarpConfig, Warping};
+use posewarp::{
+    Error, Form, Layer, LayerConfig, LiveWalk, Mode, MorphData, SampleWindow, Schedule, Skeleton, Source, WarpConfig,
+    Warping,
+};
 
 const MEMORY: &str = "2147483648"; // 2 GiB
 /// Not a time budget: a case still running after this has hung (see the top).
@@ -52,6 +56,51 @@ fn config(end: f32, rate: f32) -> WarpConfig {
         schedule: Schedule { walk1: 0.0, blend1: end / 4.0, warp: end / 2.0, blend2: end },
         ..WarpConfig::default()
     }
+}
+
+/// The built-in walk repeated for `seconds`, its root carried on by a stride
+/// a cycle: a long walk the feet pass finds contacts in.
+fn long_walk(seconds: f32) -> Clip {
+    let walk = posewarp::builtin::walk();
+    let d = walk.duration();
+    let cycles = (seconds / d).ceil() as usize;
+    let stride = walk.position(0, d).unwrap().unwrap() - walk.position(0, 0.0).unwrap().unwrap();
+    let tracks = walk
+        .tracks()
+        .iter()
+        .map(|t| {
+            let at = |c: usize| c as f32 * d;
+            let rotations = (0..cycles)
+                .flat_map(|c| t.rotations.iter().skip(usize::from(c > 0)).map(move |k| (c, k)))
+                .map(|(c, k)| RotationKey { time: k.time + at(c), rotation: k.rotation })
+                .collect();
+            let positions = (0..cycles)
+                .flat_map(|c| t.positions.iter().skip(usize::from(c > 0)).map(move |k| (c, k)))
+                .map(|(c, k)| PositionKey { time: k.time + at(c), position: k.position + stride * c as f32 })
+                .collect();
+            Track { rotations, positions }
+        })
+        .collect();
+    Clip::new(tracks).unwrap()
+}
+
+/// Sixteen poses: the built-in ones, repeated.
+fn sixteen_poses() -> Vec<Clip> {
+    let names = ["stoop", "crouch", "arms_raised", "sad", "enthusiastic"];
+    (0..16).map(|i| posewarp::builtin::clip(names[i % names.len()]).unwrap()).collect()
+}
+
+fn layer_of(walk: &Clip, window: SampleWindow) -> posewarp::Result<Layer> {
+    let poses = sixteen_poses();
+    let refs: Vec<&Clip> = poses.iter().collect();
+    Layer::new(LiveWalk::new(walk)?, &refs, LayerConfig { window, form: Form::Euler })
+}
+
+fn feet_for_layer(seconds: f32) -> posewarp::Result<Feet> {
+    let walk = long_walk(seconds);
+    let skel = posewarp::builtin::skeleton();
+    let layer = layer_of(&walk, SampleWindow::default())?;
+    Feet::new(&skel, &walk, &Leg::find(&skel), FeetConfig::default())?.with_footing(&layer)
 }
 
 fn expect_too_large<T>(r: posewarp::Result<T>) -> Result<String, String> {
@@ -195,6 +244,58 @@ const CASES: &[Case] = &[
         )
         .map_err(|e| e.to_string())?;
         expect_too_large(warp_signals_in(m.signals(), m.signals(), &WorkParams::default(), Mode::Legacy))
+    }),
+    // #23 item 9: every builder bounded before work
+    ("layer: 16 poses x 21 bones over the largest accepted window (12,483 samples)", || {
+        let w = SampleWindow { start: 0.0, end: 12482.0, rate: 1.0 };
+        let l = layer_of(&posewarp::builtin::walk(), w).map_err(|e| e.to_string())?;
+        Ok(format!("{} bytes of deltas", l.bytes()))
+    }),
+    ("layer: one window sample more is refused", || {
+        expect_too_large(layer_of(&posewarp::builtin::walk(), SampleWindow { start: 0.0, end: 12483.0, rate: 1.0 }))
+    }),
+    ("layer: a walk whose keys need resampling over 10^6 s is refused", || {
+        let mut walk = swinging(21, 10.0);
+        let mut tracks = walk.tracks().to_vec();
+        tracks[3].rotations[1].time = 1.0e6; // no longer shared times: resampled at 120 Hz
+        walk = Clip::new(tracks).map_err(|e| e.to_string())?;
+        expect_too_large(LiveWalk::new(&walk))
+    }),
+    ("feet: 16 poses' footing on a 600 s walk", || {
+        let f = feet_for_layer(600.0).map_err(|e| e.to_string())?;
+        Ok(format!("{} contacts on the left leg", f.contacts(0).len()))
+    }),
+    ("feet: 16 poses' footing on an 800 s walk is refused", || expect_too_large(feet_for_layer(800.0))),
+    ("feet: a 10^5 s walk at 1,000 Hz is refused (no layer)", || {
+        let skel = posewarp::builtin::skeleton();
+        let walk = long_walk(10.0);
+        let mut tracks = walk.tracks().to_vec();
+        let last = tracks[1].rotations.last().copied().unwrap();
+        tracks[1].rotations.push(RotationKey { time: 1.0e5, rotation: last.rotation });
+        let walk = Clip::new(tracks).map_err(|e| e.to_string())?;
+        let cfg = FeetConfig { rate: 1000.0, ..FeetConfig::default() };
+        expect_too_large(Feet::new(&skel, &walk, &Leg::find(&skel), cfg))
+    }),
+    ("export: 4,096 bones x 4,097 frames is refused (BVH and glTF)", || {
+        let n: usize = 4096;
+        let s = Skeleton::new(
+            (0..n).map(|i| format!("b{i}")).collect(),
+            (0..n).map(|i| i.checked_sub(1)).collect(),
+            vec![Vec3::Y; n],
+        )
+        .map_err(|e| e.to_string())?;
+        let c = swinging(n, 1.0);
+        let b = expect_too_large(bvh::write(&s, &c, 0.0, 4.096, 1000.0))?;
+        let g = expect_too_large(posewarp::io::gltf_export::write(
+            &s,
+            &c,
+            0.0,
+            4.096,
+            1000.0,
+            "a",
+            posewarp::io::gltf_export::Container::Glb,
+        ))?;
+        Ok(format!("BVH {b}; glTF {g}"))
     }),
     ("skeleton: a 4,096-deep chain composes", || {
         let n: usize = 4096;

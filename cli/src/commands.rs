@@ -307,6 +307,10 @@ impl Rng {
 /// Most variants one crowd writes.
 pub const MAX_VARIANTS: usize = 100_000;
 
+/// Most keys (variants x frames x bones) one crowd writes, checked before
+/// any work: about 40 GB of BVH text (docs/LIMITS.md).
+pub const MAX_CROWD_KEYS: usize = 1 << 30;
+
 /// `crowd CLIP --variants N --seed S ... -o DIR`.
 pub fn crowd(a: &CrowdArgs) -> Result<(), CliError> {
     if a.variants == 0 || a.variants > MAX_VARIANTS {
@@ -326,6 +330,17 @@ pub fn crowd(a: &CrowdArgs) -> Result<(), CliError> {
     let bands = md.band_count();
     if bands == 0 {
         return Err(CliError::input(format!("{}: too short to filter (15 Hz over {:.2} s)", m.name, clip.duration())));
+    }
+    let frames = SampleWindow { start: 0.0, end: clip.duration(), rate: m.rate }.validate().map_err(lib)?;
+    let per_variant = frames.saturating_mul(s.bone_count());
+    if a.variants.saturating_mul(per_variant) > MAX_CROWD_KEYS {
+        return Err(CliError::usage(format!(
+            "{} variants of {} ({frames} frames x {} bones each) exceed the crowd's {MAX_CROWD_KEYS} keys: at most {} variants of this clip",
+            a.variants,
+            m.name,
+            s.bone_count(),
+            MAX_CROWD_KEYS / per_variant.max(1)
+        )));
     }
     let mut poses = Vec::new();
     for p in a.poses {
@@ -369,7 +384,7 @@ pub fn crowd(a: &CrowdArgs) -> Result<(), CliError> {
                 let mut rng = Rng::new(a.seed, k as u64);
                 let gains: Vec<f32> = (0..bands).map(|_| rng.uniform(lo, hi)).collect();
                 let weights: Vec<f32> = poses.iter().map(|_| rng.uniform(0.0, 1.0)).collect();
-                let eq = equalise_clip(clip, window, &gains).map_err(lib)?;
+                let eq = md.bake_equalised(&gains).map_err(lib)?;
                 let motion = FnMotion {
                     bones: n,
                     f: |t: f32, rot: &mut [Quat], tr: &mut [Option<Vec3>]| {

@@ -463,6 +463,14 @@ fn careless_use_is_refused_or_survived() {
     let (code, _, err) = run(&["crowd", "builtin:walk", "--variants", "2", "--threads", "100000", "-o", &out]);
     assert_eq!(code, 2, "--threads 100000 exited {code}: {err}");
     assert!(err.contains("256"), "the message does not say the bound: {err}");
+    // (#23, 9) a crowd's whole output is bounded before any work: 100,000
+    // variants of a 23 s capture (about 400 GB of BVH) are bad usage, and
+    // nothing is written
+    let big = d.join("big").display().to_string();
+    let (code, _, err) = run(&["crowd", &cmu("01_01.bvh"), "--variants", "100000", "-o", &big]);
+    assert_eq!(code, 2, "100,000 variants of 01_01 exited {code}: {err}");
+    assert!(err.contains("at most") && err.contains("variants of this clip"), "no bound in the message: {err}");
+    assert!(!d.join("big").exists(), "the refused crowd made its folder");
     // (#23, 5) negative gains, written the natural way
     let eq = d.join("eq.bvh").display().to_string();
     ok(&["equalise", "builtin:walk", "--gains", "-1,-1,-1,-1", "-o", &eq]);

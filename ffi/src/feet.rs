@@ -124,7 +124,8 @@ pub extern "C" fn pw_feet_config_default() -> pw_feet_config {
 /// `config` NULL means [`pw_feet_config_default`].
 ///
 /// Errors: `PW_NULL_POINTER`, `PW_UNKNOWN_NAME` (no legs given or found),
-/// `PW_TOO_LARGE` (more than [`PW_MAX_LEGS`] legs),
+/// `PW_TOO_LARGE` (more than [`PW_MAX_LEGS`] legs, or the walk's samples at
+/// the feet rate x bones above [`PW_MAX_FEET_WORK`]),
 /// `PW_INDEX_OUT_OF_RANGE` (a leg bone past the skeleton), `PW_INVALID_HIERARCHY`
 /// (not a parent-to-child chain, or a bone of zero length), `PW_BONE_COUNT_MISMATCH`,
 /// `PW_NON_FINITE`, `PW_INVALID_WEIGHT` (a tolerance at or below 0, or no contact found),
@@ -159,7 +160,8 @@ pub extern "C" fn pw_feet_new(
 /// [`pw_feet_apply_weights`] and the layer's weights.
 ///
 /// Errors: `PW_NULL_POINTER`, `PW_UNKNOWN_NAME` (no legs given or found),
-/// `PW_TOO_LARGE`, `PW_INDEX_OUT_OF_RANGE`, `PW_INVALID_HIERARCHY`, `PW_BONE_COUNT_MISMATCH`,
+/// `PW_TOO_LARGE` (as [`pw_feet_new`], with the work x (1 + the layer's
+/// poses) against [`PW_MAX_FEET_WORK`]), `PW_INDEX_OUT_OF_RANGE`, `PW_INVALID_HIERARCHY`, `PW_BONE_COUNT_MISMATCH`,
 /// `PW_NON_FINITE`, `PW_INVALID_WEIGHT`, `PW_INVALID_SAMPLE_RATE`, `PW_INVALID_ARGUMENT`.
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_feet_new_for_layer(

@@ -52,8 +52,10 @@ pub extern "C" fn pw_layer_config_default() -> pw_layer_config {
 /// Prepares `walk` for live layers (its keys copied, key-major). Free with
 /// [`pw_live_walk_free`]; the layers built on it keep what they need.
 ///
-/// Errors: `PW_NULL_POINTER`. (Should memory for the keys run out, the
-/// call returns PW_OUT_OF_MEMORY.)
+/// Errors: `PW_NULL_POINTER`, `PW_TOO_LARGE` (a walk whose tracks do not
+/// share key times is resampled at 120 Hz: more than [`PW_MAX_BANK_SAMPLES`]
+/// keys over all bones). (Should memory for the keys run out, the call
+/// returns PW_OUT_OF_MEMORY.)
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_live_walk_new(walk: *const super::clip::pw_clip, out: *mut *mut pw_live_walk) -> pw_status {
     entry!(|| {
@@ -75,7 +77,9 @@ pub extern "C" fn pw_live_walk_free(walk: *mut pw_live_walk) {
 /// Poses are copied into deltas; free them when you like.
 ///
 /// Errors: `PW_NULL_POINTER` (`walk`, `poses`, a pose or `out`),
-/// `PW_INVALID_ARGUMENT` (form), `PW_TOO_LARGE` (no poses or more than 16),
+/// `PW_INVALID_ARGUMENT` (form), `PW_TOO_LARGE` (no poses, more than
+/// [`PW_MAX_POSES`], or, in the Euler form, poses x window samples x bones
+/// above [`PW_MAX_LAYER_WORK`]),
 /// `PW_BONE_COUNT_MISMATCH`, `PW_NON_FINITE`, `PW_INVALID_SAMPLE_RATE`,
 /// `PW_INVALID_WINDOW`.
 #[unsafe(no_mangle)]

@@ -108,6 +108,14 @@ pub const PW_MAX_LEGS: usize = 4;
 pub const PW_KNEE_RATE: f32 = 5.235988;
 /// The longest a lengthened ramp becomes, as a share of its contact.
 pub const PW_LONGEST_RAMP: f32 = 0.4;
+/// Most keys (frames x bones) one export writes, BVH or glTF.
+pub const PW_MAX_EXPORT_KEYS: usize = 16777216;
+/// Most deltas an Euler-form layer builds: poses x window samples x bones.
+pub const PW_MAX_LAYER_WORK: usize = 4194304;
+/// Most work a feet pass's build does: samples of the walk (its length at
+/// the feet rate) x bones x (1 + the layer's poses for
+/// [`pw_feet_new_for_layer`](crate::feet::pw_feet_new_for_layer)).
+pub const PW_MAX_FEET_WORK: usize = 33554432;
 /// Most nodes a glTF document may hold.
 pub const PW_MAX_GLTF_NODES: usize = 1048576;
 
@@ -958,6 +966,9 @@ mod tests {
         assert_eq!(PW_MAX_LEGS, MAX_LEGS);
         assert_eq!(PW_KNEE_RATE, posewarp::feet::KNEE_RATE);
         assert_eq!(PW_LONGEST_RAMP, posewarp::feet::LONGEST_RAMP);
+        assert_eq!(PW_MAX_EXPORT_KEYS, MAX_EXPORT_KEYS);
+        assert_eq!(PW_MAX_LAYER_WORK, MAX_LAYER_WORK);
+        assert_eq!(PW_MAX_FEET_WORK, MAX_FEET_WORK);
         #[cfg(feature = "io")]
         {
             use posewarp::io::gltf::MAX_NODES;

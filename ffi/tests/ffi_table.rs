@@ -715,6 +715,18 @@ fn table() -> Vec<Row> {
         // ---- live layers
         pw_live_walk_new: "NULL walk" => PW_NULL_POINTER, |_f| probe(hs(), |o| pw_live_walk_new(null(), o));
         pw_live_walk_new: "NULL out" => PW_NULL_POINTER, |f| (pw_live_walk_new(f.walk, null_mut()), true);
+        pw_live_walk_new: "unshared keys over 10^6 s" => PW_TOO_LARGE, |_f| {
+            // tracks keyed at different times are resampled at 120 Hz: 1.2e8 keys x 21 bones
+            let (a, b) = ([rk(0.0, ID), rk(1.0e6, ID)], [rk(0.0, ID), rk(0.5, ID), rk(1.0e6, ID)]);
+            let t = |k: &[pw_rotation_key]| pw_track { rotation_keys: k.as_ptr(), rotation_key_count: k.len(), position_keys: null(), position_key_count: 0 };
+            let mut tracks = [t(&a); 21];
+            tracks[3] = t(&b);
+            let mut long = null_mut();
+            assert_eq!(pw_clip_new(tracks.as_ptr(), 21, &mut long), PW_OK);
+            let r = probe(hs(), |o| pw_live_walk_new(long, o));
+            pw_clip_free(long);
+            r
+        };
         pw_live_walk_free: "NULL is a no-op" => PW_OK, |_f| { pw_live_walk_free(null_mut()); (PW_OK, true) };
         pw_layer_new: "NULL walk" => PW_NULL_POINTER, |f| probe(hs(), |o| pw_layer_new(null(), [f.pose as *const pw_clip].as_ptr(), 1, null(), o));
         pw_layer_new: "NULL poses" => PW_NULL_POINTER, |f| probe(hs(), |o| pw_layer_new(f.live, null(), 1, null(), o));
@@ -723,6 +735,7 @@ fn table() -> Vec<Row> {
         pw_layer_new: "form 2" => PW_INVALID_ARGUMENT, |f| probe(hs(), |o| pw_layer_new(f.live, [f.pose as *const pw_clip].as_ptr(), 1, &pw_layer_config { form: 2, ..pw_layer_config_default() }, o));
         pw_layer_new: "no poses" => PW_TOO_LARGE, |f| probe(hs(), |o| pw_layer_new(f.live, null(), 0, null(), o));
         pw_layer_new: "17 poses" => PW_TOO_LARGE, |f| probe(hs(), |o| pw_layer_new(f.live, [f.pose as *const pw_clip; 17].as_ptr(), 17, null(), o));
+        pw_layer_new: "16 poses over 4 h at 15 Hz" => PW_TOO_LARGE, |f| probe(hs(), |o| pw_layer_new(f.live, [f.pose as *const pw_clip; 16].as_ptr(), 16, &pw_layer_config { window: pw_sample_window { start: 0.0, end: 14400.0, rate: 15.0 }, form: 0 }, o));
         pw_layer_new: "a 3-bone pose" => PW_BONE_COUNT_MISMATCH, |f| probe(hs(), |o| pw_layer_new(f.live, [f.small as *const pw_clip].as_ptr(), 1, null(), o));
         pw_layer_new: "NaN window" => PW_NON_FINITE, |f| probe(hs(), |o| pw_layer_new(f.live, [f.pose as *const pw_clip].as_ptr(), 1, &pw_layer_config { window: pw_sample_window { end: f32::NAN, ..W }, form: 0 }, o));
         pw_layer_new: "rate 0" => PW_INVALID_SAMPLE_RATE, |f| probe(hs(), |o| pw_layer_new(f.live, [f.pose as *const pw_clip].as_ptr(), 1, &pw_layer_config { window: pw_sample_window { rate: 0.0, ..W }, form: 1 }, o));

@@ -26,9 +26,6 @@ use crate::skeleton::Skeleton;
 /// Most frames one export writes.
 pub const MAX_FRAMES: usize = 1 << 20;
 
-/// Most keys (frames times bones) one export writes: a buffer under 512 MiB.
-pub const MAX_KEYS: usize = 1 << 24;
-
 /// The container: binary (`.glb`) or JSON with the buffer inlined as a
 /// base64 `data:` URI (`.gltf`, one file).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -64,11 +61,6 @@ pub fn write(
 ) -> Result<Vec<u8>> {
     let (window, frames) = export_frames(skeleton, motion, start, end, rate, MAX_FRAMES)?;
     let n = skeleton.bone_count();
-    if frames.saturating_mul(n.max(1)) > MAX_KEYS {
-        return Err(Error::TooLarge {
-            what: format!("{frames} frames of {n} bones (at most {MAX_FRAMES} frames, {MAX_KEYS} keys)"),
-        });
-    }
     let times: Vec<f32> = (0..frames).map(|k| window.time_of(k).min(end.max(start)) - start).collect();
     // sample every frame
     let mut rot = vec![Quat::IDENTITY; n];
