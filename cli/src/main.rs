@@ -15,6 +15,7 @@ mod commands;
 mod load;
 mod output;
 mod plot;
+mod qa;
 
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -188,6 +189,23 @@ enum Command {
         #[arg(long)]
         force: bool,
     },
+    /// The live layer measured over the quality corpus (docs/QUALITY.md):
+    /// spikes, non-unit outputs, weight 0 against the keys, weight 1
+    /// against the warp.
+    Qa {
+        /// Cases per corpus clip.
+        #[arg(long, default_value_t = 12)]
+        cases: usize,
+        /// Seed of the cases.
+        #[arg(long, default_value_t = 24)]
+        seed: u64,
+        /// Also write the table, with its preamble, to this Markdown file.
+        #[arg(long)]
+        markdown: Option<PathBuf>,
+        /// Exit 1 on any spike or non-unit output.
+        #[arg(long)]
+        gate: bool,
+    },
     /// A figure: a channel of the walk, the warped walk and the pose's level
     /// (7.9, 7.10); or the signal's frequency bands (6.4); or the time-warp
     /// path against another motion on its grid (6.5).
@@ -243,6 +261,7 @@ fn main() -> ExitCode {
                 force,
             })
         }
+        Command::Qa { cases, seed, markdown, gate } => qa::qa(cases, seed, markdown.as_deref(), gate),
         Command::Jog { a, b, weight, output, force } => commands::jog(&a, &b, weight, &output, force),
         Command::Equalise { clip, gains, output, force } => commands::equalise(&clip, &gains, &output, force),
         Command::Crowd { clip, variants, seed, gain_range, poses, format, threads, output, force } => {

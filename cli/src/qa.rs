@@ -1,0 +1,498 @@
+//! `posewarp qa`: the live layer measured over a corpus built from what we
+//! have (built-in and CMU clips, variants made in code, seeded poses,
+//! weights, ramps, masks, both forms, 1 to 16 poses), against an oracle
+//! that does not read the layer: the walk's own keys and the thesis warp
+//! (`Warping`, the sampled and shifted signals). docs/QUALITY.md is its
+//! `--markdown` output; `--gate` fails on any spike or non-unit output.
+
+use std::fmt::Write as _;
+use std::path::Path;
+
+use glam::{DQuat, Quat, Vec3};
+use posewarp::schedule::Ramp;
+use posewarp::{
+    Clip, Form, Layer, LayerConfig, LiveWalk, PositionKey, RotationKey, SampleWindow, Schedule, Skeleton, Source,
+    Track, WarpConfig, Warping, builtin,
+};
+
+use crate::CliError;
+
+/// CMU captures in Debian's assimp-testmodels.
+const CMU: &str = "/usr/share/assimp/models/BVH";
+/// Pose weights the corpus draws from.
+const WEIGHTS: [f32; 6] = [-1.0, 0.0, 0.25, 0.5, 1.0, 2.0];
+/// Pose counts the corpus cycles through.
+const POSE_COUNTS: [usize; 5] = [1, 1, 2, 4, 16];
+/// Frame rates the outputs are read at.
+const RATES: [f32; 2] = [60.0, 240.0];
+/// Spike margin: a frame's turn may exceed the inputs' fastest by this factor
+/// (the LERP power turns at most |w| times its delta for |w| <= 2, and the
+/// layer's phase rows and the oracle's samples interpolate differently) ...
+const SPIKE_FACTOR: f64 = 1.25;
+/// ... plus this much per 60th of a second (f32 rounding of small turns).
+const SPIKE_FLOOR: f64 = 2e-3;
+
+/// A clip of the corpus.
+struct Entry {
+    base: &'static str,
+    variant: String,
+    skeleton: Skeleton,
+    clip: Clip,
+}
+
+/// Seeded generator (xorshift64*), the same sequence on every machine.
+struct Rng(u64);
+
+impl Rng {
+    fn next(&mut self) -> u64 {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        self.0.wrapping_mul(0x2545_F491_4F6C_DD1D)
+    }
+    fn unit(&mut self) -> f32 {
+        (self.next() >> 40) as f32 / (1u64 << 24) as f32
+    }
+    fn pick<T: Copy>(&mut self, from: &[T]) -> T {
+        from[(self.next() % from.len() as u64) as usize]
+    }
+}
+
+/// What one corpus row measured.
+#[derive(Default, Clone)]
+struct Figures {
+    cases: usize,
+    bone_frames: usize,
+    spikes: usize,
+    worst_ratio: f64,
+    worst: String,
+    non_unit: usize,
+    zero_weight_ulps: u32,
+    full_weight_error: f64,
+}
+
+impl Figures {
+    fn add(&mut self, o: &Figures) {
+        self.cases += o.cases;
+        self.bone_frames += o.bone_frames;
+        self.spikes += o.spikes;
+        self.non_unit += o.non_unit;
+        self.zero_weight_ulps = self.zero_weight_ulps.max(o.zero_weight_ulps);
+        self.full_weight_error = self.full_weight_error.max(o.full_weight_error);
+        if o.worst_ratio > self.worst_ratio {
+            self.worst_ratio = o.worst_ratio;
+            self.worst = o.worst.clone();
+        }
+    }
+}
+
+/// Angle between two rotations, in f64 (atan2: exact near zero, where acos is not).
+fn angle(a: Quat, b: Quat) -> f64 {
+    let d = DQuat::from_xyzw(a.x as f64, a.y as f64, a.z as f64, a.w as f64).conjugate()
+        * DQuat::from_xyzw(b.x as f64, b.y as f64, b.z as f64, b.w as f64);
+    2.0 * (d.xyz().length()).atan2(d.w.abs())
+}
+
+fn ulps(a: f32, b: f32) -> u32 {
+    if a == b {
+        return 0;
+    }
+    let (x, y) = (a.to_bits() as i32, b.to_bits() as i32);
+    if (x < 0) != (y < 0) {
+        return u32::MAX;
+    }
+    x.abs_diff(y)
+}
+
+/// The clip read at `rate` Hz over its length: keys at k / rate.
+fn resampled(clip: &Clip, rate: f32) -> Clip {
+    let d = clip.duration();
+    let n = ((d * rate).round() as usize).max(1);
+    let times: Vec<f32> = (0..=n).map(|k| (k as f32 / rate).min(d)).collect();
+    let tracks = (0..clip.bone_count())
+        .map(|b| Track {
+            rotations: dedup(&times).map(|t| RotationKey { time: t, rotation: clip.rotation(b, t).unwrap() }).collect(),
+            positions: if clip.has_positions(b) {
+                dedup(&times)
+                    .map(|t| PositionKey { time: t, position: clip.position(b, t).unwrap().unwrap_or(Vec3::ZERO) })
+                    .collect()
+            } else {
+                Vec::new()
+            },
+        })
+        .collect();
+    Clip::new(tracks).unwrap()
+}
+
+fn dedup(times: &[f32]) -> impl Iterator<Item = f32> + '_ {
+    times.iter().enumerate().filter(|(k, t)| *k == 0 || **t > times[k - 1]).map(|(_, t)| *t)
+}
+
+/// Each track with its rotation keys pre-multiplied by `q` (`root_only`: the root's, and its path turned).
+fn turned(clip: &Clip, q: Quat, root_only: bool) -> Clip {
+    let tracks = clip
+        .tracks()
+        .iter()
+        .enumerate()
+        .map(|(b, t)| {
+            if root_only && b != 0 {
+                return t.clone();
+            }
+            Track {
+                rotations: t.rotations.iter().map(|k| RotationKey { time: k.time, rotation: q * k.rotation }).collect(),
+                positions: t
+                    .positions
+                    .iter()
+                    .map(|k| PositionKey { time: k.time, position: if b == 0 { q * k.position } else { k.position } })
+                    .collect(),
+            }
+        })
+        .collect();
+    Clip::new(tracks).unwrap()
+}
+
+/// Bone `b` keeps every `1 + b % 3`-th key (and the last): tracks whose keys fall at different times.
+fn unshared(clip: &Clip) -> Clip {
+    let tracks = clip
+        .tracks()
+        .iter()
+        .enumerate()
+        .map(|(b, t)| {
+            let step = 1 + b % 3;
+            let n = t.rotations.len();
+            Track {
+                rotations: t
+                    .rotations
+                    .iter()
+                    .enumerate()
+                    .filter(|(k, _)| k % step == 0 || *k + 1 == n)
+                    .map(|(_, k)| *k)
+                    .collect(),
+                positions: t.positions.clone(),
+            }
+        })
+        .collect();
+    Clip::new(tracks).unwrap()
+}
+
+fn corpus() -> Result<Vec<Entry>, CliError> {
+    let mut bases: Vec<(&'static str, Skeleton, Clip)> =
+        vec![("walk", builtin::skeleton(), builtin::walk()), ("run", builtin::skeleton(), builtin::run())];
+    for name in ["01_01", "01_03", "Boxing_Toes"] {
+        let path = Path::new(CMU).join(format!("{name}.bvh"));
+        let b = posewarp::io::bvh::load(&path).map_err(|e| {
+            CliError::input(format!(
+                "{e} (the corpus needs Debian's assimp-testmodels: apt-get install assimp-testmodels)"
+            ))
+        })?;
+        // the captures at 30 Hz keep the corpus quick; their own rates are variants below
+        let short = if b.clip.duration() > 12.0 { b.clip.range(0.0, 12.0).map_err(lib)? } else { b.clip };
+        bases.push((name, b.skeleton, short));
+    }
+    let mut out = Vec::new();
+    for (base, skeleton, clip) in bases {
+        let mut add = |variant: String, clip: Clip| out.push(Entry { base, variant, skeleton: skeleton.clone(), clip });
+        add("as is".into(), clip.clone());
+        add("root yawed 90 deg".into(), turned(&clip, Quat::from_rotation_y(std::f32::consts::FRAC_PI_2), true));
+        add("every track yawed 40 deg".into(), turned(&clip, Quat::from_rotation_y(40f32.to_radians()), false));
+        for rate in [23.0, 24.0, 30.0, 60.0, 120.0] {
+            add(format!("resampled {rate} Hz"), resampled(&clip, rate));
+        }
+        add("keys at different times".into(), unshared(&clip));
+    }
+    Ok(out)
+}
+
+fn lib(e: posewarp::Error) -> CliError {
+    CliError::input(e.to_string())
+}
+
+/// Bones below a hip (legs), by name.
+fn lower_body(s: &Skeleton) -> Vec<bool> {
+    let leg = |n: &str| {
+        let n = n.to_ascii_lowercase();
+        ["leg", "thigh", "calf", "foot", "toe", "knee", "shin", "hip_"].iter().any(|k| n.contains(k))
+    };
+    s.names().iter().map(|n| leg(n)).collect()
+}
+
+/// One layer case over one clip.
+fn run_case(e: &Entry, rng: &mut Rng, poses_of_clip: &[Clip], case: usize) -> Result<Figures, CliError> {
+    let clip = &e.clip;
+    let bones = clip.bone_count();
+    let count = POSE_COUNTS[case % POSE_COUNTS.len()];
+    let form = if case.is_multiple_of(2) { Form::Euler } else { Form::Quaternion };
+    let picked: Vec<Clip> =
+        (0..count).map(|_| poses_of_clip[(rng.next() % poses_of_clip.len() as u64) as usize].clone()).collect();
+    let weights: Vec<f32> = (0..count).map(|_| rng.pick(&WEIGHTS)).collect();
+    let ramp = [None, Some(Ramp::Linear), Some(Ramp::Smooth)][case % 3];
+    let lower = lower_body(&e.skeleton);
+    let mask_kind = case / 3 % 4;
+    let mask: Option<Vec<f32>> = match mask_kind {
+        0 => None,
+        1 => Some((0..count).flat_map(|_| lower.iter().map(|&l| if l { 0.0 } else { 1.0 })).collect()),
+        2 => Some((0..count).flat_map(|_| lower.iter().map(|&l| if l { 1.0 } else { 0.0 })).collect()),
+        _ => Some((0..count * bones).map(|_| rng.unit()).collect()),
+    };
+    let window = if case % 4 < 2 {
+        SampleWindow::default()
+    } else {
+        SampleWindow { start: 0.0, end: clip.duration().max(1.0), rate: 15.0 }
+    };
+    let refs: Vec<&Clip> = picked.iter().collect();
+    let live = LiveWalk::new(clip).map_err(lib)?;
+    let layer = Layer::new(live, &refs, LayerConfig { window, form }).map_err(lib)?;
+    // the oracle's deltas: per pose, the thesis warp over the window (Euler), or none (quaternion: constant)
+    let warps: Vec<Option<Warping>> = picked
+        .iter()
+        .map(|p| match form {
+            Form::Euler => {
+                let schedule =
+                    Schedule { walk1: window.start, blend1: window.start, warp: window.end, blend2: window.end };
+                Warping::new(clip, p, WarpConfig { window, schedule, ..WarpConfig::default() }).map(Some)
+            }
+            Form::Quaternion => Ok(None),
+        })
+        .collect::<Result<_, _>>()
+        .map_err(lib)?;
+    let span = clip.duration().clamp(2.0, 8.0);
+    let schedule = Schedule { walk1: 0.1 * span, blend1: 0.3 * span, warp: 0.6 * span, blend2: 0.8 * span };
+    let weight_at = |i: usize, b: usize, t: f32| {
+        let ramped = ramp.map_or(1.0, |r| schedule.weight_by(r, t));
+        weights[i] * ramped * mask.as_ref().map_or(1.0, |m| m[i * bones + b])
+    };
+    let mut f = Figures { cases: 1, ..Figures::default() };
+    let describe = |b: usize, t: f32, rate: f32| {
+        format!(
+            "{} ({}), {} pose(s) w {:?}, {:?}, ramp {:?}, mask {}, window {}..{}, bone {b} ({}) at t = {t:.4} ({rate} Hz)",
+            e.base,
+            e.variant,
+            count,
+            weights,
+            form,
+            ramp,
+            ["none", "upper", "lower", "fractional"][mask_kind],
+            window.start,
+            window.end,
+            e.skeleton.names()[b],
+        )
+    };
+    let mut out = vec![Quat::IDENTITY; bones];
+    let mut prev = vec![Quat::IDENTITY; bones];
+    for &rate in &RATES {
+        let dt = 1.0 / rate;
+        let (t0, frames) =
+            if rate == 60.0 { (0.0, (span * rate) as usize) } else { (rng.unit() * clip.duration(), 240) };
+        let times: Vec<f32> = (0..=frames).map(|k| t0 + k as f32 * dt).collect();
+        // the inputs' fastest turn per bone over the frames: the walk's, each delta's, the ramps'
+        let mut walk_rate = vec![0.0f64; bones];
+        let mut delta_rate = vec![vec![0.0f64; bones]; count];
+        let mut delta_angle = vec![vec![0.0f64; bones]; count];
+        let mut weight_rate = vec![vec![0.0f64; bones]; count];
+        let mut weight_most = vec![vec![0.0f64; bones]; count];
+        for b in 0..bones {
+            for w in times.windows(2) {
+                let (a, c) = (clip.rotation(b, w[0]).map_err(lib)?, clip.rotation(b, w[1]).map_err(lib)?);
+                walk_rate[b] = walk_rate[b].max(angle(a, c));
+            }
+            for i in 0..count {
+                for w in times.windows(2) {
+                    let (x, y) = (weight_at(i, b, w[0]) as f64, weight_at(i, b, w[1]) as f64);
+                    weight_rate[i][b] = weight_rate[i][b].max((x - y).abs());
+                    weight_most[i][b] = weight_most[i][b].max(x.abs()).max(y.abs());
+                }
+                // quaternion form: ref^-1 * pose, ref the walk's hemisphere mean over the window (constant)
+                let constant = match &warps[i] {
+                    Some(_) => Quat::IDENTITY,
+                    None => {
+                        posewarp::layer::mean_rotation(clip, b, window).map_err(lib)?.inverse()
+                            * picked[i].rotation(b, 0.0).map_err(lib)?
+                    }
+                };
+                let delta = |t: f32| -> Result<Quat, CliError> {
+                    Ok(match &warps[i] {
+                        Some(w) => {
+                            clip.rotation(b, t).map_err(lib)?.inverse()
+                                * w.rotation(Source::Warped, b, t).map_err(lib)?
+                        }
+                        None => constant,
+                    })
+                };
+                // over the window, at this frame rate (the warp is defined there)
+                let n = ((window.end - window.start) * rate) as usize;
+                let mut last = delta(window.start)?;
+                for k in 1..=n {
+                    let d = delta(window.start + k as f32 * dt)?;
+                    delta_rate[i][b] = delta_rate[i][b].max(if warps[i].is_some() { angle(last, d) } else { 0.0 });
+                    delta_angle[i][b] = delta_angle[i][b].max(angle(Quat::IDENTITY, d));
+                    last = d;
+                }
+            }
+        }
+        let floor = SPIKE_FLOOR * 60.0 / rate as f64;
+        for (k, &t) in times.iter().enumerate() {
+            let ws: Vec<f32> =
+                (0..count).map(|i| weights[i] * ramp.map_or(1.0, |r| schedule.weight_by(r, t))).collect();
+            layer.evaluate(t, &ws, mask.as_deref(), &mut out).map_err(lib)?;
+            for b in 0..bones {
+                let q = out[b];
+                if !q.is_finite() || (q.length() - 1.0).abs() > 1e-5 {
+                    f.non_unit += 1;
+                }
+                if k > 0 {
+                    let turn = angle(prev[b], q);
+                    let bound = walk_rate[b]
+                        + (0..count)
+                            .map(|i| weight_most[i][b] * delta_rate[i][b] + weight_rate[i][b] * delta_angle[i][b])
+                            .sum::<f64>();
+                    let ratio = turn / (SPIKE_FACTOR * bound + floor);
+                    if ratio > 1.0 {
+                        f.spikes += 1;
+                    }
+                    if ratio > f.worst_ratio {
+                        f.worst_ratio = ratio;
+                        f.worst = format!(
+                            "{:.3} rad in a frame against a bound of {:.3}: {}",
+                            turn,
+                            SPIKE_FACTOR * bound + floor,
+                            describe(b, t, rate)
+                        );
+                    }
+                }
+                f.bone_frames += 1;
+            }
+            prev.copy_from_slice(&out);
+        }
+    }
+    // weight 0 is the walk's keys; full weight at the window's samples is the warp
+    let zero = vec![0.0; count];
+    for t in clip.tracks()[bones / 2].rotations.iter().map(|k| k.time).take(50) {
+        layer.evaluate(t, &zero, None, &mut out).map_err(lib)?;
+        for (b, q) in out.iter().enumerate() {
+            let w = clip.rotation(b, t).map_err(lib)?;
+            let s = if w.dot(*q) < 0.0 { -w } else { w };
+            for (x, y) in [(q.x, s.x), (q.y, s.y), (q.z, s.z), (q.w, s.w)] {
+                f.zero_weight_ulps = f.zero_weight_ulps.max(ulps(x, y));
+            }
+        }
+    }
+    if let (Form::Euler, Some(w)) = (form, &warps[0]) {
+        let mut one = vec![0.0; count];
+        one[0] = 1.0;
+        for k in 0..window.validate().map_err(lib)? {
+            let t = window.time_of(k);
+            layer.evaluate(t, &one, None, &mut out).map_err(lib)?;
+            for (b, q) in out.iter().enumerate() {
+                let err = angle(*q, w.rotation(Source::Warped, b, t).map_err(lib)?);
+                if err > 1e-4 && std::env::var_os("PW_QA_DEBUG").is_some() {
+                    eprintln!("weight 1 vs warp {err:.2e}: {}", describe(b, t, window.rate));
+                }
+                f.full_weight_error = f.full_weight_error.max(err);
+            }
+        }
+    }
+    Ok(f)
+}
+
+/// Runs the corpus: one row per clip and variant, and the total.
+fn measure(cases_per_clip: usize, seed: u64) -> Result<Vec<(String, String, Figures)>, CliError> {
+    let mut rows = Vec::new();
+    for (n, e) in corpus()?.iter().enumerate() {
+        let mut rng = Rng(seed ^ (0x9e37_79b9_7f4a_7c15u64.wrapping_mul(n as u64 + 1)));
+        let mut poses: Vec<Clip> = Vec::new();
+        if e.skeleton == builtin::skeleton() {
+            for p in ["stoop", "crouch", "arms_raised", "sad", "enthusiastic"] {
+                poses.push(builtin::clip(p).map_err(lib)?);
+            }
+        }
+        for _ in 0..12 {
+            poses.push(e.clip.pose_at(rng.unit() * e.clip.duration()).map_err(lib)?);
+        }
+        // and frames whose root heads about a half turn from the walk's, banked:
+        // deltas near a half turn, where the sign of a stored delta matters
+        for heading in [177f32, 180.0, -178.0] {
+            let frame = e.clip.pose_at(rng.unit() * e.clip.duration()).map_err(lib)?;
+            let turn = Quat::from_rotation_y(heading.to_radians()) * Quat::from_rotation_z(40f32.to_radians());
+            poses.push(turned(&frame, turn, true));
+        }
+        let mut row = Figures::default();
+        for case in 0..cases_per_clip {
+            row.add(&run_case(e, &mut rng, &poses, case)?);
+        }
+        rows.push((e.base.to_string(), e.variant.clone(), row));
+    }
+    Ok(rows)
+}
+
+/// `posewarp qa [--cases N] [--seed S] [--markdown FILE] [--gate]`.
+pub fn qa(cases: usize, seed: u64, markdown: Option<&Path>, gate: bool) -> Result<(), CliError> {
+    if cases == 0 || cases > 1000 {
+        return Err(CliError::usage("--cases takes 1 to 1000"));
+    }
+    let rows = measure(cases, seed)?;
+    let mut total = Figures::default();
+    for (_, _, f) in &rows {
+        total.add(f);
+    }
+    let mut md = String::new();
+    let _ = writeln!(
+        md,
+        "| clip | variant | cases | bone-frames | spikes | worst turn / bound | non-unit | weight 0 vs keys (ulp) | weight 1 vs warp (rad) |"
+    );
+    let _ = writeln!(md, "|---|---|---|---|---|---|---|---|---|");
+    for (base, variant, f) in rows.iter().chain(std::iter::once(&("all".to_string(), String::new(), total.clone()))) {
+        let _ = writeln!(
+            md,
+            "| {base} | {variant} | {} | {} | {} | {:.2} | {} | {} | {:.1e} |",
+            f.cases, f.bone_frames, f.spikes, f.worst_ratio, f.non_unit, f.zero_weight_ulps, f.full_weight_error
+        );
+    }
+    let _ = writeln!(md, "\nWorst case: {}", total.worst);
+    say!("{md}");
+    if let Some(path) = markdown {
+        let doc = format!(
+            "{}\n{md}",
+            QUALITY_HEAD.replace("{cases}", &cases.to_string()).replace("{seed}", &seed.to_string())
+        );
+        posewarp::io::atomic::write_file(path, doc.as_bytes()).map_err(lib)?;
+    }
+    if gate && (total.spikes > 0 || total.non_unit > 0) {
+        return Err(CliError::input(format!(
+            "qa gate: {} spikes and {} non-unit outputs over {} bone-frames (both must be 0)",
+            total.spikes, total.non_unit, total.bone_frames
+        )));
+    }
+    Ok(())
+}
+
+const QUALITY_HEAD: &str = "# Quality over the corpus
+
+Regenerated by `cargo run -p posewarp-cli -- qa --cases {cases} --seed {seed} --markdown docs/QUALITY.md`
+(CI runs the same corpus with `--gate` in `cli/tests/qa.rs`: any spike or
+non-unit output fails it).
+
+The corpus: the built-in walk and run and CMU 01_01, 01_03 and Boxing_Toes
+(their first 12 s), each as is, with the root yawed 90 degrees, with every
+track yawed 40 degrees, resampled to 23, 24, 30, 60 and 120 Hz, and with
+tracks keyed at different times. Per clip, a seeded generator draws the
+poses (the built-in ones where the skeleton is the built-in one, 12
+frames of the clip, and 3 frames with the root turned 177, 180 and -178
+degrees in heading and banked 40 degrees) and the cases: 1, 2, 4 or 16 poses, weights from
+-1, 0, 0.25, 0.5, 1, 2, constant or ramped (linear, smooth), no mask, upper
+body, lower body or fractional per-bone weights, Euler and quaternion form,
+the default window or the whole clip. Each case is read at 60 Hz over up to
+8 s and at 240 Hz over a second.
+
+- **spike**: a bone turning, between two frames, more than 1.25 x the
+  fastest of its inputs plus 2e-3 rad per 60th of a second; the inputs are
+  the walk's own turn, each pose's delta (the thesis warp's, measured over
+  the window) times its weight, and each ramp's change of weight times the
+  delta's angle. The factor covers the LERP power (it turns at most |w|
+  times its delta for |w| <= 2) and the layer's phase rows against the
+  oracle's samples.
+- **non-unit**: an output NaN, zero or more than 1e-5 off unit length.
+- **weight 0 vs keys**: the layer at weight 0 at the walk's key times against
+  the keys, in ulps (0 is bit for bit).
+- **weight 1 vs warp**: the Euler form at full weight of its first pose at
+  the window's samples against the thesis warp.
+";
