@@ -1401,13 +1401,11 @@ pw_status pw_gltf_save_layer(const char *path,
 struct pw_layer_config pw_layer_config_default(void);
 
 /**
- * Prepares `walk` for live layers (its keys copied, key-major). Free with
+ * Prepares `walk` for live layers (its keys copied as they are). Free with
  * [`pw_live_walk_free`]; the layers built on it keep what they need.
  *
- * Errors: `PW_NULL_POINTER`, `PW_TOO_LARGE` (a walk whose tracks do not
- * share key times is resampled at 120 Hz: more than [`PW_MAX_BANK_SAMPLES`]
- * keys over all bones). (Should memory for the keys run out, the call
- * returns PW_OUT_OF_MEMORY.)
+ * Errors: `PW_NULL_POINTER`. (Should memory for the keys run out, the
+ * call returns PW_OUT_OF_MEMORY.)
  */
 pw_status pw_live_walk_new(const struct pw_clip *walk, struct pw_live_walk **out);
 
@@ -1417,14 +1415,16 @@ pw_status pw_live_walk_new(const struct pw_clip *walk, struct pw_live_walk **out
 void pw_live_walk_free(struct pw_live_walk *walk);
 
 /**
- * Builds a layer of `pose_count` poses (each a clip with the walk's bones,
- * read at t = 0) on `walk`. `config` NULL means [`pw_layer_config_default`].
- * Poses are copied into deltas; free them when you like.
+ * Builds a layer of `pose_count` poses (each a one-key clip with the walk's
+ * bones, as `pw_clip_pose_at` makes) on `walk`. `config` NULL means
+ * [`pw_layer_config_default`]. Poses are copied into deltas; free them
+ * when you like. The count is checked before `poses` is read.
  *
  * Errors: `PW_NULL_POINTER` (`walk`, `poses`, a pose or `out`),
- * `PW_INVALID_ARGUMENT` (form), `PW_TOO_LARGE` (no poses, more than
- * [`PW_MAX_POSES`], or, in the Euler form, poses x window samples x bones
- * above [`PW_MAX_LAYER_WORK`]),
+ * `PW_INVALID_ARGUMENT` (form), `PW_COUNT_MISMATCH` (no poses, or a pose
+ * with more than one key on a track), `PW_TOO_LARGE` (more than
+ * [`PW_MAX_POSES`] poses, or, in the Euler form, poses x window samples x
+ * bones above [`PW_MAX_LAYER_WORK`]),
  * `PW_BONE_COUNT_MISMATCH`, `PW_NON_FINITE`, `PW_INVALID_SAMPLE_RATE`,
  * `PW_INVALID_WINDOW`.
  */
@@ -1447,8 +1447,22 @@ void pw_layer_free(struct pw_layer *layer);
 pw_status pw_layer_counts(const struct pw_layer *layer, size_t *bones, size_t *poses);
 
 /**
+ * The layer's form (a `pw_layer_form`), the window its shift was
+ * measured over, and its walk's cycle in seconds. Any out-pointer may be NULL.
+ *
+ * Errors: `PW_NULL_POINTER` (`layer`).
+ */
+pw_status pw_layer_info(const struct pw_layer *layer,
+                        uint32_t *form,
+                        struct pw_sample_window *window,
+                        float *cycle);
+
+/**
  * Every bone of the layer at walk time `time` (any finite time: the walk
- * loops) into `out[0 .. bone count]`, `count` its length. `weights` holds
+ * loops) into `out[0 .. bone count]`, `count` its length. `time` is a
+ * float: past about an hour it steps coarser than a millisecond, so an
+ * engine that runs longer keeps the phase itself and calls
+ * [`pw_layer_evaluate_phase`]. `weights` holds
  * one finite weight per pose (`weight_count` = pose count): 0 the walk, 1
  * the warp, above 1 exaggerates, below 0 inverts (the LERP of walk and warp,
  * extrapolated). `bone_weights`, when not NULL, holds pose count x bone
@@ -1456,8 +1470,11 @@ pw_status pw_layer_counts(const struct pw_layer *layer, size_t *bones, size_t *p
  * weight per bone: a mask (0 leaves a bone to the walk). The per-frame
  * call: nothing is allocated, any thread may call it.
  *
- * Errors: `PW_NULL_POINTER`, `PW_NON_FINITE`, `PW_COUNT_MISMATCH` (weights,
- * bone weights), `PW_BUFFER_TOO_SMALL`.
+ * Every finite weight gives unit rotations.
+ *
+ * Errors: `PW_NULL_POINTER` (also `bone_weights` NULL with a count other
+ * than 0), `PW_NON_FINITE`, `PW_COUNT_MISMATCH` (weights, bone weights),
+ * `PW_BUFFER_TOO_SMALL`.
  */
 pw_status pw_layer_evaluate(const struct pw_layer *layer,
                             float time,
@@ -1467,6 +1484,25 @@ pw_status pw_layer_evaluate(const struct pw_layer *layer,
                             size_t bone_weight_count,
                             struct pw_quat *out,
                             size_t count);
+
+/**
+ * As [`pw_layer_evaluate`] at a phase of the walk's cycle: `phase` in
+ * [0, 1) (any finite value, wrapped) is the time phase x cycle
+ * ([`pw_layer_info`]), at the cycle's precision however long the engine
+ * has run.
+ *
+ * Errors: `PW_NULL_POINTER` (also `bone_weights` NULL with a count other
+ * than 0), `PW_NON_FINITE`, `PW_COUNT_MISMATCH` (weights, bone weights),
+ * `PW_BUFFER_TOO_SMALL`.
+ */
+pw_status pw_layer_evaluate_phase(const struct pw_layer *layer,
+                                  float phase,
+                                  const float *weights,
+                                  size_t weight_count,
+                                  const float *bone_weights,
+                                  size_t bone_weight_count,
+                                  struct pw_quat *out,
+                                  size_t count);
 
 /**
  * Bytes the layer holds of its own (its shared walk not counted).

@@ -674,6 +674,28 @@ public:
         return Status::from(pw_layer_evaluate(get(), time, weights.data(), weights.size(), bone_weights.data(),
                                               bone_weights.size(), out, count));
     }
+    /// As evaluate at a phase in [0, 1) of the walk's cycle (engines that run
+    /// for hours keep the phase themselves: a float time loses precision).
+    Status evaluate_phase(float phase, Span<float> weights, Span<float> bone_weights, pw_quat* out,
+                          size_t count) const {
+        return Status::from(pw_layer_evaluate_phase(get(), phase, weights.data(), weights.size(),
+                                                    bone_weights.data(), bone_weights.size(), out, count));
+    }
+    /// The walk's cycle in seconds.
+    Result<float> cycle() const {
+        float c = 0;
+        return detail::value(pw_layer_info(get(), nullptr, nullptr, &c), c);
+    }
+    /// The form it was built in.
+    Result<pw_layer_form> form() const {
+        uint32_t f = 0;
+        return detail::value(pw_layer_info(get(), &f, nullptr, nullptr), static_cast<pw_layer_form>(f));
+    }
+    /// The window its shift was measured over.
+    Result<pw_sample_window> window() const {
+        pw_sample_window w{};
+        return detail::value(pw_layer_info(get(), nullptr, &w, nullptr), w);
+    }
 };
 
 /// The default feet-pass tolerances.

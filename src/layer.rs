@@ -8,22 +8,33 @@
 //!
 //! ```text
 //! q = walk(t) * delta_0(t)^w_0 * delta_1(t)^w_1 * ...    (pose 0 first)
-//! delta^w = normalise(identity + w * (delta - identity))
+//! delta^w = normalise(identity + w * (delta - identity))  (delta a unit quaternion)
 //! ```
 //!
 //! `delta^w` is the normalised LERP from the identity (ozz-animation's
 //! additive blend), so for one pose `q = normalise((1 - w) walk + w warp)`:
 //! the thesis's own blend (`getBlendedWarp` LERPs walk and warp) for
-//! 0 <= w <= 1, exactly the walk at 0 (bit for bit) and the warp at 1, and
-//! the same LERP extrapolated beyond: above 1 it exaggerates, below 0 it
-//! inverts the shift, to first order `w` times the shift's angle (for a
-//! 0.3 rad shift, w = 2 turns 0.593 rad and w = -1 turns back 0.302 rad; a
-//! 1 rad shift at w = 2 turns 1.81 rad).
+//! 0 <= w <= 1, the walk at 0 (its keys as the clip reads them) and the warp
+//! at 1, and the same LERP extrapolated beyond: above 1 it exaggerates,
+//! below 0 it inverts the shift, to first order `w` times the shift's angle
+//! (for a 0.3 rad shift, w = 2 turns 0.593 rad and w = -1 turns back 0.302
+//! rad; a 1 rad shift at w = 2 turns 1.81 rad). Every finite weight gives a
+//! unit rotation (frames whose weights pass 4 normalise each power).
+//!
+//! A delta and its negation are one rotation but not one power: the sign
+//! says which way round `w` scales it. Each bone's deltas are stored with
+//! consecutive rows in one hemisphere (so the LERP between rows never
+//! passes near zero) and their mean in the identity's, so a partial weight
+//! turns the short way about the delta's mean and moves continuously over
+//! the cycle. A bone whose delta turns more than a half turn round the cycle
+//! has one place per cycle (the wrap) where partial weights jump between
+//! the two ways round.
 //!
 //! - **Euler form** (the default, the thesis's definition): the delta is
 //!   measured on the window's samples of the warp (7.4's shift of the Euler
 //!   signals), folded into one walk cycle by phase and interpolated between
-//!   those phases; so at the window's sample times a full-weight layer is the
+//!   those phases (the LERP of two rows normalised before the power); so at
+//!   the window's sample times a full-weight layer is the
 //!   warped source, and at any other time of the same phase (an hour later)
 //!   it is what it was there. Several Euler-form poses compose by product:
 //!   to first order that is the sum of their shifts.
@@ -39,9 +50,9 @@ use std::sync::Arc;
 
 use glam::Quat;
 
-use crate::clip::Clip;
+use crate::clip::{Clip, Track};
 use crate::error::{Error, Result, finite, try_vec};
-use crate::limits::{MAX_BANK_SAMPLES, MAX_LAYER_WORK};
+use crate::limits::MAX_LAYER_WORK;
 use crate::math::loop_time;
 use crate::sample::{SampleBank, SampleWindow};
 use crate::schedule::Schedule;
@@ -50,56 +61,55 @@ use crate::warp::{Method, WarpConfig, Warping};
 /// Most poses one layer holds.
 pub const MAX_POSES: usize = 16;
 
-/// Rate at which a walk whose tracks do not share key times is resampled.
-pub const RESAMPLE_RATE: f32 = 120.0;
-
 /// A walk prepared for live layers, shared by every layer built on it (an
-/// `Arc`): its rotation keys key-major (all bones of key 0, then key 1, ...),
-/// each bone's consecutive keys in one hemisphere, so reading needs no sign
-/// test. Tracks that do not share key times are resampled at
-/// [`RESAMPLE_RATE`] (then weight 0 is that resampling of the walk).
+/// `Arc`): its rotation keys exactly as the clip holds them, each bone's
+/// consecutive keys put in one hemisphere so reading needs no sign test.
+/// Where every track is keyed at the same times the keys are stored
+/// key-major (all bones of key 0, then key 1, ...) and one search finds a
+/// time's keys for every bone; otherwise each track keeps its own times and
+/// is searched on its own. Either way weight 0 reads what the clip reads.
 #[derive(Debug, Clone, PartialEq)]
 pub struct LiveWalk {
     clip: Clip,
     bones: usize,
+    /// Shared key times (empty when the tracks' times differ).
     times: Vec<f32>,
+    /// Key-major rows over `times`, or, per bone, that bone's keys in turn
+    /// (`starts[b]..starts[b + 1]`, times in `track_times`).
     rotations: Vec<Quat>,
+    track_times: Vec<f32>,
+    starts: Vec<usize>,
 }
 
 impl LiveWalk {
     /// Prepares `walk`.
     pub fn new(walk: &Clip) -> Result<Arc<LiveWalk>> {
         let bones = walk.bone_count();
-        let times: Vec<f32> = match walk.shared_times() {
-            Some(t) => t.to_vec(),
-            None => {
-                // f64: a huge duration saturates the cast instead of wrapping
-                let n = (f64::from(walk.duration()) * f64::from(RESAMPLE_RATE)).ceil() as usize + 1;
-                if n.saturating_mul(bones) > MAX_BANK_SAMPLES {
-                    return Err(Error::TooLarge {
-                        what: format!(
-                            "a {} s walk resampled at {RESAMPLE_RATE} Hz: {n} keys x {bones} bones (at most {MAX_BANK_SAMPLES})",
-                            walk.duration()
-                        ),
-                    });
+        let keys: usize = walk.tracks().iter().map(|t| t.rotations.len()).sum();
+        let mut rotations = try_vec(keys, "walk keys")?;
+        let (times, track_times, starts) = match walk.shared_times() {
+            Some(t) => {
+                rotations.resize(keys, Quat::IDENTITY);
+                for (b, track) in walk.tracks().iter().enumerate() {
+                    for (k, q) in aligned(track).enumerate() {
+                        rotations[k * bones + b] = q;
+                    }
                 }
-                (0..n).map(|k| (k as f32 / RESAMPLE_RATE).min(walk.duration())).collect()
+                (t.to_vec(), Vec::new(), Vec::new())
+            }
+            None => {
+                let mut track_times = try_vec(keys, "walk key times")?;
+                let mut starts = Vec::with_capacity(bones + 1);
+                for track in walk.tracks() {
+                    starts.push(rotations.len());
+                    rotations.extend(aligned(track));
+                    track_times.extend(track.rotations.iter().map(|k| k.time));
+                }
+                starts.push(rotations.len());
+                (Vec::new(), track_times, starts)
             }
         };
-        let mut rotations = try_vec(times.len() * bones, "walk keys")?;
-        rotations.resize(times.len() * bones, Quat::IDENTITY);
-        for b in 0..bones {
-            let mut prev = Quat::IDENTITY;
-            for (k, &t) in times.iter().enumerate() {
-                let mut q = walk.rotation_at(b, t);
-                if k > 0 && q.dot(prev) < 0.0 {
-                    q = -q;
-                }
-                rotations[k * bones + b] = q;
-                prev = q;
-            }
-        }
-        Ok(Arc::new(LiveWalk { clip: walk.clone(), bones, times, rotations }))
+        Ok(Arc::new(LiveWalk { clip: walk.clone(), bones, times, rotations, track_times, starts }))
     }
 
     /// The walk.
@@ -112,24 +122,30 @@ impl LiveWalk {
         self.bones
     }
 
-    /// Bytes this walk holds for evaluation (keys and times; the clip copy aside).
-    pub fn bytes(&self) -> usize {
-        self.rotations.len() * std::mem::size_of::<Quat>() + self.times.len() * 4
+    /// The cycle: the walk's length in seconds (it loops).
+    pub fn cycle(&self) -> f32 {
+        self.clip.duration()
     }
 
-    /// The keys around walk time `t` (looped): rows and the blend factor.
+    /// Bytes this walk holds for evaluation (keys and times; the clip copy aside).
+    pub fn bytes(&self) -> usize {
+        self.rotations.len() * std::mem::size_of::<Quat>()
+            + (self.times.len() + self.track_times.len()) * 4
+            + self.starts.len() * std::mem::size_of::<usize>()
+    }
+
+    /// Where `t` falls in `times`: keys and the blend factor, as the clip's own search.
     #[inline]
-    fn bracket(&self, t: f32) -> (usize, usize, f32) {
-        let t = loop_time(t, self.clip.duration());
-        let last = self.times.len() - 1;
-        let hi = self.times.partition_point(|&x| x <= t);
-        if hi == 0 {
+    fn bracket_in(times: &[f32], t: f32) -> (usize, usize, f32) {
+        let last = times.len() - 1;
+        if t.is_nan() || t <= times[0] {
             return (0, 0, 0.0);
         }
-        if hi > last {
+        if t >= times[last] {
             return (last, last, 0.0);
         }
-        let (lo, t0, t1) = (hi - 1, self.times[hi - 1], self.times[hi]);
+        let hi = times.partition_point(|&x| x <= t);
+        let (lo, t0, t1) = (hi - 1, times[hi - 1], times[hi]);
         (lo, hi, (t - t0) / (t1 - t0))
     }
 
@@ -137,6 +153,24 @@ impl LiveWalk {
     fn row(&self, k: usize) -> &[Quat] {
         &self.rotations[k * self.bones..(k + 1) * self.bones]
     }
+
+    /// Bone `b`'s keys around looped time `t` (per-track storage), unnormalised.
+    #[inline]
+    fn track_lerp(&self, b: usize, t: f32) -> Quat {
+        let (s, e) = (self.starts[b], self.starts[b + 1]);
+        let (lo, hi, f) = Self::bracket_in(&self.track_times[s..e], t);
+        lerp(self.rotations[s + lo], self.rotations[s + hi], f)
+    }
+}
+
+/// A track's rotation keys, each put in the previous one's hemisphere.
+fn aligned(track: &Track) -> impl Iterator<Item = Quat> + '_ {
+    let mut prev = Quat::IDENTITY;
+    track.rotations.iter().enumerate().map(move |(k, key)| {
+        let q = if k > 0 && key.rotation.dot(prev) < 0.0 { -key.rotation } else { key.rotation };
+        prev = q;
+        q
+    })
 }
 
 /// How a layer's poses shift the walk.
@@ -163,29 +197,51 @@ pub struct LayerConfig {
 #[derive(Debug, Clone, PartialEq)]
 pub struct Layer {
     walk: Arc<LiveWalk>,
-    form: Form,
+    config: LayerConfig,
     poses: usize,
     /// Euler form: the window's sample phases in one walk cycle, sorted, with
     /// the first repeated one cycle on at the end (the wrap). Empty in the
     /// quaternion form.
     phases: Vec<f32>,
     /// `(pose * rows + row) * bones + bone`, one row per phase (one in the
-    /// quaternion form); each in the identity's hemisphere.
+    /// quaternion form). Each bone's rows of one pose lie in one hemisphere,
+    /// consecutive rows (and the wrap) continuous, their mean in the
+    /// identity's hemisphere: the weight scales a delta the way round its
+    /// rows agree on.
     deltas: Vec<Quat>,
 }
 
+/// Largest |weight| (pose weight times bone weight) the fast evaluation
+/// loop takes: there the unnormalised product of 16 poses' powers stays far
+/// inside f32. Frames with larger weights take the loop that normalises
+/// each power (a frame's choice, not a bone's).
+const FAST_WEIGHT: f32 = 4.0;
+
 impl Layer {
-    /// Builds a layer of `poses` (one rotation per bone each, read at t = 0)
-    /// on `walk`. Fails for no poses or more than [`MAX_POSES`], poses with
-    /// another bone count, and a window the warp refuses.
+    /// Builds a layer of `poses` (one rotation per bone each: a one-key pose,
+    /// as [`Clip::pose_at`] makes) on `walk`. Fails for no poses
+    /// ([`Error::CountMismatch`]) or more than [`MAX_POSES`]
+    /// ([`Error::TooLarge`]), a pose with another bone count or with more
+    /// than one key on a track (it would be read at one of them), and a
+    /// window the warp refuses.
     pub fn new(walk: Arc<LiveWalk>, poses: &[&Clip], config: LayerConfig) -> Result<Layer> {
-        if poses.is_empty() || poses.len() > MAX_POSES {
+        if poses.is_empty() {
+            return Err(Error::CountMismatch { what: "poses (a layer takes 1 to 16)", expected: 1, found: 0 });
+        }
+        if poses.len() > MAX_POSES {
             return Err(Error::TooLarge { what: format!("{} poses (1 to {MAX_POSES})", poses.len()) });
         }
         let bones = walk.bone_count();
         for p in poses {
             if p.bone_count() != bones {
                 return Err(Error::BoneCountMismatch { expected: bones, found: p.bone_count() });
+            }
+            if let Some(t) = p.tracks().iter().find(|t| t.rotations.len() > 1) {
+                return Err(Error::CountMismatch {
+                    what: "rotation keys on a pose's track (a pose holds one; Clip::pose_at makes one)",
+                    expected: 1,
+                    found: t.rotations.len(),
+                });
             }
         }
         let w = config.window;
@@ -195,7 +251,7 @@ impl Layer {
             Form::Euler => euler_deltas(&walk, poses, warp_config)?,
             Form::Quaternion => (Vec::new(), quaternion_deltas(&walk, poses, w)?),
         };
-        Ok(Layer { walk, form: config.form, poses: poses.len(), phases, deltas })
+        Ok(Layer { walk, config, poses: poses.len(), phases, deltas })
     }
 
     /// Number of bones.
@@ -210,7 +266,17 @@ impl Layer {
 
     /// The form it was built in.
     pub fn form(&self) -> Form {
-        self.form
+        self.config.form
+    }
+
+    /// The window its shift was measured over.
+    pub fn window(&self) -> SampleWindow {
+        self.config.window
+    }
+
+    /// The walk's cycle in seconds: times a cycle apart read the same.
+    pub fn cycle(&self) -> f32 {
+        self.walk.cycle()
     }
 
     /// The shared walk.
@@ -228,13 +294,37 @@ impl Layer {
     /// finite weight per pose (0 the walk, 1 the warp, above 1 exaggerates,
     /// below 0 inverts), and `bone_weights`, when given, one per pose and
     /// bone (`pose * bones + bone`), multiplying the pose's weight (a mask:
-    /// 0 leaves a bone to the walk). Nothing is allocated; on failure
-    /// nothing is written.
+    /// 0 leaves a bone to the walk). Every finite weight gives unit
+    /// rotations. Nothing is allocated; on failure nothing is written.
+    ///
+    /// `time` is an f32: past about an hour it steps coarser than a
+    /// millisecond. Engines that run longer keep the phase themselves and
+    /// call [`Layer::evaluate_phase`].
     pub fn evaluate(&self, time: f32, weights: &[f32], bone_weights: Option<&[f32]>, out: &mut [Quat]) -> Result<()> {
         if out.len() < self.bone_count() {
             return Err(Error::BufferTooSmall { needed: self.bone_count(), provided: out.len() });
         }
         self.evaluate_each(time, weights, bone_weights, |b, q| out[b] = q)
+    }
+
+    /// As [`Layer::evaluate`] at a phase of the walk's cycle: `phase` in
+    /// [0, 1) (any finite value, wrapped) is the time `phase * cycle`, so
+    /// the precision is the cycle's, however long the engine has run.
+    pub fn evaluate_phase(
+        &self,
+        phase: f32,
+        weights: &[f32],
+        bone_weights: Option<&[f32]>,
+        out: &mut [Quat],
+    ) -> Result<()> {
+        self.evaluate(self.time_of_phase(phase)?, weights, bone_weights, out)
+    }
+
+    /// The walk time of `phase` (any finite value, wrapped into [0, 1)).
+    pub fn time_of_phase(&self, phase: f32) -> Result<f32> {
+        let phase = finite(phase, || "phase".into())?;
+        // phase - floor can round up to 1 just below an integer: 1 is the cycle's end, the same pose as 0
+        Ok((phase - phase.floor()).min(1.0) * self.cycle())
     }
 
     /// As [`Layer::evaluate`], handing each bone's rotation to `write(bone,
@@ -253,8 +343,9 @@ impl Layer {
         if weights.len() != self.poses {
             return Err(Error::CountMismatch { what: "pose weights", expected: self.poses, found: weights.len() });
         }
+        let mut most = 0.0f32;
         for (i, w) in weights.iter().enumerate() {
-            finite(*w, || format!("pose {i} weight"))?;
+            most = most.max(finite(*w, || format!("pose {i} weight"))?.abs());
         }
         if let Some(m) = bone_weights {
             if m.len() != self.poses * bones {
@@ -264,15 +355,24 @@ impl Layer {
                     found: m.len(),
                 });
             }
-            if let Some(k) = m.iter().position(|w| !w.is_finite()) {
-                return Err(Error::NonFinite {
-                    what: format!("bone weight {k} (pose {}, bone {})", k / bones, k % bones),
-                });
+            let mut most_bone = 0.0f32;
+            for (k, w) in m.iter().enumerate() {
+                if !w.is_finite() {
+                    return Err(Error::NonFinite {
+                        what: format!("bone weight {k} (pose {}, bone {})", k / bones, k % bones),
+                    });
+                }
+                most_bone = most_bone.max(w.abs());
             }
+            most *= most_bone;
         }
-        match bone_weights {
-            None => self.run(time, 0..self.poses, write, |i, _| weights[i]),
-            Some(m) => self.run(time, 0..self.poses, write, |i, b| weights[i] * m[i * bones + b]),
+        let all = 0..self.poses;
+        // one choice a frame: the fast loop where its product cannot leave f32
+        match (bone_weights, most <= FAST_WEIGHT) {
+            (None, true) => self.run::<false>(time, all, write, |i, _| weights[i]),
+            (None, false) => self.run::<true>(time, all, write, |i, _| weights[i]),
+            (Some(m), true) => self.run::<false>(time, all, write, |i, b| weights[i] * m[i * bones + b]),
+            (Some(m), false) => self.run::<true>(time, all, write, |i, b| weights[i] * m[i * bones + b]),
         }
         Ok(())
     }
@@ -289,32 +389,52 @@ impl Layer {
         if out.len() < self.bone_count() {
             return Err(Error::BufferTooSmall { needed: self.bone_count(), provided: out.len() });
         }
-        self.run(time, pose..pose + 1, |b, q| out[b] = q, |_, _| 1.0);
+        self.run::<false>(time, pose..pose + 1, |b, q| out[b] = q, |_, _| 1.0);
         Ok(())
     }
 
-    /// The evaluation loop, one per weight source (monomorphised): no
-    /// per-bone check or dispatch inside.
+    /// The evaluation loop, one per weight source and walk storage
+    /// (monomorphised): no per-bone check or dispatch inside.
     #[inline(always)]
-    fn run(
+    fn run<const SAFE: bool>(
+        &self,
+        time: f32,
+        poses: std::ops::Range<usize>,
+        write: impl FnMut(usize, Quat),
+        weight: impl Fn(usize, usize) -> f32,
+    ) {
+        let walk = &*self.walk;
+        let t = loop_time(time, walk.clip.duration());
+        if walk.times.is_empty() {
+            self.run_with::<SAFE>(time, poses, write, weight, |b| walk.track_lerp(b, t));
+        } else {
+            let (k0, k1, fk) = LiveWalk::bracket_in(&walk.times, t);
+            let (a0, a1) = (walk.row(k0), walk.row(k1));
+            self.run_with::<SAFE>(time, poses, write, weight, |b| lerp(a0[b], a1[b], fk));
+        }
+    }
+
+    #[inline(always)]
+    fn run_with<const SAFE: bool>(
         &self,
         time: f32,
         poses: std::ops::Range<usize>,
         mut write: impl FnMut(usize, Quat),
         weight: impl Fn(usize, usize) -> f32,
+        walk: impl Fn(usize) -> Quat,
     ) {
         let bones = self.walk.bones;
-        let (k0, k1, fk) = self.walk.bracket(time);
-        let (a0, a1) = (self.walk.row(k0), self.walk.row(k1));
-        // One normalisation per bone, at the end: the norm of a product of
-        // quaternions is the product of their norms, so normalising the
-        // walk's LERP and each delta^w first would give the same rotation.
-        match self.form {
+        // One normalisation per bone, at the end (and, for large weights, one
+        // per power): the norm of a product of quaternions is the product of
+        // their norms, so normalising the walk's LERP and each power first
+        // would give the same rotation.
+        match self.config.form {
             Form::Quaternion => {
                 for b in 0..bones {
-                    let mut q = lerp(a0[b], a1[b], fk);
+                    let mut q = walk(b);
                     for i in poses.clone() {
-                        q *= pow_unnormalised(self.deltas[i * bones + b], weight(i, b));
+                        // stored unit: no length to divide by
+                        q *= power::<SAFE>(self.deltas[i * bones + b], 1.0, weight(i, b));
                     }
                     write(b, q.normalize());
                 }
@@ -323,11 +443,12 @@ impl Layer {
                 let rows = self.phases.len();
                 let (j0, j1, fj) = self.phase_bracket(time);
                 for b in 0..bones {
-                    let mut q = lerp(a0[b], a1[b], fk);
+                    let mut q = walk(b);
                     for i in poses.clone() {
                         let base = i * rows * bones;
                         let d = lerp(self.deltas[base + j0 * bones + b], self.deltas[base + j1 * bones + b], fj);
-                        q *= pow_unnormalised(d, weight(i, b));
+                        // the power of the unit delta: the LERP of two rows is shorter
+                        q *= power::<SAFE>(d, d.length_recip(), weight(i, b));
                     }
                     write(b, q.normalize());
                 }
@@ -360,10 +481,30 @@ fn lerp(a: Quat, b: Quat, f: f32) -> Quat {
     a + (b - a) * f
 }
 
-/// `d^w` before normalisation: the LERP from the identity (see the module docs).
+/// `d^w` up to a positive scale: the LERP from the identity to the unit
+/// delta `d * recip` (`recip` is `1 / |d|`; see the module docs):
+/// `w * recip * d + (1 - w) * identity`, exactly the identity at w = 0.
+/// `SAFE` scales it by `1 / max(1, |w|)` first and normalises, so any
+/// finite weight gives a unit power.
 #[inline(always)]
-fn pow_unnormalised(d: Quat, w: f32) -> Quat {
-    Quat::IDENTITY + (d - Quat::IDENTITY) * w
+fn power<const SAFE: bool>(d: Quat, recip: f32, w: f32) -> Quat {
+    if SAFE {
+        // identity + w (unit delta - identity), scaled by 1 / max(1, |w|). Past
+        // |w| = 1e18 the direction no longer moves in f32 (w |delta - identity|
+        // is then over 1e10 wherever the delta is not exactly the identity), so
+        // the clamp changes nothing but keeps the scale a normal float; it also
+        // catches a pose weight times a bone weight that overflowed.
+        let w = w.clamp(-1e18, 1e18);
+        let s = 1.0 / w.abs().max(1.0);
+        let ws = w * s;
+        let mut p = d * (recip * ws);
+        p.w = s + ws * (d.w * recip - 1.0);
+        p.normalize()
+    } else {
+        let mut p = d * (w * recip);
+        p.w += 1.0 - w;
+        p
+    }
 }
 
 /// `d` or `-d`, whichever has w >= 0 (the identity's hemisphere).
@@ -395,14 +536,30 @@ fn euler_deltas(walk: &LiveWalk, poses: &[&Clip], config: WarpConfig) -> Result<
     phases.push(phases[0] + d.max(f32::MIN_POSITIVE));
     let rows = phases.len();
     let mut deltas = try_vec(poses.len() * rows * bones, "layer deltas")?;
-    for pose in poses {
+    deltas.resize(poses.len() * rows * bones, Quat::IDENTITY);
+    for (i, pose) in poses.iter().enumerate() {
         let warp = Warping::new(clip, pose, config)?;
         let (src, res) = (warp.source().bank(), warp.result().bank());
-        for &(_, k) in order.iter().chain(std::iter::once(&order[0])) {
-            for b in 0..bones {
-                let s = src.bone_rotations(b)[k];
-                let w = res.bone_rotations(b)[k];
-                deltas.push(near_identity(s.inverse() * w));
+        let at = |row: usize, b: usize| (i * rows + row) * bones + b;
+        for b in 0..bones {
+            // consecutive rows (the wrap row after the last) in one hemisphere, so
+            // no LERP between rows passes near zero; then all of them in the
+            // hemisphere where their mean lies nearest the identity
+            let mut sum = Quat::from_xyzw(0.0, 0.0, 0.0, 0.0);
+            let mut prev = Quat::IDENTITY;
+            for (row, &(_, k)) in order.iter().chain(std::iter::once(&order[0])).enumerate() {
+                let mut d = src.bone_rotations(b)[k].inverse() * res.bone_rotations(b)[k];
+                if (row == 0 && d.w < 0.0) || (row > 0 && d.dot(prev) < 0.0) {
+                    d = -d;
+                }
+                deltas[at(row, b)] = d;
+                sum += d;
+                prev = d;
+            }
+            if sum.w < 0.0 {
+                for row in 0..rows {
+                    deltas[at(row, b)] = -deltas[at(row, b)];
+                }
             }
         }
     }

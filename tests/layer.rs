@@ -219,7 +219,7 @@ fn bad_input_gets_a_status_and_nothing_is_written() {
     let walk = LiveWalk::new(&builtin::walk()).unwrap();
     let pose = builtin::clip("sad").unwrap();
     let cfg = LayerConfig::default();
-    assert!(matches!(Layer::new(walk.clone(), &[], cfg), Err(Error::TooLarge { .. })));
+    assert!(matches!(Layer::new(walk.clone(), &[], cfg), Err(Error::CountMismatch { found: 0, .. })));
     let many = vec![&pose; MAX_POSES + 1];
     assert!(matches!(Layer::new(walk.clone(), &many, cfg), Err(Error::TooLarge { .. })));
     let small = Clip::pose(&[Quat::IDENTITY; 3]).unwrap();
@@ -239,4 +239,182 @@ fn bad_input_gets_a_status_and_nothing_is_written() {
     }
     assert!(out.iter().all(|q| *q == sentinel), "nothing written");
     assert!(matches!(l.evaluate(1.0, &[1.0], None, &mut out[..20]), Err(Error::BufferTooSmall { .. })));
+}
+
+// ---- #24: the layer's defects, each against an oracle that does not read the layer
+
+/// One bone pitching +-20 degrees at 1 Hz, keyed at 30 Hz over one second.
+fn pitching() -> Clip {
+    let keys = (0..=30)
+        .map(|k| {
+            let t = k as f32 / 30.0;
+            posewarp::RotationKey {
+                time: t,
+                rotation: Quat::from_rotation_x(20f32.to_radians() * (std::f32::consts::TAU * t).sin()),
+            }
+        })
+        .collect();
+    Clip::new(vec![posewarp::Track { rotations: keys, positions: vec![] }]).unwrap()
+}
+
+fn dq(q: Quat) -> glam::DQuat {
+    glam::DQuat::from_xyzw(q.x as f64, q.y as f64, q.z as f64, q.w as f64)
+}
+
+#[test]
+fn between_phases_the_power_is_of_the_normalised_delta() {
+    // (A) the documented blend, in f64: the delta LERPed between the rows
+    // around the phase and normalised, then normalise((1 - w) walk + w walk delta)
+    let walk = pitching();
+    let pose = Clip::pose(&[Quat::from_rotation_y(std::f32::consts::FRAC_PI_2)]).unwrap();
+    let window = SampleWindow { start: 2.0, end: 2.4, rate: 5.0 };
+    let schedule = posewarp::Schedule { walk1: 2.0, blend1: 2.0, warp: 2.4, blend2: 2.4 };
+    let warp = Warping::new(&walk, &pose, WarpConfig { window, schedule, ..WarpConfig::default() }).unwrap();
+    let row =
+        |k: usize| dq(warp.source().bank().bone_rotations(0)[k].inverse() * warp.result().bank().bone_rotations(0)[k]);
+    let l = Layer::new(LiveWalk::new(&walk).unwrap(), &[&pose], LayerConfig { window, form: Form::Euler }).unwrap();
+    let mut worst = 0.0f64;
+    for (t, lo, hi, f) in [(0.70f32, 2, 0, 0.5f64), (0.30, 1, 2, 0.5), (0.05, 0, 1, 0.25)] {
+        let (a, mut b) = (row(lo), row(hi));
+        if a.dot(b) < 0.0 {
+            b = -b;
+        }
+        let mut d = (a + (b - a) * f).normalize();
+        if d.w < 0.0 {
+            d = -d;
+        }
+        let w_t = dq(walk.rotation(0, t).unwrap());
+        for w in [2.0f64, 0.5, -1.0] {
+            let want = (w_t * (1.0 - w) + (w_t * d) * w).normalize();
+            let mut o = [Quat::IDENTITY];
+            l.evaluate(t, &[w as f32], None, &mut o).unwrap();
+            let got = dq(o[0]);
+            let e = 2.0 * (want.conjugate() * got).xyz().length().atan2((want.conjugate() * got).w.abs());
+            worst = worst.max(e);
+        }
+    }
+    // before the fix: 0.0067 rad over these cases (the issue measured 0.026 at other settings)
+    assert!(worst < 1e-5, "{worst} rad from the documented blend between phases");
+}
+
+#[test]
+fn a_delta_near_a_half_turn_does_not_spin_between_rows() {
+    // (B) heading 180 and bank 40 degrees against a pitching bone: the rows'
+    // signs used to alternate, and the LERP between them passed through zero
+    let walk = pitching();
+    let pose =
+        Clip::pose(&[Quat::from_rotation_y(std::f32::consts::PI) * Quat::from_rotation_z(40f32.to_radians())]).unwrap();
+    for form in [Form::Euler, Form::Quaternion] {
+        let l = Layer::new(LiveWalk::new(&walk).unwrap(), &[&pose], LayerConfig { form, ..LayerConfig::default() })
+            .unwrap();
+        for w in [1.0f32, 0.5, 0.25, 2.0] {
+            let (mut prev, mut fastest) = (None::<Quat>, 0.0f32);
+            for k in 0..=480 {
+                let mut o = [Quat::IDENTITY];
+                l.evaluate(k as f32 / 240.0, &[w], None, &mut o).unwrap();
+                if let Some(p) = prev {
+                    fastest = fastest.max(angle_between(p, o[0]));
+                }
+                prev = Some(o[0]);
+            }
+            // the walk turns at most 0.009 rad a 240th; before the fix: 2.1 rad in one frame
+            assert!(fastest < 0.05, "{form:?} w {w}: {fastest} rad in a 240th of a second");
+        }
+    }
+}
+
+#[test]
+fn tracks_keyed_at_different_times_keep_their_keys() {
+    // (C) bone 1 keyed at 0, 0.505, 0.51 and 1 s: weight 0 reads the clip,
+    // bit for bit, at the keys and between them (it was resampled at 120 Hz)
+    let r = |a: f32| Quat::from_rotation_z(a);
+    let k = |time: f32, rotation: Quat| posewarp::RotationKey { time, rotation };
+    let tracks = vec![
+        posewarp::Track { rotations: vec![k(0.0, r(0.0)), k(1.0, r(0.5))], positions: vec![] },
+        posewarp::Track {
+            rotations: vec![k(0.0, r(0.0)), k(0.505, r(0.0)), k(0.51, r(1.2)), k(1.0, r(0.0))],
+            positions: vec![],
+        },
+    ];
+    let walk = Clip::new(tracks).unwrap();
+    let pose = Clip::pose(&[r(0.3), r(-0.2)]).unwrap();
+    let l = Layer::new(LiveWalk::new(&walk).unwrap(), &[&pose], LayerConfig::default()).unwrap();
+    for t in [0.0f32, 0.25, 0.505, 0.5075, 0.51, 0.75, 1.0, 1.5075, -0.4925] {
+        let mut o = [Quat::IDENTITY; 2];
+        l.evaluate(t, &[0.0], None, &mut o).unwrap();
+        for (b, &q) in o.iter().enumerate() {
+            let want = walk.rotation(b, t).unwrap();
+            let got = if q.dot(want) < 0.0 { -q } else { q };
+            assert!(
+                want.to_array().iter().zip(got.to_array()).all(|(x, y)| x.to_bits().abs_diff(y.to_bits()) <= 1),
+                "bone {b} at t = {t}: {got} where the clip has {want}"
+            );
+        }
+    }
+}
+
+#[test]
+fn any_finite_weight_gives_unit_rotations() {
+    // (D) the powers were multiplied unnormalised: 16 poses at 1000 gave
+    // (0, 0, 0, 0), 8 at 1024 NaN
+    let walk = LiveWalk::new(&builtin::walk()).unwrap();
+    let names = ["stoop", "crouch", "arms_raised", "sad", "enthusiastic"];
+    let poses: Vec<Clip> = (0..16).map(|i| builtin::clip(names[i % 5]).unwrap()).collect();
+    let refs: Vec<&Clip> = poses.iter().collect();
+    for form in [Form::Euler, Form::Quaternion] {
+        let l = Layer::new(walk.clone(), &refs, LayerConfig { form, ..LayerConfig::default() }).unwrap();
+        let mask_huge = vec![1e30f32; 16 * 21];
+        let cases: [(Vec<f32>, Option<&[f32]>); 6] = [
+            (vec![1000.0; 16], None),
+            (vec![1024.0; 16], None),
+            (vec![-3.0e38; 16], None),
+            (vec![f32::MAX; 16], None),
+            (vec![1e30; 16], Some(&mask_huge)),
+            (vec![4.0; 16], Some(&mask_huge[..])),
+        ];
+        for (w, mask) in &cases {
+            for t in [0.0f32, 0.37, 0.9] {
+                let mut o = [Quat::IDENTITY; 21];
+                l.evaluate(t, w, *mask, &mut o).unwrap();
+                for q in o {
+                    assert!(
+                        q.is_finite() && (q.length() - 1.0).abs() < 1e-5,
+                        "{form:?} w {} mask {}: {q}",
+                        w[0],
+                        mask.is_some()
+                    );
+                }
+            }
+        }
+        // and the two loops agree where both apply: just under and just over the fast loop's bound
+        let (mut a, mut b) = ([Quat::IDENTITY; 21], [Quat::IDENTITY; 21]);
+        l.evaluate(0.3, &[3.999_999; 16], None, &mut a).unwrap();
+        l.evaluate(0.3, &[4.000_001; 16], None, &mut b).unwrap();
+        assert!(worst(&a, &b) < 1e-3, "{form:?}: the loops part by {}", worst(&a, &b));
+    }
+}
+
+#[test]
+fn a_phase_reads_the_time_a_cycle_fraction_in_and_the_layer_says_what_it_is() {
+    // (E) engines keep the phase; (G) the layer's form, window and cycle
+    let (walk, l) = layer(&["sad"], Form::Euler);
+    let cycle = l.cycle();
+    assert_eq!(cycle, walk.duration());
+    assert_eq!(l.form(), Form::Euler);
+    assert_eq!(l.window(), SampleWindow::default());
+    for (phase, same) in [(0.25f32, 0.25f32), (3.25, 0.25), (-0.75, 0.25), (0.999_999_9, 0.999_999_9)] {
+        let (mut a, mut b) = ([Quat::IDENTITY; 21], [Quat::IDENTITY; 21]);
+        l.evaluate_phase(phase, &[0.7], None, &mut a).unwrap();
+        l.evaluate(same * cycle, &[0.7], None, &mut b).unwrap();
+        assert_eq!(a, b, "phase {phase}");
+    }
+    assert!(matches!(
+        l.evaluate_phase(f32::NAN, &[1.0], None, &mut [Quat::IDENTITY; 21]),
+        Err(Error::NonFinite { .. })
+    ));
+    // a pose with more than one key is refused, not read at one of them
+    assert!(matches!(
+        Layer::new(LiveWalk::new(&walk).unwrap(), &[&walk], LayerConfig::default()),
+        Err(Error::CountMismatch { expected: 1, .. })
+    ));
 }

@@ -254,13 +254,6 @@ const CASES: &[Case] = &[
     ("layer: one window sample more is refused", || {
         expect_too_large(layer_of(&posewarp::builtin::walk(), SampleWindow { start: 0.0, end: 12483.0, rate: 1.0 }))
     }),
-    ("layer: a walk whose keys need resampling over 10^6 s is refused", || {
-        let mut walk = swinging(21, 10.0);
-        let mut tracks = walk.tracks().to_vec();
-        tracks[3].rotations[1].time = 1.0e6; // no longer shared times: resampled at 120 Hz
-        walk = Clip::new(tracks).map_err(|e| e.to_string())?;
-        expect_too_large(LiveWalk::new(&walk))
-    }),
     ("feet: 16 poses' footing on a 600 s walk", || {
         let f = feet_for_layer(600.0).map_err(|e| e.to_string())?;
         Ok(format!("{} contacts on the left leg", f.contacts(0).len()))

@@ -222,8 +222,8 @@ fn run_case(e: &Entry, rng: &mut Rng, poses_of_clip: &[Clip], case: usize) -> Re
     let bones = clip.bone_count();
     let count = POSE_COUNTS[case % POSE_COUNTS.len()];
     let form = if case.is_multiple_of(2) { Form::Euler } else { Form::Quaternion };
-    let picked: Vec<Clip> =
-        (0..count).map(|_| poses_of_clip[(rng.next() % poses_of_clip.len() as u64) as usize].clone()).collect();
+    let picked_at: Vec<usize> = (0..count).map(|_| (rng.next() % poses_of_clip.len() as u64) as usize).collect();
+    let picked: Vec<Clip> = picked_at.iter().map(|&k| poses_of_clip[k].clone()).collect();
     let weights: Vec<f32> = (0..count).map(|_| rng.pick(&WEIGHTS)).collect();
     let ramp = [None, Some(Ramp::Linear), Some(Ramp::Smooth)][case % 3];
     let lower = lower_body(&e.skeleton);
@@ -277,6 +277,47 @@ fn run_case(e: &Entry, rng: &mut Rng, poses_of_clip: &[Clip], case: usize) -> Re
             e.skeleton.names()[b],
         )
     };
+    // each distinct pose's delta (the oracle's), over the window at the finest rate:
+    // its fastest turn a frame and its largest angle, per bone
+    let mut fine: Vec<(Vec<f64>, Vec<f64>)> = Vec::with_capacity(count);
+    for i in 0..count {
+        if let Some(j) = (0..i).find(|&j| picked_at[j] == picked_at[i]) {
+            fine.push(fine[j].clone());
+            continue;
+        }
+        let (mut rate_of, mut angle_of) = (vec![0.0f64; bones], vec![0.0f64; bones]);
+        let dt = 1.0 / RATES[1];
+        let n = ((window.end - window.start) * RATES[1]) as usize;
+        for b in 0..bones {
+            // quaternion form: ref^-1 * pose, ref the walk's hemisphere mean over the window (constant)
+            let constant = match &warps[i] {
+                Some(_) => Quat::IDENTITY,
+                None => {
+                    posewarp::layer::mean_rotation(clip, b, window).map_err(lib)?.inverse()
+                        * picked[i].rotation(b, 0.0).map_err(lib)?
+                }
+            };
+            let delta = |t: f32| -> Result<Quat, CliError> {
+                Ok(match &warps[i] {
+                    Some(w) => {
+                        clip.rotation(b, t).map_err(lib)?.inverse() * w.rotation(Source::Warped, b, t).map_err(lib)?
+                    }
+                    None => constant,
+                })
+            };
+            let mut last = delta(window.start)?;
+            angle_of[b] = angle(Quat::IDENTITY, last);
+            if warps[i].is_some() {
+                for k in 1..=n {
+                    let d = delta(window.start + k as f32 * dt)?;
+                    rate_of[b] = rate_of[b].max(angle(last, d));
+                    angle_of[b] = angle_of[b].max(angle(Quat::IDENTITY, d));
+                    last = d;
+                }
+            }
+        }
+        fine.push((rate_of, angle_of));
+    }
     let mut out = vec![Quat::IDENTITY; bones];
     let mut prev = vec![Quat::IDENTITY; bones];
     for &rate in &RATES {
@@ -301,32 +342,9 @@ fn run_case(e: &Entry, rng: &mut Rng, poses_of_clip: &[Clip], case: usize) -> Re
                     weight_rate[i][b] = weight_rate[i][b].max((x - y).abs());
                     weight_most[i][b] = weight_most[i][b].max(x.abs()).max(y.abs());
                 }
-                // quaternion form: ref^-1 * pose, ref the walk's hemisphere mean over the window (constant)
-                let constant = match &warps[i] {
-                    Some(_) => Quat::IDENTITY,
-                    None => {
-                        posewarp::layer::mean_rotation(clip, b, window).map_err(lib)?.inverse()
-                            * picked[i].rotation(b, 0.0).map_err(lib)?
-                    }
-                };
-                let delta = |t: f32| -> Result<Quat, CliError> {
-                    Ok(match &warps[i] {
-                        Some(w) => {
-                            clip.rotation(b, t).map_err(lib)?.inverse()
-                                * w.rotation(Source::Warped, b, t).map_err(lib)?
-                        }
-                        None => constant,
-                    })
-                };
-                // over the window, at this frame rate (the warp is defined there)
-                let n = ((window.end - window.start) * rate) as usize;
-                let mut last = delta(window.start)?;
-                for k in 1..=n {
-                    let d = delta(window.start + k as f32 * dt)?;
-                    delta_rate[i][b] = delta_rate[i][b].max(if warps[i].is_some() { angle(last, d) } else { 0.0 });
-                    delta_angle[i][b] = delta_angle[i][b].max(angle(Quat::IDENTITY, d));
-                    last = d;
-                }
+                // the 240 Hz figures bound a slower rate's frame (a frame of it is several of these)
+                delta_rate[i][b] = fine[i].0[b] * (RATES[1] / rate) as f64;
+                delta_angle[i][b] = fine[i].1[b];
             }
         }
         let floor = SPIKE_FLOOR * 60.0 / rate as f64;
@@ -468,8 +486,10 @@ pub fn qa(cases: usize, seed: u64, markdown: Option<&Path>, gate: bool) -> Resul
 const QUALITY_HEAD: &str = "# Quality over the corpus
 
 Regenerated by `cargo run -p posewarp-cli -- qa --cases {cases} --seed {seed} --markdown docs/QUALITY.md`
-(CI runs the same corpus with `--gate` in `cli/tests/qa.rs`: any spike or
-non-unit output fails it).
+(CI runs the same corpus at 6 cases a clip with `--gate`,
+`the_quality_gate_holds_over_the_corpus` in `cli/tests/cli.rs`: any spike or
+non-unit output fails it). One machine-independent run: the figures are
+counts and angles, the same on every machine for a seed.
 
 The corpus: the built-in walk and run and CMU 01_01, 01_03 and Boxing_Toes
 (their first 12 s), each as is, with the root yawed 90 degrees, with every
@@ -495,4 +515,16 @@ the default window or the whole clip. Each case is read at 60 Hz over up to
   the keys, in ulps (0 is bit for bit).
 - **weight 1 vs warp**: the Euler form at full weight of its first pose at
   the window's samples against the thesis warp.
+
+Before issue #24's fixes the same corpus (6 cases a clip) found 70 spikes
+(the hips of 01_01 turning 2.05 rad in a 240th of a second under 16 poses,
+where the inputs allow 0.23: delta rows of opposite signs), weight 0 off the
+keys by whole values on tracks keyed at different times (they were resampled
+at 120 Hz) and by 2 ulps elsewhere (the walk's keys were stored normalised
+twice).
+
+Not yet measured here: joint positions by forward kinematics (the spike is
+on local rotations), the feet pass (issue #25), the layer beyond the
+window's phases on walks longer than the window (issue #24 F), and where
+each form is the better choice (#24 H).
 ";

@@ -534,3 +534,23 @@ fn glb_animation_errors_name_the_file_and_at_signs_in_file_names_work() {
     ok(&["warp", "builtin:walk", "--pose", &at, "-o", &out]);
     ok(&["warp", "builtin:walk", "--pose", &format!("{at}@0.5"), "-o", &out, "--force"]);
 }
+
+#[test]
+fn the_quality_gate_holds_over_the_corpus() {
+    // (#24) CI's gate: no spike and no non-unit output over the corpus (6 seeded
+    // cases a clip; docs/QUALITY.md has 12). On the tree before the layer's
+    // fixes this run found 70 spikes (the hips turning 2.05 rad in a 240th of
+    // a second) and weight 0 off the keys on tracks keyed at different times.
+    let _ = cmu("01_01.bvh"); // says what to install when the captures are missing
+    let (code, out, err) = run(&["qa", "--cases", "6", "--gate"]);
+    assert_eq!(code, 0, "the quality gate failed:\n{out}\n{err}");
+    let all = out.lines().find(|l| l.starts_with("| all |")).expect("a total row");
+    let cells: Vec<&str> = all.split('|').map(str::trim).collect();
+    assert_eq!((cells[5], cells[7], cells[8]), ("0", "0", "0"), "spikes, non-unit, weight-0 ulps: {all}");
+    assert!(cells[4].parse::<usize>().unwrap() > 1_000_000, "too few bone-frames measured: {all}");
+    let full: f64 = cells[9].parse().unwrap();
+    assert!(full <= 1e-5, "full weight is {full} rad off the warp at the window's samples");
+    // a bad argument is usage
+    let (code, _, _) = run(&["qa", "--cases", "0"]);
+    assert_eq!(code, 2);
+}

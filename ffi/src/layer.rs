@@ -49,13 +49,11 @@ pub extern "C" fn pw_layer_config_default() -> pw_layer_config {
     pw_layer_config { window: SampleWindow::default().into(), form: pw_layer_form::PW_FORM_EULER as u32 }
 }
 
-/// Prepares `walk` for live layers (its keys copied, key-major). Free with
+/// Prepares `walk` for live layers (its keys copied as they are). Free with
 /// [`pw_live_walk_free`]; the layers built on it keep what they need.
 ///
-/// Errors: `PW_NULL_POINTER`, `PW_TOO_LARGE` (a walk whose tracks do not
-/// share key times is resampled at 120 Hz: more than [`PW_MAX_BANK_SAMPLES`]
-/// keys over all bones). (Should memory for the keys run out, the call
-/// returns PW_OUT_OF_MEMORY.)
+/// Errors: `PW_NULL_POINTER`. (Should memory for the keys run out, the
+/// call returns PW_OUT_OF_MEMORY.)
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_live_walk_new(walk: *const super::clip::pw_clip, out: *mut *mut pw_live_walk) -> pw_status {
     entry!(|| {
@@ -72,14 +70,16 @@ pub extern "C" fn pw_live_walk_free(walk: *mut pw_live_walk) {
     free_handle(walk);
 }
 
-/// Builds a layer of `pose_count` poses (each a clip with the walk's bones,
-/// read at t = 0) on `walk`. `config` NULL means [`pw_layer_config_default`].
-/// Poses are copied into deltas; free them when you like.
+/// Builds a layer of `pose_count` poses (each a one-key clip with the walk's
+/// bones, as `pw_clip_pose_at` makes) on `walk`. `config` NULL means
+/// [`pw_layer_config_default`]. Poses are copied into deltas; free them
+/// when you like. The count is checked before `poses` is read.
 ///
 /// Errors: `PW_NULL_POINTER` (`walk`, `poses`, a pose or `out`),
-/// `PW_INVALID_ARGUMENT` (form), `PW_TOO_LARGE` (no poses, more than
-/// [`PW_MAX_POSES`], or, in the Euler form, poses x window samples x bones
-/// above [`PW_MAX_LAYER_WORK`]),
+/// `PW_INVALID_ARGUMENT` (form), `PW_COUNT_MISMATCH` (no poses, or a pose
+/// with more than one key on a track), `PW_TOO_LARGE` (more than
+/// [`PW_MAX_POSES`] poses, or, in the Euler form, poses x window samples x
+/// bones above [`PW_MAX_LAYER_WORK`]),
 /// `PW_BONE_COUNT_MISMATCH`, `PW_NON_FINITE`, `PW_INVALID_SAMPLE_RATE`,
 /// `PW_INVALID_WINDOW`.
 #[unsafe(no_mangle)]
@@ -95,6 +95,9 @@ pub extern "C" fn pw_layer_new(
         let w = borrow(walk, "walk")?;
         let cfg = if config.is_null() { pw_layer_config_default() } else { read(config, "config")? };
         let form: Form = decode::<pw_layer_form>("form", cfg.form)?.into();
+        if pose_count > PW_MAX_POSES {
+            return Err(Error::TooLarge { what: format!("{pose_count} poses (1 to {PW_MAX_POSES})") }.into());
+        }
         let ptrs = slice(poses, pose_count, "poses")?;
         let clips = ptrs.iter().map(|&p| borrow(p, "a pose")).collect::<FfiResult<Vec<&Clip>>>()?;
         let layer = Layer::new(Arc::clone(w), &clips, LayerConfig { window: cfg.window.into(), form })?;
@@ -126,8 +129,37 @@ pub extern "C" fn pw_layer_counts(layer: *const pw_layer, bones: *mut usize, pos
     })
 }
 
+/// The layer's form (a `pw_layer_form`), the window its shift was
+/// measured over, and its walk's cycle in seconds. Any out-pointer may be NULL.
+///
+/// Errors: `PW_NULL_POINTER` (`layer`).
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_layer_info(
+    layer: *const pw_layer,
+    form: *mut u32,
+    window: *mut pw_sample_window,
+    cycle: *mut f32,
+) -> pw_status {
+    entry!(|| {
+        let l = borrow(layer, "layer")?;
+        if !form.is_null() {
+            write_out(form, l.form() as u32);
+        }
+        if !window.is_null() {
+            write_out(window, l.window().into());
+        }
+        if !cycle.is_null() {
+            write_out(cycle, l.cycle());
+        }
+        Ok(())
+    })
+}
+
 /// Every bone of the layer at walk time `time` (any finite time: the walk
-/// loops) into `out[0 .. bone count]`, `count` its length. `weights` holds
+/// loops) into `out[0 .. bone count]`, `count` its length. `time` is a
+/// float: past about an hour it steps coarser than a millisecond, so an
+/// engine that runs longer keeps the phase itself and calls
+/// [`pw_layer_evaluate_phase`]. `weights` holds
 /// one finite weight per pose (`weight_count` = pose count): 0 the walk, 1
 /// the warp, above 1 exaggerates, below 0 inverts (the LERP of walk and warp,
 /// extrapolated). `bone_weights`, when not NULL, holds pose count x bone
@@ -135,8 +167,11 @@ pub extern "C" fn pw_layer_counts(layer: *const pw_layer, bones: *mut usize, pos
 /// weight per bone: a mask (0 leaves a bone to the walk). The per-frame
 /// call: nothing is allocated, any thread may call it.
 ///
-/// Errors: `PW_NULL_POINTER`, `PW_NON_FINITE`, `PW_COUNT_MISMATCH` (weights,
-/// bone weights), `PW_BUFFER_TOO_SMALL`.
+/// Every finite weight gives unit rotations.
+///
+/// Errors: `PW_NULL_POINTER` (also `bone_weights` NULL with a count other
+/// than 0), `PW_NON_FINITE`, `PW_COUNT_MISMATCH` (weights, bone weights),
+/// `PW_BUFFER_TOO_SMALL`.
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_layer_evaluate(
     layer: *const pw_layer,
@@ -148,19 +183,75 @@ pub extern "C" fn pw_layer_evaluate(
     out: *mut pw_quat,
     count: usize,
 ) -> pw_status {
-    entry!(|| {
-        let l = borrow(layer, "layer")?;
-        let w = slice(weights, weight_count, "weights")?;
-        let m =
-            if bone_weights.is_null() { None } else { Some(slice(bone_weights, bone_weight_count, "bone_weights")?) };
-        let n = l.bone_count();
-        if count < n {
-            return Err(Error::BufferTooSmall { needed: n, provided: count }.into());
-        }
-        let out = slice_mut(out, n, "out")?;
-        l.evaluate_each(time, w, m, |b, q| out[b] = q.into())?;
-        Ok(())
-    })
+    entry!(|| evaluate_into(
+        layer,
+        |l, w, m, write| l.evaluate_each(time, w, m, write),
+        weights,
+        weight_count,
+        bone_weights,
+        bone_weight_count,
+        out,
+        count
+    ))
+}
+
+/// As [`pw_layer_evaluate`] at a phase of the walk's cycle: `phase` in
+/// [0, 1) (any finite value, wrapped) is the time phase x cycle
+/// ([`pw_layer_info`]), at the cycle's precision however long the engine
+/// has run.
+///
+/// Errors: `PW_NULL_POINTER` (also `bone_weights` NULL with a count other
+/// than 0), `PW_NON_FINITE`, `PW_COUNT_MISMATCH` (weights, bone weights),
+/// `PW_BUFFER_TOO_SMALL`.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_layer_evaluate_phase(
+    layer: *const pw_layer,
+    phase: f32,
+    weights: *const f32,
+    weight_count: usize,
+    bone_weights: *const f32,
+    bone_weight_count: usize,
+    out: *mut pw_quat,
+    count: usize,
+) -> pw_status {
+    entry!(|| evaluate_into(
+        layer,
+        |l, w, m, write| { l.evaluate_each(l.time_of_phase(phase)?, w, m, write) },
+        weights,
+        weight_count,
+        bone_weights,
+        bone_weight_count,
+        out,
+        count
+    ))
+}
+
+/// The checks and the write shared by the two evaluations.
+#[allow(clippy::too_many_arguments)]
+fn evaluate_into(
+    layer: *const pw_layer,
+    eval: impl FnOnce(&Layer, &[f32], Option<&[f32]>, &mut dyn FnMut(usize, glam::Quat)) -> posewarp::Result<()>,
+    weights: *const f32,
+    weight_count: usize,
+    bone_weights: *const f32,
+    bone_weight_count: usize,
+    out: *mut pw_quat,
+    count: usize,
+) -> FfiResult<()> {
+    let l = borrow(layer, "layer")?;
+    let w = slice(weights, weight_count, "weights")?;
+    let m = match (bone_weights.is_null(), bone_weight_count) {
+        (true, 0) => None,
+        (true, _) => return Err(FfiError::Null("bone_weights (with a non-zero count)")),
+        (false, _) => Some(slice(bone_weights, bone_weight_count, "bone_weights")?),
+    };
+    let n = l.bone_count();
+    if count < n {
+        return Err(Error::BufferTooSmall { needed: n, provided: count }.into());
+    }
+    let out = slice_mut(out, n, "out")?;
+    eval(l, w, m, &mut |b, q| out[b] = q.into())?;
+    Ok(())
 }
 
 /// Bytes the layer holds of its own (its shared walk not counted).

@@ -715,25 +715,15 @@ fn table() -> Vec<Row> {
         // ---- live layers
         pw_live_walk_new: "NULL walk" => PW_NULL_POINTER, |_f| probe(hs(), |o| pw_live_walk_new(null(), o));
         pw_live_walk_new: "NULL out" => PW_NULL_POINTER, |f| (pw_live_walk_new(f.walk, null_mut()), true);
-        pw_live_walk_new: "unshared keys over 10^6 s" => PW_TOO_LARGE, |_f| {
-            // tracks keyed at different times are resampled at 120 Hz: 1.2e8 keys x 21 bones
-            let (a, b) = ([rk(0.0, ID), rk(1.0e6, ID)], [rk(0.0, ID), rk(0.5, ID), rk(1.0e6, ID)]);
-            let t = |k: &[pw_rotation_key]| pw_track { rotation_keys: k.as_ptr(), rotation_key_count: k.len(), position_keys: null(), position_key_count: 0 };
-            let mut tracks = [t(&a); 21];
-            tracks[3] = t(&b);
-            let mut long = null_mut();
-            assert_eq!(pw_clip_new(tracks.as_ptr(), 21, &mut long), PW_OK);
-            let r = probe(hs(), |o| pw_live_walk_new(long, o));
-            pw_clip_free(long);
-            r
-        };
         pw_live_walk_free: "NULL is a no-op" => PW_OK, |_f| { pw_live_walk_free(null_mut()); (PW_OK, true) };
         pw_layer_new: "NULL walk" => PW_NULL_POINTER, |f| probe(hs(), |o| pw_layer_new(null(), [f.pose as *const pw_clip].as_ptr(), 1, null(), o));
         pw_layer_new: "NULL poses" => PW_NULL_POINTER, |f| probe(hs(), |o| pw_layer_new(f.live, null(), 1, null(), o));
         pw_layer_new: "a NULL pose" => PW_NULL_POINTER, |f| probe(hs(), |o| pw_layer_new(f.live, [null::<pw_clip>()].as_ptr(), 1, null(), o));
         pw_layer_new: "NULL out" => PW_NULL_POINTER, |f| (pw_layer_new(f.live, [f.pose as *const pw_clip].as_ptr(), 1, null(), null_mut()), true);
         pw_layer_new: "form 2" => PW_INVALID_ARGUMENT, |f| probe(hs(), |o| pw_layer_new(f.live, [f.pose as *const pw_clip].as_ptr(), 1, &pw_layer_config { form: 2, ..pw_layer_config_default() }, o));
-        pw_layer_new: "no poses" => PW_TOO_LARGE, |f| probe(hs(), |o| pw_layer_new(f.live, null(), 0, null(), o));
+        pw_layer_new: "no poses" => PW_COUNT_MISMATCH, |f| probe(hs(), |o| pw_layer_new(f.live, null(), 0, null(), o));
+        pw_layer_new: "a count of 64 for a one-pose array" => PW_TOO_LARGE, |f| probe(hs(), |o| pw_layer_new(f.live, [f.pose as *const pw_clip].as_ptr(), 64, null(), o));
+        pw_layer_new: "a pose with two keys" => PW_COUNT_MISMATCH, |f| probe(hs(), |o| pw_layer_new(f.live, [f.walk as *const pw_clip].as_ptr(), 1, null(), o));
         pw_layer_new: "17 poses" => PW_TOO_LARGE, |f| probe(hs(), |o| pw_layer_new(f.live, [f.pose as *const pw_clip; 17].as_ptr(), 17, null(), o));
         pw_layer_new: "16 poses over 4 h at 15 Hz" => PW_TOO_LARGE, |f| probe(hs(), |o| pw_layer_new(f.live, [f.pose as *const pw_clip; 16].as_ptr(), 16, &pw_layer_config { window: pw_sample_window { start: 0.0, end: 14400.0, rate: 15.0 }, form: 0 }, o));
         pw_layer_new: "a 3-bone pose" => PW_BONE_COUNT_MISMATCH, |f| probe(hs(), |o| pw_layer_new(f.live, [f.small as *const pw_clip].as_ptr(), 1, null(), o));
@@ -751,6 +741,13 @@ fn table() -> Vec<Row> {
         pw_layer_evaluate: "infinite weight" => PW_NON_FINITE, |f| probe_buf(Q, 21, |o, n| pw_layer_evaluate(f.layer, 1.0, [f32::INFINITY].as_ptr(), 1, null(), 0, o, n));
         pw_layer_evaluate: "two weights, one pose" => PW_COUNT_MISMATCH, |f| probe_buf(Q, 21, |o, n| pw_layer_evaluate(f.layer, 1.0, [1.0, 1.0].as_ptr(), 2, null(), 0, o, n));
         pw_layer_evaluate: "20 bone weights" => PW_COUNT_MISMATCH, |f| probe_buf(Q, 21, |o, n| pw_layer_evaluate(f.layer, 1.0, [1.0].as_ptr(), 1, [1.0; 20].as_ptr(), 20, o, n));
+        pw_layer_evaluate: "NULL bone weights, count 21" => PW_NULL_POINTER, |f| probe_buf(Q, 21, |o, n| pw_layer_evaluate(f.layer, 1.0, [1.0].as_ptr(), 1, null(), 21, o, n));
+        pw_layer_evaluate_phase: "NULL layer" => PW_NULL_POINTER, |_f| probe_buf(Q, 21, |o, n| pw_layer_evaluate_phase(null(), 0.5, [1.0].as_ptr(), 1, null(), 0, o, n));
+        pw_layer_evaluate_phase: "NULL bone weights, count 21" => PW_NULL_POINTER, |f| probe_buf(Q, 21, |o, n| pw_layer_evaluate_phase(f.layer, 0.5, [1.0].as_ptr(), 1, null(), 21, o, n));
+        pw_layer_evaluate_phase: "NaN phase" => PW_NON_FINITE, |f| probe_buf(Q, 21, |o, n| pw_layer_evaluate_phase(f.layer, f32::NAN, [1.0].as_ptr(), 1, null(), 0, o, n));
+        pw_layer_evaluate_phase: "two weights, one pose" => PW_COUNT_MISMATCH, |f| probe_buf(Q, 21, |o, n| pw_layer_evaluate_phase(f.layer, 0.5, [1.0, 1.0].as_ptr(), 2, null(), 0, o, n));
+        pw_layer_evaluate_phase: "20 for 21 bones" => PW_BUFFER_TOO_SMALL, |f| probe_buf(Q, 20, |o, n| pw_layer_evaluate_phase(f.layer, 0.5, [1.0].as_ptr(), 1, null(), 0, o, n));
+        pw_layer_info: "NULL layer" => PW_NULL_POINTER, |_f| probe(777_777u32, |o| pw_layer_info(null(), o, null_mut(), null_mut()));
         pw_layer_evaluate: "20 for 21 bones" => PW_BUFFER_TOO_SMALL, |f| probe_buf(Q, 20, |o, n| pw_layer_evaluate(f.layer, 1.0, [1.0].as_ptr(), 1, null(), 0, o, n));
         pw_schedule_weight: "NULL schedule" => PW_NULL_POINTER, |_f| probe(F, |o| pw_schedule_weight(null(), 0, 1.0, o));
         pw_schedule_weight: "NULL out" => PW_NULL_POINTER, |_f| (pw_schedule_weight(&pw_warp_config_default().schedule, 0, 1.0, null_mut()), true);

@@ -140,7 +140,17 @@ int every_wrapper_checks() {
     EXPECT(fails_with(layer.value().evaluate(4.0f, {1.0f}, {}, lq, 21), PW_COUNT_MISMATCH));
     EXPECT(fails_with(layer.value().evaluate(4.0f, {1.0f, 1.0f}, std::vector<float>(5, 1.0f), lq, 21), PW_COUNT_MISMATCH));
     EXPECT(fails_with(layer.value().evaluate(NAN, {1.0f, 1.0f}, {}, lq, 21), PW_NON_FINITE));
-    EXPECT(fails_with(Layer::create(live, {}), PW_TOO_LARGE));
+    EXPECT(fails_with(Layer::create(live, {}), PW_COUNT_MISMATCH));
+    EXPECT(fails_with(Layer::create(live, {&walk}), PW_COUNT_MISMATCH));  // a pose holds one key
+    // a phase of the cycle reads the time phase x cycle; the layer says its form and window
+    float cycle = layer.value().cycle().value();
+    EXPECT(cycle == walk.duration().value() && layer.value().form().value() == PW_FORM_EULER);
+    EXPECT(layer.value().window().value().start == 2.0f);
+    pw_quat pq[21];
+    EXPECT(layer.value().evaluate_phase(2.25f, {1.0f, 0.4f}, {}, pq, 21).ok());
+    EXPECT(layer.value().evaluate(0.25f * cycle, {1.0f, 0.4f}, {}, lq, 21).ok());
+    for (int b = 0; b < 21; ++b) EXPECT(pq[b].x == lq[b].x && pq[b].w == lq[b].w);
+    EXPECT(fails_with(layer.value().evaluate_phase(NAN, {1.0f, 1.0f}, {}, lq, 21), PW_NON_FINITE));
     EXPECT(fails_with(Layer::create(live, {nullptr}), PW_NULL_POINTER));
     pw_layer_config qc = default_layer_config();
     qc.form = PW_FORM_QUATERNION;
