@@ -217,6 +217,9 @@ pub struct Layer {
 /// each power (a frame's choice, not a bone's).
 const FAST_WEIGHT: f32 = 4.0;
 
+/// Bones evaluated together in the Euler form (stack buffers of this many).
+const CHUNK: usize = 32;
+
 impl Layer {
     /// Builds a layer of `poses` (one rotation per bone each: a one-key pose,
     /// as [`Clip::pose_at`] makes) on `walk`. Fails for no poses
@@ -442,15 +445,36 @@ impl Layer {
             Form::Euler => {
                 let rows = self.phases.len();
                 let (j0, j1, fj) = self.phase_bracket(time);
-                for b in 0..bones {
-                    let mut q = walk(b);
+                // Bones in chunks, so each pose's LERPed deltas are normalised
+                // by one vector loop (the compiler's packed square roots and
+                // divisions) instead of one scalar root and division per bone.
+                let mut acc = [Quat::IDENTITY; CHUNK];
+                let mut d = [Quat::IDENTITY; CHUNK];
+                let mut recip = [0.0f32; CHUNK];
+                for c0 in (0..bones).step_by(CHUNK) {
+                    let n = CHUNK.min(bones - c0);
+                    for (k, a) in acc[..n].iter_mut().enumerate() {
+                        *a = walk(c0 + k);
+                    }
                     for i in poses.clone() {
                         let base = i * rows * bones;
-                        let d = lerp(self.deltas[base + j0 * bones + b], self.deltas[base + j1 * bones + b], fj);
+                        let r0 = &self.deltas[base + j0 * bones + c0..][..n];
+                        let r1 = &self.deltas[base + j1 * bones + c0..][..n];
+                        for k in 0..n {
+                            d[k] = lerp(r0[k], r1[k], fj);
+                            recip[k] = d[k].length_squared();
+                        }
                         // the power of the unit delta: the LERP of two rows is shorter
-                        q *= power::<SAFE>(d, d.length_recip(), weight(i, b));
+                        for r in &mut recip[..n] {
+                            *r = 1.0 / r.sqrt();
+                        }
+                        for k in 0..n {
+                            acc[k] *= power::<SAFE>(d[k], recip[k], weight(i, c0 + k));
+                        }
                     }
-                    write(b, q.normalize());
+                    for (k, a) in acc[..n].iter().enumerate() {
+                        write(c0 + k, a.normalize());
+                    }
                 }
             }
         }
@@ -501,9 +525,9 @@ fn power<const SAFE: bool>(d: Quat, recip: f32, w: f32) -> Quat {
         p.w = s + ws * (d.w * recip - 1.0);
         p.normalize()
     } else {
-        let mut p = d * (w * recip);
-        p.w += 1.0 - w;
-        p
+        // whole-vector operations (a lane written alone costs shuffles); the
+        // identity's term is exactly (0, 0, 0, 1 - w), so w = 0 gives the identity
+        d * (w * recip) + Quat::IDENTITY * (1.0 - w)
     }
 }
 
