@@ -229,8 +229,8 @@ fn measure(title: &str, skel: &Skeleton, walk: &posewarp::Clip, layer: &Layer, f
 
 fn main() {
     let (walk, skel) = (builtin::walk(), builtin::skeleton());
-    let layer = Layer::new(LiveWalk::new(&walk).unwrap(), &[&builtin::clip("crouch").unwrap()], LayerConfig::default())
-        .unwrap();
+    let layer =
+        Layer::new(LiveWalk::new(&walk).unwrap(), &[&builtin::clip("crouch").unwrap()], LayerConfig::thesis()).unwrap();
     let legs = Leg::find(&skel);
     let feet = Feet::new(&skel, &walk, &legs, FeetConfig::default()).unwrap().with_footing(&layer).unwrap();
     measure("feet pass, built-in walk under the crouch, with footing", &skel, &walk, &layer, &feet, 2.0, 1.5);
@@ -241,7 +241,7 @@ fn main() {
     let cmu_legs = Leg::find(&cmu.skeleton);
     let len = cmu.skeleton.offsets()[cmu_legs[0].knee].length() + cmu.skeleton.offsets()[cmu_legs[0].ankle].length();
     let cmu_layer =
-        Layer::new(LiveWalk::new(&cmu.clip).unwrap(), &[&other.clip.pose_at(10.0).unwrap()], LayerConfig::default())
+        Layer::new(LiveWalk::new(&cmu.clip).unwrap(), &[&other.clip.pose_at(10.0).unwrap()], LayerConfig::thesis())
             .unwrap();
     let cfg = FeetConfig::for_leg_length(len);
     let cmu_feet = Feet::new(&cmu.skeleton, &cmu.clip, &cmu_legs, cfg).unwrap().with_footing(&cmu_layer).unwrap();

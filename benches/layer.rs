@@ -48,9 +48,9 @@ fn main() {
     let pose = builtin::clip("crouch").unwrap();
     let d = walk.duration();
     let live = LiveWalk::new(&walk).unwrap();
-    let euler = Layer::new(live.clone(), &[&pose], LayerConfig::default()).unwrap();
+    let euler = Layer::new(live.clone(), &[&pose], LayerConfig::thesis()).unwrap();
     let quat =
-        Layer::new(live.clone(), &[&pose], LayerConfig { form: Form::Quaternion, ..Default::default() }).unwrap();
+        Layer::new(live.clone(), &[&pose], LayerConfig { form: Form::Quaternion, ..LayerConfig::thesis() }).unwrap();
     let warp = Warping::new(&walk, &pose, WarpConfig::default()).unwrap();
 
     // the floors' tables: 61 samples per cycle, sample-major
@@ -144,7 +144,7 @@ fn main() {
     let layers: Vec<Layer> = (0..1000)
         .map(|i| {
             let p = builtin::clip(builtin::POSE_NAMES[i % 5]).unwrap();
-            Layer::new(live.clone(), &[&p], LayerConfig::default()).unwrap()
+            Layer::new(live.clone(), &[&p], LayerConfig::thesis()).unwrap()
         })
         .collect();
     let mut crowd_out = vec![Quat::IDENTITY; 1000 * BONES];
@@ -163,11 +163,12 @@ fn main() {
 
     // builds
     let build_euler = time(9, 40, |_| {
-        black_box(Layer::new(live.clone(), &[&pose], LayerConfig::default()).unwrap());
+        black_box(Layer::new(live.clone(), &[&pose], LayerConfig::thesis()).unwrap());
     });
     let build_quat = time(9, 200, |_| {
         black_box(
-            Layer::new(live.clone(), &[&pose], LayerConfig { form: Form::Quaternion, ..Default::default() }).unwrap(),
+            Layer::new(live.clone(), &[&pose], LayerConfig { form: Form::Quaternion, ..LayerConfig::thesis() })
+                .unwrap(),
         );
     });
     let build_warp = time(9, 40, |_| {

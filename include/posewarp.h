@@ -832,13 +832,21 @@ typedef struct pw_leg_state {
  */
 typedef struct pw_layer_config {
   /**
-   * Where the shift is measured (default 2.0 .. 6.0 s at 15 Hz).
+   * Where the shift is measured, read when `whole_walk` is 0 (the
+   * original's 2.0 .. 6.0 s at 15 Hz in the default). A window shorter
+   * than the walk's cycle measures only the phases it covers: the others
+   * are a LERP between the window's ends.
    */
   struct pw_sample_window window;
   /**
    * A `pw_layer_form`: Euler (0, default) or quaternion (1).
    */
   uint32_t form;
+  /**
+   * 1 (the default): measure over the whole walk, its cycle from 0 at
+   * `window.rate`, so every phase of the loop is measured; 0: over `window`.
+   */
+  uint32_t whole_walk;
 } pw_layer_config;
 
 /**
@@ -1396,7 +1404,7 @@ pw_status pw_gltf_save_layer(const char *path,
 #endif
 
 /**
- * The default layer configuration: the original's window, the Euler form.
+ * The default layer configuration: the whole walk at 15 Hz, the Euler form.
  */
 struct pw_layer_config pw_layer_config_default(void);
 
@@ -1421,7 +1429,7 @@ void pw_live_walk_free(struct pw_live_walk *walk);
  * when you like. The count is checked before `poses` is read.
  *
  * Errors: `PW_NULL_POINTER` (`walk`, `poses`, a pose or `out`),
- * `PW_INVALID_ARGUMENT` (form), `PW_COUNT_MISMATCH` (no poses, or a pose
+ * `PW_INVALID_ARGUMENT` (form, `whole_walk`), `PW_COUNT_MISMATCH` (no poses, or a pose
  * with more than one key on a track), `PW_TOO_LARGE` (more than
  * [`PW_MAX_POSES`] poses, or, in the Euler form, poses x window samples x
  * bones above [`PW_MAX_LAYER_WORK`]),

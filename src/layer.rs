@@ -58,6 +58,9 @@ use crate::sample::{SampleBank, SampleWindow};
 use crate::schedule::Schedule;
 use crate::warp::{Method, WarpConfig, Warping};
 
+/// Sample rate of the whole-walk window (the original's rate).
+pub const WHOLE_WALK_RATE: f32 = 15.0;
+
 /// Most poses one layer holds.
 pub const MAX_POSES: usize = 16;
 
@@ -187,10 +190,22 @@ pub enum Form {
 /// What shapes a layer.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct LayerConfig {
-    /// Where the shift is measured (default: the original's 2.0 .. 6.0 s at 15 Hz).
-    pub window: SampleWindow,
+    /// Where the shift is measured. `None` (the default): the whole walk, its
+    /// cycle from 0 at [`WHOLE_WALK_RATE`], so every phase of the loop is
+    /// measured. A window shorter than the cycle measures only the phases it
+    /// covers; the others are a LERP between the window's ends.
+    pub window: Option<SampleWindow>,
     /// Euler (default) or quaternion form.
     pub form: Form,
+}
+
+impl LayerConfig {
+    /// The original's window (2.0 .. 6.0 s at 15 Hz, as [`WarpConfig`]'s
+    /// default) in the Euler form: at its sample times a full-weight layer is
+    /// [`Warping::new`]'s warp with the default configuration.
+    pub fn thesis() -> LayerConfig {
+        LayerConfig { window: Some(SampleWindow::default()), form: Form::Euler }
+    }
 }
 
 /// A built layer: immutable, readable from any number of threads.
@@ -247,7 +262,8 @@ impl Layer {
                 });
             }
         }
-        let w = config.window;
+        let w = config.window.unwrap_or(SampleWindow { start: 0.0, end: walk.cycle(), rate: WHOLE_WALK_RATE });
+        let config = LayerConfig { window: Some(w), ..config };
         let schedule = Schedule { walk1: w.start, blend1: w.start, warp: w.end, blend2: w.end };
         let warp_config = WarpConfig { window: w, schedule, method: Method::Shift, ..WarpConfig::default() };
         let (phases, deltas) = match config.form {
@@ -272,9 +288,9 @@ impl Layer {
         self.config.form
     }
 
-    /// The window its shift was measured over.
+    /// The window its shift was measured over (the whole walk's, by default).
     pub fn window(&self) -> SampleWindow {
-        self.config.window
+        self.config.window.unwrap_or_default()
     }
 
     /// The walk's cycle in seconds: times a cycle apart read the same.

@@ -33,7 +33,7 @@ fn measure(pose: &str, cycles: usize, footing: bool) -> (Measure, Measure, Feet)
     let legs = Leg::find(&skel);
     assert_eq!(legs.len(), 2, "the built-in legs are found by name");
     let layer =
-        Layer::new(LiveWalk::new(&walk).unwrap(), &[&builtin::clip(pose).unwrap()], LayerConfig::default()).unwrap();
+        Layer::new(LiveWalk::new(&walk).unwrap(), &[&builtin::clip(pose).unwrap()], LayerConfig::thesis()).unwrap();
     let feet = Feet::new(&skel, &walk, &legs, FeetConfig::default()).unwrap();
     // after the pass: with the layer's footing (the warped walk's own footsteps)
     let feet = if footing { feet.with_footing(&layer).unwrap() } else { feet };
@@ -197,8 +197,8 @@ fn align_sole_turns_planted_feet_to_the_walks_footing() {
     let walk = builtin::walk();
     let skel = builtin::skeleton();
     let legs = Leg::find(&skel);
-    let layer = Layer::new(LiveWalk::new(&walk).unwrap(), &[&builtin::clip("crouch").unwrap()], LayerConfig::default())
-        .unwrap();
+    let layer =
+        Layer::new(LiveWalk::new(&walk).unwrap(), &[&builtin::clip("crouch").unwrap()], LayerConfig::thesis()).unwrap();
     let keep = Feet::new(&skel, &walk, &legs, FeetConfig::default()).unwrap();
     let sole = Feet::new(&skel, &walk, &legs, FeetConfig { align_sole: true, ..Default::default() }).unwrap();
     let n = skel.bone_count();
@@ -346,7 +346,7 @@ fn a_context_runs_the_pass_in_place_and_refuses_other_feet() {
     let walk = builtin::walk();
     let feet = Feet::new(&skel, &walk, &Leg::find(&skel), FeetConfig::default()).unwrap();
     let crouch = builtin::clip("crouch").unwrap();
-    let layer = Layer::new(LiveWalk::new(&walk).unwrap(), &[&crouch], LayerConfig::default()).unwrap();
+    let layer = Layer::new(LiveWalk::new(&walk).unwrap(), &[&crouch], LayerConfig::thesis()).unwrap();
     let n = skel.bone_count();
     let mut local = vec![Quat::IDENTITY; n];
     layer.evaluate(0.2, &[1.0], None, &mut local).unwrap();
@@ -377,7 +377,7 @@ fn feet_for_a_layer_take_one_weight_per_pose() {
     // (#23, 8) feet with a 2-pose layer's footing refused 1 or 3 weights only in the layer
     let (walk, skel) = (builtin::walk(), builtin::skeleton());
     let poses = [builtin::clip("crouch").unwrap(), builtin::clip("sad").unwrap()];
-    let layer = Layer::new(LiveWalk::new(&walk).unwrap(), &[&poses[0], &poses[1]], LayerConfig::default()).unwrap();
+    let layer = Layer::new(LiveWalk::new(&walk).unwrap(), &[&poses[0], &poses[1]], LayerConfig::thesis()).unwrap();
     let feet = Feet::new(&skel, &walk, &Leg::find(&skel), FeetConfig::default()).unwrap().with_footing(&layer).unwrap();
     let mut ctx = feet.context().unwrap();
     let mut rot = vec![Quat::IDENTITY; skel.bone_count()];
@@ -396,7 +396,7 @@ fn a_ramp_longer_than_the_cycle_builds_a_layers_footing() {
     // indexed before its ring (an overflow) when the ramp outlasted the cycle
     let (walk, skel) = (builtin::walk(), builtin::skeleton());
     let crouch = builtin::clip("crouch").unwrap();
-    let layer = Layer::new(LiveWalk::new(&walk).unwrap(), &[&crouch], LayerConfig::default()).unwrap();
+    let layer = Layer::new(LiveWalk::new(&walk).unwrap(), &[&crouch], LayerConfig::thesis()).unwrap();
     for ramp in [2.0, 1e6, f32::MAX] {
         let cfg = FeetConfig { ramp, ..FeetConfig::default() };
         let feet = Feet::new(&skel, &walk, &Leg::find(&skel), cfg).and_then(|f| f.with_footing(&layer));
@@ -438,7 +438,7 @@ fn the_pass_returns_unit_rotations_far_from_the_walk() {
     for a in 0..names.len() {
         for b in 0..names.len() {
             let poses = [&clips[a], &clips[b], &clips[(a + b) % names.len()]];
-            let layer = Layer::new(LiveWalk::new(&walk).unwrap(), &poses, LayerConfig::default()).unwrap();
+            let layer = Layer::new(LiveWalk::new(&walk).unwrap(), &poses, LayerConfig::thesis()).unwrap();
             let feet = Feet::new(&skel, &walk, &Leg::find(&skel), FeetConfig::default())
                 .unwrap()
                 .with_footing(&layer)

@@ -23,7 +23,7 @@ fn the_pass_on_cmu_01_01() {
     let feet = Feet::new(skel, clip, &legs, FeetConfig::for_leg_length(leg_len)).unwrap();
     assert_eq!(feet.root_velocity(), Vec3::ZERO, "the root travels: its frame is the world");
     assert!(feet.contacts(0).len() > 3 && feet.contacts(1).len() > 3, "contacts come and go");
-    let layer = Layer::new(LiveWalk::new(clip).unwrap(), &[&pose], LayerConfig::default()).unwrap();
+    let layer = Layer::new(LiveWalk::new(clip).unwrap(), &[&pose], LayerConfig::thesis()).unwrap();
     // without a pose the ramps are the configured 0.2 s, at most a third of a contact
     for l in 0..2 {
         for c in feet.contacts(l) {

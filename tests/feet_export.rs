@@ -16,7 +16,7 @@ fn the_crouched_walk_exported_with_the_pass_stands_on_the_ground() {
     let legs = Leg::find(&skel);
     let feet = Feet::new(&skel, &walk, &legs, FeetConfig::default()).unwrap();
     let crouch = builtin::clip("crouch").unwrap();
-    let layer = Layer::new(LiveWalk::new(&walk).unwrap(), &[&crouch], LayerConfig::default()).unwrap();
+    let layer = Layer::new(LiveWalk::new(&walk).unwrap(), &[&crouch], LayerConfig::thesis()).unwrap();
     let dir = data::scratch("feet-export");
     let rate = 60.0;
     let mut worst = [0.0f32; 2];

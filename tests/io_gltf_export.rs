@@ -95,8 +95,8 @@ fn a_cmu_capture_and_a_warp_round_trip() {
     assimp_agrees(&b.skeleton, &clip, 60.0, &file, &dir);
     // a warp: the live layer of the built-in walk under the crouch, baked
     let (skel, walk) = (builtin::skeleton(), builtin::walk());
-    let layer = Layer::new(LiveWalk::new(&walk).unwrap(), &[&builtin::clip("crouch").unwrap()], LayerConfig::default())
-        .unwrap();
+    let layer =
+        Layer::new(LiveWalk::new(&walk).unwrap(), &[&builtin::clip("crouch").unwrap()], LayerConfig::thesis()).unwrap();
     let motion = posewarp::motion::LayerMotion { layer: &layer, weights: &[1.0], feet: None };
     let file = dir.join("crouch.gltf");
     round_trip(&skel, &motion, 2.2, 30.0, &file);

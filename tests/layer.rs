@@ -12,7 +12,7 @@ fn layer(poses: &[&str], form: Form) -> (Clip, Layer) {
     let walk = builtin::walk();
     let clips: Vec<Clip> = poses.iter().map(|p| builtin::clip(p).unwrap()).collect();
     let refs: Vec<&Clip> = clips.iter().collect();
-    let l = Layer::new(LiveWalk::new(&walk).unwrap(), &refs, LayerConfig { form, ..Default::default() }).unwrap();
+    let l = Layer::new(LiveWalk::new(&walk).unwrap(), &refs, LayerConfig { form, ..LayerConfig::thesis() }).unwrap();
     (walk, l)
 }
 
@@ -184,7 +184,7 @@ fn the_quaternion_forms_mean_is_the_pose_and_it_differs_from_euler_where_tracks_
     )
     .unwrap();
     let lw = LiveWalk::new(&yawed).unwrap();
-    let cfg = |form| LayerConfig { form, ..Default::default() };
+    let cfg = |form| LayerConfig { form, ..LayerConfig::thesis() };
     let lq = Layer::new(lw.clone(), &[&pose], cfg(Form::Quaternion)).unwrap();
     let leu = Layer::new(lw, &[&pose], cfg(Form::Euler)).unwrap();
     let mut far = 0.0f32;
@@ -201,8 +201,9 @@ fn the_quaternion_forms_mean_is_the_pose_and_it_differs_from_euler_where_tracks_
 fn a_layer_is_small_and_shares_its_walk() {
     let walk = LiveWalk::new(&builtin::walk()).unwrap();
     let pose = builtin::clip("crouch").unwrap();
-    let a = Layer::new(walk.clone(), &[&pose], LayerConfig::default()).unwrap();
-    let b = Layer::new(walk.clone(), &[&pose], LayerConfig { form: Form::Quaternion, ..Default::default() }).unwrap();
+    let a = Layer::new(walk.clone(), &[&pose], LayerConfig::thesis()).unwrap();
+    let b =
+        Layer::new(walk.clone(), &[&pose], LayerConfig { form: Form::Quaternion, ..LayerConfig::thesis() }).unwrap();
     assert!(std::sync::Arc::ptr_eq(a.walk(), b.walk()));
     assert!(a.bytes() <= 24 * 1024, "Euler layer: {} bytes", a.bytes());
     assert!(b.bytes() <= 1024, "quaternion layer: {} bytes", b.bytes());
@@ -272,7 +273,9 @@ fn between_phases_the_power_is_of_the_normalised_delta() {
     let warp = Warping::new(&walk, &pose, WarpConfig { window, schedule, ..WarpConfig::default() }).unwrap();
     let row =
         |k: usize| dq(warp.source().bank().bone_rotations(0)[k].inverse() * warp.result().bank().bone_rotations(0)[k]);
-    let l = Layer::new(LiveWalk::new(&walk).unwrap(), &[&pose], LayerConfig { window, form: Form::Euler }).unwrap();
+    let l =
+        Layer::new(LiveWalk::new(&walk).unwrap(), &[&pose], LayerConfig { window: Some(window), form: Form::Euler })
+            .unwrap();
     let mut worst = 0.0f64;
     for (t, lo, hi, f) in [(0.70f32, 2, 0, 0.5f64), (0.30, 1, 2, 0.5), (0.05, 0, 1, 0.25)] {
         let (a, mut b) = (row(lo), row(hi));
@@ -417,4 +420,36 @@ fn a_phase_reads_the_time_a_cycle_fraction_in_and_the_layer_says_what_it_is() {
         Layer::new(LiveWalk::new(&walk).unwrap(), &[&walk], LayerConfig::default()),
         Err(Error::CountMismatch { expected: 1, .. })
     ));
+}
+
+#[test]
+fn by_default_a_layer_measures_every_phase_of_a_long_walk() {
+    // (F) CMU 01_01 runs 23 s; the original's window measures 2 to 6 s of it
+    // and leaves the rest of the loop to a LERP between those ends. The
+    // default window is the whole walk: at its samples a full-weight layer is
+    // the warp measured over the whole walk.
+    let walk = posewarp::io::bvh::load(crate::data::bvh("01_01.bvh")).unwrap().clip;
+    let pose = walk.pose_at(10.0).unwrap();
+    let live = LiveWalk::new(&walk).unwrap();
+    let whole = Layer::new(live.clone(), &[&pose], LayerConfig::default()).unwrap();
+    let w = whole.window();
+    assert_eq!((w.start, w.end, w.rate), (0.0, walk.duration(), 15.0));
+    let schedule = posewarp::Schedule { walk1: w.start, blend1: w.start, warp: w.end, blend2: w.end };
+    let warp = Warping::new(&walk, &pose, WarpConfig { window: w, schedule, ..WarpConfig::default() }).unwrap();
+    let thesis = Layer::new(live, &[&pose], LayerConfig::thesis()).unwrap();
+    let (mut at_samples, mut thesis_apart) = (0.0f32, 0.0f32);
+    for k in 0..w.validate().unwrap() {
+        let t = w.time_of(k);
+        let got = eval(&whole, t, &[1.0], None);
+        let old = eval(&thesis, t, &[1.0], None);
+        for (b, q) in got.iter().enumerate() {
+            let want = warp.rotation(Source::Warped, b, t).unwrap();
+            at_samples = at_samples.max(angle_between(*q, want));
+            thesis_apart = thesis_apart.max(angle_between(old[b], want));
+        }
+    }
+    assert!(at_samples < 1e-5, "the default layer is {at_samples} rad off the whole-walk warp");
+    // what the original's window leaves to interpolation (docs/GUIDE.md has the figure)
+    println!("01_01, pose at 10 s: the original's window is up to {thesis_apart} rad off the whole-walk warp");
+    assert!(thesis_apart > 0.05, "the two windows agree ({thesis_apart}): the test no longer shows F");
 }

@@ -93,7 +93,7 @@ fn sixteen_poses() -> Vec<Clip> {
 fn layer_of(walk: &Clip, window: SampleWindow) -> posewarp::Result<Layer> {
     let poses = sixteen_poses();
     let refs: Vec<&Clip> = poses.iter().collect();
-    Layer::new(LiveWalk::new(walk)?, &refs, LayerConfig { window, form: Form::Euler })
+    Layer::new(LiveWalk::new(walk)?, &refs, LayerConfig { window: Some(window), form: Form::Euler })
 }
 
 fn feet_for_layer(seconds: f32) -> posewarp::Result<Feet> {

@@ -190,7 +190,7 @@ pub fn warp(a: &WarpArgs) -> Result<(), CliError> {
         Method::Quat => Form::Quaternion,
     };
     let live = LiveWalk::new(clip).map_err(lib)?;
-    let layer = Layer::new(live, &[&pose], LayerConfig { window, form }).map_err(lib)?;
+    let layer = Layer::new(live, &[&pose], LayerConfig { window: Some(window), form }).map_err(lib)?;
     let feet = if a.feet {
         let legs = Leg::find(s);
         if legs.is_empty() {
@@ -363,7 +363,7 @@ pub fn crowd(a: &CrowdArgs) -> Result<(), CliError> {
         None
     } else {
         let refs: Vec<&Clip> = poses.iter().collect();
-        Some(Layer::new(live, &refs, LayerConfig { window, form: Form::Euler }).map_err(lib)?)
+        Some(Layer::new(live, &refs, LayerConfig { window: Some(window), form: Form::Euler }).map_err(lib)?)
     };
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(a.threads.unwrap_or(0))

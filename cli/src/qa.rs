@@ -25,6 +25,8 @@ const WEIGHTS: [f32; 6] = [-1.0, 0.0, 0.25, 0.5, 1.0, 2.0];
 const POSE_COUNTS: [usize; 5] = [1, 1, 2, 4, 16];
 /// Frame rates the outputs are read at.
 const RATES: [f32; 2] = [60.0, 240.0];
+/// Rate the oracle's deltas are read at over the window (their fastest turn a step).
+const ORACLE_RATE: f32 = 120.0;
 /// Spike margin: a frame's turn may exceed the inputs' fastest by this factor
 /// (the LERP power turns at most |w| times its delta for |w| <= 2, and the
 /// layer's phase rows and the oracle's samples interpolate differently) ...
@@ -69,6 +71,7 @@ struct Figures {
     non_unit: usize,
     zero_weight_ulps: u32,
     full_weight_error: f64,
+    forms_apart: f64,
 }
 
 impl Figures {
@@ -79,6 +82,7 @@ impl Figures {
         self.non_unit += o.non_unit;
         self.zero_weight_ulps = self.zero_weight_ulps.max(o.zero_weight_ulps);
         self.full_weight_error = self.full_weight_error.max(o.full_weight_error);
+        self.forms_apart = self.forms_apart.max(o.forms_apart);
         if o.worst_ratio > self.worst_ratio {
             self.worst_ratio = o.worst_ratio;
             self.worst = o.worst.clone();
@@ -234,14 +238,12 @@ fn run_case(e: &Entry, rng: &mut Rng, poses_of_clip: &[Clip], case: usize) -> Re
         2 => Some((0..count).flat_map(|_| lower.iter().map(|&l| if l { 1.0 } else { 0.0 })).collect()),
         _ => Some((0..count * bones).map(|_| rng.unit()).collect()),
     };
-    let window = if case % 4 < 2 {
-        SampleWindow::default()
-    } else {
-        SampleWindow { start: 0.0, end: clip.duration().max(1.0), rate: 15.0 }
-    };
+    // the original's window, or the library's default: the whole walk
+    let chosen = if case % 4 < 2 { Some(SampleWindow::default()) } else { None };
     let refs: Vec<&Clip> = picked.iter().collect();
     let live = LiveWalk::new(clip).map_err(lib)?;
-    let layer = Layer::new(live, &refs, LayerConfig { window, form }).map_err(lib)?;
+    let layer = Layer::new(live, &refs, LayerConfig { window: chosen, form }).map_err(lib)?;
+    let window = layer.window();
     // the oracle's deltas: per pose, the thesis warp over the window (Euler), or none (quaternion: constant)
     let warps: Vec<Option<Warping>> = picked
         .iter()
@@ -277,7 +279,7 @@ fn run_case(e: &Entry, rng: &mut Rng, poses_of_clip: &[Clip], case: usize) -> Re
             e.skeleton.names()[b],
         )
     };
-    // each distinct pose's delta (the oracle's), over the window at the finest rate:
+    // each distinct pose's delta (the oracle's), over the window at ORACLE_RATE:
     // its fastest turn a frame and its largest angle, per bone
     let mut fine: Vec<(Vec<f64>, Vec<f64>)> = Vec::with_capacity(count);
     for i in 0..count {
@@ -286,8 +288,8 @@ fn run_case(e: &Entry, rng: &mut Rng, poses_of_clip: &[Clip], case: usize) -> Re
             continue;
         }
         let (mut rate_of, mut angle_of) = (vec![0.0f64; bones], vec![0.0f64; bones]);
-        let dt = 1.0 / RATES[1];
-        let n = ((window.end - window.start) * RATES[1]) as usize;
+        let dt = 1.0 / ORACLE_RATE;
+        let n = ((window.end - window.start) * ORACLE_RATE) as usize;
         for b in 0..bones {
             // quaternion form: ref^-1 * pose, ref the walk's hemisphere mean over the window (constant)
             let constant = match &warps[i] {
@@ -331,10 +333,14 @@ fn run_case(e: &Entry, rng: &mut Rng, poses_of_clip: &[Clip], case: usize) -> Re
         let mut delta_angle = vec![vec![0.0f64; bones]; count];
         let mut weight_rate = vec![vec![0.0f64; bones]; count];
         let mut weight_most = vec![vec![0.0f64; bones]; count];
+        // the walk at every frame, all bones at once
+        let mut walk_at = vec![Quat::IDENTITY; times.len() * bones];
+        for (k, &t) in times.iter().enumerate() {
+            clip.rotations(t, &mut walk_at[k * bones..(k + 1) * bones]).map_err(lib)?;
+        }
         for b in 0..bones {
-            for w in times.windows(2) {
-                let (a, c) = (clip.rotation(b, w[0]).map_err(lib)?, clip.rotation(b, w[1]).map_err(lib)?);
-                walk_rate[b] = walk_rate[b].max(angle(a, c));
+            for k in 1..times.len() {
+                walk_rate[b] = walk_rate[b].max(angle(walk_at[(k - 1) * bones + b], walk_at[k * bones + b]));
             }
             for i in 0..count {
                 for w in times.windows(2) {
@@ -342,8 +348,9 @@ fn run_case(e: &Entry, rng: &mut Rng, poses_of_clip: &[Clip], case: usize) -> Re
                     weight_rate[i][b] = weight_rate[i][b].max((x - y).abs());
                     weight_most[i][b] = weight_most[i][b].max(x.abs()).max(y.abs());
                 }
-                // the 240 Hz figures bound a slower rate's frame (a frame of it is several of these)
-                delta_rate[i][b] = fine[i].0[b] * (RATES[1] / rate) as f64;
+                // a frame at `rate` spans ORACLE_RATE / rate of the oracle's steps (at
+                // least one: a 240 Hz frame turns no faster than the 120 Hz step it lies in)
+                delta_rate[i][b] = fine[i].0[b] * (ORACLE_RATE / rate).max(1.0) as f64;
                 delta_angle[i][b] = fine[i].1[b];
             }
         }
@@ -434,6 +441,23 @@ fn measure(cases_per_clip: usize, seed: u64) -> Result<Vec<(String, String, Figu
             poses.push(turned(&frame, turn, true));
         }
         let mut row = Figures::default();
+        // how far the two forms part at full weight (default window), over a cycle at 60 Hz
+        let live = LiveWalk::new(&e.clip).map_err(lib)?;
+        for p in poses.iter().take(3) {
+            let layers = [Form::Euler, Form::Quaternion]
+                .map(|form| Layer::new(live.clone(), &[p], LayerConfig { window: None, form }));
+            let [Ok(a), Ok(b)] = layers else { continue };
+            let n = e.clip.bone_count();
+            let (mut qa, mut qb) = (vec![Quat::IDENTITY; n], vec![Quat::IDENTITY; n]);
+            for k in 0..(e.clip.duration().clamp(1.0, 8.0) * 60.0) as usize {
+                let t = k as f32 / 60.0;
+                a.evaluate(t, &[1.0], None, &mut qa).map_err(lib)?;
+                b.evaluate(t, &[1.0], None, &mut qb).map_err(lib)?;
+                for (x, y) in qa.iter().zip(&qb) {
+                    row.forms_apart = row.forms_apart.max(angle(*x, *y));
+                }
+            }
+        }
         for case in 0..cases_per_clip {
             row.add(&run_case(e, &mut rng, &poses, case)?);
         }
@@ -461,8 +485,15 @@ pub fn qa(cases: usize, seed: u64, markdown: Option<&Path>, gate: bool) -> Resul
     for (base, variant, f) in rows.iter().chain(std::iter::once(&("all".to_string(), String::new(), total.clone()))) {
         let _ = writeln!(
             md,
-            "| {base} | {variant} | {} | {} | {} | {:.2} | {} | {} | {:.1e} |",
-            f.cases, f.bone_frames, f.spikes, f.worst_ratio, f.non_unit, f.zero_weight_ulps, f.full_weight_error
+            "| {base} | {variant} | {} | {} | {} | {:.2} | {} | {} | {:.1e} | {:.3} |",
+            f.cases,
+            f.bone_frames,
+            f.spikes,
+            f.worst_ratio,
+            f.non_unit,
+            f.zero_weight_ulps,
+            f.full_weight_error,
+            f.forms_apart
         );
     }
     let _ = writeln!(md, "\nWorst case: {}", total.worst);
@@ -500,13 +531,14 @@ frames of the clip, and 3 frames with the root turned 177, 180 and -178
 degrees in heading and banked 40 degrees) and the cases: 1, 2, 4 or 16 poses, weights from
 -1, 0, 0.25, 0.5, 1, 2, constant or ramped (linear, smooth), no mask, upper
 body, lower body or fractional per-bone weights, Euler and quaternion form,
-the default window or the whole clip. Each case is read at 60 Hz over up to
+the original's window (2 to 6 s) or the layer's default (the whole walk). Each case is read at 60 Hz over up to
 8 s and at 240 Hz over a second.
 
 - **spike**: a bone turning, between two frames, more than 1.25 x the
   fastest of its inputs plus 2e-3 rad per 60th of a second; the inputs are
-  the walk's own turn, each pose's delta (the thesis warp's, measured over
-  the window) times its weight, and each ramp's change of weight times the
+  the walk's own turn, each pose's delta (the thesis warp's, its fastest
+  turn a 120 Hz step over the window; a 240 Hz frame is taken to turn no
+  faster than the step it lies in) times its weight, and each ramp's change of weight times the
   delta's angle. The factor covers the LERP power (it turns at most |w|
   times its delta for |w| <= 2) and the layer's phase rows against the
   oracle's samples.
@@ -515,6 +547,9 @@ the default window or the whole clip. Each case is read at 60 Hz over up to
   the keys, in ulps (0 is bit for bit).
 - **weight 1 vs warp**: the Euler form at full weight of its first pose at
   the window's samples against the thesis warp.
+- **Euler vs quaternion**: the largest angle between the two forms of one
+  pose at full weight (3 poses a clip, the default window, 60 Hz over up to
+  8 s): where it is large the choice of form matters (see docs/GUIDE.md).
 
 Before issue #24's fixes the same corpus (6 cases a clip) found 70 spikes
 (the hips of 01_01 turning 2.05 rad in a 240th of a second under 16 poses,
@@ -523,8 +558,11 @@ keys by whole values on tracks keyed at different times (they were resampled
 at 120 Hz) and by 2 ulps elsewhere (the walk's keys were stored normalised
 twice).
 
+A layer's default window is the whole walk: the original's window (2 to 6
+s) leaves the rest of a long capture's loop to a LERP between its ends, up
+to 1.2 rad off the whole-walk warp on 01_01 (`tests/layer.rs`). The forms'
+column says where the choice of form matters (docs/GUIDE.md reads it).
+
 Not yet measured here: joint positions by forward kinematics (the spike is
-on local rotations), the feet pass (issue #25), the layer beyond the
-window's phases on walks longer than the window (issue #24 F), and where
-each form is the better choice (#24 H).
+on local rotations) and the feet pass (issue #25).
 ";

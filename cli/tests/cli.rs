@@ -139,8 +139,12 @@ fn warp_01_01_with_a_pose_of_01_03_is_read_back_by_assimp() {
     let pose = bvh::load(&pose_file).unwrap().clip.pose_at(10.0).unwrap();
     // the library's own warp: the live layer over the whole walk at 15 Hz
     let window = SampleWindow { start: 0.0, end: walk.clip.duration(), rate: 15.0 };
-    let layer =
-        Layer::new(LiveWalk::new(&walk.clip).unwrap(), &[&pose], LayerConfig { window, form: Form::Euler }).unwrap();
+    let layer = Layer::new(
+        LiveWalk::new(&walk.clip).unwrap(),
+        &[&pose],
+        LayerConfig { window: Some(window), form: Form::Euler },
+    )
+    .unwrap();
     let names = walk.skeleton.names();
     for ext in ["bvh", "glb"] {
         let out = d.join(format!("warped.{ext}"));
@@ -539,7 +543,7 @@ fn glb_animation_errors_name_the_file_and_at_signs_in_file_names_work() {
 fn the_quality_gate_holds_over_the_corpus() {
     // (#24) CI's gate: no spike and no non-unit output over the corpus (6 seeded
     // cases a clip; docs/QUALITY.md has 12). On the tree before the layer's
-    // fixes this run found 70 spikes (the hips turning 2.05 rad in a 240th of
+    // fixes the gate's first version found 70 spikes (the hips turning 2.05 rad in a 240th of
     // a second) and weight 0 off the keys on tracks keyed at different times.
     let _ = cmu("01_01.bvh"); // says what to install when the captures are missing
     let (code, out, err) = run(&["qa", "--cases", "6", "--gate"]);

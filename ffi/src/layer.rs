@@ -37,16 +37,22 @@ impl From<pw_layer_form> for Form {
 #[repr(C)]
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct pw_layer_config {
-    /// Where the shift is measured (default 2.0 .. 6.0 s at 15 Hz).
+    /// Where the shift is measured, read when `whole_walk` is 0 (the
+    /// original's 2.0 .. 6.0 s at 15 Hz in the default). A window shorter
+    /// than the walk's cycle measures only the phases it covers: the others
+    /// are a LERP between the window's ends.
     pub window: pw_sample_window,
     /// A `pw_layer_form`: Euler (0, default) or quaternion (1).
     pub form: u32,
+    /// 1 (the default): measure over the whole walk, its cycle from 0 at
+    /// `window.rate`, so every phase of the loop is measured; 0: over `window`.
+    pub whole_walk: u32,
 }
 
-/// The default layer configuration: the original's window, the Euler form.
+/// The default layer configuration: the whole walk at 15 Hz, the Euler form.
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_layer_config_default() -> pw_layer_config {
-    pw_layer_config { window: SampleWindow::default().into(), form: pw_layer_form::PW_FORM_EULER as u32 }
+    pw_layer_config { window: SampleWindow::default().into(), form: pw_layer_form::PW_FORM_EULER as u32, whole_walk: 1 }
 }
 
 /// Prepares `walk` for live layers (its keys copied as they are). Free with
@@ -76,7 +82,7 @@ pub extern "C" fn pw_live_walk_free(walk: *mut pw_live_walk) {
 /// when you like. The count is checked before `poses` is read.
 ///
 /// Errors: `PW_NULL_POINTER` (`walk`, `poses`, a pose or `out`),
-/// `PW_INVALID_ARGUMENT` (form), `PW_COUNT_MISMATCH` (no poses, or a pose
+/// `PW_INVALID_ARGUMENT` (form, `whole_walk`), `PW_COUNT_MISMATCH` (no poses, or a pose
 /// with more than one key on a track), `PW_TOO_LARGE` (more than
 /// [`PW_MAX_POSES`] poses, or, in the Euler form, poses x window samples x
 /// bones above [`PW_MAX_LAYER_WORK`]),
@@ -100,7 +106,13 @@ pub extern "C" fn pw_layer_new(
         }
         let ptrs = slice(poses, pose_count, "poses")?;
         let clips = ptrs.iter().map(|&p| borrow(p, "a pose")).collect::<FfiResult<Vec<&Clip>>>()?;
-        let layer = Layer::new(Arc::clone(w), &clips, LayerConfig { window: cfg.window.into(), form })?;
+        let window: SampleWindow = cfg.window.into();
+        let window = match cfg.whole_walk {
+            0 => window,
+            1 => SampleWindow { start: 0.0, end: w.cycle(), rate: window.rate },
+            v => return Err(FfiError::Invalid(format!("whole_walk {v} (0 or 1)"))),
+        };
+        let layer = Layer::new(Arc::clone(w), &clips, LayerConfig { window: Some(window), form })?;
         write_out(out, pw_layer::into_raw(layer));
         Ok(())
     })
