@@ -145,7 +145,7 @@ int every_wrapper_checks() {
     // a phase of the cycle reads the time phase x cycle; the layer says its form and window
     float cycle = layer.value().cycle().value();
     EXPECT(cycle == walk.duration().value() && layer.value().form().value() == PW_FORM_EULER);
-    EXPECT(layer.value().window().value().start == 2.0f);
+    EXPECT(layer.value().window().value().start == 0.0f && layer.value().window().value().end == cycle);  // the whole walk
     pw_quat pq[21];
     EXPECT(layer.value().evaluate_phase(2.25f, {1.0f, 0.4f}, {}, pq, 21).ok());
     EXPECT(layer.value().evaluate(0.25f * cycle, {1.0f, 0.4f}, {}, lq, 21).ok());
