@@ -662,6 +662,11 @@ void dump_joints(App& app, int fw, int fh, int f, std::ofstream& dump) {
 /// span, as PNG files and one contact sheet. Returns the exit code.
 int capture(App& app, GLFWwindow* win, std::ofstream& dump) {
     const Options& o = app.opt;
+    // Hundreds of frames a run: stb's default deflate level (8) spent four
+    // fifths of the headless run compressing. Level 2 writes the same pixels
+    // in larger files, faster.
+    stbi_write_png_compression_level = 2;
+    stbi_write_force_png_filter = 1;  // "sub": no search over the five filters per line
     std::vector<int> views;
     if (o.view) views.push_back(o.view);
     else for (int v = 1; v <= demo::VIEWS; ++v) views.push_back(v);
