@@ -1443,6 +1443,28 @@ pw_status pw_layer_new(const struct pw_live_walk *walk,
                        struct pw_layer **out);
 
 /**
+ * As [`pw_layer_new`] for poses from other files: `pose_skeletons[i]` is
+ * the skeleton of `poses[i]`, and each pose's tracks are matched to
+ * `skeleton` (the walk's) by bone name, so a pose whose file orders its
+ * bones differently, or has bones the walk lacks, still lines up.
+ *
+ * Errors: `PW_NULL_POINTER`, `PW_INVALID_ARGUMENT` (form, `whole_walk`),
+ * `PW_COUNT_MISMATCH` (no poses, or a pose with more than one key on a
+ * track), `PW_TOO_LARGE` (as [`pw_layer_new`]), `PW_UNMATCHED_BONES` (a
+ * pose's skeleton lacks a bone of the walk's; the message names them all),
+ * `PW_BONE_COUNT_MISMATCH` (a skeleton and its clip, or the walk's skeleton
+ * and the walk, disagree), `PW_NON_FINITE`, `PW_INVALID_SAMPLE_RATE`,
+ * `PW_INVALID_WINDOW`.
+ */
+pw_status pw_layer_new_named(const struct pw_skeleton *skeleton,
+                             const struct pw_live_walk *walk,
+                             const struct pw_skeleton *const *pose_skeletons,
+                             const struct pw_clip *const *poses,
+                             size_t pose_count,
+                             const struct pw_layer_config *config,
+                             struct pw_layer **out);
+
+/**
  * Frees a layer; NULL is a no-op.
  */
 void pw_layer_free(struct pw_layer *layer);

@@ -656,6 +656,25 @@ public:
         pw_layer* l = nullptr;
         return detail::owned<Layer>(pw_layer_new(walk.get(), raw.data(), raw.size(), config, &l), l);
     }
+    /// A pose from another file and that file's skeleton.
+    struct NamedPose {
+        const Skeleton* skeleton;
+        const Clip* pose;
+    };
+    /// Poses from other files: each pose's bones matched to `skeleton` (the
+    /// walk's) by name; PW_UNMATCHED_BONES names the walk's bones a pose lacks.
+    static Result<Layer> create_named(const Skeleton& skeleton, const LiveWalk& walk, Span<NamedPose> poses,
+                                      const pw_layer_config* config = nullptr) {
+        std::vector<const pw_skeleton*> rs;
+        std::vector<const pw_clip*> rc;
+        for (const NamedPose& p : poses) {
+            rs.push_back(p.skeleton ? p.skeleton->get() : nullptr);
+            rc.push_back(p.pose ? p.pose->get() : nullptr);
+        }
+        pw_layer* l = nullptr;
+        return detail::owned<Layer>(
+            pw_layer_new_named(skeleton.get(), walk.get(), rs.data(), rc.data(), rc.size(), config, &l), l);
+    }
     Result<size_t> bone_count() const {
         size_t n = 0;
         return detail::value(pw_layer_counts(get(), &n, nullptr), n);

@@ -53,9 +53,11 @@ use glam::Quat;
 use crate::clip::{Clip, Track};
 use crate::error::{Error, Result, finite, try_vec};
 use crate::limits::MAX_LAYER_WORK;
+use crate::mapping::BoneMap;
 use crate::math::loop_time;
 use crate::sample::{SampleBank, SampleWindow};
 use crate::schedule::Schedule;
+use crate::skeleton::Skeleton;
 use crate::warp::{Method, WarpConfig, Warping};
 
 /// Sample rate of the whole-walk window (the original's rate).
@@ -271,6 +273,36 @@ impl Layer {
             Form::Quaternion => (Vec::new(), quaternion_deltas(&walk, poses, w)?),
         };
         Ok(Layer { walk, config, poses: poses.len(), phases, deltas })
+    }
+
+    /// As [`Layer::new`] for poses from other files: each pose comes with
+    /// its skeleton, and its tracks are matched to `skeleton` (the walk's)
+    /// by bone name ([`BoneMap::by_name`]), so a pose whose skeleton orders
+    /// its bones differently, or has bones the walk lacks, still lines up.
+    /// Fails with [`Error::UnmatchedBones`] naming every bone of the walk a
+    /// pose's skeleton lacks (it never guesses), and with
+    /// [`Error::BoneCountMismatch`] where a skeleton and its clip disagree.
+    pub fn new_named(
+        skeleton: &Skeleton,
+        walk: Arc<LiveWalk>,
+        poses: &[(&Skeleton, &Clip)],
+        config: LayerConfig,
+    ) -> Result<Layer> {
+        if skeleton.bone_count() != walk.bone_count() {
+            return Err(Error::BoneCountMismatch { expected: skeleton.bone_count(), found: walk.bone_count() });
+        }
+        if poses.len() > MAX_POSES {
+            return Err(Error::TooLarge { what: format!("{} poses (1 to {MAX_POSES})", poses.len()) });
+        }
+        let mut mapped = Vec::with_capacity(poses.len());
+        for (s, clip) in poses {
+            if s.bone_count() != clip.bone_count() {
+                return Err(Error::BoneCountMismatch { expected: s.bone_count(), found: clip.bone_count() });
+            }
+            mapped.push(BoneMap::by_name(s, skeleton)?.apply(clip)?);
+        }
+        let refs: Vec<&Clip> = mapped.iter().collect();
+        Layer::new(walk, &refs, config)
     }
 
     /// Number of bones.

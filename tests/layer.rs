@@ -453,3 +453,44 @@ fn by_default_a_layer_measures_every_phase_of_a_long_walk() {
     println!("01_01, pose at 10 s: the original's window is up to {thesis_apart} rad off the whole-walk warp");
     assert!(thesis_apart > 0.05, "the two windows agree ({thesis_apart}): the test no longer shows F");
 }
+
+#[test]
+fn poses_from_other_files_are_matched_by_bone_name() {
+    // (G) the layer never saw a skeleton: a pose from a file whose bones come
+    // in another order was taken bone for bone. new_named matches by name.
+    let skel = builtin::skeleton();
+    let walk = builtin::walk();
+    let crouch = builtin::clip("crouch").unwrap();
+    let n = skel.bone_count();
+    // the same skeleton, bones reversed (parents after children are fine for names), and an extra bone
+    let order: Vec<usize> = (0..n).rev().collect();
+    let mut names: Vec<String> = order.iter().map(|&b| skel.names()[b].clone()).collect();
+    names.push("prop".into());
+    let other = posewarp::Skeleton::new(names, vec![None; n + 1], vec![glam::Vec3::Y; n + 1]).unwrap();
+    let mut rotations: Vec<Quat> = order.iter().map(|&b| crouch.rotation(b, 0.0).unwrap()).collect();
+    rotations.push(Quat::from_rotation_x(1.0));
+    let reordered = Clip::pose(&rotations).unwrap();
+    let live = LiveWalk::new(&walk).unwrap();
+    let direct = Layer::new(live.clone(), &[&crouch], LayerConfig::default()).unwrap();
+    let named = Layer::new_named(&skel, live.clone(), &[(&other, &reordered)], LayerConfig::default()).unwrap();
+    for t in [0.0f32, 0.3, 0.8] {
+        assert_eq!(eval(&direct, t, &[0.7], None), eval(&named, t, &[0.7], None), "t = {t}");
+    }
+    // taken bone for bone, the reordered pose is another pose
+    let wrong = Clip::pose(&rotations[..n]).unwrap();
+    let naive = Layer::new(live.clone(), &[&wrong], LayerConfig::default()).unwrap();
+    assert!(worst(&eval(&direct, 0.3, &[1.0], None), &eval(&naive, 0.3, &[1.0], None)) > 0.1);
+    // a pose skeleton without a bone of the walk's: named, never guessed
+    let short =
+        posewarp::Skeleton::new(skel.names()[1..].to_vec(), vec![None; n - 1], vec![glam::Vec3::Y; n - 1]).unwrap();
+    let short_pose = Clip::pose(&vec![Quat::IDENTITY; n - 1]).unwrap();
+    match Layer::new_named(&skel, live.clone(), &[(&short, &short_pose)], LayerConfig::default()) {
+        Err(Error::UnmatchedBones { names }) => assert_eq!(names, vec![skel.names()[0].clone()]),
+        other => panic!("wanted UnmatchedBones, got {other:?}"),
+    }
+    // a skeleton and its clip that disagree
+    assert!(matches!(
+        Layer::new_named(&skel, live, &[(&other, &crouch)], LayerConfig::default()),
+        Err(Error::BoneCountMismatch { .. })
+    ));
+}

@@ -100,22 +100,71 @@ pub extern "C" fn pw_layer_new(
         let out = out_ptr(out, "out")?;
         let w = borrow(walk, "walk")?;
         let cfg = if config.is_null() { pw_layer_config_default() } else { read(config, "config")? };
-        let form: Form = decode::<pw_layer_form>("form", cfg.form)?.into();
+        let config = layer_config(&cfg, w)?;
         if pose_count > PW_MAX_POSES {
             return Err(Error::TooLarge { what: format!("{pose_count} poses (1 to {PW_MAX_POSES})") }.into());
         }
         let ptrs = slice(poses, pose_count, "poses")?;
         let clips = ptrs.iter().map(|&p| borrow(p, "a pose")).collect::<FfiResult<Vec<&Clip>>>()?;
-        let window: SampleWindow = cfg.window.into();
-        let window = match cfg.whole_walk {
-            0 => window,
-            1 => SampleWindow { start: 0.0, end: w.cycle(), rate: window.rate },
-            v => return Err(FfiError::Invalid(format!("whole_walk {v} (0 or 1)"))),
-        };
-        let layer = Layer::new(Arc::clone(w), &clips, LayerConfig { window: Some(window), form })?;
+        let layer = Layer::new(Arc::clone(w), &clips, config)?;
         write_out(out, pw_layer::into_raw(layer));
         Ok(())
     })
+}
+
+/// As [`pw_layer_new`] for poses from other files: `pose_skeletons[i]` is
+/// the skeleton of `poses[i]`, and each pose's tracks are matched to
+/// `skeleton` (the walk's) by bone name, so a pose whose file orders its
+/// bones differently, or has bones the walk lacks, still lines up.
+///
+/// Errors: `PW_NULL_POINTER`, `PW_INVALID_ARGUMENT` (form, `whole_walk`),
+/// `PW_COUNT_MISMATCH` (no poses, or a pose with more than one key on a
+/// track), `PW_TOO_LARGE` (as [`pw_layer_new`]), `PW_UNMATCHED_BONES` (a
+/// pose's skeleton lacks a bone of the walk's; the message names them all),
+/// `PW_BONE_COUNT_MISMATCH` (a skeleton and its clip, or the walk's skeleton
+/// and the walk, disagree), `PW_NON_FINITE`, `PW_INVALID_SAMPLE_RATE`,
+/// `PW_INVALID_WINDOW`.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_layer_new_named(
+    skeleton: *const super::skeleton::pw_skeleton,
+    walk: *const pw_live_walk,
+    pose_skeletons: *const *const super::skeleton::pw_skeleton,
+    poses: *const *const super::clip::pw_clip,
+    pose_count: usize,
+    config: *const pw_layer_config,
+    out: *mut *mut pw_layer,
+) -> pw_status {
+    entry!(|| {
+        let out = out_ptr(out, "out")?;
+        let s = borrow(skeleton, "skeleton")?;
+        let w = borrow(walk, "walk")?;
+        let cfg = if config.is_null() { pw_layer_config_default() } else { read(config, "config")? };
+        let config = layer_config(&cfg, w)?;
+        if pose_count > PW_MAX_POSES {
+            return Err(Error::TooLarge { what: format!("{pose_count} poses (1 to {PW_MAX_POSES})") }.into());
+        }
+        let skels = slice(pose_skeletons, pose_count, "pose_skeletons")?;
+        let clips = slice(poses, pose_count, "poses")?;
+        let pairs = skels
+            .iter()
+            .zip(clips)
+            .map(|(&sk, &c)| Ok((borrow(sk, "a pose skeleton")?, borrow(c, "a pose")?)))
+            .collect::<FfiResult<Vec<_>>>()?;
+        write_out(out, pw_layer::into_raw(Layer::new_named(s, Arc::clone(w), &pairs, config)?));
+        Ok(())
+    })
+}
+
+/// A C layer configuration as a Rust one (the form and `whole_walk` checked).
+fn layer_config(cfg: &pw_layer_config, walk: &LiveWalk) -> FfiResult<LayerConfig> {
+    let form: Form = decode::<pw_layer_form>("form", cfg.form)?.into();
+    let window: SampleWindow = cfg.window.into();
+    let window = match cfg.whole_walk {
+        0 => window,
+        1 => SampleWindow { start: 0.0, end: walk.cycle(), rate: window.rate },
+        v => return Err(FfiError::Invalid(format!("whole_walk {v} (0 or 1)"))),
+    };
+    Ok(LayerConfig { window: Some(window), form })
 }
 
 /// Frees a layer; NULL is a no-op.

@@ -731,6 +731,29 @@ fn table() -> Vec<Row> {
         pw_layer_new: "NaN window" => PW_NON_FINITE, |f| probe(hs(), |o| pw_layer_new(f.live, [f.pose as *const pw_clip].as_ptr(), 1, &pw_layer_config { window: pw_sample_window { end: f32::NAN, ..W }, form: 0, whole_walk: 0 }, o));
         pw_layer_new: "rate 0" => PW_INVALID_SAMPLE_RATE, |f| probe(hs(), |o| pw_layer_new(f.live, [f.pose as *const pw_clip].as_ptr(), 1, &pw_layer_config { window: pw_sample_window { rate: 0.0, ..W }, form: 1, whole_walk: 0 }, o));
         pw_layer_new: "end before start" => PW_INVALID_WINDOW, |f| probe(hs(), |o| pw_layer_new(f.live, [f.pose as *const pw_clip].as_ptr(), 1, &pw_layer_config { window: pw_sample_window { end: 1.0, ..W }, form: 0, whole_walk: 0 }, o));
+        pw_layer_new_named: "NULL skeleton" => PW_NULL_POINTER, |f| probe(hs(), |o| pw_layer_new_named(null(), f.live, [f.skel as *const pw_skeleton].as_ptr(), [f.pose as *const pw_clip].as_ptr(), 1, null(), o));
+        pw_layer_new_named: "NULL walk" => PW_NULL_POINTER, |f| probe(hs(), |o| pw_layer_new_named(f.skel, null(), [f.skel as *const pw_skeleton].as_ptr(), [f.pose as *const pw_clip].as_ptr(), 1, null(), o));
+        pw_layer_new_named: "NULL pose_skeletons" => PW_NULL_POINTER, |f| probe(hs(), |o| pw_layer_new_named(f.skel, f.live, null(), [f.pose as *const pw_clip].as_ptr(), 1, null(), o));
+        pw_layer_new_named: "NULL poses" => PW_NULL_POINTER, |f| probe(hs(), |o| pw_layer_new_named(f.skel, f.live, [f.skel as *const pw_skeleton].as_ptr(), null(), 1, null(), o));
+        pw_layer_new_named: "a NULL pose skeleton" => PW_NULL_POINTER, |f| probe(hs(), |o| pw_layer_new_named(f.skel, f.live, [null::<pw_skeleton>()].as_ptr(), [f.pose as *const pw_clip].as_ptr(), 1, null(), o));
+        pw_layer_new_named: "NULL out" => PW_NULL_POINTER, |f| (pw_layer_new_named(f.skel, f.live, [f.skel as *const pw_skeleton].as_ptr(), [f.pose as *const pw_clip].as_ptr(), 1, null(), null_mut()), true);
+        pw_layer_new_named: "form 2" => PW_INVALID_ARGUMENT, |f| probe(hs(), |o| pw_layer_new_named(f.skel, f.live, [f.skel as *const pw_skeleton].as_ptr(), [f.pose as *const pw_clip].as_ptr(), 1, &pw_layer_config { form: 2, ..pw_layer_config_default() }, o));
+        pw_layer_new_named: "no poses" => PW_COUNT_MISMATCH, |f| probe(hs(), |o| pw_layer_new_named(f.skel, f.live, null(), null(), 0, null(), o));
+        pw_layer_new_named: "a count of 64 for one pose" => PW_TOO_LARGE, |f| probe(hs(), |o| pw_layer_new_named(f.skel, f.live, [f.skel as *const pw_skeleton].as_ptr(), [f.pose as *const pw_clip].as_ptr(), 64, null(), o));
+        pw_layer_new_named: "a 21-bone skeleton with a 3-bone pose" => PW_BONE_COUNT_MISMATCH, |f| probe(hs(), |o| pw_layer_new_named(f.skel, f.live, [f.skel as *const pw_skeleton].as_ptr(), [f.small as *const pw_clip].as_ptr(), 1, null(), o));
+        pw_layer_new_named: "a pose skeleton of other names" => PW_UNMATCHED_BONES, |f| {
+            let names: Vec<Vec<c_char>> = (0..3).map(|i| c(&format!("other{i}"))).collect();
+            let ptrs: Vec<*const c_char> = names.iter().map(|n| n.as_ptr()).collect();
+            let mut other = null_mut();
+            assert_eq!(pw_skeleton_new(ptrs.as_ptr(), [-1, 0, 1].as_ptr(), [Z; 3].as_ptr(), 3, &mut other), PW_OK);
+            let r = probe(hs(), |o| pw_layer_new_named(f.skel, f.live, [other as *const pw_skeleton].as_ptr(), [f.small as *const pw_clip].as_ptr(), 1, null(), o));
+            pw_skeleton_free(other);
+            r
+        };
+        pw_layer_new_named: "NaN window" => PW_NON_FINITE, |f| probe(hs(), |o| pw_layer_new_named(f.skel, f.live, [f.skel as *const pw_skeleton].as_ptr(), [f.pose as *const pw_clip].as_ptr(), 1, &pw_layer_config { window: pw_sample_window { end: f32::NAN, ..W }, form: 0, whole_walk: 0 }, o));
+        pw_layer_new_named: "rate 0" => PW_INVALID_SAMPLE_RATE, |f| probe(hs(), |o| pw_layer_new_named(f.skel, f.live, [f.skel as *const pw_skeleton].as_ptr(), [f.pose as *const pw_clip].as_ptr(), 1, &pw_layer_config { window: pw_sample_window { rate: 0.0, ..W }, form: 0, whole_walk: 0 }, o));
+        pw_layer_new_named: "end before start" => PW_INVALID_WINDOW, |f| probe(hs(), |o| pw_layer_new_named(f.skel, f.live, [f.skel as *const pw_skeleton].as_ptr(), [f.pose as *const pw_clip].as_ptr(), 1, &pw_layer_config { window: pw_sample_window { end: 1.0, ..W }, form: 0, whole_walk: 0 }, o));
+        pw_layer_new_named: "a pose with two keys" => PW_COUNT_MISMATCH, |f| probe(hs(), |o| pw_layer_new_named(f.skel, f.live, [f.skel as *const pw_skeleton].as_ptr(), [f.walk as *const pw_clip].as_ptr(), 1, null(), o));
         pw_layer_free: "NULL is a no-op" => PW_OK, |_f| { pw_layer_free(null_mut()); (PW_OK, true) };
         pw_layer_counts: "NULL layer" => PW_NULL_POINTER, |_f| probe(U, |o| pw_layer_counts(null(), o, null_mut()));
         pw_layer_bytes: "NULL layer" => PW_NULL_POINTER, |_f| probe(U, |o| pw_layer_bytes(null(), o));

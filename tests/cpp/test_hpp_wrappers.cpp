@@ -151,6 +151,14 @@ int every_wrapper_checks() {
     EXPECT(layer.value().evaluate(0.25f * cycle, {1.0f, 0.4f}, {}, lq, 21).ok());
     for (int b = 0; b < 21; ++b) EXPECT(pq[b].x == lq[b].x && pq[b].w == lq[b].w);
     EXPECT(fails_with(layer.value().evaluate_phase(NAN, {1.0f, 1.0f}, {}, lq, 21), PW_NON_FINITE));
+    // poses from other files, matched by bone name: the same skeleton gives the same layer
+    auto named = Layer::create_named(skel, live, {{&skel, &pose}, {&skel, &arms}});
+    EXPECT(named.ok());
+    pw_quat nq[21];
+    EXPECT(named.value().evaluate(0.4f, {1.0f, 0.4f}, {}, nq, 21).ok());
+    EXPECT(layer.value().evaluate(0.4f, {1.0f, 0.4f}, {}, lq, 21).ok());
+    for (int b = 0; b < 21; ++b) EXPECT(nq[b].x == lq[b].x && nq[b].w == lq[b].w);
+    EXPECT(fails_with(Layer::create_named(skel, live, {{nullptr, &pose}}), PW_NULL_POINTER));
     EXPECT(fails_with(Layer::create(live, {nullptr}), PW_NULL_POINTER));
     pw_layer_config qc = default_layer_config();
     qc.form = PW_FORM_QUATERNION;
