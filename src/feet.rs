@@ -43,15 +43,32 @@ pub struct Leg {
 /// Name sets tried by [`Leg::find`], left then right: the built-in
 /// stick-man, CMU-style BVH, and common game rigs (with or without a
 /// `mixamorig:`-style prefix, in any case).
-const NAMES: &[[&str; 4]] = &[
-    ["thigh_l", "calf_l", "foot_l", "toe_l"],
-    ["thigh_r", "calf_r", "foot_r", "toe_r"],
-    ["leftupleg", "leftleg", "leftfoot", "lefttoebase"],
-    ["rightupleg", "rightleg", "rightfoot", "righttoebase"],
-    ["l_thigh", "l_calf", "l_foot", "l_toe"],
-    ["r_thigh", "r_calf", "r_foot", "r_toe"],
-    ["lhipjoint", "lfemur", "ltibia", "lfoot"],
-    ["rhipjoint", "rfemur", "rtibia", "rfoot"],
+/// Leg chains by bone name (lower case, any `prefix:` dropped): thigh, calf,
+/// foot, then the toe names that may follow. Left and right of each
+/// convention; the first chain found of a side wins.
+const NAMES: &[([&str; 3], &[&str])] = &[
+    // Unreal, and the built-in stick-man
+    (["thigh_l", "calf_l", "foot_l"], &["toe_l", "ball_l"]),
+    (["thigh_r", "calf_r", "foot_r"], &["toe_r", "ball_r"]),
+    // CMU BVH, Mixamo (`mixamorig:`)
+    (["leftupleg", "leftleg", "leftfoot"], &["lefttoebase", "lefttoe"]),
+    (["rightupleg", "rightleg", "rightfoot"], &["righttoebase", "righttoe"]),
+    (["l_thigh", "l_calf", "l_foot"], &["l_toe"]),
+    (["r_thigh", "r_calf", "r_foot"], &["r_toe"]),
+    // CMU ASF: lhipjoint runs from the pelvis to the hip; the thigh is lfemur
+    (["lfemur", "ltibia", "lfoot"], &["ltoes"]),
+    (["rfemur", "rtibia", "rfoot"], &["rtoes"]),
+    // Unity humanoid
+    (["leftupperleg", "leftlowerleg", "leftfoot"], &["lefttoes"]),
+    (["rightupperleg", "rightlowerleg", "rightfoot"], &["righttoes"]),
+    // Blender rigify (deform bones) and metarig
+    (["def-thigh.l", "def-shin.l", "def-foot.l"], &["def-toe.l"]),
+    (["def-thigh.r", "def-shin.r", "def-foot.r"], &["def-toe.r"]),
+    (["thigh.l", "shin.l", "foot.l"], &["toe.l"]),
+    (["thigh.r", "shin.r", "foot.r"], &["toe.r"]),
+    // Vicon / MotionBuilder
+    (["lefthip", "leftknee", "leftankle"], &["lefttoes", "lefttoe"]),
+    (["righthip", "rightknee", "rightankle"], &["righttoes", "righttoe"]),
 ];
 
 impl Leg {
@@ -93,11 +110,13 @@ impl Leg {
             skeleton.names().iter().map(|n| n.rsplit(':').next().unwrap_or(n).to_lowercase()).collect();
         let at = |name: &str| lower.iter().position(|n| n == name);
         let mut legs = Vec::new();
-        for set in NAMES {
-            if let (Some(hip), Some(knee), Some(ankle)) = (at(set[0]), at(set[1]), at(set[2])) {
-                let leg = Leg { hip, knee, ankle, toe: at(set[3]) };
+        for (chain, toes) in NAMES {
+            if let (Some(hip), Some(knee), Some(ankle)) = (at(chain[0]), at(chain[1]), at(chain[2])) {
+                let toe = toes.iter().find_map(|t| at(t));
+                let leg = Leg { hip, knee, ankle, toe };
                 let leg = if leg.validate(skeleton).is_ok() { leg } else { Leg { toe: None, ..leg } };
-                if leg.validate(skeleton).is_ok() && !legs.contains(&leg) {
+                let known = legs.iter().any(|l: &Leg| (l.hip, l.knee, l.ankle) == (hip, knee, ankle));
+                if leg.validate(skeleton).is_ok() && !known {
                     legs.push(leg);
                 }
             }

@@ -460,3 +460,41 @@ fn the_pass_returns_unit_rotations_far_from_the_walk() {
     }
     assert!(worst < 1e-5, "an output is {worst} off unit length");
 }
+
+#[test]
+fn legs_are_found_under_every_naming_convention_and_asf_thighs_are_the_femurs() {
+    // (#24 corpus, #25 any rig) the built-in skeleton's leg bones renamed to
+    // each convention: the same bones are found. CMU ASF's lhipjoint runs from
+    // the pelvis to the hip, so the thigh is lfemur (it was taken one bone up).
+    let skel = builtin::skeleton();
+    let base = Leg::find(&skel);
+    assert_eq!(base.len(), 2);
+    let conventions: [([&str; 3], [&str; 3]); 7] = [
+        (["lfemur", "ltibia", "lfoot"], ["rfemur", "rtibia", "rfoot"]),
+        (
+            ["mixamorig:LeftUpLeg", "mixamorig:LeftLeg", "mixamorig:LeftFoot"],
+            ["mixamorig:RightUpLeg", "mixamorig:RightLeg", "mixamorig:RightFoot"],
+        ),
+        (["LeftUpperLeg", "LeftLowerLeg", "LeftFoot"], ["RightUpperLeg", "RightLowerLeg", "RightFoot"]),
+        (["DEF-thigh.L", "DEF-shin.L", "DEF-foot.L"], ["DEF-thigh.R", "DEF-shin.R", "DEF-foot.R"]),
+        (["thigh.L", "shin.L", "foot.L"], ["thigh.R", "shin.R", "foot.R"]),
+        (["LeftHip", "LeftKnee", "LeftAnkle"], ["RightHip", "RightKnee", "RightAnkle"]),
+        (["thigh_l", "calf_l", "foot_l"], ["thigh_r", "calf_r", "foot_r"]),
+    ];
+    for (left, right) in conventions {
+        let mut names = skel.names().to_vec();
+        for (leg, marks) in base.iter().zip([left, right]) {
+            for (b, m) in [leg.hip, leg.knee, leg.ankle].into_iter().zip(marks) {
+                names[b] = m.to_string();
+            }
+            if let Some(t) = leg.toe {
+                names[t] = format!("unnamed_toe_{t}");
+            }
+        }
+        let renamed = posewarp::Skeleton::new(names.clone(), skel.parents().to_vec(), skel.offsets().to_vec()).unwrap();
+        let found = Leg::find(&renamed);
+        let chains: Vec<_> = found.iter().map(|l| (l.hip, l.knee, l.ankle)).collect();
+        let want: Vec<_> = base.iter().map(|l| (l.hip, l.knee, l.ankle)).collect();
+        assert_eq!(chains, want, "{left:?}: {names:?}");
+    }
+}

@@ -9,6 +9,7 @@ use std::fmt::Write as _;
 use std::path::Path;
 
 use glam::{DQuat, Quat, Vec3};
+use posewarp::feet::Leg;
 use posewarp::schedule::Ramp;
 use posewarp::{
     Clip, Form, Layer, LayerConfig, LiveWalk, PositionKey, RotationKey, SampleWindow, Schedule, Skeleton, Source,
@@ -205,6 +206,74 @@ fn corpus() -> Result<Vec<Entry>, CliError> {
         add("keys at different times".into(), unshared(&clip));
     }
     Ok(out)
+}
+
+/// Leg bone names of other conventions: hip (thigh), knee (calf), ankle
+/// (foot), toe, for the left side; the right side swaps the marks.
+const CONVENTIONS: [(&str, [&str; 4], [&str; 4]); 6] = [
+    ("CMU ASF", ["lfemur", "ltibia", "lfoot", "ltoes"], ["rfemur", "rtibia", "rfoot", "rtoes"]),
+    (
+        "Mixamo",
+        ["mixamorig:LeftUpLeg", "mixamorig:LeftLeg", "mixamorig:LeftFoot", "mixamorig:LeftToeBase"],
+        ["mixamorig:RightUpLeg", "mixamorig:RightLeg", "mixamorig:RightFoot", "mixamorig:RightToeBase"],
+    ),
+    ("Unreal", ["thigh_l", "calf_l", "foot_l", "ball_l"], ["thigh_r", "calf_r", "foot_r", "ball_r"]),
+    (
+        "Unity humanoid",
+        ["LeftUpperLeg", "LeftLowerLeg", "LeftFoot", "LeftToes"],
+        ["RightUpperLeg", "RightLowerLeg", "RightFoot", "RightToes"],
+    ),
+    (
+        "Blender rigify",
+        ["DEF-thigh.L", "DEF-shin.L", "DEF-foot.L", "DEF-toe.L"],
+        ["DEF-thigh.R", "DEF-shin.R", "DEF-foot.R", "DEF-toe.R"],
+    ),
+    ("Blender metarig", ["thigh.L", "shin.L", "foot.L", "toe.L"], ["thigh.R", "shin.R", "foot.R", "toe.R"]),
+];
+
+/// Per base skeleton and naming convention: are the same legs found by name
+/// once the leg bones carry that convention's names?
+fn legs_by_name(corpus: &[Entry]) -> Vec<(String, String, String)> {
+    let mut rows = Vec::new();
+    let mut seen: Vec<&str> = Vec::new();
+    for e in corpus {
+        if seen.contains(&e.base) {
+            continue;
+        }
+        seen.push(e.base);
+        let legs = Leg::find(&e.skeleton);
+        for (name, left, right) in CONVENTIONS {
+            let mut names = e.skeleton.names().to_vec();
+            if legs.len() == 2 {
+                for (leg, marks) in legs.iter().zip([left, right]) {
+                    let bones = [Some(leg.hip), Some(leg.knee), Some(leg.ankle), leg.toe];
+                    for (b, m) in bones.iter().zip(marks) {
+                        if let Some(b) = b {
+                            names[*b] = m.to_string();
+                        }
+                    }
+                }
+            }
+            let renamed = Skeleton::new(names, e.skeleton.parents().to_vec(), e.skeleton.offsets().to_vec());
+            let verdict = match renamed {
+                Ok(r) if legs.len() == 2 => {
+                    let found = Leg::find(&r);
+                    let same = |a: &Leg, b: &Leg| (a.hip, a.knee, a.ankle) == (b.hip, b.knee, b.ankle);
+                    if found.len() == 2 && found.iter().zip(&legs).all(|(a, b)| same(a, b)) {
+                        "both legs".to_string()
+                    } else if found.is_empty() {
+                        "no leg found".to_string()
+                    } else {
+                        format!("{} leg(s), not the same bones", found.len())
+                    }
+                }
+                Ok(_) => format!("the base has {} legs", legs.len()),
+                Err(err) => err.to_string(),
+            };
+            rows.push((e.base.to_string(), name.to_string(), verdict));
+        }
+    }
+    rows
 }
 
 fn lib(e: posewarp::Error) -> CliError {
@@ -497,6 +566,14 @@ pub fn qa(cases: usize, seed: u64, markdown: Option<&Path>, gate: bool) -> Resul
         );
     }
     let _ = writeln!(md, "\nWorst case: {}", total.worst);
+    let legs = legs_by_name(&corpus()?);
+    let _ = writeln!(md, "\nLegs found by name (the feet pass's `Leg::find`), the leg bones renamed:\n");
+    let _ = writeln!(md, "| clip | convention | found |");
+    let _ = writeln!(md, "|---|---|---|");
+    for (base, conv, verdict) in &legs {
+        let _ = writeln!(md, "| {base} | {conv} | {verdict} |");
+    }
+    let missed = legs.iter().filter(|r| r.2 != "both legs").count();
     say!("{md}");
     if let Some(path) = markdown {
         let doc = format!(
@@ -505,9 +582,9 @@ pub fn qa(cases: usize, seed: u64, markdown: Option<&Path>, gate: bool) -> Resul
         );
         posewarp::io::atomic::write_file(path, doc.as_bytes()).map_err(lib)?;
     }
-    if gate && (total.spikes > 0 || total.non_unit > 0) {
+    if gate && (total.spikes > 0 || total.non_unit > 0 || missed > 0) {
         return Err(CliError::input(format!(
-            "qa gate: {} spikes and {} non-unit outputs over {} bone-frames (both must be 0)",
+            "qa gate: {} spikes and {} non-unit outputs over {} bone-frames, {missed} rig conventions whose legs are not found (all must be 0)",
             total.spikes, total.non_unit, total.bone_frames
         )));
     }
@@ -557,6 +634,13 @@ where the inputs allow 0.23: delta rows of opposite signs), weight 0 off the
 keys by whole values on tracks keyed at different times (they were resampled
 at 120 Hz) and by 2 ulps elsewhere (the walk's keys were stored normalised
 twice).
+
+The legs table renames each clip's leg bones to the conventions of other
+rigs (CMU ASF, Mixamo, Unreal, Unity humanoid, Blender rigify and metarig)
+and asks the feet pass's `Leg::find` for them; the gate fails on any it
+misses. Before this table existed, Unity, rigify, metarig and Vicon names
+(Boxing_Toes's `LeftHip`) found no leg, and CMU ASF names found the wrong
+bones (`lhipjoint` taken for the thigh).
 
 A layer's default window is the whole walk: the original's window (2 to 6
 s) leaves the rest of a long capture's loop to a LERP between its ends, up

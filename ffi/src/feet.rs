@@ -118,9 +118,13 @@ pub extern "C" fn pw_feet_config_default() -> pw_feet_config {
 }
 
 /// Finds the contacts of `walk` on `skeleton` for `legs` (`leg_count` of
-/// them), or for the legs found by bone name when `legs` is NULL (the
-/// built-in stick-man, CMU-style `LeftUpLeg`/`LeftLeg`/`LeftFoot`, game
-/// rigs' `thigh_l`/`calf_l`/`foot_l`, with or without a `prefix:`).
+/// them), or for the legs found by bone name when `legs` is NULL, with or
+/// without a `prefix:`: the built-in stick-man and Unreal (`thigh_l`,
+/// `calf_l`, `foot_l`), CMU BVH and Mixamo (`LeftUpLeg`, `LeftLeg`,
+/// `LeftFoot`), CMU ASF (`lfemur`, `ltibia`, `lfoot`), Unity humanoid
+/// (`LeftUpperLeg`, `LeftLowerLeg`, `LeftFoot`), Blender rigify and metarig
+/// (`DEF-thigh.L` / `thigh.L`, `shin.L`, `foot.L`), Vicon and MotionBuilder
+/// (`LeftHip`, `LeftKnee`, `LeftAnkle`).
 /// `config` NULL means [`pw_feet_config_default`].
 ///
 /// Errors: `PW_NULL_POINTER`, `PW_UNKNOWN_NAME` (no legs given or found),
