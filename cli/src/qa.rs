@@ -11,6 +11,7 @@ use std::path::Path;
 use glam::{DQuat, Quat, Vec3};
 use posewarp::feet::Leg;
 use posewarp::schedule::Ramp;
+use posewarp::skeleton::ModelTransform;
 use posewarp::{
     Clip, Form, Layer, LayerConfig, LiveWalk, PositionKey, RotationKey, SampleWindow, Schedule, Skeleton, Source,
     Track, WarpConfig, Warping, builtin,
@@ -34,6 +35,8 @@ const ORACLE_RATE: f32 = 120.0;
 const SPIKE_FACTOR: f64 = 1.25;
 /// ... plus this much per 60th of a second (f32 rounding of small turns).
 const SPIKE_FLOOR: f64 = 2e-3;
+/// The same floor for a joint's step, in metres per 60th of a second.
+const POSITION_FLOOR: f64 = 1e-3;
 
 /// A clip of the corpus.
 struct Entry {
@@ -73,6 +76,10 @@ struct Figures {
     zero_weight_ulps: u32,
     full_weight_error: f64,
     forms_apart: f64,
+    position_spikes: usize,
+    worst_position_ratio: f64,
+    fastest_joint: f64,
+    bad_positions: usize,
 }
 
 impl Figures {
@@ -84,6 +91,10 @@ impl Figures {
         self.zero_weight_ulps = self.zero_weight_ulps.max(o.zero_weight_ulps);
         self.full_weight_error = self.full_weight_error.max(o.full_weight_error);
         self.forms_apart = self.forms_apart.max(o.forms_apart);
+        self.position_spikes += o.position_spikes;
+        self.worst_position_ratio = self.worst_position_ratio.max(o.worst_position_ratio);
+        self.fastest_joint = self.fastest_joint.max(o.fastest_joint);
+        self.bad_positions += o.bad_positions;
         if o.worst_ratio > self.worst_ratio {
             self.worst_ratio = o.worst_ratio;
             self.worst = o.worst.clone();
@@ -391,6 +402,9 @@ fn run_case(e: &Entry, rng: &mut Rng, poses_of_clip: &[Clip], case: usize) -> Re
     }
     let mut out = vec![Quat::IDENTITY; bones];
     let mut prev = vec![Quat::IDENTITY; bones];
+    let (parents, offsets) = (e.skeleton.parents(), e.skeleton.offsets());
+    let mut model = vec![ModelTransform { rotation: Quat::IDENTITY, position: Vec3::ZERO }; bones];
+    let (mut joints, mut prev_joints) = (vec![Vec3::ZERO; bones], vec![Vec3::ZERO; bones]);
     for &rate in &RATES {
         let dt = 1.0 / rate;
         let (t0, frames) =
@@ -424,10 +438,55 @@ fn run_case(e: &Entry, rng: &mut Rng, poses_of_clip: &[Clip], case: usize) -> Re
             }
         }
         let floor = SPIKE_FLOOR * 60.0 / rate as f64;
+        // each bone's rotation bound, and from them each joint's: a joint moves
+        // at most, for every bone above it, that bone's turn times its reach
+        // (the offsets between them)
+        let rot_bound: Vec<f64> = (0..bones)
+            .map(|b| {
+                walk_rate[b]
+                    + (0..count)
+                        .map(|i| weight_most[i][b] * delta_rate[i][b] + weight_rate[i][b] * delta_angle[i][b])
+                        .sum::<f64>()
+            })
+            .collect();
+        // in place (the root at its rest offset): the loop's wrap moves a
+        // travelling root by a stride in one frame, which is the clip's, not a pop
+        let root_step = 0.0f64;
+        let pos_bound: Vec<f64> = (0..bones)
+            .map(|j| {
+                let (mut bound, mut reach, mut at) = (root_step, 0.0f64, j);
+                while let Some(p) = parents[at] {
+                    reach += offsets[at].length() as f64;
+                    bound += rot_bound[p] * reach;
+                    at = p;
+                }
+                bound
+            })
+            .collect();
+        let pos_floor = POSITION_FLOOR * 60.0 / rate as f64;
         for (k, &t) in times.iter().enumerate() {
             let ws: Vec<f32> =
                 (0..count).map(|i| weights[i] * ramp.map_or(1.0, |r| schedule.weight_by(r, t))).collect();
             layer.evaluate(t, &ws, mask.as_deref(), &mut out).map_err(lib)?;
+            // forward kinematics: what a person sees
+            e.skeleton.joint_positions_from(&out, None, &mut model, &mut joints).map_err(lib)?;
+            for j in 0..bones {
+                if !joints[j].is_finite() {
+                    f.bad_positions += 1;
+                } else if k > 0 {
+                    let step = (joints[j] - prev_joints[j]).length() as f64;
+                    let ratio = step / (SPIKE_FACTOR * pos_bound[j] + pos_floor);
+                    if ratio > 1.0 {
+                        f.position_spikes += 1;
+                    }
+                    f.worst_position_ratio = f.worst_position_ratio.max(ratio);
+                    // a capture that does not loop jumps at its wrap: the clip's own, not the layer's
+                    if clip.loop_time(times[k - 1]) <= clip.loop_time(t) {
+                        f.fastest_joint = f.fastest_joint.max(step * rate as f64);
+                    }
+                }
+            }
+            prev_joints.copy_from_slice(&joints);
             for b in 0..bones {
                 let q = out[b];
                 if !q.is_finite() || (q.length() - 1.0).abs() > 1e-5 {
@@ -554,7 +613,7 @@ pub fn qa(cases: usize, seed: u64, markdown: Option<&Path>, gate: bool) -> Resul
     for (base, variant, f) in rows.iter().chain(std::iter::once(&("all".to_string(), String::new(), total.clone()))) {
         let _ = writeln!(
             md,
-            "| {base} | {variant} | {} | {} | {} | {:.2} | {} | {} | {:.1e} | {:.3} |",
+            "| {base} | {variant} | {} | {} | {} | {:.2} | {} | {} | {:.1e} | {:.3} | {} | {:.2} | {:.2} |",
             f.cases,
             f.bone_frames,
             f.spikes,
@@ -562,7 +621,10 @@ pub fn qa(cases: usize, seed: u64, markdown: Option<&Path>, gate: bool) -> Resul
             f.non_unit,
             f.zero_weight_ulps,
             f.full_weight_error,
-            f.forms_apart
+            f.forms_apart,
+            f.position_spikes,
+            f.worst_position_ratio,
+            f.fastest_joint
         );
     }
     let _ = writeln!(md, "\nWorst case: {}", total.worst);
@@ -582,10 +644,11 @@ pub fn qa(cases: usize, seed: u64, markdown: Option<&Path>, gate: bool) -> Resul
         );
         posewarp::io::atomic::write_file(path, doc.as_bytes()).map_err(lib)?;
     }
-    if gate && (total.spikes > 0 || total.non_unit > 0 || missed > 0) {
+    let (spikes, bad) = (total.spikes + total.position_spikes, total.non_unit + total.bad_positions);
+    if gate && (spikes > 0 || bad > 0 || missed > 0) {
         return Err(CliError::input(format!(
-            "qa gate: {} spikes and {} non-unit outputs over {} bone-frames, {missed} rig conventions whose legs are not found (all must be 0)",
-            total.spikes, total.non_unit, total.bone_frames
+            "qa gate: {spikes} spikes (rotations and joints) and {bad} non-unit rotations or non-finite joints over {} bone-frames, {missed} rig conventions whose legs are not found (all must be 0)",
+            total.bone_frames
         )));
     }
     Ok(())
@@ -620,6 +683,14 @@ the original's window (2 to 6 s) or the layer's default (the whole walk). Each c
   times its delta for |w| <= 2) and the layer's phase rows against the
   oracle's samples.
 - **non-unit**: an output NaN, zero or more than 1e-5 off unit length.
+- **joint spikes**: by forward kinematics of the outputs in place (the root
+  at its rest offset: the loop's wrap moves a travelling root by a stride),
+  a joint moving between two frames more than 1.25 x its bound plus 1 mm per
+  60th of a second; the bound is, for every bone above the joint, that
+  bone's rotation bound (as for the spike) times its reach (the offsets
+  between them). **fastest joint** is the fastest any joint moved relative
+  to the root, in the skeleton's units a second (metres for the built-in
+  clips, centimetres-like for the captures), the loop's wrap aside.
 - **weight 0 vs keys**: the layer at weight 0 at the walk's key times against
   the keys, in ulps (0 is bit for bit).
 - **weight 1 vs warp**: the Euler form at full weight of its first pose at
@@ -647,6 +718,6 @@ s) leaves the rest of a long capture's loop to a LERP between its ends, up
 to 1.2 rad off the whole-walk warp on 01_01 (`tests/layer.rs`). The forms'
 column says where the choice of form matters (docs/GUIDE.md reads it).
 
-Not yet measured here: joint positions by forward kinematics (the spike is
-on local rotations) and the feet pass (issue #25).
+Not yet measured here: the feet pass (issue #25: skate, float, penetration,
+knee jumps).
 ";

@@ -551,6 +551,8 @@ fn the_quality_gate_holds_over_the_corpus() {
     let all = out.lines().find(|l| l.starts_with("| all |")).expect("a total row");
     let cells: Vec<&str> = all.split('|').map(str::trim).collect();
     assert_eq!((cells[5], cells[7], cells[8]), ("0", "0", "0"), "spikes, non-unit, weight-0 ulps: {all}");
+    assert_eq!(cells[11], "0", "joint spikes by forward kinematics: {all}");
+    assert!(out.contains("| 01_01 | CMU ASF | both legs |"), "the rig conventions' legs table is missing:\n{out}");
     assert!(cells[4].parse::<usize>().unwrap() > 1_000_000, "too few bone-frames measured: {all}");
     let full: f64 = cells[9].parse().unwrap();
     assert!(full <= 1e-5, "full weight is {full} rad off the warp at the window's samples");
