@@ -103,6 +103,16 @@ fn feet_for_layer(seconds: f32) -> posewarp::Result<Feet> {
     Feet::new(&skel, &walk, &Leg::find(&skel), FeetConfig::default())?.with_footing(&layer)
 }
 
+/// A skeleton of `n` bones, each the child of the one before.
+fn chain(n: usize) -> Result<Skeleton, String> {
+    Skeleton::new(
+        (0..n).map(|i| format!("b{i}")).collect(),
+        (0..n).map(|i| i.checked_sub(1)).collect(),
+        vec![Vec3::Y; n],
+    )
+    .map_err(|e| e.to_string())
+}
+
 fn expect_too_large<T>(r: posewarp::Result<T>) -> Result<String, String> {
     match r {
         Err(Error::TooLarge { what }) => Ok(format!("PW_TOO_LARGE ({what})")),
@@ -271,12 +281,7 @@ const CASES: &[Case] = &[
     }),
     ("export: 4,096 bones x 4,097 frames is refused (BVH and glTF)", || {
         let n: usize = 4096;
-        let s = Skeleton::new(
-            (0..n).map(|i| format!("b{i}")).collect(),
-            (0..n).map(|i| i.checked_sub(1)).collect(),
-            vec![Vec3::Y; n],
-        )
-        .map_err(|e| e.to_string())?;
+        let s = chain(n)?;
         let c = swinging(n, 1.0);
         let b = expect_too_large(bvh::write(&s, &c, 0.0, 4.096, 1000.0))?;
         let g = expect_too_large(posewarp::io::gltf_export::write(
@@ -292,12 +297,7 @@ const CASES: &[Case] = &[
     }),
     ("skeleton: a 4,096-deep chain composes", || {
         let n: usize = 4096;
-        let s = Skeleton::new(
-            (0..n).map(|i| format!("b{i}")).collect(),
-            (0..n).map(|i| i.checked_sub(1)).collect(),
-            vec![Vec3::Y; n],
-        )
-        .map_err(|e| e.to_string())?;
+        let s = chain(n)?;
         let mut out = vec![Vec3::ZERO; n];
         small_stack(move || s.joint_positions(&swinging(n, 1.0), 0.5, &mut out).map(|_| out[n - 1]))
             .map(|p| format!("tip at {p}"))

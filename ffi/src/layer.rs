@@ -99,11 +99,7 @@ pub extern "C" fn pw_layer_new(
     entry!(|| {
         let out = out_ptr(out, "out")?;
         let w = borrow(walk, "walk")?;
-        let cfg = if config.is_null() { pw_layer_config_default() } else { read(config, "config")? };
-        let config = layer_config(&cfg, w)?;
-        if pose_count > PW_MAX_POSES {
-            return Err(Error::TooLarge { what: format!("{pose_count} poses (1 to {PW_MAX_POSES})") }.into());
-        }
+        let config = layer_config(config, w, pose_count)?;
         let ptrs = slice(poses, pose_count, "poses")?;
         let clips = ptrs.iter().map(|&p| borrow(p, "a pose")).collect::<FfiResult<Vec<&Clip>>>()?;
         let layer = Layer::new(Arc::clone(w), &clips, config)?;
@@ -138,11 +134,7 @@ pub extern "C" fn pw_layer_new_named(
         let out = out_ptr(out, "out")?;
         let s = borrow(skeleton, "skeleton")?;
         let w = borrow(walk, "walk")?;
-        let cfg = if config.is_null() { pw_layer_config_default() } else { read(config, "config")? };
-        let config = layer_config(&cfg, w)?;
-        if pose_count > PW_MAX_POSES {
-            return Err(Error::TooLarge { what: format!("{pose_count} poses (1 to {PW_MAX_POSES})") }.into());
-        }
+        let config = layer_config(config, w, pose_count)?;
         let skels = slice(pose_skeletons, pose_count, "pose_skeletons")?;
         let clips = slice(poses, pose_count, "poses")?;
         let pairs = skels
@@ -155,8 +147,10 @@ pub extern "C" fn pw_layer_new_named(
     })
 }
 
-/// A C layer configuration as a Rust one (the form and `whole_walk` checked).
-fn layer_config(cfg: &pw_layer_config, walk: &LiveWalk) -> FfiResult<LayerConfig> {
+/// A C layer configuration (NULL: the default) as a Rust one, the form and
+/// `whole_walk` checked, and the pose count bounded before any array is read.
+fn layer_config(config: *const pw_layer_config, walk: &LiveWalk, pose_count: usize) -> FfiResult<LayerConfig> {
+    let cfg = if config.is_null() { pw_layer_config_default() } else { read(config, "config")? };
     let form: Form = decode::<pw_layer_form>("form", cfg.form)?.into();
     let window: SampleWindow = cfg.window.into();
     let window = match cfg.whole_walk {
@@ -164,6 +158,9 @@ fn layer_config(cfg: &pw_layer_config, walk: &LiveWalk) -> FfiResult<LayerConfig
         1 => SampleWindow { start: 0.0, end: walk.cycle(), rate: window.rate },
         v => return Err(FfiError::Invalid(format!("whole_walk {v} (0 or 1)"))),
     };
+    if pose_count > PW_MAX_POSES {
+        return Err(Error::TooLarge { what: format!("{pose_count} poses (1 to {PW_MAX_POSES})") }.into());
+    }
     Ok(LayerConfig { window: Some(window), form })
 }
 
