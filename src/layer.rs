@@ -291,9 +291,7 @@ impl Layer {
         if skeleton.bone_count() != walk.bone_count() {
             return Err(Error::BoneCountMismatch { expected: skeleton.bone_count(), found: walk.bone_count() });
         }
-        if poses.len() > MAX_POSES {
-            return Err(Error::TooLarge { what: format!("{} poses (1 to {MAX_POSES})", poses.len()) });
-        }
+        // the pose count is Layer::new's to check
         let mut mapped = Vec::with_capacity(poses.len());
         for (s, clip) in poses {
             if s.bone_count() != clip.bone_count() {

@@ -494,10 +494,7 @@ fn run_case(e: &Entry, rng: &mut Rng, poses_of_clip: &[Clip], case: usize) -> Re
                 }
                 if k > 0 {
                     let turn = angle(prev[b], q);
-                    let bound = walk_rate[b]
-                        + (0..count)
-                            .map(|i| weight_most[i][b] * delta_rate[i][b] + weight_rate[i][b] * delta_angle[i][b])
-                            .sum::<f64>();
+                    let bound = rot_bound[b];
                     let ratio = turn / (SPIKE_FACTOR * bound + floor);
                     if ratio > 1.0 {
                         f.spikes += 1;
