@@ -1129,6 +1129,29 @@ pw_status pw_feet_new_for_layer(const struct pw_skeleton *skeleton,
                                 struct pw_feet **out);
 
 /**
+ * As [`pw_feet_new_for_layer`] for a layer you evaluate with
+ * `bone_weights` (`bone_weight_count` = poses x bones, as
+ * [`pw_layer_evaluate`] takes them): the footing, the pelvis drop and the
+ * ramps are those of the masked poses, so a mask that leaves the legs to the
+ * walk leaves the pelvis and the feet where the walk has them. NULL
+ * `bone_weights` with a count of 0 is [`pw_feet_new_for_layer`].
+ *
+ * Errors: `PW_NULL_POINTER` (also NULL `bone_weights` with a count),
+ * `PW_UNKNOWN_NAME`, `PW_TOO_LARGE`, `PW_INDEX_OUT_OF_RANGE`,
+ * `PW_INVALID_HIERARCHY`, `PW_BONE_COUNT_MISMATCH`, `PW_COUNT_MISMATCH`
+ * (`bone_weight_count` not poses x bones), `PW_NON_FINITE` (also a bone
+ * weight), `PW_INVALID_WEIGHT`, `PW_INVALID_SAMPLE_RATE`, `PW_INVALID_ARGUMENT`.
+ */
+pw_status pw_feet_new_for_layer_masked(const struct pw_skeleton *skeleton,
+                                       const struct pw_layer *layer,
+                                       const struct pw_leg *legs,
+                                       size_t leg_count,
+                                       const struct pw_feet_config *config,
+                                       const float *bone_weights,
+                                       size_t bone_weight_count,
+                                       struct pw_feet **out);
+
+/**
  * Frees a feet handle; NULL is a no-op.
  */
 void pw_feet_free(struct pw_feet *feet);
@@ -1180,7 +1203,8 @@ void pw_feet_context_free(struct pw_feet_context *context);
  * The feet pass at walk time `time`: `rotations` (`count` = bone count)
  * are every bone's local rotation (the warp's, a layer's, your engine's),
  * `root` the root bone's translation; both are corrected in place. `weight`
- * scales the pass (the warp's weight: none on the plain walk). `context`
+ * is the warp's: at 0 (or below) the pass does nothing, above 0 it plants
+ * the feet fully. `context`
  * (from [`pw_feet_context_new`], the calling thread's) holds the pass's
  * buffers. `states`, when not NULL, receives one `pw_leg_state` per leg
  * (`state_count` at least the leg count). Per frame: nothing allocated,
@@ -1203,9 +1227,11 @@ pw_status pw_feet_apply(const struct pw_feet *feet,
 /**
  * As [`pw_feet_apply`] after a layer of several poses: `weights` are the
  * layer's (`weight_count` of them: for feet made by [`pw_feet_new_for_layer`]
- * exactly one per pose of that layer); the pass runs at the largest (clamped
- * to [0, 1]), and with [`pw_feet_new_for_layer`] each pose's footing moves
- * the locks by its weight.
+ * exactly one per pose of that layer). The pass runs where the largest is
+ * above 0 and then plants each foot fully (a planted foot stays planted at
+ * weight 0.25 as at 1); with [`pw_feet_new_for_layer`] each pose's footing
+ * moves the locks, and its pelvis drop lowers the root, by its weight
+ * (clamped to [0, 1]).
  *
  * Errors: `PW_NULL_POINTER`, `PW_NON_FINITE`, `PW_BONE_COUNT_MISMATCH`
  * (`count`), `PW_BUFFER_TOO_SMALL` (`state_count`), `PW_COUNT_MISMATCH` (a

@@ -740,6 +740,14 @@ public:
         return detail::owned<Feet>(
             pw_feet_new_for_layer(skeleton.get(), layer.get(), legs.data(), legs.size(), config, &f), f);
     }
+    /// As for_layer for a layer evaluated with `bone_weights` (poses x bones): the footing of the masked poses.
+    static Result<Feet> for_layer_masked(const Skeleton& skeleton, const Layer& layer, Span<float> bone_weights,
+                                         Span<pw_leg> legs = {}, const pw_feet_config* config = nullptr) {
+        pw_feet* f = nullptr;
+        return detail::owned<Feet>(pw_feet_new_for_layer_masked(skeleton.get(), layer.get(), legs.data(), legs.size(),
+                                                                config, bone_weights.data(), bone_weights.size(), &f),
+                                   f);
+    }
     Status legs(std::vector<pw_leg>& out) const {
         return detail::list(out, [&](pw_leg* p, size_t n, size_t* m) { return pw_feet_legs(get(), p, n, m); });
     }

@@ -458,12 +458,30 @@ impl Feet {
     /// the pass over the ramps, at a cost docs/FEET.md measures). The
     /// layer must be on this walk; then give [`Feet::apply_weights`] the
     /// layer's weights.
-    pub fn with_footing(mut self, layer: &Layer) -> Result<Feet> {
+    pub fn with_footing(self, layer: &Layer) -> Result<Feet> {
+        self.with_footing_masked(layer, None)
+    }
+
+    /// As [`Feet::with_footing`] for a layer the engine evaluates with
+    /// `bone_weights` (one per pose and bone, as [`Layer::evaluate`] takes
+    /// them): the footing, the pelvis drop and the ramps are those of the
+    /// masked poses, so a mask that leaves the legs to the walk leaves the
+    /// pelvis and the feet where the walk has them.
+    pub fn with_footing_masked(mut self, layer: &Layer, bone_weights: Option<&[f32]>) -> Result<Feet> {
         let n = self.skeleton.bone_count();
         if layer.bone_count() != n {
             return Err(Error::BoneCountMismatch { expected: n, found: layer.bone_count() });
         }
         let poses = layer.pose_count();
+        if let Some(m) = bone_weights
+            && m.len() != poses * n
+        {
+            return Err(Error::CountMismatch {
+                what: "bone weights (poses x bones)",
+                expected: poses * n,
+                found: m.len(),
+            });
+        }
         check_work(self.heights[0].len(), n, poses)?;
         let walk = layer.walk().clip();
         let mut rot = vec![Quat::IDENTITY; n];
@@ -474,7 +492,7 @@ impl Feet {
             for c in &self.contacts[l] {
                 let mut per_pose = Vec::with_capacity(poses);
                 for i in 0..poses {
-                    layer.evaluate_pose(c.start, i, &mut rot)?;
+                    layer.evaluate_pose_masked(c.start, i, bone_weights, &mut rot)?;
                     let root = walk.position(0, c.start)?;
                     self.skeleton.compose_by(|b| rot[b], root, &mut model)?;
                     let world = model[leg.ankle].position + self.velocity * c.start;
@@ -486,8 +504,8 @@ impl Feet {
             footing.push(per_contact);
         }
         self.footing = footing;
-        self.drops = self.drop_curves(layer)?;
-        self.lengthen_ramps(layer)?;
+        self.drops = self.drop_curves(layer, bone_weights)?;
+        self.lengthen_ramps(layer, bone_weights)?;
         Ok(self)
     }
 
@@ -500,7 +518,7 @@ impl Feet {
     /// whose legs differ, one bent and one straight, drops the pelvis for
     /// the bent one; the straight one, planted, bends to follow and hands
     /// that bend back as it lifts.)
-    fn lengthen_ramps(&mut self, layer: &Layer) -> Result<()> {
+    fn lengthen_ramps(&mut self, layer: &Layer, mask: Option<&[f32]>) -> Result<()> {
         let n = self.skeleton.bone_count();
         let mut bufs = Buffers {
             warped: vec![Quat::IDENTITY; n],
@@ -517,7 +535,7 @@ impl Feet {
                     let longest = LONGEST_RAMP * (c.end - c.start).rem_euclid(self.cycle);
                     let mut out = [c.ramp_in, c.ramp_out];
                     for (e, ramp) in out.iter_mut().enumerate() {
-                        let over = self.hand_over(layer, l, c, e == 1, *ramp, &mut bufs)?;
+                        let over = self.hand_over(layer, mask, l, c, e == 1, *ramp, &mut bufs)?;
                         if over > 1.0 && *ramp > 0.0 && *ramp < longest {
                             *ramp = (*ramp * over).min(longest);
                             grown = true;
@@ -536,7 +554,7 @@ impl Feet {
                 break;
             }
             // the drops follow the contacts' weights
-            self.drops = self.drop_curves(layer)?;
+            self.drops = self.drop_curves(layer, mask)?;
         }
         Ok(())
     }
@@ -548,7 +566,17 @@ impl Feet {
     /// the change itself where that is faster than the pose's. Sampled at
     /// 240 Hz (a change per 60th of a second is four steps' worth), so the
     /// fastest turn is found whatever the frame's phase. `bufs` are scratch.
-    fn hand_over(&self, layer: &Layer, l: usize, c: &Contact, out: bool, ramp: f32, bufs: &mut Buffers) -> Result<f32> {
+    #[allow(clippy::too_many_arguments)]
+    fn hand_over(
+        &self,
+        layer: &Layer,
+        mask: Option<&[f32]>,
+        l: usize,
+        c: &Contact,
+        out: bool,
+        ramp: f32,
+        bufs: &mut Buffers,
+    ) -> Result<f32> {
         const STEP: f32 = 1.0 / 240.0;
         let Buffers { warped: rot, fixed, model: scratch, states } = bufs;
         let leg = &self.legs[l];
@@ -567,7 +595,7 @@ impl Feet {
             for f in 0..=steps.saturating_add(1) {
                 let u = f as f32 * STEP;
                 let t = if out { c.start + len - u } else { c.start + u };
-                layer.evaluate_pose(t, i, rot)?;
+                layer.evaluate_pose_masked(t, i, mask, rot)?;
                 fixed.copy_from_slice(rot);
                 let mut root = layer.walk().clip().position(0, t)?.unwrap_or(Vec3::ZERO);
                 self.apply_weights(t, &weights, fixed, &mut root, scratch, states)?;
@@ -589,7 +617,7 @@ impl Feet {
     /// drop is blended towards the line between the fully planted phases
     /// around it, then low-passed, so the pelvis does not bob as a landing
     /// leg's weight comes in (the knee pops of the runtime mean).
-    fn drop_curves(&self, layer: &Layer) -> Result<Vec<Vec<f32>>> {
+    fn drop_curves(&self, layer: &Layer, mask: Option<&[f32]>) -> Result<Vec<Vec<f32>>> {
         let n = self.skeleton.bone_count();
         let poses = layer.pose_count();
         let walk = layer.walk().clip();
@@ -604,7 +632,7 @@ impl Feet {
             let mut cover = vec![0.0f32; samples];
             for k in 0..samples {
                 let t = k as f32 * dt;
-                layer.evaluate_pose(t, i, &mut rot)?;
+                layer.evaluate_pose_masked(t, i, mask, &mut rot)?;
                 let root = walk.position(0, t)?;
                 self.skeleton.compose_by(|b| rot[b], root, &mut model)?;
                 let (mut sum, mut cs) = (0.0f32, 0.0f32);
@@ -778,8 +806,9 @@ impl Feet {
 
     /// The pass: `local` holds every bone's local rotation at walk time
     /// `time` (the warp's, a layer's, the engine's), `root` the root bone's
-    /// translation; both are corrected in place. `weight` scales the whole
-    /// pass (give the warp's weight: none on the plain walk). `scratch` holds
+    /// translation; both are corrected in place. `weight` is the warp's:
+    /// at 0 (or below) the pass does nothing, above 0 it plants the feet
+    /// fully (the pelvis drop measured on the weighted pose itself). `scratch` holds
     /// at least a bone count of model transforms (the caller's, so nothing
     /// is allocated; afterwards it holds the model transforms of the planted
     /// legs and the bones that carry them before the IK, lowered by the
@@ -849,9 +878,12 @@ impl Feet {
 
     /// As [`Feet::apply`] after a layer with several poses: `weights` are
     /// the layer's (one per pose: with [`Feet::with_footing`], exactly as
-    /// many as the layer has poses, else [`Error::CountMismatch`]); the pass runs at the largest of them
-    /// (clamped to [0, 1]), and with [`Feet::with_footing`] each pose's
-    /// footing moves the locks by its weight.
+    /// many as the layer has poses, else [`Error::CountMismatch`]). The pass
+    /// runs where the largest weight is above 0 and then plants each foot
+    /// fully (by its contact's ramp alone: a planted foot stays planted at
+    /// weight 0.25 as at 1); with [`Feet::with_footing`] each pose's footing
+    /// moves the locks, and its pelvis drop lowers the root, by its weight
+    /// (clamped to [0, 1]).
     pub fn apply_weights(
         &self,
         time: f32,
@@ -913,8 +945,9 @@ impl Feet {
                 sum += c * (scratch[leg.ankle].position.y - t.y);
                 cs += c;
             }
-            // (most of the time one leg is planted: no division)
-            w * if cs > 1.0 { sum / cs } else { sum }
+            // (most of the time one leg is planted: no division); the
+            // geometry is the weighted pose's, so the weight is in it already
+            if cs > 1.0 { sum / cs } else { sum }
         } else {
             // the footing's smoothed drop of each pose, by its weight
             let (k, next, f) = self.sample_at(phase);
@@ -939,7 +972,7 @@ impl Feet {
             }
         }
         // a root translated down moves every joint down with it: no new composition
-        let by = drop + w * extra;
+        let by = drop + extra;
         if by != 0.0 {
             root.y -= by;
             for &b in chain {
@@ -947,13 +980,14 @@ impl Feet {
             }
         }
         for (l, (leg, &(c, target))) in self.legs.iter().zip(targets).enumerate() {
-            let k = c * w;
+            // a planted foot is planted at any weight above 0 (the warped leg
+            // at a partial weight lands near the lock as it does at full)
+            let k = c;
             if k <= 0.0 {
                 continue;
             }
             // solve for the target itself, then blend the leg's rotations by
-            // the weight: at a weight near 0 the leg is the warped one, even
-            // where the soft limit would bend a straight leg
+            // the contact's ramp
             let bones = [leg.hip, leg.knee, leg.ankle];
             let before = bones.map(|b| local[b]);
             let foot = self.sole(l, phase, c, scratch[leg.ankle].rotation);

@@ -431,14 +431,48 @@ impl Layer {
     /// identity), at the cost of that one pose: the feet pass's builder reads
     /// each pose alone this way.
     pub fn evaluate_pose(&self, time: f32, pose: usize, out: &mut [Quat]) -> Result<()> {
+        self.evaluate_pose_masked(time, pose, None, out)
+    }
+
+    /// As [`Layer::evaluate_pose`] with `bone_weights` as [`Layer::evaluate`]
+    /// takes them (one per pose and bone; only pose `pose`'s are read): the
+    /// feet pass's builder reads each pose under the engine's mask this way.
+    pub fn evaluate_pose_masked(
+        &self,
+        time: f32,
+        pose: usize,
+        bone_weights: Option<&[f32]>,
+        out: &mut [Quat],
+    ) -> Result<()> {
         let time = finite(time, || "time".into())?;
+        let bones = self.bone_count();
         if pose >= self.poses {
             return Err(Error::IndexOutOfRange { what: "pose", index: pose, len: self.poses });
         }
-        if out.len() < self.bone_count() {
-            return Err(Error::BufferTooSmall { needed: self.bone_count(), provided: out.len() });
+        if out.len() < bones {
+            return Err(Error::BufferTooSmall { needed: bones, provided: out.len() });
         }
-        self.run::<false>(time, pose..pose + 1, |b, q| out[b] = q, |_, _| 1.0);
+        match bone_weights {
+            None => self.run::<false>(time, pose..pose + 1, |b, q| out[b] = q, |_, _| 1.0),
+            Some(m) => {
+                if m.len() != self.poses * bones {
+                    return Err(Error::CountMismatch {
+                        what: "bone weights (poses x bones)",
+                        expected: self.poses * bones,
+                        found: m.len(),
+                    });
+                }
+                let row = &m[pose * bones..(pose + 1) * bones];
+                if let Some(k) = row.iter().position(|w| !w.is_finite()) {
+                    return Err(Error::NonFinite { what: format!("bone weight of pose {pose}, bone {k}") });
+                }
+                if row.iter().all(|w| w.abs() <= FAST_WEIGHT) {
+                    self.run::<false>(time, pose..pose + 1, |b, q| out[b] = q, |_, b| row[b]);
+                } else {
+                    self.run::<true>(time, pose..pose + 1, |b, q| out[b] = q, |_, b| row[b]);
+                }
+            }
+        }
         Ok(())
     }
 

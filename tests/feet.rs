@@ -498,3 +498,104 @@ fn legs_are_found_under_every_naming_convention_and_asf_thighs_are_the_femurs() 
         assert_eq!(chains, want, "{left:?}: {names:?}");
     }
 }
+
+/// Planted skate and height error (cm) of the pass over three cycles of the
+/// built-in walk at 60 fps, the layer at `weights` (masked by `mask`), the
+/// feet built with the same mask; and the largest pelvis drop (cm).
+fn planted_at(poses: &[&str], weights: &[f32], mask: Option<&[f32]>, masked_footing: bool) -> (f32, f32, f32) {
+    let (walk, skel) = (builtin::walk(), builtin::skeleton());
+    let clips: Vec<_> = poses.iter().map(|p| builtin::clip(p).unwrap()).collect();
+    let refs: Vec<_> = clips.iter().collect();
+    let layer = Layer::new(LiveWalk::new(&walk).unwrap(), &refs, LayerConfig::thesis()).unwrap();
+    let legs = Leg::find(&skel);
+    let feet = Feet::new(&skel, &walk, &legs, FeetConfig::default()).unwrap();
+    let feet = if masked_footing { feet.with_footing_masked(&layer, mask) } else { feet.with_footing(&layer) };
+    let feet = feet.unwrap();
+    let n = skel.bone_count();
+    let (mut rot, mut scratch) =
+        (vec![Quat::IDENTITY; n], vec![ModelTransform { rotation: Quat::IDENTITY, position: Vec3::ZERO }; n]);
+    let mut states = vec![LegState::default(); legs.len()];
+    let mut anchor: Vec<Option<Vec3>> = vec![None; legs.len()];
+    let (mut skate, mut height, mut drop) = (0.0f32, 0.0f32, 0.0f32);
+    for f in 0..(walk.duration() * 180.0) as usize {
+        let t = f as f32 / 60.0;
+        layer.evaluate(t, weights, mask, &mut rot).unwrap();
+        let walk_root = walk.position(0, t).unwrap().unwrap();
+        let mut root = walk_root;
+        feet.apply_weights(t, weights, &mut rot, &mut root, &mut scratch, &mut states).unwrap();
+        drop = drop.max(walk_root.y - root.y);
+        skel.compose_by(|b| rot[b], Some(root), &mut scratch).unwrap();
+        for (l, leg) in legs.iter().enumerate() {
+            let (c, target) = feet.target(l, t);
+            let ankle = scratch[leg.ankle].position;
+            if c >= 1.0 {
+                let world = ankle + feet.root_velocity() * t;
+                let a = *anchor[l].get_or_insert(world);
+                skate = skate.max(((world - a) * Vec3::new(1.0, 0.0, 1.0)).length());
+                height = height.max((ankle.y - target.y).abs());
+            } else {
+                anchor[l] = None;
+            }
+        }
+    }
+    (skate * 100.0, height * 100.0, drop * 100.0)
+}
+
+#[test]
+fn planted_feet_stay_planted_at_partial_weights() {
+    // (#25, 4) the pass blended the solved leg with the warped one by contact
+    // weight x layer weight: at 0.5 a planted foot slid 3.4-13.8 cm and sank
+    // 1-5 cm. It plants fully at any weight above 0.
+    for (poses, weights) in [
+        (&["crouch"][..], &[0.5f32][..]),
+        (&["crouch"][..], &[0.25][..]),
+        (&["stoop"][..], &[0.5][..]),
+        (&["crouch", "sad"][..], &[0.6, 0.4][..]),
+    ] {
+        let (skate, height, _) = planted_at(poses, weights, None, false);
+        assert!(skate <= 0.5, "{poses:?} at {weights:?}: planted feet slide {skate} cm");
+        assert!(height <= 0.5, "{poses:?} at {weights:?}: planted feet {height} cm off the walk's height");
+    }
+}
+
+#[test]
+fn the_footing_sees_the_engines_mask() {
+    // (#25, 5) with an upper-body mask the legs are the walk's own, yet the
+    // footing (computed unmasked) dropped the pelvis: it is built from the
+    // masked poses now
+    let skel = builtin::skeleton();
+    let upper: Vec<f32> = skel
+        .names()
+        .iter()
+        .map(|n| if ["thigh", "calf", "foot", "toe"].iter().any(|k| n.contains(k)) { 0.0 } else { 1.0 })
+        .collect();
+    assert!(upper.contains(&0.0) && upper.contains(&1.0), "a mask of legs: {:?}", skel.names());
+    let (s0, h0, unmasked) = planted_at(&["crouch"], &[1.0], Some(&upper), false);
+    let (skate, height, masked) = planted_at(&["crouch"], &[1.0], Some(&upper), true);
+    println!(
+        "upper-body mask: unmasked footing skate {s0:.2} height {h0:.2} drop {unmasked:.2}; masked skate {skate:.2} height {height:.2} drop {masked:.2} (cm)"
+    );
+    assert!(unmasked > 30.0, "the unmasked footing drops the pelvis {unmasked} cm under the mask");
+    // (the hips are the pose's under this mask: their tilt moves the legs a little)
+    assert!(masked < 5.0, "the masked footing drops the pelvis {masked} cm with the legs the walk's own");
+    assert!(skate <= 0.5 && height <= 0.5, "masked: skate {skate} cm, height {height} cm");
+    // with the hips left to the walk too, the body under the legs is the
+    // walk's: the drop is the one the pass gives the walk itself (every bone
+    // masked; its stance legs straighter than the pass's 98.5 % reach)
+    let mut no_hips = upper.clone();
+    no_hips[0] = 0.0;
+    let (_, _, legs_own) = planted_at(&["crouch"], &[1.0], Some(&no_hips), true);
+    let (_, _, walk_own) = planted_at(&["crouch"], &[1.0], Some(&vec![0.0; upper.len()]), true);
+    assert!(
+        (legs_own - walk_own).abs() < 0.1,
+        "legs and hips the walk's own: drop {legs_own} cm, the walk's {walk_own}"
+    );
+    // a mask of another size is refused
+    let (walk, layer) = (builtin::walk(), {
+        let c = builtin::clip("crouch").unwrap();
+        Layer::new(LiveWalk::new(&builtin::walk()).unwrap(), &[&c], LayerConfig::thesis()).unwrap()
+    });
+    let feet = Feet::new(&skel, &walk, &Leg::find(&skel), FeetConfig::default()).unwrap();
+    let e = feet.with_footing_masked(&layer, Some(&upper[1..])).unwrap_err();
+    assert!(matches!(e, Error::CountMismatch { .. }), "{e}");
+}

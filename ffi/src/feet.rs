@@ -188,6 +188,50 @@ pub extern "C" fn pw_feet_new_for_layer(
     })
 }
 
+/// As [`pw_feet_new_for_layer`] for a layer you evaluate with
+/// `bone_weights` (`bone_weight_count` = poses x bones, as
+/// [`pw_layer_evaluate`] takes them): the footing, the pelvis drop and the
+/// ramps are those of the masked poses, so a mask that leaves the legs to the
+/// walk leaves the pelvis and the feet where the walk has them. NULL
+/// `bone_weights` with a count of 0 is [`pw_feet_new_for_layer`].
+///
+/// Errors: `PW_NULL_POINTER` (also NULL `bone_weights` with a count),
+/// `PW_UNKNOWN_NAME`, `PW_TOO_LARGE`, `PW_INDEX_OUT_OF_RANGE`,
+/// `PW_INVALID_HIERARCHY`, `PW_BONE_COUNT_MISMATCH`, `PW_COUNT_MISMATCH`
+/// (`bone_weight_count` not poses x bones), `PW_NON_FINITE` (also a bone
+/// weight), `PW_INVALID_WEIGHT`, `PW_INVALID_SAMPLE_RATE`, `PW_INVALID_ARGUMENT`.
+#[unsafe(no_mangle)]
+#[allow(clippy::too_many_arguments)]
+pub extern "C" fn pw_feet_new_for_layer_masked(
+    skeleton: *const super::skeleton::pw_skeleton,
+    layer: *const super::layer::pw_layer,
+    legs: *const pw_leg,
+    leg_count: usize,
+    config: *const pw_feet_config,
+    bone_weights: *const f32,
+    bone_weight_count: usize,
+    out: *mut *mut pw_feet,
+) -> pw_status {
+    entry!(|| {
+        let out = out_ptr(out, "out")?;
+        let s = borrow(skeleton, "skeleton")?;
+        let l = borrow(layer, "layer")?;
+        let legs = legs_from(s, legs, leg_count)?;
+        let cfg = config_from(config)?;
+        let mask = if bone_weights.is_null() && bone_weight_count == 0 {
+            None
+        } else {
+            Some(slice(bone_weights, bone_weight_count, "bone_weights")?)
+        };
+        if let Some(k) = mask.and_then(|m| m.iter().position(|w| !w.is_finite())) {
+            return Err(FfiError::Core(posewarp::Error::NonFinite { what: format!("bone weight {k}") }));
+        }
+        let feet = Feet::new(s, l.walk().clip(), &legs, cfg)?.with_footing_masked(l, mask)?;
+        write_out(out, pw_feet::into_raw(feet));
+        Ok(())
+    })
+}
+
 /// The legs at `legs`, or those found by name when it is NULL.
 fn legs_from(s: &Skeleton, legs: *const pw_leg, leg_count: usize) -> FfiResult<Vec<Leg>> {
     if legs.is_null() {
@@ -322,7 +366,8 @@ pub extern "C" fn pw_feet_context_free(context: *mut pw_feet_context) {
 /// The feet pass at walk time `time`: `rotations` (`count` = bone count)
 /// are every bone's local rotation (the warp's, a layer's, your engine's),
 /// `root` the root bone's translation; both are corrected in place. `weight`
-/// scales the pass (the warp's weight: none on the plain walk). `context`
+/// is the warp's: at 0 (or below) the pass does nothing, above 0 it plants
+/// the feet fully. `context`
 /// (from [`pw_feet_context_new`], the calling thread's) holds the pass's
 /// buffers. `states`, when not NULL, receives one `pw_leg_state` per leg
 /// (`state_count` at least the leg count). Per frame: nothing allocated,
@@ -348,9 +393,11 @@ pub extern "C" fn pw_feet_apply(
 
 /// As [`pw_feet_apply`] after a layer of several poses: `weights` are the
 /// layer's (`weight_count` of them: for feet made by [`pw_feet_new_for_layer`]
-/// exactly one per pose of that layer); the pass runs at the largest (clamped
-/// to [0, 1]), and with [`pw_feet_new_for_layer`] each pose's footing moves
-/// the locks by its weight.
+/// exactly one per pose of that layer). The pass runs where the largest is
+/// above 0 and then plants each foot fully (a planted foot stays planted at
+/// weight 0.25 as at 1); with [`pw_feet_new_for_layer`] each pose's footing
+/// moves the locks, and its pelvis drop lowers the root, by its weight
+/// (clamped to [0, 1]).
 ///
 /// Errors: `PW_NULL_POINTER`, `PW_NON_FINITE`, `PW_BONE_COUNT_MISMATCH`
 /// (`count`), `PW_BUFFER_TOO_SMALL` (`state_count`), `PW_COUNT_MISMATCH` (a

@@ -835,6 +835,27 @@ fn table() -> Vec<Row> {
         pw_feet_new_for_layer: "tolerance 0" => PW_INVALID_WEIGHT, |f| probe(hs(), |o| pw_feet_new_for_layer(f.skel, f.layer, null(), 0, &pw_feet_config { speed_tolerance: 0.0, ..pw_feet_config_default() }, o));
         pw_feet_new_for_layer: "rate 1e-30 (found by fuzzing)" => PW_INVALID_SAMPLE_RATE, |f| probe(hs(), |o| pw_feet_new_for_layer(f.skel, f.layer, null(), 0, &pw_feet_config { rate: 1e-30, ..pw_feet_config_default() }, o));
         pw_feet_new_for_layer: "rate 5000" => PW_INVALID_SAMPLE_RATE, |f| probe(hs(), |o| pw_feet_new_for_layer(f.skel, f.layer, null(), 0, &pw_feet_config { rate: 5000.0, ..pw_feet_config_default() }, o));
+        pw_feet_new_for_layer_masked: "NULL layer" => PW_NULL_POINTER, |f| probe(hs(), |o| pw_feet_new_for_layer_masked(f.skel, null(), null(), 0, null(), [1.0; 21].as_ptr(), 21, o));
+        pw_feet_new_for_layer_masked: "NULL bone weights with a count" => PW_NULL_POINTER, |f| probe(hs(), |o| pw_feet_new_for_layer_masked(f.skel, f.layer, null(), 0, null(), null(), 21, o));
+        pw_feet_new_for_layer_masked: "20 bone weights for 1 pose x 21 bones" => PW_COUNT_MISMATCH, |f| probe(hs(), |o| pw_feet_new_for_layer_masked(f.skel, f.layer, null(), 0, null(), [1.0; 20].as_ptr(), 20, o));
+        pw_feet_new_for_layer_masked: "a NaN bone weight" => PW_NON_FINITE, |f| { let mut m = [1.0f32; 21]; m[3] = f32::NAN; probe(hs(), |o| pw_feet_new_for_layer_masked(f.skel, f.layer, null(), 0, null(), m.as_ptr(), 21, o)) };
+        pw_feet_new_for_layer_masked: "no legs" => PW_UNKNOWN_NAME, |f| probe(hs(), |o| pw_feet_new_for_layer_masked(f.skel, f.layer, [LEG].as_ptr(), 0, null(), [1.0; 21].as_ptr(), 21, o));
+        pw_feet_new_for_layer_masked: "5 legs" => PW_TOO_LARGE, |f| probe(hs(), |o| pw_feet_new_for_layer_masked(f.skel, f.layer, [LEG; 5].as_ptr(), 5, null(), [1.0; 21].as_ptr(), 21, o));
+        pw_feet_new_for_layer_masked: "ankle past the skeleton" => PW_INDEX_OUT_OF_RANGE, |f| probe(hs(), |o| pw_feet_new_for_layer_masked(f.skel, f.layer, [pw_leg { ankle: 99, ..LEG }].as_ptr(), 1, null(), [1.0; 21].as_ptr(), 21, o));
+        pw_feet_new_for_layer_masked: "not a chain" => PW_INVALID_HIERARCHY, |f| probe(hs(), |o| pw_feet_new_for_layer_masked(f.skel, f.layer, [pw_leg { knee: 15, ankle: 14, ..LEG }].as_ptr(), 1, null(), [1.0; 21].as_ptr(), 21, o));
+        pw_feet_new_for_layer_masked: "3-bone skeleton" => PW_BONE_COUNT_MISMATCH, |f| {
+            let names = [c("a"), c("b"), c("c")];
+            let ptrs = [names[0].as_ptr(), names[1].as_ptr(), names[2].as_ptr()];
+            let mut three = null_mut();
+            assert_eq!(pw_skeleton_new(ptrs.as_ptr(), [-1, 0, 1].as_ptr(), [Z, Z, Z].as_ptr(), 3, &mut three), PW_OK);
+            let legs = [pw_leg { hip: 0, knee: 1, ankle: 2, toe: -1 }];
+            let r = probe(hs(), |o| pw_feet_new_for_layer_masked(three, f.layer, legs.as_ptr(), 1, null(), [1.0; 21].as_ptr(), 21, o));
+            pw_skeleton_free(three);
+            r
+        };
+        pw_feet_new_for_layer_masked: "tolerance 0" => PW_INVALID_WEIGHT, |f| probe(hs(), |o| pw_feet_new_for_layer_masked(f.skel, f.layer, null(), 0, &pw_feet_config { speed_tolerance: 0.0, ..pw_feet_config_default() }, [1.0; 21].as_ptr(), 21, o));
+        pw_feet_new_for_layer_masked: "rate 5000" => PW_INVALID_SAMPLE_RATE, |f| probe(hs(), |o| pw_feet_new_for_layer_masked(f.skel, f.layer, null(), 0, &pw_feet_config { rate: 5000.0, ..pw_feet_config_default() }, [1.0; 21].as_ptr(), 21, o));
+        pw_feet_new_for_layer_masked: "align_sole 7" => PW_INVALID_ARGUMENT, |f| probe(hs(), |o| pw_feet_new_for_layer_masked(f.skel, f.layer, null(), 0, &pw_feet_config { align_sole: 7, ..pw_feet_config_default() }, [1.0; 21].as_ptr(), 21, o));
         pw_feet_apply_weights: "a one-legged feet's context" => PW_COUNT_MISMATCH, |f| probe_buf(ID, 21, |o, n| pw_feet_apply_weights(f.feet, f.one_leg_ctx, 0.2, [1.0].as_ptr(), 1, o, n, &mut V.clone(), null_mut(), 0));
         pw_feet_apply_weights: "two weights for a one-pose layer's feet" => PW_COUNT_MISMATCH, |f| probe_buf(ID, 21, |o, n| pw_feet_apply_weights(f.layer_feet, f.fctx, 0.2, [1.0, 1.0].as_ptr(), 2, o, n, &mut V.clone(), null_mut(), 0));
         pw_feet_apply_weights: "NULL feet" => PW_NULL_POINTER, |f| probe_buf(Q, 21, |o, n| pw_feet_apply_weights(null(), f.fctx, 0.2, [1.0].as_ptr(), 1, o, n, &mut V.clone(), null_mut(), 0));

@@ -19,6 +19,8 @@ use posewarp::{
 
 use crate::CliError;
 
+mod feet;
+
 /// CMU captures in Debian's assimp-testmodels.
 const CMU: &str = "/usr/share/assimp/models/BVH";
 /// Pose weights the corpus draws from.
@@ -544,19 +546,30 @@ fn run_case(e: &Entry, rng: &mut Rng, poses_of_clip: &[Clip], case: usize) -> Re
     Ok(f)
 }
 
-/// Runs the corpus: one row per clip and variant, and the total.
-fn measure(cases_per_clip: usize, seed: u64) -> Result<Vec<(String, String, Figures)>, CliError> {
+type Rows = Vec<(String, String, Figures, feet::FeetFigures)>;
+
+/// Runs the corpus: one row per clip and variant, and the feet by kind of weights.
+fn measure(cases_per_clip: usize, seed: u64) -> Result<(Rows, Vec<feet::FeetFigures>), CliError> {
     let mut rows = Vec::new();
+    let mut kinds = vec![feet::FeetFigures::default(); feet::KINDS.len()];
+    let only = std::env::var("PW_QA_ONLY").ok();
     for (n, e) in corpus()?.iter().enumerate() {
+        if only.as_ref().is_some_and(|o| !format!("{} ({})", e.base, e.variant).contains(o.as_str())) {
+            continue;
+        }
         let mut rng = Rng(seed ^ (0x9e37_79b9_7f4a_7c15u64.wrapping_mul(n as u64 + 1)));
         let mut poses: Vec<Clip> = Vec::new();
+        let mut labels: Vec<String> = Vec::new();
         if e.skeleton == builtin::skeleton() {
             for p in ["stoop", "crouch", "arms_raised", "sad", "enthusiastic"] {
                 poses.push(builtin::clip(p).map_err(lib)?);
+                labels.push(p.to_string());
             }
         }
         for _ in 0..12 {
-            poses.push(e.clip.pose_at(rng.unit() * e.clip.duration()).map_err(lib)?);
+            let at = rng.unit() * e.clip.duration();
+            poses.push(e.clip.pose_at(at).map_err(lib)?);
+            labels.push(format!("frame at {at:.3} s"));
         }
         // and frames whose root heads about a half turn from the walk's, banked:
         // deltas near a half turn, where the sign of a stored delta matters
@@ -586,9 +599,17 @@ fn measure(cases_per_clip: usize, seed: u64) -> Result<Vec<(String, String, Figu
         for case in 0..cases_per_clip {
             row.add(&run_case(e, &mut rng, &poses, case)?);
         }
-        rows.push((e.base.to_string(), e.variant.clone(), row));
+        // the feet: every kind of weight at least once (the half-turned frames left out: a body
+        // banked 40 degrees has no footing to keep)
+        let by_kind = feet::run(e, &mut rng, &poses[..poses.len() - 3], &labels, cases_per_clip.max(8))?;
+        let mut feet = feet::FeetFigures::default();
+        for (k, f) in by_kind.iter().enumerate() {
+            feet.add(f);
+            kinds[k].add(f);
+        }
+        rows.push((e.base.to_string(), e.variant.clone(), row, feet));
     }
-    Ok(rows)
+    Ok((rows, kinds))
 }
 
 /// `posewarp qa [--cases N] [--seed S] [--markdown FILE] [--gate]`.
@@ -596,10 +617,11 @@ pub fn qa(cases: usize, seed: u64, markdown: Option<&Path>, gate: bool) -> Resul
     if cases == 0 || cases > 1000 {
         return Err(CliError::usage("--cases takes 1 to 1000"));
     }
-    let rows = measure(cases, seed)?;
-    let mut total = Figures::default();
-    for (_, _, f) in &rows {
+    let (rows, kinds) = measure(cases, seed)?;
+    let (mut total, mut feet_total) = (Figures::default(), feet::FeetFigures::default());
+    for (_, _, f, ft) in &rows {
         total.add(f);
+        feet_total.add(ft);
     }
     let mut md = String::new();
     let _ = writeln!(
@@ -607,7 +629,8 @@ pub fn qa(cases: usize, seed: u64, markdown: Option<&Path>, gate: bool) -> Resul
         "| clip | variant | cases | bone-frames | spikes | worst turn / bound | non-unit | weight 0 vs keys (ulp) | weight 1 vs warp (rad) |"
     );
     let _ = writeln!(md, "|---|---|---|---|---|---|---|---|---|");
-    for (base, variant, f) in rows.iter().chain(std::iter::once(&("all".to_string(), String::new(), total.clone()))) {
+    let all = ("all".to_string(), String::new(), total.clone(), feet_total.clone());
+    for (base, variant, f, _) in rows.iter().chain(std::iter::once(&all)) {
         let _ = writeln!(
             md,
             "| {base} | {variant} | {} | {} | {} | {:.2} | {} | {} | {:.1e} | {:.3} | {} | {:.2} | {:.2} |",
@@ -625,6 +648,64 @@ pub fn qa(cases: usize, seed: u64, markdown: Option<&Path>, gate: bool) -> Resul
         );
     }
     let _ = writeln!(md, "\nWorst case: {}", total.worst);
+    let _ = writeln!(
+        md,
+        "\nThe feet pass (cm with legs taken as 85 cm; degrees a frame; at 60 Hz):\n\n| clip | variant | cases | foot-frames | skate | drift over a contact | float | sinking | below the ground | knee sideways (cm/frame) | knee bend (deg/frame) | lift-off / walk's swing | not built | non-unit |"
+    );
+    let _ = writeln!(md, "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|");
+    for (base, variant, _, f) in rows.iter().chain(std::iter::once(&all)) {
+        let _ = writeln!(
+            md,
+            "| {base} | {variant} | {} | {} | {:.2} | {:.2} | {:.2} | {:.2} | {:.2} | {:.2} | {:.1} | {:.2} | {} | {} |",
+            f.cases,
+            f.foot_frames,
+            f.skate,
+            f.drift,
+            f.float,
+            f.sink,
+            f.below,
+            f.knee_side,
+            f.knee_bend,
+            f.lift_off,
+            f.not_built,
+            f.bad
+        );
+    }
+    let _ = writeln!(md, "\nThe feet pass by kind of weights, over the whole corpus:\n");
+    let _ = writeln!(
+        md,
+        "| weights | cases | skate | drift over a contact | float | sinking | below the ground | knee sideways | knee bend | lift-off / walk's swing |"
+    );
+    let _ = writeln!(md, "|---|---|---|---|---|---|---|---|---|---|");
+    for (name, f) in feet::KINDS.iter().zip(&kinds) {
+        let _ = writeln!(
+            md,
+            "| {name} | {} | {:.2} | {:.2} | {:.2} | {:.2} | {:.2} | {:.2} | {:.1} | {:.2} |",
+            f.cases, f.skate, f.drift, f.float, f.sink, f.below, f.knee_side, f.knee_bend, f.lift_off
+        );
+    }
+    if std::env::var_os("PW_QA_DEBUG").is_some() {
+        for (name, f) in feet::KINDS.iter().zip(&kinds) {
+            for (what, value, why) in &f.worst {
+                eprintln!("[{name}] {what} {value:.2}: {why}");
+            }
+        }
+    }
+    let _ = writeln!(md, "\nWhere each feet figure is worst:\n");
+    let mut worst = feet_total.worst.clone();
+    worst.sort_by(|a, b| a.0.cmp(b.0));
+    for (what, value, why) in &worst {
+        let _ = writeln!(md, "- {what} {value:.2}: {why}");
+    }
+    let feet_failures: Vec<String> = kinds.iter().enumerate().flat_map(|(k, f)| f.gate(k)).collect();
+    let not_met = feet_total.exceeded();
+    if !not_met.is_empty() {
+        let _ = writeln!(
+            md,
+            "\nBounds of issue #25 not met over the corpus (reported, not gated): {}.",
+            not_met.join("; ")
+        );
+    }
     let legs = legs_by_name(&corpus()?);
     let _ = writeln!(md, "\nLegs found by name (the feet pass's `Leg::find`), the leg bones renamed:\n");
     let _ = writeln!(md, "| clip | convention | found |");
@@ -642,10 +723,11 @@ pub fn qa(cases: usize, seed: u64, markdown: Option<&Path>, gate: bool) -> Resul
         posewarp::io::atomic::write_file(path, doc.as_bytes()).map_err(lib)?;
     }
     let (spikes, bad) = (total.spikes + total.position_spikes, total.non_unit + total.bad_positions);
-    if gate && (spikes > 0 || bad > 0 || missed > 0) {
+    if gate && (spikes > 0 || bad > 0 || missed > 0 || !feet_failures.is_empty()) {
         return Err(CliError::input(format!(
-            "qa gate: {spikes} spikes (rotations and joints) and {bad} non-unit rotations or non-finite joints over {} bone-frames, {missed} rig conventions whose legs are not found (all must be 0)",
-            total.bone_frames
+            "qa gate: {spikes} spikes (rotations and joints) and {bad} non-unit rotations or non-finite joints over {} bone-frames, {missed} rig conventions whose legs are not found (all must be 0); feet bounds exceeded: {}",
+            total.bone_frames,
+            if feet_failures.is_empty() { "none".to_string() } else { feet_failures.join(", ") }
         )));
     }
     Ok(())
@@ -715,6 +797,29 @@ s) leaves the rest of a long capture's loop to a LERP between its ends, up
 to 1.2 rad off the whole-walk warp on 01_01 (`tests/layer.rs`). The forms'
 column says where the choice of form matters (docs/GUIDE.md reads it).
 
-Not yet measured here: the feet pass (issue #25: skate, float, penetration,
-knee jumps).
+The feet pass (issue #25) is measured on every clip with legs found by
+name, at 60 Hz over up to 8 s, in at least 8 cases a clip (one of each kind
+of weights in the table by kind): a live layer (whole walk, both forms) with
+one of the clip's poses (the built-in ones and the seeded frames, not the
+half-turned ones), the feet built with the layer's footing under the same
+mask (`Feet::with_footing_masked`). By forward kinematics of the walk, the
+layer's output and the pass's output: **skate** (a planted foot's drift in
+the ground plane while its contact weight is 1), **drift over a contact**
+(the same from the contact's first frame, ramps included), **float** and
+**sinking** (a planted ankle above or below the walk's at that time),
+**below the ground** (any ankle or toe below the walk's lowest), the knee's
+**sideways** step off the hip-ankle line and its **bend** a frame beyond the
+layer output's own, and **lift-off** (a swinging foot's fastest against the
+walk's fastest in the same swing). Centimetres take the legs as 85 cm.
+CI gates float and sinking for every kind and no non-unit output (met over
+the whole corpus); the other bounds are reported as not met (the line under
+the feet tables). Skate holds at constant weights (0.01 to 0.13 cm) except on
+one contact of 01_03 (leg 1 at about 2.15 s, 21 cm: to be found), and not
+under a ramped weight (the locks move with the weight: a stateless pass
+cannot hold a lock the weight moves).
+
+Before issue #25's first fixes the same corpus (8 cases a clip) measured,
+at weight 0.5: skate 27.0 cm, sinking 8.1 cm (the pass blended the solved
+leg with the warped one by contact weight x layer weight); with an
+upper-body mask the footing was the unmasked pose's.
 ";

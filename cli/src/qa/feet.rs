@@ -1,0 +1,341 @@
+//! The feet pass over the corpus: what an animator sees of the feet and
+//! knees, by forward kinematics of three things at every 60th of a second:
+//! the walk itself, the layer's output (the pass's input) and the pass's
+//! output. Contacts are the pass's own (found in the walk); everything else
+//! is measured on the joints, not read from the pass.
+
+use glam::{Quat, Vec3};
+use posewarp::feet::{Feet, FeetConfig, Leg, LegState};
+use posewarp::schedule::Ramp;
+use posewarp::skeleton::ModelTransform;
+use posewarp::{Clip, Form, Layer, LayerConfig, LiveWalk, Schedule};
+
+use super::{Entry, Rng, lib, lower_body};
+use crate::CliError;
+
+/// The frame rate the feet are read at.
+const RATE: f32 = 60.0;
+/// The bounds of issue #25, in centimetres (legs taken as 85 cm) and degrees a frame.
+pub const SKATE: f64 = 0.5;
+/// Drift over a whole contact, its ramps included.
+pub const DRIFT: f64 = 2.0;
+/// Float and sinking of a planted foot against the walk's.
+pub const FLOAT: f64 = 0.5;
+/// Any foot below the ground.
+pub const BELOW: f64 = 0.1;
+/// The knee's sideways jump a frame beyond its input's.
+pub const KNEE_SIDE: f64 = 1.0;
+/// The knee's bend a frame beyond its input's.
+pub const KNEE_BEND: f64 = 5.0;
+/// A foot's speed in the swing after lift-off against the walk's own swing speed.
+pub const LIFT_OFF: f64 = 1.1;
+
+/// The kinds of weights a feet case runs at.
+pub const KINDS: [&str; 8] = [
+    "weight 1",
+    "weight 0.5",
+    "weight 0.25",
+    "smooth ramp 0-1-0",
+    "two poses 0.6 + 0.4",
+    "upper-body mask",
+    "lower-body mask at 0.5",
+    "weight 2",
+];
+
+/// What the feet cases of one corpus row measured (cm, degrees a frame, ratios).
+#[derive(Default, Clone)]
+pub struct FeetFigures {
+    /// Cases run.
+    pub cases: usize,
+    /// Cases whose pass could not be built, and why (the first).
+    pub not_built: usize,
+    /// The first reason a pass was not built.
+    pub not_built_why: String,
+    /// Foot-frames measured.
+    pub foot_frames: usize,
+    /// Planted (contact weight 1) horizontal drift, cm.
+    pub skate: f64,
+    /// Drift over a whole contact, ramps included, cm.
+    pub drift: f64,
+    /// A planted foot above the walk's, cm.
+    pub float: f64,
+    /// A planted foot below the walk's, cm.
+    pub sink: f64,
+    /// Any foot below the ground (the walk's lowest), cm.
+    pub below: f64,
+    /// The knee's sideways jump beyond its input's, cm a frame.
+    pub knee_side: f64,
+    /// The knee's bend beyond its input's, degrees a frame.
+    pub knee_bend: f64,
+    /// A swinging foot's fastest against the walk's fastest in that swing.
+    pub lift_off: f64,
+    /// Non-finite or non-unit outputs.
+    pub bad: usize,
+    /// Where each figure was worst.
+    pub worst: Vec<(&'static str, f64, String)>,
+}
+
+impl FeetFigures {
+    fn keep(&mut self, what: &'static str, value: f64, describe: &dyn Fn() -> String) {
+        let slot = match what {
+            "skate" => &mut self.skate,
+            "drift" => &mut self.drift,
+            "float" => &mut self.float,
+            "sink" => &mut self.sink,
+            "below" => &mut self.below,
+            "knee side" => &mut self.knee_side,
+            "knee bend" => &mut self.knee_bend,
+            _ => &mut self.lift_off,
+        };
+        if value > *slot {
+            *slot = value;
+            self.worst.retain(|w| w.0 != what);
+            self.worst.push((what, value, describe()));
+        }
+    }
+
+    /// Adds another row's figures.
+    pub fn add(&mut self, o: &FeetFigures) {
+        self.cases += o.cases;
+        self.foot_frames += o.foot_frames;
+        self.bad += o.bad;
+        if self.not_built == 0 && o.not_built > 0 {
+            self.not_built_why = o.not_built_why.clone();
+        }
+        self.not_built += o.not_built;
+        for (what, value, why) in &o.worst {
+            self.keep(what, *value, &|| why.clone());
+        }
+    }
+
+    /// Every bound of issue #25 this row exceeds (reported, not all gated).
+    pub fn exceeded(&self) -> Vec<String> {
+        let checks = [
+            ("skate (cm)", self.skate, SKATE),
+            ("drift over a contact (cm)", self.drift, DRIFT),
+            ("float (cm)", self.float, FLOAT),
+            ("sinking planted (cm)", self.sink, FLOAT),
+            ("below the ground (cm)", self.below, BELOW),
+            ("knee sideways jump (cm a frame)", self.knee_side, KNEE_SIDE),
+            ("knee bend added (deg a frame)", self.knee_bend, KNEE_BEND),
+            ("lift-off speed / walk's swing", self.lift_off, LIFT_OFF),
+        ];
+        checks.iter().filter(|c| c.1 > c.2).map(|(what, v, bound)| format!("{what} {v:.2} > {bound}")).collect()
+    }
+
+    /// What CI gates of this kind of weights (`kind`, an index of [`KINDS`]):
+    /// the bounds the pass meets over the whole corpus today (float and
+    /// sinking), so they cannot regress; the others are reported
+    /// (docs/QUALITY.md) and not met. Skate is not gated: it holds at
+    /// constant weights except on one contact of 01_03 (leg 1 about 2.15 s:
+    /// 21 cm), and not under ramps (the locks move with the weight).
+    pub fn gate(&self, kind: usize) -> Vec<String> {
+        let mut out = Vec::new();
+        let mut check = |what: &str, v: f64, bound: f64| {
+            if v > bound {
+                out.push(format!("{}: {what} {v:.2} > {bound}", KINDS[kind]));
+            }
+        };
+        check("float (cm)", self.float, FLOAT);
+        check("sinking planted (cm)", self.sink, FLOAT);
+        if self.bad > 0 {
+            out.push(format!("{}: {} non-unit outputs", KINDS[kind], self.bad));
+        }
+        if self.not_built > 0 {
+            out.push(format!("{}: {} passes not built ({})", KINDS[kind], self.not_built, self.not_built_why));
+        }
+        out
+    }
+}
+
+/// One contact or swing being followed.
+#[derive(Clone, Copy, Default)]
+struct Follow {
+    /// In a contact (weight above 0) at the last frame.
+    on: bool,
+    /// The world ankle where the contact's weight first reached 1, and where the contact began.
+    locked: Option<Vec3>,
+    began: Vec3,
+    /// A swing after a contact began in the frames (so its lift-off is seen).
+    swing: bool,
+    out_fastest: f64,
+    walk_fastest: f64,
+}
+
+/// Feet cases over one corpus clip: `cases` of them, poses drawn from `poses`.
+pub fn run(
+    e: &Entry,
+    rng: &mut Rng,
+    poses: &[Clip],
+    labels: &[String],
+    cases: usize,
+) -> Result<Vec<FeetFigures>, CliError> {
+    let mut by_kind = vec![FeetFigures::default(); KINDS.len()];
+    let legs = Leg::find(&e.skeleton);
+    if legs.is_empty() {
+        return Ok(by_kind);
+    }
+    let clip = &e.clip;
+    let bones = clip.bone_count();
+    let off = e.skeleton.offsets();
+    let leg_length = legs.iter().map(|l| off[l.knee].length() + off[l.ankle].length()).sum::<f32>() / legs.len() as f32;
+    let cm = f64::from(85.0 / leg_length);
+    let live = LiveWalk::new(clip).map_err(lib)?;
+    let lower = lower_body(&e.skeleton);
+    for case in 0..cases {
+        let kind = case % KINDS.len();
+        let f = &mut by_kind[kind];
+        let form = if (case / KINDS.len()).is_multiple_of(2) == case.is_multiple_of(2) {
+            Form::Euler
+        } else {
+            Form::Quaternion
+        };
+        let count = if kind == 4 { 2 } else { 1 };
+        let picked_at: Vec<usize> = (0..count).map(|_| (rng.next() % poses.len() as u64) as usize).collect();
+        let picked: Vec<Clip> = picked_at.iter().map(|&k| poses[k].clone()).collect();
+        let names: Vec<&str> = picked_at.iter().map(|&k| labels[k].as_str()).collect();
+        let refs: Vec<&Clip> = picked.iter().collect();
+        let layer = Layer::new(live.clone(), &refs, LayerConfig { window: None, form }).map_err(lib)?;
+        let mask: Option<Vec<f32>> = match kind {
+            5 => Some(lower.iter().map(|&l| if l { 0.0 } else { 1.0 }).collect()),
+            6 => Some(lower.iter().map(|&l| if l { 1.0 } else { 0.0 }).collect()),
+            _ => None,
+        };
+        let span = clip.duration().clamp(2.0, 8.0);
+        let schedule = Schedule { walk1: 0.1 * span, blend1: 0.35 * span, warp: 0.55 * span, blend2: 0.8 * span };
+        let weights_at = |t: f32| -> Vec<f32> {
+            match kind {
+                0 => vec![1.0],
+                1 | 6 => vec![0.5],
+                2 => vec![0.25],
+                3 => vec![schedule.weight_by(Ramp::Smooth, t)],
+                4 => vec![0.6, 0.4],
+                5 => vec![1.0],
+                _ => vec![2.0],
+            }
+        };
+        let describe_case = || {
+            format!(
+                "{} ({}), pose {names:?}, {}, {:?}, leg length {leg_length:.2}",
+                e.base, e.variant, KINDS[kind], form
+            )
+        };
+        let feet = Feet::new(&e.skeleton, clip, &legs, FeetConfig::for_leg_length(leg_length))
+            .and_then(|feet| feet.with_footing_masked(&layer, mask.as_deref()));
+        let feet = match feet {
+            Ok(feet) => feet,
+            Err(err) => {
+                if f.not_built == 0 {
+                    f.not_built_why = format!("{}: {err}", describe_case());
+                }
+                f.not_built += 1;
+                continue;
+            }
+        };
+        f.cases += 1;
+        let velocity = feet.root_velocity();
+        let frames = (span * RATE) as usize;
+        let mut walk_rot = vec![Quat::IDENTITY; bones];
+        let (mut before, mut after) = (vec![Quat::IDENTITY; bones], vec![Quat::IDENTITY; bones]);
+        let mut scratch = vec![ModelTransform { rotation: Quat::IDENTITY, position: Vec3::ZERO }; bones];
+        let mut states = vec![LegState::default(); legs.len()];
+        let mut joints = [vec![Vec3::ZERO; bones], vec![Vec3::ZERO; bones], vec![Vec3::ZERO; bones]];
+        let mut last: Option<[Vec<Vec3>; 3]> = None;
+        // the ground: each foot's (ankle's and toe's) lowest in the walk over the frames
+        let mut ground = vec![[f32::INFINITY; 2]; legs.len()];
+        let mut walk_joints = Vec::with_capacity(frames + 1);
+        for k in 0..=frames {
+            let t = k as f32 / RATE;
+            clip.rotations(t, &mut walk_rot).map_err(lib)?;
+            let root = clip.position(0, t).map_err(lib)?;
+            let mut j = vec![Vec3::ZERO; bones];
+            e.skeleton.joint_positions_from(&walk_rot, root, &mut scratch, &mut j).map_err(lib)?;
+            for (g, leg) in ground.iter_mut().zip(&legs) {
+                g[0] = g[0].min(j[leg.ankle].y);
+                g[1] = leg.toe.map_or(f32::INFINITY, |toe| g[1].min(j[toe].y));
+            }
+            walk_joints.push(j);
+        }
+        let mut follow = vec![Follow::default(); legs.len()];
+        for (k, walk_now) in walk_joints.iter().enumerate() {
+            let t = k as f32 / RATE;
+            let ws = weights_at(t);
+            layer.evaluate(t, &ws, mask.as_deref(), &mut before).map_err(lib)?;
+            after.copy_from_slice(&before);
+            let root0 = clip.position(0, t).map_err(lib)?;
+            let mut root = root0.unwrap_or(off[0]);
+            feet.apply_weights(t, &ws, &mut after, &mut root, &mut scratch, &mut states).map_err(lib)?;
+            if after.iter().any(|q| !q.is_finite() || (q.length() - 1.0).abs() > 1e-5) || !root.is_finite() {
+                f.bad += 1;
+                continue;
+            }
+            joints[0].copy_from_slice(walk_now);
+            e.skeleton.joint_positions_from(&before, root0, &mut scratch, &mut joints[1]).map_err(lib)?;
+            e.skeleton.joint_positions_from(&after, Some(root), &mut scratch, &mut joints[2]).map_err(lib)?;
+            let world = |p: Vec3| p + velocity * t;
+            let flat = |v: Vec3| f64::from((v * Vec3::new(1.0, 0.0, 1.0)).length());
+            for (l, leg) in legs.iter().enumerate() {
+                f.foot_frames += 1;
+                let at = |what: &str| format!("{what} of leg {l} at t = {t:.3}: {}", describe_case());
+                let (c, _) = feet.target(l, t);
+                let (walk_ankle, out_ankle) = (joints[0][leg.ankle], joints[2][leg.ankle]);
+                // every foot above the ground
+                let mut below = f64::from(ground[l][0] - out_ankle.y);
+                if let Some(toe) = leg.toe {
+                    below = below.max(f64::from(ground[l][1] - joints[2][toe].y));
+                }
+                f.keep("below", below * cm, &|| at("below the ground"));
+                let fl = &mut follow[l];
+                if c > 0.0 {
+                    if !fl.on {
+                        // a contact begins: the swing before it (if seen from its lift-off) ends
+                        if fl.swing && fl.walk_fastest > 0.0 {
+                            let r = fl.out_fastest / fl.walk_fastest;
+                            f.keep("lift-off", r, &|| at("a swing's fastest foot against the walk's"));
+                        }
+                        *fl = Follow { on: true, began: world(out_ankle), ..Follow::default() };
+                    }
+                    let fl = &mut follow[l];
+                    f.keep("drift", flat(world(out_ankle) - fl.began) * cm, &|| at("drift over a contact"));
+                    if c >= 1.0 {
+                        let locked = *fl.locked.get_or_insert(world(out_ankle));
+                        f.keep("skate", flat(world(out_ankle) - locked) * cm, &|| at("skate"));
+                        let dy = f64::from(out_ankle.y - walk_ankle.y) * cm;
+                        f.keep("float", dy, &|| at("float"));
+                        f.keep("sink", -dy, &|| at("sinking"));
+                    }
+                } else {
+                    if fl.on {
+                        *fl = Follow { swing: true, ..Follow::default() };
+                    }
+                    if let (true, Some(prev)) = (fl.swing, &last) {
+                        let dt = 1.0 / RATE;
+                        let speed = |now: Vec3, was: Vec3| flat(now - was + velocity * dt) * f64::from(RATE);
+                        fl.out_fastest = fl.out_fastest.max(speed(out_ankle, prev[2][leg.ankle]));
+                        fl.walk_fastest = fl.walk_fastest.max(speed(walk_ankle, prev[0][leg.ankle]));
+                    }
+                }
+                // the knee: its sideways step off the hip-ankle line, and its bend, against the input's
+                if let Some(prev) = &last {
+                    let side = |j: &[Vec3]| {
+                        let (h, k, a) = (j[leg.hip], j[leg.knee], j[leg.ankle]);
+                        let line = (a - h).normalize_or_zero();
+                        (k - h) - line * (k - h).dot(line)
+                    };
+                    let bend = |j: &[Vec3]| {
+                        let (h, k, a) = (j[leg.hip], j[leg.knee], j[leg.ankle]);
+                        f64::from((k - h).angle_between(a - k))
+                    };
+                    let step_in = f64::from((side(&joints[1]) - side(&prev[1])).length());
+                    let step_out = f64::from((side(&joints[2]) - side(&prev[2])).length());
+                    f.keep("knee side", (step_out - step_in) * cm, &|| at("knee sideways"));
+                    let bend_in = (bend(&joints[1]) - bend(&prev[1])).abs();
+                    let bend_out = (bend(&joints[2]) - bend(&prev[2])).abs();
+                    f.keep("knee bend", (bend_out - bend_in).to_degrees(), &|| at("knee bend"));
+                }
+            }
+            last = Some(joints.clone());
+        }
+    }
+    Ok(by_kind)
+}
