@@ -190,7 +190,7 @@ pub extern "C" fn pw_feet_new_for_layer(
 
 /// As [`pw_feet_new_for_layer`] for a layer you evaluate with
 /// `bone_weights` (`bone_weight_count` = poses x bones, as
-/// [`pw_layer_evaluate`] takes them): the footing, the pelvis drop and the
+/// `pw_layer_evaluate` takes them): the footing, the pelvis drop and the
 /// ramps are those of the masked poses, so a mask that leaves the legs to the
 /// walk leaves the pelvis and the feet where the walk has them. NULL
 /// `bone_weights` with a count of 0 is [`pw_feet_new_for_layer`].
