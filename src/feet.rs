@@ -1039,10 +1039,20 @@ impl Feet {
         // hip-ankle line), so a pose's knees keep their side; where the
         // warped leg is nearly straight that offset says nothing and the
         // walk's knee direction, turned by the warped thigh, takes over
-        // smoothly (it weighs as a bend of about 3 degrees).
+        // smoothly (it weighs as a bend of about 3 degrees). A knee bent
+        // against the walk's direction counts as straight: the offset and
+        // the walk's term never cancel, so the bend cannot flip sideways.
         let (kh, ah) = (k - hip, a - hip);
-        let off = kh - ah * (kh.dot(ah) / ah.length_squared().max(1e-12));
-        let p = off + thigh_rot * self.poles[l] * (0.05 * l1);
+        let line = ah * ah.length_squared().max(1e-12).recip();
+        let off = kh - ah * kh.dot(line);
+        let walk = thigh_rot * self.poles[l];
+        let walk = (walk - ah * walk.dot(line)).normalize_or_zero();
+        let p = off + walk * ((-off.dot(walk)).max(0.0) + 0.05 * l1);
+        // carried with the leg's axis onto the goal's direction: the knee
+        // plane turns with the leg (a projection flips it where the goal
+        // lies far off the warped leg's axis)
+        let axis = ah * ah.length_squared().max(1e-12).sqrt().recip();
+        let p = Arc::new(axis, dir).map_or(p, |arc| arc.rotate(p));
         let pole = (p - dir * p.dot(dir)).try_normalize().unwrap_or_else(|| dir.any_orthonormal_vector());
         let cos_h = ((l1 * l1 + d * d - l2 * l2) * (0.5 * inv1) / d).clamp(-1.0, 1.0);
         let thigh_dir = dir * cos_h + pole * (1.0 - cos_h * cos_h).max(0.0).sqrt();

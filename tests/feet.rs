@@ -599,3 +599,61 @@ fn the_footing_sees_the_engines_mask() {
     let e = feet.with_footing_masked(&layer, Some(&upper[1..])).unwrap_err();
     assert!(matches!(e, Error::CountMismatch { .. }), "{e}");
 }
+
+/// The largest step (cm) a knee makes off its hip-ankle line between two
+/// frames at `rate` over three cycles of the built-in walk, beyond the
+/// step the layer's own knee makes, with the pass on the layer's footing.
+fn knee_side_step(pose: &str, config: LayerConfig, rate: f32) -> f32 {
+    let (walk, skel) = (builtin::walk(), builtin::skeleton());
+    let clip = builtin::clip(pose).unwrap();
+    let layer = Layer::new(LiveWalk::new(&walk).unwrap(), &[&clip], config).unwrap();
+    let legs = Leg::find(&skel);
+    let feet = Feet::new(&skel, &walk, &legs, FeetConfig::default()).unwrap().with_footing(&layer).unwrap();
+    let n = skel.bone_count();
+    let (mut rot, mut scratch) =
+        (vec![Quat::IDENTITY; n], vec![ModelTransform { rotation: Quat::IDENTITY, position: Vec3::ZERO }; n]);
+    let mut states = vec![LegState::default(); legs.len()];
+    let (mut joints_in, mut joints_out) = (vec![Vec3::ZERO; n], vec![Vec3::ZERO; n]);
+    let side = |j: &[Vec3], leg: &Leg| {
+        let (h, k, a) = (j[leg.hip], j[leg.knee], j[leg.ankle]);
+        let line = (a - h).normalize();
+        (k - h) - line * (k - h).dot(line)
+    };
+    let mut last: Option<Vec<(Vec3, Vec3)>> = None;
+    let mut worst = 0.0f32;
+    for f in 0..(walk.duration() * 3.0 * rate) as usize {
+        let t = f as f32 / rate;
+        layer.evaluate(t, &[1.0], None, &mut rot).unwrap();
+        let root0 = walk.position(0, t).unwrap();
+        skel.joint_positions_from(&rot, root0, &mut scratch, &mut joints_in).unwrap();
+        let mut root = root0.unwrap();
+        feet.apply(t, 1.0, &mut rot, &mut root, &mut scratch, &mut states).unwrap();
+        skel.joint_positions_from(&rot, Some(root), &mut scratch, &mut joints_out).unwrap();
+        let now: Vec<(Vec3, Vec3)> = legs.iter().map(|leg| (side(&joints_in, leg), side(&joints_out, leg))).collect();
+        if let Some(prev) = &last {
+            for (p, q) in prev.iter().zip(&now) {
+                worst = worst.max((q.1 - p.1).length() - (q.0 - p.0).length());
+            }
+        }
+        last = Some(now);
+    }
+    worst * 100.0
+}
+
+#[test]
+fn knees_do_not_flip_sideways() {
+    // (#25, 2) where the warped leg was nearly straight the knee's offset and
+    // the walk's pole term cancelled in the IK and the bend flipped: the left
+    // knee jumped about 14 cm sideways within 7 ms once a cycle under these
+    // poses. Measured at 240 Hz on the knee's position, under both windows.
+    for pose in ["stoop", "sad", "arms_raised", "enthusiastic", "crouch"] {
+        for config in [LayerConfig::thesis(), LayerConfig::default()] {
+            let step = knee_side_step(pose, config, 240.0);
+            assert!(
+                step <= 1.0,
+                "{pose} ({:?}): a knee steps {step:.2} cm sideways in a 240th of a second",
+                config.window
+            );
+        }
+    }
+}
