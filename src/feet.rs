@@ -296,6 +296,11 @@ pub struct Feet {
     /// With [`Feet::with_footing`]: per pose, its smoothed pelvis drop over
     /// one cycle at `config.rate` (see `drop_curves`). Empty without.
     drops: Vec<Vec<f32>>,
+    /// The walk's root translation over one cycle, as `heights`: the pass
+    /// works in the walk's frame and refuses a root far from it.
+    roots: Vec<Vec3>,
+    /// How far from the walk's root a root may be: ten of its longest legs.
+    root_range: f32,
     /// For each set of legs (bit `l` for leg `l`), their bones and the
     /// bones that carry them, ascending: what the pass composes when those
     /// legs are planted (a swinging leg is neither read nor composed).
@@ -309,7 +314,13 @@ impl Feet {
     pub fn new(skeleton: &Skeleton, walk: &Clip, legs: &[Leg], config: FeetConfig) -> Result<Feet> {
         config.validate()?;
         if legs.is_empty() {
-            return Err(Error::UnknownName { name: "legs: none given or found by name".into() });
+            let tried: Vec<String> = NAMES.iter().map(|(chain, _)| chain.join("/")).collect();
+            return Err(Error::UnknownName {
+                name: format!(
+                    "legs: none given, and none found by name (thigh/calf/foot, any case, any `prefix:`; tried {})",
+                    tried.join(", ")
+                ),
+            });
         }
         if legs.len() > MAX_LEGS {
             return Err(Error::TooLarge { what: format!("{} legs (at most {MAX_LEGS})", legs.len()) });
@@ -330,10 +341,12 @@ impl Feet {
         let mut track: Vec<Vec<Vec3>> = vec![Vec::with_capacity(n); legs.len()];
         let mut soles: Vec<Vec<Quat>> = vec![Vec::new(); if config.align_sole { legs.len() } else { 0 }];
         let mut poles = vec![Vec3::ZERO; legs.len()];
+        let mut roots = Vec::with_capacity(n);
         for k in 0..n {
             let t = k as f32 * dt;
             walk.rotations(t, &mut rot)?;
             let root = walk.position(0, t)?;
+            roots.push(root.unwrap_or(skeleton.offsets()[0]));
             skeleton.compose_by(|b| rot[b], root, &mut model)?;
             for (l, leg) in legs.iter().enumerate() {
                 let (hip, knee, ankle) = (model[leg.hip].position, model[leg.knee].position, model[leg.ankle].position);
@@ -436,6 +449,12 @@ impl Feet {
             soles,
             footing: Vec::new(),
             drops: Vec::new(),
+            roots,
+            root_range: 10.0
+                * legs
+                    .iter()
+                    .map(|l| skeleton.offsets()[l.knee].length() + skeleton.offsets()[l.ankle].length())
+                    .fold(0.0, f32::max),
             chains: (0..1usize << legs.len())
                 .map(|set| {
                     let bones: Vec<usize> = (0..legs.len())
@@ -919,13 +938,36 @@ impl Feet {
                 provided: scratch.len().min(states.len()),
             });
         }
-        states[..self.legs.len()].fill(LegState::default());
+        let phase = self.phase(time);
+        let away = (*root - self.roots[self.sample_at(phase).0]).abs().max_element();
+        if away > self.root_range {
+            return Err(Error::InvalidWeight {
+                what: format!(
+                    "the root's distance from the walk's root at time {time} (the pass works in the walk's frame; at most {})",
+                    self.root_range
+                ),
+                value: away,
+            });
+        }
+        // what the pass reads (the legs and the bones that carry them) must
+        // be rotations: any non-zero length, normalised here, none of zero
+        let legs = self.legs.len();
+        let read = &self.chains[(1 << legs) - 1];
+        let off_unit = |q: Quat| (q.length_squared() - 1.0).abs() > 1e-5;
+        if let Some(&b) = read.iter().find(|&&b| off_unit(local[b]) && unit_of(local[b]).is_none()) {
+            // (checked before any is written: on an error `local` is as it was)
+            return Err(Error::ZeroRotation { what: format!("bone {b} rotation") });
+        }
+        for &b in read {
+            if off_unit(local[b]) {
+                local[b] = unit_of(local[b]).unwrap_or(local[b]);
+            }
+        }
+        states[..legs].fill(LegState::default());
         let w = weight.clamp(0.0, 1.0);
         if w == 0.0 {
             return Ok(());
         }
-        let phase = self.phase(time);
-        let legs = self.legs.len();
         let (mut targets, mut planted) = ([(0.0f32, Vec3::ZERO); MAX_LEGS], 0usize);
         for (l, t) in targets.iter_mut().enumerate().take(legs) {
             *t = self.target_at(l, phase, weights);
@@ -1119,6 +1161,19 @@ impl Arc {
         let cv = self.axis.cross(v);
         v + cv + self.axis.cross(cv) * (1.0 / self.w)
     }
+}
+
+/// `q` normalised whatever its scale (1e-20 or 1e20: divided by its largest
+/// component first, so its squared length neither overflows nor vanishes);
+/// `None` for zero.
+fn unit_of(q: Quat) -> Option<Quat> {
+    let v = Vec4::from(q);
+    let m = v.abs().max_element();
+    if !(m > 0.0 && m.is_finite()) {
+        return None;
+    }
+    let v = v / m;
+    Some(Quat::from_vec4(v / v.length()))
 }
 
 /// Half a turn about an axis perpendicular to unit `from`.

@@ -497,6 +497,16 @@ fn legs_are_found_under_every_naming_convention_and_asf_thighs_are_the_femurs() 
         let want: Vec<_> = base.iter().map(|l| (l.hip, l.knee, l.ankle)).collect();
         assert_eq!(chains, want, "{left:?}: {names:?}");
     }
+    // (#25, 7) a rig of no known convention: the error lists the names tried
+    let names: Vec<String> = (0..skel.bone_count()).map(|b| format!("bone{b}")).collect();
+    let anon = posewarp::Skeleton::new(names, skel.parents().to_vec(), skel.offsets().to_vec()).unwrap();
+    let walk = builtin::walk();
+    let e = Feet::new(&anon, &walk, &Leg::find(&anon), FeetConfig::default()).unwrap_err().to_string();
+    for tried in
+        ["thigh_l/calf_l/foot_l", "leftupleg/leftleg/leftfoot", "lfemur/ltibia/lfoot", "def-thigh.l", "lefthip"]
+    {
+        assert!(e.contains(tried), "the error does not say it tried {tried}: {e}");
+    }
 }
 
 /// Planted skate and height error (cm) of the pass over three cycles of the
@@ -655,5 +665,62 @@ fn knees_do_not_flip_sideways() {
                 config.window
             );
         }
+    }
+}
+
+#[test]
+fn rotations_of_any_length_give_one_answer_and_bad_inputs_are_refused() {
+    // (#25, 9) scaled rotations changed the answer (x2: 1.9 degrees, x1e-18:
+    // 14.8, x1e20: the thigh came back (0, 0, 0, 0)); a zero quaternion gave
+    // Ok and a NaN root; a root 1e6 away gave non-unit rotations and Ok
+    let (walk, skel) = (builtin::walk(), builtin::skeleton());
+    let crouch = builtin::clip("crouch").unwrap();
+    let layer = Layer::new(LiveWalk::new(&walk).unwrap(), &[&crouch], LayerConfig::thesis()).unwrap();
+    let feet = Feet::new(&skel, &walk, &Leg::find(&skel), FeetConfig::default()).unwrap().with_footing(&layer).unwrap();
+    let mut ctx = feet.context().unwrap();
+    let n = skel.bone_count();
+    for t in [0.1f32, 0.3, 0.6, 0.9] {
+        let mut unit = vec![Quat::IDENTITY; n];
+        layer.evaluate(t, &[1.0], None, &mut unit).unwrap();
+        let root0 = walk.position(0, t).unwrap().unwrap();
+        let (mut expected, mut root_expected) = (unit.clone(), root0);
+        feet.apply_in(&mut ctx, t, &[1.0], &mut expected, &mut root_expected).unwrap();
+        for scale in [2.0f32, 1e-18, 1e20, 0.5] {
+            let mut scaled: Vec<Quat> = unit.iter().map(|q| *q * scale).collect();
+            let mut root = root0;
+            feet.apply_in(&mut ctx, t, &[1.0], &mut scaled, &mut root).unwrap();
+            assert!((root - root_expected).length() < 1e-6, "x{scale} at {t}: root {root} against {root_expected}");
+            // the joints where the unit input puts them (a nearly straight
+            // leg's bend is ill-conditioned: rounding of the normalised input
+            // turns it by up to 1e-3 rad, and moves no joint)
+            let joints = |r: &[Quat], root: Vec3| {
+                let mut scratch = vec![ModelTransform { rotation: Quat::IDENTITY, position: Vec3::ZERO }; n];
+                let mut j = vec![Vec3::ZERO; n];
+                skel.joint_positions_from(r, Some(root), &mut scratch, &mut j).unwrap();
+                j
+            };
+            for (b, (p, e)) in joints(&scaled, root).iter().zip(joints(&expected, root_expected)).enumerate() {
+                assert!((*p - e).length() < 1e-5, "x{scale} at {t}: joint {b} {} m off", (*p - e).length());
+            }
+            for leg in Leg::find(&skel) {
+                for b in [leg.hip, leg.knee, leg.ankle] {
+                    let (q, e) = (scaled[b], expected[b]);
+                    assert!(q.is_finite() && (q.length() - 1.0).abs() < 1e-5, "x{scale}: bone {b} {q}");
+                    assert!(q.angle_between(e) < 2e-3, "x{scale} at {t}: bone {b} {} rad off", q.angle_between(e));
+                }
+            }
+        }
+        // a zero rotation where the pass reads is refused, nothing written
+        let mut zero = unit.clone();
+        zero[Leg::find(&skel)[0].hip] = Quat::from_xyzw(0.0, 0.0, 0.0, 0.0);
+        let before = zero.clone();
+        let mut root = root0;
+        let e = feet.apply_in(&mut ctx, t, &[1.0], &mut zero, &mut root).unwrap_err();
+        assert!(matches!(e, Error::ZeroRotation { .. }), "{e}");
+        assert_eq!((zero, root), (before, root0), "written on an error");
+        // a root far from the walk's (another frame) is refused
+        let mut far = root0 + Vec3::new(1e6, 0.0, 0.0);
+        let e = feet.apply_in(&mut ctx, t, &[1.0], &mut unit.clone(), &mut far).unwrap_err();
+        assert!(matches!(e, Error::InvalidWeight { .. }), "{e}");
     }
 }

@@ -373,9 +373,15 @@ pub extern "C" fn pw_feet_context_free(context: *mut pw_feet_context) {
 /// (`state_count` at least the leg count). Per frame: nothing allocated,
 /// nothing locked; nothing written on failure.
 ///
+/// The rotations the pass reads (the legs and the bones that carry them) may
+/// be of any non-zero length: they are normalised. `root` is in the walk's
+/// frame (the walk's own root translation at `time`, as the layer leaves it).
+///
 /// Errors: `PW_NULL_POINTER`, `PW_NON_FINITE`, `PW_BONE_COUNT_MISMATCH`
 /// (`count`), `PW_BUFFER_TOO_SMALL` (`state_count`), `PW_COUNT_MISMATCH` (a
-/// context made for feet of other bone or leg counts).
+/// context made for feet of other bone or leg counts), `PW_ZERO_QUATERNION`
+/// (a rotation the pass reads of zero length), `PW_INVALID_WEIGHT` (`root`
+/// more than ten legs' length from the walk's root: another frame).
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_feet_apply(
     feet: *const pw_feet,
@@ -402,7 +408,8 @@ pub extern "C" fn pw_feet_apply(
 /// Errors: `PW_NULL_POINTER`, `PW_NON_FINITE`, `PW_BONE_COUNT_MISMATCH`
 /// (`count`), `PW_BUFFER_TOO_SMALL` (`state_count`), `PW_COUNT_MISMATCH` (a
 /// context made for feet of other bone or leg counts, or not one weight per
-/// pose of the layer the feet were made for).
+/// pose of the layer the feet were made for), `PW_ZERO_QUATERNION`,
+/// `PW_INVALID_WEIGHT` (as [`pw_feet_apply`]).
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_feet_apply_weights(
     feet: *const pw_feet,

@@ -812,6 +812,10 @@ fn table() -> Vec<Row> {
         pw_feet_apply: "NULL root" => PW_NULL_POINTER, |f| probe_buf(ID, 21, |o, n| pw_feet_apply(f.feet, f.fctx, 0.2, 1.0, o, n, null_mut(), null_mut(), 0));
         pw_feet_apply: "NaN time" => PW_NON_FINITE, |f| probe_buf(ID, 21, |o, n| pw_feet_apply(f.feet, f.fctx, f32::NAN, 1.0, o, n, &mut V.clone(), null_mut(), 0));
         pw_feet_apply: "20 rotations" => PW_BONE_COUNT_MISMATCH, |f| probe_buf(ID, 20, |o, n| pw_feet_apply(f.feet, f.fctx, 0.2, 1.0, o, n, &mut V.clone(), null_mut(), 0));
+        pw_feet_apply: "a zero thigh rotation" => PW_ZERO_QUATERNION, |f| { let mut r = [ID; 21]; r[13] = pw_quat { x: 0.0, y: 0.0, z: 0.0, w: 0.0 }; let before = r; let s = pw_feet_apply(f.feet, f.fctx, 0.2, 1.0, r.as_mut_ptr(), 21, &mut V.clone(), null_mut(), 0); (s, r == before) };
+        pw_feet_apply: "a root 1e6 away" => PW_INVALID_WEIGHT, |f| probe_buf(ID, 21, |o, n| pw_feet_apply(f.feet, f.fctx, 0.2, 1.0, o, n, &mut pw_vec3 { x: 1e6, y: 0.0, z: 0.0 }, null_mut(), 0));
+        pw_feet_apply_weights: "a zero thigh rotation" => PW_ZERO_QUATERNION, |f| { let mut r = [ID; 21]; r[13] = pw_quat { x: 0.0, y: 0.0, z: 0.0, w: 0.0 }; let before = r; let s = pw_feet_apply_weights(f.feet, f.fctx, 0.2, [1.0].as_ptr(), 1, r.as_mut_ptr(), 21, &mut V.clone(), null_mut(), 0); (s, r == before) };
+        pw_feet_apply_weights: "a root 1e6 away" => PW_INVALID_WEIGHT, |f| probe_buf(ID, 21, |o, n| pw_feet_apply_weights(f.feet, f.fctx, 0.2, [1.0].as_ptr(), 1, o, n, &mut pw_vec3 { x: 1e6, y: 0.0, z: 0.0 }, null_mut(), 0));
         pw_feet_apply: "1 state for 2 legs" => PW_BUFFER_TOO_SMALL, |f| probe_buf(ID, 21, |o, n| pw_feet_apply(f.feet, f.fctx, 0.2, 1.0, o, n, &mut V.clone(), [STATE].as_mut_ptr(), 1));
         pw_feet_new_for_layer: "NULL skeleton" => PW_NULL_POINTER, |f| probe(hs(), |o| pw_feet_new_for_layer(null(), f.layer, null(), 0, null(), o));
         pw_feet_new_for_layer: "NULL layer" => PW_NULL_POINTER, |f| probe(hs(), |o| pw_feet_new_for_layer(f.skel, null(), null(), 0, null(), o));
