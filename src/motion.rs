@@ -65,7 +65,8 @@ pub struct LayerMotion<'a> {
     pub layer: &'a Layer,
     /// One weight per pose.
     pub weights: &'a [f32],
-    /// The feet pass, weighted by the first pose's weight (clamped to [0, 1]).
+    /// The feet pass, given the same weights (as [`Feet::apply_weights`]
+    /// takes them live: one per pose for feet with the layer's footing).
     pub feet: Option<&'a Feet>,
 }
 
@@ -81,9 +82,9 @@ impl Motion for LayerMotion<'_> {
         }
         if let Some(feet) = self.feet {
             let mut root = translations[0].unwrap_or(feet.skeleton().offsets()[0]);
-            let w = self.weights.first().copied().unwrap_or(0.0);
-            // an export, not a frame: a context per sample is cheap beside the file
-            feet.apply_in(&mut feet.context()?, time, &[w], rotations, &mut root)?;
+            // the live pass's own call (an export, not a frame: a context
+            // per sample is cheap beside the file)
+            feet.apply_in(&mut feet.context()?, time, self.weights, rotations, &mut root)?;
             translations[0] = Some(root);
         }
         Ok(())

@@ -47,3 +47,32 @@ fn the_crouched_walk_exported_with_the_pass_stands_on_the_ground() {
     );
     let _ = std::fs::remove_dir_all(dir);
 }
+
+#[test]
+fn an_export_runs_the_live_pass_at_every_weight() {
+    // (#25, 6) the exporters ran the pass at the first pose's weight only: at
+    // weights [0, 1] no pass at all, and feet with a 2-pose layer's footing
+    // refused the single weight. One code path now: the live call.
+    use glam::{Quat, Vec3};
+    use posewarp::motion::Motion;
+    let (walk, skel) = (builtin::walk(), builtin::skeleton());
+    let poses = [builtin::clip("sad").unwrap(), builtin::clip("crouch").unwrap()];
+    let layer = Layer::new(LiveWalk::new(&walk).unwrap(), &[&poses[0], &poses[1]], LayerConfig::thesis()).unwrap();
+    let feet = Feet::new(&skel, &walk, &Leg::find(&skel), FeetConfig::default()).unwrap().with_footing(&layer).unwrap();
+    let n = skel.bone_count();
+    for weights in [[0.0f32, 1.0], [0.3, 0.7], [1.0, 0.0]] {
+        let motion = LayerMotion { layer: &layer, weights: &weights, feet: Some(&feet) };
+        let mut ctx = feet.context().unwrap();
+        for k in 0..40 {
+            let t = k as f32 * 0.037;
+            let (mut baked, mut translations) = (vec![Quat::IDENTITY; n], vec![None; n]);
+            motion.sample(t, &mut baked, &mut translations).unwrap();
+            let mut live = vec![Quat::IDENTITY; n];
+            layer.evaluate(t, &weights, None, &mut live).unwrap();
+            let mut root: Vec3 = walk.position(0, t).unwrap().unwrap();
+            feet.apply_in(&mut ctx, t, &weights, &mut live, &mut root).unwrap();
+            assert_eq!(baked, live, "weights {weights:?} at {t}: the export is not the live pass");
+            assert_eq!(translations[0], Some(root), "weights {weights:?} at {t}: the root");
+        }
+    }
+}

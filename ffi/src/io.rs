@@ -216,8 +216,8 @@ pub extern "C" fn pw_gltf_animation_name(
 }
 
 /// Bakes a live layer at fixed `weights` (one per pose), with the feet pass
-/// after it when `feet` is not NULL (weighted by the first pose's weight),
-/// over `window` (`rate` Hz from `start` to `end` s) into a BVH file on `skeleton`:
+/// after it when `feet` is not NULL (given the same weights, as
+/// `pw_feet_apply_weights` takes them live), over `window` (`rate` Hz from `start` to `end` s) into a BVH file on `skeleton`:
 /// the fixed walk, to open in Blender.
 ///
 /// Errors: `PW_NULL_POINTER`, `PW_INVALID_ARGUMENT` (path not UTF-8),
