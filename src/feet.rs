@@ -20,7 +20,7 @@ use crate::clip::Clip;
 use crate::error::{Error, Result, finite, try_vec};
 use crate::layer::Layer;
 use crate::limits::MAX_FEET_WORK;
-use crate::math::{loop_time, quat_lerp, smoothstep};
+use crate::math::{loop_time, normalized, quat_lerp, smoothstep};
 use crate::skeleton::{ModelTransform, Skeleton};
 
 /// Most legs one [`Feet`] takes (a quadruped's four).
@@ -949,20 +949,7 @@ impl Feet {
                 value: away,
             });
         }
-        // what the pass reads (the legs and the bones that carry them) must
-        // be rotations: any non-zero length, normalised here, none of zero
         let legs = self.legs.len();
-        let read = &self.chains[(1 << legs) - 1];
-        let off_unit = |q: Quat| (q.length_squared() - 1.0).abs() > 1e-5;
-        if let Some(&b) = read.iter().find(|&&b| off_unit(local[b]) && unit_of(local[b]).is_none()) {
-            // (checked before any is written: on an error `local` is as it was)
-            return Err(Error::ZeroRotation { what: format!("bone {b} rotation") });
-        }
-        for &b in read {
-            if off_unit(local[b]) {
-                local[b] = unit_of(local[b]).unwrap_or(local[b]);
-            }
-        }
         states[..legs].fill(LegState::default());
         let w = weight.clamp(0.0, 1.0);
         if w == 0.0 {
@@ -979,7 +966,9 @@ impl Feet {
         // only the planted legs and what carries them: the rest of the body,
         // and a leg in the air, is neither read nor composed
         let chain = &self.chains[planted];
-        self.skeleton.compose_subset_by(chain, |b| local[b], Some(*root), scratch)?;
+        // what the pass reads must be rotations of any non-zero length (the
+        // compose normalises them; a zero one is refused before anything is written)
+        self.skeleton.compose_subset_checked(chain, |b| local[b], Some(*root), scratch)?;
         // the pelvis drop: planted ankles down to their targets' height
         let drop = if self.drops.is_empty() || self.drops.len() != weights.len() {
             let (mut sum, mut cs) = (0.0f32, 0.0f32);
@@ -1031,7 +1020,11 @@ impl Feet {
             // solve for the target itself, then blend the leg's rotations by
             // the contact's ramp
             let bones = [leg.hip, leg.knee, leg.ankle];
-            let before = bones.map(|b| local[b]);
+            // (the caller's, normalised: the blend below reads them)
+            let before = bones.map(|b| {
+                let q = local[b];
+                if (q.length_squared() - 1.0).abs() <= 1e-5 { q } else { normalized(q).unwrap_or(q) }
+            });
             let foot = self.sole(l, phase, c, scratch[leg.ankle].rotation);
             let unreachable = self.solve(l, target, foot, local, scratch);
             if k < 1.0 {
@@ -1161,19 +1154,6 @@ impl Arc {
         let cv = self.axis.cross(v);
         v + cv + self.axis.cross(cv) * (1.0 / self.w)
     }
-}
-
-/// `q` normalised whatever its scale (1e-20 or 1e20: divided by its largest
-/// component first, so its squared length neither overflows nor vanishes);
-/// `None` for zero.
-fn unit_of(q: Quat) -> Option<Quat> {
-    let v = Vec4::from(q);
-    let m = v.abs().max_element();
-    if !(m > 0.0 && m.is_finite()) {
-        return None;
-    }
-    let v = v / m;
-    Some(Quat::from_vec4(v / v.length()))
 }
 
 /// Half a turn about an axis perpendicular to unit `from`.

@@ -231,6 +231,31 @@ impl Skeleton {
         Ok(())
     }
 
+    /// As [`Skeleton::compose_subset_by`], refusing a rotation of zero (or
+    /// denormal) length with [`Error::ZeroRotation`] (which `compose_subset_by`
+    /// would make NaN): the check costs nothing for unit rotations (it is on
+    /// the path that normalises). `out` may be partly written on an error.
+    pub fn compose_subset_checked(
+        &self,
+        bones: &[usize],
+        local: impl Fn(usize) -> Quat,
+        root: Option<Vec3>,
+        out: &mut [ModelTransform],
+    ) -> Result<()> {
+        check_buffer(self.bone_count(), out.len())?;
+        for &i in bones {
+            let q = local(i);
+            let l2 = q.length_squared();
+            let q = if (l2 - 1.0).abs() <= 1e-5 {
+                q
+            } else {
+                normalized(q).ok_or_else(|| Error::ZeroRotation { what: format!("bone {i} rotation") })?
+            };
+            self.compose_one(i, q, self.local_offset(i, root), out);
+        }
+        Ok(())
+    }
+
     /// `bones` and every ancestor of each, ascending (bones past the
     /// skeleton are left out): the set [`Skeleton::compose_subset_by`] takes.
     pub fn and_ancestors(&self, bones: &[usize]) -> Vec<usize> {

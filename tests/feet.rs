@@ -702,7 +702,10 @@ fn rotations_of_any_length_give_one_answer_and_bad_inputs_are_refused() {
             for (b, (p, e)) in joints(&scaled, root).iter().zip(joints(&expected, root_expected)).enumerate() {
                 assert!((*p - e).length() < 1e-5, "x{scale} at {t}: joint {b} {} m off", (*p - e).length());
             }
-            for leg in Leg::find(&skel) {
+            // the legs the pass solved are unit; the rest are the caller's as given
+            let active: Vec<bool> = ctx.states().iter().map(|s| s.active).collect();
+            assert!(active.iter().any(|&a| a), "no leg planted at {t}");
+            for (leg, _) in Leg::find(&skel).into_iter().zip(active).filter(|(_, a)| *a) {
                 for b in [leg.hip, leg.knee, leg.ankle] {
                     let (q, e) = (scaled[b], expected[b]);
                     assert!(q.is_finite() && (q.length() - 1.0).abs() < 1e-5, "x{scale}: bone {b} {q}");
@@ -712,7 +715,7 @@ fn rotations_of_any_length_give_one_answer_and_bad_inputs_are_refused() {
         }
         // a zero rotation where the pass reads is refused, nothing written
         let mut zero = unit.clone();
-        zero[Leg::find(&skel)[0].hip] = Quat::from_xyzw(0.0, 0.0, 0.0, 0.0);
+        zero[0] = Quat::from_xyzw(0.0, 0.0, 0.0, 0.0); // the pelvis: it carries every planted leg
         let before = zero.clone();
         let mut root = root0;
         let e = feet.apply_in(&mut ctx, t, &[1.0], &mut zero, &mut root).unwrap_err();
