@@ -1,0 +1,572 @@
+//! Feet on the ground after the warp (issue 13; thesis 7.3, 7.6): foot
+//! contacts found in the walk, a pelvis drop (the positional strand) and a
+//! two-bone IK per leg, as a post-process over any bone rotations.
+//!
+//! The pose warp turns bones and leaves positions alone, so a crouched walk
+//! floats and a time-warped one skates. From the walk this module finds when
+//! each foot is planted (low and still in the world; for an in-place walk
+//! "the world" moves at the root speed estimated from the planted feet) and
+//! where. At run time, weighted by the warp's weight and by a C1 ramp at the
+//! edges of each contact, it lowers the root so the planted feet reach their
+//! height, then turns each leg's thigh and calf so the ankle lands on its
+//! locked spot: the knee stays in the plane the warped pose gives it, a soft
+//! limit keeps a leg near full stretch from snapping straight, and the
+//! ankle keeps its warped orientation. Only the legs' thigh, calf and foot
+//! rotations and the root's translation change.
+
+mod contacts;
+mod footing;
+pub mod ik;
+mod legs;
+
+use glam::{Quat, Vec3, Vec4};
+
+use crate::error::{Error, Result, finite, try_vec};
+use crate::limits::MAX_FEET_WORK;
+use crate::math::{loop_time, normalized, quat_lerp, smoothstep};
+use crate::skeleton::{ModelTransform, Skeleton};
+
+pub use contacts::Contact;
+pub use legs::Leg;
+
+/// Most legs one [`Feet`] takes (a quadruped's four).
+pub const MAX_LEGS: usize = 4;
+
+/// How fast the IK may turn a knee as it takes a leg over from the pose or
+/// hands it back (radians per second; 5 degrees per 60th of a second): it
+/// adds at most this to the pose's own change, and turns the knee no faster
+/// than this or than the pose itself does. [`Feet::with_footing`] lengthens
+/// a contact's ramps to keep it so.
+pub const KNEE_RATE: f32 = 5.0 * 60.0 * std::f32::consts::PI / 180.0;
+
+/// The longest a ramp becomes, as a share of its contact (two of them
+/// leave a fifth of the contact at full weight).
+pub const LONGEST_RAMP: f32 = 0.4;
+
+/// Tolerances and the ramp of the feet pass.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FeetConfig {
+    /// A foot is low within this height above its lowest point (skeleton
+    /// units; default 0.03: 3 cm for a skeleton in metres).
+    pub height_tolerance: f32,
+    /// A foot is still below this speed in the world (units per second;
+    /// default 0.75: a foot in stance moves less even in noisy capture, a
+    /// swinging one several times faster).
+    pub speed_tolerance: f32,
+    /// Gaps shorter than this (seconds; default 0.1) in which a foot stays
+    /// low but moves a little are part of the contact around them.
+    pub merge_gap: f32,
+    /// Contacts shorter than this are ignored (seconds; default 0.05).
+    pub min_contact: f32,
+    /// The IK blends in over this long at the start of a contact and out
+    /// over as long at its end (seconds, smoothstep: C1; default 0.2, at
+    /// most a third of the contact). With a layer's footing a ramp grows
+    /// where the hand-over would turn a knee faster than [`KNEE_RATE`]
+    /// (see [`Contact::ramp_in`]).
+    pub ramp: f32,
+    /// Rate at which the walk is sampled to find contacts (Hz; default 120).
+    pub rate: f32,
+    /// During a contact, turn the foot to the walk's own planted orientation
+    /// in the character's frame, so its sole lies on the ground as the
+    /// walk's does (blended by the contact's ramp); off (the default), the
+    /// ankle keeps the warped pose's orientation.
+    pub align_sole: bool,
+}
+
+impl Default for FeetConfig {
+    fn default() -> Self {
+        FeetConfig {
+            height_tolerance: 0.03,
+            speed_tolerance: 0.75,
+            merge_gap: 0.1,
+            min_contact: 0.05,
+            ramp: 0.2,
+            rate: 120.0,
+            align_sole: false,
+        }
+    }
+}
+
+impl FeetConfig {
+    /// The defaults scaled to a skeleton whose legs (hip to ankle) are
+    /// `leg_length` long in its own units: the defaults suit the built-in
+    /// stick-man's 0.85 m legs, so CMU captures (legs about 14.6 units) get
+    /// tolerances about 17 times larger.
+    pub fn for_leg_length(leg_length: f32) -> FeetConfig {
+        let k = leg_length / 0.85;
+        let d = FeetConfig::default();
+        FeetConfig { height_tolerance: d.height_tolerance * k, speed_tolerance: d.speed_tolerance * k, ..d }
+    }
+
+    /// Every value finite and positive, the rate in [1, 1000] Hz.
+    pub fn validate(&self) -> Result<()> {
+        let v = [
+            ("height_tolerance", self.height_tolerance),
+            ("speed_tolerance", self.speed_tolerance),
+            ("min_contact", self.min_contact),
+            ("merge_gap", self.merge_gap),
+            ("ramp", self.ramp),
+            ("rate", self.rate),
+        ];
+        for (n, x) in v {
+            finite(x, || format!("feet {n}"))?;
+            if x <= 0.0 {
+                return Err(Error::InvalidWeight { what: format!("feet {n}"), value: x });
+            }
+        }
+        // below 1 Hz a walk's cycle is stretched to a second of samples or
+        // more (found by the layer_feet fuzz target: at 1e-30 Hz contacts and
+        // ramps of 1e29 s, and the ramps' hand-over would not end)
+        if !(1.0..=1000.0).contains(&self.rate) {
+            return Err(Error::InvalidSampleRate { rate: self.rate });
+        }
+        Ok(())
+    }
+}
+
+/// What the pass did to one leg at one time.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct LegState {
+    /// The IK ran on this leg (a contact or its ramp, at a non-zero weight).
+    pub active: bool,
+    /// The target was out of reach: the leg was stretched as far as the
+    /// soft limit lets it and the ankle stopped short.
+    pub unreachable: bool,
+}
+
+/// The buffers one feet pass works in ([`Feet::context`], [`Feet::apply_in`]):
+/// the caller's, so the pass allocates nothing and shares nothing between
+/// threads (ozz-animation's job context). Use one per thread at a time.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FeetContext {
+    local: Vec<Quat>,
+    model: Vec<ModelTransform>,
+    states: Vec<LegState>,
+}
+
+impl FeetContext {
+    /// What the last pass run in this context did, one state per leg.
+    pub fn states(&self) -> &[LegState] {
+        &self.states
+    }
+}
+
+/// The feet of one walk: legs, contacts and the walk's root speed.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Feet {
+    skeleton: Skeleton,
+    legs: Vec<Leg>,
+    contacts: Vec<Vec<Contact>>,
+    velocity: Vec3,
+    cycle: f32,
+    /// Samples of `heights` (and `soles`, `drops`) per second of the cycle.
+    samples_per_second: f32,
+    config: FeetConfig,
+    /// Each leg's ankle height in the walk over one cycle, at `config.rate`:
+    /// the planted height a target takes (so a heel rising at push-off rises).
+    heights: Vec<Vec<f32>>,
+    /// Each leg's knee direction in its thigh's frame (the walk's mean).
+    poles: Vec<Vec3>,
+    /// Each leg's thigh and calf lengths (hip to knee, knee to ankle) and
+    /// their reciprocals.
+    lengths: Vec<[f32; 4]>,
+    /// With `config.align_sole`: each leg's ankle rotation in model space
+    /// over one cycle, as `heights` (empty without).
+    soles: Vec<Vec<Quat>>,
+    /// With [`Feet::with_footing`]: per leg, contact and pose, how far (in
+    /// the ground plane) the pose at full weight moves the foot from the
+    /// walk's lock as it lands. Empty without.
+    footing: Vec<Vec<Vec<Vec3>>>,
+    /// With [`Feet::with_footing`]: per pose, its smoothed pelvis drop over
+    /// one cycle at `config.rate` (see `drop_curves`). Empty without.
+    drops: Vec<Vec<f32>>,
+    /// The walk's root translation over one cycle, as `heights`: the pass
+    /// works in the walk's frame and refuses a root far from it.
+    roots: Vec<Vec3>,
+    /// How far from the walk's root a root may be: ten of its longest legs.
+    root_range: f32,
+    /// For each set of legs (bit `l` for leg `l`), their bones and the
+    /// bones that carry them, ascending: what the pass composes when those
+    /// legs are planted (a swinging leg is neither read nor composed).
+    chains: Vec<Vec<usize>>,
+}
+
+impl Feet {
+    /// The legs.
+    pub fn legs(&self) -> &[Leg] {
+        &self.legs
+    }
+
+    /// Each leg's contacts, in order of their start.
+    pub fn contacts(&self, leg: usize) -> &[Contact] {
+        &self.contacts[leg]
+    }
+
+    /// The walk's root motion per second: zero for a clip whose root
+    /// travels (its frame is the world), else estimated from the planted feet.
+    pub fn root_velocity(&self) -> Vec3 {
+        self.velocity
+    }
+
+    /// The walk's cycle (its duration), over which contacts repeat.
+    pub fn cycle(&self) -> f32 {
+        self.cycle
+    }
+
+    /// The skeleton.
+    pub fn skeleton(&self) -> &Skeleton {
+        &self.skeleton
+    }
+
+    /// The contact weight of `leg` at walk time `t` (1 inside a contact,
+    /// easing from and to 0 over its first and last `ramp` seconds) and that
+    /// contact's target for the ankle in model space at `t`.
+    pub fn target(&self, leg: usize, t: f32) -> (f32, Vec3) {
+        self.target_weighted(leg, t, &[])
+    }
+
+    /// As [`Feet::target`], the lock moved by the footing of each pose at
+    /// its weight (see [`Feet::with_footing`]; without it, as `target`).
+    pub fn target_weighted(&self, leg: usize, t: f32, weights: &[f32]) -> (f32, Vec3) {
+        self.target_at(leg, self.phase(t), weights)
+    }
+
+    /// `t` wrapped into the cycle, `[0, cycle)`: as [`loop_time`], with a
+    /// truncation in place of its division (a libm call on x86-64's base
+    /// instruction set) for times within about 2^23 cycles.
+    #[inline]
+    fn phase(&self, t: f32) -> f32 {
+        if (0.0..self.cycle).contains(&t) {
+            return t;
+        }
+        let x = t / self.cycle;
+        if x.abs() >= 8.0e6 {
+            return loop_time(t, self.cycle) % self.cycle;
+        }
+        let k = x as i32 as f32;
+        let k = if k > x { k - 1.0 } else { k };
+        (t - k * self.cycle).clamp(0.0, self.cycle * (1.0 - f32::EPSILON))
+    }
+
+    /// As [`Feet::target_weighted`] at `phase`, already in the cycle.
+    #[inline]
+    fn target_at(&self, leg: usize, phase: f32, weights: &[f32]) -> (f32, Vec3) {
+        // A leg's contacts are disjoint and sorted by start, so the one that
+        // can hold `phase` is the last to start at or before it, or (before
+        // the first start) the last one, which may wrap round the cycle's end.
+        let cs = &self.contacts[leg];
+        let k = cs.partition_point(|c| c.start <= phase);
+        let Some(ci) = (if k == 0 { cs.len().checked_sub(1) } else { Some(k - 1) }) else {
+            return (0.0, Vec3::ZERO);
+        };
+        let c = &cs[ci];
+        // time since the contact started, cyclic, and its length (both
+        // differences lie within one cycle: one add wraps them, as
+        // rem_euclid would, without its division)
+        let wrap = |x: f32| if x < 0.0 { x + self.cycle } else { x };
+        let since = wrap(phase - c.start);
+        let len = wrap(c.end - c.start);
+        if since > len {
+            return (0.0, Vec3::ZERO);
+        }
+        let w = ramp_weight(since, c.ramp_in).min(ramp_weight(len - since, c.ramp_out));
+        let mut target = c.lock - self.velocity * (c.start + since);
+        if let Some(f) = self.footing.get(leg).and_then(|f| f.get(ci)) {
+            for (d, w) in f.iter().zip(weights) {
+                target += *d * *w;
+            }
+        }
+        target.y = self.height(leg, phase);
+        (w, target)
+    }
+
+    /// The foot's model-space rotation for the IK: `warped`, or with
+    /// `align_sole` the walk's planted one blended in by the contact weight `c`.
+    fn sole(&self, leg: usize, phase: f32, c: f32, warped: Quat) -> Quat {
+        let Some(s) = self.soles.get(leg) else { return warped };
+        let (k, next, f) = self.sample_at(phase);
+        let walk = quat_lerp(s[k], s[next], f);
+        quat_lerp(warped, walk, c)
+    }
+
+    /// The walk's ankle height of `leg` at `phase`, linearly between samples.
+    fn height(&self, leg: usize, phase: f32) -> f32 {
+        let h = &self.heights[leg];
+        let (k, next, f) = self.sample_at(phase);
+        h[k] + (h[next] - h[k]) * f
+    }
+
+    /// Where `phase` falls among the cycle's samples (`heights`, `soles`,
+    /// `drops`): the sample before it, the one after (cyclic) and the
+    /// fraction between them.
+    #[inline]
+    fn sample_at(&self, phase: f32) -> (usize, usize, f32) {
+        let n = self.heights[0].len();
+        let x = phase * self.samples_per_second;
+        let k = (x as usize).min(n - 1);
+        (k, if k + 1 == n { 0 } else { k + 1 }, x - k as f32)
+    }
+
+    /// The pass: `local` holds every bone's local rotation at walk time
+    /// `time` (the warp's, a layer's, the engine's), `root` the root bone's
+    /// translation; both are corrected in place. `weight` is the warp's:
+    /// at 0 (or below) the pass does nothing, above 0 it plants the feet
+    /// fully (the pelvis drop measured on the weighted pose itself). `scratch` holds
+    /// at least a bone count of model transforms (the caller's, so nothing
+    /// is allocated; afterwards it holds the model transforms of the planted
+    /// legs and the bones that carry them before the IK, lowered by the
+    /// pelvis drop, and other entries are not written); `states`, one per leg, says
+    /// what happened.
+    pub fn apply(
+        &self,
+        time: f32,
+        weight: f32,
+        local: &mut [Quat],
+        root: &mut Vec3,
+        scratch: &mut [ModelTransform],
+        states: &mut [LegState],
+    ) -> Result<()> {
+        self.apply_weights(time, &[weight], local, root, scratch, states)
+    }
+
+    /// A context for [`Feet::apply_in`]: the buffers one pass needs, sized
+    /// for these feet, owned by the caller (one per thread that runs passes).
+    pub fn context(&self) -> Result<FeetContext> {
+        let n = self.skeleton.bone_count();
+        let mut local = try_vec(n, "feet context rotations")?;
+        local.resize(n, Quat::IDENTITY);
+        let mut model = try_vec(n, "feet context model transforms")?;
+        model.resize(n, ModelTransform { rotation: Quat::IDENTITY, position: Vec3::ZERO });
+        Ok(FeetContext { local, model, states: vec![LegState::default(); self.legs.len()] })
+    }
+
+    /// As [`Feet::apply_weights`] on rotations of any type that converts to and
+    /// from a quaternion (glam's, or a C struct read and written in place),
+    /// with the buffers of `ctx` (made by [`Feet::context`] for feet of the
+    /// same bone and leg counts); `ctx.states()` then says what the pass did.
+    /// On an error `rotations` and `root` are as they were. Allocates nothing.
+    pub fn apply_in<R: Copy + Into<Quat> + From<Quat>>(
+        &self,
+        ctx: &mut FeetContext,
+        time: f32,
+        weights: &[f32],
+        rotations: &mut [R],
+        root: &mut Vec3,
+    ) -> Result<()> {
+        let n = self.skeleton.bone_count();
+        if rotations.len() != n {
+            return Err(Error::BoneCountMismatch { expected: n, found: rotations.len() });
+        }
+        if ctx.local.len() != n {
+            return Err(Error::CountMismatch { what: "feet context bones", expected: n, found: ctx.local.len() });
+        }
+        if ctx.states.len() != self.legs.len() {
+            return Err(Error::CountMismatch {
+                what: "feet context legs",
+                expected: self.legs.len(),
+                found: ctx.states.len(),
+            });
+        }
+        for (q, r) in ctx.local.iter_mut().zip(rotations.iter()) {
+            *q = (*r).into();
+        }
+        let mut r = *root;
+        self.apply_weights(time, weights, &mut ctx.local, &mut r, &mut ctx.model, &mut ctx.states)?;
+        for (o, q) in rotations.iter_mut().zip(ctx.local.iter()) {
+            *o = R::from(*q);
+        }
+        *root = r;
+        Ok(())
+    }
+
+    /// As [`Feet::apply`] after a layer with several poses: `weights` are
+    /// the layer's (one per pose: with [`Feet::with_footing`], exactly as
+    /// many as the layer has poses, else [`Error::CountMismatch`]). The pass
+    /// runs where the largest weight is above 0 and then plants each foot
+    /// fully (by its contact's ramp alone: a planted foot stays planted at
+    /// weight 0.25 as at 1); with [`Feet::with_footing`] each pose's footing
+    /// moves the locks, and its pelvis drop lowers the root, by its weight
+    /// (clamped to [0, 1]).
+    pub fn apply_weights(
+        &self,
+        time: f32,
+        weights: &[f32],
+        local: &mut [Quat],
+        root: &mut Vec3,
+        scratch: &mut [ModelTransform],
+        states: &mut [LegState],
+    ) -> Result<()> {
+        let time = finite(time, || "time".into())?;
+        // feet with a layer's footing read one weight per pose of that layer
+        if !self.drops.is_empty() && weights.len() != self.drops.len() {
+            return Err(Error::CountMismatch {
+                what: "pose weights",
+                expected: self.drops.len(),
+                found: weights.len(),
+            });
+        }
+        let mut weight = 0.0f32;
+        for (i, w) in weights.iter().enumerate() {
+            weight = weight.max(finite(*w, || format!("weight {i}"))?);
+        }
+        let n = self.skeleton.bone_count();
+        if local.len() != n {
+            return Err(Error::BoneCountMismatch { expected: n, found: local.len() });
+        }
+        if !root.is_finite() || !all_finite(local) {
+            return Err(Error::NonFinite { what: "rotations or root".into() });
+        }
+        if scratch.len() < n || states.len() < self.legs.len() {
+            return Err(Error::BufferTooSmall {
+                needed: n.max(self.legs.len()),
+                provided: scratch.len().min(states.len()),
+            });
+        }
+        let phase = self.phase(time);
+        let away = (*root - self.roots[self.sample_at(phase).0]).abs().max_element();
+        if away > self.root_range {
+            return Err(Error::InvalidWeight {
+                what: format!(
+                    "the root's distance from the walk's root at time {time} (the pass works in the walk's frame; at most {})",
+                    self.root_range
+                ),
+                value: away,
+            });
+        }
+        let legs = self.legs.len();
+        states[..legs].fill(LegState::default());
+        let w = weight.clamp(0.0, 1.0);
+        if w == 0.0 {
+            return Ok(());
+        }
+        let (mut targets, mut planted) = ([(0.0f32, Vec3::ZERO); MAX_LEGS], 0usize);
+        for (l, t) in targets.iter_mut().enumerate().take(legs) {
+            *t = self.target_at(l, phase, weights);
+            if t.0 > 0.0 {
+                planted |= 1 << l;
+            }
+        }
+        let targets = &targets[..legs];
+        // only the planted legs and what carries them: the rest of the body,
+        // and a leg in the air, is neither read nor composed
+        let chain = &self.chains[planted];
+        // what the pass reads must be rotations of any non-zero length (the
+        // compose normalises them; a zero one is refused before anything is written)
+        self.skeleton.compose_subset_checked(chain, |b| local[b], Some(*root), scratch)?;
+        // the pelvis drop: planted ankles down to their targets' height
+        let drop = if self.drops.is_empty() || self.drops.len() != weights.len() {
+            let (mut sum, mut cs) = (0.0f32, 0.0f32);
+            for (leg, &(c, t)) in self.legs.iter().zip(targets).filter(|(_, t)| t.0 > 0.0) {
+                sum += c * (scratch[leg.ankle].position.y - t.y);
+                cs += c;
+            }
+            // (most of the time one leg is planted: no division); the
+            // geometry is the weighted pose's, so the weight is in it already
+            if cs > 1.0 { sum / cs } else { sum }
+        } else {
+            // the footing's smoothed drop of each pose, by its weight
+            let (k, next, f) = self.sample_at(phase);
+            weights.iter().zip(&self.drops).map(|(wi, d)| wi.clamp(0.0, 1.0) * (d[k] + (d[next] - d[k]) * f)).sum()
+        };
+        // and further where a planted leg could not reach its target: the
+        // hip comes down until the leg that needs it most can (by its
+        // contact weight; the other legs can bend)
+        let mut extra = 0.0f32;
+        for (l, (leg, &(c, t))) in self.legs.iter().zip(targets).enumerate() {
+            if c <= 0.0 {
+                continue;
+            }
+            let hip = scratch[leg.hip].position - Vec3::Y * drop;
+            let reach = HIP_REACH * (self.lengths[l][0] + self.lengths[l][1]);
+            let (dx2, dy) = (((t - hip) * Vec3::new(1.0, 0.0, 1.0)).length_squared(), hip.y - t.y);
+            if dx2 + dy * dy > reach * reach {
+                // down until the hip is within reach; past reach horizontally,
+                // down to the target's height (continuous where the two meet)
+                let down = if dx2 < reach * reach { dy - (reach * reach - dx2).sqrt() } else { dy };
+                extra = f32::max(extra, c * down);
+            }
+        }
+        // a root translated down moves every joint down with it: no new composition
+        let by = drop + extra;
+        if by != 0.0 {
+            root.y -= by;
+            for &b in chain {
+                scratch[b].position.y -= by;
+            }
+        }
+        for (l, (leg, &(c, target))) in self.legs.iter().zip(targets).enumerate() {
+            // a planted foot is planted at any weight above 0 (the warped leg
+            // at a partial weight lands near the lock as it does at full)
+            let k = c;
+            if k <= 0.0 {
+                continue;
+            }
+            // solve for the target itself, then blend the leg's rotations by
+            // the contact's ramp
+            let bones = [leg.hip, leg.knee, leg.ankle];
+            // (the caller's, normalised: the blend below reads them)
+            let before = bones.map(|b| {
+                let q = local[b];
+                if (q.length_squared() - 1.0).abs() <= 1e-5 { q } else { normalized(q).unwrap_or(q) }
+            });
+            let foot = self.sole(l, phase, c, scratch[leg.ankle].rotation);
+            let unreachable = self.solve(l, target, foot, local, scratch);
+            if k < 1.0 {
+                for (b, q0) in bones.into_iter().zip(before) {
+                    local[b] = quat_lerp(q0, local[b], k);
+                }
+            }
+            // the legs are independent chains: the next leg's joints are as
+            // they were, so no new composition is needed
+            states[l] = LegState { active: true, unreachable };
+        }
+        Ok(())
+    }
+}
+
+/// Where a planted leg cannot reach, the extra pelvis drop brings the hip to
+/// this fraction of the leg's length from the target: inside full extension,
+/// so the leg stays nearly as straight as the pose has it (a smaller knee
+/// change as the IK comes in). The soft limit starts at [`SOFT`] or at the
+/// warped leg's own reach, if further, so a leg the pose holds straight
+/// reaches its target.
+const HIP_REACH: f32 = 0.985;
+
+/// Whether every component of every rotation is finite. The fast path sums
+/// them (four lanes, four sums in flight: about one add per rotation): a
+/// NaN or an infinity makes the sum non-finite, and finite values only do
+/// past f32's range, so a finite sum settles it and otherwise each
+/// component is looked at (the check runs on every bone each frame).
+fn all_finite(q: &[Quat]) -> bool {
+    let mut acc = [Vec4::ZERO; 4];
+    let chunks = q.chunks_exact(4);
+    let rest = chunks.remainder();
+    for c in chunks {
+        for (a, r) in acc.iter_mut().zip(c) {
+            *a += Vec4::from(*r);
+        }
+    }
+    for (a, r) in acc.iter_mut().zip(rest) {
+        *a += Vec4::from(*r);
+    }
+    (acc[0] + acc[1] + acc[2] + acc[3]).is_finite() || q.iter().all(|r| r.is_finite())
+}
+
+/// The weight `at` seconds inside a contact's edge with a ramp of `ramp`
+/// seconds: smoothstep (C1) up to 1 at the ramp's end.
+fn ramp_weight(at: f32, ramp: f32) -> f32 {
+    if at < ramp { smoothstep(at / ramp) } else { 1.0 }
+}
+
+/// A build's work (samples of the walk x bones x (1 + poses)) within
+/// [`MAX_FEET_WORK`], checked before any is done.
+fn check_work(samples: usize, bones: usize, poses: usize) -> Result<()> {
+    if samples.saturating_mul(bones).saturating_mul(poses + 1) > MAX_FEET_WORK {
+        return Err(Error::TooLarge {
+            what: format!(
+                "a feet pass over {samples} samples of the walk x {bones} bones x (1 + {poses} poses) (at most {MAX_FEET_WORK})"
+            ),
+        });
+    }
+    Ok(())
+}
