@@ -828,6 +828,64 @@ typedef struct pw_leg_state {
 } pw_leg_state;
 
 /**
+ * A two-bone IK job (ozz-animation's `IKTwoBoneJob` shape): three joints in
+ * model space, a target, a pole, a soften and a weight. The feet pass's leg
+ * solve, for engines that want IK without the rest.
+ */
+typedef struct pw_two_bone_ik {
+  /**
+   * The first joint (a hip, a shoulder), model space.
+   */
+  struct pw_vec3 start;
+  /**
+   * The middle joint (a knee, an elbow).
+   */
+  struct pw_vec3 mid;
+  /**
+   * The end joint (an ankle, a wrist).
+   */
+  struct pw_vec3 end;
+  /**
+   * Where the end joint should be.
+   */
+  struct pw_vec3 target;
+  /**
+   * The direction the middle joint bends towards (not zero; only its part
+   * across the start-target line counts).
+   */
+  struct pw_vec3 pole;
+  /**
+   * The share of full reach past which the reach eases instead of snapping
+   * straight, in (0, 1]; 1 for none.
+   */
+  float soften;
+  /**
+   * How much of the correction to apply, in [0, 1].
+   */
+  float weight;
+} pw_two_bone_ik;
+
+/**
+ * What [`pw_two_bone_ik_run`] gives: model-space corrections. The first
+ * joint's new model rotation is `start_correction * old`, the middle one's
+ * `mid_correction * start_correction * old`.
+ */
+typedef struct pw_two_bone_ik_result {
+  /**
+   * The turn of the whole chain about the first joint.
+   */
+  struct pw_quat start_correction;
+  /**
+   * The turn of the second bone about the middle joint, after the first.
+   */
+  struct pw_quat mid_correction;
+  /**
+   * The end joint reaches the target (not when out of reach or softened short).
+   */
+  bool reached;
+} pw_two_bone_ik_result;
+
+/**
  * What shapes a layer. Start from [`pw_layer_config_default`].
  */
 typedef struct pw_layer_config {
@@ -1255,6 +1313,15 @@ pw_status pw_feet_apply_weights(const struct pw_feet *feet,
                                 struct pw_vec3 *root,
                                 struct pw_leg_state *states,
                                 size_t state_count);
+
+/**
+ * Runs a two-bone IK job into `out`. Allocates nothing; any thread.
+ *
+ * Errors: `PW_NULL_POINTER`, `PW_NON_FINITE`, `PW_INVALID_HIERARCHY` (a bone
+ * of zero length), `PW_ZERO_QUATERNION` (a zero pole), `PW_INVALID_WEIGHT`
+ * (`soften` not in (0, 1], `weight` not in [0, 1]).
+ */
+pw_status pw_two_bone_ik_run(const struct pw_two_bone_ik *job, struct pw_two_bone_ik_result *out);
 
 #if defined(POSEWARP_FEATURE_IO)
 /**

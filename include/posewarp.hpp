@@ -740,6 +740,11 @@ public:
         return detail::owned<Feet>(
             pw_feet_new_for_layer(skeleton.get(), layer.get(), legs.data(), legs.size(), config, &f), f);
     }
+    /// A two-bone IK job alone (the pass's leg solve): corrections in model space.
+    static Result<pw_two_bone_ik_result> two_bone_ik(const pw_two_bone_ik& job) {
+        pw_two_bone_ik_result r{};
+        return detail::value(pw_two_bone_ik_run(&job, &r), r);
+    }
     /// As for_layer for a layer evaluated with `bone_weights` (poses x bones): the footing of the masked poses.
     static Result<Feet> for_layer_masked(const Skeleton& skeleton, const Layer& layer, Span<float> bone_weights,
                                          Span<pw_leg> legs = {}, const pw_feet_config* config = nullptr) {

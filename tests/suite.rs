@@ -22,6 +22,8 @@ mod feet_cmu;
 mod feet_export;
 #[path = "filter.rs"]
 mod filter;
+#[path = "ik.rs"]
+mod ik;
 #[path = "io_bvh.rs"]
 mod io_bvh;
 #[path = "io_gltf.rs"]

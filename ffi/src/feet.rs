@@ -3,6 +3,7 @@
 
 use super::*;
 use posewarp::clip::Clip;
+use posewarp::feet::ik::TwoBoneIk;
 use posewarp::feet::{Contact, Feet, FeetConfig, FeetContext, Leg};
 use posewarp::skeleton::Skeleton;
 
@@ -459,4 +460,74 @@ fn apply(
         }
     }
     Ok(())
+}
+
+/// A two-bone IK job (ozz-animation's `IKTwoBoneJob` shape): three joints in
+/// model space, a target, a pole, a soften and a weight. The feet pass's leg
+/// solve, for engines that want IK without the rest.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct pw_two_bone_ik {
+    /// The first joint (a hip, a shoulder), model space.
+    pub start: pw_vec3,
+    /// The middle joint (a knee, an elbow).
+    pub mid: pw_vec3,
+    /// The end joint (an ankle, a wrist).
+    pub end: pw_vec3,
+    /// Where the end joint should be.
+    pub target: pw_vec3,
+    /// The direction the middle joint bends towards (not zero; only its part
+    /// across the start-target line counts).
+    pub pole: pw_vec3,
+    /// The share of full reach past which the reach eases instead of snapping
+    /// straight, in (0, 1]; 1 for none.
+    pub soften: f32,
+    /// How much of the correction to apply, in [0, 1].
+    pub weight: f32,
+}
+
+/// What [`pw_two_bone_ik_run`] gives: model-space corrections. The first
+/// joint's new model rotation is `start_correction * old`, the middle one's
+/// `mid_correction * start_correction * old`.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct pw_two_bone_ik_result {
+    /// The turn of the whole chain about the first joint.
+    pub start_correction: pw_quat,
+    /// The turn of the second bone about the middle joint, after the first.
+    pub mid_correction: pw_quat,
+    /// The end joint reaches the target (not when out of reach or softened short).
+    pub reached: bool,
+}
+
+/// Runs a two-bone IK job into `out`. Allocates nothing; any thread.
+///
+/// Errors: `PW_NULL_POINTER`, `PW_NON_FINITE`, `PW_INVALID_HIERARCHY` (a bone
+/// of zero length), `PW_ZERO_QUATERNION` (a zero pole), `PW_INVALID_WEIGHT`
+/// (`soften` not in (0, 1], `weight` not in [0, 1]).
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_two_bone_ik_run(job: *const pw_two_bone_ik, out: *mut pw_two_bone_ik_result) -> pw_status {
+    entry!(|| {
+        let out = out_ptr(out, "out")?;
+        let j = read(job, "job")?;
+        let r = TwoBoneIk {
+            start: j.start.into(),
+            mid: j.mid.into(),
+            end: j.end.into(),
+            target: j.target.into(),
+            pole: j.pole.into(),
+            soften: j.soften,
+            weight: j.weight,
+        }
+        .run()?;
+        write_out(
+            out,
+            pw_two_bone_ik_result {
+                start_correction: r.start_correction.into(),
+                mid_correction: r.mid_correction.into(),
+                reached: r.reached,
+            },
+        );
+        Ok(())
+    })
 }

@@ -199,6 +199,18 @@ const CONTACT: pw_contact = pw_contact { start: 7.0, end: 7.0, lock: V, ramp_in:
 const STATE: pw_leg_state = pw_leg_state { active: true, unreachable: true };
 const PAIR: pw_index_pair = pw_index_pair { target: 777, source: 777 };
 const ID: pw_quat = pw_quat { x: 0.0, y: 0.0, z: 0.0, w: 1.0 };
+/// A two-bone IK job that runs: a leg reaching a point within its reach.
+const IK: pw_two_bone_ik = pw_two_bone_ik {
+    start: pw_vec3 { x: 0.0, y: 1.0, z: 0.0 },
+    mid: pw_vec3 { x: 0.0, y: 0.56, z: 0.08 },
+    end: pw_vec3 { x: 0.0, y: 0.14, z: 0.02 },
+    target: pw_vec3 { x: 0.0, y: 0.3, z: 0.1 },
+    pole: pw_vec3 { x: 0.0, y: 0.0, z: 1.0 },
+    soften: 1.0,
+    weight: 1.0,
+};
+/// The sentinel a failing run must leave in its output.
+const IK_OUT: pw_two_bone_ik_result = pw_two_bone_ik_result { start_correction: ID, mid_correction: ID, reached: true };
 
 struct Row {
     func: &'static str,
@@ -860,6 +872,13 @@ fn table() -> Vec<Row> {
         pw_feet_new_for_layer_masked: "tolerance 0" => PW_INVALID_WEIGHT, |f| probe(hs(), |o| pw_feet_new_for_layer_masked(f.skel, f.layer, null(), 0, &pw_feet_config { speed_tolerance: 0.0, ..pw_feet_config_default() }, [1.0; 21].as_ptr(), 21, o));
         pw_feet_new_for_layer_masked: "rate 5000" => PW_INVALID_SAMPLE_RATE, |f| probe(hs(), |o| pw_feet_new_for_layer_masked(f.skel, f.layer, null(), 0, &pw_feet_config { rate: 5000.0, ..pw_feet_config_default() }, [1.0; 21].as_ptr(), 21, o));
         pw_feet_new_for_layer_masked: "align_sole 7" => PW_INVALID_ARGUMENT, |f| probe(hs(), |o| pw_feet_new_for_layer_masked(f.skel, f.layer, null(), 0, &pw_feet_config { align_sole: 7, ..pw_feet_config_default() }, [1.0; 21].as_ptr(), 21, o));
+        pw_two_bone_ik_run: "NULL job" => PW_NULL_POINTER, |_f| probe(IK_OUT, |o| pw_two_bone_ik_run(null(), o));
+        pw_two_bone_ik_run: "NULL out" => PW_NULL_POINTER, |_f| (pw_two_bone_ik_run(&IK, null_mut()), true);
+        pw_two_bone_ik_run: "NaN target" => PW_NON_FINITE, |_f| probe(IK_OUT, |o| pw_two_bone_ik_run(&pw_two_bone_ik { target: pw_vec3 { x: f32::NAN, y: 0.0, z: 0.0 }, ..IK }, o));
+        pw_two_bone_ik_run: "a bone of zero length" => PW_INVALID_HIERARCHY, |_f| probe(IK_OUT, |o| pw_two_bone_ik_run(&pw_two_bone_ik { mid: IK.start, ..IK }, o));
+        pw_two_bone_ik_run: "a zero pole" => PW_ZERO_QUATERNION, |_f| probe(IK_OUT, |o| pw_two_bone_ik_run(&pw_two_bone_ik { pole: pw_vec3 { x: 0.0, y: 0.0, z: 0.0 }, ..IK }, o));
+        pw_two_bone_ik_run: "soften 0" => PW_INVALID_WEIGHT, |_f| probe(IK_OUT, |o| pw_two_bone_ik_run(&pw_two_bone_ik { soften: 0.0, ..IK }, o));
+        pw_two_bone_ik_run: "weight 2" => PW_INVALID_WEIGHT, |_f| probe(IK_OUT, |o| pw_two_bone_ik_run(&pw_two_bone_ik { weight: 2.0, ..IK }, o));
         pw_feet_apply_weights: "a one-legged feet's context" => PW_COUNT_MISMATCH, |f| probe_buf(ID, 21, |o, n| pw_feet_apply_weights(f.feet, f.one_leg_ctx, 0.2, [1.0].as_ptr(), 1, o, n, &mut V.clone(), null_mut(), 0));
         pw_feet_apply_weights: "two weights for a one-pose layer's feet" => PW_COUNT_MISMATCH, |f| probe_buf(ID, 21, |o, n| pw_feet_apply_weights(f.layer_feet, f.fctx, 0.2, [1.0, 1.0].as_ptr(), 2, o, n, &mut V.clone(), null_mut(), 0));
         pw_feet_apply_weights: "NULL feet" => PW_NULL_POINTER, |f| probe_buf(Q, 21, |o, n| pw_feet_apply_weights(null(), f.fctx, 0.2, [1.0].as_ptr(), 1, o, n, &mut V.clone(), null_mut(), 0));

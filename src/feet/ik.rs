@@ -4,6 +4,8 @@
 use glam::{Quat, Vec3};
 
 use super::Feet;
+use crate::error::{Error, Result, finite};
+use crate::math::quat_lerp;
 use crate::skeleton::ModelTransform;
 
 impl Feet {
@@ -35,8 +37,7 @@ impl Feet {
         // snapping straight
         let reach = l1 + l2;
         let soft = (SOFT * reach).max((a - hip).length().min(0.995 * reach));
-        let d = if d0 > soft { soft + (reach - soft) * (1.0 - (-(d0 - soft) / (reach - soft)).exp()) } else { d0 };
-        let d = d.max((l1 - l2).abs() + 1e-5);
+        let d = soft_reach(d0, soft, reach).max((l1 - l2).abs() + 1e-5);
         let unreachable = d0 > d + 1e-4;
         // The knee bends where the warped knee bends (its offset from the
         // hip-ankle line), so a pose's knees keep their side; where the
@@ -57,20 +58,7 @@ impl Feet {
         let axis = ah * ah.length_squared().max(1e-12).sqrt().recip();
         let p = Arc::new(axis, dir).map_or(p, |arc| arc.rotate(p));
         let pole = (p - dir * p.dot(dir)).try_normalize().unwrap_or_else(|| dir.any_orthonormal_vector());
-        let cos_h = ((l1 * l1 + d * d - l2 * l2) * (0.5 * inv1) / d).clamp(-1.0, 1.0);
-        let thigh_dir = dir * cos_h + pole * (1.0 - cos_h * cos_h).max(0.0).sqrt();
-        // the thigh turns by the shortest arc onto its new direction; the
-        // calf, carried by it, then turns onto the reach
-        let (from, calf) = (kh * inv1, (a - k) * inv2);
-        let (r1, calf_now) = match Arc::new(from, thigh_dir) {
-            Some(arc) => (arc.quat(), arc.rotate(calf)),
-            None => {
-                let r = half_turn(from);
-                (r, r * calf)
-            }
-        };
-        let calf_dir = (dir * d - thigh_dir * l1) * inv2;
-        let r2 = Arc::new(calf_now, calf_dir).map_or_else(|| half_turn(calf_now), |arc| arc.quat());
+        let (r1, r2) = bend(hip, k, a, [l1, l2, inv1, inv2], dir, d, pole);
         let thigh = r1 * thigh_rot;
         let calf = r2 * (r1 * calf_rot);
         let parent = self.skeleton.parents()[leg.hip].map_or(Quat::IDENTITY, |p| m[p].rotation);
@@ -88,6 +76,145 @@ impl Feet {
         // the walk's planted one with align_sole)
         local[leg.ankle] = unit(calf.inverse() * foot);
         unreachable
+    }
+}
+
+/// The reach of a chain `reach` long asked to reach `d0`: `d0` up to
+/// `soft`, then easing towards `reach` (C1 at `soft`, never past `reach`).
+#[inline(always)]
+fn soft_reach(d0: f32, soft: f32, reach: f32) -> f32 {
+    if d0 > soft && reach > soft { soft + (reach - soft) * (1.0 - (-(d0 - soft) / (reach - soft)).exp()) } else { d0 }
+}
+
+/// The model-space turns of a two-bone chain (joints `start`, `mid`, `end`;
+/// `lengths` its bones' lengths and their reciprocals) that put its end `d`
+/// along unit `dir` from its start, the middle joint bending towards unit
+/// `pole` (perpendicular to `dir`): the first turns the whole chain about the
+/// start joint, the second (after it) the second bone about the middle one.
+/// `d` lies within the chain's reach (at least `|l1 - l2|`, at most `l1 + l2`).
+#[inline(always)]
+fn bend(start: Vec3, mid: Vec3, end: Vec3, lengths: [f32; 4], dir: Vec3, d: f32, pole: Vec3) -> (Quat, Quat) {
+    let [l1, l2, inv1, inv2] = lengths;
+    let cos_h = ((l1 * l1 + d * d - l2 * l2) * (0.5 * inv1) / d).clamp(-1.0, 1.0);
+    let first_dir = dir * cos_h + pole * (1.0 - cos_h * cos_h).max(0.0).sqrt();
+    // the first bone turns by the shortest arc onto its new direction; the
+    // second, carried by it, then turns onto the reach
+    let (from, second) = ((mid - start) * inv1, (end - mid) * inv2);
+    let (r1, second_now) = match Arc::new(from, first_dir) {
+        Some(arc) => (arc.quat(), arc.rotate(second)),
+        None => {
+            let r = half_turn(from);
+            (r, r * second)
+        }
+    };
+    let second_dir = (dir * d - first_dir * l1) * inv2;
+    let r2 = Arc::new(second_now, second_dir).map_or_else(|| half_turn(second_now), |arc| arc.quat());
+    (r1, r2)
+}
+
+/// A two-bone IK job in the shape of ozz-animation's `IKTwoBoneJob`: plain
+/// inputs (three joints in model space, a target, a pole, a soften and a
+/// weight), [`TwoBoneIk::validate`], [`TwoBoneIk::run`] into a plain output.
+/// Allocates nothing, shares nothing: any thread. The feet pass's leg solve
+/// is the same arithmetic with its own pole and soften.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TwoBoneIk {
+    /// The first joint (a hip, a shoulder), in model space.
+    pub start: Vec3,
+    /// The middle joint (a knee, an elbow).
+    pub mid: Vec3,
+    /// The end joint (an ankle, a wrist).
+    pub end: Vec3,
+    /// Where the end joint should be.
+    pub target: Vec3,
+    /// The direction the middle joint bends towards (any length but zero;
+    /// only its part perpendicular to the start-target line counts; where it
+    /// has none, the chain's own bend is kept).
+    pub pole: Vec3,
+    /// The share of the chain's full reach past which the reach eases
+    /// towards full stretch instead of snapping straight: in (0, 1], 1 for
+    /// none (ozz's `soften`).
+    pub soften: f32,
+    /// How much of the correction to apply, in [0, 1].
+    pub weight: f32,
+}
+
+/// What [`TwoBoneIk::run`] gives: two model-space corrections. The new
+/// first joint's rotation is `start_correction * (its model rotation)`, the
+/// middle joint's `mid_correction * start_correction * (its model rotation)`;
+/// a caller with local rotations turns them back through the parents'.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TwoBoneIkOutput {
+    /// The turn of the whole chain about the first joint.
+    pub start_correction: Quat,
+    /// The turn of the second bone about the middle joint, after the first.
+    pub mid_correction: Quat,
+    /// Whether the end joint reaches the target (within 1e-4 of the
+    /// chain's length; not when it is out of reach or the soften holds it short).
+    pub reached: bool,
+}
+
+impl TwoBoneIk {
+    /// Every input finite, both bones longer than 1e-6 (and the target
+    /// further than that from the first joint is not required), the pole
+    /// not zero, `soften` in (0, 1], `weight` in [0, 1].
+    pub fn validate(&self) -> Result<()> {
+        for (what, v) in
+            [("start", self.start), ("mid", self.mid), ("end", self.end), ("target", self.target), ("pole", self.pole)]
+        {
+            if !v.is_finite() {
+                return Err(Error::NonFinite { what: format!("two-bone IK {what}") });
+            }
+        }
+        for (what, x) in [("soften", self.soften), ("weight", self.weight)] {
+            finite(x, || format!("two-bone IK {what}"))?;
+        }
+        for (bone, (a, b)) in [(self.start, self.mid), (self.mid, self.end)].into_iter().enumerate() {
+            if (b - a).length() <= 1e-6 {
+                return Err(Error::InvalidHierarchy { bone, reason: "a two-bone IK bone of zero length".into() });
+            }
+        }
+        if self.pole.length_squared() == 0.0 {
+            return Err(Error::ZeroRotation { what: "two-bone IK pole (a zero vector)".into() });
+        }
+        if !(self.soften > 0.0 && self.soften <= 1.0) {
+            return Err(Error::InvalidWeight { what: "two-bone IK soften (in (0, 1])".into(), value: self.soften });
+        }
+        if !(0.0..=1.0).contains(&self.weight) {
+            return Err(Error::InvalidWeight { what: "two-bone IK weight (in [0, 1])".into(), value: self.weight });
+        }
+        Ok(())
+    }
+
+    /// Validates, then solves: the corrections that put the end joint on
+    /// the target (or as near as the chain reaches, along the line to it),
+    /// the middle joint bending towards the pole, scaled by the weight.
+    pub fn run(&self) -> Result<TwoBoneIkOutput> {
+        self.validate()?;
+        let (l1, l2) = ((self.mid - self.start).length(), (self.end - self.mid).length());
+        let reach = l1 + l2;
+        let to = self.target - self.start;
+        let d0 = to.length();
+        if d0 <= 1e-6 * reach {
+            // the target on the first joint: no direction to reach along
+            return Ok(TwoBoneIkOutput {
+                start_correction: Quat::IDENTITY,
+                mid_correction: Quat::IDENTITY,
+                reached: false,
+            });
+        }
+        let dir = to / d0;
+        let d = soft_reach(d0, self.soften * reach, reach).clamp((l1 - l2).abs() + 1e-6 * reach, reach);
+        // the pole's part across the line; without one, the chain's own bend
+        let across = |v: Vec3| (v - dir * v.dot(dir)).try_normalize();
+        let pole =
+            across(self.pole).or_else(|| across(self.mid - self.start)).unwrap_or_else(|| dir.any_orthonormal_vector());
+        let (r1, r2) = bend(self.start, self.mid, self.end, [l1, l2, 1.0 / l1, 1.0 / l2], dir, d, pole);
+        let (r1, r2) = (r1.normalize(), r2.normalize());
+        let end = self.start + r1 * (self.mid - self.start) + r2 * (r1 * (self.end - self.mid));
+        let reached = (end - self.target).length() <= 1e-4 * reach;
+        let weighted = |q: Quat| if self.weight >= 1.0 { q } else { quat_lerp(Quat::IDENTITY, q, self.weight) };
+        Ok(TwoBoneIkOutput { start_correction: weighted(r1), mid_correction: weighted(r2), reached })
     }
 }
 

@@ -602,8 +602,36 @@ static void test_feet(void) {
     pw_skeleton_free(skel);
 }
 
+/* q v q^-1 for a unit q */
+static pw_vec3 rotate(pw_quat q, pw_vec3 v) {
+    float tx = 2 * (q.y * v.z - q.z * v.y), ty = 2 * (q.z * v.x - q.x * v.z), tz = 2 * (q.x * v.y - q.y * v.x);
+    pw_vec3 r = {v.x + q.w * tx + (q.y * tz - q.z * ty), v.y + q.w * ty + (q.z * tx - q.x * tz),
+                 v.z + q.w * tz + (q.x * ty - q.y * tx)};
+    return r;
+}
+
+static void test_two_bone_ik(void) {
+    /* a leg reaching a point within its reach: the corrections put the ankle there */
+    pw_two_bone_ik job = {{0, 1, 0}, {0, 0.56f, 0.08f}, {0, 0.14f, 0.02f}, {0.1f, 0.3f, 0.1f}, {0, 0, 1}, 1.0f, 1.0f};
+    pw_two_bone_ik_result r;
+    CHECK(pw_two_bone_ik_run(&job, &r) == PW_OK && r.reached);
+    pw_vec3 thigh = {job.mid.x - job.start.x, job.mid.y - job.start.y, job.mid.z - job.start.z};
+    pw_vec3 calf = {job.end.x - job.mid.x, job.end.y - job.mid.y, job.end.z - job.mid.z};
+    pw_vec3 t1 = rotate(r.start_correction, thigh), c1 = rotate(r.mid_correction, rotate(r.start_correction, calf));
+    float ex = job.start.x + t1.x + c1.x - job.target.x, ey = job.start.y + t1.y + c1.y - job.target.y,
+          ez = job.start.z + t1.z + c1.z - job.target.z;
+    CHECK(sqrtf(ex * ex + ey * ey + ez * ez) < 1e-4f);
+    /* out of reach: not reached; a soften of 0: refused, the output untouched */
+    job.target.y = -2.0f;
+    CHECK(pw_two_bone_ik_run(&job, &r) == PW_OK && !r.reached);
+    job.soften = 0.0f;
+    r.reached = true;
+    CHECK(pw_two_bone_ik_run(&job, &r) == PW_INVALID_WEIGHT && r.reached);
+}
+
 int main(void) {
     test_versions_and_defaults();
+    test_two_bone_ik();
     test_happy_path();
     test_clip_from_arrays();
     test_bad_input();
