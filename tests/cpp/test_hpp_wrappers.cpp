@@ -202,6 +202,23 @@ int every_wrapper_checks() {
         EXPECT(c.ramp_in > 0.0f && c.ramp_out > 0.0f && c.ramp_in + c.ramp_out < len);
     }
     EXPECT(fails_with(lf.value().apply(ctx.value(), 0.2f, std::vector<float>{NAN}, crouched, root), PW_NON_FINITE));
+    // the footing under the engine's mask: the legs left to the walk, the pelvis barely drops
+    std::vector<float> upper(21, 1.0f);
+    for (int b = 13; b < 21; ++b) upper[b] = 0.0f;
+    auto mf = Feet::for_layer_masked(skel, cl, upper);
+    EXPECT(mf.ok());
+    std::vector<pw_quat> masked(21);
+    EXPECT(cl.evaluate(0.2f, {1.0f}, upper, masked.data(), masked.size()).ok());
+    pw_vec3 mroot = walk.position(0, 0.2f).value();
+    EXPECT(mf.value().apply(ctx.value(), 0.2f, std::vector<float>{1.0f}, masked, mroot, &states).ok());
+    EXPECT(mroot.y > y0 - 0.05f);
+    EXPECT(fails_with(Feet::for_layer_masked(skel, cl, std::vector<float>(20, 1.0f)), PW_COUNT_MISMATCH));
+    // the two-bone IK alone
+    pw_two_bone_ik job{{0, 1, 0}, {0, 0.56f, 0.08f}, {0, 0.14f, 0.02f}, {0.1f, 0.3f, 0.1f}, {0, 0, 1}, 1.0f, 1.0f};
+    auto ik = Feet::two_bone_ik(job);
+    EXPECT(ik.ok() && ik.value().reached);
+    job.weight = 2.0f;
+    EXPECT(fails_with(Feet::two_bone_ik(job), PW_INVALID_WEIGHT));
     std::vector<pw_quat> short_rot(20);
     EXPECT(fails_with(feet.value().apply(ctx.value(), 0.2f, 1.0f, short_rot, root), PW_BONE_COUNT_MISMATCH));
     // a context made for feet of one leg does not fit feet of two
