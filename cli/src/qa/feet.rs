@@ -69,6 +69,8 @@ pub struct FeetFigures {
     pub knee_bend: f64,
     /// A swinging foot's fastest against the walk's fastest in that swing.
     pub lift_off: f64,
+    /// The pelvis lowered below the walk's, cm (reported: no bound yet).
+    pub pelvis_drop: f64,
     /// Non-finite or non-unit outputs.
     pub bad: usize,
     /// Where each figure was worst.
@@ -85,6 +87,7 @@ impl FeetFigures {
             "below" => &mut self.below,
             "knee side" => &mut self.knee_side,
             "knee bend" => &mut self.knee_bend,
+            "pelvis drop" => &mut self.pelvis_drop,
             _ => &mut self.lift_off,
         };
         if value > *slot {
@@ -272,6 +275,8 @@ pub fn run(
             joints[0].copy_from_slice(walk_now);
             e.skeleton.joint_positions_from(&before, root0, &mut scratch, &mut joints[1]).map_err(lib)?;
             e.skeleton.joint_positions_from(&after, Some(root), &mut scratch, &mut joints[2]).map_err(lib)?;
+            let dropped = f64::from(root0.unwrap_or(off[0]).y - root.y) * cm;
+            f.keep("pelvis drop", dropped, &|| format!("pelvis at t = {t:.3}: {}", describe_case()));
             let world = |p: Vec3| p + velocity * t;
             let flat = |v: Vec3| f64::from((v * Vec3::new(1.0, 0.0, 1.0)).length());
             for (l, leg) in legs.iter().enumerate() {

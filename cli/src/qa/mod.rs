@@ -674,14 +674,14 @@ pub fn qa(cases: usize, seed: u64, markdown: Option<&Path>, gate: bool) -> Resul
     let _ = writeln!(md, "\nThe feet pass by kind of weights, over the whole corpus:\n");
     let _ = writeln!(
         md,
-        "| weights | cases | skate | drift over a contact | float | sinking | below the ground | knee sideways | knee bend | lift-off / walk's swing |"
+        "| weights | cases | skate | drift over a contact | float | sinking | below the ground | knee sideways | knee bend | lift-off / walk's swing | pelvis drop |"
     );
-    let _ = writeln!(md, "|---|---|---|---|---|---|---|---|---|---|");
+    let _ = writeln!(md, "|---|---|---|---|---|---|---|---|---|---|---|");
     for (name, f) in feet::KINDS.iter().zip(&kinds) {
         let _ = writeln!(
             md,
-            "| {name} | {} | {:.2} | {:.2} | {:.2} | {:.2} | {:.2} | {:.2} | {:.1} | {:.2} |",
-            f.cases, f.skate, f.drift, f.float, f.sink, f.below, f.knee_side, f.knee_bend, f.lift_off
+            "| {name} | {} | {:.2} | {:.2} | {:.2} | {:.2} | {:.2} | {:.2} | {:.1} | {:.2} | {:.1} |",
+            f.cases, f.skate, f.drift, f.float, f.sink, f.below, f.knee_side, f.knee_bend, f.lift_off, f.pelvis_drop
         );
     }
     if std::env::var_os("PW_QA_DEBUG").is_some() {
@@ -809,8 +809,11 @@ the ground plane while its contact weight is 1), **drift over a contact**
 **sinking** (a planted ankle above or below the walk's at that time),
 **below the ground** (any ankle or toe below the walk's lowest), the knee's
 **sideways** step off the hip-ankle line and its **bend** a frame beyond the
-layer output's own, and **lift-off** (a swinging foot's fastest against the
-walk's fastest in the same swing). Centimetres take the legs as 85 cm.
+layer output's own, **lift-off** (a swinging foot's fastest against the
+walk's fastest in the same swing), and in the table by kind the largest
+**pelvis drop** (the root lowered below the walk's; reported, no bound:
+where a planted leg cannot reach, the pass lowers the hip, on one 01_03
+contact down to the ankle's height). Centimetres take the legs as 85 cm.
 CI gates float and sinking for every kind and no non-unit output (met over
 the whole corpus); the other bounds are reported as not met (the line under
 the feet tables). Skate holds at constant weights (0.01 to 0.13 cm) except on
