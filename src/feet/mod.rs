@@ -6,8 +6,9 @@
 //! floats and a time-warped one skates. From the walk this module finds when
 //! each foot is planted (low and still in the world; for an in-place walk
 //! "the world" moves at the root speed estimated from the planted feet) and
-//! where. At run time, weighted by the warp's weight and by a C1 ramp at the
-//! edges of each contact, it lowers the root so the planted feet reach their
+//! where. At run time, wherever the warp's weight is above 0 (fully at any
+//! such weight: a planted foot stays planted at 0.25 as at 1) and by a C1
+//! ramp at the edges of each contact, it lowers the root so the planted feet reach their
 //! height, then turns each leg's thigh and calf so the ankle lands on its
 //! locked spot: the knee stays in the plane the warped pose gives it, a soft
 //! limit keeps a leg near full stretch from snapping straight, and the
