@@ -216,7 +216,9 @@ impl Skeleton {
     /// As [`Skeleton::compose_by`] for `bones` only: ascending, and holding
     /// each listed bone's parent (a set closed under parents, as
     /// [`Skeleton::and_ancestors`] makes). Entries of `out` not listed are
-    /// not written.
+    /// not written. A rotation of zero (or denormal) length is
+    /// [`Error::ZeroRotation`] (the check is on the path that normalises:
+    /// nothing for unit rotations); `out` may then be partly written.
     pub fn compose_subset_by(
         &self,
         bones: &[usize],
@@ -226,31 +228,10 @@ impl Skeleton {
     ) -> Result<()> {
         check_buffer(self.bone_count(), out.len())?;
         for &i in bones {
-            self.compose_one(i, local(i), self.local_offset(i, root), out);
-        }
-        Ok(())
-    }
-
-    /// As [`Skeleton::compose_subset_by`], refusing a rotation of zero (or
-    /// denormal) length with [`Error::ZeroRotation`] (which `compose_subset_by`
-    /// would make NaN): the check costs nothing for unit rotations (it is on
-    /// the path that normalises). `out` may be partly written on an error.
-    pub fn compose_subset_checked(
-        &self,
-        bones: &[usize],
-        local: impl Fn(usize) -> Quat,
-        root: Option<Vec3>,
-        out: &mut [ModelTransform],
-    ) -> Result<()> {
-        check_buffer(self.bone_count(), out.len())?;
-        for &i in bones {
             let q = local(i);
-            let l2 = q.length_squared();
-            let q = if (l2 - 1.0).abs() <= 1e-5 {
-                q
-            } else {
-                normalized(q).ok_or_else(|| Error::ZeroRotation { what: format!("bone {i} rotation") })?
-            };
+            if (q.length_squared() - 1.0).abs() > 1e-5 && normalized(q).is_none() {
+                return Err(Error::ZeroRotation { what: format!("bone {i} rotation") });
+            }
             self.compose_one(i, q, self.local_offset(i, root), out);
         }
         Ok(())

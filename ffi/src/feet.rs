@@ -177,16 +177,7 @@ pub extern "C" fn pw_feet_new_for_layer(
     config: *const pw_feet_config,
     out: *mut *mut pw_feet,
 ) -> pw_status {
-    entry!(|| {
-        let out = out_ptr(out, "out")?;
-        let s = borrow(skeleton, "skeleton")?;
-        let l = borrow(layer, "layer")?;
-        let legs = legs_from(s, legs, leg_count)?;
-        let cfg = config_from(config)?;
-        let feet = Feet::new(s, l.walk().clip(), &legs, cfg)?.with_footing(l)?;
-        write_out(out, pw_feet::into_raw(feet));
-        Ok(())
-    })
+    entry!(|| for_layer(skeleton, layer, legs, leg_count, config, None, out))
 }
 
 /// As [`pw_feet_new_for_layer`] for a layer you evaluate with
@@ -214,11 +205,6 @@ pub extern "C" fn pw_feet_new_for_layer_masked(
     out: *mut *mut pw_feet,
 ) -> pw_status {
     entry!(|| {
-        let out = out_ptr(out, "out")?;
-        let s = borrow(skeleton, "skeleton")?;
-        let l = borrow(layer, "layer")?;
-        let legs = legs_from(s, legs, leg_count)?;
-        let cfg = config_from(config)?;
         let mask = if bone_weights.is_null() && bone_weight_count == 0 {
             None
         } else {
@@ -227,10 +213,28 @@ pub extern "C" fn pw_feet_new_for_layer_masked(
         if let Some(k) = mask.and_then(|m| m.iter().position(|w| !w.is_finite())) {
             return Err(FfiError::Core(posewarp::Error::NonFinite { what: format!("bone weight {k}") }));
         }
-        let feet = Feet::new(s, l.walk().clip(), &legs, cfg)?.with_footing_masked(l, mask)?;
-        write_out(out, pw_feet::into_raw(feet));
-        Ok(())
+        for_layer(skeleton, layer, legs, leg_count, config, mask, out)
     })
+}
+
+/// The body of [`pw_feet_new_for_layer`] and [`pw_feet_new_for_layer_masked`].
+fn for_layer(
+    skeleton: *const super::skeleton::pw_skeleton,
+    layer: *const super::layer::pw_layer,
+    legs: *const pw_leg,
+    leg_count: usize,
+    config: *const pw_feet_config,
+    mask: Option<&[f32]>,
+    out: *mut *mut pw_feet,
+) -> FfiResult<()> {
+    let out = out_ptr(out, "out")?;
+    let s = borrow(skeleton, "skeleton")?;
+    let l = borrow(layer, "layer")?;
+    let legs = legs_from(s, legs, leg_count)?;
+    let cfg = config_from(config)?;
+    let feet = Feet::new(s, l.walk().clip(), &legs, cfg)?.with_footing_masked(l, mask)?;
+    write_out(out, pw_feet::into_raw(feet));
+    Ok(())
 }
 
 /// The legs at `legs`, or those found by name when it is NULL.

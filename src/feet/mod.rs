@@ -453,7 +453,7 @@ impl Feet {
         let chain = &self.chains[planted];
         // what the pass reads must be rotations of any non-zero length (the
         // compose normalises them; a zero one is refused before anything is written)
-        self.skeleton.compose_subset_checked(chain, |b| local[b], Some(*root), scratch)?;
+        self.skeleton.compose_subset_by(chain, |b| local[b], Some(*root), scratch)?;
         // the pelvis drop: planted ankles down to their targets' height
         let drop = if self.drops.is_empty() || self.drops.len() != weights.len() {
             let (mut sum, mut cs) = (0.0f32, 0.0f32);
