@@ -1,7 +1,8 @@
 //! The core's integration tests, one binary with a module per file (one
 //! link instead of seventeen; CI's time is mostly building). `limits` (its
-//! own main, each case in a child process) and `no_panic` (a process-wide
-//! panic hook) stay binaries of their own.
+//! own main, each case in a child process), `no_panic` (a process-wide
+//! panic hook) and `threads` (a process-wide count of filter builds) stay
+//! binaries of their own.
 
 #[path = "common/mod.rs"]
 mod common;
@@ -40,8 +41,6 @@ mod legacy_diff;
 mod legacy_timewarp;
 #[path = "saves.rs"]
 mod saves;
-#[path = "threads.rs"]
-mod threads;
 #[path = "timewarp.rs"]
 mod timewarp;
 #[path = "warp.rs"]
