@@ -21,6 +21,8 @@ mod feet;
 mod feet_cmu;
 #[path = "feet_export.rs"]
 mod feet_export;
+#[path = "feet_ground.rs"]
+mod feet_ground;
 #[path = "filter.rs"]
 mod filter;
 #[path = "ik.rs"]

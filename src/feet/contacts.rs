@@ -97,13 +97,19 @@ impl Feet {
         let travel = (root(cycle) - root(0.0)) * Vec3::new(1.0, 0.0, 1.0);
         // "lowest" is the 2nd percentile of the foot's height: a capture's
         // single-frame dips below the floor do not move the ground
-        let low = |l: usize| -> Vec<bool> {
-            let mut ys: Vec<f32> = track[l].iter().map(|p| p.y).collect();
-            ys.sort_by(f32::total_cmp);
-            let lowest = ys[ys.len() / 50];
-            track[l].iter().map(|p| p.y <= lowest + config.height_tolerance).collect()
-        };
-        let lows: Vec<Vec<bool>> = (0..legs.len()).map(low).collect();
+        let lowest: Vec<f32> = (0..legs.len())
+            .map(|l| {
+                let mut ys: Vec<f32> = track[l].iter().map(|p| p.y).collect();
+                ys.sort_by(f32::total_cmp);
+                ys[ys.len() / 50]
+            })
+            .collect();
+        let lows: Vec<Vec<bool>> = (0..legs.len())
+            .map(|l| track[l].iter().map(|p| p.y <= lowest[l] + config.height_tolerance).collect())
+            .collect();
+        // the floor an ankle is kept above on the engine's ground: its very
+        // lowest in the walk, so the walk itself never needs a lift
+        let floors: Vec<f32> = track.iter().map(|t| t.iter().map(|p| p.y).fold(f32::INFINITY, f32::min)).collect();
         let vel = |l: usize, k: usize| (track[l][(k + 1) % n] - track[l][(k + n - 1) % n]) / (2.0 * dt);
         // In place: the world moves under the feet at minus the planted feet's
         // median horizontal velocity.
@@ -162,6 +168,7 @@ impl Feet {
             samples_per_second: n as f32 / cycle,
             config,
             heights,
+            floors,
             poles,
             lengths: legs
                 .iter()

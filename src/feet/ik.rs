@@ -21,6 +21,26 @@ impl Feet {
     /// results are products of unit quaternions: unit to a few ulp, so not
     /// normalised again.
     pub(super) fn solve(&self, l: usize, goal: Vec3, foot: Quat, local: &mut [Quat], m: &[ModelTransform]) -> bool {
+        self.solve_held(l, goal, foot, local, m, false)
+    }
+
+    /// As [`Feet::solve`] for a leg lifted off the ground from where it is:
+    /// the soft limit starts no nearer than the leg's own reach, so a lift
+    /// that starts at nothing starts from the leg as it is (a straight leg
+    /// is not pulled in by the soft limit as the lift begins).
+    pub(super) fn lift(&self, l: usize, goal: Vec3, foot: Quat, local: &mut [Quat], m: &[ModelTransform]) -> bool {
+        self.solve_held(l, goal, foot, local, m, true)
+    }
+
+    fn solve_held(
+        &self,
+        l: usize,
+        goal: Vec3,
+        foot: Quat,
+        local: &mut [Quat],
+        m: &[ModelTransform],
+        held: bool,
+    ) -> bool {
         let leg = &self.legs[l];
         let [l1, l2, inv1, inv2] = self.lengths[l];
         let (hip, k, a) = (m[leg.hip].position, m[leg.knee].position, m[leg.ankle].position);
@@ -36,7 +56,8 @@ impl Feet {
         // bent by it) the reach eases towards full length instead of
         // snapping straight
         let reach = l1 + l2;
-        let soft = (SOFT * reach).max((a - hip).length().min(0.995 * reach));
+        let own = (a - hip).length();
+        let soft = (SOFT * reach).max(if held { own } else { own.min(0.995 * reach) });
         let d = soft_reach(d0, soft, reach).max((l1 - l2).abs() + 1e-5);
         let unreachable = d0 > d + 1e-4;
         // The knee bends where the warped knee bends (its offset from the

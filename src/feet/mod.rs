@@ -17,6 +17,7 @@
 
 mod contacts;
 mod footing;
+mod ground;
 pub mod ik;
 mod legs;
 
@@ -28,6 +29,7 @@ use crate::math::{loop_time, normalized, quat_lerp, smoothstep};
 use crate::skeleton::{ModelTransform, Skeleton};
 
 pub use contacts::Contact;
+pub use ground::Ground;
 pub use legs::Leg;
 
 /// Most legs one [`Feet`] takes (a quadruped's four).
@@ -166,6 +168,9 @@ pub struct Feet {
     /// Each leg's ankle height in the walk over one cycle, at `config.rate`:
     /// the planted height a target takes (so a heel rising at push-off rises).
     heights: Vec<Vec<f32>>,
+    /// Each leg's lowest ankle height in the walk: on the engine's ground
+    /// no ankle goes lower above the ground under it.
+    floors: Vec<f32>,
     /// Each leg's knee direction in its thigh's frame (the walk's mean).
     poles: Vec<Vec3>,
     /// Each leg's thigh and calf lengths (hip to knee, knee to ankle) and
@@ -354,9 +359,15 @@ impl Feet {
         rotations: &mut [R],
         root: &mut Vec3,
     ) -> Result<()> {
+        self.run_in(ctx, time, weights, None, rotations, root)
+    }
+
+    /// Whether `ctx` was made for feet of these bone and leg counts, and
+    /// `rotations` is a bone count.
+    fn context_fits(&self, ctx: &FeetContext, rotations: usize) -> Result<()> {
         let n = self.skeleton.bone_count();
-        if rotations.len() != n {
-            return Err(Error::BoneCountMismatch { expected: n, found: rotations.len() });
+        if rotations != n {
+            return Err(Error::BoneCountMismatch { expected: n, found: rotations });
         }
         if ctx.local.len() != n {
             return Err(Error::CountMismatch { what: "feet context bones", expected: n, found: ctx.local.len() });
@@ -368,11 +379,26 @@ impl Feet {
                 found: ctx.states.len(),
             });
         }
+        Ok(())
+    }
+
+    /// The pass in `ctx`'s buffers, on any rotation type; `rotations` and
+    /// `root` written only on success.
+    fn run_in<R: Copy + Into<Quat> + From<Quat>>(
+        &self,
+        ctx: &mut FeetContext,
+        time: f32,
+        weights: &[f32],
+        ground: Option<&[ground::Ground]>,
+        rotations: &mut [R],
+        root: &mut Vec3,
+    ) -> Result<()> {
+        self.context_fits(ctx, rotations.len())?;
         for (q, r) in ctx.local.iter_mut().zip(rotations.iter()) {
             *q = (*r).into();
         }
         let mut r = *root;
-        self.apply_weights(time, weights, &mut ctx.local, &mut r, &mut ctx.model, &mut ctx.states)?;
+        self.pass(time, weights, ground, &mut ctx.local, &mut r, &mut ctx.model, &mut ctx.states)?;
         for (o, q) in rotations.iter_mut().zip(ctx.local.iter()) {
             *o = R::from(*q);
         }
@@ -397,6 +423,22 @@ impl Feet {
         scratch: &mut [ModelTransform],
         states: &mut [LegState],
     ) -> Result<()> {
+        self.pass(time, weights, None, local, root, scratch, states)
+    }
+
+    /// Checks what every pass and probe reads, before anything is written:
+    /// the time, the weights (one per pose with a layer's footing), the
+    /// rotations and root, the buffers' sizes, the root's distance from the
+    /// walk's. Returns the phase and the largest weight, clamped to [0, 1].
+    fn check(
+        &self,
+        time: f32,
+        weights: &[f32],
+        local: &[Quat],
+        root: Vec3,
+        scratch: usize,
+        states: usize,
+    ) -> Result<(f32, f32)> {
         let time = finite(time, || "time".into())?;
         // feet with a layer's footing read one weight per pose of that layer
         if !self.drops.is_empty() && weights.len() != self.drops.len() {
@@ -417,14 +459,11 @@ impl Feet {
         if !root.is_finite() || !all_finite(local) {
             return Err(Error::NonFinite { what: "rotations or root".into() });
         }
-        if scratch.len() < n || states.len() < self.legs.len() {
-            return Err(Error::BufferTooSmall {
-                needed: n.max(self.legs.len()),
-                provided: scratch.len().min(states.len()),
-            });
+        if scratch < n || states < self.legs.len() {
+            return Err(Error::BufferTooSmall { needed: n.max(self.legs.len()), provided: scratch.min(states) });
         }
         let phase = self.phase(time);
-        let away = (*root - self.roots[self.sample_at(phase).0]).abs().max_element();
+        let away = (root - self.roots[self.sample_at(phase).0]).abs().max_element();
         if away > self.root_range {
             return Err(Error::InvalidWeight {
                 what: format!(
@@ -434,23 +473,48 @@ impl Feet {
                 value: away,
             });
         }
+        Ok((phase, weight.clamp(0.0, 1.0)))
+    }
+
+    /// The pass of [`Feet::apply_weights`], on the walk's flat floor or (with
+    /// `ground`, one per leg, checked) on the engine's ground.
+    #[allow(clippy::too_many_arguments)]
+    pub(super) fn pass(
+        &self,
+        time: f32,
+        weights: &[f32],
+        ground: Option<&[Ground]>,
+        local: &mut [Quat],
+        root: &mut Vec3,
+        scratch: &mut [ModelTransform],
+        states: &mut [LegState],
+    ) -> Result<()> {
+        let (phase, w) = self.check(time, weights, local, *root, scratch.len(), states.len())?;
+        if let Some(g) = ground {
+            self.check_ground(g)?;
+        }
         let legs = self.legs.len();
         states[..legs].fill(LegState::default());
-        let w = weight.clamp(0.0, 1.0);
-        if w == 0.0 {
+        // on the walk's floor the walk at weight 0 is planted already; on
+        // the engine's ground it is not
+        if w == 0.0 && ground.is_none() {
             return Ok(());
         }
         let (mut targets, mut planted) = ([(0.0f32, Vec3::ZERO); MAX_LEGS], 0usize);
         for (l, t) in targets.iter_mut().enumerate().take(legs) {
             *t = self.target_at(l, phase, weights);
+            if let Some(g) = ground {
+                t.1.y += g[l].height;
+            }
             if t.0 > 0.0 {
                 planted |= 1 << l;
             }
         }
         let targets = &targets[..legs];
         // only the planted legs and what carries them: the rest of the body,
-        // and a leg in the air, is neither read nor composed
-        let chain = &self.chains[planted];
+        // and a leg in the air, is neither read nor composed (on the engine's
+        // ground every leg is: a swinging foot is kept above it)
+        let chain = &self.chains[if ground.is_some() { (1 << legs) - 1 } else { planted }];
         // what the pass reads must be rotations of any non-zero length (the
         // compose normalises them; a zero one is refused before anything is written)
         self.skeleton.compose_subset_by(chain, |b| local[b], Some(*root), scratch)?;
@@ -467,7 +531,17 @@ impl Feet {
         } else {
             // the footing's smoothed drop of each pose, by its weight
             let (k, next, f) = self.sample_at(phase);
-            weights.iter().zip(&self.drops).map(|(wi, d)| wi.clamp(0.0, 1.0) * (d[k] + (d[next] - d[k]) * f)).sum()
+            let pose: f32 =
+                weights.iter().zip(&self.drops).map(|(wi, d)| wi.clamp(0.0, 1.0) * (d[k] + (d[next] - d[k]) * f)).sum();
+            // and the ground under the planted feet, as the geometry path has it
+            let (mut sum, mut cs) = (0.0f32, 0.0f32);
+            if let Some(g) = ground {
+                for (&(c, _), g) in targets.iter().zip(g) {
+                    sum += c * g.height;
+                    cs += c;
+                }
+            }
+            pose - if cs > 1.0 { sum / cs } else { sum }
         };
         // and further where a planted leg could not reach its target: the
         // hip comes down until the leg that needs it most can (by its
@@ -495,13 +569,27 @@ impl Feet {
                 scratch[b].position.y -= by;
             }
         }
-        for (l, (leg, &(c, target))) in self.legs.iter().zip(targets).enumerate() {
-            // a planted foot is planted at any weight above 0 (the warped leg
-            // at a partial weight lands near the lock as it does at full)
-            let k = c;
-            if k <= 0.0 {
+        for (l, (leg, &(c, mut target))) in self.legs.iter().zip(targets).enumerate() {
+            // on the engine's ground: where the ankle is when the foot stands on it
+            let floor = ground.map(|g| self.floors[l] + g[l].height);
+            if c <= 0.0 {
+                // a swinging foot is the pose's, lifted only where it would
+                // go into the ground
+                if let Some(floor) = floor
+                    && scratch[leg.ankle].position.y < floor
+                {
+                    let a = scratch[leg.ankle];
+                    let goal = Vec3::new(a.position.x, floor, a.position.z);
+                    let unreachable = self.lift(l, goal, a.rotation, local, scratch);
+                    states[l] = LegState { active: true, unreachable };
+                }
                 continue;
             }
+            if let Some(floor) = floor {
+                target.y = target.y.max(floor);
+            }
+            // a planted foot is planted at any weight above 0 (the warped leg
+            // at a partial weight lands near the lock as it does at full):
             // solve for the target itself, then blend the leg's rotations by
             // the contact's ramp
             let bones = [leg.hip, leg.knee, leg.ankle];
@@ -510,11 +598,30 @@ impl Feet {
                 let q = local[b];
                 if (q.length_squared() - 1.0).abs() <= 1e-5 { q } else { normalized(q).unwrap_or(q) }
             });
-            let foot = self.sole(l, phase, c, scratch[leg.ankle].rotation);
-            let unreachable = self.solve(l, target, foot, local, scratch);
-            if k < 1.0 {
+            let mut foot = self.sole(l, phase, c, scratch[leg.ankle].rotation);
+            if let Some(g) = ground
+                && self.config.align_sole
+            {
+                // the sole onto the ground's slope, by the contact's weight
+                let tilt = Quat::from_rotation_arc(Vec3::Y, g[l].normal.normalize());
+                foot = quat_lerp(Quat::IDENTITY, tilt, c) * foot;
+            }
+            let mut unreachable = self.solve(l, target, foot, local, scratch);
+            if c < 1.0 {
                 for (b, q0) in bones.into_iter().zip(before) {
-                    local[b] = quat_lerp(q0, local[b], k);
+                    local[b] = quat_lerp(q0, local[b], c);
+                }
+                // a leg handed back to a pose that goes into the ground is
+                // kept on it (the blend of two legs above it may not be)
+                if let Some(floor) = floor {
+                    // (lifted from the blended leg itself, whose knee plane
+                    // the solve keeps: no step where the lift starts)
+                    self.compose_leg(l, local, scratch);
+                    let a = scratch[leg.ankle];
+                    if a.position.y < floor {
+                        let goal = Vec3::new(a.position.x, floor, a.position.z);
+                        unreachable = self.lift(l, goal, a.rotation, local, scratch);
+                    }
                 }
             }
             // the legs are independent chains: the next leg's joints are as
@@ -522,6 +629,20 @@ impl Feet {
             states[l] = LegState { active: true, unreachable };
         }
         Ok(())
+    }
+
+    /// Leg `l`'s thigh, calf and foot model transforms in `m` from their
+    /// rotations in `local`, below its hip (as `m` has it) and the hip's parent.
+    fn compose_leg(&self, l: usize, local: &[Quat], m: &mut [ModelTransform]) {
+        let leg = &self.legs[l];
+        let offsets = self.skeleton.offsets();
+        let parent = self.skeleton.parents()[leg.hip].map_or(Quat::IDENTITY, |p| m[p].rotation);
+        let thigh = parent * local[leg.hip];
+        let calf = thigh * local[leg.knee];
+        let knee = m[leg.hip].position + thigh * offsets[leg.knee];
+        m[leg.hip].rotation = thigh;
+        m[leg.knee] = ModelTransform { rotation: calf, position: knee };
+        m[leg.ankle] = ModelTransform { rotation: calf * local[leg.ankle], position: knee + calf * offsets[leg.ankle] };
     }
 }
 
