@@ -828,6 +828,24 @@ typedef struct pw_leg_state {
 } pw_leg_state;
 
 /**
+ * The ground under one foot for one frame, as the engine knows it, in the
+ * character's (model) frame: for [`pw_feet_apply_ground`].
+ */
+typedef struct pw_ground {
+  /**
+   * How far the ground under the foot lies above the floor the character
+   * stands on (the walk's own floor, where the engine put the character's
+   * origin): 0 is flat ground as the walk has it.
+   */
+  float height;
+  /**
+   * The ground's normal there, pointing up (any length but zero, y > 0):
+   * read only with `align_sole`, which turns planted soles onto it.
+   */
+  struct pw_vec3 normal;
+} pw_ground;
+
+/**
  * A two-bone IK job (ozz-animation's `IKTwoBoneJob` shape): three joints in
  * model space, a target, a pole, a soften and a weight. The feet pass's leg
  * solve, for engines that want IK without the rest.
@@ -1313,6 +1331,61 @@ pw_status pw_feet_apply_weights(const struct pw_feet *feet,
                                 struct pw_vec3 *root,
                                 struct pw_leg_state *states,
                                 size_t state_count);
+
+/**
+ * Where to look the ground up this frame, before [`pw_feet_apply_ground`]:
+ * for each leg (`out_count` at least the leg count) the point in model
+ * space, on the walk's floor, under which its ankle will be (the
+ * contact's lock blended with the input's ankle by the contact's weight).
+ * The arguments are those the pass will be given; nothing is corrected.
+ * Nothing written on failure.
+ *
+ * Errors: `PW_NULL_POINTER`, `PW_NON_FINITE`, `PW_BONE_COUNT_MISMATCH`
+ * (`count`), `PW_BUFFER_TOO_SMALL` (`out_count`), `PW_COUNT_MISMATCH` (a
+ * context of other feet, or not one weight per pose of the layer the feet
+ * were made for), `PW_ZERO_QUATERNION`, `PW_INVALID_WEIGHT` (`root` far
+ * from the walk's, as [`pw_feet_apply`]).
+ */
+pw_status pw_feet_probe(const struct pw_feet *feet,
+                        struct pw_feet_context *context,
+                        float time,
+                        const float *weights,
+                        size_t weight_count,
+                        const struct pw_quat *rotations,
+                        size_t count,
+                        const struct pw_vec3 *root,
+                        struct pw_vec3 *out,
+                        size_t out_count);
+
+/**
+ * As [`pw_feet_apply_weights`] on the engine's ground: `ground` (one per
+ * leg, `ground_count` of them, looked up where [`pw_feet_probe`] said).
+ * Planted feet land on it, the pelvis drops by the planted feet's ground
+ * (further for a foot that cannot reach), and no ankle, planted, handed
+ * back or swinging, goes below its lowest in the walk above the ground
+ * under it (the IK lifts a leg that would). On this ground the pass runs
+ * at every weight, 0 included. With `align_sole` planted soles turn onto
+ * the ground's normal.
+ *
+ * Errors: `PW_NULL_POINTER`, `PW_NON_FINITE` (also a ground's height or
+ * normal), `PW_BONE_COUNT_MISMATCH` (`count`), `PW_BUFFER_TOO_SMALL`
+ * (`state_count`), `PW_COUNT_MISMATCH` (as [`pw_feet_apply_weights`], or not
+ * one ground per leg), `PW_ZERO_QUATERNION`, `PW_INVALID_WEIGHT` (`root` far
+ * from the walk's, a normal that does not point up, or a height more than
+ * ten legs' length from the floor).
+ */
+pw_status pw_feet_apply_ground(const struct pw_feet *feet,
+                               struct pw_feet_context *context,
+                               float time,
+                               const float *weights,
+                               size_t weight_count,
+                               const struct pw_ground *ground,
+                               size_t ground_count,
+                               struct pw_quat *rotations,
+                               size_t count,
+                               struct pw_vec3 *root,
+                               struct pw_leg_state *states,
+                               size_t state_count);
 
 /**
  * Runs a two-bone IK job into `out`. Allocates nothing; any thread.

@@ -772,6 +772,14 @@ public:
     /// As apply, after a layer of several poses: its weights.
     Status apply(FeetContext& context, float time, Span<float> weights, std::vector<pw_quat>& rotations,
                  pw_vec3& root, std::vector<pw_leg_state>* states = nullptr) const;
+    /// Where to look the engine's ground up this frame: one point per leg
+    /// (model space, on the walk's floor), `out` resized to the leg count.
+    Status probe(FeetContext& context, float time, Span<float> weights, const std::vector<pw_quat>& rotations,
+                 const pw_vec3& root, std::vector<pw_vec3>& out) const;
+    /// As apply on the engine's ground: one pw_ground per leg, looked up where probe said.
+    Status apply_ground(FeetContext& context, float time, Span<float> weights, Span<pw_ground> ground,
+                        std::vector<pw_quat>& rotations, pw_vec3& root,
+                        std::vector<pw_leg_state>* states = nullptr) const;
 };
 
 /// The buffers one feet pass works in (pw_feet_context): one per thread that
@@ -797,6 +805,31 @@ inline Status Feet::apply(FeetContext& context, float time, Span<float> weights,
     return Status::from(pw_feet_apply_weights(get(), context.get(), time, weights.data(), weights.size(),
                                               rotations.data(), rotations.size(), &root,
                                               states ? states->data() : nullptr, states ? states->size() : 0));
+}
+
+inline Status Feet::probe(FeetContext& context, float time, Span<float> weights,
+                          const std::vector<pw_quat>& rotations, const pw_vec3& root,
+                          std::vector<pw_vec3>& out) const {
+    out.resize(PW_MAX_LEGS);
+    size_t n = 0;
+    {
+        std::vector<pw_leg> l;
+        Status s = legs(l);
+        if (!s.ok()) return s;
+        n = l.size();
+    }
+    Status s = Status::from(pw_feet_probe(get(), context.get(), time, weights.data(), weights.size(),
+                                          rotations.data(), rotations.size(), &root, out.data(), out.size()));
+    out.resize(s.ok() ? n : 0);
+    return s;
+}
+
+inline Status Feet::apply_ground(FeetContext& context, float time, Span<float> weights, Span<pw_ground> ground,
+                                 std::vector<pw_quat>& rotations, pw_vec3& root,
+                                 std::vector<pw_leg_state>* states) const {
+    return Status::from(pw_feet_apply_ground(get(), context.get(), time, weights.data(), weights.size(),
+                                             ground.data(), ground.size(), rotations.data(), rotations.size(), &root,
+                                             states ? states->data() : nullptr, states ? states->size() : 0));
 }
 
 /// One signal set time warped onto another (the original's CSederberg).

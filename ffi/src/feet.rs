@@ -4,7 +4,7 @@
 use super::*;
 use posewarp::clip::Clip;
 use posewarp::feet::ik::TwoBoneIk;
-use posewarp::feet::{Contact, Feet, FeetConfig, FeetContext, Leg};
+use posewarp::feet::{Contact, Feet, FeetConfig, FeetContext, Ground, Leg};
 use posewarp::skeleton::Skeleton;
 
 /// The contacts and legs of one walk on one skeleton. Opaque; free with
@@ -72,6 +72,20 @@ pub struct pw_contact {
     pub ramp_in: f32,
     /// The IK blends out over this long before `end`.
     pub ramp_out: f32,
+}
+
+/// The ground under one foot for one frame, as the engine knows it, in the
+/// character's (model) frame: for [`pw_feet_apply_ground`].
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct pw_ground {
+    /// How far the ground under the foot lies above the floor the character
+    /// stands on (the walk's own floor, where the engine put the character's
+    /// origin): 0 is flat ground as the walk has it.
+    pub height: f32,
+    /// The ground's normal there, pointing up (any length but zero, y > 0):
+    /// read only with `align_sole`, which turns planted soles onto it.
+    pub normal: pw_vec3,
 }
 
 /// What the feet pass did to one leg.
@@ -399,7 +413,7 @@ pub extern "C" fn pw_feet_apply(
     states: *mut pw_leg_state,
     state_count: usize,
 ) -> pw_status {
-    entry!(|| apply(feet, context, time, &[weight], rotations, count, root, states, state_count))
+    entry!(|| apply(feet, context, time, &[weight], None, rotations, count, root, states, state_count))
 }
 
 /// As [`pw_feet_apply`] after a layer of several poses: `weights` are the
@@ -430,17 +444,18 @@ pub extern "C" fn pw_feet_apply_weights(
 ) -> pw_status {
     entry!(|| {
         let w = slice(weights, weight_count, "weights")?;
-        apply(feet, context, time, w, rotations, count, root, states, state_count)
+        apply(feet, context, time, w, None, rotations, count, root, states, state_count)
     })
 }
 
-/// The body of both apply calls.
+/// The body of the apply calls.
 #[allow(clippy::too_many_arguments)]
 fn apply(
     feet: *const pw_feet,
     context: *mut pw_feet_context,
     time: f32,
     weights: &[f32],
+    ground: Option<&[Ground]>,
     rotations: *mut pw_quat,
     count: usize,
     root: *mut pw_vec3,
@@ -456,7 +471,10 @@ fn apply(
     if !states.is_null() && state_count < legs {
         return Err(Error::BufferTooSmall { needed: legs, provided: state_count }.into());
     }
-    f.apply_in(ctx, time, weights, rot, &mut r)?;
+    match ground {
+        Some(g) => f.apply_on_ground_in(ctx, time, weights, g, rot, &mut r)?,
+        None => f.apply_in(ctx, time, weights, rot, &mut r)?,
+    }
     write_out(root_out, r.into());
     if !states.is_null() {
         for (o, v) in slice_mut(states, legs, "states")?.iter_mut().zip(ctx.states()) {
@@ -464,6 +482,100 @@ fn apply(
         }
     }
     Ok(())
+}
+
+/// Where to look the ground up this frame, before [`pw_feet_apply_ground`]:
+/// for each leg (`out_count` at least the leg count) the point in model
+/// space, on the walk's floor, under which its ankle will be (the
+/// contact's lock blended with the input's ankle by the contact's weight).
+/// The arguments are those the pass will be given; nothing is corrected.
+/// Nothing written on failure.
+///
+/// Errors: `PW_NULL_POINTER`, `PW_NON_FINITE`, `PW_BONE_COUNT_MISMATCH`
+/// (`count`), `PW_BUFFER_TOO_SMALL` (`out_count`), `PW_COUNT_MISMATCH` (a
+/// context of other feet, or not one weight per pose of the layer the feet
+/// were made for), `PW_ZERO_QUATERNION`, `PW_INVALID_WEIGHT` (`root` far
+/// from the walk's, as [`pw_feet_apply`]).
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_feet_probe(
+    feet: *const pw_feet,
+    context: *mut pw_feet_context,
+    time: f32,
+    weights: *const f32,
+    weight_count: usize,
+    rotations: *const pw_quat,
+    count: usize,
+    root: *const pw_vec3,
+    out: *mut pw_vec3,
+    out_count: usize,
+) -> pw_status {
+    entry!(|| {
+        let f = borrow(feet, "feet")?;
+        let ctx = borrow_mut(context, "context")?;
+        let w = slice(weights, weight_count, "weights")?;
+        let rot = slice(rotations, count, "rotations")?;
+        let r: Vec3 = read(root, "root")?.into();
+        let legs = f.legs().len();
+        let o = slice_mut(out, out_count, "out")?;
+        if o.len() < legs {
+            return Err(Error::BufferTooSmall { needed: legs, provided: o.len() }.into());
+        }
+        let mut at = [Vec3::ZERO; posewarp::feet::MAX_LEGS];
+        f.probe_in(ctx, time, w, rot, r, &mut at[..legs])?;
+        for (o, a) in o.iter_mut().zip(&at[..legs]) {
+            *o = (*a).into();
+        }
+        Ok(())
+    })
+}
+
+/// As [`pw_feet_apply_weights`] on the engine's ground: `ground` (one per
+/// leg, `ground_count` of them, looked up where [`pw_feet_probe`] said).
+/// Planted feet land on it, the pelvis drops by the planted feet's ground
+/// (further for a foot that cannot reach), and no ankle, planted, handed
+/// back or swinging, goes below its lowest in the walk above the ground
+/// under it (the IK lifts a leg that would). On this ground the pass runs
+/// at every weight, 0 included. With `align_sole` planted soles turn onto
+/// the ground's normal.
+///
+/// Errors: `PW_NULL_POINTER`, `PW_NON_FINITE` (also a ground's height or
+/// normal), `PW_BONE_COUNT_MISMATCH` (`count`), `PW_BUFFER_TOO_SMALL`
+/// (`state_count`), `PW_COUNT_MISMATCH` (as [`pw_feet_apply_weights`], or not
+/// one ground per leg), `PW_ZERO_QUATERNION`, `PW_INVALID_WEIGHT` (`root` far
+/// from the walk's, a normal that does not point up, or a height more than
+/// ten legs' length from the floor).
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_feet_apply_ground(
+    feet: *const pw_feet,
+    context: *mut pw_feet_context,
+    time: f32,
+    weights: *const f32,
+    weight_count: usize,
+    ground: *const pw_ground,
+    ground_count: usize,
+    rotations: *mut pw_quat,
+    count: usize,
+    root: *mut pw_vec3,
+    states: *mut pw_leg_state,
+    state_count: usize,
+) -> pw_status {
+    entry!(|| {
+        let w = slice(weights, weight_count, "weights")?;
+        let g = slice(ground, ground_count, "ground")?;
+        let mut grounds = [Ground::FLAT; posewarp::feet::MAX_LEGS];
+        if g.len() > grounds.len() {
+            return Err(Error::CountMismatch {
+                what: "grounds (one per leg)",
+                expected: grounds.len(),
+                found: g.len(),
+            }
+            .into());
+        }
+        for (o, g) in grounds.iter_mut().zip(g) {
+            *o = Ground { height: g.height, normal: g.normal.into() };
+        }
+        apply(feet, context, time, w, Some(&grounds[..g.len()]), rotations, count, root, states, state_count)
+    })
 }
 
 /// A two-bone IK job (ozz-animation's `IKTwoBoneJob` shape): three joints in

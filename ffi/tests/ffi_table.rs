@@ -197,6 +197,8 @@ const T: pw_transform =
 const LEG: pw_leg = pw_leg { hip: 13, knee: 14, ankle: 15, toe: -1 };
 const CONTACT: pw_contact = pw_contact { start: 7.0, end: 7.0, lock: V, ramp_in: 7.0, ramp_out: 7.0 };
 const STATE: pw_leg_state = pw_leg_state { active: true, unreachable: true };
+const UP: pw_vec3 = pw_vec3 { x: 0.0, y: 1.0, z: 0.0 };
+const FLAT: pw_ground = pw_ground { height: 0.0, normal: UP };
 const PAIR: pw_index_pair = pw_index_pair { target: 777, source: 777 };
 const ID: pw_quat = pw_quat { x: 0.0, y: 0.0, z: 0.0, w: 1.0 };
 /// A two-bone IK job that runs: a leg reaching a point within its reach.
@@ -826,6 +828,23 @@ fn table() -> Vec<Row> {
         pw_feet_apply: "20 rotations" => PW_BONE_COUNT_MISMATCH, |f| probe_buf(ID, 20, |o, n| pw_feet_apply(f.feet, f.fctx, 0.2, 1.0, o, n, &mut V.clone(), null_mut(), 0));
         pw_feet_apply: "a zero thigh rotation" => PW_ZERO_QUATERNION, |f| { let mut r = [ID; 21]; r[13] = pw_quat { x: 0.0, y: 0.0, z: 0.0, w: 0.0 }; let before = r; let s = pw_feet_apply(f.feet, f.fctx, 0.2, 1.0, r.as_mut_ptr(), 21, &mut V.clone(), null_mut(), 0); (s, r == before) };
         pw_feet_apply: "a root 1e6 away" => PW_INVALID_WEIGHT, |f| probe_buf(ID, 21, |o, n| pw_feet_apply(f.feet, f.fctx, 0.2, 1.0, o, n, &mut pw_vec3 { x: 1e6, y: 0.0, z: 0.0 }, null_mut(), 0));
+        pw_feet_probe: "NULL feet" => PW_NULL_POINTER, |f| probe_buf(V, 2, |o, n| pw_feet_probe(null(), f.fctx, 0.2, [1.0].as_ptr(), 1, [ID; 21].as_ptr(), 21, &V, o, n));
+        pw_feet_probe: "NULL out" => PW_NULL_POINTER, |f| (pw_feet_probe(f.feet, f.fctx, 0.2, [1.0].as_ptr(), 1, [ID; 21].as_ptr(), 21, &V, null_mut(), 2), true);
+        pw_feet_probe: "NaN time" => PW_NON_FINITE, |f| probe_buf(V, 2, |o, n| pw_feet_probe(f.feet, f.fctx, f32::NAN, [1.0].as_ptr(), 1, [ID; 21].as_ptr(), 21, &V, o, n));
+        pw_feet_probe: "20 rotations" => PW_BONE_COUNT_MISMATCH, |f| probe_buf(V, 2, |o, n| pw_feet_probe(f.feet, f.fctx, 0.2, [1.0].as_ptr(), 1, [ID; 21].as_ptr(), 20, &V, o, n));
+        pw_feet_probe: "1 point for 2 legs" => PW_BUFFER_TOO_SMALL, |f| probe_buf(V, 1, |o, n| pw_feet_probe(f.feet, f.fctx, 0.2, [1.0].as_ptr(), 1, [ID; 21].as_ptr(), 21, &V, o, n));
+        pw_feet_probe: "two weights for a one-pose layer's feet" => PW_COUNT_MISMATCH, |f| probe_buf(V, 2, |o, n| pw_feet_probe(f.layer_feet, f.fctx, 0.2, [1.0, 1.0].as_ptr(), 2, [ID; 21].as_ptr(), 21, &V, o, n));
+        pw_feet_probe: "a zero thigh rotation" => PW_ZERO_QUATERNION, |f| { let mut r = [ID; 21]; r[13] = pw_quat { x: 0.0, y: 0.0, z: 0.0, w: 0.0 }; probe_buf(V, 2, |o, n| pw_feet_probe(f.feet, f.fctx, 0.2, [1.0].as_ptr(), 1, r.as_ptr(), 21, &V, o, n)) };
+        pw_feet_probe: "a root 1e6 away" => PW_INVALID_WEIGHT, |f| probe_buf(V, 2, |o, n| pw_feet_probe(f.feet, f.fctx, 0.2, [1.0].as_ptr(), 1, [ID; 21].as_ptr(), 21, &pw_vec3 { x: 1e6, y: 0.0, z: 0.0 }, o, n));
+        pw_feet_apply_ground: "NULL ground" => PW_NULL_POINTER, |f| probe_buf(ID, 21, |o, n| pw_feet_apply_ground(f.feet, f.fctx, 0.2, [1.0].as_ptr(), 1, null(), 2, o, n, &mut V.clone(), null_mut(), 0));
+        pw_feet_apply_ground: "NaN ground height" => PW_NON_FINITE, |f| probe_buf(ID, 21, |o, n| pw_feet_apply_ground(f.feet, f.fctx, 0.2, [1.0].as_ptr(), 1, [pw_ground { height: f32::NAN, normal: UP }; 2].as_ptr(), 2, o, n, &mut V.clone(), null_mut(), 0));
+        pw_feet_apply_ground: "20 rotations" => PW_BONE_COUNT_MISMATCH, |f| probe_buf(ID, 20, |o, n| pw_feet_apply_ground(f.feet, f.fctx, 0.2, [1.0].as_ptr(), 1, [FLAT; 2].as_ptr(), 2, o, n, &mut V.clone(), null_mut(), 0));
+        pw_feet_apply_ground: "1 state for 2 legs" => PW_BUFFER_TOO_SMALL, |f| probe_buf(ID, 21, |o, n| pw_feet_apply_ground(f.feet, f.fctx, 0.2, [1.0].as_ptr(), 1, [FLAT; 2].as_ptr(), 2, o, n, &mut V.clone(), [STATE].as_mut_ptr(), 1));
+        pw_feet_apply_ground: "1 ground for 2 legs" => PW_COUNT_MISMATCH, |f| probe_buf(ID, 21, |o, n| pw_feet_apply_ground(f.feet, f.fctx, 0.2, [1.0].as_ptr(), 1, [FLAT; 1].as_ptr(), 1, o, n, &mut V.clone(), null_mut(), 0));
+        pw_feet_apply_ground: "5 grounds" => PW_COUNT_MISMATCH, |f| probe_buf(ID, 21, |o, n| pw_feet_apply_ground(f.feet, f.fctx, 0.2, [1.0].as_ptr(), 1, [FLAT; 5].as_ptr(), 5, o, n, &mut V.clone(), null_mut(), 0));
+        pw_feet_apply_ground: "a zero thigh rotation" => PW_ZERO_QUATERNION, |f| { let mut r = [ID; 21]; r[13] = pw_quat { x: 0.0, y: 0.0, z: 0.0, w: 0.0 }; let before = r; let s = pw_feet_apply_ground(f.feet, f.fctx, 0.2, [1.0].as_ptr(), 1, [FLAT; 2].as_ptr(), 2, r.as_mut_ptr(), 21, &mut V.clone(), null_mut(), 0); (s, r == before) };
+        pw_feet_apply_ground: "a normal pointing down" => PW_INVALID_WEIGHT, |f| probe_buf(ID, 21, |o, n| pw_feet_apply_ground(f.feet, f.fctx, 0.2, [1.0].as_ptr(), 1, [pw_ground { height: 0.0, normal: pw_vec3 { x: 0.0, y: -1.0, z: 0.0 } }; 2].as_ptr(), 2, o, n, &mut V.clone(), null_mut(), 0));
+        pw_feet_apply_ground: "a ground 1e30 up" => PW_INVALID_WEIGHT, |f| probe_buf(ID, 21, |o, n| pw_feet_apply_ground(f.feet, f.fctx, 0.2, [1.0].as_ptr(), 1, [pw_ground { height: 1e30, normal: UP }; 2].as_ptr(), 2, o, n, &mut V.clone(), null_mut(), 0));
         pw_feet_apply_weights: "a zero thigh rotation" => PW_ZERO_QUATERNION, |f| { let mut r = [ID; 21]; r[13] = pw_quat { x: 0.0, y: 0.0, z: 0.0, w: 0.0 }; let before = r; let s = pw_feet_apply_weights(f.feet, f.fctx, 0.2, [1.0].as_ptr(), 1, r.as_mut_ptr(), 21, &mut V.clone(), null_mut(), 0); (s, r == before) };
         pw_feet_apply_weights: "a root 1e6 away" => PW_INVALID_WEIGHT, |f| probe_buf(ID, 21, |o, n| pw_feet_apply_weights(f.feet, f.fctx, 0.2, [1.0].as_ptr(), 1, o, n, &mut pw_vec3 { x: 1e6, y: 0.0, z: 0.0 }, null_mut(), 0));
         pw_feet_apply: "1 state for 2 legs" => PW_BUFFER_TOO_SMALL, |f| probe_buf(ID, 21, |o, n| pw_feet_apply(f.feet, f.fctx, 0.2, 1.0, o, n, &mut V.clone(), [STATE].as_mut_ptr(), 1));

@@ -597,6 +597,25 @@ static void test_feet(void) {
     }
     pw_vec3 v;
     CHECK(pw_feet_root_velocity(feet, &v) == PW_OK && v.z > 0.5f && v.z < 2.5f);
+    /* on the engine's ground: probe, look it up, apply; the walk itself at
+     * weight 0 on a step 10 cm up under both feet is lifted by the step */
+    pw_feet_context *ctx = NULL;
+    CHECK(pw_feet_context_new(feet, &ctx) == PW_OK);
+    pw_quat rot[21];
+    pw_vec3 root, at[2];
+    CHECK(pw_clip_rotations(walk, 0.2f, rot, 21) == PW_OK);
+    CHECK(pw_clip_position(walk, 0, 0.2f, &root) == PW_OK);
+    float w = 0.0f, y0 = root.y;
+    CHECK(pw_feet_probe(feet, ctx, 0.2f, &w, 1, rot, 21, &root, at, 2) == PW_OK);
+    CHECK(at[0].x == at[0].x && at[1].z == at[1].z);
+    pw_ground g[2] = {{0.1f, {0, 1, 0}}, {0.1f, {0, 1, 0}}};
+    pw_leg_state st[2];
+    CHECK(pw_feet_apply_ground(feet, ctx, 0.2f, &w, 1, g, 2, rot, 21, &root, st, 2) == PW_OK);
+    CHECK(st[0].active || st[1].active);
+    CHECK(root.y > y0 + 0.05f);
+    g[1].normal.y = 0.0f;
+    CHECK(pw_feet_apply_ground(feet, ctx, 0.2f, &w, 1, g, 2, rot, 21, &root, st, 2) == PW_INVALID_WEIGHT);
+    pw_feet_context_free(ctx);
     pw_feet_free(feet);
     pw_clip_free(walk);
     pw_skeleton_free(skel);

@@ -213,6 +213,25 @@ int every_wrapper_checks() {
     EXPECT(mf.value().apply(ctx.value(), 0.2f, std::vector<float>{1.0f}, masked, mroot, &states).ok());
     EXPECT(mroot.y > y0 - 0.05f);
     EXPECT(fails_with(Feet::for_layer_masked(skel, cl, std::vector<float>(20, 1.0f)), PW_COUNT_MISMATCH));
+    // on the engine's ground: probe, look up, apply; a step 0.2 up under both feet lifts the body
+    std::vector<pw_quat> grounded(21);
+    EXPECT(cl.evaluate(0.2f, {1.0f}, {}, grounded.data(), grounded.size()).ok());
+    pw_vec3 groot = walk.position(0, 0.2f).value();
+    std::vector<pw_vec3> probes;
+    EXPECT(lf.value().probe(ctx.value(), 0.2f, std::vector<float>{1.0f}, grounded, groot, probes).ok() &&
+           probes.size() == 2);
+    std::vector<pw_ground> step(2, pw_ground{0.2f, {0.0f, 1.0f, 0.0f}});
+    std::vector<pw_quat> flat_rot = grounded;
+    pw_vec3 flat_root = groot;
+    EXPECT(lf.value().apply(ctx.value(), 0.2f, std::vector<float>{1.0f}, flat_rot, flat_root).ok());
+    EXPECT(lf.value().apply_ground(ctx.value(), 0.2f, std::vector<float>{1.0f}, step, grounded, groot, &states).ok());
+    EXPECT(groot.y > flat_root.y + 0.1f);
+    std::vector<pw_ground> down(2, pw_ground{0.0f, {0.0f, -1.0f, 0.0f}});
+    EXPECT(fails_with(lf.value().apply_ground(ctx.value(), 0.2f, std::vector<float>{1.0f}, down, grounded, groot),
+                      PW_INVALID_WEIGHT));
+    EXPECT(fails_with(lf.value().apply_ground(ctx.value(), 0.2f, std::vector<float>{1.0f},
+                                              Span<pw_ground>(step.data(), 1), grounded, groot),
+                      PW_COUNT_MISMATCH));
     // the two-bone IK alone
     pw_two_bone_ik job{{0, 1, 0}, {0, 0.56f, 0.08f}, {0, 0.14f, 0.02f}, {0.1f, 0.3f, 0.1f}, {0, 0, 1}, 1.0f, 1.0f};
     auto ik = Feet::two_bone_ik(job);
