@@ -12,7 +12,12 @@
 //!   solve (the knee turned about its hinge by the law of cosines, the hip
 //!   turned onto the target, the knee plane twisted onto a pole), at the
 //!   same targets and drop;
-//! - ours: `Feet::apply_weights`, everything included.
+//! - ours: `Feet::apply_weights`, everything included;
+//! - on ground: `Feet::probe` then `Feet::apply_on_ground`, the engine's
+//!   ground under each foot (bumps of a few cm, looked up beforehand at the
+//!   probe's points: the engine's lookup is not ours), everything included;
+//! - lookup: `Feet::apply_on_ground_with`, the same grounds handed back by
+//!   the lookup inside the pass (one composition instead of two).
 //!
 //! On the built-in walk under the crouch at full weight, with the layer's
 //! footing, 1,024 times over 1.5 s; split by how many legs are planted. And
@@ -27,7 +32,7 @@ use std::time::Instant;
 
 use glam::{Quat, Vec3};
 use posewarp::builtin;
-use posewarp::feet::{Feet, FeetConfig, Leg, LegState};
+use posewarp::feet::{Feet, FeetConfig, Ground, Leg, LegState};
 use posewarp::io::bvh;
 use posewarp::layer::{Layer, LayerConfig, LiveWalk};
 use posewarp::skeleton::{ModelTransform, Skeleton};
@@ -134,7 +139,22 @@ fn measure(title: &str, skel: &Skeleton, walk: &posewarp::Clip, layer: &Layer, f
     let (mut scratch, mut states) = (vec![mt; n], vec![LegState::default(); legs.len()]);
     let mut frames = Vec::with_capacity(times.len());
     let mut groups: [Vec<usize>; 3] = Default::default();
+    let mut grounds = Vec::with_capacity(times.len());
+    let scale = skel.offsets()[legs[0].knee].length() / 0.425;
     for (i, &t) in times.iter().enumerate() {
+        let (r, root) = &inputs[i];
+        let mut at = vec![Vec3::ZERO; legs.len()];
+        feet.probe(t, &[1.0], r, *root, &mut scratch, &mut at).unwrap();
+        let g: Vec<Ground> = at
+            .iter()
+            .map(|p| {
+                let (x, z) = (p.x / scale, p.z / scale);
+                let h = 0.03 * (x * 9.0).sin() * (z * 7.0).cos();
+                let (dx, dz) = (0.27 * (x * 9.0).cos() * (z * 7.0).cos(), -0.21 * (x * 9.0).sin() * (z * 7.0).sin());
+                Ground { height: h * scale, normal: Vec3::new(-dx, 1.0, -dz) }
+            })
+            .collect();
+        grounds.push(g);
         let (mut r, mut root) = inputs[i].clone();
         feet.apply_weights(t, &[1.0], &mut r, &mut root, &mut scratch, &mut states).unwrap();
         let legs = [feet.target_weighted(0, t, &[1.0]), feet.target_weighted(1, t, &[1.0])];
@@ -154,6 +174,7 @@ fn measure(title: &str, skel: &Skeleton, walk: &posewarp::Clip, layer: &Layer, f
         legs.iter().map(|l| [skel.offsets()[l.knee].length(), skel.offsets()[l.ankle].length()]).collect();
 
     let mut buf = vec![Quat::IDENTITY; n];
+    let mut at = vec![Vec3::ZERO; legs.len()];
     let mut run = |which: usize, set: &[usize]| -> f64 {
         let (rounds, iters) = (15, 20_000);
         time(rounds, iters, |k| {
@@ -165,6 +186,26 @@ fn measure(title: &str, skel: &Skeleton, walk: &posewarp::Clip, layer: &Layer, f
                 // the copy alone: subtracted from the others
                 0 => {}
                 1 => feet.apply_weights(times[i], &[1.0], &mut buf, &mut root, &mut scratch, &mut states).unwrap(),
+                4 => {
+                    feet.probe(times[i], &[1.0], &buf, root, &mut scratch, &mut at).unwrap();
+                    black_box(&at);
+                    let g = &grounds[i];
+                    feet.apply_on_ground(times[i], &[1.0], g, &mut buf, &mut root, &mut scratch, &mut states).unwrap()
+                }
+                5 => {
+                    let g = &grounds[i];
+                    let mut lookup = |_: &[Vec3], out: &mut [Ground]| out.copy_from_slice(g);
+                    feet.apply_on_ground_with(
+                        times[i],
+                        &[1.0],
+                        &mut lookup,
+                        &mut buf,
+                        &mut root,
+                        &mut scratch,
+                        &mut states,
+                    )
+                    .unwrap()
+                }
                 2 | 3 => {
                     let f = frames[i];
                     let planted = (f.legs[0].0 > 0.0) as usize | ((f.legs[1].0 > 0.0) as usize) << 1;
@@ -205,7 +246,10 @@ fn measure(title: &str, skel: &Skeleton, walk: &posewarp::Clip, layer: &Layer, f
     // warm up (caches, the clock)
     run(1, &all);
     println!("{title} ({n} bones; ns per character, two legs)");
-    println!("  {:<24} {:>7} {:>9} {:>7} {:>10}", "", "floor", "ozz-style", "ours", "ours/floor");
+    println!(
+        "  {:<24} {:>7} {:>9} {:>7} {:>10} {:>10} {:>7}",
+        "", "floor", "ozz-style", "ours", "ours/floor", "on ground", "lookup"
+    );
     for (name, set) in [
         ("mean over 1,024 times", &all),
         ("no leg planted", &groups[0]),
@@ -218,11 +262,13 @@ fn measure(title: &str, skel: &Skeleton, walk: &posewarp::Clip, layer: &Layer, f
         }
         let copy = run(0, set);
         let (ours, floor, peer) = (run(1, set) - copy, run(2, set) - copy, run(3, set) - copy);
+        let (ground, lookup) = (run(4, set) - copy, run(5, set) - copy);
         println!(
-            "  {name:<24} {floor:>7.0} {peer:>9.0} {ours:>7.0} {:>9.2}x   ({} times; ozz-style {:.2}x ours)",
+            "  {name:<24} {floor:>7.0} {peer:>9.0} {ours:>7.0} {:>9.2}x {ground:>10.0} {lookup:>7.0}   ({} times; ozz-style {:.2}x ours; lookup {:.2}x ours)",
             ours / floor,
             set.len(),
-            peer / ours
+            peer / ours,
+            lookup / ours
         );
     }
 }

@@ -846,6 +846,17 @@ typedef struct pw_ground {
 } pw_ground;
 
 /**
+ * The engine's ground lookup for [`pw_feet_apply_ground_lookup`]: called
+ * once inside the pass with `user`, `count` points (one per leg, model
+ * space, as [`pw_feet_probe`] gives them) and `count` grounds to fill
+ * (each flat before the call: height 0, normal up). It must not unwind.
+ */
+typedef void (*pw_ground_lookup)(void *user,
+                                 const struct pw_vec3 *at,
+                                 size_t count,
+                                 struct pw_ground *out);
+
+/**
  * A two-bone IK job (ozz-animation's `IKTwoBoneJob` shape): three joints in
  * model space, a target, a pole, a soften and a weight. The feet pass's leg
  * solve, for engines that want IK without the rest.
@@ -1386,6 +1397,30 @@ pw_status pw_feet_apply_ground(const struct pw_feet *feet,
                                struct pw_vec3 *root,
                                struct pw_leg_state *states,
                                size_t state_count);
+
+/**
+ * As [`pw_feet_apply_ground`] with the ground looked up inside the pass:
+ * `lookup` is called once with `user` and the points [`pw_feet_probe`]
+ * would give, and fills one `pw_ground` per leg. One composition of the
+ * legs instead of the probe's and the pass's.
+ *
+ * Errors: as [`pw_feet_apply_ground`]: `PW_NULL_POINTER` (also `lookup`),
+ * `PW_NON_FINITE`, `PW_BONE_COUNT_MISMATCH`, `PW_BUFFER_TOO_SMALL`,
+ * `PW_COUNT_MISMATCH`, `PW_ZERO_QUATERNION`, `PW_INVALID_WEIGHT` (also a
+ * ground the lookup gives that does not point up, or is too far).
+ */
+pw_status pw_feet_apply_ground_lookup(const struct pw_feet *feet,
+                                      struct pw_feet_context *context,
+                                      float time,
+                                      const float *weights,
+                                      size_t weight_count,
+                                      pw_ground_lookup lookup,
+                                      void *user,
+                                      struct pw_quat *rotations,
+                                      size_t count,
+                                      struct pw_vec3 *root,
+                                      struct pw_leg_state *states,
+                                      size_t state_count);
 
 /**
  * Runs a two-bone IK job into `out`. Allocates nothing; any thread.

@@ -27,6 +27,7 @@
 #include <initializer_list>
 #include <optional>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -780,6 +781,13 @@ public:
     Status apply_ground(FeetContext& context, float time, Span<float> weights, Span<pw_ground> ground,
                         std::vector<pw_quat>& rotations, pw_vec3& root,
                         std::vector<pw_leg_state>* states = nullptr) const;
+    /// As apply_ground with the ground looked up inside the pass (one
+    /// composition instead of two): `lookup(const pw_vec3* at, size_t count,
+    /// pw_ground* out) noexcept` is called once with the probe's points.
+    template <class F>
+    Status apply_ground_lookup(FeetContext& context, float time, Span<float> weights, F& lookup,
+                               std::vector<pw_quat>& rotations, pw_vec3& root,
+                               std::vector<pw_leg_state>* states = nullptr) const;
 };
 
 /// The buffers one feet pass works in (pw_feet_context): one per thread that
@@ -830,6 +838,22 @@ inline Status Feet::apply_ground(FeetContext& context, float time, Span<float> w
     return Status::from(pw_feet_apply_ground(get(), context.get(), time, weights.data(), weights.size(),
                                              ground.data(), ground.size(), rotations.data(), rotations.size(), &root,
                                              states ? states->data() : nullptr, states ? states->size() : 0));
+}
+
+template <class F>
+Status Feet::apply_ground_lookup(FeetContext& context, float time, Span<float> weights, F& lookup,
+                                 std::vector<pw_quat>& rotations, pw_vec3& root,
+                                 std::vector<pw_leg_state>* states) const {
+    // it is called through C: an exception must not cross it
+    static_assert(std::is_nothrow_invocable_v<F&, const pw_vec3*, size_t, pw_ground*>,
+                  "the lookup must be callable as lookup(const pw_vec3*, size_t, pw_ground*) noexcept");
+    pw_ground_lookup call = [](void* user, const pw_vec3* at, size_t count, pw_ground* out) {
+        (*static_cast<F*>(user))(at, count, out);
+    };
+    return Status::from(pw_feet_apply_ground_lookup(get(), context.get(), time, weights.data(), weights.size(), call,
+                                                    static_cast<void*>(&lookup), rotations.data(), rotations.size(),
+                                                    &root, states ? states->data() : nullptr,
+                                                    states ? states->size() : 0));
 }
 
 /// One signal set time warped onto another (the original's CSederberg).

@@ -347,3 +347,56 @@ fn bad_ground_is_refused_before_anything_is_written() {
     let mut out = vec![Vec3::ZERO; 1];
     assert!(matches!(feet.probe(0.3, &[1.0], &rot, root0, &mut scratch, &mut out), Err(Error::BufferTooSmall { .. })));
 }
+
+#[test]
+fn a_lookup_inside_the_pass_is_the_probe_then_the_pass() {
+    // one composition instead of two: the same points, the same answer, bit for bit
+    let walk = builtin::walk();
+    let skel = builtin::skeleton();
+    let legs = Leg::find(&skel);
+    let layer =
+        Layer::new(LiveWalk::new(&walk).unwrap(), &[&builtin::clip("crouch").unwrap()], LayerConfig::thesis()).unwrap();
+    let feet = Feet::new(&skel, &walk, &legs, FeetConfig { align_sole: true, ..FeetConfig::default() })
+        .unwrap()
+        .with_footing(&layer)
+        .unwrap();
+    let n = skel.bone_count();
+    let mut scratch = vec![ModelTransform { rotation: Quat::IDENTITY, position: Vec3::ZERO }; n];
+    let mut states = vec![LegState::default(); legs.len()];
+    let ground = |p: &Vec3| Ground {
+        height: 0.05 * (p.x * 7.0).sin() + 0.1 * p.z,
+        normal: Vec3::new(-0.35 * (p.x * 7.0).cos(), 1.0, -0.1),
+    };
+    for i in 0..(walk.duration() * 60.0) as usize {
+        let t = i as f32 / 60.0;
+        let w = [(i % 5) as f32 / 4.0];
+        let mut a = vec![Quat::IDENTITY; n];
+        layer.evaluate(t, &w, None, &mut a).unwrap();
+        let mut b = a.clone();
+        let (mut ra, mut rb) = (walk.position(0, t).unwrap().unwrap(), walk.position(0, t).unwrap().unwrap());
+        let mut at = vec![Vec3::ZERO; legs.len()];
+        feet.probe(t, &w, &a, ra, &mut scratch, &mut at).unwrap();
+        let given: Vec<Ground> = at.iter().map(ground).collect();
+        feet.apply_on_ground(t, &w, &given, &mut a, &mut ra, &mut scratch, &mut states).unwrap();
+        let mut seen = Vec::new();
+        let mut lookup = |p: &[Vec3], g: &mut [Ground]| {
+            assert!(g.iter().all(|g| *g == Ground::FLAT), "the lookup's buffer starts flat");
+            seen = p.to_vec();
+            for (g, p) in g.iter_mut().zip(p) {
+                *g = ground(p);
+            }
+        };
+        feet.apply_on_ground_with(t, &w, &mut lookup, &mut b, &mut rb, &mut scratch, &mut states).unwrap();
+        assert_eq!(seen, at, "at {t}: the lookup is asked where the probe says");
+        assert_eq!((a, ra), (b, rb), "at {t}: the same pass");
+    }
+    // a lookup that gives a bad ground: refused, nothing written
+    let mut rot = vec![Quat::IDENTITY; n];
+    layer.evaluate(0.3, &[1.0], None, &mut rot).unwrap();
+    let (before, root0) = (rot.clone(), walk.position(0, 0.3).unwrap().unwrap());
+    let mut root = root0;
+    let mut bad = |_: &[Vec3], g: &mut [Ground]| g[1].height = f32::NAN;
+    let e = feet.apply_on_ground_with(0.3, &[1.0], &mut bad, &mut rot, &mut root, &mut scratch, &mut states);
+    assert!(matches!(e, Err(Error::NonFinite { .. })), "{e:?}");
+    assert_eq!((rot, root), (before, root0));
+}

@@ -413,7 +413,7 @@ pub extern "C" fn pw_feet_apply(
     states: *mut pw_leg_state,
     state_count: usize,
 ) -> pw_status {
-    entry!(|| apply(feet, context, time, &[weight], None, rotations, count, root, states, state_count))
+    entry!(|| apply(feet, context, time, &[weight], On::Floor, rotations, count, root, states, state_count))
 }
 
 /// As [`pw_feet_apply`] after a layer of several poses: `weights` are the
@@ -444,8 +444,15 @@ pub extern "C" fn pw_feet_apply_weights(
 ) -> pw_status {
     entry!(|| {
         let w = slice(weights, weight_count, "weights")?;
-        apply(feet, context, time, w, None, rotations, count, root, states, state_count)
+        apply(feet, context, time, w, On::Floor, rotations, count, root, states, state_count)
     })
+}
+
+/// What the apply calls stand the feet on.
+enum On<'a> {
+    Floor,
+    Given(&'a [Ground]),
+    Lookup(&'a mut dyn FnMut(&[Vec3], &mut [Ground])),
 }
 
 /// The body of the apply calls.
@@ -455,7 +462,7 @@ fn apply(
     context: *mut pw_feet_context,
     time: f32,
     weights: &[f32],
-    ground: Option<&[Ground]>,
+    on: On<'_>,
     rotations: *mut pw_quat,
     count: usize,
     root: *mut pw_vec3,
@@ -471,9 +478,10 @@ fn apply(
     if !states.is_null() && state_count < legs {
         return Err(Error::BufferTooSmall { needed: legs, provided: state_count }.into());
     }
-    match ground {
-        Some(g) => f.apply_on_ground_in(ctx, time, weights, g, rot, &mut r)?,
-        None => f.apply_in(ctx, time, weights, rot, &mut r)?,
+    match on {
+        On::Floor => f.apply_in(ctx, time, weights, rot, &mut r)?,
+        On::Given(g) => f.apply_on_ground_in(ctx, time, weights, g, rot, &mut r)?,
+        On::Lookup(l) => f.apply_on_ground_with_in(ctx, time, weights, l, rot, &mut r)?,
     }
     write_out(root_out, r.into());
     if !states.is_null() {
@@ -574,7 +582,63 @@ pub extern "C" fn pw_feet_apply_ground(
         for (o, g) in grounds.iter_mut().zip(g) {
             *o = Ground { height: g.height, normal: g.normal.into() };
         }
-        apply(feet, context, time, w, Some(&grounds[..g.len()]), rotations, count, root, states, state_count)
+        apply(feet, context, time, w, On::Given(&grounds[..g.len()]), rotations, count, root, states, state_count)
+    })
+}
+
+/// The engine's ground lookup for [`pw_feet_apply_ground_lookup`]: called
+/// once inside the pass with `user`, `count` points (one per leg, model
+/// space, as [`pw_feet_probe`] gives them) and `count` grounds to fill
+/// (each flat before the call: height 0, normal up). It must not unwind.
+pub type pw_ground_lookup =
+    Option<unsafe extern "C" fn(user: *mut std::ffi::c_void, at: *const pw_vec3, count: usize, out: *mut pw_ground)>;
+
+/// As [`pw_feet_apply_ground`] with the ground looked up inside the pass:
+/// `lookup` is called once with `user` and the points [`pw_feet_probe`]
+/// would give, and fills one `pw_ground` per leg. One composition of the
+/// legs instead of the probe's and the pass's.
+///
+/// Errors: as [`pw_feet_apply_ground`]: `PW_NULL_POINTER` (also `lookup`),
+/// `PW_NON_FINITE`, `PW_BONE_COUNT_MISMATCH`, `PW_BUFFER_TOO_SMALL`,
+/// `PW_COUNT_MISMATCH`, `PW_ZERO_QUATERNION`, `PW_INVALID_WEIGHT` (also a
+/// ground the lookup gives that does not point up, or is too far).
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_feet_apply_ground_lookup(
+    feet: *const pw_feet,
+    context: *mut pw_feet_context,
+    time: f32,
+    weights: *const f32,
+    weight_count: usize,
+    lookup: pw_ground_lookup,
+    user: *mut std::ffi::c_void,
+    rotations: *mut pw_quat,
+    count: usize,
+    root: *mut pw_vec3,
+    states: *mut pw_leg_state,
+    state_count: usize,
+) -> pw_status {
+    entry!(|| {
+        let w = slice(weights, weight_count, "weights")?;
+        let Some(lookup) = lookup else {
+            return Err(FfiError::Null("lookup"));
+        };
+        let mut call = |at: &[Vec3], out: &mut [Ground]| {
+            let mut pts = [pw_vec3 { x: 0.0, y: 0.0, z: 0.0 }; posewarp::feet::MAX_LEGS];
+            let mut gs =
+                [pw_ground { height: 0.0, normal: pw_vec3 { x: 0.0, y: 1.0, z: 0.0 } }; posewarp::feet::MAX_LEGS];
+            let n = at.len().min(pts.len());
+            for (p, a) in pts.iter_mut().zip(at) {
+                *p = (*a).into();
+            }
+            // SAFETY: the caller's function, by the documented contract: it reads
+            // `n` points and writes `n` grounds, both arrays of at least `n`
+            // that live through the call, and passes `user` back untouched.
+            unsafe { lookup(user, pts.as_ptr(), n, gs.as_mut_ptr()) };
+            for (o, g) in out.iter_mut().zip(&gs[..n]) {
+                *o = Ground { height: g.height, normal: g.normal.into() };
+            }
+        };
+        apply(feet, context, time, w, On::Lookup(&mut call), rotations, count, root, states, state_count)
     })
 }
 

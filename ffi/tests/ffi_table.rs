@@ -199,6 +199,18 @@ const CONTACT: pw_contact = pw_contact { start: 7.0, end: 7.0, lock: V, ramp_in:
 const STATE: pw_leg_state = pw_leg_state { active: true, unreachable: true };
 const UP: pw_vec3 = pw_vec3 { x: 0.0, y: 1.0, z: 0.0 };
 const FLAT: pw_ground = pw_ground { height: 0.0, normal: UP };
+
+/// Ground lookups for the table: one that leaves the grounds flat, one
+/// that gives a NaN height, one a normal pointing down.
+unsafe extern "C" fn keep_flat(_: *mut std::ffi::c_void, _: *const pw_vec3, _: usize, _: *mut pw_ground) {}
+unsafe extern "C" fn nan_ground(_: *mut std::ffi::c_void, _: *const pw_vec3, n: usize, out: *mut pw_ground) {
+    // SAFETY: the pass hands `n` grounds to fill
+    unsafe { std::slice::from_raw_parts_mut(out, n)[0].height = f32::NAN };
+}
+unsafe extern "C" fn down_ground(_: *mut std::ffi::c_void, _: *const pw_vec3, n: usize, out: *mut pw_ground) {
+    // SAFETY: the pass hands `n` grounds to fill
+    unsafe { std::slice::from_raw_parts_mut(out, n)[1].normal.y = -1.0 };
+}
 const PAIR: pw_index_pair = pw_index_pair { target: 777, source: 777 };
 const ID: pw_quat = pw_quat { x: 0.0, y: 0.0, z: 0.0, w: 1.0 };
 /// A two-bone IK job that runs: a leg reaching a point within its reach.
@@ -845,6 +857,14 @@ fn table() -> Vec<Row> {
         pw_feet_apply_ground: "a zero thigh rotation" => PW_ZERO_QUATERNION, |f| { let mut r = [ID; 21]; r[13] = pw_quat { x: 0.0, y: 0.0, z: 0.0, w: 0.0 }; let before = r; let s = pw_feet_apply_ground(f.feet, f.fctx, 0.2, [1.0].as_ptr(), 1, [FLAT; 2].as_ptr(), 2, r.as_mut_ptr(), 21, &mut V.clone(), null_mut(), 0); (s, r == before) };
         pw_feet_apply_ground: "a normal pointing down" => PW_INVALID_WEIGHT, |f| probe_buf(ID, 21, |o, n| pw_feet_apply_ground(f.feet, f.fctx, 0.2, [1.0].as_ptr(), 1, [pw_ground { height: 0.0, normal: pw_vec3 { x: 0.0, y: -1.0, z: 0.0 } }; 2].as_ptr(), 2, o, n, &mut V.clone(), null_mut(), 0));
         pw_feet_apply_ground: "a ground 1e30 up" => PW_INVALID_WEIGHT, |f| probe_buf(ID, 21, |o, n| pw_feet_apply_ground(f.feet, f.fctx, 0.2, [1.0].as_ptr(), 1, [pw_ground { height: 1e30, normal: UP }; 2].as_ptr(), 2, o, n, &mut V.clone(), null_mut(), 0));
+        pw_feet_apply_ground_lookup: "NULL lookup" => PW_NULL_POINTER, |f| probe_buf(ID, 21, |o, n| pw_feet_apply_ground_lookup(f.feet, f.fctx, 0.2, [1.0].as_ptr(), 1, None, null_mut(), o, n, &mut V.clone(), null_mut(), 0));
+        pw_feet_apply_ground_lookup: "NaN time" => PW_NON_FINITE, |f| probe_buf(ID, 21, |o, n| pw_feet_apply_ground_lookup(f.feet, f.fctx, f32::NAN, [1.0].as_ptr(), 1, Some(keep_flat), null_mut(), o, n, &mut V.clone(), null_mut(), 0));
+        pw_feet_apply_ground_lookup: "a NaN ground looked up" => PW_NON_FINITE, |f| probe_buf(ID, 21, |o, n| pw_feet_apply_ground_lookup(f.feet, f.fctx, 0.2, [1.0].as_ptr(), 1, Some(nan_ground), null_mut(), o, n, &mut V.clone(), null_mut(), 0));
+        pw_feet_apply_ground_lookup: "a normal looked up pointing down" => PW_INVALID_WEIGHT, |f| probe_buf(ID, 21, |o, n| pw_feet_apply_ground_lookup(f.feet, f.fctx, 0.2, [1.0].as_ptr(), 1, Some(down_ground), null_mut(), o, n, &mut V.clone(), null_mut(), 0));
+        pw_feet_apply_ground_lookup: "20 rotations" => PW_BONE_COUNT_MISMATCH, |f| probe_buf(ID, 20, |o, n| pw_feet_apply_ground_lookup(f.feet, f.fctx, 0.2, [1.0].as_ptr(), 1, Some(keep_flat), null_mut(), o, n, &mut V.clone(), null_mut(), 0));
+        pw_feet_apply_ground_lookup: "1 state for 2 legs" => PW_BUFFER_TOO_SMALL, |f| probe_buf(ID, 21, |o, n| pw_feet_apply_ground_lookup(f.feet, f.fctx, 0.2, [1.0].as_ptr(), 1, Some(keep_flat), null_mut(), o, n, &mut V.clone(), [STATE].as_mut_ptr(), 1));
+        pw_feet_apply_ground_lookup: "a one-legged feet's context" => PW_COUNT_MISMATCH, |f| probe_buf(ID, 21, |o, n| pw_feet_apply_ground_lookup(f.feet, f.one_leg_ctx, 0.2, [1.0].as_ptr(), 1, Some(keep_flat), null_mut(), o, n, &mut V.clone(), null_mut(), 0));
+        pw_feet_apply_ground_lookup: "a zero thigh rotation" => PW_ZERO_QUATERNION, |f| { let mut r = [ID; 21]; r[13] = pw_quat { x: 0.0, y: 0.0, z: 0.0, w: 0.0 }; let before = r; let s = pw_feet_apply_ground_lookup(f.feet, f.fctx, 0.2, [1.0].as_ptr(), 1, Some(keep_flat), null_mut(), r.as_mut_ptr(), 21, &mut V.clone(), null_mut(), 0); (s, r == before) };
         pw_feet_apply_weights: "a zero thigh rotation" => PW_ZERO_QUATERNION, |f| { let mut r = [ID; 21]; r[13] = pw_quat { x: 0.0, y: 0.0, z: 0.0, w: 0.0 }; let before = r; let s = pw_feet_apply_weights(f.feet, f.fctx, 0.2, [1.0].as_ptr(), 1, r.as_mut_ptr(), 21, &mut V.clone(), null_mut(), 0); (s, r == before) };
         pw_feet_apply_weights: "a root 1e6 away" => PW_INVALID_WEIGHT, |f| probe_buf(ID, 21, |o, n| pw_feet_apply_weights(f.feet, f.fctx, 0.2, [1.0].as_ptr(), 1, o, n, &mut pw_vec3 { x: 1e6, y: 0.0, z: 0.0 }, null_mut(), 0));
         pw_feet_apply: "1 state for 2 legs" => PW_BUFFER_TOO_SMALL, |f| probe_buf(ID, 21, |o, n| pw_feet_apply(f.feet, f.fctx, 0.2, 1.0, o, n, &mut V.clone(), [STATE].as_mut_ptr(), 1));

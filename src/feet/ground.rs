@@ -35,6 +35,17 @@ impl Default for Ground {
     }
 }
 
+/// What the pass stands the feet on.
+pub(super) enum Under<'a> {
+    /// The walk's own floor.
+    Floor,
+    /// The engine's ground, one per leg.
+    Given(&'a [Ground]),
+    /// The engine's ground, looked up at the probe's points once the pass
+    /// has them (one composition for both).
+    Lookup(&'a mut dyn FnMut(&[Vec3], &mut [Ground])),
+}
+
 impl Feet {
     /// Leg `leg`'s ankle height (model space) when its foot stands on the
     /// walk's floor: the ankle's lowest in the walk (sampled at the
@@ -97,11 +108,17 @@ impl Feet {
         self.skeleton.compose_subset_by(&self.chains[(1 << legs) - 1], |b| local[b], Some(root), scratch)?;
         for (l, (leg, o)) in self.legs.iter().zip(out.iter_mut()).enumerate() {
             let (c, lock) = self.target_at(l, phase, weights);
-            let ankle = scratch[leg.ankle].position;
-            let at = ankle + (lock - ankle) * c;
-            *o = Vec3::new(at.x, self.floors[l], at.z);
+            *o = self.probe_point(l, c, lock, scratch[leg.ankle].position);
         }
         Ok(())
+    }
+
+    /// Leg `l`'s probe: its `ankle` moved towards its contact's `lock` by
+    /// the contact's weight `c`, on the walk's floor.
+    #[inline]
+    pub(super) fn probe_point(&self, l: usize, c: f32, lock: Vec3, ankle: Vec3) -> Vec3 {
+        let at = ankle + (lock - ankle) * c;
+        Vec3::new(at.x, self.floors[l], at.z)
     }
 
     /// As [`Feet::apply_weights`] on the engine's ground (one per leg, from
@@ -125,7 +142,26 @@ impl Feet {
         scratch: &mut [ModelTransform],
         states: &mut [LegState],
     ) -> Result<()> {
-        self.pass(time, weights, Some(ground), local, root, scratch, states)
+        self.pass(time, weights, Under::Given(ground), local, root, scratch, states)
+    }
+
+    /// As [`Feet::apply_on_ground`] with the ground looked up by `lookup`
+    /// inside the pass: it is called once, with the points [`Feet::probe`]
+    /// would give (one per leg), and fills one [`Ground`] per leg (each
+    /// [`Ground::FLAT`] before the call). One composition of the legs
+    /// instead of the probe's and the pass's.
+    #[allow(clippy::too_many_arguments)]
+    pub fn apply_on_ground_with(
+        &self,
+        time: f32,
+        weights: &[f32],
+        lookup: &mut dyn FnMut(&[Vec3], &mut [Ground]),
+        local: &mut [Quat],
+        root: &mut Vec3,
+        scratch: &mut [ModelTransform],
+        states: &mut [LegState],
+    ) -> Result<()> {
+        self.pass(time, weights, Under::Lookup(lookup), local, root, scratch, states)
     }
 
     /// As [`Feet::probe`] on rotations of any type that converts to a
@@ -158,6 +194,20 @@ impl Feet {
         rotations: &mut [R],
         root: &mut Vec3,
     ) -> Result<()> {
-        self.run_in(ctx, time, weights, Some(ground), rotations, root)
+        self.run_in(ctx, time, weights, Under::Given(ground), rotations, root)
+    }
+
+    /// As [`Feet::apply_on_ground_with`] with the buffers of `ctx` (see
+    /// [`Feet::apply_in`]).
+    pub fn apply_on_ground_with_in<R: Copy + Into<Quat> + From<Quat>>(
+        &self,
+        ctx: &mut FeetContext,
+        time: f32,
+        weights: &[f32],
+        lookup: &mut dyn FnMut(&[Vec3], &mut [Ground]),
+        rotations: &mut [R],
+        root: &mut Vec3,
+    ) -> Result<()> {
+        self.run_in(ctx, time, weights, Under::Lookup(lookup), rotations, root)
     }
 }

@@ -30,6 +30,7 @@ use crate::skeleton::{ModelTransform, Skeleton};
 
 pub use contacts::Contact;
 pub use ground::Ground;
+use ground::Under;
 pub use legs::Leg;
 
 /// Most legs one [`Feet`] takes (a quadruped's four).
@@ -359,7 +360,7 @@ impl Feet {
         rotations: &mut [R],
         root: &mut Vec3,
     ) -> Result<()> {
-        self.run_in(ctx, time, weights, None, rotations, root)
+        self.run_in(ctx, time, weights, Under::Floor, rotations, root)
     }
 
     /// Whether `ctx` was made for feet of these bone and leg counts, and
@@ -389,7 +390,7 @@ impl Feet {
         ctx: &mut FeetContext,
         time: f32,
         weights: &[f32],
-        ground: Option<&[ground::Ground]>,
+        under: Under<'_>,
         rotations: &mut [R],
         root: &mut Vec3,
     ) -> Result<()> {
@@ -398,7 +399,7 @@ impl Feet {
             *q = (*r).into();
         }
         let mut r = *root;
-        self.pass(time, weights, ground, &mut ctx.local, &mut r, &mut ctx.model, &mut ctx.states)?;
+        self.pass(time, weights, under, &mut ctx.local, &mut r, &mut ctx.model, &mut ctx.states)?;
         for (o, q) in rotations.iter_mut().zip(ctx.local.iter()) {
             *o = R::from(*q);
         }
@@ -423,7 +424,7 @@ impl Feet {
         scratch: &mut [ModelTransform],
         states: &mut [LegState],
     ) -> Result<()> {
-        self.pass(time, weights, None, local, root, scratch, states)
+        self.pass(time, weights, Under::Floor, local, root, scratch, states)
     }
 
     /// Checks what every pass and probe reads, before anything is written:
@@ -476,48 +477,63 @@ impl Feet {
         Ok((phase, weight.clamp(0.0, 1.0)))
     }
 
-    /// The pass of [`Feet::apply_weights`], on the walk's flat floor or (with
-    /// `ground`, one per leg, checked) on the engine's ground.
+    /// The pass of [`Feet::apply_weights`], on the walk's flat floor or on
+    /// the engine's ground (given, one per leg, or looked up once the pass
+    /// knows where the feet will be), checked.
     #[allow(clippy::too_many_arguments)]
-    pub(super) fn pass(
+    fn pass(
         &self,
         time: f32,
         weights: &[f32],
-        ground: Option<&[Ground]>,
+        under: Under<'_>,
         local: &mut [Quat],
         root: &mut Vec3,
         scratch: &mut [ModelTransform],
         states: &mut [LegState],
     ) -> Result<()> {
         let (phase, w) = self.check(time, weights, local, *root, scratch.len(), states.len())?;
-        if let Some(g) = ground {
-            self.check_ground(g)?;
-        }
         let legs = self.legs.len();
+        let mut given = [Ground::FLAT; MAX_LEGS];
+        if let Under::Given(g) = under {
+            self.check_ground(g)?;
+            given[..legs].copy_from_slice(g);
+        }
+        let on_ground = !matches!(under, Under::Floor);
         states[..legs].fill(LegState::default());
         // on the walk's floor the walk at weight 0 is planted already; on
         // the engine's ground it is not
-        if w == 0.0 && ground.is_none() {
+        if w == 0.0 && !on_ground {
             return Ok(());
         }
         let (mut targets, mut planted) = ([(0.0f32, Vec3::ZERO); MAX_LEGS], 0usize);
         for (l, t) in targets.iter_mut().enumerate().take(legs) {
             *t = self.target_at(l, phase, weights);
-            if let Some(g) = ground {
-                t.1.y += g[l].height;
-            }
             if t.0 > 0.0 {
                 planted |= 1 << l;
             }
         }
-        let targets = &targets[..legs];
         // only the planted legs and what carries them: the rest of the body,
         // and a leg in the air, is neither read nor composed (on the engine's
         // ground every leg is: a swinging foot is kept above it)
-        let chain = &self.chains[if ground.is_some() { (1 << legs) - 1 } else { planted }];
+        let chain = &self.chains[if on_ground { (1 << legs) - 1 } else { planted }];
         // what the pass reads must be rotations of any non-zero length (the
         // compose normalises them; a zero one is refused before anything is written)
         self.skeleton.compose_subset_by(chain, |b| local[b], Some(*root), scratch)?;
+        if let Under::Lookup(lookup) = under {
+            let mut at = [Vec3::ZERO; MAX_LEGS];
+            for (l, (leg, &(c, lock))) in self.legs.iter().zip(&targets).enumerate() {
+                at[l] = self.probe_point(l, c, lock, scratch[leg.ankle].position);
+            }
+            lookup(&at[..legs], &mut given[..legs]);
+            self.check_ground(&given[..legs])?;
+        }
+        let ground = on_ground.then_some(&given[..legs]);
+        if let Some(g) = ground {
+            for (t, g) in targets.iter_mut().zip(g) {
+                t.1.y += g.height;
+            }
+        }
+        let targets = &targets[..legs];
         // the pelvis drop: planted ankles down to their targets' height
         let drop = if self.drops.is_empty() || self.drops.len() != weights.len() {
             let (mut sum, mut cs) = (0.0f32, 0.0f32);

@@ -570,6 +570,16 @@ static void test_skeleton(void) {
     CHECK(s == NULL);
 }
 
+/* A ground lookup: a step of *(float *)user under every foot, the points seen counted. */
+static size_t lookup_calls;
+static void step_under(void *user, const pw_vec3 *at, size_t count, pw_ground *out) {
+    ++lookup_calls;
+    for (size_t l = 0; l < count; ++l) {
+        CHECK(at[l].x == at[l].x && out[l].height == 0.0f && out[l].normal.y == 1.0f);
+        out[l].height = *(const float *)user;
+    }
+}
+
 /* The feet of the built-in walk read from C: contacts per leg (sync
  * markers) and the in-place walk's root speed. */
 static void test_feet(void) {
@@ -615,6 +625,16 @@ static void test_feet(void) {
     CHECK(root.y > y0 + 0.05f);
     g[1].normal.y = 0.0f;
     CHECK(pw_feet_apply_ground(feet, ctx, 0.2f, &w, 1, g, 2, rot, 21, &root, st, 2) == PW_INVALID_WEIGHT);
+    /* the same step looked up inside the pass */
+    pw_quat rot2[21];
+    pw_vec3 root2;
+    CHECK(pw_clip_rotations(walk, 0.2f, rot2, 21) == PW_OK);
+    CHECK(pw_clip_position(walk, 0, 0.2f, &root2) == PW_OK);
+    float rise = 0.1f;
+    CHECK(pw_feet_apply_ground_lookup(feet, ctx, 0.2f, &w, 1, step_under, &rise, rot2, 21, &root2, st, 2) == PW_OK);
+    CHECK(lookup_calls == 1 && root2.y == root.y);
+    CHECK(pw_feet_apply_ground_lookup(feet, ctx, 0.2f, &w, 1, NULL, &rise, rot2, 21, &root2, st, 2) ==
+          PW_NULL_POINTER);
     pw_feet_context_free(ctx);
     pw_feet_free(feet);
     pw_clip_free(walk);

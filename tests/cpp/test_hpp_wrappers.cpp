@@ -226,6 +226,20 @@ int every_wrapper_checks() {
     EXPECT(lf.value().apply(ctx.value(), 0.2f, std::vector<float>{1.0f}, flat_rot, flat_root).ok());
     EXPECT(lf.value().apply_ground(ctx.value(), 0.2f, std::vector<float>{1.0f}, step, grounded, groot, &states).ok());
     EXPECT(groot.y > flat_root.y + 0.1f);
+    // the same ground looked up inside the pass: the same answer
+    std::vector<pw_quat> looked(21);
+    EXPECT(cl.evaluate(0.2f, {1.0f}, {}, looked.data(), looked.size()).ok());
+    pw_vec3 lroot = walk.position(0, 0.2f).value();
+    size_t calls = 0;
+    auto lookup = [&](const pw_vec3* at, size_t n, pw_ground* out) noexcept {
+        ++calls;
+        for (size_t l = 0; l < n; ++l) {
+            EXPECT(at[l].x == probes[l].x && at[l].z == probes[l].z);
+            out[l] = pw_ground{0.2f, {0.0f, 1.0f, 0.0f}};
+        }
+    };
+    EXPECT(lf.value().apply_ground_lookup(ctx.value(), 0.2f, std::vector<float>{1.0f}, lookup, looked, lroot).ok());
+    EXPECT(calls == 1 && lroot.y == groot.y && looked[13].w == grounded[13].w && looked[14].x == grounded[14].x);
     std::vector<pw_ground> down(2, pw_ground{0.0f, {0.0f, -1.0f, 0.0f}});
     EXPECT(fails_with(lf.value().apply_ground(ctx.value(), 0.2f, std::vector<float>{1.0f}, down, grounded, groot),
                       PW_INVALID_WEIGHT));
