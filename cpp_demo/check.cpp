@@ -1,6 +1,7 @@
 // Checks a headless run of the demo:
-//   posewarp_demo_check DIR DUMP FRAMES WALK POSE
-// (WALK - for the built-in walk; the demo's --walk and --pose), reading the
+//   posewarp_demo_check DIR DUMP FRAMES WALK POSE [VIEW]
+// (WALK - for the built-in walk; the demo's --walk and --pose; VIEW the
+// demo's --view, for a run of one view), reading the
 // frames and the demo's --dump:
 //  - every frame is there, not blank, and moves from the frame before;
 //  - the dumped joints equal the library's for the same view and time (through
@@ -11,7 +12,8 @@
 //  - the HUD: every text box lies inside the frame;
 //  - ground contact: with the feet pass on, in the live layer, an ankle the
 //    walk has planted (away from the contact's ramps) stands where the
-//    walk's does, within 2 % of the figure's height;
+//    walk's does, within 2 % of the figure's height (on the run's --terrain,
+//    as high above the terrain under it as the walk's above its floor);
 //  - foot skate: over the live layer sampled at 60 fps (the dump's "ankle"
 //    rows, in the world), a firmly planted ankle drifts at most 0.5 % of the
 //    figure's height (9 mm on the stick-man) within one contact.
@@ -53,9 +55,9 @@ struct Frame {
     std::vector<Row> joints;
     std::vector<std::pair<double, double>> walk;  // screen positions of the walk's joints
     std::vector<std::vector<double>> text;        // x0 y0 x1 y1
-    std::vector<std::vector<double>> feet;        // leg planted view_y walk_y
+    std::vector<std::vector<double>> feet;        // leg planted view_y walk_y ground
     double height = 0, ground = 0;
-    int feet_on = 0, w = 0, h = 0;
+    int feet_on = 0, w = 0, h = 0, terrain = 0;
 };
 
 // Joints straight from the C API: rotations of the view's source, root from the walk.
@@ -98,8 +100,14 @@ static bool firmly_planted(const demo::Scene& s, size_t l, float t) {
 }
 
 int main(int argc, char** argv) {
-    if (argc != 6) {
-        std::fprintf(stderr, "usage: posewarp_demo_check DIR DUMP FRAMES WALK POSE\n");
+    if (argc != 6 && argc != 7) {
+        std::fprintf(stderr, "usage: posewarp_demo_check DIR DUMP FRAMES WALK POSE [VIEW]\n");
+        return 2;
+    }
+    // a run of one view (the demo's --view) checks that view alone
+    const int only = argc == 7 ? std::atoi(argv[6]) : 0;
+    if (argc == 7 && (only < 1 || only > demo::VIEWS)) {
+        std::fprintf(stderr, "demo_check: VIEW takes 1 to %d\n", demo::VIEWS);
         return 2;
     }
     std::string dir = argv[1];
@@ -141,10 +149,12 @@ int main(int argc, char** argv) {
                 std::vector<double> b(4);
                 if (ss >> b[0] >> b[1] >> b[2] >> b[3]) fr.text.push_back(b);
             } else if (tag == "foot") {
-                std::vector<double> b(4);
-                if (ss >> b[0] >> b[1] >> b[2] >> b[3]) fr.feet.push_back(b);
+                std::vector<double> b(5);
+                if (ss >> b[0] >> b[1] >> b[2] >> b[3] >> b[4]) fr.feet.push_back(b);
             } else {
-                ss >> fr.height >> fr.ground >> fr.feet_on >> fr.w >> fr.h;
+                ss >> fr.height >> fr.ground >> fr.feet_on >> fr.w >> fr.h >> fr.terrain;
+                // the live layer stood on the run's ground: the checker's scene stands on it too
+                scene.terrain = fr.terrain;
             }
             continue;
         }
@@ -154,8 +164,9 @@ int main(int argc, char** argv) {
         if (rs) rows[{r.view, r.frame}].joints.push_back(r);
     }
     CHECK(!rows.empty(), "the dump %s is empty", argv[2]);
-    int feet_checked = 0;
+    int feet_checked = 0, feet_on_terrain = 0, ground_failures = 0;
     for (int view = 1; view <= demo::VIEWS; ++view) {
+        if (only && view != only) continue;
         std::vector<unsigned char> prev;
         for (int f = 0; f < frames; ++f) {
             char name[512];
@@ -217,14 +228,26 @@ int main(int argc, char** argv) {
                     size_t l = size_t(ft[0]);
                     if (ft[1] == 0 || l >= scene.contacts.size() || !firmly_planted(scene, l, r[0].t)) continue;
                     ++feet_checked;
-                    CHECK(std::fabs(ft[2] - ft[3]) <= 0.02 * H,
-                          "ground contact: view 9 frame %d leg %zu: the planted ankle is %.3g from the walk's (figure %.3g tall)",
-                          f, l, ft[2] - ft[3], H);
+                    // on the engine's ground (T): the walk's height above the ground under the foot
+                    ground_failures += std::fabs(ft[2] - ft[3] - ft[4]) > 0.02 * H;
+                    CHECK(std::fabs(ft[2] - ft[3] - ft[4]) <= 0.02 * H,
+                          "ground contact: view 9 frame %d leg %zu: the planted ankle is %.3g from the walk's over the "
+                          "%s ground (figure %.3g tall)",
+                          f, l, ft[2] - ft[3] - ft[4], demo::terrain_name(fr.terrain), H);
+                    if (fr.terrain != demo::FLAT) ++feet_on_terrain;
                 }
             }
         }
     }
     if (!scene.legs.empty()) CHECK(feet_checked > 0, "ground contact: no frame of view 9 has a foot firmly planted to check");
+    if (scene.terrain != demo::FLAT) {
+        int off_floor = 0;
+        for (const auto& kv : rows)
+            for (const auto& ft : kv.second.feet) off_floor += kv.first.first == demo::LIVE && std::fabs(ft[4]) > 1e-3;
+        CHECK(feet_on_terrain > 0 && off_floor > 0,
+              "ground contact: the %s ground: %d planted feet checked, %d feet off the walk's floor",
+              demo::terrain_name(scene.terrain), feet_on_terrain, off_floor);
+    }
     // foot skate: runs of firmly planted samples of one leg, drift from the run's first
     if (!scene.legs.empty() && scene.feet_on) {
         double H = rows.empty() ? 1.0 : rows.begin()->second.height;
@@ -253,6 +276,10 @@ int main(int argc, char** argv) {
         std::printf("demo_check: foot skate at most %.3g (%.3f %% of the figure's height) over %d contacts\n", worst,
                     100 * worst / H, runs);
     }
+    // (the first 40 failures are printed: say how many were the feet's)
+    if (ground_failures)
+        std::printf("demo_check: ground contact: %d planted ankles off the walk's height over the %s ground\n",
+                    ground_failures, demo::terrain_name(scene.terrain));
     std::printf("demo_check: %d passed, %d failed\n", passed, failed);
     return failed == 0 ? 0 : 1;
 }

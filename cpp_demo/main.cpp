@@ -4,15 +4,18 @@
 //
 //   posewarp_demo [--headless] [--frames N] [--out DIR] [--view V]
 //                 [--walk FILE[#ANIM]] [--pose NAME|FILE@SECONDS|FILE#FRAME]
-//                 [--overlay] [--no-feet] [--show-help] [--dump FILE] [--size WxH]
+//                 [--overlay] [--no-feet] [--terrain flat|ramp|stairs] [--show-help]
+//                 [--dump FILE] [--size WxH]
 //
 // Keys (H shows them): 1-7 the views, 8 the jog, 9 the live layer, O side by
 // side or overlay, P next pose, B next low-pass band, G the band gains, [ ]
 // the jog's weight, N/C the panel's bone and channel; in the live layer W/S
 // the pose's weight, E/X the second pose's, M its upper-body mask, Q
-// Euler/quaternion form, F the feet pass; space pause, left/right scrub, A/D
-// or a mouse drag orbit, Esc quit. `--break framing|hud` draws that part
-// wrong on purpose, for the checker's own test.
+// Euler/quaternion form, F the feet pass, T the ground under it (flat,
+// ramp, stairs); space pause, left/right scrub, A/D
+// or a mouse drag orbit, Esc quit. `--break framing|hud|ground` draws that
+// part wrong on purpose (ground: the feet pass on the flat floor under the
+// drawn terrain), for the checker's own test.
 #define GL_GLEXT_PROTOTYPES 1
 #include <GL/glcorearb.h>
 #include <GLFW/glfw3.h>
@@ -52,13 +55,14 @@ struct Options {
     std::string dump;
     std::string broken;  // tests only: "framing" or "hud" draws that part wrong on purpose
     bool feet = true, overlay = false, help = false;
+    int terrain = 0;  // demo::Terrain
     int width = 1280, height = 720;
 };
 
 int usage(const char* msg) {
     std::fprintf(stderr,
                  "posewarp_demo: %s\nusage: posewarp_demo [--headless] [--frames N] [--out DIR] [--view 1-9] "
-                 "[--walk FILE[#ANIM]] [--pose NAME|FILE@SECONDS|FILE#FRAME] [--overlay] [--no-feet] [--show-help] "
+                 "[--walk FILE[#ANIM]] [--pose NAME|FILE@SECONDS|FILE#FRAME] [--overlay] [--no-feet] [--terrain flat|ramp|stairs] [--show-help] "
                  "[--dump FILE] [--size WxH]\n",
                  msg);
     return 2;
@@ -201,6 +205,28 @@ struct App {
         }
     }
 
+    /// The terrain as a strip of quads along the walk's way around the
+    /// figure, heights relative to the ground its origin stands on.
+    void terrain(std::vector<Vertex>& out, glm::vec3 offset) const {
+        const pw_vec3 f = scene.forward, v = scene.root_velocity;
+        glm::vec3 fwd(f.x, 0, f.z), side(-f.z, 0, f.x);
+        float a0 = scene.along(joints[0], t), base = scene.origin_height(a0);
+        float step = 0.3f * H() / 1.8f / 6.0f, half = 0.3f * H();  // a sixth of a tread
+        auto at = [&](float a, float s) {
+            glm::vec3 world = fwd * a + side * s;  // (the world's origin; the model is the world less v t)
+            return glm::vec3(world.x - v.x * t, scene.ground + scene.terrain_height(a) - base, world.z - v.z * t) +
+                   offset;
+        };
+        // lateral offset of the figure's root, so the strip runs under it
+        float s0 = (joints[0].x + v.x * t) * side.x + (joints[0].z + v.z * t) * side.z;
+        for (float a = a0 - 1.0f * H(); a < a0 + 1.0f * H(); a += step) {
+            glm::vec3 p[4] = {at(a, s0 - half), at(a, s0 + half), at(a + step, s0 + half), at(a + step, s0 - half)};
+            float rise = std::fabs(p[2].y - p[1].y) / step;
+            float c = rise > 1.0f ? 0.62f : 0.8f - 0.1f * rise;  // risers darker than treads
+            for (int i : {0, 1, 2, 0, 2, 3}) out.push_back({p[i].x, p[i].y, p[i].z, c, 0.93f * c, 0.8f * c});
+        }
+    }
+
     void figure(std::vector<Vertex>& tris, std::vector<Vertex>& shadows, const std::vector<pw_vec3>& js,
                 glm::vec3 offset, bool ghost) const {
         float w = (ghost ? 0.018f : 0.03f) * H(), jr = (ghost ? 0.014f : 0.022f) * H();
@@ -248,6 +274,8 @@ struct App {
             lines.push_back({cx + 14 * step, g, cz + float(k) * step, c, c, c});
         }
         gl.draw(lines, GL_LINES, vp);
+        // the engine's ground under the live layer's figure (T), fixed in the world
+        if (view == demo::LIVE && scene.terrain != demo::FLAT && !joints.empty()) terrain(tris, off_view);
         // planted feet (the walk's contacts) and, in the live layer, the
         // footprints of the contacts around now (moving with the world under an in-place walk)
         if (scene.has_feet) {
@@ -400,6 +428,7 @@ struct App {
                       scene.quaternion_form ? "quaternion" : "Euler");
         std::string s = b;
         if (scene.has_feet) s += scene.feet_on ? " | feet on" : " | feet off";
+        if (scene.has_feet) s += std::string(" | ground: ") + demo::terrain_name(scene.terrain);
         return s;
     }
 
@@ -465,10 +494,11 @@ struct App {
             "[ ]  the jog's weight   N/C  the panel's bone / channel",
             "live layer: W/S  pose weight   E/X  second pose's weight",
             "M  upper-body mask   Q  Euler / quaternion   F  feet pass",
+            "T  the ground: flat / ramp / stairs (with the feet pass)",
         };
         glm::mat4 ortho = glm::ortho(0.0f, float(w), 0.0f, float(h));
         float px = w >= 1000 ? 2.0f : 1.25f, lh = 11 * px;
-        float bw = std::min(float(w) - 20, 6 * px * 60 + 20), bh = lh * 7 + 20;
+        float bw = std::min(float(w) - 20, 6 * px * 60 + 20), bh = lh * float(sizeof keys / sizeof keys[0]) + 20;
         float x0 = (float(w) - bw) / 2, y0 = (float(h) - bh) / 2;
         std::vector<Vertex> bg;
         for (auto p : {std::make_pair(x0, y0), std::make_pair(x0 + bw, y0), std::make_pair(x0 + bw, y0 + bh),
@@ -514,6 +544,7 @@ void on_key(GLFWwindow* win, int key, int, int action, int) {
     if (key == GLFW_KEY_M) a.scene.upper_body = !a.scene.upper_body;
     if (key == GLFW_KEY_Q) a.scene.quaternion_form = !a.scene.quaternion_form;
     if (key == GLFW_KEY_F) a.scene.feet_on = !a.scene.feet_on;
+    if (key == GLFW_KEY_T) a.scene.terrain = (a.scene.terrain + 1) % demo::TERRAINS;
     if (key == GLFW_KEY_P && a.scene.builtin) {
         a.pose_index = (a.pose_index + 1) % 5;
         a.error = a.scene.build(a.opt.walk, demo::pose_names[a.pose_index]);
@@ -574,6 +605,13 @@ int parse_options(int argc, char** argv, Options& o) {
         else if (a == "--overlay") o.overlay = true;
         else if (a == "--show-help") o.help = true;
         else if (a == "--no-feet") o.feet = false;
+        else if (a == "--terrain") {
+            std::string v = next("--terrain");
+            o.terrain = -1;
+            for (int k = 0; k < demo::TERRAINS; ++k)
+                if (v == demo::terrain_name(k)) o.terrain = k;
+            if (o.terrain < 0) return usage("--terrain takes flat, ramp or stairs");
+        }
         else if (a == "--break") o.broken = next("--break");
         else if (a == "--dump") o.dump = next("--dump");
         else if (a == "--size") {
@@ -586,7 +624,8 @@ int parse_options(int argc, char** argv, Options& o) {
     if (o.frames < 1 || o.frames > 10000) return usage("--frames takes 1 to 10000");
     if (o.view < 0 || o.view > demo::VIEWS) return usage("--view takes 1 to 9");
     if (o.width < 64 || o.height < 64 || o.width > 4096 || o.height > 4096) return usage("--size out of range");
-    if (!o.broken.empty() && o.broken != "framing" && o.broken != "hud") return usage("--break takes framing or hud");
+    if (!o.broken.empty() && o.broken != "framing" && o.broken != "hud" && o.broken != "ground")
+        return usage("--break takes framing, hud or ground");
     return -1;
 }
 
@@ -649,12 +688,18 @@ void dump_joints(App& app, int fw, int fh, int f, std::ofstream& dump) {
     for (size_t l = 0; l < s.legs.size(); ++l) {
         size_t a = s.legs[l].ankle;
         if (a >= app.joints.size() || a >= app.walk_joints.size()) continue;
-        std::snprintf(row, sizeof row, "foot %d %d %zu %d %.6g %.6g\n", app.view, f, l, s.planted(l, app.t) ? 1 : 0,
-                      app.joints[a].y, app.walk_joints[a].y);
+        // the ground the feet pass stood this ankle on (0 off the live layer or on flat ground)
+        float g = 0.0f;
+        if (app.view == demo::LIVE && s.terrain != demo::FLAT) {
+            auto p = s.walk.position(0, app.t);
+            if (p) g = s.ground_under(app.joints[a], app.t, p.value()).height;
+        }
+        std::snprintf(row, sizeof row, "foot %d %d %zu %d %.6g %.6g %.6g\n", app.view, f, l,
+                      s.planted(l, app.t) ? 1 : 0, app.joints[a].y, app.walk_joints[a].y, g);
         dump << row;
     }
-    std::snprintf(row, sizeof row, "frame %d %d %.6g %.6g %d %d %d\n", app.view, f, s.height, s.ground,
-                  s.has_feet && s.feet_on ? 1 : 0, fw, fh);
+    std::snprintf(row, sizeof row, "frame %d %d %.6g %.6g %d %d %d %d\n", app.view, f, s.height, s.ground,
+                  s.has_feet && s.feet_on ? 1 : 0, fw, fh, s.terrain);
     dump << row;
 }
 
@@ -767,6 +812,8 @@ int main(int argc, char** argv) {
     app.overlay = o.overlay;
     app.help = o.help;
     app.scene.feet_on = o.feet;
+    app.scene.terrain = o.terrain;
+    app.scene.terrain_ignored = o.broken == "ground";
     if (std::string e = app.scene.build(o.walk, o.pose); !e.empty()) {
         std::fprintf(stderr, "posewarp_demo: %s\n", e.c_str());
         return 1;

@@ -36,6 +36,16 @@ inline const char* view_name(int v) {
 
 inline const char* pose_names[] = {"stoop", "crouch", "arms_raised", "sad", "enthusiastic"};
 
+/// The engine's ground under the live layer (T): the walk's own floor, a
+/// ramp of 12 degrees up the walk's way, or stairs (rise 8 % and tread 17 %
+/// of the figure's height: 15 cm by 30 cm on the stick-man).
+enum Terrain { FLAT = 0, RAMP = 1, STAIRS = 2 };
+inline constexpr int TERRAINS = 3;
+inline const char* terrain_name(int t) {
+    static const char* names[] = {"flat", "ramp", "stairs"};
+    return t >= 0 && t < TERRAINS ? names[t] : "?";
+}
+
 inline bool exists(const std::string& p) {
     struct stat st;
     return stat(p.c_str(), &st) == 0;
@@ -101,6 +111,9 @@ struct Scene {
     std::vector<std::string> unmatched;  // bones of the walk the pose lacks
     // the figure's size and the ground under it, from the walk
     float height = 1.8f, ground = 0.0f;
+    int terrain = FLAT;
+    bool terrain_ignored = false;  // the checker's own test: the pass on the flat floor under a drawn terrain
+    pw_vec3 forward{0, 0, 1};      // the walk's way on the floor (unit)
     size_t panel_bone = 0;
 
     /// Builds everything: `walk_spec` empty for the built-in walk, else a
@@ -321,6 +334,16 @@ struct Scene {
                 root_velocity = feet.root_velocity().value();
             }
         }
+        // the walk's way: against the world's motion under an in-place walk, else the root's travel
+        {
+            pw_vec3 d = root_velocity;
+            if (d.x * d.x + d.z * d.z < 1e-12f) {
+                auto a = walk.position(0, 0.0f), b = walk.position(0, walk.duration().value());
+                if (a && b) d = pw_vec3{b.value().x - a.value().x, 0, b.value().z - a.value().z};
+            }
+            float len = std::sqrt(d.x * d.x + d.z * d.z);
+            forward = len > 1e-6f ? pw_vec3{d.x / len, 0, d.z / len} : pw_vec3{0, 0, 1};
+        }
         for (size_t b = 0; b < n; ++b) {
             std::string nm = plain(skeleton.name(b).value());
             if (nm == "thigh_l" || nm == "leftupleg" || nm == "lefthip" || nm == "leftthigh") panel_bone = b;
@@ -355,6 +378,32 @@ struct Scene {
             return posewarp::last_error();
         jog = posewarp::Clip(j);
         return {};
+    }
+
+    /// The terrain's height `along` the walk's way (world, the figure's
+    /// units); and the height the character's origin stands at there (on
+    /// the stairs their mean slope: an engine's controller does not jump a step).
+    float terrain_height(float along) const {
+        float k = height / 1.8f;
+        switch (terrain) {
+            case RAMP: return along * 0.2126f;  // tan 12 degrees
+            case STAIRS: return 0.15f * k * std::floor(along / (0.3f * k));
+            default: return 0.0f;
+        }
+    }
+    float origin_height(float along) const { return terrain == STAIRS ? along * 0.5f : terrain_height(along); }
+    /// How far along the walk's way a model-space point is at walk time `t`
+    /// (an in-place walk's world moves under it at the root speed).
+    float along(const pw_vec3& p, float t) const {
+        return (p.x + root_velocity.x * t) * forward.x + (p.z + root_velocity.z * t) * forward.z;
+    }
+    /// The ground the engine gives the feet pass under model-space point
+    /// `p` at `t`, the character's origin standing on the terrain under `root`.
+    pw_ground ground_under(const pw_vec3& p, float t, const pw_vec3& root) const {
+        float a = along(p, t);
+        float h = terrain_height(a) - origin_height(along(root, t));
+        float slope = terrain == RAMP ? 0.2126f : 0.0f;
+        return pw_ground{h, {-slope * forward.x, 1.0f, -slope * forward.z}};
     }
 
     /// Whether leg `l` of the walk is planted at `t` (walk time, looped).
@@ -407,7 +456,14 @@ struct Scene {
                 if (!p) return p.status();
                 root = p.value();
                 if (!has_feet || !feet_on) return Status{};
-                return feet.apply(feet_context, t, {live_weights[0], live_weights[1]}, rot, root);
+                if (terrain == FLAT || terrain_ignored) return feet.apply(feet_context, t, {live_weights[0], live_weights[1]}, rot, root);
+                // the engine's ground, looked up where the pass says the feet will be
+                const pw_vec3 origin = root;
+                auto lookup = [&](const pw_vec3* at, size_t count, pw_ground* out) noexcept {
+                    for (size_t l = 0; l < count; ++l) out[l] = ground_under(at[l], t, origin);
+                };
+                return feet.apply_ground_lookup(feet_context, t, {live_weights[0], live_weights[1]}, lookup, rot,
+                                                root);
             }
             default: return Status{PW_INVALID_ARGUMENT, "unknown view"};
         }

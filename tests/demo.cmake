@@ -32,6 +32,25 @@ run_expect(0 out ${prefix} ${DEMO} --headless --frames 24 --size 640x400 --pose 
 run_expect(0 out ${CHECK} ${WORK_DIR}/small ${WORK_DIR}/small.txt 24 - sad)
 message(STATUS "640x400: ${out}")
 
+# the live layer on the engine's ground (T): stairs and a ramp under the figure, the feet on them
+foreach(terrain stairs ramp)
+  run_expect(0 out ${prefix} ${DEMO} --headless --frames 24 --view 9 --pose crouch --terrain ${terrain}
+             --out ${WORK_DIR}/${terrain} --dump ${WORK_DIR}/${terrain}.txt)
+  run_expect(0 out ${CHECK} ${WORK_DIR}/${terrain} ${WORK_DIR}/${terrain}.txt 24 - crouch 9)
+  message(STATUS "${terrain}: ${out}")
+endforeach()
+# and the checker sees feet that ignore it (the pass on the flat floor under the drawn stairs)
+run_expect(0 out ${prefix} ${DEMO} --headless --frames 24 --view 9 --pose crouch --terrain stairs --break ground
+           --out ${WORK_DIR}/ignored --dump ${WORK_DIR}/ignored.txt)
+run_expect(1 out ${CHECK} ${WORK_DIR}/ignored ${WORK_DIR}/ignored.txt 24 - crouch 9)
+if(NOT out MATCHES "off the walk.s height over the stairs ground")
+  message(FATAL_ERROR "the checker passed feet that ignore the stairs: ${out}")
+endif()
+run_expect(2 out ${DEMO} --terrain moon)
+if(NOT out MATCHES "--terrain takes flat, ramp or stairs")
+  message(FATAL_ERROR "no message for an unknown terrain: ${out}")
+endif()
+
 # the user's own motion: a CMU capture warped to a frame of another (Debian's assimp-testmodels)
 if(NOT EXISTS /usr/share/assimp/models/BVH/01_01.bvh)
   message(FATAL_ERROR "/usr/share/assimp/models/BVH/01_01.bvh is missing: install Debian's assimp-testmodels (scripts/test.sh does)")
