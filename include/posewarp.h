@@ -951,6 +951,21 @@ typedef struct pw_transform {
 } pw_transform;
 
 /**
+ * A point of one signal as the original's `MYPOINT` holds it: `x` the
+ * time, `y` the value.
+ */
+typedef struct pw_point {
+  /**
+   * Time (seconds).
+   */
+  float x;
+  /**
+   * Value.
+   */
+  float y;
+} pw_point;
+
+/**
  * A node on a time-warp path: a target sample and the source sample paired with it.
  */
 typedef struct pw_index_pair {
@@ -1990,6 +2005,32 @@ pw_status pw_skeleton_model_transforms(const struct pw_skeleton *skeleton,
                                        size_t out_count);
 
 /**
+ * One grid of the original's `CSederberg`, on signals the caller holds:
+ * `down` (`down_count` points: the first signal, `a`, down the side of the
+ * grid, whose samples the result takes) against `across` (the second,
+ * `b`), with the original's costs, trace back and result (diagonal moves
+ * take `a`'s value shifted about `b`'s first sample, runs `b`'s values);
+ * `params` NULL for the original's weights (its `ks`, `es` and `cs` are
+ * unused, as in the original). Writes `m_vPathResult`, its (time, value)
+ * points, into `out` by the list pattern (`out` NULL and `count` 0 ask
+ * the length into `needed`). The port kit's CSederberg runs one per band,
+ * channel and bone of the arrays it is given, as the original does.
+ *
+ * Errors: `PW_NULL_POINTER`, `PW_WINDOW_TOO_SHORT` (fewer than 3 points
+ * either side), `PW_NON_FINITE`, `PW_INVALID_WEIGHT` (a negative weight),
+ * `PW_TOO_LARGE` (a grid over 4,194,304 nodes), `PW_BUFFER_TOO_SMALL`,
+ * `PW_LEGACY_OUT_OF_BOUNDS` (where the original reads past an array).
+ */
+pw_status pw_legacy_sederberg_grid(const struct pw_point *down,
+                                   size_t down_count,
+                                   const struct pw_point *across,
+                                   size_t across_count,
+                                   const struct pw_timewarp_params *params_in,
+                                   struct pw_point *out,
+                                   size_t count,
+                                   size_t *needed);
+
+/**
  * Time warps every bone and channel of `source` onto `target` (thesis 6.5,
  * 6.6) with the arithmetic of `mode` (a `pw_mode`); `params` NULL means the
  * original's weights. `PW_MODE_CLEAN` solves an exact dynamic program per
@@ -2122,9 +2163,15 @@ pw_status pw_warping_weight(const struct pw_warping *warping, float time, float 
  * warp result, `PW_SOURCE_BLENDED` `getBlendedWarpRotation`. Sampled and warped
  * clamp to the window; blended is the looping walk outside the schedule.
  *
+ * In legacy mode `PW_SOURCE_BLENDED` reads the original's table as
+ * `getBlendedWarpRotation` does, and a time at which the original reads
+ * outside it (time 0 and before; every time on a walk under about 4.07 s,
+ * whose table is shorter than the search) is refused.
+ *
  * Errors: `PW_NULL_POINTER`, `PW_INVALID_ARGUMENT` (source),
  * `PW_INDEX_OUT_OF_RANGE`, `PW_NON_FINITE` (time), `PW_WINDOW_TOO_SHORT`
- * (`PW_SOURCE_PASS_BAND` on a window under 5 samples).
+ * (`PW_SOURCE_PASS_BAND` on a window under 5 samples),
+ * `PW_LEGACY_OUT_OF_BOUNDS` (above).
  */
 pw_status pw_warping_rotation(const struct pw_warping *warping,
                               uint32_t source,
@@ -2151,7 +2198,8 @@ pw_status pw_warping_position(const struct pw_warping *warping,
  * `count` is the buffer length. O(1) per bone in the number of samples.
  *
  * Errors: `PW_NULL_POINTER`, `PW_INVALID_ARGUMENT`, `PW_BUFFER_TOO_SMALL`, `PW_NON_FINITE`,
- * `PW_WINDOW_TOO_SHORT` (`PW_SOURCE_PASS_BAND` on a window under 5 samples).
+ * `PW_WINDOW_TOO_SHORT` (`PW_SOURCE_PASS_BAND` on a window under 5 samples),
+ * `PW_LEGACY_OUT_OF_BOUNDS` (as [`pw_warping_rotation`]).
  */
 pw_status pw_warping_rotations(const struct pw_warping *warping,
                                uint32_t source,
@@ -2225,6 +2273,39 @@ pw_status pw_warping_with_band_gains(const struct pw_warping *warping,
                                      const float *gains,
                                      size_t count,
                                      struct pw_warping **out);
+
+/**
+ * Legacy mode: the original's `getBlendedWarp(walk1, blend1, warp, blend2,
+ * walk)` after init, as a new warping equal to `warping` whose blended
+ * table is baked again with `schedule` over `walk` (its length, and its
+ * rotations on the ramps and after them), reading the warp's sampled walk
+ * before `walk1` and its result on the ramps, as the original does; the
+ * warp itself is init's. `warping` is not changed; free the new one with
+ * `pw_warping_free`.
+ *
+ * Errors: `PW_NULL_POINTER`, `PW_BONE_COUNT_MISMATCH` (`walk`),
+ * `PW_NON_FINITE`, `PW_INVALID_SCHEDULE` (times out of order, or a
+ * clean-mode warping, whose blend follows its configuration).
+ */
+pw_status pw_warping_with_legacy_blend(const struct pw_warping *warping,
+                                       const struct pw_clip *walk,
+                                       const struct pw_schedule *schedule,
+                                       struct pw_warping **out);
+
+/**
+ * Legacy mode: `bone`'s entries of the original's blended table
+ * (`m_pQBlendedWarpDisplayArray`, baked by `getBlendedWarp` at 15 Hz from
+ * time 0 over the walk's length) into `out[0 .. entries]`, by the list
+ * pattern (`out` NULL and `count` 0 asks the length into `needed`).
+ *
+ * Errors: `PW_NULL_POINTER`, `PW_INDEX_OUT_OF_RANGE` (bone),
+ * `PW_BUFFER_TOO_SMALL`, `PW_INVALID_ARGUMENT` (a clean-mode warping: it has no table).
+ */
+pw_status pw_warping_legacy_blend_table(const struct pw_warping *warping,
+                                        size_t bone,
+                                        struct pw_rotation_key *out,
+                                        size_t count,
+                                        size_t *needed);
 
 /**
  * Rotation of `bone` at `time` from low pass `band` of the sampled walk (`getLowPassRotation`).

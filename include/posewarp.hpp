@@ -593,6 +593,16 @@ public:
         pw_quat q{};
         return detail::value(pw_warping_low_pass_rotation(get(), bone, band, time, &q), q);
     }
+    /// Legacy mode: getBlendedWarp(schedule, walk) after init, the table baked again over `walk`.
+    Result<Warping> with_legacy_blend(const Clip& walk, const pw_schedule& schedule) const {
+        pw_warping* w = nullptr;
+        return detail::owned<Warping>(pw_warping_with_legacy_blend(get(), walk.get(), &schedule, &w), w);
+    }
+    /// Legacy mode: `bone`'s entries of the original's blended table.
+    Status legacy_blend_table(size_t bone, std::vector<pw_rotation_key>& out) const {
+        return detail::list(
+            out, [&](pw_rotation_key* p, size_t n, size_t* m) { return pw_warping_legacy_blend_table(get(), bone, p, n, m); });
+    }
     /// A new warping whose PW_SOURCE_PASS_BAND reads the walk's bands with `gains`; this one is unchanged.
     Result<Warping> with_band_gains(Span<float> gains) const {
         pw_warping* w = nullptr;
@@ -854,6 +864,16 @@ Status Feet::apply_ground_lookup(FeetContext& context, float time, Span<float> w
                                                     static_cast<void*>(&lookup), rotations.data(), rotations.size(),
                                                     &root, states ? states->data() : nullptr,
                                                     states ? states->size() : 0));
+}
+
+/// One grid of the original's CSederberg on two signals the caller holds
+/// (`down` the first, whose samples the result takes): m_vPathResult's
+/// (time, value) points into `out`. `params` nullptr: the original's weights.
+inline Status legacy_sederberg_grid(Span<pw_point> down, Span<pw_point> across, const pw_timewarp_params* params,
+                                    std::vector<pw_point>& out) {
+    return detail::list(out, [&](pw_point* p, size_t n, size_t* m) {
+        return pw_legacy_sederberg_grid(down.data(), down.size(), across.data(), across.size(), params, p, n, m);
+    });
 }
 
 /// One signal set time warped onto another (the original's CSederberg).

@@ -11,6 +11,7 @@ use glam::{DQuat, Quat};
 
 use crate::error::{Error, Result};
 use crate::math::normalized;
+pub use crate::mode::Signs;
 use crate::sample::{SampleBank, SampleWindow};
 
 /// An orientation as heading (about y), pitch (about x) and bank (about z), in radians.
@@ -394,12 +395,14 @@ impl Signals {
         Euler { pitch: mean(Channel::Pitch), heading: mean(Channel::Heading), bank: mean(Channel::Bank) }
     }
 
-    /// Back to quaternions (`fillNonFilteredTimeWarpQDisplayArray`): each
-    /// sample's rotation is negated where needed so neighbours satisfy `dot >= 0`
-    /// (with `legacy_flips`, where `dot < 1`, as the listing's `fillQSignalArray`).
-    /// Positions are taken from `positions_from`, which must be on the same grid.
-    pub fn to_bank(&self, positions_from: &SampleBank, legacy_flips: bool) -> SampleBank {
-        let limit = if legacy_flips { 1.0 } else { 0.0 };
+    /// Back to quaternions, with the signs `signs` gives them. Positions
+    /// are taken from `positions_from`, which must be on the same grid.
+    pub fn to_bank(&self, positions_from: &SampleBank, signs: Signs) -> SampleBank {
+        let limit = match signs {
+            Signs::Continuous => 0.0,
+            Signs::FillQSignal => 1.0,
+            Signs::AsConverted => f32::NEG_INFINITY,
+        };
         let mut rotations = Vec::with_capacity(self.bones * self.samples);
         for bone in 0..self.bones {
             let mut prev = Quat::IDENTITY;

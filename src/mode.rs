@@ -23,10 +23,24 @@ impl Mode {
         }
     }
 
-    /// Whether quaternion output negates a sample whose dot product with the
-    /// previous one is below 1 (the listing's `fillQSignalArray`, which flips
-    /// nearly every sample) instead of below 0.
-    pub fn legacy_sign_flips(self) -> bool {
-        self == Mode::Legacy
+    /// The signs of low passes (and their sums) back as quaternions: the
+    /// listing's `fillQSignalArray` flips (a sample whose dot product with
+    /// the one before is below 1, nearly every one) in legacy mode,
+    /// continuous (below 0) in the clean one.
+    pub fn low_pass_signs(self) -> Signs {
+        if self == Mode::Legacy { Signs::FillQSignal } else { Signs::Continuous }
     }
+}
+
+/// The signs Euler signals take back as quaternions (`Signals::to_bank` in the euler stage).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Signs {
+    /// Each negated where needed so neighbours satisfy `dot >= 0`.
+    Continuous,
+    /// Each negated where its dot with the one before is below 1, as the
+    /// listing's `fillQSignalArray` does (nearly every one).
+    FillQSignal,
+    /// As the conversion gives them, as the listing's
+    /// `calculateResultLowPass` and `fillNonFilteredTimeWarpQDisplayArray` leave them.
+    AsConverted,
 }

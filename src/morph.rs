@@ -11,7 +11,7 @@ use crate::error::{Error, Result, finite};
 use crate::euler::{Channel, Signals};
 use crate::filter::{EdgeRule, FilterBank, MIN_FILTER_SAMPLES, band_count, check_gains};
 use crate::legacy::{self, Conversion};
-use crate::mode::Mode;
+use crate::mode::{Mode, Signs};
 use crate::sample::{SampleBank, SampleWindow};
 
 static FILTER_BUILDS: AtomicUsize = AtomicUsize::new(0);
@@ -79,7 +79,9 @@ impl MorphData {
 
     /// Pairs signals with the bank they convert to, positions from `positions_from`.
     pub(crate) fn from_signals(signals: Signals, positions_from: &SampleBank, mode: Mode) -> Self {
-        let bank = signals.to_bank(positions_from, mode.legacy_sign_flips());
+        // the original converts its warp back without changing a sign
+        let signs = if mode == Mode::Legacy { Signs::AsConverted } else { Signs::Continuous };
+        let bank = signals.to_bank(positions_from, signs);
         Self::new(bank, signals, mode)
     }
 
@@ -156,7 +158,7 @@ impl MorphData {
             Mode::Legacy => Some(legacy::signals(&self.bank, Conversion::LowPass)),
         };
         let bank = FilterBank::new(input.as_ref().unwrap_or(&self.signals), EdgeRule::of(self.mode))?;
-        let flips = self.mode.legacy_sign_flips();
+        let flips = self.mode.low_pass_signs();
         let sum_signals = bank.sum(&self.gains)?;
         let sum = sum_signals.to_bank(&self.bank, flips);
         let low = (0..bank.band_count())
@@ -230,7 +232,7 @@ impl MorphData {
     pub fn bake_equalised(&self, gains: &[f32]) -> Result<Clip> {
         self.too_short()?;
         check_gains(gains, self.band_count())?;
-        let sum = self.filtered()?.bank.sum(gains)?.to_bank(&self.bank, self.mode.legacy_sign_flips());
+        let sum = self.filtered()?.bank.sum(gains)?.to_bank(&self.bank, self.mode.low_pass_signs());
         self.bake_bank(&sum)
     }
 

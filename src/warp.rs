@@ -254,6 +254,31 @@ impl Warping {
         self.legacy_blend.as_ref()
     }
 
+    /// The original's `getBlendedWarp(walk1, blend1, warp, blend2, walk)`
+    /// after init: a copy whose blend table is baked again with `schedule`
+    /// over `walk` (its length, and its rotations on the ramps and after
+    /// them), reading this warp's sampled walk before `walk1` and this
+    /// warp's result on the ramps, as the original does; nothing else
+    /// changes (the warp stays the one init made). Legacy mode only
+    /// ([`Error::InvalidSchedule`] otherwise: the clean blend follows the
+    /// schedule of [`WarpConfig`]); `walk` of this warp's bone count; the
+    /// schedule's times in order (zero-length ramps allowed), anywhere.
+    pub fn with_legacy_blend(&self, walk: &Clip, schedule: Schedule) -> Result<Self> {
+        if self.mode != Mode::Legacy {
+            return Err(Error::InvalidSchedule {
+                reason:
+                    "a legacy blend table asked of a clean-mode warp (its blend follows its configuration's schedule)"
+                        .into(),
+            });
+        }
+        if walk.bone_count() != self.bone_count() {
+            return Err(Error::BoneCountMismatch { expected: self.bone_count(), found: walk.bone_count() });
+        }
+        schedule.validate_order()?;
+        let table = BlendTable::new(walk, self.source.bank(), self.result.bank(), &schedule);
+        Ok(Warping { legacy_blend: Some(table), ..self.clone() })
+    }
+
     /// The pose's Euler triple per bone, as used for the shift.
     pub fn pose_eulers(&self) -> &[Euler] {
         &self.pose
@@ -265,6 +290,16 @@ impl Warping {
             self.source.pass_band_bank()?;
         }
         Ok(())
+    }
+
+    /// In legacy mode, a blended read where the original's
+    /// `getBlendedWarpRotation` reads outside its table is refused
+    /// ([`Error::LegacyOutOfBounds`]): the original's answer there is not defined.
+    fn check_read(&self, source: Source, time: f32) -> Result<()> {
+        match (&self.legacy_blend, source) {
+            (Some(table), Source::Blended) => table.check_read(time),
+            _ => Ok(()),
+        }
     }
 
     fn check_bone(&self, bone: usize) -> Result<()> {
@@ -339,6 +374,7 @@ impl Warping {
         let time = finite(time, || "time".into())?;
         self.check_bone(bone)?;
         self.check_source(source)?;
+        self.check_read(source, time)?;
         Ok(self.rotation_unchecked(source, bone, &self.at(time)))
     }
 
@@ -356,6 +392,7 @@ impl Warping {
         let time = finite(time, || "time".into())?;
         check_buffer(self.bone_count(), out.len())?;
         self.check_source(source)?;
+        self.check_read(source, time)?;
         let at = self.at(time);
         for (bone, q) in out.iter_mut().take(self.bone_count()).enumerate() {
             *q = self.rotation_unchecked(source, bone, &at);
@@ -372,6 +409,7 @@ impl Warping {
             return Err(Error::IndexOutOfRange { what: "bone", index, len: self.bone_count() });
         }
         self.check_source(source)?;
+        self.check_read(source, time)?;
         let at = self.at(time);
         for (i, q) in out.iter_mut().enumerate() {
             *q = self.rotation_unchecked(source, first + i, &at);

@@ -10,7 +10,7 @@ use glam::Quat;
 use posewarp::filter::{EdgeRule, FilterBank};
 use posewarp::legacy::{self, Conversion};
 use posewarp::{
-    Channel, Clip, Mode, MorphData, SampleBank, SampleWindow, Signals, Source, WarpConfig, Warping, builtin,
+    Channel, Clip, Error, Mode, MorphData, SampleBank, SampleWindow, Signals, Source, WarpConfig, Warping, builtin,
 };
 use posewarp_legacy as orig;
 
@@ -319,7 +319,7 @@ fn low_pass_band_pass_and_band_sum_match() {
         // (the factor 10 scales the bands' float rounding too: 10 times the tolerance)
         same_signals_within(&sum, &o.sum, &format!("{name}: eulerSumPassBands"), 1e-4);
         // fillQDisplayArray and fillQSignalArray, as rotations
-        let flips = sum.to_bank(m.bank(), true);
+        let flips = sum.to_bank(m.bank(), posewarp::euler::Signs::FillQSignal);
         for bone in 0..o.bones {
             for s in 0..o.samples {
                 let ours = flips.bone_rotations(bone)[s];
@@ -465,4 +465,92 @@ fn where_clean_and_legacy_differ() {
         angle_between(c0, c1)
     );
     assert!(angle_between(a0, a1) < 1e-6 && angle_between(c0, c1) > 0.1);
+}
+
+#[test]
+fn blended_reads_are_refused_exactly_where_the_original_reads_outside_its_table() {
+    // (#26, 3) BlendTable used to clamp where getBlendedWarpRotation reads
+    // past its table (entry -1 at t <= 0; the search of 61 entries on a walk
+    // under about 4.07 s): a read the original cannot make is refused, every
+    // other one is the original's
+    let times = [-0.5f32, 0.0, 1e-3, 0.2, 2.0, 3.0, 4.0, 4.5, 6.0, 8.0];
+    let mut refused = 0;
+    for (name, walk) in walks() {
+        let pose = builtin_pose_for(&walk);
+        let warp =
+            Warping::new_in(&walk, &pose, WarpConfig { smoothing: 1, ..Default::default() }, Mode::Legacy).unwrap();
+        for &t in &times {
+            let theirs = orig::run_init(&clip_data(&walk), &clip_data(&pose), &[], &[t]);
+            for bone in [0, 5, walk.bone_count() - 1] {
+                match (warp.rotation(Source::Blended, bone, t), &theirs) {
+                    (Err(Error::LegacyOutOfBounds { .. }), Err(e)) => {
+                        assert!(e.what().contains("getBlendedWarpRotation"), "{name} at {t}: {}", e.what());
+                        refused += 1;
+                    }
+                    (Ok(ours), Ok(o)) => {
+                        let theirs = q(&o.blended_rotation[bone]);
+                        assert!(angle_between(ours, theirs) < 1e-5, "{name} bone {bone} at {t}");
+                    }
+                    (ours, theirs) => panic!(
+                        "{name} at {t}: ours {:?}, the original {:?}",
+                        ours.map(|_| ()),
+                        theirs.as_ref().map(|_| ())
+                    ),
+                }
+            }
+        }
+    }
+    assert!(refused > 0, "no read the original cannot make was tried");
+}
+
+#[test]
+fn a_legacy_blend_over_another_walk_rebakes_only_the_table() {
+    // (#26, 4) getBlendedWarp(.., otherWalk) after init bakes the table again
+    // from init's warp over the other walk; the warp itself stays init's
+    let long = cmu("01_01.bvh", 9.0);
+    let pose = long.pose_at(10.0).unwrap_or_else(|_| builtin_pose_for(&long));
+    let warp = Warping::new_in(&long, &pose, WarpConfig { smoothing: 1, ..Default::default() }, Mode::Legacy).unwrap();
+    let other = cmu("01_01.bvh", 7.0);
+    let schedule = posewarp::Schedule { walk1: 2.5, blend1: 2.5, warp: 4.0, blend2: 5.0 };
+    let rebaked = warp.with_legacy_blend(&other, schedule).unwrap();
+    let table = rebaked.legacy_blend_table().unwrap();
+    // 0, 1/15, .. below the other walk's length, the times summed in f32 as the original's loop
+    let (mut entries, mut t) = (0, 0.0f32);
+    while t < other.duration() {
+        entries += 1;
+        t += 1.0 / 15.0;
+    }
+    assert!(entries > 100);
+    assert_eq!(table.len(), entries, "the table over the other walk's {} s", other.duration());
+    for bone in [0, 7, long.bone_count() - 1] {
+        for (t, q) in table.entries(bone) {
+            let expect = if t < 2.5 {
+                warp.rotation(Source::Sampled, bone, t).unwrap()
+            } else if t < 4.0 {
+                warp.rotation(Source::Warped, bone, t).unwrap()
+            } else if t < 5.0 {
+                let w = 1.0 - (t - 4.0) / (5.0 - 4.0);
+                posewarp::math::quat_lerp(
+                    other.rotation_clamped(bone, t).unwrap(),
+                    warp.rotation(Source::Warped, bone, t).unwrap(),
+                    w,
+                )
+            } else {
+                other.rotation_clamped(bone, t).unwrap()
+            };
+            assert!(angle_between(q, expect) < 1e-6, "bone {bone} at {t}");
+        }
+        for t in [2.0f32, 3.3, 5.9] {
+            // the warp is init's
+            let (a, b) =
+                (warp.rotation(Source::Warped, bone, t).unwrap(), rebaked.rotation(Source::Warped, bone, t).unwrap());
+            assert_eq!(a, b);
+        }
+    }
+    // another bone count, a clean warp, times out of order: refused
+    assert!(matches!(warp.with_legacy_blend(&builtin::walk(), schedule), Err(Error::BoneCountMismatch { .. })));
+    let clean = Warping::new(&long, &pose, WarpConfig::default()).unwrap();
+    assert!(matches!(clean.with_legacy_blend(&long, schedule), Err(Error::InvalidSchedule { .. })));
+    let backwards = posewarp::Schedule { walk1: 3.0, blend1: 2.0, warp: 4.0, blend2: 5.0 };
+    assert!(matches!(warp.with_legacy_blend(&long, backwards), Err(Error::InvalidSchedule { .. })));
 }

@@ -19,7 +19,7 @@ castable!(pw_clip => Clip);
 
 /// A rotation key: local rotation of a bone at a time.
 #[repr(C)]
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct pw_rotation_key {
     /// Seconds from the clip's start, at or after 0.
     pub time: f32,

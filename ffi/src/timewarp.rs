@@ -35,6 +35,53 @@ fn slot(w: &TimeWarp, bone: usize, channel: u32) -> FfiResult<usize> {
     Ok(bone * 3 + c as usize)
 }
 
+/// A point of one signal as the original's `MYPOINT` holds it: `x` the
+/// time, `y` the value.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct pw_point {
+    /// Time (seconds).
+    pub x: f32,
+    /// Value.
+    pub y: f32,
+}
+
+/// One grid of the original's `CSederberg`, on signals the caller holds:
+/// `down` (`down_count` points: the first signal, `a`, down the side of the
+/// grid, whose samples the result takes) against `across` (the second,
+/// `b`), with the original's costs, trace back and result (diagonal moves
+/// take `a`'s value shifted about `b`'s first sample, runs `b`'s values);
+/// `params` NULL for the original's weights (its `ks`, `es` and `cs` are
+/// unused, as in the original). Writes `m_vPathResult`, its (time, value)
+/// points, into `out` by the list pattern (`out` NULL and `count` 0 ask
+/// the length into `needed`). The port kit's CSederberg runs one per band,
+/// channel and bone of the arrays it is given, as the original does.
+///
+/// Errors: `PW_NULL_POINTER`, `PW_WINDOW_TOO_SHORT` (fewer than 3 points
+/// either side), `PW_NON_FINITE`, `PW_INVALID_WEIGHT` (a negative weight),
+/// `PW_TOO_LARGE` (a grid over 4,194,304 nodes), `PW_BUFFER_TOO_SMALL`,
+/// `PW_LEGACY_OUT_OF_BOUNDS` (where the original reads past an array).
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_legacy_sederberg_grid(
+    down: *const pw_point,
+    down_count: usize,
+    across: *const pw_point,
+    across_count: usize,
+    params_in: *const pw_timewarp_params,
+    out: *mut pw_point,
+    count: usize,
+    needed: *mut usize,
+) -> pw_status {
+    entry!(|| {
+        let d = slice(down, down_count, "down")?;
+        let a = slice(across, across_count, "across")?;
+        let p = params(params_in)?;
+        let pts = |v: &[pw_point]| v.iter().map(|q| (q.x, q.y)).collect::<Vec<_>>();
+        let g = posewarp::legacy::sederberg::grid(&pts(d), &pts(a), &p)?;
+        list_out(g.result.iter().map(|&(x, y)| pw_point { x, y }), out, count, needed)
+    })
+}
+
 /// Time warps every bone and channel of `source` onto `target` (thesis 6.5,
 /// 6.6) with the arithmetic of `mode` (a `pw_mode`); `params` NULL means the
 /// original's weights. `PW_MODE_CLEAN` solves an exact dynamic program per

@@ -6,6 +6,8 @@ use super::*;
 use posewarp::error::finite;
 use posewarp::warp::Warping;
 
+use crate::clip::pw_rotation_key;
+
 /// A finished pose warp. Opaque; free with [`pw_warping_free`]. Immutable:
 /// any number of threads may read one at once.
 pub struct pw_warping {
@@ -110,9 +112,15 @@ pub extern "C" fn pw_warping_weight(warping: *const pw_warping, time: f32, out: 
 /// warp result, `PW_SOURCE_BLENDED` `getBlendedWarpRotation`. Sampled and warped
 /// clamp to the window; blended is the looping walk outside the schedule.
 ///
+/// In legacy mode `PW_SOURCE_BLENDED` reads the original's table as
+/// `getBlendedWarpRotation` does, and a time at which the original reads
+/// outside it (time 0 and before; every time on a walk under about 4.07 s,
+/// whose table is shorter than the search) is refused.
+///
 /// Errors: `PW_NULL_POINTER`, `PW_INVALID_ARGUMENT` (source),
 /// `PW_INDEX_OUT_OF_RANGE`, `PW_NON_FINITE` (time), `PW_WINDOW_TOO_SHORT`
-/// (`PW_SOURCE_PASS_BAND` on a window under 5 samples).
+/// (`PW_SOURCE_PASS_BAND` on a window under 5 samples),
+/// `PW_LEGACY_OUT_OF_BOUNDS` (above).
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_warping_rotation(
     warping: *const pw_warping,
@@ -157,7 +165,8 @@ pub extern "C" fn pw_warping_position(
 /// `count` is the buffer length. O(1) per bone in the number of samples.
 ///
 /// Errors: `PW_NULL_POINTER`, `PW_INVALID_ARGUMENT`, `PW_BUFFER_TOO_SMALL`, `PW_NON_FINITE`,
-/// `PW_WINDOW_TOO_SHORT` (`PW_SOURCE_PASS_BAND` on a window under 5 samples).
+/// `PW_WINDOW_TOO_SHORT` (`PW_SOURCE_PASS_BAND` on a window under 5 samples),
+/// `PW_LEGACY_OUT_OF_BOUNDS` (as [`pw_warping_rotation`]).
 #[unsafe(no_mangle)]
 pub extern "C" fn pw_warping_rotations(
     warping: *const pw_warping,
@@ -314,6 +323,62 @@ pub extern "C" fn pw_warping_with_band_gains(
         let g = slice(gains, count, "gains")?;
         write_out(out, pw_warping::into_raw(w.with_band_gains(g)?));
         Ok(())
+    })
+}
+
+/// Legacy mode: the original's `getBlendedWarp(walk1, blend1, warp, blend2,
+/// walk)` after init, as a new warping equal to `warping` whose blended
+/// table is baked again with `schedule` over `walk` (its length, and its
+/// rotations on the ramps and after them), reading the warp's sampled walk
+/// before `walk1` and its result on the ramps, as the original does; the
+/// warp itself is init's. `warping` is not changed; free the new one with
+/// `pw_warping_free`.
+///
+/// Errors: `PW_NULL_POINTER`, `PW_BONE_COUNT_MISMATCH` (`walk`),
+/// `PW_NON_FINITE`, `PW_INVALID_SCHEDULE` (times out of order, or a
+/// clean-mode warping, whose blend follows its configuration).
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_warping_with_legacy_blend(
+    warping: *const pw_warping,
+    walk: *const super::clip::pw_clip,
+    schedule: *const pw_schedule,
+    out: *mut *mut pw_warping,
+) -> pw_status {
+    entry!(|| {
+        let w = borrow(warping, "warping")?;
+        let out = out_ptr(out, "out")?;
+        let clip = borrow(walk, "walk")?;
+        let s: posewarp::schedule::Schedule = read(schedule, "schedule")?.into();
+        write_out(out, pw_warping::into_raw(w.with_legacy_blend(clip, s)?));
+        Ok(())
+    })
+}
+
+/// Legacy mode: `bone`'s entries of the original's blended table
+/// (`m_pQBlendedWarpDisplayArray`, baked by `getBlendedWarp` at 15 Hz from
+/// time 0 over the walk's length) into `out[0 .. entries]`, by the list
+/// pattern (`out` NULL and `count` 0 asks the length into `needed`).
+///
+/// Errors: `PW_NULL_POINTER`, `PW_INDEX_OUT_OF_RANGE` (bone),
+/// `PW_BUFFER_TOO_SMALL`, `PW_INVALID_ARGUMENT` (a clean-mode warping: it has no table).
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_warping_legacy_blend_table(
+    warping: *const pw_warping,
+    bone: usize,
+    out: *mut pw_rotation_key,
+    count: usize,
+    needed: *mut usize,
+) -> pw_status {
+    entry!(|| {
+        let w = borrow(warping, "warping")?;
+        let table = w
+            .legacy_blend_table()
+            .ok_or_else(|| FfiError::Invalid("a clean-mode warping has no legacy blend table".into()))?;
+        if bone >= w.bone_count() {
+            return Err(Error::IndexOutOfRange { what: "bone", index: bone, len: w.bone_count() }.into());
+        }
+        let keys = table.entries(bone).map(|(time, q)| pw_rotation_key { time, rotation: q.into() });
+        list_out(keys, out, count, needed)
     })
 }
 

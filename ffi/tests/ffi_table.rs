@@ -31,7 +31,8 @@ struct Fx {
     pose: *mut pw_clip,
     small: *mut pw_clip, // 3 bones
     warp: *mut pw_warping,
-    short_warp: *mut pw_warping, // a 4-sample window: too short to filter
+    short_warp: *mut pw_warping,  // a 4-sample window: too short to filter
+    legacy_warp: *mut pw_warping, // legacy mode: the original's blend table
     morph: *mut pw_morph_data,
     short_morph: *mut pw_morph_data,
     skel: *mut pw_skeleton,
@@ -72,6 +73,8 @@ impl Fx {
         cfg.schedule = pw_schedule { walk1: 2.0, blend1: 2.05, warp: 2.1, blend2: 2.2 };
         let mut short_warp = null_mut();
         assert_eq!(pw_warping_new(walk, pose, &cfg, 0, &mut short_warp), pw_status::PW_OK);
+        let mut legacy_warp = null_mut();
+        assert_eq!(pw_warping_new(walk, pose, null(), 1, &mut legacy_warp), pw_status::PW_OK);
         let (mut morph, mut short_morph) = (null_mut(), null_mut());
         assert_eq!(pw_morph_data_new(walk, null(), 0, &mut morph), pw_status::PW_OK);
         assert_eq!(pw_morph_data_new(walk, &cfg.window, 0, &mut short_morph), pw_status::PW_OK);
@@ -108,6 +111,7 @@ impl Fx {
             small,
             warp,
             short_warp,
+            legacy_warp,
             morph,
             short_morph,
             skel,
@@ -133,6 +137,7 @@ impl Drop for Fx {
         }
         pw_warping_free(self.warp);
         pw_warping_free(self.short_warp);
+        pw_warping_free(self.legacy_warp);
         pw_feet_context_free(self.fctx);
         pw_feet_free(self.layer_feet);
         pw_feet_context_free(self.one_leg_ctx);
@@ -198,6 +203,15 @@ const LEG: pw_leg = pw_leg { hip: 13, knee: 14, ankle: 15, toe: -1 };
 const CONTACT: pw_contact = pw_contact { start: 7.0, end: 7.0, lock: V, ramp_in: 7.0, ramp_out: 7.0 };
 const STATE: pw_leg_state = pw_leg_state { active: true, unreachable: true };
 const UP: pw_vec3 = pw_vec3 { x: 0.0, y: 1.0, z: 0.0 };
+const SCHED: pw_schedule = pw_schedule { walk1: 2.0, blend1: 2.0, warp: 5.0, blend2: 5.0 };
+const PT: pw_point = pw_point { x: 7.0, y: 7.0 };
+const WAVE: [pw_point; 4] = [
+    pw_point { x: 2.0, y: 0.0 },
+    pw_point { x: 2.1, y: 0.5 },
+    pw_point { x: 2.2, y: 0.2 },
+    pw_point { x: 2.3, y: -0.3 },
+];
+const KEY: pw_rotation_key = pw_rotation_key { time: 7.0, rotation: Q };
 const FLAT: pw_ground = pw_ground { height: 0.0, normal: UP };
 
 /// Ground lookups for the table: one that leaves the grounds flat, one
@@ -345,6 +359,20 @@ fn table() -> Vec<Row> {
         pw_warping_weight: "NULL warping" => PW_NULL_POINTER, |_f| probe(F, |o| pw_warping_weight(null(), 0.0, o));
         pw_warping_weight: "NULL out" => PW_NULL_POINTER, |f| (pw_warping_weight(f.warp, 0.0, null_mut()), true);
         pw_warping_weight: "NaN time" => PW_NON_FINITE, |f| probe(F, |o| pw_warping_weight(f.warp, f32::NAN, o));
+        pw_warping_rotation: "legacy blended on a walk shorter than the search" => PW_LEGACY_OUT_OF_BOUNDS, |f| probe(Q, |o| pw_warping_rotation(f.legacy_warp, 2, 0, 3.0, o));
+        pw_warping_rotations: "legacy blended at time 0" => PW_LEGACY_OUT_OF_BOUNDS, |f| probe_buf(Q, 21, |o, n| pw_warping_rotations(f.legacy_warp, 2, 0.0, o, n));
+        pw_warping_with_legacy_blend: "NULL warping" => PW_NULL_POINTER, |f| probe(hs(), |o| pw_warping_with_legacy_blend(null(), f.walk, &SCHED, o));
+        pw_warping_with_legacy_blend: "NULL walk" => PW_NULL_POINTER, |f| probe(hs(), |o| pw_warping_with_legacy_blend(f.legacy_warp, null(), &SCHED, o));
+        pw_warping_with_legacy_blend: "NULL schedule" => PW_NULL_POINTER, |f| probe(hs(), |o| pw_warping_with_legacy_blend(f.legacy_warp, f.walk, null(), o));
+        pw_warping_with_legacy_blend: "a 3-bone walk" => PW_BONE_COUNT_MISMATCH, |f| probe(hs(), |o| pw_warping_with_legacy_blend(f.legacy_warp, f.small, &SCHED, o));
+        pw_warping_with_legacy_blend: "NaN walk1" => PW_NON_FINITE, |f| probe(hs(), |o| pw_warping_with_legacy_blend(f.legacy_warp, f.walk, &pw_schedule { walk1: f32::NAN, ..SCHED }, o));
+        pw_warping_with_legacy_blend: "out of order" => PW_INVALID_SCHEDULE, |f| probe(hs(), |o| pw_warping_with_legacy_blend(f.legacy_warp, f.walk, &pw_schedule { walk1: 3.0, blend1: 2.0, warp: 4.0, blend2: 5.0 }, o));
+        pw_warping_with_legacy_blend: "a clean-mode warping" => PW_INVALID_SCHEDULE, |f| probe(hs(), |o| pw_warping_with_legacy_blend(f.warp, f.walk, &SCHED, o));
+        pw_warping_legacy_blend_table: "NULL warping" => PW_NULL_POINTER, |_f| probe_buf(KEY, 17, |o, n| pw_warping_legacy_blend_table(null(), 0, o, n, &mut U.clone()));
+        pw_warping_legacy_blend_table: "NULL needed" => PW_NULL_POINTER, |f| probe_buf(KEY, 17, |o, n| pw_warping_legacy_blend_table(f.legacy_warp, 0, o, n, null_mut()));
+        pw_warping_legacy_blend_table: "bone 21" => PW_INDEX_OUT_OF_RANGE, |f| probe_buf(KEY, 17, |o, n| pw_warping_legacy_blend_table(f.legacy_warp, 21, o, n, &mut U.clone()));
+        pw_warping_legacy_blend_table: "room for 3 entries" => PW_BUFFER_TOO_SMALL, |f| probe_buf(KEY, 3, |o, n| pw_warping_legacy_blend_table(f.legacy_warp, 0, o, n, &mut U.clone()));
+        pw_warping_legacy_blend_table: "a clean-mode warping" => PW_INVALID_ARGUMENT, |f| probe_buf(KEY, 17, |o, n| pw_warping_legacy_blend_table(f.warp, 0, o, n, &mut U.clone()));
         pw_warping_rotation: "NULL warping" => PW_NULL_POINTER, |_f| probe(Q, |o| pw_warping_rotation(null(), 0, 0, 3.0, o));
         pw_warping_rotation: "NULL out" => PW_NULL_POINTER, |f| (pw_warping_rotation(f.warp, 0, 0, 3.0, null_mut()), true);
         pw_warping_rotation: "source 4" => PW_INVALID_ARGUMENT, |f| probe(Q, |o| pw_warping_rotation(f.warp, 4, 0, 3.0, o));
@@ -694,6 +722,14 @@ fn table() -> Vec<Row> {
         pw_skeleton_new: "NaN offset" => PW_NON_FINITE, |_f| skeleton_probe(&["a"], &[-1], &[pw_vec3 { z: f32::NAN, ..Z }]);
 
         // ---- time warps
+        pw_legacy_sederberg_grid: "NULL down" => PW_NULL_POINTER, |_f| probe_buf(PT, 8, |o, n| pw_legacy_sederberg_grid(null(), 4, WAVE.as_ptr(), 4, null(), o, n, &mut U.clone()));
+        pw_legacy_sederberg_grid: "NULL needed" => PW_NULL_POINTER, |_f| probe_buf(PT, 8, |o, n| pw_legacy_sederberg_grid(WAVE.as_ptr(), 4, WAVE.as_ptr(), 4, null(), o, n, null_mut()));
+        pw_legacy_sederberg_grid: "2 points down" => PW_WINDOW_TOO_SHORT, |_f| probe_buf(PT, 8, |o, n| pw_legacy_sederberg_grid(WAVE.as_ptr(), 2, WAVE.as_ptr(), 4, null(), o, n, &mut U.clone()));
+        pw_legacy_sederberg_grid: "a NaN value" => PW_NON_FINITE, |_f| { let mut w = WAVE; w[1].y = f32::NAN; probe_buf(PT, 8, |o, n| pw_legacy_sederberg_grid(w.as_ptr(), 4, WAVE.as_ptr(), 4, null(), o, n, &mut U.clone())) };
+        pw_legacy_sederberg_grid: "a negative bend weight" => PW_INVALID_WEIGHT, |_f| { let mut p = pw_timewarp_params_default(); p.bend_weight = -1.0; probe_buf(PT, 8, |o, n| pw_legacy_sederberg_grid(WAVE.as_ptr(), 4, WAVE.as_ptr(), 4, &p, o, n, &mut U.clone())) };
+        pw_legacy_sederberg_grid: "a grid of 2049 x 2049" => PW_TOO_LARGE, |_f| { let w = vec![pw_point { x: 0.0, y: 0.0 }; 2049]; probe_buf(PT, 8, |o, n| pw_legacy_sederberg_grid(w.as_ptr(), w.len(), w.as_ptr(), w.len(), null(), o, n, &mut U.clone())) };
+        pw_legacy_sederberg_grid: "room for 1 point" => PW_BUFFER_TOO_SMALL, |_f| probe_buf(PT, 1, |o, n| pw_legacy_sederberg_grid(WAVE.as_ptr(), 4, WAVE.as_ptr(), 4, null(), o, n, &mut U.clone()));
+        pw_legacy_sederberg_grid: "5 points down, 9 across (the diagonal reads m_pDown past its end)" => PW_LEGACY_OUT_OF_BOUNDS, |_f| { let p = |v: &[f32]| v.iter().enumerate().map(|(i, &y)| pw_point { x: 2.0 + i as f32 / 15.0, y }).collect::<Vec<_>>(); let (d, a) = (p(&[-0.8924105, 0.27129936, 0.48094165, 0.46054363, 0.720222]), p(&[-0.5025077, 0.6514523, 0.06556451, -0.028009772, 0.10011852, -0.03392762, -0.38851058, 0.2665813, 0.7081685])); probe_buf(PT, 16, |o, n| pw_legacy_sederberg_grid(d.as_ptr(), d.len(), a.as_ptr(), a.len(), null(), o, n, &mut U.clone())) };
         pw_timewarp_new: "NULL target" => PW_NULL_POINTER, |f| probe(hs(), |o| pw_timewarp_new(null(), f.morph, null(), 0, o));
         pw_timewarp_new: "NULL source" => PW_NULL_POINTER, |f| probe(hs(), |o| pw_timewarp_new(f.morph, null(), null(), 0, o));
         pw_timewarp_new: "NULL out" => PW_NULL_POINTER, |f| (pw_timewarp_new(f.morph, f.morph, null(), 0, null_mut()), true);

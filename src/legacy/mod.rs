@@ -11,7 +11,7 @@ pub mod sederberg;
 use glam::Quat;
 
 use crate::clip::Clip;
-use crate::error::Result;
+use crate::error::{Error, Result};
 use crate::euler::{Channel, Euler, Signals};
 use crate::math::quat_lerp;
 use crate::sample::{SampleBank, SampleWindow};
@@ -231,11 +231,56 @@ impl BlendTable {
         self.times.is_empty()
     }
 
+    /// Whether `getBlendedWarpRotation` at `time` reads only entries the
+    /// table has: it replays the original's index sequence (the search over
+    /// the first `m_Source.m_noSamples` entries, the entry 0 it reads at
+    /// either end, then `low` and `low + 1`) and fails with
+    /// [`Error::LegacyOutOfBounds`] at the first outside (`time <= 0`
+    /// reads entry -1; a table shorter than the search, a walk under about
+    /// 4.07 s, is read past its end).
+    pub fn check_read(&self, time: f32) -> Result<()> {
+        let n = self.times.len() as isize;
+        let entry = |i: isize| -> Result<f32> {
+            if (0..n).contains(&i) {
+                Ok(self.times[i as usize])
+            } else {
+                Err(Error::LegacyOutOfBounds {
+                    what: format!("getBlendedWarpRotation at {time}: the original reads entry {i} of a table of {n}"),
+                })
+            }
+        };
+        let (mut low, mut high) = (-1isize, self.search_len as isize);
+        loop {
+            let element = (high - low) / 2;
+            if element <= 0 {
+                break;
+            }
+            if entry(low + element)? < time {
+                low += element;
+            } else {
+                high = low + element;
+            }
+        }
+        if low == -1 || high == self.search_len as isize {
+            entry(0)?;
+        }
+        entry(low + 1)?;
+        entry(low)?;
+        Ok(())
+    }
+
+    /// Every entry of `bone`: (time, rotation), in the order the original
+    /// bakes them.
+    pub fn entries(&self, bone: usize) -> impl ExactSizeIterator<Item = (f32, Quat)> + '_ {
+        let n = self.times.len();
+        self.times.iter().copied().zip(self.rotations[bone * n..(bone + 1) * n].iter().copied())
+    }
+
     /// `getBlendedWarpRotation`: a binary search over the first
     /// `m_Source.m_noSamples` entries, then QuatLerp, including its
     /// extrapolation past the last searched entry. Where the original reads
-    /// outside the table (t <= 0, or tables shorter than the search) the
-    /// nearest entry is read instead.
+    /// outside the table (see [`BlendTable::check_read`], which the
+    /// warp's reads call first) the nearest entry is read instead.
     pub fn rotation(&self, bone: usize, time: f32) -> Quat {
         let n = self.times.len();
         if n == 0 {
