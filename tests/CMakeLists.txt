@@ -78,6 +78,29 @@ add_test(NAME port_example1
           -DMODELS=${POSEWARP_MODELS_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/port
           -P ${CMAKE_CURRENT_SOURCE_DIR}/port/run.cmake)
 
+# A second program in the listing's style (tests/port/program2.cpp), one
+# source compiled against the transcription and against the kit, compared
+# row by row, arrays and calls (tests/port/program2.cmake).
+add_executable(program2_original port/program2.cpp ${POSEWARP_LEGACY_CPP}/ie/ie.cpp
+  ${POSEWARP_LEGACY_CPP}/CMorphData.cpp ${POSEWARP_LEGACY_CPP}/CWarping.cpp ${POSEWARP_LEGACY_CPP}/bSpline.cpp
+  ${POSEWARP_LEGACY_CPP}/graph.cpp)
+set_target_properties(program2_original PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
+target_include_directories(program2_original PRIVATE ${POSEWARP_LEGACY_CPP} ${POSEWARP_LEGACY_CPP}/ie)
+target_compile_options(program2_original PRIVATE -w)
+target_link_libraries(program2_original PRIVATE posewarp::posewarp)
+add_executable(program2_kit port/program2.cpp)
+set_target_properties(program2_kit PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
+target_compile_definitions(program2_kit PRIVATE POSEWARP_KIT)
+target_compile_options(program2_kit PRIVATE ${POSEWARP_WARNINGS} -Werror)
+target_link_libraries(program2_kit PRIVATE posewarp::posewarp)
+add_executable(program2_compare port/compare2.cpp)
+set_target_properties(program2_compare PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
+target_compile_options(program2_compare PRIVATE ${POSEWARP_WARNINGS})
+add_test(NAME port_program2
+  COMMAND ${CMAKE_COMMAND} -DKIT=$<TARGET_FILE:program2_kit> -DORIG=$<TARGET_FILE:program2_original>
+          -DCMP=$<TARGET_FILE:program2_compare> -DMODELS=${POSEWARP_MODELS_DIR}
+          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/program2 -P ${CMAKE_CURRENT_SOURCE_DIR}/port/program2.cmake)
+
 # A build without the io feature: the library links and its header compiles
 # a C program that sees no file-format functions (tests/no_io.cmake).
 add_test(NAME no_io_build

@@ -469,16 +469,41 @@ public:
         });
         return r;
     }
-    /// Fills `m_pSignalArray` (the signal and its low passes) from the library.
-    ieResult fillLowPasses() {
+    /// Fills `m_pSignalArray` (the signal and its low passes) from the
+    /// library: `levels` of them (legacy: m_noFrequencyBands as it stands,
+    /// as the original's calculateLowPass reads it), or every one the
+    /// arrays have (`levels` below 0, the clean mode; the band count reset).
+    ieResult fillLowPasses(int levels = -1) {
         if (!m_handle) return detail::fail(IE_E_NOTINIT, "CMorphData: no samples (SampleAnimation first)");
-        m_noFrequencyBands = m_bands;
-        for (int k = 0; k < m_noFrequencyBands; ++k) {
+        if (levels < 0) m_noFrequencyBands = levels = m_bands;
+        if (levels > m_bands)
+            return detail::fail(IE_E_LEGACY_BOUNDS, "calculateLowPass: m_noFrequencyBands is past the arrays' levels");
+        for (int k = 0; k < levels; ++k) {
             ieResult r = fillSignal(m_pSignalArray[k], [&](size_t b, uint32_t c, float* o, size_t n) {
                 return pw_morph_data_low_pass_signal(m_handle.get(), b, size_t(k), c, o, n, detail::length());
             });
             if (Failed(r)) return r;
         }
+        return IE_S_OK;
+    }
+    /// The original's eulerBandPass on these arrays: band i is level i less
+    /// level i + 1 for i below m_noFrequencyBands - 1 (timed by level 0),
+    /// and the last band the last level's values (its times left as they were).
+    ieResult bandsFromLevels() {
+        int nfb = m_noFrequencyBands;
+        if (nfb < 1 || nfb > m_bands)
+            return detail::fail(IE_E_LEGACY_BOUNDS, "eulerBandPass: m_noFrequencyBands is outside the arrays' bands");
+        for (int i = 0; i < nfb - 1; ++i)
+            for (int j = 0; j < m_noBoneTracks; ++j)
+                for (int k = 0; k < m_noSamples; ++k) {
+                    const EULER &a = m_pSignalArray[i].SignalBone[j].pSigEuler[k],
+                                &b = m_pSignalArray[i + 1].SignalBone[j].pSigEuler[k];
+                    m_pBandPassArray[i].SignalBone[j].pSigEuler[k] = EULER{a.x - b.x, a.y - b.y, a.z - b.z};
+                    m_pBandPassArray[i].SignalBone[j].time[k] = m_pSignalArray[0].SignalBone[j].time[k];
+                }
+        for (int j = 0; j < m_noBoneTracks; ++j)
+            for (int k = 0; k < m_noSamples; ++k)
+                m_pBandPassArray[nfb - 1].SignalBone[j].pSigEuler[k] = m_pSignalArray[nfb - 1].SignalBone[j].pSigEuler[k];
         return IE_S_OK;
     }
     /// Fills `m_pBandPassArray` with the bands from the library.
@@ -493,6 +518,24 @@ public:
             if (Failed(r)) return r;
         }
         return IE_S_OK;
+    }
+    /// The arrays the original's init leaves in m_Result, whose band pass 0
+    /// (the shifted signal) is filled: calculateResultLowPass copies it to
+    /// m_pSignalArray[0], writes its low pass (`smoothed`'s signal) to
+    /// m_pSignalArray[1] and the sample times to m_pBoneSampleArray; the
+    /// sampled rotations and positions stay as initB left them (zeros).
+    ieResult asResultOfInit(const pw_morph_data* smoothed) {
+        if (m_noFrequencyBands < 1 || !m_handle) return IE_S_OK;  // a window too short for two levels
+        for (int b = 0; b < m_noBoneTracks; ++b)
+            for (int i = 0; i < m_noSamples; ++i) {
+                m_pSignalArray[0].SignalBone[b].pSigEuler[i] = m_pBandPassArray[0].SignalBone[b].pSigEuler[i];
+                m_pSignalArray[0].SignalBone[b].time[i] = m_pBandPassArray[0].SignalBone[b].time[i];
+                m_pBoneSampleArray[b].pRotKeys[i] = ROT_KEY{m_pBandPassArray[0].SignalBone[b].time[i], QUATERNION{}};
+                m_pBoneSampleArray[b].pPosKeys[i] = POS_KEY{};
+            }
+        return fillSignal(m_pSignalArray[1], [&](size_t b, uint32_t c, float* o, size_t n) {
+            return pw_morph_data_signal(smoothed, b, c, o, n, detail::length());
+        });
     }
     /// Overwrites band pass 0 of bone `b`, channel `c` (0 x, 1 y, 2 z) with `values`.
     void setBand0(size_t b, uint32_t c, const float* values, const float* times) {
@@ -572,6 +615,47 @@ struct RotTable {
     }
     BONE_SAMPLES* data() { return bones.empty() ? nullptr : bones.data(); }
 };
+/// The original's QuatLerp: shortest-arc normalised LERP.
+inline QUATERNION quatLerp(const QUATERNION& a, const QUATERNION& b, float t) {
+    float d = a.x * b.x + a.y * b.y + a.z * b.z + a.w * b.w;
+    float s = d < 0.0f ? -1.0f : 1.0f;
+    QUATERNION r{a.x + (s * b.x - a.x) * t, a.y + (s * b.y - a.y) * t, a.z + (s * b.z - a.z) * t,
+                 a.w + (s * b.w - a.w) * t};
+    float l = std::sqrt(r.x * r.x + r.y * r.y + r.z * r.z + r.w * r.w);
+    return QUATERNION{r.x / l, r.y / l, r.z / l, r.w / l};
+}
+/// The original's table read (getRotation and the readers like it): a
+/// binary search over `search` entries, the first or last entry outside,
+/// else QuatLerp between the two around `time`. An entry at or past `size`
+/// (the search wider than the table) is where the original reads past an
+/// array: IE_E_LEGACY_BOUNDS.
+inline ieResult searchRead(const float* times, const QUATERNION* rots, int search, int size, float time, QUATERNION& out,
+                           const char* method) {
+    auto past = [&]() {
+        return fail(IE_E_LEGACY_BOUNDS, (std::string("CWarping::") + method + ": the original reads past its table").c_str());
+    };
+    ieInt16 low = -1, high = ieInt16(search), element;
+    while ((element = ieInt16((high - low) / 2)) > 0) {
+        if (low + element >= size) return past();
+        if (times[low + element] < time) low = ieInt16(low + element);
+        else high = ieInt16(low + element);
+    }
+    if (low == -1) {
+        if (size < 1) return past();
+        out = rots[0];
+        return IE_S_OK;
+    }
+    if (high == search) {
+        if (search - 1 >= size) return past();
+        out = rots[search - 1];
+        return IE_S_OK;
+    }
+    if (low + 1 >= size) return past();
+    float len = times[low + 1] - times[low];
+    float f = len > 0 ? (time - times[low]) / len : 0.0f;
+    out = quatLerp(rots[low], rots[low + 1], f);
+    return IE_S_OK;
+}
 }  // namespace detail
 
 /// The original's CWarping: init with a walk and a pose, then read the
@@ -640,6 +724,7 @@ public:
         m_lowPassBones.clear();
         m_lowPassQuats.clear();
         m_lowPassTimes.clear();
+        m_lowPassLevels = -1;
         m_pQ1PassDisplayArray = m_pQDisplayArray = m_pQBlendedWarpDisplayArray = nullptr;
         m_pQLowPassArray = nullptr;
         m_BlendedWarpSize = 0;
@@ -698,8 +783,20 @@ public:
     ieResult getRotation(ieUInt16 index, QUATERNION* pRot, float time) {
         return read(m_warp, PW_SOURCE_SAMPLED, index, pRot, time);
     }
-    /// Low pass `lowPassIndex` of the sampled walk at `time`.
+    /// Low pass `lowPassIndex` at `time`: from m_pQLowPassArray as the
+    /// original reads it (fillQSignalArray's table, searched over
+    /// m_Source.m_noSamples entries, then QuatLerp), or, after an init
+    /// without fillQSignalArray (where the original's array is NULL), the
+    /// library's low pass of the sampled walk.
     ieResult getLowPassRotation(ieUInt16 boneIndex, QUATERNION& Rot, ieUInt16 lowPassIndex, float time) {
+        if (m_lowPassLevels >= 0) {
+            if (lowPassIndex >= m_lowPassLevels || boneIndex >= m_lowPassBonesCount)
+                return detail::fail(IE_E_BOUNDS, "CWarping::getLowPassRotation: band or bone out of range");
+            if (!std::isfinite(time)) return detail::fail(IE_E_INVALIDARG, "CWarping::getLowPassRotation: time is not finite");
+            const QSIGNAL_BONE& sb = m_pQLowPassArray[lowPassIndex].SignalBone[boneIndex];
+            return detail::searchRead(sb.time, sb.pSigQuaternion, m_Source.m_noSamples, m_lowPassSamples, time, Rot,
+                                      "getLowPassRotation");
+        }
         if (!m_warp) return notInit();
         pw_quat q{};
         pw_status s = pw_warping_low_pass_rotation(m_warp.get(), boneIndex, lowPassIndex, time, &q);
@@ -739,18 +836,44 @@ public:
         const pw_clip* c = Animation->clip();
         if (!c) return detail::noClip("CWarping::SampleAnimation: the animation");
         pw_sample_window w{m_WarpStartTime, m_WarpEndTime, 15.0f};
+        // legacy: as the original, into the arrays initA / initB sized (their
+        // samples from m_WarpStartTime at 15 Hz, their bones); data not yet
+        // sized is sized by the window (the original would sample nothing)
+        bool sized = m_mode == PW_MODE_LEGACY && data.m_noSamples > 0 && data.m_noBoneTracks > 0;
+        if (sized) {
+            if (size_t(data.m_noBoneTracks) != Animation->getNumBones())
+                return detail::fail(IE_E_MISMATCH, "CWarping::SampleAnimation: the data is sized for another bone count");
+            if (data.m_noSamples < 3)
+                return detail::fail(IE_E_INVALIDARG, "CWarping::SampleAnimation: the data holds fewer than 3 samples");
+            w.end = m_WarpStartTime + float(data.m_noSamples - 1) / 15.0f;
+        }
         pw_morph_data* m = nullptr;
         pw_status s = pw_morph_data_new(c, &w, m_mode, &m);
         if (s != PW_OK) return detail::fail(s);
+        size_t got = 0;
+        if (sized && (pw_morph_data_sample_count(m, &got) != PW_OK || got != size_t(data.m_noSamples))) {
+            pw_morph_data_free(m);
+            return detail::fail(IE_E_FAIL, "CWarping::SampleAnimation: the samples do not fit the data's size");
+        }
         return data.assign(posewarp::MorphData(m), c);
     }
     /// Fills `data.m_pSignalArray` (signal and low passes) and its bands.
+    /// Legacy: as the original, m_noFrequencyBands levels as it stands (1
+    /// after convertAnimToEulers: the signal alone, no low pass) and the
+    /// bands from them (eulerBandPass); clean: every level and band.
     ieResult calculateLowPass(CMorphData& data) {
+        if (m_mode == PW_MODE_LEGACY) {
+            ieResult r = data.fillLowPasses(data.m_noFrequencyBands);
+            return Failed(r) ? r : data.bandsFromLevels();
+        }
         ieResult r = data.fillLowPasses();
         return Failed(r) ? r : data.fillBands();
     }
-    /// Fills `data.m_pBandPassArray` with the bands.
-    ieResult eulerBandPass(CMorphData& data) { return data.fillBands(); }
+    /// Fills `data.m_pBandPassArray` with the bands (legacy: from its
+    /// m_pSignalArray levels as they stand, as the original).
+    ieResult eulerBandPass(CMorphData& data) {
+        return m_mode == PW_MODE_LEGACY ? data.bandsFromLevels() : data.fillBands();
+    }
     /// Fills `data.m_pBandPassArray[0]` with the Euler signal and sets the
     /// band count to 1 (init does this to m_Source and m_BlendedAnim).
     ieResult convertAnimToEulers(CMorphData& anim) {
@@ -774,9 +897,43 @@ public:
         return initDone();
     }
     ieResult fillNonFilteredTimeWarpQDisplayArray() { return initDone(); }
+    /// m_pQLowPassArray from `data`'s low-pass levels (its m_pSignalArray,
+    /// m_noFrequencyBands of them) as the original converts them: each
+    /// Euler triple to a quaternion (convertToQuaternion), then every one
+    /// whose dot with the one before is below 1 negated (nearly all: the
+    /// original's test). getLowPassRotation reads it. Works on any CWarping,
+    /// initialised or not (a filter helper, as in Example1).
     ieResult fillQSignalArray(CMorphData& data) {
-        (void)data;
-        return initDone();
+        int levels = data.m_noFrequencyBands, bones = data.m_noBoneTracks, n = data.m_noSamples;
+        if (levels < 0 || levels > data.bandCount() || !data.m_pSignalArray)
+            return detail::fail(IE_E_LEGACY_BOUNDS, "CWarping::fillQSignalArray: m_noFrequencyBands past the arrays");
+        size_t L = size_t(levels), B = size_t(bones), N = size_t(n);
+        m_lowPassQuats.assign(L * B * N, QUATERNION{});
+        m_lowPassTimes.assign(L * B * N, 0.0f);
+        m_lowPassBones.assign(L * B, QSIGNAL_BONE{});
+        m_lowPass.assign(L + 1, QSIGNAL{nullptr});
+        for (size_t i = 0; i < L; ++i) {
+            m_lowPass[i].SignalBone = m_lowPassBones.data() + i * B;
+            for (size_t j = 0; j < B; ++j) {
+                size_t off = (i * B + j) * N;
+                m_lowPassBones[i * B + j] = QSIGNAL_BONE{m_lowPassTimes.data() + off, m_lowPassQuats.data() + off};
+                for (size_t k = 0; k < N; ++k) {
+                    QUATERNION& q = m_lowPassQuats[off + k];
+                    convertToQuaternion(data.m_pSignalArray[i].SignalBone[j].pSigEuler[k], q);
+                    m_lowPassTimes[off + k] = data.m_pSignalArray[i].SignalBone[j].time[k];
+                }
+                for (size_t k = 1; k < N; ++k) {
+                    QUATERNION& q = m_lowPassQuats[off + k];
+                    const QUATERNION& p = m_lowPassQuats[off + k - 1];
+                    if (q.x * p.x + q.y * p.y + q.z * p.z + q.w * p.w < 1) q = QUATERNION{-q.x, -q.y, -q.z, -q.w};
+                }
+            }
+        }
+        m_lowPassLevels = levels;
+        m_lowPassBonesCount = bones;
+        m_lowPassSamples = n;
+        m_pQLowPassArray = m_lowPass.data();
+        return IE_S_OK;
     }
     /// The filtered time-warp flow (band sums after CSederberg on every band)
     /// and the display arrays of eulerSumPassBands are not exposed by the
@@ -808,7 +965,15 @@ public:
         if (!Animation.get()) return detail::fail(IE_E_POINTER, "CWarping::getBlendedWarp: NULL animation");
         const pw_clip* walk = Animation->clip();
         if (!walk) return detail::noClip("CWarping::getBlendedWarp: the animation");
-        return build(walk, m_pose, pw_schedule{walk1, blend1, warp, blend2});
+        if (m_mode != PW_MODE_LEGACY) return build(walk, m_pose, pw_schedule{walk1, blend1, warp, blend2});
+        // as the original: the table baked again from init's warp (its
+        // sampled walk and its result) over `Animation`; nothing else changes
+        pw_schedule schedule{walk1, blend1, warp, blend2};
+        pw_warping* w = nullptr;
+        pw_status s = pw_warping_with_legacy_blend(m_warp.get(), walk, &schedule, &w);
+        if (s != PW_OK) return detail::fail(s);
+        m_warp = posewarp::Warping(w);
+        return fillBlendedTable(walk);
     }
     /// The blended warp at `time`.
     ieResult getBlendedWarpRotation(ieUInt16 boneIndex, QUATERNION& Rot, float time) {
@@ -890,15 +1055,20 @@ private:
             return detail::fail(s);
         passBand = posewarp::Warping(g);
 
-        pw_morph_data *src = nullptr, *res = nullptr, *pz = nullptr;
+        pw_morph_data *src = nullptr, *res = nullptr, *smooth = nullptr, *pz = nullptr;
         if ((s = pw_warping_morph_data(warp.get(), PW_MORPH_SOURCE, &src)) != PW_OK) return detail::fail(s);
         posewarp::MorphData source(src);
-        if ((s = pw_warping_morph_data(warp.get(), PW_MORPH_RESULT, &res)) != PW_OK) return detail::fail(s);
+        // m_Result's band pass 0 is the shifted (or time-warped) signal before
+        // calculateResultLowPass; the smoothed one is its m_pSignalArray[1]
+        if ((s = pw_warping_morph_data(morphed.get(), PW_MORPH_RESULT, &res)) != PW_OK) return detail::fail(s);
         posewarp::MorphData result(res);
+        if ((s = pw_warping_morph_data(warp.get(), PW_MORPH_RESULT, &smooth)) != PW_OK) return detail::fail(s);
+        posewarp::MorphData smoothed(smooth);
         if ((s = pw_morph_data_new(pose, &c.window, m_mode, &pz)) != PW_OK) return detail::fail(s);
         posewarp::MorphData poseData(pz);
         if (Failed(r = m_Source.assign(std::move(source), walk))) return r;
         if (Failed(r = m_Result.assign(std::move(result), walk))) return r;
+        if (m_mode == PW_MODE_LEGACY && Failed(r = m_Result.asResultOfInit(smoothed.get()))) return r;
         if (Failed(r = m_BlendedAnim.assign(std::move(poseData), pose))) return r;
         m_warp = std::move(warp);
         m_morphed = std::move(morphed);
@@ -919,28 +1089,26 @@ private:
             for (int k = 0; k < n; ++k) {
                 float t = m_Source.m_pBoneSampleArray[b].pRotKeys[k].time;
                 QUATERNION q{}, d{};
+                if (m_mode == PW_MODE_LEGACY && m_Result.bandCount() > 0) {
+                    // as calculateResultLowPass and fillNonFilteredTimeWarpQDisplayArray
+                    // write them: m_Result's low pass and band pass 0 through
+                    // convertToQuaternion, signs as that formula gives them
+                    const SIGNAL_BONE &one = m_Result.m_pSignalArray[1].SignalBone[b],
+                                      &shifted = m_Result.m_pBandPassArray[0].SignalBone[b];
+                    convertToQuaternion(one.pSigEuler[k], q);
+                    convertToQuaternion(shifted.pSigEuler[k], d);
+                    m_one.bones[size_t(b)].pRotKeys[k] = ROT_KEY{one.time[k], q};
+                    m_display.bones[size_t(b)].pRotKeys[k] = ROT_KEY{shifted.time[k], d};
+                    continue;
+                }
                 ieResult r = get1PassRotation(ieUInt16(b), &q, t);
                 if (Succeeded(r)) r = getMorphedRotation(ieUInt16(b), &d, t);
                 if (Failed(r)) return r;
                 m_one.bones[size_t(b)].pRotKeys[k] = ROT_KEY{t, q};
                 m_display.bones[size_t(b)].pRotKeys[k] = ROT_KEY{t, d};
             }
-        // the blended table at the original's times: 0, 1/15, ... while below the length
-        float length = 0.0f;
-        pw_status s = pw_clip_duration(walk, &length);
-        if (s != PW_OK) return detail::fail(s);
-        std::vector<float> times;
-        for (float t = 0.0f; t < length && times.size() < size_t(PW_MAX_SAMPLES); t = t + 1.0f / 15.0f)
-            times.push_back(t);
-        m_blended.resize(bones, int(times.size()));
-        for (int b = 0; b < bones; ++b)
-            for (size_t k = 0; k < times.size(); ++k) {
-                QUATERNION q{};
-                // the original's own table has entries its reads cannot reach; keep what is defined
-                if (Failed(getBlendedWarpRotation(ieUInt16(b), q, times[k]))) q = QUATERNION{0, 0, 0, 1};
-                m_blended.bones[size_t(b)].pRotKeys[k] = ROT_KEY{times[k], q};
-            }
-        detail::lastError().clear();
+        ieResult r = fillBlendedTable(walk);
+        if (Failed(r)) return r;
         // low passes as quaternions, at the samples
         size_t bands = size_t(m_Source.bandCount());
         m_lowPassQuats.assign(bands * size_t(bones) * size_t(n), QUATERNION{});
@@ -965,9 +1133,47 @@ private:
         }
         m_pQ1PassDisplayArray = m_one.data();
         m_pQDisplayArray = m_display.data();
+        m_pQLowPassArray = bands ? m_lowPass.data() : nullptr;
+        return IE_S_OK;
+    }
+
+    /// m_pQBlendedWarpDisplayArray: in legacy mode the original's table as
+    /// getBlendedWarp bakes it (the library's); in the clean mode the
+    /// blended warp evaluated at the same times (0, 1/15, ... while below
+    /// the walk's length).
+    ieResult fillBlendedTable(const pw_clip* walk) {
+        int bones = m_Source.m_noBoneTracks;
+        pw_status s = PW_OK;
+        if (m_mode == PW_MODE_LEGACY) {
+            std::vector<pw_rotation_key> keys;
+            for (int b = 0; b < bones; ++b) {
+                size_t n = 0;
+                if ((s = pw_warping_legacy_blend_table(m_warp.get(), size_t(b), nullptr, 0, &n)) != PW_OK) return detail::fail(s);
+                if (b == 0) m_blended.resize(bones, int(n));
+                keys.resize(n);
+                if ((s = pw_warping_legacy_blend_table(m_warp.get(), size_t(b), keys.data(), n, &n)) != PW_OK)
+                    return detail::fail(s);
+                for (size_t k = 0; k < n && int(k) < m_blended.size; ++k)
+                    m_blended.bones[size_t(b)].pRotKeys[k] = ROT_KEY{keys[k].time, detail::ie(keys[k].rotation)};
+            }
+            if (bones == 0) m_blended.resize(0, 0);
+        } else {
+            float length = 0.0f;
+            if ((s = pw_clip_duration(walk, &length)) != PW_OK) return detail::fail(s);
+            std::vector<float> times;
+            for (float t = 0.0f; t < length && times.size() < size_t(PW_MAX_SAMPLES); t = t + 1.0f / 15.0f)
+                times.push_back(t);
+            m_blended.resize(bones, int(times.size()));
+            for (int b = 0; b < bones; ++b)
+                for (size_t k = 0; k < times.size(); ++k) {
+                    QUATERNION q{};
+                    ieResult r = getBlendedWarpRotation(ieUInt16(b), q, times[k]);
+                    if (Failed(r)) return r;
+                    m_blended.bones[size_t(b)].pRotKeys[k] = ROT_KEY{times[k], q};
+                }
+        }
         m_pQBlendedWarpDisplayArray = m_blended.data();
         m_BlendedWarpSize = m_blended.size;
-        m_pQLowPassArray = bands ? m_lowPass.data() : nullptr;
         return IE_S_OK;
     }
 
@@ -977,6 +1183,8 @@ private:
     const pw_clip* m_pose = nullptr;
     detail::RotTable m_one, m_display, m_blended;
     std::vector<QSIGNAL> m_lowPass;
+    /// Levels, bones and samples of a table fillQSignalArray made (-1: none).
+    int m_lowPassLevels = -1, m_lowPassBonesCount = 0, m_lowPassSamples = 0;
     std::vector<QSIGNAL_BONE> m_lowPassBones;
     std::vector<QUATERNION> m_lowPassQuats;
     std::vector<float> m_lowPassTimes;
@@ -992,11 +1200,14 @@ struct MYPOINT {
 
 namespace IE {
 
-/// The original's CSederberg: time warps `a` (across the grid's side, the
-/// target) against `b` (the source) per bone and Euler channel (thesis 6.5,
-/// 6.6) and writes the warped signal into `result.m_pBandPassArray[0]`,
-/// timed by `a` (timeReassignment). The constructor cannot return a code:
-/// read getResult(). Legacy arithmetic by default, as the original's.
+/// The original's CSederberg: time warps `a` (down the grid's side, the
+/// target) against `b` (the source) per band, Euler channel and bone
+/// (thesis 6.5, 6.6) and writes the warped signals into `result`'s band
+/// passes, timed by `a` (timeReassignment). Legacy mode (the default, as
+/// the original's) reads the arrays as they stand, every one of `a`'s
+/// m_noFrequencyBands bands (1 after convertAnimToEulers, 5 after
+/// calculateLowPass on 4 s); the clean mode warps the libraries' signals
+/// into band 0. The constructor cannot return a code: read getResult().
 class CSederberg {
 public:
     CSederberg(CMorphData& a, CMorphData& b, CMorphData& result, float morphStartTime, float morphEndTime,
@@ -1031,13 +1242,61 @@ public:
     float m_WarpEndTime = 0.0f;
     /// Emptied at the end of each grid by the original's findOptimalPath; empty here too.
     std::vector<MYPOINT> m_vOptimalPath;
-    /// The last grid's result (the last bone's z channel): (time, value) per sample of `a`.
+    /// The last grid's result (the last band's z channel of the last bone):
+    /// legacy, the original's m_vPathResult, the path's (time, value)
+    /// points; clean, `a`'s sample times and the warped values.
     std::vector<MYPOINT> m_vPathResult;
-    /// The library's handle (NULL when the constructor failed), for paths and signals.
+    /// The library's handle, clean mode only (NULL in legacy mode, which
+    /// warps the arrays one grid at a time, and when the constructor failed).
     const pw_timewarp* handle() const { return m_warp.get(); }
 
 private:
+    /// Legacy: the original's loops on the arrays as they stand: for each of
+    /// `a`'s m_noFrequencyBands bands, each channel and bone, one grid of
+    /// `a`'s band (down) against `b`'s (across), its first m_noSamples points
+    /// into `result`'s band; then `a`'s times (timeReassignment).
+    ieResult runArrays(CMorphData& a, CMorphData& b, CMorphData& result) {
+        int bands = a.m_noFrequencyBands, bones = a.m_noBoneTracks, na = a.m_noSamples, nb = b.m_noSamples;
+        if (!a.m_pBandPassArray || !b.m_pBandPassArray || bands < 1 || bands > a.bandCount() || bands > b.bandCount())
+            return detail::fail(IE_E_NOTINIT, "CSederberg: a and b need band passes (SampleAnimation and convertAnimToEulers, or calculateLowPass)");
+        if (b.m_noBoneTracks < bones || result.m_noBoneTracks < bones || result.m_noSamples < na ||
+            result.bandCount() < bands)
+            return detail::fail(IE_E_MISMATCH, "CSederberg: b and result must hold a's bones, samples and bands (initB or SampleAnimation)");
+        std::vector<pw_point> down(static_cast<size_t>(na)), across(static_cast<size_t>(nb)),
+            out(static_cast<size_t>(na + nb) * 2);
+        std::vector<MYPOINT> last;
+        for (int i = 0; i < bands; ++i)
+            for (int c = 0; c < 3; ++c)
+                for (int j = 0; j < bones; ++j) {
+                    auto value = [c](const EULER& e) { return c == 0 ? e.x : c == 1 ? e.y : e.z; };
+                    const SIGNAL_BONE &sa = a.m_pBandPassArray[i].SignalBone[j], &sb = b.m_pBandPassArray[i].SignalBone[j];
+                    for (int k = 0; k < na; ++k) down[size_t(k)] = pw_point{sa.time[k], value(sa.pSigEuler[k])};
+                    for (int k = 0; k < nb; ++k) across[size_t(k)] = pw_point{sb.time[k], value(sb.pSigEuler[k])};
+                    size_t got = 0;
+                    pw_status s = pw_legacy_sederberg_grid(down.data(), down.size(), across.data(), across.size(), nullptr,
+                                                           out.data(), out.size(), &got);
+                    if (s != PW_OK) return detail::fail(s);
+                    if (got < size_t(na))
+                        return detail::fail(IE_E_LEGACY_BOUNDS, "CSederberg: the original reads m_vPathResult past its end");
+                    SIGNAL_BONE& r = result.m_pBandPassArray[i].SignalBone[j];
+                    for (int m = 0; m < na; ++m) {
+                        r.time[m] = out[size_t(m)].x;
+                        EULER& e = r.pSigEuler[m];
+                        (c == 0 ? e.x : c == 1 ? e.y : e.z) = out[size_t(m)].y;
+                    }
+                    last.resize(got);
+                    for (size_t m = 0; m < got; ++m) last[m] = MYPOINT{out[m].x, out[m].y};
+                }
+        for (int i = 0; i < bands; ++i)
+            for (int j = 0; j < bones; ++j)
+                for (int k = 0; k < na; ++k)
+                    result.m_pBandPassArray[i].SignalBone[j].time[k] = a.m_pBandPassArray[i].SignalBone[j].time[k];
+        m_vPathResult = std::move(last);
+        return IE_S_OK;
+    }
+
     ieResult run(CMorphData& a, CMorphData& b, CMorphData& result, pw_mode mode) {
+        if (mode == PW_MODE_LEGACY) return runArrays(a, b, result);
         if (!a.handle() || !b.handle())
             return detail::fail(IE_E_NOTINIT, "CSederberg: a and b need samples (SampleAnimation or a CWarping's)");
         if (result.m_noBoneTracks != a.m_noBoneTracks || result.m_noSamples != a.m_noSamples)

@@ -140,11 +140,23 @@ static void bad_input() {
     // bad schedule times: out of order, outside the window, NaN
     CHECK(warping.getBlendedWarp(5.0f, 4.0f, 3.0f, 2.5f, w) == IE_E_INVALIDARG);
     CHECK(std::strstr(ieLastError(), "schedule") != nullptr);
-    CHECK(warping.getBlendedWarp(1.0f, 3.0f, 4.0f, 5.0f, w) == IE_E_INVALIDARG);
     CHECK(warping.getBlendedWarp(2.0f, NAN, 4.0f, 5.0f, w) == IE_E_INVALIDARG);
     CHECK(warping.getBlendedWarp(2.0f, 3.5f, 4.5f, 6.0f, none) == IE_E_POINTER);
-    // a refused schedule keeps the warp it had
-    CHECK(Succeeded(warping.getBlendedWarpRotation(0, q, 3.0f)));
+    // a refused schedule keeps the table it had
+    CHECK(warping.m_BlendedWarpSize == 17 && warping.m_pQBlendedWarpDisplayArray != nullptr);
+    // (#26, 3) on the 1.1 s walk the original's getBlendedWarpRotation reads
+    // past its 17-entry table at every time (its search spans 61 entries)
+    CHECK(warping.getBlendedWarpRotation(0, q, 3.0f) == IE_E_LEGACY_BOUNDS);
+    CHECK(std::strstr(ieLastError(), "getBlendedWarpRotation") != nullptr);
+    // the original takes schedule times outside the sampled window (its table
+    // reads the sampled walk, clamped, before walk1): legacy mode does too
+    CHECK(Succeeded(warping.getBlendedWarp(1.0f, 3.0f, 4.0f, 5.0f, w)));
+    {
+        CWarping clean(PW_MODE_CLEAN);
+        CHECK(Succeeded(clean.init(w, p)));
+        CHECK(clean.getBlendedWarp(1.0f, 3.0f, 4.0f, 5.0f, w) == IE_E_INVALIDARG);
+        CHECK(Succeeded(clean.getBlendedWarpRotation(0, q, 3.0f)));
+    }
     CHECK(warping.eulerSumMorphed() == IE_E_NOTIMPL);
     CHECK(warping.fillQDisplayArray(warping.m_Source) == IE_E_NOTIMPL);
     CHECK(warping.lowPassTimeWarpedSignal() == IE_E_NOTIMPL);
@@ -202,11 +214,19 @@ static void members() {
         CHECK(same(back, pq, 1e-5f));
         // the low passes as quaternions and calculateLowPass's arrays
         CHECK(warping.m_pQLowPassArray != nullptr);
-        CHECK(Succeeded(warping.calculateLowPass(warping.m_Source)));
-        CHECK(warping.m_Source.m_noFrequencyBands == 5);
         QUATERNION lp{};
         CHECK(Succeeded(warping.getLowPassRotation(4, lp, 3, 3.0f)));
         CHECK(same(lp, warping.m_pQLowPassArray[3].SignalBone[4].pSigQuaternion[15], 1e-5f));
+        // (#26, 9) init's convertAnimToEulers leaves m_Source one band: the
+        // original's calculateLowPass then converts the signal and filters
+        // nothing, and its fillQSignalArray makes one level (legacy); the
+        // clean mode filters every band
+        bool legacy = mode == PW_MODE_LEGACY;
+        CHECK(Succeeded(warping.calculateLowPass(warping.m_Source)));
+        CHECK(warping.m_Source.m_noFrequencyBands == (legacy ? 1 : 5));
+        CHECK(Succeeded(warping.fillQSignalArray(warping.m_Source)));
+        CHECK(Succeeded(warping.getLowPassRotation(4, lp, 0, 3.0f)));
+        CHECK((warping.getLowPassRotation(4, lp, 3, 3.0f) == IE_E_BOUNDS) == legacy);
     }
 }
 
@@ -249,12 +269,19 @@ static void sederberg() {
         CSederberg s(warping.m_Source, warping.m_BlendedAnim, result, warping.m_WarpStartTime, warping.m_WarpEndTime,
                      mode);
         CHECK(Succeeded(s.getResult()));
-        CHECK(s.handle() != nullptr && s.m_NoDownPoints == 61 && s.m_NoAcrossPoints == 61);
-        CHECK(s.m_vPathResult.size() == 61);
+        CHECK(s.m_NoDownPoints == 61 && s.m_NoAcrossPoints == 61);
+        // legacy: the original's m_vPathResult, the last grid's path points
+        // (at least a's 61); clean: a's samples
+        CHECK(mode == PW_MODE_LEGACY ? s.handle() == nullptr && s.m_vPathResult.size() >= 61
+                                     : s.handle() != nullptr && s.m_vPathResult.size() == 61);
         // the result's band 0 is the library's warped signal, timed by a
+        // (legacy: grid by grid on the arrays, as the library's legacy warp of the banks)
+        pw_timewarp* t = nullptr;
+        CHECK(pw_timewarp_new(warping.m_Source.handle(), warping.m_BlendedAnim.handle(), nullptr, mode, &t) == PW_OK);
+        posewarp::TimeWarp whole(t);
         std::vector<float> v(61);
         size_t n = 0;
-        CHECK(pw_timewarp_signal(s.handle(), 20, PW_CHANNEL_BANK, v.data(), v.size(), &n) == PW_OK && n == 61);
+        CHECK(pw_timewarp_signal(whole.get(), 20, PW_CHANNEL_BANK, v.data(), v.size(), &n) == PW_OK && n == 61);
         bool equal = true;
         for (int k = 0; k < 61; ++k) {
             equal = equal && result.m_pBandPassArray[0].SignalBone[20].pSigEuler[k].z == v[size_t(k)];

@@ -1,0 +1,32 @@
+# ctest port_program2: tests/port/program2.cpp built on the port kit (legacy
+# mode) and on the transcription, its printouts compared row by row
+# (tests/port/compare2.cpp, 1e-5). The divergences docs/PORTING.md states
+# are passed as --known: counted, and failed when nothing differs there.
+foreach(v KIT ORIG CMP MODELS WORK_DIR)
+  if(NOT DEFINED ${v})
+    message(FATAL_ERROR "port_program2: ${v} is not set")
+  endif()
+endforeach()
+set(CMU "${MODELS}/BVH/01_01.bvh")
+if(NOT EXISTS "${CMU}")
+  message(FATAL_ERROR "port_program2: ${CMU} is missing: install Debian's assimp-testmodels (scripts/test.sh does)")
+endif()
+file(MAKE_DIRECTORY "${WORK_DIR}")
+# docs/PORTING.md, "The second program": CSederberg on filtered banks, one
+# value of 12,810 off by 3.5e-5 (the bands going in differ from the
+# original's by float rounding, at most 4.8e-7, and its path search carries
+# that further at one sample)
+set(KNOWN --known S3.band.4.1.38:1)
+foreach(side KIT ORIG)
+  execute_process(COMMAND "${${side}}" "${CMU}" OUTPUT_FILE "${WORK_DIR}/${side}.txt" ERROR_VARIABLE err
+                  RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "port_program2: ${side} failed (${rc}): ${err}")
+  endif()
+endforeach()
+execute_process(COMMAND "${CMP}" "${WORK_DIR}/KIT.txt" "${WORK_DIR}/ORIG.txt" ${KNOWN}
+                OUTPUT_VARIABLE out RESULT_VARIABLE rc)
+message(STATUS "port_program2:\n${out}")
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "port_program2: the kit and the transcription differ")
+endif()
