@@ -27,6 +27,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -175,6 +176,15 @@ struct QSIGNAL {
 
 namespace detail {
 inline pw_quat pw(const QUATERNION& q) { return pw_quat{q.x, q.y, q.z, q.w}; }
+/// The original's QuatLerp: shortest-arc normalised LERP.
+inline QUATERNION quatLerp(const QUATERNION& a, const QUATERNION& b, float t) {
+    float d = a.x * b.x + a.y * b.y + a.z * b.z + a.w * b.w;
+    float s = d < 0.0f ? -1.0f : 1.0f;
+    QUATERNION r{a.x + (s * b.x - a.x) * t, a.y + (s * b.y - a.y) * t, a.z + (s * b.z - a.z) * t,
+                 a.w + (s * b.w - a.w) * t};
+    float l = std::sqrt(r.x * r.x + r.y * r.y + r.z * r.z + r.w * r.w);
+    return QUATERNION{r.x / l, r.y / l, r.z / l, r.w / l};
+}
 inline QUATERNION ie(const pw_quat& q) { return QUATERNION{q.x, q.y, q.z, q.w}; }
 inline VECTOR ie(const pw_vec3& v) { return VECTOR{v.x, v.y, v.z}; }
 }  // namespace detail
@@ -197,15 +207,19 @@ private:
 
 namespace Models {
 /// The animation the original's classes take. Implement the six key
-/// functions over your engine's animation class; the kit copies the keys
-/// into a posewarp clip once, at init. Instinct's stateful reads (setTime,
-/// then getRotation / getPosition) are provided on top, interpolated by
-/// posewarp (shortest-arc normalised LERP, as the original's QuatLerp).
+/// functions over your engine's animation class. CWarping copies the keys
+/// into a posewarp clip at every init, getBlendedWarp and SampleAnimation
+/// (so an animation the engine re-keys is seen by the next of them, as the
+/// original reads its animations then); Instinct's stateful reads (setTime,
+/// then getRotation / getPosition) read the keys themselves at each call (a
+/// pass over the bone's keys), held at the first and last key outside them
+/// (shortest-arc normalised LERP between, as the original's QuatLerp).
 class IAnimation {
 public:
     virtual ~IAnimation() = default;
     virtual ieUInt16 getNumBones() const = 0;
-    /// Seconds (the original loops its sample times by it).
+    /// Seconds (the original loops its sample times by it: the clip the kit
+    /// builds ends there, its keys past it dropped and the value there added).
     virtual float getLength() const = 0;
     virtual ieUInt32 getNumRotationKeys(ieUInt16 bone) const = 0;
     virtual ieResult getRotationKey(ieUInt16 bone, ieUInt32 key, float& time, QUATERNION& rot) const = 0;
@@ -222,44 +236,119 @@ public:
     }
     float getTime() const { return m_time; }
     float getLocalTime() const { return m_time; }
-    /// Rotation of `bone` at the time set (the clip's keys, looped).
+    /// Rotation of `bone` at the time set, from the keys as they are now,
+    /// held before the first and after the last.
     ieResult getRotation(ieUInt16 bone, QUATERNION* out) const {
-        const pw_clip* c = clip();
-        if (!c) return IE_E_FAIL;
         if (!out) return detail::fail(IE_E_POINTER, "IAnimation::getRotation: out is NULL");
-        pw_quat q{};
-        pw_status s = pw_clip_rotation(c, bone, m_time, &q);
-        if (s != PW_OK) return detail::fail(s);
-        *out = detail::ie(q);
-        return IE_S_OK;
+        if (const pw_clip* c = getClip()) {
+            pw_quat q{};
+            pw_status s = pw_clip_rotation(c, bone, held(c), &q);
+            if (s != PW_OK) return failIn("IAnimation::getRotation", s);
+            *out = detail::ie(q);
+            return IE_S_OK;
+        }
+        if (bone >= getNumBones()) return detail::fail(IE_E_BOUNDS, "IAnimation::getRotation: bone out of range");
+        return live(getNumRotationKeys(bone), "IAnimation::getRotation", out,
+                    [&](ieUInt32 k, float& t, QUATERNION& v) { return getRotationKey(bone, k, t, v); });
     }
-    /// Position of `bone` at the time set.
+    /// Position of `bone` at the time set, as getRotation; (0, 0, 0) for a
+    /// bone without translation keys.
     ieResult getPosition(ieUInt16 bone, VECTOR* out) const {
-        const pw_clip* c = clip();
-        if (!c) return IE_E_FAIL;
         if (!out) return detail::fail(IE_E_POINTER, "IAnimation::getPosition: out is NULL");
-        pw_vec3 p{};
-        pw_status s = pw_clip_position(c, bone, m_time, &p);
-        if (s != PW_OK) return detail::fail(s);
-        *out = detail::ie(p);
-        return IE_S_OK;
+        if (const pw_clip* c = getClip()) {
+            pw_vec3 p{};
+            pw_status s = pw_clip_position(c, bone, held(c), &p);
+            if (s != PW_OK) return failIn("IAnimation::getPosition", s);
+            *out = detail::ie(p);
+            return IE_S_OK;
+        }
+        if (bone >= getNumBones()) return detail::fail(IE_E_BOUNDS, "IAnimation::getPosition: bone out of range");
+        if (getNumPositionKeys(bone) == 0) {
+            *out = VECTOR{0, 0, 0};
+            return IE_S_OK;
+        }
+        // positions as quaternions with w 0: the same search, a plain LERP
+        QUATERNION q{};
+        ieResult r = live(getNumPositionKeys(bone), "IAnimation::getPosition", &q,
+                          [&](ieUInt32 k, float& t, QUATERNION& v) {
+                              VECTOR p{};
+                              ieResult g = getPositionKey(bone, k, t, p);
+                              v = QUATERNION{p.x, p.y, p.z, 0.0f};
+                              return g;
+                          }, false);
+        if (Succeeded(r)) *out = VECTOR{q.x, q.y, q.z};
+        return r;
     }
 
-    /// This animation as a posewarp clip (built from the keys on first use
-    /// and kept), or NULL with ieLastError() set when the keys are refused.
+    /// This animation as a posewarp clip: ClipAnimation's own, or one built
+    /// from the keys (kept until refreshClip() or the next init that reads
+    /// this animation), or NULL with ieLastError() set when the keys are refused.
     const pw_clip* clip() const {
         if (const pw_clip* c = getClip()) return c;
         if (!m_cache) {
             posewarp::Clip built;
             if (Failed(buildClip(built))) return nullptr;
-            m_cache.reset(new posewarp::Clip(std::move(built)));
+            m_cache = std::make_shared<posewarp::Clip>(std::move(built));
         }
         return m_cache->get();
     }
+    /// Drops the clip built from the keys: the next clip() reads them again.
+    void refreshClip() const { m_cache.reset(); }
+    /// Who owns the clip clip() gave (NULL for ClipAnimation's own): a
+    /// CWarping keeps it while it uses the clip, whatever refreshes follow.
+    std::shared_ptr<const posewarp::Clip> clipOwner() const { return m_cache; }
 
 private:
+    /// The time set, held inside [0, the clip's length].
+    float held(const pw_clip* c) const {
+        float d = 0.0f;
+        if (pw_clip_duration(c, &d) != PW_OK) return 0.0f;
+        return m_time < 0.0f ? 0.0f : m_time > d ? d : m_time;
+    }
+    static ieResult failIn(const char* method, pw_status s) {
+        detail::fail(s);
+        detail::lastError() = std::string(method) + ": " + detail::lastError();
+        return ieResultFromStatus(s);
+    }
+    /// The keys' value at the time set: one pass over the keys (each
+    /// strictly after the one before, else IE_E_INVALIDARG, as init says of
+    /// them), the value held before the first and after the last, else
+    /// QuatLerp (or a LERP, `rotation` false) between the two around it.
+    template <class Key>
+    ieResult live(ieUInt32 n, const char* method, QUATERNION* out, Key key, bool rotation = true) const {
+        auto bad = [&](const char* why) { return detail::fail(IE_E_INVALIDARG, (std::string(method) + ": " + why).c_str()); };
+        if (n == 0) return bad("the bone has no keys");
+        if (!std::isfinite(m_time)) return bad("the time set is not finite");
+        float tp = 0, tk = 0, t0 = 0, t1 = 0;
+        QUATERNION qp{}, qk{}, q0{}, q1{};
+        bool found = false;
+        for (ieUInt32 k = 0; k < n; ++k) {
+            if (Failed(key(k, tk, qk))) return bad("a key could not be read");
+            if (!std::isfinite(tk)) return bad("a key time is not finite");
+            if (k > 0 && !(tk > tp)) return bad("a key not strictly after the one before (keys unsorted)");
+            if (!found && k > 0 && m_time < tk) found = true, t0 = tp, q0 = qp, t1 = tk, q1 = qk;
+            tp = tk;
+            qp = qk;
+        }
+        QUATERNION first{};
+        float tf = 0;
+        key(0, tf, first);
+        if (m_time <= tf) {
+            *out = first;
+            return IE_S_OK;
+        }
+        if (!found) {
+            *out = qp;  // past the last key
+            return IE_S_OK;
+        }
+        float f = (m_time - t0) / (t1 - t0);
+        if (rotation) *out = detail::quatLerp(q0, q1, f);
+        else *out = QUATERNION{q0.x + (q1.x - q0.x) * f, q0.y + (q1.y - q0.y) * f, q0.z + (q1.z - q0.z) * f, 0.0f};
+        return IE_S_OK;
+    }
     ieResult buildClip(posewarp::Clip& out) const {
         ieUInt16 bones = getNumBones();
+        float length = getLength();
         std::vector<std::vector<pw_rotation_key>> rot(bones);
         std::vector<std::vector<pw_position_key>> pos(bones);
         std::vector<pw_track> tracks(bones);
@@ -281,15 +370,56 @@ private:
                     return detail::fail(IE_E_FAIL, "IAnimation: getPositionKey failed");
                 pos[b][k].position = pw_vec3{p.x, p.y, p.z};
             }
-            tracks[b] = pw_track{rot[b].data(), nr, np ? pos[b].data() : nullptr, np};
         }
+        // the original loops by getLength(): a clip that ends there (keys
+        // past it dropped, the keys' value there added at it)
+        if (std::isfinite(length) && length > 0.0f) {
+            for (ieUInt16 b = 0; b < bones; ++b) {
+                if (Failed(endAt(rot[b], length, "IAnimation::getRotation", [&](QUATERNION* o) { return getRotation(b, o); })))
+                    return IE_E_INVALIDARG;
+                if (!pos[b].empty() && Failed(endAt(pos[b], length, "IAnimation::getPosition", [&](VECTOR* o) {
+                        return getPosition(b, o);
+                    })))
+                    return IE_E_INVALIDARG;
+            }
+        }
+        for (ieUInt16 b = 0; b < bones; ++b)
+            tracks[b] = pw_track{rot[b].data(), rot[b].size(), pos[b].empty() ? nullptr : pos[b].data(), pos[b].size()};
         posewarp::Result<posewarp::Clip> c = posewarp::Clip::from_tracks(tracks);
         if (!c) return detail::fail(c.status().code);
         out = std::move(c).value();
         return IE_S_OK;
     }
+    /// `keys` ending at `length`: those after it dropped, and one at it
+    /// (read from the keys as getRotation reads them) when the last is before it.
+    template <class K, class Read>
+    ieResult endAt(std::vector<K>& keys, float length, const char* method, Read read) const {
+        if (keys.empty() || keys.back().time == length) return IE_S_OK;
+        float saved = m_time;
+        m_time = length;
+        K at = keys.back();
+        at.time = length;
+        ieResult r;
+        if constexpr (std::is_same_v<K, pw_rotation_key>) {
+            QUATERNION q{};
+            r = read(&q);
+            at.rotation = detail::pw(q);
+        } else {
+            VECTOR p{};
+            r = read(&p);
+            at.position = pw_vec3{p.x, p.y, p.z};
+        }
+        m_time = saved;
+        if (Failed(r)) {
+            detail::lastError() = std::string(method) + " at the animation's length: " + detail::lastError();
+            return r;
+        }
+        while (!keys.empty() && keys.back().time >= length) keys.pop_back();
+        keys.push_back(at);
+        return IE_S_OK;
+    }
 
-    float m_time = 0.0f;
+    mutable float m_time = 0.0f;
     mutable std::shared_ptr<posewarp::Clip> m_cache;
 };
 }  // namespace Models
@@ -615,15 +745,6 @@ struct RotTable {
     }
     BONE_SAMPLES* data() { return bones.empty() ? nullptr : bones.data(); }
 };
-/// The original's QuatLerp: shortest-arc normalised LERP.
-inline QUATERNION quatLerp(const QUATERNION& a, const QUATERNION& b, float t) {
-    float d = a.x * b.x + a.y * b.y + a.z * b.z + a.w * b.w;
-    float s = d < 0.0f ? -1.0f : 1.0f;
-    QUATERNION r{a.x + (s * b.x - a.x) * t, a.y + (s * b.y - a.y) * t, a.z + (s * b.z - a.z) * t,
-                 a.w + (s * b.w - a.w) * t};
-    float l = std::sqrt(r.x * r.x + r.y * r.y + r.z * r.z + r.w * r.w);
-    return QUATERNION{r.x / l, r.y / l, r.z / l, r.w / l};
-}
 /// The original's table read (getRotation and the readers like it): a
 /// binary search over `search` entries, the first or last entry outside,
 /// else QuatLerp between the two around `time`. An entry at or past `size`
@@ -693,10 +814,14 @@ public:
         shutdown();
         if (!source_anim.get() || !target_anim.get())
             return detail::fail(IE_E_POINTER, "CWarping::init: NULL animation");
+        // the keys as they are now (an engine may have re-keyed the animation)
+        source_anim->refreshClip();
+        target_anim->refreshClip();
         const pw_clip* walk = source_anim->clip();
         if (!walk) return detail::noClip("CWarping::init: the source animation");
         const pw_clip* pose = target_anim->clip();
         if (!pose) return detail::noClip("CWarping::init: the target animation");
+        m_poseOwner = target_anim->clipOwner();
         m_WarpStartTime = 2.0f;
         m_WarpEndTime = 6.0f;
         m_WarpPeriodLength = 4.0f;
@@ -715,8 +840,8 @@ public:
         m_Source.shutdown();
         m_BlendedAnim.shutdown();
         m_BlendedWarp.shutdown();
-        m_walk = nullptr;
         m_pose = nullptr;
+        m_poseOwner.reset();
         m_one.resize(0, 0);
         m_display.resize(0, 0);
         m_blended.resize(0, 0);
@@ -833,6 +958,7 @@ public:
     /// Samples `Animation` over the window into `data` (its rotations, positions and signal).
     ieResult SampleAnimation(CMorphData& data, CEntityComponentRef<Models::IAnimation>& Animation) {
         if (!Animation.get()) return detail::fail(IE_E_POINTER, "CWarping::SampleAnimation: NULL animation");
+        Animation->refreshClip();
         const pw_clip* c = Animation->clip();
         if (!c) return detail::noClip("CWarping::SampleAnimation: the animation");
         pw_sample_window w{m_WarpStartTime, m_WarpEndTime, 15.0f};
@@ -963,6 +1089,7 @@ public:
                             CEntityComponentRef<Models::IAnimation>& Animation) {
         if (!m_warp) return notInit();
         if (!Animation.get()) return detail::fail(IE_E_POINTER, "CWarping::getBlendedWarp: NULL animation");
+        Animation->refreshClip();
         const pw_clip* walk = Animation->clip();
         if (!walk) return detail::noClip("CWarping::getBlendedWarp: the animation");
         if (m_mode != PW_MODE_LEGACY) return build(walk, m_pose, pw_schedule{walk1, blend1, warp, blend2});
@@ -1073,7 +1200,6 @@ private:
         m_warp = std::move(warp);
         m_morphed = std::move(morphed);
         m_passBand = std::move(passBand);
-        m_walk = walk;
         m_pose = pose;
         m_NumSamples = static_cast<ieInt16>(m_Source.m_noSamples);
         r = fillTables(walk);
@@ -1179,8 +1305,10 @@ private:
 
     pw_mode m_mode = PW_MODE_LEGACY;
     posewarp::Warping m_warp, m_morphed, m_passBand;
-    const pw_clip* m_walk = nullptr;
+    /// The pose init read (getBlendedWarp's clean rebuild reads it again),
+    /// and its owner when the kit built it from an engine's keys.
     const pw_clip* m_pose = nullptr;
+    std::shared_ptr<const posewarp::Clip> m_poseOwner;
     detail::RotTable m_one, m_display, m_blended;
     std::vector<QSIGNAL> m_lowPass;
     /// Levels, bones and samples of a table fillQSignalArray made (-1: none).

@@ -30,3 +30,16 @@ message(STATUS "port_program2:\n${out}")
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "port_program2: the kit and the transcription differ")
 endif()
+# the kit's clean mode is not the original's: the comparison must fail on it
+execute_process(COMMAND "${KIT}" "${CMU}" --clean OUTPUT_FILE "${WORK_DIR}/KIT_clean.txt" ERROR_VARIABLE err
+                RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "port_program2: the kit in the clean mode failed (${rc}): ${err}")
+endif()
+execute_process(COMMAND "${CMP}" "${WORK_DIR}/KIT_clean.txt" "${WORK_DIR}/ORIG.txt" ${KNOWN}
+                OUTPUT_VARIABLE out RESULT_VARIABLE rc)
+if(rc EQUAL 0)
+  message(FATAL_ERROR "port_program2: the clean mode compared equal to the original: the comparison cannot fail")
+endif()
+string(REGEX MATCH "[0-9]+ differ outside the known divergences" differ "${out}")
+message(STATUS "port_program2, the clean mode against the original (must differ): ${differ}")

@@ -13,7 +13,9 @@
 //
 // tests/port/compare2.cpp compares two printouts row by row.
 //
-// usage: program2 CMU.bvh
+// usage: program2 CMU.bvh [--clean]
+// (--clean, the kit only: every CWarping in the clean mode, for the test
+// that shows the comparison failing)
 //
 // The sequence: three CWarping alive at once (the walk under the crouch, the
 // walk under the stoop with init's time warp, the run under the sad pose),
@@ -159,10 +161,18 @@ void dumpWarping(const std::string& tag, CWarping& w) {
     dumpTable(tag + ".QBlended", w.m_pQBlendedWarpDisplayArray, bones, w.m_BlendedWarpSize);
 }
 
+// The kit's arithmetic for every CWarping (legacy unless --clean).
+#ifdef POSEWARP_KIT
+pw_mode g_mode = PW_MODE_LEGACY;
+CWarping* make() { return new CWarping(g_mode); }
+#else
+CWarping* make() { return new CWarping(); }
+#endif
+
 struct Object {
     std::string name;
     Ref walk, pose;
-    std::unique_ptr<CWarping> warping{new CWarping()};
+    std::unique_ptr<CWarping> warping{make()};
 };
 
 // One MotionWarpUpdate of `o` at `time`: the listing's reads, each bone.
@@ -194,10 +204,19 @@ bool load(const char* builtin, posewarp::Clip& out) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    if (argc != 2) {
-        std::fprintf(stderr, "usage: program2 CMU.bvh\n");
+    bool clean = argc == 3 && std::string(argv[2]) == "--clean";
+    if (argc != 2 && !clean) {
+        std::fprintf(stderr, "usage: program2 CMU.bvh [--clean]\n");
         return 2;
     }
+#ifdef POSEWARP_KIT
+    if (clean) g_mode = PW_MODE_CLEAN;
+#else
+    if (clean) {
+        std::fprintf(stderr, "program2: --clean is the kit's (the transcription has one arithmetic)\n");
+        return 2;
+    }
+#endif
     posewarp::Clip cw, cr, cc, cs, csad, cmuFile;
     if (!load("walk", cw) || !load("run", cr) || !load("crouch", cc) || !load("stoop", cs) || !load("sad", csad)) {
         std::fprintf(stderr, "program2: the built-ins: %s\n", posewarp::last_error().c_str());
@@ -280,7 +299,7 @@ int main(int argc, char** argv) {
         dumpWarping("A3", *objects[0].warping);
 
         // a never-initialised CWarping as a filter helper
-        std::unique_ptr<CWarping> helper(new CWarping());
+        std::unique_ptr<CWarping> helper(make());
         helper->m_WarpStartTime = 2.0f;
         helper->m_WarpEndTime = 6.0f;
         helper->m_WarpPeriodLength = 4.0f;

@@ -297,11 +297,73 @@ static void sederberg() {
     CHECK(s.average(pts).x == 2.0f && s.average(pts).y == 3.0f);
 }
 
+static void engine_keys_as_they_are() {
+    ClipAnimation walk, pose;
+    CHECK(Succeeded(ClipAnimation::builtin("walk", walk)));
+    CHECK(Succeeded(ClipAnimation::builtin("stoop", pose)));
+    EngineAnimation engineWalk = copyKeys(walk), enginePose = copyKeys(pose);
+    CEntityComponentRef<Models::IAnimation> ew(&engineWalk), ep(&enginePose);
+    CWarping warping;
+    CHECK(Succeeded(warping.init(ew, ep)));
+    QUATERNION before{}, after{}, q{};
+    CHECK(Succeeded(warping.getRotation(7, &before, 2.5f)));
+    // (#26, 6) the engine re-keys its animation: the adapter's own reads see
+    // it at once, and the next init reads the new keys
+    for (QUATERNION& k : engineWalk.tracks[7].rotations) k = QUATERNION{0, 0, 0, 1};
+    engineWalk.setTime(0.4f);
+    CHECK(Succeeded(engineWalk.getRotation(7, &q)) && same(q, QUATERNION{0, 0, 0, 1}, 1e-6f));
+    CHECK(Succeeded(warping.init(ew, ep)));
+    CHECK(Succeeded(warping.getRotation(7, &after, 2.5f)) && same(after, QUATERNION{0, 0, 0, 1}, 1e-6f));
+    CHECK(!same(before, after, 1e-3f));
+    // (#26, 11) before the first key and after the last the adapter holds
+    // them, as the original's animation does (it does not loop)
+    EngineAnimation fresh = copyKeys(walk);
+    fresh.setTime(-0.5f);
+    QUATERNION first{}, last{};
+    CHECK(Succeeded(fresh.getRotation(3, &q)));
+    float t0 = 0, t1 = 0;
+    fresh.getRotationKey(3, 0, t0, first);
+    fresh.getRotationKey(3, fresh.getNumRotationKeys(3) - 1, t1, last);
+    CHECK(same(q, first, 1e-6f));
+    fresh.setTime(t1 + 5.0f);
+    CHECK(Succeeded(fresh.getRotation(3, &q)) && same(q, last, 1e-6f));
+    walk.setTime(-0.5f);
+    QUATERNION atZero{};
+    CHECK(Succeeded(walk.getRotation(3, &q)));
+    walk.setTime(0.0f);
+    CHECK(Succeeded(walk.getRotation(3, &atZero)) && same(q, atZero, 1e-6f));
+    // keys out of order: the read says so, naming itself
+    EngineAnimation unsorted = copyKeys(walk);
+    std::swap(unsorted.tracks[2].times[5], unsorted.tracks[2].times[6]);
+    unsorted.setTime(0.5f * (unsorted.tracks[2].times[5] + unsorted.tracks[2].times[6]));
+    CHECK(unsorted.getRotation(2, &q) == IE_E_INVALIDARG);
+    CHECK(std::strstr(ieLastError(), "IAnimation::getRotation") != nullptr);
+    // (#26, 7) an engine whose length is a frame past its last key: the
+    // original's samples loop by getLength(), the kit's too
+    EngineAnimation longer = copyKeys(walk);
+    longer.length = walk.getLength() + 1.0f / 30.0f;
+    CEntityComponentRef<Models::IAnimation> lw(&longer);
+    CWarping byLength;
+    CHECK(Succeeded(byLength.init(lw, ep)));
+    bool looped = true;
+    for (int k = 0; k < 61; ++k) {
+        float t = 2.0f + float(k) / 15.0f;
+        float local = t - float(static_cast<ieInt16>(t / longer.length)) * longer.length;
+        longer.setTime(local);
+        QUATERNION expect{}, got{};
+        CHECK(Succeeded(longer.getRotation(9, &expect)));
+        CHECK(Succeeded(byLength.getRotation(9, &got, t)));
+        looped = looped && same(expect, got, 1e-6f);
+    }
+    CHECK(looped);
+}
+
 int main() {
     mapping();
     bad_input();
     members();
     engine_adapter();
+    engine_keys_as_they_are();
     sederberg();
     std::printf("port kit: %d passed, %d failed\n", passed, failed);
     return failed ? 1 : 0;
