@@ -114,8 +114,29 @@ inline std::string& lastError() {
     return message;
 }
 /// Records the library's message for `s` and maps it.
+/// The kit method the calling thread is in (the outermost), for messages.
+inline const char*& currentMethod() {
+    thread_local const char* name = nullptr;
+    return name;
+}
+/// Names the kit method for the messages of the library calls it makes.
+struct Method {
+    bool outer;
+    explicit Method(const char* name) : outer(currentMethod() == nullptr) {
+        if (outer) currentMethod() = name;
+    }
+    ~Method() {
+        if (outer) currentMethod() = nullptr;
+    }
+    Method(const Method&) = delete;
+    Method& operator=(const Method&) = delete;
+};
 inline ieResult fail(pw_status s) {
-    lastError() = posewarp::last_error();
+    std::string m = posewarp::last_error();
+    // the library's message names its C function: name the method called instead
+    size_t k = m.find(": ");
+    if (currentMethod() && m.rfind("pw_", 0) == 0 && k != std::string::npos) m = currentMethod() + m.substr(k);
+    lastError() = m;
     return ieResultFromStatus(s);
 }
 /// Records a kit message.
@@ -433,6 +454,7 @@ public:
 
     /// A built-in clip ("walk", "run", "stoop", ...) into `out`.
     static ieResult builtin(const char* name, ClipAnimation& out) {
+        detail::Method method_("ClipAnimation::builtin");
         pw_clip* c = nullptr;
         pw_status s = pw_clip_builtin(name, &c);
         if (s != PW_OK) return detail::fail(s);
@@ -441,6 +463,7 @@ public:
     }
     /// A single-key pose: `clip` read at `time`.
     static ieResult poseAt(const ClipAnimation& clip, float time, ClipAnimation& out) {
+        detail::Method method_("ClipAnimation::poseAt");
         pw_clip* c = nullptr;
         pw_status s = pw_clip_pose_at(clip.m_clip.get(), time, &c);
         if (s != PW_OK) return detail::fail(s);
@@ -811,6 +834,7 @@ public:
     /// shift (init's commented-out CSederberg put back).
     ieResult init(CEntityComponentRef<Models::IAnimation>& source_anim,
                   CEntityComponentRef<Models::IAnimation>& target_anim) {
+        detail::Method method_("CWarping::init");
         shutdown();
         if (!source_anim.get() || !target_anim.get())
             return detail::fail(IE_E_POINTER, "CWarping::init: NULL animation");
@@ -850,6 +874,11 @@ public:
         m_lowPassQuats.clear();
         m_lowPassTimes.clear();
         m_lowPassLevels = -1;
+        m_eDisplayBones.clear();
+        m_eDisplayEulers.clear();
+        m_eDisplayTimes.clear();
+        m_eDisplaySamples = 0;
+        m_pEDisplayArray = nullptr;
         m_pQ1PassDisplayArray = m_pQDisplayArray = m_pQBlendedWarpDisplayArray = nullptr;
         m_pQLowPassArray = nullptr;
         m_BlendedWarpSize = 0;
@@ -858,6 +887,7 @@ public:
 
     /// The original's setTime: `time`, looped into the animation when past its end.
     ieResult setTime(float time, CEntityComponentRef<Models::IAnimation>& Animation) {
+        detail::Method method_("CWarping::setTime");
         if (!Animation.get()) return detail::fail(IE_E_POINTER, "CWarping::setTime: NULL animation");
         if (!std::isfinite(time)) return detail::fail(IE_E_INVALIDARG, "CWarping::setTime: time is not finite");
         m_Time = detail::loopTime(time, Animation->getLength());
@@ -867,6 +897,7 @@ public:
 
     /// Quaternion to Euler: the original's formula (legacy) or posewarp's (clean).
     ieResult convertToEuler(const QUATERNION& q, EULER& result) {
+        detail::Method method_("CWarping::convertToEuler");
         if (m_mode == PW_MODE_LEGACY) {
             float sp = -2.0f * (q.y * q.z - q.w * q.x);
             if (std::fabs(sp) > 0.9999f) {
@@ -888,6 +919,7 @@ public:
     }
     /// Euler to quaternion: the original's formula (legacy) or posewarp's (clean).
     ieResult convertToQuaternion(const EULER& e, QUATERNION& result) {
+        detail::Method method_("CWarping::convertToQuaternion");
         if (m_mode == PW_MODE_LEGACY) {
             float cy = std::cos(e.y / 2), sy = std::sin(e.y / 2), cx = std::cos(e.x / 2), sx = std::sin(e.x / 2);
             float cz = std::cos(e.z / 2), sz = std::sin(e.z / 2);
@@ -906,6 +938,7 @@ public:
 
     /// The sampled walk (`m_Source`'s samples) at `time`, clamped to the window.
     ieResult getRotation(ieUInt16 index, QUATERNION* pRot, float time) {
+        detail::Method method_("CWarping::getRotation");
         return read(m_warp, PW_SOURCE_SAMPLED, index, pRot, time);
     }
     /// Low pass `lowPassIndex` at `time`: from m_pQLowPassArray as the
@@ -914,6 +947,7 @@ public:
     /// without fillQSignalArray (where the original's array is NULL), the
     /// library's low pass of the sampled walk.
     ieResult getLowPassRotation(ieUInt16 boneIndex, QUATERNION& Rot, ieUInt16 lowPassIndex, float time) {
+        detail::Method method_("CWarping::getLowPassRotation");
         if (m_lowPassLevels >= 0) {
             if (lowPassIndex >= m_lowPassLevels || boneIndex >= m_lowPassBonesCount)
                 return detail::fail(IE_E_BOUNDS, "CWarping::getLowPassRotation: band or bone out of range");
@@ -932,15 +966,18 @@ public:
     /// The sampled walk's bands summed (legacy: the lowest counted ten times,
     /// as eulerSumPassBands does).
     ieResult getPassBandRotation(ieUInt16 index, QUATERNION* pRot, float time) {
+        detail::Method method_("CWarping::getPassBandRotation");
         return read(m_passBand, PW_SOURCE_PASS_BAND, index, pRot, time);
     }
     /// The warped walk (`m_pQ1PassDisplayArray`) at `time`.
     ieResult get1PassRotation(ieUInt16 index, QUATERNION* pRot, float time) {
+        detail::Method method_("CWarping::get1PassRotation");
         return read(m_warp, PW_SOURCE_WARPED, index, pRot, time);
     }
     /// The sampled walk's position at `time` (the original reads an array
     /// init never fills; here the walk's position at the sample times).
     ieResult getPosition(ieUInt16 index, VECTOR* pPos, float time) {
+        detail::Method method_("CWarping::getPosition");
         if (!m_warp) return notInit();
         if (!pPos) return detail::fail(IE_E_POINTER, "CWarping::getPosition: pPos is NULL");
         pw_vec3 p{};
@@ -950,13 +987,27 @@ public:
         return IE_S_OK;
     }
     /// The unsmoothed warp (`m_pQDisplayArray`): the 7.3 time warp then
-    /// shift with m_TimeWarp set, the 7.4 shift without.
+    /// shift with m_TimeWarp set, the 7.4 shift without. Legacy: the table
+    /// as the original reads it (searched over m_Result.m_noSamples, then
+    /// QuatLerp), whatever last wrote it (init, the fill methods, or
+    /// calculateLowPass's band sum, as in the original).
     ieResult getMorphedRotation(ieUInt16 index, QUATERNION* pRot, float time) {
-        return read(m_morphed, PW_SOURCE_WARPED, index, pRot, time);
+        detail::Method method_("CWarping::getMorphedRotation");
+        if (m_mode != PW_MODE_LEGACY || !m_pQDisplayArray) return read(m_morphed, PW_SOURCE_WARPED, index, pRot, time);
+        if (!pRot) return detail::fail(IE_E_POINTER, "CWarping::getMorphedRotation: pRot is NULL");
+        if (index >= m_display.bones.size()) return detail::fail(IE_E_BOUNDS, "CWarping::getMorphedRotation: bone out of range");
+        if (!std::isfinite(time)) return detail::fail(IE_E_INVALIDARG, "CWarping::getMorphedRotation: time is not finite");
+        const ROT_KEY* keys = m_display.bones[index].pRotKeys;
+        std::vector<float> times(size_t(m_display.size));
+        std::vector<QUATERNION> rots(size_t(m_display.size));
+        for (int k = 0; k < m_display.size; ++k) times[size_t(k)] = keys[k].time, rots[size_t(k)] = keys[k].rot;
+        return detail::searchRead(times.data(), rots.data(), m_Result.m_noSamples, m_display.size, time, *pRot,
+                                  "getMorphedRotation");
     }
 
     /// Samples `Animation` over the window into `data` (its rotations, positions and signal).
     ieResult SampleAnimation(CMorphData& data, CEntityComponentRef<Models::IAnimation>& Animation) {
+        detail::Method method_("CWarping::SampleAnimation");
         if (!Animation.get()) return detail::fail(IE_E_POINTER, "CWarping::SampleAnimation: NULL animation");
         Animation->refreshClip();
         const pw_clip* c = Animation->clip();
@@ -988,21 +1039,25 @@ public:
     /// after convertAnimToEulers: the signal alone, no low pass) and the
     /// bands from them (eulerBandPass); clean: every level and band.
     ieResult calculateLowPass(CMorphData& data) {
+        detail::Method method_("CWarping::calculateLowPass");
         if (m_mode == PW_MODE_LEGACY) {
             ieResult r = data.fillLowPasses(data.m_noFrequencyBands);
-            return Failed(r) ? r : data.bandsFromLevels();
+            return Failed(r) ? r : eulerBandPass(data);
         }
         ieResult r = data.fillLowPasses();
-        return Failed(r) ? r : data.fillBands();
+        return Failed(r) ? r : eulerBandPass(data);
     }
     /// Fills `data.m_pBandPassArray` with the bands (legacy: from its
     /// m_pSignalArray levels as they stand, as the original).
     ieResult eulerBandPass(CMorphData& data) {
-        return m_mode == PW_MODE_LEGACY ? data.bandsFromLevels() : data.fillBands();
+        detail::Method method_("CWarping::eulerBandPass");
+        ieResult r = m_mode == PW_MODE_LEGACY ? data.bandsFromLevels() : data.fillBands();
+        return Failed(r) ? r : eulerSumPassBands(data);
     }
     /// Fills `data.m_pBandPassArray[0]` with the Euler signal and sets the
     /// band count to 1 (init does this to m_Source and m_BlendedAnim).
     ieResult convertAnimToEulers(CMorphData& anim) {
+        detail::Method method_("CWarping::convertAnimToEulers");
         if (!anim.handle()) return detail::fail(IE_E_NOTINIT, "CWarping::convertAnimToEulers: no samples");
         std::vector<float> v(size_t(anim.m_noSamples)), t(size_t(anim.m_noSamples));
         pw_status s = pw_morph_data_sample_times(anim.handle(), t.data(), t.size(), detail::length());
@@ -1022,7 +1077,23 @@ public:
         (void)data;
         return initDone();
     }
-    ieResult fillNonFilteredTimeWarpQDisplayArray() { return initDone(); }
+    /// m_pQDisplayArray from m_Result's band pass 0 (convertToQuaternion),
+    /// on the arrays as they stand; getMorphedRotation reads it.
+    ieResult fillNonFilteredTimeWarpQDisplayArray() {
+        detail::Method method_("CWarping::fillNonFilteredTimeWarpQDisplayArray");
+        if (!m_warp) return notInit();
+        int bones = m_Result.m_noBoneTracks, n = m_Result.m_noSamples;
+        m_display.resize(bones, n);
+        for (int j = 0; j < bones; ++j)
+            for (int k = 0; k < n; ++k) {
+                const SIGNAL_BONE& b0 = m_Result.m_pBandPassArray[0].SignalBone[j];
+                QUATERNION q{};
+                convertToQuaternion(b0.pSigEuler[k], q);
+                m_display.bones[size_t(j)].pRotKeys[k] = ROT_KEY{b0.time[k], q};
+            }
+        m_pQDisplayArray = m_display.data();
+        return IE_S_OK;
+    }
     /// m_pQLowPassArray from `data`'s low-pass levels (its m_pSignalArray,
     /// m_noFrequencyBands of them) as the original converts them: each
     /// Euler triple to a quaternion (convertToQuaternion), then every one
@@ -1030,6 +1101,7 @@ public:
     /// original's test). getLowPassRotation reads it. Works on any CWarping,
     /// initialised or not (a filter helper, as in Example1).
     ieResult fillQSignalArray(CMorphData& data) {
+        detail::Method method_("CWarping::fillQSignalArray");
         int levels = data.m_noFrequencyBands, bones = data.m_noBoneTracks, n = data.m_noSamples;
         if (levels < 0 || levels > data.bandCount() || !data.m_pSignalArray)
             return detail::fail(IE_E_LEGACY_BOUNDS, "CWarping::fillQSignalArray: m_noFrequencyBands past the arrays");
@@ -1061,14 +1133,34 @@ public:
         m_pQLowPassArray = m_lowPass.data();
         return IE_S_OK;
     }
-    /// The filtered time-warp flow (band sums after CSederberg on every band)
-    /// and the display arrays of eulerSumPassBands are not exposed by the
-    /// library on their own: IE_E_NOTIMPL (docs/PORTING.md).
-    ieResult eulerSumPassBands(CMorphData& data) { return notImpl(data, "eulerSumPassBands"); }
-    ieResult fillQDisplayArray(CMorphData& data) { return notImpl(data, "fillQDisplayArray"); }
-    ieResult eulerSumMorphed() { return detail::fail(IE_E_NOTIMPL, "CWarping::eulerSumMorphed: not in the kit"); }
+    /// m_pEDisplayArray: `data`'s band passes summed, as the original: the
+    /// lowest (legacy: ten times, the listing's factor) and then each band
+    /// above it, timed by band 0; then fillQDisplayArray(data). On the
+    /// arrays as they stand (calculateLowPass and eulerBandPass end with it,
+    /// as the original's do, so they leave m_pQDisplayArray the band sum).
+    ieResult eulerSumPassBands(CMorphData& data) {
+        detail::Method method_("CWarping::eulerSumPassBands");
+        ieResult r = sumBands(data, m_mode == PW_MODE_LEGACY ? 10.0f : 1.0f, "eulerSumPassBands");
+        return Failed(r) ? r : fillQDisplayArray(data);
+    }
+    /// m_pQDisplayArray from m_pEDisplayArray (convertToQuaternion, signs as
+    /// it gives them), `data`'s bones and samples; getMorphedRotation reads it.
+    ieResult fillQDisplayArray(CMorphData& data) {
+        detail::Method method_("CWarping::fillQDisplayArray");
+        return displayFromEulers(data.m_noBoneTracks, data.m_noSamples, "fillQDisplayArray");
+    }
+    /// m_pEDisplayArray: m_Result's band passes summed (no factor), then
+    /// fillMorphedQDisplayArray (the filtered time-warp flow's last steps).
+    ieResult eulerSumMorphed() {
+        detail::Method method_("CWarping::eulerSumMorphed");
+        if (!m_warp) return notInit();
+        ieResult r = sumBands(m_Result, 1.0f, "eulerSumMorphed");
+        return Failed(r) ? r : fillMorphedQDisplayArray();
+    }
+    /// m_pQDisplayArray from m_pEDisplayArray, m_Result's bones and samples.
     ieResult fillMorphedQDisplayArray() {
-        return detail::fail(IE_E_NOTIMPL, "CWarping::fillMorphedQDisplayArray: not in the kit");
+        detail::Method method_("CWarping::fillMorphedQDisplayArray");
+        return displayFromEulers(m_Result.m_noBoneTracks, m_Result.m_noSamples, "fillMorphedQDisplayArray");
     }
 
     /// As the listing's: assigns its by-value argument, so the caller gets
@@ -1087,6 +1179,7 @@ public:
     /// warp until `warp`, ramp out to `blend2` (within 2.0 .. 6.0 s, in order).
     ieResult getBlendedWarp(float walk1, float blend1, float warp, float blend2,
                             CEntityComponentRef<Models::IAnimation>& Animation) {
+        detail::Method method_("CWarping::getBlendedWarp");
         if (!m_warp) return notInit();
         if (!Animation.get()) return detail::fail(IE_E_POINTER, "CWarping::getBlendedWarp: NULL animation");
         Animation->refreshClip();
@@ -1104,6 +1197,7 @@ public:
     }
     /// The blended warp at `time`.
     ieResult getBlendedWarpRotation(ieUInt16 boneIndex, QUATERNION& Rot, float time) {
+        detail::Method method_("CWarping::getBlendedWarpRotation");
         return read(m_warp, PW_SOURCE_BLENDED, boneIndex, &Rot, time);
     }
 
@@ -1137,12 +1231,54 @@ public:
     bool m_TimeWarp = false;
 
 private:
+    /// m_pEDisplayArray: `data`'s bands summed from the lowest (times
+    /// `lowest`) up, timed by band 0, as the original's loops.
+    ieResult sumBands(CMorphData& data, float lowest, const char* method) {
+        int bands = data.m_noFrequencyBands, bones = data.m_noBoneTracks, n = data.m_noSamples;
+        if (bands < 1 || bands > std::max(1, data.bandCount()) || !data.m_pBandPassArray)
+            return detail::fail(IE_E_LEGACY_BOUNDS,
+                                (std::string("CWarping::") + method + ": m_noFrequencyBands is outside the arrays' bands").c_str());
+        m_eDisplayEulers.assign(size_t(bones) * size_t(n), EULER{});
+        m_eDisplayTimes.assign(size_t(bones) * size_t(n), 0.0f);
+        m_eDisplayBones.assign(size_t(bones), SIGNAL_BONE{});
+        for (int j = 0; j < bones; ++j) {
+            size_t off = size_t(j) * size_t(n);
+            m_eDisplayBones[size_t(j)] = SIGNAL_BONE{m_eDisplayTimes.data() + off, m_eDisplayEulers.data() + off};
+            for (int k = 0; k < n; ++k) {
+                EULER& e = m_eDisplayEulers[off + size_t(k)];
+                for (int i = 0; i < bands; ++i) {
+                    const EULER& b = data.m_pBandPassArray[bands - 1 - i].SignalBone[j].pSigEuler[k];
+                    if (i == 0) {
+                        e = lowest == 1.0f ? b : EULER{b.x * lowest, b.y * lowest, b.z * lowest};
+                        m_eDisplayTimes[off + size_t(k)] = data.m_pBandPassArray[0].SignalBone[j].time[k];
+                    } else {
+                        e = EULER{e.x + b.x, e.y + b.y, e.z + b.z};
+                    }
+                }
+            }
+        }
+        m_pEDisplayArray = m_eDisplayBones.empty() ? nullptr : m_eDisplayBones.data();
+        m_eDisplaySamples = n;
+        return IE_S_OK;
+    }
+    /// m_pQDisplayArray from m_pEDisplayArray: `bones` x `n` entries.
+    ieResult displayFromEulers(int bones, int n, const char* method) {
+        if (!m_pEDisplayArray || size_t(bones) > m_eDisplayBones.size() || n > m_eDisplaySamples)
+            return detail::fail(IE_E_NOTINIT,
+                                (std::string("CWarping::") + method + ": m_pEDisplayArray is not filled for these sizes").c_str());
+        m_display.resize(bones, n);
+        for (int j = 0; j < bones; ++j)
+            for (int k = 0; k < n; ++k) {
+                QUATERNION q{};
+                convertToQuaternion(m_pEDisplayArray[j].pSigEuler[k], q);
+                m_display.bones[size_t(j)].pRotKeys[k] = ROT_KEY{m_pEDisplayArray[j].time[k], q};
+            }
+        m_pQDisplayArray = m_display.data();
+        return IE_S_OK;
+    }
+
     ieResult notInit() const { return detail::fail(IE_E_NOTINIT, "CWarping: not initialised (init first)"); }
     ieResult initDone() const { return m_warp ? IE_S_OK : notInit(); }
-    ieResult notImpl(CMorphData&, const char* what) const {
-        std::string m = std::string("CWarping::") + what + ": not in the kit (docs/PORTING.md)";
-        return detail::fail(IE_E_NOTIMPL, m.c_str());
-    }
     ieResult read(const posewarp::Warping& w, pw_source source, ieUInt16 bone, QUATERNION* out, float time) const {
         if (!w) return notInit();
         if (!out) return detail::fail(IE_E_POINTER, "CWarping: rotation out-pointer is NULL");
@@ -1310,6 +1446,10 @@ private:
     const pw_clip* m_pose = nullptr;
     std::shared_ptr<const posewarp::Clip> m_poseOwner;
     detail::RotTable m_one, m_display, m_blended;
+    std::vector<SIGNAL_BONE> m_eDisplayBones;
+    std::vector<EULER> m_eDisplayEulers;
+    std::vector<float> m_eDisplayTimes;
+    int m_eDisplaySamples = 0;
     std::vector<QSIGNAL> m_lowPass;
     /// Levels, bones and samples of a table fillQSignalArray made (-1: none).
     int m_lowPassLevels = -1, m_lowPassBonesCount = 0, m_lowPassSamples = 0;
@@ -1341,6 +1481,7 @@ public:
     CSederberg(CMorphData& a, CMorphData& b, CMorphData& result, float morphStartTime, float morphEndTime,
                pw_mode mode = PW_MODE_LEGACY)
         : m_WarpStartTime(morphStartTime), m_WarpEndTime(morphEndTime) {
+        detail::Method method_("CSederberg::CSederberg");
         m_NoAcrossPoints = b.m_noSamples;
         m_NoDownPoints = a.m_noSamples;
         m_status = run(a, b, result, mode);

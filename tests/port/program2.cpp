@@ -148,6 +148,16 @@ void dumpTable(const std::string& tag, BONE_SAMPLES* t, int bones, int size) {
         }
 }
 
+// m_pEDisplayArray and m_pQDisplayArray, `bones` x `n`.
+void dumpDisplay(const std::string& tag, CWarping& w, int bones, int n) {
+    for (int b = 0; b < bones; ++b)
+        for (int k = 0; k < n; ++k) {
+            f(at(at(tag + ".EDisplay", b), k) + ".t", w.m_pEDisplayArray[b].time[k]);
+            e(at(at(tag + ".EDisplay", b), k), w.m_pEDisplayArray[b].pSigEuler[k]);
+        }
+    dumpTable(tag + ".QDisplay", w.m_pQDisplayArray, bones, n);
+}
+
 // What init leaves, arrays and tables.
 void dumpWarping(const std::string& tag, CWarping& w) {
     f(tag + ".start", w.m_WarpStartTime);
@@ -309,6 +319,8 @@ int main(int argc, char** argv) {
         helper->fillQSignalArray(helper->m_Source);
         int bands = helper->m_Source.m_noFrequencyBands;
         dumpMorph("H.Source", helper->m_Source, bands, bands);
+        // calculateLowPass's band sum, left in the display arrays
+        dumpDisplay("H", *helper, 21, 61);
         for (int fr = 0; fr <= 210; fr += 7) {
             helper->setTime(float(fr) / 30.0f, walk);
             for (int k = 0; k < bands; ++k)
@@ -355,6 +367,21 @@ int main(int argc, char** argv) {
         wa.calculateLowPass(wa.m_Source);
         n("B.Source.afterLowPass.bands", wa.m_Source.m_noFrequencyBands);
         dumpMorph("B.Source.afterLowPass", wa.m_Source, 2, 1);
+        // which leaves B's m_pQDisplayArray the band sum: getMorphedRotation reads it
+        dumpDisplay("B.afterLowPass", wa, 21, 61);
+        for (int fr = 0; fr <= 210; fr += 7)
+            for (int b = 0; b < 21; ++b)
+                read(at(at("B.afterLowPass.getMorphed", fr), b),
+                     [&](QUATERNION& r) { return wa.getMorphedRotation(ieUInt16(b), &r, float(fr) / 30.0f); });
+        // the filtered time-warp flow's last steps on A's result, then its shifted signal again
+        CWarping& w0 = *objects[0].warping;
+        w0.eulerSumMorphed();
+        dumpDisplay("A.summed", w0, 21, 61);
+        w0.fillNonFilteredTimeWarpQDisplayArray();
+        for (int fr = 0; fr <= 210; fr += 7)
+            for (int b = 0; b < 21; ++b)
+                read(at(at("A.nonFiltered.getMorphed", fr), b),
+                     [&](QUATERNION& r) { return w0.getMorphedRotation(ieUInt16(b), &r, float(fr) / 30.0f); });
     } catch (const std::exception& ex) {
         std::fprintf(stderr, "program2: %s\n", ex.what());
         return 1;

@@ -140,6 +140,10 @@ static void bad_input() {
     // bad schedule times: out of order, outside the window, NaN
     CHECK(warping.getBlendedWarp(5.0f, 4.0f, 3.0f, 2.5f, w) == IE_E_INVALIDARG);
     CHECK(std::strstr(ieLastError(), "schedule") != nullptr);
+    // (#26, 11) messages name the method called, not the C function under it
+    CHECK(std::strncmp(ieLastError(), "CWarping::getBlendedWarp: ", 26) == 0);
+    CHECK(warping.getRotation(21, &q, 3.0f) == IE_E_BOUNDS);
+    CHECK(std::strncmp(ieLastError(), "CWarping::getRotation: ", 23) == 0);
     CHECK(warping.getBlendedWarp(2.0f, NAN, 4.0f, 5.0f, w) == IE_E_INVALIDARG);
     CHECK(warping.getBlendedWarp(2.0f, 3.5f, 4.5f, 6.0f, none) == IE_E_POINTER);
     // a refused schedule keeps the table it had
@@ -157,8 +161,14 @@ static void bad_input() {
         CHECK(clean.getBlendedWarp(1.0f, 3.0f, 4.0f, 5.0f, w) == IE_E_INVALIDARG);
         CHECK(Succeeded(clean.getBlendedWarpRotation(0, q, 3.0f)));
     }
-    CHECK(warping.eulerSumMorphed() == IE_E_NOTIMPL);
-    CHECK(warping.fillQDisplayArray(warping.m_Source) == IE_E_NOTIMPL);
+    // the display arrays, on the arrays as they stand: before any sum, nothing to convert
+    {
+        CWarping fresh;
+        CHECK(fresh.fillQDisplayArray(warping.m_Source) == IE_E_NOTINIT);
+        CHECK(fresh.eulerSumMorphed() == IE_E_NOTINIT);
+    }
+    CHECK(Succeeded(warping.eulerSumMorphed()) && warping.m_pEDisplayArray != nullptr);
+    CHECK(Succeeded(warping.fillQDisplayArray(warping.m_Source)) && warping.m_pQDisplayArray != nullptr);
     CHECK(warping.lowPassTimeWarpedSignal() == IE_E_NOTIMPL);
     CHECK(warping.getBoneSampleArray(nullptr) == IE_S_OK);
     CHECK(Succeeded(warping.WarpAnimPose()) && Succeeded(warping.calculateResultLowPass(warping.m_Result)));
