@@ -1815,7 +1815,9 @@ pw_status pw_morph_data_sample_count(const struct pw_morph_data *data, size_t *o
 pw_status pw_morph_data_window(const struct pw_morph_data *data, struct pw_sample_window *out);
 
 /**
- * The sample times into `out[0 .. sample count]`; `count` is the buffer length.
+ * The sample times into `out[0 .. sample count]`; `count` is the buffer
+ * length. Legacy mode: as the original's `SampleAnimation` stores them
+ * (the window's start plus `i * (1 / rate)` in floats).
  *
  * Errors: `PW_NULL_POINTER`, `PW_BUFFER_TOO_SMALL`.
  */

@@ -85,6 +85,23 @@ impl MorphData {
         Self::new(bank, signals, mode)
     }
 
+    /// The arithmetic it was made with.
+    pub fn mode(&self) -> Mode {
+        self.mode
+    }
+
+    /// The time of sample `i` as this mode stores it: the window's start
+    /// plus `i / rate` (clean), or plus `i * (1 / rate)` in f32 as the
+    /// original's `SampleAnimation` writes its times (legacy; the two differ
+    /// by a rounding at some samples).
+    pub fn sample_time(&self, i: usize) -> f32 {
+        let w = self.bank.window();
+        match self.mode {
+            Mode::Clean => self.bank.time_of(i),
+            Mode::Legacy => w.start + i as f32 * (1.0 / w.rate),
+        }
+    }
+
     /// The sampled rotations and positions.
     pub fn bank(&self) -> &SampleBank {
         &self.bank

@@ -72,7 +72,9 @@ pub extern "C" fn pw_morph_data_window(data: *const pw_morph_data, out: *mut pw_
     })
 }
 
-/// The sample times into `out[0 .. sample count]`; `count` is the buffer length.
+/// The sample times into `out[0 .. sample count]`; `count` is the buffer
+/// length. Legacy mode: as the original's `SampleAnimation` stores them
+/// (the window's start plus `i * (1 / rate)` in floats).
 ///
 /// Errors: `PW_NULL_POINTER`, `PW_BUFFER_TOO_SMALL`.
 #[unsafe(no_mangle)]
@@ -84,7 +86,7 @@ pub extern "C" fn pw_morph_data_sample_times(
 ) -> pw_status {
     entry!(|| {
         let m = borrow(data, "morph_data")?;
-        list_out((0..m.sample_count()).map(|i| m.bank().time_of(i)), out, count, needed)
+        list_out((0..m.sample_count()).map(|i| m.sample_time(i)), out, count, needed)
     })
 }
 

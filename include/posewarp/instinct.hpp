@@ -197,6 +197,22 @@ struct QSIGNAL {
 
 namespace detail {
 inline pw_quat pw(const QUATERNION& q) { return pw_quat{q.x, q.y, q.z, q.w}; }
+/// The original's convertToEuler (Dunn and Parberry's, in floats; pitch
+/// set to +-pi/2 times its sine in gimbal lock).
+inline EULER legacyEuler(const QUATERNION& q) {
+    EULER r{};
+    float sp = -2.0f * (q.y * q.z - q.w * q.x);
+    if (std::fabs(sp) > 0.9999f) {
+        r.x = 1.570796f * sp;
+        r.y = std::atan2(-q.x * q.z + q.w * q.y, 0.5f - q.y * q.y - q.z * q.z);
+        r.z = 0.0f;
+    } else {
+        r.x = std::asin(sp);
+        r.y = std::atan2(q.x * q.z + q.w * q.y, 0.5f - q.x * q.x - q.y * q.y);
+        r.z = std::atan2(q.x * q.y + q.w * q.z, 0.5f - q.x * q.x - q.z * q.z);
+    }
+    return r;
+}
 /// The original's QuatLerp: shortest-arc normalised LERP.
 inline QUATERNION quatLerp(const QUATERNION& a, const QUATERNION& b, float t) {
     float d = a.x * b.x + a.y * b.y + a.z * b.z + a.w * b.w;
@@ -639,6 +655,85 @@ public:
         }
         return IE_S_OK;
     }
+    /// Legacy: the original's calculateLowPass levels on these arrays:
+    /// level 0 the samples in m_pBoneSampleArray (as they stand, edited or
+    /// not) through convertToEuler and its fix-ups (values within 1e-6 of 0
+    /// set to 0; a jump past 5.6 negated; then a jump past 3.14 held at the
+    /// value before), levels 1 .. `levels` - 1 the five-tap low passes with
+    /// the original's edge rules. An index the original reads past the
+    /// samples (windows under 4 * 2^k + 1 samples) is IE_E_LEGACY_BOUNDS.
+    ieResult lowPassFromArrays(int levels) {
+        if (levels < 0 || levels > m_bands || !m_pSignalArray)
+            return detail::fail(IE_E_LEGACY_BOUNDS, "calculateLowPass: m_noFrequencyBands is past the arrays' levels");
+        for (int i = 0; i < m_noBoneTracks; ++i) {
+            float pp = 0.0f, ph = 0.0f, pb = 0.0f;
+            for (int j = 0; j < m_noSamples; ++j) {
+                EULER& e = m_pSignalArray[0].SignalBone[i].pSigEuler[j];
+                e = detail::legacyEuler(m_pBoneSampleArray[i].pRotKeys[j].rot);
+                // (the listing's order and its shared "previous" values, kept)
+                auto first = [j](float v, float& prev, float zero) {
+                    if (std::fabs(v - 0.0f) <= zero) v = 0.0f;
+                    if (j == 0) prev = v;
+                    else if (std::fabs(v - prev) > 5.6f) v = -v;
+                    return v;
+                };
+                e.x = first(e.x, pp, 0.000001f);
+                e.y = first(e.y, ph, 0.000001f);
+                e.z = first(e.z, pb, 0.00001f);
+                m_pSignalArray[0].SignalBone[i].time[j] = m_pBoneSampleArray[i].pRotKeys[j].time;
+                auto second = [j](float& v, float& prev) {
+                    float now = v;
+                    if (j == 0) prev = now;
+                    else if (std::fabs(prev - now) > 3.14f) {
+                        v = prev;
+                        prev = now;
+                    }
+                };
+                second(e.x, pp);
+                second(e.y, ph);
+                second(e.z, pb);
+            }
+        }
+        for (int k = 0; k < levels - 1; ++k)
+            if (Failed(lowPassLevel(k))) return IE_E_LEGACY_BOUNDS;
+        return IE_S_OK;
+    }
+    /// One level of the original's low pass: level k + 1 from level k.
+    ieResult lowPassLevel(int k) {
+        const float a = 0.375f, b = 0.25f, c = 0.0625f;
+        const int n = m_noSamples;
+        const double p = std::pow(2.0, k);
+        const int d = static_cast<int>(p), d2 = static_cast<int>(2 * p);
+        for (int j = 0; j < m_noBoneTracks; ++j) {
+            const EULER* in = m_pSignalArray[k].SignalBone[j].pSigEuler;
+            EULER* out = m_pSignalArray[k + 1].SignalBone[j].pSigEuler;
+            for (int i = 0; i < n; ++i) {
+                int idx[5];
+                bool done = false;
+                auto set = [&](int i0, int i1, int i2, int i3, int i4) {
+                    idx[0] = i0, idx[1] = i1, idx[2] = i2, idx[3] = i3, idx[4] = i4;
+                    done = true;
+                };
+                if (i < 2 * p && i < p) set(0, 0, i, i + d, i + d2);
+                else if (i < 2 * p) {
+                    if (i + 2 * p > n - 1) set(0, i - d, i, i + d, n - 1);
+                    else set(0, i - d, i, i + d, i + d2);
+                }
+                if (i + p >= n - 1 && i + 2 * p >= n && !done) set(i - d2, i - d, i, n - 1, n - 1);
+                else if (i + 2 * p >= n && !done) set(i - d2, i - d, i, n - 1, n - 1);
+                if (!done) set(i - d2, i - d, i, i + d, i + d2);
+                for (int t : idx)
+                    if (t < 0 || t >= n)
+                        return detail::fail(IE_E_LEGACY_BOUNDS, "calculateLowPass: the original reads past the samples");
+                const EULER &e0 = in[idx[0]], &e1 = in[idx[1]], &e2 = in[idx[2]], &e3 = in[idx[3]], &e4 = in[idx[4]];
+                out[i].x = c * e0.x + b * e1.x + a * e2.x + b * e3.x + c * e4.x;
+                out[i].y = c * e0.y + b * e1.y + a * e2.y + b * e3.y + c * e4.y;
+                out[i].z = c * e0.z + b * e1.z + a * e2.z + b * e3.z + c * e4.z;
+                m_pSignalArray[k + 1].SignalBone[j].time[i] = m_pBoneSampleArray[j].pRotKeys[i].time;
+            }
+        }
+        return IE_S_OK;
+    }
     /// The original's eulerBandPass on these arrays: band i is level i less
     /// level i + 1 for i below m_noFrequencyBands - 1 (timed by level 0),
     /// and the last band the last level's values (its times left as they were).
@@ -899,16 +994,7 @@ public:
     ieResult convertToEuler(const QUATERNION& q, EULER& result) {
         detail::Method method_("CWarping::convertToEuler");
         if (m_mode == PW_MODE_LEGACY) {
-            float sp = -2.0f * (q.y * q.z - q.w * q.x);
-            if (std::fabs(sp) > 0.9999f) {
-                result.x = 1.570796f * sp;
-                result.y = std::atan2(-q.x * q.z + q.w * q.y, 0.5f - q.y * q.y - q.z * q.z);
-                result.z = 0.0f;
-            } else {
-                result.x = std::asin(sp);
-                result.y = std::atan2(q.x * q.z + q.w * q.y, 0.5f - q.x * q.x - q.y * q.y);
-                result.z = std::atan2(q.x * q.y + q.w * q.z, 0.5f - q.x * q.x - q.z * q.z);
-            }
+            result = detail::legacyEuler(q);
             return IE_S_OK;
         }
         pw_euler e{};
@@ -1041,7 +1127,7 @@ public:
     ieResult calculateLowPass(CMorphData& data) {
         detail::Method method_("CWarping::calculateLowPass");
         if (m_mode == PW_MODE_LEGACY) {
-            ieResult r = data.fillLowPasses(data.m_noFrequencyBands);
+            ieResult r = data.lowPassFromArrays(data.m_noFrequencyBands);
             return Failed(r) ? r : eulerBandPass(data);
         }
         ieResult r = data.fillLowPasses();

@@ -14,7 +14,7 @@ endif()
 file(MAKE_DIRECTORY "${WORK_DIR}")
 # docs/PORTING.md, "The second program": CSederberg on filtered banks, one
 # value of 12,810 off by 3.5e-5 (the bands going in differ from the
-# original's by float rounding, at most 4.8e-7, and its path search carries
+# original's by float rounding, at most 9e-8, and its path search carries
 # that further at one sample)
 set(KNOWN --known S3.band.4.1.38:1)
 foreach(side KIT ORIG)

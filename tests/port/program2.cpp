@@ -24,8 +24,9 @@
 // (CMU 01_01, 31 bones); getBlendedWarp with other schedules, zero-length
 // ramps and another walk; a never-initialised CWarping used as a filter
 // helper (SampleAnimation, calculateLowPass, fillQSignalArray,
-// getLowPassRotation); CSederberg on a warp's source and pose, on two walks
-// and on filtered banks; calculateLowPass on an init's m_Source.
+// getLowPassRotation), and the filter on samples edited by hand; CSederberg
+// on a warp's source and pose, on two walks and on filtered banks;
+// calculateLowPass on an init's m_Source.
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
@@ -329,6 +330,14 @@ int main(int argc, char** argv) {
                         return helper->getLowPassRotation(ieUInt16(b), r, ieUInt16(k), helper->getTime());
                     });
         }
+
+        // samples edited by hand before the filter: calculateLowPass reads the array
+        CMorphData edited;
+        edited.initA(walk, 4.0f);
+        helper->SampleAnimation(edited, walk);
+        for (int k = 10; k < 20; ++k) edited.m_pBoneSampleArray[3].pRotKeys[k].rot = QUATERNION{0.6f, 0.0f, 0.0f, 0.8f};
+        helper->calculateLowPass(edited);
+        dumpMorph("E", edited, edited.m_noFrequencyBands, edited.m_noFrequencyBands);
 
         // CSederberg on a warp's source and pose, and on two walks' samples
         CMorphData r1;
