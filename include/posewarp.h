@@ -1762,6 +1762,66 @@ pw_status pw_layer_evaluate_phase(const struct pw_layer *layer,
                                   size_t count);
 
 /**
+ * The layer as an additive pose at walk time `time`: per bone the
+ * rotation the layer multiplies onto the walk's local rotation (`layer =
+ * walk(t) * additive`, local space, post-multiplied: ozz-animation's
+ * additive blending, Unreal's local-space additive), each pose's delta
+ * raised to its weight and masked. Put it onto the engine's own pose with
+ * [`pw_apply_additive`]; on the walk the layer was built on, sampled at
+ * `time`, that is [`pw_layer_evaluate`]. Arguments and errors as
+ * [`pw_layer_evaluate`]; the walk is not read. The per-frame call.
+ *
+ * Errors: `PW_NULL_POINTER` (also `bone_weights` NULL with a count other
+ * than 0), `PW_NON_FINITE`, `PW_COUNT_MISMATCH` (weights, bone weights),
+ * `PW_BUFFER_TOO_SMALL`.
+ */
+pw_status pw_layer_evaluate_additive(const struct pw_layer *layer,
+                                     float time,
+                                     const float *weights,
+                                     size_t weight_count,
+                                     const float *bone_weights,
+                                     size_t bone_weight_count,
+                                     struct pw_quat *out,
+                                     size_t count);
+
+/**
+ * As [`pw_layer_evaluate_additive`] at a phase of the walk's cycle (as
+ * [`pw_layer_evaluate_phase`]): for an engine whose own locomotion sets the phase.
+ *
+ * Errors: `PW_NULL_POINTER` (also `bone_weights` NULL with a count other
+ * than 0), `PW_NON_FINITE`, `PW_COUNT_MISMATCH` (weights, bone weights),
+ * `PW_BUFFER_TOO_SMALL`.
+ */
+pw_status pw_layer_evaluate_additive_phase(const struct pw_layer *layer,
+                                           float phase,
+                                           const float *weights,
+                                           size_t weight_count,
+                                           const float *bone_weights,
+                                           size_t bone_weight_count,
+                                           struct pw_quat *out,
+                                           size_t count);
+
+/**
+ * The phase in [0, 1) of walk time `time` (any finite time: the walk
+ * loops): the inverse of the phase's time (phase x cycle).
+ *
+ * Errors: `PW_NULL_POINTER`, `PW_NON_FINITE`.
+ */
+pw_status pw_layer_phase_of_time(const struct pw_layer *layer, float time, float *out);
+
+/**
+ * Puts an additive pose ([`pw_layer_evaluate_additive`]) onto the
+ * engine's own local pose in place: `base[b] = base[b] * additive[b]`
+ * (local space, post-multiplied), normalised, `count` rotations each.
+ * Rotations of any length in 1e-9 .. 1e9 are taken as their direction.
+ * Nothing written on failure; nothing allocated.
+ *
+ * Errors: `PW_NULL_POINTER`, `PW_NON_FINITE`, `PW_ZERO_QUATERNION` (a
+ * length outside 1e-9 .. 1e9).
+ */
+pw_status pw_apply_additive(struct pw_quat *base, const struct pw_quat *additive, size_t count);
+
+/**
  * Bytes the layer holds of its own (its shared walk not counted).
  *
  * Errors: `PW_NULL_POINTER`.

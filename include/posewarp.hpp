@@ -455,6 +455,12 @@ Status save_layer(const char* path, const Skeleton& skeleton, const Layer& layer
 }  // namespace gltf
 #endif
 
+/// An additive pose (Layer::evaluate_additive) onto the engine's own local
+/// pose in place: base[b] = base[b] * additive[b], normalised.
+inline Status apply_additive(pw_quat* base, const pw_quat* additive, size_t count) {
+    return Status::from(pw_apply_additive(base, additive, count));
+}
+
 /// The sampled bank and its Euler signals (the original's CMorphData).
 class MorphData : public detail::Handle<pw_morph_data, pw_morph_data_free> {
 public:
@@ -710,6 +716,24 @@ public:
                           size_t count) const {
         return Status::from(pw_layer_evaluate_phase(get(), phase, weights.data(), weights.size(),
                                                     bone_weights.data(), bone_weights.size(), out, count));
+    }
+    /// The layer as an additive pose at `time` (local space, post-multiplied:
+    /// layer = walk * additive); put it on the engine's own pose with apply_additive.
+    Status evaluate_additive(float time, Span<float> weights, Span<float> bone_weights, pw_quat* out,
+                             size_t count) const {
+        return Status::from(pw_layer_evaluate_additive(get(), time, weights.data(), weights.size(),
+                                                       bone_weights.data(), bone_weights.size(), out, count));
+    }
+    /// As evaluate_additive at a phase in [0, 1) of the walk's cycle.
+    Status evaluate_additive_phase(float phase, Span<float> weights, Span<float> bone_weights, pw_quat* out,
+                                   size_t count) const {
+        return Status::from(pw_layer_evaluate_additive_phase(get(), phase, weights.data(), weights.size(),
+                                                             bone_weights.data(), bone_weights.size(), out, count));
+    }
+    /// The phase in [0, 1) of walk time `time`.
+    Result<float> phase_of_time(float time) const {
+        float p = 0;
+        return detail::value(pw_layer_phase_of_time(get(), time, &p), p);
     }
     /// The walk's cycle in seconds.
     Result<float> cycle() const {

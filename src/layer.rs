@@ -387,6 +387,62 @@ impl Layer {
         bone_weights: Option<&[f32]>,
         write: impl FnMut(usize, Quat),
     ) -> Result<()> {
+        self.each(time, weights, bone_weights, write, false)
+    }
+
+    /// The layer as an additive pose at walk time `time`: per bone, the
+    /// product of each pose's delta raised to its weight (masked), the
+    /// rotation the layer multiplies onto the walk's local rotation
+    /// (`layer = walk(t) * additive`: local space, post-multiplied, as
+    /// ozz-animation's additive blending and Unreal's local-space
+    /// additive). [`apply_additive`] puts it onto the engine's own pose;
+    /// on the walk sampled at `time` that is [`Layer::evaluate`]. Arguments,
+    /// checks and cost as [`Layer::evaluate`] without reading the walk.
+    pub fn evaluate_additive(
+        &self,
+        time: f32,
+        weights: &[f32],
+        bone_weights: Option<&[f32]>,
+        out: &mut [Quat],
+    ) -> Result<()> {
+        if out.len() < self.bone_count() {
+            return Err(Error::BufferTooSmall { needed: self.bone_count(), provided: out.len() });
+        }
+        self.each(time, weights, bone_weights, |b, q| out[b] = q, true)
+    }
+
+    /// As [`Layer::evaluate_additive`], handing each bone's additive rotation to `write`.
+    pub fn evaluate_additive_each(
+        &self,
+        time: f32,
+        weights: &[f32],
+        bone_weights: Option<&[f32]>,
+        write: impl FnMut(usize, Quat),
+    ) -> Result<()> {
+        self.each(time, weights, bone_weights, write, true)
+    }
+
+    /// The phase in [0, 1) of walk time `time` (any finite time: the walk
+    /// loops), the inverse of [`Layer::time_of_phase`].
+    pub fn phase_of_time(&self, time: f32) -> Result<f32> {
+        let time = finite(time, || "time".into())?;
+        let cycle = self.cycle();
+        if cycle <= 0.0 {
+            return Ok(0.0);
+        }
+        let p = loop_time(time, cycle) / cycle;
+        // the cycle's end is its start
+        Ok(if p >= 1.0 { 0.0 } else { p })
+    }
+
+    fn each(
+        &self,
+        time: f32,
+        weights: &[f32],
+        bone_weights: Option<&[f32]>,
+        write: impl FnMut(usize, Quat),
+        additive: bool,
+    ) -> Result<()> {
         let time = finite(time, || "time".into())?;
         let bones = self.bone_count();
         if weights.len() != self.poses {
@@ -417,11 +473,20 @@ impl Layer {
         }
         let all = 0..self.poses;
         // one choice a frame: the fast loop where its product cannot leave f32
-        match (bone_weights, most <= FAST_WEIGHT) {
-            (None, true) => self.run::<false>(time, all, write, |i, _| weights[i]),
-            (None, false) => self.run::<true>(time, all, write, |i, _| weights[i]),
-            (Some(m), true) => self.run::<false>(time, all, write, |i, b| weights[i] * m[i * bones + b]),
-            (Some(m), false) => self.run::<true>(time, all, write, |i, b| weights[i] * m[i * bones + b]),
+        let identity = |_: usize| Quat::IDENTITY;
+        match (bone_weights, most <= FAST_WEIGHT, additive) {
+            (None, true, false) => self.run::<false>(time, all, write, |i, _| weights[i]),
+            (None, false, false) => self.run::<true>(time, all, write, |i, _| weights[i]),
+            (Some(m), true, false) => self.run::<false>(time, all, write, |i, b| weights[i] * m[i * bones + b]),
+            (Some(m), false, false) => self.run::<true>(time, all, write, |i, b| weights[i] * m[i * bones + b]),
+            (None, true, true) => self.run_with::<false>(time, all, write, |i, _| weights[i], identity),
+            (None, false, true) => self.run_with::<true>(time, all, write, |i, _| weights[i], identity),
+            (Some(m), true, true) => {
+                self.run_with::<false>(time, all, write, |i, b| weights[i] * m[i * bones + b], identity)
+            }
+            (Some(m), false, true) => {
+                self.run_with::<true>(time, all, write, |i, b| weights[i] * m[i * bones + b], identity)
+            }
         }
         Ok(())
     }
@@ -577,6 +642,36 @@ impl Layer {
         let f = if t1 > t0 { ((t - t0) / (t1 - t0)).clamp(0.0, 1.0) } else { 0.0 };
         (lo, hi, f)
     }
+}
+
+/// Puts an additive pose ([`Layer::evaluate_additive`]) onto the engine's
+/// own local pose in place: `base[b] = base[b] * additive[b]` (local
+/// space, post-multiplied), normalised. On the walk the layer was built
+/// on, sampled at the additive's time, the result is the layer's. Both of
+/// one length ([`Error::CountMismatch`]); every rotation finite
+/// ([`Error::NonFinite`]), of a length in 1e-9 .. 1e9 (taken as its
+/// direction; [`Error::ZeroRotation`] outside); on an error `base` is as
+/// it was. Allocates nothing.
+pub fn apply_additive(base: &mut [Quat], additive: &[Quat]) -> Result<()> {
+    if base.len() != additive.len() {
+        return Err(Error::CountMismatch { what: "additive rotations", expected: base.len(), found: additive.len() });
+    }
+    for (k, q) in base.iter().chain(additive).enumerate() {
+        let l = q.length_squared();
+        if !l.is_finite() {
+            return Err(Error::NonFinite { what: format!("rotation {k} of the base and the additive") });
+        }
+        // lengths in 1e-9 .. 1e9: their product's square stays a normal f32
+        if !(1e-18..=1e18).contains(&l) {
+            return Err(Error::ZeroRotation {
+                what: format!("rotation {k} of the base and the additive (length {}, outside 1e-9 .. 1e9)", l.sqrt()),
+            });
+        }
+    }
+    for (b, a) in base.iter_mut().zip(additive) {
+        *b = (*b * *a).normalize();
+    }
+    Ok(())
 }
 
 /// LERP of two keys already in one hemisphere (normalised by the caller).

@@ -35,6 +35,8 @@ mod io_gltf;
 mod io_gltf_export;
 #[path = "layer.rs"]
 mod layer;
+#[path = "layer_additive.rs"]
+mod layer_additive;
 #[path = "layers.rs"]
 mod layers;
 #[path = "legacy_diff.rs"]

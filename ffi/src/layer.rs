@@ -284,6 +284,128 @@ pub extern "C" fn pw_layer_evaluate_phase(
     ))
 }
 
+/// The layer as an additive pose at walk time `time`: per bone the
+/// rotation the layer multiplies onto the walk's local rotation (`layer =
+/// walk(t) * additive`, local space, post-multiplied: ozz-animation's
+/// additive blending, Unreal's local-space additive), each pose's delta
+/// raised to its weight and masked. Put it onto the engine's own pose with
+/// [`pw_apply_additive`]; on the walk the layer was built on, sampled at
+/// `time`, that is [`pw_layer_evaluate`]. Arguments and errors as
+/// [`pw_layer_evaluate`]; the walk is not read. The per-frame call.
+///
+/// Errors: `PW_NULL_POINTER` (also `bone_weights` NULL with a count other
+/// than 0), `PW_NON_FINITE`, `PW_COUNT_MISMATCH` (weights, bone weights),
+/// `PW_BUFFER_TOO_SMALL`.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_layer_evaluate_additive(
+    layer: *const pw_layer,
+    time: f32,
+    weights: *const f32,
+    weight_count: usize,
+    bone_weights: *const f32,
+    bone_weight_count: usize,
+    out: *mut pw_quat,
+    count: usize,
+) -> pw_status {
+    entry!(|| evaluate_into(
+        layer,
+        |l, w, m, write| l.evaluate_additive_each(time, w, m, write),
+        weights,
+        weight_count,
+        bone_weights,
+        bone_weight_count,
+        out,
+        count
+    ))
+}
+
+/// As [`pw_layer_evaluate_additive`] at a phase of the walk's cycle (as
+/// [`pw_layer_evaluate_phase`]): for an engine whose own locomotion sets the phase.
+///
+/// Errors: `PW_NULL_POINTER` (also `bone_weights` NULL with a count other
+/// than 0), `PW_NON_FINITE`, `PW_COUNT_MISMATCH` (weights, bone weights),
+/// `PW_BUFFER_TOO_SMALL`.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_layer_evaluate_additive_phase(
+    layer: *const pw_layer,
+    phase: f32,
+    weights: *const f32,
+    weight_count: usize,
+    bone_weights: *const f32,
+    bone_weight_count: usize,
+    out: *mut pw_quat,
+    count: usize,
+) -> pw_status {
+    entry!(|| evaluate_into(
+        layer,
+        |l, w, m, write| l.evaluate_additive_each(l.time_of_phase(phase)?, w, m, write),
+        weights,
+        weight_count,
+        bone_weights,
+        bone_weight_count,
+        out,
+        count
+    ))
+}
+
+/// The phase in [0, 1) of walk time `time` (any finite time: the walk
+/// loops): the inverse of the phase's time (phase x cycle).
+///
+/// Errors: `PW_NULL_POINTER`, `PW_NON_FINITE`.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_layer_phase_of_time(layer: *const pw_layer, time: f32, out: *mut f32) -> pw_status {
+    entry!(|| {
+        let l = borrow(layer, "layer")?;
+        let out = out_ptr(out, "out")?;
+        write_out(out, l.phase_of_time(time)?);
+        Ok(())
+    })
+}
+
+/// Puts an additive pose ([`pw_layer_evaluate_additive`]) onto the
+/// engine's own local pose in place: `base[b] = base[b] * additive[b]`
+/// (local space, post-multiplied), normalised, `count` rotations each.
+/// Rotations of any length in 1e-9 .. 1e9 are taken as their direction.
+/// Nothing written on failure; nothing allocated.
+///
+/// Errors: `PW_NULL_POINTER`, `PW_NON_FINITE`, `PW_ZERO_QUATERNION` (a
+/// length outside 1e-9 .. 1e9).
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_apply_additive(base: *mut pw_quat, additive: *const pw_quat, count: usize) -> pw_status {
+    entry!(|| {
+        let b = slice_mut(base, count, "base")?;
+        let a = slice(additive, count, "additive")?;
+        // pw_quat and glam's Quat differ in type, not layout: in chunks on the stack
+        let mut qb = [glam::Quat::IDENTITY; 64];
+        let mut qa = [glam::Quat::IDENTITY; 64];
+        // checked whole first, so nothing is written on failure
+        for (k, q) in b.iter().chain(a.iter()).enumerate() {
+            let q: glam::Quat = (*q).into();
+            let mut one = [q];
+            posewarp::layer::apply_additive(&mut one, &[glam::Quat::IDENTITY]).map_err(|e| match e {
+                Error::NonFinite { .. } => Error::NonFinite { what: format!("rotation {k} of base and additive") },
+                _ => Error::ZeroRotation {
+                    what: format!("rotation {k} of base and additive (a length outside 1e-9 .. 1e9)"),
+                },
+            })?;
+        }
+        let mut done = 0;
+        while done < count {
+            let m = (count - done).min(qb.len());
+            for i in 0..m {
+                qb[i] = b[done + i].into();
+                qa[i] = a[done + i].into();
+            }
+            posewarp::layer::apply_additive(&mut qb[..m], &qa[..m])?;
+            for i in 0..m {
+                b[done + i] = qb[i].into();
+            }
+            done += m;
+        }
+        Ok(())
+    })
+}
+
 /// The checks and the write shared by the two evaluations.
 #[allow(clippy::too_many_arguments)]
 fn evaluate_into(

@@ -213,6 +213,25 @@ int every_wrapper_checks() {
     EXPECT(mf.value().apply(ctx.value(), 0.2f, std::vector<float>{1.0f}, masked, mroot, &states).ok());
     EXPECT(mroot.y > y0 - 0.05f);
     EXPECT(fails_with(Feet::for_layer_masked(skel, cl, std::vector<float>(20, 1.0f)), PW_COUNT_MISMATCH));
+    // the layer as an additive pose on the engine's own walk: the layer itself
+    {
+        std::vector<pw_quat> whole(21), add(21), base(21);
+        EXPECT(cl.evaluate(0.7f, {0.8f}, {}, whole.data(), whole.size()).ok());
+        EXPECT(cl.evaluate_additive(0.7f, {0.8f}, {}, add.data(), add.size()).ok());
+        EXPECT(walk.rotations(0.7f, base).ok());
+        EXPECT(apply_additive(base.data(), add.data(), base.size()).ok());
+        bool same = true;
+        for (size_t b = 0; b < 21; ++b) {
+            float d = base[b].x * whole[b].x + base[b].y * whole[b].y + base[b].z * whole[b].z + base[b].w * whole[b].w;
+            same = same && std::fabs(std::fabs(d) - 1.0f) < 1e-6f;
+        }
+        EXPECT(same);
+        auto ph = cl.phase_of_time(0.7f + 3.0f * cl.cycle().value());
+        EXPECT(ph.ok() && std::fabs(ph.value() * cl.cycle().value() - 0.7f) < 1e-4f);
+        EXPECT(cl.evaluate_additive_phase(ph.value(), {0.8f}, {}, add.data(), add.size()).ok());
+        std::vector<pw_quat> zero(21, pw_quat{0, 0, 0, 0});
+        EXPECT(fails_with(apply_additive(base.data(), zero.data(), base.size()), PW_ZERO_QUATERNION));
+    }
     // on the engine's ground: probe, look up, apply; a step 0.2 up under both feet lifts the body
     std::vector<pw_quat> grounded(21);
     EXPECT(cl.evaluate(0.2f, {1.0f}, {}, grounded.data(), grounded.size()).ok());

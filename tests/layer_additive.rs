@@ -1,0 +1,136 @@
+//! The layer inside an engine's graph (#27): its additive pose on the
+//! engine's own sampled walk, and evaluation by phase. Seeded cases over
+//! clips, poses, times, weights, masks and both forms.
+
+use crate::common::{Rng, angle_between};
+use crate::data;
+use glam::Quat;
+use posewarp::layer::apply_additive;
+use posewarp::{Clip, Error, Form, Layer, LayerConfig, LiveWalk, builtin};
+
+fn clips() -> Vec<(&'static str, Clip)> {
+    let cmu = posewarp::io::bvh::load(data::bvh("01_01.bvh")).unwrap().clip.range(0.0, 6.0).unwrap();
+    vec![("built-in walk", builtin::walk()), ("built-in run", builtin::run()), ("CMU 01_01", cmu)]
+}
+
+/// Poses for `walk`: built-in ones on the stick-man, frames of the clip itself otherwise.
+fn poses(walk: &Clip, rng: &mut Rng) -> Vec<Clip> {
+    if walk.bone_count() == builtin::skeleton().bone_count() {
+        builtin::POSE_NAMES.iter().map(|p| builtin::clip(p).unwrap()).collect()
+    } else {
+        (0..4).map(|_| walk.pose_at(rng.range(0.0, walk.duration())).unwrap()).collect()
+    }
+}
+
+#[test]
+fn additive_on_the_engines_own_walk_is_the_layer() {
+    let mut rng = Rng(0x27_ADD1);
+    let mut worst = 0.0f32;
+    let mut cases = 0;
+    for (name, walk) in clips() {
+        let live = LiveWalk::new(&walk).unwrap();
+        let all = poses(&walk, &mut rng);
+        for form in [Form::Euler, Form::Quaternion] {
+            for count in [1usize, 2, 4] {
+                let chosen: Vec<&Clip> = (0..count).map(|i| &all[(i * 3 + count) % all.len()]).collect();
+                let layer = Layer::new(live.clone(), &chosen, LayerConfig { window: None, form }).unwrap();
+                let n = layer.bone_count();
+                let (mut add, mut base, mut whole) =
+                    (vec![Quat::IDENTITY; n], vec![Quat::IDENTITY; n], vec![Quat::IDENTITY; n]);
+                for _ in 0..24 {
+                    let t = rng.range(-3.0, 40.0);
+                    let weights: Vec<f32> = (0..count).map(|_| rng.range(-1.0, 2.0)).collect();
+                    let mask: Option<Vec<f32>> =
+                        (rng.range(0.0, 1.0) < 0.5).then(|| (0..count * n).map(|_| rng.range(0.0, 1.0)).collect());
+                    layer.evaluate(t, &weights, mask.as_deref(), &mut whole).unwrap();
+                    layer.evaluate_additive(t, &weights, mask.as_deref(), &mut add).unwrap();
+                    // the engine's own sample of its walk (the clip, looping)
+                    walk.rotations(t, &mut base).unwrap();
+                    apply_additive(&mut base, &add).unwrap();
+                    for b in 0..n {
+                        let a = angle_between(base[b], whole[b]);
+                        assert!(a < 1e-5, "{name} {form:?} {count} poses at {t}: bone {b} {a} rad from the layer");
+                        worst = worst.max(a);
+                    }
+                    cases += 1;
+                }
+            }
+        }
+    }
+    eprintln!("additive on the engine's walk: {cases} cases, at most {worst:e} rad from the layer");
+}
+
+#[test]
+fn a_weight_of_zero_is_the_identity_and_bad_input_is_refused() {
+    let walk = builtin::walk();
+    let layer =
+        Layer::new(LiveWalk::new(&walk).unwrap(), &[&builtin::clip("crouch").unwrap()], LayerConfig::thesis()).unwrap();
+    let n = layer.bone_count();
+    let mut add = vec![Quat::from_xyzw(7.0, 7.0, 7.0, 7.0); n];
+    layer.evaluate_additive(1.3, &[0.0], None, &mut add).unwrap();
+    assert!(add.iter().all(|q| angle_between(*q, Quat::IDENTITY) < 1e-6), "weight 0 adds nothing");
+    // the layer's own checks
+    assert!(matches!(layer.evaluate_additive(f32::NAN, &[1.0], None, &mut add), Err(Error::NonFinite { .. })));
+    assert!(matches!(layer.evaluate_additive(1.0, &[1.0, 1.0], None, &mut add), Err(Error::CountMismatch { .. })));
+    assert!(matches!(layer.evaluate_additive(1.0, &[1.0], None, &mut add[..3]), Err(Error::BufferTooSmall { .. })));
+    // apply: lengths, zero, huge, NaN; nothing written on an error
+    let mut base = vec![Quat::IDENTITY; n];
+    assert!(matches!(apply_additive(&mut base, &add[..n - 1]), Err(Error::CountMismatch { .. })));
+    for bad in [
+        Quat::from_xyzw(0.0, 0.0, 0.0, 0.0),
+        Quat::from_xyzw(0.0, 0.0, 0.0, 1e20),
+        Quat::from_xyzw(f32::NAN, 0.0, 0.0, 1.0),
+    ] {
+        let mut b = base.clone();
+        b[4] = bad;
+        let before = b.clone();
+        assert!(apply_additive(&mut b, &add).is_err(), "{bad:?}");
+        assert_eq!(format!("{b:?}"), format!("{before:?}"), "{bad:?}: written on an error");
+    }
+    // rotations of any length in range are their direction
+    let mut scaled: Vec<Quat> = base.iter().map(|q| *q * 1e6).collect();
+    let mut unit = base.clone();
+    layer.evaluate_additive(1.3, &[1.0], None, &mut add).unwrap();
+    apply_additive(&mut scaled, &add).unwrap();
+    apply_additive(&mut unit, &add).unwrap();
+    for (a, b) in scaled.iter().zip(&unit) {
+        assert!(angle_between(*a, *b) < 1e-6);
+    }
+}
+
+#[test]
+fn phase_and_time_are_one_and_the_wrap_is_continuous() {
+    let walk = builtin::walk();
+    let layer =
+        Layer::new(LiveWalk::new(&walk).unwrap(), &[&builtin::clip("stoop").unwrap()], LayerConfig::thesis()).unwrap();
+    let cycle = layer.cycle();
+    let mut rng = Rng(0x27_F45E);
+    for _ in 0..200 {
+        let p = rng.range(0.0, 1.0);
+        let t = layer.time_of_phase(p).unwrap();
+        let back = layer.phase_of_time(t).unwrap();
+        assert!((back - p).abs() < 1e-5 || (back - p).abs() > 1.0 - 1e-5, "phase {p} -> {t} s -> {back}");
+        let far = t + cycle * 1000.0;
+        assert!((layer.phase_of_time(far).unwrap() - p).abs() < 2e-3, "a thousand cycles on");
+    }
+    assert!(layer.phase_of_time(f32::NAN).is_err());
+    // across the wrap at 240 Hz of phase steps, no bone turns faster than the walk under it (plus 10 %)
+    let n = layer.bone_count();
+    let (mut prev, mut now) = (vec![Quat::IDENTITY; n], vec![Quat::IDENTITY; n]);
+    let (mut wp, mut wn) = (vec![Quat::IDENTITY; n], vec![Quat::IDENTITY; n]);
+    let step = 1.0 / (240.0 * cycle);
+    let mut phase = 1.0 - 20.0 * step;
+    layer.evaluate_phase(phase, &[1.0], None, &mut prev).unwrap();
+    walk.rotations(layer.time_of_phase(phase).unwrap(), &mut wp).unwrap();
+    for _ in 0..40 {
+        phase += step;
+        layer.evaluate_phase(phase, &[1.0], None, &mut now).unwrap();
+        walk.rotations(layer.time_of_phase(phase).unwrap(), &mut wn).unwrap();
+        for b in 0..n {
+            let (ours, walks) = (angle_between(prev[b], now[b]), angle_between(wp[b], wn[b]));
+            assert!(ours <= 1.1 * walks + 0.01, "phase {phase}: bone {b} turns {ours} rad in a step, the walk {walks}");
+        }
+        prev.copy_from_slice(&now);
+        wp.copy_from_slice(&wn);
+    }
+}
