@@ -132,6 +132,19 @@ if(POSEWARP_BUILD_DEMO)
   add_subdirectory(cpp_demo)
 endif()
 
+# ---- example: the layer inside an engine's graph (examples/engine_graph.cpp, GLM) ----
+# (without GLM the example is not built, and its ctest fails saying so)
+find_path(POSEWARP_EXAMPLE_GLM_DIR glm/glm.hpp)
+if(POSEWARP_EXAMPLE_GLM_DIR)
+  add_executable(engine_graph examples/engine_graph.cpp)
+  set_target_properties(engine_graph PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
+  target_include_directories(engine_graph PRIVATE ${POSEWARP_EXAMPLE_GLM_DIR})
+  target_compile_options(engine_graph PRIVATE -Wall -Wextra -Wpedantic -Werror)
+  target_link_libraries(engine_graph PRIVATE posewarp::posewarp)
+else()
+  message(WARNING "examples/engine_graph.cpp needs GLM (Debian's libglm-dev): not built; its ctest will fail")
+endif()
+
 # ---- tests ----
 if(BUILD_TESTING)
   add_subdirectory(tests)

@@ -814,6 +814,38 @@ typedef struct pw_contact {
 } pw_contact;
 
 /**
+ * A foot landing or lifting as a phase of the walk's cycle (a sync marker).
+ */
+typedef struct pw_sync_marker {
+  /**
+   * The phase, in [0, 1).
+   */
+  float phase;
+  /**
+   * The leg (an index into [`pw_feet_legs`]' list).
+   */
+  uint32_t leg;
+  /**
+   * 1 where the foot lands, 0 where it lifts.
+   */
+  uint32_t down;
+} pw_sync_marker;
+
+/**
+ * The walk's root motion between two times, in the walk's frame.
+ */
+typedef struct pw_root_motion {
+  /**
+   * How far the root travels (skeleton units).
+   */
+  struct pw_vec3 translation;
+  /**
+   * How far it turns about up (radians, counterclockwise from above).
+   */
+  float heading;
+} pw_root_motion;
+
+/**
  * What the feet pass did to one leg.
  */
 typedef struct pw_leg_state {
@@ -1289,6 +1321,40 @@ pw_status pw_feet_contacts(const struct pw_feet *feet,
  * Errors: `PW_NULL_POINTER`.
  */
 pw_status pw_feet_root_velocity(const struct pw_feet *feet, struct pw_vec3 *out);
+
+/**
+ * Every foot landing and lifting of the walk as a phase of its cycle,
+ * sorted by phase: sync markers for an engine's sync groups. By the list
+ * pattern (`out` NULL and `count` 0 ask the length into `needed`).
+ *
+ * Errors: `PW_NULL_POINTER`, `PW_BUFFER_TOO_SMALL`.
+ */
+pw_status pw_feet_sync_markers(const struct pw_feet *feet,
+                               struct pw_sync_marker *out,
+                               size_t count,
+                               size_t *needed);
+
+/**
+ * The walk's root motion from walk time `from` to `to` (any finite times,
+ * either order): a clip whose root travels repeats its cycle's travel and
+ * turn cycle after cycle (in the walk's frame: the turn is not applied to
+ * the later cycles' travel); an in-place walk moves at its root speed
+ * ([`pw_feet_root_velocity`]) and does not turn.
+ *
+ * Errors: `PW_NULL_POINTER`, `PW_NON_FINITE`.
+ */
+pw_status pw_feet_root_motion(const struct pw_feet *feet,
+                              float from,
+                              float to,
+                              struct pw_root_motion *out);
+
+/**
+ * How far the last pass run in `context` lowered the root (the pelvis
+ * drop; negative where it raised it, on the engine's ground).
+ *
+ * Errors: `PW_NULL_POINTER`.
+ */
+pw_status pw_feet_context_pelvis_drop(const struct pw_feet_context *context, float *out);
 
 /**
  * Makes a context for passes of `feet` (or of any feet with the same bone

@@ -799,6 +799,15 @@ public:
         pw_vec3 v{};
         return detail::value(pw_feet_root_velocity(get(), &v), v);
     }
+    /// Every foot landing and lifting as a phase of the cycle (sync markers), sorted.
+    Status sync_markers(std::vector<pw_sync_marker>& out) const {
+        return detail::list(out, [&](pw_sync_marker* p, size_t n, size_t* m) { return pw_feet_sync_markers(get(), p, n, m); });
+    }
+    /// The walk's root motion from walk time `from` to `to`.
+    Result<pw_root_motion> root_motion(float from, float to) const {
+        pw_root_motion m{};
+        return detail::value(pw_feet_root_motion(get(), from, to, &m), m);
+    }
     /// The pass in place on `rotations` (every bone) and `root`, in the
     /// buffers of `context` (the calling thread's, made for these feet);
     /// `states` (nullptr, or one per leg) says what it did.
@@ -833,6 +842,11 @@ public:
     static Result<FeetContext> create(const Feet& feet) {
         pw_feet_context* c = nullptr;
         return detail::owned<FeetContext>(pw_feet_context_new(feet.get(), &c), c);
+    }
+    /// How far the last pass in this context lowered the root (the pelvis drop).
+    Result<float> pelvis_drop() const {
+        float d = 0;
+        return detail::value(pw_feet_context_pelvis_drop(get(), &d), d);
     }
 };
 

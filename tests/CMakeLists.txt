@@ -78,6 +78,16 @@ add_test(NAME port_example1
           -DMODELS=${POSEWARP_MODELS_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/port
           -P ${CMAKE_CURRENT_SOURCE_DIR}/port/run.cmake)
 
+# The layer inside an engine's own graph: its frames where the engine's
+# pose is the walk alone equal pw_layer_evaluate + the feet pass.
+if(TARGET engine_graph)
+  add_test(NAME engine_graph COMMAND engine_graph --frames 200 --check)
+else()
+  add_test(NAME engine_graph COMMAND ${CMAKE_COMMAND} -E echo
+           "engine_graph: GLM is missing (install Debian's libglm-dev; scripts/test.sh does)")
+  set_tests_properties(engine_graph PROPERTIES WILL_FAIL FALSE PASS_REGULAR_EXPRESSION "^$")
+endif()
+
 # A second program in the listing's style (tests/port/program2.cpp), one
 # source compiled against the transcription and against the kit, compared
 # row by row, arrays and calls (tests/port/program2.cmake).

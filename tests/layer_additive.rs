@@ -134,3 +134,90 @@ fn phase_and_time_are_one_and_the_wrap_is_continuous() {
         wp.copy_from_slice(&wn);
     }
 }
+
+#[test]
+fn sync_markers_are_the_contacts_and_root_motion_is_the_travel() {
+    use posewarp::feet::{Feet, FeetConfig, Leg};
+    // the built-in walk (in place) and 6 s of CMU 01_01 (its root travels)
+    let cmu = posewarp::io::bvh::load(data::bvh("01_01.bvh")).unwrap();
+    let cases = [
+        ("built-in walk", builtin::skeleton(), builtin::walk()),
+        ("CMU 01_01", cmu.skeleton.clone(), cmu.clip.range(0.0, 6.0).unwrap()),
+    ];
+    for (name, skel, walk) in cases {
+        let legs = Leg::find(&skel);
+        let len = skel.offsets()[legs[0].knee].length() + skel.offsets()[legs[0].ankle].length();
+        let feet = Feet::new(&skel, &walk, &legs, FeetConfig::for_leg_length(len)).unwrap();
+        let markers = feet.sync_markers();
+        let cycle = feet.cycle();
+        // one landing and one lifting per contact, in phase order, at the contacts' ends
+        let contacts: usize = (0..legs.len()).map(|l| feet.contacts(l).len()).sum();
+        assert_eq!(markers.len(), 2 * contacts, "{name}");
+        assert!(markers.windows(2).all(|w| w[0].phase <= w[1].phase), "{name}: sorted");
+        for m in &markers {
+            assert!((0.0..1.0).contains(&m.phase), "{name}: {m:?}");
+            let c = feet.contacts(m.leg);
+            let at = m.phase * cycle;
+            assert!(
+                c.iter().any(|c| ((if m.down { c.start } else { c.end }) - at).abs() < 1e-4),
+                "{name}: {m:?} is no contact's {}",
+                if m.down { "start" } else { "end" }
+            );
+            // and the pass agrees: the contact weight is 0 just outside a landing, rising inside
+            if m.down {
+                let (before, _) = feet.target(m.leg, at - 1e-3);
+                let (after, _) = feet.target(m.leg, at + 0.05);
+                assert!(before < after, "{name}: {m:?}: weight {before} before, {after} after");
+            }
+        }
+        // root motion summed cycle by cycle is the travel, within 1 mm a cycle
+        let scale = len / 0.85; // skeleton units per metre of the stick-man's legs
+        let travel = |cycles: i32| {
+            let mut sum = glam::Vec3::ZERO;
+            for k in 0..cycles {
+                sum += feet.root_motion(k as f32 * cycle, (k + 1) as f32 * cycle).unwrap().translation;
+            }
+            sum
+        };
+        let whole = feet.root_motion(0.0, 5.0 * cycle).unwrap().translation;
+        let expect = if feet.root_velocity() != glam::Vec3::ZERO {
+            feet.root_velocity() * 5.0 * cycle
+        } else {
+            (walk.position(0, walk.duration()).unwrap().unwrap() - walk.position(0, 0.0).unwrap().unwrap()) * 5.0
+        };
+        assert!((travel(5) - expect).length() < 5.0 * 0.001 * scale, "{name}: {} vs {expect}", travel(5));
+        assert!((whole - expect).length() < 5.0 * 0.001 * scale, "{name}: {whole} vs {expect}");
+        // within a cycle it follows the root's own path (traveling clips), within 1 mm
+        if feet.root_velocity() == glam::Vec3::ZERO {
+            let p0 = walk.position(0, 0.0).unwrap().unwrap();
+            for k in 1..40 {
+                let t = cycle * k as f32 / 40.0;
+                let ours = feet.root_motion(0.0, t).unwrap().translation;
+                let theirs = walk.position(0, t).unwrap().unwrap() - p0;
+                assert!((ours - theirs).length() < 0.001 * scale, "{name} at {t}: {ours} vs {theirs}");
+            }
+        }
+        // back is the motion negated
+        let m = feet.root_motion(0.3 * cycle, 0.7 * cycle).unwrap();
+        let back = feet.root_motion(0.7 * cycle, 0.3 * cycle).unwrap();
+        assert!((m.translation + back.translation).length() < 1e-4 * scale && (m.heading + back.heading).abs() < 1e-5);
+        assert!(feet.root_motion(f32::NAN, 1.0).is_err());
+    }
+}
+
+#[test]
+fn the_pelvis_drop_is_an_output() {
+    use posewarp::feet::{Feet, FeetConfig, Leg};
+    let (walk, skel) = (builtin::walk(), builtin::skeleton());
+    let layer =
+        Layer::new(LiveWalk::new(&walk).unwrap(), &[&builtin::clip("crouch").unwrap()], LayerConfig::thesis()).unwrap();
+    let feet = Feet::new(&skel, &walk, &Leg::find(&skel), FeetConfig::default()).unwrap().with_footing(&layer).unwrap();
+    let mut ctx = feet.context().unwrap();
+    let mut rot = vec![Quat::IDENTITY; skel.bone_count()];
+    layer.evaluate(0.4, &[1.0], None, &mut rot).unwrap();
+    let root0 = walk.position(0, 0.4).unwrap().unwrap();
+    let mut root = root0;
+    feet.apply_in(&mut ctx, 0.4, &[1.0], &mut rot, &mut root).unwrap();
+    assert!(ctx.pelvis_drop() > 0.1, "the crouch drops the pelvis: {}", ctx.pelvis_drop());
+    assert!((ctx.pelvis_drop() - (root0.y - root.y)).abs() < 1e-6);
+}

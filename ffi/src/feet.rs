@@ -355,6 +355,79 @@ pub extern "C" fn pw_feet_root_velocity(feet: *const pw_feet, out: *mut pw_vec3)
     })
 }
 
+/// A foot landing or lifting as a phase of the walk's cycle (a sync marker).
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct pw_sync_marker {
+    /// The phase, in [0, 1).
+    pub phase: f32,
+    /// The leg (an index into [`pw_feet_legs`]' list).
+    pub leg: u32,
+    /// 1 where the foot lands, 0 where it lifts.
+    pub down: u32,
+}
+
+/// The walk's root motion between two times, in the walk's frame.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct pw_root_motion {
+    /// How far the root travels (skeleton units).
+    pub translation: pw_vec3,
+    /// How far it turns about up (radians, counterclockwise from above).
+    pub heading: f32,
+}
+
+/// Every foot landing and lifting of the walk as a phase of its cycle,
+/// sorted by phase: sync markers for an engine's sync groups. By the list
+/// pattern (`out` NULL and `count` 0 ask the length into `needed`).
+///
+/// Errors: `PW_NULL_POINTER`, `PW_BUFFER_TOO_SMALL`.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_feet_sync_markers(
+    feet: *const pw_feet,
+    out: *mut pw_sync_marker,
+    count: usize,
+    needed: *mut usize,
+) -> pw_status {
+    entry!(|| {
+        let f = borrow(feet, "feet")?;
+        let m = f.sync_markers();
+        let items = m.iter().map(|m| pw_sync_marker { phase: m.phase, leg: m.leg as u32, down: u32::from(m.down) });
+        list_out(items, out, count, needed)
+    })
+}
+
+/// The walk's root motion from walk time `from` to `to` (any finite times,
+/// either order): a clip whose root travels repeats its cycle's travel and
+/// turn cycle after cycle (in the walk's frame: the turn is not applied to
+/// the later cycles' travel); an in-place walk moves at its root speed
+/// ([`pw_feet_root_velocity`]) and does not turn.
+///
+/// Errors: `PW_NULL_POINTER`, `PW_NON_FINITE`.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_feet_root_motion(feet: *const pw_feet, from: f32, to: f32, out: *mut pw_root_motion) -> pw_status {
+    entry!(|| {
+        let f = borrow(feet, "feet")?;
+        let out = out_ptr(out, "out")?;
+        let m = f.root_motion(from, to)?;
+        write_out(out, pw_root_motion { translation: m.translation.into(), heading: m.heading });
+        Ok(())
+    })
+}
+
+/// How far the last pass run in `context` lowered the root (the pelvis
+/// drop; negative where it raised it, on the engine's ground).
+///
+/// Errors: `PW_NULL_POINTER`.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_feet_context_pelvis_drop(context: *const pw_feet_context, out: *mut f32) -> pw_status {
+    entry!(|| {
+        let c = borrow(context, "context")?;
+        write_out(out_ptr(out, "out")?, c.pelvis_drop());
+        Ok(())
+    })
+}
+
 /// The buffers one feet pass works in, sized for one `pw_feet` (the core's
 /// `FeetContext`). Opaque; make one per thread that runs passes with
 /// [`pw_feet_context_new`], free it with [`pw_feet_context_free`]. Not to be

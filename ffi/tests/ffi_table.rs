@@ -211,6 +211,8 @@ const WAVE: [pw_point; 4] = [
     pw_point { x: 2.2, y: 0.2 },
     pw_point { x: 2.3, y: -0.3 },
 ];
+const MARK: pw_sync_marker = pw_sync_marker { phase: 7.0, leg: 7, down: 7 };
+const MOTION: pw_root_motion = pw_root_motion { translation: V, heading: 7.0 };
 const KEY: pw_rotation_key = pw_rotation_key { time: 7.0, rotation: Q };
 const FLAT: pw_ground = pw_ground { height: 0.0, normal: UP };
 
@@ -889,6 +891,11 @@ fn table() -> Vec<Row> {
         pw_feet_apply: "20 rotations" => PW_BONE_COUNT_MISMATCH, |f| probe_buf(ID, 20, |o, n| pw_feet_apply(f.feet, f.fctx, 0.2, 1.0, o, n, &mut V.clone(), null_mut(), 0));
         pw_feet_apply: "a zero thigh rotation" => PW_ZERO_QUATERNION, |f| { let mut r = [ID; 21]; r[13] = pw_quat { x: 0.0, y: 0.0, z: 0.0, w: 0.0 }; let before = r; let s = pw_feet_apply(f.feet, f.fctx, 0.2, 1.0, r.as_mut_ptr(), 21, &mut V.clone(), null_mut(), 0); (s, r == before) };
         pw_feet_apply: "a root 1e6 away" => PW_INVALID_WEIGHT, |f| probe_buf(ID, 21, |o, n| pw_feet_apply(f.feet, f.fctx, 0.2, 1.0, o, n, &mut pw_vec3 { x: 1e6, y: 0.0, z: 0.0 }, null_mut(), 0));
+        pw_feet_sync_markers: "NULL feet" => PW_NULL_POINTER, |_f| probe_buf(MARK, 8, |o, n| pw_feet_sync_markers(null(), o, n, &mut U.clone()));
+        pw_feet_sync_markers: "room for 1 marker" => PW_BUFFER_TOO_SMALL, |f| probe_buf(MARK, 1, |o, n| pw_feet_sync_markers(f.feet, o, n, &mut U.clone()));
+        pw_feet_root_motion: "NULL out" => PW_NULL_POINTER, |f| (pw_feet_root_motion(f.feet, 0.0, 1.0, null_mut()), true);
+        pw_feet_root_motion: "NaN from" => PW_NON_FINITE, |f| probe(MOTION, |o| pw_feet_root_motion(f.feet, f32::NAN, 1.0, o));
+        pw_feet_context_pelvis_drop: "NULL context" => PW_NULL_POINTER, |_f| probe(F, |o| pw_feet_context_pelvis_drop(null(), o));
         pw_feet_probe: "NULL feet" => PW_NULL_POINTER, |f| probe_buf(V, 2, |o, n| pw_feet_probe(null(), f.fctx, 0.2, [1.0].as_ptr(), 1, [ID; 21].as_ptr(), 21, &V, o, n));
         pw_feet_probe: "NULL out" => PW_NULL_POINTER, |f| (pw_feet_probe(f.feet, f.fctx, 0.2, [1.0].as_ptr(), 1, [ID; 21].as_ptr(), 21, &V, null_mut(), 2), true);
         pw_feet_probe: "NaN time" => PW_NON_FINITE, |f| probe_buf(V, 2, |o, n| pw_feet_probe(f.feet, f.fctx, f32::NAN, [1.0].as_ptr(), 1, [ID; 21].as_ptr(), 21, &V, o, n));

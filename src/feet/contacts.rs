@@ -66,11 +66,13 @@ impl Feet {
         let mut soles: Vec<Vec<Quat>> = vec![Vec::new(); if config.align_sole { legs.len() } else { 0 }];
         let mut poles = vec![Vec3::ZERO; legs.len()];
         let mut roots = Vec::with_capacity(n);
+        let mut headings = Vec::with_capacity(n + 1);
         for k in 0..n {
             let t = k as f32 * dt;
             walk.rotations(t, &mut rot)?;
             let root = walk.position(0, t)?;
             roots.push(root.unwrap_or(skeleton.offsets()[0]));
+            headings.push(super::motion::heading_of(rot[0]));
             skeleton.compose_by(|b| rot[b], root, &mut model)?;
             for (l, leg) in legs.iter().enumerate() {
                 let (hip, knee, ankle) = (model[leg.hip].position, model[leg.knee].position, model[leg.ankle].position);
@@ -84,6 +86,11 @@ impl Feet {
                 poles[l] += model[leg.hip].rotation.inverse() * off;
             }
         }
+        // the root at the cycle's end too, for the root motion over whole cycles
+        walk.rotations(cycle, &mut rot)?;
+        let root_end = walk.position(0, cycle)?.unwrap_or(skeleton.offsets()[0]);
+        headings.push(super::motion::heading_of(rot[0]));
+        super::motion::unwrap(&mut headings);
         for (l, p) in poles.iter_mut().enumerate() {
             if p.length() < 1e-9 {
                 // a walk with straight legs throughout: the knee's rest offset's perpendicular
@@ -181,6 +188,8 @@ impl Feet {
             footing: Vec::new(),
             drops: Vec::new(),
             roots,
+            root_end,
+            headings,
             root_range: 10.0
                 * legs
                     .iter()

@@ -20,6 +20,7 @@ mod footing;
 mod ground;
 pub mod ik;
 mod legs;
+mod motion;
 
 use glam::{Quat, Vec3, Vec4};
 
@@ -32,6 +33,7 @@ pub use contacts::Contact;
 pub use ground::Ground;
 use ground::Under;
 pub use legs::Leg;
+pub use motion::{RootMotion, SyncMarker};
 
 /// Most legs one [`Feet`] takes (a quadruped's four).
 pub const MAX_LEGS: usize = 4;
@@ -146,12 +148,20 @@ pub struct FeetContext {
     local: Vec<Quat>,
     model: Vec<ModelTransform>,
     states: Vec<LegState>,
+    drop: f32,
 }
 
 impl FeetContext {
     /// What the last pass run in this context did, one state per leg.
     pub fn states(&self) -> &[LegState] {
         &self.states
+    }
+
+    /// How far the last pass run in this context lowered the root (the
+    /// pelvis drop, skeleton units; negative where it raised it, on the
+    /// engine's ground), for an engine that moves its capsule or camera with it.
+    pub fn pelvis_drop(&self) -> f32 {
+        self.drop
     }
 }
 
@@ -190,6 +200,11 @@ pub struct Feet {
     /// The walk's root translation over one cycle, as `heights`: the pass
     /// works in the walk's frame and refuses a root far from it.
     roots: Vec<Vec3>,
+    /// The walk's root at the cycle's end (`roots` holds the samples before it).
+    root_end: Vec3,
+    /// The root's heading (radians about up, unwrapped) at each of `roots`'
+    /// samples and at the cycle's end.
+    headings: Vec<f32>,
     /// How far from the walk's root a root may be: ten of its longest legs.
     root_range: f32,
     /// For each set of legs (bit `l` for leg `l`), their bones and the
@@ -344,7 +359,7 @@ impl Feet {
         local.resize(n, Quat::IDENTITY);
         let mut model = try_vec(n, "feet context model transforms")?;
         model.resize(n, ModelTransform { rotation: Quat::IDENTITY, position: Vec3::ZERO });
-        Ok(FeetContext { local, model, states: vec![LegState::default(); self.legs.len()] })
+        Ok(FeetContext { local, model, states: vec![LegState::default(); self.legs.len()], drop: 0.0 })
     }
 
     /// As [`Feet::apply_weights`] on rotations of any type that converts to and
@@ -403,6 +418,7 @@ impl Feet {
         for (o, q) in rotations.iter_mut().zip(ctx.local.iter()) {
             *o = R::from(*q);
         }
+        ctx.drop = root.y - r.y;
         *root = r;
         Ok(())
     }
