@@ -221,3 +221,54 @@ fn the_pelvis_drop_is_an_output() {
     assert!(ctx.pelvis_drop() > 0.1, "the crouch drops the pelvis: {}", ctx.pelvis_drop());
     assert!((ctx.pelvis_drop() - (root0.y - root.y)).abs() < 1e-6);
 }
+
+#[test]
+fn the_additive_on_a_blended_base_measured() {
+    // What the additive costs on a pose the engine blends itself: the
+    // crouch's delta from the walk, put on a 50/50 walk-run blend, against
+    // a layer built on that blend itself (the blend baked as a clip over the
+    // walk's cycle). Reported (docs/GUIDE.md), bounded only loosely.
+    let (walk, run) = (builtin::walk(), builtin::run());
+    let pose = builtin::clip("crouch").unwrap();
+    let n = walk.bone_count();
+    let cycle = walk.duration();
+    let frames = 66;
+    let mut tracks: Vec<posewarp::Track> = vec![posewarp::Track::default(); n];
+    let (mut a, mut b) = (vec![Quat::IDENTITY; n], vec![Quat::IDENTITY; n]);
+    for f in 0..=frames {
+        let p = f as f32 / frames as f32;
+        walk.rotations(p * cycle, &mut a).unwrap();
+        run.rotations(p * run.duration(), &mut b).unwrap();
+        for (bone, t) in tracks.iter_mut().enumerate() {
+            let q = posewarp::math::quat_lerp(a[bone], b[bone], 0.5);
+            t.rotations.push(posewarp::RotationKey { time: p * cycle, rotation: q });
+        }
+        let root = walk.position(0, p * cycle).unwrap().unwrap();
+        tracks[0].positions.push(posewarp::PositionKey { time: p * cycle, position: root });
+    }
+    let blended = Clip::new(tracks).unwrap();
+    let config = LayerConfig { window: None, form: Form::Euler };
+    let on_walk = Layer::new(LiveWalk::new(&walk).unwrap(), &[&pose], config).unwrap();
+    let on_blend = Layer::new(LiveWalk::new(&blended).unwrap(), &[&pose], config).unwrap();
+    let (mut add, mut base, mut truth) = (vec![Quat::IDENTITY; n], vec![Quat::IDENTITY; n], vec![Quat::IDENTITY; n]);
+    let (mut worst, mut sum, mut count) = (0.0f32, 0.0f64, 0usize);
+    for k in 0..240 {
+        let p = k as f32 / 240.0;
+        on_walk.evaluate_additive(on_walk.time_of_phase(p).unwrap(), &[1.0], None, &mut add).unwrap();
+        blended.rotations(p * cycle, &mut base).unwrap();
+        apply_additive(&mut base, &add).unwrap();
+        on_blend.evaluate_phase(p, &[1.0], None, &mut truth).unwrap();
+        for bone in 0..n {
+            let d = angle_between(base[bone], truth[bone]);
+            worst = worst.max(d);
+            sum += f64::from(d);
+            count += 1;
+        }
+    }
+    let mean = sum / count as f64;
+    eprintln!(
+        "the crouch's additive on a 50/50 walk-run blend against a layer on the blend: mean {:.4} rad, largest {:.4} rad",
+        mean, worst
+    );
+    assert!(worst.is_finite() && worst < std::f32::consts::PI);
+}
