@@ -947,6 +947,108 @@ typedef struct pw_two_bone_ik_result {
 } pw_two_bone_ik_result;
 
 /**
+ * A live layer's evaluation for one character and frame: [`pw_layer_job_validate`],
+ * [`pw_layer_job_run`].
+ */
+typedef struct pw_layer_job {
+  /**
+   * The layer.
+   */
+  const struct pw_layer *layer;
+  /**
+   * A walk time (seconds) or, with `by_phase` 1, a phase of the walk's cycle.
+   */
+  float at;
+  /**
+   * 0: `at` is a time; 1: a phase. Other values are `PW_INVALID_ARGUMENT`.
+   */
+  uint32_t by_phase;
+  /**
+   * One weight per pose, `weight_count` of them.
+   */
+  const float *weights;
+  /**
+   * The weights' count.
+   */
+  size_t weight_count;
+  /**
+   * Pose count x bone count weights, or NULL (with a count of 0) for none.
+   */
+  const float *bone_weights;
+  /**
+   * The bone weights' count.
+   */
+  size_t bone_weight_count;
+  /**
+   * 1: the additive pose (`pw_layer_evaluate_additive`); 0: the whole one.
+   * Other values are `PW_INVALID_ARGUMENT`.
+   */
+  uint32_t additive;
+  /**
+   * One rotation per bone, written by the run.
+   */
+  struct pw_quat *out;
+  /**
+   * The output's length.
+   */
+  size_t out_count;
+} pw_layer_job;
+
+/**
+ * The feet pass for one character and frame: [`pw_feet_job_validate`], [`pw_feet_job_run`].
+ */
+typedef struct pw_feet_job {
+  /**
+   * The feet.
+   */
+  const struct pw_feet *feet;
+  /**
+   * The calling thread's context for these feet.
+   */
+  struct pw_feet_context *context;
+  /**
+   * Walk time (seconds).
+   */
+  float time;
+  /**
+   * The layer's weights, `weight_count` of them.
+   */
+  const float *weights;
+  /**
+   * The weights' count.
+   */
+  size_t weight_count;
+  /**
+   * One ground per leg, or NULL (with a count of 0) for the walk's floor.
+   */
+  const struct pw_ground *ground;
+  /**
+   * The grounds' count.
+   */
+  size_t ground_count;
+  /**
+   * Every bone's local rotation, corrected in place.
+   */
+  struct pw_quat *rotations;
+  /**
+   * The rotations' count (the bone count).
+   */
+  size_t count;
+  /**
+   * The root bone's translation, corrected in place.
+   */
+  struct pw_vec3 *root;
+  /**
+   * One state per leg, or NULL.
+   */
+  struct pw_leg_state *states;
+  /**
+   * The states' count.
+   */
+  size_t state_count;
+} pw_feet_job;
+
+/**
  * What shapes a layer. Start from [`pw_layer_config_default`].
  */
 typedef struct pw_layer_config {
@@ -1695,6 +1797,46 @@ pw_status pw_gltf_save_layer(const char *path,
                              const struct pw_feet *feet,
                              const struct pw_sample_window *window);
 #endif
+
+/**
+ * Checks a layer job's inputs as its run would, writing nothing.
+ *
+ * Errors: `PW_NULL_POINTER`, `PW_INVALID_ARGUMENT` (`by_phase`,
+ * `additive`), `PW_NON_FINITE`, `PW_COUNT_MISMATCH` (weights, bone
+ * weights), `PW_BUFFER_TOO_SMALL`.
+ */
+pw_status pw_layer_job_validate(const struct pw_layer_job *job);
+
+/**
+ * Validates a layer job, then evaluates it into its `out` (the per-frame
+ * call: nothing allocated, any thread with its own output; nothing
+ * written on failure).
+ *
+ * Errors: as [`pw_layer_job_validate`]: `PW_NULL_POINTER`,
+ * `PW_INVALID_ARGUMENT`, `PW_NON_FINITE`, `PW_COUNT_MISMATCH`, `PW_BUFFER_TOO_SMALL`.
+ */
+pw_status pw_layer_job_run(const struct pw_layer_job *job);
+
+/**
+ * Checks a feet job's inputs as its run checks them before writing
+ * (counts, finiteness, the context's sizes, one ground per leg), writing nothing.
+ *
+ * Errors: `PW_NULL_POINTER`, `PW_NON_FINITE`, `PW_BONE_COUNT_MISMATCH`,
+ * `PW_BUFFER_TOO_SMALL` (`state_count`), `PW_COUNT_MISMATCH` (the
+ * context's legs, the grounds).
+ */
+pw_status pw_feet_job_validate(const struct pw_feet_job *job);
+
+/**
+ * Validates a feet job, then runs the pass in its context (nothing
+ * written on failure; the pass's own checks too).
+ *
+ * Errors: as [`pw_feet_job_validate`], and `PW_ZERO_QUATERNION`,
+ * `PW_INVALID_WEIGHT` (the pass's: a rotation of zero length, a root far
+ * from the walk's, a bad ground): `PW_NULL_POINTER`, `PW_NON_FINITE`,
+ * `PW_BONE_COUNT_MISMATCH`, `PW_BUFFER_TOO_SMALL`, `PW_COUNT_MISMATCH`.
+ */
+pw_status pw_feet_job_run(const struct pw_feet_job *job);
 
 /**
  * The default layer configuration: the whole walk at 15 Hz, the Euler form.

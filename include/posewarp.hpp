@@ -455,6 +455,13 @@ Status save_layer(const char* path, const Skeleton& skeleton, const Layer& layer
 }  // namespace gltf
 #endif
 
+/// The per-frame calls as ozz-style jobs: fill a pw_layer_job or a
+/// pw_feet_job (plain inputs and outputs, the caller's buffers), validate, run.
+inline Status validate_job(const pw_layer_job& job) { return Status::from(pw_layer_job_validate(&job)); }
+inline Status run_job(const pw_layer_job& job) { return Status::from(pw_layer_job_run(&job)); }
+inline Status validate_job(const pw_feet_job& job) { return Status::from(pw_feet_job_validate(&job)); }
+inline Status run_job(const pw_feet_job& job) { return Status::from(pw_feet_job_run(&job)); }
+
 /// An additive pose (Layer::evaluate_additive) onto the engine's own local
 /// pose in place: base[b] = base[b] * additive[b], normalised.
 inline Status apply_additive(pw_quat* base, const pw_quat* additive, size_t count) {

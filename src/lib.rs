@@ -18,7 +18,8 @@
 //! `limits`, `error`, `mode`; `clip`, `skeleton`, `mapping`; `sample`,
 //! `schedule`, `euler`, `filter`; `timewarp` (the DP, clean only); `legacy`
 //! (the original's arithmetic); `morph`; `warp` (orchestration); `layer` (the
-//! live layer); `feet` (contacts, pelvis drop, leg IK); `compose` (jog blends,
+//! live layer); `feet` (contacts, pelvis drop, leg IK); `job` (the per-frame
+//! calls as ozz-style jobs); `compose` (jog blends,
 //! band warps, the time warp in either mode); `motion` (what exporters
 //! sample); `builtin`, `io`.
 //!
@@ -47,6 +48,7 @@ pub mod feet;
 pub mod filter;
 #[cfg(feature = "io")]
 pub mod io;
+pub mod job;
 pub mod layer;
 pub mod legacy;
 pub mod limits;

@@ -272,3 +272,93 @@ fn the_additive_on_a_blended_base_measured() {
     );
     assert!(worst.is_finite() && worst < std::f32::consts::PI);
 }
+
+#[test]
+fn the_jobs_are_the_calls() {
+    use posewarp::feet::{Feet, FeetConfig, Leg};
+    use posewarp::job::{At, FeetJob, LayerJob};
+    let (walk, skel) = (builtin::walk(), builtin::skeleton());
+    let layer =
+        Layer::new(LiveWalk::new(&walk).unwrap(), &[&builtin::clip("sad").unwrap()], LayerConfig::thesis()).unwrap();
+    let feet = Feet::new(&skel, &walk, &Leg::find(&skel), FeetConfig::default()).unwrap().with_footing(&layer).unwrap();
+    let n = layer.bone_count();
+    let mut rng = Rng(0x27_70B5);
+    let mut ctx = feet.context().unwrap();
+    for _ in 0..50 {
+        let t = rng.range(0.0, 5.0);
+        let w = [rng.range(0.0, 1.5)];
+        let (mut a, mut b) = (vec![Quat::IDENTITY; n], vec![Quat::IDENTITY; n]);
+        layer.evaluate(t, &w, None, &mut a).unwrap();
+        let mut job = LayerJob {
+            layer: &layer,
+            at: At::Phase(layer.phase_of_time(t).unwrap()),
+            weights: &w,
+            bone_weights: None,
+            additive: false,
+            output: &mut b,
+        };
+        job.run().unwrap();
+        for k in 0..n {
+            assert!(angle_between(a[k], b[k]) < 1e-5, "layer job at {t}");
+        }
+        let mut add = vec![Quat::IDENTITY; n];
+        let mut job = LayerJob {
+            layer: &layer,
+            at: At::Time(t),
+            weights: &w,
+            bone_weights: None,
+            additive: true,
+            output: &mut add,
+        };
+        job.run().unwrap();
+        let mut expect = vec![Quat::IDENTITY; n];
+        layer.evaluate_additive(t, &w, None, &mut expect).unwrap();
+        assert_eq!(add, expect);
+        // the feet job is the pass in the context
+        let (mut ra, mut rb) = (walk.position(0, t).unwrap().unwrap(), walk.position(0, t).unwrap().unwrap());
+        let mut c = a.clone();
+        feet.apply_in(&mut ctx, t, &w, &mut c, &mut ra).unwrap();
+        let mut job = FeetJob {
+            feet: &feet,
+            context: &mut ctx,
+            time: t,
+            weights: &w,
+            ground: None,
+            rotations: &mut a,
+            root: &mut rb,
+        };
+        job.run().unwrap();
+        assert_eq!((a, ra), (c, rb));
+    }
+    // bad input: refused before anything is written
+    let mut out = vec![Quat::from_xyzw(7.0, 7.0, 7.0, 7.0); n];
+    for (at, w) in [(At::Time(f32::NAN), 1.0f32), (At::Phase(0.5), f32::INFINITY)] {
+        let ws = [w];
+        let mut job =
+            LayerJob { layer: &layer, at, weights: &ws, bone_weights: None, additive: false, output: &mut out };
+        assert!(matches!(job.run(), Err(Error::NonFinite { .. })));
+    }
+    assert!(out.iter().all(|q| q.x == 7.0), "written on an error");
+    let mut short = vec![Quat::IDENTITY; 3];
+    let job = LayerJob {
+        layer: &layer,
+        at: At::Time(0.0),
+        weights: &[1.0],
+        bone_weights: None,
+        additive: false,
+        output: &mut short,
+    };
+    assert!(matches!(job.validate(), Err(Error::BufferTooSmall { .. })));
+    let mut rot = vec![Quat::IDENTITY; n - 1];
+    let mut root = glam::Vec3::ZERO;
+    let job = FeetJob {
+        feet: &feet,
+        context: &mut ctx,
+        time: 0.0,
+        weights: &[1.0],
+        ground: None,
+        rotations: &mut rot,
+        root: &mut root,
+    };
+    assert!(matches!(job.validate(), Err(Error::BoneCountMismatch { .. })));
+}

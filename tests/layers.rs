@@ -19,6 +19,7 @@ const LAYERS: &[&str] = &[
     "warp",     // orchestration: build once, evaluate per frame
     "layer",    // the live layer an engine drives
     "feet",     // contacts, pelvis drop, leg IK after the warp
+    "job",      // the per-frame calls in ozz's job shape
     "compose",  // jog blends, band warps
     "motion",   // what exporters sample: clips, warps, layers
     "builtin", "io", // data in and out

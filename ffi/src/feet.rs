@@ -522,7 +522,7 @@ pub extern "C" fn pw_feet_apply_weights(
 }
 
 /// What the apply calls stand the feet on.
-enum On<'a> {
+pub(crate) enum On<'a> {
     Floor,
     Given(&'a [Ground]),
     Lookup(&'a mut dyn FnMut(&[Vec3], &mut [Ground])),
@@ -530,7 +530,7 @@ enum On<'a> {
 
 /// The body of the apply calls.
 #[allow(clippy::too_many_arguments)]
-fn apply(
+pub(crate) fn apply(
     feet: *const pw_feet,
     context: *mut pw_feet_context,
     time: f32,

@@ -53,6 +53,7 @@ use posewarp::warp::{Method, Source, WarpConfig};
 pub mod clip;
 pub mod feet;
 pub mod io;
+pub mod job;
 pub mod layer;
 pub mod morph;
 pub mod skeleton;

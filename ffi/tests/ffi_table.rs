@@ -18,6 +18,7 @@ mod data;
 use posewarp_ffi::clip::*;
 use posewarp_ffi::feet::*;
 use posewarp_ffi::io::*;
+use posewarp_ffi::job::*;
 use posewarp_ffi::layer::*;
 use posewarp_ffi::morph::*;
 use posewarp_ffi::skeleton::*;
@@ -216,6 +217,46 @@ const MOTION: pw_root_motion = pw_root_motion { translation: V, heading: 7.0 };
 const KEY: pw_rotation_key = pw_rotation_key { time: 7.0, rotation: Q };
 const FLAT: pw_ground = pw_ground { height: 0.0, normal: UP };
 
+/// A layer job on the fixture's layer (`states` for feet jobs: 0 none, else that many).
+fn lj(f: &Fx, at: f32, by_phase: u32, weights: &[f32], additive: u32, out: *mut pw_quat, count: usize) -> pw_layer_job {
+    pw_layer_job {
+        layer: f.layer,
+        at,
+        by_phase,
+        weights: weights.as_ptr(),
+        weight_count: weights.len(),
+        bone_weights: null(),
+        bone_weight_count: 0,
+        additive,
+        out,
+        out_count: count,
+    }
+}
+
+/// A feet job on the fixture's feet and context, the root the walk's, one state buffer of `states` (0: none).
+fn fj(f: &Fx, time: f32, rotations: *mut pw_quat, count: usize, states: usize) -> pw_feet_job {
+    thread_local! {
+        static ROOT: std::cell::Cell<pw_vec3> = const { std::cell::Cell::new(pw_vec3 { x: 0.0, y: 0.9, z: 0.0 }) };
+        static STATES: std::cell::Cell<[pw_leg_state; 4]> = const { std::cell::Cell::new([STATE; 4]) };
+    }
+    let root = ROOT.with(|r| r.as_ptr());
+    let st = STATES.with(|s| s.as_ptr() as *mut pw_leg_state);
+    pw_feet_job {
+        feet: f.feet,
+        context: f.fctx,
+        time,
+        weights: [1.0f32].as_ptr(),
+        weight_count: 1,
+        ground: null(),
+        ground_count: 0,
+        rotations,
+        count,
+        root,
+        states: if states == 0 { null_mut() } else { st },
+        state_count: states,
+    }
+}
+
 /// Ground lookups for the table: one that leaves the grounds flat, one
 /// that gives a NaN height, one a normal pointing down.
 unsafe extern "C" fn keep_flat(_: *mut std::ffi::c_void, _: *const pw_vec3, _: usize, _: *mut pw_ground) {}
@@ -361,6 +402,28 @@ fn table() -> Vec<Row> {
         pw_warping_weight: "NULL warping" => PW_NULL_POINTER, |_f| probe(F, |o| pw_warping_weight(null(), 0.0, o));
         pw_warping_weight: "NULL out" => PW_NULL_POINTER, |f| (pw_warping_weight(f.warp, 0.0, null_mut()), true);
         pw_warping_weight: "NaN time" => PW_NON_FINITE, |f| probe(F, |o| pw_warping_weight(f.warp, f32::NAN, o));
+        pw_layer_job_validate: "NULL job" => PW_NULL_POINTER, |_f| (pw_layer_job_validate(null()), true);
+        pw_layer_job_validate: "by_phase 2" => PW_INVALID_ARGUMENT, |f| probe_buf(Q, 21, |o, n| pw_layer_job_validate(&lj(f, 0.5, 2, &[1.0], 0, o, n)));
+        pw_layer_job_validate: "NaN time" => PW_NON_FINITE, |f| probe_buf(Q, 21, |o, n| pw_layer_job_validate(&lj(f, f32::NAN, 0, &[1.0], 0, o, n)));
+        pw_layer_job_validate: "two weights" => PW_COUNT_MISMATCH, |f| probe_buf(Q, 21, |o, n| pw_layer_job_validate(&lj(f, 0.5, 0, &[1.0, 1.0], 0, o, n)));
+        pw_layer_job_validate: "20 for 21 bones" => PW_BUFFER_TOO_SMALL, |f| probe_buf(Q, 20, |o, n| pw_layer_job_validate(&lj(f, 0.5, 0, &[1.0], 0, o, n)));
+        pw_layer_job_run: "NULL out" => PW_NULL_POINTER, |f| (pw_layer_job_run(&lj(f, 0.5, 0, &[1.0], 0, null_mut(), 21)), true);
+        pw_layer_job_run: "additive 7" => PW_INVALID_ARGUMENT, |f| probe_buf(Q, 21, |o, n| pw_layer_job_run(&lj(f, 0.5, 1, &[1.0], 7, o, n)));
+        pw_layer_job_run: "NaN phase" => PW_NON_FINITE, |f| probe_buf(Q, 21, |o, n| pw_layer_job_run(&lj(f, f32::NAN, 1, &[1.0], 1, o, n)));
+        pw_layer_job_run: "no weights" => PW_COUNT_MISMATCH, |f| probe_buf(Q, 21, |o, n| pw_layer_job_run(&lj(f, 0.5, 0, &[], 0, o, n)));
+        pw_layer_job_run: "20 for 21 bones" => PW_BUFFER_TOO_SMALL, |f| probe_buf(Q, 20, |o, n| pw_layer_job_run(&lj(f, 0.5, 0, &[1.0], 0, o, n)));
+        pw_feet_job_validate: "NULL job" => PW_NULL_POINTER, |_f| (pw_feet_job_validate(null()), true);
+        pw_feet_job_validate: "NaN time" => PW_NON_FINITE, |f| probe_buf(ID, 21, |o, n| pw_feet_job_validate(&fj(f, f32::NAN, o, n, 0)));
+        pw_feet_job_validate: "20 rotations" => PW_BONE_COUNT_MISMATCH, |f| probe_buf(ID, 20, |o, n| pw_feet_job_validate(&fj(f, 0.2, o, n, 0)));
+        pw_feet_job_validate: "1 state for 2 legs" => PW_BUFFER_TOO_SMALL, |f| probe_buf(ID, 21, |o, n| pw_feet_job_validate(&fj(f, 0.2, o, n, 1)));
+        pw_feet_job_validate: "a one-legged feet's context" => PW_COUNT_MISMATCH, |f| probe_buf(ID, 21, |o, n| pw_feet_job_validate(&pw_feet_job { context: f.one_leg_ctx, ..fj(f, 0.2, o, n, 0) }));
+        pw_feet_job_run: "NULL feet" => PW_NULL_POINTER, |f| probe_buf(ID, 21, |o, n| pw_feet_job_run(&pw_feet_job { feet: null(), ..fj(f, 0.2, o, n, 0) }));
+        pw_feet_job_run: "NaN weight" => PW_NON_FINITE, |f| probe_buf(ID, 21, |o, n| pw_feet_job_run(&pw_feet_job { weights: [f32::NAN].as_ptr(), ..fj(f, 0.2, o, n, 0) }));
+        pw_feet_job_run: "20 rotations" => PW_BONE_COUNT_MISMATCH, |f| probe_buf(ID, 20, |o, n| pw_feet_job_run(&fj(f, 0.2, o, n, 0)));
+        pw_feet_job_run: "1 state for 2 legs" => PW_BUFFER_TOO_SMALL, |f| probe_buf(ID, 21, |o, n| pw_feet_job_run(&fj(f, 0.2, o, n, 1)));
+        pw_feet_job_run: "1 ground for 2 legs" => PW_COUNT_MISMATCH, |f| probe_buf(ID, 21, |o, n| pw_feet_job_run(&pw_feet_job { ground: [FLAT].as_ptr(), ground_count: 1, ..fj(f, 0.2, o, n, 0) }));
+        pw_feet_job_run: "a zero thigh rotation" => PW_ZERO_QUATERNION, |f| { let mut r = [ID; 21]; r[13] = pw_quat { x: 0.0, y: 0.0, z: 0.0, w: 0.0 }; let before = r; let s = pw_feet_job_run(&fj(f, 0.2, r.as_mut_ptr(), 21, 0)); (s, r == before) };
+        pw_feet_job_run: "a root 1e6 away" => PW_INVALID_WEIGHT, |f| probe_buf(ID, 21, |o, n| { let mut root = pw_vec3 { x: 1e6, y: 0.0, z: 0.0 }; pw_feet_job_run(&pw_feet_job { root: &mut root, ..fj(f, 0.2, o, n, 0) }) });
         pw_layer_evaluate_additive: "NULL layer" => PW_NULL_POINTER, |_f| probe_buf(Q, 21, |o, n| pw_layer_evaluate_additive(null(), 0.5, [1.0].as_ptr(), 1, null(), 0, o, n));
         pw_layer_evaluate_additive: "NaN time" => PW_NON_FINITE, |f| probe_buf(Q, 21, |o, n| pw_layer_evaluate_additive(f.layer, f32::NAN, [1.0].as_ptr(), 1, null(), 0, o, n));
         pw_layer_evaluate_additive: "two weights for one pose" => PW_COUNT_MISMATCH, |f| probe_buf(Q, 21, |o, n| pw_layer_evaluate_additive(f.layer, 0.5, [1.0, 1.0].as_ptr(), 2, null(), 0, o, n));

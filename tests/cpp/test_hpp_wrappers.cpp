@@ -232,6 +232,27 @@ int every_wrapper_checks() {
         std::vector<pw_quat> zero(21, pw_quat{0, 0, 0, 0});
         EXPECT(fails_with(apply_additive(base.data(), zero.data(), base.size()), PW_ZERO_QUATERNION));
     }
+    // the per-frame calls as jobs: the same numbers as the calls
+    {
+        std::vector<pw_quat> byCall(21), byJob(21);
+        std::vector<float> w{0.9f};
+        EXPECT(cl.evaluate_phase(0.3f, w, {}, byCall.data(), byCall.size()).ok());
+        pw_layer_job lj{cl.get(), 0.3f, 1, w.data(), w.size(), nullptr, 0, 0, byJob.data(), byJob.size()};
+        EXPECT(validate_job(lj).ok() && run_job(lj).ok());
+        bool same = true;
+        for (size_t b = 0; b < 21; ++b) same = same && byCall[b].x == byJob[b].x && byCall[b].w == byJob[b].w;
+        EXPECT(same);
+        lj.by_phase = 3;
+        EXPECT(fails_with(validate_job(lj), PW_INVALID_ARGUMENT));
+        pw_vec3 r1 = walk.position(0, 0.3f).value(), r2 = r1;
+        std::vector<pw_quat> a = byCall, b = byCall;
+        EXPECT(lf.value().apply(ctx.value(), 0.3f, w, a, r1).ok());
+        pw_feet_job fj{lf.value().get(), ctx.value().get(), 0.3f, w.data(), w.size(), nullptr, 0, b.data(), b.size(), &r2, nullptr, 0};
+        EXPECT(validate_job(fj).ok() && run_job(fj).ok());
+        EXPECT(r1.y == r2.y && a[14].x == b[14].x);
+        fj.count = 20;
+        EXPECT(fails_with(run_job(fj), PW_BONE_COUNT_MISMATCH));
+    }
     // on the engine's ground: probe, look up, apply; a step 0.2 up under both feet lifts the body
     std::vector<pw_quat> grounded(21);
     EXPECT(cl.evaluate(0.2f, {1.0f}, {}, grounded.data(), grounded.size()).ok());
