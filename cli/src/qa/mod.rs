@@ -78,6 +78,10 @@ struct Figures {
     zero_weight_ulps: u32,
     full_weight_error: f64,
     forms_apart: f64,
+    /// The layer as an additive pose on the clip sampled by the engine, against the layer (rad).
+    additive_error: f64,
+    /// The layer by phase (the engine's clock) against the layer by time (rad).
+    phase_error: f64,
     position_spikes: usize,
     worst_position_ratio: f64,
     fastest_joint: f64,
@@ -93,6 +97,8 @@ impl Figures {
         self.zero_weight_ulps = self.zero_weight_ulps.max(o.zero_weight_ulps);
         self.full_weight_error = self.full_weight_error.max(o.full_weight_error);
         self.forms_apart = self.forms_apart.max(o.forms_apart);
+        self.additive_error = self.additive_error.max(o.additive_error);
+        self.phase_error = self.phase_error.max(o.phase_error);
         self.position_spikes += o.position_spikes;
         self.worst_position_ratio = self.worst_position_ratio.max(o.worst_position_ratio);
         self.fastest_joint = self.fastest_joint.max(o.fastest_joint);
@@ -404,6 +410,8 @@ fn run_case(e: &Entry, rng: &mut Rng, poses_of_clip: &[Clip], case: usize) -> Re
     }
     let mut out = vec![Quat::IDENTITY; bones];
     let mut prev = vec![Quat::IDENTITY; bones];
+    let (mut additive, mut engine) = (vec![Quat::IDENTITY; bones], vec![Quat::IDENTITY; bones]);
+    let mut by_phase = vec![Quat::IDENTITY; bones];
     let (parents, offsets) = (e.skeleton.parents(), e.skeleton.offsets());
     let mut model = vec![ModelTransform { rotation: Quat::IDENTITY, position: Vec3::ZERO }; bones];
     let (mut joints, mut prev_joints) = (vec![Vec3::ZERO; bones], vec![Vec3::ZERO; bones]);
@@ -470,6 +478,19 @@ fn run_case(e: &Entry, rng: &mut Rng, poses_of_clip: &[Clip], case: usize) -> Re
             let ws: Vec<f32> =
                 (0..count).map(|i| weights[i] * ramp.map_or(1.0, |r| schedule.weight_by(r, t))).collect();
             layer.evaluate(t, &ws, mask.as_deref(), &mut out).map_err(lib)?;
+            // the layer in the engine's graph: its additive on the clip as the engine samples it
+            layer.evaluate_additive(t, &ws, mask.as_deref(), &mut additive).map_err(lib)?;
+            clip.rotations(t, &mut engine).map_err(lib)?;
+            posewarp::layer::apply_additive(&mut engine, &additive).map_err(lib)?;
+            for (a, b) in engine.iter().zip(&out) {
+                f.additive_error = f.additive_error.max(angle(*a, *b));
+            }
+            // and by phase, the engine's own clock: the same frames
+            let phase = layer.phase_of_time(t).map_err(lib)?;
+            layer.evaluate_phase(phase, &ws, mask.as_deref(), &mut by_phase).map_err(lib)?;
+            for (a, b) in by_phase.iter().zip(&out) {
+                f.phase_error = f.phase_error.max(angle(*a, *b));
+            }
             // forward kinematics: what a person sees
             e.skeleton.joint_positions_from(&out, None, &mut model, &mut joints).map_err(lib)?;
             for j in 0..bones {
@@ -626,14 +647,14 @@ pub fn qa(cases: usize, seed: u64, markdown: Option<&Path>, gate: bool) -> Resul
     let mut md = String::new();
     let _ = writeln!(
         md,
-        "| clip | variant | cases | bone-frames | spikes | worst turn / bound | non-unit | weight 0 vs keys (ulp) | weight 1 vs warp (rad) |"
+        "| clip | variant | cases | bone-frames | spikes | worst turn / bound | non-unit | weight 0 vs keys (ulp) | weight 1 vs warp (rad) | Euler vs quaternion (rad) | joint spikes | worst joint step / bound | fastest joint (units/s) | additive vs layer (rad) | by phase vs by time (rad) |"
     );
-    let _ = writeln!(md, "|---|---|---|---|---|---|---|---|---|");
+    let _ = writeln!(md, "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|");
     let all = ("all".to_string(), String::new(), total.clone(), feet_total.clone());
     for (base, variant, f, _) in rows.iter().chain(std::iter::once(&all)) {
         let _ = writeln!(
             md,
-            "| {base} | {variant} | {} | {} | {} | {:.2} | {} | {} | {:.1e} | {:.3} | {} | {:.2} | {:.2} |",
+            "| {base} | {variant} | {} | {} | {} | {:.2} | {} | {} | {:.1e} | {:.3} | {} | {:.2} | {:.2} | {:.1e} | {:.1e} |",
             f.cases,
             f.bone_frames,
             f.spikes,
@@ -644,7 +665,9 @@ pub fn qa(cases: usize, seed: u64, markdown: Option<&Path>, gate: bool) -> Resul
             f.forms_apart,
             f.position_spikes,
             f.worst_position_ratio,
-            f.fastest_joint
+            f.fastest_joint,
+            f.additive_error,
+            f.phase_error
         );
     }
     let _ = writeln!(md, "\nWorst case: {}", total.worst);
@@ -723,22 +746,28 @@ pub fn qa(cases: usize, seed: u64, markdown: Option<&Path>, gate: bool) -> Resul
         posewarp::io::atomic::write_file(path, doc.as_bytes()).map_err(lib)?;
     }
     let (spikes, bad) = (total.spikes + total.position_spikes, total.non_unit + total.bad_positions);
-    if gate && (spikes > 0 || bad > 0 || missed > 0 || !feet_failures.is_empty()) {
+    let additive = total.additive_error > ADDITIVE_BOUND;
+    if gate && (spikes > 0 || bad > 0 || missed > 0 || !feet_failures.is_empty() || additive) {
         return Err(CliError::input(format!(
-            "qa gate: {spikes} spikes (rotations and joints) and {bad} non-unit rotations or non-finite joints over {} bone-frames, {missed} rig conventions whose legs are not found (all must be 0); feet bounds exceeded: {}",
+            "qa gate: {spikes} spikes (rotations and joints) and {bad} non-unit rotations or non-finite joints over {} bone-frames, {missed} rig conventions whose legs are not found (all must be 0); the additive on the engine's walk {:.1e} rad from the layer (at most {ADDITIVE_BOUND:e}); feet bounds exceeded: {}",
             total.bone_frames,
+            total.additive_error,
             if feet_failures.is_empty() { "none".to_string() } else { feet_failures.join(", ") }
         )));
     }
     Ok(())
 }
 
+/// How far the layer as an additive pose on the engine's own sampled walk
+/// may be from the layer (issue #27).
+const ADDITIVE_BOUND: f64 = 1e-5;
+
 const QUALITY_HEAD: &str = "# Quality over the corpus
 
 Regenerated by `cargo run -p posewarp-cli -- qa --cases {cases} --seed {seed} --markdown docs/QUALITY.md`
 (CI runs the same corpus at 6 cases a clip with `--gate`,
-`the_quality_gate_holds_over_the_corpus` in `cli/tests/cli.rs`: any spike or
-non-unit output fails it). One machine-independent run: the figures are
+`the_quality_gate_holds_over_the_corpus` in `cli/tests/cli.rs`: any spike,
+non-unit output or additive off the layer fails it). One machine-independent run: the figures are
 counts and angles, the same on every machine for a seed.
 
 The corpus: the built-in walk and run and CMU 01_01, 01_03 and Boxing_Toes
@@ -777,6 +806,18 @@ the original's window (2 to 6 s) or the layer's default (the whole walk). Each c
 - **Euler vs quaternion**: the largest angle between the two forms of one
   pose at full weight (3 poses a clip, the default window, 60 Hz over up to
   8 s): where it is large the choice of form matters (see docs/GUIDE.md).
+- **additive vs layer**: every 60 Hz frame of every case, the layer as an
+  additive pose (`evaluate_additive`) put on the clip as an engine samples
+  it (`Clip::rotations`, `apply_additive`), against the layer's own
+  evaluation: the largest angle (gated at 1e-5 rad).
+- **by phase vs by time**: the same frames read by phase
+  (`evaluate_phase(phase_of_time(t))`, an engine's own clock) against the
+  layer by time; reported, not gated. Up to 4e-5 rad on the 12 s captures:
+  the phase's round trip through f32 moves the time by an ulp, which a bone
+  turning fast turns through. 2.4e-2 on the walk resampled at 24 Hz: at a
+  whole number of cycles the time reads the clip's last key and the phase
+  its first, and that resampled clip's last pose is not its first (a
+  clip that does not close its loop).
 
 Before issue #24's fixes the same corpus (6 cases a clip) found 70 spikes
 (the hips of 01_01 turning 2.05 rad in a 240th of a second under 16 poses,
