@@ -362,3 +362,37 @@ fn the_jobs_are_the_calls() {
     };
     assert!(matches!(job.validate(), Err(Error::BoneCountMismatch { .. })));
 }
+
+#[test]
+fn the_additive_blends_as_ozz_blends_an_additive_layer() {
+    // ozz-animation's BlendingJob puts an additive layer of weight w on the
+    // blended pose as base * nlerp(identity, additive, w) per joint (local
+    // space). The layer's additive at weight w is that of its additive at
+    // weight 1 (one pose, no mask): the same convention, so an engine may
+    // hand our weight-1 additive to its own additive blending instead.
+    let walk = builtin::walk();
+    let pose = builtin::clip("enthusiastic").unwrap();
+    for form in [Form::Euler, Form::Quaternion] {
+        let layer = Layer::new(LiveWalk::new(&walk).unwrap(), &[&pose], LayerConfig { window: None, form }).unwrap();
+        let n = layer.bone_count();
+        let mut rng = Rng(0x27_0220);
+        for _ in 0..40 {
+            let (t, w) = (rng.range(0.0, 3.0), rng.range(0.0, 1.0));
+            let (mut full, mut ours, mut base) =
+                (vec![Quat::IDENTITY; n], vec![Quat::IDENTITY; n], vec![Quat::IDENTITY; n]);
+            layer.evaluate_additive(t, &[1.0], None, &mut full).unwrap();
+            layer.evaluate_additive(t, &[w], None, &mut ours).unwrap();
+            walk.rotations(t, &mut base).unwrap();
+            let mut theirs = base.clone();
+            for (b, a) in theirs.iter_mut().zip(&full) {
+                // ozz: nlerp from the identity, then multiplied on
+                let a = if a.w < 0.0 { -*a } else { *a };
+                *b = (*b * (Quat::IDENTITY + (a - Quat::IDENTITY) * w).normalize()).normalize();
+            }
+            apply_additive(&mut base, &ours).unwrap();
+            for k in 0..n {
+                assert!(angle_between(base[k], theirs[k]) < 1e-5, "{form:?} at {t}, weight {w}: bone {k}");
+            }
+        }
+    }
+}
