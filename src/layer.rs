@@ -656,7 +656,18 @@ pub fn apply_additive(base: &mut [Quat], additive: &[Quat]) -> Result<()> {
     if base.len() != additive.len() {
         return Err(Error::CountMismatch { what: "additive rotations", expected: base.len(), found: additive.len() });
     }
-    for (k, q) in base.iter().chain(additive).enumerate() {
+    check_additive(base.iter().chain(additive).copied())?;
+    for (b, a) in base.iter_mut().zip(additive) {
+        *b = (*b * *a).normalize();
+    }
+    Ok(())
+}
+
+/// The checks of [`apply_additive`] on its rotations (base and additive, in
+/// any order): each finite, of a length in 1e-9 .. 1e9, so that a product
+/// of two normalises; `k` in the messages counts them in the order given.
+pub fn check_additive(rotations: impl IntoIterator<Item = Quat>) -> Result<()> {
+    for (k, q) in rotations.into_iter().enumerate() {
         let l = q.length_squared();
         if !l.is_finite() {
             return Err(Error::NonFinite { what: format!("rotation {k} of the base and the additive") });
@@ -667,9 +678,6 @@ pub fn apply_additive(base: &mut [Quat], additive: &[Quat]) -> Result<()> {
                 what: format!("rotation {k} of the base and the additive (length {}, outside 1e-9 .. 1e9)", l.sqrt()),
             });
         }
-    }
-    for (b, a) in base.iter_mut().zip(additive) {
-        *b = (*b * *a).normalize();
     }
     Ok(())
 }

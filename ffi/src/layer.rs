@@ -379,16 +379,7 @@ pub extern "C" fn pw_apply_additive(base: *mut pw_quat, additive: *const pw_quat
         let mut qb = [glam::Quat::IDENTITY; 64];
         let mut qa = [glam::Quat::IDENTITY; 64];
         // checked whole first, so nothing is written on failure
-        for (k, q) in b.iter().chain(a.iter()).enumerate() {
-            let q: glam::Quat = (*q).into();
-            let mut one = [q];
-            posewarp::layer::apply_additive(&mut one, &[glam::Quat::IDENTITY]).map_err(|e| match e {
-                Error::NonFinite { .. } => Error::NonFinite { what: format!("rotation {k} of base and additive") },
-                _ => Error::ZeroRotation {
-                    what: format!("rotation {k} of base and additive (a length outside 1e-9 .. 1e9)"),
-                },
-            })?;
-        }
+        posewarp::layer::check_additive(b.iter().chain(a.iter()).map(|q| glam::Quat::from(*q)))?;
         let mut done = 0;
         while done < count {
             let m = (count - done).min(qb.len());
