@@ -1025,7 +1025,20 @@ public:
     /// The sampled walk (`m_Source`'s samples) at `time`, clamped to the window.
     ieResult getRotation(ieUInt16 index, QUATERNION* pRot, float time) {
         detail::Method method_("CWarping::getRotation");
-        return read(m_warp, PW_SOURCE_SAMPLED, index, pRot, time);
+        if (m_mode != PW_MODE_LEGACY || !m_Source.m_pBoneSampleArray)
+            return read(m_warp, PW_SOURCE_SAMPLED, index, pRot, time);
+        // legacy: m_Source's samples as they stand, as the original reads them
+        if (!m_warp) return notInit();
+        if (!pRot) return detail::fail(IE_E_POINTER, "CWarping::getRotation: pRot is NULL");
+        if (index >= m_Source.m_noBoneTracks) return detail::fail(IE_E_BOUNDS, "CWarping::getRotation: bone out of range");
+        if (!std::isfinite(time)) return detail::fail(IE_E_INVALIDARG, "CWarping::getRotation: time is not finite");
+        int n = m_Source.m_noSamples;
+        std::vector<float> times(static_cast<size_t>(n));
+        std::vector<QUATERNION> rots(static_cast<size_t>(n));
+        for (int k = 0; k < n; ++k)
+            times[size_t(k)] = m_Source.m_pBoneSampleArray[index].pRotKeys[k].time,
+            rots[size_t(k)] = m_Source.m_pBoneSampleArray[index].pRotKeys[k].rot;
+        return detail::searchRead(times.data(), rots.data(), n, n, time, *pRot, "getRotation");
     }
     /// Low pass `lowPassIndex` at `time`: from m_pQLowPassArray as the
     /// original reads it (fillQSignalArray's table, searched over
@@ -1058,7 +1071,9 @@ public:
     /// The warped walk (`m_pQ1PassDisplayArray`) at `time`.
     ieResult get1PassRotation(ieUInt16 index, QUATERNION* pRot, float time) {
         detail::Method method_("CWarping::get1PassRotation");
-        return read(m_warp, PW_SOURCE_WARPED, index, pRot, time);
+        if (m_mode != PW_MODE_LEGACY || !m_pQ1PassDisplayArray) return read(m_warp, PW_SOURCE_WARPED, index, pRot, time);
+        // legacy: the table as the original reads it (calculateResultLowPass's)
+        return readTable(m_one, m_Result.m_noSamples, index, pRot, time, "get1PassRotation");
     }
     /// The sampled walk's position at `time` (the original reads an array
     /// init never fills; here the walk's position at the sample times).
@@ -1080,15 +1095,7 @@ public:
     ieResult getMorphedRotation(ieUInt16 index, QUATERNION* pRot, float time) {
         detail::Method method_("CWarping::getMorphedRotation");
         if (m_mode != PW_MODE_LEGACY || !m_pQDisplayArray) return read(m_morphed, PW_SOURCE_WARPED, index, pRot, time);
-        if (!pRot) return detail::fail(IE_E_POINTER, "CWarping::getMorphedRotation: pRot is NULL");
-        if (index >= m_display.bones.size()) return detail::fail(IE_E_BOUNDS, "CWarping::getMorphedRotation: bone out of range");
-        if (!std::isfinite(time)) return detail::fail(IE_E_INVALIDARG, "CWarping::getMorphedRotation: time is not finite");
-        const ROT_KEY* keys = m_display.bones[index].pRotKeys;
-        std::vector<float> times(size_t(m_display.size));
-        std::vector<QUATERNION> rots(size_t(m_display.size));
-        for (int k = 0; k < m_display.size; ++k) times[size_t(k)] = keys[k].time, rots[size_t(k)] = keys[k].rot;
-        return detail::searchRead(times.data(), rots.data(), m_Result.m_noSamples, m_display.size, time, *pRot,
-                                  "getMorphedRotation");
+        return readTable(m_display, m_Result.m_noSamples, index, pRot, time, "getMorphedRotation");
     }
 
     /// Samples `Animation` over the window into `data` (its rotations, positions and signal).
@@ -1155,13 +1162,63 @@ public:
         anim.m_noFrequencyBands = 1;  // as the original's
         return IE_S_OK;
     }
-    /// Steps of init the library runs inside pw_warping_new: after init,
-    /// their arrays already hold what they compute; they return
-    /// IE_E_NOTINIT before init and IE_S_OK after (docs/PORTING.md).
-    ieResult WarpAnimPose() { return initDone(); }
+    /// Steps of init. Legacy: as the original, on the arrays as they stand:
+    /// m_Result's band pass 0 is m_Source's shifted so each channel's mean
+    /// over the samples is m_BlendedAnim's first sample (the sums in
+    /// floats, as the original's). Clean: what init computed (IE_S_OK after
+    /// init, IE_E_NOTINIT before).
+    ieResult WarpAnimPose() {
+        detail::Method method_("CWarping::WarpAnimPose");
+        if (!m_warp) return notInit();
+        if (m_mode != PW_MODE_LEGACY) return IE_S_OK;
+        int bones = m_Source.m_noBoneTracks, n = m_Source.m_noSamples;
+        if (m_Result.m_noBoneTracks < bones || m_Result.m_noSamples < n || m_BlendedAnim.m_noBoneTracks < bones ||
+            m_BlendedAnim.m_noSamples < 1)
+            return detail::fail(IE_E_LEGACY_BOUNDS, "CWarping::WarpAnimPose: the arrays are not init's sizes");
+        for (int j = 0; j < bones; ++j) {
+            const SIGNAL_BONE& src = m_Source.m_pBandPassArray[0].SignalBone[j];
+            float ax = 0, ay = 0, az = 0;
+            for (int i = 0; i < n; ++i) ax = ax + src.pSigEuler[i].x, ay = ay + src.pSigEuler[i].y, az = az + src.pSigEuler[i].z;
+            ax = ax / float(n), ay = ay / float(n), az = az / float(n);
+            const EULER& p = m_BlendedAnim.m_pBandPassArray[0].SignalBone[j].pSigEuler[0];
+            float sx = p.x - ax, sy = p.y - ay, sz = p.z - az;
+            SIGNAL_BONE& out = m_Result.m_pBandPassArray[0].SignalBone[j];
+            for (int i = 0; i < n; ++i) {
+                out.pSigEuler[i] = EULER{src.pSigEuler[i].x + sx, src.pSigEuler[i].y + sy, src.pSigEuler[i].z + sz};
+                out.time[i] = src.time[i];
+            }
+        }
+        return IE_S_OK;
+    }
+    /// Legacy: as the original, on `data`'s arrays as they stand: band pass
+    /// 0 copied to level 0 (and its times to the samples), one level of the
+    /// low pass, and m_pQ1PassDisplayArray (what get1PassRotation reads)
+    /// from it through convertToQuaternion. Clean: what init computed.
     ieResult calculateResultLowPass(CMorphData& data) {
-        (void)data;
-        return initDone();
+        detail::Method method_("CWarping::calculateResultLowPass");
+        if (!m_warp) return notInit();
+        if (m_mode != PW_MODE_LEGACY) return IE_S_OK;
+        if (data.bandCount() < 1 || !data.m_pSignalArray || !data.m_pBandPassArray)
+            return detail::fail(IE_E_LEGACY_BOUNDS, "CWarping::calculateResultLowPass: the data has no second level");
+        int bones = data.m_noBoneTracks, n = data.m_noSamples;
+        for (int j = 0; j < bones; ++j)
+            for (int i = 0; i < n; ++i) {
+                const SIGNAL_BONE& b0 = data.m_pBandPassArray[0].SignalBone[j];
+                data.m_pSignalArray[0].SignalBone[j].pSigEuler[i] = b0.pSigEuler[i];
+                data.m_pSignalArray[0].SignalBone[j].time[i] = b0.time[i];
+                data.m_pBoneSampleArray[j].pRotKeys[i].time = b0.time[i];
+            }
+        if (Failed(data.lowPassLevel(0))) return IE_E_LEGACY_BOUNDS;
+        m_one.resize(bones, n);
+        for (int j = 0; j < bones; ++j)
+            for (int k = 0; k < n; ++k) {
+                const SIGNAL_BONE& l1 = data.m_pSignalArray[1].SignalBone[j];
+                QUATERNION q{};
+                convertToQuaternion(l1.pSigEuler[k], q);
+                m_one.bones[size_t(j)].pRotKeys[k] = ROT_KEY{l1.time[k], q};
+            }
+        m_pQ1PassDisplayArray = m_one.data();
+        return IE_S_OK;
     }
     /// m_pQDisplayArray from m_Result's band pass 0 (convertToQuaternion),
     /// on the arrays as they stand; getMorphedRotation reads it.
@@ -1361,6 +1418,21 @@ private:
             }
         m_pQDisplayArray = m_display.data();
         return IE_S_OK;
+    }
+
+    /// One of the kit's rotation tables read as the original reads its
+    /// tables: `search` entries searched, then QuatLerp.
+    ieResult readTable(const detail::RotTable& t, int search, ieUInt16 index, QUATERNION* pRot, float time,
+                       const char* method) const {
+        std::string m = std::string("CWarping::") + method;
+        if (!pRot) return detail::fail(IE_E_POINTER, (m + ": the out-pointer is NULL").c_str());
+        if (index >= t.bones.size()) return detail::fail(IE_E_BOUNDS, (m + ": bone out of range").c_str());
+        if (!std::isfinite(time)) return detail::fail(IE_E_INVALIDARG, (m + ": time is not finite").c_str());
+        const ROT_KEY* keys = t.bones[index].pRotKeys;
+        std::vector<float> times(size_t(t.size));
+        std::vector<QUATERNION> rots(size_t(t.size));
+        for (int k = 0; k < t.size; ++k) times[size_t(k)] = keys[k].time, rots[size_t(k)] = keys[k].rot;
+        return detail::searchRead(times.data(), rots.data(), search, t.size, time, *pRot, method);
     }
 
     ieResult notInit() const { return detail::fail(IE_E_NOTINIT, "CWarping: not initialised (init first)"); }

@@ -309,6 +309,24 @@ int main(int argc, char** argv) {
         n("A.otherWalk", Failed(objects[0].warping->getBlendedWarp(2.0f, 3.5f, 4.5f, 6.0f, run)) ? 1 : 0);
         dumpWarping("A3", *objects[0].warping);
 
+        // init's steps again on arrays edited by hand (C, the CMU walk): the samples
+        // getRotation reads, the signal WarpAnimPose shifts, the result calculateResultLowPass smooths
+        {
+            CWarping& wc = *objects[2].warping;
+            for (int k = 20; k < 30; ++k) wc.m_Source.m_pBoneSampleArray[2].pRotKeys[k].rot = QUATERNION{0.0f, 0.6f, 0.0f, 0.8f};
+            for (int k = 0; k < wc.m_Source.m_noSamples; ++k) wc.m_Source.m_pBandPassArray[0].SignalBone[4].pSigEuler[k].x += 0.3f;
+            n("C.edited.warp", Failed(wc.WarpAnimPose()) ? 1 : 0);
+            n("C.edited.smooth", Failed(wc.calculateResultLowPass(wc.m_Result)) ? 1 : 0);
+            dumpMorph("C.edited.Result", wc.m_Result, 2, 1);
+            dumpTable("C.edited.Q1Pass", wc.m_pQ1PassDisplayArray, 31, wc.m_Result.m_noSamples);
+            for (int fr = 0; fr <= 210; fr += 7)
+                for (int b = 0; b < 31; ++b) {
+                    float t = float(fr) / 30.0f;
+                    read(at(at("C.edited.getRotation", fr), b), [&](QUATERNION& r) { return wc.getRotation(ieUInt16(b), &r, t); });
+                    read(at(at("C.edited.get1Pass", fr), b), [&](QUATERNION& r) { return wc.get1PassRotation(ieUInt16(b), &r, t); });
+                }
+        }
+
         // a never-initialised CWarping as a filter helper
         std::unique_ptr<CWarping> helper(make());
         helper->m_WarpStartTime = 2.0f;
