@@ -249,7 +249,8 @@ namespace Models {
 /// (so an animation the engine re-keys is seen by the next of them, as the
 /// original reads its animations then); Instinct's stateful reads (setTime,
 /// then getRotation / getPosition) read the keys themselves at each call (a
-/// pass over the bone's keys), held at the first and last key outside them
+/// pass over an engine's keys, checking their order; a binary search over
+/// a posewarp clip's), held at the first and last key outside them
 /// (shortest-arc normalised LERP between, as the original's QuatLerp).
 class IAnimation {
 public:
@@ -277,28 +278,16 @@ public:
     /// held before the first and after the last.
     ieResult getRotation(ieUInt16 bone, QUATERNION* out) const {
         if (!out) return detail::fail(IE_E_POINTER, "IAnimation::getRotation: out is NULL");
-        if (const pw_clip* c = getClip()) {
-            pw_quat q{};
-            pw_status s = pw_clip_rotation(c, bone, held(c), &q);
-            if (s != PW_OK) return failIn("IAnimation::getRotation", s);
-            *out = detail::ie(q);
-            return IE_S_OK;
-        }
         if (bone >= getNumBones()) return detail::fail(IE_E_BOUNDS, "IAnimation::getRotation: bone out of range");
+        // a posewarp clip's keys are sorted already: searched, not scanned
         return live(getNumRotationKeys(bone), "IAnimation::getRotation", out,
-                    [&](ieUInt32 k, float& t, QUATERNION& v) { return getRotationKey(bone, k, t, v); });
+                    [&](ieUInt32 k, float& t, QUATERNION& v) { return getRotationKey(bone, k, t, v); }, true,
+                    getClip() != nullptr);
     }
     /// Position of `bone` at the time set, as getRotation; (0, 0, 0) for a
     /// bone without translation keys.
     ieResult getPosition(ieUInt16 bone, VECTOR* out) const {
         if (!out) return detail::fail(IE_E_POINTER, "IAnimation::getPosition: out is NULL");
-        if (const pw_clip* c = getClip()) {
-            pw_vec3 p{};
-            pw_status s = pw_clip_position(c, bone, held(c), &p);
-            if (s != PW_OK) return failIn("IAnimation::getPosition", s);
-            *out = detail::ie(p);
-            return IE_S_OK;
-        }
         if (bone >= getNumBones()) return detail::fail(IE_E_BOUNDS, "IAnimation::getPosition: bone out of range");
         if (getNumPositionKeys(bone) == 0) {
             *out = VECTOR{0, 0, 0};
@@ -312,7 +301,7 @@ public:
                               ieResult g = getPositionKey(bone, k, t, p);
                               v = QUATERNION{p.x, p.y, p.z, 0.0f};
                               return g;
-                          }, false);
+                          }, false, getClip() != nullptr);
         if (Succeeded(r)) *out = VECTOR{q.x, q.y, q.z};
         return r;
     }
@@ -336,26 +325,37 @@ public:
     std::shared_ptr<const posewarp::Clip> clipOwner() const { return m_cache; }
 
 private:
-    /// The time set, held inside [0, the clip's length].
-    float held(const pw_clip* c) const {
-        float d = 0.0f;
-        if (pw_clip_duration(c, &d) != PW_OK) return 0.0f;
-        return m_time < 0.0f ? 0.0f : m_time > d ? d : m_time;
-    }
-    static ieResult failIn(const char* method, pw_status s) {
-        detail::fail(s);
-        detail::lastError() = std::string(method) + ": " + detail::lastError();
-        return ieResultFromStatus(s);
-    }
     /// The keys' value at the time set: one pass over the keys (each
     /// strictly after the one before, else IE_E_INVALIDARG, as init says of
     /// them), the value held before the first and after the last, else
     /// QuatLerp (or a LERP, `rotation` false) between the two around it.
     template <class Key>
-    ieResult live(ieUInt32 n, const char* method, QUATERNION* out, Key key, bool rotation = true) const {
+    ieResult live(ieUInt32 n, const char* method, QUATERNION* out, Key key, bool rotation = true,
+                  bool sorted = false) const {
         auto bad = [&](const char* why) { return detail::fail(IE_E_INVALIDARG, (std::string(method) + ": " + why).c_str()); };
         if (n == 0) return bad("the bone has no keys");
         if (!std::isfinite(m_time)) return bad("the time set is not finite");
+        if (sorted) {
+            // keys known sorted (a posewarp clip's): a binary search, as the original's animation reads
+            float ta = 0, tb = 0;
+            QUATERNION qa{}, qb{};
+            if (Failed(key(0, ta, qa)) || Failed(key(n - 1, tb, qb))) return bad("a key could not be read");
+            if (m_time <= ta || n == 1) return *out = qa, IE_S_OK;
+            if (m_time >= tb) return *out = qb, IE_S_OK;
+            ieUInt32 lo = 0, hi = n - 1;  // ta <= m_time < tb
+            while (hi - lo > 1) {
+                ieUInt32 mid = lo + (hi - lo) / 2;
+                float tm = 0;
+                QUATERNION qm{};
+                if (Failed(key(mid, tm, qm))) return bad("a key could not be read");
+                if (tm <= m_time) lo = mid, ta = tm, qa = qm;
+                else hi = mid, tb = tm, qb = qm;
+            }
+            float f = (m_time - ta) / (tb - ta);
+            if (rotation) *out = detail::quatLerp(qa, qb, f);
+            else *out = QUATERNION{qa.x + (qb.x - qa.x) * f, qa.y + (qb.y - qa.y) * f, qa.z + (qb.z - qa.z) * f, 0.0f};
+            return IE_S_OK;
+        }
         float tp = 0, tk = 0, t0 = 0, t1 = 0;
         QUATERNION qp{}, qk{}, q0{}, q1{};
         bool found = false;
@@ -1125,7 +1125,20 @@ public:
             pw_morph_data_free(m);
             return detail::fail(IE_E_FAIL, "CWarping::SampleAnimation: the samples do not fit the data's size");
         }
-        return data.assign(posewarp::MorphData(m), c);
+        ieResult r = data.assign(posewarp::MorphData(m), c);
+        if (Failed(r) || !sized) return r;
+        // and, as the original, each sample read from the animation itself at
+        // the sample's time looped by its length (setTime, then getRotation)
+        float length = Animation->getLength();
+        for (int j = 0; j < data.m_noSamples; ++j) {
+            float t = data.m_pBoneSampleArray[0].pRotKeys[j].time;
+            Animation->setTime(detail::loopTime(t, length));
+            for (int i = 0; i < data.m_noBoneTracks; ++i) {
+                if (Failed(r = Animation->getRotation(ieUInt16(i), &data.m_pBoneSampleArray[i].pRotKeys[j].rot))) return r;
+                if (Failed(r = Animation->getPosition(ieUInt16(i), &data.m_pBoneSampleArray[i].pPosKeys[j].pos))) return r;
+            }
+        }
+        return IE_S_OK;
     }
     /// Fills `data.m_pSignalArray` (signal and low passes) and its bands.
     /// Legacy: as the original, m_noFrequencyBands levels as it stands (1

@@ -12,11 +12,8 @@ if(NOT EXISTS "${CMU}")
   message(FATAL_ERROR "port_program2: ${CMU} is missing: install Debian's assimp-testmodels (scripts/test.sh does)")
 endif()
 file(MAKE_DIRECTORY "${WORK_DIR}")
-# docs/PORTING.md, "The second program": CSederberg on filtered banks, one
-# value of 12,810 off by 3.5e-5 (the bands going in differ from the
-# original's by float rounding, at most 9e-8, and its path search carries
-# that further at one sample)
-set(KNOWN --known S3.band.4.1.38:1)
+# (no known divergence: every value within 1e-5)
+set(KNOWN "")
 foreach(side KIT ORIG)
   execute_process(COMMAND "${${side}}" "${CMU}" OUTPUT_FILE "${WORK_DIR}/${side}.txt" ERROR_VARIABLE err
                   RESULT_VARIABLE rc)
