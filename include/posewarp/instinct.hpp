@@ -946,6 +946,8 @@ public:
         m_WarpPeriodLength = 4.0f;
         m_warpWeight = 0.0f;
         ieResult r = build(walk, pose, pw_schedule{2.0f, 3.5f, 4.5f, 6.0f});
+        // legacy: the blended table as init's getBlendedWarp bakes it, on init's arrays
+        if (Succeeded(r) && m_mode == PW_MODE_LEGACY) r = bakeBlended(2.0f, 3.5f, 4.5f, 6.0f, *source_anim);
         if (Failed(r)) shutdown();
         return r;
     }
@@ -1342,19 +1344,50 @@ public:
         const pw_clip* walk = Animation->clip();
         if (!walk) return detail::noClip("CWarping::getBlendedWarp: the animation");
         if (m_mode != PW_MODE_LEGACY) return build(walk, m_pose, pw_schedule{walk1, blend1, warp, blend2});
-        // as the original: the table baked again from init's warp (its
-        // sampled walk and its result) over `Animation`; nothing else changes
-        pw_schedule schedule{walk1, blend1, warp, blend2};
-        pw_warping* w = nullptr;
-        pw_status s = pw_warping_with_legacy_blend(m_warp.get(), walk, &schedule, &w);
-        if (s != PW_OK) return detail::fail(s);
-        m_warp = posewarp::Warping(w);
-        return fillBlendedTable(walk);
+        // as the original: the table baked again on the arrays as they stand
+        // (getRotation's samples, get1PassRotation's table) and `Animation`;
+        // nothing else changes. Any four finite times, in any order, as the original takes them.
+        for (float t : {walk1, blend1, warp, blend2})
+            if (!std::isfinite(t)) return detail::fail(IE_E_INVALIDARG, "CWarping::getBlendedWarp: a schedule time is not finite");
+        return bakeBlended(walk1, blend1, warp, blend2, *Animation);
     }
-    /// The blended warp at `time`.
+    /// The blended warp at `time`. Legacy: the table as the original reads
+    /// it (its search over m_Source.m_noSamples entries, the entry 0 it reads
+    /// at either end, then QuatLerp of the two around `time`, extrapolating
+    /// past the last it searched), IE_E_LEGACY_BOUNDS where that reads
+    /// outside the table.
     ieResult getBlendedWarpRotation(ieUInt16 boneIndex, QUATERNION& Rot, float time) {
         detail::Method method_("CWarping::getBlendedWarpRotation");
-        return read(m_warp, PW_SOURCE_BLENDED, boneIndex, &Rot, time);
+        if (m_mode != PW_MODE_LEGACY) return read(m_warp, PW_SOURCE_BLENDED, boneIndex, &Rot, time);
+        if (!m_warp) return notInit();
+        if (boneIndex >= m_blended.bones.size())
+            return detail::fail(IE_E_BOUNDS, "CWarping::getBlendedWarpRotation: bone out of range");
+        if (!std::isfinite(time)) return detail::fail(IE_E_INVALIDARG, "CWarping::getBlendedWarpRotation: time is not finite");
+        const ROT_KEY* keys = m_blended.bones[boneIndex].pRotKeys;
+        const int size = m_blended.size, search = m_Source.m_noSamples;
+        bool outside = false;
+        auto K = [&](int i) -> const ROT_KEY& {
+            if (i < 0 || i >= size) {
+                outside = true;
+                i = 0;
+            }
+            return keys[i];
+        };
+        if (size < 1)
+            return detail::fail(IE_E_LEGACY_BOUNDS, "CWarping::getBlendedWarpRotation: the original reads an empty table");
+        ieInt16 low = -1, high = ieInt16(search), element;
+        while (!outside && (element = ieInt16((high - low) / 2)) > 0) {
+            if (K(low + element).time < time) low = ieInt16(low + element);
+            else high = ieInt16(low + element);
+        }
+        const ROT_KEY &a = K(low), &b = K(low + 1);
+        if (outside)
+            return detail::fail(IE_E_LEGACY_BOUNDS,
+                                "CWarping::getBlendedWarpRotation: the original reads past its table here");
+        float len = b.time - a.time;
+        float f = len > 0 ? (time - a.time) / len : 0.0f;
+        Rot = detail::quatLerp(a.rot, b.rot, f);
+        return IE_S_OK;
     }
 
     /// The posewarp handle behind this object (NULL before init), for calls
@@ -1430,6 +1463,55 @@ private:
                 m_display.bones[size_t(j)].pRotKeys[k] = ROT_KEY{m_pEDisplayArray[j].time[k], q};
             }
         m_pQDisplayArray = m_display.data();
+        return IE_S_OK;
+    }
+
+    /// The original's getBlendedWarp loop: at 0, 1/15, ... while below the
+    /// animation's length, the sampled walk (getRotation) before `walk1`,
+    /// the animation's own rotation and the warp (get1PassRotation) blended
+    /// by QuatLerp on the ramps, the warp between them, the animation after
+    /// `blend2`, into m_pQBlendedWarpDisplayArray. A table longer than the
+    /// original's array ((int)(length * 15) + 1 entries) is IE_E_LEGACY_BOUNDS.
+    ieResult bakeBlended(float walk1, float blend1, float warp, float blend2, Models::IAnimation& anim) {
+        float length = anim.getLength();
+        int bones = m_Result.m_noBoneTracks;
+        float step = 1.0f / float(m_Result.m_samplingRate > 0 ? m_Result.m_samplingRate : 15);
+        std::vector<float> times;
+        for (float t = 0.0f; t < length && times.size() < size_t(PW_MAX_SAMPLES); t = t + step) times.push_back(t);
+        if (!(length >= 0.0f) || times.size() > size_t(length * float(m_Result.m_samplingRate)) + 1)
+            return detail::fail(IE_E_LEGACY_BOUNDS, "CWarping::getBlendedWarp: the original writes past its table");
+        detail::RotTable table;
+        table.resize(bones, int(times.size()));
+        for (int i = 0; i < bones; ++i)
+            for (size_t j = 0; j < times.size(); ++j) {
+                float t = times[j];
+                QUATERNION q{}, walk{}, warped{};
+                ieResult r = IE_S_OK;
+                auto both = [&]() {
+                    anim.setTime(t);
+                    r = anim.getRotation(ieUInt16(i), &walk);
+                    if (Succeeded(r)) r = get1PassRotation(ieUInt16(i), &warped, t);
+                };
+                if (t < walk1) {
+                    r = getRotation(ieUInt16(i), &q, t);
+                } else if (t < blend1) {
+                    both();
+                    q = detail::quatLerp(walk, warped, (t - walk1) / (blend1 - walk1));
+                } else if (t < warp) {
+                    r = get1PassRotation(ieUInt16(i), &q, t);
+                } else if (t < blend2) {
+                    both();
+                    q = detail::quatLerp(walk, warped, 1.0f - (t - warp) / (blend2 - warp));
+                } else {
+                    anim.setTime(t);
+                    r = anim.getRotation(ieUInt16(i), &q);
+                }
+                if (Failed(r)) return r;
+                table.bones[size_t(i)].pRotKeys[j] = ROT_KEY{t, q};
+            }
+        m_blended = std::move(table);
+        m_pQBlendedWarpDisplayArray = m_blended.data();
+        m_BlendedWarpSize = m_blended.size;
         return IE_S_OK;
     }
 
@@ -1570,27 +1652,14 @@ private:
         return IE_S_OK;
     }
 
-    /// m_pQBlendedWarpDisplayArray: in legacy mode the original's table as
-    /// getBlendedWarp bakes it (the library's); in the clean mode the
-    /// blended warp evaluated at the same times (0, 1/15, ... while below
-    /// the walk's length).
+    /// Clean mode: m_pQBlendedWarpDisplayArray as the blended warp evaluated
+    /// at the original's times (0, 1/15, ... while below the walk's length).
+    /// (Legacy: init and getBlendedWarp bake the original's table, bakeBlended.)
     ieResult fillBlendedTable(const pw_clip* walk) {
+        if (m_mode == PW_MODE_LEGACY) return IE_S_OK;
         int bones = m_Source.m_noBoneTracks;
         pw_status s = PW_OK;
-        if (m_mode == PW_MODE_LEGACY) {
-            std::vector<pw_rotation_key> keys;
-            for (int b = 0; b < bones; ++b) {
-                size_t n = 0;
-                if ((s = pw_warping_legacy_blend_table(m_warp.get(), size_t(b), nullptr, 0, &n)) != PW_OK) return detail::fail(s);
-                if (b == 0) m_blended.resize(bones, int(n));
-                keys.resize(n);
-                if ((s = pw_warping_legacy_blend_table(m_warp.get(), size_t(b), keys.data(), n, &n)) != PW_OK)
-                    return detail::fail(s);
-                for (size_t k = 0; k < n && int(k) < m_blended.size; ++k)
-                    m_blended.bones[size_t(b)].pRotKeys[k] = ROT_KEY{keys[k].time, detail::ie(keys[k].rotation)};
-            }
-            if (bones == 0) m_blended.resize(0, 0);
-        } else {
+        {
             float length = 0.0f;
             if ((s = pw_clip_duration(walk, &length)) != PW_OK) return detail::fail(s);
             std::vector<float> times;

@@ -325,6 +325,13 @@ int main(int argc, char** argv) {
                     read(at(at("C.edited.getRotation", fr), b), [&](QUATERNION& r) { return wc.getRotation(ieUInt16(b), &r, t); });
                     read(at(at("C.edited.get1Pass", fr), b), [&](QUATERNION& r) { return wc.get1PassRotation(ieUInt16(b), &r, t); });
                 }
+            // the blended table baked on the edited arrays, with times out of order (the original takes them)
+            n("C.edited.blend", Failed(wc.getBlendedWarp(3.0f, 2.5f, 4.0f, 5.5f, objects[2].walk)) ? 1 : 0);
+            dumpTable("C.edited.QBlended", wc.m_pQBlendedWarpDisplayArray, 31, wc.m_BlendedWarpSize);
+            for (int fr = 0; fr <= 150; fr += 5)
+                for (int b = 0; b < 31; ++b)
+                    read(at(at("C.edited.getBlended", fr), b),
+                         [&](QUATERNION& r) { return wc.getBlendedWarpRotation(ieUInt16(b), r, float(fr) / 30.0f); });
         }
 
         // a never-initialised CWarping as a filter helper

@@ -137,8 +137,9 @@ static void bad_input() {
     CHECK(warping.getPosition(99, &v, 3.0f) == IE_E_BOUNDS);
     CHECK(warping.getLowPassRotation(0, q, 40, 3.0f) == IE_E_BOUNDS);
     CHECK(warping.setTime(INFINITY, w) == IE_E_INVALIDARG);
-    // bad schedule times: out of order, outside the window, NaN
-    CHECK(warping.getBlendedWarp(5.0f, 4.0f, 3.0f, 2.5f, w) == IE_E_INVALIDARG);
+    // schedule times: the original takes any four (legacy too); NaN is refused
+    CHECK(Succeeded(warping.getBlendedWarp(5.0f, 4.0f, 3.0f, 2.5f, w)));
+    CHECK(warping.getBlendedWarp(2.0f, 3.5f, INFINITY, 6.0f, w) == IE_E_INVALIDARG);
     CHECK(std::strstr(ieLastError(), "schedule") != nullptr);
     // (#26, 11) messages name the method called, not the C function under it
     CHECK(std::strncmp(ieLastError(), "CWarping::getBlendedWarp: ", 26) == 0);
@@ -159,6 +160,8 @@ static void bad_input() {
         CWarping clean(PW_MODE_CLEAN);
         CHECK(Succeeded(clean.init(w, p)));
         CHECK(clean.getBlendedWarp(1.0f, 3.0f, 4.0f, 5.0f, w) == IE_E_INVALIDARG);
+        CHECK(clean.getBlendedWarp(5.0f, 4.0f, 3.0f, 2.5f, w) == IE_E_INVALIDARG);
+        CHECK(std::strncmp(ieLastError(), "CWarping::getBlendedWarp: ", 26) == 0);
         CHECK(Succeeded(clean.getBlendedWarpRotation(0, q, 3.0f)));
     }
     // the display arrays, on the arrays as they stand: before any sum, nothing to convert
