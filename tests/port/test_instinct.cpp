@@ -328,6 +328,21 @@ static void engine_keys_as_they_are() {
     CHECK(Succeeded(warping.init(ew, ep)));
     CHECK(Succeeded(warping.getRotation(7, &after, 2.5f)) && same(after, QUATERNION{0, 0, 0, 1}, 1e-6f));
     CHECK(!same(before, after, 1e-3f));
+    // (#26, 10) SampleAnimation into data initA sized samples its samples from
+    // m_WarpStartTime (the original's); into data not sized it sizes it by
+    // the window (the original samples nothing: a stated difference)
+    {
+        CWarping helper;
+        CMorphData sized, unsized;
+        CEntityComponentRef<Models::IAnimation> wr(&walk);
+        sized.initA(wr, 2.0f);
+        CHECK(Succeeded(helper.SampleAnimation(sized, wr)) && sized.m_noSamples == 31);
+        CHECK(std::fabs(sized.m_pBoneSampleArray[0].pRotKeys[30].time - 4.0f) < 1e-5f);
+        CHECK(Succeeded(helper.SampleAnimation(unsized, wr)) && unsized.m_noSamples == 61);
+        CMorphData wrong;
+        wrong.initB(4.0f, 15, 20);
+        CHECK(helper.SampleAnimation(wrong, wr) == IE_E_MISMATCH);
+    }
     // (#26, 11) before the first key and after the last the adapter holds
     // them, as the original's animation does (it does not loop)
     EngineAnimation fresh = copyKeys(walk);
