@@ -865,34 +865,35 @@ struct RotTable {
 };
 /// The original's table read (getRotation and the readers like it): a
 /// binary search over `search` entries, the first or last entry outside,
-/// else QuatLerp between the two around `time`. An entry at or past `size`
-/// (the search wider than the table) is where the original reads past an
-/// array: IE_E_LEGACY_BOUNDS.
-inline ieResult searchRead(const float* times, const QUATERNION* rots, int search, int size, float time, QUATERNION& out,
-                           const char* method) {
+/// else QuatLerp between the two around `time`; `timeAt(i)` and `rotAt(i)`
+/// read entry i of a table `size` long (read in place: no copy). An entry
+/// at or past `size` (the search wider than the table) is where the
+/// original reads past an array: IE_E_LEGACY_BOUNDS.
+template <class TimeAt, class RotAt>
+ieResult searchRead(TimeAt timeAt, RotAt rotAt, int search, int size, float time, QUATERNION& out, const char* method) {
     auto past = [&]() {
         return fail(IE_E_LEGACY_BOUNDS, (std::string("CWarping::") + method + ": the original reads past its table").c_str());
     };
     ieInt16 low = -1, high = ieInt16(search), element;
     while ((element = ieInt16((high - low) / 2)) > 0) {
         if (low + element >= size) return past();
-        if (times[low + element] < time) low = ieInt16(low + element);
+        if (timeAt(low + element) < time) low = ieInt16(low + element);
         else high = ieInt16(low + element);
     }
     if (low == -1) {
         if (size < 1) return past();
-        out = rots[0];
+        out = rotAt(0);
         return IE_S_OK;
     }
     if (high == search) {
         if (search - 1 >= size) return past();
-        out = rots[search - 1];
+        out = rotAt(search - 1);
         return IE_S_OK;
     }
     if (low + 1 >= size) return past();
-    float len = times[low + 1] - times[low];
-    float f = len > 0 ? (time - times[low]) / len : 0.0f;
-    out = quatLerp(rots[low], rots[low + 1], f);
+    float len = timeAt(low + 1) - timeAt(low);
+    float f = len > 0 ? (time - timeAt(low)) / len : 0.0f;
+    out = quatLerp(rotAt(low), rotAt(low + 1), f);
     return IE_S_OK;
 }
 }  // namespace detail
@@ -1031,16 +1032,9 @@ public:
             return read(m_warp, PW_SOURCE_SAMPLED, index, pRot, time);
         // legacy: m_Source's samples as they stand, as the original reads them
         if (!m_warp) return notInit();
-        if (!pRot) return detail::fail(IE_E_POINTER, "CWarping::getRotation: pRot is NULL");
-        if (index >= m_Source.m_noBoneTracks) return detail::fail(IE_E_BOUNDS, "CWarping::getRotation: bone out of range");
-        if (!std::isfinite(time)) return detail::fail(IE_E_INVALIDARG, "CWarping::getRotation: time is not finite");
         int n = m_Source.m_noSamples;
-        std::vector<float> times(static_cast<size_t>(n));
-        std::vector<QUATERNION> rots(static_cast<size_t>(n));
-        for (int k = 0; k < n; ++k)
-            times[size_t(k)] = m_Source.m_pBoneSampleArray[index].pRotKeys[k].time,
-            rots[size_t(k)] = m_Source.m_pBoneSampleArray[index].pRotKeys[k].rot;
-        return detail::searchRead(times.data(), rots.data(), n, n, time, *pRot, "getRotation");
+        return readKeys(m_Source.m_pBoneSampleArray, size_t(m_Source.m_noBoneTracks), n, n, index, pRot, time,
+                        "getRotation");
     }
     /// Low pass `lowPassIndex` at `time`: from m_pQLowPassArray as the
     /// original reads it (fillQSignalArray's table, searched over
@@ -1054,8 +1048,8 @@ public:
                 return detail::fail(IE_E_BOUNDS, "CWarping::getLowPassRotation: band or bone out of range");
             if (!std::isfinite(time)) return detail::fail(IE_E_INVALIDARG, "CWarping::getLowPassRotation: time is not finite");
             const QSIGNAL_BONE& sb = m_pQLowPassArray[lowPassIndex].SignalBone[boneIndex];
-            return detail::searchRead(sb.time, sb.pSigQuaternion, m_Source.m_noSamples, m_lowPassSamples, time, Rot,
-                                      "getLowPassRotation");
+            return detail::searchRead([&](int i) { return sb.time[i]; }, [&](int i) { return sb.pSigQuaternion[i]; },
+                                      m_Source.m_noSamples, m_lowPassSamples, time, Rot, "getLowPassRotation");
         }
         if (!m_warp) return notInit();
         pw_quat q{};
@@ -1519,15 +1513,20 @@ private:
     /// tables: `search` entries searched, then QuatLerp.
     ieResult readTable(const detail::RotTable& t, int search, ieUInt16 index, QUATERNION* pRot, float time,
                        const char* method) const {
+        return readKeys(t.bones.empty() ? nullptr : t.bones.data(), t.bones.size(), t.size, search, index, pRot, time,
+                        method);
+    }
+    /// Bone `index` of a table of `bones` bones, `size` keys each, read in
+    /// place as the original reads its tables.
+    ieResult readKeys(const BONE_SAMPLES* table, size_t bones, int size, int search, ieUInt16 index, QUATERNION* pRot,
+                      float time, const char* method) const {
         std::string m = std::string("CWarping::") + method;
         if (!pRot) return detail::fail(IE_E_POINTER, (m + ": the out-pointer is NULL").c_str());
-        if (index >= t.bones.size()) return detail::fail(IE_E_BOUNDS, (m + ": bone out of range").c_str());
+        if (index >= bones) return detail::fail(IE_E_BOUNDS, (m + ": bone out of range").c_str());
         if (!std::isfinite(time)) return detail::fail(IE_E_INVALIDARG, (m + ": time is not finite").c_str());
-        const ROT_KEY* keys = t.bones[index].pRotKeys;
-        std::vector<float> times(size_t(t.size));
-        std::vector<QUATERNION> rots(size_t(t.size));
-        for (int k = 0; k < t.size; ++k) times[size_t(k)] = keys[k].time, rots[size_t(k)] = keys[k].rot;
-        return detail::searchRead(times.data(), rots.data(), search, t.size, time, *pRot, method);
+        const ROT_KEY* keys = table[index].pRotKeys;
+        return detail::searchRead([keys](int i) { return keys[i].time; }, [keys](int i) { return keys[i].rot; }, search,
+                                  size, time, *pRot, method);
     }
 
     ieResult notInit() const { return detail::fail(IE_E_NOTINIT, "CWarping: not initialised (init first)"); }
