@@ -23,35 +23,11 @@
 #include "CWarping.h"
 #include "graph.h"
 #include "posewarp.hpp"
+#include "stand_in.hpp"
 
 using namespace IE;
 
 namespace {
-
-// A clip for the stand-in: every rotation key, and positions at the same times.
-bool toAnimation(const posewarp::Clip& c, Models::IAnimation& a) {
-    auto bones = c.bone_count();
-    if (!bones) return false;
-    for (size_t b = 0; b < bones.value(); ++b) {
-        auto n = c.key_count(b);
-        auto has = c.has_positions(b);
-        if (!n || !has) return false;
-        std::vector<Models::IAnimation::RotKey> r;
-        std::vector<Models::IAnimation::PosKey> p;
-        for (size_t k = 0; k < n.value(); ++k) {
-            auto t = c.key_time(b, k);
-            if (!t) return false;
-            auto q = c.rotation(b, t.value());
-            auto v = c.position(b, t.value());
-            if (!q || !v) return false;
-            r.push_back({t.value(), QUATERNION{q.value().x, q.value().y, q.value().z, q.value().w}});
-            if (has.value()) p.push_back({t.value(), VECTOR{v.value().x, v.value().y, v.value().z}});
-        }
-        a.rot.push_back(std::move(r));
-        a.pos.push_back(std::move(p));
-    }
-    return true;
-}
 
 bool load(const std::string& spec, const char* range, posewarp::Clip& out) {
     if (spec.rfind("builtin:", 0) == 0) {

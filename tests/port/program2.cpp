@@ -40,6 +40,7 @@
 #include "CWarping.h"
 #include "graph.h"
 #include "posewarp.hpp"
+#include "stand_in.hpp"
 #endif
 
 using namespace IE;
@@ -54,30 +55,7 @@ bool makeAnimation(posewarp::Clip clip, Animation& out) {
 }
 #else
 typedef Models::IAnimation Animation;
-// The stand-in's keys: every rotation key, positions at the same times.
-bool makeAnimation(posewarp::Clip c, Animation& a) {
-    auto bones = c.bone_count();
-    if (!bones) return false;
-    for (size_t b = 0; b < bones.value(); ++b) {
-        auto n = c.key_count(b);
-        auto has = c.has_positions(b);
-        if (!n || !has) return false;
-        std::vector<Models::IAnimation::RotKey> r;
-        std::vector<Models::IAnimation::PosKey> p;
-        for (size_t k = 0; k < n.value(); ++k) {
-            auto t = c.key_time(b, k);
-            if (!t) return false;
-            auto q = c.rotation(b, t.value());
-            auto v = c.position(b, t.value());
-            if (!q || !v) return false;
-            r.push_back({t.value(), QUATERNION{q.value().x, q.value().y, q.value().z, q.value().w}});
-            if (has.value()) p.push_back({t.value(), VECTOR{v.value().x, v.value().y, v.value().z}});
-        }
-        a.rot.push_back(std::move(r));
-        a.pos.push_back(std::move(p));
-    }
-    return true;
-}
+bool makeAnimation(posewarp::Clip c, Animation& a) { return toAnimation(c, a); }
 #endif
 
 typedef CEntityComponentRef<Models::IAnimation> Ref;
