@@ -2,11 +2,12 @@
 //! measured side by side in one run and printed as ratios. No figure is
 //! asserted.
 //!
-//! - floor: the least work that gives the pass's legs: the planted legs'
-//!   chains composed and lowered by the pass's own drop, one two-bone IK
-//!   per planted leg at the pass's own targets (both read from the pass
-//!   beforehand, per time), blended by the contact's weight; no contact
-//!   lookup, drop or check;
+//! - floor: the least work that gives the pass's legs: the planted and
+//!   lifted legs' chains composed and lowered by the pass's own drop, one
+//!   two-bone IK per planted leg at the pass's own targets, blended by the
+//!   contact's weight, and one per swinging leg the pass lifts at the ankle
+//!   it lifts it to (all read from the pass beforehand, per time); no
+//!   contact lookup, drop, lift plan, toe or check;
 //! - peer, ozz-style (its foot-IK sample): the whole skeleton to model space
 //!   (`LocalToModelJob`), then per planted leg a `TwoBoneIKJob`-shaped
 //!   solve (the knee turned about its hinge by the law of cosines, the hip
@@ -44,6 +45,8 @@ use timing::time;
 struct Frame {
     drop: f32,
     legs: [(f32, Vec3); 2],
+    /// Where the pass lifted a swinging leg's ankle to.
+    lifted: [Option<Vec3>; 2],
 }
 
 /// The least two-bone IK, in the pass's own arithmetic: the bones' lengths
@@ -157,9 +160,12 @@ fn measure(title: &str, skel: &Skeleton, walk: &posewarp::Clip, layer: &Layer, f
         grounds.push(g);
         let (mut r, mut root) = inputs[i].clone();
         feet.apply_weights(t, &[1.0], &mut r, &mut root, &mut scratch, &mut states).unwrap();
-        let legs = [feet.target_weighted(0, t, &[1.0]), feet.target_weighted(1, t, &[1.0])];
-        frames.push(Frame { drop: inputs[i].1.y - root.y, legs });
-        groups[legs.iter().filter(|l| l.0 > 0.0).count()].push(i);
+        let targets = [feet.target_weighted(0, t, &[1.0]), feet.target_weighted(1, t, &[1.0])];
+        let mut out = vec![mt; n];
+        skel.compose_by(|b| r[b], Some(root), &mut out).unwrap();
+        let lifted = [0, 1].map(|l| (targets[l].0 <= 0.0 && states[l].active).then(|| out[legs[l].ankle].position));
+        frames.push(Frame { drop: inputs[i].1.y - root.y, legs: targets, lifted });
+        groups[targets.iter().filter(|l| l.0 > 0.0).count()].push(i);
     }
     let chains: Vec<Vec<usize>> = (0..4usize)
         .map(|set| {
@@ -208,7 +214,8 @@ fn measure(title: &str, skel: &Skeleton, walk: &posewarp::Clip, layer: &Layer, f
                 }
                 2 | 3 => {
                     let f = frames[i];
-                    let planted = (f.legs[0].0 > 0.0) as usize | ((f.legs[1].0 > 0.0) as usize) << 1;
+                    let solved = |l: usize| f.legs[l].0 > 0.0 || f.lifted[l].is_some();
+                    let planted = solved(0) as usize | (solved(1) as usize) << 1;
                     if which == 2 {
                         skel.compose_subset_by(&chains[planted], |b| buf[b], Some(root), &mut scratch).unwrap();
                         for &b in &chains[planted] {
@@ -223,9 +230,11 @@ fn measure(title: &str, skel: &Skeleton, walk: &posewarp::Clip, layer: &Layer, f
                     root.y -= f.drop;
                     for (l, leg) in legs.iter().enumerate() {
                         let (c, goal) = f.legs[l];
-                        if c <= 0.0 {
-                            continue;
-                        }
+                        let (c, goal) = match f.lifted[l] {
+                            Some(lift) => (1.0, lift),
+                            None if c > 0.0 => (c, goal),
+                            None => continue,
+                        };
                         let bones = [leg.hip, leg.knee, leg.ankle];
                         let before = bones.map(|b| buf[b]);
                         if which == 2 {

@@ -709,7 +709,9 @@ fn rotations_of_any_length_give_one_answer_and_bad_inputs_are_refused() {
                 for b in [leg.hip, leg.knee, leg.ankle] {
                     let (q, e) = (scaled[b], expected[b]);
                     assert!(q.is_finite() && (q.length() - 1.0).abs() < 1e-5, "x{scale}: bone {b} {q}");
-                    assert!(q.angle_between(e) < 2e-3, "x{scale} at {t}: bone {b} {} rad off", q.angle_between(e));
+                    // (3e-3: a lifted, nearly straight calf's twist about its
+                    // own axis is as ill-conditioned; it moves no joint)
+                    assert!(q.angle_between(e) < 3e-3, "x{scale} at {t}: bone {b} {} rad off", q.angle_between(e));
                 }
             }
         }
@@ -726,4 +728,85 @@ fn rotations_of_any_length_give_one_answer_and_bad_inputs_are_refused() {
         let e = feet.apply_in(&mut ctx, t, &[1.0], &mut unit.clone(), &mut far).unwrap_err();
         assert!(matches!(e, Error::InvalidWeight { .. }), "{e}");
     }
+}
+
+#[test]
+fn every_foot_stays_above_the_floor_and_an_unreachable_lock_does_not_sink_the_pelvis() {
+    // (#25, 1) the pelvis drop lowered swinging legs through the floor (a
+    // walk's frame as the pose: 8.9 cm below, the crouch on the run 34 cm),
+    // and where a planted leg could not reach its lock the extra drop took
+    // the hip down to the ankle's height. Poses drawn from the clips
+    // themselves (a seeded generator) and the built-in ones, at partial,
+    // full and extrapolated weights and a ramp, every 60th of a second.
+    let skel = builtin::skeleton();
+    let legs = Leg::find(&skel);
+    let n = skel.bone_count();
+    let mut seed = 0x9e37_79b9_7f4a_7c15u64;
+    let mut next = move || {
+        seed ^= seed << 13;
+        seed ^= seed >> 7;
+        seed ^= seed << 17;
+        (seed >> 40) as f32 / (1u64 << 24) as f32
+    };
+    let mut worst = (0.0f32, String::new());
+    for (name, walk) in [("walk", builtin::walk()), ("run", builtin::run())] {
+        let feet0 = Feet::new(&skel, &walk, &legs, FeetConfig::default()).unwrap();
+        let mut poses: Vec<(String, posewarp::Clip)> =
+            ["stoop", "crouch", "sad"].iter().map(|p| (p.to_string(), builtin::clip(p).unwrap())).collect();
+        for _ in 0..4 {
+            let at = next() * walk.duration();
+            poses.push((format!("frame at {at:.3}"), walk.pose_at(at).unwrap()));
+        }
+        // the lowest every ankle and toe goes in the walk
+        let mut floor = vec![[f32::INFINITY; 2]; legs.len()];
+        let (mut rot, mut scratch) =
+            (vec![Quat::IDENTITY; n], vec![ModelTransform { rotation: Quat::IDENTITY, position: Vec3::ZERO }; n]);
+        let mut joints = vec![Vec3::ZERO; n];
+        for k in 0..=(walk.duration() * 240.0) as usize {
+            let t = k as f32 / 240.0;
+            walk.rotations(t, &mut rot).unwrap();
+            skel.joint_positions_from(&rot, walk.position(0, t).unwrap(), &mut scratch, &mut joints).unwrap();
+            for (f, leg) in floor.iter_mut().zip(&legs) {
+                f[0] = f[0].min(joints[leg.ankle].y);
+                f[1] = f[1].min(joints[leg.toe.unwrap()].y);
+            }
+        }
+        let reach = skel.offsets()[legs[0].knee].length() + skel.offsets()[legs[0].ankle].length();
+        for (label, pose) in &poses {
+            let layer = Layer::new(LiveWalk::new(&walk).unwrap(), &[pose], LayerConfig::default()).unwrap();
+            let feet = feet0.clone().with_footing(&layer).unwrap();
+            let mut states = vec![LegState::default(); legs.len()];
+            for weight in [0.25f32, 0.5, 1.0, 2.0, -1.0] {
+                for k in 0..(3.0 * walk.duration() * 60.0) as usize {
+                    let t = k as f32 / 60.0;
+                    // -1 stands for a smooth ramp 0-1-0 over the three cycles
+                    let w = if weight < 0.0 {
+                        (std::f32::consts::PI * t / (3.0 * walk.duration())).sin().powi(2)
+                    } else {
+                        weight
+                    };
+                    layer.evaluate(t, &[w], None, &mut rot).unwrap();
+                    let root0 = walk.position(0, t).unwrap().unwrap();
+                    let mut root = root0;
+                    feet.apply(t, w, &mut rot, &mut root, &mut scratch, &mut states).unwrap();
+                    skel.joint_positions_from(&rot, Some(root), &mut scratch, &mut joints).unwrap();
+                    for (f, leg) in floor.iter().zip(&legs) {
+                        let below = (f[0] - joints[leg.ankle].y).max(f[1] - joints[leg.toe.unwrap()].y) * 100.0;
+                        if below > worst.0 {
+                            worst = (below, format!("{name} under {label} at weight {weight}, t = {t:.3}"));
+                        }
+                    }
+                    // the pelvis goes no lower than a leg's length below the walk's
+                    // (before: down to the ankle where a lock was out of reach)
+                    assert!(
+                        root0.y - root.y < 0.6 * reach,
+                        "{name} under {label} at {weight}, t = {t}: pelvis down {}",
+                        root0.y - root.y
+                    );
+                }
+            }
+        }
+    }
+    eprintln!("the lowest any foot went below the walk's lowest: {:.3} cm ({})", worst.0, worst.1);
+    assert!(worst.0 <= 0.1, "a foot {:.2} cm below the floor: {}", worst.0, worst.1);
 }

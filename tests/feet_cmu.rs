@@ -137,13 +137,18 @@ fn the_pass_on_cmu_01_01() {
     );
     let (b, a) = (results[0], results[1]);
     // what the pass adds to the knees' own motion, frame to frame
-    let mut added = 0.0f32;
+    // (as the quality corpus measures it: how much faster the knee turns
+    // than its input; the difference of the two changes counts a knee the
+    // pass holds steadier than the capture's as "added" too: reported)
+    let (mut added, mut apart) = (0.0f32, 0.0f32);
     for (k0, k1) in knees[0].iter().zip(&knees[1]) {
         for f in 1..k0.len() {
-            added = added.max(((k1[f] - k1[f - 1]) - (k0[f] - k0[f - 1])).abs());
+            let (d0, d1) = (k0[f] - k0[f - 1], k1[f] - k1[f - 1]);
+            added = added.max(d1.abs() - d0.abs());
+            apart = apart.max((d1 - d0).abs());
         }
     }
-    eprintln!("the pass adds at most {added:.1} degrees per frame to a knee's own change");
+    eprintln!("the pass turns a knee at most {added:.1} degrees per frame faster than its input ({apart:.1} apart)");
     // the aims: skate 0.5 cm, penetration 0.1, float 0.5
     assert!(a.0 <= 0.5, "skate {} cm after ({} before)", a.0, b.0);
     assert!(a.2 <= 0.1, "penetration {} cm after ({} before)", a.2, b.2);

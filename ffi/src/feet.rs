@@ -459,7 +459,9 @@ pub extern "C" fn pw_feet_context_free(context: *mut pw_feet_context) {
 /// are every bone's local rotation (the warp's, a layer's, your engine's),
 /// `root` the root bone's translation; both are corrected in place. `weight`
 /// is the warp's: at 0 (or below) the pass does nothing, above 0 it plants
-/// the feet fully. `context`
+/// the feet fully and keeps every ankle and toe at or above its lowest in
+/// the walk (a swinging leg lifted where the pelvis drop would put it
+/// under). `context`
 /// (from [`pw_feet_context_new`], the calling thread's) holds the pass's
 /// buffers. `states`, when not NULL, receives one `pw_leg_state` per leg
 /// (`state_count` at least the leg count). Per frame: nothing allocated,

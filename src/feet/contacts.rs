@@ -63,6 +63,7 @@ impl Feet {
         let mut rot = vec![Quat::IDENTITY; bones];
         let mut model = vec![ModelTransform { rotation: Quat::IDENTITY, position: Vec3::ZERO }; bones];
         let mut track: Vec<Vec<Vec3>> = vec![Vec::with_capacity(n); legs.len()];
+        let mut toe_floors = vec![f32::INFINITY; legs.len()];
         let mut soles: Vec<Vec<Quat>> = vec![Vec::new(); if config.align_sole { legs.len() } else { 0 }];
         let mut poles = vec![Vec3::ZERO; legs.len()];
         let mut roots = Vec::with_capacity(n);
@@ -77,6 +78,9 @@ impl Feet {
             for (l, leg) in legs.iter().enumerate() {
                 let (hip, knee, ankle) = (model[leg.hip].position, model[leg.knee].position, model[leg.ankle].position);
                 track[l].push(ankle);
+                if let Some(toe) = leg.toe {
+                    toe_floors[l] = toe_floors[l].min(model[toe].position.y);
+                }
                 if let Some(s) = soles.get_mut(l) {
                     s.push(model[leg.ankle].rotation);
                 }
@@ -140,6 +144,7 @@ impl Feet {
                 Vec3::new(-med(vs.iter().map(|v| v.0).collect()), 0.0, -med(vs.iter().map(|v| v.1).collect()))
             }
         };
+        let cyclic = travel.length() <= 0.05 * cycle;
         let mut contacts = Vec::with_capacity(legs.len());
         for l in 0..legs.len() {
             let mut planted: Vec<bool> = (0..n)
@@ -148,7 +153,6 @@ impl Feet {
                 })
                 .collect();
             merge_gaps(&mut planted, &lows[l], (config.merge_gap / dt) as usize);
-            let cyclic = travel.length() <= 0.05 * cycle;
             let mut found =
                 runs(&planted, dt, config.min_contact, cyclic, |k| track[l][k] + velocity * (k as f32 * dt));
             for c in &mut found {
@@ -172,10 +176,12 @@ impl Feet {
             contacts,
             velocity,
             cycle,
+            cyclic,
             samples_per_second: n as f32 / cycle,
             config,
             heights,
             floors,
+            toe_floors,
             poles,
             lengths: legs
                 .iter()
@@ -187,6 +193,7 @@ impl Feet {
             soles,
             footing: Vec::new(),
             drops: Vec::new(),
+            lifts: Vec::new(),
             roots,
             root_end,
             headings,

@@ -65,8 +65,10 @@ impl Feet {
             footing.push(per_contact);
         }
         self.footing = footing;
-        self.drops = self.drop_curves(layer, bone_weights)?;
-        self.lengthen_ramps(layer, bone_weights)?;
+        let ankles = self.ankle_heights(layer, bone_weights)?;
+        self.drops = self.drop_curves(&ankles);
+        self.lengthen_ramps(layer, bone_weights, &ankles)?;
+        self.lifts = self.lift_curves(&ankles);
         Ok(self)
     }
 
@@ -79,7 +81,7 @@ impl Feet {
     /// whose legs differ, one bent and one straight, drops the pelvis for
     /// the bent one; the straight one, planted, bends to follow and hands
     /// that bend back as it lifts.)
-    fn lengthen_ramps(&mut self, layer: &Layer, mask: Option<&[f32]>) -> Result<()> {
+    fn lengthen_ramps(&mut self, layer: &Layer, mask: Option<&[f32]>, ankles: &[Vec<Vec<f32>>]) -> Result<()> {
         let n = self.skeleton.bone_count();
         let mut bufs = Buffers {
             warped: vec![Quat::IDENTITY; n],
@@ -115,7 +117,7 @@ impl Feet {
                 break;
             }
             // the drops follow the contacts' weights
-            self.drops = self.drop_curves(layer, mask)?;
+            self.drops = self.drop_curves(ankles);
         }
         Ok(())
     }
@@ -178,29 +180,21 @@ impl Feet {
     /// drop is blended towards the line between the fully planted phases
     /// around it, then low-passed, so the pelvis does not bob as a landing
     /// leg's weight comes in (the knee pops of the runtime mean).
-    fn drop_curves(&self, layer: &Layer, mask: Option<&[f32]>) -> Result<Vec<Vec<f32>>> {
-        let n = self.skeleton.bone_count();
-        let poses = layer.pose_count();
-        let walk = layer.walk().clip();
+    fn drop_curves(&self, ankles: &[Vec<Vec<f32>>]) -> Vec<Vec<f32>> {
+        let poses = ankles.len();
         let samples = self.heights[0].len();
         let dt = self.cycle / samples as f32;
-        let mut rot = vec![Quat::IDENTITY; n];
-        let mut model = vec![ModelTransform { rotation: Quat::IDENTITY, position: Vec3::ZERO }; n];
         let mut curves = Vec::with_capacity(poses);
-        for i in 0..poses {
+        for (i, pose) in ankles.iter().enumerate() {
             let weights: Vec<f32> = (0..poses).map(|k| if k == i { 1.0 } else { 0.0 }).collect();
             let mut drop = vec![0.0f32; samples];
             let mut cover = vec![0.0f32; samples];
             for k in 0..samples {
                 let t = k as f32 * dt;
-                layer.evaluate_pose_masked(t, i, mask, &mut rot)?;
-                let root = walk.position(0, t)?;
-                self.skeleton.compose_by(|b| rot[b], root, &mut model)?;
                 let (mut sum, mut cs) = (0.0f32, 0.0f32);
-                for l in 0..self.legs.len() {
-                    let leg = &self.legs[l];
+                for (l, ankle) in pose.iter().enumerate() {
                     let (c, target) = self.target_weighted(l, t, &weights);
-                    sum += c * (model[leg.ankle].position.y - target.y);
+                    sum += c * (ankle[k] - target.y);
                     cs += c;
                 }
                 drop[k] = if cs > 0.0 { sum / cs } else { 0.0 };
@@ -235,19 +229,107 @@ impl Feet {
             // a cyclic low pass over about a ramp's length, as running sums
             // (no wider than the cycle: a ramp longer than it would index before the ring)
             let radius = ((self.config.ramp / dt) as usize / 2).clamp(1, (samples / 2).max(1));
-            let width = 2 * radius + 1;
-            let mut sums = vec![0.0f64; samples + width];
-            for _ in 0..3 {
-                for j in 0..samples + width - 1 {
-                    sums[j + 1] = sums[j] + f64::from(drop[(j + samples - radius) % samples]);
-                }
-                for (k, d) in drop.iter_mut().enumerate() {
-                    *d = ((sums[k + width] - sums[k]) / width as f64) as f32;
-                }
-            }
+            low_pass(&mut drop, radius, self.cyclic);
             curves.push(drop);
         }
-        Ok(curves)
+        curves
+    }
+
+    /// Per pose of `layer` at full weight (masked by `mask`), per leg, the
+    /// ankle's height in model space at each of the cycle's samples (the
+    /// walk's root): what the drops and the lifts are made from, computed once.
+    fn ankle_heights(&self, layer: &Layer, mask: Option<&[f32]>) -> Result<Vec<Vec<Vec<f32>>>> {
+        let n = self.skeleton.bone_count();
+        let walk = layer.walk().clip();
+        let samples = self.heights[0].len();
+        let dt = self.cycle / samples as f32;
+        let mut rot = vec![Quat::IDENTITY; n];
+        let mut model = vec![ModelTransform { rotation: Quat::IDENTITY, position: Vec3::ZERO }; n];
+        let mut out = Vec::with_capacity(layer.pose_count());
+        for i in 0..layer.pose_count() {
+            let mut per_leg = vec![Vec::with_capacity(samples); self.legs.len()];
+            for k in 0..samples {
+                let t = k as f32 * dt;
+                layer.evaluate_pose_masked(t, i, mask, &mut rot)?;
+                let root = walk.position(0, t)?;
+                self.skeleton.compose_by(|b| rot[b], root, &mut model)?;
+                for (h, leg) in per_leg.iter_mut().zip(&self.legs) {
+                    h.push(model[leg.ankle].position.y);
+                }
+            }
+            out.push(per_leg);
+        }
+        Ok(out)
+    }
+}
+
+impl Feet {
+    /// Per pose and leg, the lift that keeps the foot above its floor (the
+    /// walk's lowest ankle) where the pelvis drop would put it under, at
+    /// full weight over one cycle: the need widened by a max filter over
+    /// the low pass's reach and then low-passed, so it rises ahead of the
+    /// need, smoothly, and never falls below it.
+    fn lift_curves(&self, ankles: &[Vec<Vec<f32>>]) -> Vec<Vec<Vec<f32>>> {
+        let poses = ankles.len();
+        let samples = self.heights[0].len();
+        let dt = self.cycle / samples as f32;
+        let radius = ((self.config.ramp / dt) as usize / 2).clamp(1, (samples / 6).max(1));
+        let mut out = Vec::with_capacity(poses);
+        for (i, pose) in ankles.iter().enumerate() {
+            let weights: Vec<f32> = (0..poses).map(|k| if k == i { 1.0 } else { 0.0 }).collect();
+            let mut need = vec![vec![0.0f32; samples]; self.legs.len()];
+            for (k, &drop) in self.drops[i].iter().enumerate() {
+                let t = k as f32 * dt;
+                for (l, ankle) in pose.iter().enumerate() {
+                    let (c, target) = self.target_weighted(l, t, &weights);
+                    if c >= 1.0 {
+                        continue;
+                    }
+                    // the leg is blended from the solved one (at the target's
+                    // height) and the pose's, lowered by the drop
+                    let floor = self.floors[l];
+                    let y = ankle[k] - drop;
+                    need[l][k] = (floor - y - c / (1.0 - c) * (target.y - floor)).max(0.0);
+                }
+            }
+            for curve in &mut need {
+                widen(curve, (3 * radius).min(samples / 2), self.cyclic);
+                low_pass(curve, radius, self.cyclic);
+            }
+            out.push(need);
+        }
+        out
+    }
+}
+
+/// Sample `k` of `n`, `k` counted from `n` before the first: wrapped round
+/// for a cyclic walk, held at the ends for one that travels.
+#[inline]
+fn at(k: usize, n: usize, cyclic: bool) -> usize {
+    if cyclic { k % n } else { k.clamp(n, 2 * n - 1) - n }
+}
+
+/// `x` replaced by its largest within `reach` samples either side.
+fn widen(x: &mut [f32], reach: usize, cyclic: bool) {
+    let n = x.len();
+    let src = x.to_vec();
+    for (k, v) in x.iter_mut().enumerate() {
+        *v = (0..=2 * reach).map(|j| src[at(k + n + j - reach, n, cyclic)]).fold(f32::NEG_INFINITY, f32::max);
+    }
+}
+
+/// Three passes of a box filter `2 * radius + 1` samples wide.
+fn low_pass(x: &mut [f32], radius: usize, cyclic: bool) {
+    let n = x.len();
+    let width = 2 * radius + 1;
+    let mut sums = vec![0.0f64; n + width];
+    for _ in 0..3 {
+        for j in 0..n + width - 1 {
+            sums[j + 1] = sums[j] + f64::from(x[at(j + n - radius, n, cyclic)]);
+        }
+        for (k, v) in x.iter_mut().enumerate() {
+            *v = ((sums[k + width] - sums[k]) / width as f64) as f32;
+        }
     }
 }
 

@@ -12,8 +12,10 @@
 //! height, then turns each leg's thigh and calf so the ankle lands on its
 //! locked spot: the knee stays in the plane the warped pose gives it, a soft
 //! limit keeps a leg near full stretch from snapping straight, and the
-//! ankle keeps its warped orientation. Only the legs' thigh, calf and foot
-//! rotations and the root's translation change.
+//! ankle keeps its warped orientation. A swinging foot the drop would put
+//! under the floor is lifted (planned ahead, at build, with a layer's
+//! footing), and no ankle or toe ends below its lowest in the walk. Only
+//! the legs' thigh, calf and foot rotations and the root's translation change.
 
 mod contacts;
 mod footing;
@@ -173,6 +175,9 @@ pub struct Feet {
     contacts: Vec<Vec<Contact>>,
     velocity: Vec3,
     cycle: f32,
+    /// The walk loops in place (its root does not travel): what is sampled
+    /// over its cycle wraps round the cycle's end. A travelling root's does not.
+    cyclic: bool,
     /// Samples of `heights` (and `soles`, `drops`) per second of the cycle.
     samples_per_second: f32,
     config: FeetConfig,
@@ -182,6 +187,9 @@ pub struct Feet {
     /// Each leg's lowest ankle height in the walk: on the engine's ground
     /// no ankle goes lower above the ground under it.
     floors: Vec<f32>,
+    /// Each leg's lowest toe height in the walk (infinite without a toe):
+    /// no toe goes lower (above the engine's ground).
+    toe_floors: Vec<f32>,
     /// Each leg's knee direction in its thigh's frame (the walk's mean).
     poles: Vec<Vec3>,
     /// Each leg's thigh and calf lengths (hip to knee, knee to ankle) and
@@ -197,6 +205,10 @@ pub struct Feet {
     /// With [`Feet::with_footing`]: per pose, its smoothed pelvis drop over
     /// one cycle at `config.rate` (see `drop_curves`). Empty without.
     drops: Vec<Vec<f32>>,
+    /// With [`Feet::with_footing`]: per pose and leg, how far that pose at
+    /// full weight lifts the foot off its path over one cycle (as `drops`),
+    /// planned ahead of where the pelvis drop would put it under the floor.
+    lifts: Vec<Vec<Vec<f32>>>,
     /// The walk's root translation over one cycle, as `heights`: the pass
     /// works in the walk's frame and refuses a root far from it.
     roots: Vec<Vec3>,
@@ -209,7 +221,8 @@ pub struct Feet {
     root_range: f32,
     /// For each set of legs (bit `l` for leg `l`), their bones and the
     /// bones that carry them, ascending: what the pass composes when those
-    /// legs are planted (a swinging leg is neither read nor composed).
+    /// legs are planted (the pass composes every leg: it keeps a swinging
+    /// foot above the floor).
     chains: Vec<Vec<usize>>,
 }
 
@@ -302,6 +315,24 @@ impl Feet {
         (w, target)
     }
 
+    /// The lift the footing plans for `leg` at `phase` under `weights` (each
+    /// clamped to [0, 1]); 0 without a footing.
+    #[inline]
+    fn planned_lift(&self, leg: usize, phase: f32, weights: &[f32]) -> f32 {
+        if self.lifts.is_empty() {
+            return 0.0;
+        }
+        let (k, next, f) = self.sample_at(phase);
+        weights
+            .iter()
+            .zip(&self.lifts)
+            .map(|(w, p)| {
+                let p = &p[leg];
+                w.clamp(0.0, 1.0) * (p[k] + (p[next] - p[k]) * f)
+            })
+            .sum()
+    }
+
     /// The foot's model-space rotation for the IK: `warped`, or with
     /// `align_sole` the walk's planted one blended in by the contact weight `c`.
     fn sole(&self, leg: usize, phase: f32, c: f32, warped: Quat) -> Quat {
@@ -333,12 +364,15 @@ impl Feet {
     /// `time` (the warp's, a layer's, the engine's), `root` the root bone's
     /// translation; both are corrected in place. `weight` is the warp's:
     /// at 0 (or below) the pass does nothing, above 0 it plants the feet
-    /// fully (the pelvis drop measured on the weighted pose itself). `scratch` holds
-    /// at least a bone count of model transforms (the caller's, so nothing
-    /// is allocated; afterwards it holds the model transforms of the planted
-    /// legs and the bones that carry them before the IK, lowered by the
-    /// pelvis drop, and other entries are not written); `states`, one per leg, says
-    /// what happened.
+    /// fully (the pelvis drop measured on the weighted pose itself) and keeps
+    /// every foot, planted or swinging, at or above its lowest in the walk
+    /// (ankle and toe: a swinging leg the drop would put under is lifted).
+    /// `scratch` holds at least a bone count of model transforms (the
+    /// caller's, so nothing is allocated; afterwards it holds the model
+    /// transforms of the legs and the bones that carry them, lowered by the
+    /// pelvis drop, mostly before the IK, and other entries are not
+    /// written); `states`, one per leg, says what happened (a lifted
+    /// swinging leg is active).
     pub fn apply(
         &self,
         time: f32,
@@ -521,17 +555,14 @@ impl Feet {
         if w == 0.0 && !on_ground {
             return Ok(());
         }
-        let (mut targets, mut planted) = ([(0.0f32, Vec3::ZERO); MAX_LEGS], 0usize);
+        let mut targets = [(0.0f32, Vec3::ZERO); MAX_LEGS];
         for (l, t) in targets.iter_mut().enumerate().take(legs) {
             *t = self.target_at(l, phase, weights);
-            if t.0 > 0.0 {
-                planted |= 1 << l;
-            }
         }
-        // only the planted legs and what carries them: the rest of the body,
-        // and a leg in the air, is neither read nor composed (on the engine's
-        // ground every leg is: a swinging foot is kept above it)
-        let chain = &self.chains[if on_ground { (1 << legs) - 1 } else { planted }];
+        // only the legs and what carries them: the rest of the body is
+        // neither read nor composed (a swinging foot is kept above the floor,
+        // so every leg is)
+        let chain = &self.chains[(1 << legs) - 1];
         // what the pass reads must be rotations of any non-zero length (the
         // compose normalises them; a zero one is refused before anything is written)
         self.skeleton.compose_subset_by(chain, |b| local[b], Some(*root), scratch)?;
@@ -590,7 +621,7 @@ impl Feet {
                 // down until the hip is within reach; past reach horizontally,
                 // down to the target's height (continuous where the two meet)
                 let down = if dx2 < reach * reach { dy - (reach * reach - dx2).sqrt() } else { dy };
-                extra = f32::max(extra, c * down);
+                extra = f32::max(extra, c * capped_drop(down, reach));
             }
         }
         // a root translated down moves every joint down with it: no new composition
@@ -602,23 +633,44 @@ impl Feet {
             }
         }
         for (l, (leg, &(c, mut target))) in self.legs.iter().zip(targets).enumerate() {
-            // on the engine's ground: where the ankle is when the foot stands on it
-            let floor = ground.map(|g| self.floors[l] + g[l].height);
+            // where the ankle is when the foot stands on the floor: the
+            // walk's lowest, above the engine's ground if given
+            let floor = self.floors[l] + ground.map_or(0.0, |g| g[l].height);
+            let planned = self.planned_lift(l, phase, weights);
             if c <= 0.0 {
-                // a swinging foot is the pose's, lifted only where it would
-                // go into the ground
-                if let Some(floor) = floor
-                    && scratch[leg.ankle].position.y < floor
-                {
-                    let a = scratch[leg.ankle];
-                    let goal = Vec3::new(a.position.x, floor, a.position.z);
+                // a swinging foot is the pose's, lifted where the footing
+                // plans it (ahead of where the drop would put it under the
+                // floor, smoothly) and never below the floor
+                let mut a = scratch[leg.ankle];
+                let goal = (a.position.y + planned).max(floor);
+                if goal > a.position.y {
+                    let goal = Vec3::new(a.position.x, goal, a.position.z);
                     let unreachable = self.lift(l, goal, a.rotation, local, scratch);
                     states[l] = LegState { active: true, unreachable };
+                    // (the lift keeps the foot's orientation)
+                    if unreachable {
+                        self.compose_leg(l, local, scratch);
+                        a = scratch[leg.ankle];
+                    } else {
+                        a.position = goal;
+                    }
                 }
+                self.keep_toe_up(l, ground.map_or(0.0, |g| g[l].height), a, local, scratch);
                 continue;
             }
-            if let Some(floor) = floor {
-                target.y = target.y.max(floor);
+            target.y = target.y.max(floor);
+            // a lock the lowered hip still cannot reach (the drop's extra is
+            // capped) is reached along the floor: the foot keeps its height
+            // and comes towards the hip, so it slides (skate) rather than the
+            // pelvis going down to the ground
+            let hip = scratch[leg.hip].position;
+            let reach = HIP_REACH * (self.lengths[l][0] + self.lengths[l][1]);
+            let flat = (target - hip) * Vec3::new(1.0, 0.0, 1.0);
+            let dy = hip.y - target.y;
+            let most = (reach * reach - dy * dy).max(0.0).sqrt();
+            let dx = flat.length();
+            if dx > most {
+                target -= flat * ((dx - most) / dx);
             }
             // a planted foot is planted at any weight above 0 (the warped leg
             // at a partial weight lands near the lock as it does at full):
@@ -639,28 +691,64 @@ impl Feet {
                 foot = quat_lerp(Quat::IDENTITY, tilt, c) * foot;
             }
             let mut unreachable = self.solve(l, target, foot, local, scratch);
+            // where the foot ends: at its target, in the orientation asked
+            // for, where the solve reached it in full
+            let mut ankle = (!unreachable).then_some(ModelTransform { rotation: foot, position: target });
             if c < 1.0 {
                 for (b, q0) in bones.into_iter().zip(before) {
                     local[b] = quat_lerp(q0, local[b], c);
                 }
                 // a leg handed back to a pose that goes into the ground is
                 // kept on it (the blend of two legs above it may not be)
-                if let Some(floor) = floor {
-                    // (lifted from the blended leg itself, whose knee plane
-                    // the solve keeps: no step where the lift starts)
-                    self.compose_leg(l, local, scratch);
-                    let a = scratch[leg.ankle];
-                    if a.position.y < floor {
-                        let goal = Vec3::new(a.position.x, floor, a.position.z);
-                        unreachable = self.lift(l, goal, a.rotation, local, scratch);
-                    }
+                // (lifted from the blended leg itself, whose knee plane the
+                // solve keeps: no step where the lift starts; the plan lifts
+                // the pose's share of the leg)
+                self.compose_leg(l, local, scratch);
+                let a = scratch[leg.ankle];
+                ankle = Some(a);
+                let goal = (a.position.y + (1.0 - c) * planned).max(floor);
+                if goal > a.position.y {
+                    let goal = Vec3::new(a.position.x, goal, a.position.z);
+                    unreachable = self.lift(l, goal, a.rotation, local, scratch);
+                    // (the lift keeps the foot's orientation)
+                    ankle = (!unreachable).then_some(ModelTransform { rotation: a.rotation, position: goal });
                 }
             }
+            let ankle = ankle.unwrap_or_else(|| {
+                self.compose_leg(l, local, scratch);
+                scratch[leg.ankle]
+            });
+            self.keep_toe_up(l, ground.map_or(0.0, |g| g[l].height), ankle, local, scratch);
             // the legs are independent chains: the next leg's joints are as
             // they were, so no new composition is needed
             states[l] = LegState { active: true, unreachable };
         }
         Ok(())
+    }
+
+    /// Turns leg `l`'s foot, whose ankle ended at `a` (model space), about
+    /// the ankle so its toe is no lower than the walk's lowest toe plus
+    /// `ground`; a leg without a toe, or a toe above it, is left alone (and
+    /// `m` is composed for the leg only when it is not).
+    fn keep_toe_up(&self, l: usize, ground: f32, a: ModelTransform, local: &mut [Quat], m: &mut [ModelTransform]) {
+        let leg = &self.legs[l];
+        let Some(toe) = leg.toe else { return };
+        let floor = self.toe_floors[l] + ground;
+        let v = a.rotation * self.skeleton.offsets()[toe];
+        if a.position.y + v.y >= floor {
+            return;
+        }
+        // the toe as far round as it must go, its heading kept (straight
+        // down from an ankle too low for it to reach: as high as it can)
+        let len = v.length();
+        let flat = Vec3::new(v.x, 0.0, v.z);
+        let up = (floor - a.position.y).clamp(-len, len);
+        let across = (len * len - up * up).max(0.0).sqrt();
+        let to = flat.try_normalize().map_or(Vec3::new(0.0, up, 0.0), |h| h * across + Vec3::Y * up);
+        let Some(turn) = (len > 0.0).then(|| Quat::from_rotation_arc(v / len, to / len)) else { return };
+        self.compose_leg(l, local, m);
+        let calf = m[leg.knee].rotation;
+        local[leg.ankle] = (calf.inverse() * (turn * a.rotation)).normalize();
     }
 
     /// Leg `l`'s thigh, calf and foot model transforms in `m` from their
@@ -676,6 +764,22 @@ impl Feet {
         m[leg.knee] = ModelTransform { rotation: calf, position: knee };
         m[leg.ankle] = ModelTransform { rotation: calf * local[leg.ankle], position: knee + calf * offsets[leg.ankle] };
     }
+}
+
+/// The most the pelvis goes down beyond the pose's drop so a planted leg
+/// can reach its lock, as a share of the leg's reach: a lock further off is
+/// reached along the floor (the foot slides towards the hip) instead of the
+/// pelvis going down to the ground (it did, by 80 cm on a 01_03 contact
+/// whose pose turns the body off the capture's path).
+const EXTRA_DROP: f32 = 0.2;
+
+/// The extra drop `down` a planted leg of reach `reach` asks for, as given
+/// up to half of [`EXTRA_DROP`] and then easing (C1) towards it.
+#[inline]
+fn capped_drop(down: f32, reach: f32) -> f32 {
+    let cap = EXTRA_DROP * reach;
+    let knee = 0.5 * cap;
+    if down <= knee { down } else { knee + (cap - knee) * (1.0 - (-(down - knee) / (cap - knee)).exp()) }
 }
 
 /// Where a planted leg cannot reach, the extra pelvis drop brings the hip to

@@ -61,7 +61,7 @@ pub struct FeetFigures {
     pub float: f64,
     /// A planted foot below the walk's, cm.
     pub sink: f64,
-    /// Any foot below the ground (the walk's lowest), cm.
+    /// Any foot below the ground (its lowest in the whole walk), cm.
     pub below: f64,
     /// The knee's sideways jump beyond its input's, cm a frame.
     pub knee_side: f64,
@@ -127,11 +127,11 @@ impl FeetFigures {
     }
 
     /// What CI gates of this kind of weights (`kind`, an index of [`KINDS`]):
-    /// the bounds the pass meets over the whole corpus today (float and
-    /// sinking), so they cannot regress; the others are reported
+    /// the bounds the pass meets over the whole corpus today (float,
+    /// sinking, below the ground), so they cannot regress; the others are reported
     /// (docs/QUALITY.md) and not met. Skate is not gated: it holds at
-    /// constant weights except on one contact of 01_03 (leg 1 about 2.15 s:
-    /// 21 cm), and not under ramps (the locks move with the weight).
+    /// constant weights except on one contact of 01_03 (leg 1 about 2.1 s,
+    /// out of reach), and not under ramps (the locks move with the weight).
     pub fn gate(&self, kind: usize) -> Vec<String> {
         let mut out = Vec::new();
         let mut check = |what: &str, v: f64, bound: f64| {
@@ -141,6 +141,7 @@ impl FeetFigures {
         };
         check("float (cm)", self.float, FLOAT);
         check("sinking planted (cm)", self.sink, FLOAT);
+        check("below the ground (cm)", self.below, BELOW);
         if self.bad > 0 {
             out.push(format!("{}: {} non-unit outputs", KINDS[kind], self.bad));
         }
@@ -185,9 +186,27 @@ pub fn run(
     let cm = f64::from(85.0 / leg_length);
     let live = LiveWalk::new(clip).map_err(lib)?;
     let lower = lower_body(&e.skeleton);
+    // the ground: each foot's (ankle's and toe's) lowest in the whole walk, at 120 Hz
+    let mut ground = vec![[f32::INFINITY; 2]; legs.len()];
+    {
+        let mut rot = vec![Quat::IDENTITY; bones];
+        let mut scratch = vec![ModelTransform { rotation: Quat::IDENTITY, position: Vec3::ZERO }; bones];
+        let mut j = vec![Vec3::ZERO; bones];
+        for k in 0..=(clip.duration() * 120.0) as usize {
+            let t = k as f32 / 120.0;
+            clip.rotations(t, &mut rot).map_err(lib)?;
+            let root = clip.position(0, t).map_err(lib)?;
+            e.skeleton.joint_positions_from(&rot, root, &mut scratch, &mut j).map_err(lib)?;
+            for (g, leg) in ground.iter_mut().zip(&legs) {
+                g[0] = g[0].min(j[leg.ankle].y);
+                g[1] = leg.toe.map_or(f32::INFINITY, |toe| g[1].min(j[toe].y));
+            }
+        }
+    }
     for case in 0..cases {
         let kind = case % KINDS.len();
-        let f = &mut by_kind[kind];
+        let mut one = FeetFigures::default();
+        let f = &mut one;
         let form = if (case / KINDS.len()).is_multiple_of(2) == case.is_multiple_of(2) {
             Form::Euler
         } else {
@@ -232,6 +251,7 @@ pub fn run(
                     f.not_built_why = format!("{}: {err}", describe_case());
                 }
                 f.not_built += 1;
+                by_kind[kind].add(&one);
                 continue;
             }
         };
@@ -244,8 +264,6 @@ pub fn run(
         let mut states = vec![LegState::default(); legs.len()];
         let mut joints = [vec![Vec3::ZERO; bones], vec![Vec3::ZERO; bones], vec![Vec3::ZERO; bones]];
         let mut last: Option<[Vec<Vec3>; 3]> = None;
-        // the ground: each foot's (ankle's and toe's) lowest in the walk over the frames
-        let mut ground = vec![[f32::INFINITY; 2]; legs.len()];
         let mut walk_joints = Vec::with_capacity(frames + 1);
         for k in 0..=frames {
             let t = k as f32 / RATE;
@@ -253,10 +271,6 @@ pub fn run(
             let root = clip.position(0, t).map_err(lib)?;
             let mut j = vec![Vec3::ZERO; bones];
             e.skeleton.joint_positions_from(&walk_rot, root, &mut scratch, &mut j).map_err(lib)?;
-            for (g, leg) in ground.iter_mut().zip(&legs) {
-                g[0] = g[0].min(j[leg.ankle].y);
-                g[1] = leg.toe.map_or(f32::INFINITY, |toe| g[1].min(j[toe].y));
-            }
             walk_joints.push(j);
         }
         let mut follow = vec![Follow::default(); legs.len()];
@@ -282,7 +296,13 @@ pub fn run(
             for (l, leg) in legs.iter().enumerate() {
                 f.foot_frames += 1;
                 let at = |what: &str| format!("{what} of leg {l} at t = {t:.3}: {}", describe_case());
-                let (c, _) = feet.target(l, t);
+                // in the walk's contact (the pass's ramps may lie inside it or beside it)
+                let phase = t.rem_euclid(feet.cycle());
+                let c = feet.contacts(l).iter().any(|k| {
+                    let wrap = |x: f32| x.rem_euclid(feet.cycle());
+                    wrap(phase - k.start) <= wrap(k.end - k.start)
+                });
+                let c = if c { feet.target(l, t).0.max(f32::MIN_POSITIVE) } else { 0.0 };
                 let (walk_ankle, out_ankle) = (joints[0][leg.ankle], joints[2][leg.ankle]);
                 // every foot above the ground
                 let mut below = f64::from(ground[l][0] - out_ankle.y);
@@ -322,10 +342,15 @@ pub fn run(
                 }
                 // the knee: its sideways step off the hip-ankle line, and its bend, against the input's
                 if let Some(prev) = &last {
+                    // sideways: along the pelvis' left-right axis (hip to
+                    // hip), so a knee that bends forward as a leg folds is
+                    // not a sideways step and a knee plane that flips is
                     let side = |j: &[Vec3]| {
                         let (h, k, a) = (j[leg.hip], j[leg.knee], j[leg.ankle]);
                         let line = (a - h).normalize_or_zero();
-                        (k - h) - line * (k - h).dot(line)
+                        let off = (k - h) - line * (k - h).dot(line);
+                        let across = (j[legs[1 % legs.len()].hip] - j[legs[0].hip]).normalize_or_zero();
+                        if across == Vec3::ZERO { off } else { across * off.dot(across) }
                     };
                     let bend = |j: &[Vec3]| {
                         let (h, k, a) = (j[leg.hip], j[leg.knee], j[leg.ankle]);
@@ -341,6 +366,14 @@ pub fn run(
             }
             last = Some(joints.clone());
         }
+        // (what each case measured, for finding the worst ones)
+        if std::env::var_os("PW_QA_DEBUG").is_some() {
+            eprintln!("feet case {} ({}) {} {form:?} {names:?}: {:?}", e.base, e.variant, KINDS[kind], one.exceeded());
+            for w in &one.worst {
+                eprintln!("    worst {} {:.2}: {}", w.0, w.1, w.2);
+            }
+        }
+        by_kind[kind].add(&one);
     }
     Ok(by_kind)
 }

@@ -846,21 +846,36 @@ half-turned ones), the feet built with the layer's footing under the same
 mask (`Feet::with_footing_masked`). By forward kinematics of the walk, the
 layer's output and the pass's output: **skate** (a planted foot's drift in
 the ground plane while its contact weight is 1), **drift over a contact**
-(the same from the contact's first frame, ramps included), **float** and
-**sinking** (a planted ankle above or below the walk's at that time),
-**below the ground** (any ankle or toe below the walk's lowest), the knee's
-**sideways** step off the hip-ankle line and its **bend** a frame beyond the
-layer output's own, **lift-off** (a swinging foot's fastest against the
-walk's fastest in the same swing), and in the table by kind the largest
-**pelvis drop** (the root lowered below the walk's; reported, no bound:
-where a planted leg cannot reach, the pass lowers the hip, on one 01_03
-contact down to the ankle's height). Centimetres take the legs as 85 cm.
-CI gates float and sinking for every kind and no non-unit output (met over
-the whole corpus); the other bounds are reported as not met (the line under
-the feet tables). Skate holds at constant weights (0.01 to 0.13 cm) except on
-one contact of 01_03 (leg 1 at about 2.15 s, 21 cm: to be found), and not
-under a ramped weight (the locks move with the weight: a stateless pass
-cannot hold a lock the weight moves).
+(the same over the walk's whole contact, from its first frame, ramps
+included), **float** and **sinking** (a planted ankle above or below the
+walk's at that time), **below the ground** (any ankle or toe below its
+lowest in the whole walk), the knee's **sideways** step (its offset from
+the hip-ankle line along the hip-to-hip axis: a knee plane that flips, not
+a knee that comes forward as the leg folds) and its **bend** a frame, each
+beyond the layer output's own, **lift-off** (a swinging foot's fastest
+against the walk's fastest in the same swing), and in the table by kind the
+largest **pelvis drop** (the root lowered below the walk's; reported, no
+bound). Centimetres take the legs as 85 cm. CI gates float, sinking and
+below the ground for every kind and no non-unit output (met over the whole
+corpus); the other bounds are reported as not met (the line under the feet
+tables). Skate holds at constant weights (0.01 to 0.13 cm) except on
+one 01_03 contact (leg 1 at about 2.1 s, where the pose turns the body off
+the capture's path and the lowered hip cannot reach the lock: the foot
+slides towards the hip), and not under a ramped weight (the locks move with
+the weight: a stateless pass cannot hold a lock the weight moves).
+
+Before the lift of 2026-12-20 the same corpus (12 cases a clip) had feet
+below the ground in 494 of its 540 feet cases, by up to 81 cm (the pelvis
+drop put swinging legs under the floor, and where a planted leg could not
+reach, the extra drop took the hip down to the ankle's height); now in
+none (0.01 cm at most). Knee bend over 5 degrees a frame: 219 cases then,
+178 now; the knee's sideways step over 1 cm a frame: 93 then, 125 now
+(a lifted leg is folded further, so a turn of its plane moves the knee
+further); skate over 0.5 cm: 84 then, 107 now (the capped drop: a lock out
+of reach slides). Measured with this table's definitions (the knee's
+sideways step was, until then, its step off the hip-ankle line in any
+direction, bending included: 408 cases over 1 cm; the ground was the walk's
+lowest over the frames measured, not the whole walk).
 
 Before issue #25's first fixes the same corpus (8 cases a clip) measured,
 at weight 0.5: skate 27.0 cm, sinking 8.1 cm (the pass blended the solved
