@@ -99,7 +99,10 @@ struct Scene {
     float live_weights[2] = {1.0f, 0.6f};
     bool upper_body = true, quaternion_form = false;
     // the feet pass after the live layer (F): planted feet stay put
-    posewarp::Feet feet;
+    // the feet of the live layer, one per form and mask the layer is
+    // evaluated with (the footing sees the poses as the pass gets them):
+    // [quaternion_form][upper_body]
+    posewarp::Feet feet_for[2][2];
     mutable posewarp::FeetContext feet_context;  // the pass's buffers (the render thread's; rotations() is const)
     bool has_feet = false, feet_on = true;
     std::vector<pw_leg> legs;
@@ -323,9 +326,16 @@ struct Scene {
             float len = std::sqrt(k.x * k.x + k.y * k.y + k.z * k.z) + std::sqrt(a.x * a.x + a.y * a.y + a.z * a.z);
             fc.height_tolerance *= len / 0.85f;
             fc.speed_tolerance *= len / 0.85f;
-            auto ft = posewarp::Feet::for_layer(skeleton, layer_euler, {}, &fc);
-            if (ft) {
-                feet = std::move(ft.value());
+            bool built = true;
+            for (int q = 0; q < 2 && built; ++q)
+                for (int u = 0; u < 2 && built; ++u) {
+                    const std::vector<float> m = u ? mask : full_mask();
+                    auto ft = posewarp::Feet::for_layer_masked(skeleton, q ? layer_quat : layer_euler, m, {}, &fc);
+                    if (ft) feet_for[q][u] = std::move(ft.value());
+                    built = bool(ft);
+                }
+            if (built) {
+                const posewarp::Feet& feet = feet_for[0][1];
                 feet_context = posewarp::FeetContext::create(feet).value();
                 has_feet = true;
                 contacts.resize(legs.size());
@@ -456,6 +466,7 @@ struct Scene {
                 if (!p) return p.status();
                 root = p.value();
                 if (!has_feet || !feet_on) return Status{};
+                const posewarp::Feet& feet = feet_for[quaternion_form][upper_body];
                 if (terrain == FLAT || terrain_ignored) return feet.apply(feet_context, t, {live_weights[0], live_weights[1]}, rot, root);
                 // the engine's ground, looked up where the pass says the feet will be
                 const pw_vec3 origin = root;
