@@ -101,8 +101,11 @@ struct Scene {
     // the feet pass after the live layer (F): planted feet stay put
     // the feet of the live layer, one per form and mask the layer is
     // evaluated with (the footing sees the poses as the pass gets them):
-    // [quaternion_form][upper_body]
-    posewarp::Feet feet_for[2][2];
+    // [quaternion_form][upper_body], each built the first time it is used
+    // (M and Q switch; a footing costs tens of milliseconds on a capture)
+    mutable posewarp::Feet feet_for[2][2];
+    mutable bool feet_built[2][2] = {};
+    pw_feet_config feet_config{};
     mutable posewarp::FeetContext feet_context;  // the pass's buffers (the render thread's; rotations() is const)
     bool has_feet = false, feet_on = true;
     std::vector<pw_leg> legs;
@@ -326,15 +329,9 @@ struct Scene {
             float len = std::sqrt(k.x * k.x + k.y * k.y + k.z * k.z) + std::sqrt(a.x * a.x + a.y * a.y + a.z * a.z);
             fc.height_tolerance *= len / 0.85f;
             fc.speed_tolerance *= len / 0.85f;
-            bool built = true;
-            for (int q = 0; q < 2 && built; ++q)
-                for (int u = 0; u < 2 && built; ++u) {
-                    const std::vector<float> m = u ? mask : full_mask();
-                    auto ft = posewarp::Feet::for_layer_masked(skeleton, q ? layer_quat : layer_euler, m, {}, &fc);
-                    if (ft) feet_for[q][u] = std::move(ft.value());
-                    built = bool(ft);
-                }
-            if (built) {
+            feet_config = fc;
+            for (auto& row : feet_built) row[0] = row[1] = false;
+            if (live_feet(false, true).ok()) {  // (the default: Euler, upper-body mask)
                 const posewarp::Feet& feet = feet_for[0][1];
                 feet_context = posewarp::FeetContext::create(feet).value();
                 has_feet = true;
@@ -466,6 +463,7 @@ struct Scene {
                 if (!p) return p.status();
                 root = p.value();
                 if (!has_feet || !feet_on) return Status{};
+                if (Status b = live_feet(quaternion_form, upper_body); !b) return b;
                 const posewarp::Feet& feet = feet_for[quaternion_form][upper_body];
                 if (terrain == FLAT || terrain_ignored) return feet.apply(feet_context, t, {live_weights[0], live_weights[1]}, rot, root);
                 // the engine's ground, looked up where the pass says the feet will be
@@ -488,6 +486,16 @@ struct Scene {
     }
 
     /// Both poses on every bone the pose has (no upper-body mask).
+    /// The live layer's feet for this form and mask, built on first use.
+    posewarp::Status live_feet(bool quaternion, bool upper) const {
+        if (feet_built[quaternion][upper]) return posewarp::Status{};
+        auto ft = posewarp::Feet::for_layer_masked(skeleton, quaternion ? layer_quat : layer_euler,
+                                                   upper ? mask : full_mask(), {}, &feet_config);
+        if (!ft) return ft.status();
+        feet_for[quaternion][upper] = std::move(ft.value());
+        feet_built[quaternion][upper] = true;
+        return posewarp::Status{};
+    }
     std::vector<float> full_mask() const {
         std::vector<float> m = mask;
         size_t n = m.size() / 2;
