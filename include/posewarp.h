@@ -860,6 +860,32 @@ typedef struct pw_leg_state {
 } pw_leg_state;
 
 /**
+ * Where each leg's current contact locked its foot, kept by the caller from
+ * one frame of a character to the next for [`pw_feet_apply_held`]: one per
+ * character, zeroed (`pw_foot_locks locks = {0};`) for a new character or
+ * one whose time jumps (the pass itself lets go of a lock whose contact
+ * the time no longer lies in). Read and written by the pass only.
+ */
+typedef struct pw_foot_locks {
+  /**
+   * Bit `l` set: leg `l` holds a lock. 0: none.
+   */
+  uint32_t held;
+  /**
+   * Each leg's contact, where held.
+   */
+  uint32_t contact[PW_MAX_LEGS];
+  /**
+   * The loop of the walk's cycle the contact began in, where held.
+   */
+  int64_t lap[PW_MAX_LEGS];
+  /**
+   * The footing's offset the lock was set with (model space), where held.
+   */
+  struct pw_vec3 offset[PW_MAX_LEGS];
+} pw_foot_locks;
+
+/**
  * The ground under one foot for one frame, as the engine knows it, in the
  * character's (model) frame: for [`pw_feet_apply_ground`].
  */
@@ -1527,6 +1553,32 @@ pw_status pw_feet_apply_weights(const struct pw_feet *feet,
                                 struct pw_vec3 *root,
                                 struct pw_leg_state *states,
                                 size_t state_count);
+
+/**
+ * As [`pw_feet_apply_weights`] for a character whose `locks` you keep from
+ * frame to frame: each contact's lock is set at its first frame and held
+ * until the contact ends, so a planted foot stays where it landed while the
+ * layer's weights change (a style faded in or out); without it a lock
+ * moves with each pose's footing at this frame's weights. At weights that
+ * do not change over a contact the two are the same. Nothing, `locks`
+ * included, written on failure.
+ *
+ * Errors: `PW_NULL_POINTER` (also `locks`), `PW_NON_FINITE` (also an offset
+ * of a held lock), `PW_BONE_COUNT_MISMATCH` (`count`), `PW_BUFFER_TOO_SMALL`
+ * (`state_count`), `PW_COUNT_MISMATCH`, `PW_ZERO_QUATERNION`,
+ * `PW_INVALID_WEIGHT` (as [`pw_feet_apply_weights`]).
+ */
+pw_status pw_feet_apply_held(const struct pw_feet *feet,
+                             struct pw_feet_context *context,
+                             struct pw_foot_locks *locks,
+                             float time,
+                             const float *weights,
+                             size_t weight_count,
+                             struct pw_quat *rotations,
+                             size_t count,
+                             struct pw_vec3 *root,
+                             struct pw_leg_state *states,
+                             size_t state_count);
 
 /**
  * Where to look the ground up this frame, before [`pw_feet_apply_ground`]:

@@ -823,6 +823,12 @@ public:
     /// As apply, after a layer of several poses: its weights.
     Status apply(FeetContext& context, float time, Span<float> weights, std::vector<pw_quat>& rotations,
                  pw_vec3& root, std::vector<pw_leg_state>* states = nullptr) const;
+    /// As apply with weights, for a character whose `locks` (zeroed at first)
+    /// you keep from frame to frame: a planted foot stays where it landed
+    /// while the weights change.
+    Status apply_held(FeetContext& context, pw_foot_locks& locks, float time, Span<float> weights,
+                      std::vector<pw_quat>& rotations, pw_vec3& root,
+                      std::vector<pw_leg_state>* states = nullptr) const;
     /// Where to look the engine's ground up this frame: one point per leg
     /// (model space, on the walk's floor), `out` resized to the leg count.
     Status probe(FeetContext& context, float time, Span<float> weights, const std::vector<pw_quat>& rotations,
@@ -868,6 +874,14 @@ inline Status Feet::apply(FeetContext& context, float time, Span<float> weights,
     return Status::from(pw_feet_apply_weights(get(), context.get(), time, weights.data(), weights.size(),
                                               rotations.data(), rotations.size(), &root,
                                               states ? states->data() : nullptr, states ? states->size() : 0));
+}
+
+inline Status Feet::apply_held(FeetContext& context, pw_foot_locks& locks, float time, Span<float> weights,
+                               std::vector<pw_quat>& rotations, pw_vec3& root,
+                               std::vector<pw_leg_state>* states) const {
+    return Status::from(pw_feet_apply_held(get(), context.get(), &locks, time, weights.data(), weights.size(),
+                                           rotations.data(), rotations.size(), &root,
+                                           states ? states->data() : nullptr, states ? states->size() : 0));
 }
 
 inline Status Feet::probe(FeetContext& context, float time, Span<float> weights,

@@ -810,3 +810,117 @@ fn every_foot_stays_above_the_floor_and_an_unreachable_lock_does_not_sink_the_pe
     eprintln!("the lowest any foot went below the walk's lowest: {:.3} cm ({})", worst.0, worst.1);
     assert!(worst.0 <= 0.1, "a foot {:.2} cm below the floor: {}", worst.0, worst.1);
 }
+
+#[test]
+fn a_held_lock_keeps_a_planted_foot_while_the_weight_changes() {
+    // (#25, done-when: skate <= 0.5 cm at every layer weight above 0) the
+    // stateless pass moves a lock with each pose's footing at this frame's
+    // weights, so a style faded in or out slides a planted foot; with the
+    // caller's locks the contact keeps the lock it landed on
+    use posewarp::feet::FootLocks;
+    let (walk, skel) = (builtin::walk(), builtin::skeleton());
+    let legs = Leg::find(&skel);
+    let n = skel.bone_count();
+    let cycle = walk.duration();
+    let mut worst = [0.0f32; 2];
+    for pose in ["crouch", "stoop", "sad"] {
+        let layer = Layer::new(LiveWalk::new(&walk).unwrap(), &[&builtin::clip(pose).unwrap()], LayerConfig::default())
+            .unwrap();
+        let feet = Feet::new(&skel, &walk, &legs, FeetConfig::default()).unwrap().with_footing(&layer).unwrap();
+        let velocity = feet.root_velocity();
+        let mut scratch = vec![ModelTransform { rotation: Quat::IDENTITY, position: Vec3::ZERO }; n];
+        let mut joints = vec![Vec3::ZERO; n];
+        let mut states = vec![LegState::default(); legs.len()];
+        for (k, held) in [false, true].into_iter().enumerate() {
+            let mut locks = FootLocks::default();
+            let mut anchor = [None::<Vec3>; 2];
+            // a smooth fade in and out over three cycles
+            for f in 0..(3.0 * cycle * 60.0) as usize {
+                let t = f as f32 / 60.0;
+                let w = (std::f32::consts::PI * t / (3.0 * cycle)).sin().powi(2);
+                let mut rot = vec![Quat::IDENTITY; n];
+                layer.evaluate(t, &[w], None, &mut rot).unwrap();
+                let mut root = walk.position(0, t).unwrap().unwrap();
+                if held {
+                    feet.apply_held(t, &[w], &mut locks, &mut rot, &mut root, &mut scratch, &mut states).unwrap();
+                } else {
+                    feet.apply_weights(t, &[w], &mut rot, &mut root, &mut scratch, &mut states).unwrap();
+                }
+                skel.joint_positions_from(&rot, Some(root), &mut scratch, &mut joints).unwrap();
+                for (l, leg) in legs.iter().enumerate() {
+                    if feet.target(l, t).0 >= 1.0 {
+                        let at = joints[leg.ankle] + velocity * t;
+                        let a = *anchor[l].get_or_insert(at);
+                        worst[k] = worst[k].max(((at - a) * Vec3::new(1.0, 0.0, 1.0)).length() * 100.0);
+                    } else {
+                        anchor[l] = None;
+                    }
+                }
+            }
+        }
+    }
+    eprintln!("skate under a fading weight: stateless {:.2} cm, held {:.3} cm", worst[0], worst[1]);
+    assert!(
+        worst[0] > 1.0,
+        "the stateless pass slides under a fading weight ({} cm): the case tests nothing",
+        worst[0]
+    );
+    assert!(worst[1] <= 0.5, "a held lock slides {} cm", worst[1]);
+
+    // at weights that do not change, the held pass is the stateless one, bit
+    // for bit; after a time jump into the middle of a contact it locks the
+    // foot where it is (no snap to the lock)
+    let crouch = builtin::clip("crouch").unwrap();
+    let layer = Layer::new(LiveWalk::new(&walk).unwrap(), &[&crouch], LayerConfig::default()).unwrap();
+    let feet = Feet::new(&skel, &walk, &legs, FeetConfig::default()).unwrap().with_footing(&layer).unwrap();
+    let mut scratch = vec![ModelTransform { rotation: Quat::IDENTITY, position: Vec3::ZERO }; n];
+    let mut states = vec![LegState::default(); legs.len()];
+    let run = |t: f32,
+               w: f32,
+               locks: Option<&mut FootLocks>,
+               scratch: &mut Vec<ModelTransform>,
+               states: &mut Vec<LegState>| {
+        let mut rot = vec![Quat::IDENTITY; n];
+        layer.evaluate(t, &[w], None, &mut rot).unwrap();
+        let mut root = walk.position(0, t).unwrap().unwrap();
+        match locks {
+            Some(l) => feet.apply_held(t, &[w], l, &mut rot, &mut root, scratch, states).unwrap(),
+            None => feet.apply_weights(t, &[w], &mut rot, &mut root, scratch, states).unwrap(),
+        }
+        (rot, root)
+    };
+    let mut locks = FootLocks::default();
+    for f in 0..120 {
+        let t = f as f32 / 60.0;
+        let a = run(t, 0.7, Some(&mut locks), &mut scratch, &mut states);
+        assert_eq!(a, run(t, 0.7, None, &mut scratch, &mut states), "t = {t}");
+    }
+    // locked at weight 0.7 in the last contact; jump to a leg's mid-contact
+    // two loops back, at weight 0.3
+    assert!(locks.holds(0) || locks.holds(1));
+    let c = feet.contacts(1)[0];
+    let t = c.start + 0.5 * (c.end - c.start).rem_euclid(cycle) - 2.0 * cycle;
+    assert_eq!(feet.target(1, t).0, 1.0);
+    let mut rot = vec![Quat::IDENTITY; n];
+    layer.evaluate(t, &[0.3], None, &mut rot).unwrap();
+    let mut joints = vec![Vec3::ZERO; n];
+    skel.joint_positions_from(&rot, walk.position(0, t).unwrap(), &mut scratch, &mut joints).unwrap();
+    let input = joints[legs[1].ankle];
+    let (rot, root) = run(t, 0.3, Some(&mut locks), &mut scratch, &mut states);
+    skel.joint_positions_from(&rot, Some(root), &mut scratch, &mut joints).unwrap();
+    let out = joints[legs[1].ankle];
+    assert!(
+        ((out - input) * Vec3::new(1.0, 0.0, 1.0)).length() < 1e-4,
+        "after a jump: {out} against the input's {input}"
+    );
+    let (stateless, _) = run(t, 0.3, None, &mut scratch, &mut states);
+    assert_ne!(rot, stateless, "the stateless pass snaps to the lock: the case tests nothing");
+    // nothing written on an error, the locks included
+    let before = locks;
+    let mut rot = vec![Quat::IDENTITY; n];
+    let mut root = walk.position(0, 0.5).unwrap().unwrap();
+    assert!(feet.apply_held(0.5, &[f32::NAN], &mut locks, &mut rot, &mut root, &mut scratch, &mut states).is_err());
+    assert_eq!(before, locks);
+    locks.release();
+    assert!(!locks.holds(0) && !locks.holds(1));
+}

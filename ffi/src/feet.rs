@@ -4,7 +4,7 @@
 use super::*;
 use posewarp::clip::Clip;
 use posewarp::feet::ik::TwoBoneIk;
-use posewarp::feet::{Contact, Feet, FeetConfig, FeetContext, Ground, Leg};
+use posewarp::feet::{Contact, Feet, FeetConfig, FeetContext, FootLocks, Ground, Leg};
 use posewarp::skeleton::Skeleton;
 
 /// The contacts and legs of one walk on one skeleton. Opaque; free with
@@ -523,9 +523,87 @@ pub extern "C" fn pw_feet_apply_weights(
     })
 }
 
+/// Where each leg's current contact locked its foot, kept by the caller from
+/// one frame of a character to the next for [`pw_feet_apply_held`]: one per
+/// character, zeroed (`pw_foot_locks locks = {0};`) for a new character or
+/// one whose time jumps (the pass itself lets go of a lock whose contact
+/// the time no longer lies in). Read and written by the pass only.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct pw_foot_locks {
+    /// Bit `l` set: leg `l` holds a lock. 0: none.
+    pub held: u32,
+    /// Each leg's contact, where held.
+    pub contact: [u32; PW_MAX_LEGS],
+    /// The loop of the walk's cycle the contact began in, where held.
+    pub lap: [i64; PW_MAX_LEGS],
+    /// The footing's offset the lock was set with (model space), where held.
+    pub offset: [pw_vec3; PW_MAX_LEGS],
+}
+
+/// As [`pw_feet_apply_weights`] for a character whose `locks` you keep from
+/// frame to frame: each contact's lock is set at its first frame and held
+/// until the contact ends, so a planted foot stays where it landed while the
+/// layer's weights change (a style faded in or out); without it a lock
+/// moves with each pose's footing at this frame's weights. At weights that
+/// do not change over a contact the two are the same. Nothing, `locks`
+/// included, written on failure.
+///
+/// Errors: `PW_NULL_POINTER` (also `locks`), `PW_NON_FINITE` (also an offset
+/// of a held lock), `PW_BONE_COUNT_MISMATCH` (`count`), `PW_BUFFER_TOO_SMALL`
+/// (`state_count`), `PW_COUNT_MISMATCH`, `PW_ZERO_QUATERNION`,
+/// `PW_INVALID_WEIGHT` (as [`pw_feet_apply_weights`]).
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_feet_apply_held(
+    feet: *const pw_feet,
+    context: *mut pw_feet_context,
+    locks: *mut pw_foot_locks,
+    time: f32,
+    weights: *const f32,
+    weight_count: usize,
+    rotations: *mut pw_quat,
+    count: usize,
+    root: *mut pw_vec3,
+    states: *mut pw_leg_state,
+    state_count: usize,
+) -> pw_status {
+    entry!(|| {
+        let out = out_ptr(locks, "locks")?;
+        let c: pw_foot_locks = read(out, "locks")?;
+        let mut held = FootLocks::default();
+        for l in 0..PW_MAX_LEGS {
+            if c.held & (1 << l) != 0 {
+                let o: Vec3 = c.offset[l].into();
+                if !o.is_finite() {
+                    return Err(Error::NonFinite { what: format!("locks offset {l}") }.into());
+                }
+                held.set(l, Some((c.contact[l], c.lap[l], o)));
+            }
+        }
+        let w = slice(weights, weight_count, "weights")?;
+        apply(feet, context, time, w, On::Held(&mut held), rotations, count, root, states, state_count)?;
+        let mut back = pw_foot_locks {
+            held: 0,
+            contact: [0; PW_MAX_LEGS],
+            lap: [0; PW_MAX_LEGS],
+            offset: [pw_vec3 { x: 0.0, y: 0.0, z: 0.0 }; PW_MAX_LEGS],
+        };
+        for l in 0..PW_MAX_LEGS {
+            if let Some((contact, lap, offset)) = held.get(l) {
+                back.held |= 1 << l;
+                (back.contact[l], back.lap[l], back.offset[l]) = (contact, lap, offset.into());
+            }
+        }
+        write_out(out, back);
+        Ok(())
+    })
+}
+
 /// What the apply calls stand the feet on.
 pub(crate) enum On<'a> {
     Floor,
+    /// The walk's floor, with the caller's locks.
+    Held(&'a mut FootLocks),
     Given(&'a [Ground]),
     Lookup(&'a mut dyn FnMut(&[Vec3], &mut [Ground])),
 }
@@ -555,6 +633,7 @@ pub(crate) fn apply(
     }
     match on {
         On::Floor => f.apply_in(ctx, time, weights, rot, &mut r)?,
+        On::Held(locks) => f.apply_held_in(ctx, locks, time, weights, rot, &mut r)?,
         On::Given(g) => f.apply_on_ground_in(ctx, time, weights, g, rot, &mut r)?,
         On::Lookup(l) => f.apply_on_ground_with_in(ctx, time, weights, l, rot, &mut r)?,
     }

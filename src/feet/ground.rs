@@ -142,7 +142,7 @@ impl Feet {
         scratch: &mut [ModelTransform],
         states: &mut [LegState],
     ) -> Result<()> {
-        self.pass(time, weights, Under::Given(ground), local, root, scratch, states)
+        self.pass(time, weights, Under::Given(ground), None, local, root, scratch, states)
     }
 
     /// As [`Feet::apply_on_ground`] with the ground looked up by `lookup`
@@ -161,7 +161,7 @@ impl Feet {
         scratch: &mut [ModelTransform],
         states: &mut [LegState],
     ) -> Result<()> {
-        self.pass(time, weights, Under::Lookup(lookup), local, root, scratch, states)
+        self.pass(time, weights, Under::Lookup(lookup), None, local, root, scratch, states)
     }
 
     /// As [`Feet::probe`] on rotations of any type that converts to a
@@ -194,7 +194,7 @@ impl Feet {
         rotations: &mut [R],
         root: &mut Vec3,
     ) -> Result<()> {
-        self.run_in(ctx, time, weights, Under::Given(ground), rotations, root)
+        self.run_in(ctx, time, weights, Under::Given(ground), None, rotations, root)
     }
 
     /// As [`Feet::apply_on_ground_with`] with the buffers of `ctx` (see
@@ -208,6 +208,6 @@ impl Feet {
         rotations: &mut [R],
         root: &mut Vec3,
     ) -> Result<()> {
-        self.run_in(ctx, time, weights, Under::Lookup(lookup), rotations, root)
+        self.run_in(ctx, time, weights, Under::Lookup(lookup), None, rotations, root)
     }
 }

@@ -22,6 +22,7 @@ mod footing;
 mod ground;
 pub mod ik;
 mod legs;
+mod locks;
 mod motion;
 
 use glam::{Quat, Vec3, Vec4};
@@ -35,6 +36,7 @@ pub use contacts::Contact;
 pub use ground::Ground;
 use ground::Under;
 pub use legs::Leg;
+pub use locks::FootLocks;
 pub use motion::{RootMotion, SyncMarker};
 
 /// Most legs one [`Feet`] takes (a quadruped's four).
@@ -286,14 +288,22 @@ impl Feet {
     /// As [`Feet::target_weighted`] at `phase`, already in the cycle.
     #[inline]
     fn target_at(&self, leg: usize, phase: f32, weights: &[f32]) -> (f32, Vec3) {
+        let Some((ci, w, since)) = self.contact_at(leg, phase) else {
+            return (0.0, Vec3::ZERO);
+        };
+        (w, self.lock_at(leg, ci, since, phase) + self.footing_offset(leg, ci, weights))
+    }
+
+    /// The contact of `leg` that holds `phase`: its index, its weight there
+    /// (the ramps') and the time since it began.
+    #[inline]
+    fn contact_at(&self, leg: usize, phase: f32) -> Option<(usize, f32, f32)> {
         // A leg's contacts are disjoint and sorted by start, so the one that
         // can hold `phase` is the last to start at or before it, or (before
         // the first start) the last one, which may wrap round the cycle's end.
         let cs = &self.contacts[leg];
         let k = cs.partition_point(|c| c.start <= phase);
-        let Some(ci) = (if k == 0 { cs.len().checked_sub(1) } else { Some(k - 1) }) else {
-            return (0.0, Vec3::ZERO);
-        };
+        let ci = if k == 0 { cs.len().checked_sub(1)? } else { k - 1 };
         let c = &cs[ci];
         // time since the contact started, cyclic, and its length (both
         // differences lie within one cycle: one add wraps them, as
@@ -302,17 +312,32 @@ impl Feet {
         let since = wrap(phase - c.start);
         let len = wrap(c.end - c.start);
         if since > len {
-            return (0.0, Vec3::ZERO);
+            return None;
         }
-        let w = ramp_weight(since, c.ramp_in).min(ramp_weight(len - since, c.ramp_out));
+        Some((ci, ramp_weight(since, c.ramp_in).min(ramp_weight(len - since, c.ramp_out)), since))
+    }
+
+    /// Contact `ci` of `leg`'s lock in model space `since` seconds into it,
+    /// at the walk's ankle height at `phase`, before any footing.
+    #[inline]
+    fn lock_at(&self, leg: usize, ci: usize, since: f32, phase: f32) -> Vec3 {
+        let c = &self.contacts[leg][ci];
         let mut target = c.lock - self.velocity * (c.start + since);
+        target.y = self.height(leg, phase);
+        target
+    }
+
+    /// How far each pose's footing at its weight moves contact `ci` of
+    /// `leg`'s lock (zero without a footing).
+    #[inline]
+    fn footing_offset(&self, leg: usize, ci: usize, weights: &[f32]) -> Vec3 {
+        let mut offset = Vec3::ZERO;
         if let Some(f) = self.footing.get(leg).and_then(|f| f.get(ci)) {
             for (d, w) in f.iter().zip(weights) {
-                target += *d * *w;
+                offset += *d * *w;
             }
         }
-        target.y = self.height(leg, phase);
-        (w, target)
+        offset
     }
 
     /// The lift the footing plans for `leg` at `phase` under `weights` (each
@@ -409,7 +434,7 @@ impl Feet {
         rotations: &mut [R],
         root: &mut Vec3,
     ) -> Result<()> {
-        self.run_in(ctx, time, weights, Under::Floor, rotations, root)
+        self.run_in(ctx, time, weights, Under::Floor, None, rotations, root)
     }
 
     /// Whether `ctx` was made for feet of these bone and leg counts, and
@@ -434,12 +459,14 @@ impl Feet {
 
     /// The pass in `ctx`'s buffers, on any rotation type; `rotations` and
     /// `root` written only on success.
+    #[allow(clippy::too_many_arguments)]
     fn run_in<R: Copy + Into<Quat> + From<Quat>>(
         &self,
         ctx: &mut FeetContext,
         time: f32,
         weights: &[f32],
         under: Under<'_>,
+        locks: Option<&mut FootLocks>,
         rotations: &mut [R],
         root: &mut Vec3,
     ) -> Result<()> {
@@ -448,7 +475,7 @@ impl Feet {
             *q = (*r).into();
         }
         let mut r = *root;
-        self.pass(time, weights, under, &mut ctx.local, &mut r, &mut ctx.model, &mut ctx.states)?;
+        self.pass(time, weights, under, locks, &mut ctx.local, &mut r, &mut ctx.model, &mut ctx.states)?;
         for (o, q) in rotations.iter_mut().zip(ctx.local.iter()) {
             *o = R::from(*q);
         }
@@ -474,7 +501,42 @@ impl Feet {
         scratch: &mut [ModelTransform],
         states: &mut [LegState],
     ) -> Result<()> {
-        self.pass(time, weights, Under::Floor, local, root, scratch, states)
+        self.pass(time, weights, Under::Floor, None, local, root, scratch, states)
+    }
+
+    /// As [`Feet::apply_weights`] for a character whose `locks` the caller
+    /// keeps from frame to frame (one [`FootLocks`] per character): each
+    /// contact's lock is set at its first frame and held until it ends, so
+    /// a planted foot stays where it landed while the weights change (the
+    /// stateless pass moves the lock with each pose's footing at this
+    /// frame's weights). At weights that do not change over a contact the
+    /// two are the same. Nothing, `locks` included, is written on an error.
+    #[allow(clippy::too_many_arguments)]
+    pub fn apply_held(
+        &self,
+        time: f32,
+        weights: &[f32],
+        locks: &mut FootLocks,
+        local: &mut [Quat],
+        root: &mut Vec3,
+        scratch: &mut [ModelTransform],
+        states: &mut [LegState],
+    ) -> Result<()> {
+        self.pass(time, weights, Under::Floor, Some(locks), local, root, scratch, states)
+    }
+
+    /// As [`Feet::apply_held`] in `ctx`'s buffers, on rotations of any
+    /// type (as [`Feet::apply_in`]). Allocates nothing.
+    pub fn apply_held_in<R: Copy + Into<Quat> + From<Quat>>(
+        &self,
+        ctx: &mut FeetContext,
+        locks: &mut FootLocks,
+        time: f32,
+        weights: &[f32],
+        rotations: &mut [R],
+        root: &mut Vec3,
+    ) -> Result<()> {
+        self.run_in(ctx, time, weights, Under::Floor, Some(locks), rotations, root)
     }
 
     /// Checks what every pass and probe reads, before anything is written:
@@ -536,6 +598,7 @@ impl Feet {
         time: f32,
         weights: &[f32],
         under: Under<'_>,
+        locks: Option<&mut FootLocks>,
         local: &mut [Quat],
         root: &mut Vec3,
         scratch: &mut [ModelTransform],
@@ -553,11 +616,11 @@ impl Feet {
         // on the walk's floor the walk at weight 0 is planted already; on
         // the engine's ground it is not
         if w == 0.0 && !on_ground {
+            // (held locks let go: a weight coming back locks where the foot is then)
+            if let Some(locks) = locks {
+                locks.release();
+            }
             return Ok(());
-        }
-        let mut targets = [(0.0f32, Vec3::ZERO); MAX_LEGS];
-        for (l, t) in targets.iter_mut().enumerate().take(legs) {
-            *t = self.target_at(l, phase, weights);
         }
         // only the legs and what carries them: the rest of the body is
         // neither read nor composed (a swinging foot is kept above the floor,
@@ -566,6 +629,15 @@ impl Feet {
         // what the pass reads must be rotations of any non-zero length (the
         // compose normalises them; a zero one is refused before anything is written)
         self.skeleton.compose_subset_by(chain, |b| local[b], Some(*root), scratch)?;
+        // (the caller's locks are written once the pass has succeeded)
+        let mut held = locks.as_deref().copied();
+        let mut targets = [(0.0f32, Vec3::ZERO); MAX_LEGS];
+        for (l, t) in targets.iter_mut().enumerate().take(legs) {
+            *t = match held.as_mut() {
+                Some(h) => self.target_held(l, time, phase, weights, h, scratch[self.legs[l].ankle].position),
+                None => self.target_at(l, phase, weights),
+            };
+        }
         if let Under::Lookup(lookup) = under {
             let mut at = [Vec3::ZERO; MAX_LEGS];
             for (l, (leg, &(c, lock))) in self.legs.iter().zip(&targets).enumerate() {
@@ -722,6 +794,9 @@ impl Feet {
             // the legs are independent chains: the next leg's joints are as
             // they were, so no new composition is needed
             states[l] = LegState { active: true, unreachable };
+        }
+        if let (Some(locks), Some(held)) = (locks, held) {
+            *locks = held;
         }
         Ok(())
     }

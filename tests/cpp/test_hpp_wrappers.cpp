@@ -202,6 +202,15 @@ int every_wrapper_checks() {
         EXPECT(c.ramp_in > 0.0f && c.ramp_out > 0.0f && c.ramp_in + c.ramp_out < len);
     }
     EXPECT(fails_with(lf.value().apply(ctx.value(), 0.2f, std::vector<float>{NAN}, crouched, root), PW_NON_FINITE));
+    {
+        // the held pass: the caller's locks, zeroed at first
+        pw_foot_locks locks{};
+        std::vector<pw_quat> held(21);
+        EXPECT(cl.evaluate(0.2f, {1.0f}, {}, held.data(), held.size()).ok());
+        pw_vec3 hroot = walk.position(0, 0.2f).value();
+        EXPECT(lf.value().apply_held(ctx.value(), locks, 0.2f, std::vector<float>{1.0f}, held, hroot, &states).ok());
+        EXPECT(locks.held != 0);
+    }
     // the footing under the engine's mask: the legs left to the walk, the pelvis barely drops
     std::vector<float> upper(21, 1.0f);
     for (int b = 13; b < 21; ++b) upper[b] = 0.0f;

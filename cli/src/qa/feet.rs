@@ -5,7 +5,7 @@
 //! is measured on the joints, not read from the pass.
 
 use glam::{Quat, Vec3};
-use posewarp::feet::{Feet, FeetConfig, Leg, LegState};
+use posewarp::feet::{Feet, FeetConfig, FootLocks, Leg, LegState};
 use posewarp::schedule::Ramp;
 use posewarp::skeleton::ModelTransform;
 use posewarp::{Clip, Form, Layer, LayerConfig, LiveWalk, Schedule};
@@ -274,14 +274,18 @@ pub fn run(
             walk_joints.push(j);
         }
         let mut follow = vec![Follow::default(); legs.len()];
+        let mut locks = FootLocks::default();
         for (k, walk_now) in walk_joints.iter().enumerate() {
             let t = k as f32 / RATE;
             let ws = weights_at(t);
+            let active = ws.iter().any(|&w| w > 0.0);
             layer.evaluate(t, &ws, mask.as_deref(), &mut before).map_err(lib)?;
             after.copy_from_slice(&before);
             let root0 = clip.position(0, t).map_err(lib)?;
             let mut root = root0.unwrap_or(off[0]);
-            feet.apply_weights(t, &ws, &mut after, &mut root, &mut scratch, &mut states).map_err(lib)?;
+            // (the held pass, as an engine runs one character frame after
+            // frame: at weights that do not change the stateless one exactly)
+            feet.apply_held(t, &ws, &mut locks, &mut after, &mut root, &mut scratch, &mut states).map_err(lib)?;
             if after.iter().any(|q| !q.is_finite() || (q.length() - 1.0).abs() > 1e-5) || !root.is_finite() {
                 f.bad += 1;
                 continue;
@@ -321,13 +325,20 @@ pub fn run(
                         *fl = Follow { on: true, began: world(out_ankle), ..Follow::default() };
                     }
                     let fl = &mut follow[l];
-                    f.keep("drift", flat(world(out_ankle) - fl.began) * cm, &|| at("drift over a contact"));
-                    if c >= 1.0 {
-                        let locked = *fl.locked.get_or_insert(world(out_ankle));
-                        f.keep("skate", flat(world(out_ankle) - locked) * cm, &|| at("skate"));
-                        let dy = f64::from(out_ankle.y - walk_ankle.y) * cm;
-                        f.keep("float", dy, &|| at("float"));
-                        f.keep("sink", -dy, &|| at("sinking"));
+                    if !active {
+                        // at layer weight 0 the pass is off and the foot is the
+                        // walk's own (#25 bounds skate at every weight above 0):
+                        // measured again from the last frame before the weight returns
+                        (fl.began, fl.locked) = (world(out_ankle), None);
+                    } else {
+                        f.keep("drift", flat(world(out_ankle) - fl.began) * cm, &|| at("drift over a contact"));
+                        if c >= 1.0 {
+                            let locked = *fl.locked.get_or_insert(world(out_ankle));
+                            f.keep("skate", flat(world(out_ankle) - locked) * cm, &|| at("skate"));
+                            let dy = f64::from(out_ankle.y - walk_ankle.y) * cm;
+                            f.keep("float", dy, &|| at("float"));
+                            f.keep("sink", -dy, &|| at("sinking"));
+                        }
                     }
                 } else {
                     if fl.on {

@@ -844,10 +844,14 @@ of weights in the table by kind): a live layer (whole walk, both forms) with
 one of the clip's poses (the built-in ones and the seeded frames, not the
 half-turned ones), the feet built with the layer's footing under the same
 mask (`Feet::with_footing_masked`). By forward kinematics of the walk, the
-layer's output and the pass's output: **skate** (a planted foot's drift in
-the ground plane while its contact weight is 1), **drift over a contact**
+layer's output and the pass's output (the held pass, `Feet::apply_held`,
+as an engine runs a character frame after frame: at weights that do not
+change it is the stateless pass exactly): **skate** (a planted foot's drift
+in the ground plane while its contact weight is 1), **drift over a contact**
 (the same over the walk's whole contact, from its first frame, ramps
-included), **float** and **sinking** (a planted ankle above or below the
+included), both where the layer's weight is above 0 (at 0 the pass is off
+and the foot is the walk's own: measured again from the last frame before
+the weight returns, so a snap as it returns counts), **float** and **sinking** (a planted ankle above or below the
 walk's at that time), **below the ground** (any ankle or toe below its
 lowest in the whole walk), the knee's **sideways** step (its offset from
 the hip-ankle line along the hip-to-hip axis: a knee plane that flips, not
@@ -859,10 +863,12 @@ bound). Centimetres take the legs as 85 cm. CI gates float, sinking and
 below the ground for every kind and no non-unit output (met over the whole
 corpus); the other bounds are reported as not met (the line under the feet
 tables). Skate holds at constant weights (0.01 to 0.13 cm) except on
-one 01_03 contact (leg 1 at about 2.1 s, where the pose turns the body off
-the capture's path and the lowered hip cannot reach the lock: the foot
-slides towards the hip), and not under a ramped weight (the locks move with
-the weight: a stateless pass cannot hold a lock the weight moves).
+01_03 contacts where the pose turns the body off the capture's path and
+the lowered hip cannot reach the lock (the foot slides towards the hip).
+Under the smooth ramp the held pass keeps the lock a contact landed on; the
+stateless pass (`Feet::apply_weights`) moves it with each pose's footing at
+the frame's weights: on this corpus 78 of its 90 ramp cases skate over 0.5
+cm (up to 17.7), against 4 (up to 5.4) held (measured 2026-12-20).
 
 Before the lift of 2026-12-20 the same corpus (12 cases a clip) had feet
 below the ground in 494 of its 540 feet cases, by up to 81 cm (the pelvis
@@ -872,7 +878,8 @@ none (0.01 cm at most). Knee bend over 5 degrees a frame: 219 cases then,
 178 now; the knee's sideways step over 1 cm a frame: 93 then, 125 now
 (a lifted leg is folded further, so a turn of its plane moves the knee
 further); skate over 0.5 cm: 84 then, 107 now (the capped drop: a lock out
-of reach slides). Measured with this table's definitions (the knee's
+of reach slides), 32 with the held pass and skate measured where the
+weight is above 0. Measured with this table's definitions (the knee's
 sideways step was, until then, its step off the hip-ankle line in any
 direction, bending included: 408 cases over 1 cm; the ground was the walk's
 lowest over the frames measured, not the whole walk).
