@@ -1072,6 +1072,12 @@ typedef struct pw_feet_job {
    * The states' count.
    */
   size_t state_count;
+  /**
+   * The character's locks, kept from frame to frame
+   * ([`pw_feet_apply_held`](crate::feet::pw_feet_apply_held)), or NULL
+   * for the stateless pass.
+   */
+  struct pw_foot_locks *locks;
 } pw_feet_job;
 
 /**
@@ -1882,8 +1888,9 @@ pw_status pw_layer_job_run(const struct pw_layer_job *job);
 pw_status pw_feet_job_validate(const struct pw_feet_job *job);
 
 /**
- * Validates a feet job, then runs the pass in its context (nothing
- * written on failure; the pass's own checks too).
+ * Validates a feet job, then runs the pass in its context (nothing, the
+ * job's locks included, written on failure; the pass's own checks too).
+ * With `locks` the held pass; a held lock's offset must be finite.
  *
  * Errors: as [`pw_feet_job_validate`], and `PW_ZERO_QUATERNION`,
  * `PW_INVALID_WEIGHT` (the pass's: a rotation of zero length, a root far

@@ -6,7 +6,7 @@
 use glam::{Quat, Vec3};
 
 use crate::error::{Error, Result, finite};
-use crate::feet::{Feet, FeetContext, Ground};
+use crate::feet::{Feet, FeetContext, FootLocks, Ground};
 use crate::layer::Layer;
 
 /// When a layer is evaluated: a walk time (seconds, looping) or a phase of
@@ -111,6 +111,9 @@ pub struct FeetJob<'a> {
     pub rotations: &'a mut [Quat],
     /// The root bone's translation, corrected in place.
     pub root: &'a mut Vec3,
+    /// The character's locks, kept from frame to frame ([`Feet::apply_held`]),
+    /// or `None` for the stateless pass.
+    pub locks: Option<&'a mut FootLocks>,
 }
 
 impl FeetJob<'_> {
@@ -174,11 +177,7 @@ impl FeetJob<'_> {
     /// [`FeetContext::pelvis_drop`] then say what it did.
     pub fn run(&mut self) -> Result<()> {
         self.validate()?;
-        match self.ground {
-            Some(g) => {
-                self.feet.apply_on_ground_in(self.context, self.time, self.weights, g, self.rotations, self.root)
-            }
-            None => self.feet.apply_in(self.context, self.time, self.weights, self.rotations, self.root),
-        }
+        let locks = self.locks.as_deref_mut();
+        self.feet.apply_options_in(self.context, self.time, self.weights, self.ground, locks, self.rotations, self.root)
     }
 }

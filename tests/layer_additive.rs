@@ -318,6 +318,7 @@ fn the_jobs_are_the_calls() {
         let (mut ra, mut rb) = (walk.position(0, t).unwrap().unwrap(), walk.position(0, t).unwrap().unwrap());
         let mut c = a.clone();
         feet.apply_in(&mut ctx, t, &w, &mut c, &mut ra).unwrap();
+        let (mut held, mut locks) = (a.clone(), posewarp::feet::FootLocks::default());
         let mut job = FeetJob {
             feet: &feet,
             context: &mut ctx,
@@ -326,9 +327,26 @@ fn the_jobs_are_the_calls() {
             ground: None,
             rotations: &mut a,
             root: &mut rb,
+            locks: None,
         };
         job.run().unwrap();
         assert_eq!((a, ra), (c, rb));
+        // and with the character's locks, the held pass
+        let (mut rc, mut rd) = (walk.position(0, t).unwrap().unwrap(), walk.position(0, t).unwrap().unwrap());
+        let (mut e, mut locks2) = (held.clone(), posewarp::feet::FootLocks::default());
+        feet.apply_held_in(&mut ctx, &mut locks2, t, &w, &mut e, &mut rc).unwrap();
+        let mut job = FeetJob {
+            feet: &feet,
+            context: &mut ctx,
+            time: t,
+            weights: &w,
+            ground: None,
+            rotations: &mut held,
+            root: &mut rd,
+            locks: Some(&mut locks),
+        };
+        job.run().unwrap();
+        assert_eq!((held, rd, locks), (e, rc, locks2));
     }
     // bad input: refused before anything is written
     let mut out = vec![Quat::from_xyzw(7.0, 7.0, 7.0, 7.0); n];
@@ -359,6 +377,7 @@ fn the_jobs_are_the_calls() {
         ground: None,
         rotations: &mut rot,
         root: &mut root,
+        locks: None,
     };
     assert!(matches!(job.validate(), Err(Error::BoneCountMismatch { .. })));
 }

@@ -488,7 +488,7 @@ pub extern "C" fn pw_feet_apply(
     states: *mut pw_leg_state,
     state_count: usize,
 ) -> pw_status {
-    entry!(|| apply(feet, context, time, &[weight], On::Floor, rotations, count, root, states, state_count))
+    entry!(|| apply(feet, context, time, &[weight], On::Floor, None, rotations, count, root, states, state_count))
 }
 
 /// As [`pw_feet_apply`] after a layer of several poses: `weights` are the
@@ -519,7 +519,7 @@ pub extern "C" fn pw_feet_apply_weights(
 ) -> pw_status {
     entry!(|| {
         let w = slice(weights, weight_count, "weights")?;
-        apply(feet, context, time, w, On::Floor, rotations, count, root, states, state_count)
+        apply(feet, context, time, w, On::Floor, None, rotations, count, root, states, state_count)
     })
 }
 
@@ -569,41 +569,46 @@ pub extern "C" fn pw_feet_apply_held(
 ) -> pw_status {
     entry!(|| {
         let out = out_ptr(locks, "locks")?;
-        let c: pw_foot_locks = read(out, "locks")?;
-        let mut held = FootLocks::default();
-        for l in 0..PW_MAX_LEGS {
-            if c.held & (1 << l) != 0 {
-                let o: Vec3 = c.offset[l].into();
-                if !o.is_finite() {
-                    return Err(Error::NonFinite { what: format!("locks offset {l}") }.into());
-                }
-                held.set(l, Some((c.contact[l], c.lap[l], o)));
-            }
-        }
+        let mut held = locks_from(read(out, "locks")?)?;
         let w = slice(weights, weight_count, "weights")?;
-        apply(feet, context, time, w, On::Held(&mut held), rotations, count, root, states, state_count)?;
-        let mut back = pw_foot_locks {
-            held: 0,
-            contact: [0; PW_MAX_LEGS],
-            lap: [0; PW_MAX_LEGS],
-            offset: [pw_vec3 { x: 0.0, y: 0.0, z: 0.0 }; PW_MAX_LEGS],
-        };
-        for l in 0..PW_MAX_LEGS {
-            if let Some((contact, lap, offset)) = held.get(l) {
-                back.held |= 1 << l;
-                (back.contact[l], back.lap[l], back.offset[l]) = (contact, lap, offset.into());
-            }
-        }
-        write_out(out, back);
+        apply(feet, context, time, w, On::Floor, Some(&mut held), rotations, count, root, states, state_count)?;
+        write_out(out, locks_to(&held));
         Ok(())
     })
+}
+
+/// The library's locks from the caller's struct (a held lock's offset finite).
+pub(crate) fn locks_from(c: pw_foot_locks) -> FfiResult<FootLocks> {
+    let mut held = FootLocks::default();
+    for l in 0..PW_MAX_LEGS {
+        if c.held & (1 << l) != 0 {
+            let o: Vec3 = c.offset[l].into();
+            if !o.is_finite() {
+                return Err(Error::NonFinite { what: format!("locks offset {l}") }.into());
+            }
+            held.set(l, Some((c.contact[l], c.lap[l], o)));
+        }
+    }
+    Ok(held)
+}
+
+/// The caller's struct from the library's locks.
+pub(crate) fn locks_to(held: &FootLocks) -> pw_foot_locks {
+    let zero = pw_vec3 { x: 0.0, y: 0.0, z: 0.0 };
+    let mut out =
+        pw_foot_locks { held: 0, contact: [0; PW_MAX_LEGS], lap: [0; PW_MAX_LEGS], offset: [zero; PW_MAX_LEGS] };
+    for l in 0..PW_MAX_LEGS {
+        if let Some((contact, lap, offset)) = held.get(l) {
+            out.held |= 1 << l;
+            (out.contact[l], out.lap[l], out.offset[l]) = (contact, lap, offset.into());
+        }
+    }
+    out
 }
 
 /// What the apply calls stand the feet on.
 pub(crate) enum On<'a> {
     Floor,
-    /// The walk's floor, with the caller's locks.
-    Held(&'a mut FootLocks),
     Given(&'a [Ground]),
     Lookup(&'a mut dyn FnMut(&[Vec3], &mut [Ground])),
 }
@@ -616,6 +621,7 @@ pub(crate) fn apply(
     time: f32,
     weights: &[f32],
     on: On<'_>,
+    locks: Option<&mut FootLocks>,
     rotations: *mut pw_quat,
     count: usize,
     root: *mut pw_vec3,
@@ -632,9 +638,8 @@ pub(crate) fn apply(
         return Err(Error::BufferTooSmall { needed: legs, provided: state_count }.into());
     }
     match on {
-        On::Floor => f.apply_in(ctx, time, weights, rot, &mut r)?,
-        On::Held(locks) => f.apply_held_in(ctx, locks, time, weights, rot, &mut r)?,
-        On::Given(g) => f.apply_on_ground_in(ctx, time, weights, g, rot, &mut r)?,
+        On::Floor => f.apply_options_in(ctx, time, weights, None, locks, rot, &mut r)?,
+        On::Given(g) => f.apply_options_in(ctx, time, weights, Some(g), locks, rot, &mut r)?,
         On::Lookup(l) => f.apply_on_ground_with_in(ctx, time, weights, l, rot, &mut r)?,
     }
     write_out(root_out, r.into());
@@ -736,7 +741,7 @@ pub extern "C" fn pw_feet_apply_ground(
         for (o, g) in grounds.iter_mut().zip(g) {
             *o = Ground { height: g.height, normal: g.normal.into() };
         }
-        apply(feet, context, time, w, On::Given(&grounds[..g.len()]), rotations, count, root, states, state_count)
+        apply(feet, context, time, w, On::Given(&grounds[..g.len()]), None, rotations, count, root, states, state_count)
     })
 }
 
@@ -792,7 +797,7 @@ pub extern "C" fn pw_feet_apply_ground_lookup(
                 *o = Ground { height: g.height, normal: g.normal.into() };
             }
         };
-        apply(feet, context, time, w, On::Lookup(&mut call), rotations, count, root, states, state_count)
+        apply(feet, context, time, w, On::Lookup(&mut call), None, rotations, count, root, states, state_count)
     })
 }
 

@@ -1,7 +1,7 @@
 //! The per-frame calls as ozz-style jobs: a plain struct of inputs and
 //! outputs, `*_validate` and `*_run` (the core's `job` module).
 
-use super::feet::{On, apply, pw_feet, pw_feet_context, pw_ground, pw_leg_state};
+use super::feet::{On, apply, locks_from, locks_to, pw_feet, pw_feet_context, pw_foot_locks, pw_ground, pw_leg_state};
 use super::layer::pw_layer;
 use super::*;
 use posewarp::feet::{Ground, MAX_LEGS};
@@ -64,6 +64,10 @@ pub struct pw_feet_job {
     pub states: *mut pw_leg_state,
     /// The states' count.
     pub state_count: usize,
+    /// The character's locks, kept from frame to frame
+    /// ([`pw_feet_apply_held`](crate::feet::pw_feet_apply_held)), or NULL
+    /// for the stateless pass.
+    pub locks: *mut pw_foot_locks,
 }
 
 fn flag(name: &'static str, v: u32) -> FfiResult<bool> {
@@ -172,8 +176,9 @@ pub extern "C" fn pw_feet_job_validate(job: *const pw_feet_job) -> pw_status {
     entry!(|| feet_job(job).map(|_| ()))
 }
 
-/// Validates a feet job, then runs the pass in its context (nothing
-/// written on failure; the pass's own checks too).
+/// Validates a feet job, then runs the pass in its context (nothing, the
+/// job's locks included, written on failure; the pass's own checks too).
+/// With `locks` the held pass; a held lock's offset must be finite.
 ///
 /// Errors: as [`pw_feet_job_validate`], and `PW_ZERO_QUATERNION`,
 /// `PW_INVALID_WEIGHT` (the pass's: a rotation of zero length, a root far
@@ -189,6 +194,36 @@ pub extern "C" fn pw_feet_job_run(job: *const pw_feet_job) -> pw_status {
             Some(n) => On::Given(&buf[..n]),
             None => On::Floor,
         };
-        apply(j.feet, j.context, j.time, w, on, j.rotations, j.count, j.root, j.states, j.state_count)
+        if j.locks.is_null() {
+            return apply(
+                j.feet,
+                j.context,
+                j.time,
+                w,
+                on,
+                None,
+                j.rotations,
+                j.count,
+                j.root,
+                j.states,
+                j.state_count,
+            );
+        }
+        let mut held = locks_from(read(j.locks, "locks")?)?;
+        apply(
+            j.feet,
+            j.context,
+            j.time,
+            w,
+            on,
+            Some(&mut held),
+            j.rotations,
+            j.count,
+            j.root,
+            j.states,
+            j.state_count,
+        )?;
+        write_out(out_ptr(j.locks, "locks")?, locks_to(&held));
+        Ok(())
     })
 }

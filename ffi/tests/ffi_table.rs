@@ -256,6 +256,7 @@ fn fj(f: &Fx, time: f32, rotations: *mut pw_quat, count: usize, states: usize) -
         root,
         states: if states == 0 { null_mut() } else { st },
         state_count: states,
+        locks: null_mut(),
     }
 }
 
@@ -420,6 +421,7 @@ fn table() -> Vec<Row> {
         pw_feet_job_validate: "1 state for 2 legs" => PW_BUFFER_TOO_SMALL, |f| probe_buf(ID, 21, |o, n| pw_feet_job_validate(&fj(f, 0.2, o, n, 1)));
         pw_feet_job_validate: "a one-legged feet's context" => PW_COUNT_MISMATCH, |f| probe_buf(ID, 21, |o, n| pw_feet_job_validate(&pw_feet_job { context: f.one_leg_ctx, ..fj(f, 0.2, o, n, 0) }));
         pw_feet_job_run: "NULL feet" => PW_NULL_POINTER, |f| probe_buf(ID, 21, |o, n| pw_feet_job_run(&pw_feet_job { feet: null(), ..fj(f, 0.2, o, n, 0) }));
+        pw_feet_job_run: "a held lock's offset infinite" => PW_NON_FINITE, |f| { let mut l = LOCKS; l.held = 2; l.offset[1].z = f32::INFINITY; let before = l; let mut r = [ID; 21]; let s = pw_feet_job_run(&pw_feet_job { locks: &mut l, ..fj(f, 0.2, r.as_mut_ptr(), 21, 0) }); (s, l == before && r == [ID; 21]) };
         pw_feet_job_run: "NaN weight" => PW_NON_FINITE, |f| probe_buf(ID, 21, |o, n| pw_feet_job_run(&pw_feet_job { weights: [f32::NAN].as_ptr(), ..fj(f, 0.2, o, n, 0) }));
         pw_feet_job_run: "20 rotations" => PW_BONE_COUNT_MISMATCH, |f| probe_buf(ID, 20, |o, n| pw_feet_job_run(&fj(f, 0.2, o, n, 0)));
         pw_feet_job_run: "1 state for 2 legs" => PW_BUFFER_TOO_SMALL, |f| probe_buf(ID, 21, |o, n| pw_feet_job_run(&fj(f, 0.2, o, n, 1)));

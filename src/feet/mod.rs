@@ -525,6 +525,26 @@ impl Feet {
         self.pass(time, weights, Under::Floor, Some(locks), local, root, scratch, states)
     }
 
+    /// The pass in `ctx`'s buffers with its options: the engine's `ground`
+    /// (one per leg; `None`: the walk's floor, as [`Feet::apply_in`]; `Some`:
+    /// as [`Feet::apply_on_ground_in`]) and the caller's `locks` (`None`:
+    /// stateless; `Some`: held, as [`Feet::apply_held`]). What the feet
+    /// job runs. Allocates nothing.
+    #[allow(clippy::too_many_arguments)]
+    pub fn apply_options_in<R: Copy + Into<Quat> + From<Quat>>(
+        &self,
+        ctx: &mut FeetContext,
+        time: f32,
+        weights: &[f32],
+        ground: Option<&[Ground]>,
+        locks: Option<&mut FootLocks>,
+        rotations: &mut [R],
+        root: &mut Vec3,
+    ) -> Result<()> {
+        let under = ground.map_or(Under::Floor, Under::Given);
+        self.run_in(ctx, time, weights, under, locks, rotations, root)
+    }
+
     /// As [`Feet::apply_held`] in `ctx`'s buffers, on rotations of any
     /// type (as [`Feet::apply_in`]). Allocates nothing.
     pub fn apply_held_in<R: Copy + Into<Quat> + From<Quat>>(

@@ -636,7 +636,8 @@ static void test_feet(void) {
     CHECK(pw_feet_apply_ground_lookup(feet, ctx, 0.2f, &w, 1, NULL, &rise, rot2, 21, &root2, st, 2) ==
           PW_NULL_POINTER);
     /* the held pass: a zeroed pw_foot_locks, the planted leg's lock kept by
-     * the caller; as the stateless pass at a weight that does not change */
+     * the caller (set mid-contact where the foot is); the same frame again
+     * with those locks gives the same answer */
     {
         pw_foot_locks locks = {0}, before;
         pw_quat a[21], b[21];
@@ -645,8 +646,10 @@ static void test_feet(void) {
         CHECK(pw_clip_rotations(walk, 0.2f, a, 21) == PW_OK && pw_clip_rotations(walk, 0.2f, b, 21) == PW_OK);
         CHECK(pw_clip_position(walk, 0, 0.2f, &ra) == PW_OK && pw_clip_position(walk, 0, 0.2f, &rb) == PW_OK);
         CHECK(pw_feet_apply_held(feet, ctx, &locks, 0.2f, &one, 1, a, 21, &ra, st, 2) == PW_OK);
-        CHECK(pw_feet_apply_weights(feet, ctx, 0.2f, &one, 1, b, 21, &rb, st, 2) == PW_OK);
-        CHECK(locks.held != 0 && ra.y == rb.y && a[14].x == b[14].x && a[14].w == b[14].w);
+        CHECK(locks.held != 0);
+        before = locks;
+        CHECK(pw_feet_apply_held(feet, ctx, &locks, 0.2f, &one, 1, b, 21, &rb, st, 2) == PW_OK);
+        CHECK(memcmp(&before, &locks, sizeof locks) == 0 && ra.y == rb.y && a[14].x == b[14].x && a[14].w == b[14].w);
         CHECK(pw_feet_apply_held(feet, ctx, NULL, 0.2f, &one, 1, a, 21, &ra, st, 2) == PW_NULL_POINTER);
         /* nothing written on failure, the locks included */
         before = locks;

@@ -256,9 +256,21 @@ int every_wrapper_checks() {
         pw_vec3 r1 = walk.position(0, 0.3f).value(), r2 = r1;
         std::vector<pw_quat> a = byCall, b = byCall;
         EXPECT(lf.value().apply(ctx.value(), 0.3f, w, a, r1).ok());
-        pw_feet_job fj{lf.value().get(), ctx.value().get(), 0.3f, w.data(), w.size(), nullptr, 0, b.data(), b.size(), &r2, nullptr, 0};
+        pw_feet_job fj{lf.value().get(), ctx.value().get(), 0.3f, w.data(), w.size(), nullptr, 0, b.data(), b.size(), &r2, nullptr, 0, nullptr};
         EXPECT(validate_job(fj).ok() && run_job(fj).ok());
         EXPECT(r1.y == r2.y && a[14].x == b[14].x);
+        // with the character's locks, on the engine's ground: the held pass
+        pw_foot_locks lk{};
+        std::vector<pw_ground> flat(2, pw_ground{0.0f, {0.0f, 1.0f, 0.0f}});
+        pw_vec3 r3 = walk.position(0, 0.3f).value();
+        std::vector<pw_quat> c = byCall;
+        pw_feet_job held = fj;
+        held.rotations = c.data();
+        held.root = &r3;
+        held.ground = flat.data();
+        held.ground_count = flat.size();
+        held.locks = &lk;
+        EXPECT(run_job(held).ok() && lk.held != 0);
         fj.count = 20;
         EXPECT(fails_with(run_job(fj), PW_BONE_COUNT_MISMATCH));
     }
