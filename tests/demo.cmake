@@ -1,6 +1,8 @@
 # Runs the demo headless for every view (under xvfb-run when there is no
 # display), then checks the frames and the dumped joints; also checks that bad
-# command lines, unwritable folders and a missing display fail cleanly.
+# command lines, unwritable folders and a missing display fail cleanly. The
+# first run is at the default size; the others at 640x400 (the frames' PNG
+# compression is most of a run's time, and the checks do not depend on the size).
 function(run_expect expect_rc out_var)
   execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
   if(NOT rc EQUAL expect_rc)
@@ -34,13 +36,13 @@ message(STATUS "640x400: ${out}")
 
 # the live layer on the engine's ground (T): stairs and a ramp under the figure, the feet on them
 foreach(terrain stairs ramp)
-  run_expect(0 out ${prefix} ${DEMO} --headless --frames 24 --view 9 --pose crouch --terrain ${terrain}
+  run_expect(0 out ${prefix} ${DEMO} --headless --frames 24 --size 640x400 --view 9 --pose crouch --terrain ${terrain}
              --out ${WORK_DIR}/${terrain} --dump ${WORK_DIR}/${terrain}.txt)
   run_expect(0 out ${CHECK} ${WORK_DIR}/${terrain} ${WORK_DIR}/${terrain}.txt 24 - crouch 9)
   message(STATUS "${terrain}: ${out}")
 endforeach()
 # and the checker sees feet that ignore it (the pass on the flat floor under the drawn stairs)
-run_expect(0 out ${prefix} ${DEMO} --headless --frames 24 --view 9 --pose crouch --terrain stairs --break ground
+run_expect(0 out ${prefix} ${DEMO} --headless --frames 24 --size 640x400 --view 9 --pose crouch --terrain stairs --break ground
            --out ${WORK_DIR}/ignored --dump ${WORK_DIR}/ignored.txt)
 run_expect(1 out ${CHECK} ${WORK_DIR}/ignored ${WORK_DIR}/ignored.txt 24 - crouch 9)
 if(NOT out MATCHES "off the walk.s height over the stairs ground")
@@ -55,7 +57,7 @@ endif()
 if(NOT EXISTS /usr/share/assimp/models/BVH/01_01.bvh)
   message(FATAL_ERROR "/usr/share/assimp/models/BVH/01_01.bvh is missing: install Debian's assimp-testmodels (scripts/test.sh does)")
 endif()
-run_expect(0 out ${prefix} ${DEMO} --headless --frames 8 --walk 01_01.bvh --pose 01_03.bvh@10.0
+run_expect(0 out ${prefix} ${DEMO} --headless --frames 8 --size 640x400 --walk 01_01.bvh --pose 01_03.bvh@10.0
            --out ${WORK_DIR}/cmu --dump ${WORK_DIR}/cmu.txt)
 run_expect(0 out ${CHECK} ${WORK_DIR}/cmu ${WORK_DIR}/cmu.txt 8 01_01.bvh 01_03.bvh@10.0)
 message(STATUS "CMU 01_01 with a pose of 01_03: ${out}")
@@ -67,7 +69,7 @@ foreach(broken "framing;--break;framing" "HUD;--break;hud" "ground contact+foot 
   list(GET broken 0 expects)
   list(SUBLIST broken 1 -1 flags)
   string(MAKE_C_IDENTIFIER "${expects}" tag)
-  run_expect(0 out ${prefix} ${DEMO} --headless --frames 24 --pose crouch ${flags} --out ${WORK_DIR}/${tag}
+  run_expect(0 out ${prefix} ${DEMO} --headless --frames 24 --size 640x400 --pose crouch ${flags} --out ${WORK_DIR}/${tag}
              --dump ${WORK_DIR}/${tag}.txt)
   run_expect(1 out ${CHECK} ${WORK_DIR}/${tag} ${WORK_DIR}/${tag}.txt 24 - crouch)
   string(REPLACE "+" ";" expects "${expects}")
