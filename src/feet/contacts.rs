@@ -202,15 +202,7 @@ impl Feet {
                     .iter()
                     .map(|l| skeleton.offsets()[l.knee].length() + skeleton.offsets()[l.ankle].length())
                     .fold(0.0, f32::max),
-            chains: (0..1usize << legs.len())
-                .map(|set| {
-                    let bones: Vec<usize> = (0..legs.len())
-                        .filter(|l| set & (1 << l) != 0)
-                        .flat_map(|l| [legs[l].hip, legs[l].knee, legs[l].ankle])
-                        .collect();
-                    skeleton.and_ancestors(&bones)
-                })
-                .collect(),
+            chain: skeleton.and_ancestors(&legs.iter().flat_map(|l| [l.hip, l.knee, l.ankle]).collect::<Vec<_>>()),
         })
     }
 }

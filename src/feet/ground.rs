@@ -104,8 +104,7 @@ impl Feet {
         out: &mut [Vec3],
     ) -> Result<()> {
         let (phase, _) = self.check(time, weights, local, root, scratch.len(), out.len())?;
-        let legs = self.legs.len();
-        self.skeleton.compose_subset_by(&self.chains[(1 << legs) - 1], |b| local[b], Some(root), scratch)?;
+        self.skeleton.compose_subset_by(&self.chain, |b| local[b], Some(root), scratch)?;
         for (l, (leg, o)) in self.legs.iter().zip(out.iter_mut()).enumerate() {
             let (c, lock) = self.target_at(l, phase, weights);
             *o = self.probe_point(l, c, lock, scratch[leg.ankle].position);

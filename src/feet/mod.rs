@@ -221,11 +221,9 @@ pub struct Feet {
     headings: Vec<f32>,
     /// How far from the walk's root a root may be: ten of its longest legs.
     root_range: f32,
-    /// For each set of legs (bit `l` for leg `l`), their bones and the
-    /// bones that carry them, ascending: what the pass composes when those
-    /// legs are planted (the pass composes every leg: it keeps a swinging
-    /// foot above the floor).
-    chains: Vec<Vec<usize>>,
+    /// The legs' bones and the bones that carry them, ascending: what the
+    /// pass composes (every leg: it keeps a swinging foot above the floor too).
+    chain: Vec<usize>,
 }
 
 impl Feet {
@@ -645,7 +643,7 @@ impl Feet {
         // only the legs and what carries them: the rest of the body is
         // neither read nor composed (a swinging foot is kept above the floor,
         // so every leg is)
-        let chain = &self.chains[(1 << legs) - 1];
+        let chain = &self.chain;
         // what the pass reads must be rotations of any non-zero length (the
         // compose normalises them; a zero one is refused before anything is written)
         self.skeleton.compose_subset_by(chain, |b| local[b], Some(*root), scratch)?;
