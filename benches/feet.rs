@@ -18,7 +18,9 @@
 //!   ground under each foot (bumps of a few cm, looked up beforehand at the
 //!   probe's points: the engine's lookup is not ours), everything included;
 //! - lookup: `Feet::apply_on_ground_with`, the same grounds handed back by
-//!   the lookup inside the pass (one composition instead of two).
+//!   the lookup inside the pass (one composition instead of two);
+//! - held: `Feet::apply_held`, the character's locks carried from call to
+//!   call (the times are taken in order of the set, so contacts come and go).
 //!
 //! On the built-in walk under the crouch at full weight, with the layer's
 //! footing, 1,024 times over 1.5 s; split by how many legs are planted. And
@@ -33,7 +35,7 @@ use std::time::Instant;
 
 use glam::{Quat, Vec3};
 use posewarp::builtin;
-use posewarp::feet::{Feet, FeetConfig, Ground, Leg, LegState};
+use posewarp::feet::{Feet, FeetConfig, FootLocks, Ground, Leg, LegState};
 use posewarp::io::bvh;
 use posewarp::layer::{Layer, LayerConfig, LiveWalk};
 use posewarp::skeleton::{ModelTransform, Skeleton};
@@ -181,6 +183,7 @@ fn measure(title: &str, skel: &Skeleton, walk: &posewarp::Clip, layer: &Layer, f
 
     let mut buf = vec![Quat::IDENTITY; n];
     let mut at = vec![Vec3::ZERO; legs.len()];
+    let mut locks = FootLocks::default();
     let mut run = |which: usize, set: &[usize]| -> f64 {
         let (rounds, iters) = (15, 20_000);
         time(rounds, iters, |k| {
@@ -192,6 +195,9 @@ fn measure(title: &str, skel: &Skeleton, walk: &posewarp::Clip, layer: &Layer, f
                 // the copy alone: subtracted from the others
                 0 => {}
                 1 => feet.apply_weights(times[i], &[1.0], &mut buf, &mut root, &mut scratch, &mut states).unwrap(),
+                6 => feet
+                    .apply_held(times[i], &[1.0], &mut locks, &mut buf, &mut root, &mut scratch, &mut states)
+                    .unwrap(),
                 4 => {
                     feet.probe(times[i], &[1.0], &buf, root, &mut scratch, &mut at).unwrap();
                     black_box(&at);
@@ -256,8 +262,8 @@ fn measure(title: &str, skel: &Skeleton, walk: &posewarp::Clip, layer: &Layer, f
     run(1, &all);
     println!("{title} ({n} bones; ns per character, two legs)");
     println!(
-        "  {:<24} {:>7} {:>9} {:>7} {:>10} {:>10} {:>7}",
-        "", "floor", "ozz-style", "ours", "ours/floor", "on ground", "lookup"
+        "  {:<24} {:>7} {:>9} {:>7} {:>10} {:>10} {:>7} {:>7}",
+        "", "floor", "ozz-style", "ours", "ours/floor", "on ground", "lookup", "held"
     );
     for (name, set) in [
         ("mean over 1,024 times", &all),
@@ -271,13 +277,14 @@ fn measure(title: &str, skel: &Skeleton, walk: &posewarp::Clip, layer: &Layer, f
         }
         let copy = run(0, set);
         let (ours, floor, peer) = (run(1, set) - copy, run(2, set) - copy, run(3, set) - copy);
-        let (ground, lookup) = (run(4, set) - copy, run(5, set) - copy);
+        let (ground, lookup, held) = (run(4, set) - copy, run(5, set) - copy, run(6, set) - copy);
         println!(
-            "  {name:<24} {floor:>7.0} {peer:>9.0} {ours:>7.0} {:>9.2}x {ground:>10.0} {lookup:>7.0}   ({} times; ozz-style {:.2}x ours; lookup {:.2}x ours)",
+            "  {name:<24} {floor:>7.0} {peer:>9.0} {ours:>7.0} {:>9.2}x {ground:>10.0} {lookup:>7.0} {held:>7.0}   ({} times; ozz-style {:.2}x ours; lookup {:.2}x ours; held {:.2}x ours)",
             ours / floor,
             set.len(),
             peer / ours,
-            lookup / ours
+            lookup / ours,
+            held / ours
         );
     }
 }
