@@ -124,9 +124,8 @@ add_test(NAME no_io_build
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/no_io
     "-DLIBS=${POSEWARP_NATIVE_LIBS}"
     -P ${CMAKE_CURRENT_SOURCE_DIR}/no_io.cmake)
-# cargo_test builds the same debug staticlib (with io) into the shared target
-# directory: the two never run at once, so the copy above is the no-io build's.
-set_tests_properties(no_io_build PROPERTIES TIMEOUT 900 RESOURCE_LOCK cargo_debug_staticlib)
+# (in the no-io profile's directory: it runs beside cargo_test)
+set_tests_properties(no_io_build PROPERTIES TIMEOUT 900)
 
 # The demo, headless, every view (see tests/demo.cmake).
 if(POSEWARP_BUILD_DEMO)
@@ -160,5 +159,5 @@ add_test(NAME cargo_test
           ${CARGO} test --workspace --manifest-path ${PROJECT_SOURCE_DIR}/Cargo.toml)
 # The two longest first (ctest starts tests of higher COST first): with -j2
 # they run side by side and the short ones fill in after the demo.
-set_tests_properties(cargo_test PROPERTIES TIMEOUT 1200 RESOURCE_LOCK cargo_debug_staticlib COST 1000)
+set_tests_properties(cargo_test PROPERTIES TIMEOUT 1200 COST 1000)
 set_tests_properties(installed_consumer native_libs PROPERTIES TIMEOUT 900)

@@ -1,17 +1,17 @@
 cmake_policy(VERSION 3.16)
-# Builds the staticlib with --no-default-features (dev profile, in the shared
-# target directory; copied out at once), compiles tests/c/no_io.c
+# Builds the staticlib with --no-default-features (the no-io profile: the dev
+# profile in a directory of its own, so it builds beside cargo test's), compiles tests/c/no_io.c
 # against include/posewarp.h with POSEWARP_NO_IO, links and runs it; then
 # checks that calling a file-format function does not compile there.
 execute_process(
   COMMAND ${CMAKE_COMMAND} -E env CARGO_TARGET_DIR=${TARGET_DIR}
-          ${CARGO} build -p posewarp-ffi --lib --no-default-features --manifest-path ${MANIFEST}
+          ${CARGO} build -p posewarp-ffi --lib --no-default-features --profile no-io --manifest-path ${MANIFEST}
   RESULT_VARIABLE rc ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "cargo build --no-default-features failed:\n${err}")
 endif()
 file(MAKE_DIRECTORY ${WORK_DIR})
-execute_process(COMMAND ${CMAKE_COMMAND} -E copy ${TARGET_DIR}/debug/libposewarp_ffi.a ${WORK_DIR}/libposewarp.a)
+execute_process(COMMAND ${CMAKE_COMMAND} -E copy ${TARGET_DIR}/no-io/libposewarp_ffi.a ${WORK_DIR}/libposewarp.a)
 set(libs)
 foreach(l IN LISTS LIBS)
   if(l STREQUAL "Threads::Threads")

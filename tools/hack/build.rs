@@ -1,0 +1,2 @@
+// Feature unification only: see Cargo.toml.
+fn main() {}
