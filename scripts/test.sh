@@ -27,6 +27,12 @@ export CARGO_TARGET_DIR="${CARGO_TARGET_DIR:-$PWD/target}"
 # Test builds keep line tables (backtraces name the line) but no full debug
 # info: much less to generate and link for the thirty test binaries.
 export CARGO_PROFILE_DEV_DEBUG="${CARGO_PROFILE_DEV_DEBUG:-line-tables-only}"
+# And the same for build scripts and proc macros: cargo builds a crate that is
+# both a host and a target dependency once, in the dev profile, and cargo
+# test has such crates (cbindgen's syn) where the library's build has not;
+# with the two profiles equal the host crates (and the core above them) are
+# one build for every cargo step, not one for cargo test and one for the rest.
+export CARGO_PROFILE_DEV_BUILD_OVERRIDE_DEBUG="${CARGO_PROFILE_DEV_BUILD_OVERRIDE_DEBUG:-$CARGO_PROFILE_DEV_DEBUG}"
 
 step "cargo fmt --check"
 cargo fmt --all -- --check
