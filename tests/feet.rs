@@ -610,24 +610,28 @@ fn the_footing_sees_the_engines_mask() {
     assert!(matches!(e, Error::CountMismatch { .. }), "{e}");
 }
 
-/// The largest step (cm) a knee makes off its hip-ankle line between two
-/// frames at `rate` over three cycles of the built-in walk, beyond the
+/// The largest step (cm) a knee makes off its hip-ankle line (along the
+/// hip-to-hip axis) between two
+/// frames at `rate` over three cycles of `walk` (a built-in clip), beyond the
 /// step the layer's own knee makes, with the pass on the layer's footing.
-fn knee_side_step(pose: &str, config: LayerConfig, rate: f32) -> f32 {
-    let (walk, skel) = (builtin::walk(), builtin::skeleton());
+fn knee_side_step(walk: &posewarp::Clip, pose: &str, config: LayerConfig, rate: f32) -> f32 {
+    let skel = builtin::skeleton();
     let clip = builtin::clip(pose).unwrap();
-    let layer = Layer::new(LiveWalk::new(&walk).unwrap(), &[&clip], config).unwrap();
+    let layer = Layer::new(LiveWalk::new(walk).unwrap(), &[&clip], config).unwrap();
     let legs = Leg::find(&skel);
-    let feet = Feet::new(&skel, &walk, &legs, FeetConfig::default()).unwrap().with_footing(&layer).unwrap();
+    let feet = Feet::new(&skel, walk, &legs, FeetConfig::default()).unwrap().with_footing(&layer).unwrap();
     let n = skel.bone_count();
     let (mut rot, mut scratch) =
         (vec![Quat::IDENTITY; n], vec![ModelTransform { rotation: Quat::IDENTITY, position: Vec3::ZERO }; n]);
     let mut states = vec![LegState::default(); legs.len()];
     let (mut joints_in, mut joints_out) = (vec![Vec3::ZERO; n], vec![Vec3::ZERO; n]);
+    // along the hip-to-hip axis (as the quality corpus measures it): a knee
+    // coming forward as its leg folds is not a sideways step
     let side = |j: &[Vec3], leg: &Leg| {
         let (h, k, a) = (j[leg.hip], j[leg.knee], j[leg.ankle]);
         let line = (a - h).normalize();
-        (k - h) - line * (k - h).dot(line)
+        let across = (j[legs[1].hip] - j[legs[0].hip]).normalize();
+        across * ((k - h) - line * (k - h).dot(line)).dot(across)
     };
     let mut last: Option<Vec<(Vec3, Vec3)>> = None;
     let mut worst = 0.0f32;
@@ -656,14 +660,21 @@ fn knees_do_not_flip_sideways() {
     // the walk's pole term cancelled in the IK and the bend flipped: the left
     // knee jumped about 14 cm sideways within 7 ms once a cycle under these
     // poses. Measured at 240 Hz on the knee's position, under both windows.
-    for pose in ["stoop", "sad", "arms_raised", "enthusiastic", "crouch"] {
-        for config in [LayerConfig::thesis(), LayerConfig::default()] {
-            let step = knee_side_step(pose, config, 240.0);
-            assert!(
-                step <= 1.0,
-                "{pose} ({:?}): a knee steps {step:.2} cm sideways in a 240th of a second",
-                config.window
-            );
+    // On the run the plan lifted the swinging foot of a leg the crouch had
+    // folded already while it was far above the floor (the plan rises ahead
+    // of the need), until the knee flipped: 17 cm in a 60th of a second.
+    for (name, walk) in [("walk", builtin::walk()), ("run", builtin::run())] {
+        for pose in ["stoop", "sad", "arms_raised", "enthusiastic", "crouch"] {
+            for config in [LayerConfig::thesis(), LayerConfig::default()] {
+                for rate in [60.0, 240.0] {
+                    let step = knee_side_step(&walk, pose, config, rate);
+                    assert!(
+                        step <= 1.0,
+                        "{name} under {pose} ({:?}): a knee steps {step:.2} cm sideways in 1/{rate} s",
+                        config.window
+                    );
+                }
+            }
         }
     }
 }

@@ -732,7 +732,7 @@ impl Feet {
                 // plans it (ahead of where the drop would put it under the
                 // floor, smoothly) and never below the floor
                 let mut a = scratch[leg.ankle];
-                let goal = (a.position.y + planned).max(floor);
+                let goal = lifted(a.position.y, planned, floor, self.lift_band(l));
                 if goal > a.position.y {
                     let goal = Vec3::new(a.position.x, goal, a.position.z);
                     let unreachable = self.lift(l, goal, a.rotation, local, scratch);
@@ -796,7 +796,7 @@ impl Feet {
                 self.compose_leg(l, local, scratch);
                 let a = scratch[leg.ankle];
                 ankle = Some(a);
-                let goal = (a.position.y + (1.0 - c) * planned).max(floor);
+                let goal = lifted(a.position.y, (1.0 - c) * planned, floor, self.lift_band(l));
                 if goal > a.position.y {
                     let goal = Vec3::new(a.position.x, goal, a.position.z);
                     unreachable = self.lift(l, goal, a.rotation, local, scratch);
@@ -844,6 +844,12 @@ impl Feet {
         local[leg.ankle] = (calf.inverse() * (turn * a.rotation)).normalize();
     }
 
+    /// How far over the floor a planned lift raises leg `l`'s foot at most.
+    #[inline(always)]
+    fn lift_band(&self, l: usize) -> f32 {
+        LIFT_BAND * (self.lengths[l][0] + self.lengths[l][1])
+    }
+
     /// Leg `l`'s thigh, calf and foot model transforms in `m` from their
     /// rotations in `local`, below its hip (as `m` has it) and the hip's parent.
     fn compose_leg(&self, l: usize, local: &[Quat], m: &mut [ModelTransform]) {
@@ -857,6 +863,30 @@ impl Feet {
         m[leg.knee] = ModelTransform { rotation: calf, position: knee };
         m[leg.ankle] = ModelTransform { rotation: calf * local[leg.ankle], position: knee + calf * offsets[leg.ankle] };
     }
+}
+
+/// Where a foot at height `y` goes with the lift `planned` over a floor at
+/// `floor`: raised by the plan, but not above `band` over the floor (a foot
+/// higher than that is left where it is), and never below the floor. The
+/// plan rises ahead of the need, so without the band it lifted feet far
+/// above the floor and folded legs the pose had bent already until their
+/// knees flipped sideways (a crouch on the run: 17 cm in a frame).
+#[inline(always)]
+fn lifted(y: f32, planned: f32, floor: f32, band: f32) -> f32 {
+    // smoothly (C1, over a tenth of the band each side) where the foot
+    // comes into the band and where the plan meets its top
+    let k = LIFT_SMOOTH * band;
+    let x = floor + band - y;
+    let room = if x <= -k {
+        0.0
+    } else if x >= k {
+        x
+    } else {
+        (x + k) * (x + k) / (4.0 * k)
+    };
+    let h = (0.5 + 0.5 * (room - planned) / k).clamp(0.0, 1.0);
+    let lift = room + (planned - room) * h - k * h * (1.0 - h);
+    (y + lift.max(0.0)).max(floor)
 }
 
 /// The most the pelvis goes down beyond the pose's drop so a planted leg
@@ -882,6 +912,14 @@ fn capped_drop(down: f32, reach: f32) -> f32 {
 /// warped leg's own reach, if further, so a leg the pose holds straight
 /// reaches its target.
 const HIP_REACH: f32 = 0.985;
+
+/// A planned lift raises a foot to at most this share of the leg's length
+/// over the floor ([`lifted`]).
+const LIFT_BAND: f32 = 0.3;
+
+/// The share of the band over which [`lifted`] rounds its corners (the
+/// whole band: the CMU 01_01 knee then turns no faster than without it).
+const LIFT_SMOOTH: f32 = 1.0;
 
 /// Whether every component of every rotation is finite. The fast path sums
 /// them (four lanes, four sums in flight: about one add per rotation): a

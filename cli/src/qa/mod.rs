@@ -884,6 +884,16 @@ sideways step was, until then, its step off the hip-ankle line in any
 direction, bending included: 408 cases over 1 cm; the ground was the walk's
 lowest over the frames measured, not the whole walk).
 
+The lift's band (2026-12-20, later): the plan rises ahead of the need, so
+it lifted feet far above the floor, and on a leg the pose had folded (the
+crouch on the run) the knee flipped sideways, 17 cm in a frame; a planned
+lift now raises a foot to at most 0.3 of the leg's length over the floor
+(smoothly). Knee sideways over 1 cm a frame: 123 cases before, 120 after
+(its worst 37.8 cm to 19.8), knee bend over 5 degrees: 183 to 178, nothing
+else changed. Of the 120, 49 are 01_03's first frame, a T-pose the capture
+steps out of in one frame (the output's knee moves further than the
+layer's there).
+
 Before issue #25's first fixes the same corpus (8 cases a clip) measured,
 at weight 0.5: skate 27.0 cm, sinking 8.1 cm (the pass blended the solved
 leg with the warped one by contact weight x layer weight); with an
