@@ -157,3 +157,66 @@ fn the_pass_on_cmu_01_01() {
     // reach 20, so the bound is on what the pass adds to them
     assert!(added <= 5.0, "the pass adds {added} degrees per frame to a knee");
 }
+
+#[test]
+fn a_weight_coming_back_from_0_does_not_bend_a_straight_planted_leg_at_once() {
+    // (#25, knee bend) where the capture's planted leg was straighter than
+    // the hip's reach allowance (0.985 of the leg), the extra drop bent it
+    // in the first frame the weight was above 0: Boxing_Toes' knee turned
+    // 15.4 degrees in a 60th of a second, in every pose (the pose has no
+    // share yet). The held pass, the weight at 0 and then ramping up from
+    // frames drawn by a seeded generator; the knee's bend a frame against
+    // the layer output's own, as the quality corpus measures it.
+    use posewarp::feet::FootLocks;
+    for (file, pose_at) in [("Boxing_Toes.bvh", 8.071f32), ("01_01.bvh", 5.0)] {
+        let walk = bvh::load(data::bvh(file)).unwrap();
+        let (skel, clip) = (&walk.skeleton, &walk.clip);
+        let legs = Leg::find(skel);
+        let leg_len = skel.offsets()[legs[0].knee].length() + skel.offsets()[legs[0].ankle].length();
+        let pose = clip.pose_at(pose_at).unwrap();
+        let layer = Layer::new(LiveWalk::new(clip).unwrap(), &[&pose], LayerConfig::default()).unwrap();
+        let feet =
+            Feet::new(skel, clip, &legs, FeetConfig::for_leg_length(leg_len)).unwrap().with_footing(&layer).unwrap();
+        let n = skel.bone_count();
+        let mut scratch = vec![ModelTransform { rotation: Quat::IDENTITY, position: Vec3::ZERO }; n];
+        let mut states = vec![LegState::default(); legs.len()];
+        let (mut before, mut after) = (vec![Quat::IDENTITY; n], vec![Quat::IDENTITY; n]);
+        let (mut j_in, mut j_out) = (vec![Vec3::ZERO; n], vec![Vec3::ZERO; n]);
+        let bend = |j: &[Vec3], leg: &Leg| (j[leg.knee] - j[leg.hip]).angle_between(j[leg.ankle] - j[leg.knee]);
+        let mut seed = 0x2545_f491_4f6c_dd1du64;
+        let (mut worst, mut at) = (0.0f32, 0.0f32);
+        for _ in 0..24 {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            let on = 0.5 + (seed >> 40) as f32 / (1u64 << 24) as f32 * (clip.duration().min(12.0) - 1.0);
+            let mut locks = FootLocks::default();
+            let mut last: Option<Vec<(f32, f32)>> = None;
+            for f in 0..12 {
+                let t = on - 2.0 / 60.0 + f as f32 / 60.0;
+                let w = ((t - on) / 0.5).clamp(0.0, 1.0);
+                layer.evaluate(t, &[w], None, &mut before).unwrap();
+                after.copy_from_slice(&before);
+                let root0 = clip.position(0, t).unwrap();
+                let mut root = root0.unwrap();
+                feet.apply_held(t, &[w], &mut locks, &mut after, &mut root, &mut scratch, &mut states).unwrap();
+                skel.joint_positions_from(&before, root0, &mut scratch, &mut j_in).unwrap();
+                skel.joint_positions_from(&after, Some(root), &mut scratch, &mut j_out).unwrap();
+                let now: Vec<(f32, f32)> = legs.iter().map(|leg| (bend(&j_in, leg), bend(&j_out, leg))).collect();
+                if let Some(prev) = &last {
+                    for (p, q) in prev.iter().zip(&now) {
+                        let added = ((q.1 - p.1).abs() - (q.0 - p.0).abs()).to_degrees();
+                        if added > worst {
+                            (worst, at) = (added, t);
+                        }
+                    }
+                }
+                last = Some(now);
+            }
+        }
+        eprintln!(
+            "{file}: a weight coming back from 0 bends a knee at most {worst:.2} degrees a frame faster than its input"
+        );
+        assert!(worst <= 5.0, "{file}: a knee bends {worst:.1} degrees a frame faster than its input at t = {at:.3}");
+    }
+}

@@ -705,7 +705,7 @@ impl Feet {
                 continue;
             }
             let hip = scratch[leg.hip].position - Vec3::Y * drop;
-            let reach = HIP_REACH * (self.lengths[l][0] + self.lengths[l][1]);
+            let reach = self.hip_reach(l, scratch);
             let (dx2, dy) = (((t - hip) * Vec3::new(1.0, 0.0, 1.0)).length_squared(), hip.y - t.y);
             if dx2 + dy * dy > reach * reach {
                 // down until the hip is within reach; past reach horizontally,
@@ -754,7 +754,7 @@ impl Feet {
             // and comes towards the hip, so it slides (skate) rather than the
             // pelvis going down to the ground
             let hip = scratch[leg.hip].position;
-            let reach = HIP_REACH * (self.lengths[l][0] + self.lengths[l][1]);
+            let reach = self.hip_reach(l, scratch);
             let flat = (target - hip) * Vec3::new(1.0, 0.0, 1.0);
             let dy = hip.y - target.y;
             let most = (reach * reach - dy * dy).max(0.0).sqrt();
@@ -842,6 +842,18 @@ impl Feet {
         self.compose_leg(l, local, m);
         let calf = m[leg.knee].rotation;
         local[leg.ankle] = (calf.inverse() * (turn * a.rotation)).normalize();
+    }
+
+    /// How far from its target leg `l`'s hip may be (model transforms in
+    /// `m`, the pose's): [`HIP_REACH`] of the leg's length, or as far as the
+    /// pose's own leg reaches if further (up to its length), so a leg the
+    /// pose holds straighter than that is not bent by the pass: at a weight
+    /// coming back from 0 the walk's own straight leg was, in one frame.
+    #[inline(always)]
+    fn hip_reach(&self, l: usize, m: &[ModelTransform]) -> f32 {
+        let leg = &self.legs[l];
+        let full = self.lengths[l][0] + self.lengths[l][1];
+        (HIP_REACH * full).max((m[leg.ankle].position - m[leg.hip].position).length().min(full))
     }
 
     /// How far over the floor a planned lift raises leg `l`'s foot at most.

@@ -894,6 +894,15 @@ else changed. Of the 120, 49 are 01_03's first frame, a T-pose the capture
 steps out of in one frame (the output's knee moves further than the
 layer's there).
 
+The hip's reach (the same day): a planted leg the pose holds straighter
+than 0.985 of its length was bent by an extra pelvis drop, also in the
+first frame a weight came back from 0 (Boxing_Toes under the smooth ramp:
+the knee 15.4 degrees in a frame, in every pose); the hip may now be as far
+from the lock as the pose's own leg reaches. Knee bend over 5 degrees a
+frame 178 -> 180 cases (Boxing_Toes' ramps 18 -> 7, the built-in walk at
+weight 1 up by 8, each under 6.6), knee sideways 120 -> 117, skate 32 -> 31
+(its worst, an unreachable 01_03 contact, 25.4 -> 26.8 cm).
+
 Before issue #25's first fixes the same corpus (8 cases a clip) measured,
 at weight 0.5: skate 27.0 cm, sinking 8.1 cm (the pass blended the solved
 leg with the warped one by contact weight x layer weight); with an
