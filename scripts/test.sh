@@ -36,19 +36,10 @@ export CARGO_PROFILE_DEV_BUILD_OVERRIDE_DEBUG="${CARGO_PROFILE_DEV_BUILD_OVERRID
 
 step "cargo fmt --check"
 cargo fmt --all -- --check
-step "cargo clippy and cargo doc (beside the CMake build below)"
-# Lints and docs share nothing with the builds (they check, they do not
-# compile), so they run in a target directory of their own beside the CMake
-# build, filling the cores its serial steps leave idle; their verdict is
-# waited for after it.
-lints_log=$(mktemp)
-(
-  export CARGO_TARGET_DIR="$CARGO_TARGET_DIR/lints"
-  cargo clippy --workspace --all-targets --quiet -- -D warnings
-  RUSTDOCFLAGS="-D warnings" cargo doc --no-deps -p posewarp -p posewarp-ffi --quiet
-) >"$lints_log" 2>&1 &
-lints=$!
-trap 'kill "$lints" 2>/dev/null || true' EXIT
+step "cargo clippy"
+cargo clippy --workspace --all-targets --quiet -- -D warnings
+step "cargo doc (broken links fail)"
+RUSTDOCFLAGS="-D warnings" cargo doc --no-deps -p posewarp -p posewarp-ffi --quiet
 
 build=build-test
 step "cmake ($build)"
@@ -59,15 +50,6 @@ step "cmake ($build)"
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DPOSEWARP_CARGO_TARGET_DIR="$CARGO_TARGET_DIR" \
   -DPOSEWARP_CARGO_PROFILE=dev -DPOSEWARP_CLI_CARGO_PROFILE=dev >/dev/null
 cmake --build "$build" -j"$(nproc)"
-
-step "cargo clippy and cargo doc: their verdict"
-if ! wait "$lints"; then
-  cat "$lints_log"
-  echo "posewarp: cargo clippy -D warnings or cargo doc -D warnings failed (above)" >&2
-  exit 1
-fi
-cat "$lints_log"
-rm -f "$lints_log"
 
 step "C and C++ tests under ASan + UBSan (build-asan)"
 # (the library the build above made: nothing of Rust is built again)
