@@ -20,7 +20,8 @@
 //! (the original's arithmetic); `morph`; `warp` (orchestration); `layer` (the
 //! live layer); `feet` (contacts, pelvis drop, leg IK); `job` (the per-frame
 //! calls as ozz-style jobs); `compose` (jog blends,
-//! band warps, the time warp in either mode); `motion` (what exporters
+//! band warps, the time warp in either mode); `gait` (locomotion cycles
+//! blended in step by speed); `motion` (what exporters
 //! sample); `builtin`, `io`.
 //!
 //! ```
@@ -46,6 +47,7 @@ pub mod error;
 pub mod euler;
 pub mod feet;
 pub mod filter;
+pub mod gait;
 #[cfg(feature = "io")]
 pub mod io;
 pub mod job;

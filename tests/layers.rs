@@ -21,6 +21,7 @@ const LAYERS: &[&str] = &[
     "feet",     // contacts, pelvis drop, leg IK after the warp
     "job",      // the per-frame calls in ozz's job shape
     "compose",  // jog blends, band warps
+    "gait",     // locomotion cycles blended in step by speed
     "motion",   // what exporters sample: clips, warps, layers
     "builtin", "io", // data in and out
 ];

@@ -25,6 +25,8 @@ mod feet_export;
 mod feet_ground;
 #[path = "filter.rs"]
 mod filter;
+#[path = "gait.rs"]
+mod gait;
 #[path = "ik.rs"]
 mod ik;
 #[path = "io_bvh.rs"]

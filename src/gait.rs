@@ -1,0 +1,377 @@
+//! Live gait blending (issue #28, first part): two or more locomotion cycles
+//! (a walk, a run, any a user brings) aligned once, then blended per frame in
+//! step at any speed between them.
+//!
+//! Alignment, at build: each cycle's sync markers are where each thigh
+//! swings furthest (where a foot reaches out to land); every cycle is timed from its first leg's
+//! marker, and between markers the time-warp DP of thesis 6.5
+//! ([`crate::timewarp::warp`]) aligns the first leg's thigh with the
+//! first (slowest) cycle's, so each cycle has one time map from the gait's
+//! phase to its own time. Blending two cycles frame for frame at the same
+//! share of their durations cancels their swings (thesis 6.5); in step it
+//! keeps them.
+//!
+//! Per frame: a speed gives blend weights ([`GaitSet::weights_for_speed`]),
+//! the weights a cycle duration ([`GaitSet::duration`]), the phase advances
+//! by the frame's time over it ([`GaitSet::advance`]), and
+//! [`GaitSet::evaluate`] writes the blended rotations into the caller's
+//! buffer (no allocation).
+
+use glam::{Quat, Vec3};
+
+use crate::clip::Clip;
+use crate::error::{Error, Result, finite};
+use crate::euler::{Channel, Signals};
+use crate::feet::{Feet, FeetConfig, Leg};
+use crate::morph::MorphData;
+use crate::sample::SampleWindow;
+use crate::skeleton::Skeleton;
+use crate::timewarp::{WorkParams, warp};
+
+/// Samples of the gait's phase in each cycle's time map.
+const PHASES: usize = 256;
+
+/// The rate (samples a second) at which the cycles' channels are sampled for
+/// the alignment.
+const ALIGN_RATE: f32 = 60.0;
+
+/// The most cycles a gait set holds.
+pub const MAX_CYCLES: usize = 8;
+
+/// One cycle of a gait set: the clip, its speed and its time map.
+#[derive(Debug, Clone)]
+struct Cycle {
+    clip: Clip,
+    duration: f32,
+    speed: f32,
+    /// The cycle's time (from its first marker) at each of the gait's
+    /// [`PHASES`] + 1 phase samples: non-decreasing, from 0 to `duration`.
+    times: Vec<f32>,
+    /// The clip's time of its first marker.
+    offset: f32,
+}
+
+/// Two or more locomotion cycles on one skeleton, aligned for blending in
+/// step. Read-only after build: any number of threads may evaluate it.
+#[derive(Debug, Clone)]
+pub struct GaitSet {
+    cycles: Vec<Cycle>,
+    bones: usize,
+}
+
+impl GaitSet {
+    /// Builds a gait set from `cycles` (each one loop of an in-place or
+    /// travelling locomotion clip on `skeleton`, legs found by name),
+    /// ordered by speed. Fails for fewer than two cycles or more than
+    /// [`MAX_CYCLES`], a clip of another bone count, a skeleton without two
+    /// legs, a cycle whose feet land in another order than the first's, or
+    /// two cycles of the same speed.
+    pub fn new(skeleton: &Skeleton, cycles: &[&Clip]) -> Result<GaitSet> {
+        if cycles.len() < 2 || cycles.len() > MAX_CYCLES {
+            return Err(Error::TooLarge {
+                what: format!("a gait set of {} cycles (two to {MAX_CYCLES})", cycles.len()),
+            });
+        }
+        let legs = Leg::find(skeleton);
+        if legs.len() < 2 {
+            return Err(Error::UnknownName {
+                name: "two legs for the gait's sync markers (none found by name)".into(),
+            });
+        }
+        let leg_length = {
+            let o = skeleton.offsets();
+            o[legs[0].knee].length() + o[legs[0].ankle].length()
+        };
+        let mut built = Vec::with_capacity(cycles.len());
+        for clip in cycles {
+            if clip.bone_count() != skeleton.bone_count() {
+                return Err(Error::BoneCountMismatch { expected: skeleton.bone_count(), found: clip.bone_count() });
+            }
+            let feet = Feet::new(skeleton, clip, &legs, FeetConfig::for_leg_length(leg_length))?;
+            let duration = clip.duration();
+            let travel = {
+                let p = |t: f32| clip.position(0, t).ok().flatten().unwrap_or(Vec3::ZERO);
+                (p(duration) - p(0.0)) * Vec3::new(1.0, 0.0, 1.0)
+            };
+            let speed = if feet.root_velocity() != Vec3::ZERO {
+                feet.root_velocity().length()
+            } else {
+                travel.length() / duration
+            };
+            built.push((*clip, duration, speed, signals(clip, duration)?));
+        }
+        built.sort_by(|a, b| a.2.total_cmp(&b.2));
+        for pair in built.windows(2) {
+            if pair[1].2 - pair[0].2 <= 1e-3 * pair[1].2.max(1e-6) {
+                return Err(Error::InvalidWeight { what: "gait cycles of the same speed".into(), value: pair[0].2 });
+            }
+        }
+        let all: Vec<Signals> = built.iter().map(|b| b.3.clone()).collect();
+        let ch = main_channel(&all, legs[0].hip);
+        let marks: Vec<Vec<f32>> = built.iter().map(|b| markers(&b.3, b.1, &legs[..2], ch)).collect();
+        // the first (slowest) cycle is the reference: its markers, relative
+        // to its first, are the gait's
+        let (_, ref_duration, _, ref_signals) = &built[0];
+        let mut out = Vec::with_capacity(built.len());
+        for (k, (clip, duration, speed, sig)) in built.iter().enumerate() {
+            let times = if k == 0 {
+                (0..=PHASES).map(|i| i as f32 / PHASES as f32 * duration).collect()
+            } else {
+                time_map(
+                    (legs[0].hip, ch),
+                    (ref_signals, *ref_duration, &marks[0]),
+                    (sig, *duration, &marks[k]),
+                    &WorkParams::default(),
+                )?
+            };
+            out.push(Cycle { clip: Clip::clone(clip), duration: *duration, speed: *speed, times, offset: marks[k][0] });
+        }
+        Ok(GaitSet { cycles: out, bones: skeleton.bone_count() })
+    }
+
+    /// How many cycles the set holds (the length of a weights slice).
+    pub fn cycle_count(&self) -> usize {
+        self.cycles.len()
+    }
+
+    /// Each cycle's speed (skeleton units a second), slowest first: the
+    /// order of the weights.
+    pub fn speeds(&self) -> impl Iterator<Item = f32> + '_ {
+        self.cycles.iter().map(|c| c.speed)
+    }
+
+    /// The blend weights for `speed` into `out` (one per cycle): the two
+    /// cycles either side of it, linearly; below the slowest the slowest
+    /// alone, above the fastest the fastest alone. Returns the duration of
+    /// the blended cycle. Fails for a non-finite speed or a slice of
+    /// another length.
+    pub fn weights_for_speed(&self, speed: f32, out: &mut [f32]) -> Result<f32> {
+        finite(speed, || "gait speed".into())?;
+        if out.len() != self.cycles.len() {
+            return Err(Error::CountMismatch { what: "gait weights", expected: self.cycles.len(), found: out.len() });
+        }
+        out.fill(0.0);
+        let last = self.cycles.len() - 1;
+        let upper = self.cycles.iter().position(|c| c.speed >= speed).unwrap_or(last + 1);
+        if upper == 0 {
+            out[0] = 1.0;
+        } else if upper > last {
+            out[last] = 1.0;
+        } else {
+            let (a, b) = (self.cycles[upper - 1].speed, self.cycles[upper].speed);
+            let w = ((speed - a) / (b - a)).clamp(0.0, 1.0);
+            out[upper - 1] = 1.0 - w;
+            out[upper] = w;
+        }
+        self.duration(out)
+    }
+
+    /// The duration of the cycle the weights blend (the weighted mean of the
+    /// cycles' durations). Fails for weights of another count, not finite,
+    /// negative or summing to 0.
+    pub fn duration(&self, weights: &[f32]) -> Result<f32> {
+        let sum = self.check_weights(weights)?;
+        Ok(weights.iter().zip(&self.cycles).map(|(w, c)| w * c.duration).sum::<f32>() / sum)
+    }
+
+    /// The gait's phase (in [0, 1)) `dt` seconds after `phase` at these
+    /// weights: the phase moves at one cycle per [`GaitSet::duration`].
+    pub fn advance(&self, phase: f32, dt: f32, weights: &[f32]) -> Result<f32> {
+        finite(phase, || "gait phase".into())?;
+        finite(dt, || "gait time step".into())?;
+        let d = self.duration(weights)?;
+        Ok((phase + dt / d).rem_euclid(1.0))
+    }
+
+    /// The time in cycle `cycle`'s clip at the gait's `phase` (any finite
+    /// value; whole cycles wrap).
+    pub fn cycle_time(&self, cycle: usize, phase: f32) -> Result<f32> {
+        finite(phase, || "gait phase".into())?;
+        let c = self.cycles.get(cycle).ok_or(Error::IndexOutOfRange {
+            what: "gait cycle",
+            index: cycle,
+            len: self.cycles.len(),
+        })?;
+        Ok(c.time_at(phase))
+    }
+
+    /// The blended rotations at the gait's `phase` into `out` (one per bone):
+    /// each cycle at its own time for that phase, blended by `weights`
+    /// (normalised; a cycle at weight 0 is not read). `scratch` holds one
+    /// cycle's rotations (one per bone). No allocation.
+    pub fn evaluate(&self, phase: f32, weights: &[f32], scratch: &mut [Quat], out: &mut [Quat]) -> Result<()> {
+        finite(phase, || "gait phase".into())?;
+        let sum = self.check_weights(weights)?;
+        for (what, len) in [("gait output rotations", out.len()), ("gait scratch rotations", scratch.len())] {
+            if len != self.bones {
+                return Err(Error::CountMismatch { what, expected: self.bones, found: len });
+            }
+        }
+        let mut first = true;
+        for (c, &w) in self.cycles.iter().zip(weights) {
+            if w == 0.0 {
+                continue;
+            }
+            c.clip.rotations(c.time_at(phase), scratch)?;
+            let w = w / sum;
+            if first {
+                for (o, q) in out.iter_mut().zip(scratch.iter()) {
+                    *o = *q * w;
+                }
+                first = false;
+            } else {
+                for (o, q) in out.iter_mut().zip(scratch.iter()) {
+                    // the same hemisphere as the sum so far
+                    let s = if o.dot(*q) < 0.0 { -w } else { w };
+                    *o += *q * s;
+                }
+            }
+        }
+        for o in out.iter_mut() {
+            *o = o.normalize();
+        }
+        Ok(())
+    }
+
+    fn check_weights(&self, weights: &[f32]) -> Result<f32> {
+        if weights.len() != self.cycles.len() {
+            return Err(Error::CountMismatch {
+                what: "gait weights",
+                expected: self.cycles.len(),
+                found: weights.len(),
+            });
+        }
+        let mut sum = 0.0;
+        for &w in weights {
+            finite(w, || "gait weight".into())?;
+            if w < 0.0 {
+                return Err(Error::InvalidWeight { what: "gait weight (at least 0)".into(), value: w });
+            }
+            sum += w;
+        }
+        if sum <= 0.0 || !sum.is_finite() {
+            return Err(Error::InvalidWeight { what: "gait weights (their sum above 0)".into(), value: sum });
+        }
+        Ok(sum)
+    }
+}
+
+impl Cycle {
+    /// The clip's time at the gait's `phase`.
+    fn time_at(&self, phase: f32) -> f32 {
+        let u = phase.rem_euclid(1.0) * PHASES as f32;
+        let i = (u as usize).min(PHASES - 1);
+        let f = u - i as f32;
+        let t = self.times[i] + (self.times[i + 1] - self.times[i]) * f;
+        (self.offset + t).rem_euclid(self.duration)
+    }
+}
+
+/// The cycle's sync markers: one time per leg, in leg order, where its
+/// thigh swings furthest (the maximum of channel `ch` of the thigh, the
+/// channel that moves most): where the foot reaches out to land. (The
+/// feet's contacts would be the issue's markers, but they are not found on
+/// every cycle: the built-in run's left foot moves in stance.)
+fn markers(signals: &Signals, duration: f32, legs: &[Leg], ch: Channel) -> Vec<f32> {
+    legs.iter()
+        .map(|leg| {
+            let v = signals.channel(leg.hip, ch);
+            let n = v.len() - 1; // the last sample is the first's time again
+            let k = (0..n).max_by(|&a, &b| v[a].total_cmp(&v[b])).unwrap_or(0);
+            k as f32 * duration / n as f32
+        })
+        .collect()
+}
+
+/// The channel of `thigh` that moves most over all `cycles`' signals.
+fn main_channel(cycles: &[Signals], thigh: usize) -> Channel {
+    let var = |v: &[f32]| {
+        let m = v.iter().sum::<f32>() / v.len() as f32;
+        v.iter().map(|x| (x - m) * (x - m)).sum::<f32>()
+    };
+    let total = |c: Channel| cycles.iter().map(|s| var(s.channel(thigh, c))).sum::<f32>();
+    Channel::ALL.into_iter().max_by(|&a, &b| total(a).total_cmp(&total(b))).unwrap_or(Channel::Pitch)
+}
+
+/// The clip's channels over one cycle at [`ALIGN_RATE`].
+fn signals(clip: &Clip, duration: f32) -> Result<Signals> {
+    let window = SampleWindow { start: 0.0, end: duration, rate: ALIGN_RATE };
+    Ok(MorphData::from_clip(clip, window)?.signals().clone())
+}
+
+/// A channel's value at cycle time `t` (wrapping), linearly between samples.
+fn value_at(v: &[f32], duration: f32, t: f32) -> f32 {
+    let n = v.len() - 1; // the last sample is the cycle's end, the first's time again
+    let u = t.rem_euclid(duration) / duration * n as f32;
+    let i = (u as usize).min(n - 1);
+    let f = u - i as f32;
+    v[i] + (v[i + 1] - v[i]) * f
+}
+
+/// The time map of cycle `c` onto the reference `r`: at each of the gait's
+/// phase samples, `c`'s time (from its first marker). Markers first (each
+/// marker of `r` maps to `c`'s), then the DP between them.
+fn time_map(
+    thigh: (usize, Channel),
+    r: (&Signals, f32, &[f32]),
+    c: (&Signals, f32, &[f32]),
+    params: &WorkParams,
+) -> Result<Vec<f32>> {
+    let (rs, rd, rm) = r;
+    let (cs, cd, cm) = c;
+    let (bone, ch) = thigh;
+    let (rv, cv) = (rs.channel(bone, ch), cs.channel(bone, ch));
+    // markers relative to the first, increasing; the cycle's end closes the loop
+    let rel = |m: &[f32], d: f32| -> Vec<f32> {
+        let mut v: Vec<f32> = m.iter().map(|&t| (t - m[0]).rem_euclid(d)).collect();
+        v.push(d);
+        v
+    };
+    let (ra, ca) = (rel(rm, rd), rel(cm, cd));
+    for w in [&ra, &ca] {
+        if w.windows(2).any(|p| p[1] <= p[0]) {
+            return Err(Error::InvalidHierarchy {
+                bone: 0,
+                reason: "gait cycles whose feet land in different orders (or at once)".into(),
+            });
+        }
+    }
+    // per segment: both sides sampled alike, the DP's path, then for each of
+    // the reference's samples the mean of the cycle's samples it meets
+    let mut seg_maps: Vec<Vec<f32>> = Vec::with_capacity(ra.len() - 1);
+    for k in 0..ra.len() - 1 {
+        let (r0, r1, c0, c1) = (ra[k], ra[k + 1], ca[k], ca[k + 1]);
+        let s = (((r1 - r0) * ALIGN_RATE) as usize).max(8);
+        let sample = |v: &[f32], d: f32, off: f32, a: f32, b: f32| -> Vec<f32> {
+            (0..s).map(|i| value_at(v, d, off + a + (b - a) * i as f32 / (s - 1) as f32)).collect()
+        };
+        let target = sample(rv, rd, rm[0], r0, r1);
+        let source = sample(cv, cd, cm[0], c0, c1);
+        let path = warp(&target, &source, (r1 - r0) / (s - 1) as f32, params)?.path;
+        let (mut sum, mut count) = (vec![0.0f32; s], vec![0u32; s]);
+        for (i, j) in path {
+            sum[i] += j as f32;
+            count[i] += 1;
+        }
+        let map: Vec<f32> =
+            sum.iter().zip(&count).map(|(&x, &n)| c0 + (c1 - c0) * (x / n.max(1) as f32) / (s - 1) as f32).collect();
+        seg_maps.push(map);
+    }
+    let mut times = Vec::with_capacity(PHASES + 1);
+    for i in 0..=PHASES {
+        let tr = i as f32 / PHASES as f32 * rd;
+        let k = ra.partition_point(|&m| m <= tr).clamp(1, ra.len() - 1) - 1;
+        let map = &seg_maps[k];
+        let u = ((tr - ra[k]) / (ra[k + 1] - ra[k])).clamp(0.0, 1.0) * (map.len() - 1) as f32;
+        let j = (u as usize).min(map.len() - 2);
+        let f = u - j as f32;
+        times.push(map[j] + (map[j + 1] - map[j]) * f);
+    }
+    // exact ends and never backwards
+    times[0] = 0.0;
+    times[PHASES] = cd;
+    for i in 1..=PHASES {
+        times[i] = times[i].max(times[i - 1]);
+    }
+    Ok(times)
+}

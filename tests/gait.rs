@@ -1,0 +1,142 @@
+//! Live gait blending (#28): cycles aligned by their feet's landings and the
+//! time-warp DP between them, blended in step at any speed.
+
+use glam::{Quat, Vec3};
+use posewarp::Error;
+use posewarp::builtin;
+use posewarp::feet::Leg;
+use posewarp::gait::GaitSet;
+
+/// The thigh's swing over one cycle of a pose sequence: the largest angle
+/// between two of its directions in the pelvis' frame (radians).
+fn swing(frames: &[Vec<Quat>], thigh: usize, knee_offset: Vec3) -> f32 {
+    let dirs: Vec<Vec3> = frames.iter().map(|r| (r[thigh] * knee_offset).normalize()).collect();
+    let mut most = 0.0f32;
+    for a in &dirs {
+        for b in &dirs {
+            most = most.max(a.angle_between(*b));
+        }
+    }
+    most
+}
+
+#[test]
+fn a_blend_in_step_keeps_the_thighs_swing() {
+    // (#28, 2) blending a walk and a run frame for frame at the same share of
+    // their cycles cancels their swings; in step (the gait set's alignment)
+    // at 25, 50 and 75 % the thigh keeps at least 90 % of its inputs' mean
+    // swing (the figure)
+    let (skel, walk, run) = (builtin::skeleton(), builtin::walk(), builtin::run());
+    let gait = GaitSet::new(&skel, &[&walk, &run]).unwrap();
+    assert_eq!(gait.cycle_count(), 2);
+    let legs = Leg::find(&skel);
+    let n = skel.bone_count();
+    let (mut scratch, mut out) = (vec![Quat::IDENTITY; n], vec![Quat::IDENTITY; n]);
+    let samples = 120;
+    let sample_clip = |clip: &posewarp::Clip| -> Vec<Vec<Quat>> {
+        (0..samples)
+            .map(|k| {
+                let mut r = vec![Quat::IDENTITY; n];
+                clip.rotations(clip.duration() * k as f32 / samples as f32, &mut r).unwrap();
+                r
+            })
+            .collect()
+    };
+    let (walk_frames, run_frames) = (sample_clip(&walk), sample_clip(&run));
+    for leg in &legs {
+        let knee = skel.offsets()[leg.knee];
+        let (sw, sr) = (swing(&walk_frames, leg.hip, knee), swing(&run_frames, leg.hip, knee));
+        for w in [0.25f32, 0.5, 0.75] {
+            let weights = [1.0 - w, w];
+            let mut blended = Vec::with_capacity(samples);
+            let mut naive = Vec::with_capacity(samples);
+            for k in 0..samples {
+                let phase = k as f32 / samples as f32;
+                gait.evaluate(phase, &weights, &mut scratch, &mut out).unwrap();
+                blended.push(out.clone());
+                // frame for frame: the same share of each cycle, from its start
+                let (a, b) = (&walk_frames[k], &run_frames[k]);
+                naive.push(a.iter().zip(b).map(|(p, q)| p.slerp(*q, w)).collect::<Vec<Quat>>());
+            }
+            let mean = (1.0 - w) * sw + w * sr;
+            let (kept, kept_naive) = (swing(&blended, leg.hip, knee) / mean, swing(&naive, leg.hip, knee) / mean);
+            eprintln!(
+                "thigh {} at {w}: in step {:.0} %, frame for frame {:.0} %",
+                leg.hip,
+                kept * 100.0,
+                kept_naive * 100.0
+            );
+            assert!(kept_naive < 0.9, "the frame-for-frame blend keeps {kept_naive}: the case tests nothing");
+            assert!(kept >= 0.9, "thigh {} at {w}: {:.0} % of its inputs' mean swing", leg.hip, kept * 100.0);
+        }
+    }
+}
+
+#[test]
+fn one_cycle_at_full_weight_is_that_cycle() {
+    let (skel, walk, run) = (builtin::skeleton(), builtin::walk(), builtin::run());
+    let gait = GaitSet::new(&skel, &[&run, &walk]).unwrap();
+    let speeds: Vec<f32> = gait.speeds().collect();
+    assert!(speeds[0] < speeds[1], "slowest first: {speeds:?}");
+    let n = skel.bone_count();
+    let (mut scratch, mut out, mut direct) =
+        (vec![Quat::IDENTITY; n], vec![Quat::IDENTITY; n], vec![Quat::IDENTITY; n]);
+    for (cycle, clip, weights) in [(0, &walk, [1.0, 0.0]), (1, &run, [0.0, 1.0])] {
+        for k in 0..50 {
+            let phase = k as f32 / 50.0;
+            gait.evaluate(phase, &weights, &mut scratch, &mut out).unwrap();
+            clip.rotations(gait.cycle_time(cycle, phase).unwrap(), &mut direct).unwrap();
+            for (a, b) in out.iter().zip(&direct) {
+                assert!(a.dot(*b).abs() > 1.0 - 1e-6, "cycle {cycle} at phase {phase}: {a} against {b}");
+            }
+        }
+        // the weights' scale does not matter
+        gait.evaluate(0.3, &weights.map(|w| w * 7.0), &mut scratch, &mut out).unwrap();
+    }
+}
+
+#[test]
+fn speed_sets_the_weights_and_the_phase_moves_on_continuously() {
+    let (skel, walk, run) = (builtin::skeleton(), builtin::walk(), builtin::run());
+    let gait = GaitSet::new(&skel, &[&walk, &run]).unwrap();
+    let s: Vec<f32> = gait.speeds().collect();
+    let mut w = [0.0f32; 2];
+    assert_eq!(gait.weights_for_speed(0.5 * s[0], &mut w).unwrap(), walk.duration());
+    assert_eq!(w, [1.0, 0.0]);
+    assert_eq!(gait.weights_for_speed(2.0 * s[1], &mut w).unwrap(), run.duration());
+    assert_eq!(w, [0.0, 1.0]);
+    let d = gait.weights_for_speed(0.5 * (s[0] + s[1]), &mut w).unwrap();
+    assert!((w[0] - 0.5).abs() < 1e-5 && (d - 0.5 * (walk.duration() + run.duration())).abs() < 1e-5);
+    // a speed changing every frame from half the walk's to twice the run's:
+    // the phase advances every frame by the frame over the blended cycle
+    let (mut phase, dt) = (0.0f32, 1.0 / 60.0);
+    let (lo, hi) = (walk.duration().min(run.duration()), walk.duration().max(run.duration()));
+    for f in 0..600 {
+        let speed = 0.5 * s[0] + (2.0 * s[1] - 0.5 * s[0]) * (f as f32 / 600.0 * 6.0).sin().abs();
+        let d = gait.weights_for_speed(speed, &mut w).unwrap();
+        let next = gait.advance(phase, dt, &w).unwrap();
+        let step = (next - phase).rem_euclid(1.0);
+        assert!(step >= dt / hi - 1e-6 && step <= dt / lo + 1e-6, "frame {f}: the phase moved {step}");
+        assert!((step - dt / d).abs() < 1e-5);
+        phase = next;
+    }
+}
+
+#[test]
+fn bad_gait_input_is_refused() {
+    let (skel, walk, run) = (builtin::skeleton(), builtin::walk(), builtin::run());
+    assert!(matches!(GaitSet::new(&skel, &[&walk]), Err(Error::TooLarge { .. })));
+    assert!(matches!(GaitSet::new(&skel, &[&walk, &walk]), Err(Error::InvalidWeight { .. })));
+    let gait = GaitSet::new(&skel, &[&walk, &run]).unwrap();
+    let n = skel.bone_count();
+    let (mut scratch, mut out) = (vec![Quat::IDENTITY; n], vec![Quat::IDENTITY; n]);
+    for weights in [vec![1.0], vec![0.0, 0.0], vec![-1.0, 2.0], vec![f32::NAN, 1.0], vec![f32::MAX, f32::MAX]] {
+        assert!(gait.evaluate(0.1, &weights, &mut scratch, &mut out).is_err(), "{weights:?}");
+    }
+    assert!(gait.evaluate(f32::NAN, &[1.0, 0.0], &mut scratch, &mut out).is_err());
+    assert!(gait.evaluate(0.1, &[1.0, 0.0], &mut scratch, &mut out[1..]).is_err());
+    let mut w = [0.0f32; 2];
+    assert!(gait.weights_for_speed(f32::INFINITY, &mut w).is_err());
+    assert!(gait.weights_for_speed(1.0, &mut w[..1]).is_err());
+    assert!(gait.cycle_time(2, 0.0).is_err());
+}
