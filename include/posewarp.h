@@ -135,6 +135,11 @@
 #define PW_MAX_GLTF_NODES 1048576
 
 /**
+ * The most cycles a gait set holds.
+ */
+#define PW_MAX_GAIT_CYCLES 8
+
+/**
  * What a call did. Codes are never reused: new failures get new numbers.
  */
 enum pw_status
@@ -472,6 +477,19 @@ typedef struct pw_feet pw_feet;
  * used by two threads at once.
  */
 typedef struct pw_feet_context pw_feet_context;
+
+/**
+ * Two or more locomotion cycles on one skeleton, aligned for blending in
+ * step. Opaque; free with [`pw_gait_free`]. Immutable: any number of threads
+ * may evaluate one at once (each with its own [`pw_gait_context`]).
+ */
+typedef struct pw_gait pw_gait;
+
+/**
+ * The buffers one gait evaluation works in. Opaque; make one per thread
+ * with [`pw_gait_context_new`], free it with [`pw_gait_context_free`].
+ */
+typedef struct pw_gait_context pw_gait_context;
 
 /**
  * A live layer. Opaque; free with [`pw_layer_free`]. Immutable: any number
@@ -1673,6 +1691,101 @@ pw_status pw_feet_apply_ground_lookup(const struct pw_feet *feet,
  * (`soften` not in (0, 1], `weight` not in [0, 1]).
  */
 pw_status pw_two_bone_ik_run(const struct pw_two_bone_ik *job, struct pw_two_bone_ik_result *out);
+
+/**
+ * Builds a gait set of `cycle_count` cycles (each one loop of a locomotion
+ * clip on `skeleton`: a walk, a run), ordered by speed, slowest first: the
+ * order of every weights array. The clips are copied. The count is checked
+ * before `cycles` is read.
+ *
+ * Errors: `PW_NULL_POINTER` (`skeleton`, `cycles`, a cycle or `out`),
+ * `PW_TOO_LARGE` (fewer than 2 or more than [`PW_MAX_GAIT_CYCLES`] cycles),
+ * `PW_BONE_COUNT_MISMATCH`, `PW_UNKNOWN_NAME` (no two legs found by name),
+ * `PW_INVALID_WEIGHT` (two cycles of the same speed, or a cycle whose feet
+ * never touch down).
+ */
+pw_status pw_gait_new(const struct pw_skeleton *skeleton,
+                      const struct pw_clip *const *cycles,
+                      size_t cycle_count,
+                      struct pw_gait **out);
+
+/**
+ * Frees a gait set; NULL is a no-op.
+ */
+void pw_gait_free(struct pw_gait *gait);
+
+/**
+ * The number of cycles (the length of every weights array) and each
+ * cycle's speed (skeleton units a second), slowest first, into `speeds`
+ * (`speed_count` at least the cycle count). `cycles` or `speeds` may be NULL.
+ *
+ * Errors: `PW_NULL_POINTER` (`gait`), `PW_BUFFER_TOO_SMALL`.
+ */
+pw_status pw_gait_info(const struct pw_gait *gait,
+                       size_t *cycles,
+                       float *speeds,
+                       size_t speed_count);
+
+/**
+ * The blend weights for `speed` into `weights` (`weight_count` = the cycle
+ * count): the two cycles either side of it, weighted so the blended stride
+ * over the blended cycle's duration is `speed`; the nearest cycle alone
+ * outside the set's speeds. `duration`, when not NULL, receives the
+ * blended cycle's duration in seconds.
+ *
+ * Errors: `PW_NULL_POINTER` (`gait`, `weights`), `PW_NON_FINITE`,
+ * `PW_COUNT_MISMATCH`.
+ */
+pw_status pw_gait_weights_for_speed(const struct pw_gait *gait,
+                                    float speed,
+                                    float *weights,
+                                    size_t weight_count,
+                                    float *duration);
+
+/**
+ * The gait's phase (in [0, 1)) `dt` seconds after `phase` at `weights`
+ * (one per cycle, not negative, their sum above 0) into `out`: the phase
+ * moves at one cycle per the blended cycle's duration.
+ *
+ * Errors: `PW_NULL_POINTER` (`gait`, `weights`, `out`), `PW_NON_FINITE`,
+ * `PW_COUNT_MISMATCH`, `PW_INVALID_WEIGHT`.
+ */
+pw_status pw_gait_advance(const struct pw_gait *gait,
+                          float phase,
+                          float dt,
+                          const float *weights,
+                          size_t weight_count,
+                          float *out);
+
+/**
+ * Makes the buffers for evaluations of `gait` (or of any gait set of the
+ * same bone count). Errors: `PW_NULL_POINTER`.
+ */
+pw_status pw_gait_context_new(const struct pw_gait *gait, struct pw_gait_context **out);
+
+/**
+ * Frees a gait context; NULL is a no-op.
+ */
+void pw_gait_context_free(struct pw_gait_context *context);
+
+/**
+ * Every bone's blended rotation at the gait's `phase` into `out` (`count` =
+ * the bone count): each cycle at its own time for the phase, blended by
+ * `weights` (one per cycle, not negative, their sum above 0; normalised).
+ * `context` (from [`pw_gait_context_new`], the calling thread's) holds the
+ * buffers. Per frame: nothing allocated, nothing locked; nothing written on failure.
+ *
+ * Errors: `PW_NULL_POINTER` (`gait`, `context`, `weights`, `out`),
+ * `PW_NON_FINITE`, `PW_COUNT_MISMATCH` (weights, a context of another bone
+ * count), `PW_INVALID_WEIGHT`, `PW_BUFFER_TOO_SMALL`.
+ */
+pw_status pw_gait_evaluate(const struct pw_gait *gait,
+                           struct pw_gait_context *context,
+                           float phase,
+                           const float *weights,
+                           size_t weight_count,
+                           struct pw_quat *out,
+                           size_t count);
 
 #if defined(POSEWARP_FEATURE_IO)
 /**

@@ -957,6 +957,59 @@ public:
     }
 };
 
+/// Locomotion cycles (a walk, a run) aligned once and blended per frame in
+/// step by speed. Immutable: evaluate from any thread, each with its own GaitContext.
+class Gait : public detail::Handle<pw_gait, pw_gait_free> {
+public:
+    using Handle::Handle;
+    /// Two to PW_MAX_GAIT_CYCLES cycles on `skeleton`; kept slowest first.
+    static Result<Gait> create(const Skeleton& skeleton, Span<const Clip*> cycles) {
+        std::vector<const pw_clip*> raw;
+        raw.reserve(cycles.size());
+        for (const Clip* c : cycles) raw.push_back(c ? c->get() : nullptr);
+        pw_gait* g = nullptr;
+        return detail::owned<Gait>(pw_gait_new(skeleton.get(), raw.data(), raw.size(), &g), g);
+    }
+    /// The number of cycles (the length of every weights array).
+    Result<size_t> cycle_count() const {
+        size_t n = 0;
+        return detail::value(pw_gait_info(get(), &n, nullptr, 0), n);
+    }
+    /// Each cycle's speed, slowest first.
+    Status speeds(std::vector<float>& out) const {
+        size_t n = 0;
+        Status s = Status::from(pw_gait_info(get(), &n, nullptr, 0));
+        if (!s) return s;
+        out.resize(n);
+        return Status::from(pw_gait_info(get(), nullptr, out.data(), out.size()));
+    }
+    /// The weights for `speed` (`weights` one per cycle); the blended cycle's
+    /// duration into `duration` when not nullptr.
+    Status weights_for_speed(float speed, float* weights, size_t count, float* duration = nullptr) const {
+        return Status::from(pw_gait_weights_for_speed(get(), speed, weights, count, duration));
+    }
+    /// The phase `dt` seconds after `phase` at these weights.
+    Result<float> advance(float phase, float dt, Span<float> weights) const {
+        float p = 0;
+        return detail::value(pw_gait_advance(get(), phase, dt, weights.data(), weights.size(), &p), p);
+    }
+};
+
+/// The buffers one gait evaluation works in (one per thread).
+class GaitContext : public detail::Handle<pw_gait_context, pw_gait_context_free> {
+public:
+    using Handle::Handle;
+    static Result<GaitContext> create(const Gait& gait) {
+        pw_gait_context* c = nullptr;
+        return detail::owned<GaitContext>(pw_gait_context_new(gait.get(), &c), c);
+    }
+    /// Every bone at the gait's `phase` into the caller's buffer (the
+    /// per-frame call: no allocation).
+    Status evaluate(const Gait& gait, float phase, Span<float> weights, pw_quat* out, size_t count) {
+        return Status::from(pw_gait_evaluate(gait.get(), get(), phase, weights.data(), weights.size(), out, count));
+    }
+};
+
 #if defined(POSEWARP_FEATURE_IO)
 inline Status bvh::save_layer(const char* path, const Skeleton& skeleton, const Layer& layer, Span<float> weights,
                               const Feet* feet, const pw_sample_window& window) {

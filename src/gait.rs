@@ -129,6 +129,11 @@ impl GaitSet {
         Ok(GaitSet { cycles: out, bones: skeleton.bone_count() })
     }
 
+    /// How many bones each cycle has (the length of an output slice).
+    pub fn bone_count(&self) -> usize {
+        self.bones
+    }
+
     /// How many cycles the set holds (the length of a weights slice).
     pub fn cycle_count(&self) -> usize {
         self.cycles.len()
@@ -141,10 +146,11 @@ impl GaitSet {
     }
 
     /// The blend weights for `speed` into `out` (one per cycle): the two
-    /// cycles either side of it, linearly; below the slowest the slowest
-    /// alone, above the fastest the fastest alone. Returns the duration of
-    /// the blended cycle. Fails for a non-finite speed or a slice of
-    /// another length.
+    /// cycles either side of it, weighted so the blended stride over the
+    /// blended duration is `speed` ([`GaitSet::speed`]); below the slowest
+    /// the slowest alone, above the fastest the fastest alone. Returns the
+    /// duration of the blended cycle. Fails for a non-finite speed or a
+    /// slice of another length.
     pub fn weights_for_speed(&self, speed: f32, out: &mut [f32]) -> Result<f32> {
         finite(speed, || "gait speed".into())?;
         if out.len() != self.cycles.len() {
@@ -158,8 +164,10 @@ impl GaitSet {
         } else if upper > last {
             out[last] = 1.0;
         } else {
-            let (a, b) = (self.cycles[upper - 1].speed, self.cycles[upper].speed);
-            let w = ((speed - a) / (b - a)).clamp(0.0, 1.0);
+            // speed = ((1 - w) s0 d0 + w s1 d1) / ((1 - w) d0 + w d1), for w
+            let (c0, c1) = (&self.cycles[upper - 1], &self.cycles[upper]);
+            let (s0, d0, s1, d1) = (c0.speed, c0.duration, c1.speed, c1.duration);
+            let w = (d0 * (speed - s0) / (d1 * (s1 - speed) + d0 * (speed - s0))).clamp(0.0, 1.0);
             out[upper - 1] = 1.0 - w;
             out[upper] = w;
         }
@@ -172,6 +180,15 @@ impl GaitSet {
     pub fn duration(&self, weights: &[f32]) -> Result<f32> {
         let sum = self.check_weights(weights)?;
         Ok(weights.iter().zip(&self.cycles).map(|(w, c)| w * c.duration).sum::<f32>() / sum)
+    }
+
+    /// The speed the weights blend: the blended stride (each cycle's speed
+    /// times its duration) over the blended duration, the speed at which
+    /// the blend's planted feet move back under the body.
+    pub fn speed(&self, weights: &[f32]) -> Result<f32> {
+        let sum = self.check_weights(weights)?;
+        let stride: f32 = weights.iter().zip(&self.cycles).map(|(w, c)| w * c.speed * c.duration).sum();
+        Ok(stride / sum / self.duration(weights)?)
     }
 
     /// The gait's phase (in [0, 1)) `dt` seconds after `phase` at these
@@ -193,6 +210,32 @@ impl GaitSet {
             len: self.cycles.len(),
         })?;
         Ok(c.time_at(phase))
+    }
+
+    /// The buffers [`GaitSet::evaluate_in`] works in, sized for this set
+    /// (one per thread that evaluates).
+    pub fn context(&self) -> GaitContext {
+        GaitContext { cycle: vec![Quat::IDENTITY; self.bones], sum: vec![Quat::IDENTITY; self.bones] }
+    }
+
+    /// As [`GaitSet::evaluate`] into any rotation type (the C ABI's), in
+    /// the buffers of `context` ([`GaitSet::context`]). No allocation.
+    pub fn evaluate_in<R: From<Quat>>(
+        &self,
+        phase: f32,
+        weights: &[f32],
+        context: &mut GaitContext,
+        out: &mut [R],
+    ) -> Result<()> {
+        if out.len() != self.bones {
+            return Err(Error::CountMismatch { what: "gait output rotations", expected: self.bones, found: out.len() });
+        }
+        let GaitContext { cycle, sum } = context;
+        self.evaluate(phase, weights, cycle, sum)?;
+        for (o, q) in out.iter_mut().zip(sum.iter()) {
+            *o = R::from(*q);
+        }
+        Ok(())
     }
 
     /// The blended rotations at the gait's `phase` into `out` (one per bone):
@@ -254,6 +297,13 @@ impl GaitSet {
         }
         Ok(sum)
     }
+}
+
+/// The buffers one gait evaluation works in ([`GaitSet::context`]).
+#[derive(Debug, Clone)]
+pub struct GaitContext {
+    cycle: Vec<Quat>,
+    sum: Vec<Quat>,
 }
 
 impl Cycle {

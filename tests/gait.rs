@@ -105,8 +105,15 @@ fn speed_sets_the_weights_and_the_phase_moves_on_continuously() {
     assert_eq!(w, [1.0, 0.0]);
     assert_eq!(gait.weights_for_speed(2.0 * s[1], &mut w).unwrap(), run.duration());
     assert_eq!(w, [0.0, 1.0]);
-    let d = gait.weights_for_speed(0.5 * (s[0] + s[1]), &mut w).unwrap();
-    assert!((w[0] - 0.5).abs() < 1e-5 && (d - 0.5 * (walk.duration() + run.duration())).abs() < 1e-5);
+    // between the two: the blended stride over the blended duration is the speed asked for
+    for k in 0..=20 {
+        let speed = s[0] + (s[1] - s[0]) * k as f32 / 20.0;
+        let d = gait.weights_for_speed(speed, &mut w).unwrap();
+        assert!((w[0] + w[1] - 1.0).abs() < 1e-6 && w.iter().all(|&x| (0.0..=1.0).contains(&x)), "{w:?}");
+        assert!((d - (w[0] * walk.duration() + w[1] * run.duration())).abs() < 1e-5);
+        let got = gait.speed(&w).unwrap();
+        assert!((got - speed).abs() <= 1e-4 * speed, "asked {speed}, the blend moves at {got}");
+    }
     // a speed changing every frame from half the walk's to twice the run's:
     // the phase advances every frame by the frame over the blended cycle
     let (mut phase, dt) = (0.0f32, 1.0 / 60.0);

@@ -52,6 +52,7 @@ use posewarp::warp::{Method, Source, WarpConfig};
 
 pub mod clip;
 pub mod feet;
+pub mod gait;
 pub mod io;
 pub mod job;
 pub mod layer;

@@ -17,6 +17,7 @@ mod data;
 
 use posewarp_ffi::clip::*;
 use posewarp_ffi::feet::*;
+use posewarp_ffi::gait::*;
 use posewarp_ffi::io::*;
 use posewarp_ffi::job::*;
 use posewarp_ffi::layer::*;
@@ -49,6 +50,10 @@ struct Fx {
     /// A context for `feet`, and one for a one-legged pass (the wrong leg count for `feet`).
     fctx: *mut pw_feet_context,
     one_leg_ctx: *mut pw_feet_context,
+    /// The built-in walk and run as a gait set, and a context for it.
+    run: *mut pw_clip,
+    gait: *mut pw_gait,
+    gctx: *mut pw_gait_context,
     dir: std::path::PathBuf,
 }
 
@@ -104,6 +109,10 @@ impl Fx {
         assert_eq!(pw_feet_new(skel, walk, [LEG].as_ptr(), 1, null(), &mut one_leg), pw_status::PW_OK);
         assert_eq!(pw_feet_context_new(one_leg, &mut one_leg_ctx), pw_status::PW_OK);
         pw_feet_free(one_leg);
+        let run = clip("run");
+        let (mut gait, mut gctx) = (null_mut(), null_mut());
+        assert_eq!(pw_gait_new(skel, [walk as *const pw_clip, run].as_ptr(), 2, &mut gait), pw_status::PW_OK);
+        assert_eq!(pw_gait_context_new(gait, &mut gctx), pw_status::PW_OK);
         let dir = std::env::temp_dir().join(format!("posewarp-ffi-table-{}", std::process::id()));
         std::fs::create_dir_all(&dir).unwrap();
         Fx {
@@ -126,6 +135,9 @@ impl Fx {
             layer_feet,
             fctx,
             one_leg_ctx,
+            run,
+            gait,
+            gctx,
             dir,
         }
     }
@@ -133,9 +145,11 @@ impl Fx {
 
 impl Drop for Fx {
     fn drop(&mut self) {
-        for c in [self.walk, self.pose, self.small] {
+        for c in [self.walk, self.pose, self.small, self.run] {
             pw_clip_free(c);
         }
+        pw_gait_context_free(self.gctx);
+        pw_gait_free(self.gait);
         pw_warping_free(self.warp);
         pw_warping_free(self.short_warp);
         pw_warping_free(self.legacy_warp);
@@ -898,6 +912,48 @@ fn table() -> Vec<Row> {
         pw_layer_new_named: "rate 0" => PW_INVALID_SAMPLE_RATE, |f| probe(hs(), |o| pw_layer_new_named(f.skel, f.live, [f.skel as *const pw_skeleton].as_ptr(), [f.pose as *const pw_clip].as_ptr(), 1, &pw_layer_config { window: pw_sample_window { rate: 0.0, ..W }, form: 0, whole_walk: 0 }, o));
         pw_layer_new_named: "end before start" => PW_INVALID_WINDOW, |f| probe(hs(), |o| pw_layer_new_named(f.skel, f.live, [f.skel as *const pw_skeleton].as_ptr(), [f.pose as *const pw_clip].as_ptr(), 1, &pw_layer_config { window: pw_sample_window { end: 1.0, ..W }, form: 0, whole_walk: 0 }, o));
         pw_layer_new_named: "a pose with two keys" => PW_COUNT_MISMATCH, |f| probe(hs(), |o| pw_layer_new_named(f.skel, f.live, [f.skel as *const pw_skeleton].as_ptr(), [f.walk as *const pw_clip].as_ptr(), 1, null(), o));
+        // ---- gait
+        pw_gait_new: "NULL skeleton" => PW_NULL_POINTER, |f| probe(hs(), |o| pw_gait_new(null(), [f.walk as *const pw_clip, f.run].as_ptr(), 2, o));
+        pw_gait_new: "NULL cycles" => PW_NULL_POINTER, |f| probe(hs(), |o| pw_gait_new(f.skel, null(), 2, o));
+        pw_gait_new: "a NULL cycle" => PW_NULL_POINTER, |f| probe(hs(), |o| pw_gait_new(f.skel, [f.walk as *const pw_clip, null()].as_ptr(), 2, o));
+        pw_gait_new: "NULL out" => PW_NULL_POINTER, |f| (pw_gait_new(f.skel, [f.walk as *const pw_clip, f.run].as_ptr(), 2, null_mut()), true);
+        pw_gait_new: "one cycle" => PW_TOO_LARGE, |f| probe(hs(), |o| pw_gait_new(f.skel, [f.walk as *const pw_clip].as_ptr(), 1, o));
+        pw_gait_new: "a count of 64 (read before the array)" => PW_TOO_LARGE, |f| probe(hs(), |o| pw_gait_new(f.skel, [f.walk as *const pw_clip, f.run].as_ptr(), 64, o));
+        pw_gait_new: "a 3-bone cycle" => PW_BONE_COUNT_MISMATCH, |f| probe(hs(), |o| pw_gait_new(f.skel, [f.walk as *const pw_clip, f.small].as_ptr(), 2, o));
+        pw_gait_new: "the walk twice" => PW_INVALID_WEIGHT, |f| probe(hs(), |o| pw_gait_new(f.skel, [f.walk as *const pw_clip, f.walk].as_ptr(), 2, o));
+        pw_gait_new: "a skeleton without legs by name" => PW_UNKNOWN_NAME, |f| {
+            let (names, parents, offsets) = (["a", "b", "c"].map(c), [-1i32, 0, 1], [V; 3]);
+            let ptrs: Vec<*const c_char> = names.iter().map(|n| n.as_ptr()).collect();
+            let mut sk = null_mut();
+            assert_eq!(pw_skeleton_new(ptrs.as_ptr(), parents.as_ptr(), offsets.as_ptr(), 3, &mut sk), PW_OK);
+            let r = probe(hs(), |o| pw_gait_new(sk, [f.small as *const pw_clip, f.small].as_ptr(), 2, o));
+            pw_skeleton_free(sk);
+            r
+        };
+        pw_gait_free: "NULL is a no-op" => PW_OK, |_f| { pw_gait_free(null_mut()); (PW_OK, true) };
+        pw_gait_info: "NULL gait" => PW_NULL_POINTER, |_f| probe(U, |o| pw_gait_info(null(), o, null_mut(), 0));
+        pw_gait_info: "a speed buffer of 1" => PW_BUFFER_TOO_SMALL, |f| probe_buf(F, 1, |o, n| pw_gait_info(f.gait, null_mut(), o, n));
+        pw_gait_weights_for_speed: "NULL gait" => PW_NULL_POINTER, |_f| probe_buf(F, 2, |o, n| pw_gait_weights_for_speed(null(), 1.0, o, n, null_mut()));
+        pw_gait_weights_for_speed: "NULL weights" => PW_NULL_POINTER, |f| probe(F, |o| pw_gait_weights_for_speed(f.gait, 1.0, null_mut(), 2, o));
+        pw_gait_weights_for_speed: "NaN speed" => PW_NON_FINITE, |f| probe_buf(F, 2, |o, n| pw_gait_weights_for_speed(f.gait, f32::NAN, o, n, null_mut()));
+        pw_gait_weights_for_speed: "three weights for two cycles" => PW_COUNT_MISMATCH, |f| probe_buf(F, 3, |o, n| pw_gait_weights_for_speed(f.gait, 1.0, o, n, null_mut()));
+        pw_gait_advance: "NULL gait" => PW_NULL_POINTER, |_f| probe(F, |o| pw_gait_advance(null(), 0.0, 0.01, [1.0, 0.0].as_ptr(), 2, o));
+        pw_gait_advance: "NULL weights" => PW_NULL_POINTER, |f| probe(F, |o| pw_gait_advance(f.gait, 0.0, 0.01, null(), 2, o));
+        pw_gait_advance: "NULL out" => PW_NULL_POINTER, |f| (pw_gait_advance(f.gait, 0.0, 0.01, [1.0, 0.0].as_ptr(), 2, null_mut()), true);
+        pw_gait_advance: "infinite dt" => PW_NON_FINITE, |f| probe(F, |o| pw_gait_advance(f.gait, 0.0, f32::INFINITY, [1.0, 0.0].as_ptr(), 2, o));
+        pw_gait_advance: "one weight" => PW_COUNT_MISMATCH, |f| probe(F, |o| pw_gait_advance(f.gait, 0.0, 0.01, [1.0].as_ptr(), 1, o));
+        pw_gait_advance: "weights summing to 0" => PW_INVALID_WEIGHT, |f| probe(F, |o| pw_gait_advance(f.gait, 0.0, 0.01, [0.0, 0.0].as_ptr(), 2, o));
+        pw_gait_context_new: "NULL gait" => PW_NULL_POINTER, |_f| probe(hs(), |o| pw_gait_context_new(null(), o));
+        pw_gait_context_new: "NULL out" => PW_NULL_POINTER, |f| (pw_gait_context_new(f.gait, null_mut()), true);
+        pw_gait_context_free: "NULL is a no-op" => PW_OK, |_f| { pw_gait_context_free(null_mut()); (PW_OK, true) };
+        pw_gait_evaluate: "NULL gait" => PW_NULL_POINTER, |f| probe_buf(Q, 21, |o, n| pw_gait_evaluate(null(), f.gctx, 0.1, [1.0, 0.0].as_ptr(), 2, o, n));
+        pw_gait_evaluate: "NULL context" => PW_NULL_POINTER, |f| probe_buf(Q, 21, |o, n| pw_gait_evaluate(f.gait, null_mut(), 0.1, [1.0, 0.0].as_ptr(), 2, o, n));
+        pw_gait_evaluate: "NULL weights" => PW_NULL_POINTER, |f| probe_buf(Q, 21, |o, n| pw_gait_evaluate(f.gait, f.gctx, 0.1, null(), 2, o, n));
+        pw_gait_evaluate: "NULL out" => PW_NULL_POINTER, |f| (pw_gait_evaluate(f.gait, f.gctx, 0.1, [1.0, 0.0].as_ptr(), 2, null_mut(), 21), true);
+        pw_gait_evaluate: "NaN phase" => PW_NON_FINITE, |f| probe_buf(Q, 21, |o, n| pw_gait_evaluate(f.gait, f.gctx, f32::NAN, [1.0, 0.0].as_ptr(), 2, o, n));
+        pw_gait_evaluate: "one weight" => PW_COUNT_MISMATCH, |f| probe_buf(Q, 21, |o, n| pw_gait_evaluate(f.gait, f.gctx, 0.1, [1.0].as_ptr(), 1, o, n));
+        pw_gait_evaluate: "a negative weight" => PW_INVALID_WEIGHT, |f| probe_buf(Q, 21, |o, n| pw_gait_evaluate(f.gait, f.gctx, 0.1, [-1.0, 2.0].as_ptr(), 2, o, n));
+        pw_gait_evaluate: "20 of 21 bones" => PW_BUFFER_TOO_SMALL, |f| probe_buf(Q, 20, |o, n| pw_gait_evaluate(f.gait, f.gctx, 0.1, [1.0, 0.0].as_ptr(), 2, o, n));
         pw_layer_free: "NULL is a no-op" => PW_OK, |_f| { pw_layer_free(null_mut()); (PW_OK, true) };
         pw_layer_counts: "NULL layer" => PW_NULL_POINTER, |_f| probe(U, |o| pw_layer_counts(null(), o, null_mut()));
         pw_layer_bytes: "NULL layer" => PW_NULL_POINTER, |_f| probe(U, |o| pw_layer_bytes(null(), o));

@@ -693,6 +693,66 @@ static void test_two_bone_ik(void) {
     CHECK(pw_two_bone_ik_run(&job, &r) == PW_INVALID_WEIGHT && r.reached);
 }
 
+/* Gait: the built-in walk and run blended in step by speed; one cycle at
+ * full weight is that cycle at its own time, the phase moves on, bad input
+ * is refused with nothing written. */
+static void test_gait(void) {
+    pw_skeleton* skel = NULL;
+    pw_clip *walk = NULL, *run = NULL;
+    CHECK(pw_skeleton_builtin(&skel) == PW_OK);
+    CHECK(pw_clip_builtin("walk", &walk) == PW_OK && pw_clip_builtin("run", &run) == PW_OK);
+    const pw_clip* cycles[2] = {run, walk};
+    pw_gait* gait = NULL;
+    CHECK(pw_gait_new(skel, cycles, 2, &gait) == PW_OK);
+    size_t count = 0;
+    float speeds[2] = {0.0f, 0.0f};
+    CHECK(pw_gait_info(gait, &count, speeds, 2) == PW_OK && count == 2);
+    CHECK(speeds[0] > 0.0f && speeds[1] > speeds[0]); /* slowest (the walk) first */
+    pw_gait_context* ctx = NULL;
+    CHECK(pw_gait_context_new(gait, &ctx) == PW_OK);
+    float w[2], duration = 0.0f, walk_duration = 0.0f, run_duration = 0.0f;
+    CHECK(pw_clip_duration(walk, &walk_duration) == PW_OK && pw_clip_duration(run, &run_duration) == PW_OK);
+    CHECK(pw_gait_weights_for_speed(gait, 0.5f * (speeds[0] + speeds[1]), w, 2, &duration) == PW_OK);
+    CHECK(w[0] > 0.0f && w[1] > 0.0f && fabsf(w[0] + w[1] - 1.0f) < 1e-6f);
+    CHECK(duration > run_duration && duration < walk_duration);
+    pw_quat out[21];
+    float phase = 0.0f;
+    for (int f = 0; f < 120; f++) {
+        CHECK(pw_gait_evaluate(gait, ctx, phase, w, 2, out, 21) == PW_OK);
+        for (int b = 0; b < 21; b++) {
+            float n = out[b].x * out[b].x + out[b].y * out[b].y + out[b].z * out[b].z + out[b].w * out[b].w;
+            if (fabsf(n - 1.0f) > 1e-5f) {
+                CHECK(!"a unit rotation");
+                break;
+            }
+        }
+        float next = 0.0f;
+        CHECK(pw_gait_advance(gait, phase, 1.0f / 60.0f, w, 2, &next) == PW_OK);
+        float step = next - phase;
+        if (step < 0.0f) step += 1.0f;
+        CHECK(fabsf(step - 1.0f / 60.0f / duration) < 1e-5f);
+        phase = next;
+    }
+    /* the walk alone at phase 0 is a walk pose */
+    float only_walk[2] = {1.0f, 0.0f};
+    CHECK(pw_gait_evaluate(gait, ctx, 0.0f, only_walk, 2, out, 21) == PW_OK);
+    /* bad input: nothing written */
+    pw_quat keep[21];
+    for (int b = 0; b < 21; b++) keep[b] = qid();
+    float bad[2] = {-1.0f, 2.0f};
+    EXPECT_STATUS(pw_gait_evaluate(gait, ctx, 0.1f, bad, 2, keep, 21), PW_INVALID_WEIGHT, "pw_gait_evaluate");
+    EXPECT_STATUS(pw_gait_evaluate(gait, ctx, 0.1f, w, 2, keep, 20), PW_BUFFER_TOO_SMALL, "pw_gait_evaluate");
+    CHECK(keep[0].w == 1.0f && keep[20].w == 1.0f);
+    EXPECT_STATUS(pw_gait_new(skel, cycles, 1, &gait), PW_TOO_LARGE, "pw_gait_new");
+    pw_gait_context_free(ctx);
+    pw_gait_free(gait);
+    pw_gait_free(NULL);
+    pw_gait_context_free(NULL);
+    pw_clip_free(walk);
+    pw_clip_free(run);
+    pw_skeleton_free(skel);
+}
+
 int main(void) {
     test_versions_and_defaults();
     test_two_bone_ik();
@@ -703,5 +763,6 @@ int main(void) {
     test_filter();
     test_timewarp();
     test_feet();
+    test_gait();
     return check_summary("c_api");
 }

@@ -353,5 +353,26 @@ int every_wrapper_checks() {
     EXPECT(fails_with(gltf::save_layer(glb.c_str(), skel, cl, {1.0f}, nullptr, {2.0f, 1.0f, 30.0f}),
                       PW_INVALID_WINDOW));
 #endif
+    // the gait set: walk and run blended in step by speed
+    {
+        const Clip* cycles[] = {&walk, &run};
+        auto gait = Gait::create(skel, cycles);
+        EXPECT(gait.ok() && gait.value().cycle_count().value() == 2);
+        std::vector<float> speeds;
+        EXPECT(gait.value().speeds(speeds).ok() && speeds.size() == 2 && speeds[0] < speeds[1]);
+        float weights[2] = {0, 0}, duration = 0;
+        EXPECT(gait.value().weights_for_speed(0.5f * (speeds[0] + speeds[1]), weights, 2, &duration).ok());
+        EXPECT(weights[0] > 0 && weights[1] > 0 && duration > 0);
+        auto next = gait.value().advance(0.9f, 0.1f, {weights[0], weights[1]});
+        EXPECT(next.ok() && next.value() >= 0.0f && next.value() < 1.0f);
+        auto ctx = GaitContext::create(gait.value());
+        std::vector<pw_quat> out(21);
+        EXPECT(ctx.value().evaluate(gait.value(), 0.25f, {weights[0], weights[1]}, out.data(), out.size()).ok());
+        EXPECT(fails_with(ctx.value().evaluate(gait.value(), 0.25f, {1.0f}, out.data(), out.size()), PW_COUNT_MISMATCH));
+        EXPECT(fails_with(gait.value().weights_for_speed(NAN, weights, 2), PW_NON_FINITE));
+        EXPECT(fails_with(gait.value().advance(0.0f, 0.1f, {0.0f, 0.0f}), PW_INVALID_WEIGHT));
+        const Clip* one[] = {&walk};
+        EXPECT(fails_with(Gait::create(skel, one), PW_TOO_LARGE));
+    }
     return fails;
 }

@@ -1,0 +1,208 @@
+//! `pw_gait` and `pw_gait_context`: locomotion cycles aligned once and
+//! blended per frame in step by speed (the core's `gait::GaitSet`).
+
+use super::*;
+use posewarp::clip::Clip;
+use posewarp::gait::{GaitContext, GaitSet, MAX_CYCLES};
+
+/// The most cycles a gait set holds.
+pub const PW_MAX_GAIT_CYCLES: usize = 8;
+const _: () = assert!(PW_MAX_GAIT_CYCLES == MAX_CYCLES);
+
+/// Two or more locomotion cycles on one skeleton, aligned for blending in
+/// step. Opaque; free with [`pw_gait_free`]. Immutable: any number of threads
+/// may evaluate one at once (each with its own [`pw_gait_context`]).
+pub struct pw_gait {
+    inner: GaitSet,
+}
+castable!(pw_gait => GaitSet);
+
+/// The buffers one gait evaluation works in. Opaque; make one per thread
+/// with [`pw_gait_context_new`], free it with [`pw_gait_context_free`].
+pub struct pw_gait_context {
+    inner: GaitContext,
+}
+castable!(pw_gait_context => GaitContext);
+
+/// Builds a gait set of `cycle_count` cycles (each one loop of a locomotion
+/// clip on `skeleton`: a walk, a run), ordered by speed, slowest first: the
+/// order of every weights array. The clips are copied. The count is checked
+/// before `cycles` is read.
+///
+/// Errors: `PW_NULL_POINTER` (`skeleton`, `cycles`, a cycle or `out`),
+/// `PW_TOO_LARGE` (fewer than 2 or more than [`PW_MAX_GAIT_CYCLES`] cycles),
+/// `PW_BONE_COUNT_MISMATCH`, `PW_UNKNOWN_NAME` (no two legs found by name),
+/// `PW_INVALID_WEIGHT` (two cycles of the same speed, or a cycle whose feet
+/// never touch down).
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_gait_new(
+    skeleton: *const super::skeleton::pw_skeleton,
+    cycles: *const *const super::clip::pw_clip,
+    cycle_count: usize,
+    out: *mut *mut pw_gait,
+) -> pw_status {
+    entry!(|| {
+        let out = out_ptr(out, "out")?;
+        let s = borrow(skeleton, "skeleton")?;
+        if !(2..=PW_MAX_GAIT_CYCLES).contains(&cycle_count) {
+            return Err(Error::TooLarge {
+                what: format!("a gait set of {cycle_count} cycles (2 to {PW_MAX_GAIT_CYCLES})"),
+            }
+            .into());
+        }
+        let ptrs = slice(cycles, cycle_count, "cycles")?;
+        let clips = ptrs.iter().map(|&p| borrow(p, "a cycle")).collect::<FfiResult<Vec<&Clip>>>()?;
+        write_out(out, pw_gait::into_raw(GaitSet::new(s, &clips)?));
+        Ok(())
+    })
+}
+
+/// Frees a gait set; NULL is a no-op.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_gait_free(gait: *mut pw_gait) {
+    free_handle(gait);
+}
+
+/// The number of cycles (the length of every weights array) and each
+/// cycle's speed (skeleton units a second), slowest first, into `speeds`
+/// (`speed_count` at least the cycle count). `cycles` or `speeds` may be NULL.
+///
+/// Errors: `PW_NULL_POINTER` (`gait`), `PW_BUFFER_TOO_SMALL`.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_gait_info(
+    gait: *const pw_gait,
+    cycles: *mut usize,
+    speeds: *mut f32,
+    speed_count: usize,
+) -> pw_status {
+    entry!(|| {
+        let g = borrow(gait, "gait")?;
+        let n = g.cycle_count();
+        if !speeds.is_null() {
+            if speed_count < n {
+                return Err(Error::BufferTooSmall { needed: n, provided: speed_count }.into());
+            }
+            let out = slice_mut(speeds, n, "speeds")?;
+            for (o, s) in out.iter_mut().zip(g.speeds()) {
+                *o = s;
+            }
+        }
+        if !cycles.is_null() {
+            write_out(cycles, n);
+        }
+        Ok(())
+    })
+}
+
+/// The blend weights for `speed` into `weights` (`weight_count` = the cycle
+/// count): the two cycles either side of it, weighted so the blended stride
+/// over the blended cycle's duration is `speed`; the nearest cycle alone
+/// outside the set's speeds. `duration`, when not NULL, receives the
+/// blended cycle's duration in seconds.
+///
+/// Errors: `PW_NULL_POINTER` (`gait`, `weights`), `PW_NON_FINITE`,
+/// `PW_COUNT_MISMATCH`.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_gait_weights_for_speed(
+    gait: *const pw_gait,
+    speed: f32,
+    weights: *mut f32,
+    weight_count: usize,
+    duration: *mut f32,
+) -> pw_status {
+    entry!(|| {
+        let g = borrow(gait, "gait")?;
+        if weights.is_null() {
+            return Err(FfiError::Null("weights"));
+        }
+        let n = g.cycle_count();
+        if weight_count != n {
+            return Err(Error::CountMismatch { what: "gait weights", expected: n, found: weight_count }.into());
+        }
+        let mut w = [0.0f32; MAX_CYCLES];
+        let d = g.weights_for_speed(speed, &mut w[..n])?;
+        slice_mut(weights, n, "weights")?.copy_from_slice(&w[..n]);
+        if !duration.is_null() {
+            write_out(duration, d);
+        }
+        Ok(())
+    })
+}
+
+/// The gait's phase (in [0, 1)) `dt` seconds after `phase` at `weights`
+/// (one per cycle, not negative, their sum above 0) into `out`: the phase
+/// moves at one cycle per the blended cycle's duration.
+///
+/// Errors: `PW_NULL_POINTER` (`gait`, `weights`, `out`), `PW_NON_FINITE`,
+/// `PW_COUNT_MISMATCH`, `PW_INVALID_WEIGHT`.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_gait_advance(
+    gait: *const pw_gait,
+    phase: f32,
+    dt: f32,
+    weights: *const f32,
+    weight_count: usize,
+    out: *mut f32,
+) -> pw_status {
+    entry!(|| {
+        let g = borrow(gait, "gait")?;
+        let w = slice(weights, weight_count, "weights")?;
+        let out = out_ptr(out, "out")?;
+        write_out(out, g.advance(phase, dt, w)?);
+        Ok(())
+    })
+}
+
+/// Makes the buffers for evaluations of `gait` (or of any gait set of the
+/// same bone count). Errors: `PW_NULL_POINTER`.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_gait_context_new(gait: *const pw_gait, out: *mut *mut pw_gait_context) -> pw_status {
+    entry!(|| {
+        let g = borrow(gait, "gait")?;
+        let out = out_ptr(out, "out")?;
+        write_out(out, pw_gait_context::into_raw(g.context()));
+        Ok(())
+    })
+}
+
+/// Frees a gait context; NULL is a no-op.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_gait_context_free(context: *mut pw_gait_context) {
+    free_handle(context);
+}
+
+/// Every bone's blended rotation at the gait's `phase` into `out` (`count` =
+/// the bone count): each cycle at its own time for the phase, blended by
+/// `weights` (one per cycle, not negative, their sum above 0; normalised).
+/// `context` (from [`pw_gait_context_new`], the calling thread's) holds the
+/// buffers. Per frame: nothing allocated, nothing locked; nothing written on failure.
+///
+/// Errors: `PW_NULL_POINTER` (`gait`, `context`, `weights`, `out`),
+/// `PW_NON_FINITE`, `PW_COUNT_MISMATCH` (weights, a context of another bone
+/// count), `PW_INVALID_WEIGHT`, `PW_BUFFER_TOO_SMALL`.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_gait_evaluate(
+    gait: *const pw_gait,
+    context: *mut pw_gait_context,
+    phase: f32,
+    weights: *const f32,
+    weight_count: usize,
+    out: *mut pw_quat,
+    count: usize,
+) -> pw_status {
+    entry!(|| {
+        let g = borrow(gait, "gait")?;
+        let ctx = borrow_mut(context, "context")?;
+        let w = slice(weights, weight_count, "weights")?;
+        if out.is_null() {
+            return Err(FfiError::Null("out"));
+        }
+        let n = g.bone_count();
+        if count < n {
+            return Err(Error::BufferTooSmall { needed: n, provided: count }.into());
+        }
+        // (the core blends in the context and writes `out` once all is well)
+        g.evaluate_in(phase, w, ctx, slice_mut(out, n, "out")?)?;
+        Ok(())
+    })
+}
