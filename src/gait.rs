@@ -212,6 +212,24 @@ impl GaitSet {
         Ok(c.time_at(phase))
     }
 
+    /// The root bone's translation at the gait's `phase`, blended by
+    /// `weights` as the rotations are (each cycle at its own time), or
+    /// `None` where no cycle keys it. For in-place cycles: the bounce and sway.
+    pub fn root_position(&self, phase: f32, weights: &[f32]) -> Result<Option<Vec3>> {
+        finite(phase, || "gait phase".into())?;
+        let sum = self.check_weights(weights)?;
+        let mut out: Option<Vec3> = None;
+        for (c, &w) in self.cycles.iter().zip(weights) {
+            if w == 0.0 {
+                continue;
+            }
+            if let Some(p) = c.clip.position(0, c.time_at(phase))? {
+                *out.get_or_insert(Vec3::ZERO) += p * (w / sum);
+            }
+        }
+        Ok(out)
+    }
+
     /// The buffers [`GaitSet::evaluate_in`] works in, sized for this set
     /// (one per thread that evaluates).
     pub fn context(&self) -> GaitContext {

@@ -1,0 +1,74 @@
+//! The gait set's feet over a speed sweep (issue #28's done-when figures):
+//! `cargo run --release --example gait_sweep`. The built-in walk and run,
+//! each speed held for three blended cycles at 60 Hz, the character moving
+//! at the speed the blend's stride gives (`GaitSet::speed`) along the walk's
+//! direction of travel; per speed the foot-skating ratio (foot-frames where
+//! an ankle within 5 cm of the ground moves faster than 0.5 m/s
+//! horizontally, as motion-generation papers count it) and the fastest such
+//! foot. No feet pass and no stride warping yet: outside the cycles' speeds
+//! the nearest cycle plays at its own speed while the body moves at the
+//! asked one.
+
+use glam::{Quat, Vec3};
+use posewarp::builtin;
+use posewarp::feet::{Feet, FeetConfig, Leg};
+use posewarp::gait::GaitSet;
+use posewarp::skeleton::ModelTransform;
+
+fn main() {
+    let (skel, walk, run) = (builtin::skeleton(), builtin::walk(), builtin::run());
+    let gait = GaitSet::new(&skel, &[&walk, &run]).expect("the built-in cycles align");
+    let legs = Leg::find(&skel);
+    let feet = Feet::new(&skel, &walk, &legs, FeetConfig::default()).expect("the walk's feet");
+    let ahead = feet.root_velocity().normalize();
+    let speeds: Vec<f32> = gait.speeds().collect();
+    let n = skel.bone_count();
+    let (mut ctx, mut rot) = (gait.context(), vec![Quat::IDENTITY; n]);
+    let mut scratch = vec![ModelTransform { rotation: Quat::IDENTITY, position: Vec3::ZERO }; n];
+    let mut joints = vec![Vec3::ZERO; n];
+    println!("walk {:.2} m/s, run {:.2} m/s", speeds[0], speeds[1]);
+    println!("| speed (m/s) | walk weight | body moves at | skating ratio | fastest low foot (m/s) |");
+    println!("|---|---|---|---|---|");
+    let dt = 1.0 / 60.0;
+    for k in 0..=12 {
+        let asked = 0.5 * speeds[0] + (2.0 * speeds[1] - 0.5 * speeds[0]) * k as f32 / 12.0;
+        let mut w = [0.0f32; 2];
+        let duration = gait.weights_for_speed(asked, &mut w).unwrap();
+        let moves = asked; // the body at the speed asked for
+        // the ground: the lowest ankle over the frames
+        let frames = (3.0 * duration / dt) as usize;
+        let mut track: Vec<Vec<Vec3>> = vec![Vec::with_capacity(frames); legs.len()];
+        let mut phase = 0.0f32;
+        for f in 0..frames {
+            gait.evaluate_in(phase, &w, &mut ctx, &mut rot).unwrap();
+            let root = gait.root_position(phase, &w).unwrap();
+            skel.joint_positions_from(&rot, root, &mut scratch, &mut joints).unwrap();
+            let travelled = ahead * moves * f as f32 * dt;
+            for (t, leg) in track.iter_mut().zip(&legs) {
+                t.push(joints[leg.ankle] + travelled);
+            }
+            phase = gait.advance(phase, dt, &w).unwrap();
+        }
+        let ground = track.iter().flatten().map(|p| p.y).fold(f32::INFINITY, f32::min);
+        let (mut low, mut skating, mut fastest) = (0usize, 0usize, 0.0f32);
+        for t in &track {
+            for p in t.windows(2) {
+                if p[1].y <= ground + 0.05 {
+                    low += 1;
+                    let v = ((p[1] - p[0]) * Vec3::new(1.0, 0.0, 1.0)).length() / dt;
+                    fastest = fastest.max(v);
+                    if v > 0.5 {
+                        skating += 1;
+                    }
+                }
+            }
+        }
+        let all: usize = track.iter().map(|t| t.len() - 1).sum();
+        println!(
+            "| {asked:.2} | {:.2} | {:.2} | {:.1} % ({skating} of {all}; {low} low) | {fastest:.2} |",
+            w[0],
+            moves,
+            100.0 * skating as f32 / all as f32
+        );
+    }
+}
