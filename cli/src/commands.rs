@@ -257,6 +257,84 @@ pub fn jog(a: &str, b: &str, weight: f32, out: &Path, force: bool) -> Result<(),
     Ok(())
 }
 
+/// `gait CYCLE CYCLE... --speed S -o OUT`: one blended cycle at the speed,
+/// the root carried forward at it (the walk's direction of travel).
+pub fn gait(cycles: &[String], speed: f32, rate: f32, out: &Path, force: bool) -> Result<(), CliError> {
+    if !speed.is_finite() || speed < 0.0 {
+        return Err(CliError::usage("--speed must be a finite number, at least 0"));
+    }
+    if !(rate.is_finite() && rate > 0.0 && rate <= 1000.0) {
+        return Err(CliError::usage("--rate must lie in (0, 1000]"));
+    }
+    output::check_new(out, force)?;
+    let motions = cycles.iter().map(|c| load::motion(c)).collect::<Result<Vec<_>, _>>()?;
+    let skeleton = &motions[0].skeleton;
+    for (m, name) in motions.iter().zip(cycles).skip(1) {
+        if m.skeleton.bone_count() != skeleton.bone_count() {
+            return Err(CliError::input(format!(
+                "{name} has {} bones and {} {}: a gait needs one skeleton",
+                m.skeleton.bone_count(),
+                cycles[0],
+                skeleton.bone_count()
+            )));
+        }
+    }
+    let clips: Vec<&Clip> = motions.iter().map(|m| &m.clip).collect();
+    let gait = posewarp::gait::GaitSet::new(skeleton, &clips).map_err(lib)?;
+    let mut weights = vec![0.0f32; gait.cycle_count()];
+    let duration = gait.weights_for_speed(speed, &mut weights).map_err(lib)?;
+    // the slowest cycle's direction of travel (in place: its feet's)
+    let slowest = motions.iter().min_by(|a, b| speed_of(a).total_cmp(&speed_of(b))).expect("two cycles");
+    let ahead = direction_of(slowest);
+    let frames = ((duration * rate).round() as usize).max(1) + 1;
+    let bones = skeleton.bone_count();
+    let (mut ctx, mut rot) = (gait.context(), vec![Quat::IDENTITY; bones]);
+    let mut tracks: Vec<posewarp::Track> =
+        (0..bones).map(|_| posewarp::Track { rotations: Vec::new(), positions: Vec::new() }).collect();
+    for k in 0..frames {
+        let t = (k as f32 / rate).min(duration);
+        let phase = t / duration;
+        gait.evaluate_in(phase, &weights, &mut ctx, &mut rot).map_err(lib)?;
+        for (track, q) in tracks.iter_mut().zip(&rot) {
+            track.rotations.push(posewarp::RotationKey { time: t, rotation: *q });
+        }
+        let root = gait.root_position(phase, &weights).map_err(lib)?.unwrap_or(skeleton.offsets()[0]);
+        tracks[0].positions.push(posewarp::PositionKey { time: t, position: root + ahead * speed * t });
+    }
+    let clip = Clip::new(tracks).map_err(lib)?;
+    output::save(out, skeleton, &clip, clip.duration(), rate, force)?;
+    let shares: Vec<String> = weights.iter().map(|w| format!("{w:.2}")).collect();
+    say!(
+        "wrote {}: one cycle of {duration:.3} s at {speed} units/s, weights [{}] (slowest first)",
+        out.display(),
+        shares.join(", ")
+    );
+    Ok(())
+}
+
+/// A cycle's speed as the gait set measures it (for picking the slowest).
+fn speed_of(m: &load::Motion) -> f32 {
+    let d = m.clip.duration();
+    let p = |t: f32| m.clip.position(0, t).ok().flatten().unwrap_or(Vec3::ZERO);
+    let travel = ((p(d) - p(0.0)) * Vec3::new(1.0, 0.0, 1.0)).length() / d;
+    if travel > 0.0 { travel } else { feet_velocity(m).length() }
+}
+
+/// A cycle's direction of travel: its root's, or its feet's if in place (+z without either).
+fn direction_of(m: &load::Motion) -> Vec3 {
+    let d = m.clip.duration();
+    let p = |t: f32| m.clip.position(0, t).ok().flatten().unwrap_or(Vec3::ZERO);
+    let travel = (p(d) - p(0.0)) * Vec3::new(1.0, 0.0, 1.0);
+    travel.try_normalize().or_else(|| feet_velocity(m).try_normalize()).unwrap_or(Vec3::Z)
+}
+
+fn feet_velocity(m: &load::Motion) -> Vec3 {
+    let legs = Leg::find(&m.skeleton);
+    let o = m.skeleton.offsets();
+    let len = legs.first().map_or(1.0, |l| o[l.knee].length() + o[l.ankle].length());
+    Feet::new(&m.skeleton, &m.clip, &legs, FeetConfig::for_leg_length(len)).map_or(Vec3::ZERO, |f| f.root_velocity())
+}
+
 /// `equalise CLIP --gains ... -o OUT`.
 pub fn equalise(clip: &str, gains: &[f32], out: &Path, force: bool) -> Result<(), CliError> {
     output::check_new(out, force)?;

@@ -145,6 +145,25 @@ enum Command {
         #[arg(long)]
         force: bool,
     },
+    /// Live gait blending baked: two or more cycles (a walk, a run) aligned
+    /// in step, one blended cycle at a speed, the body moving at that speed.
+    Gait {
+        /// The cycles (at least two, one skeleton), any order: slowest first after.
+        #[arg(required = true, num_args = 2..)]
+        cycles: Vec<String>,
+        /// The speed (skeleton units a second: metres for the built-in clips).
+        #[arg(long, allow_hyphen_values = true)]
+        speed: f32,
+        /// Frames per second of the output.
+        #[arg(long, default_value_t = 30.0)]
+        rate: f32,
+        /// Output: .bvh, .glb or .gltf.
+        #[arg(short, long)]
+        output: PathBuf,
+        /// Overwrite an existing output.
+        #[arg(long)]
+        force: bool,
+    },
     /// The motion equaliser (thesis 6.4): each frequency band scaled by its gain.
     Equalise {
         /// Motion to filter.
@@ -263,6 +282,7 @@ fn main() -> ExitCode {
         }
         Command::Qa { cases, seed, markdown, gate } => qa::qa(cases, seed, markdown.as_deref(), gate),
         Command::Jog { a, b, weight, output, force } => commands::jog(&a, &b, weight, &output, force),
+        Command::Gait { cycles, speed, rate, output, force } => commands::gait(&cycles, speed, rate, &output, force),
         Command::Equalise { clip, gains, output, force } => commands::equalise(&clip, &gains, &output, force),
         Command::Crowd { clip, variants, seed, gain_range, poses, format, threads, output, force } => {
             commands::crowd(&commands::CrowdArgs {

@@ -280,6 +280,36 @@ fn info_jog_and_equalise() {
     assert!(worst < 0.02, "unit gains moved the walk by {worst} rad");
 }
 
+#[test]
+fn gait_bakes_one_blended_cycle_at_a_speed() {
+    // (#28, 4) the walk and the run in step at 1.8 m/s: one cycle between the
+    // two cycles' durations, the root carried forward at that speed
+    let d = scratch("gait");
+    let out = d.join("gait.bvh");
+    let said = ok(&["gait", "builtin:run", "builtin:walk", "--speed", "1.8", "-o", out.to_str().unwrap()]);
+    assert!(said.contains("one cycle of"), "{said}");
+    let g = bvh::load(&out).unwrap();
+    let (walk, run_clip) = (posewarp::builtin::walk(), posewarp::builtin::run());
+    let t = g.clip.duration();
+    assert!(t > run_clip.duration() && t < walk.duration(), "a blended cycle of {t} s");
+    let p = |t: f32| g.clip.position(0, t).unwrap().unwrap();
+    let travel = ((p(t) - p(0.0)) * glam::Vec3::new(1.0, 0.0, 1.0)).length();
+    assert!((travel - 1.8 * t).abs() < 0.02 * 1.8 * t, "travelled {travel} in {t} s");
+    // the same set at the walk's own speed is the walk (the weights say so)
+    let slow = d.join("slow.bvh");
+    let said = ok(&["gait", "builtin:walk", "builtin:run", "--speed", "0.1", "-o", slow.to_str().unwrap()]);
+    assert!(said.contains("weights [1.00, 0.00]"), "{said}");
+    // bad usage: exit 2 with a message
+    let (code, _, err) = run(&["gait", "builtin:walk", "builtin:run", "--speed", "-1", "-o", "x.bvh"]);
+    assert!(code == 2 && err.contains("--speed"), "{code}: {err}");
+    let (code, _, _) = run(&["gait", "builtin:walk", "--speed", "1", "-o", "x.bvh"]);
+    assert_eq!(code, 2, "one cycle");
+    bad_input(
+        &["gait", "builtin:walk", "builtin:walk", "--speed", "1", "-o", d.join("w.bvh").to_str().unwrap()],
+        "same speed",
+    );
+}
+
 /// Pixels of each palette colour in a PNG, and its size.
 fn colours(file: &Path) -> (u32, u32, Vec<usize>) {
     let decoder = png::Decoder::new(std::io::BufReader::new(std::fs::File::open(file).unwrap()));
