@@ -5,14 +5,14 @@
 //! direction of travel; per speed the foot-skating ratio (foot-frames where
 //! an ankle within 5 cm of the ground moves faster than 0.5 m/s
 //! horizontally, as motion-generation papers count it) and the fastest such
-//! foot. No feet pass and no stride warping yet: outside the cycles' speeds
-//! the nearest cycle plays at its own speed while the body moves at the
-//! asked one.
+//! foot. No feet pass; outside the cycles' speeds the nearest cycle plays
+//! at its own speed, its stride warped (`gait::stride_warp`) by the asked
+//! speed over its own (within 0.5-2).
 
 use glam::{Quat, Vec3};
 use posewarp::builtin;
 use posewarp::feet::{Feet, FeetConfig, Leg};
-use posewarp::gait::GaitSet;
+use posewarp::gait::{GaitSet, stride_warp};
 use posewarp::skeleton::ModelTransform;
 
 fn main() {
@@ -27,7 +27,7 @@ fn main() {
     let mut scratch = vec![ModelTransform { rotation: Quat::IDENTITY, position: Vec3::ZERO }; n];
     let mut joints = vec![Vec3::ZERO; n];
     println!("walk {:.2} m/s, run {:.2} m/s", speeds[0], speeds[1]);
-    println!("| speed (m/s) | walk weight | body moves at | skating ratio | fastest low foot (m/s) |");
+    println!("| speed (m/s) | walk weight | stride scale | skating ratio | fastest low foot (m/s) |");
     println!("|---|---|---|---|---|");
     let dt = 1.0 / 60.0;
     for k in 0..=12 {
@@ -35,6 +35,8 @@ fn main() {
         let mut w = [0.0f32; 2];
         let duration = gait.weights_for_speed(asked, &mut w).unwrap();
         let moves = asked; // the body at the speed asked for
+        let natural = gait.speed(&w).unwrap();
+        let scale = if (moves - natural).abs() > 1e-4 * natural { (moves / natural).clamp(0.5, 2.0) } else { 1.0 };
         // the ground: the lowest ankle over the frames
         let frames = (3.0 * duration / dt) as usize;
         let mut track: Vec<Vec<Vec3>> = vec![Vec::with_capacity(frames); legs.len()];
@@ -42,6 +44,9 @@ fn main() {
         for f in 0..frames {
             gait.evaluate_in(phase, &w, &mut ctx, &mut rot).unwrap();
             let root = gait.root_position(phase, &w).unwrap();
+            if scale != 1.0 {
+                stride_warp(&skel, &legs, ahead, scale, &mut rot, root, &mut scratch).unwrap();
+            }
             skel.joint_positions_from(&rot, root, &mut scratch, &mut joints).unwrap();
             let travelled = ahead * moves * f as f32 * dt;
             for (t, leg) in track.iter_mut().zip(&legs) {
@@ -67,7 +72,7 @@ fn main() {
         println!(
             "| {asked:.2} | {:.2} | {:.2} | {:.1} % ({skating} of {all}; {low} low) | {fastest:.2} |",
             w[0],
-            moves,
+            scale,
             100.0 * skating as f32 / all as f32
         );
     }

@@ -22,10 +22,11 @@ use glam::{Quat, Vec3};
 use crate::clip::Clip;
 use crate::error::{Error, Result, finite};
 use crate::euler::{Channel, Signals};
+use crate::feet::ik::TwoBoneIk;
 use crate::feet::{Feet, FeetConfig, Leg};
 use crate::morph::MorphData;
 use crate::sample::SampleWindow;
-use crate::skeleton::Skeleton;
+use crate::skeleton::{ModelTransform, Skeleton};
 use crate::timewarp::{WorkParams, warp};
 
 /// Samples of the gait's phase in each cycle's time map.
@@ -315,6 +316,66 @@ impl GaitSet {
         }
         Ok(sum)
     }
+}
+
+/// Stride warping (#28, 3): the legs of a pose moving at `scale` times the
+/// speed its cycle was made for, so a planted foot keeps still in the
+/// world: each ankle's offset from the root along `ahead` (the unit
+/// direction of travel, in model space) is scaled by `scale` and the leg
+/// solved to reach it by two-bone IK (its knee bending as it bends, the
+/// foot's orientation kept). `rotations` (local, one per bone) are
+/// corrected in place; `root` is the root's translation; `scratch` (one per
+/// bone) holds the model transforms. `scale` in [0.5, 2] (the issue's
+/// range; a game asking for more should blend another cycle in). No
+/// allocation.
+pub fn stride_warp(
+    skeleton: &Skeleton,
+    legs: &[Leg],
+    ahead: Vec3,
+    scale: f32,
+    rotations: &mut [Quat],
+    root: Option<Vec3>,
+    scratch: &mut [ModelTransform],
+) -> Result<()> {
+    finite(scale, || "stride scale".into())?;
+    if !(0.5..=2.0).contains(&scale) {
+        return Err(Error::InvalidWeight { what: "stride scale (0.5 to 2)".into(), value: scale });
+    }
+    if !ahead.is_finite() || (ahead.length() - 1.0).abs() > 1e-3 {
+        return Err(Error::NonFinite { what: "stride direction (a unit vector)".into() });
+    }
+    for (what, len) in [("stride rotations", rotations.len()), ("stride scratch", scratch.len())] {
+        if len != skeleton.bone_count() {
+            return Err(Error::CountMismatch { what, expected: skeleton.bone_count(), found: len });
+        }
+    }
+    for leg in legs {
+        leg.validate(skeleton)?;
+    }
+    skeleton.compose_by(|b| rotations[b], root, scratch)?;
+    let pelvis = scratch[0].position;
+    for leg in legs {
+        let (hip, knee, ankle) = (scratch[leg.hip], scratch[leg.knee], scratch[leg.ankle]);
+        let along = (ankle.position - pelvis).dot(ahead);
+        let target = ankle.position + ahead * ((scale - 1.0) * along);
+        let ik = TwoBoneIk {
+            start: hip.position,
+            mid: knee.position,
+            end: ankle.position,
+            target,
+            pole: (knee.position - hip.position).try_normalize().unwrap_or(ahead),
+            soften: 0.97,
+            weight: 1.0,
+        };
+        let Ok(out) = ik.run() else { continue };
+        let thigh = out.start_correction * hip.rotation;
+        let calf = out.mid_correction * out.start_correction * knee.rotation;
+        let parent = skeleton.parents()[leg.hip].map_or(Quat::IDENTITY, |p| scratch[p].rotation);
+        rotations[leg.hip] = (parent.inverse() * thigh).normalize();
+        rotations[leg.knee] = (thigh.inverse() * calf).normalize();
+        rotations[leg.ankle] = (calf.inverse() * ankle.rotation).normalize();
+    }
+    Ok(())
 }
 
 /// The buffers one gait evaluation works in ([`GaitSet::context`]).

@@ -147,3 +147,81 @@ fn bad_gait_input_is_refused() {
     assert!(gait.weights_for_speed(1.0, &mut w[..1]).is_err());
     assert!(gait.cycle_time(2, 0.0).is_err());
 }
+
+/// The largest slide (m) of a planted ankle over the walk's full contacts,
+/// the gait at the walk alone, the body moving at `k` times the walk's
+/// speed, with stride warping at scale `k` or without.
+fn walk_slide(k: f32, warp: bool) -> f32 {
+    use posewarp::feet::{Feet, FeetConfig};
+    use posewarp::gait::stride_warp;
+    use posewarp::skeleton::ModelTransform;
+    let (skel, walk, run) = (builtin::skeleton(), builtin::walk(), builtin::run());
+    let gait = GaitSet::new(&skel, &[&walk, &run]).unwrap();
+    let legs = Leg::find(&skel);
+    let feet = Feet::new(&skel, &walk, &legs, FeetConfig::default()).unwrap();
+    let v0 = feet.root_velocity();
+    let n = skel.bone_count();
+    let (mut ctx, mut rot) = (gait.context(), vec![Quat::IDENTITY; n]);
+    let mut scratch = vec![ModelTransform { rotation: Quat::IDENTITY, position: Vec3::ZERO }; n];
+    let mut joints = vec![Vec3::ZERO; n];
+    let weights = [1.0, 0.0];
+    let dt = 1.0 / 240.0;
+    let (mut phase, mut worst) = (0.0f32, 0.0f32);
+    let mut anchor = vec![None::<Vec3>; legs.len()];
+    for f in 0..(3.0 * walk.duration() / dt) as usize {
+        gait.evaluate_in(phase, &weights, &mut ctx, &mut rot).unwrap();
+        let root = gait.root_position(phase, &weights).unwrap();
+        if warp {
+            stride_warp(&skel, &legs, v0.normalize(), k, &mut rot, root, &mut scratch).unwrap();
+        }
+        skel.joint_positions_from(&rot, root, &mut scratch, &mut joints).unwrap();
+        let t_walk = gait.cycle_time(0, phase).unwrap();
+        for (l, leg) in legs.iter().enumerate() {
+            if feet.target(l, t_walk).0 >= 1.0 {
+                let at = joints[leg.ankle] + v0 * k * (f as f32 * dt);
+                let a = *anchor[l].get_or_insert(at);
+                worst = worst.max(((at - a) * Vec3::new(1.0, 0.0, 1.0)).length());
+            } else {
+                anchor[l] = None;
+            }
+        }
+        phase = gait.advance(phase, dt, &weights).unwrap();
+    }
+    worst
+}
+
+#[test]
+fn stride_warping_keeps_planted_feet_at_speeds_the_cycles_do_not_cover() {
+    // (#28, 3) the walk alone at half to twice its speed: without stride
+    // warping a planted foot slides by the difference of the speeds over
+    // the contact; with it, by about the walk's own creep at that scale
+    let own = walk_slide(1.0, false);
+    for k in [0.5f32, 0.75, 1.5, 2.0] {
+        let (plain, warped) = (walk_slide(k, false), walk_slide(k, true));
+        eprintln!(
+            "x{k}: a planted foot slides {:.1} cm plain, {:.1} warped ({:.1} at the walk's own speed)",
+            plain * 100.0,
+            warped * 100.0,
+            own * 100.0
+        );
+        assert!(plain > own + 0.005, "x{k}: plain {plain} m against the walk's own {own}: the case tests nothing");
+        assert!(
+            warped <= own + 0.005,
+            "x{k}: a planted foot slides {warped} m with stride warping ({own} at the walk's speed)"
+        );
+    }
+    // bad input
+    use posewarp::gait::stride_warp;
+    use posewarp::skeleton::ModelTransform;
+    let skel = builtin::skeleton();
+    let legs = Leg::find(&skel);
+    let n = skel.bone_count();
+    let (mut rot, mut scratch) =
+        (vec![Quat::IDENTITY; n], vec![ModelTransform { rotation: Quat::IDENTITY, position: Vec3::ZERO }; n]);
+    for (scale, ahead) in
+        [(2.5, Vec3::Z), (0.4, Vec3::Z), (f32::NAN, Vec3::Z), (1.0, Vec3::new(0.0, 0.0, 2.0)), (1.0, Vec3::NAN)]
+    {
+        assert!(stride_warp(&skel, &legs, ahead, scale, &mut rot, None, &mut scratch).is_err(), "{scale} {ahead}");
+    }
+    assert!(stride_warp(&skel, &legs, Vec3::Z, 1.0, &mut rot[1..], None, &mut scratch).is_err());
+}
