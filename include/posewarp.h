@@ -1787,6 +1787,39 @@ pw_status pw_gait_evaluate(const struct pw_gait *gait,
                            struct pw_quat *out,
                            size_t count);
 
+/**
+ * The time in cycle `cycle`'s clip (0 the slowest) at the gait's `phase`
+ * (any finite value; whole cycles wrap) into `out`: where a style layer
+ * built on that cycle is read so it goes on top in step.
+ *
+ * Errors: `PW_NULL_POINTER` (`gait`, `out`), `PW_NON_FINITE`,
+ * `PW_INDEX_OUT_OF_RANGE`.
+ */
+pw_status pw_gait_cycle_time(const struct pw_gait *gait, size_t cycle, float phase, float *out);
+
+/**
+ * Stride warping: the legs of `rotations` (local, `count` = the bone count,
+ * corrected in place; `root` the root's translation, NULL for the
+ * skeleton's rest offset) as if moving at `scale` times the speed their
+ * cycle was made for, so planted feet keep still: each ankle's offset from
+ * the root along `ahead` (the unit direction of travel in model space)
+ * scaled by `scale` (0.5 to 2) and the leg solved by two-bone IK. The legs
+ * are the set's (found by name). `context` holds the buffers. Per frame:
+ * nothing allocated; nothing written on failure.
+ *
+ * Errors: `PW_NULL_POINTER` (`gait`, `context`, `rotations`),
+ * `PW_NON_FINITE` (`ahead` not a finite unit vector, a rotation, `root`),
+ * `PW_INVALID_WEIGHT` (`scale` outside 0.5 to 2), `PW_COUNT_MISMATCH`
+ * (`count`, a context of another bone count), `PW_ZERO_QUATERNION`.
+ */
+pw_status pw_gait_stride_warp(const struct pw_gait *gait,
+                              struct pw_gait_context *context,
+                              struct pw_vec3 ahead,
+                              float scale,
+                              struct pw_quat *rotations,
+                              size_t count,
+                              const struct pw_vec3 *root);
+
 #if defined(POSEWARP_FEATURE_IO)
 /**
  * Loads a BVH file: its joints as a new skeleton (End Sites kept for saving)

@@ -993,6 +993,12 @@ public:
         float p = 0;
         return detail::value(pw_gait_advance(get(), phase, dt, weights.data(), weights.size(), &p), p);
     }
+    /// The time in cycle `cycle`'s clip (0 the slowest) at the gait's phase:
+    /// where a style layer built on that cycle is read to go on top in step.
+    Result<float> cycle_time(size_t cycle, float phase) const {
+        float t = 0;
+        return detail::value(pw_gait_cycle_time(get(), cycle, phase, &t), t);
+    }
 };
 
 /// The buffers one gait evaluation works in (one per thread).
@@ -1007,6 +1013,12 @@ public:
     /// per-frame call: no allocation).
     Status evaluate(const Gait& gait, float phase, Span<float> weights, pw_quat* out, size_t count) {
         return Status::from(pw_gait_evaluate(gait.get(), get(), phase, weights.data(), weights.size(), out, count));
+    }
+    /// Stride warping in place: the legs as if moving at `scale` (0.5 to 2)
+    /// times their cycle's speed along `ahead`; `root` nullptr: the rest offset.
+    Status stride_warp(const Gait& gait, pw_vec3 ahead, float scale, pw_quat* rotations, size_t count,
+                       const pw_vec3* root = nullptr) {
+        return Status::from(pw_gait_stride_warp(gait.get(), get(), ahead, scale, rotations, count, root));
     }
 };
 

@@ -58,6 +58,8 @@ struct Cycle {
 pub struct GaitSet {
     cycles: Vec<Cycle>,
     bones: usize,
+    skeleton: Skeleton,
+    legs: Vec<Leg>,
 }
 
 impl GaitSet {
@@ -127,7 +129,7 @@ impl GaitSet {
             };
             out.push(Cycle { clip: Clip::clone(clip), duration: *duration, speed: *speed, times, offset: marks[k][0] });
         }
-        Ok(GaitSet { cycles: out, bones: skeleton.bone_count() })
+        Ok(GaitSet { cycles: out, bones: skeleton.bone_count(), skeleton: skeleton.clone(), legs })
     }
 
     /// How many bones each cycle has (the length of an output slice).
@@ -234,7 +236,12 @@ impl GaitSet {
     /// The buffers [`GaitSet::evaluate_in`] works in, sized for this set
     /// (one per thread that evaluates).
     pub fn context(&self) -> GaitContext {
-        GaitContext { cycle: vec![Quat::IDENTITY; self.bones], sum: vec![Quat::IDENTITY; self.bones] }
+        let bones = self.bones;
+        GaitContext {
+            cycle: vec![Quat::IDENTITY; bones],
+            sum: vec![Quat::IDENTITY; bones],
+            model: vec![ModelTransform { rotation: Quat::IDENTITY, position: Vec3::ZERO }; bones],
+        }
     }
 
     /// As [`GaitSet::evaluate`] into any rotation type (the C ABI's), in
@@ -249,10 +256,42 @@ impl GaitSet {
         if out.len() != self.bones {
             return Err(Error::CountMismatch { what: "gait output rotations", expected: self.bones, found: out.len() });
         }
-        let GaitContext { cycle, sum } = context;
+        let GaitContext { cycle, sum, .. } = context;
         self.evaluate(phase, weights, cycle, sum)?;
         for (o, q) in out.iter_mut().zip(sum.iter()) {
             *o = R::from(*q);
+        }
+        Ok(())
+    }
+
+    /// [`stride_warp`] on the set's skeleton and legs (found by name at
+    /// build), in the buffers of `context`, for rotations of any type (the
+    /// C ABI's). On an error `rotations` are as they were. No allocation.
+    pub fn stride_warp_in<R: Copy + Into<Quat> + From<Quat>>(
+        &self,
+        ahead: Vec3,
+        scale: f32,
+        context: &mut GaitContext,
+        rotations: &mut [R],
+        root: Option<Vec3>,
+    ) -> Result<()> {
+        if rotations.len() != self.bones {
+            return Err(Error::CountMismatch {
+                what: "stride rotations",
+                expected: self.bones,
+                found: rotations.len(),
+            });
+        }
+        let GaitContext { cycle, model, .. } = context;
+        if cycle.len() != self.bones {
+            return Err(Error::CountMismatch { what: "gait context", expected: self.bones, found: cycle.len() });
+        }
+        for (c, r) in cycle.iter_mut().zip(rotations.iter()) {
+            *c = (*r).into();
+        }
+        stride_warp(&self.skeleton, &self.legs, ahead, scale, cycle, root, model)?;
+        for (r, c) in rotations.iter_mut().zip(cycle.iter()) {
+            *r = R::from(*c);
         }
         Ok(())
     }
@@ -352,7 +391,21 @@ pub fn stride_warp(
     for leg in legs {
         leg.validate(skeleton)?;
     }
-    skeleton.compose_by(|b| rotations[b], root, scratch)?;
+    // every rotation of a length the compose can take as a direction (as
+    // the feet pass reads them), so nothing is written for a bad one
+    for (b, q) in rotations.iter().enumerate() {
+        if !q.is_finite() {
+            return Err(Error::NonFinite { what: format!("stride rotation {b}") });
+        }
+        let l2 = q.length_squared();
+        if !(1e-18..=1e18).contains(&l2) {
+            return Err(Error::ZeroRotation { what: format!("stride rotation {b} (length {})", l2.sqrt()) });
+        }
+    }
+    if root.is_some_and(|r| !r.is_finite()) {
+        return Err(Error::NonFinite { what: "stride root".into() });
+    }
+    skeleton.compose_by(|b| rotations[b].normalize(), root, scratch)?;
     let pelvis = scratch[0].position;
     for leg in legs {
         let (hip, knee, ankle) = (scratch[leg.hip], scratch[leg.knee], scratch[leg.ankle]);
@@ -383,6 +436,7 @@ pub fn stride_warp(
 pub struct GaitContext {
     cycle: Vec<Quat>,
     sum: Vec<Quat>,
+    model: Vec<ModelTransform>,
 }
 
 impl Cycle {

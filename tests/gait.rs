@@ -225,3 +225,38 @@ fn stride_warping_keeps_planted_feet_at_speeds_the_cycles_do_not_cover() {
     }
     assert!(stride_warp(&skel, &legs, Vec3::Z, 1.0, &mut rot[1..], None, &mut scratch).is_err());
 }
+
+#[test]
+fn a_style_layer_goes_on_top_by_the_gait_s_phase() {
+    // (#28, 2) the style layer (built on the slowest cycle, the walk) as an
+    // additive pose at the walk's time for the gait's phase, put on the
+    // blend: with the walk alone it is the layer itself (the additive's
+    // contract), at every phase; on a blend it keeps the legs in step
+    use posewarp::layer::{Layer, LayerConfig, LiveWalk, apply_additive};
+    let (skel, walk, run) = (builtin::skeleton(), builtin::walk(), builtin::run());
+    let gait = GaitSet::new(&skel, &[&walk, &run]).unwrap();
+    let crouch = builtin::clip("crouch").unwrap();
+    let layer = Layer::new(LiveWalk::new(&walk).unwrap(), &[&crouch], LayerConfig::default()).unwrap();
+    let n = skel.bone_count();
+    let (mut ctx, mut blend, mut add, mut direct) =
+        (gait.context(), vec![Quat::IDENTITY; n], vec![Quat::IDENTITY; n], vec![Quat::IDENTITY; n]);
+    let mut worst = 0.0f32;
+    for k in 0..97 {
+        let phase = k as f32 / 97.0;
+        let t = gait.cycle_time(0, phase).unwrap();
+        gait.evaluate_in(phase, &[1.0, 0.0], &mut ctx, &mut blend).unwrap();
+        layer.evaluate_additive(t, &[1.0], None, &mut add).unwrap();
+        apply_additive(&mut blend, &add).unwrap();
+        layer.evaluate(t, &[1.0], None, &mut direct).unwrap();
+        for (a, b) in blend.iter().zip(&direct) {
+            // (2 atan2(|a - b|, |a + b|), b in a's hemisphere: exact near 0, where acos is not)
+            let b = if a.dot(*b) < 0.0 { -*b } else { *b };
+            worst = worst.max(2.0 * (*a - b).length().atan2((*a + b).length()));
+        }
+        // and on a 50/50 blend the additive goes on by the same phase
+        gait.evaluate_in(phase, &[0.5, 0.5], &mut ctx, &mut blend).unwrap();
+        apply_additive(&mut blend, &add).unwrap();
+        assert!(blend.iter().all(|q| (q.length() - 1.0).abs() < 1e-5));
+    }
+    assert!(worst < 1e-5, "the walk alone with the style on top is {worst} rad from the layer");
+}

@@ -206,3 +206,55 @@ pub extern "C" fn pw_gait_evaluate(
         Ok(())
     })
 }
+
+/// The time in cycle `cycle`'s clip (0 the slowest) at the gait's `phase`
+/// (any finite value; whole cycles wrap) into `out`: where a style layer
+/// built on that cycle is read so it goes on top in step.
+///
+/// Errors: `PW_NULL_POINTER` (`gait`, `out`), `PW_NON_FINITE`,
+/// `PW_INDEX_OUT_OF_RANGE`.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_gait_cycle_time(gait: *const pw_gait, cycle: usize, phase: f32, out: *mut f32) -> pw_status {
+    entry!(|| {
+        let g = borrow(gait, "gait")?;
+        let out = out_ptr(out, "out")?;
+        write_out(out, g.cycle_time(cycle, phase)?);
+        Ok(())
+    })
+}
+
+/// Stride warping: the legs of `rotations` (local, `count` = the bone count,
+/// corrected in place; `root` the root's translation, NULL for the
+/// skeleton's rest offset) as if moving at `scale` times the speed their
+/// cycle was made for, so planted feet keep still: each ankle's offset from
+/// the root along `ahead` (the unit direction of travel in model space)
+/// scaled by `scale` (0.5 to 2) and the leg solved by two-bone IK. The legs
+/// are the set's (found by name). `context` holds the buffers. Per frame:
+/// nothing allocated; nothing written on failure.
+///
+/// Errors: `PW_NULL_POINTER` (`gait`, `context`, `rotations`),
+/// `PW_NON_FINITE` (`ahead` not a finite unit vector, a rotation, `root`),
+/// `PW_INVALID_WEIGHT` (`scale` outside 0.5 to 2), `PW_COUNT_MISMATCH`
+/// (`count`, a context of another bone count), `PW_ZERO_QUATERNION`.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_gait_stride_warp(
+    gait: *const pw_gait,
+    context: *mut pw_gait_context,
+    ahead: pw_vec3,
+    scale: f32,
+    rotations: *mut pw_quat,
+    count: usize,
+    root: *const pw_vec3,
+) -> pw_status {
+    entry!(|| {
+        let g = borrow(gait, "gait")?;
+        let ctx = borrow_mut(context, "context")?;
+        if rotations.is_null() {
+            return Err(FfiError::Null("rotations"));
+        }
+        let root = if root.is_null() { None } else { Some(glam::Vec3::from(read(root, "root")?)) };
+        let rot = slice_mut(rotations, count, "rotations")?;
+        g.stride_warp_in(ahead.into(), scale, ctx, rot, root)?;
+        Ok(())
+    })
+}

@@ -954,6 +954,23 @@ fn table() -> Vec<Row> {
         pw_gait_evaluate: "one weight" => PW_COUNT_MISMATCH, |f| probe_buf(Q, 21, |o, n| pw_gait_evaluate(f.gait, f.gctx, 0.1, [1.0].as_ptr(), 1, o, n));
         pw_gait_evaluate: "a negative weight" => PW_INVALID_WEIGHT, |f| probe_buf(Q, 21, |o, n| pw_gait_evaluate(f.gait, f.gctx, 0.1, [-1.0, 2.0].as_ptr(), 2, o, n));
         pw_gait_evaluate: "20 of 21 bones" => PW_BUFFER_TOO_SMALL, |f| probe_buf(Q, 20, |o, n| pw_gait_evaluate(f.gait, f.gctx, 0.1, [1.0, 0.0].as_ptr(), 2, o, n));
+        pw_gait_cycle_time: "NULL gait" => PW_NULL_POINTER, |_f| probe(F, |o| pw_gait_cycle_time(null(), 0, 0.5, o));
+        pw_gait_cycle_time: "NULL out" => PW_NULL_POINTER, |f| (pw_gait_cycle_time(f.gait, 0, 0.5, null_mut()), true);
+        pw_gait_cycle_time: "NaN phase" => PW_NON_FINITE, |f| probe(F, |o| pw_gait_cycle_time(f.gait, 0, f32::NAN, o));
+        pw_gait_cycle_time: "cycle 2 of 2" => PW_INDEX_OUT_OF_RANGE, |f| probe(F, |o| pw_gait_cycle_time(f.gait, 2, 0.5, o));
+        pw_gait_stride_warp: "NULL gait" => PW_NULL_POINTER, |f| probe_buf(Q, 21, |o, n| pw_gait_stride_warp(null(), f.gctx, pw_vec3 { x: 0.0, y: 0.0, z: 1.0 }, 1.5, o, n, null()));
+        pw_gait_stride_warp: "NULL context" => PW_NULL_POINTER, |f| probe_buf(Q, 21, |o, n| pw_gait_stride_warp(f.gait, null_mut(), pw_vec3 { x: 0.0, y: 0.0, z: 1.0 }, 1.5, o, n, null()));
+        pw_gait_stride_warp: "NULL rotations" => PW_NULL_POINTER, |f| (pw_gait_stride_warp(f.gait, f.gctx, pw_vec3 { x: 0.0, y: 0.0, z: 1.0 }, 1.5, null_mut(), 21, null()), true);
+        pw_gait_stride_warp: "a NaN direction" => PW_NON_FINITE, |f| probe_buf(Q, 21, |o, n| pw_gait_stride_warp(f.gait, f.gctx, pw_vec3 { x: f32::NAN, y: 0.0, z: 1.0 }, 1.5, o, n, null()));
+        pw_gait_stride_warp: "scale 3" => PW_INVALID_WEIGHT, |f| probe_buf(Q, 21, |o, n| pw_gait_stride_warp(f.gait, f.gctx, pw_vec3 { x: 0.0, y: 0.0, z: 1.0 }, 3.0, o, n, null()));
+        pw_gait_stride_warp: "20 of 21 bones" => PW_COUNT_MISMATCH, |f| probe_buf(Q, 20, |o, n| pw_gait_stride_warp(f.gait, f.gctx, pw_vec3 { x: 0.0, y: 0.0, z: 1.0 }, 1.5, o, n, null()));
+        pw_gait_stride_warp: "a zero rotation" => PW_ZERO_QUATERNION, |f| {
+            let mut r = vec![ID; 21];
+            r[13] = pw_quat { w: 0.0, ..ID };
+            let before = r.clone();
+            let s = pw_gait_stride_warp(f.gait, f.gctx, pw_vec3 { x: 0.0, y: 0.0, z: 1.0 }, 1.5, r.as_mut_ptr(), 21, null());
+            (s, r == before)
+        };
         pw_layer_free: "NULL is a no-op" => PW_OK, |_f| { pw_layer_free(null_mut()); (PW_OK, true) };
         pw_layer_counts: "NULL layer" => PW_NULL_POINTER, |_f| probe(U, |o| pw_layer_counts(null(), o, null_mut()));
         pw_layer_bytes: "NULL layer" => PW_NULL_POINTER, |_f| probe(U, |o| pw_layer_bytes(null(), o));

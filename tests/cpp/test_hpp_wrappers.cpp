@@ -373,6 +373,10 @@ int every_wrapper_checks() {
         EXPECT(fails_with(gait.value().advance(0.0f, 0.1f, {0.0f, 0.0f}), PW_INVALID_WEIGHT));
         const Clip* one[] = {&walk};
         EXPECT(fails_with(Gait::create(skel, one), PW_TOO_LARGE));
+        EXPECT(gait.value().cycle_time(0, 0.5f).ok() && fails_with(gait.value().cycle_time(2, 0.5f), PW_INDEX_OUT_OF_RANGE));
+        EXPECT(ctx.value().stride_warp(gait.value(), pw_vec3{0, 0, 1}, 1.5f, out.data(), out.size()).ok());
+        EXPECT(fails_with(ctx.value().stride_warp(gait.value(), pw_vec3{0, 0, 1}, 3.0f, out.data(), out.size()),
+                          PW_INVALID_WEIGHT));
     }
     return fails;
 }
