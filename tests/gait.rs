@@ -260,3 +260,69 @@ fn a_style_layer_goes_on_top_by_the_gait_s_phase() {
     }
     assert!(worst < 1e-5, "the walk alone with the style on top is {worst} rad from the layer");
 }
+
+/// The angle between two rotations (q and -q are one), exact near 0.
+fn turn(a: Quat, b: Quat) -> f32 {
+    let b = if a.dot(b) < 0.0 { -b } else { b };
+    2.0 * (a - b).length().atan2((a + b).length())
+}
+
+#[test]
+fn no_bone_spikes_as_the_speed_changes_every_frame() {
+    // (#28, done-when) the quality corpus's spike: a bone turning in a frame
+    // more than 1.25 x the fastest of its inputs plus 2e-3 rad; the inputs
+    // here are each cycle's own turn between its times at the two frames
+    // and the change of weight times the angle between the cycles. A speed
+    // drawn anew every frame by a seeded generator, half the walk's to
+    // twice the run's, at 60 and 240 Hz.
+    let (skel, walk, run) = (builtin::skeleton(), builtin::walk(), builtin::run());
+    let gait = GaitSet::new(&skel, &[&walk, &run]).unwrap();
+    let s: Vec<f32> = gait.speeds().collect();
+    let n = skel.bone_count();
+    let mut ctx = gait.context();
+    let mut seed = 0x9e37_79b9_7f4a_7c15u64;
+    for rate in [60.0f32, 240.0] {
+        let (mut phase, dt) = (0.0f32, 1.0 / rate);
+        // the last frame's output, each cycle's rotations and the weights
+        type Frame = (Vec<Quat>, [Vec<Quat>; 2], [f32; 2]);
+        let mut prev: Option<Frame> = None;
+        let mut worst = (0.0f32, 0usize, 0usize);
+        for f in 0..(4.0 * rate) as usize {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            let u = (seed >> 40) as f32 / (1u64 << 24) as f32;
+            // a slowly wandering speed plus a per-frame jitter of 5 %
+            let base = 0.5 * s[0] + (2.0 * s[1] - 0.5 * s[0]) * (0.5 + 0.5 * (f as f32 * dt * 0.7).sin());
+            let speed = base * (0.95 + 0.1 * u);
+            let mut w = [0.0f32; 2];
+            gait.weights_for_speed(speed, &mut w).unwrap();
+            let mut out = vec![Quat::IDENTITY; n];
+            gait.evaluate_in(phase, &w, &mut ctx, &mut out).unwrap();
+            let mut cyc = [vec![Quat::IDENTITY; n], vec![Quat::IDENTITY; n]];
+            walk.rotations(gait.cycle_time(0, phase).unwrap(), &mut cyc[0]).unwrap();
+            run.rotations(gait.cycle_time(1, phase).unwrap(), &mut cyc[1]).unwrap();
+            if let Some((po, pc, pw)) = &prev {
+                for b in 0..n {
+                    let inputs = turn(pc[0][b], cyc[0][b])
+                        .max(turn(pc[1][b], cyc[1][b]))
+                        .max((w[1] - pw[1]).abs() * turn(cyc[0][b], cyc[1][b]));
+                    let bound = 1.25 * inputs + 2e-3 * 60.0 / rate;
+                    let got = turn(po[b], out[b]);
+                    if got - bound > worst.0 {
+                        worst = (got - bound, b, f);
+                    }
+                }
+            }
+            phase = gait.advance(phase, dt, &w).unwrap();
+            prev = Some((out, cyc, w));
+        }
+        assert!(
+            worst.0 <= 0.0,
+            "at {rate} Hz bone {} turned {} rad past its bound at frame {}",
+            worst.1,
+            worst.0,
+            worst.2
+        );
+    }
+}
