@@ -260,6 +260,18 @@ pub fn jog(a: &str, b: &str, weight: f32, out: &Path, force: bool) -> Result<(),
 /// `gait CYCLE CYCLE... --speed S -o OUT`: one blended cycle at the speed,
 /// the root carried forward at it (the walk's direction of travel).
 pub fn gait(cycles: &[String], speed: f32, rate: f32, out: &Path, force: bool) -> Result<(), CliError> {
+    let (weights, duration) = gait_bake(cycles, speed, rate, out, force)?;
+    let shares: Vec<String> = weights.iter().map(|w| format!("{w:.2}")).collect();
+    say!(
+        "wrote {}: one cycle of {duration:.3} s at {speed} units/s, weights [{}] (slowest first)",
+        out.display(),
+        shares.join(", ")
+    );
+    Ok(())
+}
+
+/// One blended cycle at `speed` baked into `out`: its weights and duration.
+fn gait_bake(cycles: &[String], speed: f32, rate: f32, out: &Path, force: bool) -> Result<(Vec<f32>, f32), CliError> {
     if !speed.is_finite() || speed < 0.0 {
         return Err(CliError::usage("--speed must be a finite number, at least 0"));
     }
@@ -303,12 +315,45 @@ pub fn gait(cycles: &[String], speed: f32, rate: f32, out: &Path, force: bool) -
     }
     let clip = Clip::new(tracks).map_err(lib)?;
     output::save(out, skeleton, &clip, clip.duration(), rate, force)?;
-    let shares: Vec<String> = weights.iter().map(|w| format!("{w:.2}")).collect();
-    say!(
-        "wrote {}: one cycle of {duration:.3} s at {speed} units/s, weights [{}] (slowest first)",
-        out.display(),
-        shares.join(", ")
-    );
+    Ok((weights, duration))
+}
+
+/// `gait CYCLE CYCLE... --sweep LOW,HIGH,N -o DIR`: one baked cycle per
+/// speed into `DIR`, and the sweep's table on stdout.
+pub fn gait_sweep(
+    cycles: &[String],
+    sweep: &str,
+    format: &str,
+    rate: f32,
+    dir: &Path,
+    force: bool,
+) -> Result<(), CliError> {
+    let parts: Vec<&str> = sweep.split(',').collect();
+    let bad = || CliError::usage(format!("--sweep takes LOW,HIGH,COUNT (speeds, at least 2 of them): {sweep:?}"));
+    let [lo, hi, count] = parts[..] else { return Err(bad()) };
+    let (lo, hi): (f32, f32) = (lo.trim().parse().map_err(|_| bad())?, hi.trim().parse().map_err(|_| bad())?);
+    let count: usize = count.trim().parse().map_err(|_| bad())?;
+    if !(lo.is_finite() && hi.is_finite() && lo >= 0.0 && hi > lo && (2..=1000).contains(&count)) {
+        return Err(bad());
+    }
+    if !["bvh", "glb", "gltf"].contains(&format) {
+        return Err(CliError::usage(format!("--format takes bvh, glb or gltf, not {format:?}")));
+    }
+    std::fs::create_dir_all(dir).map_err(|e| CliError::input(format!("cannot make {}: {e}", dir.display())))?;
+    println!("| speed | weights (slowest first) | cycle (s) | stride | file |");
+    println!("|---|---|---|---|---|");
+    for k in 0..count {
+        let speed = lo + (hi - lo) * k as f32 / (count - 1) as f32;
+        let out = dir.join(format!("gait_{speed:.3}.{format}"));
+        let (weights, duration) = gait_bake(cycles, speed, rate, &out, force)?;
+        let shares: Vec<String> = weights.iter().map(|w| format!("{w:.2}")).collect();
+        println!(
+            "| {speed:.3} | {} | {duration:.3} | {:.3} | {} |",
+            shares.join(", "),
+            speed * duration,
+            out.file_name().map_or(String::new(), |n| n.to_string_lossy().into_owned())
+        );
+    }
     Ok(())
 }
 

@@ -152,8 +152,16 @@ enum Command {
         #[arg(required = true, num_args = 2..)]
         cycles: Vec<String>,
         /// The speed (skeleton units a second: metres for the built-in clips).
-        #[arg(long, allow_hyphen_values = true)]
-        speed: f32,
+        #[arg(long, allow_hyphen_values = true, required_unless_present = "sweep", conflicts_with = "sweep")]
+        speed: Option<f32>,
+        /// A sweep instead: LOW,HIGH,COUNT speeds, one file each in the folder
+        /// -o names (gait_SPEED.EXT, EXT from --format), and a table of speed,
+        /// weights, cycle and stride on stdout.
+        #[arg(long, value_name = "LOW,HIGH,N")]
+        sweep: Option<String>,
+        /// The sweep's file format: bvh, glb or gltf.
+        #[arg(long, default_value = "bvh")]
+        format: String,
         /// Frames per second of the output.
         #[arg(long, default_value_t = 30.0)]
         rate: f32,
@@ -282,7 +290,11 @@ fn main() -> ExitCode {
         }
         Command::Qa { cases, seed, markdown, gate } => qa::qa(cases, seed, markdown.as_deref(), gate),
         Command::Jog { a, b, weight, output, force } => commands::jog(&a, &b, weight, &output, force),
-        Command::Gait { cycles, speed, rate, output, force } => commands::gait(&cycles, speed, rate, &output, force),
+        Command::Gait { cycles, speed, sweep, format, rate, output, force } => match (speed, sweep) {
+            (Some(speed), _) => commands::gait(&cycles, speed, rate, &output, force),
+            (None, Some(sweep)) => commands::gait_sweep(&cycles, &sweep, &format, rate, &output, force),
+            (None, None) => Err(CliError::usage("gait needs --speed or --sweep")),
+        },
         Command::Equalise { clip, gains, output, force } => commands::equalise(&clip, &gains, &output, force),
         Command::Crowd { clip, variants, seed, gain_range, poses, format, threads, output, force } => {
             commands::crowd(&commands::CrowdArgs {

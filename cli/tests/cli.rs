@@ -308,6 +308,18 @@ fn gait_bakes_one_blended_cycle_at_a_speed() {
         &["gait", "builtin:walk", "builtin:walk", "--speed", "1", "-o", d.join("w.bvh").to_str().unwrap()],
         "same speed",
     );
+    // a sweep: one file per speed and the table of speed, weights, cycle and stride
+    let sweep = d.join("sweep");
+    let table = ok(&["gait", "builtin:walk", "builtin:run", "--sweep", "0.5,3,4", "-o", sweep.to_str().unwrap()]);
+    let rows = table.lines().filter(|l| l.contains(".bvh |")).count();
+    assert_eq!(rows, 4, "{table}");
+    for speed in ["0.500", "1.333", "2.167", "3.000"] {
+        let f = sweep.join(format!("gait_{speed}.bvh"));
+        assert!(bvh::load(&f).is_ok(), "{} of the sweep", f.display());
+    }
+    let (code, _, err) =
+        run(&["gait", "builtin:walk", "builtin:run", "--sweep", "3,1,4", "-o", sweep.to_str().unwrap()]);
+    assert!(code == 2 && err.contains("--sweep"), "{code}: {err}");
 }
 
 /// Pixels of each palette colour in a PNG, and its size.
