@@ -299,6 +299,20 @@ fn gait_bake(cycles: &[String], speed: f32, rate: f32, out: &Path, force: bool) 
     let slowest = motions.iter().min_by(|a, b| speed_of(a).total_cmp(&speed_of(b))).expect("two cycles");
     let ahead = direction_of(slowest);
     let frames = ((duration * rate).round() as usize).max(1) + 1;
+    let natural = gait.speed(&weights).map_err(lib)?;
+    let scale = if (speed - natural).abs() > 1e-4 * natural.max(1e-6) {
+        let wanted = speed / natural.max(1e-6);
+        if !(0.5..=2.0).contains(&wanted) {
+            say!(
+                "the cycles cover {:.2}-{:.2} units/s; stride warping reaches 0.5-2 times that: {speed} is past it (the feet slide)",
+                gait.speeds().next().unwrap_or(0.0),
+                gait.speeds().last().unwrap_or(0.0)
+            );
+        }
+        wanted.clamp(0.5, 2.0)
+    } else {
+        1.0
+    };
     let bones = skeleton.bone_count();
     let (mut ctx, mut rot) = (gait.context(), vec![Quat::IDENTITY; bones]);
     let mut tracks: Vec<posewarp::Track> =
@@ -307,10 +321,14 @@ fn gait_bake(cycles: &[String], speed: f32, rate: f32, out: &Path, force: bool) 
         let t = (k as f32 / rate).min(duration);
         let phase = t / duration;
         gait.evaluate_in(phase, &weights, &mut ctx, &mut rot).map_err(lib)?;
+        let root = gait.root_position(phase, &weights).map_err(lib)?.unwrap_or(skeleton.offsets()[0]);
+        if scale != 1.0 {
+            // a speed outside the cycles': their stride warped to it (#28, 3)
+            gait.stride_warp_in(ahead, scale, &mut ctx, &mut rot, Some(root)).map_err(lib)?;
+        }
         for (track, q) in tracks.iter_mut().zip(&rot) {
             track.rotations.push(posewarp::RotationKey { time: t, rotation: *q });
         }
-        let root = gait.root_position(phase, &weights).map_err(lib)?.unwrap_or(skeleton.offsets()[0]);
         tracks[0].positions.push(posewarp::PositionKey { time: t, position: root + ahead * speed * t });
     }
     let clip = Clip::new(tracks).map_err(lib)?;

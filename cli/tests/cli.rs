@@ -308,6 +308,10 @@ fn gait_bakes_one_blended_cycle_at_a_speed() {
         &["gait", "builtin:walk", "builtin:walk", "--speed", "1", "-o", d.join("w.bvh").to_str().unwrap()],
         "same speed",
     );
+    // past the run: its stride warped, up to twice its speed; beyond, said
+    let (code, out, err) =
+        run(&["gait", "builtin:walk", "builtin:run", "--speed", "7", "-o", d.join("fast.bvh").to_str().unwrap()]);
+    assert!(code == 0 && (out + &err).contains("past it"), "{code}: {err}");
     // a sweep: one file per speed and the table of speed, weights, cycle and stride
     let sweep = d.join("sweep");
     let table = ok(&["gait", "builtin:walk", "builtin:run", "--sweep", "0.5,3,4", "-o", sweep.to_str().unwrap()]);
