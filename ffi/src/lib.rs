@@ -74,6 +74,8 @@ const _: () = {
     shared::<layer::pw_layer>();
     shared::<feet::pw_feet>();
     shared::<feet::pw_feet_context>();
+    shared::<gait::pw_gait>();
+    shared::<gait::pw_gait_context>();
 };
 
 /// Major version of the library; kept equal to `Cargo.toml` by a test.
