@@ -991,6 +991,72 @@ typedef struct pw_two_bone_ik_result {
 } pw_two_bone_ik_result;
 
 /**
+ * One character's locomotion frame: [`pw_gait_job_run`].
+ */
+typedef struct pw_gait_job {
+  /**
+   * The gait set.
+   */
+  const struct pw_gait *gait;
+  /**
+   * The calling thread's context for it.
+   */
+  struct pw_gait_context *context;
+  /**
+   * The gait's phase now, in [0, 1) (any finite value wraps).
+   */
+  float phase;
+  /**
+   * Seconds to the next frame.
+   */
+  float dt;
+  /**
+   * The game's speed (skeleton units a second).
+   */
+  float speed;
+  /**
+   * The unit direction of travel in model space (for stride warping).
+   */
+  struct pw_vec3 ahead;
+  /**
+   * A style layer built on the slowest cycle, or NULL for none.
+   */
+  const struct pw_layer *style;
+  /**
+   * Its weights, one per pose (read when `style` is not NULL).
+   */
+  const float *style_weights;
+  /**
+   * The style weights' count.
+   */
+  size_t style_weight_count;
+  /**
+   * One rotation per bone, written by the run.
+   */
+  struct pw_quat *out;
+  /**
+   * The output's length.
+   */
+  size_t out_count;
+  /**
+   * The root's blended translation ((0, 0, 0) where no cycle keys it), or NULL.
+   */
+  struct pw_vec3 *root;
+  /**
+   * The phase `dt` later, or NULL.
+   */
+  float *next_phase;
+  /**
+   * The blend's weights (one per cycle, slowest first), or NULL.
+   */
+  float *weights;
+  /**
+   * The weights' buffer length (at least the cycle count when `weights` is not NULL).
+   */
+  size_t weight_count;
+} pw_gait_job;
+
+/**
  * A live layer's evaluation for one character and frame: [`pw_layer_job_validate`],
  * [`pw_layer_job_run`].
  */
@@ -1819,6 +1885,22 @@ pw_status pw_gait_stride_warp(const struct pw_gait *gait,
                               struct pw_quat *rotations,
                               size_t count,
                               const struct pw_vec3 *root);
+
+/**
+ * Runs one character's locomotion frame: the weights for `speed`, the
+ * blend at `phase`, the style layer on top (as an additive at the slowest
+ * cycle's time), the stride warped outside the cycles' speeds (0.5 to 2
+ * times the blend's own), into `out`; the root, the next phase and the
+ * weights into their out-pointers when given. The feet pass goes after
+ * (`pw_feet_job_run` at `pw_gait_cycle_time(gait, 0, phase)`). Per frame:
+ * nothing allocated, nothing locked; nothing written on failure.
+ *
+ * Errors: `PW_NULL_POINTER` (`job`, `gait`, `context`, `out`, `style_weights`
+ * with a style), `PW_NON_FINITE`, `PW_COUNT_MISMATCH` (style weights, a
+ * context of another bone count), `PW_BUFFER_TOO_SMALL` (`out`, `weights`),
+ * `PW_BONE_COUNT_MISMATCH` (a style layer of another skeleton).
+ */
+pw_status pw_gait_job_run(const struct pw_gait_job *job);
 
 #if defined(POSEWARP_FEATURE_IO)
 /**

@@ -461,6 +461,8 @@ inline Status validate_job(const pw_layer_job& job) { return Status::from(pw_lay
 inline Status run_job(const pw_layer_job& job) { return Status::from(pw_layer_job_run(&job)); }
 inline Status validate_job(const pw_feet_job& job) { return Status::from(pw_feet_job_validate(&job)); }
 inline Status run_job(const pw_feet_job& job) { return Status::from(pw_feet_job_run(&job)); }
+/// One character's locomotion frame (gait blend, style on top, stride; the feet job after).
+inline Status run_job(const pw_gait_job& job) { return Status::from(pw_gait_job_run(&job)); }
 
 /// An additive pose (Layer::evaluate_additive) onto the engine's own local
 /// pose in place: base[b] = base[b] * additive[b], normalised.

@@ -24,6 +24,7 @@ use crate::error::{Error, Result, finite};
 use crate::euler::{Channel, Signals};
 use crate::feet::ik::TwoBoneIk;
 use crate::feet::{Feet, FeetConfig, Leg};
+use crate::layer::{Layer, apply_additive};
 use crate::morph::MorphData;
 use crate::sample::SampleWindow;
 use crate::skeleton::{ModelTransform, Skeleton};
@@ -264,6 +265,52 @@ impl GaitSet {
         Ok(())
     }
 
+    /// One character's locomotion frame in one call (the job an engine runs
+    /// per character): the weights for `frame.speed`, the blend at
+    /// `frame.phase`, the style layer on top as an additive at the slowest
+    /// cycle's time (when given: a layer built on that cycle), the stride
+    /// warped where the speed is outside the cycles' (by the speed over the
+    /// blend's own, 0.5 to 2), into `out` (one per bone); then the phase
+    /// advanced by `frame.dt`. Nothing is written to `out` on an error. The
+    /// feet pass goes after, at the slowest cycle's time
+    /// ([`GaitSet::cycle_time`]). No allocation.
+    pub fn frame_in<R: Copy + Into<Quat> + From<Quat>>(
+        &self,
+        frame: &GaitFrame<'_>,
+        context: &mut GaitContext,
+        out: &mut [R],
+    ) -> Result<GaitFrameOut> {
+        if out.len() != self.bones {
+            return Err(Error::CountMismatch { what: "gait output rotations", expected: self.bones, found: out.len() });
+        }
+        finite(frame.dt, || "gait time step".into())?;
+        let n = self.cycles.len();
+        let mut weights = [0.0f32; MAX_CYCLES];
+        self.weights_for_speed(frame.speed, &mut weights[..n])?;
+        let natural = self.speed(&weights[..n])?;
+        let wanted = frame.speed / natural.max(f32::MIN_POSITIVE);
+        let scale = if (wanted - 1.0).abs() > 1e-4 { wanted.clamp(0.5, 2.0) } else { 1.0 };
+        let GaitContext { cycle, sum, model } = context;
+        self.evaluate(frame.phase, &weights[..n], cycle, sum)?;
+        let root = self.root_position(frame.phase, &weights[..n])?;
+        if let Some((layer, style_weights)) = frame.style {
+            if layer.bone_count() != self.bones {
+                return Err(Error::BoneCountMismatch { expected: self.bones, found: layer.bone_count() });
+            }
+            let t = self.cycle_time(0, frame.phase)?;
+            layer.evaluate_additive(t, style_weights, None, cycle)?;
+            apply_additive(sum, &cycle[..self.bones])?;
+        }
+        if scale != 1.0 {
+            stride_warp(&self.skeleton, &self.legs, frame.ahead, scale, sum, root, model)?;
+        }
+        let next_phase = self.advance(frame.phase, frame.dt, &weights[..n])?;
+        for (o, q) in out.iter_mut().zip(sum.iter()) {
+            *o = R::from(*q);
+        }
+        Ok(GaitFrameOut { next_phase, weights, root, scale })
+    }
+
     /// [`stride_warp`] on the set's skeleton and legs (found by name at
     /// build), in the buffers of `context`, for rotations of any type (the
     /// C ABI's). On an error `rotations` are as they were. No allocation.
@@ -429,6 +476,34 @@ pub fn stride_warp(
         rotations[leg.ankle] = (calf.inverse() * ankle.rotation).normalize();
     }
     Ok(())
+}
+
+/// What [`GaitSet::frame_in`] takes: one character's frame.
+#[derive(Debug, Clone, Copy)]
+pub struct GaitFrame<'a> {
+    /// The gait's phase now, in [0, 1) (any finite value wraps).
+    pub phase: f32,
+    /// Seconds to the next frame: the phase returned is this far on.
+    pub dt: f32,
+    /// The game's speed (skeleton units a second).
+    pub speed: f32,
+    /// The unit direction of travel in model space (for stride warping).
+    pub ahead: Vec3,
+    /// A style layer built on the slowest cycle and its weights, or `None`.
+    pub style: Option<(&'a Layer, &'a [f32])>,
+}
+
+/// What [`GaitSet::frame_in`] gives besides the rotations.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct GaitFrameOut {
+    /// The phase `dt` later (the next frame's).
+    pub next_phase: f32,
+    /// The blend's weights, slowest first (the first [`GaitSet::cycle_count`] used).
+    pub weights: [f32; MAX_CYCLES],
+    /// The root's translation, blended (`None` where no cycle keys it).
+    pub root: Option<Vec3>,
+    /// The stride scale applied (1 within the cycles' speeds).
+    pub scale: f32,
 }
 
 /// The buffers one gait evaluation works in ([`GaitSet::context`]).

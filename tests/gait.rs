@@ -326,3 +326,57 @@ fn no_bone_spikes_as_the_speed_changes_every_frame() {
         );
     }
 }
+
+#[test]
+fn one_frame_call_is_the_pieces_in_order() {
+    // GaitSet::frame_in (weights for the speed, the blend, the style on top,
+    // the stride warped outside the cycles' speeds, the phase advanced) is
+    // bit for bit the calls an engine would make one by one
+    use posewarp::gait::{GaitFrame, stride_warp};
+    use posewarp::layer::{Layer, LayerConfig, LiveWalk, apply_additive};
+    use posewarp::skeleton::ModelTransform;
+    let (skel, walk, run) = (builtin::skeleton(), builtin::walk(), builtin::run());
+    let gait = GaitSet::new(&skel, &[&walk, &run]).unwrap();
+    let style =
+        Layer::new(LiveWalk::new(&walk).unwrap(), &[&builtin::clip("sad").unwrap()], LayerConfig::default()).unwrap();
+    let legs = Leg::find(&skel);
+    let s: Vec<f32> = gait.speeds().collect();
+    let n = skel.bone_count();
+    let ahead = Vec3::new(0.33, 0.0, 0.94).normalize();
+    let (mut ctx, mut out, mut by_hand, mut add) =
+        (gait.context(), vec![Quat::IDENTITY; n], vec![Quat::IDENTITY; n], vec![Quat::IDENTITY; n]);
+    let mut scratch = vec![ModelTransform { rotation: Quat::IDENTITY, position: Vec3::ZERO }; n];
+    for (k, speed) in [0.4 * s[0], s[0], 0.5 * (s[0] + s[1]), s[1], 1.7 * s[1], 3.0 * s[1]].into_iter().enumerate() {
+        let phase = 0.13 * k as f32;
+        let frame = GaitFrame { phase, dt: 1.0 / 60.0, speed, ahead, style: Some((&style, &[0.8])) };
+        let got = gait.frame_in(&frame, &mut ctx, &mut out).unwrap();
+        let mut w = [0.0f32; 2];
+        gait.weights_for_speed(speed, &mut w).unwrap();
+        let mut c2 = gait.context();
+        gait.evaluate_in(phase, &w, &mut c2, &mut by_hand).unwrap();
+        style.evaluate_additive(gait.cycle_time(0, phase).unwrap(), &[0.8], None, &mut add).unwrap();
+        apply_additive(&mut by_hand, &add).unwrap();
+        let root = gait.root_position(phase, &w).unwrap();
+        let scale = (speed / gait.speed(&w).unwrap()).clamp(0.5, 2.0);
+        if (speed / gait.speed(&w).unwrap() - 1.0).abs() > 1e-4 {
+            stride_warp(&skel, &legs, ahead, scale, &mut by_hand, root, &mut scratch).unwrap();
+        }
+        assert_eq!(out, by_hand, "speed {speed}");
+        assert_eq!(got.next_phase, gait.advance(phase, 1.0 / 60.0, &w).unwrap());
+        assert_eq!(&got.weights[..2], &w);
+        assert_eq!(got.root, root);
+        assert!(
+            (got.scale - if speed < s[0] || speed > s[1] { scale } else { 1.0 }).abs() < 1e-6,
+            "{speed}: {}",
+            got.scale
+        );
+    }
+    // nothing written on an error
+    let before = out.clone();
+    let bad = GaitFrame { phase: 0.1, dt: f32::NAN, speed: 1.0, ahead, style: None };
+    assert!(gait.frame_in(&bad, &mut ctx, &mut out).is_err());
+    let small =
+        Layer::new(LiveWalk::new(&walk).unwrap(), &[&builtin::clip("sad").unwrap()], LayerConfig::default()).unwrap();
+    let _ = small;
+    assert_eq!(out, before);
+}

@@ -3,7 +3,7 @@
 
 use super::*;
 use posewarp::clip::Clip;
-use posewarp::gait::{GaitContext, GaitSet, MAX_CYCLES};
+use posewarp::gait::{GaitContext, GaitFrame, GaitSet, MAX_CYCLES};
 
 /// The most cycles a gait set holds.
 pub const PW_MAX_GAIT_CYCLES: usize = 8;
@@ -255,6 +255,92 @@ pub extern "C" fn pw_gait_stride_warp(
         let root = if root.is_null() { None } else { Some(glam::Vec3::from(read(root, "root")?)) };
         let rot = slice_mut(rotations, count, "rotations")?;
         g.stride_warp_in(ahead.into(), scale, ctx, rot, root)?;
+        Ok(())
+    })
+}
+
+/// One character's locomotion frame: [`pw_gait_job_run`].
+#[repr(C)]
+#[derive(Debug, Clone, Copy)]
+pub struct pw_gait_job {
+    /// The gait set.
+    pub gait: *const pw_gait,
+    /// The calling thread's context for it.
+    pub context: *mut pw_gait_context,
+    /// The gait's phase now, in [0, 1) (any finite value wraps).
+    pub phase: f32,
+    /// Seconds to the next frame.
+    pub dt: f32,
+    /// The game's speed (skeleton units a second).
+    pub speed: f32,
+    /// The unit direction of travel in model space (for stride warping).
+    pub ahead: pw_vec3,
+    /// A style layer built on the slowest cycle, or NULL for none.
+    pub style: *const super::layer::pw_layer,
+    /// Its weights, one per pose (read when `style` is not NULL).
+    pub style_weights: *const f32,
+    /// The style weights' count.
+    pub style_weight_count: usize,
+    /// One rotation per bone, written by the run.
+    pub out: *mut pw_quat,
+    /// The output's length.
+    pub out_count: usize,
+    /// The root's blended translation ((0, 0, 0) where no cycle keys it), or NULL.
+    pub root: *mut pw_vec3,
+    /// The phase `dt` later, or NULL.
+    pub next_phase: *mut f32,
+    /// The blend's weights (one per cycle, slowest first), or NULL.
+    pub weights: *mut f32,
+    /// The weights' buffer length (at least the cycle count when `weights` is not NULL).
+    pub weight_count: usize,
+}
+
+/// Runs one character's locomotion frame: the weights for `speed`, the
+/// blend at `phase`, the style layer on top (as an additive at the slowest
+/// cycle's time), the stride warped outside the cycles' speeds (0.5 to 2
+/// times the blend's own), into `out`; the root, the next phase and the
+/// weights into their out-pointers when given. The feet pass goes after
+/// (`pw_feet_job_run` at `pw_gait_cycle_time(gait, 0, phase)`). Per frame:
+/// nothing allocated, nothing locked; nothing written on failure.
+///
+/// Errors: `PW_NULL_POINTER` (`job`, `gait`, `context`, `out`, `style_weights`
+/// with a style), `PW_NON_FINITE`, `PW_COUNT_MISMATCH` (style weights, a
+/// context of another bone count), `PW_BUFFER_TOO_SMALL` (`out`, `weights`),
+/// `PW_BONE_COUNT_MISMATCH` (a style layer of another skeleton).
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_gait_job_run(job: *const pw_gait_job) -> pw_status {
+    entry!(|| {
+        let j = read(job, "job")?;
+        let g = borrow(j.gait, "gait")?;
+        let ctx = borrow_mut(j.context, "context")?;
+        if j.out.is_null() {
+            return Err(FfiError::Null("out"));
+        }
+        let n = g.bone_count();
+        if j.out_count < n {
+            return Err(Error::BufferTooSmall { needed: n, provided: j.out_count }.into());
+        }
+        if !j.weights.is_null() && j.weight_count < g.cycle_count() {
+            return Err(Error::BufferTooSmall { needed: g.cycle_count(), provided: j.weight_count }.into());
+        }
+        let style = if j.style.is_null() {
+            None
+        } else {
+            let layer = borrow(j.style, "style")?;
+            Some((layer, slice(j.style_weights, j.style_weight_count, "style_weights")?))
+        };
+        let frame = GaitFrame { phase: j.phase, dt: j.dt, speed: j.speed, ahead: j.ahead.into(), style };
+        let out = slice_mut(j.out, n, "out")?;
+        let done = g.frame_in(&frame, ctx, out)?;
+        if !j.root.is_null() {
+            write_out(j.root, done.root.unwrap_or(glam::Vec3::ZERO).into());
+        }
+        if !j.next_phase.is_null() {
+            write_out(j.next_phase, done.next_phase);
+        }
+        if !j.weights.is_null() {
+            slice_mut(j.weights, g.cycle_count(), "weights")?.copy_from_slice(&done.weights[..g.cycle_count()]);
+        }
         Ok(())
     })
 }

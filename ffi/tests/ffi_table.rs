@@ -274,6 +274,34 @@ fn fj(f: &Fx, time: f32, rotations: *mut pw_quat, count: usize, states: usize) -
     }
 }
 
+/// A gait job on the fixture's gait and context at a speed between the
+/// cycles', `edit` applied; its other outputs in thread-local sentinels.
+fn gj(f: &Fx, out: *mut pw_quat, count: usize, edit: impl FnOnce(&mut pw_gait_job)) -> pw_gait_job {
+    thread_local! {
+        static PHASE: std::cell::Cell<f32> = const { std::cell::Cell::new(F) };
+        static W: std::cell::Cell<[f32; 2]> = const { std::cell::Cell::new([F; 2]) };
+    }
+    let mut j = pw_gait_job {
+        gait: f.gait,
+        context: f.gctx,
+        phase: 0.2,
+        dt: 1.0 / 60.0,
+        speed: 1.8,
+        ahead: pw_vec3 { x: 0.0, y: 0.0, z: 1.0 },
+        style: null(),
+        style_weights: null(),
+        style_weight_count: 0,
+        out,
+        out_count: count,
+        root: null_mut(),
+        next_phase: PHASE.with(|p| p.as_ptr()),
+        weights: W.with(|w| w.as_ptr() as *mut f32),
+        weight_count: 2,
+    };
+    edit(&mut j);
+    j
+}
+
 /// Ground lookups for the table: one that leaves the grounds flat, one
 /// that gives a NaN height, one a normal pointing down.
 unsafe extern "C" fn keep_flat(_: *mut std::ffi::c_void, _: *const pw_vec3, _: usize, _: *mut pw_ground) {}
@@ -971,6 +999,32 @@ fn table() -> Vec<Row> {
             let s = pw_gait_stride_warp(f.gait, f.gctx, pw_vec3 { x: 0.0, y: 0.0, z: 1.0 }, 1.5, r.as_mut_ptr(), 21, null());
             (s, r == before)
         };
+        pw_gait_job_run: "NULL job" => PW_NULL_POINTER, |_f| (pw_gait_job_run(null()), true);
+        pw_gait_job_run: "NULL gait" => PW_NULL_POINTER, |f| probe_buf(Q, 21, |o, n| pw_gait_job_run(&gj(f, o, n, |j| j.gait = null())));
+        pw_gait_job_run: "NULL context" => PW_NULL_POINTER, |f| probe_buf(Q, 21, |o, n| pw_gait_job_run(&gj(f, o, n, |j| j.context = null_mut())));
+        pw_gait_job_run: "NULL out" => PW_NULL_POINTER, |f| (pw_gait_job_run(&gj(f, null_mut(), 21, |_| ())), true);
+        pw_gait_job_run: "a style without weights" => PW_NULL_POINTER, |f| probe_buf(Q, 21, |o, n| pw_gait_job_run(&gj(f, o, n, |j| { j.style = f.layer; j.style_weight_count = 1; })));
+        pw_gait_job_run: "NaN speed" => PW_NON_FINITE, |f| probe_buf(Q, 21, |o, n| pw_gait_job_run(&gj(f, o, n, |j| j.speed = f32::NAN)));
+        pw_gait_job_run: "two style weights for one pose" => PW_COUNT_MISMATCH, |f| probe_buf(Q, 21, |o, n| pw_gait_job_run(&gj(f, o, n, |j| { j.style = f.layer; j.style_weights = [1.0f32, 1.0].as_ptr(); j.style_weight_count = 2; })));
+        pw_gait_job_run: "20 of 21 bones" => PW_BUFFER_TOO_SMALL, |f| probe_buf(Q, 20, |o, n| pw_gait_job_run(&gj(f, o, n, |_| ())));
+        pw_gait_job_run: "a style of 3 bones" => PW_BONE_COUNT_MISMATCH, |f| {
+            // a 3-bone walk of two keys a track, and a layer on it
+            let keys = [pw_rotation_key { time: 0.0, rotation: ID }, pw_rotation_key { time: 1.0, rotation: ID }];
+            let t = pw_track { rotation_keys: keys.as_ptr(), rotation_key_count: 2, position_keys: null(), position_key_count: 0 };
+            let (mut walk3, mut live) = (null_mut(), null_mut());
+            assert_eq!(pw_clip_new([t; 3].as_ptr(), 3, &mut walk3), PW_OK);
+            assert_eq!(pw_live_walk_new(walk3, &mut live), PW_OK);
+            let mut small_layer = null_mut();
+            assert_eq!(pw_layer_new(live, [f.small as *const pw_clip].as_ptr(), 1, null(), &mut small_layer), PW_OK);
+            pw_clip_free(walk3);
+            let r = probe_buf(Q, 21, |o, n| pw_gait_job_run(&gj(f, o, n, |j| { j.style = small_layer; j.style_weights = [1.0f32].as_ptr(); j.style_weight_count = 1; })));
+            pw_layer_free(small_layer);
+            pw_live_walk_free(live);
+            r
+        };
+        pw_gait_job_run: "a stride direction of length 2" => PW_NON_FINITE, |f| probe_buf(Q, 21, |o, n| pw_gait_job_run(&gj(f, o, n, |j| { j.speed = 20.0; j.ahead = pw_vec3 { x: 0.0, y: 0.0, z: 2.0 }; })));
+        pw_gait_job_run: "a weight buffer of 1" => PW_BUFFER_TOO_SMALL, |f| probe_buf(Q, 21, |o, n| pw_gait_job_run(&gj(f, o, n, |j| j.weight_count = 1)));
+        pw_gait_job_run: "an infinite style weight" => PW_NON_FINITE, |f| probe_buf(Q, 21, |o, n| pw_gait_job_run(&gj(f, o, n, |j| { j.style = f.layer; j.style_weights = [f32::INFINITY].as_ptr(); j.style_weight_count = 1; })));
         pw_layer_free: "NULL is a no-op" => PW_OK, |_f| { pw_layer_free(null_mut()); (PW_OK, true) };
         pw_layer_counts: "NULL layer" => PW_NULL_POINTER, |_f| probe(U, |o| pw_layer_counts(null(), o, null_mut()));
         pw_layer_bytes: "NULL layer" => PW_NULL_POINTER, |_f| probe(U, |o| pw_layer_bytes(null(), o));

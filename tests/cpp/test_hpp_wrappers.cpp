@@ -377,6 +377,14 @@ int every_wrapper_checks() {
         EXPECT(ctx.value().stride_warp(gait.value(), pw_vec3{0, 0, 1}, 1.5f, out.data(), out.size()).ok());
         EXPECT(fails_with(ctx.value().stride_warp(gait.value(), pw_vec3{0, 0, 1}, 3.0f, out.data(), out.size()),
                           PW_INVALID_WEIGHT));
+        // one character's frame in one call, and a bad one
+        float next_phase = 0, blend[2] = {0, 0};
+        pw_vec3 root{};
+        pw_gait_job job{gait.value().get(), ctx.value().get(), 0.3f, 1.0f / 60.0f, 2.0f, pw_vec3{0, 0, 1}, nullptr,
+                        nullptr, 0, out.data(), out.size(), &root, &next_phase, blend, 2};
+        EXPECT(run_job(job).ok() && next_phase > 0.3f && blend[0] + blend[1] > 0.99f);
+        job.dt = NAN;
+        EXPECT(fails_with(run_job(job), PW_NON_FINITE));
     }
     return fails;
 }
