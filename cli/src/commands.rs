@@ -342,6 +342,7 @@ pub fn gait_sweep(
     cycles: &[String],
     sweep: &str,
     format: &str,
+    plot: Option<&Path>,
     rate: f32,
     dir: &Path,
     force: bool,
@@ -358,12 +359,23 @@ pub fn gait_sweep(
         return Err(CliError::usage(format!("--format takes bvh, glb or gltf, not {format:?}")));
     }
     std::fs::create_dir_all(dir).map_err(|e| CliError::input(format!("cannot make {}: {e}", dir.display())))?;
+    if let Some(p) = plot {
+        // refused before any work (the extension, an existing file)
+        let ext = p.extension().and_then(|e| e.to_str()).unwrap_or("").to_ascii_lowercase();
+        if ext != "png" && ext != "svg" {
+            return Err(CliError::usage(format!("{}: the figure must end in .png or .svg", p.display())));
+        }
+        output::check_new(p, force)?;
+    }
+    let (mut strides, mut durations) = (Vec::with_capacity(count), Vec::with_capacity(count));
     println!("| speed | weights (slowest first) | cycle (s) | stride | file |");
     println!("|---|---|---|---|---|");
     for k in 0..count {
         let speed = lo + (hi - lo) * k as f32 / (count - 1) as f32;
         let out = dir.join(format!("gait_{speed:.3}.{format}"));
         let (weights, duration) = gait_bake(cycles, speed, rate, &out, force)?;
+        strides.push((speed, speed * duration));
+        durations.push((speed, duration));
         let shares: Vec<String> = weights.iter().map(|w| format!("{w:.2}")).collect();
         println!(
             "| {speed:.3} | {} | {duration:.3} | {:.3} | {} |",
@@ -371,6 +383,17 @@ pub fn gait_sweep(
             speed * duration,
             out.file_name().map_or(String::new(), |n| n.to_string_lossy().into_owned())
         );
+    }
+    if let Some(p) = plot {
+        crate::plot::save_lines(
+            p,
+            "gait: stride and cycle against speed",
+            "speed (units/s)",
+            "stride (units), cycle (s)",
+            vec![("stride".into(), strides), ("cycle".into(), durations)],
+            force,
+        )?;
+        say!("wrote {}", p.display());
     }
     Ok(())
 }

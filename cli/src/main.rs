@@ -162,6 +162,9 @@ enum Command {
         /// The sweep's file format: bvh, glb or gltf.
         #[arg(long, default_value = "bvh")]
         format: String,
+        /// With --sweep: a figure of speed against stride and cycle (.png or .svg).
+        #[arg(long)]
+        plot: Option<PathBuf>,
         /// Frames per second of the output.
         #[arg(long, default_value_t = 30.0)]
         rate: f32,
@@ -290,9 +293,12 @@ fn main() -> ExitCode {
         }
         Command::Qa { cases, seed, markdown, gate } => qa::qa(cases, seed, markdown.as_deref(), gate),
         Command::Jog { a, b, weight, output, force } => commands::jog(&a, &b, weight, &output, force),
-        Command::Gait { cycles, speed, sweep, format, rate, output, force } => match (speed, sweep) {
+        Command::Gait { cycles, speed, sweep, format, plot, rate, output, force } => match (speed, sweep) {
+            (Some(_), _) if plot.is_some() => Err(CliError::usage("--plot goes with --sweep (a figure of the sweep)")),
             (Some(speed), _) => commands::gait(&cycles, speed, rate, &output, force),
-            (None, Some(sweep)) => commands::gait_sweep(&cycles, &sweep, &format, rate, &output, force),
+            (None, Some(sweep)) => {
+                commands::gait_sweep(&cycles, &sweep, &format, plot.as_deref(), rate, &output, force)
+            }
             (None, None) => Err(CliError::usage("gait needs --speed or --sweep")),
         },
         Command::Equalise { clip, gains, output, force } => commands::equalise(&clip, &gains, &output, force),

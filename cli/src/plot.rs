@@ -208,6 +208,42 @@ pub fn plot(a: &PlotArgs) -> Result<(), CliError> {
     Ok(())
 }
 
+/// Line curves (label, points) drawn into `path` (.png or .svg), through a
+/// temporary beside it renamed over it when whole.
+pub fn save_lines(
+    path: &Path,
+    title: &str,
+    x: &str,
+    y: &str,
+    curves: Vec<(String, Vec<(f32, f32)>)>,
+    force: bool,
+) -> Result<(), CliError> {
+    let ext = path.extension().and_then(|e| e.to_str()).unwrap_or("").to_ascii_lowercase();
+    if ext != "png" && ext != "svg" {
+        return Err(CliError::usage(format!("{}: the figure must end in .png or .svg", path.display())));
+    }
+    check_new(path, force)?;
+    let figure = Figure {
+        title: title.into(),
+        x: x.into(),
+        y: y.into(),
+        curves: curves.into_iter().map(|(label, points)| Curve { label, points, dashed: false }).collect(),
+    };
+    register_font()?;
+    let size = (1200, 675);
+    let mut failed = None;
+    posewarp::io::atomic::replace_file(path, |_, temp| {
+        let drawn = if ext == "svg" {
+            draw(SVGBackend::new(temp, size).into_drawing_area(), &figure)
+        } else {
+            draw(BitMapBackend::new(temp, size).into_drawing_area(), &figure)
+        };
+        drawn.map_err(|e| std::io::Error::other(failed.insert(e).clone()))
+    })
+    .map_err(|e| CliError::input(e.to_string()))?;
+    Ok(())
+}
+
 /// The bone whose `ch` ranges widest.
 fn most_moving(m: &MorphData, ch: Channel) -> usize {
     let range = |b: usize| {

@@ -314,7 +314,23 @@ fn gait_bakes_one_blended_cycle_at_a_speed() {
     assert!(code == 0 && (out + &err).contains("past it"), "{code}: {err}");
     // a sweep: one file per speed and the table of speed, weights, cycle and stride
     let sweep = d.join("sweep");
-    let table = ok(&["gait", "builtin:walk", "builtin:run", "--sweep", "0.5,3,4", "-o", sweep.to_str().unwrap()]);
+    let figure = d.join("sweep.png");
+    let table = ok(&[
+        "gait",
+        "builtin:walk",
+        "builtin:run",
+        "--sweep",
+        "0.5,3,4",
+        "--plot",
+        figure.to_str().unwrap(),
+        "-o",
+        sweep.to_str().unwrap(),
+    ]);
+    let png = png::Decoder::new(std::io::BufReader::new(std::fs::File::open(&figure).unwrap())).read_info().unwrap();
+    assert_eq!((png.info().width, png.info().height), (1200, 675), "the sweep's figure");
+    let (code, _, err) =
+        run(&["gait", "builtin:walk", "builtin:run", "--speed", "1", "--plot", "x.png", "-o", "x.bvh"]);
+    assert_eq!(code, 2, "--plot without --sweep: {err}");
     let rows = table.lines().filter(|l| l.contains(".bvh |")).count();
     assert_eq!(rows, 4, "{table}");
     for speed in ["0.500", "1.333", "2.167", "3.000"] {
