@@ -6,21 +6,20 @@
 //! an ankle within 5 cm of the ground moves faster than 0.5 m/s
 //! horizontally, as motion-generation papers count it) and the fastest such
 //! foot. No feet pass; outside the cycles' speeds the nearest cycle plays
-//! at its own speed, its stride warped (`gait::stride_warp`) by the asked
+//! at its own speed, its stride warped (`GaitSet::frame_in`) by the asked
 //! speed over its own (within 0.5-2).
 
 use glam::{Quat, Vec3};
 use posewarp::builtin;
-use posewarp::feet::{Feet, FeetConfig, Leg};
-use posewarp::gait::{GaitSet, stride_warp};
+use posewarp::feet::Leg;
+use posewarp::gait::{GaitFrame, GaitSet};
 use posewarp::skeleton::ModelTransform;
 
 fn main() {
     let (skel, walk, run) = (builtin::skeleton(), builtin::walk(), builtin::run());
     let gait = GaitSet::new(&skel, &[&walk, &run]).expect("the built-in cycles align");
     let legs = Leg::find(&skel);
-    let feet = Feet::new(&skel, &walk, &legs, FeetConfig::default()).expect("the walk's feet");
-    let ahead = feet.root_velocity().normalize();
+    let ahead = gait.direction();
     let speeds: Vec<f32> = gait.speeds().collect();
     let n = skel.bone_count();
     let (mut ctx, mut rot) = (gait.context(), vec![Quat::IDENTITY; n]);
@@ -35,24 +34,20 @@ fn main() {
         let mut w = [0.0f32; 2];
         let duration = gait.weights_for_speed(asked, &mut w).unwrap();
         let moves = asked; // the body at the speed asked for
-        let natural = gait.speed(&w).unwrap();
-        let scale = if (moves - natural).abs() > 1e-4 * natural { (moves / natural).clamp(0.5, 2.0) } else { 1.0 };
         // the ground: the lowest ankle over the frames
         let frames = (3.0 * duration / dt) as usize;
         let mut track: Vec<Vec<Vec3>> = vec![Vec::with_capacity(frames); legs.len()];
-        let mut phase = 0.0f32;
+        let (mut phase, mut scale) = (0.0f32, 1.0);
         for f in 0..frames {
-            gait.evaluate_in(phase, &w, &mut ctx, &mut rot).unwrap();
-            let root = gait.root_position(phase, &w).unwrap();
-            if scale != 1.0 {
-                stride_warp(&skel, &legs, ahead, scale, &mut rot, root, &mut scratch).unwrap();
-            }
-            skel.joint_positions_from(&rot, root, &mut scratch, &mut joints).unwrap();
+            // the blend at the speed, its stride warped outside the cycles' (GaitSet::frame_in)
+            let frame = GaitFrame { phase, dt, speed: moves, ahead, style: None };
+            let done = gait.frame_in(&frame, &mut ctx, &mut rot).unwrap();
+            skel.joint_positions_from(&rot, done.root, &mut scratch, &mut joints).unwrap();
             let travelled = ahead * moves * f as f32 * dt;
             for (t, leg) in track.iter_mut().zip(&legs) {
                 t.push(joints[leg.ankle] + travelled);
             }
-            phase = gait.advance(phase, dt, &w).unwrap();
+            (phase, scale) = (done.next_phase, done.scale);
         }
         let ground = track.iter().flatten().map(|p| p.y).fold(f32::INFINITY, f32::min);
         let (mut low, mut skating, mut fastest) = (0usize, 0usize, 0.0f32);

@@ -61,6 +61,7 @@ pub struct GaitSet {
     bones: usize,
     skeleton: Skeleton,
     legs: Vec<Leg>,
+    direction: Vec3,
 }
 
 impl GaitSet {
@@ -97,17 +98,15 @@ impl GaitSet {
                 let p = |t: f32| clip.position(0, t).ok().flatten().unwrap_or(Vec3::ZERO);
                 (p(duration) - p(0.0)) * Vec3::new(1.0, 0.0, 1.0)
             };
-            let speed = if feet.root_velocity() != Vec3::ZERO {
-                feet.root_velocity().length()
-            } else {
-                travel.length() / duration
-            };
-            built.push((*clip, duration, speed, signals(clip, duration)?));
+            // in place: the speed the feet pass measures; else the root's travel
+            let velocity = if feet.root_velocity() != Vec3::ZERO { feet.root_velocity() } else { travel / duration };
+            built.push((*clip, duration, velocity, signals(clip, duration)?));
         }
-        built.sort_by(|a, b| a.2.total_cmp(&b.2));
+        built.sort_by(|a, b| a.2.length().total_cmp(&b.2.length()));
         for pair in built.windows(2) {
-            if pair[1].2 - pair[0].2 <= 1e-3 * pair[1].2.max(1e-6) {
-                return Err(Error::InvalidWeight { what: "gait cycles of the same speed".into(), value: pair[0].2 });
+            let (a, b) = (pair[0].2.length(), pair[1].2.length());
+            if b - a <= 1e-3 * b.max(1e-6) {
+                return Err(Error::InvalidWeight { what: "gait cycles of the same speed".into(), value: a });
             }
         }
         let all: Vec<Signals> = built.iter().map(|b| b.3.clone()).collect();
@@ -117,7 +116,8 @@ impl GaitSet {
         // to its first, are the gait's
         let (_, ref_duration, _, ref_signals) = &built[0];
         let mut out = Vec::with_capacity(built.len());
-        for (k, (clip, duration, speed, sig)) in built.iter().enumerate() {
+        let direction = built[0].2.try_normalize().unwrap_or(Vec3::Z);
+        for (k, (clip, duration, velocity, sig)) in built.iter().enumerate() {
             let times = if k == 0 {
                 (0..=PHASES).map(|i| i as f32 / PHASES as f32 * duration).collect()
             } else {
@@ -128,9 +128,17 @@ impl GaitSet {
                     &WorkParams::default(),
                 )?
             };
-            out.push(Cycle { clip: Clip::clone(clip), duration: *duration, speed: *speed, times, offset: marks[k][0] });
+            let (clip, duration, speed) = (Clip::clone(clip), *duration, velocity.length());
+            out.push(Cycle { clip, duration, speed, times, offset: marks[k][0] });
         }
-        Ok(GaitSet { cycles: out, bones: skeleton.bone_count(), skeleton: skeleton.clone(), legs })
+        Ok(GaitSet { cycles: out, bones: skeleton.bone_count(), skeleton: skeleton.clone(), legs, direction })
+    }
+
+    /// The slowest cycle's unit direction of travel in model space (+z for
+    /// a cycle that neither travels nor plants a foot): where a body moving
+    /// at the gait's speed goes, and the `ahead` of stride warping.
+    pub fn direction(&self) -> Vec3 {
+        self.direction
     }
 
     /// How many bones each cycle has (the length of an output slice).

@@ -295,40 +295,29 @@ fn gait_bake(cycles: &[String], speed: f32, rate: f32, out: &Path, force: bool) 
     let gait = posewarp::gait::GaitSet::new(skeleton, &clips).map_err(lib)?;
     let mut weights = vec![0.0f32; gait.cycle_count()];
     let duration = gait.weights_for_speed(speed, &mut weights).map_err(lib)?;
-    // the slowest cycle's direction of travel (in place: its feet's)
-    let slowest = motions.iter().min_by(|a, b| speed_of(a).total_cmp(&speed_of(b))).expect("two cycles");
-    let ahead = direction_of(slowest);
+    let ahead = gait.direction();
     let frames = ((duration * rate).round() as usize).max(1) + 1;
-    let natural = gait.speed(&weights).map_err(lib)?;
-    let scale = if (speed - natural).abs() > 1e-4 * natural.max(1e-6) {
-        let wanted = speed / natural.max(1e-6);
-        if !(0.5..=2.0).contains(&wanted) {
-            say!(
-                "the cycles cover {:.2}-{:.2} units/s; stride warping reaches 0.5-2 times that: {speed} is past it (the feet slide)",
-                gait.speeds().next().unwrap_or(0.0),
-                gait.speeds().last().unwrap_or(0.0)
-            );
-        }
-        wanted.clamp(0.5, 2.0)
-    } else {
-        1.0
-    };
+    let wanted = speed / gait.speed(&weights).map_err(lib)?.max(1e-6);
+    if !(0.5..=2.0).contains(&wanted) {
+        say!(
+            "the cycles cover {:.2}-{:.2} units/s; stride warping reaches 0.5-2 times that: {speed} is past it (the feet slide)",
+            gait.speeds().next().unwrap_or(0.0),
+            gait.speeds().last().unwrap_or(0.0)
+        );
+    }
     let bones = skeleton.bone_count();
     let (mut ctx, mut rot) = (gait.context(), vec![Quat::IDENTITY; bones]);
     let mut tracks: Vec<posewarp::Track> =
         (0..bones).map(|_| posewarp::Track { rotations: Vec::new(), positions: Vec::new() }).collect();
     for k in 0..frames {
         let t = (k as f32 / rate).min(duration);
-        let phase = t / duration;
-        gait.evaluate_in(phase, &weights, &mut ctx, &mut rot).map_err(lib)?;
-        let root = gait.root_position(phase, &weights).map_err(lib)?.unwrap_or(skeleton.offsets()[0]);
-        if scale != 1.0 {
-            // a speed outside the cycles': their stride warped to it (#28, 3)
-            gait.stride_warp_in(ahead, scale, &mut ctx, &mut rot, Some(root)).map_err(lib)?;
-        }
+        // the blend at the speed, its stride warped outside the cycles' speeds (#28, 3)
+        let frame = posewarp::gait::GaitFrame { phase: t / duration, dt: 0.0, speed, ahead, style: None };
+        let done = gait.frame_in(&frame, &mut ctx, &mut rot).map_err(lib)?;
         for (track, q) in tracks.iter_mut().zip(&rot) {
             track.rotations.push(posewarp::RotationKey { time: t, rotation: *q });
         }
+        let root = done.root.unwrap_or(skeleton.offsets()[0]);
         tracks[0].positions.push(posewarp::PositionKey { time: t, position: root + ahead * speed * t });
     }
     let clip = Clip::new(tracks).map_err(lib)?;
@@ -361,11 +350,7 @@ pub fn gait_sweep(
     std::fs::create_dir_all(dir).map_err(|e| CliError::input(format!("cannot make {}: {e}", dir.display())))?;
     if let Some(p) = plot {
         // refused before any work (the extension, an existing file)
-        let ext = p.extension().and_then(|e| e.to_str()).unwrap_or("").to_ascii_lowercase();
-        if ext != "png" && ext != "svg" {
-            return Err(CliError::usage(format!("{}: the figure must end in .png or .svg", p.display())));
-        }
-        output::check_new(p, force)?;
+        crate::plot::check_figure(p, force)?;
     }
     let (mut strides, mut durations) = (Vec::with_capacity(count), Vec::with_capacity(count));
     println!("| speed | weights (slowest first) | cycle (s) | stride | file |");
@@ -396,29 +381,6 @@ pub fn gait_sweep(
         say!("wrote {}", p.display());
     }
     Ok(())
-}
-
-/// A cycle's speed as the gait set measures it (for picking the slowest).
-fn speed_of(m: &load::Motion) -> f32 {
-    let d = m.clip.duration();
-    let p = |t: f32| m.clip.position(0, t).ok().flatten().unwrap_or(Vec3::ZERO);
-    let travel = ((p(d) - p(0.0)) * Vec3::new(1.0, 0.0, 1.0)).length() / d;
-    if travel > 0.0 { travel } else { feet_velocity(m).length() }
-}
-
-/// A cycle's direction of travel: its root's, or its feet's if in place (+z without either).
-fn direction_of(m: &load::Motion) -> Vec3 {
-    let d = m.clip.duration();
-    let p = |t: f32| m.clip.position(0, t).ok().flatten().unwrap_or(Vec3::ZERO);
-    let travel = (p(d) - p(0.0)) * Vec3::new(1.0, 0.0, 1.0);
-    travel.try_normalize().or_else(|| feet_velocity(m).try_normalize()).unwrap_or(Vec3::Z)
-}
-
-fn feet_velocity(m: &load::Motion) -> Vec3 {
-    let legs = Leg::find(&m.skeleton);
-    let o = m.skeleton.offsets();
-    let len = legs.first().map_or(1.0, |l| o[l.knee].length() + o[l.ankle].length());
-    Feet::new(&m.skeleton, &m.clip, &legs, FeetConfig::for_leg_length(len)).map_or(Vec3::ZERO, |f| f.root_velocity())
 }
 
 /// `equalise CLIP --gains ... -o OUT`.

@@ -80,11 +80,7 @@ fn channel(c: ChannelArg) -> (Channel, &'static str) {
 
 /// `plot FILE ... -o FIG.png|svg`.
 pub fn plot(a: &PlotArgs) -> Result<(), CliError> {
-    let ext = a.output.extension().and_then(|e| e.to_str()).unwrap_or("").to_ascii_lowercase();
-    if ext != "png" && ext != "svg" {
-        return Err(CliError::usage(format!("{}: the figure must end in .png or .svg", a.output.display())));
-    }
-    check_new(a.output, a.force)?;
+    let ext = check_figure(a.output, a.force)?;
     let m = load::motion(a.file)?;
     let (ch, ch_name) = channel(a.channel);
     let window = SampleWindow { rate: 30.0, ..whole(&m.clip) };
@@ -191,19 +187,7 @@ pub fn plot(a: &PlotArgs) -> Result<(), CliError> {
             curves: vec![walk_curve],
         }
     };
-    register_font()?;
-    let size = (1200, 675);
-    // drawn into a temporary beside the output, renamed over it when whole
-    let mut failed = None;
-    posewarp::io::atomic::replace_file(a.output, |_, temp| {
-        let drawn = if ext == "svg" {
-            draw(SVGBackend::new(temp, size).into_drawing_area(), &figure)
-        } else {
-            draw(BitMapBackend::new(temp, size).into_drawing_area(), &figure)
-        };
-        drawn.map_err(|e| std::io::Error::other(failed.insert(e).clone()))
-    })
-    .map_err(|e| CliError::input(e.to_string()))?;
+    write_figure(a.output, &ext, &figure)?;
     say!("wrote {}: {} ({} curves)", a.output.display(), figure.title, figure.curves.len());
     Ok(())
 }
@@ -218,30 +202,42 @@ pub fn save_lines(
     curves: Vec<(String, Vec<(f32, f32)>)>,
     force: bool,
 ) -> Result<(), CliError> {
-    let ext = path.extension().and_then(|e| e.to_str()).unwrap_or("").to_ascii_lowercase();
-    if ext != "png" && ext != "svg" {
-        return Err(CliError::usage(format!("{}: the figure must end in .png or .svg", path.display())));
-    }
-    check_new(path, force)?;
+    let ext = check_figure(path, force)?;
     let figure = Figure {
         title: title.into(),
         x: x.into(),
         y: y.into(),
         curves: curves.into_iter().map(|(label, points)| Curve { label, points, dashed: false }).collect(),
     };
+    write_figure(path, &ext, &figure)
+}
+
+/// A figure's path checked before any work: it ends in .png or .svg (the
+/// extension returned, lower case) and is new unless `force`.
+pub fn check_figure(path: &Path, force: bool) -> Result<String, CliError> {
+    let ext = path.extension().and_then(|e| e.to_str()).unwrap_or("").to_ascii_lowercase();
+    if ext != "png" && ext != "svg" {
+        return Err(CliError::usage(format!("{}: the figure must end in .png or .svg", path.display())));
+    }
+    check_new(path, force)?;
+    Ok(ext)
+}
+
+/// Draws `figure` into `path` (1200 x 675; `ext` png or svg) through a
+/// temporary beside it, renamed over it when whole.
+fn write_figure(path: &Path, ext: &str, figure: &Figure) -> Result<(), CliError> {
     register_font()?;
     let size = (1200, 675);
     let mut failed = None;
     posewarp::io::atomic::replace_file(path, |_, temp| {
         let drawn = if ext == "svg" {
-            draw(SVGBackend::new(temp, size).into_drawing_area(), &figure)
+            draw(SVGBackend::new(temp, size).into_drawing_area(), figure)
         } else {
-            draw(BitMapBackend::new(temp, size).into_drawing_area(), &figure)
+            draw(BitMapBackend::new(temp, size).into_drawing_area(), figure)
         };
         drawn.map_err(|e| std::io::Error::other(failed.insert(e).clone()))
     })
-    .map_err(|e| CliError::input(e.to_string()))?;
-    Ok(())
+    .map_err(|e| CliError::input(e.to_string()))
 }
 
 /// The bone whose `ch` ranges widest.
