@@ -292,7 +292,7 @@ fn times_outside_the_cycle_read_the_same_contacts() {
                 let (c2, at2) = feet.target(l, t + k * cycle);
                 // away from a contact's first and last sample (where the
                 // rounding of t + k * cycle may fall either side)
-                if (c - c2).abs() > 0.05 {
+                if (c - c2).abs() > 0.05 || (c == 0.0) != (c2 == 0.0) {
                     continue;
                 }
                 assert!(c == 0.0 || (at - at2).length() < 1e-3, "leg {l} at {t} + {k} cycles: {at} vs {at2}");

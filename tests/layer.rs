@@ -160,13 +160,21 @@ fn the_quaternion_forms_mean_is_the_pose_and_it_differs_from_euler_where_tracks_
         let e = angle_between(sum.normalize(), pose.rotation(b, 0.0).unwrap());
         assert!(e < 1e-5, "bone {b}: mean {e} rad from the pose");
     }
-    // on the built-in walk the forms agree closely
-    let (_, le) = layer(&["crouch"], Form::Euler);
-    let mut gap = 0.0f32;
-    for k in 0..61 {
-        gap = gap.max(worst(&eval(&l, w.time_of(k), &[1.0], None), &eval(&le, w.time_of(k), &[1.0], None)));
-    }
-    assert!(gap < 0.03, "built-in walk: Euler vs quaternion form {gap} rad");
+    // on the built-in walk the forms agree closely for a pose away from the
+    // Euler angles' gimbal lock, and part where the pose is near it: the
+    // crouch's thighs are pitched 85 degrees and the walk's thighs bank
+    let gap_of = |pose: &str| {
+        let (_, lq) = layer(&[pose], Form::Quaternion);
+        let (_, le) = layer(&[pose], Form::Euler);
+        let mut gap = 0.0f32;
+        for k in 0..61 {
+            gap = gap.max(worst(&eval(&lq, w.time_of(k), &[1.0], None), &eval(&le, w.time_of(k), &[1.0], None)));
+        }
+        gap
+    };
+    let (stoop, crouch) = (gap_of("stoop"), gap_of("crouch"));
+    assert!(stoop < 0.03, "built-in walk under the stoop: Euler vs quaternion form {stoop} rad");
+    assert!(crouch > 2.0 * stoop, "the crouch's thighs near gimbal lock: {crouch} rad against {stoop}");
     // a walk whose tracks are yawed far from the pose: they part
     let yaw = Quat::from_rotation_y(1.7);
     let yawed = Clip::new(
@@ -192,7 +200,9 @@ fn the_quaternion_forms_mean_is_the_pose_and_it_differs_from_euler_where_tracks_
         far = far.max(worst(&eval(&lq, w.time_of(k), &[1.0], None), &eval(&leu, w.time_of(k), &[1.0], None)));
     }
     assert!(far > 0.2, "yawed tracks: the forms should part, got {far} rad");
-    eprintln!("Euler vs quaternion form: built-in walk {gap:.4} rad, tracks yawed 1.7 rad {far:.3} rad");
+    eprintln!(
+        "Euler vs quaternion form: built-in walk {stoop:.4} rad (stoop), {crouch:.4} (crouch), tracks yawed 1.7 rad {far:.3} rad"
+    );
     let r = mean_rotation(&walk, 13, w).unwrap();
     assert!(r.is_normalized());
 }

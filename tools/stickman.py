@@ -77,26 +77,89 @@ def gait(p):
             rot["upperarm_" + side][2] = sgn * p["arm_out"]
             rot["forearm_" + side][1] = -(p["elbow_mean"] + p["elbow_amp"] * (1 - cos1(ph)) / 2)
             rot["hand_" + side][1] = -5.0
-        rot["pelvis"] = [-p["pelvis_turn"] * cos1(phase), p["lean"] * 0.3, p["pelvis_tilt"] * math.sin(4 * math.pi * phase)]
-        rot["spine"] = [0.5 * p["pelvis_turn"] * cos1(phase), p["lean"] * 0.4, -0.5 * p["pelvis_tilt"] * math.sin(4 * math.pi * phase)]
+        # the pelvis drops on the swinging leg's side, once a cycle (its
+        # obliquity peaks at mid-stance, about 0.3 of each leg's cycle)
+        tilt = p["pelvis_tilt"] * cos1(phase, 0.3)
+        rot["pelvis"] = [-p["pelvis_turn"] * cos1(phase), p["lean"] * 0.3, tilt]
+        rot["spine"] = [0.5 * p["pelvis_turn"] * cos1(phase), p["lean"] * 0.4, -0.5 * tilt]
         rot["chest"] = [0.9 * p["pelvis_turn"] * cos1(phase), p["lean"] * 0.3, 0.0]
         rot["neck"] = [-0.2 * p["pelvis_turn"] * cos1(phase), -0.5 * p["lean"], 0.0]
         rot["head"] = [-0.2 * p["pelvis_turn"] * cos1(phase), -0.3 * p["lean"], 0.0]
         bob = (1 - math.cos(4 * math.pi * phase)) / 2
         root = (p["sway"] * math.sin(2 * math.pi * phase), p["height"] + p["bob"] * bob, 0.0)
+        # each thigh abducts against the pelvis' sway, tilt and turn, so each
+        # ankle keeps its own line across the body (a foot on the ground
+        # does not slide sideways)
+        for side in ("l", "r"):
+            track = p["track"] if side == "l" else -p["track"]
+            keep_ankle_on_track(rot, root, side, track)
         return rot, root
 
     return frame
 
 
+def quat(hpb):
+    """(w, x, y, z) of Ry(heading) Rx(pitch) Rz(bank), degrees."""
+    def axis(a, i):
+        h = math.radians(a) / 2
+        q = [math.cos(h), 0.0, 0.0, 0.0]
+        q[1 + i] = math.sin(h)
+        return q
+    return qmul(qmul(axis(hpb[0], 1), axis(hpb[1], 0)), axis(hpb[2], 2))
+
+
+def qmul(a, b):
+    aw, ax, ay, az = a
+    bw, bx, by, bz = b
+    return [aw * bw - ax * bx - ay * by - az * bz,
+            aw * bx + ax * bw + ay * bz - az * by,
+            aw * by - ax * bz + ay * bw + az * bx,
+            aw * bz + ax * by - ay * bx + az * bw]
+
+
+def qrot(q, v):
+    w, x, y, z = qmul(qmul(q, [0.0] + list(v)), [q[0], -q[1], -q[2], -q[3]])
+    return (x, y, z)
+
+
+def ankle_x(rot, root, side):
+    """The ankle's x (across the body) by forward kinematics of pelvis, thigh and calf."""
+    chain = ["pelvis", "thigh_" + side, "calf_" + side, "foot_" + side]
+    offsets = {b[0]: b[2] for b in BONES}
+    q = [1.0, 0.0, 0.0, 0.0]
+    pos = root
+    for k, name in enumerate(chain):
+        if k > 0:
+            d = qrot(q, offsets[name])
+            pos = tuple(a + b for a, b in zip(pos, d))
+        q = qmul(q, quat(rot[name]))
+    return pos[0]
+
+
+def keep_ankle_on_track(rot, root, side, track):
+    """Sets the thigh's bank so the ankle's x is `track` (secant steps)."""
+    thigh = rot["thigh_" + side]
+    b0, b1 = thigh[2], thigh[2] + 1.0
+    def err(b):
+        thigh[2] = b
+        return ankle_x(rot, root, side) - track
+    e0, e1 = err(b0), err(b1)
+    for _ in range(20):
+        if abs(e1) < 1e-7 or e1 == e0:
+            break
+        b0, b1, e0 = b1, b1 - e1 * (b1 - b0) / (e1 - e0), e1
+        e1 = err(b1)
+    thigh[2] = b1
+
+
 WALK = dict(cycle=1.1, phase0=0.0, hip_mean=5.0, hip_amp=22.0, knee_base=5.0, knee_load=15.0,
             knee_swing=58.0, swing_peak=0.72, swing_width=0.11, ankle_mean=2.0, ankle_amp=10.0,
             toe_push=20.0, arm_mean=0.0, arm_amp=18.0, arm_out=6.0, elbow_mean=12.0, elbow_amp=14.0,
-            pelvis_turn=6.0, pelvis_tilt=3.0, lean=4.0, sway=0.02, height=0.90, bob=0.035)
+            pelvis_turn=6.0, pelvis_tilt=3.0, lean=4.0, sway=0.02, height=0.90, bob=0.035, track=0.09)
 RUN = dict(cycle=0.7, phase0=0.25, hip_mean=12.0, hip_amp=35.0, knee_base=15.0, knee_load=25.0,
            knee_swing=95.0, swing_peak=0.70, swing_width=0.13, ankle_mean=5.0, ankle_amp=18.0,
            toe_push=30.0, arm_mean=-5.0, arm_amp=35.0, arm_out=10.0, elbow_mean=80.0, elbow_amp=15.0,
-           pelvis_turn=9.0, pelvis_tilt=5.0, lean=14.0, sway=0.01, height=0.86, bob=0.06)
+           pelvis_turn=9.0, pelvis_tilt=5.0, lean=14.0, sway=0.01, height=0.86, bob=0.06, track=0.08)
 
 
 def pose(**angles):
