@@ -991,6 +991,24 @@ typedef struct pw_two_bone_ik_result {
 } pw_two_bone_ik_result;
 
 /**
+ * Where each leg's current contact locked its foot after a gait blend,
+ * kept by you from one frame of a character to the next: one per
+ * character, zeroed (`pw_gait_locks locks = {0};`) for a new character or
+ * one whose phase jumps. Read and written by [`pw_gait_plant`] and
+ * [`pw_gait_job_run`] only.
+ */
+typedef struct pw_gait_locks {
+  /**
+   * Bit `l` set: leg `l` holds a lock. 0: none.
+   */
+  uint32_t held;
+  /**
+   * Each leg's lock in model space (where its planted ankle goes), where held.
+   */
+  struct pw_vec3 lock[PW_MAX_LEGS];
+} pw_gait_locks;
+
+/**
  * One character's locomotion frame: [`pw_gait_job_run`].
  */
 typedef struct pw_gait_job {
@@ -1054,6 +1072,12 @@ typedef struct pw_gait_job {
    * The weights' buffer length (at least the cycle count when `weights` is not NULL).
    */
   size_t weight_count;
+  /**
+   * The character's feet locks for the feet pass after the blend
+   * ([`pw_gait_plant`], the ground moving at `speed` along `ahead`), or
+   * NULL for no feet pass.
+   */
+  struct pw_gait_locks *locks;
 } pw_gait_job;
 
 /**
@@ -1887,16 +1911,64 @@ pw_status pw_gait_stride_warp(const struct pw_gait *gait,
                               const struct pw_vec3 *root);
 
 /**
+ * Leg `leg`'s contact weight at the gait's `phase` under `weights` (one
+ * per cycle) into `out`: 1 where the blended cycle's foot is planted (its
+ * contact the weighted mean of the cycles' landings and lengths), easing
+ * in over the contact's first ramp and out over one after it, 0 in the
+ * rest of the swing. What [`pw_gait_plant`] plants by.
+ *
+ * Errors: `PW_NULL_POINTER` (`gait`, `weights`, `out`), `PW_NON_FINITE`,
+ * `PW_INDEX_OUT_OF_RANGE` (`leg`), `PW_COUNT_MISMATCH` (`weight_count`),
+ * `PW_INVALID_WEIGHT` (a negative weight, or weights summing to 0).
+ */
+pw_status pw_gait_contact(const struct pw_gait *gait,
+                          size_t leg,
+                          float phase,
+                          const float *weights,
+                          size_t weight_count,
+                          float *out);
+
+/**
+ * The feet pass after the blend, for a character whose `locks` you keep
+ * from frame to frame: each leg planted where the blended cycle's contact
+ * holds `phase`, its lock set where its foot is on the contact's first
+ * frame and held in the world; the pelvis lowered where a planted leg
+ * cannot reach, swinging feet kept above the floor. `rotations` (`count` =
+ * the bone count: the blend's, with any style and stride warp) and `root`
+ * (the root bone's translation) are corrected in place; `moved` is where
+ * the ground under the character goes in model space by the next frame
+ * (minus the direction of travel times the speed times the frame's time).
+ * Per frame: nothing allocated; nothing, `locks` included, written on
+ * failure.
+ *
+ * Errors: `PW_NULL_POINTER` (`gait`, `context`, `weights`, `locks`,
+ * `rotations`, `root`), `PW_NON_FINITE` (`phase`, `moved`, `root`, a
+ * rotation, a held lock), `PW_COUNT_MISMATCH` (`weight_count`, `count`),
+ * `PW_INVALID_WEIGHT`, `PW_ZERO_QUATERNION`.
+ */
+pw_status pw_gait_plant(const struct pw_gait *gait,
+                        struct pw_gait_context *context,
+                        float phase,
+                        const float *weights,
+                        size_t weight_count,
+                        struct pw_vec3 moved,
+                        struct pw_gait_locks *locks,
+                        struct pw_quat *rotations,
+                        size_t count,
+                        struct pw_vec3 *root);
+
+/**
  * Runs one character's locomotion frame: the weights for `speed`, the
  * blend at `phase`, the style layer on top (as an additive at the slowest
  * cycle's time), the stride warped outside the cycles' speeds (0.5 to 2
  * times the blend's own), into `out`; the root, the next phase and the
- * weights into their out-pointers when given. The feet pass goes after
- * (`pw_feet_job_run` at `pw_gait_cycle_time(gait, 0, phase)`). Per frame:
- * nothing allocated, nothing locked; nothing written on failure.
+ * weights into their out-pointers when given; with `locks`, the feet pass
+ * after the blend (as [`pw_gait_plant`], the root the planted one). Per
+ * frame: nothing allocated, nothing locked; nothing, `locks` included,
+ * written on failure.
  *
  * Errors: `PW_NULL_POINTER` (`job`, `gait`, `context`, `out`, `style_weights`
- * with a style), `PW_NON_FINITE`, `PW_COUNT_MISMATCH` (style weights, a
+ * with a style), `PW_NON_FINITE` (a held lock too), `PW_COUNT_MISMATCH` (style weights, a
  * context of another bone count), `PW_BUFFER_TOO_SMALL` (`out`, `weights`),
  * `PW_BONE_COUNT_MISMATCH` (a style layer of another skeleton).
  */

@@ -1001,6 +1001,12 @@ public:
         float t = 0;
         return detail::value(pw_gait_cycle_time(get(), cycle, phase, &t), t);
     }
+    /// Leg `leg`'s contact weight at the gait's phase under these weights
+    /// (1 planted, 0 swinging): what the feet pass after the blend plants by.
+    Result<float> contact(size_t leg, float phase, Span<float> weights) const {
+        float c = 0;
+        return detail::value(pw_gait_contact(get(), leg, phase, weights.data(), weights.size(), &c), c);
+    }
 };
 
 /// The buffers one gait evaluation works in (one per thread).
@@ -1021,6 +1027,15 @@ public:
     Status stride_warp(const Gait& gait, pw_vec3 ahead, float scale, pw_quat* rotations, size_t count,
                        const pw_vec3* root = nullptr) {
         return Status::from(pw_gait_stride_warp(gait.get(), get(), ahead, scale, rotations, count, root));
+    }
+    /// The feet pass after the blend, in place, for a character whose `locks`
+    /// you keep (zeroed for a new one); `moved`: where the ground under the
+    /// character goes by the next frame (minus the direction of travel x
+    /// speed x dt).
+    Status plant(const Gait& gait, float phase, Span<float> weights, pw_vec3 moved, pw_gait_locks& locks,
+                 pw_quat* rotations, size_t count, pw_vec3& root) {
+        return Status::from(pw_gait_plant(gait.get(), get(), phase, weights.data(), weights.size(), moved, &locks,
+                                          rotations, count, &root));
     }
 };
 

@@ -351,7 +351,7 @@ fn one_frame_call_is_the_pieces_in_order() {
     for (k, speed) in [0.4 * s[0], s[0], 0.5 * (s[0] + s[1]), s[1], 1.7 * s[1], 3.0 * s[1]].into_iter().enumerate() {
         let phase = 0.13 * k as f32;
         let frame = GaitFrame { phase, dt: 1.0 / 60.0, speed, ahead, style: Some((&style, &[0.8])) };
-        let got = gait.frame_in(&frame, &mut ctx, &mut out).unwrap();
+        let got = gait.frame_in(&frame, &mut ctx, None, &mut out).unwrap();
         let mut w = [0.0f32; 2];
         gait.weights_for_speed(speed, &mut w).unwrap();
         let mut c2 = gait.context();
@@ -376,9 +376,219 @@ fn one_frame_call_is_the_pieces_in_order() {
     // nothing written on an error
     let before = out.clone();
     let bad = GaitFrame { phase: 0.1, dt: f32::NAN, speed: 1.0, ahead, style: None };
-    assert!(gait.frame_in(&bad, &mut ctx, &mut out).is_err());
+    assert!(gait.frame_in(&bad, &mut ctx, None, &mut out).is_err());
     let small =
         Layer::new(LiveWalk::new(&walk).unwrap(), &[&builtin::clip("sad").unwrap()], LayerConfig::default()).unwrap();
     let _ = small;
     assert_eq!(out, before);
+}
+
+/// What the feet do over one speed schedule (#28's done-when figures).
+#[derive(Debug, Default, Clone, Copy)]
+struct Sweep {
+    /// Planted (contact weight 1) horizontal slide of an ankle in the world, m.
+    skate: f32,
+    /// An ankle below the cycles' lowest, m.
+    below: f32,
+    /// Low foot-frames moving faster than 0.5 m/s, and all foot-frames.
+    skating: usize,
+    frames: usize,
+    /// The knee's bend a frame beyond the blend's own, radians.
+    knee_added: f32,
+}
+
+/// The gait's frames at `rate` Hz for `seconds`, the speed `speed_at(frame)`,
+/// with the feet pass or without; measured after one second.
+fn sweep(gait: &GaitSet, plant: bool, rate: f32, seconds: f32, speed_at: &dyn Fn(usize) -> f32) -> Sweep {
+    use posewarp::gait::{GaitFrame, GaitLocks};
+    use posewarp::skeleton::ModelTransform;
+    let skel = builtin::skeleton();
+    let legs = Leg::find(&skel);
+    let n = skel.bone_count();
+    let ahead = gait.direction();
+    let (mut ctx, mut out, mut blend) = (gait.context(), vec![Quat::IDENTITY; n], vec![Quat::IDENTITY; n]);
+    let mut scratch = vec![ModelTransform { rotation: Quat::IDENTITY, position: Vec3::ZERO }; n];
+    let (mut joints, mut input) = (vec![Vec3::ZERO; n], vec![Vec3::ZERO; n]);
+    // the floor: the cycles' lowest ankle
+    let mut floor = f32::INFINITY;
+    for (c, clip) in [builtin::walk(), builtin::run()].iter().enumerate() {
+        for k in 0..=120 {
+            let phase = k as f32 / 120.0;
+            clip.rotations(gait.cycle_time(c, phase).unwrap(), &mut out).unwrap();
+            let root = clip.position(0, gait.cycle_time(c, phase).unwrap()).unwrap();
+            skel.joint_positions_from(&out, root, &mut scratch, &mut joints).unwrap();
+            for leg in &legs {
+                floor = floor.min(joints[leg.ankle].y);
+            }
+        }
+    }
+    let bend = |j: &[Vec3], l: usize| {
+        let leg = &legs[l];
+        (j[leg.knee] - j[leg.hip]).angle_between(j[leg.ankle] - j[leg.knee])
+    };
+    let (dt, mut phase, mut travelled) = (1.0 / rate, 0.0f32, Vec3::ZERO);
+    let mut locks = GaitLocks::default();
+    let mut f = Sweep::default();
+    let mut last: Option<(Vec<Vec3>, Vec<Vec3>)> = None;
+    let mut anchor = vec![None::<Vec3>; legs.len()];
+    for k in 0..(seconds * rate) as usize {
+        let speed = speed_at(k);
+        let frame = GaitFrame { phase, dt, speed, ahead, style: None };
+        let done = gait.frame_in(&frame, &mut ctx, None, &mut blend).unwrap();
+        let root_in = done.root;
+        let done_out = if plant { gait.frame_in(&frame, &mut ctx, Some(&mut locks), &mut out).unwrap() } else { done };
+        if !plant {
+            out.copy_from_slice(&blend);
+        }
+        skel.joint_positions_from(&blend, root_in, &mut scratch, &mut input).unwrap();
+        skel.joint_positions_from(&out, done_out.root, &mut scratch, &mut joints).unwrap();
+        if k as f32 * dt >= 1.0 {
+            for (l, leg) in legs.iter().enumerate() {
+                let a = joints[leg.ankle] + travelled;
+                f.below = f.below.max(floor - a.y);
+                f.frames += 1;
+                if gait.contact(l, phase, &done.weights[..2]).unwrap() >= 1.0 {
+                    let at = *anchor[l].get_or_insert(a);
+                    f.skate = f.skate.max(((a - at) * Vec3::new(1.0, 0.0, 1.0)).length());
+                } else {
+                    anchor[l] = None;
+                }
+                if let Some((pin, pout)) = &last {
+                    let was = pout[leg.ankle] + travelled - ahead * speed * dt;
+                    let v = ((a - was) * Vec3::new(1.0, 0.0, 1.0)).length() / dt;
+                    if a.y <= floor + 0.05 && v > 0.5 {
+                        f.skating += 1;
+                    }
+                    let added = (bend(&joints, l) - bend(pout, l)).abs() - (bend(&input, l) - bend(pin, l)).abs();
+                    f.knee_added = f.knee_added.max(added);
+                    if std::env::var_os("PW_GAIT_DEBUG").is_some() && plant && added.to_degrees() > 5.0 {
+                        let c = gait.contact(l, phase, &done.weights[..2]).unwrap();
+                        eprintln!(
+                            "  {speed:.2} leg {l} phase {phase:.3} c {c:.2} added {:.1} bend in {:.1} out {:.1}",
+                            added.to_degrees(),
+                            bend(&input, l).to_degrees(),
+                            bend(&joints, l).to_degrees()
+                        );
+                    }
+                }
+            }
+            last = Some((input.clone(), joints.clone()));
+        }
+        travelled += ahead * speed * dt;
+        phase = done.next_phase;
+    }
+    f
+}
+
+#[test]
+fn the_feet_stay_planted_after_the_blend_over_a_speed_sweep() {
+    // (#28, done-when) half the walk's speed to twice the run's: planted
+    // feet (the blend's contact at weight 1) do not slide, no foot goes
+    // under the floor, the pass never adds to the foot-skating ratio (the
+    // input cycles' own swings stay low and fast: not met, see docs/GAIT.md),
+    // at 60 and 240 Hz; each speed held, and a speed jittered every frame
+    let (skel, walk, run) = (builtin::skeleton(), builtin::walk(), builtin::run());
+    let gait = GaitSet::new(&skel, &[&walk, &run]).unwrap();
+    let s: Vec<f32> = gait.speeds().collect();
+    let mut seed = 0x2545_f491_4f6c_dd1du64;
+    let mut jitter = move || {
+        seed ^= seed << 13;
+        seed ^= seed >> 7;
+        seed ^= seed << 17;
+        (seed >> 40) as f32 / (1u64 << 24) as f32
+    };
+    let held: Vec<f32> = (0..=8).map(|k| 0.5 * s[0] + (2.0 * s[1] - 0.5 * s[0]) * k as f32 / 8.0).collect();
+    let wander: Vec<f32> = (0..2400).map(|_| jitter()).collect();
+    for rate in [60.0f32, 240.0] {
+        type SpeedAt = Box<dyn Fn(usize) -> f32>;
+        let mut cases: Vec<(String, SpeedAt)> =
+            held.iter().map(|&v| (format!("{v:.2} m/s"), Box::new(move |_| v) as SpeedAt)).collect();
+        let w = wander.clone();
+        let (lo, hi) = (0.5 * s[0], 2.0 * s[1]);
+        cases.push((
+            "a wandering speed, jittered 5 % a frame".into(),
+            Box::new(move |k| {
+                let t = k as f32 / rate;
+                let base = lo + (hi - lo) * (0.5 + 0.5 * (t * 0.9).sin());
+                base * (0.95 + 0.1 * w[k % w.len()])
+            }),
+        ));
+        for (name, speed) in &cases {
+            let (plain, planted) = (sweep(&gait, false, rate, 5.0, speed), sweep(&gait, true, rate, 5.0, speed));
+            eprintln!(
+                "{rate} Hz, {name}: skate {:.2} cm (no pass {:.2}), below {:.2} cm, skating {:.1} % (no pass {:.1} %), knee added {:.1} deg a frame",
+                planted.skate * 100.0,
+                plain.skate * 100.0,
+                planted.below * 100.0,
+                100.0 * planted.skating as f32 / planted.frames as f32,
+                100.0 * plain.skating as f32 / plain.frames as f32,
+                planted.knee_added.to_degrees()
+            );
+            assert!(planted.skate <= 0.005, "{rate} Hz, {name}: a planted foot slides {} m", planted.skate);
+            assert!(planted.below <= 0.001, "{rate} Hz, {name}: a foot {} m under the floor", planted.below);
+            assert!(
+                planted.skating <= plain.skating,
+                "{rate} Hz, {name}: the pass adds skating frames ({} against {})",
+                planted.skating,
+                plain.skating
+            );
+        }
+    }
+}
+
+#[test]
+fn a_cycle_that_never_plants_a_foot_is_aligned_by_its_thighs() {
+    // the sync markers are where each foot lands; a cycle whose left foot
+    // never stays still (its thigh banking +-29 degrees twice a cycle) has
+    // no landing for it, and the set falls back to where each thigh swings
+    // furthest: still built, still in step
+    use posewarp::clip::{RotationKey, Track};
+    use posewarp::feet::{Feet, FeetConfig};
+    let (skel, walk, run) = (builtin::skeleton(), builtin::walk(), builtin::run());
+    let legs = Leg::find(&skel);
+    let d = run.duration();
+    let shaky = posewarp::Clip::new(
+        run.tracks()
+            .iter()
+            .enumerate()
+            .map(|(b, t)| Track {
+                rotations: t
+                    .rotations
+                    .iter()
+                    .map(|k| {
+                        let bank =
+                            if b == legs[0].hip { 0.5 * (k.time / d * 4.0 * std::f32::consts::PI).sin() } else { 0.0 };
+                        RotationKey { time: k.time, rotation: k.rotation * Quat::from_rotation_z(bank) }
+                    })
+                    .collect(),
+                positions: t.positions.clone(),
+            })
+            .collect(),
+    )
+    .unwrap();
+    let feet = Feet::new(&skel, &shaky, &legs, FeetConfig::default()).unwrap();
+    assert!(feet.contacts(0).is_empty() && !feet.contacts(1).is_empty(), "the case: the left foot never planted");
+    let gait = GaitSet::new(&skel, &[&walk, &shaky]).unwrap();
+    // in step: the right thigh keeps its swing at 50 %
+    let n = skel.bone_count();
+    let (mut scratch, mut out) = (vec![Quat::IDENTITY; n], vec![Quat::IDENTITY; n]);
+    let sample = |clip: &posewarp::Clip| -> Vec<Vec<Quat>> {
+        (0..120)
+            .map(|k| {
+                let mut r = vec![Quat::IDENTITY; n];
+                clip.rotations(clip.duration() * k as f32 / 120.0, &mut r).unwrap();
+                r
+            })
+            .collect()
+    };
+    let knee = skel.offsets()[legs[1].knee];
+    let mean = 0.5 * (swing(&sample(&walk), legs[1].hip, knee) + swing(&sample(&shaky), legs[1].hip, knee));
+    let blended: Vec<Vec<Quat>> = (0..120)
+        .map(|k| {
+            gait.evaluate(k as f32 / 120.0, &[0.5, 0.5], &mut scratch, &mut out).unwrap();
+            out.clone()
+        })
+        .collect();
+    let kept = swing(&blended, legs[1].hip, knee) / mean;
+    assert!(kept >= 0.9, "the right thigh keeps {:.0} % of its swing", kept * 100.0);
 }

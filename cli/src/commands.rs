@@ -313,7 +313,7 @@ fn gait_bake(cycles: &[String], speed: f32, rate: f32, out: &Path, force: bool) 
         let t = (k as f32 / rate).min(duration);
         // the blend at the speed, its stride warped outside the cycles' speeds (#28, 3)
         let frame = posewarp::gait::GaitFrame { phase: t / duration, dt: 0.0, speed, ahead, style: None };
-        let done = gait.frame_in(&frame, &mut ctx, &mut rot).map_err(lib)?;
+        let done = gait.frame_in(&frame, &mut ctx, None, &mut rot).map_err(lib)?;
         for (track, q) in tracks.iter_mut().zip(&rot) {
             track.rotations.push(posewarp::RotationKey { time: t, rotation: *q });
         }

@@ -3,7 +3,7 @@
 
 use super::*;
 use posewarp::clip::Clip;
-use posewarp::gait::{GaitContext, GaitFrame, GaitSet, MAX_CYCLES};
+use posewarp::gait::{GaitContext, GaitFrame, GaitLocks, GaitSet, MAX_CYCLES};
 
 /// The most cycles a gait set holds.
 pub const PW_MAX_GAIT_CYCLES: usize = 8;
@@ -259,6 +259,121 @@ pub extern "C" fn pw_gait_stride_warp(
     })
 }
 
+/// Where each leg's current contact locked its foot after a gait blend,
+/// kept by you from one frame of a character to the next: one per
+/// character, zeroed (`pw_gait_locks locks = {0};`) for a new character or
+/// one whose phase jumps. Read and written by [`pw_gait_plant`] and
+/// [`pw_gait_job_run`] only.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct pw_gait_locks {
+    /// Bit `l` set: leg `l` holds a lock. 0: none.
+    pub held: u32,
+    /// Each leg's lock in model space (where its planted ankle goes), where held.
+    pub lock: [pw_vec3; PW_MAX_LEGS],
+}
+
+fn gait_locks_from(c: &pw_gait_locks) -> FfiResult<GaitLocks> {
+    let mut out = GaitLocks::default();
+    for (l, p) in c.lock.iter().enumerate() {
+        if c.held & (1 << l) != 0 {
+            let v = glam::Vec3::from(*p);
+            if !v.is_finite() {
+                return Err(Error::NonFinite { what: format!("gait locks {l}") }.into());
+            }
+            out.set(l, Some(v));
+        }
+    }
+    Ok(out)
+}
+
+fn gait_locks_to(h: &GaitLocks) -> pw_gait_locks {
+    let zero = pw_vec3 { x: 0.0, y: 0.0, z: 0.0 };
+    let mut out = pw_gait_locks { held: 0, lock: [zero; PW_MAX_LEGS] };
+    for (l, p) in out.lock.iter_mut().enumerate() {
+        if let Some(v) = h.get(l) {
+            out.held |= 1 << l;
+            *p = v.into();
+        }
+    }
+    out
+}
+
+/// Leg `leg`'s contact weight at the gait's `phase` under `weights` (one
+/// per cycle) into `out`: 1 where the blended cycle's foot is planted (its
+/// contact the weighted mean of the cycles' landings and lengths), easing
+/// in over the contact's first ramp and out over one after it, 0 in the
+/// rest of the swing. What [`pw_gait_plant`] plants by.
+///
+/// Errors: `PW_NULL_POINTER` (`gait`, `weights`, `out`), `PW_NON_FINITE`,
+/// `PW_INDEX_OUT_OF_RANGE` (`leg`), `PW_COUNT_MISMATCH` (`weight_count`),
+/// `PW_INVALID_WEIGHT` (a negative weight, or weights summing to 0).
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_gait_contact(
+    gait: *const pw_gait,
+    leg: usize,
+    phase: f32,
+    weights: *const f32,
+    weight_count: usize,
+    out: *mut f32,
+) -> pw_status {
+    entry!(|| {
+        let g = borrow(gait, "gait")?;
+        let w = slice(weights, weight_count, "weights")?;
+        let out = out_ptr(out, "out")?;
+        write_out(out, g.contact(leg, phase, w)?);
+        Ok(())
+    })
+}
+
+/// The feet pass after the blend, for a character whose `locks` you keep
+/// from frame to frame: each leg planted where the blended cycle's contact
+/// holds `phase`, its lock set where its foot is on the contact's first
+/// frame and held in the world; the pelvis lowered where a planted leg
+/// cannot reach, swinging feet kept above the floor. `rotations` (`count` =
+/// the bone count: the blend's, with any style and stride warp) and `root`
+/// (the root bone's translation) are corrected in place; `moved` is where
+/// the ground under the character goes in model space by the next frame
+/// (minus the direction of travel times the speed times the frame's time).
+/// Per frame: nothing allocated; nothing, `locks` included, written on
+/// failure.
+///
+/// Errors: `PW_NULL_POINTER` (`gait`, `context`, `weights`, `locks`,
+/// `rotations`, `root`), `PW_NON_FINITE` (`phase`, `moved`, `root`, a
+/// rotation, a held lock), `PW_COUNT_MISMATCH` (`weight_count`, `count`),
+/// `PW_INVALID_WEIGHT`, `PW_ZERO_QUATERNION`.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_gait_plant(
+    gait: *const pw_gait,
+    context: *mut pw_gait_context,
+    phase: f32,
+    weights: *const f32,
+    weight_count: usize,
+    moved: pw_vec3,
+    locks: *mut pw_gait_locks,
+    rotations: *mut pw_quat,
+    count: usize,
+    root: *mut pw_vec3,
+) -> pw_status {
+    entry!(|| {
+        let g = borrow(gait, "gait")?;
+        let ctx = borrow_mut(context, "context")?;
+        let w = slice(weights, weight_count, "weights")?;
+        let locks = out_ptr(locks, "locks")?;
+        let mut held = gait_locks_from(&read(locks, "locks")?)?;
+        if rotations.is_null() {
+            return Err(FfiError::Null("rotations"));
+        }
+        let root = out_ptr(root, "root")?;
+        let mut r = glam::Vec3::from(read(root, "root")?);
+        let rot = slice_mut(rotations, count, "rotations")?;
+        g.plant_in(ctx, phase, w, moved.into(), &mut held, rot, &mut r)?;
+        write_out(root, r.into());
+        write_out(locks, gait_locks_to(&held));
+        Ok(())
+    })
+}
+
 /// One character's locomotion frame: [`pw_gait_job_run`].
 #[repr(C)]
 #[derive(Debug, Clone, Copy)]
@@ -293,18 +408,23 @@ pub struct pw_gait_job {
     pub weights: *mut f32,
     /// The weights' buffer length (at least the cycle count when `weights` is not NULL).
     pub weight_count: usize,
+    /// The character's feet locks for the feet pass after the blend
+    /// ([`pw_gait_plant`], the ground moving at `speed` along `ahead`), or
+    /// NULL for no feet pass.
+    pub locks: *mut pw_gait_locks,
 }
 
 /// Runs one character's locomotion frame: the weights for `speed`, the
 /// blend at `phase`, the style layer on top (as an additive at the slowest
 /// cycle's time), the stride warped outside the cycles' speeds (0.5 to 2
 /// times the blend's own), into `out`; the root, the next phase and the
-/// weights into their out-pointers when given. The feet pass goes after
-/// (`pw_feet_job_run` at `pw_gait_cycle_time(gait, 0, phase)`). Per frame:
-/// nothing allocated, nothing locked; nothing written on failure.
+/// weights into their out-pointers when given; with `locks`, the feet pass
+/// after the blend (as [`pw_gait_plant`], the root the planted one). Per
+/// frame: nothing allocated, nothing locked; nothing, `locks` included,
+/// written on failure.
 ///
 /// Errors: `PW_NULL_POINTER` (`job`, `gait`, `context`, `out`, `style_weights`
-/// with a style), `PW_NON_FINITE`, `PW_COUNT_MISMATCH` (style weights, a
+/// with a style), `PW_NON_FINITE` (a held lock too), `PW_COUNT_MISMATCH` (style weights, a
 /// context of another bone count), `PW_BUFFER_TOO_SMALL` (`out`, `weights`),
 /// `PW_BONE_COUNT_MISMATCH` (a style layer of another skeleton).
 #[unsafe(no_mangle)]
@@ -330,8 +450,12 @@ pub extern "C" fn pw_gait_job_run(job: *const pw_gait_job) -> pw_status {
             Some((layer, slice(j.style_weights, j.style_weight_count, "style_weights")?))
         };
         let frame = GaitFrame { phase: j.phase, dt: j.dt, speed: j.speed, ahead: j.ahead.into(), style };
+        let mut held = if j.locks.is_null() { None } else { Some(gait_locks_from(&read(j.locks, "locks")?)?) };
         let out = slice_mut(j.out, n, "out")?;
-        let done = g.frame_in(&frame, ctx, out)?;
+        let done = g.frame_in(&frame, ctx, held.as_mut(), out)?;
+        if let Some(h) = &held {
+            write_out(j.locks, gait_locks_to(h));
+        }
         if !j.root.is_null() {
             write_out(j.root, done.root.unwrap_or(glam::Vec3::ZERO).into());
         }

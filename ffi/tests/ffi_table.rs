@@ -274,6 +274,78 @@ fn fj(f: &Fx, time: f32, rotations: *mut pw_quat, count: usize, states: usize) -
     }
 }
 
+/// Zeroed gait locks: nothing held.
+const GAIT_LOCKS: pw_gait_locks = pw_gait_locks { held: 0, lock: [pw_vec3 { x: 0.0, y: 0.0, z: 0.0 }; 4] };
+
+/// The arguments of one `pw_gait_plant` call on the fixture, to be edited.
+struct Plant {
+    gait: *const pw_gait,
+    context: *mut pw_gait_context,
+    phase: f32,
+    w: [f32; 2],
+    weights: *const f32,
+    weight_count: usize,
+    moved: pw_vec3,
+    lock: pw_gait_locks,
+    locks: *mut pw_gait_locks,
+    rot: [pw_quat; 21],
+    rotations: *mut pw_quat,
+    count: usize,
+    root: *mut pw_vec3,
+}
+
+/// `pw_gait_plant` on the walk's first contact with `edit` applied; untouched:
+/// the rotations, the locks and the root are as they were.
+fn gplant(f: &Fx, edit: impl FnOnce(&mut Plant)) -> (pw_status, bool) {
+    let id = pw_quat { x: 0.0, y: 0.0, z: 0.0, w: 1.0 };
+    let mut root = pw_vec3 { x: 0.0, y: 0.9, z: 0.0 };
+    let mut a = Plant {
+        gait: f.gait,
+        context: f.gctx,
+        phase: 0.2,
+        w: [1.0, 0.0],
+        weights: null(),
+        weight_count: 2,
+        moved: pw_vec3 { x: 0.0, y: 0.0, z: -0.02 },
+        lock: GAIT_LOCKS,
+        locks: null_mut(),
+        rot: [id; 21],
+        rotations: null_mut(),
+        count: 21,
+        root: null_mut(),
+    };
+    a.weights = a.w.as_ptr();
+    a.locks = &mut a.lock;
+    a.rotations = a.rot.as_mut_ptr();
+    a.root = &mut root;
+    edit(&mut a);
+    if a.weights == [1.0f32, 0.0].as_ptr() || (!a.weights.is_null() && a.weight_count == 2) {
+        a.weights = a.w.as_ptr();
+    }
+    if !a.locks.is_null() {
+        a.locks = &mut a.lock;
+    }
+    if !a.rotations.is_null() {
+        a.rotations = a.rot.as_mut_ptr();
+    }
+    let (lock0, rot0, root0) = (a.lock, a.rot, root);
+    let s = pw_gait_plant(
+        a.gait,
+        a.context,
+        a.phase,
+        a.weights,
+        a.weight_count,
+        a.moved,
+        a.locks,
+        a.rotations,
+        a.count,
+        a.root,
+    );
+    // (compared as printed: a NaN the row put in is then equal to itself)
+    let same = format!("{:?}{:?}{root:?}", a.lock, a.rot) == format!("{lock0:?}{rot0:?}{root0:?}");
+    (s, same)
+}
+
 /// A gait job on the fixture's gait and context at a speed between the
 /// cycles', `edit` applied; its other outputs in thread-local sentinels.
 fn gj(f: &Fx, out: *mut pw_quat, count: usize, edit: impl FnOnce(&mut pw_gait_job)) -> pw_gait_job {
@@ -297,6 +369,7 @@ fn gj(f: &Fx, out: *mut pw_quat, count: usize, edit: impl FnOnce(&mut pw_gait_jo
         next_phase: PHASE.with(|p| p.as_ptr()),
         weights: W.with(|w| w.as_ptr() as *mut f32),
         weight_count: 2,
+        locks: null_mut(),
     };
     edit(&mut j);
     j
@@ -998,6 +1071,35 @@ fn table() -> Vec<Row> {
             let before = r.clone();
             let s = pw_gait_stride_warp(f.gait, f.gctx, pw_vec3 { x: 0.0, y: 0.0, z: 1.0 }, 1.5, r.as_mut_ptr(), 21, null());
             (s, r == before)
+        };
+        pw_gait_contact: "NULL gait" => PW_NULL_POINTER, |_f| probe(F, |o| pw_gait_contact(null(), 0, 0.1, [1.0, 0.0].as_ptr(), 2, o));
+        pw_gait_contact: "NULL weights" => PW_NULL_POINTER, |f| probe(F, |o| pw_gait_contact(f.gait, 0, 0.1, null(), 2, o));
+        pw_gait_contact: "NULL out" => PW_NULL_POINTER, |f| (pw_gait_contact(f.gait, 0, 0.1, [1.0, 0.0].as_ptr(), 2, null_mut()), true);
+        pw_gait_contact: "NaN phase" => PW_NON_FINITE, |f| probe(F, |o| pw_gait_contact(f.gait, 0, f32::NAN, [1.0, 0.0].as_ptr(), 2, o));
+        pw_gait_contact: "leg 2 of 2" => PW_INDEX_OUT_OF_RANGE, |f| probe(F, |o| pw_gait_contact(f.gait, 2, 0.1, [1.0, 0.0].as_ptr(), 2, o));
+        pw_gait_contact: "one weight" => PW_COUNT_MISMATCH, |f| probe(F, |o| pw_gait_contact(f.gait, 0, 0.1, [1.0].as_ptr(), 1, o));
+        pw_gait_contact: "weights summing to 0" => PW_INVALID_WEIGHT, |f| probe(F, |o| pw_gait_contact(f.gait, 0, 0.1, [0.0, 0.0].as_ptr(), 2, o));
+        pw_gait_plant: "NULL gait" => PW_NULL_POINTER, |f| gplant(f, |a| a.gait = null());
+        pw_gait_plant: "NULL context" => PW_NULL_POINTER, |f| gplant(f, |a| a.context = null_mut());
+        pw_gait_plant: "NULL weights" => PW_NULL_POINTER, |f| gplant(f, |a| a.weights = null());
+        pw_gait_plant: "NULL locks" => PW_NULL_POINTER, |f| gplant(f, |a| a.locks = null_mut());
+        pw_gait_plant: "NULL rotations" => PW_NULL_POINTER, |f| gplant(f, |a| a.rotations = null_mut());
+        pw_gait_plant: "NULL root" => PW_NULL_POINTER, |f| gplant(f, |a| a.root = null_mut());
+        pw_gait_plant: "NaN phase" => PW_NON_FINITE, |f| gplant(f, |a| a.phase = f32::NAN);
+        pw_gait_plant: "an infinite motion" => PW_NON_FINITE, |f| gplant(f, |a| a.moved.x = f32::INFINITY);
+        pw_gait_plant: "a held lock NaN" => PW_NON_FINITE, |f| gplant(f, |a| { a.lock.held = 1; a.lock.lock[0].y = f32::NAN; });
+        pw_gait_plant: "a NaN rotation" => PW_NON_FINITE, |f| gplant(f, |a| a.rot[13].x = f32::NAN);
+        pw_gait_plant: "one weight" => PW_COUNT_MISMATCH, |f| gplant(f, |a| a.weight_count = 1);
+        pw_gait_plant: "20 of 21 bones" => PW_COUNT_MISMATCH, |f| gplant(f, |a| a.count = 20);
+        pw_gait_plant: "weights summing to 0" => PW_INVALID_WEIGHT, |f| gplant(f, |a| a.w = [0.0, 0.0]);
+        pw_gait_plant: "a zero thigh rotation" => PW_ZERO_QUATERNION, |f| gplant(f, |a| a.rot[13] = pw_quat { x: 0.0, y: 0.0, z: 0.0, w: 0.0 });
+        pw_gait_job_run: "a held lock infinite" => PW_NON_FINITE, |f| {
+            let mut l = GAIT_LOCKS;
+            l.held = 2;
+            l.lock[1].z = f32::INFINITY;
+            let before = l;
+            let (s, untouched) = probe_buf(Q, 21, |o, n| pw_gait_job_run(&gj(f, o, n, |j| j.locks = &mut l)));
+            (s, untouched && l == before)
         };
         pw_gait_job_run: "NULL job" => PW_NULL_POINTER, |_f| (pw_gait_job_run(null()), true);
         pw_gait_job_run: "NULL gait" => PW_NULL_POINTER, |f| probe_buf(Q, 21, |o, n| pw_gait_job_run(&gj(f, o, n, |j| j.gait = null())));

@@ -5,7 +5,7 @@
 
 use glam::{Quat, Vec3};
 
-use super::{Feet, FeetContext, LegState};
+use super::{Feet, FeetContext, LegState, Lock};
 use crate::error::{Error, Result};
 use crate::skeleton::ModelTransform;
 
@@ -103,7 +103,7 @@ impl Feet {
         scratch: &mut [ModelTransform],
         out: &mut [Vec3],
     ) -> Result<()> {
-        let (phase, _) = self.check(time, weights, local, root, scratch.len(), out.len())?;
+        let (phase, _) = self.check(true, time, weights, local, root, scratch.len(), out.len())?;
         self.skeleton.compose_subset_by(&self.chain, |b| local[b], Some(root), scratch)?;
         for (l, (leg, o)) in self.legs.iter().zip(out.iter_mut()).enumerate() {
             let (c, lock) = self.target_at(l, phase, weights);
@@ -141,7 +141,7 @@ impl Feet {
         scratch: &mut [ModelTransform],
         states: &mut [LegState],
     ) -> Result<()> {
-        self.pass(time, weights, Under::Given(ground), None, local, root, scratch, states)
+        self.pass(time, weights, Under::Given(ground), Lock::Walk, local, root, scratch, states)
     }
 
     /// As [`Feet::apply_on_ground`] with the ground looked up by `lookup`
@@ -160,7 +160,7 @@ impl Feet {
         scratch: &mut [ModelTransform],
         states: &mut [LegState],
     ) -> Result<()> {
-        self.pass(time, weights, Under::Lookup(lookup), None, local, root, scratch, states)
+        self.pass(time, weights, Under::Lookup(lookup), Lock::Walk, local, root, scratch, states)
     }
 
     /// As [`Feet::probe`] on rotations of any type that converts to a
@@ -193,7 +193,7 @@ impl Feet {
         rotations: &mut [R],
         root: &mut Vec3,
     ) -> Result<()> {
-        self.run_in(ctx, time, weights, Under::Given(ground), None, rotations, root)
+        self.run_in(ctx, time, weights, Under::Given(ground), Lock::Walk, rotations, root)
     }
 
     /// As [`Feet::apply_on_ground_with`] with the buffers of `ctx` (see
@@ -207,6 +207,6 @@ impl Feet {
         rotations: &mut [R],
         root: &mut Vec3,
     ) -> Result<()> {
-        self.run_in(ctx, time, weights, Under::Lookup(lookup), None, rotations, root)
+        self.run_in(ctx, time, weights, Under::Lookup(lookup), Lock::Walk, rotations, root)
     }
 }

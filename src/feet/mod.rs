@@ -432,7 +432,30 @@ impl Feet {
         rotations: &mut [R],
         root: &mut Vec3,
     ) -> Result<()> {
-        self.run_in(ctx, time, weights, Under::Floor, None, rotations, root)
+        self.run_in(ctx, time, weights, Under::Floor, Lock::Walk, rotations, root)
+    }
+
+    /// The pass with the caller's own contacts (an engine's contact
+    /// tracks, a gait blend's feet): `targets`, one per leg, give each leg's
+    /// contact weight (0: swinging, 1: planted, between: the IK blended in
+    /// by it) and where its ankle goes in model space (kept at least at its
+    /// floor, [`Feet::floor`]). The walk gives the rest: its floors, its
+    /// legs' reach and knee directions; the pelvis drops where a planted
+    /// ankle is lower than the pose puts it or out of reach, swinging feet
+    /// are kept above the floor, as in [`Feet::apply_in`]; a footing
+    /// ([`Feet::with_footing`]) is not read. `time` is the walk's (the
+    /// phase its heights and soles are read at). Nothing is written on an
+    /// error: targets not one per leg, a weight outside [0, 1] or a target
+    /// not finite. Allocates nothing.
+    pub fn apply_targets_in<R: Copy + Into<Quat> + From<Quat>>(
+        &self,
+        ctx: &mut FeetContext,
+        time: f32,
+        targets: &[FootTarget],
+        rotations: &mut [R],
+        root: &mut Vec3,
+    ) -> Result<()> {
+        self.run_in(ctx, time, &[], Under::Floor, Lock::Given(targets), rotations, root)
     }
 
     /// Whether `ctx` was made for feet of these bone and leg counts, and
@@ -464,7 +487,7 @@ impl Feet {
         time: f32,
         weights: &[f32],
         under: Under<'_>,
-        locks: Option<&mut FootLocks>,
+        lock: Lock<'_>,
         rotations: &mut [R],
         root: &mut Vec3,
     ) -> Result<()> {
@@ -473,7 +496,7 @@ impl Feet {
             *q = (*r).into();
         }
         let mut r = *root;
-        self.pass(time, weights, under, locks, &mut ctx.local, &mut r, &mut ctx.model, &mut ctx.states)?;
+        self.pass(time, weights, under, lock, &mut ctx.local, &mut r, &mut ctx.model, &mut ctx.states)?;
         for (o, q) in rotations.iter_mut().zip(ctx.local.iter()) {
             *o = R::from(*q);
         }
@@ -499,7 +522,7 @@ impl Feet {
         scratch: &mut [ModelTransform],
         states: &mut [LegState],
     ) -> Result<()> {
-        self.pass(time, weights, Under::Floor, None, local, root, scratch, states)
+        self.pass(time, weights, Under::Floor, Lock::Walk, local, root, scratch, states)
     }
 
     /// As [`Feet::apply_weights`] for a character whose `locks` the caller
@@ -520,7 +543,7 @@ impl Feet {
         scratch: &mut [ModelTransform],
         states: &mut [LegState],
     ) -> Result<()> {
-        self.pass(time, weights, Under::Floor, Some(locks), local, root, scratch, states)
+        self.pass(time, weights, Under::Floor, Lock::Held(locks), local, root, scratch, states)
     }
 
     /// The pass in `ctx`'s buffers with its options: the engine's `ground`
@@ -540,7 +563,8 @@ impl Feet {
         root: &mut Vec3,
     ) -> Result<()> {
         let under = ground.map_or(Under::Floor, Under::Given);
-        self.run_in(ctx, time, weights, under, locks, rotations, root)
+        let lock = locks.map_or(Lock::Walk, Lock::Held);
+        self.run_in(ctx, time, weights, under, lock, rotations, root)
     }
 
     /// As [`Feet::apply_held`] in `ctx`'s buffers, on rotations of any
@@ -554,15 +578,17 @@ impl Feet {
         rotations: &mut [R],
         root: &mut Vec3,
     ) -> Result<()> {
-        self.run_in(ctx, time, weights, Under::Floor, Some(locks), rotations, root)
+        self.run_in(ctx, time, weights, Under::Floor, Lock::Held(locks), rotations, root)
     }
 
     /// Checks what every pass and probe reads, before anything is written:
     /// the time, the weights (one per pose with a layer's footing), the
     /// rotations and root, the buffers' sizes, the root's distance from the
     /// walk's. Returns the phase and the largest weight, clamped to [0, 1].
+    #[allow(clippy::too_many_arguments)]
     fn check(
         &self,
+        footing: bool,
         time: f32,
         weights: &[f32],
         local: &[Quat],
@@ -572,7 +598,7 @@ impl Feet {
     ) -> Result<(f32, f32)> {
         let time = finite(time, || "time".into())?;
         // feet with a layer's footing read one weight per pose of that layer
-        if !self.drops.is_empty() && weights.len() != self.drops.len() {
+        if footing && !self.drops.is_empty() && weights.len() != self.drops.len() {
             return Err(Error::CountMismatch {
                 what: "pose weights",
                 expected: self.drops.len(),
@@ -616,13 +642,21 @@ impl Feet {
         time: f32,
         weights: &[f32],
         under: Under<'_>,
-        locks: Option<&mut FootLocks>,
+        lock: Lock<'_>,
         local: &mut [Quat],
         root: &mut Vec3,
         scratch: &mut [ModelTransform],
         states: &mut [LegState],
     ) -> Result<()> {
-        let (phase, w) = self.check(time, weights, local, *root, scratch.len(), states.len())?;
+        let callers = if let Lock::Given(t) = lock { Some(t) } else { None };
+        let (phase, mut w) = self.check(callers.is_none(), time, weights, local, *root, scratch.len(), states.len())?;
+        if let Some(t) = callers {
+            self.check_targets(t)?;
+            w = 1.0;
+        }
+        // (the footing is the layer's: not read with the caller's targets)
+        let weights = if callers.is_some() { &[][..] } else { weights };
+        let locks = if let Lock::Held(l) = lock { Some(l) } else { None };
         let legs = self.legs.len();
         let mut given = [Ground::FLAT; MAX_LEGS];
         if let Under::Given(g) = under {
@@ -651,9 +685,10 @@ impl Feet {
         let mut held = locks.as_deref().copied();
         let mut targets = [(0.0f32, Vec3::ZERO); MAX_LEGS];
         for (l, t) in targets.iter_mut().enumerate().take(legs) {
-            *t = match held.as_mut() {
-                Some(h) => self.target_held(l, time, phase, weights, h, scratch[self.legs[l].ankle].position),
-                None => self.target_at(l, phase, weights),
+            *t = match (callers, held.as_mut()) {
+                (Some(g), _) => (g[l].weight, g[l].ankle),
+                (None, Some(h)) => self.target_held(l, time, phase, weights, h, scratch[self.legs[l].ankle].position),
+                (None, None) => self.target_at(l, phase, weights),
             };
         }
         if let Under::Lookup(lookup) = under {
@@ -672,7 +707,7 @@ impl Feet {
         }
         let targets = &targets[..legs];
         // the pelvis drop: planted ankles down to their targets' height
-        let drop = if self.drops.is_empty() || self.drops.len() != weights.len() {
+        let drop = if self.drops.is_empty() || self.drops.len() != weights.len() || callers.is_some() {
             let (mut sum, mut cs) = (0.0f32, 0.0f32);
             for (leg, &(c, t)) in self.legs.iter().zip(targets).filter(|(_, t)| t.0 > 0.0) {
                 sum += c * (scratch[leg.ankle].position.y - t.y);
@@ -874,6 +909,44 @@ impl Feet {
         m[leg.hip].rotation = thigh;
         m[leg.knee] = ModelTransform { rotation: calf, position: knee };
         m[leg.ankle] = ModelTransform { rotation: calf * local[leg.ankle], position: knee + calf * offsets[leg.ankle] };
+    }
+}
+
+/// A leg's contact as the caller gives it ([`Feet::apply_targets_in`]).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct FootTarget {
+    /// The contact's weight: 0 swinging, 1 planted, between the IK blended in by it.
+    pub weight: f32,
+    /// Where the ankle goes, in model space.
+    pub ankle: Vec3,
+}
+
+/// Where a pass takes its locks from.
+enum Lock<'a> {
+    /// The walk's contacts, moved by the footing at this frame's weights.
+    Walk,
+    /// The walk's contacts, each lock held from its contact's first frame.
+    Held(&'a mut FootLocks),
+    /// The caller's, one per leg.
+    Given(&'a [FootTarget]),
+}
+
+impl Feet {
+    /// Checks the caller's targets: one per leg, weights in [0, 1], finite.
+    fn check_targets(&self, targets: &[FootTarget]) -> Result<()> {
+        if targets.len() != self.legs.len() {
+            return Err(Error::CountMismatch { what: "foot targets", expected: self.legs.len(), found: targets.len() });
+        }
+        for (l, t) in targets.iter().enumerate() {
+            let w = finite(t.weight, || format!("foot target {l}'s weight"))?;
+            if !(0.0..=1.0).contains(&w) {
+                return Err(Error::InvalidWeight { what: format!("foot target {l}'s weight (0 to 1)"), value: w });
+            }
+            if !t.ankle.is_finite() {
+                return Err(Error::NonFinite { what: format!("foot target {l}'s ankle") });
+            }
+        }
+        Ok(())
     }
 }
 

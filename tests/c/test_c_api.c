@@ -744,6 +744,69 @@ static void test_gait(void) {
     EXPECT_STATUS(pw_gait_evaluate(gait, ctx, 0.1f, w, 2, keep, 20), PW_BUFFER_TOO_SMALL, "pw_gait_evaluate");
     CHECK(keep[0].w == 1.0f && keep[20].w == 1.0f);
     EXPECT_STATUS(pw_gait_new(skel, cycles, 1, &gait), PW_TOO_LARGE, "pw_gait_new");
+    /* the feet pass after the blend: a planted ankle keeps still in the
+       world (the character moving at the speed) over three seconds */
+    {
+        size_t ankles[2];
+        CHECK(pw_skeleton_find_bone(skel, "foot_l", &ankles[0]) == PW_OK);
+        CHECK(pw_skeleton_find_bone(skel, "foot_r", &ankles[1]) == PW_OK);
+        float speed = 0.5f * (speeds[0] + speeds[1]), blended[2] = {0.0f, 0.0f}, next = 0.0f;
+        pw_gait_locks locks;
+        memset(&locks, 0, sizeof locks);
+        pw_vec3 root = {0.0f, 0.0f, 0.0f}, anchor[2];
+        int planted[2] = {0, 0}, frames_planted = 0;
+        float skate = 0.0f, travelled = 0.0f;
+        pw_transform model[21];
+        pw_gait_job job;
+        memset(&job, 0, sizeof job);
+        job.gait = gait;
+        job.context = ctx;
+        job.dt = 1.0f / 60.0f;
+        job.speed = speed;
+        job.ahead.z = 1.0f;
+        job.out = out;
+        job.out_count = 21;
+        job.root = &root;
+        job.next_phase = &next;
+        job.weights = blended;
+        job.weight_count = 2;
+        job.locks = &locks;
+        for (int f = 0; f < 180; f++) {
+            CHECK(pw_gait_job_run(&job) == PW_OK);
+            CHECK(pw_skeleton_model_transforms(skel, out, 21, &root, model, 21) == PW_OK);
+            for (int l = 0; l < 2; l++) {
+                float c = 0.0f;
+                CHECK(pw_gait_contact(gait, (size_t)l, job.phase, blended, 2, &c) == PW_OK);
+                pw_vec3 a = model[ankles[l]].position;
+                a.z += travelled;
+                if (c >= 1.0f) {
+                    if (!planted[l]) anchor[l] = a;
+                    planted[l] = 1;
+                    frames_planted++;
+                    float dx = a.x - anchor[l].x, dz = a.z - anchor[l].z;
+                    float d = sqrtf(dx * dx + dz * dz);
+                    if (d > skate) skate = d;
+                } else {
+                    planted[l] = 0;
+                }
+            }
+            travelled += speed * job.dt;
+            job.phase = next;
+        }
+        CHECK(frames_planted > 60);
+        CHECK(skate < 0.005f);
+        CHECK(locks.held != 0 || frames_planted > 0);
+        /* a held lock that is not finite: refused, nothing written */
+        pw_gait_locks bad = locks;
+        bad.held = 1;
+        bad.lock[0].x = NAN;
+        pw_vec3 r = {0.0f, 0.9f, 0.0f};
+        for (int b = 0; b < 21; b++) keep[b] = qid();
+        EXPECT_STATUS(pw_gait_plant(gait, ctx, 0.2f, w, 2, (pw_vec3){0.0f, 0.0f, -0.02f}, &bad, keep, 21, &r),
+                      PW_NON_FINITE, "pw_gait_plant");
+        CHECK(r.y == 0.9f && keep[13].w == 1.0f && bad.held == 1);
+        EXPECT_STATUS(pw_gait_contact(gait, 2, 0.2f, w, 2, &skate), PW_INDEX_OUT_OF_RANGE, "pw_gait_contact");
+    }
     pw_gait_context_free(ctx);
     pw_gait_free(gait);
     pw_gait_free(NULL);

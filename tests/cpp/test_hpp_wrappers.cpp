@@ -381,10 +381,22 @@ int every_wrapper_checks() {
         float next_phase = 0, blend[2] = {0, 0};
         pw_vec3 root{};
         pw_gait_job job{gait.value().get(), ctx.value().get(), 0.3f, 1.0f / 60.0f, 2.0f, pw_vec3{0, 0, 1}, nullptr,
-                        nullptr, 0, out.data(), out.size(), &root, &next_phase, blend, 2};
+                        nullptr, 0, out.data(), out.size(), &root, &next_phase, blend, 2, nullptr};
         EXPECT(run_job(job).ok() && next_phase > 0.3f && blend[0] + blend[1] > 0.99f);
         job.dt = NAN;
         EXPECT(fails_with(run_job(job), PW_NON_FINITE));
+        // the feet pass after the blend: locks kept by the caller
+        pw_gait_locks locks{};
+        auto c = gait.value().contact(0, 0.2f, {weights[0], weights[1]});
+        EXPECT(c.ok() && c.value() >= 0.0f && c.value() <= 1.0f);
+        EXPECT(fails_with(gait.value().contact(5, 0.2f, {weights[0], weights[1]}), PW_INDEX_OUT_OF_RANGE));
+        pw_vec3 planted_root{0.0f, 0.9f, 0.0f};
+        EXPECT(ctx.value().evaluate(gait.value(), 0.2f, {weights[0], weights[1]}, out.data(), out.size()).ok());
+        EXPECT(ctx.value().plant(gait.value(), 0.2f, {weights[0], weights[1]}, pw_vec3{0, 0, -0.02f}, locks,
+                                 out.data(), out.size(), planted_root).ok());
+        EXPECT(fails_with(ctx.value().plant(gait.value(), NAN, {weights[0], weights[1]}, pw_vec3{0, 0, 0}, locks,
+                                            out.data(), out.size(), planted_root),
+                          PW_NON_FINITE));
     }
     return fails;
 }

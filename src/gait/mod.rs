@@ -1,9 +1,10 @@
-//! Live gait blending (issue #28, first part): two or more locomotion cycles
-//! (a walk, a run, any a user brings) aligned once, then blended per frame in
-//! step at any speed between them.
+//! Live gait blending (issue #28): two or more locomotion cycles (a walk,
+//! a run, any a user brings) aligned once, then blended per frame in step at
+//! any speed between them, the feet planted after the blend ([`GaitSet::plant_in`]).
 //!
-//! Alignment, at build: each cycle's sync markers are where each thigh
-//! swings furthest (where a foot reaches out to land); every cycle is timed from its first leg's
+//! Alignment, at build: each cycle's sync markers are where each foot lands
+//! (the feet pass's contacts; where a cycle never plants a foot, where each
+//! thigh swings furthest); every cycle is timed from its first leg's
 //! marker, and between markers the time-warp DP of thesis 6.5
 //! ([`crate::timewarp::warp`]) aligns the first leg's thigh with the
 //! first (slowest) cycle's, so each cycle has one time map from the gait's
@@ -23,12 +24,17 @@ use crate::clip::Clip;
 use crate::error::{Error, Result, finite};
 use crate::euler::{Channel, Signals};
 use crate::feet::ik::TwoBoneIk;
-use crate::feet::{Feet, FeetConfig, Leg};
+use crate::feet::{Feet, FeetConfig, FeetContext, Leg};
 use crate::layer::{Layer, apply_additive};
 use crate::morph::MorphData;
 use crate::sample::SampleWindow;
 use crate::skeleton::{ModelTransform, Skeleton};
 use crate::timewarp::{WorkParams, warp};
+
+mod plant;
+
+pub use plant::GaitLocks;
+use plant::PhaseContact;
 
 /// Samples of the gait's phase in each cycle's time map.
 const PHASES: usize = 256;
@@ -62,6 +68,20 @@ pub struct GaitSet {
     skeleton: Skeleton,
     legs: Vec<Leg>,
     direction: Vec3,
+    /// The slowest cycle's feet: the pass after the blend runs on its
+    /// floors, reach and knee directions, with the blend's contacts.
+    feet: Feet,
+    /// A context for it, cloned into each [`GaitContext`].
+    feet_context: FeetContext,
+    /// Per cycle, per leg: its contact in the gait's phase (none where the
+    /// cycle never plants that leg).
+    contacts: Vec<Vec<Option<PhaseContact>>>,
+    /// The feet pass's ramp (seconds).
+    ramp: f32,
+    /// The first leg's length (thigh and calf).
+    leg_length: f32,
+    /// The legs and the bones that carry them.
+    chain: Vec<usize>,
 }
 
 impl GaitSet {
@@ -87,12 +107,13 @@ impl GaitSet {
             let o = skeleton.offsets();
             o[legs[0].knee].length() + o[legs[0].ankle].length()
         };
+        let config = FeetConfig::for_leg_length(leg_length);
         let mut built = Vec::with_capacity(cycles.len());
         for clip in cycles {
             if clip.bone_count() != skeleton.bone_count() {
                 return Err(Error::BoneCountMismatch { expected: skeleton.bone_count(), found: clip.bone_count() });
             }
-            let feet = Feet::new(skeleton, clip, &legs, FeetConfig::for_leg_length(leg_length))?;
+            let feet = Feet::new(skeleton, clip, &legs, config)?;
             let duration = clip.duration();
             let travel = {
                 let p = |t: f32| clip.position(0, t).ok().flatten().unwrap_or(Vec3::ZERO);
@@ -100,7 +121,7 @@ impl GaitSet {
             };
             // in place: the speed the feet pass measures; else the root's travel
             let velocity = if feet.root_velocity() != Vec3::ZERO { feet.root_velocity() } else { travel / duration };
-            built.push((*clip, duration, velocity, signals(clip, duration)?));
+            built.push((*clip, duration, velocity, signals(clip, duration)?, feet));
         }
         built.sort_by(|a, b| a.2.length().total_cmp(&b.2.length()));
         for pair in built.windows(2) {
@@ -110,14 +131,25 @@ impl GaitSet {
             }
         }
         let all: Vec<Signals> = built.iter().map(|b| b.3.clone()).collect();
+        let contact_times: Vec<plant::CycleContacts> = built
+            .iter()
+            .map(|b| {
+                ((0..legs.len()).map(|l| b.4.contacts(l).iter().map(|c| (c.start, c.end)).collect()).collect(), b.1)
+            })
+            .collect();
         let ch = main_channel(&all, legs[0].hip);
-        let marks: Vec<Vec<f32>> = built.iter().map(|b| markers(&b.3, b.1, &legs[..2], ch)).collect();
+        // the sync markers: where each of the first two legs lands (its
+        // longest contact's start) in every cycle; where a cycle never
+        // plants one of them, where each thigh swings furthest instead
+        let landings: Option<Vec<Vec<f32>>> = built.iter().map(|b| landing_markers(&b.4, b.1)).collect();
+        let marks: Vec<Vec<f32>> =
+            landings.unwrap_or_else(|| built.iter().map(|b| markers(&b.3, b.1, &legs[..2], ch)).collect());
         // the first (slowest) cycle is the reference: its markers, relative
         // to its first, are the gait's
-        let (_, ref_duration, _, ref_signals) = &built[0];
+        let (_, ref_duration, _, ref_signals, _) = &built[0];
         let mut out = Vec::with_capacity(built.len());
         let direction = built[0].2.try_normalize().unwrap_or(Vec3::Z);
-        for (k, (clip, duration, velocity, sig)) in built.iter().enumerate() {
+        for (k, (clip, duration, velocity, sig, _)) in built.iter().enumerate() {
             let times = if k == 0 {
                 (0..=PHASES).map(|i| i as f32 / PHASES as f32 * duration).collect()
             } else {
@@ -131,7 +163,23 @@ impl GaitSet {
             let (clip, duration, speed) = (Clip::clone(clip), *duration, velocity.length());
             out.push(Cycle { clip, duration, speed, times, offset: marks[k][0] });
         }
-        Ok(GaitSet { cycles: out, bones: skeleton.bone_count(), skeleton: skeleton.clone(), legs, direction })
+        let contacts = plant::phase_contacts(&contact_times, |k, t| out[k].phase_at(t));
+        let feet = built.swap_remove(0).4;
+        let feet_context = feet.context()?;
+        let chain = skeleton.and_ancestors(&legs.iter().flat_map(|l| [l.hip, l.knee, l.ankle]).collect::<Vec<_>>());
+        Ok(GaitSet {
+            cycles: out,
+            bones: skeleton.bone_count(),
+            skeleton: skeleton.clone(),
+            legs,
+            direction,
+            feet,
+            feet_context,
+            contacts,
+            ramp: config.ramp,
+            leg_length,
+            chain,
+        })
     }
 
     /// The slowest cycle's unit direction of travel in model space (+z for
@@ -250,6 +298,7 @@ impl GaitSet {
             cycle: vec![Quat::IDENTITY; bones],
             sum: vec![Quat::IDENTITY; bones],
             model: vec![ModelTransform { rotation: Quat::IDENTITY, position: Vec3::ZERO }; bones],
+            feet: self.feet_context.clone(),
         }
     }
 
@@ -286,6 +335,7 @@ impl GaitSet {
         &self,
         frame: &GaitFrame<'_>,
         context: &mut GaitContext,
+        locks: Option<&mut GaitLocks>,
         out: &mut [R],
     ) -> Result<GaitFrameOut> {
         if out.len() != self.bones {
@@ -298,9 +348,9 @@ impl GaitSet {
         let natural = self.speed(&weights[..n])?;
         let wanted = frame.speed / natural.max(f32::MIN_POSITIVE);
         let scale = if (wanted - 1.0).abs() > 1e-4 { wanted.clamp(0.5, 2.0) } else { 1.0 };
-        let GaitContext { cycle, sum, model } = context;
+        let GaitContext { cycle, sum, model, feet } = context;
         self.evaluate(frame.phase, &weights[..n], cycle, sum)?;
-        let root = self.root_position(frame.phase, &weights[..n])?;
+        let mut root = self.root_position(frame.phase, &weights[..n])?;
         if let Some((layer, style_weights)) = frame.style {
             if layer.bone_count() != self.bones {
                 return Err(Error::BoneCountMismatch { expected: self.bones, found: layer.bone_count() });
@@ -311,6 +361,13 @@ impl GaitSet {
         }
         if scale != 1.0 {
             stride_warp(&self.skeleton, &self.legs, frame.ahead, scale, sum, root, model)?;
+        }
+        if let Some(locks) = locks {
+            // the ground under the character by the next frame
+            let moved = -frame.ahead * (frame.speed * frame.dt);
+            let mut r = root.unwrap_or(self.skeleton.offsets()[0]);
+            self.plant(cycle, model, feet, frame.phase, &weights[..n], moved, locks, sum, &mut r)?;
+            root = Some(r);
         }
         let next_phase = self.advance(frame.phase, frame.dt, &weights[..n])?;
         for (o, q) in out.iter_mut().zip(sum.iter()) {
@@ -520,6 +577,7 @@ pub struct GaitContext {
     cycle: Vec<Quat>,
     sum: Vec<Quat>,
     model: Vec<ModelTransform>,
+    feet: FeetContext,
 }
 
 impl Cycle {
@@ -531,13 +589,37 @@ impl Cycle {
         let t = self.times[i] + (self.times[i + 1] - self.times[i]) * f;
         (self.offset + t).rem_euclid(self.duration)
     }
+
+    /// The gait's phase at the clip's time `t` (the inverse of
+    /// [`Cycle::time_at`]; where the map holds still, its first phase).
+    fn phase_at(&self, t: f32) -> f32 {
+        let rel = (t - self.offset).rem_euclid(self.duration);
+        let i = self.times.partition_point(|&x| x <= rel).clamp(1, PHASES) - 1;
+        let span = self.times[i + 1] - self.times[i];
+        let f = if span > 0.0 { ((rel - self.times[i]) / span).clamp(0.0, 1.0) } else { 0.0 };
+        ((i as f32 + f) / PHASES as f32).rem_euclid(1.0)
+    }
 }
 
-/// The cycle's sync markers: one time per leg, in leg order, where its
-/// thigh swings furthest (the maximum of channel `ch` of the thigh, the
-/// channel that moves most): where the foot reaches out to land. (The
-/// feet's contacts would be the issue's markers, but they are not found on
-/// every cycle: the built-in run's left foot moves in stance.)
+/// The cycle's sync markers from its feet: for each of the first two legs
+/// the start of its longest contact (where the foot lands), or `None` where
+/// the cycle never plants one of them.
+fn landing_markers(feet: &Feet, duration: f32) -> Option<Vec<f32>> {
+    (0..2)
+        .map(|l| {
+            feet.contacts(l)
+                .iter()
+                .max_by(|a, b| {
+                    (a.end - a.start).rem_euclid(duration).total_cmp(&(b.end - b.start).rem_euclid(duration))
+                })
+                .map(|c| c.start)
+        })
+        .collect()
+}
+
+/// The cycle's sync markers where its feet give none: one time per leg, in
+/// leg order, where its thigh swings furthest (the maximum of channel `ch` of the thigh, the
+/// channel that moves most): where the foot reaches out to land.
 fn markers(signals: &Signals, duration: f32, legs: &[Leg], ch: Channel) -> Vec<f32> {
     legs.iter()
         .map(|leg| {

@@ -1,0 +1,244 @@
+//! The feet pass after the blend: contacts that follow the weights, locks
+//! that move with the world at the game's speed.
+//!
+//! Each cycle's contacts are found at build (the feet pass's own, in its
+//! clip's time) and carried into the gait's phase by the cycle's time map.
+//! Per frame a leg's contact is the weighted mean of the cycles' (its
+//! landing phase and its length), so it moves continuously with the
+//! weights; the lock is set where the blended foot is on the contact's
+//! first frame and moved back with the ground under the character (the
+//! game's speed along the direction of travel) until the contact ends. The
+//! IK is the feet pass's, given these targets ([`Feet::apply_targets_in`]).
+
+use glam::{Quat, Vec3};
+
+use super::{GaitContext, GaitSet};
+use crate::error::{Error, Result, finite};
+use crate::feet::{FeetContext, FootTarget, MAX_LEGS};
+use crate::skeleton::ModelTransform;
+
+/// Where each leg's current contact locked its foot, carried by the caller
+/// from one frame of a character to the next ([`GaitSet::plant_in`]).
+/// `GaitLocks::default()` holds nothing: a new character, or one whose
+/// phase jumped (a lock further than a leg's length from its foot is let
+/// go by the pass itself).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct GaitLocks {
+    held: [Option<Vec3>; MAX_LEGS],
+}
+
+impl GaitLocks {
+    /// Leg `leg`'s lock in model space (where its planted ankle goes this
+    /// frame), if it holds one.
+    pub fn get(&self, leg: usize) -> Option<Vec3> {
+        self.held.get(leg).copied().flatten()
+    }
+
+    /// Sets leg `leg`'s lock, or lets it go; a leg past [`MAX_LEGS`] is ignored.
+    pub fn set(&mut self, leg: usize, lock: Option<Vec3>) {
+        if let Some(h) = self.held.get_mut(leg) {
+            *h = lock;
+        }
+    }
+}
+
+/// One cycle's contact of one leg in the gait's phase.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(super) struct PhaseContact {
+    /// Where it begins, in [0, 1).
+    pub(super) start: f32,
+    /// How long it lasts, in (0, 1).
+    pub(super) length: f32,
+}
+
+/// `x` wrapped into [-0.5, 0.5): the short way round a cycle of 1.
+fn around(x: f32) -> f32 {
+    (x + 0.5).rem_euclid(1.0) - 0.5
+}
+
+/// C1 ease from 0 to 1 over [0, 1].
+fn smoothstep(x: f32) -> f32 {
+    let x = x.clamp(0.0, 1.0);
+    x * x * (3.0 - 2.0 * x)
+}
+
+impl GaitSet {
+    /// Leg `leg`'s contact weight at the gait's `phase` under `weights`
+    /// (checked by the caller): 1 inside the blended contact past its first
+    /// ramp, easing in over that ramp and out over one after the contact's
+    /// end (the feet pass's ramp in seconds of the blended cycle, at most a
+    /// third of the contact and of the swing); 0 in the rest of the swing,
+    /// and for a leg no weighted cycle plants.
+    pub(super) fn contact_weight(&self, leg: usize, phase: f32, weights: &[f32], duration: f32) -> f32 {
+        let (mut reference, mut start, mut length, mut sum) = (None::<f32>, 0.0f32, 0.0f32, 0.0f32);
+        for (c, &w) in self.contacts.iter().zip(weights) {
+            let Some(k) = c.get(leg).copied().flatten() else { continue };
+            if w <= 0.0 {
+                continue;
+            }
+            // the landings, relative to the first weighted cycle's, the short way round
+            let r = *reference.get_or_insert(k.start);
+            start += w * around(k.start - r);
+            length += w * k.length;
+            sum += w;
+        }
+        let Some(r) = reference else { return 0.0 };
+        let (start, length) = (r + start / sum, length / sum);
+        // in: inside the contact, from where the foot lands (still, near its
+        // lock); out: after it, in the swing, where the foot moves anyway (a
+        // hand-back inside the contact slides the planted foot by whatever the
+        // lock and the blend's foot parted by over the contact)
+        let ramp = self.ramp / duration;
+        let (ramp_in, ramp_out) = (ramp.min(length / 3.0), ramp.min((1.0 - length) / 3.0));
+        let since = (phase - start).rem_euclid(1.0);
+        if since <= length {
+            return if ramp_in > 0.0 { smoothstep(since / ramp_in) } else { 1.0 };
+        }
+        let after = since - length;
+        if after < ramp_out { 1.0 - smoothstep(after / ramp_out) } else { 0.0 }
+    }
+
+    /// Leg `leg`'s contact weight at the gait's `phase` under `weights`:
+    /// 1 where the blended cycle's foot is planted (its contact the weighted
+    /// mean of the cycles' landing phases and lengths), easing in and out
+    /// over the contact's first and last ramp, 0 in the swing. What
+    /// [`GaitSet::plant_in`] plants by (and footstep sounds could key on).
+    pub fn contact(&self, leg: usize, phase: f32, weights: &[f32]) -> Result<f32> {
+        finite(phase, || "gait phase".into())?;
+        if leg >= self.legs.len() {
+            return Err(Error::IndexOutOfRange { what: "gait leg", index: leg, len: self.legs.len() });
+        }
+        let duration = self.duration(weights)?;
+        Ok(self.contact_weight(leg, phase.rem_euclid(1.0), weights, duration))
+    }
+
+    /// The feet pass after the blend, for a character whose `locks` the
+    /// caller keeps from frame to frame: each leg planted where the blended
+    /// cycle's contact (the weighted mean of the cycles') holds `phase`, its
+    /// lock set where its foot is on the contact's first frame and held
+    /// there in the world; the pelvis lowered where a planted leg cannot
+    /// reach, swinging feet kept above the floor (as [`Feet::apply_in`]).
+    /// `rotations` (one per bone: the blend's, with any style and stride
+    /// warp) and `root` (the root bone's translation) are corrected in place;
+    /// `moved` is where the ground under the character goes in model space
+    /// by the next frame (minus the direction of travel times the speed
+    /// times the frame's time), by which the held locks move. Nothing,
+    /// `locks` included, is written on an error. No allocation.
+    ///
+    /// [`Feet::apply_in`]: crate::feet::Feet::apply_in
+    #[allow(clippy::too_many_arguments)]
+    pub fn plant_in<R: Copy + Into<Quat> + From<Quat>>(
+        &self,
+        context: &mut GaitContext,
+        phase: f32,
+        weights: &[f32],
+        moved: Vec3,
+        locks: &mut GaitLocks,
+        rotations: &mut [R],
+        root: &mut Vec3,
+    ) -> Result<()> {
+        let GaitContext { cycle, model, feet, .. } = context;
+        self.plant(cycle, model, feet, phase, weights, moved, locks, rotations, root)
+    }
+
+    /// [`GaitSet::plant_in`] in the context's buffers, taken apart.
+    #[allow(clippy::too_many_arguments)]
+    pub(super) fn plant<R: Copy + Into<Quat> + From<Quat>>(
+        &self,
+        cycle: &mut [Quat],
+        model: &mut [ModelTransform],
+        feet: &mut FeetContext,
+        phase: f32,
+        weights: &[f32],
+        moved: Vec3,
+        locks: &mut GaitLocks,
+        rotations: &mut [R],
+        root: &mut Vec3,
+    ) -> Result<()> {
+        finite(phase, || "gait phase".into())?;
+        if !moved.is_finite() || !root.is_finite() {
+            return Err(Error::NonFinite { what: "gait feet's motion or root".into() });
+        }
+        if rotations.len() != self.bones {
+            return Err(Error::CountMismatch {
+                what: "gait feet rotations",
+                expected: self.bones,
+                found: rotations.len(),
+            });
+        }
+        let duration = self.duration(weights)?;
+        let phase = phase.rem_euclid(1.0);
+        let legs = self.legs.len();
+        // the blended feet as they are (the legs and what carries them), for
+        // the locks a contact sets and the planted ankles' heights
+        for (c, r) in cycle.iter_mut().zip(rotations.iter()) {
+            let q: Quat = (*r).into();
+            *c = q;
+        }
+        for (b, q) in cycle.iter().enumerate() {
+            if !q.is_finite() {
+                return Err(Error::NonFinite { what: format!("gait feet rotation {b}") });
+            }
+            let l2 = q.length_squared();
+            if !(1e-18..=1e18).contains(&l2) {
+                return Err(Error::ZeroRotation { what: format!("gait feet rotation {b} (length {})", l2.sqrt()) });
+            }
+        }
+        self.skeleton.compose_subset_by(&self.chain, |b| cycle[b].normalize(), Some(*root), model)?;
+        let mut held = *locks;
+        let mut targets = [FootTarget::default(); MAX_LEGS];
+        let reach = self.leg_length;
+        for (l, leg) in self.legs.iter().enumerate() {
+            let c = self.contact_weight(l, phase, weights, duration);
+            let ankle = model[leg.ankle].position;
+            if c <= 0.0 {
+                held.held[l] = None;
+                continue;
+            }
+            // (a lock further than a leg from its foot: the phase or the
+            // character jumped; locked afresh)
+            let lock = match held.held[l] {
+                Some(p) if ((p - ankle) * Vec3::new(1.0, 0.0, 1.0)).length() <= reach => p,
+                _ => ankle,
+            };
+            held.held[l] = Some(lock);
+            targets[l] = FootTarget { weight: c, ankle: Vec3::new(lock.x, ankle.y, lock.z) };
+        }
+        let time = self.cycles[0].time_at(phase);
+        self.feet.apply_targets_in(feet, time, &targets[..legs], rotations, root)?;
+        for h in held.held.iter_mut().flatten() {
+            *h += moved;
+        }
+        *locks = held;
+        Ok(())
+    }
+}
+
+/// One cycle's contacts in its clip's time: per leg, (start, end) of each,
+/// and the cycle's duration.
+pub(super) type CycleContacts = (Vec<Vec<(f32, f32)>>, f32);
+
+/// The cycles' contacts in the gait's phase: per cycle, per leg, its
+/// longest contact (a cycle is one step of each leg).
+pub(super) fn phase_contacts(
+    per_cycle: &[CycleContacts],
+    time_to_phase: impl Fn(usize, f32) -> f32,
+) -> Vec<Vec<Option<PhaseContact>>> {
+    per_cycle
+        .iter()
+        .enumerate()
+        .map(|(k, (legs, duration))| {
+            legs.iter()
+                .map(|cs| {
+                    cs.iter()
+                        .map(|&(s, e)| ((e - s).rem_euclid(*duration), s, e))
+                        .max_by(|a, b| a.0.total_cmp(&b.0))
+                        .map(|(_, s, e)| {
+                            let (ps, pe) = (time_to_phase(k, s), time_to_phase(k, e));
+                            PhaseContact { start: ps, length: (pe - ps).rem_euclid(1.0) }
+                        })
+                })
+                .collect()
+        })
+        .collect()
+}
