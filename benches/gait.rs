@@ -8,7 +8,8 @@
 //! - gait: the built-in walk and run blended 50/50 in step
 //!   (`GaitSet::evaluate_in`), the style layer on top as an additive at the
 //!   walk's time for the gait's phase (`Layer::evaluate_additive`,
-//!   `apply_additive`), then the same feet pass at that walk time;
+//!   `apply_additive`), then the feet pass after the blend
+//!   (`GaitSet::plant_in`: the blend's contacts, held locks);
 //! - floor: the least work for the gait's outputs: both clips sampled at
 //!   their times (taken beforehand from the time maps), a normalised
 //!   weighted sum per bone, the same additive and feet pass.
@@ -23,7 +24,7 @@ use std::hint::black_box;
 use glam::{Quat, Vec3};
 use posewarp::builtin;
 use posewarp::feet::{Feet, FeetConfig, Leg, LegState};
-use posewarp::gait::GaitSet;
+use posewarp::gait::{GaitLocks, GaitSet};
 use posewarp::layer::{Layer, LayerConfig, LiveWalk, apply_additive};
 use posewarp::skeleton::ModelTransform;
 use timing::time;
@@ -53,15 +54,19 @@ fn main() {
         feet.apply_weights(t, &[1.0], &mut out, &mut root, &mut scratch, &mut states).unwrap();
         black_box(&out);
     });
+    // the ground under the character by the next of 1,024 frames a cycle
+    let moved = -gait.direction() * (gait.speed(&weights).unwrap() * gait.duration(&weights).unwrap() / 1024.0);
+    let mut locks = GaitLocks::default();
     let blended = time(rounds, iters, |i| {
         let (p, t) = (phases[i % 1024], times[i % 1024][0]);
         gait.evaluate_in(p, &weights, &mut ctx, &mut out).unwrap();
         layer.evaluate_additive(t, &[1.0], None, &mut add).unwrap();
         apply_additive(&mut out, &add).unwrap();
         let mut root = rest;
-        feet.apply_weights(t, &[1.0], &mut out, &mut root, &mut scratch, &mut states).unwrap();
+        gait.plant_in(&mut ctx, p, &weights, moved, &mut locks, &mut out, &mut root).unwrap();
         black_box(&out);
     });
+    let mut floor_locks = GaitLocks::default();
     let floor = time(rounds, iters, |i| {
         let [ta, tb] = times[i % 1024];
         walk.rotations(ta, &mut out).unwrap();
@@ -73,7 +78,7 @@ fn main() {
         layer.evaluate_additive(ta, &[1.0], None, &mut add).unwrap();
         apply_additive(&mut out, &add).unwrap();
         let mut root = rest;
-        feet.apply_weights(ta, &[1.0], &mut out, &mut root, &mut scratch, &mut states).unwrap();
+        gait.plant_in(&mut ctx, phases[i % 1024], &weights, moved, &mut floor_locks, &mut out, &mut root).unwrap();
         black_box(&out);
     });
     let blend_only = time(rounds, iters, |i| {

@@ -366,7 +366,7 @@ impl GaitSet {
             // the ground under the character by the next frame
             let moved = -frame.ahead * (frame.speed * frame.dt);
             let mut r = root.unwrap_or(self.skeleton.offsets()[0]);
-            self.plant(cycle, model, feet, frame.phase, &weights[..n], moved, locks, sum, &mut r)?;
+            self.plant(model, feet, frame.phase, &weights[..n], moved, locks, sum, &mut r)?;
             root = Some(r);
         }
         let next_phase = self.advance(frame.phase, frame.dt, &weights[..n])?;

@@ -137,15 +137,14 @@ impl GaitSet {
         rotations: &mut [R],
         root: &mut Vec3,
     ) -> Result<()> {
-        let GaitContext { cycle, model, feet, .. } = context;
-        self.plant(cycle, model, feet, phase, weights, moved, locks, rotations, root)
+        let GaitContext { model, feet, .. } = context;
+        self.plant(model, feet, phase, weights, moved, locks, rotations, root)
     }
 
     /// [`GaitSet::plant_in`] in the context's buffers, taken apart.
     #[allow(clippy::too_many_arguments)]
     pub(super) fn plant<R: Copy + Into<Quat> + From<Quat>>(
         &self,
-        cycle: &mut [Quat],
         model: &mut [ModelTransform],
         feet: &mut FeetContext,
         phase: f32,
@@ -170,21 +169,14 @@ impl GaitSet {
         let phase = phase.rem_euclid(1.0);
         let legs = self.legs.len();
         // the blended feet as they are (the legs and what carries them), for
-        // the locks a contact sets and the planted ankles' heights
-        for (c, r) in cycle.iter_mut().zip(rotations.iter()) {
-            let q: Quat = (*r).into();
-            *c = q;
-        }
-        for (b, q) in cycle.iter().enumerate() {
-            if !q.is_finite() {
+        // the locks a contact sets and the planted ankles' heights (the pass
+        // checks every rotation again before anything is written)
+        for &b in &self.chain {
+            if !rotations[b].into().is_finite() {
                 return Err(Error::NonFinite { what: format!("gait feet rotation {b}") });
             }
-            let l2 = q.length_squared();
-            if !(1e-18..=1e18).contains(&l2) {
-                return Err(Error::ZeroRotation { what: format!("gait feet rotation {b} (length {})", l2.sqrt()) });
-            }
         }
-        self.skeleton.compose_subset_by(&self.chain, |b| cycle[b].normalize(), Some(*root), model)?;
+        self.skeleton.compose_subset_by(&self.chain, |b| rotations[b].into(), Some(*root), model)?;
         let mut held = *locks;
         let mut targets = [FootTarget::default(); MAX_LEGS];
         let reach = self.leg_length;
