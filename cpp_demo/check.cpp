@@ -127,12 +127,28 @@ int main(int argc, char** argv) {
         double x, y, z;
     };
     std::vector<Ankle> ankles;
+    struct GaitAnkle {
+        float t;
+        size_t leg;
+        double contact, x, y, z;
+    };
+    std::vector<GaitAnkle> gait_ankles;
     std::ifstream in(argv[2]);
     for (std::string line; std::getline(in, line);) {
         std::istringstream ss(line);
         std::string tag;
         ss >> tag;
         int view = 0, f = 0;
+        if (tag == "gaitspeed") {
+            float from, v;
+            if (ss >> from >> v) scene.gait_speeds.push_back({from, v});
+            continue;
+        }
+        if (tag == "gaitankle") {
+            GaitAnkle a{};
+            if (ss >> a.t >> a.leg >> a.contact >> a.x >> a.y >> a.z) gait_ankles.push_back(a);
+            continue;
+        }
         if (tag == "ankle") {
             Ankle a{};
             if (ss >> a.t >> a.leg >> a.x >> a.y >> a.z) ankles.push_back(a);
@@ -239,8 +255,10 @@ int main(int argc, char** argv) {
             }
         }
     }
-    if (!scene.legs.empty()) CHECK(feet_checked > 0, "ground contact: no frame of view 9 has a foot firmly planted to check");
-    if (scene.terrain != demo::FLAT) {
+    const bool live = !only || only == demo::LIVE;
+    if (!scene.legs.empty() && live)
+        CHECK(feet_checked > 0, "ground contact: no frame of view 9 has a foot firmly planted to check");
+    if (scene.terrain != demo::FLAT && live) {
         int off_floor = 0;
         for (const auto& kv : rows)
             for (const auto& ft : kv.second.feet) off_floor += kv.first.first == demo::LIVE && std::fabs(ft[4]) > 1e-3;
@@ -249,7 +267,7 @@ int main(int argc, char** argv) {
               demo::terrain_name(scene.terrain), feet_on_terrain, off_floor);
     }
     // foot skate: runs of firmly planted samples of one leg, drift from the run's first
-    if (!scene.legs.empty() && scene.feet_on) {
+    if (!scene.legs.empty() && scene.feet_on && live) {
         double H = rows.empty() ? 1.0 : rows.begin()->second.height;
         double worst = 0;
         int runs = 0;
@@ -275,6 +293,35 @@ int main(int argc, char** argv) {
               worst, 100 * worst / H, runs);
         std::printf("demo_check: foot skate at most %.3g (%.3f %% of the figure's height) over %d contacts\n", worst,
                     100 * worst / H, runs);
+    }
+    // the gait (view 10): a planted ankle (the blend's contact weight 1) keeps
+    // still in the world while the speed changes (three speeds over the span)
+    if (scene.has_gait && scene.has_feet && (!only || only == demo::GAIT)) {
+        double H = rows.empty() ? 1.0 : rows.begin()->second.height;
+        double worst = 0;
+        int runs = 0;
+        for (size_t l = 0; l < scene.legs.size(); ++l) {
+            const GaitAnkle* start = nullptr;
+            for (const GaitAnkle& a : gait_ankles) {
+                if (a.leg != l) continue;
+                if (a.contact < 1.0) {
+                    start = nullptr;
+                    continue;
+                }
+                if (!start) {
+                    start = &a;
+                    ++runs;
+                }
+                worst = std::max(worst, std::hypot(a.x - start->x, a.z - start->z));
+            }
+        }
+        CHECK(runs > 3, "gait: %d planted contacts in the dump (the gait's ankles missing?)", runs);
+        CHECK(worst <= 0.003 * H, "gait: a planted ankle slides %.3g (%.2f %% of the figure's height) over %d contacts",
+              worst, 100 * worst / H, runs);
+        // (said again past the first 40 failures printed)
+        if (worst > 0.003 * H) std::printf("demo_check: gait: a planted ankle slides %.3g\n", worst);
+        std::printf("demo_check: gait: planted ankles slide at most %.3g (%.3f %% of the figure's height) over %d contacts\n",
+                    worst, 100 * worst / H, runs);
     }
     // (the first 40 failures are printed: say how many were the feet's)
     if (ground_failures)

@@ -61,7 +61,7 @@ struct Options {
 
 int usage(const char* msg) {
     std::fprintf(stderr,
-                 "posewarp_demo: %s\nusage: posewarp_demo [--headless] [--frames N] [--out DIR] [--view 1-9] "
+                 "posewarp_demo: %s\nusage: posewarp_demo [--headless] [--frames N] [--out DIR] [--view 1-10] "
                  "[--walk FILE[#ANIM]] [--pose NAME|FILE@SECONDS|FILE#FRAME] [--overlay] [--no-feet] [--terrain flat|ramp|stairs] [--show-help] "
                  "[--dump FILE] [--size WxH]\n",
                  msg);
@@ -432,6 +432,20 @@ struct App {
         return s;
     }
 
+    std::string gait_hud() const {
+        if (!scene.has_gait) return "the gait needs a run: built-in walk only";
+        demo::Scene::GaitFrame g;
+        std::vector<pw_quat> rot(scene.skeleton.bone_count().value());
+        pw_vec3 root{};
+        if (!scene.gait_motion(t, rot, root, &g).ok()) return "gait: " + posewarp::last_error();
+        char b[200];
+        std::snprintf(b, sizeof b, "speed %.2f (Up/Down) | walk %.2f run %.2f | stride x%.2f | %s %.1f, %s %.1f on top%s",
+                      g.speed, g.weights[0], g.weights[1], g.scale, scene.pose_name.c_str(), scene.live_weights[0],
+                      scene.second_name.c_str(), scene.live_weights[1],
+                      scene.has_feet ? (scene.feet_on ? " | feet on" : " | feet off") : "");
+        return b;
+    }
+
     /// Words of `s` in lines of at most `cols` characters (a word longer than a line is cut).
     static std::vector<std::string> wrap(const std::string& s, size_t cols) {
         std::vector<std::string> out;
@@ -458,7 +472,7 @@ struct App {
 
     void hud(int w, int h) {
         char head[256], weight[48] = "";
-        if (view != demo::LIVE)  // the live layer's weights are the engine's (the next line)
+        if (view != demo::LIVE && view != demo::GAIT)  // the live layer's and gait's weights are the engine's (the next line)
             std::snprintf(weight, sizeof weight, " | warp weight %.2f", scene.warp.weight(t).value());
         std::snprintf(head, sizeof head, "%d %s | walk %s | pose %s | t %.2f s%s", view, demo::view_name(view),
                       scene.walk_name.c_str(), scene.pose_name.c_str(), t, weight);
@@ -466,6 +480,7 @@ struct App {
                             : view == demo::JOG    ? (scene.builtin ? "jog weight " + std::to_string(scene.jog_weight).substr(0, 4)
                                                                     : std::string("the jog needs a run: built-in walk only"))
                             : view == demo::LIVE   ? live_hud()
+                            : view == demo::GAIT   ? gait_hud()
                                                    : "";
         std::string side = overlay ? "walk as a ghost, the view over it (O: side by side)"
                                    : "left: the walk | right: the view (O: overlay) | H: help";
@@ -488,6 +503,7 @@ struct App {
     void help_overlay(int w, int h) {
         static const char* keys[] = {
             "1-7  the thesis's views   8  the jog   9  the live layer",
+            "0  the gait by speed   up/down  its speed (F its feet pass)",
             "O  side by side / overlay   H  this help   Esc  quit",
             "space  pause   left/right  scrub   A/D or drag  orbit",
             "P  next pose (built-in)   B  low-pass band   G  band gains",
@@ -538,6 +554,15 @@ void on_key(GLFWwindow* win, int key, int, int action, int) {
     if (action != GLFW_PRESS && action != GLFW_REPEAT) return;
     App& a = *g_app;
     if (key >= GLFW_KEY_1 && key <= GLFW_KEY_9) a.view = key - GLFW_KEY_0;
+    if (key == GLFW_KEY_0) a.view = demo::GAIT;
+    if ((key == GLFW_KEY_UP || key == GLFW_KEY_DOWN) && a.scene.has_gait) {
+        // the speed from now on (what came before stays as it was)
+        auto& k = a.scene.gait_speeds;
+        float v = std::clamp(a.scene.gait_speed_at(a.t) + (key == GLFW_KEY_UP ? 0.25f : -0.25f), 0.0f,
+                             2.0f * a.scene.gait_run_speed);
+        while (!k.empty() && k.back().first >= a.t) k.pop_back();
+        k.push_back({a.t, v});
+    }
     // the live layer: the weights (any value: past 1 exaggerates, below 0 inverts)
     if (key == GLFW_KEY_W || key == GLFW_KEY_S) a.scene.live_weights[0] += key == GLFW_KEY_W ? 0.1f : -0.1f;
     if (key == GLFW_KEY_E || key == GLFW_KEY_X) a.scene.live_weights[1] += key == GLFW_KEY_E ? 0.1f : -0.1f;
@@ -622,10 +647,10 @@ int parse_options(int argc, char** argv, Options& o) {
         } else return usage(("unknown option " + a).c_str());
     }
     if (o.frames < 1 || o.frames > 10000) return usage("--frames takes 1 to 10000");
-    if (o.view < 0 || o.view > demo::VIEWS) return usage("--view takes 1 to 9");
+    if (o.view < 0 || o.view > demo::VIEWS) return usage("--view takes 1 to 10");
     if (o.width < 64 || o.height < 64 || o.width > 4096 || o.height > 4096) return usage("--size out of range");
-    if (!o.broken.empty() && o.broken != "framing" && o.broken != "hud" && o.broken != "ground")
-        return usage("--break takes framing, hud or ground");
+    if (!o.broken.empty() && o.broken != "framing" && o.broken != "hud" && o.broken != "ground" && o.broken != "gait")
+        return usage("--break takes framing, hud, ground or gait");
     return -1;
 }
 
@@ -766,6 +791,33 @@ int capture(App& app, GLFWwindow* win, std::ofstream& dump) {
             }
         }
     }
+    // the gait's schedule and its ankles in the world at 60 fps from 0 to the
+    // span's end, with each leg's contact weight, for the checker's planted-foot skate
+    if (dump && app.scene.has_gait && std::find(views.begin(), views.end(), int(demo::GAIT)) != views.end()) {
+        char row[200];
+        for (const auto& k : app.scene.gait_speeds) {
+            std::snprintf(row, sizeof row, "gaitspeed %.9g %.9g\n", k.first, k.second);
+            dump << row;
+        }
+        std::vector<pw_quat> rot(app.scene.skeleton.bone_count().value());
+        std::vector<pw_vec3> js;
+        pw_vec3 root{};
+        const demo::Scene& sc = app.scene;
+        demo::Scene::GaitStep each = [&](float tt, const demo::Scene::GaitFrame& g, const std::vector<pw_quat>& r,
+                                         const pw_vec3& rt) {
+            if (!sc.skeleton.joint_positions(r, &rt, js).ok()) return;
+            for (size_t l = 0; l < sc.legs.size(); ++l) {
+                const pw_vec3& a = js[sc.legs[l].ankle];
+                std::snprintf(row, sizeof row, "gaitankle %.6f %zu %.4f %.7g %.7g %.7g\n", tt, l, g.contact[l],
+                              a.x + sc.forward.x * g.travelled, a.y, a.z + sc.forward.z * g.travelled);
+                dump << row;
+            }
+        };
+        if (!sc.gait_motion(t1, rot, root, nullptr, &each).ok()) {
+            std::fprintf(stderr, "posewarp_demo: gait: %s\n", posewarp::last_error().c_str());
+            return 1;
+        }
+    }
     std::string sheet_path = o.out + "/contact_sheet.png";
     if (!stbi_write_png(sheet_path.c_str(), tw * cols, th * int(views.size()), 3, sheet.data(), tw * cols * 3)) {
         std::fprintf(stderr, "posewarp_demo: cannot write %s\n", sheet_path.c_str());
@@ -786,7 +838,12 @@ int run_window(App& app, GLFWwindow* win) {
     while (!glfwWindowShouldClose(win)) {
         double now = glfwGetTime();
         if (!app.paused) app.t += float(now - last);
-        if (app.t > loop_end) app.t = 0.0f;
+        if (app.t > loop_end) {
+            app.t = 0.0f;
+            // the gait starts again at the speed it had
+            if (!app.scene.gait_speeds.empty())
+                app.scene.gait_speeds = {{0.0f, app.scene.gait_speed_at(loop_end)}};
+        }
         last = now;
         int fw, fh;
         glfwGetFramebufferSize(win, &fw, &fh);
@@ -814,6 +871,7 @@ int main(int argc, char** argv) {
     app.scene.feet_on = o.feet;
     app.scene.terrain = o.terrain;
     app.scene.terrain_ignored = o.broken == "ground";
+    app.scene.gait_locks_dropped = o.broken == "gait";
     if (std::string e = app.scene.build(o.walk, o.pose); !e.empty()) {
         std::fprintf(stderr, "posewarp_demo: %s\n", e.c_str());
         return 1;
@@ -826,6 +884,18 @@ int main(int argc, char** argv) {
     }
     for (int k = 0; k < 5; ++k)
         if (o.pose == demo::pose_names[k]) app.pose_index = k;
+    if (app.scene.has_gait) {
+        // the gait's speed: headless, three speeds over the span (half the
+        // walk's, between the two, one and a half times the run's); in a
+        // window, between the two until Up or Down
+        float sw = app.scene.gait_walk_speed, sr = app.scene.gait_run_speed;
+        auto [t0, t1] = app.span();
+        if (o.headless)
+            app.scene.gait_speeds = {{0.0f, 0.5f * sw}, {t0 + (t1 - t0) / 3.0f, 0.5f * (sw + sr)},
+                                     {t0 + 2.0f * (t1 - t0) / 3.0f, 1.5f * sr}};
+        else
+            app.scene.gait_speeds = {{0.0f, 0.5f * (sw + sr)}};
+    }
     if (o.headless && !make_dir(o.out)) {
         std::fprintf(stderr, "posewarp_demo: cannot write to output folder %s\n", o.out.c_str());
         return 1;

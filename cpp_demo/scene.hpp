@@ -9,6 +9,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
+#include <functional>
 #include <string>
 #include <sys/stat.h>
 #include <vector>
@@ -26,11 +27,21 @@ enum View {
     BLENDED = 7,       // walk -> warp -> walk (7.4, the realtime method)
     JOG = 8,           // walk + run, time warped and blended 50/50 (built-in walk)
     LIVE = 9,          // the live layer: the pose and a second pose, engine weights, any time
+    GAIT = 10,         // walk and run blended live by speed, the live layer on top, the feet planted (key 0)
 };
-inline constexpr int VIEWS = 9;
+inline constexpr int VIEWS = 10;
 inline const char* view_name(int v) {
-    static const char* names[] = {"", "walk", "sampled walk", "band-summed walk", "low-pass strand", "pose",
-                                  "time-warped walk (7.3)", "blended warp (7.4)", "walk + run jog", "live layer"};
+    static const char* names[] = {"",
+                                  "walk",
+                                  "sampled walk",
+                                  "band-summed walk",
+                                  "low-pass strand",
+                                  "pose",
+                                  "time-warped walk (7.3)",
+                                  "blended warp (7.4)",
+                                  "walk + run jog",
+                                  "live layer",
+                                  "gait by speed"};
     return v >= 1 && v <= VIEWS ? names[v] : "?";
 }
 
@@ -121,6 +132,94 @@ struct Scene {
     bool terrain_ignored = false;  // the checker's own test: the pass on the flat floor under a drawn terrain
     pw_vec3 forward{0, 0, 1};      // the walk's way on the floor (unit)
     size_t panel_bone = 0;
+    // the gait (view 10, built-in only): the walk and run blended live by
+    // speed, the live layer's poses on top at its weights, the feet pass
+    // after the blend; the speed is piecewise constant in time (from, speed),
+    // set by the Up and Down keys or, headless, three speeds over the span
+    posewarp::Gait gait;
+    mutable posewarp::GaitContext gait_context;
+    bool has_gait = false;
+    bool gait_locks_dropped = false;  // the checker's own test: the locks not carried, so nothing stays planted
+    std::vector<std::pair<float, float>> gait_speeds;
+    float gait_walk_speed = 0.0f, gait_run_speed = 0.0f;
+
+    /// One frame of the gait view: the character stepped from time 0 at 60
+    /// Hz through the speed schedule up to `t` (a function of `t` and the
+    /// schedule alone, so the checker sees what the demo drew); the last
+    /// frame's rotations, planted root, weights, and each leg's contact
+    /// weight; `travelled` the ground covered.
+    struct GaitFrame {
+        float phase = 0, speed = 0, scale = 1, travelled = 0;
+        float weights[2] = {0, 0};
+        std::vector<float> contact;
+    };
+    float gait_speed_at(float t) const {
+        float v = gait_speeds.empty() ? gait_walk_speed : gait_speeds[0].second;
+        for (const auto& k : gait_speeds)
+            if (k.first <= t) v = k.second;
+        return v;
+    }
+    /// `each`, when given, is called after every step with its time, the
+    /// frame so far (weights, phase, travelled, contacts), rotations and root.
+    using GaitStep = std::function<void(float, const GaitFrame&, const std::vector<pw_quat>&, const pw_vec3&)>;
+    posewarp::Status gait_motion(float t, std::vector<pw_quat>& rot, pw_vec3& root, GaitFrame* info = nullptr,
+                                 const GaitStep* each = nullptr) const {
+        using posewarp::Status;
+        if (!has_gait) return Status{PW_INVALID_ARGUMENT, "no gait on this skeleton"};
+        const float dt = 1.0f / 60.0f;
+        int steps = int(std::floor(std::max(0.0f, t) * 60.0f));
+        pw_gait_locks locks{};
+        float phase = 0.0f, next = 0.0f, travelled = 0.0f, w[2] = {0, 0};
+        pw_gait_job job{};
+        job.gait = gait.get();
+        job.context = gait_context.get();
+        job.ahead = forward;
+        job.style = layer_euler.get();
+        job.style_weights = live_weights;
+        job.style_weight_count = 2;
+        job.out = rot.data();
+        job.out_count = rot.size();
+        job.root = &root;
+        job.next_phase = &next;
+        job.weights = w;
+        job.weight_count = 2;
+        job.locks = has_feet && feet_on ? &locks : nullptr;
+        GaitFrame step_info;
+        for (int k = 0; k <= steps; ++k) {
+            job.phase = phase;
+            job.speed = gait_speed_at(float(k) * dt);
+            job.dt = k < steps ? dt : 0.0f;
+            if (gait_locks_dropped) locks = pw_gait_locks{};
+            if (Status s = posewarp::run_job(job); !s) return s;
+            if (each) {
+                describe(step_info, phase, job.speed, travelled, w);
+                (*each)(float(k) * dt, step_info, rot, root);
+            }
+            if (k < steps) {
+                travelled += job.speed * dt;
+                phase = next;
+            }
+        }
+        if (info) describe(*info, phase, job.speed, travelled, w);
+        return Status{};
+    }
+    /// The gait frame's figures at `phase` under the blend's weights `w`.
+    void describe(GaitFrame& info, float phase, float speed, float travelled, const float* w) const {
+        info.phase = phase;
+        info.speed = speed;
+        info.travelled = travelled;
+        info.weights[0] = w[0];
+        info.weights[1] = w[1];
+        // the blend's own speed is its stride over its duration; the stride is warped by the rest
+        float dw = walk.duration().value(), dr = run.duration().value();
+        float d = w[0] * dw + w[1] * dr, stride = w[0] * gait_walk_speed * dw + w[1] * gait_run_speed * dr;
+        info.scale = stride > 0 ? std::clamp(speed * d / stride, 0.5f, 2.0f) : 1.0f;
+        info.contact.assign(legs.size(), 0.0f);
+        for (size_t l = 0; l < legs.size(); ++l) {
+            auto c = gait.contact(l, phase, {w[0], w[1]});
+            if (c) info.contact[l] = c.value();
+        }
+    }
 
     /// Builds everything: `walk_spec` empty for the built-in walk, else a
     /// BVH or glTF file (FILE#ANIM for a glTF animation); `pose_spec` a
@@ -379,6 +478,20 @@ struct Scene {
     /// cycles of each aligned; the walk itself on other skeletons.
     std::string rebuild_jog() {
         if (!builtin) return {};  // no run for another skeleton: the JOG view shows the walk
+        if (!has_gait) {
+            const posewarp::Clip* cycles[] = {&walk, &run};
+            auto g = posewarp::Gait::create(skeleton, cycles);
+            if (!g) return "gait: " + g.status().message;
+            gait = std::move(g.value());
+            auto gc = posewarp::GaitContext::create(gait);
+            if (!gc) return "gait: " + gc.status().message;
+            gait_context = std::move(gc.value());
+            std::vector<float> sp;
+            if (auto st = gait.speeds(sp); !st || sp.size() != 2) return "gait: " + st.message;
+            gait_walk_speed = sp[0];
+            gait_run_speed = sp[1];
+            has_gait = true;
+        }
         pw_sample_window wa{2.0f, 6.4f, 15.0f}, wb{2.0f, 4.8f, 15.0f};
         pw_clip* j = nullptr;
         if (pw_clip_blend_timewarped(walk.get(), &wa, run.get(), &wb, jog_weight, nullptr, &j) != PW_OK)
@@ -454,6 +567,12 @@ struct Scene {
             }
             case BLENDED: s = warp.rotations(PW_SOURCE_BLENDED, t, rot); break;
             case JOG: s = (builtin ? jog : walk).rotations(t, rot); break;
+            case GAIT:
+                if (!has_gait) {
+                    s = walk.rotations(t, rot);
+                    break;
+                }
+                return gait_motion(t, rot, root);
             case LIVE: {
                 const posewarp::Layer& l = quaternion_form ? layer_quat : layer_euler;
                 s = l.evaluate(t, {live_weights[0], live_weights[1]}, upper_body ? mask : full_mask(), rot.data(),

@@ -48,6 +48,14 @@ run_expect(1 out ${CHECK} ${WORK_DIR}/ignored ${WORK_DIR}/ignored.txt 24 - crouc
 if(NOT out MATCHES "off the walk.s height over the stairs ground")
   message(FATAL_ERROR "the checker passed feet that ignore the stairs: ${out}")
 endif()
+# the gait by speed (view 10): three speeds over the span, the feet planted after the blend;
+# and the checker sees planted feet that slide (the locks not carried from frame to frame)
+run_expect(0 out ${prefix} ${DEMO} --headless --frames 24 --size 640x400 --view 10 --pose crouch --break gait
+           --out ${WORK_DIR}/gait_broken --dump ${WORK_DIR}/gait_broken.txt)
+run_expect(1 out ${CHECK} ${WORK_DIR}/gait_broken ${WORK_DIR}/gait_broken.txt 24 - crouch 10)
+if(NOT out MATCHES "gait: a planted ankle slides")
+  message(FATAL_ERROR "the checker passed a gait whose planted feet slide: ${out}")
+endif()
 run_expect(2 out ${DEMO} --terrain moon)
 if(NOT out MATCHES "--terrain takes flat, ramp or stairs")
   message(FATAL_ERROR "no message for an unknown terrain: ${out}")

@@ -390,16 +390,27 @@ struct Sweep {
     skate: f32,
     /// An ankle below the cycles' lowest, m.
     below: f32,
-    /// Low foot-frames moving faster than 0.5 m/s, and all foot-frames.
+    /// Low foot-frames moving faster than 0.5 m/s, those of them planted
+    /// (contact weight 1), and all foot-frames.
     skating: usize,
+    skating_planted: usize,
     frames: usize,
     /// The knee's bend a frame beyond the blend's own, radians.
     knee_added: f32,
+    /// A planted ankle above or below the cycles' own ankles at the phase, by the weights, m.
+    float: f32,
 }
 
 /// The gait's frames at `rate` Hz for `seconds`, the speed `speed_at(frame)`,
 /// with the feet pass or without; measured after one second.
-fn sweep(gait: &GaitSet, plant: bool, rate: f32, seconds: f32, speed_at: &dyn Fn(usize) -> f32) -> Sweep {
+fn sweep(
+    gait: &GaitSet,
+    plant: bool,
+    style: Option<(&posewarp::layer::Layer, &[f32])>,
+    rate: f32,
+    seconds: f32,
+    speed_at: &dyn Fn(usize) -> f32,
+) -> Sweep {
     use posewarp::gait::{GaitFrame, GaitLocks};
     use posewarp::skeleton::ModelTransform;
     let skel = builtin::skeleton();
@@ -408,10 +419,12 @@ fn sweep(gait: &GaitSet, plant: bool, rate: f32, seconds: f32, speed_at: &dyn Fn
     let ahead = gait.direction();
     let (mut ctx, mut out, mut blend) = (gait.context(), vec![Quat::IDENTITY; n], vec![Quat::IDENTITY; n]);
     let mut scratch = vec![ModelTransform { rotation: Quat::IDENTITY, position: Vec3::ZERO }; n];
-    let (mut joints, mut input) = (vec![Vec3::ZERO; n], vec![Vec3::ZERO; n]);
+    let (mut joints, mut input, mut plain) = (vec![Vec3::ZERO; n], vec![Vec3::ZERO; n], vec![Vec3::ZERO; n]);
+    let mut unstyled = vec![Quat::IDENTITY; n];
     // the floor: the cycles' lowest ankle
     let mut floor = f32::INFINITY;
-    for (c, clip) in [builtin::walk(), builtin::run()].iter().enumerate() {
+    let cycles = [builtin::walk(), builtin::run()];
+    for (c, clip) in cycles.iter().enumerate() {
         for k in 0..=120 {
             let phase = k as f32 / 120.0;
             clip.rotations(gait.cycle_time(c, phase).unwrap(), &mut out).unwrap();
@@ -429,11 +442,27 @@ fn sweep(gait: &GaitSet, plant: bool, rate: f32, seconds: f32, speed_at: &dyn Fn
     let (dt, mut phase, mut travelled) = (1.0 / rate, 0.0f32, Vec3::ZERO);
     let mut locks = GaitLocks::default();
     let mut f = Sweep::default();
-    let mut last: Option<(Vec<Vec3>, Vec<Vec3>)> = None;
+    // the last frame's input and output joints, and where the output's
+    // ankles were in the world
+    let mut last: Option<(Vec<Vec3>, Vec<Vec3>, Vec<Vec3>)> = None;
     let mut anchor = vec![None::<Vec3>; legs.len()];
     for k in 0..(seconds * rate) as usize {
         let speed = speed_at(k);
-        let frame = GaitFrame { phase, dt, speed, ahead, style: None };
+        // where planted ankles stand: each cycle's own ankle at its time for
+        // the phase, by the blend's weights; the blend with the style (the
+        // knees' input), then with the feet pass
+        let bare = GaitFrame { phase, dt, speed, ahead, style: None };
+        let w = gait.frame_in(&bare, &mut ctx, None, &mut unstyled).unwrap().weights;
+        let mut own = vec![0.0f32; legs.len()];
+        for (c, clip) in cycles.iter().enumerate() {
+            let t = gait.cycle_time(c, phase).unwrap();
+            clip.rotations(t, &mut unstyled).unwrap();
+            skel.joint_positions_from(&unstyled, clip.position(0, t).unwrap(), &mut scratch, &mut plain).unwrap();
+            for (o, leg) in own.iter_mut().zip(&legs) {
+                *o += w[c] / (w[0] + w[1]) * plain[leg.ankle].y;
+            }
+        }
+        let frame = GaitFrame { style, ..bare };
         let done = gait.frame_in(&frame, &mut ctx, None, &mut blend).unwrap();
         let root_in = done.root;
         let done_out = if plant { gait.frame_in(&frame, &mut ctx, Some(&mut locks), &mut out).unwrap() } else { done };
@@ -447,17 +476,20 @@ fn sweep(gait: &GaitSet, plant: bool, rate: f32, seconds: f32, speed_at: &dyn Fn
                 let a = joints[leg.ankle] + travelled;
                 f.below = f.below.max(floor - a.y);
                 f.frames += 1;
-                if gait.contact(l, phase, &done.weights[..2]).unwrap() >= 1.0 {
+                let planted = gait.contact(l, phase, &done.weights[..2]).unwrap() >= 1.0;
+                if planted {
+                    f.float = f.float.max((joints[leg.ankle].y - own[l]).abs());
                     let at = *anchor[l].get_or_insert(a);
                     f.skate = f.skate.max(((a - at) * Vec3::new(1.0, 0.0, 1.0)).length());
                 } else {
                     anchor[l] = None;
                 }
-                if let Some((pin, pout)) = &last {
-                    let was = pout[leg.ankle] + travelled - ahead * speed * dt;
+                if let Some((pin, pout, world)) = &last {
+                    let was = world[l];
                     let v = ((a - was) * Vec3::new(1.0, 0.0, 1.0)).length() / dt;
                     if a.y <= floor + 0.05 && v > 0.5 {
                         f.skating += 1;
+                        f.skating_planted += usize::from(planted);
                     }
                     let added = (bend(&joints, l) - bend(pout, l)).abs() - (bend(&input, l) - bend(pin, l)).abs();
                     f.knee_added = f.knee_added.max(added);
@@ -472,7 +504,8 @@ fn sweep(gait: &GaitSet, plant: bool, rate: f32, seconds: f32, speed_at: &dyn Fn
                     }
                 }
             }
-            last = Some((input.clone(), joints.clone()));
+            let world = legs.iter().map(|leg| joints[leg.ankle] + travelled).collect();
+            last = Some((input.clone(), joints.clone(), world));
         }
         travelled += ahead * speed * dt;
         phase = done.next_phase;
@@ -484,9 +517,10 @@ fn sweep(gait: &GaitSet, plant: bool, rate: f32, seconds: f32, speed_at: &dyn Fn
 fn the_feet_stay_planted_after_the_blend_over_a_speed_sweep() {
     // (#28, done-when) half the walk's speed to twice the run's: planted
     // feet (the blend's contact at weight 1) do not slide, no foot goes
-    // under the floor, the pass never adds to the foot-skating ratio (the
-    // input cycles' own swings stay low and fast: not met, see docs/GAIT.md),
-    // at 60 and 240 Hz; each speed held, and a speed jittered every frame
+    // under the floor, no planted frame counts in the foot-skating ratio
+    // (the ratio itself is not met: the cycles' own swings stay low and fast,
+    // see docs/GAIT.md), at 60 and 240 Hz; each speed held, and a speed
+    // jittered every frame
     let (skel, walk, run) = (builtin::skeleton(), builtin::walk(), builtin::run());
     let gait = GaitSet::new(&skel, &[&walk, &run]).unwrap();
     let s: Vec<f32> = gait.speeds().collect();
@@ -499,6 +533,8 @@ fn the_feet_stay_planted_after_the_blend_over_a_speed_sweep() {
     };
     let held: Vec<f32> = (0..=8).map(|k| 0.5 * s[0] + (2.0 * s[1] - 0.5 * s[0]) * k as f32 / 8.0).collect();
     let wander: Vec<f32> = (0..2400).map(|_| jitter()).collect();
+    // (planted foot-frames that skate without the pass, over all cases)
+    let mut exercised = 0;
     for rate in [60.0f32, 240.0] {
         type SpeedAt = Box<dyn Fn(usize) -> f32>;
         let mut cases: Vec<(String, SpeedAt)> =
@@ -514,26 +550,30 @@ fn the_feet_stay_planted_after_the_blend_over_a_speed_sweep() {
             }),
         ));
         for (name, speed) in &cases {
-            let (plain, planted) = (sweep(&gait, false, rate, 5.0, speed), sweep(&gait, true, rate, 5.0, speed));
+            let (plain, planted) =
+                (sweep(&gait, false, None, rate, 5.0, speed), sweep(&gait, true, None, rate, 5.0, speed));
             eprintln!(
-                "{rate} Hz, {name}: skate {:.2} cm (no pass {:.2}), below {:.2} cm, skating {:.1} % (no pass {:.1} %), knee added {:.1} deg a frame",
+                "{rate} Hz, {name}: skate {:.2} cm (no pass {:.2}), below {:.2} cm, skating {:.1} % (no pass {:.1} %, planted {} of {}), knee added {:.1} deg a frame",
                 planted.skate * 100.0,
                 plain.skate * 100.0,
                 planted.below * 100.0,
                 100.0 * planted.skating as f32 / planted.frames as f32,
                 100.0 * plain.skating as f32 / plain.frames as f32,
+                plain.skating_planted,
+                plain.skating,
                 planted.knee_added.to_degrees()
             );
             assert!(planted.skate <= 0.005, "{rate} Hz, {name}: a planted foot slides {} m", planted.skate);
             assert!(planted.below <= 0.001, "{rate} Hz, {name}: a foot {} m under the floor", planted.below);
+            exercised += plain.skating_planted;
             assert!(
-                planted.skating <= plain.skating,
-                "{rate} Hz, {name}: the pass adds skating frames ({} against {})",
-                planted.skating,
-                plain.skating
+                planted.skating_planted == 0,
+                "{rate} Hz, {name}: {} planted foot-frames skate with the pass",
+                planted.skating_planted
             );
         }
     }
+    assert!(exercised > 0, "without the pass no planted foot-frame skates: the cases test nothing");
 }
 
 #[test]
@@ -591,4 +631,38 @@ fn a_cycle_that_never_plants_a_foot_is_aligned_by_its_thighs() {
         .collect();
     let kept = swing(&blended, legs[1].hip, knee) / mean;
     assert!(kept >= 0.9, "the right thigh keeps {:.0} % of its swing", kept * 100.0);
+}
+
+#[test]
+fn a_style_that_folds_the_legs_keeps_the_blends_feet_on_the_ground() {
+    // the crouch as a style on top of the blend folds the legs: planted
+    // ankles stand where the cycles' own ankles are at the phase, by the
+    // weights (the pelvis comes down), within 0.5 cm, and do not slide; at
+    // three speeds and 60 Hz
+    use posewarp::layer::{Layer, LayerConfig, LiveWalk};
+    let (skel, walk, run) = (builtin::skeleton(), builtin::walk(), builtin::run());
+    let gait = GaitSet::new(&skel, &[&walk, &run]).unwrap();
+    let s: Vec<f32> = gait.speeds().collect();
+    let crouch =
+        Layer::new(LiveWalk::new(&walk).unwrap(), &[&builtin::clip("crouch").unwrap()], LayerConfig::default())
+            .unwrap();
+    for (v, w) in [(0.5 * s[0], 1.0f32), (0.5 * (s[0] + s[1]), 0.6), (1.5 * s[1], 0.3)] {
+        let style = Some((&crouch, &[w][..]));
+        let (without, with) =
+            (sweep(&gait, false, style, 60.0, 5.0, &|_| v), sweep(&gait, true, style, 60.0, 5.0, &|_| v));
+        eprintln!(
+            "{v:.2} m/s, crouch {w}: planted ankles {:.2} cm off the cycles' own ({:.2} without the pass), skate {:.2} cm, knee added {:.1} deg a frame",
+            with.float * 100.0,
+            without.float * 100.0,
+            with.skate * 100.0,
+            with.knee_added.to_degrees()
+        );
+        assert!(
+            without.float > 0.05,
+            "{v}: the style lifts the feet by {} m only: the case tests nothing",
+            without.float
+        );
+        assert!(with.float <= 0.005, "{v}: a planted ankle {} m off the cycles' own", with.float);
+        assert!(with.skate <= 0.005, "{v}: a planted foot slides {} m", with.skate);
+    }
 }

@@ -82,7 +82,14 @@ pub struct GaitSet {
     leg_length: f32,
     /// The legs and the bones that carry them.
     chain: Vec<usize>,
+    /// Per cycle, per leg: its ankle's height at [`HEIGHTS`] + 1 phases of
+    /// the gait (the last the first again), where a planted foot of the
+    /// blend stands whatever a style does to its legs.
+    heights: Vec<Vec<Vec<f32>>>,
 }
+
+/// Samples of the gait's phase in each cycle's ankle heights.
+const HEIGHTS: usize = 128;
 
 impl GaitSet {
     /// Builds a gait set from `cycles` (each one loop of an in-place or
@@ -164,6 +171,24 @@ impl GaitSet {
             out.push(Cycle { clip, duration, speed, times, offset: marks[k][0] });
         }
         let contacts = plant::phase_contacts(&contact_times, |k, t| out[k].phase_at(t));
+        let mut heights = Vec::with_capacity(out.len());
+        {
+            let n = skeleton.bone_count();
+            let mut rot = vec![Quat::IDENTITY; n];
+            let mut model = vec![ModelTransform { rotation: Quat::IDENTITY, position: Vec3::ZERO }; n];
+            for c in &out {
+                let mut per_leg = vec![Vec::with_capacity(HEIGHTS + 1); legs.len()];
+                for k in 0..=HEIGHTS {
+                    let t = c.time_at(k as f32 / HEIGHTS as f32);
+                    c.clip.rotations(t, &mut rot)?;
+                    skeleton.compose_by(|b| rot[b], c.clip.position(0, t)?, &mut model)?;
+                    for (h, leg) in per_leg.iter_mut().zip(&legs) {
+                        h.push(model[leg.ankle].position.y);
+                    }
+                }
+                heights.push(per_leg);
+            }
+        }
         let feet = built.swap_remove(0).4;
         let feet_context = feet.context()?;
         let chain = skeleton.and_ancestors(&legs.iter().flat_map(|l| [l.hip, l.knee, l.ankle]).collect::<Vec<_>>());
@@ -179,6 +204,7 @@ impl GaitSet {
             ramp: config.ramp,
             leg_length,
             chain,
+            heights,
         })
     }
 
@@ -523,13 +549,17 @@ pub fn stride_warp(
         let (hip, knee, ankle) = (scratch[leg.hip], scratch[leg.knee], scratch[leg.ankle]);
         let along = (ankle.position - pelvis).dot(ahead);
         let target = ankle.position + ahead * ((scale - 1.0) * along);
+        // the soft limit from the leg's own reach where that is further than
+        // 97 %: a straight planted leg keeps its ankle's height
+        let full = (knee.position - hip.position).length() + (ankle.position - knee.position).length();
+        let own = if full > 0.0 { (ankle.position - hip.position).length() / full } else { 1.0 };
         let ik = TwoBoneIk {
             start: hip.position,
             mid: knee.position,
             end: ankle.position,
             target,
             pole: (knee.position - hip.position).try_normalize().unwrap_or(ahead),
-            soften: 0.97,
+            soften: own.clamp(0.97, 1.0),
             weight: 1.0,
         };
         let Ok(out) = ik.run() else { continue };

@@ -112,12 +112,33 @@ impl GaitSet {
         Ok(self.contact_weight(leg, phase.rem_euclid(1.0), weights, duration))
     }
 
+    /// Where leg `leg`'s planted ankle stands at `phase`: the cycles' own
+    /// ankle heights there, by the weights (checked by the caller), so a
+    /// style that folds the legs lowers the pelvis instead of lifting the
+    /// feet off the ground.
+    fn planted_height(&self, leg: usize, phase: f32, weights: &[f32]) -> f32 {
+        let u = phase * super::HEIGHTS as f32;
+        let k = (u as usize).min(super::HEIGHTS - 1);
+        let f = u - k as f32;
+        let (mut sum, mut total) = (0.0f32, 0.0f32);
+        for (h, &w) in self.heights.iter().zip(weights) {
+            if w > 0.0 {
+                let h = &h[leg];
+                sum += w * (h[k] + (h[k + 1] - h[k]) * f);
+                total += w;
+            }
+        }
+        sum / total
+    }
+
     /// The feet pass after the blend, for a character whose `locks` the
     /// caller keeps from frame to frame: each leg planted where the blended
     /// cycle's contact (the weighted mean of the cycles') holds `phase`, its
     /// lock set where its foot is on the contact's first frame and held
-    /// there in the world; the pelvis lowered where a planted leg cannot
-    /// reach, swinging feet kept above the floor (as [`Feet::apply_in`]).
+    /// there in the world at the height the cycles' own ankles have there;
+    /// the pelvis lowered for planted ankles a style (or the stride) lifted
+    /// and where a planted leg cannot reach, swinging feet kept above the
+    /// floor (as [`Feet::apply_in`]).
     /// `rotations` (one per bone: the blend's, with any style and stride
     /// warp) and `root` (the root bone's translation) are corrected in place;
     /// `moved` is where the ground under the character goes in model space
@@ -194,7 +215,8 @@ impl GaitSet {
                 _ => ankle,
             };
             held.held[l] = Some(lock);
-            targets[l] = FootTarget { weight: c, ankle: Vec3::new(lock.x, ankle.y, lock.z) };
+            targets[l] =
+                FootTarget { weight: c, ankle: Vec3::new(lock.x, self.planted_height(l, phase, weights), lock.z) };
         }
         let time = self.cycles[0].time_at(phase);
         self.feet.apply_targets_in(feet, time, &targets[..legs], rotations, root)?;
