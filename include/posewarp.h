@@ -2312,6 +2312,47 @@ pw_status pw_layer_evaluate(const struct pw_layer *layer,
                             size_t count);
 
 /**
+ * Lays the layer's deltas out in lanes for [`pw_layer_evaluate_batch`]
+ * now (its first call does it otherwise: one allocation of about the
+ * deltas' size). Call it when the layer is built, where a frame must not
+ * allocate. Any thread; once is enough.
+ *
+ * Errors: `PW_NULL_POINTER`.
+ */
+pw_status pw_layer_prepare_batch(const struct pw_layer *layer);
+
+/**
+ * A crowd of `count` characters of one layer in one call: character `c`
+ * at walk time `times[c]`, its pose weights `weights[c * poses ..][..
+ * poses]` (`weight_count` = `count` x the pose count) and, when
+ * `bone_weights` is not NULL, its bone weights `bone_weights[c * poses *
+ * bones ..][.. poses * bones]` (`bone_weight_count` = `count` x poses x
+ * bones), each as [`pw_layer_evaluate`] takes them; its rotations into
+ * `out[c * stride ..][.. bones]` (`stride` at least the bone count, what
+ * lies between not written; `out_count` at least `(count - 1) * stride +
+ * bones`). Each character's rotations are [`pw_layer_evaluate`]'s, bit for
+ * bit; the bones go through in lanes of eight, in the best instructions the
+ * machine has (SSE2, AVX2, AVX-512, chosen at run time). The per-frame call
+ * for crowds: nothing is allocated (after [`pw_layer_prepare_batch`] or a
+ * first call), any thread may call it; on failure nothing is written.
+ *
+ * Errors: `PW_NULL_POINTER` (`layer`, `times` or `weights` with a count
+ * other than 0, `bone_weights` NULL with a non-zero count, `out`),
+ * `PW_NON_FINITE`, `PW_COUNT_MISMATCH` (weights, bone weights),
+ * `PW_BUFFER_TOO_SMALL` (`stride`, `out_count`).
+ */
+pw_status pw_layer_evaluate_batch(const struct pw_layer *layer,
+                                  const float *times,
+                                  size_t count,
+                                  const float *weights,
+                                  size_t weight_count,
+                                  const float *bone_weights,
+                                  size_t bone_weight_count,
+                                  struct pw_quat *out,
+                                  size_t out_count,
+                                  size_t stride);
+
+/**
  * As [`pw_layer_evaluate`] at a phase of the walk's cycle: `phase` in
  * [0, 1) (any finite value, wrapped) is the time phase x cycle
  * ([`pw_layer_info`]), at the cycle's precision however long the engine

@@ -719,6 +719,18 @@ public:
         return Status::from(pw_layer_evaluate(get(), time, weights.data(), weights.size(), bone_weights.data(),
                                               bone_weights.size(), out, count));
     }
+    /// Lays the deltas out for evaluate_batch now (its first call does it
+    /// otherwise, allocating once): call it at load.
+    Status prepare_batch() const { return Status::from(pw_layer_prepare_batch(get())); }
+    /// A crowd in one call: character c at times[c], its weights
+    /// weights[c * poses ..] and (when not empty) its bone weights
+    /// bone_weights[c * poses * bones ..], its rotations into out[c * stride ..]
+    /// (each character bit for bit evaluate's; bones in SIMD lanes).
+    Status evaluate_batch(Span<float> times, Span<float> weights, Span<float> bone_weights, pw_quat* out,
+                          size_t out_count, size_t stride) const {
+        return Status::from(pw_layer_evaluate_batch(get(), times.data(), times.size(), weights.data(), weights.size(),
+                                                    bone_weights.data(), bone_weights.size(), out, out_count, stride));
+    }
     /// As evaluate at a phase in [0, 1) of the walk's cycle (engines that run
     /// for hours keep the phase themselves: a float time loses precision).
     Status evaluate_phase(float phase, Span<float> weights, Span<float> bone_weights, pw_quat* out,

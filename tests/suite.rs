@@ -9,6 +9,8 @@ mod common;
 #[path = "common/data.rs"]
 mod data;
 
+#[path = "batch.rs"]
+mod batch;
 #[path = "clip.rs"]
 mod clip;
 #[path = "docs.rs"]

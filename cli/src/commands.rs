@@ -511,6 +511,19 @@ pub fn crowd(a: &CrowdArgs) -> Result<(), CliError> {
                 let gains: Vec<f32> = (0..bands).map(|_| rng.uniform(lo, hi)).collect();
                 let weights: Vec<f32> = poses.iter().map(|_| rng.uniform(0.0, 1.0)).collect();
                 let eq = md.bake_equalised(&gains).map_err(lib)?;
+                // the layer at every frame time in one batch call (each frame
+                // the single call's, bit for bit; a time the writer asks that
+                // is not one of these is evaluated alone)
+                let times: Vec<f32> = (0..frames + 2).map(|f| f as f32 / m.rate).collect();
+                let batch: Option<Vec<Quat>> = match &layer {
+                    Some(layer) => {
+                        let all: Vec<f32> = times.iter().flat_map(|_| weights.iter().copied()).collect();
+                        let mut out = vec![Quat::IDENTITY; times.len() * n];
+                        layer.evaluate_batch(&times, &all, None, &mut out, n).map_err(lib)?;
+                        Some(out)
+                    }
+                    None => None,
+                };
                 let motion = FnMotion {
                     bones: n,
                     f: |t: f32, rot: &mut [Quat], tr: &mut [Option<Vec3>]| {
@@ -520,7 +533,13 @@ pub fn crowd(a: &CrowdArgs) -> Result<(), CliError> {
                             let mut walk = vec![Quat::IDENTITY; n];
                             let mut warped = vec![Quat::IDENTITY; n];
                             clip.rotations(t, &mut walk)?;
-                            layer.evaluate(t, &weights, None, &mut warped)?;
+                            let k = (t * m.rate).round() as usize;
+                            match &batch {
+                                Some(b) if times.get(k).is_some_and(|x| x.to_bits() == t.to_bits()) => {
+                                    warped.copy_from_slice(&b[k * n..(k + 1) * n]);
+                                }
+                                _ => layer.evaluate(t, &weights, None, &mut warped)?,
+                            }
                             for b in 0..n {
                                 rot[b] = (rot[b] * (walk[b].inverse() * warped[b])).normalize();
                             }

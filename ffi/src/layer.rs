@@ -253,6 +253,70 @@ pub extern "C" fn pw_layer_evaluate(
     ))
 }
 
+/// Lays the layer's deltas out in lanes for [`pw_layer_evaluate_batch`]
+/// now (its first call does it otherwise: one allocation of about the
+/// deltas' size). Call it when the layer is built, where a frame must not
+/// allocate. Any thread; once is enough.
+///
+/// Errors: `PW_NULL_POINTER`.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_layer_prepare_batch(layer: *const pw_layer) -> pw_status {
+    entry!(|| {
+        borrow(layer, "layer")?.prepare_batch();
+        Ok(())
+    })
+}
+
+/// A crowd of `count` characters of one layer in one call: character `c`
+/// at walk time `times[c]`, its pose weights `weights[c * poses ..][..
+/// poses]` (`weight_count` = `count` x the pose count) and, when
+/// `bone_weights` is not NULL, its bone weights `bone_weights[c * poses *
+/// bones ..][.. poses * bones]` (`bone_weight_count` = `count` x poses x
+/// bones), each as [`pw_layer_evaluate`] takes them; its rotations into
+/// `out[c * stride ..][.. bones]` (`stride` at least the bone count, what
+/// lies between not written; `out_count` at least `(count - 1) * stride +
+/// bones`). Each character's rotations are [`pw_layer_evaluate`]'s, bit for
+/// bit; the bones go through in lanes of eight, in the best instructions the
+/// machine has (SSE2, AVX2, AVX-512, chosen at run time). The per-frame call
+/// for crowds: nothing is allocated (after [`pw_layer_prepare_batch`] or a
+/// first call), any thread may call it; on failure nothing is written.
+///
+/// Errors: `PW_NULL_POINTER` (`layer`, `times` or `weights` with a count
+/// other than 0, `bone_weights` NULL with a non-zero count, `out`),
+/// `PW_NON_FINITE`, `PW_COUNT_MISMATCH` (weights, bone weights),
+/// `PW_BUFFER_TOO_SMALL` (`stride`, `out_count`).
+#[unsafe(no_mangle)]
+#[allow(clippy::too_many_arguments)]
+pub extern "C" fn pw_layer_evaluate_batch(
+    layer: *const pw_layer,
+    times: *const f32,
+    count: usize,
+    weights: *const f32,
+    weight_count: usize,
+    bone_weights: *const f32,
+    bone_weight_count: usize,
+    out: *mut pw_quat,
+    out_count: usize,
+    stride: usize,
+) -> pw_status {
+    entry!(|| {
+        let l = borrow(layer, "layer")?;
+        let t = slice(times, count, "times")?;
+        let w = slice(weights, weight_count, "weights")?;
+        let m = match (bone_weights.is_null(), bone_weight_count) {
+            (true, 0) => None,
+            (true, _) => return Err(FfiError::Null("bone_weights (with a non-zero count)")),
+            (false, _) => Some(slice(bone_weights, bone_weight_count, "bone_weights")?),
+        };
+        if out.is_null() {
+            return Err(FfiError::Null("out"));
+        }
+        let o = slice_mut(out, out_count, "out")?;
+        l.evaluate_batch_into(posewarp::layer::SimdPath::Auto, t, w, m, o, stride)?;
+        Ok(())
+    })
+}
+
 /// As [`pw_layer_evaluate`] at a phase of the walk's cycle: `phase` in
 /// [0, 1) (any finite value, wrapped) is the time phase x cycle
 /// ([`pw_layer_info`]), at the cycle's precision however long the engine

@@ -1131,6 +1131,17 @@ fn table() -> Vec<Row> {
         pw_layer_counts: "NULL layer" => PW_NULL_POINTER, |_f| probe(U, |o| pw_layer_counts(null(), o, null_mut()));
         pw_layer_bytes: "NULL layer" => PW_NULL_POINTER, |_f| probe(U, |o| pw_layer_bytes(null(), o));
         pw_layer_bytes: "NULL out" => PW_NULL_POINTER, |f| (pw_layer_bytes(f.layer, null_mut()), true);
+        pw_layer_prepare_batch: "NULL layer" => PW_NULL_POINTER, |_f| (pw_layer_prepare_batch(null()), true);
+        pw_layer_evaluate_batch: "NULL layer" => PW_NULL_POINTER, |_f| probe_buf(Q, 42, |o, n| pw_layer_evaluate_batch(null(), [0.1f32, 0.2].as_ptr(), 2, [1.0f32, 0.5].as_ptr(), 2, null(), 0, o, n, 21));
+        pw_layer_evaluate_batch: "NULL times" => PW_NULL_POINTER, |f| probe_buf(Q, 42, |o, n| pw_layer_evaluate_batch(f.layer, null(), 2, [1.0f32, 0.5].as_ptr(), 2, null(), 0, o, n, 21));
+        pw_layer_evaluate_batch: "NULL weights" => PW_NULL_POINTER, |f| probe_buf(Q, 42, |o, n| pw_layer_evaluate_batch(f.layer, [0.1f32, 0.2].as_ptr(), 2, null(), 2, null(), 0, o, n, 21));
+        pw_layer_evaluate_batch: "NULL bone weights with a count" => PW_NULL_POINTER, |f| probe_buf(Q, 42, |o, n| pw_layer_evaluate_batch(f.layer, [0.1f32, 0.2].as_ptr(), 2, [1.0f32, 0.5].as_ptr(), 2, null(), 42, o, n, 21));
+        pw_layer_evaluate_batch: "NULL out" => PW_NULL_POINTER, |f| (pw_layer_evaluate_batch(f.layer, [0.1f32, 0.2].as_ptr(), 2, [1.0f32, 0.5].as_ptr(), 2, null(), 0, null_mut(), 42, 21), true);
+        pw_layer_evaluate_batch: "a NaN time" => PW_NON_FINITE, |f| probe_buf(Q, 42, |o, n| pw_layer_evaluate_batch(f.layer, [0.1f32, f32::NAN].as_ptr(), 2, [1.0f32, 0.5].as_ptr(), 2, null(), 0, o, n, 21));
+        pw_layer_evaluate_batch: "an infinite weight" => PW_NON_FINITE, |f| probe_buf(Q, 42, |o, n| pw_layer_evaluate_batch(f.layer, [0.1f32, 0.2].as_ptr(), 2, [1.0f32, f32::INFINITY].as_ptr(), 2, null(), 0, o, n, 21));
+        pw_layer_evaluate_batch: "one weight for two characters" => PW_COUNT_MISMATCH, |f| probe_buf(Q, 42, |o, n| pw_layer_evaluate_batch(f.layer, [0.1f32, 0.2].as_ptr(), 2, [1.0f32].as_ptr(), 1, null(), 0, o, n, 21));
+        pw_layer_evaluate_batch: "a stride of 20" => PW_BUFFER_TOO_SMALL, |f| probe_buf(Q, 42, |o, n| pw_layer_evaluate_batch(f.layer, [0.1f32, 0.2].as_ptr(), 2, [1.0f32, 0.5].as_ptr(), 2, null(), 0, o, n, 20));
+        pw_layer_evaluate_batch: "an output one short" => PW_BUFFER_TOO_SMALL, |f| probe_buf(Q, 41, |o, n| pw_layer_evaluate_batch(f.layer, [0.1f32, 0.2].as_ptr(), 2, [1.0f32, 0.5].as_ptr(), 2, null(), 0, o, n, 21));
         pw_layer_evaluate: "NULL layer" => PW_NULL_POINTER, |_f| probe_buf(Q, 21, |o, n| pw_layer_evaluate(null(), 1.0, [1.0].as_ptr(), 1, null(), 0, o, n));
         pw_layer_evaluate: "NULL weights" => PW_NULL_POINTER, |f| probe_buf(Q, 21, |o, n| pw_layer_evaluate(f.layer, 1.0, null(), 1, null(), 0, o, n));
         pw_layer_evaluate: "NULL out" => PW_NULL_POINTER, |f| (pw_layer_evaluate(f.layer, 1.0, [1.0].as_ptr(), 1, null(), 0, null_mut(), 21), true);

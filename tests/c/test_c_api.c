@@ -816,8 +816,52 @@ static void test_gait(void) {
     pw_skeleton_free(skel);
 }
 
+/* A crowd in one call: each character bit for bit the single call. */
+static void test_layer_batch(void) {
+    pw_clip *walk = NULL, *crouch = NULL, *sad = NULL;
+    CHECK(pw_clip_builtin("walk", &walk) == PW_OK);
+    CHECK(pw_clip_builtin("crouch", &crouch) == PW_OK && pw_clip_builtin("sad", &sad) == PW_OK);
+    pw_live_walk* live = NULL;
+    CHECK(pw_live_walk_new(walk, &live) == PW_OK);
+    const pw_clip* poses[2] = {crouch, sad};
+    pw_layer* layer = NULL;
+    CHECK(pw_layer_new(live, poses, 2, NULL, &layer) == PW_OK);
+    CHECK(pw_layer_prepare_batch(layer) == PW_OK);
+    EXPECT_STATUS(pw_layer_prepare_batch(NULL), PW_NULL_POINTER, "pw_layer_prepare_batch");
+    enum { N = 19, B = 21, STRIDE = 23 };
+    float times[N], weights[2 * N], mask[N * 2 * B];
+    for (int c = 0; c < N; c++) {
+        times[c] = 0.37f * (float)c - 2.0f;
+        weights[2 * c] = 0.05f * (float)c;
+        weights[2 * c + 1] = 1.0f - 0.04f * (float)c;
+        for (int k = 0; k < 2 * B; k++) mask[(c * 2 * B) + k] = (float)((c + k) % 3) * 0.5f;
+    }
+    static pw_quat out[(N - 1) * STRIDE + B];
+    for (int pass = 0; pass < 2; pass++) {
+        const float* m = pass ? mask : NULL;
+        CHECK(pw_layer_evaluate_batch(layer, times, N, weights, 2 * N, m, pass ? N * 2 * B : 0, out,
+                                      (N - 1) * STRIDE + B, STRIDE) == PW_OK);
+        int same = 1;
+        for (int c = 0; c < N; c++) {
+            pw_quat one[B];
+            CHECK(pw_layer_evaluate(layer, times[c], weights + 2 * c, 2, m ? m + c * 2 * B : NULL, m ? 2 * B : 0, one,
+                                    B) == PW_OK);
+            same &= memcmp(one, out + c * STRIDE, sizeof one) == 0;
+        }
+        CHECK(same);
+    }
+    EXPECT_STATUS(pw_layer_evaluate_batch(layer, times, N, weights, 2 * N, NULL, 0, out, (N - 1) * STRIDE + B, 20),
+                  PW_BUFFER_TOO_SMALL, "pw_layer_evaluate_batch");
+    pw_layer_free(layer);
+    pw_live_walk_free(live);
+    pw_clip_free(walk);
+    pw_clip_free(crouch);
+    pw_clip_free(sad);
+}
+
 int main(void) {
     test_versions_and_defaults();
+    test_layer_batch();
     test_two_bone_ik();
     test_happy_path();
     test_clip_from_arrays();

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <string>
 
 namespace {
@@ -385,6 +386,22 @@ int every_wrapper_checks() {
         EXPECT(run_job(job).ok() && next_phase > 0.3f && blend[0] + blend[1] > 0.99f);
         job.dt = NAN;
         EXPECT(fails_with(run_job(job), PW_NON_FINITE));
+        // a crowd in one call, each character the single call's
+        {
+            LiveWalk crowd_walk = LiveWalk::create(walk).value();
+            auto layer = Layer::create(crowd_walk, {&crouch});
+            std::vector<float> times{0.1f, 1.7f, 3.3f}, ws{0.2f, 1.0f, 0.6f};
+            std::vector<pw_quat> crowd(3 * 21), one(21);
+            EXPECT(layer.value().evaluate_batch(times, ws, {}, crowd.data(), crowd.size(), 21).ok());
+            bool same = true;
+            for (size_t c = 0; c < 3; ++c) {
+                EXPECT(layer.value().evaluate(times[c], {ws[c]}, {}, one.data(), one.size()).ok());
+                same = same && std::memcmp(one.data(), crowd.data() + 21 * c, 21 * sizeof(pw_quat)) == 0;
+            }
+            EXPECT(same);
+            EXPECT(fails_with(layer.value().evaluate_batch(times, ws, {}, crowd.data(), crowd.size(), 20),
+                              PW_BUFFER_TOO_SMALL));
+        }
         // the feet pass after the blend: locks kept by the caller
         pw_gait_locks locks{};
         auto c = gait.value().contact(0, 0.2f, {weights[0], weights[1]});

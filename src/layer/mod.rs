@@ -60,6 +60,10 @@ use crate::schedule::Schedule;
 use crate::skeleton::Skeleton;
 use crate::warp::{Method, WarpConfig, Warping};
 
+mod batch;
+
+pub use batch::SimdPath;
+
 /// Sample rate of the whole-walk window (the original's rate).
 pub const WHOLE_WALK_RATE: f32 = 15.0;
 
@@ -84,6 +88,9 @@ pub struct LiveWalk {
     rotations: Vec<Quat>,
     track_times: Vec<f32>,
     starts: Vec<usize>,
+    /// The shared key rows again, bones in lanes of eight (the crowd
+    /// batch's layout); empty where the tracks' times differ.
+    lanes: batch::Lanes,
 }
 
 impl LiveWalk {
@@ -114,7 +121,8 @@ impl LiveWalk {
                 (Vec::new(), track_times, starts)
             }
         };
-        Ok(Arc::new(LiveWalk { clip: walk.clone(), bones, times, rotations, track_times, starts }))
+        let lanes = if times.is_empty() { batch::Lanes::default() } else { batch::Lanes::new(&rotations, bones) };
+        Ok(Arc::new(LiveWalk { clip: walk.clone(), bones, times, rotations, track_times, starts, lanes }))
     }
 
     /// The walk.
@@ -137,6 +145,7 @@ impl LiveWalk {
         self.rotations.len() * std::mem::size_of::<Quat>()
             + (self.times.len() + self.track_times.len()) * 4
             + self.starts.len() * std::mem::size_of::<usize>()
+            + self.lanes.bytes()
     }
 
     /// Where `t` falls in `times`: keys and the blend factor, as the clip's own search.
@@ -226,6 +235,9 @@ pub struct Layer {
     /// identity's hemisphere: the weight scales a delta the way round its
     /// rows agree on.
     deltas: Vec<Quat>,
+    /// The deltas again, bones in lanes of eight (the crowd batch's layout),
+    /// laid out by the first batch.
+    lanes: batch::LazyLanes,
 }
 
 /// Largest |weight| (pose weight times bone weight) the fast evaluation
@@ -272,7 +284,7 @@ impl Layer {
             Form::Euler => euler_deltas(&walk, poses, warp_config)?,
             Form::Quaternion => (Vec::new(), quaternion_deltas(&walk, poses, w)?),
         };
-        Ok(Layer { walk, config, poses: poses.len(), phases, deltas })
+        Ok(Layer { walk, config, poses: poses.len(), phases, deltas, lanes: batch::LazyLanes::default() })
     }
 
     /// As [`Layer::new`] for poses from other files: each pose comes with
@@ -335,7 +347,10 @@ impl Layer {
 
     /// Bytes this layer holds of its own (the shared walk not counted).
     pub fn bytes(&self) -> usize {
-        std::mem::size_of::<Self>() + self.deltas.len() * std::mem::size_of::<Quat>() + self.phases.len() * 4
+        std::mem::size_of::<Self>()
+            + self.deltas.len() * std::mem::size_of::<Quat>()
+            + self.phases.len() * 4
+            + self.lanes.bytes()
     }
 
     /// Every bone at walk time `time` (any finite time: the walk loops) into
