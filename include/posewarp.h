@@ -2332,7 +2332,7 @@ pw_status pw_layer_prepare_batch(const struct pw_layer *layer);
  * lies between not written; `out_count` at least `(count - 1) * stride +
  * bones`). Each character's rotations are [`pw_layer_evaluate`]'s, bit for
  * bit; the bones go through in lanes of eight, in the best instructions the
- * machine has (SSE2, AVX2, AVX-512, chosen at run time). The per-frame call
+ * CPU has (SSE2, AVX2, AVX-512, chosen at run time). The per-frame call
  * for crowds: nothing is allocated (after [`pw_layer_prepare_batch`] or a
  * first call), any thread may call it; on failure nothing is written.
  *

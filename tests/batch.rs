@@ -1,6 +1,5 @@
 //! The crowd batch (#29): many characters of one layer in lanes, each
-//! character bit for bit the single call, on every instruction path the
-//! machine runs.
+//! character bit for bit the single call, on every path.
 
 use glam::Quat;
 use posewarp::layer::{Form, Layer, LayerConfig, LiveWalk, SimdPath};
@@ -51,11 +50,7 @@ fn layers() -> Vec<(String, Layer)> {
 #[test]
 fn a_batch_is_the_single_call_bit_for_bit_on_every_path() {
     let mut rng = Rng(0x9e37_79b9_7f4a_7c15);
-    let paths: Vec<SimdPath> = [SimdPath::Auto, SimdPath::Scalar, SimdPath::Baseline, SimdPath::Avx2, SimdPath::Avx512]
-        .into_iter()
-        .filter(|p| p.available())
-        .collect();
-    eprintln!("paths this machine runs: {paths:?} (auto: {:?})", SimdPath::best());
+    let paths = [SimdPath::Auto, SimdPath::Scalar, SimdPath::Lanes];
     let mut compared = 0usize;
     for (name, layer) in layers() {
         let (bones, poses) = (layer.bone_count(), layer.pose_count());
@@ -104,7 +99,7 @@ fn a_batch_is_the_single_call_bit_for_bit_on_every_path() {
             }
         }
     }
-    assert!(compared > 100_000, "{compared} rotations compared");
+    assert!(compared > 60_000, "{compared} rotations compared");
 }
 
 #[test]
@@ -150,9 +145,4 @@ fn a_bad_batch_is_refused_and_nothing_is_written() {
     }
     // nothing to do: fine
     assert!(layer.evaluate_batch(&[], &[], None, &mut [], bones).is_ok());
-    // a path the machine lacks is refused (where it lacks one)
-    for p in [SimdPath::Avx2, SimdPath::Avx512] {
-        let mut out = fresh();
-        assert_eq!(layer.evaluate_batch_on(p, &times, &weights, None, &mut out, bones).is_ok(), p.available());
-    }
 }

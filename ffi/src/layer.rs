@@ -277,7 +277,7 @@ pub extern "C" fn pw_layer_prepare_batch(layer: *const pw_layer) -> pw_status {
 /// lies between not written; `out_count` at least `(count - 1) * stride +
 /// bones`). Each character's rotations are [`pw_layer_evaluate`]'s, bit for
 /// bit; the bones go through in lanes of eight, in the best instructions the
-/// machine has (SSE2, AVX2, AVX-512, chosen at run time). The per-frame call
+/// CPU has (SSE2, AVX2, AVX-512, chosen at run time). The per-frame call
 /// for crowds: nothing is allocated (after [`pw_layer_prepare_batch`] or a
 /// first call), any thread may call it; on failure nothing is written.
 ///
@@ -312,9 +312,79 @@ pub extern "C" fn pw_layer_evaluate_batch(
             return Err(FfiError::Null("out"));
         }
         let o = slice_mut(out, out_count, "out")?;
-        l.evaluate_batch_into(posewarp::layer::SimdPath::Auto, t, w, m, o, stride)?;
+        batch_on(BatchPath::Best, l, t, w, m, o, stride)?;
         Ok(())
     })
+}
+
+/// The instructions a crowd batch runs in ([`batch_on`]).
+#[doc(hidden)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum BatchPath {
+    /// The best the CPU has: AVX-512, else AVX2 with FMA, else the baseline.
+    Best,
+    /// The build's baseline (SSE2 on x86-64).
+    Baseline,
+    /// AVX2 and FMA (refused where the CPU lacks them).
+    Avx2,
+    /// AVX-512 (refused where the CPU lacks it).
+    Avx512,
+}
+
+/// Whether the CPU runs `path`.
+#[doc(hidden)]
+pub fn batch_path_available(path: BatchPath) -> bool {
+    match path {
+        BatchPath::Best | BatchPath::Baseline => true,
+        #[cfg(target_arch = "x86_64")]
+        BatchPath::Avx2 => std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma"),
+        #[cfg(target_arch = "x86_64")]
+        BatchPath::Avx512 => {
+            std::arch::is_x86_feature_detected!("avx512f")
+                && std::arch::is_x86_feature_detected!("avx2")
+                && std::arch::is_x86_feature_detected!("fma")
+        }
+        #[cfg(not(target_arch = "x86_64"))]
+        _ => false,
+    }
+}
+
+/// [`pw_layer_evaluate_batch`]'s dispatch: the layer's batch compiled for
+/// the instructions `path` names, chosen at run time from what the CPU
+/// reports (the core has no `unsafe`: calling a function compiled for
+/// instructions the build does not assume is this crate's). For tests and
+/// benchmarks of each path; a path the CPU lacks is `PW_UNKNOWN_NAME`.
+#[doc(hidden)]
+#[allow(clippy::too_many_arguments)]
+pub fn batch_on<R: From<glam::Quat>>(
+    path: BatchPath,
+    l: &Layer,
+    times: &[f32],
+    weights: &[f32],
+    bone_weights: Option<&[f32]>,
+    out: &mut [R],
+    stride: usize,
+) -> posewarp::Result<()> {
+    use posewarp::layer::SimdPath;
+    if !batch_path_available(path) {
+        return Err(Error::UnknownName { name: format!("the {path:?} instructions (this CPU lacks them)") });
+    }
+    #[cfg(target_arch = "x86_64")]
+    {
+        let best = |p| path == p || (path == BatchPath::Best && batch_path_available(p));
+        if best(BatchPath::Avx512) {
+            // SAFETY: the CPU reports AVX-512F, AVX2 and FMA (checked just
+            // above), the instructions this function is compiled for; it is
+            // otherwise an ordinary safe function.
+            return unsafe { l.evaluate_batch_avx512(times, weights, bone_weights, out, stride) };
+        }
+        if best(BatchPath::Avx2) {
+            // SAFETY: the CPU reports AVX2 and FMA (checked just above), the
+            // instructions this function is compiled for.
+            return unsafe { l.evaluate_batch_avx2(times, weights, bone_weights, out, stride) };
+        }
+    }
+    l.evaluate_batch_into(SimdPath::Lanes, times, weights, bone_weights, out, stride)
 }
 
 /// As [`pw_layer_evaluate`] at a phase of the walk's cycle: `phase` in

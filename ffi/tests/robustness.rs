@@ -275,3 +275,55 @@ fn a_subnormal_sample_rate_is_refused() {
     pw_clip_free(walk);
     pw_clip_free(pose);
 }
+
+// (#29) the crowd batch on every instruction path the CPU runs: each
+// character bit for bit the single call
+#[test]
+fn the_crowd_batch_is_the_single_call_on_every_instruction_path() {
+    use posewarp::layer::{Form, Layer, LayerConfig, LiveWalk};
+    use posewarp_ffi::layer::{BatchPath, batch_on, batch_path_available};
+    let walk = builtin::walk();
+    let poses = [builtin::clip("crouch").unwrap(), builtin::clip("arms_raised").unwrap()];
+    let paths: Vec<BatchPath> = [BatchPath::Best, BatchPath::Baseline, BatchPath::Avx2, BatchPath::Avx512]
+        .into_iter()
+        .filter(|p| batch_path_available(*p))
+        .collect();
+    eprintln!("instruction paths this CPU runs: {paths:?}");
+    let mut seed = 0x9e37_79b9_7f4a_7c15u64;
+    let mut next = move || {
+        seed ^= seed << 13;
+        seed ^= seed >> 7;
+        seed ^= seed << 17;
+        (seed >> 40) as f32 / (1u64 << 24) as f32
+    };
+    let mut compared = 0;
+    for form in [Form::Euler, Form::Quaternion] {
+        let layer =
+            Layer::new(LiveWalk::new(&walk).unwrap(), &[&poses[0], &poses[1]], LayerConfig { window: None, form })
+                .unwrap();
+        let n = 53;
+        let times: Vec<f32> = (0..n).map(|_| (next() - 0.5) * 600.0).collect();
+        let weights: Vec<f32> = (0..2 * n).map(|_| if next() < 0.05 { 30.0 } else { 3.0 * next() - 1.0 }).collect();
+        let mask: Vec<f32> = (0..2 * n * 21).map(|_| next().round()).collect();
+        for m in [None, Some(&mask[..])] {
+            let mut single = vec![Quat::IDENTITY; 21];
+            for &p in &paths {
+                let mut out = vec![Quat::IDENTITY; n * 21];
+                batch_on(p, &layer, &times, &weights, m, &mut out, 21).unwrap();
+                for c in 0..n {
+                    let mc = m.map(|m| &m[c * 42..(c + 1) * 42]);
+                    layer.evaluate(times[c], &weights[2 * c..2 * c + 2], mc, &mut single).unwrap();
+                    for b in 0..21 {
+                        let (x, y) = (out[c * 21 + b].to_array(), single[b].to_array());
+                        assert!(
+                            x.iter().zip(y).all(|(a, b)| a.to_bits() == b.to_bits()),
+                            "{form:?} {p:?}: character {c} bone {b}"
+                        );
+                        compared += 1;
+                    }
+                }
+            }
+        }
+    }
+    assert!(compared >= 2 * 2 * 53 * 21 * 2, "{compared}");
+}

@@ -8,8 +8,10 @@
 //! normalisation are done lane by lane in exactly the operations and order
 //! of [`Layer::evaluate`] (glam's quaternion product and normalisation, no
 //! fused multiply-add), so each character's output is the single call's,
-//! bit for bit. The compiler vectorises them in the instruction set `pulp`
-//! dispatches to at run time (SSE2, AVX2, AVX-512). Lanes across characters
+//! bit for bit. The compiler vectorises them in the instructions the build
+//! targets, or in AVX2 or AVX-512 through [`Layer::evaluate_batch_avx2`] and
+//! [`Layer::evaluate_batch_avx512`] (compiled for those; the C ABI picks one
+//! at run time: calling them is `unsafe`, which the core has none of). Lanes across characters
 //! (each lane a character, its rows gathered) were tried first: the gathers
 //! and transposes cost what the lanes saved (1.06-1.27x the single call).
 //! Characters the fast loop does not take (a weight past its bound, a walk
@@ -27,57 +29,31 @@ use crate::math::loop_time;
 /// Bones evaluated together.
 const LANES: usize = 8;
 
-/// Which instructions a batch runs on ([`Layer::evaluate_batch_on`]).
+/// How a batch runs ([`Layer::evaluate_batch_on`]; the instructions are the
+/// build's, or AVX2 / AVX-512 through the functions compiled for them).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum SimdPath {
-    /// The best the machine has (what [`Layer::evaluate_batch`] runs).
+    /// Lanes (what [`Layer::evaluate_batch`] runs).
     Auto,
     /// One character at a time ([`Layer::evaluate`] for each).
     Scalar,
-    /// Lanes in the build's baseline instructions (SSE2 on x86-64).
-    Baseline,
-    /// Lanes in AVX2 and FMA (x86-64 v3); refused where the machine lacks them.
-    Avx2,
-    /// Lanes in AVX-512 (x86-64 v4); refused where the machine lacks it.
-    Avx512,
-}
-
-impl SimdPath {
-    /// Whether this machine runs this path.
-    pub fn available(self) -> bool {
-        match self {
-            SimdPath::Auto | SimdPath::Scalar | SimdPath::Baseline => true,
-            #[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
-            SimdPath::Avx2 => pulp::x86::V3::try_new().is_some(),
-            #[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
-            SimdPath::Avx512 => pulp::x86::V4::try_new().is_some(),
-            #[cfg(not(any(target_arch = "x86", target_arch = "x86_64")))]
-            _ => false,
-        }
-    }
-
-    /// The path [`SimdPath::Auto`] takes on this machine.
-    pub fn best() -> SimdPath {
-        if SimdPath::Avx512.available() {
-            SimdPath::Avx512
-        } else if SimdPath::Avx2.available() {
-            SimdPath::Avx2
-        } else {
-            SimdPath::Baseline
-        }
-    }
+    /// Bones in lanes of eight, in the instructions the build targets
+    /// (SSE2 on x86-64's baseline; AVX2 or AVX-512 where the build enables
+    /// them, `-C target-cpu`).
+    Lanes,
 }
 
 /// Eight lanes of one component.
 type Lane = [f32; LANES];
 
 /// Rows of quaternions (the walk's key rows, a layer's deltas), bones in
-/// lanes: row `r`, chunk `k` of eight bones, component `c` (x, y, z, w) at
-/// `(r * chunks + k) * 4 + c`; bones past the last padded with the identity.
+/// lanes: row `r`, chunk `k` of eight bones at `r * chunks + k`; bones past
+/// the last padded with the identity.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub(super) struct Lanes {
     chunks: usize,
-    rows: Vec<Lane>,
+    /// Per row and chunk: x, y, z and w of its eight bones.
+    rows: Vec<[Lane; 4]>,
 }
 
 impl Lanes {
@@ -85,14 +61,14 @@ impl Lanes {
     pub(super) fn new(rows: &[Quat], bones: usize) -> Lanes {
         let chunks = bones.div_ceil(LANES);
         let n = rows.len() / bones.max(1);
-        let mut out = vec![[0.0; LANES]; n * chunks * 4];
+        let mut out = vec![[[0.0; LANES]; 4]; n * chunks];
         for r in 0..n {
             for k in 0..chunks {
                 for l in 0..LANES {
                     let b = k * LANES + l;
                     let q = if b < bones { rows[r * bones + b] } else { Quat::IDENTITY };
                     for (c, v) in q.to_array().into_iter().enumerate() {
-                        out[(r * chunks + k) * 4 + c][l] = v;
+                        out[r * chunks + k][c][l] = v;
                     }
                 }
             }
@@ -102,7 +78,7 @@ impl Lanes {
 
     /// Bytes of the table.
     pub(super) fn bytes(&self) -> usize {
-        self.rows.len() * std::mem::size_of::<Lane>()
+        self.rows.len() * std::mem::size_of::<[Lane; 4]>()
     }
 
     /// Whether it holds no row.
@@ -113,8 +89,8 @@ impl Lanes {
     /// Row `r`'s chunk `k`: its four components.
     #[inline(always)]
     fn quat(&self, r: usize, k: usize) -> Q {
-        let i = (r * self.chunks + k) * 4;
-        Q { x: self.rows[i], y: self.rows[i + 1], z: self.rows[i + 2], w: self.rows[i + 3] }
+        let [x, y, z, w] = self.rows[r * self.chunks + k];
+        Q { x, y, z, w }
     }
 }
 
@@ -205,6 +181,15 @@ struct Kernel<'a, R> {
 impl<R: From<Quat>> Kernel<'_, R> {
     #[inline(always)]
     fn run(self) {
+        match self.layer.config.form {
+            Form::Euler => self.run_form::<true>(),
+            Form::Quaternion => self.run_form::<false>(),
+        }
+    }
+
+    /// The loop for one form (no per-pose dispatch inside).
+    #[inline(always)]
+    fn run_form<const EULER: bool>(self) {
         let layer = self.layer;
         let walk: &LiveWalk = &layer.walk;
         let (deltas, walk_lanes) = (layer.lanes(), &walk.lanes);
@@ -217,10 +202,7 @@ impl<R: From<Quat>> Kernel<'_, R> {
                 continue;
             }
             let (k0, k1, fk) = LiveWalk::bracket_in(&walk.times, loop_time(time, duration));
-            let (j0, j1, fj) = match layer.config.form {
-                Form::Euler => layer.phase_bracket(time),
-                Form::Quaternion => (0, 0, 0.0),
-            };
+            let (j0, j1, fj) = if EULER { layer.phase_bracket(time) } else { (0, 0, 0.0) };
             let row = &mut self.out[k * self.stride..k * self.stride + bones];
             for k in 0..chunks {
                 let n = LANES.min(bones - k * LANES);
@@ -239,16 +221,15 @@ impl<R: From<Quat>> Kernel<'_, R> {
                             }
                         }
                     }
-                    let (d, recip) = match layer.config.form {
-                        Form::Quaternion => (deltas.quat(i, k), [1.0f32; LANES]),
-                        Form::Euler => {
-                            let d = Q::lerp(&deltas.quat(i * rows + j0, k), &deltas.quat(i * rows + j1, k), fj);
-                            let mut recip = d.length_squared();
-                            for r in &mut recip {
-                                *r = 1.0 / r.sqrt();
-                            }
-                            (d, recip)
+                    let (d, recip) = if EULER {
+                        let d = Q::lerp(&deltas.quat(i * rows + j0, k), &deltas.quat(i * rows + j1, k), fj);
+                        let mut recip = d.length_squared();
+                        for r in &mut recip {
+                            *r = 1.0 / r.sqrt();
                         }
+                        (d, recip)
+                    } else {
+                        (deltas.quat(i, k), [1.0f32; LANES])
                     };
                     // the fast power: d * (w * recip) + identity * (1 - w)
                     let mut p = d;
@@ -282,15 +263,6 @@ impl<R: From<Quat>> Kernel<'_, R> {
     }
 }
 
-impl<R: From<Quat>> pulp::WithSimd for Kernel<'_, R> {
-    type Output = ();
-
-    #[inline(always)]
-    fn with_simd<S: pulp::Simd>(self, _simd: S) {
-        self.run();
-    }
-}
-
 impl Layer {
     /// Lays the deltas out in lanes for [`Layer::evaluate_batch`] now (the
     /// first batch call does it otherwise: one allocation of about the
@@ -311,8 +283,7 @@ impl Layer {
     /// them), its rotations into `out[c * stride ..][.. bones]` (`stride` at
     /// least the bone count; what lies between is not written). Each
     /// character's rotations are [`Layer::evaluate`]'s, bit for bit; the
-    /// bones go through in lanes of eight, in the best instructions the
-    /// machine has. Nothing is allocated (but by the first call on a layer
+    /// bones go through in lanes of eight. Nothing is allocated (but by the first call on a layer
     /// not prepared: [`Layer::prepare_batch`]); on failure nothing is written.
     pub fn evaluate_batch(
         &self,
@@ -325,9 +296,8 @@ impl Layer {
         self.evaluate_batch_on(SimdPath::Auto, times, weights, bone_weights, out, stride)
     }
 
-    /// As [`Layer::evaluate_batch`] on the instructions `path` names (for
-    /// tests and benchmarks; a path the machine lacks is
-    /// [`Error::UnknownName`]).
+    /// As [`Layer::evaluate_batch`] the way `path` names (for tests and
+    /// benchmarks).
     pub fn evaluate_batch_on(
         &self,
         path: SimdPath,
@@ -340,8 +310,49 @@ impl Layer {
         self.evaluate_batch_into(path, times, weights, bone_weights, out, stride)
     }
 
+    /// As [`Layer::evaluate_batch_into`] compiled for AVX2 and FMA (the
+    /// lanes in 256-bit vectors). Call it where the CPU has both
+    /// (`is_x86_feature_detected!("avx2")` and `("fma")`): the C ABI's
+    /// `pw_layer_evaluate_batch` does, at run time. Bit for bit the others.
+    ///
+    /// # Safety
+    ///
+    /// A function compiled for instructions the build does not assume: call
+    /// it only where the CPU has AVX2 and FMA.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma")]
+    pub fn evaluate_batch_avx2<R: From<Quat>>(
+        &self,
+        times: &[f32],
+        weights: &[f32],
+        bone_weights: Option<&[f32]>,
+        out: &mut [R],
+        stride: usize,
+    ) -> Result<()> {
+        self.evaluate_batch_into(SimdPath::Lanes, times, weights, bone_weights, out, stride)
+    }
+
+    /// As [`Layer::evaluate_batch_avx2`] for AVX-512 (F): 512-bit vectors.
+    ///
+    /// # Safety
+    ///
+    /// Call it only where the CPU has AVX-512F, AVX2 and FMA.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx512f,avx2,fma")]
+    pub fn evaluate_batch_avx512<R: From<Quat>>(
+        &self,
+        times: &[f32],
+        weights: &[f32],
+        bone_weights: Option<&[f32]>,
+        out: &mut [R],
+        stride: usize,
+    ) -> Result<()> {
+        self.evaluate_batch_into(SimdPath::Lanes, times, weights, bone_weights, out, stride)
+    }
+
     /// As [`Layer::evaluate_batch_on`] into rotations of any type made from
     /// a quaternion (the C ABI's).
+    #[inline(always)]
     pub fn evaluate_batch_into<R: From<Quat>>(
         &self,
         path: SimdPath,
@@ -352,9 +363,6 @@ impl Layer {
         stride: usize,
     ) -> Result<()> {
         let (n, poses, bones) = (times.len(), self.poses, self.bone_count());
-        if !path.available() {
-            return Err(Error::UnknownName { name: format!("the {path:?} instructions (this machine lacks them)") });
-        }
         if stride < bones {
             return Err(Error::BufferTooSmall { needed: bones, provided: stride });
         }
@@ -416,7 +424,7 @@ impl Layer {
                     out,
                     stride,
                 };
-                run_on(path, kernel);
+                kernel.run();
             }
         }
         Ok(())
@@ -440,22 +448,4 @@ fn largest(v: &[f32]) -> f32 {
         most = most.max(x);
     }
     most
-}
-
-/// Runs `kernel` on `path`'s instructions (checked available).
-fn run_on<R: From<Quat>>(path: SimdPath, kernel: Kernel<'_, R>) {
-    match path {
-        SimdPath::Auto => pulp::Arch::new().dispatch(kernel),
-        #[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
-        SimdPath::Avx2 => match pulp::x86::V3::try_new() {
-            Some(simd) => pulp::Simd::vectorize(simd, kernel),
-            None => pulp::Simd::vectorize(pulp::Scalar::new(), kernel),
-        },
-        #[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
-        SimdPath::Avx512 => match pulp::x86::V4::try_new() {
-            Some(simd) => pulp::Simd::vectorize(simd, kernel),
-            None => pulp::Simd::vectorize(pulp::Scalar::new(), kernel),
-        },
-        _ => pulp::Simd::vectorize(pulp::Scalar::new(), kernel),
-    }
 }

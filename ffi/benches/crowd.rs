@@ -1,12 +1,14 @@
 //! A crowd of 10,000 characters of one layer (issue #29), measured side by
-//! side in one run and printed as ratios. No figure is asserted.
+//! side in one run and printed as ratios. No figure is asserted. (In the
+//! FFI crate: the run-time choice of instructions lives here.)
 //!
 //! Every character has its own time, two pose weights and (half of them)
 //! an upper-body mask; the built-in walk, the crouch and arms raised, 21
 //! bones, each form:
 //! - single: `Layer::evaluate` once per character;
-//! - batch: one `Layer::evaluate_batch` call for all of them (lanes of
-//!   eight characters), on each instruction path the machine runs;
+//! - batch: one batch call for all of them (each character's bones in
+//!   lanes of eight), on each instruction path the CPU runs (SSE2, AVX2,
+//!   AVX-512: `pw_layer_evaluate_batch`'s dispatch);
 //! - floor: the least work for the same outputs in lanes: the batch's
 //!   arithmetic (the walk's LERP, the deltas' LERPs, powers and products, the
 //!   normalisation) on rows already gathered into lanes, no time search;
@@ -17,14 +19,15 @@
 // (lane loops index several arrays by the lane at once: that is the point)
 #![allow(clippy::needless_range_loop)]
 
-#[path = "common/timing.rs"]
+#[path = "../../benches/common/timing.rs"]
 mod timing;
 
 use std::hint::black_box;
 
 use glam::Quat;
 use posewarp::builtin;
-use posewarp::layer::{Form, Layer, LayerConfig, LiveWalk, SimdPath};
+use posewarp::layer::{Form, Layer, LayerConfig, LiveWalk};
+use posewarp_ffi::layer::{BatchPath, batch_on, batch_path_available};
 use timing::time;
 
 const N: usize = 10_000;
@@ -61,10 +64,9 @@ struct Floor {
 
 struct FloorRun<'a>(&'a Floor, &'a mut [[f32; LANES]; 4]);
 
-impl pulp::WithSimd for FloorRun<'_> {
-    type Output = ();
-    #[inline(always)]
-    fn with_simd<S: pulp::Simd>(self, _s: S) {
+impl FloorRun<'_> {
+    #[inline(never)]
+    fn run(self) {
         let (f, sink) = (self.0, self.1);
         let groups = f.fk.len();
         for g in 0..groups {
@@ -136,8 +138,10 @@ fn main() {
         .map(|(k, masked)| if masked && k >= bones { upper[k - bones] } else { 1.0 })
         .collect();
     let mut out = vec![Quat::IDENTITY; N * bones];
-    let paths: Vec<SimdPath> =
-        [SimdPath::Baseline, SimdPath::Avx2, SimdPath::Avx512].into_iter().filter(|p| p.available()).collect();
+    let paths: Vec<BatchPath> = [BatchPath::Baseline, BatchPath::Avx2, BatchPath::Avx512]
+        .into_iter()
+        .filter(|p| batch_path_available(*p))
+        .collect();
     println!(
         "a crowd of {N} characters, 21 bones, 2 poses each at its own time and weights, half masked (ns per character; one run, ratios side by side)"
     );
@@ -160,11 +164,11 @@ fn main() {
             }
             black_box(&out);
         }) / N as f64;
-        let batch: Vec<(SimdPath, f64)> = paths
+        let batch: Vec<(BatchPath, f64)> = paths
             .iter()
             .map(|&p| {
                 let ns = time(rounds, 1, |_| {
-                    layer.evaluate_batch_on(p, &times, &weights, Some(&mask), &mut out, bones).unwrap();
+                    batch_on(p, &layer, &times, &weights, Some(&mask), &mut out, bones).unwrap();
                     black_box(&out);
                 }) / N as f64;
                 (p, ns)
@@ -209,7 +213,7 @@ fn main() {
             }
         }
         let mut sink = [[0.0f32; LANES]; 4];
-        let floor = time(rounds, 1, |_| pulp::Arch::new().dispatch(FloorRun(&f, &mut sink))) / (groups * LANES) as f64;
+        let floor = time(rounds, 1, |_| FloorRun(&f, &mut sink).run()) / (groups * LANES) as f64;
         // ozz-style: per character and bone a key cursor, one additive delta per pose, LERPs by the weights
         let keys: Vec<Vec<(f32, Quat)>> =
             walk.tracks().iter().map(|t| t.rotations.iter().map(|k| (k.time, k.rotation)).collect()).collect();
