@@ -7,8 +7,9 @@
 //!   on the grid of their samples, with the diagonal (6.5);
 //! - otherwise: the channel of the walk.
 //!
-//! Text needs a TrueType font: the first of a few common system fonts found
-//! (Debian's fonts-dejavu-core has the first).
+//! The text is drawn in a font embedded in the binary (DejaVu Sans cut to
+//! Latin-1 and common punctuation), so a figure needs no system font and
+//! looks the same wherever the binary runs.
 
 use std::path::Path;
 
@@ -35,13 +36,11 @@ pub const PALETTE: [RGBColor; 8] = [
     RGBColor(23, 190, 207),
 ];
 
-/// Fonts tried for the figures' text, in order.
-const FONTS: [&str; 4] = [
-    "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf",
-    "/usr/share/fonts/truetype/liberation/LiberationSans-Regular.ttf",
-    "/usr/share/fonts/truetype/freefont/FreeSans.ttf",
-    "/usr/share/fonts/TTF/DejaVuSans.ttf",
-];
+/// The figures' font: DejaVu Sans (free: the Bitstream Vera license, DejaVu's
+/// changes public domain; `cli/assets/DejaVuSans-LICENSE.txt`) cut to
+/// Latin-1, general punctuation and a few signs by `tools/font_subset.sh`
+/// (28 KB). Characters outside it are drawn as nothing.
+const FONT: &[u8] = include_bytes!("../assets/DejaVuSans-subset.ttf");
 
 /// What `plot` takes.
 pub struct PlotArgs<'a> {
@@ -257,20 +256,9 @@ fn tick(v: f32) -> String {
 }
 
 fn register_font() -> Result<(), CliError> {
-    static FONT: std::sync::OnceLock<Result<(), String>> = std::sync::OnceLock::new();
-    FONT.get_or_init(|| {
-        let bytes = FONTS.iter().find_map(|p| std::fs::read(p).ok()).ok_or_else(|| {
-            format!(
-                "no font for the figure's text: install Debian's fonts-dejavu-core (looked for {})",
-                FONTS.join(", ")
-            )
-        })?;
-        let bytes: &'static [u8] = Box::leak(bytes.into_boxed_slice());
-        plotters::style::register_font("sans-serif", FontStyle::Normal, bytes)
-            .map_err(|_| "the font could not be read".to_string())
-    })
-    .clone()
-    .map_err(CliError::input)
+    static REGISTERED: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
+    let ok = *REGISTERED.get_or_init(|| plotters::style::register_font("sans-serif", FontStyle::Normal, FONT).is_ok());
+    if ok { Ok(()) } else { Err(CliError::input("the embedded font could not be read")) }
 }
 
 fn draw<DB: DrawingBackend>(root: DrawingArea<DB, Shift>, f: &Figure) -> Result<(), String>
@@ -331,4 +319,25 @@ where
         .map_err(e)?;
     root.present().map_err(e)?;
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_embedded_font_draws_text_without_any_system_font() {
+        // (no font file is read: the figure's text is the binary's own)
+        register_font().unwrap();
+        let (w, h) = (240u32, 60u32);
+        let mut buf = vec![255u8; (w * h * 3) as usize];
+        {
+            let root = BitMapBackend::with_buffer(&mut buf, (w, h)).into_drawing_area();
+            root.draw(&Text::new("thigh_l pitch 0.5 µs ×2 °", (4, 20), ("sans-serif", 18).into_font().color(&BLACK)))
+                .unwrap();
+            root.present().unwrap();
+        }
+        let inked = buf.chunks(3).filter(|p| p[0] < 128).count();
+        assert!(inked > 300, "{inked} pixels of text drawn");
+    }
 }
