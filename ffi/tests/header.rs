@@ -108,7 +108,8 @@ fn every_public_struct_has_one_layout_in_rust_and_in_c() {
     use posewarp_ffi::skeleton::*;
     use posewarp_ffi::timewarp::*;
     use posewarp_ffi::*;
-    let rust: Vec<(&str, usize, usize, Vec<(&str, usize)>)> = layouts![
+    type Layout = (&'static str, usize, usize, Vec<(&'static str, usize)>);
+    let rust: Vec<Layout> = layouts![
         pw_timewarp_params { bend_weight, stretch_weight, kb, eb, ks, es, cs },
         pw_quat { x, y, z, w },
         pw_euler { pitch, heading, bank },
