@@ -31,6 +31,10 @@ use posewarp_ffi::layer::{BatchPath, batch_on, batch_path_available};
 use timing::time;
 
 const N: usize = 10_000;
+
+fn d_of(c: &posewarp::Clip) -> f32 {
+    c.duration()
+}
 const LANES: usize = 8;
 
 struct Rng(u64);
@@ -116,6 +120,79 @@ impl FloorRun<'_> {
                     }
                 }
                 black_box(&*sink);
+            }
+        }
+    }
+}
+
+/// The floor over cache-resident tables, bones in lanes (the batch's own
+/// layout): per character its rows and factors found beforehand, then only
+/// the arithmetic (the walk's LERP, each pose's delta LERP, power and
+/// product, the normalisation) and the output.
+struct LaneFloor {
+    chunks: usize,
+    poses: usize,
+    /// [row * chunks + chunk] = x, y, z, w of eight bones
+    walk: Vec<[[f32; LANES]; 4]>,
+    deltas: Vec<[[f32; LANES]; 4]>,
+    rows: usize,
+    /// per character: walk rows and factor, delta rows and factor, weights
+    at: Vec<At>,
+}
+
+/// One character's rows and factors: walk rows and factor, delta rows and factor, weights.
+type At = (usize, usize, f32, usize, usize, f32, [f32; 2]);
+
+impl LaneFloor {
+    #[inline(never)]
+    fn run(&self, out: &mut [Quat], bones: usize) {
+        for (c, &(k0, k1, fk, j0, j1, fj, w)) in self.at.iter().enumerate() {
+            for k in 0..self.chunks {
+                let (a, b) = (&self.walk[k0 * self.chunks + k], &self.walk[k1 * self.chunks + k]);
+                let mut acc = [[0.0f32; LANES]; 4];
+                for q in 0..4 {
+                    for l in 0..LANES {
+                        acc[q][l] = a[q][l] + (b[q][l] - a[q][l]) * fk;
+                    }
+                }
+                for (i, &wi) in w.iter().enumerate().take(self.poses) {
+                    let (r0, r1) = (
+                        &self.deltas[(i * self.rows + j0) * self.chunks + k],
+                        &self.deltas[(i * self.rows + j1) * self.chunks + k],
+                    );
+                    let mut d = [[0.0f32; LANES]; 4];
+                    for q in 0..4 {
+                        for l in 0..LANES {
+                            d[q][l] = r0[q][l] + (r1[q][l] - r0[q][l]) * fj;
+                        }
+                    }
+                    let mut p = [[0.0f32; LANES]; 4];
+                    for l in 0..LANES {
+                        let len = (d[0][l] * d[0][l] + d[2][l] * d[2][l]) + (d[1][l] * d[1][l] + d[3][l] * d[3][l]);
+                        let s = wi / len.sqrt();
+                        p[0][l] = d[0][l] * s;
+                        p[1][l] = d[1][l] * s;
+                        p[2][l] = d[2][l] * s;
+                        p[3][l] = d[3][l] * s + (1.0 - wi);
+                    }
+                    let mut o = [[0.0f32; LANES]; 4];
+                    for l in 0..LANES {
+                        let (lx, ly, lz, lw) = (acc[0][l], acc[1][l], acc[2][l], acc[3][l]);
+                        let (rx, ry, rz, rw) = (p[0][l], p[1][l], p[2][l], p[3][l]);
+                        o[0][l] = (lx * rw + lw * rx) + (ly * rz - lz * ry);
+                        o[1][l] = (lw * ry - lx * rz) + (lz * rx + ly * rw);
+                        o[2][l] = (lx * ry + lw * rz) + (lz * rw - ly * rx);
+                        o[3][l] = (lw * rw - lx * rx) - (lz * rz + ly * ry);
+                    }
+                    acc = o;
+                }
+                let n = LANES.min(bones - k * LANES);
+                for (l, o) in out[c * bones + k * LANES..][..n].iter_mut().enumerate() {
+                    let s = ((acc[0][l] * acc[0][l] + acc[2][l] * acc[2][l])
+                        + (acc[1][l] * acc[1][l] + acc[3][l] * acc[3][l]))
+                        .sqrt();
+                    *o = Quat::from_xyzw(acc[0][l] / s, acc[1][l] / s, acc[2][l] / s, acc[3][l] / s);
+                }
             }
         }
     }
@@ -214,6 +291,55 @@ fn main() {
         }
         let mut sink = [[0.0f32; LANES]; 4];
         let floor = time(rounds, 1, |_| FloorRun(&f, &mut sink).run()) / (groups * LANES) as f64;
+        // the floor over the batch's own layout: tables of the walk's keys and
+        // of 64 delta rows a pose (the additive at 64 phases), cache-resident
+        let chunks = bones.div_ceil(LANES);
+        let key_times: Vec<f32> = walk.tracks()[0].rotations.iter().map(|k| k.time).collect();
+        let rows = 64;
+        let lay = |qs: &[Quat]| -> Vec<[[f32; LANES]; 4]> {
+            let mut t = vec![[[0.0f32; LANES]; 4]; qs.len() / bones * chunks];
+            for (i, q) in qs.iter().enumerate() {
+                let (r, b) = (i / bones, i % bones);
+                for (k, v) in q.to_array().into_iter().enumerate() {
+                    t[r * chunks + b / LANES][k][b % LANES] = v;
+                }
+            }
+            t
+        };
+        let mut walk_rows = Vec::new();
+        for &kt in &key_times {
+            walk.rotations(kt, &mut rot).unwrap();
+            walk_rows.extend_from_slice(&rot);
+        }
+        let mut delta_rows = Vec::new();
+        for i in 0..2 {
+            for r in 0..rows {
+                let w = if i == 0 { [1.0, 0.0] } else { [0.0, 1.0] };
+                layer.evaluate_additive(d_of(&walk) * r as f32 / rows as f32, &w, None, &mut add).unwrap();
+                delta_rows.extend_from_slice(&add);
+            }
+        }
+        let lane_floor = LaneFloor {
+            chunks,
+            poses: 2,
+            walk: lay(&walk_rows),
+            deltas: lay(&delta_rows),
+            rows,
+            at: (0..N)
+                .map(|c| {
+                    let t = posewarp::math::loop_time(times[c], d_of(&walk));
+                    let k = key_times.partition_point(|&x| x <= t).clamp(1, key_times.len() - 1) - 1;
+                    let fk = (t - key_times[k]) / (key_times[k + 1] - key_times[k]);
+                    let u = t / d_of(&walk) * rows as f32;
+                    let j = (u as usize).min(rows - 1);
+                    (k, k + 1, fk, j, (j + 1) % rows, u - j as f32, [weights[2 * c], weights[2 * c + 1]])
+                })
+                .collect(),
+        };
+        let lanes_floor = time(rounds, 1, |_| {
+            lane_floor.run(&mut out, bones);
+            black_box(&out);
+        }) / N as f64;
         // ozz-style: per character and bone a key cursor, one additive delta per pose, LERPs by the weights
         let keys: Vec<Vec<(f32, Quat)>> =
             walk.tracks().iter().map(|t| t.rotations.iter().map(|k| (k.time, k.rotation)).collect()).collect();
@@ -257,6 +383,10 @@ fn main() {
             );
         }
         println!("  floor (lanes, rows gathered)      {floor:8.1}");
+        println!(
+            "  floor (bones in lanes, rows found beforehand) {lanes_floor:8.1}   batch (best) {:.2}x it",
+            batch.iter().map(|b| b.1).fold(f64::INFINITY, f64::min) / lanes_floor
+        );
         println!("  ozz-style loop                    {ozz:8.1}");
         let best = batch.iter().map(|b| b.1).fold(f64::INFINITY, f64::min);
         println!(
