@@ -12,7 +12,8 @@ cd "$(dirname "$0")/.."
 began=$SECONDS
 step() { echo "== $1 ($((SECONDS - began)) s)"; }
 bash scripts/deps.sh cmake make g++ pkg-config assimp-testmodels assimp-utils \
-  libglm-dev libglfw3-dev libstb-dev libgl-dev xvfb xauth libgl1-mesa-dri
+  libglm-dev libglfw3-dev libstb-dev libgl-dev xvfb xauth libgl1-mesa-dri \
+  blender python3-numpy
 
 for component in rustfmt clippy; do
   if ! cargo "${component/rustfmt/fmt}" --version >/dev/null 2>&1; then

@@ -11,6 +11,8 @@ mod data;
 
 #[path = "batch.rs"]
 mod batch;
+#[path = "blender.rs"]
+mod blender;
 #[path = "clip.rs"]
 mod clip;
 #[path = "docs.rs"]
