@@ -114,7 +114,7 @@ impl Motion for Flipped<'_> {
     }
     fn sample(&self, t: f32, r: &mut [Quat], tr: &mut [Option<Vec3>]) -> posewarp::Result<()> {
         self.0.sample(t, r, tr)?;
-        r[self.1] = r[self.1] * Quat::from_rotation_x(std::f32::consts::PI);
+        r[self.1] *= Quat::from_rotation_x(std::f32::consts::PI);
         Ok(())
     }
 }
