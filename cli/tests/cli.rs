@@ -622,3 +622,29 @@ fn the_quality_gate_holds_over_the_corpus() {
     let (code, _, _) = run(&["qa", "--cases", "0"]);
     assert_eq!(code, 2);
 }
+
+#[path = "../../tests/common/blender.rs"]
+mod blender;
+
+#[test]
+fn blender_opens_what_the_tool_writes() {
+    // (#30, 1) `posewarp warp ... -o x.bvh` and `-o x.glb`, imported by
+    // Blender's own importers: every bone at our own reading of the same
+    // file (posewarp's loader and forward kinematics), within 1 mm and 1e-3 rad
+    let d = scratch("blender");
+    for file in ["warp.bvh", "warp.glb"] {
+        let out = d.join(file);
+        ok(&["warp", "builtin:walk", "--pose", "builtin:crouch", "--rate", "30", "-o", out.to_str().unwrap()]);
+        let (skel, clip) = if file.ends_with(".bvh") {
+            let b = bvh::load(&out).unwrap();
+            (b.skeleton, b.clip)
+        } else {
+            let g = posewarp::io::gltf::load(&out, posewarp::io::gltf::AnimationRef::Index(0)).unwrap();
+            (g.skeleton, g.clip)
+        };
+        let ours = blender::our_joints(&skel, &clip);
+        let (far, turn) = blender::compare(&skel, &ours, &blender::blender_heads(&out));
+        eprintln!("{file} from the tool: Blender's joints within {far:.2e} m and {turn:.2e} rad of ours");
+        assert!(far <= 1e-3 && turn <= 1e-3, "{file}: {far} m, {turn} rad");
+    }
+}

@@ -1,6 +1,8 @@
 //! Values sanitised and formats read as they are written (issue 15): each
 //! test here failed before its fix.
 
+#[path = "../../tests/common/blender.rs"]
+mod blender;
 #[path = "../../tests/common/data.rs"]
 mod data;
 
@@ -326,4 +328,56 @@ fn the_crowd_batch_is_the_single_call_on_every_instruction_path() {
         }
     }
     assert!(compared >= 2 * 2 * 53 * 21 * 2, "{compared}");
+}
+
+// (#30, 1) Blender opens what the C ABI writes: a live layer baked by
+// pw_bvh_save_layer and pw_gltf_save_layer (the crouch at 0.8 with the feet
+// pass), at our joint positions within 1 mm and 1e-3 rad
+#[test]
+fn blender_opens_what_the_c_abi_writes() {
+    use posewarp::feet::{Feet, FeetConfig, Leg};
+    use posewarp::layer::{Layer, LayerConfig, LiveWalk};
+    use posewarp::motion::LayerMotion;
+    use posewarp_ffi::feet::*;
+    use posewarp_ffi::io::*;
+    use posewarp_ffi::layer::*;
+    let (mut skel, mut walk, mut crouch) = (null_mut(), null_mut(), null_mut());
+    assert_eq!(pw_skeleton_builtin(&mut skel), pw_status::PW_OK);
+    assert_eq!(pw_clip_builtin(c"walk".as_ptr(), &mut walk), pw_status::PW_OK);
+    assert_eq!(pw_clip_builtin(c"crouch".as_ptr(), &mut crouch), pw_status::PW_OK);
+    let (mut live, mut layer, mut feet) = (null_mut(), null_mut(), null_mut());
+    assert_eq!(pw_live_walk_new(walk, &mut live), pw_status::PW_OK);
+    assert_eq!(pw_layer_new(live, [crouch as *const pw_clip].as_ptr(), 1, null(), &mut layer), pw_status::PW_OK);
+    assert_eq!(pw_feet_new_for_layer(skel, layer, null(), 0, null(), &mut feet), pw_status::PW_OK);
+    let window = pw_sample_window { start: 0.0, end: 31.0 / blender::RATE, rate: blender::RATE };
+    let dir = std::env::temp_dir().join(format!("posewarp_blender_ffi_{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let (bvh_path, glb_path) = (dir.join("c.bvh"), dir.join("c.glb"));
+    let c = |p: &std::path::Path| std::ffi::CString::new(p.to_str().unwrap()).unwrap();
+    assert_eq!(
+        pw_bvh_save_layer(c(&bvh_path).as_ptr(), skel, layer, [0.8f32].as_ptr(), 1, feet, &window),
+        pw_status::PW_OK
+    );
+    assert_eq!(
+        pw_gltf_save_layer(c(&glb_path).as_ptr(), skel, layer, [0.8f32].as_ptr(), 1, feet, &window),
+        pw_status::PW_OK
+    );
+    // the same layer and feet in Rust: our forward kinematics
+    let (s, w) = (builtin::skeleton(), builtin::walk());
+    let l =
+        Layer::new(LiveWalk::new(&w).unwrap(), &[&builtin::clip("crouch").unwrap()], LayerConfig::default()).unwrap();
+    let f = Feet::new(&s, &w, &Leg::find(&s), FeetConfig::default()).unwrap().with_footing(&l).unwrap();
+    let ours = blender::our_joints(&s, &LayerMotion { layer: &l, weights: &[0.8], feet: Some(&f) });
+    for (kind, path) in [("BVH", &bvh_path), ("glTF", &glb_path)] {
+        let (far, turn) = blender::compare(&s, &ours, &blender::blender_heads(path));
+        eprintln!("{kind} from the C ABI: Blender's joints within {far:.2e} m and {turn:.2e} rad of ours");
+        assert!(far <= 1e-3 && turn <= 1e-3, "{kind}: {far} m, {turn} rad");
+    }
+    pw_feet_free(feet);
+    pw_layer_free(layer);
+    pw_live_walk_free(live);
+    pw_clip_free(crouch);
+    pw_clip_free(walk);
+    pw_skeleton_free(skel);
+    std::fs::remove_dir_all(&dir).ok();
 }

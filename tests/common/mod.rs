@@ -3,6 +3,8 @@
 
 use glam::Quat;
 
+pub mod blender;
+
 /// Angle between two rotations in radians, sign of the quaternions ignored.
 /// Computed as 2 atan2(|v|, |w|) of `conj(a) b` in f64, which stays accurate
 /// for tiny angles (acos of a dot product does not).
