@@ -5,16 +5,7 @@ use glam::Quat;
 use posewarp::layer::{Form, Layer, LayerConfig, LiveWalk, SimdPath};
 use posewarp::{Clip, builtin};
 
-/// A seeded generator (xorshift64*), uniform in [0, 1).
-struct Rng(u64);
-impl Rng {
-    fn next(&mut self) -> f32 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        ((self.0.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 40) as f32) / (1u64 << 24) as f32
-    }
-}
+use crate::common::Rng;
 
 fn layers() -> Vec<(String, Layer)> {
     let walk = builtin::walk();
@@ -57,12 +48,12 @@ fn a_batch_is_the_single_call_bit_for_bit_on_every_path() {
         for n in [1usize, 7, 8, 9, 37, 100] {
             // times over hours either side, weights from -2 to 3 and some past
             // the fast loop's bound, a mask on some
-            let times: Vec<f32> = (0..n).map(|_| (rng.next() - 0.5) * 7200.0).collect();
+            let times: Vec<f32> = (0..n).map(|_| (rng.range(0.0, 1.0) - 0.5) * 7200.0).collect();
             let weights: Vec<f32> = (0..n * poses)
                 .map(|_| {
-                    let u = rng.next();
+                    let u = rng.range(0.0, 1.0);
                     if u < 0.05 {
-                        40.0 * (rng.next() - 0.5)
+                        40.0 * (rng.range(0.0, 1.0) - 0.5)
                     } else if u < 0.15 {
                         0.0
                     } else {
@@ -70,9 +61,10 @@ fn a_batch_is_the_single_call_bit_for_bit_on_every_path() {
                     }
                 })
                 .collect();
-            let masked = rng.next() < 0.5;
-            let mask: Vec<f32> = (0..n * poses * bones).map(|_| rng.next().round() * rng.next() * 1.5).collect();
-            let stride = bones + (rng.next() * 3.0) as usize;
+            let masked = rng.range(0.0, 1.0) < 0.5;
+            let mask: Vec<f32> =
+                (0..n * poses * bones).map(|_| rng.range(0.0, 1.0).round() * rng.range(0.0, 1.0) * 1.5).collect();
+            let stride = bones + (rng.range(0.0, 1.0) * 3.0) as usize;
             let mut single = vec![Quat::IDENTITY; bones];
             for &path in &paths {
                 let mut out = vec![Quat::from_xyzw(7.0, 7.0, 7.0, 7.0); (n - 1) * stride + bones];

@@ -253,6 +253,11 @@ impl Feet {
         &self.skeleton
     }
 
+    /// The legs and the bones that carry them, ascending (what the pass composes).
+    pub(crate) fn chain(&self) -> &[usize] {
+        &self.chain
+    }
+
     /// The contact weight of `leg` at walk time `t` (1 inside a contact,
     /// easing from and to 0 over its first and last `ramp` seconds) and that
     /// contact's target for the ankle in model space at `t`.

@@ -80,8 +80,6 @@ pub struct GaitSet {
     ramp: f32,
     /// The first leg's length (thigh and calf).
     leg_length: f32,
-    /// The legs and the bones that carry them.
-    chain: Vec<usize>,
     /// Per cycle, per leg: its ankle's height at [`HEIGHTS`] + 1 phases of
     /// the gait (the last the first again), where a planted foot of the
     /// blend stands whatever a style does to its legs.
@@ -191,7 +189,6 @@ impl GaitSet {
         }
         let feet = built.swap_remove(0).4;
         let feet_context = feet.context()?;
-        let chain = skeleton.and_ancestors(&legs.iter().flat_map(|l| [l.hip, l.knee, l.ankle]).collect::<Vec<_>>());
         Ok(GaitSet {
             cycles: out,
             bones: skeleton.bone_count(),
@@ -203,7 +200,6 @@ impl GaitSet {
             contacts,
             ramp: config.ramp,
             leg_length,
-            chain,
             heights,
         })
     }

@@ -192,12 +192,13 @@ impl GaitSet {
         // the blended feet as they are (the legs and what carries them), for
         // the locks a contact sets and the planted ankles' heights (the pass
         // checks every rotation again before anything is written)
-        for &b in &self.chain {
+        let chain = self.feet.chain();
+        for &b in chain {
             if !rotations[b].into().is_finite() {
                 return Err(Error::NonFinite { what: format!("gait feet rotation {b}") });
             }
         }
-        self.skeleton.compose_subset_by(&self.chain, |b| rotations[b].into(), Some(*root), model)?;
+        self.skeleton.compose_subset_by(chain, |b| rotations[b].into(), Some(*root), model)?;
         let mut held = *locks;
         let mut targets = [FootTarget::default(); MAX_LEGS];
         let reach = self.leg_length;
