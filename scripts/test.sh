@@ -13,7 +13,15 @@ began=$SECONDS
 step() { echo "== $1 ($((SECONDS - began)) s)"; }
 bash scripts/deps.sh cmake make g++ pkg-config assimp-testmodels assimp-utils \
   libglm-dev libglfw3-dev libstb-dev libgl-dev xvfb xauth libgl1-mesa-dri \
-  blender python3-numpy
+  blender python3-numpy chromium
+# (npm from Debian only where no node is there: a node of another packaging
+# may carry its own npm, and Debian's npm would conflict with it)
+command -v npm >/dev/null 2>&1 || bash scripts/deps.sh nodejs npm
+# three.js for the test that plays our glTF in Chromium (#30, 2), the version
+# tests/threejs/package-lock.json pins
+if ! grep -qs '"version": "0.187.0"' tests/threejs/node_modules/three/package.json; then
+  npm ci --prefix tests/threejs --no-audit --no-fund --loglevel=error
+fi
 
 for component in rustfmt clippy; do
   if ! cargo "${component/rustfmt/fmt}" --version >/dev/null 2>&1; then

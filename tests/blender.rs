@@ -8,27 +8,14 @@
 
 use std::path::Path;
 
-use glam::{Quat, Vec3};
 use posewarp::builtin;
 use posewarp::feet::{Feet, FeetConfig, Leg};
 use posewarp::io::{bvh, gltf_export};
 use posewarp::layer::{Layer, LayerConfig, LiveWalk};
 use posewarp::motion::{LayerMotion, Motion};
 
+use crate::common::Flipped;
 use crate::common::blender::{RATE, blender_heads, compare, our_joints};
-
-/// The motion with one thigh turned half a turn about its x axis.
-struct Flipped<'a>(&'a dyn Motion, usize);
-impl Motion for Flipped<'_> {
-    fn bone_count(&self) -> usize {
-        self.0.bone_count()
-    }
-    fn sample(&self, t: f32, r: &mut [Quat], tr: &mut [Option<Vec3>]) -> posewarp::Result<()> {
-        self.0.sample(t, r, tr)?;
-        r[self.1] *= Quat::from_rotation_x(std::f32::consts::PI);
-        Ok(())
-    }
-}
 
 #[test]
 fn blender_opens_our_bvh_and_gltf_at_our_joint_positions() {

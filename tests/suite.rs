@@ -51,6 +51,8 @@ mod legacy_diff;
 mod legacy_timewarp;
 #[path = "saves.rs"]
 mod saves;
+#[path = "threejs.rs"]
+mod threejs;
 #[path = "timewarp.rs"]
 mod timewarp;
 #[path = "warp.rs"]

@@ -648,3 +648,23 @@ fn blender_opens_what_the_tool_writes() {
         assert!(far <= 1e-3 && turn <= 1e-3, "{file}: {far} m, {turn} rad");
     }
 }
+
+#[path = "../../tests/common/threejs.rs"]
+mod threejs;
+
+#[test]
+fn three_js_plays_what_the_tool_writes() {
+    // (#30, 2) `posewarp warp ... --feet -o x.glb` played by three.js's
+    // AnimationMixer in headless Chromium: every bone at our own reading of
+    // the same file, within 1 mm and 1e-3 rad
+    let d = scratch("threejs");
+    let out = d.join("warp.glb");
+    ok(&["warp", "builtin:walk", "--pose", "builtin:crouch", "--feet", "--rate", "30", "-o", out.to_str().unwrap()]);
+    let g = posewarp::io::gltf::load(&out, posewarp::io::gltf::AnimationRef::Index(0)).unwrap();
+    let times: Vec<f32> = [0usize, 3, 7, 12, 20, 31].iter().map(|&f| f as f32 / 30.0).collect();
+    let ours = threejs::our_joints(&g.skeleton, &g.clip, &times);
+    let (_, theirs) = threejs::read(&out, None, &times, None);
+    let (far, turn) = threejs::compare(&g.skeleton, &ours, &theirs);
+    eprintln!("warp.glb from the tool: three.js's joints within {far:.2e} m and {turn:.2e} rad of ours");
+    assert!(far <= 1e-3 && turn <= 1e-3, "{far} m, {turn} rad");
+}

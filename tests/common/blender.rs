@@ -100,10 +100,18 @@ pub fn compare(skel: &Skeleton, ours: &[Vec<Vec3>], theirs: &[std::collections::
                 let q = t[skel.names()[parent].as_str()];
                 let (a, c) = (p - q, o[b] - o[parent]);
                 if a.length() > 1e-4 && c.length() > 1e-4 {
-                    turn = turn.max(a.angle_between(c));
+                    turn = turn.max(direction_angle(a, c));
                 }
             }
         }
     }
     (far, turn)
+}
+
+/// The angle between two directions, as atan2 of their cross and dot
+/// products in f64: exact near zero, where f32 `acos` of a dot product
+/// cannot resolve less than about 4e-4 rad.
+pub fn direction_angle(a: glam::Vec3, b: glam::Vec3) -> f32 {
+    let (a, b) = (a.as_dvec3(), b.as_dvec3());
+    a.cross(b).length().atan2(a.dot(b)) as f32
 }

@@ -4,6 +4,7 @@
 use glam::Quat;
 
 pub mod blender;
+pub mod threejs;
 
 /// Angle between two rotations in radians, sign of the quaternions ignored.
 /// Computed as 2 atan2(|v|, |w|) of `conj(a) b` in f64, which stays accurate
@@ -43,5 +44,20 @@ impl Rng {
                 return q / l;
             }
         }
+    }
+}
+
+/// A motion with one bone turned half a turn about its x axis: the
+/// deliberately wrong export a reader's test must see as wrong.
+pub struct Flipped<'a>(pub &'a dyn posewarp::motion::Motion, pub usize);
+
+impl posewarp::motion::Motion for Flipped<'_> {
+    fn bone_count(&self) -> usize {
+        self.0.bone_count()
+    }
+    fn sample(&self, t: f32, r: &mut [Quat], tr: &mut [Option<glam::Vec3>]) -> posewarp::Result<()> {
+        self.0.sample(t, r, tr)?;
+        r[self.1] *= Quat::from_rotation_x(std::f32::consts::PI);
+        Ok(())
     }
 }
