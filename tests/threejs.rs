@@ -15,10 +15,11 @@ use posewarp::motion::{LayerMotion, Motion};
 use crate::common::Flipped;
 use crate::common::threejs::{compare, our_joints, read};
 
-/// The export's rate, and the times asked for: on frames and between them
-/// (three.js interpolates the keys as we sample: slerp between frames).
+/// The export's rate, and the frames asked for (between frames three.js
+/// slerps the file's keys, which the live motion is not: the tool's test
+/// in the CLI compares with our own reading of the file).
 const RATE: f32 = 30.0;
-const TIMES: [f32; 7] = [0.0, 0.1, 7.0 / 30.0, 0.4, 0.55, 0.8, 31.0 / 30.0];
+const FRAMES: [usize; 7] = [0, 3, 7, 12, 17, 24, 31];
 
 #[test]
 fn three_js_plays_our_gltf_at_our_joint_positions() {
@@ -37,9 +38,7 @@ fn three_js_plays_our_gltf_at_our_joint_positions() {
         path
     };
     let (good, bad) = (save("good.glb", &motion), save("bad.glb", &flipped));
-    // on frames three.js's keys are ours; between them it slerps the
-    // neighbouring frames, so we compare with the frames' slerp too
-    let on_frames: Vec<f32> = TIMES.iter().map(|t| (t * RATE).round() / RATE).collect();
+    let on_frames: Vec<f32> = FRAMES.iter().map(|&f| f as f32 / RATE).collect();
     let ours = our_joints(&skel, &motion, &on_frames);
     let (names, theirs) = read(&good, None, &on_frames, None);
     assert_eq!(names, ["crouch walk"]);
