@@ -2158,6 +2158,40 @@ pw_status pw_gltf_save_layer(const char *path,
                              const struct pw_sample_window *window);
 #endif
 
+#if defined(POSEWARP_FEATURE_IO)
+/**
+ * Bakes a live layer at fixed `weights` (one per pose), with the feet pass
+ * after it when `feet` is not NULL, over `window`, into the user's own glTF:
+ * the document at `source` is written to `path` with everything in it kept
+ * (meshes, materials, skins, node names, other animations: its JSON text
+ * and its binary chunk's bytes unchanged) and the bake added as a new
+ * animation called `name`. `skeleton`'s bones are matched by name to the
+ * joints of the document's skin 0 (load the walk with
+ * `pw_gltf_load_file` from the same file, or bring a skeleton of the same
+ * joint names). The container stays the source's (`.glb` to `.glb`,
+ * `.gltf` to `.gltf`); a `.gltf` whose buffers or images are files beside
+ * it must be written into its own folder. `source` may equal `path`: the
+ * file is replaced whole (a temporary renamed over it), or not at all.
+ *
+ * Errors: `PW_NULL_POINTER`, `PW_INVALID_ARGUMENT` (paths not UTF-8, `path`
+ * not `.glb`/`.gltf`, `name` already an animation of the document),
+ * `PW_COUNT_MISMATCH` (weights), `PW_BONE_COUNT_MISMATCH`,
+ * `PW_UNMATCHED_BONES` (a bone with no joint of its name),
+ * `PW_INVALID_SAMPLE_RATE`, `PW_NON_FINITE`, `PW_INVALID_WINDOW`,
+ * `PW_TOO_LARGE`, `PW_IO_ERROR` (also: `path` of the other container, or
+ * out of the folder of the files a `.gltf` refers to), `PW_PARSE_ERROR`.
+ */
+pw_status pw_gltf_save_layer_into(const char *source,
+                                  const char *path,
+                                  const char *name,
+                                  const struct pw_skeleton *skeleton,
+                                  const struct pw_layer *layer,
+                                  const float *weights,
+                                  size_t weight_count,
+                                  const struct pw_feet *feet,
+                                  const struct pw_sample_window *window);
+#endif
+
 /**
  * Checks a layer job's inputs as its run would, writing nothing.
  *

@@ -452,6 +452,11 @@ inline Status save_clip(const char* path, const Skeleton& skeleton, const Clip& 
 /// over `window` into a glTF 2.0 file (defined after Layer and Feet).
 Status save_layer(const char* path, const Skeleton& skeleton, const Layer& layer, Span<float> weights,
                   const Feet* feet, const pw_sample_window& window);
+/// The same bake into the user's own glTF: `source` written to `path` with
+/// everything in it kept and the bake added as the animation `name`
+/// (bones matched by name to the skin's joints; defined after Layer and Feet).
+Status save_layer_into(const char* source, const char* path, const char* name, const Skeleton& skeleton,
+                       const Layer& layer, Span<float> weights, const Feet* feet, const pw_sample_window& window);
 }  // namespace gltf
 #endif
 
@@ -1061,6 +1066,12 @@ inline Status gltf::save_layer(const char* path, const Skeleton& skeleton, const
                                const Feet* feet, const pw_sample_window& window) {
     return Status::from(pw_gltf_save_layer(path, skeleton.get(), layer.get(), weights.data(), weights.size(),
                                            feet ? feet->get() : nullptr, &window));
+}
+inline Status gltf::save_layer_into(const char* source, const char* path, const char* name,
+                                    const Skeleton& skeleton, const Layer& layer, Span<float> weights,
+                                    const Feet* feet, const pw_sample_window& window) {
+    return Status::from(pw_gltf_save_layer_into(source, path, name, skeleton.get(), layer.get(), weights.data(),
+                                                weights.size(), feet ? feet->get() : nullptr, &window));
 }
 #endif
 

@@ -39,6 +39,8 @@ mod io_bvh;
 mod io_gltf;
 #[path = "io_gltf_export.rs"]
 mod io_gltf_export;
+#[path = "io_gltf_insert.rs"]
+mod io_gltf_insert;
 #[path = "layer.rs"]
 mod layer;
 #[path = "layer_additive.rs"]

@@ -131,6 +131,8 @@ pub struct WarpArgs<'a> {
     pub feet: bool,
     pub rate: Option<f32>,
     pub output: &'a Path,
+    pub name: Option<&'a str>,
+    pub skeleton_only: bool,
     pub force: bool,
 }
 
@@ -224,10 +226,26 @@ pub fn warp(a: &WarpArgs) -> Result<(), CliError> {
         },
     };
     let rate = a.rate.unwrap_or(walk.rate);
-    output::save(a.output, s, &motion, clip.duration(), rate, a.force)?;
+    let into = walk.gltf.as_ref().filter(|g| !a.skeleton_only && output::same_container(&g.path, a.output));
+    if a.name.is_some() && into.is_none() {
+        return Err(CliError::usage(
+            "--name names the animation added to the walk's own glTF: the walk must come from a glTF file and the output be one of the same kind (.glb or .gltf), without --skeleton-only",
+        ));
+    }
+    let added = match into {
+        Some(g) => {
+            let name = a.name.map_or_else(|| format!("{} warped", g.animation), str::to_string);
+            output::save_into(&g.path, a.output, s, &g.nodes, &motion, clip.duration(), rate, &name, a.force)?;
+            format!(", added to {}'s document as \"{name}\"", g.path.display())
+        }
+        None => {
+            output::save(a.output, s, &motion, clip.duration(), rate, a.force)?;
+            String::new()
+        }
+    };
     let warped = bone_weights.iter().filter(|w| **w != 0.0).count();
     say!(
-        "wrote {}: {:.2} s at {rate:.1} Hz, {warped} of {n} bones warped{}",
+        "wrote {}: {:.2} s at {rate:.1} Hz, {warped} of {n} bones warped{}{added}",
         a.output.display(),
         clip.duration(),
         if feet.is_some() { ", feet on the ground" } else { "" }

@@ -22,6 +22,19 @@ pub struct Motion {
     pub rate: f32,
     /// The glTF animations of the file, if it is one.
     pub animations: Vec<String>,
+    /// For a glTF file: where it is and the node of each bone, so a warp
+    /// can go back into it.
+    pub gltf: Option<GltfSource>,
+}
+
+/// The glTF document a motion was read from.
+pub struct GltfSource {
+    /// The file.
+    pub path: PathBuf,
+    /// The document's node for each bone.
+    pub nodes: Vec<usize>,
+    /// The animation read (its name, or `#N` for an unnamed one).
+    pub animation: String,
 }
 
 /// Loads `spec`: `builtin:walk` (and the other built-ins), `FILE.bvh`, or
@@ -29,7 +42,14 @@ pub struct Motion {
 pub fn motion(spec: &str) -> Result<Motion, CliError> {
     if let Some(name) = spec.strip_prefix("builtin:") {
         let clip = builtin::clip(name).map_err(|e| CliError::input(format!("{spec}: {e}")))?;
-        return Ok(Motion { name: spec.into(), skeleton: builtin::skeleton(), clip, rate: 30.0, animations: vec![] });
+        return Ok(Motion {
+            name: spec.into(),
+            skeleton: builtin::skeleton(),
+            clip,
+            rate: 30.0,
+            animations: vec![],
+            gltf: None,
+        });
     }
     let (path, anim) = match spec.rsplit_once('#') {
         Some((p, a)) if is_gltf(Path::new(p)) => (PathBuf::from(p), Some(a)),
@@ -43,7 +63,7 @@ pub fn motion(spec: &str) -> Result<Motion, CliError> {
         "bvh" => {
             let b = bvh::load(&path).map_err(|e| CliError::input(e.to_string()))?;
             let rate = if b.frame_time > 0.0 { 1.0 / b.frame_time } else { 30.0 };
-            Ok(Motion { name: spec.into(), skeleton: b.skeleton, clip: b.clip, rate, animations: vec![] })
+            Ok(Motion { name: spec.into(), skeleton: b.skeleton, clip: b.clip, rate, animations: vec![], gltf: None })
         }
         "gltf" | "glb" => {
             let names = gltf::load_animation_names(&path).map_err(|e| CliError::input(e.to_string()))?;
@@ -63,7 +83,23 @@ pub fn motion(spec: &str) -> Result<Motion, CliError> {
                     if names.is_empty() { "none".to_string() } else { names.join(", ") }
                 )),
             })?;
-            Ok(Motion { name: spec.into(), skeleton: g.skeleton, clip: g.clip, rate: 30.0, animations: names })
+            let index = match which {
+                gltf::AnimationRef::Index(i) => i,
+                gltf::AnimationRef::Name(a) => names.iter().position(|n| n == a).unwrap_or(0),
+            };
+            let animation = match names.get(index) {
+                Some(n) if !n.is_empty() => n.clone(),
+                _ => format!("#{index}"),
+            };
+            let source = GltfSource { path: path.clone(), nodes: g.nodes, animation };
+            Ok(Motion {
+                name: spec.into(),
+                skeleton: g.skeleton,
+                clip: g.clip,
+                rate: 30.0,
+                animations: names,
+                gltf: Some(source),
+            })
         }
         _ => Err(CliError::input(format!("{}: not a .bvh, .gltf or .glb file (nor builtin:NAME)", path.display()))),
     }

@@ -122,9 +122,18 @@ enum Command {
         /// Output frames per second (default: the walk's).
         #[arg(long)]
         rate: Option<f32>,
-        /// Output: .bvh, .glb or .gltf.
+        /// Output: .bvh, .glb or .gltf. A walk from a glTF file written to the
+        /// same container goes back into that file's document: its meshes,
+        /// materials, skins and animations kept, the warp added as a new
+        /// animation (see --name).
         #[arg(short, long)]
         output: PathBuf,
+        /// The new animation's name in the user's glTF (default: the walk's animation's, with " warped").
+        #[arg(long)]
+        name: Option<String>,
+        /// Write the skeleton and the warp alone (a fresh document), not into the walk's glTF.
+        #[arg(long)]
+        skeleton_only: bool,
         /// Overwrite an existing output.
         #[arg(long)]
         force: bool,
@@ -276,21 +285,35 @@ fn main() -> ExitCode {
     };
     let r = match cli.command {
         Command::Info { file } => commands::info(&file),
-        Command::Warp { walk, pose, window, schedule, method, weight, mask, feet, rate, output, force } => {
-            commands::warp(&commands::WarpArgs {
-                walk: &walk,
-                pose: &pose,
-                window: window.as_deref(),
-                schedule: schedule.as_deref(),
-                method,
-                weight,
-                mask: &mask,
-                feet,
-                rate,
-                output: &output,
-                force,
-            })
-        }
+        Command::Warp {
+            walk,
+            pose,
+            window,
+            schedule,
+            method,
+            weight,
+            mask,
+            feet,
+            rate,
+            output,
+            name,
+            skeleton_only,
+            force,
+        } => commands::warp(&commands::WarpArgs {
+            walk: &walk,
+            pose: &pose,
+            window: window.as_deref(),
+            schedule: schedule.as_deref(),
+            method,
+            weight,
+            mask: &mask,
+            feet,
+            rate,
+            output: &output,
+            name: name.as_deref(),
+            skeleton_only,
+            force,
+        }),
         Command::Qa { cases, seed, markdown, gate } => qa::qa(cases, seed, markdown.as_deref(), gate),
         Command::Jog { a, b, weight, output, force } => commands::jog(&a, &b, weight, &output, force),
         Command::Gait { cycles, speed, sweep, format, plot, rate, output, force } => match (speed, sweep) {

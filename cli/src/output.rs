@@ -5,7 +5,7 @@ use std::path::Path;
 
 use glam::{Quat, Vec3};
 use posewarp::io::bvh;
-use posewarp::io::gltf_export;
+use posewarp::io::{gltf_export, gltf_insert};
 use posewarp::motion::Motion;
 use posewarp::skeleton::Skeleton;
 
@@ -41,6 +41,32 @@ pub fn save(
     };
     // the library's errors name the file already
     r.map_err(|e| CliError::input(e.to_string()))
+}
+
+/// Whether `a` and `b` are glTF files of one container (both `.glb`, or both `.gltf`).
+pub fn same_container(a: &Path, b: &Path) -> bool {
+    let c = gltf_export::Container::of(a);
+    c.is_some() && c == gltf_export::Container::of(b)
+}
+
+/// Writes the document `source` again to `path` with `motion` (bone `b` on
+/// node `nodes[b]`) baked from 0 to `end` seconds at `rate` Hz, added as
+/// the animation `name`; everything else in the document kept.
+#[allow(clippy::too_many_arguments)]
+pub fn save_into(
+    source: &Path,
+    path: &Path,
+    skeleton: &Skeleton,
+    nodes: &[usize],
+    motion: &dyn Motion,
+    end: f32,
+    rate: f32,
+    name: &str,
+    force: bool,
+) -> Result<(), CliError> {
+    check_new(path, force)?;
+    let bake = gltf_insert::Bake { skeleton, nodes, motion, start: 0.0, end, rate, name };
+    gltf_insert::save_into(source, path, &bake).map_err(|e| CliError::input(e.to_string()))
 }
 
 /// A motion from a function of time: rotations into the first buffer,

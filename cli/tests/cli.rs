@@ -9,7 +9,7 @@ use std::process::Command;
 
 use assert_cmd::cargo::CommandCargoExt;
 use glam::Quat;
-use posewarp::io::bvh;
+use posewarp::io::{bvh, gltf};
 use posewarp::{Form, Layer, LayerConfig, LiveWalk, SampleWindow};
 
 const BVH: &str = "/usr/share/assimp/models/BVH";
@@ -667,4 +667,68 @@ fn three_js_plays_what_the_tool_writes() {
     let (far, turn) = threejs::compare(&g.skeleton, &ours, &theirs);
     eprintln!("warp.glb from the tool: three.js's joints within {far:.2e} m and {turn:.2e} rad of ours");
     assert!(far <= 1e-3 && turn <= 1e-3, "{far} m, {turn} rad");
+}
+
+#[test]
+fn warp_goes_into_the_users_own_gltf() {
+    // (#30, 3) `posewarp warp hero.glb#Walk --pose hero.glb#Crouch@0.4 -o
+    // out.glb --name N`: the walk's own document written back with the warp
+    // added; its other animations, nodes and bytes kept. The user's file
+    // here has two animations, each made by the tool.
+    let d = scratch("into");
+    let p = |f: &str| d.join(f).to_str().unwrap().to_string();
+    ok(&["warp", "builtin:walk", "--pose", "builtin:stoop", "--rate", "30", "-o", &p("one.glb")]);
+    let said = ok(&[
+        "warp",
+        &format!("{}#one", p("one.glb")),
+        "--pose",
+        "builtin:crouch",
+        "-o",
+        &p("hero.glb"),
+        "--name",
+        "Crouch",
+    ]);
+    assert!(said.contains("added to") && said.contains("\"Crouch\""), "{said}");
+    assert_eq!(gltf::load_animation_names(d.join("hero.glb")).unwrap(), ["one", "Crouch"]);
+    let hero = format!("{}#one", p("hero.glb"));
+    let pose = format!("{}#Crouch@0.4", p("hero.glb"));
+    ok(&["warp", &hero, "--pose", &pose, "--feet", "-o", &p("out.glb"), "--name", "Crouched"]);
+    // the document as it was, the animation added: JSON apart from the
+    // added items, the binary chunk's old bytes
+    let parts = |f: &str| {
+        let data = std::fs::read(d.join(f)).unwrap();
+        let len = u32::from_le_bytes(data[12..16].try_into().unwrap()) as usize;
+        let json: serde_json::Value = serde_json::from_slice(&data[20..20 + len]).unwrap();
+        (json, data[28 + len..].to_vec())
+    };
+    let ((before, old_bin), (mut after, new_bin)) = (parts("hero.glb"), parts("out.glb"));
+    assert_eq!(&new_bin[..old_bin.len()], &old_bin[..]);
+    for key in ["animations", "accessors", "bufferViews"] {
+        let old = before[key].as_array().unwrap().len();
+        let tail: Vec<_> = after[key].as_array_mut().unwrap().drain(old..).collect();
+        if key == "animations" {
+            assert_eq!(tail.len(), 1);
+            assert_eq!(tail[0]["name"], "Crouched");
+        }
+    }
+    after["buffers"][0]["byteLength"] = before["buffers"][0]["byteLength"].clone();
+    assert_eq!(after, before, "the rest of the document changed");
+    // three.js plays the added animation at our own reading of it
+    let g = gltf::load(d.join("out.glb"), gltf::AnimationRef::Name("Crouched")).unwrap();
+    let times: Vec<f32> = [0usize, 4, 9, 15, 22, 30].iter().map(|&f| f as f32 / 30.0).collect();
+    let (names, theirs) = threejs::read(&d.join("out.glb"), Some("Crouched"), &times, None);
+    assert_eq!(names, ["one", "Crouch", "Crouched"]);
+    let (far, turn) = threejs::compare(&g.skeleton, &threejs::our_joints(&g.skeleton, &g.clip, &times), &theirs);
+    assert!(far <= 1e-3 && turn <= 1e-3, "{far} m, {turn} rad");
+    // refused clearly: a name taken, a container changed, --name without a glTF walk
+    let (code, _, err) = run(&["warp", &hero, "--pose", &pose, "-o", &p("x.glb"), "--name", "Crouch"]);
+    assert!(code != 0 && err.contains("already has an animation"), "{err}");
+    let (code, _, err) = run(&["warp", &hero, "--pose", &pose, "-o", &p("x.gltf"), "--name", "New"]);
+    assert!(code != 0 && err.contains("--name"), "{err}");
+    let (code, _, err) = run(&["warp", "builtin:walk", "--pose", &pose, "-o", &p("x.glb"), "--name", "New"]);
+    assert!(code != 0 && err.contains("--name"), "{err}");
+    assert!(!d.join("x.glb").exists() && !d.join("x.gltf").exists());
+    // --skeleton-only writes the fresh document as before
+    ok(&["warp", &hero, "--pose", &pose, "-o", &p("bare.glb"), "--skeleton-only"]);
+    assert_eq!(gltf::load_animation_names(d.join("bare.glb")).unwrap(), ["bare"]);
 }

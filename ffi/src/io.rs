@@ -14,7 +14,7 @@ use super::skeleton::pw_skeleton;
 use super::warping::pw_warping;
 use super::*;
 use posewarp::clip::Clip;
-use posewarp::io::{bvh, gltf, gltf_export};
+use posewarp::io::{bvh, gltf, gltf_export, gltf_insert};
 use posewarp::motion;
 use posewarp::skeleton::Skeleton;
 
@@ -353,5 +353,62 @@ pub extern "C" fn pw_gltf_save_layer(
         let motion = layer_motion(layer, weights, weight_count, feet)?;
         let w = read(window, "window")?;
         save_gltf(path, s, &motion, (w.start, w.end, w.rate))
+    })
+}
+
+/// Bakes a live layer at fixed `weights` (one per pose), with the feet pass
+/// after it when `feet` is not NULL, over `window`, into the user's own glTF:
+/// the document at `source` is written to `path` with everything in it kept
+/// (meshes, materials, skins, node names, other animations: its JSON text
+/// and its binary chunk's bytes unchanged) and the bake added as a new
+/// animation called `name`. `skeleton`'s bones are matched by name to the
+/// joints of the document's skin 0 (load the walk with
+/// `pw_gltf_load_file` from the same file, or bring a skeleton of the same
+/// joint names). The container stays the source's (`.glb` to `.glb`,
+/// `.gltf` to `.gltf`); a `.gltf` whose buffers or images are files beside
+/// it must be written into its own folder. `source` may equal `path`: the
+/// file is replaced whole (a temporary renamed over it), or not at all.
+///
+/// Errors: `PW_NULL_POINTER`, `PW_INVALID_ARGUMENT` (paths not UTF-8, `path`
+/// not `.glb`/`.gltf`, `name` already an animation of the document),
+/// `PW_COUNT_MISMATCH` (weights), `PW_BONE_COUNT_MISMATCH`,
+/// `PW_UNMATCHED_BONES` (a bone with no joint of its name),
+/// `PW_INVALID_SAMPLE_RATE`, `PW_NON_FINITE`, `PW_INVALID_WINDOW`,
+/// `PW_TOO_LARGE`, `PW_IO_ERROR` (also: `path` of the other container, or
+/// out of the folder of the files a `.gltf` refers to), `PW_PARSE_ERROR`.
+#[cfg(feature = "io")]
+#[unsafe(no_mangle)]
+#[allow(clippy::too_many_arguments)]
+pub extern "C" fn pw_gltf_save_layer_into(
+    source: *const c_char,
+    path: *const c_char,
+    name: *const c_char,
+    skeleton: *const pw_skeleton,
+    layer: *const super::layer::pw_layer,
+    weights: *const f32,
+    weight_count: usize,
+    feet: *const super::feet::pw_feet,
+    window: *const pw_sample_window,
+) -> pw_status {
+    entry!(|| {
+        let source = c_str(source, "source")?;
+        let path = gltf_path(path)?;
+        let name = c_str(name, "name")?;
+        let s = borrow(skeleton, "skeleton")?;
+        let motion = layer_motion(layer, weights, weight_count, feet)?;
+        let w = read(window, "window")?;
+        let (skin, skin_nodes) = gltf::load_skin(source)?;
+        let nodes = gltf_insert::nodes_by_name(s, &skin, &skin_nodes)?;
+        let bake = gltf_insert::Bake {
+            skeleton: s,
+            nodes: &nodes,
+            motion: &motion,
+            start: w.start,
+            end: w.end,
+            rate: w.rate,
+            name,
+        };
+        gltf_insert::save_into(source, path, &bake)?;
+        Ok(())
     })
 }

@@ -814,6 +814,44 @@ fn table() -> Vec<Row> {
         pw_gltf_save_layer: "NaN start" => PW_NON_FINITE, |f| no_file(f, "gl8.glb", |p| pw_gltf_save_layer(p, f.skel, f.layer, [1.0].as_ptr(), 1, null(), &pw_sample_window { start: f32::NAN, end: 1.0, rate: 30.0 }));
         pw_gltf_save_layer: "end before start" => PW_INVALID_WINDOW, |f| no_file(f, "gl9.glb", |p| pw_gltf_save_layer(p, f.skel, f.layer, [1.0].as_ptr(), 1, f.feet, &pw_sample_window { start: 2.0, end: 1.0, rate: 30.0 }));
         pw_gltf_save_layer: "no such folder" => PW_IO_ERROR, |f| (pw_gltf_save_layer(scratch(f, "none/x.glb").as_ptr(), f.skel, f.layer, [1.0].as_ptr(), 1, f.feet, &pw_sample_window { start: 0.0, end: 1.0, rate: 30.0 }), true);
+        pw_gltf_save_layer_into: "NULL source" => PW_NULL_POINTER, |f| no_file(f, "gi0.glb", |p| pw_gltf_save_layer_into(null(), p, c("new").as_ptr(), f.skel, f.layer, [1.0].as_ptr(), 1, null(), &pw_sample_window { start: 0.0, end: 1.0, rate: 30.0 }));
+        pw_gltf_save_layer_into: "NULL path" => PW_NULL_POINTER, |f| (pw_gltf_save_layer_into(hero(f).as_ptr(), null(), c("new").as_ptr(), f.skel, f.layer, [1.0].as_ptr(), 1, null(), &pw_sample_window { start: 0.0, end: 1.0, rate: 30.0 }), true);
+        pw_gltf_save_layer_into: "NULL name" => PW_NULL_POINTER, |f| no_file(f, "gi1.glb", |p| pw_gltf_save_layer_into(hero(f).as_ptr(), p, null(), f.skel, f.layer, [1.0].as_ptr(), 1, null(), &pw_sample_window { start: 0.0, end: 1.0, rate: 30.0 }));
+        pw_gltf_save_layer_into: "NULL skeleton" => PW_NULL_POINTER, |f| no_file(f, "gi2.glb", |p| pw_gltf_save_layer_into(hero(f).as_ptr(), p, c("new").as_ptr(), null(), f.layer, [1.0].as_ptr(), 1, null(), &pw_sample_window { start: 0.0, end: 1.0, rate: 30.0 }));
+        pw_gltf_save_layer_into: "NULL layer" => PW_NULL_POINTER, |f| no_file(f, "gi3.glb", |p| pw_gltf_save_layer_into(hero(f).as_ptr(), p, c("new").as_ptr(), f.skel, null(), [1.0].as_ptr(), 1, null(), &pw_sample_window { start: 0.0, end: 1.0, rate: 30.0 }));
+        pw_gltf_save_layer_into: "NULL weights" => PW_NULL_POINTER, |f| no_file(f, "gi4.glb", |p| pw_gltf_save_layer_into(hero(f).as_ptr(), p, c("new").as_ptr(), f.skel, f.layer, null(), 1, null(), &pw_sample_window { start: 0.0, end: 1.0, rate: 30.0 }));
+        pw_gltf_save_layer_into: "NULL window" => PW_NULL_POINTER, |f| no_file(f, "gi5.glb", |p| pw_gltf_save_layer_into(hero(f).as_ptr(), p, c("new").as_ptr(), f.skel, f.layer, [1.0].as_ptr(), 1, null(), null()));
+        pw_gltf_save_layer_into: "a .bvh path" => PW_INVALID_ARGUMENT, |f| no_file(f, "gi6.bvh", |p| pw_gltf_save_layer_into(hero(f).as_ptr(), p, c("new").as_ptr(), f.skel, f.layer, [1.0].as_ptr(), 1, null(), &pw_sample_window { start: 0.0, end: 1.0, rate: 30.0 }));
+        pw_gltf_save_layer_into: "a name the file has" => PW_INVALID_ARGUMENT, |f| no_file(f, "gi7.glb", |p| pw_gltf_save_layer_into(hero(f).as_ptr(), p, c("hero").as_ptr(), f.skel, f.layer, [1.0].as_ptr(), 1, null(), &pw_sample_window { start: 0.0, end: 1.0, rate: 30.0 }));
+        pw_gltf_save_layer_into: "two weights" => PW_COUNT_MISMATCH, |f| no_file(f, "gi8.glb", |p| pw_gltf_save_layer_into(hero(f).as_ptr(), p, c("new").as_ptr(), f.skel, f.layer, [1.0, 1.0].as_ptr(), 2, null(), &pw_sample_window { start: 0.0, end: 1.0, rate: 30.0 }));
+        pw_gltf_save_layer_into: "a skeleton of 3 of its bones" => PW_BONE_COUNT_MISMATCH, |f| {
+            let names = [c("pelvis"), c("spine"), c("chest")];
+            let ptrs = [names[0].as_ptr(), names[1].as_ptr(), names[2].as_ptr()];
+            let mut three = null_mut();
+            assert_eq!(pw_skeleton_new(ptrs.as_ptr(), [-1, 0, 1].as_ptr(), [Z, Z, Z].as_ptr(), 3, &mut three), PW_OK);
+            let r = no_file(f, "gi9.glb", |p| pw_gltf_save_layer_into(hero(f).as_ptr(), p, c("new").as_ptr(), three, f.layer, [1.0].as_ptr(), 1, null(), &pw_sample_window { start: 0.0, end: 1.0, rate: 30.0 }));
+            pw_skeleton_free(three);
+            r
+        };
+        pw_gltf_save_layer_into: "bones the file's skin lacks" => PW_UNMATCHED_BONES, |f| {
+            let names = [c("a"), c("b"), c("c")];
+            let ptrs = [names[0].as_ptr(), names[1].as_ptr(), names[2].as_ptr()];
+            let mut three = null_mut();
+            assert_eq!(pw_skeleton_new(ptrs.as_ptr(), [-1, 0, 1].as_ptr(), [Z, Z, Z].as_ptr(), 3, &mut three), PW_OK);
+            let r = no_file(f, "gia.glb", |p| pw_gltf_save_layer_into(hero(f).as_ptr(), p, c("new").as_ptr(), three, f.layer, [1.0].as_ptr(), 1, null(), &pw_sample_window { start: 0.0, end: 1.0, rate: 30.0 }));
+            pw_skeleton_free(three);
+            r
+        };
+        pw_gltf_save_layer_into: "rate 0" => PW_INVALID_SAMPLE_RATE, |f| no_file(f, "gib.glb", |p| pw_gltf_save_layer_into(hero(f).as_ptr(), p, c("new").as_ptr(), f.skel, f.layer, [1.0].as_ptr(), 1, null(), &pw_sample_window { start: 0.0, end: 1.0, rate: 0.0 }));
+        pw_gltf_save_layer_into: "NaN start" => PW_NON_FINITE, |f| no_file(f, "gic.glb", |p| pw_gltf_save_layer_into(hero(f).as_ptr(), p, c("new").as_ptr(), f.skel, f.layer, [1.0].as_ptr(), 1, null(), &pw_sample_window { start: f32::NAN, end: 1.0, rate: 30.0 }));
+        pw_gltf_save_layer_into: "end before start" => PW_INVALID_WINDOW, |f| no_file(f, "gid.glb", |p| pw_gltf_save_layer_into(hero(f).as_ptr(), p, c("new").as_ptr(), f.skel, f.layer, [1.0].as_ptr(), 1, f.feet, &pw_sample_window { start: 2.0, end: 1.0, rate: 30.0 }));
+        pw_gltf_save_layer_into: "an hour at 1 kHz" => PW_TOO_LARGE, |f| no_file(f, "gie.glb", |p| pw_gltf_save_layer_into(hero(f).as_ptr(), p, c("new").as_ptr(), f.skel, f.layer, [1.0].as_ptr(), 1, null(), &pw_sample_window { start: 0.0, end: 3600.0, rate: 1000.0 }));
+        pw_gltf_save_layer_into: "no such source" => PW_IO_ERROR, |f| no_file(f, "gif.glb", |p| pw_gltf_save_layer_into(scratch(f, "none.glb").as_ptr(), p, c("new").as_ptr(), f.skel, f.layer, [1.0].as_ptr(), 1, null(), &pw_sample_window { start: 0.0, end: 1.0, rate: 30.0 }));
+        pw_gltf_save_layer_into: "a .gltf for a .glb" => PW_IO_ERROR, |f| no_file(f, "gig.gltf", |p| pw_gltf_save_layer_into(hero(f).as_ptr(), p, c("new").as_ptr(), f.skel, f.layer, [1.0].as_ptr(), 1, null(), &pw_sample_window { start: 0.0, end: 1.0, rate: 30.0 }));
+        pw_gltf_save_layer_into: "source not glTF" => PW_PARSE_ERROR, |f| {
+            std::fs::write(f.dir.join("bad_source.glb"), "{\"asset\": 5}").unwrap();
+            no_file(f, "gih.glb", |p| pw_gltf_save_layer_into(scratch(f, "bad_source.glb").as_ptr(), p, c("new").as_ptr(), f.skel, f.layer, [1.0].as_ptr(), 1, null(), &pw_sample_window { start: 0.0, end: 1.0, rate: 30.0 }))
+        };
         pw_gltf_load_file: "NULL path" => PW_NULL_POINTER, |_f| pair(|sk, cl| pw_gltf_load_file(null(), null(), 0, sk, cl));
         pw_gltf_load_file: "NULL clip" => PW_NULL_POINTER, |_f| probe(hs(), |o| pw_gltf_load_file(glb().as_ptr(), null(), 0, o, null_mut()));
         pw_gltf_load_file: "path not UTF-8" => PW_INVALID_ARGUMENT, |_f| pair(|sk, cl| pw_gltf_load_file(BAD_UTF8.as_ptr(), null(), 0, sk, cl));
@@ -1339,6 +1377,21 @@ fn skeleton_probe(names: &[&str], parents: &[i32], offsets: &[pw_vec3]) -> (pw_s
     let owned: Vec<Vec<c_char>> = names.iter().map(|n| c(n)).collect();
     let ptrs: Vec<*const c_char> = owned.iter().map(|n| n.as_ptr()).collect();
     probe(hs(), |o| pw_skeleton_new(ptrs.as_ptr(), parents.as_ptr(), offsets.as_ptr(), names.len(), o))
+}
+
+/// A `.glb` of the built-in skeleton with one animation ("hero"), written
+/// once into the fixture's folder through the C ABI: the user's file rows
+/// of `pw_gltf_save_layer_into` write into.
+fn hero(f: &Fx) -> Vec<c_char> {
+    let p = f.dir.join("hero.glb");
+    if !p.exists() {
+        let w = pw_sample_window { start: 0.0, end: 1.0, rate: 30.0 };
+        assert_eq!(
+            pw_gltf_save_layer(scratch(f, "hero.glb").as_ptr(), f.skel, f.layer, [0.0].as_ptr(), 1, null(), &w),
+            pw_status::PW_OK
+        );
+    }
+    scratch(f, "hero.glb")
 }
 
 fn glb() -> Vec<c_char> {

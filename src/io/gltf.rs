@@ -244,12 +244,30 @@ pub fn animation_names(data: &[u8], file: &str) -> Result<Vec<String>> {
     })
 }
 
+/// The document parsed and validated as this loader reads it (its indices
+/// checked), for what edits it ([`super::gltf_insert`]).
+pub(crate) fn document(data: &[u8], file: &str) -> Result<gltf::Document> {
+    contained(file, || {
+        let g = from_slice(data, file)?;
+        check_indices(g.document.as_json(), file)?;
+        Ok(g.document)
+    })
+}
+
 /// Reads the file at `path` and loads `animation` (see [`parse`]).
 pub fn load(path: impl AsRef<Path>, animation: AnimationRef) -> Result<GltfMotion> {
     let path = path.as_ref();
     let name = path.display().to_string();
     let data = std::fs::read(path).map_err(|e| Error::Io { file: name.clone(), message: e.to_string() })?;
     parse(&data, &name, path.parent(), animation)
+}
+
+/// Skin 0 of the file at `path` and each bone's node (see [`parse_skin`]).
+pub fn load_skin(path: impl AsRef<Path>) -> Result<(Skeleton, Vec<usize>)> {
+    let path = path.as_ref();
+    let name = path.display().to_string();
+    let data = std::fs::read(path).map_err(|e| Error::Io { file: name.clone(), message: e.to_string() })?;
+    parse_skin(&data, &name, path.parent())
 }
 
 /// Names of the animations in the file at `path`.
@@ -309,10 +327,17 @@ fn check_indices(json: &gltf::json::Root, f: &str) -> Result<()> {
     Ok(())
 }
 
-fn parse_inner(data: &[u8], file: &str, base_dir: Option<&Path>, animation: AnimationRef) -> Result<GltfMotion> {
-    let doc = open(data, file, base_dir)?;
+/// Skin 0 as a skeleton: the skeleton, its bones' nodes (parents first), the
+/// bone of each joint node, and the joints' rest transforms.
+struct Skin {
+    skeleton: Skeleton,
+    order: Vec<usize>,
+    bone_of: HashMap<usize, usize>,
+    rest: Vec<(Vec3, Quat)>,
+}
+
+fn skin_of(doc: &Doc) -> Result<Skin> {
     let f = doc.file.as_str();
-    check_indices(doc.gltf.as_json(), f)?;
     let skin = doc.gltf.skins().next().ok_or_else(|| perr(f, "skins", "the file has no skin"))?;
     let joints: Vec<usize> = skin.joints().map(|n| n.index()).collect();
     if joints.is_empty() {
@@ -446,6 +471,32 @@ fn parse_inner(data: &[u8], file: &str, base_dir: Option<&Path>, animation: Anim
         order.iter().map(|j| jparent[j].map(|p| bone_of[&p])).collect(),
         rest.iter().map(|(t, _)| *t).collect(),
     )?;
+
+    Ok(Skin { skeleton, order, bone_of, rest })
+}
+
+/// Skin 0 of the glTF or GLB bytes `data` as a skeleton, with the node of
+/// each bone: what an animation for that skeleton targets (the document
+/// need have no animation). External buffers are read from `base_dir`, as
+/// [`parse`] reads them.
+pub fn parse_skin(data: &[u8], file: &str, base_dir: Option<&Path>) -> Result<(Skeleton, Vec<usize>)> {
+    contained(file, || {
+        let doc = open_checked(data, file, base_dir)?;
+        let skin = skin_of(&doc)?;
+        Ok((skin.skeleton, skin.order))
+    })
+}
+
+fn open_checked(data: &[u8], file: &str, base_dir: Option<&Path>) -> Result<Doc> {
+    let doc = open(data, file, base_dir)?;
+    check_indices(doc.gltf.as_json(), file)?;
+    Ok(doc)
+}
+
+fn parse_inner(data: &[u8], file: &str, base_dir: Option<&Path>, animation: AnimationRef) -> Result<GltfMotion> {
+    let doc = open_checked(data, file, base_dir)?;
+    let f = doc.file.as_str();
+    let Skin { skeleton, order, bone_of, rest } = skin_of(&doc)?;
 
     let anim = match animation {
         AnimationRef::Index(i) => doc.gltf.animations().nth(i).ok_or_else(|| Error::IndexOutOfRange {

@@ -59,54 +59,10 @@ pub fn write(
     name: &str,
     container: Container,
 ) -> Result<Vec<u8>> {
-    let (window, frames) = export_frames(skeleton, motion, start, end, rate, MAX_FRAMES)?;
     let n = skeleton.bone_count();
-    let times: Vec<f32> = (0..frames).map(|k| window.time_of(k).min(end.max(start)) - start).collect();
-    // sample every frame
-    let mut rot = vec![Quat::IDENTITY; n];
-    let mut tr = vec![None; n];
-    let mut rotations = vec![Vec::with_capacity(frames); n];
-    let mut translations: Vec<Vec<Vec3>> = vec![Vec::new(); n];
-    for (k, &t) in times.iter().enumerate() {
-        motion.sample(t + start, &mut rot, &mut tr)?;
-        for b in 0..n {
-            let mut q = rot[b].normalize();
-            if !q.is_finite() {
-                return Err(Error::NonFinite { what: format!("rotation of bone {b} at {t} s") });
-            }
-            if let Some(&p) = rotations[b].last() {
-                if q.dot(p) < 0.0 {
-                    q = -q;
-                }
-            }
-            rotations[b].push(q);
-            if k == 0 || !translations[b].is_empty() {
-                if let Some(p) = tr[b] {
-                    translations[b].push(p);
-                }
-            }
-        }
-    }
-    for (b, t) in translations.iter_mut().enumerate() {
-        if t.len() != frames {
-            t.clear(); // a bone translated on some frames only keeps its rest offset
-        } else if !t.iter().all(|p| p.is_finite()) {
-            return Err(Error::NonFinite { what: format!("translation of bone {b}") });
-        }
-    }
-
+    let frames = sample(skeleton, motion, start, end, rate)?;
     let mut doc = Document::default();
-    let time_acc = doc.floats(&times, "SCALAR", true);
-    let rot_acc: Vec<usize> = rotations
-        .iter()
-        .map(|r| doc.floats(&r.iter().flat_map(|q| q.to_array()).collect::<Vec<_>>(), "VEC4", false))
-        .collect();
-    let tr_acc: Vec<Option<usize>> = translations
-        .iter()
-        .map(|t| {
-            (!t.is_empty()).then(|| doc.floats(&t.iter().flat_map(|p| p.to_array()).collect::<Vec<_>>(), "VEC3", false))
-        })
-        .collect();
+    let keys = frames.add_to(&mut doc);
     // the rest pose's global transforms, and their inverses for the skin
     let mut rest = vec![Mat4::IDENTITY; n];
     for b in 0..n {
@@ -133,8 +89,8 @@ pub fn write(
         if b > 0 {
             j += ",";
         }
-        let t = tr_acc[b].map_or(skeleton.offsets()[b], |_| translations[b][0]);
-        let q = rotations[b][0];
+        let t = frames.translations[b].first().copied().unwrap_or(skeleton.offsets()[b]);
+        let q = frames.rotations[b][0];
         let _ = write!(
             j,
             "{{\"name\":{},\"translation\":[{},{},{}],\"rotation\":[{},{},{},{}]",
@@ -167,27 +123,8 @@ pub fn write(
         j,
         "\"meshes\":[{{\"primitives\":[{{\"attributes\":{{\"POSITION\":{pos_acc},\"JOINTS_0\":{joints_acc},\"WEIGHTS_0\":{weights_acc}}}}}]}}],"
     );
-    // the animation
-    let (mut samplers, mut channels) = (Vec::new(), Vec::new());
-    for b in 0..n {
-        samplers.push(format!("{{\"input\":{time_acc},\"output\":{},\"interpolation\":\"LINEAR\"}}", rot_acc[b]));
-        channels
-            .push(format!("{{\"sampler\":{},\"target\":{{\"node\":{b},\"path\":\"rotation\"}}}}", samplers.len() - 1));
-        if let Some(a) = tr_acc[b] {
-            samplers.push(format!("{{\"input\":{time_acc},\"output\":{a},\"interpolation\":\"LINEAR\"}}"));
-            channels.push(format!(
-                "{{\"sampler\":{},\"target\":{{\"node\":{b},\"path\":\"translation\"}}}}",
-                samplers.len() - 1
-            ));
-        }
-    }
-    let _ = write!(
-        j,
-        "\"animations\":[{{\"name\":{},\"samplers\":[{}],\"channels\":[{}]}}],",
-        json_string(name),
-        samplers.join(","),
-        channels.join(",")
-    );
+    let nodes: Vec<usize> = (0..n).collect();
+    let _ = write!(j, "\"animations\":[{}],", keys.animation_json(name, &nodes));
     j += &doc.accessors_json();
     let bin = doc.bin;
     Ok(match container {
@@ -225,12 +162,124 @@ pub fn save(
     atomic::write_file(path, &bytes)
 }
 
+/// Every frame of a bake: the times (from 0), each bone's rotations (unit,
+/// sign-continuous frame to frame) and translations (empty for a bone that
+/// keeps its rest offset).
+pub(crate) struct Frames {
+    pub(crate) times: Vec<f32>,
+    pub(crate) rotations: Vec<Vec<Quat>>,
+    pub(crate) translations: Vec<Vec<Vec3>>,
+}
+
+/// `motion` on `skeleton` at `rate` Hz from `start` to `end` inclusive.
+pub(crate) fn sample(skeleton: &Skeleton, motion: &dyn Motion, start: f32, end: f32, rate: f32) -> Result<Frames> {
+    let (window, frames) = export_frames(skeleton, motion, start, end, rate, MAX_FRAMES)?;
+    let n = skeleton.bone_count();
+    let times: Vec<f32> = (0..frames).map(|k| window.time_of(k).min(end.max(start)) - start).collect();
+    // sample every frame
+    let mut rot = vec![Quat::IDENTITY; n];
+    let mut tr = vec![None; n];
+    let mut rotations = vec![Vec::with_capacity(frames); n];
+    let mut translations: Vec<Vec<Vec3>> = vec![Vec::new(); n];
+    for (k, &t) in times.iter().enumerate() {
+        motion.sample(t + start, &mut rot, &mut tr)?;
+        for b in 0..n {
+            let mut q = rot[b].normalize();
+            if !q.is_finite() {
+                return Err(Error::NonFinite { what: format!("rotation of bone {b} at {t} s") });
+            }
+            if let Some(&p) = rotations[b].last() {
+                if q.dot(p) < 0.0 {
+                    q = -q;
+                }
+            }
+            rotations[b].push(q);
+            if k == 0 || !translations[b].is_empty() {
+                if let Some(p) = tr[b] {
+                    translations[b].push(p);
+                }
+            }
+        }
+    }
+    for (b, t) in translations.iter_mut().enumerate() {
+        if t.len() != frames {
+            t.clear(); // a bone translated on some frames only keeps its rest offset
+        } else if !t.iter().all(|p| p.is_finite()) {
+            return Err(Error::NonFinite { what: format!("translation of bone {b}") });
+        }
+    }
+
+    Ok(Frames { times, rotations, translations })
+}
+
+/// The accessors a bake's frames were written to.
+pub(crate) struct Keys {
+    time: usize,
+    rotation: Vec<usize>,
+    translation: Vec<Option<usize>>,
+}
+
+impl Frames {
+    /// Writes the frames' data to `doc`.
+    pub(crate) fn add_to(&self, doc: &mut Document) -> Keys {
+        let time = doc.floats(&self.times, "SCALAR", true);
+        let rotation = self
+            .rotations
+            .iter()
+            .map(|r| doc.floats(&r.iter().flat_map(|q| q.to_array()).collect::<Vec<_>>(), "VEC4", false))
+            .collect();
+        let translation = self
+            .translations
+            .iter()
+            .map(|t| {
+                (!t.is_empty())
+                    .then(|| doc.floats(&t.iter().flat_map(|p| p.to_array()).collect::<Vec<_>>(), "VEC3", false))
+            })
+            .collect();
+        Keys { time, rotation, translation }
+    }
+}
+
+impl Keys {
+    /// One animation named `name`: a LINEAR rotation channel per bone and a
+    /// translation channel per translated bone, bone `b` on node `nodes[b]`.
+    pub(crate) fn animation_json(&self, name: &str, nodes: &[usize]) -> String {
+        let (mut samplers, mut channels) = (Vec::new(), Vec::new());
+        let time = self.time;
+        for (b, &node) in nodes.iter().enumerate() {
+            let tracks = [(Some(self.rotation[b]), "rotation"), (self.translation[b], "translation")];
+            for (acc, path) in tracks {
+                if let Some(a) = acc {
+                    samplers.push(format!("{{\"input\":{time},\"output\":{a},\"interpolation\":\"LINEAR\"}}"));
+                    channels.push(format!(
+                        "{{\"sampler\":{},\"target\":{{\"node\":{node},\"path\":\"{path}\"}}}}",
+                        samplers.len() - 1
+                    ));
+                }
+            }
+        }
+        format!(
+            "{{\"name\":{},\"samplers\":[{}],\"channels\":[{}]}}",
+            json_string(name),
+            samplers.join(","),
+            channels.join(",")
+        )
+    }
+}
+
 /// The binary buffer and the accessors into it, built as data is added.
+/// Into a document that has some already (see [`super::gltf_insert`]): the
+/// data goes to buffer `buffer` from byte `base`, and the views and
+/// accessors are numbered after the document's own.
 #[derive(Default)]
-struct Document {
-    bin: Vec<u8>,
-    views: Vec<String>,
-    accessors: Vec<String>,
+pub(crate) struct Document {
+    pub(crate) bin: Vec<u8>,
+    pub(crate) views: Vec<String>,
+    pub(crate) accessors: Vec<String>,
+    pub(crate) buffer: usize,
+    pub(crate) base: usize,
+    pub(crate) first_view: usize,
+    pub(crate) first_accessor: usize,
 }
 
 impl Document {
@@ -270,12 +319,16 @@ impl Document {
         while self.bin.len() % 4 != 0 {
             self.bin.push(0);
         }
-        self.views.push(format!("{{\"buffer\":0,\"byteOffset\":{offset},\"byteLength\":{len}}}"));
+        self.views.push(format!(
+            "{{\"buffer\":{},\"byteOffset\":{},\"byteLength\":{len}}}",
+            self.buffer,
+            self.base + offset
+        ));
         self.accessors.push(format!(
             "{{\"bufferView\":{},\"componentType\":{component},\"count\":{count},\"type\":\"{kind}\"{extra}}}",
-            self.views.len() - 1
+            self.first_view + self.views.len() - 1
         ));
-        self.accessors.len() - 1
+        self.first_accessor + self.accessors.len() - 1
     }
 
     fn accessors_json(&self) -> String {
@@ -294,7 +347,7 @@ fn components(kind: &str) -> usize {
 }
 
 /// A GLB file: header, JSON chunk (space padded), BIN chunk (zero padded).
-fn glb(mut json: Vec<u8>, mut bin: Vec<u8>) -> Vec<u8> {
+pub(crate) fn glb(mut json: Vec<u8>, mut bin: Vec<u8>) -> Vec<u8> {
     while json.len() % 4 != 0 {
         json.push(b' ');
     }
@@ -321,7 +374,7 @@ fn num(x: f32) -> String {
 }
 
 /// `s` as a JSON string literal.
-fn json_string(s: &str) -> String {
+pub(crate) fn json_string(s: &str) -> String {
     let mut out = String::with_capacity(s.len() + 2);
     out.push('"');
     for c in s.chars() {

@@ -9,3 +9,4 @@ pub mod atomic;
 pub mod bvh;
 pub mod gltf;
 pub mod gltf_export;
+pub mod gltf_insert;

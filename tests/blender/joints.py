@@ -1,8 +1,10 @@
-# Run by Blender: blender -b --factory-startup --python joints.py -- FILE OUT.json RATE FRAMES
+# Run by Blender: blender -b --factory-startup --python joints.py -- FILE OUT.json RATE FRAMES [ACTION]
 # Imports FILE (.bvh or .glb/.gltf) with Blender's own importer, and writes
 # every bone's head in the world at each of FRAMES frames (0-based sample
 # indices at RATE Hz), keyed by bone name, for the posewarp test to compare
-# with its own forward kinematics. Blender is Z-up; posewarp's files are
+# with its own forward kinematics; with ACTION (a glTF animation's name),
+# that animation is played, and each skinned mesh's deformed bounds are
+# written too. Blender is Z-up; posewarp's files are
 # Y-up: the importers convert, and the positions are written as Blender has
 # them (the test maps the axes back).
 import json
@@ -12,6 +14,7 @@ import bpy
 
 argv = sys.argv[sys.argv.index("--") + 1:]
 path, out, rate, frames = argv[0], argv[1], float(argv[2]), [int(f) for f in argv[3].split(",")]
+wanted = argv[4] if len(argv) > 4 else None
 
 scene = bpy.context.scene
 scene.render.fps = int(round(rate))
@@ -42,6 +45,14 @@ else:
     bpy.ops.import_scene.gltf(filepath=path)
     first = None
 arm = next(o for o in scene.objects if o.type == "ARMATURE")
+if wanted is not None:
+    # the importer names an action after its animation (and, in some
+    # versions, the armature after an underscore)
+    named = [a for a in bpy.data.actions if a.name == wanted or a.name.startswith(wanted + "_")]
+    if not named:
+        raise SystemExit("no action %r among %r" % (wanted, [a.name for a in bpy.data.actions]))
+    arm.animation_data_create()
+    arm.animation_data.action = named[0]
 if first is None:
     # the glTF importer puts time 0 on the scene's frame of 0 s
     action = arm.animation_data.action if arm.animation_data else None
@@ -52,5 +63,16 @@ for f in frames:
     bpy.context.view_layer.update()
     mw = arm.matrix_world
     result["frames"][str(f)] = {b.name: list(mw @ b.head) for b in arm.pose.bones}
+    if wanted is not None:
+        graph = bpy.context.evaluated_depsgraph_get()
+        boxes = []
+        for o in scene.objects:
+            if o.type == "MESH" and any(m.type == "ARMATURE" for m in o.modifiers):
+                e = o.evaluated_get(graph)
+                mesh = e.to_mesh()
+                pts = [e.matrix_world @ v.co for v in mesh.vertices]
+                boxes.append([[min(p[i] for p in pts) for i in range(3)], [max(p[i] for p in pts) for i in range(3)]])
+                e.to_mesh_clear()
+        result.setdefault("skinned", {})[str(f)] = boxes
 with open(out, "w") as fh:
     json.dump(result, fh)

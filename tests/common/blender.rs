@@ -25,7 +25,22 @@ pub fn blender() -> PathBuf {
 }
 
 /// Blender's bone heads at [`FRAMES`] for `file`, in Blender's Z-up world.
-pub fn blender_heads(file: &Path) -> Vec<std::collections::HashMap<String, Vec3>> {
+pub fn blender_heads(file: &Path) -> Heads {
+    run(file, None).0
+}
+
+/// Bone heads by name, one map a frame.
+pub type Heads = Vec<std::collections::HashMap<String, Vec3>>;
+/// Each skinned mesh's bounds (min, max), one list a frame.
+pub type Boxes = Vec<Vec<(Vec3, Vec3)>>;
+
+/// The same with the glTF animation `action` played, and each skinned
+/// mesh's deformed bounds (min, max) at each frame, Z-up.
+pub fn blender_action(file: &Path, action: &str) -> (Heads, Boxes) {
+    run(file, Some(action))
+}
+
+fn run(file: &Path, action: Option<&str>) -> (Heads, Boxes) {
     let out = file.with_extension("json");
     // (from the core's manifest directory, or the FFI crate's beside it)
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
@@ -34,16 +49,18 @@ pub fn blender_heads(file: &Path) -> Vec<std::collections::HashMap<String, Vec3>
         .find(|p| p.is_file())
         .expect("tests/blender/joints.py");
     let frames: Vec<String> = FRAMES.iter().map(|f| f.to_string()).collect();
-    let run = Command::new(blender())
-        .args(["-b", "--factory-startup", "-noaudio", "--python-exit-code", "1", "--python"])
+    let mut cmd = Command::new(blender());
+    cmd.args(["-b", "--factory-startup", "-noaudio", "--python-exit-code", "1", "--python"])
         .arg(&script)
         .arg("--")
         .arg(file)
         .arg(&out)
         .arg(RATE.to_string())
-        .arg(frames.join(","))
-        .output()
-        .expect("blender runs");
+        .arg(frames.join(","));
+    if let Some(a) = action {
+        cmd.arg(a);
+    }
+    let run = cmd.output().expect("blender runs");
     assert!(
         run.status.success(),
         "blender failed on {}:\n{}\n{}",
@@ -53,21 +70,26 @@ pub fn blender_heads(file: &Path) -> Vec<std::collections::HashMap<String, Vec3>
     );
     let text = std::fs::read_to_string(&out).expect("blender wrote the joints");
     let v: serde_json::Value = serde_json::from_str(&text).unwrap();
-    FRAMES
+    let vec = |p: &serde_json::Value| {
+        let a = p.as_array().unwrap();
+        let c = |i: usize| a[i].as_f64().unwrap() as f32;
+        Vec3::new(c(0), c(1), c(2))
+    };
+    let heads = FRAMES
         .iter()
         .map(|f| {
-            v["frames"][f.to_string()]
-                .as_object()
-                .unwrap()
-                .iter()
-                .map(|(name, p)| {
-                    let a = p.as_array().unwrap();
-                    let c = |i: usize| a[i].as_f64().unwrap() as f32;
-                    (name.clone(), Vec3::new(c(0), c(1), c(2)))
-                })
-                .collect()
+            v["frames"][f.to_string()].as_object().unwrap().iter().map(|(name, p)| (name.clone(), vec(p))).collect()
         })
-        .collect()
+        .collect();
+    let skinned = FRAMES
+        .iter()
+        .map(|f| {
+            v["skinned"][f.to_string()]
+                .as_array()
+                .map_or(Vec::new(), |boxes| boxes.iter().map(|b| (vec(&b[0]), vec(&b[1]))).collect())
+        })
+        .collect();
+    (heads, skinned)
 }
 
 /// Our joints at [`FRAMES`] by forward kinematics of `motion`, in Blender's

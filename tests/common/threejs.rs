@@ -9,13 +9,13 @@ use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use glam::Vec3;
+use glam::{Quat, Vec3};
 
 /// One time's reading: every named node's world position, and each skinned
 /// mesh's bounds (min, max) as the skin deforms it.
 pub struct Reading {
-    /// Named nodes' world positions (three.js is Y-up, as posewarp is).
-    pub joints: HashMap<String, Vec3>,
+    /// Named nodes' world positions (three.js is Y-up, as posewarp is) and rotations.
+    pub joints: HashMap<String, (Vec3, Quat)>,
     /// Each skinned mesh's deformed vertices' bounds.
     pub skinned: Vec<(Vec3, Vec3)>,
 }
@@ -103,16 +103,28 @@ pub fn read(glb: &Path, clip: Option<&str>, times: &[f32], shot: Option<&Path>) 
         .unwrap()
         .iter()
         .map(|f| Reading {
-            joints: f["joints"].as_object().unwrap().iter().map(|(n, p)| (n.clone(), vec(p))).collect(),
+            joints: f["joints"]
+                .as_object()
+                .unwrap()
+                .iter()
+                .map(|(n, p)| {
+                    let c = |i: usize| p[i].as_f64().unwrap() as f32;
+                    (n.clone(), (vec(p), Quat::from_xyzw(c(3), c(4), c(5), c(6))))
+                })
+                .collect(),
             skinned: f["skinned"].as_array().unwrap().iter().map(|b| (vec(&b[0]), vec(&b[1]))).collect(),
         })
         .collect();
     (names, readings)
 }
 
-/// Our joints at `times` by forward kinematics of `motion` (Y-up, as three.js).
-pub fn our_joints(skel: &posewarp::Skeleton, motion: &dyn posewarp::motion::Motion, times: &[f32]) -> Vec<Vec<Vec3>> {
-    use glam::Quat;
+/// Our joints at `times` by forward kinematics of `motion` (Y-up, as
+/// three.js): each bone's position and rotation in the model's space.
+pub fn our_joints(
+    skel: &posewarp::Skeleton,
+    motion: &dyn posewarp::motion::Motion,
+    times: &[f32],
+) -> Vec<Vec<(Vec3, Quat)>> {
     use posewarp::skeleton::ModelTransform;
     let n = skel.bone_count();
     let (mut rot, mut tr) = (vec![Quat::IDENTITY; n], vec![None; n]);
@@ -123,14 +135,15 @@ pub fn our_joints(skel: &posewarp::Skeleton, motion: &dyn posewarp::motion::Moti
         .map(|&t| {
             motion.sample(t, &mut rot, &mut tr).unwrap();
             skel.joint_positions_from(&rot, tr[0], &mut scratch, &mut j).unwrap();
-            j.clone()
+            scratch.iter().map(|m| (m.position, m.rotation)).collect()
         })
         .collect()
 }
 
-/// The largest distance and bone-direction angle (rad) between three.js's
-/// joints and ours, over every time and every bone of `skel`.
-pub fn compare(skel: &posewarp::Skeleton, ours: &[Vec<Vec3>], theirs: &[Reading]) -> (f32, f32) {
+/// The largest distance and angle (rad: each bone's direction from its
+/// parent, and its rotation) between three.js's joints and ours, over every
+/// time and every bone of `skel`.
+pub fn compare(skel: &posewarp::Skeleton, ours: &[Vec<(Vec3, Quat)>], theirs: &[Reading]) -> (f32, f32) {
     let (mut far, mut turn) = (0.0f32, 0.0f32);
     for (o, t) in ours.iter().zip(theirs) {
         let at = |b: usize| {
@@ -138,9 +151,11 @@ pub fn compare(skel: &posewarp::Skeleton, ours: &[Vec<Vec3>], theirs: &[Reading]
             *t.joints.get(name).unwrap_or_else(|| panic!("three.js has no node {name}: {:?}", t.joints.keys()))
         };
         for b in 0..skel.bone_count() {
-            far = far.max((at(b) - o[b]).length());
+            far = far.max((at(b).0 - o[b].0).length());
+            let (q, r) = (at(b).1.as_dquat(), o[b].1.as_dquat());
+            turn = turn.max((2.0 * (q.conjugate() * r).xyz().length().atan2((q.dot(r)).abs())) as f32);
             if let Some(parent) = skel.parents()[b] {
-                let (a, c) = (at(b) - at(parent), o[b] - o[parent]);
+                let (a, c) = (at(b).0 - at(parent).0, o[b].0 - o[parent].0);
                 if a.length() > 1e-4 && c.length() > 1e-4 {
                     turn = turn.max(super::blender::direction_angle(a, c));
                 }

@@ -353,6 +353,21 @@ int every_wrapper_checks() {
     EXPECT(gltf::save_layer(glb.c_str(), skel, cl, {1.0f}, &feet.value(), {0.0f, 2.2f, 30.0f}).ok());
     EXPECT(fails_with(gltf::save_layer(glb.c_str(), skel, cl, {1.0f}, nullptr, {2.0f, 1.0f, 30.0f}),
                       PW_INVALID_WINDOW));
+    // into the user's own file: the document kept, the bake added by name
+    {
+        std::string into = std::string(dir ? dir : ".") + "/cpp_hpp_into.glb";
+        EXPECT(gltf::save_layer_into(glb.c_str(), into.c_str(), "crouched", skel, cl, {0.5f}, &feet.value(),
+                                     {0.0f, 1.0f, 30.0f})
+                   .ok());
+        EXPECT(gltf::animation_count(into.c_str()).value() == 2);
+        EXPECT(gltf::animation_name(into.c_str(), 1).value() == "crouched");
+        auto added = gltf::load_file(into.c_str(), "crouched");
+        EXPECT(added.ok() && added.value().skeleton.name(13).value() == skel.name(13).value());
+        EXPECT(fails_with(gltf::save_layer_into(into.c_str(), into.c_str(), "crouched", skel, cl, {0.5f}, nullptr,
+                                                {0.0f, 1.0f, 30.0f}),
+                          PW_INVALID_ARGUMENT));
+        EXPECT(gltf::animation_count(into.c_str()).value() == 2);  // the refused save changed nothing
+    }
 #endif
     // the gait set: walk and run blended in step by speed
     {
