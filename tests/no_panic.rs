@@ -10,7 +10,7 @@ mod data;
 use std::sync::Mutex;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
-use posewarp::io::{bvh, gltf};
+use posewarp::io::{bvh, gltf, gltf_insert};
 use serde_json::{Value, json};
 
 static PANICS: AtomicUsize = AtomicUsize::new(0);
@@ -105,8 +105,26 @@ fn mutated_gltf_and_bvh_files_never_panic() {
     let docs = mutations(&doc);
     assert!(docs.len() > 2000, "{} mutations", docs.len());
     let (mut ok, mut refused) = (0, 0);
+    // writing into the document too (#30, 3): never a panic, and what is
+    // written reads back with the animation added
+    let skin = gltf::parse(&text, "simple_skin.gltf", None, gltf::AnimationRef::Index(0)).unwrap();
+    let bake = gltf_insert::Bake {
+        skeleton: &skin.skeleton,
+        nodes: &skin.nodes,
+        motion: &skin.clip,
+        start: 0.0,
+        end: 1.0,
+        rate: 10.0,
+        name: "pw",
+    };
+    let mut written = 0;
     for d in &docs {
         let bytes = serde_json::to_vec(d).unwrap();
+        if let Ok(out) = gltf_insert::insert(&bytes, "mutated.gltf", &bake) {
+            written += 1;
+            let names = gltf::animation_names(&out, "written.gltf").unwrap();
+            assert_eq!(names.last().map(String::as_str), Some("pw"), "{}", String::from_utf8_lossy(&out));
+        }
         for anim in [gltf::AnimationRef::Index(0), gltf::AnimationRef::Index(1), gltf::AnimationRef::Name("x")] {
             match gltf::parse(&bytes, "mutated.gltf", None, anim) {
                 Ok(_) => ok += 1,
@@ -129,4 +147,5 @@ fn mutated_gltf_and_bvh_files_never_panic() {
     let n = PANICS.load(Ordering::SeqCst);
     assert_eq!(n, 0, "{n} panics (each would print to the host's stderr); the first: {}", FIRST.lock().unwrap());
     assert!(ok > 0 && refused > 0, "ok {ok}, refused {refused}");
+    assert!(written > 1000, "{written} of {} mutated documents written into", docs.len());
 }
