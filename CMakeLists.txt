@@ -106,10 +106,44 @@ if(CMAKE_SYSTEM_NAME STREQUAL "Linux")
 endif()
 add_dependencies(posewarp posewarp_cargo)
 
+# ---- the shared library: the same archive linked whole into libposewarp.so ----
+# (the same header; SONAME libposewarp.so.MAJOR.MINOR, one series per minor
+# version while 0.x; only the pw_* functions exported, each with the symbol
+# version POSEWARP_MAJOR.MINOR: cmake/posewarp.map.in). abi/ holds the
+# exported symbols and the ABI baseline the ctests abi_symbols and abi_gate
+# check it against.
+option(POSEWARP_BUILD_SHARED "Build and install libposewarp.so beside libposewarp.a" ON)
+set(POSEWARP_SOVERSION "${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}")
+set(POSEWARP_SONAME "${CMAKE_SHARED_LIBRARY_PREFIX}posewarp${CMAKE_SHARED_LIBRARY_SUFFIX}.${POSEWARP_SOVERSION}")
+if(POSEWARP_BUILD_SHARED)
+  if(NOT CMAKE_SYSTEM_NAME STREQUAL "Linux")
+    message(FATAL_ERROR "POSEWARP_BUILD_SHARED links the archive with GNU ld's --whole-archive and a version script: Linux only (set it OFF)")
+  endif()
+  configure_file(cmake/posewarp.map.in "${CMAKE_BINARY_DIR}/posewarp.map" @ONLY)
+  file(WRITE "${CMAKE_BINARY_DIR}/posewarp_shared.c" "/* no code of its own: libposewarp.a linked whole */\n")
+  add_library(posewarp_shared SHARED "${CMAKE_BINARY_DIR}/posewarp_shared.c")
+  add_library(posewarp::shared ALIAS posewarp_shared)
+  set_target_properties(posewarp_shared PROPERTIES
+    OUTPUT_NAME posewarp
+    VERSION ${PROJECT_VERSION}
+    SOVERSION ${POSEWARP_SOVERSION}
+    LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib"
+    LINK_DEPENDS "${POSEWARP_LIB};${CMAKE_BINARY_DIR}/posewarp.map")
+  target_link_options(posewarp_shared PRIVATE
+    "LINKER:--whole-archive" "${POSEWARP_LIB}" "LINKER:--no-whole-archive"
+    "LINKER:--version-script=${CMAKE_BINARY_DIR}/posewarp.map" "LINKER:--gc-sections" "LINKER:-z,defs")
+  target_link_libraries(posewarp_shared PRIVATE gcc_s util rt Threads::Threads m dl)
+  target_include_directories(posewarp_shared INTERFACE "${CMAKE_CURRENT_SOURCE_DIR}/include")
+  target_compile_definitions(posewarp_shared INTERFACE ${POSEWARP_DEFINES})
+  add_dependencies(posewarp_shared posewarp_cargo)
+  install(TARGETS posewarp_shared LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+endif()
+
 # ---- install: library, header, CMake package, pkg-config ----
 install(FILES "${POSEWARP_LIB}" DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(FILES include/posewarp.h include/posewarp.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(FILES include/posewarp/instinct.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/posewarp)
+set(POSEWARP_SHARED_FILE "${CMAKE_SHARED_LIBRARY_PREFIX}posewarp${CMAKE_SHARED_LIBRARY_SUFFIX}.${PROJECT_VERSION}")
 configure_package_config_file(cmake/posewarpConfig.cmake.in
   "${CMAKE_BINARY_DIR}/posewarpConfig.cmake"
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/posewarp
@@ -125,6 +159,10 @@ else()
 endif()
 configure_file(cmake/posewarp.pc.in "${CMAKE_BINARY_DIR}/posewarp.pc" @ONLY)
 install(FILES "${CMAKE_BINARY_DIR}/posewarp.pc" DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+if(POSEWARP_BUILD_SHARED)
+  configure_file(cmake/posewarp-shared.pc.in "${CMAKE_BINARY_DIR}/posewarp-shared.pc" @ONLY)
+  install(FILES "${CMAKE_BINARY_DIR}/posewarp-shared.pc" DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+endif()
 
 # ---- the stick-man demo (cpp_demo/) ----
 option(POSEWARP_BUILD_DEMO "Build the GLFW + GLM stick-man demo" ON)

@@ -13,7 +13,7 @@ began=$SECONDS
 step() { echo "== $1 ($((SECONDS - began)) s)"; }
 bash scripts/deps.sh cmake make g++ pkg-config assimp-testmodels assimp-utils \
   libglm-dev libglfw3-dev libstb-dev libgl-dev xvfb xauth libgl1-mesa-dri \
-  blender python3-numpy chromium
+  blender python3-numpy chromium abigail-tools
 # (npm from Debian only where no node is there: a node of another packaging
 # may carry its own npm, and Debian's npm would conflict with it)
 command -v npm >/dev/null 2>&1 || bash scripts/deps.sh nodejs npm

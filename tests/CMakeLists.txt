@@ -146,6 +146,23 @@ add_test(NAME installed_consumer
     -DC_COMPILER=${CMAKE_C_COMPILER}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
 
+# The shared library's exported symbols and its ABI against abi/ (see
+# tests/abi/check.cmake). (The header lists the io functions only with io.)
+if(POSEWARP_BUILD_SHARED AND POSEWARP_IO)
+  find_program(POSEWARP_NM nm)
+  find_program(POSEWARP_ABIDW abidw)
+  find_program(POSEWARP_ABIDIFF abidiff)
+  find_program(POSEWARP_GZIP gzip)
+  foreach(mode symbols gate)
+    add_test(NAME abi_${mode}
+      COMMAND ${CMAKE_COMMAND} -DMODE=${mode} -DLIB=$<TARGET_FILE:posewarp_shared>
+              -DHEADER=${PROJECT_SOURCE_DIR}/include/posewarp.h -DABI_DIR=${PROJECT_SOURCE_DIR}/abi
+              -DSERIES=${POSEWARP_SOVERSION} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/abi
+              -DNM=${POSEWARP_NM} -DABIDW=${POSEWARP_ABIDW} -DABIDIFF=${POSEWARP_ABIDIFF} -DGZIP=${POSEWARP_GZIP}
+              -P ${CMAKE_CURRENT_SOURCE_DIR}/abi/check.cmake)
+  endforeach()
+endif()
+
 # The imported target's system libraries are what rustc says the staticlib needs.
 add_test(NAME native_libs
   COMMAND ${CMAKE_COMMAND}
