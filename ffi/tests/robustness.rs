@@ -373,6 +373,44 @@ fn blender_opens_what_the_c_abi_writes() {
         eprintln!("{kind} from the C ABI: Blender's joints within {far:.2e} m and {turn:.2e} rad of ours");
         assert!(far <= 1e-3 && turn <= 1e-3, "{kind}: {far} m, {turn} rad");
     }
+    // (#30, 3) and into that file: pw_gltf_save_layer_into adds the layer at
+    // 0.5 as "half"; the document is otherwise the same (the JSON apart from
+    // the added items, the binary chunk's old bytes), and Blender plays the
+    // added action at our joints
+    let into = dir.join("into.glb");
+    assert_eq!(
+        pw_gltf_save_layer_into(
+            c(&glb_path).as_ptr(),
+            c(&into).as_ptr(),
+            c"half".as_ptr(),
+            skel,
+            layer,
+            [0.5f32].as_ptr(),
+            1,
+            feet,
+            &window
+        ),
+        pw_status::PW_OK
+    );
+    let parts = |p: &std::path::Path| {
+        let data = std::fs::read(p).unwrap();
+        let len = u32::from_le_bytes(data[12..16].try_into().unwrap()) as usize;
+        let json: serde_json::Value = serde_json::from_slice(&data[20..20 + len]).unwrap();
+        (json, data[28 + len..].to_vec())
+    };
+    let ((before, old_bin), (mut after, new_bin)) = (parts(&glb_path), parts(&into));
+    assert_eq!(&new_bin[..old_bin.len()], &old_bin[..], "the binary chunk's old bytes changed");
+    for key in ["animations", "accessors", "bufferViews"] {
+        let old = before[key].as_array().unwrap().len();
+        let added: Vec<_> = after[key].as_array_mut().unwrap().drain(old..).collect();
+        assert!(!added.is_empty(), "nothing added to {key}");
+    }
+    after["buffers"][0]["byteLength"] = before["buffers"][0]["byteLength"].clone();
+    assert_eq!(after, before, "the rest of the document changed");
+    let half = blender::our_joints(&s, &LayerMotion { layer: &l, weights: &[0.5], feet: Some(&f) });
+    let (far, turn) = blender::compare(&s, &half, &blender::blender_action(&into, "half").0);
+    eprintln!("into the file through the C ABI: Blender's joints within {far:.2e} m and {turn:.2e} rad of ours");
+    assert!(far <= 1e-3 && turn <= 1e-3, "into: {far} m, {turn} rad");
     pw_feet_free(feet);
     pw_layer_free(layer);
     pw_live_walk_free(live);
