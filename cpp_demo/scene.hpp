@@ -210,10 +210,9 @@ struct Scene {
         info.travelled = travelled;
         info.weights[0] = w[0];
         info.weights[1] = w[1];
-        // the blend's own speed is its stride over its duration; the stride is warped by the rest
-        float dw = walk.duration().value(), dr = run.duration().value();
-        float d = w[0] * dw + w[1] * dr, stride = w[0] * gait_walk_speed * dw + w[1] * gait_run_speed * dr;
-        info.scale = stride > 0 ? std::clamp(speed * d / stride, 0.5f, 2.0f) : 1.0f;
+        // the stride is warped by what the game's speed asks beyond the blend's own
+        auto own = gait.speed({w[0], w[1]});
+        info.scale = own && own.value() > 0 ? std::clamp(speed / own.value(), 0.5f, 2.0f) : 1.0f;
         info.contact.assign(legs.size(), 0.0f);
         for (size_t l = 0; l < legs.size(); ++l) {
             auto c = gait.contact(l, phase, {w[0], w[1]});

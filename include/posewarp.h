@@ -1848,6 +1848,21 @@ pw_status pw_gait_advance(const struct pw_gait *gait,
                           float *out);
 
 /**
+ * The speed `weights` (one per cycle, not negative, their sum above 0)
+ * blend, into `out`: the blended stride over the blended cycle's duration,
+ * the speed at which the blend's planted feet move back under the body
+ * (what a game moves the character by at these weights; stride warping
+ * covers another speed).
+ *
+ * Errors: `PW_NULL_POINTER` (`gait`, `weights`, `out`), `PW_NON_FINITE`,
+ * `PW_COUNT_MISMATCH`, `PW_INVALID_WEIGHT`.
+ */
+pw_status pw_gait_speed(const struct pw_gait *gait,
+                        const float *weights,
+                        size_t weight_count,
+                        float *out);
+
+/**
  * Makes the buffers for evaluations of `gait` (or of any gait set of the
  * same bone count). Errors: `PW_NULL_POINTER`.
  */

@@ -1007,6 +1007,12 @@ public:
     Status weights_for_speed(float speed, float* weights, size_t count, float* duration = nullptr) const {
         return Status::from(pw_gait_weights_for_speed(get(), speed, weights, count, duration));
     }
+    /// The speed these weights blend: what the character travels at with
+    /// its planted feet still (stride warping covers another speed).
+    Result<float> speed(Span<float> weights) const {
+        float v = 0;
+        return detail::value(pw_gait_speed(get(), weights.data(), weights.size(), &v), v);
+    }
     /// The phase `dt` seconds after `phase` at these weights.
     Result<float> advance(float phase, float dt, Span<float> weights) const {
         float p = 0;

@@ -153,6 +153,30 @@ pub extern "C" fn pw_gait_advance(
     })
 }
 
+/// The speed `weights` (one per cycle, not negative, their sum above 0)
+/// blend, into `out`: the blended stride over the blended cycle's duration,
+/// the speed at which the blend's planted feet move back under the body
+/// (what a game moves the character by at these weights; stride warping
+/// covers another speed).
+///
+/// Errors: `PW_NULL_POINTER` (`gait`, `weights`, `out`), `PW_NON_FINITE`,
+/// `PW_COUNT_MISMATCH`, `PW_INVALID_WEIGHT`.
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_gait_speed(
+    gait: *const pw_gait,
+    weights: *const f32,
+    weight_count: usize,
+    out: *mut f32,
+) -> pw_status {
+    entry!(|| {
+        let g = borrow(gait, "gait")?;
+        let w = slice(weights, weight_count, "weights")?;
+        let out = out_ptr(out, "out")?;
+        write_out(out, g.speed(w)?);
+        Ok(())
+    })
+}
+
 /// Makes the buffers for evaluations of `gait` (or of any gait set of the
 /// same bone count). Errors: `PW_NULL_POINTER`.
 #[unsafe(no_mangle)]

@@ -1076,6 +1076,12 @@ fn table() -> Vec<Row> {
         pw_gait_weights_for_speed: "NULL weights" => PW_NULL_POINTER, |f| probe(F, |o| pw_gait_weights_for_speed(f.gait, 1.0, null_mut(), 2, o));
         pw_gait_weights_for_speed: "NaN speed" => PW_NON_FINITE, |f| probe_buf(F, 2, |o, n| pw_gait_weights_for_speed(f.gait, f32::NAN, o, n, null_mut()));
         pw_gait_weights_for_speed: "three weights for two cycles" => PW_COUNT_MISMATCH, |f| probe_buf(F, 3, |o, n| pw_gait_weights_for_speed(f.gait, 1.0, o, n, null_mut()));
+        pw_gait_speed: "NULL gait" => PW_NULL_POINTER, |_f| probe(F, |o| pw_gait_speed(null(), [1.0, 0.0].as_ptr(), 2, o));
+        pw_gait_speed: "NULL weights" => PW_NULL_POINTER, |f| probe(F, |o| pw_gait_speed(f.gait, null(), 2, o));
+        pw_gait_speed: "NULL out" => PW_NULL_POINTER, |f| (pw_gait_speed(f.gait, [1.0, 0.0].as_ptr(), 2, null_mut()), true);
+        pw_gait_speed: "NaN weight" => PW_NON_FINITE, |f| probe(F, |o| pw_gait_speed(f.gait, [f32::NAN, 1.0].as_ptr(), 2, o));
+        pw_gait_speed: "one weight" => PW_COUNT_MISMATCH, |f| probe(F, |o| pw_gait_speed(f.gait, [1.0].as_ptr(), 1, o));
+        pw_gait_speed: "weights summing to 0" => PW_INVALID_WEIGHT, |f| probe(F, |o| pw_gait_speed(f.gait, [0.0, 0.0].as_ptr(), 2, o));
         pw_gait_advance: "NULL gait" => PW_NULL_POINTER, |_f| probe(F, |o| pw_gait_advance(null(), 0.0, 0.01, [1.0, 0.0].as_ptr(), 2, o));
         pw_gait_advance: "NULL weights" => PW_NULL_POINTER, |f| probe(F, |o| pw_gait_advance(f.gait, 0.0, 0.01, null(), 2, o));
         pw_gait_advance: "NULL out" => PW_NULL_POINTER, |f| (pw_gait_advance(f.gait, 0.0, 0.01, [1.0, 0.0].as_ptr(), 2, null_mut()), true);

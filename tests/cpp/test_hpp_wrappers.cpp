@@ -379,6 +379,10 @@ int every_wrapper_checks() {
         float weights[2] = {0, 0}, duration = 0;
         EXPECT(gait.value().weights_for_speed(0.5f * (speeds[0] + speeds[1]), weights, 2, &duration).ok());
         EXPECT(weights[0] > 0 && weights[1] > 0 && duration > 0);
+        // the blend's own speed is the speed asked for, inside the set's span
+        auto blended = gait.value().speed({weights[0], weights[1]});
+        EXPECT(blended.ok() && std::fabs(blended.value() - 0.5f * (speeds[0] + speeds[1])) < 1e-3f);
+        EXPECT(fails_with(gait.value().speed({0.0f, 0.0f}), PW_INVALID_WEIGHT));
         auto next = gait.value().advance(0.9f, 0.1f, {weights[0], weights[1]});
         EXPECT(next.ok() && next.value() >= 0.0f && next.value() < 1.0f);
         auto ctx = GaitContext::create(gait.value());
