@@ -277,19 +277,28 @@ pub fn jog(a: &str, b: &str, weight: f32, out: &Path, force: bool) -> Result<(),
 
 /// `gait CYCLE CYCLE... --speed S -o OUT`: one blended cycle at the speed,
 /// the root carried forward at it (the walk's direction of travel).
-pub fn gait(cycles: &[String], speed: f32, rate: f32, out: &Path, force: bool) -> Result<(), CliError> {
-    let (weights, duration) = gait_bake(cycles, speed, rate, out, force)?;
+pub fn gait(cycles: &[String], speed: f32, rate: f32, feet: bool, out: &Path, force: bool) -> Result<(), CliError> {
+    let (weights, duration) = gait_bake(cycles, speed, rate, feet, out, force)?;
     let shares: Vec<String> = weights.iter().map(|w| format!("{w:.2}")).collect();
     say!(
-        "wrote {}: one cycle of {duration:.3} s at {speed} units/s, weights [{}] (slowest first)",
+        "wrote {}: one cycle of {duration:.3} s at {speed} units/s, weights [{}] (slowest first){}",
         out.display(),
-        shares.join(", ")
+        shares.join(", "),
+        if feet { ", feet planted" } else { "" }
     );
     Ok(())
 }
 
-/// One blended cycle at `speed` baked into `out`: its weights and duration.
-fn gait_bake(cycles: &[String], speed: f32, rate: f32, out: &Path, force: bool) -> Result<(Vec<f32>, f32), CliError> {
+/// One blended cycle at `speed` baked into `out` (with the feet pass after
+/// the blend when `feet`): its weights and duration.
+fn gait_bake(
+    cycles: &[String],
+    speed: f32,
+    rate: f32,
+    feet: bool,
+    out: &Path,
+    force: bool,
+) -> Result<(Vec<f32>, f32), CliError> {
     if !speed.is_finite() || speed < 0.0 {
         return Err(CliError::usage("--speed must be a finite number, at least 0"));
     }
@@ -327,16 +336,43 @@ fn gait_bake(cycles: &[String], speed: f32, rate: f32, out: &Path, force: bool) 
     let (mut ctx, mut rot) = (gait.context(), vec![Quat::IDENTITY; bones]);
     let mut tracks: Vec<posewarp::Track> =
         (0..bones).map(|_| posewarp::Track { rotations: Vec::new(), positions: Vec::new() }).collect();
-    for k in 0..frames {
-        let t = (k as f32 / rate).min(duration);
-        // the blend at the speed, its stride warped outside the cycles' speeds (#28, 3)
-        let frame = posewarp::gait::GaitFrame { phase: t / duration, dt: 0.0, speed, ahead, style: None };
-        let done = gait.frame_in(&frame, &mut ctx, None, &mut rot).map_err(lib)?;
-        for (track, q) in tracks.iter_mut().zip(&rot) {
-            track.rotations.push(posewarp::RotationKey { time: t, rotation: *q });
+    let time = |k: usize| (k as f32 / rate).min(duration);
+    // with the feet pass: locks carried frame to frame as an engine does,
+    // over a cycle of run-in first, so the cycle baked starts with its
+    // planted feet where the cycle before left them; its last frame is its
+    // first again (one stride on), so the file loops
+    let mut locks = feet.then(posewarp::gait::GaitLocks::default);
+    let laps = if feet { 2 } else { 1 };
+    for lap in 0..laps {
+        let keep = lap + 1 == laps;
+        for k in 0..frames {
+            let t = time(k);
+            if feet && k + 1 == frames {
+                break; // (the loop's end: the next lap's first frame, or the first frame again)
+            }
+            let dt = if feet { time(k + 1) - t } else { 0.0 };
+            // the blend at the speed, its stride warped outside the cycles' speeds (#28, 3)
+            let frame = posewarp::gait::GaitFrame { phase: t / duration, dt, speed, ahead, style: None };
+            let done = gait.frame_in(&frame, &mut ctx, locks.as_mut(), &mut rot).map_err(lib)?;
+            if !keep {
+                continue;
+            }
+            for (track, q) in tracks.iter_mut().zip(&rot) {
+                track.rotations.push(posewarp::RotationKey { time: t, rotation: *q });
+            }
+            let root = done.root.unwrap_or(skeleton.offsets()[0]);
+            tracks[0].positions.push(posewarp::PositionKey { time: t, position: root + ahead * speed * t });
         }
-        let root = done.root.unwrap_or(skeleton.offsets()[0]);
-        tracks[0].positions.push(posewarp::PositionKey { time: t, position: root + ahead * speed * t });
+    }
+    if feet {
+        // the first frame again, a stride on
+        let end = time(frames - 1);
+        for track in &mut tracks {
+            let first = track.rotations[0].rotation;
+            track.rotations.push(posewarp::RotationKey { time: end, rotation: first });
+        }
+        let first = tracks[0].positions[0].position;
+        tracks[0].positions.push(posewarp::PositionKey { time: end, position: first + ahead * speed * end });
     }
     let clip = Clip::new(tracks).map_err(lib)?;
     output::save(out, skeleton, &clip, clip.duration(), rate, force)?;
@@ -345,12 +381,14 @@ fn gait_bake(cycles: &[String], speed: f32, rate: f32, out: &Path, force: bool) 
 
 /// `gait CYCLE CYCLE... --sweep LOW,HIGH,N -o DIR`: one baked cycle per
 /// speed into `DIR`, and the sweep's table on stdout.
+#[allow(clippy::too_many_arguments)]
 pub fn gait_sweep(
     cycles: &[String],
     sweep: &str,
     format: &str,
     plot: Option<&Path>,
     rate: f32,
+    feet: bool,
     dir: &Path,
     force: bool,
 ) -> Result<(), CliError> {
@@ -376,7 +414,7 @@ pub fn gait_sweep(
     for k in 0..count {
         let speed = lo + (hi - lo) * k as f32 / (count - 1) as f32;
         let out = dir.join(format!("gait_{speed:.3}.{format}"));
-        let (weights, duration) = gait_bake(cycles, speed, rate, &out, force)?;
+        let (weights, duration) = gait_bake(cycles, speed, rate, feet, &out, force)?;
         strides.push((speed, speed * duration));
         durations.push((speed, duration));
         let shares: Vec<String> = weights.iter().map(|w| format!("{w:.2}")).collect();

@@ -177,6 +177,11 @@ enum Command {
         /// Frames per second of the output.
         #[arg(long, default_value_t = 30.0)]
         rate: f32,
+        /// The feet pass after the blend: planted feet held where they land
+        /// while the character travels at the speed (the cycle baked after a
+        /// cycle of run-in, so it loops with its feet planted).
+        #[arg(long)]
+        feet: bool,
         /// Output: .bvh, .glb or .gltf.
         #[arg(short, long)]
         output: PathBuf,
@@ -316,11 +321,11 @@ fn main() -> ExitCode {
         }),
         Command::Qa { cases, seed, markdown, gate } => qa::qa(cases, seed, markdown.as_deref(), gate),
         Command::Jog { a, b, weight, output, force } => commands::jog(&a, &b, weight, &output, force),
-        Command::Gait { cycles, speed, sweep, format, plot, rate, output, force } => match (speed, sweep) {
+        Command::Gait { cycles, speed, sweep, format, plot, rate, feet, output, force } => match (speed, sweep) {
             (Some(_), _) if plot.is_some() => Err(CliError::usage("--plot goes with --sweep (a figure of the sweep)")),
-            (Some(speed), _) => commands::gait(&cycles, speed, rate, &output, force),
+            (Some(speed), _) => commands::gait(&cycles, speed, rate, feet, &output, force),
             (None, Some(sweep)) => {
-                commands::gait_sweep(&cycles, &sweep, &format, plot.as_deref(), rate, &output, force)
+                commands::gait_sweep(&cycles, &sweep, &format, plot.as_deref(), rate, feet, &output, force)
             }
             (None, None) => Err(CliError::usage("gait needs --speed or --sweep")),
         },

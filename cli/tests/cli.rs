@@ -732,3 +732,95 @@ fn warp_goes_into_the_users_own_gltf() {
     ok(&["warp", &hero, "--pose", &pose, "-o", &p("bare.glb"), "--skeleton-only"]);
     assert_eq!(gltf::load_animation_names(d.join("bare.glb")).unwrap(), ["bare"]);
 }
+
+#[test]
+fn gait_feet_bakes_a_loop_with_its_planted_feet_still() {
+    // (#28) `gait ... --feet`: the feet pass after the blend, locks carried
+    // frame to frame over a cycle of run-in, so the baked cycle's planted
+    // feet stay where they land in the world (the file's root travels at
+    // the speed) and the file loops. At a blended speed, below the walk
+    // (stride warped to 0.56) and past the run (1.36): planted ankles
+    // within 0.5 cm over each contact with the pass (without it 4.4 and 7.9
+    // cm at the first two; 0.6 at the third, where the stride warp alone
+    // nearly holds them).
+    use posewarp::gait::GaitSet;
+    let d = scratch("gait_feet");
+    let (skel, walk, run_clip) =
+        (posewarp::builtin::skeleton(), posewarp::builtin::walk(), posewarp::builtin::clip("run").unwrap());
+    let gait = GaitSet::new(&skel, &[&walk, &run_clip]).unwrap();
+    let legs = posewarp::feet::Leg::find(&skel);
+    let mut unplanted = 0.0f32;
+    for speed in [0.6f32, 1.8, 3.5] {
+        let skate = |feet: bool| {
+            let out = d.join(format!("g_{speed}_{feet}.bvh"));
+            let mut args = vec!["gait", "builtin:walk", "builtin:run", "--speed"];
+            let s = speed.to_string();
+            args.push(&s);
+            if feet {
+                args.push("--feet");
+            }
+            args.extend(["--rate", "60", "-o", out.to_str().unwrap()]);
+            ok(&args);
+            let b = bvh::load(&out).unwrap();
+            let mut w = [0.0f32; 2];
+            let duration = gait.weights_for_speed(speed, &mut w).unwrap();
+            let n = b.skeleton.bone_count();
+            let (mut rot, mut scratch_m, mut j) = (
+                vec![Quat::IDENTITY; n],
+                vec![posewarp::skeleton::ModelTransform { rotation: Quat::IDENTITY, position: glam::Vec3::ZERO }; n],
+                vec![glam::Vec3::ZERO; n],
+            );
+            let frames = (b.clip.duration() * 60.0).round() as usize;
+            let mut worst = 0.0f32;
+            for leg in &legs {
+                let l = legs.iter().position(|x| x == leg).unwrap();
+                let mut began: Option<glam::Vec3> = None;
+                // two laps of the loop: a contact over the loop's end is measured whole
+                for k in 0..2 * frames {
+                    let (lap, f) = (k / frames, k % frames);
+                    let t = f as f32 / 60.0;
+                    let c = gait.contact(l, t / duration, &w).unwrap();
+                    b.clip.rotations(t, &mut rot).unwrap();
+                    let root = b
+                        .clip
+                        .position(0, t)
+                        .unwrap()
+                        .map(|p| p + gait.direction() * speed * b.clip.duration() * lap as f32);
+                    b.skeleton.joint_positions_from(&rot, root, &mut scratch_m, &mut j).unwrap();
+                    let a = j[leg.ankle] * glam::Vec3::new(1.0, 0.0, 1.0);
+                    if c >= 0.999 {
+                        let first = *began.get_or_insert(a);
+                        if lap == 1 || f > frames / 2 {
+                            worst = worst.max((a - first).length());
+                        }
+                    } else {
+                        began = None;
+                    }
+                }
+            }
+            worst * 100.0
+        };
+        let (with, without) = (skate(true), skate(false));
+        // the loop's seam steps no further than its other frames do
+        let b = bvh::load(d.join(format!("g_{speed}_true.bvh"))).unwrap();
+        let n = b.skeleton.bone_count();
+        let keys = (b.clip.duration() * 60.0).round() as usize;
+        let (mut prev, mut now) = (vec![Quat::IDENTITY; n], vec![Quat::IDENTITY; n]);
+        let (mut inside, mut seam) = (0.0f32, 0.0f32);
+        for k in 1..=keys {
+            b.clip.rotations((k - 1) as f32 / 60.0, &mut prev).unwrap();
+            b.clip.rotations(k as f32 / 60.0, &mut now).unwrap();
+            let step = prev.iter().zip(&now).map(|(a, b)| a.angle_between(*b)).fold(0.0, f32::max);
+            if k == keys { seam = step } else { inside = inside.max(step) }
+        }
+        assert!(
+            seam <= 1.5 * inside,
+            "at {speed}: the loop's seam turns a bone {seam} rad, its frames at most {inside}"
+        );
+        eprintln!("gait at {speed}: planted ankles move {with:.3} cm with --feet, {without:.2} without");
+        assert!(with <= 0.5, "at {speed}: planted feet slide {with} cm with the pass");
+        unplanted = unplanted.max(without);
+    }
+    // (the measure sees the blend's own sliding feet)
+    assert!(unplanted > 1.0, "no speed needs the pass ({unplanted} cm)");
+}
