@@ -618,6 +618,14 @@ fn the_quality_gate_holds_over_the_corpus() {
     assert!(cells[4].parse::<usize>().unwrap() > 1_000_000, "too few bone-frames measured: {all}");
     let full: f64 = cells[9].parse().unwrap();
     assert!(full <= 1e-5, "full weight is {full} rad off the warp at the window's samples");
+    // the live gait blend over the corpus's walk and run variants (#28): no spike, no non-unit output
+    let gait = out
+        .lines()
+        .find(|l| l.starts_with("| all | ") && l.as_bytes().get(8).is_some_and(u8::is_ascii_digit))
+        .expect("the gait table's total row");
+    let g: Vec<&str> = gait.split('|').map(str::trim).collect();
+    assert!(g[3].parse::<usize>().unwrap() > 500_000, "too few gait bone-frames: {gait}");
+    assert_eq!((g[4], g[6]), ("0", "0"), "gait spikes, non-unit or phase off: {gait}");
     // a bad argument is usage
     let (code, _, _) = run(&["qa", "--cases", "0"]);
     assert_eq!(code, 2);

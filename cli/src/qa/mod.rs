@@ -20,6 +20,7 @@ use posewarp::{
 use crate::CliError;
 
 mod feet;
+mod gait;
 
 /// CMU captures in Debian's assimp-testmodels.
 const CMU: &str = "/usr/share/assimp/models/BVH";
@@ -569,6 +570,18 @@ fn run_case(e: &Entry, rng: &mut Rng, poses_of_clip: &[Clip], case: usize) -> Re
 
 type Rows = Vec<(String, String, Figures, feet::FeetFigures)>;
 
+/// The gait cases of each variant whose walk and run are both in the corpus.
+fn measure_gait(cases: usize, seed: u64) -> Result<Vec<(String, gait::GaitFigures)>, CliError> {
+    let corpus = corpus()?;
+    let mut out = Vec::new();
+    for (n, w) in corpus.iter().enumerate().filter(|(_, e)| e.base == "walk") {
+        let Some(r) = corpus.iter().find(|e| e.base == "run" && e.variant == w.variant) else { continue };
+        let mut rng = Rng(seed ^ 0x5851_f42d_4c95_7f2d ^ (n as u64).wrapping_mul(0x9e37_79b9));
+        out.push((w.variant.clone(), gait::run(w, r, &mut rng, cases)?));
+    }
+    Ok(out)
+}
+
 /// Runs the corpus: one row per clip and variant, and the feet by kind of weights.
 fn measure(cases_per_clip: usize, seed: u64) -> Result<(Rows, Vec<feet::FeetFigures>), CliError> {
     let mut rows = Vec::new();
@@ -737,6 +750,42 @@ pub fn qa(cases: usize, seed: u64, markdown: Option<&Path>, gate: bool) -> Resul
         let _ = writeln!(md, "| {base} | {conv} | {verdict} |");
     }
     let missed = legs.iter().filter(|r| r.2 != "both legs").count();
+    let gaits = measure_gait(cases.max(gait::SCHEDULES.len()), seed)?;
+    let mut gait_total = gait::GaitFigures::default();
+    let _ = writeln!(
+        md,
+        "\nThe live gait blend (the built-in walk and run of each variant as a gait set; speeds from half the walk's to twice the run's on seeded schedules: {}; a style on top in two cases of three, the feet pass after in every other; 60 and 240 Hz; skate and below the ground in cm with the feet pass):\n",
+        gait::SCHEDULES.join(", ")
+    );
+    let _ = writeln!(
+        md,
+        "| variant | cases | bone-frames | spikes | worst turn / bound | non-unit or phase off | planted skate | below the ground |"
+    );
+    let _ = writeln!(md, "|---|---|---|---|---|---|---|---|");
+    for (variant, g) in &gaits {
+        gait_total.add(g);
+        let _ = writeln!(
+            md,
+            "| {variant} | {} | {} | {} | {:.2} | {} | {:.2} | {:.2} |",
+            g.cases, g.bone_frames, g.spikes, g.worst_ratio, g.bad, g.skate, g.below
+        );
+    }
+    let g = &gait_total;
+    let _ = writeln!(
+        md,
+        "| all | {} | {} | {} | {:.2} | {} | {:.2} | {:.2} |\n\nWorst gait turn against its bound: {}",
+        g.cases, g.bone_frames, g.spikes, g.worst_ratio, g.bad, g.skate, g.below, g.worst
+    );
+    if g.skate > feet::SKATE || g.below > feet::BELOW {
+        let _ = writeln!(
+            md,
+            "\nThe gait's feet over the corpus (reported, not gated): planted skate {:.2} cm (issue #28: at most {}), below the ground {:.2} cm (at most {}).",
+            g.skate,
+            feet::SKATE,
+            g.below,
+            feet::BELOW
+        );
+    }
     say!("{md}");
     if let Some(path) = markdown {
         let doc = format!(
@@ -747,10 +796,14 @@ pub fn qa(cases: usize, seed: u64, markdown: Option<&Path>, gate: bool) -> Resul
     }
     let (spikes, bad) = (total.spikes + total.position_spikes, total.non_unit + total.bad_positions);
     let additive = total.additive_error > ADDITIVE_BOUND;
-    if gate && (spikes > 0 || bad > 0 || missed > 0 || !feet_failures.is_empty() || additive) {
+    // (the gait's feet are reported, not gated, as the layer's feet bounds are)
+    let gait_failed = gait_total.spikes + gait_total.bad > 0;
+    if gate && (spikes > 0 || bad > 0 || missed > 0 || !feet_failures.is_empty() || additive || gait_failed) {
         return Err(CliError::input(format!(
-            "qa gate: {spikes} spikes (rotations and joints) and {bad} non-unit rotations or non-finite joints over {} bone-frames, {missed} rig conventions whose legs are not found (all must be 0); the additive on the engine's walk {:.1e} rad from the layer (at most {ADDITIVE_BOUND:e}); feet bounds exceeded: {}",
+            "qa gate: {spikes} spikes (rotations and joints) and {bad} non-unit rotations or non-finite joints over {} bone-frames, {missed} rig conventions whose legs are not found (all must be 0); the additive on the engine's walk {:.1e} rad from the layer (at most {ADDITIVE_BOUND:e}); the gait: {} spikes, {} non-unit or phase steps off (both must be 0); feet bounds exceeded: {}",
             total.bone_frames,
+            gait_total.spikes,
+            gait_total.bad,
             total.additive_error,
             if feet_failures.is_empty() { "none".to_string() } else { feet_failures.join(", ") }
         )));
@@ -810,6 +863,25 @@ the original's window (2 to 6 s) or the layer's default (the whole walk). Each c
   additive pose (`evaluate_additive`) put on the clip as an engine samples
   it (`Clip::rotations`, `apply_additive`), against the layer's own
   evaluation: the largest angle (gated at 1e-5 rad).
+- **the gait** (the last table): the built-in walk and run of each
+  variant as a live gait set (issue #28), driven through the one-call
+  frame (`GaitSet::frame_in`) at 60 and 240 Hz over 4 s by seeded speed
+  schedules from half the walk's speed to twice the run's (held, a linear
+  ramp up, a smooth ramp down, a wandering speed jittered 5 % a frame,
+  steps every half second), a built-in style on top at 0.5 or 1 in two
+  cases of three and the feet pass after (locks carried frame to frame)
+  in every other. A **spike** there is a bone turning in a frame more than
+  1.25 x the sum of what turns it plus 2e-3 rad a 60th of a second: the
+  blend's inputs (the faster cycle's own turn between the two frames'
+  cycle times, plus the change of weight times the angle between the
+  cycles), the style's additive's turn, and the turn of what stride
+  warping and the feet pass change against the blend with its style (a
+  composition turns by at most the sum of its parts'). Non-unit outputs
+  and phase steps other than the frame's time over the blend's cycle are
+  counted with them; both are gated. With the feet pass: **planted skate**
+  (a foot the blend's contact holds at full weight moving in the world,
+  the ground moving at the speed, from the second cycle on) and **below the
+  ground** (any ankle under the cycles' lowest), reported, not gated.
 - **by phase vs by time**: the same frames read by phase
   (`evaluate_phase(phase_of_time(t))`, an engine's own clock) against the
   layer by time; reported, not gated. Up to 4e-5 rad on the 12 s captures:
