@@ -17,6 +17,10 @@
 //! - with the feet: planted skate (a foot the blend's contact holds at full
 //!   weight moving in the world, where the ground moves at the speed) and any
 //!   ankle below the cycles' lowest.
+//!
+//! The styles are the built-in poses, turned as the variant turned its
+//! clips (a style of another heading turns the body off the direction of
+//! travel: the feet then step across it, and cannot stay planted).
 
 use glam::{Quat, Vec3};
 use posewarp::gait::{GaitFrame, GaitLocks, GaitSet};
@@ -111,7 +115,11 @@ pub fn run(walk: &Entry, run: &Entry, rng: &mut Rng, cases: usize) -> Result<Gai
         let schedule = case % SCHEDULES.len();
         let with_style = case % 3 != 0;
         let with_feet = case % 2 == 0;
+        // (a built-in style turned as the variant turned its clips: a style
+        // of another heading would turn the body off the direction of travel)
         let style_pose = builtin::clip(styles[(rng.next() % styles.len() as u64) as usize]).map_err(lib)?;
+        let style_pose =
+            walk.turn.map_or(style_pose.clone(), |(q, root_only)| super::turned(&style_pose, q, root_only));
         let style_weight = if rng.unit() < 0.5 { 0.5f32 } else { 1.0 };
         let style = if with_style {
             Some(

@@ -47,6 +47,8 @@ struct Entry {
     variant: String,
     skeleton: Skeleton,
     clip: Clip,
+    /// How the variant turned its clip (`turned`'s turn and root-only), if it did.
+    turn: Option<(Quat, bool)>,
 }
 
 /// Seeded generator (xorshift64*), the same sequence on every machine.
@@ -216,14 +218,20 @@ fn corpus() -> Result<Vec<Entry>, CliError> {
     }
     let mut out = Vec::new();
     for (base, skeleton, clip) in bases {
-        let mut add = |variant: String, clip: Clip| out.push(Entry { base, variant, skeleton: skeleton.clone(), clip });
-        add("as is".into(), clip.clone());
-        add("root yawed 90 deg".into(), turned(&clip, Quat::from_rotation_y(std::f32::consts::FRAC_PI_2), true));
-        add("every track yawed 40 deg".into(), turned(&clip, Quat::from_rotation_y(40f32.to_radians()), false));
-        for rate in [23.0, 24.0, 30.0, 60.0, 120.0] {
-            add(format!("resampled {rate} Hz"), resampled(&clip, rate));
+        let mut add = |variant: String, clip: Clip, turn: Option<(Quat, bool)>| {
+            out.push(Entry { base, variant, skeleton: skeleton.clone(), clip, turn })
+        };
+        add("as is".into(), clip.clone(), None);
+        for (variant, q, root_only) in [
+            ("root yawed 90 deg", Quat::from_rotation_y(std::f32::consts::FRAC_PI_2), true),
+            ("every track yawed 40 deg", Quat::from_rotation_y(40f32.to_radians()), false),
+        ] {
+            add(variant.into(), turned(&clip, q, root_only), Some((q, root_only)));
         }
-        add("keys at different times".into(), unshared(&clip));
+        for rate in [23.0, 24.0, 30.0, 60.0, 120.0] {
+            add(format!("resampled {rate} Hz"), resampled(&clip, rate), None);
+        }
+        add("keys at different times".into(), unshared(&clip), None);
     }
     Ok(out)
 }
