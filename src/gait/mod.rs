@@ -549,12 +549,22 @@ pub fn stride_warp(
         // 97 %: a straight planted leg keeps its ankle's height
         let full = (knee.position - hip.position).length() + (ankle.position - knee.position).length();
         let own = if full > 0.0 { (ankle.position - hip.position).length() / full } else { 1.0 };
+        // the knee bends where it bends now (its offset from the hip-ankle
+        // line), never backwards and, where the leg is nearly straight and
+        // that offset says nothing, forwards: along the direction of travel
+        // (the thigh's own direction, the pole before, has no side on a
+        // straight leg: the quality corpus's gait counted 10 % more knee
+        // frames past #25's knee bounds with it)
+        let (kh, ah) = (knee.position - hip.position, ankle.position - hip.position);
+        let line = ah.try_normalize().unwrap_or(Vec3::NEG_Y);
+        let off = kh - line * kh.dot(line);
+        let pole = off + ahead * ((-off.dot(ahead)).max(0.0) + 0.05 * kh.length());
         let ik = TwoBoneIk {
             start: hip.position,
             mid: knee.position,
             end: ankle.position,
             target,
-            pole: (knee.position - hip.position).try_normalize().unwrap_or(ahead),
+            pole: pole.try_normalize().unwrap_or(ahead),
             soften: own.clamp(0.97, 1.0),
             weight: 1.0,
         };

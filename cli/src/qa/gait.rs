@@ -6,17 +6,23 @@
 //!
 //! - a **spike**: a bone turning in one frame more than 1.25 x what its
 //!   inputs turn it plus 2e-3 rad (a 60th of a second; scaled with the
-//!   frame): the inputs are the blend's (the faster cycle's own turn between
-//!   the cycle times of the two frames, plus the change of weight times the
-//!   angle between the cycles), plus the style layer's own turn, plus the
-//!   turn of what stride warping and the feet pass change (the output
-//!   against the blend with the style, frame to frame); a composition turns
+//!   frame), measured on the frame without the feet pass (the blend, the
+//!   style, the stride warp; a leg the stride warps is an IK's, measured by
+//!   its knee below instead): the inputs are the blend's (the faster
+//!   cycle's own turn between the cycle times of the two frames, plus the
+//!   change of weight times the angle between the cycles), the style
+//!   layer's own turn, and what the speed's change of stride scale turns
+//!   (this frame at the last frame's scale against it); a composition turns
 //!   at most by the sum of its parts' turns, so a bone past it jumps;
 //! - non-unit or non-finite rotations, and a phase that does not move on
 //!   by the frame's time over the blend's cycle;
-//! - with the feet: planted skate (a foot the blend's contact holds at full
-//!   weight moving in the world, where the ground moves at the speed) and any
-//!   ankle below the cycles' lowest.
+//! - with the feet (the same frame with the feet pass, its locks carried on):
+//!   planted skate (a foot the blend's contact holds at full weight moving
+//!   in the world, where the ground moves at the speed), any ankle below the
+//!   cycles' lowest, and the knee's bend and sideways step a 60th of a
+//!   second beyond the frame's without the pass (issue #25's knee bounds);
+//! - the stride warp's knees: bend and sideways step a 60th of a second
+//!   beyond the blend's own (the same bounds).
 //!
 //! The styles are the built-in poses, turned as the variant turned its
 //! clips (a style of another heading turns the body off the direction of
@@ -50,6 +56,20 @@ pub struct GaitFigures {
     pub skate: f64,
     /// Any ankle below the cycles' lowest with the feet pass, cm.
     pub below: f64,
+    /// The knee's bend a 60th of a second beyond the frame's without the feet pass, degrees.
+    pub knee_bend: f64,
+    /// The stride-warped knee's bend a 60th of a second beyond the blend's, degrees.
+    pub stride_knee_bend: f64,
+    /// The stride-warped knee's sideways step a 60th of a second beyond the blend's, cm.
+    pub stride_knee_side: f64,
+    /// Knee-frames past either knee bound under the stride warp alone.
+    pub stride_over: usize,
+    /// Knee-frames past either knee bound with the feet pass (beyond the frame's without it).
+    pub feet_over: usize,
+    /// Knee-frames measured (each leg, each frame).
+    pub knee_frames: usize,
+    /// The knee's sideways step a 60th of a second beyond the frame's without the feet pass, cm.
+    pub knee_side: f64,
     /// Where the worst ratio was.
     pub worst: String,
 }
@@ -63,6 +83,13 @@ impl GaitFigures {
         self.bad += o.bad;
         self.skate = self.skate.max(o.skate);
         self.below = self.below.max(o.below);
+        self.knee_bend = self.knee_bend.max(o.knee_bend);
+        self.stride_knee_bend = self.stride_knee_bend.max(o.stride_knee_bend);
+        self.stride_knee_side = self.stride_knee_side.max(o.stride_knee_side);
+        self.stride_over += o.stride_over;
+        self.feet_over += o.feet_over;
+        self.knee_frames += o.knee_frames;
+        self.knee_side = self.knee_side.max(o.knee_side);
         if o.worst_ratio > self.worst_ratio {
             self.worst_ratio = o.worst_ratio;
             self.worst = o.worst.clone();
@@ -75,6 +102,18 @@ fn turn(a: Quat, b: Quat) -> f64 {
     let (a, b) = (d(a), d(b));
     let b = if a.dot(b) < 0.0 { -b } else { b };
     2.0 * (a - b).length().atan2((a + b).length())
+}
+
+/// Leg `leg`'s knee in joints `j`: its bend (radians between thigh and
+/// calf) and its offset from the hip-ankle line along the hip-to-hip axis
+/// (a knee plane that flips, not a knee coming forward as the leg folds).
+fn knee(j: &[Vec3], leg: &posewarp::feet::Leg, legs: &[posewarp::feet::Leg]) -> (f64, Vec3) {
+    let (h, k, a) = (j[leg.hip], j[leg.knee], j[leg.ankle]);
+    let line = (a - h).normalize_or_zero();
+    let off = (k - h) - line * (k - h).dot(line);
+    let across = (j[legs[1 % legs.len()].hip] - j[legs[0].hip]).normalize_or_zero();
+    let side = if across == Vec3::ZERO { off } else { across * off.dot(across) };
+    (f64::from((k - h).angle_between(a - k)), side)
 }
 
 /// `cases` gait cases of `walk` and `run` (entries of one variant).
@@ -110,6 +149,13 @@ pub fn run(walk: &Entry, run: &Entry, rng: &mut Rng, cases: usize) -> Result<Gai
         }
     }
     let styles = ["stoop", "crouch", "sad", "enthusiastic", "arms_raised"];
+    // the legs' bones: where the stride is warped, an IK's (its knee measured as a joint below)
+    let mut in_leg = vec![false; n];
+    for leg in &legs {
+        for b in [Some(leg.hip), Some(leg.knee), Some(leg.ankle), leg.toe].into_iter().flatten() {
+            in_leg[b] = true;
+        }
+    }
     let mut f = GaitFigures::default();
     for case in 0..cases {
         let schedule = case % SCHEDULES.len();
@@ -133,7 +179,8 @@ pub fn run(walk: &Entry, run: &Entry, rng: &mut Rng, cases: usize) -> Result<Gai
         let steps: Vec<f32> = (0..16).map(|_| slow + (fast - slow) * rng.unit()).collect();
         let seed = rng.next();
         f.cases += 1;
-        let before = (f.spikes, f.skate);
+        let before = (f.spikes, f.skate, f.stride_knee_bend);
+        f.stride_knee_bend = 0.0;
         for rate in [60.0f32, 240.0] {
             let dt = 1.0 / rate;
             let span = 4.0;
@@ -154,15 +201,23 @@ pub fn run(walk: &Entry, run: &Entry, rng: &mut Rng, cases: usize) -> Result<Gai
             };
             let mut ctx = gait.context();
             let mut locks = GaitLocks::default();
-            let (mut out, mut bare) = (vec![Quat::IDENTITY; n], vec![Quat::IDENTITY; n]);
-            let mut add = vec![Quat::IDENTITY; n];
+            // the frame without the feet pass (blend, style, stride), with
+            // it, the blend with the style alone, the style's additive, the
+            // frame at the last frame's stride scale, each cycle
+            let (mut out, mut planted_out, mut bare) =
+                (vec![Quat::IDENTITY; n], vec![Quat::IDENTITY; n], vec![Quat::IDENTITY; n]);
+            let (mut add, mut kept) = (vec![Quat::IDENTITY; n], vec![Quat::IDENTITY; n]);
             let mut cyc = [vec![Quat::IDENTITY; n], vec![Quat::IDENTITY; n]];
-            // last frame: output, the blend with the style, the style's additive, each cycle, weights
-            type Last = (Vec<Quat>, Vec<Quat>, Vec<Quat>, [Vec<Quat>; 2], [f32; 2]);
+            // last frame: output, the style's additive, each cycle, weights, stride scale
+            type Last = (Vec<Quat>, Vec<Quat>, [Vec<Quat>; 2], [f32; 2], f32);
             let mut last: Option<Last> = None;
             let (mut phase, mut travelled) = (0.0f32, 0.0f32);
-            let (mut m, mut j) =
-                (vec![ModelTransform { rotation: Quat::IDENTITY, position: Vec3::ZERO }; n], vec![Vec3::ZERO; n]);
+            let zero = ModelTransform { rotation: Quat::IDENTITY, position: Vec3::ZERO };
+            let (mut m, mut j, mut jn, mut jb) =
+                (vec![zero; n], vec![Vec3::ZERO; n], vec![Vec3::ZERO; n], vec![Vec3::ZERO; n]);
+            let mut stride_knees: Option<Vec<[(f64, Vec3); 2]>> = None;
+            // the knees a frame ago, with the feet pass and without: (bend, sideways) per leg
+            let mut knees: Option<Vec<[(f64, Vec3); 2]>> = None;
             let mut planted: Vec<Option<Vec3>> = vec![None; legs.len()];
             let frames = (span * rate) as usize;
             for k in 0..frames {
@@ -175,9 +230,9 @@ pub fn run(walk: &Entry, run: &Entry, rng: &mut Rng, cases: usize) -> Result<Gai
                     ahead: gait.direction(),
                     style: style.as_ref().map(|l| (l, &style_weights[..])),
                 };
-                let done = gait.frame_in(&frame, &mut ctx, with_feet.then_some(&mut locks), &mut out).map_err(lib)?;
+                let done = gait.frame_in(&frame, &mut ctx, None, &mut out).map_err(lib)?;
                 let w = [done.weights[0], done.weights[1]];
-                // the blend with the style and no stride warp or feet, and each part
+                // the blend with the style (no stride warp), and each part
                 gait.evaluate_in(phase, &w, &mut ctx, &mut bare).map_err(lib)?;
                 if let Some(l) = &style {
                     l.evaluate_additive(gait.cycle_time(0, phase).map_err(lib)?, &style_weights, None, &mut add)
@@ -187,7 +242,8 @@ pub fn run(walk: &Entry, run: &Entry, rng: &mut Rng, cases: usize) -> Result<Gai
                 for (c, clip) in cycles.iter().enumerate() {
                     clip.rotations(gait.cycle_time(c, phase).map_err(lib)?, &mut cyc[c]).map_err(lib)?;
                 }
-                if out.iter().any(|q| !q.is_finite() || (q.length() - 1.0).abs() > 1e-5) {
+                let bad = |q: &[Quat]| q.iter().any(|q| !q.is_finite() || (q.length() - 1.0).abs() > 1e-5);
+                if bad(&out) {
                     f.bad += 1;
                 }
                 let expected = (phase + dt / gait.duration(&w).map_err(lib)?).rem_euclid(1.0);
@@ -195,16 +251,27 @@ pub fn run(walk: &Entry, run: &Entry, rng: &mut Rng, cases: usize) -> Result<Gai
                 if off.min(1.0 - off) > 1e-5 {
                     f.bad += 1;
                 }
-                if let Some((po, pb, pa, pc, pw)) = &last {
+                // this frame at the last frame's stride scale: what the change of scale turns
+                if let Some(&(.., scale)) = last.as_ref() {
+                    kept.copy_from_slice(&bare);
+                    if scale != 1.0 {
+                        gait.stride_warp_in(gait.direction(), scale, &mut ctx, &mut kept, done.root).map_err(lib)?;
+                    }
+                }
+                if let Some((po, pa, pc, pw, last_scale)) = &last {
+                    let warped = done.scale != 1.0 || *last_scale != 1.0;
                     for b in 0..n {
+                        if warped && in_leg[b] {
+                            continue;
+                        }
                         f.bone_frames += 1;
                         // (the cycles move and the weights change at once: the two add)
                         let blend = turn(pc[0][b], cyc[0][b]).max(turn(pc[1][b], cyc[1][b]))
                             + f64::from((w[1] - pw[1]).abs()) * turn(cyc[0][b], cyc[1][b]);
                         let styled = if style.is_some() { turn(pa[b], add[b]) } else { 0.0 };
-                        // what stride warping and the feet change, frame to frame
-                        let fixed = turn(pb[b].inverse() * po[b], bare[b].inverse() * out[b]);
-                        let bound = 1.25 * (blend + styled + fixed) + 2e-3 * 60.0 / f64::from(rate);
+                        // the speed's change of stride scale (an input, as the weights' change is)
+                        let rescaled = turn(kept[b], out[b]);
+                        let bound = 1.25 * (blend + styled + rescaled) + 2e-3 * 60.0 / f64::from(rate);
                         let got = turn(po[b], out[b]);
                         let ratio = got / bound;
                         if got > bound {
@@ -224,8 +291,47 @@ pub fn run(walk: &Entry, run: &Entry, rng: &mut Rng, cases: usize) -> Result<Gai
                         }
                     }
                 }
+                // the stride warp's knees against the blend's (every frame: 0 where it does not warp)
+                skel.joint_positions_from(&bare, done.root, &mut m, &mut jb).map_err(lib)?;
+                skel.joint_positions_from(&out, done.root, &mut m, &mut jn).map_err(lib)?;
+                let strided: Vec<[(f64, Vec3); 2]> =
+                    legs.iter().map(|leg| [knee(&jn, leg, &legs), knee(&jb, leg, &legs)]).collect();
+                if let Some(before) = &stride_knees {
+                    f.knee_frames += legs.len();
+                    let per = f64::from(rate) / 60.0;
+                    for (was, is) in before.iter().zip(&strided) {
+                        let bend = ((is[0].0 - was[0].0).abs() - (is[1].0 - was[1].0).abs()).to_degrees();
+                        let side = f64::from((is[0].1 - was[0].1).length() - (is[1].1 - was[1].1).length()) * cm;
+                        f.stride_knee_bend = f.stride_knee_bend.max(bend * per);
+                        f.stride_knee_side = f.stride_knee_side.max(side * per);
+                        f.stride_over +=
+                            usize::from(bend * per > super::feet::KNEE_BEND || side * per > super::feet::KNEE_SIDE);
+                    }
+                }
+                stride_knees = Some(strided);
                 if with_feet {
-                    skel.joint_positions_from(&out, done.root, &mut m, &mut j).map_err(lib)?;
+                    // the same frame with the feet pass (the locks carried on)
+                    let planted_done =
+                        gait.frame_in(&frame, &mut ctx, Some(&mut locks), &mut planted_out).map_err(lib)?;
+                    if bad(&planted_out) {
+                        f.bad += 1;
+                    }
+                    skel.joint_positions_from(&planted_out, planted_done.root, &mut m, &mut j).map_err(lib)?;
+                    let now: Vec<[(f64, Vec3); 2]> =
+                        legs.iter().map(|leg| [knee(&j, leg, &legs), knee(&jn, leg, &legs)]).collect();
+                    if let Some(before) = &knees {
+                        for (was, is) in before.iter().zip(&now) {
+                            let bend = ((is[0].0 - was[0].0).abs() - (is[1].0 - was[1].0).abs()).to_degrees();
+                            let side = f64::from((is[0].1 - was[0].1).length() - (is[1].1 - was[1].1).length()) * cm;
+                            // (a 60th of a second's worth)
+                            let per = f64::from(rate) / 60.0;
+                            f.knee_bend = f.knee_bend.max(bend * per);
+                            f.knee_side = f.knee_side.max(side * per);
+                            f.feet_over +=
+                                usize::from(bend * per > super::feet::KNEE_BEND || side * per > super::feet::KNEE_SIDE);
+                        }
+                    }
+                    knees = Some(now);
                     for (l, leg) in legs.iter().enumerate() {
                         let a = j[leg.ankle];
                         f.below = f.below.max(f64::from(floor - a.y) * cm);
@@ -242,21 +348,23 @@ pub fn run(walk: &Entry, run: &Entry, rng: &mut Rng, cases: usize) -> Result<Gai
                 }
                 travelled += speed * dt;
                 phase = done.next_phase;
-                last = Some((out.clone(), bare.clone(), add.clone(), cyc.clone(), w));
+                last = Some((out.clone(), add.clone(), cyc.clone(), w, done.scale));
             }
         }
         if std::env::var_os("PW_QA_DEBUG").is_some() {
             eprintln!(
-                "gait case {} ({}) {} style {with_style} feet {with_feet}: spikes {} skate {:.2}; worst so far {:.2}: {}",
+                "gait case {} ({}) {} style {with_style} feet {with_feet}: spikes {} skate {:.2} stride knee {:.1}; worst so far {:.2}: {}",
                 walk.base,
                 walk.variant,
                 SCHEDULES[schedule],
                 f.spikes - before.0,
                 f.skate.max(before.1),
+                f.stride_knee_bend,
                 f.worst_ratio,
                 f.worst
             );
         }
+        f.stride_knee_bend = f.stride_knee_bend.max(before.2);
     }
     Ok(f)
 }

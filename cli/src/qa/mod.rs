@@ -774,26 +774,56 @@ pub fn qa(cases: usize, seed: u64, markdown: Option<&Path>, gate: bool) -> Resul
         gait_total.add(g);
         let _ = writeln!(
             md,
-            "| {variant} | {} | {} | {} | {:.2} | {} | {:.2} | {:.2} |",
-            g.cases, g.bone_frames, g.spikes, g.worst_ratio, g.bad, g.skate, g.below
+            "| {variant} | {} | {} | {} | {:.2} | {} | {:.1} | {:.2} | {:.2} | {:.2} | {:.1} | {:.2} |",
+            g.cases,
+            g.bone_frames,
+            g.spikes,
+            g.worst_ratio,
+            g.bad,
+            g.stride_knee_bend,
+            g.stride_knee_side,
+            g.skate,
+            g.below,
+            g.knee_bend,
+            g.knee_side
         );
     }
     let g = &gait_total;
     let _ = writeln!(
         md,
-        "| all | {} | {} | {} | {:.2} | {} | {:.2} | {:.2} |\n\nWorst gait turn against its bound: {}",
-        g.cases, g.bone_frames, g.spikes, g.worst_ratio, g.bad, g.skate, g.below, g.worst
+        "| all | {} | {} | {} | {:.2} | {} | {:.1} | {:.2} | {:.2} | {:.2} | {:.1} | {:.2} |\n\nWorst gait turn against its bound: {}",
+        g.cases,
+        g.bone_frames,
+        g.spikes,
+        g.worst_ratio,
+        g.bad,
+        g.stride_knee_bend,
+        g.stride_knee_side,
+        g.skate,
+        g.below,
+        g.knee_bend,
+        g.knee_side,
+        g.worst
     );
-    if g.skate > feet::SKATE || g.below > feet::BELOW {
-        let _ = writeln!(
-            md,
-            "\nThe gait's feet over the corpus (reported, not gated): planted skate {:.2} cm (issue #28: at most {}), below the ground {:.2} cm (at most {}).",
-            g.skate,
-            feet::SKATE,
-            g.below,
-            feet::BELOW
-        );
-    }
+    let _ = writeln!(
+        md,
+        "\nThe gait's legs over the corpus (reported, not gated), against issue #28's skate and issue #25's bounds: the stride warp's knees bend {:.1} degrees a frame beyond the blend's (at most {}) and step {:.2} cm a frame sideways (at most {}); with the feet pass, planted skate {:.2} cm (at most {}), below the ground {:.2} cm (at most {}), knee bend added {:.1} degrees a frame (at most {}), knee sideways {:.2} cm a frame (at most {}). Of {} knee-frames, {} pass a knee bound under the stride warp and {} with the feet pass.",
+        g.stride_knee_bend,
+        feet::KNEE_BEND,
+        g.stride_knee_side,
+        feet::KNEE_SIDE,
+        g.skate,
+        feet::SKATE,
+        g.below,
+        feet::BELOW,
+        g.knee_bend,
+        feet::KNEE_BEND,
+        g.knee_side,
+        feet::KNEE_SIDE,
+        g.knee_frames,
+        g.stride_over,
+        g.feet_over
+    );
     say!("{md}");
     if let Some(path) = markdown {
         let doc = format!(
@@ -876,20 +906,25 @@ the original's window (2 to 6 s) or the layer's default (the whole walk). Each c
   frame (`GaitSet::frame_in`) at 60 and 240 Hz over 4 s by seeded speed
   schedules from half the walk's speed to twice the run's (held, a linear
   ramp up, a smooth ramp down, a wandering speed jittered 5 % a frame,
-  steps every half second), a built-in style on top at 0.5 or 1 in two
-  cases of three and the feet pass after (locks carried frame to frame)
-  in every other. A **spike** there is a bone turning in a frame more than
-  1.25 x the sum of what turns it plus 2e-3 rad a 60th of a second: the
-  blend's inputs (the faster cycle's own turn between the two frames'
-  cycle times, plus the change of weight times the angle between the
-  cycles), the style's additive's turn, and the turn of what stride
-  warping and the feet pass change against the blend with its style (a
-  composition turns by at most the sum of its parts'). Non-unit outputs
-  and phase steps other than the frame's time over the blend's cycle are
-  counted with them; both are gated. With the feet pass: **planted skate**
-  (a foot the blend's contact holds at full weight moving in the world,
-  the ground moving at the speed, from the second cycle on) and **below the
-  ground** (any ankle under the cycles' lowest), reported, not gated.
+  steps every half second), a built-in style (turned as the variant
+  turned its clips) on top at 0.5 or 1 in two cases of three, and the
+  same frame with the feet pass after (locks carried frame to frame) in
+  every other. A **spike** there is a bone of the frame without the feet
+  pass turning in a frame more than 1.25 x the sum of what turns it plus
+  2e-3 rad a 60th of a second: the blend's inputs (the faster cycle's own
+  turn between the two frames' cycle times, plus the change of weight
+  times the angle between the cycles), the style's additive's turn, and
+  what the speed's change of stride scale turns (a composition turns by at
+  most the sum of its parts'); legs the stride warps are an IK's and are
+  measured by their knees instead. Non-unit outputs and phase steps other
+  than the frame's time over the blend's cycle are counted with them; both
+  are gated. Reported, not gated: the stride warp's knees (bend and
+  sideways step a 60th of a second beyond the blend's own) and, with the
+  feet pass, **planted skate** (a foot the blend's contact holds at full
+  weight moving in the world, the ground moving at the speed, from the
+  second cycle on), **below the ground** (any ankle under the cycles'
+  lowest) and the knees beyond the frame's without the pass, against
+  issue #25's knee bounds.
 - **by phase vs by time**: the same frames read by phase
   (`evaluate_phase(phase_of_time(t))`, an engine's own clock) against the
   layer by time; reported, not gated. Up to 4e-5 rad on the 12 s captures:
