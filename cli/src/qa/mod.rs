@@ -767,14 +767,12 @@ pub fn qa(cases: usize, seed: u64, markdown: Option<&Path>, gate: bool) -> Resul
     );
     let _ = writeln!(
         md,
-        "| variant | cases | bone-frames | spikes | worst turn / bound | non-unit or phase off | planted skate | below the ground |"
+        "| variant | cases | bone-frames | spikes | worst turn / bound | non-unit or phase off | stride: knee bend added (deg a 60th s) | stride: knee sideways added (cm a 60th s) | feet: planted skate (cm) | feet: below the ground (cm) | feet: knee bend added (deg a 60th s) | feet: knee sideways added (cm a 60th s) |"
     );
-    let _ = writeln!(md, "|---|---|---|---|---|---|---|---|");
-    for (variant, g) in &gaits {
-        gait_total.add(g);
-        let _ = writeln!(
-            md,
-            "| {variant} | {} | {} | {} | {:.2} | {} | {:.1} | {:.2} | {:.2} | {:.2} | {:.1} | {:.2} |",
+    let _ = writeln!(md, "|---|---|---|---|---|---|---|---|---|---|---|---|");
+    let row = |label: &str, g: &gait::GaitFigures| {
+        format!(
+            "| {label} | {} | {} | {} | {:.2} | {} | {:.1} | {:.2} | {:.2} | {:.2} | {:.1} | {:.2} |",
             g.cases,
             g.bone_frames,
             g.spikes,
@@ -786,25 +784,14 @@ pub fn qa(cases: usize, seed: u64, markdown: Option<&Path>, gate: bool) -> Resul
             g.below,
             g.knee_bend,
             g.knee_side
-        );
+        )
+    };
+    for (variant, g) in &gaits {
+        gait_total.add(g);
+        let _ = writeln!(md, "{}", row(variant, g));
     }
     let g = &gait_total;
-    let _ = writeln!(
-        md,
-        "| all | {} | {} | {} | {:.2} | {} | {:.1} | {:.2} | {:.2} | {:.2} | {:.1} | {:.2} |\n\nWorst gait turn against its bound: {}",
-        g.cases,
-        g.bone_frames,
-        g.spikes,
-        g.worst_ratio,
-        g.bad,
-        g.stride_knee_bend,
-        g.stride_knee_side,
-        g.skate,
-        g.below,
-        g.knee_bend,
-        g.knee_side,
-        g.worst
-    );
+    let _ = writeln!(md, "{}\n\nWorst gait turn against its bound: {}", row("all", g), g.worst);
     let _ = writeln!(
         md,
         "\nThe gait's legs over the corpus (reported, not gated), against issue #28's skate and issue #25's bounds: the stride warp's knees bend {:.1} degrees a frame beyond the blend's (at most {}) and step {:.2} cm a frame sideways (at most {}); with the feet pass, planted skate {:.2} cm (at most {}), below the ground {:.2} cm (at most {}), knee bend added {:.1} degrees a frame (at most {}), knee sideways {:.2} cm a frame (at most {}). Of {} knee-frames, {} pass a knee bound under the stride warp and {} with the feet pass.",
