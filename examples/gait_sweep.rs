@@ -48,7 +48,7 @@ fn main() {
             let mut phase = 0.0f32;
             let mut locks = GaitLocks::default();
             for f in 0..frames {
-                // the blend at the speed, its stride warped outside the cycles' (GaitSet::frame_in)
+                // the blend at the speed, its cadence and stride warped outside the cycles' (GaitSet::frame_in)
                 let frame = GaitFrame { phase, dt, speed: asked, ahead, style: None };
                 let done = gait.frame_in(&frame, &mut ctx, plant.then_some(&mut locks), &mut rot).unwrap();
                 skel.joint_positions_from(&rot, done.root, &mut scratch, &mut joints).unwrap();

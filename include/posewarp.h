@@ -1061,7 +1061,8 @@ typedef struct pw_gait_job {
    */
   struct pw_vec3 *root;
   /**
-   * The phase `dt` later, or NULL.
+   * The phase `dt` later (at the frame's cadence: the blend's own within
+   * the cycles' speeds, quickened or slowed outside them), or NULL.
    */
   float *next_phase;
   /**
@@ -1975,8 +1976,9 @@ pw_status pw_gait_plant(const struct pw_gait *gait,
 /**
  * Runs one character's locomotion frame: the weights for `speed`, the
  * blend at `phase`, the style layer on top (as an additive at the slowest
- * cycle's time), the stride warped outside the cycles' speeds (0.5 to 2
- * times the blend's own), into `out`; the root, the next phase and the
+ * cycle's time), outside the cycles' speeds the cadence and the stride
+ * each warped by the square root of the speed over the blend's own (0.25
+ * to 4 times it), into `out`; the root, the next phase and the
  * weights into their out-pointers when given; with `locks`, the feet pass
  * after the blend (as [`pw_gait_plant`], the root the planted one). Per
  * frame: nothing allocated, nothing locked; nothing, `locks` included,

@@ -359,12 +359,17 @@ fn one_frame_call_is_the_pieces_in_order() {
         style.evaluate_additive(gait.cycle_time(0, phase).unwrap(), &[0.8], None, &mut add).unwrap();
         apply_additive(&mut by_hand, &add).unwrap();
         let root = gait.root_position(phase, &w).unwrap();
-        let scale = (speed / gait.speed(&w).unwrap()).clamp(0.5, 2.0);
-        if (speed / gait.speed(&w).unwrap() - 1.0).abs() > 1e-4 {
+        // (the cadence and the stride each the square root of the speed's
+        // ratio, clamped to 0.25 to 4: written out, not read from the library)
+        let ratio = speed / gait.speed(&w).unwrap();
+        let scale = ratio.clamp(0.25, 4.0).sqrt();
+        if (ratio - 1.0).abs() > 1e-4 {
             stride_warp(&skel, &legs, ahead, scale, &mut by_hand, root, &mut scratch).unwrap();
         }
         assert_eq!(out, by_hand, "speed {speed}");
-        assert_eq!(got.next_phase, gait.advance(phase, 1.0 / 60.0, &w).unwrap());
+        let cadence = if (ratio - 1.0).abs() > 1e-4 { scale } else { 1.0 };
+        assert_eq!(got.next_phase, gait.advance(phase, 1.0 / 60.0 * cadence, &w).unwrap());
+        assert_eq!(got.rate, cadence);
         assert_eq!(&got.weights[..2], &w);
         assert_eq!(got.root, root);
         assert!(

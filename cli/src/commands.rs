@@ -321,13 +321,16 @@ fn gait_bake(
     let clips: Vec<&Clip> = motions.iter().map(|m| &m.clip).collect();
     let gait = posewarp::gait::GaitSet::new(skeleton, &clips).map_err(lib)?;
     let mut weights = vec![0.0f32; gait.cycle_count()];
-    let duration = gait.weights_for_speed(speed, &mut weights).map_err(lib)?;
+    let natural = gait.weights_for_speed(speed, &mut weights).map_err(lib)?;
     let ahead = gait.direction();
-    let frames = ((duration * rate).round() as usize).max(1) + 1;
     let wanted = speed / gait.speed(&weights).map_err(lib)?.max(1e-6);
-    if !(0.5..=2.0).contains(&wanted) {
+    // outside the cycles' speeds the step quickens (or slows) as the stride
+    // lengthens (or shortens): one cycle lasts the blend's over that cadence
+    let duration = natural / posewarp::gait::cadence_and_stride(wanted).0;
+    let frames = ((duration * rate).round() as usize).max(1) + 1;
+    if !(0.25..=4.0).contains(&wanted) {
         say!(
-            "the cycles cover {:.2}-{:.2} units/s; stride warping reaches 0.5-2 times that: {speed} is past it (the feet slide)",
+            "the cycles cover {:.2}-{:.2} units/s; cadence and stride reach 0.25-4 times that: {speed} is past it (the feet slide)",
             gait.speeds().next().unwrap_or(0.0),
             gait.speeds().last().unwrap_or(0.0)
         );
@@ -351,7 +354,7 @@ fn gait_bake(
                 break; // (the loop's end: the next lap's first frame, or the first frame again)
             }
             let dt = if feet { time(k + 1) - t } else { 0.0 };
-            // the blend at the speed, its stride warped outside the cycles' speeds (#28, 3)
+            // the blend at the speed, its cadence and stride warped outside the cycles' speeds (#28, 3)
             let frame = posewarp::gait::GaitFrame { phase: t / duration, dt, speed, ahead, style: None };
             let done = gait.frame_in(&frame, &mut ctx, locks.as_mut(), &mut rot).map_err(lib)?;
             if !keep {

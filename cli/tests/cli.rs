@@ -308,9 +308,10 @@ fn gait_bakes_one_blended_cycle_at_a_speed() {
         &["gait", "builtin:walk", "builtin:walk", "--speed", "1", "-o", d.join("w.bvh").to_str().unwrap()],
         "same speed",
     );
-    // past the run: its stride warped, up to twice its speed; beyond, said
+    // past the run: its cadence and stride warped, up to four times its
+    // speed (2.57 m/s); beyond, said
     let (code, out, err) =
-        run(&["gait", "builtin:walk", "builtin:run", "--speed", "7", "-o", d.join("fast.bvh").to_str().unwrap()]);
+        run(&["gait", "builtin:walk", "builtin:run", "--speed", "12", "-o", d.join("fast.bvh").to_str().unwrap()]);
     assert!(code == 0 && (out + &err).contains("past it"), "{code}: {err}");
     // a sweep: one file per speed and the table of speed, weights, cycle and stride
     let sweep = d.join("sweep");
@@ -771,7 +772,7 @@ fn gait_feet_bakes_a_loop_with_its_planted_feet_still() {
             ok(&args);
             let b = bvh::load(&out).unwrap();
             let mut w = [0.0f32; 2];
-            let duration = gait.weights_for_speed(speed, &mut w).unwrap();
+            gait.weights_for_speed(speed, &mut w).unwrap();
             let n = b.skeleton.bone_count();
             let (mut rot, mut scratch_m, mut j) = (
                 vec![Quat::IDENTITY; n],
@@ -787,7 +788,9 @@ fn gait_feet_bakes_a_loop_with_its_planted_feet_still() {
                 for k in 0..2 * frames {
                     let (lap, f) = (k / frames, k % frames);
                     let t = f as f32 / 60.0;
-                    let c = gait.contact(l, t / duration, &w).unwrap();
+                    // (one cycle of the file is one of the gait's: its
+                    // cadence outside the cycles' speeds is not the blend's own)
+                    let c = gait.contact(l, t / b.clip.duration(), &w).unwrap();
                     b.clip.rotations(t, &mut rot).unwrap();
                     let root = b
                         .clip

@@ -426,7 +426,8 @@ pub struct pw_gait_job {
     pub out_count: usize,
     /// The root's blended translation ((0, 0, 0) where no cycle keys it), or NULL.
     pub root: *mut pw_vec3,
-    /// The phase `dt` later, or NULL.
+    /// The phase `dt` later (at the frame's cadence: the blend's own within
+    /// the cycles' speeds, quickened or slowed outside them), or NULL.
     pub next_phase: *mut f32,
     /// The blend's weights (one per cycle, slowest first), or NULL.
     pub weights: *mut f32,
@@ -440,8 +441,9 @@ pub struct pw_gait_job {
 
 /// Runs one character's locomotion frame: the weights for `speed`, the
 /// blend at `phase`, the style layer on top (as an additive at the slowest
-/// cycle's time), the stride warped outside the cycles' speeds (0.5 to 2
-/// times the blend's own), into `out`; the root, the next phase and the
+/// cycle's time), outside the cycles' speeds the cadence and the stride
+/// each warped by the square root of the speed over the blend's own (0.25
+/// to 4 times it), into `out`; the root, the next phase and the
 /// weights into their out-pointers when given; with `locks`, the feet pass
 /// after the blend (as [`pw_gait_plant`], the root the planted one). Per
 /// frame: nothing allocated, nothing locked; nothing, `locks` included,

@@ -347,10 +347,11 @@ impl GaitSet {
     /// One character's locomotion frame in one call (the job an engine runs
     /// per character): the weights for `frame.speed`, the blend at
     /// `frame.phase`, the style layer on top as an additive at the slowest
-    /// cycle's time (when given: a layer built on that cycle), the stride
-    /// warped where the speed is outside the cycles' (by the speed over the
-    /// blend's own, 0.5 to 2), into `out` (one per bone); then the phase
-    /// advanced by `frame.dt`. Nothing is written to `out` on an error. The
+    /// cycle's time (when given: a layer built on that cycle), where the
+    /// speed is outside the cycles' the stride warped and the cadence
+    /// quickened or slowed ([`cadence_and_stride`] of the speed over the
+    /// blend's own), into `out` (one per bone); then the phase advanced by
+    /// `frame.dt` at that cadence. Nothing is written to `out` on an error. The
     /// feet pass goes after, at the slowest cycle's time
     /// ([`GaitSet::cycle_time`]). No allocation.
     pub fn frame_in<R: Copy + Into<Quat> + From<Quat>>(
@@ -369,7 +370,7 @@ impl GaitSet {
         self.weights_for_speed(frame.speed, &mut weights[..n])?;
         let natural = self.speed(&weights[..n])?;
         let wanted = frame.speed / natural.max(f32::MIN_POSITIVE);
-        let scale = if (wanted - 1.0).abs() > 1e-4 { wanted.clamp(0.5, 2.0) } else { 1.0 };
+        let (rate, scale) = cadence_and_stride(wanted);
         let GaitContext { cycle, sum, model, feet } = context;
         self.evaluate(frame.phase, &weights[..n], cycle, sum)?;
         let mut root = self.root_position(frame.phase, &weights[..n])?;
@@ -391,11 +392,12 @@ impl GaitSet {
             self.plant(model, feet, frame.phase, &weights[..n], moved, locks, sum, &mut r)?;
             root = Some(r);
         }
-        let next_phase = self.advance(frame.phase, frame.dt, &weights[..n])?;
+        // (the cadence: the phase at `rate` times the blend's own)
+        let next_phase = self.advance(frame.phase, frame.dt * rate, &weights[..n])?;
         for (o, q) in out.iter_mut().zip(sum.iter()) {
             *o = R::from(*q);
         }
-        Ok(GaitFrameOut { next_phase, weights, root, scale })
+        Ok(GaitFrameOut { next_phase, weights, root, scale, rate })
     }
 
     /// [`stride_warp`] on the set's skeleton and legs (found by name at
@@ -489,6 +491,22 @@ impl GaitSet {
         }
         Ok(sum)
     }
+}
+
+/// How [`GaitSet::frame_in`] makes a speed `ratio` times the blend's own
+/// where the cycles do not cover it: the cadence (the rate the phase
+/// moves on at) and the stride scale ([`stride_warp`]), each the square
+/// root of the ratio (clamped to 0.25 to 4), as a runner quickens the step
+/// and lengthens it together. Scaling the stride alone asks legs for
+/// reaches they do not have (at twice the run's speed, feet twice as far
+/// ahead and behind): near full stretch a small change of target turns the
+/// knee a lot. Within 1e-4 of 1 (or for a ratio that is not finite): (1, 1).
+pub fn cadence_and_stride(ratio: f32) -> (f32, f32) {
+    if !ratio.is_finite() || (ratio - 1.0).abs() <= 1e-4 {
+        return (1.0, 1.0);
+    }
+    let r = ratio.clamp(0.25, 4.0).sqrt();
+    (r, r)
 }
 
 /// Stride warping (#28, 3): the legs of a pose moving at `scale` times the
@@ -605,6 +623,9 @@ pub struct GaitFrameOut {
     pub root: Option<Vec3>,
     /// The stride scale applied (1 within the cycles' speeds).
     pub scale: f32,
+    /// The cadence: the phase moved on at this times the blend's own rate
+    /// (1 within the cycles' speeds; see [`cadence_and_stride`]).
+    pub rate: f32,
 }
 
 /// The buffers one gait evaluation works in ([`GaitSet::context`]).

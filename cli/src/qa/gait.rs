@@ -179,7 +179,7 @@ pub fn run(walk: &Entry, run: &Entry, rng: &mut Rng, cases: usize) -> Result<Gai
         let steps: Vec<f32> = (0..16).map(|_| slow + (fast - slow) * rng.unit()).collect();
         let seed = rng.next();
         f.cases += 1;
-        let before = (f.spikes, f.skate, f.stride_knee_bend);
+        let before = (f.spikes, f.skate, f.stride_knee_bend, f.stride_over, f.feet_over);
         f.stride_knee_bend = 0.0;
         for rate in [60.0f32, 240.0] {
             let dt = 1.0 / rate;
@@ -246,7 +246,9 @@ pub fn run(walk: &Entry, run: &Entry, rng: &mut Rng, cases: usize) -> Result<Gai
                 if bad(&out) {
                     f.bad += 1;
                 }
-                let expected = (phase + dt / gait.duration(&w).map_err(lib)?).rem_euclid(1.0);
+                // (at the frame's cadence: the blend's own outside its speeds, quickened or slowed)
+                let (play, _) = posewarp::gait::cadence_and_stride(speed / gait.speed(&w).map_err(lib)?);
+                let expected = (phase + play * dt / gait.duration(&w).map_err(lib)?).rem_euclid(1.0);
                 let off = (done.next_phase - expected).abs();
                 if off.min(1.0 - off) > 1e-5 {
                     f.bad += 1;
@@ -353,10 +355,12 @@ pub fn run(walk: &Entry, run: &Entry, rng: &mut Rng, cases: usize) -> Result<Gai
         }
         if std::env::var_os("PW_QA_DEBUG").is_some() {
             eprintln!(
-                "gait case {} ({}) {} style {with_style} feet {with_feet}: spikes {} skate {:.2} stride knee {:.1}; worst so far {:.2}: {}",
+                "gait case {} ({}) {} style {with_style} feet {with_feet}: over {} {} held {held:.2} fast {fast:.2} slow {slow:.2} spikes {} skate {:.2} stride knee {:.1}; worst so far {:.2}: {}",
                 walk.base,
                 walk.variant,
                 SCHEDULES[schedule],
+                f.stride_over - before.3,
+                f.feet_over - before.4,
                 f.spikes - before.0,
                 f.skate.max(before.1),
                 f.stride_knee_bend,
