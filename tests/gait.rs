@@ -332,9 +332,9 @@ fn no_bone_spikes_as_the_speed_changes_every_frame() {
 #[test]
 fn one_frame_call_is_the_pieces_in_order() {
     // GaitSet::frame_in (weights for the speed, the blend, the style on top,
-    // the stride warped outside the cycles' speeds, the phase advanced) is
+    // the stride warped outside the cycles' speeds by each leg's stance, the phase advanced) is
     // bit for bit the calls an engine would make one by one
-    use posewarp::gait::{GaitFrame, stride_warp};
+    use posewarp::gait::{GaitFrame, stride_warp_legs};
     use posewarp::layer::{Layer, LayerConfig, LiveWalk, apply_additive};
     use posewarp::skeleton::ModelTransform;
     let (skel, walk, run) = (builtin::skeleton(), builtin::walk(), builtin::run());
@@ -364,7 +364,10 @@ fn one_frame_call_is_the_pieces_in_order() {
         let ratio = speed / gait.speed(&w).unwrap();
         let scale = ratio.clamp(0.25, 4.0).sqrt();
         if (ratio - 1.0).abs() > 1e-4 {
-            stride_warp(&skel, &legs, ahead, scale, &mut by_hand, root, &mut scratch).unwrap();
+            // each leg by its stance: planted the whole scale, swinging none
+            let scales: Vec<f32> =
+                (0..legs.len()).map(|l| 1.0 + (scale - 1.0) * gait.stance(l, phase, &w).unwrap()).collect();
+            stride_warp_legs(&skel, &legs, ahead, &scales, &mut by_hand, root, &mut scratch).unwrap();
         }
         assert_eq!(out, by_hand, "speed {speed}");
         let cadence = if (ratio - 1.0).abs() > 1e-4 { scale } else { 1.0 };

@@ -24,7 +24,7 @@ use crate::clip::Clip;
 use crate::error::{Error, Result, finite};
 use crate::euler::{Channel, Signals};
 use crate::feet::ik::TwoBoneIk;
-use crate::feet::{Feet, FeetConfig, FeetContext, Leg};
+use crate::feet::{Feet, FeetConfig, FeetContext, Leg, MAX_LEGS};
 use crate::layer::{Layer, apply_additive};
 use crate::morph::MorphData;
 use crate::sample::SampleWindow;
@@ -348,9 +348,9 @@ impl GaitSet {
     /// per character): the weights for `frame.speed`, the blend at
     /// `frame.phase`, the style layer on top as an additive at the slowest
     /// cycle's time (when given: a layer built on that cycle), where the
-    /// speed is outside the cycles' the stride warped and the cadence
-    /// quickened or slowed ([`cadence_and_stride`] of the speed over the
-    /// blend's own), into `out` (one per bone); then the phase advanced by
+    /// speed is outside the cycles' the stride warped (each leg by its
+    /// [`GaitSet::stance`]) and the cadence quickened or slowed
+    /// ([`cadence_and_stride`] of the speed over the blend's own), into `out` (one per bone); then the phase advanced by
     /// `frame.dt` at that cadence. Nothing is written to `out` on an error. The
     /// feet pass goes after, at the slowest cycle's time
     /// ([`GaitSet::cycle_time`]). No allocation.
@@ -383,7 +383,16 @@ impl GaitSet {
             apply_additive(sum, &cycle[..self.bones])?;
         }
         if scale != 1.0 {
-            stride_warp(&self.skeleton, &self.legs, frame.ahead, scale, sum, root, model)?;
+            // planted feet by the whole scale, swinging ones not (scaled,
+            // a run's foot kicked back behind the pelvis is out of reach: the
+            // IK straightens the knee the run bends and bends it back within
+            // frames); eased between them in the swing
+            let duration = self.duration(&weights[..n])?;
+            let mut scales = [1.0f32; MAX_LEGS];
+            for (l, s) in scales.iter_mut().enumerate().take(self.legs.len()) {
+                *s = 1.0 + (scale - 1.0) * self.stance_weight(l, frame.phase.rem_euclid(1.0), &weights[..n], duration);
+            }
+            stride_warp_legs(&self.skeleton, &self.legs, frame.ahead, &scales, sum, root, model)?;
         }
         if let Some(locks) = locks {
             // the ground under the character by the next frame
@@ -528,9 +537,26 @@ pub fn stride_warp(
     root: Option<Vec3>,
     scratch: &mut [ModelTransform],
 ) -> Result<()> {
-    finite(scale, || "stride scale".into())?;
-    if !(0.5..=2.0).contains(&scale) {
-        return Err(Error::InvalidWeight { what: "stride scale (0.5 to 2)".into(), value: scale });
+    stride_warp_legs(skeleton, legs, ahead, &[scale; MAX_LEGS], rotations, root, scratch)
+}
+
+/// As [`stride_warp`], leg `l` of `legs` by `scales[l]` (each in [0.5, 2];
+/// a leg without a scale is left alone): what [`GaitSet::frame_in`] warps
+/// by, each leg by its stance ([`GaitSet::stance`]). No allocation.
+pub fn stride_warp_legs(
+    skeleton: &Skeleton,
+    legs: &[Leg],
+    ahead: Vec3,
+    scales: &[f32],
+    rotations: &mut [Quat],
+    root: Option<Vec3>,
+    scratch: &mut [ModelTransform],
+) -> Result<()> {
+    for &scale in scales {
+        finite(scale, || "stride scale".into())?;
+        if !(0.5..=2.0).contains(&scale) {
+            return Err(Error::InvalidWeight { what: "stride scale (0.5 to 2)".into(), value: scale });
+        }
     }
     if !ahead.is_finite() || (ahead.length() - 1.0).abs() > 1e-3 {
         return Err(Error::NonFinite { what: "stride direction (a unit vector)".into() });
@@ -559,7 +585,7 @@ pub fn stride_warp(
     }
     skeleton.compose_by(|b| rotations[b].normalize(), root, scratch)?;
     let pelvis = scratch[0].position;
-    for leg in legs {
+    for (leg, &scale) in legs.iter().zip(scales) {
         let (hip, knee, ankle) = (scratch[leg.hip], scratch[leg.knee], scratch[leg.ankle]);
         let along = (ankle.position - pelvis).dot(ahead);
         let target = ankle.position + ahead * ((scale - 1.0) * along);
@@ -621,7 +647,8 @@ pub struct GaitFrameOut {
     pub weights: [f32; MAX_CYCLES],
     /// The root's translation, blended (`None` where no cycle keys it).
     pub root: Option<Vec3>,
-    /// The stride scale applied (1 within the cycles' speeds).
+    /// The stride scale applied to planted feet (1 within the cycles' speeds;
+    /// each leg by its [`GaitSet::stance`]).
     pub scale: f32,
     /// The cadence: the phase moved on at this times the blend's own rate
     /// (1 within the cycles' speeds; see [`cadence_and_stride`]).

@@ -70,6 +70,49 @@ impl GaitSet {
     /// third of the contact and of the swing); 0 in the rest of the swing,
     /// and for a leg no weighted cycle plants.
     pub(super) fn contact_weight(&self, leg: usize, phase: f32, weights: &[f32], duration: f32) -> f32 {
+        let Some((start, length, ramp)) = self.blended_contact(leg, weights, duration) else { return 0.0 };
+        // in: inside the contact, from where the foot lands (still, near its
+        // lock); out: after it, in the swing, where the foot moves anyway (a
+        // hand-back inside the contact slides the planted foot by whatever the
+        // lock and the blend's foot parted by over the contact)
+        let (ramp_in, ramp_out) = (ramp.min(length / 3.0), ramp.min((1.0 - length) / 3.0));
+        let since = (phase - start).rem_euclid(1.0);
+        if since <= length {
+            return if ramp_in > 0.0 { smoothstep(since / ramp_in) } else { 1.0 };
+        }
+        let after = since - length;
+        if after < ramp_out { 1.0 - smoothstep(after / ramp_out) } else { 0.0 }
+    }
+
+    /// Leg `leg`'s stance weight at `phase` (checked by the caller; see
+    /// [`GaitSet::stance`]): 1 over
+    /// the whole blended contact, easing in over the swing's last ramp
+    /// before it and out over its first after it, 0 in the rest of the
+    /// swing. The stride warp scales by it: a planted foot the whole ratio
+    /// from landing to lift-off, a swinging one not at all.
+    pub(super) fn stance_weight(&self, leg: usize, phase: f32, weights: &[f32], duration: f32) -> f32 {
+        let Some((start, length, ramp)) = self.blended_contact(leg, weights, duration) else { return 0.0 };
+        let ramp = ramp.min((1.0 - length) / 3.0);
+        let since = (phase - start).rem_euclid(1.0);
+        if since <= length {
+            return 1.0;
+        }
+        let (after, before) = (since - length, 1.0 - since);
+        if ramp <= 0.0 {
+            0.0
+        } else if after < ramp {
+            1.0 - smoothstep(after / ramp)
+        } else if before < ramp {
+            1.0 - smoothstep(before / ramp)
+        } else {
+            0.0
+        }
+    }
+
+    /// Leg `leg`'s contact under `weights`: the weighted mean of the
+    /// cycles' (its landing phase the short way round, its length) and the
+    /// feet pass's ramp in phase; `None` where no weighted cycle plants it.
+    fn blended_contact(&self, leg: usize, weights: &[f32], duration: f32) -> Option<(f32, f32, f32)> {
         let (mut reference, mut start, mut length, mut sum) = (None::<f32>, 0.0f32, 0.0f32, 0.0f32);
         for (c, &w) in self.contacts.iter().zip(weights) {
             let Some(k) = c.get(leg).copied().flatten() else { continue };
@@ -82,20 +125,8 @@ impl GaitSet {
             length += w * k.length;
             sum += w;
         }
-        let Some(r) = reference else { return 0.0 };
-        let (start, length) = (r + start / sum, length / sum);
-        // in: inside the contact, from where the foot lands (still, near its
-        // lock); out: after it, in the swing, where the foot moves anyway (a
-        // hand-back inside the contact slides the planted foot by whatever the
-        // lock and the blend's foot parted by over the contact)
-        let ramp = self.ramp / duration;
-        let (ramp_in, ramp_out) = (ramp.min(length / 3.0), ramp.min((1.0 - length) / 3.0));
-        let since = (phase - start).rem_euclid(1.0);
-        if since <= length {
-            return if ramp_in > 0.0 { smoothstep(since / ramp_in) } else { 1.0 };
-        }
-        let after = since - length;
-        if after < ramp_out { 1.0 - smoothstep(after / ramp_out) } else { 0.0 }
+        let r = reference?;
+        Some((r + start / sum, length / sum, self.ramp / duration))
     }
 
     /// Leg `leg`'s contact weight at the gait's `phase` under `weights`:
@@ -110,6 +141,21 @@ impl GaitSet {
         }
         let duration = self.duration(weights)?;
         Ok(self.contact_weight(leg, phase.rem_euclid(1.0), weights, duration))
+    }
+
+    /// Leg `leg`'s stance weight at the gait's `phase` under `weights`: 1
+    /// over the whole blended contact (from landing to lift-off), easing to
+    /// 0 over the feet pass's ramp into the swing on either side, 0 in the
+    /// rest of the swing. [`GaitSet::frame_in`] warps each leg's stride by
+    /// `1 + (scale - 1) * stance`: planted feet move back at the game's
+    /// speed, swinging legs keep the blend's own shape.
+    pub fn stance(&self, leg: usize, phase: f32, weights: &[f32]) -> Result<f32> {
+        finite(phase, || "gait phase".into())?;
+        if leg >= self.legs.len() {
+            return Err(Error::IndexOutOfRange { what: "gait leg", index: leg, len: self.legs.len() });
+        }
+        let duration = self.duration(weights)?;
+        Ok(self.stance_weight(leg, phase.rem_euclid(1.0), weights, duration))
     }
 
     /// Where leg `leg`'s planted ankle stands at `phase`: the cycles' own
