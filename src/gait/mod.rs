@@ -350,9 +350,10 @@ impl GaitSet {
     /// cycle's time (when given: a layer built on that cycle), where the
     /// speed is outside the cycles' the stride warped (each leg by its
     /// [`GaitSet::stance`]) and the cadence quickened or slowed
-    /// ([`cadence_and_stride`] of the speed over the blend's own), into `out` (one per bone); then the phase advanced by
-    /// `frame.dt` at that cadence. Nothing is written to `out` on an error. The
-    /// feet pass goes after, at the slowest cycle's time
+    /// ([`cadence_and_stride`] of the speed over the blend's own), into
+    /// `out` (one per bone); then the phase advanced by `frame.dt` at that
+    /// cadence. Nothing is written to `out` on an error. The feet pass goes
+    /// after, at the slowest cycle's time
     /// ([`GaitSet::cycle_time`]). No allocation.
     pub fn frame_in<R: Copy + Into<Quat> + From<Quat>>(
         &self,
