@@ -1927,6 +1927,42 @@ pw_status pw_gait_stride_warp(const struct pw_gait *gait,
                               const struct pw_vec3 *root);
 
 /**
+ * As [`pw_gait_stride_warp`], leg `l` of the set by `scales[l]`
+ * (`scale_count` = the set's leg count, each 0.5 to 2): what
+ * [`pw_gait_job_run`] does, each leg by `1 + (scale - 1) * stance`
+ * ([`pw_gait_stance`]; the scale and the cadence from
+ * [`pw_gait_cadence_and_stride`]), so an engine composing the frame itself
+ * warps as the job does. Per frame: nothing allocated; nothing written on
+ * failure.
+ *
+ * Errors: `PW_NULL_POINTER` (`gait`, `context`, `scales`, `rotations`),
+ * `PW_NON_FINITE` (`ahead` not a finite unit vector, a scale, a rotation,
+ * `root`), `PW_INVALID_WEIGHT` (a scale outside 0.5 to 2),
+ * `PW_COUNT_MISMATCH` (`scale_count`, `count`, a context of another bone
+ * count), `PW_ZERO_QUATERNION`.
+ */
+pw_status pw_gait_stride_warp_legs(const struct pw_gait *gait,
+                                   struct pw_gait_context *context,
+                                   struct pw_vec3 ahead,
+                                   const float *scales,
+                                   size_t scale_count,
+                                   struct pw_quat *rotations,
+                                   size_t count,
+                                   const struct pw_vec3 *root);
+
+/**
+ * How [`pw_gait_job_run`] makes a speed `ratio` times the blend's own
+ * (your speed over [`pw_gait_speed`]) where the cycles do not cover it:
+ * the cadence (the phase moves on at `dt` times it: pass `dt * cadence` to
+ * [`pw_gait_advance`]) and the stride scale, each the square root of the
+ * ratio clamped to 0.25 to 4; within 1e-4 of 1, or a ratio that is not
+ * finite, both 1.
+ *
+ * Errors: `PW_NULL_POINTER` (`cadence`, `stride`).
+ */
+pw_status pw_gait_cadence_and_stride(float ratio, float *cadence, float *stride);
+
+/**
  * Leg `leg`'s contact weight at the gait's `phase` under `weights` (one
  * per cycle) into `out`: 1 where the blended cycle's foot is planted (its
  * contact the weighted mean of the cycles' landings and lengths), easing
@@ -1943,6 +1979,24 @@ pw_status pw_gait_contact(const struct pw_gait *gait,
                           const float *weights,
                           size_t weight_count,
                           float *out);
+
+/**
+ * Leg `leg`'s stance weight at the gait's `phase` under `weights` (one
+ * per cycle) into `out`: 1 over the whole blended contact (landing to
+ * lift-off), easing to 0 over the feet pass's ramp into the swing on
+ * either side, 0 in the rest of the swing. What [`pw_gait_job_run`]
+ * scales each leg's stride by (see [`pw_gait_stride_warp_legs`]).
+ *
+ * Errors: `PW_NULL_POINTER` (`gait`, `weights`, `out`), `PW_NON_FINITE`,
+ * `PW_INDEX_OUT_OF_RANGE` (`leg`), `PW_COUNT_MISMATCH` (`weight_count`),
+ * `PW_INVALID_WEIGHT` (a negative weight, or weights summing to 0).
+ */
+pw_status pw_gait_stance(const struct pw_gait *gait,
+                         size_t leg,
+                         float phase,
+                         const float *weights,
+                         size_t weight_count,
+                         float *out);
 
 /**
  * The feet pass after the blend, for a character whose `locks` you keep

@@ -1030,7 +1030,26 @@ public:
         float c = 0;
         return detail::value(pw_gait_contact(get(), leg, phase, weights.data(), weights.size(), &c), c);
     }
+    /// Leg `leg`'s stance weight (1 from landing to lift-off, easing to 0 in
+    /// the swing): what the frame call scales each leg's stride by.
+    Result<float> stance(size_t leg, float phase, Span<float> weights) const {
+        float c = 0;
+        return detail::value(pw_gait_stance(get(), leg, phase, weights.data(), weights.size(), &c), c);
+    }
 };
+
+/// The frame call's cadence and stride scale for a speed `ratio` times the
+/// blend's own (each its square root, clamped to 0.25-4; 1 within 1e-4 of 1).
+struct CadenceAndStride {
+    float cadence = 1;
+    float stride = 1;
+};
+inline CadenceAndStride cadence_and_stride(float ratio) {
+    CadenceAndStride out;
+    // (infallible with both out-pointers given)
+    pw_gait_cadence_and_stride(ratio, &out.cadence, &out.stride);
+    return out;
+}
 
 /// The buffers one gait evaluation works in (one per thread).
 class GaitContext : public detail::Handle<pw_gait_context, pw_gait_context_free> {
@@ -1050,6 +1069,13 @@ public:
     Status stride_warp(const Gait& gait, pw_vec3 ahead, float scale, pw_quat* rotations, size_t count,
                        const pw_vec3* root = nullptr) {
         return Status::from(pw_gait_stride_warp(gait.get(), get(), ahead, scale, rotations, count, root));
+    }
+    /// As stride_warp, leg `l` by `scales[l]` (one per leg of the set): as
+    /// the frame call warps, each leg by 1 + (scale - 1) x its stance.
+    Status stride_warp_legs(const Gait& gait, pw_vec3 ahead, Span<float> scales, pw_quat* rotations, size_t count,
+                            const pw_vec3* root = nullptr) {
+        return Status::from(pw_gait_stride_warp_legs(gait.get(), get(), ahead, scales.data(), scales.size(),
+                                                     rotations, count, root));
     }
     /// The feet pass after the blend, in place, for a character whose `locks`
     /// you keep (zeroed for a new one); `moved`: where the ground under the

@@ -283,6 +283,65 @@ pub extern "C" fn pw_gait_stride_warp(
     })
 }
 
+/// As [`pw_gait_stride_warp`], leg `l` of the set by `scales[l]`
+/// (`scale_count` = the set's leg count, each 0.5 to 2): what
+/// [`pw_gait_job_run`] does, each leg by `1 + (scale - 1) * stance`
+/// ([`pw_gait_stance`]; the scale and the cadence from
+/// [`pw_gait_cadence_and_stride`]), so an engine composing the frame itself
+/// warps as the job does. Per frame: nothing allocated; nothing written on
+/// failure.
+///
+/// Errors: `PW_NULL_POINTER` (`gait`, `context`, `scales`, `rotations`),
+/// `PW_NON_FINITE` (`ahead` not a finite unit vector, a scale, a rotation,
+/// `root`), `PW_INVALID_WEIGHT` (a scale outside 0.5 to 2),
+/// `PW_COUNT_MISMATCH` (`scale_count`, `count`, a context of another bone
+/// count), `PW_ZERO_QUATERNION`.
+#[unsafe(no_mangle)]
+#[allow(clippy::too_many_arguments)]
+pub extern "C" fn pw_gait_stride_warp_legs(
+    gait: *const pw_gait,
+    context: *mut pw_gait_context,
+    ahead: pw_vec3,
+    scales: *const f32,
+    scale_count: usize,
+    rotations: *mut pw_quat,
+    count: usize,
+    root: *const pw_vec3,
+) -> pw_status {
+    entry!(|| {
+        let g = borrow(gait, "gait")?;
+        let ctx = borrow_mut(context, "context")?;
+        let scales = slice(scales, scale_count, "scales")?;
+        if rotations.is_null() {
+            return Err(FfiError::Null("rotations"));
+        }
+        let root = if root.is_null() { None } else { Some(glam::Vec3::from(read(root, "root")?)) };
+        let rot = slice_mut(rotations, count, "rotations")?;
+        g.stride_warp_legs_in(ahead.into(), scales, ctx, rot, root)?;
+        Ok(())
+    })
+}
+
+/// How [`pw_gait_job_run`] makes a speed `ratio` times the blend's own
+/// (your speed over [`pw_gait_speed`]) where the cycles do not cover it:
+/// the cadence (the phase moves on at `dt` times it: pass `dt * cadence` to
+/// [`pw_gait_advance`]) and the stride scale, each the square root of the
+/// ratio clamped to 0.25 to 4; within 1e-4 of 1, or a ratio that is not
+/// finite, both 1.
+///
+/// Errors: `PW_NULL_POINTER` (`cadence`, `stride`).
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_gait_cadence_and_stride(ratio: f32, cadence: *mut f32, stride: *mut f32) -> pw_status {
+    entry!(|| {
+        let cadence = out_ptr(cadence, "cadence")?;
+        let stride = out_ptr(stride, "stride")?;
+        let (c, s) = posewarp::gait::cadence_and_stride(ratio);
+        write_out(cadence, c);
+        write_out(stride, s);
+        Ok(())
+    })
+}
+
 /// Where each leg's current contact locked its foot after a gait blend,
 /// kept by you from one frame of a character to the next: one per
 /// character, zeroed (`pw_gait_locks locks = {0};`) for a new character or
@@ -346,6 +405,33 @@ pub extern "C" fn pw_gait_contact(
         let w = slice(weights, weight_count, "weights")?;
         let out = out_ptr(out, "out")?;
         write_out(out, g.contact(leg, phase, w)?);
+        Ok(())
+    })
+}
+
+/// Leg `leg`'s stance weight at the gait's `phase` under `weights` (one
+/// per cycle) into `out`: 1 over the whole blended contact (landing to
+/// lift-off), easing to 0 over the feet pass's ramp into the swing on
+/// either side, 0 in the rest of the swing. What [`pw_gait_job_run`]
+/// scales each leg's stride by (see [`pw_gait_stride_warp_legs`]).
+///
+/// Errors: `PW_NULL_POINTER` (`gait`, `weights`, `out`), `PW_NON_FINITE`,
+/// `PW_INDEX_OUT_OF_RANGE` (`leg`), `PW_COUNT_MISMATCH` (`weight_count`),
+/// `PW_INVALID_WEIGHT` (a negative weight, or weights summing to 0).
+#[unsafe(no_mangle)]
+pub extern "C" fn pw_gait_stance(
+    gait: *const pw_gait,
+    leg: usize,
+    phase: f32,
+    weights: *const f32,
+    weight_count: usize,
+    out: *mut f32,
+) -> pw_status {
+    entry!(|| {
+        let g = borrow(gait, "gait")?;
+        let w = slice(weights, weight_count, "weights")?;
+        let out = out_ptr(out, "out")?;
+        write_out(out, g.stance(leg, phase, w)?);
         Ok(())
     })
 }

@@ -1116,6 +1116,31 @@ fn table() -> Vec<Row> {
             let s = pw_gait_stride_warp(f.gait, f.gctx, pw_vec3 { x: 0.0, y: 0.0, z: 1.0 }, 1.5, r.as_mut_ptr(), 21, null());
             (s, r == before)
         };
+        pw_gait_stride_warp_legs: "NULL gait" => PW_NULL_POINTER, |f| probe_buf(Q, 21, |o, n| pw_gait_stride_warp_legs(null(), f.gctx, pw_vec3 { x: 0.0, y: 0.0, z: 1.0 }, [1.5, 1.2].as_ptr(), 2, o, n, null()));
+        pw_gait_stride_warp_legs: "NULL context" => PW_NULL_POINTER, |f| probe_buf(Q, 21, |o, n| pw_gait_stride_warp_legs(f.gait, null_mut(), pw_vec3 { x: 0.0, y: 0.0, z: 1.0 }, [1.5, 1.2].as_ptr(), 2, o, n, null()));
+        pw_gait_stride_warp_legs: "NULL scales" => PW_NULL_POINTER, |f| probe_buf(Q, 21, |o, n| pw_gait_stride_warp_legs(f.gait, f.gctx, pw_vec3 { x: 0.0, y: 0.0, z: 1.0 }, null(), 2, o, n, null()));
+        pw_gait_stride_warp_legs: "NULL rotations" => PW_NULL_POINTER, |f| (pw_gait_stride_warp_legs(f.gait, f.gctx, pw_vec3 { x: 0.0, y: 0.0, z: 1.0 }, [1.5, 1.2].as_ptr(), 2, null_mut(), 21, null()), true);
+        pw_gait_stride_warp_legs: "a NaN direction" => PW_NON_FINITE, |f| probe_buf(Q, 21, |o, n| pw_gait_stride_warp_legs(f.gait, f.gctx, pw_vec3 { x: f32::NAN, y: 0.0, z: 1.0 }, [1.5, 1.2].as_ptr(), 2, o, n, null()));
+        pw_gait_stride_warp_legs: "a NaN scale" => PW_NON_FINITE, |f| probe_buf(Q, 21, |o, n| pw_gait_stride_warp_legs(f.gait, f.gctx, pw_vec3 { x: 0.0, y: 0.0, z: 1.0 }, [1.5, f32::NAN].as_ptr(), 2, o, n, null()));
+        pw_gait_stride_warp_legs: "scale 3" => PW_INVALID_WEIGHT, |f| probe_buf(Q, 21, |o, n| pw_gait_stride_warp_legs(f.gait, f.gctx, pw_vec3 { x: 0.0, y: 0.0, z: 1.0 }, [1.5, 3.0].as_ptr(), 2, o, n, null()));
+        pw_gait_stride_warp_legs: "one scale for two legs" => PW_COUNT_MISMATCH, |f| probe_buf(Q, 21, |o, n| pw_gait_stride_warp_legs(f.gait, f.gctx, pw_vec3 { x: 0.0, y: 0.0, z: 1.0 }, [1.5].as_ptr(), 1, o, n, null()));
+        pw_gait_stride_warp_legs: "20 of 21 bones" => PW_COUNT_MISMATCH, |f| probe_buf(Q, 20, |o, n| pw_gait_stride_warp_legs(f.gait, f.gctx, pw_vec3 { x: 0.0, y: 0.0, z: 1.0 }, [1.5, 1.2].as_ptr(), 2, o, n, null()));
+        pw_gait_stride_warp_legs: "a zero rotation" => PW_ZERO_QUATERNION, |f| {
+            let mut r = vec![ID; 21];
+            r[13] = pw_quat { w: 0.0, ..ID };
+            let before = r.clone();
+            let s = pw_gait_stride_warp_legs(f.gait, f.gctx, pw_vec3 { x: 0.0, y: 0.0, z: 1.0 }, [1.5, 1.2].as_ptr(), 2, r.as_mut_ptr(), 21, null());
+            (s, r == before)
+        };
+        pw_gait_cadence_and_stride: "NULL cadence" => PW_NULL_POINTER, |_f| probe(F, |o| pw_gait_cadence_and_stride(2.0, null_mut(), o));
+        pw_gait_cadence_and_stride: "NULL stride" => PW_NULL_POINTER, |_f| probe(F, |o| pw_gait_cadence_and_stride(2.0, o, null_mut()));
+        pw_gait_stance: "NULL gait" => PW_NULL_POINTER, |_f| probe(F, |o| pw_gait_stance(null(), 0, 0.1, [1.0, 0.0].as_ptr(), 2, o));
+        pw_gait_stance: "NULL weights" => PW_NULL_POINTER, |f| probe(F, |o| pw_gait_stance(f.gait, 0, 0.1, null(), 2, o));
+        pw_gait_stance: "NULL out" => PW_NULL_POINTER, |f| (pw_gait_stance(f.gait, 0, 0.1, [1.0, 0.0].as_ptr(), 2, null_mut()), true);
+        pw_gait_stance: "NaN phase" => PW_NON_FINITE, |f| probe(F, |o| pw_gait_stance(f.gait, 0, f32::NAN, [1.0, 0.0].as_ptr(), 2, o));
+        pw_gait_stance: "leg 2 of 2" => PW_INDEX_OUT_OF_RANGE, |f| probe(F, |o| pw_gait_stance(f.gait, 2, 0.1, [1.0, 0.0].as_ptr(), 2, o));
+        pw_gait_stance: "one weight" => PW_COUNT_MISMATCH, |f| probe(F, |o| pw_gait_stance(f.gait, 0, 0.1, [1.0].as_ptr(), 1, o));
+        pw_gait_stance: "weights summing to 0" => PW_INVALID_WEIGHT, |f| probe(F, |o| pw_gait_stance(f.gait, 0, 0.1, [0.0, 0.0].as_ptr(), 2, o));
         pw_gait_contact: "NULL gait" => PW_NULL_POINTER, |_f| probe(F, |o| pw_gait_contact(null(), 0, 0.1, [1.0, 0.0].as_ptr(), 2, o));
         pw_gait_contact: "NULL weights" => PW_NULL_POINTER, |f| probe(F, |o| pw_gait_contact(f.gait, 0, 0.1, null(), 2, o));
         pw_gait_contact: "NULL out" => PW_NULL_POINTER, |f| (pw_gait_contact(f.gait, 0, 0.1, [1.0, 0.0].as_ptr(), 2, null_mut()), true);

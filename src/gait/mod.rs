@@ -421,11 +421,33 @@ impl GaitSet {
         rotations: &mut [R],
         root: Option<Vec3>,
     ) -> Result<()> {
+        self.stride_warp_legs_in(ahead, &[scale; MAX_LEGS][..self.legs.len().min(MAX_LEGS)], context, rotations, root)
+    }
+
+    /// As [`GaitSet::stride_warp_in`], leg `l` by `scales[l]` (one per leg
+    /// of the set, [`stride_warp_legs`]): an engine composing the frame
+    /// itself warps as [`GaitSet::frame_in`] does with each leg's
+    /// `1 + (scale - 1) * stance` ([`GaitSet::stance`]).
+    pub fn stride_warp_legs_in<R: Copy + Into<Quat> + From<Quat>>(
+        &self,
+        ahead: Vec3,
+        scales: &[f32],
+        context: &mut GaitContext,
+        rotations: &mut [R],
+        root: Option<Vec3>,
+    ) -> Result<()> {
         if rotations.len() != self.bones {
             return Err(Error::CountMismatch {
                 what: "stride rotations",
                 expected: self.bones,
                 found: rotations.len(),
+            });
+        }
+        if scales.len() != self.legs.len() {
+            return Err(Error::CountMismatch {
+                what: "stride scales (one per leg)",
+                expected: self.legs.len(),
+                found: scales.len(),
             });
         }
         let GaitContext { cycle, model, .. } = context;
@@ -435,7 +457,7 @@ impl GaitSet {
         for (c, r) in cycle.iter_mut().zip(rotations.iter()) {
             *c = (*r).into();
         }
-        stride_warp(&self.skeleton, &self.legs, ahead, scale, cycle, root, model)?;
+        stride_warp_legs(&self.skeleton, &self.legs, ahead, scales, cycle, root, model)?;
         for (r, c) in rotations.iter_mut().zip(cycle.iter()) {
             *r = R::from(*c);
         }
@@ -538,7 +560,7 @@ pub fn stride_warp(
     root: Option<Vec3>,
     scratch: &mut [ModelTransform],
 ) -> Result<()> {
-    stride_warp_legs(skeleton, legs, ahead, &[scale; MAX_LEGS], rotations, root, scratch)
+    warp_legs(skeleton, legs, ahead, &[scale], |_| 0, rotations, root, scratch)
 }
 
 /// As [`stride_warp`], leg `l` of `legs` by `scales[l]` (each in [0.5, 2];
@@ -549,6 +571,21 @@ pub fn stride_warp_legs(
     legs: &[Leg],
     ahead: Vec3,
     scales: &[f32],
+    rotations: &mut [Quat],
+    root: Option<Vec3>,
+    scratch: &mut [ModelTransform],
+) -> Result<()> {
+    warp_legs(skeleton, &legs[..legs.len().min(scales.len())], ahead, scales, |l| l, rotations, root, scratch)
+}
+
+/// The stride warp of `legs`, leg `l` by `scales[pick(l)]` (every scale checked).
+#[allow(clippy::too_many_arguments)]
+fn warp_legs(
+    skeleton: &Skeleton,
+    legs: &[Leg],
+    ahead: Vec3,
+    scales: &[f32],
+    pick: impl Fn(usize) -> usize,
     rotations: &mut [Quat],
     root: Option<Vec3>,
     scratch: &mut [ModelTransform],
@@ -586,7 +623,8 @@ pub fn stride_warp_legs(
     }
     skeleton.compose_by(|b| rotations[b].normalize(), root, scratch)?;
     let pelvis = scratch[0].position;
-    for (leg, &scale) in legs.iter().zip(scales) {
+    for (l, leg) in legs.iter().enumerate() {
+        let scale = scales[pick(l)];
         let (hip, knee, ankle) = (scratch[leg.hip], scratch[leg.knee], scratch[leg.ankle]);
         let along = (ankle.position - pelvis).dot(ahead);
         let target = ankle.position + ahead * ((scale - 1.0) * along);

@@ -807,6 +807,46 @@ static void test_gait(void) {
         CHECK(r.y == 0.9f && keep[13].w == 1.0f && bad.held == 1);
         EXPECT_STATUS(pw_gait_contact(gait, 2, 0.2f, w, 2, &skate), PW_INDEX_OUT_OF_RANGE, "pw_gait_contact");
     }
+    /* past the run's speed the job is the pieces by hand: the blend, each
+       leg's stride by its stance, the phase at the cadence */
+    {
+        float speed = 1.7f * speeds[1], blended[2] = {0.0f, 0.0f}, natural = 0.0f, next = 0.0f, by_hand = 0.0f;
+        float cadence = 0.0f, stride = 0.0f, d = 0.0f;
+        pw_quat job_out[21], hand[21];
+        pw_vec3 ahead = {0.0f, 0.0f, 1.0f}, root = {0.0f, 0.0f, 0.0f};
+        pw_gait_job job;
+        memset(&job, 0, sizeof job);
+        job.gait = gait;
+        job.context = ctx;
+        job.phase = 0.37f;
+        job.dt = 1.0f / 60.0f;
+        job.speed = speed;
+        job.ahead = ahead;
+        job.out = job_out;
+        job.out_count = 21;
+        job.root = &root;
+        job.next_phase = &next;
+        CHECK(pw_gait_job_run(&job) == PW_OK);
+        CHECK(pw_gait_weights_for_speed(gait, speed, blended, 2, &d) == PW_OK);
+        CHECK(pw_gait_speed(gait, blended, 2, &natural) == PW_OK);
+        CHECK(pw_gait_cadence_and_stride(speed / natural, &cadence, &stride) == PW_OK);
+        CHECK(fabsf(cadence - sqrtf(1.7f)) < 1e-3f && cadence == stride);
+        float scales[2];
+        for (int l = 0; l < 2; l++) {
+            float st = -1.0f;
+            CHECK(pw_gait_stance(gait, (size_t)l, job.phase, blended, 2, &st) == PW_OK);
+            CHECK(st >= 0.0f && st <= 1.0f);
+            scales[l] = 1.0f + (stride - 1.0f) * st;
+        }
+        CHECK(pw_gait_evaluate(gait, ctx, job.phase, blended, 2, hand, 21) == PW_OK);
+        CHECK(pw_gait_stride_warp_legs(gait, ctx, ahead, scales, 2, hand, 21, &root) == PW_OK);
+        CHECK(memcmp(hand, job_out, sizeof hand) == 0);
+        CHECK(pw_gait_advance(gait, job.phase, job.dt * cadence, blended, 2, &by_hand) == PW_OK);
+        CHECK(by_hand == next);
+        EXPECT_STATUS(pw_gait_stride_warp_legs(gait, ctx, ahead, scales, 1, hand, 21, &root), PW_COUNT_MISMATCH,
+                      "pw_gait_stride_warp_legs");
+        EXPECT_STATUS(pw_gait_cadence_and_stride(2.0f, NULL, &stride), PW_NULL_POINTER, "pw_gait_cadence_and_stride");
+    }
     pw_gait_context_free(ctx);
     pw_gait_free(gait);
     pw_gait_free(NULL);

@@ -397,6 +397,15 @@ int every_wrapper_checks() {
         EXPECT(ctx.value().stride_warp(gait.value(), pw_vec3{0, 0, 1}, 1.5f, out.data(), out.size()).ok());
         EXPECT(fails_with(ctx.value().stride_warp(gait.value(), pw_vec3{0, 0, 1}, 3.0f, out.data(), out.size()),
                           PW_INVALID_WEIGHT));
+        // each leg by its own scale (the frame call's: 1 + (stride - 1) x stance)
+        auto split = cadence_and_stride(4.0f);
+        EXPECT(split.cadence == 2.0f && split.stride == 2.0f && cadence_and_stride(1.0f).cadence == 1.0f);
+        auto stance = gait.value().stance(0, 0.2f, {weights[0], weights[1]});
+        EXPECT(stance.ok() && stance.value() >= 0.0f && stance.value() <= 1.0f);
+        EXPECT(fails_with(gait.value().stance(5, 0.2f, {weights[0], weights[1]}), PW_INDEX_OUT_OF_RANGE));
+        EXPECT(ctx.value().stride_warp_legs(gait.value(), pw_vec3{0, 0, 1}, {1.5f, 1.0f}, out.data(), out.size()).ok());
+        EXPECT(fails_with(ctx.value().stride_warp_legs(gait.value(), pw_vec3{0, 0, 1}, {1.5f}, out.data(), out.size()),
+                          PW_COUNT_MISMATCH));
         // one character's frame in one call, and a bad one
         float next_phase = 0, blend[2] = {0, 0};
         pw_vec3 root{};
