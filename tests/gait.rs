@@ -229,6 +229,74 @@ fn stride_warping_keeps_planted_feet_at_speeds_the_cycles_do_not_cover() {
 }
 
 #[test]
+fn the_frame_call_warps_planted_legs_and_leaves_swinging_ones_the_blends() {
+    // outside the cycles' speeds a leg whose stance is 0 keeps the blend's
+    // own knee (scaled, a run's swinging foot kicked back behind the pelvis
+    // lies out of reach, and the IK straightened the knee the run bends
+    // about 80 degrees there), and a planted leg is warped: its ankle
+    // moves back under the body at the game's speed, not the blend's
+    use posewarp::gait::GaitFrame;
+    use posewarp::skeleton::ModelTransform;
+    let (skel, walk, run) = (builtin::skeleton(), builtin::walk(), builtin::run());
+    let gait = GaitSet::new(&skel, &[&walk, &run]).unwrap();
+    let s: Vec<f32> = gait.speeds().collect();
+    let legs = Leg::find(&skel);
+    let n = skel.bone_count();
+    let bend = |j: &[Vec3], l: &Leg| (j[l.knee] - j[l.hip]).angle_between(j[l.ankle] - j[l.knee]);
+    let zero = ModelTransform { rotation: Quat::IDENTITY, position: Vec3::ZERO };
+    for speed in [0.5 * s[0], 0.8 * s[0], 1.5 * s[1], 2.0 * s[1]] {
+        let mut ctx = gait.context();
+        let (mut out, mut bare, mut m) = (vec![Quat::IDENTITY; n], vec![Quat::IDENTITY; n], vec![zero; n]);
+        let (mut jo, mut jb) = (vec![Vec3::ZERO; n], vec![Vec3::ZERO; n]);
+        let (mut phase, dt) = (0.0f32, 1.0 / 120.0);
+        let (mut swing_off, mut swung, mut planted_ratio) = (0.0f32, 0usize, Vec::new());
+        let mut last: Option<(Vec<Vec3>, Vec<Vec3>)> = None;
+        for _ in 0..240 {
+            let frame = GaitFrame { phase, dt, speed, ahead: gait.direction(), style: None };
+            let done = gait.frame_in(&frame, &mut ctx, None, &mut out).unwrap();
+            assert!(done.scale != 1.0 && done.rate != 1.0, "{speed}: not outside the cycles' speeds");
+            let w = [done.weights[0], done.weights[1]];
+            gait.evaluate_in(phase, &w, &mut ctx, &mut bare).unwrap();
+            skel.joint_positions_from(&out, done.root, &mut m, &mut jo).unwrap();
+            skel.joint_positions_from(&bare, done.root, &mut m, &mut jb).unwrap();
+            for (l, leg) in legs.iter().enumerate() {
+                let stance = gait.stance(l, phase, &w).unwrap();
+                if stance == 0.0 {
+                    swing_off = swing_off.max((bend(&jo, leg) - bend(&jb, leg)).abs());
+                    swung += 1;
+                } else if stance == 1.0
+                    && let Some((po, pb)) = &last
+                {
+                    // a planted ankle's motion along travel against the blend's own
+                    let along = |now: &[Vec3], was: &[Vec3]| (now[leg.ankle] - was[leg.ankle]).dot(gait.direction());
+                    let own = along(&jb, pb);
+                    if own.abs() > 1e-4 {
+                        planted_ratio.push(along(&jo, po) / own);
+                    }
+                }
+            }
+            last = Some((jo.clone(), jb.clone()));
+            phase = done.next_phase;
+        }
+        assert!(swung > 20, "{speed}: {swung} swinging leg-frames");
+        assert!(swing_off < 1e-4, "{speed}: a swinging knee {swing_off} rad off the blend's");
+        // planted ankles move back by the stride scale times the blend's (the
+        // cadence's share of the speed is in the phase): the median ratio
+        planted_ratio.sort_by(f32::total_cmp);
+        let median = planted_ratio[planted_ratio.len() / 2];
+        // (the square root of the speed over the nearest cycle's)
+        let stride = (speed / if speed > s[1] { s[1] } else { s[0] }).sqrt();
+        eprintln!(
+            "{speed:.2} m/s: swinging knees within {swing_off:.1e} rad of the blend's, planted ankles {median:.3} x its motion (stride {stride:.3})"
+        );
+        assert!(
+            (median - stride).abs() < 0.05 * stride,
+            "{speed}: planted ankles move {median} x the blend's, the stride is {stride}"
+        );
+    }
+}
+
+#[test]
 fn a_style_layer_goes_on_top_by_the_gait_s_phase() {
     // (#28, 2) the style layer (built on the slowest cycle, the walk) as an
     // additive pose at the walk's time for the gait's phase, put on the

@@ -629,7 +629,8 @@ fn warp_legs(
         let along = (ankle.position - pelvis).dot(ahead);
         let target = ankle.position + ahead * ((scale - 1.0) * along);
         // the soft limit from the leg's own reach where that is further than
-        // 97 %: a straight planted leg keeps its ankle's height
+        // 95 %: a straight planted leg keeps its ankle's height (a later
+        // start bends a landing leg faster: docs/GAIT.md)
         let full = (knee.position - hip.position).length() + (ankle.position - knee.position).length();
         let own = if full > 0.0 { (ankle.position - hip.position).length() / full } else { 1.0 };
         // the knee bends where it bends now (its offset from the hip-ankle
@@ -648,7 +649,7 @@ fn warp_legs(
             end: ankle.position,
             target,
             pole: pole.try_normalize().unwrap_or(ahead),
-            soften: own.clamp(0.97, 1.0),
+            soften: own.clamp(0.95, 1.0),
             weight: 1.0,
         };
         let Ok(out) = ik.run() else { continue };
