@@ -156,6 +156,13 @@ pub struct FeetContext {
 }
 
 impl FeetContext {
+    /// The model transforms the pass works in (one per bone), for a
+    /// caller that composes the legs' chain into them first
+    /// ([`Feet::apply_targets_composed_in`]).
+    pub(crate) fn model_mut(&mut self) -> &mut [ModelTransform] {
+        &mut self.model
+    }
+
     /// What the last pass run in this context did, one state per leg.
     pub fn states(&self) -> &[LegState] {
         &self.states
@@ -463,6 +470,24 @@ impl Feet {
         self.run_in(ctx, time, &[], Under::Floor, Lock::Given(targets), rotations, root)
     }
 
+    /// As [`Feet::apply_targets_in`] where the caller has composed the legs'
+    /// chain ([`Feet::chain`]) into `ctx`'s model transforms
+    /// ([`FeetContext::model_mut`]) from these `rotations` and `root`
+    /// already, by [`Skeleton::compose_subset_by`]: the pass does not
+    /// compose it again.
+    ///
+    /// [`Skeleton::compose_subset_by`]: crate::skeleton::Skeleton::compose_subset_by
+    pub(crate) fn apply_targets_composed_in<R: Copy + Into<Quat> + From<Quat>>(
+        &self,
+        ctx: &mut FeetContext,
+        time: f32,
+        targets: &[FootTarget],
+        rotations: &mut [R],
+        root: &mut Vec3,
+    ) -> Result<()> {
+        self.run_in(ctx, time, &[], Under::Floor, Lock::Composed(targets), rotations, root)
+    }
+
     /// Whether `ctx` was made for feet of these bone and leg counts, and
     /// `rotations` is a bone count.
     fn context_fits(&self, ctx: &FeetContext, rotations: usize) -> Result<()> {
@@ -653,7 +678,11 @@ impl Feet {
         scratch: &mut [ModelTransform],
         states: &mut [LegState],
     ) -> Result<()> {
-        let callers = if let Lock::Given(t) = lock { Some(t) } else { None };
+        let (callers, composed) = match lock {
+            Lock::Given(t) => (Some(t), false),
+            Lock::Composed(t) => (Some(t), true),
+            _ => (None, false),
+        };
         let (phase, mut w) = self.check(callers.is_none(), time, weights, local, *root, scratch.len(), states.len())?;
         if let Some(t) = callers {
             self.check_targets(t)?;
@@ -685,7 +714,9 @@ impl Feet {
         let chain = &self.chain;
         // what the pass reads must be rotations of any non-zero length (the
         // compose normalises them; a zero one is refused before anything is written)
-        self.skeleton.compose_subset_by(chain, |b| local[b], Some(*root), scratch)?;
+        if !composed {
+            self.skeleton.compose_subset_by(chain, |b| local[b], Some(*root), scratch)?;
+        }
         // (the caller's locks are written once the pass has succeeded)
         let mut held = locks.as_deref().copied();
         let mut targets = [(0.0f32, Vec3::ZERO); MAX_LEGS];
@@ -934,6 +965,10 @@ enum Lock<'a> {
     Held(&'a mut FootLocks),
     /// The caller's, one per leg.
     Given(&'a [FootTarget]),
+    /// The caller's, one per leg, with the legs' chain already composed
+    /// into the pass's model transforms from these very rotations and root
+    /// (a gait's feet read the blended ankles first: not composed twice).
+    Composed(&'a [FootTarget]),
 }
 
 impl Feet {

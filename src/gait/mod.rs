@@ -399,7 +399,7 @@ impl GaitSet {
             // the ground under the character by the next frame
             let moved = -frame.ahead * (frame.speed * frame.dt);
             let mut r = root.unwrap_or(self.skeleton.offsets()[0]);
-            self.plant(model, feet, frame.phase, &weights[..n], moved, locks, sum, &mut r)?;
+            self.plant(feet, frame.phase, &weights[..n], moved, locks, sum, &mut r)?;
             root = Some(r);
         }
         // (the cadence: the phase at `rate` times the blend's own)

@@ -15,7 +15,6 @@ use glam::{Quat, Vec3};
 use super::{GaitContext, GaitSet};
 use crate::error::{Error, Result, finite};
 use crate::feet::{FeetContext, FootTarget, MAX_LEGS};
-use crate::skeleton::ModelTransform;
 
 /// Where each leg's current contact locked its foot, carried by the caller
 /// from one frame of a character to the next ([`GaitSet::plant_in`]).
@@ -204,15 +203,13 @@ impl GaitSet {
         rotations: &mut [R],
         root: &mut Vec3,
     ) -> Result<()> {
-        let GaitContext { model, feet, .. } = context;
-        self.plant(model, feet, phase, weights, moved, locks, rotations, root)
+        self.plant(&mut context.feet, phase, weights, moved, locks, rotations, root)
     }
 
     /// [`GaitSet::plant_in`] in the context's buffers, taken apart.
     #[allow(clippy::too_many_arguments)]
     pub(super) fn plant<R: Copy + Into<Quat> + From<Quat>>(
         &self,
-        model: &mut [ModelTransform],
         feet: &mut FeetContext,
         phase: f32,
         weights: &[f32],
@@ -244,6 +241,8 @@ impl GaitSet {
                 return Err(Error::NonFinite { what: format!("gait feet rotation {b}") });
             }
         }
+        // (into the feet pass's own buffer: the pass reads it as composed)
+        let model = feet.model_mut();
         self.skeleton.compose_subset_by(chain, |b| rotations[b].into(), Some(*root), model)?;
         let mut held = *locks;
         let mut targets = [FootTarget::default(); MAX_LEGS];
@@ -266,7 +265,7 @@ impl GaitSet {
                 FootTarget { weight: c, ankle: Vec3::new(lock.x, self.planted_height(l, phase, weights), lock.z) };
         }
         let time = self.cycles[0].time_at(phase);
-        self.feet.apply_targets_in(feet, time, &targets[..legs], rotations, root)?;
+        self.feet.apply_targets_composed_in(feet, time, &targets[..legs], rotations, root)?;
         for h in held.held.iter_mut().flatten() {
             *h += moved;
         }
