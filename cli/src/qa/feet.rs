@@ -69,6 +69,9 @@ pub struct FeetFigures {
     pub knee_bend: f64,
     /// A swinging foot's fastest against the walk's fastest in that swing.
     pub lift_off: f64,
+    /// The same against the pass's input's (the layer output's) fastest in
+    /// that swing: what the pass itself adds.
+    pub lift_off_input: f64,
     /// The pelvis lowered below the walk's, cm (reported: no bound yet).
     pub pelvis_drop: f64,
     /// Non-finite or non-unit outputs.
@@ -88,6 +91,7 @@ impl FeetFigures {
             "knee side" => &mut self.knee_side,
             "knee bend" => &mut self.knee_bend,
             "pelvis drop" => &mut self.pelvis_drop,
+            "lift-off input" => &mut self.lift_off_input,
             _ => &mut self.lift_off,
         };
         if value > *slot {
@@ -122,6 +126,7 @@ impl FeetFigures {
             ("knee sideways jump (cm a frame)", self.knee_side, KNEE_SIDE),
             ("knee bend added (deg a frame)", self.knee_bend, KNEE_BEND),
             ("lift-off speed / walk's swing", self.lift_off, LIFT_OFF),
+            ("lift-off speed / the input's swing", self.lift_off_input, LIFT_OFF),
         ];
         checks.iter().filter(|c| c.1 > c.2).map(|(what, v, bound)| format!("{what} {v:.2} > {bound}")).collect()
     }
@@ -164,6 +169,8 @@ struct Follow {
     swing: bool,
     out_fastest: f64,
     walk_fastest: f64,
+    /// The pass's input's (the layer output's) fastest in the swing.
+    in_fastest: f64,
 }
 
 /// Feet cases over one corpus clip: `cases` of them, poses drawn from `poses`.
@@ -320,6 +327,12 @@ pub fn run(
                         // a contact begins: the swing before it (if seen from its lift-off) ends
                         if fl.swing && fl.walk_fastest > 0.0 {
                             let r = fl.out_fastest / fl.walk_fastest;
+                            if fl.in_fastest > 0.0 {
+                                let by_pass = fl.out_fastest / fl.in_fastest;
+                                f.keep("lift-off input", by_pass, &|| {
+                                    at("a swing's fastest foot against the pass's input's")
+                                });
+                            }
                             f.keep("lift-off", r, &|| at("a swing's fastest foot against the walk's"));
                         }
                         *fl = Follow { on: true, began: world(out_ankle), ..Follow::default() };
@@ -349,6 +362,7 @@ pub fn run(
                         let speed = |now: Vec3, was: Vec3| flat(now - was + velocity * dt) * f64::from(RATE);
                         fl.out_fastest = fl.out_fastest.max(speed(out_ankle, prev[2][leg.ankle]));
                         fl.walk_fastest = fl.walk_fastest.max(speed(walk_ankle, prev[0][leg.ankle]));
+                        fl.in_fastest = fl.in_fastest.max(speed(joints[1][leg.ankle], prev[1][leg.ankle]));
                     }
                 }
                 // the knee: its sideways step off the hip-ankle line, and its bend, against the input's

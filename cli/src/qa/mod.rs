@@ -694,13 +694,13 @@ pub fn qa(cases: usize, seed: u64, markdown: Option<&Path>, gate: bool) -> Resul
     let _ = writeln!(md, "\nWorst case: {}", total.worst);
     let _ = writeln!(
         md,
-        "\nThe feet pass (cm with legs taken as 85 cm; degrees a frame; at 60 Hz):\n\n| clip | variant | cases | foot-frames | skate | drift over a contact | float | sinking | below the ground | knee sideways (cm/frame) | knee bend (deg/frame) | lift-off / walk's swing | not built | non-unit |"
+        "\nThe feet pass (cm with legs taken as 85 cm; degrees a frame; at 60 Hz):\n\n| clip | variant | cases | foot-frames | skate | drift over a contact | float | sinking | below the ground | knee sideways (cm/frame) | knee bend (deg/frame) | lift-off / walk's swing | lift-off / input's swing | not built | non-unit |"
     );
-    let _ = writeln!(md, "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|");
+    let _ = writeln!(md, "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|");
     for (base, variant, _, f) in rows.iter().chain(std::iter::once(&all)) {
         let _ = writeln!(
             md,
-            "| {base} | {variant} | {} | {} | {:.2} | {:.2} | {:.2} | {:.2} | {:.2} | {:.2} | {:.1} | {:.2} | {} | {} |",
+            "| {base} | {variant} | {} | {} | {:.2} | {:.2} | {:.2} | {:.2} | {:.2} | {:.2} | {:.1} | {:.2} | {:.2} | {} | {} |",
             f.cases,
             f.foot_frames,
             f.skate,
@@ -711,6 +711,7 @@ pub fn qa(cases: usize, seed: u64, markdown: Option<&Path>, gate: bool) -> Resul
             f.knee_side,
             f.knee_bend,
             f.lift_off,
+            f.lift_off_input,
             f.not_built,
             f.bad
         );
@@ -718,14 +719,24 @@ pub fn qa(cases: usize, seed: u64, markdown: Option<&Path>, gate: bool) -> Resul
     let _ = writeln!(md, "\nThe feet pass by kind of weights, over the whole corpus:\n");
     let _ = writeln!(
         md,
-        "| weights | cases | skate | drift over a contact | float | sinking | below the ground | knee sideways | knee bend | lift-off / walk's swing | pelvis drop |"
+        "| weights | cases | skate | drift over a contact | float | sinking | below the ground | knee sideways | knee bend | lift-off / walk's swing | lift-off / input's swing | pelvis drop |"
     );
-    let _ = writeln!(md, "|---|---|---|---|---|---|---|---|---|---|---|");
+    let _ = writeln!(md, "|---|---|---|---|---|---|---|---|---|---|---|---|");
     for (name, f) in feet::KINDS.iter().zip(&kinds) {
         let _ = writeln!(
             md,
-            "| {name} | {} | {:.2} | {:.2} | {:.2} | {:.2} | {:.2} | {:.2} | {:.1} | {:.2} | {:.1} |",
-            f.cases, f.skate, f.drift, f.float, f.sink, f.below, f.knee_side, f.knee_bend, f.lift_off, f.pelvis_drop
+            "| {name} | {} | {:.2} | {:.2} | {:.2} | {:.2} | {:.2} | {:.2} | {:.1} | {:.2} | {:.2} | {:.1} |",
+            f.cases,
+            f.skate,
+            f.drift,
+            f.float,
+            f.sink,
+            f.below,
+            f.knee_side,
+            f.knee_bend,
+            f.lift_off,
+            f.lift_off_input,
+            f.pelvis_drop
         );
     }
     if std::env::var_os("PW_QA_DEBUG").is_some() {
@@ -959,12 +970,20 @@ lowest in the whole walk), the knee's **sideways** step (its offset from
 the hip-ankle line along the hip-to-hip axis: a knee plane that flips, not
 a knee that comes forward as the leg folds) and its **bend** a frame, each
 beyond the layer output's own, **lift-off** (a swinging foot's fastest
-against the walk's fastest in the same swing), and in the table by kind the
+against the walk's fastest in the same swing, the issue's bound; and
+against the pass's input's, the layer output's, fastest in that swing:
+what the pass itself adds), and in the table by kind the
 largest **pelvis drop** (the root lowered below the walk's; reported, no
 bound). Centimetres take the legs as 85 cm. CI gates float, sinking and
 below the ground for every kind and no non-unit output (met over the whole
 corpus); the other bounds are reported as not met (the line under the feet
-tables). Skate holds at constant weights (0.01 to 0.13 cm) except on
+tables). Lift-off against the walk's swing fails mostly where the warp
+itself swings the foot faster than the walk: measured 2026-12-25 over this
+corpus, of the 577 swings past 1.1 times the walk's, 558 had the layer's
+own swing (the pass's input) past it, and in none of the 577 did the pass
+add more than 10 % to its input's. Against the input's swing (the second
+lift-off column) the pass adds at most 3 % at weights up to 1 and 25 % at
+weight 2: reported, not gated (weight 2 is past the bound). Skate holds at constant weights (0.01 to 0.13 cm) except on
 01_03 contacts where the pose turns the body off the capture's path and
 the lowered hip cannot reach the lock (the foot slides towards the hip).
 Under the smooth ramp the held pass keeps the lock a contact landed on; the
