@@ -69,7 +69,8 @@ pub struct FeetConfig {
     /// Contacts shorter than this are ignored (seconds; default 0.05).
     pub min_contact: f32,
     /// The IK blends in over this long at the start of a contact and out
-    /// over as long at its end (seconds, smoothstep: C1; default 0.2, at
+    /// over as long at its end (seconds; both eases C1, the one out
+    /// smoothstep, the one in holding its rate through the middle; default 0.2, at
     /// most a third of the contact). With a layer's footing a ramp grows
     /// where the hand-over would turn a knee faster than [`KNEE_RATE`]
     /// (see [`Contact::ramp_in`]).
@@ -324,7 +325,11 @@ impl Feet {
         if since > len {
             return None;
         }
-        Some((ci, ramp_weight(since, c.ramp_in).min(ramp_weight(len - since, c.ramp_out)), since))
+        // (the ramp out keeps smoothstep, whose rate falls to nothing over
+        // more of the ramp: with the ramp in's ease the foot left the
+        // contact faster than the pose's foot; docs/FEET.md)
+        let out = if len - since < c.ramp_out { smoothstep((len - since) / c.ramp_out) } else { 1.0 };
+        Some((ci, ramp_weight(since, c.ramp_in).min(out), since))
     }
 
     /// Contact `ci` of `leg`'s lock in model space `since` seconds into it,
@@ -1066,10 +1071,28 @@ fn all_finite(q: &[Quat]) -> bool {
     (acc[0] + acc[1] + acc[2] + acc[3]).is_finite() || q.iter().all(|r| r.is_finite())
 }
 
-/// The weight `at` seconds inside a contact's edge with a ramp of `ramp`
-/// seconds: smoothstep (C1) up to 1 at the ramp's end.
+/// The weight `at` seconds into a contact's ramp in of `ramp` seconds: a
+/// C1 ease whose rate rises over the ramp's first fifth, holds, and falls
+/// over its last (its peak 1.25 / `ramp`, smoothstep's 1.5 / `ramp`: the
+/// knee the lock bends turns a sixth slower at its fastest), up to 1 at the
+/// ramp's end.
 fn ramp_weight(at: f32, ramp: f32) -> f32 {
-    if at < ramp { smoothstep(at / ramp) } else { 1.0 }
+    if at < ramp { ease(at / ramp) } else { 1.0 }
+}
+
+/// The ramp in's ease over [0, 1] (see [`ramp_weight`]): the rate rises over
+/// the first `EDGE`, holds at `1 / (1 - EDGE)`, and falls over the last.
+fn ease(u: f32) -> f32 {
+    const EDGE: f32 = 0.2;
+    let u = u.clamp(0.0, 1.0);
+    let v = 1.0 / (1.0 - EDGE);
+    if u < EDGE {
+        v * u * u / (2.0 * EDGE)
+    } else if u <= 1.0 - EDGE {
+        v * (u - 0.5 * EDGE)
+    } else {
+        1.0 - v * (1.0 - u) * (1.0 - u) / (2.0 * EDGE)
+    }
 }
 
 /// A build's work (samples of the walk x bones x (1 + poses)) within
