@@ -108,7 +108,8 @@
 #define PW_KNEE_RATE 5.235988
 
 /**
- * The longest a lengthened ramp becomes, as a share of its contact.
+ * The longest a lengthened ramp becomes on average, as a share of its
+ * contact: a contact's ramps in and out together take at most twice this.
  */
 #define PW_LONGEST_RAMP 0.4
 
@@ -761,9 +762,9 @@ typedef struct pw_feet_config {
   float min_contact;
   /**
    * The IK's C1 ramp inside each contact's ends (default 0.2 s, at most a
-   * third of it; with [`pw_feet_new_for_layer`] longer, up to
-   * `PW_LONGEST_RAMP` of the contact, where the hand-over would turn a
-   * knee faster than `PW_KNEE_RATE`).
+   * third of it; with [`pw_feet_new_for_layer`] longer, a contact's two
+   * ramps together up to twice `PW_LONGEST_RAMP` of it, where the
+   * hand-over would turn a knee faster than `PW_KNEE_RATE`).
    */
   float ramp;
   /**
@@ -822,7 +823,7 @@ typedef struct pw_contact {
    * The IK blends in over this long from `start` (seconds): the
    * configured ramp, at most a third of the contact; with
    * [`pw_feet_new_for_layer`] longer where the IK holds a knee far from
-   * the pose's bend, up to 40 % of the contact.
+   * the pose's bend, with `ramp_out` up to 80 % of the contact.
    */
   float ramp_in;
   /**

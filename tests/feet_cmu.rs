@@ -53,7 +53,8 @@ fn the_pass_on_cmu_01_01() {
             let len = c.end - c.start;
             let d = 0.2f32.min(len / 3.0);
             assert!(c.ramp_in >= d - 1e-5 && c.ramp_out >= d - 1e-5, "{c:?}");
-            assert!(c.ramp_in <= 0.4 * len + 1e-5 && c.ramp_out <= 0.4 * len + 1e-5, "{c:?}");
+            // (the two share 80 % of the contact: a fifth stays at full weight)
+            assert!(c.ramp_in + c.ramp_out <= 0.8 * len + 1e-5, "{c:?}");
             longer += (c.ramp_in > d + 1e-3) as usize + (c.ramp_out > d + 1e-3) as usize;
             ramped += c.ramp_in + c.ramp_out;
             total += len;

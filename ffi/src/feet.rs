@@ -42,9 +42,9 @@ pub struct pw_feet_config {
     /// Contacts shorter than this are ignored (default 0.05 s).
     pub min_contact: f32,
     /// The IK's C1 ramp inside each contact's ends (default 0.2 s, at most a
-    /// third of it; with [`pw_feet_new_for_layer`] longer, up to
-    /// `PW_LONGEST_RAMP` of the contact, where the hand-over would turn a
-    /// knee faster than `PW_KNEE_RATE`).
+    /// third of it; with [`pw_feet_new_for_layer`] longer, a contact's two
+    /// ramps together up to twice `PW_LONGEST_RAMP` of it, where the
+    /// hand-over would turn a knee faster than `PW_KNEE_RATE`).
     pub ramp: f32,
     /// Rate at which the walk is sampled for contacts, in [1, 1000] Hz (default 120 Hz).
     pub rate: f32,
@@ -68,7 +68,7 @@ pub struct pw_contact {
     /// The IK blends in over this long from `start` (seconds): the
     /// configured ramp, at most a third of the contact; with
     /// [`pw_feet_new_for_layer`] longer where the IK holds a knee far from
-    /// the pose's bend, up to 40 % of the contact.
+    /// the pose's bend, with `ramp_out` up to 80 % of the contact.
     pub ramp_in: f32,
     /// The IK blends out over this long before `end`.
     pub ramp_out: f32,

@@ -110,7 +110,8 @@ pub const PW_MAX_LEGS: usize = 4;
 /// The fastest a feet pass built for a layer lets a knee turn, in radians per
 /// second (5 degrees per 60th of a second); its ramps lengthen to keep it.
 pub const PW_KNEE_RATE: f32 = 5.235988;
-/// The longest a lengthened ramp becomes, as a share of its contact.
+/// The longest a lengthened ramp becomes on average, as a share of its
+/// contact: a contact's ramps in and out together take at most twice this.
 pub const PW_LONGEST_RAMP: f32 = 0.4;
 /// Most keys (frames x bones) one export writes, BVH or glTF.
 pub const PW_MAX_EXPORT_KEYS: usize = 16777216;

@@ -26,7 +26,7 @@ pub struct Contact {
     /// configured ramp, at most a third of the contact; with a layer's
     /// footing ([`Feet::with_footing`]) longer where the IK holds the knee
     /// far from the pose's bend, so the hand-over turns it at most
-    /// [`KNEE_RATE`](super::KNEE_RATE) (up to [`LONGEST_RAMP`](super::LONGEST_RAMP) of the contact).
+    /// [`KNEE_RATE`](super::KNEE_RATE) (with the ramp out, up to twice [`LONGEST_RAMP`](super::LONGEST_RAMP) of the contact).
     pub ramp_in: f32,
     /// The IK blends out over this long before `end`, as `ramp_in`.
     pub ramp_out: f32,

@@ -76,8 +76,8 @@ impl Feet {
     /// faster than [`KNEE_RATE`] allows: the pass at full weight of each
     /// pose, at 60 fps over each ramp, against the warped leg; a ramp over
     /// the rate grows in proportion (the hand-over's speed goes as one over
-    /// the ramp), up to
-    /// [`LONGEST_RAMP`] of its contact, for at most four rounds. (A pose
+    /// the ramp), the two together up to twice [`LONGEST_RAMP`] of their
+    /// contact, for at most four rounds. (A pose
     /// whose legs differ, one bent and one straight, drops the pelvis for
     /// the bent one; the straight one, planted, bends to follow and hands
     /// that bend back as it lifts.)
@@ -95,12 +95,17 @@ impl Feet {
             for l in 0..self.legs.len() {
                 let mut per_contact = Vec::with_capacity(self.contacts[l].len());
                 for c in &self.contacts[l] {
-                    let longest = LONGEST_RAMP * (c.end - c.start).rem_euclid(self.cycle);
+                    let len = (c.end - c.start).rem_euclid(self.cycle);
                     let mut out = [c.ramp_in, c.ramp_out];
-                    for (e, ramp) in out.iter_mut().enumerate() {
-                        let over = self.hand_over(layer, mask, l, c, e == 1, *ramp, &mut bufs)?;
-                        if over > 1.0 && *ramp > 0.0 && *ramp < longest {
-                            *ramp = (*ramp * over).min(longest);
+                    for e in 0..2 {
+                        // (the two share twice LONGEST_RAMP of the contact: a
+                        // ramp the knee needs longer takes what the other
+                        // leaves)
+                        let longest = (2.0 * LONGEST_RAMP * len - out[1 - e]).max(0.0);
+                        let ramp = out[e];
+                        let over = self.hand_over(layer, mask, l, c, e == 1, ramp, &mut bufs)?;
+                        if over > 1.0 && ramp > 0.0 && ramp < longest {
+                            out[e] = (ramp * over).min(longest);
                             grown = true;
                         }
                     }

@@ -49,8 +49,9 @@ pub const MAX_LEGS: usize = 4;
 /// a contact's ramps to keep it so.
 pub const KNEE_RATE: f32 = 5.0 * 60.0 * std::f32::consts::PI / 180.0;
 
-/// The longest a ramp becomes, as a share of its contact (two of them
-/// leave a fifth of the contact at full weight).
+/// The longest a ramp becomes on average, as a share of its contact: a
+/// contact's ramps in and out together take at most twice this (a fifth
+/// of the contact stays at full weight), one taking what the other leaves.
 pub const LONGEST_RAMP: f32 = 0.4;
 
 /// Tolerances and the ramp of the feet pass.
