@@ -273,14 +273,24 @@ pub extern "C" fn pw_gait_stride_warp(
     entry!(|| {
         let g = borrow(gait, "gait")?;
         let ctx = borrow_mut(context, "context")?;
-        if rotations.is_null() {
-            return Err(FfiError::Null("rotations"));
-        }
-        let root = if root.is_null() { None } else { Some(glam::Vec3::from(read(root, "root")?)) };
-        let rot = slice_mut(rotations, count, "rotations")?;
+        let (rot, root) = stride_args(rotations, count, root)?;
         g.stride_warp_in(ahead.into(), scale, ctx, rot, root)?;
         Ok(())
     })
+}
+
+/// The stride warps' rotations (in place, `count` of them) and root (NULL:
+/// the skeleton's rest offset), read.
+fn stride_args<'a>(
+    rotations: *mut pw_quat,
+    count: usize,
+    root: *const pw_vec3,
+) -> FfiResult<(&'a mut [pw_quat], Option<glam::Vec3>)> {
+    if rotations.is_null() {
+        return Err(FfiError::Null("rotations"));
+    }
+    let root = if root.is_null() { None } else { Some(glam::Vec3::from(read(root, "root")?)) };
+    Ok((slice_mut(rotations, count, "rotations")?, root))
 }
 
 /// As [`pw_gait_stride_warp`], leg `l` of the set by `scales[l]`
@@ -312,11 +322,7 @@ pub extern "C" fn pw_gait_stride_warp_legs(
         let g = borrow(gait, "gait")?;
         let ctx = borrow_mut(context, "context")?;
         let scales = slice(scales, scale_count, "scales")?;
-        if rotations.is_null() {
-            return Err(FfiError::Null("rotations"));
-        }
-        let root = if root.is_null() { None } else { Some(glam::Vec3::from(read(root, "root")?)) };
-        let rot = slice_mut(rotations, count, "rotations")?;
+        let (rot, root) = stride_args(rotations, count, root)?;
         g.stride_warp_legs_in(ahead.into(), scales, ctx, rot, root)?;
         Ok(())
     })
