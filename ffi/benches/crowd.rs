@@ -15,6 +15,8 @@
 //! - ozz-style: per character and bone a cursor into the walk's keys, a
 //!   constant additive delta, one LERP by the weight (an ozz-animation
 //!   runtime's sampling and additive blending).
+//! - and the whole frame with the feet: the batch, then each character's
+//!   feet pass (`Feet::apply_held_in`, held locks, its own weights).
 
 // (lane loops index several arrays by the lane at once: that is the point)
 #![allow(clippy::needless_range_loop)]
@@ -24,8 +26,9 @@ mod timing;
 
 use std::hint::black_box;
 
-use glam::Quat;
+use glam::{Quat, Vec3};
 use posewarp::builtin;
+use posewarp::feet::{Feet, FeetConfig, FootLocks, Leg};
 use posewarp::layer::{Form, Layer, LayerConfig, LiveWalk};
 use posewarp_ffi::layer::{BatchPath, batch_on, batch_path_available};
 use timing::time;
@@ -393,6 +396,35 @@ fn main() {
             "  {N} characters: {:.2} ms a frame with the batch, {:.2} ms one by one",
             best * N as f64 / 1e6,
             single * N as f64 / 1e6
+        );
+        // the whole frame with the feet: the batch, then each character's
+        // feet pass (the layer's footing, held locks, at its own weights;
+        // one context reused, as one thread runs a crowd)
+        let best_path = batch.iter().min_by(|a, b| a.1.total_cmp(&b.1)).map_or(BatchPath::Baseline, |b| b.0);
+        let skel = builtin::skeleton();
+        let legs = Leg::find(&skel);
+        let feet = Feet::new(&skel, &walk, &legs, FeetConfig::default()).unwrap().with_footing(&layer).unwrap();
+        let mut ctx = feet.context().unwrap();
+        let mut locks = vec![FootLocks::default(); N];
+        let rest = skel.offsets()[0];
+        let d = walk.duration();
+        let roots: Vec<Vec3> = times.iter().map(|&t| walk.position(0, t % d).unwrap().unwrap_or(rest)).collect();
+        let frame = time(rounds, 1, |_| {
+            batch_on(best_path, &layer, &times, &weights, Some(&mask), &mut out, bones).unwrap();
+            for c in 0..N {
+                let mut root = roots[c];
+                let row = &mut out[c * bones..(c + 1) * bones];
+                feet.apply_held_in(&mut ctx, &mut locks[c], times[c], &weights[2 * c..2 * c + 2], row, &mut root)
+                    .unwrap();
+                black_box(root);
+            }
+            black_box(&out);
+        }) / N as f64;
+        println!(
+            "  {N} characters with the feet pass: {:.2} ms a frame ({:.0} ns a character: the batch, then each one's feet, {:?})",
+            frame * N as f64 / 1e6,
+            frame,
+            best_path
         );
     }
 }
