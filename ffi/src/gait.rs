@@ -406,13 +406,23 @@ pub extern "C" fn pw_gait_contact(
     weight_count: usize,
     out: *mut f32,
 ) -> pw_status {
-    entry!(|| {
-        let g = borrow(gait, "gait")?;
-        let w = slice(weights, weight_count, "weights")?;
-        let out = out_ptr(out, "out")?;
-        write_out(out, g.contact(leg, phase, w)?);
-        Ok(())
-    })
+    entry!(|| leg_weight_out(gait, weights, weight_count, out, |g, w| g.contact(leg, phase, w)))
+}
+
+/// A leg's weight (`weight` of the set and the weights) into `out`, the
+/// pointers read first (the caller's `entry!` names the function in errors).
+fn leg_weight_out(
+    gait: *const pw_gait,
+    weights: *const f32,
+    weight_count: usize,
+    out: *mut f32,
+    weight: impl Fn(&GaitSet, &[f32]) -> posewarp::Result<f32>,
+) -> FfiResult<()> {
+    let g = borrow(gait, "gait")?;
+    let w = slice(weights, weight_count, "weights")?;
+    let out = out_ptr(out, "out")?;
+    write_out(out, weight(g, w)?);
+    Ok(())
 }
 
 /// Leg `leg`'s stance weight at the gait's `phase` under `weights` (one
@@ -433,13 +443,7 @@ pub extern "C" fn pw_gait_stance(
     weight_count: usize,
     out: *mut f32,
 ) -> pw_status {
-    entry!(|| {
-        let g = borrow(gait, "gait")?;
-        let w = slice(weights, weight_count, "weights")?;
-        let out = out_ptr(out, "out")?;
-        write_out(out, g.stance(leg, phase, w)?);
-        Ok(())
-    })
+    entry!(|| leg_weight_out(gait, weights, weight_count, out, |g, w| g.stance(leg, phase, w)))
 }
 
 /// The feet pass after the blend, for a character whose `locks` you keep

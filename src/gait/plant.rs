@@ -134,12 +134,7 @@ impl GaitSet {
     /// over the contact's first and last ramp, 0 in the swing. What
     /// [`GaitSet::plant_in`] plants by (and footstep sounds could key on).
     pub fn contact(&self, leg: usize, phase: f32, weights: &[f32]) -> Result<f32> {
-        finite(phase, || "gait phase".into())?;
-        if leg >= self.legs.len() {
-            return Err(Error::IndexOutOfRange { what: "gait leg", index: leg, len: self.legs.len() });
-        }
-        let duration = self.duration(weights)?;
-        Ok(self.contact_weight(leg, phase.rem_euclid(1.0), weights, duration))
+        self.leg_weight(leg, phase, weights, GaitSet::contact_weight)
     }
 
     /// Leg `leg`'s stance weight at the gait's `phase` under `weights`: 1
@@ -149,12 +144,24 @@ impl GaitSet {
     /// `1 + (scale - 1) * stance`: planted feet move back at the game's
     /// speed, swinging legs keep the blend's own shape.
     pub fn stance(&self, leg: usize, phase: f32, weights: &[f32]) -> Result<f32> {
+        self.leg_weight(leg, phase, weights, GaitSet::stance_weight)
+    }
+
+    /// `weight` (a leg's contact or stance weight) of leg `leg` at `phase`
+    /// under `weights`, the three checked first.
+    fn leg_weight(
+        &self,
+        leg: usize,
+        phase: f32,
+        weights: &[f32],
+        weight: fn(&GaitSet, usize, f32, &[f32], f32) -> f32,
+    ) -> Result<f32> {
         finite(phase, || "gait phase".into())?;
         if leg >= self.legs.len() {
             return Err(Error::IndexOutOfRange { what: "gait leg", index: leg, len: self.legs.len() });
         }
         let duration = self.duration(weights)?;
-        Ok(self.stance_weight(leg, phase.rem_euclid(1.0), weights, duration))
+        Ok(weight(self, leg, phase.rem_euclid(1.0), weights, duration))
     }
 
     /// Where leg `leg`'s planted ankle stands at `phase`: the cycles' own
