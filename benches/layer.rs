@@ -16,7 +16,7 @@ use std::hint::black_box;
 
 use glam::Quat;
 use posewarp::layer::{Form, Layer, LayerConfig, LiveWalk};
-use posewarp::{Source, WarpConfig, Warping, builtin};
+use posewarp::{Clip, Source, WarpConfig, Warping, builtin};
 use timing::time;
 
 const BONES: usize = 21;
@@ -161,10 +161,25 @@ fn main() {
         black_box(&crowd_out);
     }) / 1000.0;
 
-    // builds
+    // builds: on the shared walk (layers were built on it: the walk's
+    // sampling over the window is kept), and the first on a fresh walk
     let build_euler = time(9, 40, |_| {
         black_box(Layer::new(live.clone(), &[&pose], LayerConfig::thesis()).unwrap());
     });
+    let prepare = time(9, 40, |_| {
+        black_box(LiveWalk::new(&walk).unwrap());
+    });
+    let first_euler = time(9, 40, |_| {
+        black_box(Layer::new(LiveWalk::new(&walk).unwrap(), &[&pose], LayerConfig::thesis()).unwrap());
+    }) - prepare;
+    let four: Vec<Clip> = ["crouch", "stoop", "sad", "arms_raised"].iter().map(|n| builtin::clip(n).unwrap()).collect();
+    let four: Vec<&Clip> = four.iter().collect();
+    let build_four = time(9, 20, |_| {
+        black_box(Layer::new(live.clone(), &four, LayerConfig::thesis()).unwrap());
+    });
+    let first_four = time(9, 20, |_| {
+        black_box(Layer::new(LiveWalk::new(&walk).unwrap(), &four, LayerConfig::thesis()).unwrap());
+    }) - prepare;
     let build_quat = time(9, 200, |_| {
         black_box(
             Layer::new(live.clone(), &[&pose], LayerConfig { form: Form::Quaternion, ..LayerConfig::thesis() })
@@ -214,10 +229,15 @@ fn main() {
         per_bone(shared)
     );
     println!(
-        "builds (µs): Euler-form layer {:.1}, quaternion-form layer {:.1}, warp {:.1}",
+        "builds (µs): Euler-form layer {:.1} (the first on a walk {:.1}), 4 poses {:.1} (first {:.1}), \
+         quaternion-form layer {:.1}, warp {:.1}, LiveWalk::new {:.1}",
         build_euler / 1e3,
+        first_euler / 1e3,
+        build_four / 1e3,
+        first_four / 1e3,
         build_quat / 1e3,
-        build_warp / 1e3
+        build_warp / 1e3,
+        prepare / 1e3
     );
     println!("bytes: Euler layer {}, quaternion layer {}, shared walk {}", euler.bytes(), quat.bytes(), live.bytes());
 }

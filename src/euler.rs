@@ -13,6 +13,7 @@ use crate::error::{Error, Result};
 use crate::math::normalized;
 pub use crate::mode::Signs;
 use crate::sample::{SampleBank, SampleWindow};
+use crate::trig;
 
 /// An orientation as heading (about y), pitch (about x) and bank (about z), in radians.
 ///
@@ -85,11 +86,22 @@ impl Euler {
     /// fixed (with `q = Ry(h) Rx(p) Rz(b)`: `h - b` at +pi/2, `h + b` at
     /// -pi/2), and the split nearest `reference` is taken, so a sample that
     /// lands exactly in the lock continues its neighbours instead of jumping.
+    #[inline]
     pub fn nearest_to(&self, reference: Euler) -> Euler {
+        // the common case: a neighbouring sample, each channel within half a turn
+        if distance(*self, reference) < PI as f32 && !self.is_locked() {
+            return *self;
+        }
+        self.nearest_far(reference)
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn nearest_far(self, reference: Euler) -> Euler {
         if self.is_locked() {
             return self.lock_split_nearest(reference);
         }
-        let a = unwrap_toward(*self, reference);
+        let a = unwrap_toward(self, reference);
         // The other triple differs by pi in heading and in bank, so it lies at
         // least 2 pi - d away when this one lies d away: no need to look when d < pi.
         if distance(a, reference) < PI as f32 {
@@ -142,6 +154,7 @@ fn unwrap_toward(e: Euler, r: Euler) -> Euler {
     }
 }
 
+#[inline]
 fn distance(a: Euler, b: Euler) -> f32 {
     (a.pitch - b.pitch).abs() + (a.heading - b.heading).abs() + (a.bank - b.bank).abs()
 }
@@ -172,6 +185,7 @@ pub fn try_to_quat(e: Euler, what: &str) -> Result<Quat> {
 /// `q = Ry(heading) * Rx(pitch) * Rz(bank)`.
 #[inline]
 pub fn to_quat(e: Euler) -> Quat {
+    // (libm's sine and cosine: as fast here as a polynomial in SSE2 lanes)
     let (sh, ch) = (0.5 * e.heading).sin_cos();
     let (sp, cp) = (0.5 * e.pitch).sin_cos();
     let (sb, cb) = (0.5 * e.bank).sin_cos();
@@ -194,16 +208,37 @@ pub fn to_quat(e: Euler) -> Quat {
 /// `q` need not be normalised; it must not be zero.
 #[inline]
 pub fn to_euler(q: Quat) -> Euler {
-    // glam's normalize as before; the overflow-safe one where the squared length overflows
-    let q32 = if q.length_squared().is_finite() { q.normalize() } else { normalized(q).unwrap_or(Quat::IDENTITY) };
-    let (x, y, z, w) = (q32.x, q32.y, q32.z, q32.w);
+    let (e, done) = to_euler_lanes(q.to_array());
+    if done { e } else { to_euler_steep(q) }
+}
+
+/// [`to_euler`]'s f32 case, branch-free (a row of them runs in lanes);
+/// `false` where the pitch is steep or the length does not square in f32.
+#[inline(always)]
+fn to_euler_lanes([x, y, z, w]: [f32; 4]) -> (Euler, bool) {
+    let len2 = (x * x + z * z) + (y * y + w * w);
+    let r = 1.0 / len2.sqrt();
+    let (x, y, z, w) = (x * r, y * r, z * r, w * r);
     let sp = -2.0 * (y * z - w * x);
-    if sp.abs() < 0.866 {
-        return Euler {
-            pitch: sp.asin(),
-            heading: (x * z + w * y).atan2(0.5 - x * x - y * y),
-            bank: (x * y + w * z).atan2(0.5 - x * x - z * z),
-        };
+    let e = Euler {
+        pitch: trig::asin(sp.clamp(-1.0, 1.0)),
+        heading: trig::atan2(x * z + w * y, 0.5 - x * x - y * y),
+        bank: trig::atan2(x * y + w * z, 0.5 - x * x - z * z),
+    };
+    (e, len2.is_finite() && sp.abs() < 0.866)
+}
+
+/// [`to_euler`] of a steep pitch (in f64) or of a quaternion whose squared
+/// length overflows f32 (normalised without squaring first).
+#[cold]
+fn to_euler_steep(q: Quat) -> Euler {
+    if !q.length_squared().is_finite() {
+        if let Some(q32) = normalized(q) {
+            let (e, done) = to_euler_lanes(q32.to_array());
+            if done {
+                return e;
+            }
+        }
     }
     to_euler_f64(q)
 }
@@ -224,6 +259,22 @@ fn to_euler_f64(q: Quat) -> Euler {
             bank: (x * y + w * z).atan2(0.5 - x * x - z * z) as f32,
         }
     }
+}
+
+/// How many samples the row conversions take at once: two SSE registers,
+/// one AVX one.
+const LANES: usize = 8;
+
+/// [`to_euler_lanes`] of `LANES` quaternions (`x, y, z, w` each), as
+/// pitch, heading and bank rows and whether each was done.
+#[inline(always)]
+fn canonical_in_lanes(q: &[[f32; 4]; LANES]) -> ([f32; LANES], [f32; LANES], [f32; LANES], [bool; LANES]) {
+    let mut out = ([0.0; LANES], [0.0; LANES], [0.0; LANES], [false; LANES]);
+    for (i, q) in q.iter().enumerate() {
+        let (e, ok) = to_euler_lanes(*q);
+        (out.0[i], out.1[i], out.2[i], out.3[i]) = (e.pitch, e.heading, e.bank, ok);
+    }
+    out
 }
 
 /// Samples exactly in gimbal lock fix only one combination of heading and
@@ -290,25 +341,58 @@ impl Signals {
     pub fn from_bank(bank: &SampleBank) -> Signals {
         let (bones, samples) = (bank.bone_count(), bank.sample_count());
         let mut data = vec![0.0; bones * 3 * samples];
-        let mut row = Vec::with_capacity(samples);
-        let mut locked = Vec::with_capacity(samples);
-        for bone in 0..bones {
-            row.clear();
-            locked.clear();
-            let mut prev = Euler::default();
-            for (s, &q) in bank.bone_rotations(bone).iter().enumerate() {
-                let mut e = to_euler(q);
-                locked.push(e.is_locked());
-                if s > 0 {
-                    e = e.nearest_to(prev);
+        let mut done = vec![false; samples];
+        let mut locked = vec![false; samples];
+        let mut row = Vec::new();
+        for (bone, channels) in data.chunks_exact_mut(3 * samples.max(1)).enumerate().take(bones) {
+            let qs = bank.bone_rotations(bone);
+            let (pitch, rest) = channels.split_at_mut(samples);
+            let (heading, bank_) = rest.split_at_mut(samples);
+            // every sample's canonical triple, LANES at a time
+            for (c, chunk) in qs.chunks(LANES).enumerate() {
+                let mut q = [[0.0, 0.0, 0.0, 1.0]; LANES];
+                for (to, from) in q.iter_mut().zip(chunk) {
+                    *to = from.to_array();
                 }
-                row.push(e);
-                prev = e;
+                let (p, h, b, ok) = canonical_in_lanes(&q);
+                let at = c * LANES..c * LANES + chunk.len();
+                pitch[at.clone()].copy_from_slice(&p[..chunk.len()]);
+                heading[at.clone()].copy_from_slice(&h[..chunk.len()]);
+                bank_[at.clone()].copy_from_slice(&b[..chunk.len()]);
+                done[at].copy_from_slice(&ok[..chunk.len()]);
             }
-            bridge_locks(&mut row, &locked);
-            for (s, e) in row.iter().enumerate() {
-                for c in Channel::ALL {
-                    data[(bone * 3 + c as usize) * samples + s] = e.get(c);
+            // steep pitches (in f64, one by one), the only ones that can lock
+            let mut any_locked = false;
+            for (s, &q) in qs.iter().enumerate() {
+                locked[s] = false;
+                if !done[s] {
+                    let e = to_euler_steep(q);
+                    (pitch[s], heading[s], bank_[s]) = (e.pitch, e.heading, e.bank);
+                    locked[s] = e.is_locked();
+                    any_locked |= locked[s];
+                }
+            }
+            // each triple nearest the one before, in order
+            // (Euler::nearest_to with its common case spelled out on the
+            // channels, so the loop carries them in registers)
+            if samples > 0 {
+                let mut prev = Euler { pitch: pitch[0], heading: heading[0], bank: bank_[0] };
+                for ((p, h), b) in pitch.iter_mut().zip(heading.iter_mut()).zip(bank_.iter_mut()).skip(1) {
+                    let e = Euler { pitch: *p, heading: *h, bank: *b };
+                    if distance(e, prev) < PI as f32 && !e.is_locked() {
+                        prev = e;
+                    } else {
+                        prev = e.nearest_far(prev);
+                        (*p, *h, *b) = (prev.pitch, prev.heading, prev.bank);
+                    }
+                }
+            }
+            if any_locked {
+                row.clear();
+                row.extend((0..samples).map(|s| Euler { pitch: pitch[s], heading: heading[s], bank: bank_[s] }));
+                bridge_locks(&mut row, &locked);
+                for (s, e) in row.iter().enumerate() {
+                    (pitch[s], heading[s], bank_[s]) = (e.pitch, e.heading, e.bank);
                 }
             }
         }
@@ -417,5 +501,115 @@ impl Signals {
         }
         let has = (0..self.bones).map(|b| positions_from.has_positions(b)).collect();
         SampleBank::from_parts(self.window, self.bones, rotations, positions_from.positions().to_vec(), has)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use glam::Vec3;
+
+    /// The conversion one sample at a time, as `from_bank` did before it
+    /// ran in lanes: the canonical triple, then the one nearest the sample
+    /// before, then the locked runs bridged.
+    fn one_by_one(rotations: &[Quat]) -> Vec<Euler> {
+        let mut row: Vec<Euler> = Vec::new();
+        let mut locked = Vec::new();
+        for (s, &q) in rotations.iter().enumerate() {
+            let mut e = to_euler(q);
+            locked.push(e.is_locked());
+            if s > 0 {
+                e = e.nearest_to(row[s - 1]);
+            }
+            row.push(e);
+        }
+        bridge_locks(&mut row, &locked);
+        row
+    }
+
+    #[test]
+    fn signals_in_lanes_are_the_one_by_one_conversion_bit_for_bit() {
+        // seeded rows: smooth turns with steep pitches, half-turn jumps,
+        // exact gimbal locks, unnormalised and tiny quaternions, rows
+        // shorter and longer than the lanes
+        let mut s = 0x2545_f491_4f6c_dd1du64;
+        let mut next = move || {
+            s ^= s << 13;
+            s ^= s >> 7;
+            s ^= s << 17;
+            (s >> 40) as f32 / (1u64 << 24) as f32
+        };
+        let mut compared = 0;
+        for case in 0..200 {
+            let samples = [1, 2, 7, 8, 9, 61, 100][case % 7];
+            let bones = 3;
+            let mut rotations = Vec::new();
+            for _ in 0..bones {
+                let (h0, p0, b0) = (next() * 20.0 - 10.0, next() * 3.2 - 1.6, next() * 20.0 - 10.0);
+                let rate = next() * 0.6;
+                for k in 0..samples {
+                    let t = k as f32;
+                    let e = Euler::new(h0 + rate * t, p0 + 1.7 * (rate * t).sin(), b0 - rate * t);
+                    let mut q = to_quat(e);
+                    match (next() * 10.0) as u32 {
+                        0 => q = -q,
+                        1 => q = to_quat(Euler::new(next(), std::f32::consts::FRAC_PI_2, 0.0)),
+                        2 => q *= 3.5,
+                        3 => q *= 1e-20,
+                        _ => {}
+                    }
+                    rotations.push(q);
+                }
+            }
+            let window = SampleWindow { start: 0.0, end: samples as f32 - 1.0, rate: 1.0 };
+            let bank = SampleBank::from_parts(
+                window,
+                bones,
+                rotations.clone(),
+                vec![Vec3::ZERO; rotations.len()],
+                vec![false; bones],
+            );
+            let signals = Signals::from_bank(&bank);
+            for bone in 0..bones {
+                let expect = one_by_one(&rotations[bone * samples..(bone + 1) * samples]);
+                for (k, e) in expect.iter().enumerate() {
+                    let got = signals.euler(bone, k);
+                    assert_eq!(
+                        [got.pitch.to_bits(), got.heading.to_bits(), got.bank.to_bits()],
+                        [e.pitch.to_bits(), e.heading.to_bits(), e.bank.to_bits()],
+                        "case {case} bone {bone} sample {k}: {got:?} against {e:?}"
+                    );
+                    compared += 1;
+                }
+            }
+        }
+        assert!(compared > 10_000);
+    }
+
+    #[test]
+    fn to_euler_in_f32_is_within_a_few_1e_7_of_f64() {
+        // the lanes' polynomials against f64 over the f32 path's whole range
+        let mut s = 0x9e37_79b9_7f4a_7c15u64;
+        let mut next = move || {
+            s ^= s << 13;
+            s ^= s >> 7;
+            s ^= s << 17;
+            (s >> 40) as f32 / (1u64 << 24) as f32 * 2.0 - 1.0
+        };
+        let mut worst = 0.0f32;
+        for _ in 0..200_000 {
+            let q = Quat::from_xyzw(next(), next(), next(), next());
+            if q.length() < 1e-3 {
+                continue;
+            }
+            let (e, done) = to_euler_lanes(q.to_array());
+            if !done {
+                continue;
+            }
+            let f = to_euler_f64(q);
+            let d = (e.pitch - f.pitch).abs().max((e.heading - f.heading).abs()).max((e.bank - f.bank).abs());
+            worst = worst.max(d);
+        }
+        assert!(worst < 1e-6, "{worst} rad");
     }
 }

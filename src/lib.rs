@@ -15,7 +15,7 @@
 //!
 //! Modules are layered, lowest first, and each imports only layers below it
 //! (checked by `tests/layers.rs`, whose list is the one to read): `math`,
-//! `limits`, `error`, `mode`; `clip`, `skeleton`, `mapping`; `sample`,
+//! `trig`, `limits`, `error`, `mode`; `clip`, `skeleton`, `mapping`; `sample`,
 //! `schedule`, `euler`, `filter`; `timewarp` (the DP, clean only); `legacy`
 //! (the original's arithmetic); `morph`; `warp` (orchestration); `layer` (the
 //! live layer); `feet` (contacts, pelvis drop, leg IK); `job` (the per-frame
@@ -63,6 +63,7 @@ pub mod sample;
 pub mod schedule;
 pub mod skeleton;
 pub mod timewarp;
+mod trig;
 pub mod warp;
 
 pub use clip::{Clip, PositionKey, RotationKey, Track};

@@ -10,8 +10,9 @@ use crate::filter::{self, EdgeRule, FilterBank, MIN_FILTER_SAMPLES, band_count};
 use crate::legacy::{self, BlendTable};
 use crate::math::quat_lerp;
 use crate::mode::Mode;
+use crate::mode::Signs;
 use crate::morph::MorphData;
-use crate::sample::SampleWindow;
+use crate::sample::{SampleBank, SampleWindow};
 pub use crate::schedule::Schedule;
 use crate::timewarp::{self, TimeWarp, WorkParams};
 
@@ -127,6 +128,17 @@ fn smooth(shifted: Signals, config: &WarpConfig, mode: Mode) -> Result<Signals> 
         return Ok(shifted);
     }
     FilterBank::new(&shifted, EdgeRule::of(mode))?.low_pass_signals(config.smoothing as usize)
+}
+
+/// The clean shift's warped bank of `pose` over `source` (the walk sampled
+/// and converted over `config.window`, as [`MorphData::from_clip`] makes
+/// it): the bank [`Warping::new`] keeps as its result, without the rest of
+/// a warp, so several poses share one sampling of the walk.
+pub(crate) fn shifted_bank(source: &MorphData, pose: &Clip, config: &WarpConfig) -> Result<SampleBank> {
+    let (_, shifted) = shift(source.signals(), pose, None, config, Mode::Clean);
+    let shifted = smooth(shifted, config, Mode::Clean)?;
+    // (as MorphData::from_signals converts a clean warp back)
+    Ok(shifted.to_bank(source.bank(), Signs::Continuous))
 }
 
 /// Which motion a query reads.

@@ -504,3 +504,67 @@ fn poses_from_other_files_are_matched_by_bone_name() {
         Err(Error::BoneCountMismatch { .. })
     ));
 }
+
+/// Every bone at 60 Hz over two cycles, at weights 1 and 0.6, bit for bit.
+fn frames(l: &Layer) -> Vec<u32> {
+    let mut out = Vec::new();
+    let poses = l.pose_count();
+    for k in 0..(2.2 * 60.0) as usize {
+        let t = k as f32 / 60.0;
+        for w in [1.0, 0.6] {
+            out.extend(eval(l, t, &vec![w; poses], None).iter().flat_map(|q| q.to_array().map(f32::to_bits)));
+        }
+    }
+    out
+}
+
+#[test]
+fn layers_after_the_first_on_a_walk_share_its_sampling_and_equal_layers_on_a_fresh_walk() {
+    // The first Euler-form layer keeps the walk sampled and converted over
+    // its window; the layers after it on the same walk read it. Each must be
+    // what a layer on a walk nobody built on gives, bit for bit: other poses,
+    // several at once, the same window and others, and many threads at once.
+    let walk = builtin::walk();
+    let thesis = LayerConfig::thesis();
+    let whole = LayerConfig { window: None, form: Form::Euler };
+    let short = LayerConfig { window: Some(SampleWindow { start: 0.3, end: 0.9, rate: 30.0 }), form: Form::Euler };
+    let poses: Vec<Clip> =
+        ["stoop", "crouch", "sad", "arms_raised"].iter().map(|n| builtin::clip(n).unwrap()).collect();
+    let fresh =
+        |ps: &[&Clip], config: LayerConfig| frames(&Layer::new(LiveWalk::new(&walk).unwrap(), ps, config).unwrap());
+    let shared = LiveWalk::new(&walk).unwrap();
+    Layer::new(shared.clone(), &[&poses[0]], thesis).unwrap();
+    let cases: Vec<(Vec<&Clip>, LayerConfig)> = vec![
+        (vec![&poses[1]], thesis),
+        (vec![&poses[0]], thesis),
+        (vec![&poses[2], &poses[3], &poses[1]], thesis),
+        (vec![&poses[1]], whole),
+        (vec![&poses[3]], short),
+        (vec![&poses[2]], LayerConfig { form: Form::Quaternion, ..thesis }),
+    ];
+    for (k, (ps, config)) in cases.iter().enumerate() {
+        let on_shared = frames(&Layer::new(shared.clone(), ps, *config).unwrap());
+        assert!(on_shared == fresh(ps, *config), "case {k}: the layer on the shared walk differs");
+    }
+    // a layer of several poses is each pose's one-pose layer, pose by pose
+    let three = Layer::new(shared.clone(), &[&poses[2], &poses[3], &poses[1]], thesis).unwrap();
+    let one = Layer::new(shared.clone(), &[&poses[3]], thesis).unwrap();
+    for k in 0..30 {
+        let t = k as f32 * 0.07;
+        assert_eq!(eval(&three, t, &[0.0, 1.0, 0.0], None), eval(&one, t, &[1.0], None), "t = {t}");
+    }
+    // eight threads building on one fresh walk at once, with two windows
+    let walk_once = LiveWalk::new(&walk).unwrap();
+    let expect = [fresh(&[&poses[1]], thesis), fresh(&[&poses[1]], whole)];
+    std::thread::scope(|s| {
+        let handles: Vec<_> = (0..8)
+            .map(|i| {
+                let (w, p) = (walk_once.clone(), &poses[1]);
+                s.spawn(move || frames(&Layer::new(w, &[p], if i % 2 == 0 { thesis } else { whole }).unwrap()))
+            })
+            .collect();
+        for (i, h) in handles.into_iter().enumerate() {
+            assert!(h.join().unwrap() == expect[i % 2], "thread {i}");
+        }
+    });
+}

@@ -10,7 +10,7 @@ use std::path::{Path, PathBuf};
 /// The top-level modules, lowest first. A module may name only modules
 /// before it. A new module must be placed here.
 const LAYERS: &[&str] = &[
-    "math", "limits", "error", "mode", // the vocabulary every stage uses
+    "math", "trig", "limits", "error", "mode", // the vocabulary every stage uses
     "clip", "skeleton", "mapping", // data the caller gives us
     "sample", "schedule", "euler", "filter",   // signal stages
     "timewarp", // the DP and its params; knows no legacy

@@ -46,7 +46,7 @@
 //!   the pose the two forms part (the Euler shift removes a yaw, the
 //!   quaternion delta turns the oscillation with it; `tests/layer.rs`).
 
-use std::sync::Arc;
+use std::sync::{Arc, OnceLock};
 
 use glam::Quat;
 
@@ -55,10 +55,11 @@ use crate::error::{Error, Result, finite, try_vec};
 use crate::limits::MAX_LAYER_WORK;
 use crate::mapping::BoneMap;
 use crate::math::loop_time;
+use crate::morph::MorphData;
 use crate::sample::{SampleBank, SampleWindow};
 use crate::schedule::Schedule;
 use crate::skeleton::Skeleton;
-use crate::warp::{Method, WarpConfig, Warping};
+use crate::warp::{Method, WarpConfig, shifted_bank};
 
 mod batch;
 
@@ -77,6 +78,13 @@ pub const MAX_POSES: usize = 16;
 /// key-major (all bones of key 0, then key 1, ...) and one search finds a
 /// time's keys for every bone; otherwise each track keeps its own times and
 /// is searched on its own. Either way weight 0 reads what the clip reads.
+///
+/// The first Euler-form layer built on it keeps the walk sampled and
+/// converted to signals over that layer's window (a few tens of KB; not in
+/// [`LiveWalk::bytes`], which counts what evaluation reads), and the layers
+/// built after it with the same window start from that instead of sampling
+/// the walk again: the same layers, bit for bit, in about a third of the
+/// build. A layer of several poses samples the walk once for all of them.
 #[derive(Debug, Clone, PartialEq)]
 pub struct LiveWalk {
     clip: Clip,
@@ -91,6 +99,20 @@ pub struct LiveWalk {
     /// The shared key rows again, bones in lanes of eight (the crowd
     /// batch's layout); empty where the tracks' times differ.
     lanes: batch::Lanes,
+    /// The walk sampled and converted to signals over the window the first
+    /// Euler-form layer on it was built with, for the layers after it.
+    source: SourceCache,
+}
+
+/// [`LiveWalk`]'s sampled walk: work kept, not part of its value (two walks
+/// of the same clip are equal whether or not a layer was built on them).
+#[derive(Debug, Clone, Default)]
+struct SourceCache(OnceLock<(SampleWindow, Arc<MorphData>)>);
+
+impl PartialEq for SourceCache {
+    fn eq(&self, _: &SourceCache) -> bool {
+        true
+    }
 }
 
 impl LiveWalk {
@@ -122,7 +144,8 @@ impl LiveWalk {
             }
         };
         let lanes = if times.is_empty() { batch::Lanes::default() } else { batch::Lanes::new(&rotations, bones) };
-        Ok(Arc::new(LiveWalk { clip: walk.clone(), bones, times, rotations, track_times, starts, lanes }))
+        let source = SourceCache::default();
+        Ok(Arc::new(LiveWalk { clip: walk.clone(), bones, times, rotations, track_times, starts, lanes, source }))
     }
 
     /// The walk.
@@ -138,6 +161,19 @@ impl LiveWalk {
     /// The cycle: the walk's length in seconds (it loops).
     pub fn cycle(&self) -> f32 {
         self.clip.duration()
+    }
+
+    /// The walk sampled and converted over `window` (shared by the layers
+    /// built with the same window: the first keeps it).
+    fn source(&self, window: SampleWindow) -> Result<Arc<MorphData>> {
+        if let Some((w, m)) = self.source.0.get()
+            && *w == window
+        {
+            return Ok(Arc::clone(m));
+        }
+        let m = Arc::new(MorphData::from_clip(&self.clip, window)?);
+        let _ = self.source.0.set((window, Arc::clone(&m)));
+        Ok(m)
     }
 
     /// Bytes this walk holds for evaluation (keys and times; the clip copy aside).
@@ -213,7 +249,7 @@ pub struct LayerConfig {
 impl LayerConfig {
     /// The original's window (2.0 .. 6.0 s at 15 Hz, as [`WarpConfig`]'s
     /// default) in the Euler form: at its sample times a full-weight layer is
-    /// [`Warping::new`]'s warp with the default configuration.
+    /// [`Warping::new`](crate::warp::Warping::new)'s warp with the default configuration.
     pub fn thesis() -> LayerConfig {
         LayerConfig { window: Some(SampleWindow::default()), form: Form::Euler }
     }
@@ -759,9 +795,10 @@ fn euler_deltas(walk: &LiveWalk, poses: &[&Clip], config: WarpConfig) -> Result<
     let rows = phases.len();
     let mut deltas = try_vec(poses.len() * rows * bones, "layer deltas")?;
     deltas.resize(poses.len() * rows * bones, Quat::IDENTITY);
+    let source = walk.source(config.window)?;
+    let src = source.bank();
     for (i, pose) in poses.iter().enumerate() {
-        let warp = Warping::new(clip, pose, config)?;
-        let (src, res) = (warp.source().bank(), warp.result().bank());
+        let res = shifted_bank(&source, pose, &config)?;
         let at = |row: usize, b: usize| (i * rows + row) * bones + b;
         for b in 0..bones {
             // consecutive rows (the wrap row after the last) in one hemisphere, so
