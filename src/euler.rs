@@ -355,11 +355,19 @@ impl Signals {
                     *to = from.to_array();
                 }
                 let (p, h, b, ok) = canonical_in_lanes(&q);
-                let at = c * LANES..c * LANES + chunk.len();
-                pitch[at.clone()].copy_from_slice(&p[..chunk.len()]);
-                heading[at.clone()].copy_from_slice(&h[..chunk.len()]);
-                bank_[at.clone()].copy_from_slice(&b[..chunk.len()]);
-                done[at].copy_from_slice(&ok[..chunk.len()]);
+                let (at, len) = (c * LANES, chunk.len());
+                if len == LANES {
+                    // (whole chunks copy LANES values, which compiles to moves, not calls)
+                    pitch[at..at + LANES].copy_from_slice(&p);
+                    heading[at..at + LANES].copy_from_slice(&h);
+                    bank_[at..at + LANES].copy_from_slice(&b);
+                    done[at..at + LANES].copy_from_slice(&ok);
+                } else {
+                    pitch[at..at + len].copy_from_slice(&p[..len]);
+                    heading[at..at + len].copy_from_slice(&h[..len]);
+                    bank_[at..at + len].copy_from_slice(&b[..len]);
+                    done[at..at + len].copy_from_slice(&ok[..len]);
+                }
             }
             // steep pitches (in f64, one by one), the only ones that can lock
             let mut any_locked = false;
@@ -376,15 +384,19 @@ impl Signals {
             // (Euler::nearest_to with its common case spelled out on the
             // channels, so the loop carries them in registers)
             if samples > 0 {
-                let mut prev = Euler { pitch: pitch[0], heading: heading[0], bank: bank_[0] };
+                // (three floats, not an Euler: a struct went through the stack)
+                let (mut pp, mut ph, mut pb) = (pitch[0], heading[0], bank_[0]);
                 for ((p, h), b) in pitch.iter_mut().zip(heading.iter_mut()).zip(bank_.iter_mut()).skip(1) {
-                    let e = Euler { pitch: *p, heading: *h, bank: *b };
-                    if distance(e, prev) < PI as f32 && !e.is_locked() {
-                        prev = e;
-                    } else {
-                        prev = e.nearest_far(prev);
-                        (*p, *h, *b) = (prev.pitch, prev.heading, prev.bank);
+                    let near = (*p - pp).abs() + (*h - ph).abs() + (*b - pb).abs() < PI as f32;
+                    if !(near && !(*b == 0.0 && p.abs() == FRAC_PI_2 as f32)) {
+                        let e = Euler { pitch: *p, heading: *h, bank: *b }.nearest_far(Euler {
+                            pitch: pp,
+                            heading: ph,
+                            bank: pb,
+                        });
+                        (*p, *h, *b) = (e.pitch, e.heading, e.bank);
                     }
+                    (pp, ph, pb) = (*p, *h, *b);
                 }
             }
             if any_locked {
@@ -487,16 +499,18 @@ impl Signals {
             Signs::FillQSignal => 1.0,
             Signs::AsConverted => f32::NEG_INFINITY,
         };
-        let mut rotations = Vec::with_capacity(self.bones * self.samples);
-        for bone in 0..self.bones {
-            let mut prev = Quat::IDENTITY;
-            for s in 0..self.samples {
-                let mut q = to_quat(self.euler(bone, s));
-                if s > 0 && q.dot(prev) < limit {
-                    q = -q;
+        let n = self.samples;
+        let mut rotations = vec![Quat::IDENTITY; self.bones * n];
+        for (row, channels) in rotations.chunks_exact_mut(n.max(1)).zip(self.data.chunks_exact(3 * n.max(1))) {
+            let (pitch, rest) = channels.split_at(n);
+            let (heading, bank) = rest.split_at(n);
+            for (((q, &p), &h), &b) in row.iter_mut().zip(pitch).zip(heading).zip(bank) {
+                *q = to_quat(Euler { pitch: p, heading: h, bank: b });
+            }
+            for s in 1..n {
+                if row[s].dot(row[s - 1]) < limit {
+                    row[s] = -row[s];
                 }
-                rotations.push(q);
-                prev = q;
             }
         }
         let has = (0..self.bones).map(|b| positions_from.has_positions(b)).collect();

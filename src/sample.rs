@@ -93,8 +93,8 @@ impl SampleBank {
         let samples = window.validate()?;
         let bones = clip.bone_count();
         check_bank_size(bones, samples)?;
-        let mut rotations = try_vec(bones * samples, "sampled rotations")?;
-        let mut positions = try_vec(bones * samples, "sampled positions")?;
+        let mut rotations: Vec<Quat> = try_vec(bones * samples, "sampled rotations")?;
+        let mut positions: Vec<Vec3> = try_vec(bones * samples, "sampled positions")?;
         let mut has_positions = Vec::with_capacity(bones);
         let times: Vec<f32> = match mode {
             Mode::Clean => (0..samples).map(|i| clip.loop_time(window.time_of(i))).collect(),
@@ -126,8 +126,10 @@ impl SampleBank {
                 prev = q;
             }
             has_positions.push(clip.has_positions(bone));
-            for &t in &times {
-                positions.push(clip.position_at(bone, t).unwrap_or(Vec3::ZERO));
+            if clip.has_positions(bone) {
+                positions.extend(times.iter().map(|&t| clip.position_at(bone, t).unwrap_or(Vec3::ZERO)));
+            } else {
+                positions.resize(positions.len() + samples, Vec3::ZERO);
             }
         }
         Ok(SampleBank { window, bones, samples, rotations, positions, has_positions })
