@@ -1,7 +1,7 @@
 //! Two-bone IK: the pass's leg solve, and the same arithmetic as a job of
 //! its own for engines that want IK without the rest.
 
-use glam::{Quat, Vec3};
+use glam::{Quat, Vec3, Vec3A};
 
 use super::Feet;
 use crate::error::{Error, Result, finite};
@@ -41,11 +41,15 @@ impl Feet {
         m: &[ModelTransform],
         held: bool,
     ) -> bool {
+        // (in glam's SIMD vectors throughout: the model's positions are
+        // three-float vectors, and turning them by quaternions one by one
+        // moved them in and out of registers; the arithmetic is the same)
         let leg = &self.legs[l];
         let [l1, l2, inv1, inv2] = self.lengths[l];
-        let (hip, k, a) = (m[leg.hip].position, m[leg.knee].position, m[leg.ankle].position);
+        let a3 = |v: Vec3| Vec3A::from(v);
+        let (hip, k, a) = (a3(m[leg.hip].position), a3(m[leg.knee].position), a3(m[leg.ankle].position));
         let (thigh_rot, calf_rot) = (m[leg.hip].rotation, m[leg.knee].rotation);
-        let to = goal - hip;
+        let to = a3(goal) - hip;
         let d0 = to.length();
         if d0 < 1e-6 {
             return false;
@@ -70,7 +74,7 @@ impl Feet {
         let (kh, ah) = (k - hip, a - hip);
         let line = ah * ah.length_squared().max(1e-12).recip();
         let off = kh - ah * kh.dot(line);
-        let walk = thigh_rot * self.poles[l];
+        let walk = thigh_rot * a3(self.poles[l]);
         let walk = (walk - ah * walk.dot(line)).normalize_or_zero();
         let p = off + walk * ((-off.dot(walk)).max(0.0) + 0.05 * l1);
         // carried with the leg's axis onto the goal's direction: the knee
@@ -114,7 +118,7 @@ fn soft_reach(d0: f32, soft: f32, reach: f32) -> f32 {
 /// start joint, the second (after it) the second bone about the middle one.
 /// `d` lies within the chain's reach (at least `|l1 - l2|`, at most `l1 + l2`).
 #[inline(always)]
-fn bend(start: Vec3, mid: Vec3, end: Vec3, lengths: [f32; 4], dir: Vec3, d: f32, pole: Vec3) -> (Quat, Quat) {
+fn bend(start: Vec3A, mid: Vec3A, end: Vec3A, lengths: [f32; 4], dir: Vec3A, d: f32, pole: Vec3A) -> (Quat, Quat) {
     let [l1, l2, inv1, inv2] = lengths;
     let cos_h = ((l1 * l1 + d * d - l2 * l2) * (0.5 * inv1) / d).clamp(-1.0, 1.0);
     let first_dir = dir * cos_h + pole * (1.0 - cos_h * cos_h).max(0.0).sqrt();
@@ -230,7 +234,8 @@ impl TwoBoneIk {
         let across = |v: Vec3| (v - dir * v.dot(dir)).try_normalize();
         let pole =
             across(self.pole).or_else(|| across(self.mid - self.start)).unwrap_or_else(|| dir.any_orthonormal_vector());
-        let (r1, r2) = bend(self.start, self.mid, self.end, [l1, l2, 1.0 / l1, 1.0 / l2], dir, d, pole);
+        let v = Vec3A::from;
+        let (r1, r2) = bend(v(self.start), v(self.mid), v(self.end), [l1, l2, 1.0 / l1, 1.0 / l2], v(dir), d, v(pole));
         let (r1, r2) = (r1.normalize(), r2.normalize());
         let end = self.start + r1 * (self.mid - self.start) + r2 * (r1 * (self.end - self.mid));
         let reached = (end - self.target).length() <= 1e-4 * reach;
@@ -248,14 +253,14 @@ const SOFT: f32 = 0.97;
 /// its `w` (the half-angle form without its square root).
 #[derive(Clone, Copy)]
 struct Arc {
-    axis: Vec3,
+    axis: Vec3A,
     w: f32,
 }
 
 impl Arc {
     /// `None` within 1e-6 of half a turn, where the axis is undefined.
     #[inline(always)]
-    fn new(from: Vec3, to: Vec3) -> Option<Arc> {
+    fn new(from: Vec3A, to: Vec3A) -> Option<Arc> {
         let w = 1.0 + from.dot(to);
         (w >= 1e-6).then(|| Arc { axis: from.cross(to), w })
     }
@@ -270,13 +275,13 @@ impl Arc {
     /// `v` turned by the arc: v + c x v + c x (c x v) / w, the unit
     /// quaternion's sandwich with its scale folded in (one division, no root).
     #[inline(always)]
-    fn rotate(self, v: Vec3) -> Vec3 {
+    fn rotate(self, v: Vec3A) -> Vec3A {
         let cv = self.axis.cross(v);
         v + cv + self.axis.cross(cv) * (1.0 / self.w)
     }
 }
 
 /// Half a turn about an axis perpendicular to unit `from`.
-fn half_turn(from: Vec3) -> Quat {
-    Quat::from_axis_angle(from.any_orthonormal_vector(), std::f32::consts::PI)
+fn half_turn(from: Vec3A) -> Quat {
+    Quat::from_axis_angle(from.any_orthonormal_vector().into(), std::f32::consts::PI)
 }
