@@ -80,8 +80,10 @@ pub const MAX_POSES: usize = 16;
 /// is searched on its own. Either way weight 0 reads what the clip reads.
 ///
 /// The first Euler-form layer built on it keeps the walk sampled and
-/// converted to signals over that layer's window (a few tens of KB; not in
-/// [`LiveWalk::bytes`], which counts what evaluation reads), and the layers
+/// converted to signals over that layer's window (40 bytes a bone and
+/// sample: 51 KB for the built-in walk over the thesis window, 430 KB for a
+/// 23 s capture of 31 bones over the whole walk; not in [`LiveWalk::bytes`],
+/// which counts what evaluation reads), and the layers
 /// built after it with the same window start from that instead of sampling
 /// the walk again: the same layers, bit for bit, in about a third of the
 /// build. A layer of several poses samples the walk once for all of them.
