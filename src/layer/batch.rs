@@ -201,8 +201,10 @@ impl<R: From<Quat>> Kernel<'_, R> {
             if !(self.take)(c) {
                 continue;
             }
-            let (k0, k1, fk) = LiveWalk::bracket_in(&walk.times, loop_time(time, duration));
-            let (j0, j1, fj) = if EULER { layer.phase_bracket(time) } else { (0, 0, 0.0) };
+            // (looped once, as the single call does)
+            let t = loop_time(time, duration);
+            let (k0, k1, fk) = LiveWalk::bracket_in(&walk.times, t);
+            let (j0, j1, fj) = if EULER { layer.phase_bracket(t) } else { (0, 0, 0.0) };
             let row = &mut self.out[k * self.stride..k * self.stride + bones];
             for k in 0..chunks {
                 let n = LANES.min(bones - k * LANES);

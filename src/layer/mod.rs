@@ -605,13 +605,15 @@ impl Layer {
         weight: impl Fn(usize, usize) -> f32,
     ) {
         let walk = &*self.walk;
+        // (looped once: the phase search takes the looped time as it is,
+        // so the remainder, a software fmod, is not taken twice)
         let t = loop_time(time, walk.clip.duration());
         if walk.times.is_empty() {
-            self.run_with::<SAFE>(time, poses, write, weight, |b| walk.track_lerp(b, t));
+            self.run_with::<SAFE>(t, poses, write, weight, |b| walk.track_lerp(b, t));
         } else {
             let (k0, k1, fk) = LiveWalk::bracket_in(&walk.times, t);
             let (a0, a1) = (walk.row(k0), walk.row(k1));
-            self.run_with::<SAFE>(time, poses, write, weight, |b| lerp(a0[b], a1[b], fk));
+            self.run_with::<SAFE>(t, poses, write, weight, |b| lerp(a0[b], a1[b], fk));
         }
     }
 
