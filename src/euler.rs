@@ -521,6 +521,7 @@ impl Signals {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::math::TestRng;
     use glam::Vec3;
 
     /// The conversion one sample at a time, as `from_bank` did before it
@@ -546,13 +547,8 @@ mod tests {
         // seeded rows: smooth turns with steep pitches, half-turn jumps,
         // exact gimbal locks, unnormalised and tiny quaternions, rows
         // shorter and longer than the lanes
-        let mut s = 0x2545_f491_4f6c_dd1du64;
-        let mut next = move || {
-            s ^= s << 13;
-            s ^= s >> 7;
-            s ^= s << 17;
-            (s >> 40) as f32 / (1u64 << 24) as f32
-        };
+        let mut rng = TestRng(0x2545_f491_4f6c_dd1d);
+        let mut next = move || rng.unit();
         let mut compared = 0;
         for case in 0..200 {
             let samples = [1, 2, 7, 8, 9, 61, 100][case % 7];
@@ -603,13 +599,8 @@ mod tests {
     #[test]
     fn to_euler_in_f32_is_within_a_few_1e_7_of_f64() {
         // the lanes' polynomials against f64 over the f32 path's whole range
-        let mut s = 0x9e37_79b9_7f4a_7c15u64;
-        let mut next = move || {
-            s ^= s << 13;
-            s ^= s >> 7;
-            s ^= s << 17;
-            (s >> 40) as f32 / (1u64 << 24) as f32 * 2.0 - 1.0
-        };
+        let mut rng = TestRng(0x9e37_79b9_7f4a_7c15);
+        let mut next = move || rng.unit() * 2.0 - 1.0;
         let mut worst = 0.0f32;
         for _ in 0..200_000 {
             let q = Quat::from_xyzw(next(), next(), next(), next());

@@ -63,6 +63,7 @@ pub(crate) fn asin(x: f32) -> f32 {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::math::TestRng;
 
     /// Distance in units in the last place of `exact` (rounded to f32).
     fn ulps(got: f32, exact: f64) -> f64 {
@@ -74,12 +75,9 @@ mod tests {
     /// Seeded points: a uniform spread and every f32 near the interval's
     /// special values.
     fn points(lo: f32, hi: f32, n: u32) -> impl Iterator<Item = f32> {
-        let mut s = 0x9e37_79b9_7f4a_7c15u64;
+        let mut rng = TestRng(0x9e37_79b9_7f4a_7c15);
         (0..n).map(move |k| {
-            s ^= s << 13;
-            s ^= s >> 7;
-            s ^= s << 17;
-            let u = (s >> 40) as f32 / (1u64 << 24) as f32;
+            let u = rng.unit();
             if k % 3 == 0 { lo + (hi - lo) * (k as f32 / n as f32) } else { lo + (hi - lo) * u }
         })
     }
