@@ -494,6 +494,13 @@ impl Signals {
     /// Back to quaternions, with the signs `signs` gives them. Positions
     /// are taken from `positions_from`, which must be on the same grid.
     pub fn to_bank(&self, positions_from: &SampleBank, signs: Signs) -> SampleBank {
+        let has = (0..self.bones).map(|b| positions_from.has_positions(b)).collect();
+        SampleBank::from_parts(self.window, self.bones, self.rotations(signs), positions_from.positions().to_vec(), has)
+    }
+
+    /// [`Signals::to_bank`]'s rotations alone (`bone * samples + sample`),
+    /// for a caller that needs no positions (a layer's deltas).
+    pub(crate) fn rotations(&self, signs: Signs) -> Vec<Quat> {
         let limit = match signs {
             Signs::Continuous => 0.0,
             Signs::FillQSignal => 1.0,
@@ -513,8 +520,7 @@ impl Signals {
                 }
             }
         }
-        let has = (0..self.bones).map(|b| positions_from.has_positions(b)).collect();
-        SampleBank::from_parts(self.window, self.bones, rotations, positions_from.positions().to_vec(), has)
+        rotations
     }
 }
 

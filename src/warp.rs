@@ -12,7 +12,7 @@ use crate::math::quat_lerp;
 use crate::mode::Mode;
 use crate::mode::Signs;
 use crate::morph::MorphData;
-use crate::sample::{SampleBank, SampleWindow};
+use crate::sample::SampleWindow;
 pub use crate::schedule::Schedule;
 use crate::timewarp::{self, TimeWarp, WorkParams};
 
@@ -130,15 +130,16 @@ fn smooth(shifted: Signals, config: &WarpConfig, mode: Mode) -> Result<Signals> 
     FilterBank::new(&shifted, EdgeRule::of(mode))?.low_pass_signals(config.smoothing as usize)
 }
 
-/// The clean shift's warped bank of `pose` over `source` (the walk sampled
-/// and converted over `config.window`, as [`MorphData::from_clip`] makes
-/// it): the bank [`Warping::new`] keeps as its result, without the rest of
-/// a warp, so several poses share one sampling of the walk.
-pub(crate) fn shifted_bank(source: &MorphData, pose: &Clip, config: &WarpConfig) -> Result<SampleBank> {
+/// The clean shift's warped rotations of `pose` over `source` (the walk
+/// sampled and converted over `config.window`, as [`MorphData::from_clip`]
+/// makes it), `bone * samples + sample`: the rotations [`Warping::new`]
+/// keeps as its result's bank, without the rest of a warp, so several poses
+/// share one sampling of the walk.
+pub(crate) fn shifted_rotations(source: &MorphData, pose: &Clip, config: &WarpConfig) -> Result<Vec<Quat>> {
     let (_, shifted) = shift(source.signals(), pose, None, config, Mode::Clean);
     let shifted = smooth(shifted, config, Mode::Clean)?;
     // (as MorphData::from_signals converts a clean warp back)
-    Ok(shifted.to_bank(source.bank(), Signs::Continuous))
+    Ok(shifted.rotations(Signs::Continuous))
 }
 
 /// Which motion a query reads.

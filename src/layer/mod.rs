@@ -59,7 +59,7 @@ use crate::morph::MorphData;
 use crate::sample::{SampleBank, SampleWindow};
 use crate::schedule::Schedule;
 use crate::skeleton::Skeleton;
-use crate::warp::{Method, WarpConfig, shifted_bank};
+use crate::warp::{Method, WarpConfig, shifted_rotations};
 
 mod batch;
 
@@ -802,7 +802,7 @@ fn euler_deltas(walk: &LiveWalk, poses: &[&Clip], config: WarpConfig) -> Result<
     let source = walk.source(config.window)?;
     let src = source.bank();
     for (i, pose) in poses.iter().enumerate() {
-        let res = shifted_bank(&source, pose, &config)?;
+        let res = shifted_rotations(&source, pose, &config)?;
         let at = |row: usize, b: usize| (i * rows + row) * bones + b;
         for b in 0..bones {
             // consecutive rows (the wrap row after the last) in one hemisphere, so
@@ -811,7 +811,7 @@ fn euler_deltas(walk: &LiveWalk, poses: &[&Clip], config: WarpConfig) -> Result<
             let mut sum = Quat::from_xyzw(0.0, 0.0, 0.0, 0.0);
             let mut prev = Quat::IDENTITY;
             for (row, &(_, k)) in order.iter().chain(std::iter::once(&order[0])).enumerate() {
-                let mut d = src.bone_rotations(b)[k].inverse() * res.bone_rotations(b)[k];
+                let mut d = src.bone_rotations(b)[k].inverse() * res[b * n + k];
                 if (row == 0 && d.w < 0.0) || (row > 0 && d.dot(prev) < 0.0) {
                     d = -d;
                 }
