@@ -700,18 +700,10 @@ pub fn qa(cases: usize, seed: u64, markdown: Option<&Path>, gate: bool) -> Resul
     for (base, variant, _, f) in rows.iter().chain(std::iter::once(&all)) {
         let _ = writeln!(
             md,
-            "| {base} | {variant} | {} | {} | {:.2} | {:.2} | {:.2} | {:.2} | {:.2} | {:.2} | {:.1} | {:.2} | {:.2} | {} | {} |",
+            "| {base} | {variant} | {} | {} | {} | {} | {} |",
             f.cases,
             f.foot_frames,
-            f.skate,
-            f.drift,
-            f.float,
-            f.sink,
-            f.below,
-            f.knee_side,
-            f.knee_bend,
-            f.lift_off,
-            f.lift_off_input,
+            feet_cells(f),
             f.not_built,
             f.bad
         );
@@ -723,21 +715,7 @@ pub fn qa(cases: usize, seed: u64, markdown: Option<&Path>, gate: bool) -> Resul
     );
     let _ = writeln!(md, "|---|---|---|---|---|---|---|---|---|---|---|---|");
     for (name, f) in feet::KINDS.iter().zip(&kinds) {
-        let _ = writeln!(
-            md,
-            "| {name} | {} | {:.2} | {:.2} | {:.2} | {:.2} | {:.2} | {:.2} | {:.1} | {:.2} | {:.2} | {:.1} |",
-            f.cases,
-            f.skate,
-            f.drift,
-            f.float,
-            f.sink,
-            f.below,
-            f.knee_side,
-            f.knee_bend,
-            f.lift_off,
-            f.lift_off_input,
-            f.pelvis_drop
-        );
+        let _ = writeln!(md, "| {name} | {} | {} | {:.1} |", f.cases, feet_cells(f), f.pelvis_drop);
     }
     if std::env::var_os("PW_QA_DEBUG").is_some() {
         for (name, f) in feet::KINDS.iter().zip(&kinds) {
@@ -1029,3 +1007,11 @@ at weight 0.5: skate 27.0 cm, sinking 8.1 cm (the pass blended the solved
 leg with the warped one by contact weight x layer weight); with an
 upper-body mask the footing was the unmasked pose's.
 ";
+
+/// The feet figures both feet tables show, skate to lift-off, as cells.
+fn feet_cells(f: &feet::FeetFigures) -> String {
+    format!(
+        "{:.2} | {:.2} | {:.2} | {:.2} | {:.2} | {:.2} | {:.1} | {:.2} | {:.2}",
+        f.skate, f.drift, f.float, f.sink, f.below, f.knee_side, f.knee_bend, f.lift_off, f.lift_off_input
+    )
+}
