@@ -10,23 +10,52 @@ use crate::morph::MorphData;
 use crate::sample::SampleWindow;
 use crate::timewarp::{WorkParams, warp};
 
-/// The channel with the most motion over both signal sets (largest summed
-/// variance): its path sets the timing of a whole-character blend.
+/// The channel whose motion is most one swing over both signal sets: the
+/// largest energy in a single frequency (the strongest of its discrete
+/// Fourier terms, mean removed, summed over the two sets). Its path sets the
+/// timing of a whole-character blend. (Raw variance picked a knee, whose
+/// walk bends twice a cycle, loading and swing, against once in the run:
+/// its path paired a stance bend with a swing bend and the thighs
+/// cancelled.)
 pub fn dominant_channel(a: &Signals, b: &Signals) -> (usize, Channel) {
-    let var = |v: &[f32]| {
-        let m = v.iter().sum::<f32>() / v.len() as f32;
-        v.iter().map(|x| (x - m) * (x - m)).sum::<f32>() / v.len() as f32
-    };
     let mut best = (0, Channel::Pitch, -1.0f32);
     for bone in 0..a.bone_count().min(b.bone_count()) {
         for c in Channel::ALL {
-            let v = var(a.channel(bone, c)) + var(b.channel(bone, c));
+            let v = strongest_term(a.channel(bone, c)) + strongest_term(b.channel(bone, c));
             if v > best.2 {
                 best = (bone, c, v);
             }
         }
     }
     (best.0, best.1)
+}
+
+/// Discrete Fourier terms [`strongest_term`] looks at: windows of up to
+/// this many cycles (a blend's windows hold a few), at a cost of this many
+/// passes over each channel.
+const TERMS: usize = 32;
+
+/// The largest squared magnitude of `v`'s discrete Fourier terms 1 to
+/// [`TERMS`] (at most n/2; its mean removed), per sample squared: the energy
+/// of its strongest single frequency. Goertzel's recurrence, in f64.
+fn strongest_term(v: &[f32]) -> f32 {
+    let n = v.len();
+    if n < 3 {
+        return 0.0;
+    }
+    let mean = v.iter().map(|&x| f64::from(x)).sum::<f64>() / n as f64;
+    let mut best = 0.0f64;
+    for k in 1..=(n / 2).min(TERMS) {
+        let w = std::f64::consts::TAU * k as f64 / n as f64;
+        let c = 2.0 * w.cos();
+        let (mut s1, mut s2) = (0.0f64, 0.0f64);
+        for &x in v {
+            let s0 = f64::from(x) - mean + c * s1 - s2;
+            (s2, s1) = (s1, s0);
+        }
+        best = best.max(s1 * s1 + s2 * s2 - c * s1 * s2);
+    }
+    (best / (n * n) as f64) as f32
 }
 
 /// Blends two clips after aligning them (thesis 6.5, 7.2: walk + run -> jog).
@@ -125,4 +154,45 @@ pub fn blend(
         tracks.push(Track { rotations, positions });
     }
     Clip::new(tracks)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{TERMS, strongest_term};
+    use crate::math::TestRng;
+
+    #[test]
+    fn goertzel_finds_the_strongest_fourier_term() {
+        // against the terms summed directly, on seeded signals of several lengths
+        let mut rng = TestRng(0x5eed_d0a1);
+        for n in [3usize, 4, 17, 61, 128] {
+            let v: Vec<f32> = (0..n).map(|_| rng.unit() * 2.0 - 1.0).collect();
+            let mean = v.iter().map(|&x| f64::from(x)).sum::<f64>() / n as f64;
+            let mut best = 0.0f64;
+            for k in 1..=(n / 2).min(TERMS) {
+                let (mut re, mut im) = (0.0f64, 0.0f64);
+                for (i, &x) in v.iter().enumerate() {
+                    let a = std::f64::consts::TAU * ((k * i) % n) as f64 / n as f64;
+                    re += (f64::from(x) - mean) * a.cos();
+                    im -= (f64::from(x) - mean) * a.sin();
+                }
+                best = best.max(re * re + im * im);
+            }
+            let direct = (best / (n * n) as f64) as f32;
+            let got = strongest_term(&v);
+            assert!((got - direct).abs() <= 1e-5 * direct.max(1e-6), "n = {n}: {got} vs {direct}");
+        }
+        // a swing once a cycle outweighs one of more variance that bends twice
+        let n = 60;
+        let once: Vec<f32> = (0..n).map(|i| (std::f32::consts::TAU * i as f32 / 20.0).sin()).collect();
+        let twice: Vec<f32> = (0..n)
+            .map(|i| {
+                let a = std::f32::consts::TAU * i as f32 / 20.0;
+                0.8 * a.sin() + 0.9 * (2.0 * a).sin()
+            })
+            .collect();
+        let var = |v: &[f32]| v.iter().map(|x| x * x).sum::<f32>();
+        assert!(var(&twice) > var(&once));
+        assert!(strongest_term(&once) > strongest_term(&twice));
+    }
 }
