@@ -89,9 +89,13 @@ fn legacy_edges_differ_only_near_the_ends() {
     let clean = FilterBank::new(&s, EdgeRule::Clamp).unwrap();
     let legacy = FilterBank::new(&s, EdgeRule::Legacy).unwrap();
     let (x, y) = (clean.low_pass(13, 1, Channel::Pitch).unwrap(), legacy.low_pass(13, 1, Channel::Pitch).unwrap());
+    // (the two sum the taps in their own orders: equal but for rounding, a
+    // few ulp of the largest tap)
+    let scale = s.channel(13, Channel::Pitch).iter().fold(0.0f32, |m, v| m.max(v.abs()));
+    let near = |a: f32, b: f32| (a - b).abs() <= 4.0 * f32::EPSILON * scale;
     // level 1 uses d = 1: samples 2 .. n-3 read only real neighbours in both
     for i in 2..x.len() - 2 {
-        assert!((x[i] - y[i]).abs() < 1e-7, "sample {i}");
+        assert!(near(x[i], y[i]), "sample {i}: {} vs {}", x[i], y[i]);
     }
     // The listing's start branches read sample 0 for every tap before the
     // start, which is what clamping does; its end branch reads the last sample
@@ -100,7 +104,7 @@ fn legacy_edges_differ_only_near_the_ends() {
     let (x, y) = (clean.low_pass(13, 2, Channel::Pitch).unwrap(), legacy.low_pass(13, 2, Channel::Pitch).unwrap());
     let src = clean.low_pass(13, 1, Channel::Pitch).unwrap();
     for i in 0..57 {
-        assert!((x[i] - y[i]).abs() < 1e-7, "sample {i}");
+        assert!(near(x[i], y[i]), "sample {i}: {} vs {}", x[i], y[i]);
     }
     let want57 = 0.0625 * src[53] + 0.25 * src[55] + 0.375 * src[57] + 0.25 * src[60] + 0.0625 * src[60];
     assert!((y[57] - want57).abs() < 1e-6);
