@@ -957,13 +957,18 @@ below the ground for every kind and no non-unit output (met over the whole
 corpus); the other bounds are reported as not met (the line under the feet
 tables). Lift-off against the walk's swing fails mostly where the warp
 itself swings the foot faster than the walk: measured 2026-12-25 over this
-corpus, of the 577 swings past 1.1 times the walk's, 558 had the layer's
-own swing (the pass's input) past it, and in none of the 577 did the pass
-add more than 10 % to its input's. Against the input's swing (the second
-lift-off column) the pass adds at most 3 % at weights up to 1 and 25 % at
-weight 2: reported, not gated (weight 2 is past the bound). Skate holds at constant weights (0.01 to 0.13 cm) except on
-01_03 contacts where the pose turns the body off the capture's path and
-the lowered hip cannot reach the lock (the foot slides towards the hip).
+corpus (before the built-in cycles were re-authored that day), of the 577
+swings past 1.1 times the walk's, 558 had the layer's own swing (the pass's
+input) past it, and in none of the 577 did the pass add more than 10 % to
+its input's. Against the input's swing (the second lift-off column) the
+pass adds at most 3 % at weights up to 1 but on the built-in run with its
+root yawed a quarter turn under a built-in pose that is not turned with it
+(35 % at weight 1; the warp turns the body back, so its planted feet move
+in the world), and 88 % at weight 2: reported, not gated. Skate holds at
+constant weights (0.01 to 0.13 cm) except on 01_03 contacts where the pose
+turns the body off the capture's path and the lowered hip cannot reach the
+lock (the foot slides towards the hip), and on the yawed variants under
+the built-in poses (up to 7 cm).
 Under the smooth ramp the held pass keeps the lock a contact landed on; the
 stateless pass (`Feet::apply_weights`) moves it with each pose's footing at
 the frame's weights: on this corpus 78 of its 90 ramp cases skate over 0.5
