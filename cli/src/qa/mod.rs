@@ -131,10 +131,12 @@ fn ulps(a: f32, b: f32) -> u32 {
     x.abs_diff(y)
 }
 
-/// The clip read at `rate` Hz over its length: keys at k / rate.
+/// The clip read at `rate` Hz over its length: keys at k / rate, and one at
+/// its end (a cycle stays a cycle: with the count rounded down, a 1.1 s walk
+/// at 23 Hz ended at 1.087 s, and its loop jumped by 13 ms of motion).
 fn resampled(clip: &Clip, rate: f32) -> Clip {
     let d = clip.duration();
-    let n = ((d * rate).round() as usize).max(1);
+    let n = ((d * rate).ceil() as usize).max(1);
     let times: Vec<f32> = (0..=n).map(|k| (k as f32 / rate).min(d)).collect();
     let tracks = (0..clip.bone_count())
         .map(|b| Track {
