@@ -944,3 +944,55 @@ fn a_held_lock_keeps_a_planted_foot_while_the_weight_changes() {
     locks.release();
     assert!(!locks.holds(0) && !locks.holds(1));
 }
+
+#[test]
+fn the_built_in_cycles_keep_planted_feet_still_and_swinging_feet_off_the_ground() {
+    // The cycles themselves (tools/stickman.py), before any warp or pass, in
+    // the world their feet pass measures (the ground moving under them at
+    // its root speed), at 60 and 240 Hz: the ball of a foot on the ground
+    // (the toe joint within 2 mm of its lowest) moves at most 0.35 m/s, and
+    // at most 2 % of ankle-frames are within 5 cm of the ankle's lowest
+    // while moving faster than 0.5 m/s (#28's foot-skating ratio). The
+    // cosine cycles before 2026-12-25 measured 0.50 m/s and 26 % (the walk)
+    // and 2.16 m/s and 29 % (the run).
+    let skel = builtin::skeleton();
+    let legs = Leg::find(&skel);
+    let n = skel.bone_count();
+    for name in builtin::CLIP_NAMES {
+        let clip = builtin::clip(name).unwrap();
+        let v = Feet::new(&skel, &clip, &legs, FeetConfig::default()).unwrap().root_velocity();
+        for rate in [60.0f32, 240.0] {
+            let frames = (clip.duration() * rate).round() as usize;
+            let mut rot = vec![Quat::IDENTITY; n];
+            let mut scratch = vec![ModelTransform { rotation: Quat::IDENTITY, position: Vec3::ZERO }; n];
+            let mut j = vec![Vec3::ZERO; n];
+            let mut track: Vec<Vec<(Vec3, Vec3)>> = vec![Vec::new(); legs.len()];
+            for k in 0..=frames {
+                let t = k as f32 / rate;
+                clip.rotations(t, &mut rot).unwrap();
+                skel.joint_positions_from(&rot, clip.position(0, t).unwrap(), &mut scratch, &mut j).unwrap();
+                for (tr, leg) in track.iter_mut().zip(&legs) {
+                    tr.push((j[leg.ankle] + v * t, j[leg.toe.expect("the built-in legs have toes")] + v * t));
+                }
+            }
+            let flat = |d: Vec3| (d * Vec3::new(1.0, 0.0, 1.0)).length() * rate;
+            let (mut skating, mut all, mut ball) = (0usize, 0usize, 0.0f32);
+            for tr in &track {
+                let low_ankle = tr.iter().map(|p| p.0.y).fold(f32::INFINITY, f32::min);
+                let low_ball = tr.iter().map(|p| p.1.y).fold(f32::INFINITY, f32::min);
+                for w in tr.windows(2) {
+                    all += 1;
+                    skating += usize::from(w[1].0.y <= low_ankle + 0.05 && flat(w[1].0 - w[0].0) > 0.5);
+                    if w[0].1.y <= low_ball + 0.002 && w[1].1.y <= low_ball + 0.002 {
+                        ball = ball.max(flat(w[1].1 - w[0].1));
+                    }
+                }
+            }
+            let ratio = skating as f32 / all as f32;
+            eprintln!("built-in {name} at {rate} Hz: ball on the ground {ball:.3} m/s, skating {skating} of {all}");
+            assert!(ball > 0.0, "{name}: no ball on the ground: the case tests nothing");
+            assert!(ball <= 0.35, "{name} at {rate} Hz: a planted ball moves {ball} m/s");
+            assert!(ratio <= 0.02, "{name} at {rate} Hz: skating ratio {:.1} %", 100.0 * ratio);
+        }
+    }
+}
