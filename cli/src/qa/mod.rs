@@ -645,7 +645,20 @@ fn measure(cases_per_clip: usize, seed: u64) -> Result<(Rows, Vec<feet::FeetFigu
         }
         // the feet: every kind of weight at least once (the half-turned frames left out: a body
         // banked 40 degrees has no footing to keep)
-        let by_kind = feet::run(e, &mut rng, &poses[..poses.len() - 3], &labels, cases_per_clip.max(8))?;
+        // (the feet see the built-in poses turned as the variant turned its
+        // clip, as its own frames are: an unturned pose turns the body a
+        // quarter turn off the way the ground moves under it, and its planted
+        // feet slide across it at the walk's speed before any pass)
+        let builtins = labels.iter().take_while(|l| !l.starts_with("frame at")).count();
+        let feet_poses: Vec<Clip> = poses[..poses.len() - 3]
+            .iter()
+            .enumerate()
+            .map(|(k, p)| match e.turn {
+                Some((q, root_only)) if k < builtins => turned(p, q, root_only),
+                _ => p.clone(),
+            })
+            .collect();
+        let by_kind = feet::run(e, &mut rng, &feet_poses, &labels, cases_per_clip.max(8))?;
         let mut feet = feet::FeetFigures::default();
         for (k, f) in by_kind.iter().enumerate() {
             feet.add(f);
@@ -963,14 +976,15 @@ corpus (before the built-in cycles were re-authored that day), of the 577
 swings past 1.1 times the walk's, 558 had the layer's own swing (the pass's
 input) past it, and in none of the 577 did the pass add more than 10 % to
 its input's. Against the input's swing (the second lift-off column) the
-pass adds at most 3 % at weights up to 1 but on the built-in run with its
-root yawed a quarter turn under a built-in pose that is not turned with it
-(35 % at weight 1; the warp turns the body back, so its planted feet move
-in the world), and 88 % at weight 2: reported, not gated. Skate holds at
-constant weights (0.01 to 0.13 cm) except on 01_03 contacts where the pose
-turns the body off the capture's path and the lowered hip cannot reach the
-lock (the foot slides towards the hip), and on the yawed variants under
-the built-in poses (up to 7 cm).
+pass adds at most 3 % at weights up to 1 and 16 % at weight 2: reported,
+not gated. Skate holds at constant weights up to 1 (0.01 to 0.13 cm)
+except on 01_03 contacts where the pose turns the body off the capture's
+path and the lowered hip cannot reach the lock (the foot slides towards
+the hip). The feet cases of a turned variant take the built-in poses
+turned as the variant turned its clip, as its own frames are (unturned,
+a pose turns the body a quarter turn off the way the ground moves under
+it: on the run with its root yawed, the pass then added 35 % to its
+input's swing at weight 1).
 Under the smooth ramp the held pass keeps the lock a contact landed on; the
 stateless pass (`Feet::apply_weights`) moves it with each pose's footing at
 the frame's weights: on this corpus 78 of its 90 ramp cases skate over 0.5
