@@ -1,8 +1,10 @@
 //! The built-in stick-man: a 21-bone humanoid, a walk and a run cycle, and five poses.
 //!
-//! The tables live in `data.rs`, written by `tools/stickman.py` from gait
-//! curves (see that script for how they were authored and the conventions:
-//! y up, facing +z, degrees as heading/pitch/bank).
+//! The tables live in `data.rs`, written by `tools/stickman.py`: the legs
+//! solved per key to where the feet go (a planted ball of the foot, a swing
+//! that clears the ground), the rest of the body from gait curves (see that
+//! script for how they were authored and the conventions: y up, facing +z,
+//! degrees as heading/pitch/bank).
 
 use glam::{Quat, Vec3};
 
