@@ -54,11 +54,6 @@ NAMES = [b[0] for b in BONES]
 KEYS = 48
 
 
-def bump(phase, centre, width):
-    d = (phase - centre + 0.5) % 1.0 - 0.5
-    return math.exp(-0.5 * (d / width) ** 2)
-
-
 def cos1(phase, shift=0.0):
     return math.cos(2 * math.pi * (phase - shift))
 
@@ -75,17 +70,6 @@ def quint(x0, v0, x1, v1, s):
 def smooth(x):
     x = min(max(x, 0.0), 1.0)
     return x * x * (3 - 2 * x)
-
-
-def ease(x, edge=0.1):
-    """0 to 1 over [0, 1] at an even rate, eased (C1) over `edge` at each end."""
-    x = min(max(x, 0.0), 1.0)
-    v = 1.0 / (1.0 - edge)
-    if x < edge:
-        return v * x * x / (2 * edge)
-    if x <= 1 - edge:
-        return v * (x - 0.5 * edge)
-    return 1.0 - v * (1 - x) * (1 - x) / (2 * edge)
 
 
 # the ball of the foot from the ankle, at rest (the toe bone's offset)
@@ -188,20 +172,19 @@ def gait(p):
 
 
 def leg_points(rot, root, side):
-    """World positions of hip, knee, ankle and ball, and the chain's world rotations."""
+    """World positions of hip, knee, ankle and ball."""
     chain = ["pelvis", "thigh_" + side, "calf_" + side, "foot_" + side, "toe_" + side]
     offsets = {b[0]: b[2] for b in BONES}
     q = [1.0, 0.0, 0.0, 0.0]
     pos = root
-    pts, rots = [], []
+    pts = []
     for k, name in enumerate(chain):
         if k > 0:
             d = qrot(q, offsets[name])
             pos = tuple(a + b for a, b in zip(pos, d))
             pts.append(pos)
         q = qmul(q, quat(rot[name]))
-        rots.append(q)
-    return pts, rots
+    return pts
 
 
 def reach_leg(rot, root, side, goal, guess):
@@ -211,7 +194,7 @@ def reach_leg(rot, root, side, goal, guess):
     thigh[1], thigh[2], calf[1] = guess.get(side, (-10.0, 0.0, 30.0))
 
     def err():
-        a = leg_points(rot, root, side)[0][2]
+        a = leg_points(rot, root, side)[2]
         return [a[i] - goal[i] for i in range(3)]
 
     vars_ = [(thigh, 1), (thigh, 2), (calf, 1)]
@@ -231,7 +214,7 @@ def reach_leg(rot, root, side, goal, guess):
         for (arr, i), dj in zip(vars_, d):
             arr[i] += max(-20.0, min(20.0, dj))
     if calf[1] < 0:
-        hip = leg_points(rot, root, side)[0][0]
+        hip = leg_points(rot, root, side)[0]
         raise SystemExit(f"knee bent backwards: {side} {goal}, {math.dist(hip, goal) / 0.85:.3f} of the leg")
     if max(abs(x) for x in err()) > 1e-5:
         MISSED.append((side, goal, max(abs(x) for x in err())))
@@ -265,7 +248,7 @@ def pitch_foot(rot, root, side, lift):
 
     def err(p_):
         foot[1] = p_
-        pts = leg_points(rot, root, side)[0]
+        pts = leg_points(rot, root, side)
         ank, ball = pts[2], pts[3]
         return math.atan2(ball[1] - ank[1], ball[2] - ank[2]) - want_angle
 
@@ -427,7 +410,7 @@ def check(p):
     pts = []
     for k in range(n + 1):
         rot, root = frame(k / n, guess)
-        a = leg_points(rot, root, "l")[0]
+        a = leg_points(rot, root, "l")
         pts.append((a, rot["calf_l"][1], rot["thigh_l"][1]))
     low = min(q[0][2][1] for q in pts)
     dt = p["cycle"] / n
