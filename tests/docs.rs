@@ -111,3 +111,19 @@ fn the_readme_is_short_and_its_links_resolve() {
     }
     assert!(missing.is_empty(), "links to nothing: {missing:?}");
 }
+
+#[test]
+fn the_built_in_tables_are_what_their_script_writes() {
+    // src/builtin/data.rs is generated ("edit the script, not this file"):
+    // the script run again writes it byte for byte
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let out = std::process::Command::new("python3").arg(root.join("tools/stickman.py")).output().unwrap_or_else(|e| {
+        panic!("cannot run python3 ({e}): tools/stickman.py writes src/builtin/data.rs; install python3")
+    });
+    assert!(out.status.success(), "tools/stickman.py failed: {}", String::from_utf8_lossy(&out.stderr));
+    let written = String::from_utf8(out.stdout).expect("the script writes text");
+    assert!(
+        written == read("src/builtin/data.rs"),
+        "src/builtin/data.rs is not what tools/stickman.py writes: run `python3 tools/stickman.py > src/builtin/data.rs`"
+    );
+}
