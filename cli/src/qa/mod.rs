@@ -610,6 +610,7 @@ fn measure(cases_per_clip: usize, seed: u64) -> Result<(Rows, Vec<feet::FeetFigu
                 labels.push(p.to_string());
             }
         }
+        let builtins = poses.len();
         for _ in 0..12 {
             let at = rng.unit() * e.clip.duration();
             poses.push(e.clip.pose_at(at).map_err(lib)?);
@@ -649,7 +650,6 @@ fn measure(cases_per_clip: usize, seed: u64) -> Result<(Rows, Vec<feet::FeetFigu
         // clip, as its own frames are: an unturned pose turns the body a
         // quarter turn off the way the ground moves under it, and its planted
         // feet slide across it at the walk's speed before any pass)
-        let builtins = labels.iter().take_while(|l| !l.starts_with("frame at")).count();
         let feet_poses: Vec<Clip> = poses[..poses.len() - 3]
             .iter()
             .enumerate()
