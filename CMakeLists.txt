@@ -2,7 +2,7 @@
 # No Corrosion and nothing fetched at configure time: the cargo step is a
 # custom command, the library an IMPORTED target.
 cmake_minimum_required(VERSION 3.16)
-project(posewarp VERSION 0.1.0 LANGUAGES C CXX)
+project(posewarp VERSION 0.2.0 LANGUAGES C CXX)
 
 include(CTest)
 include(GNUInstallDirs)

@@ -3,7 +3,7 @@
 cmake_minimum_required(VERSION 3.16)
 project(posewarp_demo LANGUAGES CXX)
 if(NOT TARGET posewarp::posewarp)
-  find_package(posewarp 0.1 CONFIG REQUIRED)
+  find_package(posewarp 0.2 CONFIG REQUIRED)
 endif()
 find_package(glfw3 REQUIRED)
 find_package(OpenGL REQUIRED)

@@ -774,19 +774,21 @@ int capture(App& app, GLFWwindow* win, std::ofstream& dump) {
             if (dump) dump_joints(app, fw, fh, f, dump);
         }
     }
-    // the live layer's ankles in the world at 60 fps over the span, for the
-    // checker's foot-skate measurement (an in-place walk's world moves under
-    // it at the root speed)
+    // the live layer's ankles in the world at 60 fps over the span, and the
+    // walk's own, for the checker's foot-skate measurement (an in-place
+    // walk's world moves under it at the root speed; a planted foot rolls,
+    // its ankle moving with the heel, and the pass's goes where the walk's goes)
     if (dump && std::find(views.begin(), views.end(), int(demo::LIVE)) != views.end()) {
-        std::vector<pw_vec3> js;
+        std::vector<pw_vec3> js, ws;
         const pw_vec3 v = app.scene.root_velocity;
         for (float tt = t0; tt <= t1; tt += 1.0f / 60.0f) {
-            if (!app.scene.joints(demo::LIVE, tt, js).ok()) continue;
+            if (!app.scene.joints(demo::LIVE, tt, js).ok() || !app.scene.joints(demo::WALK, tt, ws).ok()) continue;
             for (size_t l = 0; l < app.scene.legs.size(); ++l) {
                 const pw_vec3& a = js[app.scene.legs[l].ankle];
-                char row[160];
-                std::snprintf(row, sizeof row, "ankle %.6f %zu %.7g %.7g %.7g\n", tt, l, a.x + v.x * tt, a.y,
-                              a.z + v.z * tt);
+                const pw_vec3& w = ws[app.scene.legs[l].ankle];
+                char row[240];
+                std::snprintf(row, sizeof row, "ankle %.6f %zu %.7g %.7g %.7g %.7g %.7g %.7g\n", tt, l, a.x + v.x * tt,
+                              a.y, a.z + v.z * tt, w.x + v.x * tt, w.y, w.z + v.z * tt);
                 dump << row;
             }
         }

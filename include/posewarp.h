@@ -42,7 +42,7 @@
 /**
  * Minor version of the library.
  */
-#define PW_VERSION_MINOR 1
+#define PW_VERSION_MINOR 2
 
 /**
  * Patch version of the library.
@@ -100,18 +100,6 @@
  * Most legs one feet pass takes (`pw_feet_new`).
  */
 #define PW_MAX_LEGS 4
-
-/**
- * The fastest a feet pass built for a layer lets a knee turn, in radians per
- * second (5 degrees per 60th of a second); its ramps lengthen to keep it.
- */
-#define PW_KNEE_RATE 5.235988
-
-/**
- * The longest a lengthened ramp becomes on average, as a share of its
- * contact: a contact's ramps in and out together take at most twice this.
- */
-#define PW_LONGEST_RAMP 0.4
 
 /**
  * Most keys (frames x bones) one export writes, BVH or glTF.
@@ -762,9 +750,8 @@ typedef struct pw_feet_config {
   float min_contact;
   /**
    * The IK's C1 ramp inside each contact's ends (default 0.2 s, at most a
-   * third of it; with [`pw_feet_new_for_layer`] longer, a contact's two
-   * ramps together up to twice `PW_LONGEST_RAMP` of it, where the
-   * hand-over would turn a knee faster than `PW_KNEE_RATE`).
+   * third of it; with [`pw_feet_new_for_layer`] none: the foot is planted
+   * over the whole contact and its lock handed back over the swing after).
    */
   float ramp;
   /**
@@ -816,14 +803,15 @@ typedef struct pw_contact {
    */
   float end;
   /**
-   * The locked ankle in the walk's world frame (in place: model space at `start`).
+   * The walk's ankle as the foot lands, in the walk's world frame (in
+   * place: model space at `start`); a planted ankle then goes where the
+   * walk's goes (a planted foot rolls), moved by the footing.
    */
   struct pw_vec3 lock;
   /**
    * The IK blends in over this long from `start` (seconds): the
    * configured ramp, at most a third of the contact; with
-   * [`pw_feet_new_for_layer`] longer where the IK holds a knee far from
-   * the pose's bend, with `ramp_out` up to 80 % of the contact.
+   * [`pw_feet_new_for_layer`] 0 (the lock is handed back over the swing).
    */
   float ramp_in;
   /**
@@ -891,7 +879,8 @@ typedef struct pw_foot_locks {
    */
   uint32_t held;
   /**
-   * Each leg's contact, where held.
+   * Each leg's contact, where held; its top bit set once the contact has
+   * ended and the lock is handed back over the swing after it.
    */
   uint32_t contact[PW_MAX_LEGS];
   /**
@@ -902,6 +891,16 @@ typedef struct pw_foot_locks {
    * The footing's offset the lock was set with (model space), where held.
    */
   struct pw_vec3 offset[PW_MAX_LEGS];
+  /**
+   * Once a contact has ended (its `contact` with the top bit set), the
+   * turns the lock gave the leg's thigh, calf and foot as it lifted, on
+   * the pose's, handed back over the swing.
+   */
+  struct pw_quat turns[PW_MAX_LEGS][3];
+  /**
+   * And the pelvis' extra drop then (skeleton units).
+   */
+  float extra[PW_MAX_LEGS];
 } pw_foot_locks;
 
 /**
@@ -1488,11 +1487,11 @@ pw_status pw_feet_new(const struct pw_skeleton *skeleton,
  * As [`pw_feet_new`], on `layer`'s walk, with the footing of its poses:
  * each contact's lock moves, by each pose's weight, to where that pose puts
  * the foot as it lands, so the pass keeps the warped walk's own footsteps and
- * removes only their skate; and each contact's ramps lengthen where the
- * IK would turn a knee faster than `PW_KNEE_RATE` as it takes the leg over
- * or hands it back (it runs the pass over the ramps, at a cost docs/FEET.md
- * measures). Apply it with
- * [`pw_feet_apply_weights`] and the layer's weights.
+ * removes only their skate; the foot is planted over the whole of each
+ * contact and its lock handed back over the swing after it (the build runs
+ * the pass once a contact and pose for the stateless pass's hand-back).
+ * Apply it with [`pw_feet_apply_weights`] (or [`pw_feet_apply_held`]) and
+ * the layer's weights.
  *
  * Errors: `PW_NULL_POINTER`, `PW_UNKNOWN_NAME` (no legs given or found),
  * `PW_TOO_LARGE` (as [`pw_feet_new`], with the work x (1 + the layer's
@@ -1672,15 +1671,18 @@ pw_status pw_feet_apply_weights(const struct pw_feet *feet,
 
 /**
  * As [`pw_feet_apply_weights`] for a character whose `locks` you keep from
- * frame to frame: each contact's lock is set at its first frame and held
- * until the contact ends, so a planted foot stays where it landed while the
- * layer's weights change (a style faded in or out); without it a lock
- * moves with each pose's footing at this frame's weights. At weights that
- * do not change over a contact the two are the same. Nothing, `locks`
- * included, written on failure.
+ * frame to frame: each contact's lock is set at its first frame, where the
+ * foot is, and held until the contact ends, so a planted foot stays where
+ * it landed while the layer's weights change (a style faded in or out);
+ * without it a lock moves with each pose's footing at this frame's
+ * weights. With a layer's footing ([`pw_feet_new_for_layer`]) the lock is
+ * then handed back over the swing after its contact: what it did to the
+ * leg as the foot lifted (kept in `locks`; the stateless pass hands back
+ * the footing's prediction of it). At weight 0 the pass finishes the locks
+ * it holds before it is off. Nothing, `locks` included, written on failure.
  *
  * Errors: `PW_NULL_POINTER` (also `locks`), `PW_NON_FINITE` (also an offset
- * of a held lock), `PW_BONE_COUNT_MISMATCH` (`count`), `PW_BUFFER_TOO_SMALL`
+ * of a held lock, or the turns or extra drop of one handed back), `PW_BONE_COUNT_MISMATCH` (`count`), `PW_BUFFER_TOO_SMALL`
  * (`state_count`), `PW_COUNT_MISMATCH`, `PW_ZERO_QUATERNION`,
  * `PW_INVALID_WEIGHT` (as [`pw_feet_apply_weights`]).
  */

@@ -199,7 +199,8 @@ fn run(walk: &Clip, pose: &str, weight: f32, terrain: Terrain, align_sole: bool)
             let true_ground = terrain.height(ankle + v * t, forward) - base;
             f.below_true = f.below_true.max((floor + true_ground - ankle.y) * 100.0);
             if c >= 1.0 {
-                let world = ankle + v * t;
+                // (from the walk's own ankle: a planted foot rolls)
+                let world = ankle - crate::common::walk_ankles(&skel, walk, t, &legs)[l];
                 let a = *anchor[l].get_or_insert(world);
                 let skate = ((world - a) * Vec3::new(1.0, 0.0, 1.0)).length() * 100.0;
                 if weight >= 0.0 {
@@ -306,7 +307,9 @@ fn flat_ground_is_the_walks_floor_with_the_swing_kept_above_it() {
             // a fully planted leg is the flat pass's
             if feet.target_weighted(l, t, &[1.0]).0 >= 1.0 {
                 for bone in [leg.hip, leg.knee, leg.ankle] {
-                    assert!(a[bone].dot(b[bone]).abs() > 1.0 - 1e-6, "leg {l} at {t}: bone {bone} differs");
+                    // (as rotations: the solved legs are unit to a few ulp)
+                    let same = a[bone].normalize().dot(b[bone].normalize()).abs() > 1.0 - 1e-6;
+                    assert!(same, "leg {l} at {t}: bone {bone} differs: {} {}", a[bone], b[bone]);
                 }
             }
         }

@@ -4,7 +4,7 @@
 use super::*;
 use posewarp::clip::Clip;
 use posewarp::feet::ik::TwoBoneIk;
-use posewarp::feet::{Contact, Feet, FeetConfig, FeetContext, FootLocks, Ground, Leg};
+use posewarp::feet::{Contact, Feet, FeetConfig, FeetContext, FootLocks, Ground, HANDING_BACK, HeldLock, Leg};
 use posewarp::skeleton::Skeleton;
 
 /// The contacts and legs of one walk on one skeleton. Opaque; free with
@@ -42,9 +42,8 @@ pub struct pw_feet_config {
     /// Contacts shorter than this are ignored (default 0.05 s).
     pub min_contact: f32,
     /// The IK's C1 ramp inside each contact's ends (default 0.2 s, at most a
-    /// third of it; with [`pw_feet_new_for_layer`] longer, a contact's two
-    /// ramps together up to twice `PW_LONGEST_RAMP` of it, where the
-    /// hand-over would turn a knee faster than `PW_KNEE_RATE`).
+    /// third of it; with [`pw_feet_new_for_layer`] none: the foot is planted
+    /// over the whole contact and its lock handed back over the swing after).
     pub ramp: f32,
     /// Rate at which the walk is sampled for contacts, in [1, 1000] Hz (default 120 Hz).
     pub rate: f32,
@@ -63,12 +62,13 @@ pub struct pw_contact {
     pub start: f32,
     /// When it lifts.
     pub end: f32,
-    /// The locked ankle in the walk's world frame (in place: model space at `start`).
+    /// The walk's ankle as the foot lands, in the walk's world frame (in
+    /// place: model space at `start`); a planted ankle then goes where the
+    /// walk's goes (a planted foot rolls), moved by the footing.
     pub lock: pw_vec3,
     /// The IK blends in over this long from `start` (seconds): the
     /// configured ramp, at most a third of the contact; with
-    /// [`pw_feet_new_for_layer`] longer where the IK holds a knee far from
-    /// the pose's bend, with `ramp_out` up to 80 % of the contact.
+    /// [`pw_feet_new_for_layer`] 0 (the lock is handed back over the swing).
     pub ramp_in: f32,
     /// The IK blends out over this long before `end`.
     pub ramp_out: f32,
@@ -172,11 +172,11 @@ pub extern "C" fn pw_feet_new(
 /// As [`pw_feet_new`], on `layer`'s walk, with the footing of its poses:
 /// each contact's lock moves, by each pose's weight, to where that pose puts
 /// the foot as it lands, so the pass keeps the warped walk's own footsteps and
-/// removes only their skate; and each contact's ramps lengthen where the
-/// IK would turn a knee faster than `PW_KNEE_RATE` as it takes the leg over
-/// or hands it back (it runs the pass over the ramps, at a cost docs/FEET.md
-/// measures). Apply it with
-/// [`pw_feet_apply_weights`] and the layer's weights.
+/// removes only their skate; the foot is planted over the whole of each
+/// contact and its lock handed back over the swing after it (the build runs
+/// the pass once a contact and pose for the stateless pass's hand-back).
+/// Apply it with [`pw_feet_apply_weights`] (or [`pw_feet_apply_held`]) and
+/// the layer's weights.
 ///
 /// Errors: `PW_NULL_POINTER`, `PW_UNKNOWN_NAME` (no legs given or found),
 /// `PW_TOO_LARGE` (as [`pw_feet_new`], with the work x (1 + the layer's
@@ -533,24 +533,34 @@ pub extern "C" fn pw_feet_apply_weights(
 pub struct pw_foot_locks {
     /// Bit `l` set: leg `l` holds a lock. 0: none.
     pub held: u32,
-    /// Each leg's contact, where held.
+    /// Each leg's contact, where held; its top bit set once the contact has
+    /// ended and the lock is handed back over the swing after it.
     pub contact: [u32; PW_MAX_LEGS],
     /// The loop of the walk's cycle the contact began in, where held.
     pub lap: [i64; PW_MAX_LEGS],
     /// The footing's offset the lock was set with (model space), where held.
     pub offset: [pw_vec3; PW_MAX_LEGS],
+    /// Once a contact has ended (its `contact` with the top bit set), the
+    /// turns the lock gave the leg's thigh, calf and foot as it lifted, on
+    /// the pose's, handed back over the swing.
+    pub turns: [[pw_quat; 3]; PW_MAX_LEGS],
+    /// And the pelvis' extra drop then (skeleton units).
+    pub extra: [f32; PW_MAX_LEGS],
 }
 
 /// As [`pw_feet_apply_weights`] for a character whose `locks` you keep from
-/// frame to frame: each contact's lock is set at its first frame and held
-/// until the contact ends, so a planted foot stays where it landed while the
-/// layer's weights change (a style faded in or out); without it a lock
-/// moves with each pose's footing at this frame's weights. At weights that
-/// do not change over a contact the two are the same. Nothing, `locks`
-/// included, written on failure.
+/// frame to frame: each contact's lock is set at its first frame, where the
+/// foot is, and held until the contact ends, so a planted foot stays where
+/// it landed while the layer's weights change (a style faded in or out);
+/// without it a lock moves with each pose's footing at this frame's
+/// weights. With a layer's footing ([`pw_feet_new_for_layer`]) the lock is
+/// then handed back over the swing after its contact: what it did to the
+/// leg as the foot lifted (kept in `locks`; the stateless pass hands back
+/// the footing's prediction of it). At weight 0 the pass finishes the locks
+/// it holds before it is off. Nothing, `locks` included, written on failure.
 ///
 /// Errors: `PW_NULL_POINTER` (also `locks`), `PW_NON_FINITE` (also an offset
-/// of a held lock), `PW_BONE_COUNT_MISMATCH` (`count`), `PW_BUFFER_TOO_SMALL`
+/// of a held lock, or the turns or extra drop of one handed back), `PW_BONE_COUNT_MISMATCH` (`count`), `PW_BUFFER_TOO_SMALL`
 /// (`state_count`), `PW_COUNT_MISMATCH`, `PW_ZERO_QUATERNION`,
 /// `PW_INVALID_WEIGHT` (as [`pw_feet_apply_weights`]).
 #[unsafe(no_mangle)]
@@ -577,7 +587,8 @@ pub extern "C" fn pw_feet_apply_held(
     })
 }
 
-/// The library's locks from the caller's struct (a held lock's offset finite).
+/// The library's locks from the caller's struct (a held lock's offset
+/// finite; handing back, its turns finite and not zero, and its extra drop).
 pub(crate) fn locks_from(c: pw_foot_locks) -> FfiResult<FootLocks> {
     let mut held = FootLocks::default();
     for l in 0..PW_MAX_LEGS {
@@ -586,7 +597,22 @@ pub(crate) fn locks_from(c: pw_foot_locks) -> FfiResult<FootLocks> {
             if !o.is_finite() {
                 return Err(Error::NonFinite { what: format!("locks offset {l}") }.into());
             }
-            held.set(l, Some((c.contact[l], c.lap[l], o)));
+            let mut turns = [Quat::IDENTITY; 3];
+            let mut extra = 0.0;
+            if c.contact[l] & HANDING_BACK != 0 {
+                for (t, q) in turns.iter_mut().zip(c.turns[l]) {
+                    let q: Quat = q.into();
+                    // (as the pass wrote them, unit: kept bit for bit)
+                    let unit = q.is_finite() && (q.length_squared() - 1.0).abs() <= 1e-5;
+                    *t = if unit { Some(q) } else { posewarp::math::normalized(q).filter(|q| q.is_finite()) }
+                        .ok_or_else(|| Error::NonFinite { what: format!("locks turns {l}") })?;
+                }
+                extra = c.extra[l];
+                if !extra.is_finite() {
+                    return Err(Error::NonFinite { what: format!("locks extra {l}") }.into());
+                }
+            }
+            held.set(l, Some(HeldLock { contact: c.contact[l], lap: c.lap[l], offset: o, turns, extra }));
         }
     }
     Ok(held)
@@ -595,12 +621,21 @@ pub(crate) fn locks_from(c: pw_foot_locks) -> FfiResult<FootLocks> {
 /// The caller's struct from the library's locks.
 pub(crate) fn locks_to(held: &FootLocks) -> pw_foot_locks {
     let zero = pw_vec3 { x: 0.0, y: 0.0, z: 0.0 };
-    let mut out =
-        pw_foot_locks { held: 0, contact: [0; PW_MAX_LEGS], lap: [0; PW_MAX_LEGS], offset: [zero; PW_MAX_LEGS] };
+    let one = pw_quat::from(Quat::IDENTITY);
+    let mut out = pw_foot_locks {
+        held: 0,
+        contact: [0; PW_MAX_LEGS],
+        lap: [0; PW_MAX_LEGS],
+        offset: [zero; PW_MAX_LEGS],
+        turns: [[one; 3]; PW_MAX_LEGS],
+        extra: [0.0; PW_MAX_LEGS],
+    };
     for l in 0..PW_MAX_LEGS {
-        if let Some((contact, lap, offset)) = held.get(l) {
+        if let Some(k) = held.get(l) {
             out.held |= 1 << l;
-            (out.contact[l], out.lap[l], out.offset[l]) = (contact, lap, offset.into());
+            (out.contact[l], out.lap[l], out.offset[l]) = (k.contact, k.lap, k.offset.into());
+            out.turns[l] = k.turns.map(pw_quat::from);
+            out.extra[l] = k.extra;
         }
     }
     out

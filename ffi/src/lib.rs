@@ -81,7 +81,7 @@ const _: () = {
 /// Major version of the library; kept equal to `Cargo.toml` by a test.
 pub const PW_VERSION_MAJOR: u32 = 0;
 /// Minor version of the library.
-pub const PW_VERSION_MINOR: u32 = 1;
+pub const PW_VERSION_MINOR: u32 = 2;
 /// Patch version of the library.
 pub const PW_VERSION_PATCH: u32 = 0;
 
@@ -107,12 +107,6 @@ pub const PW_MAX_FILTER_WORK: usize = 16777216;
 pub const PW_MAX_POSES: usize = 16;
 /// Most legs one feet pass takes (`pw_feet_new`).
 pub const PW_MAX_LEGS: usize = 4;
-/// The fastest a feet pass built for a layer lets a knee turn, in radians per
-/// second (5 degrees per 60th of a second); its ramps lengthen to keep it.
-pub const PW_KNEE_RATE: f32 = 5.235988;
-/// The longest a lengthened ramp becomes on average, as a share of its
-/// contact: a contact's ramps in and out together take at most twice this.
-pub const PW_LONGEST_RAMP: f32 = 0.4;
 /// Most keys (frames x bones) one export writes, BVH or glTF.
 pub const PW_MAX_EXPORT_KEYS: usize = 16777216;
 /// Most deltas an Euler-form layer builds: poses x window samples x bones.
@@ -969,8 +963,6 @@ mod tests {
         assert_eq!(PW_MAX_FILTER_WORK, MAX_FILTER_WORK);
         assert_eq!(PW_MAX_POSES, MAX_POSES_CORE);
         assert_eq!(PW_MAX_LEGS, MAX_LEGS);
-        assert_eq!(PW_KNEE_RATE, posewarp::feet::KNEE_RATE);
-        assert_eq!(PW_LONGEST_RAMP, posewarp::feet::LONGEST_RAMP);
         assert_eq!(PW_MAX_EXPORT_KEYS, MAX_EXPORT_KEYS);
         assert_eq!(PW_MAX_LAYER_WORK, MAX_LAYER_WORK);
         assert_eq!(PW_MAX_FEET_WORK, MAX_FEET_WORK);

@@ -217,8 +217,14 @@ const T: pw_transform =
 const LEG: pw_leg = pw_leg { hip: 13, knee: 14, ankle: 15, toe: -1 };
 const CONTACT: pw_contact = pw_contact { start: 7.0, end: 7.0, lock: V, ramp_in: 7.0, ramp_out: 7.0 };
 const STATE: pw_leg_state = pw_leg_state { active: true, unreachable: true };
-const LOCKS: pw_foot_locks =
-    pw_foot_locks { held: 0, contact: [0; 4], lap: [0; 4], offset: [pw_vec3 { x: 0.0, y: 0.0, z: 0.0 }; 4] };
+const LOCKS: pw_foot_locks = pw_foot_locks {
+    held: 0,
+    contact: [0; 4],
+    lap: [0; 4],
+    offset: [pw_vec3 { x: 0.0, y: 0.0, z: 0.0 }; 4],
+    turns: [[pw_quat { x: 0.0, y: 0.0, z: 0.0, w: 1.0 }; 3]; 4],
+    extra: [0.0; 4],
+};
 const UP: pw_vec3 = pw_vec3 { x: 0.0, y: 1.0, z: 0.0 };
 const SCHED: pw_schedule = pw_schedule { walk1: 2.0, blend1: 2.0, warp: 5.0, blend2: 5.0 };
 const PT: pw_point = pw_point { x: 7.0, y: 7.0 };
@@ -1358,6 +1364,7 @@ fn table() -> Vec<Row> {
         pw_feet_apply_weights: "20 rotations" => PW_BONE_COUNT_MISMATCH, |f| probe_buf(ID, 20, |o, n| pw_feet_apply_weights(f.feet, f.fctx, 0.2, [1.0].as_ptr(), 1, o, n, &mut V.clone(), null_mut(), 0));
         pw_feet_apply_held: "NULL locks" => PW_NULL_POINTER, |f| probe_buf(ID, 21, |o, n| pw_feet_apply_held(f.feet, f.fctx, null_mut(), 0.2, [1.0].as_ptr(), 1, o, n, &mut V.clone(), null_mut(), 0));
         pw_feet_apply_held: "a held lock's offset infinite" => PW_NON_FINITE, |f| { let mut l = LOCKS; l.held = 1; l.offset[0].x = f32::INFINITY; let before = l; let mut r = [ID; 21]; let s = pw_feet_apply_held(f.feet, f.fctx, &mut l, 0.2, [1.0].as_ptr(), 1, r.as_mut_ptr(), 21, &mut V.clone(), null_mut(), 0); (s, l == before && r == [ID; 21]) };
+        pw_feet_apply_held: "a handed-back lock's turn zero" => PW_NON_FINITE, |f| { let mut l = LOCKS; l.held = 1; l.contact[0] = 1 << 31; l.turns[0][1] = pw_quat { x: 0.0, y: 0.0, z: 0.0, w: 0.0 }; let before = l; let mut r = [ID; 21]; let s = pw_feet_apply_held(f.feet, f.fctx, &mut l, 0.2, [1.0].as_ptr(), 1, r.as_mut_ptr(), 21, &mut V.clone(), null_mut(), 0); (s, l == before && r == [ID; 21]) };
         pw_feet_apply_held: "NaN weight" => PW_NON_FINITE, |f| { let mut l = LOCKS; let mut r = [ID; 21]; let s = pw_feet_apply_held(f.feet, f.fctx, &mut l, 0.2, [f32::NAN].as_ptr(), 1, r.as_mut_ptr(), 21, &mut V.clone(), null_mut(), 0); (s, l == LOCKS && r == [ID; 21]) };
         pw_feet_apply_held: "20 rotations" => PW_BONE_COUNT_MISMATCH, |f| probe_buf(ID, 20, |o, n| pw_feet_apply_held(f.feet, f.fctx, &mut LOCKS.clone(), 0.2, [1.0].as_ptr(), 1, o, n, &mut V.clone(), null_mut(), 0));
         pw_feet_apply_held: "1 state for 2 legs" => PW_BUFFER_TOO_SMALL, |f| probe_buf(ID, 21, |o, n| pw_feet_apply_held(f.feet, f.fctx, &mut LOCKS.clone(), 0.2, [1.0].as_ptr(), 1, o, n, &mut V.clone(), [STATE].as_mut_ptr(), 1));

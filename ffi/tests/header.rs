@@ -126,7 +126,7 @@ fn every_public_struct_has_one_layout_in_rust_and_in_c() {
         pw_sync_marker { phase, leg, down },
         pw_root_motion { translation, heading },
         pw_leg_state { active, unreachable },
-        pw_foot_locks { held, contact, lap, offset },
+        pw_foot_locks { held, contact, lap, offset, turns, extra },
         pw_ground { height, normal },
         pw_two_bone_ik { start, mid, end, target, pole, soften, weight },
         pw_two_bone_ik_result { start_correction, mid_correction, reached },

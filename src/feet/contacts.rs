@@ -17,16 +17,16 @@ pub struct Contact {
     pub start: f32,
     /// When it lifts.
     pub end: f32,
-    /// Where the ankle is locked, in the walk's world frame (for an in-place
-    /// walk, model space moved on at the root speed): the walk's ankle as it
-    /// lands. Its height is the walk's at the time, not this one: a heel
-    /// rising at push-off rises.
+    /// The walk's ankle as the foot lands, in the walk's world frame (for an
+    /// in-place walk, model space moved on at the root speed). A planted
+    /// ankle then goes where the walk's goes, moved by the footing: a planted
+    /// foot rolls (its heel rises about the ball), and an ankle held still
+    /// while it rolls slides the ball back.
     pub lock: Vec3,
     /// The IK blends in over this long from `start` (seconds, C1): the
     /// configured ramp, at most a third of the contact; with a layer's
-    /// footing ([`Feet::with_footing`]) longer where the IK holds the knee
-    /// far from the pose's bend, so the hand-over turns it at most
-    /// [`KNEE_RATE`](super::KNEE_RATE) (with the ramp out, up to twice [`LONGEST_RAMP`](super::LONGEST_RAMP) of the contact).
+    /// footing ([`Feet::with_footing`]) 0: the foot is planted over the
+    /// whole contact and its lock handed back over the swing after it.
     pub ramp_in: f32,
     /// The IK blends out over this long before `end`, as `ramp_in`.
     pub ramp_out: f32,
@@ -170,6 +170,9 @@ impl Feet {
             });
         }
         let heights = track.iter().map(|t| t.iter().map(|p| p.y).collect()).collect();
+        let progress = (0..legs.len())
+            .map(|l| swing_progress(&contacts[l], n, dt, |k| track[l][k] + velocity * (k as f32 * dt)))
+            .collect();
         Ok(Feet {
             skeleton: skeleton.clone(),
             legs: legs.to_vec(),
@@ -180,6 +183,7 @@ impl Feet {
             samples_per_second: n as f32 / cycle,
             config,
             heights,
+            paths: track.clone(),
             floors,
             toe_floors,
             poles,
@@ -192,6 +196,8 @@ impl Feet {
                 .collect(),
             soles,
             footing: Vec::new(),
+            lift_turns: Vec::new(),
+            progress,
             drops: Vec::new(),
             lifts: Vec::new(),
             roots,
@@ -205,6 +211,47 @@ impl Feet {
             chain: skeleton.and_ancestors(&legs.iter().flat_map(|l| [l.hip, l.knee, l.ankle]).collect::<Vec<_>>()),
         })
     }
+}
+
+/// A leg's progress through the swing after each of its contacts, over the
+/// cycle's `n` samples (`dt` apart) from the contact's end to the next one's
+/// start: the share of the swing's horizontal path (the foot in the world,
+/// `world(k)`) covered, from 0 to 1. A swing whose foot hardly moves goes
+/// by time instead.
+fn swing_progress(contacts: &[Contact], n: usize, dt: f32, world: impl Fn(usize) -> Vec3) -> Vec<Vec<f32>> {
+    let index = |t: f32| ((t / dt).round() as usize).min(n - 1);
+    // one step of the foot's path; the step across the cycle's end is the
+    // one before it (a travelling root jumps back by its stride there)
+    let step = |k: usize| {
+        let (a, b) = if k + 1 == n { (n.saturating_sub(2), n - 1) } else { (k, k + 1) };
+        let d = world(b) - world(a);
+        Vec3::new(d.x, 0.0, d.z).length()
+    };
+    contacts
+        .iter()
+        .enumerate()
+        .map(|(i, c)| {
+            let next = &contacts[(i + 1) % contacts.len()];
+            let from = index(c.end);
+            let len = match (index(next.start) + n - from) % n {
+                0 => n,
+                len => len,
+            };
+            let mut cum = Vec::with_capacity(len + 1);
+            let mut total = 0.0f32;
+            cum.push(0.0);
+            for j in 0..len {
+                total += step((from + j) % n);
+                cum.push(total);
+            }
+            if total > 1e-6 {
+                cum.iter_mut().for_each(|d| *d /= total);
+            } else {
+                cum.iter_mut().enumerate().for_each(|(j, d)| *d = j as f32 / len as f32);
+            }
+            cum
+        })
+        .collect()
 }
 
 /// Fills runs of unplanted samples no longer than `gap` that stay low and

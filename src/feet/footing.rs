@@ -1,9 +1,10 @@
 //! A layer's footing: where each pose lands the feet, its pelvis drop over
-//! the cycle, and the contacts' ramps lengthened to keep the knees' rate.
+//! the cycle, its lifts, and what the pass does to each leg as a contact
+//! ends (handed back over the swing).
 
 use glam::{Quat, Vec3};
 
-use super::{Contact, Feet, KNEE_RATE, LONGEST_RAMP, LegState, check_work};
+use super::{Feet, LegState, LiftTurns, check_work};
 use crate::error::{Error, Result};
 use crate::layer::Layer;
 use crate::skeleton::ModelTransform;
@@ -14,18 +15,19 @@ impl Feet {
     /// the foot as it lands, so the pass keeps the warped walk's own
     /// footsteps and removes only their skate (the knee does not have to
     /// carry the shift's change of footing); the pelvis drop of each pose
-    /// precomputed over the cycle; and each contact's ramps lengthened where
-    /// the hand-over would turn a knee faster than [`KNEE_RATE`] (it runs
-    /// the pass over the ramps, at a cost docs/FEET.md measures). The
-    /// layer must be on this walk; then give [`Feet::apply_weights`] the
-    /// layer's weights.
+    /// precomputed over the cycle; no ramps inside the contacts (the foot
+    /// is planted over the whole contact) and, per contact and pose, what the
+    /// pass does to the leg as the contact ends, for the stateless pass to
+    /// hand back over the swing after it (it runs the pass once a contact
+    /// and pose). The layer must be on this walk; then give
+    /// [`Feet::apply_weights`] the layer's weights.
     pub fn with_footing(self, layer: &Layer) -> Result<Feet> {
         self.with_footing_masked(layer, None)
     }
 
     /// As [`Feet::with_footing`] for a layer the engine evaluates with
     /// `bone_weights` (one per pose and bone, as [`Layer::evaluate`] takes
-    /// them): the footing, the pelvis drop and the ramps are those of the
+    /// them): the footing, the pelvis drop and the hand-back are those of the
     /// masked poses, so a mask that leaves the legs to the walk leaves the
     /// pelvis and the feet where the walk has them.
     pub fn with_footing_masked(mut self, layer: &Layer, bone_weights: Option<&[f32]>) -> Result<Feet> {
@@ -56,127 +58,61 @@ impl Feet {
                     layer.evaluate_pose_masked(c.start, i, bone_weights, &mut rot)?;
                     let root = walk.position(0, c.start)?;
                     self.skeleton.compose_by(|b| rot[b], root, &mut model)?;
-                    let world = model[leg.ankle].position + self.velocity * c.start;
-                    let d = world - c.lock;
+                    // (from the walk's own ankle: a planted foot goes where it goes)
+                    let d = model[leg.ankle].position - self.lock_at(l, c.start);
                     per_pose.push(Vec3::new(d.x, 0.0, d.z));
                 }
                 per_contact.push(per_pose);
             }
             footing.push(per_contact);
         }
+        // the lock is handed back over the swing after its contact, so the
+        // foot is planted over the whole of the contact: no ramps
+        for cs in &mut self.contacts {
+            for c in cs {
+                (c.ramp_in, c.ramp_out) = (0.0, 0.0);
+            }
+        }
         self.footing = footing;
         let ankles = self.ankle_heights(layer, bone_weights)?;
         self.drops = self.drop_curves(&ankles);
-        self.lengthen_ramps(layer, bone_weights, &ankles)?;
         self.lifts = self.lift_curves(&ankles);
+        self.lift_turns = self.lift_turns(layer, bone_weights)?;
         Ok(self)
     }
 
-    /// Lengthens each contact's ramps where the hand-over turns a knee
-    /// faster than [`KNEE_RATE`] allows: the pass at full weight of each
-    /// pose, at 60 fps over each ramp, against the warped leg; a ramp over
-    /// the rate grows in proportion (the hand-over's speed goes as one over
-    /// the ramp), the two together up to twice [`LONGEST_RAMP`] of their
-    /// contact, for at most four rounds. (A pose
-    /// whose legs differ, one bent and one straight, drops the pelvis for
-    /// the bent one; the straight one, planted, bends to follow and hands
-    /// that bend back as it lifts.)
-    fn lengthen_ramps(&mut self, layer: &Layer, mask: Option<&[f32]>, ankles: &[Vec<Vec<f32>>]) -> Result<()> {
+    /// Per leg, contact and pose, what the pass at full weight of the pose
+    /// does to the leg as the contact ends (its last sample): the turns on
+    /// the pose's leg and the extra pelvis drop, for the stateless pass to
+    /// hand back over the swing (the held pass measures its own).
+    fn lift_turns(&self, layer: &Layer, mask: Option<&[f32]>) -> Result<Vec<Vec<Vec<LiftTurns>>>> {
         let n = self.skeleton.bone_count();
-        let mut bufs = Buffers {
-            warped: vec![Quat::IDENTITY; n],
-            fixed: vec![Quat::IDENTITY; n],
-            model: vec![ModelTransform { rotation: Quat::IDENTITY, position: Vec3::ZERO }; n],
-            states: vec![LegState::default(); self.legs.len()],
-        };
-        for _ in 0..4 {
-            let mut grown = false;
-            let mut ramps: Vec<Vec<[f32; 2]>> = Vec::with_capacity(self.legs.len());
-            for l in 0..self.legs.len() {
-                let mut per_contact = Vec::with_capacity(self.contacts[l].len());
-                for c in &self.contacts[l] {
-                    let len = (c.end - c.start).rem_euclid(self.cycle);
-                    let mut out = [c.ramp_in, c.ramp_out];
-                    for e in 0..2 {
-                        // (the two share twice LONGEST_RAMP of the contact: a
-                        // ramp the knee needs longer takes what the other
-                        // leaves)
-                        let longest = (2.0 * LONGEST_RAMP * len - out[1 - e]).max(0.0);
-                        let ramp = out[e];
-                        let over = self.hand_over(layer, mask, l, c, e == 1, ramp, &mut bufs)?;
-                        if over > 1.0 && ramp > 0.0 && ramp < longest {
-                            out[e] = (ramp * over).min(longest);
-                            grown = true;
-                        }
-                    }
-                    per_contact.push(out);
-                }
-                ramps.push(per_contact);
-            }
-            for (cs, rs) in self.contacts.iter_mut().zip(ramps) {
-                for (c, [a, b]) in cs.iter_mut().zip(rs) {
-                    (c.ramp_in, c.ramp_out) = (a, b);
-                }
-            }
-            if !grown {
-                break;
-            }
-            // the drops follow the contacts' weights
-            self.drops = self.drop_curves(ankles);
-        }
-        Ok(())
-    }
-
-    /// How much faster than [`KNEE_RATE`] allows the pass turns leg `l`'s
-    /// knee over contact `c`'s ramp of `ramp` seconds at its start (or its
-    /// end, `out`), at full weight of each pose of `layer`: the largest ratio
-    /// (over 1: too fast) of what it adds to the pose's own change, and of
-    /// the change itself where that is faster than the pose's. Sampled at
-    /// 240 Hz (a change per 60th of a second is four steps' worth), so the
-    /// fastest turn is found whatever the frame's phase. `bufs` are scratch.
-    #[allow(clippy::too_many_arguments)]
-    fn hand_over(
-        &self,
-        layer: &Layer,
-        mask: Option<&[f32]>,
-        l: usize,
-        c: &Contact,
-        out: bool,
-        ramp: f32,
-        bufs: &mut Buffers,
-    ) -> Result<f32> {
-        const STEP: f32 = 1.0 / 240.0;
-        let Buffers { warped: rot, fixed, model: scratch, states } = bufs;
-        let leg = &self.legs[l];
-        let offsets = self.skeleton.offsets();
-        // the knee's bend from its local rotation alone (the pelvis drop does not change it)
-        let bend = |r: &[Quat]| offsets[leg.knee].angle_between(r[leg.knee] * offsets[leg.ankle]);
-        let limit = KNEE_RATE / 60.0;
-        let len = (c.end - c.start).rem_euclid(self.cycle);
         let poses = layer.pose_count();
-        let mut fastest = 0.0f32;
-        for i in 0..poses {
-            let weights: Vec<f32> = (0..poses).map(|k| if k == i { 1.0 } else { 0.0 }).collect();
-            let mut prev: Option<(f32, f32)> = None;
-            // a ramp never outlasts its contact (and the count stays finite)
-            let steps = (ramp.min(len) / STEP).ceil() as usize;
-            for f in 0..=steps.saturating_add(1) {
-                let u = f as f32 * STEP;
-                let t = if out { c.start + len - u } else { c.start + u };
-                layer.evaluate_pose_masked(t, i, mask, rot)?;
-                fixed.copy_from_slice(rot);
-                let mut root = layer.walk().clip().position(0, t)?.unwrap_or(Vec3::ZERO);
-                self.apply_weights(t, &weights, fixed, &mut root, scratch, states)?;
-                let now = (bend(rot), bend(fixed));
-                if let Some(p) = prev {
-                    // per 60th of a second
-                    let (own, with) = (4.0 * (now.0 - p.0), 4.0 * (now.1 - p.1));
-                    fastest = fastest.max(((with - own).abs() / limit).max(with.abs() / limit.max(own.abs())));
+        let (mut pose, mut fixed) = (vec![Quat::IDENTITY; n], vec![Quat::IDENTITY; n]);
+        let mut model = vec![ModelTransform { rotation: Quat::IDENTITY, position: Vec3::ZERO }; n];
+        let mut states = vec![LegState::default(); self.legs.len()];
+        let mut out = Vec::with_capacity(self.legs.len());
+        for (l, leg) in self.legs.iter().enumerate() {
+            let mut per_contact = Vec::with_capacity(self.contacts[l].len());
+            for c in &self.contacts[l] {
+                let mut per_pose = Vec::with_capacity(poses);
+                for i in 0..poses {
+                    let weights: Vec<f32> = (0..poses).map(|k| if k == i { 1.0 } else { 0.0 }).collect();
+                    layer.evaluate_pose_masked(c.end, i, mask, &mut pose)?;
+                    fixed.copy_from_slice(&pose);
+                    let root = layer.walk().clip().position(0, c.end)?.unwrap_or(self.skeleton.offsets()[0]);
+                    let mut lowered = root;
+                    self.apply_weights(c.end, &weights, &mut fixed, &mut lowered, &mut model, &mut states)?;
+                    let (k, next, f) = self.sample_at(self.phase(c.end));
+                    let drop = self.drops[i][k] + (self.drops[i][next] - self.drops[i][k]) * f;
+                    let turns = [leg.hip, leg.knee, leg.ankle].map(|b| (fixed[b] * pose[b].inverse()).normalize());
+                    per_pose.push(LiftTurns { turns, extra: (root.y - lowered.y - drop).max(0.0) });
                 }
-                prev = Some(now);
+                per_contact.push(per_pose);
             }
+            out.push(per_contact);
         }
-        Ok(fastest)
+        Ok(out)
     }
 
     /// Per pose, the pelvis drop of that pose at full weight over one cycle
@@ -336,13 +272,4 @@ fn low_pass(x: &mut [f32], radius: usize, cyclic: bool) {
             *v = ((sums[k + width] - sums[k]) / width as f64) as f32;
         }
     }
-}
-
-/// Scratch of [`Feet::hand_over`]: the warped and the fixed rotations, model
-/// transforms, leg states.
-struct Buffers {
-    warped: Vec<Quat>,
-    fixed: Vec<Quat>,
-    model: Vec<ModelTransform>,
-    states: Vec<LegState>,
 }

@@ -21,7 +21,7 @@ impl Feet {
     /// results are products of unit quaternions: unit to a few ulp, so not
     /// normalised again.
     pub(super) fn solve(&self, l: usize, goal: Vec3, foot: Quat, local: &mut [Quat], m: &[ModelTransform]) -> bool {
-        self.solve_held(l, goal, foot, local, m, false)
+        self.solve_held(l, goal, foot, local, m, 1.0)
     }
 
     /// As [`Feet::solve`] for a leg lifted off the ground from where it is:
@@ -29,7 +29,22 @@ impl Feet {
     /// that starts at nothing starts from the leg as it is (a straight leg
     /// is not pulled in by the soft limit as the lift begins).
     pub(super) fn lift(&self, l: usize, goal: Vec3, foot: Quat, local: &mut [Quat], m: &[ModelTransform]) -> bool {
-        self.solve_held(l, goal, foot, local, m, true)
+        self.solve_held(l, goal, foot, local, m, 0.0)
+    }
+
+    /// Between [`Feet::lift`] (`planted` 0) and [`Feet::solve`] (1): a
+    /// swinging leg coming down to be planted goes from one to the other
+    /// continuously, so its knee does not step as it lands.
+    pub(super) fn solve_landing(
+        &self,
+        l: usize,
+        goal: Vec3,
+        foot: Quat,
+        local: &mut [Quat],
+        m: &[ModelTransform],
+        planted: f32,
+    ) -> bool {
+        self.solve_held(l, goal, foot, local, m, planted)
     }
 
     fn solve_held(
@@ -39,7 +54,7 @@ impl Feet {
         foot: Quat,
         local: &mut [Quat],
         m: &[ModelTransform],
-        held: bool,
+        planted: f32,
     ) -> bool {
         // (in glam's SIMD vectors throughout: the model's positions are
         // three-float vectors, and turning them by quaternions one by one
@@ -61,7 +76,7 @@ impl Feet {
         // snapping straight
         let reach = l1 + l2;
         let own = (a - hip).length();
-        let soft = (SOFT * reach).max(if held { own } else { own.min(0.995 * reach) });
+        let soft = (SOFT * reach).max(own.min((1.0 - 0.005 * planted) * reach));
         let d = soft_reach(d0, soft, reach).max((l1 - l2).abs() + 1e-5);
         let unreachable = d0 > d + 1e-4;
         // The knee bends where the warped knee bends (its offset from the

@@ -7,15 +7,18 @@
 //! each foot is planted (low and still in the world; for an in-place walk
 //! "the world" moves at the root speed estimated from the planted feet) and
 //! where. At run time, wherever the warp's weight is above 0 (fully at any
-//! such weight: a planted foot stays planted at 0.25 as at 1) and by a C1
-//! ramp at the edges of each contact, it lowers the root so the planted feet reach their
-//! height, then turns each leg's thigh and calf so the ankle lands on its
-//! locked spot: the knee stays in the plane the warped pose gives it, a soft
+//! such weight: a planted foot stays planted at 0.25 as at 1) it lowers the
+//! root so the planted feet reach their height, then turns each leg's thigh
+//! and calf so the ankle goes where the walk's planted ankle goes, moved by
+//! the footing: the knee stays in the plane the warped pose gives it, a soft
 //! limit keeps a leg near full stretch from snapping straight, and the
-//! ankle keeps its warped orientation. A swinging foot the drop would put
-//! under the floor is lifted (planned ahead, at build, with a layer's
-//! footing), and no ankle or toe ends below its lowest in the walk. Only
-//! the legs' thigh, calf and foot rotations and the root's translation change.
+//! ankle keeps its warped orientation. With a layer's footing the foot is
+//! planted over the whole contact and what the lock did to the leg is
+//! handed back over the swing after it (without one, by a C1 ramp at the
+//! edges of each contact). A swinging foot the drop would put under the
+//! floor is lifted (planned ahead, at build, with a layer's footing), and
+//! no ankle or toe ends below its lowest in the walk. Only the legs' thigh,
+//! calf and foot rotations and the root's translation change.
 
 mod contacts;
 mod footing;
@@ -36,23 +39,12 @@ pub use contacts::Contact;
 pub use ground::Ground;
 use ground::Under;
 pub use legs::Leg;
-pub use locks::FootLocks;
+use locks::Swing;
+pub use locks::{FootLocks, HANDING_BACK, HeldLock};
 pub use motion::{RootMotion, SyncMarker};
 
 /// Most legs one [`Feet`] takes (a quadruped's four).
 pub const MAX_LEGS: usize = 4;
-
-/// How fast the IK may turn a knee as it takes a leg over from the pose or
-/// hands it back (radians per second; 5 degrees per 60th of a second): it
-/// adds at most this to the pose's own change, and turns the knee no faster
-/// than this or than the pose itself does. [`Feet::with_footing`] lengthens
-/// a contact's ramps to keep it so.
-pub const KNEE_RATE: f32 = 5.0 * 60.0 * std::f32::consts::PI / 180.0;
-
-/// The longest a ramp becomes on average, as a share of its contact: a
-/// contact's ramps in and out together take at most twice this (a fifth
-/// of the contact stays at full weight), one taking what the other leaves.
-pub const LONGEST_RAMP: f32 = 0.4;
 
 /// Tolerances and the ramp of the feet pass.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -72,9 +64,9 @@ pub struct FeetConfig {
     /// The IK blends in over this long at the start of a contact and out
     /// over as long at its end (seconds; both eases C1, the one out
     /// smoothstep, the one in holding its rate through the middle; default 0.2, at
-    /// most a third of the contact). With a layer's footing a ramp grows
-    /// where the hand-over would turn a knee faster than [`KNEE_RATE`]
-    /// (see [`Contact::ramp_in`]).
+    /// most a third of the contact). With a layer's footing there are none:
+    /// the foot is planted over the whole contact and its lock handed back
+    /// over the swing after it.
     pub ramp: f32,
     /// Rate at which the walk is sampled to find contacts (Hz; default 120).
     pub rate: f32,
@@ -195,6 +187,9 @@ pub struct Feet {
     /// Each leg's ankle height in the walk over one cycle, at `config.rate`:
     /// the planted height a target takes (so a heel rising at push-off rises).
     heights: Vec<Vec<f32>>,
+    /// Each leg's ankle in the walk over one cycle, as `heights` (model
+    /// space, the walk's root): where a planted foot goes.
+    paths: Vec<Vec<Vec3>>,
     /// Each leg's lowest ankle height in the walk: on the engine's ground
     /// no ankle goes lower above the ground under it.
     floors: Vec<f32>,
@@ -213,6 +208,17 @@ pub struct Feet {
     /// the ground plane) the pose at full weight moves the foot from the
     /// walk's lock as it lands. Empty without.
     footing: Vec<Vec<Vec<Vec3>>>,
+    /// With [`Feet::with_footing`]: per leg, contact and pose, what the pass
+    /// at full weight of that pose does to the leg as the contact ends (the
+    /// thigh's, calf's and foot's turns on the pose's) and the pelvis' extra
+    /// drop then: handed back over the swing after it. Empty without.
+    lift_turns: Vec<Vec<Vec<LiftTurns>>>,
+    /// Per leg and contact, the walk's progress through the swing after it,
+    /// from the contact's end to the next one's start at the cycle's
+    /// samples: the share of the swing's ground the walk's foot has covered
+    /// (0 at lift-off, 1 as it lands). The lock is handed back by it, so the
+    /// foot catches up where the walk's own foot moves fastest.
+    progress: Vec<Vec<Vec<f32>>>,
     /// With [`Feet::with_footing`]: per pose, its smoothed pelvis drop over
     /// one cycle at `config.rate` (see `drop_curves`). Empty without.
     drops: Vec<Vec<f32>>,
@@ -300,16 +306,34 @@ impl Feet {
     /// As [`Feet::target_weighted`] at `phase`, already in the cycle.
     #[inline]
     fn target_at(&self, leg: usize, phase: f32, weights: &[f32]) -> (f32, Vec3) {
-        let Some((ci, w, since)) = self.contact_at(leg, phase) else {
+        let Some((ci, w, _)) = self.contact_at(leg, phase) else {
             return (0.0, Vec3::ZERO);
         };
-        (w, self.lock_at(leg, ci, since, phase) + self.footing_offset(leg, ci, weights))
+        (w, self.lock_at(leg, phase) + self.footing_offset(leg, ci, weights))
     }
 
     /// The contact of `leg` that holds `phase`: its index, its weight there
     /// (the ramps') and the time since it began.
     #[inline]
     fn contact_at(&self, leg: usize, phase: f32) -> Option<(usize, f32, f32)> {
+        let (ci, since, len) = self.last_started(leg, phase)?;
+        if since > len {
+            return None;
+        }
+        let c = &self.contacts[leg][ci];
+        // (the ramp out keeps smoothstep, whose rate falls to nothing over
+        // more of the ramp: with the ramp in's ease the foot left the
+        // contact faster than the pose's foot; docs/FEET.md)
+        let out = if len - since < c.ramp_out { smoothstep((len - since) / c.ramp_out) } else { 1.0 };
+        Some((ci, ramp_weight(since, c.ramp_in).min(out), since))
+    }
+
+    /// The contact of `leg` that began last at or before `phase`: its index,
+    /// the time since it began and its length (cyclic; the foot is in it
+    /// where the time since is no longer than its length, else in the swing
+    /// after it).
+    #[inline]
+    fn last_started(&self, leg: usize, phase: f32) -> Option<(usize, f32, f32)> {
         // A leg's contacts are disjoint and sorted by start, so the one that
         // can hold `phase` is the last to start at or before it, or (before
         // the first start) the last one, which may wrap round the cycle's end.
@@ -321,26 +345,79 @@ impl Feet {
         // differences lie within one cycle: one add wraps them, as
         // rem_euclid would, without its division)
         let wrap = |x: f32| if x < 0.0 { x + self.cycle } else { x };
-        let since = wrap(phase - c.start);
-        let len = wrap(c.end - c.start);
-        if since > len {
-            return None;
-        }
-        // (the ramp out keeps smoothstep, whose rate falls to nothing over
-        // more of the ramp: with the ramp in's ease the foot left the
-        // contact faster than the pose's foot; docs/FEET.md)
-        let out = if len - since < c.ramp_out { smoothstep((len - since) / c.ramp_out) } else { 1.0 };
-        Some((ci, ramp_weight(since, c.ramp_in).min(out), since))
+        Some((ci, wrap(phase - c.start), wrap(c.end - c.start)))
     }
 
-    /// Contact `ci` of `leg`'s lock in model space `since` seconds into it,
-    /// at the walk's ankle height at `phase`, before any footing.
+    /// Whether the pass hands a lock back over the swing after its contact
+    /// (with a layer's footing) rather than over a ramp inside it.
     #[inline]
-    fn lock_at(&self, leg: usize, ci: usize, since: f32, phase: f32) -> Vec3 {
-        let c = &self.contacts[leg][ci];
-        let mut target = c.lock - self.velocity * (c.start + since);
-        target.y = self.height(leg, phase);
-        target
+    fn hands_back_in_swing(&self) -> bool {
+        !self.lift_turns.is_empty()
+    }
+
+    /// Where `leg` swings at `phase` (not in a contact), with a footing: the
+    /// contact it lifted from, how far through the swing it is (the walk's
+    /// foot's share of the swing's ground) and its share of the swing's time.
+    #[inline]
+    fn swing_at(&self, leg: usize, phase: f32) -> Option<(usize, f32, f32)> {
+        if !self.hands_back_in_swing() {
+            return None;
+        }
+        let (ci, since, len) = self.last_started(leg, phase)?;
+        if since <= len {
+            return None;
+        }
+        // (by the time into the swing, not the cycle's samples: the phase
+        // just before a contact's start reads the swing's end)
+        let cs = &self.contacts[leg];
+        let next = &cs[(ci + 1) % cs.len()];
+        let swing = (next.start - cs[ci].end).rem_euclid(self.cycle);
+        let swing = if swing <= 0.0 { self.cycle - len } else { swing };
+        let p = &self.progress[leg][ci];
+        let u = ((since - len) / swing).clamp(0.0, 1.0);
+        let x = u * (p.len() - 1) as f32;
+        let k = (x as usize).min(p.len() - 2);
+        Some((ci, (p[k] + (p[k + 1] - p[k]) * (x - k as f32)).clamp(0.0, 1.0), u))
+    }
+
+    /// Whether `leg`'s swing at `phase`, after contact `ci`, runs round the
+    /// cycle's end of a walk that travels: it does not loop in the world, so
+    /// nothing is handed back from that contact (the swing still comes down
+    /// to the walk's height before its landing).
+    #[inline]
+    fn swing_wraps(&self, leg: usize, ci: usize, phase: f32) -> bool {
+        !self.cyclic && phase < self.contacts[leg][ci].start
+    }
+
+    /// What the pass does to `leg` as contact `ci` ends under `weights`,
+    /// from each pose's at full weight: each turn by its pose's weight (one
+    /// after another), the extra drop by the sum of the weights'.
+    #[inline]
+    fn lift_turns_at(&self, leg: usize, ci: usize, weights: &[f32]) -> LiftTurns {
+        let mut out = LiftTurns { turns: [Quat::IDENTITY; 3], extra: 0.0 };
+        if let Some(per_pose) = self.lift_turns.get(leg).and_then(|c| c.get(ci)) {
+            for (p, &w) in per_pose.iter().zip(weights) {
+                for (o, q) in out.turns.iter_mut().zip(p.turns) {
+                    *o = Quat::IDENTITY.slerp(q, w) * *o;
+                }
+                out.extra += p.extra * w.clamp(0.0, 1.0);
+            }
+        }
+        out
+    }
+
+    /// Where a planted foot of `leg` goes at `phase`, before any footing:
+    /// the walk's own ankle (model space). A planted foot rolls (its heel
+    /// rises about the ball), and its ankle moves as it does: an ankle held
+    /// still while the foot rolls slides the ball back.
+    #[inline]
+    fn lock_at(&self, leg: usize, phase: f32) -> Vec3 {
+        let p = &self.paths[leg];
+        let (k, next, f) = self.sample_at(phase);
+        // (a travelling root jumps back by its stride at the cycle's end:
+        // the last step goes on as the one before it)
+        let b = if next == 0 && !self.cyclic && k > 0 { p[k] * 2.0 - p[k - 1] } else { p[next] };
+        p[k] + (b - p[k]) * f
     }
 
     /// How far each pose's footing at its weight moves contact `ci` of
@@ -381,13 +458,6 @@ impl Feet {
         let (k, next, f) = self.sample_at(phase);
         let walk = quat_lerp(s[k], s[next], f);
         quat_lerp(warped, walk, c)
-    }
-
-    /// The walk's ankle height of `leg` at `phase`, linearly between samples.
-    fn height(&self, leg: usize, phase: f32) -> f32 {
-        let h = &self.heights[leg];
-        let (k, next, f) = self.sample_at(phase);
-        h[k] + (h[next] - h[k]) * f
     }
 
     /// Where `phase` falls among the cycle's samples (`heights`, `soles`,
@@ -563,11 +633,16 @@ impl Feet {
 
     /// As [`Feet::apply_weights`] for a character whose `locks` the caller
     /// keeps from frame to frame (one [`FootLocks`] per character): each
-    /// contact's lock is set at its first frame and held until it ends, so
-    /// a planted foot stays where it landed while the weights change (the
-    /// stateless pass moves the lock with each pose's footing at this
-    /// frame's weights). At weights that do not change over a contact the
-    /// two are the same. Nothing, `locks` included, is written on an error.
+    /// contact's lock is set at its first frame, where the foot is, and held
+    /// until it ends, so a planted foot stays where it landed while the
+    /// weights change (the stateless pass moves the lock with each pose's
+    /// footing at this frame's weights). With a layer's footing the lock is
+    /// then handed back over the swing: what it did to the leg as the foot
+    /// lifted (measured; the stateless pass hands back the footing's
+    /// prediction of it), undone as the walk's foot covers its swing, and
+    /// the foot comes down to the walk's height before it lands. At weight
+    /// 0 the pass finishes the locks it holds (their contacts and swings)
+    /// before it is off. Nothing, `locks` included, is written on an error.
     #[allow(clippy::too_many_arguments)]
     pub fn apply_held(
         &self,
@@ -707,7 +782,11 @@ impl Feet {
         states[..legs].fill(LegState::default());
         // on the walk's floor the walk at weight 0 is planted already; on
         // the engine's ground it is not
-        if w == 0.0 && !on_ground {
+        // (held locks, handed back over the swing, are finished at weight 0:
+        // a foot the lock holds stays until its contact ends and is handed
+        // back, so the legs do not snap to the pose's as the weight reaches 0)
+        let finishing = w == 0.0 && locks.as_ref().is_some_and(|l| l.any() && self.hands_back_in_swing());
+        if w == 0.0 && !on_ground && !finishing {
             // (held locks let go: a weight coming back locks where the foot is then)
             if let Some(locks) = locks {
                 locks.release();
@@ -726,12 +805,54 @@ impl Feet {
         // (the caller's locks are written once the pass has succeeded)
         let mut held = locks.as_deref().copied();
         let mut targets = [(0.0f32, Vec3::ZERO); MAX_LEGS];
+        // (a swinging foot's gap to its last lock, handed back over the
+        // swing; or, in the swing's first frame with held locks, where the
+        // lock held it as the contact ended and what is left of the swing)
+        let mut swings = [Swing::Free; MAX_LEGS];
+        // (where each leg is in its swing, once: the time's share of it)
+        let mut swing_time = [None; MAX_LEGS];
         for (l, t) in targets.iter_mut().enumerate().take(legs) {
-            *t = match (callers, held.as_mut()) {
-                (Some(g), _) => (g[l].weight, g[l].ankle),
-                (None, Some(h)) => self.target_held(l, time, phase, weights, h, scratch[self.legs[l].ankle].position),
-                (None, None) => self.target_at(l, phase, weights),
+            (*t, swings[l]) = match (callers, held.as_mut()) {
+                (Some(g), _) => ((g[l].weight, g[l].ankle), Swing::Free),
+                (None, Some(h)) => {
+                    let (c, at, swing) =
+                        self.target_held(l, time, phase, weights, h, scratch[self.legs[l].ankle].position, finishing);
+                    ((c, at), swing)
+                }
+                (None, None) => {
+                    let t = self.target_at(l, phase, weights);
+                    let at = if t.0 <= 0.0 { self.swing_at(l, phase) } else { None };
+                    swing_time[l] = at.map(|(_, _, u)| u);
+                    let swing = match at {
+                        Some((ci, s, _)) if !self.swing_wraps(l, ci, phase) => {
+                            let lt = self.lift_turns_at(l, ci, weights);
+                            Swing::Turns(lt.turns, lt.extra, 1.0 - s)
+                        }
+                        _ => Swing::Free,
+                    };
+                    (t, swing)
+                }
             };
+            if callers.is_none() && t.0 <= 0.0 && swing_time[l].is_none() {
+                swing_time[l] = self.swing_at(l, phase).map(|(_, _, u)| u);
+            }
+        }
+        // the swing's first frame after a held lock: the leg stays on the
+        // lock's last target for this frame, solved as in the contact (so it
+        // does not jump as it lifts), and what that does to it is handed
+        // back over the swing from the next
+        for (t, s) in targets.iter_mut().zip(&swings) {
+            if let Swing::Fresh(end, _) = *s {
+                *t = (1.0, end);
+            }
+        }
+        if finishing && targets[..legs].iter().zip(&swings).all(|(t, s)| t.0 <= 0.0 && *s == Swing::Free) {
+            // (all handed back: the pass is off, as at weight 0 without locks)
+            if let Some(locks) = locks {
+                locks.release();
+            }
+            states[..legs].fill(LegState::default());
+            return Ok(());
         }
         if let Under::Lookup(lookup) = under {
             let mut at = [Vec3::ZERO; MAX_LEGS];
@@ -776,11 +897,43 @@ impl Feet {
         // and further where a planted leg could not reach its target: the
         // hip comes down until the leg that needs it most can (by its
         // contact weight; the other legs can bend)
-        let mut extra = 0.0f32;
-        for (l, (leg, &(c, t))) in self.legs.iter().zip(targets).enumerate() {
-            if c <= 0.0 {
+        // a swinging foot handed back from its lock goes to the pose's foot
+        // (lowered by the drop, not by the extra below: that only helps
+        // legs reach) moved by the gap left (in the swing's first frame with
+        // held locks, measured: the lock as the contact ended)
+        let mut swing_goals = [None; MAX_LEGS];
+        for (l, (leg, &(c, _))) in self.legs.iter().zip(targets).enumerate() {
+            if c > 0.0 {
                 continue;
             }
+            let Some(u) = swing_time[l] else { continue };
+            let pose = scratch[leg.ankle].position - Vec3::Y * drop;
+            // the height: the walk's own near the swing's ends (where the
+            // foot is planted at it), the pose's in its middle; near
+            // lift-off only where a lock held it there
+            // (the turns' leg goes to the walk's height from where they put it)
+            if matches!(swings[l], Swing::Turns(_, _, h) if h > 0.0) || u < 0.5 {
+                continue;
+            }
+            let mut goal = pose;
+            goal.y += (self.lock_at(l, phase).y - pose.y) * (1.0 - swing_middle(u));
+            swing_goals[l] = Some((goal, u));
+        }
+        let mut extra = 0.0f32;
+        for (l, (leg, &(c, t))) in self.legs.iter().zip(targets).enumerate() {
+            // a foot handed back over its swing asks for its goal's reach
+            // near the swing's ends, so the hip does not rise the moment it
+            // lifts nor drop the moment it lands (in the air a goal out of
+            // reach is reached as far as the leg goes)
+            let (c, t) = match (swing_goals[l], swings[l]) {
+                _ if c > 0.0 => (c, t),
+                (_, Swing::Turns(_, e, h)) if swing_goals[l].is_none() => {
+                    extra = extra.max(e * h);
+                    continue;
+                }
+                (Some((goal, u)), _) => (1.0 - swing_middle(u), goal),
+                _ => continue,
+            };
             let hip = scratch[leg.hip].position - Vec3::Y * drop;
             let reach = self.hip_reach(l, scratch);
             let (dx2, dy) = (((t - hip) * Vec3::new(1.0, 0.0, 1.0)).length_squared(), hip.y - t.y);
@@ -808,11 +961,38 @@ impl Feet {
                 // a swinging foot is the pose's, lifted where the footing
                 // plans it (ahead of where the drop would put it under the
                 // floor, smoothly) and never below the floor
+                let mut turned = None;
+                if let Swing::Turns(turns, _, h) = swings[l]
+                    && h > 0.0
+                {
+                    // the turns the lock gave the leg as it lifted, handed back
+                    for (b, q) in [leg.hip, leg.knee, leg.ankle].into_iter().zip(turns) {
+                        // (the caller's rotations may be of any length)
+                        let own = normalized(local[b]).unwrap_or(Quat::IDENTITY);
+                        local[b] = (Quat::IDENTITY.slerp(q, h) * own).normalize();
+                    }
+                    self.compose_leg(l, local, scratch);
+                    // (and towards the walk's height before landing, from there)
+                    let mut goal = scratch[leg.ankle].position;
+                    if let Some(u) = swing_time[l]
+                        && u >= 0.5
+                    {
+                        goal.y += (self.lock_at(l, phase).y - goal.y) * (1.0 - swing_middle(u));
+                    }
+                    turned = Some(goal);
+                }
                 let mut a = scratch[leg.ankle];
-                let goal = lifted(a.position.y, planned, floor, self.lift_band(l));
-                if goal > a.position.y {
-                    let goal = Vec3::new(a.position.x, goal, a.position.z);
-                    let unreachable = self.lift(l, goal, a.rotation, local, scratch);
+                let at = turned.or(swing_goals[l].map(|g| g.0)).unwrap_or(a.position);
+                // (handed back over the swing, the plan comes in after
+                // lift-off and goes before landing: the foot is planted at
+                // the walk's height on either side)
+                let planned = swing_time[l].map_or(planned, |u| planned * swing_middle(u));
+                let goal = lifted(at.y, planned, floor, self.lift_band(l));
+                if goal > a.position.y || at != a.position {
+                    let goal = Vec3::new(at.x, goal, at.z);
+                    // (solved as a planted leg is where it comes to be planted)
+                    let planted = swing_time[l].map_or(0.0, |u| 1.0 - swing_middle(u));
+                    let unreachable = self.solve_landing(l, goal, a.rotation, local, scratch, planted);
                     states[l] = LegState { active: true, unreachable };
                     // (the lift keeps the foot's orientation)
                     if unreachable {
@@ -886,6 +1066,11 @@ impl Feet {
                 scratch[leg.ankle]
             });
             self.keep_toe_up(l, ground.map_or(0.0, |g| g[l].height), ankle, local, scratch);
+            if let (Swing::Fresh(..), Some(h)) = (swings[l], held.as_mut()) {
+                // what the lock did to the leg, to hand back over the swing
+                let turns = [0, 1, 2].map(|j| (local[bones[j]] * before[j].inverse()).normalize());
+                h.hand_back(l, turns, by - drop);
+            }
             // the legs are independent chains: the next leg's joints are as
             // they were, so no new composition is needed
             states[l] = LegState { active: true, unreachable };
@@ -952,6 +1137,15 @@ impl Feet {
         m[leg.knee] = ModelTransform { rotation: calf, position: knee };
         m[leg.ankle] = ModelTransform { rotation: calf * local[leg.ankle], position: knee + calf * offsets[leg.ankle] };
     }
+}
+
+/// What the pass did to a leg as a contact ended, handed back over the swing.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct LiftTurns {
+    /// The thigh's, calf's and foot's local turns on the pose's.
+    pub(crate) turns: [Quat; 3],
+    /// The pelvis' extra drop (beyond the pose's) the leg needed.
+    pub(crate) extra: f32,
 }
 
 /// A leg's contact as the caller gives it ([`Feet::apply_targets_in`]).
@@ -1047,6 +1241,20 @@ const HIP_REACH: f32 = 0.985;
 /// A planned lift raises a foot to at most this share of the leg's length
 /// over the floor ([`lifted`]).
 const LIFT_BAND: f32 = 0.3;
+
+/// The shares of a swing's time after lift-off and before landing over
+/// which, where the pass hands locks back over the swing, a planned lift
+/// comes in and goes, the leg's reach stops and starts lowering the hip,
+/// and the foot leaves and comes to the walk's height (the one before
+/// landing longer: a pose that folds a swinging leg comes down from high).
+const SWING_EDGES: [f32; 2] = [0.25, 0.4];
+
+/// 0 at a swing's ends (time share `u` 0 and 1), 1 in its middle, C1 over
+/// [`SWING_EDGES`].
+#[inline]
+fn swing_middle(u: f32) -> f32 {
+    smoothstep((u / SWING_EDGES[0]).min((1.0 - u) / SWING_EDGES[1]).clamp(0.0, 1.0))
+}
 
 /// The share of the band over which [`lifted`] rounds its corners (the
 /// whole band: the CMU 01_01 knee then turns no faster than without it).

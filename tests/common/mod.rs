@@ -61,3 +61,22 @@ impl posewarp::motion::Motion for Flipped<'_> {
         Ok(())
     }
 }
+
+/// Each leg's ankle in `walk` at `t` (model space, the walk's root): where
+/// a planted foot goes (a planted foot rolls, its ankle moving with the
+/// heel), so a planted ankle's skate is its drift from this.
+pub fn walk_ankles(
+    skel: &posewarp::Skeleton,
+    walk: &posewarp::Clip,
+    t: f32,
+    legs: &[posewarp::feet::Leg],
+) -> Vec<glam::Vec3> {
+    let n = skel.bone_count();
+    let mut rot = vec![Quat::IDENTITY; n];
+    walk.rotations(t, &mut rot).unwrap();
+    let mut scratch =
+        vec![posewarp::skeleton::ModelTransform { rotation: Quat::IDENTITY, position: glam::Vec3::ZERO }; n];
+    let mut joints = vec![glam::Vec3::ZERO; n];
+    skel.joint_positions_from(&rot, walk.position(0, t).unwrap(), &mut scratch, &mut joints).unwrap();
+    legs.iter().map(|l| joints[l.ankle]).collect()
+}

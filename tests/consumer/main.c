@@ -20,5 +20,5 @@ int main(void) {
     pw_warping_free(warp);
     pw_clip_free(pose);
     pw_clip_free(walk);
-    return ok && strcmp(pw_version(), "0.1.0") == 0 ? 0 : 1;
+    return ok && strcmp(pw_version(), "0.2.0") == 0 ? 0 : 1;
 }

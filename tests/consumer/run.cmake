@@ -13,7 +13,7 @@ file(REMOVE_RECURSE "${WORK_DIR}")
 set(prefix "${WORK_DIR}/prefix")
 run(${CMAKE_COMMAND} --install "${BUILD_DIR}" --prefix "${prefix}")
 foreach(f include/posewarp.h include/posewarp.hpp include/posewarp/instinct.hpp lib/libposewarp.a
-          lib/libposewarp.so lib/libposewarp.so.0.1 lib/libposewarp.so.0.1.0 lib/cmake/posewarp/posewarpConfig.cmake
+          lib/libposewarp.so lib/libposewarp.so.0.2 lib/libposewarp.so.0.2.0 lib/cmake/posewarp/posewarpConfig.cmake
           lib/cmake/posewarp/posewarpConfigVersion.cmake lib/pkgconfig/posewarp.pc lib/pkgconfig/posewarp-shared.pc)
   if(NOT EXISTS "${prefix}/${f}")
     message(FATAL_ERROR "the install lacks ${f}")
@@ -24,12 +24,12 @@ run(${CMAKE_COMMAND} -S "${SOURCE_DIR}" -B "${WORK_DIR}/build" -G "${GENERATOR}"
     "-DPOSEWARP_EXAMPLE1=${SOURCE_DIR}/../../examples/instinct_example1.cpp")
 run(${CMAKE_COMMAND} --build "${WORK_DIR}/build")
 run("${WORK_DIR}/build/consumer")
-# the shared one: libposewarp.so.0.1 needed at run time, not the archive linked in
+# the shared one: libposewarp.so.0.2 needed at run time, not the archive linked in
 run("${WORK_DIR}/build/consumer_shared")
 function(needs_soname binary)
   execute_process(COMMAND readelf -d "${binary}" OUTPUT_VARIABLE dyn RESULT_VARIABLE rc)
-  if(NOT rc EQUAL 0 OR NOT dyn MATCHES "NEEDED[^\n]*\\[libposewarp\\.so\\.0\\.1\\]")
-    message(FATAL_ERROR "${binary} does not load libposewarp.so.0.1 (readelf ${rc}):\n${dyn}")
+  if(NOT rc EQUAL 0 OR NOT dyn MATCHES "NEEDED[^\n]*\\[libposewarp\\.so\\.0\\.2\\]")
+    message(FATAL_ERROR "${binary} does not load libposewarp.so.0.2 (readelf ${rc}):\n${dyn}")
   endif()
 endfunction()
 needs_soname("${WORK_DIR}/build/consumer_shared")

@@ -195,12 +195,12 @@ int every_wrapper_checks() {
     EXPECT(fails_with(Feet::create(skel, walk, {pw_leg{13, 15, 14, -1}}), PW_INVALID_HIERARCHY));
     auto lf = Feet::for_layer(skel, cl);
     EXPECT(lf.ok() && lf.value().apply(ctx.value(), 0.2f, std::vector<float>{1.0f}, crouched, root, &states).ok());
-    // each contact's ramps: in the contact, the two leaving part of it at full weight
+    // with a layer's footing no ramps: the foot planted over each whole
+    // contact, its lock handed back over the swing after it
     std::vector<pw_contact> layer_contacts;
     EXPECT(lf.value().contacts(0, layer_contacts).ok() && !layer_contacts.empty());
     for (const pw_contact& c : layer_contacts) {
-        float len = c.end >= c.start ? c.end - c.start : c.end + walk.duration().value() - c.start;
-        EXPECT(c.ramp_in > 0.0f && c.ramp_out > 0.0f && c.ramp_in + c.ramp_out < len);
+        EXPECT(c.ramp_in == 0.0f && c.ramp_out == 0.0f && c.end != c.start);
     }
     EXPECT(fails_with(lf.value().apply(ctx.value(), 0.2f, std::vector<float>{NAN}, crouched, root), PW_NON_FINITE));
     {

@@ -162,7 +162,9 @@ impl FeetFigures {
 struct Follow {
     /// In a contact (weight above 0) at the last frame.
     on: bool,
-    /// The world ankle where the contact's weight first reached 1, and where the contact began.
+    /// The ankle's offset from the walk's (in the world: the walk's planted
+    /// foot rolls, its ankle moving with the heel) where the contact's
+    /// weight first reached 1, and where the contact began.
     locked: Option<Vec3>,
     began: Vec3,
     /// A swing after a contact began in the frames (so its lift-off is seen).
@@ -302,17 +304,29 @@ pub fn run(
             e.skeleton.joint_positions_from(&after, Some(root), &mut scratch, &mut joints[2]).map_err(lib)?;
             let dropped = f64::from(root0.unwrap_or(off[0]).y - root.y) * cm;
             f.keep("pelvis drop", dropped, &|| format!("pelvis at t = {t:.3}: {}", describe_case()));
-            let world = |p: Vec3| p + velocity * t;
             let flat = |v: Vec3| f64::from((v * Vec3::new(1.0, 0.0, 1.0)).length());
             for (l, leg) in legs.iter().enumerate() {
                 f.foot_frames += 1;
-                let at = |what: &str| format!("{what} of leg {l} at t = {t:.3}: {}", describe_case());
                 // in the walk's contact (the pass's ramps may lie inside it or beside it)
                 let phase = t.rem_euclid(feet.cycle());
-                let c = feet.contacts(l).iter().any(|k| {
-                    let wrap = |x: f32| x.rem_euclid(feet.cycle());
-                    wrap(phase - k.start) <= wrap(k.end - k.start)
-                });
+                let wrap = |x: f32| x.rem_euclid(feet.cycle());
+                let c = feet.contacts(l).iter().any(|k| wrap(phase - k.start) <= wrap(k.end - k.start));
+                let debug = std::env::var_os("PW_QA_DEBUG").is_some();
+                let at = |what: &str| {
+                    // (with PW_QA_DEBUG: where in its step the foot is)
+                    let step = if debug {
+                        let since =
+                            feet.contacts(l).iter().map(|k| wrap(phase - k.start)).fold(f32::INFINITY, f32::min);
+                        let ended = feet.contacts(l).iter().map(|k| wrap(phase - k.end)).fold(f32::INFINITY, f32::min);
+                        format!(
+                            " [{} landed {since:.3} s ago, lifted {ended:.3} s ago]",
+                            if c { "planted" } else { "swinging" }
+                        )
+                    } else {
+                        String::new()
+                    };
+                    format!("{what} of leg {l} at t = {t:.3}{step}: {}", describe_case())
+                };
                 let c = if c { feet.target(l, t).0.max(f32::MIN_POSITIVE) } else { 0.0 };
                 let (walk_ankle, out_ankle) = (joints[0][leg.ankle], joints[2][leg.ankle]);
                 // every foot above the ground
@@ -335,19 +349,19 @@ pub fn run(
                             }
                             f.keep("lift-off", r, &|| at("a swing's fastest foot against the walk's"));
                         }
-                        *fl = Follow { on: true, began: world(out_ankle), ..Follow::default() };
+                        *fl = Follow { on: true, began: out_ankle - walk_ankle, ..Follow::default() };
                     }
                     let fl = &mut follow[l];
                     if !active {
                         // at layer weight 0 the pass is off and the foot is the
                         // walk's own (#25 bounds skate at every weight above 0):
                         // measured again from the last frame before the weight returns
-                        (fl.began, fl.locked) = (world(out_ankle), None);
+                        (fl.began, fl.locked) = (out_ankle - walk_ankle, None);
                     } else {
-                        f.keep("drift", flat(world(out_ankle) - fl.began) * cm, &|| at("drift over a contact"));
+                        f.keep("drift", flat(out_ankle - walk_ankle - fl.began) * cm, &|| at("drift over a contact"));
                         if c >= 1.0 {
-                            let locked = *fl.locked.get_or_insert(world(out_ankle));
-                            f.keep("skate", flat(world(out_ankle) - locked) * cm, &|| at("skate"));
+                            let locked = *fl.locked.get_or_insert(out_ankle - walk_ankle);
+                            f.keep("skate", flat(out_ankle - walk_ankle - locked) * cm, &|| at("skate"));
                             let dy = f64::from(out_ankle.y - walk_ankle.y) * cm;
                             f.keep("float", dy, &|| at("float"));
                             f.keep("sink", -dy, &|| at("sinking"));

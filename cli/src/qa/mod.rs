@@ -951,13 +951,14 @@ one of the clip's poses (the built-in ones and the seeded frames, not the
 half-turned ones), the feet built with the layer's footing under the same
 mask (`Feet::with_footing_masked`). By forward kinematics of the walk, the
 layer's output and the pass's output (the held pass, `Feet::apply_held`,
-as an engine runs a character frame after frame: at weights that do not
-change it is the stateless pass exactly): **skate** (a planted foot's drift
-in the ground plane while its contact weight is 1), **drift over a contact**
-(the same over the walk's whole contact, from its first frame, ramps
-included), both where the layer's weight is above 0 (at 0 the pass is off
-and the foot is the walk's own: measured again from the last frame before
-the weight returns, so a snap as it returns counts), **float** and **sinking** (a planted ankle above or below the
+as an engine runs a character frame after frame): **skate** (a planted
+ankle's drift in the ground plane, from the walk's own ankle, while its
+contact weight is 1: a planted foot rolls, its heel rising about the ball,
+and the walk's ankle moves with it), **drift over a contact** (the same
+over the walk's whole contact, from its first frame, any hand-over
+included), both where the layer's weight is above 0 (at 0 the foot is the
+walk's own: measured again from the last frame before the weight returns,
+so a snap as it returns counts), **float** and **sinking** (a planted ankle above or below the
 walk's at that time), **below the ground** (any ankle or toe below its
 lowest in the whole walk), the knee's **sideways** step (its offset from
 the hip-ankle line along the hip-to-hip axis: a knee plane that flips, not
@@ -970,25 +971,29 @@ largest **pelvis drop** (the root lowered below the walk's; reported, no
 bound). Centimetres take the legs as 85 cm. CI gates float, sinking and
 below the ground for every kind and no non-unit output (met over the whole
 corpus); the other bounds are reported as not met (the line under the feet
-tables). Lift-off against the walk's swing fails mostly where the warp
-itself swings the foot faster than the walk: measured 2026-12-25 over this
-corpus (before the built-in cycles were re-authored that day), of the 577
-swings past 1.1 times the walk's, 558 had the layer's own swing (the pass's
-input) past it, and in none of the 577 did the pass add more than 10 % to
-its input's. Against the input's swing (the second lift-off column) the
-pass adds at most 3 % at weights up to 1 and 16 % at weight 2: reported,
-not gated. Skate holds at constant weights up to 1 (0.01 to 0.13 cm)
-except on 01_03 contacts where the pose turns the body off the capture's
-path and the lowered hip cannot reach the lock (the foot slides towards
-the hip). The feet cases of a turned variant take the built-in poses
-turned as the variant turned its clip, as its own frames are (unturned,
-a pose turns the body a quarter turn off the way the ground moves under
-it: on the run with its root yawed, the pass then added 35 % to its
-input's swing at weight 1).
-Under the smooth ramp the held pass keeps the lock a contact landed on; the
-stateless pass (`Feet::apply_weights`) moves it with each pose's footing at
-the frame's weights: on this corpus 78 of its 90 ramp cases skate over 0.5
-cm (up to 17.7), against 4 (up to 5.4) held (measured 2026-12-20).
+tables).
+
+With a layer's footing the pass plants a foot over the whole of the walk's
+contact and hands its lock back over the swing after it (2026-12-25;
+docs/FEET.md): what the lock did to the leg as the foot lifted (the
+thigh's, calf's and foot's turns on the pose's, and the pelvis' extra
+drop) is undone as the walk's foot covers its swing, and the foot comes
+down to the walk's height over the swing's last 40 % before it lands where
+it is. The same corpus with the ramps inside the contacts that it
+replaced (by this table's definitions): drift over a contact over 2 cm in
+498 of the 540 cases (up to 140 cm), skate over 0.5 cm in 365; with the
+hand-back over the swing, 36 and 45 (most on 01_03, whose poses turn the
+body off the capture's path: a lock out of reach slides). What it costs:
+the knee's added bend over 5 degrees a frame in 206 cases (147 before),
+its sideways step over 1 cm in 133 (120), lift-off over 1.1 times the
+walk's swing in 224 (217) and over 1.1 times the input's in 181 (1): a
+swing that catches up a lock's gap X over a swing of length D is about
+X / D faster than the pose's (Boxing_Toes' shuffles, whose swings are
+short, most of them). Under the smooth ramp the held pass keeps the lock
+a contact landed on; the stateless pass (`Feet::apply_weights`) moves it
+with each pose's footing at the frame's weights, and hands back the
+footing's prediction of the turns (exact at one pose's full weight only).
+At weight 0 the held pass finishes the locks it holds before it is off.
 
 Before the lift of 2026-12-20 the same corpus (12 cases a clip) had feet
 below the ground in 494 of its 540 feet cases, by up to 81 cm (the pelvis
