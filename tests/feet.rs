@@ -1032,3 +1032,84 @@ fn the_built_in_cycles_keep_planted_feet_still_and_swinging_feet_off_the_ground(
         }
     }
 }
+
+#[test]
+fn with_a_footing_an_aligned_sole_turns_in_and_out_over_the_swing() {
+    // with a layer's footing there are no ramps: the sole the contact aligns
+    // to the walk's is turned back over the swing with the rest of the leg
+    // and turned to the walk's as the foot comes down, so the foot does not
+    // snap round at lift-off or landing. Measured: how much faster, a frame,
+    // the aligned pass turns a foot in model space than the fastest of the
+    // pass without align_sole and the walk's own foot (held pass, 60 Hz).
+    // (Without align_sole the pass itself turns a crouched swinging foot up
+    // to 16 degrees a frame faster than its input, as before the hand-back
+    // over the swing: the toe kept above its floor; reported in docs/FEET.md.)
+    let (walk, skel) = (builtin::walk(), builtin::skeleton());
+    let legs = Leg::find(&skel);
+    let n = skel.bone_count();
+    let mt = ModelTransform { rotation: Quat::IDENTITY, position: Vec3::ZERO };
+    let (mut worst, mut near_landing) = ([0.0f32; 2], [0.0f32; 2]);
+    for (k, pose) in ["crouch", "stoop"].into_iter().enumerate() {
+        let layer = Layer::new(LiveWalk::new(&walk).unwrap(), &[&builtin::clip(pose).unwrap()], LayerConfig::default())
+            .unwrap();
+        let build = |align_sole| {
+            Feet::new(&skel, &walk, &legs, FeetConfig { align_sole, ..Default::default() })
+                .unwrap()
+                .with_footing(&layer)
+                .unwrap()
+        };
+        let feet = [build(false), build(true)];
+        let mut locks = [posewarp::feet::FootLocks::default(); 2];
+        let (mut scratch, mut states) = (vec![mt; n], vec![LegState::default(); legs.len()]);
+        let mut prev: Option<[Vec<ModelTransform>; 3]> = None;
+        for f in 0..(3.0 * walk.duration() * 60.0) as usize {
+            let t = f as f32 / 60.0;
+            let (mut rot, mut walk_rot) = (vec![Quat::IDENTITY; n], vec![Quat::IDENTITY; n]);
+            layer.evaluate(t, &[1.0], None, &mut rot).unwrap();
+            walk.rotations(t, &mut walk_rot).unwrap();
+            let root0 = walk.position(0, t).unwrap();
+            let mut m_walk = vec![mt; n];
+            skel.compose_by(|b| walk_rot[b], root0, &mut m_walk).unwrap();
+            let mut out = [vec![mt; n], vec![mt; n]];
+            for (i, m) in out.iter_mut().enumerate() {
+                let mut r = rot.clone();
+                let mut root = root0.unwrap();
+                feet[i].apply_held(t, &[1.0], &mut locks[i], &mut r, &mut root, &mut scratch, &mut states).unwrap();
+                skel.compose_by(|b| r[b], Some(root), m).unwrap();
+            }
+            let [plain, aligned] = out;
+            if let Some([pp, pw, pa]) = &prev {
+                for leg in &legs {
+                    let turn = |a: &[ModelTransform], b: &[ModelTransform]| {
+                        crate::common::angle_between(a[leg.ankle].rotation, b[leg.ankle].rotation).to_degrees()
+                    };
+                    let inputs = turn(&plain, pp).max(turn(&m_walk, pw));
+                    let d = turn(&aligned, pa) - inputs;
+                    // (about a landing: the frames a tenth of a second either
+                    // side of a contact's start, where the sole snapped)
+                    let l = legs.iter().position(|x| x.ankle == leg.ankle).unwrap();
+                    let landing = feet[1].contacts(l).iter().any(|c| {
+                        let d = (t - c.start).rem_euclid(walk.duration());
+                        d.min(walk.duration() - d) <= 0.1
+                    });
+                    worst[k] = worst[k].max(d);
+                    if landing {
+                        near_landing[k] = near_landing[k].max(d);
+                    }
+                }
+            }
+            prev = Some([plain, m_walk, aligned]);
+        }
+    }
+    eprintln!(
+        "an aligned sole turns at most {:.1} (crouch) and {:.1} (stoop) degrees a frame faster than the unaligned pass's foot and the walk's; about a landing {:.1} and {:.1}",
+        worst[0], worst[1], near_landing[0], near_landing[1]
+    );
+    // about a landing the sole snapped to the walk's (17.3 degrees a frame
+    // under the stoop when the swing's IK kept the warped one); over the
+    // rest of the swing it turns back as the leg does, at the hand-back's
+    // rate (reported: issue #25's knee bound is not met by that rate either)
+    for (pose, w) in ["crouch", "stoop"].iter().zip(near_landing) {
+        assert!(w <= 5.0, "{pose}: about a landing an aligned sole turns {w} degrees a frame faster than its inputs");
+    }
+}

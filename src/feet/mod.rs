@@ -992,14 +992,18 @@ impl Feet {
                     let goal = Vec3::new(at.x, goal, at.z);
                     // (solved as a planted leg is where it comes to be planted)
                     let planted = swing_time[l].map_or(0.0, |u| 1.0 - swing_middle(u));
-                    let unreachable = self.solve_landing(l, goal, a.rotation, local, scratch, planted);
+                    // (with align_sole the sole turns to the walk's planted one
+                    // as the foot comes down: the contact takes it so)
+                    let landing = swing_time[l].is_some_and(|u| u >= 0.5);
+                    let foot = if landing { self.sole(l, phase, planted, a.rotation) } else { a.rotation };
+                    let unreachable = self.solve_landing(l, goal, foot, local, scratch, planted);
                     states[l] = LegState { active: true, unreachable };
-                    // (the lift keeps the foot's orientation)
+                    // (the lift keeps the foot's orientation, or takes the sole's)
                     if unreachable {
                         self.compose_leg(l, local, scratch);
                         a = scratch[leg.ankle];
                     } else {
-                        a.position = goal;
+                        a = ModelTransform { rotation: foot, position: goal };
                     }
                 }
                 self.keep_toe_up(l, ground.map_or(0.0, |g| g[l].height), a, local, scratch);
