@@ -142,7 +142,7 @@ fn the_pass_plants_the_feet_of_every_warped_walk() {
     // issue #25's knee bound (the pass adds at most 5 degrees a frame to the
     // knee's own change) is not met on every pose here: reported, as in
     // docs/FEET.md (the stoop's nearly straight legs, coming down to the
-    // walk's height before landing, 5.8)
+    // walk's height before landing, 5.1)
     eprintln!("knee bend added: at most {knee_added:.1} degrees a frame (issue #25: 5, not met on every pose)");
 }
 

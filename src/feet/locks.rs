@@ -145,15 +145,13 @@ impl Feet {
         let Some((ci, w, since)) = self.contact_at(leg, phase) else {
             // in the swing: the lock of the contact it lifted from, if held,
             // is handed back; otherwise the foot is the pose's already
-            if let (Some((ci, s, _)), Some((_, since, _))) = (self.swing_at(leg, phase), self.last_started(leg, phase))
+            if let (Some((ci, s, u)), Some((_, since, _))) = (self.swing_at(leg, phase), self.last_started(leg, phase))
                 && let Some(h) = locks.held[leg]
                 && h.lap == self.lap(time, since, ci, leg)
                 && !self.swing_wraps(leg, ci, phase)
             {
                 if h.contact == ci as u32 | HANDING_BACK {
-                    // (by the walk's foot's progress: the leg turns back fastest
-                    // where the foot moves fastest, so it adds least to its speed)
-                    return (0.0, Vec3::ZERO, Swing::Turns(h.turns, h.extra, 1.0 - s));
+                    return (0.0, Vec3::ZERO, Swing::Turns(h.turns, h.extra, super::turns_left(u)));
                 }
                 if h.contact == ci as u32 {
                     // (the lock goes on with the walk's ankle for this frame, as in the contact)

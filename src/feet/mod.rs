@@ -639,7 +639,7 @@ impl Feet {
     /// footing at this frame's weights). With a layer's footing the lock is
     /// then handed back over the swing: what it did to the leg as the foot
     /// lifted (measured; the stateless pass hands back the footing's
-    /// prediction of it), undone as the walk's foot covers its swing, and
+    /// prediction of it), undone over the swing's first 80 % of its time, and
     /// the foot comes down to the walk's height before it lands. At weight
     /// 0 the pass finishes the locks it holds (their contacts and swings)
     /// before it is off. Nothing, `locks` included, is written on an error.
@@ -824,9 +824,9 @@ impl Feet {
                     let at = if t.0 <= 0.0 { self.swing_at(l, phase) } else { None };
                     swing_time[l] = at.map(|(_, _, u)| u);
                     let swing = match at {
-                        Some((ci, s, _)) if !self.swing_wraps(l, ci, phase) => {
+                        Some((ci, _, u)) if !self.swing_wraps(l, ci, phase) => {
                             let lt = self.lift_turns_at(l, ci, weights);
-                            Swing::Turns(lt.turns, lt.extra, 1.0 - s)
+                            Swing::Turns(lt.turns, lt.extra, turns_left(u))
                         }
                         _ => Swing::Free,
                     };
@@ -1252,6 +1252,19 @@ const LIFT_BAND: f32 = 0.3;
 /// and the foot leaves and comes to the walk's height (the one before
 /// landing longer: a pose that folds a swinging leg comes down from high).
 const SWING_EDGES: [f32; 2] = [0.25, 0.4];
+
+/// The share of a swing's time over which what a lock did to a leg is
+/// handed back (smoothstep). By the time, not by the walk's foot's progress:
+/// by progress the leg turned back fastest mid-swing, where the foot is
+/// fastest already (docs/FEET.md has the corpus's figures).
+const TURNS_BACK: f32 = 0.8;
+
+/// What is left to hand back at time share `u` of a swing: 1 at lift-off,
+/// 0 from [`TURNS_BACK`] on, C1.
+#[inline]
+fn turns_left(u: f32) -> f32 {
+    1.0 - smoothstep((u / TURNS_BACK).clamp(0.0, 1.0))
+}
 
 /// 0 at a swing's ends (time share `u` 0 and 1), 1 in its middle, C1 over
 /// [`SWING_EDGES`].

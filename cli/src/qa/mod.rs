@@ -977,16 +977,16 @@ With a layer's footing the pass plants a foot over the whole of the walk's
 contact and hands its lock back over the swing after it (2026-12-25;
 docs/FEET.md): what the lock did to the leg as the foot lifted (the
 thigh's, calf's and foot's turns on the pose's, and the pelvis' extra
-drop) is undone as the walk's foot covers its swing, and the foot comes
+drop) is undone over the swing's first 80 % of its time, and the foot comes
 down to the walk's height over the swing's last 40 % before it lands where
 it is. The same corpus with the ramps inside the contacts that it
 replaced (by this table's definitions): drift over a contact over 2 cm in
 498 of the 540 cases (up to 140 cm), skate over 0.5 cm in 365; with the
 hand-back over the swing, 36 and 45 (most on 01_03, whose poses turn the
 body off the capture's path: a lock out of reach slides). What it costs:
-the knee's added bend over 5 degrees a frame in 206 cases (147 before),
+the knee's added bend over 5 degrees a frame in 183 cases (147 before),
 its sideways step over 1 cm in 133 (120), lift-off over 1.1 times the
-walk's swing in 224 (217) and over 1.1 times the input's in 181 (1): a
+walk's swing in 244 (217) and over 1.1 times the input's in 144 (1): a
 swing that catches up a lock's gap X over a swing of length D is about
 X / D faster than the pose's (Boxing_Toes' shuffles, whose swings are
 short, most of them). Under the smooth ramp the held pass keeps the lock
