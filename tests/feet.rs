@@ -1113,3 +1113,58 @@ fn with_a_footing_an_aligned_sole_turns_in_and_out_over_the_swing() {
         assert!(w <= 5.0, "{pose}: about a landing an aligned sole turns {w} degrees a frame faster than its inputs");
     }
 }
+
+#[test]
+fn the_hand_back_over_the_swing_does_not_depend_on_the_frame_rate() {
+    // the held pass solves the swing's first frame as the contact's last and
+    // keeps what the lock did to the leg then: at 240 Hz that frame is a
+    // quarter as long as at 60. Measured per 60th of a second either way:
+    // the knee's bend beyond the input's and the fastest foot in the world.
+    let (walk, skel) = (builtin::walk(), builtin::skeleton());
+    let legs = Leg::find(&skel);
+    let n = skel.bone_count();
+    for pose in ["crouch", "stoop"] {
+        let layer = Layer::new(LiveWalk::new(&walk).unwrap(), &[&builtin::clip(pose).unwrap()], LayerConfig::default())
+            .unwrap();
+        let feet = Feet::new(&skel, &walk, &legs, FeetConfig::default()).unwrap().with_footing(&layer).unwrap();
+        let mut figures = Vec::new();
+        for rate in [60.0f32, 240.0] {
+            let mut locks = posewarp::feet::FootLocks::default();
+            let mut scratch = vec![ModelTransform { rotation: Quat::IDENTITY, position: Vec3::ZERO }; n];
+            let mut states = vec![LegState::default(); legs.len()];
+            let (mut ji, mut jo) = (vec![Vec3::ZERO; n], vec![Vec3::ZERO; n]);
+            let mut hist = Vec::new();
+            for k in 0..(3.0 * walk.duration() * rate) as usize {
+                let t = k as f32 / rate;
+                let mut rot = vec![Quat::IDENTITY; n];
+                layer.evaluate(t, &[1.0], None, &mut rot).unwrap();
+                let before = rot.clone();
+                let root0 = walk.position(0, t).unwrap();
+                let mut root = root0.unwrap();
+                feet.apply_held(t, &[1.0], &mut locks, &mut rot, &mut root, &mut scratch, &mut states).unwrap();
+                skel.joint_positions_from(&before, root0, &mut scratch, &mut ji).unwrap();
+                skel.joint_positions_from(&rot, Some(root), &mut scratch, &mut jo).unwrap();
+                let bend =
+                    |j: &[Vec3], l: &Leg| (j[l.knee] - j[l.hip]).angle_between(j[l.ankle] - j[l.knee]).to_degrees();
+                let frame: Vec<(f32, f32, Vec3)> =
+                    legs.iter().map(|l| (bend(&ji, l), bend(&jo, l), jo[l.ankle] + feet.root_velocity() * t)).collect();
+                hist.push(frame);
+            }
+            let step = (rate / 60.0) as usize;
+            let (mut added, mut fastest) = (0.0f32, 0.0f32);
+            for k in step..hist.len() {
+                for (a, b) in hist[k - step].iter().zip(&hist[k]) {
+                    added = added.max((b.1 - a.1).abs() - (b.0 - a.0).abs());
+                    fastest = fastest.max(((b.2 - a.2) * Vec3::new(1.0, 0.0, 1.0)).length() * 60.0);
+                }
+            }
+            figures.push((added, fastest));
+        }
+        let [(a60, f60), (a240, f240)] = [figures[0], figures[1]];
+        eprintln!(
+            "{pose}: knee added {a60:.2} / {a240:.2} degrees a 60th, fastest foot {f60:.2} / {f240:.2} m/s at 60 / 240 Hz"
+        );
+        assert!((a240 - a60).abs() <= 1.0, "{pose}: the knee's added bend {a60} at 60 Hz, {a240} at 240");
+        assert!((f240 / f60 - 1.0).abs() <= 0.05, "{pose}: the fastest foot {f60} m/s at 60 Hz, {f240} at 240");
+    }
+}
