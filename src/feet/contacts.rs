@@ -170,9 +170,6 @@ impl Feet {
             });
         }
         let heights = track.iter().map(|t| t.iter().map(|p| p.y).collect()).collect();
-        let progress = (0..legs.len())
-            .map(|l| swing_progress(&contacts[l], n, dt, |k| track[l][k] + velocity * (k as f32 * dt)))
-            .collect();
         Ok(Feet {
             skeleton: skeleton.clone(),
             legs: legs.to_vec(),
@@ -197,7 +194,6 @@ impl Feet {
             soles,
             footing: Vec::new(),
             lift_turns: Vec::new(),
-            progress,
             drops: Vec::new(),
             lifts: Vec::new(),
             roots,
@@ -211,47 +207,6 @@ impl Feet {
             chain: skeleton.and_ancestors(&legs.iter().flat_map(|l| [l.hip, l.knee, l.ankle]).collect::<Vec<_>>()),
         })
     }
-}
-
-/// A leg's progress through the swing after each of its contacts, over the
-/// cycle's `n` samples (`dt` apart) from the contact's end to the next one's
-/// start: the share of the swing's horizontal path (the foot in the world,
-/// `world(k)`) covered, from 0 to 1. A swing whose foot hardly moves goes
-/// by time instead.
-fn swing_progress(contacts: &[Contact], n: usize, dt: f32, world: impl Fn(usize) -> Vec3) -> Vec<Vec<f32>> {
-    let index = |t: f32| ((t / dt).round() as usize).min(n - 1);
-    // one step of the foot's path; the step across the cycle's end is the
-    // one before it (a travelling root jumps back by its stride there)
-    let step = |k: usize| {
-        let (a, b) = if k + 1 == n { (n.saturating_sub(2), n - 1) } else { (k, k + 1) };
-        let d = world(b) - world(a);
-        Vec3::new(d.x, 0.0, d.z).length()
-    };
-    contacts
-        .iter()
-        .enumerate()
-        .map(|(i, c)| {
-            let next = &contacts[(i + 1) % contacts.len()];
-            let from = index(c.end);
-            let len = match (index(next.start) + n - from) % n {
-                0 => n,
-                len => len,
-            };
-            let mut cum = Vec::with_capacity(len + 1);
-            let mut total = 0.0f32;
-            cum.push(0.0);
-            for j in 0..len {
-                total += step((from + j) % n);
-                cum.push(total);
-            }
-            if total > 1e-6 {
-                cum.iter_mut().for_each(|d| *d /= total);
-            } else {
-                cum.iter_mut().enumerate().for_each(|(j, d)| *d = j as f32 / len as f32);
-            }
-            cum
-        })
-        .collect()
 }
 
 /// Fills runs of unplanted samples no longer than `gap` that stay low and

@@ -39,9 +39,9 @@ pub(super) struct Held {
 pub(super) enum Swing {
     /// Nothing held: the pose's foot (brought to the walk's height before landing).
     Free,
-    /// The swing's first frame: where the lock held the foot as the
-    /// contact ended, and what is left of the swing.
-    Fresh(Vec3, f32),
+    /// The swing's first frame: where the lock goes on holding the foot,
+    /// as in the contact (the pass solves it so and keeps what that does).
+    Fresh(Vec3),
     /// The turns and extra drop the lock left at lift-off (the stateless
     /// pass: the footing's), and how much of them is left.
     Turns([Quat; 3], f32, f32),
@@ -52,8 +52,9 @@ pub(super) enum Swing {
 pub const HANDING_BACK: u32 = 1 << 31;
 
 impl FootLocks {
-    /// Leg `leg`'s lock, held as its contact ended, becomes the `gap` it
-    /// left between the foot and the pose's (handed back over the swing).
+    /// Leg `leg`'s lock, held as its contact ended, becomes what it did to
+    /// the leg then: the `turns` on the pose's and the `extra` pelvis drop,
+    /// handed back over the swing.
     #[inline]
     pub(super) fn hand_back(&mut self, leg: usize, turns: [Quat; 3], extra: f32) {
         if let Some(Some(h)) = self.held.get_mut(leg) {
@@ -123,15 +124,14 @@ impl Feet {
     /// pass coming in mid-contact: the weight back from 0, a time jump, a
     /// new character) where the foot is now, `ankle` (model space), so it
     /// does not snap to the lock.
-    /// The third value is the gap to hand back in the swing after a contact
-    /// whose lock is held (with a layer's footing): how far the lock still
-    /// holds the foot off the pose's own (scaled by what is left of the
-    /// swing). The fourth is set in the swing's first frame instead: where
-    /// the lock held the foot as the contact ended, and what is left of the
-    /// swing; the pass measures the gap from it once the pelvis drop has
-    /// lowered the foot, and keeps it ([`FootLocks::hand_back`]).
+    /// The third value says what the swing after a contact whose lock is
+    /// held (with a layer's footing) does: hand back the turns the lock left
+    /// (how much is left of them), or, in the swing's first frame, hold the
+    /// foot on the lock for that frame, as in the contact, so the pass can
+    /// keep what that does to the leg ([`FootLocks::hand_back`]). At
+    /// `finishing` (weight 0) no new lock is set.
     #[inline]
-    #[allow(clippy::too_many_arguments, clippy::type_complexity)]
+    #[allow(clippy::too_many_arguments)]
     pub(super) fn target_held(
         &self,
         leg: usize,
@@ -145,7 +145,7 @@ impl Feet {
         let Some((ci, w, since)) = self.contact_at(leg, phase) else {
             // in the swing: the lock of the contact it lifted from, if held,
             // is handed back; otherwise the foot is the pose's already
-            if let (Some((ci, s, u)), Some((_, since, _))) = (self.swing_at(leg, phase), self.last_started(leg, phase))
+            if let (Some((ci, u)), Some((_, since, _))) = (self.swing_at(leg, phase), self.last_started(leg, phase))
                 && let Some(h) = locks.held[leg]
                 && h.lap == self.lap(time, since, ci, leg)
                 && !self.swing_wraps(leg, ci, phase)
@@ -155,7 +155,7 @@ impl Feet {
                 }
                 if h.contact == ci as u32 {
                     // (the lock goes on with the walk's ankle for this frame, as in the contact)
-                    return (0.0, Vec3::ZERO, Swing::Fresh(self.lock_at(leg, phase) + h.offset, 1.0 - s));
+                    return (0.0, Vec3::ZERO, Swing::Fresh(self.lock_at(leg, phase) + h.offset));
                 }
             }
             locks.held[leg] = None;

@@ -213,12 +213,6 @@ pub struct Feet {
     /// thigh's, calf's and foot's turns on the pose's) and the pelvis' extra
     /// drop then: handed back over the swing after it. Empty without.
     lift_turns: Vec<Vec<Vec<LiftTurns>>>,
-    /// Per leg and contact, the walk's progress through the swing after it,
-    /// from the contact's end to the next one's start at the cycle's
-    /// samples: the share of the swing's ground the walk's foot has covered
-    /// (0 at lift-off, 1 as it lands). The lock is handed back by it, so the
-    /// foot catches up where the walk's own foot moves fastest.
-    progress: Vec<Vec<Vec<f32>>>,
     /// With [`Feet::with_footing`]: per pose, its smoothed pelvis drop over
     /// one cycle at `config.rate` (see `drop_curves`). Empty without.
     drops: Vec<Vec<f32>>,
@@ -356,10 +350,11 @@ impl Feet {
     }
 
     /// Where `leg` swings at `phase` (not in a contact), with a footing: the
-    /// contact it lifted from, how far through the swing it is (the walk's
-    /// foot's share of the swing's ground) and its share of the swing's time.
+    /// contact it lifted from and its share of the swing's time (by the time
+    /// into the swing, not the cycle's samples: the phase just before a
+    /// contact's start reads the swing's end).
     #[inline]
-    fn swing_at(&self, leg: usize, phase: f32) -> Option<(usize, f32, f32)> {
+    fn swing_at(&self, leg: usize, phase: f32) -> Option<(usize, f32)> {
         if !self.hands_back_in_swing() {
             return None;
         }
@@ -367,17 +362,11 @@ impl Feet {
         if since <= len {
             return None;
         }
-        // (by the time into the swing, not the cycle's samples: the phase
-        // just before a contact's start reads the swing's end)
         let cs = &self.contacts[leg];
         let next = &cs[(ci + 1) % cs.len()];
         let swing = (next.start - cs[ci].end).rem_euclid(self.cycle);
         let swing = if swing <= 0.0 { self.cycle - len } else { swing };
-        let p = &self.progress[leg][ci];
-        let u = ((since - len) / swing).clamp(0.0, 1.0);
-        let x = u * (p.len() - 1) as f32;
-        let k = (x as usize).min(p.len() - 2);
-        Some((ci, (p[k] + (p[k + 1] - p[k]) * (x - k as f32)).clamp(0.0, 1.0), u))
+        Some((ci, ((since - len) / swing).clamp(0.0, 1.0)))
     }
 
     /// Whether `leg`'s swing at `phase`, after contact `ci`, runs round the
@@ -805,9 +794,9 @@ impl Feet {
         // (the caller's locks are written once the pass has succeeded)
         let mut held = locks.as_deref().copied();
         let mut targets = [(0.0f32, Vec3::ZERO); MAX_LEGS];
-        // (a swinging foot's gap to its last lock, handed back over the
-        // swing; or, in the swing's first frame with held locks, where the
-        // lock held it as the contact ended and what is left of the swing)
+        // (what a swinging leg has to hand back from its last lock; or, in
+        // the swing's first frame with held locks, where the lock goes on
+        // holding the foot for that frame)
         let mut swings = [Swing::Free; MAX_LEGS];
         // (where each leg is in its swing, once: the time's share of it)
         let mut swing_time = [None; MAX_LEGS];
@@ -822,9 +811,9 @@ impl Feet {
                 (None, None) => {
                     let t = self.target_at(l, phase, weights);
                     let at = if t.0 <= 0.0 { self.swing_at(l, phase) } else { None };
-                    swing_time[l] = at.map(|(_, _, u)| u);
+                    swing_time[l] = at.map(|(_, u)| u);
                     let swing = match at {
-                        Some((ci, _, u)) if !self.swing_wraps(l, ci, phase) => {
+                        Some((ci, u)) if !self.swing_wraps(l, ci, phase) => {
                             let lt = self.lift_turns_at(l, ci, weights);
                             Swing::Turns(lt.turns, lt.extra, turns_left(u))
                         }
@@ -834,7 +823,7 @@ impl Feet {
                 }
             };
             if callers.is_none() && t.0 <= 0.0 && swing_time[l].is_none() {
-                swing_time[l] = self.swing_at(l, phase).map(|(_, _, u)| u);
+                swing_time[l] = self.swing_at(l, phase).map(|(_, u)| u);
             }
         }
         // the swing's first frame after a held lock: the leg stays on the
@@ -842,7 +831,7 @@ impl Feet {
         // does not jump as it lifts), and what that does to it is handed
         // back over the swing from the next
         for (t, s) in targets.iter_mut().zip(&swings) {
-            if let Swing::Fresh(end, _) = *s {
+            if let Swing::Fresh(end) = *s {
                 *t = (1.0, end);
             }
         }
@@ -894,13 +883,10 @@ impl Feet {
             }
             pose - if cs > 1.0 { sum / cs } else { sum }
         };
-        // and further where a planted leg could not reach its target: the
-        // hip comes down until the leg that needs it most can (by its
-        // contact weight; the other legs can bend)
-        // a swinging foot handed back from its lock goes to the pose's foot
-        // (lowered by the drop, not by the extra below: that only helps
-        // legs reach) moved by the gap left (in the swing's first frame with
-        // held locks, measured: the lock as the contact ended)
+        // a swinging foot coming down (the swing's later half) goes from the
+        // pose's foot (lowered by the drop, not by the extra below: that only
+        // helps legs reach) to the walk's height; one handing back turns is
+        // given its goal from where the turns put it, below
         let mut swing_goals = [None; MAX_LEGS];
         for (l, (leg, &(c, _))) in self.legs.iter().zip(targets).enumerate() {
             if c > 0.0 {
@@ -919,6 +905,9 @@ impl Feet {
             goal.y += (self.lock_at(l, phase).y - pose.y) * (1.0 - swing_middle(u));
             swing_goals[l] = Some((goal, u));
         }
+        // and further where a planted leg could not reach its target: the
+        // hip comes down until the leg that needs it most can (by its
+        // contact weight; the other legs can bend)
         let mut extra = 0.0f32;
         for (l, (leg, &(c, t))) in self.legs.iter().zip(targets).enumerate() {
             // a foot handed back over its swing asks for its goal's reach
