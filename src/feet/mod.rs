@@ -366,7 +366,8 @@ impl Feet {
         let next = &cs[(ci + 1) % cs.len()];
         let swing = (next.start - cs[ci].end).rem_euclid(self.cycle);
         let swing = if swing <= 0.0 { self.cycle - len } else { swing };
-        Some((ci, ((since - len) / swing).clamp(0.0, 1.0)))
+        // (a swing of no length is over)
+        Some((ci, if swing > 0.0 { ((since - len) / swing).clamp(0.0, 1.0) } else { 1.0 }))
     }
 
     /// Whether `leg`'s swing at `phase`, after contact `ci`, runs round the
