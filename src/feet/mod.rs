@@ -959,7 +959,7 @@ impl Feet {
                     for (b, q) in [leg.hip, leg.knee, leg.ankle].into_iter().zip(turns) {
                         // (the caller's rotations may be of any length)
                         let own = normalized(local[b]).unwrap_or(Quat::IDENTITY);
-                        local[b] = (Quat::IDENTITY.slerp(q, h) * own).normalize();
+                        local[b] = (quat_lerp(Quat::IDENTITY, q, h) * own).normalize();
                     }
                     self.compose_leg(l, local, scratch);
                     // (and towards the walk's height before landing, from there)
