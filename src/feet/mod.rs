@@ -895,11 +895,11 @@ impl Feet {
             }
             let Some(u) = swing_time[l] else { continue };
             let pose = scratch[leg.ankle].position - Vec3::Y * drop;
-            // the height: the walk's own near the swing's ends (where the
-            // foot is planted at it), the pose's in its middle; near
-            // lift-off only where a lock held it there
-            // (the turns' leg goes to the walk's height from where they put it)
-            if matches!(swings[l], Swing::Turns(_, _, h) if h > 0.0) || u < 0.5 {
+            // the height: the walk's own near the landing (where the foot is
+            // planted at it), the pose's in the swing's middle (a leg still
+            // handing back turns goes to it from where the turns put it, in
+            // the swing below; this goal is its reach's, for the hip)
+            if u < 0.5 {
                 continue;
             }
             let mut goal = pose;
@@ -915,14 +915,13 @@ impl Feet {
             // near the swing's ends, so the hip does not rise the moment it
             // lifts nor drop the moment it lands (in the air a goal out of
             // reach is reached as far as the leg goes)
-            let (c, t) = match (swing_goals[l], swings[l]) {
+            if let (true, Swing::Turns(_, e, h)) = (c <= 0.0, swings[l]) {
+                extra = extra.max(e * h);
+            }
+            let (c, t) = match swing_goals[l] {
                 _ if c > 0.0 => (c, t),
-                (_, Swing::Turns(_, e, h)) if swing_goals[l].is_none() => {
-                    extra = extra.max(e * h);
-                    continue;
-                }
-                (Some((goal, u)), _) => (1.0 - swing_middle(u), goal),
-                _ => continue,
+                Some((goal, u)) => (1.0 - swing_middle(u), goal),
+                None => continue,
             };
             let hip = scratch[leg.hip].position - Vec3::Y * drop;
             let reach = self.hip_reach(l, scratch);

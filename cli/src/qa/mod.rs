@@ -984,7 +984,7 @@ replaced (by this table's definitions): drift over a contact over 2 cm in
 498 of the 540 cases (up to 140 cm), skate over 0.5 cm in 365; with the
 hand-back over the swing, 36 and 45 (most on 01_03, whose poses turn the
 body off the capture's path: a lock out of reach slides). What it costs:
-the knee's added bend over 5 degrees a frame in 183 cases (147 before),
+the knee's added bend over 5 degrees a frame in 181 cases (147 before),
 its sideways step over 1 cm in 133 (120), lift-off over 1.1 times the
 walk's swing in 244 (217) and over 1.1 times the input's in 144 (1): a
 swing that catches up a lock's gap X over a swing of length D is about
