@@ -21,7 +21,7 @@ impl Feet {
     /// results are products of unit quaternions: unit to a few ulp, so not
     /// normalised again.
     pub(super) fn solve(&self, l: usize, goal: Vec3, foot: Quat, local: &mut [Quat], m: &[ModelTransform]) -> bool {
-        self.solve_held(l, goal, foot, local, m, 1.0)
+        self.solve_landing(l, goal, foot, local, m, 1.0)
     }
 
     /// As [`Feet::solve`] for a leg lifted off the ground from where it is:
@@ -29,25 +29,13 @@ impl Feet {
     /// that starts at nothing starts from the leg as it is (a straight leg
     /// is not pulled in by the soft limit as the lift begins).
     pub(super) fn lift(&self, l: usize, goal: Vec3, foot: Quat, local: &mut [Quat], m: &[ModelTransform]) -> bool {
-        self.solve_held(l, goal, foot, local, m, 0.0)
+        self.solve_landing(l, goal, foot, local, m, 0.0)
     }
 
     /// Between [`Feet::lift`] (`planted` 0) and [`Feet::solve`] (1): a
     /// swinging leg coming down to be planted goes from one to the other
     /// continuously, so its knee does not step as it lands.
     pub(super) fn solve_landing(
-        &self,
-        l: usize,
-        goal: Vec3,
-        foot: Quat,
-        local: &mut [Quat],
-        m: &[ModelTransform],
-        planted: f32,
-    ) -> bool {
-        self.solve_held(l, goal, foot, local, m, planted)
-    }
-
-    fn solve_held(
         &self,
         l: usize,
         goal: Vec3,
