@@ -56,7 +56,11 @@ step "cmake ($build)"
 # (the core at opt-level 1), the profile cargo test builds them with, so
 # nothing of Rust is compiled twice. A release build of the library is what
 # `cmake -DCMAKE_BUILD_TYPE=Release` gives users; the benchmarks measure it.
+# The C and C++ at -O2, not CMake's -O3 for Release: the warnings that need
+# the optimiser (-Wmaybe-uninitialized and the like, -Werror here) come with
+# -O2, and the tests, the demo and the port kits compile in 63 s of CPU, not 79.
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DPOSEWARP_CARGO_TARGET_DIR="$CARGO_TARGET_DIR" \
+  -DCMAKE_C_FLAGS_RELEASE="-O2 -DNDEBUG" -DCMAKE_CXX_FLAGS_RELEASE="-O2 -DNDEBUG" \
   -DPOSEWARP_CARGO_PROFILE=dev -DPOSEWARP_CLI_CARGO_PROFILE=dev >/dev/null
 cmake --build "$build" -j"$(nproc)"
 
@@ -64,12 +68,12 @@ step "C and C++ tests under ASan + UBSan (build-asan)"
 # (the library the build above made: nothing of Rust is built again)
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DPOSEWARP_SANITIZE=ON -DPOSEWARP_BUILD_DEMO=OFF \
   -DPOSEWARP_BUILD_CLI=OFF -DPOSEWARP_CARGO_PROFILE=dev -DPOSEWARP_CARGO_TARGET_DIR="$CARGO_TARGET_DIR" >/dev/null
-sanitized="c_api c_io cpp_api cpp_hpp cpp_hpp_noexcept header_alone_c port_kit port_kit_noexcept"
-# shellcheck disable=SC2086
-cmake --build build-asan -j"$(nproc)" --target $sanitized
+# every program of posewarp_test() in tests/CMakeLists.txt (the C and C++ API
+# tests, the port kit), built side by side, run by their label
+cmake --build build-asan -j"$(nproc)" --target posewarp_api_tests
 # grep reads all of ldd's output: with -q it may exit first and, under pipefail, fail the pipeline
 ldd build-asan/tests/c_api | grep libasan >/dev/null || { echo "posewarp: the sanitizer build is not linked with ASan" >&2; exit 1; }
-(cd build-asan && ctest --output-on-failure -R "^(${sanitized// /|})\$")
+(cd build-asan && ctest --output-on-failure --no-tests=error -j"$(nproc)" -L '^api$')
 
 step "ctest"
 (cd "$build" && ctest --output-on-failure -j"$(nproc)")

@@ -10,7 +10,11 @@ endif()
 
 # One C or C++ test program: posewarp_test(NAME SOURCES src... [OPTIONS flag...]
 # [ARGS arg...]) builds it with the warnings above (C11 or C++17 by the first
-# source's extension), links posewarp::posewarp and registers it with ctest.
+# source's extension), links posewarp::posewarp and registers it with ctest,
+# labelled `api`. The test script builds and runs them all again under the
+# sanitizers: `posewarp_api_tests` builds them side by side (make builds the
+# targets named on one command line one after another) and `ctest -L api` runs them.
+add_custom_target(posewarp_api_tests)
 function(posewarp_test name)
   cmake_parse_arguments(PARSE_ARGV 1 T "" "" "SOURCES;OPTIONS;ARGS")
   add_executable(${name} ${T_SOURCES})
@@ -23,6 +27,8 @@ function(posewarp_test name)
   target_compile_options(${name} PRIVATE ${POSEWARP_WARNINGS} ${T_OPTIONS})
   target_link_libraries(${name} PRIVATE posewarp::posewarp)
   add_test(NAME ${name} COMMAND ${name} ${T_ARGS})
+  set_tests_properties(${name} PROPERTIES LABELS api)
+  add_dependencies(posewarp_api_tests ${name})
 endfunction()
 
 # Each header compiles on its own, as C11 and as C++17.
@@ -124,7 +130,7 @@ add_test(NAME no_io_build
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/no_io
     "-DLIBS=${POSEWARP_NATIVE_LIBS}"
     -P ${CMAKE_CURRENT_SOURCE_DIR}/no_io.cmake)
-# (in the no-io profile's directory: it runs beside cargo_test)
+# (in the no-io profile's directory: it builds beside cargo_build)
 set_tests_properties(no_io_build PROPERTIES TIMEOUT 900)
 
 # The demo, headless, every view (see tests/demo.cmake).
@@ -170,11 +176,29 @@ add_test(NAME native_libs
     "-DEXPECTED=${POSEWARP_NATIVE_LIBS}"
     -P ${CMAKE_CURRENT_SOURCE_DIR}/native_libs.cmake)
 
-# The whole cargo suite: unit, integration, header and doc tests.
-add_test(NAME cargo_test
-  COMMAND ${CMAKE_COMMAND} -E env CARGO_TARGET_DIR=${POSEWARP_CARGO_TARGET_DIR}
-          ${CARGO} test --workspace --manifest-path ${PROJECT_SOURCE_DIR}/Cargo.toml)
-# The two longest first (ctest starts tests of higher COST first): with -j2
-# they run side by side and the short ones fill in after the demo.
-set_tests_properties(cargo_test PROPERTIES TIMEOUT 1200 COST 1000)
+# The whole cargo suite: unit, integration, header and doc tests. One ctest
+# builds every test target (cargo releases its lock once the build is done);
+# the targets then run as ctests of their own, side by side with the rest:
+# run one after another by a single `cargo test` they left a core idle for
+# about a third of the run. Every command keeps --workspace, so features
+# unify as in every other cargo step and nothing is built again.
+set(POSEWARP_CARGO_TEST ${CMAKE_COMMAND} -E env CARGO_TARGET_DIR=${POSEWARP_CARGO_TARGET_DIR}
+    ${CARGO} test --workspace --manifest-path ${PROJECT_SOURCE_DIR}/Cargo.toml)
+add_test(NAME cargo_build COMMAND ${POSEWARP_CARGO_TEST} --no-run)
+# The integration test targets; cargo_targets fails when a target is missing here.
+set(POSEWARP_CARGO_TEST_TARGETS suite limits no_panic threads ffi_table header held robustness cli)
+foreach(target IN LISTS POSEWARP_CARGO_TEST_TARGETS)
+  add_test(NAME cargo_${target} COMMAND ${POSEWARP_CARGO_TEST} --test ${target})
+endforeach()
+add_test(NAME cargo_unit COMMAND ${POSEWARP_CARGO_TEST} --lib --bins)
+add_test(NAME cargo_doc COMMAND ${POSEWARP_CARGO_TEST} --doc)
+add_test(NAME cargo_targets
+  COMMAND ${CMAKE_COMMAND} -DCARGO=${CARGO} -DMANIFEST=${PROJECT_SOURCE_DIR}/Cargo.toml
+          "-DREGISTERED=${POSEWARP_CARGO_TEST_TARGETS}" -P ${CMAKE_CURRENT_SOURCE_DIR}/cargo_targets.cmake)
+list(TRANSFORM POSEWARP_CARGO_TEST_TARGETS PREPEND cargo_ OUTPUT_VARIABLE _cargo_runs)
+set_tests_properties(${_cargo_runs} cargo_unit cargo_doc PROPERTIES FIXTURES_REQUIRED cargo TIMEOUT 900)
+# The build first, beside the demo (ctest starts tests of higher COST first);
+# the suite, the longest run, as soon as the build is done.
+set_tests_properties(cargo_build PROPERTIES FIXTURES_SETUP cargo TIMEOUT 1200 COST 1000)
+set_tests_properties(cargo_suite PROPERTIES COST 950)
 set_tests_properties(installed_consumer native_libs PROPERTIES TIMEOUT 900)
