@@ -347,55 +347,52 @@ fn low_pass_band_pass_and_band_sum_match() {
 /// Random clips with a few bones and keys: legacy mode equals the original.
 mod random {
     use super::*;
-    use proptest::prelude::*;
 
-    fn clip_strategy() -> impl Strategy<Value = Clip> {
-        (1usize..5, 2usize..7).prop_flat_map(|(bones, keys)| {
-            proptest::collection::vec(
-                proptest::collection::vec((-1.2f32..1.2, -1.2f32..1.2, -1.2f32..1.2), keys),
-                bones,
-            )
-            .prop_map(move |angles| {
-                let tracks = angles
-                    .into_iter()
-                    .map(|k| posewarp::Track {
-                        rotations: k
-                            .into_iter()
-                            .enumerate()
-                            .map(|(i, (h, p, b))| posewarp::RotationKey {
-                                time: i as f32 * 0.37,
-                                rotation: posewarp::euler::to_quat(posewarp::Euler::new(h, p, b)),
-                            })
-                            .collect(),
-                        positions: vec![],
+    /// 1-4 bones of 2-6 keys 0.37 s apart, each angle in +-1.2 rad.
+    fn clip(rng: &mut Rng) -> Clip {
+        let bones = 1 + (rng.next_u64() % 4) as usize;
+        let keys = 2 + (rng.next_u64() % 5) as usize;
+        let tracks = (0..bones)
+            .map(|_| posewarp::Track {
+                rotations: (0..keys)
+                    .map(|i| {
+                        let mut angle = || rng.range(-1.2, 1.2);
+                        let (h, p, b) = (angle(), angle(), angle());
+                        posewarp::RotationKey {
+                            time: i as f32 * 0.37,
+                            rotation: posewarp::euler::to_quat(posewarp::Euler::new(h, p, b)),
+                        }
                     })
-                    .collect();
-                Clip::new(tracks).unwrap()
+                    .collect(),
+                positions: vec![],
             })
-        })
+            .collect();
+        Clip::new(tracks).unwrap()
     }
 
-    proptest! {
-        #![proptest_config(ProptestConfig {
-            cases: 48,
-            rng_seed: proptest::test_runner::RngSeed::Fixed(0x5EDE_8B16),
-            failure_persistence: None,
-            ..ProptestConfig::default()
-        })]
-        #[test]
-        fn legacy_equals_the_original_on_random_clips(walk in clip_strategy(), seed in 0u64..1000) {
-            let mut rng = Rng(seed + 1);
+    #[test]
+    fn legacy_equals_the_original_on_random_clips() {
+        let mut rng = Rng(0x5EDE_8B16);
+        for case in 0..48 {
+            let walk = clip(&mut rng);
             let pose = Clip::pose(&(0..walk.bone_count()).map(|_| rng.quat()).collect::<Vec<_>>()).unwrap();
+            // (shown only when the case fails)
+            eprintln!("case {case}: walk {walk:?}, pose {pose:?}");
             let o = orig::run_init(&clip_data(&walk), &clip_data(&pose), &[], &[]).unwrap();
             let bank = SampleBank::sample_in(&walk, SampleWindow::default(), Mode::Legacy).unwrap();
             same_signals(&legacy::signals(&bank, Conversion::AnimToEulers), &o.source_euler, "random: eulers");
-            let w = Warping::new_in(&walk, &pose, WarpConfig { smoothing: 1, ..Default::default() }, Mode::Legacy).unwrap();
+            let w =
+                Warping::new_in(&walk, &pose, WarpConfig { smoothing: 1, ..Default::default() }, Mode::Legacy).unwrap();
             same_signals(w.result().signals(), &o.one_pass_euler, "random: result");
             let f = orig::run_filter(&clip_data(&walk)).unwrap();
             let m = MorphData::from_clip_in(&walk, SampleWindow::default(), Mode::Legacy).unwrap();
             let per = f.bones * f.samples * 3;
             for k in 0..f.bands {
-                same_signals(&m.filter_bank().unwrap().low_pass_signals(k).unwrap(), &f.low_pass[k * per..(k + 1) * per], "random: low pass");
+                same_signals(
+                    &m.filter_bank().unwrap().low_pass_signals(k).unwrap(),
+                    &f.low_pass[k * per..(k + 1) * per],
+                    "random: low pass",
+                );
             }
         }
     }

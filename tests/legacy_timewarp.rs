@@ -11,7 +11,6 @@ use posewarp::legacy::sederberg::{self, Point};
 use posewarp::timewarp::WorkParams;
 use posewarp::{Channel, Error, Mode, MorphData, SampleWindow, Signals, builtin};
 use posewarp_legacy as orig;
-use proptest::prelude::*;
 
 /// Within 1e-5, relative where values are large.
 fn close(a: f32, b: f32) -> bool {
@@ -134,27 +133,47 @@ fn right_angle_turns_match() {
     }
 }
 
-fn signal(n: usize) -> impl Strategy<Value = Vec<f32>> {
-    prop_oneof![
-        proptest::collection::vec(-2.0f32..2.0, n),
-        // smooth: a few harmonics
-        (0.01f32..1.5, 1.0f32..9.0, 0.0f32..6.3, -1.0f32..1.0)
-            .prop_map(move |(a, f, p, o)| { (0..n).map(|i| a * (i as f32 / 15.0 * f + p).sin() + o).collect() }),
-    ]
+/// `n` samples: uniform in +-2, or a sine (amplitude 0.01-1.5, 1-9 rad a
+/// second at 15 Hz, any phase, offset +-1); a tenth all zero (a flat signal
+/// against anything was a failure once).
+fn signal(rng: &mut common::Rng, n: usize) -> Vec<f32> {
+    match rng.next_u64() % 10 {
+        0 => vec![0.0; n],
+        1..=4 => (0..n).map(|_| rng.range(-2.0, 2.0)).collect(),
+        _ => {
+            let (a, f, p, o) = (rng.range(0.01, 1.5), rng.range(1.0, 9.0), rng.range(0.0, 6.3), rng.range(-1.0, 1.0));
+            (0..n).map(|i| a * (i as f32 / 15.0 * f + p).sin() + o).collect()
+        }
+    }
 }
 
-proptest! {
-    #![proptest_config(ProptestConfig { cases: 96, ..ProptestConfig::default() })]
-    #[test]
-    fn random_signals_match(n in 3usize..40, a in signal(40), b in signal(40), start in 0.0f32..3.0) {
+#[test]
+fn random_signals_match() {
+    // the case proptest once shrank a failure to: two flat signals of 3 samples from 0 s
+    let t = times(3, 0.0, 15.0);
+    same_grid(&points(&t, &[0.0; 3]), &points(&t, &[0.0; 3]), "flat");
+    let mut rng = common::Rng(0x5EDE_51C5);
+    for case in 0..96 {
+        let n = 3 + (rng.next_u64() % 37) as usize;
+        let (a, b, start) = (signal(&mut rng, n), signal(&mut rng, n), rng.range(0.0, 3.0));
+        // (shown only when the case fails)
+        eprintln!("case {case}: n {n}, start {start}, a {a:?}, b {b:?}");
         let t = times(n, start, 15.0);
-        same_grid(&points(&t, &a[..n]), &points(&t, &b[..n]), "random");
+        same_grid(&points(&t, &a), &points(&t, &b), "random");
     }
+}
 
-    #[test]
-    fn random_grids_of_unequal_sides_match(n in 3usize..20, m in 3usize..20, a in signal(20), b in signal(20)) {
+#[test]
+fn random_grids_of_unequal_sides_match() {
+    let t = times(3, 2.0, 15.0);
+    same_grid(&points(&t, &[0.0; 3]), &points(&t, &[0.0; 3]), "flat, unequal");
+    let mut rng = common::Rng(0x5EDE_6A1D);
+    for case in 0..96 {
+        let (n, m) = (3 + (rng.next_u64() % 17) as usize, 3 + (rng.next_u64() % 17) as usize);
+        let (a, b) = (signal(&mut rng, n), signal(&mut rng, m));
+        eprintln!("case {case}: a {a:?}, b {b:?}");
         let (ta, tb) = (times(n, 2.0, 15.0), times(m, 2.0, 15.0));
-        same_grid(&points(&ta, &a[..n]), &points(&tb, &b[..m]), "unequal");
+        same_grid(&points(&ta, &a), &points(&tb, &b), "unequal");
     }
 }
 

@@ -8,13 +8,21 @@ fn main() {
         "cpp/graph.cpp",
         "cpp/bridge.cpp",
     ];
-    cxx_build::bridge("src/lib.rs")
-        .files(files)
-        .include("cpp")
-        .include("cpp/ie")
-        .std("c++17")
-        .flag_if_supported("-w") // the transcription keeps the original's code, warnings and all
-        .compile("posewarp_legacy");
+    // Linting links nothing, so under clippy the C++ is not compiled (this
+    // script, built by clippy's driver, is a unit of its own: the build's run
+    // compiles it).
+    let linting = std::env::var_os("RUSTC_WORKSPACE_WRAPPER")
+        .and_then(|w| std::path::Path::new(&w).file_stem().map(|s| s.to_string_lossy().contains("clippy")))
+        .unwrap_or(false);
+    if !linting {
+        cxx_build::bridge("src/lib.rs")
+            .files(files)
+            .include("cpp")
+            .include("cpp/ie")
+            .std("c++17")
+            .flag_if_supported("-w") // the transcription keeps the original's code, warnings and all
+            .compile("posewarp_legacy");
+    }
     for f in files.iter().chain(&[
         "cpp/ie/ie.h",
         "cpp/common.h",
