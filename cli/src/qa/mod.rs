@@ -214,8 +214,14 @@ fn corpus() -> Result<Vec<Entry>, CliError> {
                 "{e} (the corpus needs Debian's assimp-testmodels: apt-get install assimp-testmodels)"
             ))
         })?;
-        // the captures at 30 Hz keep the corpus quick; their own rates are variants below
-        let short = if b.clip.duration() > 12.0 { b.clip.range(0.0, 12.0).map_err(lib)? } else { b.clip };
+        // CMU's BVH conversions open with the skeleton's rest pose (the root
+        // unturned, every joint at zero but the thighs' 17 degrees), a frame
+        // the performer is not in: the walk an engine loops starts at the
+        // motion's first frame, so the corpus does too (in the step out of
+        // it every joint moves at once: 01_03's hips turn 100 degrees)
+        let first = if name.starts_with("01_") { b.frame_time } else { 0.0 };
+        // the first 12 s keep the corpus quick
+        let short = b.clip.range(first, first + 12.0).map_err(lib)?;
         bases.push((name, b.skeleton, short));
     }
     let mut out = Vec::new();
@@ -853,7 +859,8 @@ non-unit output or additive off the layer fails it). One machine-independent run
 counts and angles, the same on every machine for a seed.
 
 The corpus: the built-in walk and run and CMU 01_01, 01_03 and Boxing_Toes
-(their first 12 s), each as is, with the root yawed 90 degrees, with every
+(their first 12 s; 01_01's and 01_03's from their second frame, the first
+being the skeleton's rest pose), each as is, with the root yawed 90 degrees, with every
 track yawed 40 degrees, resampled to 23, 24, 30, 60 and 120 Hz, and with
 tracks keyed at different times. Per clip, a seeded generator draws the
 poses (the built-in ones where the skeleton is the built-in one, 12
@@ -994,6 +1001,25 @@ a contact landed on; the stateless pass (`Feet::apply_weights`) moves it
 with each pose's footing at the frame's weights, and hands back the
 footing's prediction of the turns (exact at one pose's full weight only).
 At weight 0 the held pass finishes the locks it holds before it is off.
+
+CMU 01_01 and 01_03 open with the skeleton's rest pose (the root unturned,
+every joint at zero but the thighs'), a frame the performer is not in, and
+step out of it in a 120th of a second (01_03's hips turn 100 degrees):
+since 2026-12-25 the corpus takes them from their second frame, as an
+engine would loop them. The counts above are before; over the same seed
+after, cases past issue #25's bounds: knee sideways 133 -> 121, knee bend
+181 -> 177, skate 45 -> 36, drift 36 -> 31, lift-off against the walk's
+swing 244 -> 249 and the input's 144 -> 145 (the poses drawn from the
+clips move by a frame, so cases differ throughout; 49 of the 133 knee
+cases had been the step out of the rest pose). The layer's table moved
+too (no spike before or after): its fastest joint fell from 3,186 to
+1,703 units a second (that step), and the two forms' largest gap went
+from 1.61 to 1.69 rad (other poses). Still over 1 cm a frame:
+01_03's swinging legs folded by the lock's hand-back, whose plane turns
+as the input's knee swings across, and the crouch extrapolated to weight
+2, which folds the built-in leg to 179 degrees: the hip and ankle nearly
+meet and the line the knee's step is measured from turns freely (its
+39.8 cm is that line's, not a knee's).
 
 Before the lift of 2026-12-20 the same corpus (12 cases a clip) had feet
 below the ground in 494 of its 540 feet cases, by up to 81 cm (the pelvis
