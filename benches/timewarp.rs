@@ -1,17 +1,19 @@
 //! Time-warp figures (printed, never asserted): the thesis's configuration,
 //! 35 bones x 3 channels of 61 x 61 grids (4 s at 15 Hz).
 //!
-//! `side_by_side` times, in one run and on the same input, the transcription
-//! of the original's `CSederberg` (C++, tests/legacy), the library's legacy
-//! mode (the same arithmetic in Rust) and the default mode, and prints the
-//! medians with their ratios. Criterion then measures each on its own.
+//! Times, in one run and on the same input, the transcription of the
+//! original's `CSederberg` (C++, tests/legacy: the peer), the library's
+//! legacy mode (the same arithmetic in Rust), the default mode, and a floor:
+//! a plain dynamic time warp over the same grids (one cost a node, the
+//! cheapest of three predecessors, no stretching or bending terms, no path
+//! read back), the least a warp over these grids does. Prints medians and
+//! their ratios.
 
 mod common;
 
 use std::time::{Duration, Instant};
 
 use common::clip35;
-use criterion::{Criterion, criterion_group, criterion_main};
 use posewarp::compose::warp_signals_in;
 use posewarp::timewarp::{WorkParams, warp, warp_signals};
 use posewarp::{Mode, MorphData, SampleWindow, Signals, builtin};
@@ -62,59 +64,88 @@ fn median(runs: usize, mut f: impl FnMut()) -> Duration {
     v[runs / 2]
 }
 
-fn side_by_side(_: &mut Criterion) {
+/// The floor: a plain DTW over the grid of `a` against `b` (one absolute
+/// difference a node, the cheapest of three predecessors), in `row`; returns
+/// the last node's cost.
+fn dtw(a: &[f32], b: &[f32], row: &mut Vec<f32>) -> f32 {
+    row.clear();
+    row.resize(b.len() + 1, f32::INFINITY);
+    row[0] = 0.0;
+    for &x in a {
+        let mut diag = row[0];
+        row[0] = f32::INFINITY;
+        for (j, &y) in b.iter().enumerate() {
+            let up = row[j + 1];
+            let best = diag.min(up).min(row[j]);
+            diag = up;
+            row[j + 1] = (x - y).abs() + best;
+        }
+    }
+    row[b.len()]
+}
+
+fn main() {
     let x = input();
     let p = WorkParams::default();
+    let (walk, run) = (x.walk.signals(), x.run.signals());
+    let channels = [posewarp::Channel::Pitch, posewarp::Channel::Heading, posewarp::Channel::Bank];
+    let mut row = Vec::new();
     // the run warped against the walk: CSederberg(a = run, b = walk), down = run
     let transcription = median(5, || {
         black_box(orig::run_sederberg(&x.run_bank, &x.walk_bank).expect("the transcription runs on this input"));
     });
     let legacy = median(5, || {
-        black_box(warp_signals_in(x.run.signals(), x.walk.signals(), &p, Mode::Legacy).unwrap());
+        black_box(warp_signals_in(run, walk, &p, Mode::Legacy).unwrap());
     });
     let default = median(21, || {
-        black_box(warp_signals(x.walk.signals(), x.run.signals(), &p).unwrap());
+        black_box(warp_signals(walk, run, &p).unwrap());
+    });
+    let floor = median(21, || {
+        for bone in 0..walk.bone_count() {
+            for c in channels {
+                black_box(dtw(black_box(walk.channel(bone, c)), run.channel(bone, c), &mut row));
+            }
+        }
+    });
+    let one = median(201, || {
+        black_box(
+            warp(
+                black_box(run.channel(13, posewarp::Channel::Pitch)),
+                walk.channel(13, posewarp::Channel::Pitch),
+                1.0 / 15.0,
+                &p,
+            )
+            .unwrap(),
+        );
+    });
+    let one_floor = median(201, || {
+        black_box(dtw(
+            black_box(run.channel(13, posewarp::Channel::Pitch)),
+            walk.channel(13, posewarp::Channel::Pitch),
+            &mut row,
+        ));
     });
     let ms = |d: Duration| d.as_secs_f64() * 1e3;
+    let r = |a: Duration, b: Duration| a.as_secs_f64() / b.as_secs_f64();
     println!("\ntime warp, 35 bones x 3 channels, 61 x 61 grids (median of runs, one process):");
     println!(
         "  transcription (C++ CSederberg) {:>9.3} ms   {:>6.1} x default",
         ms(transcription),
-        ms(transcription) / ms(default)
+        r(transcription, default)
     );
-    println!("  legacy mode (Rust)             {:>9.3} ms   {:>6.1} x default", ms(legacy), ms(legacy) / ms(default));
-    println!("  default mode (exact DP)        {:>9.3} ms   {:>6.1} x default", ms(default), 1.0);
-    println!("  transcription / legacy: {:.1}\n", ms(transcription) / ms(legacy));
+    println!("  legacy mode (Rust)             {:>9.3} ms   {:>6.1} x default", ms(legacy), r(legacy, default));
+    println!(
+        "  default mode (exact DP)        {:>9.3} ms   {:>6.1} x default   {:>5.2} x floor",
+        ms(default),
+        1.0,
+        r(default, floor)
+    );
+    println!("  floor (plain DTW, same grids)  {:>9.3} ms", ms(floor));
+    println!("  transcription / legacy: {:.1}", r(transcription, legacy));
+    println!(
+        "one 61 x 61 grid: default {:.1} µs, floor {:.1} µs, {:.2}x (the character's 105 grids go eight at a time)\n",
+        one.as_secs_f64() * 1e6,
+        one_floor.as_secs_f64() * 1e6,
+        r(one, one_floor)
+    );
 }
-
-fn timewarp(c: &mut Criterion) {
-    let x = input();
-    let p = WorkParams::default();
-    let mut g = c.benchmark_group("timewarp");
-    g.sample_size(20);
-    g.bench_function("one_61x61_grid", |bch| {
-        bch.iter(|| {
-            warp(
-                black_box(x.run.signals().channel(13, posewarp::Channel::Pitch)),
-                x.walk.signals().channel(13, posewarp::Channel::Pitch),
-                1.0 / 15.0,
-                &p,
-            )
-            .unwrap()
-        })
-    });
-    g.bench_function("character_35_bones_x_3_channels_61x61", |bch| {
-        bch.iter(|| warp_signals(black_box(x.walk.signals()), x.run.signals(), &p).unwrap())
-    });
-    g.bench_function("legacy_character_35x3", |bch| {
-        bch.iter(|| warp_signals_in(black_box(x.run.signals()), x.walk.signals(), &p, Mode::Legacy).unwrap())
-    });
-    g.sample_size(10);
-    g.bench_function("transcription_character_35x3", |bch| {
-        bch.iter(|| orig::run_sederberg(black_box(&x.run_bank), &x.walk_bank).unwrap())
-    });
-    g.finish();
-}
-
-criterion_group!(benches, side_by_side, timewarp);
-criterion_main!(benches);

@@ -1,4 +1,4 @@
-//! Shared by the benches that print ratios measured side by side (no criterion).
+//! Shared by the benches: each prints ratios measured side by side in one run.
 
 use std::time::Instant;
 
