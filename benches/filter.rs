@@ -14,12 +14,15 @@
 //!   more work than ours).
 
 mod common;
+#[path = "../tests/common/legacy_clip.rs"]
+mod legacy_clip;
 #[path = "common/timing.rs"]
 mod timing;
 
 use std::hint::black_box;
 
 use common::clip35;
+use legacy_clip::clip_data;
 use posewarp::filter::{EdgeRule, FilterBank};
 use posewarp::{Clip, Mode, MorphData, SampleWindow, Signals, builtin};
 use posewarp_legacy as orig;
@@ -55,30 +58,6 @@ fn floor(s: &Signals, bands: usize, gains: &[f32], low: &mut [f32], pad: &mut Ve
         for ((o, a), b) in out.iter_mut().zip(&low[k * per..(k + 1) * per]).zip(&low[(k + 1) * per..]) {
             *o += gains[k] * (a - b);
         }
-    }
-}
-
-/// `c` as the transcription reads a clip (rotation keys only).
-fn clip_data(c: &Clip) -> orig::ClipData {
-    orig::ClipData {
-        tracks: c
-            .tracks()
-            .iter()
-            .map(|t| orig::Track {
-                rotations: t
-                    .rotations
-                    .iter()
-                    .map(|k| orig::RotKey {
-                        time: k.time,
-                        x: k.rotation.x,
-                        y: k.rotation.y,
-                        z: k.rotation.z,
-                        w: k.rotation.w,
-                    })
-                    .collect(),
-                positions: vec![],
-            })
-            .collect(),
     }
 }
 

@@ -14,6 +14,8 @@
 //!   the three-LERP floor.
 
 mod common;
+#[path = "../tests/common/legacy_clip.rs"]
+mod legacy_clip;
 #[path = "common/timing.rs"]
 mod timing;
 
@@ -21,6 +23,7 @@ use std::hint::black_box;
 
 use common::clip35;
 use glam::Quat;
+use legacy_clip::clip_data;
 use posewarp::{Clip, SampleWindow, Source, WarpConfig, Warping, builtin};
 use posewarp_legacy as orig;
 use timing::time;
@@ -29,34 +32,6 @@ use timing::time;
 fn clip35_and_pose() -> (Clip, Clip) {
     let pose = Clip::pose(&(0..35).map(|i| Quat::from_rotation_x(0.02 * i as f32)).collect::<Vec<_>>()).unwrap();
     (clip35(&builtin::walk()), pose)
-}
-
-/// `c` as the transcription reads a clip.
-fn clip_data(c: &Clip) -> orig::ClipData {
-    orig::ClipData {
-        tracks: c
-            .tracks()
-            .iter()
-            .map(|t| orig::Track {
-                rotations: t
-                    .rotations
-                    .iter()
-                    .map(|k| orig::RotKey {
-                        time: k.time,
-                        x: k.rotation.x,
-                        y: k.rotation.y,
-                        z: k.rotation.z,
-                        w: k.rotation.w,
-                    })
-                    .collect(),
-                positions: t
-                    .positions
-                    .iter()
-                    .map(|k| orig::PosKey { time: k.time, x: k.position.x, y: k.position.y, z: k.position.z })
-                    .collect(),
-            })
-            .collect(),
-    }
 }
 
 #[inline(always)]

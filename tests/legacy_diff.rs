@@ -5,6 +5,7 @@
 use crate::common;
 use crate::data;
 
+use common::legacy_clip::clip_data;
 use common::{Rng, angle_between};
 use glam::Quat;
 use posewarp::filter::{EdgeRule, FilterBank};
@@ -13,33 +14,6 @@ use posewarp::{
     Channel, Clip, Error, Mode, MorphData, SampleBank, SampleWindow, Signals, Source, WarpConfig, Warping, builtin,
 };
 use posewarp_legacy as orig;
-
-fn clip_data(c: &Clip) -> orig::ClipData {
-    orig::ClipData {
-        tracks: c
-            .tracks()
-            .iter()
-            .map(|t| orig::Track {
-                rotations: t
-                    .rotations
-                    .iter()
-                    .map(|k| orig::RotKey {
-                        time: k.time,
-                        x: k.rotation.x,
-                        y: k.rotation.y,
-                        z: k.rotation.z,
-                        w: k.rotation.w,
-                    })
-                    .collect(),
-                positions: t
-                    .positions
-                    .iter()
-                    .map(|k| orig::PosKey { time: k.time, x: k.position.x, y: k.position.y, z: k.position.z })
-                    .collect(),
-            })
-            .collect(),
-    }
-}
 
 fn q(k: &orig::RotKey) -> Quat {
     Quat::from_xyzw(k.x, k.y, k.z, k.w)

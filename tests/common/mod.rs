@@ -4,6 +4,7 @@
 use glam::Quat;
 
 pub mod blender;
+pub mod legacy_clip;
 pub mod threejs;
 
 /// Angle between two rotations in radians, sign of the quaternions ignored.
