@@ -9,39 +9,20 @@
 //! - (c) an ozz-style runtime: walk keys sampled with a per-character cursor,
 //!   an additive delta multiplied in, one LERP by the weight.
 
+#[path = "common/floors.rs"]
+mod floors;
 #[path = "common/timing.rs"]
 mod timing;
 
 use std::hint::black_box;
 
+use floors::{nlerp, table};
 use glam::Quat;
 use posewarp::layer::{Form, Layer, LayerConfig, LiveWalk};
 use posewarp::{Clip, Source, WarpConfig, Warping, builtin};
 use timing::time;
 
 const BONES: usize = 21;
-
-#[inline(always)]
-fn nlerp(a: Quat, b: Quat, f: f32) -> Quat {
-    (a + (b - a) * f).normalize()
-}
-
-/// A sample-major table of `clip`'s rotations at `n` samples over one cycle, sign-aligned.
-fn table(mut rot: impl FnMut(usize, f32) -> Quat, d: f32, n: usize) -> Vec<Quat> {
-    let mut t = vec![Quat::IDENTITY; n * BONES];
-    for b in 0..BONES {
-        let mut prev = Quat::IDENTITY;
-        for k in 0..n {
-            let mut q = rot(b, d * k as f32 / (n - 1) as f32);
-            if k > 0 && q.dot(prev) < 0.0 {
-                q = -q;
-            }
-            t[k * BONES + b] = q;
-            prev = q;
-        }
-    }
-    t
-}
 
 fn main() {
     let walk = builtin::walk();
@@ -55,16 +36,12 @@ fn main() {
 
     // the floors' tables: 61 samples per cycle, sample-major
     let n = 61;
-    let wt = table(|b, t| walk.rotation(b, t).unwrap(), d, n);
+    let wt = table(BONES, 0.0, d, n, |b, t| walk.rotation(b, t).unwrap());
     let mut full = vec![Quat::IDENTITY; BONES];
-    let warped = table(
-        |b, t| {
-            euler.evaluate(t, &[1.0], None, &mut full).unwrap();
-            full[b]
-        },
-        d,
-        n,
-    );
+    let warped = table(BONES, 0.0, d, n, |b, t| {
+        euler.evaluate(t, &[1.0], None, &mut full).unwrap();
+        full[b]
+    });
     // the warp's table in the walk table's hemisphere, sample by sample, so
     // the blend needs no sign test (the least work)
     let warped_aligned: Vec<Quat> =

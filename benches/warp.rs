@@ -14,6 +14,8 @@
 //!   the three-LERP floor.
 
 mod common;
+#[path = "common/floors.rs"]
+mod floors;
 #[path = "../tests/common/legacy_clip.rs"]
 mod legacy_clip;
 #[path = "common/timing.rs"]
@@ -22,6 +24,7 @@ mod timing;
 use std::hint::black_box;
 
 use common::clip35;
+use floors::{nlerp, table};
 use glam::Quat;
 use legacy_clip::clip_data;
 use posewarp::{Clip, SampleWindow, Source, WarpConfig, Warping, builtin};
@@ -32,29 +35,6 @@ use timing::time;
 fn clip35_and_pose() -> (Clip, Clip) {
     let pose = Clip::pose(&(0..35).map(|i| Quat::from_rotation_x(0.02 * i as f32)).collect::<Vec<_>>()).unwrap();
     (clip35(&builtin::walk()), pose)
-}
-
-#[inline(always)]
-fn nlerp(a: Quat, b: Quat, f: f32) -> Quat {
-    (a + (b - a) * f).normalize()
-}
-
-/// A sample-major table of `bones` rotations at `n` samples from `start`
-/// to `end`, each bone's samples in one hemisphere.
-fn table(bones: usize, start: f32, end: f32, n: usize, mut rot: impl FnMut(usize, f32) -> Quat) -> Vec<Quat> {
-    let mut t = vec![Quat::IDENTITY; n * bones];
-    for b in 0..bones {
-        let mut prev = Quat::IDENTITY;
-        for k in 0..n {
-            let mut q = rot(b, start + (end - start) * k as f32 / (n - 1) as f32);
-            if k > 0 && q.dot(prev) < 0.0 {
-                q = -q;
-            }
-            t[k * bones + b] = q;
-            prev = q;
-        }
-    }
-    t
 }
 
 fn main() {
