@@ -190,7 +190,10 @@ set(POSEWARP_CARGO_TEST_TARGETS suite limits no_panic threads ffi_table header h
 foreach(target IN LISTS POSEWARP_CARGO_TEST_TARGETS)
   add_test(NAME cargo_${target} COMMAND ${POSEWARP_CARGO_TEST} --test ${target})
 endforeach()
-add_test(NAME cargo_unit COMMAND ${POSEWARP_CARGO_TEST} --lib --bins)
+# (--lib alone: --bins would build the tool's main.rs as a test, which its
+# Cargo.toml keeps out with test = false; cargo_targets fails if a binary
+# ever has unit tests to run)
+add_test(NAME cargo_unit COMMAND ${POSEWARP_CARGO_TEST} --lib)
 add_test(NAME cargo_doc COMMAND ${POSEWARP_CARGO_TEST} --doc)
 add_test(NAME cargo_targets
   COMMAND ${CMAKE_COMMAND} -DCARGO=${CARGO} -DMANIFEST=${PROJECT_SOURCE_DIR}/Cargo.toml

@@ -1,7 +1,8 @@
 cmake_policy(VERSION 3.19)
 # Fails when the workspace has an integration test target that no ctest runs
-# (tests/CMakeLists.txt lists them in POSEWARP_CARGO_TEST_TARGETS): a test
-# added to Cargo.toml or to a crate's tests/ folder must not go unrun.
+# (tests/CMakeLists.txt lists them in POSEWARP_CARGO_TEST_TARGETS), or a
+# binary with unit tests (cargo_unit runs the libraries'): a test added to
+# Cargo.toml or to a crate's tests/ folder must not go unrun.
 execute_process(COMMAND ${CARGO} metadata --no-deps --format-version 1 --manifest-path ${MANIFEST}
   OUTPUT_VARIABLE json RESULT_VARIABLE rc ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
@@ -18,6 +19,9 @@ foreach(p RANGE ${last_package})
     string(JSON kind GET "${json}" packages ${p} targets ${t} kind 0)
     string(JSON name GET "${json}" packages ${p} targets ${t} name)
     string(JSON test GET "${json}" packages ${p} targets ${t} test)
+    if(kind STREQUAL "bin" AND test)
+      list(APPEND missing "${package}'s binary ${name} (unit tests: cargo_unit runs --lib only)")
+    endif()
     if(kind STREQUAL "test" AND test)
       list(APPEND found ${name})
       if(NOT name IN_LIST REGISTERED)
@@ -28,7 +32,7 @@ foreach(p RANGE ${last_package})
 endforeach()
 if(missing)
   string(REPLACE ";" ", " missing "${missing}")
-  message(FATAL_ERROR "no ctest runs ${missing}: add it to POSEWARP_CARGO_TEST_TARGETS in tests/CMakeLists.txt")
+  message(FATAL_ERROR "no ctest runs ${missing}: add it to tests/CMakeLists.txt (POSEWARP_CARGO_TEST_TARGETS, or cargo_unit's --bins)")
 endif()
 foreach(name IN LISTS REGISTERED)
   if(NOT name IN_LIST found)
