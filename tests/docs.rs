@@ -127,3 +127,32 @@ fn the_built_in_tables_are_what_their_script_writes() {
         "src/builtin/data.rs is not what tools/stickman.py writes: run `python3 tools/stickman.py > src/builtin/data.rs`"
     );
 }
+
+#[test]
+fn the_docs_find_package_the_version_the_package_accepts() {
+    // CMake's config accepts the same major and minor version only
+    // (SameMinorVersion), so a snippet asking for another series fails for
+    // whoever copies it: README.md asked for 0.1 after the 0.2 bump.
+    let version = env!("CARGO_PKG_VERSION");
+    let series = version.rsplit_once('.').map_or(version, |(s, _)| s);
+    let mut seen = 0;
+    let mut docs: Vec<String> = vec!["README.md".into()];
+    for e in std::fs::read_dir(Path::new(env!("CARGO_MANIFEST_DIR")).join("docs")).unwrap() {
+        let name = e.unwrap().file_name().into_string().unwrap();
+        if name.ends_with(".md") {
+            docs.push(format!("docs/{name}"));
+        }
+    }
+    for doc in &docs {
+        let text = read(doc);
+        for (at, _) in text.match_indices("find_package(posewarp ") {
+            let asked = text[at + "find_package(posewarp ".len()..].split([' ', ')']).next().unwrap();
+            if !asked.starts_with(|c: char| c.is_ascii_digit()) {
+                continue; // no version asked: any is accepted
+            }
+            assert_eq!(asked, series, "{doc} asks find_package for posewarp {asked}; the package is {version}");
+            seen += 1;
+        }
+    }
+    assert!(seen >= 2, "the README's and docs/API.md's find_package lines were not found ({seen})");
+}
