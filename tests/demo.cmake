@@ -23,9 +23,11 @@ endif()
 
 file(REMOVE_RECURSE "${WORK_DIR}")
 file(MAKE_DIRECTORY "${WORK_DIR}")
-run_expect(0 out ${prefix} ${DEMO} --headless --frames 24 --pose crouch --out ${WORK_DIR}/frames --dump ${WORK_DIR}/joints.txt)
+# (12 frames at the default size, the others 24 at the small one: the
+# checks are per frame, and a default-size frame costs five small ones)
+run_expect(0 out ${prefix} ${DEMO} --headless --frames 12 --pose crouch --out ${WORK_DIR}/frames --dump ${WORK_DIR}/joints.txt)
 message(STATUS "${out}")
-run_expect(0 out ${CHECK} ${WORK_DIR}/frames ${WORK_DIR}/joints.txt 24 - crouch)
+run_expect(0 out ${CHECK} ${WORK_DIR}/frames ${WORK_DIR}/joints.txt 12 - crouch)
 message(STATUS "${out}")
 
 # a small window, overlaid, with the help shown: the HUD wraps and the help fits inside
