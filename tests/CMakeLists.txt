@@ -53,9 +53,11 @@ posewarp_test(cpp_hpp SOURCES ${POSEWARP_HPP_TESTS})
 posewarp_test(cpp_hpp_noexcept SOURCES ${POSEWARP_HPP_TESTS} OPTIONS -fno-exceptions)
 target_include_directories(cpp_hpp SYSTEM PRIVATE ${GLM_INCLUDE_DIR})
 target_compile_definitions(cpp_hpp PRIVATE POSEWARP_WITH_GLM=1)
-file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/hpp_scratch)
-set_tests_properties(cpp_hpp cpp_hpp_noexcept PROPERTIES
-  ENVIRONMENT "POSEWARP_TEST_SCRATCH=${CMAKE_CURRENT_BINARY_DIR}/hpp_scratch")
+# (a folder each: the two write the same file names, and run side by side)
+foreach(t cpp_hpp cpp_hpp_noexcept)
+  file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/${t}_scratch)
+  set_tests_properties(${t} PROPERTIES ENVIRONMENT "POSEWARP_TEST_SCRATCH=${CMAKE_CURRENT_BINARY_DIR}/${t}_scratch")
+endforeach()
 
 # The port kit (include/posewarp/instinct.hpp): every ieResult path and member,
 # with and without exceptions, the header alone in a unit of its own.
