@@ -4,7 +4,7 @@
 
 use glam::{Quat, Vec3};
 
-use super::{Feet, LegState, LiftTurns, check_work};
+use super::{Contact, Feet, Leg, LegState, LiftTurns, check_work};
 use crate::error::{Error, Result};
 use crate::layer::Layer;
 use crate::skeleton::ModelTransform;
@@ -49,23 +49,14 @@ impl Feet {
         let walk = layer.walk().clip();
         let mut rot = vec![Quat::IDENTITY; n];
         let mut model = vec![ModelTransform { rotation: Quat::IDENTITY, position: Vec3::ZERO }; n];
-        let mut footing = Vec::with_capacity(self.legs.len());
-        for (l, leg) in self.legs.iter().enumerate() {
-            let mut per_contact = Vec::with_capacity(self.contacts[l].len());
-            for c in &self.contacts[l] {
-                let mut per_pose = Vec::with_capacity(poses);
-                for i in 0..poses {
-                    layer.evaluate_pose_masked(c.start, i, bone_weights, &mut rot)?;
-                    let root = walk.position(0, c.start)?;
-                    self.skeleton.compose_by(|b| rot[b], root, &mut model)?;
-                    // (from the walk's own ankle: a planted foot goes where it goes)
-                    let d = model[leg.ankle].position - self.lock_at(l, c.start);
-                    per_pose.push(Vec3::new(d.x, 0.0, d.z));
-                }
-                per_contact.push(per_pose);
-            }
-            footing.push(per_contact);
-        }
+        let footing = self.per_contact_and_pose(poses, |l, leg, c, i| {
+            layer.evaluate_pose_masked(c.start, i, bone_weights, &mut rot)?;
+            let root = walk.position(0, c.start)?;
+            self.skeleton.compose_by(|b| rot[b], root, &mut model)?;
+            // (from the walk's own ankle: a planted foot goes where it goes)
+            let d = model[leg.ankle].position - self.lock_at(l, c.start);
+            Ok(Vec3::new(d.x, 0.0, d.z))
+        })?;
         // the lock is handed back over the swing after its contact, so the
         // foot is planted over the whole of the contact: no ramps
         for cs in &mut self.contacts {
@@ -91,24 +82,32 @@ impl Feet {
         let (mut pose, mut fixed) = (vec![Quat::IDENTITY; n], vec![Quat::IDENTITY; n]);
         let mut model = vec![ModelTransform { rotation: Quat::IDENTITY, position: Vec3::ZERO }; n];
         let mut states = vec![LegState::default(); self.legs.len()];
+        self.per_contact_and_pose(poses, |_, leg, c, i| {
+            let weights: Vec<f32> = (0..poses).map(|k| if k == i { 1.0 } else { 0.0 }).collect();
+            layer.evaluate_pose_masked(c.end, i, mask, &mut pose)?;
+            fixed.copy_from_slice(&pose);
+            let root = layer.walk().clip().position(0, c.end)?.unwrap_or(self.skeleton.offsets()[0]);
+            let mut lowered = root;
+            self.apply_weights(c.end, &weights, &mut fixed, &mut lowered, &mut model, &mut states)?;
+            let (k, next, f) = self.sample_at(self.phase(c.end));
+            let drop = self.drops[i][k] + (self.drops[i][next] - self.drops[i][k]) * f;
+            let turns = [leg.hip, leg.knee, leg.ankle].map(|b| (fixed[b] * pose[b].inverse()).normalize());
+            Ok(LiftTurns { turns, extra: (root.y - lowered.y - drop).max(0.0) })
+        })
+    }
+
+    /// `f(leg index, leg, contact, pose)` for every leg, each of its
+    /// contacts and each of `poses` poses, in that nesting.
+    fn per_contact_and_pose<T>(
+        &self,
+        poses: usize,
+        mut f: impl FnMut(usize, &Leg, &Contact, usize) -> Result<T>,
+    ) -> Result<Vec<Vec<Vec<T>>>> {
         let mut out = Vec::with_capacity(self.legs.len());
         for (l, leg) in self.legs.iter().enumerate() {
             let mut per_contact = Vec::with_capacity(self.contacts[l].len());
             for c in &self.contacts[l] {
-                let mut per_pose = Vec::with_capacity(poses);
-                for i in 0..poses {
-                    let weights: Vec<f32> = (0..poses).map(|k| if k == i { 1.0 } else { 0.0 }).collect();
-                    layer.evaluate_pose_masked(c.end, i, mask, &mut pose)?;
-                    fixed.copy_from_slice(&pose);
-                    let root = layer.walk().clip().position(0, c.end)?.unwrap_or(self.skeleton.offsets()[0]);
-                    let mut lowered = root;
-                    self.apply_weights(c.end, &weights, &mut fixed, &mut lowered, &mut model, &mut states)?;
-                    let (k, next, f) = self.sample_at(self.phase(c.end));
-                    let drop = self.drops[i][k] + (self.drops[i][next] - self.drops[i][k]) * f;
-                    let turns = [leg.hip, leg.knee, leg.ankle].map(|b| (fixed[b] * pose[b].inverse()).normalize());
-                    per_pose.push(LiftTurns { turns, extra: (root.y - lowered.y - drop).max(0.0) });
-                }
-                per_contact.push(per_pose);
+                per_contact.push((0..poses).map(|i| f(l, leg, c, i)).collect::<Result<Vec<T>>>()?);
             }
             out.push(per_contact);
         }
