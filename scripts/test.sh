@@ -56,12 +56,14 @@ step "cmake ($build)"
 # (the core at opt-level 1), the profile cargo test builds them with, so
 # nothing of Rust is compiled twice. A release build of the library is what
 # `cmake -DCMAKE_BUILD_TYPE=Release` gives users; the benchmarks measure it.
+# The C++ tests built without exceptions are left to the sanitizer tree
+# below, which builds and runs them (about 14 s of CPU less).
 # The C and C++ at -O2, not CMake's -O3 for Release: the warnings that need
 # the optimiser (-Wmaybe-uninitialized and the like, -Werror here) come with
 # -O2, and the tests, the demo and the port kits compile in 63 s of CPU, not 79.
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DPOSEWARP_CARGO_TARGET_DIR="$CARGO_TARGET_DIR" \
   -DCMAKE_C_FLAGS_RELEASE="-O2 -DNDEBUG" -DCMAKE_CXX_FLAGS_RELEASE="-O2 -DNDEBUG" \
-  -DPOSEWARP_CARGO_PROFILE=dev -DPOSEWARP_CLI_CARGO_PROFILE=dev >/dev/null
+  -DPOSEWARP_CARGO_PROFILE=dev -DPOSEWARP_CLI_CARGO_PROFILE=dev -DPOSEWARP_TEST_NOEXCEPT=OFF >/dev/null
 cmake --build "$build" -j"$(nproc)"
 
 step "C and C++ tests under ASan + UBSan (build-asan)"

@@ -49,12 +49,19 @@ if(NOT GLM_INCLUDE_DIR)
   message(FATAL_ERROR "GLM not found: install Debian's libglm-dev (scripts/test.sh does)")
 endif()
 set(POSEWARP_HPP_TESTS cpp/test_hpp_a.cpp cpp/test_hpp_b.cpp cpp/test_hpp_wrappers.cpp cpp/hpp_alone.cpp)
+# The test script turns the builds without exceptions off in its release
+# tree: its sanitizer tree builds and runs them (the same sources and checks).
+option(POSEWARP_TEST_NOEXCEPT "Build the C++ header and port kit tests again with -fno-exceptions" ON)
 posewarp_test(cpp_hpp SOURCES ${POSEWARP_HPP_TESTS})
-posewarp_test(cpp_hpp_noexcept SOURCES ${POSEWARP_HPP_TESTS} OPTIONS -fno-exceptions)
+set(POSEWARP_HPP_TARGETS cpp_hpp)
+if(POSEWARP_TEST_NOEXCEPT)
+  posewarp_test(cpp_hpp_noexcept SOURCES ${POSEWARP_HPP_TESTS} OPTIONS -fno-exceptions)
+  list(APPEND POSEWARP_HPP_TARGETS cpp_hpp_noexcept)
+endif()
 target_include_directories(cpp_hpp SYSTEM PRIVATE ${GLM_INCLUDE_DIR})
 target_compile_definitions(cpp_hpp PRIVATE POSEWARP_WITH_GLM=1)
 # (a folder each: the two write the same file names, and run side by side)
-foreach(t cpp_hpp cpp_hpp_noexcept)
+foreach(t ${POSEWARP_HPP_TARGETS})
   file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/${t}_scratch)
   set_tests_properties(${t} PROPERTIES ENVIRONMENT "POSEWARP_TEST_SCRATCH=${CMAKE_CURRENT_BINARY_DIR}/${t}_scratch")
 endforeach()
@@ -62,7 +69,9 @@ endforeach()
 # The port kit (include/posewarp/instinct.hpp): every ieResult path and member,
 # with and without exceptions, the header alone in a unit of its own.
 posewarp_test(port_kit SOURCES port/test_instinct.cpp port/instinct_alone.cpp)
-posewarp_test(port_kit_noexcept SOURCES port/test_instinct.cpp port/instinct_alone.cpp OPTIONS -fno-exceptions)
+if(POSEWARP_TEST_NOEXCEPT)
+  posewarp_test(port_kit_noexcept SOURCES port/test_instinct.cpp port/instinct_alone.cpp OPTIONS -fno-exceptions)
+endif()
 
 # The ported Example1 against the transcription's (legacy) and the C ABI (default).
 set(POSEWARP_LEGACY_CPP ${CMAKE_CURRENT_SOURCE_DIR}/legacy/cpp)
