@@ -1699,6 +1699,43 @@ pw_status pw_feet_apply_held(const struct pw_feet *feet,
                              size_t state_count);
 
 /**
+ * The feet pass for a crowd of `count` characters of these feet, in one
+ * call: character `c` at walk time `times[c]` with the weights
+ * `weights[c * k ..][.. k]` (`weight_count` = `count` x `k`, `k` at least
+ * 1; one per pose of the layer with [`pw_feet_new_for_layer`]), its
+ * rotations `rotations[c * stride ..][.. bones]` (`rotation_count` at least
+ * `(count - 1) * stride + bones`; what lies between is not read nor
+ * written) and root `roots[c]` corrected in place, as
+ * [`pw_feet_apply_weights`] corrects one character's; with `locks` (one per
+ * character, or NULL for the stateless pass) as [`pw_feet_apply_held`].
+ * `states` (`count` x the leg count, or NULL) gets what the pass did to
+ * each leg, `drops` (`count`, or NULL) how far it lowered each root. Each
+ * character's output is its own call's, bit for bit. Every character is
+ * checked before any is written: on failure nothing is written (the error
+ * names the character where it can). The per-frame call for crowds: one
+ * context per thread, nothing allocated.
+ *
+ * Errors: `PW_NULL_POINTER`, `PW_NON_FINITE`, `PW_COUNT_MISMATCH`
+ * (weights, a context of other feet), `PW_BUFFER_TOO_SMALL` (`stride`,
+ * `rotation_count`, `state_count`), `PW_ZERO_QUATERNION`,
+ * `PW_INVALID_WEIGHT` (a root far from the walk's), as the single calls.
+ */
+pw_status pw_feet_apply_batch(const struct pw_feet *feet,
+                              struct pw_feet_context *context,
+                              size_t count,
+                              const float *times,
+                              const float *weights,
+                              size_t weight_count,
+                              struct pw_foot_locks *locks,
+                              struct pw_quat *rotations,
+                              size_t rotation_count,
+                              size_t stride,
+                              struct pw_vec3 *roots,
+                              struct pw_leg_state *states,
+                              size_t state_count,
+                              float *drops);
+
+/**
  * Where to look the ground up this frame, before [`pw_feet_apply_ground`]:
  * for each leg (`out_count` at least the leg count) the point in model
  * space, on the walk's floor, under which its ankle will be (the

@@ -848,6 +848,17 @@ public:
     Status apply_held(FeetContext& context, pw_foot_locks& locks, float time, Span<float> weights,
                       std::vector<pw_quat>& rotations, pw_vec3& root,
                       std::vector<pw_leg_state>* states = nullptr) const;
+    /// The pass for a crowd in one call: character c at times[c] with the
+    /// weights weights[c * k ..][.. k] (k = weights.size() / times.size()),
+    /// its rotations rotations[c * stride ..][.. bone count] and roots[c]
+    /// corrected in place; `locks` (one per character, zeroed at first) for
+    /// the held pass, nullptr for the stateless one; `states` (characters x
+    /// legs) and `drops` (one per character) when given. Each character's
+    /// output is its own call's, bit for bit; on failure nothing is written.
+    Status apply_batch(FeetContext& context, Span<float> times, Span<float> weights,
+                       std::vector<pw_foot_locks>* locks, std::vector<pw_quat>& rotations, size_t stride,
+                       std::vector<pw_vec3>& roots, std::vector<pw_leg_state>* states = nullptr,
+                       std::vector<float>* drops = nullptr) const;
     /// Where to look the engine's ground up this frame: one point per leg
     /// (model space, on the walk's floor), `out` resized to the leg count.
     Status probe(FeetContext& context, float time, Span<float> weights, const std::vector<pw_quat>& rotations,
@@ -901,6 +912,21 @@ inline Status Feet::apply_held(FeetContext& context, pw_foot_locks& locks, float
     return Status::from(pw_feet_apply_held(get(), context.get(), &locks, time, weights.data(), weights.size(),
                                            rotations.data(), rotations.size(), &root,
                                            states ? states->data() : nullptr, states ? states->size() : 0));
+}
+
+inline Status Feet::apply_batch(FeetContext& context, Span<float> times, Span<float> weights,
+                                std::vector<pw_foot_locks>* locks, std::vector<pw_quat>& rotations, size_t stride,
+                                std::vector<pw_vec3>& roots, std::vector<pw_leg_state>* states,
+                                std::vector<float>* drops) const {
+    // (the C call reads `times.size()` of each: a shorter vector is refused here)
+    const size_t n = times.size();
+    if (roots.size() != n || (locks && locks->size() != n) || (drops && drops->size() != n)) {
+        return Status{PW_COUNT_MISMATCH, "apply_batch: roots, locks and drops take one per character"};
+    }
+    return Status::from(pw_feet_apply_batch(get(), context.get(), n, times.data(), weights.data(), weights.size(),
+                                            locks ? locks->data() : nullptr, rotations.data(), rotations.size(),
+                                            stride, roots.data(), states ? states->data() : nullptr,
+                                            states ? states->size() : 0, drops ? drops->data() : nullptr));
 }
 
 inline Status Feet::probe(FeetContext& context, float time, Span<float> weights,

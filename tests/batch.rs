@@ -1,7 +1,9 @@
 //! The crowd batch (#29): many characters of one layer in lanes, each
-//! character bit for bit the single call, on every path.
+//! character bit for bit the single call, on every path; and the feet pass
+//! for many characters in one call, each bit for bit its own pass.
 
-use glam::Quat;
+use glam::{Quat, Vec3};
+use posewarp::feet::{Feet, FeetBatch, FeetConfig, FootLocks, Leg, LegState};
 use posewarp::layer::{Form, Layer, LayerConfig, LiveWalk, SimdPath};
 use posewarp::{Clip, builtin};
 
@@ -137,4 +139,172 @@ fn a_bad_batch_is_refused_and_nothing_is_written() {
     }
     // nothing to do: fine
     assert!(layer.evaluate_batch(&[], &[], None, &mut [], bones).is_ok());
+}
+
+/// Feet of the built-in walk: with a one-pose and a two-pose layer's
+/// footing (and those layers), and without a footing.
+fn feet_cases() -> Vec<(String, Feet, Layer)> {
+    let (walk, skel) = (builtin::walk(), builtin::skeleton());
+    let legs = Leg::find(&skel);
+    let poses: Vec<Clip> = ["crouch", "stoop"].iter().map(|p| builtin::clip(p).unwrap()).collect();
+    let mut out = Vec::new();
+    for (count, form) in [(1usize, Form::Euler), (2, Form::Quaternion)] {
+        let refs: Vec<&Clip> = poses.iter().take(count).collect();
+        let layer = Layer::new(LiveWalk::new(&walk).unwrap(), &refs, LayerConfig { window: None, form }).unwrap();
+        let feet = Feet::new(&skel, &walk, &legs, FeetConfig::default()).unwrap().with_footing(&layer).unwrap();
+        out.push((format!("{count} poses' footing"), feet, layer));
+    }
+    let layer = Layer::new(LiveWalk::new(&walk).unwrap(), &[&poses[0]], LayerConfig::default()).unwrap();
+    out.push(("no footing".into(), Feet::new(&skel, &walk, &legs, FeetConfig::default()).unwrap(), layer));
+    out
+}
+
+#[test]
+fn a_feet_batch_is_each_characters_pass_bit_for_bit() {
+    let mut rng = Rng(0x5eed_f00d);
+    let bits = |q: Quat| q.to_array().map(f32::to_bits);
+    let mut compared = 0usize;
+    for (name, feet, layer) in feet_cases() {
+        let (bones, legs, poses) = (layer.bone_count(), feet.legs().len(), layer.pose_count());
+        let rest = builtin::skeleton().offsets()[0];
+        for (n, held) in [(1usize, true), (9, true), (33, false), (40, true)] {
+            // each character its own clock, speed and weights (0 some of the
+            // time, ramps, past 1), carried over 90 frames at 60 Hz
+            let start: Vec<f32> = (0..n).map(|_| rng.range(0.0, 30.0)).collect();
+            let speed: Vec<f32> = (0..n).map(|_| rng.range(0.5, 1.5)).collect();
+            let kind: Vec<u32> = (0..n).map(|_| (rng.range(0.0, 4.0)) as u32).collect();
+            let stride = bones + (rng.range(0.0, 3.0)) as usize;
+            let mut locks = vec![FootLocks::default(); n];
+            let mut single_locks = locks.clone();
+            let mut ctx = feet.context().unwrap();
+            let mut one = vec![Quat::IDENTITY; bones];
+            for frame in 0..90 {
+                let s = frame as f32 / 60.0;
+                let times: Vec<f32> = (0..n).map(|c| start[c] + speed[c] * s).collect();
+                let weights: Vec<f32> = (0..n * poses)
+                    .map(|i| match kind[i / poses] {
+                        0 => 1.0,
+                        1 => (s - 0.5).clamp(0.0, 1.0),
+                        2 => {
+                            if frame % 40 < 15 {
+                                0.0
+                            } else {
+                                0.6
+                            }
+                        }
+                        _ => 1.5 - 0.4 * (i % poses) as f32,
+                    })
+                    .collect();
+                let mut rotations = vec![Quat::from_xyzw(7.0, 7.0, 7.0, 7.0); (n - 1) * stride + bones];
+                let mut roots = vec![rest; n];
+                for c in 0..n {
+                    let row = &mut rotations[c * stride..c * stride + bones];
+                    layer.evaluate(times[c], &weights[c * poses..(c + 1) * poses], None, row).unwrap();
+                    roots[c].y -= 0.01 * (c % 3) as f32;
+                }
+                let (input, input_roots) = (rotations.clone(), roots.clone());
+                let mut states = vec![LegState { active: true, unreachable: true }; n * legs];
+                let mut drops = vec![f32::NAN; n];
+                let batch = FeetBatch::new(&times, &weights, &mut rotations, stride, &mut roots)
+                    .states(&mut states)
+                    .drops(&mut drops);
+                if held {
+                    feet.apply_batch(&mut ctx, batch.locks(&mut locks)).unwrap();
+                } else {
+                    feet.apply_batch(&mut ctx, batch).unwrap();
+                }
+                for c in 0..n {
+                    one.copy_from_slice(&input[c * stride..c * stride + bones]);
+                    let mut root = input_roots[c];
+                    let w = &weights[c * poses..(c + 1) * poses];
+                    let l = held.then(|| &mut single_locks[c]);
+                    feet.apply_options_in(&mut ctx, times[c], w, None, l, &mut one, &mut root).unwrap();
+                    let at = || format!("{name}, {n} characters, frame {frame}, character {c}");
+                    for b in 0..bones {
+                        assert_eq!(bits(rotations[c * stride + b]), bits(one[b]), "{}: bone {b}", at());
+                        compared += 1;
+                    }
+                    for k in bones..stride {
+                        if c + 1 < n {
+                            assert_eq!(rotations[c * stride + k], Quat::from_xyzw(7.0, 7.0, 7.0, 7.0), "{}", at());
+                        }
+                    }
+                    assert_eq!(roots[c].to_array().map(f32::to_bits), root.to_array().map(f32::to_bits), "{}", at());
+                    assert_eq!(&states[c * legs..(c + 1) * legs], ctx.states(), "{}", at());
+                    assert_eq!(drops[c].to_bits(), ctx.pelvis_drop().to_bits(), "{}", at());
+                    if held {
+                        assert_eq!(locks[c], single_locks[c], "{}: locks", at());
+                    }
+                }
+            }
+        }
+    }
+    assert!(compared > 450_000, "{compared} rotations compared");
+}
+
+#[test]
+fn a_bad_feet_batch_is_refused_and_nothing_is_written() {
+    let (_, feet, layer) = feet_cases().swap_remove(1);
+    let (bones, legs) = (layer.bone_count(), feet.legs().len());
+    let rest = builtin::skeleton().offsets()[0];
+    let times = [0.1f32, 0.4, 0.7];
+    let weights = [1.0f32, 0.5, 0.3, 0.2, 0.0, 1.0];
+    let mut good = vec![Quat::IDENTITY; 3 * bones];
+    for c in 0..3 {
+        layer.evaluate(times[c], &weights[2 * c..2 * c + 2], None, &mut good[c * bones..(c + 1) * bones]).unwrap();
+    }
+    let mut ctx = feet.context().unwrap();
+    // (locks of a pass some frames on, so there is something to spoil)
+    let mut held = vec![FootLocks::default(); 3];
+    let mut warm = good.clone();
+    let mut roots = vec![rest; 3];
+    let batch = FeetBatch::new(&times, &weights, &mut warm, bones, &mut roots).locks(&mut held);
+    feet.apply_batch(&mut ctx, batch).unwrap();
+    assert!(held.iter().any(|l| (0..legs).any(|k| l.holds(k))), "no lock held to spoil");
+    type Spoil = fn(&mut Vec<f32>, &mut Vec<f32>, &mut Vec<Quat>, &mut Vec<Vec3>, &mut usize);
+    let cases: Vec<(&str, Option<&str>, Spoil)> = vec![
+        ("a NaN time", Some("character 2"), |t, _, _, _, _| t[2] = f32::NAN),
+        ("a weight missing", None, |_, w, _, _, _| {
+            w.pop();
+        }),
+        ("an infinite weight", Some("character 1"), |_, w, _, _, _| w[3] = f32::INFINITY),
+        ("one weight a character", None, |_, w, _, _, _| w.truncate(3)),
+        ("a NaN rotation", Some("character 1"), |_, _, r, _, s| r[*s + 4].x = f32::NAN),
+        ("a zero rotation in a leg", Some("character 2"), |_, _, r, _, s| {
+            let thigh = Leg::find(&builtin::skeleton())[0].hip;
+            r[2 * *s + thigh] = Quat::from_xyzw(0.0, 0.0, 0.0, 0.0)
+        }),
+        ("a root far from the walk's", Some("character 0"), |_, _, _, p, _| p[0].x = 1e6),
+        ("a root missing", None, |_, _, _, p, _| {
+            p.pop();
+        }),
+        ("a stride under the bone count", None, |_, _, _, _, s| *s -= 1),
+        ("a stride that does not fit", None, |_, _, _, _, s| *s += 3),
+    ];
+    for (what, names, spoil) in cases {
+        let (mut t, mut w, mut r, mut p, mut stride) =
+            (times.to_vec(), weights.to_vec(), good.clone(), vec![rest; 3], bones);
+        spoil(&mut t, &mut w, &mut r, &mut p, &mut stride);
+        let (r0, p0, mut locks) = (r.clone(), p.clone(), held.clone());
+        let mut states = vec![LegState { active: true, unreachable: true }; 3 * legs];
+        let mut drops = vec![7.0f32; 3];
+        let batch =
+            FeetBatch::new(&t, &w, &mut r, stride, &mut p).locks(&mut locks).states(&mut states).drops(&mut drops);
+        let err = feet.apply_batch(&mut ctx, batch).expect_err(what);
+        if let Some(c) = names {
+            assert!(err.to_string().contains(c), "{what}: {err} does not name {c}");
+        }
+        let same = r.iter().zip(&r0).all(|(a, b)| a.to_array().map(f32::to_bits) == b.to_array().map(f32::to_bits));
+        assert!(same && p == p0 && locks == held, "{what}: written on failure");
+        assert!(states.iter().all(|s| s.active && s.unreachable) && drops == [7.0; 3], "{what}: written on failure");
+    }
+    // states of another count
+    let mut r = good.clone();
+    let mut p = vec![rest; 3];
+    let mut states = vec![LegState::default(); 3 * legs - 1];
+    let batch = FeetBatch::new(&times, &weights, &mut r, bones, &mut p).states(&mut states);
+    assert!(feet.apply_batch(&mut ctx, batch).is_err(), "states one short: accepted");
+    // nothing to do: fine
+    let batch = FeetBatch::<Quat, Vec3>::new(&[], &[], &mut [], bones, &mut []);
+    assert!(feet.apply_batch(&mut ctx, batch).is_ok());
 }

@@ -16,7 +16,9 @@
 //!   constant additive delta, one LERP by the weight (an ozz-animation
 //!   runtime's sampling and additive blending).
 //! - and the whole frame with the feet: the batch, then each character's
-//!   feet pass (`Feet::apply_held_in`, held locks, its own weights).
+//!   feet pass (`Feet::apply_held_in`, held locks, its own weights); and
+//!   beside it the same frame with the feet of all in one call
+//!   (`Feet::apply_batch`, the same outputs).
 
 // (lane loops index several arrays by the lane at once: that is the point)
 #![allow(clippy::needless_range_loop)]
@@ -28,7 +30,7 @@ use std::hint::black_box;
 
 use glam::{Quat, Vec3};
 use posewarp::builtin;
-use posewarp::feet::{Feet, FeetConfig, FootLocks, Leg};
+use posewarp::feet::{Feet, FeetBatch, FeetConfig, FootLocks, Leg};
 use posewarp::layer::{Form, Layer, LayerConfig, LiveWalk};
 use posewarp_ffi::layer::{BatchPath, batch_on, batch_path_available};
 use timing::time;
@@ -425,6 +427,23 @@ fn main() {
             frame * N as f64 / 1e6,
             frame,
             best_path
+        );
+        // the same frame with the feet in one call (`Feet::apply_batch`, the
+        // same outputs bit for bit), side by side
+        let mut batch_locks = vec![FootLocks::default(); N];
+        let mut batch_roots = roots.clone();
+        let in_one = time(rounds, 1, |_| {
+            batch_on(best_path, &layer, &times, &weights, Some(&mask), &mut out, bones).unwrap();
+            batch_roots.copy_from_slice(&roots);
+            let b = FeetBatch::new(&times, &weights, &mut out, bones, &mut batch_roots).locks(&mut batch_locks);
+            feet.apply_batch(&mut ctx, b).unwrap();
+            black_box(&out);
+        }) / N as f64;
+        println!(
+            "  {N} characters with the feet batch: {:.2} ms a frame ({:.0} ns a character; {:.2}x the feet one by one)",
+            in_one * N as f64 / 1e6,
+            in_one,
+            in_one / frame
         );
     }
 }

@@ -4,7 +4,10 @@
 use super::*;
 use posewarp::clip::Clip;
 use posewarp::feet::ik::TwoBoneIk;
-use posewarp::feet::{Contact, Feet, FeetConfig, FeetContext, FootLocks, Ground, HANDING_BACK, HeldLock, Leg};
+use posewarp::feet::{
+    Contact, Feet, FeetBatch, FeetConfig, FeetContext, FootLocks, Ground, HANDING_BACK, HeldLock, Leg, LegState,
+    LockSlot,
+};
 use posewarp::skeleton::Skeleton;
 
 /// The contacts and legs of one walk on one skeleton. Opaque; free with
@@ -583,6 +586,88 @@ pub extern "C" fn pw_feet_apply_held(
         let w = slice(weights, weight_count, "weights")?;
         apply(feet, context, time, w, On::Floor, Some(&mut held), rotations, count, root, states, state_count)?;
         write_out(out, locks_to(&held));
+        Ok(())
+    })
+}
+
+impl From<LegState> for pw_leg_state {
+    fn from(s: LegState) -> Self {
+        pw_leg_state { active: s.active, unreachable: s.unreachable }
+    }
+}
+
+impl LockSlot for pw_foot_locks {
+    fn load(&self) -> posewarp::Result<FootLocks> {
+        locks_from(*self).map_err(|e| match e {
+            FfiError::Core(e) => e,
+            other => Error::NonFinite { what: format!("locks: {other:?}") },
+        })
+    }
+
+    fn store(&mut self, locks: &FootLocks) {
+        *self = locks_to(locks);
+    }
+}
+
+/// The feet pass for a crowd of `count` characters of these feet, in one
+/// call: character `c` at walk time `times[c]` with the weights
+/// `weights[c * k ..][.. k]` (`weight_count` = `count` x `k`, `k` at least
+/// 1; one per pose of the layer with [`pw_feet_new_for_layer`]), its
+/// rotations `rotations[c * stride ..][.. bones]` (`rotation_count` at least
+/// `(count - 1) * stride + bones`; what lies between is not read nor
+/// written) and root `roots[c]` corrected in place, as
+/// [`pw_feet_apply_weights`] corrects one character's; with `locks` (one per
+/// character, or NULL for the stateless pass) as [`pw_feet_apply_held`].
+/// `states` (`count` x the leg count, or NULL) gets what the pass did to
+/// each leg, `drops` (`count`, or NULL) how far it lowered each root. Each
+/// character's output is its own call's, bit for bit. Every character is
+/// checked before any is written: on failure nothing is written (the error
+/// names the character where it can). The per-frame call for crowds: one
+/// context per thread, nothing allocated.
+///
+/// Errors: `PW_NULL_POINTER`, `PW_NON_FINITE`, `PW_COUNT_MISMATCH`
+/// (weights, a context of other feet), `PW_BUFFER_TOO_SMALL` (`stride`,
+/// `rotation_count`, `state_count`), `PW_ZERO_QUATERNION`,
+/// `PW_INVALID_WEIGHT` (a root far from the walk's), as the single calls.
+#[unsafe(no_mangle)]
+#[allow(clippy::too_many_arguments)]
+pub extern "C" fn pw_feet_apply_batch(
+    feet: *const pw_feet,
+    context: *mut pw_feet_context,
+    count: usize,
+    times: *const f32,
+    weights: *const f32,
+    weight_count: usize,
+    locks: *mut pw_foot_locks,
+    rotations: *mut pw_quat,
+    rotation_count: usize,
+    stride: usize,
+    roots: *mut pw_vec3,
+    states: *mut pw_leg_state,
+    state_count: usize,
+    drops: *mut f32,
+) -> pw_status {
+    entry!(|| {
+        let f = borrow(feet, "feet")?;
+        let ctx = borrow_mut(context, "context")?;
+        let t = slice(times, count, "times")?;
+        let w = slice(weights, weight_count, "weights")?;
+        if count > 0 && rotations.is_null() {
+            return Err(FfiError::Null("rotations"));
+        }
+        let r = slice_mut(rotations, rotation_count, "rotations")?;
+        let p = slice_mut(roots, count, "roots")?;
+        let legs = f.legs().len();
+        let states = if states.is_null() {
+            None
+        } else if state_count < count.saturating_mul(legs) {
+            return Err(Error::BufferTooSmall { needed: count.saturating_mul(legs), provided: state_count }.into());
+        } else {
+            Some(slice_mut(states, count * legs, "states")?)
+        };
+        let drops = if drops.is_null() { None } else { Some(slice_mut(drops, count, "drops")?) };
+        let locks = if locks.is_null() { None } else { Some(slice_mut(locks, count, "locks")?) };
+        f.apply_batch(ctx, FeetBatch { times: t, weights: w, locks, rotations: r, stride, roots: p, states, drops })?;
         Ok(())
     })
 }

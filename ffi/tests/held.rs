@@ -91,3 +91,95 @@ fn the_held_pass_through_the_c_abi_hands_a_lock_back_as_the_library_does() {
     pw_clip_free(cpose);
     pw_clip_free(cwalk);
 }
+
+#[test]
+fn the_c_abis_feet_batch_is_each_characters_held_call_bit_for_bit() {
+    let clip = |name: &str| {
+        let mut p = null_mut();
+        assert_eq!(pw_clip_builtin(c(name).as_ptr(), &mut p), pw_status::PW_OK);
+        p
+    };
+    let (cwalk, cpose) = (clip("walk"), clip("crouch"));
+    let (mut cskel, mut live, mut clayer, mut cfeet, mut cctx) =
+        (null_mut(), null_mut(), null_mut(), null_mut(), null_mut());
+    assert_eq!(pw_skeleton_builtin(&mut cskel), pw_status::PW_OK);
+    assert_eq!(pw_live_walk_new(cwalk, &mut live), pw_status::PW_OK);
+    assert_eq!(pw_layer_new(live, [cpose as *const pw_clip].as_ptr(), 1, null(), &mut clayer), pw_status::PW_OK);
+    assert_eq!(pw_feet_new_for_layer(cskel, clayer, null(), 0, null(), &mut cfeet), pw_status::PW_OK);
+    assert_eq!(pw_feet_context_new(cfeet, &mut cctx), pw_status::PW_OK);
+    let (n, chars, stride, legs) = (21usize, 12usize, 23usize, 2usize);
+    // SAFETY: a zeroed pw_foot_locks is a valid one (nothing held).
+    let zero: pw_foot_locks = unsafe { std::mem::zeroed() };
+    let (mut batch_locks, mut one_locks) = (vec![zero; chars], vec![zero; chars]);
+    let rest = builtin::skeleton().offsets()[0];
+    let mut held = 0usize;
+    for k in 0..120 {
+        let times: Vec<f32> = (0..chars).map(|c| 0.37 * c as f32 + k as f32 / 60.0 * (0.8 + 0.05 * c as f32)).collect();
+        let weights: Vec<f32> =
+            (0..chars).map(|c| if (k + 7 * c) % 50 < 10 { 0.0 } else { 0.25 + 0.07 * c as f32 }).collect();
+        let mut rotations = vec![pw_quat::from(Quat::from_xyzw(7.0, 7.0, 7.0, 7.0)); (chars - 1) * stride + n];
+        for c in 0..chars {
+            let row = &mut rotations[c * stride..c * stride + n];
+            let s = pw_layer_evaluate(clayer, times[c], &weights[c], 1, null(), 0, row.as_mut_ptr(), n);
+            assert_eq!(s, pw_status::PW_OK);
+        }
+        let input = rotations.clone();
+        let mut roots = vec![pw_vec3::from(rest); chars];
+        let mut states = vec![pw_leg_state { active: true, unreachable: true }; chars * legs];
+        let mut drops = vec![f32::NAN; chars];
+        let status = pw_feet_apply_batch(
+            cfeet,
+            cctx,
+            chars,
+            times.as_ptr(),
+            weights.as_ptr(),
+            chars,
+            batch_locks.as_mut_ptr(),
+            rotations.as_mut_ptr(),
+            rotations.len(),
+            stride,
+            roots.as_mut_ptr(),
+            states.as_mut_ptr(),
+            states.len(),
+            drops.as_mut_ptr(),
+        );
+        assert_eq!(status, pw_status::PW_OK);
+        for c in 0..chars {
+            let mut one = input[c * stride..c * stride + n].to_vec();
+            let mut root = pw_vec3::from(rest);
+            let mut st = [pw_leg_state { active: true, unreachable: true }; 2];
+            let s = pw_feet_apply_held(
+                cfeet,
+                cctx,
+                &mut one_locks[c],
+                times[c],
+                &weights[c],
+                1,
+                one.as_mut_ptr(),
+                n,
+                &mut root,
+                st.as_mut_ptr(),
+                2,
+            );
+            assert_eq!(s, pw_status::PW_OK);
+            let mut drop = f32::NAN;
+            assert_eq!(pw_feet_context_pelvis_drop(cctx, &mut drop), pw_status::PW_OK);
+            let bits = |q: &pw_quat| [q.x, q.y, q.z, q.w].map(f32::to_bits);
+            let same = rotations[c * stride..c * stride + n].iter().zip(&one).all(|(a, b)| bits(a) == bits(b));
+            assert!(same, "frame {k}, character {c}: the batch's rotations are not the single call's");
+            assert_eq!(Vec3::from(roots[c]), Vec3::from(root), "frame {k}, character {c}");
+            assert_eq!(&states[c * legs..(c + 1) * legs], &st, "frame {k}, character {c}");
+            assert_eq!(drops[c].to_bits(), drop.to_bits(), "frame {k}, character {c}");
+            assert_eq!(batch_locks[c], one_locks[c], "frame {k}, character {c}: locks");
+            held += batch_locks[c].held.count_ones() as usize;
+        }
+    }
+    assert!(held > 500, "{held} leg-frames held a lock");
+    pw_feet_context_free(cctx);
+    pw_feet_free(cfeet);
+    pw_layer_free(clayer);
+    pw_live_walk_free(live);
+    pw_skeleton_free(cskel);
+    pw_clip_free(cpose);
+    pw_clip_free(cwalk);
+}

@@ -20,6 +20,7 @@
 //! no ankle or toe ends below its lowest in the walk. Only the legs' thigh,
 //! calf and foot rotations and the root's translation change.
 
+mod batch;
 mod contacts;
 mod footing;
 mod ground;
@@ -35,6 +36,7 @@ use crate::limits::MAX_FEET_WORK;
 use crate::math::{loop_time, normalized, quat_lerp, smoothstep};
 use crate::skeleton::{ModelTransform, Skeleton};
 
+pub use batch::{FeetBatch, LockSlot};
 pub use contacts::Contact;
 pub use ground::Ground;
 use ground::Under;
@@ -687,12 +689,12 @@ impl Feet {
     /// rotations and root, the buffers' sizes, the root's distance from the
     /// walk's. Returns the phase and the largest weight, clamped to [0, 1].
     #[allow(clippy::too_many_arguments)]
-    fn check(
+    fn check<R: Copy + Into<Quat>>(
         &self,
         footing: bool,
         time: f32,
         weights: &[f32],
-        local: &[Quat],
+        local: &[R],
         root: Vec3,
         scratch: usize,
         states: usize,
@@ -734,6 +736,13 @@ impl Feet {
         Ok((phase, weight.clamp(0.0, 1.0)))
     }
 
+    /// What [`Feet::check`] returns for a time and weights it accepted: the
+    /// phase and the largest weight, clamped to [0, 1].
+    #[inline]
+    fn phase_and_weight(&self, time: f32, weights: &[f32]) -> (f32, f32) {
+        (self.phase(time), weights.iter().fold(0.0f32, |m, w| m.max(*w)).clamp(0.0, 1.0))
+    }
+
     /// The pass of [`Feet::apply_weights`], on the walk's flat floor or on
     /// the engine's ground (given, one per leg, or looked up once the pass
     /// knows where the feet will be), checked.
@@ -749,12 +758,33 @@ impl Feet {
         scratch: &mut [ModelTransform],
         states: &mut [LegState],
     ) -> Result<()> {
+        let callers = matches!(lock, Lock::Given(_) | Lock::Composed(_));
+        let (phase, w) = self.check(!callers, time, weights, local, *root, scratch.len(), states.len())?;
+        self.pass_checked(time, phase, w, weights, under, lock, local, root, scratch, states)
+    }
+
+    /// The pass after [`Feet::check`] (its phase and largest weight): fails
+    /// only on what the check does not see (the caller's targets and
+    /// ground, a zero rotation in the legs' chain).
+    #[allow(clippy::too_many_arguments)]
+    fn pass_checked(
+        &self,
+        time: f32,
+        phase: f32,
+        mut w: f32,
+        weights: &[f32],
+        under: Under<'_>,
+        lock: Lock<'_>,
+        local: &mut [Quat],
+        root: &mut Vec3,
+        scratch: &mut [ModelTransform],
+        states: &mut [LegState],
+    ) -> Result<()> {
         let (callers, composed) = match lock {
             Lock::Given(t) => (Some(t), false),
             Lock::Composed(t) => (Some(t), true),
             _ => (None, false),
         };
-        let (phase, mut w) = self.check(callers.is_none(), time, weights, local, *root, scratch.len(), states.len())?;
         if let Some(t) = callers {
             self.check_targets(t)?;
             w = 1.0;
@@ -1271,19 +1301,19 @@ const LIFT_SMOOTH: f32 = 1.0;
 /// NaN or an infinity makes the sum non-finite, and finite values only do
 /// past f32's range, so a finite sum settles it and otherwise each
 /// component is looked at (the check runs on every bone each frame).
-fn all_finite(q: &[Quat]) -> bool {
+fn all_finite<R: Copy + Into<Quat>>(q: &[R]) -> bool {
     let mut acc = [Vec4::ZERO; 4];
     let chunks = q.chunks_exact(4);
     let rest = chunks.remainder();
     for c in chunks {
         for (a, r) in acc.iter_mut().zip(c) {
-            *a += Vec4::from(*r);
+            *a += Vec4::from((*r).into());
         }
     }
     for (a, r) in acc.iter_mut().zip(rest) {
-        *a += Vec4::from(*r);
+        *a += Vec4::from((*r).into());
     }
-    (acc[0] + acc[1] + acc[2] + acc[3]).is_finite() || q.iter().all(|r| r.is_finite())
+    (acc[0] + acc[1] + acc[2] + acc[3]).is_finite() || q.iter().all(|r| (*r).into().is_finite())
 }
 
 /// The weight `at` seconds into a contact's ramp in of `ramp` seconds: a

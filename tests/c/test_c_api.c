@@ -6,6 +6,13 @@
 #include <stdio.h>
 #include <string.h>
 
+/* Two pw_foot_locks field by field (the struct has padding after `contact`). */
+static int same_locks(const pw_foot_locks* a, const pw_foot_locks* b) {
+    return a->held == b->held && memcmp(a->contact, b->contact, sizeof a->contact) == 0 &&
+           memcmp(a->lap, b->lap, sizeof a->lap) == 0 && memcmp(a->offset, b->offset, sizeof a->offset) == 0 &&
+           memcmp(a->turns, b->turns, sizeof a->turns) == 0 && memcmp(a->extra, b->extra, sizeof a->extra) == 0;
+}
+
 static pw_quat qid(void) {
     pw_quat q = {0.0f, 0.0f, 0.0f, 1.0f};
     return q;
@@ -659,6 +666,38 @@ static void test_feet(void) {
         locks.offset[0].x = INFINITY;
         locks.held |= 1;
         CHECK(pw_feet_apply_held(feet, ctx, &locks, 0.25f, &one, 1, a, 21, &ra, st, 2) == PW_NON_FINITE);
+    }
+    /* a crowd in one call: two characters, each its own held call's, bit for bit */
+    {
+        pw_foot_locks crowd_locks[2] = {{0}, {0}}, one_locks[2] = {{0}, {0}};
+        float times[2] = {0.2f, 0.55f}, weights[2] = {1.0f, 0.5f}, drops[2];
+        pw_quat crowd[2 * 21], one[21];
+        pw_vec3 roots[2], r;
+        pw_leg_state crowd_states[4];
+        for (int c = 0; c < 2; ++c) {
+            CHECK(pw_clip_rotations(walk, times[c], crowd + 21 * c, 21) == PW_OK);
+            CHECK(pw_clip_position(walk, 0, times[c], &roots[c]) == PW_OK);
+        }
+        pw_quat input[2 * 21];
+        memcpy(input, crowd, sizeof crowd);
+        CHECK(pw_feet_apply_batch(feet, ctx, 2, times, weights, 2, crowd_locks, crowd, 42, 21, roots, crowd_states, 4,
+                                  drops) == PW_OK);
+        for (int c = 0; c < 2; ++c) {
+            memcpy(one, input + 21 * c, sizeof one);
+            CHECK(pw_clip_position(walk, 0, times[c], &r) == PW_OK);
+            CHECK(pw_feet_apply_held(feet, ctx, &one_locks[c], times[c], &weights[c], 1, one, 21, &r, st, 2) == PW_OK);
+            float drop = 0.0f;
+            CHECK(pw_feet_context_pelvis_drop(ctx, &drop) == PW_OK && drop == drops[c]);
+            CHECK(memcmp(one, crowd + 21 * c, sizeof one) == 0 && memcmp(&r, &roots[c], sizeof r) == 0);
+            CHECK(same_locks(&one_locks[c], &crowd_locks[c]));
+            CHECK(st[0].active == crowd_states[2 * c].active && st[1].active == crowd_states[2 * c + 1].active);
+        }
+        /* nothing written on failure: a NaN time of the second character */
+        memcpy(input, crowd, sizeof crowd);
+        times[1] = NAN;
+        CHECK(pw_feet_apply_batch(feet, ctx, 2, times, weights, 2, NULL, crowd, 42, 21, roots, NULL, 0, NULL) ==
+              PW_NON_FINITE);
+        CHECK(memcmp(input, crowd, sizeof crowd) == 0);
     }
     pw_feet_context_free(ctx);
     pw_feet_free(feet);

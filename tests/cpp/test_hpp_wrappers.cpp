@@ -211,6 +211,49 @@ int every_wrapper_checks() {
         pw_vec3 hroot = walk.position(0, 0.2f).value();
         EXPECT(lf.value().apply_held(ctx.value(), locks, 0.2f, std::vector<float>{1.0f}, held, hroot, &states).ok());
         EXPECT(locks.held != 0);
+        // a crowd in one call: each character its own held call's, bit for bit
+        const size_t n = 3, stride = 22;
+        std::vector<float> times{0.2f, 0.45f, 0.9f}, weights{1.0f, 0.5f, 0.0f};
+        std::vector<pw_quat> crowd((n - 1) * stride + 21);
+        std::vector<pw_vec3> roots(n);
+        for (size_t c = 0; c < n; ++c) {
+            EXPECT(cl.evaluate(times[c], {weights[c]}, {}, crowd.data() + c * stride, 21).ok());
+            roots[c] = walk.position(0, times[c]).value();
+        }
+        std::vector<pw_quat> input = crowd;
+        std::vector<pw_foot_locks> crowd_locks(n), one_locks(n);
+        std::vector<pw_leg_state> crowd_states(2 * n);
+        std::vector<float> drops(n);
+        EXPECT(lf.value().apply_batch(ctx.value(), times, weights, &crowd_locks, crowd, stride, roots, &crowd_states,
+                                      &drops).ok());
+        for (size_t c = 0; c < n; ++c) {
+            std::vector<pw_quat> one(input.begin() + c * stride, input.begin() + c * stride + 21);
+            pw_vec3 r = walk.position(0, times[c]).value();
+            EXPECT(lf.value().apply_held(ctx.value(), one_locks[c], times[c], std::vector<float>{weights[c]}, one, r,
+                                         &states).ok());
+            EXPECT(std::memcmp(one.data(), crowd.data() + c * stride, 21 * sizeof(pw_quat)) == 0);
+            EXPECT(std::memcmp(&r, &roots[c], sizeof r) == 0);
+            // (field by field: the struct has padding after `contact`)
+            const pw_foot_locks &x = one_locks[c], &y = crowd_locks[c];
+            EXPECT(x.held == y.held && std::memcmp(x.contact, y.contact, sizeof x.contact) == 0 &&
+                   std::memcmp(x.lap, y.lap, sizeof x.lap) == 0 &&
+                   std::memcmp(x.offset, y.offset, sizeof x.offset) == 0 &&
+                   std::memcmp(x.turns, y.turns, sizeof x.turns) == 0 &&
+                   std::memcmp(x.extra, y.extra, sizeof x.extra) == 0);
+            EXPECT(drops[c] == ctx.value().pelvis_drop().value());
+            EXPECT(crowd_states[2 * c].active == states[0].active && crowd_states[2 * c + 1].active == states[1].active);
+        }
+        EXPECT(crowd_locks[0].held != 0);
+        // a vector one short is refused before the C call reads it; a NaN
+        // time is the library's refusal; neither writes anything
+        std::vector<pw_vec3> two_roots(2);
+        EXPECT(fails_with(lf.value().apply_batch(ctx.value(), times, weights, &crowd_locks, crowd, stride, two_roots),
+                          PW_COUNT_MISMATCH));
+        std::vector<float> bad_times{0.2f, NAN, 0.9f};
+        std::vector<pw_quat> before = crowd;
+        EXPECT(fails_with(lf.value().apply_batch(ctx.value(), bad_times, weights, nullptr, crowd, stride, roots),
+                          PW_NON_FINITE));
+        EXPECT(std::memcmp(before.data(), crowd.data(), crowd.size() * sizeof(pw_quat)) == 0);
     }
     // the footing under the engine's mask: the legs left to the walk, the pelvis barely drops
     std::vector<float> upper(21, 1.0f);
