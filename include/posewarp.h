@@ -1710,7 +1710,9 @@ pw_status pw_feet_apply_held(const struct pw_feet *feet,
  * character, or NULL for the stateless pass) as [`pw_feet_apply_held`].
  * `states` (`count` x the leg count, or NULL) gets what the pass did to
  * each leg, `drops` (`count`, or NULL) how far it lowered each root. Each
- * character's output is its own call's, bit for bit. Every character is
+ * character's output is its own call's, bit for bit (the legs' chains of
+ * eight characters at a time composed in SIMD lanes, AVX2 where the CPU
+ * has it, chosen at run time). Every character is
  * checked before any is written: on failure nothing is written (the error
  * names the character where it can). The per-frame call for crowds: one
  * context per thread, nothing allocated.

@@ -3,7 +3,7 @@
 //! for many characters in one call, each bit for bit its own pass.
 
 use glam::{Quat, Vec3};
-use posewarp::feet::{Feet, FeetBatch, FeetConfig, FootLocks, Leg, LegState};
+use posewarp::feet::{Feet, FeetBatch, FeetConfig, FeetContext, FootLocks, Leg, LegState};
 use posewarp::layer::{Form, Layer, LayerConfig, LiveWalk, SimdPath};
 use posewarp::{Clip, builtin};
 
@@ -201,17 +201,35 @@ fn a_feet_batch_is_each_characters_pass_bit_for_bit() {
                     let row = &mut rotations[c * stride..c * stride + bones];
                     layer.evaluate(times[c], &weights[c * poses..(c + 1) * poses], None, row).unwrap();
                     roots[c].y -= 0.01 * (c % 3) as f32;
+                    // (some rotations as an engine may hand them: not unit,
+                    // the thigh's or the pelvis'; such a character's chain is its own pass's)
+                    if c % 5 == 3 {
+                        row[if c % 2 == 0 { 0 } else { 13 }] *= 1.5;
+                    }
                 }
                 let (input, input_roots) = (rotations.clone(), roots.clone());
                 let mut states = vec![LegState { active: true, unreachable: true }; n * legs];
                 let mut drops = vec![f32::NAN; n];
+                // each frame on one of the paths (the locks carry over between them)
+                let path = frame % 4;
                 let batch = FeetBatch::new(&times, &weights, &mut rotations, stride, &mut roots)
                     .states(&mut states)
                     .drops(&mut drops);
+                let run = |ctx: &mut FeetContext, b: FeetBatch<'_>| match path {
+                    0 => feet.apply_batch(ctx, b),
+                    1 => feet.apply_batch_on(SimdPath::Scalar, ctx, b),
+                    2 => feet.apply_batch_on(SimdPath::Lanes, ctx, b),
+                    #[cfg(target_arch = "x86_64")]
+                    _ if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma") => {
+                        // SAFETY: the CPU has AVX2 and FMA (checked on this line).
+                        unsafe { feet.apply_batch_avx2(ctx, b) }
+                    }
+                    _ => feet.apply_batch(ctx, b),
+                };
                 if held {
-                    feet.apply_batch(&mut ctx, batch.locks(&mut locks)).unwrap();
+                    run(&mut ctx, batch.locks(&mut locks)).unwrap();
                 } else {
-                    feet.apply_batch(&mut ctx, batch).unwrap();
+                    run(&mut ctx, batch).unwrap();
                 }
                 for c in 0..n {
                     one.copy_from_slice(&input[c * stride..c * stride + bones]);

@@ -31,7 +31,8 @@ use std::hint::black_box;
 use glam::{Quat, Vec3};
 use posewarp::builtin;
 use posewarp::feet::{Feet, FeetBatch, FeetConfig, FootLocks, Leg};
-use posewarp::layer::{Form, Layer, LayerConfig, LiveWalk};
+use posewarp::layer::{Form, Layer, LayerConfig, LiveWalk, SimdPath};
+use posewarp_ffi::feet::feet_batch_on;
 use posewarp_ffi::layer::{BatchPath, batch_on, batch_path_available};
 use timing::time;
 
@@ -429,21 +430,36 @@ fn main() {
             best_path
         );
         // the same frame with the feet in one call (`Feet::apply_batch`, the
-        // same outputs bit for bit), side by side
+        // same outputs bit for bit), side by side: each character's chain
+        // composed alone (no lanes), and in lanes of eight characters (SSE2,
+        // and AVX2 where the CPU has it: `pw_feet_apply_batch`'s choice)
         let mut batch_locks = vec![FootLocks::default(); N];
         let mut batch_roots = roots.clone();
-        let in_one = time(rounds, 1, |_| {
-            batch_on(best_path, &layer, &times, &weights, Some(&mask), &mut out, bones).unwrap();
-            batch_roots.copy_from_slice(&roots);
-            let b = FeetBatch::new(&times, &weights, &mut out, bones, &mut batch_roots).locks(&mut batch_locks);
-            feet.apply_batch(&mut ctx, b).unwrap();
-            black_box(&out);
-        }) / N as f64;
-        println!(
-            "  {N} characters with the feet batch: {:.2} ms a frame ({:.0} ns a character; {:.2}x the feet one by one)",
-            in_one * N as f64 / 1e6,
-            in_one,
-            in_one / frame
-        );
+        let feet_paths: Vec<(&str, Option<BatchPath>)> = [
+            ("no lanes", None),
+            ("lanes, Baseline", Some(BatchPath::Baseline)),
+            ("lanes, Avx2", Some(BatchPath::Avx2)),
+        ]
+        .into_iter()
+        .filter(|(_, p)| p.is_none_or(batch_path_available))
+        .collect();
+        for (label, path) in feet_paths {
+            let in_one = time(rounds, 1, |_| {
+                batch_on(best_path, &layer, &times, &weights, Some(&mask), &mut out, bones).unwrap();
+                batch_roots.copy_from_slice(&roots);
+                let b = FeetBatch::new(&times, &weights, &mut out, bones, &mut batch_roots).locks(&mut batch_locks);
+                match path {
+                    None => feet.apply_batch_on(SimdPath::Scalar, &mut ctx, b).unwrap(),
+                    Some(p) => feet_batch_on(p, &feet, &mut ctx, b).unwrap(),
+                }
+                black_box(&out);
+            }) / N as f64;
+            println!(
+                "  {N} characters with the feet batch ({label}): {:.2} ms a frame ({:.0} ns a character; {:.2}x the feet one by one)",
+                in_one * N as f64 / 1e6,
+                in_one,
+                in_one / frame
+            );
+        }
     }
 }

@@ -2,6 +2,7 @@
 //! (pelvis drop, two-bone leg IK).
 
 use super::*;
+use crate::layer::{BatchPath, batch_path_available};
 use posewarp::clip::Clip;
 use posewarp::feet::ik::TwoBoneIk;
 use posewarp::feet::{
@@ -620,7 +621,9 @@ impl LockSlot for pw_foot_locks {
 /// character, or NULL for the stateless pass) as [`pw_feet_apply_held`].
 /// `states` (`count` x the leg count, or NULL) gets what the pass did to
 /// each leg, `drops` (`count`, or NULL) how far it lowered each root. Each
-/// character's output is its own call's, bit for bit. Every character is
+/// character's output is its own call's, bit for bit (the legs' chains of
+/// eight characters at a time composed in SIMD lanes, AVX2 where the CPU
+/// has it, chosen at run time). Every character is
 /// checked before any is written: on failure nothing is written (the error
 /// names the character where it can). The per-frame call for crowds: one
 /// context per thread, nothing allocated.
@@ -667,9 +670,44 @@ pub extern "C" fn pw_feet_apply_batch(
         };
         let drops = if drops.is_null() { None } else { Some(slice_mut(drops, count, "drops")?) };
         let locks = if locks.is_null() { None } else { Some(slice_mut(locks, count, "locks")?) };
-        f.apply_batch(ctx, FeetBatch { times: t, weights: w, locks, rotations: r, stride, roots: p, states, drops })?;
+        feet_batch_on(
+            BatchPath::Best,
+            f,
+            ctx,
+            FeetBatch { times: t, weights: w, locks, rotations: r, stride, roots: p, states, drops },
+        )?;
         Ok(())
     })
+}
+
+/// The feet batch in `path`'s instructions (AVX2 where the CPU has it:
+/// `BatchPath::Best`), for the C ABI and the benchmarks. Bit for bit on
+/// every path.
+#[doc(hidden)]
+pub fn feet_batch_on<R, P, L, S>(
+    path: BatchPath,
+    f: &Feet,
+    ctx: &mut FeetContext,
+    batch: FeetBatch<'_, R, P, L, S>,
+) -> posewarp::Result<()>
+where
+    R: Copy + Into<Quat> + From<Quat>,
+    P: Copy + Into<Vec3> + From<Vec3>,
+    L: LockSlot,
+    S: From<LegState>,
+{
+    if !batch_path_available(path) {
+        return Err(Error::UnknownName { name: format!("the {path:?} instructions (this CPU lacks them)") });
+    }
+    #[cfg(target_arch = "x86_64")]
+    if matches!(path, BatchPath::Best | BatchPath::Avx2 | BatchPath::Avx512) && batch_path_available(BatchPath::Avx2) {
+        // SAFETY: the CPU reports AVX2 and FMA (checked just above), the
+        // instructions this function is compiled for; it is otherwise an
+        // ordinary safe function. (Eight lanes fill AVX2's vectors: AVX-512
+        // runs it too.)
+        return unsafe { f.apply_batch_avx2(ctx, batch) };
+    }
+    f.apply_batch_on(posewarp::layer::SimdPath::Lanes, ctx, batch)
 }
 
 /// The library's locks from the caller's struct (a held lock's offset

@@ -5,13 +5,32 @@
 //! Every character is checked before any is written, so a failure leaves
 //! the whole batch as it was; each character's output is then
 //! [`Feet::apply_options_in`]'s, bit for bit (the same pass, not checked a
-//! second time).
+//! second time). The legs' chain (the legs' bones and what carries them) of
+//! eight characters at a time is composed into model space in lanes, one
+//! character a lane, in exactly the operations of the single call's
+//! composition (glam's SSE2 quaternion product and rotation, no fused
+//! multiply-add); the rest of each character's pass is its own.
 
-use glam::{Quat, Vec3};
+// (lane loops index several arrays by the lane at once: that is the point)
+#![allow(clippy::needless_range_loop)]
+
+use glam::{Quat, Vec3, Vec4};
 
 use super::{Feet, FeetContext, FootLocks, LegState, Lock, Under};
 use crate::error::{Error, Result};
+use crate::layer::SimdPath;
 use crate::math::normalized;
+use crate::skeleton::ModelTransform;
+
+/// Characters composed together.
+pub(super) const LANES: usize = 8;
+
+/// One component of eight characters.
+type Lane = [f32; LANES];
+
+/// One chain bone's model transform for eight characters: rotation x, y, z,
+/// w, then position x, y, z.
+pub(super) type ChainLane = [Lane; 7];
 
 /// Where a batch keeps one character's [`FootLocks`]: the library's own, or a
 /// caller's struct read and written in place (the C ABI's `pw_foot_locks`).
@@ -20,6 +39,18 @@ pub trait LockSlot {
     fn load(&self) -> Result<FootLocks>;
     /// Keeps `locks`, as the pass left them.
     fn store(&mut self, locks: &FootLocks);
+    /// Whether the slot holds valid locks ([`LockSlot::load`] would succeed).
+    fn check(&self) -> Result<()> {
+        self.load().map(|_| ())
+    }
+    /// `f` on the locks of a slot [`LockSlot::check`] accepted, kept
+    /// afterwards (the library's own locks in place, without a copy).
+    fn with<T>(&mut self, f: impl FnOnce(&mut FootLocks) -> T) -> T {
+        let mut locks = self.load().unwrap_or_default();
+        let out = f(&mut locks);
+        self.store(&locks);
+        out
+    }
 }
 
 impl LockSlot for FootLocks {
@@ -29,6 +60,14 @@ impl LockSlot for FootLocks {
 
     fn store(&mut self, locks: &FootLocks) {
         *self = *locks;
+    }
+
+    fn check(&self) -> Result<()> {
+        Ok(())
+    }
+
+    fn with<T>(&mut self, f: impl FnOnce(&mut FootLocks) -> T) -> T {
+        f(self)
     }
 }
 
@@ -99,6 +138,43 @@ impl<'a, R, P, L, S> FeetBatch<'a, R, P, L, S> {
 }
 
 impl Feet {
+    /// As [`Feet::apply_batch`] the way `path` names: [`SimdPath::Scalar`]
+    /// composes each character's chain alone (for tests and benchmarks).
+    pub fn apply_batch_on<R, P, L, S>(
+        &self,
+        path: SimdPath,
+        ctx: &mut FeetContext,
+        batch: FeetBatch<'_, R, P, L, S>,
+    ) -> Result<()>
+    where
+        R: Copy + Into<Quat> + From<Quat>,
+        P: Copy + Into<Vec3> + From<Vec3>,
+        L: LockSlot,
+        S: From<LegState>,
+    {
+        self.apply_batch_into(path, ctx, batch)
+    }
+
+    /// As [`Feet::apply_batch`] compiled for AVX2 and FMA (the lanes in
+    /// 256-bit vectors). Call it where the CPU has both: the C ABI's
+    /// `pw_feet_apply_batch` does, at run time. Bit for bit the others.
+    ///
+    /// # Safety
+    ///
+    /// A function compiled for instructions the build does not assume: call
+    /// it only where the CPU has AVX2 and FMA.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma")]
+    pub fn apply_batch_avx2<R, P, L, S>(&self, ctx: &mut FeetContext, batch: FeetBatch<'_, R, P, L, S>) -> Result<()>
+    where
+        R: Copy + Into<Quat> + From<Quat>,
+        P: Copy + Into<Vec3> + From<Vec3>,
+        L: LockSlot,
+        S: From<LegState>,
+    {
+        self.apply_batch_into(SimdPath::Lanes, ctx, batch)
+    }
+
     /// The feet pass for a crowd: each character of `batch` as
     /// [`Feet::apply_options_in`] on the walk's floor, with its locks when
     /// the batch carries them, bit for bit, in `ctx`'s buffers (one context
@@ -107,6 +183,23 @@ impl Feet {
     /// single call checks them; an error names the character where it can):
     /// on an error nothing is written. Allocates nothing.
     pub fn apply_batch<R, P, L, S>(&self, ctx: &mut FeetContext, batch: FeetBatch<'_, R, P, L, S>) -> Result<()>
+    where
+        R: Copy + Into<Quat> + From<Quat>,
+        P: Copy + Into<Vec3> + From<Vec3>,
+        L: LockSlot,
+        S: From<LegState>,
+    {
+        self.apply_batch_into(SimdPath::Auto, ctx, batch)
+    }
+
+    /// The batch, its chains composed as `path` says.
+    #[inline(always)]
+    fn apply_batch_into<R, P, L, S>(
+        &self,
+        path: SimdPath,
+        ctx: &mut FeetContext,
+        batch: FeetBatch<'_, R, P, L, S>,
+    ) -> Result<()>
     where
         R: Copy + Into<Quat> + From<Quat>,
         P: Copy + Into<Vec3> + From<Vec3>,
@@ -154,11 +247,27 @@ impl Feet {
                 }
             }
             if let Some(l) = locks.as_deref() {
-                l[c].load().map_err(|e| of_character(c, e))?;
+                l[c].check().map_err(|e| of_character(c, e))?;
             }
         }
         // (everything is checked: from here on nothing fails)
+        // (a context of other feet with the same counts may hold another chain's lanes)
+        let lanes = path != SimdPath::Scalar && ctx.lanes.len() == self.chain.len();
+        let mut composed = [false; LANES];
         for c in 0..n {
+            if c % LANES == 0 && lanes {
+                composed = self.compose_lanes(&mut ctx.lanes, rotations, stride, roots, c, (c + LANES).min(n));
+            }
+            let lane = c % LANES;
+            if composed[lane] {
+                for (j, &b) in self.chain.iter().enumerate() {
+                    let m = &ctx.lanes[j];
+                    ctx.model[b] = ModelTransform {
+                        rotation: Quat::from_xyzw(m[0][lane], m[1][lane], m[2][lane], m[3][lane]),
+                        position: Vec3::new(m[4][lane], m[5][lane], m[6][lane]),
+                    };
+                }
+            }
             let row = &mut rotations[c * stride..c * stride + bones];
             for (q, r) in ctx.local.iter_mut().zip(row.iter()) {
                 *q = (*r).into();
@@ -167,20 +276,15 @@ impl Feet {
             let (time, root) = (times[c], roots[c].into());
             let (phase, most) = self.phase_and_weight(time, w);
             let mut r = root;
-            let mut held = locks.as_deref().map(|l| l[c].load().unwrap_or_default());
-            let lock = held.as_mut().map_or(Lock::Walk, Lock::Held);
-            let done = self.pass_checked(
-                time,
-                phase,
-                most,
-                w,
-                Under::Floor,
-                lock,
-                &mut ctx.local,
-                &mut r,
-                &mut ctx.model,
-                &mut ctx.states,
-            );
+            let (local, model, leg_states) = (&mut ctx.local, &mut ctx.model, &mut ctx.states);
+            let mut run = |lock: Lock<'_>| {
+                let on = Under::Floor;
+                self.pass_checked(time, phase, most, w, on, lock, composed[lane], local, &mut r, model, leg_states)
+            };
+            let done = match locks.as_deref_mut() {
+                Some(l) => l[c].with(|h| run(Lock::Held(h))),
+                None => run(Lock::Walk),
+            };
             if done.is_err() {
                 // (the checks above are the pass's own)
                 debug_assert!(false, "a checked character failed: {done:?}");
@@ -192,9 +296,6 @@ impl Feet {
             }
             roots[c] = P::from(r);
             ctx.drop = root.y - r.y;
-            if let (Some(l), Some(h)) = (locks.as_deref_mut(), held.as_ref()) {
-                l[c].store(h);
-            }
             if let Some(s) = states.as_deref_mut() {
                 for (o, v) in s[c * legs..(c + 1) * legs].iter_mut().zip(&ctx.states) {
                     *o = S::from(*v);
@@ -205,6 +306,89 @@ impl Feet {
             }
         }
         Ok(())
+    }
+}
+
+impl Feet {
+    /// The legs' chains of characters `first..end` (at most [`LANES`]) in
+    /// model space, one character a lane, in `lanes` (one entry per chain
+    /// bone), exactly as [`crate::skeleton::Skeleton::compose_subset_by`]
+    /// composes one: the rotations as they are (a character with one not
+    /// unit to within 1e-5 is left to its own pass, which normalises it),
+    /// each bone's the parent's times its own, its position the parent's plus
+    /// its offset turned by the parent. Returns which lanes it composed.
+    #[inline(always)]
+    fn compose_lanes<R: Copy + Into<Quat>, P: Copy + Into<Vec3>>(
+        &self,
+        lanes: &mut [ChainLane],
+        rotations: &[R],
+        stride: usize,
+        roots: &[P],
+        first: usize,
+        end: usize,
+    ) -> [bool; LANES] {
+        let mut took = [false; LANES];
+        took[..end - first].fill(true);
+        let (parents, offsets) = (self.skeleton.parents(), self.skeleton.offsets());
+        for (j, &b) in self.chain.iter().enumerate() {
+            let (done, rest) = lanes.split_at_mut(j);
+            let out = &mut rest[0];
+            // this bone's local rotation of each character (lanes past the
+            // batch's end the identity)
+            let mut q = [[0.0f32; LANES], [0.0; LANES], [0.0; LANES], [1.0; LANES]];
+            for l in 0..end - first {
+                let [x, y, z, w] = Into::<Quat>::into(rotations[(first + l) * stride + b]).to_array();
+                (q[0][l], q[1][l], q[2][l], q[3][l]) = (x, y, z, w);
+            }
+            // (summed as glam sums a quaternion's length: (x + z) + (y + w))
+            for l in 0..LANES {
+                let l2 = (q[0][l] * q[0][l] + q[2][l] * q[2][l]) + (q[1][l] * q[1][l] + q[3][l] * q[3][l]);
+                took[l] &= (l2 - 1.0).abs() <= 1e-5;
+            }
+            match parents[b] {
+                None => {
+                    // a root sits where the character's root is
+                    out[..4].copy_from_slice(&q);
+                    for l in 0..end - first {
+                        let r: Vec3 = roots[first + l].into();
+                        (out[4][l], out[5][l], out[6][l]) = (r.x, r.y, r.z);
+                    }
+                }
+                Some(p) => {
+                    // (the chain holds every ancestor, ascending: the parent is composed)
+                    let Ok(jp) = self.chain[..j].binary_search(&p) else {
+                        return [false; LANES];
+                    };
+                    let m = &done[jp];
+                    let t = offsets[b];
+                    // four lanes at a time in glam's four-float vectors (each
+                    // operation per lane as the scalar one: the same roundings)
+                    let (tx, ty, tz) = (Vec4::splat(t.x), Vec4::splat(t.y), Vec4::splat(t.z));
+                    for h in (0..LANES).step_by(4) {
+                        let at = |a: &Lane| Vec4::from_slice(&a[h..h + 4]);
+                        let (lx, ly, lz, lw) = (at(&m[0]), at(&m[1]), at(&m[2]), at(&m[3]));
+                        let (rx, ry, rz, rw) = (at(&q[0]), at(&q[1]), at(&q[2]), at(&q[3]));
+                        // glam's SSE2 quaternion product (rtm's quat_mul)
+                        let ox = (lx * rw + lw * rx) + (-(lz * ry) + ly * rz);
+                        let oy = (-(lx * rz) + lw * ry) + (lz * rx + ly * rw);
+                        let oz = (lx * ry + lw * rz) + (lz * rw + -(ly * rx));
+                        let ow = (-(lx * rx) + lw * rw) + (-(lz * rz) + -(ly * ry));
+                        // glam's SSE2 rotation of a vector by the parent (mul_vec3a)
+                        let b2 = (lx * lx + ly * ly) + lz * lz;
+                        let d = (tx * lx + ty * ly) + tz * lz;
+                        let (s, d2, w2) = (lw * lw - b2, d * 2.0, lw * 2.0);
+                        let (cx, cy, cz) = (ly * tz - ty * lz, lz * tx - tz * lx, lx * ty - tx * ly);
+                        let px = at(&m[4]) + ((tx * s + lx * d2) + cx * w2);
+                        let py = at(&m[5]) + ((ty * s + ly * d2) + cy * w2);
+                        let pz = at(&m[6]) + ((tz * s + lz * d2) + cz * w2);
+                        for (k, v) in [ox, oy, oz, ow, px, py, pz].into_iter().enumerate() {
+                            v.write_to_slice(&mut out[k][h..h + 4]);
+                        }
+                    }
+                }
+            }
+        }
+        took
     }
 }
 

@@ -149,6 +149,8 @@ pub struct FeetContext {
     model: Vec<ModelTransform>,
     states: Vec<LegState>,
     drop: f32,
+    /// The legs' chains of a batch's characters in lanes ([`Feet::apply_batch`]).
+    lanes: Vec<batch::ChainLane>,
 }
 
 impl FeetContext {
@@ -496,7 +498,9 @@ impl Feet {
         local.resize(n, Quat::IDENTITY);
         let mut model = try_vec(n, "feet context model transforms")?;
         model.resize(n, ModelTransform { rotation: Quat::IDENTITY, position: Vec3::ZERO });
-        Ok(FeetContext { local, model, states: vec![LegState::default(); self.legs.len()], drop: 0.0 })
+        let mut lanes = try_vec(self.chain.len(), "feet context lanes")?;
+        lanes.resize(self.chain.len(), [[0.0; batch::LANES]; 7]);
+        Ok(FeetContext { local, model, states: vec![LegState::default(); self.legs.len()], drop: 0.0, lanes })
     }
 
     /// As [`Feet::apply_weights`] on rotations of any type that converts to and
@@ -760,12 +764,13 @@ impl Feet {
     ) -> Result<()> {
         let callers = matches!(lock, Lock::Given(_) | Lock::Composed(_));
         let (phase, w) = self.check(!callers, time, weights, local, *root, scratch.len(), states.len())?;
-        self.pass_checked(time, phase, w, weights, under, lock, local, root, scratch, states)
+        self.pass_checked(time, phase, w, weights, under, lock, false, local, root, scratch, states)
     }
 
     /// The pass after [`Feet::check`] (its phase and largest weight): fails
     /// only on what the check does not see (the caller's targets and
-    /// ground, a zero rotation in the legs' chain).
+    /// ground, a zero rotation in the legs' chain). `composed`: the legs'
+    /// chain is in `scratch` already (composed from these rotations and root).
     #[allow(clippy::too_many_arguments)]
     fn pass_checked(
         &self,
@@ -775,15 +780,16 @@ impl Feet {
         weights: &[f32],
         under: Under<'_>,
         lock: Lock<'_>,
+        composed: bool,
         local: &mut [Quat],
         root: &mut Vec3,
         scratch: &mut [ModelTransform],
         states: &mut [LegState],
     ) -> Result<()> {
         let (callers, composed) = match lock {
-            Lock::Given(t) => (Some(t), false),
+            Lock::Given(t) => (Some(t), composed),
             Lock::Composed(t) => (Some(t), true),
-            _ => (None, false),
+            _ => (None, composed),
         };
         if let Some(t) = callers {
             self.check_targets(t)?;
@@ -822,8 +828,14 @@ impl Feet {
         if !composed {
             self.skeleton.compose_subset_by(chain, |b| local[b], Some(*root), scratch)?;
         }
-        // (the caller's locks are written once the pass has succeeded)
-        let mut held = locks.as_deref().copied();
+        // (the caller's locks are written in place: nothing after this
+        // fails but the engine's ground looked up inside the pass, which is
+        // checked once the locks have moved, so with it they move in a copy
+        // written back once the pass has succeeded)
+        let mut locks = locks;
+        let lookup = matches!(under, Under::Lookup(_));
+        let mut copy = if lookup { locks.as_deref().copied() } else { None };
+        let mut held = if lookup { copy.as_mut() } else { locks.as_deref_mut() };
         let mut targets = [(0.0f32, Vec3::ZERO); MAX_LEGS];
         // (what a swinging leg has to hand back from its last lock; or, in
         // the swing's first frame with held locks, where the lock goes on
@@ -832,7 +844,7 @@ impl Feet {
         // (where each leg is in its swing, once: the time's share of it)
         let mut swing_time = [None; MAX_LEGS];
         for (l, t) in targets.iter_mut().enumerate().take(legs) {
-            (*t, swings[l]) = match (callers, held.as_mut()) {
+            (*t, swings[l]) = match (callers, held.as_deref_mut()) {
                 (Some(g), _) => ((g[l].weight, g[l].ankle), Swing::Free),
                 (None, Some(h)) => {
                     let (c, at, swing) =
@@ -868,8 +880,11 @@ impl Feet {
         }
         if finishing && targets[..legs].iter().zip(&swings).all(|(t, s)| t.0 <= 0.0 && *s == Swing::Free) {
             // (all handed back: the pass is off, as at weight 0 without locks)
-            if let Some(locks) = locks {
-                locks.release();
+            if let Some(h) = held {
+                h.release();
+            }
+            if let (Some(l), Some(c)) = (locks, copy) {
+                *l = c;
             }
             states[..legs].fill(LegState::default());
             return Ok(());
@@ -1089,7 +1104,7 @@ impl Feet {
                 scratch[leg.ankle]
             });
             self.keep_toe_up(l, ground.map_or(0.0, |g| g[l].height), ankle, local, scratch);
-            if let (Swing::Fresh(..), Some(h)) = (swings[l], held.as_mut()) {
+            if let (Swing::Fresh(..), Some(h)) = (swings[l], held.as_deref_mut()) {
                 // what the lock did to the leg, to hand back over the swing
                 let turns = [0, 1, 2].map(|j| (local[bones[j]] * before[j].inverse()).normalize());
                 h.hand_back(l, turns, by - drop);
@@ -1098,8 +1113,8 @@ impl Feet {
             // they were, so no new composition is needed
             states[l] = LegState { active: true, unreachable };
         }
-        if let (Some(locks), Some(held)) = (locks, held) {
-            *locks = held;
+        if let (Some(l), Some(c)) = (locks, copy) {
+            *l = c;
         }
         Ok(())
     }
