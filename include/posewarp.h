@@ -1709,7 +1709,11 @@ pw_status pw_feet_apply_held(const struct pw_feet *feet,
  * [`pw_feet_apply_weights`] corrects one character's; with `locks` (one per
  * character, or NULL for the stateless pass) as [`pw_feet_apply_held`].
  * `states` (`count` x the leg count, or NULL) gets what the pass did to
- * each leg, `drops` (`count`, or NULL) how far it lowered each root. Each
+ * each leg, `drops` (`count`, or NULL) how far it lowered each root;
+ * `ground` (`ground_count` = `count` x the leg count, or NULL and 0 for the
+ * walk's floor) the engine's ground under each foot, character `c`'s at
+ * `ground[c * legs ..]`, as [`pw_feet_apply_ground`] takes one
+ * character's. Each
  * character's output is its own call's, bit for bit (the legs' chains of
  * eight characters at a time composed in SIMD lanes, AVX2 where the CPU
  * has it, chosen at run time). Every character is
@@ -1718,9 +1722,10 @@ pw_status pw_feet_apply_held(const struct pw_feet *feet,
  * context per thread, nothing allocated.
  *
  * Errors: `PW_NULL_POINTER`, `PW_NON_FINITE`, `PW_COUNT_MISMATCH`
- * (weights, a context of other feet), `PW_BUFFER_TOO_SMALL` (`stride`,
- * `rotation_count`, `state_count`), `PW_ZERO_QUATERNION`,
- * `PW_INVALID_WEIGHT` (a root far from the walk's), as the single calls.
+ * (weights, grounds, a context of other feet), `PW_BUFFER_TOO_SMALL`
+ * (`stride`, `rotation_count`, `state_count`), `PW_ZERO_QUATERNION`,
+ * `PW_INVALID_WEIGHT` (a root far from the walk's, a ground too far or
+ * facing down), as the single calls.
  */
 pw_status pw_feet_apply_batch(const struct pw_feet *feet,
                               struct pw_feet_context *context,
@@ -1735,7 +1740,9 @@ pw_status pw_feet_apply_batch(const struct pw_feet *feet,
                               struct pw_vec3 *roots,
                               struct pw_leg_state *states,
                               size_t state_count,
-                              float *drops);
+                              float *drops,
+                              const struct pw_ground *ground,
+                              size_t ground_count);
 
 /**
  * Where to look the ground up this frame, before [`pw_feet_apply_ground`]:

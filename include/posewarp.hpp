@@ -855,10 +855,12 @@ public:
     /// the held pass, nullptr for the stateless one; `states` (characters x
     /// legs) and `drops` (one per character) when given. Each character's
     /// output is its own call's, bit for bit; on failure nothing is written.
+    /// `ground` (characters x legs, or empty: the walk's floor) is the
+    /// engine's ground under each foot, as apply_ground takes one character's.
     Status apply_batch(FeetContext& context, Span<float> times, Span<float> weights,
                        std::vector<pw_foot_locks>* locks, std::vector<pw_quat>& rotations, size_t stride,
                        std::vector<pw_vec3>& roots, std::vector<pw_leg_state>* states = nullptr,
-                       std::vector<float>* drops = nullptr) const;
+                       std::vector<float>* drops = nullptr, Span<pw_ground> ground = {}) const;
     /// Where to look the engine's ground up this frame: one point per leg
     /// (model space, on the walk's floor), `out` resized to the leg count.
     Status probe(FeetContext& context, float time, Span<float> weights, const std::vector<pw_quat>& rotations,
@@ -917,7 +919,7 @@ inline Status Feet::apply_held(FeetContext& context, pw_foot_locks& locks, float
 inline Status Feet::apply_batch(FeetContext& context, Span<float> times, Span<float> weights,
                                 std::vector<pw_foot_locks>* locks, std::vector<pw_quat>& rotations, size_t stride,
                                 std::vector<pw_vec3>& roots, std::vector<pw_leg_state>* states,
-                                std::vector<float>* drops) const {
+                                std::vector<float>* drops, Span<pw_ground> ground) const {
     // (the C call reads `times.size()` of each: a shorter vector is refused here)
     const size_t n = times.size();
     if (roots.size() != n || (locks && locks->size() != n) || (drops && drops->size() != n)) {
@@ -926,7 +928,8 @@ inline Status Feet::apply_batch(FeetContext& context, Span<float> times, Span<fl
     return Status::from(pw_feet_apply_batch(get(), context.get(), n, times.data(), weights.data(), weights.size(),
                                             locks ? locks->data() : nullptr, rotations.data(), rotations.size(),
                                             stride, roots.data(), states ? states->data() : nullptr,
-                                            states ? states->size() : 0, drops ? drops->data() : nullptr));
+                                            states ? states->size() : 0, drops ? drops->data() : nullptr,
+                                            ground.empty() ? nullptr : ground.data(), ground.size()));
 }
 
 inline Status Feet::probe(FeetContext& context, float time, Span<float> weights,

@@ -3,7 +3,7 @@
 //! for many characters in one call, each bit for bit its own pass.
 
 use glam::{Quat, Vec3};
-use posewarp::feet::{Feet, FeetBatch, FeetConfig, FeetContext, FootLocks, Leg, LegState};
+use posewarp::feet::{Feet, FeetBatch, FeetConfig, FeetContext, FootLocks, Ground, Leg, LegState};
 use posewarp::layer::{Form, Layer, LayerConfig, LiveWalk, SimdPath};
 use posewarp::{Clip, builtin};
 
@@ -325,4 +325,74 @@ fn a_bad_feet_batch_is_refused_and_nothing_is_written() {
     // nothing to do: fine
     let batch = FeetBatch::<Quat, Vec3>::new(&[], &[], &mut [], bones, &mut []);
     assert!(feet.apply_batch(&mut ctx, batch).is_ok());
+}
+
+#[test]
+fn a_feet_batch_on_the_engines_ground_is_each_characters_ground_pass() {
+    let (_, feet, layer) = feet_cases().swap_remove(0);
+    let (bones, legs) = (layer.bone_count(), feet.legs().len());
+    let rest = builtin::skeleton().offsets()[0];
+    let mut rng = Rng(0x67_0d);
+    let bits = |q: Quat| q.to_array().map(f32::to_bits);
+    let n = 19;
+    let mut ctx = feet.context().unwrap();
+    let (mut locks, mut one_locks) = (vec![FootLocks::default(); n], vec![FootLocks::default(); n]);
+    let start: Vec<f32> = (0..n).map(|_| rng.range(0.0, 10.0)).collect();
+    for frame in 0..60 {
+        let times: Vec<f32> = start.iter().map(|s| s + frame as f32 / 60.0).collect();
+        let weights: Vec<f32> = (0..n).map(|c| 0.2 + 0.05 * c as f32).collect();
+        // slopes and steps under each foot, a few cm, changing as the character goes
+        let ground: Vec<Ground> = (0..n * legs)
+            .map(|i| Ground {
+                height: 0.06 * ((times[i / legs] * 1.3 + i as f32).sin()),
+                normal: Vec3::new(0.2 * (i as f32).cos(), 1.0, 0.1).normalize(),
+            })
+            .collect();
+        let mut rotations = vec![Quat::IDENTITY; n * bones];
+        for c in 0..n {
+            layer.evaluate(times[c], &weights[c..c + 1], None, &mut rotations[c * bones..(c + 1) * bones]).unwrap();
+        }
+        let input = rotations.clone();
+        let mut roots = vec![rest; n];
+        let batch =
+            FeetBatch::new(&times, &weights, &mut rotations, bones, &mut roots).locks(&mut locks).ground(&ground);
+        feet.apply_batch(&mut ctx, batch).unwrap();
+        for c in 0..n {
+            let mut one = input[c * bones..(c + 1) * bones].to_vec();
+            let mut root = rest;
+            let g = Some(&ground[c * legs..(c + 1) * legs]);
+            feet.apply_options_in(
+                &mut ctx,
+                times[c],
+                &weights[c..c + 1],
+                g,
+                Some(&mut one_locks[c]),
+                &mut one,
+                &mut root,
+            )
+            .unwrap();
+            for b in 0..bones {
+                assert_eq!(bits(rotations[c * bones + b]), bits(one[b]), "frame {frame}, character {c}, bone {b}");
+            }
+            assert_eq!(roots[c].to_array().map(f32::to_bits), root.to_array().map(f32::to_bits));
+            assert_eq!(locks[c], one_locks[c]);
+        }
+    }
+    // a ground facing down under one character's foot: refused, nothing written
+    let times = [0.2f32, 0.5];
+    let mut rotations = vec![Quat::IDENTITY; 2 * bones];
+    for c in 0..2 {
+        layer.evaluate(times[c], &[1.0], None, &mut rotations[c * bones..(c + 1) * bones]).unwrap();
+    }
+    let before = rotations.clone();
+    let mut ground = vec![Ground::FLAT; 2 * legs];
+    ground[legs + 1].normal = Vec3::NEG_Y;
+    let mut roots = vec![rest; 2];
+    let batch = FeetBatch::new(&times, &[1.0, 1.0], &mut rotations, bones, &mut roots).ground(&ground);
+    let err = feet.apply_batch(&mut ctx, batch).expect_err("a ground facing down");
+    assert!(err.to_string().contains("character 1"), "{err}");
+    assert_eq!(rotations, before);
+    // one ground short
+    let batch = FeetBatch::new(&times, &[1.0, 1.0], &mut rotations, bones, &mut roots).ground(&ground[1..]);
+    assert!(feet.apply_batch(&mut ctx, batch).is_err());
 }

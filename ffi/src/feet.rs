@@ -591,6 +591,12 @@ pub extern "C" fn pw_feet_apply_held(
     })
 }
 
+impl From<pw_ground> for Ground {
+    fn from(g: pw_ground) -> Self {
+        Ground { height: g.height, normal: g.normal.into() }
+    }
+}
+
 impl From<LegState> for pw_leg_state {
     fn from(s: LegState) -> Self {
         pw_leg_state { active: s.active, unreachable: s.unreachable }
@@ -620,7 +626,11 @@ impl LockSlot for pw_foot_locks {
 /// [`pw_feet_apply_weights`] corrects one character's; with `locks` (one per
 /// character, or NULL for the stateless pass) as [`pw_feet_apply_held`].
 /// `states` (`count` x the leg count, or NULL) gets what the pass did to
-/// each leg, `drops` (`count`, or NULL) how far it lowered each root. Each
+/// each leg, `drops` (`count`, or NULL) how far it lowered each root;
+/// `ground` (`ground_count` = `count` x the leg count, or NULL and 0 for the
+/// walk's floor) the engine's ground under each foot, character `c`'s at
+/// `ground[c * legs ..]`, as [`pw_feet_apply_ground`] takes one
+/// character's. Each
 /// character's output is its own call's, bit for bit (the legs' chains of
 /// eight characters at a time composed in SIMD lanes, AVX2 where the CPU
 /// has it, chosen at run time). Every character is
@@ -629,9 +639,10 @@ impl LockSlot for pw_foot_locks {
 /// context per thread, nothing allocated.
 ///
 /// Errors: `PW_NULL_POINTER`, `PW_NON_FINITE`, `PW_COUNT_MISMATCH`
-/// (weights, a context of other feet), `PW_BUFFER_TOO_SMALL` (`stride`,
-/// `rotation_count`, `state_count`), `PW_ZERO_QUATERNION`,
-/// `PW_INVALID_WEIGHT` (a root far from the walk's), as the single calls.
+/// (weights, grounds, a context of other feet), `PW_BUFFER_TOO_SMALL`
+/// (`stride`, `rotation_count`, `state_count`), `PW_ZERO_QUATERNION`,
+/// `PW_INVALID_WEIGHT` (a root far from the walk's, a ground too far or
+/// facing down), as the single calls.
 #[unsafe(no_mangle)]
 #[allow(clippy::too_many_arguments)]
 pub extern "C" fn pw_feet_apply_batch(
@@ -649,6 +660,8 @@ pub extern "C" fn pw_feet_apply_batch(
     states: *mut pw_leg_state,
     state_count: usize,
     drops: *mut f32,
+    ground: *const pw_ground,
+    ground_count: usize,
 ) -> pw_status {
     entry!(|| {
         let f = borrow(feet, "feet")?;
@@ -670,11 +683,16 @@ pub extern "C" fn pw_feet_apply_batch(
         };
         let drops = if drops.is_null() { None } else { Some(slice_mut(drops, count, "drops")?) };
         let locks = if locks.is_null() { None } else { Some(slice_mut(locks, count, "locks")?) };
+        let ground = match (ground.is_null(), ground_count) {
+            (true, 0) => None,
+            (true, _) => return Err(FfiError::Null("ground (with a non-zero count)")),
+            (false, _) => Some(slice(ground, ground_count, "ground")?),
+        };
         feet_batch_on(
             BatchPath::Best,
             f,
             ctx,
-            FeetBatch { times: t, weights: w, locks, rotations: r, stride, roots: p, states, drops },
+            FeetBatch { times: t, weights: w, locks, rotations: r, stride, roots: p, states, drops, ground },
         )?;
         Ok(())
     })
@@ -684,17 +702,18 @@ pub extern "C" fn pw_feet_apply_batch(
 /// `BatchPath::Best`), for the C ABI and the benchmarks. Bit for bit on
 /// every path.
 #[doc(hidden)]
-pub fn feet_batch_on<R, P, L, S>(
+pub fn feet_batch_on<R, P, L, S, G>(
     path: BatchPath,
     f: &Feet,
     ctx: &mut FeetContext,
-    batch: FeetBatch<'_, R, P, L, S>,
+    batch: FeetBatch<'_, R, P, L, S, G>,
 ) -> posewarp::Result<()>
 where
     R: Copy + Into<Quat> + From<Quat>,
     P: Copy + Into<Vec3> + From<Vec3>,
     L: LockSlot,
     S: From<LegState>,
+    G: Copy + Into<Ground>,
 {
     if !batch_path_available(path) {
         return Err(Error::UnknownName { name: format!("the {path:?} instructions (this CPU lacks them)") });

@@ -142,6 +142,8 @@ fn the_c_abis_feet_batch_is_each_characters_held_call_bit_for_bit() {
             states.as_mut_ptr(),
             states.len(),
             drops.as_mut_ptr(),
+            null(),
+            0,
         );
         assert_eq!(status, pw_status::PW_OK);
         for c in 0..chars {

@@ -16,7 +16,7 @@
 
 use glam::{Quat, Vec3, Vec4};
 
-use super::{Feet, FeetContext, FootLocks, LegState, Lock, Under};
+use super::{Feet, FeetContext, FootLocks, Ground, LegState, Lock, MAX_LEGS, Under};
 use crate::error::{Error, Result};
 use crate::layer::SimdPath;
 use crate::math::normalized;
@@ -78,7 +78,7 @@ impl LockSlot for FootLocks {
 /// (any rotation that converts to and from a quaternion, any root to and from
 /// a vector, any lock slot, any state made from a [`LegState`]).
 #[derive(Debug)]
-pub struct FeetBatch<'a, R = Quat, P = Vec3, L = FootLocks, S = LegState> {
+pub struct FeetBatch<'a, R = Quat, P = Vec3, L = FootLocks, S = LegState, G = Ground> {
     /// Each character's walk time.
     pub times: &'a [f32],
     /// Each character's weights, the same count for each (one per pose of
@@ -102,6 +102,10 @@ pub struct FeetBatch<'a, R = Quat, P = Vec3, L = FootLocks, S = LegState> {
     /// When given, how far the pass lowered each character's root
     /// ([`FeetContext::pelvis_drop`]).
     pub drops: Option<&'a mut [f32]>,
+    /// When given, the engine's ground under each foot (as
+    /// [`Feet::apply_on_ground`] takes it): character `c`'s at
+    /// `ground[c * legs..][..legs]`; `None`: the walk's floor.
+    pub ground: Option<&'a [G]>,
 }
 
 impl<'a, R, P> FeetBatch<'a, R, P> {
@@ -114,21 +118,27 @@ impl<'a, R, P> FeetBatch<'a, R, P> {
         stride: usize,
         roots: &'a mut [P],
     ) -> Self {
-        FeetBatch { times, weights, locks: None, rotations, stride, roots, states: None, drops: None }
+        FeetBatch { times, weights, locks: None, rotations, stride, roots, states: None, drops: None, ground: None }
     }
 }
 
-impl<'a, R, P, L, S> FeetBatch<'a, R, P, L, S> {
+impl<'a, R, P, L, S, G> FeetBatch<'a, R, P, L, S, G> {
     /// The same batch carrying each character's locks (the held pass).
-    pub fn locks<M>(self, locks: &'a mut [M]) -> FeetBatch<'a, R, P, M, S> {
-        let FeetBatch { times, weights, rotations, stride, roots, states, drops, .. } = self;
-        FeetBatch { times, weights, locks: Some(locks), rotations, stride, roots, states, drops }
+    pub fn locks<M>(self, locks: &'a mut [M]) -> FeetBatch<'a, R, P, M, S, G> {
+        let FeetBatch { times, weights, rotations, stride, roots, states, drops, ground, .. } = self;
+        FeetBatch { times, weights, locks: Some(locks), rotations, stride, roots, states, drops, ground }
     }
 
     /// The same batch writing each leg's state.
-    pub fn states<T>(self, states: &'a mut [T]) -> FeetBatch<'a, R, P, L, T> {
-        let FeetBatch { times, weights, locks, rotations, stride, roots, drops, .. } = self;
-        FeetBatch { times, weights, locks, rotations, stride, roots, states: Some(states), drops }
+    pub fn states<T>(self, states: &'a mut [T]) -> FeetBatch<'a, R, P, L, T, G> {
+        let FeetBatch { times, weights, locks, rotations, stride, roots, drops, ground, .. } = self;
+        FeetBatch { times, weights, locks, rotations, stride, roots, states: Some(states), drops, ground }
+    }
+
+    /// The same batch on the engine's ground: one per leg of each character.
+    pub fn ground<H>(self, ground: &'a [H]) -> FeetBatch<'a, R, P, L, S, H> {
+        let FeetBatch { times, weights, locks, rotations, stride, roots, states, drops, .. } = self;
+        FeetBatch { times, weights, locks, rotations, stride, roots, states, drops, ground: Some(ground) }
     }
 
     /// The same batch writing each character's pelvis drop.
@@ -140,17 +150,18 @@ impl<'a, R, P, L, S> FeetBatch<'a, R, P, L, S> {
 impl Feet {
     /// As [`Feet::apply_batch`] the way `path` names: [`SimdPath::Scalar`]
     /// composes each character's chain alone (for tests and benchmarks).
-    pub fn apply_batch_on<R, P, L, S>(
+    pub fn apply_batch_on<R, P, L, S, G>(
         &self,
         path: SimdPath,
         ctx: &mut FeetContext,
-        batch: FeetBatch<'_, R, P, L, S>,
+        batch: FeetBatch<'_, R, P, L, S, G>,
     ) -> Result<()>
     where
         R: Copy + Into<Quat> + From<Quat>,
         P: Copy + Into<Vec3> + From<Vec3>,
         L: LockSlot,
         S: From<LegState>,
+        G: Copy + Into<Ground>,
     {
         self.apply_batch_into(path, ctx, batch)
     }
@@ -165,48 +176,55 @@ impl Feet {
     /// it only where the CPU has AVX2 and FMA.
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2,fma")]
-    pub fn apply_batch_avx2<R, P, L, S>(&self, ctx: &mut FeetContext, batch: FeetBatch<'_, R, P, L, S>) -> Result<()>
-    where
-        R: Copy + Into<Quat> + From<Quat>,
-        P: Copy + Into<Vec3> + From<Vec3>,
-        L: LockSlot,
-        S: From<LegState>,
-    {
-        self.apply_batch_into(SimdPath::Lanes, ctx, batch)
-    }
-
-    /// The feet pass for a crowd: each character of `batch` as
-    /// [`Feet::apply_options_in`] on the walk's floor, with its locks when
-    /// the batch carries them, bit for bit, in `ctx`'s buffers (one context
-    /// per thread). Every character is checked first (the buffers' sizes,
-    /// then each one's time, weights, rotations, root and locks, as the
-    /// single call checks them; an error names the character where it can):
-    /// on an error nothing is written. Allocates nothing.
-    pub fn apply_batch<R, P, L, S>(&self, ctx: &mut FeetContext, batch: FeetBatch<'_, R, P, L, S>) -> Result<()>
-    where
-        R: Copy + Into<Quat> + From<Quat>,
-        P: Copy + Into<Vec3> + From<Vec3>,
-        L: LockSlot,
-        S: From<LegState>,
-    {
-        self.apply_batch_into(SimdPath::Auto, ctx, batch)
-    }
-
-    /// The batch, its chains composed as `path` says.
-    #[inline(always)]
-    fn apply_batch_into<R, P, L, S>(
+    pub fn apply_batch_avx2<R, P, L, S, G>(
         &self,
-        path: SimdPath,
         ctx: &mut FeetContext,
-        batch: FeetBatch<'_, R, P, L, S>,
+        batch: FeetBatch<'_, R, P, L, S, G>,
     ) -> Result<()>
     where
         R: Copy + Into<Quat> + From<Quat>,
         P: Copy + Into<Vec3> + From<Vec3>,
         L: LockSlot,
         S: From<LegState>,
+        G: Copy + Into<Ground>,
     {
-        let FeetBatch { times, weights, mut locks, rotations, stride, roots, mut states, mut drops } = batch;
+        self.apply_batch_into(SimdPath::Lanes, ctx, batch)
+    }
+
+    /// The feet pass for a crowd: each character of `batch` as
+    /// [`Feet::apply_options_in`] on the walk's floor (or the engine's ground
+    /// the batch carries), with its locks when the batch carries them, bit for bit, in `ctx`'s buffers (one context
+    /// per thread). Every character is checked first (the buffers' sizes,
+    /// then each one's time, weights, rotations, root and locks, as the
+    /// single call checks them; an error names the character where it can):
+    /// on an error nothing is written. Allocates nothing.
+    pub fn apply_batch<R, P, L, S, G>(&self, ctx: &mut FeetContext, batch: FeetBatch<'_, R, P, L, S, G>) -> Result<()>
+    where
+        R: Copy + Into<Quat> + From<Quat>,
+        P: Copy + Into<Vec3> + From<Vec3>,
+        L: LockSlot,
+        S: From<LegState>,
+        G: Copy + Into<Ground>,
+    {
+        self.apply_batch_into(SimdPath::Auto, ctx, batch)
+    }
+
+    /// The batch, its chains composed as `path` says.
+    #[inline(always)]
+    fn apply_batch_into<R, P, L, S, G>(
+        &self,
+        path: SimdPath,
+        ctx: &mut FeetContext,
+        batch: FeetBatch<'_, R, P, L, S, G>,
+    ) -> Result<()>
+    where
+        R: Copy + Into<Quat> + From<Quat>,
+        P: Copy + Into<Vec3> + From<Vec3>,
+        L: LockSlot,
+        S: From<LegState>,
+        G: Copy + Into<Ground>,
+    {
+        let FeetBatch { times, weights, mut locks, rotations, stride, roots, mut states, mut drops, ground } = batch;
         let (n, bones, legs) = (times.len(), self.skeleton.bone_count(), self.legs.len());
         self.context_fits(ctx, bones)?;
         if stride < bones {
@@ -232,6 +250,19 @@ impl Feet {
         if let Some(d) = drops.as_deref() {
             count("batch pelvis drops (one per character)", n, d.len())?;
         }
+        if let Some(g) = ground {
+            count("batch grounds (characters x legs)", n.saturating_mul(legs), g.len())?;
+        }
+        // character c's ground, one per leg, on the stack
+        let under = |c: usize| {
+            let mut out = [Ground::FLAT; MAX_LEGS];
+            if let Some(g) = ground {
+                for (o, g) in out.iter_mut().zip(&g[c * legs..(c + 1) * legs]) {
+                    *o = (*g).into();
+                }
+            }
+            out
+        };
         // every character as the single call checks it, before anything is written
         for c in 0..n {
             let row = &rotations[c * stride..c * stride + bones];
@@ -248,6 +279,9 @@ impl Feet {
             }
             if let Some(l) = locks.as_deref() {
                 l[c].check().map_err(|e| of_character(c, e))?;
+            }
+            if ground.is_some() {
+                self.check_ground(&under(c)[..legs]).map_err(|e| of_character(c, e))?;
             }
         }
         // (everything is checked: from here on nothing fails)
@@ -277,8 +311,9 @@ impl Feet {
             let (phase, most) = self.phase_and_weight(time, w);
             let mut r = root;
             let (local, model, leg_states) = (&mut ctx.local, &mut ctx.model, &mut ctx.states);
+            let grounds = under(c);
             let mut run = |lock: Lock<'_>| {
-                let on = Under::Floor;
+                let on = if ground.is_some() { Under::Given(&grounds[..legs]) } else { Under::Floor };
                 self.pass_checked(time, phase, most, w, on, lock, composed[lane], local, &mut r, model, leg_states)
             };
             let done = match locks.as_deref_mut() {

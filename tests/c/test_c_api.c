@@ -681,7 +681,7 @@ static void test_feet(void) {
         pw_quat input[2 * 21];
         memcpy(input, crowd, sizeof crowd);
         CHECK(pw_feet_apply_batch(feet, ctx, 2, times, weights, 2, crowd_locks, crowd, 42, 21, roots, crowd_states, 4,
-                                  drops) == PW_OK);
+                                  drops, NULL, 0) == PW_OK);
         for (int c = 0; c < 2; ++c) {
             memcpy(one, input + 21 * c, sizeof one);
             CHECK(pw_clip_position(walk, 0, times[c], &r) == PW_OK);
@@ -695,9 +695,26 @@ static void test_feet(void) {
         /* nothing written on failure: a NaN time of the second character */
         memcpy(input, crowd, sizeof crowd);
         times[1] = NAN;
-        CHECK(pw_feet_apply_batch(feet, ctx, 2, times, weights, 2, NULL, crowd, 42, 21, roots, NULL, 0, NULL) ==
+        CHECK(pw_feet_apply_batch(feet, ctx, 2, times, weights, 2, NULL, crowd, 42, 21, roots, NULL, 0, NULL, NULL, 0) ==
               PW_NON_FINITE);
         CHECK(memcmp(input, crowd, sizeof crowd) == 0);
+        /* on the engine's ground: a step 5 cm up under the second character's
+         * feet is its own pw_feet_apply_ground's */
+        times[1] = 0.55f;
+        pw_ground grounds[4] = {{0.0f, {0, 1, 0}}, {0.0f, {0, 1, 0}}, {0.05f, {0, 1, 0}}, {0.05f, {0, 1, 0}}};
+        for (int c = 0; c < 2; ++c) {
+            CHECK(pw_clip_rotations(walk, times[c], crowd + 21 * c, 21) == PW_OK);
+            CHECK(pw_clip_position(walk, 0, times[c], &roots[c]) == PW_OK);
+        }
+        memcpy(input, crowd, sizeof crowd);
+        CHECK(pw_feet_apply_batch(feet, ctx, 2, times, weights, 2, NULL, crowd, 42, 21, roots, NULL, 0, NULL, grounds, 4) ==
+              PW_OK);
+        memcpy(one, input + 21, sizeof one);
+        CHECK(pw_clip_position(walk, 0, times[1], &r) == PW_OK);
+        CHECK(pw_feet_apply_ground(feet, ctx, times[1], &weights[1], 1, grounds + 2, 2, one, 21, &r, st, 2) == PW_OK);
+        CHECK(memcmp(one, crowd + 21, sizeof one) == 0 && memcmp(&r, &roots[1], sizeof r) == 0);
+        CHECK(pw_feet_apply_batch(feet, ctx, 2, times, weights, 2, NULL, crowd, 42, 21, roots, NULL, 0, NULL, grounds, 3) ==
+              PW_COUNT_MISMATCH);
     }
     pw_feet_context_free(ctx);
     pw_feet_free(feet);

@@ -254,6 +254,24 @@ int every_wrapper_checks() {
         EXPECT(fails_with(lf.value().apply_batch(ctx.value(), bad_times, weights, nullptr, crowd, stride, roots),
                           PW_NON_FINITE));
         EXPECT(std::memcmp(before.data(), crowd.data(), crowd.size() * sizeof(pw_quat)) == 0);
+        // on the engine's ground (a step 4 cm up under the second character): its own apply_ground's
+        std::vector<pw_ground> grounds(2 * n, pw_ground{0.0f, {0.0f, 1.0f, 0.0f}});
+        grounds[2].height = grounds[3].height = 0.04f;
+        for (size_t c = 0; c < n; ++c) {
+            EXPECT(cl.evaluate(times[c], {weights[c]}, {}, crowd.data() + c * stride, 21).ok());
+            roots[c] = walk.position(0, times[c]).value();
+        }
+        input = crowd;
+        EXPECT(lf.value().apply_batch(ctx.value(), times, weights, nullptr, crowd, stride, roots, nullptr, nullptr,
+                                      grounds).ok());
+        std::vector<pw_quat> one(input.begin() + stride, input.begin() + stride + 21);
+        pw_vec3 r = walk.position(0, times[1]).value();
+        EXPECT(lf.value().apply_ground(ctx.value(), times[1], std::vector<float>{weights[1]},
+                                       Span<pw_ground>(grounds.data() + 2, 2), one, r).ok());
+        EXPECT(std::memcmp(one.data(), crowd.data() + stride, 21 * sizeof(pw_quat)) == 0);
+        EXPECT(fails_with(lf.value().apply_batch(ctx.value(), times, weights, nullptr, crowd, stride, roots, nullptr,
+                                                 nullptr, Span<pw_ground>(grounds.data(), 5)),
+                          PW_COUNT_MISMATCH));
     }
     // the footing under the engine's mask: the legs left to the walk, the pelvis barely drops
     std::vector<float> upper(21, 1.0f);
