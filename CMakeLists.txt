@@ -183,6 +183,12 @@ else()
   message(WARNING "examples/engine_graph.cpp needs GLM (Debian's libglm-dev): not built; its ctest will fail")
 endif()
 
+# ---- example: a crowd as an engine runs one (examples/crowd.cpp): both batches, threads ----
+add_executable(crowd examples/crowd.cpp)
+set_target_properties(crowd PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
+target_compile_options(crowd PRIVATE -Wall -Wextra -Wpedantic -Werror)
+target_link_libraries(crowd PRIVATE posewarp::posewarp)
+
 # ---- tests ----
 if(BUILD_TESTING)
   add_subdirectory(tests)

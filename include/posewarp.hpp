@@ -861,6 +861,14 @@ public:
                        std::vector<pw_foot_locks>* locks, std::vector<pw_quat>& rotations, size_t stride,
                        std::vector<pw_vec3>& roots, std::vector<pw_leg_state>* states = nullptr,
                        std::vector<float>* drops = nullptr, Span<pw_ground> ground = {}) const;
+    /// As apply_batch on a part of the engine's own arrays (a thread's share
+    /// of a crowd): `locks`, `roots` and `drops` (nullptr, or one per
+    /// character) and `states` (state_count, characters x legs) as the C call
+    /// takes them; `rotations` holds `rotation_count`.
+    Status apply_batch(FeetContext& context, Span<float> times, Span<float> weights, pw_foot_locks* locks,
+                       pw_quat* rotations, size_t rotation_count, size_t stride, pw_vec3* roots,
+                       pw_leg_state* states = nullptr, size_t state_count = 0, float* drops = nullptr,
+                       Span<pw_ground> ground = {}) const;
     /// Where to look the engine's ground up this frame: one point per leg
     /// (model space, on the walk's floor), `out` resized to the leg count.
     Status probe(FeetContext& context, float time, Span<float> weights, const std::vector<pw_quat>& rotations,
@@ -930,6 +938,15 @@ inline Status Feet::apply_batch(FeetContext& context, Span<float> times, Span<fl
                                             stride, roots.data(), states ? states->data() : nullptr,
                                             states ? states->size() : 0, drops ? drops->data() : nullptr,
                                             ground.empty() ? nullptr : ground.data(), ground.size()));
+}
+
+inline Status Feet::apply_batch(FeetContext& context, Span<float> times, Span<float> weights, pw_foot_locks* locks,
+                                pw_quat* rotations, size_t rotation_count, size_t stride, pw_vec3* roots,
+                                pw_leg_state* states, size_t state_count, float* drops,
+                                Span<pw_ground> ground) const {
+    return Status::from(pw_feet_apply_batch(get(), context.get(), times.size(), times.data(), weights.data(),
+                                            weights.size(), locks, rotations, rotation_count, stride, roots, states,
+                                            state_count, drops, ground.data(), ground.size()));
 }
 
 inline Status Feet::probe(FeetContext& context, float time, Span<float> weights,

@@ -105,6 +105,10 @@ else()
   set_tests_properties(engine_graph PROPERTIES WILL_FAIL FALSE PASS_REGULAR_EXPRESSION "^$")
 endif()
 
+# A crowd as an engine runs one: every character of every frame of both
+# batches (split between two threads) equals its single calls bit for bit.
+add_test(NAME crowd COMMAND crowd --characters 300 --frames 90 --threads 2 --check)
+
 # A second program in the listing's style (tests/port/program2.cpp), one
 # source compiled against the transcription and against the kit, compared
 # row by row, arrays and calls (tests/port/program2.cmake).
