@@ -368,7 +368,10 @@ impl Feet {
         }
         let cs = &self.contacts[leg];
         let next = &cs[(ci + 1) % cs.len()];
-        let swing = (next.start - cs[ci].end).rem_euclid(self.cycle);
+        // (both within one cycle: one add wraps the difference, as
+        // rem_euclid would, without its division)
+        let d = next.start - cs[ci].end;
+        let swing = if d < 0.0 { d + self.cycle } else { d };
         let swing = if swing <= 0.0 { self.cycle - len } else { swing };
         // (a swing of no length is over)
         Some((ci, if swing > 0.0 { ((since - len) / swing).clamp(0.0, 1.0) } else { 1.0 }))
@@ -461,7 +464,9 @@ impl Feet {
     fn sample_at(&self, phase: f32) -> (usize, usize, f32) {
         let n = self.heights[0].len();
         let x = phase * self.samples_per_second;
-        let k = (x as usize).min(n - 1);
+        // (a phase lies in [0, cycle): the sample index fits 32 bits, and the
+        // 32-bit conversion is one instruction where usize's is several)
+        let k = (x as u32 as usize).min(n - 1);
         (k, if k + 1 == n { 0 } else { k + 1 }, x - k as f32)
     }
 
