@@ -396,3 +396,46 @@ fn a_feet_batch_on_the_engines_ground_is_each_characters_ground_pass() {
     let batch = FeetBatch::new(&times, &[1.0, 1.0], &mut rotations, bones, &mut roots).ground(&ground[1..]);
     assert!(feet.apply_batch(&mut ctx, batch).is_err());
 }
+
+#[test]
+fn a_feet_batch_split_between_threads_is_the_batch_in_one_thread() {
+    let (_, feet, layer) = feet_cases().swap_remove(1);
+    let (bones, poses) = (layer.bone_count(), layer.pose_count());
+    let rest = builtin::skeleton().offsets()[0];
+    let n = 64;
+    let times: Vec<f32> = (0..n).map(|c| 0.37 * c as f32).collect();
+    let weights: Vec<f32> = (0..n * poses).map(|i| 0.1 + 0.013 * i as f32).collect();
+    let mut input = vec![Quat::IDENTITY; n * bones];
+    layer.evaluate_batch(&times, &weights, None, &mut input, bones).unwrap();
+    // one thread
+    let (mut one, mut one_roots, mut one_locks) = (input.clone(), vec![rest; n], vec![FootLocks::default(); n]);
+    let mut ctx = feet.context().unwrap();
+    for _ in 0..3 {
+        one.copy_from_slice(&input);
+        one_roots.fill(rest);
+        let b = FeetBatch::new(&times, &weights, &mut one, bones, &mut one_roots).locks(&mut one_locks);
+        feet.apply_batch(&mut ctx, b).unwrap();
+    }
+    // four threads, each its own context and quarter, the feet shared
+    let (mut many, mut roots, mut locks) = (input.clone(), vec![rest; n], vec![FootLocks::default(); n]);
+    for _ in 0..3 {
+        many.copy_from_slice(&input);
+        roots.fill(rest);
+        std::thread::scope(|s| {
+            let q = n / 4;
+            let parts = many.chunks_mut(q * bones).zip(roots.chunks_mut(q)).zip(locks.chunks_mut(q));
+            for (k, ((r, p), l)) in parts.enumerate() {
+                let (feet, times, weights) =
+                    (&feet, &times[k * q..(k + 1) * q], &weights[k * q * poses..(k + 1) * q * poses]);
+                s.spawn(move || {
+                    let mut ctx = feet.context().unwrap();
+                    feet.apply_batch(&mut ctx, FeetBatch::new(times, weights, r, bones, p).locks(l)).unwrap();
+                });
+            }
+        });
+    }
+    let bits = |v: &[Quat]| v.iter().flat_map(|q| q.to_array().map(f32::to_bits)).collect::<Vec<_>>();
+    assert_eq!(bits(&many), bits(&one));
+    assert_eq!(roots, one_roots);
+    assert_eq!(locks, one_locks);
+}
