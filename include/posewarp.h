@@ -1709,17 +1709,17 @@ pw_status pw_feet_apply_held(const struct pw_feet *feet,
  * [`pw_feet_apply_weights`] corrects one character's; with `locks` (one per
  * character, or NULL for the stateless pass) as [`pw_feet_apply_held`].
  * `states` (`count` x the leg count, or NULL) gets what the pass did to
- * each leg, `drops` (`count`, or NULL) how far it lowered each root;
- * `ground` (`ground_count` = `count` x the leg count, or NULL and 0 for the
- * walk's floor) the engine's ground under each foot, character `c`'s at
- * `ground[c * legs ..]`, as [`pw_feet_apply_ground`] takes one
- * character's. Each
- * character's output is its own call's, bit for bit (the legs' chains of
- * eight characters at a time composed in SIMD lanes, AVX2 where the CPU
- * has it, chosen at run time). Every character is
- * checked before any is written: on failure nothing is written (the error
- * names the character where it can). The per-frame call for crowds: one
- * context per thread, nothing allocated.
+ * each leg, `drops` (`count`, or NULL) how far it lowered each root.
+ * `ground` (`ground_count` = `count` x the leg count; NULL and 0 for the
+ * walk's floor) is the engine's ground under each foot, character `c`'s at
+ * `ground[c * legs ..]`, as [`pw_feet_apply_ground`] takes one character's.
+ *
+ * Each character's output is its own call's, bit for bit (the legs' chains
+ * of eight characters at a time are composed in SIMD lanes, in AVX2 where
+ * the CPU has it, chosen at run time). Every character is checked before
+ * any is written: on failure nothing is written (the error names the
+ * character where it can). The per-frame call for crowds: one context per
+ * thread, nothing allocated.
  *
  * Errors: `PW_NULL_POINTER`, `PW_NON_FINITE`, `PW_COUNT_MISMATCH`
  * (weights, grounds, a context of other feet), `PW_BUFFER_TOO_SMALL`
