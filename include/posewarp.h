@@ -1800,6 +1800,33 @@ pw_status pw_feet_apply_ground(const struct pw_feet *feet,
                                size_t state_count);
 
 /**
+ * As [`pw_feet_apply_ground`] for a character whose `locks` you keep from
+ * frame to frame, as [`pw_feet_apply_held`] keeps them: a planted foot
+ * stays where it landed on the engine's ground while the weights change.
+ * Nothing, `locks` included, written on failure.
+ *
+ * Errors: `PW_NULL_POINTER` (also `locks`), `PW_NON_FINITE` (also a
+ * ground's height or normal, a held lock's offset, turns or extra drop),
+ * `PW_BONE_COUNT_MISMATCH` (`count`), `PW_BUFFER_TOO_SMALL`
+ * (`state_count`), `PW_COUNT_MISMATCH` (not one ground per leg, as
+ * [`pw_feet_apply_weights`]), `PW_ZERO_QUATERNION`, `PW_INVALID_WEIGHT`
+ * (as [`pw_feet_apply_ground`]).
+ */
+pw_status pw_feet_apply_held_ground(const struct pw_feet *feet,
+                                    struct pw_feet_context *context,
+                                    struct pw_foot_locks *locks,
+                                    float time,
+                                    const float *weights,
+                                    size_t weight_count,
+                                    const struct pw_ground *ground,
+                                    size_t ground_count,
+                                    struct pw_quat *rotations,
+                                    size_t count,
+                                    struct pw_vec3 *root,
+                                    struct pw_leg_state *states,
+                                    size_t state_count);
+
+/**
  * As [`pw_feet_apply_ground`] with the ground looked up inside the pass:
  * `lookup` is called once with `user` and the points [`pw_feet_probe`]
  * would give, and fills one `pw_ground` per leg. One composition of the

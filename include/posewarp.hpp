@@ -877,6 +877,11 @@ public:
     Status apply_ground(FeetContext& context, float time, Span<float> weights, Span<pw_ground> ground,
                         std::vector<pw_quat>& rotations, pw_vec3& root,
                         std::vector<pw_leg_state>* states = nullptr) const;
+    /// As apply_ground for a character whose `locks` you keep from frame to
+    /// frame (as apply_held): planted feet stay where they landed on the ground.
+    Status apply_held_ground(FeetContext& context, pw_foot_locks& locks, float time, Span<float> weights,
+                             Span<pw_ground> ground, std::vector<pw_quat>& rotations, pw_vec3& root,
+                             std::vector<pw_leg_state>* states = nullptr) const;
     /// As apply_ground with the ground looked up inside the pass (one
     /// composition instead of two): `lookup(const pw_vec3* at, size_t count,
     /// pw_ground* out) noexcept` is called once with the probe's points.
@@ -947,6 +952,15 @@ inline Status Feet::apply_batch(FeetContext& context, Span<float> times, Span<fl
     return Status::from(pw_feet_apply_batch(get(), context.get(), times.size(), times.data(), weights.data(),
                                             weights.size(), locks, rotations, rotation_count, stride, roots, states,
                                             state_count, drops, ground.data(), ground.size()));
+}
+
+inline Status Feet::apply_held_ground(FeetContext& context, pw_foot_locks& locks, float time, Span<float> weights,
+                                      Span<pw_ground> ground, std::vector<pw_quat>& rotations, pw_vec3& root,
+                                      std::vector<pw_leg_state>* states) const {
+    return Status::from(pw_feet_apply_held_ground(get(), context.get(), &locks, time, weights.data(), weights.size(),
+                                                  ground.data(), ground.size(), rotations.data(), rotations.size(),
+                                                  &root, states ? states->data() : nullptr,
+                                                  states ? states->size() : 0));
 }
 
 inline Status Feet::probe(FeetContext& context, float time, Span<float> weights,

@@ -922,6 +922,58 @@ pub extern "C" fn pw_feet_apply_ground(
     })
 }
 
+/// As [`pw_feet_apply_ground`] for a character whose `locks` you keep from
+/// frame to frame, as [`pw_feet_apply_held`] keeps them: a planted foot
+/// stays where it landed on the engine's ground while the weights change.
+/// Nothing, `locks` included, written on failure.
+///
+/// Errors: `PW_NULL_POINTER` (also `locks`), `PW_NON_FINITE` (also a
+/// ground's height or normal, a held lock's offset, turns or extra drop),
+/// `PW_BONE_COUNT_MISMATCH` (`count`), `PW_BUFFER_TOO_SMALL`
+/// (`state_count`), `PW_COUNT_MISMATCH` (not one ground per leg, as
+/// [`pw_feet_apply_weights`]), `PW_ZERO_QUATERNION`, `PW_INVALID_WEIGHT`
+/// (as [`pw_feet_apply_ground`]).
+#[unsafe(no_mangle)]
+#[allow(clippy::too_many_arguments)]
+pub extern "C" fn pw_feet_apply_held_ground(
+    feet: *const pw_feet,
+    context: *mut pw_feet_context,
+    locks: *mut pw_foot_locks,
+    time: f32,
+    weights: *const f32,
+    weight_count: usize,
+    ground: *const pw_ground,
+    ground_count: usize,
+    rotations: *mut pw_quat,
+    count: usize,
+    root: *mut pw_vec3,
+    states: *mut pw_leg_state,
+    state_count: usize,
+) -> pw_status {
+    entry!(|| {
+        let out = out_ptr(locks, "locks")?;
+        let mut held = locks_from(read(out, "locks")?)?;
+        let w = slice(weights, weight_count, "weights")?;
+        let g = slice(ground, ground_count, "ground")?;
+        let mut grounds = [Ground::FLAT; posewarp::feet::MAX_LEGS];
+        if g.len() > grounds.len() {
+            return Err(Error::CountMismatch {
+                what: "grounds (one per leg)",
+                expected: grounds.len(),
+                found: g.len(),
+            }
+            .into());
+        }
+        for (o, g) in grounds.iter_mut().zip(g) {
+            *o = (*g).into();
+        }
+        let on = On::Given(&grounds[..g.len()]);
+        apply(feet, context, time, w, on, Some(&mut held), rotations, count, root, states, state_count)?;
+        write_out(out, locks_to(&held));
+        Ok(())
+    })
+}
+
 /// The engine's ground lookup for [`pw_feet_apply_ground_lookup`]: called
 /// once inside the pass with `user`, `count` points (one per leg, model
 /// space, as [`pw_feet_probe`] gives them) and `count` grounds to fill

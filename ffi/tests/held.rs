@@ -185,3 +185,77 @@ fn the_c_abis_feet_batch_is_each_characters_held_call_bit_for_bit() {
     pw_clip_free(cpose);
     pw_clip_free(cwalk);
 }
+
+#[test]
+fn the_held_pass_on_the_engines_ground_through_the_c_abi_is_the_librarys() {
+    let (walk, skel, crouch) = (builtin::walk(), builtin::skeleton(), builtin::clip("crouch").unwrap());
+    let n = skel.bone_count();
+    let layer = Layer::new(LiveWalk::new(&walk).unwrap(), &[&crouch], LayerConfig::default()).unwrap();
+    let legs = Leg::find(&skel);
+    let feet = Feet::new(&skel, &walk, &legs, FeetConfig::default()).unwrap().with_footing(&layer).unwrap();
+    let mut ctx = feet.context().unwrap();
+    let clip = |name: &str| {
+        let mut p = null_mut();
+        assert_eq!(pw_clip_builtin(c(name).as_ptr(), &mut p), pw_status::PW_OK);
+        p
+    };
+    let (cwalk, cpose) = (clip("walk"), clip("crouch"));
+    let (mut cskel, mut live, mut clayer, mut cfeet, mut cctx) =
+        (null_mut(), null_mut(), null_mut(), null_mut(), null_mut());
+    assert_eq!(pw_skeleton_builtin(&mut cskel), pw_status::PW_OK);
+    assert_eq!(pw_live_walk_new(cwalk, &mut live), pw_status::PW_OK);
+    assert_eq!(pw_layer_new(live, [cpose as *const pw_clip].as_ptr(), 1, null(), &mut clayer), pw_status::PW_OK);
+    assert_eq!(pw_feet_new_for_layer(cskel, clayer, null(), 0, null(), &mut cfeet), pw_status::PW_OK);
+    assert_eq!(pw_feet_context_new(cfeet, &mut cctx), pw_status::PW_OK);
+    let mut locks = FootLocks::default();
+    // SAFETY: a zeroed pw_foot_locks is a valid one (nothing held).
+    let mut clocks: pw_foot_locks = unsafe { std::mem::zeroed() };
+    let mut held = 0;
+    for k in 0..240 {
+        let t = k as f32 / 60.0;
+        let w = 0.6 + 0.4 * (t * 1.7).sin();
+        // a step up under the feet for a while, a slope after
+        let g: Vec<posewarp::feet::Ground> = (0..legs.len())
+            .map(|l| posewarp::feet::Ground {
+                height: if t > 1.0 { 0.05 + 0.01 * l as f32 } else { 0.0 },
+                normal: if t > 2.5 { Vec3::new(0.1, 1.0, 0.0) } else { Vec3::Y },
+            })
+            .collect();
+        let cg: Vec<pw_ground> =
+            g.iter().map(|g| pw_ground { height: g.height, normal: pw_vec3::from(g.normal) }).collect();
+        let mut rot = vec![Quat::IDENTITY; n];
+        layer.evaluate(t, &[w], None, &mut rot).unwrap();
+        let root0 = walk.position(0, t).unwrap().unwrap();
+        let mut crot: Vec<pw_quat> = rot.iter().map(|q| pw_quat::from(*q)).collect();
+        let (mut root, mut croot) = (root0, pw_vec3::from(root0));
+        feet.apply_options_in(&mut ctx, t, &[w], Some(&g), Some(&mut locks), &mut rot, &mut root).unwrap();
+        let status = pw_feet_apply_held_ground(
+            cfeet,
+            cctx,
+            &mut clocks,
+            t,
+            [w].as_ptr(),
+            1,
+            cg.as_ptr(),
+            cg.len(),
+            crot.as_mut_ptr(),
+            n,
+            &mut croot,
+            null_mut(),
+            0,
+        );
+        assert_eq!(status, pw_status::PW_OK);
+        let back: Vec<Quat> = crot.iter().map(|q| Quat::from(*q)).collect();
+        assert_eq!(back, rot, "t = {t}: the C ABI's held pass on the ground is not the library's");
+        assert_eq!(Vec3::from(croot), root, "t = {t}");
+        held += clocks.held.count_ones();
+    }
+    assert!(held > 100, "{held} leg-frames held a lock");
+    pw_feet_context_free(cctx);
+    pw_feet_free(cfeet);
+    pw_layer_free(clayer);
+    pw_live_walk_free(live);
+    pw_skeleton_free(cskel);
+    pw_clip_free(cpose);
+    pw_clip_free(cwalk);
+}

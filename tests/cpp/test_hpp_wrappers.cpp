@@ -272,6 +272,21 @@ int every_wrapper_checks() {
         EXPECT(fails_with(lf.value().apply_batch(ctx.value(), times, weights, nullptr, crowd, stride, roots, nullptr,
                                                  nullptr, Span<pw_ground>(grounds.data(), 5)),
                           PW_COUNT_MISMATCH));
+        // held on the ground, one character: the batch of that one, bit for bit
+        {
+            pw_foot_locks a{}, b{};
+            std::vector<pw_quat> one_in(input.begin() + stride, input.begin() + stride + 21), by_batch = one_in;
+            std::vector<float> t1{times[1]}, w1{weights[1]};
+            std::vector<pw_ground> g1(grounds.begin() + 2, grounds.begin() + 4);
+            std::vector<pw_vec3> r1{walk.position(0, times[1]).value()};
+            std::vector<pw_foot_locks> l1{b};
+            pw_vec3 rr = r1[0];
+            EXPECT(lf.value().apply_held_ground(ctx.value(), a, times[1], w1, g1, one_in, rr).ok());
+            EXPECT(lf.value().apply_batch(ctx.value(), t1, w1, &l1, by_batch, 21, r1, nullptr, nullptr, g1).ok());
+            EXPECT(std::memcmp(one_in.data(), by_batch.data(), 21 * sizeof(pw_quat)) == 0 && a.held == l1[0].held);
+            EXPECT(fails_with(lf.value().apply_held_ground(ctx.value(), a, times[1], w1, {}, one_in, rr),
+                              PW_COUNT_MISMATCH));
+        }
     }
     // the footing under the engine's mask: the legs left to the walk, the pelvis barely drops
     std::vector<float> upper(21, 1.0f);
