@@ -715,6 +715,20 @@ static void test_feet(void) {
         CHECK(memcmp(one, crowd + 21, sizeof one) == 0 && memcmp(&r, &roots[1], sizeof r) == 0);
         CHECK(pw_feet_apply_batch(feet, ctx, 2, times, weights, 2, NULL, crowd, 42, 21, roots, NULL, 0, NULL, grounds, 3) ==
               PW_COUNT_MISMATCH);
+        /* held on the ground, one call: the batch of one with locks */
+        pw_foot_locks held_one = {0}, held_batch[1] = {{0}};
+        pw_quat by_batch[21];
+        memcpy(one, input + 21, sizeof one);
+        memcpy(by_batch, input + 21, sizeof by_batch);
+        pw_vec3 r_one, r_batch;
+        CHECK(pw_clip_position(walk, 0, times[1], &r_one) == PW_OK && pw_clip_position(walk, 0, times[1], &r_batch) == PW_OK);
+        CHECK(pw_feet_apply_held_ground(feet, ctx, &held_one, times[1], &weights[1], 1, grounds + 2, 2, one, 21, &r_one, st,
+                                        2) == PW_OK);
+        CHECK(pw_feet_apply_batch(feet, ctx, 1, times + 1, weights + 1, 1, held_batch, by_batch, 21, 21, &r_batch, NULL, 0,
+                                  NULL, grounds + 2, 2) == PW_OK);
+        CHECK(memcmp(one, by_batch, sizeof one) == 0 && same_locks(&held_one, &held_batch[0]));
+        CHECK(pw_feet_apply_held_ground(feet, ctx, NULL, times[1], &weights[1], 1, grounds + 2, 2, one, 21, &r_one, st,
+                                        2) == PW_NULL_POINTER);
     }
     pw_feet_context_free(ctx);
     pw_feet_free(feet);
