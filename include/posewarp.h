@@ -871,7 +871,10 @@ typedef struct pw_leg_state {
  * one frame of a character to the next for [`pw_feet_apply_held`]: one per
  * character, zeroed (`pw_foot_locks locks = {0};`) for a new character or
  * one whose time jumps (the pass itself lets go of a lock whose contact
- * the time no longer lies in). Read and written by the pass only.
+ * the time no longer lies in). Read and written by the pass only. A lock
+ * whose offset or extra drop lies further than ten of the walk's longest
+ * legs, or a lock handed back with a turn not of unit length, is refused
+ * (`PW_INVALID_WEIGHT`; not finite: `PW_NON_FINITE`).
  */
 typedef struct pw_foot_locks {
   /**

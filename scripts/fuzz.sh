@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Fuzzes the BVH parser, glTF loading from memory, pw_clip_new's arrays,
-# pw_warping_new's configurations and the layer and feet configurations with cargo fuzz (libFuzzer), each for
+# pw_warping_new's configurations, the layer and feet configurations and the feet batch against its
+# single calls with cargo fuzz (libFuzzer), each for
 # SECONDS (default 60; FUZZ_TARGETS picks some), seeded from Debian's assimp-testmodels and from the
 # awkward inputs of issue 15. Usage: bash scripts/fuzz.sh [SECONDS]
 set -euo pipefail
@@ -12,7 +13,7 @@ command -v cargo-fuzz >/dev/null 2>&1 || cargo install cargo-fuzz --locked
 export RUSTC_BOOTSTRAP=1
 
 seeds=fuzz/corpus
-mkdir -p "$seeds/bvh" "$seeds/gltf" "$seeds/clip_arrays" "$seeds/warp_config" "$seeds/layer_feet"
+mkdir -p "$seeds/bvh" "$seeds/gltf" "$seeds/clip_arrays" "$seeds/warp_config" "$seeds/layer_feet" "$seeds/feet_batch"
 for f in /usr/share/assimp/models/BVH/*.bvh; do
   head -c 20000 "$f" > "$seeds/bvh/$(basename "$f")"   # the hierarchy and some frames
 done
@@ -29,8 +30,9 @@ printf '\003\002\001\000\000\000\000\000\000\000\000\000\000\000\000\000\000\200
 head -c 80 /dev/zero > "$seeds/warp_config/defaults"
 head -c 120 /dev/zero > "$seeds/layer_feet/defaults"
 printf '\003\001\000\000\000\000\000\000\000\000\000\000\000\000\000\000\001\002\003\000\000\200\077\000\000\000\077\000\000\200\277\000\000\000\100' > "$seeds/layer_feet/weights"
+head -c 400 /dev/zero > "$seeds/feet_batch/zeros"
 
-for target in ${FUZZ_TARGETS:-bvh gltf clip_arrays warp_config layer_feet}; do
+for target in ${FUZZ_TARGETS:-bvh gltf clip_arrays warp_config layer_feet feet_batch}; do
   echo "== fuzzing $target for ${seconds}s"
   cargo fuzz run --fuzz-dir fuzz "$target" "$seeds/$target" -- -max_total_time="$seconds" -max_len=65536 -rss_limit_mb=2048
 done

@@ -199,9 +199,11 @@ impl Skeleton {
         let l2 = q.length_squared();
         let q = if (l2 - 1.0).abs() <= 1e-5 {
             q
-        } else if l2.is_finite() {
+        } else if l2.is_finite() && l2 >= 1e-12 {
             q.normalize()
         } else {
+            // (too long for its square, or so short that it underflows:
+            // glam's normalize would divide by zero there)
             normalized(q).unwrap_or(Quat::IDENTITY)
         };
         match self.parents[i] {

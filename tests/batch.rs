@@ -439,3 +439,84 @@ fn a_feet_batch_split_between_threads_is_the_batch_in_one_thread() {
     assert_eq!(roots, one_roots);
     assert_eq!(locks, one_locks);
 }
+
+#[test]
+fn a_feet_batch_takes_what_each_single_call_takes_a_zero_thigh_at_weight_0() {
+    // (found by the feet_batch fuzz target: at weight 0 on the walk's floor
+    // the single call is off and never reads the legs, so it takes a zero
+    // rotation there; the batch refused the whole crowd for it)
+    let (_, feet, layer) = feet_cases().swap_remove(0);
+    let bones = layer.bone_count();
+    let thigh = Leg::find(&builtin::skeleton())[0].hip;
+    let rest = builtin::skeleton().offsets()[0];
+    let times = [0.2f32, 0.5, 0.8];
+    let weights = [1.0f32, 0.0, 0.5];
+    let mut rotations = vec![Quat::IDENTITY; 3 * bones];
+    for c in 0..3 {
+        layer.evaluate(times[c], &weights[c..c + 1], None, &mut rotations[c * bones..(c + 1) * bones]).unwrap();
+    }
+    rotations[bones + thigh] = Quat::from_xyzw(0.0, 0.0, 0.0, 0.0);
+    let input = rotations.clone();
+    let mut ctx = feet.context().unwrap();
+    let mut roots = vec![rest; 3];
+    feet.apply_batch(&mut ctx, FeetBatch::new(&times, &weights, &mut rotations, bones, &mut roots)).unwrap();
+    for c in 0..3 {
+        let mut one = input[c * bones..(c + 1) * bones].to_vec();
+        let mut root = rest;
+        feet.apply_options_in(&mut ctx, times[c], &weights[c..c + 1], None, None, &mut one, &mut root).unwrap();
+        assert_eq!(&rotations[c * bones..(c + 1) * bones], &one[..], "character {c}");
+    }
+    // with a weight above 0 the single call refuses it, and so does the batch
+    let weights = [1.0f32, 0.3, 0.5];
+    let mut rotations = input.clone();
+    let err = feet.apply_batch(&mut ctx, FeetBatch::new(&times, &weights, &mut rotations, bones, &mut roots));
+    assert!(err.is_err_and(|e| e.to_string().contains("character 1")));
+    assert_eq!(rotations, input);
+}
+
+#[test]
+fn held_locks_far_from_the_walk_or_with_turns_not_unit_are_refused() {
+    // (found by the feet_batch fuzz target: a pw_foot_locks whose held offset
+    // was 8.8e24, finite, reached the IK and gave a NaN foot with PW_OK)
+    let (_, feet, layer) = feet_cases().swap_remove(0);
+    let bones = layer.bone_count();
+    let rest = builtin::skeleton().offsets()[0];
+    let mut input = vec![Quat::IDENTITY; bones];
+    layer.evaluate(0.3, &[1.0], None, &mut input).unwrap();
+    let mut ctx = feet.context().unwrap();
+    let mut good = FootLocks::default();
+    let (mut r, mut p) = (input.clone(), rest);
+    feet.apply_held_in(&mut ctx, &mut good, 0.3, &[1.0], &mut r, &mut p).unwrap();
+    let leg = (0..feet.legs().len()).find(|&l| good.holds(l)).expect("a planted leg at 0.3 s");
+    let held = good.get(leg).unwrap();
+    let spoiled = [
+        posewarp::feet::HeldLock { offset: Vec3::new(0.0, 0.0, 8.8e24), ..held },
+        posewarp::feet::HeldLock { extra: -8.8e24, ..held },
+        posewarp::feet::HeldLock { offset: Vec3::new(f32::INFINITY, 0.0, 0.0), ..held },
+        posewarp::feet::HeldLock {
+            contact: held.contact | posewarp::feet::HANDING_BACK,
+            turns: [Quat::IDENTITY, Quat::from_xyzw(0.0, 0.0, 0.0, 0.0), Quat::IDENTITY],
+            ..held
+        },
+    ];
+    for (k, bad) in spoiled.into_iter().enumerate() {
+        let mut locks = good;
+        locks.set(leg, Some(bad));
+        let before = locks;
+        let (mut r, mut p) = (input.clone(), rest);
+        assert!(feet.apply_held_in(&mut ctx, &mut locks, 0.31, &[1.0], &mut r, &mut p).is_err(), "lock {k}: taken");
+        assert!(locks == before && r == input && p == rest, "lock {k}: written on failure");
+        // and the batch, naming its character
+        let mut crowd = [input.clone(), input.clone()].concat();
+        let mut roots = vec![rest; 2];
+        let mut two = vec![good, locks];
+        let err = feet
+            .apply_batch(
+                &mut ctx,
+                FeetBatch::new(&[0.31, 0.31], &[1.0, 1.0], &mut crowd, bones, &mut roots).locks(&mut two),
+            )
+            .expect_err("a bad lock in the batch");
+        assert!(err.to_string().contains("character 1"), "lock {k}: {err}");
+        assert!(two[0] == good && two[1] == locks && roots == [rest, rest], "lock {k}: the batch wrote on failure");
+    }
+}

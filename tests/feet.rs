@@ -356,6 +356,43 @@ fn composing_takes_unit_rotations_as_they_are_and_normalises_the_rest() {
 }
 
 #[test]
+fn a_rotation_too_short_for_its_square_composes_and_the_feet_pass_takes_it() {
+    // (found by the feet_batch fuzz target: a root rotation whose largest
+    // component is 1.2e-29 has a squared length that underflows to 0; the
+    // compose took it as a non-zero rotation, as it is, but normalised it by
+    // glam's 1 / length: NaN model transforms, and the feet pass on the
+    // engine's ground at weight 0 then panicked in a clamp)
+    let (skel, walk) = (builtin::skeleton(), builtin::walk());
+    let n = skel.bone_count();
+    let mut rot = vec![Quat::IDENTITY; n];
+    walk.rotations(0.7, &mut rot).unwrap();
+    let tiny = Quat::from_xyzw(0.0, 3.489_749e-39, 7.346_84e-40, 1.175_737e-29);
+    let mt = ModelTransform { rotation: Quat::IDENTITY, position: Vec3::ZERO };
+    let (mut want, mut got) = (vec![mt; n], vec![mt; n]);
+    skel.compose_by(|b| rot[b], None, &mut want).unwrap();
+    // (the same direction: the root's rotation is that one, near the identity)
+    let mut tiny_rot = rot.clone();
+    tiny_rot[0] = tiny;
+    skel.compose_by(|b| tiny_rot[b], None, &mut got).unwrap();
+    let unit_root = posewarp::math::normalized(tiny).unwrap();
+    rot[0] = unit_root;
+    skel.compose_by(|b| rot[b], None, &mut want).unwrap();
+    for b in 0..n {
+        assert!(got[b].rotation.is_finite() && got[b].position.is_finite(), "bone {b}: {:?}", got[b]);
+        assert!((got[b].position - want[b].position).length() < 1e-5, "bone {b}");
+    }
+    // the feet pass on the engine's ground at weight 0 (it runs there) with it
+    let legs = Leg::find(&skel);
+    let feet = Feet::new(&skel, &walk, &legs, FeetConfig::default()).unwrap();
+    let mut ctx = feet.context().unwrap();
+    let mut root = walk.position(0, 0.7).unwrap().unwrap();
+    let ground = [posewarp::feet::Ground::FLAT; 2];
+    feet.apply_options_in(&mut ctx, 0.7, &[0.0], Some(&ground), None, &mut tiny_rot, &mut root).unwrap();
+    assert!(tiny_rot.iter().skip(1).all(|q| q.is_finite() && (q.length() - 1.0).abs() < 1e-4), "{tiny_rot:?}");
+    assert!(root.is_finite());
+}
+
+#[test]
 fn a_context_runs_the_pass_in_place_and_refuses_other_feet() {
     let skel = builtin::skeleton();
     let walk = builtin::walk();

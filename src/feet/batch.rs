@@ -39,11 +39,12 @@ pub trait LockSlot {
     fn load(&self) -> Result<FootLocks>;
     /// Keeps `locks`, as the pass left them.
     fn store(&mut self, locks: &FootLocks);
-    /// Whether the slot holds valid locks ([`LockSlot::load`] would succeed).
-    fn check(&self) -> Result<()> {
-        self.load().map(|_| ())
+    /// `f` on the locks this slot holds (an error where they are not valid
+    /// ones), without writing the slot.
+    fn inspect<T>(&self, f: impl FnOnce(&FootLocks) -> T) -> Result<T> {
+        self.load().map(|l| f(&l))
     }
-    /// `f` on the locks of a slot [`LockSlot::check`] accepted, kept
+    /// `f` on the locks of a slot [`LockSlot::inspect`] accepted, kept
     /// afterwards (the library's own locks in place, without a copy).
     fn with<T>(&mut self, f: impl FnOnce(&mut FootLocks) -> T) -> T {
         let mut locks = self.load().unwrap_or_default();
@@ -62,8 +63,8 @@ impl LockSlot for FootLocks {
         *self = *locks;
     }
 
-    fn check(&self) -> Result<()> {
-        Ok(())
+    fn inspect<T>(&self, f: impl FnOnce(&FootLocks) -> T) -> Result<T> {
+        Ok(f(self))
     }
 
     fn with<T>(&mut self, f: impl FnOnce(&mut FootLocks) -> T) -> T {
@@ -268,20 +269,28 @@ impl Feet {
             let row = &rotations[c * stride..c * stride + bones];
             let w = &weights[c * k..(c + 1) * k];
             let root: Vec3 = roots[c].into();
-            self.check(true, times[c], w, row, root, ctx.model.len(), ctx.states.len())
+            let (_, most) = self
+                .check(true, times[c], w, row, root, ctx.model.len(), ctx.states.len())
                 .map_err(|e| of_character(c, e))?;
-            // (what the compose refuses: a rotation of no length in the legs' chain)
-            for &b in &self.chain {
-                let q: Quat = row[b].into();
-                if (q.length_squared() - 1.0).abs() > 1e-5 && normalized(q).is_none() {
-                    return Err(Error::ZeroRotation { what: format!("character {c}, bone {b} rotation") });
-                }
-            }
             if let Some(l) = locks.as_deref() {
-                l[c].check().map_err(|e| of_character(c, e))?;
+                l[c].inspect(|h| self.check_locks(h)).and_then(|r| r).map_err(|e| of_character(c, e))?;
             }
             if ground.is_some() {
                 self.check_ground(&under(c)[..legs]).map_err(|e| of_character(c, e))?;
+            }
+            // (what the compose refuses: a rotation of no length in the legs'
+            // chain, where the pass reads it, as the single call)
+            let held = match locks.as_deref() {
+                Some(l) if most == 0.0 => Some(l[c].load().map_err(|e| of_character(c, e))?),
+                _ => None,
+            };
+            if self.reads_chain(most, ground.is_some(), held.as_ref()) {
+                for &b in &self.chain {
+                    let q: Quat = row[b].into();
+                    if (q.length_squared() - 1.0).abs() > 1e-5 && normalized(q).is_none() {
+                        return Err(Error::ZeroRotation { what: format!("character {c}, bone {b} rotation") });
+                    }
+                }
             }
         }
         // (everything is checked: from here on nothing fails)

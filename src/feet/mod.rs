@@ -745,6 +745,52 @@ impl Feet {
         Ok((phase, weight.clamp(0.0, 1.0)))
     }
 
+    /// Checks the caller's held locks before a pass reads them: each held
+    /// lock's offset and extra drop finite and within [`Feet::check`]'s
+    /// range of the walk (ten of its longest legs), and a lock handed back
+    /// turns of unit length (to within 1e-3). A lock set by hand
+    /// ([`FootLocks::set`], the C ABI's `pw_foot_locks`) may hold anything.
+    pub(super) fn check_locks(&self, locks: &FootLocks) -> Result<()> {
+        for l in 0..self.legs.len() {
+            let Some(h) = locks.get(l) else { continue };
+            if !h.offset.is_finite() || !h.extra.is_finite() {
+                return Err(Error::NonFinite { what: format!("held lock of leg {l}: its offset or extra drop") });
+            }
+            let far = h.offset.abs().max_element().max(h.extra.abs());
+            if far > self.root_range {
+                return Err(Error::InvalidWeight {
+                    what: format!("held lock of leg {l}: its offset or extra drop (at most {})", self.root_range),
+                    value: far,
+                });
+            }
+            if h.contact & HANDING_BACK != 0
+                && let Some(t) = h.turns.iter().find(|t| !t.is_finite() || (t.length_squared() - 1.0).abs() > 1e-3)
+            {
+                return Err(Error::InvalidWeight {
+                    what: format!("held lock of leg {l}: a turn handed back not of unit length"),
+                    value: t.length(),
+                });
+            }
+        }
+        Ok(())
+    }
+
+    /// Whether the held pass at weight 0 goes on with `locks` (it finishes
+    /// the locks it holds: their contacts and swings).
+    #[inline]
+    fn finishes(&self, locks: &FootLocks) -> bool {
+        locks.any() && self.hands_back_in_swing()
+    }
+
+    /// Whether a pass at largest weight `w` (clamped), on the engine's
+    /// ground or not, with `locks` or none, reads the legs' chain at all:
+    /// at weight 0 on the walk's floor with nothing to finish it is off, and
+    /// a rotation of no length there is not refused.
+    #[inline]
+    pub(super) fn reads_chain(&self, w: f32, on_ground: bool, locks: Option<&FootLocks>) -> bool {
+        w != 0.0 || on_ground || locks.is_some_and(|l| self.finishes(l))
+    }
+
     /// What [`Feet::check`] returns for a time and weights it accepted: the
     /// phase and the largest weight, clamped to [0, 1].
     #[inline]
@@ -803,6 +849,9 @@ impl Feet {
         // (the footing is the layer's: not read with the caller's targets)
         let weights = if callers.is_some() { &[][..] } else { weights };
         let locks = if let Lock::Held(l) = lock { Some(l) } else { None };
+        if let Some(l) = locks.as_deref() {
+            self.check_locks(l)?;
+        }
         let legs = self.legs.len();
         let mut given = [Ground::FLAT; MAX_LEGS];
         if let Under::Given(g) = under {
@@ -816,7 +865,7 @@ impl Feet {
         // (held locks, handed back over the swing, are finished at weight 0:
         // a foot the lock holds stays until its contact ends and is handed
         // back, so the legs do not snap to the pose's as the weight reaches 0)
-        let finishing = w == 0.0 && locks.as_ref().is_some_and(|l| l.any() && self.hands_back_in_swing());
+        let finishing = w == 0.0 && locks.as_ref().is_some_and(|l| self.finishes(l));
         if w == 0.0 && !on_ground && !finishing {
             // (held locks let go: a weight coming back locks where the foot is then)
             if let Some(locks) = locks {
