@@ -1854,6 +1854,31 @@ pw_status pw_feet_apply_ground_lookup(const struct pw_feet *feet,
                                       size_t state_count);
 
 /**
+ * As [`pw_feet_apply_ground_lookup`] for a character whose `locks` you
+ * keep from frame to frame, as [`pw_feet_apply_held`] keeps them: the
+ * ground looked up inside the pass, planted feet held where they landed on
+ * it. Nothing, `locks` included, written on failure.
+ *
+ * Errors: `PW_NULL_POINTER` (also `lookup`, `locks`), `PW_NON_FINITE`
+ * (also a held lock's offset, turns or extra drop), `PW_BONE_COUNT_MISMATCH`,
+ * `PW_BUFFER_TOO_SMALL`, `PW_COUNT_MISMATCH`, `PW_ZERO_QUATERNION`,
+ * `PW_INVALID_WEIGHT` (as [`pw_feet_apply_ground_lookup`]).
+ */
+pw_status pw_feet_apply_held_ground_lookup(const struct pw_feet *feet,
+                                           struct pw_feet_context *context,
+                                           struct pw_foot_locks *locks,
+                                           float time,
+                                           const float *weights,
+                                           size_t weight_count,
+                                           pw_ground_lookup lookup,
+                                           void *user,
+                                           struct pw_quat *rotations,
+                                           size_t count,
+                                           struct pw_vec3 *root,
+                                           struct pw_leg_state *states,
+                                           size_t state_count);
+
+/**
  * Runs a two-bone IK job into `out`. Allocates nothing; any thread.
  *
  * Errors: `PW_NULL_POINTER`, `PW_NON_FINITE`, `PW_INVALID_HIERARCHY` (a bone

@@ -889,6 +889,12 @@ public:
     Status apply_ground_lookup(FeetContext& context, float time, Span<float> weights, F& lookup,
                                std::vector<pw_quat>& rotations, pw_vec3& root,
                                std::vector<pw_leg_state>* states = nullptr) const;
+    /// As apply_ground_lookup for a character whose `locks` you keep from
+    /// frame to frame (as apply_held).
+    template <class F>
+    Status apply_held_ground_lookup(FeetContext& context, pw_foot_locks& locks, float time, Span<float> weights,
+                                    F& lookup, std::vector<pw_quat>& rotations, pw_vec3& root,
+                                    std::vector<pw_leg_state>* states = nullptr) const;
 };
 
 /// The buffers one feet pass works in (pw_feet_context): one per thread that
@@ -1002,6 +1008,23 @@ Status Feet::apply_ground_lookup(FeetContext& context, float time, Span<float> w
                                                     static_cast<void*>(&lookup), rotations.data(), rotations.size(),
                                                     &root, states ? states->data() : nullptr,
                                                     states ? states->size() : 0));
+}
+
+template <class F>
+Status Feet::apply_held_ground_lookup(FeetContext& context, pw_foot_locks& locks, float time, Span<float> weights,
+                                      F& lookup, std::vector<pw_quat>& rotations, pw_vec3& root,
+                                      std::vector<pw_leg_state>* states) const {
+    // it is called through C: an exception must not cross it
+    static_assert(std::is_nothrow_invocable_v<F&, const pw_vec3*, size_t, pw_ground*>,
+                  "the lookup must be callable as lookup(const pw_vec3*, size_t, pw_ground*) noexcept");
+    pw_ground_lookup call = [](void* user, const pw_vec3* at, size_t count, pw_ground* out) {
+        (*static_cast<F*>(user))(at, count, out);
+    };
+    return Status::from(pw_feet_apply_held_ground_lookup(get(), context.get(), &locks, time, weights.data(),
+                                                         weights.size(), call, static_cast<void*>(&lookup),
+                                                         rotations.data(), rotations.size(), &root,
+                                                         states ? states->data() : nullptr,
+                                                         states ? states->size() : 0));
 }
 
 /// One grid of the original's CSederberg on two signals the caller holds

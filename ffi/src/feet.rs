@@ -820,7 +820,10 @@ pub(crate) fn apply(
     match on {
         On::Floor => f.apply_options_in(ctx, time, weights, None, locks, rot, &mut r)?,
         On::Given(g) => f.apply_options_in(ctx, time, weights, Some(g), locks, rot, &mut r)?,
-        On::Lookup(l) => f.apply_on_ground_with_in(ctx, time, weights, l, rot, &mut r)?,
+        On::Lookup(l) => match locks {
+            Some(h) => f.apply_held_on_ground_with_in(ctx, h, time, weights, l, rot, &mut r)?,
+            None => f.apply_on_ground_with_in(ctx, time, weights, l, rot, &mut r)?,
+        },
     }
     write_out(root_out, r.into());
     if !states.is_null() {
@@ -1013,24 +1016,73 @@ pub extern "C" fn pw_feet_apply_ground_lookup(
         let Some(lookup) = lookup else {
             return Err(FfiError::Null("lookup"));
         };
-        let mut call = |at: &[Vec3], out: &mut [Ground]| {
-            let mut pts = [pw_vec3 { x: 0.0, y: 0.0, z: 0.0 }; posewarp::feet::MAX_LEGS];
-            let mut gs =
-                [pw_ground { height: 0.0, normal: pw_vec3 { x: 0.0, y: 1.0, z: 0.0 } }; posewarp::feet::MAX_LEGS];
-            let n = at.len().min(pts.len());
-            for (p, a) in pts.iter_mut().zip(at) {
-                *p = (*a).into();
-            }
-            // SAFETY: the caller's function, by the documented contract: it reads
-            // `n` points and writes `n` grounds, both arrays of at least `n`
-            // that live through the call, and passes `user` back untouched.
-            unsafe { lookup(user, pts.as_ptr(), n, gs.as_mut_ptr()) };
-            for (o, g) in out.iter_mut().zip(&gs[..n]) {
-                *o = Ground { height: g.height, normal: g.normal.into() };
-            }
-        };
+        let mut call = |at: &[Vec3], out: &mut [Ground]| ground_from(lookup, user, at, out);
         apply(feet, context, time, w, On::Lookup(&mut call), None, rotations, count, root, states, state_count)
     })
+}
+
+/// As [`pw_feet_apply_ground_lookup`] for a character whose `locks` you
+/// keep from frame to frame, as [`pw_feet_apply_held`] keeps them: the
+/// ground looked up inside the pass, planted feet held where they landed on
+/// it. Nothing, `locks` included, written on failure.
+///
+/// Errors: `PW_NULL_POINTER` (also `lookup`, `locks`), `PW_NON_FINITE`
+/// (also a held lock's offset, turns or extra drop), `PW_BONE_COUNT_MISMATCH`,
+/// `PW_BUFFER_TOO_SMALL`, `PW_COUNT_MISMATCH`, `PW_ZERO_QUATERNION`,
+/// `PW_INVALID_WEIGHT` (as [`pw_feet_apply_ground_lookup`]).
+#[unsafe(no_mangle)]
+#[allow(clippy::too_many_arguments)]
+pub extern "C" fn pw_feet_apply_held_ground_lookup(
+    feet: *const pw_feet,
+    context: *mut pw_feet_context,
+    locks: *mut pw_foot_locks,
+    time: f32,
+    weights: *const f32,
+    weight_count: usize,
+    lookup: pw_ground_lookup,
+    user: *mut std::ffi::c_void,
+    rotations: *mut pw_quat,
+    count: usize,
+    root: *mut pw_vec3,
+    states: *mut pw_leg_state,
+    state_count: usize,
+) -> pw_status {
+    entry!(|| {
+        let out = out_ptr(locks, "locks")?;
+        let mut held = locks_from(read(out, "locks")?)?;
+        let w = slice(weights, weight_count, "weights")?;
+        let Some(lookup) = lookup else {
+            return Err(FfiError::Null("lookup"));
+        };
+        let mut call = |at: &[Vec3], out: &mut [Ground]| ground_from(lookup, user, at, out);
+        let on = On::Lookup(&mut call);
+        apply(feet, context, time, w, on, Some(&mut held), rotations, count, root, states, state_count)?;
+        write_out(out, locks_to(&held));
+        Ok(())
+    })
+}
+
+/// The caller's `lookup` (with `user`) asked for the ground under the
+/// points `at`, into `out`: one per leg.
+fn ground_from(
+    lookup: unsafe extern "C" fn(*mut std::ffi::c_void, *const pw_vec3, usize, *mut pw_ground),
+    user: *mut std::ffi::c_void,
+    at: &[Vec3],
+    out: &mut [Ground],
+) {
+    let mut pts = [pw_vec3 { x: 0.0, y: 0.0, z: 0.0 }; posewarp::feet::MAX_LEGS];
+    let mut gs = [pw_ground { height: 0.0, normal: pw_vec3 { x: 0.0, y: 1.0, z: 0.0 } }; posewarp::feet::MAX_LEGS];
+    let n = at.len().min(pts.len());
+    for (p, a) in pts.iter_mut().zip(at) {
+        *p = (*a).into();
+    }
+    // SAFETY: the caller's function, by the documented contract: it reads
+    // `n` points and writes `n` grounds, both arrays of at least `n` that
+    // live through the call, and passes `user` back untouched.
+    unsafe { lookup(user, pts.as_ptr(), n, gs.as_mut_ptr()) };
+    for (o, g) in out.iter_mut().zip(&gs[..n]) {
+        *o = (*g).into();
+    }
 }
 
 /// A two-bone IK job (ozz-animation's `IKTwoBoneJob` shape): three joints in

@@ -259,3 +259,86 @@ fn the_held_pass_on_the_engines_ground_through_the_c_abi_is_the_librarys() {
     pw_clip_free(cpose);
     pw_clip_free(cwalk);
 }
+
+/// A ground lookup for the test below: 4 cm up under every foot.
+unsafe extern "C" fn four_cm_up(_: *mut std::ffi::c_void, _: *const pw_vec3, n: usize, out: *mut pw_ground) {
+    for i in 0..n {
+        // SAFETY: the pass hands `n` grounds to fill (pw_ground_lookup's contract).
+        unsafe { *out.add(i) = pw_ground { height: 0.04, normal: pw_vec3 { x: 0.0, y: 1.0, z: 0.0 } } };
+    }
+}
+
+#[test]
+fn the_held_pass_with_the_ground_looked_up_is_the_held_pass_on_that_ground() {
+    let clip = |name: &str| {
+        let mut p = null_mut();
+        assert_eq!(pw_clip_builtin(c(name).as_ptr(), &mut p), pw_status::PW_OK);
+        p
+    };
+    let (cwalk, cpose) = (clip("walk"), clip("crouch"));
+    let (mut cskel, mut live, mut clayer, mut cfeet, mut cctx) =
+        (null_mut(), null_mut(), null_mut(), null_mut(), null_mut());
+    assert_eq!(pw_skeleton_builtin(&mut cskel), pw_status::PW_OK);
+    assert_eq!(pw_live_walk_new(cwalk, &mut live), pw_status::PW_OK);
+    assert_eq!(pw_layer_new(live, [cpose as *const pw_clip].as_ptr(), 1, null(), &mut clayer), pw_status::PW_OK);
+    assert_eq!(pw_feet_new_for_layer(cskel, clayer, null(), 0, null(), &mut cfeet), pw_status::PW_OK);
+    assert_eq!(pw_feet_context_new(cfeet, &mut cctx), pw_status::PW_OK);
+    // SAFETY: a zeroed pw_foot_locks is a valid one (nothing held).
+    let (mut a, mut b): (pw_foot_locks, pw_foot_locks) = unsafe { (std::mem::zeroed(), std::mem::zeroed()) };
+    let up = [pw_ground { height: 0.04, normal: pw_vec3 { x: 0.0, y: 1.0, z: 0.0 } }; 2];
+    let n = 21;
+    let mut held = 0;
+    for k in 0..180 {
+        let t = k as f32 / 60.0;
+        let w = 0.5 + 0.5 * (t * 2.1).sin();
+        let mut rot = vec![pw_quat::from(Quat::IDENTITY); n];
+        assert_eq!(pw_layer_evaluate(clayer, t, &w, 1, null(), 0, rot.as_mut_ptr(), n), pw_status::PW_OK);
+        let mut looked = rot.clone();
+        let mut root_g = pw_vec3::from(builtin::walk().position(0, t).unwrap().unwrap());
+        let mut root_l = root_g;
+        let s = pw_feet_apply_held_ground(
+            cfeet,
+            cctx,
+            &mut a,
+            t,
+            &w,
+            1,
+            up.as_ptr(),
+            2,
+            rot.as_mut_ptr(),
+            n,
+            &mut root_g,
+            null_mut(),
+            0,
+        );
+        assert_eq!(s, pw_status::PW_OK);
+        let s = pw_feet_apply_held_ground_lookup(
+            cfeet,
+            cctx,
+            &mut b,
+            t,
+            &w,
+            1,
+            Some(four_cm_up),
+            null_mut(),
+            looked.as_mut_ptr(),
+            n,
+            &mut root_l,
+            null_mut(),
+            0,
+        );
+        assert_eq!(s, pw_status::PW_OK);
+        assert_eq!(looked, rot, "t = {t}");
+        assert_eq!(Vec3::from(root_l), Vec3::from(root_g), "t = {t}");
+        assert_eq!(a, b, "t = {t}: locks");
+        held += a.held.count_ones();
+    }
+    assert!(held > 100, "{held} leg-frames held a lock");
+    pw_feet_context_free(cctx);
+    pw_feet_free(cfeet);
+    pw_layer_free(clayer);
+    pw_live_walk_free(live);
+    pw_skeleton_free(cskel);
+    pw_clip_free(cpose);
+    pw_clip_free(cwalk);
+}

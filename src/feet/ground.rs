@@ -5,7 +5,7 @@
 
 use glam::{Quat, Vec3};
 
-use super::{Feet, FeetContext, LegState, Lock};
+use super::{Feet, FeetContext, FootLocks, LegState, Lock};
 use crate::error::{Error, Result};
 use crate::skeleton::ModelTransform;
 
@@ -208,5 +208,24 @@ impl Feet {
         root: &mut Vec3,
     ) -> Result<()> {
         self.run_in(ctx, time, weights, Under::Lookup(lookup), Lock::Walk, rotations, root)
+    }
+
+    /// As [`Feet::apply_on_ground_with_in`] for a character whose `locks`
+    /// the caller keeps from frame to frame (as [`Feet::apply_held`]): the
+    /// ground looked up inside the pass, planted feet held where they landed
+    /// on it. Nothing, `locks` included, is written on an error (the
+    /// lookup's ground refused included).
+    #[allow(clippy::too_many_arguments)]
+    pub fn apply_held_on_ground_with_in<R: Copy + Into<Quat> + From<Quat>>(
+        &self,
+        ctx: &mut FeetContext,
+        locks: &mut FootLocks,
+        time: f32,
+        weights: &[f32],
+        lookup: &mut dyn FnMut(&[Vec3], &mut [Ground]),
+        rotations: &mut [R],
+        root: &mut Vec3,
+    ) -> Result<()> {
+        self.run_in(ctx, time, weights, Under::Lookup(lookup), Lock::Held(locks), rotations, root)
     }
 }

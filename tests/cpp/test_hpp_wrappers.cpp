@@ -378,6 +378,21 @@ int every_wrapper_checks() {
     };
     EXPECT(lf.value().apply_ground_lookup(ctx.value(), 0.2f, std::vector<float>{1.0f}, lookup, looked, lroot).ok());
     EXPECT(calls == 1 && lroot.y == groot.y && looked[13].w == grounded[13].w && looked[14].x == grounded[14].x);
+    {
+        // held, with the ground looked up: the held pass on that ground
+        auto up = [](const pw_vec3*, size_t n, pw_ground* out) noexcept {
+            for (size_t l = 0; l < n; ++l) out[l] = pw_ground{0.2f, {0.0f, 1.0f, 0.0f}};
+        };
+        pw_foot_locks a{}, b{};
+        std::vector<pw_quat> r1(21), r2;
+        EXPECT(cl.evaluate(0.2f, {1.0f}, {}, r1.data(), r1.size()).ok());
+        r2 = r1;
+        pw_vec3 p1 = walk.position(0, 0.2f).value(), p2 = p1;
+        std::vector<pw_ground> at02(2, pw_ground{0.2f, {0.0f, 1.0f, 0.0f}});
+        EXPECT(lf.value().apply_held_ground_lookup(ctx.value(), a, 0.2f, std::vector<float>{1.0f}, up, r1, p1).ok());
+        EXPECT(lf.value().apply_held_ground(ctx.value(), b, 0.2f, std::vector<float>{1.0f}, at02, r2, p2).ok());
+        EXPECT(std::memcmp(r1.data(), r2.data(), 21 * sizeof(pw_quat)) == 0 && p1.y == p2.y && a.held == b.held);
+    }
     std::vector<pw_ground> down(2, pw_ground{0.0f, {0.0f, -1.0f, 0.0f}});
     EXPECT(fails_with(lf.value().apply_ground(ctx.value(), 0.2f, std::vector<float>{1.0f}, down, grounded, groot),
                       PW_INVALID_WEIGHT));
