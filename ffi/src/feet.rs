@@ -585,13 +585,35 @@ pub extern "C" fn pw_feet_apply_held(
     state_count: usize,
 ) -> pw_status {
     entry!(|| {
-        let out = out_ptr(locks, "locks")?;
-        let mut held = locks_from(read(out, "locks")?)?;
-        let w = slice(weights, weight_count, "weights")?;
-        apply(feet, context, time, w, On::Floor, Some(&mut held), rotations, count, root, states, state_count)?;
-        write_out(out, locks_to(&held));
-        Ok(())
+        with_locks(locks, |held| {
+            let w = slice(weights, weight_count, "weights")?;
+            apply(feet, context, time, w, On::Floor, Some(held), rotations, count, root, states, state_count)
+        })
     })
+}
+
+/// `run` on the caller's `locks`, read and checked first ([`locks_from`]),
+/// written back only once it has succeeded: the held calls' one pattern.
+fn with_locks(locks: *mut pw_foot_locks, run: impl FnOnce(&mut FootLocks) -> FfiResult<()>) -> FfiResult<()> {
+    let out = out_ptr(locks, "locks")?;
+    let mut held = locks_from(read(out, "locks")?)?;
+    run(&mut held)?;
+    write_out(out, locks_to(&held));
+    Ok(())
+}
+
+/// The caller's grounds, one per leg, on the stack (at most
+/// [`posewarp::feet::MAX_LEGS`]: more cannot be one per leg); the count.
+fn grounds_from(g: &[pw_ground]) -> FfiResult<([Ground; posewarp::feet::MAX_LEGS], usize)> {
+    let mut grounds = [Ground::FLAT; posewarp::feet::MAX_LEGS];
+    if g.len() > grounds.len() {
+        let (expected, found) = (grounds.len(), g.len());
+        return Err(Error::CountMismatch { what: "grounds (one per leg)", expected, found }.into());
+    }
+    for (o, g) in grounds.iter_mut().zip(g) {
+        *o = (*g).into();
+    }
+    Ok((grounds, g.len()))
 }
 
 impl From<pw_ground> for Ground {
@@ -911,20 +933,8 @@ pub extern "C" fn pw_feet_apply_ground(
 ) -> pw_status {
     entry!(|| {
         let w = slice(weights, weight_count, "weights")?;
-        let g = slice(ground, ground_count, "ground")?;
-        let mut grounds = [Ground::FLAT; posewarp::feet::MAX_LEGS];
-        if g.len() > grounds.len() {
-            return Err(Error::CountMismatch {
-                what: "grounds (one per leg)",
-                expected: grounds.len(),
-                found: g.len(),
-            }
-            .into());
-        }
-        for (o, g) in grounds.iter_mut().zip(g) {
-            *o = Ground { height: g.height, normal: g.normal.into() };
-        }
-        apply(feet, context, time, w, On::Given(&grounds[..g.len()]), None, rotations, count, root, states, state_count)
+        let (grounds, n) = grounds_from(slice(ground, ground_count, "ground")?)?;
+        apply(feet, context, time, w, On::Given(&grounds[..n]), None, rotations, count, root, states, state_count)
     })
 }
 
@@ -957,26 +967,23 @@ pub extern "C" fn pw_feet_apply_held_ground(
     state_count: usize,
 ) -> pw_status {
     entry!(|| {
-        let out = out_ptr(locks, "locks")?;
-        let mut held = locks_from(read(out, "locks")?)?;
-        let w = slice(weights, weight_count, "weights")?;
-        let g = slice(ground, ground_count, "ground")?;
-        let mut grounds = [Ground::FLAT; posewarp::feet::MAX_LEGS];
-        if g.len() > grounds.len() {
-            return Err(Error::CountMismatch {
-                what: "grounds (one per leg)",
-                expected: grounds.len(),
-                found: g.len(),
-            }
-            .into());
-        }
-        for (o, g) in grounds.iter_mut().zip(g) {
-            *o = (*g).into();
-        }
-        let on = On::Given(&grounds[..g.len()]);
-        apply(feet, context, time, w, on, Some(&mut held), rotations, count, root, states, state_count)?;
-        write_out(out, locks_to(&held));
-        Ok(())
+        with_locks(locks, |held| {
+            let w = slice(weights, weight_count, "weights")?;
+            let (grounds, n) = grounds_from(slice(ground, ground_count, "ground")?)?;
+            apply(
+                feet,
+                context,
+                time,
+                w,
+                On::Given(&grounds[..n]),
+                Some(held),
+                rotations,
+                count,
+                root,
+                states,
+                state_count,
+            )
+        })
     })
 }
 
@@ -1048,17 +1055,26 @@ pub extern "C" fn pw_feet_apply_held_ground_lookup(
     state_count: usize,
 ) -> pw_status {
     entry!(|| {
-        let out = out_ptr(locks, "locks")?;
-        let mut held = locks_from(read(out, "locks")?)?;
-        let w = slice(weights, weight_count, "weights")?;
-        let Some(lookup) = lookup else {
-            return Err(FfiError::Null("lookup"));
-        };
-        let mut call = |at: &[Vec3], out: &mut [Ground]| ground_from(lookup, user, at, out);
-        let on = On::Lookup(&mut call);
-        apply(feet, context, time, w, on, Some(&mut held), rotations, count, root, states, state_count)?;
-        write_out(out, locks_to(&held));
-        Ok(())
+        with_locks(locks, |held| {
+            let w = slice(weights, weight_count, "weights")?;
+            let Some(lookup) = lookup else {
+                return Err(FfiError::Null("lookup"));
+            };
+            let mut call = |at: &[Vec3], out: &mut [Ground]| ground_from(lookup, user, at, out);
+            apply(
+                feet,
+                context,
+                time,
+                w,
+                On::Lookup(&mut call),
+                Some(held),
+                rotations,
+                count,
+                root,
+                states,
+                state_count,
+            )
+        })
     })
 }
 

@@ -19,6 +19,49 @@ fn c(s: &str) -> Vec<c_char> {
     s.bytes().map(|b| b as c_char).chain(std::iter::once(0)).collect()
 }
 
+/// The built-in walk's feet for a layer of the crouch through the C ABI, with
+/// a context; freed when dropped.
+struct CFeet {
+    walk: *mut pw_clip,
+    pose: *mut pw_clip,
+    skeleton: *mut pw_skeleton,
+    live: *mut pw_live_walk,
+    layer: *mut pw_layer,
+    feet: *mut pw_feet,
+    ctx: *mut pw_feet_context,
+}
+
+impl CFeet {
+    fn walk_under_crouch() -> CFeet {
+        let clip = |name: &str| {
+            let mut p = null_mut();
+            assert_eq!(pw_clip_builtin(c(name).as_ptr(), &mut p), pw_status::PW_OK);
+            p
+        };
+        let (walk, pose) = (clip("walk"), clip("crouch"));
+        let (mut skeleton, mut live, mut layer, mut feet, mut ctx) =
+            (null_mut(), null_mut(), null_mut(), null_mut(), null_mut());
+        assert_eq!(pw_skeleton_builtin(&mut skeleton), pw_status::PW_OK);
+        assert_eq!(pw_live_walk_new(walk, &mut live), pw_status::PW_OK);
+        assert_eq!(pw_layer_new(live, [pose as *const pw_clip].as_ptr(), 1, null(), &mut layer), pw_status::PW_OK);
+        assert_eq!(pw_feet_new_for_layer(skeleton, layer, null(), 0, null(), &mut feet), pw_status::PW_OK);
+        assert_eq!(pw_feet_context_new(feet, &mut ctx), pw_status::PW_OK);
+        CFeet { walk, pose, skeleton, live, layer, feet, ctx }
+    }
+}
+
+impl Drop for CFeet {
+    fn drop(&mut self) {
+        pw_feet_context_free(self.ctx);
+        pw_feet_free(self.feet);
+        pw_layer_free(self.layer);
+        pw_live_walk_free(self.live);
+        pw_skeleton_free(self.skeleton);
+        pw_clip_free(self.pose);
+        pw_clip_free(self.walk);
+    }
+}
+
 #[test]
 fn the_held_pass_through_the_c_abi_hands_a_lock_back_as_the_library_does() {
     let (walk, skel, crouch) = (builtin::walk(), builtin::skeleton(), builtin::clip("crouch").unwrap());
@@ -29,19 +72,8 @@ fn the_held_pass_through_the_c_abi_hands_a_lock_back_as_the_library_does() {
     let feet = Feet::new(&skel, &walk, &legs, FeetConfig::default()).unwrap().with_footing(&layer).unwrap();
     let mut ctx = feet.context().unwrap();
     // the C ABI's, from the same inputs
-    let clip = |name: &str| {
-        let mut p = null_mut();
-        assert_eq!(pw_clip_builtin(c(name).as_ptr(), &mut p), pw_status::PW_OK);
-        p
-    };
-    let (cwalk, cpose) = (clip("walk"), clip("crouch"));
-    let (mut cskel, mut live, mut clayer, mut cfeet, mut cctx) =
-        (null_mut(), null_mut(), null_mut(), null_mut(), null_mut());
-    assert_eq!(pw_skeleton_builtin(&mut cskel), pw_status::PW_OK);
-    assert_eq!(pw_live_walk_new(cwalk, &mut live), pw_status::PW_OK);
-    assert_eq!(pw_layer_new(live, [cpose as *const pw_clip].as_ptr(), 1, null(), &mut clayer), pw_status::PW_OK);
-    assert_eq!(pw_feet_new_for_layer(cskel, clayer, null(), 0, null(), &mut cfeet), pw_status::PW_OK);
-    assert_eq!(pw_feet_context_new(cfeet, &mut cctx), pw_status::PW_OK);
+    let c_feet = CFeet::walk_under_crouch();
+    let (cfeet, cctx) = (c_feet.feet, c_feet.ctx);
     let mut locks = FootLocks::default();
     // SAFETY: a zeroed pw_foot_locks is a valid one (nothing held).
     let mut clocks: pw_foot_locks = unsafe { std::mem::zeroed() };
@@ -83,30 +115,12 @@ fn the_held_pass_through_the_c_abi_hands_a_lock_back_as_the_library_does() {
     }
     // (the case hands locks back: the turns cross the boundary)
     assert!(handed_back > 10, "{handed_back} leg-frames of {frames} handed a lock back with turns");
-    pw_feet_context_free(cctx);
-    pw_feet_free(cfeet);
-    pw_layer_free(clayer);
-    pw_live_walk_free(live);
-    pw_skeleton_free(cskel);
-    pw_clip_free(cpose);
-    pw_clip_free(cwalk);
 }
 
 #[test]
 fn the_c_abis_feet_batch_is_each_characters_held_call_bit_for_bit() {
-    let clip = |name: &str| {
-        let mut p = null_mut();
-        assert_eq!(pw_clip_builtin(c(name).as_ptr(), &mut p), pw_status::PW_OK);
-        p
-    };
-    let (cwalk, cpose) = (clip("walk"), clip("crouch"));
-    let (mut cskel, mut live, mut clayer, mut cfeet, mut cctx) =
-        (null_mut(), null_mut(), null_mut(), null_mut(), null_mut());
-    assert_eq!(pw_skeleton_builtin(&mut cskel), pw_status::PW_OK);
-    assert_eq!(pw_live_walk_new(cwalk, &mut live), pw_status::PW_OK);
-    assert_eq!(pw_layer_new(live, [cpose as *const pw_clip].as_ptr(), 1, null(), &mut clayer), pw_status::PW_OK);
-    assert_eq!(pw_feet_new_for_layer(cskel, clayer, null(), 0, null(), &mut cfeet), pw_status::PW_OK);
-    assert_eq!(pw_feet_context_new(cfeet, &mut cctx), pw_status::PW_OK);
+    let c_feet = CFeet::walk_under_crouch();
+    let (clayer, cfeet, cctx) = (c_feet.layer, c_feet.feet, c_feet.ctx);
     let (n, chars, stride, legs) = (21usize, 12usize, 23usize, 2usize);
     // SAFETY: a zeroed pw_foot_locks is a valid one (nothing held).
     let zero: pw_foot_locks = unsafe { std::mem::zeroed() };
@@ -177,13 +191,6 @@ fn the_c_abis_feet_batch_is_each_characters_held_call_bit_for_bit() {
         }
     }
     assert!(held > 500, "{held} leg-frames held a lock");
-    pw_feet_context_free(cctx);
-    pw_feet_free(cfeet);
-    pw_layer_free(clayer);
-    pw_live_walk_free(live);
-    pw_skeleton_free(cskel);
-    pw_clip_free(cpose);
-    pw_clip_free(cwalk);
 }
 
 #[test]
@@ -194,19 +201,8 @@ fn the_held_pass_on_the_engines_ground_through_the_c_abi_is_the_librarys() {
     let legs = Leg::find(&skel);
     let feet = Feet::new(&skel, &walk, &legs, FeetConfig::default()).unwrap().with_footing(&layer).unwrap();
     let mut ctx = feet.context().unwrap();
-    let clip = |name: &str| {
-        let mut p = null_mut();
-        assert_eq!(pw_clip_builtin(c(name).as_ptr(), &mut p), pw_status::PW_OK);
-        p
-    };
-    let (cwalk, cpose) = (clip("walk"), clip("crouch"));
-    let (mut cskel, mut live, mut clayer, mut cfeet, mut cctx) =
-        (null_mut(), null_mut(), null_mut(), null_mut(), null_mut());
-    assert_eq!(pw_skeleton_builtin(&mut cskel), pw_status::PW_OK);
-    assert_eq!(pw_live_walk_new(cwalk, &mut live), pw_status::PW_OK);
-    assert_eq!(pw_layer_new(live, [cpose as *const pw_clip].as_ptr(), 1, null(), &mut clayer), pw_status::PW_OK);
-    assert_eq!(pw_feet_new_for_layer(cskel, clayer, null(), 0, null(), &mut cfeet), pw_status::PW_OK);
-    assert_eq!(pw_feet_context_new(cfeet, &mut cctx), pw_status::PW_OK);
+    let c_feet = CFeet::walk_under_crouch();
+    let (cfeet, cctx) = (c_feet.feet, c_feet.ctx);
     let mut locks = FootLocks::default();
     // SAFETY: a zeroed pw_foot_locks is a valid one (nothing held).
     let mut clocks: pw_foot_locks = unsafe { std::mem::zeroed() };
@@ -251,13 +247,6 @@ fn the_held_pass_on_the_engines_ground_through_the_c_abi_is_the_librarys() {
         held += clocks.held.count_ones();
     }
     assert!(held > 100, "{held} leg-frames held a lock");
-    pw_feet_context_free(cctx);
-    pw_feet_free(cfeet);
-    pw_layer_free(clayer);
-    pw_live_walk_free(live);
-    pw_skeleton_free(cskel);
-    pw_clip_free(cpose);
-    pw_clip_free(cwalk);
 }
 
 /// A ground lookup for the test below: 4 cm up under every foot.
@@ -270,19 +259,8 @@ unsafe extern "C" fn four_cm_up(_: *mut std::ffi::c_void, _: *const pw_vec3, n: 
 
 #[test]
 fn the_held_pass_with_the_ground_looked_up_is_the_held_pass_on_that_ground() {
-    let clip = |name: &str| {
-        let mut p = null_mut();
-        assert_eq!(pw_clip_builtin(c(name).as_ptr(), &mut p), pw_status::PW_OK);
-        p
-    };
-    let (cwalk, cpose) = (clip("walk"), clip("crouch"));
-    let (mut cskel, mut live, mut clayer, mut cfeet, mut cctx) =
-        (null_mut(), null_mut(), null_mut(), null_mut(), null_mut());
-    assert_eq!(pw_skeleton_builtin(&mut cskel), pw_status::PW_OK);
-    assert_eq!(pw_live_walk_new(cwalk, &mut live), pw_status::PW_OK);
-    assert_eq!(pw_layer_new(live, [cpose as *const pw_clip].as_ptr(), 1, null(), &mut clayer), pw_status::PW_OK);
-    assert_eq!(pw_feet_new_for_layer(cskel, clayer, null(), 0, null(), &mut cfeet), pw_status::PW_OK);
-    assert_eq!(pw_feet_context_new(cfeet, &mut cctx), pw_status::PW_OK);
+    let c_feet = CFeet::walk_under_crouch();
+    let (clayer, cfeet, cctx) = (c_feet.layer, c_feet.feet, c_feet.ctx);
     // SAFETY: a zeroed pw_foot_locks is a valid one (nothing held).
     let (mut a, mut b): (pw_foot_locks, pw_foot_locks) = unsafe { (std::mem::zeroed(), std::mem::zeroed()) };
     let up = [pw_ground { height: 0.04, normal: pw_vec3 { x: 0.0, y: 1.0, z: 0.0 } }; 2];
@@ -334,11 +312,4 @@ fn the_held_pass_with_the_ground_looked_up_is_the_held_pass_on_that_ground() {
         held += a.held.count_ones();
     }
     assert!(held > 100, "{held} leg-frames held a lock");
-    pw_feet_context_free(cctx);
-    pw_feet_free(cfeet);
-    pw_layer_free(clayer);
-    pw_live_walk_free(live);
-    pw_skeleton_free(cskel);
-    pw_clip_free(cpose);
-    pw_clip_free(cwalk);
 }

@@ -272,19 +272,18 @@ impl Feet {
             let (_, most) = self
                 .check(true, times[c], w, row, root, ctx.model.len(), ctx.states.len())
                 .map_err(|e| of_character(c, e))?;
-            if let Some(l) = locks.as_deref() {
-                l[c].inspect(|h| self.check_locks(h)).and_then(|r| r).map_err(|e| of_character(c, e))?;
+            // (and whether, at weight 0, the held pass goes on to finish them)
+            let finishing = match locks.as_deref() {
+                Some(l) => l[c].inspect(|h| self.check_locks(h).map(|_| self.finishes(h))).and_then(|r| r),
+                None => Ok(false),
             }
+            .map_err(|e| of_character(c, e))?;
             if ground.is_some() {
                 self.check_ground(&under(c)[..legs]).map_err(|e| of_character(c, e))?;
             }
             // (what the compose refuses: a rotation of no length in the legs'
             // chain, where the pass reads it, as the single call)
-            let held = match locks.as_deref() {
-                Some(l) if most == 0.0 => Some(l[c].load().map_err(|e| of_character(c, e))?),
-                _ => None,
-            };
-            if self.reads_chain(most, ground.is_some(), held.as_ref()) {
+            if self.reads_chain(most, ground.is_some(), finishing) {
                 for &b in &self.chain {
                     let q: Quat = row[b].into();
                     if (q.length_squared() - 1.0).abs() > 1e-5 && normalized(q).is_none() {

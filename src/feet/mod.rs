@@ -778,17 +778,18 @@ impl Feet {
     /// Whether the held pass at weight 0 goes on with `locks` (it finishes
     /// the locks it holds: their contacts and swings).
     #[inline]
-    fn finishes(&self, locks: &FootLocks) -> bool {
+    pub(super) fn finishes(&self, locks: &FootLocks) -> bool {
         locks.any() && self.hands_back_in_swing()
     }
 
     /// Whether a pass at largest weight `w` (clamped), on the engine's
-    /// ground or not, with `locks` or none, reads the legs' chain at all:
-    /// at weight 0 on the walk's floor with nothing to finish it is off, and
-    /// a rotation of no length there is not refused.
+    /// ground or not, `finishing` held locks ([`Feet::finishes`]) or not,
+    /// reads the legs' chain at all: at weight 0 on the walk's floor with
+    /// nothing to finish it is off, and a rotation of no length there is not
+    /// refused.
     #[inline]
-    pub(super) fn reads_chain(&self, w: f32, on_ground: bool, locks: Option<&FootLocks>) -> bool {
-        w != 0.0 || on_ground || locks.is_some_and(|l| self.finishes(l))
+    pub(super) fn reads_chain(&self, w: f32, on_ground: bool, finishing: bool) -> bool {
+        w != 0.0 || on_ground || finishing
     }
 
     /// What [`Feet::check`] returns for a time and weights it accepted: the
@@ -866,7 +867,7 @@ impl Feet {
         // a foot the lock holds stays until its contact ends and is handed
         // back, so the legs do not snap to the pose's as the weight reaches 0)
         let finishing = w == 0.0 && locks.as_ref().is_some_and(|l| self.finishes(l));
-        if w == 0.0 && !on_ground && !finishing {
+        if !self.reads_chain(w, on_ground, finishing) {
             // (held locks let go: a weight coming back locks where the foot is then)
             if let Some(locks) = locks {
                 locks.release();
